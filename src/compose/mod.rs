@@ -1,0 +1,229 @@
+//! Templates -> one WGSL source with a line map back to the template files -> one naga module,
+//! validated with every flag, compacted, and validated again.
+
+pub mod tables;
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+
+use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
+
+use crate::error::{Error, Result};
+use crate::variant::{Bleed, Blur, Formula, Kernel, Luminance, Named, Noise, Variant};
+
+/// The name the generated part of the source goes by in error messages.
+pub const GENERATED: &str = "<generated: src/compose/tables.rs>";
+
+/// A template file and the stage that needs it.
+#[derive(Debug, Clone)]
+pub struct TemplateRef {
+    pub path: &'static str,
+    pub needed_by: &'static str,
+}
+
+/// The template files of a variant, in the order they are concatenated. This is where each
+/// structural choice becomes code.
+pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
+    let t = |path, needed_by| TemplateRef { path, needed_by };
+    let mut files = vec![t("common.wgsl", "every variant")];
+    files.push(match v.noise {
+        Noise::Off => t("noise/off.wgsl", "noise: Off"),
+        Noise::Rotation4x4 => t("noise/rotation4x4.wgsl", "noise: Rotation4x4"),
+    });
+    files.push(match v.formula {
+        Formula::Seed => t("formula/seed.wgsl", "formula: Seed"),
+        Formula::Mendez => t("formula/mendez.wgsl", "formula: Mendez"),
+        Formula::DepthCompare => t("formula/depth_compare.wgsl", "formula: DepthCompare"),
+    });
+    files.push(match v.kernel {
+        Kernel::CrytekSphere => t("kernel/crytek_sphere.wgsl", "kernel: CrytekSphere"),
+        Kernel::Hemisphere { .. } => t("kernel/hemisphere.wgsl", "kernel: Hemisphere"),
+        Kernel::ScreenAxes { .. } => t("kernel/screen_axes.wgsl", "kernel: ScreenAxes"),
+    });
+    files.push(match v.bleed {
+        Bleed::Off => t("bleed/off.wgsl", "bleed: Off"),
+        Bleed::OneBounce => t("bleed/one_bounce.wgsl", "bleed: OneBounce"),
+    });
+    files.push(match v.luminance {
+        Luminance::Off => t("luminance/off.wgsl", "luminance: Off"),
+        Luminance::Modulate => t("luminance/modulate.wgsl", "luminance: Modulate"),
+    });
+    files.push(t("passes/fullscreen.wgsl", "every variant"));
+    files.push(t("passes/ao.wgsl", "every variant"));
+    match v.blur {
+        Blur::Off => {}
+        Blur::Box4x4 => files.push(t("blur/box4x4.wgsl", "blur: Box4x4")),
+        Blur::Bilateral13 => files.push(t("blur/bilateral13.wgsl", "blur: Bilateral13")),
+    }
+    files.push(t("passes/composite.wgsl", "every variant"));
+    files
+}
+
+/// One contiguous piece of the composed source.
+#[derive(Debug, Clone)]
+struct Segment {
+    file: String,
+    first_line: u32,
+    lines: u32,
+}
+
+/// Maps a line of the composed source back to the file it came from.
+#[derive(Debug, Clone, Default)]
+pub struct LineMap {
+    segments: Vec<Segment>,
+}
+
+impl LineMap {
+    /// (file, 1-based line in that file) for a 1-based line of the composed source.
+    pub fn locate(&self, line: u32) -> (String, u32) {
+        for s in &self.segments {
+            if line >= s.first_line && line < s.first_line + s.lines {
+                return (s.file.clone(), line - s.first_line + 1);
+            }
+        }
+        ("<composed>".to_owned(), line)
+    }
+}
+
+/// A variant turned into one validated, compacted naga module.
+#[derive(Debug, Clone)]
+pub struct Composed {
+    pub name: String,
+    pub variant: Variant,
+    pub source: String,
+    pub line_map: LineMap,
+    pub module: naga::Module,
+    pub info: ModuleInfo,
+}
+
+/// Reads templates from one folder, once each, and composes variants from them.
+#[derive(Debug)]
+pub struct Composer {
+    dir: PathBuf,
+    cache: Mutex<HashMap<&'static str, Arc<str>>>,
+}
+
+/// The templates folder shipped with ssaogen.
+pub fn templates_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("templates")
+}
+
+impl Composer {
+    pub fn new(dir: impl Into<PathBuf>) -> Self {
+        Composer { dir: dir.into(), cache: Mutex::new(HashMap::new()) }
+    }
+
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+
+    fn template(&self, t: &TemplateRef) -> Result<Arc<str>> {
+        if let Some(text) = self.cache.lock().expect("template cache poisoned").get(t.path) {
+            return Ok(text.clone());
+        }
+        let path = self.dir.join(t.path);
+        let text: Arc<str> = match std::fs::read_to_string(&path) {
+            Ok(text) => text.into(),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                return Err(Error::MissingTemplate { path, needed_by: t.needed_by.to_owned() })
+            }
+            Err(e) => return Err(Error::io(path, e)),
+        };
+        self.cache.lock().expect("template cache poisoned").insert(t.path, text.clone());
+        Ok(text)
+    }
+
+    /// The composed WGSL of a variant and its line map, before naga sees it.
+    pub fn source(&self, variant: &Variant) -> Result<(String, LineMap)> {
+        let mut source = String::new();
+        let mut map = LineMap::default();
+        let mut push = |file: String, text: &str| {
+            let first_line = source.lines().count() as u32 + 1;
+            source.push_str(text);
+            if !text.ends_with('\n') {
+                source.push('\n');
+            }
+            let lines = source.lines().count() as u32 + 1 - first_line;
+            map.segments.push(Segment { file, first_line, lines });
+        };
+        push(GENERATED.to_owned(), &tables::generated_wgsl(variant));
+        for t in template_files(variant) {
+            let text = self.template(&t)?;
+            push(self.dir.join(t.path).display().to_string(), &text);
+        }
+        Ok((source, map))
+    }
+
+    /// Composes, validates, compacts and validates again.
+    pub fn compose(&self, named: &Named) -> Result<Composed> {
+        let (source, line_map) = self.source(&named.variant)?;
+        let mut module = naga::front::wgsl::parse_str(&source).map_err(|e| {
+            let labels: Vec<(naga::Span, String)> =
+                e.labels().map(|(span, label)| (span, label.to_owned())).collect();
+            template_error(&source, &line_map, e.location(&source), e.message(), &labels)
+        })?;
+        let info = validate(&module, &source, &line_map)?;
+        drop(info);
+        naga::compact::compact(&mut module, naga::compact::KeepUnused::No);
+        let info = validate(&module, &source, &line_map)?;
+        Ok(Composed {
+            name: named.name.clone(),
+            variant: named.variant.clone(),
+            source,
+            line_map,
+            module,
+            info,
+        })
+    }
+}
+
+/// The one validator configuration: every check on, no optional capabilities.
+pub fn validator() -> Validator {
+    Validator::new(ValidationFlags::all(), Capabilities::empty())
+}
+
+fn validate(module: &naga::Module, source: &str, map: &LineMap) -> Result<ModuleInfo> {
+    validator().validate(module).map_err(|e| {
+        let mut message = e.as_inner().to_string();
+        let mut cause = std::error::Error::source(e.as_inner());
+        while let Some(c) = cause {
+            message.push_str(": ");
+            message.push_str(&c.to_string());
+            cause = c.source();
+        }
+        let labels: Vec<(naga::Span, String)> = e.spans().cloned().collect();
+        template_error(source, map, e.location(source), &message, &labels)
+    })
+}
+
+/// An error located in the template file and line it came from.
+fn template_error(
+    source: &str,
+    map: &LineMap,
+    location: Option<naga::SourceLocation>,
+    message: &str,
+    labels: &[(naga::Span, String)],
+) -> Error {
+    let location_text = match location {
+        Some(loc) => {
+            let (file, line) = map.locate(loc.line_number);
+            format!("{file}:{line}:{}", loc.line_position)
+        }
+        None => "<composed>".to_owned(),
+    };
+    let mut detail = String::new();
+    for (span, label) in labels {
+        if !span.is_defined() {
+            continue;
+        }
+        let loc = span.location(source);
+        let (file, line) = map.locate(loc.line_number);
+        let text = source.lines().nth(loc.line_number as usize - 1).unwrap_or("").trim_end();
+        detail.push_str(&format!("  {file}:{line}: {text}\n"));
+        if !label.is_empty() {
+            detail.push_str(&format!("    {label}\n"));
+        }
+    }
+    Error::Template { location: location_text, message: message.to_owned(), detail }
+}

@@ -1,0 +1,154 @@
+//! Emission: one back end per language, all the same shape (an `Options` with `Default` and one
+//! `write(&Composed, &Layout, &Options)`), reflection.json, and atomic writes to generated/.
+
+pub mod glsl;
+pub mod hlsl;
+pub mod layout;
+pub mod reflection;
+pub mod spirv;
+pub mod wgsl;
+
+use std::path::{Path, PathBuf};
+
+pub use layout::Layout;
+
+use crate::compose::Composed;
+use crate::error::{Error, Result};
+
+/// The languages ssaogen emits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Target {
+    Wgsl,
+    Glsl,
+    Hlsl,
+    Spirv,
+}
+
+impl Target {
+    pub const ALL: [Target; 4] = [Target::Wgsl, Target::Glsl, Target::Hlsl, Target::Spirv];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Target::Wgsl => "wgsl",
+            Target::Glsl => "glsl",
+            Target::Hlsl => "hlsl",
+            Target::Spirv => "spirv",
+        }
+    }
+
+    /// Runs this target's back end with default options.
+    pub fn write(self, c: &Composed, layout: &Layout) -> Result<Vec<OutputFile>> {
+        match self {
+            Target::Wgsl => wgsl::write(c, layout, &wgsl::Options::default()),
+            Target::Glsl => glsl::write(c, layout, &glsl::Options::default()),
+            Target::Hlsl => hlsl::write(c, layout, &hlsl::Options::default()),
+            Target::Spirv => spirv::write(c, layout, &spirv::Options::default()),
+        }
+    }
+}
+
+/// One file of a variant's output, relative to generated/<variant>/.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct OutputFile {
+    pub name: String,
+    pub bytes: Vec<u8>,
+}
+
+impl OutputFile {
+    pub fn new(name: String, bytes: Vec<u8>) -> Self {
+        OutputFile { name, bytes }
+    }
+}
+
+pub(crate) fn backend_error(c: &Composed, target: &'static str, e: impl std::fmt::Display) -> Error {
+    Error::Backend { variant: c.name.clone(), target, message: e.to_string() }
+}
+
+/// Every file of a variant: the four languages and reflection.json, sorted by name.
+pub fn emit(c: &Composed) -> Result<Vec<OutputFile>> {
+    let layout = Layout::of(c);
+    let mut files = Vec::new();
+    for target in Target::ALL {
+        files.extend(target.write(c, &layout)?);
+    }
+    files.push(reflection::write(c, &layout, &files));
+    files.sort_by(|a, b| a.name.cmp(&b.name));
+    Ok(files)
+}
+
+/// How a file on disk differs from what would be written.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Change {
+    Added(PathBuf),
+    Modified(PathBuf),
+    /// A file in a variant's folder that the variant no longer produces.
+    Stale(PathBuf),
+}
+
+impl std::fmt::Display for Change {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Change::Added(p) => write!(f, "added    {}", p.display()),
+            Change::Modified(p) => write!(f, "modified {}", p.display()),
+            Change::Stale(p) => write!(f, "stale    {}", p.display()),
+        }
+    }
+}
+
+/// What writing `files` into `dir` would change.
+pub fn diff_dir(dir: &Path, files: &[OutputFile]) -> Result<Vec<Change>> {
+    let mut changes = Vec::new();
+    for file in files {
+        let path = dir.join(&file.name);
+        match std::fs::read(&path) {
+            Ok(existing) if existing == file.bytes => {}
+            Ok(_) => changes.push(Change::Modified(path)),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => changes.push(Change::Added(path)),
+            Err(e) => return Err(Error::io(path, e)),
+        }
+    }
+    if dir.is_dir() {
+        let entries = std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))?;
+        let mut stale = Vec::new();
+        for entry in entries {
+            let entry = entry.map_err(|e| Error::io(dir, e))?;
+            let name = entry.file_name().to_string_lossy().into_owned();
+            if entry.path().is_file() && !files.iter().any(|f| f.name == name) {
+                stale.push(Change::Stale(entry.path()));
+            }
+        }
+        stale.sort_by_key(|c| c.to_string());
+        changes.extend(stale);
+    }
+    Ok(changes)
+}
+
+/// Writes `files` into `dir`: each through a temporary file and a rename, so no reader ever sees
+/// half a file; files the variant no longer produces are removed. Returns what changed.
+pub fn write_dir(dir: &Path, files: &[OutputFile]) -> Result<Vec<Change>> {
+    let changes = diff_dir(dir, files)?;
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    for change in &changes {
+        match change {
+            Change::Added(path) | Change::Modified(path) => {
+                let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default();
+                let file = files.iter().find(|f| f.name == name).expect("change comes from files");
+                write_atomic(path, &file.bytes)?;
+            }
+            Change::Stale(path) => std::fs::remove_file(path).map_err(|e| Error::io(path, e))?,
+        }
+    }
+    Ok(changes)
+}
+
+/// Writes through `<path>.tmp` and renames over `path`.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".tmp");
+    let tmp = PathBuf::from(tmp);
+    std::fs::write(&tmp, bytes).map_err(|e| Error::io(&tmp, e))?;
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        Error::io(path, e)
+    })
+}

@@ -1,0 +1,17 @@
+//! ssaogen composes Screen Space Ambient Occlusion shaders from WGSL templates.
+//!
+//! The pipeline: a [`variant::Variant`] (RON) picks one choice per stage -> [`compose`] joins the
+//! template files into one WGSL source, parses it with naga, validates, compacts and validates
+//! again -> [`emit`] writes WGSL, GLSL (450 and ES 3.00), HLSL and SPIR-V plus reflection.json
+//! -> [`tools`] gates the output with the real validators (tint, glslangValidator, spirv-val).
+
+pub mod cli;
+pub mod compose;
+pub mod emit;
+pub mod error;
+pub mod reference;
+pub mod scene;
+pub mod tools;
+pub mod variant;
+
+pub use error::{Error, Result};

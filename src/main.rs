@@ -1,0 +1,58 @@
+//! The ssaogen command line: parses arguments, calls the library, maps results to exit codes
+//! (0 ok, 1 a check that failed, 2 bad input).
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+use ssaogen::cli;
+
+#[derive(Parser)]
+#[command(name = "ssaogen", version, about = "Generates SSAO shaders from WGSL templates")]
+struct Args {
+    /// Templates folder (default: the one shipped with ssaogen).
+    #[arg(long, global = true)]
+    templates: Option<PathBuf>,
+    /// Presets folder (default: the one shipped with ssaogen).
+    #[arg(long, global = true)]
+    presets: Option<PathBuf>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Compose, validate and emit variants into generated/ (all presets by default).
+    Generate {
+        /// Preset names or paths to variant RON files.
+        variants: Vec<String>,
+        #[arg(long, default_value = "generated")]
+        out: PathBuf,
+        /// Write nothing; list the files that would change and exit 1 if any would.
+        #[arg(long)]
+        check: bool,
+    },
+    /// Compose, validate and emit the full permutation matrix in memory, on all cores.
+    Matrix {
+        /// Also write every variant's files here.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+}
+
+fn main() -> ExitCode {
+    let args = Args::parse();
+    let ctx = cli::Context::new(args.templates, args.presets);
+    let result = match args.command {
+        Command::Generate { variants, out, check } => cli::generate(&ctx, &variants, &out, check),
+        Command::Matrix { out } => cli::matrix(&ctx, out.as_deref()),
+    };
+    match result {
+        Ok(outcome) => ExitCode::from(outcome as u8),
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(if e.is_bad_input() { 2 } else { 1 })
+        }
+    }
+}

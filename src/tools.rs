@@ -1,0 +1,85 @@
+//! The real validators that gate emitted code: tint (WGSL), glslangValidator (GLSL, and HLSL
+//! through its HLSL front end) and spirv-val (SPIR-V). A missing tool is an error that says
+//! how to install it, never a silent pass.
+
+use std::path::Path;
+use std::process::Command;
+
+use crate::error::{Error, Result};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Tool {
+    Tint,
+    Glslang,
+    SpirvVal,
+}
+
+impl Tool {
+    pub fn binary(self) -> &'static str {
+        match self {
+            Tool::Tint => "tint",
+            Tool::Glslang => "glslangValidator",
+            Tool::SpirvVal => "spirv-val",
+        }
+    }
+
+    pub fn install_hint(self) -> &'static str {
+        match self {
+            Tool::Tint => "tint is Dawn's WGSL compiler; build it from dawn.googlesource.com or \
+                           put a prebuilt `tint` on PATH",
+            Tool::Glslang => "apt-get install glslang-tools",
+            Tool::SpirvVal => "apt-get install spirv-tools",
+        }
+    }
+
+    /// Fails with install instructions when the tool is not on PATH.
+    pub fn require(self) -> Result<()> {
+        match Command::new(self.binary()).arg("--version").output() {
+            Ok(_) => Ok(()),
+            Err(_) => Err(Error::MissingTool { tool: self.binary(), install: self.install_hint() }),
+        }
+    }
+
+    fn run(self, args: &[&str], file: &Path) -> Result<()> {
+        let output = Command::new(self.binary()).args(args).output().map_err(|_| {
+            Error::MissingTool { tool: self.binary(), install: self.install_hint() }
+        })?;
+        if output.status.success() {
+            Ok(())
+        } else {
+            let mut text = String::from_utf8_lossy(&output.stdout).into_owned();
+            text.push_str(&String::from_utf8_lossy(&output.stderr));
+            Err(Error::Rejected { tool: self.binary(), path: file.to_owned(), output: text })
+        }
+    }
+}
+
+pub fn check_wgsl(file: &Path) -> Result<()> {
+    let f = file.to_str().unwrap_or_default();
+    Tool::Tint.run(&["--format", "wgsl", "-o", "/dev/null", f], file)
+}
+
+/// `stage` is glslang's name: vert or frag.
+pub fn check_glsl(file: &Path, stage: &str) -> Result<()> {
+    Tool::Glslang.run(&["-S", stage, file.to_str().unwrap_or_default()], file)
+}
+
+pub fn check_spirv(file: &Path) -> Result<()> {
+    Tool::SpirvVal.run(&["--target-env", "vulkan1.0", file.to_str().unwrap_or_default()], file)
+}
+
+/// Compiles one HLSL entry point to SPIR-V with glslang's HLSL front end (`-D -V`).
+pub fn compile_hlsl(file: &Path, entry: &str, stage: &str, out_spv: &Path) -> Result<()> {
+    let args = [
+        "-D",
+        "-V",
+        "-e",
+        entry,
+        "-S",
+        stage,
+        file.to_str().unwrap_or_default(),
+        "-o",
+        out_spv.to_str().unwrap_or_default(),
+    ];
+    Tool::Glslang.run(&args, file)
+}

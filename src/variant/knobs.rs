@@ -1,0 +1,102 @@
+//! Numeric knobs: the run-time numbers of a variant. This table is the single place where a
+//! knob's default, range and meaning live; the RON parser, the uniform block and reflection.json
+//! all read it.
+
+use serde::{Deserialize, Deserializer, Serialize};
+
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct KnobInfo {
+    pub name: &'static str,
+    pub default: f32,
+    pub min: f32,
+    pub max: f32,
+    pub doc: &'static str,
+}
+
+macro_rules! knob_table {
+    ($( $id:ident = $name:literal, $default:expr, $min:expr, $max:expr, $doc:literal; )*) => {
+        #[allow(non_camel_case_types, clippy::upper_case_acronyms)]
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+        #[repr(usize)]
+        pub enum KnobId { $($id),* }
+
+        pub const KNOBS: &[KnobInfo] = &[
+            $(KnobInfo { name: $name, default: $default, min: $min, max: $max, doc: $doc }),*
+        ];
+
+        /// The knob values a variant file sets; unset knobs take their default.
+        #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+        #[serde(deny_unknown_fields)]
+        pub struct Params {
+            $(
+                #[doc = $doc]
+                #[serde(default, skip_serializing_if = "Option::is_none")]
+                pub $id: Option<Knob<{ KnobId::$id as usize }>>,
+            )*
+        }
+
+        impl Params {
+            /// (knob, value the file set) for every knob, in table order.
+            pub fn set_values(&self) -> Vec<(KnobId, Option<f32>)> {
+                vec![$((KnobId::$id, self.$id.map(|k| k.0))),*]
+            }
+            pub fn set(&mut self, id: KnobId, value: f32) {
+                match id { $(KnobId::$id => self.$id = Some(Knob(value))),* }
+            }
+        }
+    };
+}
+
+knob_table! {
+    radius = "radius", 0.5, 1e-4, 1e4,
+        "Sampling radius in view-space units (all kernels).";
+    bias = "bias", 0.025, 0.0, 1e3,
+        "Mendez: subtracted from dot(N, V). DepthCompare: depth margin in view units.";
+    intensity = "intensity", 1.0, 0.0, 16.0,
+        "Mendez: multiplies each sample's occlusion.";
+    distance_scale = "distance_scale", 1.0, 0.0, 1e4,
+        "Mendez: scales the distance d in 1/(1 + d * scale).";
+    blur_depth_threshold = "blur_depth_threshold", 0.05, 0.0, 1e3,
+        "Bilateral blur: largest relative view-depth difference |z_tap - z| / |z| a tap may have.";
+    blur_normal_threshold = "blur_normal_threshold", 0.2, 0.0, 2.0,
+        "Bilateral blur: largest normal difference 1 - dot(n_tap, n) a tap may have.";
+    bleed_strength = "bleed_strength", 1.0, 0.0, 16.0,
+        "Color bleeding: overall strength of the one-bounce term.";
+    bleed_distance_scale = "bleed_distance_scale", 1.0, 0.0, 1e4,
+        "Color bleeding: w in falloff = 1 + (d * w)^y.";
+    bleed_falloff = "bleed_falloff", 2.0, 0.1, 8.0,
+        "Color bleeding: exponent y in falloff = 1 + (d * w)^y.";
+    luminance_amount = "luminance_amount", 0.5, 0.0, 1.0,
+        "Luminance modulation k in lerp(1 - ao, 1, luminance * k).";
+}
+
+impl KnobId {
+    pub fn info(self) -> &'static KnobInfo {
+        &KNOBS[self as usize]
+    }
+}
+
+/// A knob value, range-checked while it is parsed so that ron reports the line of a bad number.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(transparent)]
+pub struct Knob<const I: usize>(pub f32);
+
+impl<'de, const I: usize> Deserialize<'de> for Knob<I> {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let value = f64::deserialize(deserializer)?;
+        let info = &KNOBS[I];
+        check_range(info, value).map(Knob).map_err(serde::de::Error::custom)
+    }
+}
+
+pub fn check_range(info: &KnobInfo, value: f64) -> Result<f32, String> {
+    let in_range = value.is_finite() && value >= info.min as f64 && value <= info.max as f64;
+    if in_range {
+        Ok(value as f32)
+    } else {
+        Err(format!(
+            "`{}` = {value} is out of range: allowed {}..={} (default {})",
+            info.name, info.min, info.max, info.default
+        ))
+    }
+}

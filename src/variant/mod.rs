@@ -1,0 +1,273 @@
+//! A variant is data: a RON file naming one choice per stage plus the knob values.
+//! Structural choices (kernel, noise, formula, blur, bleed, luminance) become code; knobs become
+//! fields of one uniform block.
+
+pub mod knobs;
+pub mod matrix;
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Deserializer, Serialize};
+
+pub use knobs::{KnobId, KnobInfo, Params, KNOBS};
+
+use crate::error::{Error, Result};
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Variant {
+    pub kernel: Kernel,
+    #[serde(default)]
+    pub noise: Noise,
+    pub formula: Formula,
+    #[serde(default)]
+    pub blur: Blur,
+    #[serde(default)]
+    pub bleed: Bleed,
+    #[serde(default)]
+    pub luminance: Luminance,
+    #[serde(default)]
+    pub params: Params,
+}
+
+/// Where samples are taken.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum Kernel {
+    /// Crytek's 8 vectors (DIGEST 3), lengths radius * (1..=8) / 8, a full sphere.
+    CrytekSphere,
+    /// Normal-oriented hemisphere (DIGEST 4), `samples` points with Chapman's
+    /// lerp(0.1, 1, (i / samples)^2) length scaling.
+    Hemisphere {
+        #[serde(default)]
+        samples: Count<1, 64, 16>,
+    },
+    /// Simple SSAO's screen-space axes (DIGEST 8.1): one of 9 axes per pixel (3x3 pattern), each
+    /// expanded to 4 directions, `steps` uniform taps per half-axis: 4 * steps taps.
+    ScreenAxes {
+        #[serde(default)]
+        steps: Count<1, 8, 4>,
+    },
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Noise {
+    #[default]
+    Off,
+    /// A 4x4 tiled pattern of 16 rotation angles about the view axis / normal.
+    Rotation4x4,
+}
+
+/// How one sample's occlusion is decided (DIGEST 5, ANCHORS "Reference implementations").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Formula {
+    /// max(0, dot(N, V)) * 1 / (1 + d).
+    Seed,
+    /// max(0, dot(N, V) - bias) * 1 / (1 + d * distance_scale) * intensity.
+    Mendez,
+    /// LearnOpenGL: (sample_depth >= kernel_point.z + bias) * smoothstep(0, 1, radius / |dz|).
+    DepthCompare,
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Blur {
+    #[default]
+    Off,
+    /// Mean of the 4x4 block around the pixel (DIGEST 6).
+    Box4x4,
+    /// 13-tap cross, weights 4, 3, 2, 1, with normal and depth thresholds (DIGEST 8.2).
+    Bilateral13,
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Bleed {
+    #[default]
+    Off,
+    /// One bounce of the samples' lit color (DIGEST 8.4).
+    OneBounce,
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Luminance {
+    #[default]
+    Off,
+    /// Bright pixels keep their light: lerp(1 - ao, 1, luminance * amount) (DIGEST 8.3).
+    Modulate,
+}
+
+/// A structural count, range-checked while parsing: MIN..=MAX, DEFAULT when omitted.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(transparent)]
+pub struct Count<const MIN: u32, const MAX: u32, const DEFAULT: u32>(pub u32);
+
+impl<const MIN: u32, const MAX: u32, const DEFAULT: u32> Default for Count<MIN, MAX, DEFAULT> {
+    fn default() -> Self {
+        Count(DEFAULT)
+    }
+}
+
+impl<'de, const MIN: u32, const MAX: u32, const DEFAULT: u32> Deserialize<'de>
+    for Count<MIN, MAX, DEFAULT>
+{
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let value = i64::deserialize(deserializer)?;
+        if (MIN as i64..=MAX as i64).contains(&value) {
+            Ok(Count(value as u32))
+        } else {
+            Err(serde::de::Error::custom(format!(
+                "count {value} is out of range: allowed {MIN}..={MAX} (default {DEFAULT})"
+            )))
+        }
+    }
+}
+
+impl Kernel {
+    /// Taps per pixel in the AO pass.
+    pub fn taps(&self) -> u32 {
+        match *self {
+            Kernel::CrytekSphere => 8,
+            Kernel::Hemisphere { samples } => samples.0,
+            Kernel::ScreenAxes { steps } => 4 * steps.0,
+        }
+    }
+    /// Whether the kernel orients itself by the normal (needs the normal buffer).
+    pub fn reads_normals(&self) -> bool {
+        !matches!(self, Kernel::CrytekSphere)
+    }
+}
+
+impl Variant {
+    /// The knobs this variant's stages read, in table order.
+    pub fn knobs(&self) -> Vec<KnobId> {
+        use KnobId::*;
+        let mut used = vec![radius];
+        match self.formula {
+            Formula::Seed => {}
+            Formula::Mendez => used.extend([bias, intensity, distance_scale]),
+            Formula::DepthCompare => used.push(bias),
+        }
+        if self.blur == Blur::Bilateral13 {
+            used.extend([blur_depth_threshold, blur_normal_threshold]);
+        }
+        if self.bleed == Bleed::OneBounce {
+            used.extend([bleed_strength, bleed_distance_scale, bleed_falloff]);
+        }
+        if self.luminance == Luminance::Modulate {
+            used.push(luminance_amount);
+        }
+        used.sort();
+        used
+    }
+
+    /// The value of a knob: what the file set, else the table default.
+    pub fn knob(&self, id: KnobId) -> f32 {
+        self.params
+            .set_values()
+            .into_iter()
+            .find(|(k, _)| *k == id)
+            .and_then(|(_, v)| v)
+            .unwrap_or(id.info().default)
+    }
+
+    /// Parses a variant from RON text; `path` is only used in messages.
+    pub fn from_ron(text: &str, path: &Path) -> Result<Variant> {
+        let variant: Variant = ron_options().from_str(text).map_err(|e| Error::Ron {
+            path: path.to_owned(),
+            line: e.position.line,
+            col: e.position.col,
+            message: e.code.to_string(),
+        })?;
+        let used = variant.knobs();
+        for (id, value) in variant.params.set_values() {
+            if value.is_some() && !used.contains(&id) {
+                let name = id.info().name;
+                let line = line_of_field(text, name).map(|l| format!(":{l}")).unwrap_or_default();
+                return Err(Error::Variant {
+                    path: PathBuf::from(format!("{}{line}", path.display())),
+                    message: format!(
+                        "knob `{name}` is set but no stage of this variant reads it \
+                         (knobs read: {})",
+                        used.iter().map(|k| k.info().name).collect::<Vec<_>>().join(", ")
+                    ),
+                });
+            }
+        }
+        Ok(variant)
+    }
+
+    pub fn load(path: &Path) -> Result<Variant> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        Variant::from_ron(&text, path)
+    }
+
+    pub fn to_ron(&self) -> String {
+        let config = ron::ser::PrettyConfig::new().struct_names(false);
+        ron_options().to_string_pretty(self, config).expect("a Variant always serializes")
+    }
+}
+
+fn ron_options() -> ron::Options {
+    ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
+}
+
+/// 1-based line of the first `name:` in a RON text, for errors found after parsing.
+fn line_of_field(text: &str, name: &str) -> Option<usize> {
+    text.lines().position(|l| l.trim_start().starts_with(&format!("{name}:"))).map(|i| i + 1)
+}
+
+/// A variant with its name: presets are named by their file stem.
+#[derive(Debug, Clone)]
+pub struct Named {
+    pub name: String,
+    pub variant: Variant,
+}
+
+/// The presets folder shipped with ssaogen.
+pub fn presets_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("presets")
+}
+
+/// Every preset in `dir`, sorted by name.
+pub fn load_presets(dir: &Path) -> Result<Vec<Named>> {
+    let mut names = preset_names(dir)?;
+    names.sort();
+    names.into_iter().map(|name| load_preset(dir, &name)).collect()
+}
+
+pub fn preset_names(dir: &Path) -> Result<Vec<String>> {
+    let entries = std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))?;
+    let mut names = Vec::new();
+    for entry in entries {
+        let path = entry.map_err(|e| Error::io(dir, e))?.path();
+        if path.extension().is_some_and(|e| e == "ron") {
+            if let Some(stem) = path.file_stem().and_then(|s| s.to_str()) {
+                names.push(stem.to_owned());
+            }
+        }
+    }
+    names.sort();
+    Ok(names)
+}
+
+pub fn load_preset(dir: &Path, name: &str) -> Result<Named> {
+    let path = dir.join(format!("{name}.ron"));
+    if !path.is_file() {
+        return Err(Error::UnknownPreset {
+            name: name.to_owned(),
+            path,
+            known: preset_names(dir)?.join(", "),
+        });
+    }
+    Ok(Named { name: name.to_owned(), variant: Variant::load(&path)? })
+}
+
+/// A preset name, or a path to a RON file (anything ending in `.ron` or containing a slash).
+pub fn resolve(dir: &Path, name_or_file: &str) -> Result<Named> {
+    if name_or_file.ends_with(".ron") || name_or_file.contains('/') {
+        let path = Path::new(name_or_file);
+        let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or("variant").to_owned();
+        Ok(Named { name, variant: Variant::load(path)? })
+    } else {
+        load_preset(dir, name_or_file)
+    }
+}

@@ -1,0 +1,118 @@
+// ssaogen common code: bindings, G-buffer access, view-space reconstruction and projection.
+// Every other template builds on these functions. The `Params` struct and the constant
+// tables (kernel_table, axes_table, noise_table) are generated per variant by src/compose/tables.rs.
+//
+// Depth is reversed-Z: 1 at the near plane, 0 at the far plane. Sky pixels hold depth 0,
+// the clear value. Inputs are read with textureLoad only (no samplers), which keeps naga's
+// HLSL free of its sampler heap and ports cleanly to Unity and Unreal.
+
+@group(0) @binding(0) var<uniform> params: Params;
+@group(0) @binding(1) var depth_tex: texture_2d<f32>;
+@group(0) @binding(2) var normal_tex: texture_2d<f32>;
+@group(0) @binding(3) var color_tex: texture_2d<f32>;
+@group(0) @binding(4) var ao_tex: texture_2d<f32>;
+
+// What a sample or a pass contributes: occlusion in [0, 1] and one-bounce light.
+struct Gathered {
+    occlusion: f32,
+    bleed: vec3<f32>,
+}
+
+fn nothing_gathered() -> Gathered {
+    return Gathered(0.0, vec3<f32>(0.0));
+}
+
+fn pixel_of(frag_coord: vec4<f32>) -> vec2<i32> {
+    return vec2<i32>(floor(frag_coord.xy));
+}
+
+fn gbuffer_size() -> vec2<i32> {
+    return vec2<i32>(textureDimensions(depth_tex));
+}
+
+fn in_image(px: vec2<i32>, size: vec2<i32>) -> bool {
+    return all(px >= vec2<i32>(0)) && all(px < size);
+}
+
+fn load_depth(px: vec2<i32>) -> f32 {
+    return textureLoad(depth_tex, px, 0).r;
+}
+
+// Sky: nothing was drawn there. `!(d > 0)` also sends NaN depths to the sky.
+fn is_sky(depth: f32) -> bool {
+    return !(depth > 0.0);
+}
+
+// Degenerate G-buffer input: a zero-length (or NaN) normal falls back to facing the camera.
+fn load_normal(px: vec2<i32>) -> vec3<f32> {
+    let n = textureLoad(normal_tex, px, 0).xyz;
+    let len2 = dot(n, n);
+    if !(len2 > 1e-12) {
+        return vec3<f32>(0.0, 0.0, 1.0);
+    }
+    return n * inverseSqrt(len2);
+}
+
+// View-space position of a pixel-space point (pixel centres at +0.5) at a reversed-Z depth,
+// through the inverse projection: perspective and orthographic alike.
+fn view_position(pixel: vec2<f32>, depth: f32, size: vec2<f32>) -> vec3<f32> {
+    let ndc = vec2<f32>(pixel.x / size.x * 2.0 - 1.0, 1.0 - pixel.y / size.y * 2.0);
+    let h = params.inv_proj * vec4<f32>(ndc, depth, 1.0);
+    return h.xyz / h.w;
+}
+
+// Pixel-space position (x, y) of a view-space point; z is 1 when the point lies in front of
+// the camera and 0 when it does not (its projection would be meaningless).
+fn project_to_pixel(p: vec3<f32>, size: vec2<f32>) -> vec3<f32> {
+    let clip = params.proj * vec4<f32>(p, 1.0);
+    // Points on or behind the camera plane: w <= 0 would divide by zero or mirror the tap.
+    if !(clip.w > 1e-30) {
+        return vec3<f32>(0.0, 0.0, 0.0);
+    }
+    let ndc = clip.xy / clip.w;
+    return vec3<f32>((ndc.x * 0.5 + 0.5) * size.x, (0.5 - ndc.y * 0.5) * size.y, 1.0);
+}
+
+// Pixels per view-space unit at p: a world radius projects smaller far away (DIGEST 8.1).
+fn pixels_per_unit(p: vec3<f32>, size: vec2<f32>) -> f32 {
+    let w = (params.proj * vec4<f32>(p, 1.0)).w;
+    return 0.5 * size.y * abs(params.proj[1][1]) / max(w, 1e-30);
+}
+
+// Where the view ray through a pixel-space point meets the tangent plane (p, n): the kernel
+// point of a screen-space tap. Built from two depths so orthographic rays work too.
+fn tangent_plane_point(pixel: vec2<f32>, size: vec2<f32>, p: vec3<f32>, n: vec3<f32>) -> vec3<f32> {
+    let a = view_position(pixel, 1.0, size);
+    let b = view_position(pixel, 0.5, size);
+    let dir = b - a;
+    let denom = dot(dir, n);
+    // Grazing rays (nearly parallel to the plane): keep the tap at the centre's depth.
+    if !(abs(denom) > 1e-6 * length(dir)) {
+        return vec3<f32>(a.xy * (p.z / a.z), p.z);
+    }
+    return a + dir * (dot(p - a, n) / denom);
+}
+
+// One screen-space tap at a pixel-space point, judged against the kernel point k.
+fn tap(pixel: vec2<f32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>, k: vec3<f32>) -> Gathered {
+    // Screen edges: taps outside the image (or NaN taps) count as unoccluded.
+    if !(all(pixel >= vec2<f32>(0.0)) && all(pixel < vec2<f32>(size))) {
+        return nothing_gathered();
+    }
+    let t = vec2<i32>(floor(pixel));
+    let d = load_depth(t);
+    // The sky never occludes.
+    if is_sky(d) {
+        return nothing_gathered();
+    }
+    let s = view_position(vec2<f32>(t) + 0.5, d, vec2<f32>(size));
+    return Gathered(formula_term(p, n, k, s), bleed_term(p, n, s, t));
+}
+
+fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
+    return Gathered(a.occlusion + b.occlusion, a.bleed + b.bleed);
+}
+
+fn scale_gathered(a: Gathered, s: f32) -> Gathered {
+    return Gathered(a.occlusion * s, a.bleed * s);
+}

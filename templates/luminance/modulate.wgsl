@@ -1,0 +1,6 @@
+// Luminance modulation (DIGEST 8.3): highlights are not darkened by AO.
+fn light_factor(occlusion: f32, color: vec3<f32>) -> f32 {
+    let luminance = dot(color, vec3<f32>(0.299, 0.587, 0.114));
+    // HDR colors have luminance > 1; the clamp keeps the factor within [1 - ao, 1].
+    return mix(1.0 - occlusion, 1.0, clamp(luminance * params.luminance_amount, 0.0, 1.0));
+}
