@@ -9,6 +9,7 @@ pub mod cli;
 pub mod compose;
 pub mod emit;
 pub mod error;
+pub mod gpu;
 pub mod reference;
 pub mod scene;
 pub mod tools;

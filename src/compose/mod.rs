@@ -166,6 +166,7 @@ impl Composer {
         let info = validate(&module, &source, &line_map)?;
         drop(info);
         naga::compact::compact(&mut module, naga::compact::KeepUnused::No);
+        renumber_bindings(&mut module);
         let info = validate(&module, &source, &line_map)?;
         Ok(Composed {
             name: named.name.clone(),
@@ -175,6 +176,24 @@ impl Composer {
             module,
             info,
         })
+    }
+}
+
+/// Numbers the bindings that survive compaction 0, 1, 2, .. in template order, so a variant
+/// without (say) the color texture has no hole. Engines read the numbers from reflection.json;
+/// wgpu's Vulkan back end needs them dense for passthrough SPIR-V (see gpu::pass_bindings).
+fn renumber_bindings(module: &mut naga::Module) {
+    let mut bound: Vec<(u32, u32, naga::Handle<naga::GlobalVariable>)> = module
+        .global_variables
+        .iter()
+        .filter_map(|(h, g)| g.binding.map(|b| (b.group, b.binding, h)))
+        .collect();
+    bound.sort();
+    let mut next = std::collections::BTreeMap::<u32, u32>::new();
+    for (group, _, handle) in bound {
+        let n = next.entry(group).or_insert(0);
+        module.global_variables[handle].binding = Some(naga::ResourceBinding { group, binding: *n });
+        *n += 1;
     }
 }
 

@@ -1,4 +1,4 @@
-//! GLSL back end: one file per entry point, in GLSL 450 core (bindings = wgpu-GL slots) and
+//! GLSL back end: one file per entry point, in GLSL 450 core (binding = the wgpu-GL slot) and
 //! GLSL ES 3.00 (no binding layouts; bind by the names in reflection.json).
 
 use naga::back::glsl;
@@ -31,10 +31,8 @@ pub fn write(c: &Composed, layout: &Layout, options: &Options) -> Result<Vec<Out
     for ep in &c.module.entry_points {
         let mut binding_map = glsl::BindingMap::default();
         for b in &layout.bindings {
-            if let Some(slot) = layout.gl_slot(b, &ep.name) {
-                let rb = naga::ResourceBinding { group: b.group, binding: b.binding };
-                binding_map.insert(rb, slot as u8);
-            }
+            let rb = naga::ResourceBinding { group: b.group, binding: b.binding };
+            binding_map.insert(rb, b.gl_slot as u8);
         }
         for (version, suffix) in &options.versions {
             let naga_options = glsl::Options {

@@ -21,8 +21,9 @@ pub struct Binding {
     pub binding: u32,
     /// Entry points that read this binding.
     pub used_by: Vec<String>,
-    /// GL slot per entry point that reads it (wgpu-GL numbers each class from 0 per pipeline).
-    pub gl_slots: Vec<(String, u32)>,
+    /// GL texture unit or uniform-buffer binding. wgpu-GL numbers each class from 0 over the
+    /// pipeline layout's entries, and every pass's layout holds all of the module's bindings.
+    pub gl_slot: u32,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -113,24 +114,18 @@ impl Layout {
                 group: rb.group,
                 binding: rb.binding,
                 used_by,
-                gl_slots: Vec::new(),
+                gl_slot: 0,
             });
         }
         bindings.sort_by_key(|b| (b.group, b.binding));
-        // wgpu-GL gives each class its own counter, over the pipeline layout's entries in order.
-        for ep in &module.entry_points {
-            let mut counters = [0u32; 2];
-            for b in bindings.iter_mut().filter(|b| b.used_by.contains(&ep.name)) {
-                let counter = &mut counters[b.kind as usize];
-                b.gl_slots.push((ep.name.clone(), *counter));
-                *counter += 1;
-            }
+        // wgpu-GL gives each class its own counter, over the layout's entries in binding order.
+        let mut counters = [0u32; 2];
+        for b in bindings.iter_mut() {
+            let counter = &mut counters[b.kind as usize];
+            b.gl_slot = *counter;
+            *counter += 1;
         }
         Layout { entry_points, bindings, uniform_block }
-    }
-
-    pub fn gl_slot(&self, binding: &Binding, entry_point: &str) -> Option<u32> {
-        binding.gl_slots.iter().find(|(ep, _)| ep == entry_point).map(|(_, s)| *s)
     }
 }
 

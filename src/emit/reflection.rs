@@ -51,8 +51,8 @@ pub struct BindingReflection {
     pub wgsl: WgslBinding,
     pub spirv: SpirvBinding,
     pub hlsl: HlslBinding,
-    /// GL texture unit / uniform-buffer binding, per entry point (GLSL 450 `layout(binding)`).
-    pub gl_slot: BTreeMap<String, u32>,
+    /// GL texture unit or uniform-buffer binding (GLSL 450 `layout(binding)`).
+    pub gl_slot: u32,
     /// The name naga's GLSL gives the global, per entry point; GLSL ES 3.00 binds by name.
     pub gl_name: BTreeMap<String, String>,
 }
@@ -185,7 +185,7 @@ fn binding_reflection(c: &Composed, b: &Binding) -> BindingReflection {
         wgsl: WgslBinding { group: b.group, binding: b.binding },
         spirv: SpirvBinding { set: b.group, binding: b.binding },
         hlsl: HlslBinding { register: format!("{class}{}", b.binding), space: b.group },
-        gl_slot: b.gl_slots.iter().cloned().collect(),
+        gl_slot: b.gl_slot,
         gl_name,
     }
 }

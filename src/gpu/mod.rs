@@ -1,0 +1,582 @@
+//! Running emitted variants on a real driver: lavapipe (Vulkan) for WGSL, SPIR-V and HLSL, and
+//! llvmpipe through wgpu's GL backend for GLSL. One module per language loads that language's
+//! files into shader modules, all in the same shape; the pass sequence and readback are shared.
+
+pub mod glsl;
+pub mod hlsl;
+pub mod layout;
+pub mod spirv;
+pub mod wgsl;
+
+use std::collections::{BTreeMap, HashMap};
+use std::path::Path;
+
+use glam::Mat4;
+
+pub use layout::RunLayout;
+
+use crate::error::{Error, Result};
+
+/// The languages the runner can execute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Language {
+    Wgsl,
+    Spirv,
+    Hlsl,
+    Glsl,
+}
+
+impl Language {
+    pub const ALL: [Language; 4] = [Language::Wgsl, Language::Spirv, Language::Hlsl, Language::Glsl];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Language::Wgsl => "wgsl",
+            Language::Spirv => "spirv",
+            Language::Hlsl => "hlsl",
+            Language::Glsl => "glsl",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Language> {
+        Language::ALL.into_iter().find(|l| l.name() == s)
+    }
+
+    /// GLSL runs on wgpu's GL backend; everything else on Vulkan.
+    pub fn api(self) -> Api {
+        match self {
+            Language::Glsl => Api::Gl,
+            _ => Api::Vulkan,
+        }
+    }
+
+    /// Loads this language's emitted files for a variant into shader modules.
+    pub fn load(self, gpu: &Gpu, dir: &Path, layout: &RunLayout) -> Result<Shaders> {
+        match self {
+            Language::Wgsl => wgsl::load(gpu, dir, layout),
+            Language::Spirv => spirv::load(gpu, dir, layout),
+            Language::Hlsl => hlsl::load(gpu, dir, layout),
+            Language::Glsl => glsl::load(gpu, dir, layout),
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Api {
+    Vulkan,
+    Gl,
+}
+
+/// Shader modules by entry point name: (module, the entry point's name inside it).
+pub struct Shaders {
+    pub modules: HashMap<String, (wgpu::ShaderModule, String)>,
+}
+
+impl Shaders {
+    fn get(&self, entry: &str) -> Result<(&wgpu::ShaderModule, &str)> {
+        self.modules
+            .get(entry)
+            .map(|(m, e)| (m, e.as_str()))
+            .ok_or_else(|| Error::Gpu(format!("no shader module for entry point `{entry}`")))
+    }
+}
+
+/// A device on one API, with the adapter it came from.
+pub struct Gpu {
+    pub api: Api,
+    pub adapter_name: String,
+    pub adapter_info: wgpu::AdapterInfo,
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+    pub timestamps: bool,
+}
+
+impl Gpu {
+    /// The first adapter of the API. Fails when there is none: never falls back to another
+    /// API or a different kind of adapter silently.
+    pub fn new(api: Api) -> Result<Gpu> {
+        if api == Api::Gl {
+            advertise_float_color_buffers();
+        }
+        let backends = match api {
+            Api::Vulkan => wgpu::Backends::VULKAN,
+            Api::Gl => wgpu::Backends::GL,
+        };
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+        desc.backends = backends;
+        desc.flags = wgpu::InstanceFlags::empty();
+        let instance = wgpu::Instance::new(desc);
+        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::None,
+            force_fallback_adapter: false,
+            compatible_surface: None,
+            ..Default::default()
+        }))
+        .map_err(|e| {
+            Error::Gpu(format!(
+                "no {api:?} adapter found ({e}). Install Mesa's software drivers \
+                 (apt-get install mesa-vulkan-drivers libegl-mesa0) or run on a machine with a GPU"
+            ))
+        })?;
+        let info = adapter.get_info();
+        let wanted = std::env::var("SSAOGEN_ADAPTER").ok();
+        if let Some(wanted) = &wanted {
+            if !info.name.contains(wanted.as_str()) {
+                return Err(Error::Gpu(format!(
+                    "SSAOGEN_ADAPTER={wanted} but the {api:?} adapter is `{}`",
+                    info.name
+                )));
+            }
+        }
+        let mut features = wgpu::Features::PASSTHROUGH_SHADERS;
+        // GL's downlevel rules forbid rendering to 32-bit float formats unless the adapter's
+        // own format capabilities are allowed (desktop GL 4.5 renders them fine).
+        if adapter.features().contains(wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES) {
+            features |= wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES;
+        }
+        let timestamps = adapter.features().contains(wgpu::Features::TIMESTAMP_QUERY);
+        if timestamps {
+            features |= wgpu::Features::TIMESTAMP_QUERY;
+        }
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("ssaogen"),
+            required_features: features,
+            required_limits: adapter.limits(),
+            ..Default::default()
+        }))
+        .map_err(|e| Error::Gpu(format!("{api:?} device on `{}`: {e}", info.name)))?;
+        let adapter_name = format!("{} ({:?}, {:?}, {})", info.name, info.backend, info.device_type, info.driver_info);
+        Ok(Gpu { api, adapter_name, adapter_info: info, device, queue, timestamps })
+    }
+
+    /// Runs wgpu validation inside an error scope and turns its errors into ours.
+    pub fn checked<T>(&self, what: &str, f: impl FnOnce() -> T) -> Result<T> {
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let value = f();
+        match pollster::block_on(scope.pop()) {
+            None => Ok(value),
+            Some(e) => {
+                let mut message = format!("{what}: {e:?}");
+                let mut cause = std::error::Error::source(&e);
+                while let Some(c) = cause {
+                    message.push_str(&format!(": {c}"));
+                    cause = c.source();
+                }
+                Err(Error::Gpu(message))
+            }
+        }
+    }
+}
+
+/// GL 4.5 core renders to 32-bit float formats natively, but wgpu-hal only allows it when the
+/// driver lists GL_ARB_color_buffer_float, which Mesa leaves out of core-profile extension
+/// strings. Mesa's documented MESA_EXTENSION_OVERRIDE lists it again. A value the user set wins.
+fn advertise_float_color_buffers() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        if std::env::var_os("MESA_EXTENSION_OVERRIDE").is_none() {
+            std::env::set_var("MESA_EXTENSION_OVERRIDE", "+GL_ARB_color_buffer_float");
+        }
+    });
+}
+
+/// The G-buffer and camera a variant runs on. Rows are top first.
+pub struct Inputs<'a> {
+    pub width: u32,
+    pub height: u32,
+    /// Reversed-Z depth; 0 = sky.
+    pub depth: &'a [f32],
+    /// Unit view-space normals (xyz).
+    pub normal: &'a [[f32; 4]],
+    /// Direct-lit linear color.
+    pub color: &'a [[f32; 4]],
+    /// The reversed-Z projection the depth was made with.
+    pub projection: Mat4,
+    /// Knob values that replace the variant's defaults.
+    pub knobs: BTreeMap<String, f32>,
+}
+
+/// What a run reads back.
+#[derive(Debug, Clone)]
+pub struct Rendered {
+    pub width: u32,
+    pub height: u32,
+    pub adapter: String,
+    /// Occlusion from the AO pass, before any blur.
+    pub ao_raw: Vec<f32>,
+    /// Occlusion as the composite pass reads it (after the blur, if any).
+    pub ao: Vec<f32>,
+    /// One-bounce light as the composite pass reads it (zeros without bleed).
+    pub bleed: Vec<[f32; 3]>,
+    pub final_color: Vec<[f32; 4]>,
+    /// GPU time per pass in nanoseconds, when the adapter has timestamp queries.
+    pub pass_ns: Vec<(String, u64)>,
+}
+
+/// Fills the uniform block: the matrices, then each knob from `knobs` or its default.
+pub fn uniform_bytes(layout: &RunLayout, inputs: &Inputs) -> Result<Vec<u8>> {
+    let Some(block) = &layout.uniform_block else { return Ok(Vec::new()) };
+    let mut bytes = vec![0u8; block.size as usize];
+    for f in &block.fields {
+        let at = f.offset as usize;
+        let values: Vec<f32> = match f.name.as_str() {
+            "proj" => inputs.projection.to_cols_array().to_vec(),
+            "inv_proj" => inputs.projection.inverse().to_cols_array().to_vec(),
+            name => {
+                let v = inputs.knobs.get(name).copied().or(f.default).ok_or_else(|| {
+                    Error::Gpu(format!("uniform field `{name}` has no value and no default"))
+                })?;
+                vec![v]
+            }
+        };
+        if f.ty != "f32" && f.ty != "mat4x4<f32>" {
+            return Err(Error::Gpu(format!("uniform field `{}` has unsupported type {}", f.name, f.ty)));
+        }
+        for (i, v) in values.iter().enumerate() {
+            bytes[at + 4 * i..at + 4 * i + 4].copy_from_slice(&v.to_le_bytes());
+        }
+    }
+    Ok(bytes)
+}
+
+fn texel_size(format: wgpu::TextureFormat) -> u32 {
+    match format {
+        wgpu::TextureFormat::R32Float => 4,
+        _ => 16,
+    }
+}
+
+fn padded_row(width: u32, format: wgpu::TextureFormat) -> u32 {
+    let row = width * texel_size(format);
+    row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT
+}
+
+/// Every pass's layout holds all of the module's bindings, not only those its entry point reads.
+/// wgpu-hal's Vulkan back end numbers a layout's descriptors 0, 1, 2, .. in entry order and only
+/// remaps naga modules to match; passthrough SPIR-V keeps the numbers it was written with. With
+/// every binding present, and the composer numbering them 0..n (compose::renumber_bindings), the
+/// two agree. A per-pass subset read the wrong descriptors (garbage, and lavapipe crashed).
+/// GL slots are numbered over this full list too (src/emit/layout.rs).
+pub fn pass_bindings(layout: &RunLayout) -> Vec<&layout::Binding> {
+    let mut b: Vec<&layout::Binding> = layout.bindings.iter().collect();
+    b.sort_by_key(|b| (b.wgsl.group, b.wgsl.binding));
+    b
+}
+
+/// Runs a variant's passes in order (ao, blur if any, composite) and reads back the results.
+pub fn run(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) -> Result<Rendered> {
+    let (w, h) = (inputs.width, inputs.height);
+    let n = (w * h) as usize;
+    if inputs.depth.len() != n || inputs.normal.len() != n || inputs.color.len() != n {
+        return Err(Error::Gpu(format!("G-buffer sizes do not match {w}x{h}")));
+    }
+    let device = &gpu.device;
+    let size = wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 };
+    let make_texture = |name: &str, format: wgpu::TextureFormat, target: bool| -> Result<wgpu::Texture> {
+        let mut usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST;
+        if target {
+            usage |= wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
+        }
+        gpu.checked(&format!("texture {name} ({format:?})"), || {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(name),
+                size,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        })
+    };
+    let upload = |texture: &wgpu::Texture, bytes: &[u8], texel: u32| {
+        gpu.queue.write_texture(
+            texture.as_image_copy(),
+            bytes,
+            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(w * texel), rows_per_image: Some(h) },
+            size,
+        );
+    };
+
+    let mut textures: BTreeMap<String, wgpu::Texture> = BTreeMap::new();
+    let depth = make_texture("depth", wgpu::TextureFormat::R32Float, false)?;
+    upload(&depth, bytemuck::cast_slice(inputs.depth), 4);
+    let normal = make_texture("normal", wgpu::TextureFormat::Rgba32Float, false)?;
+    upload(&normal, bytemuck::cast_slice(inputs.normal), 16);
+    let color = make_texture("color", wgpu::TextureFormat::Rgba32Float, false)?;
+    upload(&color, bytemuck::cast_slice(inputs.color), 16);
+    textures.insert("depth".into(), depth);
+    textures.insert("normal".into(), normal);
+    textures.insert("color".into(), color);
+    for pass in &layout.passes {
+        let format = layout.texture_format(&pass.writes)?;
+        textures.insert(pass.writes.clone(), make_texture(&pass.writes, format, true)?);
+    }
+
+    let unused = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("unused binding"),
+        size: wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: wgpu::TextureFormat::R32Float,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING,
+        view_formats: &[],
+    });
+
+    let uniform_data = uniform_bytes(layout, inputs)?;
+    let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("params"),
+        size: uniform_data.len().max(16) as u64,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    gpu.queue.write_buffer(&uniforms, 0, &uniform_data);
+
+    let query_count = 2 * layout.passes.len() as u32;
+    let queries = gpu.timestamps.then(|| {
+        device.create_query_set(&wgpu::QuerySetDescriptor {
+            label: Some("pass timestamps"),
+            ty: wgpu::QueryType::Timestamp,
+            count: query_count,
+        })
+    });
+
+    let mut encoder = device.create_command_encoder(&Default::default());
+    for (pass_index, pass) in layout.passes.iter().enumerate() {
+        let bindings = pass_bindings(layout);
+        let entries: Vec<wgpu::BindGroupLayoutEntry> = bindings
+            .iter()
+            .map(|b| wgpu::BindGroupLayoutEntry {
+                binding: b.wgsl.binding,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: if b.kind == "uniform_buffer" {
+                    wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    }
+                } else {
+                    wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    }
+                },
+                count: None,
+            })
+            .collect();
+        // Textures the pass does not read get a 1x1 stand-in: see `pass_bindings`.
+        let views: Vec<Option<wgpu::TextureView>> = bindings
+            .iter()
+            .map(|b| {
+                if b.kind == "uniform_buffer" {
+                    return Ok(None);
+                }
+                let texture = match pass.reads.iter().find(|r| r.binding == b.name) {
+                    Some(read) => textures.get(&read.texture).ok_or_else(|| {
+                        Error::Gpu(format!("pass {} reads unknown texture {}", pass.name, read.texture))
+                    })?,
+                    None => &unused,
+                };
+                Ok(Some(texture.create_view(&Default::default())))
+            })
+            .collect::<Result<_>>()?;
+        let (vs, vs_entry) = shaders.get(&pass.vertex)?;
+        let (fs, fs_entry) = shaders.get(&pass.fragment)?;
+        let target_format = layout.texture_format(&pass.writes)?;
+        let (pipeline, bind_group) = gpu.checked(&format!("pass {}", pass.name), || {
+            let bgl = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some(&pass.name),
+                entries: &entries,
+            });
+            let group_entries: Vec<wgpu::BindGroupEntry> = bindings
+                .iter()
+                .zip(&views)
+                .map(|(b, view)| wgpu::BindGroupEntry {
+                    binding: b.wgsl.binding,
+                    resource: match view {
+                        Some(v) => wgpu::BindingResource::TextureView(v),
+                        None => uniforms.as_entire_binding(),
+                    },
+                })
+                .collect();
+            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some(&pass.name),
+                layout: &bgl,
+                entries: &group_entries,
+            });
+            let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some(&pass.name),
+                bind_group_layouts: &[Some(&bgl)],
+                immediate_size: 0,
+            });
+            let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(&pass.name),
+                layout: Some(&pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: vs,
+                    entry_point: Some(vs_entry),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
+                depth_stencil: None,
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: fs,
+                    entry_point: Some(fs_entry),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: target_format,
+                        blend: None,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            });
+            (pipeline, bind_group)
+        })?;
+        let target = textures[&pass.writes].create_view(&Default::default());
+        let timestamp_writes = queries.as_ref().map(|q| wgpu::RenderPassTimestampWrites {
+            query_set: q,
+            beginning_of_pass_write_index: Some(2 * pass_index as u32),
+            end_of_pass_write_index: Some(2 * pass_index as u32 + 1),
+        });
+        let mut rp = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some(&pass.name),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &target,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        rp.set_pipeline(&pipeline);
+        rp.set_bind_group(0, &bind_group, &[]);
+        rp.draw(0..3, 0..1);
+    }
+
+    // Readback buffers, one per pass output, plus the timestamps.
+    let mut readbacks = Vec::new();
+    for pass in &layout.passes {
+        let format = layout.texture_format(&pass.writes)?;
+        let row = padded_row(w, format);
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(&pass.writes),
+            size: (row * h) as u64,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        encoder.copy_texture_to_buffer(
+            textures[&pass.writes].as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(row), rows_per_image: Some(h) },
+            },
+            size,
+        );
+        readbacks.push((pass.writes.clone(), format, row, buffer));
+    }
+    let timestamp_buffer = queries.as_ref().map(|q| {
+        let resolve = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("timestamps"),
+            size: 8 * query_count as u64,
+            usage: wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
+            mapped_at_creation: false,
+        });
+        let read = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("timestamps read"),
+            size: 8 * query_count as u64,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        encoder.resolve_query_set(q, 0..query_count, &resolve, 0);
+        encoder.copy_buffer_to_buffer(&resolve, 0, &read, 0, 8 * query_count as u64);
+        read
+    });
+    gpu.checked("submit", || gpu.queue.submit([encoder.finish()]))?;
+
+    let mut images: BTreeMap<String, Vec<[f32; 4]>> = BTreeMap::new();
+    for (name, format, row, buffer) in &readbacks {
+        let bytes = map_read(gpu, buffer)?;
+        let texel = texel_size(*format) as usize;
+        let mut image = Vec::with_capacity(n);
+        for y in 0..h as usize {
+            let start = y * *row as usize;
+            let line: &[f32] = bytemuck::cast_slice(&bytes[start..start + w as usize * texel]);
+            if texel == 4 {
+                image.extend(line.iter().map(|&v| [v, 0.0, 0.0, 0.0]));
+            } else {
+                image.extend(line.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]));
+            }
+        }
+        images.insert(name.clone(), image);
+    }
+    let mut pass_ns = Vec::new();
+    if let Some(buffer) = &timestamp_buffer {
+        let bytes = map_read(gpu, buffer)?;
+        let stamps: &[u64] = bytemuck::cast_slice(&bytes);
+        let period = gpu.queue.get_timestamp_period() as f64;
+        for (i, pass) in layout.passes.iter().enumerate() {
+            let ticks = stamps[2 * i + 1].saturating_sub(stamps[2 * i]);
+            pass_ns.push((pass.name.clone(), (ticks as f64 * period) as u64));
+        }
+    }
+
+    let bleed_on = layout.texture_format("ao_raw")? == wgpu::TextureFormat::Rgba32Float;
+    let occlusion_of = |img: &Vec<[f32; 4]>| -> Vec<f32> {
+        img.iter().map(|t| if bleed_on { t[3] } else { t[0] }).collect()
+    };
+    let ao_read = layout
+        .passes
+        .iter()
+        .find(|p| p.name == "composite")
+        .and_then(|p| p.reads.iter().find(|r| r.binding == "ao_tex"))
+        .map(|r| r.texture.clone())
+        .unwrap_or_else(|| "ao_raw".to_owned());
+    let ao_image = &images[&ao_read];
+    Ok(Rendered {
+        width: w,
+        height: h,
+        adapter: gpu.adapter_name.clone(),
+        ao_raw: occlusion_of(&images["ao_raw"]),
+        ao: occlusion_of(ao_image),
+        bleed: ao_image.iter().map(|t| if bleed_on { [t[0], t[1], t[2]] } else { [0.0; 3] }).collect(),
+        final_color: images["final"].clone(),
+        pass_ns,
+    })
+}
+
+fn map_read(gpu: &Gpu, buffer: &wgpu::Buffer) -> Result<Vec<u8>> {
+    let slice = buffer.slice(..);
+    let (tx, rx) = std::sync::mpsc::channel();
+    slice.map_async(wgpu::MapMode::Read, move |r| {
+        let _ = tx.send(r);
+    });
+    gpu.device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| Error::Gpu(format!("poll: {e}")))?;
+    rx.recv()
+        .map_err(|e| Error::Gpu(format!("map: {e}")))?
+        .map_err(|e| Error::Gpu(format!("map: {e}")))?;
+    let bytes = slice.get_mapped_range().map_err(|e| Error::Gpu(format!("map: {e}")))?.to_vec();
+    buffer.unmap();
+    Ok(bytes)
+}
+
+/// Loads a variant's emitted files from `dir` in one language and runs it.
+pub fn run_dir(gpu: &Gpu, language: Language, dir: &Path, inputs: &Inputs) -> Result<Rendered> {
+    if language.api() != gpu.api {
+        return Err(Error::Gpu(format!("{} needs the {:?} API, this device is {:?}", language.name(), language.api(), gpu.api)));
+    }
+    let layout = RunLayout::load(dir)?;
+    let shaders = language.load(gpu, dir, &layout)?;
+    run(gpu, &shaders, &layout, inputs)
+}

@@ -1,0 +1,25 @@
+//! WGSL: the emitted .wgsl through ShaderSource::Wgsl on Vulkan. One module, every entry point.
+
+use std::borrow::Cow;
+use std::collections::HashMap;
+use std::path::Path;
+
+use super::{Gpu, RunLayout, Shaders};
+use crate::error::{Error, Result};
+
+pub fn load(gpu: &Gpu, dir: &Path, layout: &RunLayout) -> Result<Shaders> {
+    let path = dir.join(&layout.files.wgsl);
+    let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
+    let module = gpu.checked(&format!("{}", path.display()), || {
+        gpu.device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(&layout.variant),
+            source: wgpu::ShaderSource::Wgsl(Cow::Owned(text)),
+        })
+    })?;
+    let modules: HashMap<_, _> = layout
+        .entry_points
+        .iter()
+        .map(|ep| (ep.name.clone(), (module.clone(), ep.name.clone())))
+        .collect();
+    Ok(Shaders { modules })
+}

@@ -1,0 +1,340 @@
+//! Ray-traced ambient-occlusion ground truth.
+//!
+//! For a surface point P with (camera-facing) normal n this estimates the seed's
+//! `A(P, n) = 1/pi * integral over the hemisphere of V(w) max(dot(w, n), 0) dw`, the
+//! OCCLUDED fraction, with V(w) = 1 when the ray from P along w hits geometry within the
+//! radius (anywhere when the radius is `None`). Estimator: cosine-weighted directions (so
+//! the estimate is the fraction of blocked rays), from a per-point randomly shifted R2
+//! low-discrepancy sequence (Roberts 2018) mapped through Shirley-Chiu's concentric disk.
+//! The shift comes from SplitMix64 seeded by (seed, pixel index), so results are
+//! deterministic and unbiased per point, and converge much faster than plain Monte Carlo.
+//!
+//! Per-pixel points are re-traced in f64 from the camera (not read back from the f32
+//! G-buffer) so the ray origins sit exactly on the surface, then lifted by a tiny epsilon.
+
+use std::io;
+use std::path::Path;
+use std::time::Instant;
+
+use glam::DVec3;
+use rayon::prelude::*;
+
+use crate::scene::gbuffer::trace_primary;
+use crate::scene::{surface_epsilon, Fnv1a, GBuffer, Scene};
+
+/// Seed used by [`reference_ao_cached`].
+pub const DEFAULT_SEED: u64 = 0x55A0_0A0D_5EED_0001;
+
+/// Bump when the estimator changes, so cached results are recomputed.
+const CACHE_VERSION: &[u8] = b"ssaogen-reference-ao-v1";
+
+/// Work done by one reference run (for a bench report; no timing is asserted anywhere).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ReferenceStats {
+    /// AO (occlusion) rays traced.
+    pub ao_rays: u64,
+    /// Primary rays re-traced to find the surface points.
+    pub primary_rays: u64,
+    /// Pixels that hit geometry.
+    pub geometry_pixels: u64,
+    /// Wall time of the whole run.
+    pub seconds: f64,
+    /// Worker threads used (rayon).
+    pub threads: usize,
+}
+
+impl ReferenceStats {
+    /// All rays (AO + primary) per second of wall time.
+    pub fn rays_per_second(&self) -> f64 {
+        (self.ao_rays + self.primary_rays) as f64 / self.seconds.max(1e-9)
+    }
+}
+
+/// SplitMix64 (Steele et al.): tiny, good enough to derive per-pixel shifts.
+#[derive(Clone, Copy, Debug)]
+pub struct SplitMix64(pub u64);
+
+impl SplitMix64 {
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [0, 1) with 53 bits.
+    pub fn next_f64(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+}
+
+fn point_rng(seed: u64, index: u64) -> SplitMix64 {
+    let mut s = SplitMix64(seed);
+    let k = s.next_u64() ^ index.wrapping_mul(0xD1B5_4A32_D192_ED03);
+    let mut r = SplitMix64(k);
+    r.next_u64();
+    r
+}
+
+/// Orthonormal basis around unit `n` (Duff et al. 2017, branchless).
+fn basis(n: DVec3) -> (DVec3, DVec3) {
+    let sign = 1f64.copysign(n.z);
+    let a = -1.0 / (sign + n.z);
+    let b = n.x * n.y * a;
+    (
+        DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x),
+        DVec3::new(b, sign + n.y * n.y * a, -n.y),
+    )
+}
+
+/// Unit square -> unit disk, area preserving and low-distortion (Shirley & Chiu 1997).
+fn concentric_disk(u: f64, v: f64) -> (f64, f64) {
+    let (a, b) = (2.0 * u - 1.0, 2.0 * v - 1.0);
+    if a == 0.0 && b == 0.0 {
+        return (0.0, 0.0);
+    }
+    let (r, phi) = if a.abs() > b.abs() {
+        (a, std::f64::consts::FRAC_PI_4 * (b / a))
+    } else {
+        (
+            b,
+            std::f64::consts::FRAC_PI_2 - std::f64::consts::FRAC_PI_4 * (a / b),
+        )
+    };
+    (r * phi.cos(), r * phi.sin())
+}
+
+/// R2 sequence constants: 1/g and 1/g^2 for the plastic number g.
+const R2_A1: f64 = 0.754_877_666_246_692_8;
+const R2_A2: f64 = 0.569_840_290_998_053_3;
+
+/// Maps `radius` to the occlusion query distance; `None` = unbounded. A non-positive or NaN
+/// radius blocks nothing (distance 0).
+fn max_distance(radius: Option<f32>) -> f64 {
+    match radius {
+        None => f64::INFINITY,
+        Some(r) if r > 0.0 => r as f64,
+        Some(_) => 0.0,
+    }
+}
+
+/// Occluded fraction at `p` (on a surface) about unit `n`, `t` = distance it was seen from.
+fn estimate(
+    scene: &Scene,
+    p: DVec3,
+    n: DVec3,
+    t: f64,
+    tmax: f64,
+    spp: u32,
+    mut rng: SplitMix64,
+) -> f32 {
+    if spp == 0 || tmax <= 0.0 {
+        return 0.0;
+    }
+    let origin = p + n * surface_epsilon(p, t);
+    let (tx, ty) = basis(n);
+    let (s1, s2) = (rng.next_f64(), rng.next_f64());
+    let mut blocked = 0u32;
+    for i in 0..spp {
+        let u = (s1 + R2_A1 * i as f64).fract();
+        let v = (s2 + R2_A2 * i as f64).fract();
+        let (x, y) = concentric_disk(u, v);
+        let z = (1.0 - x * x - y * y).max(0.0).sqrt();
+        let dir = (tx * x + ty * y + n * z).normalize();
+        if scene.geometry.occluded(origin, dir, tmax) {
+            blocked += 1;
+        }
+    }
+    (blocked as f64 / spp as f64) as f32
+}
+
+/// Reference occlusion at one world-space point, about `world_normal` (the side to
+/// evaluate; normalised here). Returns 0 for a zero normal or `spp == 0`.
+pub fn reference_at(
+    scene: &Scene,
+    world_pos: DVec3,
+    world_normal: DVec3,
+    radius: Option<f32>,
+    spp: u32,
+    seed: u64,
+) -> f32 {
+    let n = world_normal.normalize_or_zero();
+    if n == DVec3::ZERO || !world_pos.is_finite() {
+        return 0.0;
+    }
+    estimate(
+        scene,
+        world_pos,
+        n,
+        0.0,
+        max_distance(radius),
+        spp,
+        point_rng(seed, 0),
+    )
+}
+
+/// Per-pixel occluded fraction for the G-buffer's size (row-major, top row first); sky
+/// pixels are 0.0.
+pub fn reference_ao(
+    scene: &Scene,
+    gbuffer: &GBuffer,
+    radius: Option<f32>,
+    spp: u32,
+    seed: u64,
+) -> Vec<f32> {
+    reference_ao_with_stats(scene, gbuffer, radius, spp, seed).0
+}
+
+/// [`reference_ao`] plus the ray counts and wall time (for throughput reports).
+pub fn reference_ao_with_stats(
+    scene: &Scene,
+    gbuffer: &GBuffer,
+    radius: Option<f32>,
+    spp: u32,
+    seed: u64,
+) -> (Vec<f32>, ReferenceStats) {
+    let start = Instant::now();
+    let (w, h) = (gbuffer.width.max(1), gbuffer.height.max(1));
+    let gen = scene.camera().ray_gen(w, h);
+    let tmax = max_distance(radius);
+    let rows: Vec<(Vec<f32>, u64)> = (0..h)
+        .into_par_iter()
+        .map(|y| {
+            let mut hits = 0u64;
+            let row = (0..w)
+                .map(|x| {
+                    let i = (y as u64) * w as u64 + x as u64;
+                    // Sky in the G-buffer stays sky, whatever a re-trace says.
+                    let sky = gbuffer.depth.get(i as usize).is_some_and(|&d| d == 0.0);
+                    match trace_primary(scene, &gen, x, y) {
+                        Some(sp) if !sky => {
+                            hits += 1;
+                            estimate(
+                                scene,
+                                sp.point,
+                                sp.normal,
+                                sp.t,
+                                tmax,
+                                spp,
+                                point_rng(seed, i),
+                            )
+                        }
+                        _ => 0.0,
+                    }
+                })
+                .collect();
+            (row, hits)
+        })
+        .collect();
+    let geometry_pixels: u64 = rows.iter().map(|r| r.1).sum();
+    let ao: Vec<f32> = rows.into_iter().flat_map(|r| r.0).collect();
+    let stats = ReferenceStats {
+        ao_rays: if tmax > 0.0 {
+            geometry_pixels * spp as u64
+        } else {
+            0
+        },
+        primary_rays: w as u64 * h as u64,
+        geometry_pixels,
+        seconds: start.elapsed().as_secs_f64(),
+        threads: rayon::current_num_threads(),
+    };
+    (ao, stats)
+}
+
+/// Cache key: the scene's content hash (scene file + mesh bytes), the image size, the
+/// radius, spp and the seed.
+pub fn reference_cache_key(
+    scene: &Scene,
+    width: u32,
+    height: u32,
+    radius: Option<f32>,
+    spp: u32,
+) -> u64 {
+    let mut h = Fnv1a::default();
+    h.write_chunk(CACHE_VERSION)
+        .write(&scene.content_hash().to_le_bytes())
+        .write(&width.to_le_bytes())
+        .write(&height.to_le_bytes());
+    match radius {
+        None => h.write(&[0]),
+        Some(r) => h.write(&[1]).write(&r.to_bits().to_le_bytes()),
+    };
+    h.write(&spp.to_le_bytes())
+        .write(&DEFAULT_SEED.to_le_bytes());
+    h.finish()
+}
+
+/// [`reference_ao`] with [`DEFAULT_SEED`], cached as raw little-endian f32 in
+/// `cache_dir/<key>.bin` (written via a temp file + rename). A file of the wrong size is
+/// treated as missing and rewritten.
+pub fn reference_ao_cached(
+    scene: &Scene,
+    gbuffer: &GBuffer,
+    radius: Option<f32>,
+    spp: u32,
+    cache_dir: &Path,
+) -> io::Result<Vec<f32>> {
+    let key = reference_cache_key(scene, gbuffer.width, gbuffer.height, radius, spp);
+    let file = cache_dir.join(format!("{key:016x}.bin"));
+    let n = gbuffer.width as usize * gbuffer.height as usize;
+    match std::fs::read(&file) {
+        Ok(bytes) if bytes.len() == n * 4 => {
+            return Ok(bytes
+                .chunks_exact(4)
+                .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+                .collect());
+        }
+        Ok(_) => {}
+        Err(e) if e.kind() == io::ErrorKind::NotFound => {}
+        Err(e) => return Err(e),
+    }
+    let ao = reference_ao(scene, gbuffer, radius, spp, DEFAULT_SEED);
+    std::fs::create_dir_all(cache_dir)?;
+    let bytes: Vec<u8> = ao.iter().flat_map(|v| v.to_le_bytes()).collect();
+    let tmp = cache_dir.join(format!("{key:016x}.bin.tmp{}", std::process::id()));
+    std::fs::write(&tmp, &bytes)
+        .and_then(|_| std::fs::rename(&tmp, &file))
+        .inspect_err(|_| {
+            let _ = std::fs::remove_file(&tmp);
+        })?;
+    Ok(ao)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn basis_is_orthonormal() {
+        for n in [
+            DVec3::Z,
+            DVec3::NEG_Z,
+            DVec3::X,
+            DVec3::new(0.3, -0.5, 0.81).normalize(),
+        ] {
+            let (t, b) = basis(n);
+            assert!((t.length() - 1.0).abs() < 1e-12 && (b.length() - 1.0).abs() < 1e-12);
+            assert!(t.dot(n).abs() < 1e-12 && b.dot(n).abs() < 1e-12 && t.dot(b).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn cosine_sampling_mean_matches_two_thirds() {
+        // E[cos theta] under cosine-weighted sampling is 2/3.
+        let mut rng = point_rng(1, 2);
+        let (s1, s2) = (rng.next_f64(), rng.next_f64());
+        let n = 4096;
+        let mean: f64 = (0..n)
+            .map(|i| {
+                let (x, y) = concentric_disk(
+                    (s1 + R2_A1 * i as f64).fract(),
+                    (s2 + R2_A2 * i as f64).fract(),
+                );
+                (1.0 - x * x - y * y).max(0.0).sqrt()
+            })
+            .sum::<f64>()
+            / n as f64;
+        assert!((mean - 2.0 / 3.0).abs() < 1e-3, "{mean}");
+    }
+}

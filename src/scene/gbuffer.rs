@@ -1,0 +1,263 @@
+//! The exact CPU G-buffer: one primary ray per pixel centre, traced in f64.
+//!
+//! Layout: row-major, top row first, `width * height` entries per buffer.
+//! * `depth`: reversed-Z `clip.z / clip.w` (1 = near, 0 = far); sky is exactly 0.0.
+//! * `normal`: unit view-space normal facing the camera, w = 1; sky all zeros.
+//! * `albedo`: (r, g, b, 1); sky (0, 0, 0, 0).
+//! * `color`: albedo * (ambient + sum of lights * max(0, n.l) * hard shadow), a = 1;
+//!   sky (background, 1).
+//! * `world_pos`, `world_normal`: the hit point and the camera-facing normal in world space
+//!   (sky zeros).
+
+use std::io;
+use std::path::Path;
+
+use glam::{DMat4, DVec3};
+use rayon::prelude::*;
+
+use super::camera::RayGen;
+use super::{surface_epsilon, Scene};
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct GBuffer {
+    pub width: u32,
+    pub height: u32,
+    pub depth: Vec<f32>,
+    pub normal: Vec<[f32; 4]>,
+    pub albedo: Vec<[f32; 4]>,
+    pub color: Vec<[f32; 4]>,
+    pub world_pos: Vec<[f32; 3]>,
+    pub world_normal: Vec<[f32; 3]>,
+}
+
+/// A visible surface point, in f64.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SurfacePoint {
+    pub point: DVec3,
+    /// Unit world normal, flipped to face the incoming ray (all surfaces are two-sided).
+    pub normal: DVec3,
+    /// Distance from the near plane along the primary ray.
+    pub t: f64,
+    pub object: u32,
+    pub depth: f64,
+}
+
+/// Traces the primary ray of pixel `(x, y)`. `None` is sky: nothing hit between the near
+/// and far planes (a hit whose f32 depth would round to 0 counts as sky too, so depth 0.0
+/// means sky and nothing else).
+pub fn trace_primary(scene: &Scene, gen: &RayGen, x: u32, y: u32) -> Option<SurfacePoint> {
+    let ray = gen.ray(x, y);
+    let hit = scene.geometry.intersect(&ray)?;
+    let depth = gen.depth(hit.point);
+    if (depth as f32) <= 0.0 || !depth.is_finite() {
+        return None;
+    }
+    let normal = if hit.normal.dot(ray.dir) > 0.0 {
+        -hit.normal
+    } else {
+        hit.normal
+    };
+    Some(SurfacePoint {
+        point: hit.point,
+        normal,
+        t: hit.t,
+        object: hit.object,
+        depth: depth.min(1.0),
+    })
+}
+
+/// Direct light with hard shadows, linear RGB.
+fn shade(scene: &Scene, sp: &SurfacePoint) -> DVec3 {
+    let albedo = scene.albedo(sp.object);
+    let eps = surface_epsilon(sp.point, sp.t);
+    let origin = sp.point + sp.normal * eps;
+    let mut light = DVec3::from(scene.desc.ambient.map(|v| v as f64));
+    for (dir, radiance) in &scene.lights {
+        let cos = sp.normal.dot(-*dir);
+        if cos > 0.0 && !scene.geometry.occluded(origin, -*dir, f64::INFINITY) {
+            light += *radiance * cos;
+        }
+    }
+    albedo * light
+}
+
+fn f3(v: DVec3) -> [f32; 3] {
+    [v.x as f32, v.y as f32, v.z as f32]
+}
+
+struct Px {
+    depth: f32,
+    normal: [f32; 4],
+    albedo: [f32; 4],
+    color: [f32; 4],
+    world_pos: [f32; 3],
+    world_normal: [f32; 3],
+}
+
+impl GBuffer {
+    /// Renders at the scene's own size.
+    pub fn render(scene: &Scene) -> GBuffer {
+        let (w, h) = scene.size();
+        GBuffer::render_at(scene, w, h)
+    }
+
+    /// Renders at any size (clamped to at least 1x1). Deterministic; rows in parallel.
+    pub fn render_at(scene: &Scene, width: u32, height: u32) -> GBuffer {
+        let (width, height) = (width.max(1), height.max(1));
+        let cam = scene.camera();
+        let gen = cam.ray_gen(width, height);
+        let view: DMat4 = cam.view_f64();
+        let bg = scene.desc.background;
+        let rows: Vec<Vec<Px>> = (0..height)
+            .into_par_iter()
+            .map(|y| {
+                (0..width)
+                    .map(|x| match trace_primary(scene, &gen, x, y) {
+                        None => Px {
+                            depth: 0.0,
+                            normal: [0.0; 4],
+                            albedo: [0.0; 4],
+                            color: [bg[0], bg[1], bg[2], 1.0],
+                            world_pos: [0.0; 3],
+                            world_normal: [0.0; 3],
+                        },
+                        Some(sp) => {
+                            let vn = view.transform_vector3(sp.normal).normalize();
+                            let a = scene.albedo(sp.object);
+                            let c = shade(scene, &sp);
+                            Px {
+                                depth: sp.depth as f32,
+                                normal: [vn.x as f32, vn.y as f32, vn.z as f32, 1.0],
+                                albedo: [a.x as f32, a.y as f32, a.z as f32, 1.0],
+                                color: [c.x as f32, c.y as f32, c.z as f32, 1.0],
+                                world_pos: f3(sp.point),
+                                world_normal: f3(sp.normal),
+                            }
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let n = (width * height) as usize;
+        let mut g = GBuffer {
+            width,
+            height,
+            depth: Vec::with_capacity(n),
+            normal: Vec::with_capacity(n),
+            albedo: Vec::with_capacity(n),
+            color: Vec::with_capacity(n),
+            world_pos: Vec::with_capacity(n),
+            world_normal: Vec::with_capacity(n),
+        };
+        for p in rows.into_iter().flatten() {
+            g.depth.push(p.depth);
+            g.normal.push(p.normal);
+            g.albedo.push(p.albedo);
+            g.color.push(p.color);
+            g.world_pos.push(p.world_pos);
+            g.world_normal.push(p.world_normal);
+        }
+        g
+    }
+
+    /// Index of pixel `(x, y)` (row 0 = top).
+    pub fn index(&self, x: u32, y: u32) -> usize {
+        (y * self.width + x) as usize
+    }
+
+    /// True where the primary ray hit nothing.
+    pub fn is_sky(&self, i: usize) -> bool {
+        self.depth[i] == 0.0
+    }
+
+    /// Writes depth.png (log of linearised distance, near = bright, sky black), normals.png (n * 0.5 + 0.5),
+    /// albedo.png and color.png (sRGB-encoded, clamped), each via a temp file + rename.
+    pub fn write_previews(&self, dir: &Path) -> io::Result<()> {
+        std::fs::create_dir_all(dir)?;
+        let n = self.depth.len();
+        // For perspective, view distance ~ near * far / (depth * (far - near)), i.e.
+        // proportional to 1/depth; shown on a log scale (near = bright) over the geometry
+        // pixels so both close and distant surfaces stay readable.
+        let logd: Vec<f32> = self
+            .depth
+            .iter()
+            .map(|&d| if d > 0.0 { -d.ln() } else { f32::NAN })
+            .collect();
+        let (lo, hi) = logd
+            .iter()
+            .filter(|v| v.is_finite())
+            .fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), &v| {
+                (a.min(v), b.max(v))
+            });
+        let span = if hi > lo { hi - lo } else { 1.0 };
+        let depth: Vec<[f32; 3]> = logd
+            .iter()
+            .map(|&v| {
+                if v.is_finite() {
+                    let g = 1.0 - 0.9 * (v - lo) / span;
+                    [g, g, g]
+                } else {
+                    [0.0; 3]
+                }
+            })
+            .collect();
+        let normals: Vec<[f32; 3]> = (0..n)
+            .map(|i| {
+                if self.is_sky(i) {
+                    [0.0; 3]
+                } else {
+                    let v = self.normal[i];
+                    [v[0] * 0.5 + 0.5, v[1] * 0.5 + 0.5, v[2] * 0.5 + 0.5]
+                }
+            })
+            .collect();
+        let srgb = |v: &[f32; 4]| [v[0], v[1], v[2]].map(linear_to_srgb);
+        let albedo: Vec<[f32; 3]> = self.albedo.iter().map(srgb).collect();
+        let color: Vec<[f32; 3]> = self.color.iter().map(srgb).collect();
+        write_png_rgb(&dir.join("depth.png"), self.width, self.height, &depth)?;
+        write_png_rgb(&dir.join("normals.png"), self.width, self.height, &normals)?;
+        write_png_rgb(&dir.join("albedo.png"), self.width, self.height, &albedo)?;
+        write_png_rgb(&dir.join("color.png"), self.width, self.height, &color)?;
+        Ok(())
+    }
+}
+
+/// sRGB transfer function (what an 8-bit display expects), clamped to [0, 1].
+pub fn linear_to_srgb(v: f32) -> f32 {
+    let v = if v.is_finite() {
+        v.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    if v <= 0.003_130_8 {
+        v * 12.92
+    } else {
+        1.055 * v.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+/// Writes 8-bit RGB from [0, 1] floats, through `<name>.tmp` + rename so readers never see
+/// a half-written file.
+pub fn write_png_rgb(path: &Path, width: u32, height: u32, px: &[[f32; 3]]) -> io::Result<()> {
+    let bytes: Vec<u8> = px
+        .iter()
+        .flat_map(|p| p.map(|v| (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8))
+        .collect();
+    let mut tmp_name = path.file_name().unwrap_or_default().to_os_string();
+    tmp_name.push(format!(".tmp{}", std::process::id()));
+    let tmp = path.with_file_name(tmp_name);
+    let result = (|| {
+        let file = std::fs::File::create(&tmp)?;
+        let mut enc = png::Encoder::new(io::BufWriter::new(file), width, height);
+        enc.set_color(png::ColorType::Rgb);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut w = enc.write_header().map_err(io::Error::other)?;
+        w.write_image_data(&bytes).map_err(io::Error::other)?;
+        w.finish().map_err(io::Error::other)?;
+        std::fs::rename(&tmp, path)
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}

@@ -1,0 +1,678 @@
+//! Scene description (RON), loading and validation, geometry and the exact CPU G-buffer.
+//!
+//! A scene file looks like this (every field with a default may be left out):
+//!
+//! ```ron
+//! (
+//!     camera: Perspective(position: (0, 2, 6), target: (0, 0.5, 0)), // up (0,1,0), fov 60, near 0.1, far 100
+//!     size: (128, 128),                                             // default (256, 256)
+//!     objects: [
+//!         Plane(point: (0, 0, 0), normal: (0, 1, 0), albedo: (0.8, 0.8, 0.8)),
+//!         Box(min: (-1, 0, -1), max: (1, 1, 1), albedo: (0.7, 0.2, 0.2)),
+//!         RotatedBox(center: (2, 0.5, 0), half_extents: (0.5, 0.5, 0.5), rotation_degrees: (0, 30, 0)),
+//!         Sphere(center: (0, 1, 0), radius: 1),
+//!         Disk(center: (0, 2, 0), normal: (0, -1, 0), radius: 0.5),
+//!         Bowl(center: (0, 1, 0), radius: 1, opening: (0, 1, 0)),
+//!         Mesh(path: "meshes/torus_knot.obj", transform: (translate: (0, 1.9, 0), scale: 1)),
+//!     ],
+//!     lights: [Directional(direction: (-0.3, -1, -0.4), color: (1, 1, 1), intensity: 2.5)],
+//!     ambient: (0.1, 0.1, 0.1),      // default
+//!     background: (0.5, 0.7, 1.0),   // default sky colour
+//! )
+//! ```
+//!
+//! Albedo is linear RGB, default (0.8, 0.8, 0.8). `rotation_degrees` is Euler XYZ (glam
+//! `EulerRot::XYZ`: R = Rx * Ry * Rz). All surfaces are two-sided. Mesh paths are relative
+//! to the scene file's folder.
+
+pub mod camera;
+pub mod gbuffer;
+pub mod geometry;
+pub mod torus_knot;
+
+use std::path::{Path, PathBuf};
+
+use glam::{DMat3, DQuat, DVec3, EulerRot};
+use serde::{Deserialize, Serialize};
+
+pub use camera::{Camera, Ray, RayGen};
+pub use gbuffer::GBuffer;
+pub use geometry::{Geometry, Hit, InfinitePlane, Primitive, Shape};
+
+/// Why a scene could not be loaded. `Display` always starts with the scene file's path.
+#[derive(Debug, thiserror::Error)]
+pub enum SceneError {
+    #[error("{}: cannot read scene file: {source}", .path.display())]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    /// RON syntax or shape error, at a 1-based line and column.
+    #[error("{}:{line}:{col}: {message}", .path.display())]
+    Parse {
+        path: PathBuf,
+        line: usize,
+        col: usize,
+        message: String,
+    },
+    /// A value that parsed but is out of range; `field` is a path like `objects[2].radius`.
+    #[error("{}: {field}: {message}", .path.display())]
+    Invalid {
+        path: PathBuf,
+        field: String,
+        message: String,
+    },
+    #[error("{}: {field}: mesh {}: {message}", .path.display(), .mesh.display())]
+    Mesh {
+        path: PathBuf,
+        field: String,
+        mesh: PathBuf,
+        message: String,
+    },
+}
+
+fn default_size() -> (u32, u32) {
+    (256, 256)
+}
+fn default_ambient() -> [f32; 3] {
+    [0.1, 0.1, 0.1]
+}
+fn default_background() -> [f32; 3] {
+    [0.5, 0.7, 1.0]
+}
+fn default_albedo() -> [f32; 3] {
+    [0.8, 0.8, 0.8]
+}
+fn default_white() -> [f32; 3] {
+    [1.0, 1.0, 1.0]
+}
+fn default_one() -> f32 {
+    1.0
+}
+
+/// The scene file, as parsed.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneDesc {
+    pub camera: Camera,
+    /// (width, height), each in 1..=8192. Default (256, 256).
+    #[serde(default = "default_size")]
+    pub size: (u32, u32),
+    #[serde(default)]
+    pub objects: Vec<Object>,
+    #[serde(default)]
+    pub lights: Vec<Light>,
+    /// Default (0.1, 0.1, 0.1).
+    #[serde(default = "default_ambient")]
+    pub ambient: [f32; 3],
+    /// Sky colour for rays that hit nothing. Default (0.5, 0.7, 1.0).
+    #[serde(default = "default_background")]
+    pub background: [f32; 3],
+}
+
+/// One scene object.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum Object {
+    /// Infinite two-sided plane.
+    Plane {
+        point: [f32; 3],
+        normal: [f32; 3],
+        #[serde(default = "default_albedo")]
+        albedo: [f32; 3],
+    },
+    /// Axis-aligned box.
+    Box {
+        min: [f32; 3],
+        max: [f32; 3],
+        #[serde(default = "default_albedo")]
+        albedo: [f32; 3],
+    },
+    RotatedBox {
+        center: [f32; 3],
+        half_extents: [f32; 3],
+        /// Euler XYZ in degrees. Default (0, 0, 0).
+        #[serde(default)]
+        rotation_degrees: [f32; 3],
+        #[serde(default = "default_albedo")]
+        albedo: [f32; 3],
+    },
+    Sphere {
+        center: [f32; 3],
+        radius: f32,
+        #[serde(default = "default_albedo")]
+        albedo: [f32; 3],
+    },
+    /// Flat two-sided disk.
+    Disk {
+        center: [f32; 3],
+        normal: [f32; 3],
+        radius: f32,
+        #[serde(default = "default_albedo")]
+        albedo: [f32; 3],
+    },
+    /// Hemispherical shell: the half of the sphere away from `opening` (default +Y, so a
+    /// bowl standing open to the sky with its bottom at `center - radius * Y`).
+    Bowl {
+        center: [f32; 3],
+        radius: f32,
+        #[serde(default = "camera::default_up")]
+        opening: [f32; 3],
+        #[serde(default = "default_albedo")]
+        albedo: [f32; 3],
+    },
+    /// Triangle mesh (OBJ, loaded with tobj, triangulated), flat-shaded.
+    Mesh {
+        /// Relative to the scene file's folder.
+        path: String,
+        #[serde(default)]
+        transform: MeshTransform,
+        #[serde(default = "default_albedo")]
+        albedo: [f32; 3],
+    },
+}
+
+/// Applied as `translate + R * (scale * p)`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeshTransform {
+    #[serde(default)]
+    pub translate: [f32; 3],
+    /// Uniform scale. Default 1.
+    #[serde(default = "default_one")]
+    pub scale: f32,
+    /// Euler XYZ in degrees. Default (0, 0, 0).
+    #[serde(default)]
+    pub rotation_degrees: [f32; 3],
+}
+
+impl Default for MeshTransform {
+    fn default() -> Self {
+        MeshTransform {
+            translate: [0.0; 3],
+            scale: 1.0,
+            rotation_degrees: [0.0; 3],
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum Light {
+    Directional {
+        /// The direction the light travels (need not be unit).
+        direction: [f32; 3],
+        /// Linear RGB. Default (1, 1, 1).
+        #[serde(default = "default_white")]
+        color: [f32; 3],
+        /// Default 1.
+        #[serde(default = "default_one")]
+        intensity: f32,
+    },
+}
+
+impl Object {
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Object::Plane { .. } => "Plane",
+            Object::Box { .. } => "Box",
+            Object::RotatedBox { .. } => "RotatedBox",
+            Object::Sphere { .. } => "Sphere",
+            Object::Disk { .. } => "Disk",
+            Object::Bowl { .. } => "Bowl",
+            Object::Mesh { .. } => "Mesh",
+        }
+    }
+    pub fn albedo(&self) -> [f32; 3] {
+        match self {
+            Object::Plane { albedo, .. }
+            | Object::Box { albedo, .. }
+            | Object::RotatedBox { albedo, .. }
+            | Object::Sphere { albedo, .. }
+            | Object::Disk { albedo, .. }
+            | Object::Bowl { albedo, .. }
+            | Object::Mesh { albedo, .. } => *albedo,
+        }
+    }
+}
+
+/// A loaded, validated scene with its geometry built.
+#[derive(Debug)]
+pub struct Scene {
+    pub desc: SceneDesc,
+    /// The scene file (or the label given to [`Scene::from_desc`]).
+    pub path: PathBuf,
+    /// Folder that mesh paths are resolved against.
+    pub dir: PathBuf,
+    pub geometry: Geometry,
+    /// Unit light directions (travel direction) and colour * intensity, in f64.
+    pub lights: Vec<(DVec3, DVec3)>,
+    content_hash: u64,
+}
+
+/// FNV-1a 64: a small stable hash (cache keys; not for security).
+#[derive(Clone, Copy, Debug)]
+pub struct Fnv1a(pub u64);
+
+impl Default for Fnv1a {
+    fn default() -> Self {
+        Fnv1a(0xcbf2_9ce4_8422_2325)
+    }
+}
+
+impl Fnv1a {
+    pub fn write(&mut self, bytes: &[u8]) -> &mut Self {
+        for &b in bytes {
+            self.0 ^= b as u64;
+            self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+        self
+    }
+    /// Length-prefixed, so concatenations of different splits hash differently.
+    pub fn write_chunk(&mut self, bytes: &[u8]) -> &mut Self {
+        self.write(&(bytes.len() as u64).to_le_bytes()).write(bytes)
+    }
+    pub fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+fn d3(v: [f32; 3]) -> DVec3 {
+    DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64)
+}
+
+fn euler_xyz_degrees(r: [f32; 3]) -> DMat3 {
+    let r = d3(r);
+    DMat3::from_quat(DQuat::from_euler(
+        EulerRot::XYZ,
+        r.x.to_radians(),
+        r.y.to_radians(),
+        r.z.to_radians(),
+    ))
+}
+
+/// Collects validation problems with the field path that caused them.
+struct Check<'a> {
+    path: &'a Path,
+}
+
+impl Check<'_> {
+    fn err(&self, field: impl Into<String>, message: impl Into<String>) -> SceneError {
+        SceneError::Invalid {
+            path: self.path.to_path_buf(),
+            field: field.into(),
+            message: message.into(),
+        }
+    }
+    fn finite(&self, field: &str, v: f32) -> Result<(), SceneError> {
+        if v.is_finite() {
+            Ok(())
+        } else {
+            Err(self.err(field, format!("must be a finite number, got {v}")))
+        }
+    }
+    fn positive(&self, field: &str, v: f32) -> Result<(), SceneError> {
+        self.finite(field, v)?;
+        if v > 0.0 {
+            Ok(())
+        } else {
+            Err(self.err(field, format!("must be > 0, got {v}")))
+        }
+    }
+    fn vec3(&self, field: &str, v: [f32; 3]) -> Result<(), SceneError> {
+        if v.iter().all(|x| x.is_finite()) {
+            Ok(())
+        } else {
+            Err(self.err(field, format!("must be finite, got {v:?}")))
+        }
+    }
+    fn direction(&self, field: &str, v: [f32; 3]) -> Result<DVec3, SceneError> {
+        self.vec3(field, v)?;
+        let d = d3(v);
+        if d.length_squared() > 1e-24 {
+            Ok(d.normalize())
+        } else {
+            Err(self.err(field, "must be a non-zero vector"))
+        }
+    }
+    fn color(&self, field: &str, v: [f32; 3]) -> Result<(), SceneError> {
+        self.vec3(field, v)?;
+        if v.iter().all(|&x| x >= 0.0) {
+            Ok(())
+        } else {
+            Err(self.err(field, format!("colour components must be >= 0, got {v:?}")))
+        }
+    }
+}
+
+fn validate_camera(c: &Check, cam: &Camera) -> Result<(), SceneError> {
+    let (position, target, up, near, far) = match cam {
+        Camera::Perspective {
+            position,
+            target,
+            up,
+            fov_y_degrees,
+            near,
+            far,
+        } => {
+            c.finite("camera.fov_y_degrees", *fov_y_degrees)?;
+            if !(*fov_y_degrees > 0.0 && *fov_y_degrees < 180.0) {
+                return Err(c.err(
+                    "camera.fov_y_degrees",
+                    format!("must be in (0, 180), got {fov_y_degrees}"),
+                ));
+            }
+            (position, target, up, near, far)
+        }
+        Camera::Orthographic {
+            position,
+            target,
+            up,
+            view_height,
+            near,
+            far,
+        } => {
+            c.positive("camera.view_height", *view_height)?;
+            (position, target, up, near, far)
+        }
+    };
+    c.vec3("camera.position", *position)?;
+    c.vec3("camera.target", *target)?;
+    let forward = d3(*target) - d3(*position);
+    if forward.length_squared() == 0.0 {
+        return Err(c.err("camera.target", "must differ from camera.position"));
+    }
+    let up = c.direction("camera.up", *up)?;
+    if forward.normalize().cross(up).length() < 1e-6 {
+        return Err(c.err("camera.up", "must not be parallel to the view direction"));
+    }
+    c.positive("camera.near", *near)?;
+    c.finite("camera.far", *far)?;
+    if *far <= *near {
+        return Err(c.err(
+            "camera.far",
+            format!("must be greater than near ({near}), got {far}"),
+        ));
+    }
+    Ok(())
+}
+
+/// Loads an OBJ (triangulated) and returns its world-space triangles and its bytes' hash.
+fn load_mesh(
+    c: &Check,
+    field: &str,
+    file: &Path,
+    t: &MeshTransform,
+) -> Result<(Vec<[DVec3; 3]>, Vec<u8>), SceneError> {
+    let mesh_err = |message: String| SceneError::Mesh {
+        path: c.path.to_path_buf(),
+        field: field.to_string(),
+        mesh: file.to_path_buf(),
+        message,
+    };
+    let bytes = std::fs::read(file).map_err(|e| mesh_err(format!("cannot read: {e}")))?;
+    let opts = tobj::LoadOptions {
+        triangulate: true,
+        single_index: false,
+        ignore_points: true,
+        ignore_lines: true,
+        ..Default::default()
+    };
+    // Materials are irrelevant (albedo comes from the scene): never read .mtl files.
+    let (models, _) = tobj::load_obj_buf(&mut std::io::Cursor::new(&bytes), &opts, |_| {
+        Ok(Default::default())
+    })
+    .map_err(|e| mesh_err(format!("invalid OBJ: {e}")))?;
+    let rot = euler_xyz_degrees(t.rotation_degrees);
+    let (scale, translate) = (t.scale as f64, d3(t.translate));
+    let mut tris = Vec::new();
+    for m in &models {
+        let pos = &m.mesh.positions;
+        let vertex =
+            |i: u32| -> Result<DVec3, SceneError> {
+                let i = i as usize;
+                match pos.get(3 * i..3 * i + 3) {
+                    Some(p) => Ok(translate
+                        + rot * (DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64) * scale)),
+                    None => Err(mesh_err(format!(
+                        "model '{}': vertex index {} out of range",
+                        m.name,
+                        i + 1
+                    ))),
+                }
+            };
+        for f in m.mesh.indices.chunks_exact(3) {
+            let tri = [vertex(f[0])?, vertex(f[1])?, vertex(f[2])?];
+            if !tri.iter().all(|v| v.is_finite()) {
+                return Err(mesh_err(format!("model '{}': non-finite vertex", m.name)));
+            }
+            tris.push(tri);
+        }
+    }
+    if tris.is_empty() {
+        return Err(mesh_err("contains no triangles".into()));
+    }
+    Ok((tris, bytes))
+}
+
+impl Scene {
+    /// Reads, parses, validates a scene file and builds its geometry.
+    pub fn load(path: &Path) -> Result<Scene, SceneError> {
+        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Scene::parse(&text, path)
+    }
+
+    /// Parses scene text as if it were the file `path` (errors name it; meshes resolve
+    /// against its folder).
+    pub fn parse(text: &str, path: &Path) -> Result<Scene, SceneError> {
+        let desc: SceneDesc = ron::from_str(text).map_err(|e| SceneError::Parse {
+            path: path.to_path_buf(),
+            line: e.position.line,
+            col: e.position.col,
+            message: e.code.to_string(),
+        })?;
+        let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        Scene::build(desc, path, &dir, text.as_bytes())
+    }
+
+    /// Validates an in-memory description and builds it. `label` names the scene in
+    /// errors and its folder resolves mesh paths.
+    pub fn from_desc(desc: SceneDesc, label: &Path) -> Result<Scene, SceneError> {
+        // The canonical RON form stands in for the file bytes in the content hash.
+        let text = ron::to_string(&desc).unwrap_or_default();
+        let dir = label.parent().map(Path::to_path_buf).unwrap_or_default();
+        Scene::build(desc, label, &dir, text.as_bytes())
+    }
+
+    fn build(desc: SceneDesc, path: &Path, dir: &Path, source: &[u8]) -> Result<Scene, SceneError> {
+        let c = Check { path };
+        validate_camera(&c, &desc.camera)?;
+        let (w, h) = desc.size;
+        for (name, v) in [("size.0 (width)", w), ("size.1 (height)", h)] {
+            if !(1..=8192).contains(&v) {
+                return Err(c.err(name, format!("must be in 1..=8192, got {v}")));
+            }
+        }
+        c.color("ambient", desc.ambient)?;
+        c.color("background", desc.background)?;
+
+        let mut hash = Fnv1a::default();
+        hash.write_chunk(source);
+        let mut planes = Vec::new();
+        let mut prims = Vec::new();
+        for (i, obj) in desc.objects.iter().enumerate() {
+            let f = |name: &str| format!("objects[{i}] ({}).{name}", obj.kind());
+            let object = i as u32;
+            c.color(&f("albedo"), obj.albedo())?;
+            let mut push = |shape| prims.push(Primitive { shape, object });
+            match obj {
+                Object::Plane { point, normal, .. } => {
+                    c.vec3(&f("point"), *point)?;
+                    let normal = c.direction(&f("normal"), *normal)?;
+                    planes.push(InfinitePlane {
+                        point: d3(*point),
+                        normal,
+                        object,
+                    });
+                }
+                Object::Box { min, max, .. } => {
+                    c.vec3(&f("min"), *min)?;
+                    c.vec3(&f("max"), *max)?;
+                    if !(0..3).all(|a| min[a] < max[a]) {
+                        return Err(c.err(
+                            f("max"),
+                            format!("must be > min in x, y and z (min {min:?}, max {max:?})"),
+                        ));
+                    }
+                    push(Shape::Aabb {
+                        min: d3(*min),
+                        max: d3(*max),
+                    });
+                }
+                Object::RotatedBox {
+                    center,
+                    half_extents,
+                    rotation_degrees,
+                    ..
+                } => {
+                    c.vec3(&f("center"), *center)?;
+                    c.vec3(&f("rotation_degrees"), *rotation_degrees)?;
+                    for (k, v) in half_extents.iter().enumerate() {
+                        c.positive(&f(&format!("half_extents.{k}")), *v)?;
+                    }
+                    let r = euler_xyz_degrees(*rotation_degrees);
+                    push(Shape::Obb {
+                        center: d3(*center),
+                        half: d3(*half_extents),
+                        axes: [
+                            r.x_axis.normalize(),
+                            r.y_axis.normalize(),
+                            r.z_axis.normalize(),
+                        ],
+                    });
+                }
+                Object::Sphere { center, radius, .. } => {
+                    c.vec3(&f("center"), *center)?;
+                    c.positive(&f("radius"), *radius)?;
+                    push(Shape::Sphere {
+                        center: d3(*center),
+                        radius: *radius as f64,
+                    });
+                }
+                Object::Disk {
+                    center,
+                    normal,
+                    radius,
+                    ..
+                } => {
+                    c.vec3(&f("center"), *center)?;
+                    let normal = c.direction(&f("normal"), *normal)?;
+                    c.positive(&f("radius"), *radius)?;
+                    push(Shape::Disk {
+                        center: d3(*center),
+                        normal,
+                        radius: *radius as f64,
+                    });
+                }
+                Object::Bowl {
+                    center,
+                    radius,
+                    opening,
+                    ..
+                } => {
+                    c.vec3(&f("center"), *center)?;
+                    c.positive(&f("radius"), *radius)?;
+                    let opening = c.direction(&f("opening"), *opening)?;
+                    push(Shape::Bowl {
+                        center: d3(*center),
+                        radius: *radius as f64,
+                        opening,
+                    });
+                }
+                Object::Mesh {
+                    path: mesh,
+                    transform,
+                    ..
+                } => {
+                    c.vec3(&f("transform.translate"), transform.translate)?;
+                    c.vec3(&f("transform.rotation_degrees"), transform.rotation_degrees)?;
+                    c.positive(&f("transform.scale"), transform.scale)?;
+                    let file = dir.join(mesh);
+                    let (tris, bytes) = load_mesh(&c, &f("path"), &file, transform)?;
+                    hash.write_chunk(&bytes);
+                    for [a, b, cc] in tris {
+                        let (e1, e2) = (b - a, cc - a);
+                        let n = e1.cross(e2);
+                        // Zero-area triangles have no normal and cannot be hit; skip them.
+                        if n.length_squared() > 0.0 {
+                            push(Shape::Triangle {
+                                v0: a,
+                                e1,
+                                e2,
+                                normal: n.normalize(),
+                            });
+                        }
+                    }
+                }
+            }
+        }
+        let mut lights = Vec::new();
+        for (i, l) in desc.lights.iter().enumerate() {
+            let Light::Directional {
+                direction,
+                color,
+                intensity,
+            } = l;
+            let f = |name: &str| format!("lights[{i}] (Directional).{name}");
+            let dir = c.direction(&f("direction"), *direction)?;
+            c.color(&f("color"), *color)?;
+            c.finite(&f("intensity"), *intensity)?;
+            if *intensity < 0.0 {
+                return Err(c.err(f("intensity"), format!("must be >= 0, got {intensity}")));
+            }
+            lights.push((dir, d3(*color) * *intensity as f64));
+        }
+        Ok(Scene {
+            geometry: Geometry::new(planes, prims),
+            desc,
+            path: path.to_path_buf(),
+            dir: dir.to_path_buf(),
+            lights,
+            content_hash: hash.finish(),
+        })
+    }
+
+    pub fn camera(&self) -> &Camera {
+        &self.desc.camera
+    }
+
+    /// (width, height) from the file.
+    pub fn size(&self) -> (u32, u32) {
+        self.desc.size
+    }
+
+    /// Linear albedo of object `index`.
+    pub fn albedo(&self, index: u32) -> DVec3 {
+        self.desc
+            .objects
+            .get(index as usize)
+            .map(|o| d3(o.albedo()))
+            .unwrap_or(DVec3::ZERO)
+    }
+
+    /// Stable FNV-1a hash of the scene file bytes and every mesh file's bytes.
+    pub fn content_hash(&self) -> u64 {
+        self.content_hash
+    }
+}
+
+/// Small offset that lifts ray origins off a surface, scaled with the magnitude of the
+/// point and the distance it was reached from (f64 geometry keeps the true error ~1e-15
+/// relative, so this is generous yet far below any feature size that matters).
+pub(crate) fn surface_epsilon(p: DVec3, t: f64) -> f64 {
+    1e-7 * (1.0 + p.abs().max_element().max(t.abs()))
+}
