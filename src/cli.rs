@@ -8,7 +8,10 @@ use rayon::prelude::*;
 
 use crate::compose::{templates_dir, Composer};
 use crate::emit::{self, Change};
-use crate::error::Result;
+use crate::error::{Error, Result};
+use crate::gpu::Language;
+use crate::render::{self, Agreement, Emitted, Gpus};
+use crate::scene::{GBuffer, Scene};
 use crate::variant::{self, matrix, Named};
 
 /// How a command ended when it did not fail.
@@ -145,5 +148,83 @@ pub fn matrix(ctx: &Context, out: Option<&Path>) -> Result<Outcome> {
         report.seconds,
         rayon::current_num_threads()
     );
+    Ok(Outcome::Ok)
+}
+
+/// `WxH` -> (w, h), each 1..=8192.
+pub fn parse_size(text: &str) -> Result<(u32, u32)> {
+    let bad = || Error::Variant {
+        path: "--size".into(),
+        message: format!("`{text}` is not WxH with W and H in 1..=8192 (e.g. 256x256)"),
+    };
+    let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
+    let w: u32 = w.trim().parse().map_err(|_| bad())?;
+    let h: u32 = h.trim().parse().map_err(|_| bad())?;
+    if !(1..=8192).contains(&w) || !(1..=8192).contains(&h) {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+pub fn load_scene(path: &Path) -> Result<Scene> {
+    Scene::load(path).map_err(|e| Error::Variant { path: path.to_owned(), message: scene_message(&e) })
+}
+
+/// The scene error's text without its leading path (Error::Variant prints the path).
+fn scene_message(e: &crate::scene::SceneError) -> String {
+    let text = e.to_string();
+    text.split_once(": ").map(|(_, rest)| rest.to_owned()).unwrap_or(text)
+}
+
+/// The scene's G-buffer at its own size or at `size`.
+pub fn scene_gbuffer(scene: &Scene, size: Option<&str>) -> Result<GBuffer> {
+    let (w, h) = match size {
+        Some(s) => parse_size(s)?,
+        None => scene.desc.size,
+    };
+    Ok(GBuffer::render_at(scene, w, h))
+}
+
+pub fn gbuffer(scene_path: &Path, out: &Path, size: Option<&str>) -> Result<Outcome> {
+    let scene = load_scene(scene_path)?;
+    let g = scene_gbuffer(&scene, size)?;
+    render::write_gbuffer_previews(out, &g)?;
+    println!("{}x{} G-buffer previews in {}", g.width, g.height, out.display());
+    Ok(Outcome::Ok)
+}
+
+pub fn render(
+    ctx: &Context,
+    scene_path: &Path,
+    variant: &str,
+    target: &str,
+    out: &Path,
+    size: Option<&str>,
+) -> Result<Outcome> {
+    let languages: Vec<Language> = match target {
+        "all" => Language::ALL.to_vec(),
+        t => vec![Language::parse(t).ok_or_else(|| Error::Variant {
+            path: "--target".into(),
+            message: format!("unknown target `{t}`: use wgsl, spirv, hlsl, glsl or all"),
+        })?],
+    };
+    let scene = load_scene(scene_path)?;
+    let named = crate::variant::resolve(&ctx.presets, variant)?;
+    let g = scene_gbuffer(&scene, size)?;
+    let scratch = render::scratch_dir("render")?;
+    let emitted = Emitted::write(&ctx.composer, &named, &scratch)?;
+    let gpus = Gpus::default();
+    let inputs = render::inputs(&scene, &g, Default::default());
+    let results = render::run_languages(&gpus, &emitted, &inputs, &languages)?;
+    let _ = std::fs::remove_dir_all(&scratch);
+    render::write_gbuffer_previews(out, &g)?;
+    for (language, r) in &results {
+        let dir = if languages.len() > 1 { out.join(language.name()) } else { out.to_owned() };
+        render::write_rendered(&dir, r)?;
+        println!("{}: {} on {} -> {}", language.name(), named.name, r.adapter, dir.display());
+    }
+    if let Some(agreement) = Agreement::of(&results) {
+        print!("{agreement}");
+    }
     Ok(Outcome::Ok)
 }

@@ -39,6 +39,31 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Render a variant on a scene in one or all languages: ao/final as PNG and OpenEXR.
+    Render {
+        #[arg(long)]
+        scene: PathBuf,
+        /// A preset name or a variant RON file.
+        #[arg(long)]
+        variant: String,
+        /// wgsl, spirv, hlsl, glsl or all.
+        #[arg(long, default_value = "wgsl")]
+        target: String,
+        #[arg(long)]
+        out: PathBuf,
+        /// Image size as WxH (default: the scene's).
+        #[arg(long)]
+        size: Option<String>,
+    },
+    /// Write a scene's G-buffer previews (depth, normals, albedo, color).
+    Gbuffer {
+        #[arg(long)]
+        scene: PathBuf,
+        #[arg(long)]
+        out: PathBuf,
+        #[arg(long)]
+        size: Option<String>,
+    },
 }
 
 fn main() -> ExitCode {
@@ -47,6 +72,10 @@ fn main() -> ExitCode {
     let result = match args.command {
         Command::Generate { variants, out, check } => cli::generate(&ctx, &variants, &out, check),
         Command::Matrix { out } => cli::matrix(&ctx, out.as_deref()),
+        Command::Render { scene, variant, target, out, size } => {
+            cli::render(&ctx, &scene, &variant, &target, &out, size.as_deref())
+        }
+        Command::Gbuffer { scene, out, size } => cli::gbuffer(&scene, &out, size.as_deref()),
     };
     match result {
         Ok(outcome) => ExitCode::from(outcome as u8),

@@ -64,6 +64,18 @@ pub fn check_glsl(file: &Path, stage: &str) -> Result<()> {
     Tool::Glslang.run(&["-S", stage, file.to_str().unwrap_or_default()], file)
 }
 
+/// [`check_glsl`] for many files of one stage in one glslangValidator process. Each file is
+/// still its own compilation unit (no linking), so this passes exactly when every file passes
+/// alone; it is much faster because glslang's start-up dominates a small file. The error names
+/// the first file and carries glslang's output for all of them: call [`check_glsl`] per file to
+/// find which one failed.
+pub fn check_glsl_files(files: &[&Path], stage: &str) -> Result<()> {
+    let Some(first) = files.first() else { return Ok(()) };
+    let mut args = vec!["-S", stage];
+    args.extend(files.iter().map(|f| f.to_str().unwrap_or_default()));
+    Tool::Glslang.run(&args, first)
+}
+
 pub fn check_spirv(file: &Path) -> Result<()> {
     Tool::SpirvVal.run(&["--target-env", "vulkan1.0", file.to_str().unwrap_or_default()], file)
 }

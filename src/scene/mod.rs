@@ -412,6 +412,9 @@ fn load_mesh(
         message,
     };
     let bytes = std::fs::read(file).map_err(|e| mesh_err(format!("cannot read: {e}")))?;
+    // `..Default::default()` keeps this compiling if tobj's optional features (which add
+    // fields) get enabled elsewhere in the dependency graph.
+    #[allow(clippy::needless_update)]
     let opts = tobj::LoadOptions {
         triangulate: true,
         single_index: false,

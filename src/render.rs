@@ -1,0 +1,159 @@
+//! Rendering a variant on a scene: the exact CPU G-buffer in, every requested language run on
+//! its driver, the results compared with each other and written as PNG and OpenEXR.
+
+use std::cell::OnceCell;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use crate::compose::Composer;
+use crate::emit;
+use crate::error::{Error, Result};
+use crate::gpu::{self, Api, Gpu, Inputs, Language, Rendered, RunLayout};
+use crate::image_io;
+use crate::metrics::{self, Diff};
+use crate::scene::{GBuffer, Scene};
+use crate::variant::Named;
+
+/// One device per API, created on first use.
+#[derive(Default)]
+pub struct Gpus {
+    vulkan: OnceCell<Result<Gpu, String>>,
+    gl: OnceCell<Result<Gpu, String>>,
+}
+
+impl Gpus {
+    pub fn get(&self, api: Api) -> Result<&Gpu> {
+        let cell = match api {
+            Api::Vulkan => &self.vulkan,
+            Api::Gl => &self.gl,
+        };
+        cell.get_or_init(|| Gpu::new(api).map_err(|e| e.to_string()))
+            .as_ref()
+            .map_err(|e| Error::Gpu(e.clone()))
+    }
+}
+
+/// A variant's emitted files in a folder of their own.
+pub struct Emitted {
+    pub name: String,
+    pub dir: PathBuf,
+    pub layout: RunLayout,
+}
+
+impl Emitted {
+    /// Files already on disk, e.g. generated/<variant>/.
+    pub fn from_dir(dir: &Path) -> Result<Emitted> {
+        let layout = RunLayout::load(dir)?;
+        Ok(Emitted { name: layout.variant.clone(), dir: dir.to_owned(), layout })
+    }
+
+    /// Composes and emits a variant into `root/<name>/`.
+    pub fn write(composer: &Composer, named: &Named, root: &Path) -> Result<Emitted> {
+        let composed = composer.compose(named)?;
+        let files = emit::emit(&composed)?;
+        let dir = root.join(&named.name);
+        emit::write_dir(&dir, &files)?;
+        Emitted::from_dir(&dir)
+    }
+}
+
+/// A per-process scratch folder under the system temp dir.
+pub fn scratch_dir(what: &str) -> Result<PathBuf> {
+    let dir = std::env::temp_dir().join(format!("ssaogen-{what}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).map_err(|e| Error::io(&dir, e))?;
+    Ok(dir)
+}
+
+pub fn inputs<'a>(scene: &Scene, gbuffer: &'a GBuffer, knobs: BTreeMap<String, f32>) -> Inputs<'a> {
+    Inputs {
+        width: gbuffer.width,
+        height: gbuffer.height,
+        depth: &gbuffer.depth,
+        normal: &gbuffer.normal,
+        color: &gbuffer.color,
+        projection: scene.desc.camera.projection(gbuffer.width, gbuffer.height),
+        knobs,
+    }
+}
+
+/// Runs one emitted variant in each language.
+pub fn run_languages(
+    gpus: &Gpus,
+    emitted: &Emitted,
+    inputs: &Inputs,
+    languages: &[Language],
+) -> Result<Vec<(Language, Rendered)>> {
+    languages
+        .iter()
+        .map(|&language| {
+            let gpu = gpus.get(language.api())?;
+            let shaders = language.load(gpu, &emitted.dir, &emitted.layout)?;
+            let rendered = gpu::run(gpu, &shaders, &emitted.layout, inputs).map_err(|e| {
+                Error::Gpu(format!("{} in {}: {e}", emitted.name, language.name()))
+            })?;
+            Ok((language, rendered))
+        })
+        .collect()
+}
+
+/// How far each language's AO and final color are from the first language's.
+#[derive(Debug, Clone)]
+pub struct Agreement {
+    pub reference: Language,
+    pub per_language: Vec<(Language, Diff, Diff)>,
+}
+
+impl Agreement {
+    pub fn of(results: &[(Language, Rendered)]) -> Option<Agreement> {
+        let (reference, first) = results.first()?;
+        let per_language = results[1..]
+            .iter()
+            .map(|(language, r)| {
+                (*language, metrics::diff(&r.ao, &first.ao), metrics::diff_rgba(&r.final_color, &first.final_color))
+            })
+            .collect();
+        Some(Agreement { reference: *reference, per_language })
+    }
+
+    pub fn max_ao(&self) -> f32 {
+        self.per_language.iter().map(|(_, ao, _)| ao.max_abs).fold(0.0, f32::max)
+    }
+
+    pub fn max_color(&self) -> f32 {
+        self.per_language.iter().map(|(_, _, c)| c.max_abs).fold(0.0, f32::max)
+    }
+}
+
+impl std::fmt::Display for Agreement {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        for (language, ao, color) in &self.per_language {
+            writeln!(
+                f,
+                "{} vs {}: AO max |diff| {:.3e} (mean {:.3e}), final color max |diff| {:.3e}",
+                language.name(),
+                self.reference.name(),
+                ao.max_abs,
+                ao.mean_abs,
+                color.max_abs
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// ao.png/.exr (occlusion after the blur), ao_raw.exr, final.png/.exr into `dir`.
+pub fn write_rendered(dir: &Path, r: &Rendered) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    let (w, h) = (r.width, r.height);
+    image_io::write_png_gray(&dir.join("ao.png"), w, h, &r.ao)?;
+    image_io::write_exr_gray(&dir.join("ao.exr"), w, h, &r.ao)?;
+    image_io::write_exr_gray(&dir.join("ao_raw.exr"), w, h, &r.ao_raw)?;
+    image_io::write_png_srgb(&dir.join("final.png"), w, h, &r.final_color)?;
+    image_io::write_exr_rgba(&dir.join("final.exr"), w, h, &r.final_color)?;
+    Ok(())
+}
+
+/// depth.png, normals.png, albedo.png and color.png of a G-buffer.
+pub fn write_gbuffer_previews(dir: &Path, g: &GBuffer) -> Result<()> {
+    g.write_previews(dir).map_err(|e| Error::io(dir, e))
+}

@@ -1,0 +1,120 @@
+//! Shared by the integration tests: the crate's folders, golden images, and the G-buffer of a
+//! scene file.
+
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+use ssaogen::image_io;
+use ssaogen::metrics;
+
+pub fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Files in `dir` with extension `ext`, sorted: tests iterate data folders, so adding a file
+/// adds a case.
+pub fn files(dir: &Path, ext: &str) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == ext))
+        .collect();
+    v.sort();
+    v
+}
+
+pub fn stem(path: &Path) -> String {
+    path.file_stem().and_then(|s| s.to_str()).unwrap_or_default().to_owned()
+}
+
+/// Golden comparisons: OpenEXR holds the exact values compared, PNG is for viewing.
+/// SSAOGEN_BLESS=1 rewrites the goldens instead of comparing.
+pub struct Golden {
+    pub dir: PathBuf,
+    pub failure_dir: PathBuf,
+}
+
+/// Largest per-value difference a golden may show. The renders are bit-identical run to run on
+/// llvmpipe; 1/255 is one step of an 8-bit display, the bound a template guard may move results.
+pub const GOLDEN_MAX_ABS: f32 = 1.0 / 255.0;
+
+pub fn blessing() -> bool {
+    std::env::var("SSAOGEN_BLESS").is_ok_and(|v| v == "1")
+}
+
+impl Golden {
+    pub fn new(case: &str) -> Golden {
+        Golden {
+            dir: root().join("tests/golden").join(case),
+            failure_dir: root().join("target/golden-failures").join(case),
+        }
+    }
+
+    /// Compares (or blesses) a one-channel image. Returns a failure message, if any.
+    pub fn check_gray(&self, name: &str, w: u32, h: u32, actual: &[f32]) -> Option<String> {
+        let exr = self.dir.join(format!("{name}.exr"));
+        if blessing() {
+            std::fs::create_dir_all(&self.dir).unwrap();
+            image_io::write_exr_gray(&exr, w, h, actual).unwrap();
+            image_io::write_png_gray(&self.dir.join(format!("{name}.png")), w, h, actual).unwrap();
+            return None;
+        }
+        let expected = match image_io::read_exr_gray(&exr) {
+            Ok((gw, gh, v)) if (gw, gh) == (w, h) => v,
+            Ok((gw, gh, _)) => return Some(format!("{}: golden is {gw}x{gh}, render is {w}x{h}", exr.display())),
+            Err(e) => return Some(format!("missing golden {e}; run with SSAOGEN_BLESS=1 to create it")),
+        };
+        let d = metrics::diff(actual, &expected);
+        if d.max_abs <= GOLDEN_MAX_ABS && d.nonfinite_mismatch == 0 {
+            return None;
+        }
+        std::fs::create_dir_all(&self.failure_dir).unwrap();
+        let actual_path = self.failure_dir.join(format!("{name}.actual.exr"));
+        let diff_path = self.failure_dir.join(format!("{name}.diff.png"));
+        image_io::write_exr_gray(&actual_path, w, h, actual).unwrap();
+        image_io::write_png_gray(&self.failure_dir.join(format!("{name}.actual.png")), w, h, actual).unwrap();
+        let heat: Vec<f32> = actual.iter().zip(&expected).map(|(a, b)| ((a - b).abs() * 16.0).min(1.0)).collect();
+        image_io::write_png_gray(&diff_path, w, h, &heat).unwrap();
+        Some(format!(
+            "{} differs from its golden: max |diff| {:.3e} (allowed {:.3e}), mean {:.3e}, {} non-finite mismatches; actual: {}, diff (x16): {}",
+            exr.display(), d.max_abs, GOLDEN_MAX_ABS, d.mean_abs, d.nonfinite_mismatch,
+            actual_path.display(), diff_path.display()
+        ))
+    }
+
+    /// Compares (or blesses) an RGBA image channel by channel.
+    pub fn check_rgba(&self, name: &str, w: u32, h: u32, actual: &[[f32; 4]]) -> Option<String> {
+        let exr = self.dir.join(format!("{name}.exr"));
+        if blessing() {
+            std::fs::create_dir_all(&self.dir).unwrap();
+            image_io::write_exr_rgba(&exr, w, h, actual).unwrap();
+            image_io::write_png_srgb(&self.dir.join(format!("{name}.png")), w, h, actual).unwrap();
+            return None;
+        }
+        let expected = match image_io::read_exr_rgba(&exr) {
+            Ok((gw, gh, v)) if (gw, gh) == (w, h) => v,
+            Ok((gw, gh, _)) => return Some(format!("{}: golden is {gw}x{gh}, render is {w}x{h}", exr.display())),
+            Err(e) => return Some(format!("missing golden {e}; run with SSAOGEN_BLESS=1 to create it")),
+        };
+        let d = metrics::diff_rgba(actual, &expected);
+        if d.max_abs <= GOLDEN_MAX_ABS && d.nonfinite_mismatch == 0 {
+            return None;
+        }
+        std::fs::create_dir_all(&self.failure_dir).unwrap();
+        let actual_path = self.failure_dir.join(format!("{name}.actual.exr"));
+        let diff_path = self.failure_dir.join(format!("{name}.diff.png"));
+        image_io::write_exr_rgba(&actual_path, w, h, actual).unwrap();
+        image_io::write_png_srgb(&self.failure_dir.join(format!("{name}.actual.png")), w, h, actual).unwrap();
+        let heat: Vec<f32> = actual
+            .iter()
+            .zip(&expected)
+            .map(|(a, b)| ((0..4).map(|c| (a[c] - b[c]).abs()).fold(0.0, f32::max) * 16.0).min(1.0))
+            .collect();
+        image_io::write_png_gray(&diff_path, w, h, &heat).unwrap();
+        Some(format!(
+            "{} differs from its golden: max |diff| {:.3e} (allowed {:.3e}), mean {:.3e}; actual: {}, diff (x16): {}",
+            exr.display(), d.max_abs, GOLDEN_MAX_ABS, d.mean_abs, actual_path.display(), diff_path.display()
+        ))
+    }
+}

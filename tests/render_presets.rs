@@ -1,0 +1,66 @@
+//! Every preset, as committed in generated/, runs on every scene in scenes/*.ron in all four
+//! languages (WGSL, SPIR-V and HLSL on lavapipe, GLSL on llvmpipe's GL). The languages must agree
+//! with each other, and the WGSL result must match the golden images in tests/golden/.
+
+mod common;
+
+use ssaogen::gpu::Language;
+use ssaogen::render::{self, Agreement, Emitted, Gpus};
+use ssaogen::scene::{GBuffer, Scene};
+
+/// How far two languages may differ. Measured on llvmpipe: WGSL, SPIR-V and HLSL (all through
+/// SPIR-V into lavapipe) are bit-identical; GLSL goes through Mesa's GLSL compiler instead and
+/// rounds differently, which moves a tap across a texel boundary now and then. Worst seen:
+/// max 3.2e-5 (AO) and 5.7e-5 (color) on one pixel of torus_knot/seed-hemisphere, mean 2e-8.
+/// The bounds keep 10-20x headroom over that and stay far below what a backend bug does (a
+/// wrong binding or a flipped row moves the mean by 1e-2 or more).
+const LANGUAGE_MAX_ABS: f32 = 1e-3;
+const LANGUAGE_MEAN_ABS: f32 = 1e-6;
+
+#[test]
+fn presets_agree_across_languages_and_match_goldens() {
+    let gpus = Gpus::default();
+    let root = common::root();
+    let mut failures = Vec::new();
+    let mut report = String::new();
+    for scene_path in common::files(&root.join("scenes"), "ron") {
+        let scene = Scene::load(&scene_path).unwrap_or_else(|e| panic!("{e}"));
+        let g = GBuffer::render(&scene);
+        let inputs = render::inputs(&scene, &g, Default::default());
+        for preset in common::files(&root.join("presets"), "ron") {
+            let name = common::stem(&preset);
+            let emitted = Emitted::from_dir(&root.join("generated").join(&name))
+                .unwrap_or_else(|e| panic!("{e} (run `cargo run -- generate`)"));
+            let results = render::run_languages(&gpus, &emitted, &inputs, &Language::ALL)
+                .unwrap_or_else(|e| panic!("{}: {e}", scene_path.display()));
+            let agreement = Agreement::of(&results).expect("four results");
+            let case = format!("{}/{name}", common::stem(&scene_path));
+            report.push_str(&format!(
+                "{case} on {}: AO max diff {:.2e}, color max diff {:.2e}\n",
+                results[0].1.adapter,
+                agreement.max_ao(),
+                agreement.max_color()
+            ));
+            for (language, ao, color) in &agreement.per_language {
+                let bad = |d: &ssaogen::metrics::Diff| {
+                    d.max_abs > LANGUAGE_MAX_ABS || d.mean_abs > LANGUAGE_MEAN_ABS || d.nonfinite_mismatch > 0
+                };
+                if bad(ao) || bad(color) {
+                    failures.push(format!(
+                        "{case}: {} disagrees with {}: AO {ao:?}, color {color:?}",
+                        language.name(),
+                        agreement.reference.name()
+                    ));
+                }
+            }
+            let (_, wgsl) = &results[0];
+            assert!(wgsl.adapter.contains("llvmpipe") || std::env::var("SSAOGEN_ADAPTER").is_ok(),
+                "expected lavapipe, ran on {}", wgsl.adapter);
+            let golden = common::Golden::new(&case);
+            failures.extend(golden.check_gray("ao", wgsl.width, wgsl.height, &wgsl.ao));
+            failures.extend(golden.check_rgba("final", wgsl.width, wgsl.height, &wgsl.final_color));
+        }
+    }
+    println!("{report}");
+    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+}
