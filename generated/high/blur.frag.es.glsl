@@ -1,0 +1,245 @@
+#version 300 es
+
+precision highp float;
+precision highp int;
+
+struct Params {
+    mat4x4 proj;
+    mat4x4 inv_proj;
+    float radius;
+    float bias;
+    float blur_depth_threshold;
+    float blur_normal_threshold;
+    float bleed_strength;
+    float bleed_distance_scale;
+    float bleed_falloff;
+    float luminance_amount;
+};
+struct Gathered {
+    float occlusion;
+    vec3 bleed;
+};
+const uint KERNEL_TAPS = 64u;
+
+layout(std140) uniform Params_block_0Fragment { Params _group_0_binding_0_fs; };
+
+uniform highp sampler2D _group_0_binding_1_fs;
+
+uniform highp sampler2D _group_0_binding_2_fs;
+
+uniform highp sampler2D _group_0_binding_4_fs;
+
+layout(location = 0) out vec4 _fs2p_location0;
+
+vec3[64] kernel_table() {
+    return vec3[64](vec3(-0.02134841, 0.049357317, 0.08457006), vec3(0.06064939, 0.06296616, 0.05033356), vec3(-0.0002666535, 0.036675375, 0.0951539), vec3(0.024973275, 0.023097757, 0.09776663), vec3(0.037910372, 0.08771665, 0.0446923), vec3(-0.009717501, -0.076183826, 0.075803675), vec3(0.02978216, -0.09078015, 0.056046665), vec3(0.094156206, 0.026806735, 0.058534276), vec3(0.02994097, -0.013006197, 0.113184415), vec3(-0.0996518, -0.053517807, 0.045636527), vec3(-0.09535892, -0.08008556, 0.022742582), vec3(-0.10864901, 0.06151371, 0.041721817), vec3(-0.0040692342, 0.061073195, 0.12271586), vec3(-0.041863423, 0.003462606, 0.13676059), vec3(-0.09299282, 0.012159443, 0.116345786), vec3(-0.035034977, 0.074027635, 0.13306585), vec3(-0.1429408, 0.07754697, 0.016940031), vec3(-0.019568415, 0.15453653, 0.07100729), vec3(0.1591453, 0.067698546, 0.04738992), vec3(0.10496326, 0.13133319, 0.08388798), vec3(0.04021825, -0.13056092, 0.14179464), vec3(0.05470273, 0.15408704, 0.12587357), vec3(0.012686388, -0.19298726, 0.096709356), vec3(0.010398529, 0.059141867, 0.21845978), vec3(0.03471857, -0.06332387, 0.22607478), vec3(-0.23183022, -0.06994504, 0.055965714), vec3(0.08977538, -0.21665917, 0.112663925), vec3(-0.069377914, 0.23276731, 0.12302297), vec3(0.0055663693, -0.18346415, 0.21775052), vec3(-0.07210281, -0.15204477, 0.24564397), vec3(-0.15024672, -0.24009518, 0.12883727), vec3(-0.28803194, -0.0063122134, 0.15040864), vec3(0.3021497, -0.07523252, 0.13475184), vec3(0.21729788, -0.26692307, 0.082779646), vec3(-0.2688934, 0.0037494502, 0.25291324), vec3(-0.17124699, -0.28570086, 0.19259821), vec3(0.20105891, 0.16180763, 0.30665743), vec3(-0.013574351, 0.4119796, 0.06492652), vec3(0.07641621, -0.3922614, 0.16977857), vec3(0.12796943, 0.23391739, 0.36443815), vec3(0.13488382, 0.033606086, 0.4483036), vec3(-0.20437656, 0.08984904, 0.43348452), vec3(-0.10277372, 0.37682107, 0.3221137), vec3(0.1946043, -0.30009452, 0.3848477), vec3(0.3413566, 0.24488036, 0.34709612), vec3(0.19497311, -0.24187538, 0.47184804), vec3(0.52152854, 0.11566272, 0.23936404), vec3(0.3933616, -0.41047275, 0.21051802), vec3(0.45053247, -0.25958794, 0.35138372), vec3(0.34524813, 0.5284482, 0.15217753), vec3(-0.39965695, -0.521495, 0.13871315), vec3(-0.37309402, -0.0845675, 0.5792067), vec3(-0.50677705, -0.284776, 0.42008638), vec3(0.51303977, 0.48966455, 0.21374959), vec3(0.19527166, -0.5685999, 0.47253332), vec3(0.17802289, -0.65580356, 0.40106004), vec3(0.14065668, 0.4108447, 0.6883617), vec3(0.6497339, 0.27909216, 0.45182207), vec3(-0.14776178, 0.7829769, 0.33631912), vec3(-0.38945413, -0.7731908, 0.21073756), vec3(0.16582474, -0.8721566, 0.2320332), vec3(-0.6479014, -0.09404671, 0.68095726), vec3(0.8947868, 0.35356992, 0.13897161), vec3(0.78816515, -0.52543485, 0.32049006));
+}
+
+vec2[16] noise_table() {
+    return vec2[16](vec2(0.71604025, -0.698059), vec2(-0.67010957, -0.7422622), vec2(0.46316275, 0.88627326), vec2(-0.78873545, 0.6147328), vec2(-0.7934561, -0.6086275), vec2(0.35780653, 0.93379575), vec2(0.05837704, -0.9982946), vec2(-0.98265994, 0.18541712), vec2(0.9526259, -0.3041446), vec2(-0.58796656, 0.8088852), vec2(-0.29016915, 0.95697534), vec2(0.98572975, 0.1683354), vec2(-0.9264056, -0.3765271), vec2(0.73850965, 0.67424285), vec2(0.47377726, -0.8806447), vec2(-0.100012995, -0.9949861));
+}
+
+Gathered nothing_gathered() {
+    return Gathered(0.0, vec3(0.0));
+}
+
+ivec2 pixel_of(vec4 frag_coord_3) {
+    return ivec2(floor(frag_coord_3.xy));
+}
+
+ivec2 gbuffer_size() {
+    return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
+}
+
+bool in_image(ivec2 px, ivec2 size) {
+    bool local_2 = false;
+    if (all(greaterThanEqual(px, ivec2(0)))) {
+        local_2 = all(lessThan(px, size));
+    } else {
+        local_2 = false;
+    }
+    bool _e11 = local_2;
+    return _e11;
+}
+
+float load_depth(ivec2 px_1) {
+    vec4 _e3 = texelFetch(_group_0_binding_1_fs, px_1, 0);
+    return _e3.x;
+}
+
+bool is_sky(float depth) {
+    return !((depth > 0.0));
+}
+
+vec3 load_normal(ivec2 px_2) {
+    vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_2, 0);
+    vec3 n_4 = _e3.xyz;
+    float len2_ = dot(n_4, n_4);
+    if (!((len2_ > 1e-12))) {
+        return vec3(0.0, 0.0, 1.0);
+    }
+    return (n_4 * inversesqrt(len2_));
+}
+
+vec3 view_position(vec2 pixel, float depth_1, vec2 size_1) {
+    vec2 ndc = vec2((((pixel.x / size_1.x) * 2.0) - 1.0), (1.0 - ((pixel.y / size_1.y) * 2.0)));
+    mat4x4 _e20 = _group_0_binding_0_fs.inv_proj;
+    vec4 h = (_e20 * vec4(ndc, depth_1, 1.0));
+    return (h.xyz / vec3(h.w));
+}
+
+vec3 project_to_pixel(vec3 p, vec2 size_2) {
+    mat4x4 _e4 = _group_0_binding_0_fs.proj;
+    vec4 clip = (_e4 * vec4(p, 1.0));
+    if (!((clip.w > 1e-30))) {
+        return vec3(0.0, 0.0, 0.0);
+    }
+    vec2 ndc_1 = (clip.xy / vec2(clip.w));
+    return vec3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
+}
+
+float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s) {
+    float _e8 = _group_0_binding_0_fs.bias;
+    float occluded = ((s.z >= (k.z + _e8)) ? 1.0 : 0.0);
+    float dz = abs((p_1.z - s.z));
+    float _e20 = _group_0_binding_0_fs.radius;
+    float _e27 = _group_0_binding_0_fs.radius;
+    float in_range = ((dz <= _e27) ? 1.0 : smoothstep(0.0, 1.0, (_e20 / dz)));
+    return (occluded * in_range);
+}
+
+Gathered add_gathered(Gathered a, Gathered b) {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+}
+
+Gathered scale_gathered(Gathered a_1, float s_2) {
+    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
+}
+
+vec2 noise_rotation(ivec2 px_3) {
+    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+    vec2 _e12[16] = noise_table();
+    return _e12[index_1];
+}
+
+vec4 pack_ao(Gathered g) {
+    return vec4(g.bleed, g.occlusion);
+}
+
+Gathered load_ao(ivec2 px_5) {
+    vec4 texel = texelFetch(_group_0_binding_4_fs, px_5, 0);
+    return Gathered(texel.w, texel.xyz);
+}
+
+float light_factor(float occlusion, vec3 color) {
+    float luminance = dot(color, vec3(0.299, 0.587, 0.114));
+    float _e11 = _group_0_binding_0_fs.luminance_amount;
+    return mix((1.0 - occlusion), 1.0, clamp((luminance * _e11), 0.0, 1.0));
+}
+
+void main() {
+    vec4 frag_coord_1 = gl_FragCoord;
+    Gathered sum = Gathered(0.0, vec3(0.0));
+    float weight = 4.0;
+    ivec2 dir = ivec2(1, 0);
+    int side = 0;
+    int dist = 0;
+    bool local = false;
+    bool local_1 = false;
+    ivec2 _e1 = pixel_of(frag_coord_1);
+    ivec2 _e2 = gbuffer_size();
+    vec2 sizef = vec2(_e2);
+    float _e4 = load_depth(_e1);
+    bool _e5 = is_sky(_e4);
+    if (_e5) {
+        Gathered _e6 = nothing_gathered();
+        vec4 _e7 = pack_ao(_e6);
+        _fs2p_location0 = _e7;
+        return;
+    }
+    vec3 _e12 = view_position((vec2(_e1) + vec2(0.5)), _e4, sizef);
+    float z = _e12.z;
+    vec3 _e14 = load_normal(_e1);
+    Gathered _e15 = load_ao(_e1);
+    Gathered _e17 = scale_gathered(_e15, 4.0);
+    sum = _e17;
+    bool loop_init = true;
+    while(true) {
+        if (!loop_init) {
+            int _e93 = side;
+            side = (_e93 + 1);
+        }
+        loop_init = false;
+        int _e27 = side;
+        if ((_e27 < 4)) {
+        } else {
+            break;
+        }
+        {
+            dist = 1;
+            bool loop_init_1 = true;
+            while(true) {
+                if (!loop_init_1) {
+                    int _e84 = dist;
+                    dist = (_e84 + 1);
+                }
+                loop_init_1 = false;
+                int _e32 = dist;
+                if ((_e32 <= 3)) {
+                } else {
+                    break;
+                }
+                {
+                    ivec2 _e35 = dir;
+                    int _e36 = dist;
+                    ivec2 t_1 = (_e1 + (_e35 * _e36));
+                    bool _e39 = in_image(t_1, _e2);
+                    if (_e39) {
+                        float _e40 = load_depth(t_1);
+                        vec3 _e45 = view_position((vec2(t_1) + vec2(0.5)), _e40, sizef);
+                        float tap_z = _e45.z;
+                        float _e51 = _group_0_binding_0_fs.blur_depth_threshold;
+                        bool close_depth = (abs((tap_z - z)) <= (_e51 * abs(z)));
+                        vec3 _e55 = load_normal(t_1);
+                        float _e61 = _group_0_binding_0_fs.blur_normal_threshold;
+                        bool close_normal = ((1.0 - dot(_e55, _e14)) <= _e61);
+                        bool _e63 = is_sky(_e40);
+                        if (!(_e63)) {
+                            local = close_depth;
+                        } else {
+                            local = false;
+                        }
+                        bool _e68 = local;
+                        if (_e68) {
+                            local_1 = close_normal;
+                        } else {
+                            local_1 = false;
+                        }
+                        bool _e72 = local_1;
+                        if (_e72) {
+                            int _e73 = dist;
+                            float w = float((4 - _e73));
+                            Gathered _e77 = sum;
+                            Gathered _e78 = load_ao(t_1);
+                            Gathered _e79 = scale_gathered(_e78, w);
+                            Gathered _e80 = add_gathered(_e77, _e79);
+                            sum = _e80;
+                            float _e81 = weight;
+                            weight = (_e81 + w);
+                        }
+                    }
+                }
+            }
+            int _e87 = dir.y;
+            int _e90 = dir.x;
+            dir = ivec2(-(_e87), _e90);
+        }
+    }
+    Gathered _e95 = sum;
+    float _e96 = weight;
+    Gathered _e99 = scale_gathered(_e95, (1.0 / _e96));
+    vec4 _e100 = pack_ao(_e99);
+    _fs2p_location0 = _e100;
+    return;
+}
+

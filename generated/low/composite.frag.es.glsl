@@ -1,0 +1,96 @@
+#version 300 es
+
+precision highp float;
+precision highp int;
+
+struct Params {
+    mat4x4 proj;
+    mat4x4 inv_proj;
+    float radius;
+    float bias;
+};
+struct Gathered {
+    float occlusion;
+    vec3 bleed;
+};
+const uint KERNEL_TAPS = 8u;
+
+uniform highp sampler2D _group_0_binding_3_fs;
+
+uniform highp sampler2D _group_0_binding_4_fs;
+
+layout(location = 0) out vec4 _fs2p_location0;
+
+vec3[8] kernel_table() {
+    return vec3[8](vec3(0.10342453, -0.023898745, 0.041742925), vec3(0.06917664, 0.1301041, 0.05197674), vec3(-0.12233941, -0.100972556, 0.16176581), vec3(-0.27571717, 0.05951447, 0.16144058), vec3(-0.34935552, 0.2591634, 0.121217765), vec3(0.11798938, 0.5123949, 0.3017764), vec3(0.47148964, -0.023138639, 0.632283), vec3(-0.76985466, -0.59873116, 0.2210085));
+}
+
+vec2[16] noise_table() {
+    return vec2[16](vec2(0.71604025, -0.698059), vec2(-0.67010957, -0.7422622), vec2(0.46316275, 0.88627326), vec2(-0.78873545, 0.6147328), vec2(-0.7934561, -0.6086275), vec2(0.35780653, 0.93379575), vec2(0.05837704, -0.9982946), vec2(-0.98265994, 0.18541712), vec2(0.9526259, -0.3041446), vec2(-0.58796656, 0.8088852), vec2(-0.29016915, 0.95697534), vec2(0.98572975, 0.1683354), vec2(-0.9264056, -0.3765271), vec2(0.73850965, 0.67424285), vec2(0.47377726, -0.8806447), vec2(-0.100012995, -0.9949861));
+}
+
+Gathered nothing_gathered() {
+    return Gathered(0.0, vec3(0.0));
+}
+
+ivec2 pixel_of(vec4 frag_coord_3) {
+    return ivec2(floor(frag_coord_3.xy));
+}
+
+bool in_image(ivec2 px, ivec2 size) {
+    bool local_1 = false;
+    if (all(greaterThanEqual(px, ivec2(0)))) {
+        local_1 = all(lessThan(px, size));
+    } else {
+        local_1 = false;
+    }
+    bool _e11 = local_1;
+    return _e11;
+}
+
+bool is_sky(float depth) {
+    return !((depth > 0.0));
+}
+
+vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_1, ivec2 t) {
+    return vec3(0.0);
+}
+
+Gathered add_gathered(Gathered a, Gathered b) {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+}
+
+Gathered scale_gathered(Gathered a_1, float s_2) {
+    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
+}
+
+vec2 noise_rotation(ivec2 px_3) {
+    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+    vec2 _e12[16] = noise_table();
+    return _e12[index_1];
+}
+
+float pack_ao(Gathered g) {
+    return g.occlusion;
+}
+
+Gathered load_ao(ivec2 px_5) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_5, 0);
+    return Gathered(_e3.x, vec3(0.0));
+}
+
+float light_factor(float occlusion, vec3 color) {
+    return (1.0 - occlusion);
+}
+
+void main() {
+    vec4 frag_coord_2 = gl_FragCoord;
+    ivec2 _e1 = pixel_of(frag_coord_2);
+    vec4 color_1 = texelFetch(_group_0_binding_3_fs, _e1, 0);
+    Gathered _e5 = load_ao(_e1);
+    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
+    float _e12 = light_factor(occlusion_1, color_1.xyz);
+    _fs2p_location0 = vec4(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+    return;
+}
+

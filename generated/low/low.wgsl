@@ -1,0 +1,312 @@
+struct Params {
+    proj: mat4x4<f32>,
+    inv_proj: mat4x4<f32>,
+    radius: f32,
+    bias: f32,
+}
+
+struct Gathered {
+    occlusion: f32,
+    bleed: vec3<f32>,
+}
+
+const KERNEL_TAPS: u32 = 8u;
+
+@group(0) @binding(0) 
+var<uniform> params: Params;
+@group(0) @binding(1) 
+var depth_tex: texture_2d<f32>;
+@group(0) @binding(2) 
+var normal_tex: texture_2d<f32>;
+@group(0) @binding(3) 
+var color_tex: texture_2d<f32>;
+@group(0) @binding(4) 
+var ao_tex: texture_2d<f32>;
+
+fn kernel_table() -> array<vec3<f32>, 8> {
+    return array<vec3<f32>, 8>(vec3<f32>(0.10342453f, -0.023898745f, 0.041742925f), vec3<f32>(0.06917664f, 0.1301041f, 0.05197674f), vec3<f32>(-0.12233941f, -0.100972556f, 0.16176581f), vec3<f32>(-0.27571717f, 0.05951447f, 0.16144058f), vec3<f32>(-0.34935552f, 0.2591634f, 0.121217765f), vec3<f32>(0.11798938f, 0.5123949f, 0.3017764f), vec3<f32>(0.47148964f, -0.023138639f, 0.632283f), vec3<f32>(-0.76985466f, -0.59873116f, 0.2210085f));
+}
+
+fn noise_table() -> array<vec2<f32>, 16> {
+    return array<vec2<f32>, 16>(vec2<f32>(0.71604025f, -0.698059f), vec2<f32>(-0.67010957f, -0.7422622f), vec2<f32>(0.46316275f, 0.88627326f), vec2<f32>(-0.78873545f, 0.6147328f), vec2<f32>(-0.7934561f, -0.6086275f), vec2<f32>(0.35780653f, 0.93379575f), vec2<f32>(0.05837704f, -0.9982946f), vec2<f32>(-0.98265994f, 0.18541712f), vec2<f32>(0.9526259f, -0.3041446f), vec2<f32>(-0.58796656f, 0.8088852f), vec2<f32>(-0.29016915f, 0.95697534f), vec2<f32>(0.98572975f, 0.1683354f), vec2<f32>(-0.9264056f, -0.3765271f), vec2<f32>(0.73850965f, 0.67424285f), vec2<f32>(0.47377726f, -0.8806447f), vec2<f32>(-0.100012995f, -0.9949861f));
+}
+
+fn nothing_gathered() -> Gathered {
+    return Gathered(0f, vec3(0f));
+}
+
+fn pixel_of(frag_coord_3: vec4<f32>) -> vec2<i32> {
+    return vec2<i32>(floor(frag_coord_3.xy));
+}
+
+fn gbuffer_size() -> vec2<i32> {
+    let _e1 = textureDimensions(depth_tex);
+    return vec2<i32>(_e1);
+}
+
+fn in_image(px: vec2<i32>, size: vec2<i32>) -> bool {
+    var local_1: bool;
+
+    if all((px >= vec2(0i))) {
+        local_1 = all((px < size));
+    } else {
+        local_1 = false;
+    }
+    let _e11 = local_1;
+    return _e11;
+}
+
+fn load_depth(px_1: vec2<i32>) -> f32 {
+    let _e3 = textureLoad(depth_tex, px_1, 0i);
+    return _e3.x;
+}
+
+fn is_sky(depth: f32) -> bool {
+    return !((depth > 0f));
+}
+
+fn load_normal(px_2: vec2<i32>) -> vec3<f32> {
+    let _e3 = textureLoad(normal_tex, px_2, 0i);
+    let n_4 = _e3.xyz;
+    let len2_ = dot(n_4, n_4);
+    if !((len2_ > 0.000000000001f)) {
+        return vec3<f32>(0f, 0f, 1f);
+    }
+    return (n_4 * inverseSqrt(len2_));
+}
+
+fn view_position(pixel: vec2<f32>, depth_1: f32, size_1: vec2<f32>) -> vec3<f32> {
+    let ndc = vec2<f32>((((pixel.x / size_1.x) * 2f) - 1f), (1f - ((pixel.y / size_1.y) * 2f)));
+    let _e20 = params.inv_proj;
+    let h = (_e20 * vec4<f32>(ndc, depth_1, 1f));
+    return (h.xyz / vec3(h.w));
+}
+
+fn project_to_pixel(p: vec3<f32>, size_2: vec2<f32>) -> vec3<f32> {
+    let _e4 = params.proj;
+    let clip = (_e4 * vec4<f32>(p, 1f));
+    if !((clip.w > 0.000000000000000000000000000001f)) {
+        return vec3<f32>(0f, 0f, 0f);
+    }
+    let ndc_1 = (clip.xy / vec2(clip.w));
+    return vec3<f32>((((ndc_1.x * 0.5f) + 0.5f) * size_2.x), ((0.5f - (ndc_1.y * 0.5f)) * size_2.y), 1f);
+}
+
+fn formula_term(p_1: vec3<f32>, n: vec3<f32>, k: vec3<f32>, s: vec3<f32>) -> f32 {
+    let _e8 = params.bias;
+    let occluded = select(0f, 1f, (s.z >= (k.z + _e8)));
+    let dz = abs((p_1.z - s.z));
+    let _e20 = params.radius;
+    let _e27 = params.radius;
+    let in_range = select(smoothstep(0f, 1f, (_e20 / dz)), 1f, (dz <= _e27));
+    return (occluded * in_range);
+}
+
+fn bleed_term(p_2: vec3<f32>, n_1: vec3<f32>, s_1: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
+    return vec3(0f);
+}
+
+fn tap(pixel_1: vec2<f32>, size_3: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>, k_1: vec3<f32>) -> Gathered {
+    var local_2: bool;
+
+    if all((pixel_1 >= vec2(0f))) {
+        local_2 = all((pixel_1 < vec2<f32>(size_3)));
+    } else {
+        local_2 = false;
+    }
+    let _e15 = local_2;
+    if !(_e15) {
+        let _e17 = nothing_gathered();
+        return _e17;
+    }
+    let t_1 = vec2<i32>(floor(pixel_1));
+    let _e20 = load_depth(t_1);
+    let _e21 = is_sky(_e20);
+    if _e21 {
+        let _e22 = nothing_gathered();
+        return _e22;
+    }
+    let _e28 = view_position((vec2<f32>(t_1) + vec2(0.5f)), _e20, vec2<f32>(size_3));
+    let _e29 = formula_term(p_3, n_2, k_1, _e28);
+    let _e30 = bleed_term(p_3, n_2, _e28, t_1);
+    return Gathered(_e29, _e30);
+}
+
+fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+}
+
+fn scale_gathered(a_1: Gathered, s_2: f32) -> Gathered {
+    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
+}
+
+fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
+    let index_1 = ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
+    let _e12 = noise_table();
+    return _e12[index_1];
+}
+
+fn gather(px_4: vec2<i32>, size_4: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>) -> Gathered {
+    var sum_1: Gathered;
+    var i: u32 = 0u;
+
+    let sign_ = select(-1f, 1f, (n_3.z >= 0f));
+    let a_2 = (-1f / (sign_ + n_3.z));
+    let b_1 = ((n_3.x * n_3.y) * a_2);
+    let t0_ = vec3<f32>((1f + (((sign_ * n_3.x) * n_3.x) * a_2)), (sign_ * b_1), (-(sign_) * n_3.x));
+    let b0_ = vec3<f32>(b_1, (sign_ + ((n_3.y * n_3.y) * a_2)), -(n_3.y));
+    let _e38 = noise_rotation(px_4);
+    let t_2 = ((t0_ * _e38.x) + (b0_ * _e38.y));
+    let bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
+    let sizef = vec2<f32>(size_4);
+    let _e50 = kernel_table();
+    let _e51 = nothing_gathered();
+    sum_1 = _e51;
+    loop {
+        let _e55 = i;
+        if (_e55 < KERNEL_TAPS) {
+        } else {
+            break;
+        }
+        {
+            let _e58 = i;
+            let _e62 = params.radius;
+            let v = (_e50[_e58] * _e62);
+            let k_2 = (((p_4 + (t_2 * v.x)) + (bt * v.y)) + (n_3 * v.z));
+            let _e73 = project_to_pixel(k_2, sizef);
+            if (_e73.z > 0f) {
+                let _e77 = sum_1;
+                let _e79 = tap(_e73.xy, size_4, p_4, n_3, k_2);
+                let _e80 = add_gathered(_e77, _e79);
+                sum_1 = _e80;
+            }
+        }
+        continuing {
+            let _e82 = i;
+            i = (_e82 + 1u);
+        }
+    }
+    let _e84 = sum_1;
+    let _e86 = scale_gathered(_e84, 0.125f);
+    return _e86;
+}
+
+fn pack_ao(g: Gathered) -> f32 {
+    return g.occlusion;
+}
+
+fn load_ao(px_5: vec2<i32>) -> Gathered {
+    let _e3 = textureLoad(ao_tex, px_5, 0i);
+    return Gathered(_e3.x, vec3(0f));
+}
+
+fn light_factor(occlusion: f32, color: vec3<f32>) -> f32 {
+    return (1f - occlusion);
+}
+
+@vertex 
+fn fullscreen(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
+    let corner = vec2<f32>(f32(((index << 1u) & 2u)), f32((index & 2u)));
+    return vec4<f32>(((corner * 2f) - vec2(1f)), 0f, 1f);
+}
+
+@fragment 
+fn ao(@builtin(position) frag_coord: vec4<f32>) -> @location(0) f32 {
+    let _e1 = pixel_of(frag_coord);
+    let _e2 = gbuffer_size();
+    let _e3 = load_depth(_e1);
+    let _e4 = is_sky(_e3);
+    if _e4 {
+        let _e5 = nothing_gathered();
+        let _e6 = pack_ao(_e5);
+        return _e6;
+    }
+    let _e12 = view_position((vec2<f32>(_e1) + vec2(0.5f)), _e3, vec2<f32>(_e2));
+    let _e13 = load_normal(_e1);
+    let _e14 = gather(_e1, _e2, _e12, _e13);
+    let _e24 = pack_ao(Gathered(clamp(_e14.occlusion, 0f, 1f), max(_e14.bleed, vec3(0f))));
+    return _e24;
+}
+
+@fragment 
+fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) f32 {
+    var sum: Gathered;
+    var count: f32 = 0f;
+    var y: i32 = -2i;
+    var x: i32;
+    var local: bool;
+
+    let _e1 = pixel_of(frag_coord_1);
+    let _e2 = gbuffer_size();
+    let _e3 = load_depth(_e1);
+    let _e4 = is_sky(_e3);
+    if _e4 {
+        let _e5 = nothing_gathered();
+        let _e6 = pack_ao(_e5);
+        return _e6;
+    }
+    let _e7 = nothing_gathered();
+    sum = _e7;
+    loop {
+        let _e13 = y;
+        if (_e13 < 2i) {
+        } else {
+            break;
+        }
+        {
+            x = -2i;
+            loop {
+                let _e18 = x;
+                if (_e18 < 2i) {
+                } else {
+                    break;
+                }
+                {
+                    let _e21 = x;
+                    let _e22 = y;
+                    let t_3 = (_e1 + vec2<i32>(_e21, _e22));
+                    let _e25 = in_image(t_3, _e2);
+                    if _e25 {
+                        let _e28 = load_depth(t_3);
+                        let _e29 = is_sky(_e28);
+                        local = !(_e29);
+                    } else {
+                        local = false;
+                    }
+                    let _e32 = local;
+                    if _e32 {
+                        let _e33 = sum;
+                        let _e34 = load_ao(t_3);
+                        let _e35 = add_gathered(_e33, _e34);
+                        sum = _e35;
+                        let _e36 = count;
+                        count = (_e36 + 1f);
+                    }
+                }
+                continuing {
+                    let _e40 = x;
+                    x = (_e40 + 1i);
+                }
+            }
+        }
+        continuing {
+            let _e43 = y;
+            y = (_e43 + 1i);
+        }
+    }
+    let _e45 = sum;
+    let _e46 = count;
+    let _e49 = scale_gathered(_e45, (1f / _e46));
+    let _e50 = pack_ao(_e49);
+    return _e50;
+}
+
+@fragment 
+fn composite(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec4<f32> {
+    let _e1 = pixel_of(frag_coord_2);
+    let color_1 = textureLoad(color_tex, _e1, 0i);
+    let _e5 = load_ao(_e1);
+    let occlusion_1 = clamp(_e5.occlusion, 0f, 1f);
+    let _e12 = light_factor(occlusion_1, color_1.xyz);
+    return vec4<f32>(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+}

@@ -1,0 +1,314 @@
+#version 300 es
+
+precision highp float;
+precision highp int;
+
+struct Params {
+    mat4x4 proj;
+    mat4x4 inv_proj;
+    float radius;
+    float bias;
+    float blur_depth_threshold;
+    float blur_normal_threshold;
+};
+struct Gathered {
+    float occlusion;
+    vec3 bleed;
+};
+const uint KERNEL_TAPS = 16u;
+
+layout(std140) uniform Params_block_0Fragment { Params _group_0_binding_0_fs; };
+
+uniform highp sampler2D _group_0_binding_1_fs;
+
+uniform highp sampler2D _group_0_binding_2_fs;
+
+uniform highp sampler2D _group_0_binding_4_fs;
+
+layout(location = 0) out float _fs2p_location0;
+
+vec3[16] kernel_table() {
+    return vec3[16](vec3(0.07292289, -0.060178496, 0.042145997), vec3(0.082218215, 0.06841431, 0.03962198), vec3(-0.057449736, -0.104886845, 0.05502302), vec3(-0.13523637, 0.009143681, 0.07772761), vec3(-0.04429178, 0.17651074, 0.046744883), vec3(-0.028973715, 0.19939363, 0.10360151), vec3(0.24293996, -0.119327985, 0.029488577), vec3(0.20743231, -0.20378284, 0.14515299), vec3(0.034184612, -0.06637694, 0.3774521), vec3(-0.051397085, 0.30392674, 0.32999328), vec3(0.21211293, -0.46818963, 0.10882041), vec3(-0.10664328, -0.5342946, 0.2658863), vec3(-0.31390467, -0.040278297, 0.61779666), vec3(0.18679191, -0.72860426, 0.23846231), vec3(0.59254146, 0.27820864, 0.60448605), vec3(0.62691456, 0.52539724, 0.57527024));
+}
+
+vec2[16] noise_table() {
+    return vec2[16](vec2(0.71604025, -0.698059), vec2(-0.67010957, -0.7422622), vec2(0.46316275, 0.88627326), vec2(-0.78873545, 0.6147328), vec2(-0.7934561, -0.6086275), vec2(0.35780653, 0.93379575), vec2(0.05837704, -0.9982946), vec2(-0.98265994, 0.18541712), vec2(0.9526259, -0.3041446), vec2(-0.58796656, 0.8088852), vec2(-0.29016915, 0.95697534), vec2(0.98572975, 0.1683354), vec2(-0.9264056, -0.3765271), vec2(0.73850965, 0.67424285), vec2(0.47377726, -0.8806447), vec2(-0.100012995, -0.9949861));
+}
+
+Gathered nothing_gathered() {
+    return Gathered(0.0, vec3(0.0));
+}
+
+ivec2 pixel_of(vec4 frag_coord_3) {
+    return ivec2(floor(frag_coord_3.xy));
+}
+
+ivec2 gbuffer_size() {
+    return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
+}
+
+bool in_image(ivec2 px, ivec2 size) {
+    bool local_2 = false;
+    if (all(greaterThanEqual(px, ivec2(0)))) {
+        local_2 = all(lessThan(px, size));
+    } else {
+        local_2 = false;
+    }
+    bool _e11 = local_2;
+    return _e11;
+}
+
+float load_depth(ivec2 px_1) {
+    vec4 _e3 = texelFetch(_group_0_binding_1_fs, px_1, 0);
+    return _e3.x;
+}
+
+bool is_sky(float depth) {
+    return !((depth > 0.0));
+}
+
+vec3 load_normal(ivec2 px_2) {
+    vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_2, 0);
+    vec3 n_4 = _e3.xyz;
+    float len2_ = dot(n_4, n_4);
+    if (!((len2_ > 1e-12))) {
+        return vec3(0.0, 0.0, 1.0);
+    }
+    return (n_4 * inversesqrt(len2_));
+}
+
+vec3 view_position(vec2 pixel, float depth_1, vec2 size_1) {
+    vec2 ndc = vec2((((pixel.x / size_1.x) * 2.0) - 1.0), (1.0 - ((pixel.y / size_1.y) * 2.0)));
+    mat4x4 _e20 = _group_0_binding_0_fs.inv_proj;
+    vec4 h = (_e20 * vec4(ndc, depth_1, 1.0));
+    return (h.xyz / vec3(h.w));
+}
+
+vec3 project_to_pixel(vec3 p, vec2 size_2) {
+    mat4x4 _e4 = _group_0_binding_0_fs.proj;
+    vec4 clip = (_e4 * vec4(p, 1.0));
+    if (!((clip.w > 1e-30))) {
+        return vec3(0.0, 0.0, 0.0);
+    }
+    vec2 ndc_1 = (clip.xy / vec2(clip.w));
+    return vec3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
+}
+
+float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s) {
+    float _e8 = _group_0_binding_0_fs.bias;
+    float occluded = ((s.z >= (k.z + _e8)) ? 1.0 : 0.0);
+    float dz = abs((p_1.z - s.z));
+    float _e20 = _group_0_binding_0_fs.radius;
+    float _e27 = _group_0_binding_0_fs.radius;
+    float in_range = ((dz <= _e27) ? 1.0 : smoothstep(0.0, 1.0, (_e20 / dz)));
+    return (occluded * in_range);
+}
+
+vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_1, ivec2 t) {
+    return vec3(0.0);
+}
+
+Gathered tap(vec2 pixel_1, ivec2 size_3, vec3 p_3, vec3 n_2, vec3 k_1) {
+    bool local_3 = false;
+    if (all(greaterThanEqual(pixel_1, vec2(0.0)))) {
+        local_3 = all(lessThan(pixel_1, vec2(size_3)));
+    } else {
+        local_3 = false;
+    }
+    bool _e15 = local_3;
+    if (!(_e15)) {
+        Gathered _e17 = nothing_gathered();
+        return _e17;
+    }
+    ivec2 t_1 = ivec2(floor(pixel_1));
+    float _e20 = load_depth(t_1);
+    bool _e21 = is_sky(_e20);
+    if (_e21) {
+        Gathered _e22 = nothing_gathered();
+        return _e22;
+    }
+    vec3 _e28 = view_position((vec2(t_1) + vec2(0.5)), _e20, vec2(size_3));
+    float _e29 = formula_term(p_3, n_2, k_1, _e28);
+    vec3 _e30 = bleed_term(p_3, n_2, _e28, t_1);
+    return Gathered(_e29, _e30);
+}
+
+Gathered add_gathered(Gathered a, Gathered b) {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+}
+
+Gathered scale_gathered(Gathered a_1, float s_2) {
+    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
+}
+
+vec2 noise_rotation(ivec2 px_3) {
+    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+    vec2 _e12[16] = noise_table();
+    return _e12[index_1];
+}
+
+Gathered gather(ivec2 px_4, ivec2 size_4, vec3 p_4, vec3 n_3) {
+    Gathered sum_1 = Gathered(0.0, vec3(0.0));
+    uint i = 0u;
+    float sign_ = ((n_3.z >= 0.0) ? 1.0 : -1.0);
+    float a_2 = (-1.0 / (sign_ + n_3.z));
+    float b_1 = ((n_3.x * n_3.y) * a_2);
+    vec3 t0_ = vec3((1.0 + (((sign_ * n_3.x) * n_3.x) * a_2)), (sign_ * b_1), (-(sign_) * n_3.x));
+    vec3 b0_ = vec3(b_1, (sign_ + ((n_3.y * n_3.y) * a_2)), -(n_3.y));
+    vec2 _e38 = noise_rotation(px_4);
+    vec3 t_2 = ((t0_ * _e38.x) + (b0_ * _e38.y));
+    vec3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
+    vec2 sizef = vec2(size_4);
+    vec3 _e50[16] = kernel_table();
+    Gathered _e51 = nothing_gathered();
+    sum_1 = _e51;
+    bool loop_init = true;
+    while(true) {
+        if (!loop_init) {
+            uint _e82 = i;
+            i = (_e82 + 1u);
+        }
+        loop_init = false;
+        uint _e55 = i;
+        if ((_e55 < KERNEL_TAPS)) {
+        } else {
+            break;
+        }
+        {
+            uint _e58 = i;
+            float _e62 = _group_0_binding_0_fs.radius;
+            vec3 v = (_e50[_e58] * _e62);
+            vec3 k_2 = (((p_4 + (t_2 * v.x)) + (bt * v.y)) + (n_3 * v.z));
+            vec3 _e73 = project_to_pixel(k_2, sizef);
+            if ((_e73.z > 0.0)) {
+                Gathered _e77 = sum_1;
+                Gathered _e79 = tap(_e73.xy, size_4, p_4, n_3, k_2);
+                Gathered _e80 = add_gathered(_e77, _e79);
+                sum_1 = _e80;
+            }
+        }
+    }
+    Gathered _e84 = sum_1;
+    Gathered _e86 = scale_gathered(_e84, 0.0625);
+    return _e86;
+}
+
+float pack_ao(Gathered g) {
+    return g.occlusion;
+}
+
+Gathered load_ao(ivec2 px_5) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_5, 0);
+    return Gathered(_e3.x, vec3(0.0));
+}
+
+float light_factor(float occlusion, vec3 color) {
+    return (1.0 - occlusion);
+}
+
+void main() {
+    vec4 frag_coord_1 = gl_FragCoord;
+    Gathered sum = Gathered(0.0, vec3(0.0));
+    float weight = 4.0;
+    ivec2 dir = ivec2(1, 0);
+    int side = 0;
+    int dist = 0;
+    bool local = false;
+    bool local_1 = false;
+    ivec2 _e1 = pixel_of(frag_coord_1);
+    ivec2 _e2 = gbuffer_size();
+    vec2 sizef_1 = vec2(_e2);
+    float _e4 = load_depth(_e1);
+    bool _e5 = is_sky(_e4);
+    if (_e5) {
+        Gathered _e6 = nothing_gathered();
+        float _e7 = pack_ao(_e6);
+        _fs2p_location0 = _e7;
+        return;
+    }
+    vec3 _e12 = view_position((vec2(_e1) + vec2(0.5)), _e4, sizef_1);
+    float z = _e12.z;
+    vec3 _e14 = load_normal(_e1);
+    Gathered _e15 = load_ao(_e1);
+    Gathered _e17 = scale_gathered(_e15, 4.0);
+    sum = _e17;
+    bool loop_init_1 = true;
+    while(true) {
+        if (!loop_init_1) {
+            int _e93 = side;
+            side = (_e93 + 1);
+        }
+        loop_init_1 = false;
+        int _e27 = side;
+        if ((_e27 < 4)) {
+        } else {
+            break;
+        }
+        {
+            dist = 1;
+            bool loop_init_2 = true;
+            while(true) {
+                if (!loop_init_2) {
+                    int _e84 = dist;
+                    dist = (_e84 + 1);
+                }
+                loop_init_2 = false;
+                int _e32 = dist;
+                if ((_e32 <= 3)) {
+                } else {
+                    break;
+                }
+                {
+                    ivec2 _e35 = dir;
+                    int _e36 = dist;
+                    ivec2 t_3 = (_e1 + (_e35 * _e36));
+                    bool _e39 = in_image(t_3, _e2);
+                    if (_e39) {
+                        float _e40 = load_depth(t_3);
+                        vec3 _e45 = view_position((vec2(t_3) + vec2(0.5)), _e40, sizef_1);
+                        float tap_z = _e45.z;
+                        float _e51 = _group_0_binding_0_fs.blur_depth_threshold;
+                        bool close_depth = (abs((tap_z - z)) <= (_e51 * abs(z)));
+                        vec3 _e55 = load_normal(t_3);
+                        float _e61 = _group_0_binding_0_fs.blur_normal_threshold;
+                        bool close_normal = ((1.0 - dot(_e55, _e14)) <= _e61);
+                        bool _e63 = is_sky(_e40);
+                        if (!(_e63)) {
+                            local = close_depth;
+                        } else {
+                            local = false;
+                        }
+                        bool _e68 = local;
+                        if (_e68) {
+                            local_1 = close_normal;
+                        } else {
+                            local_1 = false;
+                        }
+                        bool _e72 = local_1;
+                        if (_e72) {
+                            int _e73 = dist;
+                            float w = float((4 - _e73));
+                            Gathered _e77 = sum;
+                            Gathered _e78 = load_ao(t_3);
+                            Gathered _e79 = scale_gathered(_e78, w);
+                            Gathered _e80 = add_gathered(_e77, _e79);
+                            sum = _e80;
+                            float _e81 = weight;
+                            weight = (_e81 + w);
+                        }
+                    }
+                }
+            }
+            int _e87 = dir.y;
+            int _e90 = dir.x;
+            dir = ivec2(-(_e87), _e90);
+        }
+    }
+    Gathered _e95 = sum;
+    float _e96 = weight;
+    Gathered _e99 = scale_gathered(_e95, (1.0 / _e96));
+    float _e100 = pack_ao(_e99);
+    _fs2p_location0 = _e100;
+    return;
+}
+

@@ -1,0 +1,435 @@
+struct Params {
+    row_major float4x4 proj;
+    row_major float4x4 inv_proj;
+    float radius;
+    float bias;
+    float blur_depth_threshold;
+    float blur_normal_threshold;
+};
+
+struct Gathered {
+    float occlusion;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 bleed;
+    int _end_pad_0;
+};
+
+static const uint KERNEL_TAPS = 16u;
+
+cbuffer params : register(b0) { Params params; }
+Texture2D<float4> depth_tex : register(t1);
+Texture2D<float4> normal_tex : register(t2);
+Texture2D<float4> color_tex : register(t3);
+Texture2D<float4> ao_tex : register(t4);
+
+struct FragmentInput_ao {
+    float4 frag_coord_4 : SV_Position;
+};
+
+struct FragmentInput_blur {
+    float4 frag_coord_5 : SV_Position;
+};
+
+struct FragmentInput_composite {
+    float4 frag_coord_6 : SV_Position;
+};
+
+typedef float3 ret_Constructarray16_float3_[16];
+ret_Constructarray16_float3_ Constructarray16_float3_(float3 arg0, float3 arg1, float3 arg2, float3 arg3, float3 arg4, float3 arg5, float3 arg6, float3 arg7, float3 arg8, float3 arg9, float3 arg10, float3 arg11, float3 arg12, float3 arg13, float3 arg14, float3 arg15) {
+    float3 ret[16] = { arg0, arg1, arg2, arg3, arg4, arg5, arg6, arg7, arg8, arg9, arg10, arg11, arg12, arg13, arg14, arg15 };
+    return ret;
+}
+
+typedef float3 ret_kernel_table[16];
+ret_kernel_table kernel_table()
+{
+    return Constructarray16_float3_(float3(0.07292289, -0.060178496, 0.042145997), float3(0.082218215, 0.06841431, 0.03962198), float3(-0.057449736, -0.104886845, 0.05502302), float3(-0.13523637, 0.009143681, 0.07772761), float3(-0.04429178, 0.17651074, 0.046744883), float3(-0.028973715, 0.19939363, 0.10360151), float3(0.24293996, -0.119327985, 0.029488577), float3(0.20743231, -0.20378284, 0.14515299), float3(0.034184612, -0.06637694, 0.3774521), float3(-0.051397085, 0.30392674, 0.32999328), float3(0.21211293, -0.46818963, 0.10882041), float3(-0.10664328, -0.5342946, 0.2658863), float3(-0.31390467, -0.040278297, 0.61779666), float3(0.18679191, -0.72860426, 0.23846231), float3(0.59254146, 0.27820864, 0.60448605), float3(0.62691456, 0.52539724, 0.57527024));
+}
+
+typedef float2 ret_Constructarray16_float2_[16];
+ret_Constructarray16_float2_ Constructarray16_float2_(float2 arg0, float2 arg1, float2 arg2, float2 arg3, float2 arg4, float2 arg5, float2 arg6, float2 arg7, float2 arg8, float2 arg9, float2 arg10, float2 arg11, float2 arg12, float2 arg13, float2 arg14, float2 arg15) {
+    float2 ret[16] = { arg0, arg1, arg2, arg3, arg4, arg5, arg6, arg7, arg8, arg9, arg10, arg11, arg12, arg13, arg14, arg15 };
+    return ret;
+}
+
+typedef float2 ret_noise_table[16];
+ret_noise_table noise_table()
+{
+    return Constructarray16_float2_(float2(0.71604025, -0.698059), float2(-0.67010957, -0.7422622), float2(0.46316275, 0.88627326), float2(-0.78873545, 0.6147328), float2(-0.7934561, -0.6086275), float2(0.35780653, 0.93379575), float2(0.05837704, -0.9982946), float2(-0.98265994, 0.18541712), float2(0.9526259, -0.3041446), float2(-0.58796656, 0.8088852), float2(-0.29016915, 0.95697534), float2(0.98572975, 0.1683354), float2(-0.9264056, -0.3765271), float2(0.73850965, 0.67424285), float2(0.47377726, -0.8806447), float2(-0.100012995, -0.9949861));
+}
+
+Gathered ConstructGathered(float arg0, float3 arg1) {
+    Gathered ret = (Gathered)0;
+    ret.occlusion = arg0;
+    ret.bleed = arg1;
+    return ret;
+}
+
+Gathered nothing_gathered()
+{
+    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx);
+    return gathered;
+}
+
+int2 naga_f2i32(float2 value) {
+    return int2(clamp(value, -2147483600.0, 2147483500.0));
+}
+
+int2 pixel_of(float4 frag_coord_3)
+{
+    return naga_f2i32(floor(frag_coord_3.xy));
+}
+
+uint2 NagaDimensions2D(Texture2D<float4> tex)
+{
+    uint4 ret;
+    tex.GetDimensions(0, ret.x, ret.y, ret.z);
+    return ret.xy;
+}
+
+int2 gbuffer_size()
+{
+    return int2(NagaDimensions2D(depth_tex));
+}
+
+bool in_image(int2 px, int2 size)
+{
+    bool local_2 = (bool)0;
+
+    if (all((px >= (int(0)).xx))) {
+        local_2 = all((px < size));
+    } else {
+        local_2 = false;
+    }
+    bool _e11 = local_2;
+    return _e11;
+}
+
+float load_depth(int2 px_1)
+{
+    float4 _e3 = depth_tex.Load(int3(px_1, int(0)));
+    return _e3.x;
+}
+
+bool is_sky(float depth)
+{
+    return !((depth > 0.0));
+}
+
+float3 load_normal(int2 px_2)
+{
+    float4 _e3 = normal_tex.Load(int3(px_2, int(0)));
+    float3 n_4 = _e3.xyz;
+    float len2_ = dot(n_4, n_4);
+    if (!((len2_ > 1e-12))) {
+        return float3(0.0, 0.0, 1.0);
+    }
+    return (n_4 * rsqrt(len2_));
+}
+
+float3 view_position(float2 pixel, float depth_1, float2 size_1)
+{
+    float2 ndc = float2((((pixel.x / size_1.x) * 2.0) - 1.0), (1.0 - ((pixel.y / size_1.y) * 2.0)));
+    float4x4 _e20 = params.inv_proj;
+    float4 h = mul(float4(ndc, depth_1, 1.0), _e20);
+    return (h.xyz / (h.w).xxx);
+}
+
+float3 project_to_pixel(float3 p, float2 size_2)
+{
+    float4x4 _e4 = params.proj;
+    float4 clip_ = mul(float4(p, 1.0), _e4);
+    if (!((clip_.w > 1e-30))) {
+        return float3(0.0, 0.0, 0.0);
+    }
+    float2 ndc_1 = (clip_.xy / (clip_.w).xx);
+    return float3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
+}
+
+float formula_term(float3 p_1, float3 n, float3 k, float3 s)
+{
+    float _e8 = params.bias;
+    float occluded = ((s.z >= (k.z + _e8)) ? 1.0 : 0.0);
+    float dz = abs((p_1.z - s.z));
+    float _e20 = params.radius;
+    float _e27 = params.radius;
+    float in_range = ((dz <= _e27) ? 1.0 : smoothstep(0.0, 1.0, (_e20 / dz)));
+    return (occluded * in_range);
+}
+
+float3 bleed_term(float3 p_2, float3 n_1, float3 s_1, int2 t)
+{
+    return (0.0).xxx;
+}
+
+Gathered tap(float2 pixel_1, int2 size_3, float3 p_3, float3 n_2, float3 k_1)
+{
+    bool local_3 = (bool)0;
+
+    if (all((pixel_1 >= (0.0).xx))) {
+        local_3 = all((pixel_1 < float2(size_3)));
+    } else {
+        local_3 = false;
+    }
+    bool _e15 = local_3;
+    if (!(_e15)) {
+        const Gathered _e17 = nothing_gathered();
+        const Gathered gathered_1 = _e17;
+        return gathered_1;
+    }
+    int2 t_1 = naga_f2i32(floor(pixel_1));
+    const float _e20 = load_depth(t_1);
+    const bool _e21 = is_sky(_e20);
+    if (_e21) {
+        const Gathered _e22 = nothing_gathered();
+        const Gathered gathered_2 = _e22;
+        return gathered_2;
+    }
+    const float3 _e28 = view_position((float2(t_1) + (0.5).xx), _e20, float2(size_3));
+    const float _e29 = formula_term(p_3, n_2, k_1, _e28);
+    const float3 _e30 = bleed_term(p_3, n_2, _e28, t_1);
+    const Gathered gathered_3 = ConstructGathered(_e29, _e30);
+    return gathered_3;
+}
+
+Gathered add_gathered(Gathered a, Gathered b)
+{
+    const Gathered gathered_4 = ConstructGathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+    return gathered_4;
+}
+
+Gathered scale_gathered(Gathered a_1, float s_2)
+{
+    const Gathered gathered_5 = ConstructGathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
+    return gathered_5;
+}
+
+float2 noise_rotation(int2 px_3)
+{
+    uint index_1 = ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
+    const float2 _e12[16] = noise_table();
+    return _e12[min(uint(index_1), 15u)];
+}
+
+Gathered gather(int2 px_4, int2 size_4, float3 p_4, float3 n_3)
+{
+    Gathered sum_1 = (Gathered)0;
+    uint i = 0u;
+
+    float sign_ = ((n_3.z >= 0.0) ? 1.0 : -1.0);
+    float a_2 = (-1.0 / (sign_ + n_3.z));
+    float b_1 = ((n_3.x * n_3.y) * a_2);
+    float3 t0_ = float3((1.0 + (((sign_ * n_3.x) * n_3.x) * a_2)), (sign_ * b_1), (-(sign_) * n_3.x));
+    float3 b0_ = float3(b_1, (sign_ + ((n_3.y * n_3.y) * a_2)), -(n_3.y));
+    const float2 _e38 = noise_rotation(px_4);
+    float3 t_2 = ((t0_ * _e38.x) + (b0_ * _e38.y));
+    float3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
+    float2 sizef = float2(size_4);
+    const float3 _e50[16] = kernel_table();
+    const Gathered _e51 = nothing_gathered();
+    sum_1 = _e51;
+    uint2 loop_bound = uint2(4294967295u, 4294967295u);
+    bool loop_init = true;
+    while(true) {
+        if (all(loop_bound == uint2(0u, 0u))) { break; }
+        loop_bound -= uint2(loop_bound.y == 0u, 1u);
+        if (!loop_init) {
+            uint _e82 = i;
+            i = (_e82 + 1u);
+        }
+        loop_init = false;
+        uint _e55 = i;
+        if ((_e55 < KERNEL_TAPS)) {
+        } else {
+            break;
+        }
+        {
+            uint _e58 = i;
+            float _e62 = params.radius;
+            float3 v = (_e50[min(uint(_e58), 15u)] * _e62);
+            float3 k_2 = (((p_4 + (t_2 * v.x)) + (bt * v.y)) + (n_3 * v.z));
+            const float3 _e73 = project_to_pixel(k_2, sizef);
+            if ((_e73.z > 0.0)) {
+                Gathered _e77 = sum_1;
+                const Gathered _e79 = tap(_e73.xy, size_4, p_4, n_3, k_2);
+                const Gathered _e80 = add_gathered(_e77, _e79);
+                sum_1 = _e80;
+            }
+        }
+    }
+    Gathered _e84 = sum_1;
+    const Gathered _e86 = scale_gathered(_e84, 0.0625);
+    const Gathered gathered_6 = _e86;
+    return gathered_6;
+}
+
+float pack_ao(Gathered g)
+{
+    return g.occlusion;
+}
+
+Gathered load_ao(int2 px_5)
+{
+    float4 _e3 = ao_tex.Load(int3(px_5, int(0)));
+    const Gathered gathered_7 = ConstructGathered(_e3.x, (0.0).xxx);
+    return gathered_7;
+}
+
+float light_factor(float occlusion, float3 color)
+{
+    return (1.0 - occlusion);
+}
+
+float4 fullscreen(uint index : SV_VertexID) : SV_Position
+{
+    float2 corner = float2(float(((index << 1u) & 2u)), float((index & 2u)));
+    return float4(((corner * 2.0) - (1.0).xx), 0.0, 1.0);
+}
+
+float ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
+{
+    float4 frag_coord = fragmentinput_ao.frag_coord_4;
+    const int2 _e1 = pixel_of(frag_coord);
+    const int2 _e2 = gbuffer_size();
+    const float _e3 = load_depth(_e1);
+    const bool _e4 = is_sky(_e3);
+    if (_e4) {
+        const Gathered _e5 = nothing_gathered();
+        const float _e6 = pack_ao(_e5);
+        return _e6;
+    }
+    const float3 _e12 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
+    const float3 _e13 = load_normal(_e1);
+    const Gathered _e14 = gather(_e1, _e2, _e12, _e13);
+    const float _e24 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx)));
+    return _e24;
+}
+
+int naga_neg(int val) {
+    return asint(-asuint(val));
+}
+
+float blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+{
+    float4 frag_coord_1 = fragmentinput_blur.frag_coord_5;
+    Gathered sum = (Gathered)0;
+    float weight = 4.0;
+    int2 dir = int2(int(1), int(0));
+    int side = int(0);
+    int dist = (int)0;
+    bool local = (bool)0;
+    bool local_1 = (bool)0;
+
+    const int2 _e1 = pixel_of(frag_coord_1);
+    const int2 _e2 = gbuffer_size();
+    float2 sizef_1 = float2(_e2);
+    const float _e4 = load_depth(_e1);
+    const bool _e5 = is_sky(_e4);
+    if (_e5) {
+        const Gathered _e6 = nothing_gathered();
+        const float _e7 = pack_ao(_e6);
+        return _e7;
+    }
+    const float3 _e12 = view_position((float2(_e1) + (0.5).xx), _e4, sizef_1);
+    float z = _e12.z;
+    const float3 _e14 = load_normal(_e1);
+    const Gathered _e15 = load_ao(_e1);
+    const Gathered _e17 = scale_gathered(_e15, 4.0);
+    sum = _e17;
+    uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
+    bool loop_init_1 = true;
+    while(true) {
+        if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
+        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+        if (!loop_init_1) {
+            int _e93 = side;
+            side = asint(asuint(_e93) + asuint(int(1)));
+        }
+        loop_init_1 = false;
+        int _e27 = side;
+        if ((_e27 < int(4))) {
+        } else {
+            break;
+        }
+        {
+            dist = int(1);
+            uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
+            bool loop_init_2 = true;
+            while(true) {
+                if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
+                loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+                if (!loop_init_2) {
+                    int _e84 = dist;
+                    dist = asint(asuint(_e84) + asuint(int(1)));
+                }
+                loop_init_2 = false;
+                int _e32 = dist;
+                if ((_e32 <= int(3))) {
+                } else {
+                    break;
+                }
+                {
+                    int2 _e35 = dir;
+                    int _e36 = dist;
+                    int2 t_3 = asint(asuint(_e1) + asuint(asint(asuint(_e35) * asuint(_e36))));
+                    const bool _e39 = in_image(t_3, _e2);
+                    if (_e39) {
+                        const float _e40 = load_depth(t_3);
+                        const float3 _e45 = view_position((float2(t_3) + (0.5).xx), _e40, sizef_1);
+                        float tap_z = _e45.z;
+                        float _e51 = params.blur_depth_threshold;
+                        bool close_depth = (abs((tap_z - z)) <= (_e51 * abs(z)));
+                        const float3 _e55 = load_normal(t_3);
+                        float _e61 = params.blur_normal_threshold;
+                        bool close_normal = ((1.0 - dot(_e55, _e14)) <= _e61);
+                        const bool _e63 = is_sky(_e40);
+                        if (!(_e63)) {
+                            local = close_depth;
+                        } else {
+                            local = false;
+                        }
+                        bool _e68 = local;
+                        if (_e68) {
+                            local_1 = close_normal;
+                        } else {
+                            local_1 = false;
+                        }
+                        bool _e72 = local_1;
+                        if (_e72) {
+                            int _e73 = dist;
+                            float w = float(asint(asuint(int(4)) - asuint(_e73)));
+                            Gathered _e77 = sum;
+                            const Gathered _e78 = load_ao(t_3);
+                            const Gathered _e79 = scale_gathered(_e78, w);
+                            const Gathered _e80 = add_gathered(_e77, _e79);
+                            sum = _e80;
+                            float _e81 = weight;
+                            weight = (_e81 + w);
+                        }
+                    }
+                }
+            }
+            int _e87 = dir.y;
+            int _e90 = dir.x;
+            dir = int2(naga_neg(_e87), _e90);
+        }
+    }
+    Gathered _e95 = sum;
+    float _e96 = weight;
+    const Gathered _e99 = scale_gathered(_e95, (1.0 / _e96));
+    const float _e100 = pack_ao(_e99);
+    return _e100;
+}
+
+float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
+{
+    float4 frag_coord_2 = fragmentinput_composite.frag_coord_6;
+    const int2 _e1 = pixel_of(frag_coord_2);
+    float4 color_1 = color_tex.Load(int3(_e1, int(0)));
+    const Gathered _e5 = load_ao(_e1);
+    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
+    const float _e12 = light_factor(occlusion_1, color_1.xyz);
+    return float4(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+}

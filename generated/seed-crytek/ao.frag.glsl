@@ -1,0 +1,206 @@
+#version 450 core
+struct Params {
+    mat4x4 proj;
+    mat4x4 inv_proj;
+    float radius;
+};
+struct Gathered {
+    float occlusion;
+    vec3 bleed;
+};
+const uint KERNEL_TAPS = 8u;
+
+layout(std140, binding = 0) uniform Params_block_0Fragment { Params _group_0_binding_0_fs; };
+
+layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
+
+layout(binding = 1) uniform sampler2D _group_0_binding_2_fs;
+
+layout(location = 0) out float _fs2p_location0;
+
+vec3[8] kernel_table() {
+    return vec3[8](vec3(0.07216878, 0.07216878, 0.07216878), vec3(-0.14433756, -0.14433756, -0.14433756), vec3(-0.21650635, -0.21650635, 0.21650635), vec3(-0.28867513, 0.28867513, -0.28867513), vec3(-0.36084393, 0.36084393, 0.36084393), vec3(0.4330127, -0.4330127, -0.4330127), vec3(0.5051815, -0.5051815, 0.5051815), vec3(0.57735026, 0.57735026, -0.57735026));
+}
+
+vec2[16] noise_table() {
+    return vec2[16](vec2(0.71604025, -0.698059), vec2(-0.67010957, -0.7422622), vec2(0.46316275, 0.88627326), vec2(-0.78873545, 0.6147328), vec2(-0.7934561, -0.6086275), vec2(0.35780653, 0.93379575), vec2(0.05837704, -0.9982946), vec2(-0.98265994, 0.18541712), vec2(0.9526259, -0.3041446), vec2(-0.58796656, 0.8088852), vec2(-0.29016915, 0.95697534), vec2(0.98572975, 0.1683354), vec2(-0.9264056, -0.3765271), vec2(0.73850965, 0.67424285), vec2(0.47377726, -0.8806447), vec2(-0.100012995, -0.9949861));
+}
+
+Gathered nothing_gathered() {
+    return Gathered(0.0, vec3(0.0));
+}
+
+ivec2 pixel_of(vec4 frag_coord_3) {
+    return ivec2(floor(frag_coord_3.xy));
+}
+
+ivec2 gbuffer_size() {
+    return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
+}
+
+bool in_image(ivec2 px, ivec2 size) {
+    bool local_1 = false;
+    if (all(greaterThanEqual(px, ivec2(0)))) {
+        local_1 = all(lessThan(px, size));
+    } else {
+        local_1 = false;
+    }
+    bool _e11 = local_1;
+    return _e11;
+}
+
+float load_depth(ivec2 px_1) {
+    vec4 _e3 = texelFetch(_group_0_binding_1_fs, px_1, 0);
+    return _e3.x;
+}
+
+bool is_sky(float depth) {
+    return !((depth > 0.0));
+}
+
+vec3 load_normal(ivec2 px_2) {
+    vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_2, 0);
+    vec3 n_4 = _e3.xyz;
+    float len2_ = dot(n_4, n_4);
+    if (!((len2_ > 1e-12))) {
+        return vec3(0.0, 0.0, 1.0);
+    }
+    return (n_4 * inversesqrt(len2_));
+}
+
+vec3 view_position(vec2 pixel, float depth_1, vec2 size_1) {
+    vec2 ndc = vec2((((pixel.x / size_1.x) * 2.0) - 1.0), (1.0 - ((pixel.y / size_1.y) * 2.0)));
+    mat4x4 _e20 = _group_0_binding_0_fs.inv_proj;
+    vec4 h = (_e20 * vec4(ndc, depth_1, 1.0));
+    return (h.xyz / vec3(h.w));
+}
+
+vec3 project_to_pixel(vec3 p, vec2 size_2) {
+    mat4x4 _e4 = _group_0_binding_0_fs.proj;
+    vec4 clip = (_e4 * vec4(p, 1.0));
+    if (!((clip.w > 1e-30))) {
+        return vec3(0.0, 0.0, 0.0);
+    }
+    vec2 ndc_1 = (clip.xy / vec2(clip.w));
+    return vec3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
+}
+
+float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s) {
+    vec3 diff = (s - p_1);
+    float d = length(diff);
+    if (!((d > 1e-30))) {
+        return 0.0;
+    }
+    return (max(0.0, dot(n, (diff / vec3(d)))) / (1.0 + d));
+}
+
+vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_1, ivec2 t) {
+    return vec3(0.0);
+}
+
+Gathered tap(vec2 pixel_1, ivec2 size_3, vec3 p_3, vec3 n_2, vec3 k_1) {
+    bool local_2 = false;
+    if (all(greaterThanEqual(pixel_1, vec2(0.0)))) {
+        local_2 = all(lessThan(pixel_1, vec2(size_3)));
+    } else {
+        local_2 = false;
+    }
+    bool _e15 = local_2;
+    if (!(_e15)) {
+        Gathered _e17 = nothing_gathered();
+        return _e17;
+    }
+    ivec2 t_1 = ivec2(floor(pixel_1));
+    float _e20 = load_depth(t_1);
+    bool _e21 = is_sky(_e20);
+    if (_e21) {
+        Gathered _e22 = nothing_gathered();
+        return _e22;
+    }
+    vec3 _e28 = view_position((vec2(t_1) + vec2(0.5)), _e20, vec2(size_3));
+    float _e29 = formula_term(p_3, n_2, k_1, _e28);
+    vec3 _e30 = bleed_term(p_3, n_2, _e28, t_1);
+    return Gathered(_e29, _e30);
+}
+
+Gathered add_gathered(Gathered a, Gathered b) {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+}
+
+Gathered scale_gathered(Gathered a_1, float s_2) {
+    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
+}
+
+vec2 noise_rotation(ivec2 px_3) {
+    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+    vec2 _e12[16] = noise_table();
+    return _e12[index_1];
+}
+
+Gathered gather(ivec2 px_4, ivec2 size_4, vec3 p_4, vec3 n_3) {
+    Gathered sum_1 = Gathered(0.0, vec3(0.0));
+    uint i = 0u;
+    vec2 _e4 = noise_rotation(px_4);
+    vec2 sizef = vec2(size_4);
+    vec3 _e6[8] = kernel_table();
+    Gathered _e7 = nothing_gathered();
+    sum_1 = _e7;
+    bool loop_init = true;
+    while(true) {
+        if (!loop_init) {
+            uint _e46 = i;
+            i = (_e46 + 1u);
+        }
+        loop_init = false;
+        uint _e11 = i;
+        if ((_e11 < KERNEL_TAPS)) {
+        } else {
+            break;
+        }
+        {
+            uint _e14 = i;
+            float _e18 = _group_0_binding_0_fs.radius;
+            vec3 v = (_e6[_e14] * _e18);
+            vec3 k_2 = (p_4 + vec3(((_e4.x * v.x) - (_e4.y * v.y)), ((_e4.y * v.x) + (_e4.x * v.y)), v.z));
+            vec3 _e37 = project_to_pixel(k_2, sizef);
+            if ((_e37.z > 0.0)) {
+                Gathered _e41 = sum_1;
+                Gathered _e43 = tap(_e37.xy, size_4, p_4, n_3, k_2);
+                Gathered _e44 = add_gathered(_e41, _e43);
+                sum_1 = _e44;
+            }
+        }
+    }
+    Gathered _e48 = sum_1;
+    Gathered _e50 = scale_gathered(_e48, 0.125);
+    return _e50;
+}
+
+float pack_ao(Gathered g) {
+    return g.occlusion;
+}
+
+float light_factor(float occlusion, vec3 color) {
+    return (1.0 - occlusion);
+}
+
+void main() {
+    vec4 frag_coord = gl_FragCoord;
+    ivec2 _e1 = pixel_of(frag_coord);
+    ivec2 _e2 = gbuffer_size();
+    float _e3 = load_depth(_e1);
+    bool _e4 = is_sky(_e3);
+    if (_e4) {
+        Gathered _e5 = nothing_gathered();
+        float _e6 = pack_ao(_e5);
+        _fs2p_location0 = _e6;
+        return;
+    }
+    vec3 _e12 = view_position((vec2(_e1) + vec2(0.5)), _e3, vec2(_e2));
+    vec3 _e13 = load_normal(_e1);
+    Gathered _e14 = gather(_e1, _e2, _e12, _e13);
+    float _e24 = pack_ao(Gathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, vec3(0.0))));
+    _fs2p_location0 = _e24;
+    return;
+}
+

@@ -1,0 +1,176 @@
+#version 450 core
+struct Params {
+    mat4x4 proj;
+    mat4x4 inv_proj;
+    float radius;
+};
+struct Gathered {
+    float occlusion;
+    vec3 bleed;
+};
+const uint KERNEL_TAPS = 16u;
+
+layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
+
+layout(binding = 3) uniform sampler2D _group_0_binding_4_fs;
+
+layout(location = 0) out float _fs2p_location0;
+
+vec3[16] kernel_table() {
+    return vec3[16](vec3(0.07292289, -0.060178496, 0.042145997), vec3(0.082218215, 0.06841431, 0.03962198), vec3(-0.057449736, -0.104886845, 0.05502302), vec3(-0.13523637, 0.009143681, 0.07772761), vec3(-0.04429178, 0.17651074, 0.046744883), vec3(-0.028973715, 0.19939363, 0.10360151), vec3(0.24293996, -0.119327985, 0.029488577), vec3(0.20743231, -0.20378284, 0.14515299), vec3(0.034184612, -0.06637694, 0.3774521), vec3(-0.051397085, 0.30392674, 0.32999328), vec3(0.21211293, -0.46818963, 0.10882041), vec3(-0.10664328, -0.5342946, 0.2658863), vec3(-0.31390467, -0.040278297, 0.61779666), vec3(0.18679191, -0.72860426, 0.23846231), vec3(0.59254146, 0.27820864, 0.60448605), vec3(0.62691456, 0.52539724, 0.57527024));
+}
+
+vec2[16] noise_table() {
+    return vec2[16](vec2(0.71604025, -0.698059), vec2(-0.67010957, -0.7422622), vec2(0.46316275, 0.88627326), vec2(-0.78873545, 0.6147328), vec2(-0.7934561, -0.6086275), vec2(0.35780653, 0.93379575), vec2(0.05837704, -0.9982946), vec2(-0.98265994, 0.18541712), vec2(0.9526259, -0.3041446), vec2(-0.58796656, 0.8088852), vec2(-0.29016915, 0.95697534), vec2(0.98572975, 0.1683354), vec2(-0.9264056, -0.3765271), vec2(0.73850965, 0.67424285), vec2(0.47377726, -0.8806447), vec2(-0.100012995, -0.9949861));
+}
+
+Gathered nothing_gathered() {
+    return Gathered(0.0, vec3(0.0));
+}
+
+ivec2 pixel_of(vec4 frag_coord_3) {
+    return ivec2(floor(frag_coord_3.xy));
+}
+
+ivec2 gbuffer_size() {
+    return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
+}
+
+bool in_image(ivec2 px, ivec2 size) {
+    bool local_1 = false;
+    if (all(greaterThanEqual(px, ivec2(0)))) {
+        local_1 = all(lessThan(px, size));
+    } else {
+        local_1 = false;
+    }
+    bool _e11 = local_1;
+    return _e11;
+}
+
+float load_depth(ivec2 px_1) {
+    vec4 _e3 = texelFetch(_group_0_binding_1_fs, px_1, 0);
+    return _e3.x;
+}
+
+bool is_sky(float depth) {
+    return !((depth > 0.0));
+}
+
+float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s) {
+    vec3 diff = (s - p_1);
+    float d = length(diff);
+    if (!((d > 1e-30))) {
+        return 0.0;
+    }
+    return (max(0.0, dot(n, (diff / vec3(d)))) / (1.0 + d));
+}
+
+vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_1, ivec2 t) {
+    return vec3(0.0);
+}
+
+Gathered add_gathered(Gathered a, Gathered b) {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+}
+
+Gathered scale_gathered(Gathered a_1, float s_2) {
+    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
+}
+
+vec2 noise_rotation(ivec2 px_3) {
+    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+    vec2 _e12[16] = noise_table();
+    return _e12[index_1];
+}
+
+float pack_ao(Gathered g) {
+    return g.occlusion;
+}
+
+Gathered load_ao(ivec2 px_5) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_5, 0);
+    return Gathered(_e3.x, vec3(0.0));
+}
+
+float light_factor(float occlusion, vec3 color) {
+    return (1.0 - occlusion);
+}
+
+void main() {
+    vec4 frag_coord_1 = gl_FragCoord;
+    Gathered sum = Gathered(0.0, vec3(0.0));
+    float count = 0.0;
+    int y = -2;
+    int x = 0;
+    bool local = false;
+    ivec2 _e1 = pixel_of(frag_coord_1);
+    ivec2 _e2 = gbuffer_size();
+    float _e3 = load_depth(_e1);
+    bool _e4 = is_sky(_e3);
+    if (_e4) {
+        Gathered _e5 = nothing_gathered();
+        float _e6 = pack_ao(_e5);
+        _fs2p_location0 = _e6;
+        return;
+    }
+    Gathered _e7 = nothing_gathered();
+    sum = _e7;
+    bool loop_init = true;
+    while(true) {
+        if (!loop_init) {
+            int _e43 = y;
+            y = (_e43 + 1);
+        }
+        loop_init = false;
+        int _e13 = y;
+        if ((_e13 < 2)) {
+        } else {
+            break;
+        }
+        {
+            x = -2;
+            bool loop_init_1 = true;
+            while(true) {
+                if (!loop_init_1) {
+                    int _e40 = x;
+                    x = (_e40 + 1);
+                }
+                loop_init_1 = false;
+                int _e18 = x;
+                if ((_e18 < 2)) {
+                } else {
+                    break;
+                }
+                {
+                    int _e21 = x;
+                    int _e22 = y;
+                    ivec2 t_1 = (_e1 + ivec2(_e21, _e22));
+                    bool _e25 = in_image(t_1, _e2);
+                    if (_e25) {
+                        float _e28 = load_depth(t_1);
+                        bool _e29 = is_sky(_e28);
+                        local = !(_e29);
+                    } else {
+                        local = false;
+                    }
+                    bool _e32 = local;
+                    if (_e32) {
+                        Gathered _e33 = sum;
+                        Gathered _e34 = load_ao(t_1);
+                        Gathered _e35 = add_gathered(_e33, _e34);
+                        sum = _e35;
+                        float _e36 = count;
+                        count = (_e36 + 1.0);
+                    }
+                }
+            }
+        }
+    }
+    Gathered _e45 = sum;
+    float _e46 = count;
+    Gathered _e49 = scale_gathered(_e45, (1.0 / _e46));
+    float _e50 = pack_ao(_e49);
+    _fs2p_location0 = _e50;
+    return;
+}
+

@@ -1,0 +1,276 @@
+#version 300 es
+
+precision highp float;
+precision highp int;
+
+struct Params {
+    mat4x4 proj;
+    mat4x4 inv_proj;
+    float radius;
+    float bias;
+    float intensity;
+    float distance_scale;
+    float blur_depth_threshold;
+    float blur_normal_threshold;
+    float bleed_strength;
+    float bleed_distance_scale;
+    float bleed_falloff;
+    float luminance_amount;
+};
+struct Gathered {
+    float occlusion;
+    vec3 bleed;
+};
+const uint AXIS_STEPS = 4u;
+
+layout(std140) uniform Params_block_0Fragment { Params _group_0_binding_0_fs; };
+
+uniform highp sampler2D _group_0_binding_1_fs;
+
+uniform highp sampler2D _group_0_binding_2_fs;
+
+uniform highp sampler2D _group_0_binding_3_fs;
+
+layout(location = 0) out vec4 _fs2p_location0;
+
+vec3[9] axes_table() {
+    return vec3[9](vec3(0.9659258, 0.25881904, 0.15293817), vec3(0.087155744, 0.9961947, 0.12130631), vec3(0.25881904, 0.9659258, 0.27496845), vec3(0.57357645, 0.81915206, 0.29337716), vec3(0.9961947, 0.087155744, 0.13039555), vec3(0.9063078, 0.42261827, 0.20620903), vec3(0.81915206, 0.57357645, 0.18432337), vec3(0.42261827, 0.9063078, 0.16311127), vec3(0.70710677, 0.70710677, 0.22588697));
+}
+
+vec2[16] noise_table() {
+    return vec2[16](vec2(0.71604025, -0.698059), vec2(-0.67010957, -0.7422622), vec2(0.46316275, 0.88627326), vec2(-0.78873545, 0.6147328), vec2(-0.7934561, -0.6086275), vec2(0.35780653, 0.93379575), vec2(0.05837704, -0.9982946), vec2(-0.98265994, 0.18541712), vec2(0.9526259, -0.3041446), vec2(-0.58796656, 0.8088852), vec2(-0.29016915, 0.95697534), vec2(0.98572975, 0.1683354), vec2(-0.9264056, -0.3765271), vec2(0.73850965, 0.67424285), vec2(0.47377726, -0.8806447), vec2(-0.100012995, -0.9949861));
+}
+
+Gathered nothing_gathered() {
+    return Gathered(0.0, vec3(0.0));
+}
+
+ivec2 pixel_of(vec4 frag_coord_3) {
+    return ivec2(floor(frag_coord_3.xy));
+}
+
+ivec2 gbuffer_size() {
+    return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
+}
+
+bool in_image(ivec2 px, ivec2 size) {
+    bool local_2 = false;
+    if (all(greaterThanEqual(px, ivec2(0)))) {
+        local_2 = all(lessThan(px, size));
+    } else {
+        local_2 = false;
+    }
+    bool _e11 = local_2;
+    return _e11;
+}
+
+float load_depth(ivec2 px_1) {
+    vec4 _e3 = texelFetch(_group_0_binding_1_fs, px_1, 0);
+    return _e3.x;
+}
+
+bool is_sky(float depth) {
+    return !((depth > 0.0));
+}
+
+vec3 load_normal(ivec2 px_2) {
+    vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_2, 0);
+    vec3 n_5 = _e3.xyz;
+    float len2_ = dot(n_5, n_5);
+    if (!((len2_ > 1e-12))) {
+        return vec3(0.0, 0.0, 1.0);
+    }
+    return (n_5 * inversesqrt(len2_));
+}
+
+vec3 view_position(vec2 pixel, float depth_1, vec2 size_1) {
+    vec2 ndc = vec2((((pixel.x / size_1.x) * 2.0) - 1.0), (1.0 - ((pixel.y / size_1.y) * 2.0)));
+    mat4x4 _e20 = _group_0_binding_0_fs.inv_proj;
+    vec4 h = (_e20 * vec4(ndc, depth_1, 1.0));
+    return (h.xyz / vec3(h.w));
+}
+
+float pixels_per_unit(vec3 p, vec2 size_2) {
+    mat4x4 _e4 = _group_0_binding_0_fs.proj;
+    float w = (_e4 * vec4(p, 1.0)).w;
+    float _e16 = _group_0_binding_0_fs.proj[1][1];
+    return (((0.5 * size_2.y) * abs(_e16)) / max(w, 1e-30));
+}
+
+vec3 tangent_plane_point(vec2 pixel_1, vec2 size_3, vec3 p_1, vec3 n) {
+    vec3 _e5 = view_position(pixel_1, 1.0, size_3);
+    vec3 _e7 = view_position(pixel_1, 0.5, size_3);
+    vec3 dir_2 = (_e7 - _e5);
+    float denom = dot(dir_2, n);
+    if (!((abs(denom) > (1e-6 * length(dir_2))))) {
+        return vec3((_e5.xy * (p_1.z / _e5.z)), p_1.z);
+    }
+    return (_e5 + (dir_2 * (dot((p_1 - _e5), n) / denom)));
+}
+
+float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s) {
+    vec3 diff = (s - p_2);
+    float d = length(diff);
+    if (!((d > 1e-30))) {
+        return 0.0;
+    }
+    float _e15 = _group_0_binding_0_fs.bias;
+    float facing = max(0.0, (dot(n_1, (diff / vec3(d))) - _e15));
+    float _e21 = _group_0_binding_0_fs.distance_scale;
+    float _e28 = _group_0_binding_0_fs.intensity;
+    return ((facing / (1.0 + (d * _e21))) * _e28);
+}
+
+vec3 bleed_term(vec3 p_3, vec3 n_2, vec3 s_1, ivec2 t) {
+    vec3 diff_1 = (s_1 - p_3);
+    float d_1 = length(diff_1);
+    if (!((d_1 > 1e-30))) {
+        return vec3(0.0);
+    }
+    vec3 v = (diff_1 / vec3(d_1));
+    float fv = max(0.0, dot(n_2, v));
+    vec3 _e16 = load_normal(t);
+    float nv = max(0.0, dot(_e16, -(v)));
+    float _e23 = _group_0_binding_0_fs.bleed_distance_scale;
+    float _e27 = _group_0_binding_0_fs.bleed_falloff;
+    float falloff = (1.0 + pow((d_1 * _e23), _e27));
+    float area_ratio = clamp((s_1.z / p_3.z), 0.0, 4.0);
+    vec4 _e39 = texelFetch(_group_0_binding_3_fs, t, 0);
+    vec3 color_1 = _e39.xyz;
+    float _e46 = _group_0_binding_0_fs.bleed_strength;
+    return (color_1 * ((((area_ratio * fv) * nv) / falloff) * _e46));
+}
+
+Gathered tap(vec2 pixel_2, ivec2 size_4, vec3 p_4, vec3 n_3, vec3 k_1) {
+    bool local_3 = false;
+    if (all(greaterThanEqual(pixel_2, vec2(0.0)))) {
+        local_3 = all(lessThan(pixel_2, vec2(size_4)));
+    } else {
+        local_3 = false;
+    }
+    bool _e15 = local_3;
+    if (!(_e15)) {
+        Gathered _e17 = nothing_gathered();
+        return _e17;
+    }
+    ivec2 t_1 = ivec2(floor(pixel_2));
+    float _e20 = load_depth(t_1);
+    bool _e21 = is_sky(_e20);
+    if (_e21) {
+        Gathered _e22 = nothing_gathered();
+        return _e22;
+    }
+    vec3 _e28 = view_position((vec2(t_1) + vec2(0.5)), _e20, vec2(size_4));
+    float _e29 = formula_term(p_4, n_3, k_1, _e28);
+    vec3 _e30 = bleed_term(p_4, n_3, _e28, t_1);
+    return Gathered(_e29, _e30);
+}
+
+Gathered add_gathered(Gathered a, Gathered b) {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+}
+
+Gathered scale_gathered(Gathered a_1, float s_2) {
+    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
+}
+
+vec2 noise_rotation(ivec2 px_3) {
+    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+    vec2 _e12[16] = noise_table();
+    return _e12[index_1];
+}
+
+Gathered gather(ivec2 px_4, ivec2 size_5, vec3 p_5, vec3 n_4) {
+    vec2 dir_1 = vec2(0.0);
+    Gathered sum_1 = Gathered(0.0, vec3(0.0));
+    uint side_1 = 0u;
+    uint step_ = 0u;
+    vec3 _e4[9] = axes_table();
+    vec3 axis = _e4[((uint((px_4.y % 3)) * 3u) + uint((px_4.x % 3)))];
+    vec2 _e17 = noise_rotation(px_4);
+    vec2 sizef = vec2(size_5);
+    float _e21 = _group_0_binding_0_fs.radius;
+    float _e22 = pixels_per_unit(p_5, sizef);
+    float radius_px = (_e21 * _e22);
+    vec2 centre = (vec2(px_4) + vec2(0.5));
+    dir_1 = vec2(((_e17.x * axis.x) - (_e17.y * axis.y)), ((_e17.y * axis.x) + (_e17.x * axis.y)));
+    Gathered _e44 = nothing_gathered();
+    sum_1 = _e44;
+    bool loop_init = true;
+    while(true) {
+        if (!loop_init) {
+            uint _e83 = side_1;
+            side_1 = (_e83 + 1u);
+        }
+        loop_init = false;
+        uint _e48 = side_1;
+        if ((_e48 < 4u)) {
+        } else {
+            break;
+        }
+        {
+            step_ = 0u;
+            bool loop_init_1 = true;
+            while(true) {
+                if (!loop_init_1) {
+                    uint _e74 = step_;
+                    step_ = (_e74 + 1u);
+                }
+                loop_init_1 = false;
+                uint _e53 = step_;
+                if ((_e53 < AXIS_STEPS)) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e57 = step_;
+                    float along = mix(axis.z, 1.0, (float((_e57 + 1u)) / 4.0));
+                    vec2 _e65 = dir_1;
+                    vec2 at = (centre + (_e65 * (along * radius_px)));
+                    vec3 _e69 = tangent_plane_point(at, sizef, p_5, n_4);
+                    Gathered _e70 = sum_1;
+                    Gathered _e71 = tap(at, size_5, p_5, n_4, _e69);
+                    Gathered _e72 = add_gathered(_e70, _e71);
+                    sum_1 = _e72;
+                }
+            }
+            float _e77 = dir_1.y;
+            float _e80 = dir_1.x;
+            dir_1 = vec2(-(_e77), _e80);
+        }
+    }
+    Gathered _e85 = sum_1;
+    Gathered _e87 = scale_gathered(_e85, 0.0625);
+    return _e87;
+}
+
+vec4 pack_ao(Gathered g) {
+    return vec4(g.bleed, g.occlusion);
+}
+
+float light_factor(float occlusion, vec3 color) {
+    float luminance = dot(color, vec3(0.299, 0.587, 0.114));
+    float _e11 = _group_0_binding_0_fs.luminance_amount;
+    return mix((1.0 - occlusion), 1.0, clamp((luminance * _e11), 0.0, 1.0));
+}
+
+void main() {
+    vec4 frag_coord = gl_FragCoord;
+    ivec2 _e1 = pixel_of(frag_coord);
+    ivec2 _e2 = gbuffer_size();
+    float _e3 = load_depth(_e1);
+    bool _e4 = is_sky(_e3);
+    if (_e4) {
+        Gathered _e5 = nothing_gathered();
+        vec4 _e6 = pack_ao(_e5);
+        _fs2p_location0 = _e6;
+        return;
+    }
+    vec3 _e12 = view_position((vec2(_e1) + vec2(0.5)), _e3, vec2(_e2));
+    vec3 _e13 = load_normal(_e1);
+    Gathered _e14 = gather(_e1, _e2, _e12, _e13);
+    vec4 _e24 = pack_ao(Gathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, vec3(0.0))));
+    _fs2p_location0 = _e24;
+    return;
+}
+

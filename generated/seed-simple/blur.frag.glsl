@@ -1,0 +1,254 @@
+#version 450 core
+struct Params {
+    mat4x4 proj;
+    mat4x4 inv_proj;
+    float radius;
+    float bias;
+    float intensity;
+    float distance_scale;
+    float blur_depth_threshold;
+    float blur_normal_threshold;
+    float bleed_strength;
+    float bleed_distance_scale;
+    float bleed_falloff;
+    float luminance_amount;
+};
+struct Gathered {
+    float occlusion;
+    vec3 bleed;
+};
+const uint AXIS_STEPS = 4u;
+
+layout(std140, binding = 0) uniform Params_block_0Fragment { Params _group_0_binding_0_fs; };
+
+layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
+
+layout(binding = 1) uniform sampler2D _group_0_binding_2_fs;
+
+layout(binding = 3) uniform sampler2D _group_0_binding_4_fs;
+
+layout(location = 0) out vec4 _fs2p_location0;
+
+vec3[9] axes_table() {
+    return vec3[9](vec3(0.9659258, 0.25881904, 0.15293817), vec3(0.087155744, 0.9961947, 0.12130631), vec3(0.25881904, 0.9659258, 0.27496845), vec3(0.57357645, 0.81915206, 0.29337716), vec3(0.9961947, 0.087155744, 0.13039555), vec3(0.9063078, 0.42261827, 0.20620903), vec3(0.81915206, 0.57357645, 0.18432337), vec3(0.42261827, 0.9063078, 0.16311127), vec3(0.70710677, 0.70710677, 0.22588697));
+}
+
+vec2[16] noise_table() {
+    return vec2[16](vec2(0.71604025, -0.698059), vec2(-0.67010957, -0.7422622), vec2(0.46316275, 0.88627326), vec2(-0.78873545, 0.6147328), vec2(-0.7934561, -0.6086275), vec2(0.35780653, 0.93379575), vec2(0.05837704, -0.9982946), vec2(-0.98265994, 0.18541712), vec2(0.9526259, -0.3041446), vec2(-0.58796656, 0.8088852), vec2(-0.29016915, 0.95697534), vec2(0.98572975, 0.1683354), vec2(-0.9264056, -0.3765271), vec2(0.73850965, 0.67424285), vec2(0.47377726, -0.8806447), vec2(-0.100012995, -0.9949861));
+}
+
+Gathered nothing_gathered() {
+    return Gathered(0.0, vec3(0.0));
+}
+
+ivec2 pixel_of(vec4 frag_coord_3) {
+    return ivec2(floor(frag_coord_3.xy));
+}
+
+ivec2 gbuffer_size() {
+    return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
+}
+
+bool in_image(ivec2 px, ivec2 size) {
+    bool local_2 = false;
+    if (all(greaterThanEqual(px, ivec2(0)))) {
+        local_2 = all(lessThan(px, size));
+    } else {
+        local_2 = false;
+    }
+    bool _e11 = local_2;
+    return _e11;
+}
+
+float load_depth(ivec2 px_1) {
+    vec4 _e3 = texelFetch(_group_0_binding_1_fs, px_1, 0);
+    return _e3.x;
+}
+
+bool is_sky(float depth) {
+    return !((depth > 0.0));
+}
+
+vec3 load_normal(ivec2 px_2) {
+    vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_2, 0);
+    vec3 n_5 = _e3.xyz;
+    float len2_ = dot(n_5, n_5);
+    if (!((len2_ > 1e-12))) {
+        return vec3(0.0, 0.0, 1.0);
+    }
+    return (n_5 * inversesqrt(len2_));
+}
+
+vec3 view_position(vec2 pixel, float depth_1, vec2 size_1) {
+    vec2 ndc = vec2((((pixel.x / size_1.x) * 2.0) - 1.0), (1.0 - ((pixel.y / size_1.y) * 2.0)));
+    mat4x4 _e20 = _group_0_binding_0_fs.inv_proj;
+    vec4 h = (_e20 * vec4(ndc, depth_1, 1.0));
+    return (h.xyz / vec3(h.w));
+}
+
+float pixels_per_unit(vec3 p, vec2 size_2) {
+    mat4x4 _e4 = _group_0_binding_0_fs.proj;
+    float w = (_e4 * vec4(p, 1.0)).w;
+    float _e16 = _group_0_binding_0_fs.proj[1][1];
+    return (((0.5 * size_2.y) * abs(_e16)) / max(w, 1e-30));
+}
+
+vec3 tangent_plane_point(vec2 pixel_1, vec2 size_3, vec3 p_1, vec3 n) {
+    vec3 _e5 = view_position(pixel_1, 1.0, size_3);
+    vec3 _e7 = view_position(pixel_1, 0.5, size_3);
+    vec3 dir_2 = (_e7 - _e5);
+    float denom = dot(dir_2, n);
+    if (!((abs(denom) > (1e-6 * length(dir_2))))) {
+        return vec3((_e5.xy * (p_1.z / _e5.z)), p_1.z);
+    }
+    return (_e5 + (dir_2 * (dot((p_1 - _e5), n) / denom)));
+}
+
+float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s) {
+    vec3 diff = (s - p_2);
+    float d = length(diff);
+    if (!((d > 1e-30))) {
+        return 0.0;
+    }
+    float _e15 = _group_0_binding_0_fs.bias;
+    float facing = max(0.0, (dot(n_1, (diff / vec3(d))) - _e15));
+    float _e21 = _group_0_binding_0_fs.distance_scale;
+    float _e28 = _group_0_binding_0_fs.intensity;
+    return ((facing / (1.0 + (d * _e21))) * _e28);
+}
+
+Gathered add_gathered(Gathered a, Gathered b) {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+}
+
+Gathered scale_gathered(Gathered a_1, float s_2) {
+    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
+}
+
+vec2 noise_rotation(ivec2 px_3) {
+    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+    vec2 _e12[16] = noise_table();
+    return _e12[index_1];
+}
+
+vec4 pack_ao(Gathered g) {
+    return vec4(g.bleed, g.occlusion);
+}
+
+Gathered load_ao(ivec2 px_5) {
+    vec4 texel = texelFetch(_group_0_binding_4_fs, px_5, 0);
+    return Gathered(texel.w, texel.xyz);
+}
+
+float light_factor(float occlusion, vec3 color) {
+    float luminance = dot(color, vec3(0.299, 0.587, 0.114));
+    float _e11 = _group_0_binding_0_fs.luminance_amount;
+    return mix((1.0 - occlusion), 1.0, clamp((luminance * _e11), 0.0, 1.0));
+}
+
+void main() {
+    vec4 frag_coord_1 = gl_FragCoord;
+    Gathered sum = Gathered(0.0, vec3(0.0));
+    float weight = 4.0;
+    ivec2 dir = ivec2(1, 0);
+    int side = 0;
+    int dist = 0;
+    bool local = false;
+    bool local_1 = false;
+    ivec2 _e1 = pixel_of(frag_coord_1);
+    ivec2 _e2 = gbuffer_size();
+    vec2 sizef = vec2(_e2);
+    float _e4 = load_depth(_e1);
+    bool _e5 = is_sky(_e4);
+    if (_e5) {
+        Gathered _e6 = nothing_gathered();
+        vec4 _e7 = pack_ao(_e6);
+        _fs2p_location0 = _e7;
+        return;
+    }
+    vec3 _e12 = view_position((vec2(_e1) + vec2(0.5)), _e4, sizef);
+    float z = _e12.z;
+    vec3 _e14 = load_normal(_e1);
+    Gathered _e15 = load_ao(_e1);
+    Gathered _e17 = scale_gathered(_e15, 4.0);
+    sum = _e17;
+    bool loop_init = true;
+    while(true) {
+        if (!loop_init) {
+            int _e93 = side;
+            side = (_e93 + 1);
+        }
+        loop_init = false;
+        int _e27 = side;
+        if ((_e27 < 4)) {
+        } else {
+            break;
+        }
+        {
+            dist = 1;
+            bool loop_init_1 = true;
+            while(true) {
+                if (!loop_init_1) {
+                    int _e84 = dist;
+                    dist = (_e84 + 1);
+                }
+                loop_init_1 = false;
+                int _e32 = dist;
+                if ((_e32 <= 3)) {
+                } else {
+                    break;
+                }
+                {
+                    ivec2 _e35 = dir;
+                    int _e36 = dist;
+                    ivec2 t_1 = (_e1 + (_e35 * _e36));
+                    bool _e39 = in_image(t_1, _e2);
+                    if (_e39) {
+                        float _e40 = load_depth(t_1);
+                        vec3 _e45 = view_position((vec2(t_1) + vec2(0.5)), _e40, sizef);
+                        float tap_z = _e45.z;
+                        float _e51 = _group_0_binding_0_fs.blur_depth_threshold;
+                        bool close_depth = (abs((tap_z - z)) <= (_e51 * abs(z)));
+                        vec3 _e55 = load_normal(t_1);
+                        float _e61 = _group_0_binding_0_fs.blur_normal_threshold;
+                        bool close_normal = ((1.0 - dot(_e55, _e14)) <= _e61);
+                        bool _e63 = is_sky(_e40);
+                        if (!(_e63)) {
+                            local = close_depth;
+                        } else {
+                            local = false;
+                        }
+                        bool _e68 = local;
+                        if (_e68) {
+                            local_1 = close_normal;
+                        } else {
+                            local_1 = false;
+                        }
+                        bool _e72 = local_1;
+                        if (_e72) {
+                            int _e73 = dist;
+                            float w_1 = float((4 - _e73));
+                            Gathered _e77 = sum;
+                            Gathered _e78 = load_ao(t_1);
+                            Gathered _e79 = scale_gathered(_e78, w_1);
+                            Gathered _e80 = add_gathered(_e77, _e79);
+                            sum = _e80;
+                            float _e81 = weight;
+                            weight = (_e81 + w_1);
+                        }
+                    }
+                }
+            }
+            int _e87 = dir.y;
+            int _e90 = dir.x;
+            dir = ivec2(-(_e87), _e90);
+        }
+    }
+    Gathered _e95 = sum;
+    float _e96 = weight;
+    Gathered _e99 = scale_gathered(_e95, (1.0 / _e96));
+    vec4 _e100 = pack_ao(_e99);
+    _fs2p_location0 = _e100;
+    return;
+}
+

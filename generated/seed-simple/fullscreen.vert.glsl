@@ -1,0 +1,79 @@
+#version 450 core
+struct Params {
+    mat4x4 proj;
+    mat4x4 inv_proj;
+    float radius;
+    float bias;
+    float intensity;
+    float distance_scale;
+    float blur_depth_threshold;
+    float blur_normal_threshold;
+    float bleed_strength;
+    float bleed_distance_scale;
+    float bleed_falloff;
+    float luminance_amount;
+};
+struct Gathered {
+    float occlusion;
+    vec3 bleed;
+};
+const uint AXIS_STEPS = 4u;
+
+
+vec3[9] axes_table() {
+    return vec3[9](vec3(0.9659258, 0.25881904, 0.15293817), vec3(0.087155744, 0.9961947, 0.12130631), vec3(0.25881904, 0.9659258, 0.27496845), vec3(0.57357645, 0.81915206, 0.29337716), vec3(0.9961947, 0.087155744, 0.13039555), vec3(0.9063078, 0.42261827, 0.20620903), vec3(0.81915206, 0.57357645, 0.18432337), vec3(0.42261827, 0.9063078, 0.16311127), vec3(0.70710677, 0.70710677, 0.22588697));
+}
+
+vec2[16] noise_table() {
+    return vec2[16](vec2(0.71604025, -0.698059), vec2(-0.67010957, -0.7422622), vec2(0.46316275, 0.88627326), vec2(-0.78873545, 0.6147328), vec2(-0.7934561, -0.6086275), vec2(0.35780653, 0.93379575), vec2(0.05837704, -0.9982946), vec2(-0.98265994, 0.18541712), vec2(0.9526259, -0.3041446), vec2(-0.58796656, 0.8088852), vec2(-0.29016915, 0.95697534), vec2(0.98572975, 0.1683354), vec2(-0.9264056, -0.3765271), vec2(0.73850965, 0.67424285), vec2(0.47377726, -0.8806447), vec2(-0.100012995, -0.9949861));
+}
+
+Gathered nothing_gathered() {
+    return Gathered(0.0, vec3(0.0));
+}
+
+ivec2 pixel_of(vec4 frag_coord_3) {
+    return ivec2(floor(frag_coord_3.xy));
+}
+
+bool in_image(ivec2 px, ivec2 size) {
+    bool local_2 = false;
+    if (all(greaterThanEqual(px, ivec2(0)))) {
+        local_2 = all(lessThan(px, size));
+    } else {
+        local_2 = false;
+    }
+    bool _e11 = local_2;
+    return _e11;
+}
+
+bool is_sky(float depth) {
+    return !((depth > 0.0));
+}
+
+Gathered add_gathered(Gathered a, Gathered b) {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+}
+
+Gathered scale_gathered(Gathered a_1, float s_2) {
+    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
+}
+
+vec2 noise_rotation(ivec2 px_3) {
+    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+    vec2 _e12[16] = noise_table();
+    return _e12[index_1];
+}
+
+vec4 pack_ao(Gathered g) {
+    return vec4(g.bleed, g.occlusion);
+}
+
+void main() {
+    uint index = uint(gl_VertexID);
+    vec2 corner = vec2(float(((index << 1u) & 2u)), float((index & 2u)));
+    gl_Position = vec4(((corner * 2.0) - vec2(1.0)), 0.0, 1.0);
+    gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w);
+    return;
+}
+
