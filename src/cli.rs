@@ -228,3 +228,49 @@ pub fn render(
     }
     Ok(Outcome::Ok)
 }
+
+pub fn plan(ctx: &Context, scene_path: &Path, variant: &str, out: Option<&Path>, verify: bool) -> Result<Outcome> {
+    let scene = load_scene(scene_path)?;
+    let requested = crate::variant::resolve(&ctx.presets, variant)?;
+    let g = scene_gbuffer(&scene, None)?;
+    let gpus = Gpus::default();
+    let plan = crate::plan::plan(&ctx.composer, &gpus, &scene, &g, &requested)?;
+    println!("plan for {} from `{}`:", scene_path.display(), requested.name);
+    for d in &plan.decisions {
+        println!("  {:<9} {}: {}", d.effect.name(), if d.kept { "kept" } else { "dropped" }, d.reason);
+    }
+    let ron = format!(
+        "// Planned by `ssaogen plan --scene {} --variant {}`\n{}\n",
+        scene_path.display(),
+        requested.name,
+        plan.planned.variant.to_ron()
+    );
+    match out {
+        Some(path) => {
+            crate::emit::write_atomic(path, ron.as_bytes())?;
+            println!("planned variant written to {}", path.display());
+        }
+        None => print!("{ron}"),
+    }
+    if !verify {
+        return Ok(Outcome::Ok);
+    }
+    let v = crate::plan::verify(&ctx.composer, &gpus, &scene, &g, &plan, 10)?;
+    println!("verification on {} (times are relative: a CPU rasterizer):", v.adapter);
+    for (language, d) in &v.max_difference {
+        println!("  {language:<6} max final-color difference {d:.2e}");
+    }
+    for f in [&v.full, &v.planned] {
+        println!(
+            "  {:<28} {} entry points, {} bindings ({} in the ao pass), {} uniform fields ({} bytes), GPU time median {:.3} ms (min {:.3}, {} runs)",
+            f.name, f.entry_points, f.bindings, f.ao_pass_bindings, f.uniform_fields, f.uniform_bytes,
+            f.median_ns as f64 / 1e6, f.min_ns as f64 / 1e6, f.runs
+        );
+    }
+    let dropped = plan.decisions.iter().any(|d| !d.kept && d.change.is_some() || d.reason.starts_with("stated") && !d.kept);
+    if dropped && v.worst() > crate::plan::MAX_CHANGE {
+        println!("FAILED: the planned variant differs by {:.4} > 1/255", v.worst());
+        return Ok(Outcome::CheckFailed);
+    }
+    Ok(Outcome::Ok)
+}

@@ -12,6 +12,7 @@ pub mod error;
 pub mod gpu;
 pub mod image_io;
 pub mod metrics;
+pub mod plan;
 pub mod reference;
 pub mod render;
 pub mod scene;

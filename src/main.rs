@@ -55,6 +55,20 @@ enum Command {
         #[arg(long)]
         size: Option<String>,
     },
+    /// Plan the smallest variant a scene calls for, starting from a requested one.
+    Plan {
+        #[arg(long)]
+        scene: PathBuf,
+        /// A preset name or a variant RON file.
+        #[arg(long, default_value = "high")]
+        variant: String,
+        /// Write the planned variant here (RON).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Also render both variants in all four languages and compare them.
+        #[arg(long)]
+        verify: bool,
+    },
     /// Write a scene's G-buffer previews (depth, normals, albedo, color).
     Gbuffer {
         #[arg(long)]
@@ -74,6 +88,9 @@ fn main() -> ExitCode {
         Command::Matrix { out } => cli::matrix(&ctx, out.as_deref()),
         Command::Render { scene, variant, target, out, size } => {
             cli::render(&ctx, &scene, &variant, &target, &out, size.as_deref())
+        }
+        Command::Plan { scene, variant, out, verify } => {
+            cli::plan(&ctx, &scene, &variant, out.as_deref(), verify)
         }
         Command::Gbuffer { scene, out, size } => cli::gbuffer(&scene, &out, size.as_deref()),
     };

@@ -98,28 +98,28 @@ vec3 project_to_pixel(vec3 p, vec2 size_2) {
     return vec3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
 }
 
-float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s) {
-    float _e8 = _group_0_binding_0_fs.bias;
-    float occluded = ((s.z >= (k.z + _e8)) ? 1.0 : 0.0);
-    float dz = abs((p_1.z - s.z));
-    float _e20 = _group_0_binding_0_fs.radius;
-    float _e27 = _group_0_binding_0_fs.radius;
-    float in_range = ((dz <= _e27) ? 1.0 : smoothstep(0.0, 1.0, (_e20 / dz)));
-    return (occluded * in_range);
-}
-
 Gathered add_gathered(Gathered a, Gathered b) {
     return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
 }
 
-Gathered scale_gathered(Gathered a_1, float s_2) {
-    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
+Gathered scale_gathered(Gathered a_1, float s) {
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
     uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
     vec2 _e12[16] = noise_table();
     return _e12[index_1];
+}
+
+float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s_1) {
+    float _e8 = _group_0_binding_0_fs.bias;
+    float occluded = ((s_1.z >= (k.z + _e8)) ? 1.0 : 0.0);
+    float dz = abs((p_1.z - s_1.z));
+    float _e20 = _group_0_binding_0_fs.radius;
+    float _e27 = _group_0_binding_0_fs.radius;
+    float in_range = ((dz <= _e27) ? 1.0 : smoothstep(0.0, 1.0, (_e20 / dz)));
+    return (occluded * in_range);
 }
 
 vec4 pack_ao(Gathered g) {

@@ -53,8 +53,8 @@ Gathered add_gathered(Gathered a, Gathered b) {
     return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
 }
 
-Gathered scale_gathered(Gathered a_1, float s_2) {
-    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
+Gathered scale_gathered(Gathered a_1, float s) {
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
 }
 
 vec2 noise_rotation(ivec2 px_3) {

@@ -152,20 +152,39 @@ float3 project_to_pixel(float3 p, float2 size_2)
     return float3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
 }
 
-float formula_term(float3 p_1, float3 n, float3 k, float3 s)
+Gathered add_gathered(Gathered a, Gathered b)
+{
+    const Gathered gathered_1 = ConstructGathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+    return gathered_1;
+}
+
+Gathered scale_gathered(Gathered a_1, float s)
+{
+    const Gathered gathered_2 = ConstructGathered((a_1.occlusion * s), (a_1.bleed * s));
+    return gathered_2;
+}
+
+float2 noise_rotation(int2 px_3)
+{
+    uint index_1 = ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
+    const float2 _e12[16] = noise_table();
+    return _e12[min(uint(index_1), 15u)];
+}
+
+float formula_term(float3 p_1, float3 n, float3 k, float3 s_1)
 {
     float _e8 = params.bias;
-    float occluded = ((s.z >= (k.z + _e8)) ? 1.0 : 0.0);
-    float dz = abs((p_1.z - s.z));
+    float occluded = ((s_1.z >= (k.z + _e8)) ? 1.0 : 0.0);
+    float dz = abs((p_1.z - s_1.z));
     float _e20 = params.radius;
     float _e27 = params.radius;
     float in_range = ((dz <= _e27) ? 1.0 : smoothstep(0.0, 1.0, (_e20 / dz)));
     return (occluded * in_range);
 }
 
-float3 bleed_term(float3 p_2, float3 n_1, float3 s_1, int2 t)
+float3 bleed_term(float3 p_2, float3 n_1, float3 s_2, int2 t)
 {
-    float3 diff = (s_1 - p_2);
+    float3 diff = (s_2 - p_2);
     float d = length(diff);
     if (!((d > 1e-30))) {
         return (0.0).xxx;
@@ -177,7 +196,7 @@ float3 bleed_term(float3 p_2, float3 n_1, float3 s_1, int2 t)
     float _e23 = params.bleed_distance_scale;
     float _e27 = params.bleed_falloff;
     float falloff = (1.0 + pow((d * _e23), _e27));
-    float area_ratio = clamp((s_1.z / p_2.z), 0.0, 4.0);
+    float area_ratio = clamp((s_2.z / p_2.z), 0.0, 4.0);
     float4 _e39 = color_tex.Load(int3(t, int(0)));
     float3 color_1 = _e39.xyz;
     float _e46 = params.bleed_strength;
@@ -196,41 +215,22 @@ Gathered tap(float2 pixel_1, int2 size_3, float3 p_3, float3 n_2, float3 k_1)
     bool _e15 = local_3;
     if (!(_e15)) {
         const Gathered _e17 = nothing_gathered();
-        const Gathered gathered_1 = _e17;
-        return gathered_1;
+        const Gathered gathered_3 = _e17;
+        return gathered_3;
     }
     int2 t_1 = naga_f2i32(floor(pixel_1));
     const float _e20 = load_depth(t_1);
     const bool _e21 = is_sky(_e20);
     if (_e21) {
         const Gathered _e22 = nothing_gathered();
-        const Gathered gathered_2 = _e22;
-        return gathered_2;
+        const Gathered gathered_4 = _e22;
+        return gathered_4;
     }
     const float3 _e28 = view_position((float2(t_1) + (0.5).xx), _e20, float2(size_3));
     const float _e29 = formula_term(p_3, n_2, k_1, _e28);
     const float3 _e30 = bleed_term(p_3, n_2, _e28, t_1);
-    const Gathered gathered_3 = ConstructGathered(_e29, _e30);
-    return gathered_3;
-}
-
-Gathered add_gathered(Gathered a, Gathered b)
-{
-    const Gathered gathered_4 = ConstructGathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
-    return gathered_4;
-}
-
-Gathered scale_gathered(Gathered a_1, float s_2)
-{
-    const Gathered gathered_5 = ConstructGathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
+    const Gathered gathered_5 = ConstructGathered(_e29, _e30);
     return gathered_5;
-}
-
-float2 noise_rotation(int2 px_3)
-{
-    uint index_1 = ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
-    const float2 _e12[16] = noise_table();
-    return _e12[min(uint(index_1), 15u)];
 }
 
 Gathered gather(int2 px_4, int2 size_4, float3 p_4, float3 n_3)

@@ -43,22 +43,22 @@ bool is_sky(float depth) {
     return !((depth > 0.0));
 }
 
-vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_1, ivec2 t) {
-    return vec3(0.0);
-}
-
 Gathered add_gathered(Gathered a, Gathered b) {
     return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
 }
 
-Gathered scale_gathered(Gathered a_1, float s_2) {
-    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
+Gathered scale_gathered(Gathered a_1, float s) {
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
     uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
     vec2 _e12[16] = noise_table();
     return _e12[index_1];
+}
+
+vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t) {
+    return vec3(0.0);
 }
 
 float pack_ao(Gathered g) {

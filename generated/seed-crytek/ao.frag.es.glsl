@@ -89,8 +89,22 @@ vec3 project_to_pixel(vec3 p, vec2 size_2) {
     return vec3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
 }
 
-float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s) {
-    vec3 diff = (s - p_1);
+Gathered add_gathered(Gathered a, Gathered b) {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+}
+
+Gathered scale_gathered(Gathered a_1, float s) {
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+}
+
+vec2 noise_rotation(ivec2 px_3) {
+    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+    vec2 _e12[16] = noise_table();
+    return _e12[index_1];
+}
+
+float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s_1) {
+    vec3 diff = (s_1 - p_1);
     float d = length(diff);
     if (!((d > 1e-30))) {
         return 0.0;
@@ -98,7 +112,7 @@ float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s) {
     return (max(0.0, dot(n, (diff / vec3(d)))) / (1.0 + d));
 }
 
-vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_1, ivec2 t) {
+vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t) {
     return vec3(0.0);
 }
 
@@ -125,20 +139,6 @@ Gathered tap(vec2 pixel_1, ivec2 size_3, vec3 p_3, vec3 n_2, vec3 k_1) {
     float _e29 = formula_term(p_3, n_2, k_1, _e28);
     vec3 _e30 = bleed_term(p_3, n_2, _e28, t_1);
     return Gathered(_e29, _e30);
-}
-
-Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
-}
-
-Gathered scale_gathered(Gathered a_1, float s_2) {
-    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
-}
-
-vec2 noise_rotation(ivec2 px_3) {
-    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12[16] = noise_table();
-    return _e12[index_1];
 }
 
 Gathered gather(ivec2 px_4, ivec2 size_4, vec3 p_4, vec3 n_3) {

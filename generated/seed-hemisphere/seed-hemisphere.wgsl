@@ -91,8 +91,22 @@ fn project_to_pixel(p: vec3<f32>, size_2: vec2<f32>) -> vec3<f32> {
     return vec3<f32>((((ndc_1.x * 0.5f) + 0.5f) * size_2.x), ((0.5f - (ndc_1.y * 0.5f)) * size_2.y), 1f);
 }
 
-fn formula_term(p_1: vec3<f32>, n: vec3<f32>, k: vec3<f32>, s: vec3<f32>) -> f32 {
-    let diff = (s - p_1);
+fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+}
+
+fn scale_gathered(a_1: Gathered, s: f32) -> Gathered {
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+}
+
+fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
+    let index_1 = ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
+    let _e12 = noise_table();
+    return _e12[index_1];
+}
+
+fn formula_term(p_1: vec3<f32>, n: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) -> f32 {
+    let diff = (s_1 - p_1);
     let d = length(diff);
     if !((d > 0.000000000000000000000000000001f)) {
         return 0f;
@@ -100,7 +114,7 @@ fn formula_term(p_1: vec3<f32>, n: vec3<f32>, k: vec3<f32>, s: vec3<f32>) -> f32
     return (max(0f, dot(n, (diff / vec3(d)))) / (1f + d));
 }
 
-fn bleed_term(p_2: vec3<f32>, n_1: vec3<f32>, s_1: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
+fn bleed_term(p_2: vec3<f32>, n_1: vec3<f32>, s_2: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
     return vec3(0f);
 }
 
@@ -128,20 +142,6 @@ fn tap(pixel_1: vec2<f32>, size_3: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>, k_
     let _e29 = formula_term(p_3, n_2, k_1, _e28);
     let _e30 = bleed_term(p_3, n_2, _e28, t_1);
     return Gathered(_e29, _e30);
-}
-
-fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
-}
-
-fn scale_gathered(a_1: Gathered, s_2: f32) -> Gathered {
-    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
-}
-
-fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
-    let index_1 = ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
-    let _e12 = noise_table();
-    return _e12[index_1];
 }
 
 fn gather(px_4: vec2<i32>, size_4: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>) -> Gathered {

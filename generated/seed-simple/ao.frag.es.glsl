@@ -108,8 +108,22 @@ vec3 tangent_plane_point(vec2 pixel_1, vec2 size_3, vec3 p_1, vec3 n) {
     return (_e5 + (dir_2 * (dot((p_1 - _e5), n) / denom)));
 }
 
-float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s) {
-    vec3 diff = (s - p_2);
+Gathered add_gathered(Gathered a, Gathered b) {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+}
+
+Gathered scale_gathered(Gathered a_1, float s) {
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+}
+
+vec2 noise_rotation(ivec2 px_3) {
+    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+    vec2 _e12[16] = noise_table();
+    return _e12[index_1];
+}
+
+float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s_1) {
+    vec3 diff = (s_1 - p_2);
     float d = length(diff);
     if (!((d > 1e-30))) {
         return 0.0;
@@ -121,8 +135,8 @@ float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s) {
     return ((facing / (1.0 + (d * _e21))) * _e28);
 }
 
-vec3 bleed_term(vec3 p_3, vec3 n_2, vec3 s_1, ivec2 t) {
-    vec3 diff_1 = (s_1 - p_3);
+vec3 bleed_term(vec3 p_3, vec3 n_2, vec3 s_2, ivec2 t) {
+    vec3 diff_1 = (s_2 - p_3);
     float d_1 = length(diff_1);
     if (!((d_1 > 1e-30))) {
         return vec3(0.0);
@@ -134,7 +148,7 @@ vec3 bleed_term(vec3 p_3, vec3 n_2, vec3 s_1, ivec2 t) {
     float _e23 = _group_0_binding_0_fs.bleed_distance_scale;
     float _e27 = _group_0_binding_0_fs.bleed_falloff;
     float falloff = (1.0 + pow((d_1 * _e23), _e27));
-    float area_ratio = clamp((s_1.z / p_3.z), 0.0, 4.0);
+    float area_ratio = clamp((s_2.z / p_3.z), 0.0, 4.0);
     vec4 _e39 = texelFetch(_group_0_binding_3_fs, t, 0);
     vec3 color_1 = _e39.xyz;
     float _e46 = _group_0_binding_0_fs.bleed_strength;
@@ -164,20 +178,6 @@ Gathered tap(vec2 pixel_2, ivec2 size_4, vec3 p_4, vec3 n_3, vec3 k_1) {
     float _e29 = formula_term(p_4, n_3, k_1, _e28);
     vec3 _e30 = bleed_term(p_4, n_3, _e28, t_1);
     return Gathered(_e29, _e30);
-}
-
-Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
-}
-
-Gathered scale_gathered(Gathered a_1, float s_2) {
-    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
-}
-
-vec2 noise_rotation(ivec2 px_3) {
-    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12[16] = noise_table();
-    return _e12[index_1];
 }
 
 Gathered gather(ivec2 px_4, ivec2 size_5, vec3 p_5, vec3 n_4) {

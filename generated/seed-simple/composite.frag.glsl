@@ -83,8 +83,22 @@ vec3 tangent_plane_point(vec2 pixel_1, vec2 size_3, vec3 p_1, vec3 n) {
     return (_e5 + (dir_2 * (dot((p_1 - _e5), n) / denom)));
 }
 
-float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s) {
-    vec3 diff = (s - p_2);
+Gathered add_gathered(Gathered a, Gathered b) {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+}
+
+Gathered scale_gathered(Gathered a_1, float s) {
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+}
+
+vec2 noise_rotation(ivec2 px_3) {
+    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+    vec2 _e12[16] = noise_table();
+    return _e12[index_1];
+}
+
+float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s_1) {
+    vec3 diff = (s_1 - p_2);
     float d = length(diff);
     if (!((d > 1e-30))) {
         return 0.0;
@@ -94,20 +108,6 @@ float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s) {
     float _e21 = _group_0_binding_0_fs.distance_scale;
     float _e28 = _group_0_binding_0_fs.intensity;
     return ((facing / (1.0 + (d * _e21))) * _e28);
-}
-
-Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
-}
-
-Gathered scale_gathered(Gathered a_1, float s_2) {
-    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
-}
-
-vec2 noise_rotation(ivec2 px_3) {
-    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12[16] = noise_table();
-    return _e12[index_1];
 }
 
 vec4 pack_ao(Gathered g) {

@@ -165,9 +165,28 @@ float3 tangent_plane_point(float2 pixel_1, float2 size_3, float3 p_1, float3 n)
     return (_e5 + (dir_2 * (dot((p_1 - _e5), n) / denom)));
 }
 
-float formula_term(float3 p_2, float3 n_1, float3 k, float3 s)
+Gathered add_gathered(Gathered a, Gathered b)
 {
-    float3 diff = (s - p_2);
+    const Gathered gathered_1 = ConstructGathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+    return gathered_1;
+}
+
+Gathered scale_gathered(Gathered a_1, float s)
+{
+    const Gathered gathered_2 = ConstructGathered((a_1.occlusion * s), (a_1.bleed * s));
+    return gathered_2;
+}
+
+float2 noise_rotation(int2 px_3)
+{
+    uint index_1 = ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
+    const float2 _e12[16] = noise_table();
+    return _e12[min(uint(index_1), 15u)];
+}
+
+float formula_term(float3 p_2, float3 n_1, float3 k, float3 s_1)
+{
+    float3 diff = (s_1 - p_2);
     float d = length(diff);
     if (!((d > 1e-30))) {
         return 0.0;
@@ -179,9 +198,9 @@ float formula_term(float3 p_2, float3 n_1, float3 k, float3 s)
     return ((facing / (1.0 + (d * _e21))) * _e28);
 }
 
-float3 bleed_term(float3 p_3, float3 n_2, float3 s_1, int2 t)
+float3 bleed_term(float3 p_3, float3 n_2, float3 s_2, int2 t)
 {
-    float3 diff_1 = (s_1 - p_3);
+    float3 diff_1 = (s_2 - p_3);
     float d_1 = length(diff_1);
     if (!((d_1 > 1e-30))) {
         return (0.0).xxx;
@@ -193,7 +212,7 @@ float3 bleed_term(float3 p_3, float3 n_2, float3 s_1, int2 t)
     float _e23 = params.bleed_distance_scale;
     float _e27 = params.bleed_falloff;
     float falloff = (1.0 + pow((d_1 * _e23), _e27));
-    float area_ratio = clamp((s_1.z / p_3.z), 0.0, 4.0);
+    float area_ratio = clamp((s_2.z / p_3.z), 0.0, 4.0);
     float4 _e39 = color_tex.Load(int3(t, int(0)));
     float3 color_1 = _e39.xyz;
     float _e46 = params.bleed_strength;
@@ -212,41 +231,22 @@ Gathered tap(float2 pixel_2, int2 size_4, float3 p_4, float3 n_3, float3 k_1)
     bool _e15 = local_3;
     if (!(_e15)) {
         const Gathered _e17 = nothing_gathered();
-        const Gathered gathered_1 = _e17;
-        return gathered_1;
+        const Gathered gathered_3 = _e17;
+        return gathered_3;
     }
     int2 t_1 = naga_f2i32(floor(pixel_2));
     const float _e20 = load_depth(t_1);
     const bool _e21 = is_sky(_e20);
     if (_e21) {
         const Gathered _e22 = nothing_gathered();
-        const Gathered gathered_2 = _e22;
-        return gathered_2;
+        const Gathered gathered_4 = _e22;
+        return gathered_4;
     }
     const float3 _e28 = view_position((float2(t_1) + (0.5).xx), _e20, float2(size_4));
     const float _e29 = formula_term(p_4, n_3, k_1, _e28);
     const float3 _e30 = bleed_term(p_4, n_3, _e28, t_1);
-    const Gathered gathered_3 = ConstructGathered(_e29, _e30);
-    return gathered_3;
-}
-
-Gathered add_gathered(Gathered a, Gathered b)
-{
-    const Gathered gathered_4 = ConstructGathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
-    return gathered_4;
-}
-
-Gathered scale_gathered(Gathered a_1, float s_2)
-{
-    const Gathered gathered_5 = ConstructGathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
+    const Gathered gathered_5 = ConstructGathered(_e29, _e30);
     return gathered_5;
-}
-
-float2 noise_rotation(int2 px_3)
-{
-    uint index_1 = ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
-    const float2 _e12[16] = noise_table();
-    return _e12[min(uint(index_1), 15u)];
 }
 
 int naga_mod(int lhs, int rhs) {

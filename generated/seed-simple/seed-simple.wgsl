@@ -108,8 +108,22 @@ fn tangent_plane_point(pixel_1: vec2<f32>, size_3: vec2<f32>, p_1: vec3<f32>, n:
     return (_e5 + (dir_2 * (dot((p_1 - _e5), n) / denom)));
 }
 
-fn formula_term(p_2: vec3<f32>, n_1: vec3<f32>, k: vec3<f32>, s: vec3<f32>) -> f32 {
-    let diff = (s - p_2);
+fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+}
+
+fn scale_gathered(a_1: Gathered, s: f32) -> Gathered {
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+}
+
+fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
+    let index_1 = ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
+    let _e12 = noise_table();
+    return _e12[index_1];
+}
+
+fn formula_term(p_2: vec3<f32>, n_1: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) -> f32 {
+    let diff = (s_1 - p_2);
     let d = length(diff);
     if !((d > 0.000000000000000000000000000001f)) {
         return 0f;
@@ -121,8 +135,8 @@ fn formula_term(p_2: vec3<f32>, n_1: vec3<f32>, k: vec3<f32>, s: vec3<f32>) -> f
     return ((facing / (1f + (d * _e21))) * _e28);
 }
 
-fn bleed_term(p_3: vec3<f32>, n_2: vec3<f32>, s_1: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
-    let diff_1 = (s_1 - p_3);
+fn bleed_term(p_3: vec3<f32>, n_2: vec3<f32>, s_2: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
+    let diff_1 = (s_2 - p_3);
     let d_1 = length(diff_1);
     if !((d_1 > 0.000000000000000000000000000001f)) {
         return vec3(0f);
@@ -134,7 +148,7 @@ fn bleed_term(p_3: vec3<f32>, n_2: vec3<f32>, s_1: vec3<f32>, t: vec2<i32>) -> v
     let _e23 = params.bleed_distance_scale;
     let _e27 = params.bleed_falloff;
     let falloff = (1f + pow((d_1 * _e23), _e27));
-    let area_ratio = clamp((s_1.z / p_3.z), 0f, 4f);
+    let area_ratio = clamp((s_2.z / p_3.z), 0f, 4f);
     let _e39 = textureLoad(color_tex, t, 0i);
     let color_1 = _e39.xyz;
     let _e46 = params.bleed_strength;
@@ -165,20 +179,6 @@ fn tap(pixel_2: vec2<f32>, size_4: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>, k_
     let _e29 = formula_term(p_4, n_3, k_1, _e28);
     let _e30 = bleed_term(p_4, n_3, _e28, t_1);
     return Gathered(_e29, _e30);
-}
-
-fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
-}
-
-fn scale_gathered(a_1: Gathered, s_2: f32) -> Gathered {
-    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2));
-}
-
-fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
-    let index_1 = ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
-    let _e12 = noise_table();
-    return _e12[index_1];
 }
 
 fn gather(px_4: vec2<i32>, size_5: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) -> Gathered {

@@ -27,6 +27,11 @@ pub struct TemplateRef {
 pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
     let t = |path, needed_by| TemplateRef { path, needed_by };
     let mut files = vec![t("common.wgsl", "every variant")];
+    if !v.ao.is_on() {
+        files.push(t("passes/fullscreen.wgsl", "every variant"));
+        files.push(t("passes/composite_color.wgsl", "ao: Off"));
+        return files;
+    }
     files.push(match v.noise {
         Noise::Off => t("noise/off.wgsl", "noise: Off"),
         Noise::Rotation4x4 => t("noise/rotation4x4.wgsl", "noise: Rotation4x4"),
@@ -36,6 +41,7 @@ pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
         Formula::Mendez => t("formula/mendez.wgsl", "formula: Mendez"),
         Formula::DepthCompare => t("formula/depth_compare.wgsl", "formula: DepthCompare"),
     });
+    files.push(t("kernel/tap.wgsl", "every kernel"));
     files.push(match v.kernel {
         Kernel::CrytekSphere => t("kernel/crytek_sphere.wgsl", "kernel: CrytekSphere"),
         Kernel::Hemisphere { .. } => t("kernel/hemisphere.wgsl", "kernel: Hemisphere"),

@@ -21,6 +21,9 @@ pub fn generated_wgsl(variant: &Variant) -> String {
         writeln!(out, "    {}: f32,", knob.info().name).unwrap();
     }
     out.push_str("}\n");
+    if !variant.ao.is_on() {
+        return out; // the colour-only composite reads no tables (compaction drops Params too)
+    }
     match variant.kernel {
         Kernel::CrytekSphere => write_vec3_table(&mut out, "kernel", &crytek_kernel()),
         Kernel::Hemisphere { samples } => {

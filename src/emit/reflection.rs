@@ -116,9 +116,12 @@ fn texture_for(binding: &str, pass: &str, blur: Blur) -> &'static str {
 
 pub fn passes(c: &Composed, layout: &Layout) -> Vec<Pass> {
     let blur = c.variant.blur;
-    let mut order = vec![("ao", "ao_raw")];
-    if blur != Blur::Off {
-        order.push(("blur", "ao_blurred"));
+    let mut order = Vec::new();
+    if c.variant.ao.is_on() {
+        order.push(("ao", "ao_raw"));
+        if blur != Blur::Off {
+            order.push(("blur", "ao_blurred"));
+        }
     }
     order.push(("composite", "final"));
     order
@@ -145,6 +148,12 @@ fn textures(c: &Composed) -> Vec<Texture> {
     } else {
         "r = occlusion"
     };
+    if !c.variant.ao.is_on() {
+        return vec![
+            Texture { name: "color", format: "rgba32float", meaning: "linear lit color" },
+            Texture { name: "final", format: "rgba32float", meaning: "color, unchanged" },
+        ];
+    }
     let mut t = vec![
         Texture { name: "depth", format: "r32float", meaning: "reversed-Z depth, 1 = near, 0 = far/sky" },
         Texture { name: "normal", format: "rgba32float", meaning: "xyz = unit view-space normal" },

@@ -265,6 +265,63 @@ pub fn pass_bindings(layout: &RunLayout) -> Vec<&layout::Binding> {
 
 /// Runs a variant's passes in order (ao, blur if any, composite) and reads back the results.
 pub fn run(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) -> Result<Rendered> {
+    let prepared = prepare(gpu, shaders, layout, inputs)?;
+    run_prepared(gpu, layout, &prepared)
+}
+
+/// One timed repeat of a variant's passes.
+#[derive(Debug, Clone)]
+pub struct RunTiming {
+    /// GPU time per pass in nanoseconds (empty without timestamp queries).
+    pub pass_ns: Vec<(String, u64)>,
+    /// Host wall time from submit until the timestamps are back (no image readback).
+    pub wall_ns: u64,
+}
+
+/// [`run`] once (the images; it also warms the driver up), then the same pipelines on the same
+/// uploaded textures `runs` more times, timing each. Pipelines are built once, so the repeats
+/// measure the passes, not shader compilation.
+pub fn run_repeated(
+    gpu: &Gpu,
+    shaders: &Shaders,
+    layout: &RunLayout,
+    inputs: &Inputs,
+    runs: usize,
+) -> Result<(Rendered, Vec<RunTiming>)> {
+    let prepared = prepare(gpu, shaders, layout, inputs)?;
+    let first = run_prepared(gpu, layout, &prepared)?;
+    let mut timings = Vec::with_capacity(runs);
+    for _ in 0..runs {
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        encode_passes(&mut encoder, layout, &prepared);
+        let stamps = resolve_timestamps(gpu, &mut encoder, &prepared);
+        let start = std::time::Instant::now();
+        gpu.checked("submit", || gpu.queue.submit([encoder.finish()]))?;
+        let pass_ns = match &stamps {
+            Some(buffer) => read_pass_ns(gpu, layout, buffer)?,
+            None => {
+                gpu.device
+                    .poll(wgpu::PollType::wait_indefinitely())
+                    .map_err(|e| Error::Gpu(format!("poll: {e}")))?;
+                Vec::new()
+            }
+        };
+        timings.push(RunTiming { pass_ns, wall_ns: start.elapsed().as_nanos() as u64 });
+    }
+    Ok((first, timings))
+}
+
+/// A variant's device state for one G-buffer: textures uploaded and pipelines built once.
+struct Prepared {
+    width: u32,
+    height: u32,
+    textures: BTreeMap<String, wgpu::Texture>,
+    pipelines: Vec<(wgpu::RenderPipeline, wgpu::BindGroup)>,
+    queries: Option<wgpu::QuerySet>,
+    query_count: u32,
+}
+
+fn prepare(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) -> Result<Prepared> {
     let (w, h) = (inputs.width, inputs.height);
     let n = (w * h) as usize;
     if inputs.depth.len() != n || inputs.normal.len() != n || inputs.color.len() != n {
@@ -343,8 +400,8 @@ pub fn run(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) ->
         })
     });
 
-    let mut encoder = device.create_command_encoder(&Default::default());
-    for (pass_index, pass) in layout.passes.iter().enumerate() {
+    let mut pipelines = Vec::with_capacity(layout.passes.len());
+    for pass in &layout.passes {
         let bindings = pass_bindings(layout);
         let entries: Vec<wgpu::BindGroupLayoutEntry> = bindings
             .iter()
@@ -439,8 +496,16 @@ pub fn run(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) ->
             });
             (pipeline, bind_group)
         })?;
-        let target = textures[&pass.writes].create_view(&Default::default());
-        let timestamp_writes = queries.as_ref().map(|q| wgpu::RenderPassTimestampWrites {
+        pipelines.push((pipeline, bind_group));
+    }
+    Ok(Prepared { width: w, height: h, textures, pipelines, queries, query_count })
+}
+
+/// Records every pass, each between its two timestamp writes when there are queries.
+fn encode_passes(encoder: &mut wgpu::CommandEncoder, layout: &RunLayout, p: &Prepared) {
+    for (pass_index, (pass, (pipeline, bind_group))) in layout.passes.iter().zip(&p.pipelines).enumerate() {
+        let target = p.textures[&pass.writes].create_view(&Default::default());
+        let timestamp_writes = p.queries.as_ref().map(|q| wgpu::RenderPassTimestampWrites {
             query_set: q,
             beginning_of_pass_write_index: Some(2 * pass_index as u32),
             end_of_pass_write_index: Some(2 * pass_index as u32 + 1),
@@ -458,10 +523,59 @@ pub fn run(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) ->
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        rp.set_pipeline(&pipeline);
-        rp.set_bind_group(0, &bind_group, &[]);
+        rp.set_pipeline(pipeline);
+        rp.set_bind_group(0, bind_group, &[]);
         rp.draw(0..3, 0..1);
     }
+}
+
+/// Copies the pass timestamps into a mappable buffer, when there are queries.
+fn resolve_timestamps(gpu: &Gpu, encoder: &mut wgpu::CommandEncoder, p: &Prepared) -> Option<wgpu::Buffer> {
+    let device = &gpu.device;
+    let query_count = p.query_count;
+    p.queries.as_ref().map(|q| {
+        let resolve = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("timestamps"),
+            size: 8 * query_count as u64,
+            usage: wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
+            mapped_at_creation: false,
+        });
+        let read = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("timestamps read"),
+            size: 8 * query_count as u64,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        encoder.resolve_query_set(q, 0..query_count, &resolve, 0);
+        encoder.copy_buffer_to_buffer(&resolve, 0, &read, 0, 8 * query_count as u64);
+        read
+    })
+}
+
+/// Nanoseconds per pass from a resolved timestamp buffer.
+fn read_pass_ns(gpu: &Gpu, layout: &RunLayout, buffer: &wgpu::Buffer) -> Result<Vec<(String, u64)>> {
+    let bytes = map_read(gpu, buffer)?;
+    let stamps: &[u64] = bytemuck::cast_slice(&bytes);
+    let period = gpu.queue.get_timestamp_period() as f64;
+    Ok(layout
+        .passes
+        .iter()
+        .enumerate()
+        .map(|(i, pass)| {
+            let ticks = stamps[2 * i + 1].saturating_sub(stamps[2 * i]);
+            (pass.name.clone(), (ticks as f64 * period) as u64)
+        })
+        .collect())
+}
+
+fn run_prepared(gpu: &Gpu, layout: &RunLayout, p: &Prepared) -> Result<Rendered> {
+    let (w, h) = (p.width, p.height);
+    let n = (w * h) as usize;
+    let device = &gpu.device;
+    let size = wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 };
+    let textures = &p.textures;
+    let mut encoder = device.create_command_encoder(&Default::default());
+    encode_passes(&mut encoder, layout, p);
 
     // Readback buffers, one per pass output, plus the timestamps.
     let mut readbacks = Vec::new();
@@ -484,23 +598,7 @@ pub fn run(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) ->
         );
         readbacks.push((pass.writes.clone(), format, row, buffer));
     }
-    let timestamp_buffer = queries.as_ref().map(|q| {
-        let resolve = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("timestamps"),
-            size: 8 * query_count as u64,
-            usage: wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
-            mapped_at_creation: false,
-        });
-        let read = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("timestamps read"),
-            size: 8 * query_count as u64,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        encoder.resolve_query_set(q, 0..query_count, &resolve, 0);
-        encoder.copy_buffer_to_buffer(&resolve, 0, &read, 0, 8 * query_count as u64);
-        read
-    });
+    let timestamp_buffer = resolve_timestamps(gpu, &mut encoder, p);
     gpu.checked("submit", || gpu.queue.submit([encoder.finish()]))?;
 
     let mut images: BTreeMap<String, Vec<[f32; 4]>> = BTreeMap::new();
@@ -519,18 +617,13 @@ pub fn run(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) ->
         }
         images.insert(name.clone(), image);
     }
-    let mut pass_ns = Vec::new();
-    if let Some(buffer) = &timestamp_buffer {
-        let bytes = map_read(gpu, buffer)?;
-        let stamps: &[u64] = bytemuck::cast_slice(&bytes);
-        let period = gpu.queue.get_timestamp_period() as f64;
-        for (i, pass) in layout.passes.iter().enumerate() {
-            let ticks = stamps[2 * i + 1].saturating_sub(stamps[2 * i]);
-            pass_ns.push((pass.name.clone(), (ticks as f64 * period) as u64));
-        }
-    }
+    let pass_ns = match &timestamp_buffer {
+        Some(buffer) => read_pass_ns(gpu, layout, buffer)?,
+        None => Vec::new(),
+    };
 
-    let bleed_on = layout.texture_format("ao_raw")? == wgpu::TextureFormat::Rgba32Float;
+    // A variant without AO (`ao: Off`) has no AO texture: its occlusion reads back as 0.
+    let bleed_on = layout.texture_format("ao_raw").ok() == Some(wgpu::TextureFormat::Rgba32Float);
     let occlusion_of = |img: &Vec<[f32; 4]>| -> Vec<f32> {
         img.iter().map(|t| if bleed_on { t[3] } else { t[0] }).collect()
     };
@@ -541,12 +634,13 @@ pub fn run(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) ->
         .and_then(|p| p.reads.iter().find(|r| r.binding == "ao_tex"))
         .map(|r| r.texture.clone())
         .unwrap_or_else(|| "ao_raw".to_owned());
-    let ao_image = &images[&ao_read];
+    let no_ao = vec![[0.0f32; 4]; n];
+    let ao_image = images.get(&ao_read).unwrap_or(&no_ao);
     Ok(Rendered {
         width: w,
         height: h,
         adapter: gpu.adapter_name.clone(),
-        ao_raw: occlusion_of(&images["ao_raw"]),
+        ao_raw: occlusion_of(images.get("ao_raw").unwrap_or(&no_ao)),
         ao: occlusion_of(ao_image),
         bleed: ao_image.iter().map(|t| if bleed_on { [t[0], t[1], t[2]] } else { [0.0; 3] }).collect(),
         final_color: images["final"].clone(),

@@ -18,6 +18,8 @@
 //!     lights: [Directional(direction: (-0.3, -1, -0.4), color: (1, 1, 1), intensity: 2.5)],
 //!     ambient: (0.1, 0.1, 0.1),      // default
 //!     background: (0.5, 0.7, 1.0),   // default sky colour
+//!     knobs: { "radius": 1e-4 },     // default {}: knob overrides for this scene
+//!     degenerate: Some((zero_normals_every: 7, near_depth_every: 11)), // default None
 //! )
 //! ```
 //!
@@ -30,6 +32,7 @@ pub mod gbuffer;
 pub mod geometry;
 pub mod torus_knot;
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use glam::{DMat3, DQuat, DVec3, EulerRot};
@@ -109,6 +112,45 @@ pub struct SceneDesc {
     /// Sky colour for rays that hit nothing. Default (0.5, 0.7, 1.0).
     #[serde(default = "default_background")]
     pub background: [f32; 3],
+    /// The effects this scene calls for, stated explicitly; `ssaogen plan` then keeps exactly
+    /// these instead of measuring. Default: not stated.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub effects: Option<Effects>,
+    /// Knob name -> value, replacing the variant's value whenever this scene is rendered
+    /// (a scene built at a scale where the default radius means nothing, say). Names are
+    /// those of `variant::KNOBS`, values within their ranges; a knob the variant does not
+    /// read is ignored. Default: empty.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub knobs: BTreeMap<String, f32>,
+    /// Deliberately broken G-buffer input, injected after ray casting (see [`Degenerate`]).
+    /// Default `None`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub degenerate: Option<Degenerate>,
+}
+
+/// G-buffer damage for robustness tests, applied by [`GBuffer::render_at`] after ray casting
+/// to pixels picked by their row-major index `i`; 0 turns a pattern off. A depth exactly at
+/// the far plane cannot be injected: reversed-Z puts far at depth 0, and depth 0 IS sky.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Degenerate {
+    /// Pixels with `i % zero_normals_every == 0` get the normal (0, 0, 0). Default 0 (off).
+    #[serde(default)]
+    pub zero_normals_every: u32,
+    /// Pixels with `i % near_depth_every == 0` get depth exactly 1.0 (the near plane), sky
+    /// pixels included; their color is left as it was. Default 0 (off).
+    #[serde(default)]
+    pub near_depth_every: u32,
+}
+
+/// Which effects a scene calls for (see `ssaogen plan`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Effects {
+    pub ao: bool,
+    pub blur: bool,
+    pub bleed: bool,
+    pub luminance: bool,
 }
 
 /// One scene object.
@@ -502,6 +544,14 @@ impl Scene {
         }
         c.color("ambient", desc.ambient)?;
         c.color("background", desc.background)?;
+        for (name, value) in &desc.knobs {
+            let field = format!("knobs.{name}");
+            let info = crate::variant::KNOBS.iter().find(|k| k.name == name.as_str()).ok_or_else(|| {
+                let known: Vec<&str> = crate::variant::KNOBS.iter().map(|k| k.name).collect();
+                c.err(&field, format!("unknown knob; known knobs: {}", known.join(", ")))
+            })?;
+            crate::variant::knobs::check_range(info, *value as f64).map_err(|m| c.err(&field, m))?;
+        }
 
         let mut hash = Fnv1a::default();
         hash.write_chunk(source);

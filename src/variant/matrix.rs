@@ -1,6 +1,6 @@
 //! The full permutation matrix: every combination of structural choices at default numbers.
 
-use super::{Bleed, Blur, Count, Formula, Kernel, Luminance, Named, Noise, Params, Variant};
+use super::{AoPass, Bleed, Blur, Count, Formula, Kernel, Luminance, Named, Noise, Params, Variant};
 
 pub const KERNELS: [Kernel; 3] = [
     Kernel::CrytekSphere,
@@ -37,6 +37,7 @@ pub fn full() -> (Vec<Named>, Vec<Rejected>) {
                     for bleed in BLEEDS {
                         for luminance in LUMINANCES {
                             let variant = Variant {
+                                ao: AoPass::On,
                                 kernel,
                                 noise,
                                 formula,

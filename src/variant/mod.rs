@@ -16,6 +16,10 @@ use crate::error::{Error, Result};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Variant {
+    /// Off: no AO at all, the composite pass passes the color through (the planner's choice
+    /// for scenes with nothing to occlude). The other stages are then ignored and must be Off.
+    #[serde(default, skip_serializing_if = "AoPass::is_on")]
+    pub ao: AoPass,
     pub kernel: Kernel,
     #[serde(default)]
     pub noise: Noise,
@@ -28,6 +32,19 @@ pub struct Variant {
     pub luminance: Luminance,
     #[serde(default)]
     pub params: Params,
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum AoPass {
+    #[default]
+    On,
+    Off,
+}
+
+impl AoPass {
+    pub fn is_on(&self) -> bool {
+        *self == AoPass::On
+    }
 }
 
 /// Where samples are taken.
@@ -140,6 +157,9 @@ impl Variant {
     /// The knobs this variant's stages read, in table order.
     pub fn knobs(&self) -> Vec<KnobId> {
         use KnobId::*;
+        if !self.ao.is_on() {
+            return Vec::new();
+        }
         let mut used = vec![radius];
         match self.formula {
             Formula::Seed => {}
@@ -177,6 +197,16 @@ impl Variant {
             col: e.position.col,
             message: e.code.to_string(),
         })?;
+        if !variant.ao.is_on()
+            && (variant.blur != Blur::Off || variant.bleed != Bleed::Off || variant.luminance != Luminance::Off)
+        {
+            return Err(Error::Variant {
+                path: path.to_owned(),
+                message: "`ao: Off` leaves nothing to blur, bleed or modulate: set blur, bleed \
+                          and luminance to Off"
+                    .to_owned(),
+            });
+        }
         let used = variant.knobs();
         for (id, value) in variant.params.set_values() {
             if value.is_some() && !used.contains(&id) {

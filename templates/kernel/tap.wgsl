@@ -1,0 +1,18 @@
+// Shared by every kernel: one tap, judged by the formula (formula_term) and, with bleed,
+// lit by its neighbour (bleed_term).
+
+// One screen-space tap at a pixel-space point, judged against the kernel point k.
+fn tap(pixel: vec2<f32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>, k: vec3<f32>) -> Gathered {
+    // Screen edges: taps outside the image (or NaN taps) count as unoccluded.
+    if !(all(pixel >= vec2<f32>(0.0)) && all(pixel < vec2<f32>(size))) {
+        return nothing_gathered();
+    }
+    let t = vec2<i32>(floor(pixel));
+    let d = load_depth(t);
+    // The sky never occludes.
+    if is_sky(d) {
+        return nothing_gathered();
+    }
+    let s = view_position(vec2<f32>(t) + 0.5, d, vec2<f32>(size));
+    return Gathered(formula_term(p, n, k, s), bleed_term(p, n, s, t));
+}
