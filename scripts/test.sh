@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The whole test suite, on a fresh Debian 12 machine too: installs lavapipe (Mesa's software
+# Vulkan), llvmpipe's EGL/GL and the validators with apt when they are missing, then runs
+# every test in release mode (the renders and the reference ray tracer are too slow unoptimised).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+need=()
+command -v glslangValidator >/dev/null || need+=(glslang-tools)
+command -v spirv-val >/dev/null || need+=(spirv-tools)
+[ -e /usr/share/vulkan/icd.d/lvp_icd.x86_64.json ] || need+=(mesa-vulkan-drivers)
+ldconfig -p | grep -q 'libEGL_mesa.so' || need+=(libegl-mesa0)
+ldconfig -p | grep -q 'libGL.so.1' || need+=(libgl1-mesa-dri libglx-mesa0)
+if [ ${#need[@]} -gt 0 ]; then
+    echo "installing: ${need[*]}"
+    sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${need[@]}"
+fi
+# tint (Dawn's WGSL validator) has no Debian package; the WGSL tests fail with a hint without it.
+command -v tint >/dev/null || echo "warning: tint is not on PATH; the WGSL validator tests will fail" >&2
+
+# wgpu's Vulkan loader wants a private runtime dir; without one every start prints an error.
+if [ -z "${XDG_RUNTIME_DIR:-}" ] || [ ! -w "${XDG_RUNTIME_DIR}" ]; then
+    export XDG_RUNTIME_DIR="${TMPDIR:-/tmp}/ssaogen-xdg-$(id -u)"
+    mkdir -p -m 700 "$XDG_RUNTIME_DIR"
+fi
+
+cargo test --release --locked "$@"
