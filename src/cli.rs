@@ -260,6 +260,13 @@ pub fn plan(ctx: &Context, scene_path: &Path, variant: &str, out: Option<&Path>,
     for (language, d) in &v.max_difference {
         println!("  {language:<6} max final-color difference {d:.2e}");
     }
+    for (full, planned) in &v.counts {
+        println!(
+            "  {:<6} read back: entry points {} -> {}, ao-pass bindings {} -> {}, uniform members {} -> {}",
+            full.language, full.entry_points, planned.entry_points, full.ao_pass_bindings,
+            planned.ao_pass_bindings, full.uniform_members, planned.uniform_members
+        );
+    }
     for f in [&v.full, &v.planned] {
         println!(
             "  {:<28} {} entry points, {} bindings ({} in the ao pass), {} uniform fields ({} bytes), GPU time median {:.3} ms (min {:.3}, {} runs)",
@@ -267,10 +274,47 @@ pub fn plan(ctx: &Context, scene_path: &Path, variant: &str, out: Option<&Path>,
             f.median_ns as f64 / 1e6, f.min_ns as f64 / 1e6, f.runs
         );
     }
-    let dropped = plan.decisions.iter().any(|d| !d.kept && d.change.is_some() || d.reason.starts_with("stated") && !d.kept);
-    if dropped && v.worst() > crate::plan::MAX_CHANGE {
+    // Only measured drops carry the 1/255 promise; a scene that states its effects gets them.
+    let measured_drop = plan.decisions.iter().any(|d| !d.kept && d.change.is_some());
+    if !measured_drop && plan.decisions.iter().any(|d| !d.kept && d.reason.starts_with("stated")) {
+        println!("  (the scene stated its effects: the difference is what it asked for, not checked)");
+    }
+    if measured_drop && v.worst() > crate::plan::MAX_CHANGE {
         println!("FAILED: the planned variant differs by {:.4} > 1/255", v.worst());
         return Ok(Outcome::CheckFailed);
+    }
+    Ok(Outcome::Ok)
+}
+
+/// `ssaogen bench`: the work is in [`crate::bench`]; this prints the summary.
+pub fn bench(ctx: &Context, opts: &crate::bench::Options) -> Result<Outcome> {
+    let report = crate::bench::run(ctx, opts)?;
+    println!(
+        "{} variants on {} at {}x{}, reference {} spp, {} runs each on {}",
+        report.variants.len(),
+        report.scene,
+        report.width,
+        report.height,
+        report.spp,
+        report.runs,
+        report.adapter
+    );
+    for name in &report.frontier {
+        if let Some(v) = report.variants.iter().find(|v| &v.name == name) {
+            println!(
+                "frontier: {name}: RMSE {:.4} (raw {:.4}), PSNR {:.2} dB, median {:.3} ms ({})",
+                v.error.rmse,
+                v.error_raw.rmse,
+                v.error.psnr_db,
+                v.time.total.median_ns as f64 / 1e6,
+                v.time.source
+            );
+        }
+    }
+    println!("{}", crate::bench::TIMING_NOTE);
+    println!("report: {}", opts.out.join("report.html").display());
+    if let Some(dir) = &opts.readme {
+        println!("README material in {}", dir.display());
     }
     Ok(Outcome::Ok)
 }

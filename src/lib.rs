@@ -5,12 +5,14 @@
 //! again -> [`emit`] writes WGSL, GLSL (450 and ES 3.00), HLSL and SPIR-V plus reflection.json
 //! -> [`tools`] gates the output with the real validators (tint, glslangValidator, spirv-val).
 
+pub mod bench;
 pub mod cli;
 pub mod compose;
 pub mod emit;
 pub mod error;
 pub mod gpu;
 pub mod image_io;
+pub mod inspect;
 pub mod metrics;
 pub mod plan;
 pub mod reference;

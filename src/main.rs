@@ -78,6 +78,34 @@ enum Command {
         #[arg(long)]
         size: Option<String>,
     },
+    /// Every variant against the ray-traced reference: error vs time, report.html/.csv/.json.
+    Bench {
+        #[arg(long)]
+        scene: PathBuf,
+        /// `presets`, `matrix`, preset names or variant RON files (default: presets).
+        #[arg(long, num_args = 1..)]
+        variants: Vec<String>,
+        /// Image size as WxH (default: the scene's).
+        #[arg(long)]
+        size: Option<String>,
+        /// Reference rays per pixel.
+        #[arg(long, default_value_t = 256)]
+        spp: u32,
+        /// Timed runs per variant (after one untimed run).
+        #[arg(long, default_value_t = 10)]
+        runs: usize,
+        #[arg(long)]
+        out: PathBuf,
+        /// Reference cache folder.
+        #[arg(long, default_value = ssaogen::bench::DEFAULT_CACHE)]
+        cache: PathBuf,
+        /// Trace the reference afresh (reports its rays per second) and leave the cache alone.
+        #[arg(long)]
+        no_cache: bool,
+        /// Also write <scene>.svg and <scene>.md here (README material).
+        #[arg(long)]
+        readme: Option<PathBuf>,
+    },
 }
 
 fn main() -> ExitCode {
@@ -93,6 +121,19 @@ fn main() -> ExitCode {
             cli::plan(&ctx, &scene, &variant, out.as_deref(), verify)
         }
         Command::Gbuffer { scene, out, size } => cli::gbuffer(&scene, &out, size.as_deref()),
+        Command::Bench { scene, variants, size, spp, runs, out, cache, no_cache, readme } => {
+            let opts = ssaogen::bench::Options {
+                scene,
+                variants,
+                size,
+                spp,
+                runs,
+                out,
+                cache: (!no_cache).then_some(cache),
+                readme,
+            };
+            cli::bench(&ctx, &opts)
+        }
     };
     match result {
         Ok(outcome) => ExitCode::from(outcome as u8),

@@ -42,3 +42,89 @@ pub fn diff(a: &[f32], b: &[f32]) -> Diff {
 pub fn diff_rgba(a: &[[f32; 4]], b: &[[f32; 4]]) -> Diff {
     diff(bytemuck::cast_slice(a), bytemuck::cast_slice(b))
 }
+
+/// Error of an image against a reference over a mask, for values in [0, 1].
+#[derive(Debug, Clone, Copy, Default, Serialize, PartialEq)]
+pub struct ErrorStats {
+    pub rmse: f64,
+    /// Mean absolute error.
+    pub mae: f64,
+    /// Mean signed error, actual - reference (over finite pixels): < 0 means too little
+    /// occlusion on average.
+    pub bias: f64,
+    pub max: f64,
+    /// 10 log10(peak^2 / MSE) with peak 1.0; infinite (null in JSON) for an exact match.
+    pub psnr_db: f64,
+    /// Pixels compared (the mask's true entries).
+    pub pixels: usize,
+    /// Compared pixels whose value was NaN or infinite; each counts as an error of 1.0.
+    pub nonfinite: usize,
+}
+
+/// PSNR in dB of a mean squared error for the given peak value.
+pub fn psnr(mse: f64, peak: f64) -> f64 {
+    10.0 * (peak * peak / mse).log10()
+}
+
+/// RMSE, MAE, max and PSNR (peak 1.0) of `actual` against `reference` where `mask` is true.
+/// A non-finite value is the worst a [0, 1] quantity can be off by, 1.0, so a NaN can only
+/// make a result look worse. An empty mask gives all zeros and `pixels == 0`.
+pub fn masked_error(actual: &[f32], reference: &[f32], mask: &[bool]) -> ErrorStats {
+    assert!(actual.len() == reference.len() && actual.len() == mask.len(), "images of different sizes");
+    let mut s = ErrorStats::default();
+    let (mut sum, mut sum2, mut signed) = (0.0f64, 0.0f64, 0.0f64);
+    for ((&a, &r), &m) in actual.iter().zip(reference).zip(mask) {
+        if !m {
+            continue;
+        }
+        s.pixels += 1;
+        let e = if a.is_finite() && r.is_finite() {
+            signed += a as f64 - r as f64;
+            (a as f64 - r as f64).abs()
+        } else {
+            s.nonfinite += 1;
+            1.0
+        };
+        s.max = s.max.max(e);
+        sum += e;
+        sum2 += e * e;
+    }
+    if s.pixels > 0 {
+        let mse = sum2 / s.pixels as f64;
+        s.mae = sum / s.pixels as f64;
+        let finite = s.pixels - s.nonfinite;
+        s.bias = if finite > 0 { signed / finite as f64 } else { 0.0 };
+        s.rmse = mse.sqrt();
+        s.psnr_db = psnr(mse, 1.0);
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn masked_error_ignores_unmasked_pixels() {
+        let actual = [0.5, 0.0, 1.0, 9.0];
+        let reference = [0.0, 0.0, 0.5, 0.0];
+        let mask = [true, true, true, false];
+        let s = masked_error(&actual, &reference, &mask);
+        assert_eq!(s.pixels, 3);
+        assert!((s.mae - 1.0 / 3.0).abs() < 1e-12);
+        assert!((s.rmse - (0.5f64 / 3.0).sqrt()).abs() < 1e-12);
+        assert_eq!(s.max, 0.5);
+        assert!((s.bias - 1.0 / 3.0).abs() < 1e-12);
+        assert!((s.psnr_db - 10.0 * (3.0f64 / 0.5).log10()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn masked_error_counts_nan_as_worst() {
+        let s = masked_error(&[f32::NAN, 0.0], &[0.0, 0.0], &[true, true]);
+        assert_eq!((s.nonfinite, s.max), (1, 1.0));
+        assert!((s.rmse - 0.5f64.sqrt()).abs() < 1e-12);
+        let exact = masked_error(&[0.25], &[0.25], &[true]);
+        assert_eq!(exact.rmse, 0.0);
+        assert!(exact.psnr_db.is_infinite());
+    }
+}

@@ -259,11 +259,34 @@ pub struct Figures {
     pub runs: usize,
 }
 
+/// Counts read back from one language's emitted files (see `inspect`).
+#[derive(Debug, Clone, Serialize)]
+pub struct LanguageCounts {
+    pub language: String,
+    pub entry_points: usize,
+    /// Bindings the ao entry point reads (0 without an AO pass).
+    pub ao_pass_bindings: usize,
+    /// Uniform-block members any entry point reads.
+    pub uniform_members: usize,
+}
+
+fn counts(language: Language, emitted: &Emitted) -> Result<LanguageCounts> {
+    let per_entry = crate::inspect::bindings(language, &emitted.dir, &emitted.layout)?;
+    Ok(LanguageCounts {
+        language: language.name().to_owned(),
+        entry_points: per_entry.len(),
+        ao_pass_bindings: per_entry.get("ao").map_or(0, |e| e.bindings.len()),
+        uniform_members: per_entry.values().map(|e| e.uniform_members).max().unwrap_or(0),
+    })
+}
+
 #[derive(Debug, Clone, Serialize)]
 pub struct Verification {
     pub adapter: String,
     /// Per language: the largest final-color difference between the full and planned variant.
     pub max_difference: Vec<(String, f32)>,
+    /// Per language, read back from the emitted files: (full, planned).
+    pub counts: Vec<(LanguageCounts, LanguageCounts)>,
     pub full: Figures,
     pub planned: Figures,
 }
@@ -308,9 +331,14 @@ pub fn verify(composer: &Composer, gpus: &Gpus, scene: &Scene, g: &GBuffer, plan
     let b = render::run_languages(gpus, &planned, &inputs, &Language::ALL)?;
     let max_difference =
         a.iter().zip(&b).map(|((language, x), (_, y))| (language.name().to_owned(), max_change(x, y).0)).collect();
+    let counts = Language::ALL
+        .iter()
+        .map(|&l| Ok((counts(l, &full)?, counts(l, &planned)?)))
+        .collect::<Result<Vec<_>>>()?;
     let verification = Verification {
         adapter: a[0].1.adapter.clone(),
         max_difference,
+        counts,
         full: figures(gpus, &full, &inputs, runs)?,
         planned: figures(gpus, &planned, &inputs, runs)?,
     };

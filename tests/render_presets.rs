@@ -8,14 +8,7 @@ use ssaogen::gpu::Language;
 use ssaogen::render::{self, Agreement, Emitted, Gpus};
 use ssaogen::scene::{GBuffer, Scene};
 
-/// How far two languages may differ. Measured on llvmpipe: WGSL, SPIR-V and HLSL (all through
-/// SPIR-V into lavapipe) are bit-identical; GLSL goes through Mesa's GLSL compiler instead and
-/// rounds differently, which moves a tap across a texel boundary now and then. Worst seen:
-/// max 3.2e-5 (AO) and 5.7e-5 (color) on one pixel of torus_knot/seed-hemisphere, mean 2e-8.
-/// The bounds keep 10-20x headroom over that and stay far below what a backend bug does (a
-/// wrong binding or a flipped row moves the mean by 1e-2 or more).
-const LANGUAGE_MAX_ABS: f32 = 1e-3;
-const LANGUAGE_MEAN_ABS: f32 = 1e-6;
+use common::{LANGUAGE_MAX_ABS, LANGUAGE_MEAN_ABS};
 
 #[test]
 fn presets_agree_across_languages_and_match_goldens() {

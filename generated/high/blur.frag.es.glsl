@@ -73,12 +73,12 @@ bool is_sky(float depth) {
 
 vec3 load_normal(ivec2 px_2) {
     vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_2, 0);
-    vec3 n_4 = _e3.xyz;
-    float len2_ = dot(n_4, n_4);
+    vec3 n_5 = _e3.xyz;
+    float len2_ = dot(n_5, n_5);
     if (!((len2_ > 1e-12))) {
         return vec3(0.0, 0.0, 1.0);
     }
-    return (n_4 * inversesqrt(len2_));
+    return (n_5 * inversesqrt(len2_));
 }
 
 vec3 view_position(vec2 pixel, float depth_1, vec2 size_1) {
@@ -98,6 +98,17 @@ vec3 project_to_pixel(vec3 p, vec2 size_2) {
     return vec3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
 }
 
+vec3 tangent_plane_point(vec2 pixel_1, vec2 size_3, vec3 p_1, vec3 n) {
+    vec3 _e5 = view_position(pixel_1, 1.0, size_3);
+    vec3 _e7 = view_position(pixel_1, 0.5, size_3);
+    vec3 dir_1 = (_e7 - _e5);
+    float denom = dot(dir_1, n);
+    if (!((abs(denom) > (1e-6 * length(dir_1))))) {
+        return vec3((_e5.xy * (p_1.z / _e5.z)), p_1.z);
+    }
+    return (_e5 + (dir_1 * (dot((p_1 - _e5), n) / denom)));
+}
+
 Gathered add_gathered(Gathered a, Gathered b) {
     return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
 }
@@ -112,14 +123,23 @@ vec2 noise_rotation(ivec2 px_3) {
     return _e12[index_1];
 }
 
-float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s_1) {
+float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s_1) {
     float _e8 = _group_0_binding_0_fs.bias;
     float occluded = ((s_1.z >= (k.z + _e8)) ? 1.0 : 0.0);
-    float dz = abs((p_1.z - s_1.z));
+    float dz = abs((p_2.z - s_1.z));
     float _e20 = _group_0_binding_0_fs.radius;
     float _e27 = _group_0_binding_0_fs.radius;
     float in_range = ((dz <= _e27) ? 1.0 : smoothstep(0.0, 1.0, (_e20 / dz)));
     return (occluded * in_range);
+}
+
+vec3 scene_point(vec2 pixel_2, ivec2 size_4, vec3 texel_centre, ivec2 t) {
+    vec3 _e5 = load_normal(t);
+    vec3 _e6 = tangent_plane_point(pixel_2, vec2(size_4), texel_centre, _e5);
+    if (!((distance(_e6, texel_centre) <= abs(texel_centre.z)))) {
+        return texel_centre;
+    }
+    return _e6;
 }
 
 vec4 pack_ao(Gathered g) {
@@ -192,15 +212,15 @@ void main() {
                 {
                     ivec2 _e35 = dir;
                     int _e36 = dist;
-                    ivec2 t_1 = (_e1 + (_e35 * _e36));
-                    bool _e39 = in_image(t_1, _e2);
+                    ivec2 t_2 = (_e1 + (_e35 * _e36));
+                    bool _e39 = in_image(t_2, _e2);
                     if (_e39) {
-                        float _e40 = load_depth(t_1);
-                        vec3 _e45 = view_position((vec2(t_1) + vec2(0.5)), _e40, sizef);
+                        float _e40 = load_depth(t_2);
+                        vec3 _e45 = view_position((vec2(t_2) + vec2(0.5)), _e40, sizef);
                         float tap_z = _e45.z;
                         float _e51 = _group_0_binding_0_fs.blur_depth_threshold;
                         bool close_depth = (abs((tap_z - z)) <= (_e51 * abs(z)));
-                        vec3 _e55 = load_normal(t_1);
+                        vec3 _e55 = load_normal(t_2);
                         float _e61 = _group_0_binding_0_fs.blur_normal_threshold;
                         bool close_normal = ((1.0 - dot(_e55, _e14)) <= _e61);
                         bool _e63 = is_sky(_e40);
@@ -220,7 +240,7 @@ void main() {
                             int _e73 = dist;
                             float w = float((4 - _e73));
                             Gathered _e77 = sum;
-                            Gathered _e78 = load_ao(t_1);
+                            Gathered _e78 = load_ao(t_2);
                             Gathered _e79 = scale_gathered(_e78, w);
                             Gathered _e80 = add_gathered(_e77, _e79);
                             sum = _e80;

@@ -73,6 +73,17 @@ vec3 project_to_pixel(vec3 p, vec2 size_2) {
     return vec3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
 }
 
+vec3 tangent_plane_point(vec2 pixel_1, vec2 size_3, vec3 p_1, vec3 n) {
+    vec3 _e5 = view_position(pixel_1, 1.0, size_3);
+    vec3 _e7 = view_position(pixel_1, 0.5, size_3);
+    vec3 dir_1 = (_e7 - _e5);
+    float denom = dot(dir_1, n);
+    if (!((abs(denom) > (1e-6 * length(dir_1))))) {
+        return vec3((_e5.xy * (p_1.z / _e5.z)), p_1.z);
+    }
+    return (_e5 + (dir_1 * (dot((p_1 - _e5), n) / denom)));
+}
+
 Gathered add_gathered(Gathered a, Gathered b) {
     return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
 }
@@ -87,10 +98,10 @@ vec2 noise_rotation(ivec2 px_3) {
     return _e12[index_1];
 }
 
-float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s_1) {
+float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s_1) {
     float _e8 = _group_0_binding_0_fs.bias;
     float occluded = ((s_1.z >= (k.z + _e8)) ? 1.0 : 0.0);
-    float dz = abs((p_1.z - s_1.z));
+    float dz = abs((p_2.z - s_1.z));
     float _e20 = _group_0_binding_0_fs.radius;
     float _e27 = _group_0_binding_0_fs.radius;
     float in_range = ((dz <= _e27) ? 1.0 : smoothstep(0.0, 1.0, (_e20 / dz)));

@@ -125,12 +125,12 @@ bool is_sky(float depth)
 float3 load_normal(int2 px_2)
 {
     float4 _e3 = normal_tex.Load(int3(px_2, int(0)));
-    float3 n_4 = _e3.xyz;
-    float len2_ = dot(n_4, n_4);
+    float3 n_5 = _e3.xyz;
+    float len2_ = dot(n_5, n_5);
     if (!((len2_ > 1e-12))) {
         return float3(0.0, 0.0, 1.0);
     }
-    return (n_4 * rsqrt(len2_));
+    return (n_5 * rsqrt(len2_));
 }
 
 float3 view_position(float2 pixel, float depth_1, float2 size_1)
@@ -152,6 +152,18 @@ float3 project_to_pixel(float3 p, float2 size_2)
     return float3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
 }
 
+float3 tangent_plane_point(float2 pixel_1, float2 size_3, float3 p_1, float3 n)
+{
+    const float3 _e5 = view_position(pixel_1, 1.0, size_3);
+    const float3 _e7 = view_position(pixel_1, 0.5, size_3);
+    float3 dir_1 = (_e7 - _e5);
+    float denom = dot(dir_1, n);
+    if (!((abs(denom) > (1e-6 * length(dir_1))))) {
+        return float3((_e5.xy * (p_1.z / _e5.z)), p_1.z);
+    }
+    return (_e5 + (dir_1 * (dot((p_1 - _e5), n) / denom)));
+}
+
 Gathered add_gathered(Gathered a, Gathered b)
 {
     const Gathered gathered_1 = ConstructGathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
@@ -171,44 +183,54 @@ float2 noise_rotation(int2 px_3)
     return _e12[min(uint(index_1), 15u)];
 }
 
-float formula_term(float3 p_1, float3 n, float3 k, float3 s_1)
+float formula_term(float3 p_2, float3 n_1, float3 k, float3 s_1)
 {
     float _e8 = params.bias;
     float occluded = ((s_1.z >= (k.z + _e8)) ? 1.0 : 0.0);
-    float dz = abs((p_1.z - s_1.z));
+    float dz = abs((p_2.z - s_1.z));
     float _e20 = params.radius;
     float _e27 = params.radius;
     float in_range = ((dz <= _e27) ? 1.0 : smoothstep(0.0, 1.0, (_e20 / dz)));
     return (occluded * in_range);
 }
 
-float3 bleed_term(float3 p_2, float3 n_1, float3 s_2, int2 t)
+float3 scene_point(float2 pixel_2, int2 size_4, float3 texel_centre, int2 t)
 {
-    float3 diff = (s_2 - p_2);
+    const float3 _e5 = load_normal(t);
+    const float3 _e6 = tangent_plane_point(pixel_2, float2(size_4), texel_centre, _e5);
+    if (!((distance(_e6, texel_centre) <= abs(texel_centre.z)))) {
+        return texel_centre;
+    }
+    return _e6;
+}
+
+float3 bleed_term(float3 p_3, float3 n_2, float3 s_2, int2 t_1)
+{
+    float3 diff = (s_2 - p_3);
     float d = length(diff);
     if (!((d > 1e-30))) {
         return (0.0).xxx;
     }
     float3 v = (diff / (d).xxx);
-    float fv = max(0.0, dot(n_1, v));
-    const float3 _e16 = load_normal(t);
+    float fv = max(0.0, dot(n_2, v));
+    const float3 _e16 = load_normal(t_1);
     float nv = max(0.0, dot(_e16, -(v)));
     float _e23 = params.bleed_distance_scale;
     float _e27 = params.bleed_falloff;
     float falloff = (1.0 + pow((d * _e23), _e27));
-    float area_ratio = clamp((s_2.z / p_2.z), 0.0, 4.0);
-    float4 _e39 = color_tex.Load(int3(t, int(0)));
+    float area_ratio = clamp((s_2.z / p_3.z), 0.0, 4.0);
+    float4 _e39 = color_tex.Load(int3(t_1, int(0)));
     float3 color_1 = _e39.xyz;
     float _e46 = params.bleed_strength;
     return (color_1 * ((((area_ratio * fv) * nv) / falloff) * _e46));
 }
 
-Gathered tap(float2 pixel_1, int2 size_3, float3 p_3, float3 n_2, float3 k_1)
+Gathered tap(float2 pixel_3, int2 size_5, float3 p_4, float3 n_3, float3 k_1)
 {
     bool local_3 = (bool)0;
 
-    if (all((pixel_1 >= (0.0).xx))) {
-        local_3 = all((pixel_1 < float2(size_3)));
+    if (all((pixel_3 >= (0.0).xx))) {
+        local_3 = all((pixel_3 < float2(size_5)));
     } else {
         local_3 = false;
     }
@@ -218,35 +240,36 @@ Gathered tap(float2 pixel_1, int2 size_3, float3 p_3, float3 n_2, float3 k_1)
         const Gathered gathered_3 = _e17;
         return gathered_3;
     }
-    int2 t_1 = naga_f2i32(floor(pixel_1));
-    const float _e20 = load_depth(t_1);
+    int2 t_2 = naga_f2i32(floor(pixel_3));
+    const float _e20 = load_depth(t_2);
     const bool _e21 = is_sky(_e20);
     if (_e21) {
         const Gathered _e22 = nothing_gathered();
         const Gathered gathered_4 = _e22;
         return gathered_4;
     }
-    const float3 _e28 = view_position((float2(t_1) + (0.5).xx), _e20, float2(size_3));
-    const float _e29 = formula_term(p_3, n_2, k_1, _e28);
-    const float3 _e30 = bleed_term(p_3, n_2, _e28, t_1);
-    const Gathered gathered_5 = ConstructGathered(_e29, _e30);
+    const float3 _e28 = view_position((float2(t_2) + (0.5).xx), _e20, float2(size_5));
+    const float3 _e29 = scene_point(pixel_3, size_5, _e28, t_2);
+    const float _e30 = formula_term(p_4, n_3, k_1, _e29);
+    const float3 _e31 = bleed_term(p_4, n_3, _e29, t_2);
+    const Gathered gathered_5 = ConstructGathered(_e30, _e31);
     return gathered_5;
 }
 
-Gathered gather(int2 px_4, int2 size_4, float3 p_4, float3 n_3)
+Gathered gather(int2 px_4, int2 size_6, float3 p_5, float3 n_4)
 {
     Gathered sum_1 = (Gathered)0;
     uint i = 0u;
 
-    float sign_ = ((n_3.z >= 0.0) ? 1.0 : -1.0);
-    float a_2 = (-1.0 / (sign_ + n_3.z));
-    float b_1 = ((n_3.x * n_3.y) * a_2);
-    float3 t0_ = float3((1.0 + (((sign_ * n_3.x) * n_3.x) * a_2)), (sign_ * b_1), (-(sign_) * n_3.x));
-    float3 b0_ = float3(b_1, (sign_ + ((n_3.y * n_3.y) * a_2)), -(n_3.y));
+    float sign_ = ((n_4.z >= 0.0) ? 1.0 : -1.0);
+    float a_2 = (-1.0 / (sign_ + n_4.z));
+    float b_1 = ((n_4.x * n_4.y) * a_2);
+    float3 t0_ = float3((1.0 + (((sign_ * n_4.x) * n_4.x) * a_2)), (sign_ * b_1), (-(sign_) * n_4.x));
+    float3 b0_ = float3(b_1, (sign_ + ((n_4.y * n_4.y) * a_2)), -(n_4.y));
     const float2 _e38 = noise_rotation(px_4);
-    float3 t_2 = ((t0_ * _e38.x) + (b0_ * _e38.y));
+    float3 t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     float3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
-    float2 sizef = float2(size_4);
+    float2 sizef = float2(size_6);
     const float3 _e50[64] = kernel_table();
     const Gathered _e51 = nothing_gathered();
     sum_1 = _e51;
@@ -269,11 +292,11 @@ Gathered gather(int2 px_4, int2 size_4, float3 p_4, float3 n_3)
             uint _e58 = i;
             float _e62 = params.radius;
             float3 v_1 = (_e50[min(uint(_e58), 63u)] * _e62);
-            float3 k_2 = (((p_4 + (t_2 * v_1.x)) + (bt * v_1.y)) + (n_3 * v_1.z));
+            float3 k_2 = (((p_5 + (t_3 * v_1.x)) + (bt * v_1.y)) + (n_4 * v_1.z));
             const float3 _e73 = project_to_pixel(k_2, sizef);
             if ((_e73.z > 0.0)) {
                 Gathered _e77 = sum_1;
-                const Gathered _e79 = tap(_e73.xy, size_4, p_4, n_3, k_2);
+                const Gathered _e79 = tap(_e73.xy, size_6, p_5, n_4, k_2);
                 const Gathered _e80 = add_gathered(_e77, _e79);
                 sum_1 = _e80;
             }
@@ -395,15 +418,15 @@ float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
                 {
                     int2 _e35 = dir;
                     int _e36 = dist;
-                    int2 t_3 = asint(asuint(_e1) + asuint(asint(asuint(_e35) * asuint(_e36))));
-                    const bool _e39 = in_image(t_3, _e2);
+                    int2 t_4 = asint(asuint(_e1) + asuint(asint(asuint(_e35) * asuint(_e36))));
+                    const bool _e39 = in_image(t_4, _e2);
                     if (_e39) {
-                        const float _e40 = load_depth(t_3);
-                        const float3 _e45 = view_position((float2(t_3) + (0.5).xx), _e40, sizef_1);
+                        const float _e40 = load_depth(t_4);
+                        const float3 _e45 = view_position((float2(t_4) + (0.5).xx), _e40, sizef_1);
                         float tap_z = _e45.z;
                         float _e51 = params.blur_depth_threshold;
                         bool close_depth = (abs((tap_z - z)) <= (_e51 * abs(z)));
-                        const float3 _e55 = load_normal(t_3);
+                        const float3 _e55 = load_normal(t_4);
                         float _e61 = params.blur_normal_threshold;
                         bool close_normal = ((1.0 - dot(_e55, _e14)) <= _e61);
                         const bool _e63 = is_sky(_e40);
@@ -423,7 +446,7 @@ float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
                             int _e73 = dist;
                             float w = float(asint(asuint(int(4)) - asuint(_e73)));
                             Gathered _e77 = sum;
-                            const Gathered _e78 = load_ao(t_3);
+                            const Gathered _e78 = load_ao(t_4);
                             const Gathered _e79 = scale_gathered(_e78, w);
                             const Gathered _e80 = add_gathered(_e77, _e79);
                             sum = _e80;

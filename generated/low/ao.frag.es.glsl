@@ -65,12 +65,12 @@ bool is_sky(float depth) {
 
 vec3 load_normal(ivec2 px_2) {
     vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_2, 0);
-    vec3 n_4 = _e3.xyz;
-    float len2_ = dot(n_4, n_4);
+    vec3 n_5 = _e3.xyz;
+    float len2_ = dot(n_5, n_5);
     if (!((len2_ > 1e-12))) {
         return vec3(0.0, 0.0, 1.0);
     }
-    return (n_4 * inversesqrt(len2_));
+    return (n_5 * inversesqrt(len2_));
 }
 
 vec3 view_position(vec2 pixel, float depth_1, vec2 size_1) {
@@ -90,6 +90,17 @@ vec3 project_to_pixel(vec3 p, vec2 size_2) {
     return vec3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
 }
 
+vec3 tangent_plane_point(vec2 pixel_1, vec2 size_3, vec3 p_1, vec3 n) {
+    vec3 _e5 = view_position(pixel_1, 1.0, size_3);
+    vec3 _e7 = view_position(pixel_1, 0.5, size_3);
+    vec3 dir = (_e7 - _e5);
+    float denom = dot(dir, n);
+    if (!((abs(denom) > (1e-6 * length(dir))))) {
+        return vec3((_e5.xy * (p_1.z / _e5.z)), p_1.z);
+    }
+    return (_e5 + (dir * (dot((p_1 - _e5), n) / denom)));
+}
+
 Gathered add_gathered(Gathered a, Gathered b) {
     return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
 }
@@ -104,24 +115,33 @@ vec2 noise_rotation(ivec2 px_3) {
     return _e12[index_1];
 }
 
-float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s_1) {
+float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s_1) {
     float _e8 = _group_0_binding_0_fs.bias;
     float occluded = ((s_1.z >= (k.z + _e8)) ? 1.0 : 0.0);
-    float dz = abs((p_1.z - s_1.z));
+    float dz = abs((p_2.z - s_1.z));
     float _e20 = _group_0_binding_0_fs.radius;
     float _e27 = _group_0_binding_0_fs.radius;
     float in_range = ((dz <= _e27) ? 1.0 : smoothstep(0.0, 1.0, (_e20 / dz)));
     return (occluded * in_range);
 }
 
-vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t) {
+vec3 scene_point(vec2 pixel_2, ivec2 size_4, vec3 texel_centre, ivec2 t) {
+    vec3 _e5 = load_normal(t);
+    vec3 _e6 = tangent_plane_point(pixel_2, vec2(size_4), texel_centre, _e5);
+    if (!((distance(_e6, texel_centre) <= abs(texel_centre.z)))) {
+        return texel_centre;
+    }
+    return _e6;
+}
+
+vec3 bleed_term(vec3 p_3, vec3 n_2, vec3 s_2, ivec2 t_1) {
     return vec3(0.0);
 }
 
-Gathered tap(vec2 pixel_1, ivec2 size_3, vec3 p_3, vec3 n_2, vec3 k_1) {
+Gathered tap(vec2 pixel_3, ivec2 size_5, vec3 p_4, vec3 n_3, vec3 k_1) {
     bool local_2 = false;
-    if (all(greaterThanEqual(pixel_1, vec2(0.0)))) {
-        local_2 = all(lessThan(pixel_1, vec2(size_3)));
+    if (all(greaterThanEqual(pixel_3, vec2(0.0)))) {
+        local_2 = all(lessThan(pixel_3, vec2(size_5)));
     } else {
         local_2 = false;
     }
@@ -130,31 +150,32 @@ Gathered tap(vec2 pixel_1, ivec2 size_3, vec3 p_3, vec3 n_2, vec3 k_1) {
         Gathered _e17 = nothing_gathered();
         return _e17;
     }
-    ivec2 t_1 = ivec2(floor(pixel_1));
-    float _e20 = load_depth(t_1);
+    ivec2 t_2 = ivec2(floor(pixel_3));
+    float _e20 = load_depth(t_2);
     bool _e21 = is_sky(_e20);
     if (_e21) {
         Gathered _e22 = nothing_gathered();
         return _e22;
     }
-    vec3 _e28 = view_position((vec2(t_1) + vec2(0.5)), _e20, vec2(size_3));
-    float _e29 = formula_term(p_3, n_2, k_1, _e28);
-    vec3 _e30 = bleed_term(p_3, n_2, _e28, t_1);
-    return Gathered(_e29, _e30);
+    vec3 _e28 = view_position((vec2(t_2) + vec2(0.5)), _e20, vec2(size_5));
+    vec3 _e29 = scene_point(pixel_3, size_5, _e28, t_2);
+    float _e30 = formula_term(p_4, n_3, k_1, _e29);
+    vec3 _e31 = bleed_term(p_4, n_3, _e29, t_2);
+    return Gathered(_e30, _e31);
 }
 
-Gathered gather(ivec2 px_4, ivec2 size_4, vec3 p_4, vec3 n_3) {
+Gathered gather(ivec2 px_4, ivec2 size_6, vec3 p_5, vec3 n_4) {
     Gathered sum_1 = Gathered(0.0, vec3(0.0));
     uint i = 0u;
-    float sign_ = ((n_3.z >= 0.0) ? 1.0 : -1.0);
-    float a_2 = (-1.0 / (sign_ + n_3.z));
-    float b_1 = ((n_3.x * n_3.y) * a_2);
-    vec3 t0_ = vec3((1.0 + (((sign_ * n_3.x) * n_3.x) * a_2)), (sign_ * b_1), (-(sign_) * n_3.x));
-    vec3 b0_ = vec3(b_1, (sign_ + ((n_3.y * n_3.y) * a_2)), -(n_3.y));
+    float sign_ = ((n_4.z >= 0.0) ? 1.0 : -1.0);
+    float a_2 = (-1.0 / (sign_ + n_4.z));
+    float b_1 = ((n_4.x * n_4.y) * a_2);
+    vec3 t0_ = vec3((1.0 + (((sign_ * n_4.x) * n_4.x) * a_2)), (sign_ * b_1), (-(sign_) * n_4.x));
+    vec3 b0_ = vec3(b_1, (sign_ + ((n_4.y * n_4.y) * a_2)), -(n_4.y));
     vec2 _e38 = noise_rotation(px_4);
-    vec3 t_2 = ((t0_ * _e38.x) + (b0_ * _e38.y));
+    vec3 t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     vec3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
-    vec2 sizef = vec2(size_4);
+    vec2 sizef = vec2(size_6);
     vec3 _e50[8] = kernel_table();
     Gathered _e51 = nothing_gathered();
     sum_1 = _e51;
@@ -174,11 +195,11 @@ Gathered gather(ivec2 px_4, ivec2 size_4, vec3 p_4, vec3 n_3) {
             uint _e58 = i;
             float _e62 = _group_0_binding_0_fs.radius;
             vec3 v = (_e50[_e58] * _e62);
-            vec3 k_2 = (((p_4 + (t_2 * v.x)) + (bt * v.y)) + (n_3 * v.z));
+            vec3 k_2 = (((p_5 + (t_3 * v.x)) + (bt * v.y)) + (n_4 * v.z));
             vec3 _e73 = project_to_pixel(k_2, sizef);
             if ((_e73.z > 0.0)) {
                 Gathered _e77 = sum_1;
-                Gathered _e79 = tap(_e73.xy, size_4, p_4, n_3, k_2);
+                Gathered _e79 = tap(_e73.xy, size_6, p_5, n_4, k_2);
                 Gathered _e80 = add_gathered(_e77, _e79);
                 sum_1 = _e80;
             }

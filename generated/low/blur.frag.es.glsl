@@ -75,7 +75,7 @@ vec2 noise_rotation(ivec2 px_3) {
     return _e12[index_1];
 }
 
-vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t) {
+vec3 bleed_term(vec3 p_3, vec3 n_2, vec3 s_2, ivec2 t_1) {
     return vec3(0.0);
 }
 
@@ -140,10 +140,10 @@ void main() {
                 {
                     int _e21 = x;
                     int _e22 = y;
-                    ivec2 t_1 = (_e1 + ivec2(_e21, _e22));
-                    bool _e25 = in_image(t_1, _e2);
+                    ivec2 t_2 = (_e1 + ivec2(_e21, _e22));
+                    bool _e25 = in_image(t_2, _e2);
                     if (_e25) {
-                        float _e28 = load_depth(t_1);
+                        float _e28 = load_depth(t_2);
                         bool _e29 = is_sky(_e28);
                         local = !(_e29);
                     } else {
@@ -152,7 +152,7 @@ void main() {
                     bool _e32 = local;
                     if (_e32) {
                         Gathered _e33 = sum;
-                        Gathered _e34 = load_ao(t_1);
+                        Gathered _e34 = load_ao(t_2);
                         Gathered _e35 = add_gathered(_e33, _e34);
                         sum = _e35;
                         float _e36 = count;

@@ -67,12 +67,12 @@ fn is_sky(depth: f32) -> bool {
 
 fn load_normal(px_2: vec2<i32>) -> vec3<f32> {
     let _e3 = textureLoad(normal_tex, px_2, 0i);
-    let n_4 = _e3.xyz;
-    let len2_ = dot(n_4, n_4);
+    let n_5 = _e3.xyz;
+    let len2_ = dot(n_5, n_5);
     if !((len2_ > 0.000000000001f)) {
         return vec3<f32>(0f, 0f, 1f);
     }
-    return (n_4 * inverseSqrt(len2_));
+    return (n_5 * inverseSqrt(len2_));
 }
 
 fn view_position(pixel: vec2<f32>, depth_1: f32, size_1: vec2<f32>) -> vec3<f32> {
@@ -92,6 +92,17 @@ fn project_to_pixel(p: vec3<f32>, size_2: vec2<f32>) -> vec3<f32> {
     return vec3<f32>((((ndc_1.x * 0.5f) + 0.5f) * size_2.x), ((0.5f - (ndc_1.y * 0.5f)) * size_2.y), 1f);
 }
 
+fn tangent_plane_point(pixel_1: vec2<f32>, size_3: vec2<f32>, p_1: vec3<f32>, n: vec3<f32>) -> vec3<f32> {
+    let _e5 = view_position(pixel_1, 1f, size_3);
+    let _e7 = view_position(pixel_1, 0.5f, size_3);
+    let dir = (_e7 - _e5);
+    let denom = dot(dir, n);
+    if !((abs(denom) > (0.000001f * length(dir)))) {
+        return vec3<f32>((_e5.xy * (p_1.z / _e5.z)), p_1.z);
+    }
+    return (_e5 + (dir * (dot((p_1 - _e5), n) / denom)));
+}
+
 fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
     return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
 }
@@ -106,25 +117,34 @@ fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
     return _e12[index_1];
 }
 
-fn formula_term(p_1: vec3<f32>, n: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) -> f32 {
+fn formula_term(p_2: vec3<f32>, n_1: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) -> f32 {
     let _e8 = params.bias;
     let occluded = select(0f, 1f, (s_1.z >= (k.z + _e8)));
-    let dz = abs((p_1.z - s_1.z));
+    let dz = abs((p_2.z - s_1.z));
     let _e20 = params.radius;
     let _e27 = params.radius;
     let in_range = select(smoothstep(0f, 1f, (_e20 / dz)), 1f, (dz <= _e27));
     return (occluded * in_range);
 }
 
-fn bleed_term(p_2: vec3<f32>, n_1: vec3<f32>, s_2: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
+fn scene_point(pixel_2: vec2<f32>, size_4: vec2<i32>, texel_centre: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
+    let _e5 = load_normal(t);
+    let _e6 = tangent_plane_point(pixel_2, vec2<f32>(size_4), texel_centre, _e5);
+    if !((distance(_e6, texel_centre) <= abs(texel_centre.z))) {
+        return texel_centre;
+    }
+    return _e6;
+}
+
+fn bleed_term(p_3: vec3<f32>, n_2: vec3<f32>, s_2: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
     return vec3(0f);
 }
 
-fn tap(pixel_1: vec2<f32>, size_3: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>, k_1: vec3<f32>) -> Gathered {
+fn tap(pixel_3: vec2<f32>, size_5: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>, k_1: vec3<f32>) -> Gathered {
     var local_2: bool;
 
-    if all((pixel_1 >= vec2(0f))) {
-        local_2 = all((pixel_1 < vec2<f32>(size_3)));
+    if all((pixel_3 >= vec2(0f))) {
+        local_2 = all((pixel_3 < vec2<f32>(size_5)));
     } else {
         local_2 = false;
     }
@@ -133,32 +153,33 @@ fn tap(pixel_1: vec2<f32>, size_3: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>, k_
         let _e17 = nothing_gathered();
         return _e17;
     }
-    let t_1 = vec2<i32>(floor(pixel_1));
-    let _e20 = load_depth(t_1);
+    let t_2 = vec2<i32>(floor(pixel_3));
+    let _e20 = load_depth(t_2);
     let _e21 = is_sky(_e20);
     if _e21 {
         let _e22 = nothing_gathered();
         return _e22;
     }
-    let _e28 = view_position((vec2<f32>(t_1) + vec2(0.5f)), _e20, vec2<f32>(size_3));
-    let _e29 = formula_term(p_3, n_2, k_1, _e28);
-    let _e30 = bleed_term(p_3, n_2, _e28, t_1);
-    return Gathered(_e29, _e30);
+    let _e28 = view_position((vec2<f32>(t_2) + vec2(0.5f)), _e20, vec2<f32>(size_5));
+    let _e29 = scene_point(pixel_3, size_5, _e28, t_2);
+    let _e30 = formula_term(p_4, n_3, k_1, _e29);
+    let _e31 = bleed_term(p_4, n_3, _e29, t_2);
+    return Gathered(_e30, _e31);
 }
 
-fn gather(px_4: vec2<i32>, size_4: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>) -> Gathered {
+fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) -> Gathered {
     var sum_1: Gathered;
     var i: u32 = 0u;
 
-    let sign_ = select(-1f, 1f, (n_3.z >= 0f));
-    let a_2 = (-1f / (sign_ + n_3.z));
-    let b_1 = ((n_3.x * n_3.y) * a_2);
-    let t0_ = vec3<f32>((1f + (((sign_ * n_3.x) * n_3.x) * a_2)), (sign_ * b_1), (-(sign_) * n_3.x));
-    let b0_ = vec3<f32>(b_1, (sign_ + ((n_3.y * n_3.y) * a_2)), -(n_3.y));
+    let sign_ = select(-1f, 1f, (n_4.z >= 0f));
+    let a_2 = (-1f / (sign_ + n_4.z));
+    let b_1 = ((n_4.x * n_4.y) * a_2);
+    let t0_ = vec3<f32>((1f + (((sign_ * n_4.x) * n_4.x) * a_2)), (sign_ * b_1), (-(sign_) * n_4.x));
+    let b0_ = vec3<f32>(b_1, (sign_ + ((n_4.y * n_4.y) * a_2)), -(n_4.y));
     let _e38 = noise_rotation(px_4);
-    let t_2 = ((t0_ * _e38.x) + (b0_ * _e38.y));
+    let t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     let bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
-    let sizef = vec2<f32>(size_4);
+    let sizef = vec2<f32>(size_6);
     let _e50 = kernel_table();
     let _e51 = nothing_gathered();
     sum_1 = _e51;
@@ -172,11 +193,11 @@ fn gather(px_4: vec2<i32>, size_4: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>) ->
             let _e58 = i;
             let _e62 = params.radius;
             let v = (_e50[_e58] * _e62);
-            let k_2 = (((p_4 + (t_2 * v.x)) + (bt * v.y)) + (n_3 * v.z));
+            let k_2 = (((p_5 + (t_3 * v.x)) + (bt * v.y)) + (n_4 * v.z));
             let _e73 = project_to_pixel(k_2, sizef);
             if (_e73.z > 0f) {
                 let _e77 = sum_1;
-                let _e79 = tap(_e73.xy, size_4, p_4, n_3, k_2);
+                let _e79 = tap(_e73.xy, size_6, p_5, n_4, k_2);
                 let _e80 = add_gathered(_e77, _e79);
                 sum_1 = _e80;
             }
@@ -264,10 +285,10 @@ fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) f32 {
                 {
                     let _e21 = x;
                     let _e22 = y;
-                    let t_3 = (_e1 + vec2<i32>(_e21, _e22));
-                    let _e25 = in_image(t_3, _e2);
+                    let t_4 = (_e1 + vec2<i32>(_e21, _e22));
+                    let _e25 = in_image(t_4, _e2);
                     if _e25 {
-                        let _e28 = load_depth(t_3);
+                        let _e28 = load_depth(t_4);
                         let _e29 = is_sky(_e28);
                         local = !(_e29);
                     } else {
@@ -276,7 +297,7 @@ fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) f32 {
                     let _e32 = local;
                     if _e32 {
                         let _e33 = sum;
-                        let _e34 = load_ao(t_3);
+                        let _e34 = load_ao(t_4);
                         let _e35 = add_gathered(_e33, _e34);
                         sum = _e35;
                         let _e36 = count;

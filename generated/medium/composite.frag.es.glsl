@@ -68,7 +68,7 @@ vec2 noise_rotation(ivec2 px_3) {
     return _e12[index_1];
 }
 
-vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t) {
+vec3 bleed_term(vec3 p_3, vec3 n_2, vec3 s_2, ivec2 t_1) {
     return vec3(0.0);
 }
 

@@ -108,14 +108,18 @@ float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s_1) {
     return (max(0.0, dot(n, (diff / vec3(d)))) / (1.0 + d));
 }
 
-vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t) {
+vec3 scene_point(vec2 pixel_1, ivec2 size_3, vec3 texel_centre, ivec2 t) {
+    return texel_centre;
+}
+
+vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t_1) {
     return vec3(0.0);
 }
 
-Gathered tap(vec2 pixel_1, ivec2 size_3, vec3 p_3, vec3 n_2, vec3 k_1) {
+Gathered tap(vec2 pixel_2, ivec2 size_4, vec3 p_3, vec3 n_2, vec3 k_1) {
     bool local_2 = false;
-    if (all(greaterThanEqual(pixel_1, vec2(0.0)))) {
-        local_2 = all(lessThan(pixel_1, vec2(size_3)));
+    if (all(greaterThanEqual(pixel_2, vec2(0.0)))) {
+        local_2 = all(lessThan(pixel_2, vec2(size_4)));
     } else {
         local_2 = false;
     }
@@ -124,24 +128,25 @@ Gathered tap(vec2 pixel_1, ivec2 size_3, vec3 p_3, vec3 n_2, vec3 k_1) {
         Gathered _e17 = nothing_gathered();
         return _e17;
     }
-    ivec2 t_1 = ivec2(floor(pixel_1));
-    float _e20 = load_depth(t_1);
+    ivec2 t_2 = ivec2(floor(pixel_2));
+    float _e20 = load_depth(t_2);
     bool _e21 = is_sky(_e20);
     if (_e21) {
         Gathered _e22 = nothing_gathered();
         return _e22;
     }
-    vec3 _e28 = view_position((vec2(t_1) + vec2(0.5)), _e20, vec2(size_3));
-    float _e29 = formula_term(p_3, n_2, k_1, _e28);
-    vec3 _e30 = bleed_term(p_3, n_2, _e28, t_1);
-    return Gathered(_e29, _e30);
+    vec3 _e28 = view_position((vec2(t_2) + vec2(0.5)), _e20, vec2(size_4));
+    vec3 _e29 = scene_point(pixel_2, size_4, _e28, t_2);
+    float _e30 = formula_term(p_3, n_2, k_1, _e29);
+    vec3 _e31 = bleed_term(p_3, n_2, _e29, t_2);
+    return Gathered(_e30, _e31);
 }
 
-Gathered gather(ivec2 px_4, ivec2 size_4, vec3 p_4, vec3 n_3) {
+Gathered gather(ivec2 px_4, ivec2 size_5, vec3 p_4, vec3 n_3) {
     Gathered sum_1 = Gathered(0.0, vec3(0.0));
     uint i = 0u;
     vec2 _e4 = noise_rotation(px_4);
-    vec2 sizef = vec2(size_4);
+    vec2 sizef = vec2(size_5);
     vec3 _e6[8] = kernel_table();
     Gathered _e7 = nothing_gathered();
     sum_1 = _e7;
@@ -165,7 +170,7 @@ Gathered gather(ivec2 px_4, ivec2 size_4, vec3 p_4, vec3 n_3) {
             vec3 _e37 = project_to_pixel(k_2, sizef);
             if ((_e37.z > 0.0)) {
                 Gathered _e41 = sum_1;
-                Gathered _e43 = tap(_e37.xy, size_4, p_4, n_3, k_2);
+                Gathered _e43 = tap(_e37.xy, size_5, p_4, n_3, k_2);
                 Gathered _e44 = add_gathered(_e41, _e43);
                 sum_1 = _e44;
             }

@@ -83,7 +83,11 @@ float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s_1) {
     return (max(0.0, dot(n, (diff / vec3(d)))) / (1.0 + d));
 }
 
-vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t) {
+vec3 scene_point(vec2 pixel_1, ivec2 size_3, vec3 texel_centre, ivec2 t) {
+    return texel_centre;
+}
+
+vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t_1) {
     return vec3(0.0);
 }
 
@@ -148,10 +152,10 @@ void main() {
                 {
                     int _e21 = x;
                     int _e22 = y;
-                    ivec2 t_1 = (_e1 + ivec2(_e21, _e22));
-                    bool _e25 = in_image(t_1, _e2);
+                    ivec2 t_2 = (_e1 + ivec2(_e21, _e22));
+                    bool _e25 = in_image(t_2, _e2);
                     if (_e25) {
-                        float _e28 = load_depth(t_1);
+                        float _e28 = load_depth(t_2);
                         bool _e29 = is_sky(_e28);
                         local = !(_e29);
                     } else {
@@ -160,7 +164,7 @@ void main() {
                     bool _e32 = local;
                     if (_e32) {
                         Gathered _e33 = sum;
-                        Gathered _e34 = load_ao(t_1);
+                        Gathered _e34 = load_ao(t_2);
                         Gathered _e35 = add_gathered(_e33, _e34);
                         sum = _e35;
                         float _e36 = count;

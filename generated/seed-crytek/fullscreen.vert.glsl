@@ -65,7 +65,11 @@ float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s_1) {
     return (max(0.0, dot(n, (diff / vec3(d)))) / (1.0 + d));
 }
 
-vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t) {
+vec3 scene_point(vec2 pixel_1, ivec2 size_3, vec3 texel_centre, ivec2 t) {
+    return texel_centre;
+}
+
+vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t_1) {
     return vec3(0.0);
 }
 

@@ -177,17 +177,22 @@ float formula_term(float3 p_1, float3 n, float3 k, float3 s_1)
     return (max(0.0, dot(n, (diff / (d).xxx))) / (1.0 + d));
 }
 
-float3 bleed_term(float3 p_2, float3 n_1, float3 s_2, int2 t)
+float3 scene_point(float2 pixel_1, int2 size_3, float3 texel_centre, int2 t)
+{
+    return texel_centre;
+}
+
+float3 bleed_term(float3 p_2, float3 n_1, float3 s_2, int2 t_1)
 {
     return (0.0).xxx;
 }
 
-Gathered tap(float2 pixel_1, int2 size_3, float3 p_3, float3 n_2, float3 k_1)
+Gathered tap(float2 pixel_2, int2 size_4, float3 p_3, float3 n_2, float3 k_1)
 {
     bool local_2 = (bool)0;
 
-    if (all((pixel_1 >= (0.0).xx))) {
-        local_2 = all((pixel_1 < float2(size_3)));
+    if (all((pixel_2 >= (0.0).xx))) {
+        local_2 = all((pixel_2 < float2(size_4)));
     } else {
         local_2 = false;
     }
@@ -197,28 +202,29 @@ Gathered tap(float2 pixel_1, int2 size_3, float3 p_3, float3 n_2, float3 k_1)
         const Gathered gathered_3 = _e17;
         return gathered_3;
     }
-    int2 t_1 = naga_f2i32(floor(pixel_1));
-    const float _e20 = load_depth(t_1);
+    int2 t_2 = naga_f2i32(floor(pixel_2));
+    const float _e20 = load_depth(t_2);
     const bool _e21 = is_sky(_e20);
     if (_e21) {
         const Gathered _e22 = nothing_gathered();
         const Gathered gathered_4 = _e22;
         return gathered_4;
     }
-    const float3 _e28 = view_position((float2(t_1) + (0.5).xx), _e20, float2(size_3));
-    const float _e29 = formula_term(p_3, n_2, k_1, _e28);
-    const float3 _e30 = bleed_term(p_3, n_2, _e28, t_1);
-    const Gathered gathered_5 = ConstructGathered(_e29, _e30);
+    const float3 _e28 = view_position((float2(t_2) + (0.5).xx), _e20, float2(size_4));
+    const float3 _e29 = scene_point(pixel_2, size_4, _e28, t_2);
+    const float _e30 = formula_term(p_3, n_2, k_1, _e29);
+    const float3 _e31 = bleed_term(p_3, n_2, _e29, t_2);
+    const Gathered gathered_5 = ConstructGathered(_e30, _e31);
     return gathered_5;
 }
 
-Gathered gather(int2 px_4, int2 size_4, float3 p_4, float3 n_3)
+Gathered gather(int2 px_4, int2 size_5, float3 p_4, float3 n_3)
 {
     Gathered sum_1 = (Gathered)0;
     uint i = 0u;
 
     const float2 _e4 = noise_rotation(px_4);
-    float2 sizef = float2(size_4);
+    float2 sizef = float2(size_5);
     const float3 _e6[8] = kernel_table();
     const Gathered _e7 = nothing_gathered();
     sum_1 = _e7;
@@ -245,7 +251,7 @@ Gathered gather(int2 px_4, int2 size_4, float3 p_4, float3 n_3)
             const float3 _e37 = project_to_pixel(k_2, sizef);
             if ((_e37.z > 0.0)) {
                 Gathered _e41 = sum_1;
-                const Gathered _e43 = tap(_e37.xy, size_4, p_4, n_3, k_2);
+                const Gathered _e43 = tap(_e37.xy, size_5, p_4, n_3, k_2);
                 const Gathered _e44 = add_gathered(_e41, _e43);
                 sum_1 = _e44;
             }
@@ -354,10 +360,10 @@ float blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
                 {
                     int _e21 = x;
                     int _e22 = y;
-                    int2 t_2 = asint(asuint(_e1) + asuint(int2(_e21, _e22)));
-                    const bool _e25 = in_image(t_2, _e2);
+                    int2 t_3 = asint(asuint(_e1) + asuint(int2(_e21, _e22)));
+                    const bool _e25 = in_image(t_3, _e2);
                     if (_e25) {
-                        const float _e28 = load_depth(t_2);
+                        const float _e28 = load_depth(t_3);
                         const bool _e29 = is_sky(_e28);
                         local = !(_e29);
                     } else {
@@ -366,7 +372,7 @@ float blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
                     bool _e32 = local;
                     if (_e32) {
                         Gathered _e33 = sum;
-                        const Gathered _e34 = load_ao(t_2);
+                        const Gathered _e34 = load_ao(t_3);
                         const Gathered _e35 = add_gathered(_e33, _e34);
                         sum = _e35;
                         float _e36 = count;

@@ -114,15 +114,19 @@ fn formula_term(p_1: vec3<f32>, n: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) -> f
     return (max(0f, dot(n, (diff / vec3(d)))) / (1f + d));
 }
 
-fn bleed_term(p_2: vec3<f32>, n_1: vec3<f32>, s_2: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
+fn scene_point(pixel_1: vec2<f32>, size_3: vec2<i32>, texel_centre: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
+    return texel_centre;
+}
+
+fn bleed_term(p_2: vec3<f32>, n_1: vec3<f32>, s_2: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
     return vec3(0f);
 }
 
-fn tap(pixel_1: vec2<f32>, size_3: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>, k_1: vec3<f32>) -> Gathered {
+fn tap(pixel_2: vec2<f32>, size_4: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>, k_1: vec3<f32>) -> Gathered {
     var local_2: bool;
 
-    if all((pixel_1 >= vec2(0f))) {
-        local_2 = all((pixel_1 < vec2<f32>(size_3)));
+    if all((pixel_2 >= vec2(0f))) {
+        local_2 = all((pixel_2 < vec2<f32>(size_4)));
     } else {
         local_2 = false;
     }
@@ -131,25 +135,26 @@ fn tap(pixel_1: vec2<f32>, size_3: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>, k_
         let _e17 = nothing_gathered();
         return _e17;
     }
-    let t_1 = vec2<i32>(floor(pixel_1));
-    let _e20 = load_depth(t_1);
+    let t_2 = vec2<i32>(floor(pixel_2));
+    let _e20 = load_depth(t_2);
     let _e21 = is_sky(_e20);
     if _e21 {
         let _e22 = nothing_gathered();
         return _e22;
     }
-    let _e28 = view_position((vec2<f32>(t_1) + vec2(0.5f)), _e20, vec2<f32>(size_3));
-    let _e29 = formula_term(p_3, n_2, k_1, _e28);
-    let _e30 = bleed_term(p_3, n_2, _e28, t_1);
-    return Gathered(_e29, _e30);
+    let _e28 = view_position((vec2<f32>(t_2) + vec2(0.5f)), _e20, vec2<f32>(size_4));
+    let _e29 = scene_point(pixel_2, size_4, _e28, t_2);
+    let _e30 = formula_term(p_3, n_2, k_1, _e29);
+    let _e31 = bleed_term(p_3, n_2, _e29, t_2);
+    return Gathered(_e30, _e31);
 }
 
-fn gather(px_4: vec2<i32>, size_4: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>) -> Gathered {
+fn gather(px_4: vec2<i32>, size_5: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>) -> Gathered {
     var sum_1: Gathered;
     var i: u32 = 0u;
 
     let _e4 = noise_rotation(px_4);
-    let sizef = vec2<f32>(size_4);
+    let sizef = vec2<f32>(size_5);
     let _e6 = kernel_table();
     let _e7 = nothing_gathered();
     sum_1 = _e7;
@@ -167,7 +172,7 @@ fn gather(px_4: vec2<i32>, size_4: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>) ->
             let _e37 = project_to_pixel(k_2, sizef);
             if (_e37.z > 0f) {
                 let _e41 = sum_1;
-                let _e43 = tap(_e37.xy, size_4, p_4, n_3, k_2);
+                let _e43 = tap(_e37.xy, size_5, p_4, n_3, k_2);
                 let _e44 = add_gathered(_e41, _e43);
                 sum_1 = _e44;
             }
@@ -255,10 +260,10 @@ fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) f32 {
                 {
                     let _e21 = x;
                     let _e22 = y;
-                    let t_2 = (_e1 + vec2<i32>(_e21, _e22));
-                    let _e25 = in_image(t_2, _e2);
+                    let t_3 = (_e1 + vec2<i32>(_e21, _e22));
+                    let _e25 = in_image(t_3, _e2);
                     if _e25 {
-                        let _e28 = load_depth(t_2);
+                        let _e28 = load_depth(t_3);
                         let _e29 = is_sky(_e28);
                         local = !(_e29);
                     } else {
@@ -267,7 +272,7 @@ fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) f32 {
                     let _e32 = local;
                     if _e32 {
                         let _e33 = sum;
-                        let _e34 = load_ao(t_2);
+                        let _e34 = load_ao(t_3);
                         let _e35 = add_gathered(_e33, _e34);
                         sum = _e35;
                         let _e36 = count;

@@ -112,14 +112,18 @@ float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s_1) {
     return (max(0.0, dot(n, (diff / vec3(d)))) / (1.0 + d));
 }
 
-vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t) {
+vec3 scene_point(vec2 pixel_1, ivec2 size_3, vec3 texel_centre, ivec2 t) {
+    return texel_centre;
+}
+
+vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t_1) {
     return vec3(0.0);
 }
 
-Gathered tap(vec2 pixel_1, ivec2 size_3, vec3 p_3, vec3 n_2, vec3 k_1) {
+Gathered tap(vec2 pixel_2, ivec2 size_4, vec3 p_3, vec3 n_2, vec3 k_1) {
     bool local_2 = false;
-    if (all(greaterThanEqual(pixel_1, vec2(0.0)))) {
-        local_2 = all(lessThan(pixel_1, vec2(size_3)));
+    if (all(greaterThanEqual(pixel_2, vec2(0.0)))) {
+        local_2 = all(lessThan(pixel_2, vec2(size_4)));
     } else {
         local_2 = false;
     }
@@ -128,20 +132,21 @@ Gathered tap(vec2 pixel_1, ivec2 size_3, vec3 p_3, vec3 n_2, vec3 k_1) {
         Gathered _e17 = nothing_gathered();
         return _e17;
     }
-    ivec2 t_1 = ivec2(floor(pixel_1));
-    float _e20 = load_depth(t_1);
+    ivec2 t_2 = ivec2(floor(pixel_2));
+    float _e20 = load_depth(t_2);
     bool _e21 = is_sky(_e20);
     if (_e21) {
         Gathered _e22 = nothing_gathered();
         return _e22;
     }
-    vec3 _e28 = view_position((vec2(t_1) + vec2(0.5)), _e20, vec2(size_3));
-    float _e29 = formula_term(p_3, n_2, k_1, _e28);
-    vec3 _e30 = bleed_term(p_3, n_2, _e28, t_1);
-    return Gathered(_e29, _e30);
+    vec3 _e28 = view_position((vec2(t_2) + vec2(0.5)), _e20, vec2(size_4));
+    vec3 _e29 = scene_point(pixel_2, size_4, _e28, t_2);
+    float _e30 = formula_term(p_3, n_2, k_1, _e29);
+    vec3 _e31 = bleed_term(p_3, n_2, _e29, t_2);
+    return Gathered(_e30, _e31);
 }
 
-Gathered gather(ivec2 px_4, ivec2 size_4, vec3 p_4, vec3 n_3) {
+Gathered gather(ivec2 px_4, ivec2 size_5, vec3 p_4, vec3 n_3) {
     Gathered sum_1 = Gathered(0.0, vec3(0.0));
     uint i = 0u;
     float sign_ = ((n_3.z >= 0.0) ? 1.0 : -1.0);
@@ -150,9 +155,9 @@ Gathered gather(ivec2 px_4, ivec2 size_4, vec3 p_4, vec3 n_3) {
     vec3 t0_ = vec3((1.0 + (((sign_ * n_3.x) * n_3.x) * a_2)), (sign_ * b_1), (-(sign_) * n_3.x));
     vec3 b0_ = vec3(b_1, (sign_ + ((n_3.y * n_3.y) * a_2)), -(n_3.y));
     vec2 _e38 = noise_rotation(px_4);
-    vec3 t_2 = ((t0_ * _e38.x) + (b0_ * _e38.y));
+    vec3 t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     vec3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
-    vec2 sizef = vec2(size_4);
+    vec2 sizef = vec2(size_5);
     vec3 _e50[16] = kernel_table();
     Gathered _e51 = nothing_gathered();
     sum_1 = _e51;
@@ -172,11 +177,11 @@ Gathered gather(ivec2 px_4, ivec2 size_4, vec3 p_4, vec3 n_3) {
             uint _e58 = i;
             float _e62 = _group_0_binding_0_fs.radius;
             vec3 v = (_e50[_e58] * _e62);
-            vec3 k_2 = (((p_4 + (t_2 * v.x)) + (bt * v.y)) + (n_3 * v.z));
+            vec3 k_2 = (((p_4 + (t_3 * v.x)) + (bt * v.y)) + (n_3 * v.z));
             vec3 _e73 = project_to_pixel(k_2, sizef);
             if ((_e73.z > 0.0)) {
                 Gathered _e77 = sum_1;
-                Gathered _e79 = tap(_e73.xy, size_4, p_4, n_3, k_2);
+                Gathered _e79 = tap(_e73.xy, size_5, p_4, n_3, k_2);
                 Gathered _e80 = add_gathered(_e77, _e79);
                 sum_1 = _e80;
             }

@@ -131,7 +131,11 @@ float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s_1) {
     return ((facing / (1.0 + (d * _e21))) * _e28);
 }
 
-vec3 bleed_term(vec3 p_3, vec3 n_2, vec3 s_2, ivec2 t) {
+vec3 scene_point(vec2 pixel_2, ivec2 size_4, vec3 texel_centre, ivec2 t) {
+    return texel_centre;
+}
+
+vec3 bleed_term(vec3 p_3, vec3 n_2, vec3 s_2, ivec2 t_1) {
     vec3 diff_1 = (s_2 - p_3);
     float d_1 = length(diff_1);
     if (!((d_1 > 1e-30))) {
@@ -139,22 +143,22 @@ vec3 bleed_term(vec3 p_3, vec3 n_2, vec3 s_2, ivec2 t) {
     }
     vec3 v = (diff_1 / vec3(d_1));
     float fv = max(0.0, dot(n_2, v));
-    vec3 _e16 = load_normal(t);
+    vec3 _e16 = load_normal(t_1);
     float nv = max(0.0, dot(_e16, -(v)));
     float _e23 = _group_0_binding_0_fs.bleed_distance_scale;
     float _e27 = _group_0_binding_0_fs.bleed_falloff;
     float falloff = (1.0 + pow((d_1 * _e23), _e27));
     float area_ratio = clamp((s_2.z / p_3.z), 0.0, 4.0);
-    vec4 _e39 = texelFetch(_group_0_binding_3_fs, t, 0);
+    vec4 _e39 = texelFetch(_group_0_binding_3_fs, t_1, 0);
     vec3 color_1 = _e39.xyz;
     float _e46 = _group_0_binding_0_fs.bleed_strength;
     return (color_1 * ((((area_ratio * fv) * nv) / falloff) * _e46));
 }
 
-Gathered tap(vec2 pixel_2, ivec2 size_4, vec3 p_4, vec3 n_3, vec3 k_1) {
+Gathered tap(vec2 pixel_3, ivec2 size_5, vec3 p_4, vec3 n_3, vec3 k_1) {
     bool local_3 = false;
-    if (all(greaterThanEqual(pixel_2, vec2(0.0)))) {
-        local_3 = all(lessThan(pixel_2, vec2(size_4)));
+    if (all(greaterThanEqual(pixel_3, vec2(0.0)))) {
+        local_3 = all(lessThan(pixel_3, vec2(size_5)));
     } else {
         local_3 = false;
     }
@@ -163,20 +167,21 @@ Gathered tap(vec2 pixel_2, ivec2 size_4, vec3 p_4, vec3 n_3, vec3 k_1) {
         Gathered _e17 = nothing_gathered();
         return _e17;
     }
-    ivec2 t_1 = ivec2(floor(pixel_2));
-    float _e20 = load_depth(t_1);
+    ivec2 t_2 = ivec2(floor(pixel_3));
+    float _e20 = load_depth(t_2);
     bool _e21 = is_sky(_e20);
     if (_e21) {
         Gathered _e22 = nothing_gathered();
         return _e22;
     }
-    vec3 _e28 = view_position((vec2(t_1) + vec2(0.5)), _e20, vec2(size_4));
-    float _e29 = formula_term(p_4, n_3, k_1, _e28);
-    vec3 _e30 = bleed_term(p_4, n_3, _e28, t_1);
-    return Gathered(_e29, _e30);
+    vec3 _e28 = view_position((vec2(t_2) + vec2(0.5)), _e20, vec2(size_5));
+    vec3 _e29 = scene_point(pixel_3, size_5, _e28, t_2);
+    float _e30 = formula_term(p_4, n_3, k_1, _e29);
+    vec3 _e31 = bleed_term(p_4, n_3, _e29, t_2);
+    return Gathered(_e30, _e31);
 }
 
-Gathered gather(ivec2 px_4, ivec2 size_5, vec3 p_5, vec3 n_4) {
+Gathered gather(ivec2 px_4, ivec2 size_6, vec3 p_5, vec3 n_4) {
     vec2 dir_1 = vec2(0.0);
     Gathered sum_1 = Gathered(0.0, vec3(0.0));
     uint side_1 = 0u;
@@ -184,7 +189,7 @@ Gathered gather(ivec2 px_4, ivec2 size_5, vec3 p_5, vec3 n_4) {
     vec3 _e4[9] = axes_table();
     vec3 axis = _e4[((uint((px_4.y % 3)) * 3u) + uint((px_4.x % 3)))];
     vec2 _e17 = noise_rotation(px_4);
-    vec2 sizef = vec2(size_5);
+    vec2 sizef = vec2(size_6);
     float _e21 = _group_0_binding_0_fs.radius;
     float _e22 = pixels_per_unit(p_5, sizef);
     float radius_px = (_e21 * _e22);
@@ -225,7 +230,7 @@ Gathered gather(ivec2 px_4, ivec2 size_5, vec3 p_5, vec3 n_4) {
                     vec2 at = (centre + (_e65 * (along * radius_px)));
                     vec3 _e69 = tangent_plane_point(at, sizef, p_5, n_4);
                     Gathered _e70 = sum_1;
-                    Gathered _e71 = tap(at, size_5, p_5, n_4, _e69);
+                    Gathered _e71 = tap(at, size_6, p_5, n_4, _e69);
                     Gathered _e72 = add_gathered(_e70, _e71);
                     sum_1 = _e72;
                 }

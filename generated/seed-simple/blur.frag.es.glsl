@@ -135,6 +135,10 @@ float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s_1) {
     return ((facing / (1.0 + (d * _e21))) * _e28);
 }
 
+vec3 scene_point(vec2 pixel_2, ivec2 size_4, vec3 texel_centre, ivec2 t) {
+    return texel_centre;
+}
+
 vec4 pack_ao(Gathered g) {
     return vec4(g.bleed, g.occlusion);
 }
@@ -205,15 +209,15 @@ void main() {
                 {
                     ivec2 _e35 = dir;
                     int _e36 = dist;
-                    ivec2 t_1 = (_e1 + (_e35 * _e36));
-                    bool _e39 = in_image(t_1, _e2);
+                    ivec2 t_2 = (_e1 + (_e35 * _e36));
+                    bool _e39 = in_image(t_2, _e2);
                     if (_e39) {
-                        float _e40 = load_depth(t_1);
-                        vec3 _e45 = view_position((vec2(t_1) + vec2(0.5)), _e40, sizef);
+                        float _e40 = load_depth(t_2);
+                        vec3 _e45 = view_position((vec2(t_2) + vec2(0.5)), _e40, sizef);
                         float tap_z = _e45.z;
                         float _e51 = _group_0_binding_0_fs.blur_depth_threshold;
                         bool close_depth = (abs((tap_z - z)) <= (_e51 * abs(z)));
-                        vec3 _e55 = load_normal(t_1);
+                        vec3 _e55 = load_normal(t_2);
                         float _e61 = _group_0_binding_0_fs.blur_normal_threshold;
                         bool close_normal = ((1.0 - dot(_e55, _e14)) <= _e61);
                         bool _e63 = is_sky(_e40);
@@ -233,7 +237,7 @@ void main() {
                             int _e73 = dist;
                             float w_1 = float((4 - _e73));
                             Gathered _e77 = sum;
-                            Gathered _e78 = load_ao(t_1);
+                            Gathered _e78 = load_ao(t_2);
                             Gathered _e79 = scale_gathered(_e78, w_1);
                             Gathered _e80 = add_gathered(_e77, _e79);
                             sum = _e80;

@@ -69,6 +69,10 @@ vec2 noise_rotation(ivec2 px_3) {
     return _e12[index_1];
 }
 
+vec3 scene_point(vec2 pixel_2, ivec2 size_4, vec3 texel_centre, ivec2 t) {
+    return texel_centre;
+}
+
 vec4 pack_ao(Gathered g) {
     return vec4(g.bleed, g.occlusion);
 }

@@ -198,7 +198,12 @@ float formula_term(float3 p_2, float3 n_1, float3 k, float3 s_1)
     return ((facing / (1.0 + (d * _e21))) * _e28);
 }
 
-float3 bleed_term(float3 p_3, float3 n_2, float3 s_2, int2 t)
+float3 scene_point(float2 pixel_2, int2 size_4, float3 texel_centre, int2 t)
+{
+    return texel_centre;
+}
+
+float3 bleed_term(float3 p_3, float3 n_2, float3 s_2, int2 t_1)
 {
     float3 diff_1 = (s_2 - p_3);
     float d_1 = length(diff_1);
@@ -207,24 +212,24 @@ float3 bleed_term(float3 p_3, float3 n_2, float3 s_2, int2 t)
     }
     float3 v = (diff_1 / (d_1).xxx);
     float fv = max(0.0, dot(n_2, v));
-    const float3 _e16 = load_normal(t);
+    const float3 _e16 = load_normal(t_1);
     float nv = max(0.0, dot(_e16, -(v)));
     float _e23 = params.bleed_distance_scale;
     float _e27 = params.bleed_falloff;
     float falloff = (1.0 + pow((d_1 * _e23), _e27));
     float area_ratio = clamp((s_2.z / p_3.z), 0.0, 4.0);
-    float4 _e39 = color_tex.Load(int3(t, int(0)));
+    float4 _e39 = color_tex.Load(int3(t_1, int(0)));
     float3 color_1 = _e39.xyz;
     float _e46 = params.bleed_strength;
     return (color_1 * ((((area_ratio * fv) * nv) / falloff) * _e46));
 }
 
-Gathered tap(float2 pixel_2, int2 size_4, float3 p_4, float3 n_3, float3 k_1)
+Gathered tap(float2 pixel_3, int2 size_5, float3 p_4, float3 n_3, float3 k_1)
 {
     bool local_3 = (bool)0;
 
-    if (all((pixel_2 >= (0.0).xx))) {
-        local_3 = all((pixel_2 < float2(size_4)));
+    if (all((pixel_3 >= (0.0).xx))) {
+        local_3 = all((pixel_3 < float2(size_5)));
     } else {
         local_3 = false;
     }
@@ -234,18 +239,19 @@ Gathered tap(float2 pixel_2, int2 size_4, float3 p_4, float3 n_3, float3 k_1)
         const Gathered gathered_3 = _e17;
         return gathered_3;
     }
-    int2 t_1 = naga_f2i32(floor(pixel_2));
-    const float _e20 = load_depth(t_1);
+    int2 t_2 = naga_f2i32(floor(pixel_3));
+    const float _e20 = load_depth(t_2);
     const bool _e21 = is_sky(_e20);
     if (_e21) {
         const Gathered _e22 = nothing_gathered();
         const Gathered gathered_4 = _e22;
         return gathered_4;
     }
-    const float3 _e28 = view_position((float2(t_1) + (0.5).xx), _e20, float2(size_4));
-    const float _e29 = formula_term(p_4, n_3, k_1, _e28);
-    const float3 _e30 = bleed_term(p_4, n_3, _e28, t_1);
-    const Gathered gathered_5 = ConstructGathered(_e29, _e30);
+    const float3 _e28 = view_position((float2(t_2) + (0.5).xx), _e20, float2(size_5));
+    const float3 _e29 = scene_point(pixel_3, size_5, _e28, t_2);
+    const float _e30 = formula_term(p_4, n_3, k_1, _e29);
+    const float3 _e31 = bleed_term(p_4, n_3, _e29, t_2);
+    const Gathered gathered_5 = ConstructGathered(_e30, _e31);
     return gathered_5;
 }
 
@@ -254,7 +260,7 @@ int naga_mod(int lhs, int rhs) {
     return lhs - (lhs / divisor) * divisor;
 }
 
-Gathered gather(int2 px_4, int2 size_5, float3 p_5, float3 n_4)
+Gathered gather(int2 px_4, int2 size_6, float3 p_5, float3 n_4)
 {
     float2 dir_1 = (float2)0;
     Gathered sum_1 = (Gathered)0;
@@ -264,7 +270,7 @@ Gathered gather(int2 px_4, int2 size_5, float3 p_5, float3 n_4)
     const float3 _e4[9] = axes_table();
     float3 axis = _e4[min(uint(((uint(naga_mod(px_4.y, int(3))) * 3u) + uint(naga_mod(px_4.x, int(3))))), 8u)];
     const float2 _e17 = noise_rotation(px_4);
-    float2 sizef = float2(size_5);
+    float2 sizef = float2(size_6);
     float _e21 = params.radius;
     const float _e22 = pixels_per_unit(p_5, sizef);
     float radius_px = (_e21 * _e22);
@@ -311,7 +317,7 @@ Gathered gather(int2 px_4, int2 size_5, float3 p_5, float3 n_4)
                     float2 at = (centre + (_e65 * (along * radius_px)));
                     const float3 _e69 = tangent_plane_point(at, sizef, p_5, n_4);
                     Gathered _e70 = sum_1;
-                    const Gathered _e71 = tap(at, size_5, p_5, n_4, _e69);
+                    const Gathered _e71 = tap(at, size_6, p_5, n_4, _e69);
                     const Gathered _e72 = add_gathered(_e70, _e71);
                     sum_1 = _e72;
                 }
@@ -437,15 +443,15 @@ float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
                 {
                     int2 _e35 = dir;
                     int _e36 = dist;
-                    int2 t_2 = asint(asuint(_e1) + asuint(asint(asuint(_e35) * asuint(_e36))));
-                    const bool _e39 = in_image(t_2, _e2);
+                    int2 t_3 = asint(asuint(_e1) + asuint(asint(asuint(_e35) * asuint(_e36))));
+                    const bool _e39 = in_image(t_3, _e2);
                     if (_e39) {
-                        const float _e40 = load_depth(t_2);
-                        const float3 _e45 = view_position((float2(t_2) + (0.5).xx), _e40, sizef_1);
+                        const float _e40 = load_depth(t_3);
+                        const float3 _e45 = view_position((float2(t_3) + (0.5).xx), _e40, sizef_1);
                         float tap_z = _e45.z;
                         float _e51 = params.blur_depth_threshold;
                         bool close_depth = (abs((tap_z - z)) <= (_e51 * abs(z)));
-                        const float3 _e55 = load_normal(t_2);
+                        const float3 _e55 = load_normal(t_3);
                         float _e61 = params.blur_normal_threshold;
                         bool close_normal = ((1.0 - dot(_e55, _e14)) <= _e61);
                         const bool _e63 = is_sky(_e40);
@@ -465,7 +471,7 @@ float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
                             int _e73 = dist;
                             float w_1 = float(asint(asuint(int(4)) - asuint(_e73)));
                             Gathered _e77 = sum;
-                            const Gathered _e78 = load_ao(t_2);
+                            const Gathered _e78 = load_ao(t_3);
                             const Gathered _e79 = scale_gathered(_e78, w_1);
                             const Gathered _e80 = add_gathered(_e77, _e79);
                             sum = _e80;

@@ -135,7 +135,11 @@ fn formula_term(p_2: vec3<f32>, n_1: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) ->
     return ((facing / (1f + (d * _e21))) * _e28);
 }
 
-fn bleed_term(p_3: vec3<f32>, n_2: vec3<f32>, s_2: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
+fn scene_point(pixel_2: vec2<f32>, size_4: vec2<i32>, texel_centre: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
+    return texel_centre;
+}
+
+fn bleed_term(p_3: vec3<f32>, n_2: vec3<f32>, s_2: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
     let diff_1 = (s_2 - p_3);
     let d_1 = length(diff_1);
     if !((d_1 > 0.000000000000000000000000000001f)) {
@@ -143,23 +147,23 @@ fn bleed_term(p_3: vec3<f32>, n_2: vec3<f32>, s_2: vec3<f32>, t: vec2<i32>) -> v
     }
     let v = (diff_1 / vec3(d_1));
     let fv = max(0f, dot(n_2, v));
-    let _e16 = load_normal(t);
+    let _e16 = load_normal(t_1);
     let nv = max(0f, dot(_e16, -(v)));
     let _e23 = params.bleed_distance_scale;
     let _e27 = params.bleed_falloff;
     let falloff = (1f + pow((d_1 * _e23), _e27));
     let area_ratio = clamp((s_2.z / p_3.z), 0f, 4f);
-    let _e39 = textureLoad(color_tex, t, 0i);
+    let _e39 = textureLoad(color_tex, t_1, 0i);
     let color_1 = _e39.xyz;
     let _e46 = params.bleed_strength;
     return (color_1 * ((((area_ratio * fv) * nv) / falloff) * _e46));
 }
 
-fn tap(pixel_2: vec2<f32>, size_4: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>, k_1: vec3<f32>) -> Gathered {
+fn tap(pixel_3: vec2<f32>, size_5: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>, k_1: vec3<f32>) -> Gathered {
     var local_3: bool;
 
-    if all((pixel_2 >= vec2(0f))) {
-        local_3 = all((pixel_2 < vec2<f32>(size_4)));
+    if all((pixel_3 >= vec2(0f))) {
+        local_3 = all((pixel_3 < vec2<f32>(size_5)));
     } else {
         local_3 = false;
     }
@@ -168,20 +172,21 @@ fn tap(pixel_2: vec2<f32>, size_4: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>, k_
         let _e17 = nothing_gathered();
         return _e17;
     }
-    let t_1 = vec2<i32>(floor(pixel_2));
-    let _e20 = load_depth(t_1);
+    let t_2 = vec2<i32>(floor(pixel_3));
+    let _e20 = load_depth(t_2);
     let _e21 = is_sky(_e20);
     if _e21 {
         let _e22 = nothing_gathered();
         return _e22;
     }
-    let _e28 = view_position((vec2<f32>(t_1) + vec2(0.5f)), _e20, vec2<f32>(size_4));
-    let _e29 = formula_term(p_4, n_3, k_1, _e28);
-    let _e30 = bleed_term(p_4, n_3, _e28, t_1);
-    return Gathered(_e29, _e30);
+    let _e28 = view_position((vec2<f32>(t_2) + vec2(0.5f)), _e20, vec2<f32>(size_5));
+    let _e29 = scene_point(pixel_3, size_5, _e28, t_2);
+    let _e30 = formula_term(p_4, n_3, k_1, _e29);
+    let _e31 = bleed_term(p_4, n_3, _e29, t_2);
+    return Gathered(_e30, _e31);
 }
 
-fn gather(px_4: vec2<i32>, size_5: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) -> Gathered {
+fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) -> Gathered {
     var dir_1: vec2<f32>;
     var sum_1: Gathered;
     var side_1: u32 = 0u;
@@ -190,7 +195,7 @@ fn gather(px_4: vec2<i32>, size_5: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) ->
     let _e4 = axes_table();
     let axis = _e4[((u32((px_4.y % 3i)) * 3u) + u32((px_4.x % 3i)))];
     let _e17 = noise_rotation(px_4);
-    let sizef = vec2<f32>(size_5);
+    let sizef = vec2<f32>(size_6);
     let _e21 = params.radius;
     let _e22 = pixels_per_unit(p_5, sizef);
     let radius_px = (_e21 * _e22);
@@ -219,7 +224,7 @@ fn gather(px_4: vec2<i32>, size_5: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) ->
                     let at = (centre + (_e65 * (along * radius_px)));
                     let _e69 = tangent_plane_point(at, sizef, p_5, n_4);
                     let _e70 = sum_1;
-                    let _e71 = tap(at, size_5, p_5, n_4, _e69);
+                    let _e71 = tap(at, size_6, p_5, n_4, _e69);
                     let _e72 = add_gathered(_e70, _e71);
                     sum_1 = _e72;
                 }
@@ -324,15 +329,15 @@ fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec4<f32> {
                 {
                     let _e35 = dir;
                     let _e36 = dist;
-                    let t_2 = (_e1 + (_e35 * _e36));
-                    let _e39 = in_image(t_2, _e2);
+                    let t_3 = (_e1 + (_e35 * _e36));
+                    let _e39 = in_image(t_3, _e2);
                     if _e39 {
-                        let _e40 = load_depth(t_2);
-                        let _e45 = view_position((vec2<f32>(t_2) + vec2(0.5f)), _e40, sizef_1);
+                        let _e40 = load_depth(t_3);
+                        let _e45 = view_position((vec2<f32>(t_3) + vec2(0.5f)), _e40, sizef_1);
                         let tap_z = _e45.z;
                         let _e51 = params.blur_depth_threshold;
                         let close_depth = (abs((tap_z - z)) <= (_e51 * abs(z)));
-                        let _e55 = load_normal(t_2);
+                        let _e55 = load_normal(t_3);
                         let _e61 = params.blur_normal_threshold;
                         let close_normal = ((1f - dot(_e55, _e14)) <= _e61);
                         let _e63 = is_sky(_e40);
@@ -352,7 +357,7 @@ fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec4<f32> {
                             let _e73 = dist;
                             let w_1 = f32((4i - _e73));
                             let _e77 = sum;
-                            let _e78 = load_ao(t_2);
+                            let _e78 = load_ao(t_3);
                             let _e79 = scale_gathered(_e78, w_1);
                             let _e80 = add_gathered(_e77, _e79);
                             sum = _e80;

@@ -218,7 +218,11 @@ fn validate(module: &naga::Module, source: &str, map: &LineMap) -> Result<Module
             cause = c.source();
         }
         let labels: Vec<(naga::Span, String)> = e.spans().cloned().collect();
-        template_error(source, map, e.location(source), &message, &labels)
+        // naga lists spans outermost first (the function, then the expression): the last
+        // defined one is the line to blame.
+        let innermost = labels.iter().rev().find(|(span, _)| span.is_defined());
+        let location = innermost.map(|(span, _)| span.location(source)).or_else(|| e.location(source));
+        template_error(source, map, location, &message, &labels)
     })
 }
 

@@ -1,11 +1,15 @@
-//! Emission: one back end per language, all the same shape (an `Options` with `Default` and one
-//! `write(&Composed, &Layout, &Options)`), reflection.json, and atomic writes to generated/.
+//! Emission: one back end per language and engine port, all the same shape (an `Options` with
+//! `Default` and one `write(&Composed, &Layout, &Options)`), reflection.json, and atomic writes
+//! to generated/.
 
 pub mod glsl;
 pub mod hlsl;
 pub mod layout;
+pub mod port;
 pub mod reflection;
 pub mod spirv;
+pub mod unity;
+pub mod unreal;
 pub mod wgsl;
 
 use std::path::{Path, PathBuf};
@@ -15,17 +19,20 @@ pub use layout::Layout;
 use crate::compose::Composed;
 use crate::error::{Error, Result};
 
-/// The languages ssaogen emits.
+/// The languages ssaogen emits, and the engine ports (files in unity/ and unreal/).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Target {
     Wgsl,
     Glsl,
     Hlsl,
     Spirv,
+    Unity,
+    Unreal,
 }
 
 impl Target {
-    pub const ALL: [Target; 4] = [Target::Wgsl, Target::Glsl, Target::Hlsl, Target::Spirv];
+    pub const ALL: [Target; 6] =
+        [Target::Wgsl, Target::Glsl, Target::Hlsl, Target::Spirv, Target::Unity, Target::Unreal];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -33,6 +40,8 @@ impl Target {
             Target::Glsl => "glsl",
             Target::Hlsl => "hlsl",
             Target::Spirv => "spirv",
+            Target::Unity => "unity",
+            Target::Unreal => "unreal",
         }
     }
 
@@ -43,11 +52,13 @@ impl Target {
             Target::Glsl => glsl::write(c, layout, &glsl::Options::default()),
             Target::Hlsl => hlsl::write(c, layout, &hlsl::Options::default()),
             Target::Spirv => spirv::write(c, layout, &spirv::Options::default()),
+            Target::Unity => unity::write(c, layout, &unity::Options::default()),
+            Target::Unreal => unreal::write(c, layout, &unreal::Options::default()),
         }
     }
 }
 
-/// One file of a variant's output, relative to generated/<variant>/.
+/// One file of a variant's output, relative to generated/<variant>/; `/` separates subfolders.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct OutputFile {
     pub name: String,
@@ -64,7 +75,8 @@ pub(crate) fn backend_error(c: &Composed, target: &'static str, e: impl std::fmt
     Error::Backend { variant: c.name.clone(), target, message: e.to_string() }
 }
 
-/// Every file of a variant: the four languages and reflection.json, sorted by name.
+/// Every file of a variant: the four languages, the engine ports and reflection.json, sorted by
+/// name.
 pub fn emit(c: &Composed) -> Result<Vec<OutputFile>> {
     let layout = Layout::of(c);
     let mut files = Vec::new();
@@ -108,19 +120,28 @@ pub fn diff_dir(dir: &Path, files: &[OutputFile]) -> Result<Vec<Change>> {
         }
     }
     if dir.is_dir() {
-        let entries = std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))?;
         let mut stale = Vec::new();
-        for entry in entries {
-            let entry = entry.map_err(|e| Error::io(dir, e))?;
-            let name = entry.file_name().to_string_lossy().into_owned();
-            if entry.path().is_file() && !files.iter().any(|f| f.name == name) {
-                stale.push(Change::Stale(entry.path()));
-            }
-        }
+        stale_files(dir, "", files, &mut stale)?;
         stale.sort_by_key(|c| c.to_string());
         changes.extend(stale);
     }
     Ok(changes)
+}
+
+/// Files under `dir` (subfolders too) that `files` does not name; `prefix` is `dir`'s own
+/// name relative to the variant's folder.
+fn stale_files(dir: &Path, prefix: &str, files: &[OutputFile], stale: &mut Vec<Change>) -> Result<()> {
+    for entry in std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))? {
+        let entry = entry.map_err(|e| Error::io(dir, e))?;
+        let name = format!("{prefix}{}", entry.file_name().to_string_lossy());
+        let path = entry.path();
+        if path.is_dir() {
+            stale_files(&path, &format!("{name}/"), files, stale)?;
+        } else if path.is_file() && !files.iter().any(|f| f.name == name) {
+            stale.push(Change::Stale(path));
+        }
+    }
+    Ok(())
 }
 
 /// Writes `files` into `dir`: each through a temporary file and a rename, so no reader ever sees
@@ -131,11 +152,19 @@ pub fn write_dir(dir: &Path, files: &[OutputFile]) -> Result<Vec<Change>> {
     for change in &changes {
         match change {
             Change::Added(path) | Change::Modified(path) => {
-                let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default();
-                let file = files.iter().find(|f| f.name == name).expect("change comes from files");
+                let file = files.iter().find(|f| dir.join(&f.name) == *path).expect("change comes from files");
+                if let Some(parent) = path.parent() {
+                    std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
+                }
                 write_atomic(path, &file.bytes)?;
             }
-            Change::Stale(path) => std::fs::remove_file(path).map_err(|e| Error::io(path, e))?,
+            Change::Stale(path) => {
+                std::fs::remove_file(path).map_err(|e| Error::io(path, e))?;
+                // A subfolder the variant no longer writes into goes too, once empty.
+                if let Some(parent) = path.parent().filter(|p| *p != dir) {
+                    let _ = std::fs::remove_dir(parent);
+                }
+            }
         }
     }
     Ok(changes)

@@ -8,6 +8,9 @@
 //!   sky (background, 1).
 //! * `world_pos`, `world_normal`: the hit point and the camera-facing normal in world space
 //!   (sky zeros).
+//!
+//! A scene's `degenerate` pattern then overwrites `normal` and `depth` only (see
+//! [`super::Degenerate`]); the other buffers keep what the rays found.
 
 use std::io;
 use std::path::Path;
@@ -157,7 +160,24 @@ impl GBuffer {
             g.world_pos.push(p.world_pos);
             g.world_normal.push(p.world_normal);
         }
+        if let Some(d) = &scene.desc.degenerate {
+            g.apply_degenerate(d);
+        }
         g
+    }
+
+    /// Injects zero normals and near-plane depths into the pattern `d` describes.
+    pub fn apply_degenerate(&mut self, d: &super::Degenerate) {
+        let hits = |every: u32, i: usize| every > 0 && i % every as usize == 0;
+        for i in 0..self.depth.len() {
+            if hits(d.zero_normals_every, i) {
+                let w = self.normal[i][3];
+                self.normal[i] = [0.0, 0.0, 0.0, w];
+            }
+            if hits(d.near_depth_every, i) {
+                self.depth[i] = 1.0;
+            }
+        }
     }
 
     /// Index of pixel `(x, y)` (row 0 = top).

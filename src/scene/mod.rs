@@ -334,6 +334,11 @@ fn euler_xyz_degrees(r: [f32; 3]) -> DMat3 {
     ))
 }
 
+/// Largest coordinate, size or radius a scene may use. Huge but finite values (3.4e38, found by
+/// tests/fuzz_input.rs) overflow the f32 surface-area costs of the BVH builder, which then
+/// indexed out of bounds and panicked; 1e15 keeps areas and their sums far from f32's limit.
+pub const MAX_COORDINATE: f32 = 1e15;
+
 /// Collects validation problems with the field path that caused them.
 struct Check<'a> {
     path: &'a Path,
@@ -356,18 +361,22 @@ impl Check<'_> {
     }
     fn positive(&self, field: &str, v: f32) -> Result<(), SceneError> {
         self.finite(field, v)?;
-        if v > 0.0 {
-            Ok(())
-        } else {
-            Err(self.err(field, format!("must be > 0, got {v}")))
+        if !(v > 0.0) {
+            return Err(self.err(field, format!("must be > 0, got {v}")));
         }
+        if v > MAX_COORDINATE {
+            return Err(self.err(field, format!("must be <= {MAX_COORDINATE:e}, got {v}")));
+        }
+        Ok(())
     }
     fn vec3(&self, field: &str, v: [f32; 3]) -> Result<(), SceneError> {
-        if v.iter().all(|x| x.is_finite()) {
-            Ok(())
-        } else {
-            Err(self.err(field, format!("must be finite, got {v:?}")))
+        if !v.iter().all(|x| x.is_finite()) {
+            return Err(self.err(field, format!("must be finite, got {v:?}")));
         }
+        if !v.iter().all(|x| x.abs() <= MAX_COORDINATE) {
+            return Err(self.err(field, format!("must be within +-{MAX_COORDINATE:e}, got {v:?}")));
+        }
+        Ok(())
     }
     fn direction(&self, field: &str, v: [f32; 3]) -> Result<DVec3, SceneError> {
         self.vec3(field, v)?;
@@ -491,6 +500,12 @@ fn load_mesh(
             let tri = [vertex(f[0])?, vertex(f[1])?, vertex(f[2])?];
             if !tri.iter().all(|v| v.is_finite()) {
                 return Err(mesh_err(format!("model '{}': non-finite vertex", m.name)));
+            }
+            if !tri.iter().all(|v| v.abs().max_element() <= MAX_COORDINATE as f64) {
+                return Err(mesh_err(format!(
+                    "model '{}': a transformed vertex lies beyond +-{MAX_COORDINATE:e}",
+                    m.name
+                )));
             }
             tris.push(tri);
         }

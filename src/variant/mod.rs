@@ -200,8 +200,19 @@ impl Variant {
         if !variant.ao.is_on()
             && (variant.blur != Blur::Off || variant.bleed != Bleed::Off || variant.luminance != Luminance::Off)
         {
+            let on = [
+                ("blur", variant.blur != Blur::Off),
+                ("bleed", variant.bleed != Bleed::Off),
+                ("luminance", variant.luminance != Luminance::Off),
+            ];
+            let field = on
+                .into_iter()
+                .filter(|(_, on)| *on)
+                .find_map(|(f, _)| line_of_field(text, f))
+                .map(|l| format!(":{l}"))
+                .unwrap_or_default();
             return Err(Error::Variant {
-                path: path.to_owned(),
+                path: PathBuf::from(format!("{}{field}", path.display())),
                 message: "`ao: Off` leaves nothing to blur, bleed or modulate: set blur, bleed \
                           and luminance to Off"
                     .to_owned(),
@@ -226,7 +237,9 @@ impl Variant {
     }
 
     pub fn load(path: &Path) -> Result<Variant> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        // A variant file that cannot be read is bad input (exit 2), like one that cannot parse.
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| Error::Variant { path: path.to_owned(), message: format!("cannot read variant file: {e}") })?;
         Variant::from_ron(&text, path)
     }
 

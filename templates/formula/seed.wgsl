@@ -8,3 +8,8 @@ fn formula_term(p: vec3<f32>, n: vec3<f32>, k: vec3<f32>, s: vec3<f32>) -> f32 {
     }
     return max(0.0, dot(n, diff / d)) / (1.0 + d);
 }
+
+// The tap's scene point: the texel centre, where its depth was measured.
+fn scene_point(pixel: vec2<f32>, size: vec2<i32>, texel_centre: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
+    return texel_centre;
+}

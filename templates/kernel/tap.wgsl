@@ -13,6 +13,7 @@ fn tap(pixel: vec2<f32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>, k: vec3<f3
     if is_sky(d) {
         return nothing_gathered();
     }
-    let s = view_position(vec2<f32>(t) + 0.5, d, vec2<f32>(size));
+    let texel_centre = view_position(vec2<f32>(t) + 0.5, d, vec2<f32>(size));
+    let s = scene_point(pixel, size, texel_centre, t);
     return Gathered(formula_term(p, n, k, s), bleed_term(p, n, s, t));
 }

@@ -1,0 +1,460 @@
+//! `ssaogen bench`: every variant against the ray-traced ground truth, error against time.
+//!
+//! Both sides measure the same quantity: OCCLUSION in [0, 1] (0 = unoccluded). The AO pass
+//! writes it; [`crate::reference`] returns the occluded fraction of cosine-weighted rays capped
+//! at the variant's own `radius` knob (view space and world space share units: the view
+//! transform is rigid). Errors are taken over geometry pixels only (G-buffer depth > 0), for
+//! the AO pass alone (`error_raw`) and for what the composite pass reads, after the blur
+//! (`error`). Time: the passes run `runs` times on pipelines built once, per-pass GPU
+//! timestamps where the adapter has them (lavapipe does), else host wall time. On a CPU driver
+//! times only rank variants against each other on the same machine.
+//!
+//! The reference is cached by [`reference_ao_cached`] under `--cache` (default
+//! `target/ssaogen-cache` relative to the current directory); `--no-cache` traces it afresh and
+//! reports [`ReferenceStats`] (rays per second).
+
+pub mod frontier;
+pub mod report;
+pub mod static_cost;
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use serde::Serialize;
+
+use crate::cli::{self, Context};
+use crate::emit;
+use crate::error::{Error, Result};
+use crate::gpu::{self, Api, Language, RunTiming};
+use crate::metrics::{self, ErrorStats};
+use crate::reference::{self, ReferenceStats};
+use crate::render::{self, Emitted, Gpus};
+use crate::variant::{self, matrix, Kernel, KnobId, Named};
+
+pub use frontier::{frontier, frontier_indices, Point};
+
+/// Said wherever a time is shown.
+pub const TIMING_NOTE: &str = "Times come from a CPU Vulkan driver (lavapipe) unless the adapter says otherwise: \
+     they rank variants against each other on this machine and say nothing about a real GPU.";
+
+/// The cache folder used when `--cache` is not given, relative to the current directory.
+pub const DEFAULT_CACHE: &str = "target/ssaogen-cache";
+
+const MAX_SPP: u32 = 1 << 16;
+const MAX_RUNS: usize = 10_000;
+/// Report images are shrunk (integer box filter) so all variants together stay under this
+/// many pixels: a full matrix at 512x512 would otherwise make a page of hundreds of MB.
+const IMAGE_PIXEL_BUDGET: usize = 8 << 20;
+
+pub struct Options {
+    pub scene: PathBuf,
+    /// `presets`, `matrix`, preset names or variant RON files; empty = `presets`.
+    pub variants: Vec<String>,
+    /// `WxH`; None = the scene's size.
+    pub size: Option<String>,
+    pub spp: u32,
+    pub runs: usize,
+    pub out: PathBuf,
+    /// None = no cache: trace the reference afresh and report its throughput.
+    pub cache: Option<PathBuf>,
+    /// Also write `<scene stem>.svg` and `<scene stem>.md` here.
+    pub readme: Option<PathBuf>,
+}
+
+impl Options {
+    pub fn new(scene: impl Into<PathBuf>, out: impl Into<PathBuf>) -> Options {
+        Options {
+            scene: scene.into(),
+            variants: Vec::new(),
+            size: None,
+            spp: 256,
+            runs: 10,
+            out: out.into(),
+            cache: Some(PathBuf::from(DEFAULT_CACHE)),
+            readme: None,
+        }
+    }
+}
+
+/// Everything results.json holds.
+#[derive(Debug, Clone, Serialize)]
+pub struct Report {
+    pub scene: String,
+    pub width: u32,
+    pub height: u32,
+    pub spp: u32,
+    pub runs: usize,
+    pub adapter: String,
+    /// "gpu timestamps" or "host wall clock".
+    pub timing_source: String,
+    pub timing_note: &'static str,
+    pub geometry_pixels: usize,
+    pub references: Vec<ReferenceInfo>,
+    /// In the order the variants were given.
+    pub variants: Vec<VariantResult>,
+    /// Names on the Pareto frontier of (RMSE after blur, median total time), by time.
+    pub frontier: Vec<String>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct ReferenceInfo {
+    pub radius: f32,
+    pub spp: u32,
+    /// "traced" or "cache".
+    pub source: &'static str,
+    /// Wall time of getting it (a cache lookup, or the trace plus the cache write).
+    pub seconds: f64,
+    /// Only for a fresh trace (`--no-cache`).
+    pub stats: Option<Throughput>,
+    /// Mean occlusion over geometry pixels.
+    pub mean_occlusion: f64,
+    #[serde(skip)]
+    pub image: String,
+}
+
+/// [`ReferenceStats`] with its rate.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Throughput {
+    pub ao_rays: u64,
+    pub primary_rays: u64,
+    pub geometry_pixels: u64,
+    pub seconds: f64,
+    pub threads: usize,
+    pub rays_per_second: f64,
+}
+
+impl From<ReferenceStats> for Throughput {
+    fn from(s: ReferenceStats) -> Throughput {
+        Throughput {
+            ao_rays: s.ao_rays,
+            primary_rays: s.primary_rays,
+            geometry_pixels: s.geometry_pixels,
+            seconds: s.seconds,
+            threads: s.threads,
+            rays_per_second: s.rays_per_second(),
+        }
+    }
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct VariantResult {
+    pub name: String,
+    pub kernel: String,
+    pub taps: u32,
+    pub noise: String,
+    pub formula: String,
+    pub blur: String,
+    pub bleed: String,
+    pub luminance: String,
+    pub radius: f32,
+    /// The AO pass alone.
+    pub error_raw: ErrorStats,
+    /// What the composite pass reads (after the blur; the same as raw without one).
+    pub error: ErrorStats,
+    pub time: Timing,
+    pub static_cost: StaticCost,
+    pub on_frontier: bool,
+    /// Index into `Report::references`.
+    pub reference: usize,
+    #[serde(skip)]
+    pub image: String,
+    #[serde(skip)]
+    pub heat_map: String,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Timing {
+    pub source: String,
+    pub runs: usize,
+    /// Empty without GPU timestamps.
+    pub passes: Vec<PassTime>,
+    /// Sum of the passes per run (host wall time without timestamps).
+    pub total: MinMedian,
+    /// Host wall time per run, submit to timestamps read back.
+    pub wall: MinMedian,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct PassTime {
+    pub pass: String,
+    pub min_ns: u64,
+    pub median_ns: u64,
+}
+
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct MinMedian {
+    pub min_ns: u64,
+    pub median_ns: u64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct StaticCost {
+    /// The kernel's taps per pixel in the AO pass (0 without an AO pass).
+    pub taps_per_pixel: u32,
+    /// Per pass, the fragment entry point's cost (see [`static_cost`]).
+    pub passes: Vec<PassCost>,
+    /// Sums over the passes' fragment shaders: per pixel of a frame.
+    pub image_loads_per_pixel: u64,
+    pub expressions_per_pixel: u64,
+    /// The whole emitted .spv (every entry point).
+    pub spirv_words: usize,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct PassCost {
+    pub pass: String,
+    #[serde(flatten)]
+    pub cost: static_cost::EntryCost,
+}
+
+fn bad(what: &str, message: String) -> Error {
+    Error::Variant { path: what.into(), message }
+}
+
+/// Min and median (mean of the middle two for an even count); zeros when empty.
+pub fn min_median(values: &[u64]) -> MinMedian {
+    let mut v = values.to_vec();
+    v.sort_unstable();
+    let n = v.len();
+    if n == 0 {
+        return MinMedian { min_ns: 0, median_ns: 0 };
+    }
+    let median = if n % 2 == 1 { v[n / 2] } else { (v[n / 2 - 1] + v[n / 2]) / 2 };
+    MinMedian { min_ns: v[0], median_ns: median }
+}
+
+/// `presets` (all presets), `matrix` (the full matrix), preset names and RON files, in order.
+pub fn resolve_variants(ctx: &Context, specs: &[String]) -> Result<Vec<Named>> {
+    let specs: Vec<String> = if specs.is_empty() { vec!["presets".into()] } else { specs.to_vec() };
+    let mut out: Vec<Named> = Vec::new();
+    for spec in &specs {
+        let found = match spec.as_str() {
+            "presets" => variant::load_presets(&ctx.presets)?,
+            "matrix" => matrix::full().0,
+            name => vec![variant::resolve(&ctx.presets, name)?],
+        };
+        for named in found {
+            match out.iter().find(|n| n.name == named.name) {
+                Some(existing) if existing.variant == named.variant => {}
+                Some(_) => {
+                    return Err(bad(
+                        "--variants",
+                        format!("two different variants are named `{}`; rename one file", named.name),
+                    ))
+                }
+                None => out.push(named),
+            }
+        }
+    }
+    Ok(out)
+}
+
+pub fn kernel_label(k: &Kernel) -> String {
+    match *k {
+        Kernel::CrytekSphere => "CrytekSphere".into(),
+        Kernel::Hemisphere { samples } => format!("Hemisphere({})", samples.0),
+        Kernel::ScreenAxes { steps } => format!("ScreenAxes({})", steps.0),
+    }
+}
+
+/// Per-process unique scratch folders: benches in one process (tests) must not share one.
+fn bench_scratch() -> Result<PathBuf> {
+    static NEXT: AtomicUsize = AtomicUsize::new(0);
+    render::scratch_dir(&format!("bench{}", NEXT.fetch_add(1, Ordering::Relaxed)))
+}
+
+/// Runs the bench and writes `out/report.html`, `out/results.csv`, `out/results.json` (and the
+/// README files with `readme`).
+pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
+    if !(1..=MAX_SPP).contains(&opts.spp) {
+        return Err(bad("--spp", format!("{} is out of range: allowed 1..={MAX_SPP}", opts.spp)));
+    }
+    if !(1..=MAX_RUNS).contains(&opts.runs) {
+        return Err(bad("--runs", format!("{} is out of range: allowed 1..={MAX_RUNS}", opts.runs)));
+    }
+    let scene = cli::load_scene(&opts.scene)?;
+    let g = cli::scene_gbuffer(&scene, opts.size.as_deref())?;
+    let variants = resolve_variants(ctx, &opts.variants)?;
+    let mask: Vec<bool> = g.depth.iter().map(|&d| d > 0.0).collect();
+    let geometry_pixels = mask.iter().filter(|&&m| m).count();
+    if geometry_pixels == 0 {
+        return Err(bad(
+            &opts.scene.display().to_string(),
+            format!("no geometry in view at {}x{}: nothing to compare against", g.width, g.height),
+        ));
+    }
+    let scale = report::image_scale(g.width, g.height, variants.len() + 1, IMAGE_PIXEL_BUDGET);
+
+    // References first, so tracing on every core does not disturb the timings.
+    let mut radii: Vec<f32> = Vec::new();
+    for named in &variants {
+        let r = named.variant.knob(KnobId::radius);
+        if !radii.iter().any(|&x| x.to_bits() == r.to_bits()) {
+            radii.push(r);
+        }
+    }
+    let bar = cli::progress(radii.len() + variants.len(), "bench");
+    let mut references = Vec::new();
+    let mut reference_values = Vec::new();
+    for &radius in &radii {
+        bar.set_message(format!("reference r={radius}"));
+        let start = Instant::now();
+        let (values, source, stats) = match &opts.cache {
+            Some(dir) => {
+                let key = reference::reference_cache_key(&scene, g.width, g.height, Some(radius), opts.spp);
+                // The file name reference_ao_cached uses: only to say where the values came from.
+                let hit = dir.join(format!("{key:016x}.bin")).is_file();
+                let values = reference::reference_ao_cached(&scene, &g, Some(radius), opts.spp, dir)
+                    .map_err(|e| Error::io(dir, e))?;
+                (values, if hit { "cache" } else { "traced" }, None)
+            }
+            None => {
+                let (values, stats) =
+                    reference::reference_ao_with_stats(&scene, &g, Some(radius), opts.spp, reference::DEFAULT_SEED);
+                (values, "traced", Some(Throughput::from(stats)))
+            }
+        };
+        let seconds = start.elapsed().as_secs_f64();
+        let mean = values.iter().zip(&mask).filter(|(_, &m)| m).map(|(&v, _)| v as f64).sum::<f64>()
+            / geometry_pixels as f64;
+        let image = report::visibility_png(&values, g.width, g.height, scale)?;
+        references.push(ReferenceInfo { radius, spp: opts.spp, source, seconds, stats, mean_occlusion: mean, image });
+        reference_values.push(values);
+        bar.inc(1);
+    }
+
+    let gpus = Gpus::default();
+    let gpu = gpus.get(Api::Vulkan)?;
+    let scratch = bench_scratch()?;
+    let inputs = render::inputs(&scene, &g, Default::default());
+    let mut results = Vec::with_capacity(variants.len());
+    let outcome = (|| -> Result<()> {
+        for named in &variants {
+            bar.set_message(named.name.clone());
+            let radius = named.variant.knob(KnobId::radius);
+            let reference = radii.iter().position(|r| r.to_bits() == radius.to_bits()).expect("radius collected above");
+            let composed = ctx.composer.compose(named)?;
+            let entry_costs = static_cost::entry_costs(&composed)?;
+            // Emitted::write, but reusing this composition for the static cost.
+            let files = emit::emit(&composed)?;
+            let spirv_words = files.iter().find(|f| f.name.ends_with(".spv")).map_or(0, |f| f.bytes.len() / 4);
+            let dir = scratch.join(&named.name);
+            emit::write_dir(&dir, &files)?;
+            let emitted = Emitted::from_dir(&dir)?;
+            let shaders = Language::Wgsl.load(gpu, &emitted.dir, &emitted.layout)?;
+            let (rendered, timings) = gpu::run_repeated(gpu, &shaders, &emitted.layout, &inputs, opts.runs)
+                .map_err(|e| Error::Gpu(format!("{}: {e}", named.name)))?;
+            let truth = &reference_values[reference];
+            let error_raw = metrics::masked_error(&rendered.ao_raw, truth, &mask);
+            let error = metrics::masked_error(&rendered.ao, truth, &mask);
+            let time = timing(&timings);
+            let passes: Vec<PassCost> = emitted
+                .layout
+                .passes
+                .iter()
+                .filter_map(|p| {
+                    let cost = entry_costs.iter().find(|c| c.entry_point == p.fragment)?;
+                    Some(PassCost { pass: p.name.clone(), cost: cost.clone() })
+                })
+                .collect();
+            let has_ao = emitted.layout.passes.iter().any(|p| p.name == "ao");
+            let v = &named.variant;
+            results.push(VariantResult {
+                name: named.name.clone(),
+                kernel: if has_ao { kernel_label(&v.kernel) } else { "none".into() },
+                taps: if has_ao { v.kernel.taps() } else { 0 },
+                noise: format!("{:?}", v.noise),
+                formula: format!("{:?}", v.formula),
+                blur: format!("{:?}", v.blur),
+                bleed: format!("{:?}", v.bleed),
+                luminance: format!("{:?}", v.luminance),
+                radius,
+                error_raw,
+                error,
+                time,
+                static_cost: StaticCost {
+                    taps_per_pixel: if has_ao { v.kernel.taps() } else { 0 },
+                    image_loads_per_pixel: passes.iter().map(|p| p.cost.image_loads).sum(),
+                    expressions_per_pixel: passes.iter().map(|p| p.cost.expressions).sum(),
+                    passes,
+                    spirv_words,
+                },
+                on_frontier: false,
+                reference,
+                image: report::visibility_png(&rendered.ao, g.width, g.height, scale)?,
+                heat_map: report::heat_map_png(&rendered.ao, truth, &mask, g.width, g.height, scale)?,
+            });
+            bar.inc(1);
+        }
+        Ok(())
+    })();
+    bar.finish_and_clear();
+    let _ = std::fs::remove_dir_all(&scratch);
+    outcome?;
+
+    let points: Vec<Point> =
+        results.iter().map(|r| Point::new(&r.name, r.error.rmse, r.time.total.median_ns as f64)).collect();
+    let on = frontier_indices(&points);
+    for &i in &on {
+        results[i].on_frontier = true;
+    }
+    let timing_source = results.first().map(|r| r.time.source.clone()).unwrap_or_default();
+    let report = Report {
+        scene: opts.scene.display().to_string(),
+        width: g.width,
+        height: g.height,
+        spp: opts.spp,
+        runs: opts.runs,
+        adapter: gpu.adapter_name.clone(),
+        timing_source,
+        timing_note: TIMING_NOTE,
+        geometry_pixels,
+        references,
+        frontier: on.iter().map(|&i| results[i].name.clone()).collect(),
+        variants: results,
+    };
+    write_outputs(&report, opts)?;
+    Ok(report)
+}
+
+fn timing(runs: &[RunTiming]) -> Timing {
+    let gpu_times = !runs.is_empty() && runs.iter().all(|r| !r.pass_ns.is_empty());
+    let wall: Vec<u64> = runs.iter().map(|r| r.wall_ns).collect();
+    let mut passes = Vec::new();
+    let total = if gpu_times {
+        for (i, (name, _)) in runs[0].pass_ns.iter().enumerate() {
+            let ns: Vec<u64> = runs.iter().filter_map(|r| r.pass_ns.get(i).map(|p| p.1)).collect();
+            let m = min_median(&ns);
+            passes.push(PassTime { pass: name.clone(), min_ns: m.min_ns, median_ns: m.median_ns });
+        }
+        let totals: Vec<u64> = runs.iter().map(|r| r.pass_ns.iter().map(|p| p.1).sum()).collect();
+        min_median(&totals)
+    } else {
+        min_median(&wall)
+    };
+    Timing {
+        source: if gpu_times { "gpu timestamps" } else { "host wall clock" }.into(),
+        runs: runs.len(),
+        passes,
+        total,
+        wall: min_median(&wall),
+    }
+}
+
+fn write_outputs(report: &Report, opts: &Options) -> Result<()> {
+    let out = &opts.out;
+    std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
+    let json = serde_json::to_string_pretty(report).expect("the report always serializes");
+    emit::write_atomic(&out.join("results.json"), json.as_bytes())?;
+    emit::write_atomic(&out.join("results.csv"), report::csv(report).as_bytes())?;
+    emit::write_atomic(&out.join("report.html"), report::html(report).as_bytes())?;
+    if let Some(dir) = &opts.readme {
+        std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+        let stem = Path::new(&report.scene).file_stem().and_then(|s| s.to_str()).unwrap_or("scene");
+        let svg_name = format!("{stem}.svg");
+        emit::write_atomic(&dir.join(&svg_name), report::svg_plot(report, true).as_bytes())?;
+        emit::write_atomic(&dir.join(format!("{stem}.md")), report::markdown(report, &svg_name, opts).as_bytes())?;
+    }
+    Ok(())
+}

@@ -1,0 +1,642 @@
+//! The bench's files: a self-contained HTML page (inline SVG plot, table, images as base64 PNG
+//! data URIs), CSV, and the README material (a standalone SVG and a markdown table).
+
+use std::fmt::Write as _;
+
+use base64::Engine as _;
+
+use super::{Options, Report, VariantResult};
+use crate::error::{Error, Result};
+
+/// Errors at or above this show as white in the heat maps.
+pub const HEAT_MAX: f32 = 0.5;
+
+/// The smallest integer shrink factor that keeps `images` images of `w` x `h` under `budget`
+/// pixels in all.
+pub fn image_scale(w: u32, h: u32, images: usize, budget: usize) -> u32 {
+    let mut f = 1u32;
+    while f < w.max(h) && (w.div_ceil(f) as usize) * (h.div_ceil(f) as usize) * images > budget {
+        f += 1;
+    }
+    f
+}
+
+/// Box-filters by `f`: each output pixel is the mean of the block's pixels where `mask` holds
+/// (None where none does).
+fn shrink(values: &[f32], mask: Option<&[bool]>, w: u32, h: u32, f: u32) -> (u32, u32, Vec<Option<f32>>) {
+    let (ow, oh) = (w.div_ceil(f), h.div_ceil(f));
+    let mut out = Vec::with_capacity((ow * oh) as usize);
+    for oy in 0..oh {
+        for ox in 0..ow {
+            let (mut sum, mut count) = (0.0f64, 0u32);
+            for y in oy * f..((oy + 1) * f).min(h) {
+                for x in ox * f..((ox + 1) * f).min(w) {
+                    let i = (y * w + x) as usize;
+                    if mask.is_none_or(|m| m[i]) {
+                        let v = values[i];
+                        // NaN shows as the worst value, like in the error figures.
+                        sum += if v.is_finite() { v as f64 } else { f64::INFINITY };
+                        count += 1;
+                    }
+                }
+            }
+            out.push((count > 0).then(|| (sum / count as f64) as f32));
+        }
+    }
+    (ow, oh, out)
+}
+
+fn png_data_uri(w: u32, h: u32, color: png::ColorType, bytes: &[u8]) -> Result<String> {
+    let mut encoded = Vec::new();
+    {
+        let mut encoder = png::Encoder::new(&mut encoded, w, h);
+        encoder.set_color(color);
+        encoder.set_depth(png::BitDepth::Eight);
+        let mut writer = encoder
+            .write_header()
+            .map_err(|e| Error::io("report image", std::io::Error::other(e.to_string())))?;
+        writer
+            .write_image_data(bytes)
+            .map_err(|e| Error::io("report image", std::io::Error::other(e.to_string())))?;
+    }
+    Ok(format!("data:image/png;base64,{}", base64::engine::general_purpose::STANDARD.encode(&encoded)))
+}
+
+fn byte(v: f32) -> u8 {
+    (if v.is_finite() { v.clamp(0.0, 1.0) } else { 0.0 } * 255.0 + 0.5) as u8
+}
+
+/// Occlusion shown as visibility, 1 - occlusion (white = unoccluded, so sky is white); a
+/// non-finite value shows black.
+pub fn visibility_png(occlusion: &[f32], w: u32, h: u32, f: u32) -> Result<String> {
+    let (ow, oh, v) = shrink(occlusion, None, w, h, f);
+    let bytes: Vec<u8> = v.iter().map(|o| byte(1.0 - o.unwrap_or(0.0))).collect();
+    png_data_uri(ow, oh, png::ColorType::Grayscale, &bytes)
+}
+
+/// |actual - reference| over the mask, black -> red -> yellow -> white at [`HEAT_MAX`]; pixels
+/// outside the mask (sky) are slate blue.
+pub fn heat_map_png(actual: &[f32], reference: &[f32], mask: &[bool], w: u32, h: u32, f: u32) -> Result<String> {
+    let err: Vec<f32> = actual
+        .iter()
+        .zip(reference)
+        .map(|(&a, &r)| if a.is_finite() { (a - r).abs() } else { f32::INFINITY })
+        .collect();
+    let (ow, oh, v) = shrink(&err, Some(mask), w, h, f);
+    let bytes: Vec<u8> = v.iter().flat_map(|e| heat_color(*e)).collect();
+    png_data_uri(ow, oh, png::ColorType::Rgb, &bytes)
+}
+
+pub fn heat_color(e: Option<f32>) -> [u8; 3] {
+    let Some(e) = e else { return [0x33, 0x44, 0x5c] };
+    let t = if e.is_finite() { (e / HEAT_MAX).clamp(0.0, 1.0) } else { 1.0 };
+    let c = |x: f32| byte(x.clamp(0.0, 1.0));
+    [c(3.0 * t), c(3.0 * t - 1.0), c(3.0 * t - 2.0)]
+}
+
+pub fn esc(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+pub fn ms(ns: u64) -> String {
+    let v = ns as f64 / 1e6;
+    if v >= 100.0 {
+        format!("{v:.0}")
+    } else if v >= 10.0 {
+        format!("{v:.1}")
+    } else {
+        format!("{v:.2}")
+    }
+}
+
+fn db(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v:.2}")
+    } else {
+        "inf".into()
+    }
+}
+
+/// Variant indices by RMSE after the blur, then time, then name.
+pub fn by_error(report: &Report) -> Vec<usize> {
+    let v = &report.variants;
+    let mut order: Vec<usize> = (0..v.len()).collect();
+    order.sort_by(|&a, &b| {
+        v[a].error
+            .rmse
+            .total_cmp(&v[b].error.rmse)
+            .then(v[a].time.total.median_ns.cmp(&v[b].time.total.median_ns))
+            .then(v[a].name.cmp(&v[b].name))
+    });
+    order
+}
+
+/// Pass names in the order they first appear.
+fn pass_names(report: &Report) -> Vec<String> {
+    let mut names: Vec<String> = Vec::new();
+    for v in &report.variants {
+        for p in v.time.passes.iter().map(|p| &p.pass).chain(v.static_cost.passes.iter().map(|p| &p.pass)) {
+            if !names.contains(p) {
+                names.push(p.clone());
+            }
+        }
+    }
+    names
+}
+
+fn pass_time<'a>(v: &'a VariantResult, pass: &str) -> Option<&'a super::PassTime> {
+    v.time.passes.iter().find(|p| p.pass == pass)
+}
+
+fn pass_cost<'a>(v: &'a VariantResult, pass: &str) -> Option<&'a super::PassCost> {
+    v.static_cost.passes.iter().find(|p| p.pass == pass)
+}
+
+/// results.csv: `#` comment lines first (the timing caveat), then a header and one row per
+/// variant, sorted by error. Empty cells: a pass the variant does not have.
+pub fn csv(report: &Report) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "# ssaogen bench: {} at {}x{}, reference {} spp, {} timed runs per variant", report.scene, report.width, report.height, report.spp, report.runs);
+    let _ = writeln!(s, "# adapter: {}; times: {} in ns", report.adapter, report.timing_source);
+    let _ = writeln!(s, "# {}", report.timing_note);
+    let _ = writeln!(s, "# errors: occlusion vs the ray-traced reference over geometry pixels; *_raw = AO pass alone, others after the blur; psnr peak 1.0");
+    let passes = pass_names(report);
+    let mut header = vec![
+        "variant", "kernel", "taps", "noise", "formula", "blur", "bleed", "luminance", "radius",
+        "rmse_raw", "mae_raw", "bias_raw", "max_raw", "psnr_raw_db", "rmse", "mae", "bias", "max", "psnr_db", "nonfinite",
+        "total_min_ns", "total_median_ns", "wall_min_ns", "wall_median_ns",
+    ]
+    .into_iter()
+    .map(String::from)
+    .collect::<Vec<_>>();
+    for p in &passes {
+        header.extend([format!("{p}_min_ns"), format!("{p}_median_ns")]);
+    }
+    for p in &passes {
+        header.extend([format!("{p}_image_loads"), format!("{p}_expressions"), format!("{p}_spirv_words")]);
+    }
+    header.extend(["image_loads_per_pixel", "expressions_per_pixel", "spirv_words", "on_frontier"].map(String::from));
+    let _ = writeln!(s, "{}", header.join(","));
+    for &i in &by_error(report) {
+        let v = &report.variants[i];
+        let mut row: Vec<String> = vec![
+            v.name.clone(),
+            v.kernel.clone(),
+            v.taps.to_string(),
+            v.noise.clone(),
+            v.formula.clone(),
+            v.blur.clone(),
+            v.bleed.clone(),
+            v.luminance.clone(),
+            v.radius.to_string(),
+        ];
+        for e in [&v.error_raw, &v.error] {
+            row.extend([e.rmse.to_string(), e.mae.to_string(), e.bias.to_string(), e.max.to_string(), e.psnr_db.to_string()]);
+        }
+        row.push(v.error.nonfinite.max(v.error_raw.nonfinite).to_string());
+        row.extend([v.time.total.min_ns, v.time.total.median_ns, v.time.wall.min_ns, v.time.wall.median_ns].map(|x| x.to_string()));
+        for p in &passes {
+            match pass_time(v, p) {
+                Some(t) => row.extend([t.min_ns.to_string(), t.median_ns.to_string()]),
+                None => row.extend([String::new(), String::new()]),
+            }
+        }
+        for p in &passes {
+            match pass_cost(v, p) {
+                Some(c) => row.extend([c.cost.image_loads, c.cost.expressions, c.cost.spirv_words as u64].map(|x| x.to_string())),
+                None => row.extend([String::new(), String::new(), String::new()]),
+            }
+        }
+        row.extend([
+            v.static_cost.image_loads_per_pixel.to_string(),
+            v.static_cost.expressions_per_pixel.to_string(),
+            v.static_cost.spirv_words.to_string(),
+            v.on_frontier.to_string(),
+        ]);
+        let _ = writeln!(s, "{}", row.iter().map(|c| csv_cell(c)).collect::<Vec<_>>().join(","));
+    }
+    s
+}
+
+fn csv_cell(c: &str) -> String {
+    if c.contains([',', '"', '\n']) {
+        format!("\"{}\"", c.replace('"', "\"\""))
+    } else {
+        c.to_owned()
+    }
+}
+
+/// A round step of about `range / 5`: 1, 2, 2.5 or 5 times a power of ten.
+fn nice_step(range: f64) -> f64 {
+    let raw = if range > 0.0 && range.is_finite() { range / 5.0 } else { 1.0 };
+    let p = 10f64.powf(raw.log10().floor());
+    let m = raw / p;
+    p * if m <= 1.0 {
+        1.0
+    } else if m <= 2.0 {
+        2.0
+    } else if m <= 2.5 {
+        2.5
+    } else if m <= 5.0 {
+        5.0
+    } else {
+        10.0
+    }
+}
+
+fn tick_label(v: f64, step: f64) -> String {
+    let decimals = (-step.log10().floor()).max(0.0) as usize + usize::from((step / 10f64.powf(step.log10().floor()) - 2.5).abs() < 1e-9);
+    format!("{v:.decimals$}")
+}
+
+/// Log-scale ticks: 1, 2 and 5 times the powers of ten inside [lo, hi].
+fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let mut ticks = Vec::new();
+    let mut p = 10f64.powf(lo.log10().floor());
+    while p <= hi * 1.000_001 {
+        for m in [1.0, 2.0, 5.0] {
+            let t = p * m;
+            if t >= lo * 0.999_999 && t <= hi * 1.000_001 {
+                ticks.push(t);
+            }
+        }
+        p *= 10.0;
+    }
+    ticks
+}
+
+/// The nearest of 1, 2, 5 times a power of ten below (or above) `v`.
+fn round_125(v: f64, up: bool) -> f64 {
+    let p = 10f64.powf(v.log10().floor());
+    let steps = [1.0, 2.0, 5.0, 10.0];
+    if up {
+        p * steps.into_iter().find(|&m| p * m >= v * 0.999_999).unwrap_or(10.0)
+    } else {
+        p * steps.into_iter().rev().find(|&m| p * m <= v * 1.000_001).unwrap_or(1.0)
+    }
+}
+
+fn log_tick_label(t: f64) -> String {
+    if t >= 1.0 {
+        format!("{t:.0}")
+    } else {
+        let decimals = (-t.log10().floor()) as usize;
+        format!("{t:.decimals$}")
+    }
+}
+
+/// The error-vs-time scatter: every variant a point (name and figures on hover), the Pareto
+/// frontier a line with its points named. Time is on a log axis (variants differ by orders of
+/// magnitude); the error axis spans the data, not zero. `standalone` adds the XML header.
+pub fn svg_plot(report: &Report, standalone: bool) -> String {
+    let (w, h) = (780.0, 470.0);
+    let (left, right, top, bottom) = (72.0, 190.0, 34.0, 58.0);
+    let (pw, ph) = (w - left - right, h - top - bottom);
+    let pts: Vec<(f64, f64, &VariantResult)> = report
+        .variants
+        .iter()
+        .filter(|v| v.error.rmse.is_finite())
+        .map(|v| ((v.time.total.median_ns as f64 / 1e6).max(1e-6), v.error.rmse, v))
+        .collect();
+    let fold = |f: fn(&(f64, f64, &VariantResult)) -> f64, init: f64, pick: fn(f64, f64) -> f64| {
+        pts.iter().map(f).fold(init, pick)
+    };
+    let (t_lo, t_hi) = (fold(|p| p.0, f64::INFINITY, f64::min), fold(|p| p.0, 0.0, f64::max));
+    let (e_lo, e_hi) = (fold(|p| p.1, f64::INFINITY, f64::min), fold(|p| p.1, 0.0, f64::max));
+    let (t_lo, t_hi) = if pts.is_empty() { (0.1, 10.0) } else { (t_lo, t_hi) };
+    let (e_lo, e_hi) = if pts.is_empty() { (0.0, 1.0) } else { (e_lo, e_hi) };
+    // A 1-2-5 aligned time range with some room on both sides.
+    let (x_lo, x_hi) = (round_125(t_lo / 1.3, false), round_125(t_hi * 1.3, true));
+    let ys = nice_step((e_hi - e_lo).max(e_hi * 0.05).max(1e-6));
+    let y_lo = ((e_lo - ys * 0.5) / ys).floor().max(0.0) * ys;
+    let y_hi = ((e_hi + ys * 0.5) / ys).ceil() * ys;
+    let x = |t: f64| left + (t.log10() - x_lo.log10()) / (x_hi.log10() - x_lo.log10()) * pw;
+    let y = |e: f64| top + ph - (e - y_lo) / (y_hi - y_lo) * ph;
+    let mut s = String::new();
+    if standalone {
+        s.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    }
+    let _ = writeln!(
+        s,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" \
+         font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\">"
+    );
+    let _ = writeln!(s, "<rect width=\"{w}\" height=\"{h}\" fill=\"white\"/>");
+    let _ = writeln!(
+        s,
+        "<text x=\"{left}\" y=\"20\" font-size=\"14\" font-weight=\"bold\">{}: error vs time, {}x{}</text>",
+        esc(&report.scene),
+        report.width,
+        report.height
+    );
+    for t in log_ticks(x_lo, x_hi) {
+        let _ = writeln!(s, "<line x1=\"{0:.1}\" y1=\"{top}\" x2=\"{0:.1}\" y2=\"{1}\" stroke=\"#e6e6e6\"/>", x(t), top + ph);
+        let _ = writeln!(s, "<text x=\"{:.1}\" y=\"{}\" text-anchor=\"middle\">{}</text>", x(t), top + ph + 16.0, log_tick_label(t));
+    }
+    let mut e = y_lo;
+    while e <= y_hi + ys * 1e-9 {
+        let _ = writeln!(s, "<line x1=\"{left}\" y1=\"{0:.1}\" x2=\"{1}\" y2=\"{0:.1}\" stroke=\"#e6e6e6\"/>", y(e), left + pw);
+        let _ = writeln!(s, "<text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>", left - 6.0, y(e) + 4.0, tick_label(e, ys));
+        e += ys;
+    }
+    let _ = writeln!(s, "<rect x=\"{left}\" y=\"{top}\" width=\"{pw}\" height=\"{ph}\" fill=\"none\" stroke=\"#888\"/>");
+    let _ = writeln!(
+        s,
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">median frame time, ms, log scale ({}; relative only on a CPU driver)</text>",
+        left + pw / 2.0,
+        h - 14.0,
+        esc(&report.timing_source)
+    );
+    let _ = writeln!(
+        s,
+        "<text transform=\"translate(18 {}) rotate(-90)\" text-anchor=\"middle\">RMSE vs ray-traced reference (after blur)</text>",
+        top + ph / 2.0
+    );
+    let mut frontier: Vec<&(f64, f64, &VariantResult)> = pts.iter().filter(|p| p.2.on_frontier).collect();
+    frontier.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    if frontier.len() > 1 {
+        let line: Vec<String> = frontier.iter().map(|p| format!("{:.1},{:.1}", x(p.0), y(p.1))).collect();
+        let _ = writeln!(s, "<polyline points=\"{}\" fill=\"none\" stroke=\"#d9480f\" stroke-width=\"1.5\"/>", line.join(" "));
+    }
+    for (t, e, v) in pts.iter().filter(|p| !p.2.on_frontier).chain(frontier.iter().copied()) {
+        let (fill, r) = if v.on_frontier { ("#d9480f", 5.0) } else { ("#7f9cc6", 4.0) };
+        let _ = writeln!(
+            s,
+            "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"{r}\" fill=\"{fill}\" fill-opacity=\"0.85\"><title>{} - RMSE {:.4}, PSNR {} dB, {} ms{}</title></circle>",
+            x(*t),
+            y(*e),
+            esc(&v.name),
+            e,
+            db(v.error.psnr_db),
+            ms(v.time.total.median_ns),
+            if v.on_frontier { " (Pareto frontier)" } else { "" }
+        );
+    }
+    // Frontier names beside their points, nudged down until they overlap no earlier name.
+    let mut placed: Vec<(f64, f64, f64)> = Vec::new();
+    for (t, e, v) in &frontier {
+        let (lx, width) = (x(*t) + 7.0, 6.5 * v.name.chars().count() as f64);
+        let mut ly = y(*e) - 6.0;
+        for _ in 0..20 {
+            let hit = placed.iter().any(|&(px, py, pw)| lx < px + pw && px < lx + width && (ly - py).abs() < 13.0);
+            if !hit {
+                break;
+            }
+            ly += 13.0;
+        }
+        placed.push((lx, ly, width));
+        let _ = writeln!(s, "<text x=\"{lx:.1}\" y=\"{ly:.1}\" fill=\"#a33a0c\">{}</text>", esc(&v.name));
+    }
+    let lx = left + pw + 14.0;
+    let _ = writeln!(s, "<circle cx=\"{lx}\" cy=\"{}\" r=\"5\" fill=\"#d9480f\"/><text x=\"{}\" y=\"{}\">Pareto frontier</text>", top + 10.0, lx + 10.0, top + 14.0);
+    let _ = writeln!(s, "<circle cx=\"{lx}\" cy=\"{}\" r=\"4\" fill=\"#7f9cc6\"/><text x=\"{}\" y=\"{}\">other variants</text>", top + 28.0, lx + 10.0, top + 32.0);
+    let _ = writeln!(s, "<text x=\"{lx}\" y=\"{}\" font-size=\"11\" fill=\"#555\">lower-left is better</text>", top + 52.0);
+    let _ = writeln!(s, "<text x=\"{lx}\" y=\"{}\" font-size=\"11\" fill=\"#555\">reference: {} spp</text>", top + 68.0, report.spp);
+    let _ = writeln!(s, "<text x=\"{lx}\" y=\"{}\" font-size=\"11\" fill=\"#555\">hover a point for its name</text>", top + 84.0);
+    s.push_str("</svg>\n");
+    s
+}
+
+fn reference_line(report: &Report) -> String {
+    report
+        .references
+        .iter()
+        .map(|r| {
+            let how = match &r.stats {
+                Some(t) => format!(
+                    "traced in {:.2} s, {:.2} Mrays/s ({} AO + {} primary rays, {} threads)",
+                    t.seconds,
+                    t.rays_per_second / 1e6,
+                    t.ao_rays,
+                    t.primary_rays,
+                    t.threads
+                ),
+                None if r.source == "cache" => format!("from the cache ({:.2} s)", r.seconds),
+                None => format!("traced and cached in {:.2} s", r.seconds),
+            };
+            format!("radius {}: {} spp, mean occlusion {:.4}, {how}", r.radius, r.spp, r.mean_occlusion)
+        })
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+const CSS: &str = "body{font-family:Helvetica,Arial,sans-serif;margin:24px;color:#222;max-width:1500px}\
+table{border-collapse:collapse;font-size:13px}th,td{border:1px solid #ccc;padding:3px 6px;text-align:right}\
+th{background:#f3f3f3}td.l,th.l{text-align:left}tr.front td{background:#fff2ea}\
+.imgs{display:flex;gap:10px;align-items:flex-start;margin:6px 0 18px}.imgs figure{margin:0;flex:1;min-width:0;max-width:512px}\
+.imgs img{width:100%;height:auto}\
+figcaption{font-size:12px;color:#555}img{image-rendering:pixelated;border:1px solid #ccc}\
+.note{color:#555;font-size:13px}.ramp{display:inline-block;width:160px;height:10px;vertical-align:middle;\
+background:linear-gradient(90deg,#000,#f00 33%,#ff0 67%,#fff)}";
+
+/// report.html: one page, no external resources.
+pub fn html(report: &Report) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>ssaogen bench: {}</title><style>{CSS}</style></head><body>", esc(&report.scene));
+    let _ = writeln!(s, "<h1>ssaogen bench: {}</h1>", esc(&report.scene));
+    let _ = writeln!(
+        s,
+        "<p>{}x{} ({} geometry pixels), {} variants, {} timed runs each, on {}.<br>Reference: {}.</p>",
+        report.width,
+        report.height,
+        report.geometry_pixels,
+        report.variants.len(),
+        report.runs,
+        esc(&report.adapter),
+        esc(&reference_line(report))
+    );
+    let _ = writeln!(s, "<p class=\"note\"><b>Timing:</b> {} ({}). Pipelines are built once; min and median over the runs.</p>", esc(report.timing_note), esc(&report.timing_source));
+    s.push_str(&svg_plot(report, false));
+    let frontier: Vec<String> = report
+        .frontier
+        .iter()
+        .filter_map(|n| report.variants.iter().find(|v| &v.name == n))
+        .map(|v| format!("{} (RMSE {:.4}, {} ms)", esc(&v.name), v.error.rmse, ms(v.time.total.median_ns)))
+        .collect();
+    let _ = writeln!(s, "<p><b>Pareto frontier</b> (lower RMSE after blur and lower median time): {}.</p>", frontier.join(", "));
+
+    let passes = pass_names(report);
+    s.push_str("<h2>Variants by error</h2>\n<table><tr><th class=\"l\">variant</th><th class=\"l\">kernel</th><th>taps</th><th class=\"l\">noise</th><th class=\"l\">formula</th><th class=\"l\">blur</th><th class=\"l\">bleed / lum</th>");
+    s.push_str("<th>RMSE raw</th><th>RMSE</th><th>MAE</th><th>bias</th><th>max</th><th>PSNR raw dB</th><th>PSNR dB</th><th>total ms median</th><th>total ms min</th>");
+    for p in &passes {
+        let _ = write!(s, "<th>{} ms median / min</th>", esc(p));
+    }
+    s.push_str("<th>image loads / px</th><th>AO pass loads</th><th>expressions / px</th><th>SPIR-V words</th></tr>\n");
+    for &i in &by_error(report) {
+        let v = &report.variants[i];
+        let _ = write!(
+            s,
+            "<tr{}><td class=\"l\">{}{}</td><td class=\"l\">{}</td><td>{}</td><td class=\"l\">{}</td><td class=\"l\">{}</td><td class=\"l\">{}</td><td class=\"l\">{} / {}</td>",
+            if v.on_frontier { " class=\"front\"" } else { "" },
+            if v.on_frontier { "&#9733; " } else { "" },
+            esc(&v.name),
+            esc(&v.kernel),
+            v.taps,
+            esc(&v.noise),
+            esc(&v.formula),
+            esc(&v.blur),
+            esc(&v.bleed),
+            esc(&v.luminance)
+        );
+        let _ = write!(
+            s,
+            "<td>{:.4}</td><td>{:.4}</td><td>{:.4}</td><td>{:+.4}</td><td>{:.3}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>",
+            v.error_raw.rmse,
+            v.error.rmse,
+            v.error.mae,
+            v.error.bias,
+            v.error.max,
+            db(v.error_raw.psnr_db),
+            db(v.error.psnr_db),
+            ms(v.time.total.median_ns),
+            ms(v.time.total.min_ns)
+        );
+        for p in &passes {
+            match pass_time(v, p) {
+                Some(t) => {
+                    let _ = write!(s, "<td>{} / {}</td>", ms(t.median_ns), ms(t.min_ns));
+                }
+                None => s.push_str("<td></td>"),
+            }
+        }
+        let ao_loads = pass_cost(v, "ao").map_or(String::new(), |c| c.cost.image_loads.to_string());
+        let _ = writeln!(
+            s,
+            "<td>{}</td><td>{ao_loads}</td><td>{}</td><td>{}</td></tr>",
+            v.static_cost.image_loads_per_pixel, v.static_cost.expressions_per_pixel, v.static_cost.spirv_words
+        );
+    }
+    s.push_str("</table>\n");
+    s.push_str(
+        "<p class=\"note\">Errors: occlusion in [0, 1] against the ray-traced reference (cosine-weighted rays capped at the \
+         variant's radius) over geometry pixels only; <i>raw</i> is the AO pass alone, the rest is what the composite pass \
+         reads (after the blur). Bias = mean of (variant - reference): negative = too little occlusion. PSNR has peak 1.0; a NaN counts as an error of 1. Static cost, per pixel, from the naga \
+         module: texture loads and emitted expressions evaluated with every branch taken and each loop at its static trip \
+         count (an upper bound), summed over the passes' fragment shaders; SPIR-V words of the whole emitted .spv.</p>\n",
+    );
+
+    s.push_str("<h2>Images</h2>\n<p class=\"note\">AO and reference shown as 1 - occlusion (white = unoccluded). Heat map: |error| after the blur, <span class=\"ramp\"></span> 0 to ");
+    let _ = writeln!(s, "{HEAT_MAX} and above; slate blue = sky (not compared).</p>");
+    for &i in &by_error(report) {
+        let v = &report.variants[i];
+        let r = &report.references[v.reference];
+        let _ = writeln!(
+            s,
+            "<h3 id=\"{0}\">{0}</h3><div class=\"imgs\"><figure><img src=\"{1}\" alt=\"{0} AO\"><figcaption>{0} (RMSE {3:.4})</figcaption></figure>\
+             <figure><img src=\"{2}\" alt=\"reference\"><figcaption>reference, radius {4}</figcaption></figure>\
+             <figure><img src=\"{5}\" alt=\"{0} error\"><figcaption>|error|, max {6:.3}</figcaption></figure></div>",
+            esc(&v.name),
+            v.image,
+            r.image,
+            v.error.rmse,
+            r.radius,
+            v.heat_map,
+            v.error.max
+        );
+    }
+    s.push_str("</body></html>\n");
+    s
+}
+
+/// The README table: a header with how it was made, the plot, and the variants by error.
+pub fn markdown(report: &Report, svg_name: &str, opts: &Options) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "<!-- Written by `ssaogen bench`; rerun it rather than editing this file. -->");
+    let _ = writeln!(s, "### SSAO error vs time: `{}` at {}x{}\n", report.scene, report.width, report.height);
+    let size = opts.size.as_ref().map(|s| format!(" --size {s}")).unwrap_or_default();
+    let _ = writeln!(
+        s,
+        "Made with `ssaogen bench --scene {}{size} --spp {} --readme {} --out {}` on {}.\n",
+        report.scene,
+        report.spp,
+        opts.readme.as_ref().map(|p| p.display().to_string()).unwrap_or_default(),
+        opts.out.display(),
+        report.adapter
+    );
+    let _ = writeln!(s, "Reference: {}.\n", reference_line(report));
+    let _ = writeln!(s, "{} ({}, median of {} runs).\n", report.timing_note, report.timing_source, report.runs);
+    let _ = writeln!(s, "![error vs time]({svg_name})\n");
+    s.push_str("| variant | kernel | taps | formula | blur | RMSE raw | RMSE | PSNR dB | MAE | bias | max | median ms | min ms | loads/px | frontier |\n");
+    s.push_str("|---|---|--:|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|:-:|\n");
+    for &i in &by_error(report) {
+        let v = &report.variants[i];
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {:.4} | {:.4} | {} | {:.4} | {:+.4} | {:.3} | {} | {} | {} | {} |",
+            v.name,
+            v.kernel,
+            v.taps,
+            v.formula,
+            v.blur,
+            v.error_raw.rmse,
+            v.error.rmse,
+            db(v.error.psnr_db),
+            v.error.mae,
+            v.error.bias,
+            v.error.max,
+            ms(v.time.total.median_ns),
+            ms(v.time.total.min_ns),
+            v.static_cost.image_loads_per_pixel,
+            if v.on_frontier { "yes" } else { "" }
+        );
+    }
+    s.push_str(
+        "\nErrors are occlusion in [0, 1] against a ray-traced reference (cosine-weighted rays capped at the variant's \
+         radius) over geometry pixels; RMSE raw is the AO pass alone, the other figures are after the blur; \
+         bias = mean(variant - reference), negative = too little occlusion. \
+         loads/px: texture loads per pixel over all passes, every branch taken, loops at their static trip counts.\n",
+    );
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nice_steps_are_round() {
+        assert_eq!(nice_step(10.0), 2.0);
+        assert_eq!(nice_step(0.12), 0.025);
+        assert_eq!(nice_step(4.0), 1.0);
+        assert_eq!(nice_step(0.0), 1.0);
+    }
+
+    #[test]
+    fn log_ticks_are_1_2_5() {
+        assert_eq!(log_ticks(1.0, 100.0), vec![1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0]);
+        assert_eq!(log_tick_label(0.05), "0.05");
+        assert_eq!(log_tick_label(200.0), "200");
+        assert_eq!((round_125(140.0, false), round_125(11_000.0, true)), (100.0, 20_000.0));
+        assert_eq!((round_125(0.3, false), round_125(0.3, true)), (0.2, 0.5));
+    }
+
+    #[test]
+    fn image_scale_fits_budget() {
+        assert_eq!(image_scale(64, 64, 7, 1 << 20), 1);
+        let f = image_scale(512, 512, 217, 8 << 20);
+        assert!(512u32.div_ceil(f).pow(2) as usize * 217 <= 8 << 20 && f > 1);
+    }
+
+    #[test]
+    fn shrink_averages_masked_pixels() {
+        let v = [0.0, 1.0, 0.5, 9.0];
+        let (w, h, out) = shrink(&v, Some(&[true, true, true, false]), 2, 2, 2);
+        assert_eq!((w, h), (1, 1));
+        assert!((out[0].unwrap() - 0.5).abs() < 1e-6);
+        let (_, _, none) = shrink(&v, Some(&[false; 4]), 2, 2, 2);
+        assert_eq!(none, vec![None]);
+    }
+
+    #[test]
+    fn heat_ramp_ends() {
+        assert_eq!(heat_color(Some(0.0)), [0, 0, 0]);
+        assert_eq!(heat_color(Some(HEAT_MAX)), [255, 255, 255]);
+        assert_eq!(heat_color(Some(f32::NAN)), [255, 255, 255]);
+    }
+
+    #[test]
+    fn html_escapes() {
+        assert_eq!(esc("a<b&\"c\">"), "a&lt;b&amp;&quot;c&quot;&gt;");
+        assert_eq!(csv_cell("a,b"), "\"a,b\"");
+    }
+}

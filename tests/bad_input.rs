@@ -1,0 +1,358 @@
+//! Bad input through the built binary: every case must exit 2 (bad input), name the file and
+//! line of the mistake on the first line of stderr, not panic, and leave the --out folder alone
+//! (neither created nor touched). Each stderr is snapshotted with insta.
+//!
+//! The cases are data: every `tests/bad_input/*.ron` is a bad variant file passed as
+//! `generate <file>`, with a `// expect-line: N` comment giving the line the error must name;
+//! every `tests/bad_input/cases/*.ron` is a [`Case`]: what to generate, an optional edit of a copy
+//! of templates/ (passed with --templates), and what stderr must start with. Adding a file adds
+//! a case and a snapshot.
+
+use std::collections::BTreeMap;
+use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use serde::Deserialize;
+
+const BIN: &str = env!("CARGO_BIN_EXE_ssaogen");
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+/// A bad-input case that is not a variant file (see tests/bad_input/cases/).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Case {
+    /// The arguments after `generate`: preset names or variant files.
+    generate: Vec<String>,
+    /// How the copy of templates/ passed with --templates differs from the shipped one.
+    #[serde(default)]
+    templates: Templates,
+    /// What the first line of stderr must start with, after `error: `. [ROOT] is the crate root,
+    /// [TEMPLATES] the templates copy.
+    starts_with: String,
+    /// Further strings stderr must contain.
+    #[serde(default)]
+    contains: Vec<String>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+enum Templates {
+    /// Use the shipped templates (no --templates).
+    #[default]
+    Shipped,
+    /// Delete one file from the copy.
+    Delete { file: String },
+    /// Replace the one line of `file` that contains `line_containing` with `text` (the line
+    /// count stays the same). `[LINE]` in `starts_with` and `contains` becomes that line's
+    /// 1-based number, so the case survives edits elsewhere in the template.
+    Replace {
+        file: String,
+        line_containing: String,
+        text: String,
+    },
+}
+
+fn temp_dir(what: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("bad-input-{what}-"))
+        .tempdir_in(env!("CARGO_TARGET_TMPDIR"))
+        .expect("create a temp dir under target/")
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for entry in std::fs::read_dir(from).unwrap() {
+        let entry = entry.unwrap();
+        let target = to.join(entry.file_name());
+        if entry.path().is_dir() {
+            copy_dir(&entry.path(), &target);
+        } else {
+            std::fs::copy(entry.path(), &target).unwrap();
+        }
+    }
+}
+
+/// Every file under `dir` (relative path -> bytes and modification time).
+fn tree(dir: &Path) -> BTreeMap<PathBuf, (Vec<u8>, std::time::SystemTime)> {
+    fn walk(
+        root: &Path,
+        dir: &Path,
+        out: &mut BTreeMap<PathBuf, (Vec<u8>, std::time::SystemTime)>,
+    ) {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                walk(root, &path, out);
+            } else {
+                let meta = std::fs::metadata(&path).unwrap();
+                let bytes = std::fs::read(&path).unwrap();
+                out.insert(
+                    path.strip_prefix(root).unwrap().to_owned(),
+                    (bytes, meta.modified().unwrap()),
+                );
+            }
+        }
+    }
+    let mut out = BTreeMap::new();
+    walk(dir, dir, &mut out);
+    out
+}
+
+/// Runs `ssaogen [--templates T] generate ARGS --out OUT` twice: once with an --out folder that
+/// does not exist (it must not be created), once with one that holds files (they must stay as
+/// they are). Returns the normalised stderr, or the problems found.
+fn run_bad(
+    what: &str,
+    templates: Option<&Path>,
+    args: &[String],
+    variant_names: &[String],
+    tmp: &Path,
+) -> (String, Vec<String>) {
+    let mut problems = Vec::new();
+    let fresh_out = tmp.join("out-fresh");
+    let kept_out = tmp.join("out-existing");
+    for name in variant_names.iter().chain(["other".to_owned()].iter()) {
+        std::fs::create_dir_all(kept_out.join(name)).unwrap();
+        std::fs::write(kept_out.join(name).join("reflection.json"), "sentinel\n").unwrap();
+        std::fs::write(
+            kept_out.join(name).join(format!("{name}.wgsl")),
+            "// sentinel\n",
+        )
+        .unwrap();
+    }
+    let kept_before = tree(&kept_out);
+
+    let normalise = |text: &str| {
+        let mut text = text.to_owned();
+        if let Some(t) = templates {
+            text = text.replace(t.to_str().unwrap(), "[TEMPLATES]");
+        }
+        text.replace(tmp.to_str().unwrap(), "[TMP]")
+            .replace(ROOT, "[ROOT]")
+    };
+    let mut stderrs = Vec::new();
+    for out in [&fresh_out, &kept_out] {
+        let mut cmd = Command::new(BIN);
+        cmd.current_dir(ROOT);
+        if let Some(t) = templates {
+            cmd.arg("--templates").arg(t);
+        }
+        cmd.arg("generate").args(args).arg("--out").arg(out);
+        let output = cmd.output().expect("run the ssaogen binary");
+        let stdout = String::from_utf8_lossy(&output.stdout).into_owned();
+        let stderr = normalise(&String::from_utf8_lossy(&output.stderr));
+        let which = if out == &fresh_out {
+            "fresh --out"
+        } else {
+            "existing --out"
+        };
+        if output.status.code() != Some(2) {
+            problems.push(format!(
+                "{what} ({which}): exit {:?}, expected 2\nstdout:\n{stdout}\nstderr:\n{stderr}",
+                output.status.code()
+            ));
+        }
+        if stderr.contains("panicked") {
+            problems.push(format!("{what} ({which}): the binary panicked:\n{stderr}"));
+        }
+        if !stdout.is_empty() {
+            problems.push(format!(
+                "{what} ({which}): bad input should print nothing on stdout:\n{stdout}"
+            ));
+        }
+        stderrs.push(stderr);
+    }
+    if fresh_out.exists() {
+        problems.push(format!(
+            "{what}: the --out folder {} was created",
+            fresh_out.display()
+        ));
+    }
+    if tree(&kept_out) != kept_before {
+        problems.push(format!(
+            "{what}: files in an existing --out folder were changed"
+        ));
+    }
+    if stderrs[0] != stderrs[1] {
+        problems.push(format!(
+            "{what}: stderr depends on the --out folder:\n{}\n---\n{}",
+            stderrs[0], stderrs[1]
+        ));
+    }
+    (stderrs.swap_remove(0), problems)
+}
+
+/// `// expect-line: N` in a fixture.
+fn expected_line(text: &str) -> Option<usize> {
+    text.lines().find_map(|l| {
+        l.trim()
+            .strip_prefix("// expect-line:")?
+            .trim()
+            .parse()
+            .ok()
+    })
+}
+
+/// Runs `glob` (which may panic on snapshot mismatches), then fails with every other problem.
+///
+/// insta counts glob! snapshot failures on one process-wide stack, so two glob! tests running on
+/// parallel test threads would count each other's failures (a mismatch could go unreported):
+/// the lock runs them one at a time.
+fn collect(glob: impl FnOnce(&mut Vec<String>)) {
+    static GLOB_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _one_at_a_time = GLOB_LOCK.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+    let mut problems = Vec::new();
+    let snapshots = catch_unwind(AssertUnwindSafe(|| glob(&mut problems)));
+    if !problems.is_empty() {
+        panic!(
+            "{} problem(s):\n\n{}",
+            problems.len(),
+            problems.join("\n\n")
+        );
+    }
+    if let Err(panic) = snapshots {
+        resume_unwind(panic);
+    }
+}
+
+#[test]
+fn bad_variant_file() {
+    collect(|problems| {
+        insta::glob!("bad_input", "*.ron", |path| {
+            let file = path.file_name().unwrap().to_str().unwrap();
+            let rel = format!("tests/bad_input/{file}");
+            let text = std::fs::read_to_string(path).unwrap();
+            let Some(line) = expected_line(&text) else {
+                problems.push(format!("{rel}: no `// expect-line: N` comment"));
+                return;
+            };
+            let tmp = temp_dir("variant");
+            let stem = path.file_stem().unwrap().to_str().unwrap().to_owned();
+            let (stderr, mut found) =
+                run_bad(&rel, None, std::slice::from_ref(&rel), &[stem], tmp.path());
+            // Ron errors read `file:line:col: ...`, variant errors `file:line: ...`.
+            let want = format!("error: {rel}:{line}:");
+            let first = stderr.lines().next().unwrap_or("");
+            if !first.starts_with(&want) {
+                found.push(format!(
+                    "{rel}: stderr should start with `{want}`, got:\n{stderr}"
+                ));
+            }
+            problems.extend(found);
+            insta::assert_snapshot!(stderr);
+        });
+    });
+}
+
+#[test]
+fn bad_command() {
+    collect(|problems| {
+        insta::glob!("bad_input/cases", "*.ron", |path| {
+            let rel = format!(
+                "tests/bad_input/cases/{}",
+                path.file_name().unwrap().to_str().unwrap()
+            );
+            let case: Case = match ron::from_str(&std::fs::read_to_string(path).unwrap()) {
+                Ok(case) => case,
+                Err(e) => {
+                    problems.push(format!("{rel}: not a Case: {e}"));
+                    return;
+                }
+            };
+            let tmp = temp_dir("case");
+            let templates = tmp.path().join("templates");
+            let mut line = None;
+            let templates = match &case.templates {
+                Templates::Shipped => None,
+                Templates::Delete { file } => {
+                    copy_dir(&ssaogen::compose::templates_dir(), &templates);
+                    let target = templates.join(file);
+                    assert!(target.is_file(), "{rel}: no template {file} to delete");
+                    std::fs::remove_file(target).unwrap();
+                    Some(templates)
+                }
+                Templates::Replace {
+                    file,
+                    line_containing,
+                    text,
+                } => {
+                    copy_dir(&ssaogen::compose::templates_dir(), &templates);
+                    let target = templates.join(file);
+                    let source = std::fs::read_to_string(&target)
+                        .unwrap_or_else(|e| panic!("{rel}: template {file}: {e}"));
+                    let mut lines: Vec<&str> = source.lines().collect();
+                    let hits: Vec<usize> = (0..lines.len())
+                        .filter(|&i| lines[i].contains(line_containing.as_str()))
+                        .collect();
+                    assert!(
+                        hits.len() == 1,
+                        "{rel}: `{line_containing}` should be on exactly one line of templates/{file}, \
+                         found on lines {:?}",
+                        hits.iter().map(|i| i + 1).collect::<Vec<_>>()
+                    );
+                    lines[hits[0]] = text;
+                    std::fs::write(&target, lines.join("\n") + "\n").unwrap();
+                    line = Some(hits[0] + 1);
+                    Some(templates)
+                }
+            };
+            let names: Vec<String> = if case.generate.is_empty() {
+                ssaogen::variant::preset_names(&ssaogen::variant::presets_dir()).unwrap()
+            } else {
+                case.generate.clone()
+            };
+            let (stderr, mut found) = run_bad(
+                &rel,
+                templates.as_deref(),
+                &case.generate,
+                &names,
+                tmp.path(),
+            );
+            let with_line = |text: &str| match line {
+                Some(line) => text.replace("[LINE]", &line.to_string()),
+                None => text.to_owned(),
+            };
+            let want = format!("error: {}", with_line(&case.starts_with));
+            let first = stderr.lines().next().unwrap_or("");
+            if !first.starts_with(&want) {
+                found.push(format!(
+                    "{rel}: stderr should start with `{want}`, got:\n{stderr}"
+                ));
+            }
+            for c in case.contains.iter().map(|c| with_line(c)) {
+                if !stderr.contains(c.as_str()) {
+                    found.push(format!(
+                        "{rel}: stderr should contain `{c}`, got:\n{stderr}"
+                    ));
+                }
+            }
+            problems.extend(found);
+            insta::assert_snapshot!(stderr);
+        });
+    });
+}
+
+/// The NaN fixture goes through ron's `NaN`; this checks the range check itself.
+#[test]
+fn check_range_rejects_nan_and_infinities() {
+    use ssaogen::variant::knobs::{check_range, KnobId};
+    for id in [KnobId::radius, KnobId::bias, KnobId::luminance_amount] {
+        let info = id.info();
+        for bad in [f64::NAN, -f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let err = check_range(info, bad).expect_err("a non-finite knob must be rejected");
+            assert!(
+                err.contains(info.name) && err.contains("out of range"),
+                "{err}"
+            );
+        }
+        assert!(check_range(
+            info,
+            (info.min as f64) - 1e-3 * (1.0 + info.min.abs() as f64)
+        )
+        .is_err());
+        assert!(check_range(info, info.max as f64 * 2.0 + 1.0).is_err());
+        assert_eq!(check_range(info, info.default as f64), Ok(info.default));
+        assert_eq!(check_range(info, info.min as f64), Ok(info.min));
+        assert_eq!(check_range(info, info.max as f64), Ok(info.max));
+    }
+}

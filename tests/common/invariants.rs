@@ -1,0 +1,90 @@
+//! What every render must satisfy, whatever the variant, scene or language: finite values, AO a
+//! fraction, the final color inside what the composite can produce, and sky left alone.
+
+use std::collections::BTreeMap;
+
+use ssaogen::gpu::Rendered;
+use ssaogen::scene::GBuffer;
+use ssaogen::variant::{Bleed, KnobId, Variant};
+
+/// The knob value a render used: the scene's override, else the variant's own value.
+pub fn knob_value(variant: &Variant, scene_knobs: &BTreeMap<String, f32>, id: KnobId) -> f32 {
+    scene_knobs.get(id.info().name).copied().unwrap_or_else(|| variant.knob(id))
+}
+
+/// The most bleed one pixel can receive, per channel.
+///
+/// From templates/bleed/one_bounce.wgsl, one tap adds
+/// `tap_color * area_ratio * fv * nv / falloff * bleed_strength` with area_ratio clamped to
+/// [0, 4], fv and nv = max(0, dot of unit vectors) in [0, 1], falloff = 1 + pow(>= 0) >= 1.
+/// So one tap adds at most 4 * bleed_strength * tap_color. The AO pass averages over the taps
+/// (taps that add nothing still count in the divisor) and the blurs take weighted means, which
+/// cannot exceed the largest term. Taps never read sky texels, so the largest tap color is the
+/// largest color of a non-sky pixel: bound_c = 4 * bleed_strength * max over non-sky of color_c.
+pub fn bleed_bound(variant: &Variant, scene_knobs: &BTreeMap<String, f32>, g: &GBuffer) -> [f32; 3] {
+    if variant.bleed != Bleed::OneBounce {
+        return [0.0; 3];
+    }
+    let strength = knob_value(variant, scene_knobs, KnobId::bleed_strength);
+    let mut max = [0.0f32; 3];
+    for (i, c) in g.color.iter().enumerate() {
+        if !g.is_sky(i) {
+            for k in 0..3 {
+                max[k] = max[k].max(c[k]);
+            }
+        }
+    }
+    max.map(|m| 4.0 * strength * m)
+}
+
+/// Failures of one render, at most a few examples per kind plus counts.
+pub fn check(case: &str, g: &GBuffer, r: &Rendered, bleed: [f32; 3]) -> Vec<String> {
+    let n = g.depth.len();
+    assert_eq!((r.width, r.height), (g.width, g.height), "{case}: render size");
+    let mut kinds: BTreeMap<&'static str, (usize, String)> = BTreeMap::new();
+    let mut fail = |kind: &'static str, detail: String| {
+        let e = kinds.entry(kind).or_insert((0, detail));
+        e.0 += 1;
+    };
+    for i in 0..n {
+        let (x, y) = (i as u32 % g.width, i as u32 / g.width);
+        let at = |what: &str, v: f32| format!("({x}, {y}) {what} = {v:e}");
+        for (what, v) in [("ao_raw", r.ao_raw[i]), ("ao", r.ao[i])] {
+            if !v.is_finite() {
+                fail("non-finite AO", at(what, v));
+            } else if !(0.0..=1.0).contains(&v) {
+                fail("AO outside [0, 1]", at(what, v));
+            }
+        }
+        let color = g.color[i];
+        let out = r.final_color[i];
+        for k in 0..3 {
+            let b = r.bleed[i][k];
+            if !b.is_finite() || b < 0.0 || b > bleed[k] * (1.0 + 1e-5) + 1e-6 {
+                fail("bleed outside [0, bound]", at(&format!("bleed[{k}] (bound {:e})", bleed[k]), b));
+            }
+            let v = out[k];
+            let hi = color[k] + bleed[k];
+            if !v.is_finite() {
+                fail("non-finite final color", at(&format!("final[{k}]"), v));
+            } else if v < 0.0 || v > hi * (1.0 + 1e-5) + 1e-6 {
+                fail("final color outside [0, color + bleed bound]", at(&format!("final[{k}] (max {hi:e})"), v));
+            }
+        }
+        if out[3] != color[3] {
+            fail("final alpha != input alpha", at("final[3]", out[3]));
+        }
+        if g.is_sky(i) {
+            if r.ao_raw[i] != 0.0 || r.ao[i] != 0.0 {
+                fail("sky pixel occluded", at("ao_raw, ao", r.ao_raw[i].max(r.ao[i])));
+            }
+            if out != color {
+                fail("sky pixel's final color != input color", format!("({x}, {y}) {out:?} vs {color:?}"));
+            }
+        }
+    }
+    kinds
+        .into_iter()
+        .map(|(kind, (count, first))| format!("{case}: {kind}: {count} values, first {first}"))
+        .collect()
+}

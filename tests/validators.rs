@@ -1,0 +1,533 @@
+//! Every emitted file goes through the real validators: tint (.wgsl), spirv-val (.spv),
+//! glslangValidator (every .glsl, GLSL 450 and ES 3.00) and glslang's HLSL front end (every entry
+//! point of the .hlsl). First for every preset, then for every variant of the full matrix.
+//!
+//! The work is data-driven: the files to check are whatever the emitter wrote, the GLSL stage
+//! comes from the file name (`<entry>.<stage>.glsl` / `<entry>.<stage>.es.glsl`) and the HLSL entry
+//! points come from reflection.json. All validator runs go through rayon on every core, and all
+//! failures are collected and reported together before the test fails. A validator that is not
+//! installed fails the test with its install hint; nothing is ever skipped.
+
+use std::collections::{BTreeMap, BTreeSet, HashSet};
+use std::path::{Path, PathBuf};
+
+use rayon::prelude::*;
+
+use ssaogen::cli::Context;
+use ssaogen::emit;
+use ssaogen::tools::{self, Tool};
+use ssaogen::variant::{matrix, Named};
+
+/// (matrix variant name, why leaving it out is right). Any other rejection fails the test; so
+/// does an entry here that the matrix no longer rejects.
+const ALLOWED_REJECTIONS: &[(&str, &str)] = &[];
+
+/// Kernels x noises x formulas x blurs x bleeds x luminances = 3 * 2 * 3 * 3 * 2 * 2.
+const MATRIX_SIZE: usize = 216;
+
+const TOOLS: [Tool; 3] = [Tool::Tint, Tool::Glslang, Tool::SpirvVal];
+
+fn require_tools() {
+    for tool in TOOLS {
+        if let Err(e) = tool.require() {
+            panic!("{e}");
+        }
+    }
+}
+
+fn temp_dir(what: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("{what}-"))
+        .tempdir_in(env!("CARGO_TARGET_TMPDIR"))
+        .expect("create a temp dir under target/")
+}
+
+/// One validator run over one emitted file.
+#[derive(Debug)]
+enum Check {
+    Wgsl(PathBuf),
+    Spirv(PathBuf),
+    Glsl {
+        file: PathBuf,
+        stage: String,
+    },
+    Hlsl {
+        file: PathBuf,
+        entry: String,
+        stage: String,
+        out: PathBuf,
+    },
+}
+
+impl Check {
+    fn run(&self) -> Result<(), String> {
+        let result = match self {
+            Check::Wgsl(file) => tools::check_wgsl(file),
+            Check::Spirv(file) => tools::check_spirv(file),
+            Check::Glsl { file, stage } => tools::check_glsl(file, stage),
+            Check::Hlsl {
+                file,
+                entry,
+                stage,
+                out,
+            } => tools::compile_hlsl(file, entry, stage, out),
+        };
+        result.map_err(|e| match self {
+            Check::Hlsl { entry, stage, .. } => {
+                format!("[HLSL entry point `{entry}`, -S {stage}] {e}")
+            }
+            _ => e.to_string(),
+        })
+    }
+}
+
+/// GLSL files per glslangValidator process. glslang's start-up (its built-in symbol tables,
+/// about 0.15 s for GLSL 450) dwarfs checking one file (a few ms), so GLSL files of one stage and
+/// version are checked in batches; any batch that fails is rerun file by file.
+const GLSL_BATCH: usize = 24;
+
+/// What one worker runs: one check, or a batch of GLSL files of one stage and version.
+enum Job {
+    One(Check),
+    GlslBatch { stage: String, files: Vec<PathBuf> },
+}
+
+fn jobs(checks: Vec<Check>) -> Vec<Job> {
+    let mut jobs = Vec::new();
+    let mut glsl: BTreeMap<(String, bool), Vec<PathBuf>> = BTreeMap::new();
+    for check in checks {
+        match check {
+            Check::Glsl { file, stage } => {
+                let es = file.to_string_lossy().ends_with(".es.glsl");
+                glsl.entry((stage, es)).or_default().push(file);
+            }
+            other => jobs.push(Job::One(other)),
+        }
+    }
+    for ((stage, _), files) in glsl {
+        for chunk in files.chunks(GLSL_BATCH) {
+            jobs.push(Job::GlslBatch {
+                stage: stage.clone(),
+                files: chunk.to_vec(),
+            });
+        }
+    }
+    jobs
+}
+
+impl Job {
+    /// The failures, each naming the file and carrying the tool's output.
+    fn run(&self) -> Vec<String> {
+        match self {
+            Job::One(check) => check.run().err().into_iter().collect(),
+            Job::GlslBatch { stage, files } => {
+                let refs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
+                let Err(batch_error) = tools::check_glsl_files(&refs, stage) else {
+                    return Vec::new();
+                };
+                // Find the culprits with one process per file, exactly as check_glsl runs it.
+                let single: Vec<String> = files
+                    .iter()
+                    .map(|file| Check::Glsl {
+                        file: file.clone(),
+                        stage: stage.clone(),
+                    })
+                    .filter_map(|c| c.run().err())
+                    .collect();
+                if single.is_empty() {
+                    vec![format!(
+                        "glslangValidator -S {stage} failed on a batch of {} files although each \
+                         passes alone:\n{batch_error}",
+                        files.len()
+                    )]
+                } else {
+                    single
+                }
+            }
+        }
+    }
+}
+
+/// glslang's stage name for a reflection.json stage.
+fn glslang_stage(stage: &str) -> Option<&'static str> {
+    match stage {
+        "vertex" => Some("vert"),
+        "fragment" => Some("frag"),
+        "compute" => Some("comp"),
+        _ => None,
+    }
+}
+
+/// (entry point, stage, is ES) from `<entry>.<stage>.glsl` or `<entry>.<stage>.es.glsl`.
+fn parse_glsl_name(name: &str) -> Option<(String, String, bool)> {
+    let (stem, es) = match name.strip_suffix(".es.glsl") {
+        Some(stem) => (stem, true),
+        None => (name.strip_suffix(".glsl")?, false),
+    };
+    let (entry, stage) = stem.rsplit_once('.')?;
+    Some((entry.to_owned(), stage.to_owned(), es))
+}
+
+/// Whether a file of a variant's output is one this test validates (or reflection.json, which
+/// drives it). Anything else (say, engine integration files in subfolders) is listed in the
+/// summary as not covered by a validator here.
+fn validated_here(name: &str) -> bool {
+    name == "reflection.json"
+        || (!name.contains('/')
+            && [".wgsl", ".spv", ".hlsl", ".glsl"]
+                .iter()
+                .any(|e| name.ends_with(e)))
+}
+
+/// Composes and emits one variant in memory and writes its files into `root/<name>/`. Returns
+/// the folder and the files no validator here covers.
+fn emit_variant(
+    root: &Path,
+    named: &Named,
+    ctx: &Context,
+) -> Result<(PathBuf, Vec<String>), String> {
+    let composed = ctx
+        .composer
+        .compose(named)
+        .map_err(|e| format!("{}: compose: {e}", named.name))?;
+    let files = emit::emit(&composed).map_err(|e| format!("{}: emit: {e}", named.name))?;
+    let dir = root.join(&named.name);
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    for file in &files {
+        let path = dir.join(&file.name);
+        if let Some(parent) = path.parent() {
+            std::fs::create_dir_all(parent).map_err(|e| format!("{}: {e}", parent.display()))?;
+        }
+        std::fs::write(&path, &file.bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    let uncovered = files
+        .iter()
+        .filter(|f| !validated_here(&f.name))
+        .map(|f| f.name.clone())
+        .collect();
+    Ok((dir, uncovered))
+}
+
+/// Every validator run a variant's folder needs, read off the files that are there and
+/// reflection.json. Structural problems (no .wgsl, a GLSL file for an entry point that
+/// reflection.json does not list, ...) are errors too.
+fn checks_for(dir: &Path) -> Result<Vec<Check>, Vec<String>> {
+    let mut problems = Vec::new();
+    let mut checks = Vec::new();
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .map_err(|e| vec![format!("{}: {e}", dir.display())])?
+        .filter(|entry| entry.as_ref().map_or(true, |e| e.path().is_file()))
+        .map(|entry| {
+            entry
+                .expect("read_dir entry")
+                .file_name()
+                .to_string_lossy()
+                .into_owned()
+        })
+        .collect();
+    names.sort();
+
+    let reflection_path = dir.join("reflection.json");
+    let reflection: serde_json::Value = std::fs::read_to_string(&reflection_path)
+        .map_err(|e| e.to_string())
+        .and_then(|text| serde_json::from_str(&text).map_err(|e| e.to_string()))
+        .map_err(|e| vec![format!("{}: {e}", reflection_path.display())])?;
+    let mut entry_points = Vec::new();
+    match reflection["entry_points"].as_array() {
+        Some(list) if !list.is_empty() => {
+            for ep in list {
+                match (
+                    ep["name"].as_str(),
+                    ep["stage"].as_str().and_then(glslang_stage),
+                ) {
+                    (Some(name), Some(stage)) => {
+                        entry_points.push((name.to_owned(), stage.to_owned()))
+                    }
+                    _ => problems.push(format!(
+                        "{}: bad entry point {ep}",
+                        reflection_path.display()
+                    )),
+                }
+            }
+        }
+        _ => problems.push(format!("{}: no entry_points", reflection_path.display())),
+    }
+
+    let with_ext = |ext: &str| {
+        names
+            .iter()
+            .filter(|n| n.ends_with(ext))
+            .cloned()
+            .collect::<Vec<_>>()
+    };
+    let mut one = |ext: &str| {
+        let found = with_ext(ext);
+        if found.len() != 1 {
+            problems.push(format!(
+                "{}: expected exactly one *{ext}, found {found:?}",
+                dir.display()
+            ));
+        }
+        found.into_iter().next().map(|n| dir.join(n))
+    };
+    let wgsl = one(".wgsl");
+    let spv = one(".spv");
+    let hlsl = one(".hlsl");
+    if let Some(file) = wgsl {
+        checks.push(Check::Wgsl(file));
+    }
+    if let Some(file) = spv {
+        checks.push(Check::Spirv(file));
+    }
+
+    let mut glsl_seen = BTreeSet::new();
+    for name in with_ext(".glsl") {
+        match parse_glsl_name(&name) {
+            Some((entry, stage, es)) if matches!(stage.as_str(), "vert" | "frag" | "comp") => {
+                glsl_seen.insert((entry, stage.clone(), es));
+                checks.push(Check::Glsl {
+                    file: dir.join(&name),
+                    stage,
+                });
+            }
+            _ => problems.push(format!(
+                "{}: GLSL file name is not <entry>.<vert|frag|comp>[.es].glsl",
+                dir.join(&name).display()
+            )),
+        }
+    }
+    let glsl_expected: BTreeSet<(String, String, bool)> = entry_points
+        .iter()
+        .flat_map(|(e, s)| [(e.clone(), s.clone(), false), (e.clone(), s.clone(), true)])
+        .collect();
+    if glsl_seen != glsl_expected {
+        problems.push(format!(
+            "{}: GLSL files {glsl_seen:?} do not match reflection.json's entry points (expected {glsl_expected:?})",
+            dir.display()
+        ));
+    }
+
+    if let Some(file) = hlsl {
+        let out_dir = dir.join("hlsl-spirv");
+        std::fs::create_dir_all(&out_dir).expect("create hlsl output dir");
+        for (entry, stage) in &entry_points {
+            let out = out_dir.join(format!("{entry}.{stage}.spv"));
+            checks.push(Check::Hlsl {
+                file: file.clone(),
+                entry: entry.clone(),
+                stage: stage.clone(),
+                out,
+            });
+        }
+    }
+    if problems.is_empty() {
+        Ok(checks)
+    } else {
+        Err(problems)
+    }
+}
+
+/// Emits every variant into a fresh temp dir, runs every validator over every file in parallel
+/// and fails with all problems at once. Returns the number of validator runs.
+fn validate_all(what: &str, variants: &[Named]) -> usize {
+    require_tools();
+    assert!(!variants.is_empty(), "{what}: no variants to validate");
+    let root = temp_dir(what);
+    let ctx = Context::new(None, None);
+
+    let prepared: Vec<Result<(Vec<Check>, Vec<String>), Vec<String>>> = variants
+        .par_iter()
+        .map(|named| {
+            let (dir, uncovered) = emit_variant(root.path(), named, &ctx).map_err(|e| vec![e])?;
+            Ok((checks_for(&dir)?, uncovered))
+        })
+        .collect();
+    let mut failures: Vec<String> = Vec::new();
+    let mut checks = Vec::new();
+    let mut uncovered: BTreeMap<String, usize> = BTreeMap::new();
+    for p in prepared {
+        match p {
+            Ok((c, u)) => {
+                checks.extend(c);
+                for name in u {
+                    let kind = match name.rsplit_once('.') {
+                        Some((_, ext)) => format!("*.{ext}"),
+                        None => name,
+                    };
+                    *uncovered.entry(kind).or_default() += 1;
+                }
+            }
+            Err(problems) => failures.extend(problems),
+        }
+    }
+    if !uncovered.is_empty() {
+        eprintln!("{what}: emitted files no validator here covers: {uncovered:?}");
+    }
+    let runs = checks.len();
+    let rejected: Vec<String> = jobs(checks).par_iter().flat_map(Job::run).collect();
+    failures.extend(rejected);
+
+    if failures.is_empty() {
+        eprintln!(
+            "{what}: {} variants, {runs} validator runs, all passed",
+            variants.len()
+        );
+        runs
+    } else {
+        // Keep the files so the failures can be reproduced by hand.
+        let kept = root.keep();
+        panic!(
+            "{what}: {} problem(s) in {} variants ({runs} validator runs); files kept in {}\n\n{}",
+            failures.len(),
+            variants.len(),
+            kept.display(),
+            failures.join("\n\n")
+        );
+    }
+}
+
+#[test]
+fn every_preset_passes_every_validator() {
+    let ctx = Context::new(None, None);
+    let presets = ctx
+        .variants(&[])
+        .unwrap_or_else(|e| panic!("loading presets: {e}"));
+    let runs = validate_all("presets", &presets);
+    // wgsl + spv + 2 GLSL per entry point + 1 HLSL per entry point; at least 3 entry points.
+    assert!(
+        runs >= presets.len() * (2 + 3 * 3),
+        "only {runs} validator runs"
+    );
+}
+
+#[test]
+fn matrix_has_216_variants_and_no_unlisted_rejections() {
+    let (accepted, rejected) = matrix::full();
+    assert_eq!(
+        accepted.len() + rejected.len(),
+        MATRIX_SIZE,
+        "the matrix should have {MATRIX_SIZE} combinations (accepted + rejected)"
+    );
+    let mut names = HashSet::new();
+    for n in accepted
+        .iter()
+        .map(|n| &n.name)
+        .chain(rejected.iter().map(|r| &r.name))
+    {
+        assert!(names.insert(n.clone()), "duplicate matrix name {n}");
+    }
+    let mut problems = Vec::new();
+    for r in &rejected {
+        if r.reason.trim().is_empty() {
+            problems.push(format!("{} is rejected without a reason", r.name));
+        }
+        if !ALLOWED_REJECTIONS.iter().any(|(name, _)| *name == r.name) {
+            problems.push(format!(
+                "{} is rejected ({}) but not listed in ALLOWED_REJECTIONS",
+                r.name, r.reason
+            ));
+        }
+    }
+    for (name, _) in ALLOWED_REJECTIONS {
+        if !rejected.iter().any(|r| r.name == *name) {
+            problems.push(format!(
+                "{name} is listed in ALLOWED_REJECTIONS but the matrix accepts it"
+            ));
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+    assert_eq!(accepted.len(), MATRIX_SIZE - ALLOWED_REJECTIONS.len());
+}
+
+#[test]
+fn every_matrix_variant_passes_every_validator() {
+    let (accepted, _) = matrix::full();
+    let runs = validate_all("matrix", &accepted);
+    assert!(
+        runs >= accepted.len() * (2 + 3 * 3),
+        "only {runs} validator runs"
+    );
+}
+
+/// The gate itself must be able to fail: each validator rejects a broken file of its language.
+#[test]
+fn validators_reject_broken_files() {
+    require_tools();
+    let dir = temp_dir("broken");
+    let write = |name: &str, bytes: &[u8]| {
+        let path = dir.path().join(name);
+        std::fs::write(&path, bytes).unwrap();
+        path
+    };
+    let wgsl = write(
+        "bad.wgsl",
+        b"@fragment fn main() -> @location(0) vec4<f32> { return 1; }\n",
+    );
+    let glsl = write(
+        "bad.frag.glsl",
+        b"#version 450\nvoid main() { undeclared = 1.0; }\n",
+    );
+    let es = write(
+        "bad.frag.es.glsl",
+        b"#version 300 es\nprecision highp float;\nout vec4 c;\nvoid main() { c = 1; }\n",
+    );
+    let spv = write("bad.spv", &[0x03, 0x02, 0x23, 0x07, 0, 0, 0, 0]);
+    let hlsl = write(
+        "bad.hlsl",
+        b"float4 main() : SV_Target { return undeclared; }\n",
+    );
+    let out = dir.path().join("bad-hlsl.spv");
+
+    let mut accepted = Vec::new();
+    let mut expect_rejected = |what: &str, result: ssaogen::Result<()>| match result {
+        Err(ssaogen::Error::Rejected { .. }) => {}
+        other => accepted.push(format!("{what}: expected Rejected, got {other:?}")),
+    };
+    expect_rejected("tint", tools::check_wgsl(&wgsl));
+    expect_rejected("glslang 450", tools::check_glsl(&glsl, "frag"));
+    expect_rejected("glslang es", tools::check_glsl(&es, "frag"));
+    let good = write(
+        "good.frag.glsl",
+        b"#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(1.0); }\n",
+    );
+    assert!(
+        tools::check_glsl(&good, "frag").is_ok(),
+        "a valid GLSL file is rejected"
+    );
+    assert!(
+        tools::check_glsl_files(&[&good, &good], "frag").is_ok(),
+        "a valid GLSL batch is rejected"
+    );
+    expect_rejected(
+        "glslang batch",
+        tools::check_glsl_files(&[&good, &glsl, &good], "frag"),
+    );
+    expect_rejected(
+        "glslang batch, es",
+        tools::check_glsl_files(&[&good, &es], "frag"),
+    );
+    expect_rejected("spirv-val", tools::check_spirv(&spv));
+    expect_rejected(
+        "glslang hlsl",
+        tools::compile_hlsl(&hlsl, "main", "frag", &out),
+    );
+    expect_rejected(
+        "hlsl wrong entry",
+        tools::compile_hlsl(&hlsl, "no_such_entry", "frag", &out),
+    );
+    assert!(accepted.is_empty(), "{}", accepted.join("\n"));
+}
+
+#[test]
+fn glsl_file_names_parse() {
+    assert_eq!(
+        parse_glsl_name("ao.frag.glsl"),
+        Some(("ao".into(), "frag".into(), false))
+    );
+    assert_eq!(
+        parse_glsl_name("fullscreen.vert.es.glsl"),
+        Some(("fullscreen".into(), "vert".into(), true))
+    );
+    assert_eq!(parse_glsl_name("ao.glsl"), None);
+    assert_eq!(parse_glsl_name("ao.frag.hlsl"), None);
+}
