@@ -1,6 +1,6 @@
 // ssaogen common code: bindings, G-buffer access, view-space reconstruction and projection.
 // Every other template builds on these functions. The `Params` struct and the constant
-// tables (kernel_table, axes_table, noise_table) are generated per variant by src/compose/tables.rs.
+// tables (kernel_point, axis_at, noise_rotation_at) are generated per variant by src/compose/tables.rs.
 //
 // Depth is reversed-Z: 1 at the near plane, 0 at the far plane. Sky pixels hold depth 0,
 // the clear value. Inputs are read with textureLoad only (no samplers), which keeps naga's

@@ -17,12 +17,86 @@ layout(binding = 3) uniform sampler2D _group_0_binding_4_fs;
 
 layout(location = 0) out float _fs2p_location0;
 
-vec3[8] kernel_table() {
-    return vec3[8](vec3(0.10342453, -0.023898745, 0.041742925), vec3(0.06917664, 0.1301041, 0.05197674), vec3(-0.12233941, -0.100972556, 0.16176581), vec3(-0.27571717, 0.05951447, 0.16144058), vec3(-0.34935552, 0.2591634, 0.121217765), vec3(0.11798938, 0.5123949, 0.3017764), vec3(0.47148964, -0.023138639, 0.632283), vec3(-0.76985466, -0.59873116, 0.2210085));
+vec3 kernel_point(uint i) {
+    switch(i) {
+        case 0u: {
+            return vec3(0.10342453, -0.023898745, 0.041742925);
+        }
+        case 1u: {
+            return vec3(0.06917664, 0.1301041, 0.05197674);
+        }
+        case 2u: {
+            return vec3(-0.12233941, -0.100972556, 0.16176581);
+        }
+        case 3u: {
+            return vec3(-0.27571717, 0.05951447, 0.16144058);
+        }
+        case 4u: {
+            return vec3(-0.34935552, 0.2591634, 0.121217765);
+        }
+        case 5u: {
+            return vec3(0.11798938, 0.5123949, 0.3017764);
+        }
+        case 6u: {
+            return vec3(0.47148964, -0.023138639, 0.632283);
+        }
+        default: {
+            return vec3(-0.76985466, -0.59873116, 0.2210085);
+        }
+    }
 }
 
-vec2[16] noise_table() {
-    return vec2[16](vec2(0.71604025, -0.698059), vec2(-0.67010957, -0.7422622), vec2(0.46316275, 0.88627326), vec2(-0.78873545, 0.6147328), vec2(-0.7934561, -0.6086275), vec2(0.35780653, 0.93379575), vec2(0.05837704, -0.9982946), vec2(-0.98265994, 0.18541712), vec2(0.9526259, -0.3041446), vec2(-0.58796656, 0.8088852), vec2(-0.29016915, 0.95697534), vec2(0.98572975, 0.1683354), vec2(-0.9264056, -0.3765271), vec2(0.73850965, 0.67424285), vec2(0.47377726, -0.8806447), vec2(-0.100012995, -0.9949861));
+vec2 noise_rotation_at(uint i_1) {
+    switch(i_1) {
+        case 0u: {
+            return vec2(0.71604025, -0.698059);
+        }
+        case 1u: {
+            return vec2(-0.67010957, -0.7422622);
+        }
+        case 2u: {
+            return vec2(0.46316275, 0.88627326);
+        }
+        case 3u: {
+            return vec2(-0.78873545, 0.6147328);
+        }
+        case 4u: {
+            return vec2(-0.7934561, -0.6086275);
+        }
+        case 5u: {
+            return vec2(0.35780653, 0.93379575);
+        }
+        case 6u: {
+            return vec2(0.05837704, -0.9982946);
+        }
+        case 7u: {
+            return vec2(-0.98265994, 0.18541712);
+        }
+        case 8u: {
+            return vec2(0.9526259, -0.3041446);
+        }
+        case 9u: {
+            return vec2(-0.58796656, 0.8088852);
+        }
+        case 10u: {
+            return vec2(-0.29016915, 0.95697534);
+        }
+        case 11u: {
+            return vec2(0.98572975, 0.1683354);
+        }
+        case 12u: {
+            return vec2(-0.9264056, -0.3765271);
+        }
+        case 13u: {
+            return vec2(0.73850965, 0.67424285);
+        }
+        case 14u: {
+            return vec2(0.47377726, -0.8806447);
+        }
+        default: {
+            return vec2(-0.100012995, -0.9949861);
+        }
+    }
 }
 
 Gathered nothing_gathered() {
@@ -67,8 +141,8 @@ Gathered scale_gathered(Gathered a_1, float s) {
 
 vec2 noise_rotation(ivec2 px_3) {
     uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12[16] = noise_table();
-    return _e12[index_1];
+    vec2 _e12 = noise_rotation_at(index_1);
+    return _e12;
 }
 
 vec3 bleed_term(vec3 p_3, vec3 n_2, vec3 s_2, ivec2 t_1) {

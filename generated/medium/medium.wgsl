@@ -25,12 +25,110 @@ var color_tex: texture_2d<f32>;
 @group(0) @binding(4) 
 var ao_tex: texture_2d<f32>;
 
-fn kernel_table() -> array<vec3<f32>, 16> {
-    return array<vec3<f32>, 16>(vec3<f32>(0.07292289f, -0.060178496f, 0.042145997f), vec3<f32>(0.082218215f, 0.06841431f, 0.03962198f), vec3<f32>(-0.057449736f, -0.104886845f, 0.05502302f), vec3<f32>(-0.13523637f, 0.009143681f, 0.07772761f), vec3<f32>(-0.04429178f, 0.17651074f, 0.046744883f), vec3<f32>(-0.028973715f, 0.19939363f, 0.10360151f), vec3<f32>(0.24293996f, -0.119327985f, 0.029488577f), vec3<f32>(0.20743231f, -0.20378284f, 0.14515299f), vec3<f32>(0.034184612f, -0.06637694f, 0.3774521f), vec3<f32>(-0.051397085f, 0.30392674f, 0.32999328f), vec3<f32>(0.21211293f, -0.46818963f, 0.10882041f), vec3<f32>(-0.10664328f, -0.5342946f, 0.2658863f), vec3<f32>(-0.31390467f, -0.040278297f, 0.61779666f), vec3<f32>(0.18679191f, -0.72860426f, 0.23846231f), vec3<f32>(0.59254146f, 0.27820864f, 0.60448605f), vec3<f32>(0.62691456f, 0.52539724f, 0.57527024f));
+fn kernel_point(i: u32) -> vec3<f32> {
+    switch i {
+        case 0u: {
+            return vec3<f32>(0.07292289f, -0.060178496f, 0.042145997f);
+        }
+        case 1u: {
+            return vec3<f32>(0.082218215f, 0.06841431f, 0.03962198f);
+        }
+        case 2u: {
+            return vec3<f32>(-0.057449736f, -0.104886845f, 0.05502302f);
+        }
+        case 3u: {
+            return vec3<f32>(-0.13523637f, 0.009143681f, 0.07772761f);
+        }
+        case 4u: {
+            return vec3<f32>(-0.04429178f, 0.17651074f, 0.046744883f);
+        }
+        case 5u: {
+            return vec3<f32>(-0.028973715f, 0.19939363f, 0.10360151f);
+        }
+        case 6u: {
+            return vec3<f32>(0.24293996f, -0.119327985f, 0.029488577f);
+        }
+        case 7u: {
+            return vec3<f32>(0.20743231f, -0.20378284f, 0.14515299f);
+        }
+        case 8u: {
+            return vec3<f32>(0.034184612f, -0.06637694f, 0.3774521f);
+        }
+        case 9u: {
+            return vec3<f32>(-0.051397085f, 0.30392674f, 0.32999328f);
+        }
+        case 10u: {
+            return vec3<f32>(0.21211293f, -0.46818963f, 0.10882041f);
+        }
+        case 11u: {
+            return vec3<f32>(-0.10664328f, -0.5342946f, 0.2658863f);
+        }
+        case 12u: {
+            return vec3<f32>(-0.31390467f, -0.040278297f, 0.61779666f);
+        }
+        case 13u: {
+            return vec3<f32>(0.18679191f, -0.72860426f, 0.23846231f);
+        }
+        case 14u: {
+            return vec3<f32>(0.59254146f, 0.27820864f, 0.60448605f);
+        }
+        default: {
+            return vec3<f32>(0.62691456f, 0.52539724f, 0.57527024f);
+        }
+    }
 }
 
-fn noise_table() -> array<vec2<f32>, 16> {
-    return array<vec2<f32>, 16>(vec2<f32>(0.71604025f, -0.698059f), vec2<f32>(-0.67010957f, -0.7422622f), vec2<f32>(0.46316275f, 0.88627326f), vec2<f32>(-0.78873545f, 0.6147328f), vec2<f32>(-0.7934561f, -0.6086275f), vec2<f32>(0.35780653f, 0.93379575f), vec2<f32>(0.05837704f, -0.9982946f), vec2<f32>(-0.98265994f, 0.18541712f), vec2<f32>(0.9526259f, -0.3041446f), vec2<f32>(-0.58796656f, 0.8088852f), vec2<f32>(-0.29016915f, 0.95697534f), vec2<f32>(0.98572975f, 0.1683354f), vec2<f32>(-0.9264056f, -0.3765271f), vec2<f32>(0.73850965f, 0.67424285f), vec2<f32>(0.47377726f, -0.8806447f), vec2<f32>(-0.100012995f, -0.9949861f));
+fn noise_rotation_at(i_1: u32) -> vec2<f32> {
+    switch i_1 {
+        case 0u: {
+            return vec2<f32>(0.71604025f, -0.698059f);
+        }
+        case 1u: {
+            return vec2<f32>(-0.67010957f, -0.7422622f);
+        }
+        case 2u: {
+            return vec2<f32>(0.46316275f, 0.88627326f);
+        }
+        case 3u: {
+            return vec2<f32>(-0.78873545f, 0.6147328f);
+        }
+        case 4u: {
+            return vec2<f32>(-0.7934561f, -0.6086275f);
+        }
+        case 5u: {
+            return vec2<f32>(0.35780653f, 0.93379575f);
+        }
+        case 6u: {
+            return vec2<f32>(0.05837704f, -0.9982946f);
+        }
+        case 7u: {
+            return vec2<f32>(-0.98265994f, 0.18541712f);
+        }
+        case 8u: {
+            return vec2<f32>(0.9526259f, -0.3041446f);
+        }
+        case 9u: {
+            return vec2<f32>(-0.58796656f, 0.8088852f);
+        }
+        case 10u: {
+            return vec2<f32>(-0.29016915f, 0.95697534f);
+        }
+        case 11u: {
+            return vec2<f32>(0.98572975f, 0.1683354f);
+        }
+        case 12u: {
+            return vec2<f32>(-0.9264056f, -0.3765271f);
+        }
+        case 13u: {
+            return vec2<f32>(0.73850965f, 0.67424285f);
+        }
+        case 14u: {
+            return vec2<f32>(0.47377726f, -0.8806447f);
+        }
+        default: {
+            return vec2<f32>(-0.100012995f, -0.9949861f);
+        }
+    }
 }
 
 fn nothing_gathered() -> Gathered {
@@ -115,8 +213,8 @@ fn scale_gathered(a_1: Gathered, s: f32) -> Gathered {
 
 fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
     let index_1 = ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
-    let _e12 = noise_table();
-    return _e12[index_1];
+    let _e12 = noise_rotation_at(index_1);
+    return _e12;
 }
 
 fn formula_term(p_2: vec3<f32>, n_1: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) -> f32 {
@@ -171,7 +269,7 @@ fn tap(pixel_3: vec2<f32>, size_5: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>, k_
 
 fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) -> Gathered {
     var sum_1: Gathered;
-    var i: u32 = 0u;
+    var i_2: u32 = 0u;
 
     let sign_ = select(-1f, 1f, (n_4.z >= 0f));
     let a_2 = (-1f / (sign_ + n_4.z));
@@ -182,36 +280,36 @@ fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) ->
     let t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     let bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
     let sizef = vec2<f32>(size_6);
-    let _e50 = kernel_table();
-    let _e51 = nothing_gathered();
-    sum_1 = _e51;
+    let _e50 = nothing_gathered();
+    sum_1 = _e50;
     loop {
-        let _e55 = i;
-        if (_e55 < KERNEL_TAPS) {
+        let _e54 = i_2;
+        if (_e54 < KERNEL_TAPS) {
         } else {
             break;
         }
         {
-            let _e58 = i;
-            let _e62 = params.radius;
-            let v = (_e50[_e58] * _e62);
+            let _e57 = i_2;
+            let _e58 = kernel_point(_e57);
+            let _e61 = params.radius;
+            let v = (_e58 * _e61);
             let k_2 = (((p_5 + (t_3 * v.x)) + (bt * v.y)) + (n_4 * v.z));
-            let _e73 = project_to_pixel(k_2, sizef);
-            if (_e73.z > 0f) {
-                let _e77 = sum_1;
-                let _e79 = tap(_e73.xy, size_6, p_5, n_4, k_2);
-                let _e80 = add_gathered(_e77, _e79);
-                sum_1 = _e80;
+            let _e72 = project_to_pixel(k_2, sizef);
+            if (_e72.z > 0f) {
+                let _e76 = sum_1;
+                let _e78 = tap(_e72.xy, size_6, p_5, n_4, k_2);
+                let _e79 = add_gathered(_e76, _e78);
+                sum_1 = _e79;
             }
         }
         continuing {
-            let _e82 = i;
-            i = (_e82 + 1u);
+            let _e81 = i_2;
+            i_2 = (_e81 + 1u);
         }
     }
-    let _e84 = sum_1;
-    let _e86 = scale_gathered(_e84, 0.0625f);
-    return _e86;
+    let _e83 = sum_1;
+    let _e85 = scale_gathered(_e83, 0.0625f);
+    return _e85;
 }
 
 fn pack_ao(g: Gathered) -> f32 {

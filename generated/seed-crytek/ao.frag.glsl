@@ -18,12 +18,86 @@ layout(binding = 1) uniform sampler2D _group_0_binding_2_fs;
 
 layout(location = 0) out float _fs2p_location0;
 
-vec3[8] kernel_table() {
-    return vec3[8](vec3(0.07216878, 0.07216878, 0.07216878), vec3(-0.14433756, -0.14433756, -0.14433756), vec3(-0.21650635, -0.21650635, 0.21650635), vec3(-0.28867513, 0.28867513, -0.28867513), vec3(-0.36084393, 0.36084393, 0.36084393), vec3(0.4330127, -0.4330127, -0.4330127), vec3(0.5051815, -0.5051815, 0.5051815), vec3(0.57735026, 0.57735026, -0.57735026));
+vec3 kernel_point(uint i) {
+    switch(i) {
+        case 0u: {
+            return vec3(0.07216878, 0.07216878, 0.07216878);
+        }
+        case 1u: {
+            return vec3(-0.14433756, -0.14433756, -0.14433756);
+        }
+        case 2u: {
+            return vec3(-0.21650635, -0.21650635, 0.21650635);
+        }
+        case 3u: {
+            return vec3(-0.28867513, 0.28867513, -0.28867513);
+        }
+        case 4u: {
+            return vec3(-0.36084393, 0.36084393, 0.36084393);
+        }
+        case 5u: {
+            return vec3(0.4330127, -0.4330127, -0.4330127);
+        }
+        case 6u: {
+            return vec3(0.5051815, -0.5051815, 0.5051815);
+        }
+        default: {
+            return vec3(0.57735026, 0.57735026, -0.57735026);
+        }
+    }
 }
 
-vec2[16] noise_table() {
-    return vec2[16](vec2(0.71604025, -0.698059), vec2(-0.67010957, -0.7422622), vec2(0.46316275, 0.88627326), vec2(-0.78873545, 0.6147328), vec2(-0.7934561, -0.6086275), vec2(0.35780653, 0.93379575), vec2(0.05837704, -0.9982946), vec2(-0.98265994, 0.18541712), vec2(0.9526259, -0.3041446), vec2(-0.58796656, 0.8088852), vec2(-0.29016915, 0.95697534), vec2(0.98572975, 0.1683354), vec2(-0.9264056, -0.3765271), vec2(0.73850965, 0.67424285), vec2(0.47377726, -0.8806447), vec2(-0.100012995, -0.9949861));
+vec2 noise_rotation_at(uint i_1) {
+    switch(i_1) {
+        case 0u: {
+            return vec2(0.71604025, -0.698059);
+        }
+        case 1u: {
+            return vec2(-0.67010957, -0.7422622);
+        }
+        case 2u: {
+            return vec2(0.46316275, 0.88627326);
+        }
+        case 3u: {
+            return vec2(-0.78873545, 0.6147328);
+        }
+        case 4u: {
+            return vec2(-0.7934561, -0.6086275);
+        }
+        case 5u: {
+            return vec2(0.35780653, 0.93379575);
+        }
+        case 6u: {
+            return vec2(0.05837704, -0.9982946);
+        }
+        case 7u: {
+            return vec2(-0.98265994, 0.18541712);
+        }
+        case 8u: {
+            return vec2(0.9526259, -0.3041446);
+        }
+        case 9u: {
+            return vec2(-0.58796656, 0.8088852);
+        }
+        case 10u: {
+            return vec2(-0.29016915, 0.95697534);
+        }
+        case 11u: {
+            return vec2(0.98572975, 0.1683354);
+        }
+        case 12u: {
+            return vec2(-0.9264056, -0.3765271);
+        }
+        case 13u: {
+            return vec2(0.73850965, 0.67424285);
+        }
+        case 14u: {
+            return vec2(0.47377726, -0.8806447);
+        }
+        default: {
+            return vec2(-0.100012995, -0.9949861);
+        }
+    }
 }
 
 Gathered nothing_gathered() {
@@ -95,8 +169,8 @@ Gathered scale_gathered(Gathered a_1, float s) {
 
 vec2 noise_rotation(ivec2 px_3) {
     uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12[16] = noise_table();
-    return _e12[index_1];
+    vec2 _e12 = noise_rotation_at(index_1);
+    return _e12;
 }
 
 float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s_1) {
@@ -144,41 +218,41 @@ Gathered tap(vec2 pixel_2, ivec2 size_4, vec3 p_3, vec3 n_2, vec3 k_1) {
 
 Gathered gather(ivec2 px_4, ivec2 size_5, vec3 p_4, vec3 n_3) {
     Gathered sum_1 = Gathered(0.0, vec3(0.0));
-    uint i = 0u;
+    uint i_2 = 0u;
     vec2 _e4 = noise_rotation(px_4);
     vec2 sizef = vec2(size_5);
-    vec3 _e6[8] = kernel_table();
-    Gathered _e7 = nothing_gathered();
-    sum_1 = _e7;
+    Gathered _e6 = nothing_gathered();
+    sum_1 = _e6;
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            uint _e46 = i;
-            i = (_e46 + 1u);
+            uint _e45 = i_2;
+            i_2 = (_e45 + 1u);
         }
         loop_init = false;
-        uint _e11 = i;
-        if ((_e11 < KERNEL_TAPS)) {
+        uint _e10 = i_2;
+        if ((_e10 < KERNEL_TAPS)) {
         } else {
             break;
         }
         {
-            uint _e14 = i;
-            float _e18 = _group_0_binding_0_fs.radius;
-            vec3 v = (_e6[_e14] * _e18);
+            uint _e13 = i_2;
+            vec3 _e14 = kernel_point(_e13);
+            float _e17 = _group_0_binding_0_fs.radius;
+            vec3 v = (_e14 * _e17);
             vec3 k_2 = (p_4 + vec3(((_e4.x * v.x) - (_e4.y * v.y)), ((_e4.y * v.x) + (_e4.x * v.y)), v.z));
-            vec3 _e37 = project_to_pixel(k_2, sizef);
-            if ((_e37.z > 0.0)) {
-                Gathered _e41 = sum_1;
-                Gathered _e43 = tap(_e37.xy, size_5, p_4, n_3, k_2);
-                Gathered _e44 = add_gathered(_e41, _e43);
-                sum_1 = _e44;
+            vec3 _e36 = project_to_pixel(k_2, sizef);
+            if ((_e36.z > 0.0)) {
+                Gathered _e40 = sum_1;
+                Gathered _e42 = tap(_e36.xy, size_5, p_4, n_3, k_2);
+                Gathered _e43 = add_gathered(_e40, _e42);
+                sum_1 = _e43;
             }
         }
     }
-    Gathered _e48 = sum_1;
-    Gathered _e50 = scale_gathered(_e48, 0.125);
-    return _e50;
+    Gathered _e47 = sum_1;
+    Gathered _e49 = scale_gathered(_e47, 0.125);
+    return _e49;
 }
 
 float pack_ao(Gathered g) {

@@ -16,12 +16,86 @@ layout(binding = 3) uniform sampler2D _group_0_binding_4_fs;
 
 layout(location = 0) out float _fs2p_location0;
 
-vec3[8] kernel_table() {
-    return vec3[8](vec3(0.07216878, 0.07216878, 0.07216878), vec3(-0.14433756, -0.14433756, -0.14433756), vec3(-0.21650635, -0.21650635, 0.21650635), vec3(-0.28867513, 0.28867513, -0.28867513), vec3(-0.36084393, 0.36084393, 0.36084393), vec3(0.4330127, -0.4330127, -0.4330127), vec3(0.5051815, -0.5051815, 0.5051815), vec3(0.57735026, 0.57735026, -0.57735026));
+vec3 kernel_point(uint i) {
+    switch(i) {
+        case 0u: {
+            return vec3(0.07216878, 0.07216878, 0.07216878);
+        }
+        case 1u: {
+            return vec3(-0.14433756, -0.14433756, -0.14433756);
+        }
+        case 2u: {
+            return vec3(-0.21650635, -0.21650635, 0.21650635);
+        }
+        case 3u: {
+            return vec3(-0.28867513, 0.28867513, -0.28867513);
+        }
+        case 4u: {
+            return vec3(-0.36084393, 0.36084393, 0.36084393);
+        }
+        case 5u: {
+            return vec3(0.4330127, -0.4330127, -0.4330127);
+        }
+        case 6u: {
+            return vec3(0.5051815, -0.5051815, 0.5051815);
+        }
+        default: {
+            return vec3(0.57735026, 0.57735026, -0.57735026);
+        }
+    }
 }
 
-vec2[16] noise_table() {
-    return vec2[16](vec2(0.71604025, -0.698059), vec2(-0.67010957, -0.7422622), vec2(0.46316275, 0.88627326), vec2(-0.78873545, 0.6147328), vec2(-0.7934561, -0.6086275), vec2(0.35780653, 0.93379575), vec2(0.05837704, -0.9982946), vec2(-0.98265994, 0.18541712), vec2(0.9526259, -0.3041446), vec2(-0.58796656, 0.8088852), vec2(-0.29016915, 0.95697534), vec2(0.98572975, 0.1683354), vec2(-0.9264056, -0.3765271), vec2(0.73850965, 0.67424285), vec2(0.47377726, -0.8806447), vec2(-0.100012995, -0.9949861));
+vec2 noise_rotation_at(uint i_1) {
+    switch(i_1) {
+        case 0u: {
+            return vec2(0.71604025, -0.698059);
+        }
+        case 1u: {
+            return vec2(-0.67010957, -0.7422622);
+        }
+        case 2u: {
+            return vec2(0.46316275, 0.88627326);
+        }
+        case 3u: {
+            return vec2(-0.78873545, 0.6147328);
+        }
+        case 4u: {
+            return vec2(-0.7934561, -0.6086275);
+        }
+        case 5u: {
+            return vec2(0.35780653, 0.93379575);
+        }
+        case 6u: {
+            return vec2(0.05837704, -0.9982946);
+        }
+        case 7u: {
+            return vec2(-0.98265994, 0.18541712);
+        }
+        case 8u: {
+            return vec2(0.9526259, -0.3041446);
+        }
+        case 9u: {
+            return vec2(-0.58796656, 0.8088852);
+        }
+        case 10u: {
+            return vec2(-0.29016915, 0.95697534);
+        }
+        case 11u: {
+            return vec2(0.98572975, 0.1683354);
+        }
+        case 12u: {
+            return vec2(-0.9264056, -0.3765271);
+        }
+        case 13u: {
+            return vec2(0.73850965, 0.67424285);
+        }
+        case 14u: {
+            return vec2(0.47377726, -0.8806447);
+        }
+        default: {
+            return vec2(-0.100012995, -0.9949861);
+        }
+    }
 }
 
 Gathered nothing_gathered() {
@@ -66,8 +140,8 @@ Gathered scale_gathered(Gathered a_1, float s) {
 
 vec2 noise_rotation(ivec2 px_3) {
     uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12[16] = noise_table();
-    return _e12[index_1];
+    vec2 _e12 = noise_rotation_at(index_1);
+    return _e12;
 }
 
 float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s_1) {

@@ -36,28 +36,88 @@ struct FragmentInput_composite {
     float4 frag_coord_6 : SV_Position;
 };
 
-typedef float3 ret_Constructarray8_float3_[8];
-ret_Constructarray8_float3_ Constructarray8_float3_(float3 arg0, float3 arg1, float3 arg2, float3 arg3, float3 arg4, float3 arg5, float3 arg6, float3 arg7) {
-    float3 ret[8] = { arg0, arg1, arg2, arg3, arg4, arg5, arg6, arg7 };
-    return ret;
-}
-
-typedef float3 ret_kernel_table[8];
-ret_kernel_table kernel_table()
+float3 kernel_point(uint i)
 {
-    return Constructarray8_float3_(float3(0.07216878, 0.07216878, 0.07216878), float3(-0.14433756, -0.14433756, -0.14433756), float3(-0.21650635, -0.21650635, 0.21650635), float3(-0.28867513, 0.28867513, -0.28867513), float3(-0.36084393, 0.36084393, 0.36084393), float3(0.4330127, -0.4330127, -0.4330127), float3(0.5051815, -0.5051815, 0.5051815), float3(0.57735026, 0.57735026, -0.57735026));
+    switch(i) {
+        case 0u: {
+            return float3(0.07216878, 0.07216878, 0.07216878);
+        }
+        case 1u: {
+            return float3(-0.14433756, -0.14433756, -0.14433756);
+        }
+        case 2u: {
+            return float3(-0.21650635, -0.21650635, 0.21650635);
+        }
+        case 3u: {
+            return float3(-0.28867513, 0.28867513, -0.28867513);
+        }
+        case 4u: {
+            return float3(-0.36084393, 0.36084393, 0.36084393);
+        }
+        case 5u: {
+            return float3(0.4330127, -0.4330127, -0.4330127);
+        }
+        case 6u: {
+            return float3(0.5051815, -0.5051815, 0.5051815);
+        }
+        default: {
+            return float3(0.57735026, 0.57735026, -0.57735026);
+        }
+    }
 }
 
-typedef float2 ret_Constructarray16_float2_[16];
-ret_Constructarray16_float2_ Constructarray16_float2_(float2 arg0, float2 arg1, float2 arg2, float2 arg3, float2 arg4, float2 arg5, float2 arg6, float2 arg7, float2 arg8, float2 arg9, float2 arg10, float2 arg11, float2 arg12, float2 arg13, float2 arg14, float2 arg15) {
-    float2 ret[16] = { arg0, arg1, arg2, arg3, arg4, arg5, arg6, arg7, arg8, arg9, arg10, arg11, arg12, arg13, arg14, arg15 };
-    return ret;
-}
-
-typedef float2 ret_noise_table[16];
-ret_noise_table noise_table()
+float2 noise_rotation_at(uint i_1)
 {
-    return Constructarray16_float2_(float2(0.71604025, -0.698059), float2(-0.67010957, -0.7422622), float2(0.46316275, 0.88627326), float2(-0.78873545, 0.6147328), float2(-0.7934561, -0.6086275), float2(0.35780653, 0.93379575), float2(0.05837704, -0.9982946), float2(-0.98265994, 0.18541712), float2(0.9526259, -0.3041446), float2(-0.58796656, 0.8088852), float2(-0.29016915, 0.95697534), float2(0.98572975, 0.1683354), float2(-0.9264056, -0.3765271), float2(0.73850965, 0.67424285), float2(0.47377726, -0.8806447), float2(-0.100012995, -0.9949861));
+    switch(i_1) {
+        case 0u: {
+            return float2(0.71604025, -0.698059);
+        }
+        case 1u: {
+            return float2(-0.67010957, -0.7422622);
+        }
+        case 2u: {
+            return float2(0.46316275, 0.88627326);
+        }
+        case 3u: {
+            return float2(-0.78873545, 0.6147328);
+        }
+        case 4u: {
+            return float2(-0.7934561, -0.6086275);
+        }
+        case 5u: {
+            return float2(0.35780653, 0.93379575);
+        }
+        case 6u: {
+            return float2(0.05837704, -0.9982946);
+        }
+        case 7u: {
+            return float2(-0.98265994, 0.18541712);
+        }
+        case 8u: {
+            return float2(0.9526259, -0.3041446);
+        }
+        case 9u: {
+            return float2(-0.58796656, 0.8088852);
+        }
+        case 10u: {
+            return float2(-0.29016915, 0.95697534);
+        }
+        case 11u: {
+            return float2(0.98572975, 0.1683354);
+        }
+        case 12u: {
+            return float2(-0.9264056, -0.3765271);
+        }
+        case 13u: {
+            return float2(0.73850965, 0.67424285);
+        }
+        case 14u: {
+            return float2(0.47377726, -0.8806447);
+        }
+        default: {
+            return float2(-0.100012995, -0.9949861);
+        }
+    }
 }
 
 Gathered ConstructGathered(float arg0, float3 arg1) {
@@ -163,8 +223,8 @@ Gathered scale_gathered(Gathered a_1, float s)
 float2 noise_rotation(int2 px_3)
 {
     uint index_1 = ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
-    const float2 _e12[16] = noise_table();
-    return _e12[min(uint(index_1), 15u)];
+    const float2 _e12 = noise_rotation_at(index_1);
+    return _e12;
 }
 
 float formula_term(float3 p_1, float3 n, float3 k, float3 s_1)
@@ -221,45 +281,45 @@ Gathered tap(float2 pixel_2, int2 size_4, float3 p_3, float3 n_2, float3 k_1)
 Gathered gather(int2 px_4, int2 size_5, float3 p_4, float3 n_3)
 {
     Gathered sum_1 = (Gathered)0;
-    uint i = 0u;
+    uint i_2 = 0u;
 
     const float2 _e4 = noise_rotation(px_4);
     float2 sizef = float2(size_5);
-    const float3 _e6[8] = kernel_table();
-    const Gathered _e7 = nothing_gathered();
-    sum_1 = _e7;
+    const Gathered _e6 = nothing_gathered();
+    sum_1 = _e6;
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e46 = i;
-            i = (_e46 + 1u);
+            uint _e45 = i_2;
+            i_2 = (_e45 + 1u);
         }
         loop_init = false;
-        uint _e11 = i;
-        if ((_e11 < KERNEL_TAPS)) {
+        uint _e10 = i_2;
+        if ((_e10 < KERNEL_TAPS)) {
         } else {
             break;
         }
         {
-            uint _e14 = i;
-            float _e18 = params.radius;
-            float3 v = (_e6[min(uint(_e14), 7u)] * _e18);
+            uint _e13 = i_2;
+            const float3 _e14 = kernel_point(_e13);
+            float _e17 = params.radius;
+            float3 v = (_e14 * _e17);
             float3 k_2 = (p_4 + float3(((_e4.x * v.x) - (_e4.y * v.y)), ((_e4.y * v.x) + (_e4.x * v.y)), v.z));
-            const float3 _e37 = project_to_pixel(k_2, sizef);
-            if ((_e37.z > 0.0)) {
-                Gathered _e41 = sum_1;
-                const Gathered _e43 = tap(_e37.xy, size_5, p_4, n_3, k_2);
-                const Gathered _e44 = add_gathered(_e41, _e43);
-                sum_1 = _e44;
+            const float3 _e36 = project_to_pixel(k_2, sizef);
+            if ((_e36.z > 0.0)) {
+                Gathered _e40 = sum_1;
+                const Gathered _e42 = tap(_e36.xy, size_5, p_4, n_3, k_2);
+                const Gathered _e43 = add_gathered(_e40, _e42);
+                sum_1 = _e43;
             }
         }
     }
-    Gathered _e48 = sum_1;
-    const Gathered _e50 = scale_gathered(_e48, 0.125);
-    const Gathered gathered_6 = _e50;
+    Gathered _e47 = sum_1;
+    const Gathered _e49 = scale_gathered(_e47, 0.125);
+    const Gathered gathered_6 = _e49;
     return gathered_6;
 }
 

@@ -22,12 +22,86 @@ var color_tex: texture_2d<f32>;
 @group(0) @binding(4) 
 var ao_tex: texture_2d<f32>;
 
-fn kernel_table() -> array<vec3<f32>, 8> {
-    return array<vec3<f32>, 8>(vec3<f32>(0.07216878f, 0.07216878f, 0.07216878f), vec3<f32>(-0.14433756f, -0.14433756f, -0.14433756f), vec3<f32>(-0.21650635f, -0.21650635f, 0.21650635f), vec3<f32>(-0.28867513f, 0.28867513f, -0.28867513f), vec3<f32>(-0.36084393f, 0.36084393f, 0.36084393f), vec3<f32>(0.4330127f, -0.4330127f, -0.4330127f), vec3<f32>(0.5051815f, -0.5051815f, 0.5051815f), vec3<f32>(0.57735026f, 0.57735026f, -0.57735026f));
+fn kernel_point(i: u32) -> vec3<f32> {
+    switch i {
+        case 0u: {
+            return vec3<f32>(0.07216878f, 0.07216878f, 0.07216878f);
+        }
+        case 1u: {
+            return vec3<f32>(-0.14433756f, -0.14433756f, -0.14433756f);
+        }
+        case 2u: {
+            return vec3<f32>(-0.21650635f, -0.21650635f, 0.21650635f);
+        }
+        case 3u: {
+            return vec3<f32>(-0.28867513f, 0.28867513f, -0.28867513f);
+        }
+        case 4u: {
+            return vec3<f32>(-0.36084393f, 0.36084393f, 0.36084393f);
+        }
+        case 5u: {
+            return vec3<f32>(0.4330127f, -0.4330127f, -0.4330127f);
+        }
+        case 6u: {
+            return vec3<f32>(0.5051815f, -0.5051815f, 0.5051815f);
+        }
+        default: {
+            return vec3<f32>(0.57735026f, 0.57735026f, -0.57735026f);
+        }
+    }
 }
 
-fn noise_table() -> array<vec2<f32>, 16> {
-    return array<vec2<f32>, 16>(vec2<f32>(0.71604025f, -0.698059f), vec2<f32>(-0.67010957f, -0.7422622f), vec2<f32>(0.46316275f, 0.88627326f), vec2<f32>(-0.78873545f, 0.6147328f), vec2<f32>(-0.7934561f, -0.6086275f), vec2<f32>(0.35780653f, 0.93379575f), vec2<f32>(0.05837704f, -0.9982946f), vec2<f32>(-0.98265994f, 0.18541712f), vec2<f32>(0.9526259f, -0.3041446f), vec2<f32>(-0.58796656f, 0.8088852f), vec2<f32>(-0.29016915f, 0.95697534f), vec2<f32>(0.98572975f, 0.1683354f), vec2<f32>(-0.9264056f, -0.3765271f), vec2<f32>(0.73850965f, 0.67424285f), vec2<f32>(0.47377726f, -0.8806447f), vec2<f32>(-0.100012995f, -0.9949861f));
+fn noise_rotation_at(i_1: u32) -> vec2<f32> {
+    switch i_1 {
+        case 0u: {
+            return vec2<f32>(0.71604025f, -0.698059f);
+        }
+        case 1u: {
+            return vec2<f32>(-0.67010957f, -0.7422622f);
+        }
+        case 2u: {
+            return vec2<f32>(0.46316275f, 0.88627326f);
+        }
+        case 3u: {
+            return vec2<f32>(-0.78873545f, 0.6147328f);
+        }
+        case 4u: {
+            return vec2<f32>(-0.7934561f, -0.6086275f);
+        }
+        case 5u: {
+            return vec2<f32>(0.35780653f, 0.93379575f);
+        }
+        case 6u: {
+            return vec2<f32>(0.05837704f, -0.9982946f);
+        }
+        case 7u: {
+            return vec2<f32>(-0.98265994f, 0.18541712f);
+        }
+        case 8u: {
+            return vec2<f32>(0.9526259f, -0.3041446f);
+        }
+        case 9u: {
+            return vec2<f32>(-0.58796656f, 0.8088852f);
+        }
+        case 10u: {
+            return vec2<f32>(-0.29016915f, 0.95697534f);
+        }
+        case 11u: {
+            return vec2<f32>(0.98572975f, 0.1683354f);
+        }
+        case 12u: {
+            return vec2<f32>(-0.9264056f, -0.3765271f);
+        }
+        case 13u: {
+            return vec2<f32>(0.73850965f, 0.67424285f);
+        }
+        case 14u: {
+            return vec2<f32>(0.47377726f, -0.8806447f);
+        }
+        default: {
+            return vec2<f32>(-0.100012995f, -0.9949861f);
+        }
+    }
 }
 
 fn nothing_gathered() -> Gathered {
@@ -101,8 +175,8 @@ fn scale_gathered(a_1: Gathered, s: f32) -> Gathered {
 
 fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
     let index_1 = ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
-    let _e12 = noise_table();
-    return _e12[index_1];
+    let _e12 = noise_rotation_at(index_1);
+    return _e12;
 }
 
 fn formula_term(p_1: vec3<f32>, n: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) -> f32 {
@@ -151,40 +225,40 @@ fn tap(pixel_2: vec2<f32>, size_4: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>, k_
 
 fn gather(px_4: vec2<i32>, size_5: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>) -> Gathered {
     var sum_1: Gathered;
-    var i: u32 = 0u;
+    var i_2: u32 = 0u;
 
     let _e4 = noise_rotation(px_4);
     let sizef = vec2<f32>(size_5);
-    let _e6 = kernel_table();
-    let _e7 = nothing_gathered();
-    sum_1 = _e7;
+    let _e6 = nothing_gathered();
+    sum_1 = _e6;
     loop {
-        let _e11 = i;
-        if (_e11 < KERNEL_TAPS) {
+        let _e10 = i_2;
+        if (_e10 < KERNEL_TAPS) {
         } else {
             break;
         }
         {
-            let _e14 = i;
-            let _e18 = params.radius;
-            let v = (_e6[_e14] * _e18);
+            let _e13 = i_2;
+            let _e14 = kernel_point(_e13);
+            let _e17 = params.radius;
+            let v = (_e14 * _e17);
             let k_2 = (p_4 + vec3<f32>(((_e4.x * v.x) - (_e4.y * v.y)), ((_e4.y * v.x) + (_e4.x * v.y)), v.z));
-            let _e37 = project_to_pixel(k_2, sizef);
-            if (_e37.z > 0f) {
-                let _e41 = sum_1;
-                let _e43 = tap(_e37.xy, size_5, p_4, n_3, k_2);
-                let _e44 = add_gathered(_e41, _e43);
-                sum_1 = _e44;
+            let _e36 = project_to_pixel(k_2, sizef);
+            if (_e36.z > 0f) {
+                let _e40 = sum_1;
+                let _e42 = tap(_e36.xy, size_5, p_4, n_3, k_2);
+                let _e43 = add_gathered(_e40, _e42);
+                sum_1 = _e43;
             }
         }
         continuing {
-            let _e46 = i;
-            i = (_e46 + 1u);
+            let _e45 = i_2;
+            i_2 = (_e45 + 1u);
         }
     }
-    let _e48 = sum_1;
-    let _e50 = scale_gathered(_e48, 0.125f);
-    return _e50;
+    let _e47 = sum_1;
+    let _e49 = scale_gathered(_e47, 0.125f);
+    return _e49;
 }
 
 fn pack_ao(g: Gathered) -> f32 {

@@ -22,12 +22,110 @@ uniform highp sampler2D _group_0_binding_2_fs;
 
 layout(location = 0) out float _fs2p_location0;
 
-vec3[16] kernel_table() {
-    return vec3[16](vec3(0.07292289, -0.060178496, 0.042145997), vec3(0.082218215, 0.06841431, 0.03962198), vec3(-0.057449736, -0.104886845, 0.05502302), vec3(-0.13523637, 0.009143681, 0.07772761), vec3(-0.04429178, 0.17651074, 0.046744883), vec3(-0.028973715, 0.19939363, 0.10360151), vec3(0.24293996, -0.119327985, 0.029488577), vec3(0.20743231, -0.20378284, 0.14515299), vec3(0.034184612, -0.06637694, 0.3774521), vec3(-0.051397085, 0.30392674, 0.32999328), vec3(0.21211293, -0.46818963, 0.10882041), vec3(-0.10664328, -0.5342946, 0.2658863), vec3(-0.31390467, -0.040278297, 0.61779666), vec3(0.18679191, -0.72860426, 0.23846231), vec3(0.59254146, 0.27820864, 0.60448605), vec3(0.62691456, 0.52539724, 0.57527024));
+vec3 kernel_point(uint i) {
+    switch(i) {
+        case 0u: {
+            return vec3(0.07292289, -0.060178496, 0.042145997);
+        }
+        case 1u: {
+            return vec3(0.082218215, 0.06841431, 0.03962198);
+        }
+        case 2u: {
+            return vec3(-0.057449736, -0.104886845, 0.05502302);
+        }
+        case 3u: {
+            return vec3(-0.13523637, 0.009143681, 0.07772761);
+        }
+        case 4u: {
+            return vec3(-0.04429178, 0.17651074, 0.046744883);
+        }
+        case 5u: {
+            return vec3(-0.028973715, 0.19939363, 0.10360151);
+        }
+        case 6u: {
+            return vec3(0.24293996, -0.119327985, 0.029488577);
+        }
+        case 7u: {
+            return vec3(0.20743231, -0.20378284, 0.14515299);
+        }
+        case 8u: {
+            return vec3(0.034184612, -0.06637694, 0.3774521);
+        }
+        case 9u: {
+            return vec3(-0.051397085, 0.30392674, 0.32999328);
+        }
+        case 10u: {
+            return vec3(0.21211293, -0.46818963, 0.10882041);
+        }
+        case 11u: {
+            return vec3(-0.10664328, -0.5342946, 0.2658863);
+        }
+        case 12u: {
+            return vec3(-0.31390467, -0.040278297, 0.61779666);
+        }
+        case 13u: {
+            return vec3(0.18679191, -0.72860426, 0.23846231);
+        }
+        case 14u: {
+            return vec3(0.59254146, 0.27820864, 0.60448605);
+        }
+        default: {
+            return vec3(0.62691456, 0.52539724, 0.57527024);
+        }
+    }
 }
 
-vec2[16] noise_table() {
-    return vec2[16](vec2(0.71604025, -0.698059), vec2(-0.67010957, -0.7422622), vec2(0.46316275, 0.88627326), vec2(-0.78873545, 0.6147328), vec2(-0.7934561, -0.6086275), vec2(0.35780653, 0.93379575), vec2(0.05837704, -0.9982946), vec2(-0.98265994, 0.18541712), vec2(0.9526259, -0.3041446), vec2(-0.58796656, 0.8088852), vec2(-0.29016915, 0.95697534), vec2(0.98572975, 0.1683354), vec2(-0.9264056, -0.3765271), vec2(0.73850965, 0.67424285), vec2(0.47377726, -0.8806447), vec2(-0.100012995, -0.9949861));
+vec2 noise_rotation_at(uint i_1) {
+    switch(i_1) {
+        case 0u: {
+            return vec2(0.71604025, -0.698059);
+        }
+        case 1u: {
+            return vec2(-0.67010957, -0.7422622);
+        }
+        case 2u: {
+            return vec2(0.46316275, 0.88627326);
+        }
+        case 3u: {
+            return vec2(-0.78873545, 0.6147328);
+        }
+        case 4u: {
+            return vec2(-0.7934561, -0.6086275);
+        }
+        case 5u: {
+            return vec2(0.35780653, 0.93379575);
+        }
+        case 6u: {
+            return vec2(0.05837704, -0.9982946);
+        }
+        case 7u: {
+            return vec2(-0.98265994, 0.18541712);
+        }
+        case 8u: {
+            return vec2(0.9526259, -0.3041446);
+        }
+        case 9u: {
+            return vec2(-0.58796656, 0.8088852);
+        }
+        case 10u: {
+            return vec2(-0.29016915, 0.95697534);
+        }
+        case 11u: {
+            return vec2(0.98572975, 0.1683354);
+        }
+        case 12u: {
+            return vec2(-0.9264056, -0.3765271);
+        }
+        case 13u: {
+            return vec2(0.73850965, 0.67424285);
+        }
+        case 14u: {
+            return vec2(0.47377726, -0.8806447);
+        }
+        default: {
+            return vec2(-0.100012995, -0.9949861);
+        }
+    }
 }
 
 Gathered nothing_gathered() {
@@ -99,8 +197,8 @@ Gathered scale_gathered(Gathered a_1, float s) {
 
 vec2 noise_rotation(ivec2 px_3) {
     uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12[16] = noise_table();
-    return _e12[index_1];
+    vec2 _e12 = noise_rotation_at(index_1);
+    return _e12;
 }
 
 float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s_1) {
@@ -148,7 +246,7 @@ Gathered tap(vec2 pixel_2, ivec2 size_4, vec3 p_3, vec3 n_2, vec3 k_1) {
 
 Gathered gather(ivec2 px_4, ivec2 size_5, vec3 p_4, vec3 n_3) {
     Gathered sum_1 = Gathered(0.0, vec3(0.0));
-    uint i = 0u;
+    uint i_2 = 0u;
     float sign_ = ((n_3.z >= 0.0) ? 1.0 : -1.0);
     float a_2 = (-1.0 / (sign_ + n_3.z));
     float b_1 = ((n_3.x * n_3.y) * a_2);
@@ -158,38 +256,38 @@ Gathered gather(ivec2 px_4, ivec2 size_5, vec3 p_4, vec3 n_3) {
     vec3 t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     vec3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
     vec2 sizef = vec2(size_5);
-    vec3 _e50[16] = kernel_table();
-    Gathered _e51 = nothing_gathered();
-    sum_1 = _e51;
+    Gathered _e50 = nothing_gathered();
+    sum_1 = _e50;
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            uint _e82 = i;
-            i = (_e82 + 1u);
+            uint _e81 = i_2;
+            i_2 = (_e81 + 1u);
         }
         loop_init = false;
-        uint _e55 = i;
-        if ((_e55 < KERNEL_TAPS)) {
+        uint _e54 = i_2;
+        if ((_e54 < KERNEL_TAPS)) {
         } else {
             break;
         }
         {
-            uint _e58 = i;
-            float _e62 = _group_0_binding_0_fs.radius;
-            vec3 v = (_e50[_e58] * _e62);
+            uint _e57 = i_2;
+            vec3 _e58 = kernel_point(_e57);
+            float _e61 = _group_0_binding_0_fs.radius;
+            vec3 v = (_e58 * _e61);
             vec3 k_2 = (((p_4 + (t_3 * v.x)) + (bt * v.y)) + (n_3 * v.z));
-            vec3 _e73 = project_to_pixel(k_2, sizef);
-            if ((_e73.z > 0.0)) {
-                Gathered _e77 = sum_1;
-                Gathered _e79 = tap(_e73.xy, size_5, p_4, n_3, k_2);
-                Gathered _e80 = add_gathered(_e77, _e79);
-                sum_1 = _e80;
+            vec3 _e72 = project_to_pixel(k_2, sizef);
+            if ((_e72.z > 0.0)) {
+                Gathered _e76 = sum_1;
+                Gathered _e78 = tap(_e72.xy, size_5, p_4, n_3, k_2);
+                Gathered _e79 = add_gathered(_e76, _e78);
+                sum_1 = _e79;
             }
         }
     }
-    Gathered _e84 = sum_1;
-    Gathered _e86 = scale_gathered(_e84, 0.0625);
-    return _e86;
+    Gathered _e83 = sum_1;
+    Gathered _e85 = scale_gathered(_e83, 0.0625);
+    return _e85;
 }
 
 float pack_ao(Gathered g) {

@@ -33,12 +33,89 @@ uniform highp sampler2D _group_0_binding_3_fs;
 
 layout(location = 0) out vec4 _fs2p_location0;
 
-vec3[9] axes_table() {
-    return vec3[9](vec3(0.9659258, 0.25881904, 0.15293817), vec3(0.087155744, 0.9961947, 0.12130631), vec3(0.25881904, 0.9659258, 0.27496845), vec3(0.57357645, 0.81915206, 0.29337716), vec3(0.9961947, 0.087155744, 0.13039555), vec3(0.9063078, 0.42261827, 0.20620903), vec3(0.81915206, 0.57357645, 0.18432337), vec3(0.42261827, 0.9063078, 0.16311127), vec3(0.70710677, 0.70710677, 0.22588697));
+vec3 axis_at(uint i) {
+    switch(i) {
+        case 0u: {
+            return vec3(0.9659258, 0.25881904, 0.15293817);
+        }
+        case 1u: {
+            return vec3(0.087155744, 0.9961947, 0.12130631);
+        }
+        case 2u: {
+            return vec3(0.25881904, 0.9659258, 0.27496845);
+        }
+        case 3u: {
+            return vec3(0.57357645, 0.81915206, 0.29337716);
+        }
+        case 4u: {
+            return vec3(0.9961947, 0.087155744, 0.13039555);
+        }
+        case 5u: {
+            return vec3(0.9063078, 0.42261827, 0.20620903);
+        }
+        case 6u: {
+            return vec3(0.81915206, 0.57357645, 0.18432337);
+        }
+        case 7u: {
+            return vec3(0.42261827, 0.9063078, 0.16311127);
+        }
+        default: {
+            return vec3(0.70710677, 0.70710677, 0.22588697);
+        }
+    }
 }
 
-vec2[16] noise_table() {
-    return vec2[16](vec2(0.71604025, -0.698059), vec2(-0.67010957, -0.7422622), vec2(0.46316275, 0.88627326), vec2(-0.78873545, 0.6147328), vec2(-0.7934561, -0.6086275), vec2(0.35780653, 0.93379575), vec2(0.05837704, -0.9982946), vec2(-0.98265994, 0.18541712), vec2(0.9526259, -0.3041446), vec2(-0.58796656, 0.8088852), vec2(-0.29016915, 0.95697534), vec2(0.98572975, 0.1683354), vec2(-0.9264056, -0.3765271), vec2(0.73850965, 0.67424285), vec2(0.47377726, -0.8806447), vec2(-0.100012995, -0.9949861));
+vec2 noise_rotation_at(uint i_1) {
+    switch(i_1) {
+        case 0u: {
+            return vec2(0.71604025, -0.698059);
+        }
+        case 1u: {
+            return vec2(-0.67010957, -0.7422622);
+        }
+        case 2u: {
+            return vec2(0.46316275, 0.88627326);
+        }
+        case 3u: {
+            return vec2(-0.78873545, 0.6147328);
+        }
+        case 4u: {
+            return vec2(-0.7934561, -0.6086275);
+        }
+        case 5u: {
+            return vec2(0.35780653, 0.93379575);
+        }
+        case 6u: {
+            return vec2(0.05837704, -0.9982946);
+        }
+        case 7u: {
+            return vec2(-0.98265994, 0.18541712);
+        }
+        case 8u: {
+            return vec2(0.9526259, -0.3041446);
+        }
+        case 9u: {
+            return vec2(-0.58796656, 0.8088852);
+        }
+        case 10u: {
+            return vec2(-0.29016915, 0.95697534);
+        }
+        case 11u: {
+            return vec2(0.98572975, 0.1683354);
+        }
+        case 12u: {
+            return vec2(-0.9264056, -0.3765271);
+        }
+        case 13u: {
+            return vec2(0.73850965, 0.67424285);
+        }
+        case 14u: {
+            return vec2(0.47377726, -0.8806447);
+        }
+        default: {
+            return vec2(-0.100012995, -0.9949861);
+        }
+    }
 }
 
 Gathered nothing_gathered() {
@@ -118,8 +195,8 @@ Gathered scale_gathered(Gathered a_1, float s) {
 
 vec2 noise_rotation(ivec2 px_3) {
     uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12[16] = noise_table();
-    return _e12[index_1];
+    vec2 _e12 = noise_rotation_at(index_1);
+    return _e12;
 }
 
 float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s_1) {
@@ -190,26 +267,25 @@ Gathered gather(ivec2 px_4, ivec2 size_6, vec3 p_5, vec3 n_4) {
     Gathered sum_1 = Gathered(0.0, vec3(0.0));
     uint side_1 = 0u;
     uint step_ = 0u;
-    vec3 _e4[9] = axes_table();
-    vec3 axis = _e4[((uint((px_4.y % 3)) * 3u) + uint((px_4.x % 3)))];
-    vec2 _e17 = noise_rotation(px_4);
+    vec3 _e15 = axis_at(((uint((px_4.y % 3)) * 3u) + uint((px_4.x % 3))));
+    vec2 _e16 = noise_rotation(px_4);
     vec2 sizef = vec2(size_6);
-    float _e21 = _group_0_binding_0_fs.radius;
-    float _e22 = pixels_per_unit(p_5, sizef);
-    float radius_px = (_e21 * _e22);
+    float _e20 = _group_0_binding_0_fs.radius;
+    float _e21 = pixels_per_unit(p_5, sizef);
+    float radius_px = (_e20 * _e21);
     vec2 centre = (vec2(px_4) + vec2(0.5));
-    dir_1 = vec2(((_e17.x * axis.x) - (_e17.y * axis.y)), ((_e17.y * axis.x) + (_e17.x * axis.y)));
-    Gathered _e44 = nothing_gathered();
-    sum_1 = _e44;
+    dir_1 = vec2(((_e16.x * _e15.x) - (_e16.y * _e15.y)), ((_e16.y * _e15.x) + (_e16.x * _e15.y)));
+    Gathered _e43 = nothing_gathered();
+    sum_1 = _e43;
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            uint _e83 = side_1;
-            side_1 = (_e83 + 1u);
+            uint _e82 = side_1;
+            side_1 = (_e82 + 1u);
         }
         loop_init = false;
-        uint _e48 = side_1;
-        if ((_e48 < 4u)) {
+        uint _e47 = side_1;
+        if ((_e47 < 4u)) {
         } else {
             break;
         }
@@ -218,35 +294,35 @@ Gathered gather(ivec2 px_4, ivec2 size_6, vec3 p_5, vec3 n_4) {
             bool loop_init_1 = true;
             while(true) {
                 if (!loop_init_1) {
-                    uint _e74 = step_;
-                    step_ = (_e74 + 1u);
+                    uint _e73 = step_;
+                    step_ = (_e73 + 1u);
                 }
                 loop_init_1 = false;
-                uint _e53 = step_;
-                if ((_e53 < AXIS_STEPS)) {
+                uint _e52 = step_;
+                if ((_e52 < AXIS_STEPS)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e57 = step_;
-                    float along = mix(axis.z, 1.0, (float((_e57 + 1u)) / 4.0));
-                    vec2 _e65 = dir_1;
-                    vec2 at = (centre + (_e65 * (along * radius_px)));
-                    vec3 _e69 = tangent_plane_point(at, sizef, p_5, n_4);
-                    Gathered _e70 = sum_1;
-                    Gathered _e71 = tap(at, size_6, p_5, n_4, _e69);
-                    Gathered _e72 = add_gathered(_e70, _e71);
-                    sum_1 = _e72;
+                    uint _e56 = step_;
+                    float along = mix(_e15.z, 1.0, (float((_e56 + 1u)) / 4.0));
+                    vec2 _e64 = dir_1;
+                    vec2 at = (centre + (_e64 * (along * radius_px)));
+                    vec3 _e68 = tangent_plane_point(at, sizef, p_5, n_4);
+                    Gathered _e69 = sum_1;
+                    Gathered _e70 = tap(at, size_6, p_5, n_4, _e68);
+                    Gathered _e71 = add_gathered(_e69, _e70);
+                    sum_1 = _e71;
                 }
             }
-            float _e77 = dir_1.y;
-            float _e80 = dir_1.x;
-            dir_1 = vec2(-(_e77), _e80);
+            float _e76 = dir_1.y;
+            float _e79 = dir_1.x;
+            dir_1 = vec2(-(_e76), _e79);
         }
     }
-    Gathered _e85 = sum_1;
-    Gathered _e87 = scale_gathered(_e85, 0.0625);
-    return _e87;
+    Gathered _e84 = sum_1;
+    Gathered _e86 = scale_gathered(_e84, 0.0625);
+    return _e86;
 }
 
 vec4 pack_ao(Gathered g) {

@@ -44,28 +44,91 @@ struct FragmentInput_composite {
     float4 frag_coord_6 : SV_Position;
 };
 
-typedef float3 ret_Constructarray9_float3_[9];
-ret_Constructarray9_float3_ Constructarray9_float3_(float3 arg0, float3 arg1, float3 arg2, float3 arg3, float3 arg4, float3 arg5, float3 arg6, float3 arg7, float3 arg8) {
-    float3 ret[9] = { arg0, arg1, arg2, arg3, arg4, arg5, arg6, arg7, arg8 };
-    return ret;
-}
-
-typedef float3 ret_axes_table[9];
-ret_axes_table axes_table()
+float3 axis_at(uint i)
 {
-    return Constructarray9_float3_(float3(0.9659258, 0.25881904, 0.15293817), float3(0.087155744, 0.9961947, 0.12130631), float3(0.25881904, 0.9659258, 0.27496845), float3(0.57357645, 0.81915206, 0.29337716), float3(0.9961947, 0.087155744, 0.13039555), float3(0.9063078, 0.42261827, 0.20620903), float3(0.81915206, 0.57357645, 0.18432337), float3(0.42261827, 0.9063078, 0.16311127), float3(0.70710677, 0.70710677, 0.22588697));
+    switch(i) {
+        case 0u: {
+            return float3(0.9659258, 0.25881904, 0.15293817);
+        }
+        case 1u: {
+            return float3(0.087155744, 0.9961947, 0.12130631);
+        }
+        case 2u: {
+            return float3(0.25881904, 0.9659258, 0.27496845);
+        }
+        case 3u: {
+            return float3(0.57357645, 0.81915206, 0.29337716);
+        }
+        case 4u: {
+            return float3(0.9961947, 0.087155744, 0.13039555);
+        }
+        case 5u: {
+            return float3(0.9063078, 0.42261827, 0.20620903);
+        }
+        case 6u: {
+            return float3(0.81915206, 0.57357645, 0.18432337);
+        }
+        case 7u: {
+            return float3(0.42261827, 0.9063078, 0.16311127);
+        }
+        default: {
+            return float3(0.70710677, 0.70710677, 0.22588697);
+        }
+    }
 }
 
-typedef float2 ret_Constructarray16_float2_[16];
-ret_Constructarray16_float2_ Constructarray16_float2_(float2 arg0, float2 arg1, float2 arg2, float2 arg3, float2 arg4, float2 arg5, float2 arg6, float2 arg7, float2 arg8, float2 arg9, float2 arg10, float2 arg11, float2 arg12, float2 arg13, float2 arg14, float2 arg15) {
-    float2 ret[16] = { arg0, arg1, arg2, arg3, arg4, arg5, arg6, arg7, arg8, arg9, arg10, arg11, arg12, arg13, arg14, arg15 };
-    return ret;
-}
-
-typedef float2 ret_noise_table[16];
-ret_noise_table noise_table()
+float2 noise_rotation_at(uint i_1)
 {
-    return Constructarray16_float2_(float2(0.71604025, -0.698059), float2(-0.67010957, -0.7422622), float2(0.46316275, 0.88627326), float2(-0.78873545, 0.6147328), float2(-0.7934561, -0.6086275), float2(0.35780653, 0.93379575), float2(0.05837704, -0.9982946), float2(-0.98265994, 0.18541712), float2(0.9526259, -0.3041446), float2(-0.58796656, 0.8088852), float2(-0.29016915, 0.95697534), float2(0.98572975, 0.1683354), float2(-0.9264056, -0.3765271), float2(0.73850965, 0.67424285), float2(0.47377726, -0.8806447), float2(-0.100012995, -0.9949861));
+    switch(i_1) {
+        case 0u: {
+            return float2(0.71604025, -0.698059);
+        }
+        case 1u: {
+            return float2(-0.67010957, -0.7422622);
+        }
+        case 2u: {
+            return float2(0.46316275, 0.88627326);
+        }
+        case 3u: {
+            return float2(-0.78873545, 0.6147328);
+        }
+        case 4u: {
+            return float2(-0.7934561, -0.6086275);
+        }
+        case 5u: {
+            return float2(0.35780653, 0.93379575);
+        }
+        case 6u: {
+            return float2(0.05837704, -0.9982946);
+        }
+        case 7u: {
+            return float2(-0.98265994, 0.18541712);
+        }
+        case 8u: {
+            return float2(0.9526259, -0.3041446);
+        }
+        case 9u: {
+            return float2(-0.58796656, 0.8088852);
+        }
+        case 10u: {
+            return float2(-0.29016915, 0.95697534);
+        }
+        case 11u: {
+            return float2(0.98572975, 0.1683354);
+        }
+        case 12u: {
+            return float2(-0.9264056, -0.3765271);
+        }
+        case 13u: {
+            return float2(0.73850965, 0.67424285);
+        }
+        case 14u: {
+            return float2(0.47377726, -0.8806447);
+        }
+        default: {
+            return float2(-0.100012995, -0.9949861);
+        }
+    }
 }
 
 Gathered ConstructGathered(float arg0, float3 arg1) {
@@ -180,8 +243,8 @@ Gathered scale_gathered(Gathered a_1, float s)
 float2 noise_rotation(int2 px_3)
 {
     uint index_1 = ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
-    const float2 _e12[16] = noise_table();
-    return _e12[min(uint(index_1), 15u)];
+    const float2 _e12 = noise_rotation_at(index_1);
+    return _e12;
 }
 
 float formula_term(float3 p_2, float3 n_1, float3 k, float3 s_1)
@@ -267,29 +330,28 @@ Gathered gather(int2 px_4, int2 size_6, float3 p_5, float3 n_4)
     uint side_1 = 0u;
     uint step_ = (uint)0;
 
-    const float3 _e4[9] = axes_table();
-    float3 axis = _e4[min(uint(((uint(naga_mod(px_4.y, int(3))) * 3u) + uint(naga_mod(px_4.x, int(3))))), 8u)];
-    const float2 _e17 = noise_rotation(px_4);
+    const float3 _e15 = axis_at(((uint(naga_mod(px_4.y, int(3))) * 3u) + uint(naga_mod(px_4.x, int(3)))));
+    const float2 _e16 = noise_rotation(px_4);
     float2 sizef = float2(size_6);
-    float _e21 = params.radius;
-    const float _e22 = pixels_per_unit(p_5, sizef);
-    float radius_px = (_e21 * _e22);
+    float _e20 = params.radius;
+    const float _e21 = pixels_per_unit(p_5, sizef);
+    float radius_px = (_e20 * _e21);
     float2 centre = (float2(px_4) + (0.5).xx);
-    dir_1 = float2(((_e17.x * axis.x) - (_e17.y * axis.y)), ((_e17.y * axis.x) + (_e17.x * axis.y)));
-    const Gathered _e44 = nothing_gathered();
-    sum_1 = _e44;
+    dir_1 = float2(((_e16.x * _e15.x) - (_e16.y * _e15.y)), ((_e16.y * _e15.x) + (_e16.x * _e15.y)));
+    const Gathered _e43 = nothing_gathered();
+    sum_1 = _e43;
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e83 = side_1;
-            side_1 = (_e83 + 1u);
+            uint _e82 = side_1;
+            side_1 = (_e82 + 1u);
         }
         loop_init = false;
-        uint _e48 = side_1;
-        if ((_e48 < 4u)) {
+        uint _e47 = side_1;
+        if ((_e47 < 4u)) {
         } else {
             break;
         }
@@ -301,35 +363,35 @@ Gathered gather(int2 px_4, int2 size_6, float3 p_5, float3 n_4)
                 if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
                 loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
                 if (!loop_init_1) {
-                    uint _e74 = step_;
-                    step_ = (_e74 + 1u);
+                    uint _e73 = step_;
+                    step_ = (_e73 + 1u);
                 }
                 loop_init_1 = false;
-                uint _e53 = step_;
-                if ((_e53 < AXIS_STEPS)) {
+                uint _e52 = step_;
+                if ((_e52 < AXIS_STEPS)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e57 = step_;
-                    float along = lerp(axis.z, 1.0, (float((_e57 + 1u)) / 4.0));
-                    float2 _e65 = dir_1;
-                    float2 at = (centre + (_e65 * (along * radius_px)));
-                    const float3 _e69 = tangent_plane_point(at, sizef, p_5, n_4);
-                    Gathered _e70 = sum_1;
-                    const Gathered _e71 = tap(at, size_6, p_5, n_4, _e69);
-                    const Gathered _e72 = add_gathered(_e70, _e71);
-                    sum_1 = _e72;
+                    uint _e56 = step_;
+                    float along = lerp(_e15.z, 1.0, (float((_e56 + 1u)) / 4.0));
+                    float2 _e64 = dir_1;
+                    float2 at = (centre + (_e64 * (along * radius_px)));
+                    const float3 _e68 = tangent_plane_point(at, sizef, p_5, n_4);
+                    Gathered _e69 = sum_1;
+                    const Gathered _e70 = tap(at, size_6, p_5, n_4, _e68);
+                    const Gathered _e71 = add_gathered(_e69, _e70);
+                    sum_1 = _e71;
                 }
             }
-            float _e77 = dir_1.y;
-            float _e80 = dir_1.x;
-            dir_1 = float2(-(_e77), _e80);
+            float _e76 = dir_1.y;
+            float _e79 = dir_1.x;
+            dir_1 = float2(-(_e76), _e79);
         }
     }
-    Gathered _e85 = sum_1;
-    const Gathered _e87 = scale_gathered(_e85, 0.0625);
-    const Gathered gathered_6 = _e87;
+    Gathered _e84 = sum_1;
+    const Gathered _e86 = scale_gathered(_e84, 0.0625);
+    const Gathered gathered_6 = _e86;
     return gathered_6;
 }
 

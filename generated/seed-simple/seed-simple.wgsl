@@ -31,12 +31,89 @@ var color_tex: texture_2d<f32>;
 @group(0) @binding(4) 
 var ao_tex: texture_2d<f32>;
 
-fn axes_table() -> array<vec3<f32>, 9> {
-    return array<vec3<f32>, 9>(vec3<f32>(0.9659258f, 0.25881904f, 0.15293817f), vec3<f32>(0.087155744f, 0.9961947f, 0.12130631f), vec3<f32>(0.25881904f, 0.9659258f, 0.27496845f), vec3<f32>(0.57357645f, 0.81915206f, 0.29337716f), vec3<f32>(0.9961947f, 0.087155744f, 0.13039555f), vec3<f32>(0.9063078f, 0.42261827f, 0.20620903f), vec3<f32>(0.81915206f, 0.57357645f, 0.18432337f), vec3<f32>(0.42261827f, 0.9063078f, 0.16311127f), vec3<f32>(0.70710677f, 0.70710677f, 0.22588697f));
+fn axis_at(i: u32) -> vec3<f32> {
+    switch i {
+        case 0u: {
+            return vec3<f32>(0.9659258f, 0.25881904f, 0.15293817f);
+        }
+        case 1u: {
+            return vec3<f32>(0.087155744f, 0.9961947f, 0.12130631f);
+        }
+        case 2u: {
+            return vec3<f32>(0.25881904f, 0.9659258f, 0.27496845f);
+        }
+        case 3u: {
+            return vec3<f32>(0.57357645f, 0.81915206f, 0.29337716f);
+        }
+        case 4u: {
+            return vec3<f32>(0.9961947f, 0.087155744f, 0.13039555f);
+        }
+        case 5u: {
+            return vec3<f32>(0.9063078f, 0.42261827f, 0.20620903f);
+        }
+        case 6u: {
+            return vec3<f32>(0.81915206f, 0.57357645f, 0.18432337f);
+        }
+        case 7u: {
+            return vec3<f32>(0.42261827f, 0.9063078f, 0.16311127f);
+        }
+        default: {
+            return vec3<f32>(0.70710677f, 0.70710677f, 0.22588697f);
+        }
+    }
 }
 
-fn noise_table() -> array<vec2<f32>, 16> {
-    return array<vec2<f32>, 16>(vec2<f32>(0.71604025f, -0.698059f), vec2<f32>(-0.67010957f, -0.7422622f), vec2<f32>(0.46316275f, 0.88627326f), vec2<f32>(-0.78873545f, 0.6147328f), vec2<f32>(-0.7934561f, -0.6086275f), vec2<f32>(0.35780653f, 0.93379575f), vec2<f32>(0.05837704f, -0.9982946f), vec2<f32>(-0.98265994f, 0.18541712f), vec2<f32>(0.9526259f, -0.3041446f), vec2<f32>(-0.58796656f, 0.8088852f), vec2<f32>(-0.29016915f, 0.95697534f), vec2<f32>(0.98572975f, 0.1683354f), vec2<f32>(-0.9264056f, -0.3765271f), vec2<f32>(0.73850965f, 0.67424285f), vec2<f32>(0.47377726f, -0.8806447f), vec2<f32>(-0.100012995f, -0.9949861f));
+fn noise_rotation_at(i_1: u32) -> vec2<f32> {
+    switch i_1 {
+        case 0u: {
+            return vec2<f32>(0.71604025f, -0.698059f);
+        }
+        case 1u: {
+            return vec2<f32>(-0.67010957f, -0.7422622f);
+        }
+        case 2u: {
+            return vec2<f32>(0.46316275f, 0.88627326f);
+        }
+        case 3u: {
+            return vec2<f32>(-0.78873545f, 0.6147328f);
+        }
+        case 4u: {
+            return vec2<f32>(-0.7934561f, -0.6086275f);
+        }
+        case 5u: {
+            return vec2<f32>(0.35780653f, 0.93379575f);
+        }
+        case 6u: {
+            return vec2<f32>(0.05837704f, -0.9982946f);
+        }
+        case 7u: {
+            return vec2<f32>(-0.98265994f, 0.18541712f);
+        }
+        case 8u: {
+            return vec2<f32>(0.9526259f, -0.3041446f);
+        }
+        case 9u: {
+            return vec2<f32>(-0.58796656f, 0.8088852f);
+        }
+        case 10u: {
+            return vec2<f32>(-0.29016915f, 0.95697534f);
+        }
+        case 11u: {
+            return vec2<f32>(0.98572975f, 0.1683354f);
+        }
+        case 12u: {
+            return vec2<f32>(-0.9264056f, -0.3765271f);
+        }
+        case 13u: {
+            return vec2<f32>(0.73850965f, 0.67424285f);
+        }
+        case 14u: {
+            return vec2<f32>(0.47377726f, -0.8806447f);
+        }
+        default: {
+            return vec2<f32>(-0.100012995f, -0.9949861f);
+        }
+    }
 }
 
 fn nothing_gathered() -> Gathered {
@@ -118,8 +195,8 @@ fn scale_gathered(a_1: Gathered, s: f32) -> Gathered {
 
 fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
     let index_1 = ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
-    let _e12 = noise_table();
-    return _e12[index_1];
+    let _e12 = noise_rotation_at(index_1);
+    return _e12;
 }
 
 fn formula_term(p_2: vec3<f32>, n_1: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) -> f32 {
@@ -192,59 +269,58 @@ fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) ->
     var side_1: u32 = 0u;
     var step_: u32;
 
-    let _e4 = axes_table();
-    let axis = _e4[((u32((px_4.y % 3i)) * 3u) + u32((px_4.x % 3i)))];
-    let _e17 = noise_rotation(px_4);
+    let _e15 = axis_at(((u32((px_4.y % 3i)) * 3u) + u32((px_4.x % 3i))));
+    let _e16 = noise_rotation(px_4);
     let sizef = vec2<f32>(size_6);
-    let _e21 = params.radius;
-    let _e22 = pixels_per_unit(p_5, sizef);
-    let radius_px = (_e21 * _e22);
+    let _e20 = params.radius;
+    let _e21 = pixels_per_unit(p_5, sizef);
+    let radius_px = (_e20 * _e21);
     let centre = (vec2<f32>(px_4) + vec2(0.5f));
-    dir_1 = vec2<f32>(((_e17.x * axis.x) - (_e17.y * axis.y)), ((_e17.y * axis.x) + (_e17.x * axis.y)));
-    let _e44 = nothing_gathered();
-    sum_1 = _e44;
+    dir_1 = vec2<f32>(((_e16.x * _e15.x) - (_e16.y * _e15.y)), ((_e16.y * _e15.x) + (_e16.x * _e15.y)));
+    let _e43 = nothing_gathered();
+    sum_1 = _e43;
     loop {
-        let _e48 = side_1;
-        if (_e48 < 4u) {
+        let _e47 = side_1;
+        if (_e47 < 4u) {
         } else {
             break;
         }
         {
             step_ = 0u;
             loop {
-                let _e53 = step_;
-                if (_e53 < AXIS_STEPS) {
+                let _e52 = step_;
+                if (_e52 < AXIS_STEPS) {
                 } else {
                     break;
                 }
                 {
-                    let _e57 = step_;
-                    let along = mix(axis.z, 1f, (f32((_e57 + 1u)) / 4f));
-                    let _e65 = dir_1;
-                    let at = (centre + (_e65 * (along * radius_px)));
-                    let _e69 = tangent_plane_point(at, sizef, p_5, n_4);
-                    let _e70 = sum_1;
-                    let _e71 = tap(at, size_6, p_5, n_4, _e69);
-                    let _e72 = add_gathered(_e70, _e71);
-                    sum_1 = _e72;
+                    let _e56 = step_;
+                    let along = mix(_e15.z, 1f, (f32((_e56 + 1u)) / 4f));
+                    let _e64 = dir_1;
+                    let at = (centre + (_e64 * (along * radius_px)));
+                    let _e68 = tangent_plane_point(at, sizef, p_5, n_4);
+                    let _e69 = sum_1;
+                    let _e70 = tap(at, size_6, p_5, n_4, _e68);
+                    let _e71 = add_gathered(_e69, _e70);
+                    sum_1 = _e71;
                 }
                 continuing {
-                    let _e74 = step_;
-                    step_ = (_e74 + 1u);
+                    let _e73 = step_;
+                    step_ = (_e73 + 1u);
                 }
             }
-            let _e77 = dir_1.y;
-            let _e80 = dir_1.x;
-            dir_1 = vec2<f32>(-(_e77), _e80);
+            let _e76 = dir_1.y;
+            let _e79 = dir_1.x;
+            dir_1 = vec2<f32>(-(_e76), _e79);
         }
         continuing {
-            let _e83 = side_1;
-            side_1 = (_e83 + 1u);
+            let _e82 = side_1;
+            side_1 = (_e82 + 1u);
         }
     }
-    let _e85 = sum_1;
-    let _e87 = scale_gathered(_e85, 0.0625f);
-    return _e87;
+    let _e84 = sum_1;
+    let _e86 = scale_gathered(_e84, 0.0625f);
+    return _e86;
 }
 
 fn pack_ao(g: Gathered) -> vec4<f32> {

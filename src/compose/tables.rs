@@ -1,5 +1,5 @@
 //! Generated WGSL: the `Params` uniform struct and the tables of the chosen kernel and noise
-//! (`kernel_table()`, `axes_table()`, `noise_table()`). Values come from a fixed-seed SplitMix64, so the output never changes between runs.
+//! (`kernel_point(i)`, `axis_at(i)`, `noise_rotation_at(i)`). Values come from a fixed-seed SplitMix64, so the output never changes between runs.
 
 use std::f64::consts::TAU;
 use std::fmt::Write;
@@ -25,47 +25,49 @@ pub fn generated_wgsl(variant: &Variant) -> String {
         return out; // the colour-only composite reads no tables (compaction drops Params too)
     }
     match variant.kernel {
-        Kernel::CrytekSphere => write_vec3_table(&mut out, "kernel", &crytek_kernel()),
+        Kernel::CrytekSphere => write_vec3_table(&mut out, "kernel_point", &crytek_kernel()),
         Kernel::Hemisphere { samples } => {
-            write_vec3_table(&mut out, "kernel", &hemisphere_kernel(samples.0))
+            write_vec3_table(&mut out, "kernel_point", &hemisphere_kernel(samples.0))
         }
         Kernel::ScreenAxes { steps } => {
             writeln!(out, "const AXIS_STEPS: u32 = {}u;", steps.0).unwrap();
-            write_vec3_table(&mut out, "axes", &axis_pattern());
+            write_vec3_table(&mut out, "axis_at", &axis_pattern());
         }
     }
     if variant.noise == Noise::Rotation4x4 {
-        let table: Vec<[f32; 2]> = noise_rotations().iter().map(|&[c, s]| [c, s]).collect();
         let items: Vec<String> =
-            table.iter().map(|[c, s]| format!("vec2<f32>({}, {})", lit(*c), lit(*s))).collect();
-        writeln!(
-            out,
-            "fn noise_table() -> array<vec2<f32>, 16> {{\n    return array<vec2<f32>, 16>(\n        {}\n    );\n}}",
-            items.join(",\n        ")
-        )
-        .unwrap();
+            noise_rotations().iter().map(|[c, s]| format!("vec2<f32>({}, {})", lit(*c), lit(*s))).collect();
+        write_lookup(&mut out, "noise_rotation_at", "vec2<f32>", &items);
     }
     out
 }
 
-/// Tables are functions returning an array, bound to a local `let` by the template: a
-/// module-scope array constant becomes an HLSL static initializer that calls naga's array
-/// constructor, which glslang's HLSL front end rejects ("Recursion detected").
+/// Tables are lookup functions (`kernel_point(i)`, `axis_at(i)`, `noise_rotation_at(i)`): a
+/// switch over constants. A module-scope array constant becomes an HLSL static initializer that
+/// calls naga's array constructor, which glslang rejects ("Recursion detected"); a local array
+/// indexed in a loop is copied on every access by naga's SPIR-V, which made a 64-tap kernel cost
+/// 16x a 16-tap one on lavapipe.
 fn write_vec3_table(out: &mut String, name: &str, table: &[[f32; 3]]) {
-    if name == "kernel" {
+    if name == "kernel_point" {
         writeln!(out, "const KERNEL_TAPS: u32 = {}u;", table.len()).unwrap();
     }
     let items: Vec<String> = table
         .iter()
         .map(|[x, y, z]| format!("vec3<f32>({}, {}, {})", lit(*x), lit(*y), lit(*z)))
         .collect();
-    let n = table.len();
-    writeln!(
-        out,
-        "fn {name}_table() -> array<vec3<f32>, {n}> {{\n    return array<vec3<f32>, {n}>(\n        {}\n    );\n}}",
-        items.join(",\n        ")
-    )
-    .unwrap();
+    write_lookup(out, name, "vec3<f32>", &items);
+}
+
+fn write_lookup(out: &mut String, name: &str, ty: &str, items: &[String]) {
+    writeln!(out, "fn {name}(i: u32) -> {ty} {{\n    switch i {{").unwrap();
+    for (i, item) in items.iter().enumerate() {
+        if i + 1 == items.len() {
+            writeln!(out, "        default: {{ return {item}; }}").unwrap();
+        } else {
+            writeln!(out, "        case {i}u: {{ return {item}; }}").unwrap();
+        }
+    }
+    writeln!(out, "    }}\n}}").unwrap();
 }
 
 /// A WGSL float literal that round-trips the f32 exactly.

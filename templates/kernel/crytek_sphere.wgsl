@@ -1,12 +1,11 @@
-// Crytek's sphere kernel (DIGEST 3): kernel_table() holds the seed's 8 vectors normalize(c_i) at
+// Crytek's sphere kernel (DIGEST 3): kernel_point(i) holds the seed's 8 vectors normalize(c_i) at
 // lengths (i + 1) / 8, scaled here by the radius, rotated about the view axis by the noise.
 fn gather(px: vec2<i32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>) -> Gathered {
     let rot = noise_rotation(px);
     let sizef = vec2<f32>(size);
-    let kernel = kernel_table();
     var sum = nothing_gathered();
     for (var i = 0u; i < KERNEL_TAPS; i++) {
-        let v = kernel[i] * params.radius;
+        let v = kernel_point(i) * params.radius;
         let k = p + vec3<f32>(rot.x * v.x - rot.y * v.y, rot.y * v.x + rot.x * v.y, v.z);
         let at = project_to_pixel(k, sizef);
         if at.z > 0.0 {

@@ -1,4 +1,4 @@
-// Normal-oriented hemisphere (DIGEST 4; Chapman, LearnOpenGL): kernel_table() holds KERNEL_TAPS points
+// Normal-oriented hemisphere (DIGEST 4; Chapman, LearnOpenGL): kernel_point(i) holds KERNEL_TAPS points
 // with z >= 0 at lengths lerp(0.1, 1, ((i + 1) / N)^2), placed in a tangent frame about n and
 // rotated about n by the noise.
 fn gather(px: vec2<i32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>) -> Gathered {
@@ -12,10 +12,9 @@ fn gather(px: vec2<i32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>) -> Gathere
     let t = t0 * rot.x + b0 * rot.y;
     let bt = b0 * rot.x - t0 * rot.y;
     let sizef = vec2<f32>(size);
-    let kernel = kernel_table();
     var sum = nothing_gathered();
     for (var i = 0u; i < KERNEL_TAPS; i++) {
-        let v = kernel[i] * params.radius;
+        let v = kernel_point(i) * params.radius;
         let k = p + t * v.x + bt * v.y + n * v.z;
         let at = project_to_pixel(k, sizef);
         if at.z > 0.0 {

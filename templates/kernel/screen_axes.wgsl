@@ -1,10 +1,9 @@
 // Simple SSAO's screen-space axes (DIGEST 8.1): the pixel picks one of 9 axes from a 3x3
-// pattern (axes_table(): xy = direction, z = minimum length), expands it to 4 directions (0, 90, 180,
+// pattern (axis_at(i): xy = direction, z = minimum length), expands it to 4 directions (0, 90, 180,
 // 270 degrees) and takes AXIS_STEPS uniform taps along each half-axis, out to the radius
 // projected at the pixel's depth.
 fn gather(px: vec2<i32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>) -> Gathered {
-    let axes = axes_table();
-    let axis = axes[u32(px.y % 3) * 3u + u32(px.x % 3)];
+    let axis = axis_at(u32(px.y % 3) * 3u + u32(px.x % 3));
     let rot = noise_rotation(px);
     let sizef = vec2<f32>(size);
     let radius_px = params.radius * pixels_per_unit(p, sizef);

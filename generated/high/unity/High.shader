@@ -125,28 +125,256 @@ struct FragmentInput_composite {
     float4 frag_coord_6 : SV_Position;
 };
 
-typedef float3 ret_Constructarray64_float3_[64];
-ret_Constructarray64_float3_ Constructarray64_float3_(float3 arg0, float3 arg1, float3 arg2, float3 arg3, float3 arg4, float3 arg5, float3 arg6, float3 arg7, float3 arg8, float3 arg9, float3 arg10, float3 arg11, float3 arg12, float3 arg13, float3 arg14, float3 arg15, float3 arg16, float3 arg17, float3 arg18, float3 arg19, float3 arg20, float3 arg21, float3 arg22, float3 arg23, float3 arg24, float3 arg25, float3 arg26, float3 arg27, float3 arg28, float3 arg29, float3 arg30, float3 arg31, float3 arg32, float3 arg33, float3 arg34, float3 arg35, float3 arg36, float3 arg37, float3 arg38, float3 arg39, float3 arg40, float3 arg41, float3 arg42, float3 arg43, float3 arg44, float3 arg45, float3 arg46, float3 arg47, float3 arg48, float3 arg49, float3 arg50, float3 arg51, float3 arg52, float3 arg53, float3 arg54, float3 arg55, float3 arg56, float3 arg57, float3 arg58, float3 arg59, float3 arg60, float3 arg61, float3 arg62, float3 arg63) {
-    float3 ret[64] = { arg0, arg1, arg2, arg3, arg4, arg5, arg6, arg7, arg8, arg9, arg10, arg11, arg12, arg13, arg14, arg15, arg16, arg17, arg18, arg19, arg20, arg21, arg22, arg23, arg24, arg25, arg26, arg27, arg28, arg29, arg30, arg31, arg32, arg33, arg34, arg35, arg36, arg37, arg38, arg39, arg40, arg41, arg42, arg43, arg44, arg45, arg46, arg47, arg48, arg49, arg50, arg51, arg52, arg53, arg54, arg55, arg56, arg57, arg58, arg59, arg60, arg61, arg62, arg63 };
-    return ret;
-}
-
-typedef float3 ret_kernel_table[64];
-ret_kernel_table kernel_table()
+float3 kernel_point(uint i)
 {
-    return Constructarray64_float3_(float3(-0.02134841, 0.049357317, 0.08457006), float3(0.06064939, 0.06296616, 0.05033356), float3(-0.0002666535, 0.036675375, 0.0951539), float3(0.024973275, 0.023097757, 0.09776663), float3(0.037910372, 0.08771665, 0.0446923), float3(-0.009717501, -0.076183826, 0.075803675), float3(0.02978216, -0.09078015, 0.056046665), float3(0.094156206, 0.026806735, 0.058534276), float3(0.02994097, -0.013006197, 0.113184415), float3(-0.0996518, -0.053517807, 0.045636527), float3(-0.09535892, -0.08008556, 0.022742582), float3(-0.10864901, 0.06151371, 0.041721817), float3(-0.0040692342, 0.061073195, 0.12271586), float3(-0.041863423, 0.003462606, 0.13676059), float3(-0.09299282, 0.012159443, 0.116345786), float3(-0.035034977, 0.074027635, 0.13306585), float3(-0.1429408, 0.07754697, 0.016940031), float3(-0.019568415, 0.15453653, 0.07100729), float3(0.1591453, 0.067698546, 0.04738992), float3(0.10496326, 0.13133319, 0.08388798), float3(0.04021825, -0.13056092, 0.14179464), float3(0.05470273, 0.15408704, 0.12587357), float3(0.012686388, -0.19298726, 0.096709356), float3(0.010398529, 0.059141867, 0.21845978), float3(0.03471857, -0.06332387, 0.22607478), float3(-0.23183022, -0.06994504, 0.055965714), float3(0.08977538, -0.21665917, 0.112663925), float3(-0.069377914, 0.23276731, 0.12302297), float3(0.0055663693, -0.18346415, 0.21775052), float3(-0.07210281, -0.15204477, 0.24564397), float3(-0.15024672, -0.24009518, 0.12883727), float3(-0.28803194, -0.0063122134, 0.15040864), float3(0.3021497, -0.07523252, 0.13475184), float3(0.21729788, -0.26692307, 0.082779646), float3(-0.2688934, 0.0037494502, 0.25291324), float3(-0.17124699, -0.28570086, 0.19259821), float3(0.20105891, 0.16180763, 0.30665743), float3(-0.013574351, 0.4119796, 0.06492652), float3(0.07641621, -0.3922614, 0.16977857), float3(0.12796943, 0.23391739, 0.36443815), float3(0.13488382, 0.033606086, 0.4483036), float3(-0.20437656, 0.08984904, 0.43348452), float3(-0.10277372, 0.37682107, 0.3221137), float3(0.1946043, -0.30009452, 0.3848477), float3(0.3413566, 0.24488036, 0.34709612), float3(0.19497311, -0.24187538, 0.47184804), float3(0.52152854, 0.11566272, 0.23936404), float3(0.3933616, -0.41047275, 0.21051802), float3(0.45053247, -0.25958794, 0.35138372), float3(0.34524813, 0.5284482, 0.15217753), float3(-0.39965695, -0.521495, 0.13871315), float3(-0.37309402, -0.0845675, 0.5792067), float3(-0.50677705, -0.284776, 0.42008638), float3(0.51303977, 0.48966455, 0.21374959), float3(0.19527166, -0.5685999, 0.47253332), float3(0.17802289, -0.65580356, 0.40106004), float3(0.14065668, 0.4108447, 0.6883617), float3(0.6497339, 0.27909216, 0.45182207), float3(-0.14776178, 0.7829769, 0.33631912), float3(-0.38945413, -0.7731908, 0.21073756), float3(0.16582474, -0.8721566, 0.2320332), float3(-0.6479014, -0.09404671, 0.68095726), float3(0.8947868, 0.35356992, 0.13897161), float3(0.78816515, -0.52543485, 0.32049006));
+    switch(i) {
+        case 0u: {
+            return float3(-0.02134841, 0.049357317, 0.08457006);
+        }
+        case 1u: {
+            return float3(0.06064939, 0.06296616, 0.05033356);
+        }
+        case 2u: {
+            return float3(-0.0002666535, 0.036675375, 0.0951539);
+        }
+        case 3u: {
+            return float3(0.024973275, 0.023097757, 0.09776663);
+        }
+        case 4u: {
+            return float3(0.037910372, 0.08771665, 0.0446923);
+        }
+        case 5u: {
+            return float3(-0.009717501, -0.076183826, 0.075803675);
+        }
+        case 6u: {
+            return float3(0.02978216, -0.09078015, 0.056046665);
+        }
+        case 7u: {
+            return float3(0.094156206, 0.026806735, 0.058534276);
+        }
+        case 8u: {
+            return float3(0.02994097, -0.013006197, 0.113184415);
+        }
+        case 9u: {
+            return float3(-0.0996518, -0.053517807, 0.045636527);
+        }
+        case 10u: {
+            return float3(-0.09535892, -0.08008556, 0.022742582);
+        }
+        case 11u: {
+            return float3(-0.10864901, 0.06151371, 0.041721817);
+        }
+        case 12u: {
+            return float3(-0.0040692342, 0.061073195, 0.12271586);
+        }
+        case 13u: {
+            return float3(-0.041863423, 0.003462606, 0.13676059);
+        }
+        case 14u: {
+            return float3(-0.09299282, 0.012159443, 0.116345786);
+        }
+        case 15u: {
+            return float3(-0.035034977, 0.074027635, 0.13306585);
+        }
+        case 16u: {
+            return float3(-0.1429408, 0.07754697, 0.016940031);
+        }
+        case 17u: {
+            return float3(-0.019568415, 0.15453653, 0.07100729);
+        }
+        case 18u: {
+            return float3(0.1591453, 0.067698546, 0.04738992);
+        }
+        case 19u: {
+            return float3(0.10496326, 0.13133319, 0.08388798);
+        }
+        case 20u: {
+            return float3(0.04021825, -0.13056092, 0.14179464);
+        }
+        case 21u: {
+            return float3(0.05470273, 0.15408704, 0.12587357);
+        }
+        case 22u: {
+            return float3(0.012686388, -0.19298726, 0.096709356);
+        }
+        case 23u: {
+            return float3(0.010398529, 0.059141867, 0.21845978);
+        }
+        case 24u: {
+            return float3(0.03471857, -0.06332387, 0.22607478);
+        }
+        case 25u: {
+            return float3(-0.23183022, -0.06994504, 0.055965714);
+        }
+        case 26u: {
+            return float3(0.08977538, -0.21665917, 0.112663925);
+        }
+        case 27u: {
+            return float3(-0.069377914, 0.23276731, 0.12302297);
+        }
+        case 28u: {
+            return float3(0.0055663693, -0.18346415, 0.21775052);
+        }
+        case 29u: {
+            return float3(-0.07210281, -0.15204477, 0.24564397);
+        }
+        case 30u: {
+            return float3(-0.15024672, -0.24009518, 0.12883727);
+        }
+        case 31u: {
+            return float3(-0.28803194, -0.0063122134, 0.15040864);
+        }
+        case 32u: {
+            return float3(0.3021497, -0.07523252, 0.13475184);
+        }
+        case 33u: {
+            return float3(0.21729788, -0.26692307, 0.082779646);
+        }
+        case 34u: {
+            return float3(-0.2688934, 0.0037494502, 0.25291324);
+        }
+        case 35u: {
+            return float3(-0.17124699, -0.28570086, 0.19259821);
+        }
+        case 36u: {
+            return float3(0.20105891, 0.16180763, 0.30665743);
+        }
+        case 37u: {
+            return float3(-0.013574351, 0.4119796, 0.06492652);
+        }
+        case 38u: {
+            return float3(0.07641621, -0.3922614, 0.16977857);
+        }
+        case 39u: {
+            return float3(0.12796943, 0.23391739, 0.36443815);
+        }
+        case 40u: {
+            return float3(0.13488382, 0.033606086, 0.4483036);
+        }
+        case 41u: {
+            return float3(-0.20437656, 0.08984904, 0.43348452);
+        }
+        case 42u: {
+            return float3(-0.10277372, 0.37682107, 0.3221137);
+        }
+        case 43u: {
+            return float3(0.1946043, -0.30009452, 0.3848477);
+        }
+        case 44u: {
+            return float3(0.3413566, 0.24488036, 0.34709612);
+        }
+        case 45u: {
+            return float3(0.19497311, -0.24187538, 0.47184804);
+        }
+        case 46u: {
+            return float3(0.52152854, 0.11566272, 0.23936404);
+        }
+        case 47u: {
+            return float3(0.3933616, -0.41047275, 0.21051802);
+        }
+        case 48u: {
+            return float3(0.45053247, -0.25958794, 0.35138372);
+        }
+        case 49u: {
+            return float3(0.34524813, 0.5284482, 0.15217753);
+        }
+        case 50u: {
+            return float3(-0.39965695, -0.521495, 0.13871315);
+        }
+        case 51u: {
+            return float3(-0.37309402, -0.0845675, 0.5792067);
+        }
+        case 52u: {
+            return float3(-0.50677705, -0.284776, 0.42008638);
+        }
+        case 53u: {
+            return float3(0.51303977, 0.48966455, 0.21374959);
+        }
+        case 54u: {
+            return float3(0.19527166, -0.5685999, 0.47253332);
+        }
+        case 55u: {
+            return float3(0.17802289, -0.65580356, 0.40106004);
+        }
+        case 56u: {
+            return float3(0.14065668, 0.4108447, 0.6883617);
+        }
+        case 57u: {
+            return float3(0.6497339, 0.27909216, 0.45182207);
+        }
+        case 58u: {
+            return float3(-0.14776178, 0.7829769, 0.33631912);
+        }
+        case 59u: {
+            return float3(-0.38945413, -0.7731908, 0.21073756);
+        }
+        case 60u: {
+            return float3(0.16582474, -0.8721566, 0.2320332);
+        }
+        case 61u: {
+            return float3(-0.6479014, -0.09404671, 0.68095726);
+        }
+        case 62u: {
+            return float3(0.8947868, 0.35356992, 0.13897161);
+        }
+        default: {
+            return float3(0.78816515, -0.52543485, 0.32049006);
+        }
+    }
 }
 
-typedef float2 ret_Constructarray16_float2_[16];
-ret_Constructarray16_float2_ Constructarray16_float2_(float2 arg0, float2 arg1, float2 arg2, float2 arg3, float2 arg4, float2 arg5, float2 arg6, float2 arg7, float2 arg8, float2 arg9, float2 arg10, float2 arg11, float2 arg12, float2 arg13, float2 arg14, float2 arg15) {
-    float2 ret[16] = { arg0, arg1, arg2, arg3, arg4, arg5, arg6, arg7, arg8, arg9, arg10, arg11, arg12, arg13, arg14, arg15 };
-    return ret;
-}
-
-typedef float2 ret_noise_table[16];
-ret_noise_table noise_table()
+float2 noise_rotation_at(uint i_1)
 {
-    return Constructarray16_float2_(float2(0.71604025, -0.698059), float2(-0.67010957, -0.7422622), float2(0.46316275, 0.88627326), float2(-0.78873545, 0.6147328), float2(-0.7934561, -0.6086275), float2(0.35780653, 0.93379575), float2(0.05837704, -0.9982946), float2(-0.98265994, 0.18541712), float2(0.9526259, -0.3041446), float2(-0.58796656, 0.8088852), float2(-0.29016915, 0.95697534), float2(0.98572975, 0.1683354), float2(-0.9264056, -0.3765271), float2(0.73850965, 0.67424285), float2(0.47377726, -0.8806447), float2(-0.100012995, -0.9949861));
+    switch(i_1) {
+        case 0u: {
+            return float2(0.71604025, -0.698059);
+        }
+        case 1u: {
+            return float2(-0.67010957, -0.7422622);
+        }
+        case 2u: {
+            return float2(0.46316275, 0.88627326);
+        }
+        case 3u: {
+            return float2(-0.78873545, 0.6147328);
+        }
+        case 4u: {
+            return float2(-0.7934561, -0.6086275);
+        }
+        case 5u: {
+            return float2(0.35780653, 0.93379575);
+        }
+        case 6u: {
+            return float2(0.05837704, -0.9982946);
+        }
+        case 7u: {
+            return float2(-0.98265994, 0.18541712);
+        }
+        case 8u: {
+            return float2(0.9526259, -0.3041446);
+        }
+        case 9u: {
+            return float2(-0.58796656, 0.8088852);
+        }
+        case 10u: {
+            return float2(-0.29016915, 0.95697534);
+        }
+        case 11u: {
+            return float2(0.98572975, 0.1683354);
+        }
+        case 12u: {
+            return float2(-0.9264056, -0.3765271);
+        }
+        case 13u: {
+            return float2(0.73850965, 0.67424285);
+        }
+        case 14u: {
+            return float2(0.47377726, -0.8806447);
+        }
+        default: {
+            return float2(-0.100012995, -0.9949861);
+        }
+    }
 }
 
 Gathered ConstructGathered(float arg0, float3 arg1) {
@@ -264,8 +492,8 @@ Gathered scale_gathered(Gathered a_1, float s)
 float2 noise_rotation(int2 px_3)
 {
     uint index_1 = ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
-    const float2 _e12[16] = noise_table();
-    return _e12[min(uint(index_1), 15u)];
+    const float2 _e12 = noise_rotation_at(index_1);
+    return _e12;
 }
 
 float formula_term(float3 p_2, float3 n_1, float3 k, float3 s_1)
@@ -344,7 +572,7 @@ Gathered tap(float2 pixel_3, int2 size_5, float3 p_4, float3 n_3, float3 k_1)
 Gathered gather(int2 px_4, int2 size_6, float3 p_5, float3 n_4)
 {
     Gathered sum_1 = (Gathered)0;
-    uint i = 0u;
+    uint i_2 = 0u;
 
     float sign_ = ((n_4.z >= 0.0) ? 1.0 : -1.0);
     float a_2 = (-1.0 / (sign_ + n_4.z));
@@ -355,41 +583,41 @@ Gathered gather(int2 px_4, int2 size_6, float3 p_5, float3 n_4)
     float3 t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     float3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
     float2 sizef = float2(size_6);
-    const float3 _e50[64] = kernel_table();
-    const Gathered _e51 = nothing_gathered();
-    sum_1 = _e51;
+    const Gathered _e50 = nothing_gathered();
+    sum_1 = _e50;
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e82 = i;
-            i = (_e82 + 1u);
+            uint _e81 = i_2;
+            i_2 = (_e81 + 1u);
         }
         loop_init = false;
-        uint _e55 = i;
-        if ((_e55 < KERNEL_TAPS)) {
+        uint _e54 = i_2;
+        if ((_e54 < KERNEL_TAPS)) {
         } else {
             break;
         }
         {
-            uint _e58 = i;
-            float _e62 = params.radius;
-            float3 v_1 = (_e50[min(uint(_e58), 63u)] * _e62);
+            uint _e57 = i_2;
+            const float3 _e58 = kernel_point(_e57);
+            float _e61 = params.radius;
+            float3 v_1 = (_e58 * _e61);
             float3 k_2 = (((p_5 + (t_3 * v_1.x)) + (bt * v_1.y)) + (n_4 * v_1.z));
-            const float3 _e73 = project_to_pixel(k_2, sizef);
-            if ((_e73.z > 0.0)) {
-                Gathered _e77 = sum_1;
-                const Gathered _e79 = tap(_e73.xy, size_6, p_5, n_4, k_2);
-                const Gathered _e80 = add_gathered(_e77, _e79);
-                sum_1 = _e80;
+            const float3 _e72 = project_to_pixel(k_2, sizef);
+            if ((_e72.z > 0.0)) {
+                Gathered _e76 = sum_1;
+                const Gathered _e78 = tap(_e72.xy, size_6, p_5, n_4, k_2);
+                const Gathered _e79 = add_gathered(_e76, _e78);
+                sum_1 = _e79;
             }
         }
     }
-    Gathered _e84 = sum_1;
-    const Gathered _e86 = scale_gathered(_e84, 0.015625);
-    const Gathered gathered_6 = _e86;
+    Gathered _e83 = sum_1;
+    const Gathered _e85 = scale_gathered(_e83, 0.015625);
+    const Gathered gathered_6 = _e85;
     return gathered_6;
 }
 

@@ -105,28 +105,112 @@ struct FragmentInput_composite {
     float4 frag_coord_6 : SV_Position;
 };
 
-typedef float3 ret_Constructarray16_float3_[16];
-ret_Constructarray16_float3_ Constructarray16_float3_(float3 arg0, float3 arg1, float3 arg2, float3 arg3, float3 arg4, float3 arg5, float3 arg6, float3 arg7, float3 arg8, float3 arg9, float3 arg10, float3 arg11, float3 arg12, float3 arg13, float3 arg14, float3 arg15) {
-    float3 ret[16] = { arg0, arg1, arg2, arg3, arg4, arg5, arg6, arg7, arg8, arg9, arg10, arg11, arg12, arg13, arg14, arg15 };
-    return ret;
-}
-
-typedef float3 ret_kernel_table[16];
-ret_kernel_table kernel_table()
+float3 kernel_point(uint i)
 {
-    return Constructarray16_float3_(float3(0.07292289, -0.060178496, 0.042145997), float3(0.082218215, 0.06841431, 0.03962198), float3(-0.057449736, -0.104886845, 0.05502302), float3(-0.13523637, 0.009143681, 0.07772761), float3(-0.04429178, 0.17651074, 0.046744883), float3(-0.028973715, 0.19939363, 0.10360151), float3(0.24293996, -0.119327985, 0.029488577), float3(0.20743231, -0.20378284, 0.14515299), float3(0.034184612, -0.06637694, 0.3774521), float3(-0.051397085, 0.30392674, 0.32999328), float3(0.21211293, -0.46818963, 0.10882041), float3(-0.10664328, -0.5342946, 0.2658863), float3(-0.31390467, -0.040278297, 0.61779666), float3(0.18679191, -0.72860426, 0.23846231), float3(0.59254146, 0.27820864, 0.60448605), float3(0.62691456, 0.52539724, 0.57527024));
+    switch(i) {
+        case 0u: {
+            return float3(0.07292289, -0.060178496, 0.042145997);
+        }
+        case 1u: {
+            return float3(0.082218215, 0.06841431, 0.03962198);
+        }
+        case 2u: {
+            return float3(-0.057449736, -0.104886845, 0.05502302);
+        }
+        case 3u: {
+            return float3(-0.13523637, 0.009143681, 0.07772761);
+        }
+        case 4u: {
+            return float3(-0.04429178, 0.17651074, 0.046744883);
+        }
+        case 5u: {
+            return float3(-0.028973715, 0.19939363, 0.10360151);
+        }
+        case 6u: {
+            return float3(0.24293996, -0.119327985, 0.029488577);
+        }
+        case 7u: {
+            return float3(0.20743231, -0.20378284, 0.14515299);
+        }
+        case 8u: {
+            return float3(0.034184612, -0.06637694, 0.3774521);
+        }
+        case 9u: {
+            return float3(-0.051397085, 0.30392674, 0.32999328);
+        }
+        case 10u: {
+            return float3(0.21211293, -0.46818963, 0.10882041);
+        }
+        case 11u: {
+            return float3(-0.10664328, -0.5342946, 0.2658863);
+        }
+        case 12u: {
+            return float3(-0.31390467, -0.040278297, 0.61779666);
+        }
+        case 13u: {
+            return float3(0.18679191, -0.72860426, 0.23846231);
+        }
+        case 14u: {
+            return float3(0.59254146, 0.27820864, 0.60448605);
+        }
+        default: {
+            return float3(0.62691456, 0.52539724, 0.57527024);
+        }
+    }
 }
 
-typedef float2 ret_Constructarray16_float2_[16];
-ret_Constructarray16_float2_ Constructarray16_float2_(float2 arg0, float2 arg1, float2 arg2, float2 arg3, float2 arg4, float2 arg5, float2 arg6, float2 arg7, float2 arg8, float2 arg9, float2 arg10, float2 arg11, float2 arg12, float2 arg13, float2 arg14, float2 arg15) {
-    float2 ret[16] = { arg0, arg1, arg2, arg3, arg4, arg5, arg6, arg7, arg8, arg9, arg10, arg11, arg12, arg13, arg14, arg15 };
-    return ret;
-}
-
-typedef float2 ret_noise_table[16];
-ret_noise_table noise_table()
+float2 noise_rotation_at(uint i_1)
 {
-    return Constructarray16_float2_(float2(0.71604025, -0.698059), float2(-0.67010957, -0.7422622), float2(0.46316275, 0.88627326), float2(-0.78873545, 0.6147328), float2(-0.7934561, -0.6086275), float2(0.35780653, 0.93379575), float2(0.05837704, -0.9982946), float2(-0.98265994, 0.18541712), float2(0.9526259, -0.3041446), float2(-0.58796656, 0.8088852), float2(-0.29016915, 0.95697534), float2(0.98572975, 0.1683354), float2(-0.9264056, -0.3765271), float2(0.73850965, 0.67424285), float2(0.47377726, -0.8806447), float2(-0.100012995, -0.9949861));
+    switch(i_1) {
+        case 0u: {
+            return float2(0.71604025, -0.698059);
+        }
+        case 1u: {
+            return float2(-0.67010957, -0.7422622);
+        }
+        case 2u: {
+            return float2(0.46316275, 0.88627326);
+        }
+        case 3u: {
+            return float2(-0.78873545, 0.6147328);
+        }
+        case 4u: {
+            return float2(-0.7934561, -0.6086275);
+        }
+        case 5u: {
+            return float2(0.35780653, 0.93379575);
+        }
+        case 6u: {
+            return float2(0.05837704, -0.9982946);
+        }
+        case 7u: {
+            return float2(-0.98265994, 0.18541712);
+        }
+        case 8u: {
+            return float2(0.9526259, -0.3041446);
+        }
+        case 9u: {
+            return float2(-0.58796656, 0.8088852);
+        }
+        case 10u: {
+            return float2(-0.29016915, 0.95697534);
+        }
+        case 11u: {
+            return float2(0.98572975, 0.1683354);
+        }
+        case 12u: {
+            return float2(-0.9264056, -0.3765271);
+        }
+        case 13u: {
+            return float2(0.73850965, 0.67424285);
+        }
+        case 14u: {
+            return float2(0.47377726, -0.8806447);
+        }
+        default: {
+            return float2(-0.100012995, -0.9949861);
+        }
+    }
 }
 
 Gathered ConstructGathered(float arg0, float3 arg1) {
@@ -244,8 +328,8 @@ Gathered scale_gathered(Gathered a_1, float s)
 float2 noise_rotation(int2 px_3)
 {
     uint index_1 = ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
-    const float2 _e12[16] = noise_table();
-    return _e12[min(uint(index_1), 15u)];
+    const float2 _e12 = noise_rotation_at(index_1);
+    return _e12;
 }
 
 float formula_term(float3 p_2, float3 n_1, float3 k, float3 s_1)
@@ -308,7 +392,7 @@ Gathered tap(float2 pixel_3, int2 size_5, float3 p_4, float3 n_3, float3 k_1)
 Gathered gather(int2 px_4, int2 size_6, float3 p_5, float3 n_4)
 {
     Gathered sum_1 = (Gathered)0;
-    uint i = 0u;
+    uint i_2 = 0u;
 
     float sign_ = ((n_4.z >= 0.0) ? 1.0 : -1.0);
     float a_2 = (-1.0 / (sign_ + n_4.z));
@@ -319,41 +403,41 @@ Gathered gather(int2 px_4, int2 size_6, float3 p_5, float3 n_4)
     float3 t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     float3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
     float2 sizef = float2(size_6);
-    const float3 _e50[16] = kernel_table();
-    const Gathered _e51 = nothing_gathered();
-    sum_1 = _e51;
+    const Gathered _e50 = nothing_gathered();
+    sum_1 = _e50;
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e82 = i;
-            i = (_e82 + 1u);
+            uint _e81 = i_2;
+            i_2 = (_e81 + 1u);
         }
         loop_init = false;
-        uint _e55 = i;
-        if ((_e55 < KERNEL_TAPS)) {
+        uint _e54 = i_2;
+        if ((_e54 < KERNEL_TAPS)) {
         } else {
             break;
         }
         {
-            uint _e58 = i;
-            float _e62 = params.radius;
-            float3 v = (_e50[min(uint(_e58), 15u)] * _e62);
+            uint _e57 = i_2;
+            const float3 _e58 = kernel_point(_e57);
+            float _e61 = params.radius;
+            float3 v = (_e58 * _e61);
             float3 k_2 = (((p_5 + (t_3 * v.x)) + (bt * v.y)) + (n_4 * v.z));
-            const float3 _e73 = project_to_pixel(k_2, sizef);
-            if ((_e73.z > 0.0)) {
-                Gathered _e77 = sum_1;
-                const Gathered _e79 = tap(_e73.xy, size_6, p_5, n_4, k_2);
-                const Gathered _e80 = add_gathered(_e77, _e79);
-                sum_1 = _e80;
+            const float3 _e72 = project_to_pixel(k_2, sizef);
+            if ((_e72.z > 0.0)) {
+                Gathered _e76 = sum_1;
+                const Gathered _e78 = tap(_e72.xy, size_6, p_5, n_4, k_2);
+                const Gathered _e79 = add_gathered(_e76, _e78);
+                sum_1 = _e79;
             }
         }
     }
-    Gathered _e84 = sum_1;
-    const Gathered _e86 = scale_gathered(_e84, 0.0625);
-    const Gathered gathered_6 = _e86;
+    Gathered _e83 = sum_1;
+    const Gathered _e85 = scale_gathered(_e83, 0.0625);
+    const Gathered gathered_6 = _e85;
     return gathered_6;
 }
 
