@@ -17,6 +17,7 @@ pub mod metrics;
 pub mod plan;
 pub mod reference;
 pub mod render;
+pub mod rng;
 pub mod scene;
 pub mod tools;
 pub mod variant;

@@ -19,6 +19,7 @@ use std::time::Instant;
 use glam::DVec3;
 use rayon::prelude::*;
 
+pub use crate::rng::SplitMix64;
 use crate::scene::gbuffer::trace_primary;
 use crate::scene::{surface_epsilon, Fnv1a, GBuffer, Scene};
 
@@ -47,24 +48,6 @@ impl ReferenceStats {
     /// All rays (AO + primary) per second of wall time.
     pub fn rays_per_second(&self) -> f64 {
         (self.ao_rays + self.primary_rays) as f64 / self.seconds.max(1e-9)
-    }
-}
-
-/// SplitMix64 (Steele et al.): tiny, good enough to derive per-pixel shifts.
-#[derive(Clone, Copy, Debug)]
-pub struct SplitMix64(pub u64);
-
-impl SplitMix64 {
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [0, 1) with 53 bits.
-    pub fn next_f64(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
     }
 }
 
@@ -133,7 +116,7 @@ fn estimate(
     }
     let origin = p + n * surface_epsilon(p, t);
     let (tx, ty) = basis(n);
-    let (s1, s2) = (rng.next_f64(), rng.next_f64());
+    let (s1, s2) = (rng.unit(), rng.unit());
     let mut blocked = 0u32;
     for i in 0..spp {
         let u = (s1 + R2_A1 * i as f64).fract();
@@ -323,7 +306,7 @@ mod tests {
     fn cosine_sampling_mean_matches_two_thirds() {
         // E[cos theta] under cosine-weighted sampling is 2/3.
         let mut rng = point_rng(1, 2);
-        let (s1, s2) = (rng.next_f64(), rng.next_f64());
+        let (s1, s2) = (rng.unit(), rng.unit());
         let n = 4096;
         let mean: f64 = (0..n)
             .map(|i| {

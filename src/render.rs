@@ -155,5 +155,5 @@ pub fn write_rendered(dir: &Path, r: &Rendered) -> Result<()> {
 
 /// depth.png, normals.png, albedo.png and color.png of a G-buffer.
 pub fn write_gbuffer_previews(dir: &Path, g: &GBuffer) -> Result<()> {
-    g.write_previews(dir).map_err(|e| Error::io(dir, e))
+    g.write_previews(dir)
 }

@@ -12,7 +12,6 @@
 //! A scene's `degenerate` pattern then overwrites `normal` and `depth` only (see
 //! [`super::Degenerate`]); the other buffers keep what the rays found.
 
-use std::io;
 use std::path::Path;
 
 use glam::{DMat4, DVec3};
@@ -20,6 +19,7 @@ use rayon::prelude::*;
 
 use super::camera::RayGen;
 use super::{surface_epsilon, Scene};
+use crate::image_io;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct GBuffer {
@@ -192,8 +192,8 @@ impl GBuffer {
 
     /// Writes depth.png (log of linearised distance, near = bright, sky black), normals.png (n * 0.5 + 0.5),
     /// albedo.png and color.png (sRGB-encoded, clamped), each via a temp file + rename.
-    pub fn write_previews(&self, dir: &Path) -> io::Result<()> {
-        std::fs::create_dir_all(dir)?;
+    pub fn write_previews(&self, dir: &Path) -> crate::Result<()> {
+        std::fs::create_dir_all(dir).map_err(|e| crate::Error::io(dir, e))?;
         let n = self.depth.len();
         // For perspective, view distance ~ near * far / (depth * (far - near)), i.e.
         // proportional to 1/depth; shown on a log scale (near = bright) over the geometry
@@ -231,53 +231,13 @@ impl GBuffer {
                 }
             })
             .collect();
-        let srgb = |v: &[f32; 4]| [v[0], v[1], v[2]].map(linear_to_srgb);
-        let albedo: Vec<[f32; 3]> = self.albedo.iter().map(srgb).collect();
-        let color: Vec<[f32; 3]> = self.color.iter().map(srgb).collect();
-        write_png_rgb(&dir.join("depth.png"), self.width, self.height, &depth)?;
-        write_png_rgb(&dir.join("normals.png"), self.width, self.height, &normals)?;
-        write_png_rgb(&dir.join("albedo.png"), self.width, self.height, &albedo)?;
-        write_png_rgb(&dir.join("color.png"), self.width, self.height, &color)?;
+        let (w, h) = (self.width, self.height);
+        let rgba = |v: Vec<[f32; 3]>| v.into_iter().map(|[r, g, b]| [r, g, b, 1.0]).collect::<Vec<_>>();
+        image_io::write_png_rgb(&dir.join("depth.png"), w, h, &rgba(depth))?;
+        image_io::write_png_rgb(&dir.join("normals.png"), w, h, &rgba(normals))?;
+        image_io::write_png_srgb(&dir.join("albedo.png"), w, h, &self.albedo)?;
+        image_io::write_png_srgb(&dir.join("color.png"), w, h, &self.color)?;
         Ok(())
     }
 }
 
-/// sRGB transfer function (what an 8-bit display expects), clamped to [0, 1].
-pub fn linear_to_srgb(v: f32) -> f32 {
-    let v = if v.is_finite() {
-        v.clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    if v <= 0.003_130_8 {
-        v * 12.92
-    } else {
-        1.055 * v.powf(1.0 / 2.4) - 0.055
-    }
-}
-
-/// Writes 8-bit RGB from [0, 1] floats, through `<name>.tmp` + rename so readers never see
-/// a half-written file.
-pub fn write_png_rgb(path: &Path, width: u32, height: u32, px: &[[f32; 3]]) -> io::Result<()> {
-    let bytes: Vec<u8> = px
-        .iter()
-        .flat_map(|p| p.map(|v| (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8))
-        .collect();
-    let mut tmp_name = path.file_name().unwrap_or_default().to_os_string();
-    tmp_name.push(format!(".tmp{}", std::process::id()));
-    let tmp = path.with_file_name(tmp_name);
-    let result = (|| {
-        let file = std::fs::File::create(&tmp)?;
-        let mut enc = png::Encoder::new(io::BufWriter::new(file), width, height);
-        enc.set_color(png::ColorType::Rgb);
-        enc.set_depth(png::BitDepth::Eight);
-        let mut w = enc.write_header().map_err(io::Error::other)?;
-        w.write_image_data(&bytes).map_err(io::Error::other)?;
-        w.finish().map_err(io::Error::other)?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
-}

@@ -64,14 +64,22 @@ impl Golden {
 
     /// Compares (or blesses) a one-channel image. Returns a failure message, if any.
     pub fn check_gray(&self, name: &str, w: u32, h: u32, actual: &[f32]) -> Option<String> {
+        self.check(name, w, h, actual, 1, Image::Gray)
+    }
+
+    /// Compares (or blesses) an RGBA image channel by channel.
+    pub fn check_rgba(&self, name: &str, w: u32, h: u32, actual: &[[f32; 4]]) -> Option<String> {
+        self.check(name, w, h, bytemuck::cast_slice(actual), 4, Image::Rgba)
+    }
+
+    fn check(&self, name: &str, w: u32, h: u32, actual: &[f32], channels: usize, kind: Image) -> Option<String> {
         let exr = self.dir.join(format!("{name}.exr"));
         if blessing() {
             std::fs::create_dir_all(&self.dir).unwrap();
-            image_io::write_exr_gray(&exr, w, h, actual).unwrap();
-            image_io::write_png_gray(&self.dir.join(format!("{name}.png")), w, h, actual).unwrap();
+            kind.write(&exr, &self.dir.join(format!("{name}.png")), w, h, actual);
             return None;
         }
-        let expected = match image_io::read_exr_gray(&exr) {
+        let expected = match kind.read(&exr) {
             Ok((gw, gh, v)) if (gw, gh) == (w, h) => v,
             Ok((gw, gh, _)) => return Some(format!("{}: golden is {gw}x{gh}, render is {w}x{h}", exr.display())),
             Err(e) => return Some(format!("missing golden {e}; run with SSAOGEN_BLESS=1 to create it")),
@@ -83,9 +91,12 @@ impl Golden {
         std::fs::create_dir_all(&self.failure_dir).unwrap();
         let actual_path = self.failure_dir.join(format!("{name}.actual.exr"));
         let diff_path = self.failure_dir.join(format!("{name}.diff.png"));
-        image_io::write_exr_gray(&actual_path, w, h, actual).unwrap();
-        image_io::write_png_gray(&self.failure_dir.join(format!("{name}.actual.png")), w, h, actual).unwrap();
-        let heat: Vec<f32> = actual.iter().zip(&expected).map(|(a, b)| ((a - b).abs() * 16.0).min(1.0)).collect();
+        kind.write(&actual_path, &self.failure_dir.join(format!("{name}.actual.png")), w, h, actual);
+        let heat: Vec<f32> = actual
+            .chunks(channels)
+            .zip(expected.chunks(channels))
+            .map(|(a, b)| (a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f32::max) * 16.0).min(1.0))
+            .collect();
         image_io::write_png_gray(&diff_path, w, h, &heat).unwrap();
         Some(format!(
             "{} differs from its golden: max |diff| {:.3e} (allowed {:.3e}), mean {:.3e}, {} non-finite mismatches; actual: {}, diff (x16): {}",
@@ -93,39 +104,33 @@ impl Golden {
             actual_path.display(), diff_path.display()
         ))
     }
+}
 
-    /// Compares (or blesses) an RGBA image channel by channel.
-    pub fn check_rgba(&self, name: &str, w: u32, h: u32, actual: &[[f32; 4]]) -> Option<String> {
-        let exr = self.dir.join(format!("{name}.exr"));
-        if blessing() {
-            std::fs::create_dir_all(&self.dir).unwrap();
-            image_io::write_exr_rgba(&exr, w, h, actual).unwrap();
-            image_io::write_png_srgb(&self.dir.join(format!("{name}.png")), w, h, actual).unwrap();
-            return None;
+#[derive(Clone, Copy)]
+enum Image {
+    Gray,
+    Rgba,
+}
+
+impl Image {
+    fn write(self, exr: &Path, png: &Path, w: u32, h: u32, values: &[f32]) {
+        match self {
+            Image::Gray => {
+                image_io::write_exr_gray(exr, w, h, values).unwrap();
+                image_io::write_png_gray(png, w, h, values).unwrap();
+            }
+            Image::Rgba => {
+                let pixels: &[[f32; 4]] = bytemuck::cast_slice(values);
+                image_io::write_exr_rgba(exr, w, h, pixels).unwrap();
+                image_io::write_png_srgb(png, w, h, pixels).unwrap();
+            }
         }
-        let expected = match image_io::read_exr_rgba(&exr) {
-            Ok((gw, gh, v)) if (gw, gh) == (w, h) => v,
-            Ok((gw, gh, _)) => return Some(format!("{}: golden is {gw}x{gh}, render is {w}x{h}", exr.display())),
-            Err(e) => return Some(format!("missing golden {e}; run with SSAOGEN_BLESS=1 to create it")),
-        };
-        let d = metrics::diff_rgba(actual, &expected);
-        if d.max_abs <= GOLDEN_MAX_ABS && d.nonfinite_mismatch == 0 {
-            return None;
+    }
+
+    fn read(self, exr: &Path) -> ssaogen::Result<(u32, u32, Vec<f32>)> {
+        match self {
+            Image::Gray => image_io::read_exr_gray(exr),
+            Image::Rgba => image_io::read_exr_rgba(exr).map(|(w, h, p)| (w, h, bytemuck::cast_slice(&p).to_vec())),
         }
-        std::fs::create_dir_all(&self.failure_dir).unwrap();
-        let actual_path = self.failure_dir.join(format!("{name}.actual.exr"));
-        let diff_path = self.failure_dir.join(format!("{name}.diff.png"));
-        image_io::write_exr_rgba(&actual_path, w, h, actual).unwrap();
-        image_io::write_png_srgb(&self.failure_dir.join(format!("{name}.actual.png")), w, h, actual).unwrap();
-        let heat: Vec<f32> = actual
-            .iter()
-            .zip(&expected)
-            .map(|(a, b)| ((0..4).map(|c| (a[c] - b[c]).abs()).fold(0.0, f32::max) * 16.0).min(1.0))
-            .collect();
-        image_io::write_png_gray(&diff_path, w, h, &heat).unwrap();
-        Some(format!(
-            "{} differs from its golden: max |diff| {:.3e} (allowed {:.3e}), mean {:.3e}; actual: {}, diff (x16): {}",
-            exr.display(), d.max_abs, GOLDEN_MAX_ABS, d.mean_abs, actual_path.display(), diff_path.display()
-        ))
     }
 }
