@@ -19,6 +19,12 @@ pub mod invariants;
 pub const LANGUAGE_MAX_ABS: f32 = 1e-3;
 pub const LANGUAGE_MEAN_ABS: f32 = 1e-6;
 
+/// The CLI context tests compose with. SSAOGEN_TEST_TEMPLATES names another templates folder,
+/// to check that a test fails when a guard is removed from a copy.
+pub fn context() -> ssaogen::cli::Context {
+    ssaogen::cli::Context::new(std::env::var_os("SSAOGEN_TEST_TEMPLATES").map(PathBuf::from), None)
+}
+
 pub fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }

@@ -1,0 +1,326 @@
+//! The hard cases users report (shared/ANCHORS.md), as scenes in scenes/hard/: every preset in
+//! every language, and the whole matrix in WGSL, stay finite and in range on all of them; flat
+//! surfaces stay flat (up to the Crytek kernel's known, exactly predictable self-occlusion).
+
+mod common;
+
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::time::Instant;
+
+use common::invariants;
+use common::{LANGUAGE_MAX_ABS, LANGUAGE_MEAN_ABS};
+use ssaogen::compose::tables::crytek_kernel;
+use ssaogen::gpu::{self, Language, Rendered};
+use ssaogen::render::{self, Agreement, Emitted, Gpus};
+use ssaogen::scene::{GBuffer, Scene};
+use ssaogen::variant::{self, matrix, Bleed, Blur, Formula, Kernel, KnobId, Luminance, Named, Noise, Variant};
+
+fn hard_scenes() -> Vec<(String, Scene)> {
+    let files = common::files(&common::root().join("scenes/hard"), "ron");
+    assert!(files.len() >= 12, "scenes/hard/ lost cases: {files:?}");
+    files
+        .iter()
+        .map(|p| (common::stem(p), Scene::load(p).unwrap_or_else(|e| panic!("{e}"))))
+        .collect()
+}
+
+fn load_scene(path: &str) -> Scene {
+    Scene::load(&common::root().join(path)).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Renders one already-loaded variant on a G-buffer in WGSL.
+fn run_wgsl(gpus: &Gpus, emitted: &Emitted, shaders: &gpu::Shaders, scene: &Scene, g: &GBuffer) -> Rendered {
+    let gpu = gpus.get(Language::Wgsl.api()).unwrap_or_else(|e| panic!("{e}"));
+    let inputs = render::inputs(scene, g, scene.desc.knobs.clone());
+    gpu::run(gpu, shaders, &emitted.layout, &inputs).unwrap_or_else(|e| panic!("{}: {e}", emitted.name))
+}
+
+#[test]
+fn presets_hold_on_hard_cases_in_every_language() {
+    let start = Instant::now();
+    let gpus = Gpus::default();
+    let root = common::root();
+    let presets = variant::load_presets(&variant::presets_dir()).unwrap_or_else(|e| panic!("{e}"));
+    let mut failures = Vec::new();
+    let mut report = String::new();
+    for (scene_name, scene) in hard_scenes() {
+        let g = GBuffer::render(&scene);
+        let inputs = render::inputs(&scene, &g, scene.desc.knobs.clone());
+        for preset in &presets {
+            let emitted = Emitted::from_dir(&root.join("generated").join(&preset.name))
+                .unwrap_or_else(|e| panic!("{e} (run `cargo run -- generate`)"));
+            let results = render::run_languages(&gpus, &emitted, &inputs, &Language::ALL)
+                .unwrap_or_else(|e| panic!("{scene_name}: {e}"));
+            let case = format!("{scene_name}/{}", preset.name);
+            let bleed = invariants::bleed_bound(&preset.variant, &scene.desc.knobs, &g);
+            for (language, r) in &results {
+                failures.extend(invariants::check(&format!("{case} ({})", language.name()), &g, r, bleed));
+            }
+            let agreement = Agreement::of(&results).expect("four results");
+            let wgsl = &results[0].1;
+            let geometry: Vec<f32> = (0..g.depth.len()).filter(|&i| !g.is_sky(i)).map(|i| wgsl.ao[i]).collect();
+            let mean = geometry.iter().sum::<f32>() / geometry.len().max(1) as f32;
+            report.push_str(&format!(
+                "{case:32} mean AO {mean:.4}, languages: AO max diff {:.2e}, color max diff {:.2e}\n",
+                agreement.max_ao(),
+                agreement.max_color()
+            ));
+            for (language, ao, color) in &agreement.per_language {
+                let bad = |d: &ssaogen::metrics::Diff| {
+                    d.max_abs > LANGUAGE_MAX_ABS || d.mean_abs > LANGUAGE_MEAN_ABS || d.nonfinite_mismatch > 0
+                };
+                if bad(ao) || bad(color) {
+                    failures.push(format!(
+                        "{case}: {} disagrees with {}: AO {ao:?}, color {color:?}",
+                        language.name(),
+                        agreement.reference.name()
+                    ));
+                }
+            }
+        }
+    }
+    println!("{report}hard cases x presets x 4 languages: {:.1} s", start.elapsed().as_secs_f64());
+    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+}
+
+#[test]
+fn whole_matrix_holds_on_hard_cases_in_wgsl() {
+    let start = Instant::now();
+    let ctx = common::context();
+    let scenes: Vec<(String, Scene, GBuffer)> = hard_scenes()
+        .into_iter()
+        .map(|(name, scene)| {
+            let g = GBuffer::render_at(&scene, 64, 64);
+            (name, scene, g)
+        })
+        .collect();
+    let scratch = render::scratch_dir("hard-matrix").unwrap();
+    let gpus = Gpus::default();
+    let gpu = gpus.get(Language::Wgsl.api()).unwrap_or_else(|e| panic!("{e}"));
+    let (variants, _) = matrix::full();
+    let mut failures = Vec::new();
+    let mut runs = 0;
+    for named in &variants {
+        let emitted = Emitted::write(&ctx.composer, named, &scratch).unwrap_or_else(|e| panic!("{e}"));
+        let shaders = Language::Wgsl.load(gpu, &emitted.dir, &emitted.layout).unwrap_or_else(|e| panic!("{e}"));
+        for (scene_name, scene, g) in &scenes {
+            let r = run_wgsl(&gpus, &emitted, &shaders, scene, g);
+            let bleed = invariants::bleed_bound(&named.variant, &scene.desc.knobs, g);
+            failures.extend(invariants::check(&format!("{scene_name}/{}", named.name), g, &r, bleed));
+            runs += 1;
+        }
+        let _ = std::fs::remove_dir_all(&emitted.dir);
+    }
+    let _ = std::fs::remove_dir_all(&scratch);
+    println!(
+        "{} variants x {} hard cases = {runs} WGSL runs at 64x64 in {:.1} s",
+        variants.len(),
+        scenes.len(),
+        start.elapsed().as_secs_f64()
+    );
+    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+}
+
+fn plain(kernel: Kernel, noise: Noise, formula: Formula) -> Named {
+    let variant = Variant {
+        kernel,
+        noise,
+        formula,
+        blur: Blur::Off,
+        bleed: Bleed::Off,
+        luminance: Luminance::Off,
+        ..Variant::from_ron("(kernel: CrytekSphere, formula: Seed)", Path::new("plain.ron")).unwrap()
+    };
+    Named { name: matrix::matrix_name(&variant), variant }
+}
+
+/// Mean raw AO over the pixels for which `keep(x, y)` holds and that are not sky.
+fn mean_ao(g: &GBuffer, r: &Rendered, keep: impl Fn(u32, u32) -> bool) -> (f32, f32, usize) {
+    let (mut sum, mut max, mut count) = (0.0f64, 0.0f32, 0usize);
+    for y in 0..g.height {
+        for x in 0..g.width {
+            let i = g.index(x, y);
+            if !g.is_sky(i) && keep(x, y) {
+                sum += r.ao_raw[i] as f64;
+                max = max.max(r.ao_raw[i]);
+                count += 1;
+            }
+        }
+    }
+    ((sum / count.max(1) as f64) as f32, max, count)
+}
+
+/// How many of Crytek's 8 vectors point into a camera-facing wall. The kernel rotates about the
+/// view axis only (templates/kernel/crytek_sphere.wgsl), and the wall's tangent frame is the view
+/// frame, so a vector is below the surface iff its own z < 0, for every rotation. DepthCompare
+/// counts such a tap when the wall lies in front of the kernel point by more than the bias:
+/// |z| * radius > bias (the wall's view z is the same at every texel, so s.z = p.z exactly), and
+/// the range check is 1 there (dz = 0 <= radius).
+fn crytek_below_wall(radius: f32, bias: f32) -> usize {
+    crytek_kernel().iter().filter(|v| v[2] < 0.0 && -v[2] * radius > bias).count()
+}
+
+#[test]
+fn flat_surfaces_stay_flat() {
+    let ctx = common::context();
+    let gpus = Gpus::default();
+    let gpu = gpus.get(Language::Wgsl.api()).unwrap_or_else(|e| panic!("{e}"));
+    let scratch = render::scratch_dir("hard-flat").unwrap();
+    // Three open planes, none with anything to occlude it: an oblique floor out to the horizon,
+    // a floor seen at grazing angles, and a wall facing the camera.
+    let planes: Vec<(&str, Scene)> = vec![
+        ("open_plane", load_scene("scenes/open_plane.ron")),
+        ("grazing", load_scene("scenes/hard/grazing.ron")),
+        ("flat_wall", load_scene("scenes/hard/flat_wall.ron")),
+    ];
+    let gbuffers: Vec<GBuffer> = planes.iter().map(|(_, s)| GBuffer::render(s)).collect();
+    let (radius, bias) = (KnobId::radius.info().default, KnobId::bias.info().default);
+    let expected_crytek = crytek_below_wall(radius, bias) as f32 / 8.0;
+    // Pixels whose every Crytek tap stays on screen: a tap is at most radius * |v.xy| (<= radius
+    // * sqrt(2/3)) from the centre in view units; the wall is 5 units away, so at 60 degrees
+    // fov one unit spans 64 / (2 * 5 * tan 30) = 11.1 px. 6 px is enough margin.
+    let interior = |x: u32, y: u32| (6..58).contains(&x) && (6..58).contains(&y);
+    let mut report = String::new();
+    let mut failures = Vec::new();
+    for kernel in matrix::KERNELS {
+        for noise in matrix::NOISES {
+            for formula in matrix::FORMULAS {
+                let named = plain(kernel, noise, formula);
+                let emitted = Emitted::write(&ctx.composer, &named, &scratch).unwrap_or_else(|e| panic!("{e}"));
+                let shaders =
+                    Language::Wgsl.load(gpu, &emitted.dir, &emitted.layout).unwrap_or_else(|e| panic!("{e}"));
+                for ((plane, scene), g) in planes.iter().zip(&gbuffers) {
+                    let r = run_wgsl(&gpus, &emitted, &shaders, scene, g);
+                    let (mean, max, _) = mean_ao(g, &r, |_, _| true);
+                    let case = format!("{plane}/{}", named.name);
+                    let crytek_depth = kernel == Kernel::CrytekSphere && formula == Formula::DepthCompare;
+                    if crytek_depth && *plane == "flat_wall" {
+                        let (inner_mean, inner_max, n) = mean_ao(g, &r, interior);
+                        let inner_min = (0..g.depth.len())
+                            .filter(|&i| interior(i as u32 % g.width, i as u32 / g.width))
+                            .map(|i| r.ao_raw[i])
+                            .fold(1.0f32, f32::min);
+                        report.push_str(&format!(
+                            "{case:48} mean {mean:.5}, interior ({n} px) mean {inner_mean:.6} in [{inner_min:.6}, {inner_max:.6}], theory {expected_crytek}\n"
+                        ));
+                        if (inner_min - expected_crytek).abs() > 1e-6 || (inner_max - expected_crytek).abs() > 1e-6 {
+                            failures.push(format!(
+                                "{case}: interior AO in [{inner_min}, {inner_max}], theory says exactly {expected_crytek}"
+                            ));
+                        }
+                    } else {
+                        report.push_str(&format!("{case:48} mean {mean:.5}, max {max:.5}\n"));
+                        // The Crytek sphere on a tilted plane has no single predicted value (the
+                        // count of vectors below the surface depends on the rotation); the seed's
+                        // and Mendez's formulas still give 0 there (dot(N, V) = 0 in the plane).
+                        // DepthCompare with the other kernels gave 0.04 (hemisphere) and 0.12
+                        // (axes) on open_plane while it compared against texel centres; it now
+                        // reads the scene along the kernel point's ray (templates/kernel/tap.wgsl).
+                        let bounded = kernel != Kernel::CrytekSphere || formula != Formula::DepthCompare;
+                        if bounded && !(mean < 0.01) {
+                            failures.push(format!("{case}: a flat plane's mean occlusion is {mean}, want < 0.01"));
+                        }
+                    }
+                }
+                let _ = std::fs::remove_dir_all(&emitted.dir);
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&scratch);
+    println!("{report}");
+    assert_eq!(expected_crytek, 0.5, "4 of Crytek's 8 vectors have z < 0 and clear the default bias");
+    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+}
+
+#[test]
+fn degenerate_pattern_is_injected_as_documented() {
+    let scene = load_scene("scenes/hard/degenerate.ron");
+    let d = scene.desc.degenerate.expect("degenerate.ron sets `degenerate`");
+    assert_eq!((d.zero_normals_every, d.near_depth_every), (7, 11));
+    let g = GBuffer::render(&scene);
+    let mut clean = scene.desc.clone();
+    clean.degenerate = None;
+    let clean = GBuffer::render(&Scene::from_desc(clean, Path::new("clean.ron")).unwrap());
+    let (mut zero_normals, mut near) = (0, 0);
+    for i in 0..g.depth.len() {
+        let n = g.normal[i];
+        if i % 7 == 0 {
+            assert_eq!(&n[..3], &[0.0; 3], "pixel {i}: normal");
+            zero_normals += 1;
+        } else {
+            assert_eq!(n, clean.normal[i], "pixel {i}: normal untouched");
+        }
+        if i % 11 == 0 {
+            assert_eq!(g.depth[i], 1.0, "pixel {i}: depth at the near plane");
+            near += 1;
+        } else {
+            assert_eq!(g.depth[i], clean.depth[i], "pixel {i}: depth untouched");
+        }
+        assert_eq!(g.color[i], clean.color[i]);
+    }
+    assert_eq!((zero_normals, near), (586, 373));
+    // Some injected pixels were sky before: those become geometry at the near plane.
+    assert!((0..g.depth.len()).any(|i| i % 11 == 0 && clean.is_sky(i)));
+    assert!((0..g.depth.len()).any(|i| i % 7 == 0 && !clean.is_sky(i)));
+}
+
+#[test]
+fn scene_knobs_are_checked_against_the_knob_table() {
+    let cam = "camera: Perspective(position: (0, 1, 5), target: (0, 0, 0))";
+    let ok = Scene::parse(&format!("({cam}, knobs: {{ \"radius\": 1e-4, \"bias\": 0 }})"), Path::new("k.ron")).unwrap();
+    assert_eq!(ok.desc.knobs, BTreeMap::from([("bias".to_owned(), 0.0), ("radius".to_owned(), 1e-4)]));
+    let plain = Scene::parse(&format!("({cam})"), Path::new("k.ron")).unwrap();
+    assert!(plain.desc.knobs.is_empty() && plain.desc.degenerate.is_none(), "both default to off");
+    for (knobs, want) in [
+        ("{ \"radius\": 2e4 }", "knobs.radius: `radius` = 20000 is out of range: allowed 0.0001..=10000"),
+        ("{ \"radius\": 0 }", "knobs.radius: `radius` = 0 is out of range"),
+        ("{ \"radius\": NaN }", "knobs.radius: `radius` = NaN is out of range"),
+        ("{ \"bleed_falloff\": 0.05 }", "knobs.bleed_falloff: `bleed_falloff` = 0.05"),
+        ("{ \"radus\": 1 }", "knobs.radus: unknown knob; known knobs: radius, bias"),
+    ] {
+        let e = Scene::parse(&format!("({cam}, knobs: {knobs})"), Path::new("k.ron")).unwrap_err().to_string();
+        assert!(e.starts_with("k.ron: ") && e.contains(want), "{knobs}: {e}");
+    }
+    let e = Scene::parse(&format!("({cam}, degenerate: Some((zero_normal_every: 3)))"), Path::new("k.ron"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("zero_normal_every"), "{e}");
+}
+
+/// The checks are not vacuous: a real render passes, and each kind of corruption is reported.
+#[test]
+fn the_checks_catch_what_they_claim_to() {
+    let gpus = Gpus::default();
+    let scene = load_scene("scenes/hard/sky.ron");
+    let g = GBuffer::render_at(&scene, 24, 24);
+    let preset = variant::load_preset(&variant::presets_dir(), "seed-simple").unwrap_or_else(|e| panic!("{e}"));
+    let emitted = Emitted::from_dir(&common::root().join("generated/seed-simple")).unwrap_or_else(|e| panic!("{e}"));
+    let inputs = render::inputs(&scene, &g, BTreeMap::new());
+    let (_, r) = render::run_languages(&gpus, &emitted, &inputs, &[Language::Wgsl]).unwrap().remove(0);
+    let bleed = invariants::bleed_bound(&preset.variant, &BTreeMap::new(), &g);
+    // seed-simple bleeds with bleed_strength 1: 4x the brightest non-sky color.
+    let brightest = (0..g.depth.len()).filter(|&i| !g.is_sky(i)).map(|i| g.color[i][0]).fold(0.0, f32::max);
+    assert_eq!(bleed[0], 4.0 * brightest);
+    assert_eq!(invariants::check("real", &g, &r, bleed), Vec::<String>::new());
+    let sky = (0..g.depth.len()).find(|&i| g.is_sky(i)).expect("sky.ron has sky");
+    let geometry = (0..g.depth.len()).find(|&i| !g.is_sky(i)).expect("and geometry");
+    let corruptions: Vec<(&str, Box<dyn Fn(&mut Rendered)>)> = vec![
+        ("non-finite AO", Box::new(move |r| r.ao_raw[geometry] = f32::NAN)),
+        ("AO outside [0, 1]", Box::new(move |r| r.ao[geometry] = 1.0 + 1e-6)),
+        ("AO outside [0, 1]", Box::new(move |r| r.ao[geometry] = -1e-6)),
+        ("non-finite final color", Box::new(move |r| r.final_color[geometry][1] = f32::INFINITY)),
+        ("final color outside", Box::new(move |r| r.final_color[geometry][0] += 1.0 + bleed[0])),
+        ("final color outside", Box::new(move |r| r.final_color[geometry][2] = -1e-3)),
+        ("final alpha", Box::new(move |r| r.final_color[geometry][3] = 0.5)),
+        ("bleed outside", Box::new(move |r| r.bleed[geometry][1] = bleed[1] * 1.01 + 1e-3)),
+        ("sky pixel occluded", Box::new(move |r| r.ao[sky] = 1e-7)),
+        ("sky pixel's final color", Box::new(move |r| r.final_color[sky][0] += 1e-6)),
+    ];
+    for (kind, corrupt) in corruptions {
+        let mut bad = r.clone();
+        corrupt(&mut bad);
+        let found = invariants::check("corrupt", &g, &bad, bleed);
+        assert!(found.len() == 1 && found[0].contains(kind), "{kind}: {found:?}");
+    }
+}
