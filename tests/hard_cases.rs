@@ -9,7 +9,6 @@ use std::path::Path;
 use std::time::Instant;
 
 use common::invariants;
-use common::{LANGUAGE_MAX_ABS, LANGUAGE_MEAN_ABS};
 use ssaogen::compose::tables::crytek_kernel;
 use ssaogen::gpu::{self, Language, Rendered};
 use ssaogen::render::{self, Agreement, Emitted, Gpus};
@@ -66,18 +65,7 @@ fn presets_hold_on_hard_cases_in_every_language() {
                 agreement.max_ao(),
                 agreement.max_color()
             ));
-            for (language, ao, color) in &agreement.per_language {
-                let bad = |d: &ssaogen::metrics::Diff| {
-                    d.max_abs > LANGUAGE_MAX_ABS || d.mean_abs > LANGUAGE_MEAN_ABS || d.nonfinite_mismatch > 0
-                };
-                if bad(ao) || bad(color) {
-                    failures.push(format!(
-                        "{case}: {} disagrees with {}: AO {ao:?}, color {color:?}",
-                        language.name(),
-                        agreement.reference.name()
-                    ));
-                }
-            }
+            failures.extend(common::disagreements(&case, &agreement));
         }
     }
     println!("{report}hard cases x presets x 4 languages: {:.1} s", start.elapsed().as_secs_f64());

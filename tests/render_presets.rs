@@ -8,7 +8,6 @@ use ssaogen::gpu::Language;
 use ssaogen::render::{self, Agreement, Emitted, Gpus};
 use ssaogen::scene::{GBuffer, Scene};
 
-use common::{LANGUAGE_MAX_ABS, LANGUAGE_MEAN_ABS};
 
 #[test]
 fn presets_agree_across_languages_and_match_goldens() {
@@ -34,18 +33,7 @@ fn presets_agree_across_languages_and_match_goldens() {
                 agreement.max_ao(),
                 agreement.max_color()
             ));
-            for (language, ao, color) in &agreement.per_language {
-                let bad = |d: &ssaogen::metrics::Diff| {
-                    d.max_abs > LANGUAGE_MAX_ABS || d.mean_abs > LANGUAGE_MEAN_ABS || d.nonfinite_mismatch > 0
-                };
-                if bad(ao) || bad(color) {
-                    failures.push(format!(
-                        "{case}: {} disagrees with {}: AO {ao:?}, color {color:?}",
-                        language.name(),
-                        agreement.reference.name()
-                    ));
-                }
-            }
+            failures.extend(common::disagreements(&case, &agreement));
             let (_, wgsl) = &results[0];
             assert!(wgsl.adapter.contains("llvmpipe") || std::env::var("SSAOGEN_ADAPTER").is_ok(),
                 "expected lavapipe, ran on {}", wgsl.adapter);

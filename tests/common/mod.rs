@@ -19,6 +19,21 @@ pub mod invariants;
 pub const LANGUAGE_MAX_ABS: f32 = 1e-3;
 pub const LANGUAGE_MEAN_ABS: f32 = 1e-6;
 
+/// A message for every language whose AO or final color is outside the tolerances above.
+pub fn disagreements(case: &str, agreement: &ssaogen::render::Agreement) -> Vec<String> {
+    let bad = |d: &metrics::Diff| {
+        d.max_abs > LANGUAGE_MAX_ABS || d.mean_abs > LANGUAGE_MEAN_ABS || d.nonfinite_mismatch > 0
+    };
+    agreement
+        .per_language
+        .iter()
+        .filter(|(_, ao, color)| bad(ao) || bad(color))
+        .map(|(language, ao, color)| {
+            format!("{case}: {} disagrees with {}: AO {ao:?}, color {color:?}", language.name(), agreement.reference.name())
+        })
+        .collect()
+}
+
 /// The CLI context tests compose with. SSAOGEN_TEST_TEMPLATES names another templates folder,
 /// to check that a test fails when a guard is removed from a copy.
 pub fn context() -> ssaogen::cli::Context {
