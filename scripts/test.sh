@@ -9,8 +9,10 @@ need=()
 command -v glslangValidator >/dev/null || need+=(glslang-tools)
 command -v spirv-val >/dev/null || need+=(spirv-tools)
 [ -e /usr/share/vulkan/icd.d/lvp_icd.x86_64.json ] || need+=(mesa-vulkan-drivers)
-ldconfig -p | grep -q 'libEGL_mesa.so' || need+=(libegl-mesa0)
-ldconfig -p | grep -q 'libGL.so.1' || need+=(libgl1-mesa-dri libglx-mesa0)
+libs=$(ldconfig -p)  # read once: `ldconfig -p | grep -q` can die of SIGPIPE under pipefail
+grep -q 'libEGL.so.1' <<<"$libs" || need+=(libegl1)
+grep -q 'libEGL_mesa.so' <<<"$libs" || need+=(libegl-mesa0)
+grep -q 'libGL.so.1' <<<"$libs" || need+=(libgl1-mesa-dri libglx-mesa0)
 if [ ${#need[@]} -gt 0 ]; then
     echo "installing: ${need[*]}"
     sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
