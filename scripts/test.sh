@@ -12,7 +12,9 @@ command -v spirv-val >/dev/null || need+=(spirv-tools)
 libs=$(ldconfig -p)  # read once: `ldconfig -p | grep -q` can die of SIGPIPE under pipefail
 grep -q 'libEGL.so.1' <<<"$libs" || need+=(libegl1)
 grep -q 'libEGL_mesa.so' <<<"$libs" || need+=(libegl-mesa0)
-grep -q 'libGL.so.1' <<<"$libs" || need+=(libgl1-mesa-dri libglx-mesa0)
+grep -q 'libGL.so.1' <<<"$libs" || need+=(libglx-mesa0)
+# llvmpipe, the GL driver the GLSL tests run on
+[ -e "/usr/lib/$(uname -m)-linux-gnu/dri/swrast_dri.so" ] || need+=(libgl1-mesa-dri)
 if [ ${#need[@]} -gt 0 ]; then
     echo "installing: ${need[*]}"
     sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
