@@ -196,7 +196,7 @@ pub fn plan(composer: &Composer, gpus: &Gpus, scene: &Scene, g: &GBuffer, reques
     let stats = SceneStats::measure(g);
     let scratch = render::scratch_dir("plan")?;
     let full = render_wgsl(composer, gpus, scene, g, requested, &scratch)?;
-    let radius = requested.variant.knob(KnobId::radius);
+    let radius = render::knob_on(scene, &requested.variant, KnobId::radius);
     for effect in Effect::ALL {
         if !effect.present(&current) {
             decisions.push(Decision {

@@ -64,7 +64,11 @@ pub fn scratch_dir(what: &str) -> Result<PathBuf> {
     Ok(dir)
 }
 
+/// The run inputs of a scene: its G-buffer, its projection, and its knob overrides
+/// (`knobs` in the scene file), with `knobs` given here winning over both.
 pub fn inputs<'a>(scene: &Scene, gbuffer: &'a GBuffer, knobs: BTreeMap<String, f32>) -> Inputs<'a> {
+    let mut merged = scene.desc.knobs.clone();
+    merged.extend(knobs);
     Inputs {
         width: gbuffer.width,
         height: gbuffer.height,
@@ -72,7 +76,7 @@ pub fn inputs<'a>(scene: &Scene, gbuffer: &'a GBuffer, knobs: BTreeMap<String, f
         normal: &gbuffer.normal,
         color: &gbuffer.color,
         projection: scene.desc.camera.projection(gbuffer.width, gbuffer.height),
-        knobs,
+        knobs: merged,
     }
 }
 
@@ -156,4 +160,9 @@ pub fn write_rendered(dir: &Path, r: &Rendered) -> Result<()> {
 /// depth.png, normals.png, albedo.png and color.png of a G-buffer.
 pub fn write_gbuffer_previews(dir: &Path, g: &GBuffer) -> Result<()> {
     g.write_previews(dir)
+}
+
+/// A knob's value on a scene: the scene's override, else the variant's value.
+pub fn knob_on(scene: &Scene, variant: &crate::variant::Variant, id: crate::variant::KnobId) -> f32 {
+    scene.desc.knobs.get(id.info().name).copied().unwrap_or_else(|| variant.knob(id))
 }

@@ -5,8 +5,9 @@
 //! the library (Variant::from_ron then compose + emit; Scene::parse then a small G-buffer), and a
 //! smaller number through the binary, where an error must exit 2 and nothing may panic.
 //!
-//! Byte flips keep bytes ASCII: a variant file that is not UTF-8 exits 1 today (Variant::load
-//! reports it as Error::Io), a known gap reported to the variant module's owner.
+//! Mutated text stays UTF-8 (byte flips touch the low 7 bits, other damage goes through
+//! from_utf8_lossy), so the mutations exercise the parsers rather than the UTF-8 check (a file
+//! that is not UTF-8 is bad input too: Variant::load reports it with exit 2).
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
@@ -24,7 +25,7 @@ const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 const SEED: u64 = 0xf022_1a9e_5eed_0001;
 
 const LIBRARY_MUTATIONS_PER_FILE: usize = 400;
-const BINARY_MUTATIONS_PER_KIND: usize = 60;
+const BINARY_MUTATIONS_PER_KIND: usize = 150;
 
 /// Values that break parsers and validators: out of every range, non-finite, negative zero,
 /// subnormal, beyond f32 and u32.
@@ -184,7 +185,7 @@ fn mutated_inputs_never_panic_the_library() {
             let original = std::fs::read(&file).unwrap();
             for _ in 0..LIBRARY_MUTATIONS_PER_FILE {
                 let (bytes, what) = mutate(&mut rng, &original);
-                let text = String::from_utf8(bytes).expect("mutations keep ASCII");
+                let text = String::from_utf8_lossy(&bytes).into_owned();
                 let label = file.display().to_string();
                 let outcome = no_panic(|| -> Result<(), String> {
                     if kind == "variant" {
@@ -242,7 +243,7 @@ fn mutated_inputs_exit_0_or_2_from_the_binary() {
             let file = &sources[i % sources.len()];
             let (bytes, what) = mutate(&mut rng, &std::fs::read(file).unwrap());
             let input = dir.path().join(format!("{kind}{i}.ron"));
-            std::fs::write(&input, &bytes).unwrap();
+            std::fs::write(&input, String::from_utf8_lossy(&bytes).as_bytes()).unwrap();
             let out = dir.path().join(format!("out{i}"));
             let mut cmd = Command::new(BIN);
             // --size keeps every G-buffer tiny; the file's own size is still parsed and checked.

@@ -152,13 +152,20 @@ fn random_variants_on_random_scenes_stay_finite_and_in_range() {
     let config = Config {
         cases: CASES,
         max_shrink_iters: 256,
-        // Seeds found against a modified templates copy are no regressions of the shipped ones.
-        failure_persistence: match std::env::var_os("SSAOGEN_TEST_TEMPLATES") {
-            None => Some(Box::new(FileFailurePersistence::Direct("proptest-regressions/properties.txt"))),
-            Some(_) => None,
-        },
+        // Seeds found against a modified templates copy go elsewhere: they are no regressions
+        // of the shipped templates (the useful ones are copied over by hand, with a comment).
+        failure_persistence: Some(Box::new(FileFailurePersistence::Direct(
+            match std::env::var_os("SSAOGEN_TEST_TEMPLATES") {
+                None => "proptest-regressions/properties.txt",
+                Some(_) => "target/proptest-guard-experiments.txt",
+            },
+        ))),
         ..Config::default()
     };
+    if std::env::var_os("SSAOGEN_TEST_TEMPLATES").is_some() && !Path::new("target/proptest-guard-experiments.txt").exists() {
+        // Start from the committed seeds, so that each guard's own seed is replayed.
+        let _ = std::fs::copy("proptest-regressions/properties.txt", "target/proptest-guard-experiments.txt");
+    }
     let mut runner = TestRunner::new(config);
     let (runs, sky_only) = (Cell::new(0u32), Cell::new(0u32));
     let result = runner.run(&(variant(), scene()), |(variant, desc)| {

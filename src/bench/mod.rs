@@ -289,7 +289,7 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
     // References first, so tracing on every core does not disturb the timings.
     let mut radii: Vec<f32> = Vec::new();
     for named in &variants {
-        let r = named.variant.knob(KnobId::radius);
+        let r = render::knob_on(&scene, &named.variant, KnobId::radius);
         if !radii.iter().any(|&x| x.to_bits() == r.to_bits()) {
             radii.push(r);
         }
@@ -332,7 +332,7 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
     let outcome = (|| -> Result<()> {
         for named in &variants {
             bar.set_message(named.name.clone());
-            let radius = named.variant.knob(KnobId::radius);
+            let radius = render::knob_on(&scene, &named.variant, KnobId::radius);
             let reference = radii.iter().position(|r| r.to_bits() == radius.to_bits()).expect("radius collected above");
             let composed = ctx.composer.compose(named)?;
             let entry_costs = static_cost::entry_costs(&composed)?;
