@@ -73,6 +73,16 @@ pub struct Shaders {
 }
 
 impl Shaders {
+    /// One module that holds every entry point of the layout (WGSL, SPIR-V).
+    pub fn one_module(module: wgpu::ShaderModule, layout: &RunLayout) -> Shaders {
+        let modules = layout
+            .entry_points
+            .iter()
+            .map(|ep| (ep.name.clone(), (module.clone(), ep.name.clone())))
+            .collect();
+        Shaders { modules }
+    }
+
     fn get(&self, entry: &str) -> Result<(&wgpu::ShaderModule, &str)> {
         self.modules
             .get(entry)

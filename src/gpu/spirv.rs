@@ -2,7 +2,6 @@
 //! Vulkan (ShaderSource::SpirV would re-parse them through naga and test naga, not our bytes).
 
 use std::borrow::Cow;
-use std::collections::HashMap;
 use std::path::Path;
 
 use super::{Gpu, RunLayout, Shaders};
@@ -12,12 +11,7 @@ pub fn load(gpu: &Gpu, dir: &Path, layout: &RunLayout) -> Result<Shaders> {
     let path = dir.join(&layout.files.spirv);
     let bytes = std::fs::read(&path).map_err(|e| Error::io(&path, e))?;
     let module = passthrough(gpu, &path, &bytes, layout.entry_points.iter().map(|e| e.name.as_str()))?;
-    let modules: HashMap<_, _> = layout
-        .entry_points
-        .iter()
-        .map(|ep| (ep.name.clone(), (module.clone(), ep.name.clone())))
-        .collect();
-    Ok(Shaders { modules })
+    Ok(Shaders::one_module(module, layout))
 }
 
 /// A Vulkan passthrough module from SPIR-V bytes with the given entry points.

@@ -1,7 +1,6 @@
 //! WGSL: the emitted .wgsl through ShaderSource::Wgsl on Vulkan. One module, every entry point.
 
 use std::borrow::Cow;
-use std::collections::HashMap;
 use std::path::Path;
 
 use super::{Gpu, RunLayout, Shaders};
@@ -16,10 +15,5 @@ pub fn load(gpu: &Gpu, dir: &Path, layout: &RunLayout) -> Result<Shaders> {
             source: wgpu::ShaderSource::Wgsl(Cow::Owned(text)),
         })
     })?;
-    let modules: HashMap<_, _> = layout
-        .entry_points
-        .iter()
-        .map(|ep| (ep.name.clone(), (module.clone(), ep.name.clone())))
-        .collect();
-    Ok(Shaders { modules })
+    Ok(Shaders::one_module(module, layout))
 }
