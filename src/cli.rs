@@ -137,8 +137,14 @@ pub fn run_matrix(ctx: &Context, out: Option<&Path>) -> Result<(MatrixReport, Ve
 
 pub fn matrix(ctx: &Context, out: Option<&Path>) -> Result<Outcome> {
     let (report, _) = run_matrix(ctx, out)?;
+    // One line per reason: the rejected names follow from it (and number in the hundreds).
+    let mut reasons: std::collections::BTreeMap<&str, (usize, &str)> = Default::default();
     for r in &report.rejected {
-        println!("rejected {}: {}", r.name, r.reason);
+        let e = reasons.entry(r.reason).or_insert((0, &r.name));
+        e.0 += 1;
+    }
+    for (reason, (count, example)) in reasons {
+        println!("rejected {count} combinations ({reason}), e.g. {example}");
     }
     println!(
         "{} variants ({} rejected), {} files, {:.3} s on {} threads",
@@ -223,7 +229,7 @@ pub fn render(
         render::write_rendered(&dir, r)?;
         println!("{}: {} on {} -> {}", language.name(), named.name, r.adapter, dir.display());
     }
-    if let Some(agreement) = Agreement::of(&results) {
+    if let Some(agreement) = Agreement::of(&results, &emitted.layout) {
         print!("{agreement}");
     }
     Ok(Outcome::Ok)

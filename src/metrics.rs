@@ -69,6 +69,23 @@ pub fn psnr(mse: f64, peak: f64) -> f64 {
 /// RMSE, MAE, max and PSNR (peak 1.0) of `actual` against `reference` where `mask` is true.
 /// A non-finite value is the worst a [0, 1] quantity can be off by, 1.0, so a NaN can only
 /// make a result look worse. An empty mask gives all zeros and `pixels == 0`.
+/// Nearest-neighbour upscale of a `from` sized image to `to` (for comparing a half-resolution
+/// AO pass's raw output with a full-resolution reference).
+pub fn upscale_nearest(image: &[f32], from: (u32, u32), to: (u32, u32)) -> Vec<f32> {
+    if from == to {
+        return image.to_vec();
+    }
+    let mut out = Vec::with_capacity((to.0 * to.1) as usize);
+    for y in 0..to.1 {
+        let sy = (y as u64 * from.1 as u64 / to.1 as u64) as u32;
+        for x in 0..to.0 {
+            let sx = (x as u64 * from.0 as u64 / to.0 as u64) as u32;
+            out.push(image[(sy * from.0 + sx) as usize]);
+        }
+    }
+    out
+}
+
 pub fn masked_error(actual: &[f32], reference: &[f32], mask: &[bool]) -> ErrorStats {
     assert!(actual.len() == reference.len() && actual.len() == mask.len(), "images of different sizes");
     let mut s = ErrorStats::default();

@@ -100,46 +100,85 @@ pub fn run_languages(
         .collect()
 }
 
-/// How far each language's AO and final color are from the first language's.
+/// How far each language's AO and final color are from the first language run at the same
+/// precision, and how far the f32 runs of an f16 variant are from its f16 runs.
 #[derive(Debug, Clone)]
 pub struct Agreement {
-    pub reference: Language,
-    pub per_language: Vec<(Language, Diff, Diff)>,
+    pub per_language: Vec<LanguageDiff>,
+    /// For f16 variants whose languages split (GLSL and glslang's HLSL compute in f32): the
+    /// first f32 run against the first f16 run. This is what f16 costs, not a language bug.
+    pub precision_gap: Option<LanguageDiff>,
+}
+
+#[derive(Debug, Clone)]
+pub struct LanguageDiff {
+    pub language: Language,
+    pub against: Language,
+    pub ao: Diff,
+    pub color: Diff,
+}
+
+impl LanguageDiff {
+    fn of(language: Language, r: &Rendered, against: Language, a: &Rendered) -> LanguageDiff {
+        LanguageDiff {
+            language,
+            against,
+            ao: metrics::diff(&r.ao, &a.ao),
+            color: metrics::diff_rgba(&r.final_color, &a.final_color),
+        }
+    }
 }
 
 impl Agreement {
-    pub fn of(results: &[(Language, Rendered)]) -> Option<Agreement> {
-        let (reference, first) = results.first()?;
-        let per_language = results[1..]
+    /// `layout` says which languages run f16 (reflection.json `precision`).
+    pub fn of(results: &[(Language, Rendered)], layout: &gpu::RunLayout) -> Option<Agreement> {
+        results.first()?;
+        let f16 = |l: Language| layout.runs_f16(l.name());
+        let first_of = |want: bool| results.iter().find(|(l, _)| f16(*l) == want);
+        let per_language = results
             .iter()
-            .map(|(language, r)| {
-                (*language, metrics::diff(&r.ao, &first.ao), metrics::diff_rgba(&r.final_color, &first.final_color))
+            .filter_map(|(language, r)| {
+                let (against, a) = first_of(f16(*language))?;
+                (against != language).then(|| LanguageDiff::of(*language, r, *against, a))
             })
             .collect();
-        Some(Agreement { reference: *reference, per_language })
+        let precision_gap = match (first_of(true), first_of(false)) {
+            (Some((l16, r16)), Some((l32, r32))) => Some(LanguageDiff::of(*l32, r32, *l16, r16)),
+            _ => None,
+        };
+        Some(Agreement { per_language, precision_gap })
     }
 
     pub fn max_ao(&self) -> f32 {
-        self.per_language.iter().map(|(_, ao, _)| ao.max_abs).fold(0.0, f32::max)
+        self.per_language.iter().map(|d| d.ao.max_abs).fold(0.0, f32::max)
     }
 
     pub fn max_color(&self) -> f32 {
-        self.per_language.iter().map(|(_, _, c)| c.max_abs).fold(0.0, f32::max)
+        self.per_language.iter().map(|d| d.color.max_abs).fold(0.0, f32::max)
+    }
+}
+
+impl std::fmt::Display for LanguageDiff {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} vs {}: AO max |diff| {:.3e} (mean {:.3e}), final color max |diff| {:.3e}",
+            self.language.name(),
+            self.against.name(),
+            self.ao.max_abs,
+            self.ao.mean_abs,
+            self.color.max_abs
+        )
     }
 }
 
 impl std::fmt::Display for Agreement {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        for (language, ao, color) in &self.per_language {
-            writeln!(
-                f,
-                "{} vs {}: AO max |diff| {:.3e} (mean {:.3e}), final color max |diff| {:.3e}",
-                language.name(),
-                self.reference.name(),
-                ao.max_abs,
-                ao.mean_abs,
-                color.max_abs
-            )?;
+        for d in &self.per_language {
+            writeln!(f, "{d}")?;
+        }
+        if let Some(gap) = &self.precision_gap {
+            writeln!(f, "f32 vs f16 (what f16 costs): {gap}")?;
         }
         Ok(())
     }
@@ -151,7 +190,8 @@ pub fn write_rendered(dir: &Path, r: &Rendered) -> Result<()> {
     let (w, h) = (r.width, r.height);
     image_io::write_png_gray(&dir.join("ao.png"), w, h, &r.ao)?;
     image_io::write_exr_gray(&dir.join("ao.exr"), w, h, &r.ao)?;
-    image_io::write_exr_gray(&dir.join("ao_raw.exr"), w, h, &r.ao_raw)?;
+    let (rw, rh) = r.ao_raw_size;
+    image_io::write_exr_gray(&dir.join("ao_raw.exr"), rw, rh, &r.ao_raw)?;
     image_io::write_png_srgb(&dir.join("final.png"), w, h, &r.final_color)?;
     image_io::write_exr_rgba(&dir.join("final.exr"), w, h, &r.final_color)?;
     Ok(())

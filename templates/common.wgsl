@@ -12,14 +12,17 @@
 @group(0) @binding(3) var color_tex: texture_2d<f32>;
 @group(0) @binding(4) var ao_tex: texture_2d<f32>;
 
-// What a sample or a pass contributes: occlusion in [0, 1] and one-bounce light.
+// What a sample or a pass contributes: occlusion in [0, 1] and one-bounce light. `aofloat` is
+// the variant's AO precision (f32, or f16 with `precision: F16`), set in the generated part.
+// Convert f32 values to it with `aofloat(x)` and back with `ao_f32(x)`: the composer turns both
+// into `(x)` in f32 variants and `ao_f32` into `f32` in f16 ones (compose::lower_precision).
 struct Gathered {
-    occlusion: f32,
+    occlusion: aofloat,
     bleed: vec3<f32>,
 }
 
 fn nothing_gathered() -> Gathered {
-    return Gathered(0.0, vec3<f32>(0.0));
+    return Gathered(aofloat(0.0), vec3<f32>(0.0));
 }
 
 fn pixel_of(frag_coord: vec4<f32>) -> vec2<i32> {
@@ -93,10 +96,23 @@ fn tangent_plane_point(pixel: vec2<f32>, size: vec2<f32>, p: vec3<f32>, n: vec3<
     return a + dir * (dot(p - a, n) / denom);
 }
 
+// The scene point seen through a pixel-space point that falls inside texel t: where its view
+// ray meets t's tangent plane (t's centre and normal). Exact for planar surfaces, where the
+// texel centre alone is up to half a pixel of depth slope off.
+fn surface_at(pixel: vec2<f32>, size: vec2<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec3<f32> {
+    let on_ray = tangent_plane_point(pixel, size, texel_centre, texel_normal);
+    // A plane almost along the ray can put the meeting point absurdly far (or NaN): keep the
+    // measured point then.
+    if !(distance(on_ray, texel_centre) <= abs(texel_centre.z)) {
+        return texel_centre;
+    }
+    return on_ray;
+}
+
 fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
     return Gathered(a.occlusion + b.occlusion, a.bleed + b.bleed);
 }
 
 fn scale_gathered(a: Gathered, s: f32) -> Gathered {
-    return Gathered(a.occlusion * s, a.bleed * s);
+    return Gathered(a.occlusion * aofloat(s), a.bleed * s);
 }

@@ -254,9 +254,14 @@ fn unity_properties_cbuffer_and_passes_match_reflection() {
             assert_eq!((*min, *max), (json("min"), json("max")), "{case}: range of {name}");
         }
 
+        // The shared code: HLSLINCLUDE, or in every Pass where passes #define what they read.
+        let code = if shader.include.trim().is_empty() {
+            shader.passes.iter().map(|p| p.program.as_str()).collect::<String>()
+        } else {
+            shader.include.clone()
+        };
         // The cbuffer holds every field, in order, under its own name (properties bind by name).
-        let cbuffer = shader
-            .include
+        let cbuffer = code
             .split("cbuffer UnityPerMaterial : register(b0)\n{\n")
             .nth(1)
             .and_then(|rest| rest.split("};").next())
@@ -298,14 +303,16 @@ fn unity_properties_cbuffer_and_passes_match_reflection() {
                 "normal_tex" => "_CameraGBufferTexture2",
                 "color_tex" => "_MainTex",
                 "ao_tex" => "_AOTex",
+                "half_depth_tex" => "_HalfDepthTex",
+                "half_normal_tex" => "_HalfNormalTex",
                 other => panic!("{case}: no Unity name for binding {other}"),
             };
             let decl = format!("Texture2D<float4> {unity} : register({});", str_of(&b["hlsl"], "register"));
-            assert!(shader.include.contains(&decl), "{case}: missing `{decl}`");
-            assert!(!ssaogen_word(&shader.include, str_of(b, "name")), "{case}: naga's name {} left", b["name"]);
+            assert!(code.contains(&decl), "{case}: missing `{decl}`");
+            assert!(!ssaogen_word(&code, str_of(b, "name")), "{case}: naga's name {} left", b["name"]);
         }
-        if shader.include.contains("_CameraDepthTexture") {
-            assert!(shader.include.contains("#if !defined(UNITY_REVERSED_Z)\n    d = 1.0 - d;\n#endif"), "{case}: depth conversion");
+        if code.contains("_CameraDepthTexture") {
+            assert!(code.contains("#if !defined(UNITY_REVERSED_Z)\n    d = 1.0 - d;\n#endif"), "{case}: depth conversion");
         }
     }
 }

@@ -56,7 +56,7 @@ fn presets_hold_on_hard_cases_in_every_language() {
             for (language, r) in &results {
                 failures.extend(invariants::check(&format!("{case} ({})", language.name()), &g, r, bleed));
             }
-            let agreement = Agreement::of(&results).expect("four results");
+            let agreement = Agreement::of(&results, &emitted.layout).expect("four results");
             let wgsl = &results[0].1;
             let geometry: Vec<f32> = (0..g.depth.len()).filter(|&i| !g.is_sky(i)).map(|i| wgsl.ao[i]).collect();
             let mean = geometry.iter().sum::<f32>() / geometry.len().max(1) as f32;
@@ -86,7 +86,7 @@ fn whole_matrix_holds_on_hard_cases_in_wgsl() {
     let scratch = render::scratch_dir("hard-matrix").unwrap();
     let gpus = Gpus::default();
     let gpu = gpus.get(Language::Wgsl.api()).unwrap_or_else(|e| panic!("{e}"));
-    let (variants, _) = matrix::full();
+    let variants = matrix::sampled();
     let mut failures = Vec::new();
     let mut runs = 0;
     for named in &variants {
@@ -175,6 +175,9 @@ fn flat_surfaces_stay_flat() {
         for noise in matrix::NOISES {
             for formula in matrix::FORMULAS {
                 let named = plain(kernel, noise, formula);
+                if matrix::rejection(&named.variant).is_some() {
+                    continue;
+                }
                 let emitted = Emitted::write(&ctx.composer, &named, &scratch).unwrap_or_else(|e| panic!("{e}"));
                 let shaders =
                     Language::Wgsl.load(gpu, &emitted.dir, &emitted.layout).unwrap_or_else(|e| panic!("{e}"));

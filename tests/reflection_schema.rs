@@ -92,7 +92,14 @@ fn schema_rejects_broken_files() {
         ("missing passes", |r| {
             r.as_object_mut().unwrap().remove("passes");
         }),
-        ("another schema_version", |r| r["schema_version"] = json!(2)),
+        ("another schema_version", |r| r["schema_version"] = json!(1)),
+        ("a texture without resolution", |r| {
+            r["textures"][0].as_object_mut().unwrap().remove("resolution");
+        }),
+        ("a precision the targets cannot have", |r| r["precision"]["targets"]["glsl"]["ao_math"] = json!("f8")),
+        ("a target missing from precision", |r| {
+            r["precision"]["targets"].as_object_mut().unwrap().remove("spirv");
+        }),
         ("an unknown top-level field", |r| r["extra"] = json!(true)),
         ("an unknown texture format", |r| r["textures"][0]["format"] = json!("rgba8unorm")),
         ("a sampler binding", |r| r["bindings"][0]["kind"] = json!("sampler")),

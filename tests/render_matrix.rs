@@ -1,5 +1,6 @@
-//! The whole permutation matrix renders in WGSL on lavapipe on one small scene: every variant
-//! composes, its pipelines build, and its output is finite with AO in [0, 1].
+//! The sampled permutation matrix (matrix::sampled: every stage combination, and every kernel
+//! and blur at each other resolution x precision) renders in WGSL on lavapipe on one small
+//! scene: every variant composes, its pipelines build, and its output is finite with AO in [0, 1].
 
 mod common;
 
@@ -17,8 +18,7 @@ fn every_matrix_variant_renders_in_wgsl() {
     let inputs = render::inputs(&scene, &g, Default::default());
     let scratch = render::scratch_dir("matrix-test").unwrap();
     let gpus = Gpus::default();
-    let (variants, rejected) = matrix::full();
-    assert_eq!(variants.len() + rejected.len(), 216);
+    let variants = matrix::sampled();
     let mut failures = Vec::new();
     for named in &variants {
         let emitted = Emitted::write(&ctx.composer, named, &scratch).unwrap_or_else(|e| panic!("{e}"));

@@ -25,10 +25,15 @@ fn presets_agree_across_languages_and_match_goldens() {
                 .unwrap_or_else(|e| panic!("{e} (run `cargo run -- generate`)"));
             let results = render::run_languages(&gpus, &emitted, &inputs, &Language::ALL)
                 .unwrap_or_else(|e| panic!("{}: {e}", scene_path.display()));
-            let agreement = Agreement::of(&results).expect("four results");
+            let agreement = Agreement::of(&results, &emitted.layout).expect("four results");
             let case = format!("{}/{name}", common::stem(&scene_path));
+            let gap = agreement
+                .precision_gap
+                .as_ref()
+                .map(|g| format!(", f32 vs f16: AO max {:.2e} mean {:.2e}", g.ao.max_abs, g.ao.mean_abs))
+                .unwrap_or_default();
             report.push_str(&format!(
-                "{case} on {}: AO max diff {:.2e}, color max diff {:.2e}\n",
+                "{case} on {}: AO max diff {:.2e}, color max diff {:.2e}{gap}\n",
                 results[0].1.adapter,
                 agreement.max_ao(),
                 agreement.max_color()

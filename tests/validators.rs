@@ -1,6 +1,7 @@
 //! Every emitted file goes through the real validators: tint (.wgsl), spirv-val (.spv),
 //! glslangValidator (every .glsl, GLSL 450 and ES 3.00) and glslang's HLSL front end (every entry
-//! point of the .hlsl). First for every preset, then for every variant of the full matrix.
+//! point of the .hlsl). First for every preset, then for every variant of matrix::sampled (the
+//! full 960 are composed, naga-validated and schema-checked in tests/reflection_schema.rs).
 //!
 //! The work is data-driven: the files to check are whatever the emitter wrote, the GLSL stage
 //! comes from the file name (`<entry>.<stage>.glsl` / `<entry>.<stage>.es.glsl`) and the HLSL entry
@@ -18,12 +19,18 @@ use ssaogen::emit;
 use ssaogen::tools::{self, Tool};
 use ssaogen::variant::{matrix, Named};
 
-/// (matrix variant name, why leaving it out is right). Any other rejection fails the test; so
-/// does an entry here that the matrix no longer rejects.
-const ALLOWED_REJECTIONS: &[(&str, &str)] = &[];
+/// The one kind of combination the matrix may leave out, stated here independently of the
+/// code: a horizon kernel without the GTAO integral, or the integral without horizons.
+fn rejection_allowed(v: &ssaogen::variant::Variant) -> bool {
+    use ssaogen::variant::{Formula, Kernel};
+    matches!(v.kernel, Kernel::Horizon { .. }) != (v.formula == Formula::Gtao)
+}
 
-/// Kernels x noises x formulas x blurs x bleeds x luminances = 3 * 2 * 3 * 3 * 2 * 2.
-const MATRIX_SIZE: usize = 216;
+/// Kernels x noises x formulas x blurs x bleeds x luminances x resolutions x precisions
+/// = 4 * 2 * 4 * 3 * 2 * 2 * 2 * 2.
+const MATRIX_SIZE: usize = 1536;
+/// Of the 16 kernel/formula pairs, 6 mismatch: 6 * 2 * 3 * 2 * 2 * 2 * 2.
+const MATRIX_REJECTED: usize = 576;
 
 const TOOLS: [Tool; 3] = [Tool::Tint, Tool::Glslang, Tool::SpirvVal];
 
@@ -401,7 +408,7 @@ fn every_preset_passes_every_validator() {
 }
 
 #[test]
-fn matrix_has_216_variants_and_no_unlisted_rejections() {
+fn matrix_has_every_combination_and_only_allowed_rejections() {
     let (accepted, rejected) = matrix::full();
     assert_eq!(
         accepted.len() + rejected.len(),
@@ -421,27 +428,71 @@ fn matrix_has_216_variants_and_no_unlisted_rejections() {
         if r.reason.trim().is_empty() {
             problems.push(format!("{} is rejected without a reason", r.name));
         }
-        if !ALLOWED_REJECTIONS.iter().any(|(name, _)| *name == r.name) {
-            problems.push(format!(
-                "{} is rejected ({}) but not listed in ALLOWED_REJECTIONS",
-                r.name, r.reason
-            ));
+        if !rejection_allowed(&r.variant) {
+            problems.push(format!("{} is rejected ({}) but is a meaningful combination", r.name, r.reason));
         }
     }
-    for (name, _) in ALLOWED_REJECTIONS {
-        if !rejected.iter().any(|r| r.name == *name) {
-            problems.push(format!(
-                "{name} is listed in ALLOWED_REJECTIONS but the matrix accepts it"
-            ));
+    for a in &accepted {
+        if rejection_allowed(&a.variant) {
+            problems.push(format!("{} is accepted but pairs a kernel and a formula that cannot work together", a.name));
         }
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));
-    assert_eq!(accepted.len(), MATRIX_SIZE - ALLOWED_REJECTIONS.len());
+    assert_eq!(rejected.len(), MATRIX_REJECTED);
+    assert_eq!(accepted.len(), MATRIX_SIZE - MATRIX_REJECTED);
+}
+
+/// matrix::sampled stands in for the full matrix where a variant costs a driver compile: it
+/// must hold every stage combination at full resolution in f32, and give every value of every
+/// other choice at least once at each other resolution x precision pair.
+#[test]
+fn sampled_matrix_covers_every_choice_at_every_resolution_and_precision() {
+    use ssaogen::variant::{Precision, Resolution};
+    let (accepted, _) = matrix::full();
+    let sampled = matrix::sampled();
+    let names: HashSet<&str> = sampled.iter().map(|n| n.name.as_str()).collect();
+    assert_eq!(names.len(), sampled.len(), "sampled() repeats a variant");
+    let base = |v: &ssaogen::variant::Variant| v.resolution == Resolution::Full && v.precision == Precision::F32;
+    let mut problems = Vec::new();
+    for a in accepted.iter().filter(|a| base(&a.variant)) {
+        if !names.contains(a.name.as_str()) {
+            problems.push(format!("{} (full resolution, f32) is missing", a.name));
+        }
+    }
+    for s in &sampled {
+        if !accepted.iter().any(|a| a.name == s.name && a.variant == s.variant) {
+            problems.push(format!("{} is not a variant of the full matrix", s.name));
+        }
+    }
+    let choice_values = |v: &ssaogen::variant::Variant| -> Vec<String> {
+        vec![
+            format!("kernel {:?}", v.kernel),
+            format!("noise {:?}", v.noise),
+            format!("formula {:?}", v.formula),
+            format!("blur {:?}", v.blur),
+            format!("bleed {:?}", v.bleed),
+            format!("luminance {:?}", v.luminance),
+        ]
+    };
+    let every_value: BTreeSet<String> = accepted.iter().flat_map(|a| choice_values(&a.variant)).collect();
+    for resolution in matrix::RESOLUTIONS {
+        for precision in matrix::PRECISIONS {
+            let seen: BTreeSet<String> = sampled
+                .iter()
+                .filter(|s| s.variant.resolution == resolution && s.variant.precision == precision)
+                .flat_map(|s| choice_values(&s.variant))
+                .collect();
+            for value in every_value.difference(&seen) {
+                problems.push(format!("{value} never runs at {resolution:?} {precision:?}"));
+            }
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
 
 #[test]
 fn every_matrix_variant_passes_every_validator() {
-    let (accepted, _) = matrix::full();
+    let accepted = matrix::sampled();
     let runs = validate_all("matrix", &accepted);
     assert!(
         runs >= accepted.len() * (2 + 3 * 3),

@@ -347,6 +347,14 @@ vec3 tangent_plane_point(vec2 pixel_1, vec2 size_3, vec3 p_1, vec3 n) {
     return (_e5 + (dir_1 * (dot((p_1 - _e5), n) / denom)));
 }
 
+vec3 surface_at(vec2 pixel_2, vec2 size_4, vec3 texel_centre, vec3 texel_normal) {
+    vec3 _e4 = tangent_plane_point(pixel_2, size_4, texel_centre, texel_normal);
+    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
+        return texel_centre;
+    }
+    return _e4;
+}
+
 Gathered add_gathered(Gathered a, Gathered b) {
     return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
 }
@@ -371,12 +379,9 @@ float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s_1) {
     return (occluded * in_range);
 }
 
-vec3 scene_point(vec2 pixel_2, ivec2 size_4, vec3 texel_centre, ivec2 t) {
+vec3 scene_point(vec2 pixel_3, ivec2 size_5, vec3 texel_centre_1, ivec2 t) {
     vec3 _e5 = load_normal(t);
-    vec3 _e6 = tangent_plane_point(pixel_2, vec2(size_4), texel_centre, _e5);
-    if (!((distance(_e6, texel_centre) <= abs(texel_centre.z)))) {
-        return texel_centre;
-    }
+    vec3 _e6 = surface_at(pixel_3, vec2(size_5), texel_centre_1, _e5);
     return _e6;
 }
 

@@ -326,6 +326,14 @@ vec3 tangent_plane_point(vec2 pixel_1, vec2 size_3, vec3 p_1, vec3 n) {
     return (_e5 + (dir_1 * (dot((p_1 - _e5), n) / denom)));
 }
 
+vec3 surface_at(vec2 pixel_2, vec2 size_4, vec3 texel_centre, vec3 texel_normal) {
+    vec3 _e4 = tangent_plane_point(pixel_2, size_4, texel_centre, texel_normal);
+    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
+        return texel_centre;
+    }
+    return _e4;
+}
+
 Gathered add_gathered(Gathered a, Gathered b) {
     return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
 }

@@ -351,6 +351,14 @@ fn tangent_plane_point(pixel_1: vec2<f32>, size_3: vec2<f32>, p_1: vec3<f32>, n:
     return (_e5 + (dir_1 * (dot((p_1 - _e5), n) / denom)));
 }
 
+fn surface_at(pixel_2: vec2<f32>, size_4: vec2<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec3<f32> {
+    let _e4 = tangent_plane_point(pixel_2, size_4, texel_centre, texel_normal);
+    if !((distance(_e4, texel_centre) <= abs(texel_centre.z))) {
+        return texel_centre;
+    }
+    return _e4;
+}
+
 fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
     return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
 }
@@ -375,12 +383,9 @@ fn formula_term(p_2: vec3<f32>, n_1: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) ->
     return (occluded * in_range);
 }
 
-fn scene_point(pixel_2: vec2<f32>, size_4: vec2<i32>, texel_centre: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
+fn scene_point(pixel_3: vec2<f32>, size_5: vec2<i32>, texel_centre_1: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
     let _e5 = load_normal(t);
-    let _e6 = tangent_plane_point(pixel_2, vec2<f32>(size_4), texel_centre, _e5);
-    if !((distance(_e6, texel_centre) <= abs(texel_centre.z))) {
-        return texel_centre;
-    }
+    let _e6 = surface_at(pixel_3, vec2<f32>(size_5), texel_centre_1, _e5);
     return _e6;
 }
 
@@ -404,11 +409,11 @@ fn bleed_term(p_3: vec3<f32>, n_2: vec3<f32>, s_2: vec3<f32>, t_1: vec2<i32>) ->
     return (color_1 * ((((area_ratio * fv) * nv) / falloff) * _e46));
 }
 
-fn tap(pixel_3: vec2<f32>, size_5: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>, k_1: vec3<f32>) -> Gathered {
+fn tap(pixel_4: vec2<f32>, size_6: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>, k_1: vec3<f32>) -> Gathered {
     var local_3: bool;
 
-    if all((pixel_3 >= vec2(0f))) {
-        local_3 = all((pixel_3 < vec2<f32>(size_5)));
+    if all((pixel_4 >= vec2(0f))) {
+        local_3 = all((pixel_4 < vec2<f32>(size_6)));
     } else {
         local_3 = false;
     }
@@ -417,21 +422,21 @@ fn tap(pixel_3: vec2<f32>, size_5: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>, k_
         let _e17 = nothing_gathered();
         return _e17;
     }
-    let t_2 = vec2<i32>(floor(pixel_3));
+    let t_2 = vec2<i32>(floor(pixel_4));
     let _e20 = load_depth(t_2);
     let _e21 = is_sky(_e20);
     if _e21 {
         let _e22 = nothing_gathered();
         return _e22;
     }
-    let _e28 = view_position((vec2<f32>(t_2) + vec2(0.5f)), _e20, vec2<f32>(size_5));
-    let _e29 = scene_point(pixel_3, size_5, _e28, t_2);
+    let _e28 = view_position((vec2<f32>(t_2) + vec2(0.5f)), _e20, vec2<f32>(size_6));
+    let _e29 = scene_point(pixel_4, size_6, _e28, t_2);
     let _e30 = formula_term(p_4, n_3, k_1, _e29);
     let _e31 = bleed_term(p_4, n_3, _e29, t_2);
     return Gathered(_e30, _e31);
 }
 
-fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) -> Gathered {
+fn gather(px_4: vec2<i32>, size_7: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) -> Gathered {
     var sum_1: Gathered;
     var i_2: u32 = 0u;
 
@@ -443,7 +448,7 @@ fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) ->
     let _e38 = noise_rotation(px_4);
     let t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     let bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
-    let sizef = vec2<f32>(size_6);
+    let sizef = vec2<f32>(size_7);
     let _e50 = nothing_gathered();
     sum_1 = _e50;
     loop {
@@ -461,7 +466,7 @@ fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) ->
             let _e72 = project_to_pixel(k_2, sizef);
             if (_e72.z > 0f) {
                 let _e76 = sum_1;
-                let _e78 = tap(_e72.xy, size_6, p_5, n_4, k_2);
+                let _e78 = tap(_e72.xy, size_7, p_5, n_4, k_2);
                 let _e79 = add_gathered(_e76, _e78);
                 sum_1 = _e79;
             }

@@ -255,6 +255,7 @@ pub fn kernel_label(k: &Kernel) -> String {
         Kernel::CrytekSphere => "CrytekSphere".into(),
         Kernel::Hemisphere { samples } => format!("Hemisphere({})", samples.0),
         Kernel::ScreenAxes { steps } => format!("ScreenAxes({})", steps.0),
+        Kernel::Horizon { slices, steps } => format!("Horizon({}x{})", slices.0, steps.0),
     }
 }
 
@@ -346,7 +347,9 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
             let (rendered, timings) = gpu::run_repeated(gpu, &shaders, &emitted.layout, &inputs, opts.runs)
                 .map_err(|e| Error::Gpu(format!("{}: {e}", named.name)))?;
             let truth = &reference_values[reference];
-            let error_raw = metrics::masked_error(&rendered.ao_raw, truth, &mask);
+            // Half resolution: the raw half-size AO, each full pixel reading its half texel.
+            let raw = metrics::upscale_nearest(&rendered.ao_raw, rendered.ao_raw_size, (rendered.width, rendered.height));
+            let error_raw = metrics::masked_error(&raw, truth, &mask);
             let error = metrics::masked_error(&rendered.ao, truth, &mask);
             let time = timing(&timings);
             let passes: Vec<PassCost> = emitted

@@ -298,7 +298,7 @@ mod tests {
 
     fn costs(wgsl: &str) -> Vec<EntryCost> {
         let module = naga::front::wgsl::parse_str(wgsl).unwrap_or_else(|e| panic!("{}", e.emit_to_string(wgsl)));
-        let info = crate::compose::validator().validate(&module).unwrap_or_else(|e| panic!("{e:?}"));
+        let info = crate::compose::validator(crate::variant::Precision::F32).validate(&module).unwrap_or_else(|e| panic!("{e:?}"));
         module_entry_costs(&module, &info, "test").unwrap()
     }
 

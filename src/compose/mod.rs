@@ -10,7 +10,7 @@ use std::sync::{Arc, Mutex};
 use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
 
 use crate::error::{Error, Result};
-use crate::variant::{Bleed, Blur, Formula, Kernel, Luminance, Named, Noise, Variant};
+use crate::variant::{Bleed, Blur, Formula, Kernel, Luminance, Named, Noise, Precision, Resolution, Variant};
 
 /// The name the generated part of the source goes by in error messages.
 pub const GENERATED: &str = "<generated: src/compose/tables.rs>";
@@ -40,12 +40,16 @@ pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
         Formula::Seed => t("formula/seed.wgsl", "formula: Seed"),
         Formula::Mendez => t("formula/mendez.wgsl", "formula: Mendez"),
         Formula::DepthCompare => t("formula/depth_compare.wgsl", "formula: DepthCompare"),
+        Formula::Gtao => t("formula/gtao.wgsl", "formula: Gtao"),
     });
-    files.push(t("kernel/tap.wgsl", "every kernel"));
+    if v.kernel.taps_through_formula() {
+        files.push(t("kernel/tap.wgsl", "every tap-based kernel"));
+    }
     files.push(match v.kernel {
         Kernel::CrytekSphere => t("kernel/crytek_sphere.wgsl", "kernel: CrytekSphere"),
         Kernel::Hemisphere { .. } => t("kernel/hemisphere.wgsl", "kernel: Hemisphere"),
         Kernel::ScreenAxes { .. } => t("kernel/screen_axes.wgsl", "kernel: ScreenAxes"),
+        Kernel::Horizon { .. } => t("kernel/horizon.wgsl", "kernel: Horizon"),
     });
     files.push(match v.bleed {
         Bleed::Off => t("bleed/off.wgsl", "bleed: Off"),
@@ -56,11 +60,20 @@ pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
         Luminance::Modulate => t("luminance/modulate.wgsl", "luminance: Modulate"),
     });
     files.push(t("passes/fullscreen.wgsl", "every variant"));
+    if v.resolution == Resolution::Half {
+        files.push(t("passes/downsample.wgsl", "resolution: Half"));
+        if v.bleed == Bleed::OneBounce {
+            files.push(t("passes/downsample_color.wgsl", "resolution: Half with bleed: OneBounce"));
+        }
+    }
     files.push(t("passes/ao.wgsl", "every variant"));
     match v.blur {
         Blur::Off => {}
         Blur::Box4x4 => files.push(t("blur/box4x4.wgsl", "blur: Box4x4")),
         Blur::Bilateral13 => files.push(t("blur/bilateral13.wgsl", "blur: Bilateral13")),
+    }
+    if v.resolution == Resolution::Half {
+        files.push(t("passes/upsample.wgsl", "resolution: Half"));
     }
     files.push(t("passes/composite.wgsl", "every variant"));
     files
@@ -78,6 +91,9 @@ struct Segment {
 #[derive(Debug, Clone, Default)]
 pub struct LineMap {
     segments: Vec<Segment>,
+    /// The template text as written, line for line with the composed source (which has the
+    /// precision conversions lowered): error messages quote what the user's file says.
+    written: Vec<String>,
 }
 
 impl LineMap {
@@ -90,6 +106,11 @@ impl LineMap {
         }
         ("<composed>".to_owned(), line)
     }
+
+    /// A 1-based line of the composed source as its template file has it.
+    pub fn written_line(&self, line: u32) -> Option<&str> {
+        self.written.get(line.checked_sub(1)? as usize).map(String::as_str)
+    }
 }
 
 /// A variant turned into one validated, compacted naga module.
@@ -101,6 +122,19 @@ pub struct Composed {
     pub line_map: LineMap,
     pub module: naga::Module,
     pub info: ModuleInfo,
+    /// For `precision: F16`: the same variant composed in f32, for the languages that cannot
+    /// carry f16 (emit::Target::carries_f16).
+    pub f32_twin: Option<Box<Composed>>,
+}
+
+impl Composed {
+    /// The composition a target is written from: the f32 twin where the target cannot carry f16.
+    pub fn for_f16_support(&self, carries_f16: bool) -> &Composed {
+        match &self.f32_twin {
+            Some(twin) if !carries_f16 => twin,
+            _ => self,
+        }
+    }
 }
 
 /// Reads templates from one folder, once each, and composes variants from them.
@@ -144,7 +178,7 @@ impl Composer {
     pub fn source(&self, variant: &Variant) -> Result<(String, LineMap)> {
         let mut source = String::new();
         let mut map = LineMap::default();
-        let mut push = |file: String, text: &str| {
+        let mut push = |file: String, text: &str, written: &str| {
             let first_line = source.lines().count() as u32 + 1;
             source.push_str(text);
             if !text.ends_with('\n') {
@@ -152,28 +186,45 @@ impl Composer {
             }
             let lines = source.lines().count() as u32 + 1 - first_line;
             map.segments.push(Segment { file, first_line, lines });
+            map.written.extend(written.lines().map(str::to_owned));
         };
-        push(GENERATED.to_owned(), &tables::generated_wgsl(variant));
+        let generated = tables::generated_wgsl(variant);
+        push(GENERATED.to_owned(), &generated, &generated);
         for t in template_files(variant) {
             let text = self.template(&t)?;
-            push(self.dir.join(t.path).display().to_string(), &text);
+            let lowered = lower_precision(&text, variant.precision);
+            push(self.dir.join(t.path).display().to_string(), &lowered, &text);
         }
         Ok((source, map))
     }
 
-    /// Composes, validates, compacts and validates again.
+    /// Composes, validates, compacts and validates again (and composes the f32 twin of an f16
+    /// variant).
     pub fn compose(&self, named: &Named) -> Result<Composed> {
+        let mut composed = self.compose_one(named)?;
+        if named.variant.precision == Precision::F16 {
+            let twin = Named {
+                name: named.name.clone(),
+                variant: Variant { precision: Precision::F32, ..named.variant.clone() },
+            };
+            composed.f32_twin = Some(Box::new(self.compose_one(&twin)?));
+        }
+        Ok(composed)
+    }
+
+    fn compose_one(&self, named: &Named) -> Result<Composed> {
         let (source, line_map) = self.source(&named.variant)?;
         let mut module = naga::front::wgsl::parse_str(&source).map_err(|e| {
             let labels: Vec<(naga::Span, String)> =
                 e.labels().map(|(span, label)| (span, label.to_owned())).collect();
             template_error(&source, &line_map, e.location(&source), e.message(), &labels)
         })?;
-        let info = validate(&module, &source, &line_map)?;
+        let precision = named.variant.precision;
+        let info = validate(&module, precision, &source, &line_map)?;
         drop(info);
         naga::compact::compact(&mut module, naga::compact::KeepUnused::No);
         renumber_bindings(&mut module);
-        let info = validate(&module, &source, &line_map)?;
+        let info = validate(&module, precision, &source, &line_map)?;
         Ok(Composed {
             name: named.name.clone(),
             variant: named.variant.clone(),
@@ -181,8 +232,36 @@ impl Composer {
             line_map,
             module,
             info,
+            f32_twin: None,
         })
     }
+}
+
+/// The two precision conversions of the templates, `aofloat(x)` (f32 -> AO float) and
+/// `ao_f32(x)` (back). In an f32 variant both are identities that naga would keep as casts in
+/// every language (`f32(f32(..))` noise in the output), so they become `(x)`; in an f16 variant
+/// `ao_f32` becomes `f32`. Lines do not move, so the line map still holds.
+fn lower_precision(text: &str, precision: Precision) -> String {
+    let (to_ao, to_f32) = match precision {
+        Precision::F32 => ("(", "("),
+        Precision::F16 => ("aofloat(", "f32("),
+    };
+    let text = replace_call(text, "aofloat(", to_ao);
+    replace_call(&text, "ao_f32(", to_f32)
+}
+
+/// Replaces `name(` where `name` starts a word.
+fn replace_call(text: &str, call: &str, with: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(at) = rest.find(call) {
+        let word_start = !rest[..at].ends_with(|c: char| c.is_alphanumeric() || c == '_');
+        out.push_str(&rest[..at]);
+        out.push_str(if word_start { with } else { call });
+        rest = &rest[at + call.len()..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// Numbers the bindings that survive compaction 0, 1, 2, .. in template order, so a variant
@@ -203,13 +282,18 @@ fn renumber_bindings(module: &mut naga::Module) {
     }
 }
 
-/// The one validator configuration: every check on, no optional capabilities.
-pub fn validator() -> Validator {
-    Validator::new(ValidationFlags::all(), Capabilities::empty())
+/// The one validator configuration: every check on, and no optional capability but f16 for
+/// `precision: F16`.
+pub fn validator(precision: Precision) -> Validator {
+    let capabilities = match precision {
+        Precision::F32 => Capabilities::empty(),
+        Precision::F16 => Capabilities::SHADER_FLOAT16,
+    };
+    Validator::new(ValidationFlags::all(), capabilities)
 }
 
-fn validate(module: &naga::Module, source: &str, map: &LineMap) -> Result<ModuleInfo> {
-    validator().validate(module).map_err(|e| {
+fn validate(module: &naga::Module, precision: Precision, source: &str, map: &LineMap) -> Result<ModuleInfo> {
+    validator(precision).validate(module).map_err(|e| {
         let mut message = e.as_inner().to_string();
         let mut cause = std::error::Error::source(e.as_inner());
         while let Some(c) = cause {
@@ -248,7 +332,11 @@ fn template_error(
         }
         let loc = span.location(source);
         let (file, line) = map.locate(loc.line_number);
-        let text = source.lines().nth(loc.line_number as usize - 1).unwrap_or("").trim_end();
+        let text = map
+            .written_line(loc.line_number)
+            .or_else(|| source.lines().nth(loc.line_number as usize - 1))
+            .unwrap_or("")
+            .trim_end();
         detail.push_str(&format!("  {file}:{line}: {text}\n"));
         if !label.is_empty() {
             detail.push_str(&format!("    {label}\n"));

@@ -45,8 +45,16 @@ impl Target {
         }
     }
 
-    /// Runs this target's back end with default options.
+    /// Whether the target can carry f16 AO math. naga's GLSL back end has no 16-bit float
+    /// ("GLSL has no 16-bit float type"), so an f16 variant's GLSL is written from its f32 twin.
+    pub fn carries_f16(self) -> bool {
+        self != Target::Glsl
+    }
+
+    /// Runs this target's back end with default options, on the f32 twin of an f16 variant
+    /// where the target cannot carry f16.
     pub fn write(self, c: &Composed, layout: &Layout) -> Result<Vec<OutputFile>> {
+        let c = c.for_f16_support(self.carries_f16());
         match self {
             Target::Wgsl => wgsl::write(c, layout, &wgsl::Options::default()),
             Target::Glsl => glsl::write(c, layout, &glsl::Options::default()),

@@ -9,9 +9,9 @@ use serde::Serialize;
 use super::layout::{stage_suffix, Binding, BindingKind, EntryPoint, Layout, UniformBlock};
 use super::OutputFile;
 use crate::compose::Composed;
-use crate::variant::{Bleed, Blur};
+use crate::variant::{Bleed, Blur, Precision, Resolution, Variant};
 
-pub const SCHEMA_VERSION: u32 = 1;
+pub const SCHEMA_VERSION: u32 = 2;
 
 #[derive(Debug, Serialize)]
 pub struct Reflection<'a> {
@@ -24,7 +24,56 @@ pub struct Reflection<'a> {
     pub bindings: Vec<BindingReflection>,
     pub uniform_block: Option<&'a UniformBlock>,
     pub passes: Vec<Pass>,
+    pub precision: PrecisionReflection,
     pub files: Files,
+}
+
+#[derive(Debug, Serialize)]
+pub struct PrecisionReflection {
+    pub requested: &'static str,
+    /// What each target really carries, and how.
+    pub targets: BTreeMap<&'static str, TargetPrecision>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct TargetPrecision {
+    /// "f32", "f16", or "half" (HLSL's `half`: 16-bit or 32-bit depending on the compiler).
+    pub ao_math: &'static str,
+    pub note: &'static str,
+}
+
+fn precision(v: &Variant) -> PrecisionReflection {
+    let f16 = v.precision == Precision::F16;
+    let targets = super::Target::ALL
+        .into_iter()
+        .map(|t| {
+            let carried = match (f16, t) {
+                (false, _) => "f32",
+                (true, super::Target::Wgsl | super::Target::Spirv) => "f16",
+                (true, super::Target::Glsl) => "f32",
+                (true, _) => "half",
+            };
+            let note = match (f16, t) {
+                (false, _) => "f32 throughout",
+                (true, super::Target::Glsl) => {
+                    "f32: naga's GLSL back end has no 16-bit float type, so this GLSL is written \
+                     from the variant's f32 twin"
+                }
+                (true, super::Target::Wgsl) => "f16 with `enable f16;` (needs the shader-f16 feature)",
+                (true, super::Target::Spirv) => {
+                    "f16: OpTypeFloat 16 with the Float16 capability (needs shaderFloat16)"
+                }
+                (true, _) => {
+                    "HLSL `half`: 16-bit only under DXC -enable-16bit-types (SM 6.2+); FXC, DXC \
+                     without it and glslang (which ssaogen's tests use) compile it as 32-bit \
+                     float. glslang's --hlsl-enable-16bit-types rejects naga's output: its \
+                     intrinsics return float for half arguments"
+                }
+            };
+            (t.name(), TargetPrecision { ao_math: carried, note })
+        })
+        .collect();
+    PrecisionReflection { requested: if f16 { "f16" } else { "f32" }, targets }
 }
 
 #[derive(Debug, Serialize)]
@@ -40,6 +89,8 @@ pub struct Conventions {
 pub struct Texture {
     pub name: &'static str,
     pub format: &'static str,
+    /// "full": the G-buffer's size; "half": ceil(width / 2) x ceil(height / 2).
+    pub resolution: &'static str,
     pub meaning: &'static str,
 }
 
@@ -102,29 +153,56 @@ pub struct Files {
     pub glsl_es: BTreeMap<String, String>,
 }
 
-/// The texture a binding holds during a pass.
-fn texture_for(binding: &str, pass: &str, blur: Blur) -> &'static str {
+/// The texture a binding holds during a pass. At half resolution the AO pass and the blur read
+/// the half-size G-buffer through the same bindings, so their code does not change.
+fn texture_for(binding: &str, pass: &str, v: &Variant) -> &'static str {
+    let half = v.resolution == Resolution::Half;
+    let on_half = half && matches!(pass, "ao" | "blur");
+    let ao_before_upsample = if v.blur != Blur::Off { "ao_blurred" } else { "ao_raw" };
     match binding {
+        "depth_tex" if on_half => "depth_half",
+        "normal_tex" if on_half => "normal_half",
+        "color_tex" if on_half => "color_half",
         "depth_tex" => "depth",
         "normal_tex" => "normal",
         "color_tex" => "color",
-        "ao_tex" if pass == "composite" && blur != Blur::Off => "ao_blurred",
-        "ao_tex" => "ao_raw",
+        "half_depth_tex" => "depth_half",
+        "half_normal_tex" => "normal_half",
+        "ao_tex" => match pass {
+            "composite" if half => "ao_full",
+            "composite" | "upsample" => ao_before_upsample,
+            _ => "ao_raw",
+        },
         _ => "unknown",
     }
 }
 
-pub fn passes(c: &Composed, layout: &Layout) -> Vec<Pass> {
-    let blur = c.variant.blur;
+/// The passes in order: (name = fragment entry point, texture written).
+pub fn pass_order(v: &Variant) -> Vec<(&'static str, &'static str)> {
     let mut order = Vec::new();
-    if c.variant.ao.is_on() {
+    if v.ao.is_on() {
+        let half = v.resolution == Resolution::Half;
+        if half {
+            order.push(("downsample_depth", "depth_half"));
+            order.push(("downsample_normal", "normal_half"));
+            if v.bleed == Bleed::OneBounce {
+                order.push(("downsample_color", "color_half"));
+            }
+        }
         order.push(("ao", "ao_raw"));
-        if blur != Blur::Off {
+        if v.blur != Blur::Off {
             order.push(("blur", "ao_blurred"));
+        }
+        if half {
+            order.push(("upsample", "ao_full"));
         }
     }
     order.push(("composite", "final"));
     order
+}
+
+pub fn passes(c: &Composed, layout: &Layout) -> Vec<Pass> {
+    pass_order(&c.variant)
         .into_iter()
         .map(|(name, writes)| Pass {
             name,
@@ -134,7 +212,7 @@ pub fn passes(c: &Composed, layout: &Layout) -> Vec<Pass> {
                 .bindings
                 .iter()
                 .filter(|b| b.kind == BindingKind::Texture && b.used_by.iter().any(|u| u == name))
-                .map(|b| PassRead { binding: b.name.clone(), texture: texture_for(&b.name, name, blur) })
+                .map(|b| PassRead { binding: b.name.clone(), texture: texture_for(&b.name, name, &c.variant) })
                 .collect(),
             writes,
         })
@@ -142,28 +220,41 @@ pub fn passes(c: &Composed, layout: &Layout) -> Vec<Pass> {
 }
 
 fn textures(c: &Composed) -> Vec<Texture> {
-    let ao_format = if c.variant.bleed == Bleed::OneBounce { "rgba32float" } else { "r32float" };
-    let ao_meaning = if c.variant.bleed == Bleed::OneBounce {
+    let v = &c.variant;
+    let ao_format = if v.bleed == Bleed::OneBounce { "rgba32float" } else { "r32float" };
+    let ao_meaning = if v.bleed == Bleed::OneBounce {
         "rgb = one-bounce light, a = occlusion"
     } else {
         "r = occlusion"
     };
-    if !c.variant.ao.is_on() {
+    let texture = |name, format, resolution, meaning| Texture { name, format, resolution, meaning };
+    if !v.ao.is_on() {
         return vec![
-            Texture { name: "color", format: "rgba32float", meaning: "linear lit color" },
-            Texture { name: "final", format: "rgba32float", meaning: "color, unchanged" },
+            texture("color", "rgba32float", "full", "linear lit color"),
+            texture("final", "rgba32float", "full", "color, unchanged"),
         ];
     }
+    let ao_resolution = if v.resolution == Resolution::Half { "half" } else { "full" };
     let mut t = vec![
-        Texture { name: "depth", format: "r32float", meaning: "reversed-Z depth, 1 = near, 0 = far/sky" },
-        Texture { name: "normal", format: "rgba32float", meaning: "xyz = unit view-space normal" },
-        Texture { name: "color", format: "rgba32float", meaning: "linear lit color" },
-        Texture { name: "ao_raw", format: ao_format, meaning: ao_meaning },
+        texture("depth", "r32float", "full", "reversed-Z depth, 1 = near, 0 = far/sky"),
+        texture("normal", "rgba32float", "full", "xyz = unit view-space normal"),
+        texture("color", "rgba32float", "full", "linear lit color"),
     ];
-    if c.variant.blur != Blur::Off {
-        t.push(Texture { name: "ao_blurred", format: ao_format, meaning: ao_meaning });
+    if v.resolution == Resolution::Half {
+        t.push(texture("depth_half", "r32float", "half", "one depth of each 2x2 block (checkerboard nearest/farthest), moved to the half texel's centre on its tangent plane"));
+        t.push(texture("normal_half", "rgba32float", "half", "the normal of the texel depth_half chose"));
+        if v.bleed == Bleed::OneBounce {
+            t.push(texture("color_half", "rgba32float", "half", "the color of the texel depth_half chose"));
+        }
     }
-    t.push(Texture { name: "final", format: "rgba32float", meaning: "color * light + bleed" });
+    t.push(texture("ao_raw", ao_format, ao_resolution, ao_meaning));
+    if v.blur != Blur::Off {
+        t.push(texture("ao_blurred", ao_format, ao_resolution, ao_meaning));
+    }
+    if v.resolution == Resolution::Half {
+        t.push(texture("ao_full", ao_format, "full", ao_meaning));
+    }
+    t.push(texture("final", "rgba32float", "full", "color * light + bleed"));
     t
 }
 
@@ -227,6 +318,7 @@ pub fn build<'a>(c: &'a Composed, layout: &'a Layout, files: &[OutputFile]) -> R
         bindings: layout.bindings.iter().map(|b| binding_reflection(c, b)).collect(),
         uniform_block: layout.uniform_block.as_ref(),
         passes: passes(c, layout),
+        precision: precision(&c.variant),
         files: Files { wgsl: find(".wgsl"), hlsl: find(".hlsl"), spirv: find(".spv"), glsl, glsl_es },
     }
 }

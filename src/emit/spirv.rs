@@ -27,6 +27,9 @@ pub fn write(c: &Composed, _layout: &Layout, options: &Options) -> Result<Vec<Ou
         flags: options.flags,
         // set = group and binding = binding, as written in the WGSL.
         fake_missing_bindings: true,
+        // f16 is only used in function-local math: no 16-bit stage inputs or outputs, and
+        // lavapipe (like many drivers) lacks storageInputOutput16.
+        use_storage_input_output_16: false,
         ..Default::default()
     };
     let words = naga::back::spv::write_vec(&c.module, &c.info, &naga_options, None)

@@ -76,7 +76,8 @@ fn input(binding: &str, options: &Options) -> Input {
             decode: None,
             source: "the previous pass's output, set with `material.SetTexture`",
         },
-        other => Input { unity: other.to_owned(), decode: None, source: "set with `material.SetTexture`" },
+        // Unity names material textures _PascalCase.
+        other => Input { unity: format!("_{}", port::pascal_case(other)), decode: None, source: "set with `material.SetTexture`" },
     }
 }
 
@@ -103,8 +104,29 @@ pub fn write(c: &Composed, layout: &Layout, options: &Options) -> Result<Vec<Out
     ])
 }
 
+/// With `resolution: Half` the AO pass and the blur read the half-size G-buffer through
+/// depth_tex, normal_tex and color_tex, which already hold ssaogen's encodings: those passes
+/// #define this and read `_SsaoDepthHalf` and friends without decoding.
+const HALF_INPUTS: &str = "SSAOGEN_HALF_INPUTS";
+
+/// The Unity texture that holds a binding's half-size G-buffer texture, for half-size passes.
+fn half_input(binding: &str) -> Option<&'static str> {
+    match binding {
+        "depth_tex" => Some("_SsaoDepthHalf"),
+        "normal_tex" => Some("_SsaoNormalHalf"),
+        "color_tex" => Some("_SsaoColorHalf"),
+        _ => None,
+    }
+}
+
+/// Whether a pass reads the half-size G-buffer through the full-size bindings.
+fn reads_half_inputs(pass: &reflection::Pass) -> bool {
+    pass.reads.iter().any(|r| half_input(&r.binding).is_some() && r.texture.ends_with("_half"))
+}
+
 /// The HLSL shared by every pass: naga's, with Unity's resource declarations.
 fn hlsl(c: &Composed, options: &Options, naga: &NagaHlsl) -> Result<String> {
+    let half = c.variant.resolution == crate::variant::Resolution::Half;
     let mut s = String::new();
     s.push_str("#include \"HLSLSupport.cginc\"\n#include \"UnityShaderVariables.cginc\"\n\n");
     s.push_str(&naga.head);
@@ -124,11 +146,32 @@ fn hlsl(c: &Composed, options: &Options, naga: &NagaHlsl) -> Result<String> {
         if port::contains_word(&naga.head, &input.unity) || port::contains_word(&naga.body, &input.unity) {
             return Err(port::error(c, "unity", format!("`{}` is already a name in naga's HLSL", input.unity)));
         }
-        s.push_str(&format!("Texture2D<float4> {} {};\n", input.unity, t.register));
-        if let Some(decode) = input.decode {
-            let load = format!("{PREFIX}load_{}", t.name);
-            loaders.push_str(&format!("float4 {load}(int3 p)\n{{\n{decode}}}\n\n"));
-            body = replace_word(&body, &format!("{}.Load(", t.name), &format!("{load}(")).0;
+        let load = format!("{PREFIX}load_{}", t.name);
+        let full_load = input.decode.map(str::to_owned).unwrap_or_else(|| format!("    return {}.Load(p);\n", input.unity));
+        match half_input(&t.name).filter(|_| half) {
+            Some(half_name) => {
+                // One name for the texture the pass reads, whichever it is.
+                let name = format!("{PREFIX}{}", t.name);
+                s.push_str(&format!(
+                    "#ifdef {HALF_INPUTS}\nTexture2D<float4> {half_name} {reg};\n#define {name} {half_name}\n\
+                     #else\nTexture2D<float4> {unity} {reg};\n#define {name} {unity}\n#endif\n",
+                    reg = t.register,
+                    unity = input.unity,
+                ));
+                loaders.push_str(&format!(
+                    "float4 {load}(int3 p)\n{{\n#ifdef {HALF_INPUTS}\n    return {half_name}.Load(p);\n#else\n{full_load}#endif\n}}\n\n"
+                ));
+                body = replace_word(&body, &format!("{}.Load(", t.name), &format!("{load}(")).0;
+                body = replace_word(&body, &t.name, &name).0;
+                continue;
+            }
+            None => {
+                s.push_str(&format!("Texture2D<float4> {} {};\n", input.unity, t.register));
+                if input.decode.is_some() {
+                    loaders.push_str(&format!("float4 {load}(int3 p)\n{{\n{full_load}}}\n\n"));
+                    body = replace_word(&body, &format!("{}.Load(", t.name), &format!("{load}(")).0;
+                }
+            }
         }
         body = replace_word(&body, &t.name, &input.unity).0;
     }
@@ -164,16 +207,30 @@ fn shader_text(c: &Composed, layout: &Layout, options: &Options, naga: &NagaHlsl
         ));
     }
     s.push_str("    }\n    SubShader\n    {\n        Cull Off ZWrite Off ZTest Always\n\n");
-    s.push_str("        HLSLINCLUDE\n");
-    s.push_str(&hlsl(c, options, naga)?);
-    s.push_str("        ENDHLSL\n");
-    for pass in reflection::passes(c, layout) {
+    let shared = hlsl(c, options, naga)?;
+    let passes = reflection::passes(c, layout);
+    // HLSLINCLUDE goes in front of each pass's program, so a #define in the pass cannot reach
+    // it: a variant whose passes read different textures through one binding (half
+    // resolution) carries the code in each Pass instead, after the pass's #define.
+    let per_pass = passes.iter().any(reads_half_inputs);
+    if !per_pass {
+        s.push_str("        HLSLINCLUDE\n");
+        s.push_str(&shared);
+        s.push_str("        ENDHLSL\n");
+    }
+    for pass in &passes {
         s.push_str(&format!(
             "\n        Pass\n        {{\n            Name \"{}\"\n            HLSLPROGRAM\n            \
-             #pragma target 3.5\n            #pragma vertex {}\n            #pragma fragment {}\n            \
-             ENDHLSL\n        }}\n",
+             #pragma target 3.5\n            #pragma vertex {}\n            #pragma fragment {}\n",
             pass.name, pass.vertex, pass.fragment
         ));
+        if per_pass {
+            if reads_half_inputs(pass) {
+                s.push_str(&format!("            #define {HALF_INPUTS} 1\n"));
+            }
+            s.push_str(&shared);
+        }
+        s.push_str("            ENDHLSL\n        }\n");
     }
     s.push_str("    }\n    Fallback Off\n}\n");
     Ok(s)
@@ -223,7 +280,13 @@ fn readme_text(c: &Composed, layout: &Layout, options: &Options) -> String {
         let reads: Vec<String> = pass
             .reads
             .iter()
-            .map(|read| format!("`{}` = {}", input(&read.binding, options).unity, read.texture))
+            .map(|read| {
+                let unity = match half_input(&read.binding) {
+                    Some(half) if read.texture.ends_with("_half") => half.to_owned(),
+                    _ => input(&read.binding, options).unity,
+                };
+                format!("`{unity}` = {}", read.texture)
+            })
             .collect();
         let format = format_of(pass.writes);
         s.push_str(&format!(

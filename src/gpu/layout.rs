@@ -16,7 +16,20 @@ pub struct RunLayout {
     pub bindings: Vec<Binding>,
     pub uniform_block: Option<UniformBlock>,
     pub passes: Vec<Pass>,
+    pub precision: Precision,
     pub files: Files,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct Precision {
+    pub requested: String,
+    pub targets: std::collections::BTreeMap<String, TargetPrecision>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct TargetPrecision {
+    /// "f32", "f16", or "half" (HLSL's half: 32-bit under glslang, which the runner uses).
+    pub ao_math: String,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -29,6 +42,8 @@ pub struct EntryPoint {
 pub struct Texture {
     pub name: String,
     pub format: String,
+    /// "full" or "half" (ceil of half the G-buffer's width and height).
+    pub resolution: String,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -109,6 +124,25 @@ impl RunLayout {
             "r32float" => Ok(wgpu::TextureFormat::R32Float),
             "rgba32float" => Ok(wgpu::TextureFormat::Rgba32Float),
             other => Err(Error::Gpu(format!("texture `{name}` has unknown format `{other}`"))),
+        }
+    }
+
+    /// Whether a language's file computes the AO math in f16 when the runner runs it.
+    pub fn runs_f16(&self, language: &str) -> bool {
+        self.precision.targets.get(language).is_some_and(|t| t.ao_math == "f16")
+    }
+
+    /// The size of a texture for a G-buffer of `width` x `height`.
+    pub fn texture_size(&self, name: &str, width: u32, height: u32) -> Result<(u32, u32)> {
+        let t = self
+            .textures
+            .iter()
+            .find(|t| t.name == name)
+            .ok_or_else(|| Error::Gpu(format!("reflection names no texture `{name}`")))?;
+        match t.resolution.as_str() {
+            "full" => Ok((width, height)),
+            "half" => Ok((width.div_ceil(2), height.div_ceil(2))),
+            other => Err(Error::Gpu(format!("texture `{name}` has unknown resolution `{other}`"))),
         }
     }
 

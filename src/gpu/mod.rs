@@ -144,6 +144,10 @@ impl Gpu {
         if adapter.features().contains(wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES) {
             features |= wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES;
         }
+        // f16 variants' WGSL and SPIR-V need it; lavapipe has it, wgpu's GL back end does not.
+        if adapter.features().contains(wgpu::Features::SHADER_F16) {
+            features |= wgpu::Features::SHADER_F16;
+        }
         let timestamps = adapter.features().contains(wgpu::Features::TIMESTAMP_QUERY);
         if timestamps {
             features |= wgpu::Features::TIMESTAMP_QUERY;
@@ -212,8 +216,10 @@ pub struct Rendered {
     pub width: u32,
     pub height: u32,
     pub adapter: String,
-    /// Occlusion from the AO pass, before any blur.
+    /// Occlusion from the AO pass, before any blur, at the AO pass's own resolution
+    /// (`ao_raw_size`: half the G-buffer's with `resolution: Half`).
     pub ao_raw: Vec<f32>,
+    pub ao_raw_size: (u32, u32),
     /// Occlusion as the composite pass reads it (after the blur, if any).
     pub ao: Vec<f32>,
     /// One-bounce light as the composite pass reads it (zeros without bleed).
@@ -339,7 +345,7 @@ fn prepare(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) ->
     }
     let device = &gpu.device;
     let size = wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 };
-    let make_texture = |name: &str, format: wgpu::TextureFormat, target: bool| -> Result<wgpu::Texture> {
+    let make_texture = |name: &str, format: wgpu::TextureFormat, size: wgpu::Extent3d, target: bool| -> Result<wgpu::Texture> {
         let mut usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST;
         if target {
             usage |= wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
@@ -367,18 +373,20 @@ fn prepare(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) ->
     };
 
     let mut textures: BTreeMap<String, wgpu::Texture> = BTreeMap::new();
-    let depth = make_texture("depth", wgpu::TextureFormat::R32Float, false)?;
+    let depth = make_texture("depth", wgpu::TextureFormat::R32Float, size, false)?;
     upload(&depth, bytemuck::cast_slice(inputs.depth), 4);
-    let normal = make_texture("normal", wgpu::TextureFormat::Rgba32Float, false)?;
+    let normal = make_texture("normal", wgpu::TextureFormat::Rgba32Float, size, false)?;
     upload(&normal, bytemuck::cast_slice(inputs.normal), 16);
-    let color = make_texture("color", wgpu::TextureFormat::Rgba32Float, false)?;
+    let color = make_texture("color", wgpu::TextureFormat::Rgba32Float, size, false)?;
     upload(&color, bytemuck::cast_slice(inputs.color), 16);
     textures.insert("depth".into(), depth);
     textures.insert("normal".into(), normal);
     textures.insert("color".into(), color);
     for pass in &layout.passes {
         let format = layout.texture_format(&pass.writes)?;
-        textures.insert(pass.writes.clone(), make_texture(&pass.writes, format, true)?);
+        let (tw, th) = layout.texture_size(&pass.writes, w, h)?;
+        let target_size = wgpu::Extent3d { width: tw, height: th, depth_or_array_layers: 1 };
+        textures.insert(pass.writes.clone(), make_texture(&pass.writes, format, target_size, true)?);
     }
 
     let unused = device.create_texture(&wgpu::TextureDescriptor {
@@ -582,7 +590,6 @@ fn run_prepared(gpu: &Gpu, layout: &RunLayout, p: &Prepared) -> Result<Rendered>
     let (w, h) = (p.width, p.height);
     let n = (w * h) as usize;
     let device = &gpu.device;
-    let size = wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 };
     let textures = &p.textures;
     let mut encoder = device.create_command_encoder(&Default::default());
     encode_passes(&mut encoder, layout, p);
@@ -591,10 +598,12 @@ fn run_prepared(gpu: &Gpu, layout: &RunLayout, p: &Prepared) -> Result<Rendered>
     let mut readbacks = Vec::new();
     for pass in &layout.passes {
         let format = layout.texture_format(&pass.writes)?;
-        let row = padded_row(w, format);
+        let (tw, th) = layout.texture_size(&pass.writes, w, h)?;
+        let size = wgpu::Extent3d { width: tw, height: th, depth_or_array_layers: 1 };
+        let row = padded_row(tw, format);
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some(&pass.writes),
-            size: (row * h) as u64,
+            size: (row * th) as u64,
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
@@ -602,23 +611,23 @@ fn run_prepared(gpu: &Gpu, layout: &RunLayout, p: &Prepared) -> Result<Rendered>
             textures[&pass.writes].as_image_copy(),
             wgpu::TexelCopyBufferInfo {
                 buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(row), rows_per_image: Some(h) },
+                layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(row), rows_per_image: Some(th) },
             },
             size,
         );
-        readbacks.push((pass.writes.clone(), format, row, buffer));
+        readbacks.push((pass.writes.clone(), format, row, (tw, th), buffer));
     }
     let timestamp_buffer = resolve_timestamps(gpu, &mut encoder, p);
     gpu.checked("submit", || gpu.queue.submit([encoder.finish()]))?;
 
     let mut images: BTreeMap<String, Vec<[f32; 4]>> = BTreeMap::new();
-    for (name, format, row, buffer) in &readbacks {
+    for (name, format, row, (tw, th), buffer) in &readbacks {
         let bytes = map_read(gpu, buffer)?;
         let texel = texel_size(*format) as usize;
-        let mut image = Vec::with_capacity(n);
-        for y in 0..h as usize {
+        let mut image = Vec::with_capacity((tw * th) as usize);
+        for y in 0..*th as usize {
             let start = y * *row as usize;
-            let line: &[f32] = bytemuck::cast_slice(&bytes[start..start + w as usize * texel]);
+            let line: &[f32] = bytemuck::cast_slice(&bytes[start..start + *tw as usize * texel]);
             if texel == 4 {
                 image.extend(line.iter().map(|&v| [v, 0.0, 0.0, 0.0]));
             } else {
@@ -646,11 +655,16 @@ fn run_prepared(gpu: &Gpu, layout: &RunLayout, p: &Prepared) -> Result<Rendered>
         .unwrap_or_else(|| "ao_raw".to_owned());
     let no_ao = vec![[0.0f32; 4]; n];
     let ao_image = images.get(&ao_read).unwrap_or(&no_ao);
+    let ao_raw_size = match images.get("ao_raw") {
+        Some(_) => layout.texture_size("ao_raw", w, h)?,
+        None => (w, h),
+    };
     Ok(Rendered {
         width: w,
         height: h,
         adapter: gpu.adapter_name.clone(),
         ao_raw: occlusion_of(images.get("ao_raw").unwrap_or(&no_ao)),
+        ao_raw_size,
         ao: occlusion_of(ao_image),
         bleed: ao_image.iter().map(|t| if bleed_on { [t[0], t[1], t[2]] } else { [0.0; 3] }).collect(),
         final_color: images["final"].clone(),

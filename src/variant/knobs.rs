@@ -68,6 +68,14 @@ knob_table! {
         "Color bleeding: exponent y in falloff = 1 + (d * w)^y.";
     luminance_amount = "luminance_amount", 0.5, 0.0, 1.0,
         "Luminance modulation k in lerp(1 - ao, 1, luminance * k).";
+    radius_multiplier = "radius_multiplier", 1.457, 0.1, 10.0,
+        "GTAO: search radius = radius * radius_multiplier (XeGTAO's tuned 1.457 offsets the falloff).";
+    falloff_range = "falloff_range", 0.615, 0.01, 1.0,
+        "GTAO: fraction of the search radius over which a sample's horizon fades to the tangent plane.";
+    sample_distribution_power = "sample_distribution_power", 2.0, 0.1, 8.0,
+        "GTAO: step s of a slice lies at (s / steps)^power of the radius: > 1 packs steps near the centre.";
+    final_value_power = "final_value_power", 2.2, 0.1, 8.0,
+        "GTAO: visibility = visibility^power after the integral (XeGTAO's tuned 2.2).";
 }
 
 impl KnobId {

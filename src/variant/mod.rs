@@ -30,8 +30,43 @@ pub struct Variant {
     pub bleed: Bleed,
     #[serde(default)]
     pub luminance: Luminance,
+    /// Full: AO at the G-buffer's resolution. Half: AO at half width and height from a
+    /// depth-aware downsample, brought back by a depth- and normal-aware upsample pass.
+    #[serde(default, skip_serializing_if = "Resolution::is_full")]
+    pub resolution: Resolution,
+    /// Precision of the AO math (positions and sample deltas always stay f32).
+    #[serde(default, skip_serializing_if = "Precision::is_f32")]
+    pub precision: Precision,
     #[serde(default)]
     pub params: Params,
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Resolution {
+    #[default]
+    Full,
+    Half,
+}
+
+impl Resolution {
+    pub fn is_full(&self) -> bool {
+        *self == Resolution::Full
+    }
+}
+
+/// The float type of the AO math: cosines, weights, horizon angles and the sums. Sample deltas
+/// and reconstructed positions stay f32 (ANCHORS: dot(v, v) overflowed in f16 at silhouettes).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Precision {
+    #[default]
+    F32,
+    F16,
+}
+
+impl Precision {
+    pub fn is_f32(&self) -> bool {
+        *self == Precision::F32
+    }
 }
 
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -65,6 +100,15 @@ pub enum Kernel {
         #[serde(default)]
         steps: Count<1, 8, 4>,
     },
+    /// Horizon-based (GTAO, Jimenez et al. 2016, as XeGTAO formulates it): `slices` screen-space
+    /// directions through the pixel, `steps` depth samples on each side of each, the highest
+    /// horizon per side integrated in closed form. Needs `formula: Gtao`.
+    Horizon {
+        #[serde(default)]
+        slices: Count<1, 16, 2>,
+        #[serde(default)]
+        steps: Count<1, 16, 2>,
+    },
 }
 
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -84,6 +128,9 @@ pub enum Formula {
     Mendez,
     /// LearnOpenGL: (sample_depth >= kernel_point.z + bias) * smoothstep(0, 1, radius / |dz|).
     DepthCompare,
+    /// GTAO's per-slice cosine-weighted visibility integral over the two horizon angles,
+    /// weighted by the projected normal length. Only with `kernel: Horizon`, which it needs.
+    Gtao,
 }
 
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -145,7 +192,13 @@ impl Kernel {
             Kernel::CrytekSphere => 8,
             Kernel::Hemisphere { samples } => samples.0,
             Kernel::ScreenAxes { steps } => 4 * steps.0,
+            Kernel::Horizon { slices, steps } => 2 * slices.0 * steps.0,
         }
+    }
+    /// Whether each tap is judged by a per-tap formula (kernel/tap.wgsl); the horizon kernel
+    /// integrates angles instead.
+    pub fn taps_through_formula(&self) -> bool {
+        !matches!(self, Kernel::Horizon { .. })
     }
     /// Whether the kernel orients itself by the normal (needs the normal buffer).
     pub fn reads_normals(&self) -> bool {
@@ -165,6 +218,9 @@ impl Variant {
             Formula::Seed => {}
             Formula::Mendez => used.extend([bias, intensity, distance_scale]),
             Formula::DepthCompare => used.push(bias),
+            Formula::Gtao => {
+                used.extend([radius_multiplier, falloff_range, sample_distribution_power, final_value_power])
+            }
         }
         if self.blur == Blur::Bilateral13 {
             used.extend([blur_depth_threshold, blur_normal_threshold]);
@@ -197,14 +253,14 @@ impl Variant {
             col: e.position.col,
             message: e.code.to_string(),
         })?;
-        if !variant.ao.is_on()
-            && (variant.blur != Blur::Off || variant.bleed != Bleed::Off || variant.luminance != Luminance::Off)
-        {
-            let on = [
-                ("blur", variant.blur != Blur::Off),
-                ("bleed", variant.bleed != Bleed::Off),
-                ("luminance", variant.luminance != Luminance::Off),
-            ];
+        let on = [
+            ("blur", variant.blur != Blur::Off),
+            ("bleed", variant.bleed != Bleed::Off),
+            ("luminance", variant.luminance != Luminance::Off),
+            ("resolution", !variant.resolution.is_full()),
+            ("precision", !variant.precision.is_f32()),
+        ];
+        if !variant.ao.is_on() && on.iter().any(|(_, on)| *on) {
             let field = on
                 .into_iter()
                 .filter(|(_, on)| *on)
@@ -213,9 +269,17 @@ impl Variant {
                 .unwrap_or_default();
             return Err(Error::Variant {
                 path: PathBuf::from(format!("{}{field}", path.display())),
-                message: "`ao: Off` leaves nothing to blur, bleed or modulate: set blur, bleed \
-                          and luminance to Off"
+                message: "`ao: Off` leaves nothing to blur, bleed, modulate, downsample or compute \
+                          in f16: leave blur, bleed, luminance, resolution and precision at their \
+                          defaults"
                     .to_owned(),
+            });
+        }
+        if let Some(reason) = pairing_error(&variant) {
+            let line = line_of_field(text, "formula").map(|l| format!(":{l}")).unwrap_or_default();
+            return Err(Error::Variant {
+                path: PathBuf::from(format!("{}{line}", path.display())),
+                message: reason.to_owned(),
             });
         }
         let used = variant.knobs();
@@ -246,6 +310,18 @@ impl Variant {
     pub fn to_ron(&self) -> String {
         let config = ron::ser::PrettyConfig::new().struct_names(false);
         ron_options().to_string_pretty(self, config).expect("a Variant always serializes")
+    }
+}
+
+/// Why a kernel and a formula cannot go together, if they cannot: the horizon kernel measures
+/// angles, not per-tap occlusion, so only the GTAO integral reads it, and that integral needs
+/// horizons.
+pub fn pairing_error(v: &Variant) -> Option<&'static str> {
+    let horizon = matches!(v.kernel, Kernel::Horizon { .. });
+    match (horizon, v.formula == Formula::Gtao) {
+        (true, false) => Some("`kernel: Horizon` finds horizon angles, which only `formula: Gtao` integrates"),
+        (false, true) => Some("`formula: Gtao` integrates horizon angles: it needs `kernel: Horizon`"),
+        _ => None,
     }
 }
 

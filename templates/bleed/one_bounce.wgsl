@@ -21,10 +21,10 @@ fn bleed_term(p: vec3<f32>, n: vec3<f32>, s: vec3<f32>, t: vec2<i32>) -> vec3<f3
 }
 
 fn pack_ao(g: Gathered) -> AoTexel {
-    return vec4<f32>(g.bleed, g.occlusion);
+    return vec4<f32>(g.bleed, ao_f32(g.occlusion));
 }
 
 fn load_ao(px: vec2<i32>) -> Gathered {
     let texel = textureLoad(ao_tex, px, 0);
-    return Gathered(texel.a, texel.rgb);
+    return Gathered(aofloat(texel.a), texel.rgb);
 }

@@ -2,3 +2,8 @@
 fn noise_rotation(px: vec2<i32>) -> vec2<f32> {
     return vec2<f32>(1.0, 0.0);
 }
+
+// No noise: every pixel starts its steps at the same offset.
+fn noise_jitter(px: vec2<i32>) -> f32 {
+    return 0.5;
+}

@@ -46,15 +46,26 @@ pub fn check(case: &str, g: &GBuffer, r: &Rendered, bleed: [f32; 3]) -> Vec<Stri
         let e = kinds.entry(kind).or_insert((0, detail));
         e.0 += 1;
     };
+    // The raw AO has the AO pass's own size (half the G-buffer's at half resolution).
+    let (raw_w, raw_h) = r.ao_raw_size;
+    assert_eq!(r.ao_raw.len(), (raw_w * raw_h) as usize, "{case}: raw AO size");
+    for (i, &v) in r.ao_raw.iter().enumerate() {
+        let at = format!("({}, {}) ao_raw = {v:e}", i as u32 % raw_w, i as u32 / raw_w);
+        if !v.is_finite() {
+            fail("non-finite AO", at);
+        } else if !(0.0..=1.0).contains(&v) {
+            fail("AO outside [0, 1]", at);
+        }
+    }
+    let full_raw = r.ao_raw_size == (g.width, g.height);
     for i in 0..n {
         let (x, y) = (i as u32 % g.width, i as u32 / g.width);
         let at = |what: &str, v: f32| format!("({x}, {y}) {what} = {v:e}");
-        for (what, v) in [("ao_raw", r.ao_raw[i]), ("ao", r.ao[i])] {
-            if !v.is_finite() {
-                fail("non-finite AO", at(what, v));
-            } else if !(0.0..=1.0).contains(&v) {
-                fail("AO outside [0, 1]", at(what, v));
-            }
+        let v = r.ao[i];
+        if !v.is_finite() {
+            fail("non-finite AO", at("ao", v));
+        } else if !(0.0..=1.0).contains(&v) {
+            fail("AO outside [0, 1]", at("ao", v));
         }
         let color = g.color[i];
         let out = r.final_color[i];
@@ -75,8 +86,9 @@ pub fn check(case: &str, g: &GBuffer, r: &Rendered, bleed: [f32; 3]) -> Vec<Stri
             fail("final alpha != input alpha", at("final[3]", out[3]));
         }
         if g.is_sky(i) {
-            if r.ao_raw[i] != 0.0 || r.ao[i] != 0.0 {
-                fail("sky pixel occluded", at("ao_raw, ao", r.ao_raw[i].max(r.ao[i])));
+            let raw = if full_raw { r.ao_raw[i] } else { 0.0 };
+            if raw != 0.0 || r.ao[i] != 0.0 {
+                fail("sky pixel occluded", at("ao_raw, ao", raw.max(r.ao[i])));
             }
             if out != color {
                 fail("sky pixel's final color != input color", format!("({x}, {y}) {out:?} vs {color:?}"));

@@ -1,0 +1,188 @@
+#version 450 core
+struct Params {
+    mat4x4 proj;
+    mat4x4 inv_proj;
+    float radius;
+    float radius_multiplier;
+    float falloff_range;
+    float sample_distribution_power;
+    float final_value_power;
+};
+struct Gathered {
+    float occlusion;
+    vec3 bleed;
+};
+struct SliceFrame {
+    float n;
+    float cos_n;
+    float projected_length;
+    float low_cos0_;
+    float low_cos1_;
+};
+struct HorizonSample {
+    float cos_h;
+    vec3 bleed;
+};
+struct Ray {
+    vec3 a;
+    vec3 b;
+};
+const uint HORIZON_SLICES = 9u;
+const uint HORIZON_STEPS = 3u;
+const float HALF_PI = 1.5707964;
+const float PI = 3.1415927;
+const float PIXEL_TOO_CLOSE = 1.3;
+
+layout(binding = 2) uniform sampler2D _group_0_binding_3_fs;
+
+layout(binding = 3) uniform sampler2D _group_0_binding_4_fs;
+
+layout(location = 0) out vec4 _fs2p_location0;
+
+vec2 noise_rotation_at(uint i) {
+    switch(i) {
+        case 0u: {
+            return vec2(0.71604025, -0.698059);
+        }
+        case 1u: {
+            return vec2(-0.67010957, -0.7422622);
+        }
+        case 2u: {
+            return vec2(0.46316275, 0.88627326);
+        }
+        case 3u: {
+            return vec2(-0.78873545, 0.6147328);
+        }
+        case 4u: {
+            return vec2(-0.7934561, -0.6086275);
+        }
+        case 5u: {
+            return vec2(0.35780653, 0.93379575);
+        }
+        case 6u: {
+            return vec2(0.05837704, -0.9982946);
+        }
+        case 7u: {
+            return vec2(-0.98265994, 0.18541712);
+        }
+        case 8u: {
+            return vec2(0.9526259, -0.3041446);
+        }
+        case 9u: {
+            return vec2(-0.58796656, 0.8088852);
+        }
+        case 10u: {
+            return vec2(-0.29016915, 0.95697534);
+        }
+        case 11u: {
+            return vec2(0.98572975, 0.1683354);
+        }
+        case 12u: {
+            return vec2(-0.9264056, -0.3765271);
+        }
+        case 13u: {
+            return vec2(0.73850965, 0.67424285);
+        }
+        case 14u: {
+            return vec2(0.47377726, -0.8806447);
+        }
+        default: {
+            return vec2(-0.100012995, -0.9949861);
+        }
+    }
+}
+
+Gathered nothing_gathered() {
+    return Gathered(0.0, vec3(0.0));
+}
+
+ivec2 pixel_of(vec4 frag_coord_3) {
+    return ivec2(floor(frag_coord_3.xy));
+}
+
+bool in_image(ivec2 px, ivec2 size) {
+    bool local_1 = false;
+    if (all(greaterThanEqual(px, ivec2(0)))) {
+        local_1 = all(lessThan(px, size));
+    } else {
+        local_1 = false;
+    }
+    bool _e11 = local_1;
+    return _e11;
+}
+
+bool is_sky(float depth) {
+    return !((depth > 0.0));
+}
+
+Gathered add_gathered(Gathered a, Gathered b) {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+}
+
+Gathered scale_gathered(Gathered a_1, float s) {
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+}
+
+vec2 noise_rotation(ivec2 px_3) {
+    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+    vec2 _e12 = noise_rotation_at(index_1);
+    return _e12;
+}
+
+float noise_jitter(ivec2 px_4) {
+    uint index_2 = ((uint((px_4.y & 3)) * 4u) + uint((px_4.x & 3)));
+    return fract((0.5 + (float(index_2) * 0.618034)));
+}
+
+SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
+    vec3 axis_raw = cross(ortho_dir, view_vec);
+    float axis_len = length(axis_raw);
+    vec3 axis = ((axis_len > 1e-12) ? (axis_raw / vec3(axis_len)) : vec3(0.0));
+    vec3 projected = (normal - (axis * dot(normal, axis)));
+    float len = length(projected);
+    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
+    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
+    float n_3 = (sign_n * acos(cos_n));
+    return SliceFrame(n_3, cos_n, mix(len, 1.0, 0.05), cos((n_3 + HALF_PI)), cos((n_3 - HALF_PI)));
+}
+
+float arc_integral(float h, SliceFrame f) {
+    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+}
+
+float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_) {
+    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
+    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
+    float _e13 = arc_integral(h0_, f_1);
+    float _e14 = arc_integral(h1_, f_1);
+    return (f_1.projected_length * (_e13 + _e14));
+}
+
+vec3 bleed_term(vec3 p_1, vec3 n, vec3 s_1, ivec2 t) {
+    return vec3(0.0);
+}
+
+float pack_ao(Gathered g) {
+    return g.occlusion;
+}
+
+Gathered load_ao(ivec2 px_6) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_6, 0);
+    return Gathered(_e3.x, vec3(0.0));
+}
+
+float light_factor(float occlusion, vec3 color) {
+    return (1.0 - occlusion);
+}
+
+void main() {
+    vec4 frag_coord_2 = gl_FragCoord;
+    ivec2 _e1 = pixel_of(frag_coord_2);
+    vec4 color_1 = texelFetch(_group_0_binding_3_fs, _e1, 0);
+    Gathered _e5 = load_ao(_e1);
+    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
+    float _e12 = light_factor(occlusion_1, color_1.xyz);
+    _fs2p_location0 = vec4(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+    return;
+}
+

@@ -1,0 +1,62 @@
+// Half resolution, last step: the half-resolution AO back at full resolution. Each pixel blends
+// its 4 nearest half texels with bilinear weights times depth and normal similarity, so AO does
+// not leak across silhouettes; with no similar neighbour it takes the one nearest in depth.
+@group(0) @binding(5) var half_depth_tex: texture_2d<f32>;
+@group(0) @binding(6) var half_normal_tex: texture_2d<f32>;
+
+// Relative view-depth difference at which a half texel stops counting.
+const UPSAMPLE_DEPTH_TOLERANCE: f32 = 0.05;
+// Exponent on dot(n_half, n): 8 halves the weight at 23 degrees.
+const UPSAMPLE_NORMAL_POWER: f32 = 8.0;
+
+@fragment
+fn upsample(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {
+    let px = pixel_of(frag_coord);
+    let size = gbuffer_size();
+    let depth = load_depth(px);
+    if is_sky(depth) {
+        return pack_ao(nothing_gathered());
+    }
+    let z = view_position(vec2<f32>(px) + 0.5, depth, vec2<f32>(size)).z;
+    let n = load_normal(px);
+    let half_size = vec2<i32>(textureDimensions(half_depth_tex));
+    // Half texel h has its centre at full-resolution pixel coordinate 2h + 1.
+    let at = (vec2<f32>(px) + 0.5) * 0.5 - 0.5;
+    let base = vec2<i32>(floor(at));
+    let f = at - floor(at);
+    var sum = nothing_gathered();
+    var weight = 0.0;
+    var fallback = clamp(base, vec2<i32>(0), half_size - 1);
+    var fallback_dz = 3.4e38;
+    for (var i = 0; i < 4; i++) {
+        let o = vec2<i32>(i & 1, i >> 1u);
+        let h = clamp(base + o, vec2<i32>(0), half_size - 1);
+        let hd = textureLoad(half_depth_tex, h, 0).r;
+        if is_sky(hd) {
+            continue;
+        }
+        let hz = view_position(vec2<f32>(h) + 0.5, hd, vec2<f32>(half_size)).z;
+        let dz = abs(hz - z) / max(abs(z), 1e-30);
+        if dz < fallback_dz {
+            fallback = h;
+            fallback_dz = dz;
+        }
+        let hn = textureLoad(half_normal_tex, h, 0).xyz;
+        let bilinear = mix(1.0 - f.x, f.x, f32(o.x)) * mix(1.0 - f.y, f.y, f32(o.y));
+        let w_depth = max(0.0, 1.0 - dz / UPSAMPLE_DEPTH_TOLERANCE);
+        let w_normal = pow(clamp(dot(hn, n), 0.0, 1.0), UPSAMPLE_NORMAL_POWER);
+        let w = bilinear * w_depth * w_normal;
+        if w > 0.0 {
+            sum = add_gathered(sum, scale_gathered(load_ao(h), w));
+            weight += w;
+        }
+    }
+    if weight > 1e-4 {
+        return pack_ao(scale_gathered(sum, 1.0 / weight));
+    }
+    // All four half texels are sky: this pixel has no neighbour to borrow from.
+    if !(fallback_dz < 3.4e38) {
+        return pack_ao(nothing_gathered());
+    }
+    return pack_ao(load_ao(fallback));
+}
