@@ -114,12 +114,15 @@ impl RunLayout {
         })
     }
 
-    pub fn texture_format(&self, name: &str) -> Result<wgpu::TextureFormat> {
-        let t = self
-            .textures
+    fn texture(&self, name: &str) -> Result<&Texture> {
+        self.textures
             .iter()
             .find(|t| t.name == name)
-            .ok_or_else(|| Error::Gpu(format!("reflection names no texture `{name}`")))?;
+            .ok_or_else(|| Error::Gpu(format!("reflection names no texture `{name}`")))
+    }
+
+    pub fn texture_format(&self, name: &str) -> Result<wgpu::TextureFormat> {
+        let t = self.texture(name)?;
         match t.format.as_str() {
             "r32float" => Ok(wgpu::TextureFormat::R32Float),
             "rgba32float" => Ok(wgpu::TextureFormat::Rgba32Float),
@@ -134,11 +137,7 @@ impl RunLayout {
 
     /// The size of a texture for a G-buffer of `width` x `height`.
     pub fn texture_size(&self, name: &str, width: u32, height: u32) -> Result<(u32, u32)> {
-        let t = self
-            .textures
-            .iter()
-            .find(|t| t.name == name)
-            .ok_or_else(|| Error::Gpu(format!("reflection names no texture `{name}`")))?;
+        let t = self.texture(name)?;
         match t.resolution.as_str() {
             "full" => Ok((width, height)),
             "half" => Ok((width.div_ceil(2), height.div_ceil(2))),
