@@ -59,6 +59,9 @@ impl Effect {
                 out.blur = Blur::Off;
                 out.bleed = Bleed::Off;
                 out.luminance = Luminance::Off;
+                // Nothing left to compute at half size or in f16.
+                out.resolution = Default::default();
+                out.precision = Default::default();
             }
             Effect::Blur => out.blur = Blur::Off,
             Effect::Bleed => out.bleed = Bleed::Off,

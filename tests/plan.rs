@@ -41,6 +41,13 @@ fn planner_cases() {
         for d in &p.decisions {
             println!("{name}: {} {}: {}", d.effect.name(), if d.kept { "kept" } else { "dropped" }, d.reason);
         }
+        // What `plan --out` writes must load again as the same variant.
+        let text = p.planned.variant.to_ron();
+        match ssaogen::variant::Variant::from_ron(&text, std::path::Path::new("planned.ron")) {
+            Ok(v) if v == p.planned.variant => {}
+            Ok(v) => failures.push(format!("{name}: planned variant reloads as {v:?}")),
+            Err(e) => failures.push(format!("{name}: planned variant does not load again: {e}\n{text}")),
+        }
         for (list, want_kept) in [(&case.kept, true), (&case.dropped, false)] {
             for e in list {
                 let effect = effect_named(e);
