@@ -147,6 +147,8 @@ pub struct VariantResult {
     pub blur: String,
     pub bleed: String,
     pub luminance: String,
+    pub resolution: String,
+    pub precision: String,
     pub radius: f32,
     /// The AO pass alone.
     pub error_raw: ErrorStats,
@@ -372,6 +374,8 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
                 blur: format!("{:?}", v.blur),
                 bleed: format!("{:?}", v.bleed),
                 luminance: format!("{:?}", v.luminance),
+                resolution: format!("{:?}", v.resolution),
+                precision: format!("{:?}", v.precision),
                 radius,
                 error_raw,
                 error,

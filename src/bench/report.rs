@@ -162,7 +162,7 @@ pub fn csv(report: &Report) -> String {
     let _ = writeln!(s, "# errors: occlusion vs the ray-traced reference over geometry pixels; *_raw = AO pass alone, others after the blur; psnr peak 1.0");
     let passes = pass_names(report);
     let mut header = vec![
-        "variant", "kernel", "taps", "noise", "formula", "blur", "bleed", "luminance", "radius",
+        "variant", "kernel", "taps", "noise", "formula", "blur", "bleed", "luminance", "resolution", "precision", "radius",
         "rmse_raw", "mae_raw", "bias_raw", "max_raw", "psnr_raw_db", "rmse", "mae", "bias", "max", "psnr_db", "nonfinite",
         "total_min_ns", "total_median_ns", "wall_min_ns", "wall_median_ns",
     ]
@@ -188,6 +188,8 @@ pub fn csv(report: &Report) -> String {
             v.blur.clone(),
             v.bleed.clone(),
             v.luminance.clone(),
+            v.resolution.clone(),
+            v.precision.clone(),
             v.radius.to_string(),
         ];
         for e in [&v.error_raw, &v.error] {
