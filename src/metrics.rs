@@ -66,9 +66,6 @@ pub fn psnr(mse: f64, peak: f64) -> f64 {
     10.0 * (peak * peak / mse).log10()
 }
 
-/// RMSE, MAE, max and PSNR (peak 1.0) of `actual` against `reference` where `mask` is true.
-/// A non-finite value is the worst a [0, 1] quantity can be off by, 1.0, so a NaN can only
-/// make a result look worse. An empty mask gives all zeros and `pixels == 0`.
 /// Nearest-neighbour upscale of a `from` sized image to `to` (for comparing a half-resolution
 /// AO pass's raw output with a full-resolution reference).
 pub fn upscale_nearest(image: &[f32], from: (u32, u32), to: (u32, u32)) -> Vec<f32> {
@@ -86,6 +83,9 @@ pub fn upscale_nearest(image: &[f32], from: (u32, u32), to: (u32, u32)) -> Vec<f
     out
 }
 
+/// RMSE, MAE, max and PSNR (peak 1.0) of `actual` against `reference` where `mask` is true.
+/// A non-finite value is the worst a [0, 1] quantity can be off by, 1.0, so a NaN can only
+/// make a result look worse. An empty mask gives all zeros and `pixels == 0`.
 pub fn masked_error(actual: &[f32], reference: &[f32], mask: &[bool]) -> ErrorStats {
     assert!(actual.len() == reference.len() && actual.len() == mask.len(), "images of different sizes");
     let mut s = ErrorStats::default();

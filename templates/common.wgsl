@@ -85,8 +85,11 @@ fn pixels_per_unit(p: vec3<f32>, size: vec2<f32>) -> f32 {
 // Where the view ray through a pixel-space point meets the tangent plane (p, n): the kernel
 // point of a screen-space tap. Built from two depths so orthographic rays work too.
 fn tangent_plane_point(pixel: vec2<f32>, size: vec2<f32>, p: vec3<f32>, n: vec3<f32>) -> vec3<f32> {
-    let a = view_position(pixel, 1.0, size);
-    let b = view_position(pixel, 0.5, size);
+    return ray_meets_plane(view_position(pixel, 1.0, size), view_position(pixel, 0.5, size), p, n);
+}
+
+// Where the view ray through the points a (depth 1) and b (depth 0.5) meets the plane (p, n).
+fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p: vec3<f32>, n: vec3<f32>) -> vec3<f32> {
     let dir = b - a;
     let denom = dot(dir, n);
     // Grazing rays (nearly parallel to the plane): keep the tap at the centre's depth.
@@ -100,7 +103,12 @@ fn tangent_plane_point(pixel: vec2<f32>, size: vec2<f32>, p: vec3<f32>, n: vec3<
 // ray meets t's tangent plane (t's centre and normal). Exact for planar surfaces, where the
 // texel centre alone is up to half a pixel of depth slope off.
 fn surface_at(pixel: vec2<f32>, size: vec2<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec3<f32> {
-    let on_ray = tangent_plane_point(pixel, size, texel_centre, texel_normal);
+    return surface_on_ray(view_position(pixel, 1.0, size), view_position(pixel, 0.5, size), texel_centre, texel_normal);
+}
+
+// surface_at for a view ray given by two points on it (depths 1 and 0.5).
+fn surface_on_ray(a: vec3<f32>, b: vec3<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec3<f32> {
+    let on_ray = ray_meets_plane(a, b, texel_centre, texel_normal);
     // A plane almost along the ray can put the meeting point absurdly far (or NaN): keep the
     // measured point then.
     if !(distance(on_ray, texel_centre) <= abs(texel_centre.z)) {

@@ -132,12 +132,12 @@ bool is_sky(float depth) {
 
 vec3 load_normal(ivec2 px_2) {
     vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_2, 0);
-    vec3 n_3 = _e3.xyz;
-    float len2_ = dot(n_3, n_3);
+    vec3 n_4 = _e3.xyz;
+    float len2_ = dot(n_4, n_4);
     if (!((len2_ > 1e-12))) {
         return vec3(0.0, 0.0, 1.0);
     }
-    return (n_3 * inversesqrt(len2_));
+    return (n_4 * inversesqrt(len2_));
 }
 
 vec3 view_position(vec2 pixel, float depth_1, vec2 size_1) {
@@ -154,12 +154,29 @@ float pixels_per_unit(vec3 p, vec2 size_2) {
     return (((0.5 * size_2.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n) {
+    vec3 dir = (b - a);
+    float denom = dot(dir, n);
+    if (!((abs(denom) > (1e-6 * length(dir))))) {
+        return vec3((a.xy * (p_1.z / a.z)), p_1.z);
+    }
+    return (a + (dir * (dot((p_1 - a), n) / denom)));
 }
 
-Gathered scale_gathered(Gathered a_1, float s) {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+vec3 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
+    vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
+    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
+        return texel_centre;
+    }
+    return _e4;
+}
+
+Gathered add_gathered(Gathered a_2, Gathered b_2) {
+    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+}
+
+Gathered scale_gathered(Gathered a_3, float s) {
+    return Gathered((a_3.occlusion * s), (a_3.bleed * s));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
@@ -181,8 +198,8 @@ SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_4 = (sign_n * acos(cos_n));
-    return SliceFrame(n_4, cos_n, mix(len, 1.0, 0.05), cos((n_4 + HALF_PI)), cos((n_4 - HALF_PI)));
+    float n_5 = (sign_n * acos(cos_n));
+    return SliceFrame(n_5, cos_n, mix(len, 1.0, 0.05), cos((n_5 + HALF_PI)), cos((n_5 - HALF_PI)));
 }
 
 float arc_integral(float h, SliceFrame f) {
@@ -203,11 +220,11 @@ float final_visibility(float v) {
     return max(0.03, shaped);
 }
 
-vec3 bleed_term(vec3 p_1, vec3 n, vec3 s_1, ivec2 t) {
+vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_1, ivec2 t) {
     return vec3(0.0);
 }
 
-HorizonSample horizon_sample(vec2 pixel_1, Ray ray, ivec2 size_3, vec3 p_2, vec3 n_1, vec3 view_vec_1, float low, float falloff_mul, float falloff_add) {
+HorizonSample horizon_sample(vec2 pixel_1, Ray ray, ivec2 size_3, vec3 p_3, vec3 n_2, vec3 view_vec_1, float low, float falloff_mul, float falloff_add) {
     bool local_2 = false;
     if (all(greaterThanEqual(pixel_1, vec2(0.0)))) {
         local_2 = all(lessThan(pixel_1, vec2(size_3)));
@@ -225,22 +242,20 @@ HorizonSample horizon_sample(vec2 pixel_1, Ray ray, ivec2 size_3, vec3 p_2, vec3
         return HorizonSample(low, vec3(0.0));
     }
     vec3 _e36 = view_position((vec2(t_1) + vec2(0.5)), _e26, vec2(size_3));
-    vec3 dir = (ray.b - ray.a);
-    vec3 _e40 = load_normal(t_1);
-    vec3 on_ray = (ray.a + (dir * (dot((_e36 - ray.a), _e40) / dot(dir, _e40))));
-    vec3 s_2 = ((distance(on_ray, _e36) <= abs(_e36.z)) ? on_ray : _e36);
-    vec3 delta = (s_2 - p_2);
+    vec3 _e39 = load_normal(t_1);
+    vec3 _e40 = surface_on_ray(ray.a, ray.b, _e36, _e39);
+    vec3 delta = (_e40 - p_3);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
+    if (!((dist > (1e-30 * max(1.0, abs(p_3.z)))))) {
         return HorizonSample(low, vec3(0.0));
     }
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1.0, 1.0), weight);
-    vec3 _e79 = bleed_term(p_2, n_1, s_2, t_1);
-    return HorizonSample(cos_h, (_e79 * weight));
+    vec3 _e66 = bleed_term(p_3, n_2, _e40, t_1);
+    return HorizonSample(cos_h, (_e66 * weight));
 }
 
-Gathered gather(ivec2 px_5, ivec2 size_4, vec3 p_3, vec3 n_2) {
+Gathered gather(ivec2 px_5, ivec2 size_4, vec3 p_4, vec3 n_3) {
     bool local_3 = false;
     float visibility = 0.0;
     float unoccluded = 0.0;
@@ -270,7 +285,7 @@ Gathered gather(ivec2 px_5, ivec2 size_4, vec3 p_3, vec3 n_2) {
     float falloff_from = (effect_radius * (1.0 - _e65));
     float falloff_mul_1 = (-1.0 / falloff_range);
     float falloff_add_1 = ((falloff_from / falloff_range) + 1.0);
-    float _e74 = pixels_per_unit(p_3, sizef);
+    float _e74 = pixels_per_unit(p_4, sizef);
     float radius_px = (effect_radius * _e74);
     if ((radius_px >= PIXEL_TOO_CLOSE)) {
         local_3 = (radius_px < 1e30);
@@ -305,7 +320,7 @@ Gathered gather(ivec2 px_5, ivec2 size_4, vec3 p_3, vec3 n_2) {
             vec2 omega = (vec2(dir_1.x, -(dir_1.y)) * radius_px);
             vec3 direction_vec = vec3(dir_1, 0.0);
             vec3 ortho_dir_1 = (direction_vec - (dot(direction_vec, view_vec_2) * view_vec_2));
-            SliceFrame _e138 = slice_frame(n_2, view_vec_2, ortho_dir_1);
+            SliceFrame _e138 = slice_frame(n_3, view_vec_2, ortho_dir_1);
             Ray ray_step = Ray(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
             horizon_cos0_1 = _e138.low_cos0_;
             horizon_cos1_1 = _e138.low_cos1_;
@@ -328,12 +343,12 @@ Gathered gather(ivec2 px_5, ivec2 size_4, vec3 p_3, vec3 n_2) {
                     float step_noise = fract((_e89 + (float((_e163 + (_e164 * HORIZON_STEPS))) * 0.618034)));
                     uint _e173 = step_;
                     float _e180 = _group_0_binding_0_fs.sample_distribution_power;
-                    float s_3 = (pow(((float(_e173) + step_noise) / 3.0), _e180) + min_s);
-                    vec2 offset = (omega * s_3);
-                    Ray ray_a = Ray((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
-                    Ray ray_b = Ray((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
-                    HorizonSample _e204 = horizon_sample((centre + offset), ray_a, size_4, p_3, n_2, view_vec_2, _e138.low_cos0_, falloff_mul_1, falloff_add_1);
-                    HorizonSample _e207 = horizon_sample((centre - offset), ray_b, size_4, p_3, n_2, view_vec_2, _e138.low_cos1_, falloff_mul_1, falloff_add_1);
+                    float s_2 = (pow(((float(_e173) + step_noise) / 3.0), _e180) + min_s);
+                    vec2 offset = (omega * s_2);
+                    Ray ray_a = Ray((ray0_.a + (ray_step.a * s_2)), (ray0_.b + (ray_step.b * s_2)));
+                    Ray ray_b = Ray((ray0_.a - (ray_step.a * s_2)), (ray0_.b - (ray_step.b * s_2)));
+                    HorizonSample _e204 = horizon_sample((centre + offset), ray_a, size_4, p_4, n_3, view_vec_2, _e138.low_cos0_, falloff_mul_1, falloff_add_1);
+                    HorizonSample _e207 = horizon_sample((centre - offset), ray_b, size_4, p_4, n_3, view_vec_2, _e138.low_cos1_, falloff_mul_1, falloff_add_1);
                     float _e208 = horizon_cos0_1;
                     horizon_cos0_1 = max(_e208, _e204.cos_h);
                     float _e211 = horizon_cos1_1;

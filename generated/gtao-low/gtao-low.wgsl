@@ -137,12 +137,12 @@ fn is_sky(depth: f32) -> bool {
 
 fn load_normal(px_2: vec2<i32>) -> vec3<f32> {
     let _e3 = textureLoad(normal_tex, px_2, 0i);
-    let n_3 = _e3.xyz;
-    let len2_ = dot(n_3, n_3);
+    let n_4 = _e3.xyz;
+    let len2_ = dot(n_4, n_4);
     if !((len2_ > 0.000000000001f)) {
         return vec3<f32>(0f, 0f, 1f);
     }
-    return (n_3 * inverseSqrt(len2_));
+    return (n_4 * inverseSqrt(len2_));
 }
 
 fn view_position(pixel: vec2<f32>, depth_1: f32, size_1: vec2<f32>) -> vec3<f32> {
@@ -159,12 +159,29 @@ fn pixels_per_unit(p: vec3<f32>, size_2: vec2<f32>) -> f32 {
     return (((0.5f * size_2.y) * abs(_e16)) / max(w, 0.000000000000000000000000000001f));
 }
 
-fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p_1: vec3<f32>, n: vec3<f32>) -> vec3<f32> {
+    let dir = (b - a);
+    let denom = dot(dir, n);
+    if !((abs(denom) > (0.000001f * length(dir)))) {
+        return vec3<f32>((a.xy * (p_1.z / a.z)), p_1.z);
+    }
+    return (a + (dir * (dot((p_1 - a), n) / denom)));
 }
 
-fn scale_gathered(a_1: Gathered, s: f32) -> Gathered {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+fn surface_on_ray(a_1: vec3<f32>, b_1: vec3<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec3<f32> {
+    let _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
+    if !((distance(_e4, texel_centre) <= abs(texel_centre.z))) {
+        return texel_centre;
+    }
+    return _e4;
+}
+
+fn add_gathered(a_2: Gathered, b_2: Gathered) -> Gathered {
+    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+}
+
+fn scale_gathered(a_3: Gathered, s: f32) -> Gathered {
+    return Gathered((a_3.occlusion * s), (a_3.bleed * s));
 }
 
 fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
@@ -186,8 +203,8 @@ fn slice_frame(normal: vec3<f32>, view_vec: vec3<f32>, ortho_dir: vec3<f32>) -> 
     let len = length(projected);
     let cos_n = select(1f, clamp((dot(projected, view_vec) / len), 0f, 1f), (len > 0.000001f));
     let sign_n = select(-1f, 1f, (dot(ortho_dir, projected) >= 0f));
-    let n_4 = (sign_n * acos(cos_n));
-    return SliceFrame(n_4, cos_n, mix(len, 1f, 0.05f), cos((n_4 + HALF_PI)), cos((n_4 - HALF_PI)));
+    let n_5 = (sign_n * acos(cos_n));
+    return SliceFrame(n_5, cos_n, mix(len, 1f, 0.05f), cos((n_5 + HALF_PI)), cos((n_5 - HALF_PI)));
 }
 
 fn arc_integral(h: f32, f: SliceFrame) -> f32 {
@@ -208,11 +225,11 @@ fn final_visibility(v: f32) -> f32 {
     return max(0.03f, shaped);
 }
 
-fn bleed_term(p_1: vec3<f32>, n: vec3<f32>, s_1: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
+fn bleed_term(p_2: vec3<f32>, n_1: vec3<f32>, s_1: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
     return vec3(0f);
 }
 
-fn horizon_sample(pixel_1: vec2<f32>, ray: Ray, size_3: vec2<i32>, p_2: vec3<f32>, n_1: vec3<f32>, view_vec_1: vec3<f32>, low: f32, falloff_mul: f32, falloff_add: f32) -> HorizonSample {
+fn horizon_sample(pixel_1: vec2<f32>, ray: Ray, size_3: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>, view_vec_1: vec3<f32>, low: f32, falloff_mul: f32, falloff_add: f32) -> HorizonSample {
     var local_2: bool;
 
     if all((pixel_1 >= vec2(0f))) {
@@ -231,22 +248,20 @@ fn horizon_sample(pixel_1: vec2<f32>, ray: Ray, size_3: vec2<i32>, p_2: vec3<f32
         return HorizonSample(low, vec3(0f));
     }
     let _e36 = view_position((vec2<f32>(t_1) + vec2(0.5f)), _e26, vec2<f32>(size_3));
-    let dir = (ray.b - ray.a);
-    let _e40 = load_normal(t_1);
-    let on_ray = (ray.a + (dir * (dot((_e36 - ray.a), _e40) / dot(dir, _e40))));
-    let s_2 = select(_e36, on_ray, (distance(on_ray, _e36) <= abs(_e36.z)));
-    let delta = (s_2 - p_2);
+    let _e39 = load_normal(t_1);
+    let _e40 = surface_on_ray(ray.a, ray.b, _e36, _e39);
+    let delta = (_e40 - p_3);
     let dist = length(delta);
-    if !((dist > (0.000000000000000000000000000001f * max(1f, abs(p_2.z))))) {
+    if !((dist > (0.000000000000000000000000000001f * max(1f, abs(p_3.z))))) {
         return HorizonSample(low, vec3(0f));
     }
     let weight = clamp(((dist * falloff_mul) + falloff_add), 0f, 1f);
     let cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1f, 1f), weight);
-    let _e79 = bleed_term(p_2, n_1, s_2, t_1);
-    return HorizonSample(cos_h, (_e79 * weight));
+    let _e66 = bleed_term(p_3, n_2, _e40, t_1);
+    return HorizonSample(cos_h, (_e66 * weight));
 }
 
-fn gather(px_5: vec2<i32>, size_4: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>) -> Gathered {
+fn gather(px_5: vec2<i32>, size_4: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>) -> Gathered {
     var local_3: bool;
     var visibility: f32 = 0f;
     var unoccluded: f32 = 0f;
@@ -277,7 +292,7 @@ fn gather(px_5: vec2<i32>, size_4: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>) ->
     let falloff_from = (effect_radius * (1f - _e65));
     let falloff_mul_1 = (-1f / falloff_range);
     let falloff_add_1 = ((falloff_from / falloff_range) + 1f);
-    let _e74 = pixels_per_unit(p_3, sizef);
+    let _e74 = pixels_per_unit(p_4, sizef);
     let radius_px = (effect_radius * _e74);
     if (radius_px >= PIXEL_TOO_CLOSE) {
         local_3 = (radius_px < 1000000000000000000000000000000f);
@@ -306,7 +321,7 @@ fn gather(px_5: vec2<i32>, size_4: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>) ->
             let omega = (vec2<f32>(dir_1.x, -(dir_1.y)) * radius_px);
             let direction_vec = vec3<f32>(dir_1, 0f);
             let ortho_dir_1 = (direction_vec - (dot(direction_vec, view_vec_2) * view_vec_2));
-            let _e138 = slice_frame(n_2, view_vec_2, ortho_dir_1);
+            let _e138 = slice_frame(n_3, view_vec_2, ortho_dir_1);
             let ray_step = Ray(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
             horizon_cos0_1 = _e138.low_cos0_;
             horizon_cos1_1 = _e138.low_cos1_;
@@ -323,12 +338,12 @@ fn gather(px_5: vec2<i32>, size_4: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>) ->
                     let step_noise = fract((_e89 + (f32((_e163 + (_e164 * HORIZON_STEPS))) * 0.618034f)));
                     let _e173 = step_;
                     let _e180 = params.sample_distribution_power;
-                    let s_3 = (pow(((f32(_e173) + step_noise) / 2f), _e180) + min_s);
-                    let offset = (omega * s_3);
-                    let ray_a = Ray((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
-                    let ray_b = Ray((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
-                    let _e204 = horizon_sample((centre + offset), ray_a, size_4, p_3, n_2, view_vec_2, _e138.low_cos0_, falloff_mul_1, falloff_add_1);
-                    let _e207 = horizon_sample((centre - offset), ray_b, size_4, p_3, n_2, view_vec_2, _e138.low_cos1_, falloff_mul_1, falloff_add_1);
+                    let s_2 = (pow(((f32(_e173) + step_noise) / 2f), _e180) + min_s);
+                    let offset = (omega * s_2);
+                    let ray_a = Ray((ray0_.a + (ray_step.a * s_2)), (ray0_.b + (ray_step.b * s_2)));
+                    let ray_b = Ray((ray0_.a - (ray_step.a * s_2)), (ray0_.b - (ray_step.b * s_2)));
+                    let _e204 = horizon_sample((centre + offset), ray_a, size_4, p_4, n_3, view_vec_2, _e138.low_cos0_, falloff_mul_1, falloff_add_1);
+                    let _e207 = horizon_sample((centre - offset), ray_b, size_4, p_4, n_3, view_vec_2, _e138.low_cos1_, falloff_mul_1, falloff_add_1);
                     let _e208 = horizon_cos0_1;
                     horizon_cos0_1 = max(_e208, _e204.cos_h);
                     let _e211 = horizon_cos1_1;

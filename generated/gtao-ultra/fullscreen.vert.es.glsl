@@ -114,12 +114,29 @@ bool is_sky(float depth) {
     return !((depth > 0.0));
 }
 
-Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n) {
+    vec3 dir = (b - a);
+    float denom = dot(dir, n);
+    if (!((abs(denom) > (1e-6 * length(dir))))) {
+        return vec3((a.xy * (p_1.z / a.z)), p_1.z);
+    }
+    return (a + (dir * (dot((p_1 - a), n) / denom)));
 }
 
-Gathered scale_gathered(Gathered a_1, float s) {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+vec3 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
+    vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
+    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
+        return texel_centre;
+    }
+    return _e4;
+}
+
+Gathered add_gathered(Gathered a_2, Gathered b_2) {
+    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+}
+
+Gathered scale_gathered(Gathered a_3, float s) {
+    return Gathered((a_3.occlusion * s), (a_3.bleed * s));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
@@ -141,8 +158,8 @@ SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_3 = (sign_n * acos(cos_n));
-    return SliceFrame(n_3, cos_n, mix(len, 1.0, 0.05), cos((n_3 + HALF_PI)), cos((n_3 - HALF_PI)));
+    float n_4 = (sign_n * acos(cos_n));
+    return SliceFrame(n_4, cos_n, mix(len, 1.0, 0.05), cos((n_4 + HALF_PI)), cos((n_4 - HALF_PI)));
 }
 
 float arc_integral(float h, SliceFrame f) {
@@ -157,7 +174,7 @@ float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_)
     return (f_1.projected_length * (_e13 + _e14));
 }
 
-vec3 bleed_term(vec3 p_1, vec3 n, vec3 s_1, ivec2 t) {
+vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_1, ivec2 t) {
     return vec3(0.0);
 }
 

@@ -183,12 +183,12 @@ bool is_sky(float depth)
 float3 load_normal(int2 px_2)
 {
     float4 _e3 = normal_tex.Load(int3(px_2, int(0)));
-    float3 n_3 = _e3.xyz;
-    float len2_ = dot(n_3, n_3);
+    float3 n_4 = _e3.xyz;
+    float len2_ = dot(n_4, n_4);
     if (!((len2_ > 1e-12))) {
         return float3(0.0, 0.0, 1.0);
     }
-    return (n_3 * rsqrt(len2_));
+    return (n_4 * rsqrt(len2_));
 }
 
 float3 view_position(float2 pixel, float depth_1, float2 size_1)
@@ -207,15 +207,34 @@ float pixels_per_unit(float3 p, float2 size_2)
     return (((0.5 * size_2.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-Gathered add_gathered(Gathered a, Gathered b)
+float3 ray_meets_plane(float3 a, float3 b, float3 p_1, float3 n)
 {
-    const Gathered gathered_1 = ConstructGathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+    float3 dir = (b - a);
+    float denom = dot(dir, n);
+    if (!((abs(denom) > (1e-6 * length(dir))))) {
+        return float3((a.xy * (p_1.z / a.z)), p_1.z);
+    }
+    return (a + (dir * (dot((p_1 - a), n) / denom)));
+}
+
+float3 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
+{
+    const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
+    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
+        return texel_centre;
+    }
+    return _e4;
+}
+
+Gathered add_gathered(Gathered a_2, Gathered b_2)
+{
+    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
     return gathered_1;
 }
 
-Gathered scale_gathered(Gathered a_1, float s)
+Gathered scale_gathered(Gathered a_3, float s)
 {
-    const Gathered gathered_2 = ConstructGathered((a_1.occlusion * s), (a_1.bleed * s));
+    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s));
     return gathered_2;
 }
 
@@ -251,8 +270,8 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_4 = (sign_n * acos(cos_n));
-    const SliceFrame sliceframe = ConstructSliceFrame(n_4, cos_n, lerp(len, 1.0, 0.05), cos((n_4 + HALF_PI)), cos((n_4 - HALF_PI)));
+    float n_5 = (sign_n * acos(cos_n));
+    const SliceFrame sliceframe = ConstructSliceFrame(n_5, cos_n, lerp(len, 1.0, 0.05), cos((n_5 + HALF_PI)), cos((n_5 - HALF_PI)));
     return sliceframe;
 }
 
@@ -277,7 +296,7 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
-float3 bleed_term(float3 p_1, float3 n, float3 s_1, int2 t)
+float3 bleed_term(float3 p_2, float3 n_1, float3 s_1, int2 t)
 {
     return (0.0).xxx;
 }
@@ -289,7 +308,7 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_1, Ray ray, int2 size_3, float3 p_2, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_1, Ray ray, int2 size_3, float3 p_3, float3 n_2, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
     bool local_2 = (bool)0;
 
@@ -311,20 +330,18 @@ HorizonSample horizon_sample(float2 pixel_1, Ray ray, int2 size_3, float3 p_2, f
         return horizonsample_1;
     }
     const float3 _e36 = view_position((float2(t_1) + (0.5).xx), _e26, float2(size_3));
-    float3 dir = (ray.b - ray.a);
-    const float3 _e40 = load_normal(t_1);
-    float3 on_ray = (ray.a + (dir * (dot((_e36 - ray.a), _e40) / dot(dir, _e40))));
-    float3 s_2 = ((distance(on_ray, _e36) <= abs(_e36.z)) ? on_ray : _e36);
-    float3 delta = (s_2 - p_2);
+    const float3 _e39 = load_normal(t_1);
+    const float3 _e40 = surface_on_ray(ray.a, ray.b, _e36, _e39);
+    float3 delta = (_e40 - p_3);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
+    if (!((dist > (1e-30 * max(1.0, abs(p_3.z)))))) {
         const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
         return horizonsample_2;
     }
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e79 = bleed_term(p_2, n_1, s_2, t_1);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e79 * weight));
+    const float3 _e66 = bleed_term(p_3, n_2, _e40, t_1);
+    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e66 * weight));
     return horizonsample_3;
 }
 
@@ -335,7 +352,7 @@ Ray ConstructRay(float3 arg0, float3 arg1) {
     return ret;
 }
 
-Gathered gather(int2 px_5, int2 size_4, float3 p_3, float3 n_2)
+Gathered gather(int2 px_5, int2 size_4, float3 p_4, float3 n_3)
 {
     bool local_3 = (bool)0;
     float visibility = 0.0;
@@ -367,7 +384,7 @@ Gathered gather(int2 px_5, int2 size_4, float3 p_3, float3 n_2)
     float falloff_from = (effect_radius * (1.0 - _e65));
     float falloff_mul_1 = (-1.0 / falloff_range);
     float falloff_add_1 = ((falloff_from / falloff_range) + 1.0);
-    const float _e74 = pixels_per_unit(p_3, sizef);
+    const float _e74 = pixels_per_unit(p_4, sizef);
     float radius_px = (effect_radius * _e74);
     if ((radius_px >= PIXEL_TOO_CLOSE)) {
         local_3 = (radius_px < 1e30);
@@ -406,7 +423,7 @@ Gathered gather(int2 px_5, int2 size_4, float3 p_3, float3 n_2)
             float2 omega = (float2(dir_1.x, -(dir_1.y)) * radius_px);
             float3 direction_vec = float3(dir_1, 0.0);
             float3 ortho_dir_1 = (direction_vec - (dot(direction_vec, view_vec_2) * view_vec_2));
-            const SliceFrame _e138 = slice_frame(n_2, view_vec_2, ortho_dir_1);
+            const SliceFrame _e138 = slice_frame(n_3, view_vec_2, ortho_dir_1);
             Ray ray_step = ConstructRay(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
             horizon_cos0_1 = _e138.low_cos0_;
             horizon_cos1_1 = _e138.low_cos1_;
@@ -432,12 +449,12 @@ Gathered gather(int2 px_5, int2 size_4, float3 p_3, float3 n_2)
                     float step_noise = frac((_e89 + (float((_e163 + (_e164 * HORIZON_STEPS))) * 0.618034)));
                     uint _e173 = step_;
                     float _e180 = params.sample_distribution_power;
-                    float s_3 = (pow(((float(_e173) + step_noise) / 3.0), _e180) + min_s);
-                    float2 offset = (omega * s_3);
-                    Ray ray_a = ConstructRay((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
-                    Ray ray_b = ConstructRay((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
-                    const HorizonSample _e204 = horizon_sample((centre + offset), ray_a, size_4, p_3, n_2, view_vec_2, _e138.low_cos0_, falloff_mul_1, falloff_add_1);
-                    const HorizonSample _e207 = horizon_sample((centre - offset), ray_b, size_4, p_3, n_2, view_vec_2, _e138.low_cos1_, falloff_mul_1, falloff_add_1);
+                    float s_2 = (pow(((float(_e173) + step_noise) / 3.0), _e180) + min_s);
+                    float2 offset = (omega * s_2);
+                    Ray ray_a = ConstructRay((ray0_.a + (ray_step.a * s_2)), (ray0_.b + (ray_step.b * s_2)));
+                    Ray ray_b = ConstructRay((ray0_.a - (ray_step.a * s_2)), (ray0_.b - (ray_step.b * s_2)));
+                    const HorizonSample _e204 = horizon_sample((centre + offset), ray_a, size_4, p_4, n_3, view_vec_2, _e138.low_cos0_, falloff_mul_1, falloff_add_1);
+                    const HorizonSample _e207 = horizon_sample((centre - offset), ray_b, size_4, p_4, n_3, view_vec_2, _e138.low_cos1_, falloff_mul_1, falloff_add_1);
                     float _e208 = horizon_cos0_1;
                     horizon_cos0_1 = max(_e208, _e204.cos_h);
                     float _e211 = horizon_cos1_1;

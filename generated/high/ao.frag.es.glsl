@@ -340,31 +340,36 @@ vec3 project_to_pixel(vec3 p, vec2 size_2) {
     return vec3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
 }
 
-vec3 tangent_plane_point(vec2 pixel_1, vec2 size_3, vec3 p_1, vec3 n) {
-    vec3 _e5 = view_position(pixel_1, 1.0, size_3);
-    vec3 _e7 = view_position(pixel_1, 0.5, size_3);
-    vec3 dir_1 = (_e7 - _e5);
+vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n) {
+    vec3 dir_1 = (b - a);
     float denom = dot(dir_1, n);
     if (!((abs(denom) > (1e-6 * length(dir_1))))) {
-        return vec3((_e5.xy * (p_1.z / _e5.z)), p_1.z);
+        return vec3((a.xy * (p_1.z / a.z)), p_1.z);
     }
-    return (_e5 + (dir_1 * (dot((p_1 - _e5), n) / denom)));
+    return (a + (dir_1 * (dot((p_1 - a), n) / denom)));
 }
 
-vec3 surface_at(vec2 pixel_2, vec2 size_4, vec3 texel_centre, vec3 texel_normal) {
-    vec3 _e4 = tangent_plane_point(pixel_2, size_4, texel_centre, texel_normal);
+vec3 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
+    vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
     if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
         return texel_centre;
     }
     return _e4;
 }
 
-Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+vec3 surface_at(vec2 pixel_1, vec2 size_3, vec3 texel_centre_1, vec3 texel_normal_1) {
+    vec3 _e5 = view_position(pixel_1, 1.0, size_3);
+    vec3 _e7 = view_position(pixel_1, 0.5, size_3);
+    vec3 _e8 = surface_on_ray(_e5, _e7, texel_centre_1, texel_normal_1);
+    return _e8;
 }
 
-Gathered scale_gathered(Gathered a_1, float s) {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+Gathered add_gathered(Gathered a_2, Gathered b_2) {
+    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+}
+
+Gathered scale_gathered(Gathered a_3, float s) {
+    return Gathered((a_3.occlusion * s), (a_3.bleed * s));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
@@ -383,9 +388,9 @@ float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s_1) {
     return (occluded * in_range);
 }
 
-vec3 scene_point(vec2 pixel_3, ivec2 size_5, vec3 texel_centre_1, ivec2 t) {
+vec3 scene_point(vec2 pixel_2, ivec2 size_4, vec3 texel_centre_2, ivec2 t) {
     vec3 _e5 = load_normal(t);
-    vec3 _e6 = surface_at(pixel_3, vec2(size_5), texel_centre_1, _e5);
+    vec3 _e6 = surface_at(pixel_2, vec2(size_4), texel_centre_2, _e5);
     return _e6;
 }
 
@@ -409,10 +414,10 @@ vec3 bleed_term(vec3 p_3, vec3 n_2, vec3 s_2, ivec2 t_1) {
     return (color_1 * ((((area_ratio * fv) * nv) / falloff) * _e46));
 }
 
-Gathered tap(vec2 pixel_4, ivec2 size_6, vec3 p_4, vec3 n_3, vec3 k_1) {
+Gathered tap(vec2 pixel_3, ivec2 size_5, vec3 p_4, vec3 n_3, vec3 k_1) {
     bool local_3 = false;
-    if (all(greaterThanEqual(pixel_4, vec2(0.0)))) {
-        local_3 = all(lessThan(pixel_4, vec2(size_6)));
+    if (all(greaterThanEqual(pixel_3, vec2(0.0)))) {
+        local_3 = all(lessThan(pixel_3, vec2(size_5)));
     } else {
         local_3 = false;
     }
@@ -421,32 +426,32 @@ Gathered tap(vec2 pixel_4, ivec2 size_6, vec3 p_4, vec3 n_3, vec3 k_1) {
         Gathered _e17 = nothing_gathered();
         return _e17;
     }
-    ivec2 t_2 = ivec2(floor(pixel_4));
+    ivec2 t_2 = ivec2(floor(pixel_3));
     float _e20 = load_depth(t_2);
     bool _e21 = is_sky(_e20);
     if (_e21) {
         Gathered _e22 = nothing_gathered();
         return _e22;
     }
-    vec3 _e28 = view_position((vec2(t_2) + vec2(0.5)), _e20, vec2(size_6));
-    vec3 _e29 = scene_point(pixel_4, size_6, _e28, t_2);
+    vec3 _e28 = view_position((vec2(t_2) + vec2(0.5)), _e20, vec2(size_5));
+    vec3 _e29 = scene_point(pixel_3, size_5, _e28, t_2);
     float _e30 = formula_term(p_4, n_3, k_1, _e29);
     vec3 _e31 = bleed_term(p_4, n_3, _e29, t_2);
     return Gathered(_e30, _e31);
 }
 
-Gathered gather(ivec2 px_4, ivec2 size_7, vec3 p_5, vec3 n_4) {
+Gathered gather(ivec2 px_4, ivec2 size_6, vec3 p_5, vec3 n_4) {
     Gathered sum_1 = Gathered(0.0, vec3(0.0));
     uint i_2 = 0u;
     float sign_ = ((n_4.z >= 0.0) ? 1.0 : -1.0);
-    float a_2 = (-1.0 / (sign_ + n_4.z));
-    float b_1 = ((n_4.x * n_4.y) * a_2);
-    vec3 t0_ = vec3((1.0 + (((sign_ * n_4.x) * n_4.x) * a_2)), (sign_ * b_1), (-(sign_) * n_4.x));
-    vec3 b0_ = vec3(b_1, (sign_ + ((n_4.y * n_4.y) * a_2)), -(n_4.y));
+    float a_4 = (-1.0 / (sign_ + n_4.z));
+    float b_3 = ((n_4.x * n_4.y) * a_4);
+    vec3 t0_ = vec3((1.0 + (((sign_ * n_4.x) * n_4.x) * a_4)), (sign_ * b_3), (-(sign_) * n_4.x));
+    vec3 b0_ = vec3(b_3, (sign_ + ((n_4.y * n_4.y) * a_4)), -(n_4.y));
     vec2 _e38 = noise_rotation(px_4);
     vec3 t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     vec3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
-    vec2 sizef = vec2(size_7);
+    vec2 sizef = vec2(size_6);
     Gathered _e50 = nothing_gathered();
     sum_1 = _e50;
     bool loop_init = true;
@@ -470,7 +475,7 @@ Gathered gather(ivec2 px_4, ivec2 size_7, vec3 p_5, vec3 n_4) {
             vec3 _e72 = project_to_pixel(k_2, sizef);
             if ((_e72.z > 0.0)) {
                 Gathered _e76 = sum_1;
-                Gathered _e78 = tap(_e72.xy, size_7, p_5, n_4, k_2);
+                Gathered _e78 = tap(_e72.xy, size_6, p_5, n_4, k_2);
                 Gathered _e79 = add_gathered(_e76, _e78);
                 sum_1 = _e79;
             }

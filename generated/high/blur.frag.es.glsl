@@ -340,31 +340,36 @@ vec3 project_to_pixel(vec3 p, vec2 size_2) {
     return vec3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
 }
 
-vec3 tangent_plane_point(vec2 pixel_1, vec2 size_3, vec3 p_1, vec3 n) {
-    vec3 _e5 = view_position(pixel_1, 1.0, size_3);
-    vec3 _e7 = view_position(pixel_1, 0.5, size_3);
-    vec3 dir_1 = (_e7 - _e5);
+vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n) {
+    vec3 dir_1 = (b - a);
     float denom = dot(dir_1, n);
     if (!((abs(denom) > (1e-6 * length(dir_1))))) {
-        return vec3((_e5.xy * (p_1.z / _e5.z)), p_1.z);
+        return vec3((a.xy * (p_1.z / a.z)), p_1.z);
     }
-    return (_e5 + (dir_1 * (dot((p_1 - _e5), n) / denom)));
+    return (a + (dir_1 * (dot((p_1 - a), n) / denom)));
 }
 
-vec3 surface_at(vec2 pixel_2, vec2 size_4, vec3 texel_centre, vec3 texel_normal) {
-    vec3 _e4 = tangent_plane_point(pixel_2, size_4, texel_centre, texel_normal);
+vec3 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
+    vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
     if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
         return texel_centre;
     }
     return _e4;
 }
 
-Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+vec3 surface_at(vec2 pixel_1, vec2 size_3, vec3 texel_centre_1, vec3 texel_normal_1) {
+    vec3 _e5 = view_position(pixel_1, 1.0, size_3);
+    vec3 _e7 = view_position(pixel_1, 0.5, size_3);
+    vec3 _e8 = surface_on_ray(_e5, _e7, texel_centre_1, texel_normal_1);
+    return _e8;
 }
 
-Gathered scale_gathered(Gathered a_1, float s) {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+Gathered add_gathered(Gathered a_2, Gathered b_2) {
+    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+}
+
+Gathered scale_gathered(Gathered a_3, float s) {
+    return Gathered((a_3.occlusion * s), (a_3.bleed * s));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
@@ -383,9 +388,9 @@ float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s_1) {
     return (occluded * in_range);
 }
 
-vec3 scene_point(vec2 pixel_3, ivec2 size_5, vec3 texel_centre_1, ivec2 t) {
+vec3 scene_point(vec2 pixel_2, ivec2 size_4, vec3 texel_centre_2, ivec2 t) {
     vec3 _e5 = load_normal(t);
-    vec3 _e6 = surface_at(pixel_3, vec2(size_5), texel_centre_1, _e5);
+    vec3 _e6 = surface_at(pixel_2, vec2(size_4), texel_centre_2, _e5);
     return _e6;
 }
 

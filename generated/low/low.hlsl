@@ -208,36 +208,42 @@ float3 project_to_pixel(float3 p, float2 size_2)
     return float3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
 }
 
-float3 tangent_plane_point(float2 pixel_1, float2 size_3, float3 p_1, float3 n)
+float3 ray_meets_plane(float3 a, float3 b, float3 p_1, float3 n)
 {
-    const float3 _e5 = view_position(pixel_1, 1.0, size_3);
-    const float3 _e7 = view_position(pixel_1, 0.5, size_3);
-    float3 dir = (_e7 - _e5);
+    float3 dir = (b - a);
     float denom = dot(dir, n);
     if (!((abs(denom) > (1e-6 * length(dir))))) {
-        return float3((_e5.xy * (p_1.z / _e5.z)), p_1.z);
+        return float3((a.xy * (p_1.z / a.z)), p_1.z);
     }
-    return (_e5 + (dir * (dot((p_1 - _e5), n) / denom)));
+    return (a + (dir * (dot((p_1 - a), n) / denom)));
 }
 
-float3 surface_at(float2 pixel_2, float2 size_4, float3 texel_centre, float3 texel_normal)
+float3 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
-    const float3 _e4 = tangent_plane_point(pixel_2, size_4, texel_centre, texel_normal);
+    const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
     if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
         return texel_centre;
     }
     return _e4;
 }
 
-Gathered add_gathered(Gathered a, Gathered b)
+float3 surface_at(float2 pixel_1, float2 size_3, float3 texel_centre_1, float3 texel_normal_1)
 {
-    const Gathered gathered_1 = ConstructGathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+    const float3 _e5 = view_position(pixel_1, 1.0, size_3);
+    const float3 _e7 = view_position(pixel_1, 0.5, size_3);
+    const float3 _e8 = surface_on_ray(_e5, _e7, texel_centre_1, texel_normal_1);
+    return _e8;
+}
+
+Gathered add_gathered(Gathered a_2, Gathered b_2)
+{
+    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
     return gathered_1;
 }
 
-Gathered scale_gathered(Gathered a_1, float s)
+Gathered scale_gathered(Gathered a_3, float s)
 {
-    const Gathered gathered_2 = ConstructGathered((a_1.occlusion * s), (a_1.bleed * s));
+    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s));
     return gathered_2;
 }
 
@@ -259,10 +265,10 @@ float formula_term(float3 p_2, float3 n_1, float3 k, float3 s_1)
     return (occluded * in_range);
 }
 
-float3 scene_point(float2 pixel_3, int2 size_5, float3 texel_centre_1, int2 t)
+float3 scene_point(float2 pixel_2, int2 size_4, float3 texel_centre_2, int2 t)
 {
     const float3 _e5 = load_normal(t);
-    const float3 _e6 = surface_at(pixel_3, float2(size_5), texel_centre_1, _e5);
+    const float3 _e6 = surface_at(pixel_2, float2(size_4), texel_centre_2, _e5);
     return _e6;
 }
 
@@ -271,12 +277,12 @@ float3 bleed_term(float3 p_3, float3 n_2, float3 s_2, int2 t_1)
     return (0.0).xxx;
 }
 
-Gathered tap(float2 pixel_4, int2 size_6, float3 p_4, float3 n_3, float3 k_1)
+Gathered tap(float2 pixel_3, int2 size_5, float3 p_4, float3 n_3, float3 k_1)
 {
     bool local_2 = (bool)0;
 
-    if (all((pixel_4 >= (0.0).xx))) {
-        local_2 = all((pixel_4 < float2(size_6)));
+    if (all((pixel_3 >= (0.0).xx))) {
+        local_2 = all((pixel_3 < float2(size_5)));
     } else {
         local_2 = false;
     }
@@ -286,7 +292,7 @@ Gathered tap(float2 pixel_4, int2 size_6, float3 p_4, float3 n_3, float3 k_1)
         const Gathered gathered_3 = _e17;
         return gathered_3;
     }
-    int2 t_2 = naga_f2i32(floor(pixel_4));
+    int2 t_2 = naga_f2i32(floor(pixel_3));
     const float _e20 = load_depth(t_2);
     const bool _e21 = is_sky(_e20);
     if (_e21) {
@@ -294,28 +300,28 @@ Gathered tap(float2 pixel_4, int2 size_6, float3 p_4, float3 n_3, float3 k_1)
         const Gathered gathered_4 = _e22;
         return gathered_4;
     }
-    const float3 _e28 = view_position((float2(t_2) + (0.5).xx), _e20, float2(size_6));
-    const float3 _e29 = scene_point(pixel_4, size_6, _e28, t_2);
+    const float3 _e28 = view_position((float2(t_2) + (0.5).xx), _e20, float2(size_5));
+    const float3 _e29 = scene_point(pixel_3, size_5, _e28, t_2);
     const float _e30 = formula_term(p_4, n_3, k_1, _e29);
     const float3 _e31 = bleed_term(p_4, n_3, _e29, t_2);
     const Gathered gathered_5 = ConstructGathered(_e30, _e31);
     return gathered_5;
 }
 
-Gathered gather(int2 px_4, int2 size_7, float3 p_5, float3 n_4)
+Gathered gather(int2 px_4, int2 size_6, float3 p_5, float3 n_4)
 {
     Gathered sum_1 = (Gathered)0;
     uint i_2 = 0u;
 
     float sign_ = ((n_4.z >= 0.0) ? 1.0 : -1.0);
-    float a_2 = (-1.0 / (sign_ + n_4.z));
-    float b_1 = ((n_4.x * n_4.y) * a_2);
-    float3 t0_ = float3((1.0 + (((sign_ * n_4.x) * n_4.x) * a_2)), (sign_ * b_1), (-(sign_) * n_4.x));
-    float3 b0_ = float3(b_1, (sign_ + ((n_4.y * n_4.y) * a_2)), -(n_4.y));
+    float a_4 = (-1.0 / (sign_ + n_4.z));
+    float b_3 = ((n_4.x * n_4.y) * a_4);
+    float3 t0_ = float3((1.0 + (((sign_ * n_4.x) * n_4.x) * a_4)), (sign_ * b_3), (-(sign_) * n_4.x));
+    float3 b0_ = float3(b_3, (sign_ + ((n_4.y * n_4.y) * a_4)), -(n_4.y));
     const float2 _e38 = noise_rotation(px_4);
     float3 t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     float3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
-    float2 sizef = float2(size_7);
+    float2 sizef = float2(size_6);
     const Gathered _e50 = nothing_gathered();
     sum_1 = _e50;
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
@@ -342,7 +348,7 @@ Gathered gather(int2 px_4, int2 size_7, float3 p_5, float3 n_4)
             const float3 _e72 = project_to_pixel(k_2, sizef);
             if ((_e72.z > 0.0)) {
                 Gathered _e76 = sum_1;
-                const Gathered _e78 = tap(_e72.xy, size_7, p_5, n_4, k_2);
+                const Gathered _e78 = tap(_e72.xy, size_6, p_5, n_4, k_2);
                 const Gathered _e79 = add_gathered(_e76, _e78);
                 sum_1 = _e79;
             }

@@ -166,31 +166,36 @@ fn project_to_pixel(p: vec3<f32>, size_2: vec2<f32>) -> vec3<f32> {
     return vec3<f32>((((ndc_1.x * 0.5f) + 0.5f) * size_2.x), ((0.5f - (ndc_1.y * 0.5f)) * size_2.y), 1f);
 }
 
-fn tangent_plane_point(pixel_1: vec2<f32>, size_3: vec2<f32>, p_1: vec3<f32>, n: vec3<f32>) -> vec3<f32> {
-    let _e5 = view_position(pixel_1, 1f, size_3);
-    let _e7 = view_position(pixel_1, 0.5f, size_3);
-    let dir = (_e7 - _e5);
+fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p_1: vec3<f32>, n: vec3<f32>) -> vec3<f32> {
+    let dir = (b - a);
     let denom = dot(dir, n);
     if !((abs(denom) > (0.000001f * length(dir)))) {
-        return vec3<f32>((_e5.xy * (p_1.z / _e5.z)), p_1.z);
+        return vec3<f32>((a.xy * (p_1.z / a.z)), p_1.z);
     }
-    return (_e5 + (dir * (dot((p_1 - _e5), n) / denom)));
+    return (a + (dir * (dot((p_1 - a), n) / denom)));
 }
 
-fn surface_at(pixel_2: vec2<f32>, size_4: vec2<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec3<f32> {
-    let _e4 = tangent_plane_point(pixel_2, size_4, texel_centre, texel_normal);
+fn surface_on_ray(a_1: vec3<f32>, b_1: vec3<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec3<f32> {
+    let _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
     if !((distance(_e4, texel_centre) <= abs(texel_centre.z))) {
         return texel_centre;
     }
     return _e4;
 }
 
-fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+fn surface_at(pixel_1: vec2<f32>, size_3: vec2<f32>, texel_centre_1: vec3<f32>, texel_normal_1: vec3<f32>) -> vec3<f32> {
+    let _e5 = view_position(pixel_1, 1f, size_3);
+    let _e7 = view_position(pixel_1, 0.5f, size_3);
+    let _e8 = surface_on_ray(_e5, _e7, texel_centre_1, texel_normal_1);
+    return _e8;
 }
 
-fn scale_gathered(a_1: Gathered, s: f32) -> Gathered {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+fn add_gathered(a_2: Gathered, b_2: Gathered) -> Gathered {
+    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+}
+
+fn scale_gathered(a_3: Gathered, s: f32) -> Gathered {
+    return Gathered((a_3.occlusion * s), (a_3.bleed * s));
 }
 
 fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
@@ -209,9 +214,9 @@ fn formula_term(p_2: vec3<f32>, n_1: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) ->
     return (occluded * in_range);
 }
 
-fn scene_point(pixel_3: vec2<f32>, size_5: vec2<i32>, texel_centre_1: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
+fn scene_point(pixel_2: vec2<f32>, size_4: vec2<i32>, texel_centre_2: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
     let _e5 = load_normal(t);
-    let _e6 = surface_at(pixel_3, vec2<f32>(size_5), texel_centre_1, _e5);
+    let _e6 = surface_at(pixel_2, vec2<f32>(size_4), texel_centre_2, _e5);
     return _e6;
 }
 
@@ -219,11 +224,11 @@ fn bleed_term(p_3: vec3<f32>, n_2: vec3<f32>, s_2: vec3<f32>, t_1: vec2<i32>) ->
     return vec3(0f);
 }
 
-fn tap(pixel_4: vec2<f32>, size_6: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>, k_1: vec3<f32>) -> Gathered {
+fn tap(pixel_3: vec2<f32>, size_5: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>, k_1: vec3<f32>) -> Gathered {
     var local_2: bool;
 
-    if all((pixel_4 >= vec2(0f))) {
-        local_2 = all((pixel_4 < vec2<f32>(size_6)));
+    if all((pixel_3 >= vec2(0f))) {
+        local_2 = all((pixel_3 < vec2<f32>(size_5)));
     } else {
         local_2 = false;
     }
@@ -232,33 +237,33 @@ fn tap(pixel_4: vec2<f32>, size_6: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>, k_
         let _e17 = nothing_gathered();
         return _e17;
     }
-    let t_2 = vec2<i32>(floor(pixel_4));
+    let t_2 = vec2<i32>(floor(pixel_3));
     let _e20 = load_depth(t_2);
     let _e21 = is_sky(_e20);
     if _e21 {
         let _e22 = nothing_gathered();
         return _e22;
     }
-    let _e28 = view_position((vec2<f32>(t_2) + vec2(0.5f)), _e20, vec2<f32>(size_6));
-    let _e29 = scene_point(pixel_4, size_6, _e28, t_2);
+    let _e28 = view_position((vec2<f32>(t_2) + vec2(0.5f)), _e20, vec2<f32>(size_5));
+    let _e29 = scene_point(pixel_3, size_5, _e28, t_2);
     let _e30 = formula_term(p_4, n_3, k_1, _e29);
     let _e31 = bleed_term(p_4, n_3, _e29, t_2);
     return Gathered(_e30, _e31);
 }
 
-fn gather(px_4: vec2<i32>, size_7: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) -> Gathered {
+fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) -> Gathered {
     var sum_1: Gathered;
     var i_2: u32 = 0u;
 
     let sign_ = select(-1f, 1f, (n_4.z >= 0f));
-    let a_2 = (-1f / (sign_ + n_4.z));
-    let b_1 = ((n_4.x * n_4.y) * a_2);
-    let t0_ = vec3<f32>((1f + (((sign_ * n_4.x) * n_4.x) * a_2)), (sign_ * b_1), (-(sign_) * n_4.x));
-    let b0_ = vec3<f32>(b_1, (sign_ + ((n_4.y * n_4.y) * a_2)), -(n_4.y));
+    let a_4 = (-1f / (sign_ + n_4.z));
+    let b_3 = ((n_4.x * n_4.y) * a_4);
+    let t0_ = vec3<f32>((1f + (((sign_ * n_4.x) * n_4.x) * a_4)), (sign_ * b_3), (-(sign_) * n_4.x));
+    let b0_ = vec3<f32>(b_3, (sign_ + ((n_4.y * n_4.y) * a_4)), -(n_4.y));
     let _e38 = noise_rotation(px_4);
     let t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     let bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
-    let sizef = vec2<f32>(size_7);
+    let sizef = vec2<f32>(size_6);
     let _e50 = nothing_gathered();
     sum_1 = _e50;
     loop {
@@ -276,7 +281,7 @@ fn gather(px_4: vec2<i32>, size_7: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) ->
             let _e72 = project_to_pixel(k_2, sizef);
             if (_e72.z > 0f) {
                 let _e76 = sum_1;
-                let _e78 = tap(_e72.xy, size_7, p_5, n_4, k_2);
+                let _e78 = tap(_e72.xy, size_6, p_5, n_4, k_2);
                 let _e79 = add_gathered(_e76, _e78);
                 sum_1 = _e79;
             }

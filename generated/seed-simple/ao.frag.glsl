@@ -148,12 +148,12 @@ bool is_sky(float depth) {
 
 vec3 load_normal(ivec2 px_2) {
     vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_2, 0);
-    vec3 n_5 = _e3.xyz;
-    float len2_ = dot(n_5, n_5);
+    vec3 n_6 = _e3.xyz;
+    float len2_ = dot(n_6, n_6);
     if (!((len2_ > 1e-12))) {
         return vec3(0.0, 0.0, 1.0);
     }
-    return (n_5 * inversesqrt(len2_));
+    return (n_6 * inversesqrt(len2_));
 }
 
 vec3 view_position(vec2 pixel, float depth_1, vec2 size_1) {
@@ -170,23 +170,28 @@ float pixels_per_unit(vec3 p, vec2 size_2) {
     return (((0.5 * size_2.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-vec3 tangent_plane_point(vec2 pixel_1, vec2 size_3, vec3 p_1, vec3 n) {
-    vec3 _e5 = view_position(pixel_1, 1.0, size_3);
-    vec3 _e7 = view_position(pixel_1, 0.5, size_3);
-    vec3 dir_2 = (_e7 - _e5);
+vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n) {
+    vec3 dir_2 = (b - a);
     float denom = dot(dir_2, n);
     if (!((abs(denom) > (1e-6 * length(dir_2))))) {
-        return vec3((_e5.xy * (p_1.z / _e5.z)), p_1.z);
+        return vec3((a.xy * (p_1.z / a.z)), p_1.z);
     }
-    return (_e5 + (dir_2 * (dot((p_1 - _e5), n) / denom)));
+    return (a + (dir_2 * (dot((p_1 - a), n) / denom)));
 }
 
-Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+vec3 tangent_plane_point(vec2 pixel_1, vec2 size_3, vec3 p_2, vec3 n_1) {
+    vec3 _e5 = view_position(pixel_1, 1.0, size_3);
+    vec3 _e7 = view_position(pixel_1, 0.5, size_3);
+    vec3 _e8 = ray_meets_plane(_e5, _e7, p_2, n_1);
+    return _e8;
 }
 
-Gathered scale_gathered(Gathered a_1, float s) {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+Gathered add_gathered(Gathered a_1, Gathered b_1) {
+    return Gathered((a_1.occlusion + b_1.occlusion), (a_1.bleed + b_1.bleed));
+}
+
+Gathered scale_gathered(Gathered a_2, float s) {
+    return Gathered((a_2.occlusion * s), (a_2.bleed * s));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
@@ -195,14 +200,14 @@ vec2 noise_rotation(ivec2 px_3) {
     return _e12;
 }
 
-float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s_1) {
-    vec3 diff = (s_1 - p_2);
+float formula_term(vec3 p_3, vec3 n_2, vec3 k, vec3 s_1) {
+    vec3 diff = (s_1 - p_3);
     float d = length(diff);
     if (!((d > 1e-30))) {
         return 0.0;
     }
     float _e15 = _group_0_binding_0_fs.bias;
-    float facing = max(0.0, (dot(n_1, (diff / vec3(d))) - _e15));
+    float facing = max(0.0, (dot(n_2, (diff / vec3(d))) - _e15));
     float _e21 = _group_0_binding_0_fs.distance_scale;
     float _e28 = _group_0_binding_0_fs.intensity;
     return ((facing / (1.0 + (d * _e21))) * _e28);
@@ -212,27 +217,27 @@ vec3 scene_point(vec2 pixel_2, ivec2 size_4, vec3 texel_centre, ivec2 t) {
     return texel_centre;
 }
 
-vec3 bleed_term(vec3 p_3, vec3 n_2, vec3 s_2, ivec2 t_1) {
-    vec3 diff_1 = (s_2 - p_3);
+vec3 bleed_term(vec3 p_4, vec3 n_3, vec3 s_2, ivec2 t_1) {
+    vec3 diff_1 = (s_2 - p_4);
     float d_1 = length(diff_1);
     if (!((d_1 > 1e-30))) {
         return vec3(0.0);
     }
     vec3 v = (diff_1 / vec3(d_1));
-    float fv = max(0.0, dot(n_2, v));
+    float fv = max(0.0, dot(n_3, v));
     vec3 _e16 = load_normal(t_1);
     float nv = max(0.0, dot(_e16, -(v)));
     float _e23 = _group_0_binding_0_fs.bleed_distance_scale;
     float _e27 = _group_0_binding_0_fs.bleed_falloff;
     float falloff = (1.0 + pow((d_1 * _e23), _e27));
-    float area_ratio = clamp((s_2.z / p_3.z), 0.0, 4.0);
+    float area_ratio = clamp((s_2.z / p_4.z), 0.0, 4.0);
     vec4 _e39 = texelFetch(_group_0_binding_3_fs, t_1, 0);
     vec3 color_1 = _e39.xyz;
     float _e46 = _group_0_binding_0_fs.bleed_strength;
     return (color_1 * ((((area_ratio * fv) * nv) / falloff) * _e46));
 }
 
-Gathered tap(vec2 pixel_3, ivec2 size_5, vec3 p_4, vec3 n_3, vec3 k_1) {
+Gathered tap(vec2 pixel_3, ivec2 size_5, vec3 p_5, vec3 n_4, vec3 k_1) {
     bool local_3 = false;
     if (all(greaterThanEqual(pixel_3, vec2(0.0)))) {
         local_3 = all(lessThan(pixel_3, vec2(size_5)));
@@ -253,12 +258,12 @@ Gathered tap(vec2 pixel_3, ivec2 size_5, vec3 p_4, vec3 n_3, vec3 k_1) {
     }
     vec3 _e28 = view_position((vec2(t_2) + vec2(0.5)), _e20, vec2(size_5));
     vec3 _e29 = scene_point(pixel_3, size_5, _e28, t_2);
-    float _e30 = formula_term(p_4, n_3, k_1, _e29);
-    vec3 _e31 = bleed_term(p_4, n_3, _e29, t_2);
+    float _e30 = formula_term(p_5, n_4, k_1, _e29);
+    vec3 _e31 = bleed_term(p_5, n_4, _e29, t_2);
     return Gathered(_e30, _e31);
 }
 
-Gathered gather(ivec2 px_4, ivec2 size_6, vec3 p_5, vec3 n_4) {
+Gathered gather(ivec2 px_4, ivec2 size_6, vec3 p_6, vec3 n_5) {
     vec2 dir_1 = vec2(0.0);
     Gathered sum_1 = Gathered(0.0, vec3(0.0));
     uint side_1 = 0u;
@@ -267,7 +272,7 @@ Gathered gather(ivec2 px_4, ivec2 size_6, vec3 p_5, vec3 n_4) {
     vec2 _e16 = noise_rotation(px_4);
     vec2 sizef = vec2(size_6);
     float _e20 = _group_0_binding_0_fs.radius;
-    float _e21 = pixels_per_unit(p_5, sizef);
+    float _e21 = pixels_per_unit(p_6, sizef);
     float radius_px = (_e20 * _e21);
     vec2 centre = (vec2(px_4) + vec2(0.5));
     dir_1 = vec2(((_e16.x * _e15.x) - (_e16.y * _e15.y)), ((_e16.y * _e15.x) + (_e16.x * _e15.y)));
@@ -304,9 +309,9 @@ Gathered gather(ivec2 px_4, ivec2 size_6, vec3 p_5, vec3 n_4) {
                     float along = mix(_e15.z, 1.0, (float((_e56 + 1u)) / 4.0));
                     vec2 _e64 = dir_1;
                     vec2 at = (centre + (_e64 * (along * radius_px)));
-                    vec3 _e68 = tangent_plane_point(at, sizef, p_5, n_4);
+                    vec3 _e68 = tangent_plane_point(at, sizef, p_6, n_5);
                     Gathered _e69 = sum_1;
-                    Gathered _e70 = tap(at, size_6, p_5, n_4, _e68);
+                    Gathered _e70 = tap(at, size_6, p_6, n_5, _e68);
                     Gathered _e71 = add_gathered(_e69, _e70);
                     sum_1 = _e71;
                 }

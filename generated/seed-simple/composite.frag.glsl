@@ -149,23 +149,28 @@ float pixels_per_unit(vec3 p, vec2 size_2) {
     return (((0.5 * size_2.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-vec3 tangent_plane_point(vec2 pixel_1, vec2 size_3, vec3 p_1, vec3 n) {
-    vec3 _e5 = view_position(pixel_1, 1.0, size_3);
-    vec3 _e7 = view_position(pixel_1, 0.5, size_3);
-    vec3 dir_2 = (_e7 - _e5);
+vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n) {
+    vec3 dir_2 = (b - a);
     float denom = dot(dir_2, n);
     if (!((abs(denom) > (1e-6 * length(dir_2))))) {
-        return vec3((_e5.xy * (p_1.z / _e5.z)), p_1.z);
+        return vec3((a.xy * (p_1.z / a.z)), p_1.z);
     }
-    return (_e5 + (dir_2 * (dot((p_1 - _e5), n) / denom)));
+    return (a + (dir_2 * (dot((p_1 - a), n) / denom)));
 }
 
-Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+vec3 tangent_plane_point(vec2 pixel_1, vec2 size_3, vec3 p_2, vec3 n_1) {
+    vec3 _e5 = view_position(pixel_1, 1.0, size_3);
+    vec3 _e7 = view_position(pixel_1, 0.5, size_3);
+    vec3 _e8 = ray_meets_plane(_e5, _e7, p_2, n_1);
+    return _e8;
 }
 
-Gathered scale_gathered(Gathered a_1, float s) {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+Gathered add_gathered(Gathered a_1, Gathered b_1) {
+    return Gathered((a_1.occlusion + b_1.occlusion), (a_1.bleed + b_1.bleed));
+}
+
+Gathered scale_gathered(Gathered a_2, float s) {
+    return Gathered((a_2.occlusion * s), (a_2.bleed * s));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
@@ -174,14 +179,14 @@ vec2 noise_rotation(ivec2 px_3) {
     return _e12;
 }
 
-float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s_1) {
-    vec3 diff = (s_1 - p_2);
+float formula_term(vec3 p_3, vec3 n_2, vec3 k, vec3 s_1) {
+    vec3 diff = (s_1 - p_3);
     float d = length(diff);
     if (!((d > 1e-30))) {
         return 0.0;
     }
     float _e15 = _group_0_binding_0_fs.bias;
-    float facing = max(0.0, (dot(n_1, (diff / vec3(d))) - _e15));
+    float facing = max(0.0, (dot(n_2, (diff / vec3(d))) - _e15));
     float _e21 = _group_0_binding_0_fs.distance_scale;
     float _e28 = _group_0_binding_0_fs.intensity;
     return ((facing / (1.0 + (d * _e21))) * _e28);

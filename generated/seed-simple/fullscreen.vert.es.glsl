@@ -132,12 +132,21 @@ bool is_sky(float depth) {
     return !((depth > 0.0));
 }
 
-Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n) {
+    vec3 dir_2 = (b - a);
+    float denom = dot(dir_2, n);
+    if (!((abs(denom) > (1e-6 * length(dir_2))))) {
+        return vec3((a.xy * (p_1.z / a.z)), p_1.z);
+    }
+    return (a + (dir_2 * (dot((p_1 - a), n) / denom)));
 }
 
-Gathered scale_gathered(Gathered a_1, float s) {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+Gathered add_gathered(Gathered a_1, Gathered b_1) {
+    return Gathered((a_1.occlusion + b_1.occlusion), (a_1.bleed + b_1.bleed));
+}
+
+Gathered scale_gathered(Gathered a_2, float s) {
+    return Gathered((a_2.occlusion * s), (a_2.bleed * s));
 }
 
 vec2 noise_rotation(ivec2 px_3) {

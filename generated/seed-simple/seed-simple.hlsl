@@ -192,12 +192,12 @@ bool is_sky(float depth)
 float3 load_normal(int2 px_2)
 {
     float4 _e3 = normal_tex.Load(int3(px_2, int(0)));
-    float3 n_5 = _e3.xyz;
-    float len2_ = dot(n_5, n_5);
+    float3 n_6 = _e3.xyz;
+    float len2_ = dot(n_6, n_6);
     if (!((len2_ > 1e-12))) {
         return float3(0.0, 0.0, 1.0);
     }
-    return (n_5 * rsqrt(len2_));
+    return (n_6 * rsqrt(len2_));
 }
 
 float3 view_position(float2 pixel, float depth_1, float2 size_1)
@@ -216,27 +216,33 @@ float pixels_per_unit(float3 p, float2 size_2)
     return (((0.5 * size_2.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-float3 tangent_plane_point(float2 pixel_1, float2 size_3, float3 p_1, float3 n)
+float3 ray_meets_plane(float3 a, float3 b, float3 p_1, float3 n)
+{
+    float3 dir_2 = (b - a);
+    float denom = dot(dir_2, n);
+    if (!((abs(denom) > (1e-6 * length(dir_2))))) {
+        return float3((a.xy * (p_1.z / a.z)), p_1.z);
+    }
+    return (a + (dir_2 * (dot((p_1 - a), n) / denom)));
+}
+
+float3 tangent_plane_point(float2 pixel_1, float2 size_3, float3 p_2, float3 n_1)
 {
     const float3 _e5 = view_position(pixel_1, 1.0, size_3);
     const float3 _e7 = view_position(pixel_1, 0.5, size_3);
-    float3 dir_2 = (_e7 - _e5);
-    float denom = dot(dir_2, n);
-    if (!((abs(denom) > (1e-6 * length(dir_2))))) {
-        return float3((_e5.xy * (p_1.z / _e5.z)), p_1.z);
-    }
-    return (_e5 + (dir_2 * (dot((p_1 - _e5), n) / denom)));
+    const float3 _e8 = ray_meets_plane(_e5, _e7, p_2, n_1);
+    return _e8;
 }
 
-Gathered add_gathered(Gathered a, Gathered b)
+Gathered add_gathered(Gathered a_1, Gathered b_1)
 {
-    const Gathered gathered_1 = ConstructGathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+    const Gathered gathered_1 = ConstructGathered((a_1.occlusion + b_1.occlusion), (a_1.bleed + b_1.bleed));
     return gathered_1;
 }
 
-Gathered scale_gathered(Gathered a_1, float s)
+Gathered scale_gathered(Gathered a_2, float s)
 {
-    const Gathered gathered_2 = ConstructGathered((a_1.occlusion * s), (a_1.bleed * s));
+    const Gathered gathered_2 = ConstructGathered((a_2.occlusion * s), (a_2.bleed * s));
     return gathered_2;
 }
 
@@ -247,15 +253,15 @@ float2 noise_rotation(int2 px_3)
     return _e12;
 }
 
-float formula_term(float3 p_2, float3 n_1, float3 k, float3 s_1)
+float formula_term(float3 p_3, float3 n_2, float3 k, float3 s_1)
 {
-    float3 diff = (s_1 - p_2);
+    float3 diff = (s_1 - p_3);
     float d = length(diff);
     if (!((d > 1e-30))) {
         return 0.0;
     }
     float _e15 = params.bias;
-    float facing = max(0.0, (dot(n_1, (diff / (d).xxx)) - _e15));
+    float facing = max(0.0, (dot(n_2, (diff / (d).xxx)) - _e15));
     float _e21 = params.distance_scale;
     float _e28 = params.intensity;
     return ((facing / (1.0 + (d * _e21))) * _e28);
@@ -266,28 +272,28 @@ float3 scene_point(float2 pixel_2, int2 size_4, float3 texel_centre, int2 t)
     return texel_centre;
 }
 
-float3 bleed_term(float3 p_3, float3 n_2, float3 s_2, int2 t_1)
+float3 bleed_term(float3 p_4, float3 n_3, float3 s_2, int2 t_1)
 {
-    float3 diff_1 = (s_2 - p_3);
+    float3 diff_1 = (s_2 - p_4);
     float d_1 = length(diff_1);
     if (!((d_1 > 1e-30))) {
         return (0.0).xxx;
     }
     float3 v = (diff_1 / (d_1).xxx);
-    float fv = max(0.0, dot(n_2, v));
+    float fv = max(0.0, dot(n_3, v));
     const float3 _e16 = load_normal(t_1);
     float nv = max(0.0, dot(_e16, -(v)));
     float _e23 = params.bleed_distance_scale;
     float _e27 = params.bleed_falloff;
     float falloff = (1.0 + pow((d_1 * _e23), _e27));
-    float area_ratio = clamp((s_2.z / p_3.z), 0.0, 4.0);
+    float area_ratio = clamp((s_2.z / p_4.z), 0.0, 4.0);
     float4 _e39 = color_tex.Load(int3(t_1, int(0)));
     float3 color_1 = _e39.xyz;
     float _e46 = params.bleed_strength;
     return (color_1 * ((((area_ratio * fv) * nv) / falloff) * _e46));
 }
 
-Gathered tap(float2 pixel_3, int2 size_5, float3 p_4, float3 n_3, float3 k_1)
+Gathered tap(float2 pixel_3, int2 size_5, float3 p_5, float3 n_4, float3 k_1)
 {
     bool local_3 = (bool)0;
 
@@ -312,8 +318,8 @@ Gathered tap(float2 pixel_3, int2 size_5, float3 p_4, float3 n_3, float3 k_1)
     }
     const float3 _e28 = view_position((float2(t_2) + (0.5).xx), _e20, float2(size_5));
     const float3 _e29 = scene_point(pixel_3, size_5, _e28, t_2);
-    const float _e30 = formula_term(p_4, n_3, k_1, _e29);
-    const float3 _e31 = bleed_term(p_4, n_3, _e29, t_2);
+    const float _e30 = formula_term(p_5, n_4, k_1, _e29);
+    const float3 _e31 = bleed_term(p_5, n_4, _e29, t_2);
     const Gathered gathered_5 = ConstructGathered(_e30, _e31);
     return gathered_5;
 }
@@ -323,7 +329,7 @@ int naga_mod(int lhs, int rhs) {
     return lhs - (lhs / divisor) * divisor;
 }
 
-Gathered gather(int2 px_4, int2 size_6, float3 p_5, float3 n_4)
+Gathered gather(int2 px_4, int2 size_6, float3 p_6, float3 n_5)
 {
     float2 dir_1 = (float2)0;
     Gathered sum_1 = (Gathered)0;
@@ -334,7 +340,7 @@ Gathered gather(int2 px_4, int2 size_6, float3 p_5, float3 n_4)
     const float2 _e16 = noise_rotation(px_4);
     float2 sizef = float2(size_6);
     float _e20 = params.radius;
-    const float _e21 = pixels_per_unit(p_5, sizef);
+    const float _e21 = pixels_per_unit(p_6, sizef);
     float radius_px = (_e20 * _e21);
     float2 centre = (float2(px_4) + (0.5).xx);
     dir_1 = float2(((_e16.x * _e15.x) - (_e16.y * _e15.y)), ((_e16.y * _e15.x) + (_e16.x * _e15.y)));
@@ -377,9 +383,9 @@ Gathered gather(int2 px_4, int2 size_6, float3 p_5, float3 n_4)
                     float along = lerp(_e15.z, 1.0, (float((_e56 + 1u)) / 4.0));
                     float2 _e64 = dir_1;
                     float2 at = (centre + (_e64 * (along * radius_px)));
-                    const float3 _e68 = tangent_plane_point(at, sizef, p_5, n_4);
+                    const float3 _e68 = tangent_plane_point(at, sizef, p_6, n_5);
                     Gathered _e69 = sum_1;
-                    const Gathered _e70 = tap(at, size_6, p_5, n_4, _e68);
+                    const Gathered _e70 = tap(at, size_6, p_6, n_5, _e68);
                     const Gathered _e71 = add_gathered(_e69, _e70);
                     sum_1 = _e71;
                 }

@@ -152,12 +152,12 @@ fn is_sky(depth: f32) -> bool {
 
 fn load_normal(px_2: vec2<i32>) -> vec3<f32> {
     let _e3 = textureLoad(normal_tex, px_2, 0i);
-    let n_5 = _e3.xyz;
-    let len2_ = dot(n_5, n_5);
+    let n_6 = _e3.xyz;
+    let len2_ = dot(n_6, n_6);
     if !((len2_ > 0.000000000001f)) {
         return vec3<f32>(0f, 0f, 1f);
     }
-    return (n_5 * inverseSqrt(len2_));
+    return (n_6 * inverseSqrt(len2_));
 }
 
 fn view_position(pixel: vec2<f32>, depth_1: f32, size_1: vec2<f32>) -> vec3<f32> {
@@ -174,23 +174,28 @@ fn pixels_per_unit(p: vec3<f32>, size_2: vec2<f32>) -> f32 {
     return (((0.5f * size_2.y) * abs(_e16)) / max(w, 0.000000000000000000000000000001f));
 }
 
-fn tangent_plane_point(pixel_1: vec2<f32>, size_3: vec2<f32>, p_1: vec3<f32>, n: vec3<f32>) -> vec3<f32> {
-    let _e5 = view_position(pixel_1, 1f, size_3);
-    let _e7 = view_position(pixel_1, 0.5f, size_3);
-    let dir_2 = (_e7 - _e5);
+fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p_1: vec3<f32>, n: vec3<f32>) -> vec3<f32> {
+    let dir_2 = (b - a);
     let denom = dot(dir_2, n);
     if !((abs(denom) > (0.000001f * length(dir_2)))) {
-        return vec3<f32>((_e5.xy * (p_1.z / _e5.z)), p_1.z);
+        return vec3<f32>((a.xy * (p_1.z / a.z)), p_1.z);
     }
-    return (_e5 + (dir_2 * (dot((p_1 - _e5), n) / denom)));
+    return (a + (dir_2 * (dot((p_1 - a), n) / denom)));
 }
 
-fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+fn tangent_plane_point(pixel_1: vec2<f32>, size_3: vec2<f32>, p_2: vec3<f32>, n_1: vec3<f32>) -> vec3<f32> {
+    let _e5 = view_position(pixel_1, 1f, size_3);
+    let _e7 = view_position(pixel_1, 0.5f, size_3);
+    let _e8 = ray_meets_plane(_e5, _e7, p_2, n_1);
+    return _e8;
 }
 
-fn scale_gathered(a_1: Gathered, s: f32) -> Gathered {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+fn add_gathered(a_1: Gathered, b_1: Gathered) -> Gathered {
+    return Gathered((a_1.occlusion + b_1.occlusion), (a_1.bleed + b_1.bleed));
+}
+
+fn scale_gathered(a_2: Gathered, s: f32) -> Gathered {
+    return Gathered((a_2.occlusion * s), (a_2.bleed * s));
 }
 
 fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
@@ -199,14 +204,14 @@ fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
     return _e12;
 }
 
-fn formula_term(p_2: vec3<f32>, n_1: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) -> f32 {
-    let diff = (s_1 - p_2);
+fn formula_term(p_3: vec3<f32>, n_2: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) -> f32 {
+    let diff = (s_1 - p_3);
     let d = length(diff);
     if !((d > 0.000000000000000000000000000001f)) {
         return 0f;
     }
     let _e15 = params.bias;
-    let facing = max(0f, (dot(n_1, (diff / vec3(d))) - _e15));
+    let facing = max(0f, (dot(n_2, (diff / vec3(d))) - _e15));
     let _e21 = params.distance_scale;
     let _e28 = params.intensity;
     return ((facing / (1f + (d * _e21))) * _e28);
@@ -216,27 +221,27 @@ fn scene_point(pixel_2: vec2<f32>, size_4: vec2<i32>, texel_centre: vec3<f32>, t
     return texel_centre;
 }
 
-fn bleed_term(p_3: vec3<f32>, n_2: vec3<f32>, s_2: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
-    let diff_1 = (s_2 - p_3);
+fn bleed_term(p_4: vec3<f32>, n_3: vec3<f32>, s_2: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
+    let diff_1 = (s_2 - p_4);
     let d_1 = length(diff_1);
     if !((d_1 > 0.000000000000000000000000000001f)) {
         return vec3(0f);
     }
     let v = (diff_1 / vec3(d_1));
-    let fv = max(0f, dot(n_2, v));
+    let fv = max(0f, dot(n_3, v));
     let _e16 = load_normal(t_1);
     let nv = max(0f, dot(_e16, -(v)));
     let _e23 = params.bleed_distance_scale;
     let _e27 = params.bleed_falloff;
     let falloff = (1f + pow((d_1 * _e23), _e27));
-    let area_ratio = clamp((s_2.z / p_3.z), 0f, 4f);
+    let area_ratio = clamp((s_2.z / p_4.z), 0f, 4f);
     let _e39 = textureLoad(color_tex, t_1, 0i);
     let color_1 = _e39.xyz;
     let _e46 = params.bleed_strength;
     return (color_1 * ((((area_ratio * fv) * nv) / falloff) * _e46));
 }
 
-fn tap(pixel_3: vec2<f32>, size_5: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>, k_1: vec3<f32>) -> Gathered {
+fn tap(pixel_3: vec2<f32>, size_5: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>, k_1: vec3<f32>) -> Gathered {
     var local_3: bool;
 
     if all((pixel_3 >= vec2(0f))) {
@@ -258,12 +263,12 @@ fn tap(pixel_3: vec2<f32>, size_5: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>, k_
     }
     let _e28 = view_position((vec2<f32>(t_2) + vec2(0.5f)), _e20, vec2<f32>(size_5));
     let _e29 = scene_point(pixel_3, size_5, _e28, t_2);
-    let _e30 = formula_term(p_4, n_3, k_1, _e29);
-    let _e31 = bleed_term(p_4, n_3, _e29, t_2);
+    let _e30 = formula_term(p_5, n_4, k_1, _e29);
+    let _e31 = bleed_term(p_5, n_4, _e29, t_2);
     return Gathered(_e30, _e31);
 }
 
-fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) -> Gathered {
+fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_6: vec3<f32>, n_5: vec3<f32>) -> Gathered {
     var dir_1: vec2<f32>;
     var sum_1: Gathered;
     var side_1: u32 = 0u;
@@ -273,7 +278,7 @@ fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) ->
     let _e16 = noise_rotation(px_4);
     let sizef = vec2<f32>(size_6);
     let _e20 = params.radius;
-    let _e21 = pixels_per_unit(p_5, sizef);
+    let _e21 = pixels_per_unit(p_6, sizef);
     let radius_px = (_e20 * _e21);
     let centre = (vec2<f32>(px_4) + vec2(0.5f));
     dir_1 = vec2<f32>(((_e16.x * _e15.x) - (_e16.y * _e15.y)), ((_e16.y * _e15.x) + (_e16.x * _e15.y)));
@@ -298,9 +303,9 @@ fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) ->
                     let along = mix(_e15.z, 1f, (f32((_e56 + 1u)) / 4f));
                     let _e64 = dir_1;
                     let at = (centre + (_e64 * (along * radius_px)));
-                    let _e68 = tangent_plane_point(at, sizef, p_5, n_4);
+                    let _e68 = tangent_plane_point(at, sizef, p_6, n_5);
                     let _e69 = sum_1;
-                    let _e70 = tap(at, size_6, p_5, n_4, _e68);
+                    let _e70 = tap(at, size_6, p_6, n_5, _e68);
                     let _e71 = add_gathered(_e69, _e70);
                     sum_1 = _e71;
                 }

@@ -45,10 +45,32 @@ impl Target {
         }
     }
 
-    /// Whether the target can carry f16 AO math. naga's GLSL back end has no 16-bit float
-    /// ("GLSL has no 16-bit float type"), so an f16 variant's GLSL is written from its f32 twin.
+    /// What this target's file carries for the AO math of an f16 variant ("f16", "half" or
+    /// "f32"), and why; reflection.json's `precision` says the same.
+    pub fn f16_support(self) -> (&'static str, &'static str) {
+        match self {
+            Target::Wgsl => ("f16", "f16 with `enable f16;` (needs the shader-f16 feature)"),
+            Target::Spirv => ("f16", "f16: OpTypeFloat 16 with the Float16 capability (needs shaderFloat16)"),
+            Target::Hlsl | Target::Unity | Target::Unreal => (
+                "half",
+                "HLSL `half`: 16-bit only under DXC -enable-16bit-types (SM 6.2+); FXC, DXC \
+                 without it and glslang (which ssaogen's tests use) compile it as 32-bit float. \
+                 glslang's --hlsl-enable-16bit-types rejects naga's output: its intrinsics \
+                 return float for half arguments",
+            ),
+            // naga 30: "GLSL has no 16-bit float type".
+            Target::Glsl => (
+                "f32",
+                "f32: naga's GLSL back end has no 16-bit float type, so this GLSL is written \
+                 from the variant's f32 twin",
+            ),
+        }
+    }
+
+    /// Whether the target can carry f16 AO math at all; the others are written from the f32
+    /// twin of an f16 variant.
     pub fn carries_f16(self) -> bool {
-        self != Target::Glsl
+        self.f16_support().0 != "f32"
     }
 
     /// Runs this target's back end with default options, on the f32 twin of an f16 variant

@@ -47,30 +47,8 @@ fn precision(v: &Variant) -> PrecisionReflection {
     let targets = super::Target::ALL
         .into_iter()
         .map(|t| {
-            let carried = match (f16, t) {
-                (false, _) => "f32",
-                (true, super::Target::Wgsl | super::Target::Spirv) => "f16",
-                (true, super::Target::Glsl) => "f32",
-                (true, _) => "half",
-            };
-            let note = match (f16, t) {
-                (false, _) => "f32 throughout",
-                (true, super::Target::Glsl) => {
-                    "f32: naga's GLSL back end has no 16-bit float type, so this GLSL is written \
-                     from the variant's f32 twin"
-                }
-                (true, super::Target::Wgsl) => "f16 with `enable f16;` (needs the shader-f16 feature)",
-                (true, super::Target::Spirv) => {
-                    "f16: OpTypeFloat 16 with the Float16 capability (needs shaderFloat16)"
-                }
-                (true, _) => {
-                    "HLSL `half`: 16-bit only under DXC -enable-16bit-types (SM 6.2+); FXC, DXC \
-                     without it and glslang (which ssaogen's tests use) compile it as 32-bit \
-                     float. glslang's --hlsl-enable-16bit-types rejects naga's output: its \
-                     intrinsics return float for half arguments"
-                }
-            };
-            (t.name(), TargetPrecision { ao_math: carried, note })
+            let (ao_math, note) = if f16 { t.f16_support() } else { ("f32", "f32 throughout") };
+            (t.name(), TargetPrecision { ao_math, note })
         })
         .collect();
     PrecisionReflection { requested: if f16 { "f16" } else { "f32" }, targets }
@@ -178,7 +156,7 @@ fn texture_for(binding: &str, pass: &str, v: &Variant) -> &'static str {
 }
 
 /// The passes in order: (name = fragment entry point, texture written).
-pub fn pass_order(v: &Variant) -> Vec<(&'static str, &'static str)> {
+fn pass_order(v: &Variant) -> Vec<(&'static str, &'static str)> {
     let mut order = Vec::new();
     if v.ao.is_on() {
         let half = v.resolution == Resolution::Half;

@@ -621,7 +621,9 @@ fn run_prepared(gpu: &Gpu, layout: &RunLayout, p: &Prepared) -> Result<Rendered>
     gpu.checked("submit", || gpu.queue.submit([encoder.finish()]))?;
 
     let mut images: BTreeMap<String, Vec<[f32; 4]>> = BTreeMap::new();
+    let mut sizes: BTreeMap<&str, (u32, u32)> = BTreeMap::new();
     for (name, format, row, (tw, th), buffer) in &readbacks {
+        sizes.insert(name, (*tw, *th));
         let bytes = map_read(gpu, buffer)?;
         let texel = texel_size(*format) as usize;
         let mut image = Vec::with_capacity((tw * th) as usize);
@@ -655,16 +657,12 @@ fn run_prepared(gpu: &Gpu, layout: &RunLayout, p: &Prepared) -> Result<Rendered>
         .unwrap_or_else(|| "ao_raw".to_owned());
     let no_ao = vec![[0.0f32; 4]; n];
     let ao_image = images.get(&ao_read).unwrap_or(&no_ao);
-    let ao_raw_size = match images.get("ao_raw") {
-        Some(_) => layout.texture_size("ao_raw", w, h)?,
-        None => (w, h),
-    };
     Ok(Rendered {
         width: w,
         height: h,
         adapter: gpu.adapter_name.clone(),
         ao_raw: occlusion_of(images.get("ao_raw").unwrap_or(&no_ao)),
-        ao_raw_size,
+        ao_raw_size: sizes.get("ao_raw").copied().unwrap_or((w, h)),
         ao: occlusion_of(ao_image),
         bleed: ao_image.iter().map(|t| if bleed_on { [t[0], t[1], t[2]] } else { [0.0; 3] }).collect(),
         final_color: images["final"].clone(),

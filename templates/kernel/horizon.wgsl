@@ -37,11 +37,7 @@ fn horizon_sample(
     // The surface point on the slice itself, not at the texel centre: a centre off the slice
     // line sees the plane from a little aside, which reads as a horizon above the tangent.
     let texel_centre = view_position(vec2<f32>(t) + 0.5, d, vec2<f32>(size));
-    let dir = ray.b - ray.a;
-    let m = load_normal(t);
-    let on_ray = ray.a + dir * (dot(texel_centre - ray.a, m) / dot(dir, m));
-    // Rays nearly along the plane put the meeting point absurdly far (or NaN): keep the centre.
-    let s = select(texel_centre, on_ray, distance(on_ray, texel_centre) <= abs(texel_centre.z));
+    let s = surface_on_ray(ray.a, ray.b, texel_centre, load_normal(t));
     let delta = s - p;
     let dist = length(delta);
     // A sample on the centre texel has no direction (tiny radii).
