@@ -39,7 +39,7 @@ impl Context {
         if names.is_empty() {
             variant::load_presets(&self.presets)
         } else {
-            names.iter().map(|n| variant::resolve(&self.presets, n)).collect()
+            variant::resolve_all(&self.presets, names)
         }
     }
 }
@@ -58,7 +58,12 @@ pub fn progress(len: usize, what: &str) -> ProgressBar {
 /// Composes and emits every variant before anything is written, so bad input leaves `out`
 /// untouched.
 pub fn generate(ctx: &Context, names: &[String], out: &Path, check: bool) -> Result<Outcome> {
+    emit::check_out_root(out)?;
     let variants = ctx.variants(names)?;
+    // Refuse folders ssaogen did not write before any work (diff_dir reads what is there).
+    for named in &variants {
+        emit::diff_dir(&out.join(&named.name), &[])?;
+    }
     let bar = progress(variants.len(), "generate");
     let emitted: Vec<(String, Vec<emit::OutputFile>)> = variants
         .par_iter()
@@ -109,6 +114,9 @@ pub struct MatrixReport {
 /// Composes, validates and emits every matrix variant in memory on all cores.
 pub fn run_matrix(ctx: &Context, out: Option<&Path>) -> Result<(MatrixReport, Vec<(String, Vec<emit::OutputFile>)>)> {
     let start = Instant::now();
+    if let Some(out) = out {
+        emit::check_out_root(out)?;
+    }
     let (variants, rejected) = matrix::full();
     let bar = progress(variants.len(), "matrix");
     let emitted: Vec<(String, Vec<emit::OutputFile>)> = variants
@@ -218,11 +226,11 @@ pub fn render(
     let named = crate::variant::resolve(&ctx.presets, variant)?;
     let g = scene_gbuffer(&scene, size)?;
     let scratch = render::scratch_dir("render")?;
-    let emitted = Emitted::write(&ctx.composer, &named, &scratch)?;
+    let emitted = Emitted::write(&ctx.composer, &named, scratch.path())?;
     let gpus = Gpus::default();
     let inputs = render::inputs(&scene, &g, Default::default());
     let results = render::run_languages(&gpus, &emitted, &inputs, &languages)?;
-    let _ = std::fs::remove_dir_all(&scratch);
+    drop(scratch);
     render::write_gbuffer_previews(out, &g)?;
     for (language, r) in &results {
         let dir = if languages.len() > 1 { out.join(language.name()) } else { out.to_owned() };

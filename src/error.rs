@@ -27,6 +27,10 @@ pub enum Error {
     #[error("variant `{variant}`: {target} back end failed: {message}")]
     Backend { variant: String, target: &'static str, message: String },
 
+    /// An output path ssaogen will not write: not a folder, not its own, a bad name.
+    #[error("{}: {message}", path.display())]
+    Output { path: PathBuf, message: String },
+
     #[error("{}: {source}", path.display())]
     Io { path: PathBuf, #[source] source: std::io::Error },
 
@@ -57,6 +61,7 @@ impl Error {
                 | Error::UnknownPreset { .. }
                 | Error::MissingTemplate { .. }
                 | Error::Template { .. }
+                | Error::Output { .. }
         )
     }
 }

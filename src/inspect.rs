@@ -102,7 +102,7 @@ pub fn bindings(language: Language, dir: &Path, layout: &RunLayout) -> Result<BT
             let scratch = crate::render::scratch_dir("inspect-hlsl")?;
             for ep in &layout.entry_points {
                 let stage = if ep.stage == "vertex" { "vert" } else { "frag" };
-                let spv = scratch.join(format!("{}-{}.spv", layout.variant, ep.name));
+                let spv = scratch.path().join(format!("{}-{}.spv", layout.variant, ep.name));
                 crate::tools::compile_hlsl(&path, &ep.name, stage, &spv)?;
                 let bytes = std::fs::read(&spv).map_err(|e| Error::io(&spv, e))?;
                 let module = from_spirv(&spv, &bytes)?;

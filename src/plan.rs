@@ -14,7 +14,7 @@ use crate::gpu::{Language, Rendered};
 use crate::reference;
 use crate::render::{self, Emitted, Gpus};
 use crate::scene::{GBuffer, Scene};
-use crate::variant::{AoPass, Bleed, Blur, KnobId, Luminance, Named, Params, Variant};
+use crate::variant::{self, AoPass, Bleed, Blur, KnobId, Luminance, Named, Params, Variant};
 
 /// The largest final-color change a dropped effect may cause: one 8-bit display step.
 pub const MAX_CHANGE: f32 = 1.0 / 255.0;
@@ -158,8 +158,8 @@ fn render_wgsl(composer: &Composer, gpus: &Gpus, scene: &Scene, g: &GBuffer, nam
 }
 
 pub fn plan(composer: &Composer, gpus: &Gpus, scene: &Scene, g: &GBuffer, requested: &Named) -> Result<Plan> {
-    let scene_name = scene.path.file_stem().and_then(|s| s.to_str()).unwrap_or("scene").to_owned();
-    let planned_name = format!("{}-for-{scene_name}", requested.name);
+    let scene_name = scene.path.file_stem().map(|s| s.to_string_lossy()).unwrap_or_default();
+    let planned_name = variant::derived_name(&format!("{}-for-{scene_name}", requested.name));
     let mut decisions = Vec::new();
     let mut current = requested.variant.clone();
 
@@ -198,7 +198,7 @@ pub fn plan(composer: &Composer, gpus: &Gpus, scene: &Scene, g: &GBuffer, reques
 
     let stats = SceneStats::measure(g);
     let scratch = render::scratch_dir("plan")?;
-    let full = render_wgsl(composer, gpus, scene, g, requested, &scratch)?;
+    let full = render_wgsl(composer, gpus, scene, g, requested, scratch.path())?;
     let radius = render::knob_on(scene, &requested.variant, KnobId::radius);
     for effect in Effect::ALL {
         if !effect.present(&current) {
@@ -228,7 +228,7 @@ pub fn plan(composer: &Composer, gpus: &Gpus, scene: &Scene, g: &GBuffer, reques
             }
         };
         let candidate = Named { name: format!("{planned_name}-without-{}", effect.name()), variant: effect.drop_from(&current) };
-        let rendered = render_wgsl(composer, gpus, scene, g, &candidate, &scratch)?;
+        let rendered = render_wgsl(composer, gpus, scene, g, &candidate, scratch.path())?;
         let (change, at) = max_change(&rendered, &full);
         let (x, y) = (at as u32 % g.width, at as u32 / g.width);
         let kept = change > MAX_CHANGE;
@@ -240,7 +240,6 @@ pub fn plan(composer: &Composer, gpus: &Gpus, scene: &Scene, g: &GBuffer, reques
         };
         decisions.push(Decision { effect, kept, reason, change: Some(change) });
     }
-    let _ = std::fs::remove_dir_all(&scratch);
     decisions.sort_by_key(|d| [Effect::Ao, Effect::Blur, Effect::Bleed, Effect::Luminance].iter().position(|e| *e == d.effect));
     let planned = Named { name: planned_name, variant: current };
     Ok(Plan { requested: requested.clone(), planned, decisions })
@@ -327,8 +326,8 @@ fn figures(gpus: &Gpus, emitted: &Emitted, inputs: &crate::gpu::Inputs, runs: us
 /// Renders the requested and the planned variant in all four languages and compares them.
 pub fn verify(composer: &Composer, gpus: &Gpus, scene: &Scene, g: &GBuffer, plan: &Plan, runs: usize) -> Result<Verification> {
     let scratch = render::scratch_dir("plan-verify")?;
-    let full = Emitted::write(composer, &plan.requested, &scratch)?;
-    let planned = Emitted::write(composer, &plan.planned, &scratch)?;
+    let full = Emitted::write(composer, &plan.requested, scratch.path())?;
+    let planned = Emitted::write(composer, &plan.planned, scratch.path())?;
     let inputs = render::inputs(scene, g, Default::default());
     let a = render::run_languages(gpus, &full, &inputs, &Language::ALL)?;
     let b = render::run_languages(gpus, &planned, &inputs, &Language::ALL)?;
@@ -345,6 +344,5 @@ pub fn verify(composer: &Composer, gpus: &Gpus, scene: &Scene, g: &GBuffer, plan
         full: figures(gpus, &full, &inputs, runs)?,
         planned: figures(gpus, &planned, &inputs, runs)?,
     };
-    let _ = std::fs::remove_dir_all(&scratch);
     Ok(verification)
 }

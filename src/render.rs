@@ -57,11 +57,13 @@ impl Emitted {
     }
 }
 
-/// A per-process scratch folder under the system temp dir.
-pub fn scratch_dir(what: &str) -> Result<PathBuf> {
-    let dir = std::env::temp_dir().join(format!("ssaogen-{what}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).map_err(|e| Error::io(&dir, e))?;
-    Ok(dir)
+/// A fresh scratch folder of its own under the system temp dir, removed when dropped (a name
+/// that is new each time, so an existing folder is never reused or removed).
+pub fn scratch_dir(what: &str) -> Result<tempfile::TempDir> {
+    tempfile::Builder::new()
+        .prefix(&format!("ssaogen-{what}-"))
+        .tempdir()
+        .map_err(|e| Error::io(std::env::temp_dir(), e))
 }
 
 /// The run inputs of a scene: its G-buffer, its projection, and its knob overrides

@@ -595,23 +595,28 @@ fn write_dir_handles_subfolders() {
     let file = |name: &str, text: &str| OutputFile::new(name.to_owned(), text.as_bytes().to_vec());
     let files = vec![file("a.txt", "a"), file("unity/A.shader", "shader"), file("unreal/deep/A.usf", "usf")];
     let changes = emit::write_dir(&root, &files).unwrap();
-    assert_eq!(changes.len(), 3, "{changes:?}");
+    assert_eq!(changes.len(), 4, "three files and the manifest: {changes:?}");
     assert_eq!(std::fs::read_to_string(root.join("unreal/deep/A.usf")).unwrap(), "usf");
     assert!(emit::diff_dir(&root, &files).unwrap().is_empty(), "a fresh folder shows no changes");
 
-    std::fs::write(root.join("unity/old.shader"), "left over").unwrap();
-    std::fs::create_dir_all(root.join("gone")).unwrap();
-    std::fs::write(root.join("gone/x.h"), "left over").unwrap();
+    // Fewer files next time: the ones the manifest listed go, with the folders they emptied.
     std::fs::write(root.join("unity/A.shader"), "edited").unwrap();
-    let changes = emit::diff_dir(&root, &files).unwrap();
+    let fewer = vec![file("a.txt", "a"), file("unity/A.shader", "shader")];
+    let changes = emit::diff_dir(&root, &fewer).unwrap();
     let expected = vec![
         Change::Modified(root.join("unity/A.shader")),
-        Change::Stale(root.join("gone/x.h")),
-        Change::Stale(root.join("unity/old.shader")),
+        Change::Modified(root.join(emit::MANIFEST)),
+        Change::Stale(root.join("unreal/deep/A.usf")),
     ];
     assert_eq!(changes, expected);
-    assert_eq!(emit::write_dir(&root, &files).unwrap(), expected);
+    assert_eq!(emit::write_dir(&root, &fewer).unwrap(), expected);
     assert_eq!(std::fs::read_to_string(root.join("unity/A.shader")).unwrap(), "shader");
-    assert!(!root.join("unity/old.shader").exists() && !root.join("gone").exists(), "stale files and emptied folders go");
-    assert!(emit::diff_dir(&root, &files).unwrap().is_empty());
+    assert!(!root.join("unreal").exists(), "stale files and emptied folders go");
+    assert!(emit::diff_dir(&root, &fewer).unwrap().is_empty());
+
+    // A file ssaogen did not write makes the folder not ssaogen's: refused, left as it is.
+    std::fs::write(root.join("unity/Mine.cs"), "mine").unwrap();
+    assert!(emit::write_dir(&root, &files).unwrap_err().is_bad_input());
+    assert_eq!(std::fs::read_to_string(root.join("unity/Mine.cs")).unwrap(), "mine");
+    assert!(!root.join("unreal").exists());
 }

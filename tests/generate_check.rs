@@ -131,8 +131,12 @@ fn check_lists_modified_stale_and_missing_files_and_exits_1() {
     let mut text = std::fs::read(&modified).expect("generate writes high/high.wgsl");
     text.extend_from_slice(b"// edited by hand\n");
     std::fs::write(&modified, &text).unwrap();
+    // A file an earlier version wrote (its manifest lists it) that no variant produces now.
     let stale = out_dir.join("low").join("left-over.glsl");
     std::fs::write(&stale, "// a file no variant produces\n").unwrap();
+    let manifest = out_dir.join("low").join(ssaogen::emit::MANIFEST);
+    let text = std::fs::read_to_string(&manifest).unwrap();
+    std::fs::write(&manifest, text.replacen("\"files\": [", "\"files\": [\n    \"left-over.glsl\",", 1)).unwrap();
     let missing = out_dir.join("medium").join("reflection.json");
     std::fs::remove_file(&missing).unwrap();
     let before = tree(&out_dir);
@@ -160,12 +164,13 @@ fn check_lists_modified_stale_and_missing_files_and_exits_1() {
                 .any(|k| l.starts_with(k))
         })
         .count();
+    // The three, and the manifest that no longer lists left-over.glsl.
     assert_eq!(
         listed,
-        3,
-        "--check should list exactly the three changes\n{}",
+        4,
+        "--check should list exactly the three changes and the manifest\n{}",
         describe(&out)
     );
-    assert!(stdout.contains("3 of "), "{}", describe(&out));
+    assert!(stdout.contains("4 of "), "{}", describe(&out));
     assert_eq!(tree(&out_dir), before, "--check must not write anything");
 }

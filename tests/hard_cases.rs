@@ -90,7 +90,7 @@ fn whole_matrix_holds_on_hard_cases_in_wgsl() {
     let mut failures = Vec::new();
     let mut runs = 0;
     for named in &variants {
-        let emitted = Emitted::write(&ctx.composer, named, &scratch).unwrap_or_else(|e| panic!("{e}"));
+        let emitted = Emitted::write(&ctx.composer, named, scratch.path()).unwrap_or_else(|e| panic!("{e}"));
         let shaders = Language::Wgsl.load(gpu, &emitted.dir, &emitted.layout).unwrap_or_else(|e| panic!("{e}"));
         for (scene_name, scene, g) in &scenes {
             let r = run_wgsl(&gpus, &emitted, &shaders, scene, g);
@@ -100,7 +100,6 @@ fn whole_matrix_holds_on_hard_cases_in_wgsl() {
         }
         let _ = std::fs::remove_dir_all(&emitted.dir);
     }
-    let _ = std::fs::remove_dir_all(&scratch);
     println!(
         "{} variants x {} hard cases = {runs} WGSL runs at 64x64 in {:.1} s",
         variants.len(),
@@ -178,7 +177,7 @@ fn flat_surfaces_stay_flat() {
                 if matrix::rejection(&named.variant).is_some() {
                     continue;
                 }
-                let emitted = Emitted::write(&ctx.composer, &named, &scratch).unwrap_or_else(|e| panic!("{e}"));
+                let emitted = Emitted::write(&ctx.composer, &named, scratch.path()).unwrap_or_else(|e| panic!("{e}"));
                 let shaders =
                     Language::Wgsl.load(gpu, &emitted.dir, &emitted.layout).unwrap_or_else(|e| panic!("{e}"));
                 for ((plane, scene), g) in planes.iter().zip(&gbuffers) {
@@ -218,7 +217,6 @@ fn flat_surfaces_stay_flat() {
             }
         }
     }
-    let _ = std::fs::remove_dir_all(&scratch);
     println!("{report}");
     assert_eq!(expected_crytek, 0.5, "4 of Crytek's 8 vectors have z < 0 and clear the default bias");
     assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));

@@ -66,7 +66,7 @@ fn planner_cases() {
         // Minimal in every language: what each language's files bind matches the planned
         // reflection, which holds only what the kept effects read.
         let scratch = render::scratch_dir("plan-test").unwrap();
-        let planned = Emitted::write(&ctx.composer, &p.planned, &scratch).unwrap();
+        let planned = Emitted::write(&ctx.composer, &p.planned, scratch.path()).unwrap();
         let layout = &planned.layout;
         let reads = |binding: &str, entry: &str| {
             layout.bindings.iter().any(|b| b.name == binding && b.used_by.iter().any(|u| u == entry))
@@ -114,7 +114,6 @@ fn planner_cases() {
                 }
             }
         }
-        let _ = std::fs::remove_dir_all(&scratch);
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -178,7 +178,7 @@ fn random_variants_on_random_scenes_stay_finite_and_in_range() {
         runs.set(runs.get() + 1);
         let scene = Scene::from_desc(desc, Path::new("random.ron")).map_err(|e| TestCaseError::fail(e.to_string()))?;
         let named = Named { name: "random".to_owned(), variant };
-        let emitted = Emitted::write(&ctx.composer, &named, &scratch).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let emitted = Emitted::write(&ctx.composer, &named, scratch.path()).map_err(|e| TestCaseError::fail(e.to_string()))?;
         let shaders = Language::Wgsl.load(gpu, &emitted.dir, &emitted.layout).map_err(|e| TestCaseError::fail(e.to_string()))?;
         let g = GBuffer::render_at(&scene, 32, 32);
         if (0..g.depth.len()).all(|i| g.is_sky(i)) {
@@ -191,7 +191,6 @@ fn random_variants_on_random_scenes_stay_finite_and_in_range() {
         prop_assert!(failures.is_empty(), "{}\nvariant:\n{}", failures.join("\n"), named.variant.to_ron());
         Ok(())
     });
-    let _ = std::fs::remove_dir_all(&scratch);
     let (runs, sky_only) = (runs.get(), sky_only.get());
     println!(
         "{runs} cases ({sky_only} all sky) in {:.1} s; knobs drawn over {} ranges",

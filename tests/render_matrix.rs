@@ -21,7 +21,7 @@ fn every_matrix_variant_renders_in_wgsl() {
     let variants = matrix::sampled();
     let mut failures = Vec::new();
     for named in &variants {
-        let emitted = Emitted::write(&ctx.composer, named, &scratch).unwrap_or_else(|e| panic!("{e}"));
+        let emitted = Emitted::write(&ctx.composer, named, scratch.path()).unwrap_or_else(|e| panic!("{e}"));
         match render::run_languages(&gpus, &emitted, &inputs, &[Language::Wgsl]) {
             Err(e) => failures.push(format!("{}: {e}", named.name)),
             Ok(results) => {
@@ -35,6 +35,5 @@ fn every_matrix_variant_renders_in_wgsl() {
         }
         let _ = std::fs::remove_dir_all(&emitted.dir);
     }
-    let _ = std::fs::remove_dir_all(&scratch);
     assert!(failures.is_empty(), "{} of {} variants failed:\n{}", failures.len(), variants.len(), failures.join("\n"));
 }

@@ -18,7 +18,6 @@ pub mod report;
 pub mod static_cost;
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use serde::Serialize;
@@ -261,11 +260,6 @@ pub fn kernel_label(k: &Kernel) -> String {
     }
 }
 
-/// Per-process unique scratch folders: benches in one process (tests) must not share one.
-fn bench_scratch() -> Result<PathBuf> {
-    static NEXT: AtomicUsize = AtomicUsize::new(0);
-    render::scratch_dir(&format!("bench{}", NEXT.fetch_add(1, Ordering::Relaxed)))
-}
 
 /// Runs the bench and writes `out/report.html`, `out/results.csv`, `out/results.json` (and the
 /// README files with `readme`).
@@ -329,7 +323,7 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
 
     let gpus = Gpus::default();
     let gpu = gpus.get(Api::Vulkan)?;
-    let scratch = bench_scratch()?;
+    let scratch = render::scratch_dir("bench")?;
     let inputs = render::inputs(&scene, &g, Default::default());
     let mut results = Vec::with_capacity(variants.len());
     let outcome = (|| -> Result<()> {
@@ -342,7 +336,7 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
             // Emitted::write, but reusing this composition for the static cost.
             let files = emit::emit(&composed)?;
             let spirv_words = files.iter().find(|f| f.name.ends_with(".spv")).map_or(0, |f| f.bytes.len() / 4);
-            let dir = scratch.join(&named.name);
+            let dir = scratch.path().join(&named.name);
             emit::write_dir(&dir, &files)?;
             let emitted = Emitted::from_dir(&dir)?;
             let shaders = Language::Wgsl.load(gpu, &emitted.dir, &emitted.layout)?;
@@ -397,7 +391,7 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
         Ok(())
     })();
     bar.finish_and_clear();
-    let _ = std::fs::remove_dir_all(&scratch);
+    drop(scratch);
     outcome?;
 
     let points: Vec<Point> =

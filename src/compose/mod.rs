@@ -79,6 +79,33 @@ pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
     files
 }
 
+/// The vertex entry point every pass runs.
+pub const VERTEX_ENTRY: &str = "fullscreen";
+
+/// The passes in order: (fragment entry point, texture written).
+pub fn pass_order(v: &Variant) -> Vec<(&'static str, &'static str)> {
+    let mut order = Vec::new();
+    if v.ao.is_on() {
+        let half = v.resolution == Resolution::Half;
+        if half {
+            order.push(("downsample_depth", "depth_half"));
+            order.push(("downsample_normal", "normal_half"));
+            if v.bleed == Bleed::OneBounce {
+                order.push(("downsample_color", "color_half"));
+            }
+        }
+        order.push(("ao", "ao_raw"));
+        if v.blur != Blur::Off {
+            order.push(("blur", "ao_blurred"));
+        }
+        if half {
+            order.push(("upsample", "ao_full"));
+        }
+    }
+    order.push(("composite", "final"));
+    order
+}
+
 /// One contiguous piece of the composed source.
 #[derive(Debug, Clone)]
 struct Segment {
@@ -104,7 +131,11 @@ impl LineMap {
                 return (s.file.clone(), line - s.first_line + 1);
             }
         }
-        ("<composed>".to_owned(), line)
+        // Past the end (an unclosed block): the last template, one line past its end.
+        match self.segments.last() {
+            Some(s) if line >= s.first_line => (s.file.clone(), s.lines + 1),
+            _ => ("<composed>".to_owned(), line),
+        }
     }
 
     /// A 1-based line of the composed source as its template file has it.
@@ -217,8 +248,16 @@ impl Composer {
         let mut module = naga::front::wgsl::parse_str(&source).map_err(|e| {
             let labels: Vec<(naga::Span, String)> =
                 e.labels().map(|(span, label)| (span, label.to_owned())).collect();
-            template_error(&source, &line_map, e.location(&source), e.message(), &labels)
+            let mut message = e.message().to_owned();
+            for note in e.notes() {
+                message.push_str(&format!(" ({note})"));
+            }
+            match e.location(&source) {
+                Some(location) => template_error(&source, &line_map, Some(location), &message, &labels),
+                None => unlocated_parse_error(&source, &line_map, &message),
+            }
         })?;
+        check_entry_points(&module, &named.variant, &source, &line_map)?;
         let precision = named.variant.precision;
         let info = validate(&module, precision, &source, &line_map)?;
         drop(info);
@@ -308,6 +347,60 @@ fn validate(module: &naga::Module, precision: Precision, source: &str, map: &Lin
         let location = innermost.map(|(span, _)| span.location(source)).or_else(|| e.location(source));
         template_error(source, map, location, &message, &labels)
     })
+}
+
+/// A parse error naga gives no position for (its parser's recursion limit, say): the first
+/// template whose source, parsed with the templates before it, fails the same way.
+fn unlocated_parse_error(source: &str, map: &LineMap, message: &str) -> Error {
+    let lines: Vec<&str> = source.split_inclusive('\n').collect();
+    let file = map.segments.iter().find_map(|s| {
+        let end = (s.first_line + s.lines - 1) as usize;
+        let prefix: String = lines[..end.min(lines.len())].concat();
+        match naga::front::wgsl::parse_str(&prefix) {
+            Err(e) if e.location(&prefix).is_none() => Some(s.file.clone()),
+            _ => None,
+        }
+    });
+    let location = match file {
+        Some(file) => format!("{file} (naga gives no line; the error is in this template)"),
+        None => "<composed>".to_owned(),
+    };
+    Error::Template { location, message: message.to_owned(), detail: String::new() }
+}
+
+/// Every pass's entry points exist with their stages; an entry point no pass runs (a renamed
+/// one, say) is refused too, so reflection.json never names a function that is not there.
+fn check_entry_points(module: &naga::Module, v: &Variant, source: &str, map: &LineMap) -> Result<()> {
+    let mut wanted: Vec<(&str, naga::ShaderStage)> = vec![(VERTEX_ENTRY, naga::ShaderStage::Vertex)];
+    wanted.extend(pass_order(v).into_iter().map(|(entry, _)| (entry, naga::ShaderStage::Fragment)));
+    let stage_name = |s: naga::ShaderStage| format!("{s:?}").to_lowercase();
+    let missing: Vec<String> = wanted
+        .iter()
+        .filter(|(name, stage)| !module.entry_points.iter().any(|ep| ep.name == *name && ep.stage == *stage))
+        .map(|(name, stage)| format!("`{name}` ({})", stage_name(*stage)))
+        .collect();
+    let extra = module.entry_points.iter().find(|ep| !wanted.iter().any(|(name, _)| ep.name == *name));
+    if missing.is_empty() && extra.is_none() {
+        return Ok(());
+    }
+    let need = if missing.is_empty() { String::new() } else { format!("this variant's passes need {}", missing.join(", ")) };
+    match extra {
+        Some(ep) => {
+            let message = format!("entry point `{}` is not a pass of this variant{}", ep.name, if need.is_empty() { String::new() } else { format!("; {need}") });
+            // naga keeps no span for the `fn` line: its first statement is the nearest.
+            let location =
+                ep.function.body.span_iter().map(|(_, span)| *span).find(|s| s.is_defined()).map(|s| s.location(source));
+            Err(template_error(source, map, location, &message, &[]))
+        }
+        None => {
+            let files: Vec<&str> = map.segments.iter().map(|s| s.file.as_str()).filter(|f| f.contains("passes/") || f.contains("blur/")).collect();
+            Err(Error::Template {
+                location: files.first().map_or("<composed>".to_owned(), |f| f.to_string()),
+                message: format!("{need} (defined by the pass templates: {})", files.join(", ")),
+                detail: String::new(),
+            })
+        }
+    }
 }
 
 /// An error located in the template file and line it came from.

@@ -1,7 +1,8 @@
 //! Emission: one back end per language and engine port, all the same shape (an `Options` with
-//! `Default` and one `write(&Composed, &Layout, &Options)`), reflection.json, and atomic writes
-//! to generated/.
+//! `Default` and one `write(&Composed, &Layout, &Options)`), reflection.json, and the output
+//! folders (`folder`: whole-folder atomic replacement, removing only what ssaogen wrote).
 
+pub mod folder;
 pub mod glsl;
 pub mod hlsl;
 pub mod layout;
@@ -12,8 +13,7 @@ pub mod unity;
 pub mod unreal;
 pub mod wgsl;
 
-use std::path::{Path, PathBuf};
-
+pub use folder::{check_out_root, diff_dir, write_atomic, write_dir, Change, MANIFEST};
 pub use layout::Layout;
 
 use crate::compose::Composed;
@@ -118,96 +118,3 @@ pub fn emit(c: &Composed) -> Result<Vec<OutputFile>> {
     Ok(files)
 }
 
-/// How a file on disk differs from what would be written.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum Change {
-    Added(PathBuf),
-    Modified(PathBuf),
-    /// A file in a variant's folder that the variant no longer produces.
-    Stale(PathBuf),
-}
-
-impl std::fmt::Display for Change {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Change::Added(p) => write!(f, "added    {}", p.display()),
-            Change::Modified(p) => write!(f, "modified {}", p.display()),
-            Change::Stale(p) => write!(f, "stale    {}", p.display()),
-        }
-    }
-}
-
-/// What writing `files` into `dir` would change.
-pub fn diff_dir(dir: &Path, files: &[OutputFile]) -> Result<Vec<Change>> {
-    let mut changes = Vec::new();
-    for file in files {
-        let path = dir.join(&file.name);
-        match std::fs::read(&path) {
-            Ok(existing) if existing == file.bytes => {}
-            Ok(_) => changes.push(Change::Modified(path)),
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => changes.push(Change::Added(path)),
-            Err(e) => return Err(Error::io(path, e)),
-        }
-    }
-    if dir.is_dir() {
-        let mut stale = Vec::new();
-        stale_files(dir, "", files, &mut stale)?;
-        stale.sort_by_key(|c| c.to_string());
-        changes.extend(stale);
-    }
-    Ok(changes)
-}
-
-/// Files under `dir` (subfolders too) that `files` does not name; `prefix` is `dir`'s own
-/// name relative to the variant's folder.
-fn stale_files(dir: &Path, prefix: &str, files: &[OutputFile], stale: &mut Vec<Change>) -> Result<()> {
-    for entry in std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))? {
-        let entry = entry.map_err(|e| Error::io(dir, e))?;
-        let name = format!("{prefix}{}", entry.file_name().to_string_lossy());
-        let path = entry.path();
-        if path.is_dir() {
-            stale_files(&path, &format!("{name}/"), files, stale)?;
-        } else if path.is_file() && !files.iter().any(|f| f.name == name) {
-            stale.push(Change::Stale(path));
-        }
-    }
-    Ok(())
-}
-
-/// Writes `files` into `dir`: each through a temporary file and a rename, so no reader ever sees
-/// half a file; files the variant no longer produces are removed. Returns what changed.
-pub fn write_dir(dir: &Path, files: &[OutputFile]) -> Result<Vec<Change>> {
-    let changes = diff_dir(dir, files)?;
-    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
-    for change in &changes {
-        match change {
-            Change::Added(path) | Change::Modified(path) => {
-                let file = files.iter().find(|f| dir.join(&f.name) == *path).expect("change comes from files");
-                if let Some(parent) = path.parent() {
-                    std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
-                }
-                write_atomic(path, &file.bytes)?;
-            }
-            Change::Stale(path) => {
-                std::fs::remove_file(path).map_err(|e| Error::io(path, e))?;
-                // A subfolder the variant no longer writes into goes too, once empty.
-                if let Some(parent) = path.parent().filter(|p| *p != dir) {
-                    let _ = std::fs::remove_dir(parent);
-                }
-            }
-        }
-    }
-    Ok(changes)
-}
-
-/// Writes through `<path>.tmp` and renames over `path`.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let mut tmp = path.as_os_str().to_owned();
-    tmp.push(".tmp");
-    let tmp = PathBuf::from(tmp);
-    std::fs::write(&tmp, bytes).map_err(|e| Error::io(&tmp, e))?;
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        Error::io(path, e)
-    })
-}

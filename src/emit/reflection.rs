@@ -155,32 +155,8 @@ fn texture_for(binding: &str, pass: &str, v: &Variant) -> &'static str {
     }
 }
 
-/// The passes in order: (name = fragment entry point, texture written).
-fn pass_order(v: &Variant) -> Vec<(&'static str, &'static str)> {
-    let mut order = Vec::new();
-    if v.ao.is_on() {
-        let half = v.resolution == Resolution::Half;
-        if half {
-            order.push(("downsample_depth", "depth_half"));
-            order.push(("downsample_normal", "normal_half"));
-            if v.bleed == Bleed::OneBounce {
-                order.push(("downsample_color", "color_half"));
-            }
-        }
-        order.push(("ao", "ao_raw"));
-        if v.blur != Blur::Off {
-            order.push(("blur", "ao_blurred"));
-        }
-        if half {
-            order.push(("upsample", "ao_full"));
-        }
-    }
-    order.push(("composite", "final"));
-    order
-}
-
 pub fn passes(c: &Composed, layout: &Layout) -> Vec<Pass> {
-    pass_order(&c.variant)
+    crate::compose::pass_order(&c.variant)
         .into_iter()
         .map(|(name, writes)| Pass {
             name,

@@ -341,6 +341,51 @@ pub struct Named {
     pub variant: Variant,
 }
 
+/// The longest variant name: names become folder, file and class names.
+pub const MAX_NAME_LEN: usize = 64;
+
+/// A variant name is an identifier: 1 to 64 ASCII letters, digits, `-` and `_`, starting with a
+/// letter. It names the output folder `<out>/<name>/`, so it can never be `.`, `..`, hidden or
+/// contain a separator; and the engine files' PascalCase names (`unity/<Name>.shader`) are never
+/// empty or start with a digit.
+pub fn check_name(name: &str) -> std::result::Result<(), String> {
+    let ok_char = |c: char| c.is_ascii_alphanumeric() || c == '-' || c == '_';
+    if name.is_empty() {
+        Err("a variant name must not be empty".to_owned())
+    } else if name.len() > MAX_NAME_LEN {
+        Err(format!("variant name is {} characters long: at most {MAX_NAME_LEN}", name.len()))
+    } else if !name.starts_with(|c: char| c.is_ascii_alphabetic()) || !name.chars().all(ok_char) {
+        Err(format!(
+            "`{name}` is not a variant name: use ASCII letters, digits, `-` and `_`, starting with a letter"
+        ))
+    } else {
+        Ok(())
+    }
+}
+
+/// A variant name made from `text` by a command (the planner's `<variant>-for-<scene>`): every
+/// other character becomes `_`, and the name is cut to the maximum length.
+pub fn derived_name(text: &str) -> String {
+    let ok_char = |c: char| c.is_ascii_alphanumeric() || c == '-' || c == '_';
+    let mut name: String = text.chars().map(|c| if ok_char(c) { c } else { '_' }).take(MAX_NAME_LEN).collect();
+    if !name.starts_with(|c: char| c.is_ascii_alphabetic()) {
+        name = format!("v{}", &name[..name.len().min(MAX_NAME_LEN - 1)]);
+    }
+    name
+}
+
+/// The variant name a RON file gives (its stem), checked.
+pub fn name_of_file(path: &Path) -> Result<String> {
+    let file = path.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    // `...ron` is `..` and `.ron` is empty: the name is what precedes the last `.ron`.
+    let stem = file.strip_suffix(".ron").unwrap_or(&file).to_owned();
+    check_name(&stem).map_err(|message| Error::Variant {
+        path: path.to_owned(),
+        message: format!("{message} (a variant is named by its file stem)"),
+    })?;
+    Ok(stem)
+}
+
 /// The presets folder shipped with ssaogen.
 pub fn presets_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("presets")
@@ -353,15 +398,14 @@ pub fn load_presets(dir: &Path) -> Result<Vec<Named>> {
     names.into_iter().map(|name| load_preset(dir, &name)).collect()
 }
 
+/// The names of the `*.ron` files in `dir`; every stem must be a variant name.
 pub fn preset_names(dir: &Path) -> Result<Vec<String>> {
     let entries = std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))?;
     let mut names = Vec::new();
     for entry in entries {
         let path = entry.map_err(|e| Error::io(dir, e))?.path();
-        if path.extension().is_some_and(|e| e == "ron") {
-            if let Some(stem) = path.file_stem().and_then(|s| s.to_str()) {
-                names.push(stem.to_owned());
-            }
+        if path.file_name().is_some_and(|f| f.to_string_lossy().ends_with(".ron")) {
+            names.push(name_of_file(&path)?);
         }
     }
     names.sort();
@@ -369,6 +413,7 @@ pub fn preset_names(dir: &Path) -> Result<Vec<String>> {
 }
 
 pub fn load_preset(dir: &Path, name: &str) -> Result<Named> {
+    check_name(name).map_err(|message| Error::Variant { path: PathBuf::from(name), message })?;
     let path = dir.join(format!("{name}.ron"));
     if !path.is_file() {
         return Err(Error::UnknownPreset {
@@ -384,9 +429,29 @@ pub fn load_preset(dir: &Path, name: &str) -> Result<Named> {
 pub fn resolve(dir: &Path, name_or_file: &str) -> Result<Named> {
     if name_or_file.ends_with(".ron") || name_or_file.contains('/') {
         let path = Path::new(name_or_file);
-        let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or("variant").to_owned();
+        let name = name_of_file(path)?;
         Ok(Named { name, variant: Variant::load(path)? })
     } else {
         load_preset(dir, name_or_file)
     }
+}
+
+/// Resolves every argument; two that give the same name would write one folder twice.
+pub fn resolve_all(dir: &Path, names_or_files: &[String]) -> Result<Vec<Named>> {
+    let mut seen: std::collections::BTreeMap<String, &str> = Default::default();
+    let mut out = Vec::new();
+    for arg in names_or_files {
+        let named = resolve(dir, arg)?;
+        if let Some(first) = seen.insert(named.name.clone(), arg) {
+            return Err(Error::Variant {
+                path: PathBuf::from(arg),
+                message: format!(
+                    "gives the variant name `{}`, as `{first}` does: both would write <out>/{}/",
+                    named.name, named.name
+                ),
+            });
+        }
+        out.push(named);
+    }
+    Ok(out)
 }
