@@ -60,10 +60,6 @@ pub fn progress(len: usize, what: &str) -> ProgressBar {
 pub fn generate(ctx: &Context, names: &[String], out: &Path, check: bool) -> Result<Outcome> {
     emit::check_out_root(out)?;
     let variants = ctx.variants(names)?;
-    // Refuse folders ssaogen did not write before any work (diff_dir reads what is there).
-    for named in &variants {
-        emit::diff_dir(&out.join(&named.name), &[])?;
-    }
     let bar = progress(variants.len(), "generate");
     let emitted: Vec<(String, Vec<emit::OutputFile>)> = variants
         .par_iter()
@@ -75,6 +71,10 @@ pub fn generate(ctx: &Context, names: &[String], out: &Path, check: bool) -> Res
         })
         .collect::<Result<_>>()?;
     bar.finish_and_clear();
+    // Refuse a folder ssaogen did not write before writing any (diff_dir reads what is there).
+    for (name, files) in &emitted {
+        emit::diff_dir(&out.join(name), files)?;
+    }
     let mut changes: Vec<Change> = Vec::new();
     for (name, files) in &emitted {
         let dir = out.join(name);
@@ -130,6 +130,9 @@ pub fn run_matrix(ctx: &Context, out: Option<&Path>) -> Result<(MatrixReport, Ve
         .collect::<Result<_>>()?;
     bar.finish_and_clear();
     if let Some(out) = out {
+        for (name, files) in &emitted {
+            emit::diff_dir(&out.join(name), files)?;
+        }
         for (name, files) in &emitted {
             emit::write_dir(&out.join(name), files)?;
         }

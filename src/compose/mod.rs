@@ -248,13 +248,20 @@ impl Composer {
         let mut module = naga::front::wgsl::parse_str(&source).map_err(|e| {
             let labels: Vec<(naga::Span, String)> =
                 e.labels().map(|(span, label)| (span, label.to_owned())).collect();
-            let mut message = e.message().to_owned();
-            for note in e.notes() {
-                message.push_str(&format!(" ({note})"));
-            }
             match e.location(&source) {
-                Some(location) => template_error(&source, &line_map, Some(location), &message, &labels),
-                None => unlocated_parse_error(&source, &line_map, &message),
+                Some(location) => {
+                    let mut error = template_error(&source, &line_map, Some(location), e.message(), &labels);
+                    if let Error::Template { detail, .. } = &mut error {
+                        e.notes().for_each(|note| detail.push_str(&format!("  note: {note}\n")));
+                    }
+                    error
+                }
+                // Without a position the note is all there is (the parser's own reason).
+                None => {
+                    let notes: Vec<&str> = e.notes().collect();
+                    let message = format!("{} ({})", e.message(), notes.join("; "));
+                    unlocated_parse_error(&source, &line_map, &message)
+                }
             }
         })?;
         check_entry_points(&module, &named.variant, &source, &line_map)?;
