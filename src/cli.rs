@@ -202,10 +202,20 @@ pub fn scene_gbuffer(scene: &Scene, size: Option<&str>) -> Result<GBuffer> {
     Ok(GBuffer::render_at(scene, w, h))
 }
 
+/// Writes what a command rendered into `scratch` to `out` as one folder ssaogen owns (see
+/// emit::folder): refused where `out` holds files of the user's, replaced whole otherwise.
+fn publish(scratch: &Path, out: &Path) -> Result<()> {
+    emit::write_folder(out, &emit::read_folder(scratch)?)?;
+    Ok(())
+}
+
 pub fn gbuffer(scene_path: &Path, out: &Path, size: Option<&str>) -> Result<Outcome> {
+    emit::check_writable(out)?;
     let scene = load_scene(scene_path)?;
     let g = scene_gbuffer(&scene, size)?;
-    render::write_gbuffer_previews(out, &g)?;
+    let scratch = render::scratch_dir("gbuffer")?;
+    render::write_gbuffer_previews(scratch.path(), &g)?;
+    publish(scratch.path(), out)?;
     println!("{}x{} G-buffer previews in {}", g.width, g.height, out.display());
     Ok(Outcome::Ok)
 }
@@ -225,6 +235,7 @@ pub fn render(
             message: format!("unknown target `{t}`: use wgsl, spirv, hlsl, glsl or all"),
         })?],
     };
+    emit::check_writable(out)?;
     let scene = load_scene(scene_path)?;
     let named = crate::variant::resolve(&ctx.presets, variant)?;
     let g = scene_gbuffer(&scene, size)?;
@@ -233,13 +244,15 @@ pub fn render(
     let gpus = Gpus::default();
     let inputs = render::inputs(&scene, &g, Default::default());
     let results = render::run_languages(&gpus, &emitted, &inputs, &languages)?;
-    drop(scratch);
-    render::write_gbuffer_previews(out, &g)?;
+    let images = render::scratch_dir("render-out")?;
+    render::write_gbuffer_previews(images.path(), &g)?;
     for (language, r) in &results {
-        let dir = if languages.len() > 1 { out.join(language.name()) } else { out.to_owned() };
-        render::write_rendered(&dir, r)?;
-        println!("{}: {} on {} -> {}", language.name(), named.name, r.adapter, dir.display());
+        let sub = if languages.len() > 1 { language.name() } else { "" };
+        render::write_rendered(&images.path().join(sub), r)?;
+        let shown = if sub.is_empty() { out.to_owned() } else { out.join(sub) };
+        println!("{}: {} on {} -> {}", language.name(), named.name, r.adapter, shown.display());
     }
+    publish(images.path(), out)?;
     if let Some(agreement) = Agreement::of(&results, &emitted.layout) {
         print!("{agreement}");
     }

@@ -9,7 +9,8 @@
 //! - `kill -9` at seeded random moments leaves every folder exactly the old or the new version,
 //!   and the next run cleans up; two runs into one folder at once both succeed;
 //! - a full disk (a small tmpfs, which needs root) leaves the old folders and no temporary file;
-//! - `matrix --out FILE` fails before any work.
+//! - `matrix --out FILE` fails before any work;
+//! - the folders of `gbuffer`, `render` and `bench --out` follow the same rules.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -395,4 +396,42 @@ fn matrix_out_that_is_a_file_fails_before_any_work() {
     assert!(String::from_utf8_lossy(&out.stderr).starts_with("error: afile: "), "{}", describe(&args, &out));
     assert!(out.stdout.is_empty(), "no matrix summary: it must not compose first\n{}", describe(&args, &out));
     assert_eq!(tree(p.path()), before);
+}
+
+#[test]
+fn command_output_folders_are_owned_the_same_way() {
+    let p = temp_dir("command-out");
+    let scene = Path::new(ROOT).join("scenes/cornell.ron");
+    let scene = scene.to_str().unwrap();
+    let mut problems = Vec::new();
+    // A folder of the user's: refused before any work, left as it is.
+    std::fs::create_dir_all(p.path().join("mine")).unwrap();
+    std::fs::write(p.path().join("mine/ao.png"), "mine\n").unwrap();
+    let commands: [&[&str]; 3] = [
+        &["gbuffer", "--scene", scene, "--size", "16x16", "--out", "mine"],
+        &["render", "--scene", scene, "--variant", "low", "--size", "16x16", "--out", "mine"],
+        &["bench", "--scene", scene, "--variants", "low", "--size", "16x16", "--spp", "1", "--runs", "1", "--no-cache", "--out", "mine"],
+    ];
+    for args in commands {
+        expect_refused(p.path(), args, "mine: holds files ssaogen did not write", &mut problems);
+    }
+    for dot in [".", ".."] {
+        let args = ["gbuffer", "--scene", scene, "--size", "16x16", "--out", dot];
+        expect_refused(p.path(), &args, &format!("{dot}: name a folder"), &mut problems);
+    }
+    // Its own folder: written, then replaced whole (render's per-language folders go when one
+    // language is rendered next).
+    let all = ["render", "--scene", scene, "--variant", "low", "--size", "16x16", "--target", "all", "--out", "ours"];
+    let one = ["render", "--scene", scene, "--variant", "low", "--size", "16x16", "--out", "ours"];
+    for args in [&all[..], &one[..]] {
+        let out = ssaogen(p.path(), args);
+        if out.status.code() != Some(0) {
+            problems.push(describe(args, &out));
+        }
+    }
+    let ours = p.path().join("ours");
+    if ours.join("glsl").exists() || !ours.join("ao.exr").is_file() || !ours.join(MANIFEST).is_file() {
+        problems.push(format!("render --out ours holds {:?}", tree(&ours).keys().collect::<Vec<_>>()));
+    }
+    assert!(problems.is_empty(), "{} problem(s):\n\n{}", problems.len(), problems.join("\n\n"));
 }

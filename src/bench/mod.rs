@@ -264,6 +264,7 @@ pub fn kernel_label(k: &Kernel) -> String {
 /// Runs the bench and writes `out/report.html`, `out/results.csv`, `out/results.json` (and the
 /// README files with `readme`).
 pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
+    emit::check_writable(&opts.out)?;
     if !(1..=MAX_SPP).contains(&opts.spp) {
         return Err(bad("--spp", format!("{} is out of range: allowed 1..={MAX_SPP}", opts.spp)));
     }
@@ -444,12 +445,14 @@ fn timing(runs: &[RunTiming]) -> Timing {
 }
 
 fn write_outputs(report: &Report, opts: &Options) -> Result<()> {
-    let out = &opts.out;
-    std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
     let json = serde_json::to_string_pretty(report).expect("the report always serializes");
-    emit::write_atomic(&out.join("results.json"), json.as_bytes())?;
-    emit::write_atomic(&out.join("results.csv"), report::csv(report).as_bytes())?;
-    emit::write_atomic(&out.join("report.html"), report::html(report).as_bytes())?;
+    let file = |name: &str, text: String| emit::OutputFile::new(name.to_owned(), text.into_bytes());
+    let files = [
+        file("results.json", json),
+        file("results.csv", report::csv(report)),
+        file("report.html", report::html(report)),
+    ];
+    emit::write_folder(&opts.out, &files)?;
     if let Some(dir) = &opts.readme {
         std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
         let stem = Path::new(&report.scene).file_stem().and_then(|s| s.to_str()).unwrap_or("scene");

@@ -96,14 +96,20 @@ pub fn check_out_root(out: &Path) -> Result<()> {
     }
 }
 
-/// The folder's last component, which must be a variant name (see variant::check_name).
-fn leaf_name(dir: &Path) -> Result<(&Path, &str)> {
+/// The folder's parent and last component; `.`, `..` and `/` name no folder of their own.
+fn split(dir: &Path) -> Result<(&Path, &str)> {
     let leaf = dir.file_name().and_then(|n| n.to_str());
     let parent = dir.parent().map(|p| if p.as_os_str().is_empty() { Path::new(".") } else { p });
     match (parent, leaf) {
-        (Some(parent), Some(leaf)) if crate::variant::check_name(leaf).is_ok() => Ok((parent, leaf)),
-        _ => Err(refuse(dir, "an output folder's name must be a variant name (see `variant names` in the README)")),
+        (Some(parent), Some(leaf)) if !leaf.starts_with(TMP_PREFIX) => Ok((parent, leaf)),
+        _ => Err(refuse(dir, "name a folder of its own for ssaogen to write (not `.`, `..` or `/`)")),
     }
+}
+
+/// A variant folder's last component must be a variant name (see variant::check_name).
+fn check_variant_folder(dir: &Path) -> Result<()> {
+    let (_, leaf) = split(dir)?;
+    crate::variant::check_name(leaf).map_err(|e| refuse(dir, format!("not a variant folder: {e}")))
 }
 
 /// What a folder holds now, as far as ssaogen is concerned.
@@ -221,7 +227,7 @@ fn changes(dir: &Path, files: &[OutputFile], listed: &[String]) -> Result<Vec<Ch
 /// What writing `files` into `dir` would change (the manifest counts as a file). Refuses a
 /// folder that ssaogen did not write, as writing would.
 pub fn diff_dir(dir: &Path, files: &[OutputFile]) -> Result<Vec<Change>> {
-    leaf_name(dir)?;
+    check_variant_folder(dir)?;
     let files = with_manifest(files)?;
     let listed = match existing(dir)? {
         Existing::Absent => Vec::new(),
@@ -230,10 +236,22 @@ pub fn diff_dir(dir: &Path, files: &[OutputFile]) -> Result<Vec<Change>> {
     changes(dir, &files, &listed)
 }
 
-/// Replaces `dir` with a folder holding exactly `files` (and the manifest), atomically; does
-/// nothing when nothing would change. Returns what changed.
+/// Replaces the variant folder `dir` with one holding exactly `files` (and the manifest),
+/// atomically; does nothing when nothing would change. Returns what changed.
 pub fn write_dir(dir: &Path, files: &[OutputFile]) -> Result<Vec<Change>> {
-    let (parent, leaf) = leaf_name(dir)?;
+    check_variant_folder(dir)?;
+    write_folder(dir, files)
+}
+
+/// Whether `write_folder(dir, ..)` may write: checked before long work so a refusal comes first.
+pub fn check_writable(dir: &Path) -> Result<()> {
+    split(dir)?;
+    existing(dir).map(|_| ())
+}
+
+/// `write_dir` for any folder a command writes (`render --out`, `bench --out`).
+pub fn write_folder(dir: &Path, files: &[OutputFile]) -> Result<Vec<Change>> {
+    let (parent, leaf) = split(dir)?;
     let files = with_manifest(files)?;
     std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
     let _lock = lock(parent)?;
@@ -364,6 +382,20 @@ fn exchange(from: &Path, to: &Path) -> Result<()> {
     std::fs::rename(to, &aside).map_err(|e| Error::io(to, e))?;
     std::fs::rename(from, to).map_err(|e| Error::io(to, e))?;
     std::fs::rename(&aside, from).map_err(|e| Error::io(from, e))
+}
+
+/// Every file under `dir` as output files (`/`-separated names): what a command rendered into a
+/// scratch folder, to be written with `write_folder`.
+pub fn read_folder(dir: &Path) -> Result<Vec<OutputFile>> {
+    let mut names = Vec::new();
+    walk(dir, "", &mut names)?;
+    names
+        .into_iter()
+        .map(|name| {
+            let path = dir.join(&name);
+            std::fs::read(&path).map(|bytes| OutputFile::new(name, bytes)).map_err(|e| Error::io(path, e))
+        })
+        .collect()
 }
 
 /// Writes one file through a temporary file beside it and a rename, so no reader ever sees half

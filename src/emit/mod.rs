@@ -13,7 +13,7 @@ pub mod unity;
 pub mod unreal;
 pub mod wgsl;
 
-pub use folder::{check_out_root, diff_dir, write_atomic, write_dir, Change, MANIFEST};
+pub use folder::{check_out_root, check_writable, diff_dir, read_folder, write_atomic, write_dir, write_folder, Change, MANIFEST};
 pub use layout::Layout;
 
 use crate::compose::Composed;
