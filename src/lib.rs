@@ -11,6 +11,7 @@ pub mod compose;
 pub mod emit;
 pub mod error;
 pub mod gpu;
+pub mod graph;
 pub mod image_io;
 pub mod inspect;
 pub mod metrics;

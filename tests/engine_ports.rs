@@ -327,6 +327,69 @@ fn ssaogen_word(text: &str, word: &str) -> bool {
     })
 }
 
+/// reflection.json's size class of a texture as the C# and the header spell it.
+fn sizes_of(r: &serde_json::Value, texture: &str) -> (&'static str, &'static str) {
+    let t = arr(r, "textures").iter().find(|t| str_of(t, "name") == texture).expect("a texture of reflection.json");
+    match str_of(t, "resolution") {
+        "full" => ("w, h", "w x h"),
+        "half" => ("(w + 1) / 2, (h + 1) / 2", "ceil(w / 2) x ceil(h / 2)"),
+        other => panic!("resolution {other}"),
+    }
+}
+
+/// The Unity C# and the Unreal header read back: the passes in order, each target's size, and
+/// every texture an earlier pass wrote bound before the pass that reads it, as reflection.json
+/// says (the half-resolution glue used to allocate every target at full size).
+#[test]
+fn engine_glue_runs_the_passes_of_reflection() {
+    for p in presets() {
+        let r = &p.reflection;
+        let case = &p.name;
+        let passes = arr(r, "passes");
+        let targets: Vec<&str> = passes.iter().map(|p| str_of(p, "writes")).collect();
+        let readme = read(&p.dir.join("unity/README.md"));
+        let csharp = readme.split("```csharp\nusing UnityEngine;").nth(1).and_then(|s| s.split("```").next()).unwrap_or_else(|| panic!("{case}: no C# script"));
+        let mut bound: Vec<(String, String)> = Vec::new();
+        let mut blits = 0;
+        for line in csharp.lines().map(str::trim) {
+            if let Some(rest) = line.strip_prefix("var ") {
+                let (name, call) = rest.split_once(" = RenderTexture.GetTemporary(").unwrap_or_else(|| panic!("{case}: {line}"));
+                let size = call.rsplit_once(", 0, RenderTextureFormat.").unwrap().0;
+                assert_eq!(size, sizes_of(r, name).0, "{case}: Unity allocates {name} at ({size})");
+            } else if let Some(rest) = line.strip_prefix("material.SetTexture(\"") {
+                let (unity, texture) = rest.strip_suffix(");").unwrap().split_once("\", ").unwrap();
+                bound.retain(|(u, _)| u != unity);
+                bound.push((unity.to_owned(), texture.to_owned()));
+            } else if let Some(rest) = line.strip_prefix("Graphics.Blit(source, ") {
+                let (target, index) = rest.split_once(", material, ").unwrap();
+                let index: usize = index.split(')').next().unwrap().parse().unwrap();
+                assert_eq!((index, target), (blits, targets[blits]), "{case}: Blit order");
+                for read in arr(&passes[index], "reads") {
+                    let texture = str_of(read, "texture");
+                    if targets.contains(&texture) {
+                        assert!(
+                            bound.iter().any(|(_, t)| t == texture),
+                            "{case}: pass {index} reads {texture}, which the C# never binds before it"
+                        );
+                    }
+                }
+                blits += 1;
+            }
+        }
+        assert_eq!(blits, passes.len(), "{case}: one Blit per pass");
+
+        let header = read(&p.dir.join(format!("unreal/{}Shaders.h", p.pascal)));
+        let comments: Vec<&str> = header.lines().filter(|l| l.starts_with("// Pass `")).collect();
+        assert_eq!(comments.len(), passes.len(), "{case}: one Unreal pass class per pass");
+        for (line, pass) in comments.iter().zip(passes) {
+            let (name, target) = (str_of(pass, "name"), str_of(pass, "writes"));
+            let want = format!("// Pass `{name}`: writes {target} (");
+            assert!(line.starts_with(&want), "{case}: `{line}` should start with `{want}`");
+            assert!(line.ends_with(&format!(", {}).", sizes_of(r, target).1)), "{case}: size of {target} in `{line}`");
+        }
+    }
+}
+
 #[test]
 fn unreal_parameter_structs_match_reflection() {
     for p in presets() {

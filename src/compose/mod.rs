@@ -10,6 +10,7 @@ use std::sync::{Arc, Mutex};
 use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
 
 use crate::error::{Error, Result};
+use crate::graph::{PassGraph, VERTEX_ENTRY};
 use crate::variant::{Bleed, Blur, Formula, Kernel, Luminance, Named, Noise, Precision, Resolution, Variant};
 
 /// The name the generated part of the source goes by in error messages.
@@ -77,33 +78,6 @@ pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
     }
     files.push(t("passes/composite.wgsl", "every variant"));
     files
-}
-
-/// The vertex entry point every pass runs.
-pub const VERTEX_ENTRY: &str = "fullscreen";
-
-/// The passes in order: (fragment entry point, texture written).
-pub fn pass_order(v: &Variant) -> Vec<(&'static str, &'static str)> {
-    let mut order = Vec::new();
-    if v.ao.is_on() {
-        let half = v.resolution == Resolution::Half;
-        if half {
-            order.push(("downsample_depth", "depth_half"));
-            order.push(("downsample_normal", "normal_half"));
-            if v.bleed == Bleed::OneBounce {
-                order.push(("downsample_color", "color_half"));
-            }
-        }
-        order.push(("ao", "ao_raw"));
-        if v.blur != Blur::Off {
-            order.push(("blur", "ao_blurred"));
-        }
-        if half {
-            order.push(("upsample", "ao_full"));
-        }
-    }
-    order.push(("composite", "final"));
-    order
 }
 
 /// One contiguous piece of the composed source.
@@ -378,8 +352,9 @@ fn unlocated_parse_error(source: &str, map: &LineMap, message: &str) -> Error {
 /// Every pass's entry points exist with their stages; an entry point no pass runs (a renamed
 /// one, say) is refused too, so reflection.json never names a function that is not there.
 fn check_entry_points(module: &naga::Module, v: &Variant, source: &str, map: &LineMap) -> Result<()> {
+    let graph = PassGraph::of(v);
     let mut wanted: Vec<(&str, naga::ShaderStage)> = vec![(VERTEX_ENTRY, naga::ShaderStage::Vertex)];
-    wanted.extend(pass_order(v).into_iter().map(|(entry, _)| (entry, naga::ShaderStage::Fragment)));
+    wanted.extend(graph.passes.iter().map(|p| (p.fragment, naga::ShaderStage::Fragment)));
     let stage_name = |s: naga::ShaderStage| format!("{s:?}").to_lowercase();
     let missing: Vec<String> = wanted
         .iter()

@@ -9,7 +9,8 @@ use serde::Serialize;
 use super::layout::{stage_suffix, Binding, BindingKind, EntryPoint, Layout, UniformBlock};
 use super::OutputFile;
 use crate::compose::Composed;
-use crate::variant::{Bleed, Blur, Precision, Resolution, Variant};
+use crate::graph::{Format, PassGraph, SizeClass};
+use crate::variant::{Precision, Variant};
 
 pub const SCHEMA_VERSION: u32 = 2;
 
@@ -66,9 +67,8 @@ pub struct Conventions {
 #[derive(Debug, Serialize)]
 pub struct Texture {
     pub name: &'static str,
-    pub format: &'static str,
-    /// "full": the G-buffer's size; "half": ceil(width / 2) x ceil(height / 2).
-    pub resolution: &'static str,
+    pub format: Format,
+    pub resolution: SizeClass,
     pub meaning: &'static str,
 }
 
@@ -131,85 +131,35 @@ pub struct Files {
     pub glsl_es: BTreeMap<String, String>,
 }
 
-/// The texture a binding holds during a pass. At half resolution the AO pass and the blur read
-/// the half-size G-buffer through the same bindings, so their code does not change.
-fn texture_for(binding: &str, pass: &str, v: &Variant) -> &'static str {
-    let half = v.resolution == Resolution::Half;
-    let on_half = half && matches!(pass, "ao" | "blur");
-    let ao_before_upsample = if v.blur != Blur::Off { "ao_blurred" } else { "ao_raw" };
-    match binding {
-        "depth_tex" if on_half => "depth_half",
-        "normal_tex" if on_half => "normal_half",
-        "color_tex" if on_half => "color_half",
-        "depth_tex" => "depth",
-        "normal_tex" => "normal",
-        "color_tex" => "color",
-        "half_depth_tex" => "depth_half",
-        "half_normal_tex" => "normal_half",
-        "ao_tex" => match pass {
-            "composite" if half => "ao_full",
-            "composite" | "upsample" => ao_before_upsample,
-            _ => "ao_raw",
-        },
-        _ => "unknown",
-    }
-}
-
-pub fn passes(c: &Composed, layout: &Layout) -> Vec<Pass> {
-    crate::compose::pass_order(&c.variant)
-        .into_iter()
-        .map(|(name, writes)| Pass {
-            name,
-            vertex: "fullscreen",
-            fragment: name,
+pub fn passes(graph: &PassGraph, layout: &Layout) -> Vec<Pass> {
+    graph
+        .passes
+        .iter()
+        .map(|p| Pass {
+            name: p.name,
+            vertex: p.vertex,
+            fragment: p.fragment,
             reads: layout
                 .bindings
                 .iter()
-                .filter(|b| b.kind == BindingKind::Texture && b.used_by.iter().any(|u| u == name))
-                .map(|b| PassRead { binding: b.name.clone(), texture: texture_for(&b.name, name, &c.variant) })
+                .filter(|b| b.kind == BindingKind::Texture && b.used_by.iter().any(|u| u == p.name))
+                .map(|b| PassRead {
+                    binding: b.name.clone(),
+                    // compose checked that every binding a pass reads is in the graph.
+                    texture: graph.bound(p.name, &b.name).unwrap_or("unknown"),
+                })
                 .collect(),
-            writes,
+            writes: p.writes,
         })
         .collect()
 }
 
-fn textures(c: &Composed) -> Vec<Texture> {
-    let v = &c.variant;
-    let ao_format = if v.bleed == Bleed::OneBounce { "rgba32float" } else { "r32float" };
-    let ao_meaning = if v.bleed == Bleed::OneBounce {
-        "rgb = one-bounce light, a = occlusion"
-    } else {
-        "r = occlusion"
-    };
-    let texture = |name, format, resolution, meaning| Texture { name, format, resolution, meaning };
-    if !v.ao.is_on() {
-        return vec![
-            texture("color", "rgba32float", "full", "linear lit color"),
-            texture("final", "rgba32float", "full", "color, unchanged"),
-        ];
-    }
-    let ao_resolution = if v.resolution == Resolution::Half { "half" } else { "full" };
-    let mut t = vec![
-        texture("depth", "r32float", "full", "reversed-Z depth, 1 = near, 0 = far/sky"),
-        texture("normal", "rgba32float", "full", "xyz = unit view-space normal"),
-        texture("color", "rgba32float", "full", "linear lit color"),
-    ];
-    if v.resolution == Resolution::Half {
-        t.push(texture("depth_half", "r32float", "half", "one depth of each 2x2 block (checkerboard nearest/farthest), moved to the half texel's centre on its tangent plane"));
-        t.push(texture("normal_half", "rgba32float", "half", "the normal of the texel depth_half chose"));
-        if v.bleed == Bleed::OneBounce {
-            t.push(texture("color_half", "rgba32float", "half", "the color of the texel depth_half chose"));
-        }
-    }
-    t.push(texture("ao_raw", ao_format, ao_resolution, ao_meaning));
-    if v.blur != Blur::Off {
-        t.push(texture("ao_blurred", ao_format, ao_resolution, ao_meaning));
-    }
-    if v.resolution == Resolution::Half {
-        t.push(texture("ao_full", ao_format, "full", ao_meaning));
-    }
-    t.push(texture("final", "rgba32float", "full", "color * light + bleed"));
-    t
+fn textures(graph: &PassGraph) -> Vec<Texture> {
+    graph
+        .textures
+        .iter()
+        .map(|t| Texture { name: t.name, format: t.format, resolution: t.resolution, meaning: t.meaning })
+        .collect()
 }
 
 fn binding_reflection(c: &Composed, b: &Binding) -> BindingReflection {
@@ -248,6 +198,7 @@ pub fn build<'a>(c: &'a Composed, layout: &'a Layout, files: &[OutputFile]) -> R
     let find = |suffix: &str| {
         files.iter().find(|f| f.name.ends_with(suffix)).map(|f| f.name.clone()).unwrap_or_default()
     };
+    let graph = PassGraph::of(&c.variant);
     let mut glsl = BTreeMap::new();
     let mut glsl_es = BTreeMap::new();
     for ep in &c.module.entry_points {
@@ -268,10 +219,10 @@ pub fn build<'a>(c: &'a Composed, layout: &'a Layout, files: &[OutputFile]) -> R
             ao: "occlusion in [0, 1], 0 = unoccluded; final = color * light_factor + bleed",
         },
         entry_points: &layout.entry_points,
-        textures: textures(c),
+        textures: textures(&graph),
         bindings: layout.bindings.iter().map(|b| binding_reflection(c, b)).collect(),
         uniform_block: layout.uniform_block.as_ref(),
-        passes: passes(c, layout),
+        passes: passes(&graph, layout),
         precision: precision(&c.variant),
         files: Files { wgsl: find(".wgsl"), hlsl: find(".hlsl"), spirv: find(".spv"), glsl, glsl_es },
     }

@@ -12,6 +12,7 @@ use super::reflection;
 use super::OutputFile;
 use crate::compose::Composed;
 use crate::error::Result;
+use crate::graph::{Format, PassGraph};
 
 #[derive(Debug, Clone)]
 pub struct Options {
@@ -52,12 +53,11 @@ pub fn parameter_type(wgsl: &str) -> Option<&'static str> {
     }
 }
 
-/// EPixelFormat of a reflection.json texture format.
-pub fn pixel_format(format: &str) -> &'static str {
+/// EPixelFormat of a pass graph texture format.
+pub fn pixel_format(format: Format) -> &'static str {
     match format {
-        "r32float" => "PF_R32_FLOAT",
-        "rgba32float" => "PF_A32B32G32R32F",
-        _ => "PF_Unknown",
+        Format::R32float => "PF_R32_FLOAT",
+        Format::Rgba32float => "PF_A32B32G32R32F",
     }
 }
 
@@ -118,6 +118,7 @@ fn usf_text(c: &Composed, layout: &Layout, naga: &NagaHlsl) -> Result<String> {
 
 fn header_text(c: &Composed, layout: &Layout, options: &Options) -> String {
     let r = reflection::build(c, layout, &[]);
+    let graph = PassGraph::of(&c.variant);
     let pascal = port::pascal_case(&c.name);
     let usf = format!("{}/{pascal}.usf", options.virtual_dir);
     let mut s = format!(
@@ -156,8 +157,9 @@ fn header_text(c: &Composed, layout: &Layout, options: &Options) -> String {
     let fields: Vec<_> = layout.uniform_block.iter().flat_map(|b| &b.fields).collect();
     for pass in &r.passes {
         let class = format!("F{pascal}{}PS", pass_suffix(pass.name));
+        let target = graph.texture(pass.writes).expect("every pass writes a texture of the graph");
         s.push_str(&format!(
-            "\n// Pass `{}`: writes {} ({}).\n\
+            "\n// Pass `{}`: writes {} ({}, {}).\n\
              class {class} : public FGlobalShader\n\
              {{\n\
              public:\n    \
@@ -166,7 +168,8 @@ fn header_text(c: &Composed, layout: &Layout, options: &Options) -> String {
                  BEGIN_SHADER_PARAMETER_STRUCT(FParameters, )\n",
             pass.name,
             pass.writes,
-            pixel_format(r.textures.iter().find(|t| t.name == pass.writes).map(|t| t.format).unwrap_or_default())
+            pixel_format(target.format),
+            target.resolution.describe()
         ));
         for f in &fields {
             let ty = parameter_type(&f.ty).unwrap_or("float");
@@ -200,9 +203,9 @@ fn header_text(c: &Composed, layout: &Layout, options: &Options) -> String {
         ));
     }
     s.push_str(
-        "\nRun the passes in this order with RDG, each into a new texture of the format noted on its\n\
-         class, the size of the inputs (the shaders take the size from depth_tex, so use a view\n\
-         rect that is the whole texture), e.g. with FPixelShaderUtils::AddFullscreenPass. proj is\n\
+        "\nRun the passes in this order with RDG, each into a new texture of the format and size noted\n\
+         on its class (w x h is the size of depth_tex), with a view rect that is the whole texture,\n\
+         e.g. with FPixelShaderUtils::AddFullscreenPass. proj is\n\
          ssaogen's projection in Unreal's row-vector memory order: FScaleMatrix44f(FVector3f(1, 1, -1))\n\
          * FMatrix44f(View.ViewMatrices.GetProjectionNoAAMatrix()) (ssaogen's view space has z\n\
          negated), inv_proj its inverse.\n*/\n",

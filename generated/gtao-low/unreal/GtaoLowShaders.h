@@ -32,7 +32,7 @@ public:
     }
 };
 
-// Pass `ao`: writes ao_raw (PF_R32_FLOAT).
+// Pass `ao`: writes ao_raw (PF_R32_FLOAT, w x h).
 class FGtaoLowAOPS : public FGlobalShader
 {
 public:
@@ -58,7 +58,7 @@ public:
     }
 };
 
-// Pass `blur`: writes ao_blurred (PF_R32_FLOAT).
+// Pass `blur`: writes ao_blurred (PF_R32_FLOAT, w x h).
 class FGtaoLowBlurPS : public FGlobalShader
 {
 public:
@@ -84,7 +84,7 @@ public:
     }
 };
 
-// Pass `composite`: writes final (PF_A32B32G32R32F).
+// Pass `composite`: writes final (PF_A32B32G32R32F, w x h).
 class FGtaoLowCompositePS : public FGlobalShader
 {
 public:
@@ -119,9 +119,9 @@ IMPLEMENT_GLOBAL_SHADER(FGtaoLowAOPS, "/Plugin/Ssaogen/GtaoLow.usf", "MainPS_AO"
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowBlurPS, "/Plugin/Ssaogen/GtaoLow.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowCompositePS, "/Plugin/Ssaogen/GtaoLow.usf", "MainPS_Composite", SF_Pixel);
 
-Run the passes in this order with RDG, each into a new texture of the format noted on its
-class, the size of the inputs (the shaders take the size from depth_tex, so use a view
-rect that is the whole texture), e.g. with FPixelShaderUtils::AddFullscreenPass. proj is
+Run the passes in this order with RDG, each into a new texture of the format and size noted
+on its class (w x h is the size of depth_tex), with a view rect that is the whole texture,
+e.g. with FPixelShaderUtils::AddFullscreenPass. proj is
 ssaogen's projection in Unreal's row-vector memory order: FScaleMatrix44f(FVector3f(1, 1, -1))
 * FMatrix44f(View.ViewMatrices.GetProjectionNoAAMatrix()) (ssaogen's view space has z
 negated), inv_proj its inverse.

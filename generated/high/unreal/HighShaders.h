@@ -32,7 +32,7 @@ public:
     }
 };
 
-// Pass `ao`: writes ao_raw (PF_A32B32G32R32F).
+// Pass `ao`: writes ao_raw (PF_A32B32G32R32F, w x h).
 class FHighAOPS : public FGlobalShader
 {
 public:
@@ -62,7 +62,7 @@ public:
     }
 };
 
-// Pass `blur`: writes ao_blurred (PF_A32B32G32R32F).
+// Pass `blur`: writes ao_blurred (PF_A32B32G32R32F, w x h).
 class FHighBlurPS : public FGlobalShader
 {
 public:
@@ -92,7 +92,7 @@ public:
     }
 };
 
-// Pass `composite`: writes final (PF_A32B32G32R32F).
+// Pass `composite`: writes final (PF_A32B32G32R32F, w x h).
 class FHighCompositePS : public FGlobalShader
 {
 public:
@@ -130,9 +130,9 @@ IMPLEMENT_GLOBAL_SHADER(FHighAOPS, "/Plugin/Ssaogen/High.usf", "MainPS_AO", SF_P
 IMPLEMENT_GLOBAL_SHADER(FHighBlurPS, "/Plugin/Ssaogen/High.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FHighCompositePS, "/Plugin/Ssaogen/High.usf", "MainPS_Composite", SF_Pixel);
 
-Run the passes in this order with RDG, each into a new texture of the format noted on its
-class, the size of the inputs (the shaders take the size from depth_tex, so use a view
-rect that is the whole texture), e.g. with FPixelShaderUtils::AddFullscreenPass. proj is
+Run the passes in this order with RDG, each into a new texture of the format and size noted
+on its class (w x h is the size of depth_tex), with a view rect that is the whole texture,
+e.g. with FPixelShaderUtils::AddFullscreenPass. proj is
 ssaogen's projection in Unreal's row-vector memory order: FScaleMatrix44f(FVector3f(1, 1, -1))
 * FMatrix44f(View.ViewMatrices.GetProjectionNoAAMatrix()) (ssaogen's view space has z
 negated), inv_proj its inverse.

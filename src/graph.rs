@@ -1,0 +1,175 @@
+//! The pass graph: the passes a variant runs, in order, each with its entry points, the texture
+//! it writes and the texture behind each binding it may read, and every texture with its format
+//! and size class. Built from the Variant in one function, [`PassGraph::of`]; compose (which
+//! entry points must exist), reflection.json (and through it the runner) and the engine ports
+//! read it, and none of them decides passes or textures on its own.
+
+use serde::{Deserialize, Serialize};
+
+use crate::variant::{Bleed, Blur, Resolution, Variant};
+
+/// The vertex entry point every pass runs (a full-screen triangle).
+pub const VERTEX_ENTRY: &str = "fullscreen";
+
+/// A texture's size relative to the G-buffer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SizeClass {
+    /// The G-buffer's width x height.
+    Full,
+    /// ceil(width / 2) x ceil(height / 2).
+    Half,
+}
+
+impl SizeClass {
+    pub fn of(self, width: u32, height: u32) -> (u32, u32) {
+        match self {
+            SizeClass::Full => (width, height),
+            SizeClass::Half => (width.div_ceil(2), height.div_ceil(2)),
+        }
+    }
+}
+
+/// Texture formats, spelled as WebGPU spells them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Format {
+    R32float,
+    Rgba32float,
+}
+
+impl Format {
+    pub fn name(self) -> &'static str {
+        match self {
+            Format::R32float => "r32float",
+            Format::Rgba32float => "rgba32float",
+        }
+    }
+}
+
+impl SizeClass {
+    /// How an engine sizes a target of this class from the G-buffer's `w` and `h` (C-like).
+    pub fn expression(self, w: &str, h: &str) -> String {
+        match self {
+            SizeClass::Full => format!("{w}, {h}"),
+            SizeClass::Half => format!("({w} + 1) / 2, ({h} + 1) / 2"),
+        }
+    }
+
+    /// The size in words, for the engine files (w x h is the G-buffer's size).
+    pub fn describe(self) -> &'static str {
+        match self {
+            SizeClass::Full => "w x h",
+            SizeClass::Half => "ceil(w / 2) x ceil(h / 2)",
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Texture {
+    pub name: &'static str,
+    pub format: Format,
+    pub resolution: SizeClass,
+    pub meaning: &'static str,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pass {
+    /// The pass's name, which is also its fragment entry point.
+    pub name: &'static str,
+    pub vertex: &'static str,
+    pub fragment: &'static str,
+    /// (binding, texture) for every texture binding the pass's code may read; which ones it
+    /// really reads is naga's to say (emit::layout).
+    pub binds: Vec<(&'static str, &'static str)>,
+    pub writes: &'static str,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct PassGraph {
+    /// Inputs first (the G-buffer), then every pass's target in pass order.
+    pub textures: Vec<Texture>,
+    pub passes: Vec<Pass>,
+}
+
+/// The G-buffer textures a host uploads, by the name the graph gives them.
+pub const INPUT_DEPTH: &str = "depth";
+pub const INPUT_NORMAL: &str = "normal";
+pub const INPUT_COLOR: &str = "color";
+
+impl PassGraph {
+    pub fn of(v: &Variant) -> PassGraph {
+        let tex = |name, format, resolution, meaning| Texture { name, format, resolution, meaning };
+        let color = tex(INPUT_COLOR, Format::Rgba32float, SizeClass::Full, "linear lit color");
+        if !v.ao.is_on() {
+            let composite = pass("composite", "final", vec![("color_tex", INPUT_COLOR)]);
+            let final_ = tex("final", Format::Rgba32float, SizeClass::Full, "color, unchanged");
+            return PassGraph { textures: vec![color, final_], passes: vec![composite] };
+        }
+        let half = v.resolution == Resolution::Half;
+        let bleed = v.bleed == Bleed::OneBounce;
+        let (ao_format, ao_meaning) = if bleed {
+            (Format::Rgba32float, "rgb = one-bounce light, a = occlusion")
+        } else {
+            (Format::R32float, "r = occlusion")
+        };
+        let ao_size = if half { SizeClass::Half } else { SizeClass::Full };
+        let mut textures = vec![
+            tex(INPUT_DEPTH, Format::R32float, SizeClass::Full, "reversed-Z depth, 1 = near, 0 = far/sky"),
+            tex(INPUT_NORMAL, Format::Rgba32float, SizeClass::Full, "xyz = unit view-space normal"),
+            color,
+        ];
+        let mut passes = Vec::new();
+        // At half resolution the AO pass and the blur read the half-size G-buffer through the
+        // same bindings, so their code does not change.
+        let (depth, normal, color) = if half { ("depth_half", "normal_half", "color_half") } else { (INPUT_DEPTH, INPUT_NORMAL, INPUT_COLOR) };
+        let gbuffer = || vec![("depth_tex", depth), ("normal_tex", normal), ("color_tex", color)];
+        let full_gbuffer = vec![("depth_tex", INPUT_DEPTH), ("normal_tex", INPUT_NORMAL), ("color_tex", INPUT_COLOR)];
+        if half {
+            textures.push(tex("depth_half", Format::R32float, SizeClass::Half, "one depth of each 2x2 block (checkerboard nearest/farthest), moved to the half texel's centre on its tangent plane"));
+            textures.push(tex("normal_half", Format::Rgba32float, SizeClass::Half, "the normal of the texel depth_half chose"));
+            passes.push(pass("downsample_depth", "depth_half", full_gbuffer.clone()));
+            passes.push(pass("downsample_normal", "normal_half", full_gbuffer.clone()));
+            if bleed {
+                textures.push(tex("color_half", Format::Rgba32float, SizeClass::Half, "the color of the texel depth_half chose"));
+                passes.push(pass("downsample_color", "color_half", full_gbuffer.clone()));
+            }
+        }
+        textures.push(tex("ao_raw", ao_format, ao_size, ao_meaning));
+        passes.push(pass("ao", "ao_raw", gbuffer()));
+        let mut ao = "ao_raw";
+        if v.blur != Blur::Off {
+            textures.push(tex("ao_blurred", ao_format, ao_size, ao_meaning));
+            passes.push(pass("blur", "ao_blurred", [gbuffer(), vec![("ao_tex", ao)]].concat()));
+            ao = "ao_blurred";
+        }
+        if half {
+            textures.push(tex("ao_full", ao_format, SizeClass::Full, ao_meaning));
+            let binds = [full_gbuffer.clone(), vec![("half_depth_tex", "depth_half"), ("half_normal_tex", "normal_half"), ("ao_tex", ao)]].concat();
+            passes.push(pass("upsample", "ao_full", binds));
+            ao = "ao_full";
+        }
+        textures.push(tex("final", Format::Rgba32float, SizeClass::Full, "color * light + bleed"));
+        passes.push(pass("composite", "final", [full_gbuffer, vec![("ao_tex", ao)]].concat()));
+        PassGraph { textures, passes }
+    }
+
+    pub fn texture(&self, name: &str) -> Option<&Texture> {
+        self.textures.iter().find(|t| t.name == name)
+    }
+
+    /// Whether a texture is written by a pass (rather than handed in as the G-buffer).
+    pub fn is_target(&self, name: &str) -> bool {
+        self.passes.iter().any(|p| p.writes == name)
+    }
+
+    /// The texture behind `binding` while `pass` runs, if the pass may read it.
+    pub fn bound(&self, pass: &str, binding: &str) -> Option<&'static str> {
+        let pass = self.passes.iter().find(|p| p.name == pass)?;
+        pass.binds.iter().find(|(b, _)| *b == binding).map(|(_, t)| *t)
+    }
+}
+
+fn pass(name: &'static str, writes: &'static str, binds: Vec<(&'static str, &'static str)>) -> Pass {
+    Pass { name, vertex: VERTEX_ENTRY, fragment: name, binds, writes }
+}
