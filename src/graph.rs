@@ -90,6 +90,10 @@ pub struct PassGraph {
     /// Inputs first (the G-buffer), then every pass's target in pass order.
     pub textures: Vec<Texture>,
     pub passes: Vec<Pass>,
+    /// The AO the composite applies, and the AO pass's own output (None without AO).
+    pub ao: Option<&'static str>,
+    pub ao_raw: Option<&'static str>,
+    pub final_color: &'static str,
 }
 
 /// The G-buffer textures a host uploads, by the name the graph gives them.
@@ -104,7 +108,7 @@ impl PassGraph {
         if !v.ao.is_on() {
             let composite = pass("composite", "final", vec![("color_tex", INPUT_COLOR)]);
             let final_ = tex("final", Format::Rgba32float, SizeClass::Full, "color, unchanged");
-            return PassGraph { textures: vec![color, final_], passes: vec![composite] };
+            return PassGraph { textures: vec![color, final_], passes: vec![composite], ao: None, ao_raw: None, final_color: "final" };
         }
         let half = v.resolution == Resolution::Half;
         let bleed = v.bleed == Bleed::OneBounce;
@@ -151,7 +155,7 @@ impl PassGraph {
         }
         textures.push(tex("final", Format::Rgba32float, SizeClass::Full, "color * light + bleed"));
         passes.push(pass("composite", "final", [full_gbuffer, vec![("ao_tex", ao)]].concat()));
-        PassGraph { textures, passes }
+        PassGraph { textures, passes, ao: Some(ao), ao_raw: Some("ao_raw"), final_color: "final" }
     }
 
     pub fn texture(&self, name: &str) -> Option<&Texture> {

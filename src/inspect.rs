@@ -8,7 +8,7 @@ use std::path::Path;
 use naga::valid::ModuleInfo;
 
 use crate::error::{Error, Result};
-use crate::gpu::{Language, RunLayout};
+use crate::gpu::{Language, Reflection};
 
 /// What one entry point of one language binds.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
@@ -76,7 +76,7 @@ fn from_spirv(path: &Path, bytes: &[u8]) -> Result<naga::Module> {
 }
 
 /// Entry point name -> what it binds, for one language of an emitted variant in `dir`.
-pub fn bindings(language: Language, dir: &Path, layout: &RunLayout) -> Result<BTreeMap<String, EntryBindings>> {
+pub fn bindings(language: Language, dir: &Path, layout: &Reflection) -> Result<BTreeMap<String, EntryBindings>> {
     let mut out = BTreeMap::new();
     match language {
         Language::Wgsl => {

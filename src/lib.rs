@@ -17,6 +17,7 @@ pub mod inspect;
 pub mod metrics;
 pub mod plan;
 pub mod reference;
+pub mod reflection;
 pub mod render;
 pub mod rng;
 pub mod scene;

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use crate::compose::Composer;
 use crate::emit;
 use crate::error::{Error, Result};
-use crate::gpu::{self, Api, Gpu, Inputs, Language, Rendered, RunLayout};
+use crate::gpu::{self, Api, Gpu, Inputs, Language, Rendered, Reflection};
 use crate::image_io;
 use crate::metrics::{self, Diff};
 use crate::scene::{GBuffer, Scene};
@@ -37,13 +37,13 @@ impl Gpus {
 pub struct Emitted {
     pub name: String,
     pub dir: PathBuf,
-    pub layout: RunLayout,
+    pub layout: Reflection,
 }
 
 impl Emitted {
     /// Files already on disk, e.g. generated/<variant>/.
     pub fn from_dir(dir: &Path) -> Result<Emitted> {
-        let layout = RunLayout::load(dir)?;
+        let layout = Reflection::load(dir)?;
         Ok(Emitted { name: layout.variant.clone(), dir: dir.to_owned(), layout })
     }
 
@@ -133,7 +133,7 @@ impl LanguageDiff {
 
 impl Agreement {
     /// `layout` says which languages run f16 (reflection.json `precision`).
-    pub fn of(results: &[(Language, Rendered)], layout: &gpu::RunLayout) -> Option<Agreement> {
+    pub fn of(results: &[(Language, Rendered)], layout: &gpu::Reflection) -> Option<Agreement> {
         results.first()?;
         let f16 = |l: Language| layout.runs_f16(l.name());
         let first_of = |want: bool| results.iter().find(|(l, _)| f16(*l) == want);

@@ -12,7 +12,7 @@ mod common;
 use std::path::{Path, PathBuf};
 
 use ssaogen::emit::{self, Change, OutputFile};
-use ssaogen::gpu::{self, Api, Gpu, Inputs, Language, Rendered, RunLayout, Shaders};
+use ssaogen::gpu::{self, Api, Gpu, Inputs, Language, Rendered, Reflection, Shaders};
 use ssaogen::metrics;
 use ssaogen::render::{self, Emitted, Gpus};
 use ssaogen::scene::{GBuffer, Scene};
@@ -488,7 +488,7 @@ fn unity_shaders(gpu: &Gpu, p: &Preset, api: &str, dir: &Path) -> Shaders {
 
 /// The .usf next to the stub /Engine/Public/Platform.ush, each entry point under the name its
 /// IMPLEMENT_GLOBAL_SHADER line gives; ssaogen entry `e` runs Unreal's wrapper of it.
-fn unreal_shaders(gpu: &Gpu, p: &Preset, layout: &RunLayout, dir: &Path) -> Shaders {
+fn unreal_shaders(gpu: &Gpu, p: &Preset, layout: &Reflection, dir: &Path) -> Shaders {
     copy_fixtures(&common::root().join("tests/engine_ports/unreal"), dir);
     let file = dir.join(format!("{}.usf", p.pascal));
     std::fs::copy(p.dir.join(format!("unreal/{}.usf", p.pascal)), &file).unwrap();

@@ -107,7 +107,7 @@ fn planner_cases() {
                     failures.push(format!("{name}: {} {entry} binds {} resources, reflection says {expected}",
                         language.name(), found.bindings.len()));
                 }
-                let reads_uniforms = layout.bindings.iter().any(|b| b.kind == "uniform_buffer" && b.used_by.contains(entry));
+                let reads_uniforms = layout.bindings.iter().any(|b| b.kind == ssaogen::reflection::BindingKind::UniformBuffer && b.used_by.contains(entry));
                 if reads_uniforms && found.uniform_members != fields.len() {
                     failures.push(format!("{name}: {} {entry} uniform block has {} members, reflection {}",
                         language.name(), found.uniform_members, fields.len()));

@@ -48,7 +48,7 @@ fn committed() -> Vec<(String, Value)> {
 fn schema_version_matches_the_emitter() {
     assert_eq!(
         schema()["properties"]["schema_version"]["const"],
-        json!(ssaogen::emit::reflection::SCHEMA_VERSION),
+        json!(ssaogen::reflection::SCHEMA_VERSION),
         "bump the schema's schema_version const together with reflection::SCHEMA_VERSION"
     );
 }
@@ -67,17 +67,68 @@ fn committed_reflection_files_validate() {
 fn every_matrix_variant_validates() {
     let v = validator();
     let ctx = ssaogen::cli::Context::new(None, None);
-    let (report, emitted) = ssaogen::cli::run_matrix(&ctx, None).unwrap_or_else(|e| panic!("{e}"));
+    let (report, mut emitted) = ssaogen::cli::run_matrix(&ctx, None).unwrap_or_else(|e| panic!("{e}"));
     assert!(report.variants > 0);
+    // The planner's `ao: Off` is no matrix cell; its reflection.json is checked too.
+    let off = "(ao: Off, kernel: CrytekSphere, formula: Seed)";
+    let variant = ssaogen::variant::Variant::from_ron(off, Path::new("ao-off.ron")).unwrap();
+    let named = ssaogen::variant::Named { name: "ao-off".to_owned(), variant };
+    let composed = ctx.composer.compose(&named).unwrap_or_else(|e| panic!("{e}"));
+    emitted.push((named.name, ssaogen::emit::emit(&composed).unwrap()));
+    let schema = schema();
+    let mut seen = BTreeSet::new();
     for (name, files) in emitted {
         let file = files.iter().find(|f| f.name == "reflection.json").expect("reflection.json");
         let value: Value = serde_json::from_slice(&file.bytes).unwrap();
         let e = errors(&v, &value);
         assert!(e.is_empty(), "{name}:\n{}", e.join("\n"));
+        // The runner reads back exactly what the writer wrote, through the one model.
+        let text = std::str::from_utf8(&file.bytes).unwrap();
+        let model = ssaogen::reflection::Reflection::parse(text, Path::new(&name)).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(model.to_json(), text, "{name}: reflection.json does not round-trip through the model");
+        schema_paths_in(&schema, &value, "", &mut seen);
         check_references(&name, &value, None);
         let names: BTreeSet<&str> = files.iter().map(|f| f.name.as_str()).collect();
         for f in referenced_files(&value) {
             assert!(names.contains(f.as_str()), "{name}: reflection.json names {f}, which emit does not write");
+        }
+    }
+    // The schema describes nothing the model never writes (the model's side is checked by
+    // validation: every object is `additionalProperties: false`).
+    let mut declared = BTreeSet::new();
+    schema_paths(&schema, "", &mut declared);
+    let never: Vec<&String> = declared.difference(&seen).collect();
+    assert!(never.is_empty(), "the schema declares fields no matrix variant's reflection.json has: {never:?}");
+}
+
+/// Every property path the schema declares under fixed `properties` (`a.b`, arrays as `a[]`).
+fn schema_paths(schema: &Value, at: &str, out: &mut BTreeSet<String>) {
+    if let Some(props) = schema["properties"].as_object() {
+        for (key, sub) in props {
+            let path = format!("{at}.{key}");
+            out.insert(path.clone());
+            schema_paths(sub, &path, out);
+        }
+    }
+    if schema["items"].is_object() {
+        schema_paths(&schema["items"], &format!("{at}[]"), out);
+    }
+}
+
+/// The declared paths that `value` really has.
+fn schema_paths_in(schema: &Value, value: &Value, at: &str, out: &mut BTreeSet<String>) {
+    if let (Some(props), Some(object)) = (schema["properties"].as_object(), value.as_object()) {
+        for (key, sub) in props {
+            if let Some(v) = object.get(key) {
+                let path = format!("{at}.{key}");
+                out.insert(path.clone());
+                schema_paths_in(sub, v, &path, out);
+            }
+        }
+    }
+    if let (true, Some(items)) = (schema["items"].is_object(), value.as_array()) {
+        for item in items {
+            schema_paths_in(&schema["items"], item, &format!("{at}[]"), out);
         }
     }
 }

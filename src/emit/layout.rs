@@ -5,13 +5,7 @@ use naga::{AddressSpace, ImageClass, ShaderStage, TypeInner};
 use serde::Serialize;
 
 use crate::compose::Composed;
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum BindingKind {
-    UniformBuffer,
-    Texture,
-}
+pub use crate::reflection::{BindingKind, EntryPoint, UniformBlock, UniformField};
 
 #[derive(Debug, Clone, Serialize)]
 pub struct Binding {
@@ -24,33 +18,6 @@ pub struct Binding {
     /// GL texture unit or uniform-buffer binding. wgpu-GL numbers each class from 0 over the
     /// pipeline layout's entries, and every pass's layout holds all of the module's bindings.
     pub gl_slot: u32,
-}
-
-#[derive(Debug, Clone, Serialize)]
-pub struct EntryPoint {
-    pub name: String,
-    pub stage: &'static str,
-}
-
-#[derive(Debug, Clone, Serialize)]
-pub struct UniformField {
-    pub name: String,
-    #[serde(rename = "type")]
-    pub ty: String,
-    pub offset: u32,
-    pub size: u32,
-    /// The knob's default; None for the matrices the host always fills in.
-    pub default: Option<f32>,
-    pub min: Option<f32>,
-    pub max: Option<f32>,
-    pub doc: Option<&'static str>,
-}
-
-#[derive(Debug, Clone, Serialize)]
-pub struct UniformBlock {
-    pub name: String,
-    pub size: u32,
-    pub fields: Vec<UniformField>,
 }
 
 #[derive(Debug, Clone)]
@@ -85,7 +52,7 @@ impl Layout {
         let entry_points = module
             .entry_points
             .iter()
-            .map(|ep| EntryPoint { name: ep.name.clone(), stage: stage_name(ep.stage) })
+            .map(|ep| EntryPoint { name: ep.name.clone(), stage: stage_name(ep.stage).to_owned() })
             .collect();
         let mut bindings = Vec::new();
         let mut uniform_block = None;
@@ -148,7 +115,7 @@ fn uniform_block_of(c: &Composed, ty: naga::Handle<naga::Type>) -> UniformBlock 
                 default: knob.map(|k| c.variant.knob(*k)),
                 min: knob.map(|k| k.info().min),
                 max: knob.map(|k| k.info().max),
-                doc: knob.map(|k| k.info().doc),
+                doc: knob.map(|k| k.info().doc.to_owned()),
                 name,
             }
         })

@@ -43,7 +43,7 @@ pub struct NagaHlsl {
 #[derive(Debug, Clone)]
 pub struct EntryDef {
     pub name: String,
-    pub stage: &'static str,
+    pub stage: String,
     pub return_type: String,
     /// The parameter list as written, e.g. `FragmentInput_ao fragmentinput_ao`.
     pub params: String,
@@ -177,7 +177,7 @@ impl NagaHlsl {
                         .collect::<Option<Vec<_>>>()?;
                     Some(EntryDef {
                         name: ep.name.clone(),
-                        stage: ep.stage,
+                        stage: ep.stage.clone(),
                         return_type: ret.to_owned(),
                         params: params.to_owned(),
                         arg_names,

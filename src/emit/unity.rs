@@ -128,7 +128,7 @@ fn half_input(binding: &str) -> Option<&'static str> {
 }
 
 /// Whether a pass reads the half-size G-buffer through the full-size bindings.
-fn reads_half_inputs(pass: &reflection::Pass) -> bool {
+fn reads_half_inputs(pass: &crate::reflection::Pass) -> bool {
     pass.reads.iter().any(|r| half_input(&r.binding).is_some() && r.texture.ends_with("_half"))
 }
 
@@ -200,7 +200,7 @@ fn shader_text(c: &Composed, layout: &Layout, options: &Options, naga: &NagaHlsl
     s.push_str(&format!("Shader \"{}/{pascal}\"\n{{\n    Properties\n    {{\n", options.menu));
     for f in layout.uniform_block.iter().flat_map(|b| &b.fields) {
         let Some(default) = f.default else { continue };
-        if let Some(doc) = f.doc {
+        if let Some(doc) = &f.doc {
             s.push_str(&format!("        // {doc}\n"));
         }
         let kind = match (f.min, f.max) {
@@ -287,9 +287,9 @@ fn readme_text(c: &Composed, layout: &Layout, options: &Options) -> String {
         let reads: Vec<String> = pass
             .reads
             .iter()
-            .map(|read| format!("`{}` = {}", unity_name(&read.binding, read.texture, options), read.texture))
+            .map(|read| format!("`{}` = {}", unity_name(&read.binding, &read.texture, options), read.texture))
             .collect();
-        let t = target(pass.writes);
+        let t = target(&pass.writes);
         s.push_str(&format!(
             "| {i} | `{}` | {} | {} | `{}` = `RenderTextureFormat.{}` | {} |\n",
             pass.name,
@@ -319,7 +319,7 @@ fn readme_text(c: &Composed, layout: &Layout, options: &Options) -> String {
         menu = options.menu
     ));
     for (i, pass) in r.passes.iter().enumerate() {
-        let t = target(pass.writes);
+        let t = target(&pass.writes);
         s.push_str(&format!(
             "        var {} = RenderTexture.GetTemporary({}, 0, RenderTextureFormat.{});\n",
             pass.writes,
@@ -327,8 +327,8 @@ fn readme_text(c: &Composed, layout: &Layout, options: &Options) -> String {
             render_texture_format(t.format)
         ));
         // What earlier passes wrote is bound by name; the G-buffer comes from the camera.
-        for read in pass.reads.iter().filter(|read| graph.is_target(read.texture)) {
-            let name = unity_name(&read.binding, read.texture, options);
+        for read in pass.reads.iter().filter(|read| graph.is_target(&read.texture)) {
+            let name = unity_name(&read.binding, &read.texture, options);
             s.push_str(&format!("        material.SetTexture(\"{name}\", {});\n", read.texture));
         }
         s.push_str(&format!("        Graphics.Blit(source, {}, material, {i}); // {}\n", pass.writes, pass.name));

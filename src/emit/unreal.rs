@@ -105,7 +105,7 @@ fn usf_text(c: &Composed, layout: &Layout, naga: &NagaHlsl) -> Result<String> {
         s.push_str(&format!(
             "{} {}({}) : {}\n{{\n    return {}({});\n}}\n\n",
             def.return_type,
-            entry_name(&def.name, def.stage),
+            entry_name(&def.name, &def.stage),
             def.params,
             def.semantic,
             def.name,
@@ -156,8 +156,8 @@ fn header_text(c: &Composed, layout: &Layout, options: &Options) -> String {
     ));
     let fields: Vec<_> = layout.uniform_block.iter().flat_map(|b| &b.fields).collect();
     for pass in &r.passes {
-        let class = format!("F{pascal}{}PS", pass_suffix(pass.name));
-        let target = graph.texture(pass.writes).expect("every pass writes a texture of the graph");
+        let class = format!("F{pascal}{}PS", pass_suffix(&pass.name));
+        let target = graph.texture(&pass.writes).expect("every pass writes a texture of the graph");
         s.push_str(&format!(
             "\n// Pass `{}`: writes {} ({}, {}).\n\
              class {class} : public FGlobalShader\n\
@@ -198,8 +198,8 @@ fn header_text(c: &Composed, layout: &Layout, options: &Options) -> String {
     for pass in &r.passes {
         s.push_str(&format!(
             "IMPLEMENT_GLOBAL_SHADER(F{pascal}{}PS, \"{usf}\", \"{}\", SF_Pixel);\n",
-            pass_suffix(pass.name),
-            entry_name(pass.fragment, "fragment")
+            pass_suffix(&pass.name),
+            entry_name(&pass.fragment, "fragment")
         ));
     }
     s.push_str(

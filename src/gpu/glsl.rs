@@ -6,10 +6,10 @@ use std::borrow::Cow;
 use std::collections::HashMap;
 use std::path::Path;
 
-use super::{Gpu, RunLayout, Shaders};
+use super::{Gpu, Reflection, Shaders};
 use crate::error::{Error, Result};
 
-pub fn load(gpu: &Gpu, dir: &Path, layout: &RunLayout) -> Result<Shaders> {
+pub fn load(gpu: &Gpu, dir: &Path, layout: &Reflection) -> Result<Shaders> {
     let mut modules = HashMap::new();
     for ep in &layout.entry_points {
         let file = layout.files.glsl.get(&ep.name).ok_or_else(|| {

@@ -4,10 +4,10 @@
 use std::collections::HashMap;
 use std::path::Path;
 
-use super::{spirv::passthrough, Gpu, RunLayout, Shaders};
+use super::{spirv::passthrough, Gpu, Reflection, Shaders};
 use crate::error::{Error, Result};
 
-pub fn load(gpu: &Gpu, dir: &Path, layout: &RunLayout) -> Result<Shaders> {
+pub fn load(gpu: &Gpu, dir: &Path, layout: &Reflection) -> Result<Shaders> {
     let path = dir.join(&layout.files.hlsl);
     let scratch = crate::render::scratch_dir("hlsl")?;
     let mut modules = HashMap::new();

@@ -4,7 +4,6 @@
 
 pub mod glsl;
 pub mod hlsl;
-pub mod layout;
 pub mod spirv;
 pub mod wgsl;
 
@@ -13,9 +12,19 @@ use std::path::Path;
 
 use glam::Mat4;
 
-pub use layout::RunLayout;
+pub use crate::reflection::Reflection;
 
 use crate::error::{Error, Result};
+use crate::graph::{Format, INPUT_COLOR, INPUT_DEPTH, INPUT_NORMAL};
+use crate::reflection::BindingKind;
+
+/// A reflection texture's format as wgpu's.
+fn texture_format(layout: &Reflection, name: &str) -> Result<wgpu::TextureFormat> {
+    Ok(match layout.texture(name)?.format {
+        Format::R32float => wgpu::TextureFormat::R32Float,
+        Format::Rgba32float => wgpu::TextureFormat::Rgba32Float,
+    })
+}
 
 /// The languages the runner can execute.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -51,7 +60,7 @@ impl Language {
     }
 
     /// Loads this language's emitted files for a variant into shader modules.
-    pub fn load(self, gpu: &Gpu, dir: &Path, layout: &RunLayout) -> Result<Shaders> {
+    pub fn load(self, gpu: &Gpu, dir: &Path, layout: &Reflection) -> Result<Shaders> {
         match self {
             Language::Wgsl => wgsl::load(gpu, dir, layout),
             Language::Spirv => spirv::load(gpu, dir, layout),
@@ -74,7 +83,7 @@ pub struct Shaders {
 
 impl Shaders {
     /// One module that holds every entry point of the layout (WGSL, SPIR-V).
-    pub fn one_module(module: wgpu::ShaderModule, layout: &RunLayout) -> Shaders {
+    pub fn one_module(module: wgpu::ShaderModule, layout: &Reflection) -> Shaders {
         let modules = layout
             .entry_points
             .iter()
@@ -230,7 +239,7 @@ pub struct Rendered {
 }
 
 /// Fills the uniform block: the matrices, then each knob from `knobs` or its default.
-pub fn uniform_bytes(layout: &RunLayout, inputs: &Inputs) -> Result<Vec<u8>> {
+pub fn uniform_bytes(layout: &Reflection, inputs: &Inputs) -> Result<Vec<u8>> {
     let Some(block) = &layout.uniform_block else { return Ok(Vec::new()) };
     let mut bytes = vec![0u8; block.size as usize];
     for f in &block.fields {
@@ -273,14 +282,14 @@ fn padded_row(width: u32, format: wgpu::TextureFormat) -> u32 {
 /// every binding present, and the composer numbering them 0..n (compose::renumber_bindings), the
 /// two agree. A per-pass subset read the wrong descriptors (garbage, and lavapipe crashed).
 /// GL slots are numbered over this full list too (src/emit/layout.rs).
-pub fn pass_bindings(layout: &RunLayout) -> Vec<&layout::Binding> {
-    let mut b: Vec<&layout::Binding> = layout.bindings.iter().collect();
+pub fn pass_bindings(layout: &Reflection) -> Vec<&crate::reflection::Binding> {
+    let mut b: Vec<&crate::reflection::Binding> = layout.bindings.iter().collect();
     b.sort_by_key(|b| (b.wgsl.group, b.wgsl.binding));
     b
 }
 
 /// Runs a variant's passes in order (ao, blur if any, composite) and reads back the results.
-pub fn run(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) -> Result<Rendered> {
+pub fn run(gpu: &Gpu, shaders: &Shaders, layout: &Reflection, inputs: &Inputs) -> Result<Rendered> {
     let prepared = prepare(gpu, shaders, layout, inputs)?;
     run_prepared(gpu, layout, &prepared)
 }
@@ -300,7 +309,7 @@ pub struct RunTiming {
 pub fn run_repeated(
     gpu: &Gpu,
     shaders: &Shaders,
-    layout: &RunLayout,
+    layout: &Reflection,
     inputs: &Inputs,
     runs: usize,
 ) -> Result<(Rendered, Vec<RunTiming>)> {
@@ -337,7 +346,7 @@ struct Prepared {
     query_count: u32,
 }
 
-fn prepare(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) -> Result<Prepared> {
+fn prepare(gpu: &Gpu, shaders: &Shaders, layout: &Reflection, inputs: &Inputs) -> Result<Prepared> {
     let (w, h) = (inputs.width, inputs.height);
     let n = (w * h) as usize;
     if inputs.depth.len() != n || inputs.normal.len() != n || inputs.color.len() != n {
@@ -372,18 +381,21 @@ fn prepare(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) ->
         );
     };
 
+    // The G-buffer inputs the variant lists (an `ao: Off` variant reads color only).
     let mut textures: BTreeMap<String, wgpu::Texture> = BTreeMap::new();
-    let depth = make_texture("depth", wgpu::TextureFormat::R32Float, size, false)?;
-    upload(&depth, bytemuck::cast_slice(inputs.depth), 4);
-    let normal = make_texture("normal", wgpu::TextureFormat::Rgba32Float, size, false)?;
-    upload(&normal, bytemuck::cast_slice(inputs.normal), 16);
-    let color = make_texture("color", wgpu::TextureFormat::Rgba32Float, size, false)?;
-    upload(&color, bytemuck::cast_slice(inputs.color), 16);
-    textures.insert("depth".into(), depth);
-    textures.insert("normal".into(), normal);
-    textures.insert("color".into(), color);
+    let gbuffer: [(&str, &[u8]); 3] = [
+        (INPUT_DEPTH, bytemuck::cast_slice(inputs.depth)),
+        (INPUT_NORMAL, bytemuck::cast_slice(inputs.normal)),
+        (INPUT_COLOR, bytemuck::cast_slice(inputs.color)),
+    ];
+    for (name, bytes) in gbuffer {
+        let Ok(format) = texture_format(layout, name) else { continue };
+        let texture = make_texture(name, format, size, false)?;
+        upload(&texture, bytes, texel_size(format));
+        textures.insert(name.to_owned(), texture);
+    }
     for pass in &layout.passes {
-        let format = layout.texture_format(&pass.writes)?;
+        let format = texture_format(layout, &pass.writes)?;
         let (tw, th) = layout.texture_size(&pass.writes, w, h)?;
         let target_size = wgpu::Extent3d { width: tw, height: th, depth_or_array_layers: 1 };
         textures.insert(pass.writes.clone(), make_texture(&pass.writes, format, target_size, true)?);
@@ -426,7 +438,7 @@ fn prepare(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) ->
             .map(|b| wgpu::BindGroupLayoutEntry {
                 binding: b.wgsl.binding,
                 visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: if b.kind == "uniform_buffer" {
+                ty: if b.kind == BindingKind::UniformBuffer {
                     wgpu::BindingType::Buffer {
                         ty: wgpu::BufferBindingType::Uniform,
                         has_dynamic_offset: false,
@@ -446,7 +458,7 @@ fn prepare(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) ->
         let views: Vec<Option<wgpu::TextureView>> = bindings
             .iter()
             .map(|b| {
-                if b.kind == "uniform_buffer" {
+                if b.kind == BindingKind::UniformBuffer {
                     return Ok(None);
                 }
                 let texture = match pass.reads.iter().find(|r| r.binding == b.name) {
@@ -460,7 +472,7 @@ fn prepare(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) ->
             .collect::<Result<_>>()?;
         let (vs, vs_entry) = shaders.get(&pass.vertex)?;
         let (fs, fs_entry) = shaders.get(&pass.fragment)?;
-        let target_format = layout.texture_format(&pass.writes)?;
+        let target_format = texture_format(layout, &pass.writes)?;
         let (pipeline, bind_group) = gpu.checked(&format!("pass {}", pass.name), || {
             let bgl = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some(&pass.name),
@@ -520,7 +532,7 @@ fn prepare(gpu: &Gpu, shaders: &Shaders, layout: &RunLayout, inputs: &Inputs) ->
 }
 
 /// Records every pass, each between its two timestamp writes when there are queries.
-fn encode_passes(encoder: &mut wgpu::CommandEncoder, layout: &RunLayout, p: &Prepared) {
+fn encode_passes(encoder: &mut wgpu::CommandEncoder, layout: &Reflection, p: &Prepared) {
     for (pass_index, (pass, (pipeline, bind_group))) in layout.passes.iter().zip(&p.pipelines).enumerate() {
         let target = p.textures[&pass.writes].create_view(&Default::default());
         let timestamp_writes = p.queries.as_ref().map(|q| wgpu::RenderPassTimestampWrites {
@@ -571,7 +583,7 @@ fn resolve_timestamps(gpu: &Gpu, encoder: &mut wgpu::CommandEncoder, p: &Prepare
 }
 
 /// Nanoseconds per pass from a resolved timestamp buffer.
-fn read_pass_ns(gpu: &Gpu, layout: &RunLayout, buffer: &wgpu::Buffer) -> Result<Vec<(String, u64)>> {
+fn read_pass_ns(gpu: &Gpu, layout: &Reflection, buffer: &wgpu::Buffer) -> Result<Vec<(String, u64)>> {
     let bytes = map_read(gpu, buffer)?;
     let stamps: &[u64] = bytemuck::cast_slice(&bytes);
     let period = gpu.queue.get_timestamp_period() as f64;
@@ -586,7 +598,7 @@ fn read_pass_ns(gpu: &Gpu, layout: &RunLayout, buffer: &wgpu::Buffer) -> Result<
         .collect())
 }
 
-fn run_prepared(gpu: &Gpu, layout: &RunLayout, p: &Prepared) -> Result<Rendered> {
+fn run_prepared(gpu: &Gpu, layout: &Reflection, p: &Prepared) -> Result<Rendered> {
     let (w, h) = (p.width, p.height);
     let n = (w * h) as usize;
     let device = &gpu.device;
@@ -597,7 +609,7 @@ fn run_prepared(gpu: &Gpu, layout: &RunLayout, p: &Prepared) -> Result<Rendered>
     // Readback buffers, one per pass output, plus the timestamps.
     let mut readbacks = Vec::new();
     for pass in &layout.passes {
-        let format = layout.texture_format(&pass.writes)?;
+        let format = texture_format(layout, &pass.writes)?;
         let (tw, th) = layout.texture_size(&pass.writes, w, h)?;
         let size = wgpu::Extent3d { width: tw, height: th, depth_or_array_layers: 1 };
         let row = padded_row(tw, format);
@@ -643,29 +655,31 @@ fn run_prepared(gpu: &Gpu, layout: &RunLayout, p: &Prepared) -> Result<Rendered>
         None => Vec::new(),
     };
 
-    // A variant without AO (`ao: Off`) has no AO texture: its occlusion reads back as 0.
-    let bleed_on = layout.texture_format("ao_raw").ok() == Some(wgpu::TextureFormat::Rgba32Float);
+    // A variant without AO (`ao: Off`) has no AO texture: its occlusion reads back as 0. With
+    // bleed the AO texture is rgba (rgb = bounce light, a = occlusion).
+    let results = &layout.results;
+    let bleed_on = match &results.ao {
+        Some(ao) => layout.texture(ao)?.format == Format::Rgba32float,
+        None => false,
+    };
     let occlusion_of = |img: &Vec<[f32; 4]>| -> Vec<f32> {
         img.iter().map(|t| if bleed_on { t[3] } else { t[0] }).collect()
     };
-    let ao_read = layout
-        .passes
-        .iter()
-        .find(|p| p.name == "composite")
-        .and_then(|p| p.reads.iter().find(|r| r.binding == "ao_tex"))
-        .map(|r| r.texture.clone())
-        .unwrap_or_else(|| "ao_raw".to_owned());
     let no_ao = vec![[0.0f32; 4]; n];
-    let ao_image = images.get(&ao_read).unwrap_or(&no_ao);
+    let image = |name: &Option<String>| name.as_ref().and_then(|n| images.get(n)).unwrap_or(&no_ao);
+    let ao_image = image(&results.ao);
+    let final_color = images
+        .get(&results.final_color)
+        .ok_or_else(|| Error::Gpu(format!("no pass writes the final color `{}`", results.final_color)))?;
     Ok(Rendered {
         width: w,
         height: h,
         adapter: gpu.adapter_name.clone(),
-        ao_raw: occlusion_of(images.get("ao_raw").unwrap_or(&no_ao)),
-        ao_raw_size: sizes.get("ao_raw").copied().unwrap_or((w, h)),
+        ao_raw: occlusion_of(image(&results.ao_raw)),
+        ao_raw_size: results.ao_raw.as_deref().and_then(|n| sizes.get(n)).copied().unwrap_or((w, h)),
         ao: occlusion_of(ao_image),
         bleed: ao_image.iter().map(|t| if bleed_on { [t[0], t[1], t[2]] } else { [0.0; 3] }).collect(),
-        final_color: images["final"].clone(),
+        final_color: final_color.clone(),
         pass_ns,
     })
 }
@@ -692,7 +706,7 @@ pub fn run_dir(gpu: &Gpu, language: Language, dir: &Path, inputs: &Inputs) -> Re
     if language.api() != gpu.api {
         return Err(Error::Gpu(format!("{} needs the {:?} API, this device is {:?}", language.name(), language.api(), gpu.api)));
     }
-    let layout = RunLayout::load(dir)?;
+    let layout = Reflection::load(dir)?;
     let shaders = language.load(gpu, dir, &layout)?;
     run(gpu, &shaders, &layout, inputs)
 }

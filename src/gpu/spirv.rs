@@ -4,10 +4,10 @@
 use std::borrow::Cow;
 use std::path::Path;
 
-use super::{Gpu, RunLayout, Shaders};
+use super::{Gpu, Reflection, Shaders};
 use crate::error::{Error, Result};
 
-pub fn load(gpu: &Gpu, dir: &Path, layout: &RunLayout) -> Result<Shaders> {
+pub fn load(gpu: &Gpu, dir: &Path, layout: &Reflection) -> Result<Shaders> {
     let path = dir.join(&layout.files.spirv);
     let bytes = std::fs::read(&path).map_err(|e| Error::io(&path, e))?;
     let module = passthrough(gpu, &path, &bytes, layout.entry_points.iter().map(|e| e.name.as_str()))?;

@@ -3,10 +3,10 @@
 use std::borrow::Cow;
 use std::path::Path;
 
-use super::{Gpu, RunLayout, Shaders};
+use super::{Gpu, Reflection, Shaders};
 use crate::error::{Error, Result};
 
-pub fn load(gpu: &Gpu, dir: &Path, layout: &RunLayout) -> Result<Shaders> {
+pub fn load(gpu: &Gpu, dir: &Path, layout: &Reflection) -> Result<Shaders> {
     let path = dir.join(&layout.files.wgsl);
     let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
     let module = gpu.checked(&format!("{}", path.display()), || {

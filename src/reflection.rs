@@ -1,0 +1,233 @@
+//! reflection.json: everything an engine needs to bind a variant's shaders without reading
+//! them. One model, written by `emit::reflection` and read back by the runner (and any other
+//! host), so the two cannot drift apart; the JSON Schema (schemas/reflection.schema.json) is
+//! checked against it by the tests. Bump SCHEMA_VERSION when the shape changes.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::graph::{Format, SizeClass};
+use crate::variant::Variant;
+
+pub const SCHEMA_VERSION: u32 = 3;
+
+/// The file name inside every variant folder.
+pub const FILE: &str = "reflection.json";
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Reflection {
+    pub schema_version: u32,
+    pub variant: String,
+    pub choices: Variant,
+    pub conventions: Conventions,
+    pub entry_points: Vec<EntryPoint>,
+    /// The G-buffer inputs first, then every pass's target in pass order.
+    pub textures: Vec<Texture>,
+    pub bindings: Vec<Binding>,
+    pub uniform_block: Option<UniformBlock>,
+    pub passes: Vec<Pass>,
+    /// Which textures hold the results once the passes have run.
+    pub results: Results,
+    pub precision: Precision,
+    pub files: Files,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Conventions {
+    pub depth: String,
+    pub sky: String,
+    pub normal: String,
+    pub view_space: String,
+    pub ao: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EntryPoint {
+    pub name: String,
+    /// "vertex" or "fragment".
+    pub stage: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Texture {
+    pub name: String,
+    pub format: Format,
+    pub resolution: SizeClass,
+    pub meaning: String,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BindingKind {
+    UniformBuffer,
+    Texture,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Binding {
+    pub name: String,
+    pub kind: BindingKind,
+    pub used_by: Vec<String>,
+    pub wgsl: WgslBinding,
+    pub spirv: SpirvBinding,
+    pub hlsl: HlslBinding,
+    /// GL texture unit or uniform-buffer binding (GLSL 450 `layout(binding)`).
+    pub gl_slot: u32,
+    /// The name naga's GLSL gives the global, per entry point; GLSL ES 3.00 binds by name.
+    pub gl_name: BTreeMap<String, String>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WgslBinding {
+    pub group: u32,
+    pub binding: u32,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpirvBinding {
+    pub set: u32,
+    pub binding: u32,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HlslBinding {
+    pub register: String,
+    pub space: u32,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UniformBlock {
+    pub name: String,
+    pub size: u32,
+    pub fields: Vec<UniformField>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UniformField {
+    pub name: String,
+    #[serde(rename = "type")]
+    pub ty: String,
+    pub offset: u32,
+    pub size: u32,
+    /// The knob's default; None for the matrices the host always fills in.
+    pub default: Option<f32>,
+    pub min: Option<f32>,
+    pub max: Option<f32>,
+    pub doc: Option<String>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Pass {
+    pub name: String,
+    pub vertex: String,
+    pub fragment: String,
+    /// (binding, texture bound to it) for every texture the pass reads.
+    pub reads: Vec<PassRead>,
+    pub writes: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PassRead {
+    pub binding: String,
+    pub texture: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Results {
+    /// The AO the composite applies (after blur and upsample); null with `ao: Off`.
+    pub ao: Option<String>,
+    /// The AO pass's own output, before any blur, at the AO resolution; null with `ao: Off`.
+    pub ao_raw: Option<String>,
+    /// The composited color.
+    pub final_color: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Precision {
+    pub requested: String,
+    /// What each target really carries, and how.
+    pub targets: BTreeMap<String, TargetPrecision>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TargetPrecision {
+    /// "f32", "f16", or "half" (HLSL's `half`: 16-bit or 32-bit depending on the compiler).
+    pub ao_math: String,
+    pub note: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Files {
+    pub wgsl: String,
+    pub hlsl: String,
+    pub spirv: String,
+    /// entry point -> file, GLSL 450 core.
+    pub glsl: BTreeMap<String, String>,
+    /// entry point -> file, GLSL ES 3.00.
+    pub glsl_es: BTreeMap<String, String>,
+}
+
+impl Reflection {
+    /// Reads `dir/reflection.json`.
+    pub fn load(dir: &Path) -> Result<Reflection> {
+        let path = dir.join(FILE);
+        let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
+        Self::parse(&text, &path)
+    }
+
+    pub fn parse(text: &str, path: &Path) -> Result<Reflection> {
+        serde_json::from_str(text).map_err(|e| Error::Ron {
+            path: path.to_owned(),
+            line: e.line(),
+            col: e.column(),
+            message: e.to_string(),
+        })
+    }
+
+    /// The file's text, as `emit` writes it.
+    pub fn to_json(&self) -> String {
+        let mut text = serde_json::to_string_pretty(self).expect("reflection serializes");
+        text.push('\n');
+        text
+    }
+
+    pub fn texture(&self, name: &str) -> Result<&Texture> {
+        self.textures
+            .iter()
+            .find(|t| t.name == name)
+            .ok_or_else(|| Error::Gpu(format!("reflection names no texture `{name}`")))
+    }
+
+    /// The size of a texture for a G-buffer of `width` x `height`.
+    pub fn texture_size(&self, name: &str, width: u32, height: u32) -> Result<(u32, u32)> {
+        Ok(self.texture(name)?.resolution.of(width, height))
+    }
+
+    /// Whether a language's file computes the AO math in f16 when the runner runs it.
+    pub fn runs_f16(&self, language: &str) -> bool {
+        self.precision.targets.get(language).is_some_and(|t| t.ao_math == "f16")
+    }
+
+    pub fn stage_of(&self, entry_point: &str) -> Option<&str> {
+        self.entry_points.iter().find(|e| e.name == entry_point).map(|e| e.stage.as_str())
+    }
+}
