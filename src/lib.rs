@@ -14,6 +14,7 @@ pub mod gpu;
 pub mod graph;
 pub mod image_io;
 pub mod inspect;
+pub mod language;
 pub mod metrics;
 pub mod plan;
 pub mod reference;

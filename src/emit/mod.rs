@@ -18,53 +18,46 @@ pub use layout::Layout;
 
 use crate::compose::Composed;
 use crate::error::{Error, Result};
+use crate::language::Language;
 
-/// The languages ssaogen emits, and the engine ports (files in unity/ and unreal/).
+/// What ssaogen emits: the languages, and the engine ports (files in unity/ and unreal/, naga's
+/// HLSL inside engine files).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Target {
-    Wgsl,
-    Glsl,
-    Hlsl,
-    Spirv,
+    Language(Language),
     Unity,
     Unreal,
 }
 
 impl Target {
-    pub const ALL: [Target; 6] =
-        [Target::Wgsl, Target::Glsl, Target::Hlsl, Target::Spirv, Target::Unity, Target::Unreal];
+    pub const ALL: [Target; 6] = [
+        Target::Language(Language::Wgsl),
+        Target::Language(Language::Glsl),
+        Target::Language(Language::Hlsl),
+        Target::Language(Language::Spirv),
+        Target::Unity,
+        Target::Unreal,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
-            Target::Wgsl => "wgsl",
-            Target::Glsl => "glsl",
-            Target::Hlsl => "hlsl",
-            Target::Spirv => "spirv",
+            Target::Language(l) => l.name(),
             Target::Unity => "unity",
             Target::Unreal => "unreal",
         }
     }
 
-    /// What this target's file carries for the AO math of an f16 variant ("f16", "half" or
-    /// "f32"), and why; reflection.json's `precision` says the same.
-    pub fn f16_support(self) -> (&'static str, &'static str) {
+    /// The language whose code the target's files hold.
+    pub fn language(self) -> Language {
         match self {
-            Target::Wgsl => ("f16", "f16 with `enable f16;` (needs the shader-f16 feature)"),
-            Target::Spirv => ("f16", "f16: OpTypeFloat 16 with the Float16 capability (needs shaderFloat16)"),
-            Target::Hlsl | Target::Unity | Target::Unreal => (
-                "half",
-                "HLSL `half`: 16-bit only under DXC -enable-16bit-types (SM 6.2+); FXC, DXC \
-                 without it and glslang (which ssaogen's tests use) compile it as 32-bit float. \
-                 glslang's --hlsl-enable-16bit-types rejects naga's output: its intrinsics \
-                 return float for half arguments",
-            ),
-            // naga 30: "GLSL has no 16-bit float type".
-            Target::Glsl => (
-                "f32",
-                "f32: naga's GLSL back end has no 16-bit float type, so this GLSL is written \
-                 from the variant's f32 twin",
-            ),
+            Target::Language(l) => l,
+            Target::Unity | Target::Unreal => Language::Hlsl,
         }
+    }
+
+    /// What this target's file carries for the AO math of an f16 variant, and why.
+    pub fn f16_support(self) -> (&'static str, &'static str) {
+        self.language().f16_support()
     }
 
     /// Whether the target can carry f16 AO math at all; the others are written from the f32
@@ -74,17 +67,35 @@ impl Target {
     }
 
     /// Runs this target's back end with default options, on the f32 twin of an f16 variant
-    /// where the target cannot carry f16.
-    pub fn write(self, c: &Composed, layout: &Layout) -> Result<Vec<OutputFile>> {
+    /// where the target cannot carry f16. The ports reuse naga's HLSL from `hlsl`.
+    fn write(self, c: &Composed, layout: &Layout, hlsl: &HlslOnce) -> Result<Vec<OutputFile>> {
         let c = c.for_f16_support(self.carries_f16());
         match self {
-            Target::Wgsl => wgsl::write(c, layout, &wgsl::Options::default()),
-            Target::Glsl => glsl::write(c, layout, &glsl::Options::default()),
-            Target::Hlsl => hlsl::write(c, layout, &hlsl::Options::default()),
-            Target::Spirv => spirv::write(c, layout, &spirv::Options::default()),
-            Target::Unity => unity::write(c, layout, &unity::Options::default()),
-            Target::Unreal => unreal::write(c, layout, &unreal::Options::default()),
+            Target::Language(Language::Wgsl) => wgsl::write(c, layout, &wgsl::Options::default()),
+            Target::Language(Language::Glsl) => glsl::write(c, layout, &glsl::Options::default()),
+            Target::Language(Language::Hlsl) => Ok(vec![hlsl.get(c, layout)?.clone()]),
+            Target::Language(Language::Spirv) => spirv::write(c, layout, &spirv::Options::default()),
+            Target::Unity => unity::write(c, layout, hlsl.text(c, layout)?, &unity::Options::default()),
+            Target::Unreal => unreal::write(c, layout, hlsl.text(c, layout)?, &unreal::Options::default()),
         }
+    }
+}
+
+/// naga's HLSL of a variant, written once for the HLSL target and both engine ports.
+#[derive(Default)]
+struct HlslOnce(std::cell::OnceCell<OutputFile>);
+
+impl HlslOnce {
+    fn get(&self, c: &Composed, layout: &Layout) -> Result<&OutputFile> {
+        if self.0.get().is_none() {
+            let file = hlsl::write(c, layout, &hlsl::Options::default())?.remove(0);
+            let _ = self.0.set(file);
+        }
+        Ok(self.0.get().expect("set above"))
+    }
+
+    fn text(&self, c: &Composed, layout: &Layout) -> Result<&str> {
+        std::str::from_utf8(&self.get(c, layout)?.bytes).map_err(|e| backend_error(c, "hlsl", e))
     }
 }
 
@@ -109,9 +120,10 @@ pub(crate) fn backend_error(c: &Composed, target: &'static str, e: impl std::fmt
 /// name.
 pub fn emit(c: &Composed) -> Result<Vec<OutputFile>> {
     let layout = Layout::of(c);
+    let hlsl = HlslOnce::default();
     let mut files = Vec::new();
     for target in Target::ALL {
-        files.extend(target.write(c, &layout)?);
+        files.extend(target.write(c, &layout, &hlsl)?);
     }
     files.push(reflection::write(c, &layout, &files));
     files.sort_by(|a, b| a.name.cmp(&b.name));

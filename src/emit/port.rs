@@ -2,7 +2,6 @@
 //! its resource declarations so that each port declares the resources its engine's way and
 //! keeps every function and entry point exactly as naga wrote them.
 
-use super::hlsl;
 use super::layout::{BindingKind, Layout};
 use super::backend_error;
 use crate::compose::Composed;
@@ -56,10 +55,8 @@ pub fn error(c: &Composed, target: &'static str, message: String) -> Error {
     backend_error(c, target, message)
 }
 
-/// Runs naga's HLSL writer (the same options as the HLSL target) and splits its output.
-pub fn naga_hlsl(c: &Composed, layout: &Layout, target: &'static str) -> Result<NagaHlsl> {
-    let files = hlsl::write(c, layout, &hlsl::Options::default())?;
-    let text = String::from_utf8(files[0].bytes.clone()).map_err(|e| error(c, target, e.to_string()))?;
+/// Splits naga's HLSL (the HLSL target's file, written once) into what the ports rewrite.
+pub fn naga_hlsl(c: &Composed, layout: &Layout, text: &str, target: &'static str) -> Result<NagaHlsl> {
     if text.contains("ssaogen") {
         return Err(error(c, target, format!("naga's HLSL already uses the prefix `{PREFIX}`")));
     }

@@ -102,8 +102,8 @@ pub fn shader_file(c: &Composed) -> String {
     format!("unity/{}.shader", port::pascal_case(&c.name))
 }
 
-pub fn write(c: &Composed, layout: &Layout, options: &Options) -> Result<Vec<OutputFile>> {
-    let naga = port::naga_hlsl(c, layout, "unity")?;
+pub fn write(c: &Composed, layout: &Layout, hlsl: &str, options: &Options) -> Result<Vec<OutputFile>> {
+    let naga = port::naga_hlsl(c, layout, hlsl, "unity")?;
     let shader = shader_text(c, layout, options, &naga)?;
     let readme = readme_text(c, layout, options);
     Ok(vec![

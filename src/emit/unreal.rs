@@ -69,8 +69,8 @@ pub fn header_file(c: &Composed) -> String {
     format!("unreal/{}Shaders.h", port::pascal_case(&c.name))
 }
 
-pub fn write(c: &Composed, layout: &Layout, options: &Options) -> Result<Vec<OutputFile>> {
-    let naga = port::naga_hlsl(c, layout, "unreal")?;
+pub fn write(c: &Composed, layout: &Layout, hlsl: &str, options: &Options) -> Result<Vec<OutputFile>> {
+    let naga = port::naga_hlsl(c, layout, hlsl, "unreal")?;
     let usf = usf_text(c, layout, &naga)?;
     let header = header_text(c, layout, options);
     Ok(vec![OutputFile::new(usf_file(c), usf.into_bytes()), OutputFile::new(header_file(c), header.into_bytes())])

@@ -26,31 +26,10 @@ fn texture_format(layout: &Reflection, name: &str) -> Result<wgpu::TextureFormat
     })
 }
 
-/// The languages the runner can execute.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Language {
-    Wgsl,
-    Spirv,
-    Hlsl,
-    Glsl,
-}
+pub use crate::language::Language;
 
+/// How the runner runs each language.
 impl Language {
-    pub const ALL: [Language; 4] = [Language::Wgsl, Language::Spirv, Language::Hlsl, Language::Glsl];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Language::Wgsl => "wgsl",
-            Language::Spirv => "spirv",
-            Language::Hlsl => "hlsl",
-            Language::Glsl => "glsl",
-        }
-    }
-
-    pub fn parse(s: &str) -> Option<Language> {
-        Language::ALL.into_iter().find(|l| l.name() == s)
-    }
-
     /// GLSL runs on wgpu's GL backend; everything else on Vulkan.
     pub fn api(self) -> Api {
         match self {
