@@ -356,3 +356,52 @@ fn check_range_rejects_nan_and_infinities() {
         assert_eq!(check_range(info, info.max as f64), Ok(info.max));
     }
 }
+
+/// Every knob's documented bounds, as README.md's knob table writes them, parse in a variant
+/// file and in a scene's `knobs` (0.1 was once rejected: the f64 0.1 is below the f32 0.1), and
+/// the table agrees with the knob table in the code.
+#[test]
+fn documented_knob_bounds_are_accepted() {
+    use ssaogen::variant::{Variant, KNOBS};
+    let readme = std::fs::read_to_string(Path::new(ROOT).join("README.md")).unwrap();
+    // Two variants that between them read every knob.
+    let bases = [
+        "(kernel: Hemisphere(samples: 8), formula: Mendez, blur: Bilateral13, bleed: OneBounce, luminance: Modulate",
+        "(kernel: Horizon(slices: 2, steps: 2), formula: Gtao",
+    ];
+    let mut documented = 0;
+    for info in KNOBS {
+        let row = readme
+            .lines()
+            .find(|l| l.starts_with(&format!("| {} |", info.name)))
+            .unwrap_or_else(|| panic!("README.md has no knob table row for `{}`", info.name));
+        let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+        let (min, max) = cells[3].split_once("..=").unwrap_or_else(|| panic!("range of {row}"));
+        let (default, min, max) = (cells[2], min.trim(), max.trim());
+        for (what, text, value) in [("default", default, info.default), ("min", min, info.min), ("max", max, info.max)] {
+            assert_eq!(text.parse::<f32>().unwrap(), value, "README's {what} of `{}`: {text}", info.name);
+        }
+        let base = bases
+            .iter()
+            .find(|b| {
+                let v = Variant::from_ron(&format!("{b})"), Path::new("base.ron")).unwrap();
+                v.knobs().iter().any(|k| k.info().name == info.name)
+            })
+            .unwrap_or_else(|| panic!("no base variant reads `{}`", info.name));
+        for bound in [min, max] {
+            let text = format!("{base}, params: ({}: {bound}))", info.name);
+            let v = Variant::from_ron(&text, Path::new("bound.ron"))
+                .unwrap_or_else(|e| panic!("the documented bound {bound} of `{}` is rejected: {e}", info.name));
+            let set = v.params.set_values().into_iter().find(|(k, _)| k.info().name == info.name).unwrap().1;
+            assert_eq!(set, Some(bound.parse::<f32>().unwrap()), "{text}");
+            let scene = format!(
+                "(camera: Perspective(position: (0, 1, 5), target: (0, 0, 0)), knobs: {{ \"{}\": {bound} }})",
+                info.name
+            );
+            ssaogen::scene::Scene::parse(&scene, Path::new("bound.ron"))
+                .unwrap_or_else(|e| panic!("the documented bound {bound} of `{}` is rejected in a scene: {e}", info.name));
+        }
+        documented += 1;
+    }
+    assert_eq!(documented, KNOBS.len());
+}

@@ -97,10 +97,13 @@ impl<'de, const I: usize> Deserialize<'de> for Knob<I> {
     }
 }
 
+/// The check is made on the f32 the uniform block will hold: the bounds are f32, and 0.1 written
+/// in a file is the f64 0.1, below the f32 0.1 widened to f64 (0.10000000149).
 pub fn check_range(info: &KnobInfo, value: f64) -> Result<f32, String> {
-    let in_range = value.is_finite() && value >= info.min as f64 && value <= info.max as f64;
+    let stored = value as f32;
+    let in_range = value.is_finite() && stored.is_finite() && stored >= info.min && stored <= info.max;
     if in_range {
-        Ok(value as f32)
+        Ok(stored)
     } else {
         Err(format!(
             "`{}` = {value} is out of range: allowed {}..={} (default {})",
