@@ -173,13 +173,7 @@ pub fn parse_size(text: &str) -> Result<(u32, u32)> {
 }
 
 pub fn load_scene(path: &Path) -> Result<Scene> {
-    Scene::load(path).map_err(|e| Error::Variant { path: path.to_owned(), message: scene_message(&e) })
-}
-
-/// The scene error's text without its leading path (Error::Variant prints the path).
-fn scene_message(e: &crate::scene::SceneError) -> String {
-    let text = e.to_string();
-    text.split_once(": ").map(|(_, rest)| rest.to_owned()).unwrap_or(text)
+    Ok(Scene::load(path)?)
 }
 
 /// The scene's G-buffer at its own size or at `size`.

@@ -5,13 +5,19 @@ use std::path::PathBuf;
 
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
-    /// A RON file that does not parse, has an unknown field, a wrong type or a bad number.
+    /// A RON file that does not parse, has an unknown field, a wrong type or a bad number, or
+    /// (found after parsing) choices that do not go together, at the field's line and column.
     #[error("{}:{line}:{col}: {message}", path.display())]
     Ron { path: PathBuf, line: usize, col: usize, message: String },
 
     /// A variant that parses but is inconsistent (for example, a knob its stages never read).
     #[error("{}: {message}", path.display())]
     Variant { path: PathBuf, message: String },
+
+    /// A scene that cannot be read, parsed or validated; its message names the file, the line
+    /// and column, and the field.
+    #[error("{0}")]
+    Scene(#[from] crate::scene::SceneError),
 
     #[error("unknown preset `{name}`: no file {}; known presets: {known}", path.display())]
     UnknownPreset { name: String, path: PathBuf, known: String },
@@ -54,6 +60,7 @@ impl Error {
             self,
             Error::Ron { .. }
                 | Error::Variant { .. }
+                | Error::Scene(_)
                 | Error::UnknownPreset { .. }
                 | Error::MissingTemplate { .. }
                 | Error::Template { .. }

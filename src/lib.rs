@@ -13,6 +13,7 @@ pub mod error;
 pub mod gpu;
 pub mod image_io;
 pub mod inspect;
+pub mod locate;
 pub mod metrics;
 pub mod plan;
 pub mod reference;

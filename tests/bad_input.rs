@@ -4,9 +4,11 @@
 //!
 //! The cases are data: every `tests/bad_input/*.ron` is a bad variant file passed as
 //! `generate <file>`, with a `// expect-line: N` comment giving the line the error must name;
-//! every `tests/bad_input/cases/*.ron` is a [`Case`]: what to generate, an optional edit of a copy
-//! of templates/ (passed with --templates), and what stderr must start with. Adding a file adds
-//! a case and a snapshot.
+//! every `tests/bad_input/scenes/*.ron` is a bad scene file, with its `// expect-line: N`, given
+//! to every command that reads scenes (gbuffer, render, plan, bench), which must all print the
+//! same error; every `tests/bad_input/cases/*.ron` is a [`Case`]: what to generate, an optional
+//! edit of a copy of templates/ (passed with --templates),
+//! and what stderr must start with. Adding a file adds a case and a snapshot.
 
 use std::collections::BTreeMap;
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
@@ -98,9 +100,9 @@ fn tree(dir: &Path) -> BTreeMap<PathBuf, (Vec<u8>, std::time::SystemTime)> {
     out
 }
 
-/// Runs `ssaogen [--templates T] generate ARGS --out OUT` twice: once with an --out folder that
-/// does not exist (it must not be created), once with one that holds files (they must stay as
-/// they are). Returns the normalised stderr, or the problems found.
+/// Runs `ssaogen [--templates T] ARGS` twice, `[OUT]` in ARGS replaced by an --out folder: once
+/// one that does not exist (it must not be created), once one that holds files (they must stay
+/// as they are). Returns the normalised stderr, or the problems found.
 fn run_bad(
     what: &str,
     templates: Option<&Path>,
@@ -137,15 +139,15 @@ fn run_bad(
         if let Some(t) = templates {
             cmd.arg("--templates").arg(t);
         }
-        cmd.arg("generate").args(args).arg("--out").arg(out);
-        let output = cmd.output().expect("run the ssaogen binary");
-        let stdout = String::from_utf8_lossy(&output.stdout).into_owned();
-        let stderr = normalise(&String::from_utf8_lossy(&output.stderr));
+        cmd.args(args.iter().map(|a| a.replace("[OUT]", out.to_str().unwrap())));
         let which = if out == &fresh_out {
             "fresh --out"
         } else {
             "existing --out"
         };
+        let output = cmd.output().expect("run the ssaogen binary");
+        let stdout = String::from_utf8_lossy(&output.stdout).into_owned();
+        let stderr = normalise(&String::from_utf8_lossy(&output.stderr));
         if output.status.code() != Some(2) {
             problems.push(format!(
                 "{what} ({which}): exit {:?}, expected 2\nstdout:\n{stdout}\nstderr:\n{stderr}",
@@ -180,6 +182,11 @@ fn run_bad(
         ));
     }
     (stderrs.swap_remove(0), problems)
+}
+
+/// `generate NAMES --out [OUT]`.
+fn generate_args(names: &[String]) -> Vec<String> {
+    ["generate".to_owned()].into_iter().chain(names.iter().cloned()).chain(["--out".to_owned(), "[OUT]".to_owned()]).collect()
 }
 
 /// `// expect-line: N` in a fixture.
@@ -228,8 +235,8 @@ fn bad_variant_file() {
             };
             let tmp = temp_dir("variant");
             let stem = path.file_stem().unwrap().to_str().unwrap().to_owned();
-            let (stderr, mut found) =
-                run_bad(&rel, None, std::slice::from_ref(&rel), &[stem], tmp.path());
+            let args = generate_args(std::slice::from_ref(&rel));
+            let (stderr, mut found) = run_bad(&rel, None, &args, &[stem], tmp.path());
             // Ron errors read `file:line:col: ...`, variant errors `file:line: ...`.
             let want = format!("error: {rel}:{line}:");
             let first = stderr.lines().next().unwrap_or("");
@@ -240,6 +247,55 @@ fn bad_variant_file() {
             }
             problems.extend(found);
             insta::assert_snapshot!(stderr);
+        });
+    });
+}
+
+/// The commands that read a scene, each with its own --out ([OUT]).
+const SCENE_COMMANDS: &[&[&str]] = &[
+    &["gbuffer", "--out", "[OUT]"],
+    &["render", "--variant", "low", "--out", "[OUT]"],
+    &["plan", "--out", "[OUT]/planned.ron"],
+    &["bench", "--variants", "low", "--out", "[OUT]", "--cache", "[OUT]/cache"],
+];
+
+#[test]
+fn bad_scene_file() {
+    collect(|problems| {
+        insta::glob!("bad_input/scenes", "*.ron", |path| {
+            let file = path.file_name().unwrap().to_str().unwrap();
+            let rel = format!("tests/bad_input/scenes/{file}");
+            let text = std::fs::read_to_string(path).unwrap();
+            let Some(line) = expected_line(&text) else {
+                problems.push(format!("{rel}: no `// expect-line: N` comment"));
+                return;
+            };
+            let mut first_stderr: Option<String> = None;
+            for command in SCENE_COMMANDS {
+                let tmp = temp_dir("scene");
+                let args: Vec<String> = [command[0], "--scene", &rel]
+                    .into_iter()
+                    .chain(command[1..].iter().copied())
+                    .map(str::to_owned)
+                    .collect();
+                let what = format!("{rel} ({})", command[0]);
+                let (stderr, mut found) = run_bad(&what, None, &args, &[], tmp.path());
+                // Parse errors read `file:line:col: ...`, value errors `file:line:col: field: ...`.
+                let want = format!("error: {rel}:{line}:");
+                let first = stderr.lines().next().unwrap_or("");
+                if !first.starts_with(&want) {
+                    found.push(format!("{what}: stderr should start with `{want}`, got:\n{stderr}"));
+                }
+                match &first_stderr {
+                    None => first_stderr = Some(stderr),
+                    Some(gbuffer) if *gbuffer != stderr => found.push(format!(
+                        "{what}: stderr differs from gbuffer's:\n{stderr}\n---\n{gbuffer}"
+                    )),
+                    Some(_) => {}
+                }
+                problems.extend(found);
+            }
+            insta::assert_snapshot!(first_stderr.unwrap_or_default());
         });
     });
 }
@@ -304,7 +360,7 @@ fn bad_command() {
             let (stderr, mut found) = run_bad(
                 &rel,
                 templates.as_deref(),
-                &case.generate,
+                &generate_args(&case.generate),
                 &names,
                 tmp.path(),
             );
@@ -404,4 +460,31 @@ fn documented_knob_bounds_are_accepted() {
         documented += 1;
     }
     assert_eq!(documented, KNOBS.len());
+}
+
+/// In every preset, each knob it sets and each stage it names locate (for errors found after
+/// parsing) at that field's name.
+#[test]
+fn presets_locate_their_fields() {
+    use ssaogen::locate::{exact, Seg};
+    let dir = ssaogen::variant::presets_dir();
+    let mut located = 0;
+    for name in ssaogen::variant::preset_names(&dir).unwrap() {
+        let path = dir.join(format!("{name}.ron"));
+        let text = std::fs::read_to_string(&path).unwrap();
+        let variant = ssaogen::variant::Variant::from_ron(&text, &path).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        let knobs = variant.params.set_values().into_iter().filter(|(_, v)| v.is_some()).map(|(k, _)| k.info().name);
+        let fields: Vec<Vec<&str>> =
+            [vec!["kernel"], vec!["formula"]].into_iter().chain(knobs.map(|k| vec!["params", k])).collect();
+        for field in fields {
+            let segs: Vec<Seg> = field.iter().map(|f| Seg::Field(f)).collect();
+            let pos = exact(&text, &segs).unwrap_or_else(|| panic!("{name}: {field:?} not located"));
+            let at: String = lines[pos.line - 1].chars().skip(pos.col - 1).collect();
+            let last = field.last().unwrap();
+            assert!(at.starts_with(last), "{name}: {field:?} located at `{at}`");
+            located += 1;
+        }
+    }
+    assert!(located > 20, "only {located} fields located");
 }

@@ -31,6 +31,19 @@ fn error_of(text: &str) -> String {
     }
 }
 
+/// A value error on the one-line `text` reads `some/dir/bad.ron:1:COL: FIELD: ...`, and COL is
+/// where one of FIELD's names is written (the deepest one the text has: a defaulted field
+/// points at the struct holding it), or an element when FIELD ends in an index.
+fn points_at_field(text: &str, msg: &str, field: &str) {
+    let rest = msg.strip_prefix("some/dir/bad.ron:1:").unwrap_or_else(|| panic!("no line 1 in: {msg}"));
+    let col: usize = rest.split(':').next().unwrap().parse().unwrap_or_else(|_| panic!("no column in: {msg}"));
+    let at: String = text.chars().skip(col - 1).collect();
+    let parts: Vec<&str> = field.split('.').map(|p| p.split([' ', '[']).next().unwrap()).collect();
+    let named = parts.iter().any(|n| at.starts_with(&format!("{n}:")));
+    let element = parts.last().unwrap().parse::<usize>().is_ok() && at.starts_with(|c: char| c.is_ascii_digit() || c == '-');
+    assert!(named || element, "{msg}\npoints at `{at}` in {text}");
+}
+
 const CAM: &str = "camera: Perspective(position: (0, 1, 5), target: (0, 0, 0))";
 
 #[test]
@@ -175,6 +188,7 @@ fn out_of_range_values_name_the_field() {
     for (text, field) in cases {
         let msg = error_of(text);
         assert!(msg.contains(field), "{text}\n=> {msg}");
+        points_at_field(text, &msg, field);
     }
     let with = |body: &str| format!("({CAM}, {body})");
     let cases: Vec<(String, &str)> = vec![
@@ -195,6 +209,7 @@ fn out_of_range_values_name_the_field() {
     for (text, field) in &cases {
         let msg = error_of(text);
         assert!(msg.contains(field), "{text}\n=> {msg}");
+        points_at_field(text, &msg, field);
     }
 }
 
@@ -270,4 +285,36 @@ fn content_hash_tracks_scene_and_mesh_bytes() {
         .content_hash();
     assert_ne!(b, c, "scene bytes must change the hash");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// In every committed scene, `objects[i]` and `lights[i]` locate (for errors found after
+/// parsing) at the text of that object or light.
+#[test]
+fn committed_scenes_locate_their_objects() {
+    use ssaogen::locate::{exact, Seg};
+    let mut located = 0;
+    for dir in [scenes_dir(), scenes_dir().join("hard"), scenes_dir().join("plan")] {
+        for entry in std::fs::read_dir(&dir).expect("scenes folder") {
+            let path = entry.expect("entry").path();
+            if path.extension().is_none_or(|e| e != "ron") {
+                continue;
+            }
+            let text = std::fs::read_to_string(&path).unwrap();
+            let scene = Scene::parse(&text, &path).unwrap_or_else(|e| panic!("{e}"));
+            let lines: Vec<&str> = text.lines().collect();
+            let kinds = scene.desc.objects.iter().map(|o| ("objects", o.kind()));
+            let lights = scene.desc.lights.iter().map(|_| ("lights", "Directional"));
+            let mut index = std::collections::HashMap::new();
+            for (list, kind) in kinds.chain(lights) {
+                let i = index.entry(list).or_insert(0usize);
+                let pos = exact(&text, &[Seg::Field(list), Seg::Index(*i)])
+                    .unwrap_or_else(|| panic!("{}: {list}[{i}] not located", path.display()));
+                let at: String = lines[pos.line - 1].chars().skip(pos.col - 1).collect();
+                assert!(at.starts_with(kind), "{}: {list}[{i}] located at `{at}`", path.display());
+                *i += 1;
+                located += 1;
+            }
+        }
+    }
+    assert!(located > 20, "only {located} objects and lights located");
 }

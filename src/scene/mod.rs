@@ -38,6 +38,8 @@ use std::path::{Path, PathBuf};
 use glam::{DMat3, DQuat, DVec3, EulerRot};
 use serde::{Deserialize, Serialize};
 
+use crate::locate::{self, Pos, Seg};
+
 pub use camera::{Camera, Ray, RayGen};
 pub use gbuffer::GBuffer;
 pub use geometry::{Geometry, Hit, InfinitePlane, Primitive, Shape};
@@ -59,20 +61,60 @@ pub enum SceneError {
         col: usize,
         message: String,
     },
-    /// A value that parsed but is out of range; `field` is a path like `objects[2].radius`.
-    #[error("{}: {field}: {message}", .path.display())]
+    /// A value that parsed but is out of range; `field` is a path like
+    /// `objects[2] (Sphere).radius`, `at` where it is written (see [`Scene::parse`]).
+    #[error("{}{}: {field}: {message}", .path.display(), at_suffix(.at))]
     Invalid {
         path: PathBuf,
+        at: Option<Pos>,
         field: String,
         message: String,
     },
-    #[error("{}: {field}: mesh {}: {message}", .path.display(), .mesh.display())]
+    #[error("{}{}: {field}: mesh {}: {message}", .path.display(), at_suffix(.at), .mesh.display())]
     Mesh {
         path: PathBuf,
+        at: Option<Pos>,
         field: String,
         mesh: PathBuf,
         message: String,
     },
+}
+
+fn at_suffix(at: &Option<Pos>) -> String {
+    at.map(|p| format!(":{}:{}", p.line, p.col)).unwrap_or_default()
+}
+
+impl SceneError {
+    /// Fills in where the erring field is written in `text` (or the deepest part of it that
+    /// is: a field left at its default points at the struct that holds it).
+    fn locate(mut self, text: &str) -> SceneError {
+        if let SceneError::Invalid { at, field, .. } | SceneError::Mesh { at, field, .. } = &mut self {
+            let path = field_path(field);
+            *at = locate::locate(text, &path).map(|(pos, _)| pos);
+        }
+        self
+    }
+}
+
+/// `objects[2] (Sphere).radius` -> objects, 2, radius; `size.0 (width)` -> size, 0. The
+/// ` (..)` notes are for readers and dropped.
+fn field_path(field: &str) -> Vec<Seg<'_>> {
+    let mut segs = Vec::new();
+    for part in field.split('.') {
+        let part = part.split(" (").next().unwrap_or(part);
+        let (name, indices) = part.split_once('[').map_or((part, ""), |(n, rest)| (n, rest));
+        match name.parse::<usize>() {
+            Ok(i) => segs.push(Seg::Index(i)),
+            Err(_) if !name.is_empty() => segs.push(Seg::Field(name)),
+            Err(_) => {}
+        }
+        for index in indices.split('[') {
+            if let Ok(i) = index.trim_end_matches(']').parse::<usize>() {
+                segs.push(Seg::Index(i));
+            }
+        }
+    }
+    segs
 }
 
 fn default_size() -> (u32, u32) {
@@ -348,6 +390,7 @@ impl Check<'_> {
     fn err(&self, field: impl Into<String>, message: impl Into<String>) -> SceneError {
         SceneError::Invalid {
             path: self.path.to_path_buf(),
+            at: None,
             field: field.into(),
             message: message.into(),
         }
@@ -458,6 +501,7 @@ fn load_mesh(
 ) -> Result<(Vec<[DVec3; 3]>, Vec<u8>), SceneError> {
     let mesh_err = |message: String| SceneError::Mesh {
         path: c.path.to_path_buf(),
+        at: None,
         field: field.to_string(),
         mesh: file.to_path_buf(),
         message,
@@ -526,8 +570,8 @@ impl Scene {
         Scene::parse(&text, path)
     }
 
-    /// Parses scene text as if it were the file `path` (errors name it; meshes resolve
-    /// against its folder).
+    /// Parses scene text as if it were the file `path` (errors name it, with the line and
+    /// column of the erring field; meshes resolve against its folder).
     pub fn parse(text: &str, path: &Path) -> Result<Scene, SceneError> {
         let desc: SceneDesc = ron::from_str(text).map_err(|e| SceneError::Parse {
             path: path.to_path_buf(),
@@ -536,7 +580,7 @@ impl Scene {
             message: e.code.to_string(),
         })?;
         let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-        Scene::build(desc, path, &dir, text.as_bytes())
+        Scene::build(desc, path, &dir, text.as_bytes()).map_err(|e| e.locate(text))
     }
 
     /// Validates an in-memory description and builds it. `label` names the scene in

@@ -12,6 +12,7 @@ use serde::{Deserialize, Deserializer, Serialize};
 pub use knobs::{KnobId, KnobInfo, Params, KNOBS};
 
 use crate::error::{Error, Result};
+use crate::locate::{self, Seg};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -261,40 +262,35 @@ impl Variant {
             ("precision", !variant.precision.is_f32()),
         ];
         if !variant.ao.is_on() && on.iter().any(|(_, on)| *on) {
-            let field = on
-                .into_iter()
-                .filter(|(_, on)| *on)
-                .find_map(|(f, _)| line_of_field(text, f))
-                .map(|l| format!(":{l}"))
-                .unwrap_or_default();
-            return Err(Error::Variant {
-                path: PathBuf::from(format!("{}{field}", path.display())),
-                message: "`ao: Off` leaves nothing to blur, bleed, modulate, downsample or compute \
-                          in f16: leave blur, bleed, luminance, resolution and precision at their \
-                          defaults"
+            // A stage that is not at its default is written in the file: point at the first.
+            let field = on.into_iter().find(|(_, on)| *on).map(|(f, _)| f).expect("one is on");
+            return Err(at_field(
+                path,
+                text,
+                &[Seg::Field(field)],
+                "`ao: Off` leaves nothing to blur, bleed, modulate, downsample or compute in f16: \
+                 leave blur, bleed, luminance, resolution and precision at their defaults"
                     .to_owned(),
-            });
+            ));
         }
         if let Some(reason) = pairing_error(&variant) {
-            let line = line_of_field(text, "formula").map(|l| format!(":{l}")).unwrap_or_default();
-            return Err(Error::Variant {
-                path: PathBuf::from(format!("{}{line}", path.display())),
-                message: reason.to_owned(),
-            });
+            return Err(at_field(path, text, &[Seg::Field("formula")], reason.to_owned()));
         }
         let used = variant.knobs();
         for (id, value) in variant.params.set_values() {
             if value.is_some() && !used.contains(&id) {
                 let name = id.info().name;
-                let line = line_of_field(text, name).map(|l| format!(":{l}")).unwrap_or_default();
-                return Err(Error::Variant {
-                    path: PathBuf::from(format!("{}{line}", path.display())),
-                    message: format!(
-                        "knob `{name}` is set but no stage of this variant reads it \
-                         (knobs read: {})",
-                        used.iter().map(|k| k.info().name).collect::<Vec<_>>().join(", ")
-                    ),
-                });
+                let read = if used.is_empty() {
+                    "`ao: Off` reads no knobs".to_owned()
+                } else {
+                    format!("knobs read: {}", used.iter().map(|k| k.info().name).collect::<Vec<_>>().join(", "))
+                };
+                return Err(at_field(
+                    path,
+                    text,
+                    &[Seg::Field("params"), Seg::Field(name)],
+                    format!("knob `{name}` is set but no stage of this variant reads it ({read})"),
+                ));
             }
         }
         Ok(variant)
@@ -329,9 +325,14 @@ fn ron_options() -> ron::Options {
     ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
 }
 
-/// 1-based line of the first `name:` in a RON text, for errors found after parsing.
-fn line_of_field(text: &str, name: &str) -> Option<usize> {
-    text.lines().position(|l| l.trim_start().starts_with(&format!("{name}:"))).map(|i| i + 1)
+/// An error found after parsing, at the field it is about: `file:line:col: message` like a
+/// parse error, or `file: message` should the field not be written (it always is: only
+/// written values can differ from their defaults).
+fn at_field(path: &Path, text: &str, field: &[Seg], message: String) -> Error {
+    match locate::exact(text, field) {
+        Some(p) => Error::Ron { path: path.to_owned(), line: p.line, col: p.col, message },
+        None => Error::Variant { path: path.to_owned(), message },
+    }
 }
 
 /// A variant with its name: presets are named by their file stem.
