@@ -11,7 +11,7 @@ use crate::emit::{self, Change};
 use crate::error::{Error, Result};
 use crate::gpu::Language;
 use crate::render::{self, Agreement, Emitted, Gpus};
-use crate::scene::{GBuffer, Scene};
+use crate::scene::{GBuffer, Scene, MAX_IMAGE_SIDE};
 use crate::variant::{self, matrix, Named};
 
 /// How a command ended when it did not fail.
@@ -32,6 +32,17 @@ impl Context {
             composer: Composer::new(templates.unwrap_or_else(templates_dir)),
             presets: presets.unwrap_or_else(variant::presets_dir),
         }
+    }
+
+    /// [`Context::new`] for the command line: the folders given must be folders (bad input
+    /// otherwise, before any work).
+    pub fn from_args(templates: Option<PathBuf>, presets: Option<PathBuf>) -> Result<Self> {
+        for (dir, what) in [(&templates, "--templates folder"), (&presets, "--presets folder")] {
+            if let Some(dir) = dir {
+                crate::input::folder(dir, what)?;
+            }
+        }
+        Ok(Context::new(templates, presets))
     }
 
     /// The named variants, or every preset when `names` is empty.
@@ -157,16 +168,16 @@ pub fn matrix(ctx: &Context, out: Option<&Path>) -> Result<Outcome> {
     Ok(Outcome::Ok)
 }
 
-/// `WxH` -> (w, h), each 1..=8192.
+/// `WxH` -> (w, h), each 1..=[`MAX_IMAGE_SIDE`].
 pub fn parse_size(text: &str) -> Result<(u32, u32)> {
     let bad = || Error::Variant {
         path: "--size".into(),
-        message: format!("`{text}` is not WxH with W and H in 1..=8192 (e.g. 256x256)"),
+        message: format!("`{text}` is not WxH with W and H in 1..={MAX_IMAGE_SIDE} (e.g. 256x256)"),
     };
     let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
     let w: u32 = w.trim().parse().map_err(|_| bad())?;
     let h: u32 = h.trim().parse().map_err(|_| bad())?;
-    if !(1..=8192).contains(&w) || !(1..=8192).contains(&h) {
+    if !(1..=MAX_IMAGE_SIDE).contains(&w) || !(1..=MAX_IMAGE_SIDE).contains(&h) {
         return Err(bad());
     }
     Ok((w, h))

@@ -12,6 +12,7 @@ pub mod emit;
 pub mod error;
 pub mod gpu;
 pub mod image_io;
+pub mod input;
 pub mod inspect;
 pub mod locate;
 pub mod metrics;

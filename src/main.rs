@@ -110,7 +110,13 @@ enum Command {
 
 fn main() -> ExitCode {
     let args = Args::parse();
-    let ctx = cli::Context::new(args.templates, args.presets);
+    let ctx = match cli::Context::from_args(args.templates, args.presets) {
+        Ok(ctx) => ctx,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
     let result = match args.command {
         Command::Generate { variants, out, check } => cli::generate(&ctx, &variants, &out, check),
         Command::Matrix { out } => cli::matrix(&ctx, out.as_deref()),

@@ -6,31 +6,58 @@
 //! `generate <file>`, with a `// expect-line: N` comment giving the line the error must name;
 //! every `tests/bad_input/scenes/*.ron` is a bad scene file, with its `// expect-line: N`, given
 //! to every command that reads scenes (gbuffer, render, plan, bench), which must all print the
-//! same error; every `tests/bad_input/cases/*.ron` is a [`Case`]: what to generate, an optional
-//! edit of a copy of templates/ (passed with --templates),
-//! and what stderr must start with. Adding a file adds a case and a snapshot.
+//! same error; every `tests/bad_input/cases/*.ron` is a [`Case`]: what to generate (or another
+//! command line), an optional edit of a copy of templates/ (passed with --templates), an
+//! optional special input (a FIFO, /dev/zero, a folder, ...), and what stderr must start with.
+//! Adding a file adds a case and a snapshot.
+//!
+//! Every run is bounded: a child still running after [`TIMEOUT`] or holding more than
+//! [`MAX_RSS_KB`] is killed and the case fails, so an input read without limit (a FIFO that
+//! blocks, /dev/zero that never ends) fails the test instead of hanging it or filling memory.
 
 use std::collections::BTreeMap;
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
 
 use serde::Deserialize;
 
 const BIN: &str = env!("CARGO_BIN_EXE_ssaogen");
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
+/// Longest a bad-input run may take: every case fails within a second (generating every
+/// preset, as the missing-template cases would, takes 0.1 s), with a wide margin for a loaded
+/// machine. A FIFO opened for reading would block past it.
+const TIMEOUT: Duration = Duration::from_secs(30);
+/// Largest resident memory a bad-input run may reach (generating every preset: 14 MB);
+/// reading /dev/zero without a cap passes this in about a second.
+const MAX_RSS_KB: u64 = 1 << 20;
+
 /// A bad-input case that is not a variant file (see tests/bad_input/cases/).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Case {
-    /// The arguments after `generate`: preset names or variant files.
+    /// The arguments after `generate`: preset names or variant files (none: every preset).
+    #[serde(default)]
     generate: Vec<String>,
+    /// Instead of `generate`: the whole command line, global options included. [OUT] is the
+    /// --out folder (absent in the first run, holding sentinel files in the second), [INPUT]
+    /// the special input, [SCENE] the scene file, [TMP] the case's temp folder.
+    #[serde(default)]
+    run: Vec<String>,
     /// How the copy of templates/ passed with --templates differs from the shipped one.
     #[serde(default)]
     templates: Templates,
+    /// A special input made at [INPUT] ([TMP]/input, or the device itself).
+    #[serde(default)]
+    input: Option<Input>,
+    /// Scene text written to [SCENE] = `[TMP]/a: b/scene.ron` ([INPUT] replaced): a folder name
+    /// with `: ` in it, where the message was once cut.
+    #[serde(default)]
+    scene: Option<String>,
     /// What the first line of stderr must start with, after `error: `. [ROOT] is the crate root,
-    /// [TEMPLATES] the templates copy.
+    /// [TEMPLATES] the templates copy, [TMP] the case's temp folder.
     starts_with: String,
     /// Further strings stderr must contain.
     #[serde(default)]
@@ -52,6 +79,90 @@ enum Templates {
         line_containing: String,
         text: String,
     },
+    /// Replace `file` in the copy with a special input (a device becomes a symlink to it).
+    Special { file: String, input: Input },
+}
+
+/// Inputs that are not ordinary text files.
+#[derive(Debug, Clone, Copy, Deserialize)]
+enum Input {
+    /// A FIFO with no writer: opening it for reading blocks until one comes.
+    Fifo,
+    /// /dev/zero: zeros without end.
+    DevZero,
+    /// /dev/urandom: random bytes without end.
+    DevUrandom,
+    Folder,
+    /// A symlink to itself.
+    SymlinkLoop,
+    /// A regular file of `len` zero bytes (sparse: made in no time, whatever its size).
+    Zeros { len: u64 },
+    /// A file whose second line holds bytes that are not UTF-8.
+    NotUtf8,
+}
+
+/// Makes `input` at `at`; returns the path that names it (a device's own path, unless `link`).
+fn make_input(input: Input, at: &Path, link: bool) -> PathBuf {
+    let device = |dev: &str| {
+        if link {
+            std::os::unix::fs::symlink(dev, at).unwrap();
+            at.to_owned()
+        } else {
+            PathBuf::from(dev)
+        }
+    };
+    match input {
+        Input::DevZero => return device("/dev/zero"),
+        Input::DevUrandom => return device("/dev/urandom"),
+        Input::Fifo => {
+            let status = Command::new("mkfifo").arg(at).status().expect("run mkfifo");
+            assert!(status.success(), "mkfifo {}: {status}", at.display());
+        }
+        Input::Folder => std::fs::create_dir_all(at).unwrap(),
+        Input::SymlinkLoop => std::os::unix::fs::symlink(at.file_name().unwrap(), at).unwrap(),
+        Input::Zeros { len } => std::fs::File::create(at).unwrap().set_len(len).unwrap(),
+        Input::NotUtf8 => std::fs::write(at, b"(\n    kernel: CrytekSphere, \xff\xfe\n)\n").unwrap(),
+    }
+    at.to_owned()
+}
+
+/// Runs `cmd` to its end, or kills it past [`TIMEOUT`] or [`MAX_RSS_KB`] and says why.
+fn run_bounded(mut cmd: Command, tmp: &Path) -> Result<std::process::Output, String> {
+    static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    // Files, not pipes: a child that writes much cannot block on a full pipe while we poll.
+    let (out_path, err_path) = (tmp.join(format!("stdout-{n}")), tmp.join(format!("stderr-{n}")));
+    cmd.stdin(Stdio::null())
+        .stdout(std::fs::File::create(&out_path).unwrap())
+        .stderr(std::fs::File::create(&err_path).unwrap());
+    let mut child = cmd.spawn().expect("run the ssaogen binary");
+    let start = Instant::now();
+    let killed = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break Ok(status);
+        }
+        let rss = std::fs::read_to_string(format!("/proc/{}/status", child.id()))
+            .ok()
+            .and_then(|s| s.lines().find_map(|l| l.strip_prefix("VmRSS:")?.trim().strip_suffix("kB")?.trim().parse::<u64>().ok()));
+        let why = if rss.is_some_and(|kb| kb > MAX_RSS_KB) {
+            Some(format!("held {} kB of memory (more than {MAX_RSS_KB} kB)", rss.unwrap()))
+        } else if start.elapsed() > TIMEOUT {
+            Some(format!("still running after {} s", TIMEOUT.as_secs()))
+        } else {
+            None
+        };
+        if let Some(why) = why {
+            let _ = child.kill();
+            let _ = child.wait();
+            break Err(why);
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    let stderr = std::fs::read(&err_path).unwrap();
+    match killed {
+        Ok(status) => Ok(std::process::Output { status, stdout: std::fs::read(&out_path).unwrap(), stderr }),
+        Err(why) => Err(format!("{why}: killed\nstderr so far:\n{}", String::from_utf8_lossy(&stderr))),
+    }
 }
 
 fn temp_dir(what: &str) -> tempfile::TempDir {
@@ -145,7 +256,14 @@ fn run_bad(
         } else {
             "existing --out"
         };
-        let output = cmd.output().expect("run the ssaogen binary");
+        let output = match run_bounded(cmd, tmp) {
+            Ok(output) => output,
+            Err(why) => {
+                problems.push(format!("{what} ({which}): {}", normalise(&why)));
+                stderrs.push(String::new());
+                continue;
+            }
+        };
         let stdout = String::from_utf8_lossy(&output.stdout).into_owned();
         let stderr = normalise(&String::from_utf8_lossy(&output.stderr));
         if output.status.code() != Some(2) {
@@ -308,7 +426,8 @@ fn bad_command() {
                 "tests/bad_input/cases/{}",
                 path.file_name().unwrap().to_str().unwrap()
             );
-            let case: Case = match ron::from_str(&std::fs::read_to_string(path).unwrap()) {
+            let ron = ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
+            let case: Case = match ron.from_str(&std::fs::read_to_string(path).unwrap()) {
                 Ok(case) => case,
                 Err(e) => {
                     problems.push(format!("{rel}: not a Case: {e}"));
@@ -351,16 +470,43 @@ fn bad_command() {
                     line = Some(hits[0] + 1);
                     Some(templates)
                 }
+                Templates::Special { file, input } => {
+                    copy_dir(&ssaogen::compose::templates_dir(), &templates);
+                    let target = templates.join(file);
+                    assert!(target.is_file(), "{rel}: no template {file} to replace");
+                    std::fs::remove_file(&target).unwrap();
+                    make_input(*input, &target, true);
+                    Some(templates)
+                }
             };
-            let names: Vec<String> = if case.generate.is_empty() {
+            let input = case.input.map(|i| make_input(i, &tmp.path().join("input"), false));
+            let input = input.as_deref().map(|p| p.to_str().unwrap()).unwrap_or("[INPUT]");
+            let scene = tmp.path().join("a: b/scene.ron");
+            if let Some(text) = &case.scene {
+                std::fs::create_dir_all(scene.parent().unwrap()).unwrap();
+                std::fs::write(&scene, text.replace("[INPUT]", input)).unwrap();
+            }
+            let fill = |a: &String| {
+                a.replace("[INPUT]", input)
+                    .replace("[SCENE]", scene.to_str().unwrap())
+                    .replace("[TMP]", tmp.path().to_str().unwrap())
+            };
+            let names: Vec<String> = if !case.run.is_empty() {
+                Vec::new()
+            } else if case.generate.is_empty() {
                 ssaogen::variant::preset_names(&ssaogen::variant::presets_dir()).unwrap()
             } else {
                 case.generate.clone()
             };
+            let args: Vec<String> = if case.run.is_empty() {
+                generate_args(&case.generate.iter().map(fill).collect::<Vec<_>>())
+            } else {
+                case.run.iter().map(fill).collect()
+            };
             let (stderr, mut found) = run_bad(
                 &rel,
                 templates.as_deref(),
-                &generate_args(&case.generate),
+                &args,
                 &names,
                 tmp.path(),
             );

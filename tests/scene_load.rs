@@ -217,7 +217,7 @@ fn out_of_range_values_name_the_field() {
 fn missing_scene_file_names_it() {
     let p = Path::new("definitely/not/here.ron");
     let e = Scene::load(p).unwrap_err();
-    assert!(matches!(e, SceneError::Io { .. }));
+    assert!(matches!(e, SceneError::Read(_)));
     assert!(
         e.to_string().starts_with("definitely/not/here.ron: "),
         "{e}"

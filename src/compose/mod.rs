@@ -163,12 +163,14 @@ impl Composer {
             return Ok(text.clone());
         }
         let path = self.dir.join(t.path);
-        let text: Arc<str> = match std::fs::read_to_string(&path) {
+        let text: Arc<str> = match crate::input::read_text(&path, "template", crate::input::MAX_TEXT_BYTES) {
             Ok(text) => text.into(),
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-                return Err(Error::MissingTemplate { path, needed_by: t.needed_by.to_owned() })
+            Err(e) if e.not_found => {
+                // A missing folder is not a missing template.
+                crate::input::folder(&self.dir, "templates folder")?;
+                return Err(Error::MissingTemplate { path, needed_by: t.needed_by.to_owned() });
             }
-            Err(e) => return Err(Error::io(path, e)),
+            Err(e) => return Err(e.into()),
         };
         self.cache.lock().expect("template cache poisoned").insert(t.path, text.clone());
         Ok(text)

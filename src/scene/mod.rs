@@ -38,6 +38,7 @@ use std::path::{Path, PathBuf};
 use glam::{DMat3, DQuat, DVec3, EulerRot};
 use serde::{Deserialize, Serialize};
 
+use crate::input::{self, InputError};
 use crate::locate::{self, Pos, Seg};
 
 pub use camera::{Camera, Ray, RayGen};
@@ -47,12 +48,9 @@ pub use geometry::{Geometry, Hit, InfinitePlane, Primitive, Shape};
 /// Why a scene could not be loaded. `Display` always starts with the scene file's path.
 #[derive(Debug, thiserror::Error)]
 pub enum SceneError {
-    #[error("{}: cannot read scene file: {source}", .path.display())]
-    Io {
-        path: PathBuf,
-        #[source]
-        source: std::io::Error,
-    },
+    /// Not a readable regular file, too large or not UTF-8 (see [`crate::input`]).
+    #[error("{0}")]
+    Read(#[from] InputError),
     /// RON syntax or shape error, at a 1-based line and column.
     #[error("{}:{line}:{col}: {message}", .path.display())]
     Parse {
@@ -141,7 +139,7 @@ fn default_one() -> f32 {
 #[serde(deny_unknown_fields)]
 pub struct SceneDesc {
     pub camera: Camera,
-    /// (width, height), each in 1..=8192. Default (256, 256).
+    /// (width, height), each in 1..=[`MAX_IMAGE_SIDE`]. Default (256, 256).
     #[serde(default = "default_size")]
     pub size: (u32, u32),
     #[serde(default)]
@@ -376,6 +374,10 @@ fn euler_xyz_degrees(r: [f32; 3]) -> DMat3 {
     ))
 }
 
+/// Largest image width and height, for scene files and `--size`: the CPU G-buffer and the
+/// GPU run keep every buffer at full size in memory (README, "Input limits").
+pub const MAX_IMAGE_SIDE: u32 = 4096;
+
 /// Largest coordinate, size or radius a scene may use. Huge but finite values (3.4e38, found by
 /// tests/fuzz_input.rs) overflow the f32 surface-area costs of the BVH builder, which then
 /// indexed out of bounds and panicked; 1e15 keeps areas and their sums far from f32's limit.
@@ -506,7 +508,7 @@ fn load_mesh(
         mesh: file.to_path_buf(),
         message,
     };
-    let bytes = std::fs::read(file).map_err(|e| mesh_err(format!("cannot read: {e}")))?;
+    let bytes = input::read_bytes(file, "the file", input::MAX_MESH_BYTES).map_err(|e| mesh_err(e.message))?;
     // `..Default::default()` keeps this compiling if tobj's optional features (which add
     // fields) get enabled elsewhere in the dependency graph.
     #[allow(clippy::needless_update)]
@@ -563,10 +565,7 @@ fn load_mesh(
 impl Scene {
     /// Reads, parses, validates a scene file and builds its geometry.
     pub fn load(path: &Path) -> Result<Scene, SceneError> {
-        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text = input::read_text(path, "scene file", input::MAX_TEXT_BYTES)?;
         Scene::parse(&text, path)
     }
 
@@ -597,8 +596,8 @@ impl Scene {
         validate_camera(&c, &desc.camera)?;
         let (w, h) = desc.size;
         for (name, v) in [("size.0 (width)", w), ("size.1 (height)", h)] {
-            if !(1..=8192).contains(&v) {
-                return Err(c.err(name, format!("must be in 1..=8192, got {v}")));
+            if !(1..=MAX_IMAGE_SIDE).contains(&v) {
+                return Err(c.err(name, format!("must be in 1..={MAX_IMAGE_SIDE}, got {v}")));
             }
         }
         c.color("ambient", desc.ambient)?;

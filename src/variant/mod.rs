@@ -298,8 +298,7 @@ impl Variant {
 
     pub fn load(path: &Path) -> Result<Variant> {
         // A variant file that cannot be read is bad input (exit 2), like one that cannot parse.
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| Error::Variant { path: path.to_owned(), message: format!("cannot read variant file: {e}") })?;
+        let text = crate::input::read_text(path, "variant file", crate::input::MAX_TEXT_BYTES)?;
         Variant::from_ron(&text, path)
     }
 
