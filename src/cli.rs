@@ -11,7 +11,7 @@ use crate::emit::{self, Change};
 use crate::error::{Error, Result};
 use crate::gpu::Language;
 use crate::render::{self, Agreement, Emitted, Gpus};
-use crate::scene::{GBuffer, Scene};
+use crate::scene::{GBuffer, Scene, MAX_IMAGE_SIDE};
 use crate::variant::{self, matrix, Named};
 
 /// How a command ended when it did not fail.
@@ -32,6 +32,17 @@ impl Context {
             composer: Composer::new(templates.unwrap_or_else(templates_dir)),
             presets: presets.unwrap_or_else(variant::presets_dir),
         }
+    }
+
+    /// [`Context::new`] for the command line: the folders given must be folders (bad input
+    /// otherwise, before any work).
+    pub fn from_args(templates: Option<PathBuf>, presets: Option<PathBuf>) -> Result<Self> {
+        for (dir, what) in [(&templates, "--templates folder"), (&presets, "--presets folder")] {
+            if let Some(dir) = dir {
+                crate::input::folder(dir, what)?;
+            }
+        }
+        Ok(Context::new(templates, presets))
     }
 
     /// The named variants, or every preset when `names` is empty.
@@ -168,29 +179,23 @@ pub fn matrix(ctx: &Context, out: Option<&Path>) -> Result<Outcome> {
     Ok(Outcome::Ok)
 }
 
-/// `WxH` -> (w, h), each 1..=8192.
+/// `WxH` -> (w, h), each 1..=[`MAX_IMAGE_SIDE`].
 pub fn parse_size(text: &str) -> Result<(u32, u32)> {
     let bad = || Error::Variant {
         path: "--size".into(),
-        message: format!("`{text}` is not WxH with W and H in 1..=8192 (e.g. 256x256)"),
+        message: format!("`{text}` is not WxH with W and H in 1..={MAX_IMAGE_SIDE} (e.g. 256x256)"),
     };
     let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
     let w: u32 = w.trim().parse().map_err(|_| bad())?;
     let h: u32 = h.trim().parse().map_err(|_| bad())?;
-    if !(1..=8192).contains(&w) || !(1..=8192).contains(&h) {
+    if !(1..=MAX_IMAGE_SIDE).contains(&w) || !(1..=MAX_IMAGE_SIDE).contains(&h) {
         return Err(bad());
     }
     Ok((w, h))
 }
 
 pub fn load_scene(path: &Path) -> Result<Scene> {
-    Scene::load(path).map_err(|e| Error::Variant { path: path.to_owned(), message: scene_message(&e) })
-}
-
-/// The scene error's text without its leading path (Error::Variant prints the path).
-fn scene_message(e: &crate::scene::SceneError) -> String {
-    let text = e.to_string();
-    text.split_once(": ").map(|(_, rest)| rest.to_owned()).unwrap_or(text)
+    Ok(Scene::load(path)?)
 }
 
 /// The scene's G-buffer at its own size or at `size`.
@@ -210,8 +215,9 @@ fn publish(scratch: &Path, out: &Path) -> Result<()> {
 }
 
 pub fn gbuffer(scene_path: &Path, out: &Path, size: Option<&str>) -> Result<Outcome> {
-    emit::check_writable(out)?;
+    // Bad input first; then whether --out may be written, before the work.
     let scene = load_scene(scene_path)?;
+    emit::check_writable(out)?;
     let g = scene_gbuffer(&scene, size)?;
     let scratch = render::scratch_dir("gbuffer")?;
     render::write_gbuffer_previews(scratch.path(), &g)?;
@@ -235,9 +241,9 @@ pub fn render(
             message: format!("unknown target `{t}`: use wgsl, spirv, hlsl, glsl or all"),
         })?],
     };
-    emit::check_writable(out)?;
     let scene = load_scene(scene_path)?;
     let named = crate::variant::resolve(&ctx.presets, variant)?;
+    emit::check_writable(out)?;
     let g = scene_gbuffer(&scene, size)?;
     let scratch = render::scratch_dir("render")?;
     let emitted = Emitted::write(&ctx.composer, &named, scratch.path())?;

@@ -4,31 +4,60 @@
 //!
 //! The cases are data: every `tests/bad_input/*.ron` is a bad variant file passed as
 //! `generate <file>`, with a `// expect-line: N` comment giving the line the error must name;
-//! every `tests/bad_input/cases/*.ron` is a [`Case`]: what to generate, an optional edit of a copy
-//! of templates/ (passed with --templates), and what stderr must start with. Adding a file adds
-//! a case and a snapshot.
+//! every `tests/bad_input/scenes/*.ron` is a bad scene file, with its `// expect-line: N`, given
+//! to every command that reads scenes (gbuffer, render, plan, bench), which must all print the
+//! same error; every `tests/bad_input/cases/*.ron` is a [`Case`]: what to generate (or another
+//! command line), an optional edit of a copy of templates/ (passed with --templates), an
+//! optional special input (a FIFO, /dev/zero, a folder, ...), and what stderr must start with.
+//! Adding a file adds a case and a snapshot.
+//!
+//! Every run is bounded: a child still running after [`TIMEOUT`] or holding more than
+//! [`MAX_RSS_KB`] is killed and the case fails, so an input read without limit (a FIFO that
+//! blocks, /dev/zero that never ends) fails the test instead of hanging it or filling memory.
 
 use std::collections::BTreeMap;
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
 
 use serde::Deserialize;
 
 const BIN: &str = env!("CARGO_BIN_EXE_ssaogen");
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
+/// Longest a bad-input run may take: every case fails within a second (generating every
+/// preset, as the missing-template cases would, takes 0.1 s), with a wide margin for a loaded
+/// machine. A FIFO opened for reading would block past it.
+const TIMEOUT: Duration = Duration::from_secs(30);
+/// Largest resident memory a bad-input run may reach (generating every preset: 14 MB);
+/// reading /dev/zero without a cap passes this in about a second.
+const MAX_RSS_KB: u64 = 1 << 20;
+
 /// A bad-input case that is not a variant file (see tests/bad_input/cases/).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Case {
-    /// The arguments after `generate`: preset names or variant files.
+    /// The arguments after `generate`: preset names or variant files (none: every preset).
+    #[serde(default)]
     generate: Vec<String>,
+    /// Instead of `generate`: the whole command line, global options included. [OUT] is the
+    /// --out folder (absent in the first run, holding sentinel files in the second), [INPUT]
+    /// the special input, [SCENE] the scene file, [TMP] the case's temp folder.
+    #[serde(default)]
+    run: Vec<String>,
     /// How the copy of templates/ passed with --templates differs from the shipped one.
     #[serde(default)]
     templates: Templates,
+    /// A special input made at [INPUT] ([TMP]/input, or the device itself).
+    #[serde(default)]
+    input: Option<Input>,
+    /// Scene text written to [SCENE] = `[TMP]/a: b/scene.ron` ([INPUT] replaced): a folder name
+    /// with `: ` in it, where the message was once cut.
+    #[serde(default)]
+    scene: Option<String>,
     /// What the first line of stderr must start with, after `error: `. [ROOT] is the crate root,
-    /// [TEMPLATES] the templates copy.
+    /// [TEMPLATES] the templates copy, [TMP] the case's temp folder.
     starts_with: String,
     /// Further strings stderr must contain.
     #[serde(default)]
@@ -50,6 +79,90 @@ enum Templates {
         line_containing: String,
         text: String,
     },
+    /// Replace `file` in the copy with a special input (a device becomes a symlink to it).
+    Special { file: String, input: Input },
+}
+
+/// Inputs that are not ordinary text files.
+#[derive(Debug, Clone, Copy, Deserialize)]
+enum Input {
+    /// A FIFO with no writer: opening it for reading blocks until one comes.
+    Fifo,
+    /// /dev/zero: zeros without end.
+    DevZero,
+    /// /dev/urandom: random bytes without end.
+    DevUrandom,
+    Folder,
+    /// A symlink to itself.
+    SymlinkLoop,
+    /// A regular file of `len` zero bytes (sparse: made in no time, whatever its size).
+    Zeros { len: u64 },
+    /// A file whose second line holds bytes that are not UTF-8.
+    NotUtf8,
+}
+
+/// Makes `input` at `at`; returns the path that names it (a device's own path, unless `link`).
+fn make_input(input: Input, at: &Path, link: bool) -> PathBuf {
+    let device = |dev: &str| {
+        if link {
+            std::os::unix::fs::symlink(dev, at).unwrap();
+            at.to_owned()
+        } else {
+            PathBuf::from(dev)
+        }
+    };
+    match input {
+        Input::DevZero => return device("/dev/zero"),
+        Input::DevUrandom => return device("/dev/urandom"),
+        Input::Fifo => {
+            let status = Command::new("mkfifo").arg(at).status().expect("run mkfifo");
+            assert!(status.success(), "mkfifo {}: {status}", at.display());
+        }
+        Input::Folder => std::fs::create_dir_all(at).unwrap(),
+        Input::SymlinkLoop => std::os::unix::fs::symlink(at.file_name().unwrap(), at).unwrap(),
+        Input::Zeros { len } => std::fs::File::create(at).unwrap().set_len(len).unwrap(),
+        Input::NotUtf8 => std::fs::write(at, b"(\n    kernel: CrytekSphere, \xff\xfe\n)\n").unwrap(),
+    }
+    at.to_owned()
+}
+
+/// Runs `cmd` to its end, or kills it past [`TIMEOUT`] or [`MAX_RSS_KB`] and says why.
+fn run_bounded(mut cmd: Command, tmp: &Path) -> Result<std::process::Output, String> {
+    static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    // Files, not pipes: a child that writes much cannot block on a full pipe while we poll.
+    let (out_path, err_path) = (tmp.join(format!("stdout-{n}")), tmp.join(format!("stderr-{n}")));
+    cmd.stdin(Stdio::null())
+        .stdout(std::fs::File::create(&out_path).unwrap())
+        .stderr(std::fs::File::create(&err_path).unwrap());
+    let mut child = cmd.spawn().expect("run the ssaogen binary");
+    let start = Instant::now();
+    let killed = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break Ok(status);
+        }
+        let rss = std::fs::read_to_string(format!("/proc/{}/status", child.id()))
+            .ok()
+            .and_then(|s| s.lines().find_map(|l| l.strip_prefix("VmRSS:")?.trim().strip_suffix("kB")?.trim().parse::<u64>().ok()));
+        let why = if rss.is_some_and(|kb| kb > MAX_RSS_KB) {
+            Some(format!("held {} kB of memory (more than {MAX_RSS_KB} kB)", rss.unwrap()))
+        } else if start.elapsed() > TIMEOUT {
+            Some(format!("still running after {} s", TIMEOUT.as_secs()))
+        } else {
+            None
+        };
+        if let Some(why) = why {
+            let _ = child.kill();
+            let _ = child.wait();
+            break Err(why);
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    let stderr = std::fs::read(&err_path).unwrap();
+    match killed {
+        Ok(status) => Ok(std::process::Output { status, stdout: std::fs::read(&out_path).unwrap(), stderr }),
+        Err(why) => Err(format!("{why}: killed\nstderr so far:\n{}", String::from_utf8_lossy(&stderr))),
+    }
 }
 
 fn temp_dir(what: &str) -> tempfile::TempDir {
@@ -98,9 +211,9 @@ fn tree(dir: &Path) -> BTreeMap<PathBuf, (Vec<u8>, std::time::SystemTime)> {
     out
 }
 
-/// Runs `ssaogen [--templates T] generate ARGS --out OUT` twice: once with an --out folder that
-/// does not exist (it must not be created), once with one that holds files (they must stay as
-/// they are). Returns the normalised stderr, or the problems found.
+/// Runs `ssaogen [--templates T] ARGS` twice, `[OUT]` in ARGS replaced by an --out folder: once
+/// one that does not exist (it must not be created), once one that holds files (they must stay
+/// as they are). Returns the normalised stderr, or the problems found.
 fn run_bad(
     what: &str,
     templates: Option<&Path>,
@@ -137,15 +250,22 @@ fn run_bad(
         if let Some(t) = templates {
             cmd.arg("--templates").arg(t);
         }
-        cmd.arg("generate").args(args).arg("--out").arg(out);
-        let output = cmd.output().expect("run the ssaogen binary");
-        let stdout = String::from_utf8_lossy(&output.stdout).into_owned();
-        let stderr = normalise(&String::from_utf8_lossy(&output.stderr));
+        cmd.args(args.iter().map(|a| a.replace("[OUT]", out.to_str().unwrap())));
         let which = if out == &fresh_out {
             "fresh --out"
         } else {
             "existing --out"
         };
+        let output = match run_bounded(cmd, tmp) {
+            Ok(output) => output,
+            Err(why) => {
+                problems.push(format!("{what} ({which}): {}", normalise(&why)));
+                stderrs.push(String::new());
+                continue;
+            }
+        };
+        let stdout = String::from_utf8_lossy(&output.stdout).into_owned();
+        let stderr = normalise(&String::from_utf8_lossy(&output.stderr));
         if output.status.code() != Some(2) {
             problems.push(format!(
                 "{what} ({which}): exit {:?}, expected 2\nstdout:\n{stdout}\nstderr:\n{stderr}",
@@ -180,6 +300,11 @@ fn run_bad(
         ));
     }
     (stderrs.swap_remove(0), problems)
+}
+
+/// `generate NAMES --out [OUT]`.
+fn generate_args(names: &[String]) -> Vec<String> {
+    ["generate".to_owned()].into_iter().chain(names.iter().cloned()).chain(["--out".to_owned(), "[OUT]".to_owned()]).collect()
 }
 
 /// `// expect-line: N` in a fixture.
@@ -228,8 +353,8 @@ fn bad_variant_file() {
             };
             let tmp = temp_dir("variant");
             let stem = path.file_stem().unwrap().to_str().unwrap().to_owned();
-            let (stderr, mut found) =
-                run_bad(&rel, None, std::slice::from_ref(&rel), &[stem], tmp.path());
+            let args = generate_args(std::slice::from_ref(&rel));
+            let (stderr, mut found) = run_bad(&rel, None, &args, &[stem], tmp.path());
             // Ron errors read `file:line:col: ...`, variant errors `file:line: ...`.
             let want = format!("error: {rel}:{line}:");
             let first = stderr.lines().next().unwrap_or("");
@@ -244,6 +369,55 @@ fn bad_variant_file() {
     });
 }
 
+/// The commands that read a scene, each with its own --out ([OUT]).
+const SCENE_COMMANDS: &[&[&str]] = &[
+    &["gbuffer", "--out", "[OUT]"],
+    &["render", "--variant", "low", "--out", "[OUT]"],
+    &["plan", "--out", "[OUT]/planned.ron"],
+    &["bench", "--variants", "low", "--out", "[OUT]", "--cache", "[OUT]/cache"],
+];
+
+#[test]
+fn bad_scene_file() {
+    collect(|problems| {
+        insta::glob!("bad_input/scenes", "*.ron", |path| {
+            let file = path.file_name().unwrap().to_str().unwrap();
+            let rel = format!("tests/bad_input/scenes/{file}");
+            let text = std::fs::read_to_string(path).unwrap();
+            let Some(line) = expected_line(&text) else {
+                problems.push(format!("{rel}: no `// expect-line: N` comment"));
+                return;
+            };
+            let mut first_stderr: Option<String> = None;
+            for command in SCENE_COMMANDS {
+                let tmp = temp_dir("scene");
+                let args: Vec<String> = [command[0], "--scene", &rel]
+                    .into_iter()
+                    .chain(command[1..].iter().copied())
+                    .map(str::to_owned)
+                    .collect();
+                let what = format!("{rel} ({})", command[0]);
+                let (stderr, mut found) = run_bad(&what, None, &args, &[], tmp.path());
+                // Parse errors read `file:line:col: ...`, value errors `file:line:col: field: ...`.
+                let want = format!("error: {rel}:{line}:");
+                let first = stderr.lines().next().unwrap_or("");
+                if !first.starts_with(&want) {
+                    found.push(format!("{what}: stderr should start with `{want}`, got:\n{stderr}"));
+                }
+                match &first_stderr {
+                    None => first_stderr = Some(stderr),
+                    Some(gbuffer) if *gbuffer != stderr => found.push(format!(
+                        "{what}: stderr differs from gbuffer's:\n{stderr}\n---\n{gbuffer}"
+                    )),
+                    Some(_) => {}
+                }
+                problems.extend(found);
+            }
+            insta::assert_snapshot!(first_stderr.unwrap_or_default());
+        });
+    });
+}
+
 #[test]
 fn bad_command() {
     collect(|problems| {
@@ -252,7 +426,8 @@ fn bad_command() {
                 "tests/bad_input/cases/{}",
                 path.file_name().unwrap().to_str().unwrap()
             );
-            let case: Case = match ron::from_str(&std::fs::read_to_string(path).unwrap()) {
+            let ron = ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
+            let case: Case = match ron.from_str(&std::fs::read_to_string(path).unwrap()) {
                 Ok(case) => case,
                 Err(e) => {
                     problems.push(format!("{rel}: not a Case: {e}"));
@@ -295,16 +470,43 @@ fn bad_command() {
                     line = Some(hits[0] + 1);
                     Some(templates)
                 }
+                Templates::Special { file, input } => {
+                    copy_dir(&ssaogen::compose::templates_dir(), &templates);
+                    let target = templates.join(file);
+                    assert!(target.is_file(), "{rel}: no template {file} to replace");
+                    std::fs::remove_file(&target).unwrap();
+                    make_input(*input, &target, true);
+                    Some(templates)
+                }
             };
-            let names: Vec<String> = if case.generate.is_empty() {
+            let input = case.input.map(|i| make_input(i, &tmp.path().join("input"), false));
+            let input = input.as_deref().map(|p| p.to_str().unwrap()).unwrap_or("[INPUT]");
+            let scene = tmp.path().join("a: b/scene.ron");
+            if let Some(text) = &case.scene {
+                std::fs::create_dir_all(scene.parent().unwrap()).unwrap();
+                std::fs::write(&scene, text.replace("[INPUT]", input)).unwrap();
+            }
+            let fill = |a: &String| {
+                a.replace("[INPUT]", input)
+                    .replace("[SCENE]", scene.to_str().unwrap())
+                    .replace("[TMP]", tmp.path().to_str().unwrap())
+            };
+            let names: Vec<String> = if !case.run.is_empty() {
+                Vec::new()
+            } else if case.generate.is_empty() {
                 ssaogen::variant::preset_names(&ssaogen::variant::presets_dir()).unwrap()
             } else {
                 case.generate.clone()
             };
+            let args: Vec<String> = if case.run.is_empty() {
+                generate_args(&case.generate.iter().map(fill).collect::<Vec<_>>())
+            } else {
+                case.run.iter().map(fill).collect()
+            };
             let (stderr, mut found) = run_bad(
                 &rel,
                 templates.as_deref(),
-                &case.generate,
+                &args,
                 &names,
                 tmp.path(),
             );
@@ -355,4 +557,80 @@ fn check_range_rejects_nan_and_infinities() {
         assert_eq!(check_range(info, info.min as f64), Ok(info.min));
         assert_eq!(check_range(info, info.max as f64), Ok(info.max));
     }
+}
+
+/// Every knob's documented bounds, as README.md's knob table writes them, parse in a variant
+/// file and in a scene's `knobs` (0.1 was once rejected: the f64 0.1 is below the f32 0.1), and
+/// the table agrees with the knob table in the code.
+#[test]
+fn documented_knob_bounds_are_accepted() {
+    use ssaogen::variant::{Variant, KNOBS};
+    let readme = std::fs::read_to_string(Path::new(ROOT).join("README.md")).unwrap();
+    // Two variants that between them read every knob.
+    let bases = [
+        "(kernel: Hemisphere(samples: 8), formula: Mendez, blur: Bilateral13, bleed: OneBounce, luminance: Modulate",
+        "(kernel: Horizon(slices: 2, steps: 2), formula: Gtao",
+    ];
+    let mut documented = 0;
+    for info in KNOBS {
+        let row = readme
+            .lines()
+            .find(|l| l.starts_with(&format!("| {} |", info.name)))
+            .unwrap_or_else(|| panic!("README.md has no knob table row for `{}`", info.name));
+        let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+        let (min, max) = cells[3].split_once("..=").unwrap_or_else(|| panic!("range of {row}"));
+        let (default, min, max) = (cells[2], min.trim(), max.trim());
+        for (what, text, value) in [("default", default, info.default), ("min", min, info.min), ("max", max, info.max)] {
+            assert_eq!(text.parse::<f32>().unwrap(), value, "README's {what} of `{}`: {text}", info.name);
+        }
+        let base = bases
+            .iter()
+            .find(|b| {
+                let v = Variant::from_ron(&format!("{b})"), Path::new("base.ron")).unwrap();
+                v.knobs().iter().any(|k| k.info().name == info.name)
+            })
+            .unwrap_or_else(|| panic!("no base variant reads `{}`", info.name));
+        for bound in [min, max] {
+            let text = format!("{base}, params: ({}: {bound}))", info.name);
+            let v = Variant::from_ron(&text, Path::new("bound.ron"))
+                .unwrap_or_else(|e| panic!("the documented bound {bound} of `{}` is rejected: {e}", info.name));
+            let set = v.params.set_values().into_iter().find(|(k, _)| k.info().name == info.name).unwrap().1;
+            assert_eq!(set, Some(bound.parse::<f32>().unwrap()), "{text}");
+            let scene = format!(
+                "(camera: Perspective(position: (0, 1, 5), target: (0, 0, 0)), knobs: {{ \"{}\": {bound} }})",
+                info.name
+            );
+            ssaogen::scene::Scene::parse(&scene, Path::new("bound.ron"))
+                .unwrap_or_else(|e| panic!("the documented bound {bound} of `{}` is rejected in a scene: {e}", info.name));
+        }
+        documented += 1;
+    }
+    assert_eq!(documented, KNOBS.len());
+}
+
+/// In every preset, each knob it sets and each stage it names locate (for errors found after
+/// parsing) at that field's name.
+#[test]
+fn presets_locate_their_fields() {
+    use ssaogen::locate::{exact, Seg};
+    let dir = ssaogen::variant::presets_dir();
+    let mut located = 0;
+    for name in ssaogen::variant::preset_names(&dir).unwrap() {
+        let path = dir.join(format!("{name}.ron"));
+        let text = std::fs::read_to_string(&path).unwrap();
+        let variant = ssaogen::variant::Variant::from_ron(&text, &path).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        let knobs = variant.params.set_values().into_iter().filter(|(_, v)| v.is_some()).map(|(k, _)| k.info().name);
+        let fields: Vec<Vec<&str>> =
+            [vec!["kernel"], vec!["formula"]].into_iter().chain(knobs.map(|k| vec!["params", k])).collect();
+        for field in fields {
+            let segs: Vec<Seg> = field.iter().map(|f| Seg::Field(f)).collect();
+            let pos = exact(&text, &segs).unwrap_or_else(|| panic!("{name}: {field:?} not located"));
+            let at: String = lines[pos.line - 1].chars().skip(pos.col - 1).collect();
+            let last = field.last().unwrap();
+            assert!(at.starts_with(last), "{name}: {field:?} located at `{at}`");
+            located += 1;
+        }
+    }
+    assert!(located > 20, "only {located} fields located");
 }

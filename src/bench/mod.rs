@@ -264,7 +264,6 @@ pub fn kernel_label(k: &Kernel) -> String {
 /// Runs the bench and writes `out/report.html`, `out/results.csv`, `out/results.json` (and the
 /// README files with `readme`).
 pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
-    emit::check_writable(&opts.out)?;
     if !(1..=MAX_SPP).contains(&opts.spp) {
         return Err(bad("--spp", format!("{} is out of range: allowed 1..={MAX_SPP}", opts.spp)));
     }
@@ -274,6 +273,7 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
     let scene = cli::load_scene(&opts.scene)?;
     let g = cli::scene_gbuffer(&scene, opts.size.as_deref())?;
     let variants = resolve_variants(ctx, &opts.variants)?;
+    emit::check_writable(&opts.out)?;
     let mask: Vec<bool> = g.depth.iter().map(|&d| d > 0.0).collect();
     let geometry_pixels = mask.iter().filter(|&&m| m).count();
     if geometry_pixels == 0 {

@@ -38,6 +38,9 @@ use std::path::{Path, PathBuf};
 use glam::{DMat3, DQuat, DVec3, EulerRot};
 use serde::{Deserialize, Serialize};
 
+use crate::input::{self, InputError};
+use crate::locate::{self, Pos, Seg};
+
 pub use camera::{Camera, Ray, RayGen};
 pub use gbuffer::GBuffer;
 pub use geometry::{Geometry, Hit, InfinitePlane, Primitive, Shape};
@@ -45,12 +48,9 @@ pub use geometry::{Geometry, Hit, InfinitePlane, Primitive, Shape};
 /// Why a scene could not be loaded. `Display` always starts with the scene file's path.
 #[derive(Debug, thiserror::Error)]
 pub enum SceneError {
-    #[error("{}: cannot read scene file: {source}", .path.display())]
-    Io {
-        path: PathBuf,
-        #[source]
-        source: std::io::Error,
-    },
+    /// Not a readable regular file, too large or not UTF-8 (see [`crate::input`]).
+    #[error("{0}")]
+    Read(#[from] InputError),
     /// RON syntax or shape error, at a 1-based line and column.
     #[error("{}:{line}:{col}: {message}", .path.display())]
     Parse {
@@ -59,20 +59,60 @@ pub enum SceneError {
         col: usize,
         message: String,
     },
-    /// A value that parsed but is out of range; `field` is a path like `objects[2].radius`.
-    #[error("{}: {field}: {message}", .path.display())]
+    /// A value that parsed but is out of range; `field` is a path like
+    /// `objects[2] (Sphere).radius`, `at` where it is written (see [`Scene::parse`]).
+    #[error("{}{}: {field}: {message}", .path.display(), at_suffix(.at))]
     Invalid {
         path: PathBuf,
+        at: Option<Pos>,
         field: String,
         message: String,
     },
-    #[error("{}: {field}: mesh {}: {message}", .path.display(), .mesh.display())]
+    #[error("{}{}: {field}: mesh {}: {message}", .path.display(), at_suffix(.at), .mesh.display())]
     Mesh {
         path: PathBuf,
+        at: Option<Pos>,
         field: String,
         mesh: PathBuf,
         message: String,
     },
+}
+
+fn at_suffix(at: &Option<Pos>) -> String {
+    at.map(|p| format!(":{}:{}", p.line, p.col)).unwrap_or_default()
+}
+
+impl SceneError {
+    /// Fills in where the erring field is written in `text` (or the deepest part of it that
+    /// is: a field left at its default points at the struct that holds it).
+    fn locate(mut self, text: &str) -> SceneError {
+        if let SceneError::Invalid { at, field, .. } | SceneError::Mesh { at, field, .. } = &mut self {
+            let path = field_path(field);
+            *at = locate::locate(text, &path).map(|(pos, _)| pos);
+        }
+        self
+    }
+}
+
+/// `objects[2] (Sphere).radius` -> objects, 2, radius; `size.0 (width)` -> size, 0. The
+/// ` (..)` notes are for readers and dropped.
+fn field_path(field: &str) -> Vec<Seg<'_>> {
+    let mut segs = Vec::new();
+    for part in field.split('.') {
+        let part = part.split(" (").next().unwrap_or(part);
+        let (name, indices) = part.split_once('[').map_or((part, ""), |(n, rest)| (n, rest));
+        match name.parse::<usize>() {
+            Ok(i) => segs.push(Seg::Index(i)),
+            Err(_) if !name.is_empty() => segs.push(Seg::Field(name)),
+            Err(_) => {}
+        }
+        for index in indices.split('[') {
+            if let Ok(i) = index.trim_end_matches(']').parse::<usize>() {
+                segs.push(Seg::Index(i));
+            }
+        }
+    }
+    segs
 }
 
 fn default_size() -> (u32, u32) {
@@ -99,7 +139,7 @@ fn default_one() -> f32 {
 #[serde(deny_unknown_fields)]
 pub struct SceneDesc {
     pub camera: Camera,
-    /// (width, height), each in 1..=8192. Default (256, 256).
+    /// (width, height), each in 1..=[`MAX_IMAGE_SIDE`]. Default (256, 256).
     #[serde(default = "default_size")]
     pub size: (u32, u32),
     #[serde(default)]
@@ -334,6 +374,10 @@ fn euler_xyz_degrees(r: [f32; 3]) -> DMat3 {
     ))
 }
 
+/// Largest image width and height, for scene files and `--size`: the CPU G-buffer and the
+/// GPU run keep every buffer at full size in memory (README, "Input limits").
+pub const MAX_IMAGE_SIDE: u32 = 4096;
+
 /// Largest coordinate, size or radius a scene may use. Huge but finite values (3.4e38, found by
 /// tests/fuzz_input.rs) overflow the f32 surface-area costs of the BVH builder, which then
 /// indexed out of bounds and panicked; 1e15 keeps areas and their sums far from f32's limit.
@@ -348,6 +392,7 @@ impl Check<'_> {
     fn err(&self, field: impl Into<String>, message: impl Into<String>) -> SceneError {
         SceneError::Invalid {
             path: self.path.to_path_buf(),
+            at: None,
             field: field.into(),
             message: message.into(),
         }
@@ -458,11 +503,12 @@ fn load_mesh(
 ) -> Result<(Vec<[DVec3; 3]>, Vec<u8>), SceneError> {
     let mesh_err = |message: String| SceneError::Mesh {
         path: c.path.to_path_buf(),
+        at: None,
         field: field.to_string(),
         mesh: file.to_path_buf(),
         message,
     };
-    let bytes = std::fs::read(file).map_err(|e| mesh_err(format!("cannot read: {e}")))?;
+    let bytes = input::read_bytes(file, "the file", input::MAX_MESH_BYTES).map_err(|e| mesh_err(e.message))?;
     // `..Default::default()` keeps this compiling if tobj's optional features (which add
     // fields) get enabled elsewhere in the dependency graph.
     #[allow(clippy::needless_update)]
@@ -519,15 +565,12 @@ fn load_mesh(
 impl Scene {
     /// Reads, parses, validates a scene file and builds its geometry.
     pub fn load(path: &Path) -> Result<Scene, SceneError> {
-        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text = input::read_text(path, "scene file", input::MAX_TEXT_BYTES)?;
         Scene::parse(&text, path)
     }
 
-    /// Parses scene text as if it were the file `path` (errors name it; meshes resolve
-    /// against its folder).
+    /// Parses scene text as if it were the file `path` (errors name it, with the line and
+    /// column of the erring field; meshes resolve against its folder).
     pub fn parse(text: &str, path: &Path) -> Result<Scene, SceneError> {
         let desc: SceneDesc = ron::from_str(text).map_err(|e| SceneError::Parse {
             path: path.to_path_buf(),
@@ -536,7 +579,7 @@ impl Scene {
             message: e.code.to_string(),
         })?;
         let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-        Scene::build(desc, path, &dir, text.as_bytes())
+        Scene::build(desc, path, &dir, text.as_bytes()).map_err(|e| e.locate(text))
     }
 
     /// Validates an in-memory description and builds it. `label` names the scene in
@@ -553,8 +596,8 @@ impl Scene {
         validate_camera(&c, &desc.camera)?;
         let (w, h) = desc.size;
         for (name, v) in [("size.0 (width)", w), ("size.1 (height)", h)] {
-            if !(1..=8192).contains(&v) {
-                return Err(c.err(name, format!("must be in 1..=8192, got {v}")));
+            if !(1..=MAX_IMAGE_SIDE).contains(&v) {
+                return Err(c.err(name, format!("must be in 1..={MAX_IMAGE_SIDE}, got {v}")));
             }
         }
         c.color("ambient", desc.ambient)?;
