@@ -1,69 +1,24 @@
 //! The commands behind the binary, as library functions so that tests can call them.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
 
-use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use crate::compose::{templates_dir, Composer};
+pub use crate::context::Context;
 use crate::emit::{self, Change};
 use crate::error::{Error, Result};
 use crate::gpu::Language;
+use crate::progress::progress;
 use crate::render::{self, Agreement, Emitted, Gpus};
-use crate::scene::{GBuffer, Scene, MAX_IMAGE_SIDE};
-use crate::variant::{self, matrix, Named};
+use crate::scene::{load_scene, scene_gbuffer};
+use crate::variant::matrix;
 
 /// How a command ended when it did not fail.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Outcome {
     Ok = 0,
     CheckFailed = 1,
-}
-
-pub struct Context {
-    pub composer: Composer,
-    pub presets: PathBuf,
-}
-
-impl Context {
-    pub fn new(templates: Option<PathBuf>, presets: Option<PathBuf>) -> Self {
-        Context {
-            composer: Composer::new(templates.unwrap_or_else(templates_dir)),
-            presets: presets.unwrap_or_else(variant::presets_dir),
-        }
-    }
-
-    /// [`Context::new`] for the command line: the folders given must be folders (bad input
-    /// otherwise, before any work).
-    pub fn from_args(templates: Option<PathBuf>, presets: Option<PathBuf>) -> Result<Self> {
-        for (dir, what) in [(&templates, "--templates folder"), (&presets, "--presets folder")] {
-            if let Some(dir) = dir {
-                crate::input::folder(dir, what)?;
-            }
-        }
-        Ok(Context::new(templates, presets))
-    }
-
-    /// The named variants, or every preset when `names` is empty.
-    pub fn variants(&self, names: &[String]) -> Result<Vec<Named>> {
-        if names.is_empty() {
-            variant::load_presets(&self.presets)
-        } else {
-            variant::resolve_all(&self.presets, names)
-        }
-    }
-}
-
-pub fn progress(len: usize, what: &str) -> ProgressBar {
-    let bar = ProgressBar::new(len as u64);
-    bar.set_style(
-        ProgressStyle::with_template("{msg:>10} [{bar:40}] {pos}/{len} {elapsed}")
-            .expect("valid template")
-            .progress_chars("=> "),
-    );
-    bar.set_message(what.to_owned());
-    bar
 }
 
 /// Composes and emits every variant before anything is written, so bad input leaves `out`
@@ -177,34 +132,6 @@ pub fn matrix(ctx: &Context, out: Option<&Path>) -> Result<Outcome> {
         rayon::current_num_threads()
     );
     Ok(Outcome::Ok)
-}
-
-/// `WxH` -> (w, h), each 1..=[`MAX_IMAGE_SIDE`].
-pub fn parse_size(text: &str) -> Result<(u32, u32)> {
-    let bad = || Error::Variant {
-        path: "--size".into(),
-        message: format!("`{text}` is not WxH with W and H in 1..={MAX_IMAGE_SIDE} (e.g. 256x256)"),
-    };
-    let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
-    let w: u32 = w.trim().parse().map_err(|_| bad())?;
-    let h: u32 = h.trim().parse().map_err(|_| bad())?;
-    if !(1..=MAX_IMAGE_SIDE).contains(&w) || !(1..=MAX_IMAGE_SIDE).contains(&h) {
-        return Err(bad());
-    }
-    Ok((w, h))
-}
-
-pub fn load_scene(path: &Path) -> Result<Scene> {
-    Ok(Scene::load(path)?)
-}
-
-/// The scene's G-buffer at its own size or at `size`.
-pub fn scene_gbuffer(scene: &Scene, size: Option<&str>) -> Result<GBuffer> {
-    let (w, h) = match size {
-        Some(s) => parse_size(s)?,
-        None => scene.desc.size,
-    };
-    Ok(GBuffer::render_at(scene, w, h))
 }
 
 /// Writes what a command rendered into `scratch` to `out` as one folder ssaogen owns (see

@@ -8,6 +8,7 @@
 pub mod bench;
 pub mod cli;
 pub mod compose;
+pub mod context;
 pub mod emit;
 pub mod error;
 pub mod gpu;
@@ -19,6 +20,7 @@ pub mod language;
 pub mod locate;
 pub mod metrics;
 pub mod plan;
+pub mod progress;
 pub mod reference;
 pub mod reflection;
 pub mod render;

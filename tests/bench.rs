@@ -5,7 +5,7 @@
 mod common;
 
 use ssaogen::bench::{self, frontier, static_cost, Point};
-use ssaogen::cli::Context;
+use ssaogen::context::Context;
 use ssaogen::variant::{self, Count, Kernel};
 
 fn ctx() -> Context {

@@ -640,7 +640,7 @@ fn unity_encodings_matter() {
 
 #[test]
 fn seed_crytek_port_snapshots() {
-    let ctx = ssaogen::cli::Context::new(None, None);
+    let ctx = ssaogen::context::Context::new(None, None);
     let named = ctx.variants(&["seed-crytek".to_owned()]).unwrap_or_else(|e| panic!("{e}")).remove(0);
     let composed = ctx.composer.compose(&named).unwrap_or_else(|e| panic!("{e}"));
     let files = emit::emit(&composed).unwrap_or_else(|e| panic!("{e}"));

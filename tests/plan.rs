@@ -6,7 +6,7 @@
 mod common;
 
 use serde::Deserialize;
-use ssaogen::cli::Context;
+use ssaogen::context::Context;
 use ssaogen::gpu::Language;
 use ssaogen::plan::{self, Effect};
 use ssaogen::render::{self, Emitted, Gpus};

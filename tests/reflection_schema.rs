@@ -66,7 +66,7 @@ fn committed_reflection_files_validate() {
 #[test]
 fn every_matrix_variant_validates() {
     let v = validator();
-    let ctx = ssaogen::cli::Context::new(None, None);
+    let ctx = ssaogen::context::Context::new(None, None);
     let (report, mut emitted) = ssaogen::cli::run_matrix(&ctx, None).unwrap_or_else(|e| panic!("{e}"));
     assert!(report.variants > 0);
     // The planner's `ao: Off` is no matrix cell; its reflection.json is checked too.

@@ -4,7 +4,7 @@
 
 mod common;
 
-use ssaogen::cli::Context;
+use ssaogen::context::Context;
 use ssaogen::gpu::Language;
 use ssaogen::render::{self, Emitted, Gpus};
 use ssaogen::scene::{GBuffer, Scene};

@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
 
-use ssaogen::cli::Context;
+use ssaogen::context::Context;
 use ssaogen::emit;
 use ssaogen::tools::{self, Tool};
 use ssaogen::variant::{matrix, Named};

@@ -22,7 +22,9 @@ use std::time::Instant;
 
 use serde::Serialize;
 
-use crate::cli::{self, Context};
+use crate::context::Context;
+use crate::progress::progress;
+use crate::scene::{load_scene, scene_gbuffer};
 use crate::emit;
 use crate::error::{Error, Result};
 use crate::gpu::{self, Api, Language, RunTiming};
@@ -270,8 +272,8 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
     if !(1..=MAX_RUNS).contains(&opts.runs) {
         return Err(bad("--runs", format!("{} is out of range: allowed 1..={MAX_RUNS}", opts.runs)));
     }
-    let scene = cli::load_scene(&opts.scene)?;
-    let g = cli::scene_gbuffer(&scene, opts.size.as_deref())?;
+    let scene = load_scene(&opts.scene)?;
+    let g = scene_gbuffer(&scene, opts.size.as_deref())?;
     let variants = resolve_variants(ctx, &opts.variants)?;
     emit::check_writable(&opts.out)?;
     let mask: Vec<bool> = g.depth.iter().map(|&d| d > 0.0).collect();
@@ -292,7 +294,7 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
             radii.push(r);
         }
     }
-    let bar = cli::progress(radii.len() + variants.len(), "bench");
+    let bar = progress(radii.len() + variants.len(), "bench");
     let mut references = Vec::new();
     let mut reference_values = Vec::new();
     for &radius in &radii {

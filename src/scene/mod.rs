@@ -787,3 +787,32 @@ impl Scene {
 pub(crate) fn surface_epsilon(p: DVec3, t: f64) -> f64 {
     1e-7 * (1.0 + p.abs().max_element().max(t.abs()))
 }
+
+/// `WxH` -> (w, h), each 1..=[`MAX_IMAGE_SIDE`].
+pub fn parse_size(text: &str) -> crate::Result<(u32, u32)> {
+    let bad = || crate::Error::Variant {
+        path: "--size".into(),
+        message: format!("`{text}` is not WxH with W and H in 1..={MAX_IMAGE_SIDE} (e.g. 256x256)"),
+    };
+    let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
+    let w: u32 = w.trim().parse().map_err(|_| bad())?;
+    let h: u32 = h.trim().parse().map_err(|_| bad())?;
+    if !(1..=MAX_IMAGE_SIDE).contains(&w) || !(1..=MAX_IMAGE_SIDE).contains(&h) {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+/// Loads a scene with the library's error type (a scene error is bad input).
+pub fn load_scene(path: &Path) -> crate::Result<Scene> {
+    Ok(Scene::load(path)?)
+}
+
+/// The scene's G-buffer at its own size or at `size`.
+pub fn scene_gbuffer(scene: &Scene, size: Option<&str>) -> crate::Result<GBuffer> {
+    let (w, h) = match size {
+        Some(s) => parse_size(s)?,
+        None => scene.desc.size,
+    };
+    Ok(GBuffer::render_at(scene, w, h))
+}

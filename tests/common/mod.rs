@@ -50,8 +50,8 @@ pub fn disagreements(case: &str, agreement: &ssaogen::render::Agreement) -> Vec<
 
 /// The CLI context tests compose with. SSAOGEN_TEST_TEMPLATES names another templates folder,
 /// to check that a test fails when a guard is removed from a copy.
-pub fn context() -> ssaogen::cli::Context {
-    ssaogen::cli::Context::new(std::env::var_os("SSAOGEN_TEST_TEMPLATES").map(PathBuf::from), None)
+pub fn context() -> ssaogen::context::Context {
+    ssaogen::context::Context::new(std::env::var_os("SSAOGEN_TEST_TEMPLATES").map(PathBuf::from), None)
 }
 
 pub fn root() -> &'static Path {
