@@ -30,4 +30,8 @@ if [ -z "${XDG_RUNTIME_DIR:-}" ] || [ ! -w "${XDG_RUNTIME_DIR}" ]; then
     mkdir -p -m 700 "$XDG_RUNTIME_DIR"
 fi
 
+# The suite runs on Mesa's software drivers by name (lavapipe, llvmpipe), whatever GPU the
+# machine has; the library tests ask for them with Gpus::software(), the binary through this.
+export SSAOGEN_ADAPTER="${SSAOGEN_ADAPTER:-llvmpipe}"
+
 cargo test --release --locked "$@"

@@ -10,7 +10,7 @@ use crate::emit::{self, Change};
 use crate::error::{Error, Result};
 use crate::gpu::Language;
 use crate::progress::progress;
-use crate::render::{self, Agreement, Emitted, Gpus};
+use crate::render::{self, Agreement, Emitted};
 use crate::scene::{load_scene, scene_gbuffer};
 use crate::variant::matrix;
 
@@ -174,7 +174,7 @@ pub fn render(
     let g = scene_gbuffer(&scene, size)?;
     let scratch = render::scratch_dir("render")?;
     let emitted = Emitted::write(&ctx.composer, &named, scratch.path())?;
-    let gpus = Gpus::default();
+    let gpus = ctx.gpus();
     let inputs = render::inputs(&scene, &g, Default::default());
     let results = render::run_languages(&gpus, &emitted, &inputs, &languages)?;
     let images = render::scratch_dir("render-out")?;
@@ -196,7 +196,7 @@ pub fn plan(ctx: &Context, scene_path: &Path, variant: &str, out: Option<&Path>,
     let scene = load_scene(scene_path)?;
     let requested = crate::variant::resolve(&ctx.presets, variant)?;
     let g = scene_gbuffer(&scene, None)?;
-    let gpus = Gpus::default();
+    let gpus = ctx.gpus();
     let plan = crate::plan::plan(&ctx.composer, &gpus, &scene, &g, &requested)?;
     println!("plan for {} from `{}`:", scene_path.display(), requested.name);
     for d in &plan.decisions {

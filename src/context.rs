@@ -4,11 +4,15 @@ use std::path::PathBuf;
 
 use crate::compose::{templates_dir, Composer};
 use crate::error::Result;
+use crate::render::Gpus;
 use crate::variant::{self, Named};
 
 pub struct Context {
     pub composer: Composer,
     pub presets: PathBuf,
+    /// The GPU adapter to run on, by (part of) its name; None: `SSAOGEN_ADAPTER`, else the
+    /// system's default.
+    pub adapter: Option<String>,
 }
 
 impl Context {
@@ -16,6 +20,15 @@ impl Context {
         Context {
             composer: Composer::new(templates.unwrap_or_else(templates_dir)),
             presets: presets.unwrap_or_else(variant::presets_dir),
+            adapter: None,
+        }
+    }
+
+    /// The devices commands run on (created on first use).
+    pub fn gpus(&self) -> Gpus {
+        match &self.adapter {
+            Some(name) => Gpus::named(Some(name.clone())),
+            None => Gpus::default(),
         }
     }
 

@@ -17,6 +17,10 @@ struct Args {
     /// Presets folder (default: the one shipped with ssaogen).
     #[arg(long, global = true)]
     presets: Option<PathBuf>,
+    /// GPU adapter to run on: any part of its name, e.g. `llvmpipe` for Mesa's lavapipe and
+    /// llvmpipe (default: $SSAOGEN_ADAPTER, else the system's default adapter).
+    #[arg(long, global = true, value_name = "NAME")]
+    adapter: Option<String>,
     #[command(subcommand)]
     command: Command,
 }
@@ -109,9 +113,14 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    // Before any thread starts (see gpu::MESA_EXTENSION_OVERRIDE); a value the user set wins.
+    let (var, value) = ssaogen::gpu::MESA_EXTENSION_OVERRIDE;
+    if std::env::var_os(var).is_none() {
+        std::env::set_var(var, value);
+    }
     let args = Args::parse();
     let ctx = match cli::Context::from_args(args.templates, args.presets) {
-        Ok(ctx) => ctx,
+        Ok(ctx) => cli::Context { adapter: args.adapter, ..ctx },
         Err(e) => {
             eprintln!("error: {e}");
             return ExitCode::from(2);

@@ -14,20 +14,38 @@ use crate::metrics::{self, Diff};
 use crate::scene::{GBuffer, Scene};
 use crate::variant::Named;
 
-/// One device per API, created on first use.
-#[derive(Default)]
+/// One device per API, created on first use, on the adapter asked for by name.
 pub struct Gpus {
     vulkan: OnceCell<Result<Gpu, String>>,
     gl: OnceCell<Result<Gpu, String>>,
+    adapter: Option<String>,
+}
+
+impl Default for Gpus {
+    /// The adapter `SSAOGEN_ADAPTER` names, else the system's default.
+    fn default() -> Self {
+        Gpus::named(std::env::var(gpu::ADAPTER_VAR).ok())
+    }
 }
 
 impl Gpus {
+    /// Devices on the adapter whose name contains `adapter`, or the default adapter.
+    pub fn named(adapter: Option<String>) -> Self {
+        Gpus { vulkan: OnceCell::new(), gl: OnceCell::new(), adapter }
+    }
+
+    /// Mesa's software drivers, lavapipe and llvmpipe, by name: what the test suite runs on,
+    /// whatever GPU the machine has.
+    pub fn software() -> Self {
+        Gpus::named(Some(gpu::SOFTWARE_ADAPTER.to_owned()))
+    }
+
     pub fn get(&self, api: Api) -> Result<&Gpu> {
         let cell = match api {
             Api::Vulkan => &self.vulkan,
             Api::Gl => &self.gl,
         };
-        cell.get_or_init(|| Gpu::new(api).map_err(|e| e.to_string()))
+        cell.get_or_init(|| Gpu::new(api, self.adapter.as_deref()).map_err(|e| e.to_string()))
             .as_ref()
             .map_err(|e| Error::Gpu(e.clone()))
     }

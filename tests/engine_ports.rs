@@ -564,7 +564,7 @@ fn max_diff(a: &Rendered, b: &Rendered) -> f32 {
 #[test]
 fn unity_and_unreal_hlsl_run_on_lavapipe_like_the_hlsl_target() {
     let root = common::root();
-    let gpus = Gpus::default();
+    let gpus = Gpus::software();
     let vk = gpus.get(Api::Vulkan).unwrap_or_else(|e| panic!("{e}"));
     assert!(
         vk.adapter_name.contains("llvmpipe") || std::env::var("SSAOGEN_ADAPTER").is_ok(),
@@ -624,7 +624,7 @@ fn unity_encodings_matter() {
     let scene = Scene::load(&root.join("scenes/cornell.ron")).unwrap_or_else(|e| panic!("{e}"));
     let g = GBuffer::render(&scene);
     let base = render::inputs(&scene, &g, Default::default());
-    let gpus = Gpus::default();
+    let gpus = Gpus::software();
     let p = presets().into_iter().find(|p| p.name == "high").expect("preset high");
     let emitted = Emitted::from_dir(&p.dir).unwrap();
     let u = unity_inputs(&g, false);

@@ -38,7 +38,7 @@ fn run_wgsl(gpus: &Gpus, emitted: &Emitted, shaders: &gpu::Shaders, scene: &Scen
 #[test]
 fn presets_hold_on_hard_cases_in_every_language() {
     let start = Instant::now();
-    let gpus = Gpus::default();
+    let gpus = Gpus::software();
     let root = common::root();
     let presets = variant::load_presets(&variant::presets_dir()).unwrap_or_else(|e| panic!("{e}"));
     let mut failures = Vec::new();
@@ -84,7 +84,7 @@ fn whole_matrix_holds_on_hard_cases_in_wgsl() {
         })
         .collect();
     let scratch = render::scratch_dir("hard-matrix").unwrap();
-    let gpus = Gpus::default();
+    let gpus = Gpus::software();
     let gpu = gpus.get(Language::Wgsl.api()).unwrap_or_else(|e| panic!("{e}"));
     let variants = matrix::sampled();
     let mut failures = Vec::new();
@@ -151,7 +151,7 @@ fn crytek_below_wall(radius: f32, bias: f32) -> usize {
 #[test]
 fn flat_surfaces_stay_flat() {
     let ctx = common::context();
-    let gpus = Gpus::default();
+    let gpus = Gpus::software();
     let gpu = gpus.get(Language::Wgsl.api()).unwrap_or_else(|e| panic!("{e}"));
     let scratch = render::scratch_dir("hard-flat").unwrap();
     // Three open planes, none with anything to occlude it: an oblique floor out to the horizon,
@@ -280,7 +280,7 @@ fn scene_knobs_are_checked_against_the_knob_table() {
 /// The checks are not vacuous: a real render passes, and each kind of corruption is reported.
 #[test]
 fn the_checks_catch_what_they_claim_to() {
-    let gpus = Gpus::default();
+    let gpus = Gpus::software();
     let scene = load_scene("scenes/hard/sky.ron");
     let g = GBuffer::render_at(&scene, 24, 24);
     let preset = variant::load_preset(&variant::presets_dir(), "seed-simple").unwrap_or_else(|e| panic!("{e}"));

@@ -28,7 +28,7 @@ fn effect_named(name: &str) -> Effect {
 #[test]
 fn planner_cases() {
     let ctx = Context::new(None, None);
-    let gpus = Gpus::default();
+    let gpus = Gpus::software();
     let mut failures = Vec::new();
     for case_path in common::files(&common::root().join("tests/plan"), "ron") {
         let case: Case = ron::from_str(&std::fs::read_to_string(&case_path).unwrap())

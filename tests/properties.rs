@@ -152,7 +152,7 @@ fn scene() -> impl Strategy<Value = SceneDesc> {
 fn random_variants_on_random_scenes_stay_finite_and_in_range() {
     let start = Instant::now();
     let ctx = common::context();
-    let gpus = Gpus::default();
+    let gpus = Gpus::software();
     let gpu = gpus.get(Language::Wgsl.api()).unwrap_or_else(|e| panic!("{e}"));
     let scratch = render::scratch_dir("properties").unwrap();
     let config = Config {

@@ -17,7 +17,7 @@ fn every_matrix_variant_renders_in_wgsl() {
     let g = GBuffer::render_at(&scene, 64, 64);
     let inputs = render::inputs(&scene, &g, Default::default());
     let scratch = render::scratch_dir("matrix-test").unwrap();
-    let gpus = Gpus::default();
+    let gpus = Gpus::software();
     let variants = matrix::sampled();
     let mut failures = Vec::new();
     for named in &variants {

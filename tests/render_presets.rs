@@ -11,7 +11,7 @@ use ssaogen::scene::{GBuffer, Scene};
 
 #[test]
 fn presets_agree_across_languages_and_match_goldens() {
-    let gpus = Gpus::default();
+    let gpus = Gpus::software();
     let root = common::root();
     let mut failures = Vec::new();
     let mut report = String::new();

@@ -30,7 +30,7 @@ use crate::error::{Error, Result};
 use crate::gpu::{self, Api, Language, RunTiming};
 use crate::metrics::{self, ErrorStats};
 use crate::reference::{self, ReferenceStats};
-use crate::render::{self, Emitted, Gpus};
+use crate::render::{self, Emitted};
 use crate::variant::{self, matrix, Kernel, KnobId, Named};
 
 pub use frontier::{frontier, frontier_indices, Point};
@@ -324,7 +324,7 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
         bar.inc(1);
     }
 
-    let gpus = Gpus::default();
+    let gpus = ctx.gpus();
     let gpu = gpus.get(Api::Vulkan)?;
     let scratch = render::scratch_dir("bench")?;
     let inputs = render::inputs(&scene, &g, Default::default());

@@ -92,10 +92,9 @@ pub struct Gpu {
 impl Gpu {
     /// The first adapter of the API. Fails when there is none: never falls back to another
     /// API or a different kind of adapter silently.
-    pub fn new(api: Api) -> Result<Gpu> {
-        if api == Api::Gl {
-            advertise_float_color_buffers();
-        }
+    /// A device on `api`: the adapter whose name contains `wanted` (case-insensitive), or the
+    /// system's default adapter when `wanted` is None.
+    pub fn new(api: Api, wanted: Option<&str>) -> Result<Gpu> {
         let backends = match api {
             Api::Vulkan => wgpu::Backends::VULKAN,
             Api::Gl => wgpu::Backends::GL,
@@ -104,28 +103,30 @@ impl Gpu {
         desc.backends = backends;
         desc.flags = wgpu::InstanceFlags::empty();
         let instance = wgpu::Instance::new(desc);
-        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
-            power_preference: wgpu::PowerPreference::None,
-            force_fallback_adapter: false,
-            compatible_surface: None,
-            ..Default::default()
-        }))
-        .map_err(|e| {
+        let none = |detail: String| {
             Error::Gpu(format!(
-                "no {api:?} adapter found ({e}). Install Mesa's software drivers \
+                "no {api:?} adapter{detail}. Install Mesa's software drivers \
                  (apt-get install mesa-vulkan-drivers libegl-mesa0) or run on a machine with a GPU"
             ))
-        })?;
-        let info = adapter.get_info();
-        let wanted = std::env::var("SSAOGEN_ADAPTER").ok();
-        if let Some(wanted) = &wanted {
-            if !info.name.contains(wanted.as_str()) {
-                return Err(Error::Gpu(format!(
-                    "SSAOGEN_ADAPTER={wanted} but the {api:?} adapter is `{}`",
-                    info.name
-                )));
+        };
+        let adapter = match wanted {
+            Some(wanted) => {
+                let adapters = pollster::block_on(instance.enumerate_adapters(backends));
+                let names: Vec<String> = adapters.iter().map(|a| a.get_info().name).collect();
+                adapters
+                    .into_iter()
+                    .find(|a| a.get_info().name.to_lowercase().contains(&wanted.to_lowercase()))
+                    .ok_or_else(|| none(format!(" named like `{wanted}` (found: {})", names.join(", "))))?
             }
-        }
+            None => pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+                power_preference: wgpu::PowerPreference::None,
+                force_fallback_adapter: false,
+                compatible_surface: None,
+                ..Default::default()
+            }))
+            .map_err(|e| none(format!(" found ({e})")))?,
+        };
+        let info = adapter.get_info();
         let mut features = wgpu::Features::PASSTHROUGH_SHADERS;
         // GL's downlevel rules forbid rendering to 32-bit float formats unless the adapter's
         // own format capabilities are allowed (desktop GL 4.5 renders them fine).
@@ -172,15 +173,16 @@ impl Gpu {
 
 /// GL 4.5 core renders to 32-bit float formats natively, but wgpu-hal only allows it when the
 /// driver lists GL_ARB_color_buffer_float, which Mesa leaves out of core-profile extension
-/// strings. Mesa's documented MESA_EXTENSION_OVERRIDE lists it again. A value the user set wins.
-fn advertise_float_color_buffers() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        if std::env::var_os("MESA_EXTENSION_OVERRIDE").is_none() {
-            std::env::set_var("MESA_EXTENSION_OVERRIDE", "+GL_ARB_color_buffer_float");
-        }
-    });
-}
+/// strings. Mesa's documented MESA_EXTENSION_OVERRIDE lists it again; it must be in the
+/// environment before the process starts threads (the binary's `main` sets it, and
+/// .cargo/config.toml for `cargo test`), so the library never sets it.
+pub const MESA_EXTENSION_OVERRIDE: (&str, &str) = ("MESA_EXTENSION_OVERRIDE", "+GL_ARB_color_buffer_float");
+
+/// The environment variable that names the adapter to use when no `--adapter` is given.
+pub const ADAPTER_VAR: &str = "SSAOGEN_ADAPTER";
+
+/// The name every software adapter of Mesa's carries: lavapipe (Vulkan) and llvmpipe (GL).
+pub const SOFTWARE_ADAPTER: &str = "llvmpipe";
 
 /// The G-buffer and camera a variant runs on. Rows are top first.
 pub struct Inputs<'a> {
