@@ -1,5 +1,5 @@
-//! The hard cases users report (shared/ANCHORS.md), as scenes in scenes/hard/: every preset in
-//! every language, and the whole matrix in WGSL, stay finite and in range on all of them; flat
+//! The hard cases users report (halos, gray flat ground, sky, far planes, f16, NaN, screen
+//! edges; see the README's Sources), as scenes in scenes/hard/: every preset in every language, and the whole matrix in WGSL, stay finite and in range on all of them; flat
 //! surfaces stay flat (up to the Crytek kernel's known, exactly predictable self-occlusion).
 
 mod common;

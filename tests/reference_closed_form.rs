@@ -1,5 +1,5 @@
-//! The ray-traced reference against every closed-form case in shared/ANCHORS.md, at the
-//! analytic points, to 0.01 absolute. 16384 low-discrepancy samples per point put the
+//! The ray-traced reference against every closed-form AO value (cosine-weighted visibility;
+//! see the README's Sources), at the analytic points, to 0.01 absolute. 16384 low-discrepancy samples per point put the
 //! estimator's error around 1e-3, so a real bias (wrong hemisphere, wrong weighting, wrong
 //! cap, self-intersection) fails these.
 

@@ -90,7 +90,7 @@ fn lit(x: f32) -> String {
     format!("{x:?}")
 }
 
-/// Crytek's 8 vectors (DIGEST 3): normalize(c_i) * (i + 1) * 0.875 / 7, i.e. lengths 1/8..1.
+/// Crytek's 8 vectors (the 2017 SSAO talk, from CryEngine's AmbientOcclusion.cfx): normalize(c_i) * (i + 1) * 0.875 / 7, i.e. lengths 1/8..1.
 pub fn crytek_kernel() -> Vec<[f32; 3]> {
     const CORNERS: [[f64; 3]; 8] = [
         [1.0, 1.0, 1.0],
@@ -137,7 +137,7 @@ pub fn hemisphere_kernel(n: u32) -> Vec<[f32; 3]> {
         .collect()
 }
 
-/// Simple SSAO's 3x3 axis pattern (DIGEST 8.1): xy = unit direction, spread over 0..90 degrees
+/// Simple SSAO's 3x3 axis pattern (as the 2017 SSAO talk shows it): xy = unit direction, spread over 0..90 degrees
 /// (the 4-fold expansion covers the rest) in a shuffled order, z = minimum length in 0.1..0.3.
 pub fn axis_pattern() -> Vec<[f32; 3]> {
     let mut rng = SplitMix64(0xa8e5_0000_0000_0009);

@@ -56,7 +56,7 @@ impl Resolution {
 }
 
 /// The float type of the AO math: cosines, weights, horizon angles and the sums. Sample deltas
-/// and reconstructed positions stay f32 (ANCHORS: dot(v, v) overflowed in f16 at silhouettes).
+/// and reconstructed positions stay f32 (dot(v, v) of a sample delta overflows f16 at silhouettes, as mobile ports report).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Precision {
     #[default]
@@ -87,15 +87,15 @@ impl AoPass {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub enum Kernel {
-    /// Crytek's 8 vectors (DIGEST 3), lengths radius * (1..=8) / 8, a full sphere.
+    /// Crytek's 8 vectors (the 2017 SSAO talk, from CryEngine's AmbientOcclusion.cfx), lengths radius * (1..=8) / 8, a full sphere.
     CrytekSphere,
-    /// Normal-oriented hemisphere (DIGEST 4), `samples` points with Chapman's
+    /// Normal-oriented hemisphere (the 2017 SSAO talk; John Chapman, "SSAO Tutorial", 2013), `samples` points with Chapman's
     /// lerp(0.1, 1, (i / samples)^2) length scaling.
     Hemisphere {
         #[serde(default)]
         samples: Count<1, 64, 16>,
     },
-    /// Simple SSAO's screen-space axes (DIGEST 8.1): one of 9 axes per pixel (3x3 pattern), each
+    /// Simple SSAO's screen-space axes (the 2017 SSAO talk; Mendez, "A Simple and Practical Approach to SSAO", gamedev.net r2753): one of 9 axes per pixel (3x3 pattern), each
     /// expanded to 4 directions, `steps` uniform taps per half-axis: 4 * steps taps.
     ScreenAxes {
         #[serde(default)]
@@ -120,7 +120,7 @@ pub enum Noise {
     Rotation4x4,
 }
 
-/// How one sample's occlusion is decided (DIGEST 5, ANCHORS "Reference implementations").
+/// How one sample's occlusion is decided (the 2017 SSAO talk; Mendez, gamedev.net r2753; LearnOpenGL, "SSAO"; GTAO, Jimenez et al. 2016).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Formula {
     /// max(0, dot(N, V)) * 1 / (1 + d).
@@ -138,9 +138,9 @@ pub enum Formula {
 pub enum Blur {
     #[default]
     Off,
-    /// Mean of the 4x4 block around the pixel (DIGEST 6).
+    /// Mean of the 4x4 block around the pixel (the 2017 SSAO talk).
     Box4x4,
-    /// 13-tap cross, weights 4, 3, 2, 1, with normal and depth thresholds (DIGEST 8.2).
+    /// 13-tap cross, weights 4, 3, 2, 1, with normal and depth thresholds (Simple SSAO, as the 2017 SSAO talk shows it).
     Bilateral13,
 }
 
@@ -148,7 +148,7 @@ pub enum Blur {
 pub enum Bleed {
     #[default]
     Off,
-    /// One bounce of the samples' lit color (DIGEST 8.4).
+    /// One bounce of the samples' lit color (Simple SSAO, as the 2017 SSAO talk shows it).
     OneBounce,
 }
 
@@ -156,7 +156,7 @@ pub enum Bleed {
 pub enum Luminance {
     #[default]
     Off,
-    /// Bright pixels keep their light: lerp(1 - ao, 1, luminance * amount) (DIGEST 8.3).
+    /// Bright pixels keep their light: lerp(1 - ao, 1, luminance * amount) (Simple SSAO, as the 2017 SSAO talk shows it).
     Modulate,
 }
 
