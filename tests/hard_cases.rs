@@ -1,6 +1,8 @@
 //! The hard cases users report (halos, gray flat ground, sky, far planes, f16, NaN, screen
-//! edges; see the README's Sources), as scenes in scenes/hard/: every preset in every language, and the whole matrix in WGSL, stay finite and in range on all of them; flat
-//! surfaces stay flat (up to the Crytek kernel's known, exactly predictable self-occlusion).
+//! edges; see the README's Sources), as scenes in scenes/hard/: every preset in every language,
+//! and the sampled matrix in WGSL, stay finite and in range on all of them; flat surfaces stay
+//! flat (up to the Crytek kernel's known, exactly predictable self-occlusion; the horizon
+//! kernel within 1e-6 of 0, as the README says).
 
 mod common;
 
@@ -73,7 +75,7 @@ fn presets_hold_on_hard_cases_in_every_language() {
 }
 
 #[test]
-fn whole_matrix_holds_on_hard_cases_in_wgsl() {
+fn sampled_matrix_holds_on_hard_cases_in_wgsl() {
     let start = Instant::now();
     let ctx = common::context();
     let scenes: Vec<(String, Scene, GBuffer)> = hard_scenes()
@@ -210,6 +212,12 @@ fn flat_surfaces_stay_flat() {
                         let bounded = kernel != Kernel::CrytekSphere || formula != Formula::DepthCompare;
                         if bounded && !(mean < 0.01) {
                             failures.push(format!("{case}: a flat plane's mean occlusion is {mean}, want < 0.01"));
+                        }
+                        // The README: GTAO rebuilds each sample on the slice line, so an open
+                        // plane is unoccluded up to f32 rounding of the normalisation (5.4e-7
+                        // measured; the gray planes before the rebuild were 0.02 to 0.09).
+                        if formula == Formula::Gtao && !(max < 1e-6) {
+                            failures.push(format!("{case}: GTAO on an open plane reaches {max}, the README says < 1e-6"));
                         }
                     }
                 }

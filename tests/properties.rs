@@ -12,7 +12,7 @@ use std::path::Path;
 use std::time::Instant;
 
 use proptest::prelude::*;
-use proptest::test_runner::{Config, FileFailurePersistence, TestCaseError, TestRunner};
+use proptest::test_runner::{Config, FileFailurePersistence, TestCaseError};
 
 use common::invariants;
 use ssaogen::gpu::{self, Language};
@@ -172,7 +172,7 @@ fn random_variants_on_random_scenes_stay_finite_and_in_range() {
         // Start from the committed seeds, so that each guard's own seed is replayed.
         let _ = std::fs::copy("proptest-regressions/properties.txt", "target/proptest-guard-experiments.txt");
     }
-    let mut runner = TestRunner::new(config);
+    let mut runner = common::proptest_runner(config);
     let (runs, sky_only) = (Cell::new(0u32), Cell::new(0u32));
     let result = runner.run(&(variant(), scene()), |(variant, desc)| {
         runs.set(runs.get() + 1);
@@ -206,7 +206,7 @@ fn random_variants_on_random_scenes_stay_finite_and_in_range() {
 /// The scene strategy keeps producing valid scenes (a bug there would hide behind fail()).
 #[test]
 fn random_scenes_are_valid() {
-    let mut runner = TestRunner::new(Config { cases: 200, failure_persistence: None, ..Config::default() });
+    let mut runner = common::proptest_runner(Config { cases: 200, failure_persistence: None, ..Config::default() });
     runner
         .run(&scene(), |desc| {
             let light = matches!(desc.lights.first(), Some(Light::Directional { .. }));

@@ -11,7 +11,7 @@ use ssaogen::scene::{GBuffer, Scene};
 use ssaogen::variant::matrix;
 
 #[test]
-fn every_matrix_variant_renders_in_wgsl() {
+fn sampled_matrix_renders_in_wgsl() {
     let ctx = Context::new(None, None);
     let scene = Scene::load(&common::root().join("scenes/cornell.ron")).unwrap_or_else(|e| panic!("{e}"));
     let g = GBuffer::render_at(&scene, 64, 64);

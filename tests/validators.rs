@@ -491,7 +491,7 @@ fn sampled_matrix_covers_every_choice_at_every_resolution_and_precision() {
 }
 
 #[test]
-fn every_matrix_variant_passes_every_validator() {
+fn sampled_matrix_passes_every_validator() {
     let accepted = matrix::sampled();
     let runs = validate_all("matrix", &accepted);
     assert!(

@@ -169,3 +169,25 @@ impl Image {
         }
     }
 }
+
+/// A proptest runner on a fixed seed, so CI cannot fail on a commit that did not cause it:
+/// `SSAOGEN_PROPTEST_SEED=<u64>` replays another seed, `=random` draws one (a longer
+/// exploration outside CI). The seed is printed either way.
+#[allow(dead_code)]
+pub fn proptest_runner(config: proptest::test_runner::Config) -> proptest::test_runner::TestRunner {
+    use proptest::test_runner::{RngAlgorithm, TestRng, TestRunner};
+    const CI_SEED: u64 = 0x55a0_9e4e_0000_0013;
+    let seed = match std::env::var("SSAOGEN_PROPTEST_SEED").ok().as_deref() {
+        None => CI_SEED,
+        Some("random") => std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(CI_SEED, |d| d.as_nanos() as u64),
+        Some(text) => text.parse().unwrap_or_else(|_| panic!("SSAOGEN_PROPTEST_SEED={text}: not a u64 or `random`")),
+    };
+    println!("proptest seed {seed} (SSAOGEN_PROPTEST_SEED={seed} replays it)");
+    let mut bytes = [0u8; 32];
+    for (i, chunk) in bytes.chunks_mut(8).enumerate() {
+        chunk.copy_from_slice(&seed.wrapping_add(i as u64).to_le_bytes());
+    }
+    TestRunner::new_with_rng(config, TestRng::from_seed(RngAlgorithm::ChaCha, &bytes))
+}
