@@ -14,6 +14,8 @@
 //! reports [`ReferenceStats`] (rays per second).
 
 pub mod frontier;
+mod images;
+mod plot;
 pub mod report;
 pub mod static_cost;
 

@@ -3,96 +3,9 @@
 
 use std::fmt::Write as _;
 
-use base64::Engine as _;
-
+pub use super::images::{heat_map_png, image_scale, visibility_png, HEAT_MAX};
+pub use super::plot::svg_plot;
 use super::{Options, Report, VariantResult};
-use crate::error::{Error, Result};
-
-/// Errors at or above this show as white in the heat maps.
-pub const HEAT_MAX: f32 = 0.5;
-
-/// The smallest integer shrink factor that keeps `images` images of `w` x `h` under `budget`
-/// pixels in all.
-pub fn image_scale(w: u32, h: u32, images: usize, budget: usize) -> u32 {
-    let mut f = 1u32;
-    while f < w.max(h) && (w.div_ceil(f) as usize) * (h.div_ceil(f) as usize) * images > budget {
-        f += 1;
-    }
-    f
-}
-
-/// Box-filters by `f`: each output pixel is the mean of the block's pixels where `mask` holds
-/// (None where none does).
-fn shrink(values: &[f32], mask: Option<&[bool]>, w: u32, h: u32, f: u32) -> (u32, u32, Vec<Option<f32>>) {
-    let (ow, oh) = (w.div_ceil(f), h.div_ceil(f));
-    let mut out = Vec::with_capacity((ow * oh) as usize);
-    for oy in 0..oh {
-        for ox in 0..ow {
-            let (mut sum, mut count) = (0.0f64, 0u32);
-            for y in oy * f..((oy + 1) * f).min(h) {
-                for x in ox * f..((ox + 1) * f).min(w) {
-                    let i = (y * w + x) as usize;
-                    if mask.is_none_or(|m| m[i]) {
-                        let v = values[i];
-                        // NaN shows as the worst value, like in the error figures.
-                        sum += if v.is_finite() { v as f64 } else { f64::INFINITY };
-                        count += 1;
-                    }
-                }
-            }
-            out.push((count > 0).then(|| (sum / count as f64) as f32));
-        }
-    }
-    (ow, oh, out)
-}
-
-fn png_data_uri(w: u32, h: u32, color: png::ColorType, bytes: &[u8]) -> Result<String> {
-    let mut encoded = Vec::new();
-    {
-        let mut encoder = png::Encoder::new(&mut encoded, w, h);
-        encoder.set_color(color);
-        encoder.set_depth(png::BitDepth::Eight);
-        let mut writer = encoder
-            .write_header()
-            .map_err(|e| Error::io("report image", std::io::Error::other(e.to_string())))?;
-        writer
-            .write_image_data(bytes)
-            .map_err(|e| Error::io("report image", std::io::Error::other(e.to_string())))?;
-    }
-    Ok(format!("data:image/png;base64,{}", base64::engine::general_purpose::STANDARD.encode(&encoded)))
-}
-
-fn byte(v: f32) -> u8 {
-    (if v.is_finite() { v.clamp(0.0, 1.0) } else { 0.0 } * 255.0 + 0.5) as u8
-}
-
-/// Occlusion shown as visibility, 1 - occlusion (white = unoccluded, so sky is white); a
-/// non-finite value shows black.
-pub fn visibility_png(occlusion: &[f32], w: u32, h: u32, f: u32) -> Result<String> {
-    let (ow, oh, v) = shrink(occlusion, None, w, h, f);
-    let bytes: Vec<u8> = v.iter().map(|o| byte(1.0 - o.unwrap_or(0.0))).collect();
-    png_data_uri(ow, oh, png::ColorType::Grayscale, &bytes)
-}
-
-/// |actual - reference| over the mask, black -> red -> yellow -> white at [`HEAT_MAX`]; pixels
-/// outside the mask (sky) are slate blue.
-pub fn heat_map_png(actual: &[f32], reference: &[f32], mask: &[bool], w: u32, h: u32, f: u32) -> Result<String> {
-    let err: Vec<f32> = actual
-        .iter()
-        .zip(reference)
-        .map(|(&a, &r)| if a.is_finite() { (a - r).abs() } else { f32::INFINITY })
-        .collect();
-    let (ow, oh, v) = shrink(&err, Some(mask), w, h, f);
-    let bytes: Vec<u8> = v.iter().flat_map(|e| heat_color(*e)).collect();
-    png_data_uri(ow, oh, png::ColorType::Rgb, &bytes)
-}
-
-pub fn heat_color(e: Option<f32>) -> [u8; 3] {
-    let Some(e) = e else { return [0x33, 0x44, 0x5c] };
-    let t = if e.is_finite() { (e / HEAT_MAX).clamp(0.0, 1.0) } else { 1.0 };
-    let c = |x: f32| byte(x.clamp(0.0, 1.0));
-    [c(3.0 * t), c(3.0 * t - 1.0), c(3.0 * t - 2.0)]
-}
 
 pub fn esc(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
@@ -109,7 +22,7 @@ pub fn ms(ns: u64) -> String {
     }
 }
 
-fn db(v: f64) -> String {
+pub(super) fn db(v: f64) -> String {
     if v.is_finite() {
         format!("{v:.2}")
     } else {
@@ -226,200 +139,6 @@ fn csv_cell(c: &str) -> String {
     } else {
         c.to_owned()
     }
-}
-
-/// A round step of about `range / 5`: 1, 2, 2.5 or 5 times a power of ten.
-fn nice_step(range: f64) -> f64 {
-    let raw = if range > 0.0 && range.is_finite() { range / 5.0 } else { 1.0 };
-    let p = 10f64.powf(raw.log10().floor());
-    let m = raw / p;
-    p * if m <= 1.0 {
-        1.0
-    } else if m <= 2.0 {
-        2.0
-    } else if m <= 2.5 {
-        2.5
-    } else if m <= 5.0 {
-        5.0
-    } else {
-        10.0
-    }
-}
-
-fn tick_label(v: f64, step: f64) -> String {
-    let decimals = (-step.log10().floor()).max(0.0) as usize + usize::from((step / 10f64.powf(step.log10().floor()) - 2.5).abs() < 1e-9);
-    format!("{v:.decimals$}")
-}
-
-/// Log-scale ticks: 1, 2 and 5 times the powers of ten inside [lo, hi].
-fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
-    let mut ticks = Vec::new();
-    let mut p = 10f64.powf(lo.log10().floor());
-    while p <= hi * 1.000_001 {
-        for m in [1.0, 2.0, 5.0] {
-            let t = p * m;
-            if t >= lo * 0.999_999 && t <= hi * 1.000_001 {
-                ticks.push(t);
-            }
-        }
-        p *= 10.0;
-    }
-    ticks
-}
-
-/// The nearest of 1, 2, 5 times a power of ten below (or above) `v`.
-fn round_125(v: f64, up: bool) -> f64 {
-    let p = 10f64.powf(v.log10().floor());
-    let steps = [1.0, 2.0, 5.0, 10.0];
-    if up {
-        p * steps.into_iter().find(|&m| p * m >= v * 0.999_999).unwrap_or(10.0)
-    } else {
-        p * steps.into_iter().rev().find(|&m| p * m <= v * 1.000_001).unwrap_or(1.0)
-    }
-}
-
-fn log_tick_label(t: f64) -> String {
-    if t >= 1.0 {
-        format!("{t:.0}")
-    } else {
-        let decimals = (-t.log10().floor()) as usize;
-        format!("{t:.decimals$}")
-    }
-}
-
-/// The error-vs-time scatter: every variant a point (name and figures on hover), the Pareto
-/// frontier a line with its points named. Time is on a log axis (variants differ by orders of
-/// magnitude); the error axis spans the data, not zero. `standalone` adds the XML header.
-pub fn svg_plot(report: &Report, standalone: bool) -> String {
-    let (w, h) = (780.0, 470.0);
-    let (left, right, top, bottom) = (72.0, 190.0, 34.0, 58.0);
-    let (pw, ph) = (w - left - right, h - top - bottom);
-    let pts: Vec<(f64, f64, &VariantResult)> = report
-        .variants
-        .iter()
-        .filter(|v| v.error.rmse.is_finite())
-        .map(|v| ((v.time.total.median_ns as f64 / 1e6).max(1e-6), v.error.rmse, v))
-        .collect();
-    let fold = |f: fn(&(f64, f64, &VariantResult)) -> f64, init: f64, pick: fn(f64, f64) -> f64| {
-        pts.iter().map(f).fold(init, pick)
-    };
-    let (t_lo, t_hi) = (fold(|p| p.0, f64::INFINITY, f64::min), fold(|p| p.0, 0.0, f64::max));
-    let (e_lo, e_hi) = (fold(|p| p.1, f64::INFINITY, f64::min), fold(|p| p.1, 0.0, f64::max));
-    let (t_lo, t_hi) = if pts.is_empty() { (0.1, 10.0) } else { (t_lo, t_hi) };
-    let (e_lo, e_hi) = if pts.is_empty() { (0.0, 1.0) } else { (e_lo, e_hi) };
-    // A 1-2-5 aligned time range with some room on both sides.
-    let (x_lo, x_hi) = (round_125(t_lo / 1.3, false), round_125(t_hi * 1.3, true));
-    let ys = nice_step((e_hi - e_lo).max(e_hi * 0.05).max(1e-6));
-    let y_lo = ((e_lo - ys * 0.5) / ys).floor().max(0.0) * ys;
-    let y_hi = ((e_hi + ys * 0.5) / ys).ceil() * ys;
-    let x = |t: f64| left + (t.log10() - x_lo.log10()) / (x_hi.log10() - x_lo.log10()) * pw;
-    let y = |e: f64| top + ph - (e - y_lo) / (y_hi - y_lo) * ph;
-    let mut s = String::new();
-    if standalone {
-        s.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    }
-    let _ = writeln!(
-        s,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" \
-         font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\">"
-    );
-    let _ = writeln!(s, "<rect width=\"{w}\" height=\"{h}\" fill=\"white\"/>");
-    let _ = writeln!(
-        s,
-        "<text x=\"{left}\" y=\"20\" font-size=\"14\" font-weight=\"bold\">{}: error vs time, {}x{}</text>",
-        esc(&report.scene),
-        report.width,
-        report.height
-    );
-    for t in log_ticks(x_lo, x_hi) {
-        let _ = writeln!(s, "<line x1=\"{0:.1}\" y1=\"{top}\" x2=\"{0:.1}\" y2=\"{1}\" stroke=\"#e6e6e6\"/>", x(t), top + ph);
-        let _ = writeln!(s, "<text x=\"{:.1}\" y=\"{}\" text-anchor=\"middle\">{}</text>", x(t), top + ph + 16.0, log_tick_label(t));
-    }
-    let mut e = y_lo;
-    while e <= y_hi + ys * 1e-9 {
-        let _ = writeln!(s, "<line x1=\"{left}\" y1=\"{0:.1}\" x2=\"{1}\" y2=\"{0:.1}\" stroke=\"#e6e6e6\"/>", y(e), left + pw);
-        let _ = writeln!(s, "<text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>", left - 6.0, y(e) + 4.0, tick_label(e, ys));
-        e += ys;
-    }
-    let _ = writeln!(s, "<rect x=\"{left}\" y=\"{top}\" width=\"{pw}\" height=\"{ph}\" fill=\"none\" stroke=\"#888\"/>");
-    let _ = writeln!(
-        s,
-        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">median frame time, ms, log scale ({}; relative only on a CPU driver)</text>",
-        left + pw / 2.0,
-        h - 14.0,
-        esc(&report.timing_source)
-    );
-    let _ = writeln!(
-        s,
-        "<text transform=\"translate(18 {}) rotate(-90)\" text-anchor=\"middle\">RMSE vs ray-traced reference (after blur)</text>",
-        top + ph / 2.0
-    );
-    let mut frontier: Vec<&(f64, f64, &VariantResult)> = pts.iter().filter(|p| p.2.on_frontier).collect();
-    frontier.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
-    if frontier.len() > 1 {
-        let line: Vec<String> = frontier.iter().map(|p| format!("{:.1},{:.1}", x(p.0), y(p.1))).collect();
-        let _ = writeln!(s, "<polyline points=\"{}\" fill=\"none\" stroke=\"#d9480f\" stroke-width=\"1.5\"/>", line.join(" "));
-    }
-    for (t, e, v) in pts.iter().filter(|p| !p.2.on_frontier).chain(frontier.iter().copied()) {
-        let (fill, r) = if v.on_frontier { ("#d9480f", 5.0) } else { ("#7f9cc6", 4.0) };
-        let _ = writeln!(
-            s,
-            "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"{r}\" fill=\"{fill}\" fill-opacity=\"0.85\"><title>{} - RMSE {:.4}, PSNR {} dB, {} ms{}</title></circle>",
-            x(*t),
-            y(*e),
-            esc(&v.name),
-            e,
-            db(v.error.psnr_db),
-            ms(v.time.total.median_ns),
-            if v.on_frontier { " (Pareto frontier)" } else { "" }
-        );
-    }
-    // Frontier names beside their points, nudged down until they overlap no earlier name.
-    let mut placed: Vec<(f64, f64, f64)> = Vec::new();
-    for (t, e, v) in &frontier {
-        let (lx, width) = (x(*t) + 7.0, 6.5 * v.name.chars().count() as f64);
-        let mut ly = y(*e) - 6.0;
-        for _ in 0..20 {
-            let hit = placed.iter().any(|&(px, py, pw)| lx < px + pw && px < lx + width && (ly - py).abs() < 13.0);
-            if !hit {
-                break;
-            }
-            ly += 13.0;
-        }
-        placed.push((lx, ly, width));
-        let _ = writeln!(s, "<text x=\"{lx:.1}\" y=\"{ly:.1}\" fill=\"#a33a0c\">{}</text>", esc(&v.name));
-    }
-    let lx = left + pw + 14.0;
-    let _ = writeln!(s, "<circle cx=\"{lx}\" cy=\"{}\" r=\"5\" fill=\"#d9480f\"/><text x=\"{}\" y=\"{}\">Pareto frontier</text>", top + 10.0, lx + 10.0, top + 14.0);
-    let _ = writeln!(s, "<circle cx=\"{lx}\" cy=\"{}\" r=\"4\" fill=\"#7f9cc6\"/><text x=\"{}\" y=\"{}\">other variants</text>", top + 28.0, lx + 10.0, top + 32.0);
-    let _ = writeln!(s, "<text x=\"{lx}\" y=\"{}\" font-size=\"11\" fill=\"#555\">lower-left is better</text>", top + 52.0);
-    let _ = writeln!(s, "<text x=\"{lx}\" y=\"{}\" font-size=\"11\" fill=\"#555\">reference: {} spp</text>", top + 68.0, report.spp);
-    let _ = writeln!(s, "<text x=\"{lx}\" y=\"{}\" font-size=\"11\" fill=\"#555\">hover a point for its name</text>", top + 84.0);
-    s.push_str("</svg>\n");
-    s
-}
-
-fn reference_line(report: &Report) -> String {
-    report
-        .references
-        .iter()
-        .map(|r| {
-            let how = match &r.stats {
-                Some(t) => format!(
-                    "traced in {:.2} s, {:.2} Mrays/s ({} AO + {} primary rays, {} threads)",
-                    t.seconds,
-                    t.rays_per_second / 1e6,
-                    t.ao_rays,
-                    t.primary_rays,
-                    t.threads
-                ),
-                None if r.source == "cache" => format!("from the cache ({:.2} s)", r.seconds),
-                None => format!("traced and cached in {:.2} s", r.seconds),
-            };
-            format!("radius {}: {} spp, mean occlusion {:.4}, {how}", r.radius, r.spp, r.mean_occlusion)
-        })
-        .collect::<Vec<_>>()
-        .join("; ")
 }
 
 const CSS: &str = "body{font-family:Helvetica,Arial,sans-serif;margin:24px;color:#222;max-width:1500px}\
@@ -641,4 +360,27 @@ mod tests {
         assert_eq!(esc("a<b&\"c\">"), "a&lt;b&amp;&quot;c&quot;&gt;");
         assert_eq!(csv_cell("a,b"), "\"a,b\"");
     }
+}
+
+fn reference_line(report: &Report) -> String {
+    report
+        .references
+        .iter()
+        .map(|r| {
+            let how = match &r.stats {
+                Some(t) => format!(
+                    "traced in {:.2} s, {:.2} Mrays/s ({} AO + {} primary rays, {} threads)",
+                    t.seconds,
+                    t.rays_per_second / 1e6,
+                    t.ao_rays,
+                    t.primary_rays,
+                    t.threads
+                ),
+                None if r.source == "cache" => format!("from the cache ({:.2} s)", r.seconds),
+                None => format!("traced and cached in {:.2} s", r.seconds),
+            };
+            format!("radius {}: {} spp, mean occlusion {:.4}, {how}", r.radius, r.spp, r.mean_occlusion)
+        })
+        .collect::<Vec<_>>()
+        .join("; ")
 }

@@ -1,0 +1,517 @@
+//! The pass sequence shared by every language: G-buffer upload, one target per pass in the
+//! graph's order, bind groups from reflection.json, timestamps and readback.
+
+use std::collections::BTreeMap;
+
+use glam::Mat4;
+
+use super::{Gpu, Shaders};
+use crate::error::{Error, Result};
+use crate::graph::{Format, INPUT_COLOR, INPUT_DEPTH, INPUT_NORMAL};
+use crate::reflection::{BindingKind, Reflection};
+
+/// A reflection texture's format as wgpu's.
+fn texture_format(layout: &Reflection, name: &str) -> Result<wgpu::TextureFormat> {
+    Ok(match layout.texture(name)?.format {
+        Format::R32float => wgpu::TextureFormat::R32Float,
+        Format::Rgba32float => wgpu::TextureFormat::Rgba32Float,
+    })
+}
+
+/// The G-buffer and camera a variant runs on. Rows are top first.
+pub struct Inputs<'a> {
+    pub width: u32,
+    pub height: u32,
+    /// Reversed-Z depth; 0 = sky.
+    pub depth: &'a [f32],
+    /// Unit view-space normals (xyz).
+    pub normal: &'a [[f32; 4]],
+    /// Direct-lit linear color.
+    pub color: &'a [[f32; 4]],
+    /// The reversed-Z projection the depth was made with.
+    pub projection: Mat4,
+    /// Knob values that replace the variant's defaults.
+    pub knobs: BTreeMap<String, f32>,
+}
+
+/// What a run reads back.
+#[derive(Debug, Clone)]
+pub struct Rendered {
+    pub width: u32,
+    pub height: u32,
+    pub adapter: String,
+    /// Occlusion from the AO pass, before any blur, at the AO pass's own resolution
+    /// (`ao_raw_size`: half the G-buffer's with `resolution: Half`).
+    pub ao_raw: Vec<f32>,
+    pub ao_raw_size: (u32, u32),
+    /// Occlusion as the composite pass reads it (after the blur, if any).
+    pub ao: Vec<f32>,
+    /// One-bounce light as the composite pass reads it (zeros without bleed).
+    pub bleed: Vec<[f32; 3]>,
+    pub final_color: Vec<[f32; 4]>,
+    /// GPU time per pass in nanoseconds, when the adapter has timestamp queries.
+    pub pass_ns: Vec<(String, u64)>,
+}
+
+/// Fills the uniform block: the matrices, then each knob from `knobs` or its default.
+pub fn uniform_bytes(layout: &Reflection, inputs: &Inputs) -> Result<Vec<u8>> {
+    let Some(block) = &layout.uniform_block else { return Ok(Vec::new()) };
+    let mut bytes = vec![0u8; block.size as usize];
+    for f in &block.fields {
+        let at = f.offset as usize;
+        let values: Vec<f32> = match f.name.as_str() {
+            "proj" => inputs.projection.to_cols_array().to_vec(),
+            "inv_proj" => inputs.projection.inverse().to_cols_array().to_vec(),
+            name => {
+                let v = inputs.knobs.get(name).copied().or(f.default).ok_or_else(|| {
+                    Error::Gpu(format!("uniform field `{name}` has no value and no default"))
+                })?;
+                vec![v]
+            }
+        };
+        if f.ty != "f32" && f.ty != "mat4x4<f32>" {
+            return Err(Error::Gpu(format!("uniform field `{}` has unsupported type {}", f.name, f.ty)));
+        }
+        for (i, v) in values.iter().enumerate() {
+            bytes[at + 4 * i..at + 4 * i + 4].copy_from_slice(&v.to_le_bytes());
+        }
+    }
+    Ok(bytes)
+}
+
+fn texel_size(format: wgpu::TextureFormat) -> u32 {
+    match format {
+        wgpu::TextureFormat::R32Float => 4,
+        _ => 16,
+    }
+}
+
+fn padded_row(width: u32, format: wgpu::TextureFormat) -> u32 {
+    let row = width * texel_size(format);
+    row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT
+}
+
+/// Every pass's layout holds all of the module's bindings, not only those its entry point reads.
+/// wgpu-hal's Vulkan back end numbers a layout's descriptors 0, 1, 2, .. in entry order and only
+/// remaps naga modules to match; passthrough SPIR-V keeps the numbers it was written with. With
+/// every binding present, and the composer numbering them 0..n (compose::renumber_bindings), the
+/// two agree. A per-pass subset read the wrong descriptors (garbage, and lavapipe crashed).
+/// GL slots are numbered over this full list too (src/emit/layout.rs).
+pub fn pass_bindings(layout: &Reflection) -> Vec<&crate::reflection::Binding> {
+    let mut b: Vec<&crate::reflection::Binding> = layout.bindings.iter().collect();
+    b.sort_by_key(|b| (b.wgsl.group, b.wgsl.binding));
+    b
+}
+
+/// Runs a variant's passes in order (ao, blur if any, composite) and reads back the results.
+pub fn run(gpu: &Gpu, shaders: &Shaders, layout: &Reflection, inputs: &Inputs) -> Result<Rendered> {
+    let prepared = prepare(gpu, shaders, layout, inputs)?;
+    run_prepared(gpu, layout, &prepared)
+}
+
+/// One timed repeat of a variant's passes.
+#[derive(Debug, Clone)]
+pub struct RunTiming {
+    /// GPU time per pass in nanoseconds (empty without timestamp queries).
+    pub pass_ns: Vec<(String, u64)>,
+    /// Host wall time from submit until the timestamps are back (no image readback).
+    pub wall_ns: u64,
+}
+
+/// [`run`] once (the images; it also warms the driver up), then the same pipelines on the same
+/// uploaded textures `runs` more times, timing each. Pipelines are built once, so the repeats
+/// measure the passes, not shader compilation.
+pub fn run_repeated(
+    gpu: &Gpu,
+    shaders: &Shaders,
+    layout: &Reflection,
+    inputs: &Inputs,
+    runs: usize,
+) -> Result<(Rendered, Vec<RunTiming>)> {
+    let prepared = prepare(gpu, shaders, layout, inputs)?;
+    let first = run_prepared(gpu, layout, &prepared)?;
+    let mut timings = Vec::with_capacity(runs);
+    for _ in 0..runs {
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        encode_passes(&mut encoder, layout, &prepared);
+        let stamps = resolve_timestamps(gpu, &mut encoder, &prepared);
+        let start = std::time::Instant::now();
+        gpu.checked("submit", || gpu.queue.submit([encoder.finish()]))?;
+        let pass_ns = match &stamps {
+            Some(buffer) => read_pass_ns(gpu, layout, buffer)?,
+            None => {
+                gpu.device
+                    .poll(wgpu::PollType::wait_indefinitely())
+                    .map_err(|e| Error::Gpu(format!("poll: {e}")))?;
+                Vec::new()
+            }
+        };
+        timings.push(RunTiming { pass_ns, wall_ns: start.elapsed().as_nanos() as u64 });
+    }
+    Ok((first, timings))
+}
+
+/// A variant's device state for one G-buffer: textures uploaded and pipelines built once.
+struct Prepared {
+    width: u32,
+    height: u32,
+    textures: BTreeMap<String, wgpu::Texture>,
+    pipelines: Vec<(wgpu::RenderPipeline, wgpu::BindGroup)>,
+    queries: Option<wgpu::QuerySet>,
+    query_count: u32,
+}
+
+fn prepare(gpu: &Gpu, shaders: &Shaders, layout: &Reflection, inputs: &Inputs) -> Result<Prepared> {
+    let (w, h) = (inputs.width, inputs.height);
+    let n = (w * h) as usize;
+    if inputs.depth.len() != n || inputs.normal.len() != n || inputs.color.len() != n {
+        return Err(Error::Gpu(format!("G-buffer sizes do not match {w}x{h}")));
+    }
+    let device = &gpu.device;
+    let size = wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 };
+    let make_texture = |name: &str, format: wgpu::TextureFormat, size: wgpu::Extent3d, target: bool| -> Result<wgpu::Texture> {
+        let mut usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST;
+        if target {
+            usage |= wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
+        }
+        gpu.checked(&format!("texture {name} ({format:?})"), || {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(name),
+                size,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        })
+    };
+    let upload = |texture: &wgpu::Texture, bytes: &[u8], texel: u32| {
+        gpu.queue.write_texture(
+            texture.as_image_copy(),
+            bytes,
+            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(w * texel), rows_per_image: Some(h) },
+            size,
+        );
+    };
+
+    // The G-buffer inputs the variant lists (an `ao: Off` variant reads color only).
+    let mut textures: BTreeMap<String, wgpu::Texture> = BTreeMap::new();
+    let gbuffer: [(&str, &[u8]); 3] = [
+        (INPUT_DEPTH, bytemuck::cast_slice(inputs.depth)),
+        (INPUT_NORMAL, bytemuck::cast_slice(inputs.normal)),
+        (INPUT_COLOR, bytemuck::cast_slice(inputs.color)),
+    ];
+    for (name, bytes) in gbuffer {
+        let Ok(format) = texture_format(layout, name) else { continue };
+        let texture = make_texture(name, format, size, false)?;
+        upload(&texture, bytes, texel_size(format));
+        textures.insert(name.to_owned(), texture);
+    }
+    for pass in &layout.passes {
+        let format = texture_format(layout, &pass.writes)?;
+        let (tw, th) = layout.texture_size(&pass.writes, w, h)?;
+        let target_size = wgpu::Extent3d { width: tw, height: th, depth_or_array_layers: 1 };
+        textures.insert(pass.writes.clone(), make_texture(&pass.writes, format, target_size, true)?);
+    }
+
+    let unused = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("unused binding"),
+        size: wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: wgpu::TextureFormat::R32Float,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING,
+        view_formats: &[],
+    });
+
+    let uniform_data = uniform_bytes(layout, inputs)?;
+    let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("params"),
+        size: uniform_data.len().max(16) as u64,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    gpu.queue.write_buffer(&uniforms, 0, &uniform_data);
+
+    let query_count = 2 * layout.passes.len() as u32;
+    let queries = gpu.timestamps.then(|| {
+        device.create_query_set(&wgpu::QuerySetDescriptor {
+            label: Some("pass timestamps"),
+            ty: wgpu::QueryType::Timestamp,
+            count: query_count,
+        })
+    });
+
+    let mut pipelines = Vec::with_capacity(layout.passes.len());
+    for pass in &layout.passes {
+        let bindings = pass_bindings(layout);
+        let entries: Vec<wgpu::BindGroupLayoutEntry> = bindings
+            .iter()
+            .map(|b| wgpu::BindGroupLayoutEntry {
+                binding: b.wgsl.binding,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: if b.kind == BindingKind::UniformBuffer {
+                    wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    }
+                } else {
+                    wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    }
+                },
+                count: None,
+            })
+            .collect();
+        // Textures the pass does not read get a 1x1 stand-in: see `pass_bindings`.
+        let views: Vec<Option<wgpu::TextureView>> = bindings
+            .iter()
+            .map(|b| {
+                if b.kind == BindingKind::UniformBuffer {
+                    return Ok(None);
+                }
+                let texture = match pass.reads.iter().find(|r| r.binding == b.name) {
+                    Some(read) => textures.get(&read.texture).ok_or_else(|| {
+                        Error::Gpu(format!("pass {} reads unknown texture {}", pass.name, read.texture))
+                    })?,
+                    None => &unused,
+                };
+                Ok(Some(texture.create_view(&Default::default())))
+            })
+            .collect::<Result<_>>()?;
+        let (vs, vs_entry) = shaders.get(&pass.vertex)?;
+        let (fs, fs_entry) = shaders.get(&pass.fragment)?;
+        let target_format = texture_format(layout, &pass.writes)?;
+        let (pipeline, bind_group) = gpu.checked(&format!("pass {}", pass.name), || {
+            let bgl = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some(&pass.name),
+                entries: &entries,
+            });
+            let group_entries: Vec<wgpu::BindGroupEntry> = bindings
+                .iter()
+                .zip(&views)
+                .map(|(b, view)| wgpu::BindGroupEntry {
+                    binding: b.wgsl.binding,
+                    resource: match view {
+                        Some(v) => wgpu::BindingResource::TextureView(v),
+                        None => uniforms.as_entire_binding(),
+                    },
+                })
+                .collect();
+            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some(&pass.name),
+                layout: &bgl,
+                entries: &group_entries,
+            });
+            let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some(&pass.name),
+                bind_group_layouts: &[Some(&bgl)],
+                immediate_size: 0,
+            });
+            let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(&pass.name),
+                layout: Some(&pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: vs,
+                    entry_point: Some(vs_entry),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
+                depth_stencil: None,
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: fs,
+                    entry_point: Some(fs_entry),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: target_format,
+                        blend: None,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            });
+            (pipeline, bind_group)
+        })?;
+        pipelines.push((pipeline, bind_group));
+    }
+    Ok(Prepared { width: w, height: h, textures, pipelines, queries, query_count })
+}
+
+/// Records every pass, each between its two timestamp writes when there are queries.
+fn encode_passes(encoder: &mut wgpu::CommandEncoder, layout: &Reflection, p: &Prepared) {
+    for (pass_index, (pass, (pipeline, bind_group))) in layout.passes.iter().zip(&p.pipelines).enumerate() {
+        let target = p.textures[&pass.writes].create_view(&Default::default());
+        let timestamp_writes = p.queries.as_ref().map(|q| wgpu::RenderPassTimestampWrites {
+            query_set: q,
+            beginning_of_pass_write_index: Some(2 * pass_index as u32),
+            end_of_pass_write_index: Some(2 * pass_index as u32 + 1),
+        });
+        let mut rp = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some(&pass.name),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &target,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        rp.set_pipeline(pipeline);
+        rp.set_bind_group(0, bind_group, &[]);
+        rp.draw(0..3, 0..1);
+    }
+}
+
+/// Copies the pass timestamps into a mappable buffer, when there are queries.
+fn resolve_timestamps(gpu: &Gpu, encoder: &mut wgpu::CommandEncoder, p: &Prepared) -> Option<wgpu::Buffer> {
+    let device = &gpu.device;
+    let query_count = p.query_count;
+    p.queries.as_ref().map(|q| {
+        let resolve = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("timestamps"),
+            size: 8 * query_count as u64,
+            usage: wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
+            mapped_at_creation: false,
+        });
+        let read = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("timestamps read"),
+            size: 8 * query_count as u64,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        encoder.resolve_query_set(q, 0..query_count, &resolve, 0);
+        encoder.copy_buffer_to_buffer(&resolve, 0, &read, 0, 8 * query_count as u64);
+        read
+    })
+}
+
+/// Nanoseconds per pass from a resolved timestamp buffer.
+fn read_pass_ns(gpu: &Gpu, layout: &Reflection, buffer: &wgpu::Buffer) -> Result<Vec<(String, u64)>> {
+    let bytes = map_read(gpu, buffer)?;
+    let stamps: &[u64] = bytemuck::cast_slice(&bytes);
+    let period = gpu.queue.get_timestamp_period() as f64;
+    Ok(layout
+        .passes
+        .iter()
+        .enumerate()
+        .map(|(i, pass)| {
+            let ticks = stamps[2 * i + 1].saturating_sub(stamps[2 * i]);
+            (pass.name.clone(), (ticks as f64 * period) as u64)
+        })
+        .collect())
+}
+
+fn run_prepared(gpu: &Gpu, layout: &Reflection, p: &Prepared) -> Result<Rendered> {
+    let (w, h) = (p.width, p.height);
+    let n = (w * h) as usize;
+    let device = &gpu.device;
+    let textures = &p.textures;
+    let mut encoder = device.create_command_encoder(&Default::default());
+    encode_passes(&mut encoder, layout, p);
+
+    // Readback buffers, one per pass output, plus the timestamps.
+    let mut readbacks = Vec::new();
+    for pass in &layout.passes {
+        let format = texture_format(layout, &pass.writes)?;
+        let (tw, th) = layout.texture_size(&pass.writes, w, h)?;
+        let size = wgpu::Extent3d { width: tw, height: th, depth_or_array_layers: 1 };
+        let row = padded_row(tw, format);
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(&pass.writes),
+            size: (row * th) as u64,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        encoder.copy_texture_to_buffer(
+            textures[&pass.writes].as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(row), rows_per_image: Some(th) },
+            },
+            size,
+        );
+        readbacks.push((pass.writes.clone(), format, row, (tw, th), buffer));
+    }
+    let timestamp_buffer = resolve_timestamps(gpu, &mut encoder, p);
+    gpu.checked("submit", || gpu.queue.submit([encoder.finish()]))?;
+
+    let mut images: BTreeMap<String, Vec<[f32; 4]>> = BTreeMap::new();
+    let mut sizes: BTreeMap<&str, (u32, u32)> = BTreeMap::new();
+    for (name, format, row, (tw, th), buffer) in &readbacks {
+        sizes.insert(name, (*tw, *th));
+        let bytes = map_read(gpu, buffer)?;
+        let texel = texel_size(*format) as usize;
+        let mut image = Vec::with_capacity((tw * th) as usize);
+        for y in 0..*th as usize {
+            let start = y * *row as usize;
+            let line: &[f32] = bytemuck::cast_slice(&bytes[start..start + *tw as usize * texel]);
+            if texel == 4 {
+                image.extend(line.iter().map(|&v| [v, 0.0, 0.0, 0.0]));
+            } else {
+                image.extend(line.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]));
+            }
+        }
+        images.insert(name.clone(), image);
+    }
+    let pass_ns = match &timestamp_buffer {
+        Some(buffer) => read_pass_ns(gpu, layout, buffer)?,
+        None => Vec::new(),
+    };
+
+    // A variant without AO (`ao: Off`) has no AO texture: its occlusion reads back as 0. With
+    // bleed the AO texture is rgba (rgb = bounce light, a = occlusion).
+    let results = &layout.results;
+    let bleed_on = match &results.ao {
+        Some(ao) => layout.texture(ao)?.format == Format::Rgba32float,
+        None => false,
+    };
+    let occlusion_of = |img: &Vec<[f32; 4]>| -> Vec<f32> {
+        img.iter().map(|t| if bleed_on { t[3] } else { t[0] }).collect()
+    };
+    let no_ao = vec![[0.0f32; 4]; n];
+    let image = |name: &Option<String>| name.as_ref().and_then(|n| images.get(n)).unwrap_or(&no_ao);
+    let ao_image = image(&results.ao);
+    let final_color = images
+        .get(&results.final_color)
+        .ok_or_else(|| Error::Gpu(format!("no pass writes the final color `{}`", results.final_color)))?;
+    Ok(Rendered {
+        width: w,
+        height: h,
+        adapter: gpu.adapter_name.clone(),
+        ao_raw: occlusion_of(image(&results.ao_raw)),
+        ao_raw_size: results.ao_raw.as_deref().and_then(|n| sizes.get(n)).copied().unwrap_or((w, h)),
+        ao: occlusion_of(ao_image),
+        bleed: ao_image.iter().map(|t| if bleed_on { [t[0], t[1], t[2]] } else { [0.0; 3] }).collect(),
+        final_color: final_color.clone(),
+        pass_ns,
+    })
+}
+
+fn map_read(gpu: &Gpu, buffer: &wgpu::Buffer) -> Result<Vec<u8>> {
+    let slice = buffer.slice(..);
+    let (tx, rx) = std::sync::mpsc::channel();
+    slice.map_async(wgpu::MapMode::Read, move |r| {
+        let _ = tx.send(r);
+    });
+    gpu.device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| Error::Gpu(format!("poll: {e}")))?;
+    rx.recv()
+        .map_err(|e| Error::Gpu(format!("map: {e}")))?
+        .map_err(|e| Error::Gpu(format!("map: {e}")))?;
+    let bytes = slice.get_mapped_range().map_err(|e| Error::Gpu(format!("map: {e}")))?.to_vec();
+    buffer.unmap();
+    Ok(bytes)
+}
