@@ -90,3 +90,32 @@ pub fn heat_color(e: Option<f32>) -> [u8; 3] {
     let c = |x: f32| byte(x.clamp(0.0, 1.0));
     [c(3.0 * t), c(3.0 * t - 1.0), c(3.0 * t - 2.0)]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn image_scale_fits_budget() {
+        assert_eq!(image_scale(64, 64, 7, 1 << 20), 1);
+        let f = image_scale(512, 512, 217, 8 << 20);
+        assert!(512u32.div_ceil(f).pow(2) as usize * 217 <= 8 << 20 && f > 1);
+    }
+
+    #[test]
+    fn shrink_averages_masked_pixels() {
+        let v = [0.0, 1.0, 0.5, 9.0];
+        let (w, h, out) = shrink(&v, Some(&[true, true, true, false]), 2, 2, 2);
+        assert_eq!((w, h), (1, 1));
+        assert!((out[0].unwrap() - 0.5).abs() < 1e-6);
+        let (_, _, none) = shrink(&v, Some(&[false; 4]), 2, 2, 2);
+        assert_eq!(none, vec![None]);
+    }
+
+    #[test]
+    fn heat_ramp_ends() {
+        assert_eq!(heat_color(Some(0.0)), [0, 0, 0]);
+        assert_eq!(heat_color(Some(HEAT_MAX)), [255, 255, 255]);
+        assert_eq!(heat_color(Some(f32::NAN)), [255, 255, 255]);
+    }
+}

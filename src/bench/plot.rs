@@ -175,3 +175,25 @@ pub fn svg_plot(report: &Report, standalone: bool) -> String {
     s.push_str("</svg>\n");
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nice_steps_are_round() {
+        assert_eq!(nice_step(10.0), 2.0);
+        assert_eq!(nice_step(0.12), 0.025);
+        assert_eq!(nice_step(4.0), 1.0);
+        assert_eq!(nice_step(0.0), 1.0);
+    }
+
+    #[test]
+    fn log_ticks_are_1_2_5() {
+        assert_eq!(log_ticks(1.0, 100.0), vec![1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0]);
+        assert_eq!(log_tick_label(0.05), "0.05");
+        assert_eq!(log_tick_label(200.0), "200");
+        assert_eq!((round_125(140.0, false), round_125(11_000.0, true)), (100.0, 20_000.0));
+        assert_eq!((round_125(0.3, false), round_125(0.3, true)), (0.2, 0.5));
+    }
+}

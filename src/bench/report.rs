@@ -310,58 +310,6 @@ pub fn markdown(report: &Report, svg_name: &str, opts: &Options) -> String {
     s
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn nice_steps_are_round() {
-        assert_eq!(nice_step(10.0), 2.0);
-        assert_eq!(nice_step(0.12), 0.025);
-        assert_eq!(nice_step(4.0), 1.0);
-        assert_eq!(nice_step(0.0), 1.0);
-    }
-
-    #[test]
-    fn log_ticks_are_1_2_5() {
-        assert_eq!(log_ticks(1.0, 100.0), vec![1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0]);
-        assert_eq!(log_tick_label(0.05), "0.05");
-        assert_eq!(log_tick_label(200.0), "200");
-        assert_eq!((round_125(140.0, false), round_125(11_000.0, true)), (100.0, 20_000.0));
-        assert_eq!((round_125(0.3, false), round_125(0.3, true)), (0.2, 0.5));
-    }
-
-    #[test]
-    fn image_scale_fits_budget() {
-        assert_eq!(image_scale(64, 64, 7, 1 << 20), 1);
-        let f = image_scale(512, 512, 217, 8 << 20);
-        assert!(512u32.div_ceil(f).pow(2) as usize * 217 <= 8 << 20 && f > 1);
-    }
-
-    #[test]
-    fn shrink_averages_masked_pixels() {
-        let v = [0.0, 1.0, 0.5, 9.0];
-        let (w, h, out) = shrink(&v, Some(&[true, true, true, false]), 2, 2, 2);
-        assert_eq!((w, h), (1, 1));
-        assert!((out[0].unwrap() - 0.5).abs() < 1e-6);
-        let (_, _, none) = shrink(&v, Some(&[false; 4]), 2, 2, 2);
-        assert_eq!(none, vec![None]);
-    }
-
-    #[test]
-    fn heat_ramp_ends() {
-        assert_eq!(heat_color(Some(0.0)), [0, 0, 0]);
-        assert_eq!(heat_color(Some(HEAT_MAX)), [255, 255, 255]);
-        assert_eq!(heat_color(Some(f32::NAN)), [255, 255, 255]);
-    }
-
-    #[test]
-    fn html_escapes() {
-        assert_eq!(esc("a<b&\"c\">"), "a&lt;b&amp;&quot;c&quot;&gt;");
-        assert_eq!(csv_cell("a,b"), "\"a,b\"");
-    }
-}
-
 fn reference_line(report: &Report) -> String {
     report
         .references
@@ -383,4 +331,15 @@ fn reference_line(report: &Report) -> String {
         })
         .collect::<Vec<_>>()
         .join("; ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn html_escapes() {
+        assert_eq!(esc("a<b&\"c\">"), "a&lt;b&amp;&quot;c&quot;&gt;");
+        assert_eq!(csv_cell("a,b"), "\"a,b\"");
+    }
 }
