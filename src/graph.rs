@@ -96,6 +96,18 @@ pub struct PassGraph {
     pub final_color: &'static str,
 }
 
+/// The pass that computes AO (the one whose cost and bindings the planner and bench report).
+pub const AO_PASS: &str = "ao";
+
+/// The texture bindings of the templates: the G-buffer at the pass's resolution, the half-size
+/// G-buffer for the upsample, and the AO a pass reads.
+pub const BIND_DEPTH: &str = "depth_tex";
+pub const BIND_NORMAL: &str = "normal_tex";
+pub const BIND_COLOR: &str = "color_tex";
+pub const BIND_HALF_DEPTH: &str = "half_depth_tex";
+pub const BIND_HALF_NORMAL: &str = "half_normal_tex";
+pub const BIND_AO: &str = "ao_tex";
+
 /// The G-buffer textures a host uploads, by the name the graph gives them.
 pub const INPUT_DEPTH: &str = "depth";
 pub const INPUT_NORMAL: &str = "normal";
@@ -106,7 +118,7 @@ impl PassGraph {
         let tex = |name, format, resolution, meaning| Texture { name, format, resolution, meaning };
         let color = tex(INPUT_COLOR, Format::Rgba32float, SizeClass::Full, "linear lit color");
         if !v.ao.is_on() {
-            let composite = pass("composite", "final", vec![("color_tex", INPUT_COLOR)]);
+            let composite = pass("composite", "final", vec![(BIND_COLOR, INPUT_COLOR)]);
             let final_ = tex("final", Format::Rgba32float, SizeClass::Full, "color, unchanged");
             return PassGraph { textures: vec![color, final_], passes: vec![composite], ao: None, ao_raw: None, final_color: "final" };
         }
@@ -127,8 +139,8 @@ impl PassGraph {
         // At half resolution the AO pass and the blur read the half-size G-buffer through the
         // same bindings, so their code does not change.
         let (depth, normal, color) = if half { ("depth_half", "normal_half", "color_half") } else { (INPUT_DEPTH, INPUT_NORMAL, INPUT_COLOR) };
-        let gbuffer = || vec![("depth_tex", depth), ("normal_tex", normal), ("color_tex", color)];
-        let full_gbuffer = vec![("depth_tex", INPUT_DEPTH), ("normal_tex", INPUT_NORMAL), ("color_tex", INPUT_COLOR)];
+        let gbuffer = || vec![(BIND_DEPTH, depth), (BIND_NORMAL, normal), (BIND_COLOR, color)];
+        let full_gbuffer = vec![(BIND_DEPTH, INPUT_DEPTH), (BIND_NORMAL, INPUT_NORMAL), (BIND_COLOR, INPUT_COLOR)];
         if half {
             textures.push(tex("depth_half", Format::R32float, SizeClass::Half, "one depth of each 2x2 block (checkerboard nearest/farthest), moved to the half texel's centre on its tangent plane"));
             textures.push(tex("normal_half", Format::Rgba32float, SizeClass::Half, "the normal of the texel depth_half chose"));
@@ -140,21 +152,21 @@ impl PassGraph {
             }
         }
         textures.push(tex("ao_raw", ao_format, ao_size, ao_meaning));
-        passes.push(pass("ao", "ao_raw", gbuffer()));
+        passes.push(pass(AO_PASS, "ao_raw", gbuffer()));
         let mut ao = "ao_raw";
         if v.blur != Blur::Off {
             textures.push(tex("ao_blurred", ao_format, ao_size, ao_meaning));
-            passes.push(pass("blur", "ao_blurred", [gbuffer(), vec![("ao_tex", ao)]].concat()));
+            passes.push(pass("blur", "ao_blurred", [gbuffer(), vec![(BIND_AO, ao)]].concat()));
             ao = "ao_blurred";
         }
         if half {
             textures.push(tex("ao_full", ao_format, SizeClass::Full, ao_meaning));
-            let binds = [full_gbuffer.clone(), vec![("half_depth_tex", "depth_half"), ("half_normal_tex", "normal_half"), ("ao_tex", ao)]].concat();
+            let binds = [full_gbuffer.clone(), vec![(BIND_HALF_DEPTH, "depth_half"), (BIND_HALF_NORMAL, "normal_half"), (BIND_AO, ao)]].concat();
             passes.push(pass("upsample", "ao_full", binds));
             ao = "ao_full";
         }
         textures.push(tex("final", Format::Rgba32float, SizeClass::Full, "color * light + bleed"));
-        passes.push(pass("composite", "final", [full_gbuffer, vec![("ao_tex", ao)]].concat()));
+        passes.push(pass("composite", "final", [full_gbuffer, vec![(BIND_AO, ao)]].concat()));
         PassGraph { textures, passes, ao: Some(ao), ao_raw: Some("ao_raw"), final_color: "final" }
     }
 

@@ -11,6 +11,7 @@ use serde::Serialize;
 use crate::compose::Composer;
 use crate::error::Result;
 use crate::gpu::{Language, Rendered};
+use crate::graph::AO_PASS;
 use crate::reference;
 use crate::render::{self, Emitted, Gpus};
 use crate::scene::{GBuffer, Scene};
@@ -277,7 +278,7 @@ fn counts(language: Language, emitted: &Emitted) -> Result<LanguageCounts> {
     Ok(LanguageCounts {
         language: language.name().to_owned(),
         entry_points: per_entry.len(),
-        ao_pass_bindings: per_entry.get("ao").map_or(0, |e| e.bindings.len()),
+        ao_pass_bindings: per_entry.get(AO_PASS).map_or(0, |e| e.bindings.len()),
         uniform_members: per_entry.values().map(|e| e.uniform_members).max().unwrap_or(0),
     })
 }
@@ -314,7 +315,7 @@ fn figures(gpus: &Gpus, emitted: &Emitted, inputs: &crate::gpu::Inputs, runs: us
         name: emitted.name.clone(),
         entry_points: layout.entry_points.len(),
         bindings: layout.bindings.len(),
-        ao_pass_bindings: layout.bindings.iter().filter(|b| b.used_by.iter().any(|u| u == "ao")).count(),
+        ao_pass_bindings: layout.bindings.iter().filter(|b| b.used_by.iter().any(|u| u == AO_PASS)).count(),
         uniform_fields: block.map_or(0, |b| b.fields.len()),
         uniform_bytes: block.map_or(0, |b| b.size),
         min_ns: totals.first().copied().unwrap_or(0),

@@ -362,7 +362,7 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
                     Some(PassCost { pass: p.name.clone(), cost: cost.clone() })
                 })
                 .collect();
-            let has_ao = emitted.layout.passes.iter().any(|p| p.name == "ao");
+            let has_ao = emitted.layout.passes.iter().any(|p| p.name == crate::graph::AO_PASS);
             let v = &named.variant;
             results.push(VariantResult {
                 name: named.name.clone(),

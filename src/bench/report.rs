@@ -220,7 +220,7 @@ pub fn html(report: &Report) -> String {
                 None => s.push_str("<td></td>"),
             }
         }
-        let ao_loads = pass_cost(v, "ao").map_or(String::new(), |c| c.cost.image_loads.to_string());
+        let ao_loads = pass_cost(v, crate::graph::AO_PASS).map_or(String::new(), |c| c.cost.image_loads.to_string());
         let _ = writeln!(
             s,
             "<td>{}</td><td>{ao_loads}</td><td>{}</td><td>{}</td></tr>",

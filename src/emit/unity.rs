@@ -12,7 +12,7 @@ use super::reflection;
 use super::OutputFile;
 use crate::compose::Composed;
 use crate::error::Result;
-use crate::graph::{Format, PassGraph};
+use crate::graph::{Format, PassGraph, BIND_AO, BIND_COLOR, BIND_DEPTH, BIND_NORMAL};
 
 #[derive(Debug, Clone)]
 pub struct Options {
@@ -57,22 +57,22 @@ const NORMAL_DECODE: &str = "    // Built-in deferred G-buffer RT2: rgb = world-
 
 fn input(binding: &str, options: &Options) -> Input {
     match binding {
-        "depth_tex" => Input {
+        BIND_DEPTH => Input {
             unity: "_CameraDepthTexture".to_owned(),
             decode: Some(DEPTH_DECODE),
             source: "camera depth (`DepthTextureMode.Depth` on the camera); decoded to reversed-Z (GL: 1 - depth)",
         },
-        "normal_tex" => Input {
+        BIND_NORMAL => Input {
             unity: "_CameraGBufferTexture2".to_owned(),
             decode: Some(NORMAL_DECODE),
             source: "deferred G-buffer RT2 (world normal * 0.5 + 0.5); decoded to view space with `unity_WorldToCamera`, z negated",
         },
-        "color_tex" => Input {
+        BIND_COLOR => Input {
             unity: "_MainTex".to_owned(),
             decode: None,
             source: "the image effect's source (`Graphics.Blit` sets it): linear HDR color",
         },
-        "ao_tex" => Input {
+        BIND_AO => Input {
             unity: options.ao_texture.clone(),
             decode: None,
             source: "the previous pass's output, set with `material.SetTexture`",
@@ -120,9 +120,9 @@ const HALF_INPUTS: &str = "SSAOGEN_HALF_INPUTS";
 /// The Unity texture that holds a binding's half-size G-buffer texture, for half-size passes.
 fn half_input(binding: &str) -> Option<&'static str> {
     match binding {
-        "depth_tex" => Some("_SsaoDepthHalf"),
-        "normal_tex" => Some("_SsaoNormalHalf"),
-        "color_tex" => Some("_SsaoColorHalf"),
+        BIND_DEPTH => Some("_SsaoDepthHalf"),
+        BIND_NORMAL => Some("_SsaoNormalHalf"),
+        BIND_COLOR => Some("_SsaoColorHalf"),
         _ => None,
     }
 }

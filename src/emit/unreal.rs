@@ -28,7 +28,7 @@ impl Default for Options {
 
 /// `ao` -> `AO`, `blur` -> `Blur`.
 pub fn pass_suffix(pass: &str) -> String {
-    if pass == "ao" {
+    if pass == crate::graph::AO_PASS {
         "AO".to_owned()
     } else {
         port::pascal_case(pass)
