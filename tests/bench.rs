@@ -2,7 +2,7 @@
 //! cost of known loops, and that a cheap preset is further from the ground truth than an
 //! expensive one.
 
-mod common;
+use crate::common;
 
 use ssaogen::bench::{self, frontier, static_cost, Point};
 use ssaogen::context::Context;

@@ -7,7 +7,7 @@
 //! - the Properties block and the Unreal parameter structs match reflection.json;
 //! - no sampler anywhere; seed-crytek's files are snapshotted; write_dir handles subfolders.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 

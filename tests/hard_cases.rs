@@ -4,7 +4,7 @@
 //! flat (up to the Crytek kernel's known, exactly predictable self-occlusion; the horizon
 //! kernel within 1e-6 of 0, as the README says).
 
-mod common;
+use crate::common;
 
 use std::collections::BTreeMap;
 use std::path::Path;

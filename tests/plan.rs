@@ -3,7 +3,7 @@
 //! four languages, and the planned module really is smaller in every language (read back from
 //! the emitted files with naga and glslang).
 
-mod common;
+use crate::common;
 
 use serde::Deserialize;
 use ssaogen::context::Context;

@@ -2,7 +2,7 @@
 //! for every preset, f16 claims are backed by f16 types in the file (SPIR-V `OpTypeFloat 16` with
 //! the `Float16` capability, WGSL `enable f16;`, HLSL `half`), and f32 claims by their absence.
 
-mod common;
+use crate::common;
 
 use serde_json::Value;
 

@@ -4,7 +4,7 @@
 //! Every render must pass the same checks as the hard cases (tests/common/invariants.rs).
 //! Failing seeds are kept in proptest-regressions/properties.txt and replayed first.
 
-mod common;
+use crate::common;
 
 use std::cell::Cell;
 use std::collections::BTreeMap;

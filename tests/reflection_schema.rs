@@ -3,7 +3,7 @@
 //! the schema is a valid 2020-12 schema that rejects broken files; and what the schema cannot
 //! say holds too (names refer to things that exist, files exist, offsets fit the block).
 
-mod common;
+use crate::common;
 
 use std::collections::BTreeSet;
 use std::path::Path;

@@ -2,7 +2,7 @@
 //! and blur at each other resolution x precision) renders in WGSL on lavapipe on one small
 //! scene: every variant composes, its pipelines build, and its output is finite with AO in [0, 1].
 
-mod common;
+use crate::common;
 
 use ssaogen::context::Context;
 use ssaogen::gpu::Language;

@@ -2,7 +2,7 @@
 //! languages (WGSL, SPIR-V and HLSL on lavapipe, GLSL on llvmpipe's GL). The languages must agree
 //! with each other, and the WGSL result must match the golden images in tests/golden/.
 
-mod common;
+use crate::common;
 
 use ssaogen::gpu::Language;
 use ssaogen::render::{self, Agreement, Emitted, Gpus};
