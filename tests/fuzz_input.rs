@@ -244,7 +244,7 @@ fn mutated_inputs_exit_0_or_2_from_the_binary() {
             let (bytes, what) = mutate(&mut rng, &std::fs::read(file).unwrap());
             let input = dir.path().join(format!("{kind}{i}.ron"));
             std::fs::write(&input, String::from_utf8_lossy(&bytes).as_bytes()).unwrap();
-            let out = dir.path().join(format!("out{i}"));
+            let out = dir.path().join(format!("out-{kind}{i}"));
             let mut cmd = Command::new(BIN);
             // --size keeps every G-buffer tiny; the file's own size is still parsed and checked.
             match kind {

@@ -277,7 +277,7 @@ fn scene_knobs_are_checked_against_the_knob_table() {
         ("{ \"radus\": 1 }", "knobs.radus: unknown knob; known knobs: radius, bias"),
     ] {
         let e = Scene::parse(&format!("({cam}, knobs: {knobs})"), Path::new("k.ron")).unwrap_err().to_string();
-        assert!(e.starts_with("k.ron: ") && e.contains(want), "{knobs}: {e}");
+        assert!(e.starts_with("k.ron:1:") && e.contains(want), "{knobs}: {e}");
     }
     let e = Scene::parse(&format!("({cam}, degenerate: Some((zero_normal_every: 3)))"), Path::new("k.ron"))
         .unwrap_err()
