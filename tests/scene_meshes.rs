@@ -4,6 +4,7 @@
 
 use std::path::Path;
 
+use ssaogen::scene::rock::{rock_obj, Rock, ROCK_OBJ};
 use ssaogen::scene::torus_knot::{torus_knot_obj, TorusKnot, TORUS_KNOT_OBJ};
 use ssaogen::scene::{Scene, Shape};
 
@@ -52,4 +53,18 @@ fn torus_knot_scene_loads_the_mesh() {
         .map(|p| p.shape.bounds().0.y)
         .fold(f64::INFINITY, f64::min);
     assert!(min_y > 0.0 && min_y < 0.2, "lowest point {min_y}");
+}
+
+#[test]
+fn committed_rock_matches_generator() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(ROCK_OBJ);
+    let generated = rock_obj(&Rock::default());
+    if std::env::var_os("SSAOGEN_UPDATE_MESHES").is_some() {
+        std::fs::write(&path, &generated).expect("write OBJ");
+    }
+    let committed = std::fs::read_to_string(&path).expect("scenes/meshes/rock.obj");
+    for (i, (a, b)) in committed.lines().zip(generated.lines()).enumerate() {
+        assert_eq!(a, b, "{}:{}: differs from the generator", path.display(), i + 1);
+    }
+    assert_eq!(committed, generated, "{}: length differs from the generator", path.display());
 }

@@ -30,6 +30,7 @@
 pub mod camera;
 pub mod gbuffer;
 pub mod geometry;
+pub mod rock;
 pub mod torus_knot;
 
 use std::collections::BTreeMap;
