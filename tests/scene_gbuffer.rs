@@ -358,3 +358,38 @@ fn previews_are_written_atomically() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Every scenes/hard/near_wall*.ron has a camera-facing wall on the near plane (exactly, or
+/// within f32 rounding of it) that covers the frame: a GPU keeps it at depth 1 (its clip test
+/// is inclusive), and so must the exact G-buffer, in every pixel; `bench` then has geometry to
+/// compare (it exited 2, "no geometry in view", when the wall was lost).
+#[test]
+fn walls_on_the_near_plane_are_kept_at_depth_one() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/hard");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.file_name().unwrap().to_string_lossy().starts_with("near_wall"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 2, "scenes/hard/near_wall*.ron lost cases: {files:?}");
+    for path in &files {
+        let s = Scene::load(path).unwrap_or_else(|e| panic!("{e}"));
+        let g = GBuffer::render(&s);
+        for i in 0..g.depth.len() {
+            assert_eq!(g.depth[i], 1.0, "{}: pixel {i}", path.display());
+            assert_eq!(g.normal[i], [0.0, 0.0, 1.0, 1.0], "{}: pixel {i}", path.display());
+        }
+        let out = tempfile::tempdir().unwrap();
+        let run = std::process::Command::new(env!("CARGO_BIN_EXE_ssaogen"))
+            .args(["bench", "--variants", "low", "--runs", "1", "--spp", "4", "--size", "16x16", "--scene"])
+            .arg(path)
+            .arg("--out")
+            .arg(out.path().join("bench"))
+            .arg("--cache")
+            .arg(out.path().join("cache"))
+            .output()
+            .unwrap();
+        assert!(run.status.success(), "{}: bench: {}", path.display(), String::from_utf8_lossy(&run.stderr));
+    }
+}

@@ -48,8 +48,14 @@ pub struct SurfacePoint {
 /// Traces the primary ray of pixel `(x, y)`. `None` is sky: nothing hit between the near
 /// and far planes (a hit whose f32 depth would round to 0 counts as sky too, so depth 0.0
 /// means sky and nothing else).
+///
+/// The near plane is inclusive, as a GPU's clip test `0 <= z <= w` is: a surface on it is drawn
+/// at depth 1. The ray starts on that plane, so such a hit lies at t = 0 give or take rounding
+/// (-0.0 for a wall at exactly `-near`), and the scene's numbers are f32: hits up to
+/// [`NEAR_PLANE_ULPS`] f32 ulps of the start's coordinates before it count, at depth 1.
 pub fn trace_primary(scene: &Scene, gen: &RayGen, x: u32, y: u32) -> Option<SurfacePoint> {
-    let ray = gen.ray(x, y);
+    let mut ray = gen.ray(x, y);
+    ray.tmin = -NEAR_PLANE_ULPS * f32::EPSILON as f64 * ray.origin.abs().max_element();
     let hit = scene.geometry.intersect(&ray)?;
     let depth = gen.depth(hit.point);
     if (depth as f32) <= 0.0 || !depth.is_finite() {
@@ -68,6 +74,11 @@ pub fn trace_primary(scene: &Scene, gen: &RayGen, x: u32, y: u32) -> Option<Surf
         depth: depth.min(1.0),
     })
 }
+
+/// How far before the near plane, in f32 ulps of the ray start's largest coordinate, a surface
+/// still counts as on it (see [`trace_primary`]): a wall written at the near distance lands up
+/// to about 2 ulps off it once its coordinates are rounded to f32.
+pub const NEAR_PLANE_ULPS: f64 = 8.0;
 
 /// Direct light with hard shadows, linear RGB.
 fn shade(scene: &Scene, sp: &SurfacePoint) -> DVec3 {
