@@ -271,3 +271,47 @@ fn content_hash_tracks_scene_and_mesh_bytes() {
     assert_ne!(b, c, "scene bytes must change the hash");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A mesh whose every triangle has zero area draws nothing, like an empty one: both are refused
+/// with the same kind of error (exit 2 from the binary, naming the scene, the field and the mesh,
+/// nothing written). A mesh with some degenerate triangles still loads, without them.
+#[test]
+fn zero_area_meshes_are_refused_like_empty_ones() {
+    let dir = temp_dir("zero-area");
+    let scene = |mesh: &str| {
+        format!("({CAM}, objects: [Plane(point: (0, 0, 0), normal: (0, 1, 0)), Mesh(path: \"{mesh}\")])")
+    };
+    let path = dir.join("s.ron");
+    // A point repeated, three collinear points, and a quad folded onto a line.
+    let flat = "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 1 1\nf 1 2 3\nf 1 2 3 2\n";
+    std::fs::write(dir.join("flat.obj"), flat).unwrap();
+    std::fs::write(dir.join("empty.obj"), "# nothing\n").unwrap();
+    for (mesh, want) in [
+        ("flat.obj", "contains no triangles with non-zero area (all 4 are degenerate)"),
+        ("empty.obj", "contains no triangles"),
+    ] {
+        let e = Scene::parse(&scene(mesh), &path).unwrap_err();
+        let msg = e.to_string();
+        assert!(matches!(e, SceneError::Mesh { .. }), "{mesh}: {msg}");
+        let head = format!("{}: objects[1] (Mesh).path: mesh {}: ", path.display(), dir.join(mesh).display());
+        assert!(msg.starts_with(&head) && msg.contains(want), "{mesh}: {msg}");
+        std::fs::write(&path, scene(mesh)).unwrap();
+        let out = dir.join(format!("out-{mesh}"));
+        let run = std::process::Command::new(env!("CARGO_BIN_EXE_ssaogen"))
+            .args(["gbuffer", "--scene"])
+            .arg(&path)
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&run.stderr);
+        assert_eq!(run.status.code(), Some(2), "{mesh}: {stderr}");
+        assert!(stderr.starts_with(&format!("error: {}", path.display())) && stderr.contains(want), "{mesh}: {stderr}");
+        assert!(!out.exists(), "{mesh}: bad input wrote {}", out.display());
+    }
+    // One good triangle among the degenerate ones: it alone is kept.
+    std::fs::write(dir.join("mixed.obj"), format!("{flat}f 1 2 4\n")).unwrap();
+    let s = Scene::parse(&scene("mixed.obj"), &path).unwrap();
+    assert_eq!(s.geometry.primitives().len(), 1);
+    let _ = std::fs::remove_dir_all(&dir);
+}

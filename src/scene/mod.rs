@@ -450,7 +450,8 @@ fn validate_camera(c: &Check, cam: &Camera) -> Result<(), SceneError> {
     Ok(())
 }
 
-/// Loads an OBJ (triangulated) and returns its world-space triangles and its bytes' hash.
+/// Loads an OBJ (triangulated) and returns its world-space triangles of non-zero area and its
+/// bytes.
 fn load_mesh(
     c: &Check,
     field: &str,
@@ -511,8 +512,16 @@ fn load_mesh(
             tris.push(tri);
         }
     }
+    // Zero-area triangles have no normal and cannot be hit: they are dropped. A mesh of nothing
+    // else draws nothing, which is as wrong as an empty file, and is refused the same way.
+    let all = tris.len();
+    tris.retain(|[a, b, c]| (*b - *a).cross(*c - *a).length_squared() > 0.0);
     if tris.is_empty() {
-        return Err(mesh_err("contains no triangles".into()));
+        return Err(mesh_err(if all == 0 {
+            "contains no triangles".into()
+        } else {
+            format!("contains no triangles with non-zero area (all {all} are degenerate): nothing to draw")
+        }));
     }
     Ok((tris, bytes))
 }
@@ -673,18 +682,15 @@ impl Scene {
                     let file = dir.join(mesh);
                     let (tris, bytes) = load_mesh(&c, &f("path"), &file, transform)?;
                     hash.write_chunk(&bytes);
+                    // load_mesh has dropped the zero-area triangles: every normal exists.
                     for [a, b, cc] in tris {
                         let (e1, e2) = (b - a, cc - a);
-                        let n = e1.cross(e2);
-                        // Zero-area triangles have no normal and cannot be hit; skip them.
-                        if n.length_squared() > 0.0 {
-                            push(Shape::Triangle {
-                                v0: a,
-                                e1,
-                                e2,
-                                normal: n.normalize(),
-                            });
-                        }
+                        push(Shape::Triangle {
+                            v0: a,
+                            e1,
+                            e2,
+                            normal: e1.cross(e2).normalize(),
+                        });
                     }
                 }
             }
