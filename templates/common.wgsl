@@ -53,6 +53,12 @@ fn load_normal(px: vec2<i32>) -> vec3<f32> {
     if !(len2 > 1e-12) {
         return vec3<f32>(0.0, 0.0, 1.0);
     }
+    // A unit normal (the contract) is used as stored. Renormalised, its last bits followed how
+    // the compiler rounded dot(n, n) (fused or not): GLSL and SPIR-V on Mesa differed in 2.5% of
+    // the pixels, and every tap built on n inherited it (issue 12). 1e-6 is 8 f32 ulps of 1.
+    if abs(len2 - 1.0) <= 1e-6 {
+        return n;
+    }
     return n * inverseSqrt(len2);
 }
 
@@ -99,22 +105,36 @@ fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p: vec3<f32>, n: vec3<f32>) -> ve
     return a + dir * (dot(p - a, n) / denom);
 }
 
-// The scene point seen through a pixel-space point that falls inside texel t: where its view
-// ray meets t's tangent plane (t's centre and normal). Exact for planar surfaces, where the
-// texel centre alone is up to half a pixel of depth slope off.
-fn surface_at(pixel: vec2<f32>, size: vec2<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec3<f32> {
-    return surface_on_ray(view_position(pixel, 1.0, size), view_position(pixel, 0.5, size), texel_centre, texel_normal);
+// The scene point a tap sees: where its view ray (through the pixel-space point `pixel`, which
+// falls inside texel t, and through the kernel point k) meets t's tangent plane (t's centre and
+// normal), w = 1. Exact for planar surfaces, where the texel centre alone is up to half a pixel
+// of depth slope off. The step is taken from k, a radius from the surface, not from the near
+// plane 10-100 times farther: its rounding, which compilers do differently (fused or not), then
+// stays at the few ulps of k instead of ~100.
+// w = 0 (xyz the texel centre) where the plane meets the ray only far from the texel, behind the
+// camera, or not at all: the texel then says nothing about that ray. That happens at grazing
+// planes, and where one pixel spans tens of degrees (a field of view near 180, an 8192x1 image):
+// comparing depths along the tap's ray and its texel centre's, that far apart, read an open floor
+// as 30% occluded.
+fn surface_at(pixel: vec2<f32>, size: vec2<f32>, k: vec3<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec4<f32> {
+    let dir = view_position(pixel, 0.5, size) - view_position(pixel, 1.0, size);
+    let denom = dot(dir, texel_normal);
+    let on_ray = k + dir * (dot(texel_centre - k, texel_normal) / denom);
+    if !(abs(denom) > 1e-6 * length(dir) && distance(on_ray, texel_centre) <= abs(texel_centre.z)) {
+        return vec4<f32>(texel_centre, 0.0);
+    }
+    return vec4<f32>(on_ray, 1.0);
 }
 
-// surface_at for a view ray given by two points on it (depths 1 and 0.5).
-fn surface_on_ray(a: vec3<f32>, b: vec3<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec3<f32> {
+// For the horizon kernel's samples: where the view ray through a (depth 1) and b (depth 0.5)
+// meets a texel's tangent plane, w = 1; w = 0 (xyz the texel centre) where that is far from the
+// texel: the texel says nothing about that ray (see surface_at).
+fn surface_on_ray(a: vec3<f32>, b: vec3<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec4<f32> {
     let on_ray = ray_meets_plane(a, b, texel_centre, texel_normal);
-    // A plane almost along the ray can put the meeting point absurdly far (or NaN): keep the
-    // measured point then.
     if !(distance(on_ray, texel_centre) <= abs(texel_centre.z)) {
-        return texel_centre;
+        return vec4<f32>(texel_centre, 0.0);
     }
-    return on_ray;
+    return vec4<f32>(on_ray, 1.0);
 }
 
 fn add_gathered(a: Gathered, b: Gathered) -> Gathered {

@@ -139,14 +139,23 @@ fn mean_ao(g: &GBuffer, r: &Rendered, keep: impl Fn(u32, u32) -> bool) -> (f32, 
     ((sum / count.max(1) as f64) as f32, max, count)
 }
 
-/// How many of Crytek's 8 vectors point into a camera-facing wall. The kernel rotates about the
-/// view axis only (templates/kernel/crytek_sphere.wgsl), and the wall's tangent frame is the view
-/// frame, so a vector is below the surface iff its own z < 0, for every rotation. DepthCompare
-/// counts such a tap when the wall lies in front of the kernel point by more than the bias:
-/// |z| * radius > bias (the wall's view z is the same at every texel, so s.z = p.z exactly), and
+/// Crytek's 8 vectors' occlusion of a camera-facing wall `distance` away. The kernel rotates about
+/// the view axis only (templates/kernel/crytek_sphere.wgsl), and the wall's tangent frame is the
+/// view frame, so a vector is below the surface iff its own z < 0, for every rotation. DepthCompare
+/// counts such a tap by how far the wall lies in front of the kernel point beyond the bias, over a
+/// ramp of 2^-14 of the kernel point's distance (templates/formula/depth_compare.wgsl): margin
+/// |z| * radius - bias (the wall's view z is the same at every texel, so s.z = p.z exactly), and
 /// the range check is 1 there (dz = 0 <= radius).
-fn crytek_below_wall(radius: f32, bias: f32) -> usize {
-    crytek_kernel().iter().filter(|v| v[2] < 0.0 && -v[2] * radius > bias).count()
+fn crytek_below_wall(radius: f32, bias: f32, distance: f32) -> f32 {
+    let taps: f32 = crytek_kernel()
+        .iter()
+        .filter(|v| v[2] < 0.0)
+        .map(|v| {
+            let ramp = (distance - v[2] * radius) / 16384.0;
+            ((-v[2] * radius - bias) / ramp).clamp(0.0, 1.0)
+        })
+        .sum();
+    taps / 8.0
 }
 
 #[test]
@@ -155,16 +164,19 @@ fn flat_surfaces_stay_flat() {
     let gpus = Gpus::default();
     let gpu = gpus.get(Language::Wgsl.api()).unwrap_or_else(|e| panic!("{e}"));
     let scratch = render::scratch_dir("hard-flat").unwrap();
-    // Three open planes, none with anything to occlude it: an oblique floor out to the horizon,
-    // a floor seen at grazing angles, and a wall facing the camera.
-    let planes: Vec<(&str, Scene)> = vec![
-        ("open_plane", load_scene("scenes/open_plane.ron")),
-        ("grazing", load_scene("scenes/hard/grazing.ron")),
-        ("flat_wall", load_scene("scenes/hard/flat_wall.ron")),
+    // Open planes, none with anything to occlude it: an oblique floor out to the horizon, a floor
+    // seen at grazing angles, and every scenes/hard/flat_*.ron (a wall facing the camera, floors
+    // through fields of view near 180 degrees).
+    let mut planes: Vec<(String, Scene)> = vec![
+        ("open_plane".to_owned(), load_scene("scenes/open_plane.ron")),
+        ("grazing".to_owned(), load_scene("scenes/hard/grazing.ron")),
     ];
+    planes.extend(hard_scenes().into_iter().filter(|(name, _)| name.starts_with("flat_")));
+    assert!(planes.len() >= 5, "scenes/hard/flat_*.ron lost cases");
     let gbuffers: Vec<GBuffer> = planes.iter().map(|(_, s)| GBuffer::render(s)).collect();
     let (radius, bias) = (KnobId::radius.info().default, KnobId::bias.info().default);
-    let expected_crytek = crytek_below_wall(radius, bias) as f32 / 8.0;
+    // scenes/hard/flat_wall.ron: the camera is 5 units from the wall.
+    let expected_crytek = crytek_below_wall(radius, bias, 5.0);
     // Pixels whose every Crytek tap stays on screen: a tap is at most radius * |v.xy| (<= radius
     // * sqrt(2/3)) from the centre in view units; the wall is 5 units away, so at 60 degrees
     // fov one unit spans 64 / (2 * 5 * tan 30) = 11.1 px. 6 px is enough margin.
@@ -220,7 +232,7 @@ fn flat_surfaces_stay_flat() {
     }
     let _ = std::fs::remove_dir_all(&scratch);
     println!("{report}");
-    assert_eq!(expected_crytek, 0.5, "4 of Crytek's 8 vectors have z < 0 and clear the default bias");
+    assert_eq!(expected_crytek, 0.5, "4 of Crytek's 8 vectors have z < 0 and clear the default bias and its ramp");
     assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
 }
 

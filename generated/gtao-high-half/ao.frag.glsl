@@ -135,6 +135,9 @@ vec3 load_normal(ivec2 px_2) {
     if (!((len2_ > 1e-12))) {
         return vec3(0.0, 0.0, 1.0);
     }
+    if ((abs((len2_ - 1.0)) <= 1e-6)) {
+        return n_5;
+    }
     return (n_5 * inversesqrt(len2_));
 }
 
@@ -168,12 +171,12 @@ vec3 tangent_plane_point(vec2 pixel_1, vec2 size_3, vec3 p_2, vec3 n_1) {
     return _e8;
 }
 
-vec3 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
+vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
     vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
     if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return texel_centre;
+        return vec4(texel_centre, 0.0);
     }
-    return _e4;
+    return vec4(_e4, 1.0);
 }
 
 Gathered add_gathered(Gathered a_2, Gathered b_2) {
@@ -248,16 +251,20 @@ HorizonSample horizon_sample(vec2 pixel_2, Ray ray, ivec2 size_4, vec3 p_4, vec3
     }
     vec3 _e36 = view_position((vec2(t_1) + vec2(0.5)), _e26, vec2(size_4));
     vec3 _e39 = load_normal(t_1);
-    vec3 _e40 = surface_on_ray(ray.a, ray.b, _e36, _e39);
-    vec3 delta = (_e40 - p_4);
+    vec4 _e40 = surface_on_ray(ray.a, ray.b, _e36, _e39);
+    if ((_e40.w == 0.0)) {
+        return HorizonSample(low, vec3(0.0));
+    }
+    vec3 s_2 = _e40.xyz;
+    vec3 delta = (s_2 - p_4);
     float dist = length(delta);
     if (!((dist > (1e-30 * max(1.0, abs(p_4.z)))))) {
         return HorizonSample(low, vec3(0.0));
     }
     float weight_1 = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1.0, 1.0), weight_1);
-    vec3 _e66 = bleed_term(p_4, n_3, _e40, t_1);
-    return HorizonSample(cos_h, (_e66 * weight_1));
+    vec3 _e73 = bleed_term(p_4, n_3, s_2, t_1);
+    return HorizonSample(cos_h, (_e73 * weight_1));
 }
 
 Gathered gather(ivec2 px_5, ivec2 size_5, vec3 p_5, vec3 n_4) {
@@ -348,10 +355,10 @@ Gathered gather(ivec2 px_5, ivec2 size_5, vec3 p_5, vec3 n_4) {
                     float step_noise = fract((_e89 + (float((_e163 + (_e164 * HORIZON_STEPS))) * 0.618034)));
                     uint _e173 = step_;
                     float _e180 = _group_0_binding_0_fs.sample_distribution_power;
-                    float s_2 = (pow(((float(_e173) + step_noise) / 3.0), _e180) + min_s);
-                    vec2 offset = (omega * s_2);
-                    Ray ray_a = Ray((ray0_.a + (ray_step.a * s_2)), (ray0_.b + (ray_step.b * s_2)));
-                    Ray ray_b = Ray((ray0_.a - (ray_step.a * s_2)), (ray0_.b - (ray_step.b * s_2)));
+                    float s_3 = (pow(((float(_e173) + step_noise) / 3.0), _e180) + min_s);
+                    vec2 offset = (omega * s_3);
+                    Ray ray_a = Ray((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
+                    Ray ray_b = Ray((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
                     HorizonSample _e204 = horizon_sample((centre + offset), ray_a, size_5, p_5, n_4, view_vec_2, _e138.low_cos0_, falloff_mul_1, falloff_add_1);
                     HorizonSample _e207 = horizon_sample((centre - offset), ray_b, size_5, p_5, n_4, view_vec_2, _e138.low_cos1_, falloff_mul_1, falloff_add_1);
                     float _e208 = horizon_cos0_1;

@@ -121,12 +121,12 @@ vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n) {
     return (a + (dir * (dot((p_1 - a), n) / denom)));
 }
 
-vec3 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
+vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
     vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
     if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return texel_centre;
+        return vec4(texel_centre, 0.0);
     }
-    return _e4;
+    return vec4(_e4, 1.0);
 }
 
 Gathered add_gathered(Gathered a_2, Gathered b_2) {

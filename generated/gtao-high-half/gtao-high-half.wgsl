@@ -148,6 +148,9 @@ fn load_normal(px_2: vec2<i32>) -> vec3<f32> {
     if !((len2_ > 0.000000000001f)) {
         return vec3<f32>(0f, 0f, 1f);
     }
+    if (abs((len2_ - 1f)) <= 0.000001f) {
+        return n_5;
+    }
     return (n_5 * inverseSqrt(len2_));
 }
 
@@ -181,12 +184,12 @@ fn tangent_plane_point(pixel_1: vec2<f32>, size_3: vec2<f32>, p_2: vec3<f32>, n_
     return _e8;
 }
 
-fn surface_on_ray(a_1: vec3<f32>, b_1: vec3<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec3<f32> {
+fn surface_on_ray(a_1: vec3<f32>, b_1: vec3<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec4<f32> {
     let _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
     if !((distance(_e4, texel_centre) <= abs(texel_centre.z))) {
-        return texel_centre;
+        return vec4<f32>(texel_centre, 0f);
     }
-    return _e4;
+    return vec4<f32>(_e4, 1f);
 }
 
 fn add_gathered(a_2: Gathered, b_2: Gathered) -> Gathered {
@@ -263,15 +266,19 @@ fn horizon_sample(pixel_2: vec2<f32>, ray: Ray, size_4: vec2<i32>, p_4: vec3<f32
     let _e36 = view_position((vec2<f32>(t_1) + vec2(0.5f)), _e26, vec2<f32>(size_4));
     let _e39 = load_normal(t_1);
     let _e40 = surface_on_ray(ray.a, ray.b, _e36, _e39);
-    let delta = (_e40 - p_4);
+    if (_e40.w == 0f) {
+        return HorizonSample(low, vec3(0f));
+    }
+    let s_2 = _e40.xyz;
+    let delta = (s_2 - p_4);
     let dist = length(delta);
     if !((dist > (0.000000000000000000000000000001f * max(1f, abs(p_4.z))))) {
         return HorizonSample(low, vec3(0f));
     }
     let weight_1 = clamp(((dist * falloff_mul) + falloff_add), 0f, 1f);
     let cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1f, 1f), weight_1);
-    let _e66 = bleed_term(p_4, n_3, _e40, t_1);
-    return HorizonSample(cos_h, (_e66 * weight_1));
+    let _e73 = bleed_term(p_4, n_3, s_2, t_1);
+    return HorizonSample(cos_h, (_e73 * weight_1));
 }
 
 fn gather(px_5: vec2<i32>, size_5: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) -> Gathered {
@@ -351,10 +358,10 @@ fn gather(px_5: vec2<i32>, size_5: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) ->
                     let step_noise = fract((_e89 + (f32((_e163 + (_e164 * HORIZON_STEPS))) * 0.618034f)));
                     let _e173 = step_;
                     let _e180 = params.sample_distribution_power;
-                    let s_2 = (pow(((f32(_e173) + step_noise) / 3f), _e180) + min_s);
-                    let offset = (omega * s_2);
-                    let ray_a = Ray((ray0_.a + (ray_step.a * s_2)), (ray0_.b + (ray_step.b * s_2)));
-                    let ray_b = Ray((ray0_.a - (ray_step.a * s_2)), (ray0_.b - (ray_step.b * s_2)));
+                    let s_3 = (pow(((f32(_e173) + step_noise) / 3f), _e180) + min_s);
+                    let offset = (omega * s_3);
+                    let ray_a = Ray((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
+                    let ray_b = Ray((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
                     let _e204 = horizon_sample((centre + offset), ray_a, size_5, p_5, n_4, view_vec_2, _e138.low_cos0_, falloff_mul_1, falloff_add_1);
                     let _e207 = horizon_sample((centre - offset), ray_b, size_5, p_5, n_4, view_vec_2, _e138.low_cos1_, falloff_mul_1, falloff_add_1);
                     let _e208 = horizon_cos0_1;

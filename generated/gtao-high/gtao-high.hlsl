@@ -188,6 +188,9 @@ float3 load_normal(int2 px_2)
     if (!((len2_ > 1e-12))) {
         return float3(0.0, 0.0, 1.0);
     }
+    if ((abs((len2_ - 1.0)) <= 1e-6)) {
+        return n_4;
+    }
     return (n_4 * rsqrt(len2_));
 }
 
@@ -217,13 +220,13 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p_1, float3 n)
     return (a + (dir * (dot((p_1 - a), n) / denom)));
 }
 
-float3 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
+float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
     if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return texel_centre;
+        return float4(texel_centre, 0.0);
     }
-    return _e4;
+    return float4(_e4, 1.0);
 }
 
 Gathered add_gathered(Gathered a_2, Gathered b_2)
@@ -331,18 +334,23 @@ HorizonSample horizon_sample(float2 pixel_1, Ray ray, int2 size_3, float3 p_3, f
     }
     const float3 _e36 = view_position((float2(t_1) + (0.5).xx), _e26, float2(size_3));
     const float3 _e39 = load_normal(t_1);
-    const float3 _e40 = surface_on_ray(ray.a, ray.b, _e36, _e39);
-    float3 delta = (_e40 - p_3);
-    float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_3.z)))))) {
+    const float4 _e40 = surface_on_ray(ray.a, ray.b, _e36, _e39);
+    if ((_e40.w == 0.0)) {
         const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
         return horizonsample_2;
     }
+    float3 s_2 = _e40.xyz;
+    float3 delta = (s_2 - p_3);
+    float dist = length(delta);
+    if (!((dist > (1e-30 * max(1.0, abs(p_3.z)))))) {
+        const HorizonSample horizonsample_3 = ConstructHorizonSample(low, (0.0).xxx);
+        return horizonsample_3;
+    }
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e66 = bleed_term(p_3, n_2, _e40, t_1);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e66 * weight));
-    return horizonsample_3;
+    const float3 _e73 = bleed_term(p_3, n_2, s_2, t_1);
+    const HorizonSample horizonsample_4 = ConstructHorizonSample(cos_h, (_e73 * weight));
+    return horizonsample_4;
 }
 
 Ray ConstructRay(float3 arg0, float3 arg1) {
@@ -449,10 +457,10 @@ Gathered gather(int2 px_5, int2 size_4, float3 p_4, float3 n_3)
                     float step_noise = frac((_e89 + (float((_e163 + (_e164 * HORIZON_STEPS))) * 0.618034)));
                     uint _e173 = step_;
                     float _e180 = params.sample_distribution_power;
-                    float s_2 = (pow(((float(_e173) + step_noise) / 3.0), _e180) + min_s);
-                    float2 offset = (omega * s_2);
-                    Ray ray_a = ConstructRay((ray0_.a + (ray_step.a * s_2)), (ray0_.b + (ray_step.b * s_2)));
-                    Ray ray_b = ConstructRay((ray0_.a - (ray_step.a * s_2)), (ray0_.b - (ray_step.b * s_2)));
+                    float s_3 = (pow(((float(_e173) + step_noise) / 3.0), _e180) + min_s);
+                    float2 offset = (omega * s_3);
+                    Ray ray_a = ConstructRay((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
+                    Ray ray_b = ConstructRay((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
                     const HorizonSample _e204 = horizon_sample((centre + offset), ray_a, size_4, p_4, n_3, view_vec_2, _e138.low_cos0_, falloff_mul_1, falloff_add_1);
                     const HorizonSample _e207 = horizon_sample((centre - offset), ray_b, size_4, p_4, n_3, view_vec_2, _e138.low_cos1_, falloff_mul_1, falloff_add_1);
                     float _e208 = horizon_cos0_1;

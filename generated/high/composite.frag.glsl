@@ -315,36 +315,31 @@ vec3 project_to_pixel(vec3 p, vec2 size_2) {
     return vec3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
 }
 
-vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n) {
-    vec3 dir_1 = (b - a);
-    float denom = dot(dir_1, n);
-    if (!((abs(denom) > (1e-6 * length(dir_1))))) {
-        return vec3((a.xy * (p_1.z / a.z)), p_1.z);
+vec4 surface_at(vec2 pixel_1, vec2 size_3, vec3 k, vec3 texel_centre, vec3 texel_normal) {
+    bool local_3 = false;
+    vec3 _e6 = view_position(pixel_1, 0.5, size_3);
+    vec3 _e8 = view_position(pixel_1, 1.0, size_3);
+    vec3 dir_1 = (_e6 - _e8);
+    float denom = dot(dir_1, texel_normal);
+    vec3 on_ray = (k + (dir_1 * (dot((texel_centre - k), texel_normal) / denom)));
+    if ((abs(denom) > (1e-6 * length(dir_1)))) {
+        local_3 = (distance(on_ray, texel_centre) <= abs(texel_centre.z));
+    } else {
+        local_3 = false;
     }
-    return (a + (dir_1 * (dot((p_1 - a), n) / denom)));
-}
-
-vec3 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
-    vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return texel_centre;
+    bool _e28 = local_3;
+    if (!(_e28)) {
+        return vec4(texel_centre, 0.0);
     }
-    return _e4;
+    return vec4(on_ray, 1.0);
 }
 
-vec3 surface_at(vec2 pixel_1, vec2 size_3, vec3 texel_centre_1, vec3 texel_normal_1) {
-    vec3 _e5 = view_position(pixel_1, 1.0, size_3);
-    vec3 _e7 = view_position(pixel_1, 0.5, size_3);
-    vec3 _e8 = surface_on_ray(_e5, _e7, texel_centre_1, texel_normal_1);
-    return _e8;
+Gathered add_gathered(Gathered a, Gathered b) {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
 }
 
-Gathered add_gathered(Gathered a_2, Gathered b_2) {
-    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
-}
-
-Gathered scale_gathered(Gathered a_3, float s) {
-    return Gathered((a_3.occlusion * s), (a_3.bleed * s));
+Gathered scale_gathered(Gathered a_1, float s) {
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
@@ -353,13 +348,14 @@ vec2 noise_rotation(ivec2 px_3) {
     return _e12;
 }
 
-float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s_1) {
-    float _e8 = _group_0_binding_0_fs.bias;
-    float occluded = ((s_1.z >= (k.z + _e8)) ? 1.0 : 0.0);
-    float dz = abs((p_2.z - s_1.z));
-    float _e20 = _group_0_binding_0_fs.radius;
+float formula_term(vec3 p_1, vec3 n, vec3 k_1, vec3 s_1) {
+    float ramp = max((abs(k_1.z) * 6.1035156e-5), 1e-30);
+    float _e15 = _group_0_binding_0_fs.bias;
+    float occluded = clamp((((s_1.z - k_1.z) - _e15) / ramp), 0.0, 1.0);
+    float dz = abs((p_1.z - s_1.z));
     float _e27 = _group_0_binding_0_fs.radius;
-    float in_range = ((dz <= _e27) ? 1.0 : smoothstep(0.0, 1.0, (_e20 / dz)));
+    float _e34 = _group_0_binding_0_fs.radius;
+    float in_range = ((dz <= _e34) ? 1.0 : smoothstep(0.0, 1.0, (_e27 / dz)));
     return (occluded * in_range);
 }
 

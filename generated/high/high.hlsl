@@ -353,12 +353,15 @@ bool is_sky(float depth)
 float3 load_normal(int2 px_2)
 {
     float4 _e3 = normal_tex.Load(int3(px_2, int(0)));
-    float3 n_5 = _e3.xyz;
-    float len2_ = dot(n_5, n_5);
+    float3 n_4 = _e3.xyz;
+    float len2_ = dot(n_4, n_4);
     if (!((len2_ > 1e-12))) {
         return float3(0.0, 0.0, 1.0);
     }
-    return (n_5 * rsqrt(len2_));
+    if ((abs((len2_ - 1.0)) <= 1e-6)) {
+        return n_4;
+    }
+    return (n_4 * rsqrt(len2_));
 }
 
 float3 view_position(float2 pixel, float depth_1, float2 size_1)
@@ -380,42 +383,36 @@ float3 project_to_pixel(float3 p, float2 size_2)
     return float3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
 }
 
-float3 ray_meets_plane(float3 a, float3 b, float3 p_1, float3 n)
+float4 surface_at(float2 pixel_1, float2 size_3, float3 k, float3 texel_centre, float3 texel_normal)
 {
-    float3 dir_1 = (b - a);
-    float denom = dot(dir_1, n);
-    if (!((abs(denom) > (1e-6 * length(dir_1))))) {
-        return float3((a.xy * (p_1.z / a.z)), p_1.z);
+    bool local_3 = (bool)0;
+
+    const float3 _e6 = view_position(pixel_1, 0.5, size_3);
+    const float3 _e8 = view_position(pixel_1, 1.0, size_3);
+    float3 dir_1 = (_e6 - _e8);
+    float denom = dot(dir_1, texel_normal);
+    float3 on_ray = (k + (dir_1 * (dot((texel_centre - k), texel_normal) / denom)));
+    if ((abs(denom) > (1e-6 * length(dir_1)))) {
+        local_3 = (distance(on_ray, texel_centre) <= abs(texel_centre.z));
+    } else {
+        local_3 = false;
     }
-    return (a + (dir_1 * (dot((p_1 - a), n) / denom)));
-}
-
-float3 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
-{
-    const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return texel_centre;
+    bool _e28 = local_3;
+    if (!(_e28)) {
+        return float4(texel_centre, 0.0);
     }
-    return _e4;
+    return float4(on_ray, 1.0);
 }
 
-float3 surface_at(float2 pixel_1, float2 size_3, float3 texel_centre_1, float3 texel_normal_1)
+Gathered add_gathered(Gathered a, Gathered b)
 {
-    const float3 _e5 = view_position(pixel_1, 1.0, size_3);
-    const float3 _e7 = view_position(pixel_1, 0.5, size_3);
-    const float3 _e8 = surface_on_ray(_e5, _e7, texel_centre_1, texel_normal_1);
-    return _e8;
-}
-
-Gathered add_gathered(Gathered a_2, Gathered b_2)
-{
-    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+    const Gathered gathered_1 = ConstructGathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
     return gathered_1;
 }
 
-Gathered scale_gathered(Gathered a_3, float s)
+Gathered scale_gathered(Gathered a_1, float s)
 {
-    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s));
+    const Gathered gathered_2 = ConstructGathered((a_1.occlusion * s), (a_1.bleed * s));
     return gathered_2;
 }
 
@@ -426,55 +423,56 @@ float2 noise_rotation(int2 px_3)
     return _e12;
 }
 
-float formula_term(float3 p_2, float3 n_1, float3 k, float3 s_1)
+float formula_term(float3 p_1, float3 n, float3 k_1, float3 s_1)
 {
-    float _e8 = params.bias;
-    float occluded = ((s_1.z >= (k.z + _e8)) ? 1.0 : 0.0);
-    float dz = abs((p_2.z - s_1.z));
-    float _e20 = params.radius;
+    float ramp = max((abs(k_1.z) * 6.1035156e-5), 1e-30);
+    float _e15 = params.bias;
+    float occluded = clamp((((s_1.z - k_1.z) - _e15) / ramp), 0.0, 1.0);
+    float dz = abs((p_1.z - s_1.z));
     float _e27 = params.radius;
-    float in_range = ((dz <= _e27) ? 1.0 : smoothstep(0.0, 1.0, (_e20 / dz)));
+    float _e34 = params.radius;
+    float in_range = ((dz <= _e34) ? 1.0 : smoothstep(0.0, 1.0, (_e27 / dz)));
     return (occluded * in_range);
 }
 
-float3 scene_point(float2 pixel_2, int2 size_4, float3 texel_centre_2, int2 t)
+float4 scene_point(float2 pixel_2, int2 size_4, float3 k_2, float3 texel_centre_1, int2 t)
 {
-    const float3 _e5 = load_normal(t);
-    const float3 _e6 = surface_at(pixel_2, float2(size_4), texel_centre_2, _e5);
-    return _e6;
+    const float3 _e6 = load_normal(t);
+    const float4 _e7 = surface_at(pixel_2, float2(size_4), k_2, texel_centre_1, _e6);
+    return _e7;
 }
 
-float3 bleed_term(float3 p_3, float3 n_2, float3 s_2, int2 t_1)
+float3 bleed_term(float3 p_2, float3 n_1, float3 s_2, int2 t_1)
 {
-    float3 diff = (s_2 - p_3);
+    float3 diff = (s_2 - p_2);
     float d = length(diff);
     if (!((d > 1e-30))) {
         return (0.0).xxx;
     }
     float3 v = (diff / (d).xxx);
-    float fv = max(0.0, dot(n_2, v));
+    float fv = max(0.0, dot(n_1, v));
     const float3 _e16 = load_normal(t_1);
     float nv = max(0.0, dot(_e16, -(v)));
     float _e23 = params.bleed_distance_scale;
     float _e27 = params.bleed_falloff;
     float falloff = (1.0 + pow((d * _e23), _e27));
-    float area_ratio = clamp((s_2.z / p_3.z), 0.0, 4.0);
+    float area_ratio = clamp((s_2.z / p_2.z), 0.0, 4.0);
     float4 _e39 = color_tex.Load(int3(t_1, int(0)));
     float3 color_1 = _e39.xyz;
     float _e46 = params.bleed_strength;
     return (color_1 * ((((area_ratio * fv) * nv) / falloff) * _e46));
 }
 
-Gathered tap(float2 pixel_3, int2 size_5, float3 p_4, float3 n_3, float3 k_1)
+Gathered tap(float2 pixel_3, int2 size_5, float3 p_3, float3 n_2, float3 k_3)
 {
-    bool local_3 = (bool)0;
+    bool local_4 = (bool)0;
 
     if (all((pixel_3 >= (0.0).xx))) {
-        local_3 = all((pixel_3 < float2(size_5)));
+        local_4 = all((pixel_3 < float2(size_5)));
     } else {
-        local_3 = false;
+        local_4 = false;
     }
-    bool _e15 = local_3;
+    bool _e15 = local_4;
     if (!(_e15)) {
         const Gathered _e17 = nothing_gathered();
         const Gathered gathered_3 = _e17;
@@ -489,23 +487,28 @@ Gathered tap(float2 pixel_3, int2 size_5, float3 p_4, float3 n_3, float3 k_1)
         return gathered_4;
     }
     const float3 _e28 = view_position((float2(t_2) + (0.5).xx), _e20, float2(size_5));
-    const float3 _e29 = scene_point(pixel_3, size_5, _e28, t_2);
-    const float _e30 = formula_term(p_4, n_3, k_1, _e29);
-    const float3 _e31 = bleed_term(p_4, n_3, _e29, t_2);
-    const Gathered gathered_5 = ConstructGathered(_e30, _e31);
-    return gathered_5;
+    const float4 _e29 = scene_point(pixel_3, size_5, k_3, _e28, t_2);
+    if ((_e29.w == 0.0)) {
+        const Gathered _e33 = nothing_gathered();
+        const Gathered gathered_5 = _e33;
+        return gathered_5;
+    }
+    const float _e35 = formula_term(p_3, n_2, k_3, _e29.xyz);
+    const float3 _e37 = bleed_term(p_3, n_2, _e29.xyz, t_2);
+    const Gathered gathered_6 = ConstructGathered(_e35, _e37);
+    return gathered_6;
 }
 
-Gathered gather(int2 px_4, int2 size_6, float3 p_5, float3 n_4)
+Gathered gather(int2 px_4, int2 size_6, float3 p_4, float3 n_3)
 {
     Gathered sum_1 = (Gathered)0;
     uint i_2 = 0u;
 
-    float sign_ = ((n_4.z >= 0.0) ? 1.0 : -1.0);
-    float a_4 = (-1.0 / (sign_ + n_4.z));
-    float b_3 = ((n_4.x * n_4.y) * a_4);
-    float3 t0_ = float3((1.0 + (((sign_ * n_4.x) * n_4.x) * a_4)), (sign_ * b_3), (-(sign_) * n_4.x));
-    float3 b0_ = float3(b_3, (sign_ + ((n_4.y * n_4.y) * a_4)), -(n_4.y));
+    float sign_ = ((n_3.z >= 0.0) ? 1.0 : -1.0);
+    float a_2 = (-1.0 / (sign_ + n_3.z));
+    float b_1 = ((n_3.x * n_3.y) * a_2);
+    float3 t0_ = float3((1.0 + (((sign_ * n_3.x) * n_3.x) * a_2)), (sign_ * b_1), (-(sign_) * n_3.x));
+    float3 b0_ = float3(b_1, (sign_ + ((n_3.y * n_3.y) * a_2)), -(n_3.y));
     const float2 _e38 = noise_rotation(px_4);
     float3 t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     float3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
@@ -532,11 +535,11 @@ Gathered gather(int2 px_4, int2 size_6, float3 p_5, float3 n_4)
             const float3 _e58 = kernel_point(_e57);
             float _e61 = params.radius;
             float3 v_1 = (_e58 * _e61);
-            float3 k_2 = (((p_5 + (t_3 * v_1.x)) + (bt * v_1.y)) + (n_4 * v_1.z));
-            const float3 _e72 = project_to_pixel(k_2, sizef);
+            float3 k_4 = (((p_4 + (t_3 * v_1.x)) + (bt * v_1.y)) + (n_3 * v_1.z));
+            const float3 _e72 = project_to_pixel(k_4, sizef);
             if ((_e72.z > 0.0)) {
                 Gathered _e76 = sum_1;
-                const Gathered _e78 = tap(_e72.xy, size_6, p_5, n_4, k_2);
+                const Gathered _e78 = tap(_e72.xy, size_6, p_4, n_3, k_4);
                 const Gathered _e79 = add_gathered(_e76, _e78);
                 sum_1 = _e79;
             }
@@ -544,8 +547,8 @@ Gathered gather(int2 px_4, int2 size_6, float3 p_5, float3 n_4)
     }
     Gathered _e83 = sum_1;
     const Gathered _e85 = scale_gathered(_e83, 0.015625);
-    const Gathered gathered_6 = _e85;
-    return gathered_6;
+    const Gathered gathered_7 = _e85;
+    return gathered_7;
 }
 
 float4 pack_ao(Gathered g)
@@ -556,8 +559,8 @@ float4 pack_ao(Gathered g)
 Gathered load_ao(int2 px_5)
 {
     float4 texel = ao_tex.Load(int3(px_5, int(0)));
-    const Gathered gathered_7 = ConstructGathered(texel.w, texel.xyz);
-    return gathered_7;
+    const Gathered gathered_8 = ConstructGathered(texel.w, texel.xyz);
+    return gathered_8;
 }
 
 float light_factor(float occlusion, float3 color)

@@ -315,12 +315,15 @@ fn is_sky(depth: f32) -> bool {
 
 fn load_normal(px_2: vec2<i32>) -> vec3<f32> {
     let _e3 = textureLoad(normal_tex, px_2, 0i);
-    let n_5 = _e3.xyz;
-    let len2_ = dot(n_5, n_5);
+    let n_4 = _e3.xyz;
+    let len2_ = dot(n_4, n_4);
     if !((len2_ > 0.000000000001f)) {
         return vec3<f32>(0f, 0f, 1f);
     }
-    return (n_5 * inverseSqrt(len2_));
+    if (abs((len2_ - 1f)) <= 0.000001f) {
+        return n_4;
+    }
+    return (n_4 * inverseSqrt(len2_));
 }
 
 fn view_position(pixel: vec2<f32>, depth_1: f32, size_1: vec2<f32>) -> vec3<f32> {
@@ -340,36 +343,32 @@ fn project_to_pixel(p: vec3<f32>, size_2: vec2<f32>) -> vec3<f32> {
     return vec3<f32>((((ndc_1.x * 0.5f) + 0.5f) * size_2.x), ((0.5f - (ndc_1.y * 0.5f)) * size_2.y), 1f);
 }
 
-fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p_1: vec3<f32>, n: vec3<f32>) -> vec3<f32> {
-    let dir_1 = (b - a);
-    let denom = dot(dir_1, n);
-    if !((abs(denom) > (0.000001f * length(dir_1)))) {
-        return vec3<f32>((a.xy * (p_1.z / a.z)), p_1.z);
+fn surface_at(pixel_1: vec2<f32>, size_3: vec2<f32>, k: vec3<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec4<f32> {
+    var local_3: bool;
+
+    let _e6 = view_position(pixel_1, 0.5f, size_3);
+    let _e8 = view_position(pixel_1, 1f, size_3);
+    let dir_1 = (_e6 - _e8);
+    let denom = dot(dir_1, texel_normal);
+    let on_ray = (k + (dir_1 * (dot((texel_centre - k), texel_normal) / denom)));
+    if (abs(denom) > (0.000001f * length(dir_1))) {
+        local_3 = (distance(on_ray, texel_centre) <= abs(texel_centre.z));
+    } else {
+        local_3 = false;
     }
-    return (a + (dir_1 * (dot((p_1 - a), n) / denom)));
-}
-
-fn surface_on_ray(a_1: vec3<f32>, b_1: vec3<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec3<f32> {
-    let _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if !((distance(_e4, texel_centre) <= abs(texel_centre.z))) {
-        return texel_centre;
+    let _e28 = local_3;
+    if !(_e28) {
+        return vec4<f32>(texel_centre, 0f);
     }
-    return _e4;
+    return vec4<f32>(on_ray, 1f);
 }
 
-fn surface_at(pixel_1: vec2<f32>, size_3: vec2<f32>, texel_centre_1: vec3<f32>, texel_normal_1: vec3<f32>) -> vec3<f32> {
-    let _e5 = view_position(pixel_1, 1f, size_3);
-    let _e7 = view_position(pixel_1, 0.5f, size_3);
-    let _e8 = surface_on_ray(_e5, _e7, texel_centre_1, texel_normal_1);
-    return _e8;
+fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
 }
 
-fn add_gathered(a_2: Gathered, b_2: Gathered) -> Gathered {
-    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
-}
-
-fn scale_gathered(a_3: Gathered, s: f32) -> Gathered {
-    return Gathered((a_3.occlusion * s), (a_3.bleed * s));
+fn scale_gathered(a_1: Gathered, s: f32) -> Gathered {
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
 }
 
 fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
@@ -378,51 +377,52 @@ fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
     return _e12;
 }
 
-fn formula_term(p_2: vec3<f32>, n_1: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) -> f32 {
-    let _e8 = params.bias;
-    let occluded = select(0f, 1f, (s_1.z >= (k.z + _e8)));
-    let dz = abs((p_2.z - s_1.z));
-    let _e20 = params.radius;
+fn formula_term(p_1: vec3<f32>, n: vec3<f32>, k_1: vec3<f32>, s_1: vec3<f32>) -> f32 {
+    let ramp = max((abs(k_1.z) * 0.000061035156f), 0.000000000000000000000000000001f);
+    let _e15 = params.bias;
+    let occluded = clamp((((s_1.z - k_1.z) - _e15) / ramp), 0f, 1f);
+    let dz = abs((p_1.z - s_1.z));
     let _e27 = params.radius;
-    let in_range = select(smoothstep(0f, 1f, (_e20 / dz)), 1f, (dz <= _e27));
+    let _e34 = params.radius;
+    let in_range = select(smoothstep(0f, 1f, (_e27 / dz)), 1f, (dz <= _e34));
     return (occluded * in_range);
 }
 
-fn scene_point(pixel_2: vec2<f32>, size_4: vec2<i32>, texel_centre_2: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
-    let _e5 = load_normal(t);
-    let _e6 = surface_at(pixel_2, vec2<f32>(size_4), texel_centre_2, _e5);
-    return _e6;
+fn scene_point(pixel_2: vec2<f32>, size_4: vec2<i32>, k_2: vec3<f32>, texel_centre_1: vec3<f32>, t: vec2<i32>) -> vec4<f32> {
+    let _e6 = load_normal(t);
+    let _e7 = surface_at(pixel_2, vec2<f32>(size_4), k_2, texel_centre_1, _e6);
+    return _e7;
 }
 
-fn bleed_term(p_3: vec3<f32>, n_2: vec3<f32>, s_2: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
-    let diff = (s_2 - p_3);
+fn bleed_term(p_2: vec3<f32>, n_1: vec3<f32>, s_2: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
+    let diff = (s_2 - p_2);
     let d = length(diff);
     if !((d > 0.000000000000000000000000000001f)) {
         return vec3(0f);
     }
     let v = (diff / vec3(d));
-    let fv = max(0f, dot(n_2, v));
+    let fv = max(0f, dot(n_1, v));
     let _e16 = load_normal(t_1);
     let nv = max(0f, dot(_e16, -(v)));
     let _e23 = params.bleed_distance_scale;
     let _e27 = params.bleed_falloff;
     let falloff = (1f + pow((d * _e23), _e27));
-    let area_ratio = clamp((s_2.z / p_3.z), 0f, 4f);
+    let area_ratio = clamp((s_2.z / p_2.z), 0f, 4f);
     let _e39 = textureLoad(color_tex, t_1, 0i);
     let color_1 = _e39.xyz;
     let _e46 = params.bleed_strength;
     return (color_1 * ((((area_ratio * fv) * nv) / falloff) * _e46));
 }
 
-fn tap(pixel_3: vec2<f32>, size_5: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>, k_1: vec3<f32>) -> Gathered {
-    var local_3: bool;
+fn tap(pixel_3: vec2<f32>, size_5: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>, k_3: vec3<f32>) -> Gathered {
+    var local_4: bool;
 
     if all((pixel_3 >= vec2(0f))) {
-        local_3 = all((pixel_3 < vec2<f32>(size_5)));
+        local_4 = all((pixel_3 < vec2<f32>(size_5)));
     } else {
-        local_3 = false;
+        local_4 = false;
     }
-    let _e15 = local_3;
+    let _e15 = local_4;
     if !(_e15) {
         let _e17 = nothing_gathered();
         return _e17;
@@ -435,21 +435,25 @@ fn tap(pixel_3: vec2<f32>, size_5: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>, k_
         return _e22;
     }
     let _e28 = view_position((vec2<f32>(t_2) + vec2(0.5f)), _e20, vec2<f32>(size_5));
-    let _e29 = scene_point(pixel_3, size_5, _e28, t_2);
-    let _e30 = formula_term(p_4, n_3, k_1, _e29);
-    let _e31 = bleed_term(p_4, n_3, _e29, t_2);
-    return Gathered(_e30, _e31);
+    let _e29 = scene_point(pixel_3, size_5, k_3, _e28, t_2);
+    if (_e29.w == 0f) {
+        let _e33 = nothing_gathered();
+        return _e33;
+    }
+    let _e35 = formula_term(p_3, n_2, k_3, _e29.xyz);
+    let _e37 = bleed_term(p_3, n_2, _e29.xyz, t_2);
+    return Gathered(_e35, _e37);
 }
 
-fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) -> Gathered {
+fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>) -> Gathered {
     var sum_1: Gathered;
     var i_2: u32 = 0u;
 
-    let sign_ = select(-1f, 1f, (n_4.z >= 0f));
-    let a_4 = (-1f / (sign_ + n_4.z));
-    let b_3 = ((n_4.x * n_4.y) * a_4);
-    let t0_ = vec3<f32>((1f + (((sign_ * n_4.x) * n_4.x) * a_4)), (sign_ * b_3), (-(sign_) * n_4.x));
-    let b0_ = vec3<f32>(b_3, (sign_ + ((n_4.y * n_4.y) * a_4)), -(n_4.y));
+    let sign_ = select(-1f, 1f, (n_3.z >= 0f));
+    let a_2 = (-1f / (sign_ + n_3.z));
+    let b_1 = ((n_3.x * n_3.y) * a_2);
+    let t0_ = vec3<f32>((1f + (((sign_ * n_3.x) * n_3.x) * a_2)), (sign_ * b_1), (-(sign_) * n_3.x));
+    let b0_ = vec3<f32>(b_1, (sign_ + ((n_3.y * n_3.y) * a_2)), -(n_3.y));
     let _e38 = noise_rotation(px_4);
     let t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     let bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
@@ -467,11 +471,11 @@ fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>) ->
             let _e58 = kernel_point(_e57);
             let _e61 = params.radius;
             let v_1 = (_e58 * _e61);
-            let k_2 = (((p_5 + (t_3 * v_1.x)) + (bt * v_1.y)) + (n_4 * v_1.z));
-            let _e72 = project_to_pixel(k_2, sizef);
+            let k_4 = (((p_4 + (t_3 * v_1.x)) + (bt * v_1.y)) + (n_3 * v_1.z));
+            let _e72 = project_to_pixel(k_4, sizef);
             if (_e72.z > 0f) {
                 let _e76 = sum_1;
-                let _e78 = tap(_e72.xy, size_6, p_5, n_4, k_2);
+                let _e78 = tap(_e72.xy, size_6, p_4, n_3, k_4);
                 let _e79 = add_gathered(_e76, _e78);
                 sum_1 = _e79;
             }

@@ -126,29 +126,12 @@ bool is_sky(float depth) {
     return !((depth > 0.0));
 }
 
-vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n) {
-    vec3 dir = (b - a);
-    float denom = dot(dir, n);
-    if (!((abs(denom) > (1e-6 * length(dir))))) {
-        return vec3((a.xy * (p_1.z / a.z)), p_1.z);
-    }
-    return (a + (dir * (dot((p_1 - a), n) / denom)));
+Gathered add_gathered(Gathered a, Gathered b) {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
 }
 
-vec3 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
-    vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return texel_centre;
-    }
-    return _e4;
-}
-
-Gathered add_gathered(Gathered a_2, Gathered b_2) {
-    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
-}
-
-Gathered scale_gathered(Gathered a_3, float s) {
-    return Gathered((a_3.occlusion * s), (a_3.bleed * s));
+Gathered scale_gathered(Gathered a_1, float s) {
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
@@ -157,7 +140,7 @@ vec2 noise_rotation(ivec2 px_3) {
     return _e12;
 }
 
-vec3 bleed_term(vec3 p_3, vec3 n_2, vec3 s_2, ivec2 t_1) {
+vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t_1) {
     return vec3(0.0);
 }
 

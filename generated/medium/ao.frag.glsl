@@ -161,12 +161,15 @@ bool is_sky(float depth) {
 
 vec3 load_normal(ivec2 px_2) {
     vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_2, 0);
-    vec3 n_5 = _e3.xyz;
-    float len2_ = dot(n_5, n_5);
+    vec3 n_4 = _e3.xyz;
+    float len2_ = dot(n_4, n_4);
     if (!((len2_ > 1e-12))) {
         return vec3(0.0, 0.0, 1.0);
     }
-    return (n_5 * inversesqrt(len2_));
+    if ((abs((len2_ - 1.0)) <= 1e-6)) {
+        return n_4;
+    }
+    return (n_4 * inversesqrt(len2_));
 }
 
 vec3 view_position(vec2 pixel, float depth_1, vec2 size_1) {
@@ -186,36 +189,31 @@ vec3 project_to_pixel(vec3 p, vec2 size_2) {
     return vec3((((ndc_1.x * 0.5) + 0.5) * size_2.x), ((0.5 - (ndc_1.y * 0.5)) * size_2.y), 1.0);
 }
 
-vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n) {
-    vec3 dir_1 = (b - a);
-    float denom = dot(dir_1, n);
-    if (!((abs(denom) > (1e-6 * length(dir_1))))) {
-        return vec3((a.xy * (p_1.z / a.z)), p_1.z);
+vec4 surface_at(vec2 pixel_1, vec2 size_3, vec3 k, vec3 texel_centre, vec3 texel_normal) {
+    bool local_3 = false;
+    vec3 _e6 = view_position(pixel_1, 0.5, size_3);
+    vec3 _e8 = view_position(pixel_1, 1.0, size_3);
+    vec3 dir_1 = (_e6 - _e8);
+    float denom = dot(dir_1, texel_normal);
+    vec3 on_ray = (k + (dir_1 * (dot((texel_centre - k), texel_normal) / denom)));
+    if ((abs(denom) > (1e-6 * length(dir_1)))) {
+        local_3 = (distance(on_ray, texel_centre) <= abs(texel_centre.z));
+    } else {
+        local_3 = false;
     }
-    return (a + (dir_1 * (dot((p_1 - a), n) / denom)));
-}
-
-vec3 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
-    vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return texel_centre;
+    bool _e28 = local_3;
+    if (!(_e28)) {
+        return vec4(texel_centre, 0.0);
     }
-    return _e4;
+    return vec4(on_ray, 1.0);
 }
 
-vec3 surface_at(vec2 pixel_1, vec2 size_3, vec3 texel_centre_1, vec3 texel_normal_1) {
-    vec3 _e5 = view_position(pixel_1, 1.0, size_3);
-    vec3 _e7 = view_position(pixel_1, 0.5, size_3);
-    vec3 _e8 = surface_on_ray(_e5, _e7, texel_centre_1, texel_normal_1);
-    return _e8;
+Gathered add_gathered(Gathered a, Gathered b) {
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
 }
 
-Gathered add_gathered(Gathered a_2, Gathered b_2) {
-    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
-}
-
-Gathered scale_gathered(Gathered a_3, float s) {
-    return Gathered((a_3.occlusion * s), (a_3.bleed * s));
+Gathered scale_gathered(Gathered a_1, float s) {
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
@@ -224,34 +222,35 @@ vec2 noise_rotation(ivec2 px_3) {
     return _e12;
 }
 
-float formula_term(vec3 p_2, vec3 n_1, vec3 k, vec3 s_1) {
-    float _e8 = _group_0_binding_0_fs.bias;
-    float occluded = ((s_1.z >= (k.z + _e8)) ? 1.0 : 0.0);
-    float dz = abs((p_2.z - s_1.z));
-    float _e20 = _group_0_binding_0_fs.radius;
+float formula_term(vec3 p_1, vec3 n, vec3 k_1, vec3 s_1) {
+    float ramp = max((abs(k_1.z) * 6.1035156e-5), 1e-30);
+    float _e15 = _group_0_binding_0_fs.bias;
+    float occluded = clamp((((s_1.z - k_1.z) - _e15) / ramp), 0.0, 1.0);
+    float dz = abs((p_1.z - s_1.z));
     float _e27 = _group_0_binding_0_fs.radius;
-    float in_range = ((dz <= _e27) ? 1.0 : smoothstep(0.0, 1.0, (_e20 / dz)));
+    float _e34 = _group_0_binding_0_fs.radius;
+    float in_range = ((dz <= _e34) ? 1.0 : smoothstep(0.0, 1.0, (_e27 / dz)));
     return (occluded * in_range);
 }
 
-vec3 scene_point(vec2 pixel_2, ivec2 size_4, vec3 texel_centre_2, ivec2 t) {
-    vec3 _e5 = load_normal(t);
-    vec3 _e6 = surface_at(pixel_2, vec2(size_4), texel_centre_2, _e5);
-    return _e6;
+vec4 scene_point(vec2 pixel_2, ivec2 size_4, vec3 k_2, vec3 texel_centre_1, ivec2 t) {
+    vec3 _e6 = load_normal(t);
+    vec4 _e7 = surface_at(pixel_2, vec2(size_4), k_2, texel_centre_1, _e6);
+    return _e7;
 }
 
-vec3 bleed_term(vec3 p_3, vec3 n_2, vec3 s_2, ivec2 t_1) {
+vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t_1) {
     return vec3(0.0);
 }
 
-Gathered tap(vec2 pixel_3, ivec2 size_5, vec3 p_4, vec3 n_3, vec3 k_1) {
-    bool local_3 = false;
+Gathered tap(vec2 pixel_3, ivec2 size_5, vec3 p_3, vec3 n_2, vec3 k_3) {
+    bool local_4 = false;
     if (all(greaterThanEqual(pixel_3, vec2(0.0)))) {
-        local_3 = all(lessThan(pixel_3, vec2(size_5)));
+        local_4 = all(lessThan(pixel_3, vec2(size_5)));
     } else {
-        local_3 = false;
+        local_4 = false;
     }
-    bool _e15 = local_3;
+    bool _e15 = local_4;
     if (!(_e15)) {
         Gathered _e17 = nothing_gathered();
         return _e17;
@@ -264,20 +263,24 @@ Gathered tap(vec2 pixel_3, ivec2 size_5, vec3 p_4, vec3 n_3, vec3 k_1) {
         return _e22;
     }
     vec3 _e28 = view_position((vec2(t_2) + vec2(0.5)), _e20, vec2(size_5));
-    vec3 _e29 = scene_point(pixel_3, size_5, _e28, t_2);
-    float _e30 = formula_term(p_4, n_3, k_1, _e29);
-    vec3 _e31 = bleed_term(p_4, n_3, _e29, t_2);
-    return Gathered(_e30, _e31);
+    vec4 _e29 = scene_point(pixel_3, size_5, k_3, _e28, t_2);
+    if ((_e29.w == 0.0)) {
+        Gathered _e33 = nothing_gathered();
+        return _e33;
+    }
+    float _e35 = formula_term(p_3, n_2, k_3, _e29.xyz);
+    vec3 _e37 = bleed_term(p_3, n_2, _e29.xyz, t_2);
+    return Gathered(_e35, _e37);
 }
 
-Gathered gather(ivec2 px_4, ivec2 size_6, vec3 p_5, vec3 n_4) {
+Gathered gather(ivec2 px_4, ivec2 size_6, vec3 p_4, vec3 n_3) {
     Gathered sum_1 = Gathered(0.0, vec3(0.0));
     uint i_2 = 0u;
-    float sign_ = ((n_4.z >= 0.0) ? 1.0 : -1.0);
-    float a_4 = (-1.0 / (sign_ + n_4.z));
-    float b_3 = ((n_4.x * n_4.y) * a_4);
-    vec3 t0_ = vec3((1.0 + (((sign_ * n_4.x) * n_4.x) * a_4)), (sign_ * b_3), (-(sign_) * n_4.x));
-    vec3 b0_ = vec3(b_3, (sign_ + ((n_4.y * n_4.y) * a_4)), -(n_4.y));
+    float sign_ = ((n_3.z >= 0.0) ? 1.0 : -1.0);
+    float a_2 = (-1.0 / (sign_ + n_3.z));
+    float b_1 = ((n_3.x * n_3.y) * a_2);
+    vec3 t0_ = vec3((1.0 + (((sign_ * n_3.x) * n_3.x) * a_2)), (sign_ * b_1), (-(sign_) * n_3.x));
+    vec3 b0_ = vec3(b_1, (sign_ + ((n_3.y * n_3.y) * a_2)), -(n_3.y));
     vec2 _e38 = noise_rotation(px_4);
     vec3 t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     vec3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
@@ -301,11 +304,11 @@ Gathered gather(ivec2 px_4, ivec2 size_6, vec3 p_5, vec3 n_4) {
             vec3 _e58 = kernel_point(_e57);
             float _e61 = _group_0_binding_0_fs.radius;
             vec3 v = (_e58 * _e61);
-            vec3 k_2 = (((p_5 + (t_3 * v.x)) + (bt * v.y)) + (n_4 * v.z));
-            vec3 _e72 = project_to_pixel(k_2, sizef);
+            vec3 k_4 = (((p_4 + (t_3 * v.x)) + (bt * v.y)) + (n_3 * v.z));
+            vec3 _e72 = project_to_pixel(k_4, sizef);
             if ((_e72.z > 0.0)) {
                 Gathered _e76 = sum_1;
-                Gathered _e78 = tap(_e72.xy, size_6, p_5, n_4, k_2);
+                Gathered _e78 = tap(_e72.xy, size_6, p_4, n_3, k_4);
                 Gathered _e79 = add_gathered(_e76, _e78);
                 sum_1 = _e79;
             }

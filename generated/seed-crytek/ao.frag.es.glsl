@@ -143,6 +143,9 @@ vec3 load_normal(ivec2 px_2) {
     if (!((len2_ > 1e-12))) {
         return vec3(0.0, 0.0, 1.0);
     }
+    if ((abs((len2_ - 1.0)) <= 1e-6)) {
+        return n_4;
+    }
     return (n_4 * inversesqrt(len2_));
 }
 
@@ -186,15 +189,15 @@ float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s_1) {
     return (max(0.0, dot(n, (diff / vec3(d)))) / (1.0 + d));
 }
 
-vec3 scene_point(vec2 pixel_1, ivec2 size_3, vec3 texel_centre, ivec2 t) {
-    return texel_centre;
+vec4 scene_point(vec2 pixel_1, ivec2 size_3, vec3 k_1, vec3 texel_centre, ivec2 t) {
+    return vec4(texel_centre, 1.0);
 }
 
 vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t_1) {
     return vec3(0.0);
 }
 
-Gathered tap(vec2 pixel_2, ivec2 size_4, vec3 p_3, vec3 n_2, vec3 k_1) {
+Gathered tap(vec2 pixel_2, ivec2 size_4, vec3 p_3, vec3 n_2, vec3 k_2) {
     bool local_2 = false;
     if (all(greaterThanEqual(pixel_2, vec2(0.0)))) {
         local_2 = all(lessThan(pixel_2, vec2(size_4)));
@@ -214,10 +217,14 @@ Gathered tap(vec2 pixel_2, ivec2 size_4, vec3 p_3, vec3 n_2, vec3 k_1) {
         return _e22;
     }
     vec3 _e28 = view_position((vec2(t_2) + vec2(0.5)), _e20, vec2(size_4));
-    vec3 _e29 = scene_point(pixel_2, size_4, _e28, t_2);
-    float _e30 = formula_term(p_3, n_2, k_1, _e29);
-    vec3 _e31 = bleed_term(p_3, n_2, _e29, t_2);
-    return Gathered(_e30, _e31);
+    vec4 _e29 = scene_point(pixel_2, size_4, k_2, _e28, t_2);
+    if ((_e29.w == 0.0)) {
+        Gathered _e33 = nothing_gathered();
+        return _e33;
+    }
+    float _e35 = formula_term(p_3, n_2, k_2, _e29.xyz);
+    vec3 _e37 = bleed_term(p_3, n_2, _e29.xyz, t_2);
+    return Gathered(_e35, _e37);
 }
 
 Gathered gather(ivec2 px_4, ivec2 size_5, vec3 p_4, vec3 n_3) {
@@ -244,11 +251,11 @@ Gathered gather(ivec2 px_4, ivec2 size_5, vec3 p_4, vec3 n_3) {
             vec3 _e14 = kernel_point(_e13);
             float _e17 = _group_0_binding_0_fs.radius;
             vec3 v = (_e14 * _e17);
-            vec3 k_2 = (p_4 + vec3(((_e4.x * v.x) - (_e4.y * v.y)), ((_e4.y * v.x) + (_e4.x * v.y)), v.z));
-            vec3 _e36 = project_to_pixel(k_2, sizef);
+            vec3 k_3 = (p_4 + vec3(((_e4.x * v.x) - (_e4.y * v.y)), ((_e4.y * v.x) + (_e4.x * v.y)), v.z));
+            vec3 _e36 = project_to_pixel(k_3, sizef);
             if ((_e36.z > 0.0)) {
                 Gathered _e40 = sum_1;
-                Gathered _e42 = tap(_e36.xy, size_5, p_4, n_3, k_2);
+                Gathered _e42 = tap(_e36.xy, size_5, p_4, n_3, k_3);
                 Gathered _e43 = add_gathered(_e40, _e42);
                 sum_1 = _e43;
             }

@@ -186,6 +186,9 @@ float3 load_normal(int2 px_2)
     if (!((len2_ > 1e-12))) {
         return float3(0.0, 0.0, 1.0);
     }
+    if ((abs((len2_ - 1.0)) <= 1e-6)) {
+        return n_4;
+    }
     return (n_4 * rsqrt(len2_));
 }
 
@@ -237,9 +240,9 @@ float formula_term(float3 p_1, float3 n, float3 k, float3 s_1)
     return (max(0.0, dot(n, (diff / (d).xxx))) / (1.0 + d));
 }
 
-float3 scene_point(float2 pixel_1, int2 size_3, float3 texel_centre, int2 t)
+float4 scene_point(float2 pixel_1, int2 size_3, float3 k_1, float3 texel_centre, int2 t)
 {
-    return texel_centre;
+    return float4(texel_centre, 1.0);
 }
 
 float3 bleed_term(float3 p_2, float3 n_1, float3 s_2, int2 t_1)
@@ -247,7 +250,7 @@ float3 bleed_term(float3 p_2, float3 n_1, float3 s_2, int2 t_1)
     return (0.0).xxx;
 }
 
-Gathered tap(float2 pixel_2, int2 size_4, float3 p_3, float3 n_2, float3 k_1)
+Gathered tap(float2 pixel_2, int2 size_4, float3 p_3, float3 n_2, float3 k_2)
 {
     bool local_2 = (bool)0;
 
@@ -271,11 +274,16 @@ Gathered tap(float2 pixel_2, int2 size_4, float3 p_3, float3 n_2, float3 k_1)
         return gathered_4;
     }
     const float3 _e28 = view_position((float2(t_2) + (0.5).xx), _e20, float2(size_4));
-    const float3 _e29 = scene_point(pixel_2, size_4, _e28, t_2);
-    const float _e30 = formula_term(p_3, n_2, k_1, _e29);
-    const float3 _e31 = bleed_term(p_3, n_2, _e29, t_2);
-    const Gathered gathered_5 = ConstructGathered(_e30, _e31);
-    return gathered_5;
+    const float4 _e29 = scene_point(pixel_2, size_4, k_2, _e28, t_2);
+    if ((_e29.w == 0.0)) {
+        const Gathered _e33 = nothing_gathered();
+        const Gathered gathered_5 = _e33;
+        return gathered_5;
+    }
+    const float _e35 = formula_term(p_3, n_2, k_2, _e29.xyz);
+    const float3 _e37 = bleed_term(p_3, n_2, _e29.xyz, t_2);
+    const Gathered gathered_6 = ConstructGathered(_e35, _e37);
+    return gathered_6;
 }
 
 Gathered gather(int2 px_4, int2 size_5, float3 p_4, float3 n_3)
@@ -307,11 +315,11 @@ Gathered gather(int2 px_4, int2 size_5, float3 p_4, float3 n_3)
             const float3 _e14 = kernel_point(_e13);
             float _e17 = params.radius;
             float3 v = (_e14 * _e17);
-            float3 k_2 = (p_4 + float3(((_e4.x * v.x) - (_e4.y * v.y)), ((_e4.y * v.x) + (_e4.x * v.y)), v.z));
-            const float3 _e36 = project_to_pixel(k_2, sizef);
+            float3 k_3 = (p_4 + float3(((_e4.x * v.x) - (_e4.y * v.y)), ((_e4.y * v.x) + (_e4.x * v.y)), v.z));
+            const float3 _e36 = project_to_pixel(k_3, sizef);
             if ((_e36.z > 0.0)) {
                 Gathered _e40 = sum_1;
-                const Gathered _e42 = tap(_e36.xy, size_5, p_4, n_3, k_2);
+                const Gathered _e42 = tap(_e36.xy, size_5, p_4, n_3, k_3);
                 const Gathered _e43 = add_gathered(_e40, _e42);
                 sum_1 = _e43;
             }
@@ -319,8 +327,8 @@ Gathered gather(int2 px_4, int2 size_5, float3 p_4, float3 n_3)
     }
     Gathered _e47 = sum_1;
     const Gathered _e49 = scale_gathered(_e47, 0.125);
-    const Gathered gathered_6 = _e49;
-    return gathered_6;
+    const Gathered gathered_7 = _e49;
+    return gathered_7;
 }
 
 float pack_ao(Gathered g)
@@ -331,8 +339,8 @@ float pack_ao(Gathered g)
 Gathered load_ao(int2 px_5)
 {
     float4 _e3 = ao_tex.Load(int3(px_5, int(0)));
-    const Gathered gathered_7 = ConstructGathered(_e3.x, (0.0).xxx);
-    return gathered_7;
+    const Gathered gathered_8 = ConstructGathered(_e3.x, (0.0).xxx);
+    return gathered_8;
 }
 
 float light_factor(float occlusion, float3 color)

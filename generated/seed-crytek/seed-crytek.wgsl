@@ -145,6 +145,9 @@ fn load_normal(px_2: vec2<i32>) -> vec3<f32> {
     if !((len2_ > 0.000000000001f)) {
         return vec3<f32>(0f, 0f, 1f);
     }
+    if (abs((len2_ - 1f)) <= 0.000001f) {
+        return n_4;
+    }
     return (n_4 * inverseSqrt(len2_));
 }
 
@@ -188,15 +191,15 @@ fn formula_term(p_1: vec3<f32>, n: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) -> f
     return (max(0f, dot(n, (diff / vec3(d)))) / (1f + d));
 }
 
-fn scene_point(pixel_1: vec2<f32>, size_3: vec2<i32>, texel_centre: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
-    return texel_centre;
+fn scene_point(pixel_1: vec2<f32>, size_3: vec2<i32>, k_1: vec3<f32>, texel_centre: vec3<f32>, t: vec2<i32>) -> vec4<f32> {
+    return vec4<f32>(texel_centre, 1f);
 }
 
 fn bleed_term(p_2: vec3<f32>, n_1: vec3<f32>, s_2: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
     return vec3(0f);
 }
 
-fn tap(pixel_2: vec2<f32>, size_4: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>, k_1: vec3<f32>) -> Gathered {
+fn tap(pixel_2: vec2<f32>, size_4: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>, k_2: vec3<f32>) -> Gathered {
     var local_2: bool;
 
     if all((pixel_2 >= vec2(0f))) {
@@ -217,10 +220,14 @@ fn tap(pixel_2: vec2<f32>, size_4: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>, k_
         return _e22;
     }
     let _e28 = view_position((vec2<f32>(t_2) + vec2(0.5f)), _e20, vec2<f32>(size_4));
-    let _e29 = scene_point(pixel_2, size_4, _e28, t_2);
-    let _e30 = formula_term(p_3, n_2, k_1, _e29);
-    let _e31 = bleed_term(p_3, n_2, _e29, t_2);
-    return Gathered(_e30, _e31);
+    let _e29 = scene_point(pixel_2, size_4, k_2, _e28, t_2);
+    if (_e29.w == 0f) {
+        let _e33 = nothing_gathered();
+        return _e33;
+    }
+    let _e35 = formula_term(p_3, n_2, k_2, _e29.xyz);
+    let _e37 = bleed_term(p_3, n_2, _e29.xyz, t_2);
+    return Gathered(_e35, _e37);
 }
 
 fn gather(px_4: vec2<i32>, size_5: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>) -> Gathered {
@@ -242,11 +249,11 @@ fn gather(px_4: vec2<i32>, size_5: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>) ->
             let _e14 = kernel_point(_e13);
             let _e17 = params.radius;
             let v = (_e14 * _e17);
-            let k_2 = (p_4 + vec3<f32>(((_e4.x * v.x) - (_e4.y * v.y)), ((_e4.y * v.x) + (_e4.x * v.y)), v.z));
-            let _e36 = project_to_pixel(k_2, sizef);
+            let k_3 = (p_4 + vec3<f32>(((_e4.x * v.x) - (_e4.y * v.y)), ((_e4.y * v.x) + (_e4.x * v.y)), v.z));
+            let _e36 = project_to_pixel(k_3, sizef);
             if (_e36.z > 0f) {
                 let _e40 = sum_1;
-                let _e42 = tap(_e36.xy, size_5, p_4, n_3, k_2);
+                let _e42 = tap(_e36.xy, size_5, p_4, n_3, k_3);
                 let _e43 = add_gathered(_e40, _e42);
                 sum_1 = _e43;
             }

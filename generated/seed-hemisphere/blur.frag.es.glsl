@@ -181,8 +181,8 @@ float formula_term(vec3 p_1, vec3 n, vec3 k, vec3 s_1) {
     return (max(0.0, dot(n, (diff / vec3(d)))) / (1.0 + d));
 }
 
-vec3 scene_point(vec2 pixel_1, ivec2 size_3, vec3 texel_centre, ivec2 t) {
-    return texel_centre;
+vec4 scene_point(vec2 pixel_1, ivec2 size_3, vec3 k_1, vec3 texel_centre, ivec2 t) {
+    return vec4(texel_centre, 1.0);
 }
 
 vec3 bleed_term(vec3 p_2, vec3 n_1, vec3 s_2, ivec2 t_1) {

@@ -169,6 +169,9 @@ fn load_normal(px_2: vec2<i32>) -> vec3<f32> {
     if !((len2_ > 0.000000000001f)) {
         return vec3<f32>(0f, 0f, 1f);
     }
+    if (abs((len2_ - 1f)) <= 0.000001f) {
+        return n_4;
+    }
     return (n_4 * inverseSqrt(len2_));
 }
 
@@ -212,15 +215,15 @@ fn formula_term(p_1: vec3<f32>, n: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) -> f
     return (max(0f, dot(n, (diff / vec3(d)))) / (1f + d));
 }
 
-fn scene_point(pixel_1: vec2<f32>, size_3: vec2<i32>, texel_centre: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
-    return texel_centre;
+fn scene_point(pixel_1: vec2<f32>, size_3: vec2<i32>, k_1: vec3<f32>, texel_centre: vec3<f32>, t: vec2<i32>) -> vec4<f32> {
+    return vec4<f32>(texel_centre, 1f);
 }
 
 fn bleed_term(p_2: vec3<f32>, n_1: vec3<f32>, s_2: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
     return vec3(0f);
 }
 
-fn tap(pixel_2: vec2<f32>, size_4: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>, k_1: vec3<f32>) -> Gathered {
+fn tap(pixel_2: vec2<f32>, size_4: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>, k_2: vec3<f32>) -> Gathered {
     var local_2: bool;
 
     if all((pixel_2 >= vec2(0f))) {
@@ -241,10 +244,14 @@ fn tap(pixel_2: vec2<f32>, size_4: vec2<i32>, p_3: vec3<f32>, n_2: vec3<f32>, k_
         return _e22;
     }
     let _e28 = view_position((vec2<f32>(t_2) + vec2(0.5f)), _e20, vec2<f32>(size_4));
-    let _e29 = scene_point(pixel_2, size_4, _e28, t_2);
-    let _e30 = formula_term(p_3, n_2, k_1, _e29);
-    let _e31 = bleed_term(p_3, n_2, _e29, t_2);
-    return Gathered(_e30, _e31);
+    let _e29 = scene_point(pixel_2, size_4, k_2, _e28, t_2);
+    if (_e29.w == 0f) {
+        let _e33 = nothing_gathered();
+        return _e33;
+    }
+    let _e35 = formula_term(p_3, n_2, k_2, _e29.xyz);
+    let _e37 = bleed_term(p_3, n_2, _e29.xyz, t_2);
+    return Gathered(_e35, _e37);
 }
 
 fn gather(px_4: vec2<i32>, size_5: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>) -> Gathered {
@@ -273,11 +280,11 @@ fn gather(px_4: vec2<i32>, size_5: vec2<i32>, p_4: vec3<f32>, n_3: vec3<f32>) ->
             let _e58 = kernel_point(_e57);
             let _e61 = params.radius;
             let v = (_e58 * _e61);
-            let k_2 = (((p_4 + (t_3 * v.x)) + (bt * v.y)) + (n_3 * v.z));
-            let _e72 = project_to_pixel(k_2, sizef);
+            let k_3 = (((p_4 + (t_3 * v.x)) + (bt * v.y)) + (n_3 * v.z));
+            let _e72 = project_to_pixel(k_3, sizef);
             if (_e72.z > 0f) {
                 let _e76 = sum_1;
-                let _e78 = tap(_e72.xy, size_5, p_4, n_3, k_2);
+                let _e78 = tap(_e72.xy, size_5, p_4, n_3, k_3);
                 let _e79 = add_gathered(_e76, _e78);
                 sum_1 = _e79;
             }

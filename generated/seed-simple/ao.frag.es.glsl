@@ -157,6 +157,9 @@ vec3 load_normal(ivec2 px_2) {
     if (!((len2_ > 1e-12))) {
         return vec3(0.0, 0.0, 1.0);
     }
+    if ((abs((len2_ - 1.0)) <= 1e-6)) {
+        return n_6;
+    }
     return (n_6 * inversesqrt(len2_));
 }
 
@@ -217,8 +220,8 @@ float formula_term(vec3 p_3, vec3 n_2, vec3 k, vec3 s_1) {
     return ((facing / (1.0 + (d * _e21))) * _e28);
 }
 
-vec3 scene_point(vec2 pixel_2, ivec2 size_4, vec3 texel_centre, ivec2 t) {
-    return texel_centre;
+vec4 scene_point(vec2 pixel_2, ivec2 size_4, vec3 k_1, vec3 texel_centre, ivec2 t) {
+    return vec4(texel_centre, 1.0);
 }
 
 vec3 bleed_term(vec3 p_4, vec3 n_3, vec3 s_2, ivec2 t_1) {
@@ -241,7 +244,7 @@ vec3 bleed_term(vec3 p_4, vec3 n_3, vec3 s_2, ivec2 t_1) {
     return (color_1 * ((((area_ratio * fv) * nv) / falloff) * _e46));
 }
 
-Gathered tap(vec2 pixel_3, ivec2 size_5, vec3 p_5, vec3 n_4, vec3 k_1) {
+Gathered tap(vec2 pixel_3, ivec2 size_5, vec3 p_5, vec3 n_4, vec3 k_2) {
     bool local_3 = false;
     if (all(greaterThanEqual(pixel_3, vec2(0.0)))) {
         local_3 = all(lessThan(pixel_3, vec2(size_5)));
@@ -261,10 +264,14 @@ Gathered tap(vec2 pixel_3, ivec2 size_5, vec3 p_5, vec3 n_4, vec3 k_1) {
         return _e22;
     }
     vec3 _e28 = view_position((vec2(t_2) + vec2(0.5)), _e20, vec2(size_5));
-    vec3 _e29 = scene_point(pixel_3, size_5, _e28, t_2);
-    float _e30 = formula_term(p_5, n_4, k_1, _e29);
-    vec3 _e31 = bleed_term(p_5, n_4, _e29, t_2);
-    return Gathered(_e30, _e31);
+    vec4 _e29 = scene_point(pixel_3, size_5, k_2, _e28, t_2);
+    if ((_e29.w == 0.0)) {
+        Gathered _e33 = nothing_gathered();
+        return _e33;
+    }
+    float _e35 = formula_term(p_5, n_4, k_2, _e29.xyz);
+    vec3 _e37 = bleed_term(p_5, n_4, _e29.xyz, t_2);
+    return Gathered(_e35, _e37);
 }
 
 Gathered gather(ivec2 px_4, ivec2 size_6, vec3 p_6, vec3 n_5) {

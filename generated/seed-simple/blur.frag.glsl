@@ -153,6 +153,9 @@ vec3 load_normal(ivec2 px_2) {
     if (!((len2_ > 1e-12))) {
         return vec3(0.0, 0.0, 1.0);
     }
+    if ((abs((len2_ - 1.0)) <= 1e-6)) {
+        return n_6;
+    }
     return (n_6 * inversesqrt(len2_));
 }
 
@@ -213,8 +216,8 @@ float formula_term(vec3 p_3, vec3 n_2, vec3 k, vec3 s_1) {
     return ((facing / (1.0 + (d * _e21))) * _e28);
 }
 
-vec3 scene_point(vec2 pixel_2, ivec2 size_4, vec3 texel_centre, ivec2 t) {
-    return texel_centre;
+vec4 scene_point(vec2 pixel_2, ivec2 size_4, vec3 k_1, vec3 texel_centre, ivec2 t) {
+    return vec4(texel_centre, 1.0);
 }
 
 vec4 pack_ao(Gathered g) {

@@ -196,8 +196,8 @@ float formula_term(vec3 p_3, vec3 n_2, vec3 k, vec3 s_1) {
     return ((facing / (1.0 + (d * _e21))) * _e28);
 }
 
-vec3 scene_point(vec2 pixel_2, ivec2 size_4, vec3 texel_centre, ivec2 t) {
-    return texel_centre;
+vec4 scene_point(vec2 pixel_2, ivec2 size_4, vec3 k_1, vec3 texel_centre, ivec2 t) {
+    return vec4(texel_centre, 1.0);
 }
 
 vec4 pack_ao(Gathered g) {

@@ -151,8 +151,8 @@ vec2 noise_rotation(ivec2 px_3) {
     return _e12;
 }
 
-vec3 scene_point(vec2 pixel_2, ivec2 size_4, vec3 texel_centre, ivec2 t) {
-    return texel_centre;
+vec4 scene_point(vec2 pixel_2, ivec2 size_4, vec3 k_1, vec3 texel_centre, ivec2 t) {
+    return vec4(texel_centre, 1.0);
 }
 
 vec4 pack_ao(Gathered g) {

@@ -197,6 +197,9 @@ float3 load_normal(int2 px_2)
     if (!((len2_ > 1e-12))) {
         return float3(0.0, 0.0, 1.0);
     }
+    if ((abs((len2_ - 1.0)) <= 1e-6)) {
+        return n_6;
+    }
     return (n_6 * rsqrt(len2_));
 }
 
@@ -267,9 +270,9 @@ float formula_term(float3 p_3, float3 n_2, float3 k, float3 s_1)
     return ((facing / (1.0 + (d * _e21))) * _e28);
 }
 
-float3 scene_point(float2 pixel_2, int2 size_4, float3 texel_centre, int2 t)
+float4 scene_point(float2 pixel_2, int2 size_4, float3 k_1, float3 texel_centre, int2 t)
 {
-    return texel_centre;
+    return float4(texel_centre, 1.0);
 }
 
 float3 bleed_term(float3 p_4, float3 n_3, float3 s_2, int2 t_1)
@@ -293,7 +296,7 @@ float3 bleed_term(float3 p_4, float3 n_3, float3 s_2, int2 t_1)
     return (color_1 * ((((area_ratio * fv) * nv) / falloff) * _e46));
 }
 
-Gathered tap(float2 pixel_3, int2 size_5, float3 p_5, float3 n_4, float3 k_1)
+Gathered tap(float2 pixel_3, int2 size_5, float3 p_5, float3 n_4, float3 k_2)
 {
     bool local_3 = (bool)0;
 
@@ -317,11 +320,16 @@ Gathered tap(float2 pixel_3, int2 size_5, float3 p_5, float3 n_4, float3 k_1)
         return gathered_4;
     }
     const float3 _e28 = view_position((float2(t_2) + (0.5).xx), _e20, float2(size_5));
-    const float3 _e29 = scene_point(pixel_3, size_5, _e28, t_2);
-    const float _e30 = formula_term(p_5, n_4, k_1, _e29);
-    const float3 _e31 = bleed_term(p_5, n_4, _e29, t_2);
-    const Gathered gathered_5 = ConstructGathered(_e30, _e31);
-    return gathered_5;
+    const float4 _e29 = scene_point(pixel_3, size_5, k_2, _e28, t_2);
+    if ((_e29.w == 0.0)) {
+        const Gathered _e33 = nothing_gathered();
+        const Gathered gathered_5 = _e33;
+        return gathered_5;
+    }
+    const float _e35 = formula_term(p_5, n_4, k_2, _e29.xyz);
+    const float3 _e37 = bleed_term(p_5, n_4, _e29.xyz, t_2);
+    const Gathered gathered_6 = ConstructGathered(_e35, _e37);
+    return gathered_6;
 }
 
 int naga_mod(int lhs, int rhs) {
@@ -397,8 +405,8 @@ Gathered gather(int2 px_4, int2 size_6, float3 p_6, float3 n_5)
     }
     Gathered _e84 = sum_1;
     const Gathered _e86 = scale_gathered(_e84, 0.0625);
-    const Gathered gathered_6 = _e86;
-    return gathered_6;
+    const Gathered gathered_7 = _e86;
+    return gathered_7;
 }
 
 float4 pack_ao(Gathered g)
@@ -409,8 +417,8 @@ float4 pack_ao(Gathered g)
 Gathered load_ao(int2 px_5)
 {
     float4 texel = ao_tex.Load(int3(px_5, int(0)));
-    const Gathered gathered_7 = ConstructGathered(texel.w, texel.xyz);
-    return gathered_7;
+    const Gathered gathered_8 = ConstructGathered(texel.w, texel.xyz);
+    return gathered_8;
 }
 
 float light_factor(float occlusion, float3 color)

@@ -157,6 +157,9 @@ fn load_normal(px_2: vec2<i32>) -> vec3<f32> {
     if !((len2_ > 0.000000000001f)) {
         return vec3<f32>(0f, 0f, 1f);
     }
+    if (abs((len2_ - 1f)) <= 0.000001f) {
+        return n_6;
+    }
     return (n_6 * inverseSqrt(len2_));
 }
 
@@ -217,8 +220,8 @@ fn formula_term(p_3: vec3<f32>, n_2: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) ->
     return ((facing / (1f + (d * _e21))) * _e28);
 }
 
-fn scene_point(pixel_2: vec2<f32>, size_4: vec2<i32>, texel_centre: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
-    return texel_centre;
+fn scene_point(pixel_2: vec2<f32>, size_4: vec2<i32>, k_1: vec3<f32>, texel_centre: vec3<f32>, t: vec2<i32>) -> vec4<f32> {
+    return vec4<f32>(texel_centre, 1f);
 }
 
 fn bleed_term(p_4: vec3<f32>, n_3: vec3<f32>, s_2: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
@@ -241,7 +244,7 @@ fn bleed_term(p_4: vec3<f32>, n_3: vec3<f32>, s_2: vec3<f32>, t_1: vec2<i32>) ->
     return (color_1 * ((((area_ratio * fv) * nv) / falloff) * _e46));
 }
 
-fn tap(pixel_3: vec2<f32>, size_5: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>, k_1: vec3<f32>) -> Gathered {
+fn tap(pixel_3: vec2<f32>, size_5: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>, k_2: vec3<f32>) -> Gathered {
     var local_3: bool;
 
     if all((pixel_3 >= vec2(0f))) {
@@ -262,10 +265,14 @@ fn tap(pixel_3: vec2<f32>, size_5: vec2<i32>, p_5: vec3<f32>, n_4: vec3<f32>, k_
         return _e22;
     }
     let _e28 = view_position((vec2<f32>(t_2) + vec2(0.5f)), _e20, vec2<f32>(size_5));
-    let _e29 = scene_point(pixel_3, size_5, _e28, t_2);
-    let _e30 = formula_term(p_5, n_4, k_1, _e29);
-    let _e31 = bleed_term(p_5, n_4, _e29, t_2);
-    return Gathered(_e30, _e31);
+    let _e29 = scene_point(pixel_3, size_5, k_2, _e28, t_2);
+    if (_e29.w == 0f) {
+        let _e33 = nothing_gathered();
+        return _e33;
+    }
+    let _e35 = formula_term(p_5, n_4, k_2, _e29.xyz);
+    let _e37 = bleed_term(p_5, n_4, _e29.xyz, t_2);
+    return Gathered(_e35, _e37);
 }
 
 fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_6: vec3<f32>, n_5: vec3<f32>) -> Gathered {

@@ -12,7 +12,7 @@ fn formula_term(p: vec3<f32>, n: vec3<f32>, k: vec3<f32>, s: vec3<f32>) -> aoflo
     return aofloat(facing / (1.0 + d * params.distance_scale) * params.intensity);
 }
 
-// The tap's scene point: the texel centre, where its depth was measured.
-fn scene_point(pixel: vec2<f32>, size: vec2<i32>, texel_centre: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
-    return texel_centre;
+// The tap's scene point: the texel centre, where its depth was measured (w = 1: always known).
+fn scene_point(pixel: vec2<f32>, size: vec2<i32>, k: vec3<f32>, texel_centre: vec3<f32>, t: vec2<i32>) -> vec4<f32> {
+    return vec4<f32>(texel_centre, 1.0);
 }

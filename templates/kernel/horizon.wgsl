@@ -37,7 +37,13 @@ fn horizon_sample(
     // The surface point on the slice itself, not at the texel centre: a centre off the slice
     // line sees the plane from a little aside, which reads as a horizon above the tangent.
     let texel_centre = view_position(vec2<f32>(t) + 0.5, d, vec2<f32>(size));
-    let s = surface_on_ray(ray.a, ray.b, texel_centre, load_normal(t));
+    let on_ray = surface_on_ray(ray.a, ray.b, texel_centre, load_normal(t));
+    // The texel cannot tell what the slice ray meets (a pixel spanning tens of degrees): no
+    // horizon there, as off screen.
+    if on_ray.w == 0.0 {
+        return HorizonSample(low, vec3<f32>(0.0));
+    }
+    let s = on_ray.xyz;
     let delta = s - p;
     let dist = length(delta);
     // A sample on the centre texel has no direction (tiny radii).

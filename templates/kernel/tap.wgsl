@@ -14,6 +14,10 @@ fn tap(pixel: vec2<f32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>, k: vec3<f3
         return nothing_gathered();
     }
     let texel_centre = view_position(vec2<f32>(t) + 0.5, d, vec2<f32>(size));
-    let s = scene_point(pixel, size, texel_centre, t);
-    return Gathered(formula_term(p, n, k, s), bleed_term(p, n, s, t));
+    let s = scene_point(pixel, size, k, texel_centre, t);
+    // The texel cannot tell what the tap's ray meets: unoccluded, like a tap off screen.
+    if s.w == 0.0 {
+        return nothing_gathered();
+    }
+    return Gathered(formula_term(p, n, k, s.xyz), bleed_term(p, n, s.xyz, t));
 }
