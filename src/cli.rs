@@ -231,6 +231,14 @@ pub fn render(
     }
     if let Some(agreement) = Agreement::of(&results, &emitted.layout) {
         print!("{agreement}");
+        // The languages are one shader: a difference beyond the budget is a failed check.
+        let outside = agreement.outside_budget();
+        if !outside.is_empty() {
+            for line in &outside {
+                println!("FAILED: {line}");
+            }
+            return Ok(Outcome::CheckFailed);
+        }
     }
     Ok(Outcome::Ok)
 }

@@ -46,7 +46,7 @@ enum Command {
         /// A preset name or a variant RON file.
         #[arg(long)]
         variant: String,
-        /// wgsl, spirv, hlsl, glsl or all.
+        /// wgsl, spirv, hlsl, glsl or all (all: exit 1 when the languages disagree beyond the budget).
         #[arg(long, default_value = "wgsl")]
         target: String,
         #[arg(long)]

@@ -100,6 +100,26 @@ pub fn run_languages(
         .collect()
 }
 
+/// How far two languages may differ in AO and in final color. Measured on llvmpipe: WGSL, SPIR-V
+/// and HLSL (all through SPIR-V into lavapipe) are bit-identical; GLSL goes through Mesa's GLSL
+/// compiler instead, which fuses and orders float math its own way (dot products, a * b + c), so
+/// results differ in the last bits. Worst seen over every preset on every scene in scenes/ and
+/// scenes/hard/: max 2.4e-5 (AO) and 2.8e-5 (color), both on rock_512/gtao-low. The bounds keep
+/// over 30x headroom over that and stay far below what a backend bug does (a wrong binding or a
+/// flipped row moves the mean by 1e-2 or more). A per-tap decision that flips on those last bits
+/// moves a whole tap (8.9e-3 on rock_512/medium before issue 12's fix): a template bug, not noise
+/// to budget for.
+pub const LANGUAGE_MAX_ABS: f32 = 1e-3;
+pub const LANGUAGE_MEAN_ABS: f32 = 1e-6;
+
+/// What f16 AO math may cost against the same variant in f32 (GLSL and glslang's HLSL run the
+/// f32 twin): never more than one step of an 8-bit display anywhere, and a mean of a tenth of
+/// that. Positions stay f32, so the gap is the rounding of cosines, angles and sums (f16 keeps
+/// 11 bits: 4.9e-4 relative). Measured on cornell/gtao-high-f16: max 1.8e-3, mean 1.9e-4.
+/// Moving positions or distances to f16 breaks this by orders of magnitude.
+pub const F16_MAX_ABS: f32 = 1.0 / 255.0;
+pub const F16_MEAN_ABS: f32 = 0.1 / 255.0;
+
 /// How far each language's AO and final color are from the first language run at the same
 /// precision, and how far the f32 runs of an f16 variant are from its f16 runs.
 #[derive(Debug, Clone)]
@@ -155,6 +175,46 @@ impl Agreement {
 
     pub fn max_color(&self) -> f32 {
         self.per_language.iter().map(|d| d.color.max_abs).fold(0.0, f32::max)
+    }
+
+    /// One line for every language whose AO or final color is outside [`LANGUAGE_MAX_ABS`] /
+    /// [`LANGUAGE_MEAN_ABS`] of the language it is compared with, and for an f16 variant whose
+    /// f32 runs are further from its f16 runs than [`F16_MAX_ABS`] / [`F16_MEAN_ABS`]. Empty
+    /// when the languages agree.
+    pub fn outside_budget(&self) -> Vec<String> {
+        let outside = |d: &Diff, max: f32, mean: f32| d.max_abs > max || d.mean_abs > mean || d.nonfinite_mismatch > 0;
+        let over = |d: &LanguageDiff, max: f32, mean: f32| outside(&d.ao, max, mean) || outside(&d.color, max, mean);
+        let mut lines: Vec<String> = self
+            .per_language
+            .iter()
+            .filter(|d| over(d, LANGUAGE_MAX_ABS, LANGUAGE_MEAN_ABS))
+            .map(|d| {
+                format!(
+                    "{} disagrees with {} beyond the budget (max {LANGUAGE_MAX_ABS:e}, mean {LANGUAGE_MEAN_ABS:e}): {}",
+                    d.language.name(), d.against.name(), d.figures()
+                )
+            })
+            .collect();
+        if let Some(gap) = self.precision_gap.as_ref().filter(|g| over(g, F16_MAX_ABS, F16_MEAN_ABS)) {
+            lines.push(format!(
+                "f16 costs more than its budget (max {F16_MAX_ABS:.3e}, mean {F16_MEAN_ABS:.3e}): {} (f32) vs {} (f16): {}",
+                gap.language.name(), gap.against.name(), gap.figures()
+            ));
+        }
+        lines
+    }
+}
+
+impl LanguageDiff {
+    fn figures(&self) -> String {
+        format!(
+            "AO max |diff| {:.3e} (mean {:.3e}), final color max |diff| {:.3e} (mean {:.3e}), non-finite mismatches {}",
+            self.ao.max_abs,
+            self.ao.mean_abs,
+            self.color.max_abs,
+            self.color.mean_abs,
+            self.ao.nonfinite_mismatch + self.color.nonfinite_mismatch
+        )
     }
 }
 

@@ -10,42 +10,11 @@ use ssaogen::metrics;
 
 pub mod invariants;
 
-/// How far two languages may differ. Measured on llvmpipe: WGSL, SPIR-V and HLSL (all through
-/// SPIR-V into lavapipe) are bit-identical; GLSL goes through Mesa's GLSL compiler instead and
-/// rounds differently, which moves a tap across a texel boundary now and then. Worst seen:
-/// max 3.2e-5 (AO) and 5.7e-5 (color) on one pixel of torus_knot/seed-hemisphere, mean 2e-8.
-/// The bounds keep 10-20x headroom over that and stay far below what a backend bug does (a
-/// wrong binding or a flipped row moves the mean by 1e-2 or more).
-pub const LANGUAGE_MAX_ABS: f32 = 1e-3;
-pub const LANGUAGE_MEAN_ABS: f32 = 1e-6;
-
-/// What f16 AO math may cost against the same variant in f32 (GLSL and glslang's HLSL run the
-/// f32 twin): never more than one step of an 8-bit display anywhere, and a mean of a tenth of
-/// that. Positions stay f32, so the gap is the rounding of cosines, angles and sums (f16 keeps
-/// 11 bits: 4.9e-4 relative). Measured on cornell/gtao-high-f16: max 1.8e-3, mean 1.9e-4.
-/// Moving positions or distances to f16 breaks this by orders of magnitude.
-pub const F16_MAX_ABS: f32 = 1.0 / 255.0;
-pub const F16_MEAN_ABS: f32 = 0.1 / 255.0;
-
-/// A message for every language whose AO or final color is outside the tolerances above, and
-/// for an f16 variant whose f32 runs are further from its f16 runs than the f16 budget.
+/// A message for every language whose AO or final color is outside the budget
+/// (ssaogen::render::LANGUAGE_MAX_ABS and friends, with what they were measured on), and for an
+/// f16 variant whose f32 runs are further from its f16 runs than the f16 budget.
 pub fn disagreements(case: &str, agreement: &ssaogen::render::Agreement) -> Vec<String> {
-    let outside = |d: &metrics::Diff, max: f32, mean: f32| d.max_abs > max || d.mean_abs > mean || d.nonfinite_mismatch > 0;
-    let mut messages: Vec<String> = agreement
-        .per_language
-        .iter()
-        .filter(|d| outside(&d.ao, LANGUAGE_MAX_ABS, LANGUAGE_MEAN_ABS) || outside(&d.color, LANGUAGE_MAX_ABS, LANGUAGE_MEAN_ABS))
-        .map(|d| format!("{case}: {} disagrees with {}: AO {:?}, color {:?}", d.language.name(), d.against.name(), d.ao, d.color))
-        .collect();
-    if let Some(gap) = &agreement.precision_gap {
-        if outside(&gap.ao, F16_MAX_ABS, F16_MEAN_ABS) || outside(&gap.color, F16_MAX_ABS, F16_MEAN_ABS) {
-            messages.push(format!(
-                "{case}: f16 costs more than its budget: {} (f32) vs {} (f16): AO {:?}, color {:?}",
-                gap.language.name(), gap.against.name(), gap.ao, gap.color
-            ));
-        }
-    }
-    messages
+    agreement.outside_budget().into_iter().map(|line| format!("{case}: {line}")).collect()
 }
 
 /// The CLI context tests compose with. SSAOGEN_TEST_TEMPLATES names another templates folder,
