@@ -205,7 +205,8 @@ pub enum Object {
         #[serde(default = "default_albedo")]
         albedo: [f32; 3],
     },
-    /// Triangle mesh (OBJ, loaded with tobj, triangulated), flat-shaded.
+    /// Triangle mesh (OBJ, loaded with tobj, triangulated), flat-shaded. Zero-area triangles are
+    /// dropped; a mesh with no other triangle is an error, like an empty one.
     Mesh {
         /// Relative to the scene file's folder.
         path: String,
