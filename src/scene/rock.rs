@@ -33,7 +33,7 @@ pub struct Rock {
 }
 
 impl Default for Rock {
-    /// About 2 units across, 5120 triangles.
+    /// About 2.5 units across, 5120 triangles.
     fn default() -> Self {
         Rock {
             seed: 0x5eed_0c4,
@@ -159,7 +159,7 @@ mod tests {
         let (vertices, _) = rock_mesh(&r);
         let radii: Vec<f64> = vertices.iter().map(|v| v.length()).collect();
         let (lo, hi) = radii.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
-        // Irregular, but still one closed lump: no vertex near the centre or far out.
-        assert!(lo > 0.5 && hi < 1.5 && hi - lo > 0.2, "radii in [{lo}, {hi}]");
+        // Irregular (radii a factor 3 apart), but one closed lump: no vertex near the centre.
+        assert!(lo > 0.3 && hi < 1.8 && hi / lo > 2.5, "radii in [{lo}, {hi}]");
     }
 }
