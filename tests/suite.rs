@@ -17,6 +17,7 @@ mod properties;
 mod reference_closed_form;
 mod reference_image;
 mod reflection_schema;
+mod render_agreement;
 mod render_matrix;
 mod render_presets;
 mod scene_gbuffer;
