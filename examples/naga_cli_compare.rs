@@ -39,33 +39,20 @@ fn arg_value(name: &str, default: usize) -> usize {
     args.iter()
         .position(|a| a == name)
         .and_then(|i| args.get(i + 1))
-        .map(|v| {
-            v.parse()
-                .unwrap_or_else(|_| panic!("{name} takes a number"))
-        })
+        .map(|v| v.parse().unwrap_or_else(|_| panic!("{name} takes a number")))
         .unwrap_or(default)
 }
 
 fn main() {
     let jobs = arg_value("--jobs", 2).max(1);
     let repeat = arg_value("--repeat", 3).max(1);
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs)
-        .build_global()
-        .expect("rayon pool");
+    rayon::ThreadPoolBuilder::new().num_threads(jobs).build_global().expect("rayon pool");
 
     let version = Command::new("naga")
         .arg("--version")
         .output()
-        .unwrap_or_else(|e| {
-            panic!(
-                "`naga` (naga-cli) is not on PATH ({e}); install it with `cargo install naga-cli`"
-            )
-        });
-    let naga_version = format!(
-        "naga-cli {}",
-        String::from_utf8_lossy(&version.stdout).trim()
-    );
+        .unwrap_or_else(|e| panic!("`naga` (naga-cli) is not on PATH ({e}); install it with `cargo install naga-cli`"));
+    let naga_version = format!("naga-cli {}", String::from_utf8_lossy(&version.stdout).trim());
 
     // (a) ssaogen matrix, in process.
     let mut times = Vec::new();
@@ -87,24 +74,15 @@ fn main() {
     // Setup for (b), not timed: the composed WGSL of every variant and the job list.
     let ctx = Context::new(None, None);
     let (variants, _) = matrix::full();
-    let tmp = tempfile::Builder::new()
-        .prefix("naga-cli-compare-")
-        .tempdir()
-        .expect("temp dir");
+    let tmp = tempfile::Builder::new().prefix("naga-cli-compare-").tempdir().expect("temp dir");
     let mut naga_jobs = Vec::new();
     for (index, named) in variants.iter().enumerate() {
         let dir = tmp.path().join(&named.name);
         std::fs::create_dir_all(&dir).unwrap();
-        let (source, _) = ctx
-            .composer
-            .source(&named.variant)
-            .unwrap_or_else(|e| panic!("{e}"));
+        let (source, _) = ctx.composer.source(&named.variant).unwrap_or_else(|e| panic!("{e}"));
         let input = dir.join("in.wgsl");
         std::fs::write(&input, source).unwrap();
-        let composed = ctx
-            .composer
-            .compose(named)
-            .unwrap_or_else(|e| panic!("{e}"));
+        let composed = ctx.composer.compose(named).unwrap_or_else(|e| panic!("{e}"));
         let input = input.to_str().unwrap().to_owned();
         let mut push = |extra: &[&str], out_name: String, ssaogen_name: String, kind| {
             let output = dir.join(out_name);
@@ -112,34 +90,15 @@ fn main() {
             args.extend(extra.iter().map(|s| s.to_string()));
             args.push(input.clone());
             args.push(output.to_str().unwrap().to_owned());
-            naga_jobs.push(NagaJob {
-                args,
-                output,
-                ssaogen_name,
-                variant: index,
-                kind,
-            });
+            naga_jobs.push(NagaJob { args, output, ssaogen_name, variant: index, kind });
         };
         let n = &named.name;
         push(&[], "out.wgsl".into(), format!("{n}.wgsl"), "wgsl");
-        push(
-            &["--spirv-version", "1.0"],
-            "out.spv".into(),
-            format!("{n}.spv"),
-            "spirv",
-        );
-        push(
-            &["--shader-model", "51"],
-            "out.hlsl".into(),
-            format!("{n}.hlsl"),
-            "hlsl",
-        );
+        push(&["--spirv-version", "1.0"], "out.spv".into(), format!("{n}.spv"), "spirv");
+        push(&["--shader-model", "51"], "out.hlsl".into(), format!("{n}.hlsl"), "hlsl");
         for ep in &composed.module.entry_points {
             let stage = stage_suffix(ep.stage);
-            for (profile, suffix, kind) in [
-                ("core450", "glsl", "glsl 450"),
-                ("es300", "es.glsl", "glsl es"),
-            ] {
+            for (profile, suffix, kind) in [("core450", "glsl", "glsl 450"), ("es300", "es.glsl", "glsl es")] {
                 push(
                     &["--entry-point", &ep.name, "--profile", profile],
                     format!("{}.{profile}.{stage}", ep.name),
@@ -159,10 +118,7 @@ fn main() {
             s.spawn(|| loop {
                 let i = next.fetch_add(1, Ordering::Relaxed);
                 let Some(job) = naga_jobs.get(i) else { break };
-                let out = Command::new("naga")
-                    .args(&job.args)
-                    .output()
-                    .expect("run naga");
+                let out = Command::new("naga").args(&job.args).output().expect("run naga");
                 if !out.status.success() {
                     failures.lock().unwrap().push(format!(
                         "naga {}: exit {:?}\n{}{}",
@@ -185,26 +141,17 @@ fn main() {
         match std::fs::read(&job.output) {
             Ok(bytes) if !bytes.is_empty() => {
                 let (_, files) = &emitted[job.variant];
-                let identical = files
-                    .iter()
-                    .any(|f| f.name == job.ssaogen_name && f.bytes == bytes);
+                let identical = files.iter().any(|f| f.name == job.ssaogen_name && f.bytes == bytes);
                 let entry = same.entry(job.kind).or_default();
                 entry.0 += identical as usize;
                 entry.1 += 1;
             }
-            _ => failures.push(format!(
-                "naga {}: wrote no output to {}",
-                job.args.join(" "),
-                job.output.display()
-            )),
+            _ => failures.push(format!("naga {}: wrote no output to {}", job.args.join(" "), job.output.display())),
         }
     }
 
     let naga_s = naga_time.as_secs_f64();
-    println!(
-        "machine: {} logical CPUs; both sides limited to {jobs} at a time",
-        available()
-    );
+    println!("machine: {} logical CPUs; both sides limited to {jobs} at a time", available());
     println!(
         "ssaogen matrix (in process, cli::run_matrix, {} rayon threads): {} variants ({} rejected), \
          {} files: best {:.3} s, median {:.3} s of {repeat} runs",
@@ -241,7 +188,5 @@ fn main() {
 }
 
 fn available() -> usize {
-    std::thread::available_parallelism()
-        .map(|n| n.get())
-        .unwrap_or(1)
+    std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
 }

@@ -30,6 +30,10 @@ if [ -z "${XDG_RUNTIME_DIR:-}" ] || [ ! -w "${XDG_RUNTIME_DIR}" ]; then
     mkdir -p -m 700 "$XDG_RUNTIME_DIR"
 fi
 
+# Unformatted code fails the suite (rustfmt.toml holds the settings).
+cargo fmt --version >/dev/null || { echo "error: rustfmt is missing: rustup component add rustfmt" >&2; exit 1; }
+cargo fmt --check || { echo "error: run \`cargo fmt\` (the diff is above)" >&2; exit 1; }
+
 # The suite runs on Mesa's software drivers by name (lavapipe, llvmpipe), whatever GPU the
 # machine has; the library tests ask for them with Gpus::software(), the binary through this.
 export SSAOGEN_ADAPTER="${SSAOGEN_ADAPTER:-llvmpipe}"

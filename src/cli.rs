@@ -234,8 +234,13 @@ pub fn plan(ctx: &Context, scene_path: &Path, variant: &str, out: Option<&Path>,
     for (full, planned) in &v.counts {
         println!(
             "  {:<6} read back: entry points {} -> {}, ao-pass bindings {} -> {}, uniform members {} -> {}",
-            full.language, full.entry_points, planned.entry_points, full.ao_pass_bindings,
-            planned.ao_pass_bindings, full.uniform_members, planned.uniform_members
+            full.language,
+            full.entry_points,
+            planned.entry_points,
+            full.ao_pass_bindings,
+            planned.ao_pass_bindings,
+            full.uniform_members,
+            planned.uniform_members
         );
     }
     for f in [&v.full, &v.planned] {

@@ -38,7 +38,11 @@ pub enum Error {
     Output { path: PathBuf, message: String },
 
     #[error("{}: {source}", path.display())]
-    Io { path: PathBuf, #[source] source: std::io::Error },
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
 
     /// An external validator (tint, glslangValidator, spirv-val) is not installed.
     #[error("`{tool}` was not found on PATH; install it with: {install}")]

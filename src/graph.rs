@@ -120,7 +120,13 @@ impl PassGraph {
         if !v.ao.is_on() {
             let composite = pass("composite", "final", vec![(BIND_COLOR, INPUT_COLOR)]);
             let final_ = tex("final", Format::Rgba32float, SizeClass::Full, "color, unchanged");
-            return PassGraph { textures: vec![color, final_], passes: vec![composite], ao: None, ao_raw: None, final_color: "final" };
+            return PassGraph {
+                textures: vec![color, final_],
+                passes: vec![composite],
+                ao: None,
+                ao_raw: None,
+                final_color: "final",
+            };
         }
         let half = v.resolution == Resolution::Half;
         let bleed = v.bleed == Bleed::OneBounce;
@@ -138,16 +144,27 @@ impl PassGraph {
         let mut passes = Vec::new();
         // At half resolution the AO pass and the blur read the half-size G-buffer through the
         // same bindings, so their code does not change.
-        let (depth, normal, color) = if half { ("depth_half", "normal_half", "color_half") } else { (INPUT_DEPTH, INPUT_NORMAL, INPUT_COLOR) };
+        let (depth, normal, color) =
+            if half { ("depth_half", "normal_half", "color_half") } else { (INPUT_DEPTH, INPUT_NORMAL, INPUT_COLOR) };
         let gbuffer = || vec![(BIND_DEPTH, depth), (BIND_NORMAL, normal), (BIND_COLOR, color)];
         let full_gbuffer = vec![(BIND_DEPTH, INPUT_DEPTH), (BIND_NORMAL, INPUT_NORMAL), (BIND_COLOR, INPUT_COLOR)];
         if half {
             textures.push(tex("depth_half", Format::R32float, SizeClass::Half, "one depth of each 2x2 block (checkerboard nearest/farthest), moved to the half texel's centre on its tangent plane"));
-            textures.push(tex("normal_half", Format::Rgba32float, SizeClass::Half, "the normal of the texel depth_half chose"));
+            textures.push(tex(
+                "normal_half",
+                Format::Rgba32float,
+                SizeClass::Half,
+                "the normal of the texel depth_half chose",
+            ));
             passes.push(pass("downsample_depth", "depth_half", full_gbuffer.clone()));
             passes.push(pass("downsample_normal", "normal_half", full_gbuffer.clone()));
             if bleed {
-                textures.push(tex("color_half", Format::Rgba32float, SizeClass::Half, "the color of the texel depth_half chose"));
+                textures.push(tex(
+                    "color_half",
+                    Format::Rgba32float,
+                    SizeClass::Half,
+                    "the color of the texel depth_half chose",
+                ));
                 passes.push(pass("downsample_color", "color_half", full_gbuffer.clone()));
             }
         }
@@ -161,7 +178,11 @@ impl PassGraph {
         }
         if half {
             textures.push(tex("ao_full", ao_format, SizeClass::Full, ao_meaning));
-            let binds = [full_gbuffer.clone(), vec![(BIND_HALF_DEPTH, "depth_half"), (BIND_HALF_NORMAL, "normal_half"), (BIND_AO, ao)]].concat();
+            let binds = [
+                full_gbuffer.clone(),
+                vec![(BIND_HALF_DEPTH, "depth_half"), (BIND_HALF_NORMAL, "normal_half"), (BIND_AO, ao)],
+            ]
+            .concat();
             passes.push(pass("upsample", "ao_full", binds));
             ao = "ao_full";
         }

@@ -57,8 +57,7 @@ pub fn write_png_gray(path: &Path, width: u32, height: u32, values: &[f32]) -> R
 
 /// Linear RGB as 8-bit sRGB.
 pub fn write_png_srgb(path: &Path, width: u32, height: u32, pixels: &[[f32; 4]]) -> Result<()> {
-    let bytes: Vec<u8> =
-        pixels.iter().flat_map(|p| [0, 1, 2].map(|c| to_byte(linear_to_srgb(p[c])))).collect();
+    let bytes: Vec<u8> = pixels.iter().flat_map(|p| [0, 1, 2].map(|c| to_byte(linear_to_srgb(p[c])))).collect();
     write_png(path, width, height, png::ColorType::Rgb, &bytes)
 }
 
@@ -70,10 +69,8 @@ pub fn write_png_rgb(path: &Path, width: u32, height: u32, pixels: &[[f32; 4]]) 
 
 fn write_exr_channels(path: &Path, width: u32, height: u32, channels: Vec<(&str, Vec<f32>)>) -> Result<()> {
     let tmp = tmp_path(path);
-    let list: SmallVec<[AnyChannel<FlatSamples>; 4]> = channels
-        .into_iter()
-        .map(|(name, values)| AnyChannel::new(name, FlatSamples::F32(values)))
-        .collect();
+    let list: SmallVec<[AnyChannel<FlatSamples>; 4]> =
+        channels.into_iter().map(|(name, values)| AnyChannel::new(name, FlatSamples::F32(values))).collect();
     let layer = Layer::new(
         (width as usize, height as usize),
         LayerAttributes::default(),
@@ -102,8 +99,8 @@ pub fn write_exr_rgba(path: &Path, width: u32, height: u32, pixels: &[[f32; 4]])
 
 /// Reads the named 32-bit channels of the first layer: (width, height, one Vec per name).
 pub fn read_exr_channels(path: &Path, names: &[&str]) -> Result<(u32, u32, Vec<Vec<f32>>)> {
-    let image = read_first_flat_layer_from_file(path)
-        .map_err(|e| Error::io(path, std::io::Error::other(e.to_string())))?;
+    let image =
+        read_first_flat_layer_from_file(path).map_err(|e| Error::io(path, std::io::Error::other(e.to_string())))?;
     let layer = image.layer_data;
     let size = layer.size;
     let mut out = Vec::new();

@@ -88,7 +88,10 @@ pub fn read_bytes(path: &Path, what: &str, cap: u64) -> Result<Vec<u8>, InputErr
     let mut bytes = Vec::with_capacity(meta.len() as usize);
     file.take(cap + 1).read_to_end(&mut bytes).map_err(io)?;
     if bytes.len() as u64 > cap {
-        return Err(err(format!("cannot read {what}: it grew past the {} an input file may have while it was read", mib(cap)), false));
+        return Err(err(
+            format!("cannot read {what}: it grew past the {} an input file may have while it was read", mib(cap)),
+            false,
+        ));
     }
     Ok(bytes)
 }

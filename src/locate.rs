@@ -147,7 +147,9 @@ fn lex(text: &str) -> Vec<(Tok, Pos)> {
             Some(Tok::Ident(chars[i + 2..j].iter().collect()))
         } else if c.is_ascii_digit() || (c == '.' && next.is_some_and(|n| n.is_ascii_digit())) {
             while j < chars.len()
-                && (ident_char(chars[j]) || chars[j] == '.' || (matches!(chars[j], '+' | '-') && matches!(chars[j - 1], 'e' | 'E')))
+                && (ident_char(chars[j])
+                    || chars[j] == '.'
+                    || (matches!(chars[j], '+' | '-') && matches!(chars[j - 1], 'e' | 'E')))
             {
                 j += 1;
             }

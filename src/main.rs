@@ -132,9 +132,7 @@ fn main() -> ExitCode {
         Command::Render { scene, variant, target, out, size } => {
             cli::render(&ctx, &scene, &variant, &target, &out, size.as_deref())
         }
-        Command::Plan { scene, variant, out, verify } => {
-            cli::plan(&ctx, &scene, &variant, out.as_deref(), verify)
-        }
+        Command::Plan { scene, variant, out, verify } => cli::plan(&ctx, &scene, &variant, out.as_deref(), verify),
         Command::Gbuffer { scene, out, size } => cli::gbuffer(&scene, &out, size.as_deref()),
         Command::Bench { scene, variants, size, spp, runs, out, cache, no_cache, readme } => {
             let opts = ssaogen::bench::Options {

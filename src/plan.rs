@@ -142,7 +142,8 @@ impl SceneStats {
 fn max_change(a: &Rendered, b: &Rendered) -> (f32, usize) {
     let mut worst = (0.0f32, 0usize);
     for (i, (x, y)) in a.final_color.iter().zip(&b.final_color).enumerate() {
-        let d = (0..3).map(|c| (x[c] - y[c]).abs()).fold(0.0f32, |m, v| if v.is_nan() { f32::INFINITY } else { m.max(v) });
+        let d =
+            (0..3).map(|c| (x[c] - y[c]).abs()).fold(0.0f32, |m, v| if v.is_nan() { f32::INFINITY } else { m.max(v) });
         if d > worst.0 {
             worst = (d, i);
         }
@@ -151,7 +152,14 @@ fn max_change(a: &Rendered, b: &Rendered) -> (f32, usize) {
 }
 
 /// Renders a variant in WGSL on the scene.
-fn render_wgsl(composer: &Composer, gpus: &Gpus, scene: &Scene, g: &GBuffer, named: &Named, scratch: &Path) -> Result<Rendered> {
+fn render_wgsl(
+    composer: &Composer,
+    gpus: &Gpus,
+    scene: &Scene,
+    g: &GBuffer,
+    named: &Named,
+    scratch: &Path,
+) -> Result<Rendered> {
     let emitted = Emitted::write(composer, named, scratch)?;
     let inputs = render::inputs(scene, g, Default::default());
     let mut results = render::run_languages(gpus, &emitted, &inputs, &[Language::Wgsl])?;
@@ -228,7 +236,8 @@ pub fn plan(composer: &Composer, gpus: &Gpus, scene: &Scene, g: &GBuffer, reques
                 )
             }
         };
-        let candidate = Named { name: format!("{planned_name}-without-{}", effect.name()), variant: effect.drop_from(&current) };
+        let candidate =
+            Named { name: format!("{planned_name}-without-{}", effect.name()), variant: effect.drop_from(&current) };
         let rendered = render_wgsl(composer, gpus, scene, g, &candidate, scratch.path())?;
         let (change, at) = max_change(&rendered, &full);
         let (x, y) = (at as u32 % g.width, at as u32 / g.width);
@@ -241,7 +250,9 @@ pub fn plan(composer: &Composer, gpus: &Gpus, scene: &Scene, g: &GBuffer, reques
         };
         decisions.push(Decision { effect, kept, reason, change: Some(change) });
     }
-    decisions.sort_by_key(|d| [Effect::Ao, Effect::Blur, Effect::Bleed, Effect::Luminance].iter().position(|e| *e == d.effect));
+    decisions.sort_by_key(|d| {
+        [Effect::Ao, Effect::Blur, Effect::Bleed, Effect::Luminance].iter().position(|e| *e == d.effect)
+    });
     let planned = Named { name: planned_name, variant: current };
     Ok(Plan { requested: requested.clone(), planned, decisions })
 }
@@ -325,7 +336,14 @@ fn figures(gpus: &Gpus, emitted: &Emitted, inputs: &crate::gpu::Inputs, runs: us
 }
 
 /// Renders the requested and the planned variant in all four languages and compares them.
-pub fn verify(composer: &Composer, gpus: &Gpus, scene: &Scene, g: &GBuffer, plan: &Plan, runs: usize) -> Result<Verification> {
+pub fn verify(
+    composer: &Composer,
+    gpus: &Gpus,
+    scene: &Scene,
+    g: &GBuffer,
+    plan: &Plan,
+    runs: usize,
+) -> Result<Verification> {
     let scratch = render::scratch_dir("plan-verify")?;
     let full = Emitted::write(composer, &plan.requested, scratch.path())?;
     let planned = Emitted::write(composer, &plan.planned, scratch.path())?;
@@ -334,10 +352,8 @@ pub fn verify(composer: &Composer, gpus: &Gpus, scene: &Scene, g: &GBuffer, plan
     let b = render::run_languages(gpus, &planned, &inputs, &Language::ALL)?;
     let max_difference =
         a.iter().zip(&b).map(|((language, x), (_, y))| (language.name().to_owned(), max_change(x, y).0)).collect();
-    let counts = Language::ALL
-        .iter()
-        .map(|&l| Ok((counts(l, &full)?, counts(l, &planned)?)))
-        .collect::<Result<Vec<_>>>()?;
+    let counts =
+        Language::ALL.iter().map(|&l| Ok((counts(l, &full)?, counts(l, &planned)?))).collect::<Result<Vec<_>>>()?;
     let verification = Verification {
         adapter: a[0].1.adapter.clone(),
         max_difference,

@@ -64,10 +64,7 @@ fn basis(n: DVec3) -> (DVec3, DVec3) {
     let sign = 1f64.copysign(n.z);
     let a = -1.0 / (sign + n.z);
     let b = n.x * n.y * a;
-    (
-        DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x),
-        DVec3::new(b, sign + n.y * n.y * a, -n.y),
-    )
+    (DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x), DVec3::new(b, sign + n.y * n.y * a, -n.y))
 }
 
 /// Unit square -> unit disk, area preserving and low-distortion (Shirley & Chiu 1997).
@@ -79,10 +76,7 @@ fn concentric_disk(u: f64, v: f64) -> (f64, f64) {
     let (r, phi) = if a.abs() > b.abs() {
         (a, std::f64::consts::FRAC_PI_4 * (b / a))
     } else {
-        (
-            b,
-            std::f64::consts::FRAC_PI_2 - std::f64::consts::FRAC_PI_4 * (a / b),
-        )
+        (b, std::f64::consts::FRAC_PI_2 - std::f64::consts::FRAC_PI_4 * (a / b))
     };
     (r * phi.cos(), r * phi.sin())
 }
@@ -102,15 +96,7 @@ fn max_distance(radius: Option<f32>) -> f64 {
 }
 
 /// Occluded fraction at `p` (on a surface) about unit `n`, `t` = distance it was seen from.
-fn estimate(
-    scene: &Scene,
-    p: DVec3,
-    n: DVec3,
-    t: f64,
-    tmax: f64,
-    spp: u32,
-    mut rng: SplitMix64,
-) -> f32 {
+fn estimate(scene: &Scene, p: DVec3, n: DVec3, t: f64, tmax: f64, spp: u32, mut rng: SplitMix64) -> f32 {
     if spp == 0 || tmax <= 0.0 {
         return 0.0;
     }
@@ -145,26 +131,12 @@ pub fn reference_at(
     if n == DVec3::ZERO || !world_pos.is_finite() {
         return 0.0;
     }
-    estimate(
-        scene,
-        world_pos,
-        n,
-        0.0,
-        max_distance(radius),
-        spp,
-        point_rng(seed, 0),
-    )
+    estimate(scene, world_pos, n, 0.0, max_distance(radius), spp, point_rng(seed, 0))
 }
 
 /// Per-pixel occluded fraction for the G-buffer's size (row-major, top row first); sky
 /// pixels are 0.0.
-pub fn reference_ao(
-    scene: &Scene,
-    gbuffer: &GBuffer,
-    radius: Option<f32>,
-    spp: u32,
-    seed: u64,
-) -> Vec<f32> {
+pub fn reference_ao(scene: &Scene, gbuffer: &GBuffer, radius: Option<f32>, spp: u32, seed: u64) -> Vec<f32> {
     reference_ao_with_stats(scene, gbuffer, radius, spp, seed).0
 }
 
@@ -192,15 +164,7 @@ pub fn reference_ao_with_stats(
                     match trace_primary(scene, &gen, x, y) {
                         Some(sp) if !sky => {
                             hits += 1;
-                            estimate(
-                                scene,
-                                sp.point,
-                                sp.normal,
-                                sp.t,
-                                tmax,
-                                spp,
-                                point_rng(seed, i),
-                            )
+                            estimate(scene, sp.point, sp.normal, sp.t, tmax, spp, point_rng(seed, i))
                         }
                         _ => 0.0,
                     }
@@ -212,11 +176,7 @@ pub fn reference_ao_with_stats(
     let geometry_pixels: u64 = rows.iter().map(|r| r.1).sum();
     let ao: Vec<f32> = rows.into_iter().flat_map(|r| r.0).collect();
     let stats = ReferenceStats {
-        ao_rays: if tmax > 0.0 {
-            geometry_pixels * spp as u64
-        } else {
-            0
-        },
+        ao_rays: if tmax > 0.0 { geometry_pixels * spp as u64 } else { 0 },
         primary_rays: w as u64 * h as u64,
         geometry_pixels,
         seconds: start.elapsed().as_secs_f64(),
@@ -227,13 +187,7 @@ pub fn reference_ao_with_stats(
 
 /// Cache key: the scene's content hash (scene file + mesh bytes), the image size, the
 /// radius, spp and the seed.
-pub fn reference_cache_key(
-    scene: &Scene,
-    width: u32,
-    height: u32,
-    radius: Option<f32>,
-    spp: u32,
-) -> u64 {
+pub fn reference_cache_key(scene: &Scene, width: u32, height: u32, radius: Option<f32>, spp: u32) -> u64 {
     let mut h = Fnv1a::default();
     h.write_chunk(CACHE_VERSION)
         .write(&scene.content_hash().to_le_bytes())
@@ -243,8 +197,7 @@ pub fn reference_cache_key(
         None => h.write(&[0]),
         Some(r) => h.write(&[1]).write(&r.to_bits().to_le_bytes()),
     };
-    h.write(&spp.to_le_bytes())
-        .write(&DEFAULT_SEED.to_le_bytes());
+    h.write(&spp.to_le_bytes()).write(&DEFAULT_SEED.to_le_bytes());
     h.finish()
 }
 
@@ -263,10 +216,7 @@ pub fn reference_ao_cached(
     let n = gbuffer.width as usize * gbuffer.height as usize;
     match std::fs::read(&file) {
         Ok(bytes) if bytes.len() == n * 4 => {
-            return Ok(bytes
-                .chunks_exact(4)
-                .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
-                .collect());
+            return Ok(bytes.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect());
         }
         Ok(_) => {}
         Err(e) if e.kind() == io::ErrorKind::NotFound => {}
@@ -276,11 +226,9 @@ pub fn reference_ao_cached(
     std::fs::create_dir_all(cache_dir)?;
     let bytes: Vec<u8> = ao.iter().flat_map(|v| v.to_le_bytes()).collect();
     let tmp = cache_dir.join(format!("{key:016x}.bin.tmp{}", std::process::id()));
-    std::fs::write(&tmp, &bytes)
-        .and_then(|_| std::fs::rename(&tmp, &file))
-        .inspect_err(|_| {
-            let _ = std::fs::remove_file(&tmp);
-        })?;
+    std::fs::write(&tmp, &bytes).and_then(|_| std::fs::rename(&tmp, &file)).inspect_err(|_| {
+        let _ = std::fs::remove_file(&tmp);
+    })?;
     Ok(ao)
 }
 
@@ -290,12 +238,7 @@ mod tests {
 
     #[test]
     fn basis_is_orthonormal() {
-        for n in [
-            DVec3::Z,
-            DVec3::NEG_Z,
-            DVec3::X,
-            DVec3::new(0.3, -0.5, 0.81).normalize(),
-        ] {
+        for n in [DVec3::Z, DVec3::NEG_Z, DVec3::X, DVec3::new(0.3, -0.5, 0.81).normalize()] {
             let (t, b) = basis(n);
             assert!((t.length() - 1.0).abs() < 1e-12 && (b.length() - 1.0).abs() < 1e-12);
             assert!(t.dot(n).abs() < 1e-12 && b.dot(n).abs() < 1e-12 && t.dot(b).abs() < 1e-12);
@@ -310,10 +253,7 @@ mod tests {
         let n = 4096;
         let mean: f64 = (0..n)
             .map(|i| {
-                let (x, y) = concentric_disk(
-                    (s1 + R2_A1 * i as f64).fract(),
-                    (s2 + R2_A2 * i as f64).fract(),
-                );
+                let (x, y) = concentric_disk((s1 + R2_A1 * i as f64).fract(), (s2 + R2_A2 * i as f64).fract());
                 (1.0 - x * x - y * y).max(0.0).sqrt()
             })
             .sum::<f64>()

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use crate::compose::Composer;
 use crate::emit;
 use crate::error::{Error, Result};
-use crate::gpu::{self, Api, Gpu, Inputs, Language, Rendered, Reflection};
+use crate::gpu::{self, Api, Gpu, Inputs, Language, Reflection, Rendered};
 use crate::image_io;
 use crate::metrics::{self, Diff};
 use crate::scene::{GBuffer, Scene};
@@ -112,9 +112,8 @@ pub fn run_languages(
         .map(|&language| {
             let gpu = gpus.get(language.api())?;
             let shaders = language.load(gpu, &emitted.dir, &emitted.layout)?;
-            let rendered = gpu::run(gpu, &shaders, &emitted.layout, inputs).map_err(|e| {
-                Error::Gpu(format!("{} in {}: {e}", emitted.name, language.name()))
-            })?;
+            let rendered = gpu::run(gpu, &shaders, &emitted.layout, inputs)
+                .map_err(|e| Error::Gpu(format!("{} in {}: {e}", emitted.name, language.name())))?;
             Ok((language, rendered))
         })
         .collect()
@@ -204,17 +203,17 @@ impl Agreement {
     pub fn outside_budget(&self) -> Vec<String> {
         let outside = |d: &Diff, max: f32, mean: f32| d.max_abs > max || d.mean_abs > mean || d.nonfinite_mismatch > 0;
         let over = |d: &LanguageDiff, max: f32, mean: f32| outside(&d.ao, max, mean) || outside(&d.color, max, mean);
-        let mut lines: Vec<String> = self
-            .per_language
-            .iter()
-            .filter(|d| over(d, LANGUAGE_MAX_ABS, LANGUAGE_MEAN_ABS))
-            .map(|d| {
-                format!(
+        let mut lines: Vec<String> =
+            self.per_language
+                .iter()
+                .filter(|d| over(d, LANGUAGE_MAX_ABS, LANGUAGE_MEAN_ABS))
+                .map(|d| {
+                    format!(
                     "{} disagrees with {} beyond the budget (max {LANGUAGE_MAX_ABS:e}, mean {LANGUAGE_MEAN_ABS:e}): {}",
                     d.language.name(), d.against.name(), d.figures()
                 )
-            })
-            .collect();
+                })
+                .collect();
         if let Some(gap) = self.precision_gap.as_ref().filter(|g| over(g, F16_MAX_ABS, F16_MEAN_ABS)) {
             lines.push(format!(
                 "f16 costs more than its budget (max {F16_MAX_ABS:.3e}, mean {F16_MEAN_ABS:.3e}): {} (f32) vs {} (f16): {}",

@@ -25,8 +25,10 @@ impl Tool {
 
     pub fn install_hint(self) -> &'static str {
         match self {
-            Tool::Tint => "tint is Dawn's WGSL compiler; build it from dawn.googlesource.com or \
-                           put a prebuilt `tint` on PATH",
+            Tool::Tint => {
+                "tint is Dawn's WGSL compiler; build it from dawn.googlesource.com or \
+                           put a prebuilt `tint` on PATH"
+            }
             Tool::Glslang => "apt-get install glslang-tools",
             Tool::SpirvVal => "apt-get install spirv-tools",
         }
@@ -41,9 +43,10 @@ impl Tool {
     }
 
     fn run(self, args: &[&str], file: &Path) -> Result<()> {
-        let output = Command::new(self.binary()).args(args).output().map_err(|_| {
-            Error::MissingTool { tool: self.binary(), install: self.install_hint() }
-        })?;
+        let output = Command::new(self.binary())
+            .args(args)
+            .output()
+            .map_err(|_| Error::MissingTool { tool: self.binary(), install: self.install_hint() })?;
         if output.status.success() {
             Ok(())
         } else {

@@ -82,7 +82,7 @@ fn project_to_pixel(p: vec3<f32>, size: vec2<f32>) -> vec3<f32> {
     return vec3<f32>((ndc.x * 0.5 + 0.5) * size.x, (0.5 - ndc.y * 0.5) * size.y, 1.0);
 }
 
-// Pixels per view-space unit at p: a world radius projects smaller far away (DIGEST 8.1).
+// Pixels per view-space unit at p: a world radius projects smaller far away (Mendez, gamedev.net r2753).
 fn pixels_per_unit(p: vec3<f32>, size: vec2<f32>) -> f32 {
     let w = (params.proj * vec4<f32>(p, 1.0)).w;
     return 0.5 * size.y * abs(params.proj[1][1]) / max(w, 1e-30);

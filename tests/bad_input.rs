@@ -74,11 +74,7 @@ enum Templates {
     /// Replace the one line of `file` that contains `line_containing` with `text` (the line
     /// count stays the same). `[LINE]` in `starts_with` and `contains` becomes that line's
     /// 1-based number, so the case survives edits elsewhere in the template.
-    Replace {
-        file: String,
-        line_containing: String,
-        text: String,
-    },
+    Replace { file: String, line_containing: String, text: String },
     /// Replace `file` in the copy with a special input (a device becomes a symlink to it).
     Special { file: String, input: Input },
 }
@@ -96,7 +92,9 @@ enum Input {
     /// A symlink to itself.
     SymlinkLoop,
     /// A regular file of `len` zero bytes (sparse: made in no time, whatever its size).
-    Zeros { len: u64 },
+    Zeros {
+        len: u64,
+    },
     /// A file whose second line holds bytes that are not UTF-8.
     NotUtf8,
 }
@@ -141,9 +139,9 @@ fn run_bounded(mut cmd: Command, tmp: &Path) -> Result<std::process::Output, Str
         if let Some(status) = child.try_wait().unwrap() {
             break Ok(status);
         }
-        let rss = std::fs::read_to_string(format!("/proc/{}/status", child.id()))
-            .ok()
-            .and_then(|s| s.lines().find_map(|l| l.strip_prefix("VmRSS:")?.trim().strip_suffix("kB")?.trim().parse::<u64>().ok()));
+        let rss = std::fs::read_to_string(format!("/proc/{}/status", child.id())).ok().and_then(|s| {
+            s.lines().find_map(|l| l.strip_prefix("VmRSS:")?.trim().strip_suffix("kB")?.trim().parse::<u64>().ok())
+        });
         let why = if rss.is_some_and(|kb| kb > MAX_RSS_KB) {
             Some(format!("held {} kB of memory (more than {MAX_RSS_KB} kB)", rss.unwrap()))
         } else if start.elapsed() > TIMEOUT {
@@ -187,11 +185,7 @@ fn copy_dir(from: &Path, to: &Path) {
 
 /// Every file under `dir` (relative path -> bytes and modification time).
 fn tree(dir: &Path) -> BTreeMap<PathBuf, (Vec<u8>, std::time::SystemTime)> {
-    fn walk(
-        root: &Path,
-        dir: &Path,
-        out: &mut BTreeMap<PathBuf, (Vec<u8>, std::time::SystemTime)>,
-    ) {
+    fn walk(root: &Path, dir: &Path, out: &mut BTreeMap<PathBuf, (Vec<u8>, std::time::SystemTime)>) {
         for entry in std::fs::read_dir(dir).unwrap() {
             let path = entry.unwrap().path();
             if path.is_dir() {
@@ -199,10 +193,7 @@ fn tree(dir: &Path) -> BTreeMap<PathBuf, (Vec<u8>, std::time::SystemTime)> {
             } else {
                 let meta = std::fs::metadata(&path).unwrap();
                 let bytes = std::fs::read(&path).unwrap();
-                out.insert(
-                    path.strip_prefix(root).unwrap().to_owned(),
-                    (bytes, meta.modified().unwrap()),
-                );
+                out.insert(path.strip_prefix(root).unwrap().to_owned(), (bytes, meta.modified().unwrap()));
             }
         }
     }
@@ -227,11 +218,7 @@ fn run_bad(
     for name in variant_names.iter().chain(["other".to_owned()].iter()) {
         std::fs::create_dir_all(kept_out.join(name)).unwrap();
         std::fs::write(kept_out.join(name).join("reflection.json"), "sentinel\n").unwrap();
-        std::fs::write(
-            kept_out.join(name).join(format!("{name}.wgsl")),
-            "// sentinel\n",
-        )
-        .unwrap();
+        std::fs::write(kept_out.join(name).join(format!("{name}.wgsl")), "// sentinel\n").unwrap();
     }
     let kept_before = tree(&kept_out);
 
@@ -240,8 +227,7 @@ fn run_bad(
         if let Some(t) = templates {
             text = text.replace(t.to_str().unwrap(), "[TEMPLATES]");
         }
-        text.replace(tmp.to_str().unwrap(), "[TMP]")
-            .replace(ROOT, "[ROOT]")
+        text.replace(tmp.to_str().unwrap(), "[TMP]").replace(ROOT, "[ROOT]")
     };
     let mut stderrs = Vec::new();
     for out in [&fresh_out, &kept_out] {
@@ -251,11 +237,7 @@ fn run_bad(
             cmd.arg("--templates").arg(t);
         }
         cmd.args(args.iter().map(|a| a.replace("[OUT]", out.to_str().unwrap())));
-        let which = if out == &fresh_out {
-            "fresh --out"
-        } else {
-            "existing --out"
-        };
+        let which = if out == &fresh_out { "fresh --out" } else { "existing --out" };
         let output = match run_bounded(cmd, tmp) {
             Ok(output) => output,
             Err(why) => {
@@ -276,46 +258,34 @@ fn run_bad(
             problems.push(format!("{what} ({which}): the binary panicked:\n{stderr}"));
         }
         if !stdout.is_empty() {
-            problems.push(format!(
-                "{what} ({which}): bad input should print nothing on stdout:\n{stdout}"
-            ));
+            problems.push(format!("{what} ({which}): bad input should print nothing on stdout:\n{stdout}"));
         }
         stderrs.push(stderr);
     }
     if fresh_out.exists() {
-        problems.push(format!(
-            "{what}: the --out folder {} was created",
-            fresh_out.display()
-        ));
+        problems.push(format!("{what}: the --out folder {} was created", fresh_out.display()));
     }
     if tree(&kept_out) != kept_before {
-        problems.push(format!(
-            "{what}: files in an existing --out folder were changed"
-        ));
+        problems.push(format!("{what}: files in an existing --out folder were changed"));
     }
     if stderrs[0] != stderrs[1] {
-        problems.push(format!(
-            "{what}: stderr depends on the --out folder:\n{}\n---\n{}",
-            stderrs[0], stderrs[1]
-        ));
+        problems.push(format!("{what}: stderr depends on the --out folder:\n{}\n---\n{}", stderrs[0], stderrs[1]));
     }
     (stderrs.swap_remove(0), problems)
 }
 
 /// `generate NAMES --out [OUT]`.
 fn generate_args(names: &[String]) -> Vec<String> {
-    ["generate".to_owned()].into_iter().chain(names.iter().cloned()).chain(["--out".to_owned(), "[OUT]".to_owned()]).collect()
+    ["generate".to_owned()]
+        .into_iter()
+        .chain(names.iter().cloned())
+        .chain(["--out".to_owned(), "[OUT]".to_owned()])
+        .collect()
 }
 
 /// `// expect-line: N` in a fixture.
 fn expected_line(text: &str) -> Option<usize> {
-    text.lines().find_map(|l| {
-        l.trim()
-            .strip_prefix("// expect-line:")?
-            .trim()
-            .parse()
-            .ok()
-    })
+    text.lines().find_map(|l| l.trim().strip_prefix("// expect-line:")?.trim().parse().ok())
 }
 
 /// Runs `glob` (which may panic on snapshot mismatches), then fails with every other problem.
@@ -329,11 +299,7 @@ fn collect(glob: impl FnOnce(&mut Vec<String>)) {
     let mut problems = Vec::new();
     let snapshots = catch_unwind(AssertUnwindSafe(|| glob(&mut problems)));
     if !problems.is_empty() {
-        panic!(
-            "{} problem(s):\n\n{}",
-            problems.len(),
-            problems.join("\n\n")
-        );
+        panic!("{} problem(s):\n\n{}", problems.len(), problems.join("\n\n"));
     }
     if let Err(panic) = snapshots {
         resume_unwind(panic);
@@ -359,9 +325,7 @@ fn bad_variant_file() {
             let want = format!("error: {rel}:{line}:");
             let first = stderr.lines().next().unwrap_or("");
             if !first.starts_with(&want) {
-                found.push(format!(
-                    "{rel}: stderr should start with `{want}`, got:\n{stderr}"
-                ));
+                found.push(format!("{rel}: stderr should start with `{want}`, got:\n{stderr}"));
             }
             problems.extend(found);
             insta::assert_snapshot!(stderr);
@@ -406,9 +370,9 @@ fn bad_scene_file() {
                 }
                 match &first_stderr {
                     None => first_stderr = Some(stderr),
-                    Some(gbuffer) if *gbuffer != stderr => found.push(format!(
-                        "{what}: stderr differs from gbuffer's:\n{stderr}\n---\n{gbuffer}"
-                    )),
+                    Some(gbuffer) if *gbuffer != stderr => {
+                        found.push(format!("{what}: stderr differs from gbuffer's:\n{stderr}\n---\n{gbuffer}"))
+                    }
                     Some(_) => {}
                 }
                 problems.extend(found);
@@ -422,10 +386,7 @@ fn bad_scene_file() {
 fn bad_command() {
     collect(|problems| {
         insta::glob!("bad_input/cases", "*.ron", |path| {
-            let rel = format!(
-                "tests/bad_input/cases/{}",
-                path.file_name().unwrap().to_str().unwrap()
-            );
+            let rel = format!("tests/bad_input/cases/{}", path.file_name().unwrap().to_str().unwrap());
             let ron = ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
             let case: Case = match ron.from_str(&std::fs::read_to_string(path).unwrap()) {
                 Ok(case) => case,
@@ -446,19 +407,14 @@ fn bad_command() {
                     std::fs::remove_file(target).unwrap();
                     Some(templates)
                 }
-                Templates::Replace {
-                    file,
-                    line_containing,
-                    text,
-                } => {
+                Templates::Replace { file, line_containing, text } => {
                     copy_dir(&ssaogen::compose::templates_dir(), &templates);
                     let target = templates.join(file);
-                    let source = std::fs::read_to_string(&target)
-                        .unwrap_or_else(|e| panic!("{rel}: template {file}: {e}"));
+                    let source =
+                        std::fs::read_to_string(&target).unwrap_or_else(|e| panic!("{rel}: template {file}: {e}"));
                     let mut lines: Vec<&str> = source.lines().collect();
-                    let hits: Vec<usize> = (0..lines.len())
-                        .filter(|&i| lines[i].contains(line_containing.as_str()))
-                        .collect();
+                    let hits: Vec<usize> =
+                        (0..lines.len()).filter(|&i| lines[i].contains(line_containing.as_str())).collect();
                     assert!(
                         hits.len() == 1,
                         "{rel}: `{line_containing}` should be on exactly one line of templates/{file}, \
@@ -503,13 +459,7 @@ fn bad_command() {
             } else {
                 case.run.iter().map(fill).collect()
             };
-            let (stderr, mut found) = run_bad(
-                &rel,
-                templates.as_deref(),
-                &args,
-                &names,
-                tmp.path(),
-            );
+            let (stderr, mut found) = run_bad(&rel, templates.as_deref(), &args, &names, tmp.path());
             let with_line = |text: &str| match line {
                 Some(line) => text.replace("[LINE]", &line.to_string()),
                 None => text.to_owned(),
@@ -517,15 +467,11 @@ fn bad_command() {
             let want = format!("error: {}", with_line(&case.starts_with));
             let first = stderr.lines().next().unwrap_or("");
             if !first.starts_with(&want) {
-                found.push(format!(
-                    "{rel}: stderr should start with `{want}`, got:\n{stderr}"
-                ));
+                found.push(format!("{rel}: stderr should start with `{want}`, got:\n{stderr}"));
             }
             for c in case.contains.iter().map(|c| with_line(c)) {
                 if !stderr.contains(c.as_str()) {
-                    found.push(format!(
-                        "{rel}: stderr should contain `{c}`, got:\n{stderr}"
-                    ));
+                    found.push(format!("{rel}: stderr should contain `{c}`, got:\n{stderr}"));
                 }
             }
             problems.extend(found);
@@ -542,16 +488,9 @@ fn check_range_rejects_nan_and_infinities() {
         let info = id.info();
         for bad in [f64::NAN, -f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
             let err = check_range(info, bad).expect_err("a non-finite knob must be rejected");
-            assert!(
-                err.contains(info.name) && err.contains("out of range"),
-                "{err}"
-            );
+            assert!(err.contains(info.name) && err.contains("out of range"), "{err}");
         }
-        assert!(check_range(
-            info,
-            (info.min as f64) - 1e-3 * (1.0 + info.min.abs() as f64)
-        )
-        .is_err());
+        assert!(check_range(info, (info.min as f64) - 1e-3 * (1.0 + info.min.abs() as f64)).is_err());
         assert!(check_range(info, info.max as f64 * 2.0 + 1.0).is_err());
         assert_eq!(check_range(info, info.default as f64), Ok(info.default));
         assert_eq!(check_range(info, info.min as f64), Ok(info.min));
@@ -580,7 +519,8 @@ fn documented_knob_bounds_are_accepted() {
         let cells: Vec<&str> = row.split('|').map(str::trim).collect();
         let (min, max) = cells[3].split_once("..=").unwrap_or_else(|| panic!("range of {row}"));
         let (default, min, max) = (cells[2], min.trim(), max.trim());
-        for (what, text, value) in [("default", default, info.default), ("min", min, info.min), ("max", max, info.max)] {
+        for (what, text, value) in [("default", default, info.default), ("min", min, info.min), ("max", max, info.max)]
+        {
             assert_eq!(text.parse::<f32>().unwrap(), value, "README's {what} of `{}`: {text}", info.name);
         }
         let base = bases
@@ -600,8 +540,9 @@ fn documented_knob_bounds_are_accepted() {
                 "(camera: Perspective(position: (0, 1, 5), target: (0, 0, 0)), knobs: {{ \"{}\": {bound} }})",
                 info.name
             );
-            ssaogen::scene::Scene::parse(&scene, Path::new("bound.ron"))
-                .unwrap_or_else(|e| panic!("the documented bound {bound} of `{}` is rejected in a scene: {e}", info.name));
+            ssaogen::scene::Scene::parse(&scene, Path::new("bound.ron")).unwrap_or_else(|e| {
+                panic!("the documented bound {bound} of `{}` is rejected in a scene: {e}", info.name)
+            });
         }
         documented += 1;
     }

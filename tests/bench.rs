@@ -167,12 +167,23 @@ fn cornell_finding_bias_dominates_so_low_beats_high() {
     let (low, high) = (get("low"), get("high"));
     eprintln!(
         "cornell {}x{}: low RMSE {:.4} (raw {:.4}, bias {:.4}), high RMSE {:.4} (raw {:.4}, bias {:.4})",
-        report.width, report.height, low.error.rmse, low.error_raw.rmse, low.error.bias,
-        high.error.rmse, high.error_raw.rmse, high.error.bias
+        report.width,
+        report.height,
+        low.error.rmse,
+        low.error_raw.rmse,
+        low.error.bias,
+        high.error.rmse,
+        high.error_raw.rmse,
+        high.error.bias
     );
     for v in [low, high] {
-        assert!(v.error.bias < 0.0 && v.error.bias.abs() > 0.5 * v.error.rmse,
-            "{}: bias {:.4} no longer dominates RMSE {:.4}: revisit this finding", v.name, v.error.bias, v.error.rmse);
+        assert!(
+            v.error.bias < 0.0 && v.error.bias.abs() > 0.5 * v.error.rmse,
+            "{}: bias {:.4} no longer dominates RMSE {:.4}: revisit this finding",
+            v.name,
+            v.error.bias,
+            v.error.rmse
+        );
     }
     assert!(
         low.error.rmse < high.error.rmse,
@@ -201,8 +212,23 @@ fn gtao_high_is_more_accurate_than_every_seed_preset_on_cornell() {
     let get = |n: &str| report.variants.iter().find(|v| v.name == n).unwrap();
     let gtao = get("gtao-high");
     for seed in seeds.map(get) {
-        eprintln!("{}: RMSE {:.4} bias {:+.4}; gtao-high RMSE {:.4} bias {:+.4}", seed.name, seed.error.rmse, seed.error.bias, gtao.error.rmse, gtao.error.bias);
-        assert!(gtao.error.rmse < seed.error.rmse, "gtao-high RMSE {:.4} >= {} {:.4}", gtao.error.rmse, seed.name, seed.error.rmse);
-        assert!(gtao.error.bias.abs() < 0.75 * seed.error.bias.abs(), "gtao-high bias {:+.4} vs {} {:+.4}", gtao.error.bias, seed.name, seed.error.bias);
+        eprintln!(
+            "{}: RMSE {:.4} bias {:+.4}; gtao-high RMSE {:.4} bias {:+.4}",
+            seed.name, seed.error.rmse, seed.error.bias, gtao.error.rmse, gtao.error.bias
+        );
+        assert!(
+            gtao.error.rmse < seed.error.rmse,
+            "gtao-high RMSE {:.4} >= {} {:.4}",
+            gtao.error.rmse,
+            seed.name,
+            seed.error.rmse
+        );
+        assert!(
+            gtao.error.bias.abs() < 0.75 * seed.error.bias.abs(),
+            "gtao-high bias {:+.4} vs {} {:+.4}",
+            gtao.error.bias,
+            seed.name,
+            seed.error.bias
+        );
     }
 }

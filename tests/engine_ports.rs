@@ -12,7 +12,7 @@ use crate::common;
 use std::path::{Path, PathBuf};
 
 use ssaogen::emit::{self, Change, OutputFile};
-use ssaogen::gpu::{self, Api, Gpu, Inputs, Language, Rendered, Reflection, Shaders};
+use ssaogen::gpu::{self, Api, Gpu, Inputs, Language, Reflection, Rendered, Shaders};
 use ssaogen::metrics;
 use ssaogen::render::{self, Emitted, Gpus};
 use ssaogen::scene::{GBuffer, Scene};
@@ -39,10 +39,7 @@ fn presets() -> Vec<Preset> {
             let dir = root.join("generated").join(&name);
             let text = read(&dir.join("reflection.json"));
             let reflection = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
-            let pascal = name
-                .split('-')
-                .map(|w| w[..1].to_uppercase() + &w[1..])
-                .collect::<String>();
+            let pascal = name.split('-').map(|w| w[..1].to_uppercase() + &w[1..]).collect::<String>();
             Preset { name, pascal, dir, reflection }
         })
         .collect()
@@ -194,7 +191,11 @@ fn parse_unreal_header(text: &str) -> (Vec<UnrealShader>, Vec<[String; 4]>) {
         } else if in_struct {
             let code = t.split("//").next().unwrap().trim();
             if code == "RENDER_TARGET_BINDING_SLOTS()" {
-                shaders.last_mut().unwrap().parameters.push(("RENDER_TARGET_BINDING_SLOTS".into(), String::new(), String::new()));
+                shaders.last_mut().unwrap().parameters.push((
+                    "RENDER_TARGET_BINDING_SLOTS".into(),
+                    String::new(),
+                    String::new(),
+                ));
                 continue;
             }
             let (mac, args) = code.split_once('(').unwrap_or_else(|| panic!("parameter `{t}`"));
@@ -312,7 +313,10 @@ fn unity_properties_cbuffer_and_passes_match_reflection() {
             assert!(!ssaogen_word(&code, str_of(b, "name")), "{case}: naga's name {} left", b["name"]);
         }
         if code.contains("_CameraDepthTexture") {
-            assert!(code.contains("#if !defined(UNITY_REVERSED_Z)\n    d = 1.0 - d;\n#endif"), "{case}: depth conversion");
+            assert!(
+                code.contains("#if !defined(UNITY_REVERSED_Z)\n    d = 1.0 - d;\n#endif"),
+                "{case}: depth conversion"
+            );
         }
     }
 }
@@ -348,12 +352,17 @@ fn engine_glue_runs_the_passes_of_reflection() {
         let passes = arr(r, "passes");
         let targets: Vec<&str> = passes.iter().map(|p| str_of(p, "writes")).collect();
         let readme = read(&p.dir.join("unity/README.md"));
-        let csharp = readme.split("```csharp\nusing UnityEngine;").nth(1).and_then(|s| s.split("```").next()).unwrap_or_else(|| panic!("{case}: no C# script"));
+        let csharp = readme
+            .split("```csharp\nusing UnityEngine;")
+            .nth(1)
+            .and_then(|s| s.split("```").next())
+            .unwrap_or_else(|| panic!("{case}: no C# script"));
         let mut bound: Vec<(String, String)> = Vec::new();
         let mut blits = 0;
         for line in csharp.lines().map(str::trim) {
             if let Some(rest) = line.strip_prefix("var ") {
-                let (name, call) = rest.split_once(" = RenderTexture.GetTemporary(").unwrap_or_else(|| panic!("{case}: {line}"));
+                let (name, call) =
+                    rest.split_once(" = RenderTexture.GetTemporary(").unwrap_or_else(|| panic!("{case}: {line}"));
                 let size = call.rsplit_once(", 0, RenderTextureFormat.").unwrap().0;
                 assert_eq!(size, sizes_of(r, name).0, "{case}: Unity allocates {name} at ({size})");
             } else if let Some(rest) = line.strip_prefix("material.SetTexture(\"") {
@@ -415,7 +424,11 @@ fn unreal_parameter_structs_match_reflection() {
                 })
                 .collect();
             for read in arr(pass, "reads") {
-                expected.push(("SHADER_PARAMETER_RDG_TEXTURE".into(), "Texture2D".into(), str_of(read, "binding").into()));
+                expected.push((
+                    "SHADER_PARAMETER_RDG_TEXTURE".into(),
+                    "Texture2D".into(),
+                    str_of(read, "binding").into(),
+                ));
             }
             expected.push(("RENDER_TARGET_BINDING_SLOTS".into(), String::new(), String::new()));
             assert_eq!(shader.parameters, expected, "{case}: {} vs pass {}", shader.class, pass["name"]);
@@ -432,7 +445,8 @@ fn unreal_parameter_structs_match_reflection() {
             .collect();
         assert!(usf.contains(&fields_decl), "{case}: the .usf's loose parameters are not\n{fields_decl}");
         for b in arr(r, "bindings").iter().filter(|b| b["kind"] == "texture") {
-            let decl = format!("Texture2D<float4> {} : register({});", str_of(b, "name"), str_of(&b["hlsl"], "register"));
+            let decl =
+                format!("Texture2D<float4> {} : register({});", str_of(b, "name"), str_of(&b["hlsl"], "register"));
             assert!(usf.contains(&decl), "{case}: missing `{decl}`");
         }
         assert!(usf.contains("#include \"/Engine/Public/Platform.ush\"\n"), "{case}: Platform.ush");
@@ -582,7 +596,8 @@ fn unity_and_unreal_hlsl_run_on_lavapipe_like_the_hlsl_target() {
         let emitted = Emitted::from_dir(&p.dir).unwrap_or_else(|e| panic!("{e}"));
         let layout = &emitted.layout;
         let plain = |inputs: &Inputs| {
-            let mut r = render::run_languages(&gpus, &emitted, inputs, &[Language::Hlsl]).unwrap_or_else(|e| panic!("{e}"));
+            let mut r =
+                render::run_languages(&gpus, &emitted, inputs, &[Language::Hlsl]).unwrap_or_else(|e| panic!("{e}"));
             r.remove(0).1
         };
         let dir = scratch.path().join(&p.name);
@@ -595,7 +610,10 @@ fn unity_and_unreal_hlsl_run_on_lavapipe_like_the_hlsl_target() {
             report.push_str(&format!("{}/{what}: max |diff| {d:.3e} vs hlsl ({occluded} occluded pixels)\n", p.name));
             let has_ao = layout.passes.iter().any(|pass| pass.name == "ao");
             if d.is_nan() || d > MAX_ABS || (has_ao && occluded == 0) {
-                failures.push(format!("{}/{what}: max |diff| {d:.3e} (allowed {MAX_ABS:e}), {occluded} occluded pixels", p.name));
+                failures.push(format!(
+                    "{}/{what}: max |diff| {d:.3e} (allowed {MAX_ABS:e}), {occluded} occluded pixels",
+                    p.name
+                ));
             }
         };
 
@@ -607,7 +625,8 @@ fn unity_and_unreal_hlsl_run_on_lavapipe_like_the_hlsl_target() {
             let u = unity_inputs(&g, reversed_z);
             let reference = plain(&with(&base, &u.decoded_depth, &u.decoded_normal));
             let shaders = unity_shaders(vk, &p, api, &dir);
-            let rendered = gpu::run(vk, &shaders, layout, &with(&base, &u.depth, &u.normal)).unwrap_or_else(|e| panic!("{e}"));
+            let rendered =
+                gpu::run(vk, &shaders, layout, &with(&base, &u.depth, &u.normal)).unwrap_or_else(|e| panic!("{e}"));
             check(&format!("unity-{api}"), rendered, &reference);
         }
     }
@@ -632,7 +651,10 @@ fn unity_encodings_matter() {
     let decoded = run(&with(&base, &u.decoded_depth, &u.decoded_normal));
     let encoded = run(&with(&base, &u.depth, &u.normal));
     let d = metrics::diff(&decoded.ao_raw, &encoded.ao_raw);
-    assert!(d.mean_abs > 1e-2, "encoded inputs barely change the AO ({d:?}): the test would not catch a missing decode");
+    assert!(
+        d.mean_abs > 1e-2,
+        "encoded inputs barely change the AO ({d:?}): the test would not catch a missing decode"
+    );
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -14,9 +14,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
-use ssaogen::rng::SplitMix64;
 use ssaogen::compose::Composer;
 use ssaogen::emit;
+use ssaogen::rng::SplitMix64;
 use ssaogen::scene::{GBuffer, Scene};
 use ssaogen::variant::{Named, Variant};
 
@@ -30,18 +30,88 @@ const BINARY_MUTATIONS_PER_KIND: usize = 150;
 /// Values that break parsers and validators: out of every range, non-finite, negative zero,
 /// subnormal, beyond f32 and u32.
 const NASTY_NUMBERS: &[&str] = &[
-    "1e39", "-1e39", "NaN", "inf", "-inf", "-1", "-0", "0", "0.0", "1e-45", "3.4e38", "1e308", "-1e308",
-    "99999999999999999999", "-2147483649", "4294967296", "8193", "1e4", "1e-4", "65", "1e-30",
+    "1e39",
+    "-1e39",
+    "NaN",
+    "inf",
+    "-inf",
+    "-1",
+    "-0",
+    "0",
+    "0.0",
+    "1e-45",
+    "3.4e38",
+    "1e308",
+    "-1e308",
+    "99999999999999999999",
+    "-2147483649",
+    "4294967296",
+    "8193",
+    "1e4",
+    "1e-4",
+    "65",
+    "1e-30",
 ];
 
 /// Field and variant names to rename to, and what to rename: typos of every name come free.
 const NAMES: &[&str] = &[
-    "kernel", "noise", "formula", "blur", "bleed", "luminance", "params", "radius", "bias", "intensity",
-    "samples", "steps", "camera", "size", "objects", "lights", "ambient", "background", "knobs", "degenerate",
-    "position", "target", "up", "fov_y_degrees", "near", "far", "view_height", "center", "min", "max", "normal",
-    "point", "albedo", "Sphere", "Box", "Plane", "Disk", "Bowl", "Mesh", "Perspective", "Orthographic",
-    "CrytekSphere", "Hemisphere", "ScreenAxes", "Rotation4x4", "DepthCompare", "Mendez", "Seed", "OneBounce",
-    "Bilateral13", "Box4x4", "Modulate", "Off", "Some", "None", "zero_normals_every", "near_depth_every",
+    "kernel",
+    "noise",
+    "formula",
+    "blur",
+    "bleed",
+    "luminance",
+    "params",
+    "radius",
+    "bias",
+    "intensity",
+    "samples",
+    "steps",
+    "camera",
+    "size",
+    "objects",
+    "lights",
+    "ambient",
+    "background",
+    "knobs",
+    "degenerate",
+    "position",
+    "target",
+    "up",
+    "fov_y_degrees",
+    "near",
+    "far",
+    "view_height",
+    "center",
+    "min",
+    "max",
+    "normal",
+    "point",
+    "albedo",
+    "Sphere",
+    "Box",
+    "Plane",
+    "Disk",
+    "Bowl",
+    "Mesh",
+    "Perspective",
+    "Orthographic",
+    "CrytekSphere",
+    "Hemisphere",
+    "ScreenAxes",
+    "Rotation4x4",
+    "DepthCompare",
+    "Mendez",
+    "Seed",
+    "OneBounce",
+    "Bilateral13",
+    "Box4x4",
+    "Modulate",
+    "Off",
+    "Some",
+    "None",
+    "zero_normals_every",
+    "near_depth_every",
 ];
 
 fn files(dir: &Path) -> Vec<PathBuf> {
@@ -71,14 +141,22 @@ fn tokens(text: &[u8], number: bool) -> Vec<(usize, usize)> {
     let mut i = 0;
     while i < text.len() {
         let c = text[i];
-        let starts = if number { c.is_ascii_digit() || (c == b'-' && text.get(i + 1).is_some_and(u8::is_ascii_digit)) } else { c.is_ascii_alphabetic() || c == b'_' };
+        let starts = if number {
+            c.is_ascii_digit() || (c == b'-' && text.get(i + 1).is_some_and(u8::is_ascii_digit))
+        } else {
+            c.is_ascii_alphabetic() || c == b'_'
+        };
         if starts && (i == 0 || !(text[i - 1].is_ascii_alphanumeric() || text[i - 1] == b'_')) {
             let start = i;
             i += 1;
             while i < text.len() {
                 let c = text[i];
                 let more = if number {
-                    c.is_ascii_digit() || c == b'.' || c == b'e' || c == b'E' || ((c == b'-' || c == b'+') && matches!(text[i - 1], b'e' | b'E'))
+                    c.is_ascii_digit()
+                        || c == b'.'
+                        || c == b'e'
+                        || c == b'E'
+                        || ((c == b'-' || c == b'+') && matches!(text[i - 1], b'e' | b'E'))
                 } else {
                     c.is_ascii_alphanumeric() || c == b'_'
                 };
@@ -158,7 +236,10 @@ fn mutate(rng: &mut Rng, text: &[u8]) -> (Vec<u8>, String) {
 /// Runs `f`, turning a panic into its message.
 fn no_panic<T>(f: impl FnOnce() -> T) -> Result<T, String> {
     catch_unwind(AssertUnwindSafe(f)).map_err(|p| {
-        p.downcast_ref::<String>().cloned().or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string())).unwrap_or_default()
+        p.downcast_ref::<String>()
+            .cloned()
+            .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
+            .unwrap_or_default()
     })
 }
 
@@ -192,7 +273,8 @@ fn mutated_inputs_never_panic_the_library() {
                         let variant = Variant::from_ron(&text, &file).map_err(|e| e.to_string())?;
                         // Whatever parses must compose and emit: a failure there is ours, not the user's.
                         let named = Named { name: "fuzz".to_owned(), variant };
-                        let composed = composer.compose(&named).map_err(|e| format!("BUG: parsed but does not compose: {e}"))?;
+                        let composed =
+                            composer.compose(&named).map_err(|e| format!("BUG: parsed but does not compose: {e}"))?;
                         emit::emit(&composed).map_err(|e| format!("BUG: composed but does not emit: {e}"))?;
                     } else {
                         let scene = Scene::parse(&text, &file).map_err(|e| e.to_string())?;
@@ -233,7 +315,8 @@ fn mutated_inputs_exit_0_or_2_from_the_binary() {
     let dir = tempfile::Builder::new().prefix("fuzz-input-").tempdir_in(env!("CARGO_TARGET_TMPDIR")).unwrap();
     // Scenes load meshes relative to their own folder.
     std::fs::create_dir_all(dir.path().join("meshes")).unwrap();
-    std::fs::copy(Path::new(ROOT).join("scenes/meshes/torus_knot.obj"), dir.path().join("meshes/torus_knot.obj")).unwrap();
+    std::fs::copy(Path::new(ROOT).join("scenes/meshes/torus_knot.obj"), dir.path().join("meshes/torus_knot.obj"))
+        .unwrap();
     let mut rng = Rng(SplitMix64(SEED ^ 0xb1));
     let mut failures = Vec::new();
     let mut codes = std::collections::BTreeMap::new();

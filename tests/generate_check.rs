@@ -9,11 +9,7 @@ const BIN: &str = env!("CARGO_BIN_EXE_ssaogen");
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 fn ssaogen(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .current_dir(ROOT)
-        .output()
-        .expect("run the ssaogen binary")
+    Command::new(BIN).args(args).current_dir(ROOT).output().expect("run the ssaogen binary")
 }
 
 fn describe(output: &Output) -> String {
@@ -52,13 +48,7 @@ fn tree(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
 
 fn generate_into(dir: &Path) {
     let out = ssaogen(&["generate", "--out", dir.to_str().unwrap()]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "generate --out {}: {}",
-        dir.display(),
-        describe(&out)
-    );
+    assert_eq!(out.status.code(), Some(0), "generate --out {}: {}", dir.display(), describe(&out));
 }
 
 /// The committed generated/ must be what the current templates and presets produce.
@@ -75,11 +65,7 @@ fn committed_generated_tree_is_fresh() {
         "generated/ is stale: run `cargo run --release -- generate` and commit the result\n{}",
         describe(&out)
     );
-    assert!(
-        String::from_utf8_lossy(&out.stdout).contains("up to date"),
-        "{}",
-        describe(&out)
-    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("up to date"), "{}", describe(&out));
 }
 
 #[test]
@@ -90,27 +76,12 @@ fn generate_twice_gives_byte_identical_trees() {
     generate_into(b.path());
     let (ta, tb) = (tree(a.path()), tree(b.path()));
     assert!(!ta.is_empty(), "generate wrote nothing");
-    assert_eq!(
-        ta.keys().collect::<Vec<_>>(),
-        tb.keys().collect::<Vec<_>>(),
-        "the two runs wrote different file lists"
-    );
-    let differ: Vec<_> = ta
-        .iter()
-        .filter(|(p, bytes)| tb[*p] != **bytes)
-        .map(|(p, _)| p)
-        .collect();
-    assert!(
-        differ.is_empty(),
-        "files differ between two runs: {differ:?}"
-    );
+    assert_eq!(ta.keys().collect::<Vec<_>>(), tb.keys().collect::<Vec<_>>(), "the two runs wrote different file lists");
+    let differ: Vec<_> = ta.iter().filter(|(p, bytes)| tb[*p] != **bytes).map(|(p, _)| p).collect();
+    assert!(differ.is_empty(), "files differ between two runs: {differ:?}");
     // And a second run into the same folder changes nothing.
     let again = ssaogen(&["generate", "--out", a.path().to_str().unwrap()]);
-    assert!(
-        String::from_utf8_lossy(&again.stdout).contains(", 0 changed"),
-        "{}",
-        describe(&again)
-    );
+    assert!(String::from_utf8_lossy(&again.stdout).contains(", 0 changed"), "{}", describe(&again));
     assert_eq!(tree(a.path()), ta);
 }
 
@@ -120,12 +91,7 @@ fn check_lists_modified_stale_and_missing_files_and_exits_1() {
     let out_dir = dir.path().join("out");
     generate_into(&out_dir);
     let fresh = ssaogen(&["generate", "--check", "--out", out_dir.to_str().unwrap()]);
-    assert_eq!(
-        fresh.status.code(),
-        Some(0),
-        "a just-generated tree must pass --check: {}",
-        describe(&fresh)
-    );
+    assert_eq!(fresh.status.code(), Some(0), "a just-generated tree must pass --check: {}", describe(&fresh));
 
     let modified = out_dir.join("high").join("high.wgsl");
     let mut text = std::fs::read(&modified).expect("generate writes high/high.wgsl");
@@ -144,33 +110,13 @@ fn check_lists_modified_stale_and_missing_files_and_exits_1() {
     let out = ssaogen(&["generate", "--check", "--out", out_dir.to_str().unwrap()]);
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(1), "{}", describe(&out));
-    for (kind, path) in [
-        ("modified", &modified),
-        ("stale", &stale),
-        ("added", &missing),
-    ] {
+    for (kind, path) in [("modified", &modified), ("stale", &stale), ("added", &missing)] {
         let line = format!("{kind:<8} {}", path.display());
-        assert!(
-            stdout.lines().any(|l| l == line),
-            "--check should list `{line}`\n{}",
-            describe(&out)
-        );
+        assert!(stdout.lines().any(|l| l == line), "--check should list `{line}`\n{}", describe(&out));
     }
-    let listed = stdout
-        .lines()
-        .filter(|l| {
-            ["modified ", "stale ", "added "]
-                .iter()
-                .any(|k| l.starts_with(k))
-        })
-        .count();
+    let listed = stdout.lines().filter(|l| ["modified ", "stale ", "added "].iter().any(|k| l.starts_with(k))).count();
     // The three, and the manifest that no longer lists left-over.glsl.
-    assert_eq!(
-        listed,
-        4,
-        "--check should list exactly the three changes and the manifest\n{}",
-        describe(&out)
-    );
+    assert_eq!(listed, 4, "--check should list exactly the three changes and the manifest\n{}", describe(&out));
     assert!(stdout.contains("4 of "), "{}", describe(&out));
     assert_eq!(tree(&out_dir), before, "--check must not write anything");
 }

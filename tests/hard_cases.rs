@@ -20,10 +20,7 @@ use ssaogen::variant::{self, matrix, Bleed, Blur, Formula, Kernel, KnobId, Lumin
 fn hard_scenes() -> Vec<(String, Scene)> {
     let files = common::files(&common::root().join("scenes/hard"), "ron");
     assert!(files.len() >= 12, "scenes/hard/ lost cases: {files:?}");
-    files
-        .iter()
-        .map(|p| (common::stem(p), Scene::load(p).unwrap_or_else(|e| panic!("{e}"))))
-        .collect()
+    files.iter().map(|p| (common::stem(p), Scene::load(p).unwrap_or_else(|e| panic!("{e}")))).collect()
 }
 
 fn load_scene(path: &str) -> Scene {
@@ -192,8 +189,7 @@ fn flat_surfaces_stay_flat() {
                     continue;
                 }
                 let emitted = Emitted::write(&ctx.composer, &named, scratch.path()).unwrap_or_else(|e| panic!("{e}"));
-                let shaders =
-                    Language::Wgsl.load(gpu, &emitted.dir, &emitted.layout).unwrap_or_else(|e| panic!("{e}"));
+                let shaders = Language::Wgsl.load(gpu, &emitted.dir, &emitted.layout).unwrap_or_else(|e| panic!("{e}"));
                 for ((plane, scene), g) in planes.iter().zip(&gbuffers) {
                     let r = run_wgsl(&gpus, &emitted, &shaders, scene, g);
                     let (mean, max, _) = mean_ao(g, &r, |_, _| true);
@@ -229,7 +225,8 @@ fn flat_surfaces_stay_flat() {
                         // plane is unoccluded up to f32 rounding of the normalisation (5.4e-7
                         // measured; the gray planes before the rebuild were 0.02 to 0.09).
                         if formula == Formula::Gtao && !(max < 1e-6) {
-                            failures.push(format!("{case}: GTAO on an open plane reaches {max}, the README says < 1e-6"));
+                            failures
+                                .push(format!("{case}: GTAO on an open plane reaches {max}, the README says < 1e-6"));
                         }
                     }
                 }

@@ -113,7 +113,12 @@ fn a_variant_name_that_is_not_an_identifier_is_refused_and_nothing_changes() {
         let arg = format!("./{file}");
         expect_refused(p.path(), &["generate", &arg], &arg, &mut problems);
         expect_refused(p.path(), &["generate", "--presets", "presets"], &format!("presets/{file}"), &mut problems);
-        expect_refused(p.path(), &["generate", "--presets", "presets", "--check"], &format!("presets/{file}"), &mut problems);
+        expect_refused(
+            p.path(),
+            &["generate", "--presets", "presets", "--check"],
+            &format!("presets/{file}"),
+            &mut problems,
+        );
         // An inline preset name is held to the same rule before any path is made from it.
         if !stem.is_empty() && !stem.starts_with('-') {
             expect_refused(p.path(), &["generate", "--presets", "presets", &stem], &stem, &mut problems);
@@ -238,7 +243,8 @@ fn two_versions() -> TwoVersions {
         let presets = root.join(format!("presets{version}"));
         std::fs::create_dir_all(&presets).unwrap();
         for i in 0..VARIANTS {
-            let text = format!("(kernel: Hemisphere(samples: {}), formula: Seed, params: (radius: {radius}))\n", 1 + i % 64);
+            let text =
+                format!("(kernel: Hemisphere(samples: {}), formula: Seed, params: (radius: {radius}))\n", 1 + i % 64);
             std::fs::write(presets.join(format!("v{i:03}.ron")), text).unwrap();
         }
         let out = format!("expected{version}");
@@ -348,7 +354,11 @@ fn a_full_disk_leaves_the_old_folders_and_no_temporary_file() {
     let v = two_versions();
     let disk = v.root.join("disk");
     std::fs::create_dir_all(&disk).unwrap();
-    let mount = Command::new("mount").args(["-t", "tmpfs", "-o", "size=16m", "tmpfs"]).arg(&disk).output().expect("run mount(8)");
+    let mount = Command::new("mount")
+        .args(["-t", "tmpfs", "-o", "size=16m", "tmpfs"])
+        .arg(&disk)
+        .output()
+        .expect("run mount(8)");
     assert!(
         mount.status.success(),
         "this test makes a full disk with a small tmpfs and needs root: {}",
@@ -410,7 +420,22 @@ fn command_output_folders_are_owned_the_same_way() {
     let commands: [&[&str]; 3] = [
         &["gbuffer", "--scene", scene, "--size", "16x16", "--out", "mine"],
         &["render", "--scene", scene, "--variant", "low", "--size", "16x16", "--out", "mine"],
-        &["bench", "--scene", scene, "--variants", "low", "--size", "16x16", "--spp", "1", "--runs", "1", "--no-cache", "--out", "mine"],
+        &[
+            "bench",
+            "--scene",
+            scene,
+            "--variants",
+            "low",
+            "--size",
+            "16x16",
+            "--spp",
+            "1",
+            "--runs",
+            "1",
+            "--no-cache",
+            "--out",
+            "mine",
+        ],
     ];
     for args in commands {
         expect_refused(p.path(), args, "mine: holds files ssaogen did not write", &mut problems);

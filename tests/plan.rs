@@ -80,10 +80,13 @@ fn planner_cases() {
             failures.push(format!("{name}: blur entry point left in"));
         }
         if !Effect::Ao.present(v2) && (has_entry("ao") || layout.bindings.len() != 1) {
-            failures.push(format!("{name}: without AO the module should bind only the color: {:?}",
-                layout.bindings.iter().map(|b| &b.name).collect::<Vec<_>>()));
+            failures.push(format!(
+                "{name}: without AO the module should bind only the color: {:?}",
+                layout.bindings.iter().map(|b| &b.name).collect::<Vec<_>>()
+            ));
         }
-        let fields: Vec<&str> = layout.uniform_block.iter().flat_map(|b| b.fields.iter().map(|f| f.name.as_str())).collect();
+        let fields: Vec<&str> =
+            layout.uniform_block.iter().flat_map(|b| b.fields.iter().map(|f| f.name.as_str())).collect();
         for knob in requested.variant.knobs() {
             let name_k = knob.info().name;
             if !p.planned.variant.knobs().contains(&knob) && fields.contains(&name_k) {
@@ -104,13 +107,23 @@ fn planner_cases() {
             for (entry, found) in &per_entry {
                 let expected = layout.bindings.iter().filter(|b| b.used_by.contains(entry)).count();
                 if found.bindings.len() != expected {
-                    failures.push(format!("{name}: {} {entry} binds {} resources, reflection says {expected}",
-                        language.name(), found.bindings.len()));
+                    failures.push(format!(
+                        "{name}: {} {entry} binds {} resources, reflection says {expected}",
+                        language.name(),
+                        found.bindings.len()
+                    ));
                 }
-                let reads_uniforms = layout.bindings.iter().any(|b| b.kind == ssaogen::reflection::BindingKind::UniformBuffer && b.used_by.contains(entry));
+                let reads_uniforms = layout
+                    .bindings
+                    .iter()
+                    .any(|b| b.kind == ssaogen::reflection::BindingKind::UniformBuffer && b.used_by.contains(entry));
                 if reads_uniforms && found.uniform_members != fields.len() {
-                    failures.push(format!("{name}: {} {entry} uniform block has {} members, reflection {}",
-                        language.name(), found.uniform_members, fields.len()));
+                    failures.push(format!(
+                        "{name}: {} {entry} uniform block has {} members, reflection {}",
+                        language.name(),
+                        found.uniform_members,
+                        fields.len()
+                    ));
                 }
             }
         }

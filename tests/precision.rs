@@ -48,7 +48,8 @@ fn precision_claims_match_the_files() {
             .unwrap_or_else(|e| panic!("{name}: {e}"));
         let claim = |target: &str| reflection["precision"]["targets"][target]["ao_math"].as_str().unwrap().to_owned();
         let requested = reflection["precision"]["requested"].as_str().unwrap();
-        let read = |file: &str| std::fs::read_to_string(dir.join(file)).unwrap_or_else(|e| panic!("{name}/{file}: {e}"));
+        let read =
+            |file: &str| std::fs::read_to_string(dir.join(file)).unwrap_or_else(|e| panic!("{name}/{file}: {e}"));
 
         let (capability, float16) = spirv_f16(&std::fs::read(dir.join(format!("{name}.spv"))).unwrap());
         assert_eq!((capability, float16), (claim("spirv") == "f16", claim("spirv") == "f16"), "{name}: SPIR-V");

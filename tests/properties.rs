@@ -84,7 +84,8 @@ fn variant() -> impl Strategy<Value = Variant> {
 
 fn unit_dir() -> impl Strategy<Value = [f32; 3]> {
     // Elevation kept off the poles so `up = +Y` is never parallel to the view direction.
-    (0.0f32..std::f32::consts::TAU, -1.45f32..1.45).prop_map(|(az, el)| [el.cos() * az.cos(), el.sin(), el.cos() * az.sin()])
+    (0.0f32..std::f32::consts::TAU, -1.45f32..1.45)
+        .prop_map(|(az, el)| [el.cos() * az.cos(), el.sin(), el.cos() * az.sin()])
 }
 
 fn color() -> impl Strategy<Value = [f32; 3]> {
@@ -97,13 +98,14 @@ fn scene() -> impl Strategy<Value = SceneDesc> {
     let camera = (
         any::<bool>(),
         unit_dir(),
-        -1.0f32..=2.0,      // log10 of the camera's distance to the target
-        -3.0f32..=0.0,      // log10 of near as a fraction of that distance
-        0.3f32..=6.0,       // log10 of far / distance
+        -1.0f32..=2.0, // log10 of the camera's distance to the target
+        -3.0f32..=0.0, // log10 of near as a fraction of that distance
+        0.3f32..=6.0,  // log10 of far / distance
         prop_oneof![Just(1.0f32), Just(179.0), 1.0f32..179.0],
-        0.1f32..=3.0,       // orthographic view height, in units of the distance
+        0.1f32..=3.0, // orthographic view height, in units of the distance
     );
-    let object = (0u8..3, [-1.0f32..=1.0, -1.0f32..=1.0, -1.0f32..=1.0], [0.02f32..=1.0, 0.02f32..=1.0, 0.02f32..=1.0], color());
+    let object =
+        (0u8..3, [-1.0f32..=1.0, -1.0f32..=1.0, -1.0f32..=1.0], [0.02f32..=1.0, 0.02f32..=1.0, 0.02f32..=1.0], color());
     let degenerate = proptest::option::weighted(0.2, (0u32..=20, 0u32..=20));
     (camera, proptest::collection::vec(object, 1..=4), any::<bool>(), unit_dir(), degenerate).prop_map(
         |((ortho, dir, log_dist, log_near, log_far, fov, height), objects, floor, light, degenerate)| {
@@ -168,7 +170,9 @@ fn random_variants_on_random_scenes_stay_finite_and_in_range() {
         ))),
         ..Config::default()
     };
-    if std::env::var_os("SSAOGEN_TEST_TEMPLATES").is_some() && !Path::new("target/proptest-guard-experiments.txt").exists() {
+    if std::env::var_os("SSAOGEN_TEST_TEMPLATES").is_some()
+        && !Path::new("target/proptest-guard-experiments.txt").exists()
+    {
         // Start from the committed seeds, so that each guard's own seed is replayed.
         let _ = std::fs::copy("proptest-regressions/properties.txt", "target/proptest-guard-experiments.txt");
     }
@@ -178,8 +182,10 @@ fn random_variants_on_random_scenes_stay_finite_and_in_range() {
         runs.set(runs.get() + 1);
         let scene = Scene::from_desc(desc, Path::new("random.ron")).map_err(|e| TestCaseError::fail(e.to_string()))?;
         let named = Named { name: "random".to_owned(), variant };
-        let emitted = Emitted::write(&ctx.composer, &named, scratch.path()).map_err(|e| TestCaseError::fail(e.to_string()))?;
-        let shaders = Language::Wgsl.load(gpu, &emitted.dir, &emitted.layout).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let emitted =
+            Emitted::write(&ctx.composer, &named, scratch.path()).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let shaders =
+            Language::Wgsl.load(gpu, &emitted.dir, &emitted.layout).map_err(|e| TestCaseError::fail(e.to_string()))?;
         let g = GBuffer::render_at(&scene, 32, 32);
         if (0..g.depth.len()).all(|i| g.is_sky(i)) {
             sky_only.set(sky_only.get() + 1);

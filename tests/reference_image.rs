@@ -9,9 +9,7 @@ use ssaogen::reference::{
 use ssaogen::scene::{GBuffer, Scene};
 
 fn committed(name: &str) -> Scene {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenes")
-        .join(format!("{name}.ron"));
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes").join(format!("{name}.ron"));
     Scene::load(&p).unwrap_or_else(|e| panic!("{e}"))
 }
 
@@ -36,11 +34,7 @@ fn top_down_sphere_on_plane_matches_closed_form_per_pixel() {
         }
         let [x, _, z] = g.world_pos[i].map(|v| v as f64);
         let expect = 1.0 / (x * x + z * z + 1.0).powf(1.5);
-        assert!(
-            (ao[i] as f64 - expect).abs() < 0.01,
-            "pixel {i} at ({x}, {z}): {} vs {expect}",
-            ao[i]
-        );
+        assert!((ao[i] as f64 - expect).abs() < 0.01, "pixel {i} at ({x}, {z}): {} vs {expect}", ao[i]);
         floor += 1;
     }
     assert!(floor > 200, "only {floor} floor pixels");
@@ -72,23 +66,13 @@ fn deterministic_and_cap_is_monotonic() {
     let g = GBuffer::render_at(&s, 24, 24);
     let a = reference_ao(&s, &g, Some(0.5), 64, 5);
     assert_eq!(a, reference_ao(&s, &g, Some(0.5), 64, 5));
-    assert_ne!(
-        a,
-        reference_ao(&s, &g, Some(0.5), 64, 6),
-        "the seed matters"
-    );
+    assert_ne!(a, reference_ao(&s, &g, Some(0.5), 64, 6), "the seed matters");
     // Same seed = same directions: anything blocked within 0.5 is blocked within 2 and
     // uncapped, pixel by pixel.
     let b = reference_ao(&s, &g, Some(2.0), 64, 5);
     let c = reference_ao(&s, &g, None, 64, 5);
     for i in 0..a.len() {
-        assert!(
-            a[i] <= b[i] && b[i] <= c[i],
-            "pixel {i}: {} {} {}",
-            a[i],
-            b[i],
-            c[i]
-        );
+        assert!(a[i] <= b[i] && b[i] <= c[i], "pixel {i}: {} {} {}", a[i], b[i], c[i]);
     }
     // Inside a closed-but-for-the-front box, uncapped occlusion is large everywhere.
     let mean = c.iter().sum::<f32>() / c.len() as f32;
@@ -124,26 +108,17 @@ fn cache_round_trips_and_is_keyed() {
     let key = reference_cache_key(&s, 16, 12, Some(1.0), 16);
     let file = dir.join(format!("{key:016x}.bin"));
     assert_eq!(std::fs::read(&file).unwrap().len(), 16 * 12 * 4);
-    assert_eq!(
-        std::fs::read_dir(&dir).unwrap().count(),
-        1,
-        "no temp file left"
-    );
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1, "no temp file left");
 
     // A second call reads the file: plant known values and see them come back.
-    let planted: Vec<u8> = (0..16 * 12)
-        .flat_map(|i| (i as f32 * 0.001).to_le_bytes())
-        .collect();
+    let planted: Vec<u8> = (0..16 * 12).flat_map(|i| (i as f32 * 0.001).to_le_bytes()).collect();
     std::fs::write(&file, &planted).unwrap();
     let back = reference_ao_cached(&s, &g, Some(1.0), 16, &dir).unwrap();
     assert_eq!(back[5], 5.0f32 * 0.001);
 
     // A truncated file is recomputed, not trusted.
     std::fs::write(&file, [0u8; 10]).unwrap();
-    assert_eq!(
-        reference_ao_cached(&s, &g, Some(1.0), 16, &dir).unwrap(),
-        fresh
-    );
+    assert_eq!(reference_ao_cached(&s, &g, Some(1.0), 16, &dir).unwrap(), fresh);
 
     // Every input is in the key.
     let keys = [
@@ -160,9 +135,6 @@ fn cache_round_trips_and_is_keyed() {
         }
     }
     // Stable across runs: the key is a pure function of the bytes.
-    assert_eq!(
-        key,
-        reference_cache_key(&committed("crease_corner"), 16, 12, Some(1.0), 16)
-    );
+    assert_eq!(key, reference_cache_key(&committed("crease_corner"), 16, 12, Some(1.0), 16));
     let _ = std::fs::remove_dir_all(&dir);
 }

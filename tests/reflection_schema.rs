@@ -182,7 +182,8 @@ fn strs<'a>(v: &'a Value, key: &str) -> Vec<&'a str> {
 
 fn referenced_files(r: &Value) -> Vec<String> {
     let files = &r["files"];
-    let mut out: Vec<String> = ["wgsl", "hlsl", "spirv"].iter().map(|k| files[k].as_str().unwrap().to_owned()).collect();
+    let mut out: Vec<String> =
+        ["wgsl", "hlsl", "spirv"].iter().map(|k| files[k].as_str().unwrap().to_owned()).collect();
     for k in ["glsl", "glsl_es"] {
         out.extend(files[k].as_object().unwrap().values().map(|f| f.as_str().unwrap().to_owned()));
     }
@@ -206,8 +207,10 @@ fn check_references(case: &str, r: &Value, dir: Option<&Path>) {
         let used: BTreeSet<&str> = b["used_by"].as_array().unwrap().iter().map(|e| e.as_str().unwrap()).collect();
         assert_eq!(gl, used, "{case}: gl_name keys of {}", b["name"]);
     }
-    let slots: BTreeSet<(u64, u64)> =
-        bindings.iter().map(|b| (b["wgsl"]["group"].as_u64().unwrap(), b["wgsl"]["binding"].as_u64().unwrap())).collect();
+    let slots: BTreeSet<(u64, u64)> = bindings
+        .iter()
+        .map(|b| (b["wgsl"]["group"].as_u64().unwrap(), b["wgsl"]["binding"].as_u64().unwrap()))
+        .collect();
     assert_eq!(slots.len(), bindings.len(), "{case}: two bindings share a slot");
     let mut written = BTreeSet::new();
     for p in r["passes"].as_array().unwrap() {
@@ -237,7 +240,11 @@ fn check_references(case: &str, r: &Value, dir: Option<&Path>) {
         let mut end = 0;
         for f in block["fields"].as_array().unwrap() {
             let (offset, len) = (f["offset"].as_u64().unwrap(), f["size"].as_u64().unwrap());
-            assert!(offset >= end && offset + len <= size, "{case}: field {} at {offset}+{len} in {size} bytes", f["name"]);
+            assert!(
+                offset >= end && offset + len <= size,
+                "{case}: field {} at {offset}+{len} in {size} bytes",
+                f["name"]
+            );
             end = offset + len;
             if let (Some(d), Some(lo), Some(hi)) = (f["default"].as_f64(), f["min"].as_f64(), f["max"].as_f64()) {
                 assert!(lo <= d && d <= hi, "{case}: default of {} outside [{lo}, {hi}]", f["name"]);

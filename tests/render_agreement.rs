@@ -75,7 +75,11 @@ fn render_all_exits_1_and_names_the_languages_that_disagree() {
     assert_eq!(code, Some(1), "{stdout}");
     let failed: Vec<&str> = stdout.lines().filter(|l| l.starts_with("FAILED: ")).collect();
     assert_eq!(failed.len(), 1, "{stdout}");
-    assert!(failed[0].starts_with("FAILED: glsl disagrees with wgsl beyond the budget (max 1e-3, mean 1e-6): AO max |diff| "), "{stdout}");
+    assert!(
+        failed[0]
+            .starts_with("FAILED: glsl disagrees with wgsl beyond the budget (max 1e-3, mean 1e-6): AO max |diff| "),
+        "{stdout}"
+    );
     // The images are still written, one set per language, to look at the difference.
     for language in ["wgsl", "spirv", "hlsl", "glsl"] {
         assert!(tmp.path().join("before").join(language).join("ao.exr").is_file(), "{language}");

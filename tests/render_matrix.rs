@@ -29,7 +29,10 @@ fn sampled_matrix_renders_in_wgsl() {
                 let bad_ao = r.ao_raw.iter().chain(&r.ao).filter(|v| !(0.0..=1.0).contains(*v)).count();
                 let bad_color = r.final_color.iter().flatten().filter(|v| !v.is_finite() || **v < 0.0).count();
                 if bad_ao + bad_color > 0 {
-                    failures.push(format!("{}: {bad_ao} AO values outside [0, 1], {bad_color} bad color values", named.name));
+                    failures.push(format!(
+                        "{}: {bad_ao} AO values outside [0, 1], {bad_color} bad color values",
+                        named.name
+                    ));
                 }
             }
         }

@@ -8,7 +8,6 @@ use ssaogen::gpu::Language;
 use ssaogen::render::{self, Agreement, Emitted, Gpus};
 use ssaogen::scene::{GBuffer, Scene};
 
-
 #[test]
 fn presets_agree_across_languages_and_match_goldens() {
     let gpus = Gpus::software();
@@ -40,8 +39,11 @@ fn presets_agree_across_languages_and_match_goldens() {
             ));
             failures.extend(common::disagreements(&case, &agreement));
             let (_, wgsl) = &results[0];
-            assert!(wgsl.adapter.contains("llvmpipe") || std::env::var("SSAOGEN_ADAPTER").is_ok(),
-                "expected lavapipe, ran on {}", wgsl.adapter);
+            assert!(
+                wgsl.adapter.contains("llvmpipe") || std::env::var("SSAOGEN_ADAPTER").is_ok(),
+                "expected lavapipe, ran on {}",
+                wgsl.adapter
+            );
             let golden = common::Golden::new(&case);
             failures.extend(golden.check_gray("ao", wgsl.width, wgsl.height, &wgsl.ao));
             failures.extend(golden.check_rgba("final", wgsl.width, wgsl.height, &wgsl.final_color));

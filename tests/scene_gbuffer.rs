@@ -8,9 +8,7 @@ use glam::DVec3;
 use ssaogen::scene::{GBuffer, Scene};
 
 fn scene(name: &str) -> Scene {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenes")
-        .join(format!("{name}.ron"));
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes").join(format!("{name}.ron"));
     Scene::load(&p).unwrap_or_else(|e| panic!("{e}"))
 }
 
@@ -35,31 +33,18 @@ impl HandCamera {
         let fwd = (DVec3::from(target) - eye).normalize();
         let right = fwd.cross(DVec3::Y).normalize();
         let up = right.cross(fwd);
-        HandCamera {
-            eye,
-            fwd,
-            right,
-            up,
-            tan_half: (fov_deg.to_radians() / 2.0).tan(),
-            aspect: w as f64 / h as f64,
-        }
+        HandCamera { eye, fwd, right, up, tan_half: (fov_deg.to_radians() / 2.0).tan(), aspect: w as f64 / h as f64 }
     }
     /// Direction through pixel centre (x, y), row 0 at the top.
     fn dir(&self, x: u32, y: u32, w: u32, h: u32) -> DVec3 {
         let nx = (x as f64 + 0.5) / w as f64 * 2.0 - 1.0;
         let ny = 1.0 - (y as f64 + 0.5) / h as f64 * 2.0;
-        (self.fwd
-            + self.right * (nx * self.tan_half * self.aspect)
-            + self.up * (ny * self.tan_half))
-            .normalize()
+        (self.fwd + self.right * (nx * self.tan_half * self.aspect) + self.up * (ny * self.tan_half)).normalize()
     }
 }
 
 fn assert_close(a: f64, b: f64, rel: f64, what: &str) {
-    assert!(
-        (a - b).abs() <= rel * b.abs().max(1e-30),
-        "{what}: got {a}, expected {b}"
-    );
+    assert!((a - b).abs() <= rel * b.abs().max(1e-30), "{what}: got {a}, expected {b}");
 }
 
 #[test]
@@ -79,12 +64,7 @@ fn sphere_on_plane_known_pixels() {
     let t = -b - (b * b - (oc.length_squared() - 1.0)).sqrt();
     let hit = cam.eye + d * t;
     let i = g.index(x, y);
-    assert_close(
-        g.depth[i] as f64,
-        persp_depth(t * d.dot(cam.fwd), near, far),
-        1e-5,
-        "sphere depth",
-    );
+    assert_close(g.depth[i] as f64, persp_depth(t * d.dot(cam.fwd), near, far), 1e-5, "sphere depth");
     assert_eq!(g.albedo[i], [0.8, 0.3, 0.2, 1.0], "hit the sphere");
     let nw = hit - DVec3::new(0.0, 1.0, 0.0);
     let wn = g.world_normal[i];
@@ -94,10 +74,7 @@ fn sphere_on_plane_known_pixels() {
     // View-space normal: (n.right, n.up, -n.fwd).
     let vn = DVec3::new(nw.dot(cam.right), nw.dot(cam.up), -nw.dot(cam.fwd));
     let n = g.normal[i];
-    assert!(
-        (DVec3::new(n[0] as f64, n[1] as f64, n[2] as f64) - vn).length() < 1e-5,
-        "{n:?} vs {vn}"
-    );
+    assert!((DVec3::new(n[0] as f64, n[1] as f64, n[2] as f64) - vn).length() < 1e-5, "{n:?} vs {vn}");
     assert_eq!(n[3], 1.0);
 
     // A bottom-row pixel: the floor y = 0, normal +Y.
@@ -105,12 +82,7 @@ fn sphere_on_plane_known_pixels() {
     let d = cam.dir(x, y, w, h);
     let t = -cam.eye.y / d.y;
     let i = g.index(x, y);
-    assert_close(
-        g.depth[i] as f64,
-        persp_depth(t * d.dot(cam.fwd), near, far),
-        1e-5,
-        "floor depth",
-    );
+    assert_close(g.depth[i] as f64, persp_depth(t * d.dot(cam.fwd), near, far), 1e-5, "floor depth");
     assert_eq!(g.albedo[i], [0.8, 0.8, 0.8, 1.0]);
     assert_eq!(g.world_normal[i], [0.0, 1.0, 0.0]);
     // The floor there is lit (light from above, unshadowed): ambient + cos term.
@@ -159,14 +131,8 @@ fn every_scene_has_sane_buffers_and_renders_deterministically() {
         let s = Scene::load(&path).unwrap();
         let g = GBuffer::render(&s);
         let n = (g.width * g.height) as usize;
-        for v in [
-            g.depth.len(),
-            g.normal.len(),
-            g.albedo.len(),
-            g.color.len(),
-            g.world_pos.len(),
-            g.world_normal.len(),
-        ] {
+        for v in [g.depth.len(), g.normal.len(), g.albedo.len(), g.color.len(), g.world_pos.len(), g.world_normal.len()]
+        {
             assert_eq!(v, n);
         }
         let mut geometry = 0;
@@ -191,12 +157,7 @@ fn every_scene_has_sane_buffers_and_renders_deterministically() {
             }
         }
         assert!(geometry > n / 4, "{}: too little geometry", path.display());
-        assert_eq!(
-            g,
-            GBuffer::render(&s),
-            "{}: not deterministic",
-            path.display()
-        );
+        assert_eq!(g, GBuffer::render(&s), "{}: not deterministic", path.display());
     }
 }
 
@@ -213,10 +174,7 @@ fn normals_face_the_camera() {
             }
             let p = DVec3::from(g.world_pos[i].map(|v| v as f64));
             let n = DVec3::from(g.world_normal[i].map(|v| v as f64));
-            assert!(
-                n.dot(eye - p) >= -1e-4,
-                "{name}: pixel {i} normal faces away"
-            );
+            assert!(n.dot(eye - p) >= -1e-4, "{name}: pixel {i} normal faces away");
         }
     }
 }
@@ -235,11 +193,7 @@ fn depth_matches_projection_of_world_position() {
             }
             let c = vp * glam::Vec3::from(g.world_pos[i]).extend(1.0);
             let d = c.z / c.w;
-            assert!(
-                ((d - g.depth[i]) / g.depth[i]).abs() < 1e-4,
-                "{name}: {d} vs {}",
-                g.depth[i]
-            );
+            assert!(((d - g.depth[i]) / g.depth[i]).abs() < 1e-4, "{name}: {d} vs {}", g.depth[i]);
         }
     }
 }
@@ -261,19 +215,11 @@ fn orthographic_top_down_depth_is_linear() {
             let wx = -4.0 + (x as f64 + 0.5) * 0.25;
             let wz = -2.0 + (y as f64 + 0.5) * 0.25;
             let r2 = wx * wx + wz * wz;
-            let top = if r2 <= 1.0 {
-                1.0 + (1.0 - r2).sqrt()
-            } else {
-                0.0
-            };
+            let top = if r2 <= 1.0 { 1.0 + (1.0 - r2).sqrt() } else { 0.0 };
             let view_d = 5.0 - top;
             // orthographic_rh(.., far, near): depth = (far - d) / (far - near).
             let expect = (11.0 - view_d) / 10.0;
-            assert!(
-                (g.depth[i] as f64 - expect).abs() < 1e-6,
-                "({x},{y}) {} vs {expect}",
-                g.depth[i]
-            );
+            assert!((g.depth[i] as f64 - expect).abs() < 1e-6, "({x},{y}) {} vs {expect}", g.depth[i]);
             let wp = g.world_pos[i];
             assert!((wp[0] as f64 - wx).abs() < 1e-6 && (wp[2] as f64 - wz).abs() < 1e-6);
         }
@@ -300,19 +246,10 @@ fn extreme_near_far_stays_accurate() {
         let c = DVec3::new(0.0, 0.0, -90000.0);
         let b = (-c).dot(d);
         let disc = b * b - (c.length_squared() - 3000.0 * 3000.0);
-        let t = if disc >= 0.0 {
-            -b - disc.sqrt()
-        } else {
-            -100000.0 / d.z
-        };
+        let t = if disc >= 0.0 { -b - disc.sqrt() } else { -100000.0 / d.z };
         let view_d = t * d.dot(cam.fwd);
         let i = g.index(x, y);
-        assert_close(
-            g.depth[i] as f64,
-            persp_depth(view_d, n, f),
-            1e-5,
-            "extreme depth",
-        );
+        assert_close(g.depth[i] as f64, persp_depth(view_d, n, f), 1e-5, "extreme depth");
         // Reconstruct the distance from the stored f32 depth, as a shader would.
         let recon = n * f / (g.depth[i] as f64 * (f - n) + n);
         assert_close(recon, view_d, 1e-5, "reconstructed distance");
@@ -333,26 +270,17 @@ fn geometry_beyond_far_is_sky() {
 
 #[test]
 fn previews_are_written_atomically() {
-    let dir: PathBuf =
-        std::env::temp_dir().join(format!("ssaogen-previews-{}", std::process::id()));
+    let dir: PathBuf = std::env::temp_dir().join(format!("ssaogen-previews-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let g = GBuffer::render_at(&scene("cornell"), 40, 30);
     assert_eq!((g.width, g.height), (40, 30));
     g.write_previews(&dir).unwrap();
-    let mut names: Vec<String> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
+    let mut names: Vec<String> =
+        std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
     names.sort();
-    assert_eq!(
-        names,
-        ["albedo.png", "color.png", "depth.png", "normals.png"],
-        "no temp files left"
-    );
+    assert_eq!(names, ["albedo.png", "color.png", "depth.png", "normals.png"], "no temp files left");
     for n in &names {
-        let dec = png::Decoder::new(std::io::BufReader::new(
-            std::fs::File::open(dir.join(n)).unwrap(),
-        ));
+        let dec = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(dir.join(n)).unwrap()));
         let r = dec.read_info().unwrap();
         assert_eq!((r.info().width, r.info().height), (40, 30));
     }

@@ -22,10 +22,7 @@ fn error_of(text: &str) -> String {
         Ok(_) => panic!("expected an error for:\n{text}"),
         Err(e) => {
             let msg = e.to_string();
-            assert!(
-                msg.starts_with("some/dir/bad.ron"),
-                "message must start with the path: {msg}"
-            );
+            assert!(msg.starts_with("some/dir/bad.ron"), "message must start with the path: {msg}");
             msg
         }
     }
@@ -40,7 +37,8 @@ fn points_at_field(text: &str, msg: &str, field: &str) {
     let at: String = text.chars().skip(col - 1).collect();
     let parts: Vec<&str> = field.split('.').map(|p| p.split([' ', '[']).next().unwrap()).collect();
     let named = parts.iter().any(|n| at.starts_with(&format!("{n}:")));
-    let element = parts.last().unwrap().parse::<usize>().is_ok() && at.starts_with(|c: char| c.is_ascii_digit() || c == '-');
+    let element =
+        parts.last().unwrap().parse::<usize>().is_ok() && at.starts_with(|c: char| c.is_ascii_digit() || c == '-');
     assert!(named || element, "{msg}\npoints at `{at}` in {text}");
 }
 
@@ -54,11 +52,7 @@ fn every_committed_scene_loads() {
         if path.extension().is_some_and(|e| e == "ron") {
             let scene = Scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
             let (w, h) = scene.size();
-            assert!(
-                (128..=160).contains(&w) && (128..=160).contains(&h),
-                "{}: test size",
-                path.display()
-            );
+            assert!((128..=160).contains(&w) && (128..=160).contains(&h), "{}: test size", path.display());
             // Keep test scenes modest (contract with the shader tests).
             assert_eq!(scene.camera().near(), 0.1);
             assert_eq!(scene.camera().far(), 100.0);
@@ -66,14 +60,7 @@ fn every_committed_scene_loads() {
         }
     }
     names.sort();
-    for want in [
-        "box_field",
-        "cornell",
-        "crease_corner",
-        "open_plane",
-        "sphere_on_plane",
-        "torus_knot",
-    ] {
+    for want in ["box_field", "cornell", "crease_corner", "open_plane", "sphere_on_plane", "torus_knot"] {
         assert!(names.iter().any(|n| n == want), "missing scenes/{want}.ron");
     }
 }
@@ -85,105 +72,55 @@ fn defaults_are_applied() {
     assert_eq!(s.desc.ambient, [0.1, 0.1, 0.1]);
     assert_eq!(s.desc.background, [0.5, 0.7, 1.0]);
     match s.camera() {
-        Camera::Perspective {
-            up,
-            fov_y_degrees,
-            near,
-            far,
-            ..
-        } => {
-            assert_eq!(
-                (*up, *fov_y_degrees, *near, *far),
-                ([0.0, 1.0, 0.0], 60.0, 0.1, 100.0)
-            );
+        Camera::Perspective { up, fov_y_degrees, near, far, .. } => {
+            assert_eq!((*up, *fov_y_degrees, *near, *far), ([0.0, 1.0, 0.0], 60.0, 0.1, 100.0));
         }
         other => panic!("{other:?}"),
     }
-    let s = Scene::parse(
-        &format!("({CAM}, objects: [Sphere(center: (0, 0, 0), radius: 1)])"),
-        Path::new("x.ron"),
-    )
-    .unwrap();
+    let s =
+        Scene::parse(&format!("({CAM}, objects: [Sphere(center: (0, 0, 0), radius: 1)])"), Path::new("x.ron")).unwrap();
     assert_eq!(s.desc.objects[0].albedo(), [0.8, 0.8, 0.8]);
     assert!(matches!(s.desc.objects[0], Object::Sphere { .. }));
 }
 
 #[test]
 fn syntax_errors_give_line_and_column() {
-    let msg = error_of(&format!(
-        "(\n    {CAM},\n    objects: [Spher(center: (0, 0, 0), radius: 1)],\n)"
-    ));
+    let msg = error_of(&format!("(\n    {CAM},\n    objects: [Spher(center: (0, 0, 0), radius: 1)],\n)"));
     assert!(msg.starts_with("some/dir/bad.ron:3:"), "{msg}");
     assert!(msg.contains("Spher"), "{msg}");
     let msg = error_of("(camera: Perspective(position: (0, 1), target: (0, 0, 0)))");
     assert!(msg.starts_with("some/dir/bad.ron:1:"), "{msg}");
     let msg = error_of("(camera: ");
     assert!(msg.starts_with("some/dir/bad.ron:1:"), "{msg}");
-    assert!(matches!(
-        Scene::parse("(", Path::new("a.ron")),
-        Err(SceneError::Parse { line: 1, .. })
-    ));
+    assert!(matches!(Scene::parse("(", Path::new("a.ron")), Err(SceneError::Parse { line: 1, .. })));
 }
 
 #[test]
 fn unknown_fields_are_rejected() {
-    let msg = error_of(&format!(
-        "({CAM}, objects: [Sphere(center: (0, 0, 0), radius: 1, radiuss: 2)])"
-    ));
+    let msg = error_of(&format!("({CAM}, objects: [Sphere(center: (0, 0, 0), radius: 1, radiuss: 2)])"));
     assert!(msg.contains("radiuss"), "{msg}");
     let msg = error_of(&format!("({CAM}, colour: (1, 1, 1))"));
     assert!(msg.contains("colour"), "{msg}");
     let msg = error_of("(camera: Perspective(position: (0, 1, 5), target: (0, 0, 0), fovy: 3))");
     assert!(msg.contains("fovy"), "{msg}");
-    let msg = error_of(&format!(
-        "({CAM}, objects: [Mesh(path: \"m.obj\", transform: (translate: (0, 0, 0), scael: 2))])"
-    ));
+    let msg =
+        error_of(&format!("({CAM}, objects: [Mesh(path: \"m.obj\", transform: (translate: (0, 0, 0), scael: 2))])"));
     assert!(msg.contains("scael"), "{msg}");
 }
 
 #[test]
 fn out_of_range_values_name_the_field() {
     let cases: &[(&str, &str)] = &[
-        (
-            "(camera: Perspective(position: (0, 1, 5), target: (0, 0, 0), near: 0))",
-            "camera.near",
-        ),
-        (
-            "(camera: Perspective(position: (0, 1, 5), target: (0, 0, 0), near: -1))",
-            "camera.near",
-        ),
-        (
-            "(camera: Perspective(position: (0, 1, 5), target: (0, 0, 0), near: 2, far: 1))",
-            "camera.far",
-        ),
-        (
-            "(camera: Perspective(position: (0, 1, 5), target: (0, 0, 0), far: inf))",
-            "camera.far",
-        ),
-        (
-            "(camera: Perspective(position: (0, 1, 5), target: (0, 0, 0), fov_y_degrees: 180))",
-            "camera.fov_y_degrees",
-        ),
-        (
-            "(camera: Perspective(position: (0, 1, 5), target: (0, 0, 0), fov_y_degrees: 0))",
-            "camera.fov_y_degrees",
-        ),
-        (
-            "(camera: Perspective(position: (0, 1, 5), target: (0, 1, 5)))",
-            "camera.target",
-        ),
-        (
-            "(camera: Perspective(position: (0, 5, 0), target: (0, 0, 0)))",
-            "camera.up",
-        ),
-        (
-            "(camera: Perspective(position: (NaN, 1, 5), target: (0, 0, 0)))",
-            "camera.position",
-        ),
-        (
-            "(camera: Orthographic(position: (0, 1, 5), target: (0, 0, 0), view_height: 0))",
-            "camera.view_height",
-        ),
+        ("(camera: Perspective(position: (0, 1, 5), target: (0, 0, 0), near: 0))", "camera.near"),
+        ("(camera: Perspective(position: (0, 1, 5), target: (0, 0, 0), near: -1))", "camera.near"),
+        ("(camera: Perspective(position: (0, 1, 5), target: (0, 0, 0), near: 2, far: 1))", "camera.far"),
+        ("(camera: Perspective(position: (0, 1, 5), target: (0, 0, 0), far: inf))", "camera.far"),
+        ("(camera: Perspective(position: (0, 1, 5), target: (0, 0, 0), fov_y_degrees: 180))", "camera.fov_y_degrees"),
+        ("(camera: Perspective(position: (0, 1, 5), target: (0, 0, 0), fov_y_degrees: 0))", "camera.fov_y_degrees"),
+        ("(camera: Perspective(position: (0, 1, 5), target: (0, 1, 5)))", "camera.target"),
+        ("(camera: Perspective(position: (0, 5, 0), target: (0, 0, 0)))", "camera.up"),
+        ("(camera: Perspective(position: (NaN, 1, 5), target: (0, 0, 0)))", "camera.position"),
+        ("(camera: Orthographic(position: (0, 1, 5), target: (0, 0, 0), view_height: 0))", "camera.view_height"),
     ];
     for (text, field) in cases {
         let msg = error_of(text);
@@ -218,52 +155,35 @@ fn missing_scene_file_names_it() {
     let p = Path::new("definitely/not/here.ron");
     let e = Scene::load(p).unwrap_err();
     assert!(matches!(e, SceneError::Read(_)));
-    assert!(
-        e.to_string().starts_with("definitely/not/here.ron: "),
-        "{e}"
-    );
+    assert!(e.to_string().starts_with("definitely/not/here.ron: "), "{e}");
 }
 
 #[test]
 fn mesh_problems_are_errors_not_panics() {
     let dir = temp_dir("mesh");
-    let scene = |mesh: &str| {
-        format!("({CAM}, objects: [Plane(point: (0, 0, 0), normal: (0, 1, 0)), Mesh(path: \"{mesh}\")])")
-    };
+    let scene =
+        |mesh: &str| format!("({CAM}, objects: [Plane(point: (0, 0, 0), normal: (0, 1, 0)), Mesh(path: \"{mesh}\")])");
     let path = dir.join("s.ron");
     // Missing file.
     let e = Scene::parse(&scene("nope.obj"), &path).unwrap_err();
     let msg = e.to_string();
     assert!(matches!(e, SceneError::Mesh { .. }), "{msg}");
     assert!(msg.starts_with(&path.display().to_string()), "{msg}");
-    assert!(
-        msg.contains("objects[1] (Mesh).path") && msg.contains("nope.obj"),
-        "{msg}"
-    );
+    assert!(msg.contains("objects[1] (Mesh).path") && msg.contains("nope.obj"), "{msg}");
     // Face index out of range.
     std::fs::write(dir.join("bad.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n").unwrap();
-    let msg = Scene::parse(&scene("bad.obj"), &path)
-        .unwrap_err()
-        .to_string();
+    let msg = Scene::parse(&scene("bad.obj"), &path).unwrap_err().to_string();
     assert!(msg.contains("bad.obj"), "{msg}");
     // Garbage numbers.
     std::fs::write(dir.join("junk.obj"), "v a b c\nf 1 1 1\n").unwrap();
-    let msg = Scene::parse(&scene("junk.obj"), &path)
-        .unwrap_err()
-        .to_string();
+    let msg = Scene::parse(&scene("junk.obj"), &path).unwrap_err().to_string();
     assert!(msg.contains("junk.obj"), "{msg}");
     // No triangles at all.
     std::fs::write(dir.join("empty.obj"), "# nothing\n").unwrap();
-    let msg = Scene::parse(&scene("empty.obj"), &path)
-        .unwrap_err()
-        .to_string();
+    let msg = Scene::parse(&scene("empty.obj"), &path).unwrap_err().to_string();
     assert!(msg.contains("no triangles"), "{msg}");
     // A good one, relative to the scene's folder, with a quad that gets triangulated.
-    std::fs::write(
-        dir.join("quad.obj"),
-        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n",
-    )
-    .unwrap();
+    std::fs::write(dir.join("quad.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n").unwrap();
     let s = Scene::parse(&scene("quad.obj"), &path).unwrap();
     assert_eq!(s.geometry.primitives().len(), 2);
     let _ = std::fs::remove_dir_all(&dir);
@@ -280,9 +200,7 @@ fn content_hash_tracks_scene_and_mesh_bytes() {
     std::fs::write(dir.join("m.obj"), "v 0 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
     let b = Scene::parse(&text, &path).unwrap().content_hash();
     assert_ne!(a, b, "mesh bytes must change the hash");
-    let c = Scene::parse(&text.replace("(0, 1, 5)", "(0, 1, 6)"), &path)
-        .unwrap()
-        .content_hash();
+    let c = Scene::parse(&text.replace("(0, 1, 5)", "(0, 1, 6)"), &path).unwrap().content_hash();
     assert_ne!(b, c, "scene bytes must change the hash");
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -325,9 +243,8 @@ fn committed_scenes_locate_their_objects() {
 #[test]
 fn zero_area_meshes_are_refused_like_empty_ones() {
     let dir = temp_dir("zero-area");
-    let scene = |mesh: &str| {
-        format!("({CAM}, objects: [Plane(point: (0, 0, 0), normal: (0, 1, 0)), Mesh(path: \"{mesh}\")])")
-    };
+    let scene =
+        |mesh: &str| format!("({CAM}, objects: [Plane(point: (0, 0, 0), normal: (0, 1, 0)), Mesh(path: \"{mesh}\")])");
     let path = dir.join("s.ron");
     // A point repeated, three collinear points, and a quad folded onto a line.
     let flat = "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 1 1\nf 1 2 3\nf 1 2 3 2\n";

@@ -18,40 +18,19 @@ fn committed_torus_knot_matches_generator() {
     let committed = std::fs::read_to_string(&path).expect("scenes/meshes/torus_knot.obj");
     // Compare line by line so a failure points at the first differing line.
     for (i, (a, b)) in committed.lines().zip(generated.lines()).enumerate() {
-        assert_eq!(
-            a,
-            b,
-            "{}:{}: differs from the generator",
-            path.display(),
-            i + 1
-        );
+        assert_eq!(a, b, "{}:{}: differs from the generator", path.display(), i + 1);
     }
-    assert_eq!(
-        committed,
-        generated,
-        "{}: length differs from the generator",
-        path.display()
-    );
+    assert_eq!(committed, generated, "{}: length differs from the generator", path.display());
 }
 
 #[test]
 fn torus_knot_scene_loads_the_mesh() {
     let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/torus_knot.ron");
     let s = Scene::load(&p).unwrap_or_else(|e| panic!("{e}"));
-    let tris = s
-        .geometry
-        .primitives()
-        .iter()
-        .filter(|p| matches!(p.shape, Shape::Triangle { .. }))
-        .count();
+    let tris = s.geometry.primitives().iter().filter(|p| matches!(p.shape, Shape::Triangle { .. })).count();
     assert_eq!(tris, 2 * 200 * 16);
     // Translated so the knot floats just above the floor (y = 0), never through it.
-    let min_y = s
-        .geometry
-        .primitives()
-        .iter()
-        .map(|p| p.shape.bounds().0.y)
-        .fold(f64::INFINITY, f64::min);
+    let min_y = s.geometry.primitives().iter().map(|p| p.shape.bounds().0.y).fold(f64::INFINITY, f64::min);
     assert!(min_y > 0.0 && min_y < 0.2, "lowest point {min_y}");
 }
 

@@ -54,16 +54,8 @@ fn temp_dir(what: &str) -> tempfile::TempDir {
 enum Check {
     Wgsl(PathBuf),
     Spirv(PathBuf),
-    Glsl {
-        file: PathBuf,
-        stage: String,
-    },
-    Hlsl {
-        file: PathBuf,
-        entry: String,
-        stage: String,
-        out: PathBuf,
-    },
+    Glsl { file: PathBuf, stage: String },
+    Hlsl { file: PathBuf, entry: String, stage: String, out: PathBuf },
 }
 
 impl Check {
@@ -72,12 +64,7 @@ impl Check {
             Check::Wgsl(file) => tools::check_wgsl(file),
             Check::Spirv(file) => tools::check_spirv(file),
             Check::Glsl { file, stage } => tools::check_glsl(file, stage),
-            Check::Hlsl {
-                file,
-                entry,
-                stage,
-                out,
-            } => tools::compile_hlsl(file, entry, stage, out),
+            Check::Hlsl { file, entry, stage, out } => tools::compile_hlsl(file, entry, stage, out),
         };
         result.map_err(|e| match self {
             Check::Hlsl { entry, stage, .. } => {
@@ -113,10 +100,7 @@ fn jobs(checks: Vec<Check>) -> Vec<Job> {
     }
     for ((stage, _), files) in glsl {
         for chunk in files.chunks(GLSL_BATCH) {
-            jobs.push(Job::GlslBatch {
-                stage: stage.clone(),
-                files: chunk.to_vec(),
-            });
+            jobs.push(Job::GlslBatch { stage: stage.clone(), files: chunk.to_vec() });
         }
     }
     jobs
@@ -135,10 +119,7 @@ impl Job {
                 // Find the culprits with one process per file, exactly as check_glsl runs it.
                 let single: Vec<String> = files
                     .iter()
-                    .map(|file| Check::Glsl {
-                        file: file.clone(),
-                        stage: stage.clone(),
-                    })
+                    .map(|file| Check::Glsl { file: file.clone(), stage: stage.clone() })
                     .filter_map(|c| c.run().err())
                     .collect();
                 if single.is_empty() {
@@ -180,23 +161,13 @@ fn parse_glsl_name(name: &str) -> Option<(String, String, bool)> {
 /// summary as not covered by a validator here.
 fn validated_here(name: &str) -> bool {
     name == "reflection.json"
-        || (!name.contains('/')
-            && [".wgsl", ".spv", ".hlsl", ".glsl"]
-                .iter()
-                .any(|e| name.ends_with(e)))
+        || (!name.contains('/') && [".wgsl", ".spv", ".hlsl", ".glsl"].iter().any(|e| name.ends_with(e)))
 }
 
 /// Composes and emits one variant in memory and writes its files into `root/<name>/`. Returns
 /// the folder and the files no validator here covers.
-fn emit_variant(
-    root: &Path,
-    named: &Named,
-    ctx: &Context,
-) -> Result<(PathBuf, Vec<String>), String> {
-    let composed = ctx
-        .composer
-        .compose(named)
-        .map_err(|e| format!("{}: compose: {e}", named.name))?;
+fn emit_variant(root: &Path, named: &Named, ctx: &Context) -> Result<(PathBuf, Vec<String>), String> {
+    let composed = ctx.composer.compose(named).map_err(|e| format!("{}: compose: {e}", named.name))?;
     let files = emit::emit(&composed).map_err(|e| format!("{}: emit: {e}", named.name))?;
     let dir = root.join(&named.name);
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
@@ -207,11 +178,7 @@ fn emit_variant(
         }
         std::fs::write(&path, &file.bytes).map_err(|e| format!("{}: {e}", path.display()))?;
     }
-    let uncovered = files
-        .iter()
-        .filter(|f| !validated_here(&f.name))
-        .map(|f| f.name.clone())
-        .collect();
+    let uncovered = files.iter().filter(|f| !validated_here(&f.name)).map(|f| f.name.clone()).collect();
     Ok((dir, uncovered))
 }
 
@@ -224,13 +191,7 @@ fn checks_for(dir: &Path) -> Result<Vec<Check>, Vec<String>> {
     let mut names: Vec<String> = std::fs::read_dir(dir)
         .map_err(|e| vec![format!("{}: {e}", dir.display())])?
         .filter(|entry| entry.as_ref().map_or(true, |e| e.path().is_file()))
-        .map(|entry| {
-            entry
-                .expect("read_dir entry")
-                .file_name()
-                .to_string_lossy()
-                .into_owned()
-        })
+        .map(|entry| entry.expect("read_dir entry").file_name().to_string_lossy().into_owned())
         .collect();
     names.sort();
 
@@ -243,37 +204,20 @@ fn checks_for(dir: &Path) -> Result<Vec<Check>, Vec<String>> {
     match reflection["entry_points"].as_array() {
         Some(list) if !list.is_empty() => {
             for ep in list {
-                match (
-                    ep["name"].as_str(),
-                    ep["stage"].as_str().and_then(glslang_stage),
-                ) {
-                    (Some(name), Some(stage)) => {
-                        entry_points.push((name.to_owned(), stage.to_owned()))
-                    }
-                    _ => problems.push(format!(
-                        "{}: bad entry point {ep}",
-                        reflection_path.display()
-                    )),
+                match (ep["name"].as_str(), ep["stage"].as_str().and_then(glslang_stage)) {
+                    (Some(name), Some(stage)) => entry_points.push((name.to_owned(), stage.to_owned())),
+                    _ => problems.push(format!("{}: bad entry point {ep}", reflection_path.display())),
                 }
             }
         }
         _ => problems.push(format!("{}: no entry_points", reflection_path.display())),
     }
 
-    let with_ext = |ext: &str| {
-        names
-            .iter()
-            .filter(|n| n.ends_with(ext))
-            .cloned()
-            .collect::<Vec<_>>()
-    };
+    let with_ext = |ext: &str| names.iter().filter(|n| n.ends_with(ext)).cloned().collect::<Vec<_>>();
     let mut one = |ext: &str| {
         let found = with_ext(ext);
         if found.len() != 1 {
-            problems.push(format!(
-                "{}: expected exactly one *{ext}, found {found:?}",
-                dir.display()
-            ));
+            problems.push(format!("{}: expected exactly one *{ext}, found {found:?}", dir.display()));
         }
         found.into_iter().next().map(|n| dir.join(n))
     };
@@ -292,10 +236,7 @@ fn checks_for(dir: &Path) -> Result<Vec<Check>, Vec<String>> {
         match parse_glsl_name(&name) {
             Some((entry, stage, es)) if matches!(stage.as_str(), "vert" | "frag" | "comp") => {
                 glsl_seen.insert((entry, stage.clone(), es));
-                checks.push(Check::Glsl {
-                    file: dir.join(&name),
-                    stage,
-                });
+                checks.push(Check::Glsl { file: dir.join(&name), stage });
             }
             _ => problems.push(format!(
                 "{}: GLSL file name is not <entry>.<vert|frag|comp>[.es].glsl",
@@ -303,10 +244,8 @@ fn checks_for(dir: &Path) -> Result<Vec<Check>, Vec<String>> {
             )),
         }
     }
-    let glsl_expected: BTreeSet<(String, String, bool)> = entry_points
-        .iter()
-        .flat_map(|(e, s)| [(e.clone(), s.clone(), false), (e.clone(), s.clone(), true)])
-        .collect();
+    let glsl_expected: BTreeSet<(String, String, bool)> =
+        entry_points.iter().flat_map(|(e, s)| [(e.clone(), s.clone(), false), (e.clone(), s.clone(), true)]).collect();
     if glsl_seen != glsl_expected {
         problems.push(format!(
             "{}: GLSL files {glsl_seen:?} do not match reflection.json's entry points (expected {glsl_expected:?})",
@@ -319,12 +258,7 @@ fn checks_for(dir: &Path) -> Result<Vec<Check>, Vec<String>> {
         std::fs::create_dir_all(&out_dir).expect("create hlsl output dir");
         for (entry, stage) in &entry_points {
             let out = out_dir.join(format!("{entry}.{stage}.spv"));
-            checks.push(Check::Hlsl {
-                file: file.clone(),
-                entry: entry.clone(),
-                stage: stage.clone(),
-                out,
-            });
+            checks.push(Check::Hlsl { file: file.clone(), entry: entry.clone(), stage: stage.clone(), out });
         }
     }
     if problems.is_empty() {
@@ -375,10 +309,7 @@ fn validate_all(what: &str, variants: &[Named]) -> usize {
     failures.extend(rejected);
 
     if failures.is_empty() {
-        eprintln!(
-            "{what}: {} variants, {runs} validator runs, all passed",
-            variants.len()
-        );
+        eprintln!("{what}: {} variants, {runs} validator runs, all passed", variants.len());
         runs
     } else {
         // Keep the files so the failures can be reproduced by hand.
@@ -396,15 +327,10 @@ fn validate_all(what: &str, variants: &[Named]) -> usize {
 #[test]
 fn every_preset_passes_every_validator() {
     let ctx = Context::new(None, None);
-    let presets = ctx
-        .variants(&[])
-        .unwrap_or_else(|e| panic!("loading presets: {e}"));
+    let presets = ctx.variants(&[]).unwrap_or_else(|e| panic!("loading presets: {e}"));
     let runs = validate_all("presets", &presets);
     // wgsl + spv + 2 GLSL per entry point + 1 HLSL per entry point; at least 3 entry points.
-    assert!(
-        runs >= presets.len() * (2 + 3 * 3),
-        "only {runs} validator runs"
-    );
+    assert!(runs >= presets.len() * (2 + 3 * 3), "only {runs} validator runs");
 }
 
 #[test]
@@ -416,11 +342,7 @@ fn matrix_has_every_combination_and_only_allowed_rejections() {
         "the matrix should have {MATRIX_SIZE} combinations (accepted + rejected)"
     );
     let mut names = HashSet::new();
-    for n in accepted
-        .iter()
-        .map(|n| &n.name)
-        .chain(rejected.iter().map(|r| &r.name))
-    {
+    for n in accepted.iter().map(|n| &n.name).chain(rejected.iter().map(|r| &r.name)) {
         assert!(names.insert(n.clone()), "duplicate matrix name {n}");
     }
     let mut problems = Vec::new();
@@ -494,10 +416,7 @@ fn sampled_matrix_covers_every_choice_at_every_resolution_and_precision() {
 fn sampled_matrix_passes_every_validator() {
     let accepted = matrix::sampled();
     let runs = validate_all("matrix", &accepted);
-    assert!(
-        runs >= accepted.len() * (2 + 3 * 3),
-        "only {runs} validator runs"
-    );
+    assert!(runs >= accepted.len() * (2 + 3 * 3), "only {runs} validator runs");
 }
 
 /// The gate itself must be able to fail: each validator rejects a broken file of its language.
@@ -510,23 +429,12 @@ fn validators_reject_broken_files() {
         std::fs::write(&path, bytes).unwrap();
         path
     };
-    let wgsl = write(
-        "bad.wgsl",
-        b"@fragment fn main() -> @location(0) vec4<f32> { return 1; }\n",
-    );
-    let glsl = write(
-        "bad.frag.glsl",
-        b"#version 450\nvoid main() { undeclared = 1.0; }\n",
-    );
-    let es = write(
-        "bad.frag.es.glsl",
-        b"#version 300 es\nprecision highp float;\nout vec4 c;\nvoid main() { c = 1; }\n",
-    );
+    let wgsl = write("bad.wgsl", b"@fragment fn main() -> @location(0) vec4<f32> { return 1; }\n");
+    let glsl = write("bad.frag.glsl", b"#version 450\nvoid main() { undeclared = 1.0; }\n");
+    let es =
+        write("bad.frag.es.glsl", b"#version 300 es\nprecision highp float;\nout vec4 c;\nvoid main() { c = 1; }\n");
     let spv = write("bad.spv", &[0x03, 0x02, 0x23, 0x07, 0, 0, 0, 0]);
-    let hlsl = write(
-        "bad.hlsl",
-        b"float4 main() : SV_Target { return undeclared; }\n",
-    );
+    let hlsl = write("bad.hlsl", b"float4 main() : SV_Target { return undeclared; }\n");
     let out = dir.path().join("bad-hlsl.spv");
 
     let mut accepted = Vec::new();
@@ -537,48 +445,22 @@ fn validators_reject_broken_files() {
     expect_rejected("tint", tools::check_wgsl(&wgsl));
     expect_rejected("glslang 450", tools::check_glsl(&glsl, "frag"));
     expect_rejected("glslang es", tools::check_glsl(&es, "frag"));
-    let good = write(
-        "good.frag.glsl",
-        b"#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(1.0); }\n",
-    );
-    assert!(
-        tools::check_glsl(&good, "frag").is_ok(),
-        "a valid GLSL file is rejected"
-    );
-    assert!(
-        tools::check_glsl_files(&[&good, &good], "frag").is_ok(),
-        "a valid GLSL batch is rejected"
-    );
-    expect_rejected(
-        "glslang batch",
-        tools::check_glsl_files(&[&good, &glsl, &good], "frag"),
-    );
-    expect_rejected(
-        "glslang batch, es",
-        tools::check_glsl_files(&[&good, &es], "frag"),
-    );
+    let good =
+        write("good.frag.glsl", b"#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(1.0); }\n");
+    assert!(tools::check_glsl(&good, "frag").is_ok(), "a valid GLSL file is rejected");
+    assert!(tools::check_glsl_files(&[&good, &good], "frag").is_ok(), "a valid GLSL batch is rejected");
+    expect_rejected("glslang batch", tools::check_glsl_files(&[&good, &glsl, &good], "frag"));
+    expect_rejected("glslang batch, es", tools::check_glsl_files(&[&good, &es], "frag"));
     expect_rejected("spirv-val", tools::check_spirv(&spv));
-    expect_rejected(
-        "glslang hlsl",
-        tools::compile_hlsl(&hlsl, "main", "frag", &out),
-    );
-    expect_rejected(
-        "hlsl wrong entry",
-        tools::compile_hlsl(&hlsl, "no_such_entry", "frag", &out),
-    );
+    expect_rejected("glslang hlsl", tools::compile_hlsl(&hlsl, "main", "frag", &out));
+    expect_rejected("hlsl wrong entry", tools::compile_hlsl(&hlsl, "no_such_entry", "frag", &out));
     assert!(accepted.is_empty(), "{}", accepted.join("\n"));
 }
 
 #[test]
 fn glsl_file_names_parse() {
-    assert_eq!(
-        parse_glsl_name("ao.frag.glsl"),
-        Some(("ao".into(), "frag".into(), false))
-    );
-    assert_eq!(
-        parse_glsl_name("fullscreen.vert.es.glsl"),
-        Some(("fullscreen".into(), "vert".into(), true))
-    );
+    assert_eq!(parse_glsl_name("ao.frag.glsl"), Some(("ao".into(), "frag".into(), false)));
+    assert_eq!(parse_glsl_name("fullscreen.vert.es.glsl"), Some(("fullscreen".into(), "vert".into(), true)));
     assert_eq!(parse_glsl_name("ao.glsl"), None);
     assert_eq!(parse_glsl_name("ao.frag.hlsl"), None);
 }

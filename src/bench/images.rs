@@ -49,12 +49,9 @@ fn png_data_uri(w: u32, h: u32, color: png::ColorType, bytes: &[u8]) -> Result<S
         let mut encoder = png::Encoder::new(&mut encoded, w, h);
         encoder.set_color(color);
         encoder.set_depth(png::BitDepth::Eight);
-        let mut writer = encoder
-            .write_header()
-            .map_err(|e| Error::io("report image", std::io::Error::other(e.to_string())))?;
-        writer
-            .write_image_data(bytes)
-            .map_err(|e| Error::io("report image", std::io::Error::other(e.to_string())))?;
+        let mut writer =
+            encoder.write_header().map_err(|e| Error::io("report image", std::io::Error::other(e.to_string())))?;
+        writer.write_image_data(bytes).map_err(|e| Error::io("report image", std::io::Error::other(e.to_string())))?;
     }
     Ok(format!("data:image/png;base64,{}", base64::engine::general_purpose::STANDARD.encode(&encoded)))
 }

@@ -25,14 +25,14 @@ use std::time::Instant;
 use serde::Serialize;
 
 use crate::context::Context;
-use crate::progress::progress;
-use crate::scene::{load_scene, scene_gbuffer};
 use crate::emit;
 use crate::error::{Error, Result};
 use crate::gpu::{self, Api, Language, RunTiming};
 use crate::metrics::{self, ErrorStats};
+use crate::progress::progress;
 use crate::reference::{self, ReferenceStats};
 use crate::render::{self, Emitted};
+use crate::scene::{load_scene, scene_gbuffer};
 use crate::variant::{self, matrix, Kernel, KnobId, Named};
 
 pub use frontier::{frontier, frontier_indices, Point};
@@ -264,7 +264,6 @@ pub fn kernel_label(k: &Kernel) -> String {
     }
 }
 
-
 /// Runs the bench and writes `out/report.html`, `out/results.csv`, `out/results.json` (and the
 /// README files with `readme`).
 pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
@@ -318,8 +317,8 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
             }
         };
         let seconds = start.elapsed().as_secs_f64();
-        let mean = values.iter().zip(&mask).filter(|(_, &m)| m).map(|(&v, _)| v as f64).sum::<f64>()
-            / geometry_pixels as f64;
+        let mean =
+            values.iter().zip(&mask).filter(|(_, &m)| m).map(|(&v, _)| v as f64).sum::<f64>() / geometry_pixels as f64;
         let image = report::visibility_png(&values, g.width, g.height, scale)?;
         references.push(ReferenceInfo { radius, spp: opts.spp, source, seconds, stats, mean_occlusion: mean, image });
         reference_values.push(values);
@@ -349,7 +348,8 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
                 .map_err(|e| Error::Gpu(format!("{}: {e}", named.name)))?;
             let truth = &reference_values[reference];
             // Half resolution: the raw half-size AO, each full pixel reading its half texel.
-            let raw = metrics::upscale_nearest(&rendered.ao_raw, rendered.ao_raw_size, (rendered.width, rendered.height));
+            let raw =
+                metrics::upscale_nearest(&rendered.ao_raw, rendered.ao_raw_size, (rendered.width, rendered.height));
             let error_raw = metrics::masked_error(&raw, truth, &mask);
             let error = metrics::masked_error(&rendered.ao, truth, &mask);
             let time = timing(&timings);

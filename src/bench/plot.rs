@@ -24,7 +24,8 @@ fn nice_step(range: f64) -> f64 {
 }
 
 fn tick_label(v: f64, step: f64) -> String {
-    let decimals = (-step.log10().floor()).max(0.0) as usize + usize::from((step / 10f64.powf(step.log10().floor()) - 2.5).abs() < 1e-9);
+    let decimals = (-step.log10().floor()).max(0.0) as usize
+        + usize::from((step / 10f64.powf(step.log10().floor()) - 2.5).abs() < 1e-9);
     format!("{v:.decimals$}")
 }
 
@@ -109,16 +110,39 @@ pub fn svg_plot(report: &Report, standalone: bool) -> String {
         report.height
     );
     for t in log_ticks(x_lo, x_hi) {
-        let _ = writeln!(s, "<line x1=\"{0:.1}\" y1=\"{top}\" x2=\"{0:.1}\" y2=\"{1}\" stroke=\"#e6e6e6\"/>", x(t), top + ph);
-        let _ = writeln!(s, "<text x=\"{:.1}\" y=\"{}\" text-anchor=\"middle\">{}</text>", x(t), top + ph + 16.0, log_tick_label(t));
+        let _ = writeln!(
+            s,
+            "<line x1=\"{0:.1}\" y1=\"{top}\" x2=\"{0:.1}\" y2=\"{1}\" stroke=\"#e6e6e6\"/>",
+            x(t),
+            top + ph
+        );
+        let _ = writeln!(
+            s,
+            "<text x=\"{:.1}\" y=\"{}\" text-anchor=\"middle\">{}</text>",
+            x(t),
+            top + ph + 16.0,
+            log_tick_label(t)
+        );
     }
     let mut e = y_lo;
     while e <= y_hi + ys * 1e-9 {
-        let _ = writeln!(s, "<line x1=\"{left}\" y1=\"{0:.1}\" x2=\"{1}\" y2=\"{0:.1}\" stroke=\"#e6e6e6\"/>", y(e), left + pw);
-        let _ = writeln!(s, "<text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>", left - 6.0, y(e) + 4.0, tick_label(e, ys));
+        let _ = writeln!(
+            s,
+            "<line x1=\"{left}\" y1=\"{0:.1}\" x2=\"{1}\" y2=\"{0:.1}\" stroke=\"#e6e6e6\"/>",
+            y(e),
+            left + pw
+        );
+        let _ = writeln!(
+            s,
+            "<text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>",
+            left - 6.0,
+            y(e) + 4.0,
+            tick_label(e, ys)
+        );
         e += ys;
     }
-    let _ = writeln!(s, "<rect x=\"{left}\" y=\"{top}\" width=\"{pw}\" height=\"{ph}\" fill=\"none\" stroke=\"#888\"/>");
+    let _ =
+        writeln!(s, "<rect x=\"{left}\" y=\"{top}\" width=\"{pw}\" height=\"{ph}\" fill=\"none\" stroke=\"#888\"/>");
     let _ = writeln!(
         s,
         "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">median frame time, ms, log scale ({}; relative only on a CPU driver)</text>",
@@ -135,7 +159,11 @@ pub fn svg_plot(report: &Report, standalone: bool) -> String {
     frontier.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
     if frontier.len() > 1 {
         let line: Vec<String> = frontier.iter().map(|p| format!("{:.1},{:.1}", x(p.0), y(p.1))).collect();
-        let _ = writeln!(s, "<polyline points=\"{}\" fill=\"none\" stroke=\"#d9480f\" stroke-width=\"1.5\"/>", line.join(" "));
+        let _ = writeln!(
+            s,
+            "<polyline points=\"{}\" fill=\"none\" stroke=\"#d9480f\" stroke-width=\"1.5\"/>",
+            line.join(" ")
+        );
     }
     for (t, e, v) in pts.iter().filter(|p| !p.2.on_frontier).chain(frontier.iter().copied()) {
         let (fill, r) = if v.on_frontier { ("#d9480f", 5.0) } else { ("#7f9cc6", 4.0) };
@@ -167,11 +195,33 @@ pub fn svg_plot(report: &Report, standalone: bool) -> String {
         let _ = writeln!(s, "<text x=\"{lx:.1}\" y=\"{ly:.1}\" fill=\"#a33a0c\">{}</text>", esc(&v.name));
     }
     let lx = left + pw + 14.0;
-    let _ = writeln!(s, "<circle cx=\"{lx}\" cy=\"{}\" r=\"5\" fill=\"#d9480f\"/><text x=\"{}\" y=\"{}\">Pareto frontier</text>", top + 10.0, lx + 10.0, top + 14.0);
-    let _ = writeln!(s, "<circle cx=\"{lx}\" cy=\"{}\" r=\"4\" fill=\"#7f9cc6\"/><text x=\"{}\" y=\"{}\">other variants</text>", top + 28.0, lx + 10.0, top + 32.0);
-    let _ = writeln!(s, "<text x=\"{lx}\" y=\"{}\" font-size=\"11\" fill=\"#555\">lower-left is better</text>", top + 52.0);
-    let _ = writeln!(s, "<text x=\"{lx}\" y=\"{}\" font-size=\"11\" fill=\"#555\">reference: {} spp</text>", top + 68.0, report.spp);
-    let _ = writeln!(s, "<text x=\"{lx}\" y=\"{}\" font-size=\"11\" fill=\"#555\">hover a point for its name</text>", top + 84.0);
+    let _ = writeln!(
+        s,
+        "<circle cx=\"{lx}\" cy=\"{}\" r=\"5\" fill=\"#d9480f\"/><text x=\"{}\" y=\"{}\">Pareto frontier</text>",
+        top + 10.0,
+        lx + 10.0,
+        top + 14.0
+    );
+    let _ = writeln!(
+        s,
+        "<circle cx=\"{lx}\" cy=\"{}\" r=\"4\" fill=\"#7f9cc6\"/><text x=\"{}\" y=\"{}\">other variants</text>",
+        top + 28.0,
+        lx + 10.0,
+        top + 32.0
+    );
+    let _ =
+        writeln!(s, "<text x=\"{lx}\" y=\"{}\" font-size=\"11\" fill=\"#555\">lower-left is better</text>", top + 52.0);
+    let _ = writeln!(
+        s,
+        "<text x=\"{lx}\" y=\"{}\" font-size=\"11\" fill=\"#555\">reference: {} spp</text>",
+        top + 68.0,
+        report.spp
+    );
+    let _ = writeln!(
+        s,
+        "<text x=\"{lx}\" y=\"{}\" font-size=\"11\" fill=\"#555\">hover a point for its name</text>",
+        top + 84.0
+    );
     s.push_str("</svg>\n");
     s
 }

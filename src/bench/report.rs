@@ -69,15 +69,42 @@ fn pass_cost<'a>(v: &'a VariantResult, pass: &str) -> Option<&'a super::PassCost
 /// variant, sorted by error. Empty cells: a pass the variant does not have.
 pub fn csv(report: &Report) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "# ssaogen bench: {} at {}x{}, reference {} spp, {} timed runs per variant", report.scene, report.width, report.height, report.spp, report.runs);
+    let _ = writeln!(
+        s,
+        "# ssaogen bench: {} at {}x{}, reference {} spp, {} timed runs per variant",
+        report.scene, report.width, report.height, report.spp, report.runs
+    );
     let _ = writeln!(s, "# adapter: {}; times: {} in ns", report.adapter, report.timing_source);
     let _ = writeln!(s, "# {}", report.timing_note);
     let _ = writeln!(s, "# errors: occlusion vs the ray-traced reference over geometry pixels; *_raw = AO pass alone, others after the blur; psnr peak 1.0");
     let passes = pass_names(report);
     let mut header = vec![
-        "variant", "kernel", "taps", "noise", "formula", "blur", "bleed", "luminance", "resolution", "precision", "radius",
-        "rmse_raw", "mae_raw", "bias_raw", "max_raw", "psnr_raw_db", "rmse", "mae", "bias", "max", "psnr_db", "nonfinite",
-        "total_min_ns", "total_median_ns", "wall_min_ns", "wall_median_ns",
+        "variant",
+        "kernel",
+        "taps",
+        "noise",
+        "formula",
+        "blur",
+        "bleed",
+        "luminance",
+        "resolution",
+        "precision",
+        "radius",
+        "rmse_raw",
+        "mae_raw",
+        "bias_raw",
+        "max_raw",
+        "psnr_raw_db",
+        "rmse",
+        "mae",
+        "bias",
+        "max",
+        "psnr_db",
+        "nonfinite",
+        "total_min_ns",
+        "total_median_ns",
+        "wall_min_ns",
+        "wall_median_ns",
     ]
     .into_iter()
     .map(String::from)
@@ -106,10 +133,19 @@ pub fn csv(report: &Report) -> String {
             v.radius.to_string(),
         ];
         for e in [&v.error_raw, &v.error] {
-            row.extend([e.rmse.to_string(), e.mae.to_string(), e.bias.to_string(), e.max.to_string(), e.psnr_db.to_string()]);
+            row.extend([
+                e.rmse.to_string(),
+                e.mae.to_string(),
+                e.bias.to_string(),
+                e.max.to_string(),
+                e.psnr_db.to_string(),
+            ]);
         }
         row.push(v.error.nonfinite.max(v.error_raw.nonfinite).to_string());
-        row.extend([v.time.total.min_ns, v.time.total.median_ns, v.time.wall.min_ns, v.time.wall.median_ns].map(|x| x.to_string()));
+        row.extend(
+            [v.time.total.min_ns, v.time.total.median_ns, v.time.wall.min_ns, v.time.wall.median_ns]
+                .map(|x| x.to_string()),
+        );
         for p in &passes {
             match pass_time(v, p) {
                 Some(t) => row.extend([t.min_ns.to_string(), t.median_ns.to_string()]),
@@ -118,7 +154,8 @@ pub fn csv(report: &Report) -> String {
         }
         for p in &passes {
             match pass_cost(v, p) {
-                Some(c) => row.extend([c.cost.image_loads, c.cost.expressions, c.cost.spirv_words as u64].map(|x| x.to_string())),
+                Some(c) => row
+                    .extend([c.cost.image_loads, c.cost.expressions, c.cost.spirv_words as u64].map(|x| x.to_string())),
                 None => row.extend([String::new(), String::new(), String::new()]),
             }
         }
@@ -166,7 +203,12 @@ pub fn html(report: &Report) -> String {
         esc(&report.adapter),
         esc(&reference_line(report))
     );
-    let _ = writeln!(s, "<p class=\"note\"><b>Timing:</b> {} ({}). Pipelines are built once; min and median over the runs.</p>", esc(report.timing_note), esc(&report.timing_source));
+    let _ = writeln!(
+        s,
+        "<p class=\"note\"><b>Timing:</b> {} ({}). Pipelines are built once; min and median over the runs.</p>",
+        esc(report.timing_note),
+        esc(&report.timing_source)
+    );
     s.push_str(&svg_plot(report, false));
     let frontier: Vec<String> = report
         .frontier
@@ -174,7 +216,11 @@ pub fn html(report: &Report) -> String {
         .filter_map(|n| report.variants.iter().find(|v| &v.name == n))
         .map(|v| format!("{} (RMSE {:.4}, {} ms)", esc(&v.name), v.error.rmse, ms(v.time.total.median_ns)))
         .collect();
-    let _ = writeln!(s, "<p><b>Pareto frontier</b> (lower RMSE after blur and lower median time): {}.</p>", frontier.join(", "));
+    let _ = writeln!(
+        s,
+        "<p><b>Pareto frontier</b> (lower RMSE after blur and lower median time): {}.</p>",
+        frontier.join(", ")
+    );
 
     let passes = pass_names(report);
     s.push_str("<h2>Variants by error</h2>\n<table><tr><th class=\"l\">variant</th><th class=\"l\">kernel</th><th>taps</th><th class=\"l\">noise</th><th class=\"l\">formula</th><th class=\"l\">blur</th><th class=\"l\">bleed / lum</th>");

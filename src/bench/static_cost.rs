@@ -62,7 +62,13 @@ pub fn module_entry_costs(module: &Module, info: &ModuleInfo, name: &str) -> Res
 }
 
 /// SPIR-V words for one entry point, with the options `emit` uses for the .spv file.
-fn spirv_words(module: &Module, info: &ModuleInfo, name: &str, stage: naga::ShaderStage, entry_point: &str) -> Result<usize> {
+fn spirv_words(
+    module: &Module,
+    info: &ModuleInfo,
+    name: &str,
+    stage: naga::ShaderStage,
+    entry_point: &str,
+) -> Result<usize> {
     let defaults = emit::spirv::Options::default();
     let options = naga::back::spv::Options {
         lang_version: defaults.lang_version,
@@ -91,7 +97,14 @@ impl Walk<'_> {
     }
 
     /// `known`: locals holding a known constant at this point of the block.
-    fn block(&mut self, f: &Function, block: &Block, mult: u64, count_static: bool, known: &mut HashMap<Handle<LocalVariable>, i64>) {
+    fn block(
+        &mut self,
+        f: &Function,
+        block: &Block,
+        mult: u64,
+        count_static: bool,
+        known: &mut HashMap<Handle<LocalVariable>, i64>,
+    ) {
         for stmt in block.iter() {
             match stmt {
                 Statement::Emit(range) => {
@@ -249,7 +262,8 @@ fn trip_count(
     for stmt in continuing.iter() {
         match stmt {
             Statement::Emit(_) => {}
-            Statement::Store { pointer, value } if matches!(f.expressions[*pointer], Expression::LocalVariable(p) if p == v) => {
+            Statement::Store { pointer, value } if matches!(f.expressions[*pointer], Expression::LocalVariable(p) if p == v) =>
+            {
                 if step.is_some() {
                     return None;
                 }
@@ -298,7 +312,9 @@ mod tests {
 
     fn costs(wgsl: &str) -> Vec<EntryCost> {
         let module = naga::front::wgsl::parse_str(wgsl).unwrap_or_else(|e| panic!("{}", e.emit_to_string(wgsl)));
-        let info = crate::compose::validator(crate::variant::Precision::F32).validate(&module).unwrap_or_else(|e| panic!("{e:?}"));
+        let info = crate::compose::validator(crate::variant::Precision::F32)
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{e:?}"));
         module_entry_costs(&module, &info, "test").unwrap()
     }
 

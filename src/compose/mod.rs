@@ -222,8 +222,7 @@ impl Composer {
     fn compose_one(&self, named: &Named) -> Result<Composed> {
         let (source, line_map) = self.source(&named.variant)?;
         let mut module = naga::front::wgsl::parse_str(&source).map_err(|e| {
-            let labels: Vec<(naga::Span, String)> =
-                e.labels().map(|(span, label)| (span, label.to_owned())).collect();
+            let labels: Vec<(naga::Span, String)> = e.labels().map(|(span, label)| (span, label.to_owned())).collect();
             match e.location(&source) {
                 Some(location) => {
                     let mut error = template_error(&source, &line_map, Some(location), e.message(), &labels);
@@ -290,11 +289,8 @@ fn replace_call(text: &str, call: &str, with: &str) -> String {
 /// without (say) the color texture has no hole. Engines read the numbers from reflection.json;
 /// wgpu's Vulkan back end needs them dense for passthrough SPIR-V (see gpu::pass_bindings).
 fn renumber_bindings(module: &mut naga::Module) {
-    let mut bound: Vec<(u32, u32, naga::Handle<naga::GlobalVariable>)> = module
-        .global_variables
-        .iter()
-        .filter_map(|(h, g)| g.binding.map(|b| (b.group, b.binding, h)))
-        .collect();
+    let mut bound: Vec<(u32, u32, naga::Handle<naga::GlobalVariable>)> =
+        module.global_variables.iter().filter_map(|(h, g)| g.binding.map(|b| (b.group, b.binding, h))).collect();
     bound.sort();
     let mut next = std::collections::BTreeMap::<u32, u32>::new();
     for (group, _, handle) in bound {
@@ -367,17 +363,32 @@ fn check_entry_points(module: &naga::Module, v: &Variant, source: &str, map: &Li
     if missing.is_empty() && extra.is_none() {
         return Ok(());
     }
-    let need = if missing.is_empty() { String::new() } else { format!("this variant's passes need {}", missing.join(", ")) };
+    let need =
+        if missing.is_empty() { String::new() } else { format!("this variant's passes need {}", missing.join(", ")) };
     match extra {
         Some(ep) => {
-            let message = format!("entry point `{}` is not a pass of this variant{}", ep.name, if need.is_empty() { String::new() } else { format!("; {need}") });
+            let message = format!(
+                "entry point `{}` is not a pass of this variant{}",
+                ep.name,
+                if need.is_empty() { String::new() } else { format!("; {need}") }
+            );
             // naga keeps no span for the `fn` line: its first statement is the nearest.
-            let location =
-                ep.function.body.span_iter().map(|(_, span)| *span).find(|s| s.is_defined()).map(|s| s.location(source));
+            let location = ep
+                .function
+                .body
+                .span_iter()
+                .map(|(_, span)| *span)
+                .find(|s| s.is_defined())
+                .map(|s| s.location(source));
             Err(template_error(source, map, location, &message, &[]))
         }
         None => {
-            let files: Vec<&str> = map.segments.iter().map(|s| s.file.as_str()).filter(|f| f.contains("passes/") || f.contains("blur/")).collect();
+            let files: Vec<&str> = map
+                .segments
+                .iter()
+                .map(|s| s.file.as_str())
+                .filter(|f| f.contains("passes/") || f.contains("blur/"))
+                .collect();
             Err(Error::Template {
                 location: files.first().map_or("<composed>".to_owned(), |f| f.to_string()),
                 message: format!("{need} (defined by the pass templates: {})", files.join(", ")),

@@ -36,9 +36,7 @@ pub fn generated_wgsl(variant: &Variant) -> String {
     }
     match variant.kernel {
         Kernel::CrytekSphere => write_vec3_table(&mut out, "kernel_point", &crytek_kernel()),
-        Kernel::Hemisphere { samples } => {
-            write_vec3_table(&mut out, "kernel_point", &hemisphere_kernel(samples.0))
-        }
+        Kernel::Hemisphere { samples } => write_vec3_table(&mut out, "kernel_point", &hemisphere_kernel(samples.0)),
         Kernel::ScreenAxes { steps } => {
             writeln!(out, "const AXIS_STEPS: u32 = {}u;", steps.0).unwrap();
             write_vec3_table(&mut out, "axis_at", &axis_pattern());
@@ -65,10 +63,8 @@ fn write_vec3_table(out: &mut String, name: &str, table: &[[f32; 3]]) {
     if name == "kernel_point" {
         writeln!(out, "const KERNEL_TAPS: u32 = {}u;", table.len()).unwrap();
     }
-    let items: Vec<String> = table
-        .iter()
-        .map(|[x, y, z]| format!("vec3<f32>({}, {}, {})", lit(*x), lit(*y), lit(*z)))
-        .collect();
+    let items: Vec<String> =
+        table.iter().map(|[x, y, z]| format!("vec3<f32>({}, {}, {})", lit(*x), lit(*y), lit(*z))).collect();
     write_lookup(out, name, "vec3<f32>", &items);
 }
 

@@ -164,8 +164,8 @@ fn existing(dir: &Path) -> Result<Existing> {
 
 fn read_manifest(path: &Path) -> Result<Vec<String>> {
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-    let manifest: Manifest = serde_json::from_slice(&bytes)
-        .map_err(|e| refuse(path, format!("is not a manifest ssaogen wrote: {e}")))?;
+    let manifest: Manifest =
+        serde_json::from_slice(&bytes).map_err(|e| refuse(path, format!("is not a manifest ssaogen wrote: {e}")))?;
     if manifest.written_by != "ssaogen" {
         return Err(refuse(path, "is not a manifest ssaogen wrote"));
     }
@@ -331,9 +331,8 @@ fn remove_leftovers(parent: &Path, leaf: &str) {
         let name = entry.file_name().to_string_lossy().into_owned();
         let is_dir = entry.file_type().is_ok_and(|t| t.is_dir());
         let numbers = |rest: &str| {
-            rest.split_once('-').is_some_and(|(pid, n)| {
-                [pid, n].iter().all(|s| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit()))
-            })
+            rest.split_once('-')
+                .is_some_and(|(pid, n)| [pid, n].iter().all(|s| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit())))
         };
         if !is_dir || !name.strip_prefix(&prefix).is_some_and(numbers) {
             continue;

@@ -41,11 +41,8 @@ pub fn write(c: &Composed, layout: &Layout, options: &Options) -> Result<Vec<Out
                 binding_map: binding_map.clone(),
                 zero_initialize_workgroup_memory: true,
             };
-            let pipeline_options = glsl::PipelineOptions {
-                shader_stage: ep.stage,
-                entry_point: ep.name.clone(),
-                multiview: None,
-            };
+            let pipeline_options =
+                glsl::PipelineOptions { shader_stage: ep.stage, entry_point: ep.name.clone(), multiview: None };
             let mut text = String::new();
             let mut writer = glsl::Writer::new(
                 &mut text,

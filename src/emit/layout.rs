@@ -60,9 +60,7 @@ impl Layout {
             let Some(rb) = var.binding else { continue };
             let kind = match (&var.space, &module.types[var.ty].inner) {
                 (AddressSpace::Uniform, _) => BindingKind::UniformBuffer,
-                (_, TypeInner::Image { class: ImageClass::Sampled { .. }, .. }) => {
-                    BindingKind::Texture
-                }
+                (_, TypeInner::Image { class: ImageClass::Sampled { .. }, .. }) => BindingKind::Texture,
                 _ => continue,
             };
             if kind == BindingKind::UniformBuffer {

@@ -13,7 +13,9 @@ pub mod unity;
 pub mod unreal;
 pub mod wgsl;
 
-pub use folder::{check_out_root, check_writable, diff_dir, read_folder, write_atomic, write_dir, write_folder, Change, MANIFEST};
+pub use folder::{
+    check_out_root, check_writable, diff_dir, read_folder, write_atomic, write_dir, write_folder, Change, MANIFEST,
+};
 pub use layout::Layout;
 
 use crate::compose::Composed;
@@ -129,4 +131,3 @@ pub fn emit(c: &Composed) -> Result<Vec<OutputFile>> {
     files.sort_by(|a, b| a.name.cmp(&b.name));
     Ok(files)
 }
-

@@ -2,8 +2,8 @@
 //! its resource declarations so that each port declares the resources its engine's way and
 //! keeps every function and entry point exactly as naga wrote them.
 
-use super::layout::{BindingKind, Layout};
 use super::backend_error;
+use super::layout::{BindingKind, Layout};
 use crate::compose::Composed;
 use crate::error::{Error, Result};
 
@@ -108,7 +108,11 @@ pub fn naga_hlsl(c: &Composed, layout: &Layout, text: &str, target: &'static str
                     "f32" => "float",
                     "mat4x4<f32>" => "row_major float4x4",
                     other => {
-                        return Err(error(c, target, format!("uniform field `{}` has unsupported type {other}", f.name)))
+                        return Err(error(
+                            c,
+                            target,
+                            format!("uniform field `{}` has unsupported type {other}", f.name),
+                        ))
                     }
                 };
                 Ok(Field { name: f.name.clone(), hlsl_type })
@@ -181,7 +185,9 @@ impl NagaHlsl {
                         semantic: semantic.to_owned(),
                     })
                 });
-                def.ok_or_else(|| error(c, target, format!("no definition of entry point `{}` in naga's HLSL", ep.name)))
+                def.ok_or_else(|| {
+                    error(c, target, format!("no definition of entry point `{}` in naga's HLSL", ep.name))
+                })
             })
             .collect()
     }

@@ -66,7 +66,12 @@ fn textures(graph: &PassGraph) -> Vec<Texture> {
     graph
         .textures
         .iter()
-        .map(|t| Texture { name: t.name.to_owned(), format: t.format, resolution: t.resolution, meaning: t.meaning.to_owned() })
+        .map(|t| Texture {
+            name: t.name.to_owned(),
+            format: t.format,
+            resolution: t.resolution,
+            meaning: t.meaning.to_owned(),
+        })
         .collect()
 }
 
@@ -101,7 +106,8 @@ fn binding(c: &Composed, b: &Binding) -> reflection::Binding {
 }
 
 pub fn build(c: &Composed, layout: &Layout, files: &[OutputFile]) -> Reflection {
-    let find = |suffix: &str| files.iter().find(|f| f.name.ends_with(suffix)).map(|f| f.name.clone()).unwrap_or_default();
+    let find =
+        |suffix: &str| files.iter().find(|f| f.name.ends_with(suffix)).map(|f| f.name.clone()).unwrap_or_default();
     let graph = PassGraph::of(&c.variant);
     let mut glsl = BTreeMap::new();
     let mut glsl_es = BTreeMap::new();

@@ -14,10 +14,7 @@ pub struct Options {
 impl Default for Options {
     fn default() -> Self {
         use naga::back::spv::WriterFlags as F;
-        Options {
-            lang_version: (1, 0),
-            flags: F::ADJUST_COORDINATE_SPACE | F::LABEL_VARYINGS | F::CLAMP_FRAG_DEPTH,
-        }
+        Options { lang_version: (1, 0), flags: F::ADJUST_COORDINATE_SPACE | F::LABEL_VARYINGS | F::CLAMP_FRAG_DEPTH }
     }
 }
 

@@ -155,7 +155,8 @@ fn hlsl(c: &Composed, options: &Options, naga: &NagaHlsl) -> Result<String> {
             return Err(port::error(c, "unity", format!("`{}` is already a name in naga's HLSL", input.unity)));
         }
         let load = format!("{PREFIX}load_{}", t.name);
-        let full_load = input.decode.map(str::to_owned).unwrap_or_else(|| format!("    return {}.Load(p);\n", input.unity));
+        let full_load =
+            input.decode.map(str::to_owned).unwrap_or_else(|| format!("    return {}.Load(p);\n", input.unity));
         match half_input(&t.name).filter(|_| half) {
             Some(half_name) => {
                 // One name for the texture the pass reads, whichever it is.

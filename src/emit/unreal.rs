@@ -176,7 +176,10 @@ fn header_text(c: &Composed, layout: &Layout, options: &Options) -> String {
             s.push_str(&format!("        SHADER_PARAMETER({ty}, {})\n", f.name));
         }
         for read in &pass.reads {
-            s.push_str(&format!("        SHADER_PARAMETER_RDG_TEXTURE(Texture2D, {}) // {}\n", read.binding, read.texture));
+            s.push_str(&format!(
+                "        SHADER_PARAMETER_RDG_TEXTURE(Texture2D, {}) // {}\n",
+                read.binding, read.texture
+            ));
         }
         s.push_str(
             "        RENDER_TARGET_BINDING_SLOTS()\n    \

@@ -16,7 +16,7 @@ impl Default for Options {
 }
 
 pub fn write(c: &Composed, _layout: &Layout, options: &Options) -> Result<Vec<OutputFile>> {
-    let text = naga::back::wgsl::write_string(&c.module, &c.info, options.flags)
-        .map_err(|e| backend_error(c, "wgsl", e))?;
+    let text =
+        naga::back::wgsl::write_string(&c.module, &c.info, options.flags).map_err(|e| backend_error(c, "wgsl", e))?;
     Ok(vec![OutputFile::new(format!("{}.wgsl", c.name), text.into_bytes())])
 }

@@ -12,12 +12,15 @@ use crate::error::{Error, Result};
 pub fn load(gpu: &Gpu, dir: &Path, layout: &Reflection) -> Result<Shaders> {
     let mut modules = HashMap::new();
     for ep in &layout.entry_points {
-        let file = layout.files.glsl.get(&ep.name).ok_or_else(|| {
-            Error::Gpu(format!("reflection lists no GLSL file for entry point {}", ep.name))
-        })?;
+        let file = layout
+            .files
+            .glsl
+            .get(&ep.name)
+            .ok_or_else(|| Error::Gpu(format!("reflection lists no GLSL file for entry point {}", ep.name)))?;
         let path = dir.join(file);
         let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
-        let entry = [wgpu::PassthroughShaderEntryPoint { name: Cow::Owned(ep.name.clone()), workgroup_size: (0, 0, 0) }];
+        let entry =
+            [wgpu::PassthroughShaderEntryPoint { name: Cow::Owned(ep.name.clone()), workgroup_size: (0, 0, 0) }];
         let module = gpu.checked(&format!("{}", path.display()), || unsafe {
             // Safety: the text passed glslangValidator in the test suite.
             gpu.device.create_shader_module_passthrough(wgpu::ShaderModuleDescriptorPassthrough {

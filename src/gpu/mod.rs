@@ -49,11 +49,8 @@ pub struct Shaders {
 impl Shaders {
     /// One module that holds every entry point of the layout (WGSL, SPIR-V).
     pub fn one_module(module: wgpu::ShaderModule, layout: &Reflection) -> Shaders {
-        let modules = layout
-            .entry_points
-            .iter()
-            .map(|ep| (ep.name.clone(), (module.clone(), ep.name.clone())))
-            .collect();
+        let modules =
+            layout.entry_points.iter().map(|ep| (ep.name.clone(), (module.clone(), ep.name.clone()))).collect();
         Shaders { modules }
     }
 
@@ -68,7 +65,12 @@ impl Shaders {
 /// Loads a variant's emitted files from `dir` in one language and runs it.
 pub fn run_dir(gpu: &Gpu, language: Language, dir: &Path, inputs: &Inputs) -> Result<Rendered> {
     if language.api() != gpu.api {
-        return Err(Error::Gpu(format!("{} needs the {:?} API, this device is {:?}", language.name(), language.api(), gpu.api)));
+        return Err(Error::Gpu(format!(
+            "{} needs the {:?} API, this device is {:?}",
+            language.name(),
+            language.api(),
+            gpu.api
+        )));
     }
     let layout = Reflection::load(dir)?;
     let shaders = language.load(gpu, dir, &layout)?;

@@ -63,9 +63,12 @@ pub fn uniform_bytes(layout: &Reflection, inputs: &Inputs) -> Result<Vec<u8>> {
             "proj" => inputs.projection.to_cols_array().to_vec(),
             "inv_proj" => inputs.projection.inverse().to_cols_array().to_vec(),
             name => {
-                let v = inputs.knobs.get(name).copied().or(f.default).ok_or_else(|| {
-                    Error::Gpu(format!("uniform field `{name}` has no value and no default"))
-                })?;
+                let v = inputs
+                    .knobs
+                    .get(name)
+                    .copied()
+                    .or(f.default)
+                    .ok_or_else(|| Error::Gpu(format!("uniform field `{name}` has no value and no default")))?;
                 vec![v]
             }
         };
@@ -140,9 +143,7 @@ pub fn run_repeated(
         let pass_ns = match &stamps {
             Some(buffer) => read_pass_ns(gpu, layout, buffer)?,
             None => {
-                gpu.device
-                    .poll(wgpu::PollType::wait_indefinitely())
-                    .map_err(|e| Error::Gpu(format!("poll: {e}")))?;
+                gpu.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| Error::Gpu(format!("poll: {e}")))?;
                 Vec::new()
             }
         };
@@ -169,24 +170,25 @@ fn prepare(gpu: &Gpu, shaders: &Shaders, layout: &Reflection, inputs: &Inputs) -
     }
     let device = &gpu.device;
     let size = wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 };
-    let make_texture = |name: &str, format: wgpu::TextureFormat, size: wgpu::Extent3d, target: bool| -> Result<wgpu::Texture> {
-        let mut usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST;
-        if target {
-            usage |= wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
-        }
-        gpu.checked(&format!("texture {name} ({format:?})"), || {
-            device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(name),
-                size,
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
+    let make_texture =
+        |name: &str, format: wgpu::TextureFormat, size: wgpu::Extent3d, target: bool| -> Result<wgpu::Texture> {
+            let mut usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST;
+            if target {
+                usage |= wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
+            }
+            gpu.checked(&format!("texture {name} ({format:?})"), || {
+                device.create_texture(&wgpu::TextureDescriptor {
+                    label: Some(name),
+                    size,
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format,
+                    usage,
+                    view_formats: &[],
+                })
             })
-        })
-    };
+        };
     let upload = |texture: &wgpu::Texture, bytes: &[u8], texel: u32| {
         gpu.queue.write_texture(
             texture.as_image_copy(),
@@ -477,9 +479,8 @@ fn run_prepared(gpu: &Gpu, layout: &Reflection, p: &Prepared) -> Result<Rendered
         Some(ao) => layout.texture(ao)?.format == Format::Rgba32float,
         None => false,
     };
-    let occlusion_of = |img: &Vec<[f32; 4]>| -> Vec<f32> {
-        img.iter().map(|t| if bleed_on { t[3] } else { t[0] }).collect()
-    };
+    let occlusion_of =
+        |img: &Vec<[f32; 4]>| -> Vec<f32> { img.iter().map(|t| if bleed_on { t[3] } else { t[0] }).collect() };
     let no_ao = vec![[0.0f32; 4]; n];
     let image = |name: &Option<String>| name.as_ref().and_then(|n| images.get(n)).unwrap_or(&no_ao);
     let ao_image = image(&results.ao);
@@ -505,12 +506,8 @@ fn map_read(gpu: &Gpu, buffer: &wgpu::Buffer) -> Result<Vec<u8>> {
     slice.map_async(wgpu::MapMode::Read, move |r| {
         let _ = tx.send(r);
     });
-    gpu.device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .map_err(|e| Error::Gpu(format!("poll: {e}")))?;
-    rx.recv()
-        .map_err(|e| Error::Gpu(format!("map: {e}")))?
-        .map_err(|e| Error::Gpu(format!("map: {e}")))?;
+    gpu.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| Error::Gpu(format!("poll: {e}")))?;
+    rx.recv().map_err(|e| Error::Gpu(format!("map: {e}")))?.map_err(|e| Error::Gpu(format!("map: {e}")))?;
     let bytes = slice.get_mapped_range().map_err(|e| Error::Gpu(format!("map: {e}")))?.to_vec();
     buffer.unmap();
     Ok(bytes)

@@ -24,8 +24,7 @@ pub fn passthrough<'a>(
     if bytes.len() % 4 != 0 || bytes.len() < 20 {
         return Err(Error::Gpu(format!("{}: not a SPIR-V module ({} bytes)", path.display(), bytes.len())));
     }
-    let words: Vec<u32> =
-        bytes.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+    let words: Vec<u32> = bytes.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
     let entry_points: Vec<wgpu::PassthroughShaderEntryPoint> = entry_points
         .map(|name| wgpu::PassthroughShaderEntryPoint { name: Cow::Owned(name.to_owned()), workgroup_size: (0, 0, 0) })
         .collect();

@@ -81,9 +81,7 @@ fn d3(v: [f32; 3]) -> DVec3 {
 impl Camera {
     pub fn position(&self) -> DVec3 {
         match self {
-            Camera::Perspective { position, .. } | Camera::Orthographic { position, .. } => {
-                d3(*position)
-            }
+            Camera::Perspective { position, .. } | Camera::Orthographic { position, .. } => d3(*position),
         }
     }
     pub fn target(&self) -> DVec3 {
@@ -124,34 +122,17 @@ impl Camera {
     pub fn projection_f64(&self, width: u32, height: u32) -> DMat4 {
         let aspect = width.max(1) as f64 / height.max(1) as f64;
         match self {
-            Camera::Perspective {
-                fov_y_degrees,
-                near,
-                far,
-                ..
-            } => DMat4::perspective_rh(
+            Camera::Perspective { fov_y_degrees, near, far, .. } => DMat4::perspective_rh(
                 (*fov_y_degrees as f64).to_radians(),
                 aspect,
                 // Swapped on purpose: reversed Z (depth 1 at near, 0 at far).
                 *far as f64,
                 *near as f64,
             ),
-            Camera::Orthographic {
-                view_height,
-                near,
-                far,
-                ..
-            } => {
+            Camera::Orthographic { view_height, near, far, .. } => {
                 let h = *view_height as f64;
                 let w = h * aspect;
-                DMat4::orthographic_rh(
-                    -w / 2.0,
-                    w / 2.0,
-                    -h / 2.0,
-                    h / 2.0,
-                    *far as f64,
-                    *near as f64,
-                )
+                DMat4::orthographic_rh(-w / 2.0, w / 2.0, -h / 2.0, h / 2.0, *far as f64, *near as f64)
             }
         }
     }
@@ -171,12 +152,7 @@ impl Camera {
     /// Precomputes the unprojection for many [`RayGen::ray`] calls.
     pub fn ray_gen(&self, width: u32, height: u32) -> RayGen {
         let vp = self.projection_f64(width, height) * self.view_f64();
-        RayGen {
-            inv_view_proj: vp.inverse(),
-            view_proj: vp,
-            width: width.max(1),
-            height: height.max(1),
-        }
+        RayGen { inv_view_proj: vp.inverse(), view_proj: vp, width: width.max(1), height: height.max(1) }
     }
 
     /// The world-space ray through the centre of pixel `(x, y)` of a `w` x `h` image, from
@@ -209,12 +185,7 @@ impl RayGen {
         let far = unproject(0.0);
         let seg = far - near;
         let len = seg.length();
-        Ray {
-            origin: near,
-            dir: seg / len,
-            tmin: 0.0,
-            tmax: len,
-        }
+        Ray { origin: near, dir: seg / len, tmin: 0.0, tmax: len }
     }
 
     /// Reversed-Z depth of a world-space point.

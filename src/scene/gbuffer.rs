@@ -61,18 +61,8 @@ pub fn trace_primary(scene: &Scene, gen: &RayGen, x: u32, y: u32) -> Option<Surf
     if (depth as f32) <= 0.0 || !depth.is_finite() {
         return None;
     }
-    let normal = if hit.normal.dot(ray.dir) > 0.0 {
-        -hit.normal
-    } else {
-        hit.normal
-    };
-    Some(SurfacePoint {
-        point: hit.point,
-        normal,
-        t: hit.t,
-        object: hit.object,
-        depth: depth.min(1.0),
-    })
+    let normal = if hit.normal.dot(ray.dir) > 0.0 { -hit.normal } else { hit.normal };
+    Some(SurfacePoint { point: hit.point, normal, t: hit.t, object: hit.object, depth: depth.min(1.0) })
 }
 
 /// How far before the near plane, in f32 ulps of the ray start's largest coordinate, a surface
@@ -209,17 +199,11 @@ impl GBuffer {
         // For perspective, view distance ~ near * far / (depth * (far - near)), i.e.
         // proportional to 1/depth; shown on a log scale (near = bright) over the geometry
         // pixels so both close and distant surfaces stay readable.
-        let logd: Vec<f32> = self
-            .depth
-            .iter()
-            .map(|&d| if d > 0.0 { -d.ln() } else { f32::NAN })
-            .collect();
+        let logd: Vec<f32> = self.depth.iter().map(|&d| if d > 0.0 { -d.ln() } else { f32::NAN }).collect();
         let (lo, hi) = logd
             .iter()
             .filter(|v| v.is_finite())
-            .fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), &v| {
-                (a.min(v), b.max(v))
-            });
+            .fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
         let span = if hi > lo { hi - lo } else { 1.0 };
         let depth: Vec<[f32; 3]> = logd
             .iter()
@@ -251,4 +235,3 @@ impl GBuffer {
         Ok(())
     }
 }
-

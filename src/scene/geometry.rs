@@ -87,14 +87,7 @@ fn plane_t(point: DVec3, normal: DVec3, ray: &Ray, tmin: f64, tmax: f64) -> Opti
 
 /// Slab test against `[min, max]`; returns the (entry, exit) interval clipped to the ray's
 /// range. Axis-parallel rays are handled without 0 * inf.
-fn slab(
-    origin: DVec3,
-    dir: DVec3,
-    min: DVec3,
-    max: DVec3,
-    tmin: f64,
-    tmax: f64,
-) -> Option<(f64, f64)> {
+fn slab(origin: DVec3, dir: DVec3, min: DVec3, max: DVec3, tmin: f64, tmax: f64) -> Option<(f64, f64)> {
     let mut t0 = tmin;
     let mut t1 = tmax;
     for a in 0..3 {
@@ -179,21 +172,11 @@ impl Shape {
                     None
                 }
             }
-            Shape::Bowl {
-                center,
-                radius,
-                opening,
-            } => {
+            Shape::Bowl { center, radius, opening } => {
                 let (a, b) = sphere_roots(center, radius, ray)?;
-                [a, b]
-                    .into_iter()
-                    .find(|&t| in_range(t) && (ray.at(t) - center).dot(opening) <= 0.0)
+                [a, b].into_iter().find(|&t| in_range(t) && (ray.at(t) - center).dot(opening) <= 0.0)
             }
-            Shape::Disk {
-                center,
-                normal,
-                radius,
-            } => {
+            Shape::Disk { center, normal, radius } => {
                 let t = plane_t(center, normal, ray, tmin, tmax)?;
                 ((ray.at(t) - center).length_squared() <= radius * radius).then_some(t)
             }
@@ -201,11 +184,7 @@ impl Shape {
             Shape::Obb { center, half, axes } => {
                 let rel = ray.origin - center;
                 let lo = DVec3::new(rel.dot(axes[0]), rel.dot(axes[1]), rel.dot(axes[2]));
-                let ld = DVec3::new(
-                    ray.dir.dot(axes[0]),
-                    ray.dir.dot(axes[1]),
-                    ray.dir.dot(axes[2]),
-                );
+                let ld = DVec3::new(ray.dir.dot(axes[0]), ray.dir.dot(axes[1]), ray.dir.dot(axes[2]));
                 box_t(lo, ld, -half, half, tmin, tmax)
             }
             Shape::Triangle { v0, e1, e2, .. } => {
@@ -235,9 +214,7 @@ impl Shape {
     /// Geometric unit normal at a surface point (outward for solids).
     pub fn normal_at(&self, p: DVec3) -> DVec3 {
         match *self {
-            Shape::Sphere { center, radius } | Shape::Bowl { center, radius, .. } => {
-                (p - center) / radius
-            }
+            Shape::Sphere { center, radius } | Shape::Bowl { center, radius, .. } => (p - center) / radius,
             Shape::Disk { normal, .. } | Shape::Triangle { normal, .. } => normal,
             Shape::Aabb { min, max } => {
                 let c = (min + max) * 0.5;
@@ -259,11 +236,7 @@ impl Shape {
             Shape::Sphere { center, radius } | Shape::Bowl { center, radius, .. } => {
                 (center - DVec3::splat(radius), center + DVec3::splat(radius))
             }
-            Shape::Disk {
-                center,
-                normal,
-                radius,
-            } => {
+            Shape::Disk { center, normal, radius } => {
                 // Extent of a disk along axis i is radius * sqrt(1 - n_i^2).
                 let e = (DVec3::ONE - normal * normal).max(DVec3::ZERO);
                 let ext = DVec3::new(e.x.sqrt(), e.y.sqrt(), e.z.sqrt()) * radius;
@@ -294,10 +267,7 @@ pub struct Geometry {
 
 impl std::fmt::Debug for Geometry {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Geometry")
-            .field("planes", &self.planes.len())
-            .field("primitives", &self.prims.len())
-            .finish()
+        f.debug_struct("Geometry").field("planes", &self.planes.len()).field("primitives", &self.prims.len()).finish()
     }
 }
 
@@ -320,47 +290,25 @@ fn to_aabb(min: DVec3, max: DVec3) -> Aabb {
 impl Geometry {
     pub fn new(planes: Vec<InfinitePlane>, prims: Vec<Primitive>) -> Geometry {
         if prims.is_empty() {
-            return Geometry {
-                planes,
-                prims,
-                bvh: None,
-                bounds: None,
-            };
+            return Geometry { planes, prims, bvh: None, bounds: None };
         }
         let raw: Vec<(DVec3, DVec3)> = prims.iter().map(|p| p.shape.bounds()).collect();
-        let (gmin, gmax) = raw.iter().fold(
-            (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
-            |(a, b), (lo, hi)| (a.min(*lo), b.max(*hi)),
-        );
+        let (gmin, gmax) =
+            raw.iter().fold((DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)), |(a, b), (lo, hi)| {
+                (a.min(*lo), b.max(*hi))
+            });
         // Margin well above f32 rounding of coordinates of this magnitude (~6e-8 relative).
-        let scale = gmin
-            .abs()
-            .max(gmax.abs())
-            .max_element()
-            .max((gmax - gmin).max_element());
+        let scale = gmin.abs().max(gmax.abs()).max_element().max((gmax - gmin).max_element());
         let pad = (1e-5 * scale).max(1e-9);
-        let aabbs: Vec<Aabb> = raw
-            .iter()
-            .map(|(lo, hi)| to_aabb(*lo - DVec3::splat(pad), *hi + DVec3::splat(pad)))
-            .collect();
-        let bvh = obvhs::cwbvh::builder::build_cwbvh(
-            &aabbs,
-            BvhBuildParams::medium_build(),
-            &mut Duration::default(),
-        );
-        let ordered: Vec<Primitive> = bvh
-            .primitive_indices
-            .iter()
-            .map(|&i| prims[i as usize].clone())
-            .collect();
+        let aabbs: Vec<Aabb> =
+            raw.iter().map(|(lo, hi)| to_aabb(*lo - DVec3::splat(pad), *hi + DVec3::splat(pad))).collect();
+        let bvh = obvhs::cwbvh::builder::build_cwbvh(&aabbs, BvhBuildParams::medium_build(), &mut Duration::default());
+        let ordered: Vec<Primitive> = bvh.primitive_indices.iter().map(|&i| prims[i as usize].clone()).collect();
         Geometry {
             planes,
             prims: ordered,
             bvh: Some(bvh),
-            bounds: Some((
-                gmin - DVec3::splat(2.0 * pad),
-                gmax + DVec3::splat(2.0 * pad),
-            )),
+            bounds: Some((gmin - DVec3::splat(2.0 * pad), gmax + DVec3::splat(2.0 * pad))),
         }
     }
 
@@ -385,10 +333,7 @@ impl Geometry {
         let start = t0 - BVH_START_MARGIN;
         let o = ray.at(start);
         let len = ((t1 - start) as f32).next_up();
-        Some((
-            obvhs::ray::Ray::new(to_vec3a(o), to_vec3a(ray.dir), 0.0, len),
-            start,
-        ))
+        Some((obvhs::ray::Ray::new(to_vec3a(o), to_vec3a(ray.dir), 0.0, len), start))
     }
 
     /// Closest hit in `(ray.tmin, ray.tmax]`.
@@ -421,12 +366,9 @@ impl Geometry {
         }
         let point = ray.at(best_t);
         match best? {
-            Which::Plane(i) => Some(Hit {
-                t: best_t,
-                point,
-                normal: self.planes[i].normal,
-                object: self.planes[i].object,
-            }),
+            Which::Plane(i) => {
+                Some(Hit { t: best_t, point, normal: self.planes[i].normal, object: self.planes[i].object })
+            }
             Which::Prim(i) => Some(Hit {
                 t: best_t,
                 point,
@@ -438,17 +380,8 @@ impl Geometry {
 
     /// Any hit in `(0, tmax]` from `origin` along unit `dir` (shadow / AO query).
     pub fn occluded(&self, origin: DVec3, dir: DVec3, tmax: f64) -> bool {
-        let ray = Ray {
-            origin,
-            dir,
-            tmin: 0.0,
-            tmax,
-        };
-        if self
-            .planes
-            .iter()
-            .any(|pl| plane_t(pl.point, pl.normal, &ray, 0.0, tmax).is_some())
-        {
+        let ray = Ray { origin, dir, tmin: 0.0, tmax };
+        if self.planes.iter().any(|pl| plane_t(pl.point, pl.normal, &ray, 0.0, tmax).is_some()) {
             return true;
         }
         let (Some(bvh), Some((bray, _))) = (&self.bvh, self.bvh_ray(&ray, 0.0, tmax)) else {
@@ -469,12 +402,7 @@ mod tests {
     use super::*;
 
     fn ray(o: [f64; 3], d: [f64; 3]) -> Ray {
-        Ray {
-            origin: DVec3::from(o),
-            dir: DVec3::from(d).normalize(),
-            tmin: 0.0,
-            tmax: f64::INFINITY,
-        }
+        Ray { origin: DVec3::from(o), dir: DVec3::from(d).normalize(), tmin: 0.0, tmax: f64::INFINITY }
     }
 
     fn prim(shape: Shape) -> Primitive {
@@ -485,24 +413,15 @@ mod tests {
     fn box_hits_and_normals() {
         let g = Geometry::new(
             vec![],
-            vec![prim(Shape::Aabb {
-                min: DVec3::new(-1.0, -1.0, -1.0),
-                max: DVec3::new(1.0, 2.0, 1.0),
-            })],
+            vec![prim(Shape::Aabb { min: DVec3::new(-1.0, -1.0, -1.0), max: DVec3::new(1.0, 2.0, 1.0) })],
         );
-        let h = g
-            .intersect(&ray([0.0, 0.0, 5.0], [0.0, 0.0, -1.0]))
-            .unwrap();
+        let h = g.intersect(&ray([0.0, 0.0, 5.0], [0.0, 0.0, -1.0])).unwrap();
         assert!((h.t - 4.0).abs() < 1e-12);
         assert_eq!(h.normal, DVec3::Z);
-        let h = g
-            .intersect(&ray([0.2, 10.0, 0.3], [0.0, -1.0, 0.0]))
-            .unwrap();
+        let h = g.intersect(&ray([0.2, 10.0, 0.3], [0.0, -1.0, 0.0])).unwrap();
         assert!((h.t - 8.0).abs() < 1e-12);
         assert_eq!(h.normal, DVec3::Y);
-        assert!(g
-            .intersect(&ray([3.0, 0.0, 5.0], [0.0, 0.0, -1.0]))
-            .is_none());
+        assert!(g.intersect(&ray([3.0, 0.0, 5.0], [0.0, 0.0, -1.0])).is_none());
         assert!(g.occluded(DVec3::new(0.0, 0.0, 5.0), DVec3::NEG_Z, 4.5));
         assert!(!g.occluded(DVec3::new(0.0, 0.0, 5.0), DVec3::NEG_Z, 3.5));
     }
@@ -511,69 +430,29 @@ mod tests {
     fn rotated_box_matches_rotation() {
         // 45 degrees about Y: the corner points at +Z at distance sqrt(2).
         let (s, c) = std::f64::consts::FRAC_PI_4.sin_cos();
-        let axes = [
-            DVec3::new(c, 0.0, -s),
-            DVec3::new(0.0, 1.0, 0.0),
-            DVec3::new(s, 0.0, c),
-        ];
-        let g = Geometry::new(
-            vec![],
-            vec![prim(Shape::Obb {
-                center: DVec3::ZERO,
-                half: DVec3::ONE,
-                axes,
-            })],
-        );
-        let h = g
-            .intersect(&ray([0.0, 0.0, 5.0], [0.0, 0.0, -1.0]))
-            .unwrap();
+        let axes = [DVec3::new(c, 0.0, -s), DVec3::new(0.0, 1.0, 0.0), DVec3::new(s, 0.0, c)];
+        let g = Geometry::new(vec![], vec![prim(Shape::Obb { center: DVec3::ZERO, half: DVec3::ONE, axes })]);
+        let h = g.intersect(&ray([0.0, 0.0, 5.0], [0.0, 0.0, -1.0])).unwrap();
         assert!((h.t - (5.0 - 2f64.sqrt())).abs() < 1e-9, "{}", h.t);
-        let h = g
-            .intersect(&ray([0.3, 0.0, 5.0], [0.0, 0.0, -1.0]))
-            .unwrap();
+        let h = g.intersect(&ray([0.3, 0.0, 5.0], [0.0, 0.0, -1.0])).unwrap();
         assert!((h.normal - DVec3::new(s, 0.0, c)).length() < 1e-9);
     }
 
     #[test]
     fn far_origin_small_sphere_is_precise() {
-        let g = Geometry::new(
-            vec![],
-            vec![prim(Shape::Sphere {
-                center: DVec3::new(0.0, 0.0, -1e5),
-                radius: 1.0,
-            })],
-        );
-        let h = g
-            .intersect(&ray([0.0, 0.5, 0.0], [0.0, 0.0, -1.0]))
-            .unwrap();
+        let g = Geometry::new(vec![], vec![prim(Shape::Sphere { center: DVec3::new(0.0, 0.0, -1e5), radius: 1.0 })]);
+        let h = g.intersect(&ray([0.0, 0.5, 0.0], [0.0, 0.0, -1.0])).unwrap();
         let expect = 1e5 - (1.0f64 - 0.25).sqrt();
         assert!((h.t - expect).abs() < 1e-9, "{} vs {}", h.t, expect);
     }
 
     #[test]
     fn triangles_planes_disks_bowls() {
-        let tri = Shape::Triangle {
-            v0: DVec3::ZERO,
-            e1: DVec3::X,
-            e2: DVec3::Y,
-            normal: DVec3::Z,
-        };
-        let disk = Shape::Disk {
-            center: DVec3::new(5.0, 0.0, 0.0),
-            normal: DVec3::Z,
-            radius: 0.5,
-        };
-        let bowl = Shape::Bowl {
-            center: DVec3::new(-5.0, 0.0, 0.0),
-            radius: 1.0,
-            opening: DVec3::Z,
-        };
+        let tri = Shape::Triangle { v0: DVec3::ZERO, e1: DVec3::X, e2: DVec3::Y, normal: DVec3::Z };
+        let disk = Shape::Disk { center: DVec3::new(5.0, 0.0, 0.0), normal: DVec3::Z, radius: 0.5 };
+        let bowl = Shape::Bowl { center: DVec3::new(-5.0, 0.0, 0.0), radius: 1.0, opening: DVec3::Z };
         let g = Geometry::new(
-            vec![InfinitePlane {
-                point: DVec3::new(0.0, 0.0, -10.0),
-                normal: DVec3::Z,
-                object: 7,
-            }],
+            vec![InfinitePlane { point: DVec3::new(0.0, 0.0, -10.0), normal: DVec3::Z, object: 7 }],
             vec![prim(tri), prim(disk), prim(bowl)],
         );
         let down = [0.0, 0.0, -1.0];
@@ -588,9 +467,7 @@ mod tests {
         let h = g.intersect(&ray([-5.0, 0.0, 3.0], down)).unwrap();
         assert!((h.t - 4.0).abs() < 1e-12, "{}", h.t);
         // From below it hits the outside of the bottom.
-        let h = g
-            .intersect(&ray([-5.0, 0.0, -3.0], [0.0, 0.0, 1.0]))
-            .unwrap();
+        let h = g.intersect(&ray([-5.0, 0.0, -3.0], [0.0, 0.0, 1.0])).unwrap();
         assert!((h.t - 2.0).abs() < 1e-12, "{}", h.t);
     }
 
@@ -600,43 +477,20 @@ mod tests {
         // ahead of the ray origin must both be hit.
         let disk = Geometry::new(
             vec![],
-            vec![prim(Shape::Disk {
-                center: DVec3::new(0.0, 1.0, 0.0),
-                normal: DVec3::NEG_Y,
-                radius: 1.0,
-            })],
+            vec![prim(Shape::Disk { center: DVec3::new(0.0, 1.0, 0.0), normal: DVec3::NEG_Y, radius: 1.0 })],
         );
-        assert!(disk.occluded(
-            DVec3::ZERO,
-            DVec3::new(0.1, 1.0, 0.0).normalize(),
-            f64::INFINITY
-        ));
-        assert!(disk
-            .intersect(&ray([0.2, 0.0, 0.0], [0.0, 1.0, 0.0]))
-            .is_some());
+        assert!(disk.occluded(DVec3::ZERO, DVec3::new(0.1, 1.0, 0.0).normalize(), f64::INFINITY));
+        assert!(disk.intersect(&ray([0.2, 0.0, 0.0], [0.0, 1.0, 0.0])).is_some());
         let boxes = Geometry::new(
             vec![],
             vec![
-                prim(Shape::Aabb {
-                    min: DVec3::new(0.0, 0.0, 0.0),
-                    max: DVec3::new(1.0, 1.0, 1.0),
-                }),
-                prim(Shape::Aabb {
-                    min: DVec3::new(3.0, 0.0, 0.0),
-                    max: DVec3::new(4.0, 1.0, 1.0),
-                }),
+                prim(Shape::Aabb { min: DVec3::new(0.0, 0.0, 0.0), max: DVec3::new(1.0, 1.0, 1.0) }),
+                prim(Shape::Aabb { min: DVec3::new(3.0, 0.0, 0.0), max: DVec3::new(4.0, 1.0, 1.0) }),
             ],
         );
         let o = DVec3::new(1.0 + 1e-6, 0.5, 0.5);
         assert!(boxes.occluded(o, DVec3::NEG_X, 1.0));
-        let h = boxes
-            .intersect(&Ray {
-                origin: o,
-                dir: DVec3::NEG_X,
-                tmin: 0.0,
-                tmax: 10.0,
-            })
-            .unwrap();
+        let h = boxes.intersect(&Ray { origin: o, dir: DVec3::NEG_X, tmin: 0.0, tmax: 10.0 }).unwrap();
         assert!((h.t - 1e-6).abs() < 1e-12, "{}", h.t);
     }
 
@@ -645,46 +499,25 @@ mod tests {
         // Deterministic pseudo-random spheres and boxes; compare BVH against a linear scan.
         let mut s = 12345u64;
         let mut rnd = || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
             ((s >> 11) as f64) / ((1u64 << 53) as f64)
         };
         let mut prims = Vec::new();
         for i in 0..300 {
-            let c = DVec3::new(
-                rnd() * 20.0 - 10.0,
-                rnd() * 20.0 - 10.0,
-                rnd() * 20.0 - 10.0,
-            );
+            let c = DVec3::new(rnd() * 20.0 - 10.0, rnd() * 20.0 - 10.0, rnd() * 20.0 - 10.0);
             let shape = if i % 2 == 0 {
-                Shape::Sphere {
-                    center: c,
-                    radius: 0.1 + rnd() * 0.5,
-                }
+                Shape::Sphere { center: c, radius: 0.1 + rnd() * 0.5 }
             } else {
                 let h = DVec3::new(0.1 + rnd(), 0.1 + rnd(), 0.1 + rnd()) * 0.5;
-                Shape::Aabb {
-                    min: c - h,
-                    max: c + h,
-                }
+                Shape::Aabb { min: c - h, max: c + h }
             };
             prims.push(Primitive { shape, object: i });
         }
         let g = Geometry::new(vec![], prims.clone());
         for _ in 0..2000 {
-            let o = DVec3::new(
-                rnd() * 30.0 - 15.0,
-                rnd() * 30.0 - 15.0,
-                rnd() * 30.0 - 15.0,
-            );
+            let o = DVec3::new(rnd() * 30.0 - 15.0, rnd() * 30.0 - 15.0, rnd() * 30.0 - 15.0);
             let d = DVec3::new(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5).normalize();
-            let r = Ray {
-                origin: o,
-                dir: d,
-                tmin: 0.0,
-                tmax: 50.0,
-            };
+            let r = Ray { origin: o, dir: d, tmin: 0.0, tmax: 50.0 };
             let brute = prims
                 .iter()
                 .filter_map(|p| p.shape.intersect(&r, 0.0, 50.0).map(|t| (t, p.object)))

@@ -54,29 +54,13 @@ pub enum SceneError {
     Read(#[from] InputError),
     /// RON syntax or shape error, at a 1-based line and column.
     #[error("{}:{line}:{col}: {message}", .path.display())]
-    Parse {
-        path: PathBuf,
-        line: usize,
-        col: usize,
-        message: String,
-    },
+    Parse { path: PathBuf, line: usize, col: usize, message: String },
     /// A value that parsed but is out of range; `field` is a path like
     /// `objects[2] (Sphere).radius`, `at` where it is written (see [`Scene::parse`]).
     #[error("{}{}: {field}: {message}", .path.display(), at_suffix(.at))]
-    Invalid {
-        path: PathBuf,
-        at: Option<Pos>,
-        field: String,
-        message: String,
-    },
+    Invalid { path: PathBuf, at: Option<Pos>, field: String, message: String },
     #[error("{}{}: {field}: mesh {}: {message}", .path.display(), at_suffix(.at), .mesh.display())]
-    Mesh {
-        path: PathBuf,
-        at: Option<Pos>,
-        field: String,
-        mesh: PathBuf,
-        message: String,
-    },
+    Mesh { path: PathBuf, at: Option<Pos>, field: String, mesh: PathBuf, message: String },
 }
 
 fn at_suffix(at: &Option<Pos>) -> String {
@@ -273,11 +257,7 @@ pub struct MeshTransform {
 
 impl Default for MeshTransform {
     fn default() -> Self {
-        MeshTransform {
-            translate: [0.0; 3],
-            scale: 1.0,
-            rotation_degrees: [0.0; 3],
-        }
+        MeshTransform { translate: [0.0; 3], scale: 1.0, rotation_degrees: [0.0; 3] }
     }
 }
 
@@ -368,12 +348,7 @@ fn d3(v: [f32; 3]) -> DVec3 {
 
 fn euler_xyz_degrees(r: [f32; 3]) -> DMat3 {
     let r = d3(r);
-    DMat3::from_quat(DQuat::from_euler(
-        EulerRot::XYZ,
-        r.x.to_radians(),
-        r.y.to_radians(),
-        r.z.to_radians(),
-    ))
+    DMat3::from_quat(DQuat::from_euler(EulerRot::XYZ, r.x.to_radians(), r.y.to_radians(), r.z.to_radians()))
 }
 
 /// Largest image width and height, for scene files and `--size`: the CPU G-buffer and the
@@ -392,12 +367,7 @@ struct Check<'a> {
 
 impl Check<'_> {
     fn err(&self, field: impl Into<String>, message: impl Into<String>) -> SceneError {
-        SceneError::Invalid {
-            path: self.path.to_path_buf(),
-            at: None,
-            field: field.into(),
-            message: message.into(),
-        }
+        SceneError::Invalid { path: self.path.to_path_buf(), at: None, field: field.into(), message: message.into() }
     }
     fn finite(&self, field: &str, v: f32) -> Result<(), SceneError> {
         if v.is_finite() {
@@ -446,31 +416,14 @@ impl Check<'_> {
 
 fn validate_camera(c: &Check, cam: &Camera) -> Result<(), SceneError> {
     let (position, target, up, near, far) = match cam {
-        Camera::Perspective {
-            position,
-            target,
-            up,
-            fov_y_degrees,
-            near,
-            far,
-        } => {
+        Camera::Perspective { position, target, up, fov_y_degrees, near, far } => {
             c.finite("camera.fov_y_degrees", *fov_y_degrees)?;
             if !(*fov_y_degrees > 0.0 && *fov_y_degrees < 180.0) {
-                return Err(c.err(
-                    "camera.fov_y_degrees",
-                    format!("must be in (0, 180), got {fov_y_degrees}"),
-                ));
+                return Err(c.err("camera.fov_y_degrees", format!("must be in (0, 180), got {fov_y_degrees}")));
             }
             (position, target, up, near, far)
         }
-        Camera::Orthographic {
-            position,
-            target,
-            up,
-            view_height,
-            near,
-            far,
-        } => {
+        Camera::Orthographic { position, target, up, view_height, near, far } => {
             c.positive("camera.view_height", *view_height)?;
             (position, target, up, near, far)
         }
@@ -488,22 +441,14 @@ fn validate_camera(c: &Check, cam: &Camera) -> Result<(), SceneError> {
     c.positive("camera.near", *near)?;
     c.finite("camera.far", *far)?;
     if *far <= *near {
-        return Err(c.err(
-            "camera.far",
-            format!("must be greater than near ({near}), got {far}"),
-        ));
+        return Err(c.err("camera.far", format!("must be greater than near ({near}), got {far}")));
     }
     Ok(())
 }
 
 /// Loads an OBJ (triangulated) and returns its world-space triangles of non-zero area and its
 /// bytes.
-fn load_mesh(
-    c: &Check,
-    field: &str,
-    file: &Path,
-    t: &MeshTransform,
-) -> Result<(Vec<[DVec3; 3]>, Vec<u8>), SceneError> {
+fn load_mesh(c: &Check, field: &str, file: &Path, t: &MeshTransform) -> Result<(Vec<[DVec3; 3]>, Vec<u8>), SceneError> {
     let mesh_err = |message: String| SceneError::Mesh {
         path: c.path.to_path_buf(),
         at: None,
@@ -523,28 +468,20 @@ fn load_mesh(
         ..Default::default()
     };
     // Materials are irrelevant (albedo comes from the scene): never read .mtl files.
-    let (models, _) = tobj::load_obj_buf(&mut std::io::Cursor::new(&bytes), &opts, |_| {
-        Ok(Default::default())
-    })
-    .map_err(|e| mesh_err(format!("invalid OBJ: {e}")))?;
+    let (models, _) = tobj::load_obj_buf(&mut std::io::Cursor::new(&bytes), &opts, |_| Ok(Default::default()))
+        .map_err(|e| mesh_err(format!("invalid OBJ: {e}")))?;
     let rot = euler_xyz_degrees(t.rotation_degrees);
     let (scale, translate) = (t.scale as f64, d3(t.translate));
     let mut tris = Vec::new();
     for m in &models {
         let pos = &m.mesh.positions;
-        let vertex =
-            |i: u32| -> Result<DVec3, SceneError> {
-                let i = i as usize;
-                match pos.get(3 * i..3 * i + 3) {
-                    Some(p) => Ok(translate
-                        + rot * (DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64) * scale)),
-                    None => Err(mesh_err(format!(
-                        "model '{}': vertex index {} out of range",
-                        m.name,
-                        i + 1
-                    ))),
-                }
-            };
+        let vertex = |i: u32| -> Result<DVec3, SceneError> {
+            let i = i as usize;
+            match pos.get(3 * i..3 * i + 3) {
+                Some(p) => Ok(translate + rot * (DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64) * scale)),
+                None => Err(mesh_err(format!("model '{}': vertex index {} out of range", m.name, i + 1))),
+            }
+        };
         for f in m.mesh.indices.chunks_exact(3) {
             let tri = [vertex(f[0])?, vertex(f[1])?, vertex(f[2])?];
             if !tri.iter().all(|v| v.is_finite()) {
@@ -635,32 +572,17 @@ impl Scene {
                 Object::Plane { point, normal, .. } => {
                     c.vec3(&f("point"), *point)?;
                     let normal = c.direction(&f("normal"), *normal)?;
-                    planes.push(InfinitePlane {
-                        point: d3(*point),
-                        normal,
-                        object,
-                    });
+                    planes.push(InfinitePlane { point: d3(*point), normal, object });
                 }
                 Object::Box { min, max, .. } => {
                     c.vec3(&f("min"), *min)?;
                     c.vec3(&f("max"), *max)?;
                     if !(0..3).all(|a| min[a] < max[a]) {
-                        return Err(c.err(
-                            f("max"),
-                            format!("must be > min in x, y and z (min {min:?}, max {max:?})"),
-                        ));
+                        return Err(c.err(f("max"), format!("must be > min in x, y and z (min {min:?}, max {max:?})")));
                     }
-                    push(Shape::Aabb {
-                        min: d3(*min),
-                        max: d3(*max),
-                    });
+                    push(Shape::Aabb { min: d3(*min), max: d3(*max) });
                 }
-                Object::RotatedBox {
-                    center,
-                    half_extents,
-                    rotation_degrees,
-                    ..
-                } => {
+                Object::RotatedBox { center, half_extents, rotation_degrees, .. } => {
                     c.vec3(&f("center"), *center)?;
                     c.vec3(&f("rotation_degrees"), *rotation_degrees)?;
                     for (k, v) in half_extents.iter().enumerate() {
@@ -670,56 +592,27 @@ impl Scene {
                     push(Shape::Obb {
                         center: d3(*center),
                         half: d3(*half_extents),
-                        axes: [
-                            r.x_axis.normalize(),
-                            r.y_axis.normalize(),
-                            r.z_axis.normalize(),
-                        ],
+                        axes: [r.x_axis.normalize(), r.y_axis.normalize(), r.z_axis.normalize()],
                     });
                 }
                 Object::Sphere { center, radius, .. } => {
                     c.vec3(&f("center"), *center)?;
                     c.positive(&f("radius"), *radius)?;
-                    push(Shape::Sphere {
-                        center: d3(*center),
-                        radius: *radius as f64,
-                    });
+                    push(Shape::Sphere { center: d3(*center), radius: *radius as f64 });
                 }
-                Object::Disk {
-                    center,
-                    normal,
-                    radius,
-                    ..
-                } => {
+                Object::Disk { center, normal, radius, .. } => {
                     c.vec3(&f("center"), *center)?;
                     let normal = c.direction(&f("normal"), *normal)?;
                     c.positive(&f("radius"), *radius)?;
-                    push(Shape::Disk {
-                        center: d3(*center),
-                        normal,
-                        radius: *radius as f64,
-                    });
+                    push(Shape::Disk { center: d3(*center), normal, radius: *radius as f64 });
                 }
-                Object::Bowl {
-                    center,
-                    radius,
-                    opening,
-                    ..
-                } => {
+                Object::Bowl { center, radius, opening, .. } => {
                     c.vec3(&f("center"), *center)?;
                     c.positive(&f("radius"), *radius)?;
                     let opening = c.direction(&f("opening"), *opening)?;
-                    push(Shape::Bowl {
-                        center: d3(*center),
-                        radius: *radius as f64,
-                        opening,
-                    });
+                    push(Shape::Bowl { center: d3(*center), radius: *radius as f64, opening });
                 }
-                Object::Mesh {
-                    path: mesh,
-                    transform,
-                    ..
-                } => {
+                Object::Mesh { path: mesh, transform, .. } => {
                     c.vec3(&f("transform.translate"), transform.translate)?;
                     c.vec3(&f("transform.rotation_degrees"), transform.rotation_degrees)?;
                     c.positive(&f("transform.scale"), transform.scale)?;
@@ -729,23 +622,14 @@ impl Scene {
                     // load_mesh has dropped the zero-area triangles: every normal exists.
                     for [a, b, cc] in tris {
                         let (e1, e2) = (b - a, cc - a);
-                        push(Shape::Triangle {
-                            v0: a,
-                            e1,
-                            e2,
-                            normal: e1.cross(e2).normalize(),
-                        });
+                        push(Shape::Triangle { v0: a, e1, e2, normal: e1.cross(e2).normalize() });
                     }
                 }
             }
         }
         let mut lights = Vec::new();
         for (i, l) in desc.lights.iter().enumerate() {
-            let Light::Directional {
-                direction,
-                color,
-                intensity,
-            } = l;
+            let Light::Directional { direction, color, intensity } = l;
             let f = |name: &str| format!("lights[{i}] (Directional).{name}");
             let dir = c.direction(&f("direction"), *direction)?;
             c.color(&f("color"), *color)?;
@@ -776,11 +660,7 @@ impl Scene {
 
     /// Linear albedo of object `index`.
     pub fn albedo(&self, index: u32) -> DVec3 {
-        self.desc
-            .objects
-            .get(index as usize)
-            .map(|o| d3(o.albedo()))
-            .unwrap_or(DVec3::ZERO)
+        self.desc.objects.get(index as usize).map(|o| d3(o.albedo())).unwrap_or(DVec3::ZERO)
     }
 
     /// Stable FNV-1a hash of the scene file bytes and every mesh file's bytes.

@@ -94,11 +94,8 @@ pub fn sampled() -> Vec<Named> {
     let (all, _) = full();
     let mut out: Vec<Named> =
         all.iter().filter(|n| n.variant.resolution.is_full() && n.variant.precision.is_f32()).cloned().collect();
-    let others = [
-        (Resolution::Half, Precision::F32),
-        (Resolution::Full, Precision::F16),
-        (Resolution::Half, Precision::F16),
-    ];
+    let others =
+        [(Resolution::Half, Precision::F32), (Resolution::Full, Precision::F16), (Resolution::Half, Precision::F16)];
     let pairs: Vec<(Kernel, Formula)> = KERNELS
         .iter()
         .flat_map(|&k| FORMULAS.iter().map(move |&f| (k, f)))

@@ -171,9 +171,7 @@ impl<const MIN: u32, const MAX: u32, const DEFAULT: u32> Default for Count<MIN, 
     }
 }
 
-impl<'de, const MIN: u32, const MAX: u32, const DEFAULT: u32> Deserialize<'de>
-    for Count<MIN, MAX, DEFAULT>
-{
+impl<'de, const MIN: u32, const MAX: u32, const DEFAULT: u32> Deserialize<'de> for Count<MIN, MAX, DEFAULT> {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
         let value = i64::deserialize(deserializer)?;
         if (MIN as i64..=MAX as i64).contains(&value) {
@@ -238,12 +236,7 @@ impl Variant {
 
     /// The value of a knob: what the file set, else the table default.
     pub fn knob(&self, id: KnobId) -> f32 {
-        self.params
-            .set_values()
-            .into_iter()
-            .find(|(k, _)| *k == id)
-            .and_then(|(_, v)| v)
-            .unwrap_or(id.info().default)
+        self.params.set_values().into_iter().find(|(k, _)| *k == id).and_then(|(_, v)| v).unwrap_or(id.info().default)
     }
 
     /// Parses a variant from RON text; `path` is only used in messages.
@@ -355,9 +348,7 @@ pub fn check_name(name: &str) -> std::result::Result<(), String> {
     } else if name.len() > MAX_NAME_LEN {
         Err(format!("variant name is {} characters long: at most {MAX_NAME_LEN}", name.len()))
     } else if !name.starts_with(|c: char| c.is_ascii_alphabetic()) || !name.chars().all(ok_char) {
-        Err(format!(
-            "`{name}` is not a variant name: use ASCII letters, digits, `-` and `_`, starting with a letter"
-        ))
+        Err(format!("`{name}` is not a variant name: use ASCII letters, digits, `-` and `_`, starting with a letter"))
     } else {
         Ok(())
     }
@@ -416,11 +407,7 @@ pub fn load_preset(dir: &Path, name: &str) -> Result<Named> {
     check_name(name).map_err(|message| Error::Variant { path: PathBuf::from(name), message })?;
     let path = dir.join(format!("{name}.ron"));
     if !path.is_file() {
-        return Err(Error::UnknownPreset {
-            name: name.to_owned(),
-            path,
-            known: preset_names(dir)?.join(", "),
-        });
+        return Err(Error::UnknownPreset { name: name.to_owned(), path, known: preset_names(dir)?.join(", ") });
     }
     Ok(Named { name: name.to_owned(), variant: Variant::load(&path)? })
 }

@@ -1,4 +1,4 @@
-// One bounce of indirect light (DIGEST 8.4): each tap adds its lit color, weighted by how its
+// One bounce of indirect light (Simple SSAO, in the 2017 SSAO talk): each tap adds its lit color, weighted by how its
 // normal faces the pixel, how straight above the pixel it is, and how near. The AO target is
 // RGBA32Float: rgb = bleed, a = occlusion.
 alias AoTexel = vec4<f32>;

@@ -1,4 +1,4 @@
-// Simple SSAO's blur (DIGEST 8.2): the centre plus 3 taps up, down, left and right, weights
+// Simple SSAO's blur (as the 2017 SSAO talk shows it): the centre plus 3 taps up, down, left and right, weights
 // 4, 3, 2, 1 by distance. A tap counts only when its normal and its view depth are close to
 // the centre's (blur_normal_threshold, blur_depth_threshold relative to the centre's depth).
 @fragment

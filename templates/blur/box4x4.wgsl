@@ -1,4 +1,4 @@
-// DIGEST 6: each pixel becomes the mean of the 4x4 block around it (offsets -2..1), the size
+// The blur of the 2017 SSAO talk: each pixel becomes the mean of the 4x4 block around it (offsets -2..1), the size
 // of the noise tile. Sky pixels stay unoccluded and sky taps are left out of the mean.
 @fragment
 fn blur(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {

@@ -1,4 +1,4 @@
-// The seed's formula (DIGEST 5): max(0, dot(N, V)) * 1 / (1 + d).
+// The seed's formula (from the 2017 SSAO talk): max(0, dot(N, V)) * 1 / (1 + d).
 fn formula_term(p: vec3<f32>, n: vec3<f32>, k: vec3<f32>, s: vec3<f32>) -> aofloat {
     let diff = s - p;
     let d = length(diff);

@@ -1,4 +1,4 @@
-// Crytek's sphere kernel (DIGEST 3): kernel_point(i) holds the seed's 8 vectors normalize(c_i) at
+// Crytek's sphere kernel (the 2017 SSAO talk): kernel_point(i) holds the seed's 8 vectors normalize(c_i) at
 // lengths (i + 1) / 8, scaled here by the radius, rotated about the view axis by the noise.
 fn gather(px: vec2<i32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>) -> Gathered {
     let rot = noise_rotation(px);

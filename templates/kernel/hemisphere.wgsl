@@ -1,4 +1,4 @@
-// Normal-oriented hemisphere (DIGEST 4; Chapman, LearnOpenGL): kernel_point(i) holds KERNEL_TAPS points
+// Normal-oriented hemisphere (the 2017 SSAO talk; Chapman, LearnOpenGL): kernel_point(i) holds KERNEL_TAPS points
 // with z >= 0 at lengths lerp(0.1, 1, ((i + 1) / N)^2), placed in a tangent frame about n and
 // rotated about n by the noise.
 fn gather(px: vec2<i32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>) -> Gathered {

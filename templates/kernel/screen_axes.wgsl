@@ -1,4 +1,4 @@
-// Simple SSAO's screen-space axes (DIGEST 8.1): the pixel picks one of 9 axes from a 3x3
+// Simple SSAO's screen-space axes (as the 2017 SSAO talk shows it): the pixel picks one of 9 axes from a 3x3
 // pattern (axis_at(i): xy = direction, z = minimum length), expands it to 4 directions (0, 90, 180,
 // 270 degrees) and takes AXIS_STEPS uniform taps along each half-axis, out to the radius
 // projected at the pixel's depth.

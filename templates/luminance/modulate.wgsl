@@ -1,4 +1,4 @@
-// Luminance modulation (DIGEST 8.3): highlights are not darkened by AO.
+// Luminance modulation (Simple SSAO, in the 2017 SSAO talk): highlights are not darkened by AO.
 fn light_factor(occlusion: f32, color: vec3<f32>) -> f32 {
     let luminance = dot(color, vec3<f32>(0.299, 0.587, 0.114));
     // HDR colors have luminance > 1; the clamp keeps the factor within [1 - ao, 1].

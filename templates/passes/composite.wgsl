@@ -1,4 +1,4 @@
-// The composite pass: AO multiplied into the color (DIGEST 7), plus the bleed.
+// The composite pass: AO multiplied into the color (as in the 2017 SSAO talk), plus the bleed.
 @fragment
 fn composite(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec4<f32> {
     let px = pixel_of(frag_coord);

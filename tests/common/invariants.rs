@@ -95,8 +95,5 @@ pub fn check(case: &str, g: &GBuffer, r: &Rendered, bleed: [f32; 3]) -> Vec<Stri
             }
         }
     }
-    kinds
-        .into_iter()
-        .map(|(kind, (count, first))| format!("{case}: {kind}: {count} values, first {first}"))
-        .collect()
+    kinds.into_iter().map(|(kind, (count, first))| format!("{case}: {kind}: {count} values, first {first}")).collect()
 }

@@ -148,9 +148,9 @@ pub fn proptest_runner(config: proptest::test_runner::Config) -> proptest::test_
     const CI_SEED: u64 = 0x55a0_9e4e_0000_0013;
     let seed = match std::env::var("SSAOGEN_PROPTEST_SEED").ok().as_deref() {
         None => CI_SEED,
-        Some("random") => std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map_or(CI_SEED, |d| d.as_nanos() as u64),
+        Some("random") => {
+            std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(CI_SEED, |d| d.as_nanos() as u64)
+        }
         Some(text) => text.parse().unwrap_or_else(|_| panic!("SSAOGEN_PROPTEST_SEED={text}: not a u64 or `random`")),
     };
     println!("proptest seed {seed} (SSAOGEN_PROPTEST_SEED={seed} replays it)");
