@@ -139,6 +139,17 @@ pub const LANGUAGE_MEAN_ABS: f32 = 1e-6;
 pub const F16_MAX_ABS: f32 = 1.0 / 255.0;
 pub const F16_MEAN_ABS: f32 = 0.1 / 255.0;
 
+/// The (max, mean) difference allowed between two languages' runs. SPIR-V and WGSL are the
+/// same naga module written out twice and both run through lavapipe's SPIR-V compiler, so they
+/// must be bit-identical; HLSL (through glslang) and GLSL (through Mesa's GLSL compiler) are
+/// other compilers and get the budget above.
+pub fn budget(language: Language, against: Language) -> (f32, f32) {
+    match (language, against) {
+        (Language::Spirv, Language::Wgsl) | (Language::Wgsl, Language::Spirv) => (0.0, 0.0),
+        _ => (LANGUAGE_MAX_ABS, LANGUAGE_MEAN_ABS),
+    }
+}
+
 /// How far each language's AO and final color are from the first language run at the same
 /// precision, and how far the f32 runs of an f16 variant are from its f16 runs.
 #[derive(Debug, Clone)]
@@ -203,17 +214,21 @@ impl Agreement {
     pub fn outside_budget(&self) -> Vec<String> {
         let outside = |d: &Diff, max: f32, mean: f32| d.max_abs > max || d.mean_abs > mean || d.nonfinite_mismatch > 0;
         let over = |d: &LanguageDiff, max: f32, mean: f32| outside(&d.ao, max, mean) || outside(&d.color, max, mean);
-        let mut lines: Vec<String> =
-            self.per_language
-                .iter()
-                .filter(|d| over(d, LANGUAGE_MAX_ABS, LANGUAGE_MEAN_ABS))
-                .map(|d| {
+        let mut lines: Vec<String> = self
+            .per_language
+            .iter()
+            .filter_map(|d| {
+                let (max, mean) = budget(d.language, d.against);
+                over(d, max, mean).then(|| {
                     format!(
-                    "{} disagrees with {} beyond the budget (max {LANGUAGE_MAX_ABS:e}, mean {LANGUAGE_MEAN_ABS:e}): {}",
-                    d.language.name(), d.against.name(), d.figures()
-                )
+                        "{} disagrees with {} beyond the budget (max {max:e}, mean {mean:e}): {}",
+                        d.language.name(),
+                        d.against.name(),
+                        d.figures()
+                    )
                 })
-                .collect();
+            })
+            .collect();
         if let Some(gap) = self.precision_gap.as_ref().filter(|g| over(g, F16_MAX_ABS, F16_MEAN_ABS)) {
             lines.push(format!(
                 "f16 costs more than its budget (max {F16_MAX_ABS:.3e}, mean {F16_MEAN_ABS:.3e}): {} (f32) vs {} (f16): {}",

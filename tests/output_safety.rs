@@ -294,7 +294,10 @@ fn kill_9_at_any_moment_leaves_every_folder_old_or_new() {
     let mut problems = Vec::new();
     let mut interrupted = 0;
     let first = ["generate", "--presets", "presets0", "--out", "out"];
+    let started = std::time::Instant::now();
     assert_eq!(ssaogen(&v.root, &first).status.code(), Some(0));
+    // Kill inside a run: at a moment drawn over the time a whole run takes on this machine.
+    let window = started.elapsed().as_micros().max(1000) as u64;
     for run in 0..16 {
         let version = 1 - run % 2;
         let args = ["generate", "--presets", if version == 0 { "presets0" } else { "presets1" }, "--out", "out"];
@@ -305,8 +308,7 @@ fn kill_9_at_any_moment_leaves_every_folder_old_or_new() {
             .stderr(Stdio::null())
             .spawn()
             .unwrap();
-        // A run takes about 1 to 2 s on 2 cores, most of it writing folders.
-        std::thread::sleep(Duration::from_micros(rng.next_u64() % 1_500_000));
+        std::thread::sleep(Duration::from_micros(rng.next_u64() % window));
         let _ = child.kill();
         if !child.wait().unwrap().success() {
             interrupted += 1;
@@ -318,7 +320,14 @@ fn kill_9_at_any_moment_leaves_every_folder_old_or_new() {
     let done = ssaogen(&v.root, &args);
     assert_eq!(done.status.code(), Some(0), "{}", describe(&args, &done));
     problems.extend(consistent(&v, &out, false));
-    assert_eq!(tree(&out), v.expected[1], "after a complete run the folder is the new version exactly");
+    let now = tree(&out);
+    let odd: Vec<&PathBuf> = now
+        .keys()
+        .chain(v.expected[1].keys())
+        .filter(|k| now.get(*k) != v.expected[1].get(*k))
+        .take(8)
+        .collect();
+    assert!(odd.is_empty(), "after a complete run the folder is the new version exactly; differs at {odd:?}");
     let check = ["generate", "--presets", "presets1", "--out", "out", "--check"];
     assert_eq!(ssaogen(&v.root, &check).status.code(), Some(0));
     assert!(problems.is_empty(), "{} problem(s):\n{}", problems.len(), problems.join("\n"));
@@ -355,7 +364,7 @@ fn a_full_disk_leaves_the_old_folders_and_no_temporary_file() {
     let disk = v.root.join("disk");
     std::fs::create_dir_all(&disk).unwrap();
     let mount = Command::new("mount")
-        .args(["-t", "tmpfs", "-o", "size=16m", "tmpfs"])
+        .args(["-t", "tmpfs", "-o", "size=64m", "tmpfs"])
         .arg(&disk)
         .output()
         .expect("run mount(8)");

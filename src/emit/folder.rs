@@ -20,6 +20,9 @@ use crate::error::{Error, Result};
 /// The manifest's file name inside every folder ssaogen writes.
 pub const MANIFEST: &str = "ssaogen-manifest.json";
 
+/// The manifest while it is written into a temporary folder.
+const MANIFEST_PART: &str = "ssaogen-manifest.json.part";
+
 /// Prefix of the temporary folders and files, beside their destination.
 const TMP_PREFIX: &str = ".ssaogen-tmp-";
 
@@ -267,7 +270,7 @@ pub fn write_folder(dir: &Path, files: &[OutputFile]) -> Result<Vec<Change>> {
     let tmp = parent.join(unique_tmp_name(leaf));
     let new_names: Vec<String> = files.iter().map(|f| f.name.clone()).collect();
     if let Err(e) = fill(&tmp, &files) {
-        remove_listed(&tmp, &new_names);
+        remove_listed(&tmp, &[new_names.as_slice(), &[MANIFEST_PART.to_owned()]].concat());
         return Err(e);
     }
     let swapped = match &listed {
@@ -291,7 +294,14 @@ pub fn write_folder(dir: &Path, files: &[OutputFile]) -> Result<Vec<Change>> {
 fn fill(tmp: &Path, files: &[OutputFile]) -> Result<()> {
     std::fs::create_dir(tmp).map_err(|e| Error::io(tmp, e))?;
     let (manifest, rest): (Vec<&OutputFile>, Vec<&OutputFile>) = files.iter().partition(|f| f.name == MANIFEST);
-    for file in manifest.into_iter().chain(rest) {
+    // The manifest goes in whole (written aside, then renamed): a run killed while writing it
+    // leaves only MANIFEST_PART, which the next run knows to remove.
+    for file in manifest {
+        let (part, path) = (tmp.join(MANIFEST_PART), tmp.join(MANIFEST));
+        std::fs::write(&part, &file.bytes).map_err(|e| Error::io(&part, e))?;
+        std::fs::rename(&part, &path).map_err(|e| Error::io(&path, e))?;
+    }
+    for file in rest {
         let path = tmp.join(&file.name);
         if let Some(parent) = path.parent() {
             std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
@@ -301,11 +311,14 @@ fn fill(tmp: &Path, files: &[OutputFile]) -> Result<()> {
     Ok(())
 }
 
-/// Removes the listed files under `dir`, then the folders they emptied, then `dir` if empty.
-/// Anything not listed stays (and keeps its folders); nothing is followed out of `dir`.
+/// Removes the listed files under `dir`, then the folders they emptied, then the manifest, then
+/// `dir` if empty: the manifest goes last, so a run killed on the way leaves a folder that its
+/// manifest still describes. Anything not listed stays (and keeps its folders); nothing is
+/// followed out of `dir`.
 fn remove_listed(dir: &Path, names: &[String]) {
+    let is_manifest = |n: &str| n == MANIFEST || n == MANIFEST_PART;
     let mut folders = std::collections::BTreeSet::new();
-    for name in names.iter().filter(|n| is_inner_name(n)) {
+    for name in names.iter().filter(|n| is_inner_name(n) && !is_manifest(n)) {
         let _ = std::fs::remove_file(dir.join(name));
         let mut parent = Path::new(name.as_str()).parent();
         while let Some(p) = parent.filter(|p| !p.as_os_str().is_empty()) {
@@ -316,6 +329,9 @@ fn remove_listed(dir: &Path, names: &[String]) {
     // Deepest first: a BTreeSet of paths orders "a" before "a/b".
     for folder in folders.iter().rev() {
         let _ = std::fs::remove_dir(dir.join(folder));
+    }
+    for name in [MANIFEST, MANIFEST_PART] {
+        let _ = std::fs::remove_file(dir.join(name));
     }
     if std::fs::remove_dir(dir).is_err() && dir.exists() {
         eprintln!("warning: left {}: it holds files ssaogen did not write", dir.display());
@@ -339,7 +355,7 @@ fn remove_leftovers(parent: &Path, leaf: &str) {
         }
         let path = entry.path();
         let mut names = read_manifest(&path.join(MANIFEST)).unwrap_or_default();
-        names.push(MANIFEST.to_owned());
+        names.extend([MANIFEST.to_owned(), MANIFEST_PART.to_owned()]);
         remove_listed(&path, &names);
     }
 }

@@ -28,21 +28,24 @@
 //! to the scene file's folder.
 
 pub mod camera;
+mod check;
+mod desc;
 pub mod gbuffer;
 pub mod geometry;
 pub mod rock;
 pub mod torus_knot;
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use glam::{DMat3, DQuat, DVec3, EulerRot};
-use serde::{Deserialize, Serialize};
+use glam::DVec3;
 
 use crate::input::{self, InputError};
 use crate::locate::{self, Pos, Seg};
 
 pub use camera::{Camera, Ray, RayGen};
+pub use desc::*;
+
+use check::{d3, euler_xyz_degrees, load_mesh, validate_camera, Check};
 pub use gbuffer::GBuffer;
 pub use geometry::{Geometry, Hit, InfinitePlane, Primitive, Shape};
 
@@ -100,207 +103,6 @@ fn field_path(field: &str) -> Vec<Seg<'_>> {
     segs
 }
 
-fn default_size() -> (u32, u32) {
-    (256, 256)
-}
-fn default_ambient() -> [f32; 3] {
-    [0.1, 0.1, 0.1]
-}
-fn default_background() -> [f32; 3] {
-    [0.5, 0.7, 1.0]
-}
-fn default_albedo() -> [f32; 3] {
-    [0.8, 0.8, 0.8]
-}
-fn default_white() -> [f32; 3] {
-    [1.0, 1.0, 1.0]
-}
-fn default_one() -> f32 {
-    1.0
-}
-
-/// The scene file, as parsed.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SceneDesc {
-    pub camera: Camera,
-    /// (width, height), each in 1..=[`MAX_IMAGE_SIDE`]. Default (256, 256).
-    #[serde(default = "default_size")]
-    pub size: (u32, u32),
-    #[serde(default)]
-    pub objects: Vec<Object>,
-    #[serde(default)]
-    pub lights: Vec<Light>,
-    /// Default (0.1, 0.1, 0.1).
-    #[serde(default = "default_ambient")]
-    pub ambient: [f32; 3],
-    /// Sky colour for rays that hit nothing. Default (0.5, 0.7, 1.0).
-    #[serde(default = "default_background")]
-    pub background: [f32; 3],
-    /// The effects this scene calls for, stated explicitly; `ssaogen plan` then keeps exactly
-    /// these instead of measuring. Default: not stated.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub effects: Option<Effects>,
-    /// Knob name -> value, replacing the variant's value whenever this scene is rendered
-    /// (a scene built at a scale where the default radius means nothing, say). Names are
-    /// those of `variant::KNOBS`, values within their ranges; a knob the variant does not
-    /// read is ignored. Default: empty.
-    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
-    pub knobs: BTreeMap<String, f32>,
-    /// Deliberately broken G-buffer input, injected after ray casting (see [`Degenerate`]).
-    /// Default `None`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub degenerate: Option<Degenerate>,
-}
-
-/// G-buffer damage for robustness tests, applied by [`GBuffer::render_at`] after ray casting
-/// to pixels picked by their row-major index `i`; 0 turns a pattern off. A depth exactly at
-/// the far plane cannot be injected: reversed-Z puts far at depth 0, and depth 0 IS sky.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Degenerate {
-    /// Pixels with `i % zero_normals_every == 0` get the normal (0, 0, 0). Default 0 (off).
-    #[serde(default)]
-    pub zero_normals_every: u32,
-    /// Pixels with `i % near_depth_every == 0` get depth exactly 1.0 (the near plane), sky
-    /// pixels included; their color is left as it was. Default 0 (off).
-    #[serde(default)]
-    pub near_depth_every: u32,
-}
-
-/// Which effects a scene calls for (see `ssaogen plan`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Effects {
-    pub ao: bool,
-    pub blur: bool,
-    pub bleed: bool,
-    pub luminance: bool,
-}
-
-/// One scene object.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub enum Object {
-    /// Infinite two-sided plane.
-    Plane {
-        point: [f32; 3],
-        normal: [f32; 3],
-        #[serde(default = "default_albedo")]
-        albedo: [f32; 3],
-    },
-    /// Axis-aligned box.
-    Box {
-        min: [f32; 3],
-        max: [f32; 3],
-        #[serde(default = "default_albedo")]
-        albedo: [f32; 3],
-    },
-    RotatedBox {
-        center: [f32; 3],
-        half_extents: [f32; 3],
-        /// Euler XYZ in degrees. Default (0, 0, 0).
-        #[serde(default)]
-        rotation_degrees: [f32; 3],
-        #[serde(default = "default_albedo")]
-        albedo: [f32; 3],
-    },
-    Sphere {
-        center: [f32; 3],
-        radius: f32,
-        #[serde(default = "default_albedo")]
-        albedo: [f32; 3],
-    },
-    /// Flat two-sided disk.
-    Disk {
-        center: [f32; 3],
-        normal: [f32; 3],
-        radius: f32,
-        #[serde(default = "default_albedo")]
-        albedo: [f32; 3],
-    },
-    /// Hemispherical shell: the half of the sphere away from `opening` (default +Y, so a
-    /// bowl standing open to the sky with its bottom at `center - radius * Y`).
-    Bowl {
-        center: [f32; 3],
-        radius: f32,
-        #[serde(default = "camera::default_up")]
-        opening: [f32; 3],
-        #[serde(default = "default_albedo")]
-        albedo: [f32; 3],
-    },
-    /// Triangle mesh (OBJ, loaded with tobj, triangulated), flat-shaded. Zero-area triangles are
-    /// dropped; a mesh with no other triangle is an error, like an empty one.
-    Mesh {
-        /// Relative to the scene file's folder.
-        path: String,
-        #[serde(default)]
-        transform: MeshTransform,
-        #[serde(default = "default_albedo")]
-        albedo: [f32; 3],
-    },
-}
-
-/// Applied as `translate + R * (scale * p)`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MeshTransform {
-    #[serde(default)]
-    pub translate: [f32; 3],
-    /// Uniform scale. Default 1.
-    #[serde(default = "default_one")]
-    pub scale: f32,
-    /// Euler XYZ in degrees. Default (0, 0, 0).
-    #[serde(default)]
-    pub rotation_degrees: [f32; 3],
-}
-
-impl Default for MeshTransform {
-    fn default() -> Self {
-        MeshTransform { translate: [0.0; 3], scale: 1.0, rotation_degrees: [0.0; 3] }
-    }
-}
-
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub enum Light {
-    Directional {
-        /// The direction the light travels (need not be unit).
-        direction: [f32; 3],
-        /// Linear RGB. Default (1, 1, 1).
-        #[serde(default = "default_white")]
-        color: [f32; 3],
-        /// Default 1.
-        #[serde(default = "default_one")]
-        intensity: f32,
-    },
-}
-
-impl Object {
-    pub fn kind(&self) -> &'static str {
-        match self {
-            Object::Plane { .. } => "Plane",
-            Object::Box { .. } => "Box",
-            Object::RotatedBox { .. } => "RotatedBox",
-            Object::Sphere { .. } => "Sphere",
-            Object::Disk { .. } => "Disk",
-            Object::Bowl { .. } => "Bowl",
-            Object::Mesh { .. } => "Mesh",
-        }
-    }
-    pub fn albedo(&self) -> [f32; 3] {
-        match self {
-            Object::Plane { albedo, .. }
-            | Object::Box { albedo, .. }
-            | Object::RotatedBox { albedo, .. }
-            | Object::Sphere { albedo, .. }
-            | Object::Disk { albedo, .. }
-            | Object::Bowl { albedo, .. }
-            | Object::Mesh { albedo, .. } => *albedo,
-        }
-    }
-}
-
 /// A loaded, validated scene with its geometry built.
 #[derive(Debug)]
 pub struct Scene {
@@ -342,15 +144,6 @@ impl Fnv1a {
     }
 }
 
-fn d3(v: [f32; 3]) -> DVec3 {
-    DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64)
-}
-
-fn euler_xyz_degrees(r: [f32; 3]) -> DMat3 {
-    let r = d3(r);
-    DMat3::from_quat(DQuat::from_euler(EulerRot::XYZ, r.x.to_radians(), r.y.to_radians(), r.z.to_radians()))
-}
-
 /// Largest image width and height, for scene files and `--size`: the CPU G-buffer and the
 /// GPU run keep every buffer at full size in memory (README, "Input limits").
 pub const MAX_IMAGE_SIDE: u32 = 4096;
@@ -359,156 +152,6 @@ pub const MAX_IMAGE_SIDE: u32 = 4096;
 /// tests/fuzz_input.rs) overflow the f32 surface-area costs of the BVH builder, which then
 /// indexed out of bounds and panicked; 1e15 keeps areas and their sums far from f32's limit.
 pub const MAX_COORDINATE: f32 = 1e15;
-
-/// Collects validation problems with the field path that caused them.
-struct Check<'a> {
-    path: &'a Path,
-}
-
-impl Check<'_> {
-    fn err(&self, field: impl Into<String>, message: impl Into<String>) -> SceneError {
-        SceneError::Invalid { path: self.path.to_path_buf(), at: None, field: field.into(), message: message.into() }
-    }
-    fn finite(&self, field: &str, v: f32) -> Result<(), SceneError> {
-        if v.is_finite() {
-            Ok(())
-        } else {
-            Err(self.err(field, format!("must be a finite number, got {v}")))
-        }
-    }
-    fn positive(&self, field: &str, v: f32) -> Result<(), SceneError> {
-        self.finite(field, v)?;
-        if !(v > 0.0) {
-            return Err(self.err(field, format!("must be > 0, got {v}")));
-        }
-        if v > MAX_COORDINATE {
-            return Err(self.err(field, format!("must be <= {MAX_COORDINATE:e}, got {v}")));
-        }
-        Ok(())
-    }
-    fn vec3(&self, field: &str, v: [f32; 3]) -> Result<(), SceneError> {
-        if !v.iter().all(|x| x.is_finite()) {
-            return Err(self.err(field, format!("must be finite, got {v:?}")));
-        }
-        if !v.iter().all(|x| x.abs() <= MAX_COORDINATE) {
-            return Err(self.err(field, format!("must be within +-{MAX_COORDINATE:e}, got {v:?}")));
-        }
-        Ok(())
-    }
-    fn direction(&self, field: &str, v: [f32; 3]) -> Result<DVec3, SceneError> {
-        self.vec3(field, v)?;
-        let d = d3(v);
-        if d.length_squared() > 1e-24 {
-            Ok(d.normalize())
-        } else {
-            Err(self.err(field, "must be a non-zero vector"))
-        }
-    }
-    fn color(&self, field: &str, v: [f32; 3]) -> Result<(), SceneError> {
-        self.vec3(field, v)?;
-        if v.iter().all(|&x| x >= 0.0) {
-            Ok(())
-        } else {
-            Err(self.err(field, format!("colour components must be >= 0, got {v:?}")))
-        }
-    }
-}
-
-fn validate_camera(c: &Check, cam: &Camera) -> Result<(), SceneError> {
-    let (position, target, up, near, far) = match cam {
-        Camera::Perspective { position, target, up, fov_y_degrees, near, far } => {
-            c.finite("camera.fov_y_degrees", *fov_y_degrees)?;
-            if !(*fov_y_degrees > 0.0 && *fov_y_degrees < 180.0) {
-                return Err(c.err("camera.fov_y_degrees", format!("must be in (0, 180), got {fov_y_degrees}")));
-            }
-            (position, target, up, near, far)
-        }
-        Camera::Orthographic { position, target, up, view_height, near, far } => {
-            c.positive("camera.view_height", *view_height)?;
-            (position, target, up, near, far)
-        }
-    };
-    c.vec3("camera.position", *position)?;
-    c.vec3("camera.target", *target)?;
-    let forward = d3(*target) - d3(*position);
-    if forward.length_squared() == 0.0 {
-        return Err(c.err("camera.target", "must differ from camera.position"));
-    }
-    let up = c.direction("camera.up", *up)?;
-    if forward.normalize().cross(up).length() < 1e-6 {
-        return Err(c.err("camera.up", "must not be parallel to the view direction"));
-    }
-    c.positive("camera.near", *near)?;
-    c.finite("camera.far", *far)?;
-    if *far <= *near {
-        return Err(c.err("camera.far", format!("must be greater than near ({near}), got {far}")));
-    }
-    Ok(())
-}
-
-/// Loads an OBJ (triangulated) and returns its world-space triangles of non-zero area and its
-/// bytes.
-fn load_mesh(c: &Check, field: &str, file: &Path, t: &MeshTransform) -> Result<(Vec<[DVec3; 3]>, Vec<u8>), SceneError> {
-    let mesh_err = |message: String| SceneError::Mesh {
-        path: c.path.to_path_buf(),
-        at: None,
-        field: field.to_string(),
-        mesh: file.to_path_buf(),
-        message,
-    };
-    let bytes = input::read_bytes(file, "the file", input::MAX_MESH_BYTES).map_err(|e| mesh_err(e.message))?;
-    // `..Default::default()` keeps this compiling if tobj's optional features (which add
-    // fields) get enabled elsewhere in the dependency graph.
-    #[allow(clippy::needless_update)]
-    let opts = tobj::LoadOptions {
-        triangulate: true,
-        single_index: false,
-        ignore_points: true,
-        ignore_lines: true,
-        ..Default::default()
-    };
-    // Materials are irrelevant (albedo comes from the scene): never read .mtl files.
-    let (models, _) = tobj::load_obj_buf(&mut std::io::Cursor::new(&bytes), &opts, |_| Ok(Default::default()))
-        .map_err(|e| mesh_err(format!("invalid OBJ: {e}")))?;
-    let rot = euler_xyz_degrees(t.rotation_degrees);
-    let (scale, translate) = (t.scale as f64, d3(t.translate));
-    let mut tris = Vec::new();
-    for m in &models {
-        let pos = &m.mesh.positions;
-        let vertex = |i: u32| -> Result<DVec3, SceneError> {
-            let i = i as usize;
-            match pos.get(3 * i..3 * i + 3) {
-                Some(p) => Ok(translate + rot * (DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64) * scale)),
-                None => Err(mesh_err(format!("model '{}': vertex index {} out of range", m.name, i + 1))),
-            }
-        };
-        for f in m.mesh.indices.chunks_exact(3) {
-            let tri = [vertex(f[0])?, vertex(f[1])?, vertex(f[2])?];
-            if !tri.iter().all(|v| v.is_finite()) {
-                return Err(mesh_err(format!("model '{}': non-finite vertex", m.name)));
-            }
-            if !tri.iter().all(|v| v.abs().max_element() <= MAX_COORDINATE as f64) {
-                return Err(mesh_err(format!(
-                    "model '{}': a transformed vertex lies beyond +-{MAX_COORDINATE:e}",
-                    m.name
-                )));
-            }
-            tris.push(tri);
-        }
-    }
-    // Zero-area triangles have no normal and cannot be hit: they are dropped. A mesh of nothing
-    // else draws nothing, which is as wrong as an empty file, and is refused the same way.
-    let all = tris.len();
-    tris.retain(|[a, b, c]| (*b - *a).cross(*c - *a).length_squared() > 0.0);
-    if tris.is_empty() {
-        return Err(mesh_err(if all == 0 {
-            "contains no triangles".into()
-        } else {
-            format!("contains no triangles with non-zero area (all {all} are degenerate): nothing to draw")
-        }));
-    }
-    Ok((tris, bytes))
-}
 
 impl Scene {
     /// Reads, parses, validates a scene file and builds its geometry.
