@@ -321,12 +321,8 @@ fn kill_9_at_any_moment_leaves_every_folder_old_or_new() {
     assert_eq!(done.status.code(), Some(0), "{}", describe(&args, &done));
     problems.extend(consistent(&v, &out, false));
     let now = tree(&out);
-    let odd: Vec<&PathBuf> = now
-        .keys()
-        .chain(v.expected[1].keys())
-        .filter(|k| now.get(*k) != v.expected[1].get(*k))
-        .take(8)
-        .collect();
+    let odd: Vec<&PathBuf> =
+        now.keys().chain(v.expected[1].keys()).filter(|k| now.get(*k) != v.expected[1].get(*k)).take(8).collect();
     assert!(odd.is_empty(), "after a complete run the folder is the new version exactly; differs at {odd:?}");
     let check = ["generate", "--presets", "presets1", "--out", "out", "--check"];
     assert_eq!(ssaogen(&v.root, &check).status.code(), Some(0));
