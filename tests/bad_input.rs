@@ -15,6 +15,7 @@
 //! [`MAX_RSS_KB`] is killed and the case fails, so an input read without limit (a FIFO that
 //! blocks, /dev/zero that never ends) fails the test instead of hanging it or filling memory.
 
+use crate::common;
 use std::collections::BTreeMap;
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
@@ -168,19 +169,6 @@ fn temp_dir(what: &str) -> tempfile::TempDir {
         .prefix(&format!("bad-input-{what}-"))
         .tempdir_in(env!("CARGO_TARGET_TMPDIR"))
         .expect("create a temp dir under target/")
-}
-
-fn copy_dir(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for entry in std::fs::read_dir(from).unwrap() {
-        let entry = entry.unwrap();
-        let target = to.join(entry.file_name());
-        if entry.path().is_dir() {
-            copy_dir(&entry.path(), &target);
-        } else {
-            std::fs::copy(entry.path(), &target).unwrap();
-        }
-    }
 }
 
 /// Every file under `dir` (relative path -> bytes and modification time).
@@ -401,14 +389,14 @@ fn bad_command() {
             let templates = match &case.templates {
                 Templates::Shipped => None,
                 Templates::Delete { file } => {
-                    copy_dir(&ssaogen::compose::templates_dir(), &templates);
+                    common::copy_dir(&ssaogen::compose::templates_dir(), &templates);
                     let target = templates.join(file);
                     assert!(target.is_file(), "{rel}: no template {file} to delete");
                     std::fs::remove_file(target).unwrap();
                     Some(templates)
                 }
                 Templates::Replace { file, line_containing, text } => {
-                    copy_dir(&ssaogen::compose::templates_dir(), &templates);
+                    common::copy_dir(&ssaogen::compose::templates_dir(), &templates);
                     let target = templates.join(file);
                     let source =
                         std::fs::read_to_string(&target).unwrap_or_else(|e| panic!("{rel}: template {file}: {e}"));
@@ -427,7 +415,7 @@ fn bad_command() {
                     Some(templates)
                 }
                 Templates::Special { file, input } => {
-                    copy_dir(&ssaogen::compose::templates_dir(), &templates);
+                    common::copy_dir(&ssaogen::compose::templates_dir(), &templates);
                     let target = templates.join(file);
                     assert!(target.is_file(), "{rel}: no template {file} to replace");
                     std::fs::remove_file(&target).unwrap();

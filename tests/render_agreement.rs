@@ -29,19 +29,6 @@ const BEFORE_THE_FIX: [(&str, &str, &str); 3] = [
     ("common.wgsl", "    if abs(len2 - 1.0) <= 1e-6 {", "    if false {"),
 ];
 
-fn copy_dir(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for entry in std::fs::read_dir(from).unwrap() {
-        let entry = entry.unwrap();
-        let target = to.join(entry.file_name());
-        if entry.path().is_dir() {
-            copy_dir(&entry.path(), &target);
-        } else {
-            std::fs::copy(entry.path(), &target).unwrap();
-        }
-    }
-}
-
 /// Runs `render --target all` on the scene; returns the exit code and stdout + stderr.
 fn render_all(templates: Option<&Path>, out: &Path) -> (Option<i32>, String) {
     let mut cmd = Command::new(BIN);
@@ -63,7 +50,7 @@ fn render_all(templates: Option<&Path>, out: &Path) -> (Option<i32>, String) {
 fn render_all_exits_1_and_names_the_languages_that_disagree() {
     let tmp = tempfile::Builder::new().prefix("render-agreement-").tempdir_in(env!("CARGO_TARGET_TMPDIR")).unwrap();
     let before = tmp.path().join("templates-before-the-fix");
-    copy_dir(&common::root().join("templates"), &before);
+    common::copy_dir(&common::root().join("templates"), &before);
     for (file, now, then) in BEFORE_THE_FIX {
         let path = before.join(file);
         let text = std::fs::read_to_string(&path).unwrap();

@@ -32,6 +32,7 @@ mod check;
 mod desc;
 pub mod gbuffer;
 pub mod geometry;
+mod obj_text;
 pub mod rock;
 pub mod torus_knot;
 

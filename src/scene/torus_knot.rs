@@ -40,16 +40,6 @@ fn curve(u: f64, p: f64, q: f64, radius: f64) -> DVec3 {
     DVec3::new(radius * (2.0 + cs) * 0.5 * u.cos(), radius * (2.0 + cs) * 0.5 * u.sin(), radius * qu.sin() * 0.5)
 }
 
-fn num(out: &mut String, v: f64) {
-    let s = format!("{v:.5}");
-    // "-0.00000" and "0.00000" must print the same.
-    if s.trim_start_matches('-').bytes().all(|b| b == b'0' || b == b'.') {
-        out.push_str("0.00000");
-    } else {
-        out.push_str(&s);
-    }
-}
-
 /// OBJ text of the knot: `v` lines then `f` lines (1-based, counter-clockwise seen from
 /// outside the tube). Deterministic for given parameters.
 pub fn torus_knot_obj(k: &TorusKnot) -> String {
@@ -72,13 +62,7 @@ pub fn torus_knot_obj(k: &TorusKnot) -> String {
             let v = j as f64 / nr as f64 * TAU;
             let (cx, cy) = (-k.tube * v.cos(), k.tube * v.sin());
             let pos = p1 + n * cx + b * cy;
-            out.push_str("v ");
-            num(&mut out, pos.x);
-            out.push(' ');
-            num(&mut out, pos.y);
-            out.push(' ');
-            num(&mut out, pos.z);
-            out.push('\n');
+            super::obj_text::vertex_line(&mut out, pos);
         }
     }
     for i in 0..nt {
