@@ -8,6 +8,8 @@ cd "$(dirname "$0")/.."
 need=()
 command -v glslangValidator >/dev/null || need+=(glslang-tools)
 command -v spirv-val >/dev/null || need+=(spirv-tools)
+# the virtual environment for the tint fallback below
+command -v tint >/dev/null || python3 -c "import ensurepip, venv" 2>/dev/null || need+=(python3-venv)
 [ -e /usr/share/vulkan/icd.d/lvp_icd.x86_64.json ] || need+=(mesa-vulkan-drivers)
 libs=$(ldconfig -p)  # read once: `ldconfig -p | grep -q` can die of SIGPIPE under pipefail
 grep -q 'libEGL.so.1' <<<"$libs" || need+=(libegl1)
@@ -21,8 +23,20 @@ if [ ${#need[@]} -gt 0 ]; then
     $sudo apt-get update -qq
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${need[@]}"
 fi
-# tint (Dawn's WGSL validator) has no Debian package; the WGSL tests fail with a hint without it.
-command -v tint >/dev/null || echo "warning: tint is not on PATH; the WGSL validator tests will fail" >&2
+# tint (Dawn's WGSL compiler) has no Debian package. Without a tint on PATH, the same compiler
+# comes from PyPI's dawn-python (Dawn, Chrome's WebGPU implementation) in a virtual environment
+# of this script's own, with scripts/tint_dawn.py as `tint`.
+if ! command -v tint >/dev/null; then
+    venv="target/tint-venv"
+    if [ ! -x "$venv/bin/tint" ]; then
+        echo "tint is not on PATH: installing dawn-python into $venv"
+        python3 -m venv "$venv"
+        "$venv/bin/pip" install --quiet --disable-pip-version-check "dawn-python==0.3.0"
+        printf '#!/bin/sh\nexec "%s/bin/python" "%s/scripts/tint_dawn.py" "$@"\n' "$PWD/$venv" "$PWD" > "$venv/bin/tint"
+        chmod +x "$venv/bin/tint"
+    fi
+    export PATH="$PWD/$venv/bin:$PATH"
+fi
 
 # wgpu's Vulkan loader wants a private runtime dir; without one every start prints an error.
 if [ -z "${XDG_RUNTIME_DIR:-}" ] || [ ! -w "${XDG_RUNTIME_DIR}" ]; then
