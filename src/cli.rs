@@ -37,9 +37,9 @@ pub fn generate(ctx: &Context, names: &[String], out: &Path, check: bool) -> Res
         })
         .collect::<Result<_>>()?;
     bar.finish_and_clear();
-    // Refuse a folder ssaogen did not write before writing any (diff_dir reads what is there).
-    for (name, files) in &emitted {
-        emit::diff_dir(&out.join(name), files)?;
+    // Refuse a folder ssaogen did not write before writing any.
+    for (name, _) in &emitted {
+        emit::check_variant_writable(&out.join(name))?;
     }
     let mut changes: Vec<Change> = Vec::new();
     for (name, files) in &emitted {
@@ -96,8 +96,8 @@ pub fn run_matrix(ctx: &Context, out: Option<&Path>) -> Result<(MatrixReport, Ve
         .collect::<Result<_>>()?;
     bar.finish_and_clear();
     if let Some(out) = out {
-        for (name, files) in &emitted {
-            emit::diff_dir(&out.join(name), files)?;
+        for (name, _) in &emitted {
+            emit::check_variant_writable(&out.join(name))?;
         }
         for (name, files) in &emitted {
             emit::write_dir(&out.join(name), files)?;

@@ -26,10 +26,7 @@ impl Context {
 
     /// The devices commands run on (created on first use).
     pub fn gpus(&self) -> Gpus {
-        match &self.adapter {
-            Some(name) => Gpus::named(Some(name.clone())),
-            None => Gpus::default(),
-        }
+        Gpus::named(self.adapter.clone().or_else(|| std::env::var(crate::gpu::ADAPTER_VAR).ok()))
     }
 
     /// [`Context::new`] for the command line: the folders given must be folders (bad input

@@ -252,6 +252,13 @@ pub fn check_writable(dir: &Path) -> Result<()> {
     existing(dir).map(|_| ())
 }
 
+/// Whether `write_dir(dir, ..)` may write: a variant folder that is absent, empty or ssaogen's
+/// own (reads the manifest and lists the folder; no file contents).
+pub fn check_variant_writable(dir: &Path) -> Result<()> {
+    check_variant_folder(dir)?;
+    existing(dir).map(|_| ())
+}
+
 /// `write_dir` for any folder a command writes (`render --out`, `bench --out`).
 pub fn write_folder(dir: &Path, files: &[OutputFile]) -> Result<Vec<Change>> {
     let (parent, leaf) = split(dir)?;

@@ -14,7 +14,8 @@ pub mod unreal;
 pub mod wgsl;
 
 pub use folder::{
-    check_out_root, check_writable, diff_dir, read_folder, write_atomic, write_dir, write_folder, Change, MANIFEST,
+    check_out_root, check_variant_writable, check_writable, diff_dir, read_folder, write_atomic, write_dir,
+    write_folder, Change, MANIFEST,
 };
 pub use layout::Layout;
 
@@ -118,10 +119,41 @@ pub(crate) fn backend_error(c: &Composed, target: &'static str, e: impl std::fmt
     Error::Backend { variant: c.name.clone(), target, message: e.to_string() }
 }
 
+/// Every texture a pass's code reads is one the pass graph binds for that pass, so
+/// reflection.json never leaves a binding without its texture.
+fn check_bindings(c: &Composed, layout: &Layout) -> Result<()> {
+    let graph = crate::graph::PassGraph::of(&c.variant);
+    for b in layout.bindings.iter().filter(|b| b.kind == layout::BindingKind::Texture) {
+        for pass in graph.passes.iter().filter(|p| b.used_by.iter().any(|u| u == p.fragment)) {
+            if graph.bound(pass.name, &b.name).is_none() {
+                // The template that declares the binding.
+                let declared = c.source.lines().position(|l| l.contains("var") && l.contains(&format!(" {}:", b.name)));
+                let location = match declared {
+                    Some(i) => {
+                        let (file, line) = c.line_map.locate(i as u32 + 1);
+                        format!("{file}:{line}")
+                    }
+                    None => "<composed>".to_owned(),
+                };
+                return Err(Error::Template {
+                    location,
+                    message: format!(
+                        "pass `{}` reads `{}`, which the pass graph (src/graph.rs) does not bind for it",
+                        pass.name, b.name
+                    ),
+                    detail: String::new(),
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Every file of a variant: the four languages, the engine ports and reflection.json, sorted by
 /// name.
 pub fn emit(c: &Composed) -> Result<Vec<OutputFile>> {
     let layout = Layout::of(c);
+    check_bindings(c, &layout)?;
     let hlsl = HlslOnce::default();
     let mut files = Vec::new();
     for target in Target::ALL {

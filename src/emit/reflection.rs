@@ -53,7 +53,7 @@ pub fn passes(graph: &PassGraph, layout: &Layout) -> Vec<Pass> {
                 .filter(|b| b.kind == BindingKind::Texture && b.used_by.iter().any(|u| u == p.name))
                 .map(|b| PassRead {
                     binding: b.name.clone(),
-                    // compose checked that every binding a pass reads is in the graph.
+                    // emit::check_bindings refused any binding a pass reads that the graph does not bind.
                     texture: graph.bound(p.name, &b.name).unwrap_or("unknown").to_owned(),
                 })
                 .collect(),
