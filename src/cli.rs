@@ -85,7 +85,7 @@ pub fn run_matrix(ctx: &Context, out: Option<&Path>) -> Result<(MatrixReport, Ve
     if let Some(out) = out {
         emit::check_out_root(out)?;
     }
-    let variants = [matrix::full(), matrix::conventions()].concat();
+    let variants = [matrix::full(), matrix::conventions(), matrix::outputs()].concat();
     let bar = progress(variants.len(), "matrix");
     let emitted: Vec<(String, Vec<emit::OutputFile>)> = variants
         .par_iter()

@@ -6,7 +6,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::variant::{Bleed, Blur, Depth, Encoding, Normals, Resolution, Variant};
+use crate::variant::{Bleed, Blur, Depth, Encoding, MultiBounce, Normals, Output, Resolution, Variant};
 
 /// The vertex entry point every pass runs (a full-screen triangle).
 pub const VERTEX_ENTRY: &str = "fullscreen";
@@ -82,7 +82,14 @@ pub struct PassGraph {
     /// The AO the composite applies, and the AO pass's own output (None without AO).
     pub ao: Option<&'static str>,
     pub ao_raw: Option<&'static str>,
-    pub final_color: &'static str,
+    /// The composited color (`output: Composite`).
+    pub final_color: Option<&'static str>,
+    /// The AO alone (`output: Visibility`).
+    pub visibility: Option<&'static str>,
+    /// The AO texture whose rgb holds the one-bounce light (`bleed: OneBounce`).
+    pub bleed: Option<&'static str>,
+    /// The AO texture whose rgb holds the bent normal (`bent_normals: true`).
+    pub bent_normal: Option<&'static str>,
 }
 
 /// The pass that computes AO (the one whose cost and bindings the planner and bench report).
@@ -96,11 +103,13 @@ pub const BIND_COLOR: &str = "color_tex";
 pub const BIND_HALF_DEPTH: &str = "half_depth_tex";
 pub const BIND_HALF_NORMAL: &str = "half_normal_tex";
 pub const BIND_AO: &str = "ao_tex";
+pub const BIND_ALBEDO: &str = "albedo_tex";
 
 /// The G-buffer textures a host uploads, by the name the graph gives them.
 pub const INPUT_DEPTH: &str = "depth";
 pub const INPUT_NORMAL: &str = "normal";
 pub const INPUT_COLOR: &str = "color";
+pub const INPUT_ALBEDO: &str = "albedo";
 
 impl PassGraph {
     pub fn of(v: &Variant) -> PassGraph {
@@ -115,15 +124,22 @@ impl PassGraph {
                 passes: vec![composite],
                 ao: None,
                 ao_raw: None,
-                final_color: "final",
+                final_color: Some("final"),
+                visibility: None,
+                bleed: None,
+                bent_normal: None,
             };
         };
         let half = v.resolution == Resolution::Half;
         let bleed = v.bleed == Bleed::OneBounce;
-        let (ao_format, ao_meaning) = if bleed {
-            (Format::Rgba32float, "rgb = one-bounce light, a = occlusion")
-        } else {
-            (Format::R32float, "r = occlusion")
+        let bent = v.method.bent_normals();
+        let (ao_format, ao_meaning) = match (bleed, bent) {
+            (true, _) => (Format::Rgba32float, "rgb = one-bounce light, a = occlusion"),
+            (false, true) => (
+                Format::Rgba32float,
+                "rgb = bent normal (unit, view space: right-handed, y up, +z toward the camera; zero for sky), a = occlusion",
+            ),
+            (false, false) => (Format::R32float, "r = occlusion"),
         };
         let ao_size = if half { SizeClass::Half } else { SizeClass::Full };
         let input = |name, accepts: Vec<Format>, meaning| Texture {
@@ -146,6 +162,11 @@ impl PassGraph {
             textures.push(input(INPUT_NORMAL, accepts, meaning));
         }
         textures.push(color);
+        let multi_bounce = v.multi_bounce == MultiBounce::Gtao;
+        if multi_bounce {
+            let formats = vec![Format::Rgba32float, Format::Rgba16float, Format::Rgba8unorm];
+            textures.push(input(INPUT_ALBEDO, formats, "linear albedo rgb (unorm formats: not an sRGB view)"));
+        }
         let mut passes = Vec::new();
         // At half resolution the AO pass and the blur read the half-size G-buffer through the
         // same bindings, so their code does not change.
@@ -199,9 +220,42 @@ impl PassGraph {
             passes.push(pass("upsample", "ao_full", binds));
             ao = "ao_full";
         }
-        textures.push(tex("final", Format::Rgba32float, SizeClass::Full, "color * light + bleed"));
-        passes.push(pass("composite", "final", [full_gbuffer, vec![(BIND_AO, ao)]].concat()));
-        PassGraph { textures, passes, ao: Some(ao), ao_raw: Some("ao_raw"), final_color: "final" }
+        let albedo = multi_bounce.then_some((BIND_ALBEDO, INPUT_ALBEDO));
+        let binds = [full_gbuffer, vec![(BIND_AO, ao)], albedo.into_iter().collect()].concat();
+        let (last, format, meaning) = match (v.output, multi_bounce) {
+            (Output::Composite, _) => ("final", Format::Rgba32float, "color * light + bleed"),
+            (Output::Visibility, false) => (
+                "visibility",
+                Format::R32float,
+                "r = visibility: the light factor, 1 - occlusion (after luminance modulation)",
+            ),
+            (Output::Visibility, true) => (
+                "visibility",
+                Format::Rgba32float,
+                "rgb = multi-bounce visibility per channel (after luminance modulation), a = 1 - occlusion",
+            ),
+        };
+        textures.push(tex(last, format, SizeClass::Full, meaning));
+        let pass_name = match v.output {
+            Output::Composite => "composite",
+            Output::Visibility => "visibility",
+        };
+        passes.push(pass(pass_name, last, binds));
+        PassGraph {
+            textures,
+            passes,
+            ao: Some(ao),
+            ao_raw: Some("ao_raw"),
+            final_color: (v.output == Output::Composite).then_some(last),
+            visibility: (v.output == Output::Visibility).then_some(last),
+            bleed: bleed.then_some(ao),
+            bent_normal: bent.then_some(ao),
+        }
+    }
+
+    /// What the last pass writes: the final color or the visibility.
+    pub fn output(&self) -> &'static str {
+        self.passes.last().expect("every graph has a last pass").writes
     }
 
     pub fn texture(&self, name: &str) -> Option<&Texture> {

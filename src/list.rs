@@ -83,12 +83,17 @@ pub fn choices() -> Result<()> {
     println!("  Taps(kernel: K, formula: F)       K = {}", kernels.join(" | "));
     println!("                                    F = {}", all(matrix::FORMULAS));
     println!("  Horizon(slices: S, steps: T)      GTAO; S and T {} each", HorizonCount::range());
+    println!("  Horizon(slices: S, steps: T, bent_normals: true)");
+    println!("                                    also the bent normal, in the AO texture's rgb (not with bleed)");
     println!("noise:      {}", all(matrix::NOISES));
     println!("blur:       {}", all(matrix::BLURS));
     println!("bleed:      {}", all(matrix::BLEEDS));
     println!("luminance:  {}", all(matrix::LUMINANCES));
     println!("resolution: {}", all(matrix::RESOLUTIONS));
     println!("precision:  {}", all(matrix::PRECISIONS));
+    println!("output:     {}", all(matrix::OUTPUTS));
+    println!("multi_bounce: {}", all(matrix::MULTI_BOUNCES));
+    println!("  Gtao brightens the visibility by the albedo, an input texture then");
     println!("inputs: (depth: D, normals: N, origin: O, ndc_y: Y)");
     println!("  D = {}", field(|c| ron(&c.depth)));
     println!("  N = {}", field(|c| ron(&c.normals)));

@@ -145,3 +145,41 @@ mod tests {
         assert!(exact.psnr_db.is_infinite());
     }
 }
+
+/// Angles between unit vectors and their references over a mask, in degrees.
+#[derive(Debug, Clone, Copy, Default, Serialize, PartialEq)]
+pub struct AngleStats {
+    pub mean_degrees: f64,
+    /// The 95th percentile (nearest rank).
+    pub p95_degrees: f64,
+    pub pixels: usize,
+    /// Compared pixels where either vector was zero or not finite; each counts as 180 degrees.
+    pub undefined: usize,
+}
+
+/// The angle between `actual` and `reference` (each normalised here) where `mask` is true.
+pub fn masked_angle_error(actual: &[[f32; 3]], reference: &[[f32; 3]], mask: &[bool]) -> AngleStats {
+    assert!(actual.len() == reference.len() && actual.len() == mask.len(), "images of different sizes");
+    let mut angles = Vec::new();
+    let mut undefined = 0;
+    for ((a, r), &m) in actual.iter().zip(reference).zip(mask) {
+        if !m {
+            continue;
+        }
+        let (a, r) = (glam::DVec3::from(a.map(f64::from)), glam::DVec3::from(r.map(f64::from)));
+        match (a.try_normalize(), r.try_normalize()) {
+            (Some(a), Some(r)) => angles.push(a.dot(r).clamp(-1.0, 1.0).acos().to_degrees()),
+            _ => {
+                undefined += 1;
+                angles.push(180.0);
+            }
+        }
+    }
+    if angles.is_empty() {
+        return AngleStats::default();
+    }
+    let mean_degrees = angles.iter().sum::<f64>() / angles.len() as f64;
+    angles.sort_by(f64::total_cmp);
+    let rank = ((0.95 * angles.len() as f64).ceil() as usize).clamp(1, angles.len());
+    AngleStats { mean_degrees, p95_degrees: angles[rank - 1], pixels: angles.len(), undefined }
+}

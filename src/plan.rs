@@ -72,7 +72,11 @@ impl Effect {
         let mut out = v.clone();
         match (self, &mut out.ao) {
             (Effect::Ao, None) => {
-                out.ao = Some(Ao::plain(Method::Horizon { slices: Count::default(), steps: Count::default() }))
+                out.ao = Some(Ao::plain(Method::Horizon {
+                    slices: Count::default(),
+                    steps: Count::default(),
+                    bent_normals: false,
+                }))
             }
             (Effect::Blur, Some(ao)) if ao.blur == Blur::Off => ao.blur = Blur::Bilateral13,
             (Effect::Bleed, Some(ao)) if ao.bleed == Bleed::Off => ao.bleed = Bleed::OneBounce,

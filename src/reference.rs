@@ -96,15 +96,26 @@ fn max_distance(radius: Option<f32>) -> f64 {
     }
 }
 
+/// What the rays at one point found.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Estimate {
+    /// The occluded fraction.
+    occluded: f32,
+    /// The bent normal: the mean of the unoccluded (cosine-distributed) directions, unit; the
+    /// normal itself where every ray is blocked or none was traced.
+    bent_normal: DVec3,
+}
+
 /// Occluded fraction at `p` (on a surface) about unit `n`, `t` = distance it was seen from.
-fn estimate(scene: &Scene, p: DVec3, n: DVec3, t: f64, tmax: f64, spp: u32, mut rng: SplitMix64) -> f32 {
+fn estimate(scene: &Scene, p: DVec3, n: DVec3, t: f64, tmax: f64, spp: u32, mut rng: SplitMix64) -> Estimate {
     if spp == 0 || tmax <= 0.0 {
-        return 0.0;
+        return Estimate { occluded: 0.0, bent_normal: n };
     }
     let origin = p + n * surface_epsilon(p, t);
     let (tx, ty) = basis(n);
     let (s1, s2) = (rng.unit(), rng.unit());
     let mut blocked = 0u32;
+    let mut open = DVec3::ZERO;
     for i in 0..spp {
         let u = (s1 + R2_A1 * i as f64).fract();
         let v = (s2 + R2_A2 * i as f64).fract();
@@ -113,9 +124,12 @@ fn estimate(scene: &Scene, p: DVec3, n: DVec3, t: f64, tmax: f64, spp: u32, mut 
         let dir = (tx * x + ty * y + n * z).normalize();
         if scene.geometry.occluded(origin, dir, tmax) {
             blocked += 1;
+        } else {
+            open += dir;
         }
     }
-    (blocked as f64 / spp as f64) as f32
+    let bent_normal = open.try_normalize().unwrap_or(n);
+    Estimate { occluded: (blocked as f64 / spp as f64) as f32, bent_normal }
 }
 
 /// Reference occlusion at one world-space point, about `world_normal` (the side to
@@ -132,7 +146,7 @@ pub fn reference_at(
     if n == DVec3::ZERO || !world_pos.is_finite() {
         return 0.0;
     }
-    estimate(scene, world_pos, n, 0.0, max_distance(radius), spp, point_rng(seed, 0))
+    estimate(scene, world_pos, n, 0.0, max_distance(radius), spp, point_rng(seed, 0)).occluded
 }
 
 /// Per-pixel occluded fraction for the G-buffer's size (row-major, top row first); sky
@@ -162,11 +176,42 @@ pub fn reference_ao_with_progress(
     seed: u64,
     bar: &ProgressBar,
 ) -> (Vec<f32>, ReferenceStats) {
+    trace(scene, gbuffer, radius, spp, seed, bar, |e| e.map_or(0.0, |e| e.occluded))
+}
+
+/// The reference bent normal per pixel (row-major, top row first): the mean unoccluded
+/// direction of the same rays as [`reference_ao`], unit, in view space (the shaders' bent
+/// normals are view space); zero for sky.
+pub fn reference_bent_normals(
+    scene: &Scene,
+    gbuffer: &GBuffer,
+    radius: Option<f32>,
+    spp: u32,
+    seed: u64,
+) -> Vec<[f32; 3]> {
+    let view = scene.camera().view_f64();
+    let to_view = |e: Option<Estimate>| {
+        e.map_or([0.0; 3], |e| view.transform_vector3(e.bent_normal).normalize_or_zero().as_vec3().to_array())
+    };
+    trace(scene, gbuffer, radius, spp, seed, &crate::progress::none(), to_view).0
+}
+
+/// Traces every pixel's rays on every core and keeps `keep` of each pixel's estimate (None for
+/// sky), ticking `bar` once per row.
+fn trace<T: Send>(
+    scene: &Scene,
+    gbuffer: &GBuffer,
+    radius: Option<f32>,
+    spp: u32,
+    seed: u64,
+    bar: &ProgressBar,
+    keep: impl Fn(Option<Estimate>) -> T + Sync,
+) -> (Vec<T>, ReferenceStats) {
     let start = Instant::now();
     let (w, h) = (gbuffer.width.max(1), gbuffer.height.max(1));
     let gen = scene.camera().ray_gen(w, h);
     let tmax = max_distance(radius);
-    let rows: Vec<(Vec<f32>, u64)> = (0..h)
+    let rows: Vec<(Vec<T>, u64)> = (0..h)
         .into_par_iter()
         .map(|y| {
             let mut hits = 0u64;
@@ -178,9 +223,9 @@ pub fn reference_ao_with_progress(
                     match trace_primary(scene, &gen, x, y) {
                         Some(sp) if !sky => {
                             hits += 1;
-                            estimate(scene, sp.point, sp.normal, sp.t, tmax, spp, point_rng(seed, i))
+                            keep(Some(estimate(scene, sp.point, sp.normal, sp.t, tmax, spp, point_rng(seed, i))))
                         }
-                        _ => 0.0,
+                        _ => keep(None),
                     }
                 })
                 .collect();
@@ -189,7 +234,7 @@ pub fn reference_ao_with_progress(
         })
         .collect();
     let geometry_pixels: u64 = rows.iter().map(|r| r.1).sum();
-    let ao: Vec<f32> = rows.into_iter().flat_map(|r| r.0).collect();
+    let values: Vec<T> = rows.into_iter().flat_map(|r| r.0).collect();
     let stats = ReferenceStats {
         ao_rays: if tmax > 0.0 { geometry_pixels * spp as u64 } else { 0 },
         primary_rays: w as u64 * h as u64,
@@ -197,7 +242,7 @@ pub fn reference_ao_with_progress(
         seconds: start.elapsed().as_secs_f64(),
         threads: rayon::current_num_threads(),
     };
-    (ao, stats)
+    (values, stats)
 }
 
 /// Cache key: the scene's content hash (scene file + mesh bytes), the image size, the

@@ -12,7 +12,7 @@ use crate::error::{Error, Result};
 use crate::graph::{Format, SizeClass};
 use crate::variant::Variant;
 
-pub const SCHEMA_VERSION: u32 = 4;
+pub const SCHEMA_VERSION: u32 = 5;
 
 /// The file name inside every variant folder.
 pub const FILE: &str = "reflection.json";
@@ -155,8 +155,21 @@ pub struct Results {
     pub ao: Option<String>,
     /// The AO pass's own output, before any blur, at the AO resolution; null with `ao: Off`.
     pub ao_raw: Option<String>,
-    /// The composited color.
-    pub final_color: String,
+    /// The composited color (`output: Composite`); null with `output: Visibility`.
+    pub final_color: Option<String>,
+    /// The AO alone (`output: Visibility`); null with `output: Composite`.
+    pub visibility: Option<String>,
+    /// The texture whose rgb is the one-bounce light (`bleed: OneBounce`), else null.
+    pub bleed: Option<String>,
+    /// The texture whose rgb is the bent normal (`bent_normals: true`), else null.
+    pub bent_normal: Option<String>,
+}
+
+impl Results {
+    /// What the last pass writes: the final color or the visibility.
+    pub fn output(&self) -> Option<&str> {
+        self.final_color.as_deref().or(self.visibility.as_deref())
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -86,6 +86,7 @@ pub fn inputs<'a>(scene: &Scene, gbuffer: &'a GBuffer, knobs: BTreeMap<String, f
         depth: &gbuffer.depth,
         normal: &gbuffer.normal,
         color: &gbuffer.color,
+        albedo: &gbuffer.albedo,
         projection: scene.desc.camera.projection(gbuffer.width, gbuffer.height),
         view: scene.desc.camera.view(),
         knobs: scene_knobs(scene, knobs),
@@ -111,6 +112,7 @@ pub fn convention_inputs<'a>(
         depth: &encoded.depth,
         normal: &encoded.normal,
         color: &encoded.color,
+        albedo: &encoded.albedo,
         projection: encoded.projection,
         view: encoded.view,
         knobs: scene_knobs(scene, knobs),
@@ -123,6 +125,7 @@ pub fn rows_top_first(r: &mut Rendered) {
     flip_rows(&mut r.ao_raw, r.ao_raw_size.0);
     flip_rows(&mut r.ao, r.width);
     flip_rows(&mut r.bleed, r.width);
+    flip_rows(&mut r.bent_normal, r.width);
     flip_rows(&mut r.final_color, r.width);
 }
 
@@ -212,6 +215,8 @@ pub struct LanguageDiff {
     pub language: Language,
     pub against: Language,
     pub ao: Diff,
+    /// The AO texture's rgb: the bleed or the bent normal (which the final color may not show).
+    pub ao_rgb: Diff,
     pub color: Diff,
 }
 
@@ -221,6 +226,10 @@ impl LanguageDiff {
             language,
             against,
             ao: metrics::diff(&r.ao, &a.ao),
+            ao_rgb: metrics::diff(
+                bytemuck::cast_slice(&[r.bleed.as_slice(), r.bent_normal.as_slice()].concat()),
+                bytemuck::cast_slice(&[a.bleed.as_slice(), a.bent_normal.as_slice()].concat()),
+            ),
             color: metrics::diff_rgba(&r.final_color, &a.final_color),
         }
     }
@@ -260,7 +269,9 @@ impl Agreement {
     /// when the languages agree.
     pub fn outside_budget(&self) -> Vec<String> {
         let outside = |d: &Diff, max: f32, mean: f32| d.max_abs > max || d.mean_abs > mean || d.nonfinite_mismatch > 0;
-        let over = |d: &LanguageDiff, max: f32, mean: f32| outside(&d.ao, max, mean) || outside(&d.color, max, mean);
+        let over = |d: &LanguageDiff, max: f32, mean: f32| {
+            outside(&d.ao, max, mean) || outside(&d.ao_rgb, max, mean) || outside(&d.color, max, mean)
+        };
         let mut lines: Vec<String> = self
             .per_language
             .iter()
@@ -289,12 +300,14 @@ impl Agreement {
 impl LanguageDiff {
     fn figures(&self) -> String {
         format!(
-            "AO max |diff| {:.3e} (mean {:.3e}), final color max |diff| {:.3e} (mean {:.3e}), non-finite mismatches {}",
+            "AO max |diff| {:.3e} (mean {:.3e}), AO rgb (bleed, bent normal) max |diff| {:.3e} (mean {:.3e}), final color max |diff| {:.3e} (mean {:.3e}), non-finite mismatches {}",
             self.ao.max_abs,
             self.ao.mean_abs,
+            self.ao_rgb.max_abs,
+            self.ao_rgb.mean_abs,
             self.color.max_abs,
             self.color.mean_abs,
-            self.ao.nonfinite_mismatch + self.color.nonfinite_mismatch
+            self.ao.nonfinite_mismatch + self.ao_rgb.nonfinite_mismatch + self.color.nonfinite_mismatch
         )
     }
 }
@@ -336,7 +349,9 @@ pub fn visibility(occlusion: &[f32]) -> Vec<f32> {
 }
 
 /// visibility.png/.exr (after the blur), visibility_raw.exr (the AO pass alone, at its own
-/// size), final.png/.exr into `dir`.
+/// size), and what the last pass wrote: final.png/.exr, or with `output: Visibility`
+/// visibility_output.png/.exr; with bent normals bent_normal.exr (view space xyz) and
+/// bent_normal.png (xyz * 0.5 + 0.5), into `dir`.
 pub fn write_rendered(dir: &Path, r: &Rendered) -> Result<()> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     let (w, h) = (r.width, r.height);
@@ -346,8 +361,23 @@ pub fn write_rendered(dir: &Path, r: &Rendered) -> Result<()> {
     image_io::write_exr_gray(&dir.join(exr), w, h, &shown)?;
     let (rw, rh) = r.ao_raw_size;
     image_io::write_exr_gray(&dir.join(raw), rw, rh, &visibility(&r.ao_raw))?;
-    image_io::write_png_srgb(&dir.join("final.png"), w, h, &r.final_color)?;
-    image_io::write_exr_rgba(&dir.join("final.exr"), w, h, &r.final_color)?;
+    if r.visibility_output {
+        // One channel unless multi-bounce colours it (then a = the plain visibility).
+        let rgb = r.final_color.iter().map(|t| if t[3] == 0.0 { [t[0], t[0], t[0], 1.0] } else { *t });
+        let shown: Vec<[f32; 4]> = rgb.collect();
+        image_io::write_png_rgb(&dir.join("visibility_output.png"), w, h, &shown)?;
+        image_io::write_exr_rgba(&dir.join("visibility_output.exr"), w, h, &r.final_color)?;
+    } else {
+        image_io::write_png_srgb(&dir.join("final.png"), w, h, &r.final_color)?;
+        image_io::write_exr_rgba(&dir.join("final.exr"), w, h, &r.final_color)?;
+    }
+    if r.has_bent_normal {
+        let xyz = |t: &[f32; 3], f: fn(f32) -> f32| [f(t[0]), f(t[1]), f(t[2]), 1.0];
+        let exr: Vec<[f32; 4]> = r.bent_normal.iter().map(|t| xyz(t, |c| c)).collect();
+        let png: Vec<[f32; 4]> = r.bent_normal.iter().map(|t| xyz(t, |c| c * 0.5 + 0.5)).collect();
+        image_io::write_exr_rgba(&dir.join("bent_normal.exr"), w, h, &exr)?;
+        image_io::write_png_rgb(&dir.join("bent_normal.png"), w, h, &png)?;
+    }
     Ok(())
 }
 

@@ -13,17 +13,19 @@
 @group(0) @binding(3) var color_tex: texture_2d<f32>;
 @group(0) @binding(4) var ao_tex: texture_2d<f32>;
 
-// What a sample or a pass contributes: occlusion in [0, 1] and one-bounce light. `aofloat` is
+// What a sample or a pass contributes: occlusion in [0, 1], one-bounce light and, with bent
+// normals, a sum of unoccluded directions (view space; zero where none was found). `aofloat` is
 // the variant's AO precision (f32, or f16 with `precision: F16`), set in the generated part.
 // Convert f32 values to it with `aofloat(x)` and back with `ao_f32(x)`: the composer turns both
 // into `(x)` in f32 variants and `ao_f32` into `f32` in f16 ones (compose::lower_precision).
 struct Gathered {
     occlusion: aofloat,
     bleed: vec3<f32>,
+    bent: vec3<f32>,
 }
 
 fn nothing_gathered() -> Gathered {
-    return Gathered(aofloat(0.0), vec3<f32>(0.0));
+    return Gathered(aofloat(0.0), vec3<f32>(0.0), vec3<f32>(0.0));
 }
 
 fn pixel_of(frag_coord: vec4<f32>) -> vec2<i32> {
@@ -142,9 +144,9 @@ fn surface_on_ray(a: vec3<f32>, b: vec3<f32>, texel_centre: vec3<f32>, texel_nor
 }
 
 fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
-    return Gathered(a.occlusion + b.occlusion, a.bleed + b.bleed);
+    return Gathered(a.occlusion + b.occlusion, a.bleed + b.bleed, a.bent + b.bent);
 }
 
 fn scale_gathered(a: Gathered, s: f32) -> Gathered {
-    return Gathered(a.occlusion * aofloat(s), a.bleed * s);
+    return Gathered(a.occlusion * aofloat(s), a.bleed * s, a.bent * s);
 }

@@ -556,6 +556,7 @@ fn with<'a>(base: &Inputs<'a>, depth: &'a [f32], normal: &'a [[f32; 4]]) -> Inpu
         depth,
         normal,
         color: base.color,
+        albedo: base.albedo,
         projection: base.projection,
         view: base.view,
         knobs: base.knobs.clone(),

@@ -1,6 +1,7 @@
 //! The sampled permutation matrix (matrix::sampled: every stage combination, and every kernel
-//! and blur at each other resolution x precision) renders in WGSL on lavapipe on one small
-//! scene: every variant composes, its pipelines build, and its output is finite with AO in [0, 1].
+//! and blur at each other resolution x precision) and every output choice (matrix::outputs)
+//! render in WGSL on lavapipe on one small scene: every variant composes, its pipelines build,
+//! and its output is finite with AO in [0, 1].
 
 use crate::common;
 
@@ -18,7 +19,7 @@ fn sampled_matrix_renders_in_wgsl() {
     let inputs = render::inputs(&scene, &g, Default::default());
     let scratch = render::scratch_dir("matrix-test").unwrap();
     let gpus = Gpus::software();
-    let variants = matrix::sampled();
+    let variants = [matrix::sampled(), matrix::outputs()].concat();
     let mut failures = Vec::new();
     for named in &variants {
         let emitted = Emitted::write(&ctx.composer, named, scratch.path()).unwrap_or_else(|e| panic!("{e}"));

@@ -13,6 +13,7 @@ mod fuzz_input;
 mod generate_check;
 mod hard_cases;
 mod output_safety;
+mod outputs;
 mod plan;
 mod precision;
 mod properties;

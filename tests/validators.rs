@@ -347,8 +347,13 @@ fn matrix_has_every_combination_once_and_each_reads_back_from_ron() {
         }
     }
     assert_eq!(choices.len(), MATRIX_SIZE, "two matrix variants make the same choices");
-    // The conventions too: every name a folder name (`matrix --out` writes them all), none twice.
-    for n in matrix::conventions() {
+    // The conventions and outputs too: every name a folder name (`matrix --out` writes them
+    // all), none twice, each reading back from its RON.
+    for n in matrix::conventions().into_iter().chain(matrix::outputs()) {
+        if !matches!(ssaogen::variant::Variant::from_ron(&n.variant.to_ron(), std::path::Path::new("m.ron")), Ok(back) if back == n.variant)
+        {
+            problems.push(format!("{}: does not read back from its RON", n.name));
+        }
         if let Err(e) = ssaogen::variant::check_name(&n.name) {
             problems.push(format!("{}: {e}", n.name));
         }
@@ -426,6 +431,14 @@ fn every_input_convention_passes_every_validator() {
     assert_eq!(conventions.len(), matrix::input_conventions().len() - 1);
     let runs = validate_all("conventions", &conventions);
     assert!(runs >= conventions.len() * (2 + 3 * 3), "only {runs} validator runs");
+}
+
+/// Every output choice (the AO alone, multi-bounce, bent normals) with every method.
+#[test]
+fn every_output_passes_every_validator() {
+    let outputs = matrix::outputs();
+    let runs = validate_all("outputs", &outputs);
+    assert!(runs >= outputs.len() * (2 + 3 * 3), "only {runs} validator runs");
 }
 
 /// The gate itself must be able to fail: each validator rejects a broken file of its language.

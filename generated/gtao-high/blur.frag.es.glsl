@@ -27,6 +27,7 @@ struct Params {
 struct Gathered {
     float occlusion;
     vec3 bleed;
+    vec3 bent;
 };
 struct SliceFrame {
     float n;
@@ -114,7 +115,7 @@ vec2 noise_rotation_at(uint i) {
 }
 
 Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0));
+    return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
 ivec2 pixel_of(vec4 frag_coord_3) {
@@ -170,11 +171,11 @@ vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
 }
 
 Gathered add_gathered(Gathered a_2, Gathered b_2) {
-    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
 }
 
 Gathered scale_gathered(Gathered a_3, float s) {
-    return Gathered((a_3.occlusion * s), (a_3.bleed * s));
+    return Gathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
 }
 
 bool is_sky(float depth_1) {
@@ -231,6 +232,10 @@ float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_)
     return (f_1.projected_length * (_e13 + _e14));
 }
 
+vec3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_1) {
+    return vec3(0.0);
+}
+
 vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s_1, ivec2 t) {
     return vec3(0.0);
 }
@@ -241,16 +246,20 @@ float pack_ao(Gathered g) {
 
 Gathered load_ao(ivec2 px_6) {
     vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_6, 0);
-    return Gathered(_e3.x, vec3(0.0));
+    return Gathered(_e3.x, vec3(0.0), vec3(0.0));
 }
 
-float light_factor(float occlusion, vec3 color) {
-    return (1.0 - occlusion);
+vec3 light_factor(vec3 visibility_1, vec3 color) {
+    return visibility_1;
+}
+
+vec3 bounced(float visibility_2, ivec2 px_7) {
+    return vec3(visibility_2);
 }
 
 void main() {
     vec4 frag_coord_1 = gl_FragCoord;
-    Gathered sum = Gathered(0.0, vec3(0.0));
+    Gathered sum = Gathered(0.0, vec3(0.0), vec3(0.0));
     float count = 0.0;
     int y = -2;
     int x = 0;

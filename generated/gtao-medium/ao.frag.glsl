@@ -23,6 +23,7 @@ struct Params {
 struct Gathered {
     float occlusion;
     vec3 bleed;
+    vec3 bent;
 };
 struct SliceFrame {
     float n;
@@ -112,7 +113,7 @@ vec2 noise_rotation_at(uint i) {
 }
 
 Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0));
+    return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
 ivec2 pixel_of(vec4 frag_coord_3) {
@@ -187,11 +188,11 @@ vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
 }
 
 Gathered add_gathered(Gathered a_2, Gathered b_2) {
-    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
 }
 
 Gathered scale_gathered(Gathered a_3, float s) {
-    return Gathered((a_3.occlusion * s), (a_3.bleed * s));
+    return Gathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
 }
 
 bool is_sky(float depth_1) {
@@ -260,11 +261,15 @@ float final_visibility(float v) {
     return max(0.03, shaped);
 }
 
+vec3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_1) {
+    return vec3(0.0);
+}
+
 vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s_1, ivec2 t) {
     return vec3(0.0);
 }
 
-HorizonSample horizon_sample(vec2 pixel_2, Ray ray, ivec2 size_4, vec3 p_3, vec3 n_4, vec3 view_vec_1, float low, float falloff_mul, float falloff_add) {
+HorizonSample horizon_sample(vec2 pixel_2, Ray ray, ivec2 size_4, vec3 p_3, vec3 n_4, vec3 view_vec_2, float low, float falloff_mul, float falloff_add) {
     bool local_2 = false;
     if (all(greaterThanEqual(pixel_2, vec2(0.0)))) {
         local_2 = all(lessThan(pixel_2, vec2(size_4)));
@@ -294,7 +299,7 @@ HorizonSample horizon_sample(vec2 pixel_2, Ray ray, ivec2 size_4, vec3 p_3, vec3
         return HorizonSample(low, vec3(0.0));
     }
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1.0, 1.0), weight);
+    float cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_2), -1.0, 1.0), weight);
     vec3 _e73 = bleed_term(p_3, n_4, s_2, t_1);
     return HorizonSample(cos_h, (_e73 * weight));
 }
@@ -304,9 +309,10 @@ Gathered gather(ivec2 px_5, ivec2 size_5, vec3 p_4, vec3 n_5) {
     float visibility = 0.0;
     float unoccluded = 0.0;
     vec3 bleed = vec3(0.0);
+    vec3 bent = vec3(0.0);
     uint slice = 0u;
-    float horizon_cos0_1 = 0.0;
-    float horizon_cos1_1 = 0.0;
+    float horizon_cos0_2 = 0.0;
+    float horizon_cos1_2 = 0.0;
     uint step_ = 0u;
     vec2 sizef = vec2(size_5);
     vec2 centre = (vec2(px_5) + vec2(0.5));
@@ -319,7 +325,7 @@ Gathered gather(ivec2 px_5, ivec2 size_5, vec3 p_4, vec3 n_5) {
     vec3 _e36 = view_position((centre + vec2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
     vec3 _e44 = view_position((centre + vec2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     Ray ray_dy = Ray((_e36 - ray0_.a), (_e44 - ray0_.b));
-    vec3 view_vec_2 = normalize((ray0_.a - ray0_.b));
+    vec3 view_vec_3 = normalize((ray0_.a - ray0_.b));
     float _e54 = _group_0_binding_0_fs.radius;
     float _e57 = _group_0_binding_0_fs.radius_multiplier;
     float effect_radius = (_e54 * _e57);
@@ -338,94 +344,103 @@ Gathered gather(ivec2 px_5, ivec2 size_5, vec3 p_4, vec3 n_5) {
     }
     bool _e83 = local_3;
     if (!(_e83)) {
-        Gathered _e85 = nothing_gathered();
-        return _e85;
+        return Gathered(0.0, vec3(0.0), n_5);
     }
     float min_s = (PIXEL_TOO_CLOSE / radius_px);
-    vec2 _e88 = noise_rotation(px_5);
-    float _e89 = noise_jitter(px_5);
+    vec2 _e91 = noise_rotation(px_5);
+    float _e92 = noise_jitter(px_5);
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            uint _e234 = slice;
-            slice = (_e234 + 1u);
+            uint _e245 = slice;
+            slice = (_e245 + 1u);
         }
         loop_init = false;
-        uint _e99 = slice;
-        if ((_e99 < HORIZON_SLICES)) {
+        uint _e105 = slice;
+        if ((_e105 < HORIZON_SLICES)) {
         } else {
             break;
         }
         {
-            uint _e102 = slice;
-            float phi = (((float(_e102) + 0.5) / 2.0) * PI);
+            uint _e108 = slice;
+            float phi = (((float(_e108) + 0.5) / 2.0) * PI);
             vec2 base = vec2(cos(phi), sin(phi));
-            vec2 dir_1 = vec2(((_e88.x * base.x) - (_e88.y * base.y)), ((_e88.y * base.x) + (_e88.x * base.y)));
+            vec2 dir_1 = vec2(((_e91.x * base.x) - (_e91.y * base.y)), ((_e91.y * base.x) + (_e91.x * base.y)));
             vec2 omega = (vec2(dir_1.x, (-1.0 * dir_1.y)) * radius_px);
             vec3 direction_vec = vec3(dir_1, 0.0);
-            vec3 ortho_dir_1 = (direction_vec - (dot(direction_vec, view_vec_2) * view_vec_2));
-            SliceFrame _e139 = slice_frame(n_5, view_vec_2, ortho_dir_1);
+            vec3 ortho_dir_2 = (direction_vec - (dot(direction_vec, view_vec_3) * view_vec_3));
+            SliceFrame _e145 = slice_frame(n_5, view_vec_3, ortho_dir_2);
             Ray ray_step = Ray(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
-            horizon_cos0_1 = _e139.low_cos0_;
-            horizon_cos1_1 = _e139.low_cos1_;
+            horizon_cos0_2 = _e145.low_cos0_;
+            horizon_cos1_2 = _e145.low_cos1_;
             step_ = 0u;
             bool loop_init_1 = true;
             while(true) {
                 if (!loop_init_1) {
-                    uint _e221 = step_;
-                    step_ = (_e221 + 1u);
+                    uint _e227 = step_;
+                    step_ = (_e227 + 1u);
                 }
                 loop_init_1 = false;
-                uint _e161 = step_;
-                if ((_e161 < HORIZON_STEPS)) {
+                uint _e167 = step_;
+                if ((_e167 < HORIZON_STEPS)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e164 = slice;
-                    uint _e165 = step_;
-                    float step_noise = fract((_e89 + (float((_e164 + (_e165 * HORIZON_STEPS))) * 0.618034)));
-                    uint _e174 = step_;
-                    float _e181 = _group_0_binding_0_fs.sample_distribution_power;
-                    float s_3 = (pow(((float(_e174) + step_noise) / 2.0), _e181) + min_s);
+                    uint _e170 = slice;
+                    uint _e171 = step_;
+                    float step_noise = fract((_e92 + (float((_e170 + (_e171 * HORIZON_STEPS))) * 0.618034)));
+                    uint _e180 = step_;
+                    float _e187 = _group_0_binding_0_fs.sample_distribution_power;
+                    float s_3 = (pow(((float(_e180) + step_noise) / 2.0), _e187) + min_s);
                     vec2 offset = (omega * s_3);
                     Ray ray_a = Ray((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
                     Ray ray_b = Ray((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
-                    HorizonSample _e205 = horizon_sample((centre + offset), ray_a, size_5, p_4, n_5, view_vec_2, _e139.low_cos0_, falloff_mul_1, falloff_add_1);
-                    HorizonSample _e208 = horizon_sample((centre - offset), ray_b, size_5, p_4, n_5, view_vec_2, _e139.low_cos1_, falloff_mul_1, falloff_add_1);
-                    float _e209 = horizon_cos0_1;
-                    horizon_cos0_1 = max(_e209, _e205.cos_h);
-                    float _e212 = horizon_cos1_1;
-                    horizon_cos1_1 = max(_e212, _e208.cos_h);
-                    vec3 _e215 = bleed;
-                    bleed = (_e215 + (_e205.bleed + _e208.bleed));
+                    HorizonSample _e211 = horizon_sample((centre + offset), ray_a, size_5, p_4, n_5, view_vec_3, _e145.low_cos0_, falloff_mul_1, falloff_add_1);
+                    HorizonSample _e214 = horizon_sample((centre - offset), ray_b, size_5, p_4, n_5, view_vec_3, _e145.low_cos1_, falloff_mul_1, falloff_add_1);
+                    float _e215 = horizon_cos0_2;
+                    horizon_cos0_2 = max(_e215, _e211.cos_h);
+                    float _e218 = horizon_cos1_2;
+                    horizon_cos1_2 = max(_e218, _e214.cos_h);
+                    vec3 _e221 = bleed;
+                    bleed = (_e221 + (_e211.bleed + _e214.bleed));
                 }
             }
-            float _e223 = visibility;
-            float _e224 = horizon_cos0_1;
-            float _e225 = horizon_cos1_1;
-            float _e226 = slice_visibility(_e139, _e224, _e225);
-            visibility = (_e223 + _e226);
-            float _e228 = unoccluded;
-            float _e231 = slice_visibility(_e139, _e139.low_cos0_, _e139.low_cos1_);
-            unoccluded = (_e228 + _e231);
+            float _e229 = visibility;
+            float _e230 = horizon_cos0_2;
+            float _e231 = horizon_cos1_2;
+            float _e232 = slice_visibility(_e145, _e230, _e231);
+            visibility = (_e229 + _e232);
+            float _e234 = unoccluded;
+            float _e237 = slice_visibility(_e145, _e145.low_cos0_, _e145.low_cos1_);
+            unoccluded = (_e234 + _e237);
+            vec3 _e239 = bent;
+            float _e240 = horizon_cos0_2;
+            float _e241 = horizon_cos1_2;
+            vec3 _e242 = slice_bent_normal(_e145, _e240, _e241, ortho_dir_2, view_vec_3);
+            bent = (_e239 + _e242);
         }
     }
-    float _e236 = visibility;
-    float _e237 = unoccluded;
-    float _e239 = final_visibility((_e236 / _e237));
-    visibility = _e239;
-    float _e241 = visibility;
-    vec3 _e244 = bleed;
-    return Gathered((1.0 - _e241), (_e244 / vec3(8.0)));
+    float _e247 = visibility;
+    float _e248 = unoccluded;
+    float _e250 = final_visibility((_e247 / _e248));
+    visibility = _e250;
+    float _e252 = visibility;
+    vec3 _e255 = bleed;
+    vec3 _e258 = bent;
+    return Gathered((1.0 - _e252), (_e255 / vec3(8.0)), _e258);
 }
 
 float pack_ao(Gathered g) {
     return g.occlusion;
 }
 
-float light_factor(float occlusion, vec3 color) {
-    return (1.0 - occlusion);
+vec3 light_factor(vec3 visibility_1, vec3 color) {
+    return visibility_1;
+}
+
+vec3 bounced(float visibility_2, ivec2 px_7) {
+    return vec3(visibility_2);
 }
 
 void main() {
@@ -443,8 +458,8 @@ void main() {
     vec3 _e12 = view_position((vec2(_e1) + vec2(0.5)), _e3, vec2(_e2));
     vec3 _e13 = load_normal(_e1);
     Gathered _e14 = gather(_e1, _e2, _e12, _e13);
-    float _e24 = pack_ao(Gathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, vec3(0.0))));
-    _fs2p_location0 = _e24;
+    float _e25 = pack_ao(Gathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, vec3(0.0)), _e14.bent));
+    _fs2p_location0 = _e25;
     return;
 }
 

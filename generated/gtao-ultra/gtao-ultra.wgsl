@@ -23,6 +23,7 @@ struct Params {
 struct Gathered {
     occlusion: f32,
     bleed: vec3<f32>,
+    bent: vec3<f32>,
 }
 
 struct SliceFrame {
@@ -119,7 +120,7 @@ fn noise_rotation_at(i: u32) -> vec2<f32> {
 }
 
 fn nothing_gathered() -> Gathered {
-    return Gathered(0f, vec3(0f));
+    return Gathered(0f, vec3(0f), vec3(0f));
 }
 
 fn pixel_of(frag_coord_3: vec4<f32>) -> vec2<i32> {
@@ -196,11 +197,11 @@ fn surface_on_ray(a_1: vec3<f32>, b_1: vec3<f32>, texel_centre: vec3<f32>, texel
 }
 
 fn add_gathered(a_2: Gathered, b_2: Gathered) -> Gathered {
-    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
 }
 
 fn scale_gathered(a_3: Gathered, s: f32) -> Gathered {
-    return Gathered((a_3.occlusion * s), (a_3.bleed * s));
+    return Gathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
 }
 
 fn is_sky(depth_1: f32) -> bool {
@@ -269,11 +270,15 @@ fn final_visibility(v: f32) -> f32 {
     return max(0.03f, shaped);
 }
 
+fn slice_bent_normal(f_2: SliceFrame, horizon_cos0_1: f32, horizon_cos1_1: f32, ortho_dir_1: vec3<f32>, view_vec_1: vec3<f32>) -> vec3<f32> {
+    return vec3(0f);
+}
+
 fn bleed_term(p_2: vec3<f32>, n_3: vec3<f32>, s_1: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
     return vec3(0f);
 }
 
-fn horizon_sample(pixel_2: vec2<f32>, ray: Ray, size_4: vec2<i32>, p_3: vec3<f32>, n_4: vec3<f32>, view_vec_1: vec3<f32>, low: f32, falloff_mul: f32, falloff_add: f32) -> HorizonSample {
+fn horizon_sample(pixel_2: vec2<f32>, ray: Ray, size_4: vec2<i32>, p_3: vec3<f32>, n_4: vec3<f32>, view_vec_2: vec3<f32>, low: f32, falloff_mul: f32, falloff_add: f32) -> HorizonSample {
     var local_2: bool;
 
     if all((pixel_2 >= vec2(0f))) {
@@ -304,7 +309,7 @@ fn horizon_sample(pixel_2: vec2<f32>, ray: Ray, size_4: vec2<i32>, p_3: vec3<f32
         return HorizonSample(low, vec3(0f));
     }
     let weight = clamp(((dist * falloff_mul) + falloff_add), 0f, 1f);
-    let cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1f, 1f), weight);
+    let cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_2), -1f, 1f), weight);
     let _e73 = bleed_term(p_3, n_4, s_2, t_1);
     return HorizonSample(cos_h, (_e73 * weight));
 }
@@ -314,9 +319,10 @@ fn gather(px_5: vec2<i32>, size_5: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) ->
     var visibility: f32 = 0f;
     var unoccluded: f32 = 0f;
     var bleed: vec3<f32> = vec3(0f);
+    var bent: vec3<f32> = vec3(0f);
     var slice: u32 = 0u;
-    var horizon_cos0_1: f32;
-    var horizon_cos1_1: f32;
+    var horizon_cos0_2: f32;
+    var horizon_cos1_2: f32;
     var step_: u32;
 
     let sizef = vec2<f32>(size_5);
@@ -330,7 +336,7 @@ fn gather(px_5: vec2<i32>, size_5: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) ->
     let _e36 = view_position((centre + vec2<f32>(0f, 1f)), RAY_NEAR_DEPTH, sizef);
     let _e44 = view_position((centre + vec2<f32>(0f, 1f)), RAY_FAR_DEPTH, sizef);
     let ray_dy = Ray((_e36 - ray0_.a), (_e44 - ray0_.b));
-    let view_vec_2 = normalize((ray0_.a - ray0_.b));
+    let view_vec_3 = normalize((ray0_.a - ray0_.b));
     let _e54 = params.radius;
     let _e57 = params.radius_multiplier;
     let effect_radius = (_e54 * _e57);
@@ -349,82 +355,87 @@ fn gather(px_5: vec2<i32>, size_5: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) ->
     }
     let _e83 = local_3;
     if !(_e83) {
-        let _e85 = nothing_gathered();
-        return _e85;
+        return Gathered(0f, vec3(0f), n_5);
     }
     let min_s = (PIXEL_TOO_CLOSE / radius_px);
-    let _e88 = noise_rotation(px_5);
-    let _e89 = noise_jitter(px_5);
+    let _e91 = noise_rotation(px_5);
+    let _e92 = noise_jitter(px_5);
     loop {
-        let _e99 = slice;
-        if (_e99 < HORIZON_SLICES) {
+        let _e105 = slice;
+        if (_e105 < HORIZON_SLICES) {
         } else {
             break;
         }
         {
-            let _e102 = slice;
-            let phi = (((f32(_e102) + 0.5f) / 9f) * PI);
+            let _e108 = slice;
+            let phi = (((f32(_e108) + 0.5f) / 9f) * PI);
             let base = vec2<f32>(cos(phi), sin(phi));
-            let dir_1 = vec2<f32>(((_e88.x * base.x) - (_e88.y * base.y)), ((_e88.y * base.x) + (_e88.x * base.y)));
+            let dir_1 = vec2<f32>(((_e91.x * base.x) - (_e91.y * base.y)), ((_e91.y * base.x) + (_e91.x * base.y)));
             let omega = (vec2<f32>(dir_1.x, (-1f * dir_1.y)) * radius_px);
             let direction_vec = vec3<f32>(dir_1, 0f);
-            let ortho_dir_1 = (direction_vec - (dot(direction_vec, view_vec_2) * view_vec_2));
-            let _e139 = slice_frame(n_5, view_vec_2, ortho_dir_1);
+            let ortho_dir_2 = (direction_vec - (dot(direction_vec, view_vec_3) * view_vec_3));
+            let _e145 = slice_frame(n_5, view_vec_3, ortho_dir_2);
             let ray_step = Ray(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
-            horizon_cos0_1 = _e139.low_cos0_;
-            horizon_cos1_1 = _e139.low_cos1_;
+            horizon_cos0_2 = _e145.low_cos0_;
+            horizon_cos1_2 = _e145.low_cos1_;
             step_ = 0u;
             loop {
-                let _e161 = step_;
-                if (_e161 < HORIZON_STEPS) {
+                let _e167 = step_;
+                if (_e167 < HORIZON_STEPS) {
                 } else {
                     break;
                 }
                 {
-                    let _e164 = slice;
-                    let _e165 = step_;
-                    let step_noise = fract((_e89 + (f32((_e164 + (_e165 * HORIZON_STEPS))) * 0.618034f)));
-                    let _e174 = step_;
-                    let _e181 = params.sample_distribution_power;
-                    let s_3 = (pow(((f32(_e174) + step_noise) / 3f), _e181) + min_s);
+                    let _e170 = slice;
+                    let _e171 = step_;
+                    let step_noise = fract((_e92 + (f32((_e170 + (_e171 * HORIZON_STEPS))) * 0.618034f)));
+                    let _e180 = step_;
+                    let _e187 = params.sample_distribution_power;
+                    let s_3 = (pow(((f32(_e180) + step_noise) / 3f), _e187) + min_s);
                     let offset = (omega * s_3);
                     let ray_a = Ray((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
                     let ray_b = Ray((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
-                    let _e205 = horizon_sample((centre + offset), ray_a, size_5, p_4, n_5, view_vec_2, _e139.low_cos0_, falloff_mul_1, falloff_add_1);
-                    let _e208 = horizon_sample((centre - offset), ray_b, size_5, p_4, n_5, view_vec_2, _e139.low_cos1_, falloff_mul_1, falloff_add_1);
-                    let _e209 = horizon_cos0_1;
-                    horizon_cos0_1 = max(_e209, _e205.cos_h);
-                    let _e212 = horizon_cos1_1;
-                    horizon_cos1_1 = max(_e212, _e208.cos_h);
-                    let _e215 = bleed;
-                    bleed = (_e215 + (_e205.bleed + _e208.bleed));
+                    let _e211 = horizon_sample((centre + offset), ray_a, size_5, p_4, n_5, view_vec_3, _e145.low_cos0_, falloff_mul_1, falloff_add_1);
+                    let _e214 = horizon_sample((centre - offset), ray_b, size_5, p_4, n_5, view_vec_3, _e145.low_cos1_, falloff_mul_1, falloff_add_1);
+                    let _e215 = horizon_cos0_2;
+                    horizon_cos0_2 = max(_e215, _e211.cos_h);
+                    let _e218 = horizon_cos1_2;
+                    horizon_cos1_2 = max(_e218, _e214.cos_h);
+                    let _e221 = bleed;
+                    bleed = (_e221 + (_e211.bleed + _e214.bleed));
                 }
                 continuing {
-                    let _e221 = step_;
-                    step_ = (_e221 + 1u);
+                    let _e227 = step_;
+                    step_ = (_e227 + 1u);
                 }
             }
-            let _e223 = visibility;
-            let _e224 = horizon_cos0_1;
-            let _e225 = horizon_cos1_1;
-            let _e226 = slice_visibility(_e139, _e224, _e225);
-            visibility = (_e223 + _e226);
-            let _e228 = unoccluded;
-            let _e231 = slice_visibility(_e139, _e139.low_cos0_, _e139.low_cos1_);
-            unoccluded = (_e228 + _e231);
+            let _e229 = visibility;
+            let _e230 = horizon_cos0_2;
+            let _e231 = horizon_cos1_2;
+            let _e232 = slice_visibility(_e145, _e230, _e231);
+            visibility = (_e229 + _e232);
+            let _e234 = unoccluded;
+            let _e237 = slice_visibility(_e145, _e145.low_cos0_, _e145.low_cos1_);
+            unoccluded = (_e234 + _e237);
+            let _e239 = bent;
+            let _e240 = horizon_cos0_2;
+            let _e241 = horizon_cos1_2;
+            let _e242 = slice_bent_normal(_e145, _e240, _e241, ortho_dir_2, view_vec_3);
+            bent = (_e239 + _e242);
         }
         continuing {
-            let _e234 = slice;
-            slice = (_e234 + 1u);
+            let _e245 = slice;
+            slice = (_e245 + 1u);
         }
     }
-    let _e236 = visibility;
-    let _e237 = unoccluded;
-    let _e239 = final_visibility((_e236 / _e237));
-    visibility = _e239;
-    let _e241 = visibility;
-    let _e244 = bleed;
-    return Gathered((1f - _e241), (_e244 / vec3(54f)));
+    let _e247 = visibility;
+    let _e248 = unoccluded;
+    let _e250 = final_visibility((_e247 / _e248));
+    visibility = _e250;
+    let _e252 = visibility;
+    let _e255 = bleed;
+    let _e258 = bent;
+    return Gathered((1f - _e252), (_e255 / vec3(54f)), _e258);
 }
 
 fn pack_ao(g: Gathered) -> f32 {
@@ -433,11 +444,15 @@ fn pack_ao(g: Gathered) -> f32 {
 
 fn load_ao(px_6: vec2<i32>) -> Gathered {
     let _e3 = textureLoad(ao_tex, px_6, 0i);
-    return Gathered(_e3.x, vec3(0f));
+    return Gathered(_e3.x, vec3(0f), vec3(0f));
 }
 
-fn light_factor(occlusion: f32, color: vec3<f32>) -> f32 {
-    return (1f - occlusion);
+fn light_factor(visibility_1: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
+    return visibility_1;
+}
+
+fn bounced(visibility_2: f32, px_7: vec2<i32>) -> vec3<f32> {
+    return vec3(visibility_2);
 }
 
 @vertex 
@@ -460,8 +475,8 @@ fn ao(@builtin(position) frag_coord: vec4<f32>) -> @location(0) f32 {
     let _e12 = view_position((vec2<f32>(_e1) + vec2(0.5f)), _e3, vec2<f32>(_e2));
     let _e13 = load_normal(_e1);
     let _e14 = gather(_e1, _e2, _e12, _e13);
-    let _e24 = pack_ao(Gathered(clamp(_e14.occlusion, 0f, 1f), max(_e14.bleed, vec3(0f))));
-    return _e24;
+    let _e25 = pack_ao(Gathered(clamp(_e14.occlusion, 0f, 1f), max(_e14.bleed, vec3(0f)), _e14.bent));
+    return _e25;
 }
 
 @fragment 
@@ -542,7 +557,8 @@ fn composite(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec4<f3
     let _e1 = pixel_of(frag_coord_2);
     let color_1 = textureLoad(color_tex, _e1, 0i);
     let _e5 = load_ao(_e1);
-    let occlusion_1 = clamp(_e5.occlusion, 0f, 1f);
-    let _e12 = light_factor(occlusion_1, color_1.xyz);
-    return vec4<f32>(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+    let occlusion = clamp(_e5.occlusion, 0f, 1f);
+    let _e12 = bounced((1f - occlusion), _e1);
+    let _e14 = light_factor(_e12, color_1.xyz);
+    return vec4<f32>(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }

@@ -20,6 +20,7 @@ struct Params {
 struct Gathered {
     float occlusion;
     vec3 bleed;
+    vec3 bent;
 };
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
@@ -119,7 +120,7 @@ vec2 noise_rotation_at(uint i_1) {
 }
 
 Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0));
+    return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
 ivec2 pixel_of(vec4 frag_coord_3) {
@@ -199,11 +200,11 @@ vec4 surface_at(vec2 pixel_2, vec2 size_4, vec3 k, vec3 texel_centre, vec3 texel
 }
 
 Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed), (a.bent + b.bent));
 }
 
 Gathered scale_gathered(Gathered a_1, float s) {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s), (a_1.bent * s));
 }
 
 bool is_sky(float depth_1) {
@@ -285,11 +286,11 @@ Gathered tap(vec2 pixel_4, ivec2 size_6, vec3 p_3, vec3 n_4, vec3 k_3) {
     }
     float _e35 = formula_term(p_3, n_4, k_3, _e29.xyz);
     vec3 _e37 = bleed_term(p_3, n_4, _e29.xyz, t_2);
-    return Gathered(_e35, _e37);
+    return Gathered(_e35, _e37, vec3(0.0));
 }
 
 Gathered gather(ivec2 px_4, ivec2 size_7, vec3 p_4, vec3 n_5) {
-    Gathered sum_1 = Gathered(0.0, vec3(0.0));
+    Gathered sum_1 = Gathered(0.0, vec3(0.0), vec3(0.0));
     uint i_2 = 0u;
     float sign_ = ((n_5.z >= 0.0) ? 1.0 : -1.0);
     float a_2 = (-1.0 / (sign_ + n_5.z));
@@ -338,8 +339,12 @@ float pack_ao(Gathered g) {
     return g.occlusion;
 }
 
-float light_factor(float occlusion, vec3 color) {
-    return (1.0 - occlusion);
+vec3 light_factor(vec3 visibility, vec3 color) {
+    return visibility;
+}
+
+vec3 bounced(float visibility_1, ivec2 px_6) {
+    return vec3(visibility_1);
 }
 
 void main() {
@@ -357,8 +362,8 @@ void main() {
     vec3 _e12 = view_position((vec2(_e1) + vec2(0.5)), _e3, vec2(_e2));
     vec3 _e13 = load_normal(_e1);
     Gathered _e14 = gather(_e1, _e2, _e12, _e13);
-    float _e24 = pack_ao(Gathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, vec3(0.0))));
-    _fs2p_location0 = _e24;
+    float _e25 = pack_ao(Gathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, vec3(0.0)), _e14.bent));
+    _fs2p_location0 = _e25;
     return;
 }
 

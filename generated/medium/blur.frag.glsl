@@ -22,6 +22,7 @@ struct Params {
 struct Gathered {
     float occlusion;
     vec3 bleed;
+    vec3 bent;
 };
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
@@ -147,7 +148,7 @@ vec2 noise_rotation_at(uint i_1) {
 }
 
 Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0));
+    return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
 ivec2 pixel_of(vec4 frag_coord_3) {
@@ -227,11 +228,11 @@ vec4 surface_at(vec2 pixel_2, vec2 size_4, vec3 k, vec3 texel_centre, vec3 texel
 }
 
 Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed), (a.bent + b.bent));
 }
 
 Gathered scale_gathered(Gathered a_1, float s) {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s), (a_1.bent * s));
 }
 
 bool is_sky(float depth_1) {
@@ -313,11 +314,11 @@ Gathered tap(vec2 pixel_4, ivec2 size_6, vec3 p_3, vec3 n_4, vec3 k_3) {
     }
     float _e35 = formula_term(p_3, n_4, k_3, _e29.xyz);
     vec3 _e37 = bleed_term(p_3, n_4, _e29.xyz, t_2);
-    return Gathered(_e35, _e37);
+    return Gathered(_e35, _e37, vec3(0.0));
 }
 
 Gathered gather(ivec2 px_4, ivec2 size_7, vec3 p_4, vec3 n_5) {
-    Gathered sum_1 = Gathered(0.0, vec3(0.0));
+    Gathered sum_1 = Gathered(0.0, vec3(0.0), vec3(0.0));
     uint i_2 = 0u;
     float sign_ = ((n_5.z >= 0.0) ? 1.0 : -1.0);
     float a_2 = (-1.0 / (sign_ + n_5.z));
@@ -368,16 +369,20 @@ float pack_ao(Gathered g) {
 
 Gathered load_ao(ivec2 px_5) {
     vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_5, 0);
-    return Gathered(_e3.x, vec3(0.0));
+    return Gathered(_e3.x, vec3(0.0), vec3(0.0));
 }
 
-float light_factor(float occlusion, vec3 color) {
-    return (1.0 - occlusion);
+vec3 light_factor(vec3 visibility, vec3 color) {
+    return visibility;
+}
+
+vec3 bounced(float visibility_1, ivec2 px_6) {
+    return vec3(visibility_1);
 }
 
 void main() {
     vec4 frag_coord_1 = gl_FragCoord;
-    Gathered sum = Gathered(0.0, vec3(0.0));
+    Gathered sum = Gathered(0.0, vec3(0.0), vec3(0.0));
     float weight = 4.0;
     ivec2 dir = ivec2(1, 0);
     int side = 0;

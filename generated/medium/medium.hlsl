@@ -25,6 +25,8 @@ struct Gathered {
     int _pad1_1;
     int _pad1_2;
     float3 bleed;
+    int _pad2_0;
+    float3 bent;
     int _end_pad_0;
 };
 
@@ -161,16 +163,17 @@ float2 noise_rotation_at(uint i_1)
     }
 }
 
-Gathered ConstructGathered(float arg0, float3 arg1) {
+Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
     ret.bleed = arg1;
+    ret.bent = arg2;
     return ret;
 }
 
 Gathered nothing_gathered()
 {
-    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx);
+    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
     return gathered;
 }
 
@@ -274,13 +277,13 @@ float4 surface_at(float2 pixel_2, float2 size_4, float3 k, float3 texel_centre, 
 
 Gathered add_gathered(Gathered a, Gathered b)
 {
-    const Gathered gathered_1 = ConstructGathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+    const Gathered gathered_1 = ConstructGathered((a.occlusion + b.occlusion), (a.bleed + b.bleed), (a.bent + b.bent));
     return gathered_1;
 }
 
 Gathered scale_gathered(Gathered a_1, float s)
 {
-    const Gathered gathered_2 = ConstructGathered((a_1.occlusion * s), (a_1.bleed * s));
+    const Gathered gathered_2 = ConstructGathered((a_1.occlusion * s), (a_1.bleed * s), (a_1.bent * s));
     return gathered_2;
 }
 
@@ -377,7 +380,7 @@ Gathered tap(float2 pixel_4, int2 size_6, float3 p_3, float3 n_4, float3 k_3)
     }
     const float _e35 = formula_term(p_3, n_4, k_3, _e29.xyz);
     const float3 _e37 = bleed_term(p_3, n_4, _e29.xyz, t_2);
-    const Gathered gathered_6 = ConstructGathered(_e35, _e37);
+    const Gathered gathered_6 = ConstructGathered(_e35, _e37, (0.0).xxx);
     return gathered_6;
 }
 
@@ -441,13 +444,18 @@ float pack_ao(Gathered g)
 Gathered load_ao(int2 px_5)
 {
     float4 _e3 = ao_tex.Load(int3(px_5, int(0)));
-    const Gathered gathered_8 = ConstructGathered(_e3.x, (0.0).xxx);
+    const Gathered gathered_8 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
     return gathered_8;
 }
 
-float light_factor(float occlusion, float3 color)
+float3 light_factor(float3 visibility, float3 color)
 {
-    return (1.0 - occlusion);
+    return visibility;
+}
+
+float3 bounced(float visibility_1, int2 px_6)
+{
+    return (visibility_1).xxx;
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -471,8 +479,8 @@ float ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float3 _e12 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e13 = load_normal(_e1);
     const Gathered _e14 = gather(_e1, _e2, _e12, _e13);
-    const float _e24 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx)));
-    return _e24;
+    const float _e25 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx), _e14.bent));
+    return _e25;
 }
 
 int naga_neg(int val) {
@@ -597,7 +605,8 @@ float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_2);
     float4 color_1 = color_tex.Load(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
-    const float _e12 = light_factor(occlusion_1, color_1.xyz);
-    return float4(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    const float3 _e14 = light_factor(_e12, color_1.xyz);
+    return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }

@@ -19,6 +19,7 @@ struct Params {
 struct Gathered {
     float occlusion;
     vec3 bleed;
+    vec3 bent;
 };
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
@@ -116,7 +117,7 @@ vec2 noise_rotation_at(uint i_1) {
 }
 
 Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0));
+    return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
 ivec2 pixel_of(vec4 frag_coord_3) {
@@ -155,11 +156,11 @@ vec3 unit_normal(vec3 n) {
 }
 
 Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed), (a.bent + b.bent));
 }
 
 Gathered scale_gathered(Gathered a_1, float s) {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s), (a_1.bent * s));
 }
 
 bool is_sky(float depth_1) {
@@ -210,16 +211,20 @@ float pack_ao(Gathered g) {
 
 Gathered load_ao(ivec2 px_5) {
     vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_5, 0);
-    return Gathered(_e3.x, vec3(0.0));
+    return Gathered(_e3.x, vec3(0.0), vec3(0.0));
 }
 
-float light_factor(float occlusion, vec3 color) {
-    return (1.0 - occlusion);
+vec3 light_factor(vec3 visibility, vec3 color) {
+    return visibility;
+}
+
+vec3 bounced(float visibility_1, ivec2 px_6) {
+    return vec3(visibility_1);
 }
 
 void main() {
     vec4 frag_coord_1 = gl_FragCoord;
-    Gathered sum = Gathered(0.0, vec3(0.0));
+    Gathered sum = Gathered(0.0, vec3(0.0), vec3(0.0));
     float count = 0.0;
     int y = -2;
     int x = 0;

@@ -23,6 +23,7 @@ struct Params {
 struct Gathered {
     float occlusion;
     vec3 bleed;
+    vec3 bent;
 };
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
@@ -120,7 +121,7 @@ vec2 noise_rotation_at(uint i_1) {
 }
 
 Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0));
+    return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
 ivec2 pixel_of(vec4 frag_coord_3) {
@@ -150,11 +151,11 @@ vec3 unit_normal(vec3 n) {
 }
 
 Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed), (a.bent + b.bent));
 }
 
 Gathered scale_gathered(Gathered a_1, float s) {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s), (a_1.bent * s));
 }
 
 bool is_sky(float depth_1) {
@@ -205,11 +206,15 @@ float pack_ao(Gathered g) {
 
 Gathered load_ao(ivec2 px_5) {
     vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_5, 0);
-    return Gathered(_e3.x, vec3(0.0));
+    return Gathered(_e3.x, vec3(0.0), vec3(0.0));
 }
 
-float light_factor(float occlusion, vec3 color) {
-    return (1.0 - occlusion);
+vec3 light_factor(vec3 visibility, vec3 color) {
+    return visibility;
+}
+
+vec3 bounced(float visibility_1, ivec2 px_6) {
+    return vec3(visibility_1);
 }
 
 void main() {
@@ -217,9 +222,10 @@ void main() {
     ivec2 _e1 = pixel_of(frag_coord_2);
     vec4 color_1 = texelFetch(_group_0_binding_3_fs, _e1, 0);
     Gathered _e5 = load_ao(_e1);
-    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
-    float _e12 = light_factor(occlusion_1, color_1.xyz);
-    _fs2p_location0 = vec4(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
+    vec3 _e12 = bounced((1.0 - occlusion), _e1);
+    vec3 _e14 = light_factor(_e12, color_1.xyz);
+    _fs2p_location0 = vec4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
     return;
 }
 

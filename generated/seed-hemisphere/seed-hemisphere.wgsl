@@ -19,6 +19,7 @@ struct Params {
 struct Gathered {
     occlusion: f32,
     bleed: vec3<f32>,
+    bent: vec3<f32>,
 }
 
 const NDC_Y_SIGN: f32 = 1f;
@@ -146,7 +147,7 @@ fn noise_rotation_at(i_1: u32) -> vec2<f32> {
 }
 
 fn nothing_gathered() -> Gathered {
-    return Gathered(0f, vec3(0f));
+    return Gathered(0f, vec3(0f), vec3(0f));
 }
 
 fn pixel_of(frag_coord_3: vec4<f32>) -> vec2<i32> {
@@ -209,11 +210,11 @@ fn view_position(pixel_1: vec2<f32>, depth: f32, size_3: vec2<f32>) -> vec3<f32>
 }
 
 fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed), (a.bent + b.bent));
 }
 
 fn scale_gathered(a_1: Gathered, s: f32) -> Gathered {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s));
+    return Gathered((a_1.occlusion * s), (a_1.bleed * s), (a_1.bent * s));
 }
 
 fn is_sky(depth_1: f32) -> bool {
@@ -292,7 +293,7 @@ fn tap(pixel_3: vec2<f32>, size_5: vec2<i32>, p_3: vec3<f32>, n_4: vec3<f32>, k_
     }
     let _e35 = formula_term(p_3, n_4, k_2, _e29.xyz);
     let _e37 = bleed_term(p_3, n_4, _e29.xyz, t_2);
-    return Gathered(_e35, _e37);
+    return Gathered(_e35, _e37, vec3(0f));
 }
 
 fn gather(px_4: vec2<i32>, size_6: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) -> Gathered {
@@ -346,11 +347,15 @@ fn pack_ao(g: Gathered) -> f32 {
 
 fn load_ao(px_5: vec2<i32>) -> Gathered {
     let _e3 = textureLoad(ao_tex, px_5, 0i);
-    return Gathered(_e3.x, vec3(0f));
+    return Gathered(_e3.x, vec3(0f), vec3(0f));
 }
 
-fn light_factor(occlusion: f32, color: vec3<f32>) -> f32 {
-    return (1f - occlusion);
+fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
+    return visibility;
+}
+
+fn bounced(visibility_1: f32, px_6: vec2<i32>) -> vec3<f32> {
+    return vec3(visibility_1);
 }
 
 @vertex 
@@ -373,8 +378,8 @@ fn ao(@builtin(position) frag_coord: vec4<f32>) -> @location(0) f32 {
     let _e12 = view_position((vec2<f32>(_e1) + vec2(0.5f)), _e3, vec2<f32>(_e2));
     let _e13 = load_normal(_e1);
     let _e14 = gather(_e1, _e2, _e12, _e13);
-    let _e24 = pack_ao(Gathered(clamp(_e14.occlusion, 0f, 1f), max(_e14.bleed, vec3(0f))));
-    return _e24;
+    let _e25 = pack_ao(Gathered(clamp(_e14.occlusion, 0f, 1f), max(_e14.bleed, vec3(0f)), _e14.bent));
+    return _e25;
 }
 
 @fragment 
@@ -455,7 +460,8 @@ fn composite(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec4<f3
     let _e1 = pixel_of(frag_coord_2);
     let color_1 = textureLoad(color_tex, _e1, 0i);
     let _e5 = load_ao(_e1);
-    let occlusion_1 = clamp(_e5.occlusion, 0f, 1f);
-    let _e12 = light_factor(occlusion_1, color_1.xyz);
-    return vec4<f32>(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+    let occlusion = clamp(_e5.occlusion, 0f, 1f);
+    let _e12 = bounced((1f - occlusion), _e1);
+    let _e14 = light_factor(_e12, color_1.xyz);
+    return vec4<f32>(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }

@@ -28,6 +28,7 @@ struct Params {
 struct Gathered {
     float occlusion;
     vec3 bleed;
+    vec3 bent;
 };
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
@@ -132,7 +133,7 @@ vec2 noise_rotation_at(uint i_1) {
 }
 
 Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0));
+    return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
 ivec2 pixel_of(vec4 frag_coord_3) {
@@ -206,11 +207,11 @@ vec3 tangent_plane_point(vec2 pixel_2, vec2 size_4, vec3 p_2, vec3 n_2) {
 }
 
 Gathered add_gathered(Gathered a_1, Gathered b_1) {
-    return Gathered((a_1.occlusion + b_1.occlusion), (a_1.bleed + b_1.bleed));
+    return Gathered((a_1.occlusion + b_1.occlusion), (a_1.bleed + b_1.bleed), (a_1.bent + b_1.bent));
 }
 
 Gathered scale_gathered(Gathered a_2, float s) {
-    return Gathered((a_2.occlusion * s), (a_2.bleed * s));
+    return Gathered((a_2.occlusion * s), (a_2.bleed * s), (a_2.bent * s));
 }
 
 bool is_sky(float depth_1) {
@@ -308,12 +309,12 @@ Gathered tap(vec2 pixel_4, ivec2 size_6, vec3 p_5, vec3 n_6, vec3 k_2) {
     }
     float _e35 = formula_term(p_5, n_6, k_2, _e29.xyz);
     vec3 _e37 = bleed_term(p_5, n_6, _e29.xyz, t_2);
-    return Gathered(_e35, _e37);
+    return Gathered(_e35, _e37, vec3(0.0));
 }
 
 Gathered gather(ivec2 px_4, ivec2 size_7, vec3 p_6, vec3 n_7) {
     vec2 dir_1 = vec2(0.0);
-    Gathered sum_1 = Gathered(0.0, vec3(0.0));
+    Gathered sum_1 = Gathered(0.0, vec3(0.0), vec3(0.0));
     uint side_1 = 0u;
     uint step_ = 0u;
     vec3 _e15 = axis_at(((uint((px_4.y % 3)) * 3u) + uint((px_4.x % 3))));
@@ -378,10 +379,14 @@ vec4 pack_ao(Gathered g) {
     return vec4(g.bleed, g.occlusion);
 }
 
-float light_factor(float occlusion, vec3 color) {
+vec3 light_factor(vec3 visibility, vec3 color) {
     float luminance = dot(color, vec3(0.299, 0.587, 0.114));
     float _e11 = _group_0_binding_0_fs.luminance_amount;
-    return mix((1.0 - occlusion), 1.0, clamp((luminance * _e11), 0.0, 1.0));
+    return mix(visibility, vec3(1.0), clamp((luminance * _e11), 0.0, 1.0));
+}
+
+vec3 bounced(float visibility_1, ivec2 px_6) {
+    return vec3(visibility_1);
 }
 
 void main() {
@@ -399,8 +404,8 @@ void main() {
     vec3 _e12 = view_position((vec2(_e1) + vec2(0.5)), _e3, vec2(_e2));
     vec3 _e13 = load_normal(_e1);
     Gathered _e14 = gather(_e1, _e2, _e12, _e13);
-    vec4 _e24 = pack_ao(Gathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, vec3(0.0))));
-    _fs2p_location0 = _e24;
+    vec4 _e25 = pack_ao(Gathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, vec3(0.0)), _e14.bent));
+    _fs2p_location0 = _e25;
     return;
 }
 

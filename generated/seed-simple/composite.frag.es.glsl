@@ -32,6 +32,7 @@ struct Params {
 struct Gathered {
     float occlusion;
     vec3 bleed;
+    vec3 bent;
 };
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
@@ -134,7 +135,7 @@ vec2 noise_rotation_at(uint i_1) {
 }
 
 Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0));
+    return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
 ivec2 pixel_of(vec4 frag_coord_3) {
@@ -199,11 +200,11 @@ vec3 tangent_plane_point(vec2 pixel_2, vec2 size_4, vec3 p_2, vec3 n_2) {
 }
 
 Gathered add_gathered(Gathered a_1, Gathered b_1) {
-    return Gathered((a_1.occlusion + b_1.occlusion), (a_1.bleed + b_1.bleed));
+    return Gathered((a_1.occlusion + b_1.occlusion), (a_1.bleed + b_1.bleed), (a_1.bent + b_1.bent));
 }
 
 Gathered scale_gathered(Gathered a_2, float s) {
-    return Gathered((a_2.occlusion * s), (a_2.bleed * s));
+    return Gathered((a_2.occlusion * s), (a_2.bleed * s), (a_2.bent * s));
 }
 
 bool is_sky(float depth_1) {
@@ -254,13 +255,17 @@ vec4 pack_ao(Gathered g) {
 
 Gathered load_ao(ivec2 px_5) {
     vec4 texel_2 = texelFetch(_group_0_binding_4_fs, px_5, 0);
-    return Gathered(texel_2.w, texel_2.xyz);
+    return Gathered(texel_2.w, texel_2.xyz, vec3(0.0));
 }
 
-float light_factor(float occlusion, vec3 color) {
+vec3 light_factor(vec3 visibility, vec3 color) {
     float luminance = dot(color, vec3(0.299, 0.587, 0.114));
     float _e11 = _group_0_binding_0_fs.luminance_amount;
-    return mix((1.0 - occlusion), 1.0, clamp((luminance * _e11), 0.0, 1.0));
+    return mix(visibility, vec3(1.0), clamp((luminance * _e11), 0.0, 1.0));
+}
+
+vec3 bounced(float visibility_1, ivec2 px_6) {
+    return vec3(visibility_1);
 }
 
 void main() {
@@ -268,9 +273,10 @@ void main() {
     ivec2 _e1 = pixel_of(frag_coord_2);
     vec4 color_1 = texelFetch(_group_0_binding_3_fs, _e1, 0);
     Gathered _e5 = load_ao(_e1);
-    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
-    float _e12 = light_factor(occlusion_1, color_1.xyz);
-    _fs2p_location0 = vec4(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
+    vec3 _e12 = bounced((1.0 - occlusion), _e1);
+    vec3 _e14 = light_factor(_e12, color_1.xyz);
+    _fs2p_location0 = vec4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
     return;
 }
 

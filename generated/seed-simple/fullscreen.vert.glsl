@@ -28,6 +28,7 @@ struct Params {
 struct Gathered {
     float occlusion;
     vec3 bleed;
+    vec3 bent;
 };
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
@@ -123,7 +124,7 @@ vec2 noise_rotation_at(uint i_1) {
 }
 
 Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0));
+    return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
 ivec2 pixel_of(vec4 frag_coord_3) {
@@ -162,11 +163,11 @@ vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n_1) {
 }
 
 Gathered add_gathered(Gathered a_1, Gathered b_1) {
-    return Gathered((a_1.occlusion + b_1.occlusion), (a_1.bleed + b_1.bleed));
+    return Gathered((a_1.occlusion + b_1.occlusion), (a_1.bleed + b_1.bleed), (a_1.bent + b_1.bent));
 }
 
 Gathered scale_gathered(Gathered a_2, float s) {
-    return Gathered((a_2.occlusion * s), (a_2.bleed * s));
+    return Gathered((a_2.occlusion * s), (a_2.bleed * s), (a_2.bent * s));
 }
 
 bool is_sky(float depth_1) {
@@ -200,6 +201,10 @@ vec4 scene_point(vec2 pixel_3, ivec2 size_5, vec3 k_1, vec3 texel_centre, ivec2 
 
 vec4 pack_ao(Gathered g) {
     return vec4(g.bleed, g.occlusion);
+}
+
+vec3 bounced(float visibility_1, ivec2 px_6) {
+    return vec3(visibility_1);
 }
 
 void main() {

@@ -33,6 +33,8 @@ struct Gathered {
     int _pad1_1;
     int _pad1_2;
     float3 bleed;
+    int _pad2_0;
+    float3 bent;
     int _end_pad_0;
 };
 
@@ -148,16 +150,17 @@ float2 noise_rotation_at(uint i_1)
     }
 }
 
-Gathered ConstructGathered(float arg0, float3 arg1) {
+Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
     ret.bleed = arg1;
+    ret.bent = arg2;
     return ret;
 }
 
 Gathered nothing_gathered()
 {
-    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx);
+    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
     return gathered;
 }
 
@@ -255,13 +258,13 @@ float3 tangent_plane_point(float2 pixel_2, float2 size_4, float3 p_2, float3 n_2
 
 Gathered add_gathered(Gathered a_1, Gathered b_1)
 {
-    const Gathered gathered_1 = ConstructGathered((a_1.occlusion + b_1.occlusion), (a_1.bleed + b_1.bleed));
+    const Gathered gathered_1 = ConstructGathered((a_1.occlusion + b_1.occlusion), (a_1.bleed + b_1.bleed), (a_1.bent + b_1.bent));
     return gathered_1;
 }
 
 Gathered scale_gathered(Gathered a_2, float s)
 {
-    const Gathered gathered_2 = ConstructGathered((a_2.occlusion * s), (a_2.bleed * s));
+    const Gathered gathered_2 = ConstructGathered((a_2.occlusion * s), (a_2.bleed * s), (a_2.bent * s));
     return gathered_2;
 }
 
@@ -374,7 +377,7 @@ Gathered tap(float2 pixel_4, int2 size_6, float3 p_5, float3 n_6, float3 k_2)
     }
     const float _e35 = formula_term(p_5, n_6, k_2, _e29.xyz);
     const float3 _e37 = bleed_term(p_5, n_6, _e29.xyz, t_2);
-    const Gathered gathered_6 = ConstructGathered(_e35, _e37);
+    const Gathered gathered_6 = ConstructGathered(_e35, _e37, (0.0).xxx);
     return gathered_6;
 }
 
@@ -463,15 +466,20 @@ float4 pack_ao(Gathered g)
 Gathered load_ao(int2 px_5)
 {
     float4 texel_2 = ao_tex.Load(int3(px_5, int(0)));
-    const Gathered gathered_8 = ConstructGathered(texel_2.w, texel_2.xyz);
+    const Gathered gathered_8 = ConstructGathered(texel_2.w, texel_2.xyz, (0.0).xxx);
     return gathered_8;
 }
 
-float light_factor(float occlusion, float3 color)
+float3 light_factor(float3 visibility, float3 color)
 {
     float luminance = dot(color, float3(0.299, 0.587, 0.114));
     float _e11 = params.luminance_amount;
-    return lerp((1.0 - occlusion), 1.0, clamp((luminance * _e11), 0.0, 1.0));
+    return lerp(visibility, (1.0).xxx, clamp((luminance * _e11), 0.0, 1.0));
+}
+
+float3 bounced(float visibility_1, int2 px_6)
+{
+    return (visibility_1).xxx;
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -495,8 +503,8 @@ float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float3 _e12 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e13 = load_normal(_e1);
     const Gathered _e14 = gather(_e1, _e2, _e12, _e13);
-    const float4 _e24 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx)));
-    return _e24;
+    const float4 _e25 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx), _e14.bent));
+    return _e25;
 }
 
 int naga_neg(int val) {
@@ -621,7 +629,8 @@ float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_2);
     float4 color_2 = color_tex.Load(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
-    const float _e12 = light_factor(occlusion_1, color_2.xyz);
-    return float4(((color_2.xyz * _e12) + _e5.bleed), color_2.w);
+    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    const float3 _e14 = light_factor(_e12, color_2.xyz);
+    return float4(((color_2.xyz * _e14) + _e5.bleed), color_2.w);
 }

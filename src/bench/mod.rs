@@ -32,7 +32,7 @@ use crate::context::Context;
 use crate::emit;
 use crate::error::{Error, Result};
 use crate::gpu::{self, Api, Language};
-use crate::metrics::{self, ErrorStats};
+use crate::metrics::{self, AngleStats, ErrorStats};
 use crate::progress::progress;
 use crate::reference::{self, ReferenceStats};
 use crate::render::{self, Emitted};
@@ -168,6 +168,9 @@ pub struct VariantResult {
     pub error_raw: ErrorStats,
     /// What the composite pass reads (after the blur; the same as raw without one).
     pub error: ErrorStats,
+    /// With bent normals: their angle to the reference bent normal, and for scale the angle
+    /// of the plain normal to it (what an engine without bent normals uses).
+    pub bent_normal: Option<BentNormalError>,
     pub time: Timing,
     pub static_cost: StaticCost,
     pub on_frontier: bool,
@@ -177,6 +180,12 @@ pub struct VariantResult {
     pub image: String,
     #[serde(skip)]
     pub heat_map: String,
+}
+
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct BentNormalError {
+    pub error: AngleStats,
+    pub normal_as_bent: AngleStats,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -299,6 +308,19 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
         reference_values.push(values);
     }
 
+    // The reference bent normals, per radius, only where a variant has bent normals (they are
+    // traced afresh: the cache holds occlusion only).
+    let mut bent_references: Vec<Option<Vec<[f32; 3]>>> = vec![None; radii.len()];
+    for named in variants.iter().filter(|n| n.variant.ao.is_some_and(|ao| ao.method.bent_normals())) {
+        let radius = render::knob_on(&scene, &named.variant, KnobId::radius);
+        let i = radii.iter().position(|r| r.to_bits() == radius.to_bits()).expect("radius collected above");
+        if bent_references[i].is_none() {
+            let seed = reference::DEFAULT_SEED;
+            bent_references[i] = Some(reference::reference_bent_normals(&scene, &g, Some(radius), opts.spp, seed));
+        }
+    }
+    let normals: Vec<[f32; 3]> = g.normal.iter().map(|n| [n[0], n[1], n[2]]).collect();
+
     let bar = progress(variants.len(), "bench");
 
     let gpus = ctx.gpus();
@@ -328,6 +350,13 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
                 metrics::upscale_nearest(&rendered.ao_raw, rendered.ao_raw_size, (rendered.width, rendered.height));
             let error_raw = metrics::masked_error(&raw, truth, &mask);
             let error = metrics::masked_error(&rendered.ao, truth, &mask);
+            let bent_normal = bent_references[reference]
+                .as_ref()
+                .filter(|_| !emitted.layout.results.bent_normal.is_none())
+                .map(|truth| BentNormalError {
+                    error: metrics::masked_angle_error(&rendered.bent_normal, truth, &mask),
+                    normal_as_bent: metrics::masked_angle_error(&normals, truth, &mask),
+                });
             let time = timing(&timings);
             let passes: Vec<PassCost> = emitted
                 .layout
@@ -356,6 +385,7 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
                 radius,
                 error_raw,
                 error,
+                bent_normal,
                 time,
                 static_cost: StaticCost {
                     taps_per_pixel: taps,

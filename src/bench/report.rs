@@ -85,6 +85,10 @@ pub fn notes(report: &Report) -> String {
         s,
         "results.csv: a header line, then one row per variant by RMSE after the blur; an empty cell is a pass the variant does not have."
     );
+    let _ = writeln!(
+        s,
+        "bent_normal_*: with bent normals, the angle in degrees to the reference bent normal (the mean unoccluded direction of the same rays), mean and 95th percentile over geometry pixels; normal_as_bent_mean_deg: the plain normal's angle to it, for scale."
+    );
     s
 }
 
@@ -132,6 +136,7 @@ pub fn csv(report: &Report) -> String {
         header.extend([format!("{p}_image_loads"), format!("{p}_expressions"), format!("{p}_spirv_words")]);
     }
     header.extend(["image_loads_per_pixel", "expressions_per_pixel", "spirv_words", "on_frontier"].map(String::from));
+    header.extend(["bent_normal_mean_deg", "bent_normal_p95_deg", "normal_as_bent_mean_deg"].map(String::from));
     let _ = writeln!(s, "{}", header.join(","));
     for &i in &by_error(report) {
         let v = &report.variants[i];
@@ -181,6 +186,12 @@ pub fn csv(report: &Report) -> String {
             v.static_cost.spirv_words.to_string(),
             v.on_frontier.to_string(),
         ]);
+        match &v.bent_normal {
+            Some(b) => row.extend(
+                [b.error.mean_degrees, b.error.p95_degrees, b.normal_as_bent.mean_degrees].map(|x| x.to_string()),
+            ),
+            None => row.extend([String::new(), String::new(), String::new()]),
+        }
         let _ = writeln!(s, "{}", row.iter().map(|c| csv_cell(c)).collect::<Vec<_>>().join(","));
     }
     s
@@ -244,7 +255,7 @@ pub fn html(report: &Report) -> String {
     for p in &passes {
         let _ = write!(s, "<th>{} ms median / min</th>", esc(p));
     }
-    s.push_str("<th>image loads / px</th><th>AO pass loads</th><th>expressions / px</th><th>SPIR-V words</th></tr>\n");
+    s.push_str("<th>image loads / px</th><th>AO pass loads</th><th>expressions / px</th><th>SPIR-V words</th><th>bent normal error deg mean / p95 (plain normal)</th></tr>\n");
     for &i in &by_error(report) {
         let v = &report.variants[i];
         let _ = write!(
@@ -285,8 +296,14 @@ pub fn html(report: &Report) -> String {
         let ao_loads = pass_cost(v, crate::graph::AO_PASS).map_or(String::new(), |c| c.cost.image_loads.to_string());
         let _ = writeln!(
             s,
-            "<td>{}</td><td>{ao_loads}</td><td>{}</td><td>{}</td></tr>",
-            v.static_cost.image_loads_per_pixel, v.static_cost.expressions_per_pixel, v.static_cost.spirv_words
+            "<td>{}</td><td>{ao_loads}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            v.static_cost.image_loads_per_pixel,
+            v.static_cost.expressions_per_pixel,
+            v.static_cost.spirv_words,
+            v.bent_normal.map_or(String::new(), |b| format!(
+                "{:.1} / {:.1} ({:.1})",
+                b.error.mean_degrees, b.error.p95_degrees, b.normal_as_bent.mean_degrees
+            ))
         );
     }
     s.push_str("</table>\n");

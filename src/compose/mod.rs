@@ -17,8 +17,8 @@ use crate::assets::Source;
 use crate::error::{Error, Result};
 use crate::graph::{PassGraph, VERTEX_ENTRY};
 use crate::variant::{
-    Ao, Bleed, Blur, Depth, Encoding, Formula, Inputs, Kernel, Luminance, Method, Named, Noise, Normals, Precision,
-    Resolution, Variant,
+    Ao, Bleed, Blur, Depth, Encoding, Formula, Inputs, Kernel, Luminance, Method, MultiBounce, Named, Noise, Normals,
+    Output, Precision, Resolution, Variant,
 };
 
 /// The name the generated part of the source goes by in error messages.
@@ -63,8 +63,12 @@ pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
                 Kernel::ScreenAxes { .. } => t("kernel/screen_axes.wgsl", "kernel: ScreenAxes"),
             });
         }
-        Method::Horizon { .. } => {
+        Method::Horizon { bent_normals, .. } => {
             files.push(t("formula/gtao.wgsl", "ao: Horizon"));
+            files.push(match bent_normals {
+                false => t("bent_normal/off.wgsl", "ao: Horizon"),
+                true => t("bent_normal/horizon.wgsl", "ao: Horizon(bent_normals: true)"),
+            });
             files.push(t("kernel/horizon.wgsl", "ao: Horizon"));
         }
     }
@@ -72,9 +76,19 @@ pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
         Bleed::Off => t("bleed/off.wgsl", "bleed: Off"),
         Bleed::OneBounce => t("bleed/one_bounce.wgsl", "bleed: OneBounce"),
     });
+    // What the AO textures carry besides occlusion (Ao::conflict keeps bleed and bent apart).
+    files.push(match (v.bleed, v.method.bent_normals()) {
+        (Bleed::OneBounce, _) => t("texel/bleed.wgsl", "bleed: OneBounce"),
+        (Bleed::Off, true) => t("texel/bent_normal.wgsl", "ao: Horizon(bent_normals: true)"),
+        (Bleed::Off, false) => t("texel/occlusion.wgsl", "bleed: Off"),
+    });
     files.push(match v.luminance {
         Luminance::Off => t("luminance/off.wgsl", "luminance: Off"),
         Luminance::Modulate => t("luminance/modulate.wgsl", "luminance: Modulate"),
+    });
+    files.push(match v.multi_bounce {
+        MultiBounce::Off => t("multi_bounce/off.wgsl", "multi_bounce: Off"),
+        MultiBounce::Gtao => t("multi_bounce/gtao.wgsl", "multi_bounce: Gtao"),
     });
     files.push(t("passes/fullscreen.wgsl", "every variant"));
     if v.resolution == Resolution::Half {
@@ -92,7 +106,10 @@ pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
     if v.resolution == Resolution::Half {
         files.push(t("passes/upsample.wgsl", "resolution: Half"));
     }
-    files.push(t("passes/composite.wgsl", "every variant"));
+    files.push(match v.output {
+        Output::Composite => t("passes/composite.wgsl", "output: Composite"),
+        Output::Visibility => t("passes/visibility.wgsl", "output: Visibility"),
+    });
     files
 }
 
@@ -236,6 +253,10 @@ impl Composer {
     }
 
     fn compose_one(&self, named: &Named) -> Result<Composed> {
+        // A file refuses these at the field; a variant built in code gets the same words.
+        if let Some(message) = named.variant.ao.and_then(|ao| ao.conflict()) {
+            return Err(Error::Variant { path: named.name.clone().into(), message: message.to_owned() });
+        }
         let (source, line_map) = self.source(&named.variant)?;
         let mut module = naga::front::wgsl::parse_str(&source).map_err(|e| {
             let labels: Vec<(naga::Span, String)> = e.labels().map(|(span, label)| (span, label.to_owned())).collect();

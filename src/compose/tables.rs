@@ -51,7 +51,7 @@ pub fn generated_wgsl(variant: &Variant) -> String {
             writeln!(out, "const AXIS_STEPS: u32 = {}u;", steps.0).unwrap();
             write_vec3_table(&mut out, "axis_at", &axis_pattern());
         }
-        Method::Horizon { slices, steps } => {
+        Method::Horizon { slices, steps, .. } => {
             writeln!(out, "const HORIZON_SLICES: u32 = {}u;", slices.0).unwrap();
             writeln!(out, "const HORIZON_STEPS: u32 = {}u;", steps.0).unwrap();
         }

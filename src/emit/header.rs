@@ -52,8 +52,11 @@ pub fn conventions(c: &Composed, target: Target) -> Vec<String> {
             ao.meaning
         ));
     }
-    if let Some(f) = graph.texture(graph.final_color) {
+    if let Some(f) = graph.final_color.and_then(|name| graph.texture(name)) {
         lines.push(format!("Final color: {} ({}): {}.", f.name, f.format.name(), f.meaning));
+    }
+    if let Some(f) = graph.visibility.and_then(|name| graph.texture(name)) {
+        lines.push(format!("Output, the AO alone: {} ({}): {}.", f.name, f.format.name(), f.meaning));
     }
     if c.variant.precision() == Precision::F16 {
         let (ao_math, note) = target.f16_support();

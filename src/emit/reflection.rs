@@ -41,7 +41,7 @@ pub(crate) fn conventions(inputs: &Inputs) -> Conventions {
         sky: inputs.depth.sky().to_owned(),
         normal: inputs.normals.convention().to_owned(),
         view_space: format!("right-handed, camera looks down -Z; position from inv_proj; {rows}; {ndc}"),
-        ao: "occlusion in [0, 1], 0 = unoccluded; final = color * light_factor + bleed".to_owned(),
+        ao: "occlusion in [0, 1], 0 = unoccluded; visibility = light_factor(1 - occlusion); final = color * visibility + bleed".to_owned(),
     }
 }
 
@@ -143,7 +143,10 @@ pub fn build(c: &Composed, layout: &Layout, files: &[OutputFile]) -> Reflection 
         results: Results {
             ao: graph.ao.map(str::to_owned),
             ao_raw: graph.ao_raw.map(str::to_owned),
-            final_color: graph.final_color.to_owned(),
+            final_color: graph.final_color.map(str::to_owned),
+            visibility: graph.visibility.map(str::to_owned),
+            bleed: graph.bleed.map(str::to_owned),
+            bent_normal: graph.bent_normal.map(str::to_owned),
         },
         precision: precision(&c.variant),
         files: Files { wgsl: find(".wgsl"), hlsl: find(".hlsl"), spirv: find(".spv"), glsl, glsl_es },

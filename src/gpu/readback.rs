@@ -132,20 +132,26 @@ pub(super) fn rendered(
         images.insert(name.clone(), image);
     }
     // A variant without AO (`ao: Off`) has no AO texture: its occlusion reads back as 0. With
-    // bleed the AO texture is rgba (rgb = bounce light, a = occlusion).
+    // bleed or bent normals the AO texture is rgba (rgb = bounce light or bent normal, a =
+    // occlusion).
     let results = &layout.results;
-    let bleed_on = match &results.ao {
+    let rgba = match &results.ao {
         Some(ao) => layout.texture(ao)?.format == Format::Rgba32float,
         None => false,
     };
     let occlusion_of =
-        |img: &Vec<[f32; 4]>| -> Vec<f32> { img.iter().map(|t| if bleed_on { t[3] } else { t[0] }).collect() };
+        |img: &Vec<[f32; 4]>| -> Vec<f32> { img.iter().map(|t| if rgba { t[3] } else { t[0] }).collect() };
+    let rgb_of = |name: &Option<String>| -> Vec<[f32; 3]> {
+        match name.as_ref().and_then(|n| images.get(n)) {
+            Some(img) => img.iter().map(|t| [t[0], t[1], t[2]]).collect(),
+            None => vec![[0.0; 3]; n],
+        }
+    };
     let no_ao = vec![[0.0f32; 4]; n];
     let image = |name: &Option<String>| name.as_ref().and_then(|n| images.get(n)).unwrap_or(&no_ao);
     let ao_image = image(&results.ao);
-    let final_color = images
-        .get(&results.final_color)
-        .ok_or_else(|| Error::Gpu(format!("no pass writes the final color `{}`", results.final_color)))?;
+    let output = results.output().ok_or_else(|| Error::Gpu("reflection names no final color or visibility".into()))?;
+    let final_color = images.get(output).ok_or_else(|| Error::Gpu(format!("no pass writes the output `{output}`")))?;
     Ok(Rendered {
         width: w,
         height: h,
@@ -153,7 +159,10 @@ pub(super) fn rendered(
         ao_raw: occlusion_of(image(&results.ao_raw)),
         ao_raw_size: results.ao_raw.as_deref().and_then(|n| sizes.get(n)).copied().unwrap_or((w, h)),
         ao: occlusion_of(ao_image),
-        bleed: ao_image.iter().map(|t| if bleed_on { [t[0], t[1], t[2]] } else { [0.0; 3] }).collect(),
+        bleed: rgb_of(&results.bleed),
+        bent_normal: rgb_of(&results.bent_normal),
+        has_bent_normal: results.bent_normal.is_some(),
+        visibility_output: results.visibility.is_some(),
         final_color: final_color.clone(),
         pass_ns,
     })

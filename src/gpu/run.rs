@@ -10,7 +10,7 @@ use glam::Mat4;
 use super::readback;
 use super::{Gpu, Shaders};
 use crate::error::{Error, Result};
-use crate::graph::{Format, INPUT_COLOR, INPUT_DEPTH, INPUT_NORMAL};
+use crate::graph::{Format, INPUT_ALBEDO, INPUT_COLOR, INPUT_DEPTH, INPUT_NORMAL};
 use crate::reflection::{BindingKind, Reflection};
 
 /// A reflection texture's format as wgpu's.
@@ -38,6 +38,8 @@ pub struct Inputs<'a> {
     pub normal: &'a [[f32; 4]],
     /// Direct-lit linear color.
     pub color: &'a [[f32; 4]],
+    /// Linear albedo, for multi-bounce.
+    pub albedo: &'a [[f32; 4]],
     /// The projection the depth was made with (reversed-Z for the canonical inputs).
     pub projection: Mat4,
     /// World -> view, for world-space normal input.
@@ -60,6 +62,14 @@ pub struct Rendered {
     pub ao: Vec<f32>,
     /// One-bounce light as the composite pass reads it (zeros without bleed).
     pub bleed: Vec<[f32; 3]>,
+    /// The bent normal after the blur and upsample (zeros without bent normals).
+    pub bent_normal: Vec<[f32; 3]>,
+    /// Whether the variant has bent normals.
+    pub has_bent_normal: bool,
+    /// Whether the last pass writes the visibility (`output: Visibility`) rather than a color.
+    pub visibility_output: bool,
+    /// What the last pass writes: the final color, or with `output: Visibility` the visibility
+    /// (in r, or rgb + a with multi-bounce).
     pub final_color: Vec<[f32; 4]>,
     /// GPU time per pass in nanoseconds, when the adapter has timestamp queries.
     pub pass_ns: Vec<(String, u64)>,
@@ -191,7 +201,7 @@ fn prepare(
 ) -> Result<Prepared> {
     let (w, h) = (inputs.width, inputs.height);
     let n = (w * h) as usize;
-    if inputs.depth.len() != n || inputs.normal.len() != n || inputs.color.len() != n {
+    if inputs.depth.len() != n || inputs.normal.len() != n || inputs.color.len() != n || inputs.albedo.len() != n {
         return Err(Error::Gpu(format!("G-buffer sizes do not match {w}x{h}")));
     }
     let device = &gpu.device;
@@ -226,10 +236,11 @@ fn prepare(
 
     // The G-buffer inputs the variant lists (an `ao: Off` variant reads color only).
     let mut textures: BTreeMap<String, wgpu::Texture> = BTreeMap::new();
-    let gbuffer: [(&str, &[f32], usize); 3] = [
+    let gbuffer: [(&str, &[f32], usize); 4] = [
         (INPUT_DEPTH, inputs.depth, 1),
         (INPUT_NORMAL, bytemuck::cast_slice(inputs.normal), 4),
         (INPUT_COLOR, bytemuck::cast_slice(inputs.color), 4),
+        (INPUT_ALBEDO, bytemuck::cast_slice(inputs.albedo), 4),
     ];
     for (name, data, channels) in gbuffer {
         let Ok(format) = texture_format(layout, name) else { continue };

@@ -30,6 +30,7 @@ pub struct Encoded {
     /// The normal texels as f32 channels, before the texture format stores them.
     pub normal: Vec<[f32; 4]>,
     pub color: Vec<[f32; 4]>,
+    pub albedo: Vec<[f32; 4]>,
     pub projection: Mat4,
     pub view: Mat4,
 }
@@ -120,13 +121,14 @@ pub fn encode(g: &GBuffer, camera: &Camera, inputs: &Inputs, far: Far, depth_sca
             Normals::World(e) => encode_normal(view_to_world.transform_vector3(nv), e),
         });
     }
-    let mut color = g.color.clone();
+    let (mut color, mut albedo) = (g.color.clone(), g.albedo.clone());
     if inputs.origin == Origin::BottomLeft {
         flip_rows(&mut depth, w);
         flip_rows(&mut normal, w);
         flip_rows(&mut color, w);
+        flip_rows(&mut albedo, w);
     }
-    Encoded { width: w, height: h, depth, normal, color, projection: target.as_mat4(), view: view.as_mat4() }
+    Encoded { width: w, height: h, depth, normal, color, albedo, projection: target.as_mat4(), view: view.as_mat4() }
 }
 
 /// A unit vector's texel in an encoding (the zero normal of a sky texel stays zero as floats).

@@ -8,8 +8,8 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use super::{
-    Ao, Bleed, Blur, Formula, HorizonCount, Inputs, Kernel, Luminance, Method, Noise, Params, Precision, Profile,
-    Resolution, Variant,
+    Ao, Bleed, Blur, Formula, HorizonCount, Inputs, Kernel, Luminance, Method, MultiBounce, Noise, Output, Params,
+    Precision, Profile, Resolution, Variant,
 };
 use crate::error::{Error, Result};
 use crate::locate::{self, Seg};
@@ -34,6 +34,10 @@ pub struct VariantFile {
     resolution: Option<Resolution>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     precision: Option<Precision>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    output: Option<Output>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    multi_bounce: Option<MultiBounce>,
     #[serde(default)]
     params: Params,
 }
@@ -52,6 +56,8 @@ enum AoChoice {
         slices: HorizonCount,
         #[serde(default)]
         steps: HorizonCount,
+        #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+        bent_normals: bool,
     },
 }
 
@@ -60,7 +66,7 @@ impl AoChoice {
         match self {
             AoChoice::Off => None,
             AoChoice::Taps { kernel, formula } => Some(Method::Taps { kernel, formula }),
-            AoChoice::Horizon { slices, steps } => Some(Method::Horizon { slices, steps }),
+            AoChoice::Horizon { slices, steps, bent_normals } => Some(Method::Horizon { slices, steps, bent_normals }),
         }
     }
 }
@@ -78,6 +84,8 @@ impl From<Variant> for VariantFile {
                 luminance: None,
                 resolution: None,
                 precision: None,
+                output: None,
+                multi_bounce: None,
                 params: v.params,
             };
         };
@@ -87,7 +95,7 @@ impl From<Variant> for VariantFile {
             inputs: Some(ao.inputs).filter(|i| !i.is_canonical() && ao.profile.is_none()),
             ao: match ao.method {
                 Method::Taps { kernel, formula } => AoChoice::Taps { kernel, formula },
-                Method::Horizon { slices, steps } => AoChoice::Horizon { slices, steps },
+                Method::Horizon { slices, steps, bent_normals } => AoChoice::Horizon { slices, steps, bent_normals },
             },
             noise: Some(ao.noise),
             blur: Some(ao.blur),
@@ -96,6 +104,9 @@ impl From<Variant> for VariantFile {
             // Full resolution and f32 are left out, as a user writes them.
             resolution: Some(ao.resolution).filter(|r| !r.is_full()),
             precision: Some(ao.precision).filter(|p| !p.is_f32()),
+            // So are the composite output and no multi-bounce.
+            output: Some(ao.output).filter(|o| *o != Output::Composite),
+            multi_bounce: Some(ao.multi_bounce).filter(|m| *m != MultiBounce::Off),
             params: v.params,
         }
     }
@@ -109,7 +120,7 @@ struct Refusal {
 
 impl VariantFile {
     /// The stage fields written in the file, in file order.
-    fn stages(&self) -> [(&'static str, bool); 8] {
+    fn stages(&self) -> [(&'static str, bool); 10] {
         [
             ("profile", self.profile.is_some()),
             ("inputs", self.inputs.is_some()),
@@ -119,6 +130,8 @@ impl VariantFile {
             ("luminance", self.luminance.is_some()),
             ("resolution", self.resolution.is_some()),
             ("precision", self.precision.is_some()),
+            ("output", self.output.is_some()),
+            ("multi_bounce", self.multi_bounce.is_some()),
         ]
     }
 
@@ -136,7 +149,8 @@ impl VariantFile {
                         field: vec![Seg::Field(field)],
                         message: format!(
                             "`ao: Off` has no stages to set: remove `{field}` (profile, inputs, noise, blur, \
-                             bleed, luminance, resolution and precision belong to an AO method)"
+                             bleed, luminance, resolution, precision, output and multi_bounce belong to an AO \
+                             method)"
                         ),
                     });
                 }
@@ -156,10 +170,15 @@ impl VariantFile {
                     luminance: self.luminance.unwrap_or_default(),
                     resolution: self.resolution.unwrap_or_default(),
                     precision: self.precision.unwrap_or_default(),
+                    output: self.output.unwrap_or_default(),
+                    multi_bounce: self.multi_bounce.unwrap_or_default(),
                 }),
                 params: self.params,
             },
         };
+        if let Some(message) = variant.ao.and_then(|ao| ao.conflict()) {
+            return Err(Refusal { field: vec![Seg::Field("bleed")], message: message.to_owned() });
+        }
         let used = variant.knobs();
         for (id, value) in variant.params.set_values() {
             if value.is_some() && !used.contains(&id) {

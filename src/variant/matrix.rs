@@ -1,20 +1,22 @@
 //! The full permutation matrix: every combination of structural choices at default numbers.
 
 use super::{
-    Ao, Bleed, Blur, Count, Depth, Encoding, Formula, Inputs, Kernel, Luminance, Method, Named, NdcY, Noise, Normals,
-    Origin, Params, Precision, Resolution, Variant,
+    Ao, Bleed, Blur, Count, Depth, Encoding, Formula, Inputs, Kernel, Luminance, Method, MultiBounce, Named, NdcY,
+    Noise, Normals, Origin, Output, Params, Precision, Resolution, Variant,
 };
 
 pub const KERNELS: [Kernel; 3] =
     [Kernel::CrytekSphere, Kernel::Hemisphere { samples: Count(16) }, Kernel::ScreenAxes { steps: Count(4) }];
 pub const FORMULAS: [Formula; 3] = [Formula::Seed, Formula::Mendez, Formula::DepthCompare];
-pub const HORIZON: Method = Method::Horizon { slices: Count(2), steps: Count(2) };
+pub const HORIZON: Method = Method::Horizon { slices: Count(2), steps: Count(2), bent_normals: false };
 pub const NOISES: [Noise; 2] = [Noise::Off, Noise::Rotation4x4];
 pub const BLURS: [Blur; 3] = [Blur::Off, Blur::Box4x4, Blur::Bilateral13];
 pub const BLEEDS: [Bleed; 2] = [Bleed::Off, Bleed::OneBounce];
 pub const LUMINANCES: [Luminance; 2] = [Luminance::Off, Luminance::Modulate];
 pub const RESOLUTIONS: [Resolution; 2] = [Resolution::Full, Resolution::Half];
 pub const PRECISIONS: [Precision; 2] = [Precision::F32, Precision::F16];
+pub const OUTPUTS: [Output; 2] = [Output::Composite, Output::Visibility];
+pub const MULTI_BOUNCES: [MultiBounce; 2] = [MultiBounce::Off, MultiBounce::Gtao];
 
 /// Every method: each per-tap kernel with each per-tap formula, then the horizon method.
 pub fn methods() -> Vec<Method> {
@@ -58,6 +60,8 @@ pub fn full() -> Vec<Named> {
                                     luminance,
                                     resolution,
                                     precision,
+                                    output: Output::Composite,
+                                    multi_bounce: MultiBounce::Off,
                                 }));
                             }
                         }
@@ -95,6 +99,8 @@ pub fn sampled() -> Vec<Named> {
                     luminance: LUMINANCES[(j + r) % LUMINANCES.len()],
                     resolution,
                     precision,
+                    output: Output::Composite,
+                    multi_bounce: MultiBounce::Off,
                 }));
             }
         }
@@ -143,9 +149,42 @@ pub fn conventions() -> Vec<Named> {
                 luminance: LUMINANCES[(k / 2) % LUMINANCES.len()],
                 resolution: RESOLUTIONS[m % RESOLUTIONS.len()],
                 precision: PRECISIONS[(m / 2) % PRECISIONS.len()],
+                output: Output::Composite,
+                multi_bounce: MultiBounce::Off,
             }));
         }
     }
+    out
+}
+
+/// The outputs other than the composite, and multi-bounce, with every method (the horizon
+/// method with and without bent normals), the stages cycled over them so that each output meets
+/// every blur, resolution and precision. `ssaogen matrix` composes these after [`conventions`].
+pub fn outputs() -> Vec<Named> {
+    let bent = Method::Horizon { slices: Count(2), steps: Count(2), bent_normals: true };
+    let choices = OUTPUTS.iter().flat_map(|&o| MULTI_BOUNCES.iter().map(move |&m| (o, m)));
+    let mut out = Vec::new();
+    // The first pair (the composite without multi-bounce) is the rest of the matrix.
+    for (c, (output, multi_bounce)) in choices.skip(1).enumerate() {
+        for (m, method) in methods().into_iter().chain([bent]).enumerate() {
+            let k = c + m;
+            let ao = Ao {
+                noise: NOISES[k % NOISES.len()],
+                blur: BLURS[k % BLURS.len()],
+                // The bent normal takes the AO texture's rgb, which the bleed needs.
+                bleed: if method.bent_normals() { Bleed::Off } else { BLEEDS[(k / 3) % BLEEDS.len()] },
+                luminance: LUMINANCES[(k / 2) % LUMINANCES.len()],
+                resolution: RESOLUTIONS[m % RESOLUTIONS.len()],
+                precision: PRECISIONS[(m / 2) % PRECISIONS.len()],
+                output,
+                multi_bounce,
+                ..Ao::plain(method)
+            };
+            out.push(variant(ao));
+        }
+    }
+    // The bent normal through the composite as well (it is written beside the final color).
+    out.push(variant(Ao { blur: Blur::Bilateral13, resolution: Resolution::Half, ..Ao::plain(bent) }));
     out
 }
 
@@ -168,7 +207,9 @@ pub fn matrix_name(v: &Variant) -> String {
         Method::Taps { kernel: Kernel::CrytekSphere, .. } => "sphere".to_owned(),
         Method::Taps { kernel: Kernel::Hemisphere { samples }, .. } => format!("hemi{}", samples.0),
         Method::Taps { kernel: Kernel::ScreenAxes { steps }, .. } => format!("axes{}", steps.0),
-        Method::Horizon { slices, steps } => format!("horizon{}x{}", slices.0, steps.0),
+        Method::Horizon { slices, steps, bent_normals } => {
+            format!("horizon{}x{}{}", slices.0, steps.0, if bent_normals { "bent" } else { "" })
+        }
     };
     let noise = match v.noise {
         Noise::Off => "nonoise",
@@ -196,7 +237,18 @@ pub fn matrix_name(v: &Variant) -> String {
     // Full resolution and f32 are the defaults and leave no suffix, so older names stay valid.
     let resolution = if v.resolution.is_full() { "" } else { "-half" };
     let precision = if v.precision.is_f32() { "" } else { "-f16" };
-    format!("{kernel}-{noise}-{formula}-{blur}-{bleed}-{lum}{resolution}{precision}{}", inputs_suffix(&v.inputs))
+    let output = match v.output {
+        Output::Composite => "",
+        Output::Visibility => "-vis",
+    };
+    let multi_bounce = match v.multi_bounce {
+        MultiBounce::Off => "",
+        MultiBounce::Gtao => "-mb",
+    };
+    format!(
+        "{kernel}-{noise}-{formula}-{blur}-{bleed}-{lum}{resolution}{precision}{output}{multi_bounce}{}",
+        inputs_suffix(&v.inputs)
+    )
 }
 
 /// `-i<depth><normals><origin><ndc y>` for the input conventions, one letter or two each (depth

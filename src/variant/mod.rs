@@ -48,6 +48,11 @@ pub struct Ao {
     pub resolution: Resolution,
     /// Precision of the AO math (positions and sample deltas always stay f32).
     pub precision: Precision,
+    /// What the last pass writes: the composited color, or the AO alone for an engine to apply.
+    pub output: Output,
+    /// The GTAO paper's multi-bounce fit, which brightens the visibility by the albedo (an input
+    /// texture then).
+    pub multi_bounce: MultiBounce,
 }
 
 /// How the AO pass estimates occlusion.
@@ -65,6 +70,10 @@ pub enum Method {
         slices: HorizonCount,
         #[serde(default)]
         steps: HorizonCount,
+        /// Also the bent normal (the mean unoccluded direction, XeGTAO's closed form per slice),
+        /// carried with the occlusion through the blur and upsample.
+        #[serde(default)]
+        bent_normals: bool,
     },
 }
 
@@ -166,6 +175,26 @@ pub enum Luminance {
     Modulate,
 }
 
+/// What the last pass writes.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Output {
+    /// The color with the AO applied: color * light + bleed (the 2017 SSAO talk's composite).
+    #[default]
+    Composite,
+    /// The AO alone, as engines apply it to their indirect light: r = visibility (1 - occlusion,
+    /// after luminance modulation), rgb per channel with multi-bounce.
+    Visibility,
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum MultiBounce {
+    #[default]
+    Off,
+    /// Jimenez et al. 2016 ("Practical Real-Time Strategies for Accurate Indirect Occlusion"),
+    /// the cubic fit of multi-bounce visibility from visibility and albedo, per channel.
+    Gtao,
+}
+
 /// A structural count, range-checked while parsing: MIN..=MAX, DEFAULT when omitted.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 #[serde(transparent)]
@@ -213,8 +242,12 @@ impl Method {
     pub fn taps(&self) -> u32 {
         match *self {
             Method::Taps { kernel, .. } => kernel.taps(),
-            Method::Horizon { slices, steps } => 2 * slices.0 * steps.0,
+            Method::Horizon { slices, steps, .. } => 2 * slices.0 * steps.0,
         }
+    }
+    /// Whether the AO carries a bent normal (only the horizon method computes one).
+    pub fn bent_normals(&self) -> bool {
+        matches!(self, Method::Horizon { bent_normals: true, .. })
     }
     /// Whether the method orients itself by the normal (needs the normal buffer): all but
     /// Crytek's sphere, which samples the whole sphere.
@@ -227,7 +260,7 @@ impl Method {
             Method::Taps { kernel: Kernel::CrytekSphere, .. } => "CrytekSphere".into(),
             Method::Taps { kernel: Kernel::Hemisphere { samples }, .. } => format!("Hemisphere({})", samples.0),
             Method::Taps { kernel: Kernel::ScreenAxes { steps }, .. } => format!("ScreenAxes({})", steps.0),
-            Method::Horizon { slices, steps } => format!("Horizon({}x{})", slices.0, steps.0),
+            Method::Horizon { slices, steps, .. } => format!("Horizon({}x{})", slices.0, steps.0),
         }
     }
     /// The occlusion formula as the reports label it; the horizon method's is GTAO's integral.
@@ -254,7 +287,16 @@ impl Ao {
             luminance: Luminance::Off,
             resolution: Resolution::Full,
             precision: Precision::F32,
+            output: Output::Composite,
+            multi_bounce: MultiBounce::Off,
         }
+    }
+
+    /// Why these choices cannot go together, if they cannot: the one pair the types admit that
+    /// the AO texture cannot carry (its rgb holds either the bleed or the bent normal).
+    pub fn conflict(&self) -> Option<&'static str> {
+        (self.method.bent_normals() && self.bleed == Bleed::OneBounce)
+            .then_some("bent normals and `bleed: OneBounce` both need the AO texture's rgb: turn one of them off")
     }
 }
 

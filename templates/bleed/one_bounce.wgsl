@@ -1,7 +1,5 @@
 // One bounce of indirect light (Simple SSAO, in the 2017 SSAO talk): each tap adds its lit color, weighted by how its
-// normal faces the pixel, how straight above the pixel it is, and how near. The AO target is
-// RGBA32Float: rgb = bleed, a = occlusion.
-alias AoTexel = vec4<f32>;
+// normal faces the pixel, how straight above the pixel it is, and how near.
 
 fn bleed_term(p: vec3<f32>, n: vec3<f32>, s: vec3<f32>, t: vec2<i32>) -> vec3<f32> {
     let diff = s - p;
@@ -18,13 +16,4 @@ fn bleed_term(p: vec3<f32>, n: vec3<f32>, s: vec3<f32>, t: vec2<i32>) -> vec3<f3
     let area_ratio = clamp(s.z / p.z, 0.0, 4.0);
     let color = textureLoad(color_tex, t, 0).rgb;
     return color * (area_ratio * fv * nv / falloff * params.bleed_strength);
-}
-
-fn pack_ao(g: Gathered) -> AoTexel {
-    return vec4<f32>(g.bleed, ao_f32(g.occlusion));
-}
-
-fn load_ao(px: vec2<i32>) -> Gathered {
-    let texel = textureLoad(ao_tex, px, 0);
-    return Gathered(aofloat(texel.a), texel.rgb);
 }

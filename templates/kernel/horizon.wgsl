@@ -1,7 +1,8 @@
 // Horizon-based AO (GTAO: Jimenez et al. 2016, in XeGTAO's formulation). HORIZON_SLICES
 // screen-space directions cross the pixel; along each, HORIZON_STEPS depth samples per side find
-// the highest horizon, and formula/gtao.wgsl integrates the visible arc between the two
-// horizons in closed form. Angles, weights and sums are aofloat; positions and deltas f32.
+// the highest horizon, and formula/gtao.wgsl integrates the visible arc between the two horizons
+// in closed form (bent_normal/ its mean direction). Angles, weights and sums are aofloat;
+// positions and deltas f32.
 
 const PI: f32 = 3.141592653589793;
 // XeGTAO: a sample nearer than 1.3 px would only see the centre texel.
@@ -76,7 +77,8 @@ fn gather(px: vec2<i32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>) -> Gathere
     let radius_px = effect_radius * pixels_per_unit(p, sizef);
     // Nothing to search when the radius projects to less than a pixel (or overflows).
     if !(radius_px >= PIXEL_TOO_CLOSE && radius_px < 1e30) {
-        return nothing_gathered();
+        // Nothing occludes: every direction above the surface is open.
+        return Gathered(aofloat(0.0), vec3<f32>(0.0), n);
     }
     let min_s = PIXEL_TOO_CLOSE / radius_px;
     let rot = noise_rotation(px);
@@ -84,6 +86,7 @@ fn gather(px: vec2<i32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>) -> Gathere
     var visibility = aofloat(0.0);
     var unoccluded = aofloat(0.0);
     var bleed = vec3<f32>(0.0);
+    var bent = vec3<f32>(0.0);
     for (var slice = 0u; slice < HORIZON_SLICES; slice++) {
         let phi = (f32(slice) + 0.5) / f32(HORIZON_SLICES) * PI;
         let base = vec2<f32>(cos(phi), sin(phi));
@@ -115,8 +118,9 @@ fn gather(px: vec2<i32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>) -> Gathere
         }
         visibility += slice_visibility(frame, horizon_cos0, horizon_cos1);
         unoccluded += slice_visibility(frame, frame.low_cos0, frame.low_cos1);
+        bent += slice_bent_normal(frame, horizon_cos0, horizon_cos1, ortho_dir, view_vec);
     }
     visibility = final_visibility(visibility / unoccluded);
     let samples = f32(2u * HORIZON_SLICES * HORIZON_STEPS);
-    return Gathered(aofloat(1.0) - visibility, bleed / samples);
+    return Gathered(aofloat(1.0) - visibility, bleed / samples, bent);
 }

@@ -19,5 +19,5 @@ fn tap(pixel: vec2<f32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>, k: vec3<f3
     if s.w == 0.0 {
         return nothing_gathered();
     }
-    return Gathered(formula_term(p, n, k, s.xyz), bleed_term(p, n, s.xyz, t));
+    return Gathered(formula_term(p, n, k, s.xyz), bleed_term(p, n, s.xyz, t), vec3<f32>(0.0));
 }

@@ -5,5 +5,6 @@ fn composite(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec4<f32>
     let color = textureLoad(color_tex, px, 0);
     let g = load_ao(px);
     let occlusion = clamp(ao_f32(g.occlusion), 0.0, 1.0);
-    return vec4<f32>(color.rgb * light_factor(occlusion, color.rgb) + g.bleed, color.a);
+    let light = light_factor(bounced(1.0 - occlusion, px), color.rgb);
+    return vec4<f32>(color.rgb * light + g.bleed, color.a);
 }

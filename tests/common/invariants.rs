@@ -67,12 +67,38 @@ pub fn check(case: &str, g: &GBuffer, r: &Rendered, bleed: [f32; 3]) -> Vec<Stri
         } else if !(0.0..=1.0).contains(&v) {
             fail("AO outside [0, 1]", at("ao", v));
         }
+        if r.has_bent_normal {
+            let b = r.bent_normal[i];
+            let len = (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt();
+            let unit = (len - 1.0).abs() <= 1e-3;
+            if !len.is_finite() || (g.is_sky(i) && len != 0.0) || (!g.is_sky(i) && !unit) {
+                fail("bent normal neither unit nor (for sky) zero", at("|bent normal|", len));
+            }
+        }
         let color = g.color[i];
         let out = r.final_color[i];
+        if r.visibility_output {
+            // The light factor: at least the visibility (luminance and multi-bounce only raise
+            // it), at most 1; 1 for sky.
+            let open = 1.0 - r.ao[i];
+            let channels = if out[3] == 0.0 { 1 } else { 3 };
+            for k in 0..channels {
+                let v = out[k];
+                if !v.is_finite() || v < open - 1e-6 || v > 1.0 + 1e-6 {
+                    fail("visibility output outside [1 - ao, 1]", at(&format!("visibility[{k}] (1 - ao {open:e})"), v));
+                }
+            }
+            if g.is_sky(i) && out[0] != 1.0 {
+                fail("sky pixel's visibility != 1", at("visibility", out[0]));
+            }
+        }
         for k in 0..3 {
             let b = r.bleed[i][k];
             if !b.is_finite() || b < 0.0 || b > bleed[k] * (1.0 + 1e-5) + 1e-6 {
                 fail("bleed outside [0, bound]", at(&format!("bleed[{k}] (bound {:e})", bleed[k]), b));
+            }
+            if r.visibility_output {
+                continue;
             }
             let v = out[k];
             let hi = color[k] + bleed[k];
@@ -82,7 +108,7 @@ pub fn check(case: &str, g: &GBuffer, r: &Rendered, bleed: [f32; 3]) -> Vec<Stri
                 fail("final color outside [0, color + bleed bound]", at(&format!("final[{k}] (max {hi:e})"), v));
             }
         }
-        if out[3] != color[3] {
+        if !r.visibility_output && out[3] != color[3] {
             fail("final alpha != input alpha", at("final[3]", out[3]));
         }
         if g.is_sky(i) {
@@ -90,7 +116,7 @@ pub fn check(case: &str, g: &GBuffer, r: &Rendered, bleed: [f32; 3]) -> Vec<Stri
             if raw != 0.0 || r.ao[i] != 0.0 {
                 fail("sky pixel occluded", at("ao_raw, ao", raw.max(r.ao[i])));
             }
-            if out != color {
+            if !r.visibility_output && out != color {
                 fail("sky pixel's final color != input color", format!("({x}, {y}) {out:?} vs {color:?}"));
             }
         }

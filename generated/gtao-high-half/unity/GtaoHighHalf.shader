@@ -62,6 +62,8 @@ struct Gathered {
     int _pad1_1;
     int _pad1_2;
     float3 bleed;
+    int _pad2_0;
+    float3 bent;
     int _end_pad_0;
 };
 
@@ -270,16 +272,17 @@ float2 noise_rotation_at(uint i_1)
     }
 }
 
-Gathered ConstructGathered(float arg0, float3 arg1) {
+Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
     ret.bleed = arg1;
+    ret.bent = arg2;
     return ret;
 }
 
 Gathered nothing_gathered()
 {
-    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx);
+    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
     return gathered;
 }
 
@@ -393,13 +396,13 @@ float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_
 
 Gathered add_gathered(Gathered a_2, Gathered b_2)
 {
-    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
     return gathered_1;
 }
 
 Gathered scale_gathered(Gathered a_3, float s)
 {
-    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s));
+    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
     return gathered_2;
 }
 
@@ -521,6 +524,11 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
+float3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_1)
+{
+    return (0.0).xxx;
+}
+
 float3 bleed_term(float3 p_3, float3 n_4, float3 s_1, int2 t)
 {
     return (0.0).xxx;
@@ -533,7 +541,7 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, float3 n_5, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, float3 n_5, float3 view_vec_2, float low, float falloff_mul, float falloff_add)
 {
     bool local_4 = (bool)0;
 
@@ -569,7 +577,7 @@ HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, f
         return horizonsample_3;
     }
     float weight_1 = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight_1);
+    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_2), -1.0, 1.0), weight_1);
     const float3 _e73 = bleed_term(p_4, n_5, s_2, t_1);
     const HorizonSample horizonsample_4 = ConstructHorizonSample(cos_h, (_e73 * weight_1));
     return horizonsample_4;
@@ -588,9 +596,10 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     float visibility = 0.0;
     float unoccluded = 0.0;
     float3 bleed = (0.0).xxx;
+    float3 bent = (0.0).xxx;
     uint slice = 0u;
-    float horizon_cos0_1 = (float)0;
-    float horizon_cos1_1 = (float)0;
+    float horizon_cos0_2 = (float)0;
+    float horizon_cos1_2 = (float)0;
     uint step_ = (uint)0;
 
     float2 sizef = float2(size_6);
@@ -604,7 +613,7 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
     const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     Ray ray_dy = ConstructRay((_e36 - ray0_.a), (_e44 - ray0_.b));
-    float3 view_vec_2 = normalize((ray0_.a - ray0_.b));
+    float3 view_vec_3 = normalize((ray0_.a - ray0_.b));
     float _e54 = params.radius;
     float _e57 = params.radius_multiplier;
     float effect_radius = (_e54 * _e57);
@@ -623,40 +632,39 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     }
     bool _e83 = local_5;
     if (!(_e83)) {
-        const Gathered _e85 = nothing_gathered();
-        const Gathered gathered_3 = _e85;
+        const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_6);
         return gathered_3;
     }
     float min_s = (PIXEL_TOO_CLOSE / radius_px);
-    const float2 _e88 = noise_rotation(px_6);
-    const float _e89 = noise_jitter(px_6);
+    const float2 _e91 = noise_rotation(px_6);
+    const float _e92 = noise_jitter(px_6);
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e234 = slice;
-            slice = (_e234 + 1u);
+            uint _e245 = slice;
+            slice = (_e245 + 1u);
         }
         loop_init = false;
-        uint _e99 = slice;
-        if ((_e99 < HORIZON_SLICES)) {
+        uint _e105 = slice;
+        if ((_e105 < HORIZON_SLICES)) {
         } else {
             break;
         }
         {
-            uint _e102 = slice;
-            float phi = (((float(_e102) + 0.5) / 3.0) * PI);
+            uint _e108 = slice;
+            float phi = (((float(_e108) + 0.5) / 3.0) * PI);
             float2 base = float2(cos(phi), sin(phi));
-            float2 dir_1 = float2(((_e88.x * base.x) - (_e88.y * base.y)), ((_e88.y * base.x) + (_e88.x * base.y)));
+            float2 dir_1 = float2(((_e91.x * base.x) - (_e91.y * base.y)), ((_e91.y * base.x) + (_e91.x * base.y)));
             float2 omega = (float2(dir_1.x, (-1.0 * dir_1.y)) * radius_px);
             float3 direction_vec = float3(dir_1, 0.0);
-            float3 ortho_dir_1 = (direction_vec - (dot(direction_vec, view_vec_2) * view_vec_2));
-            const SliceFrame _e139 = slice_frame(n_6, view_vec_2, ortho_dir_1);
+            float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, view_vec_3) * view_vec_3));
+            const SliceFrame _e145 = slice_frame(n_6, view_vec_3, ortho_dir_2);
             Ray ray_step = ConstructRay(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
-            horizon_cos0_1 = _e139.low_cos0_;
-            horizon_cos1_1 = _e139.low_cos1_;
+            horizon_cos0_2 = _e145.low_cos0_;
+            horizon_cos1_2 = _e145.low_cos1_;
             step_ = 0u;
             uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
             bool loop_init_1 = true;
@@ -664,52 +672,58 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
                 if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
                 loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
                 if (!loop_init_1) {
-                    uint _e221 = step_;
-                    step_ = (_e221 + 1u);
+                    uint _e227 = step_;
+                    step_ = (_e227 + 1u);
                 }
                 loop_init_1 = false;
-                uint _e161 = step_;
-                if ((_e161 < HORIZON_STEPS)) {
+                uint _e167 = step_;
+                if ((_e167 < HORIZON_STEPS)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e164 = slice;
-                    uint _e165 = step_;
-                    float step_noise = frac((_e89 + (float((_e164 + (_e165 * HORIZON_STEPS))) * 0.618034)));
-                    uint _e174 = step_;
-                    float _e181 = params.sample_distribution_power;
-                    float s_3 = (pow(((float(_e174) + step_noise) / 3.0), _e181) + min_s);
+                    uint _e170 = slice;
+                    uint _e171 = step_;
+                    float step_noise = frac((_e92 + (float((_e170 + (_e171 * HORIZON_STEPS))) * 0.618034)));
+                    uint _e180 = step_;
+                    float _e187 = params.sample_distribution_power;
+                    float s_3 = (pow(((float(_e180) + step_noise) / 3.0), _e187) + min_s);
                     float2 offset = (omega * s_3);
                     Ray ray_a = ConstructRay((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
                     Ray ray_b = ConstructRay((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
-                    const HorizonSample _e205 = horizon_sample((centre + offset), ray_a, size_6, p_5, n_6, view_vec_2, _e139.low_cos0_, falloff_mul_1, falloff_add_1);
-                    const HorizonSample _e208 = horizon_sample((centre - offset), ray_b, size_6, p_5, n_6, view_vec_2, _e139.low_cos1_, falloff_mul_1, falloff_add_1);
-                    float _e209 = horizon_cos0_1;
-                    horizon_cos0_1 = max(_e209, _e205.cos_h);
-                    float _e212 = horizon_cos1_1;
-                    horizon_cos1_1 = max(_e212, _e208.cos_h);
-                    float3 _e215 = bleed;
-                    bleed = (_e215 + (_e205.bleed + _e208.bleed));
+                    const HorizonSample _e211 = horizon_sample((centre + offset), ray_a, size_6, p_5, n_6, view_vec_3, _e145.low_cos0_, falloff_mul_1, falloff_add_1);
+                    const HorizonSample _e214 = horizon_sample((centre - offset), ray_b, size_6, p_5, n_6, view_vec_3, _e145.low_cos1_, falloff_mul_1, falloff_add_1);
+                    float _e215 = horizon_cos0_2;
+                    horizon_cos0_2 = max(_e215, _e211.cos_h);
+                    float _e218 = horizon_cos1_2;
+                    horizon_cos1_2 = max(_e218, _e214.cos_h);
+                    float3 _e221 = bleed;
+                    bleed = (_e221 + (_e211.bleed + _e214.bleed));
                 }
             }
-            float _e223 = visibility;
-            float _e224 = horizon_cos0_1;
-            float _e225 = horizon_cos1_1;
-            const float _e226 = slice_visibility(_e139, _e224, _e225);
-            visibility = (_e223 + _e226);
-            float _e228 = unoccluded;
-            const float _e231 = slice_visibility(_e139, _e139.low_cos0_, _e139.low_cos1_);
-            unoccluded = (_e228 + _e231);
+            float _e229 = visibility;
+            float _e230 = horizon_cos0_2;
+            float _e231 = horizon_cos1_2;
+            const float _e232 = slice_visibility(_e145, _e230, _e231);
+            visibility = (_e229 + _e232);
+            float _e234 = unoccluded;
+            const float _e237 = slice_visibility(_e145, _e145.low_cos0_, _e145.low_cos1_);
+            unoccluded = (_e234 + _e237);
+            float3 _e239 = bent;
+            float _e240 = horizon_cos0_2;
+            float _e241 = horizon_cos1_2;
+            const float3 _e242 = slice_bent_normal(_e145, _e240, _e241, ortho_dir_2, view_vec_3);
+            bent = (_e239 + _e242);
         }
     }
-    float _e236 = visibility;
-    float _e237 = unoccluded;
-    const float _e239 = final_visibility((_e236 / _e237));
-    visibility = _e239;
-    float _e241 = visibility;
-    float3 _e244 = bleed;
-    const Gathered gathered_4 = ConstructGathered((1.0 - _e241), (_e244 / (18.0).xxx));
+    float _e247 = visibility;
+    float _e248 = unoccluded;
+    const float _e250 = final_visibility((_e247 / _e248));
+    visibility = _e250;
+    float _e252 = visibility;
+    float3 _e255 = bleed;
+    float3 _e258 = bent;
+    const Gathered gathered_4 = ConstructGathered((1.0 - _e252), (_e255 / (18.0).xxx), _e258);
     return gathered_4;
 }
 
@@ -721,13 +735,18 @@ float pack_ao(Gathered g)
 Gathered load_ao(int2 px_7)
 {
     float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
-    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx);
+    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
     return gathered_5;
 }
 
-float light_factor(float occlusion, float3 color)
+float3 light_factor(float3 visibility_1, float3 color)
 {
-    return (1.0 - occlusion);
+    return visibility_1;
+}
+
+float3 bounced(float visibility_2, int2 px_8)
+{
+    return (visibility_2).xxx;
 }
 
 int2 downsample_source(int2 h_1)
@@ -853,8 +872,8 @@ float ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float3 _e12 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e13 = load_normal(_e1);
     const Gathered _e14 = gather(_e1, _e2, _e12, _e13);
-    const float _e24 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx)));
-    return _e24;
+    const float _e25 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx), _e14.bent));
+    return _e25;
 }
 
 float blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -965,7 +984,7 @@ float upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     int2 half_size = int2(NagaDimensions2D(_HalfDepthTex));
     float2 at = (((float2(_e1) + (0.5).xx) * 0.5) - (0.5).xx);
     int2 base_1 = naga_f2i32(floor(at));
-    float2 f_2 = (at - floor(at));
+    float2 f_3 = (at - floor(at));
     const Gathered _e31 = nothing_gathered();
     sum_1 = _e31;
     fallback = clamp(base_1, (int(0)).xx, asint(asuint(half_size) - asuint((int(1)).xx)));
@@ -1005,7 +1024,7 @@ float upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
             }
             float4 _e85 = _HalfNormalTex.Load(int3(h_3, int(0)));
             const float3 _e86 = decode_normal(_e85);
-            float bilinear = (lerp((1.0 - f_2.x), f_2.x, float(o.x)) * lerp((1.0 - f_2.y), f_2.y, float(o.y)));
+            float bilinear = (lerp((1.0 - f_3.x), f_3.x, float(o.x)) * lerp((1.0 - f_3.y), f_3.y, float(o.y)));
             float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
             float w_normal = pow(clamp(dot(_e86, _e14), 0.0, 1.0), UPSAMPLE_NORMAL_POWER);
             float w_1 = ((bilinear * w_depth) * w_normal);
@@ -1046,9 +1065,10 @@ float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_5);
     float4 color_1 = ssaogen_load_color_tex(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
-    const float _e12 = light_factor(occlusion_1, color_1.xyz);
-    return float4(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    const float3 _e14 = light_factor(_e12, color_1.xyz);
+    return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }
             ENDHLSL
         }
@@ -1082,6 +1102,8 @@ struct Gathered {
     int _pad1_1;
     int _pad1_2;
     float3 bleed;
+    int _pad2_0;
+    float3 bent;
     int _end_pad_0;
 };
 
@@ -1290,16 +1312,17 @@ float2 noise_rotation_at(uint i_1)
     }
 }
 
-Gathered ConstructGathered(float arg0, float3 arg1) {
+Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
     ret.bleed = arg1;
+    ret.bent = arg2;
     return ret;
 }
 
 Gathered nothing_gathered()
 {
-    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx);
+    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
     return gathered;
 }
 
@@ -1413,13 +1436,13 @@ float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_
 
 Gathered add_gathered(Gathered a_2, Gathered b_2)
 {
-    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
     return gathered_1;
 }
 
 Gathered scale_gathered(Gathered a_3, float s)
 {
-    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s));
+    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
     return gathered_2;
 }
 
@@ -1541,6 +1564,11 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
+float3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_1)
+{
+    return (0.0).xxx;
+}
+
 float3 bleed_term(float3 p_3, float3 n_4, float3 s_1, int2 t)
 {
     return (0.0).xxx;
@@ -1553,7 +1581,7 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, float3 n_5, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, float3 n_5, float3 view_vec_2, float low, float falloff_mul, float falloff_add)
 {
     bool local_4 = (bool)0;
 
@@ -1589,7 +1617,7 @@ HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, f
         return horizonsample_3;
     }
     float weight_1 = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight_1);
+    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_2), -1.0, 1.0), weight_1);
     const float3 _e73 = bleed_term(p_4, n_5, s_2, t_1);
     const HorizonSample horizonsample_4 = ConstructHorizonSample(cos_h, (_e73 * weight_1));
     return horizonsample_4;
@@ -1608,9 +1636,10 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     float visibility = 0.0;
     float unoccluded = 0.0;
     float3 bleed = (0.0).xxx;
+    float3 bent = (0.0).xxx;
     uint slice = 0u;
-    float horizon_cos0_1 = (float)0;
-    float horizon_cos1_1 = (float)0;
+    float horizon_cos0_2 = (float)0;
+    float horizon_cos1_2 = (float)0;
     uint step_ = (uint)0;
 
     float2 sizef = float2(size_6);
@@ -1624,7 +1653,7 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
     const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     Ray ray_dy = ConstructRay((_e36 - ray0_.a), (_e44 - ray0_.b));
-    float3 view_vec_2 = normalize((ray0_.a - ray0_.b));
+    float3 view_vec_3 = normalize((ray0_.a - ray0_.b));
     float _e54 = params.radius;
     float _e57 = params.radius_multiplier;
     float effect_radius = (_e54 * _e57);
@@ -1643,40 +1672,39 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     }
     bool _e83 = local_5;
     if (!(_e83)) {
-        const Gathered _e85 = nothing_gathered();
-        const Gathered gathered_3 = _e85;
+        const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_6);
         return gathered_3;
     }
     float min_s = (PIXEL_TOO_CLOSE / radius_px);
-    const float2 _e88 = noise_rotation(px_6);
-    const float _e89 = noise_jitter(px_6);
+    const float2 _e91 = noise_rotation(px_6);
+    const float _e92 = noise_jitter(px_6);
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e234 = slice;
-            slice = (_e234 + 1u);
+            uint _e245 = slice;
+            slice = (_e245 + 1u);
         }
         loop_init = false;
-        uint _e99 = slice;
-        if ((_e99 < HORIZON_SLICES)) {
+        uint _e105 = slice;
+        if ((_e105 < HORIZON_SLICES)) {
         } else {
             break;
         }
         {
-            uint _e102 = slice;
-            float phi = (((float(_e102) + 0.5) / 3.0) * PI);
+            uint _e108 = slice;
+            float phi = (((float(_e108) + 0.5) / 3.0) * PI);
             float2 base = float2(cos(phi), sin(phi));
-            float2 dir_1 = float2(((_e88.x * base.x) - (_e88.y * base.y)), ((_e88.y * base.x) + (_e88.x * base.y)));
+            float2 dir_1 = float2(((_e91.x * base.x) - (_e91.y * base.y)), ((_e91.y * base.x) + (_e91.x * base.y)));
             float2 omega = (float2(dir_1.x, (-1.0 * dir_1.y)) * radius_px);
             float3 direction_vec = float3(dir_1, 0.0);
-            float3 ortho_dir_1 = (direction_vec - (dot(direction_vec, view_vec_2) * view_vec_2));
-            const SliceFrame _e139 = slice_frame(n_6, view_vec_2, ortho_dir_1);
+            float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, view_vec_3) * view_vec_3));
+            const SliceFrame _e145 = slice_frame(n_6, view_vec_3, ortho_dir_2);
             Ray ray_step = ConstructRay(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
-            horizon_cos0_1 = _e139.low_cos0_;
-            horizon_cos1_1 = _e139.low_cos1_;
+            horizon_cos0_2 = _e145.low_cos0_;
+            horizon_cos1_2 = _e145.low_cos1_;
             step_ = 0u;
             uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
             bool loop_init_1 = true;
@@ -1684,52 +1712,58 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
                 if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
                 loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
                 if (!loop_init_1) {
-                    uint _e221 = step_;
-                    step_ = (_e221 + 1u);
+                    uint _e227 = step_;
+                    step_ = (_e227 + 1u);
                 }
                 loop_init_1 = false;
-                uint _e161 = step_;
-                if ((_e161 < HORIZON_STEPS)) {
+                uint _e167 = step_;
+                if ((_e167 < HORIZON_STEPS)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e164 = slice;
-                    uint _e165 = step_;
-                    float step_noise = frac((_e89 + (float((_e164 + (_e165 * HORIZON_STEPS))) * 0.618034)));
-                    uint _e174 = step_;
-                    float _e181 = params.sample_distribution_power;
-                    float s_3 = (pow(((float(_e174) + step_noise) / 3.0), _e181) + min_s);
+                    uint _e170 = slice;
+                    uint _e171 = step_;
+                    float step_noise = frac((_e92 + (float((_e170 + (_e171 * HORIZON_STEPS))) * 0.618034)));
+                    uint _e180 = step_;
+                    float _e187 = params.sample_distribution_power;
+                    float s_3 = (pow(((float(_e180) + step_noise) / 3.0), _e187) + min_s);
                     float2 offset = (omega * s_3);
                     Ray ray_a = ConstructRay((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
                     Ray ray_b = ConstructRay((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
-                    const HorizonSample _e205 = horizon_sample((centre + offset), ray_a, size_6, p_5, n_6, view_vec_2, _e139.low_cos0_, falloff_mul_1, falloff_add_1);
-                    const HorizonSample _e208 = horizon_sample((centre - offset), ray_b, size_6, p_5, n_6, view_vec_2, _e139.low_cos1_, falloff_mul_1, falloff_add_1);
-                    float _e209 = horizon_cos0_1;
-                    horizon_cos0_1 = max(_e209, _e205.cos_h);
-                    float _e212 = horizon_cos1_1;
-                    horizon_cos1_1 = max(_e212, _e208.cos_h);
-                    float3 _e215 = bleed;
-                    bleed = (_e215 + (_e205.bleed + _e208.bleed));
+                    const HorizonSample _e211 = horizon_sample((centre + offset), ray_a, size_6, p_5, n_6, view_vec_3, _e145.low_cos0_, falloff_mul_1, falloff_add_1);
+                    const HorizonSample _e214 = horizon_sample((centre - offset), ray_b, size_6, p_5, n_6, view_vec_3, _e145.low_cos1_, falloff_mul_1, falloff_add_1);
+                    float _e215 = horizon_cos0_2;
+                    horizon_cos0_2 = max(_e215, _e211.cos_h);
+                    float _e218 = horizon_cos1_2;
+                    horizon_cos1_2 = max(_e218, _e214.cos_h);
+                    float3 _e221 = bleed;
+                    bleed = (_e221 + (_e211.bleed + _e214.bleed));
                 }
             }
-            float _e223 = visibility;
-            float _e224 = horizon_cos0_1;
-            float _e225 = horizon_cos1_1;
-            const float _e226 = slice_visibility(_e139, _e224, _e225);
-            visibility = (_e223 + _e226);
-            float _e228 = unoccluded;
-            const float _e231 = slice_visibility(_e139, _e139.low_cos0_, _e139.low_cos1_);
-            unoccluded = (_e228 + _e231);
+            float _e229 = visibility;
+            float _e230 = horizon_cos0_2;
+            float _e231 = horizon_cos1_2;
+            const float _e232 = slice_visibility(_e145, _e230, _e231);
+            visibility = (_e229 + _e232);
+            float _e234 = unoccluded;
+            const float _e237 = slice_visibility(_e145, _e145.low_cos0_, _e145.low_cos1_);
+            unoccluded = (_e234 + _e237);
+            float3 _e239 = bent;
+            float _e240 = horizon_cos0_2;
+            float _e241 = horizon_cos1_2;
+            const float3 _e242 = slice_bent_normal(_e145, _e240, _e241, ortho_dir_2, view_vec_3);
+            bent = (_e239 + _e242);
         }
     }
-    float _e236 = visibility;
-    float _e237 = unoccluded;
-    const float _e239 = final_visibility((_e236 / _e237));
-    visibility = _e239;
-    float _e241 = visibility;
-    float3 _e244 = bleed;
-    const Gathered gathered_4 = ConstructGathered((1.0 - _e241), (_e244 / (18.0).xxx));
+    float _e247 = visibility;
+    float _e248 = unoccluded;
+    const float _e250 = final_visibility((_e247 / _e248));
+    visibility = _e250;
+    float _e252 = visibility;
+    float3 _e255 = bleed;
+    float3 _e258 = bent;
+    const Gathered gathered_4 = ConstructGathered((1.0 - _e252), (_e255 / (18.0).xxx), _e258);
     return gathered_4;
 }
 
@@ -1741,13 +1775,18 @@ float pack_ao(Gathered g)
 Gathered load_ao(int2 px_7)
 {
     float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
-    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx);
+    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
     return gathered_5;
 }
 
-float light_factor(float occlusion, float3 color)
+float3 light_factor(float3 visibility_1, float3 color)
 {
-    return (1.0 - occlusion);
+    return visibility_1;
+}
+
+float3 bounced(float visibility_2, int2 px_8)
+{
+    return (visibility_2).xxx;
 }
 
 int2 downsample_source(int2 h_1)
@@ -1873,8 +1912,8 @@ float ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float3 _e12 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e13 = load_normal(_e1);
     const Gathered _e14 = gather(_e1, _e2, _e12, _e13);
-    const float _e24 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx)));
-    return _e24;
+    const float _e25 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx), _e14.bent));
+    return _e25;
 }
 
 float blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -1985,7 +2024,7 @@ float upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     int2 half_size = int2(NagaDimensions2D(_HalfDepthTex));
     float2 at = (((float2(_e1) + (0.5).xx) * 0.5) - (0.5).xx);
     int2 base_1 = naga_f2i32(floor(at));
-    float2 f_2 = (at - floor(at));
+    float2 f_3 = (at - floor(at));
     const Gathered _e31 = nothing_gathered();
     sum_1 = _e31;
     fallback = clamp(base_1, (int(0)).xx, asint(asuint(half_size) - asuint((int(1)).xx)));
@@ -2025,7 +2064,7 @@ float upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
             }
             float4 _e85 = _HalfNormalTex.Load(int3(h_3, int(0)));
             const float3 _e86 = decode_normal(_e85);
-            float bilinear = (lerp((1.0 - f_2.x), f_2.x, float(o.x)) * lerp((1.0 - f_2.y), f_2.y, float(o.y)));
+            float bilinear = (lerp((1.0 - f_3.x), f_3.x, float(o.x)) * lerp((1.0 - f_3.y), f_3.y, float(o.y)));
             float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
             float w_normal = pow(clamp(dot(_e86, _e14), 0.0, 1.0), UPSAMPLE_NORMAL_POWER);
             float w_1 = ((bilinear * w_depth) * w_normal);
@@ -2066,9 +2105,10 @@ float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_5);
     float4 color_1 = ssaogen_load_color_tex(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
-    const float _e12 = light_factor(occlusion_1, color_1.xyz);
-    return float4(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    const float3 _e14 = light_factor(_e12, color_1.xyz);
+    return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }
             ENDHLSL
         }
@@ -2103,6 +2143,8 @@ struct Gathered {
     int _pad1_1;
     int _pad1_2;
     float3 bleed;
+    int _pad2_0;
+    float3 bent;
     int _end_pad_0;
 };
 
@@ -2311,16 +2353,17 @@ float2 noise_rotation_at(uint i_1)
     }
 }
 
-Gathered ConstructGathered(float arg0, float3 arg1) {
+Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
     ret.bleed = arg1;
+    ret.bent = arg2;
     return ret;
 }
 
 Gathered nothing_gathered()
 {
-    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx);
+    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
     return gathered;
 }
 
@@ -2434,13 +2477,13 @@ float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_
 
 Gathered add_gathered(Gathered a_2, Gathered b_2)
 {
-    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
     return gathered_1;
 }
 
 Gathered scale_gathered(Gathered a_3, float s)
 {
-    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s));
+    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
     return gathered_2;
 }
 
@@ -2562,6 +2605,11 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
+float3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_1)
+{
+    return (0.0).xxx;
+}
+
 float3 bleed_term(float3 p_3, float3 n_4, float3 s_1, int2 t)
 {
     return (0.0).xxx;
@@ -2574,7 +2622,7 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, float3 n_5, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, float3 n_5, float3 view_vec_2, float low, float falloff_mul, float falloff_add)
 {
     bool local_4 = (bool)0;
 
@@ -2610,7 +2658,7 @@ HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, f
         return horizonsample_3;
     }
     float weight_1 = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight_1);
+    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_2), -1.0, 1.0), weight_1);
     const float3 _e73 = bleed_term(p_4, n_5, s_2, t_1);
     const HorizonSample horizonsample_4 = ConstructHorizonSample(cos_h, (_e73 * weight_1));
     return horizonsample_4;
@@ -2629,9 +2677,10 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     float visibility = 0.0;
     float unoccluded = 0.0;
     float3 bleed = (0.0).xxx;
+    float3 bent = (0.0).xxx;
     uint slice = 0u;
-    float horizon_cos0_1 = (float)0;
-    float horizon_cos1_1 = (float)0;
+    float horizon_cos0_2 = (float)0;
+    float horizon_cos1_2 = (float)0;
     uint step_ = (uint)0;
 
     float2 sizef = float2(size_6);
@@ -2645,7 +2694,7 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
     const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     Ray ray_dy = ConstructRay((_e36 - ray0_.a), (_e44 - ray0_.b));
-    float3 view_vec_2 = normalize((ray0_.a - ray0_.b));
+    float3 view_vec_3 = normalize((ray0_.a - ray0_.b));
     float _e54 = params.radius;
     float _e57 = params.radius_multiplier;
     float effect_radius = (_e54 * _e57);
@@ -2664,40 +2713,39 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     }
     bool _e83 = local_5;
     if (!(_e83)) {
-        const Gathered _e85 = nothing_gathered();
-        const Gathered gathered_3 = _e85;
+        const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_6);
         return gathered_3;
     }
     float min_s = (PIXEL_TOO_CLOSE / radius_px);
-    const float2 _e88 = noise_rotation(px_6);
-    const float _e89 = noise_jitter(px_6);
+    const float2 _e91 = noise_rotation(px_6);
+    const float _e92 = noise_jitter(px_6);
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e234 = slice;
-            slice = (_e234 + 1u);
+            uint _e245 = slice;
+            slice = (_e245 + 1u);
         }
         loop_init = false;
-        uint _e99 = slice;
-        if ((_e99 < HORIZON_SLICES)) {
+        uint _e105 = slice;
+        if ((_e105 < HORIZON_SLICES)) {
         } else {
             break;
         }
         {
-            uint _e102 = slice;
-            float phi = (((float(_e102) + 0.5) / 3.0) * PI);
+            uint _e108 = slice;
+            float phi = (((float(_e108) + 0.5) / 3.0) * PI);
             float2 base = float2(cos(phi), sin(phi));
-            float2 dir_1 = float2(((_e88.x * base.x) - (_e88.y * base.y)), ((_e88.y * base.x) + (_e88.x * base.y)));
+            float2 dir_1 = float2(((_e91.x * base.x) - (_e91.y * base.y)), ((_e91.y * base.x) + (_e91.x * base.y)));
             float2 omega = (float2(dir_1.x, (-1.0 * dir_1.y)) * radius_px);
             float3 direction_vec = float3(dir_1, 0.0);
-            float3 ortho_dir_1 = (direction_vec - (dot(direction_vec, view_vec_2) * view_vec_2));
-            const SliceFrame _e139 = slice_frame(n_6, view_vec_2, ortho_dir_1);
+            float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, view_vec_3) * view_vec_3));
+            const SliceFrame _e145 = slice_frame(n_6, view_vec_3, ortho_dir_2);
             Ray ray_step = ConstructRay(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
-            horizon_cos0_1 = _e139.low_cos0_;
-            horizon_cos1_1 = _e139.low_cos1_;
+            horizon_cos0_2 = _e145.low_cos0_;
+            horizon_cos1_2 = _e145.low_cos1_;
             step_ = 0u;
             uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
             bool loop_init_1 = true;
@@ -2705,52 +2753,58 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
                 if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
                 loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
                 if (!loop_init_1) {
-                    uint _e221 = step_;
-                    step_ = (_e221 + 1u);
+                    uint _e227 = step_;
+                    step_ = (_e227 + 1u);
                 }
                 loop_init_1 = false;
-                uint _e161 = step_;
-                if ((_e161 < HORIZON_STEPS)) {
+                uint _e167 = step_;
+                if ((_e167 < HORIZON_STEPS)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e164 = slice;
-                    uint _e165 = step_;
-                    float step_noise = frac((_e89 + (float((_e164 + (_e165 * HORIZON_STEPS))) * 0.618034)));
-                    uint _e174 = step_;
-                    float _e181 = params.sample_distribution_power;
-                    float s_3 = (pow(((float(_e174) + step_noise) / 3.0), _e181) + min_s);
+                    uint _e170 = slice;
+                    uint _e171 = step_;
+                    float step_noise = frac((_e92 + (float((_e170 + (_e171 * HORIZON_STEPS))) * 0.618034)));
+                    uint _e180 = step_;
+                    float _e187 = params.sample_distribution_power;
+                    float s_3 = (pow(((float(_e180) + step_noise) / 3.0), _e187) + min_s);
                     float2 offset = (omega * s_3);
                     Ray ray_a = ConstructRay((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
                     Ray ray_b = ConstructRay((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
-                    const HorizonSample _e205 = horizon_sample((centre + offset), ray_a, size_6, p_5, n_6, view_vec_2, _e139.low_cos0_, falloff_mul_1, falloff_add_1);
-                    const HorizonSample _e208 = horizon_sample((centre - offset), ray_b, size_6, p_5, n_6, view_vec_2, _e139.low_cos1_, falloff_mul_1, falloff_add_1);
-                    float _e209 = horizon_cos0_1;
-                    horizon_cos0_1 = max(_e209, _e205.cos_h);
-                    float _e212 = horizon_cos1_1;
-                    horizon_cos1_1 = max(_e212, _e208.cos_h);
-                    float3 _e215 = bleed;
-                    bleed = (_e215 + (_e205.bleed + _e208.bleed));
+                    const HorizonSample _e211 = horizon_sample((centre + offset), ray_a, size_6, p_5, n_6, view_vec_3, _e145.low_cos0_, falloff_mul_1, falloff_add_1);
+                    const HorizonSample _e214 = horizon_sample((centre - offset), ray_b, size_6, p_5, n_6, view_vec_3, _e145.low_cos1_, falloff_mul_1, falloff_add_1);
+                    float _e215 = horizon_cos0_2;
+                    horizon_cos0_2 = max(_e215, _e211.cos_h);
+                    float _e218 = horizon_cos1_2;
+                    horizon_cos1_2 = max(_e218, _e214.cos_h);
+                    float3 _e221 = bleed;
+                    bleed = (_e221 + (_e211.bleed + _e214.bleed));
                 }
             }
-            float _e223 = visibility;
-            float _e224 = horizon_cos0_1;
-            float _e225 = horizon_cos1_1;
-            const float _e226 = slice_visibility(_e139, _e224, _e225);
-            visibility = (_e223 + _e226);
-            float _e228 = unoccluded;
-            const float _e231 = slice_visibility(_e139, _e139.low_cos0_, _e139.low_cos1_);
-            unoccluded = (_e228 + _e231);
+            float _e229 = visibility;
+            float _e230 = horizon_cos0_2;
+            float _e231 = horizon_cos1_2;
+            const float _e232 = slice_visibility(_e145, _e230, _e231);
+            visibility = (_e229 + _e232);
+            float _e234 = unoccluded;
+            const float _e237 = slice_visibility(_e145, _e145.low_cos0_, _e145.low_cos1_);
+            unoccluded = (_e234 + _e237);
+            float3 _e239 = bent;
+            float _e240 = horizon_cos0_2;
+            float _e241 = horizon_cos1_2;
+            const float3 _e242 = slice_bent_normal(_e145, _e240, _e241, ortho_dir_2, view_vec_3);
+            bent = (_e239 + _e242);
         }
     }
-    float _e236 = visibility;
-    float _e237 = unoccluded;
-    const float _e239 = final_visibility((_e236 / _e237));
-    visibility = _e239;
-    float _e241 = visibility;
-    float3 _e244 = bleed;
-    const Gathered gathered_4 = ConstructGathered((1.0 - _e241), (_e244 / (18.0).xxx));
+    float _e247 = visibility;
+    float _e248 = unoccluded;
+    const float _e250 = final_visibility((_e247 / _e248));
+    visibility = _e250;
+    float _e252 = visibility;
+    float3 _e255 = bleed;
+    float3 _e258 = bent;
+    const Gathered gathered_4 = ConstructGathered((1.0 - _e252), (_e255 / (18.0).xxx), _e258);
     return gathered_4;
 }
 
@@ -2762,13 +2816,18 @@ float pack_ao(Gathered g)
 Gathered load_ao(int2 px_7)
 {
     float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
-    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx);
+    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
     return gathered_5;
 }
 
-float light_factor(float occlusion, float3 color)
+float3 light_factor(float3 visibility_1, float3 color)
 {
-    return (1.0 - occlusion);
+    return visibility_1;
+}
+
+float3 bounced(float visibility_2, int2 px_8)
+{
+    return (visibility_2).xxx;
 }
 
 int2 downsample_source(int2 h_1)
@@ -2894,8 +2953,8 @@ float ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float3 _e12 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e13 = load_normal(_e1);
     const Gathered _e14 = gather(_e1, _e2, _e12, _e13);
-    const float _e24 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx)));
-    return _e24;
+    const float _e25 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx), _e14.bent));
+    return _e25;
 }
 
 float blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -3006,7 +3065,7 @@ float upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     int2 half_size = int2(NagaDimensions2D(_HalfDepthTex));
     float2 at = (((float2(_e1) + (0.5).xx) * 0.5) - (0.5).xx);
     int2 base_1 = naga_f2i32(floor(at));
-    float2 f_2 = (at - floor(at));
+    float2 f_3 = (at - floor(at));
     const Gathered _e31 = nothing_gathered();
     sum_1 = _e31;
     fallback = clamp(base_1, (int(0)).xx, asint(asuint(half_size) - asuint((int(1)).xx)));
@@ -3046,7 +3105,7 @@ float upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
             }
             float4 _e85 = _HalfNormalTex.Load(int3(h_3, int(0)));
             const float3 _e86 = decode_normal(_e85);
-            float bilinear = (lerp((1.0 - f_2.x), f_2.x, float(o.x)) * lerp((1.0 - f_2.y), f_2.y, float(o.y)));
+            float bilinear = (lerp((1.0 - f_3.x), f_3.x, float(o.x)) * lerp((1.0 - f_3.y), f_3.y, float(o.y)));
             float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
             float w_normal = pow(clamp(dot(_e86, _e14), 0.0, 1.0), UPSAMPLE_NORMAL_POWER);
             float w_1 = ((bilinear * w_depth) * w_normal);
@@ -3087,9 +3146,10 @@ float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_5);
     float4 color_1 = ssaogen_load_color_tex(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
-    const float _e12 = light_factor(occlusion_1, color_1.xyz);
-    return float4(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    const float3 _e14 = light_factor(_e12, color_1.xyz);
+    return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }
             ENDHLSL
         }
@@ -3124,6 +3184,8 @@ struct Gathered {
     int _pad1_1;
     int _pad1_2;
     float3 bleed;
+    int _pad2_0;
+    float3 bent;
     int _end_pad_0;
 };
 
@@ -3332,16 +3394,17 @@ float2 noise_rotation_at(uint i_1)
     }
 }
 
-Gathered ConstructGathered(float arg0, float3 arg1) {
+Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
     ret.bleed = arg1;
+    ret.bent = arg2;
     return ret;
 }
 
 Gathered nothing_gathered()
 {
-    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx);
+    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
     return gathered;
 }
 
@@ -3455,13 +3518,13 @@ float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_
 
 Gathered add_gathered(Gathered a_2, Gathered b_2)
 {
-    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
     return gathered_1;
 }
 
 Gathered scale_gathered(Gathered a_3, float s)
 {
-    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s));
+    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
     return gathered_2;
 }
 
@@ -3583,6 +3646,11 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
+float3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_1)
+{
+    return (0.0).xxx;
+}
+
 float3 bleed_term(float3 p_3, float3 n_4, float3 s_1, int2 t)
 {
     return (0.0).xxx;
@@ -3595,7 +3663,7 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, float3 n_5, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, float3 n_5, float3 view_vec_2, float low, float falloff_mul, float falloff_add)
 {
     bool local_4 = (bool)0;
 
@@ -3631,7 +3699,7 @@ HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, f
         return horizonsample_3;
     }
     float weight_1 = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight_1);
+    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_2), -1.0, 1.0), weight_1);
     const float3 _e73 = bleed_term(p_4, n_5, s_2, t_1);
     const HorizonSample horizonsample_4 = ConstructHorizonSample(cos_h, (_e73 * weight_1));
     return horizonsample_4;
@@ -3650,9 +3718,10 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     float visibility = 0.0;
     float unoccluded = 0.0;
     float3 bleed = (0.0).xxx;
+    float3 bent = (0.0).xxx;
     uint slice = 0u;
-    float horizon_cos0_1 = (float)0;
-    float horizon_cos1_1 = (float)0;
+    float horizon_cos0_2 = (float)0;
+    float horizon_cos1_2 = (float)0;
     uint step_ = (uint)0;
 
     float2 sizef = float2(size_6);
@@ -3666,7 +3735,7 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
     const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     Ray ray_dy = ConstructRay((_e36 - ray0_.a), (_e44 - ray0_.b));
-    float3 view_vec_2 = normalize((ray0_.a - ray0_.b));
+    float3 view_vec_3 = normalize((ray0_.a - ray0_.b));
     float _e54 = params.radius;
     float _e57 = params.radius_multiplier;
     float effect_radius = (_e54 * _e57);
@@ -3685,40 +3754,39 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     }
     bool _e83 = local_5;
     if (!(_e83)) {
-        const Gathered _e85 = nothing_gathered();
-        const Gathered gathered_3 = _e85;
+        const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_6);
         return gathered_3;
     }
     float min_s = (PIXEL_TOO_CLOSE / radius_px);
-    const float2 _e88 = noise_rotation(px_6);
-    const float _e89 = noise_jitter(px_6);
+    const float2 _e91 = noise_rotation(px_6);
+    const float _e92 = noise_jitter(px_6);
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e234 = slice;
-            slice = (_e234 + 1u);
+            uint _e245 = slice;
+            slice = (_e245 + 1u);
         }
         loop_init = false;
-        uint _e99 = slice;
-        if ((_e99 < HORIZON_SLICES)) {
+        uint _e105 = slice;
+        if ((_e105 < HORIZON_SLICES)) {
         } else {
             break;
         }
         {
-            uint _e102 = slice;
-            float phi = (((float(_e102) + 0.5) / 3.0) * PI);
+            uint _e108 = slice;
+            float phi = (((float(_e108) + 0.5) / 3.0) * PI);
             float2 base = float2(cos(phi), sin(phi));
-            float2 dir_1 = float2(((_e88.x * base.x) - (_e88.y * base.y)), ((_e88.y * base.x) + (_e88.x * base.y)));
+            float2 dir_1 = float2(((_e91.x * base.x) - (_e91.y * base.y)), ((_e91.y * base.x) + (_e91.x * base.y)));
             float2 omega = (float2(dir_1.x, (-1.0 * dir_1.y)) * radius_px);
             float3 direction_vec = float3(dir_1, 0.0);
-            float3 ortho_dir_1 = (direction_vec - (dot(direction_vec, view_vec_2) * view_vec_2));
-            const SliceFrame _e139 = slice_frame(n_6, view_vec_2, ortho_dir_1);
+            float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, view_vec_3) * view_vec_3));
+            const SliceFrame _e145 = slice_frame(n_6, view_vec_3, ortho_dir_2);
             Ray ray_step = ConstructRay(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
-            horizon_cos0_1 = _e139.low_cos0_;
-            horizon_cos1_1 = _e139.low_cos1_;
+            horizon_cos0_2 = _e145.low_cos0_;
+            horizon_cos1_2 = _e145.low_cos1_;
             step_ = 0u;
             uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
             bool loop_init_1 = true;
@@ -3726,52 +3794,58 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
                 if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
                 loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
                 if (!loop_init_1) {
-                    uint _e221 = step_;
-                    step_ = (_e221 + 1u);
+                    uint _e227 = step_;
+                    step_ = (_e227 + 1u);
                 }
                 loop_init_1 = false;
-                uint _e161 = step_;
-                if ((_e161 < HORIZON_STEPS)) {
+                uint _e167 = step_;
+                if ((_e167 < HORIZON_STEPS)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e164 = slice;
-                    uint _e165 = step_;
-                    float step_noise = frac((_e89 + (float((_e164 + (_e165 * HORIZON_STEPS))) * 0.618034)));
-                    uint _e174 = step_;
-                    float _e181 = params.sample_distribution_power;
-                    float s_3 = (pow(((float(_e174) + step_noise) / 3.0), _e181) + min_s);
+                    uint _e170 = slice;
+                    uint _e171 = step_;
+                    float step_noise = frac((_e92 + (float((_e170 + (_e171 * HORIZON_STEPS))) * 0.618034)));
+                    uint _e180 = step_;
+                    float _e187 = params.sample_distribution_power;
+                    float s_3 = (pow(((float(_e180) + step_noise) / 3.0), _e187) + min_s);
                     float2 offset = (omega * s_3);
                     Ray ray_a = ConstructRay((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
                     Ray ray_b = ConstructRay((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
-                    const HorizonSample _e205 = horizon_sample((centre + offset), ray_a, size_6, p_5, n_6, view_vec_2, _e139.low_cos0_, falloff_mul_1, falloff_add_1);
-                    const HorizonSample _e208 = horizon_sample((centre - offset), ray_b, size_6, p_5, n_6, view_vec_2, _e139.low_cos1_, falloff_mul_1, falloff_add_1);
-                    float _e209 = horizon_cos0_1;
-                    horizon_cos0_1 = max(_e209, _e205.cos_h);
-                    float _e212 = horizon_cos1_1;
-                    horizon_cos1_1 = max(_e212, _e208.cos_h);
-                    float3 _e215 = bleed;
-                    bleed = (_e215 + (_e205.bleed + _e208.bleed));
+                    const HorizonSample _e211 = horizon_sample((centre + offset), ray_a, size_6, p_5, n_6, view_vec_3, _e145.low_cos0_, falloff_mul_1, falloff_add_1);
+                    const HorizonSample _e214 = horizon_sample((centre - offset), ray_b, size_6, p_5, n_6, view_vec_3, _e145.low_cos1_, falloff_mul_1, falloff_add_1);
+                    float _e215 = horizon_cos0_2;
+                    horizon_cos0_2 = max(_e215, _e211.cos_h);
+                    float _e218 = horizon_cos1_2;
+                    horizon_cos1_2 = max(_e218, _e214.cos_h);
+                    float3 _e221 = bleed;
+                    bleed = (_e221 + (_e211.bleed + _e214.bleed));
                 }
             }
-            float _e223 = visibility;
-            float _e224 = horizon_cos0_1;
-            float _e225 = horizon_cos1_1;
-            const float _e226 = slice_visibility(_e139, _e224, _e225);
-            visibility = (_e223 + _e226);
-            float _e228 = unoccluded;
-            const float _e231 = slice_visibility(_e139, _e139.low_cos0_, _e139.low_cos1_);
-            unoccluded = (_e228 + _e231);
+            float _e229 = visibility;
+            float _e230 = horizon_cos0_2;
+            float _e231 = horizon_cos1_2;
+            const float _e232 = slice_visibility(_e145, _e230, _e231);
+            visibility = (_e229 + _e232);
+            float _e234 = unoccluded;
+            const float _e237 = slice_visibility(_e145, _e145.low_cos0_, _e145.low_cos1_);
+            unoccluded = (_e234 + _e237);
+            float3 _e239 = bent;
+            float _e240 = horizon_cos0_2;
+            float _e241 = horizon_cos1_2;
+            const float3 _e242 = slice_bent_normal(_e145, _e240, _e241, ortho_dir_2, view_vec_3);
+            bent = (_e239 + _e242);
         }
     }
-    float _e236 = visibility;
-    float _e237 = unoccluded;
-    const float _e239 = final_visibility((_e236 / _e237));
-    visibility = _e239;
-    float _e241 = visibility;
-    float3 _e244 = bleed;
-    const Gathered gathered_4 = ConstructGathered((1.0 - _e241), (_e244 / (18.0).xxx));
+    float _e247 = visibility;
+    float _e248 = unoccluded;
+    const float _e250 = final_visibility((_e247 / _e248));
+    visibility = _e250;
+    float _e252 = visibility;
+    float3 _e255 = bleed;
+    float3 _e258 = bent;
+    const Gathered gathered_4 = ConstructGathered((1.0 - _e252), (_e255 / (18.0).xxx), _e258);
     return gathered_4;
 }
 
@@ -3783,13 +3857,18 @@ float pack_ao(Gathered g)
 Gathered load_ao(int2 px_7)
 {
     float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
-    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx);
+    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
     return gathered_5;
 }
 
-float light_factor(float occlusion, float3 color)
+float3 light_factor(float3 visibility_1, float3 color)
 {
-    return (1.0 - occlusion);
+    return visibility_1;
+}
+
+float3 bounced(float visibility_2, int2 px_8)
+{
+    return (visibility_2).xxx;
 }
 
 int2 downsample_source(int2 h_1)
@@ -3915,8 +3994,8 @@ float ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float3 _e12 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e13 = load_normal(_e1);
     const Gathered _e14 = gather(_e1, _e2, _e12, _e13);
-    const float _e24 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx)));
-    return _e24;
+    const float _e25 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx), _e14.bent));
+    return _e25;
 }
 
 float blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -4027,7 +4106,7 @@ float upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     int2 half_size = int2(NagaDimensions2D(_HalfDepthTex));
     float2 at = (((float2(_e1) + (0.5).xx) * 0.5) - (0.5).xx);
     int2 base_1 = naga_f2i32(floor(at));
-    float2 f_2 = (at - floor(at));
+    float2 f_3 = (at - floor(at));
     const Gathered _e31 = nothing_gathered();
     sum_1 = _e31;
     fallback = clamp(base_1, (int(0)).xx, asint(asuint(half_size) - asuint((int(1)).xx)));
@@ -4067,7 +4146,7 @@ float upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
             }
             float4 _e85 = _HalfNormalTex.Load(int3(h_3, int(0)));
             const float3 _e86 = decode_normal(_e85);
-            float bilinear = (lerp((1.0 - f_2.x), f_2.x, float(o.x)) * lerp((1.0 - f_2.y), f_2.y, float(o.y)));
+            float bilinear = (lerp((1.0 - f_3.x), f_3.x, float(o.x)) * lerp((1.0 - f_3.y), f_3.y, float(o.y)));
             float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
             float w_normal = pow(clamp(dot(_e86, _e14), 0.0, 1.0), UPSAMPLE_NORMAL_POWER);
             float w_1 = ((bilinear * w_depth) * w_normal);
@@ -4108,9 +4187,10 @@ float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_5);
     float4 color_1 = ssaogen_load_color_tex(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
-    const float _e12 = light_factor(occlusion_1, color_1.xyz);
-    return float4(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    const float3 _e14 = light_factor(_e12, color_1.xyz);
+    return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }
             ENDHLSL
         }
@@ -4144,6 +4224,8 @@ struct Gathered {
     int _pad1_1;
     int _pad1_2;
     float3 bleed;
+    int _pad2_0;
+    float3 bent;
     int _end_pad_0;
 };
 
@@ -4352,16 +4434,17 @@ float2 noise_rotation_at(uint i_1)
     }
 }
 
-Gathered ConstructGathered(float arg0, float3 arg1) {
+Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
     ret.bleed = arg1;
+    ret.bent = arg2;
     return ret;
 }
 
 Gathered nothing_gathered()
 {
-    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx);
+    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
     return gathered;
 }
 
@@ -4475,13 +4558,13 @@ float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_
 
 Gathered add_gathered(Gathered a_2, Gathered b_2)
 {
-    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
     return gathered_1;
 }
 
 Gathered scale_gathered(Gathered a_3, float s)
 {
-    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s));
+    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
     return gathered_2;
 }
 
@@ -4603,6 +4686,11 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
+float3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_1)
+{
+    return (0.0).xxx;
+}
+
 float3 bleed_term(float3 p_3, float3 n_4, float3 s_1, int2 t)
 {
     return (0.0).xxx;
@@ -4615,7 +4703,7 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, float3 n_5, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, float3 n_5, float3 view_vec_2, float low, float falloff_mul, float falloff_add)
 {
     bool local_4 = (bool)0;
 
@@ -4651,7 +4739,7 @@ HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, f
         return horizonsample_3;
     }
     float weight_1 = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight_1);
+    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_2), -1.0, 1.0), weight_1);
     const float3 _e73 = bleed_term(p_4, n_5, s_2, t_1);
     const HorizonSample horizonsample_4 = ConstructHorizonSample(cos_h, (_e73 * weight_1));
     return horizonsample_4;
@@ -4670,9 +4758,10 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     float visibility = 0.0;
     float unoccluded = 0.0;
     float3 bleed = (0.0).xxx;
+    float3 bent = (0.0).xxx;
     uint slice = 0u;
-    float horizon_cos0_1 = (float)0;
-    float horizon_cos1_1 = (float)0;
+    float horizon_cos0_2 = (float)0;
+    float horizon_cos1_2 = (float)0;
     uint step_ = (uint)0;
 
     float2 sizef = float2(size_6);
@@ -4686,7 +4775,7 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
     const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     Ray ray_dy = ConstructRay((_e36 - ray0_.a), (_e44 - ray0_.b));
-    float3 view_vec_2 = normalize((ray0_.a - ray0_.b));
+    float3 view_vec_3 = normalize((ray0_.a - ray0_.b));
     float _e54 = params.radius;
     float _e57 = params.radius_multiplier;
     float effect_radius = (_e54 * _e57);
@@ -4705,40 +4794,39 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     }
     bool _e83 = local_5;
     if (!(_e83)) {
-        const Gathered _e85 = nothing_gathered();
-        const Gathered gathered_3 = _e85;
+        const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_6);
         return gathered_3;
     }
     float min_s = (PIXEL_TOO_CLOSE / radius_px);
-    const float2 _e88 = noise_rotation(px_6);
-    const float _e89 = noise_jitter(px_6);
+    const float2 _e91 = noise_rotation(px_6);
+    const float _e92 = noise_jitter(px_6);
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e234 = slice;
-            slice = (_e234 + 1u);
+            uint _e245 = slice;
+            slice = (_e245 + 1u);
         }
         loop_init = false;
-        uint _e99 = slice;
-        if ((_e99 < HORIZON_SLICES)) {
+        uint _e105 = slice;
+        if ((_e105 < HORIZON_SLICES)) {
         } else {
             break;
         }
         {
-            uint _e102 = slice;
-            float phi = (((float(_e102) + 0.5) / 3.0) * PI);
+            uint _e108 = slice;
+            float phi = (((float(_e108) + 0.5) / 3.0) * PI);
             float2 base = float2(cos(phi), sin(phi));
-            float2 dir_1 = float2(((_e88.x * base.x) - (_e88.y * base.y)), ((_e88.y * base.x) + (_e88.x * base.y)));
+            float2 dir_1 = float2(((_e91.x * base.x) - (_e91.y * base.y)), ((_e91.y * base.x) + (_e91.x * base.y)));
             float2 omega = (float2(dir_1.x, (-1.0 * dir_1.y)) * radius_px);
             float3 direction_vec = float3(dir_1, 0.0);
-            float3 ortho_dir_1 = (direction_vec - (dot(direction_vec, view_vec_2) * view_vec_2));
-            const SliceFrame _e139 = slice_frame(n_6, view_vec_2, ortho_dir_1);
+            float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, view_vec_3) * view_vec_3));
+            const SliceFrame _e145 = slice_frame(n_6, view_vec_3, ortho_dir_2);
             Ray ray_step = ConstructRay(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
-            horizon_cos0_1 = _e139.low_cos0_;
-            horizon_cos1_1 = _e139.low_cos1_;
+            horizon_cos0_2 = _e145.low_cos0_;
+            horizon_cos1_2 = _e145.low_cos1_;
             step_ = 0u;
             uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
             bool loop_init_1 = true;
@@ -4746,52 +4834,58 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
                 if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
                 loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
                 if (!loop_init_1) {
-                    uint _e221 = step_;
-                    step_ = (_e221 + 1u);
+                    uint _e227 = step_;
+                    step_ = (_e227 + 1u);
                 }
                 loop_init_1 = false;
-                uint _e161 = step_;
-                if ((_e161 < HORIZON_STEPS)) {
+                uint _e167 = step_;
+                if ((_e167 < HORIZON_STEPS)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e164 = slice;
-                    uint _e165 = step_;
-                    float step_noise = frac((_e89 + (float((_e164 + (_e165 * HORIZON_STEPS))) * 0.618034)));
-                    uint _e174 = step_;
-                    float _e181 = params.sample_distribution_power;
-                    float s_3 = (pow(((float(_e174) + step_noise) / 3.0), _e181) + min_s);
+                    uint _e170 = slice;
+                    uint _e171 = step_;
+                    float step_noise = frac((_e92 + (float((_e170 + (_e171 * HORIZON_STEPS))) * 0.618034)));
+                    uint _e180 = step_;
+                    float _e187 = params.sample_distribution_power;
+                    float s_3 = (pow(((float(_e180) + step_noise) / 3.0), _e187) + min_s);
                     float2 offset = (omega * s_3);
                     Ray ray_a = ConstructRay((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
                     Ray ray_b = ConstructRay((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
-                    const HorizonSample _e205 = horizon_sample((centre + offset), ray_a, size_6, p_5, n_6, view_vec_2, _e139.low_cos0_, falloff_mul_1, falloff_add_1);
-                    const HorizonSample _e208 = horizon_sample((centre - offset), ray_b, size_6, p_5, n_6, view_vec_2, _e139.low_cos1_, falloff_mul_1, falloff_add_1);
-                    float _e209 = horizon_cos0_1;
-                    horizon_cos0_1 = max(_e209, _e205.cos_h);
-                    float _e212 = horizon_cos1_1;
-                    horizon_cos1_1 = max(_e212, _e208.cos_h);
-                    float3 _e215 = bleed;
-                    bleed = (_e215 + (_e205.bleed + _e208.bleed));
+                    const HorizonSample _e211 = horizon_sample((centre + offset), ray_a, size_6, p_5, n_6, view_vec_3, _e145.low_cos0_, falloff_mul_1, falloff_add_1);
+                    const HorizonSample _e214 = horizon_sample((centre - offset), ray_b, size_6, p_5, n_6, view_vec_3, _e145.low_cos1_, falloff_mul_1, falloff_add_1);
+                    float _e215 = horizon_cos0_2;
+                    horizon_cos0_2 = max(_e215, _e211.cos_h);
+                    float _e218 = horizon_cos1_2;
+                    horizon_cos1_2 = max(_e218, _e214.cos_h);
+                    float3 _e221 = bleed;
+                    bleed = (_e221 + (_e211.bleed + _e214.bleed));
                 }
             }
-            float _e223 = visibility;
-            float _e224 = horizon_cos0_1;
-            float _e225 = horizon_cos1_1;
-            const float _e226 = slice_visibility(_e139, _e224, _e225);
-            visibility = (_e223 + _e226);
-            float _e228 = unoccluded;
-            const float _e231 = slice_visibility(_e139, _e139.low_cos0_, _e139.low_cos1_);
-            unoccluded = (_e228 + _e231);
+            float _e229 = visibility;
+            float _e230 = horizon_cos0_2;
+            float _e231 = horizon_cos1_2;
+            const float _e232 = slice_visibility(_e145, _e230, _e231);
+            visibility = (_e229 + _e232);
+            float _e234 = unoccluded;
+            const float _e237 = slice_visibility(_e145, _e145.low_cos0_, _e145.low_cos1_);
+            unoccluded = (_e234 + _e237);
+            float3 _e239 = bent;
+            float _e240 = horizon_cos0_2;
+            float _e241 = horizon_cos1_2;
+            const float3 _e242 = slice_bent_normal(_e145, _e240, _e241, ortho_dir_2, view_vec_3);
+            bent = (_e239 + _e242);
         }
     }
-    float _e236 = visibility;
-    float _e237 = unoccluded;
-    const float _e239 = final_visibility((_e236 / _e237));
-    visibility = _e239;
-    float _e241 = visibility;
-    float3 _e244 = bleed;
-    const Gathered gathered_4 = ConstructGathered((1.0 - _e241), (_e244 / (18.0).xxx));
+    float _e247 = visibility;
+    float _e248 = unoccluded;
+    const float _e250 = final_visibility((_e247 / _e248));
+    visibility = _e250;
+    float _e252 = visibility;
+    float3 _e255 = bleed;
+    float3 _e258 = bent;
+    const Gathered gathered_4 = ConstructGathered((1.0 - _e252), (_e255 / (18.0).xxx), _e258);
     return gathered_4;
 }
 
@@ -4803,13 +4897,18 @@ float pack_ao(Gathered g)
 Gathered load_ao(int2 px_7)
 {
     float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
-    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx);
+    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
     return gathered_5;
 }
 
-float light_factor(float occlusion, float3 color)
+float3 light_factor(float3 visibility_1, float3 color)
 {
-    return (1.0 - occlusion);
+    return visibility_1;
+}
+
+float3 bounced(float visibility_2, int2 px_8)
+{
+    return (visibility_2).xxx;
 }
 
 int2 downsample_source(int2 h_1)
@@ -4935,8 +5034,8 @@ float ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float3 _e12 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e13 = load_normal(_e1);
     const Gathered _e14 = gather(_e1, _e2, _e12, _e13);
-    const float _e24 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx)));
-    return _e24;
+    const float _e25 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx), _e14.bent));
+    return _e25;
 }
 
 float blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -5047,7 +5146,7 @@ float upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     int2 half_size = int2(NagaDimensions2D(_HalfDepthTex));
     float2 at = (((float2(_e1) + (0.5).xx) * 0.5) - (0.5).xx);
     int2 base_1 = naga_f2i32(floor(at));
-    float2 f_2 = (at - floor(at));
+    float2 f_3 = (at - floor(at));
     const Gathered _e31 = nothing_gathered();
     sum_1 = _e31;
     fallback = clamp(base_1, (int(0)).xx, asint(asuint(half_size) - asuint((int(1)).xx)));
@@ -5087,7 +5186,7 @@ float upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
             }
             float4 _e85 = _HalfNormalTex.Load(int3(h_3, int(0)));
             const float3 _e86 = decode_normal(_e85);
-            float bilinear = (lerp((1.0 - f_2.x), f_2.x, float(o.x)) * lerp((1.0 - f_2.y), f_2.y, float(o.y)));
+            float bilinear = (lerp((1.0 - f_3.x), f_3.x, float(o.x)) * lerp((1.0 - f_3.y), f_3.y, float(o.y)));
             float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
             float w_normal = pow(clamp(dot(_e86, _e14), 0.0, 1.0), UPSAMPLE_NORMAL_POWER);
             float w_1 = ((bilinear * w_depth) * w_normal);
@@ -5128,9 +5227,10 @@ float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_5);
     float4 color_1 = ssaogen_load_color_tex(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
-    const float _e12 = light_factor(occlusion_1, color_1.xyz);
-    return float4(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    const float3 _e14 = light_factor(_e12, color_1.xyz);
+    return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }
             ENDHLSL
         }
@@ -5164,6 +5264,8 @@ struct Gathered {
     int _pad1_1;
     int _pad1_2;
     float3 bleed;
+    int _pad2_0;
+    float3 bent;
     int _end_pad_0;
 };
 
@@ -5372,16 +5474,17 @@ float2 noise_rotation_at(uint i_1)
     }
 }
 
-Gathered ConstructGathered(float arg0, float3 arg1) {
+Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
     ret.bleed = arg1;
+    ret.bent = arg2;
     return ret;
 }
 
 Gathered nothing_gathered()
 {
-    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx);
+    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
     return gathered;
 }
 
@@ -5495,13 +5598,13 @@ float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_
 
 Gathered add_gathered(Gathered a_2, Gathered b_2)
 {
-    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
     return gathered_1;
 }
 
 Gathered scale_gathered(Gathered a_3, float s)
 {
-    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s));
+    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
     return gathered_2;
 }
 
@@ -5623,6 +5726,11 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
+float3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_1)
+{
+    return (0.0).xxx;
+}
+
 float3 bleed_term(float3 p_3, float3 n_4, float3 s_1, int2 t)
 {
     return (0.0).xxx;
@@ -5635,7 +5743,7 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, float3 n_5, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, float3 n_5, float3 view_vec_2, float low, float falloff_mul, float falloff_add)
 {
     bool local_4 = (bool)0;
 
@@ -5671,7 +5779,7 @@ HorizonSample horizon_sample(float2 pixel_3, Ray ray, int2 size_5, float3 p_4, f
         return horizonsample_3;
     }
     float weight_1 = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight_1);
+    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_2), -1.0, 1.0), weight_1);
     const float3 _e73 = bleed_term(p_4, n_5, s_2, t_1);
     const HorizonSample horizonsample_4 = ConstructHorizonSample(cos_h, (_e73 * weight_1));
     return horizonsample_4;
@@ -5690,9 +5798,10 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     float visibility = 0.0;
     float unoccluded = 0.0;
     float3 bleed = (0.0).xxx;
+    float3 bent = (0.0).xxx;
     uint slice = 0u;
-    float horizon_cos0_1 = (float)0;
-    float horizon_cos1_1 = (float)0;
+    float horizon_cos0_2 = (float)0;
+    float horizon_cos1_2 = (float)0;
     uint step_ = (uint)0;
 
     float2 sizef = float2(size_6);
@@ -5706,7 +5815,7 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
     const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     Ray ray_dy = ConstructRay((_e36 - ray0_.a), (_e44 - ray0_.b));
-    float3 view_vec_2 = normalize((ray0_.a - ray0_.b));
+    float3 view_vec_3 = normalize((ray0_.a - ray0_.b));
     float _e54 = params.radius;
     float _e57 = params.radius_multiplier;
     float effect_radius = (_e54 * _e57);
@@ -5725,40 +5834,39 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
     }
     bool _e83 = local_5;
     if (!(_e83)) {
-        const Gathered _e85 = nothing_gathered();
-        const Gathered gathered_3 = _e85;
+        const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_6);
         return gathered_3;
     }
     float min_s = (PIXEL_TOO_CLOSE / radius_px);
-    const float2 _e88 = noise_rotation(px_6);
-    const float _e89 = noise_jitter(px_6);
+    const float2 _e91 = noise_rotation(px_6);
+    const float _e92 = noise_jitter(px_6);
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e234 = slice;
-            slice = (_e234 + 1u);
+            uint _e245 = slice;
+            slice = (_e245 + 1u);
         }
         loop_init = false;
-        uint _e99 = slice;
-        if ((_e99 < HORIZON_SLICES)) {
+        uint _e105 = slice;
+        if ((_e105 < HORIZON_SLICES)) {
         } else {
             break;
         }
         {
-            uint _e102 = slice;
-            float phi = (((float(_e102) + 0.5) / 3.0) * PI);
+            uint _e108 = slice;
+            float phi = (((float(_e108) + 0.5) / 3.0) * PI);
             float2 base = float2(cos(phi), sin(phi));
-            float2 dir_1 = float2(((_e88.x * base.x) - (_e88.y * base.y)), ((_e88.y * base.x) + (_e88.x * base.y)));
+            float2 dir_1 = float2(((_e91.x * base.x) - (_e91.y * base.y)), ((_e91.y * base.x) + (_e91.x * base.y)));
             float2 omega = (float2(dir_1.x, (-1.0 * dir_1.y)) * radius_px);
             float3 direction_vec = float3(dir_1, 0.0);
-            float3 ortho_dir_1 = (direction_vec - (dot(direction_vec, view_vec_2) * view_vec_2));
-            const SliceFrame _e139 = slice_frame(n_6, view_vec_2, ortho_dir_1);
+            float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, view_vec_3) * view_vec_3));
+            const SliceFrame _e145 = slice_frame(n_6, view_vec_3, ortho_dir_2);
             Ray ray_step = ConstructRay(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
-            horizon_cos0_1 = _e139.low_cos0_;
-            horizon_cos1_1 = _e139.low_cos1_;
+            horizon_cos0_2 = _e145.low_cos0_;
+            horizon_cos1_2 = _e145.low_cos1_;
             step_ = 0u;
             uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
             bool loop_init_1 = true;
@@ -5766,52 +5874,58 @@ Gathered gather(int2 px_6, int2 size_6, float3 p_5, float3 n_6)
                 if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
                 loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
                 if (!loop_init_1) {
-                    uint _e221 = step_;
-                    step_ = (_e221 + 1u);
+                    uint _e227 = step_;
+                    step_ = (_e227 + 1u);
                 }
                 loop_init_1 = false;
-                uint _e161 = step_;
-                if ((_e161 < HORIZON_STEPS)) {
+                uint _e167 = step_;
+                if ((_e167 < HORIZON_STEPS)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e164 = slice;
-                    uint _e165 = step_;
-                    float step_noise = frac((_e89 + (float((_e164 + (_e165 * HORIZON_STEPS))) * 0.618034)));
-                    uint _e174 = step_;
-                    float _e181 = params.sample_distribution_power;
-                    float s_3 = (pow(((float(_e174) + step_noise) / 3.0), _e181) + min_s);
+                    uint _e170 = slice;
+                    uint _e171 = step_;
+                    float step_noise = frac((_e92 + (float((_e170 + (_e171 * HORIZON_STEPS))) * 0.618034)));
+                    uint _e180 = step_;
+                    float _e187 = params.sample_distribution_power;
+                    float s_3 = (pow(((float(_e180) + step_noise) / 3.0), _e187) + min_s);
                     float2 offset = (omega * s_3);
                     Ray ray_a = ConstructRay((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
                     Ray ray_b = ConstructRay((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
-                    const HorizonSample _e205 = horizon_sample((centre + offset), ray_a, size_6, p_5, n_6, view_vec_2, _e139.low_cos0_, falloff_mul_1, falloff_add_1);
-                    const HorizonSample _e208 = horizon_sample((centre - offset), ray_b, size_6, p_5, n_6, view_vec_2, _e139.low_cos1_, falloff_mul_1, falloff_add_1);
-                    float _e209 = horizon_cos0_1;
-                    horizon_cos0_1 = max(_e209, _e205.cos_h);
-                    float _e212 = horizon_cos1_1;
-                    horizon_cos1_1 = max(_e212, _e208.cos_h);
-                    float3 _e215 = bleed;
-                    bleed = (_e215 + (_e205.bleed + _e208.bleed));
+                    const HorizonSample _e211 = horizon_sample((centre + offset), ray_a, size_6, p_5, n_6, view_vec_3, _e145.low_cos0_, falloff_mul_1, falloff_add_1);
+                    const HorizonSample _e214 = horizon_sample((centre - offset), ray_b, size_6, p_5, n_6, view_vec_3, _e145.low_cos1_, falloff_mul_1, falloff_add_1);
+                    float _e215 = horizon_cos0_2;
+                    horizon_cos0_2 = max(_e215, _e211.cos_h);
+                    float _e218 = horizon_cos1_2;
+                    horizon_cos1_2 = max(_e218, _e214.cos_h);
+                    float3 _e221 = bleed;
+                    bleed = (_e221 + (_e211.bleed + _e214.bleed));
                 }
             }
-            float _e223 = visibility;
-            float _e224 = horizon_cos0_1;
-            float _e225 = horizon_cos1_1;
-            const float _e226 = slice_visibility(_e139, _e224, _e225);
-            visibility = (_e223 + _e226);
-            float _e228 = unoccluded;
-            const float _e231 = slice_visibility(_e139, _e139.low_cos0_, _e139.low_cos1_);
-            unoccluded = (_e228 + _e231);
+            float _e229 = visibility;
+            float _e230 = horizon_cos0_2;
+            float _e231 = horizon_cos1_2;
+            const float _e232 = slice_visibility(_e145, _e230, _e231);
+            visibility = (_e229 + _e232);
+            float _e234 = unoccluded;
+            const float _e237 = slice_visibility(_e145, _e145.low_cos0_, _e145.low_cos1_);
+            unoccluded = (_e234 + _e237);
+            float3 _e239 = bent;
+            float _e240 = horizon_cos0_2;
+            float _e241 = horizon_cos1_2;
+            const float3 _e242 = slice_bent_normal(_e145, _e240, _e241, ortho_dir_2, view_vec_3);
+            bent = (_e239 + _e242);
         }
     }
-    float _e236 = visibility;
-    float _e237 = unoccluded;
-    const float _e239 = final_visibility((_e236 / _e237));
-    visibility = _e239;
-    float _e241 = visibility;
-    float3 _e244 = bleed;
-    const Gathered gathered_4 = ConstructGathered((1.0 - _e241), (_e244 / (18.0).xxx));
+    float _e247 = visibility;
+    float _e248 = unoccluded;
+    const float _e250 = final_visibility((_e247 / _e248));
+    visibility = _e250;
+    float _e252 = visibility;
+    float3 _e255 = bleed;
+    float3 _e258 = bent;
+    const Gathered gathered_4 = ConstructGathered((1.0 - _e252), (_e255 / (18.0).xxx), _e258);
     return gathered_4;
 }
 
@@ -5823,13 +5937,18 @@ float pack_ao(Gathered g)
 Gathered load_ao(int2 px_7)
 {
     float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
-    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx);
+    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
     return gathered_5;
 }
 
-float light_factor(float occlusion, float3 color)
+float3 light_factor(float3 visibility_1, float3 color)
 {
-    return (1.0 - occlusion);
+    return visibility_1;
+}
+
+float3 bounced(float visibility_2, int2 px_8)
+{
+    return (visibility_2).xxx;
 }
 
 int2 downsample_source(int2 h_1)
@@ -5955,8 +6074,8 @@ float ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float3 _e12 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e13 = load_normal(_e1);
     const Gathered _e14 = gather(_e1, _e2, _e12, _e13);
-    const float _e24 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx)));
-    return _e24;
+    const float _e25 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx), _e14.bent));
+    return _e25;
 }
 
 float blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -6067,7 +6186,7 @@ float upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     int2 half_size = int2(NagaDimensions2D(_HalfDepthTex));
     float2 at = (((float2(_e1) + (0.5).xx) * 0.5) - (0.5).xx);
     int2 base_1 = naga_f2i32(floor(at));
-    float2 f_2 = (at - floor(at));
+    float2 f_3 = (at - floor(at));
     const Gathered _e31 = nothing_gathered();
     sum_1 = _e31;
     fallback = clamp(base_1, (int(0)).xx, asint(asuint(half_size) - asuint((int(1)).xx)));
@@ -6107,7 +6226,7 @@ float upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
             }
             float4 _e85 = _HalfNormalTex.Load(int3(h_3, int(0)));
             const float3 _e86 = decode_normal(_e85);
-            float bilinear = (lerp((1.0 - f_2.x), f_2.x, float(o.x)) * lerp((1.0 - f_2.y), f_2.y, float(o.y)));
+            float bilinear = (lerp((1.0 - f_3.x), f_3.x, float(o.x)) * lerp((1.0 - f_3.y), f_3.y, float(o.y)));
             float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
             float w_normal = pow(clamp(dot(_e86, _e14), 0.0, 1.0), UPSAMPLE_NORMAL_POWER);
             float w_1 = ((bilinear * w_depth) * w_normal);
@@ -6148,9 +6267,10 @@ float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_5);
     float4 color_1 = ssaogen_load_color_tex(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
-    const float _e12 = light_factor(occlusion_1, color_1.xyz);
-    return float4(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    const float3 _e14 = light_factor(_e12, color_1.xyz);
+    return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }
             ENDHLSL
         }

@@ -55,6 +55,8 @@ struct Gathered {
     int _pad1_1;
     int _pad1_2;
     float3 bleed;
+    int _pad2_0;
+    float3 bent;
     int _end_pad_0;
 };
 
@@ -212,16 +214,17 @@ float2 noise_rotation_at(uint i)
     }
 }
 
-Gathered ConstructGathered(float arg0, float3 arg1) {
+Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
     ret.bleed = arg1;
+    ret.bent = arg2;
     return ret;
 }
 
 Gathered nothing_gathered()
 {
-    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx);
+    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
     return gathered;
 }
 
@@ -320,13 +323,13 @@ float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_
 
 Gathered add_gathered(Gathered a_2, Gathered b_2)
 {
-    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed));
+    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
     return gathered_1;
 }
 
 Gathered scale_gathered(Gathered a_3, float s)
 {
-    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s));
+    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
     return gathered_2;
 }
 
@@ -418,6 +421,11 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
+float3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_1)
+{
+    return (0.0).xxx;
+}
+
 float3 bleed_term(float3 p_2, float3 n_3, float3 s_1, int2 t)
 {
     return (0.0).xxx;
@@ -430,7 +438,7 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_2, Ray ray, int2 size_4, float3 p_3, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_2, Ray ray, int2 size_4, float3 p_3, float3 n_4, float3 view_vec_2, float low, float falloff_mul, float falloff_add)
 {
     bool local_2 = (bool)0;
 
@@ -466,7 +474,7 @@ HorizonSample horizon_sample(float2 pixel_2, Ray ray, int2 size_4, float3 p_3, f
         return horizonsample_3;
     }
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
+    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_2), -1.0, 1.0), weight);
     const float3 _e73 = bleed_term(p_3, n_4, s_2, t_1);
     const HorizonSample horizonsample_4 = ConstructHorizonSample(cos_h, (_e73 * weight));
     return horizonsample_4;
@@ -485,9 +493,10 @@ Gathered gather(int2 px_5, int2 size_5, float3 p_4, float3 n_5)
     float visibility = 0.0;
     float unoccluded = 0.0;
     float3 bleed = (0.0).xxx;
+    float3 bent = (0.0).xxx;
     uint slice = 0u;
-    float horizon_cos0_1 = (float)0;
-    float horizon_cos1_1 = (float)0;
+    float horizon_cos0_2 = (float)0;
+    float horizon_cos1_2 = (float)0;
     uint step_ = (uint)0;
 
     float2 sizef = float2(size_5);
@@ -501,7 +510,7 @@ Gathered gather(int2 px_5, int2 size_5, float3 p_4, float3 n_5)
     const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
     const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     Ray ray_dy = ConstructRay((_e36 - ray0_.a), (_e44 - ray0_.b));
-    float3 view_vec_2 = normalize((ray0_.a - ray0_.b));
+    float3 view_vec_3 = normalize((ray0_.a - ray0_.b));
     float _e54 = params.radius;
     float _e57 = params.radius_multiplier;
     float effect_radius = (_e54 * _e57);
@@ -520,40 +529,39 @@ Gathered gather(int2 px_5, int2 size_5, float3 p_4, float3 n_5)
     }
     bool _e83 = local_3;
     if (!(_e83)) {
-        const Gathered _e85 = nothing_gathered();
-        const Gathered gathered_3 = _e85;
+        const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_5);
         return gathered_3;
     }
     float min_s = (PIXEL_TOO_CLOSE / radius_px);
-    const float2 _e88 = noise_rotation(px_5);
-    const float _e89 = noise_jitter(px_5);
+    const float2 _e91 = noise_rotation(px_5);
+    const float _e92 = noise_jitter(px_5);
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e234 = slice;
-            slice = (_e234 + 1u);
+            uint _e245 = slice;
+            slice = (_e245 + 1u);
         }
         loop_init = false;
-        uint _e99 = slice;
-        if ((_e99 < HORIZON_SLICES)) {
+        uint _e105 = slice;
+        if ((_e105 < HORIZON_SLICES)) {
         } else {
             break;
         }
         {
-            uint _e102 = slice;
-            float phi = (((float(_e102) + 0.5) / 2.0) * PI);
+            uint _e108 = slice;
+            float phi = (((float(_e108) + 0.5) / 2.0) * PI);
             float2 base = float2(cos(phi), sin(phi));
-            float2 dir_1 = float2(((_e88.x * base.x) - (_e88.y * base.y)), ((_e88.y * base.x) + (_e88.x * base.y)));
+            float2 dir_1 = float2(((_e91.x * base.x) - (_e91.y * base.y)), ((_e91.y * base.x) + (_e91.x * base.y)));
             float2 omega = (float2(dir_1.x, (-1.0 * dir_1.y)) * radius_px);
             float3 direction_vec = float3(dir_1, 0.0);
-            float3 ortho_dir_1 = (direction_vec - (dot(direction_vec, view_vec_2) * view_vec_2));
-            const SliceFrame _e139 = slice_frame(n_5, view_vec_2, ortho_dir_1);
+            float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, view_vec_3) * view_vec_3));
+            const SliceFrame _e145 = slice_frame(n_5, view_vec_3, ortho_dir_2);
             Ray ray_step = ConstructRay(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
-            horizon_cos0_1 = _e139.low_cos0_;
-            horizon_cos1_1 = _e139.low_cos1_;
+            horizon_cos0_2 = _e145.low_cos0_;
+            horizon_cos1_2 = _e145.low_cos1_;
             step_ = 0u;
             uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
             bool loop_init_1 = true;
@@ -561,52 +569,58 @@ Gathered gather(int2 px_5, int2 size_5, float3 p_4, float3 n_5)
                 if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
                 loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
                 if (!loop_init_1) {
-                    uint _e221 = step_;
-                    step_ = (_e221 + 1u);
+                    uint _e227 = step_;
+                    step_ = (_e227 + 1u);
                 }
                 loop_init_1 = false;
-                uint _e161 = step_;
-                if ((_e161 < HORIZON_STEPS)) {
+                uint _e167 = step_;
+                if ((_e167 < HORIZON_STEPS)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e164 = slice;
-                    uint _e165 = step_;
-                    float step_noise = frac((_e89 + (float((_e164 + (_e165 * HORIZON_STEPS))) * 0.618034)));
-                    uint _e174 = step_;
-                    float _e181 = params.sample_distribution_power;
-                    float s_3 = (pow(((float(_e174) + step_noise) / 2.0), _e181) + min_s);
+                    uint _e170 = slice;
+                    uint _e171 = step_;
+                    float step_noise = frac((_e92 + (float((_e170 + (_e171 * HORIZON_STEPS))) * 0.618034)));
+                    uint _e180 = step_;
+                    float _e187 = params.sample_distribution_power;
+                    float s_3 = (pow(((float(_e180) + step_noise) / 2.0), _e187) + min_s);
                     float2 offset = (omega * s_3);
                     Ray ray_a = ConstructRay((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
                     Ray ray_b = ConstructRay((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
-                    const HorizonSample _e205 = horizon_sample((centre + offset), ray_a, size_5, p_4, n_5, view_vec_2, _e139.low_cos0_, falloff_mul_1, falloff_add_1);
-                    const HorizonSample _e208 = horizon_sample((centre - offset), ray_b, size_5, p_4, n_5, view_vec_2, _e139.low_cos1_, falloff_mul_1, falloff_add_1);
-                    float _e209 = horizon_cos0_1;
-                    horizon_cos0_1 = max(_e209, _e205.cos_h);
-                    float _e212 = horizon_cos1_1;
-                    horizon_cos1_1 = max(_e212, _e208.cos_h);
-                    float3 _e215 = bleed;
-                    bleed = (_e215 + (_e205.bleed + _e208.bleed));
+                    const HorizonSample _e211 = horizon_sample((centre + offset), ray_a, size_5, p_4, n_5, view_vec_3, _e145.low_cos0_, falloff_mul_1, falloff_add_1);
+                    const HorizonSample _e214 = horizon_sample((centre - offset), ray_b, size_5, p_4, n_5, view_vec_3, _e145.low_cos1_, falloff_mul_1, falloff_add_1);
+                    float _e215 = horizon_cos0_2;
+                    horizon_cos0_2 = max(_e215, _e211.cos_h);
+                    float _e218 = horizon_cos1_2;
+                    horizon_cos1_2 = max(_e218, _e214.cos_h);
+                    float3 _e221 = bleed;
+                    bleed = (_e221 + (_e211.bleed + _e214.bleed));
                 }
             }
-            float _e223 = visibility;
-            float _e224 = horizon_cos0_1;
-            float _e225 = horizon_cos1_1;
-            const float _e226 = slice_visibility(_e139, _e224, _e225);
-            visibility = (_e223 + _e226);
-            float _e228 = unoccluded;
-            const float _e231 = slice_visibility(_e139, _e139.low_cos0_, _e139.low_cos1_);
-            unoccluded = (_e228 + _e231);
+            float _e229 = visibility;
+            float _e230 = horizon_cos0_2;
+            float _e231 = horizon_cos1_2;
+            const float _e232 = slice_visibility(_e145, _e230, _e231);
+            visibility = (_e229 + _e232);
+            float _e234 = unoccluded;
+            const float _e237 = slice_visibility(_e145, _e145.low_cos0_, _e145.low_cos1_);
+            unoccluded = (_e234 + _e237);
+            float3 _e239 = bent;
+            float _e240 = horizon_cos0_2;
+            float _e241 = horizon_cos1_2;
+            const float3 _e242 = slice_bent_normal(_e145, _e240, _e241, ortho_dir_2, view_vec_3);
+            bent = (_e239 + _e242);
         }
     }
-    float _e236 = visibility;
-    float _e237 = unoccluded;
-    const float _e239 = final_visibility((_e236 / _e237));
-    visibility = _e239;
-    float _e241 = visibility;
-    float3 _e244 = bleed;
-    const Gathered gathered_4 = ConstructGathered((1.0 - _e241), (_e244 / (8.0).xxx));
+    float _e247 = visibility;
+    float _e248 = unoccluded;
+    const float _e250 = final_visibility((_e247 / _e248));
+    visibility = _e250;
+    float _e252 = visibility;
+    float3 _e255 = bleed;
+    float3 _e258 = bent;
+    const Gathered gathered_4 = ConstructGathered((1.0 - _e252), (_e255 / (8.0).xxx), _e258);
     return gathered_4;
 }
 
@@ -618,13 +632,18 @@ float pack_ao(Gathered g)
 Gathered load_ao(int2 px_6)
 {
     float4 _e3 = _AOTex.Load(int3(px_6, int(0)));
-    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx);
+    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
     return gathered_5;
 }
 
-float light_factor(float occlusion, float3 color)
+float3 light_factor(float3 visibility_1, float3 color)
 {
-    return (1.0 - occlusion);
+    return visibility_1;
+}
+
+float3 bounced(float visibility_2, int2 px_7)
+{
+    return (visibility_2).xxx;
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -648,8 +667,8 @@ float ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float3 _e12 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e13 = load_normal(_e1);
     const Gathered _e14 = gather(_e1, _e2, _e12, _e13);
-    const float _e24 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx)));
-    return _e24;
+    const float _e25 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx), _e14.bent));
+    return _e25;
 }
 
 float blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -742,9 +761,10 @@ float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_2);
     float4 color_1 = _MainTex.Load(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
-    const float _e12 = light_factor(occlusion_1, color_1.xyz);
-    return float4(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    const float3 _e14 = light_factor(_e12, color_1.xyz);
+    return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }
         ENDHLSL
 

@@ -43,6 +43,8 @@ struct Gathered {
     int _pad1_1;
     int _pad1_2;
     float3 bleed;
+    int _pad2_0;
+    float3 bent;
     int _end_pad_0;
 };
 
@@ -218,16 +220,17 @@ float2 noise_rotation_at(uint i_1)
     }
 }
 
-Gathered ConstructGathered(float arg0, float3 arg1) {
+Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
     ret.bleed = arg1;
+    ret.bent = arg2;
     return ret;
 }
 
 Gathered nothing_gathered()
 {
-    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx);
+    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
     return gathered;
 }
 
@@ -310,13 +313,13 @@ float3 view_position(float2 pixel_1, float depth, float2 size_3)
 
 Gathered add_gathered(Gathered a, Gathered b)
 {
-    const Gathered gathered_1 = ConstructGathered((a.occlusion + b.occlusion), (a.bleed + b.bleed));
+    const Gathered gathered_1 = ConstructGathered((a.occlusion + b.occlusion), (a.bleed + b.bleed), (a.bent + b.bent));
     return gathered_1;
 }
 
 Gathered scale_gathered(Gathered a_1, float s)
 {
-    const Gathered gathered_2 = ConstructGathered((a_1.occlusion * s), (a_1.bleed * s));
+    const Gathered gathered_2 = ConstructGathered((a_1.occlusion * s), (a_1.bleed * s), (a_1.bent * s));
     return gathered_2;
 }
 
@@ -409,7 +412,7 @@ Gathered tap(float2 pixel_3, int2 size_5, float3 p_3, float3 n_4, float3 k_2)
     }
     const float _e35 = formula_term(p_3, n_4, k_2, _e29.xyz);
     const float3 _e37 = bleed_term(p_3, n_4, _e29.xyz, t_2);
-    const Gathered gathered_6 = ConstructGathered(_e35, _e37);
+    const Gathered gathered_6 = ConstructGathered(_e35, _e37, (0.0).xxx);
     return gathered_6;
 }
 
@@ -473,13 +476,18 @@ float pack_ao(Gathered g)
 Gathered load_ao(int2 px_5)
 {
     float4 _e3 = _AOTex.Load(int3(px_5, int(0)));
-    const Gathered gathered_8 = ConstructGathered(_e3.x, (0.0).xxx);
+    const Gathered gathered_8 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
     return gathered_8;
 }
 
-float light_factor(float occlusion, float3 color)
+float3 light_factor(float3 visibility, float3 color)
 {
-    return (1.0 - occlusion);
+    return visibility;
+}
+
+float3 bounced(float visibility_1, int2 px_6)
+{
+    return (visibility_1).xxx;
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -503,8 +511,8 @@ float ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float3 _e12 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e13 = load_normal(_e1);
     const Gathered _e14 = gather(_e1, _e2, _e12, _e13);
-    const float _e24 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx)));
-    return _e24;
+    const float _e25 = pack_ao(ConstructGathered(clamp(_e14.occlusion, 0.0, 1.0), max(_e14.bleed, (0.0).xxx), _e14.bent));
+    return _e25;
 }
 
 float blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -597,9 +605,10 @@ float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_2);
     float4 color_1 = _MainTex.Load(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
-    const float _e12 = light_factor(occlusion_1, color_1.xyz);
-    return float4(((color_1.xyz * _e12) + _e5.bleed), color_1.w);
+    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    const float3 _e14 = light_factor(_e12, color_1.xyz);
+    return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }
         ENDHLSL
 
