@@ -115,6 +115,7 @@ pub fn profiles() -> Result<()> {
         println!("  depth: {}", p.depth_texture);
         println!("  normals: {}", p.normal_texture);
         println!("  AO consumed as: {}", p.ao_consumed);
+        println!("  output: {:?} (unless the variant file writes one)", p.output);
         for source in p.sources {
             println!("  source: {source}");
         }

@@ -104,8 +104,8 @@ impl From<Variant> for VariantFile {
             // Full resolution and f32 are left out, as a user writes them.
             resolution: Some(ao.resolution).filter(|r| !r.is_full()),
             precision: Some(ao.precision).filter(|p| !p.is_f32()),
-            // So are the composite output and no multi-bounce.
-            output: Some(ao.output).filter(|o| *o != Output::Composite),
+            // So are the profile's output (the composite without one) and no multi-bounce.
+            output: Some(ao.output).filter(|o| *o != default_output(ao.profile)),
             multi_bounce: Some(ao.multi_bounce).filter(|m| *m != MultiBounce::Off),
             params: v.params,
         }
@@ -170,7 +170,7 @@ impl VariantFile {
                     luminance: self.luminance.unwrap_or_default(),
                     resolution: self.resolution.unwrap_or_default(),
                     precision: self.precision.unwrap_or_default(),
-                    output: self.output.unwrap_or_default(),
+                    output: self.output.unwrap_or(default_output(self.profile)),
                     multi_bounce: self.multi_bounce.unwrap_or_default(),
                 }),
                 params: self.params,
@@ -196,6 +196,12 @@ impl VariantFile {
         }
         Ok(variant)
     }
+}
+
+/// The output when a file names none: the profile's (the AO alone where the engine consumes
+/// visibility), else the composite.
+fn default_output(profile: Option<Profile>) -> Output {
+    profile.map_or(Output::Composite, |p| p.info().output)
 }
 
 /// reflection.json carries the choices in this form; reading it back checks them as a file.

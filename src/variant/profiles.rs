@@ -5,6 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::inputs::{Depth, Encoding, Inputs, NdcY, Normals, Origin};
+use super::Output;
 use crate::format::Format;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -38,6 +39,9 @@ pub struct ProfileInfo {
     pub normal_texture: &'static str,
     /// How the engine consumes AO (what an integration hands it).
     pub ao_consumed: &'static str,
+    /// The output a variant of this profile gets unless its file says otherwise: the AO alone
+    /// where the engine consumes a visibility texture.
+    pub output: Output,
     pub sources: &'static [&'static str],
 }
 
@@ -56,6 +60,7 @@ pub const PROFILES: &[ProfileInfo] = &[
         depth_texture: "_CameraDepthTexture (raw device depth, reversed, finite far; sky 0)",
         normal_texture: "_CameraNormalsTexture (world-space xyz, R8G8B8A8_SNorm)",
         ao_consumed: "_ScreenSpaceOcclusionTexture, visibility in r, on indirect light (direct by _AmbientOcclusionParam.w)",
+        output: Output::Visibility,
         sources: &[
             "https://github.com/Unity-Technologies/Graphics/blob/0e4ca4d7/Packages/com.unity.render-pipelines.core/ShaderLibrary/API/Vulkan.hlsl",
             "https://github.com/Unity-Technologies/Graphics/blob/09405926/Packages/com.unity.render-pipelines.universal/ShaderLibrary/DeclareDepthTexture.hlsl",
@@ -78,6 +83,7 @@ pub const PROFILES: &[ProfileInfo] = &[
         depth_texture: "_CameraDepthTexture (window depth of a [-1, 1] projection, 0 = near; sky 1)",
         normal_texture: "_CameraNormalsTexture (world-space xyz, R8G8B8A8_SNorm)",
         ao_consumed: "_ScreenSpaceOcclusionTexture, visibility in r, on indirect light",
+        output: Output::Visibility,
         sources: &[
             "https://github.com/Unity-Technologies/Graphics/blob/0b8dbedb/Packages/com.unity.render-pipelines.core/ShaderLibrary/API/GLCore.hlsl",
             "https://github.com/Unity-Technologies/Graphics/blob/09e812d2/Packages/com.unity.render-pipelines.universal/Runtime/Passes/DepthNormalOnlyPass.cs",
@@ -97,6 +103,7 @@ pub const PROFILES: &[ProfileInfo] = &[
         depth_texture: "SceneTextures.SceneDepthTexture (device Z, reversed, infinite far; sky 0)",
         normal_texture: "GBufferA (world-space n * 0.5 + 0.5, 10:10:10:2 unorm)",
         ao_consumed: "ScreenSpaceAO (PF_G8), visibility in r, on ambient / indirect light only",
+        output: Output::Visibility,
         sources: &[
             "Engine/Shaders/Private/DeferredShadingCommon.ush (EncodeNormal), UE5 source (access-restricted: https://github.com/EpicGames/UnrealEngine)",
             "Engine/Source/Runtime/RenderCore/Private/GBufferInfo.cpp (GBT_Unorm_10_10_10_2), UE5 source",
@@ -118,6 +125,7 @@ pub const PROFILES: &[ProfileInfo] = &[
         depth_texture: "prepass depth (Depth32Float, reversed, infinite far for perspective; sky 0)",
         normal_texture: "normal prepass (world-space n * 0.5 + 0.5, Rgb10a2Unorm)",
         ao_consumed: "ScreenSpaceAmbientOcclusionResources texture (R16Float), visibility in r, on indirect diffuse and specular",
+        output: Output::Visibility,
         sources: &[
             "https://github.com/bevyengine/bevy/blob/4805ca792c3e94eef07afd6fa9a2712f388c9a67/crates/bevy_camera/src/projection.rs#L339-L340",
             "https://github.com/bevyengine/bevy/blob/4805ca792c3e94eef07afd6fa9a2712f388c9a67/crates/bevy_core_pipeline/src/prepass/mod.rs#L59",
@@ -139,6 +147,7 @@ pub const PROFILES: &[ProfileInfo] = &[
         depth_texture: "depth buffer (device depth, reversed since 4.3, finite far; sky 0)",
         normal_texture: "normal_roughness (view-space best-fit normal * 0.5 + 0.5 in rgb, roughness in a; R8G8B8A8_UNORM)",
         ao_consumed: "RB_SCOPE_SSAO/RB_FINAL (R8_UNORM), visibility in r, on ambient light",
+        output: Output::Visibility,
         sources: &[
             "https://godotengine.org/article/introducing-reverse-z/",
             "https://github.com/godotengine/godot/blob/0001ea78/servers/rendering/renderer_rd/forward_clustered/render_forward_clustered.cpp",
@@ -160,6 +169,7 @@ pub const PROFILES: &[ProfileInfo] = &[
         depth_texture: "the application's depth (NDC z in [0, 1], 0 = near; sky 1, the usual clear)",
         normal_texture: "the application's view-space normals as floats",
         ao_consumed: "the application's choice",
+        output: Output::Composite,
         sources: &["https://www.w3.org/TR/webgpu/#coordinate-systems"],
     },
 ];
