@@ -192,10 +192,14 @@ pub fn render(
     let scratch = render::scratch_dir("render")?;
     let emitted = Emitted::write(&ctx.composer, &named, scratch.path())?;
     let gpus = ctx.gpus();
-    let inputs = render::inputs(&scene, &g, Default::default());
+    let encoded = render::encode_for(&scene, &g, &named.variant);
+    let inputs = render::scene_inputs(&scene, &g, encoded.as_ref(), Default::default());
     // Per language: its steps on the GPU, then writing its images.
     let bar = progress(render::language_steps(&emitted, &languages) + languages.len(), "render");
-    let results = render::run_languages_with_progress(&gpus, &emitted, &inputs, &languages, &bar)?;
+    let mut results = render::run_languages_with_progress(&gpus, &emitted, &inputs, &languages, &bar)?;
+    if render::rows_bottom_first(&named.variant) {
+        results.iter_mut().for_each(|(_, r)| render::rows_top_first(r));
+    }
     let images = render::scratch_dir("render-out")?;
     render::write_gbuffer_previews(images.path(), &g)?;
     let mut lines = Vec::new();

@@ -159,9 +159,14 @@ fn render_wgsl(
     scratch: &Path,
 ) -> Result<Rendered> {
     let emitted = Emitted::write(composer, named, scratch)?;
-    let inputs = render::inputs(scene, g, Default::default());
+    let encoded = render::encode_for(scene, g, &named.variant);
+    let inputs = render::scene_inputs(scene, g, encoded.as_ref(), Default::default());
     let mut results = render::run_languages(gpus, &emitted, &inputs, &[Language::Wgsl])?;
-    Ok(results.remove(0).1)
+    let mut rendered = results.remove(0).1;
+    if render::rows_bottom_first(&named.variant) {
+        render::rows_top_first(&mut rendered);
+    }
+    Ok(rendered)
 }
 
 /// Plans the smallest variant `scene` calls for, from `requested`. Without stated effects it
@@ -379,7 +384,9 @@ pub fn verify(
     let steps = render::language_steps(&full, &languages) + render::language_steps(&planned, &languages);
     bar.set_length((steps + languages.len() + 2 * runs) as u64);
     bar.reset();
-    let inputs = render::inputs(scene, g, Default::default());
+    // The planner keeps the inputs: both variants read the same encoding.
+    let encoded = render::encode_for(scene, g, &plan.requested.variant);
+    let inputs = render::scene_inputs(scene, g, encoded.as_ref(), Default::default());
     let a = render::run_languages_with_progress(gpus, &full, &inputs, &languages, bar)?;
     let b = render::run_languages_with_progress(gpus, &planned, &inputs, &languages, bar)?;
     let max_difference =

@@ -11,6 +11,7 @@ use crate::error::{Error, Result};
 use crate::gpu::{self, Api, Gpu, Inputs, Language, Reflection, Rendered};
 use crate::image_io;
 use crate::metrics::{self, Diff};
+use crate::scene::convention::{self, Encoded, Far};
 use crate::scene::{GBuffer, Scene};
 use crate::variant::Named;
 
@@ -100,11 +101,7 @@ fn scene_knobs(scene: &Scene, knobs: BTreeMap<String, f32>) -> BTreeMap<String, 
 }
 
 /// The run inputs of a G-buffer encoded in an input convention (scene/convention.rs).
-pub fn convention_inputs<'a>(
-    scene: &Scene,
-    encoded: &'a crate::scene::convention::Encoded,
-    knobs: BTreeMap<String, f32>,
-) -> Inputs<'a> {
+pub fn convention_inputs<'a>(scene: &Scene, encoded: &'a Encoded, knobs: BTreeMap<String, f32>) -> Inputs<'a> {
     Inputs {
         width: encoded.width,
         height: encoded.height,
@@ -117,9 +114,39 @@ pub fn convention_inputs<'a>(
     }
 }
 
+/// A scene's G-buffer as `variant` reads it: `None` for the canonical inputs (the G-buffer as it
+/// is, uploaded without a copy), else encoded in the variant's convention with its profile's
+/// far plane and the `depth_scale` the scene or the variant sets. A shader fed the canonical
+/// G-buffer in another convention renders garbage (`render --scene` once did: all white).
+pub fn encode_for(scene: &Scene, g: &GBuffer, variant: &crate::variant::Variant) -> Option<Encoded> {
+    let ao = variant.ao.as_ref().filter(|ao| !ao.inputs.is_canonical())?;
+    let far = ao.profile.map_or(Far::Finite, |p| Far::of(p.info()));
+    let scale = knob_on(scene, variant, crate::variant::KnobId::depth_scale);
+    Some(convention::encode(g, scene.camera(), &ao.inputs, far, scale as f64))
+}
+
+/// The run inputs of a scene for a variant: `encoded` (from [`encode_for`]) where there is one,
+/// else the canonical G-buffer.
+pub fn scene_inputs<'a>(
+    scene: &Scene,
+    g: &'a GBuffer,
+    encoded: Option<&'a Encoded>,
+    knobs: BTreeMap<String, f32>,
+) -> Inputs<'a> {
+    match encoded {
+        Some(e) => convention_inputs(scene, e, knobs),
+        None => inputs(scene, g, knobs),
+    }
+}
+
+/// Whether `variant`'s renders come back bottom row first (`origin: BottomLeft`).
+pub fn rows_bottom_first(variant: &crate::variant::Variant) -> bool {
+    variant.ao.is_some_and(|ao| ao.inputs.origin == crate::variant::Origin::BottomLeft)
+}
+
 /// A render of bottom-first rows (`origin: BottomLeft`) with its rows top first again.
 pub fn rows_top_first(r: &mut Rendered) {
-    use crate::scene::convention::flip_rows;
+    use convention::flip_rows;
     flip_rows(&mut r.ao_raw, r.ao_raw_size.0);
     flip_rows(&mut r.ao, r.width);
     flip_rows(&mut r.bleed, r.width);

@@ -304,7 +304,6 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
     let gpus = ctx.gpus();
     let gpu = gpus.get(Api::Vulkan)?;
     let scratch = render::scratch_dir("bench")?;
-    let inputs = render::inputs(&scene, &g, Default::default());
     let mut results = Vec::with_capacity(variants.len());
     let outcome = (|| -> Result<()> {
         for named in &variants {
@@ -320,8 +319,13 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
             emit::write_dir(&dir, &files)?;
             let emitted = Emitted::from_dir(&dir)?;
             let shaders = Language::Wgsl.load(gpu, &emitted.dir, &emitted.layout)?;
-            let (rendered, timings) = gpu::run_repeated(gpu, &shaders, &emitted.layout, &inputs, opts.runs)
+            let encoded = render::encode_for(&scene, &g, &named.variant);
+            let inputs = render::scene_inputs(&scene, &g, encoded.as_ref(), Default::default());
+            let (mut rendered, timings) = gpu::run_repeated(gpu, &shaders, &emitted.layout, &inputs, opts.runs)
                 .map_err(|e| Error::Gpu(format!("{}: {e}", named.name)))?;
+            if render::rows_bottom_first(&named.variant) {
+                render::rows_top_first(&mut rendered);
+            }
             let truth = &reference_values[reference];
             // Half resolution: the raw half-size AO, each full pixel reading its half texel.
             let raw =
