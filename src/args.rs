@@ -57,8 +57,12 @@ pub enum Command {
     /// Render a variant on a scene in one or all languages: visibility and final color as PNG and OpenEXR.
     Render {
         /// Scene file (RON), e.g. scenes/cornell.ron.
-        #[arg(long, value_name = "FILE")]
-        scene: PathBuf,
+        #[arg(long, value_name = "FILE", required_unless_present = "gbuffer")]
+        scene: Option<PathBuf>,
+        /// Instead of a scene: a G-buffer folder's descriptor (gbuffer.ron, as `gbuffer --exr` writes or
+        /// an engine export; README, "Your own frames"); its convention must be the variant's.
+        #[arg(long, value_name = "FILE", conflicts_with = "scene")]
+        gbuffer: Option<PathBuf>,
         /// A preset name or a variant RON file.
         #[arg(long, value_name = "NAME|FILE")]
         variant: String,
@@ -68,15 +72,19 @@ pub enum Command {
         /// Output folder for the images (with `all`, one subfolder per language); replaced whole.
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
-        /// Image size as WxH (default: the scene's).
-        #[arg(long, value_name = "WxH")]
+        /// Image size as WxH (default: the scene's; a G-buffer folder has its own).
+        #[arg(long, value_name = "WxH", conflicts_with = "gbuffer")]
         size: Option<String>,
     },
     /// Plan the smallest variant a scene calls for, starting from a requested one.
     Plan {
         /// Scene file (RON), e.g. scenes/plan/gray_box.ron.
-        #[arg(long, value_name = "FILE")]
-        scene: PathBuf,
+        #[arg(long, value_name = "FILE", required_unless_present = "gbuffer")]
+        scene: Option<PathBuf>,
+        /// Refused, with the reason: planning traces a reference from the scene's geometry, which a
+        /// G-buffer folder does not have.
+        #[arg(long, value_name = "FILE", conflicts_with = "scene")]
+        gbuffer: Option<PathBuf>,
         /// The requested variant: a preset name or a variant RON file.
         #[arg(long, default_value = "high", value_name = "NAME|FILE")]
         variant: String,
@@ -87,23 +95,38 @@ pub enum Command {
         #[arg(long)]
         verify: bool,
     },
-    /// Write a scene's G-buffer previews (depth, normals, albedo, color) as PNG.
+    /// Write a scene's G-buffer previews (depth, normals, albedo, color) as PNG, and with --exr the
+    /// exact inputs as OpenEXR with a descriptor (gbuffer.ron) that `render --gbuffer` reads.
     Gbuffer {
         /// Scene file (RON), e.g. scenes/cornell.ron.
         #[arg(long, value_name = "FILE")]
         scene: PathBuf,
-        /// Output folder for the previews; replaced whole.
+        /// Output folder for the previews (and the EXR folder); replaced whole.
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
         /// Image size as WxH (default: the scene's).
         #[arg(long, value_name = "WxH")]
         size: Option<String>,
+        /// Also write depth.exr, normal.exr, color.exr and gbuffer.ron: the inputs a variant reads,
+        /// in the canonical convention unless --profile or --variant says another.
+        #[arg(long)]
+        exr: bool,
+        /// Encode the EXR files as this engine profile stores them (`ssaogen list profiles`).
+        #[arg(long, value_name = "NAME", requires = "exr", conflicts_with = "variant")]
+        profile: Option<String>,
+        /// Encode the EXR files in this variant's inputs (its profile or `inputs`, and its depth_scale).
+        #[arg(long, value_name = "NAME|FILE", requires = "exr")]
+        variant: Option<String>,
     },
     /// Every variant against the ray-traced reference: error vs time, report.html/.csv/.json.
     Bench {
         /// Scene file (RON), e.g. scenes/cornell.ron.
-        #[arg(long, value_name = "FILE")]
-        scene: PathBuf,
+        #[arg(long, value_name = "FILE", required_unless_present = "gbuffer")]
+        scene: Option<PathBuf>,
+        /// Refused, with the reason: bench's reference is ray-traced from the scene's geometry, which a
+        /// G-buffer folder does not have.
+        #[arg(long, value_name = "FILE", conflicts_with = "scene")]
+        gbuffer: Option<PathBuf>,
         /// `presets`, `matrix`, preset names or variant RON files (default: presets).
         #[arg(long, num_args = 1.., value_name = "VARIANT")]
         variants: Vec<String>,

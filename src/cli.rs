@@ -140,15 +140,106 @@ fn publish(scratch: &Path, out: &Path) -> Result<()> {
     Ok(())
 }
 
-pub fn gbuffer(scene_path: &Path, out: &Path, size: Option<&str>) -> Result<Outcome> {
+/// What `gbuffer --exr` encodes the inputs in.
+#[derive(Debug, Clone)]
+pub enum ExrConvention {
+    /// The canonical inputs.
+    Canonical,
+    /// An engine profile, by name (`UnityUrp`).
+    Profile(String),
+    /// A variant's inputs (its profile or `inputs`) and its `depth_scale`: a preset or a file.
+    Variant(String),
+}
+
+/// `--profile NAME` as a profile; an unknown name is bad input listing the known ones.
+fn parse_profile(name: &str) -> Result<crate::variant::Profile> {
+    let known: Vec<String> = crate::variant::PROFILES.iter().map(|p| format!("{:?}", p.profile)).collect();
+    crate::variant::PROFILES.iter().map(|p| p.profile).find(|p| format!("{p:?}") == name).ok_or_else(|| {
+        Error::Variant {
+            path: "--profile".into(),
+            message: format!("unknown profile `{name}`; known profiles: {}", known.join(", ")),
+        }
+    })
+}
+
+pub fn gbuffer(
+    ctx: &Context,
+    scene_path: &Path,
+    out: &Path,
+    size: Option<&str>,
+    exr: Option<&ExrConvention>,
+) -> Result<Outcome> {
+    use crate::scene::convention::{self, Far};
+    use crate::variant::{Inputs, KnobId};
     // Bad input first; then whether --out may be written, before the work.
     let scene = load_scene(scene_path)?;
+    // (profile, inputs, depth_scale) of the EXR files.
+    let convention = match exr {
+        None => None,
+        Some(ExrConvention::Canonical) => Some((None, Inputs::default(), KnobId::depth_scale.info().default)),
+        Some(ExrConvention::Profile(name)) => {
+            let p = parse_profile(name)?;
+            Some((Some(p), p.info().inputs, KnobId::depth_scale.info().default))
+        }
+        Some(ExrConvention::Variant(name)) => {
+            let v = crate::variant::resolve(&ctx.presets, name)?.variant;
+            let scale = render::knob_on(&scene, &v, KnobId::depth_scale);
+            Some(v.ao.map_or((None, Inputs::default(), scale), |ao| (ao.profile, ao.inputs, scale)))
+        }
+    };
     emit::check_writable(out)?;
     let g = gbuffer_of(&scene, size)?;
     let scratch = render::scratch_dir("gbuffer")?;
     render::write_gbuffer_previews(scratch.path(), &g)?;
+    if let Some((profile, inputs, scale)) = convention {
+        let far = profile.map_or(Far::Finite, |p| Far::of(p.info()));
+        // As render::encode_for makes them, so that render --gbuffer uploads the same values.
+        let encoded = if inputs.is_canonical() {
+            convention::canonical(&g, scene.camera())
+        } else {
+            convention::encode(&g, scene.camera(), &inputs, far, scale as f64)
+        };
+        let descriptor = crate::gbuffer_folder::Descriptor::of_camera(
+            scene.camera(),
+            g.width,
+            g.height,
+            profile,
+            inputs,
+            far,
+            scale,
+        );
+        let header = format!(
+            "// The G-buffer of {} at {}x{}, written by `ssaogen gbuffer --exr`; render it with\n\
+             // `ssaogen render --gbuffer {}/{} --variant V`. Every field: README, \"Your own frames\".\n",
+            scene_path.display(),
+            g.width,
+            g.height,
+            out.display(),
+            crate::gbuffer_folder::DESCRIPTOR
+        );
+        crate::gbuffer_folder::write(scratch.path(), &encoded, &descriptor, &header)?;
+    }
     publish(scratch.path(), out)?;
-    println!("{}x{} G-buffer previews in {}", g.width, g.height, out.display());
+    match exr {
+        None => println!("{}x{} G-buffer previews in {}", g.width, g.height, out.display()),
+        Some(_) => {
+            println!(
+                "{}x{} G-buffer (EXR, {}) and previews in {}",
+                g.width,
+                g.height,
+                crate::gbuffer_folder::DESCRIPTOR,
+                out.display()
+            );
+            if !scene.desc.knobs.is_empty() {
+                let names: Vec<&str> = scene.desc.knobs.keys().map(String::as_str).collect();
+                println!(
+                    "note: the scene's knobs ({}) are not part of the folder: render --gbuffer takes the knobs \
+                     from the variant",
+                    names.join(", ")
+                );
+            }
+        }
+    }
     Ok(Outcome::Ok)
 }
 
@@ -176,32 +267,64 @@ pub fn render_languages(target: &str) -> Result<Vec<Language>> {
     }
 }
 
-pub fn render(
-    ctx: &Context,
-    scene_path: &Path,
-    variant: &str,
-    target: &str,
-    out: &Path,
-    size: Option<&str>,
-) -> Result<Outcome> {
+/// Where `render` takes its inputs from.
+#[derive(Debug, Clone, Copy)]
+pub enum Frames<'a> {
+    /// A scene file, at its size or `size` (WxH).
+    Scene { path: &'a Path, size: Option<&'a str> },
+    /// A G-buffer folder's descriptor (gbuffer.ron).
+    Folder(&'a Path),
+}
+
+pub fn render(ctx: &Context, frames: Frames, variant: &str, target: &str, out: &Path) -> Result<Outcome> {
     let languages = render_languages(target)?;
-    let scene = load_scene(scene_path)?;
-    let named = crate::variant::resolve(&ctx.presets, variant)?;
-    emit::check_writable(out)?;
-    let g = gbuffer_of(&scene, size)?;
+    match frames {
+        Frames::Scene { path, size } => {
+            let scene = load_scene(path)?;
+            let named = crate::variant::resolve(&ctx.presets, variant)?;
+            emit::check_writable(out)?;
+            let g = gbuffer_of(&scene, size)?;
+            let encoded = render::encode_for(&scene, &g, &named.variant);
+            let inputs = render::scene_inputs(&scene, &g, encoded.as_ref(), Default::default());
+            let bottom_first = render::rows_bottom_first(&named.variant);
+            render_inputs(ctx, &named, &languages, out, &inputs, bottom_first, Some(&g))
+        }
+        Frames::Folder(path) => {
+            let folder = crate::gbuffer_folder::Folder::load(path)?;
+            let named = crate::variant::resolve(&ctx.presets, variant)?;
+            let knobs = folder.knobs_for(&named.variant, variant)?;
+            emit::check_writable(out)?;
+            let bottom_first = folder.inputs.origin == crate::variant::Origin::BottomLeft;
+            render_inputs(ctx, &named, &languages, out, &folder.run_inputs(knobs), bottom_first, None)
+        }
+    }
+}
+
+/// The rest of `render` once its inputs are checked and made: `bottom_first` says the inputs'
+/// rows run up the image (the renders are turned back); `previews` is a scene's G-buffer, whose
+/// previews are written beside the renders.
+fn render_inputs(
+    ctx: &Context,
+    named: &crate::variant::Named,
+    languages: &[Language],
+    out: &Path,
+    inputs: &crate::gpu::Inputs,
+    bottom_first: bool,
+    previews: Option<&GBuffer>,
+) -> Result<Outcome> {
     let scratch = render::scratch_dir("render")?;
-    let emitted = Emitted::write(&ctx.composer, &named, scratch.path())?;
+    let emitted = Emitted::write(&ctx.composer, named, scratch.path())?;
     let gpus = ctx.gpus();
-    let encoded = render::encode_for(&scene, &g, &named.variant);
-    let inputs = render::scene_inputs(&scene, &g, encoded.as_ref(), Default::default());
     // Per language: its steps on the GPU, then writing its images.
-    let bar = progress(render::language_steps(&emitted, &languages) + languages.len(), "render");
-    let mut results = render::run_languages_with_progress(&gpus, &emitted, &inputs, &languages, &bar)?;
-    if render::rows_bottom_first(&named.variant) {
+    let bar = progress(render::language_steps(&emitted, languages) + languages.len(), "render");
+    let mut results = render::run_languages_with_progress(&gpus, &emitted, inputs, languages, &bar)?;
+    if bottom_first {
         results.iter_mut().for_each(|(_, r)| render::rows_top_first(r));
     }
     let images = render::scratch_dir("render-out")?;
-    render::write_gbuffer_previews(images.path(), &g)?;
+    if let Some(g) = previews {
+        render::write_gbuffer_previews(images.path(), g)?;
+    }
     let mut lines = Vec::new();
     for (language, r) in &results {
         bar.set_message(format!("{} {}: write", named.name, language.name()));
@@ -228,6 +351,23 @@ pub fn render(
         }
     }
     Ok(Outcome::Ok)
+}
+
+/// `bench --gbuffer` and `plan --gbuffer`: refused, with the reason. Both need the scene itself:
+/// bench's reference and plan's decision to keep AO are ray-traced from its geometry (plan also
+/// reads the effects a scene states), which a G-buffer folder does not have.
+pub fn refuse_gbuffer(command: &str, descriptor: &Path) -> Result<Outcome> {
+    let why = match command {
+        "bench" => "its error is measured against a reference ray-traced from the scene's geometry",
+        _ => "it traces a reference from the scene's geometry to decide whether AO stays, and reads the effects the scene states",
+    };
+    Err(Error::Variant {
+        path: descriptor.to_owned(),
+        message: format!(
+            "`{command} --gbuffer` is refused: {command} needs a scene ({why}), and a G-buffer folder holds no \
+             geometry; give --scene, or render the folder with `ssaogen render --gbuffer`"
+        ),
+    })
 }
 
 pub fn plan(ctx: &Context, scene_path: &Path, variant: &str, out: Option<&Path>, verify: bool) -> Result<Outcome> {

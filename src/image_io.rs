@@ -67,7 +67,8 @@ pub fn write_png_rgb(path: &Path, width: u32, height: u32, pixels: &[[f32; 4]]) 
     write_png(path, width, height, png::ColorType::Rgb, &bytes)
 }
 
-fn write_exr_channels(path: &Path, width: u32, height: u32, channels: Vec<(&str, Vec<f32>)>) -> Result<()> {
+/// Named 32-bit float channels, in the order given.
+pub fn write_exr_channels(path: &Path, width: u32, height: u32, channels: Vec<(&str, Vec<f32>)>) -> Result<()> {
     let tmp = tmp_path(path);
     let list: SmallVec<[AnyChannel<FlatSamples>; 4]> =
         channels.into_iter().map(|(name, values)| AnyChannel::new(name, FlatSamples::F32(values))).collect();

@@ -14,6 +14,7 @@ pub mod context;
 pub mod emit;
 pub mod error;
 pub mod format;
+pub mod gbuffer_folder;
 pub mod gpu;
 pub mod graph;
 pub mod image_io;

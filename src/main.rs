@@ -90,14 +90,33 @@ fn main() -> ExitCode {
     let result = match args.command {
         Command::Generate { variants, out, targets, check } => cli::generate(&ctx, &variants, &out, &targets, check),
         Command::Matrix { out } => cli::matrix(&ctx, out.as_deref()),
-        Command::Render { scene, variant, target, out, size } => {
-            cli::render(&ctx, &scene, &variant, &target, &out, size.as_deref())
+        Command::Render { scene, gbuffer, variant, target, out, size } => {
+            // clap gives exactly one of --scene and --gbuffer.
+            let frames = match (&scene, &gbuffer) {
+                (_, Some(descriptor)) => cli::Frames::Folder(descriptor),
+                (Some(path), None) => cli::Frames::Scene { path, size: size.as_deref() },
+                (None, None) => unreachable!("clap requires --scene or --gbuffer"),
+            };
+            cli::render(&ctx, frames, &variant, &target, &out)
         }
-        Command::Plan { scene, variant, out, verify } => cli::plan(&ctx, &scene, &variant, out.as_deref(), verify),
-        Command::Gbuffer { scene, out, size } => cli::gbuffer(&scene, &out, size.as_deref()),
-        Command::Bench { scene, variants, size, spp, runs, out, cache, no_cache, readme } => {
+        Command::Plan { gbuffer: Some(descriptor), .. } => cli::refuse_gbuffer("plan", &descriptor),
+        Command::Plan { scene, variant, out, verify, .. } => {
+            let scene = scene.expect("clap requires --scene or --gbuffer");
+            cli::plan(&ctx, &scene, &variant, out.as_deref(), verify)
+        }
+        Command::Gbuffer { scene, out, size, exr, profile, variant } => {
+            let convention = match (exr, profile, variant) {
+                (false, _, _) => None,
+                (true, Some(p), _) => Some(cli::ExrConvention::Profile(p)),
+                (true, None, Some(v)) => Some(cli::ExrConvention::Variant(v)),
+                (true, None, None) => Some(cli::ExrConvention::Canonical),
+            };
+            cli::gbuffer(&ctx, &scene, &out, size.as_deref(), convention.as_ref())
+        }
+        Command::Bench { gbuffer: Some(descriptor), .. } => cli::refuse_gbuffer("bench", &descriptor),
+        Command::Bench { scene, variants, size, spp, runs, out, cache, no_cache, readme, .. } => {
             let opts = ssaogen::bench::Options {
-                scene,
+                scene: scene.expect("clap requires --scene or --gbuffer"),
                 variants,
                 size,
                 spp,

@@ -129,6 +129,20 @@ pub fn encode(g: &GBuffer, camera: &Camera, inputs: &Inputs, far: Far, depth_sca
     Encoded { width: w, height: h, depth, normal, color, projection: target.as_mat4(), view: view.as_mat4() }
 }
 
+/// The canonical G-buffer itself as an [`Encoded`]: its own values, where [`encode`] with the
+/// canonical inputs re-derives them (and may differ in the last bit).
+pub fn canonical(g: &GBuffer, camera: &Camera) -> Encoded {
+    Encoded {
+        width: g.width,
+        height: g.height,
+        depth: g.depth.clone(),
+        normal: g.normal.clone(),
+        color: g.color.clone(),
+        projection: camera.projection(g.width, g.height),
+        view: camera.view(),
+    }
+}
+
 /// A unit vector's texel in an encoding (the zero normal of a sky texel stays zero as floats).
 fn encode_normal(n: DVec3, encoding: Encoding) -> [f32; 4] {
     match encoding {
