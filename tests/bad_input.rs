@@ -8,7 +8,9 @@
 //! to every command that reads scenes (gbuffer, render, plan, bench), which must all print the
 //! same error; every `tests/bad_input/cases/*.ron` is a [`Case`]: what to generate (or another
 //! command line), an optional edit of a copy of templates/ (passed with --templates), an
-//! optional special input (a FIFO, /dev/zero, a folder, ...), and what stderr must start with.
+//! optional special input (a FIFO, /dev/zero, a folder, ...), and what stderr must start with;
+//! every `tests/bad_input/gbuffers/*.ron` is a [`FolderCase`]: a good G-buffer folder written by
+//! `gbuffer --exr`, the edits that break it, and what stderr must start with.
 //! Adding a file adds a case and a snapshot.
 //!
 //! Every run is bounded: a child still running after [`TIMEOUT`] or holding more than
@@ -458,6 +460,102 @@ fn bad_command() {
                 found.push(format!("{rel}: stderr should start with `{want}`, got:\n{stderr}"));
             }
             for c in case.contains.iter().map(|c| with_line(c)) {
+                if !stderr.contains(c.as_str()) {
+                    found.push(format!("{rel}: stderr should contain `{c}`, got:\n{stderr}"));
+                }
+            }
+            problems.extend(found);
+            insta::assert_snapshot!(stderr);
+        });
+    });
+}
+
+/// A broken G-buffer folder (see tests/bad_input/gbuffers/): a good one written by
+/// `ssaogen gbuffer --exr`, then edited.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FolderCase {
+    /// Added to `gbuffer --scene scenes/hard/sky.ron --size 32x24 --exr --out [FOLDER]`, which
+    /// writes the good folder (e.g. `["--profile", "UnityUrpOpenGl"]`).
+    #[serde(default)]
+    gbuffer: Vec<String>,
+    /// What is done to the good folder, in order.
+    #[serde(default)]
+    edits: Vec<FolderEdit>,
+    /// The command line; default `render --gbuffer [FOLDER]/gbuffer.ron --variant low --out [OUT]`.
+    #[serde(default)]
+    run: Vec<String>,
+    /// What the first line of stderr must start with, after `error: `; [TMP] is the case's temp
+    /// folder, the good folder is [TMP]/folder.
+    starts_with: String,
+    #[serde(default)]
+    contains: Vec<String>,
+}
+
+#[derive(Debug, Deserialize)]
+enum FolderEdit {
+    /// Replace the one occurrence of `text` in gbuffer.ron with `with`.
+    Descriptor { text: String, with: String },
+    /// Delete a file of the folder.
+    Remove(String),
+    /// Write `file` as an EXR of `size` with `channels`, every value `value`.
+    Exr { file: String, size: (u32, u32), channels: Vec<String>, value: f32 },
+    /// Write `file` with this text.
+    Text { file: String, text: String },
+}
+
+#[test]
+fn bad_gbuffer_folder() {
+    collect(|problems| {
+        insta::glob!("bad_input/gbuffers", "*.ron", |path| {
+            let rel = format!("tests/bad_input/gbuffers/{}", path.file_name().unwrap().to_str().unwrap());
+            let ron = ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
+            let case: FolderCase = match ron.from_str(&std::fs::read_to_string(path).unwrap()) {
+                Ok(case) => case,
+                Err(e) => {
+                    problems.push(format!("{rel}: not a FolderCase: {e}"));
+                    return;
+                }
+            };
+            let tmp = temp_dir("gbuffer");
+            let folder = tmp.path().join("folder");
+            let folder_arg = folder.to_str().unwrap();
+            let write = ["gbuffer", "--scene", "scenes/hard/sky.ron", "--size", "32x24", "--exr", "--out", folder_arg];
+            let args: Vec<&str> = write.iter().copied().chain(case.gbuffer.iter().map(String::as_str)).collect();
+            let out = common::ssaogen(Path::new(ROOT), &args);
+            assert!(out.status.success(), "{rel}: {}", common::describe(&args, &out));
+            let descriptor = folder.join("gbuffer.ron");
+            for edit in &case.edits {
+                match edit {
+                    FolderEdit::Descriptor { text, with } => {
+                        let old = std::fs::read_to_string(&descriptor).unwrap();
+                        assert_eq!(old.matches(text.as_str()).count(), 1, "{rel}: `{text}` once in:\n{old}");
+                        std::fs::write(&descriptor, old.replace(text.as_str(), with)).unwrap();
+                    }
+                    FolderEdit::Remove(file) => std::fs::remove_file(folder.join(file)).unwrap(),
+                    FolderEdit::Exr { file, size: (w, h), channels, value } => {
+                        let values = vec![*value; (*w * *h) as usize];
+                        let channels = channels.iter().map(|c| (c.as_str(), values.clone())).collect();
+                        ssaogen::image_io::write_exr_channels(&folder.join(file), *w, *h, channels).unwrap();
+                    }
+                    FolderEdit::Text { file, text } => std::fs::write(folder.join(file), text).unwrap(),
+                }
+            }
+            let run = if case.run.is_empty() {
+                ["render", "--gbuffer", "[FOLDER]/gbuffer.ron", "--variant", "low", "--out", "[OUT]"]
+                    .map(str::to_owned)
+                    .to_vec()
+            } else {
+                case.run.clone()
+            };
+            let args: Vec<String> = run.iter().map(|a| a.replace("[FOLDER]", folder_arg)).collect();
+            let (stderr, mut found) = run_bad(&rel, None, &args, &[], tmp.path());
+            let want = format!("error: {}", case.starts_with);
+            let first = stderr.lines().next().unwrap_or("");
+            if !first.starts_with(&want) {
+                found.push(format!("{rel}: stderr should start with `{want}`, got:\n{stderr}"));
+            }
+            for c in &case.contains {
                 if !stderr.contains(c.as_str()) {
                     found.push(format!("{rel}: stderr should contain `{c}`, got:\n{stderr}"));
                 }

@@ -68,7 +68,7 @@ fn pattern_free(named: &Named) -> Option<Named> {
 /// How far a convention's AO and final color may be from the canonical render: (max abs, mean
 /// abs) over all pixels. Measured when each was introduced (the README's table has the figures).
 #[derive(Debug, Clone, Copy, Deserialize)]
-enum Budget {
+pub(crate) enum Budget {
     /// Float encodings lose only f32 rounding of the depth mapping; the language budget.
     Float,
     /// 8-bit unorm and 16-bit octahedral normals: a normal off by a fraction of a degree can
@@ -82,7 +82,7 @@ enum Budget {
 
 impl Budget {
     /// (max abs, mean abs) for a variant in `precision`.
-    fn limits(self, precision: Precision) -> (f32, f32) {
+    pub(crate) fn limits(self, precision: Precision) -> (f32, f32) {
         match (self, precision) {
             // The language budget's max. Its mean (1e-6) is too tight: re-encoded depths end in
             // other last bits, and at half resolution the downsample's nearest/farthest choice

@@ -10,6 +10,7 @@ mod command_line;
 mod conventions;
 mod engine_ports;
 mod fuzz_input;
+mod gbuffer_folders;
 mod generate_check;
 mod hard_cases;
 mod output_safety;
