@@ -172,6 +172,18 @@ impl Descriptor {
         }
     }
 
+    /// Parses and checks descriptor text as if it were the file `path` (errors name it).
+    pub fn parse(text: &str, path: &Path) -> Result<Descriptor> {
+        let descriptor: Descriptor = ron_options().from_str(text).map_err(|e| Error::Ron {
+            path: path.to_owned(),
+            line: e.position.line,
+            col: e.position.col,
+            message: e.code.to_string(),
+        })?;
+        descriptor.check(path, text)?;
+        Ok(descriptor)
+    }
+
     pub fn to_ron(&self) -> String {
         let config = ron::ser::PrettyConfig::new().struct_names(false);
         ron_options().to_string_pretty(self, config).expect("a descriptor always serializes")
@@ -385,13 +397,7 @@ impl Folder {
     /// Reads and checks the descriptor at `path` and every texture it names.
     pub fn load(path: &Path) -> Result<Folder> {
         let text = crate::input::read_text(path, "G-buffer descriptor", crate::input::MAX_TEXT_BYTES)?;
-        let descriptor: Descriptor = ron_options().from_str(&text).map_err(|e| Error::Ron {
-            path: path.to_owned(),
-            line: e.position.line,
-            col: e.position.col,
-            message: e.code.to_string(),
-        })?;
-        descriptor.check(path, &text)?;
+        let descriptor = Descriptor::parse(&text, path)?;
         let inputs = descriptor.convention();
         let dir = path.parent().unwrap_or(Path::new(""));
         let (w, h) = (descriptor.width, descriptor.height);

@@ -133,3 +133,22 @@ fn a_written_folder_renders_as_its_scene_does() {
     }
     assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
 }
+
+/// The README's example descriptor parses and passes the descriptor's checks, and says what
+/// `gbuffer --exr --profile UnityUrpOpenGl` writes for scenes/cornell.ron.
+#[test]
+fn readme_descriptor_example_is_valid() {
+    use ssaogen::gbuffer_folder::{Descriptor, Projection};
+    let readme = std::fs::read_to_string(common::root().join("README.md")).unwrap();
+    let section = &readme[readme.find("### Your own frames").expect("README has the section")..];
+    let start = section.find("```ron\n").expect("the section has a RON example") + "```ron\n".len();
+    let text = &section[start..start + section[start..].find("```").unwrap()];
+    let d = Descriptor::parse(text, Path::new("README.md")).unwrap_or_else(|e| panic!("{e}"));
+    let scene = ssaogen::scene::Scene::load(&common::root().join("scenes/cornell.ron")).unwrap();
+    assert_eq!((d.width, d.height), scene.size());
+    let ssaogen::scene::Camera::Perspective { fov_y_degrees, near, far, .. } = *scene.camera() else {
+        panic!("cornell's camera is a perspective one")
+    };
+    assert_eq!(d.projection, Projection::Perspective { fov_y_degrees, near, far });
+    assert_eq!(d.profile, Some(ssaogen::variant::Profile::UnityUrpOpenGl));
+}
