@@ -41,6 +41,26 @@ fn main() {
         }
         code.push_str("];\n");
     }
+    // The scenes `snapshot init` writes for a new suite: the top-level scene files that need no
+    // mesh file, so that they stand alone.
+    println!("cargo:rerun-if-changed=scenes");
+    let scenes = manifest.join("scenes");
+    let mut files = Vec::new();
+    for entry in std::fs::read_dir(&scenes).unwrap_or_else(|e| panic!("{}: {e}", scenes.display())) {
+        let path = entry.unwrap_or_else(|e| panic!("{}: {e}", scenes.display())).path();
+        let text =
+            if path.extension().is_some_and(|e| e == "ron") { std::fs::read_to_string(&path).ok() } else { None };
+        if text.is_some_and(|t| !t.contains("Mesh(")) {
+            let name = path.file_name().expect("a file").to_string_lossy().into_owned();
+            files.push((name, path.canonicalize().unwrap_or_else(|e| panic!("{}: {e}", path.display()))));
+        }
+    }
+    files.sort();
+    code.push_str("pub static SCENES: &[(&str, &str)] = &[\n");
+    for (rel, path) in files {
+        code.push_str(&format!("    ({rel:?}, include_str!({:?})),\n", path.display().to_string()));
+    }
+    code.push_str("];\n");
     println!("cargo:rerun-if-changed=build.rs");
     let out = PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR")).join("assets.rs");
     std::fs::write(&out, code).unwrap_or_else(|e| panic!("{}: {e}", out.display()));

@@ -62,9 +62,10 @@ fn main() {
                 let inputs = render::convention_inputs(&scene, encoded, BTreeMap::new());
                 let (_, runs) = gpu::run_repeated(gpu, shaders, &emitted.layout, &inputs, 1)
                     .unwrap_or_else(|e| panic!("{label}: {e}"));
-                // The composite is the pass that writes the final color; without timestamps, the
-                // whole run's wall time.
-                let composite = emitted.layout.passes.iter().find(|p| p.writes == emitted.layout.results.final_color);
+                // The last pass writes the final color (or the visibility) and is no AO cost;
+                // without timestamps, the whole run's wall time.
+                let output = emitted.layout.results.output();
+                let composite = emitted.layout.passes.iter().find(|p| Some(p.writes.as_str()) == output);
                 let ao_ns: u64 = if runs[0].pass_ns.is_empty() {
                     runs[0].wall_ns
                 } else {

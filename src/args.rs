@@ -152,10 +152,70 @@ pub enum Command {
         #[arg(long, value_name = "DIR")]
         readme: Option<PathBuf>,
     },
+    /// Snapshot tests of your own permutations: render a suite, compare with goldens, review.
+    Snapshot {
+        #[command(subcommand)]
+        what: Snapshot,
+    },
     /// List what a variant can be made of: the presets, the knobs, the choices or the engine profiles.
     List {
         #[command(subcommand)]
         what: List,
+    },
+}
+
+/// `ssaogen snapshot` commands; each is one function in [`crate::snapshot`].
+#[derive(Debug, Clone, Subcommand)]
+pub enum Snapshot {
+    /// Render every case and compare it with its golden: exit 0 when all match, 1 when any is
+    /// new or changed (written as pending beside its golden), 2 on bad input; writes report.html
+    /// and junit.xml.
+    Test {
+        /// The suite file.
+        #[arg(long, default_value = "snapshots.ron", value_name = "FILE")]
+        suite: PathBuf,
+        /// Folder for report.html and junit.xml (default: snapshot-report beside the suite); replaced whole.
+        #[arg(long, value_name = "DIR")]
+        report: Option<PathBuf>,
+    },
+    /// Go through the pending cases one at a time: show the metrics and images, then accept, reject or skip.
+    Review {
+        /// The suite file.
+        #[arg(long, default_value = "snapshots.ron", value_name = "FILE")]
+        suite: PathBuf,
+    },
+    /// Make the named pending cases (or all) the goldens.
+    Accept {
+        /// The suite file.
+        #[arg(long, default_value = "snapshots.ron", value_name = "FILE")]
+        suite: PathBuf,
+        /// Case ids (`scene/variant/target`, as `snapshot test` prints them).
+        #[arg(value_name = "CASE")]
+        cases: Vec<String>,
+        /// Every pending case.
+        #[arg(long)]
+        all: bool,
+    },
+    /// Drop the named pending cases (or all); their goldens stay.
+    Reject {
+        /// The suite file.
+        #[arg(long, default_value = "snapshots.ron", value_name = "FILE")]
+        suite: PathBuf,
+        /// Case ids (`scene/variant/target`).
+        #[arg(value_name = "CASE")]
+        cases: Vec<String>,
+        /// Every pending case.
+        #[arg(long)]
+        all: bool,
+    },
+    /// Write a starter suite for your variants (default: every preset) and two built-in scenes.
+    Init {
+        /// The suite file to write (refused if it exists).
+        #[arg(long, default_value = "snapshots.ron", value_name = "FILE")]
+        suite: PathBuf,
+        /// Preset names, variant RON files, `presets` or `matrix: key=value, ...`.
+        #[arg(value_name = "VARIANT")]
+        variants: Vec<String>,
     },
 }
 

@@ -36,6 +36,12 @@ impl Source {
         Source::BuiltIn { folder: "presets", files: embedded::PRESETS }
     }
 
+    /// The scenes built into the binary: the scene files of scenes/ that need no mesh
+    /// (`snapshot init` writes them for a new suite).
+    pub fn scenes() -> Source {
+        Source::BuiltIn { folder: "scenes", files: embedded::SCENES }
+    }
+
     /// The path a file of this source goes by in messages (`rel` uses `/` separators).
     pub fn path(&self, rel: &str) -> PathBuf {
         match self {

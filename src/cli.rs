@@ -370,6 +370,59 @@ pub fn refuse_gbuffer(command: &str, descriptor: &Path) -> Result<Outcome> {
     })
 }
 
+/// `ssaogen snapshot ...` (see [`crate::snapshot`]).
+pub fn snapshot(ctx: &Context, what: crate::args::Snapshot) -> Result<Outcome> {
+    use crate::args::Snapshot;
+    use crate::snapshot;
+    match what {
+        Snapshot::Test { suite, report } => {
+            let summary = snapshot::test(ctx, &suite, report.as_deref())?;
+            for r in summary.failed() {
+                let why = if r.breaks.is_empty() { "no golden yet".to_owned() } else { r.breaks.join("; ") };
+                println!("{:?} {}: {why}", r.status, r.id);
+            }
+            let failed = summary.failed().count();
+            println!(
+                "{} cases, {} passed, {failed} new or changed (pending), {:.1} s; report: {}",
+                summary.results.len(),
+                summary.results.len() - failed,
+                summary.seconds,
+                summary.report.join("report.html").display()
+            );
+            if failed > 0 {
+                println!("settle them with `ssaogen snapshot review --suite {}` (or accept / reject)", suite.display());
+                return Ok(Outcome::CheckFailed);
+            }
+            Ok(Outcome::Ok)
+        }
+        Snapshot::Review { suite } => {
+            let stdin = std::io::stdin();
+            let (a, r, s) = snapshot::review(ctx, &suite, stdin.lock(), &mut std::io::stdout())?;
+            println!("{a} accepted, {r} rejected, {s} left pending");
+            Ok(Outcome::Ok)
+        }
+        Snapshot::Accept { suite, cases, all } => {
+            for id in snapshot::accept(ctx, &suite, &cases, all)? {
+                println!("accepted {id}");
+            }
+            Ok(Outcome::Ok)
+        }
+        Snapshot::Reject { suite, cases, all } => {
+            for id in snapshot::reject(ctx, &suite, &cases, all)? {
+                println!("rejected {id}");
+            }
+            Ok(Outcome::Ok)
+        }
+        Snapshot::Init { suite, variants } => {
+            for path in snapshot::init(&suite, &variants)? {
+                println!("wrote {}", path.display());
+            }
+            println!("next: `ssaogen snapshot test --suite {}`, then review and accept", suite.display());
+            Ok(Outcome::Ok)
+        }
+    }
+}
+
 pub fn plan(ctx: &Context, scene_path: &Path, variant: &str, out: Option<&Path>, verify: bool) -> Result<Outcome> {
     let scene = load_scene(scene_path)?;
     let requested = crate::variant::resolve(&ctx.presets, variant)?;

@@ -115,20 +115,6 @@ pub struct Folder {
 
 /// An error about `field` of the descriptor at `path`: at the field's line and column where it
 /// is written (or the deepest part of it that is).
-fn field_error(path: &Path, text: &str, field: &[Seg], message: String) -> Error {
-    let name: Vec<String> = field
-        .iter()
-        .map(|s| match s {
-            Seg::Field(f) => f.to_string(),
-            Seg::Index(i) => i.to_string(),
-        })
-        .collect();
-    let message = format!("{}: {message}", name.join("."));
-    match locate::locate(text, field) {
-        Some((p, _)) => Error::Ron { path: path.to_owned(), line: p.line, col: p.col, message },
-        None => Error::Variant { path: path.to_owned(), message },
-    }
-}
 
 impl Descriptor {
     /// The convention the descriptor names (the profile's inputs, the inputs, or the canonical).
@@ -197,7 +183,7 @@ impl Descriptor {
 
     /// Every number in range and every field the convention needs (and none it does not read).
     fn check(&self, path: &Path, text: &str) -> Result<()> {
-        let err = |field: &[Seg], message: String| field_error(path, text, field, message);
+        let err = |field: &[Seg], message: String| locate::field_error(path, text, field, message);
         let f = Seg::Field;
         for (name, v) in [("width", self.width), ("height", self.height)] {
             if !(1..=MAX_IMAGE_SIDE).contains(&v) {
@@ -415,7 +401,7 @@ impl Folder {
         let (w, h) = (descriptor.width, descriptor.height);
         let n = (w * h) as usize;
         let texture_error = |field: &'static str, file: &Path, message: String| {
-            field_error(path, &text, &[Seg::Field(field)], format!("{}: {message}", file.display()))
+            locate::field_error(path, &text, &[Seg::Field(field)], format!("{}: {message}", file.display()))
         };
         let read = |field: &'static str, name: &str| -> Result<(PathBuf, Texture)> {
             let file = dir.join(name);
@@ -590,7 +576,7 @@ impl Folder {
                 Some(p) => format!("`profile: {p:?}`"),
                 None => format!("`inputs: {}`", inputs_text(&self.inputs)),
             };
-            return Err(field_error(
+            return Err(locate::field_error(
                 &self.path,
                 &self.text,
                 &[Seg::Field(field)],
@@ -613,7 +599,7 @@ impl Folder {
         if let Some(scale) = self.descriptor.depth_scale {
             let set = variant.params.set_values().into_iter().find(|(k, _)| *k == KnobId::depth_scale);
             if let Some((_, Some(v))) = set.filter(|(_, v)| v.is_some_and(|v| v != scale)) {
-                return Err(field_error(
+                return Err(locate::field_error(
                     &self.path,
                     &self.text,
                     &[Seg::Field("depth_scale")],

@@ -31,6 +31,7 @@ pub mod reflection;
 pub mod render;
 pub mod rng;
 pub mod scene;
+pub mod snapshot;
 pub mod tools;
 pub mod variant;
 

@@ -46,6 +46,23 @@ pub fn locate(text: &str, path: &[Seg]) -> Option<(Pos, bool)> {
     found
 }
 
+/// An error about the field at `path` in the RON file `file` (text `text`): `file:line:col:
+/// a.b.0: message` at the deepest written step of the path, or `file: a.b.0: message`.
+pub fn field_error(file: &std::path::Path, text: &str, path: &[Seg], message: String) -> crate::Error {
+    let name: Vec<String> = path
+        .iter()
+        .map(|s| match s {
+            Seg::Field(f) => f.to_string(),
+            Seg::Index(i) => i.to_string(),
+        })
+        .collect();
+    let message = format!("{}: {message}", name.join("."));
+    match locate(text, path) {
+        Some((p, _)) => crate::Error::Ron { path: file.to_owned(), line: p.line, col: p.col, message },
+        None => crate::Error::Variant { path: file.to_owned(), message },
+    }
+}
+
 /// The position of `path` only if all of it is written.
 pub fn exact(text: &str, path: &[Seg]) -> Option<Pos> {
     locate(text, path).and_then(|(pos, all)| all.then_some(pos))

@@ -77,7 +77,10 @@ fn main() -> ExitCode {
     }
     let args = Args::parse();
     // Still before any thread, and before any GPU is touched; only commands that run one.
-    if matches!(args.command, Command::Render { .. } | Command::Plan { .. } | Command::Bench { .. }) {
+    if matches!(
+        args.command,
+        Command::Render { .. } | Command::Plan { .. } | Command::Bench { .. } | Command::Snapshot { .. }
+    ) {
         private_runtime_dir();
     }
     let ctx = match cli::Context::from_args(args.templates, args.presets) {
@@ -127,6 +130,7 @@ fn main() -> ExitCode {
             };
             cli::bench(&ctx, &opts)
         }
+        Command::Snapshot { what } => cli::snapshot(&ctx, what),
         Command::List { what } => match what {
             List::Presets => list::presets(&ctx),
             List::Knobs => list::knobs(),

@@ -1,6 +1,7 @@
 //! Every preset, as committed in generated/, runs on every scene in scenes/*.ron in all four
 //! languages (WGSL, SPIR-V and HLSL on lavapipe, GLSL on llvmpipe's GL). The languages must agree
-//! with each other, and the WGSL result must match the golden images in tests/golden/.
+//! with each other; the WGSL renders' golden images are a snapshot suite
+//! (tests/golden/suite.ron, run by tests/snapshot_suite.rs).
 
 use crate::common;
 
@@ -44,9 +45,6 @@ fn presets_agree_across_languages_and_match_goldens() {
                 "expected lavapipe, ran on {}",
                 wgsl.adapter
             );
-            let golden = common::Golden::new(&case);
-            failures.extend(golden.check_gray("ao", wgsl.width, wgsl.height, &wgsl.ao));
-            failures.extend(golden.check_rgba("final", wgsl.width, wgsl.height, &wgsl.final_color));
         }
     }
     println!("{report}");

@@ -27,6 +27,7 @@ mod render_presets;
 mod scene_gbuffer;
 mod scene_load;
 mod scene_meshes;
+mod snapshot_suite;
 mod validators;
 
 #[test]

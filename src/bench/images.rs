@@ -43,7 +43,7 @@ fn shrink(values: &[f32], mask: Option<&[bool]>, w: u32, h: u32, f: u32) -> (u32
     (ow, oh, out)
 }
 
-fn png_data_uri(w: u32, h: u32, color: png::ColorType, bytes: &[u8]) -> Result<String> {
+pub(crate) fn png_data_uri(w: u32, h: u32, color: png::ColorType, bytes: &[u8]) -> Result<String> {
     let mut encoded = Vec::new();
     {
         let mut encoder = png::Encoder::new(&mut encoded, w, h);

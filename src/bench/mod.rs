@@ -14,7 +14,7 @@
 //! reports [`ReferenceStats`] (rays per second).
 
 pub mod frontier;
-mod images;
+pub(crate) mod images;
 mod plot;
 pub mod report;
 mod timing;

@@ -5,9 +5,6 @@
 
 use std::path::{Path, PathBuf};
 
-use ssaogen::image_io;
-use ssaogen::metrics;
-
 pub mod invariants;
 
 /// A message for every language whose AO or final color is outside the budget
@@ -41,102 +38,6 @@ pub fn files(dir: &Path, ext: &str) -> Vec<PathBuf> {
 
 pub fn stem(path: &Path) -> String {
     path.file_stem().and_then(|s| s.to_str()).unwrap_or_default().to_owned()
-}
-
-/// Golden comparisons: OpenEXR holds the exact values compared, PNG is for viewing.
-/// SSAOGEN_BLESS=1 rewrites the goldens instead of comparing.
-pub struct Golden {
-    pub dir: PathBuf,
-    pub failure_dir: PathBuf,
-}
-
-/// Largest per-value difference a golden may show. The renders are bit-identical run to run on
-/// llvmpipe; 1/255 is one step of an 8-bit display, the bound a template guard may move results.
-pub const GOLDEN_MAX_ABS: f32 = 1.0 / 255.0;
-
-pub fn blessing() -> bool {
-    std::env::var("SSAOGEN_BLESS").is_ok_and(|v| v == "1")
-}
-
-impl Golden {
-    pub fn new(case: &str) -> Golden {
-        Golden {
-            dir: root().join("tests/golden").join(case),
-            failure_dir: root().join("target/golden-failures").join(case),
-        }
-    }
-
-    /// Compares (or blesses) a one-channel image. Returns a failure message, if any.
-    pub fn check_gray(&self, name: &str, w: u32, h: u32, actual: &[f32]) -> Option<String> {
-        self.check(name, w, h, actual, 1, Image::Gray)
-    }
-
-    /// Compares (or blesses) an RGBA image channel by channel.
-    pub fn check_rgba(&self, name: &str, w: u32, h: u32, actual: &[[f32; 4]]) -> Option<String> {
-        self.check(name, w, h, bytemuck::cast_slice(actual), 4, Image::Rgba)
-    }
-
-    fn check(&self, name: &str, w: u32, h: u32, actual: &[f32], channels: usize, kind: Image) -> Option<String> {
-        let exr = self.dir.join(format!("{name}.exr"));
-        if blessing() {
-            std::fs::create_dir_all(&self.dir).unwrap();
-            kind.write(&exr, &self.dir.join(format!("{name}.png")), w, h, actual);
-            return None;
-        }
-        let expected = match kind.read(&exr) {
-            Ok((gw, gh, v)) if (gw, gh) == (w, h) => v,
-            Ok((gw, gh, _)) => return Some(format!("{}: golden is {gw}x{gh}, render is {w}x{h}", exr.display())),
-            Err(e) => return Some(format!("missing golden {e}; run with SSAOGEN_BLESS=1 to create it")),
-        };
-        let d = metrics::diff(actual, &expected);
-        if d.max_abs <= GOLDEN_MAX_ABS && d.nonfinite_mismatch == 0 {
-            return None;
-        }
-        std::fs::create_dir_all(&self.failure_dir).unwrap();
-        let actual_path = self.failure_dir.join(format!("{name}.actual.exr"));
-        let diff_path = self.failure_dir.join(format!("{name}.diff.png"));
-        kind.write(&actual_path, &self.failure_dir.join(format!("{name}.actual.png")), w, h, actual);
-        let heat: Vec<f32> = actual
-            .chunks(channels)
-            .zip(expected.chunks(channels))
-            .map(|(a, b)| (a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f32::max) * 16.0).min(1.0))
-            .collect();
-        image_io::write_png_gray(&diff_path, w, h, &heat).unwrap();
-        Some(format!(
-            "{} differs from its golden: max |diff| {:.3e} (allowed {:.3e}), mean {:.3e}, {} non-finite mismatches; actual: {}, diff (x16): {}",
-            exr.display(), d.max_abs, GOLDEN_MAX_ABS, d.mean_abs, d.nonfinite_mismatch,
-            actual_path.display(), diff_path.display()
-        ))
-    }
-}
-
-#[derive(Clone, Copy)]
-enum Image {
-    Gray,
-    Rgba,
-}
-
-impl Image {
-    fn write(self, exr: &Path, png: &Path, w: u32, h: u32, values: &[f32]) {
-        match self {
-            Image::Gray => {
-                image_io::write_exr_gray(exr, w, h, values).unwrap();
-                image_io::write_png_gray(png, w, h, values).unwrap();
-            }
-            Image::Rgba => {
-                let pixels: &[[f32; 4]] = bytemuck::cast_slice(values);
-                image_io::write_exr_rgba(exr, w, h, pixels).unwrap();
-                image_io::write_png_srgb(png, w, h, pixels).unwrap();
-            }
-        }
-    }
-
-    fn read(self, exr: &Path) -> ssaogen::Result<(u32, u32, Vec<f32>)> {
-        match self {
-            Image::Gray => image_io::read_exr_gray(exr),
-            Image::Rgba => image_io::read_exr_rgba(exr).map(|(w, h, p)| (w, h, bytemuck::cast_slice(&p).to_vec())),
-        }
-    }
 }
 
 /// A proptest runner on a fixed seed, so CI cannot fail on a commit that did not cause it:
