@@ -8,6 +8,8 @@ cd "$(dirname "$0")/.."
 need=()
 # rustc links with the system C compiler, which a fresh Debian does not have
 command -v cc >/dev/null || need+=(gcc libc6-dev)
+# nv-flip (the FLIP metric of `ssaogen snapshot`) builds NVIDIA's C++ library
+command -v c++ >/dev/null || need+=(g++)
 command -v glslangValidator >/dev/null || need+=(glslang-tools)
 command -v spirv-val >/dev/null || need+=(spirv-tools)
 # the virtual environment for the tint fallback below
