@@ -185,29 +185,9 @@ pub enum Snapshot {
         suite: PathBuf,
     },
     /// Make the named pending cases (or all) the goldens.
-    Accept {
-        /// The suite file.
-        #[arg(long, default_value = "snapshots.ron", value_name = "FILE")]
-        suite: PathBuf,
-        /// Case ids (`scene/variant/target`, as `snapshot test` prints them).
-        #[arg(value_name = "CASE")]
-        cases: Vec<String>,
-        /// Every pending case.
-        #[arg(long)]
-        all: bool,
-    },
+    Accept(Pending),
     /// Drop the named pending cases (or all); their goldens stay.
-    Reject {
-        /// The suite file.
-        #[arg(long, default_value = "snapshots.ron", value_name = "FILE")]
-        suite: PathBuf,
-        /// Case ids (`scene/variant/target`).
-        #[arg(value_name = "CASE")]
-        cases: Vec<String>,
-        /// Every pending case.
-        #[arg(long)]
-        all: bool,
-    },
+    Reject(Pending),
     /// Write a starter suite for your variants (default: every preset) and two built-in scenes.
     Init {
         /// The suite file to write (refused if it exists).
@@ -217,6 +197,20 @@ pub enum Snapshot {
         #[arg(value_name = "VARIANT")]
         variants: Vec<String>,
     },
+}
+
+/// The pending cases `snapshot accept` and `reject` settle.
+#[derive(Debug, Clone, clap::Args)]
+pub struct Pending {
+    /// The suite file.
+    #[arg(long, default_value = "snapshots.ron", value_name = "FILE")]
+    pub suite: PathBuf,
+    /// Case ids (`scene/variant/target`, as `snapshot test` prints them).
+    #[arg(value_name = "CASE")]
+    pub cases: Vec<String>,
+    /// Every pending case.
+    #[arg(long)]
+    pub all: bool,
 }
 
 /// What `ssaogen list` lists; each is one function in [`crate::cli`].

@@ -401,14 +401,14 @@ pub fn snapshot(ctx: &Context, what: crate::args::Snapshot) -> Result<Outcome> {
             println!("{a} accepted, {r} rejected, {s} left pending");
             Ok(Outcome::Ok)
         }
-        Snapshot::Accept { suite, cases, all } => {
-            for id in snapshot::accept(ctx, &suite, &cases, all)? {
+        Snapshot::Accept(p) => {
+            for id in snapshot::accept(ctx, &p.suite, &p.cases, p.all)? {
                 println!("accepted {id}");
             }
             Ok(Outcome::Ok)
         }
-        Snapshot::Reject { suite, cases, all } => {
-            for id in snapshot::reject(ctx, &suite, &cases, all)? {
+        Snapshot::Reject(p) => {
+            for id in snapshot::reject(ctx, &p.suite, &p.cases, p.all)? {
                 println!("rejected {id}");
             }
             Ok(Outcome::Ok)
