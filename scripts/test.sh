@@ -10,6 +10,8 @@ need=()
 command -v cc >/dev/null || need+=(gcc libc6-dev)
 command -v glslangValidator >/dev/null || need+=(glslang-tools)
 command -v spirv-val >/dev/null || need+=(spirv-tools)
+# Mono's C# compiler: the Unity renderer features compile against tests/engine_ports/unity_api
+command -v mcs >/dev/null || need+=(mono-mcs)
 # the virtual environment for the tint fallback below
 command -v tint >/dev/null || python3 -c "import ensurepip, venv" 2>/dev/null || need+=(python3-venv)
 [ -e /usr/share/vulkan/icd.d/lvp_icd.x86_64.json ] || need+=(mesa-vulkan-drivers)

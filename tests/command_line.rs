@@ -222,7 +222,7 @@ fn generate_targets_writes_only_the_outputs_named() {
     let dir = temp_dir("targets");
     // Unity without HLSL: the port still has naga's HLSL, the .hlsl file is not written.
     let cases: [(&str, &[&str]); 3] = [
-        ("unity", &["unity/Low.shader", "unity/README.md"]),
+        ("unity", &["unity/Low.shader", "unity/LowFeature.cs", "unity/README.md"]),
         (
             "glsl-es,wgsl",
             &["low.wgsl", "ao.frag.es.glsl", "blur.frag.es.glsl", "composite.frag.es.glsl", "fullscreen.vert.es.glsl"],
@@ -236,8 +236,14 @@ fn generate_targets_writes_only_the_outputs_named() {
                 "blur.frag.glsl",
                 "composite.frag.glsl",
                 "fullscreen.vert.glsl",
-                "unreal/Low.usf",
-                "unreal/LowShaders.h",
+                "unreal/SsaogenLow.uplugin",
+                "unreal/Shaders/Low.usf",
+                "unreal/Shaders/LowEngine.usf",
+                "unreal/Source/SsaogenLow/SsaogenLow.Build.cs",
+                "unreal/Source/SsaogenLow/Public/LowShaders.h",
+                "unreal/Source/SsaogenLow/Private/SsaogenLowModule.cpp",
+                "unreal/Source/SsaogenLow/Private/LowViewExtension.h",
+                "unreal/Source/SsaogenLow/Private/LowViewExtension.cpp",
             ],
         ),
     ];

@@ -5,6 +5,9 @@
 //!   and runs on lavapipe through the runner with the variant's reflection.json layout, giving
 //!   the plain HLSL target's result on the same scene to within 1e-6;
 //! - the Properties block and the Unreal parameter structs match reflection.json;
+//! - the integration files (Unity's renderer feature, Unreal's view extension) read back run
+//!   reflection.json's passes in order, at its target sizes, binding what it says, and the C#
+//!   compiles with Mono's mcs against tests/engine_ports/unity_api/UnityApi.cs;
 //! - no sampler anywhere; seed-crytek's files are snapshotted; write_dir handles subfolders.
 
 use crate::common;
@@ -43,6 +46,27 @@ fn presets() -> Vec<Preset> {
             Preset { name, pascal, dir, reflection }
         })
         .collect()
+}
+
+impl Preset {
+    fn usf(&self) -> PathBuf {
+        self.dir.join(format!("unreal/Shaders/{}.usf", self.pascal))
+    }
+    fn unreal_source(&self, file: &str) -> PathBuf {
+        self.dir.join(format!("unreal/Source/Ssaogen{}/{file}", self.pascal))
+    }
+    fn unreal_header(&self) -> PathBuf {
+        self.unreal_source(&format!("Public/{}Shaders.h", self.pascal))
+    }
+    fn unreal_module(&self) -> PathBuf {
+        self.unreal_source(&format!("Private/Ssaogen{}Module.cpp", self.pascal))
+    }
+    fn unreal_extension(&self) -> PathBuf {
+        self.unreal_source(&format!("Private/{}ViewExtension.cpp", self.pascal))
+    }
+    fn unity_feature(&self) -> PathBuf {
+        self.dir.join(format!("unity/{}Feature.cs", self.pascal))
+    }
 }
 
 fn read(path: &Path) -> String {
@@ -216,13 +240,21 @@ fn parse_unreal_header(text: &str) -> (Vec<UnrealShader>, Vec<[String; 4]>) {
 #[test]
 fn every_preset_has_both_ports_and_no_samplers() {
     for p in presets() {
-        for file in [
-            format!("unity/{}.shader", p.pascal),
-            "unity/README.md".to_owned(),
-            format!("unreal/{}.usf", p.pascal),
-            format!("unreal/{}Shaders.h", p.pascal),
+        for path in [
+            p.dir.join(format!("unity/{}.shader", p.pascal)),
+            p.dir.join("unity/README.md"),
+            p.unity_feature(),
+            p.usf(),
+            p.dir.join(format!("unreal/Shaders/{}Engine.usf", p.pascal)),
+            p.unreal_header(),
+            p.unreal_module(),
+            p.unreal_extension(),
+            p.unreal_source(&format!("Private/{}ViewExtension.h", p.pascal)),
+            p.unreal_source(&format!("Ssaogen{}.Build.cs", p.pascal)),
+            p.dir.join(format!("unreal/Ssaogen{}.uplugin", p.pascal)),
         ] {
-            let text = read(&p.dir.join(&file));
+            let text = read(&path);
+            let file = path.strip_prefix(&p.dir).unwrap().display().to_string();
             if file.ends_with(".shader") || file.ends_with(".usf") {
                 for banned in ["nagaSamplerHeap", "SamplerState", "sampler", ".Sample("] {
                     assert!(!text.contains(banned), "{}/{file} contains `{banned}`", p.name);
@@ -301,7 +333,7 @@ fn unity_properties_cbuffer_and_passes_match_reflection() {
         for b in arr(r, "bindings").iter().filter(|b| b["kind"] == "texture") {
             let unity = match str_of(b, "name") {
                 "depth_tex" => "_CameraDepthTexture",
-                "normal_tex" => "_CameraGBufferTexture2",
+                "normal_tex" => "_CameraNormalsTexture",
                 "color_tex" => "_MainTex",
                 "ao_tex" => "_AOTex",
                 "half_depth_tex" => "_HalfDepthTex",
@@ -331,72 +363,258 @@ fn ssaogen_word(text: &str, word: &str) -> bool {
     })
 }
 
-/// reflection.json's size class of a texture as the C# and the header spell it.
-fn sizes_of(r: &serde_json::Value, texture: &str) -> (&'static str, &'static str) {
+/// reflection.json's size class of a texture as the C# (w, h) and the C++ (W, H) spell it.
+fn size_of(r: &serde_json::Value, texture: &str, w: &str, h: &str) -> String {
     let t = arr(r, "textures").iter().find(|t| str_of(t, "name") == texture).expect("a texture of reflection.json");
     match str_of(t, "resolution") {
-        "full" => ("w, h", "w x h"),
-        "half" => ("(w + 1) / 2, (h + 1) / 2", "ceil(w / 2) x ceil(h / 2)"),
+        "full" => format!("{w}, {h}"),
+        "half" => format!("({w} + 1) / 2, ({h} + 1) / 2"),
         other => panic!("resolution {other}"),
     }
 }
 
-/// The Unity C# and the Unreal header read back: the passes in order, each target's size, and
-/// every texture an earlier pass wrote bound before the pass that reads it, as reflection.json
-/// says (the half-resolution glue used to allocate every target at full size).
+/// One pass as an integration file runs it: (index, name, target, [(binding or property, texture)]).
+type GluePass = (usize, String, String, Vec<(String, String)>);
+
+/// The targets (name -> size) and passes of a renderer feature: the lines
+/// `TextureHandle <t> = CreateTarget(renderGraph, "<t>", <size>, GraphicsFormat.<f>);` and
+/// `AddPass(renderGraph, <i>, "<pass>", <target>, new int[] { Ids.<p>, .. }, new TextureHandle[] { <t>, .. }, frame, <publish>);`.
+fn parse_unity_feature(text: &str) -> (Vec<(String, String, String)>, Vec<GluePass>, Vec<bool>) {
+    let mut targets = Vec::new();
+    let mut passes = Vec::new();
+    let mut publish = Vec::new();
+    for line in text.lines().map(str::trim) {
+        if let Some(rest) = line.strip_prefix("TextureHandle ").filter(|l| l.contains("= CreateTarget(")) {
+            let (name, call) = rest.split_once(" = CreateTarget(renderGraph, \"").unwrap_or_else(|| panic!("{line}"));
+            let (quoted, rest) = call.split_once("\", ").unwrap();
+            assert_eq!(quoted, name, "{line}");
+            let (size, format) = rest.rsplit_once(", GraphicsFormat.").unwrap();
+            targets.push((name.to_owned(), size.to_owned(), format.trim_end_matches(");").to_owned()));
+        } else if let Some(rest) = line.strip_prefix("AddPass(renderGraph, ") {
+            let (index, rest) = rest.split_once(", \"").unwrap();
+            let (name, rest) = rest.split_once("\", ").unwrap();
+            let (target, rest) = rest.split_once(", new int[] { ").unwrap();
+            let (ids, rest) = rest.split_once(" }, new TextureHandle[] { ").unwrap();
+            let (textures, rest) = rest.split_once(" }, frame, ").unwrap();
+            let ids = ids.split(", ").map(|i| i.strip_prefix("Ids.").unwrap_or_else(|| panic!("{line}")).to_owned());
+            let reads = ids.zip(textures.split(", ").map(str::to_owned)).collect();
+            passes.push((index.parse().unwrap(), name.to_owned(), target.to_owned(), reads));
+            publish.push(rest.trim_end_matches(");") == "true");
+        }
+    }
+    (targets, passes, publish)
+}
+
+/// The same for a view extension: `FRDGTextureRef <t> = CreateTarget(GraphBuilder, TEXT("ssaogen.<t>"),
+/// FIntPoint(<size>), <format>);`, then per pass `// Pass <i>: <name>`, `P-><binding> = <t>;` lines and
+/// `AddSsaoPass<..>(.., TEXT("ssaogen.<name>"), P, <target>);`.
+fn parse_unreal_extension(text: &str) -> (Vec<(String, String, String)>, Vec<GluePass>) {
+    let mut targets = Vec::new();
+    let mut passes: Vec<GluePass> = Vec::new();
+    let mut in_pass = false;
+    for line in text.lines().map(str::trim) {
+        if let Some(rest) = line.strip_prefix("FRDGTextureRef ").filter(|l| l.contains("= CreateTarget(")) {
+            let (name, rest) = rest.split_once(" = CreateTarget(GraphBuilder, TEXT(\"ssaogen.").unwrap();
+            let (quoted, rest) = rest.split_once("\"), FIntPoint(").unwrap();
+            let (size, format) = rest.rsplit_once("), ").unwrap();
+            if quoted != "normal" {
+                assert_eq!(quoted, name, "{line}");
+                targets.push((name.to_owned(), size.to_owned(), format.trim_end_matches(");").to_owned()));
+            }
+        } else if let Some(rest) = line.strip_prefix("// Pass ") {
+            let (index, name) = rest.split_once(": ").unwrap();
+            passes.push((index.parse().unwrap(), name.to_owned(), String::new(), Vec::new()));
+            in_pass = true;
+        } else if in_pass && line.starts_with("P->") {
+            let (binding, texture) = line[3..].trim_end_matches(';').split_once(" = ").unwrap();
+            passes.last_mut().unwrap().3.push((binding.to_owned(), texture.to_owned()));
+        } else if in_pass && line.starts_with("AddSsaoPass<") {
+            let (_, rest) = line.split_once("TEXT(\"ssaogen.").unwrap();
+            let (name, rest) = rest.split_once("\"), P, ").unwrap();
+            let pass = passes.last_mut().unwrap();
+            assert_eq!(name, pass.1, "{line}");
+            pass.2 = rest.trim_end_matches(");").to_owned();
+            in_pass = false;
+        }
+    }
+    (targets, passes)
+}
+
+/// The Unity renderer feature and the Unreal view extension read back: the passes in
+/// reflection.json's order, each writing its target, every target allocated once at its size
+/// (half resolution included) before the passes, and each pass binding exactly the textures
+/// reflection.json says it reads (Unity: under the .shader's property names).
 #[test]
-fn engine_glue_runs_the_passes_of_reflection() {
+fn integration_files_run_the_passes_of_reflection() {
     for p in presets() {
         let r = &p.reflection;
         let case = &p.name;
         let passes = arr(r, "passes");
-        let targets: Vec<&str> = passes.iter().map(|p| str_of(p, "writes")).collect();
-        let readme = read(&p.dir.join("unity/README.md"));
-        let csharp = readme
-            .split("```csharp\nusing UnityEngine;")
-            .nth(1)
-            .and_then(|s| s.split("```").next())
-            .unwrap_or_else(|| panic!("{case}: no C# script"));
-        let mut bound: Vec<(String, String)> = Vec::new();
-        let mut blits = 0;
-        for line in csharp.lines().map(str::trim) {
-            if let Some(rest) = line.strip_prefix("var ") {
-                let (name, call) =
-                    rest.split_once(" = RenderTexture.GetTemporary(").unwrap_or_else(|| panic!("{case}: {line}"));
-                let size = call.rsplit_once(", 0, RenderTextureFormat.").unwrap().0;
-                assert_eq!(size, sizes_of(r, name).0, "{case}: Unity allocates {name} at ({size})");
-            } else if let Some(rest) = line.strip_prefix("material.SetTexture(\"") {
-                let (unity, texture) = rest.strip_suffix(");").unwrap().split_once("\", ").unwrap();
-                bound.retain(|(u, _)| u != unity);
-                bound.push((unity.to_owned(), texture.to_owned()));
-            } else if let Some(rest) = line.strip_prefix("Graphics.Blit(source, ") {
-                let (target, index) = rest.split_once(", material, ").unwrap();
-                let index: usize = index.split(')').next().unwrap().parse().unwrap();
-                assert_eq!((index, target), (blits, targets[blits]), "{case}: Blit order");
-                for read in arr(&passes[index], "reads") {
-                    let texture = str_of(read, "texture");
-                    if targets.contains(&texture) {
+        let expected_targets: Vec<String> = passes.iter().map(|p| str_of(p, "writes").to_owned()).collect();
+        let shader = read(&p.dir.join(format!("unity/{}.shader", p.pascal)));
+
+        let (targets, glue, publish) = parse_unity_feature(&read(&p.unity_feature()));
+        let (extension_targets, extension_glue) = parse_unreal_extension(&read(&p.unreal_extension()));
+        for (engine, targets, glue, w, h) in
+            [("unity", &targets, &glue, "w", "h"), ("unreal", &extension_targets, &extension_glue, "W", "H")]
+        {
+            let names: Vec<&String> = targets.iter().map(|t| &t.0).collect();
+            assert_eq!(names, expected_targets.iter().collect::<Vec<_>>(), "{case}/{engine}: targets");
+            for (name, size, _) in targets.iter() {
+                assert_eq!(size, &size_of(r, name, w, h), "{case}/{engine}: size of {name}");
+            }
+            assert_eq!(glue.len(), passes.len(), "{case}/{engine}: pass count");
+            for (i, ((index, name, target, reads), rp)) in glue.iter().zip(passes).enumerate() {
+                assert_eq!(
+                    (*index, name.as_str(), target.as_str()),
+                    (i, str_of(rp, "name"), str_of(rp, "writes")),
+                    "{case}/{engine}: pass {i}"
+                );
+                let want: Vec<(&str, &str)> =
+                    arr(rp, "reads").iter().map(|x| (str_of(x, "binding"), str_of(x, "texture"))).collect();
+                assert_eq!(
+                    reads.len(),
+                    want.len(),
+                    "{case}/{engine}: pass {name} binds {reads:?}, reflection.json {want:?}"
+                );
+                for ((bound, texture), (binding, want_texture)) in reads.iter().zip(&want) {
+                    assert_eq!(texture, want_texture, "{case}/{engine}: pass {name}, {binding}");
+                    if engine == "unreal" {
+                        assert_eq!(bound, binding, "{case}/unreal: pass {name}");
+                    } else {
+                        // The property is the one the .shader declares at the binding's register.
+                        let b = arr(r, "bindings").iter().find(|b| str_of(b, "name") == *binding).unwrap();
+                        let decl = format!("Texture2D<float4> {bound} : register({});", str_of(&b["hlsl"], "register"));
                         assert!(
-                            bound.iter().any(|(_, t)| t == texture),
-                            "{case}: pass {index} reads {texture}, which the C# never binds before it"
+                            shader.contains(&decl),
+                            "{case}/unity: pass {name} sets {bound}, the .shader has no `{decl}`"
                         );
                     }
                 }
-                blits += 1;
             }
         }
-        assert_eq!(blits, passes.len(), "{case}: one Blit per pass");
-
-        let header = read(&p.dir.join(format!("unreal/{}Shaders.h", p.pascal)));
-        let comments: Vec<&str> = header.lines().filter(|l| l.starts_with("// Pass `")).collect();
-        assert_eq!(comments.len(), passes.len(), "{case}: one Unreal pass class per pass");
-        for (line, pass) in comments.iter().zip(passes) {
-            let (name, target) = (str_of(pass, "name"), str_of(pass, "writes"));
-            let want = format!("// Pass `{name}`: writes {target} (");
-            assert!(line.starts_with(&want), "{case}: `{line}` should start with `{want}`");
-            assert!(line.ends_with(&format!(", {}).", sizes_of(r, target).1)), "{case}: size of {target} in `{line}`");
+        // Formats: Unity's GraphicsFormat / Unreal's EPixelFormat of reflection.json's format.
+        for ((name, _, unity), (_, _, unreal)) in targets.iter().zip(&extension_targets) {
+            let t = arr(r, "textures").iter().find(|t| str_of(t, "name") == name).unwrap();
+            let (u, ue) = match str_of(t, "format") {
+                "r32float" => ("R32_SFloat", "PF_R32_FLOAT"),
+                "rgba32float" => ("R32G32B32A32_SFloat", "PF_A32B32G32R32F"),
+                other => panic!("{case}: a target of format {other}: add it here"),
+            };
+            assert_eq!((unity.as_str(), unreal.as_str()), (u, ue), "{case}: format of {name}");
+        }
+        // The hand-over: the visibility is published as URP's SSAO texture by the last pass;
+        // a composite replaces the camera color.
+        let feature = read(&p.unity_feature());
+        match (r["results"]["visibility"].as_str(), r["results"]["final_color"].as_str()) {
+            (Some(_), _) => {
+                assert_eq!(publish.iter().filter(|&&b| b).count(), 1, "{case}: one pass publishes the AO");
+                assert_eq!(publish.last(), Some(&true), "{case}: the last pass publishes the AO");
+                assert!(
+                    feature.contains("SetGlobalTextureAfterPass(target, Ids._ScreenSpaceOcclusionTexture)"),
+                    "{case}"
+                );
+            }
+            (None, Some(final_color)) => {
+                assert!(publish.iter().all(|b| !b), "{case}: a composite publishes no AO");
+                assert!(feature.contains(&format!("resources.cameraColor = {final_color};")), "{case}");
+            }
+            (None, None) => panic!("{case}: no result"),
         }
     }
+}
+
+/// The same files for variants with an engine profile: the Unity profile's feature binds URP's
+/// normals as they are (no rotation in the shader) and hands over the visibility; the Unreal
+/// profile's extension binds GBufferA as it is and multiplies the visibility into GBufferC.a.
+#[test]
+fn profile_variants_bind_the_engine_textures_as_they_are() {
+    let ctx = ssaogen::context::Context::new(None, None);
+    for (profile, engine) in [("UnityUrp", "unity"), ("Unreal5", "unreal")] {
+        let text = format!("(profile: {profile}, ao: Horizon(slices: 3, steps: 3), noise: Rotation4x4, blur: Box4x4)");
+        let dir = temp_dir("profile-variant");
+        let path = dir.path().join(format!("{engine}-profile.ron"));
+        std::fs::write(&path, text).unwrap();
+        let named = ctx.variants(&[path.display().to_string()]).unwrap_or_else(|e| panic!("{e}")).remove(0);
+        let composed = ctx.composer.compose(&named).unwrap_or_else(|e| panic!("{e}"));
+        let files = emit::emit(&composed).unwrap_or_else(|e| panic!("{e}"));
+        let file = |suffix: &str| {
+            let f = files.iter().find(|f| f.name.ends_with(suffix)).unwrap_or_else(|| panic!("no *{suffix}"));
+            String::from_utf8(f.bytes.clone()).unwrap()
+        };
+        match engine {
+            "unity" => {
+                let shader = file(".shader");
+                assert!(shader.contains("Texture2D<float4> _CameraNormalsTexture : register("), "{profile}");
+                assert!(!shader.contains("unity_WorldToCamera, n"), "{profile}: normals rotated in the shader");
+                let feature = file("Feature.cs");
+                assert!(feature.contains("TextureHandle normal = resources.cameraNormalsTexture;"), "{profile}");
+                assert!(feature.contains("frame.view = camera.worldToCameraMatrix;"), "{profile}");
+                assert!(
+                    feature.contains("SetGlobalTextureAfterPass(target, Ids._ScreenSpaceOcclusionTexture)"),
+                    "{profile}"
+                );
+            }
+            _ => {
+                let extension = file("ViewExtension.cpp");
+                assert!(extension.contains("FRDGTextureRef normal = Scene.GBufferATexture;"), "{profile}");
+                assert!(!extension.contains("DecodeNormal"), "{profile}: normals decoded");
+                assert!(extension.contains("PostRenderBasePassDeferred_RenderThread"), "{profile}");
+                assert!(extension.contains("FRenderTargetBinding(Scene.GBufferCTexture"), "{profile}");
+            }
+        }
+    }
+}
+
+/// Every preset's renderer feature (and a visibility variant's) compiles with Mono's C#
+/// compiler against declarations of the Unity API taken from Unity's documentation. Needs
+/// `mcs` (Debian: mono-mcs; scripts/test.sh installs it): fails without it.
+#[test]
+fn unity_features_compile_with_mcs_against_the_unity_api() {
+    let dir = temp_dir("mcs");
+    let api = common::root().join("tests/engine_ports/unity_api/UnityApi.cs");
+    let dll = dir.path().join("UnityApi.dll");
+    let mcs = |args: &[&std::ffi::OsStr]| {
+        let out = std::process::Command::new("mcs").args(args).output().unwrap_or_else(|e| {
+            panic!("cannot run mcs ({e}): install Mono's C# compiler (Debian: apt install mono-mcs)")
+        });
+        let text = String::from_utf8_lossy(&out.stdout).to_string() + &String::from_utf8_lossy(&out.stderr);
+        (out.status.success(), text)
+    };
+    // The API declarations use `in` parameters and readonly structs (C# 7.2), as Unity's do.
+    let (ok, text) = mcs(&[
+        "-langversion:experimental".as_ref(),
+        "-target:library".as_ref(),
+        format!("-out:{}", dll.display()).as_ref(),
+        api.as_os_str(),
+    ]);
+    assert!(ok, "UnityApi.cs does not compile:\n{text}");
+    let mut features: Vec<PathBuf> = presets().iter().map(Preset::unity_feature).collect();
+    // A visibility variant publishes the AO: the code presets (all composites) do not have.
+    let ctx = ssaogen::context::Context::new(None, None);
+    let path = dir.path().join("urp-visibility.ron");
+    std::fs::write(&path, "(profile: UnityUrp, ao: Horizon(slices: 2, steps: 2), resolution: Half)").unwrap();
+    let named = ctx.variants(&[path.display().to_string()]).unwrap().remove(0);
+    let files = emit::emit(&ctx.composer.compose(&named).unwrap()).unwrap();
+    let feature = files.iter().find(|f| f.name.ends_with("Feature.cs")).expect("a renderer feature");
+    let feature_path = dir.path().join("UrpVisibilityFeature.cs");
+    std::fs::write(&feature_path, &feature.bytes).unwrap();
+    features.push(feature_path);
+    let mut failures = Vec::new();
+    for f in &features {
+        let out = dir.path().join("feature.dll");
+        let (ok, text) = mcs(&[
+            "-target:library".as_ref(),
+            "-warnaserror".as_ref(),
+            format!("-r:{}", dll.display()).as_ref(),
+            format!("-out:{}", out.display()).as_ref(),
+            f.as_os_str(),
+        ]);
+        if !ok {
+            failures.push(format!("{}:\n{text}", f.display()));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 #[test]
@@ -404,11 +622,16 @@ fn unreal_parameter_structs_match_reflection() {
     for p in presets() {
         let r = &p.reflection;
         let case = &p.name;
-        let header = read(&p.dir.join(format!("unreal/{}Shaders.h", p.pascal)));
-        let usf = read(&p.dir.join(format!("unreal/{}.usf", p.pascal)));
-        let (shaders, implements) = parse_unreal_header(&header);
+        let header = read(&p.unreal_header());
+        let usf = read(&p.usf());
+        let engine_usf = read(&p.dir.join(format!("unreal/Shaders/{}Engine.usf", p.pascal)));
+        let (shaders, _) = parse_unreal_header(&header);
+        let (_, implements) = parse_unreal_header(&read(&p.unreal_module()));
         let passes = arr(r, "passes");
-        let ps: Vec<_> = shaders.iter().filter(|s| s.class.ends_with("PS")).collect();
+        // The variant's pixel shaders (in the .usf), not the extension's own (in *Engine.usf).
+        let in_usf =
+            |class: &str| implements.iter().any(|i| i[0] == class && i[1].ends_with(&format!("/{}.usf", p.pascal)));
+        let ps: Vec<_> = shaders.iter().filter(|s| s.class.ends_with("PS") && in_usf(&s.class)).collect();
         assert_eq!(ps.len(), passes.len(), "{case}: one pixel shader per pass");
         let fields = uniform_fields(r);
         for (shader, pass) in ps.iter().zip(passes) {
@@ -455,10 +678,15 @@ fn unreal_parameter_structs_match_reflection() {
         assert_eq!(implements.len(), shaders.len(), "{case}: one IMPLEMENT_GLOBAL_SHADER per class");
         for ([class, path, entry, frequency], shader) in implements.iter().zip(&shaders) {
             assert_eq!(class, &shader.class, "{case}");
-            assert!(path.ends_with(&format!("/{}.usf", p.pascal)), "{case}: {path}");
+            let file = if path.ends_with(&format!("/{}.usf", p.pascal)) {
+                &usf
+            } else {
+                assert!(path.ends_with(&format!("/{}Engine.usf", p.pascal)), "{case}: {path}");
+                &engine_usf
+            };
             let want = if class.ends_with("VS") { "SF_Vertex" } else { "SF_Pixel" };
             assert_eq!(frequency, want, "{case}: {class}");
-            assert!(usf.lines().any(|l| l.contains(&format!(" {entry}("))), "{case}: no entry {entry} in the .usf");
+            assert!(file.lines().any(|l| l.contains(&format!(" {entry}("))), "{case}: no entry {entry} in {path}");
         }
     }
 }
@@ -505,8 +733,9 @@ fn unity_shaders(gpu: &Gpu, p: &Preset, api: &str, dir: &Path) -> Shaders {
 fn unreal_shaders(gpu: &Gpu, p: &Preset, layout: &Reflection, dir: &Path) -> Shaders {
     copy_fixtures(&common::root().join("tests/engine_ports/unreal"), dir);
     let file = dir.join(format!("{}.usf", p.pascal));
-    std::fs::copy(p.dir.join(format!("unreal/{}.usf", p.pascal)), &file).unwrap();
-    let (_, implements) = parse_unreal_header(&read(&p.dir.join(format!("unreal/{}Shaders.h", p.pascal))));
+    std::fs::copy(p.usf(), &file).unwrap();
+    let (_, implements) = parse_unreal_header(&read(&p.unreal_module()));
+    let implements: Vec<_> = implements.into_iter().filter(|i| i[1].ends_with(&format!("/{}.usf", p.pascal))).collect();
     let vs_entry = implements.iter().find(|i| i[3] == "SF_Vertex").map(|i| i[2].clone()).expect("a vertex shader");
     let ps_entries: Vec<String> = implements.iter().filter(|i| i[3] == "SF_Pixel").map(|i| i[2].clone()).collect();
     let mut modules = std::collections::HashMap::new();
@@ -522,7 +751,7 @@ fn unreal_shaders(gpu: &Gpu, p: &Preset, layout: &Reflection, dir: &Path) -> Sha
 /// The G-buffer in Unity's encodings, and the same data decoded the way the Unity shader does,
 /// which the HLSL target gets. Normals: the stub's unity_WorldToCamera maps world to camera as
 /// camera = (w.z, w.x, w.y), and ssaogen's view space is camera space with z negated; the
-/// texture holds world * 0.5 + 0.5. Depth: as is where UNITY_REVERSED_Z, else 1 - depth, with
+/// texture holds world-space xyz as URP's _CameraNormalsTexture does. Depth: as is where UNITY_REVERSED_Z, else 1 - depth, with
 /// depth first rounded to d = 1 - (1 - d) so that the shader's 1 - (1 - d) gives d back exactly.
 struct UnityInputs {
     depth: Vec<f32>,
@@ -539,11 +768,8 @@ fn unity_inputs(g: &GBuffer, reversed_z: bool) -> UnityInputs {
     for n in &g.normal {
         let camera = [n[0], n[1], -n[2]];
         let world = [camera[1], camera[2], camera[0]];
-        let t = world.map(|w| w * 0.5 + 0.5);
-        normal.push([t[0], t[1], t[2], 1.0]);
-        let any = if t.iter().any(|&c| c != 0.0) { 1.0 } else { 0.0 };
-        let w = t.map(|c| c * 2.0 - any);
-        let camera = [w[2], w[0], w[1]];
+        normal.push([world[0], world[1], world[2], 1.0]);
+        let camera = [world[2], world[0], world[1]];
         decoded_normal.push([camera[0], camera[1], -camera[2], 0.0]);
     }
     UnityInputs { depth, normal, decoded_depth, decoded_normal }
@@ -668,10 +894,22 @@ fn seed_crytek_port_snapshots() {
     let named = ctx.variants(&["seed-crytek".to_owned()]).unwrap_or_else(|e| panic!("{e}")).remove(0);
     let composed = ctx.composer.compose(&named).unwrap_or_else(|e| panic!("{e}"));
     let files = emit::emit(&composed).unwrap_or_else(|e| panic!("{e}"));
-    for name in ["unity/SeedCrytek.shader", "unity/README.md", "unreal/SeedCrytek.usf", "unreal/SeedCrytekShaders.h"] {
+    for name in [
+        "unity/SeedCrytek.shader",
+        "unity/SeedCrytekFeature.cs",
+        "unity/README.md",
+        "unreal/Shaders/SeedCrytek.usf",
+        "unreal/Shaders/SeedCrytekEngine.usf",
+        "unreal/Source/SsaogenSeedCrytek/Public/SeedCrytekShaders.h",
+        "unreal/Source/SsaogenSeedCrytek/Private/SeedCrytekViewExtension.cpp",
+        "unreal/Source/SsaogenSeedCrytek/Private/SsaogenSeedCrytekModule.cpp",
+        "unreal/SsaogenSeedCrytek.uplugin",
+    ] {
         let file = files.iter().find(|f| f.name == name).unwrap_or_else(|| panic!("emit writes {name}"));
         let text = std::str::from_utf8(&file.bytes).unwrap();
-        insta::assert_snapshot!(format!("seed-crytek__{}", name.replace('/', "__")), text);
+        let file_name = name.rsplit('/').next().unwrap();
+        let engine = name.split('/').next().unwrap();
+        insta::assert_snapshot!(format!("seed-crytek__{engine}__{file_name}"), text);
     }
 }
 

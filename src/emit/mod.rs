@@ -2,6 +2,7 @@
 //! `Default` and one `write(&Composed, &Layout, &Options)`), reflection.json, and the output
 //! folders (`folder`: whole-folder atomic replacement, removing only what ssaogen wrote).
 
+pub mod engine;
 pub mod folder;
 pub mod glsl;
 pub mod header;
@@ -111,9 +112,9 @@ pub enum Output {
     Glsl,
     /// GLSL ES 3.00: <entry>.<stage>.es.glsl, one file per entry point.
     GlslEs,
-    /// Unity: unity/<Variant>.shader and unity/README.md.
+    /// Unity 6 URP: unity/<Variant>.shader, unity/<Variant>Feature.cs (a renderer feature) and unity/README.md.
     Unity,
-    /// Unreal: unreal/<Variant>.usf and unreal/<Variant>Shaders.h.
+    /// Unreal 5: unreal/, a plugin (.uplugin, Shaders/<Variant>.usf, a module with the global shaders and a scene view extension).
     Unreal,
 }
 

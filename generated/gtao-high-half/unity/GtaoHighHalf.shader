@@ -139,8 +139,8 @@ Texture2D<float4> _CameraDepthTexture : register(t1);
 Texture2D<float4> _SsaoNormalHalf : register(t2);
 #define ssaogen_normal_tex _SsaoNormalHalf
 #else
-Texture2D<float4> _CameraGBufferTexture2 : register(t2);
-#define ssaogen_normal_tex _CameraGBufferTexture2
+Texture2D<float4> _CameraNormalsTexture : register(t2);
+#define ssaogen_normal_tex _CameraNormalsTexture
 #endif
 #ifdef SSAOGEN_HALF_INPUTS
 Texture2D<float4> _SsaoColorHalf : register(t3);
@@ -159,9 +159,8 @@ float4 ssaogen_load_depth_tex(int3 p)
     return _SsaoDepthHalf.Load(p);
 #else
     float d = _CameraDepthTexture.Load(p).r;
-    // Unity's raw depth is reversed (1 = near, 0 = far) where UNITY_REVERSED_Z is set (D3D,
-    // Vulkan, Metal, consoles) and 0 = near on OpenGL. Ours is reversed; far and the clear
-    // value (sky) become 0 on both.
+    // The variant reads reversed-Z: as is where UNITY_REVERSED_Z, 1 - d on OpenGL (exact for
+    // the projection the feature sets; far and the clear value, sky, become 0).
 #if !defined(UNITY_REVERSED_Z)
     d = 1.0 - d;
 #endif
@@ -174,11 +173,10 @@ float4 ssaogen_load_normal_tex(int3 p)
 #ifdef SSAOGEN_HALF_INPUTS
     return _SsaoNormalHalf.Load(p);
 #else
-    // Built-in deferred G-buffer RT2: rgb = world-space normal * 0.5 + 0.5, cleared to 0
-    // where nothing was drawn (left at 0: ours treats a zero normal as unknown).
-    float3 t = _CameraGBufferTexture2.Load(p).rgb;
-    float3 n = t * 2.0 - (any(t) ? 1.0 : 0.0);
-    // unity_WorldToCamera is the camera's transform (+Z forward); ours looks down -Z.
+    // URP's _CameraNormalsTexture: world-space xyz (0 where nothing was drawn, left at 0: ours
+    // treats a zero normal as unknown). unity_WorldToCamera is the camera's transform (+Z
+    // forward); ssaogen's view space looks down -Z.
+    float3 n = _CameraNormalsTexture.Load(p).xyz;
     n = mul((float3x3)unity_WorldToCamera, n) * float3(1.0, 1.0, -1.0);
     return float4(n, 0.0);
 #endif
@@ -1179,8 +1177,8 @@ Texture2D<float4> _CameraDepthTexture : register(t1);
 Texture2D<float4> _SsaoNormalHalf : register(t2);
 #define ssaogen_normal_tex _SsaoNormalHalf
 #else
-Texture2D<float4> _CameraGBufferTexture2 : register(t2);
-#define ssaogen_normal_tex _CameraGBufferTexture2
+Texture2D<float4> _CameraNormalsTexture : register(t2);
+#define ssaogen_normal_tex _CameraNormalsTexture
 #endif
 #ifdef SSAOGEN_HALF_INPUTS
 Texture2D<float4> _SsaoColorHalf : register(t3);
@@ -1199,9 +1197,8 @@ float4 ssaogen_load_depth_tex(int3 p)
     return _SsaoDepthHalf.Load(p);
 #else
     float d = _CameraDepthTexture.Load(p).r;
-    // Unity's raw depth is reversed (1 = near, 0 = far) where UNITY_REVERSED_Z is set (D3D,
-    // Vulkan, Metal, consoles) and 0 = near on OpenGL. Ours is reversed; far and the clear
-    // value (sky) become 0 on both.
+    // The variant reads reversed-Z: as is where UNITY_REVERSED_Z, 1 - d on OpenGL (exact for
+    // the projection the feature sets; far and the clear value, sky, become 0).
 #if !defined(UNITY_REVERSED_Z)
     d = 1.0 - d;
 #endif
@@ -1214,11 +1211,10 @@ float4 ssaogen_load_normal_tex(int3 p)
 #ifdef SSAOGEN_HALF_INPUTS
     return _SsaoNormalHalf.Load(p);
 #else
-    // Built-in deferred G-buffer RT2: rgb = world-space normal * 0.5 + 0.5, cleared to 0
-    // where nothing was drawn (left at 0: ours treats a zero normal as unknown).
-    float3 t = _CameraGBufferTexture2.Load(p).rgb;
-    float3 n = t * 2.0 - (any(t) ? 1.0 : 0.0);
-    // unity_WorldToCamera is the camera's transform (+Z forward); ours looks down -Z.
+    // URP's _CameraNormalsTexture: world-space xyz (0 where nothing was drawn, left at 0: ours
+    // treats a zero normal as unknown). unity_WorldToCamera is the camera's transform (+Z
+    // forward); ssaogen's view space looks down -Z.
+    float3 n = _CameraNormalsTexture.Load(p).xyz;
     n = mul((float3x3)unity_WorldToCamera, n) * float3(1.0, 1.0, -1.0);
     return float4(n, 0.0);
 #endif
@@ -2220,8 +2216,8 @@ Texture2D<float4> _CameraDepthTexture : register(t1);
 Texture2D<float4> _SsaoNormalHalf : register(t2);
 #define ssaogen_normal_tex _SsaoNormalHalf
 #else
-Texture2D<float4> _CameraGBufferTexture2 : register(t2);
-#define ssaogen_normal_tex _CameraGBufferTexture2
+Texture2D<float4> _CameraNormalsTexture : register(t2);
+#define ssaogen_normal_tex _CameraNormalsTexture
 #endif
 #ifdef SSAOGEN_HALF_INPUTS
 Texture2D<float4> _SsaoColorHalf : register(t3);
@@ -2240,9 +2236,8 @@ float4 ssaogen_load_depth_tex(int3 p)
     return _SsaoDepthHalf.Load(p);
 #else
     float d = _CameraDepthTexture.Load(p).r;
-    // Unity's raw depth is reversed (1 = near, 0 = far) where UNITY_REVERSED_Z is set (D3D,
-    // Vulkan, Metal, consoles) and 0 = near on OpenGL. Ours is reversed; far and the clear
-    // value (sky) become 0 on both.
+    // The variant reads reversed-Z: as is where UNITY_REVERSED_Z, 1 - d on OpenGL (exact for
+    // the projection the feature sets; far and the clear value, sky, become 0).
 #if !defined(UNITY_REVERSED_Z)
     d = 1.0 - d;
 #endif
@@ -2255,11 +2250,10 @@ float4 ssaogen_load_normal_tex(int3 p)
 #ifdef SSAOGEN_HALF_INPUTS
     return _SsaoNormalHalf.Load(p);
 #else
-    // Built-in deferred G-buffer RT2: rgb = world-space normal * 0.5 + 0.5, cleared to 0
-    // where nothing was drawn (left at 0: ours treats a zero normal as unknown).
-    float3 t = _CameraGBufferTexture2.Load(p).rgb;
-    float3 n = t * 2.0 - (any(t) ? 1.0 : 0.0);
-    // unity_WorldToCamera is the camera's transform (+Z forward); ours looks down -Z.
+    // URP's _CameraNormalsTexture: world-space xyz (0 where nothing was drawn, left at 0: ours
+    // treats a zero normal as unknown). unity_WorldToCamera is the camera's transform (+Z
+    // forward); ssaogen's view space looks down -Z.
+    float3 n = _CameraNormalsTexture.Load(p).xyz;
     n = mul((float3x3)unity_WorldToCamera, n) * float3(1.0, 1.0, -1.0);
     return float4(n, 0.0);
 #endif
@@ -3261,8 +3255,8 @@ Texture2D<float4> _CameraDepthTexture : register(t1);
 Texture2D<float4> _SsaoNormalHalf : register(t2);
 #define ssaogen_normal_tex _SsaoNormalHalf
 #else
-Texture2D<float4> _CameraGBufferTexture2 : register(t2);
-#define ssaogen_normal_tex _CameraGBufferTexture2
+Texture2D<float4> _CameraNormalsTexture : register(t2);
+#define ssaogen_normal_tex _CameraNormalsTexture
 #endif
 #ifdef SSAOGEN_HALF_INPUTS
 Texture2D<float4> _SsaoColorHalf : register(t3);
@@ -3281,9 +3275,8 @@ float4 ssaogen_load_depth_tex(int3 p)
     return _SsaoDepthHalf.Load(p);
 #else
     float d = _CameraDepthTexture.Load(p).r;
-    // Unity's raw depth is reversed (1 = near, 0 = far) where UNITY_REVERSED_Z is set (D3D,
-    // Vulkan, Metal, consoles) and 0 = near on OpenGL. Ours is reversed; far and the clear
-    // value (sky) become 0 on both.
+    // The variant reads reversed-Z: as is where UNITY_REVERSED_Z, 1 - d on OpenGL (exact for
+    // the projection the feature sets; far and the clear value, sky, become 0).
 #if !defined(UNITY_REVERSED_Z)
     d = 1.0 - d;
 #endif
@@ -3296,11 +3289,10 @@ float4 ssaogen_load_normal_tex(int3 p)
 #ifdef SSAOGEN_HALF_INPUTS
     return _SsaoNormalHalf.Load(p);
 #else
-    // Built-in deferred G-buffer RT2: rgb = world-space normal * 0.5 + 0.5, cleared to 0
-    // where nothing was drawn (left at 0: ours treats a zero normal as unknown).
-    float3 t = _CameraGBufferTexture2.Load(p).rgb;
-    float3 n = t * 2.0 - (any(t) ? 1.0 : 0.0);
-    // unity_WorldToCamera is the camera's transform (+Z forward); ours looks down -Z.
+    // URP's _CameraNormalsTexture: world-space xyz (0 where nothing was drawn, left at 0: ours
+    // treats a zero normal as unknown). unity_WorldToCamera is the camera's transform (+Z
+    // forward); ssaogen's view space looks down -Z.
+    float3 n = _CameraNormalsTexture.Load(p).xyz;
     n = mul((float3x3)unity_WorldToCamera, n) * float3(1.0, 1.0, -1.0);
     return float4(n, 0.0);
 #endif
@@ -4301,8 +4293,8 @@ Texture2D<float4> _CameraDepthTexture : register(t1);
 Texture2D<float4> _SsaoNormalHalf : register(t2);
 #define ssaogen_normal_tex _SsaoNormalHalf
 #else
-Texture2D<float4> _CameraGBufferTexture2 : register(t2);
-#define ssaogen_normal_tex _CameraGBufferTexture2
+Texture2D<float4> _CameraNormalsTexture : register(t2);
+#define ssaogen_normal_tex _CameraNormalsTexture
 #endif
 #ifdef SSAOGEN_HALF_INPUTS
 Texture2D<float4> _SsaoColorHalf : register(t3);
@@ -4321,9 +4313,8 @@ float4 ssaogen_load_depth_tex(int3 p)
     return _SsaoDepthHalf.Load(p);
 #else
     float d = _CameraDepthTexture.Load(p).r;
-    // Unity's raw depth is reversed (1 = near, 0 = far) where UNITY_REVERSED_Z is set (D3D,
-    // Vulkan, Metal, consoles) and 0 = near on OpenGL. Ours is reversed; far and the clear
-    // value (sky) become 0 on both.
+    // The variant reads reversed-Z: as is where UNITY_REVERSED_Z, 1 - d on OpenGL (exact for
+    // the projection the feature sets; far and the clear value, sky, become 0).
 #if !defined(UNITY_REVERSED_Z)
     d = 1.0 - d;
 #endif
@@ -4336,11 +4327,10 @@ float4 ssaogen_load_normal_tex(int3 p)
 #ifdef SSAOGEN_HALF_INPUTS
     return _SsaoNormalHalf.Load(p);
 #else
-    // Built-in deferred G-buffer RT2: rgb = world-space normal * 0.5 + 0.5, cleared to 0
-    // where nothing was drawn (left at 0: ours treats a zero normal as unknown).
-    float3 t = _CameraGBufferTexture2.Load(p).rgb;
-    float3 n = t * 2.0 - (any(t) ? 1.0 : 0.0);
-    // unity_WorldToCamera is the camera's transform (+Z forward); ours looks down -Z.
+    // URP's _CameraNormalsTexture: world-space xyz (0 where nothing was drawn, left at 0: ours
+    // treats a zero normal as unknown). unity_WorldToCamera is the camera's transform (+Z
+    // forward); ssaogen's view space looks down -Z.
+    float3 n = _CameraNormalsTexture.Load(p).xyz;
     n = mul((float3x3)unity_WorldToCamera, n) * float3(1.0, 1.0, -1.0);
     return float4(n, 0.0);
 #endif
@@ -5341,8 +5331,8 @@ Texture2D<float4> _CameraDepthTexture : register(t1);
 Texture2D<float4> _SsaoNormalHalf : register(t2);
 #define ssaogen_normal_tex _SsaoNormalHalf
 #else
-Texture2D<float4> _CameraGBufferTexture2 : register(t2);
-#define ssaogen_normal_tex _CameraGBufferTexture2
+Texture2D<float4> _CameraNormalsTexture : register(t2);
+#define ssaogen_normal_tex _CameraNormalsTexture
 #endif
 #ifdef SSAOGEN_HALF_INPUTS
 Texture2D<float4> _SsaoColorHalf : register(t3);
@@ -5361,9 +5351,8 @@ float4 ssaogen_load_depth_tex(int3 p)
     return _SsaoDepthHalf.Load(p);
 #else
     float d = _CameraDepthTexture.Load(p).r;
-    // Unity's raw depth is reversed (1 = near, 0 = far) where UNITY_REVERSED_Z is set (D3D,
-    // Vulkan, Metal, consoles) and 0 = near on OpenGL. Ours is reversed; far and the clear
-    // value (sky) become 0 on both.
+    // The variant reads reversed-Z: as is where UNITY_REVERSED_Z, 1 - d on OpenGL (exact for
+    // the projection the feature sets; far and the clear value, sky, become 0).
 #if !defined(UNITY_REVERSED_Z)
     d = 1.0 - d;
 #endif
@@ -5376,11 +5365,10 @@ float4 ssaogen_load_normal_tex(int3 p)
 #ifdef SSAOGEN_HALF_INPUTS
     return _SsaoNormalHalf.Load(p);
 #else
-    // Built-in deferred G-buffer RT2: rgb = world-space normal * 0.5 + 0.5, cleared to 0
-    // where nothing was drawn (left at 0: ours treats a zero normal as unknown).
-    float3 t = _CameraGBufferTexture2.Load(p).rgb;
-    float3 n = t * 2.0 - (any(t) ? 1.0 : 0.0);
-    // unity_WorldToCamera is the camera's transform (+Z forward); ours looks down -Z.
+    // URP's _CameraNormalsTexture: world-space xyz (0 where nothing was drawn, left at 0: ours
+    // treats a zero normal as unknown). unity_WorldToCamera is the camera's transform (+Z
+    // forward); ssaogen's view space looks down -Z.
+    float3 n = _CameraNormalsTexture.Load(p).xyz;
     n = mul((float3x3)unity_WorldToCamera, n) * float3(1.0, 1.0, -1.0);
     return float4(n, 0.0);
 #endif

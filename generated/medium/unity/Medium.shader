@@ -84,16 +84,15 @@ Params ssaogen_params()
 }
 #define params ssaogen_params()
 Texture2D<float4> _CameraDepthTexture : register(t1);
-Texture2D<float4> _CameraGBufferTexture2 : register(t2);
+Texture2D<float4> _CameraNormalsTexture : register(t2);
 Texture2D<float4> _MainTex : register(t3);
 Texture2D<float4> _AOTex : register(t4);
 
 float4 ssaogen_load_depth_tex(int3 p)
 {
     float d = _CameraDepthTexture.Load(p).r;
-    // Unity's raw depth is reversed (1 = near, 0 = far) where UNITY_REVERSED_Z is set (D3D,
-    // Vulkan, Metal, consoles) and 0 = near on OpenGL. Ours is reversed; far and the clear
-    // value (sky) become 0 on both.
+    // The variant reads reversed-Z: as is where UNITY_REVERSED_Z, 1 - d on OpenGL (exact for
+    // the projection the feature sets; far and the clear value, sky, become 0).
 #if !defined(UNITY_REVERSED_Z)
     d = 1.0 - d;
 #endif
@@ -102,11 +101,10 @@ float4 ssaogen_load_depth_tex(int3 p)
 
 float4 ssaogen_load_normal_tex(int3 p)
 {
-    // Built-in deferred G-buffer RT2: rgb = world-space normal * 0.5 + 0.5, cleared to 0
-    // where nothing was drawn (left at 0: ours treats a zero normal as unknown).
-    float3 t = _CameraGBufferTexture2.Load(p).rgb;
-    float3 n = t * 2.0 - (any(t) ? 1.0 : 0.0);
-    // unity_WorldToCamera is the camera's transform (+Z forward); ours looks down -Z.
+    // URP's _CameraNormalsTexture: world-space xyz (0 where nothing was drawn, left at 0: ours
+    // treats a zero normal as unknown). unity_WorldToCamera is the camera's transform (+Z
+    // forward); ssaogen's view space looks down -Z.
+    float3 n = _CameraNormalsTexture.Load(p).xyz;
     n = mul((float3x3)unity_WorldToCamera, n) * float3(1.0, 1.0, -1.0);
     return float4(n, 0.0);
 }
