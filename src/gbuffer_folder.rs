@@ -8,6 +8,11 @@
 //! `origin: BottomLeft`). They hold the texels as floats, before a texture format stores them: an
 //! 8-bit engine texture's values, already quantised, written as floats.
 //!
+//! `gbuffer --exr` also writes `gbuffer.json` ([`Resolved`]): the folder as the loader resolves it
+//! (the uniform matrices the runner uploads, each texture's file and channels), for hosts with no
+//! RON parser and no camera model, such as hosts/dawn/host.py. It is written by loading the
+//! written descriptor back, so it cannot say other than what `render --gbuffer` uploads.
+//!
 //! Everything is checked before a run: every number of the descriptor, every texture's size and
 //! channels, and every texel against what its convention allows. A failure names the
 //! descriptor, the line and column and the field, and the texture file where it is about one.
@@ -26,6 +31,10 @@ use crate::variant::{Depth, Encoding, Inputs, KnobId, Normals, Origin, Profile};
 
 /// The descriptor's file name in a folder `gbuffer --exr` writes.
 pub const DESCRIPTOR: &str = "gbuffer.ron";
+
+/// Beside it, the descriptor resolved for hosts of their own (no RON parser, no camera model):
+/// see [`Resolved`].
+pub const RESOLVED: &str = "gbuffer.json";
 
 /// The texture files `gbuffer --exr` writes.
 pub const DEPTH_FILE: &str = "depth.exr";
@@ -102,6 +111,35 @@ pub enum Projection {
     Matrix([[f32; 4]; 4]),
 }
 
+/// gbuffer.json: what a host needs from a folder, resolved from gbuffer.ron by the loader
+/// `render --gbuffer` uses ([`Folder::load`]), so it holds exactly what the runner uploads.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Resolved {
+    pub doc: String,
+    pub width: u32,
+    pub height: u32,
+    /// The convention, resolved (a profile's own): reflection.json `host.inputs` of a variant
+    /// that reads this folder has the same depth, normals, origin and ndc_y.
+    pub inputs: Inputs,
+    /// "top_first": the EXR files hold the image top row first, whatever the origin.
+    pub rows: String,
+    /// Input texture name (reflection.json textures[].name) -> its file and channels.
+    pub textures: std::collections::BTreeMap<String, ResolvedTexture>,
+    /// Uniform field name (reflection.json uniform_block.fields[].name) -> values.
+    pub uniforms: std::collections::BTreeMap<String, Vec<f32>>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ResolvedTexture {
+    pub file: String,
+    /// The EXR channel for the texel's r, g, b, a in turn (as many as the file gives).
+    pub channels: Vec<String>,
+    /// A component whose channel is missing from the file, or not listed, takes this value.
+    pub fill: [f32; 4],
+}
+
 /// A folder loaded and checked: textures in texture order, ready to upload.
 #[derive(Debug, Clone)]
 pub struct Folder {
@@ -110,6 +148,8 @@ pub struct Folder {
     pub descriptor: Descriptor,
     pub inputs: Inputs,
     pub encoded: Encoded,
+    /// The depth file's channel that holds the depth (the first of [`DEPTH_CHANNELS`] it has).
+    pub depth_channel: &'static str,
     text: String,
 }
 
@@ -386,7 +426,9 @@ pub fn write(dir: &Path, encoded: &Encoded, descriptor: &Descriptor, header: &st
     }
     let text = format!("{header}{}\n", descriptor.to_ron());
     let path = dir.join(DESCRIPTOR);
-    std::fs::write(&path, text).map_err(|e| Error::io(path, e))
+    std::fs::write(&path, text).map_err(|e| Error::io(&path, e))?;
+    // Loaded back as `render --gbuffer` loads it: gbuffer.json is what that upload holds.
+    Folder::load(&path)?.write_resolved()
 }
 
 /// Largest texture file: every channel of a 4096 x 4096 image 16 times over in f32,
@@ -428,7 +470,7 @@ impl Folder {
         let at = |i: usize| format!("pixel ({}, {})", i % w as usize, i / w as usize);
 
         let (file, texture) = read("depth", &descriptor.depth)?;
-        let Some(depth) = DEPTH_CHANNELS.iter().find_map(|c| texture.get(c)) else {
+        let Some((depth_channel, depth)) = DEPTH_CHANNELS.iter().find_map(|c| Some((*c, texture.get(c)?))) else {
             return Err(texture_error(
                 "depth",
                 &file,
@@ -567,7 +609,61 @@ impl Folder {
         let projection = descriptor.projection_matrix(&inputs);
         let view = descriptor.view.map_or(Mat4::IDENTITY, |m| Mat4::from_cols_array_2d(&m));
         let encoded = Encoded { width: w, height: h, depth, normal, color, albedo, projection, view };
-        Ok(Folder { path: path.to_owned(), descriptor, inputs, encoded, text })
+        Ok(Folder { path: path.to_owned(), descriptor, inputs, encoded, depth_channel, text })
+    }
+
+    /// gbuffer.json's contents: the uniform values the runner uploads for this folder (the
+    /// matrices through the same function, the linear depth's scale) and where each texel is.
+    pub fn resolved(&self) -> Resolved {
+        let d = &self.descriptor;
+        let rgba = || ["R", "G", "B", "A"].map(str::to_owned).to_vec();
+        let fill = [0.0, 0.0, 0.0, 1.0];
+        let mut textures = std::collections::BTreeMap::new();
+        let mut add = |name: &str, file: &Option<String>, channels: Vec<String>| {
+            if let Some(file) = file {
+                textures.insert(name.to_owned(), ResolvedTexture { file: file.clone(), channels, fill });
+            }
+        };
+        add(crate::graph::INPUT_DEPTH, &Some(d.depth.clone()), vec![self.depth_channel.to_owned()]);
+        let octahedral =
+            matches!(self.inputs.normals, Normals::View(Encoding::Octahedral) | Normals::World(Encoding::Octahedral));
+        let normal_channels = if octahedral { rgba()[..2].to_vec() } else { rgba() };
+        add(crate::graph::INPUT_NORMAL, &d.normal, normal_channels);
+        add(crate::graph::INPUT_COLOR, &Some(d.color.clone()), rgba());
+        add(crate::graph::INPUT_ALBEDO, &d.albedo, rgba());
+        let mut uniforms: std::collections::BTreeMap<String, Vec<f32>> =
+            crate::gpu::matrix_uniforms(self.encoded.projection, self.encoded.view)
+                .into_iter()
+                .map(|(name, m)| (name.to_owned(), m.to_vec()))
+                .collect();
+        if let Some(scale) = d.depth_scale {
+            uniforms.insert(KnobId::depth_scale.info().name.to_owned(), vec![scale]);
+        }
+        Resolved {
+            doc: format!(
+                "{DESCRIPTOR} resolved by ssaogen's loader, for hosts without a RON parser: every input texture's \
+                 file and the EXR channel of each texel component (a missing one takes fill), the image size, the \
+                 convention, and the uniform values the runner uploads (16 f32 column-major per matrix: proj = \
+                 view -> clip, inv_proj = its f32 inverse, view = world -> view; a knob such as depth_scale is one \
+                 value). Knobs not listed take the variant's defaults (reflection.json uniform_block). The files \
+                 hold the image top row first (rows): upload them flipped when reflection.json host.inputs.origin \
+                 is BottomLeft. {DESCRIPTOR} stays the descriptor ssaogen reads; this file is written from it."
+            ),
+            width: d.width,
+            height: d.height,
+            inputs: self.inputs,
+            rows: "top_first".to_owned(),
+            textures,
+            uniforms,
+        }
+    }
+
+    /// Writes [`Folder::resolved`] as gbuffer.json beside the descriptor.
+    pub fn write_resolved(&self) -> Result<()> {
+        let path = self.path.with_file_name(RESOLVED);
+        let mut text = serde_json::to_string_pretty(&self.resolved()).expect("gbuffer.json serializes");
+        text.push('\n');
+        std::fs::write(&path, text).map_err(|e| Error::io(path, e))
     }
 
     /// The knobs the folder sets for a run of `variant` (`label`: how the user named it): the

@@ -10,9 +10,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::graph::{Format, SizeClass};
-use crate::variant::Variant;
+use crate::variant::{Depth, NdcY, Normals, Origin, Variant};
 
-pub const SCHEMA_VERSION: u32 = 5;
+pub const SCHEMA_VERSION: u32 = 6;
 
 /// The file name inside every variant folder.
 pub const FILE: &str = "reflection.json";
@@ -34,6 +34,8 @@ pub struct Reflection {
     pub results: Results,
     pub precision: Precision,
     pub files: Files,
+    /// How a host runs the passes: what the lists above leave to convention.
+    pub host: Host,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -61,7 +63,16 @@ pub struct Texture {
     pub format: Format,
     pub accepts: Vec<Format>,
     pub resolution: SizeClass,
+    /// "input" (the engine's G-buffer, uploaded) or "target" (written by a pass).
+    pub role: TextureRole,
     pub meaning: String,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TextureRole {
+    Input,
+    Target,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
@@ -84,7 +95,38 @@ pub struct Binding {
     pub gl_slot: u32,
     /// The name naga's GLSL gives the global, per entry point; GLSL ES 3.00 binds by name.
     pub gl_name: BTreeMap<String, String>,
+    /// The WebGPU bind group layout entry (GPUBindGroupLayoutEntry) of the binding.
+    pub webgpu: WebGpuBinding,
 }
+
+/// A GPUBindGroupLayoutEntry's type, in the WebGPU spec's spelling: `texture` with
+/// `sample_type`, `view_dimension` and `multisampled`, or `buffer` with `buffer_type` and
+/// `min_binding_size`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WebGpuBinding {
+    /// "texture" or "buffer".
+    #[serde(rename = "type")]
+    pub ty: String,
+    /// Shader stages that see it (GPUShaderStage): only "fragment".
+    pub visibility: Vec<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sample_type: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub view_dimension: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub multisampled: Option<bool>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub buffer_type: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_binding_size: Option<u32>,
+}
+
+/// The WebGPU spec's names (https://www.w3.org/TR/webgpu/#dictdef-gputexturebindinglayout):
+/// every texture is read with textureLoad, so unfilterable float works for every format.
+pub const WEBGPU_SAMPLE_TYPE: &str = "unfilterable-float";
+pub const WEBGPU_VIEW_DIMENSION: &str = "2d";
+pub const WEBGPU_VISIBILITY: &str = "fragment";
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -139,6 +181,8 @@ pub struct Pass {
     /// (binding, texture bound to it) for every texture the pass reads.
     pub reads: Vec<PassRead>,
     pub writes: String,
+    /// The size of `writes` (and of the pass's viewport): see `host.resolutions`.
+    pub target_size: SizeClass,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -204,6 +248,112 @@ pub struct Files {
     /// entry point -> file, GLSL ES 3.00.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub glsl_es: BTreeMap<String, String>,
+}
+
+/// What a host needs beyond the lists: each part with a `doc` saying what it means.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Host {
+    pub doc: String,
+    pub inputs: HostInputs,
+    pub uniforms: HostUniforms,
+    pub bind_group: HostBindGroup,
+    pub targets: HostTargets,
+    pub draw: HostDraw,
+    pub resolutions: HostResolutions,
+}
+
+/// The input convention, resolved (a profile's own), as a variant file's `inputs` writes it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HostInputs {
+    pub depth: Depth,
+    pub normals: Normals,
+    pub origin: Origin,
+    pub ndc_y: NdcY,
+    /// The depth that marks sky (the depth buffer's clear value).
+    pub sky_depth: f32,
+    pub doc: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HostUniforms {
+    /// "little_endian".
+    pub byte_order: String,
+    /// "column_major".
+    pub matrix_layout: String,
+    pub doc: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HostBindGroup {
+    /// The one bind group (WGSL `@group`) every binding is in.
+    pub group: u32,
+    /// Whether each pass's layout holds every binding (those it does not read bound to a stand-in).
+    pub every_binding_in_every_pass: bool,
+    /// The stand-in for a texture binding a pass does not read.
+    pub unused_texture: Format,
+    pub doc: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HostTargets {
+    /// GPULoadOp of every pass's one color attachment.
+    pub load_op: String,
+    /// r, g, b, a.
+    pub clear_value: [f64; 4],
+    pub store_op: String,
+    /// "none": the fragment output replaces the texel.
+    pub blend: String,
+    pub doc: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HostDraw {
+    pub topology: String,
+    pub vertex_count: u32,
+    pub instance_count: u32,
+    pub vertex_buffers: u32,
+    pub cull_mode: String,
+    pub doc: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HostResolutions {
+    pub full: String,
+    pub half: String,
+    pub doc: String,
+}
+
+/// Every pass draws one full-screen triangle: vertices 0, 1, 2, positions from the vertex index.
+pub const FULLSCREEN_VERTICES: u32 = 3;
+
+/// What every pass clears its target to before drawing (the triangle covers every texel).
+pub const CLEAR_VALUE: [f64; 4] = [0.0, 0.0, 0.0, 1.0];
+
+/// The uniform matrices a host fills in, with what each maps between.
+pub fn matrix_doc(name: &str) -> Option<&'static str> {
+    Some(match name {
+        "proj" => {
+            "view -> clip: the projection the depth was made with, in the convention of host.inputs (clip = proj * \
+             vec4(view_pos, 1); NDC = clip.xyz / clip.w). 16 f32, column-major (column 0 first: WGSL's and \
+             glam/GLM's layout, the transpose of a D3D-style row-vector matrix)"
+        }
+        "inv_proj" => {
+            "clip -> view: the inverse of proj, computed in f32 by the host; the shaders reconstruct view-space \
+             positions with it. 16 f32, column-major"
+        }
+        "view" => {
+            "world -> view: turns world-space normals into view space (the camera's view matrix). 16 f32, \
+             column-major"
+        }
+        _ => return None,
+    })
 }
 
 impl Reflection {

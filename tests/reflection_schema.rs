@@ -176,6 +176,16 @@ fn schema_rejects_broken_files() {
         ("a file in a folder", |r| r["files"]["wgsl"] = json!("../x.wgsl")),
         ("no passes", |r| r["passes"] = json!([])),
         ("a knob that is not a number", |r| r["choices"]["params"]["radius"] = json!("big")),
+        ("a filterable texture binding", |r| r["bindings"][1]["webgpu"]["sample_type"] = json!("float")),
+        ("a texture binding with a buffer type", |r| r["bindings"][1]["webgpu"]["buffer_type"] = json!("uniform")),
+        ("a pass without target_size", |r| {
+            r["passes"][0].as_object_mut().unwrap().remove("target_size");
+        }),
+        ("a draw of six vertices", |r| r["host"]["draw"]["vertex_count"] = json!(6)),
+        ("row-major matrices", |r| r["host"]["uniforms"]["matrix_layout"] = json!("row_major")),
+        ("a texture without role", |r| {
+            r["textures"][0].as_object_mut().unwrap().remove("role");
+        }),
     ];
     assert!(errors(&v, &good).is_empty());
     for (what, edit) in edits {

@@ -113,7 +113,9 @@ fn uniform_block_of(c: &Composed, ty: naga::Handle<naga::Type>) -> UniformBlock 
                 default: knob.map(|k| c.variant.knob(*k)),
                 min: knob.map(|k| k.info().min),
                 max: knob.map(|k| k.info().max),
-                doc: knob.map(|k| k.info().doc.to_owned()),
+                doc: knob
+                    .map(|k| k.info().doc.to_owned())
+                    .or_else(|| crate::reflection::matrix_doc(&name).map(str::to_owned)),
                 name,
             }
         })

@@ -8,9 +8,11 @@ use super::layout::{stage_suffix, Binding, BindingKind, Layout};
 use super::OutputFile;
 use crate::compose::Composed;
 use crate::graph::PassGraph;
+use crate::graph::{Format, SizeClass};
 use crate::reflection::{
-    self, Conventions, Files, HlslBinding, Pass, PassRead, Precision, Reflection, Results, SpirvBinding,
-    TargetPrecision, Texture, WgslBinding,
+    self, Conventions, Files, HlslBinding, Host, HostBindGroup, HostDraw, HostInputs, HostResolutions, HostTargets,
+    HostUniforms, Pass, PassRead, Precision, Reflection, Results, SpirvBinding, TargetPrecision, Texture, TextureRole,
+    WebGpuBinding, WgslBinding,
 };
 use crate::variant::{self, Inputs, NdcY, Origin, Variant};
 
@@ -65,6 +67,7 @@ pub fn passes(graph: &PassGraph, layout: &Layout) -> Vec<Pass> {
                 })
                 .collect(),
             writes: p.writes.to_owned(),
+            target_size: graph.texture(p.writes).map_or(SizeClass::Full, |t| t.resolution),
         })
         .collect()
 }
@@ -78,12 +81,104 @@ fn textures(graph: &PassGraph) -> Vec<Texture> {
             format: t.format,
             accepts: t.accepts.clone(),
             resolution: t.resolution,
+            role: if graph.is_target(t.name) { TextureRole::Target } else { TextureRole::Input },
             meaning: t.meaning.to_owned(),
         })
         .collect()
 }
 
-fn binding(c: &Composed, b: &Binding) -> reflection::Binding {
+fn webgpu(b: &Binding, uniform_size: u32) -> WebGpuBinding {
+    let texture = b.kind == BindingKind::Texture;
+    let some = |v: &str| Some(v.to_owned());
+    WebGpuBinding {
+        ty: if texture { "texture" } else { "buffer" }.to_owned(),
+        visibility: vec![reflection::WEBGPU_VISIBILITY.to_owned()],
+        sample_type: texture.then(|| reflection::WEBGPU_SAMPLE_TYPE.to_owned()),
+        view_dimension: texture.then(|| reflection::WEBGPU_VIEW_DIMENSION.to_owned()),
+        multisampled: texture.then_some(false),
+        buffer_type: if texture { None } else { some("uniform") },
+        min_binding_size: (!texture).then_some(uniform_size),
+    }
+}
+
+/// The host section: the facts the lists leave to convention, each with its doc.
+fn host(inputs: &Inputs, layout: &Layout) -> Host {
+    let group = layout.bindings.first().map_or(0, |b| b.group);
+    Host {
+        doc: "How a host runs this variant: upload the textures whose role is input (textures[].format, or any \
+              of textures[].accepts), create every target at its resolution, fill the uniform block, then run \
+              passes[] in order, each one render pass that draws into `writes` with the textures of `reads` \
+              bound. Every part below says what it fixes."
+            .to_owned(),
+        inputs: HostInputs {
+            depth: inputs.depth,
+            normals: inputs.normals,
+            origin: inputs.origin,
+            ndc_y: inputs.ndc_y,
+            sky_depth: inputs.depth.sky_value(),
+            doc: "The input convention (as a variant file's `inputs` writes it; conventions says it in words). \
+                  origin: where texel row 0 of every texture, inputs and targets alike, lies: TopLeft = the top \
+                  of the image (WebGPU, Vulkan, D3D, Metal framebuffers), BottomLeft = the bottom (OpenGL); an \
+                  image stored top row first (EXR, PNG) is uploaded flipped for BottomLeft and the targets are \
+                  read back flipped. ndc_y: which way NDC +y points on screen in the projection proj (Up or \
+                  Down). The shaders read the pixel they shade from @builtin(position) and every texture with \
+                  textureLoad (no sampler, no filtering). sky_depth: the depth value that marks sky (no surface)."
+                .to_owned(),
+        },
+        uniforms: HostUniforms {
+            byte_order: "little_endian".to_owned(),
+            matrix_layout: "column_major".to_owned(),
+            doc: "uniform_block: one uniform buffer of uniform_block.size bytes, each field at its byte offset \
+                  (WGSL's uniform layout), f32 little-endian; a mat4x4<f32> is 16 f32 column-major (column 0 \
+                  first). Knobs (fields with a default) take the default unless the host sets them within [min, \
+                  max]; the matrices have no default and are always set (their doc says what each maps between)."
+                .to_owned(),
+        },
+        bind_group: HostBindGroup {
+            group,
+            every_binding_in_every_pass: true,
+            unused_texture: Format::R32float,
+            doc: "Every binding lives in this one bind group. Each pass's pipeline layout holds one bind group \
+                  layout with every entry of bindings[] (bindings[].wgsl.binding, bindings[].webgpu as its \
+                  GPUBindGroupLayoutEntry type), not only those the pass reads: texture bindings the pass does not \
+                  read (not in passes[].reads) are bound to a stand-in such as a 1x1 texture of unused_texture's \
+                  format. (Vulkan hosts of the SPIR-V: the descriptor numbers are these binding numbers.)"
+                .to_owned(),
+        },
+        targets: HostTargets {
+            load_op: "clear".to_owned(),
+            clear_value: reflection::CLEAR_VALUE,
+            store_op: "store".to_owned(),
+            blend: "none".to_owned(),
+            doc: "Each pass has one color attachment, its `writes` texture (usage render-attachment and \
+                  texture-binding, format textures[].format), cleared to clear_value (r, g, b, a) and stored, no \
+                  blending, write mask all; the viewport is the whole target. The triangle covers every texel, \
+                  so the clear value never shows."
+                .to_owned(),
+        },
+        draw: HostDraw {
+            topology: "triangle-list".to_owned(),
+            vertex_count: reflection::FULLSCREEN_VERTICES,
+            instance_count: 1,
+            vertex_buffers: 0,
+            cull_mode: "none".to_owned(),
+            doc: "Each pass draws one full-screen triangle: draw(vertex_count = 3, instance_count = 1) with no \
+                  vertex buffer and no index buffer; the vertex entry point (passes[].vertex) makes the positions \
+                  from @builtin(vertex_index). No depth or stencil attachment, no multisampling."
+                .to_owned(),
+        },
+        resolutions: HostResolutions {
+            full: SizeClass::Full.describe().to_owned(),
+            half: SizeClass::Half.describe().to_owned(),
+            doc: "The size of a texture (textures[].resolution) and of a pass's target (passes[].target_size) \
+                  for a G-buffer of w x h texels: full is w x h, half rounds up ((w + 1) / 2 in integers), so \
+                  a half texel covers a 2x2 block of the G-buffer, the last one partly when w or h is odd."
+                .to_owned(),
+        },
+    }
+}
+
+fn binding(c: &Composed, b: &Binding, uniform_size: u32) -> reflection::Binding {
     let class = match b.kind {
         BindingKind::UniformBuffer => 'b',
         BindingKind::Texture => 't',
@@ -110,6 +205,7 @@ fn binding(c: &Composed, b: &Binding) -> reflection::Binding {
         hlsl: HlslBinding { register: format!("{class}{}", b.binding), space: b.group },
         gl_slot: b.gl_slot,
         gl_name,
+        webgpu: webgpu(b, uniform_size),
     }
 }
 
@@ -130,14 +226,16 @@ pub fn build(c: &Composed, layout: &Layout, files: &[OutputFile]) -> Reflection 
             glsl_es.insert(ep.name.clone(), file);
         }
     }
+    let inputs = c.variant.ao.map(|ao| ao.inputs).unwrap_or_default();
+    let uniform_size = layout.uniform_block.as_ref().map_or(0, |u| u.size);
     Reflection {
         schema_version: reflection::SCHEMA_VERSION,
         variant: c.name.clone(),
         choices: c.variant.clone(),
-        conventions: conventions(&c.variant.ao.map(|ao| ao.inputs).unwrap_or_default()),
+        conventions: conventions(&inputs),
         entry_points: layout.entry_points.clone(),
         textures: textures(&graph),
-        bindings: layout.bindings.iter().map(|b| binding(c, b)).collect(),
+        bindings: layout.bindings.iter().map(|b| binding(c, b, uniform_size)).collect(),
         uniform_block: layout.uniform_block.clone(),
         passes: passes(&graph, layout),
         results: Results {
@@ -150,6 +248,7 @@ pub fn build(c: &Composed, layout: &Layout, files: &[OutputFile]) -> Reflection 
         },
         precision: precision(&c.variant),
         files: Files { wgsl: find(".wgsl"), hlsl: find(".hlsl"), spirv: find(".spv"), glsl, glsl_es },
+        host: host(&inputs, layout),
     }
 }
 

@@ -15,7 +15,10 @@ use std::path::Path;
 
 pub use crate::reflection::Reflection;
 pub use device::{Api, Gpu, ADAPTER_VAR, MESA_EXTENSION_OVERRIDE, SOFTWARE_ADAPTER};
-pub use run::{pass_bindings, run, run_repeated, run_with_progress, steps, uniform_bytes, Inputs, Rendered, RunTiming};
+pub use run::{
+    matrix_uniforms, pass_bindings, run, run_repeated, run_with_progress, steps, uniform_bytes, Inputs, Rendered,
+    RunTiming,
+};
 
 use crate::error::{Error, Result};
 

@@ -15,7 +15,11 @@ use crate::reflection::{BindingKind, Reflection};
 
 /// A reflection texture's format as wgpu's.
 pub(super) fn texture_format(layout: &Reflection, name: &str) -> Result<wgpu::TextureFormat> {
-    Ok(match layout.texture(name)?.format {
+    Ok(wgpu_format(layout.texture(name)?.format))
+}
+
+fn wgpu_format(format: Format) -> wgpu::TextureFormat {
+    match format {
         Format::R32float => wgpu::TextureFormat::R32Float,
         Format::R16float => wgpu::TextureFormat::R16Float,
         Format::Rgba32float => wgpu::TextureFormat::Rgba32Float,
@@ -25,7 +29,7 @@ pub(super) fn texture_format(layout: &Reflection, name: &str) -> Result<wgpu::Te
         Format::Rg16float => wgpu::TextureFormat::Rg16Float,
         Format::Rg8unorm => wgpu::TextureFormat::Rg8Unorm,
         Format::Rgba8snorm => wgpu::TextureFormat::Rgba8Snorm,
-    })
+    }
 }
 
 /// The G-buffer and camera a variant runs on. Rows are top first.
@@ -75,17 +79,27 @@ pub struct Rendered {
     pub pass_ns: Vec<(String, u64)>,
 }
 
+/// The uniform matrices of a projection and a world -> view matrix, as the runner uploads them
+/// (16 f32 each, column-major; inv_proj inverted in f32). G-buffer folders record the same
+/// values in gbuffer.json for hosts of their own.
+pub fn matrix_uniforms(projection: Mat4, view: Mat4) -> [(&'static str, [f32; 16]); 3] {
+    [
+        ("proj", projection.to_cols_array()),
+        ("inv_proj", projection.inverse().to_cols_array()),
+        ("view", view.to_cols_array()),
+    ]
+}
+
 /// Fills the uniform block: the matrices, then each knob from `knobs` or its default.
 pub fn uniform_bytes(layout: &Reflection, inputs: &Inputs) -> Result<Vec<u8>> {
     let Some(block) = &layout.uniform_block else { return Ok(Vec::new()) };
     let mut bytes = vec![0u8; block.size as usize];
     for f in &block.fields {
         let at = f.offset as usize;
-        let values: Vec<f32> = match f.name.as_str() {
-            "proj" => inputs.projection.to_cols_array().to_vec(),
-            "inv_proj" => inputs.projection.inverse().to_cols_array().to_vec(),
-            "view" => inputs.view.to_cols_array().to_vec(),
-            name => {
+        let matrix = matrix_uniforms(inputs.projection, inputs.view).into_iter().find(|(n, _)| *n == f.name);
+        let values: Vec<f32> = match (matrix, f.name.as_str()) {
+            (Some((_, m)), _) => m.to_vec(),
+            (None, name) => {
                 let v = inputs
                     .knobs
                     .get(name)
@@ -115,6 +129,28 @@ pub fn pass_bindings(layout: &Reflection) -> Vec<&crate::reflection::Binding> {
     let mut b: Vec<&crate::reflection::Binding> = layout.bindings.iter().collect();
     b.sort_by_key(|b| (b.wgsl.group, b.wgsl.binding));
     b
+}
+
+/// A binding's layout entry type from its reflection.json `webgpu` entry.
+fn binding_type(b: &crate::reflection::Binding) -> Result<wgpu::BindingType> {
+    let w = &b.webgpu;
+    match (b.kind, w.sample_type.as_deref(), w.view_dimension.as_deref()) {
+        (BindingKind::UniformBuffer, _, _) if w.buffer_type.as_deref() == Some("uniform") => {
+            Ok(wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: w.min_binding_size.and_then(|s| std::num::NonZeroU64::new(s as u64)),
+            })
+        }
+        (BindingKind::Texture, Some(crate::reflection::WEBGPU_SAMPLE_TYPE), Some("2d")) => {
+            Ok(wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                view_dimension: wgpu::TextureViewDimension::D2,
+                multisampled: w.multisampled.unwrap_or(false),
+            })
+        }
+        _ => Err(Error::Gpu(format!("binding `{}` has a WebGPU type the runner does not create: {w:?}", b.name))),
+    }
 }
 
 /// Runs a variant's passes in order (ao, blur if any, composite) and reads back the results.
@@ -261,7 +297,7 @@ fn prepare(
         mip_level_count: 1,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
-        format: wgpu::TextureFormat::R32Float,
+        format: wgpu_format(layout.host.bind_group.unused_texture),
         usage: wgpu::TextureUsages::TEXTURE_BINDING,
         view_formats: &[],
     });
@@ -289,25 +325,15 @@ fn prepare(
         let bindings = pass_bindings(layout);
         let entries: Vec<wgpu::BindGroupLayoutEntry> = bindings
             .iter()
-            .map(|b| wgpu::BindGroupLayoutEntry {
-                binding: b.wgsl.binding,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: if b.kind == BindingKind::UniformBuffer {
-                    wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    }
-                } else {
-                    wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    }
-                },
-                count: None,
+            .map(|b| -> Result<_> {
+                Ok(wgpu::BindGroupLayoutEntry {
+                    binding: b.wgsl.binding,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: binding_type(b)?,
+                    count: None,
+                })
             })
-            .collect();
+            .collect::<Result<_>>()?;
         // Textures the pass does not read get a 1x1 stand-in: see `pass_bindings`.
         let views: Vec<Option<wgpu::TextureView>> = bindings
             .iter()
@@ -388,6 +414,9 @@ fn prepare(
 
 /// Records every pass, each between its two timestamp writes when there are queries.
 fn encode_passes(encoder: &mut wgpu::CommandEncoder, layout: &Reflection, p: &Prepared) {
+    let [r, g, b, a] = layout.host.targets.clear_value;
+    let clear = wgpu::Color { r, g, b, a };
+    let draw = &layout.host.draw;
     for (pass_index, (pass, (pipeline, bind_group))) in layout.passes.iter().zip(&p.pipelines).enumerate() {
         let target = p.textures[&pass.writes].create_view(&Default::default());
         let timestamp_writes = p.queries.as_ref().map(|q| wgpu::RenderPassTimestampWrites {
@@ -401,7 +430,7 @@ fn encode_passes(encoder: &mut wgpu::CommandEncoder, layout: &Reflection, p: &Pr
                 view: &target,
                 depth_slice: None,
                 resolve_target: None,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store: wgpu::StoreOp::Store },
             })],
             depth_stencil_attachment: None,
             timestamp_writes,
@@ -410,7 +439,7 @@ fn encode_passes(encoder: &mut wgpu::CommandEncoder, layout: &Reflection, p: &Pr
         });
         rp.set_pipeline(pipeline);
         rp.set_bind_group(0, bind_group, &[]);
-        rp.draw(0..3, 0..1);
+        rp.draw(0..draw.vertex_count, 0..draw.instance_count);
     }
 }
 

@@ -97,10 +97,7 @@ pub fn encode(g: &GBuffer, camera: &Camera, inputs: &Inputs, far: Far, depth_sca
         let (x, y) = ((i as u32 % w) as f64 + 0.5, (i as u32 / w) as f64 + 0.5);
         let d = g.depth[i];
         if g.is_sky(i) {
-            depth.push(match inputs.depth {
-                Depth::ReversedZ | Depth::Linear => 0.0,
-                Depth::Standard | Depth::OpenGl => 1.0,
-            });
+            depth.push(inputs.depth.sky_value());
         } else {
             // The point the canonical shader reconstructs at this pixel.
             let ndc = DVec4::new(x / w as f64 * 2.0 - 1.0, 1.0 - y / h as f64 * 2.0, d as f64, 1.0);

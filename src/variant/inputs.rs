@@ -147,6 +147,14 @@ impl Depth {
         }
     }
 
+    /// The depth a host writes where there is no surface (the depth buffer's clear value).
+    pub fn sky_value(self) -> f32 {
+        match self {
+            Depth::ReversedZ | Depth::Linear => 0.0,
+            Depth::Standard | Depth::OpenGl => 1.0,
+        }
+    }
+
     /// What marks a sky texel.
     pub fn sky(self) -> &'static str {
         match self {
