@@ -17,6 +17,7 @@ pub mod format;
 pub mod gbuffer_folder;
 pub mod gpu;
 pub mod graph;
+pub mod hosts;
 pub mod image_io;
 pub mod input;
 pub mod inspect;

@@ -248,7 +248,8 @@ pub struct LanguageDiff {
 }
 
 impl LanguageDiff {
-    fn of(language: Language, r: &Rendered, against: Language, a: &Rendered) -> LanguageDiff {
+    /// How far `r` (run as `language`) is from `a` (run as `against`).
+    pub fn of(language: Language, r: &Rendered, against: Language, a: &Rendered) -> LanguageDiff {
         LanguageDiff {
             language,
             against,
@@ -295,10 +296,7 @@ impl Agreement {
     /// f32 runs are further from its f16 runs than [`F16_MAX_ABS`] / [`F16_MEAN_ABS`]. Empty
     /// when the languages agree.
     pub fn outside_budget(&self) -> Vec<String> {
-        let outside = |d: &Diff, max: f32, mean: f32| d.max_abs > max || d.mean_abs > mean || d.nonfinite_mismatch > 0;
-        let over = |d: &LanguageDiff, max: f32, mean: f32| {
-            outside(&d.ao, max, mean) || outside(&d.ao_rgb, max, mean) || outside(&d.color, max, mean)
-        };
+        let over = |d: &LanguageDiff, max: f32, mean: f32| !d.within(max, mean);
         let mut lines: Vec<String> = self
             .per_language
             .iter()
@@ -325,7 +323,15 @@ impl Agreement {
 }
 
 impl LanguageDiff {
-    fn figures(&self) -> String {
+    /// Whether AO, the AO texture's rgb and the final color are all within (max, mean), with
+    /// no value finite on one side and not on the other.
+    pub fn within(&self, max: f32, mean: f32) -> bool {
+        let inside = |d: &Diff| !(d.max_abs > max || d.mean_abs > mean || d.nonfinite_mismatch > 0);
+        inside(&self.ao) && inside(&self.ao_rgb) && inside(&self.color)
+    }
+
+    /// Every figure of the difference, in one line.
+    pub fn figures(&self) -> String {
         format!(
             "AO max |diff| {:.3e} (mean {:.3e}), AO rgb (bleed, bent normal) max |diff| {:.3e} (mean {:.3e}), final color max |diff| {:.3e} (mean {:.3e}), non-finite mismatches {}",
             self.ao.max_abs,

@@ -8,6 +8,7 @@ mod bad_input;
 mod bench;
 mod command_line;
 mod conventions;
+mod dawn_host;
 mod engine_ports;
 mod fuzz_input;
 mod gbuffer_folders;
