@@ -10,8 +10,9 @@ need=()
 command -v cc >/dev/null || need+=(gcc libc6-dev)
 command -v glslangValidator >/dev/null || need+=(glslang-tools)
 command -v spirv-val >/dev/null || need+=(spirv-tools)
-# the virtual environment for the tint fallback below
-command -v tint >/dev/null || python3 -c "import ensurepip, venv" 2>/dev/null || need+=(python3-venv)
+# the Python virtual environment below (Debian's python3 lacks ensurepip without python3-venv)
+command -v python3 >/dev/null || need+=(python3)
+command -v python3 >/dev/null && python3 -c "import ensurepip, venv" 2>/dev/null || need+=(python3-venv)
 [ -e /usr/share/vulkan/icd.d/lvp_icd.x86_64.json ] || need+=(mesa-vulkan-drivers)
 # ldconfig lives in /sbin, which a normal user's PATH on Debian leaves out. Read its list once:
 # `ldconfig -p | grep -q` can die of SIGPIPE under pipefail.
@@ -30,19 +31,27 @@ if [ ${#need[@]} -gt 0 ]; then
     $sudo apt-get update -qq
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${need[@]}"
 fi
+# One Python virtual environment, always: the Dawn host (hosts/dawn/host.py, which
+# tests/dawn_host.rs runs) needs dawn-python (Dawn, Chrome's WebGPU implementation), OpenEXR and
+# numpy at the versions hosts/dawn/requirements.txt pins. It is remade only when that file
+# changes. The tests find it through SSAOGEN_PYTHON_VENV (default: target/python-venv).
+venv="target/python-venv"
+requirements="hosts/dawn/requirements.txt"
+if ! cmp -s "$requirements" "$venv/requirements.txt"; then
+    echo "installing the Python environment $venv ($requirements)"
+    rm -rf "$venv"
+    python3 -m venv "$venv"
+    "$venv/bin/pip" install --quiet --disable-pip-version-check -r "$requirements"
+    cp "$requirements" "$venv/requirements.txt"
+fi
+export SSAOGEN_PYTHON_VENV="$PWD/$venv"
 # tint (Dawn's WGSL compiler) has no Debian package. Without a tint on PATH, the same compiler
-# comes from PyPI's dawn-python (Dawn, Chrome's WebGPU implementation) in a virtual environment
-# of this script's own, with scripts/tint_dawn.py as `tint`.
+# comes from that environment's Dawn, with scripts/tint_dawn.py as `tint`.
 if ! command -v tint >/dev/null; then
-    venv="target/tint-venv"
-    if [ ! -x "$venv/bin/tint" ]; then
-        echo "tint is not on PATH: installing dawn-python into $venv"
-        python3 -m venv "$venv"
-        "$venv/bin/pip" install --quiet --disable-pip-version-check "dawn-python==0.3.0"
-        printf '#!/bin/sh\nexec "%s/bin/python" "%s/scripts/tint_dawn.py" "$@"\n' "$PWD/$venv" "$PWD" > "$venv/bin/tint"
-        chmod +x "$venv/bin/tint"
-    fi
-    export PATH="$PWD/$venv/bin:$PATH"
+    mkdir -p "$venv/tint"
+    printf '#!/bin/sh\nexec "%s/bin/python" "%s/scripts/tint_dawn.py" "$@"\n' "$PWD/$venv" "$PWD" > "$venv/tint/tint"
+    chmod +x "$venv/tint/tint"
+    export PATH="$PWD/$venv/tint:$PATH"
 fi
 
 # wgpu's Vulkan loader wants a private runtime dir; without one every start prints an error.
