@@ -10,6 +10,7 @@ mod command_line;
 mod conventions;
 mod dawn_host;
 mod engine_ports;
+mod example_host;
 mod fuzz_input;
 mod gbuffer_folders;
 mod generate_check;
