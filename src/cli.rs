@@ -169,7 +169,6 @@ pub fn gbuffer(
     size: Option<&str>,
     exr: Option<&ExrConvention>,
 ) -> Result<Outcome> {
-    use crate::scene::convention::{self, Far};
     use crate::variant::{Inputs, KnobId};
     // Bad input first; then whether --out may be written, before the work.
     let scene = load_scene(scene_path)?;
@@ -192,22 +191,6 @@ pub fn gbuffer(
     let scratch = render::scratch_dir("gbuffer")?;
     render::write_gbuffer_previews(scratch.path(), &g)?;
     if let Some((profile, inputs, scale)) = convention {
-        let far = profile.map_or(Far::Finite, |p| Far::of(p.info()));
-        // As render::encode_for makes them, so that render --gbuffer uploads the same values.
-        let encoded = if inputs.is_canonical() {
-            convention::canonical(&g, scene.camera())
-        } else {
-            convention::encode(&g, scene.camera(), &inputs, far, scale as f64)
-        };
-        let descriptor = crate::gbuffer_folder::Descriptor::of_camera(
-            scene.camera(),
-            g.width,
-            g.height,
-            profile,
-            inputs,
-            far,
-            scale,
-        );
         let header = format!(
             "// The G-buffer of {} at {}x{}, written by `ssaogen gbuffer --exr`; render it with\n\
              // `ssaogen render --gbuffer {}/{} --variant V`. Every field: README, \"Your own frames\".\n",
@@ -217,7 +200,7 @@ pub fn gbuffer(
             out.display(),
             crate::gbuffer_folder::DESCRIPTOR
         );
-        crate::gbuffer_folder::write(scratch.path(), &encoded, &descriptor, &header)?;
+        write_frames(scratch.path(), &scene, &g, (profile, inputs, scale), &header)?;
     }
     publish(scratch.path(), out)?;
     match exr {
@@ -241,6 +224,27 @@ pub fn gbuffer(
         }
     }
     Ok(Outcome::Ok)
+}
+
+/// Writes `g` into `dir` as a G-buffer folder in the convention (profile, inputs, depth scale),
+/// encoded as render::encode_for encodes it, so that rendering the folder uploads the same values.
+fn write_frames(
+    dir: &Path,
+    scene: &Scene,
+    g: &GBuffer,
+    (profile, inputs, scale): (Option<crate::variant::Profile>, crate::variant::Inputs, f32),
+    header: &str,
+) -> Result<()> {
+    use crate::scene::convention::{self, Far};
+    let far = profile.map_or(Far::Finite, |p| Far::of(p.info()));
+    let encoded = if inputs.is_canonical() {
+        convention::canonical(g, scene.camera())
+    } else {
+        convention::encode(g, scene.camera(), &inputs, far, scale as f64)
+    };
+    let descriptor =
+        crate::gbuffer_folder::Descriptor::of_camera(scene.camera(), g.width, g.height, profile, inputs, far, scale);
+    crate::gbuffer_folder::write(dir, &encoded, &descriptor, header)
 }
 
 /// The languages `render --target` runs: one of [`Output`]'s names that ssaogen can run, or
@@ -287,7 +291,22 @@ pub fn render(ctx: &Context, frames: Frames, variant: &str, target: &str, out: &
             let encoded = render::encode_for(&scene, &g, &named.variant);
             let inputs = render::scene_inputs(&scene, &g, encoded.as_ref(), Default::default());
             let bottom_first = render::rows_bottom_first(&named.variant);
-            render_inputs(ctx, &named, &languages, out, &inputs, bottom_first, Some(&g))
+            // With `all`, Dawn runs too, on the same inputs written as a G-buffer folder.
+            let frames = render::scratch_dir("render-frames")?;
+            let dawn = if target == "all" {
+                let convention = named.variant.ao.map_or((None, Default::default(), 1.0), |ao| {
+                    (
+                        ao.profile,
+                        ao.inputs,
+                        render::knob_on(&scene, &named.variant, crate::variant::KnobId::depth_scale),
+                    )
+                });
+                write_frames(frames.path(), &scene, &g, convention, "")?;
+                Some(frames.path())
+            } else {
+                None
+            };
+            render_inputs(ctx, &named, &languages, out, &inputs, bottom_first, Some(&g), dawn)
         }
         Frames::Folder(path) => {
             let folder = crate::gbuffer_folder::Folder::load(path)?;
@@ -295,14 +314,19 @@ pub fn render(ctx: &Context, frames: Frames, variant: &str, target: &str, out: &
             let knobs = folder.knobs_for(&named.variant, variant)?;
             emit::check_writable(out)?;
             let bottom_first = folder.inputs.origin == crate::variant::Origin::BottomLeft;
-            render_inputs(ctx, &named, &languages, out, &folder.run_inputs(knobs), bottom_first, None)
+            // Dawn reads gbuffer.json, which `gbuffer --exr` writes and a hand-made folder may lack.
+            let dir = path.parent().unwrap_or(Path::new(""));
+            let dawn = (target == "all").then_some(dir);
+            render_inputs(ctx, &named, &languages, out, &folder.run_inputs(knobs), bottom_first, None, dawn)
         }
     }
 }
 
 /// The rest of `render` once its inputs are checked and made: `bottom_first` says the inputs'
 /// rows run up the image (the renders are turned back); `previews` is a scene's G-buffer, whose
-/// previews are written beside the renders.
+/// previews are written beside the renders; `dawn`, a G-buffer folder of the same inputs for the
+/// Dawn host (`render --target all`).
+#[allow(clippy::too_many_arguments)]
 fn render_inputs(
     ctx: &Context,
     named: &crate::variant::Named,
@@ -311,6 +335,7 @@ fn render_inputs(
     inputs: &crate::gpu::Inputs,
     bottom_first: bool,
     previews: Option<&GBuffer>,
+    dawn: Option<&Path>,
 ) -> Result<Outcome> {
     let scratch = render::scratch_dir("render")?;
     let emitted = Emitted::write(&ctx.composer, named, scratch.path())?;
@@ -335,6 +360,27 @@ fn render_inputs(
         bar.inc(1);
     }
     bar.finish_and_clear();
+    // Dawn (Chrome's WebGPU) runs the WGSL too where its host is installed, and must agree with
+    // wgpu's WGSL run within the language budget.
+    let mut outside = Vec::new();
+    if let (Some(frames), Some((_, wgsl))) = (dawn, results.iter().find(|(l, _)| *l == Language::Wgsl)) {
+        match (frames.join(crate::gbuffer_folder::RESOLVED).is_file(), crate::hosts::dawn::python()) {
+            (false, _) => lines
+                .push(format!("dawn: not run: {} has no gbuffer.json (gbuffer --exr writes one)", frames.display())),
+            (true, Err(e)) => lines.push(format!("dawn: not run: {e}")),
+            (true, Ok(_)) => {
+                let r = crate::hosts::dawn::run(&emitted.dir, frames)?;
+                render::write_rendered(&images.path().join("dawn"), &r)?;
+                let d = render::LanguageDiff::of(Language::Wgsl, &r, Language::Wgsl, wgsl);
+                lines.push(format!("dawn: {} on {} -> {}", named.name, r.adapter, out.join("dawn").display()));
+                let figures = d.figures();
+                lines.push(format!("dawn vs wgsl: {figures}"));
+                if !d.within(render::LANGUAGE_MAX_ABS, render::LANGUAGE_MEAN_ABS) {
+                    outside.push(format!("dawn disagrees with wgsl beyond the budget: {figures}"));
+                }
+            }
+        }
+    }
     publish(images.path(), out)?;
     for line in lines {
         println!("{line}");
@@ -342,13 +388,13 @@ fn render_inputs(
     if let Some(agreement) = Agreement::of(&results, &emitted.layout) {
         print!("{agreement}");
         // The languages are one shader: a difference beyond the budget is a failed check.
-        let outside = agreement.outside_budget();
-        if !outside.is_empty() {
-            for line in &outside {
-                println!("FAILED: {line}");
-            }
-            return Ok(Outcome::CheckFailed);
+        outside.extend(agreement.outside_budget());
+    }
+    if !outside.is_empty() {
+        for line in &outside {
+            println!("FAILED: {line}");
         }
+        return Ok(Outcome::CheckFailed);
     }
     Ok(Outcome::Ok)
 }
