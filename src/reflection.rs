@@ -82,7 +82,9 @@ pub struct Binding {
     pub hlsl: HlslBinding,
     /// GL texture unit or uniform-buffer binding (GLSL 450 `layout(binding)`).
     pub gl_slot: u32,
-    /// The name naga's GLSL gives the global, per entry point; GLSL ES 3.00 binds by name.
+    /// Per entry point, the GL name a GLSL ES 3.00 host binds (ES 3.00 has no binding layouts):
+    /// a texture's sampler uniform (glGetUniformLocation), a uniform buffer's block name
+    /// (glGetUniformBlockIndex). From naga's own reflection of the ES files.
     pub gl_name: BTreeMap<String, String>,
 }
 

@@ -251,7 +251,7 @@ pub fn emit_outputs(c: &Composed, outputs: &[Output]) -> Result<Vec<OutputFile>>
             files.extend(target.write(c, &layout, &hlsl, &glsl)?);
         }
     }
-    files.push(reflection::write(c, &layout, &files));
+    files.push(reflection::write(c, &layout, &files)?);
     files.sort_by(|a, b| a.name.cmp(&b.name));
     Ok(files)
 }

@@ -7,6 +7,7 @@ use std::collections::BTreeMap;
 use super::layout::{stage_suffix, Binding, BindingKind, Layout};
 use super::OutputFile;
 use crate::compose::Composed;
+use crate::error::Result;
 use crate::graph::PassGraph;
 use crate::reflection::{
     self, Conventions, Files, HlslBinding, Pass, PassRead, Precision, Reflection, Results, SpirvBinding,
@@ -83,25 +84,24 @@ fn textures(graph: &PassGraph) -> Vec<Texture> {
         .collect()
 }
 
-fn binding(c: &Composed, b: &Binding) -> reflection::Binding {
+fn binding(
+    c: &Composed,
+    b: &Binding,
+    es_names: &BTreeMap<((u32, u32), String), String>,
+) -> Result<reflection::Binding> {
     let class = match b.kind {
         BindingKind::UniformBuffer => 'b',
         BindingKind::Texture => 't',
     };
-    let stage_of = |ep: &str| c.module.entry_points.iter().find(|e| e.name == ep).map(|e| stage_suffix(e.stage));
     let gl_name = b
         .used_by
         .iter()
-        .map(|ep| {
-            let stage = match stage_of(ep) {
-                Some("vert") => "vs",
-                Some("frag") => "fs",
-                _ => "cs",
-            };
-            (ep.clone(), format!("_group_{}_binding_{}_{stage}", b.group, b.binding))
+        .map(|ep| match es_names.get(&((b.group, b.binding), ep.clone())) {
+            Some(name) => Ok((ep.clone(), name.clone())),
+            None => Err(super::backend_error(c, "glsl", format!("naga's GLSL ES {ep} names no binding {}", b.name))),
         })
-        .collect();
-    reflection::Binding {
+        .collect::<Result<_>>()?;
+    Ok(reflection::Binding {
         name: b.name.clone(),
         kind: b.kind,
         used_by: b.used_by.clone(),
@@ -110,10 +110,11 @@ fn binding(c: &Composed, b: &Binding) -> reflection::Binding {
         hlsl: HlslBinding { register: format!("{class}{}", b.binding), space: b.group },
         gl_slot: b.gl_slot,
         gl_name,
-    }
+    })
 }
 
-pub fn build(c: &Composed, layout: &Layout, files: &[OutputFile]) -> Reflection {
+pub fn build(c: &Composed, layout: &Layout, files: &[OutputFile]) -> Result<Reflection> {
+    let es_names = super::glsl::es_names(c, layout)?;
     let find =
         |suffix: &str| files.iter().find(|f| f.name.ends_with(suffix)).map(|f| f.name.clone()).unwrap_or_default();
     let graph = PassGraph::of(&c.variant);
@@ -130,14 +131,14 @@ pub fn build(c: &Composed, layout: &Layout, files: &[OutputFile]) -> Reflection 
             glsl_es.insert(ep.name.clone(), file);
         }
     }
-    Reflection {
+    Ok(Reflection {
         schema_version: reflection::SCHEMA_VERSION,
         variant: c.name.clone(),
         choices: c.variant.clone(),
         conventions: conventions(&c.variant.ao.map(|ao| ao.inputs).unwrap_or_default()),
         entry_points: layout.entry_points.clone(),
         textures: textures(&graph),
-        bindings: layout.bindings.iter().map(|b| binding(c, b)).collect(),
+        bindings: layout.bindings.iter().map(|b| binding(c, b, &es_names)).collect::<Result<_>>()?,
         uniform_block: layout.uniform_block.clone(),
         passes: passes(&graph, layout),
         results: Results {
@@ -150,9 +151,9 @@ pub fn build(c: &Composed, layout: &Layout, files: &[OutputFile]) -> Reflection 
         },
         precision: precision(&c.variant),
         files: Files { wgsl: find(".wgsl"), hlsl: find(".hlsl"), spirv: find(".spv"), glsl, glsl_es },
-    }
+    })
 }
 
-pub fn write(c: &Composed, layout: &Layout, files: &[OutputFile]) -> OutputFile {
-    OutputFile::new(reflection::FILE.to_owned(), build(c, layout, files).to_json().into_bytes())
+pub fn write(c: &Composed, layout: &Layout, files: &[OutputFile]) -> Result<OutputFile> {
+    Ok(OutputFile::new(reflection::FILE.to_owned(), build(c, layout, files)?.to_json().into_bytes()))
 }

@@ -114,7 +114,7 @@ pub fn shader_file(c: &Composed) -> String {
 pub fn write(c: &Composed, layout: &Layout, hlsl: &str, options: &Options) -> Result<Vec<OutputFile>> {
     let naga = port::naga_hlsl(c, layout, hlsl, "unity")?;
     let shader = shader_text(c, layout, options, &naga)?;
-    let readme = readme_text(c, layout, options);
+    let readme = readme_text(c, layout, options)?;
     Ok(vec![
         OutputFile::new(shader_file(c), shader.into_bytes()),
         OutputFile::new("unity/README.md".to_owned(), readme.into_bytes()),
@@ -256,8 +256,8 @@ fn shader_text(c: &Composed, layout: &Layout, options: &Options, naga: &NagaHlsl
     Ok(s)
 }
 
-fn readme_text(c: &Composed, layout: &Layout, options: &Options) -> String {
-    let r = reflection::build(c, layout, &[]);
+fn readme_text(c: &Composed, layout: &Layout, options: &Options) -> Result<String> {
+    let r = reflection::build(c, layout, &[])?;
     let graph = PassGraph::of(&c.variant);
     let pascal = port::pascal_case(&c.name);
     let target = |texture: &str| graph.texture(texture).expect("every pass writes a texture of the graph");
@@ -371,5 +371,5 @@ fn readme_text(c: &Composed, layout: &Layout, options: &Options) -> String {
          `{PREFIX}load_normal_tex` in the shader at it and drop the `* 2 - 1`.\n",
         options.ao_texture
     ));
-    s
+    Ok(s)
 }

@@ -80,7 +80,7 @@ pub fn header_file(c: &Composed) -> String {
 pub fn write(c: &Composed, layout: &Layout, hlsl: &str, options: &Options) -> Result<Vec<OutputFile>> {
     let naga = port::naga_hlsl(c, layout, hlsl, "unreal")?;
     let usf = usf_text(c, layout, &naga)?;
-    let header = header_text(c, layout, options);
+    let header = header_text(c, layout, options)?;
     Ok(vec![OutputFile::new(usf_file(c), usf.into_bytes()), OutputFile::new(header_file(c), header.into_bytes())])
 }
 
@@ -125,8 +125,8 @@ fn usf_text(c: &Composed, layout: &Layout, naga: &NagaHlsl) -> Result<String> {
     Ok(s)
 }
 
-fn header_text(c: &Composed, layout: &Layout, options: &Options) -> String {
-    let r = reflection::build(c, layout, &[]);
+fn header_text(c: &Composed, layout: &Layout, options: &Options) -> Result<String> {
+    let r = reflection::build(c, layout, &[])?;
     let graph = PassGraph::of(&c.variant);
     let pascal = port::pascal_case(&c.name);
     let usf = format!("{}/{pascal}.usf", options.virtual_dir);
@@ -221,5 +221,5 @@ fn header_text(c: &Composed, layout: &Layout, options: &Options) -> String {
          * FMatrix44f(View.ViewMatrices.GetProjectionNoAAMatrix()) (ssaogen's view space has z\n\
          negated), inv_proj its inverse.\n*/\n",
     );
-    s
+    Ok(s)
 }
