@@ -91,7 +91,7 @@ pub enum Command {
         /// Write the planned variant here (RON; default: print it).
         #[arg(long, value_name = "FILE")]
         out: Option<PathBuf>,
-        /// Also render both variants in all four languages and compare them.
+        /// Also render both variants in all five languages and compare them.
         #[arg(long)]
         verify: bool,
     },

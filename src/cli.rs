@@ -252,16 +252,11 @@ pub fn render_languages(target: &str) -> Result<Vec<Language>> {
         ("all", _) => Ok(Language::ALL.to_vec()),
         (_, Some(output)) => match output.runs_as() {
             Some(language) => Ok(vec![language]),
-            None => {
-                let why = match output {
-                    Output::GlslEs => "GLSL ES 3.00 has no binding layouts, which wgpu's GL back end needs (ssaogen validates it with glslangValidator instead)",
-                    _ => "engine files run inside their engine",
-                };
-                Err(bad(format!(
-                    "`{target}` is written by `generate` but cannot be rendered: {why}; render runs {} or all",
-                    runnable.join(", ")
-                )))
-            }
+            None => Err(bad(format!(
+                "`{target}` is written by `generate` but cannot be rendered: engine files run inside their engine; \
+                 render runs {} or all",
+                runnable.join(", ")
+            ))),
         },
         (_, None) => Err(bad(format!("unknown target `{target}`: use {} or all", runnable.join(", ")))),
     }

@@ -110,9 +110,10 @@ pub fn bindings(language: Language, dir: &Path, layout: &Reflection) -> Result<B
                 out.insert(ep.name.clone(), entry_bindings(&module, &info, &ep.name).unwrap_or_default());
             }
         }
-        Language::Glsl => {
+        Language::Glsl | Language::GlslEs => {
+            let files = if language == Language::Glsl { &layout.files.glsl } else { &layout.files.glsl_es };
             for ep in &layout.entry_points {
-                let file = layout.files.glsl.get(&ep.name).cloned().unwrap_or_default();
+                let file = files.get(&ep.name).cloned().unwrap_or_default();
                 let path = dir.join(file);
                 let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
                 out.insert(ep.name.clone(), glsl_bindings(&text));
@@ -123,7 +124,8 @@ pub fn bindings(language: Language, dir: &Path, layout: &Reflection) -> Result<B
 }
 
 /// naga's GLSL declares only the globals its one entry point uses, so the declarations are the
-/// evidence: each `uniform` line is a binding (slot from `layout(binding = N)`), and the Params
+/// evidence: each `uniform` line is a binding (slot from `layout(binding = N)`; u32::MAX in
+/// GLSL ES 3.00, which binds by name), and the Params
 /// struct's members are the uniform block. (naga's own GLSL front end cannot read combined
 /// `sampler2D` declarations back.)
 pub fn glsl_bindings(text: &str) -> EntryBindings {

@@ -8,11 +8,14 @@ pub enum Language {
     Spirv,
     Hlsl,
     Glsl,
+    /// GLSL ES 3.00, run on a GLES context of its own and bound by name (`gpu::gles`). Emitted
+    /// with GLSL 450 by the GLSL back end (`emit::Target::Language(Language::Glsl)`).
+    GlslEs,
 }
 
 impl Language {
     /// In the order the runner reports them: WGSL is the reference the others are compared to.
-    pub const ALL: [Language; 4] = [Language::Wgsl, Language::Spirv, Language::Hlsl, Language::Glsl];
+    pub const ALL: [Language; 5] = [Language::Wgsl, Language::Spirv, Language::Hlsl, Language::Glsl, Language::GlslEs];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -20,6 +23,16 @@ impl Language {
             Language::Spirv => "spirv",
             Language::Hlsl => "hlsl",
             Language::Glsl => "glsl",
+            Language::GlslEs => "glsl-es",
+        }
+    }
+
+    /// The emit target that writes this language's files, whose entry in reflection.json
+    /// `precision.targets` says what they compute in: GLSL ES is written with GLSL 450.
+    pub fn emitted_as(self) -> Language {
+        match self {
+            Language::GlslEs => Language::Glsl,
+            l => l,
         }
     }
 
@@ -41,7 +54,7 @@ impl Language {
                  return float for half arguments",
             ),
             // naga 30: "GLSL has no 16-bit float type".
-            Language::Glsl => (
+            Language::Glsl | Language::GlslEs => (
                 "f32",
                 "f32: naga's GLSL back end has no 16-bit float type, so this GLSL is written \
                  from the variant's f32 twin",

@@ -369,7 +369,7 @@ fn figures(
     })
 }
 
-/// Renders the requested and the planned variant in all four languages and compares them,
+/// Renders the requested and the planned variant in all five languages and compares them,
 /// ticking `bar` per step of each render (see [`render::run_languages_with_progress`]), per
 /// language whose files are read back, and per timed run.
 pub fn verify(

@@ -15,10 +15,12 @@ use crate::scene::convention::{self, Encoded, Far};
 use crate::scene::{GBuffer, Scene};
 use crate::variant::Named;
 
-/// One device per API, created on first use, on the adapter asked for by name.
+/// One device per API, and the GLES context GLSL ES runs on, created on first use, on the
+/// adapter asked for by name.
 pub struct Gpus {
     vulkan: OnceCell<Result<Gpu, String>>,
     gl: OnceCell<Result<Gpu, String>>,
+    gles: OnceCell<Result<gpu::gles::Gles, String>>,
     adapter: Option<String>,
 }
 
@@ -32,7 +34,7 @@ impl Default for Gpus {
 impl Gpus {
     /// Devices on the adapter whose name contains `adapter`, or the default adapter.
     pub fn named(adapter: Option<String>) -> Self {
-        Gpus { vulkan: OnceCell::new(), gl: OnceCell::new(), adapter }
+        Gpus { vulkan: OnceCell::new(), gl: OnceCell::new(), gles: OnceCell::new(), adapter }
     }
 
     /// Mesa's software drivers, lavapipe and llvmpipe, by name: what the test suite runs on,
@@ -47,6 +49,14 @@ impl Gpus {
             Api::Gl => &self.gl,
         };
         cell.get_or_init(|| Gpu::new(api, self.adapter.as_deref()).map_err(|e| e.to_string()))
+            .as_ref()
+            .map_err(|e| Error::Gpu(e.clone()))
+    }
+
+    /// The OpenGL ES context GLSL ES runs on.
+    pub fn gles(&self) -> Result<&gpu::gles::Gles> {
+        self.gles
+            .get_or_init(|| gpu::gles::Gles::new(self.adapter.as_deref()).map_err(|e| e.to_string()))
             .as_ref()
             .map_err(|e| Error::Gpu(e.clone()))
     }
@@ -181,19 +191,31 @@ pub fn run_languages_with_progress(
     languages: &[Language],
     bar: &indicatif::ProgressBar,
 ) -> Result<Vec<(Language, Rendered)>> {
-    languages
-        .iter()
-        .map(|&language| {
-            bar.set_message(format!("{} {}: load", emitted.name, language.name()));
-            let gpu = gpus.get(language.api())?;
-            let shaders = language.load(gpu, &emitted.dir, &emitted.layout)?;
-            bar.inc(1);
-            bar.set_message(format!("{} {}: passes", emitted.name, language.name()));
-            let rendered = gpu::run_with_progress(gpu, &shaders, &emitted.layout, inputs, bar)
-                .map_err(|e| Error::Gpu(format!("{} in {}: {e}", emitted.name, language.name())))?;
-            Ok((language, rendered))
-        })
-        .collect()
+    languages.iter().map(|&language| Ok((language, run_language(gpus, language, emitted, inputs, bar)?))).collect()
+}
+
+/// One language's run of an emitted variant, on wgpu or (GLSL ES) on the GLES context, with the
+/// ticks [`language_steps`] counts for one language.
+pub fn run_language(
+    gpus: &Gpus,
+    language: Language,
+    emitted: &Emitted,
+    inputs: &Inputs,
+    bar: &indicatif::ProgressBar,
+) -> Result<Rendered> {
+    let failed = |e: Error| Error::Gpu(format!("{} in {}: {e}", emitted.name, language.name()));
+    bar.set_message(format!("{} {}: load", emitted.name, language.name()));
+    if !language.runs_on_wgpu() {
+        let gles = gpus.gles()?;
+        bar.inc(1);
+        bar.set_message(format!("{} {}: passes", emitted.name, language.name()));
+        return gles.run(&emitted.dir, &emitted.layout, inputs, bar).map_err(failed);
+    }
+    let gpu = gpus.get(language.api())?;
+    let shaders = language.load(gpu, &emitted.dir, &emitted.layout)?;
+    bar.inc(1);
+    bar.set_message(format!("{} {}: passes", emitted.name, language.name()));
+    gpu::run_with_progress(gpu, &shaders, &emitted.layout, inputs, bar).map_err(failed)
 }
 
 /// How far two languages may differ in AO and in final color. Measured on llvmpipe: WGSL, SPIR-V
@@ -266,7 +288,7 @@ impl Agreement {
     /// `layout` says which languages run f16 (reflection.json `precision`).
     pub fn of(results: &[(Language, Rendered)], layout: &gpu::Reflection) -> Option<Agreement> {
         results.first()?;
-        let f16 = |l: Language| layout.runs_f16(l.name());
+        let f16 = |l: Language| layout.runs_f16(l.emitted_as().name());
         let first_of = |want: bool| results.iter().find(|(l, _)| f16(*l) == want);
         let per_language = results
             .iter()

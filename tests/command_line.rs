@@ -280,7 +280,7 @@ fn generate_targets_writes_only_the_outputs_named() {
 fn render_refuses_outputs_it_cannot_run() {
     let dir = temp_dir("render-target");
     let scene = Path::new(ROOT).join("scenes/sphere_on_plane.ron");
-    for target in ["glsl-es", "unity", "unreal", "metal"] {
+    for target in ["unity", "unreal", "metal"] {
         let args =
             ["render", "--scene", scene.to_str().unwrap(), "--variant", "low", "--target", target, "--out", "out"];
         let out = ssaogen(dir.path(), &args);
@@ -292,7 +292,7 @@ fn render_refuses_outputs_it_cannot_run() {
             "{}",
             describe(&args, &out)
         );
-        assert!(first.contains("wgsl, spirv, hlsl, glsl or all"), "{}", describe(&args, &out));
+        assert!(first.contains("wgsl, spirv, hlsl, glsl, glsl-es or all"), "{}", describe(&args, &out));
         assert!(!dir.path().join("out").exists(), "{target}: wrote its --out");
     }
 }

@@ -13,7 +13,7 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 
 use common::invariants;
-use ssaogen::gpu::{self, Language, Rendered};
+use ssaogen::gpu::{Language, Rendered};
 use ssaogen::metrics;
 use ssaogen::render::{self, Agreement, Emitted, Gpus};
 use ssaogen::scene::convention::{self, Far};
@@ -131,7 +131,7 @@ fn with_inputs(named: &Named, case: &Case, suffix: &str) -> Named {
 }
 
 /// Renders `emitted` on the scene encoded as `case` says, rows top first.
-fn run_in(gpu: &gpu::Gpu, emitted: &Emitted, language: Language, scene: &Scene, g: &GBuffer, case: &Case) -> Rendered {
+fn run_in(gpus: &Gpus, emitted: &Emitted, language: Language, scene: &Scene, g: &GBuffer, case: &Case) -> Rendered {
     let scale = case.depth_scale.unwrap_or(variant::KnobId::depth_scale.info().default);
     let encoded = convention::encode(g, scene.camera(), &case.inputs, case.far, scale as f64);
     let mut knobs = BTreeMap::new();
@@ -139,8 +139,8 @@ fn run_in(gpu: &gpu::Gpu, emitted: &Emitted, language: Language, scene: &Scene, 
         knobs.insert("depth_scale".to_owned(), scale);
     }
     let inputs = render::convention_inputs(scene, &encoded, knobs);
-    let shaders = language.load(gpu, &emitted.dir, &emitted.layout).unwrap_or_else(|e| panic!("{e}"));
-    let mut r = gpu::run(gpu, &shaders, &emitted.layout, &inputs).unwrap_or_else(|e| panic!("{}: {e}", emitted.name));
+    let mut r = render::run_language(gpus, language, emitted, &inputs, &ssaogen::progress::none())
+        .unwrap_or_else(|e| panic!("{}: {e}", emitted.name));
     if case.inputs.origin == Origin::BottomLeft {
         render::rows_top_first(&mut r);
     }
@@ -158,7 +158,6 @@ fn distance(a: &Rendered, b: &Rendered) -> (f32, f32, usize) {
 fn every_convention_renders_every_preset_like_the_canonical_inputs() {
     let ctx = common::context();
     let gpus = Gpus::software();
-    let gpu = gpus.get(Language::Wgsl.api()).unwrap_or_else(|e| panic!("{e}"));
     let scratch = render::scratch_dir("conventions").unwrap();
     let presets = variant::load_presets(&ctx.presets).unwrap_or_else(|e| panic!("{e}"));
     let scenes: Vec<(Scene, GBuffer)> = SCENES
@@ -182,11 +181,11 @@ fn every_convention_renders_every_preset_like_the_canonical_inputs() {
     for preset in &presets {
         let canonical = Emitted::write(&ctx.composer, preset, scratch.path()).unwrap_or_else(|e| panic!("{e}"));
         let truth: Vec<Rendered> =
-            scenes.iter().map(|(s, g)| run_in(gpu, &canonical, Language::Wgsl, s, g, &canonical_case)).collect();
+            scenes.iter().map(|(s, g)| run_in(&gpus, &canonical, Language::Wgsl, s, g, &canonical_case)).collect();
         let plain = pattern_free(preset);
         let plain_truth: Option<Vec<Rendered>> = plain.as_ref().map(|p| {
             let e = Emitted::write(&ctx.composer, p, scratch.path()).unwrap_or_else(|e| panic!("{e}"));
-            scenes.iter().map(|(s, g)| run_in(gpu, &e, Language::Wgsl, s, g, &canonical_case)).collect()
+            scenes.iter().map(|(s, g)| run_in(&gpus, &e, Language::Wgsl, s, g, &canonical_case)).collect()
         });
         for (name, case) in cases() {
             let (base, truth) = match (case.pattern_free, &plain, &plain_truth) {
@@ -199,7 +198,7 @@ fn every_convention_renders_every_preset_like_the_canonical_inputs() {
             let (max_allowed, mean_allowed) = case.budget.limits(named.variant.precision());
             let (mut max, mut mean) = (0.0f32, 0.0f32);
             for ((scene, g), canonical) in scenes.iter().zip(truth) {
-                let r = run_in(gpu, &emitted, Language::Wgsl, scene, g, &case);
+                let r = run_in(&gpus, &emitted, Language::Wgsl, scene, g, &case);
                 let scene_name = common::stem(&scene.path);
                 let label = format!("{}/{scene_name}", named.name);
                 let bleed = invariants::bleed_bound(&named.variant, &scene.desc.knobs, g);
@@ -237,16 +236,13 @@ fn every_convention_runs_in_every_language() {
             let emitted = Emitted::write(&ctx.composer, &named, scratch.path()).unwrap_or_else(|e| panic!("{e}"));
             let results: Vec<(Language, Rendered)> = Language::ALL
                 .iter()
-                .map(|&language| {
-                    let gpu = gpus.get(language.api()).unwrap_or_else(|e| panic!("{e}"));
-                    (language, run_in(gpu, &emitted, language, &scene, &g, &case))
-                })
+                .map(|&language| (language, run_in(&gpus, &emitted, language, &scene, &g, &case)))
                 .collect();
             let bleed = invariants::bleed_bound(&named.variant, &scene.desc.knobs, &g);
             for (language, r) in &results {
                 failures.extend(invariants::check(&format!("{} ({})", named.name, language.name()), &g, r, bleed));
             }
-            let agreement = Agreement::of(&results, &emitted.layout).expect("four results");
+            let agreement = Agreement::of(&results, &emitted.layout).expect("five results");
             failures.extend(common::disagreements(&named.name, &agreement));
             let _ = std::fs::remove_dir_all(&emitted.dir);
         }

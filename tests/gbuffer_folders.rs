@@ -1,6 +1,6 @@
 //! G-buffer folders through the built binary: every `tests/gbuffer_folders/*.ron` names a scene,
 //! a variant whose profile or inputs is a convention, and how `gbuffer --exr` is told to write
-//! that convention. The folder it writes, rendered with `render --gbuffer` in all four languages,
+//! that convention. The folder it writes, rendered with `render --gbuffer` in all five languages,
 //! must give bit for bit what `render --scene` gives (the same encoded values are uploaded); and
 //! `render --scene` in the convention must stay within that encoding's budget of the canonical
 //! inputs' render (tests/conventions.rs). Adding a file adds a case.
@@ -106,7 +106,7 @@ fn a_written_folder_renders_as_its_scene_does() {
         run(&["render", "--scene", scene, "--size", size, "--variant", &at("canonical.ron"), "--out", &truth]);
         // What the last pass wrote: the final color, or the visibility (a profile's default output).
         let last = if Path::new(&truth).join("final.exr").exists() { "final.exr" } else { "visibility_output.exr" };
-        for language in ["wgsl", "spirv", "hlsl", "glsl"] {
+        for language in ["wgsl", "spirv", "hlsl", "glsl", "glsl-es"] {
             for image in ["visibility.exr", "visibility_raw.exr", last] {
                 let a = exr_values(&Path::new(&from_folder).join(language).join(image));
                 let b = exr_values(&Path::new(&from_scene).join(language).join(image));

@@ -55,7 +55,7 @@ fn presets_hold_on_hard_cases_in_every_language() {
             for (language, r) in &results {
                 failures.extend(invariants::check(&format!("{case} ({})", language.name()), &g, r, bleed));
             }
-            let agreement = Agreement::of(&results, &emitted.layout).expect("four results");
+            let agreement = Agreement::of(&results, &emitted.layout).expect("five results");
             let wgsl = &results[0].1;
             let geometry: Vec<f32> = (0..g.depth.len()).filter(|&i| !g.is_sky(i)).map(|i| wgsl.ao[i]).collect();
             let mean = geometry.iter().sum::<f32>() / geometry.len().max(1) as f32;

@@ -204,7 +204,7 @@ fn outputs_run_and_agree_in_every_language() {
         for (language, r) in &results {
             failures.extend(invariants::check(&format!("{} ({})", named.name, language.name()), g, r, bleed));
         }
-        let agreement = render::Agreement::of(&results, &emitted.layout).expect("four results");
+        let agreement = render::Agreement::of(&results, &emitted.layout).expect("five results");
         failures.extend(common::disagreements(&named.name, &agreement));
     }
     assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));

@@ -1,6 +1,6 @@
 //! `ssaogen plan` on the scenes in tests/plan/*.ron (one case per file): the planner keeps and
 //! drops what each case expects, a measured drop moves the final color by at most 1/255 in all
-//! four languages, and the planned module really is smaller in every language (read back from
+//! five languages, and the planned module really is smaller in every language (read back from
 //! the emitted files with naga and glslang).
 
 use crate::common;

@@ -5,7 +5,7 @@
 //! scenes/hard/rock_512.ron, rendered with a copy of templates/ that puts back the three lines the
 //! fix changed (the tap's surface point reached from the near plane instead of from the kernel
 //! point, DepthCompare's hard step, the renormalised unit normal). On Mesa 22.3.6 one tap of
-//! `medium` then ties with the bias to the last bit and flips between GLSL and WGSL.
+//! `medium` then ties with the bias to the last bit and flips between GLSL (450 and ES) and WGSL.
 
 use crate::common;
 
@@ -60,20 +60,21 @@ fn render_all_exits_1_and_names_the_languages_that_disagree() {
 
     let (code, stdout) = render_all(Some(&before), &tmp.path().join("before"));
     assert_eq!(code, Some(1), "{stdout}");
+    // Both GLSL files go through Mesa's GLSL compiler, so the tap flips in both.
     let failed: Vec<&str> = stdout.lines().filter(|l| l.starts_with("FAILED: ")).collect();
-    assert_eq!(failed.len(), 1, "{stdout}");
-    assert!(
-        failed[0]
-            .starts_with("FAILED: glsl disagrees with wgsl beyond the budget (max 1e-3, mean 1e-6): AO max |diff| "),
-        "{stdout}"
-    );
+    assert_eq!(failed.len(), 2, "{stdout}");
+    for (line, language) in failed.iter().zip(["glsl", "glsl-es"]) {
+        let expected =
+            format!("FAILED: {language} disagrees with wgsl beyond the budget (max 1e-3, mean 1e-6): AO max |diff| ");
+        assert!(line.starts_with(&expected), "{stdout}");
+    }
     // The images are still written, one set per language, to look at the difference.
-    for language in ["wgsl", "spirv", "hlsl", "glsl"] {
+    for language in ["wgsl", "spirv", "hlsl", "glsl", "glsl-es"] {
         assert!(tmp.path().join("before").join(language).join("visibility.exr").is_file(), "{language}");
     }
 
     let (code, stdout) = render_all(None, &tmp.path().join("after"));
     assert_eq!(code, Some(0), "{stdout}");
     assert!(!stdout.contains("FAILED"), "{stdout}");
-    assert_eq!(stdout.lines().filter(|l| l.contains(" vs wgsl: AO max |diff| ")).count(), 3, "{stdout}");
+    assert_eq!(stdout.lines().filter(|l| l.contains(" vs wgsl: AO max |diff| ")).count(), 4, "{stdout}");
 }

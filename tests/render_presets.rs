@@ -1,8 +1,11 @@
-//! Every preset, as committed in generated/, runs on every scene in scenes/*.ron in all four
-//! languages (WGSL, SPIR-V and HLSL on lavapipe, GLSL on llvmpipe's GL). The languages must agree
-//! with each other, and the WGSL result must match the golden images in tests/golden/.
+//! Every preset, as committed in generated/, runs on every scene in scenes/*.ron in all five
+//! languages (WGSL, SPIR-V and HLSL on lavapipe, GLSL on llvmpipe's GL, GLSL ES on llvmpipe's
+//! GLES bound by name). The languages must agree with each other, and the WGSL result must match
+//! the golden images in tests/golden/.
 
 use crate::common;
+
+use std::collections::BTreeMap;
 
 use ssaogen::gpu::Language;
 use ssaogen::render::{self, Agreement, Emitted, Gpus};
@@ -14,6 +17,8 @@ fn presets_agree_across_languages_and_match_goldens() {
     let root = common::root();
     let mut failures = Vec::new();
     let mut report = String::new();
+    // Per language: the worst (AO max, AO mean, color max) against the language it is compared with.
+    let mut worst: BTreeMap<&str, [f32; 3]> = BTreeMap::new();
     for scene_path in common::files(&root.join("scenes"), "ron") {
         let scene = Scene::load(&scene_path).unwrap_or_else(|e| panic!("{e}"));
         let g = GBuffer::render(&scene);
@@ -24,7 +29,7 @@ fn presets_agree_across_languages_and_match_goldens() {
                 .unwrap_or_else(|e| panic!("{e} (run `cargo run -- generate`)"));
             let results = render::run_languages(&gpus, &emitted, &inputs, &Language::ALL)
                 .unwrap_or_else(|e| panic!("{}: {e}", scene_path.display()));
-            let agreement = Agreement::of(&results, &emitted.layout).expect("four results");
+            let agreement = Agreement::of(&results, &emitted.layout).expect("five results");
             let case = format!("{}/{name}", common::stem(&scene_path));
             let gap = agreement
                 .precision_gap
@@ -37,6 +42,10 @@ fn presets_agree_across_languages_and_match_goldens() {
                 agreement.max_ao(),
                 agreement.max_color()
             ));
+            for d in &agreement.per_language {
+                let w = worst.entry(d.language.name()).or_default();
+                *w = [w[0].max(d.ao.max_abs), w[1].max(d.ao.mean_abs), w[2].max(d.color.max_abs)];
+            }
             failures.extend(common::disagreements(&case, &agreement));
             let (_, wgsl) = &results[0];
             assert!(
@@ -48,6 +57,11 @@ fn presets_agree_across_languages_and_match_goldens() {
             failures.extend(golden.check_gray("ao", wgsl.width, wgsl.height, &wgsl.ao));
             failures.extend(golden.check_rgba("final", wgsl.width, wgsl.height, &wgsl.final_color));
         }
+    }
+    for (language, [ao_max, ao_mean, color_max]) in &worst {
+        report.push_str(&format!(
+            "worst {language}: AO max {ao_max:.2e} (mean {ao_mean:.2e}), color max {color_max:.2e}\n"
+        ));
     }
     println!("{report}");
     assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));

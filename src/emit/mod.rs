@@ -77,7 +77,7 @@ impl Target {
         let written = c.for_f16_support(self.carries_f16());
         let mut files = match self {
             Target::Language(Language::Wgsl) => wgsl::write(written, layout, &wgsl::Options::default()),
-            Target::Language(Language::Glsl) => glsl::write(written, layout, glsl),
+            Target::Language(Language::Glsl | Language::GlslEs) => glsl::write(written, layout, glsl),
             Target::Language(Language::Hlsl) => Ok(vec![hlsl.get(written, layout)?.clone()]),
             Target::Language(Language::Spirv) => spirv::write(written, layout, &spirv::Options::default()),
             Target::Unity => unity::write(written, layout, hlsl.text(written, layout)?, &unity::Options::default()),
@@ -137,15 +137,16 @@ impl Output {
         Output::ALL.into_iter().find(|o| o.name() == s)
     }
 
-    /// The language ssaogen runs for this output, if it runs it (`render --target`): GLSL ES
-    /// has no binding layouts for wgpu's GL back end, and the ports run inside their engines.
+    /// The language ssaogen runs for this output, if it runs it (`render --target`): the ports
+    /// run inside their engines.
     pub fn runs_as(self) -> Option<Language> {
         match self {
             Output::Wgsl => Some(Language::Wgsl),
             Output::Spirv => Some(Language::Spirv),
             Output::Hlsl => Some(Language::Hlsl),
             Output::Glsl => Some(Language::Glsl),
-            Output::GlslEs | Output::Unity | Output::Unreal => None,
+            Output::GlslEs => Some(Language::GlslEs),
+            Output::Unity | Output::Unreal => None,
         }
     }
 
@@ -226,7 +227,7 @@ fn check_bindings(c: &Composed, layout: &Layout) -> Result<()> {
     Ok(())
 }
 
-/// Every file of a variant: the four languages, the engine ports and reflection.json, sorted by
+/// Every file of a variant: the languages (GLSL 450 and ES from one back end), the engine ports and reflection.json, sorted by
 /// name.
 pub fn emit(c: &Composed) -> Result<Vec<OutputFile>> {
     emit_outputs(c, &Output::ALL)

@@ -1,6 +1,6 @@
 //! GLSL: the emitted GLSL 450 files (one per entry point) through wgpu's GL backend with GLSL
 //! passthrough, on llvmpipe via EGL. Their `layout(binding)` numbers are wgpu-GL's slots.
-//! GLSL ES 3.00 cannot carry binding layouts, so the ES files are validated but not run.
+//! GLSL ES 3.00 cannot carry binding layouts: `gles.rs` runs those files, binding by name.
 
 use std::borrow::Cow;
 use std::collections::HashMap;

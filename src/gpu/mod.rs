@@ -1,8 +1,11 @@
-//! Running emitted variants on a real driver: lavapipe (Vulkan) for WGSL, SPIR-V and HLSL, and
-//! llvmpipe through wgpu's GL backend for GLSL. One module per language loads that language's
-//! files into shader modules, all in the same shape; the pass sequence and readback are shared.
+//! Running emitted variants on a real driver: lavapipe (Vulkan) for WGSL, SPIR-V and HLSL,
+//! llvmpipe through wgpu's GL backend for GLSL, and llvmpipe through an OpenGL ES context of its
+//! own for GLSL ES (`gles`: bound by name, as WebGL 2 and GLES engines bind it). One module per
+//! wgpu language loads its files into shader modules, all in the same shape; the pass sequence
+//! and readback are shared, and `gles` ends in the same readback.
 
 mod device;
+pub mod gles;
 pub mod glsl;
 pub mod hlsl;
 mod readback;
@@ -23,21 +26,31 @@ pub use crate::language::Language;
 
 /// How the runner runs each language.
 impl Language {
-    /// GLSL runs on wgpu's GL backend; everything else on Vulkan.
+    /// GLSL runs on wgpu's GL backend, GLSL ES on a GLES context of its own (also GL, not
+    /// through wgpu: [`Language::runs_on_wgpu`]); everything else on Vulkan.
     pub fn api(self) -> Api {
         match self {
-            Language::Glsl => Api::Gl,
+            Language::Glsl | Language::GlslEs => Api::Gl,
             _ => Api::Vulkan,
         }
     }
 
-    /// Loads this language's emitted files for a variant into shader modules.
+    /// Whether [`Language::load`] loads this language into wgpu; GLSL ES runs through
+    /// [`gles::Gles`] instead, as a GLES engine binds it.
+    pub fn runs_on_wgpu(self) -> bool {
+        self != Language::GlslEs
+    }
+
+    /// Loads this language's emitted files for a variant into wgpu shader modules.
     pub fn load(self, gpu: &Gpu, dir: &Path, layout: &Reflection) -> Result<Shaders> {
         match self {
             Language::Wgsl => wgsl::load(gpu, dir, layout),
             Language::Spirv => spirv::load(gpu, dir, layout),
             Language::Hlsl => hlsl::load(gpu, dir, layout),
             Language::Glsl => glsl::load(gpu, dir, layout),
+            Language::GlslEs => Err(Error::Gpu(
+                "GLSL ES binds by name, which wgpu cannot: it runs on gpu::gles::Gles (render::run_language)".into(),
+            )),
         }
     }
 }

@@ -112,7 +112,6 @@ pub(super) fn rendered(
     (w, h): (u32, u32),
     pass_ns: Vec<(String, u64)>,
 ) -> Result<Rendered> {
-    let n = (w * h) as usize;
     let mut images: BTreeMap<String, Vec<[f32; 4]>> = BTreeMap::new();
     let mut sizes: BTreeMap<String, (u32, u32)> = BTreeMap::new();
     for Target { name, format, row, size: (tw, th), buffer } in &targets {
@@ -131,6 +130,20 @@ pub(super) fn rendered(
         }
         images.insert(name.clone(), image);
     }
+    results(layout, &images, &sizes, (w, h), gpu.adapter_name.clone(), pass_ns)
+}
+
+/// Every pass target read back (rgba per texel; one-channel formats in r, zeros elsewhere), by
+/// texture name, sorted into the results reflection.json names. Every runner ends here.
+pub(super) fn results(
+    layout: &Reflection,
+    images: &BTreeMap<String, Vec<[f32; 4]>>,
+    sizes: &BTreeMap<String, (u32, u32)>,
+    (w, h): (u32, u32),
+    adapter: String,
+    pass_ns: Vec<(String, u64)>,
+) -> Result<Rendered> {
+    let n = (w * h) as usize;
     // A variant without AO (`ao: Off`) has no AO texture: its occlusion reads back as 0. With
     // bleed or bent normals the AO texture is rgba (rgb = bounce light or bent normal, a =
     // occlusion).
@@ -155,7 +168,7 @@ pub(super) fn rendered(
     Ok(Rendered {
         width: w,
         height: h,
-        adapter: gpu.adapter_name.clone(),
+        adapter,
         ao_raw: occlusion_of(image(&results.ao_raw)),
         ao_raw_size: results.ao_raw.as_deref().and_then(|n| sizes.get(n)).copied().unwrap_or((w, h)),
         ao: occlusion_of(ao_image),
