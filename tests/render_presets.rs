@@ -8,6 +8,7 @@ use crate::common;
 use std::collections::BTreeMap;
 
 use ssaogen::gpu::Language;
+use ssaogen::metrics;
 use ssaogen::render::{self, Agreement, Emitted, Gpus};
 use ssaogen::scene::{GBuffer, Scene};
 
@@ -46,6 +47,13 @@ fn presets_agree_across_languages_and_match_goldens() {
                 let w = worst.entry(d.language.name()).or_default();
                 *w = [w[0].max(d.ao.max_abs), w[1].max(d.ao.mean_abs), w[2].max(d.color.max_abs)];
             }
+            // Reported, not budgeted beyond the above: the two GLSL files on Mesa's two GL APIs.
+            let of = |l: Language| results.iter().find(|(x, _)| *x == l).map(|(_, r)| r).expect("every language ran");
+            let (es, desktop) = (of(Language::GlslEs), of(Language::Glsl));
+            let w = worst.entry("glsl-es vs glsl").or_default();
+            let (ao, color) =
+                (metrics::diff(&es.ao, &desktop.ao), metrics::diff_rgba(&es.final_color, &desktop.final_color));
+            *w = [w[0].max(ao.max_abs), w[1].max(ao.mean_abs), w[2].max(color.max_abs)];
             failures.extend(common::disagreements(&case, &agreement));
             let (_, wgsl) = &results[0];
             assert!(

@@ -12,6 +12,7 @@ mod engine_ports;
 mod fuzz_input;
 mod gbuffer_folders;
 mod generate_check;
+mod gles;
 mod hard_cases;
 mod output_safety;
 mod outputs;

@@ -182,7 +182,9 @@ impl Gles {
         let uniform_data = uniform_bytes(layout, inputs)?;
         gl.bind_buffer(glow::UNIFORM_BUFFER, Some(uniforms));
         gl.buffer_data_u8_slice(glow::UNIFORM_BUFFER, &uniform_data, glow::STATIC_DRAW);
-        const UNIFORM_BINDING: u32 = 0;
+        // Binding point 0 and texture unit 0 are what GL gives a block or sampler nobody
+        // bound; leaving them empty makes a binding that missed its name read nothing.
+        const UNIFORM_BINDING: u32 = 1;
         gl.bind_buffer_base(glow::UNIFORM_BUFFER, UNIFORM_BINDING, Some(uniforms));
 
         // No vertex buffer: the vertex shader makes the triangle from gl_VertexID.
@@ -192,15 +194,23 @@ impl Gles {
 
         let mut programs = Vec::new();
         for pass in &layout.passes {
-            let program = self.program(dir, layout, &pass.vertex, &pass.fragment, objects)?;
+            let (program, sources) = self.program(dir, layout, &pass.vertex, &pass.fragment, objects)?;
             gl.use_program(Some(program));
-            // By name, as ES 3.00 must: the block at its one binding point, each sampler at the
-            // unit of its place in `texture_units`.
+            // By name, as ES 3.00 must: the block at its one binding point, each sampler at
+            // FIRST_UNIT + its place in `texture_units`.
             for (entry, b) in pass_bindings(layout, pass) {
                 let name = b
                     .gl_name
                     .get(entry)
                     .ok_or_else(|| gl_error(format!("reflection.json gives {} no GL name for {entry}", b.name)))?;
+                // A name the files do not declare is reflection.json's mistake, not an inactive
+                // uniform: GL would leave it unbound (unit 0) without a word.
+                if !declares(&sources, name) {
+                    return Err(gl_error(format!(
+                        "reflection.json's gl_name `{name}` ({} in {entry}) is not a uniform the GLSL ES files of pass {} declare",
+                        b.name, pass.name
+                    )));
+                }
                 match b.kind {
                     // None: declared but inactive (the driver removed it), so nothing to bind.
                     BindingKind::UniformBuffer => {
@@ -212,7 +222,7 @@ impl Gles {
                         let unit = texture_units(layout, pass)?.iter().position(|(binding, _)| *binding == b.name);
                         let unit = unit.expect("texture_units lists every texture binding of the pass");
                         if let Some(location) = gl.get_uniform_location(program, name) {
-                            gl.uniform_1_i32(Some(&location), unit as i32);
+                            gl.uniform_1_i32(Some(&location), FIRST_UNIT as i32 + unit as i32);
                         }
                     }
                 }
@@ -231,7 +241,7 @@ impl Gles {
                 let texture = textures
                     .get(texture)
                     .ok_or_else(|| gl_error(format!("pass {} reads unknown texture {texture}", pass.name)))?;
-                gl.active_texture(glow::TEXTURE0 + unit as u32);
+                gl.active_texture(glow::TEXTURE0 + FIRST_UNIT + unit as u32);
                 gl.bind_texture(glow::TEXTURE_2D, Some(*texture));
             }
             gl.bind_framebuffer(glow::FRAMEBUFFER, Some(*fbo));
@@ -286,9 +296,10 @@ impl Gles {
         vertex: &str,
         fragment: &str,
         objects: &mut Objects,
-    ) -> Result<glow::Program> {
+    ) -> Result<(glow::Program, String)> {
         let gl = &self.gl;
         let program = gl.create_program().map_err(gl_error)?;
+        let mut sources = String::new();
         objects.programs.push(program);
         for (entry, stage) in [(vertex, glow::VERTEX_SHADER), (fragment, glow::FRAGMENT_SHADER)] {
             let file = layout
@@ -306,12 +317,13 @@ impl Gles {
                 return Err(gl_error(format!("{}: {}", path.display(), gl.get_shader_info_log(shader))));
             }
             gl.attach_shader(program, shader);
+            sources.push_str(&text);
         }
         gl.link_program(program);
         if !gl.get_program_link_status(program) {
             return Err(gl_error(format!("linking {vertex} + {fragment}: {}", gl.get_program_info_log(program))));
         }
-        Ok(program)
+        Ok((program, sources))
     }
 }
 
@@ -320,6 +332,19 @@ impl Drop for Gles {
         // The display stays initialised: other Gles values in this process may share it.
         let _ = self.egl.destroy_context(self.display, self.context);
     }
+}
+
+/// Whether a `uniform` declaration in `sources` declares `name`: a sampler, or a block by its
+/// block name (not the instance name inside it).
+fn declares(sources: &str, name: &str) -> bool {
+    sources.lines().filter_map(|l| l.split_once("uniform ")).any(|(_, rest)| {
+        let mut words = rest.split_whitespace().filter(|w| !matches!(*w, "highp" | "mediump" | "lowp"));
+        let declared = match words.next() {
+            Some(ty) if ty.starts_with("sampler") => words.next(),
+            block => block,
+        };
+        declared.map(|d| d.trim_end_matches(';')) == Some(name)
+    })
 }
 
 /// The bindings a pass's two entry points read, each with the entry point that names it.
@@ -346,6 +371,9 @@ fn texture_units<'a>(layout: &'a Reflection, pass: &'a crate::reflection::Pass) 
         })
         .collect()
 }
+
+/// Texture unit of a pass's first texture (see UNIFORM_BINDING).
+const FIRST_UNIT: u32 = 1;
 
 /// Mesa's software device as a display of its own (EGL_EXT_platform_device).
 fn software_display(egl: &Egl) -> Result<egl::Display> {
