@@ -19,10 +19,12 @@ libs=$("$(command -v ldconfig || echo /sbin/ldconfig)" -p)
 # the Vulkan loader wgpu opens (mesa-vulkan-drivers pulls it in, but its ICD file can be there
 # without it)
 grep -q 'libvulkan.so.1' <<<"$libs" || need+=(libvulkan1)
+# EGL for GLSL (wgpu's GL) and GLSL ES (an ES 3.0 context on Mesa's software EGL device; glow
+# loads the ES functions through eglGetProcAddress, so libgles2 is not needed)
 grep -q 'libEGL.so.1' <<<"$libs" || need+=(libegl1)
 grep -q 'libEGL_mesa.so' <<<"$libs" || need+=(libegl-mesa0)
 grep -q 'libGL.so.1' <<<"$libs" || need+=(libglx-mesa0)
-# llvmpipe, the GL driver the GLSL tests run on
+# llvmpipe, the GL and GLES driver the GLSL and GLSL ES tests run on
 [ -e "/usr/lib/$(uname -m)-linux-gnu/dri/swrast_dri.so" ] || need+=(libgl1-mesa-dri)
 if [ ${#need[@]} -gt 0 ]; then
     echo "installing: ${need[*]}"
