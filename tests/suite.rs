@@ -14,6 +14,7 @@ mod example_host;
 mod fuzz_input;
 mod gbuffer_folders;
 mod generate_check;
+mod gles;
 mod hard_cases;
 mod output_safety;
 mod outputs;

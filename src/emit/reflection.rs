@@ -7,6 +7,7 @@ use std::collections::BTreeMap;
 use super::layout::{stage_suffix, Binding, BindingKind, Layout};
 use super::OutputFile;
 use crate::compose::Composed;
+use crate::error::Result;
 use crate::graph::PassGraph;
 use crate::graph::{Format, SizeClass};
 use crate::reflection::{
@@ -178,25 +179,25 @@ fn host(inputs: &Inputs, layout: &Layout) -> Host {
     }
 }
 
-fn binding(c: &Composed, b: &Binding, uniform_size: u32) -> reflection::Binding {
+fn binding(
+    c: &Composed,
+    b: &Binding,
+    es_names: &BTreeMap<((u32, u32), String), String>,
+    uniform_size: u32,
+) -> Result<reflection::Binding> {
     let class = match b.kind {
         BindingKind::UniformBuffer => 'b',
         BindingKind::Texture => 't',
     };
-    let stage_of = |ep: &str| c.module.entry_points.iter().find(|e| e.name == ep).map(|e| stage_suffix(e.stage));
     let gl_name = b
         .used_by
         .iter()
-        .map(|ep| {
-            let stage = match stage_of(ep) {
-                Some("vert") => "vs",
-                Some("frag") => "fs",
-                _ => "cs",
-            };
-            (ep.clone(), format!("_group_{}_binding_{}_{stage}", b.group, b.binding))
+        .map(|ep| match es_names.get(&((b.group, b.binding), ep.clone())) {
+            Some(name) => Ok((ep.clone(), name.clone())),
+            None => Err(super::backend_error(c, "glsl", format!("naga's GLSL ES {ep} names no binding {}", b.name))),
         })
-        .collect();
-    reflection::Binding {
+        .collect::<Result<_>>()?;
+    Ok(reflection::Binding {
         name: b.name.clone(),
         kind: b.kind,
         used_by: b.used_by.clone(),
@@ -206,10 +207,11 @@ fn binding(c: &Composed, b: &Binding, uniform_size: u32) -> reflection::Binding 
         gl_slot: b.gl_slot,
         gl_name,
         webgpu: webgpu(b, uniform_size),
-    }
+    })
 }
 
-pub fn build(c: &Composed, layout: &Layout, files: &[OutputFile]) -> Reflection {
+pub fn build(c: &Composed, layout: &Layout, files: &[OutputFile]) -> Result<Reflection> {
+    let es_names = super::glsl::es_names(c, layout)?;
     let find =
         |suffix: &str| files.iter().find(|f| f.name.ends_with(suffix)).map(|f| f.name.clone()).unwrap_or_default();
     let graph = PassGraph::of(&c.variant);
@@ -228,14 +230,14 @@ pub fn build(c: &Composed, layout: &Layout, files: &[OutputFile]) -> Reflection 
     }
     let inputs = c.variant.ao.map(|ao| ao.inputs).unwrap_or_default();
     let uniform_size = layout.uniform_block.as_ref().map_or(0, |u| u.size);
-    Reflection {
+    Ok(Reflection {
         schema_version: reflection::SCHEMA_VERSION,
         variant: c.name.clone(),
         choices: c.variant.clone(),
         conventions: conventions(&inputs),
         entry_points: layout.entry_points.clone(),
         textures: textures(&graph),
-        bindings: layout.bindings.iter().map(|b| binding(c, b, uniform_size)).collect(),
+        bindings: layout.bindings.iter().map(|b| binding(c, b, &es_names, uniform_size)).collect::<Result<_>>()?,
         uniform_block: layout.uniform_block.clone(),
         passes: passes(&graph, layout),
         results: Results {
@@ -249,9 +251,9 @@ pub fn build(c: &Composed, layout: &Layout, files: &[OutputFile]) -> Reflection 
         precision: precision(&c.variant),
         files: Files { wgsl: find(".wgsl"), hlsl: find(".hlsl"), spirv: find(".spv"), glsl, glsl_es },
         host: host(&inputs, layout),
-    }
+    })
 }
 
-pub fn write(c: &Composed, layout: &Layout, files: &[OutputFile]) -> OutputFile {
-    OutputFile::new(reflection::FILE.to_owned(), build(c, layout, files).to_json().into_bytes())
+pub fn write(c: &Composed, layout: &Layout, files: &[OutputFile]) -> Result<OutputFile> {
+    Ok(OutputFile::new(reflection::FILE.to_owned(), build(c, layout, files)?.to_json().into_bytes()))
 }

@@ -169,7 +169,7 @@ pub fn shader_file(c: &Composed) -> String {
 pub fn write(c: &Composed, layout: &Layout, hlsl: &str, options: &Options) -> Result<Vec<OutputFile>> {
     let naga = port::naga_hlsl(c, layout, hlsl, "unity")?;
     let shader = shader_text(c, layout, options, &naga)?;
-    let readme = readme_text(c, layout, options);
+    let readme = readme_text(c, layout, options)?;
     let feature = feature_text(c, layout, options)?;
     Ok(vec![
         OutputFile::new(shader_file(c), shader.into_bytes()),
@@ -317,8 +317,8 @@ fn shader_text(c: &Composed, layout: &Layout, options: &Options, naga: &NagaHlsl
     Ok(s)
 }
 
-fn readme_text(c: &Composed, layout: &Layout, options: &Options) -> String {
-    let r = reflection::build(c, layout, &[]);
+fn readme_text(c: &Composed, layout: &Layout, options: &Options) -> Result<String> {
+    let r = reflection::build(c, layout, &[])?;
     let plan = Plan::of(c, layout);
     let pascal = port::pascal_case(&c.name);
     let mut s = format!(
@@ -421,7 +421,7 @@ fn readme_text(c: &Composed, layout: &Layout, options: &Options) -> String {
          matrices of the cbuffer from `SetMatrix` (if the AO is garbage, pass the transposes), the\n\
          render-graph pass order against URP's lighting, and the result on screen.\n",
     );
-    s
+    Ok(s)
 }
 
 // ---------------------------------------------------------------------------------------------

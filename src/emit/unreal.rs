@@ -115,7 +115,7 @@ pub fn write(c: &Composed, layout: &Layout, hlsl: &str, options: &Options) -> Re
     Ok(vec![
         file(usf_file(c), usf),
         file(engine_usf_file(c), engine_usf_text(c, &plan)),
-        file(header_file(c), header),
+        file(header_file(c), header?),
         file(module_file(c), module_text(c, layout, options)),
         file(extension_header_file(c), extension_header_text(c, &plan)),
         file(extension_file(c), extension_text(c, &plan)?),
@@ -165,8 +165,8 @@ fn usf_text(c: &Composed, layout: &Layout, naga: &NagaHlsl) -> Result<String> {
     Ok(s)
 }
 
-fn header_text(c: &Composed, layout: &Layout, options: &Options) -> String {
-    let r = reflection::build(c, layout, &[]);
+fn header_text(c: &Composed, layout: &Layout, options: &Options) -> Result<String> {
+    let r = reflection::build(c, layout, &[])?;
     let graph = PassGraph::of(&c.variant);
     let pascal = port::pascal_case(&c.name);
     let _ = options;
@@ -245,7 +245,7 @@ fn header_text(c: &Composed, layout: &Layout, options: &Options) -> String {
          // permutation); the knobs are parameters. IMPLEMENT_GLOBAL_SHADER: {}Module.cpp.\n",
         plugin_name(c)
     ));
-    s
+    Ok(s)
 }
 
 // ---------------------------------------------------------------------------------------------
