@@ -21,7 +21,7 @@ use super::readback;
 use super::run::{texture_format, uniform_bytes};
 use super::{Inputs, Reflection, Rendered};
 use crate::error::{Error, Result};
-use crate::graph::{Format, INPUT_ALBEDO, INPUT_COLOR, INPUT_DEPTH, INPUT_NORMAL};
+use crate::graph::Format;
 use crate::reflection::BindingKind;
 
 type Egl = egl::DynamicInstance<egl::EGL1_5>;
@@ -127,17 +127,8 @@ impl Gles {
     ) -> Result<Rendered> {
         let gl = &self.gl;
         let (w, h) = (inputs.width, inputs.height);
-        let n = (w * h) as usize;
-        if inputs.depth.len() != n || inputs.normal.len() != n || inputs.color.len() != n || inputs.albedo.len() != n {
-            return Err(Error::Gpu(format!("G-buffer sizes do not match {w}x{h}")));
-        }
+        let gbuffer = inputs.channels()?;
         let mut textures = BTreeMap::new();
-        let gbuffer: [(&str, &[f32], usize); 4] = [
-            (INPUT_DEPTH, inputs.depth, 1),
-            (INPUT_NORMAL, bytemuck::cast_slice(inputs.normal), 4),
-            (INPUT_COLOR, bytemuck::cast_slice(inputs.color), 4),
-            (INPUT_ALBEDO, bytemuck::cast_slice(inputs.albedo), 4),
-        ];
         for (name, data, channels) in gbuffer {
             let Ok(texture) = layout.texture(name) else { continue };
             let t = objects.texture(gl, texture.format, (w, h))?;

@@ -52,6 +52,24 @@ pub struct Inputs<'a> {
     pub knobs: BTreeMap<String, f32>,
 }
 
+impl Inputs<'_> {
+    /// Every G-buffer input as (texture name, f32 values, channels), after checking that each
+    /// has width x height texels.
+    pub fn channels(&self) -> Result<[(&'static str, &[f32], usize); 4]> {
+        let (w, h) = (self.width, self.height);
+        let n = (w * h) as usize;
+        if self.depth.len() != n || self.normal.len() != n || self.color.len() != n || self.albedo.len() != n {
+            return Err(Error::Gpu(format!("G-buffer sizes do not match {w}x{h}")));
+        }
+        Ok([
+            (INPUT_DEPTH, self.depth, 1),
+            (INPUT_NORMAL, bytemuck::cast_slice(self.normal), 4),
+            (INPUT_COLOR, bytemuck::cast_slice(self.color), 4),
+            (INPUT_ALBEDO, bytemuck::cast_slice(self.albedo), 4),
+        ])
+    }
+}
+
 /// What a run reads back.
 #[derive(Debug, Clone)]
 pub struct Rendered {
@@ -236,10 +254,7 @@ fn prepare(
     bar: &indicatif::ProgressBar,
 ) -> Result<Prepared> {
     let (w, h) = (inputs.width, inputs.height);
-    let n = (w * h) as usize;
-    if inputs.depth.len() != n || inputs.normal.len() != n || inputs.color.len() != n || inputs.albedo.len() != n {
-        return Err(Error::Gpu(format!("G-buffer sizes do not match {w}x{h}")));
-    }
+    let gbuffer = inputs.channels()?;
     let device = &gpu.device;
     let size = wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 };
     let make_texture =
@@ -272,12 +287,6 @@ fn prepare(
 
     // The G-buffer inputs the variant lists (an `ao: Off` variant reads color only).
     let mut textures: BTreeMap<String, wgpu::Texture> = BTreeMap::new();
-    let gbuffer: [(&str, &[f32], usize); 4] = [
-        (INPUT_DEPTH, inputs.depth, 1),
-        (INPUT_NORMAL, bytemuck::cast_slice(inputs.normal), 4),
-        (INPUT_COLOR, bytemuck::cast_slice(inputs.color), 4),
-        (INPUT_ALBEDO, bytemuck::cast_slice(inputs.albedo), 4),
-    ];
     for (name, data, channels) in gbuffer {
         let Ok(format) = texture_format(layout, name) else { continue };
         let texture = make_texture(name, format, size, false)?;
