@@ -76,5 +76,7 @@ fn render_all_exits_1_and_names_the_languages_that_disagree() {
     let (code, stdout) = render_all(None, &tmp.path().join("after"));
     assert_eq!(code, Some(0), "{stdout}");
     assert!(!stdout.contains("FAILED"), "{stdout}");
-    assert_eq!(stdout.lines().filter(|l| l.contains(" vs wgsl: AO max |diff| ")).count(), 4, "{stdout}");
+    // Four languages and Dawn (the test command installs its host), each against wgpu's WGSL.
+    assert_eq!(stdout.lines().filter(|l| l.contains(" vs wgsl: AO max |diff| ")).count(), 5, "{stdout}");
+    assert!(stdout.contains("\ndawn vs wgsl: "), "{stdout}");
 }
