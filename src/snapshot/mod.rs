@@ -159,7 +159,16 @@ fn render_case(
     if render::rows_bottom_first(&case.variant.variant) {
         render::rows_top_first(&mut r);
     }
-    Ok(vec![("ao", r.ao, 1), ("final", bytemuck::cast_slice(&r.final_color).to_vec(), 4)])
+    // A one-channel output (the visibility) is kept as gray rgb, so that it previews as gray.
+    let one_channel = emitted
+        .layout
+        .results
+        .output()
+        .and_then(|name| emitted.layout.texture(name).ok())
+        .is_some_and(|t| t.format == crate::format::Format::R32float);
+    let last: Vec<f32> =
+        r.final_color.iter().flat_map(|t| if one_channel { [t[0], t[0], t[0], 1.0] } else { *t }).collect();
+    Ok(vec![("ao", r.ao, 1), ("final", last, 4)])
 }
 
 /// `ssaogen snapshot test`: every case rendered and compared; new and changed ones written as
