@@ -4,14 +4,16 @@
 //!     cargo run --release --example profile_cost [-- --scene FILE --size WxH --rounds N]
 //!
 //! Every round times every variant once, in turn (round-robin, after a warm-up round), so a
-//! change of load during the run falls on all of them alike. Printed per variant: the median
-//! GPU time of the AO passes (every pass but the composite) over the rounds, the spread between
-//! the quartiles, and the ratio to the canonical variant's median. The canonical variant runs
+//! change of load during the run falls on all of them alike; the scheduler and the statistics
+//! are `ssaogen bench`'s own (`bench::interleave`, `bench::bootstrap_median`). Printed per
+//! variant: the median GPU time of the AO passes (every pass but the composite) over the
+//! rounds, its 95% bootstrap interval, and the ratio to the canonical variant's median. The canonical variant runs
 //! twice (`canonical` and `canonical-again`): how far its twin lands from it is the run's noise.
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
+use ssaogen::bench::{self, Schedule};
 use ssaogen::context::Context;
 use ssaogen::gpu::{self, Language};
 use ssaogen::render::{self, Emitted, Gpus};
@@ -47,47 +49,43 @@ fn main() {
             ao.profile = Some(p.profile);
             cases.push((format!("{:?}", p.profile), named, Some(p.profile)));
         }
+        // Pipelines built once per case; the rounds alternate between them (bench's scheduler).
         let mut prepared = Vec::new();
-        for (label, named, profile) in &cases {
+        for (_, named, profile) in &cases {
             let emitted = Emitted::write(&ctx.composer, named, scratch.path()).unwrap_or_else(|e| panic!("{e}"));
             let inputs = profile.map(|p| p.info().inputs).unwrap_or_default();
             let far = profile.map_or(Far::Finite, |p| Far::of(p.info()));
             let encoded = convention::encode(&g, scene.camera(), &inputs, far, 1.0);
             let shaders = Language::Wgsl.load(gpu, &emitted.dir, &emitted.layout).unwrap_or_else(|e| panic!("{e}"));
-            prepared.push((label.clone(), emitted, encoded, shaders));
+            let inputs = render::convention_inputs(&scene, &encoded, BTreeMap::new());
+            let none = indicatif::ProgressBar::hidden();
+            prepared
+                .push(gpu::prepare(gpu, &shaders, &emitted.layout, &inputs, &none).unwrap_or_else(|e| panic!("{e}")));
         }
-        let mut times: BTreeMap<String, Vec<u64>> = BTreeMap::new();
-        for round in 0..=rounds {
-            for (label, emitted, encoded, shaders) in &prepared {
-                let inputs = render::convention_inputs(&scene, encoded, BTreeMap::new());
-                let (_, runs) = gpu::run_repeated(gpu, shaders, &emitted.layout, &inputs, 1)
-                    .unwrap_or_else(|e| panic!("{label}: {e}"));
-                // The last pass writes the final color (or the visibility) and is no AO cost;
-                // without timestamps, the whole run's wall time.
-                let output = emitted.layout.results.output();
-                let composite = emitted.layout.passes.iter().find(|p| Some(p.writes.as_str()) == output);
-                let ao_ns: u64 = if runs[0].pass_ns.is_empty() {
-                    runs[0].wall_ns
-                } else {
-                    let is_composite = |pass: &str| composite.is_some_and(|c| c.name == pass);
-                    runs[0].pass_ns.iter().filter(|(pass, _)| !is_composite(pass)).map(|(_, ns)| ns).sum()
-                };
-                if round > 0 {
-                    times.entry(label.clone()).or_default().push(ao_ns);
-                }
-            }
-        }
-        let quartiles = |label: &str| {
-            let mut v = times[label].clone();
-            v.sort_unstable();
-            let at = |q: f64| v[((v.len() - 1) as f64 * q).round() as usize] as f64 / 1e6;
-            (at(0.25), at(0.5), at(0.75))
+        // Exactly `rounds` timed rounds, after one warm-up.
+        let schedule =
+            Schedule { warmup_rounds: 1, min_rounds: rounds, max_rounds: rounds, max_seconds: 0.0, target_ci: 0.0 };
+        // The AO passes: every pass but the composite (without timestamps, the whole run).
+        let ao = |i: usize, run: &gpu::RunTiming| bench::timing::ao_ns(run, &|p| prepared[i].layout().is_ao_work(p));
+        let measured = bench::interleave(
+            prepared.len(),
+            &schedule,
+            |i| gpu::time_prepared(gpu, &prepared[i]),
+            |i, run| ao(i, run),
+            |_| {},
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
+        let stat = |i: usize| {
+            let ns: Vec<u64> = measured.samples[i].iter().map(|r| ao(i, r)).collect();
+            bench::bootstrap_median(&ns, bench::BOOTSTRAP_RESAMPLES, bench::BOOTSTRAP_SEED)
         };
-        let (_, canonical, _) = quartiles("canonical");
-        println!("{preset}: AO passes, median ms [quartiles], ratio to canonical");
-        for (label, ..) in &prepared {
-            let (q1, median, q3) = quartiles(label);
-            println!("  {label:16} {median:8.2} [{q1:.2}, {q3:.2}]  x{:.3}", median / canonical);
+        let canonical = stat(0);
+        println!("{preset}: AO passes, median ms [95% bootstrap interval], ratio to canonical");
+        for (i, (label, ..)) in cases.iter().enumerate() {
+            let s = stat(i);
+            let overlap = if s.overlaps(&canonical) { "" } else { "  (intervals apart)" };
+            let ratio = s.median_ns as f64 / canonical.median_ns.max(1) as f64;
+            println!("  {label:16} {}  x{ratio:.3}{overlap}", bench::interval_ms(&s));
         }
     }
 }

@@ -136,9 +136,24 @@ pub enum Command {
         /// Reference rays per pixel.
         #[arg(long, default_value_t = 256)]
         spp: u32,
-        /// Timed runs per variant (after one untimed run).
-        #[arg(long, default_value_t = 10)]
-        runs: usize,
+        /// Timed rounds at least (each runs every variant and the twin control once, in turn); `--runs` is
+        /// the old name.
+        #[arg(long, alias = "runs", default_value_t = 10, value_name = "N")]
+        rounds: usize,
+        /// Timed rounds at most (raised to --rounds where lower).
+        #[arg(long, default_value_t = 1000, value_name = "N")]
+        max_rounds: usize,
+        /// Untimed warm-up rounds before the timed ones.
+        #[arg(long, default_value_t = 1, value_name = "N")]
+        warmup: usize,
+        /// Time budget of the timed rounds in seconds: past --rounds, stop once it is spent (0: run
+        /// --rounds only).
+        #[arg(long, default_value_t = 60.0, value_name = "S")]
+        max_seconds: f64,
+        /// Past --rounds, stop once every AO time interval's half-width is within this fraction of its
+        /// median (0.02 = 2%).
+        #[arg(long, default_value_t = 0.02, value_name = "FRACTION")]
+        target_ci: f64,
         /// Output folder for report.html, results.csv, results.json and results.notes.txt; replaced whole.
         #[arg(long, value_name = "DIR")]
         out: PathBuf,

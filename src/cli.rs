@@ -493,27 +493,40 @@ pub fn plan(ctx: &Context, scene_path: &Path, variant: &str, out: Option<&Path>,
 pub fn bench(ctx: &Context, opts: &crate::bench::Options) -> Result<Outcome> {
     let report = crate::bench::run(ctx, opts)?;
     println!(
-        "{} variants on {} at {}x{}, reference {} spp, {} runs each on {}",
+        "{} variants on {} at {}x{}, reference {} spp, {} interleaved rounds in {:.1} s ({}) on {}",
         report.variants.len(),
         report.scene,
         report.width,
         report.height,
         report.spp,
-        report.runs,
+        report.rounds,
+        report.timing_seconds,
+        report.stop.describe(),
         report.adapter
+    );
+    println!(
+        "times: AO passes (not the composite), median [{:.0}% interval] in ms, {}",
+        report.confidence * 100.0,
+        report.timing_source
     );
     for name in &report.frontier {
         if let Some(v) = report.variants.iter().find(|v| &v.name == name) {
             println!(
-                "frontier: {name}: RMSE {:.4} (raw {:.4}), PSNR {:.2} dB, median {:.3} ms ({})",
+                "frontier: {name}: RMSE {:.4} (raw {:.4}), PSNR {:.2} dB, AO {} ms",
                 v.error.rmse,
                 v.error_raw.rmse,
                 v.error.psnr_db,
-                v.time.total.median_ns as f64 / 1e6,
-                v.time.source
+                crate::bench::interval_ms(&v.time.ao)
             );
         }
     }
+    for tie in &report.ties {
+        println!(
+            "tie: {} has the lower error and median, but its AO time interval overlaps {}'s: both stay on the frontier",
+            tie.better, tie.other
+        );
+    }
+    println!("{}", report.noise.describe());
     println!("{}", crate::bench::TIMING_NOTE);
     println!("report: {}", opts.out.join("report.html").display());
     if let Some(dir) = &opts.readme {

@@ -117,13 +117,34 @@ fn main() -> ExitCode {
             cli::gbuffer(&ctx, &scene, &out, size.as_deref(), convention.as_ref())
         }
         Command::Bench { gbuffer: Some(descriptor), .. } => cli::refuse_gbuffer("bench", &descriptor),
-        Command::Bench { scene, variants, size, spp, runs, out, cache, no_cache, readme, .. } => {
+        Command::Bench {
+            scene,
+            variants,
+            size,
+            spp,
+            rounds,
+            max_rounds,
+            warmup,
+            max_seconds,
+            target_ci,
+            out,
+            cache,
+            no_cache,
+            readme,
+            ..
+        } => {
             let opts = ssaogen::bench::Options {
                 scene: scene.expect("clap requires --scene or --gbuffer"),
                 variants,
                 size,
                 spp,
-                runs,
+                schedule: ssaogen::bench::Schedule {
+                    warmup_rounds: warmup,
+                    min_rounds: rounds,
+                    max_rounds: max_rounds.max(rounds),
+                    max_seconds,
+                    target_ci,
+                },
                 out,
                 cache: (!no_cache).then_some(cache),
                 readme,

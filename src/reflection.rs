@@ -357,6 +357,14 @@ pub fn matrix_doc(name: &str) -> Option<&'static str> {
 }
 
 impl Reflection {
+    /// Whether a pass is AO work (downsample, ao, blur, upsample): every pass of the graph
+    /// (src/graph.rs) but the last, which writes the final color or the visibility and would
+    /// run without AO too.
+    pub fn is_ao_work(&self, pass: &str) -> bool {
+        let output = self.results.output();
+        self.passes.iter().any(|p| p.name == pass && Some(p.writes.as_str()) != output)
+    }
+
     /// Reads `dir/reflection.json`.
     pub fn load(dir: &Path) -> Result<Reflection> {
         let path = dir.join(FILE);

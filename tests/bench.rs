@@ -77,6 +77,10 @@ fn static_cost_of_a_hemisphere_grows_with_its_taps() {
     assert_eq!(a.image_loads_static, c.image_loads_static);
 }
 
+fn get<'a>(report: &'a bench::Report, name: &str) -> &'a bench::VariantResult {
+    report.variants.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variant {name}"))
+}
+
 fn read_json(path: &std::path::Path) -> serde_json::Value {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
@@ -92,6 +96,8 @@ fn bench_writes_report_csv_and_json_with_finite_figures() {
     opts.spp = 64;
     opts.cache = Some(cache.path().to_owned());
     opts.readme = Some(readme.clone());
+    // Past the 10 rounds, a few seconds at most: the figures' shape is checked, not their size.
+    opts.schedule.max_seconds = 3.0;
     let report = bench::run(&ctx(), &opts).unwrap_or_else(|e| panic!("{e}"));
 
     let presets = variant::preset_names(&ctx().presets).unwrap();
@@ -110,14 +116,39 @@ fn bench_writes_report_csv_and_json_with_finite_figures() {
             assert!(psnr.is_some_and(f64::is_finite) || rmse == 0.0, "{name} {key}: {}", v[key]);
             assert_eq!(v[key]["pixels"].as_u64(), Some(report.geometry_pixels as u64));
         }
-        let median = v["time"]["total"]["median_ns"].as_u64().unwrap();
-        let min = v["time"]["total"]["min_ns"].as_u64().unwrap();
-        assert!(median > 0 && min <= median, "{name}: {}", v["time"]);
-        assert_eq!(v["time"]["runs"].as_u64(), Some(10));
+        for key in ["total", "ao"] {
+            let t = &v["time"][key];
+            let at = |k: &str| t[k].as_u64().unwrap();
+            assert!(at("median_ns") > 0 && at("min_ns") <= at("median_ns"), "{name} {key}: {t}");
+            assert!(at("lo_ns") <= at("median_ns") && at("median_ns") <= at("hi_ns"), "{name} {key}: {t}");
+        }
+        // The AO passes and the composite make up the total (each a median: not exactly).
+        let ao = v["time"]["ao"]["median_ns"].as_u64().unwrap();
+        assert!(ao < v["time"]["total"]["median_ns"].as_u64().unwrap(), "{name}: the composite is left out");
+        let passes = v["time"]["passes"].as_array().unwrap();
+        assert_eq!(passes.last().unwrap()["ao_work"], false, "{name}: the composite is not AO work");
+        assert!(passes.iter().any(|p| p["pass"] == "ao" && p["ao_work"] == true), "{name}");
+        assert_eq!(v["time"]["runs"], json["rounds"]);
+        assert!(json["rounds"].as_u64().unwrap() >= 10, "at least --rounds: {}", json["rounds"]);
         assert_eq!(v["time"]["source"], "gpu timestamps", "lavapipe has timestamp queries");
         assert!(v["static_cost"]["image_loads_per_pixel"].as_u64().unwrap() > 0);
     }
     assert!(!json["frontier"].as_array().unwrap().is_empty());
+    // Off the frontier only with a dominator whose AO interval lies wholly at or below.
+    for v in &report.variants {
+        let dominated = report.variants.iter().any(|d| {
+            d.error.rmse <= v.error.rmse
+                && d.time.ao.hi_ns <= v.time.ao.lo_ns
+                && (d.error.rmse < v.error.rmse || d.time.ao.hi_ns < v.time.ao.lo_ns)
+        });
+        assert_eq!(v.on_frontier, !dominated, "{}: {:?}", v.name, v.time.ao);
+    }
+    for tie in &report.ties {
+        let (b, o) = (get(&report, &tie.better), get(&report, &tie.other));
+        assert!(o.on_frontier && b.error.rmse <= o.error.rmse && b.time.ao.median_ns <= o.time.ao.median_ns, "{tie:?}");
+        assert!(b.time.ao.lo_ns <= o.time.ao.hi_ns && o.time.ao.lo_ns <= b.time.ao.hi_ns, "{tie:?}: overlapping");
+        assert!(o.ties_with.contains(&b.name) && b.ties_with.contains(&o.name), "{tie:?}");
+    }
     assert_eq!(json["references"][0]["source"], "traced", "fresh cache");
 
     // results.csv is plain CSV: the header first, every row with its columns (a strict reader
@@ -130,20 +161,35 @@ fn bench_writes_report_csv_and_json_with_finite_figures() {
         reader.records().collect::<Result<_, _>>().unwrap_or_else(|e| panic!("not plain CSV: {e}\n{csv}"));
     assert_eq!(rows.len(), presets.len(), "one row per variant:\n{csv}");
     assert!(rows.iter().all(|r| r.len() == header.len()), "ragged CSV:\n{csv}");
+    let mut unique: Vec<&str> = header.iter().collect();
+    unique.sort_unstable();
+    unique.dedup();
+    assert_eq!(unique.len(), header.len(), "a column name twice: {header:?}");
     let rmse = header.iter().position(|h| h == "rmse").expect("an rmse column");
+    let column = |name: &str| header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no {name} column"));
+    let (lo, median, hi) = (column("ao_passes_lo_ns"), column("ao_passes_median_ns"), column("ao_passes_hi_ns"));
+    let ties_with = column("ties_with");
     for row in &rows {
         let name = &row[0];
         assert!(presets.iter().any(|p| p == name), "{name}");
         let v = variants.iter().find(|v| v["name"] == name).unwrap();
         assert_eq!(row[rmse].parse::<f64>().ok(), v["error"]["rmse"].as_f64(), "{name}: rmse in CSV and JSON");
+        let ns = |i: usize| row[i].parse::<u64>().unwrap();
+        assert_eq!(Some(ns(median)), v["time"]["ao"]["median_ns"].as_u64(), "{name}: AO median in CSV and JSON");
+        assert!(ns(lo) <= ns(median) && ns(median) <= ns(hi), "{name}: {row:?}");
+        let listed = get(&report, name).ties_with.join(" ");
+        assert_eq!(&row[ties_with], listed, "{name}");
     }
     let notes = std::fs::read_to_string(dir.join("results.notes.txt")).unwrap();
     assert!(notes.contains("CPU Vulkan driver") && notes.contains("errors: occlusion"), "{notes}");
+    assert!(notes.contains("round-robin") && notes.contains(&report.noise.describe()), "{notes}");
     assert_eq!(json["timing_note"], bench::TIMING_NOTE);
     assert_eq!(json["error_note"], bench::ERROR_NOTE);
 
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
     assert!(html.contains("<svg"));
+    assert!(html.contains(&bench::report::esc(&report.noise.describe())), "the noise control in the page");
+    assert!(html.contains("<b>Ties") && html.contains("AO ms median [interval]"));
     // The frontier is drawn as a line once it has two points.
     assert_eq!(html.contains("<polyline"), report.frontier.len() > 1);
     for p in &presets {
@@ -179,6 +225,8 @@ fn cornell_finding_bias_dominates_so_low_beats_high() {
     opts.variants = vec!["low".into(), "high".into()];
     opts.spp = 128;
     opts.cache = Some(cache.path().to_owned());
+    // Errors only: the fewest rounds.
+    opts.schedule = bench::Schedule { min_rounds: 1, max_rounds: 1, ..Default::default() };
     let report = bench::run(&ctx(), &opts).unwrap_or_else(|e| panic!("{e}"));
     let get = |n: &str| report.variants.iter().find(|v| v.name == n).unwrap();
     let (low, high) = (get("low"), get("high"));
@@ -223,7 +271,7 @@ fn gtao_high_is_more_accurate_than_every_seed_preset_on_cornell() {
     let seeds = ["seed-crytek", "seed-hemisphere", "seed-simple"];
     opts.variants = std::iter::once("gtao-high").chain(seeds).map(String::from).collect();
     opts.spp = 128;
-    opts.runs = 1;
+    opts.schedule = bench::Schedule { min_rounds: 1, max_rounds: 1, ..Default::default() };
     opts.cache = Some(cache.path().to_owned());
     let report = bench::run(&ctx(), &opts).unwrap_or_else(|e| panic!("{e}"));
     let get = |n: &str| report.variants.iter().find(|v| v.name == n).unwrap();
@@ -247,5 +295,48 @@ fn gtao_high_is_more_accurate_than_every_seed_preset_on_cornell() {
             seed.name,
             seed.error.bias
         );
+    }
+}
+
+/// The timing's own checks: the twin control is run and reported beside its original, every
+/// interval holds its median, and the round count follows the schedule.
+#[test]
+fn bench_reports_the_twin_control_and_intervals_holding_the_medians() {
+    let out = tempfile::tempdir().unwrap();
+    let cache = tempfile::tempdir().unwrap();
+    let mut opts = bench::Options::new(common::root().join("scenes/sphere_on_plane.ron"), out.path());
+    opts.variants = vec!["gtao-low".into(), "seed-crytek".into()];
+    opts.size = Some("48x48".into());
+    opts.spp = 8;
+    opts.cache = Some(cache.path().to_owned());
+    opts.schedule =
+        bench::Schedule { warmup_rounds: 2, min_rounds: 12, max_rounds: 40, max_seconds: 2.0, target_ci: 0.0 };
+    let report = bench::run(&ctx(), &opts).unwrap_or_else(|e| panic!("{e}"));
+
+    // A target of 0 is never met by noisy times: the budget or the round limit stops it.
+    assert!((12..=40).contains(&report.rounds), "{}", report.rounds);
+    assert_ne!(report.stop, bench::Stop::Target);
+    assert_eq!(report.stop == bench::Stop::MaxRounds, report.rounds == 40);
+    // The twin is a separate entry, reported as the noise, not as a variant.
+    let noise = &report.noise;
+    assert_eq!((noise.variant.as_str(), noise.twin.as_str()), ("gtao-low", "gtao-low-twin"));
+    assert_eq!(report.variants.iter().map(|v| v.name.as_str()).collect::<Vec<_>>(), ["gtao-low", "seed-crytek"]);
+    assert_eq!(noise.variant_ao, get(&report, "gtao-low").time.ao, "the original's own figure");
+    assert!(noise.twin_ao.median_ns > 0);
+    let ratio = noise.twin_ao.median_ns as f64 / noise.variant_ao.median_ns as f64;
+    assert!((noise.ratio - ratio).abs() < 1e-12, "{noise:?}");
+    let overlap = noise.variant_ao.lo_ns <= noise.twin_ao.hi_ns && noise.twin_ao.lo_ns <= noise.variant_ao.hi_ns;
+    assert_eq!(noise.intervals_overlap, overlap, "{noise:?}");
+    for v in &report.variants {
+        assert_eq!(v.time.runs, report.rounds, "{}", v.name);
+        let all =
+            [("ao", &v.time.ao), ("total", &v.time.total), ("wall", &v.time.wall), ("composite", &v.time.composite)];
+        for (what, t) in all.into_iter().chain(v.time.passes.iter().map(|p| (p.pass.as_str(), &p.time))) {
+            assert!(
+                t.min_ns <= t.lo_ns && t.lo_ns <= t.median_ns && t.median_ns <= t.hi_ns,
+                "{} {what}: {t:?}",
+                v.name
+            );
+        }
     }
 }

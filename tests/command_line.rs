@@ -323,6 +323,8 @@ fn progress_shows_on_a_terminal_only() {
         "4",
         "--runs",
         "1",
+        "--max-seconds",
+        "0",
         "--cache",
         cache.to_str().unwrap(),
     ];

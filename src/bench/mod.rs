@@ -5,9 +5,14 @@
 //! at the variant's own `radius` knob (view space and world space share units: the view
 //! transform is rigid). Errors are taken over geometry pixels only (G-buffer depth > 0), for
 //! the AO pass alone (`error_raw`) and for what the composite pass reads, after the blur
-//! (`error`). Time: the passes run `runs` times on pipelines built once, per-pass GPU
-//! timestamps where the adapter has them (lavapipe does), else host wall time. On a CPU driver
-//! times only rank variants against each other on the same machine.
+//! (`error`). Time: every variant's pipelines are built first, then the variants run
+//! round-robin over rounds after a warm-up ([`timing::interleave`]), per-pass GPU timestamps
+//! where the adapter has them (lavapipe does), else host wall time; each figure is a median
+//! with a bootstrap interval, and a twin of the first variant, run as an entry of its own,
+//! says how far two identical entries land apart (the run's noise). The frontier ranks by the
+//! AO passes' time (not the composite) and needs separated intervals to call a variant
+//! dominated ([`frontier`]). On a CPU driver times only rank variants against each other on
+//! the same machine.
 //!
 //! The reference is cached by [`reference_ao_cached`] under `--cache` (default
 //! `target/ssaogen-cache` relative to the current directory); `--no-cache` traces it afresh and
@@ -17,10 +22,13 @@ pub mod frontier;
 pub(crate) mod images;
 mod plot;
 pub mod report;
-mod timing;
+pub mod timing;
 
 use timing::timing;
-pub use timing::{min_median, MinMedian, PassTime, Timing};
+pub use timing::{
+    bootstrap_median, interleave, interval_ms, min_median, MinMedian, Noise, PassTime, Rounds, Schedule, Stat, Stop,
+    Timing, BOOTSTRAP_RESAMPLES, BOOTSTRAP_SEED, CONFIDENCE,
+};
 pub mod static_cost;
 
 use std::path::{Path, PathBuf};
@@ -39,7 +47,7 @@ use crate::render::{self, Emitted};
 use crate::scene::{load_scene, scene_gbuffer_with_progress};
 use crate::variant::{self, matrix, Ao, KnobId, Named};
 
-pub use frontier::{frontier, frontier_indices, Point};
+pub use frontier::{frontier, frontier_indices, ties, Point, Tie};
 
 /// Said wherever a time is shown.
 pub const TIMING_NOTE: &str = "Times come from a CPU Vulkan driver (lavapipe) unless the adapter says otherwise: \
@@ -54,7 +62,9 @@ pub const ERROR_NOTE: &str =
 pub const DEFAULT_CACHE: &str = "target/ssaogen-cache";
 
 const MAX_SPP: u32 = 1 << 16;
-const MAX_RUNS: usize = 10_000;
+const MAX_ROUNDS: usize = 100_000;
+/// The twin control's name: the first variant's with this after it.
+pub const TWIN_SUFFIX: &str = "-twin";
 /// Report images are shrunk (integer box filter) so all variants together stay under this
 /// many pixels: a full matrix at 512x512 would otherwise make a page of hundreds of MB.
 const IMAGE_PIXEL_BUDGET: usize = 8 << 20;
@@ -66,7 +76,8 @@ pub struct Options {
     /// `WxH`; None = the scene's size.
     pub size: Option<String>,
     pub spp: u32,
-    pub runs: usize,
+    /// Warm-up, minimum and maximum rounds, time budget and target interval width.
+    pub schedule: Schedule,
     pub out: PathBuf,
     /// None = no cache: trace the reference afresh and report its throughput.
     pub cache: Option<PathBuf>,
@@ -81,7 +92,7 @@ impl Options {
             variants: Vec::new(),
             size: None,
             spp: 256,
-            runs: 10,
+            schedule: Schedule::default(),
             out: out.into(),
             cache: Some(PathBuf::from(DEFAULT_CACHE)),
             readme: None,
@@ -96,7 +107,15 @@ pub struct Report {
     pub width: u32,
     pub height: u32,
     pub spp: u32,
-    pub runs: usize,
+    /// Timed rounds: every variant (and the twin) ran once per round, after the warm-up.
+    pub rounds: usize,
+    pub schedule: Schedule,
+    /// Wall time of the timed rounds.
+    pub timing_seconds: f64,
+    pub stop: Stop,
+    /// The intervals' coverage, from a percentile bootstrap over the rounds with a fixed seed.
+    pub confidence: f64,
+    pub bootstrap_resamples: usize,
     pub adapter: String,
     /// "gpu timestamps" or "host wall clock".
     pub timing_source: String,
@@ -107,8 +126,13 @@ pub struct Report {
     pub references: Vec<ReferenceInfo>,
     /// In the order the variants were given.
     pub variants: Vec<VariantResult>,
-    /// Names on the Pareto frontier of (RMSE after blur, median total time), by time.
+    /// Names on the Pareto frontier of (RMSE after blur, AO time), by AO time; dominance
+    /// needs separated AO time intervals.
     pub frontier: Vec<String>,
+    /// Frontier variants that the medians alone would call dominated (see [`Tie`]).
+    pub ties: Vec<Tie>,
+    /// The twin control: the first variant run again as an entry of its own.
+    pub noise: Noise,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -174,6 +198,8 @@ pub struct VariantResult {
     pub time: Timing,
     pub static_cost: StaticCost,
     pub on_frontier: bool,
+    /// The variants it ties with (see [`Report::ties`]).
+    pub ties_with: Vec<String>,
     /// Index into `Report::references`.
     pub reference: usize,
     #[serde(skip)]
@@ -244,8 +270,22 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
     if !(1..=MAX_SPP).contains(&opts.spp) {
         return Err(bad("--spp", format!("{} is out of range: allowed 1..={MAX_SPP}", opts.spp)));
     }
-    if !(1..=MAX_RUNS).contains(&opts.runs) {
-        return Err(bad("--runs", format!("{} is out of range: allowed 1..={MAX_RUNS}", opts.runs)));
+    let sch = &opts.schedule;
+    if !(1..=MAX_ROUNDS).contains(&sch.min_rounds) {
+        return Err(bad("--rounds", format!("{} is out of range: allowed 1..={MAX_ROUNDS}", sch.min_rounds)));
+    }
+    if !(sch.min_rounds..=MAX_ROUNDS).contains(&sch.max_rounds) {
+        let allowed = format!("allowed --rounds ({})..={MAX_ROUNDS}", sch.min_rounds);
+        return Err(bad("--max-rounds", format!("{} is out of range: {allowed}", sch.max_rounds)));
+    }
+    if sch.warmup_rounds > MAX_ROUNDS {
+        return Err(bad("--warmup", format!("{} is out of range: allowed 0..={MAX_ROUNDS}", sch.warmup_rounds)));
+    }
+    if !(sch.max_seconds >= 0.0) {
+        return Err(bad("--max-seconds", format!("{} is not a number of seconds >= 0", sch.max_seconds)));
+    }
+    if !(sch.target_ci >= 0.0) {
+        return Err(bad("--target-ci", format!("{} is not a relative half-width >= 0", sch.target_ci)));
     }
     let scene = load_scene(&opts.scene)?;
     let bar = progress(0, "G-buffer");
@@ -321,15 +361,22 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
     }
     let normals: Vec<[f32; 3]> = g.normal.iter().map(|n| [n[0], n[1], n[2]]).collect();
 
-    let bar = progress(variants.len(), "bench");
+    // Every variant's pipelines first (and the twin's, built afresh), so that the timed rounds
+    // can alternate between them without rebuilding anything.
+    let first = variants.first().ok_or_else(|| bad("--variants", "no variants to bench".into()))?;
+    let mut twin = first.clone();
+    twin.name = format!("{}{TWIN_SUFFIX}", first.name);
+    let bar = progress(variants.len() + 1, "prepare");
 
     let gpus = ctx.gpus();
     let gpu = gpus.get(Api::Vulkan)?;
     let scratch = render::scratch_dir("bench")?;
     let mut results = Vec::with_capacity(variants.len());
+    let mut prepared: Vec<gpu::Prepared> = Vec::with_capacity(variants.len() + 1);
     let outcome = (|| -> Result<()> {
-        for named in &variants {
+        for (index, named) in variants.iter().chain([&twin]).enumerate() {
             bar.set_message(named.name.clone());
+            let is_twin = index == variants.len();
             let radius = render::knob_on(&scene, &named.variant, KnobId::radius);
             let reference = radii.iter().position(|r| r.to_bits() == radius.to_bits()).expect("radius collected above");
             let composed = ctx.composer.compose(named)?;
@@ -343,8 +390,15 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
             let shaders = Language::Wgsl.load(gpu, &emitted.dir, &emitted.layout)?;
             let encoded = render::encode_for(&scene, &g, &named.variant);
             let inputs = render::scene_inputs(&scene, &g, encoded.as_ref(), Default::default());
-            let (mut rendered, timings) = gpu::run_repeated(gpu, &shaders, &emitted.layout, &inputs, opts.runs)
-                .map_err(|e| Error::Gpu(format!("{}: {e}", named.name)))?;
+            let gpu_error = |e: Error| Error::Gpu(format!("{}: {e}", named.name));
+            let ready =
+                gpu::prepare(gpu, &shaders, &emitted.layout, &inputs, &crate::progress::none()).map_err(gpu_error)?;
+            let mut rendered = gpu::run_prepared(gpu, &ready).map_err(gpu_error)?;
+            prepared.push(ready);
+            bar.inc(1);
+            if is_twin {
+                continue;
+            }
             if render::rows_bottom_first(&named.variant) {
                 render::rows_top_first(&mut rendered);
             }
@@ -361,7 +415,6 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
                     error: metrics::masked_angle_error(&rendered.bent_normal, truth, &mask),
                     normal_as_bent: metrics::masked_angle_error(&normals, truth, &mask),
                 });
-            let time = timing(&timings);
             let passes: Vec<PassCost> = emitted
                 .layout
                 .passes
@@ -390,7 +443,7 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
                 error_raw,
                 error,
                 bent_normal,
-                time,
+                time: timing(&[], &|_| false),
                 static_cost: StaticCost {
                     taps_per_pixel: taps,
                     image_loads_per_pixel: passes.iter().map(|p| p.cost.image_loads).sum(),
@@ -399,11 +452,11 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
                     spirv_words,
                 },
                 on_frontier: false,
+                ties_with: Vec::new(),
                 reference,
                 image: report::visibility_png(&rendered.ao, g.width, g.height, scale)?,
                 heat_map: report::heat_map_png(&rendered.ao, truth, &mask, g.width, g.height, scale)?,
             });
-            bar.inc(1);
         }
         Ok(())
     })();
@@ -411,11 +464,52 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
     drop(scratch);
     outcome?;
 
-    let points: Vec<Point> =
-        results.iter().map(|r| Point::new(&r.name, r.error.rmse, r.time.total.median_ns as f64)).collect();
+    // Round-robin until the AO time intervals are tight enough or the budget is spent.
+    let bar = progress(opts.schedule.min_rounds, "timing");
+    let layouts: Vec<&gpu::Reflection> = prepared.iter().map(|p| p.layout()).collect();
+    let is_ao = |i: usize| {
+        let layout = layouts[i];
+        move |pass: &str| layout.is_ao_work(pass)
+    };
+    let measured = interleave(
+        prepared.len(),
+        &opts.schedule,
+        |i| gpu::time_prepared(gpu, &prepared[i]),
+        |i, run| timing::ao_ns(run, &is_ao(i)),
+        |round| {
+            if round as u64 > bar.length().unwrap_or(0) {
+                bar.set_length(round as u64);
+            }
+            bar.set_position(round as u64);
+        },
+    );
+    bar.finish_and_clear();
+    let measured = measured?;
+    for (i, r) in results.iter_mut().enumerate() {
+        r.time = timing(&measured.samples[i], &is_ao(i));
+    }
+    let twin_index = variants.len();
+    let twin_time = timing(&measured.samples[twin_index], &is_ao(twin_index));
+    let noise = Noise::new(&first.name, &twin.name, results[0].time.ao, twin_time.ao);
+
+    let points: Vec<Point> = results
+        .iter()
+        .map(|r| {
+            let t = &r.time.ao;
+            Point::with_interval(&r.name, r.error.rmse, t.median_ns as f64, t.lo_ns as f64, t.hi_ns as f64)
+        })
+        .collect();
     let on = frontier_indices(&points);
     for &i in &on {
         results[i].on_frontier = true;
+    }
+    let ties = frontier::ties(&points);
+    for tie in &ties {
+        for (me, them) in [(&tie.better, &tie.other), (&tie.other, &tie.better)] {
+            if let Some(r) = results.iter_mut().find(|r| &r.name == me) {
+                r.ties_with.push(them.clone());
+            }
+        }
     }
     let timing_source = results.first().map(|r| r.time.source.clone()).unwrap_or_default();
     let report = Report {
@@ -423,7 +517,12 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
         width: g.width,
         height: g.height,
         spp: opts.spp,
-        runs: opts.runs,
+        rounds: measured.rounds,
+        schedule: opts.schedule,
+        timing_seconds: measured.seconds,
+        stop: measured.stop,
+        confidence: CONFIDENCE,
+        bootstrap_resamples: BOOTSTRAP_RESAMPLES,
         adapter: gpu.adapter_name.clone(),
         timing_source,
         timing_note: TIMING_NOTE,
@@ -431,6 +530,8 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
         geometry_pixels,
         references,
         frontier: on.iter().map(|&i| results[i].name.clone()).collect(),
+        ties,
+        noise,
         variants: results,
     };
     write_outputs(&report, opts)?;

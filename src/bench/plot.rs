@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 
-use super::report::{db, esc, ms};
+use super::report::{db, esc, interval_ms};
 use super::{Report, VariantResult};
 
 /// A round step of about `range / 5`: 1, 2, 2.5 or 5 times a power of ten.
@@ -76,7 +76,7 @@ pub fn svg_plot(report: &Report, standalone: bool) -> String {
         .variants
         .iter()
         .filter(|v| v.error.rmse.is_finite())
-        .map(|v| ((v.time.total.median_ns as f64 / 1e6).max(1e-6), v.error.rmse, v))
+        .map(|v| ((v.time.ao.median_ns as f64 / 1e6).max(1e-6), v.error.rmse, v))
         .collect();
     let fold = |f: fn(&(f64, f64, &VariantResult)) -> f64, init: f64, pick: fn(f64, f64) -> f64| {
         pts.iter().map(f).fold(init, pick)
@@ -145,7 +145,7 @@ pub fn svg_plot(report: &Report, standalone: bool) -> String {
         writeln!(s, "<rect x=\"{left}\" y=\"{top}\" width=\"{pw}\" height=\"{ph}\" fill=\"none\" stroke=\"#888\"/>");
     let _ = writeln!(
         s,
-        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">median frame time, ms, log scale ({}; relative only on a CPU driver)</text>",
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">AO passes median time, ms, log scale; bars: interval ({}; relative only on a CPU driver)</text>",
         left + pw / 2.0,
         h - 14.0,
         esc(&report.timing_source)
@@ -167,6 +167,17 @@ pub fn svg_plot(report: &Report, standalone: bool) -> String {
     }
     for (t, e, v) in pts.iter().filter(|p| !p.2.on_frontier).chain(frontier.iter().copied()) {
         let (fill, r) = if v.on_frontier { ("#d9480f", 5.0) } else { ("#7f9cc6", 4.0) };
+        // The AO time's interval as a bar through the point.
+        let (lo, hi) = (v.time.ao.lo_ns as f64 / 1e6, v.time.ao.hi_ns as f64 / 1e6);
+        if hi > lo && lo > 0.0 {
+            let _ = writeln!(
+                s,
+                "<line x1=\"{0:.1}\" y1=\"{1:.1}\" x2=\"{2:.1}\" y2=\"{1:.1}\" stroke=\"{fill}\" stroke-width=\"1.5\"/>",
+                x(lo),
+                y(*e),
+                x(hi)
+            );
+        }
         let _ = writeln!(
             s,
             "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"{r}\" fill=\"{fill}\" fill-opacity=\"0.85\"><title>{} - RMSE {:.4}, PSNR {} dB, {} ms{}</title></circle>",
@@ -175,7 +186,7 @@ pub fn svg_plot(report: &Report, standalone: bool) -> String {
             esc(&v.name),
             e,
             db(v.error.psnr_db),
-            ms(v.time.total.median_ns),
+            interval_ms(&v.time.ao),
             if v.on_frontier { " (Pareto frontier)" } else { "" }
         );
     }

@@ -11,16 +11,7 @@ pub fn esc(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
-pub fn ms(ns: u64) -> String {
-    let v = ns as f64 / 1e6;
-    if v >= 100.0 {
-        format!("{v:.0}")
-    } else if v >= 10.0 {
-        format!("{v:.1}")
-    } else {
-        format!("{v:.2}")
-    }
-}
+pub use super::timing::{interval_ms, ms};
 
 pub(super) fn db(v: f64) -> String {
     if v.is_finite() {
@@ -38,7 +29,7 @@ pub fn by_error(report: &Report) -> Vec<usize> {
         v[a].error
             .rmse
             .total_cmp(&v[b].error.rmse)
-            .then(v[a].time.total.median_ns.cmp(&v[b].time.total.median_ns))
+            .then(v[a].time.ao.median_ns.cmp(&v[b].time.ao.median_ns))
             .then(v[a].name.cmp(&v[b].name))
     });
     order
@@ -75,15 +66,26 @@ pub fn notes(report: &Report) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "ssaogen bench: {} at {}x{}, reference {} spp, {} timed runs per variant",
-        report.scene, report.width, report.height, report.spp, report.runs
+        "ssaogen bench: {} at {}x{}, reference {} spp",
+        report.scene, report.width, report.height, report.spp
     );
+    let _ = writeln!(s, "{}", method_line(report));
+    let _ = writeln!(s, "{}", report.noise.describe());
+    for t in &report.ties {
+        let _ =
+            writeln!(s, "tie: {} has the lower error and AO median but its interval overlaps {}'s", t.better, t.other);
+    }
     let _ = writeln!(s, "adapter: {}; times: {} in ns", report.adapter, report.timing_source);
     let _ = writeln!(s, "{}", report.timing_note);
     let _ = writeln!(s, "{}", report.error_note);
     let _ = writeln!(
         s,
         "results.csv: a header line, then one row per variant by RMSE after the blur; an empty cell is a pass the variant does not have."
+    );
+    let _ = writeln!(
+        s,
+        "*_ns columns: min, median and the median's {:.0}% bootstrap interval (lo, hi) over the rounds; ao_passes_* = the AO passes summed (every pass but the composite or visibility pass), what the frontier ranks by; on_frontier needs separated ao_passes intervals to call a variant dominated; ties_with: variants it would be dominated by, or dominate, by the medians alone, separated by spaces.",
+        report.confidence * 100.0
     );
     let _ = writeln!(
         s,
@@ -121,21 +123,20 @@ pub fn csv(report: &Report) -> String {
         "max",
         "psnr_db",
         "nonfinite",
-        "total_min_ns",
-        "total_median_ns",
-        "wall_min_ns",
-        "wall_median_ns",
     ]
     .into_iter()
     .map(String::from)
     .collect::<Vec<_>>();
-    for p in &passes {
-        header.extend([format!("{p}_min_ns"), format!("{p}_median_ns")]);
+    // Sums first (`ao_passes`: what the frontier ranks by), then each pass.
+    for what in ["ao_passes", "total", "wall"].into_iter().map(String::from).chain(passes.iter().cloned()) {
+        header.extend(STAT_COLUMNS.map(|c| format!("{what}_{c}_ns")));
     }
     for p in &passes {
         header.extend([format!("{p}_image_loads"), format!("{p}_expressions"), format!("{p}_spirv_words")]);
     }
-    header.extend(["image_loads_per_pixel", "expressions_per_pixel", "spirv_words", "on_frontier"].map(String::from));
+    header.extend(
+        ["image_loads_per_pixel", "expressions_per_pixel", "spirv_words", "on_frontier", "ties_with"].map(String::from),
+    );
     header.extend(["bent_normal_mean_deg", "bent_normal_p95_deg", "normal_as_bent_mean_deg"].map(String::from));
     let _ = writeln!(s, "{}", header.join(","));
     for &i in &by_error(report) {
@@ -163,14 +164,13 @@ pub fn csv(report: &Report) -> String {
             ]);
         }
         row.push(v.error.nonfinite.max(v.error_raw.nonfinite).to_string());
-        row.extend(
-            [v.time.total.min_ns, v.time.total.median_ns, v.time.wall.min_ns, v.time.wall.median_ns]
-                .map(|x| x.to_string()),
-        );
+        for t in [&v.time.ao, &v.time.total, &v.time.wall] {
+            row.extend(stat_cells(t));
+        }
         for p in &passes {
             match pass_time(v, p) {
-                Some(t) => row.extend([t.min_ns.to_string(), t.median_ns.to_string()]),
-                None => row.extend([String::new(), String::new()]),
+                Some(t) => row.extend(stat_cells(&t.time)),
+                None => row.extend(STAT_COLUMNS.map(|_| String::new())),
             }
         }
         for p in &passes {
@@ -185,6 +185,7 @@ pub fn csv(report: &Report) -> String {
             v.static_cost.expressions_per_pixel.to_string(),
             v.static_cost.spirv_words.to_string(),
             v.on_frontier.to_string(),
+            v.ties_with.join(" "),
         ]);
         match &v.bent_normal {
             Some(b) => row.extend(
@@ -195,6 +196,34 @@ pub fn csv(report: &Report) -> String {
         let _ = writeln!(s, "{}", row.iter().map(|c| csv_cell(c)).collect::<Vec<_>>().join(","));
     }
     s
+}
+
+/// Each time's columns in results.csv: `<what>_<column>_ns`.
+const STAT_COLUMNS: [&str; 4] = ["min", "median", "lo", "hi"];
+
+fn stat_cells(t: &super::Stat) -> [String; 4] {
+    [t.min_ns, t.median_ns, t.lo_ns, t.hi_ns].map(|x| x.to_string())
+}
+
+/// How the times were taken, in one sentence.
+fn method_line(report: &Report) -> String {
+    let sch = &report.schedule;
+    format!(
+        "times: {}; the variants and a twin control ran round-robin, {} warm-up round(s), then {} timed rounds in {:.1} s \
+         (at least {}, at most {} or {} s, until every AO interval is within {:.1}%: stopped, {}); \
+         medians with {:.0}% percentile-bootstrap intervals ({} resamples over the rounds, fixed seed)",
+        report.timing_source,
+        sch.warmup_rounds,
+        report.rounds,
+        report.timing_seconds,
+        sch.min_rounds,
+        sch.max_rounds,
+        sch.max_seconds,
+        sch.target_ci * 100.0,
+        report.stop.describe(),
+        report.confidence * 100.0,
+        report.bootstrap_resamples
+    )
 }
 
 fn csv_cell(c: &str) -> String {
@@ -221,39 +250,50 @@ pub fn html(report: &Report) -> String {
     let _ = writeln!(s, "<h1>ssaogen bench: {}</h1>", esc(&report.scene));
     let _ = writeln!(
         s,
-        "<p>{}x{} ({} geometry pixels), {} variants, {} timed runs each, on {}.<br>Reference: {}.</p>",
+        "<p>{}x{} ({} geometry pixels), {} variants, {} interleaved rounds, on {}.<br>Reference: {}.</p>",
         report.width,
         report.height,
         report.geometry_pixels,
         report.variants.len(),
-        report.runs,
+        report.rounds,
         esc(&report.adapter),
         esc(&reference_line(report))
     );
     let _ = writeln!(
         s,
-        "<p class=\"note\"><b>Timing:</b> {} ({}). Pipelines are built once; min and median over the runs.</p>",
+        "<p class=\"note\"><b>Timing:</b> {} Pipelines are built once; {}. Ranked by the AO passes' time, without the composite.</p>",
         esc(report.timing_note),
-        esc(&report.timing_source)
+        esc(&method_line(report))
     );
+    let _ = writeln!(s, "<p><b>Noise:</b> {}.</p>", esc(&report.noise.describe()));
     s.push_str(&svg_plot(report, false));
     let frontier: Vec<String> = report
         .frontier
         .iter()
         .filter_map(|n| report.variants.iter().find(|v| &v.name == n))
-        .map(|v| format!("{} (RMSE {:.4}, {} ms)", esc(&v.name), v.error.rmse, ms(v.time.total.median_ns)))
+        .map(|v| format!("{} (RMSE {:.4}, AO {} ms)", esc(&v.name), v.error.rmse, interval_ms(&v.time.ao)))
         .collect();
     let _ = writeln!(
         s,
-        "<p><b>Pareto frontier</b> (lower RMSE after blur and lower median time): {}.</p>",
+        "<p><b>Pareto frontier</b> (lower RMSE after blur and lower AO time; dominated only with the AO time intervals apart): {}.</p>",
         frontier.join(", ")
     );
+    if report.ties.is_empty() {
+        s.push_str("<p><b>Ties:</b> none: every variant the medians call dominated is dominated with the intervals apart.</p>\n");
+    } else {
+        let ties: Vec<String> = report.ties.iter().map(|t| format!("{} ~ {}", esc(&t.better), esc(&t.other))).collect();
+        let _ = writeln!(
+            s,
+            "<p><b>Ties</b> (the first has the lower error and AO median, but the AO intervals overlap, so the second stays on the frontier): {}.</p>",
+            ties.join(", ")
+        );
+    }
 
     let passes = pass_names(report);
     s.push_str("<h2>Variants by error</h2>\n<table><tr><th class=\"l\">variant</th><th class=\"l\">kernel</th><th>taps</th><th class=\"l\">noise</th><th class=\"l\">formula</th><th class=\"l\">blur</th><th class=\"l\">bleed / lum</th>");
-    s.push_str("<th>RMSE raw</th><th>RMSE</th><th>MAE</th><th>bias</th><th>max</th><th>PSNR raw dB</th><th>PSNR dB</th><th>total ms median</th><th>total ms min</th>");
+    s.push_str("<th>RMSE raw</th><th>RMSE</th><th>MAE</th><th>bias</th><th>max</th><th>PSNR raw dB</th><th>PSNR dB</th><th>AO ms median [interval]</th><th>composite ms</th><th>total ms</th><th>ties with</th>");
     for p in &passes {
-        let _ = write!(s, "<th>{} ms median / min</th>", esc(p));
+        let _ = write!(s, "<th>{} ms median [interval]</th>", esc(p));
     }
     s.push_str("<th>image loads / px</th><th>AO pass loads</th><th>expressions / px</th><th>SPIR-V words</th><th>bent normal error deg mean / p95 (plain normal)</th></tr>\n");
     for &i in &by_error(report) {
@@ -274,7 +314,7 @@ pub fn html(report: &Report) -> String {
         );
         let _ = write!(
             s,
-            "<td>{:.4}</td><td>{:.4}</td><td>{:.4}</td><td>{:+.4}</td><td>{:.3}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>",
+            "<td>{:.4}</td><td>{:.4}</td><td>{:.4}</td><td>{:+.4}</td><td>{:.3}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"l\">{}</td>",
             v.error_raw.rmse,
             v.error.rmse,
             v.error.mae,
@@ -282,13 +322,15 @@ pub fn html(report: &Report) -> String {
             v.error.max,
             db(v.error_raw.psnr_db),
             db(v.error.psnr_db),
-            ms(v.time.total.median_ns),
-            ms(v.time.total.min_ns)
+            interval_ms(&v.time.ao),
+            interval_ms(&v.time.composite),
+            interval_ms(&v.time.total),
+            esc(&v.ties_with.join(", "))
         );
         for p in &passes {
             match pass_time(v, p) {
                 Some(t) => {
-                    let _ = write!(s, "<td>{} / {}</td>", ms(t.median_ns), ms(t.min_ns));
+                    let _ = write!(s, "<td>{}</td>", interval_ms(&t.time));
                 }
                 None => s.push_str("<td></td>"),
             }
@@ -354,15 +396,16 @@ pub fn markdown(report: &Report, svg_name: &str, opts: &Options) -> String {
         report.adapter
     );
     let _ = writeln!(s, "Reference: {}.\n", reference_line(report));
-    let _ = writeln!(s, "{} ({}, median of {} runs).\n", report.timing_note, report.timing_source, report.runs);
+    let _ = writeln!(s, "{} {}.\n", report.timing_note, method_line(report));
+    let _ = writeln!(s, "{}.\n", report.noise.describe());
     let _ = writeln!(s, "![error vs time]({svg_name})\n");
-    s.push_str("| variant | kernel | taps | formula | blur | RMSE raw | RMSE | PSNR dB | MAE | bias | max | median ms | min ms | loads/px | frontier |\n");
-    s.push_str("|---|---|--:|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|:-:|\n");
+    s.push_str("| variant | kernel | taps | formula | blur | RMSE raw | RMSE | PSNR dB | MAE | bias | max | AO ms median [interval] | total ms | loads/px | frontier | ties with |\n");
+    s.push_str("|---|---|--:|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|:-:|---|\n");
     for &i in &by_error(report) {
         let v = &report.variants[i];
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {:.4} | {:.4} | {} | {:.4} | {:+.4} | {:.3} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {:.4} | {:.4} | {} | {:.4} | {:+.4} | {:.3} | {} | {} | {} | {} | {} |",
             v.name,
             v.kernel,
             v.taps,
@@ -374,10 +417,11 @@ pub fn markdown(report: &Report, svg_name: &str, opts: &Options) -> String {
             v.error.mae,
             v.error.bias,
             v.error.max,
+            interval_ms(&v.time.ao),
             ms(v.time.total.median_ns),
-            ms(v.time.total.min_ns),
             v.static_cost.image_loads_per_pixel,
-            if v.on_frontier { "yes" } else { "" }
+            if v.on_frontier { "yes" } else { "" },
+            v.ties_with.join(", ")
         );
     }
     s.push_str(

@@ -168,7 +168,7 @@ pub fn run_with_progress(
     bar: &indicatif::ProgressBar,
 ) -> Result<Rendered> {
     let prepared = prepare(gpu, shaders, layout, inputs, bar)?;
-    let rendered = run_prepared(gpu, layout, &prepared)?;
+    let rendered = run_prepared(gpu, &prepared)?;
     bar.inc(1);
     Ok(rendered)
 }
@@ -198,28 +198,35 @@ pub fn run_repeated(
     runs: usize,
 ) -> Result<(Rendered, Vec<RunTiming>)> {
     let prepared = prepare(gpu, shaders, layout, inputs, &crate::progress::none())?;
-    let first = run_prepared(gpu, layout, &prepared)?;
-    let mut timings = Vec::with_capacity(runs);
-    for _ in 0..runs {
-        let mut encoder = gpu.device.create_command_encoder(&Default::default());
-        encode_passes(&mut encoder, layout, &prepared);
-        let stamps = resolve_timestamps(gpu, &mut encoder, &prepared);
-        let start = std::time::Instant::now();
-        gpu.checked("submit", || gpu.queue.submit([encoder.finish()]))?;
-        let pass_ns = match &stamps {
-            Some(buffer) => readback::pass_ns(gpu, layout, buffer)?,
-            None => {
-                gpu.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| Error::Gpu(format!("poll: {e}")))?;
-                Vec::new()
-            }
-        };
-        timings.push(RunTiming { pass_ns, wall_ns: start.elapsed().as_nanos() as u64 });
-    }
+    let first = run_prepared(gpu, &prepared)?;
+    let timings = (0..runs).map(|_| time_prepared(gpu, &prepared)).collect::<Result<_>>()?;
     Ok((first, timings))
 }
 
-/// A variant's device state for one G-buffer: textures uploaded and pipelines built once.
-struct Prepared {
+/// One timed run of prepared passes: no image readback, only the timestamps (or, without
+/// them, the host wall time until the queue is idle).
+pub fn time_prepared(gpu: &Gpu, prepared: &Prepared) -> Result<RunTiming> {
+    let layout = &prepared.layout;
+    let mut encoder = gpu.device.create_command_encoder(&Default::default());
+    encode_passes(&mut encoder, layout, prepared);
+    let stamps = resolve_timestamps(gpu, &mut encoder, prepared);
+    let start = std::time::Instant::now();
+    gpu.checked("submit", || gpu.queue.submit([encoder.finish()]))?;
+    let pass_ns = match &stamps {
+        Some(buffer) => readback::pass_ns(gpu, layout, buffer)?,
+        None => {
+            gpu.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| Error::Gpu(format!("poll: {e}")))?;
+            Vec::new()
+        }
+    };
+    Ok(RunTiming { pass_ns, wall_ns: start.elapsed().as_nanos() as u64 })
+}
+
+/// A variant's device state for one G-buffer: textures uploaded and pipelines built once, so
+/// that several variants can be run in turn ([`run_prepared`], [`time_prepared`]) without
+/// rebuilding anything.
+pub struct Prepared {
+    layout: Reflection,
     width: u32,
     height: u32,
     textures: BTreeMap<String, wgpu::Texture>,
@@ -228,7 +235,14 @@ struct Prepared {
     query_count: u32,
 }
 
-fn prepare(
+impl Prepared {
+    pub fn layout(&self) -> &Reflection {
+        &self.layout
+    }
+}
+
+/// Uploads the inputs and builds every pass's pipeline, ticking `bar` once per pass.
+pub fn prepare(
     gpu: &Gpu,
     shaders: &Shaders,
     layout: &Reflection,
@@ -409,7 +423,7 @@ fn prepare(
         pipelines.push((pipeline, bind_group));
         bar.inc(1);
     }
-    Ok(Prepared { width: w, height: h, textures, pipelines, queries, query_count })
+    Ok(Prepared { layout: layout.clone(), width: w, height: h, textures, pipelines, queries, query_count })
 }
 
 /// Records every pass, each between its two timestamp writes when there are queries.
@@ -466,7 +480,9 @@ fn resolve_timestamps(gpu: &Gpu, encoder: &mut wgpu::CommandEncoder, p: &Prepare
     })
 }
 
-fn run_prepared(gpu: &Gpu, layout: &Reflection, p: &Prepared) -> Result<Rendered> {
+/// Runs prepared passes once and reads every result back.
+pub fn run_prepared(gpu: &Gpu, p: &Prepared) -> Result<Rendered> {
+    let layout = &p.layout;
     let mut encoder = gpu.device.create_command_encoder(&Default::default());
     encode_passes(&mut encoder, layout, p);
     let targets = readback::copy_targets(gpu, &mut encoder, layout, &p.textures, (p.width, p.height))?;
