@@ -310,7 +310,8 @@ fn walls_on_the_near_plane_are_kept_at_depth_one() {
         }
         let out = tempfile::tempdir().unwrap();
         let run = std::process::Command::new(env!("CARGO_BIN_EXE_ssaogen"))
-            .args(["bench", "--variants", "low", "--runs", "1", "--spp", "4", "--size", "16x16", "--scene"])
+            .args(["bench", "--variants", "low", "--runs", "1", "--max-seconds", "0", "--spp", "4", "--size", "16x16"])
+            .arg("--scene")
             .arg(path)
             .arg("--out")
             .arg(out.path().join("bench"))
