@@ -121,8 +121,16 @@ pub enum Command {
     /// Every variant against the ray-traced reference: error vs time, report.html/.csv/.json.
     Bench {
         /// Scene file (RON), e.g. scenes/cornell.ron.
-        #[arg(long, value_name = "FILE", required_unless_present = "gbuffer")]
+        #[arg(long, value_name = "FILE", required_unless_present_any = ["gbuffer", "scenes"], conflicts_with = "scenes")]
         scene: Option<PathBuf>,
+        /// Several scene files, comma-separated: one report per scene and radius in <out>/<scene>-r<radius>/,
+        /// and an aggregate over them in <out>/aggregate/.
+        #[arg(long, value_name = "FILE,..", value_delimiter = ',', num_args = 1..)]
+        scenes: Vec<PathBuf>,
+        /// AO radius for every variant and the reference, over the scene's own; comma-separated radii make
+        /// one condition each (with the aggregate, as --scenes does).
+        #[arg(long, value_name = "R,..", value_delimiter = ',', num_args = 1..)]
+        radius: Vec<f32>,
         /// Refused, with the reason: bench's reference is ray-traced from the scene's geometry, which a
         /// G-buffer folder does not have.
         #[arg(long, value_name = "FILE", conflicts_with = "scene")]

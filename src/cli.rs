@@ -489,6 +489,45 @@ pub fn plan(ctx: &Context, scene_path: &Path, variant: &str, out: Option<&Path>,
     Ok(Outcome::Ok)
 }
 
+/// `ssaogen bench --scenes .. --radius ..`: a bench per condition, then the aggregate.
+pub fn bench_conditions(
+    ctx: &Context,
+    opts: &crate::bench::Options,
+    scenes: &[std::path::PathBuf],
+    radii: &[f32],
+) -> Result<Outcome> {
+    let (reports, agg) = crate::bench::conditions::run(ctx, opts, scenes, radii)?;
+    for (report, c) in reports.iter().zip(&agg.conditions) {
+        let radius = c.radius.map_or("each variant's own".to_owned(), |r| r.to_string());
+        println!(
+            "{} radius {radius}: {} rounds, frontier {}; noise control x{:.3}",
+            report.scene,
+            report.rounds,
+            report.frontier.join(", "),
+            report.noise.ratio
+        );
+        for tie in &report.ties {
+            println!("  tie: {} ~ {}", tie.better, tie.other);
+        }
+    }
+    println!("aggregate over {} conditions (mean rank by RMSE, geometric means):", agg.conditions.len());
+    for v in &agg.variants {
+        println!(
+            "  {}{:24} mean rank {:5.2}  RMSE {:.4}  AO {} ms  on {} of {} frontiers",
+            if v.on_frontier { "* " } else { "  " },
+            v.name,
+            v.mean_rank,
+            v.geomean_rmse,
+            crate::bench::report::ms(v.geomean_ao_ns as u64),
+            v.frontier_count,
+            agg.conditions.len()
+        );
+    }
+    println!("{}", crate::bench::TIMING_NOTE);
+    println!("aggregate: {}", opts.out.join("aggregate/index.html").display());
+    Ok(Outcome::Ok)
+}
+
 /// `ssaogen bench`: the work is in [`crate::bench`]; this prints the summary.
 pub fn bench(ctx: &Context, opts: &crate::bench::Options) -> Result<Outcome> {
     let report = crate::bench::run(ctx, opts)?;

@@ -119,6 +119,8 @@ fn main() -> ExitCode {
         Command::Bench { gbuffer: Some(descriptor), .. } => cli::refuse_gbuffer("bench", &descriptor),
         Command::Bench {
             scene,
+            scenes,
+            radius,
             variants,
             size,
             spp,
@@ -134,7 +136,7 @@ fn main() -> ExitCode {
             ..
         } => {
             let opts = ssaogen::bench::Options {
-                scene: scene.expect("clap requires --scene or --gbuffer"),
+                scene: scene.clone().or_else(|| scenes.first().cloned()).expect("clap requires --scene or --scenes"),
                 variants,
                 size,
                 spp,
@@ -148,8 +150,13 @@ fn main() -> ExitCode {
                 out,
                 cache: (!no_cache).then_some(cache),
                 readme,
+                radius: radius.first().copied(),
             };
-            cli::bench(&ctx, &opts)
+            if scenes.len() > 1 || radius.len() > 1 {
+                cli::bench_conditions(&ctx, &opts, &scenes.iter().cloned().chain(scene).collect::<Vec<_>>(), &radius)
+            } else {
+                cli::bench(&ctx, &opts)
+            }
         }
         Command::Snapshot { what } => cli::snapshot(&ctx, what),
         Command::List { what } => match what {

@@ -340,3 +340,53 @@ fn bench_reports_the_twin_control_and_intervals_holding_the_medians() {
         }
     }
 }
+
+/// `--scenes` x `--radius`: a report per condition, each at its radius, and an aggregate whose
+/// figures are the per-condition figures' mean rank and geometric means.
+#[test]
+fn bench_over_conditions_reports_each_and_the_aggregate() {
+    let out = tempfile::tempdir().unwrap();
+    let cache = tempfile::tempdir().unwrap();
+    let mut opts = bench::Options::new("unused", out.path());
+    opts.variants = vec!["gtao-low".into(), "seed-crytek".into(), "gtao-high".into()];
+    opts.size = Some("32x32".into());
+    opts.spp = 4;
+    opts.cache = Some(cache.path().to_owned());
+    opts.schedule = bench::Schedule { min_rounds: 3, max_rounds: 3, ..Default::default() };
+    let scenes = ["sphere_on_plane", "cornell"].map(|s| common::root().join(format!("scenes/{s}.ron")));
+    let (reports, agg) = bench::conditions::run(&ctx(), &opts, &scenes, &[0.1, 2.0]).unwrap_or_else(|e| panic!("{e}"));
+
+    assert_eq!(reports.len(), 4);
+    let folders: Vec<&str> = agg.conditions.iter().map(|c| c.folder.as_str()).collect();
+    assert_eq!(folders, ["sphere_on_plane-r0.1", "sphere_on_plane-r2", "cornell-r0.1", "cornell-r2"]);
+    for (report, c) in reports.iter().zip(&agg.conditions) {
+        assert!(out.path().join(&c.folder).join("report.html").is_file(), "{}", c.folder);
+        assert!(report.variants.iter().all(|v| Some(v.radius) == c.radius), "{}: the radius applies", c.folder);
+        assert_eq!(report.references.len(), 1, "{}: one radius, one reference", c.folder);
+        assert_eq!(c.frontier, report.frontier);
+    }
+    let n = reports.len() as f64;
+    for v in &agg.variants {
+        let each: Vec<&bench::VariantResult> = reports.iter().map(|r| get(r, &v.name)).collect();
+        let geomean = (each.iter().map(|e| e.error.rmse.ln()).sum::<f64>() / n).exp();
+        assert!((v.geomean_rmse - geomean).abs() < 1e-12, "{}", v.name);
+        let ranks: f64 = reports
+            .iter()
+            .zip(&each)
+            .map(|(r, e)| 1.0 + r.variants.iter().filter(|o| o.error.rmse < e.error.rmse).count() as f64)
+            .sum();
+        assert!((v.mean_rank - ranks / n).abs() < 1e-12, "{}: no equal errors here", v.name);
+        assert_eq!(v.frontier_count, each.iter().filter(|e| e.on_frontier).count());
+    }
+    // By mean rank.
+    assert!(agg.variants.windows(2).all(|w| w[0].mean_rank <= w[1].mean_rank));
+    let dir = out.path().join("aggregate");
+    let csv = std::fs::read_to_string(dir.join("aggregate.csv")).unwrap();
+    let mut reader = csv::ReaderBuilder::new().flexible(false).from_reader(csv.as_bytes());
+    assert_eq!(reader.records().count(), 3, "{csv}");
+    let index = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    for c in &agg.conditions {
+        assert!(index.contains(&format!("href=\"../{}/report.html\"", c.folder)), "{index}");
+    }
+    assert_eq!(read_json(&dir.join("aggregate.json"))["frontier"].as_array().unwrap().len(), agg.frontier.len());
+}

@@ -18,6 +18,7 @@
 //! `target/ssaogen-cache` relative to the current directory); `--no-cache` traces it afresh and
 //! reports [`ReferenceStats`] (rays per second).
 
+pub mod conditions;
 pub mod frontier;
 pub(crate) mod images;
 mod plot;
@@ -83,6 +84,8 @@ pub struct Options {
     pub cache: Option<PathBuf>,
     /// Also write `<scene stem>.svg` and `<scene stem>.md` here.
     pub readme: Option<PathBuf>,
+    /// Every variant's AO radius (and the reference's) set to this, over the scene's own.
+    pub radius: Option<f32>,
 }
 
 impl Options {
@@ -96,6 +99,7 @@ impl Options {
             out: out.into(),
             cache: Some(PathBuf::from(DEFAULT_CACHE)),
             readme: None,
+            radius: None,
         }
     }
 }
@@ -287,7 +291,12 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
     if !(sch.target_ci >= 0.0) {
         return Err(bad("--target-ci", format!("{} is not a relative half-width >= 0", sch.target_ci)));
     }
-    let scene = load_scene(&opts.scene)?;
+    let mut scene = load_scene(&opts.scene)?;
+    if let Some(r) = opts.radius {
+        let info = KnobId::radius.info();
+        let r = crate::variant::knobs::check_range(info, r as f64).map_err(|m| bad("--radius", m))?;
+        scene.desc.knobs.insert(info.name.to_owned(), r);
+    }
     let bar = progress(0, "G-buffer");
     let g = scene_gbuffer_with_progress(&scene, opts.size.as_deref(), &bar)?;
     bar.finish_and_clear();
