@@ -121,8 +121,16 @@ pub enum Command {
     /// Every variant against the ray-traced reference: error vs time, report.html/.csv/.json.
     Bench {
         /// Scene file (RON), e.g. scenes/cornell.ron.
-        #[arg(long, value_name = "FILE", required_unless_present = "gbuffer")]
+        #[arg(long, value_name = "FILE", required_unless_present_any = ["gbuffer", "scenes"], conflicts_with = "scenes")]
         scene: Option<PathBuf>,
+        /// Several scene files, comma-separated: one report per scene and radius in <out>/<scene>-r<radius>/,
+        /// and an aggregate over them in <out>/aggregate/.
+        #[arg(long, value_name = "FILE,..", value_delimiter = ',', num_args = 1..)]
+        scenes: Vec<PathBuf>,
+        /// AO radius for every variant and the reference, over the scene's own; comma-separated radii make
+        /// one condition each (with the aggregate, as --scenes does).
+        #[arg(long, value_name = "R,..", value_delimiter = ',', num_args = 1..)]
+        radius: Vec<f32>,
         /// Refused, with the reason: bench's reference is ray-traced from the scene's geometry, which a
         /// G-buffer folder does not have.
         #[arg(long, value_name = "FILE", conflicts_with = "scene")]
@@ -136,9 +144,24 @@ pub enum Command {
         /// Reference rays per pixel.
         #[arg(long, default_value_t = 256)]
         spp: u32,
-        /// Timed runs per variant (after one untimed run).
-        #[arg(long, default_value_t = 10)]
-        runs: usize,
+        /// Timed rounds at least (each runs every variant and the twin control once, in turn); `--runs` is
+        /// the old name.
+        #[arg(long, alias = "runs", default_value_t = 10, value_name = "N")]
+        rounds: usize,
+        /// Timed rounds at most (raised to --rounds where lower).
+        #[arg(long, default_value_t = 1000, value_name = "N")]
+        max_rounds: usize,
+        /// Untimed warm-up rounds before the timed ones.
+        #[arg(long, default_value_t = 1, value_name = "N")]
+        warmup: usize,
+        /// Time budget of the timed rounds in seconds: past --rounds, stop once it is spent (0: run
+        /// --rounds only).
+        #[arg(long, default_value_t = 60.0, value_name = "S")]
+        max_seconds: f64,
+        /// Past --rounds, stop once every AO time interval's half-width is within this fraction of its
+        /// median (0.02 = 2%).
+        #[arg(long, default_value_t = 0.02, value_name = "FRACTION")]
+        target_ci: f64,
         /// Output folder for report.html, results.csv, results.json and results.notes.txt; replaced whole.
         #[arg(long, value_name = "DIR")]
         out: PathBuf,

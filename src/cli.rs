@@ -530,31 +530,83 @@ pub fn plan(ctx: &Context, scene_path: &Path, variant: &str, out: Option<&Path>,
     Ok(Outcome::Ok)
 }
 
+/// `ssaogen bench --scenes .. --radius ..`: a bench per condition, then the aggregate.
+pub fn bench_conditions(
+    ctx: &Context,
+    opts: &crate::bench::Options,
+    scenes: &[std::path::PathBuf],
+    radii: &[f32],
+) -> Result<Outcome> {
+    let (reports, agg) = crate::bench::conditions::run(ctx, opts, scenes, radii)?;
+    for (report, c) in reports.iter().zip(&agg.conditions) {
+        let radius = c.radius.map_or("each variant's own".to_owned(), |r| r.to_string());
+        println!(
+            "{} radius {radius}: {} rounds, frontier {}; noise control x{:.3}",
+            report.scene,
+            report.rounds,
+            report.frontier.join(", "),
+            report.noise.ratio
+        );
+        for tie in &report.ties {
+            println!("  tie: {} ~ {}", tie.better, tie.other);
+        }
+    }
+    println!("aggregate over {} conditions (mean rank by RMSE, geometric means):", agg.conditions.len());
+    for v in &agg.variants {
+        println!(
+            "  {}{:24} mean rank {:5.2}  RMSE {:.4}  AO {} ms  on {} of {} frontiers",
+            if v.on_frontier { "* " } else { "  " },
+            v.name,
+            v.mean_rank,
+            v.geomean_rmse,
+            crate::bench::report::ms(v.geomean_ao_ns as u64),
+            v.frontier_count,
+            agg.conditions.len()
+        );
+    }
+    println!("{}", crate::bench::TIMING_NOTE);
+    println!("aggregate: {}", opts.out.join("aggregate/index.html").display());
+    Ok(Outcome::Ok)
+}
+
 /// `ssaogen bench`: the work is in [`crate::bench`]; this prints the summary.
 pub fn bench(ctx: &Context, opts: &crate::bench::Options) -> Result<Outcome> {
     let report = crate::bench::run(ctx, opts)?;
     println!(
-        "{} variants on {} at {}x{}, reference {} spp, {} runs each on {}",
+        "{} variants on {} at {}x{}, reference {} spp, {} interleaved rounds in {:.1} s ({}) on {}",
         report.variants.len(),
         report.scene,
         report.width,
         report.height,
         report.spp,
-        report.runs,
+        report.rounds,
+        report.timing_seconds,
+        report.stop.describe(),
         report.adapter
+    );
+    println!(
+        "times: AO passes (not the composite), median [{:.0}% interval] in ms, {}",
+        report.confidence * 100.0,
+        report.timing_source
     );
     for name in &report.frontier {
         if let Some(v) = report.variants.iter().find(|v| &v.name == name) {
             println!(
-                "frontier: {name}: RMSE {:.4} (raw {:.4}), PSNR {:.2} dB, median {:.3} ms ({})",
+                "frontier: {name}: RMSE {:.4} (raw {:.4}), PSNR {:.2} dB, AO {} ms",
                 v.error.rmse,
                 v.error_raw.rmse,
                 v.error.psnr_db,
-                v.time.total.median_ns as f64 / 1e6,
-                v.time.source
+                crate::bench::interval_ms(&v.time.ao)
             );
         }
     }
+    for tie in &report.ties {
+        println!(
+            "tie: {} has the lower error and median, but its AO time interval overlaps {}'s: both stay on the frontier",
+            tie.better, tie.other
+        );
+    }
+    println!("{}", report.noise.describe());
     println!("{}", crate::bench::TIMING_NOTE);
     println!("report: {}", opts.out.join("report.html").display());
     if let Some(dir) = &opts.readme {

@@ -117,18 +117,46 @@ fn main() -> ExitCode {
             cli::gbuffer(&ctx, &scene, &out, size.as_deref(), convention.as_ref())
         }
         Command::Bench { gbuffer: Some(descriptor), .. } => cli::refuse_gbuffer("bench", &descriptor),
-        Command::Bench { scene, variants, size, spp, runs, out, cache, no_cache, readme, .. } => {
+        Command::Bench {
+            scene,
+            scenes,
+            radius,
+            variants,
+            size,
+            spp,
+            rounds,
+            max_rounds,
+            warmup,
+            max_seconds,
+            target_ci,
+            out,
+            cache,
+            no_cache,
+            readme,
+            ..
+        } => {
             let opts = ssaogen::bench::Options {
-                scene: scene.expect("clap requires --scene or --gbuffer"),
+                scene: scene.clone().or_else(|| scenes.first().cloned()).expect("clap requires --scene or --scenes"),
                 variants,
                 size,
                 spp,
-                runs,
+                schedule: ssaogen::bench::Schedule {
+                    warmup_rounds: warmup,
+                    min_rounds: rounds,
+                    max_rounds: max_rounds.max(rounds),
+                    max_seconds,
+                    target_ci,
+                },
                 out,
                 cache: (!no_cache).then_some(cache),
                 readme,
+                radius: radius.first().copied(),
             };
-            cli::bench(&ctx, &opts)
+            if scenes.len() > 1 || radius.len() > 1 {
+                cli::bench_conditions(&ctx, &opts, &scenes.iter().cloned().chain(scene).collect::<Vec<_>>(), &radius)
+            } else {
+                cli::bench(&ctx, &opts)
+            }
         }
         Command::Snapshot { what } => cli::snapshot(&ctx, what),
         Command::List { what } => match what {
