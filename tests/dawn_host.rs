@@ -11,8 +11,6 @@ use crate::common;
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
-use serde::Deserialize;
-
 use ssaogen::gpu::{Api, Language, Rendered};
 use ssaogen::hosts::dawn;
 use ssaogen::render::{self, Emitted, Gpus, LanguageDiff, LANGUAGE_MAX_ABS, LANGUAGE_MEAN_ABS};
@@ -176,15 +174,6 @@ fn dawn_runs_every_preset_and_the_matrix_sample_as_wgpu_does() {
     assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
 }
 
-#[derive(Deserialize)]
-struct Case {
-    scene: String,
-    size: String,
-    variant: String,
-    #[serde(default)]
-    gbuffer: Vec<String>,
-}
-
 /// The input conventions: each tests/gbuffer_folders/*.ron case (profiles, linear depth,
 /// octahedral and reconstructed normals, bottom-left rows) written by `gbuffer --exr` and run
 /// through both hosts; Dawn knows the convention from reflection.json and gbuffer.json only.
@@ -199,7 +188,7 @@ fn dawn_runs_every_input_convention_as_wgpu_does() {
     for file in files {
         let name = common::stem(&file);
         let options = ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
-        let case: Case = options.from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+        let case: crate::gbuffer_folders::Case = options.from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
         let at = |p: &str| tmp.path().join(&name).join(p);
         std::fs::create_dir_all(at("")).unwrap();
         std::fs::write(at("variant.ron"), &case.variant).unwrap();

@@ -16,20 +16,21 @@ use ssaogen::image_io;
 use ssaogen::metrics;
 use ssaogen::variant::{Inputs, Variant};
 
+/// One tests/gbuffer_folders/*.ron file (tests/dawn_host.rs runs them through Dawn too).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Case {
+pub(crate) struct Case {
     /// The scene, and the size its G-buffer is written and rendered at.
-    scene: String,
-    size: String,
+    pub scene: String,
+    pub size: String,
     /// The variant rendered (RON text); its profile or inputs is the convention.
-    variant: String,
+    pub variant: String,
     /// Added to `gbuffer --exr`: `["--profile", "P"]`, or `["--variant", "[VARIANT]"]` (the
     /// variant above); none for the canonical inputs.
     #[serde(default)]
-    gbuffer: Vec<String>,
+    pub gbuffer: Vec<String>,
     /// How far the convention's render may be from the canonical inputs' render.
-    budget: Budget,
+    pub budget: Budget,
 }
 
 fn run(args: &[&str]) {
