@@ -153,9 +153,6 @@ pub struct Folder {
     text: String,
 }
 
-/// An error about `field` of the descriptor at `path`: at the field's line and column where it
-/// is written (or the deepest part of it that is).
-
 impl Descriptor {
     /// The convention the descriptor names (the profile's inputs, the inputs, or the canonical).
     pub fn convention(&self) -> Inputs {

@@ -63,11 +63,10 @@ fn the_sample_covers_every_choice() {
         let want: BTreeSet<String> = want.into_iter().collect();
         assert!(want.is_subset(&got), "the Dawn sample misses a {name}: has {got:?}, wants {want:?}");
     };
-    let names = |v: Vec<String>| v;
     expect(
         "method",
         seen(&|n| format!("{:?}", ao(n).method)),
-        names(matrix::methods().iter().map(|m| format!("{m:?}")).collect()),
+        matrix::methods().iter().map(|m| format!("{m:?}")).collect(),
     );
     expect("blur", seen(&|n| format!("{:?}", ao(n).blur)), matrix::BLURS.iter().map(|b| format!("{b:?}")).collect());
     expect("noise", seen(&|n| format!("{:?}", ao(n).noise)), matrix::NOISES.iter().map(|b| format!("{b:?}")).collect());

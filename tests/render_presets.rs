@@ -13,7 +13,7 @@ use ssaogen::render::{self, Agreement, Emitted, Gpus};
 use ssaogen::scene::{GBuffer, Scene};
 
 #[test]
-fn presets_agree_across_languages_and_match_goldens() {
+fn presets_agree_across_languages() {
     let gpus = Gpus::software();
     let root = common::root();
     let mut failures = Vec::new();

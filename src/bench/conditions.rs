@@ -191,7 +191,7 @@ pub fn csv(agg: &Aggregate) -> String {
         let _ = writeln!(
             s,
             "{},{},{},{},{},{},{},{},{}",
-            v.name,
+            super::report::csv_cell(&v.name),
             v.mean_rank,
             v.geomean_rmse,
             v.geomean_ao_ns,

@@ -402,12 +402,11 @@ pub fn run(ctx: &Context, opts: &Options) -> Result<Report> {
             let gpu_error = |e: Error| Error::Gpu(format!("{}: {e}", named.name));
             let ready =
                 gpu::prepare(gpu, &shaders, &emitted.layout, &inputs, &crate::progress::none()).map_err(gpu_error)?;
-            let mut rendered = gpu::run_prepared(gpu, &ready).map_err(gpu_error)?;
+            // The twin is only timed: its images are its original's.
+            let rendered = if is_twin { None } else { Some(gpu::run_prepared(gpu, &ready).map_err(gpu_error)?) };
             prepared.push(ready);
             bar.inc(1);
-            if is_twin {
-                continue;
-            }
+            let Some(mut rendered) = rendered else { continue };
             if render::rows_bottom_first(&named.variant) {
                 render::rows_top_first(&mut rendered);
             }

@@ -226,7 +226,7 @@ fn method_line(report: &Report) -> String {
     )
 }
 
-fn csv_cell(c: &str) -> String {
+pub(super) fn csv_cell(c: &str) -> String {
     if c.contains([',', '"', '\n']) {
         format!("\"{}\"", c.replace('"', "\"\""))
     } else {

@@ -249,11 +249,12 @@ pub fn interleave<S>(
                 break Stop::Target;
             }
         }
-        if start.elapsed().as_secs_f64() >= schedule.max_seconds {
-            break Stop::Budget;
-        }
+        // The round limit first: a run that reaches it says so whatever the clock says.
         if rounds >= schedule.max_rounds {
             break Stop::MaxRounds;
+        }
+        if start.elapsed().as_secs_f64() >= schedule.max_seconds {
+            break Stop::Budget;
         }
     };
     Ok(Rounds { samples, rounds, seconds: start.elapsed().as_secs_f64(), stop })

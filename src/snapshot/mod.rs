@@ -89,8 +89,12 @@ fn read_golden(path: &Path, channels: usize, size: (u32, u32)) -> Result<Option<
     if !path.exists() {
         return Ok(None);
     }
-    let names: &[&str] = if channels == 1 { &["Y"] } else { &["R", "G", "B", "A"] };
-    let (w, h, values) = image_io::read_exr_channels(path, names)
+    let read = if channels == 1 {
+        image_io::read_exr_gray(path)
+    } else {
+        image_io::read_exr_rgba(path).map(|(w, h, p)| (w, h, bytemuck::cast_slice(&p).to_vec()))
+    };
+    let (w, h, values) = read
         .map_err(|e| bad(path, format!("golden is not an EXR ssaogen can read ({e}): delete it to record it anew")))?;
     if (w, h) != size {
         return Err(bad(
@@ -102,10 +106,7 @@ fn read_golden(path: &Path, channels: usize, size: (u32, u32)) -> Result<Option<
             ),
         ));
     }
-    if channels == 1 {
-        return Ok(values.into_iter().next());
-    }
-    Ok(Some((0..values[0].len()).flat_map(|i| values.iter().map(move |c| c[i])).collect()))
+    Ok(Some(values))
 }
 
 fn write_image(exr: &Path, png: &Path, (w, h): (u32, u32), values: &[f32], channels: usize) -> Result<()> {
@@ -144,7 +145,6 @@ fn clear_pending(dir: &Path) -> Result<()> {
 
 /// The case's rendered images, rows top first: (name, values, channels).
 fn render_case(
-    ctx: &Context,
     gpus: &render::Gpus,
     emitted: &Emitted,
     case: &Case,
@@ -153,7 +153,6 @@ fn render_case(
 ) -> Result<Vec<(&'static str, Vec<f32>, usize)>> {
     let encoded = render::encode_for(scene, g, &case.variant.variant);
     let inputs = render::scene_inputs(scene, g, encoded.as_ref(), Default::default());
-    let _ = ctx;
     let mut results = render::run_languages(gpus, emitted, &inputs, &[case.target])?;
     let (_, mut r) = results.remove(0);
     if render::rows_bottom_first(&case.variant.variant) {
@@ -230,7 +229,7 @@ pub fn test(ctx: &Context, suite_path: &Path, report: Option<&Path>) -> Result<S
         bar.set_message(case.id.clone());
         let case_start = std::time::Instant::now();
         let (scene, g) = &gbuffers[&(case.scene.clone(), case.size)];
-        let images = render_case(ctx, &gpus, &emitted[&case.variant.name], case, scene, g)?;
+        let images = render_case(&gpus, &emitted[&case.variant.name], case, scene, g)?;
         let size = (g.width, g.height);
         let mut metrics = BTreeMap::new();
         let mut breaks = Vec::new();

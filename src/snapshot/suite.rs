@@ -172,6 +172,8 @@ impl Suite {
             return Err(at(&[Seg::Field("groups")], "lists no group: nothing to snapshot".to_owned()));
         }
         let mut cases = Vec::new();
+        // A case's folder and its shaders go by the variant's name: one name, one variant.
+        let mut named_so_far: Vec<Named> = Vec::new();
         for (g, group) in file.groups.iter().enumerate() {
             let field = |rest: &[Seg<'static>]| [&[Seg::Field("groups"), Seg::Index(g)], rest].concat();
             if let Some(t) = &group.tolerance {
@@ -199,6 +201,18 @@ impl Suite {
                 let found = variants_of(spec, dir, presets)
                     .map_err(|m| at(&field(&[Seg::Field("variants"), Seg::Index(v)]), m))?;
                 for named in found {
+                    match named_so_far.iter().find(|n| n.name == named.name) {
+                        Some(n) if n.variant != named.variant => {
+                            let message = format!(
+                                "gives the variant name `{}` to another variant than an earlier entry does: rename \
+                                 one file (a case's folder goes by the name)",
+                                named.name
+                            );
+                            return Err(at(&field(&[Seg::Field("variants"), Seg::Index(v)]), message));
+                        }
+                        Some(_) => {}
+                        None => named_so_far.push(named.clone()),
+                    }
                     if !variants.iter().any(|n| n.name == named.name) {
                         variants.push(named);
                     }
