@@ -28,7 +28,8 @@ grep -q 'libvulkan.so.1' <<<"$libs" || need+=(libvulkan1)
 # loads the ES functions through eglGetProcAddress, so libgles2 is not needed)
 grep -q 'libEGL.so.1' <<<"$libs" || need+=(libegl1)
 grep -q 'libEGL_mesa.so' <<<"$libs" || need+=(libegl-mesa0)
-grep -q 'libGL.so.1' <<<"$libs" || need+=(libglx-mesa0)
+# (libglx-mesa0 ships libGLX_mesa, not libGL.so.1: checking for the latter reinstalled it on every run)
+grep -q 'libGLX_mesa.so' <<<"$libs" || need+=(libglx-mesa0)
 # llvmpipe, the GL and GLES driver the GLSL and GLSL ES tests run on
 [ -e "/usr/lib/$(uname -m)-linux-gnu/dri/swrast_dri.so" ] || need+=(libgl1-mesa-dri)
 if [ ${#need[@]} -gt 0 ]; then
