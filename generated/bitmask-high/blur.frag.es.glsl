@@ -28,14 +28,32 @@ struct ViewRay {
     vec3 a;
     vec3 b;
 };
-struct Gathered {
-    float occlusion;
-    vec3 bleed;
-    vec3 bent;
+struct SliceSetup {
+    vec2 centre;
+    ivec2 size;
+    vec3 p;
+    vec3 n;
+    vec3 view_vec;
+    ViewRay ray0_;
+    ViewRay ray_dx;
+    ViewRay ray_dy;
+    float falloff_mul;
+    float falloff_add;
+    float radius_px;
+    float min_s;
+    vec2 rot;
+    float jitter;
 };
-struct AoTap {
-    Gathered ao;
-    float weight;
+struct SliceSums {
+    float occluded;
+    float total;
+    vec3 bleed;
+};
+struct SliceDirection {
+    vec2 dir;
+    vec2 omega;
+    vec3 ortho_dir;
+    ViewRay ray_step;
 };
 struct BitmaskSlice {
     float n;
@@ -44,6 +62,11 @@ struct BitmaskSlice {
     float a_low;
     float total;
     float weight;
+};
+struct SliceAt {
+    SliceDirection d;
+    vec3 ortho_unit;
+    BitmaskSlice slice;
 };
 struct Sectors {
     vec4 s0_;
@@ -55,24 +78,37 @@ struct Sectors {
     vec4 s6_;
     vec4 s7_;
 };
+struct StepSums {
+    Sectors cover;
+    vec3 bleed;
+};
 struct Slab {
     float lo;
     float hi;
     float weight;
     vec3 bleed;
 };
+struct Gathered {
+    float occlusion;
+    vec3 bleed;
+    vec3 bent;
+};
+struct AoTap {
+    Gathered ao;
+    float weight;
+};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
-const uint BITMASK_SLICES = 3u;
-const uint BITMASK_STEPS = 3u;
+const uint SLICES = 3u;
+const uint STEPS = 3u;
+const float PI = 3.1415927;
+const float BITMASK_HALF_PI = 1.5707964;
 const float GRAZING = 1e-6;
+const uint BITMASK_SECTORS = 32u;
 const float RAY_NEAR_DEPTH = 1.0;
 const float RAY_FAR_DEPTH = 0.5;
 const float SKY_DEPTH = 0.0;
-const uint BITMASK_SECTORS = 32u;
-const float BITMASK_HALF_PI = 1.5707964;
-const float BITMASK_PIXEL_TOO_CLOSE = 1.3;
-const float BITMASK_PI = 3.1415927;
+const float PIXEL_TOO_CLOSE = 1.3;
 
 uniform highp sampler2D _group_0_binding_1_fs;
 
@@ -80,8 +116,188 @@ uniform highp sampler2D _group_0_binding_4_fs;
 
 layout(location = 0) out vec2 _fs2p_location0;
 
-vec2 noise_rotation_at(uint i) {
-    switch(i) {
+SliceDirection slice_direction(SliceSetup g, uint slice) {
+    float phi = (((float(slice) + 0.5) / 3.0) * PI);
+    vec2 base = vec2(cos(phi), sin(phi));
+    vec2 dir = vec2(((g.rot.x * base.x) - (g.rot.y * base.y)), ((g.rot.y * base.x) + (g.rot.x * base.y)));
+    vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
+    vec3 direction_vec = vec3(dir, 0.0);
+    vec3 ortho_dir_1 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
+    ViewRay ray_step = ViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
+    return SliceDirection(dir, omega, ortho_dir_1, ray_step);
+}
+
+float bitmask_arc(float h, BitmaskSlice s) {
+    return (((s.cos_n + ((2.0 * h) * s.sin_n)) - cos(((2.0 * h) - s.n))) * 0.25);
+}
+
+BitmaskSlice bitmask_slice(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
+    BitmaskSlice s_1 = BitmaskSlice(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    vec3 axis_raw = cross(ortho_dir, view_vec);
+    float axis_len = length(axis_raw);
+    vec3 axis = ((axis_len > 1e-12) ? (axis_raw / vec3(axis_len)) : vec3(0.0));
+    vec3 projected = (normal - (axis * dot(normal, axis)));
+    float len = length(projected);
+    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
+    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
+    float n_7 = (sign_n * acos(cos_n));
+    s_1 = BitmaskSlice(n_7, sin(n_7), cos_n, 0.0, 0.0, 0.0);
+    BitmaskSlice _e42 = s_1;
+    float _e43 = bitmask_arc((n_7 - BITMASK_HALF_PI), _e42);
+    s_1.a_low = _e43;
+    float _e46 = s_1.a_low;
+    BitmaskSlice _e49 = s_1;
+    float _e50 = bitmask_arc((n_7 + BITMASK_HALF_PI), _e49);
+    s_1.total = (_e46 + _e50);
+    float _e57 = s_1.total;
+    s_1.weight = (mix(len, 1.0, 0.05) * _e57);
+    BitmaskSlice _e59 = s_1;
+    return _e59;
+}
+
+bool sample_is_finite(vec2 pixel) {
+    return all(lessThan(abs(pixel), vec2(1e30)));
+}
+
+Slab no_slab() {
+    return Slab(0.0, 0.0, 0.0, vec3(0.0));
+}
+
+ivec2 sample_texel(vec2 pixel_1, ivec2 size) {
+    return ivec2(clamp(floor(pixel_1), vec2(0.0), vec2((size - ivec2(1)))));
+}
+
+bool is_sky(float depth) {
+    return !((depth > 0.0));
+}
+
+vec3 unit_normal(vec3 n) {
+    float len2_ = dot(n, n);
+    if (!((len2_ > 1e-12))) {
+        return vec3(0.0, 0.0, 1.0);
+    }
+    if ((abs((len2_ - 1.0)) <= 1e-6)) {
+        return n;
+    }
+    return (n * inversesqrt(len2_));
+}
+
+vec3 to_view(vec3 n_1) {
+    return n_1;
+}
+
+vec3 decode_texel(vec4 texel) {
+    return texel.xyz;
+}
+
+vec3 decode_normal(vec4 texel_1) {
+    vec3 _e1 = decode_texel(texel_1);
+    vec3 _e2 = to_view(_e1);
+    vec3 _e3 = unit_normal(_e2);
+    return _e3;
+}
+
+vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p, vec3 n_2) {
+    vec3 dir_1 = (b - a);
+    float denom = dot(dir_1, n_2);
+    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
+        return vec3((a.xy * (p.z / a.z)), p.z);
+    }
+    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+}
+
+vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
+    vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
+    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
+        return vec4(texel_centre, 0.0);
+    }
+    return vec4(_e4, 1.0);
+}
+
+float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, BitmaskSlice s_2) {
+    float x_1 = dot(d, view_vec_1);
+    float along = max((side * dot(d, ortho_unit)), 0.0);
+    float t_2 = (side * atan(along, x_1));
+    float r2_ = max(((x_1 * x_1) + (along * along)), 1e-30);
+    float cos_2t_n = (((((x_1 * x_1) - (along * along)) * s_2.cos_n) + (((2.0 * x_1) * (side * along)) * s_2.sin_n)) / r2_);
+    float arc = (((s_2.cos_n + ((2.0 * t_2) * s_2.sin_n)) - cos_2t_n) * 0.25);
+    float u = clamp(((s_2.a_low + (side * arc)) / s_2.total), 0.0, 1.0);
+    return ((t_2 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
+}
+
+vec3 bleed_term(vec3 p_1, vec3 n_3, vec3 s_3, ivec2 t_1) {
+    return vec3(0.0);
+}
+
+ViewRay sample_ray(SliceSetup g_2, SliceDirection d_1, float s_4) {
+    return ViewRay((g_2.ray0_.a + (d_1.ray_step.a * s_4)), (g_2.ray0_.b + (d_1.ray_step.b * s_4)));
+}
+
+vec4 cover4_(vec4 c, float first, float a_2, float b_2, float w) {
+    bool local = false;
+    if ((a_2 < (first + 4.0))) {
+        local = (b_2 > first);
+    } else {
+        local = false;
+    }
+    bool _e12 = local;
+    if (!(_e12)) {
+        return c;
+    }
+    vec4 k = vec4(first, (first + 1.0), (first + 2.0), (first + 3.0));
+    vec4 share = clamp((min(vec4(b_2), (k + vec4(1.0))) - max(vec4(a_2), k)), vec4(0.0), vec4(1.0));
+    return max(c, vec4((share * w)));
+}
+
+Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1) {
+    bool local_1 = false;
+    if ((hi > lo)) {
+        local_1 = (w_1 > 0.0);
+    } else {
+        local_1 = false;
+    }
+    bool _e10 = local_1;
+    if (!(_e10)) {
+        return c_1;
+    }
+    float a_5 = (lo * 32.0);
+    float b_4 = (hi * 32.0);
+    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_5, b_4, w_1);
+    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_5, b_4, w_1);
+    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_5, b_4, w_1);
+    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_5, b_4, w_1);
+    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_5, b_4, w_1);
+    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_5, b_4, w_1);
+    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_5, b_4, w_1);
+    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_5, b_4, w_1);
+    return Sectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
+}
+
+Sectors no_cover() {
+    vec4 z = vec4(0.0);
+    return Sectors(z, z, z, z, z, z, z, z);
+}
+
+float sector_count4_(vec4 c_2) {
+    vec4 counted = clamp(((2.0 * c_2) - vec4(0.5)), vec4(0.0), vec4(1.0));
+    return dot(counted, vec4(1.0));
+}
+
+float covered_share(Sectors c_3) {
+    float _e2 = sector_count4_(c_3.s0_);
+    float _e4 = sector_count4_(c_3.s1_);
+    float _e7 = sector_count4_(c_3.s2_);
+    float _e10 = sector_count4_(c_3.s3_);
+    float _e13 = sector_count4_(c_3.s4_);
+    float _e16 = sector_count4_(c_3.s5_);
+    float _e19 = sector_count4_(c_3.s6_);
+    float _e22 = sector_count4_(c_3.s7_);
+    float counted_1 = (((((((_e2 + _e4) + _e7) + _e10) + _e13) + _e16) + _e19) + _e22);
+    return (counted_1 / 32.0);
+}
+
+vec2 noise_rotation_at(uint i_2) {
+    switch(i_2) {
         case 0u: {
             return vec2(0.71604025, -0.698059);
         }
@@ -145,83 +361,23 @@ ivec2 gbuffer_size() {
     return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
 }
 
-bool in_image(ivec2 px, ivec2 size) {
-    bool local = false;
-    if (all(greaterThanEqual(px, ivec2(0)))) {
-        local = all(lessThan(px, size));
+bool in_image(ivec2 px_2, ivec2 size_5) {
+    bool local_2 = false;
+    if (all(greaterThanEqual(px_2, ivec2(0)))) {
+        local_2 = all(lessThan(px_2, size_5));
     } else {
-        local = false;
+        local_2 = false;
     }
-    bool _e11 = local;
+    bool _e11 = local_2;
     return _e11;
 }
 
-ivec2 sample_texel(vec2 pixel, ivec2 size_1) {
-    return ivec2(clamp(floor(pixel), vec2(0.0), vec2((size_1 - ivec2(1)))));
+Gathered add_gathered(Gathered a_3, Gathered b_3) {
+    return Gathered((a_3.occlusion + b_3.occlusion), (a_3.bleed + b_3.bleed), (a_3.bent + b_3.bent));
 }
 
-bool sample_is_finite(vec2 pixel_1) {
-    return all(lessThan(abs(pixel_1), vec2(1e30)));
-}
-
-float load_depth(ivec2 px_1) {
-    vec4 _e3 = texelFetch(_group_0_binding_1_fs, px_1, 0);
-    return _e3.x;
-}
-
-vec3 unit_normal(vec3 n) {
-    float len2_ = dot(n, n);
-    if (!((len2_ > 1e-12))) {
-        return vec3(0.0, 0.0, 1.0);
-    }
-    if ((abs((len2_ - 1.0)) <= 1e-6)) {
-        return n;
-    }
-    return (n * inversesqrt(len2_));
-}
-
-vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n_1) {
-    vec3 dir = (b - a);
-    float denom = dot(dir, n_1);
-    if (!((abs(denom) > (GRAZING * length(dir))))) {
-        return vec3((a.xy * (p_1.z / a.z)), p_1.z);
-    }
-    return (a + (dir * (dot((p_1 - a), n_1) / denom)));
-}
-
-vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
-    vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return vec4(texel_centre, 0.0);
-    }
-    return vec4(_e4, 1.0);
-}
-
-Gathered add_gathered(Gathered a_2, Gathered b_2) {
-    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
-}
-
-Gathered scale_gathered(Gathered a_3, float s) {
-    return Gathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
-}
-
-bool is_sky(float depth_1) {
-    return !((depth_1 > 0.0));
-}
-
-vec3 to_view(vec3 n_2) {
-    return n_2;
-}
-
-vec3 decode_texel(vec4 texel) {
-    return texel.xyz;
-}
-
-vec3 decode_normal(vec4 texel_1) {
-    vec3 _e1 = decode_texel(texel_1);
-    vec3 _e2 = to_view(_e1);
-    vec3 _e3 = unit_normal(_e2);
-    return _e3;
+Gathered scale_gathered(Gathered a_4, float s_5) {
+    return Gathered((a_4.occlusion * s_5), (a_4.bleed * s_5), (a_4.bent * s_5));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
@@ -235,131 +391,32 @@ float noise_jitter(ivec2 px_4) {
     return fract((0.5 + (float(index_2) * 0.618034)));
 }
 
-float bitmask_arc(float h, BitmaskSlice s_1) {
-    return (((s_1.cos_n + ((2.0 * h) * s_1.sin_n)) - cos(((2.0 * h) - s_1.n))) * 0.25);
-}
-
-BitmaskSlice bitmask_slice(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
-    BitmaskSlice s_2 = BitmaskSlice(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-    vec3 axis_raw = cross(ortho_dir, view_vec);
-    float axis_len = length(axis_raw);
-    vec3 axis = ((axis_len > 1e-12) ? (axis_raw / vec3(axis_len)) : vec3(0.0));
-    vec3 projected = (normal - (axis * dot(normal, axis)));
-    float len = length(projected);
-    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
-    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_6 = (sign_n * acos(cos_n));
-    s_2 = BitmaskSlice(n_6, sin(n_6), cos_n, 0.0, 0.0, 0.0);
-    BitmaskSlice _e42 = s_2;
-    float _e43 = bitmask_arc((n_6 - BITMASK_HALF_PI), _e42);
-    s_2.a_low = _e43;
-    float _e46 = s_2.a_low;
-    BitmaskSlice _e49 = s_2;
-    float _e50 = bitmask_arc((n_6 + BITMASK_HALF_PI), _e49);
-    s_2.total = (_e46 + _e50);
-    float _e57 = s_2.total;
-    s_2.weight = (mix(len, 1.0, 0.05) * _e57);
-    BitmaskSlice _e59 = s_2;
-    return _e59;
-}
-
-float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, BitmaskSlice s_3) {
-    float x_1 = dot(d, view_vec_1);
-    float along = max((side * dot(d, ortho_unit)), 0.0);
-    float t_2 = (side * atan(along, x_1));
-    float r2_ = max(((x_1 * x_1) + (along * along)), 1e-30);
-    float cos_2t_n = (((((x_1 * x_1) - (along * along)) * s_3.cos_n) + (((2.0 * x_1) * (side * along)) * s_3.sin_n)) / r2_);
-    float arc = (((s_3.cos_n + ((2.0 * t_2) * s_3.sin_n)) - cos_2t_n) * 0.25);
-    float u = clamp(((s_3.a_low + (side * arc)) / s_3.total), 0.0, 1.0);
-    return ((t_2 >= (s_3.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_3.n - BITMASK_HALF_PI)) ? 0.0 : u));
-}
-
-Sectors no_cover() {
-    vec4 z = vec4(0.0);
-    return Sectors(z, z, z, z, z, z, z, z);
-}
-
-vec4 cover4_(vec4 c, float first, float a_4, float b_3, float w) {
-    bool local_1 = false;
-    if ((a_4 < (first + 4.0))) {
-        local_1 = (b_3 > first);
+bool slices_reach(SliceSetup g_7) {
+    bool local_3 = false;
+    if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
+        local_3 = (g_7.radius_px < 1e30);
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e12 = local_1;
-    if (!(_e12)) {
-        return c;
-    }
-    vec4 k = vec4(first, (first + 1.0), (first + 2.0), (first + 3.0));
-    vec4 share = clamp((min(vec4(b_3), (k + vec4(1.0))) - max(vec4(a_4), k)), vec4(0.0), vec4(1.0));
-    return max(c, vec4((share * w)));
+    bool _e10 = local_3;
+    return _e10;
 }
 
-Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1) {
-    bool local_2 = false;
-    if ((hi > lo)) {
-        local_2 = (w_1 > 0.0);
-    } else {
-        local_2 = false;
-    }
-    bool _e10 = local_2;
-    if (!(_e10)) {
-        return c_1;
-    }
-    float a_5 = (lo * 32.0);
-    float b_4 = (hi * 32.0);
-    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_5, b_4, w_1);
-    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_5, b_4, w_1);
-    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_5, b_4, w_1);
-    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_5, b_4, w_1);
-    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_5, b_4, w_1);
-    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_5, b_4, w_1);
-    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_5, b_4, w_1);
-    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_5, b_4, w_1);
-    return Sectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
-}
-
-float sector_count4_(vec4 c_2) {
-    vec4 counted = clamp(((2.0 * c_2) - vec4(0.5)), vec4(0.0), vec4(1.0));
-    return dot(counted, vec4(1.0));
-}
-
-float covered_share(Sectors c_3) {
-    float _e2 = sector_count4_(c_3.s0_);
-    float _e4 = sector_count4_(c_3.s1_);
-    float _e7 = sector_count4_(c_3.s2_);
-    float _e10 = sector_count4_(c_3.s3_);
-    float _e13 = sector_count4_(c_3.s4_);
-    float _e16 = sector_count4_(c_3.s5_);
-    float _e19 = sector_count4_(c_3.s6_);
-    float _e22 = sector_count4_(c_3.s7_);
-    float counted_1 = (((((((_e2 + _e4) + _e7) + _e10) + _e13) + _e16) + _e19) + _e22);
-    return (counted_1 / 32.0);
-}
-
-Slab no_slab() {
-    return Slab(0.0, 0.0, 0.0, vec3(0.0));
-}
-
-vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s_4, ivec2 t_1) {
-    return vec3(0.0);
-}
-
-vec2 pack_ao(Gathered g) {
-    return vec2(g.occlusion, 1.0);
+vec2 pack_ao(Gathered g_8) {
+    return vec2(g_8.occlusion, 1.0);
 }
 
 vec2 sky_texel() {
     return vec2(0.0);
 }
 
-Gathered load_ao(ivec2 px_6) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_6, 0);
+Gathered load_ao(ivec2 px_7) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_7, 0);
     return Gathered(_e3.x, vec3(0.0), vec3(0.0));
 }
 
-AoTap load_ao_tap(ivec2 px_7) {
-    vec4 texel_2 = texelFetch(_group_0_binding_4_fs, px_7, 0);
+AoTap load_ao_tap(ivec2 px_8) {
+    vec4 texel_2 = texelFetch(_group_0_binding_4_fs, px_8, 0);
     return AoTap(Gathered(texel_2.x, vec3(0.0), vec3(0.0)), texel_2.y);
 }
 
@@ -367,7 +424,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_8) {
+vec3 bounced(float visibility_1, ivec2 px_9) {
     return vec3(visibility_1);
 }
 
@@ -379,24 +436,23 @@ void main() {
     int x = 0;
     ivec2 _e1 = pixel_of(frag_coord_1);
     ivec2 _e2 = gbuffer_size();
-    float _e3 = load_depth(_e1);
-    bool _e4 = is_sky(_e3);
-    if (_e4) {
-        vec2 _e5 = sky_texel();
-        _fs2p_location0 = _e5;
+    AoTap _e3 = load_ao_tap(_e1);
+    if ((_e3.weight == 0.0)) {
+        vec2 _e7 = sky_texel();
+        _fs2p_location0 = _e7;
         return;
     }
-    Gathered _e6 = nothing_gathered();
-    sum = _e6;
+    Gathered _e8 = nothing_gathered();
+    sum = _e8;
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            int _e36 = y;
-            y = (_e36 + 1);
+            int _e49 = y;
+            y = (_e49 + 1);
         }
         loop_init = false;
-        int _e12 = y;
-        if ((_e12 < 2)) {
+        int _e14 = y;
+        if ((_e14 < 2)) {
         } else {
             break;
         }
@@ -405,37 +461,37 @@ void main() {
             bool loop_init_1 = true;
             while(true) {
                 if (!loop_init_1) {
-                    int _e33 = x;
-                    x = (_e33 + 1);
+                    int _e46 = x;
+                    x = (_e46 + 1);
                 }
                 loop_init_1 = false;
-                int _e17 = x;
-                if ((_e17 < 2)) {
+                int _e19 = x;
+                if ((_e19 < 2)) {
                 } else {
                     break;
                 }
                 {
-                    int _e20 = x;
-                    int _e21 = y;
-                    ivec2 t_3 = (_e1 + ivec2(_e20, _e21));
-                    bool _e24 = in_image(t_3, _e2);
-                    if (_e24) {
-                        AoTap _e25 = load_ao_tap(t_3);
-                        Gathered _e26 = sum;
-                        Gathered _e28 = add_gathered(_e26, _e25.ao);
-                        sum = _e28;
-                        float _e29 = count;
-                        count = (_e29 + _e25.weight);
-                    }
+                    int _e22 = x;
+                    int _e23 = y;
+                    ivec2 t_3 = (_e1 + ivec2(_e22, _e23));
+                    bool _e26 = in_image(t_3, _e2);
+                    float inside = (_e26 ? 1.0 : 0.0);
+                    AoTap _e36 = load_ao_tap(min(max(t_3, ivec2(0)), (_e2 - ivec2(1))));
+                    Gathered _e37 = sum;
+                    Gathered _e39 = scale_gathered(_e36.ao, inside);
+                    Gathered _e40 = add_gathered(_e37, _e39);
+                    sum = _e40;
+                    float _e41 = count;
+                    count = (_e41 + (_e36.weight * inside));
                 }
             }
         }
     }
-    Gathered _e38 = sum;
-    float _e39 = count;
-    Gathered _e42 = scale_gathered(_e38, (1.0 / _e39));
-    vec2 _e43 = pack_ao(_e42);
-    _fs2p_location0 = _e43;
+    Gathered _e51 = sum;
+    float _e52 = count;
+    Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
+    vec2 _e56 = pack_ao(_e55);
+    _fs2p_location0 = _e56;
     return;
 }
 

@@ -28,14 +28,32 @@ struct ViewRay {
     vec3 a;
     vec3 b;
 };
-struct Gathered {
-    float occlusion;
-    vec3 bleed;
-    vec3 bent;
+struct SliceSetup {
+    vec2 centre;
+    ivec2 size;
+    vec3 p;
+    vec3 n;
+    vec3 view_vec;
+    ViewRay ray0_;
+    ViewRay ray_dx;
+    ViewRay ray_dy;
+    float falloff_mul;
+    float falloff_add;
+    float radius_px;
+    float min_s;
+    vec2 rot;
+    float jitter;
 };
-struct AoTap {
-    Gathered ao;
-    float weight;
+struct SliceSums {
+    float occluded;
+    float total;
+    vec3 bleed;
+};
+struct SliceDirection {
+    vec2 dir;
+    vec2 omega;
+    vec3 ortho_dir;
+    ViewRay ray_step;
 };
 struct BitmaskSlice {
     float n;
@@ -44,6 +62,11 @@ struct BitmaskSlice {
     float a_low;
     float total;
     float weight;
+};
+struct SliceAt {
+    SliceDirection d;
+    vec3 ortho_unit;
+    BitmaskSlice slice;
 };
 struct Sectors {
     vec4 s0_;
@@ -55,24 +78,37 @@ struct Sectors {
     vec4 s6_;
     vec4 s7_;
 };
+struct StepSums {
+    Sectors cover;
+    vec3 bleed;
+};
 struct Slab {
     float lo;
     float hi;
     float weight;
     vec3 bleed;
 };
+struct Gathered {
+    float occlusion;
+    vec3 bleed;
+    vec3 bent;
+};
+struct AoTap {
+    Gathered ao;
+    float weight;
+};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
-const uint BITMASK_SLICES = 1u;
-const uint BITMASK_STEPS = 2u;
+const uint SLICES = 1u;
+const uint STEPS = 2u;
+const float PI = 3.1415927;
+const float BITMASK_HALF_PI = 1.5707964;
 const float GRAZING = 1e-6;
+const uint BITMASK_SECTORS = 32u;
 const float RAY_NEAR_DEPTH = 1.0;
 const float RAY_FAR_DEPTH = 0.5;
 const float SKY_DEPTH = 0.0;
-const uint BITMASK_SECTORS = 32u;
-const float BITMASK_HALF_PI = 1.5707964;
-const float BITMASK_PIXEL_TOO_CLOSE = 1.3;
-const float BITMASK_PI = 3.1415927;
+const float PIXEL_TOO_CLOSE = 1.3;
 
 layout(std140) uniform Params_block_0Fragment { Params _group_0_binding_0_fs; };
 
@@ -82,8 +118,331 @@ uniform highp sampler2D _group_0_binding_2_fs;
 
 layout(location = 0) out vec2 _fs2p_location0;
 
-vec2 noise_rotation_at(uint i) {
-    switch(i) {
+SliceDirection slice_direction(SliceSetup g, uint slice) {
+    float phi = (((float(slice) + 0.5) / 1.0) * PI);
+    vec2 base = vec2(cos(phi), sin(phi));
+    vec2 dir = vec2(((g.rot.x * base.x) - (g.rot.y * base.y)), ((g.rot.y * base.x) + (g.rot.x * base.y)));
+    vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
+    vec3 direction_vec = vec3(dir, 0.0);
+    vec3 ortho_dir_1 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
+    ViewRay ray_step = ViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
+    return SliceDirection(dir, omega, ortho_dir_1, ray_step);
+}
+
+float bitmask_arc(float h, BitmaskSlice s) {
+    return (((s.cos_n + ((2.0 * h) * s.sin_n)) - cos(((2.0 * h) - s.n))) * 0.25);
+}
+
+BitmaskSlice bitmask_slice(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
+    BitmaskSlice s_1 = BitmaskSlice(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    vec3 axis_raw = cross(ortho_dir, view_vec);
+    float axis_len = length(axis_raw);
+    vec3 axis = ((axis_len > 1e-12) ? (axis_raw / vec3(axis_len)) : vec3(0.0));
+    vec3 projected = (normal - (axis * dot(normal, axis)));
+    float len = length(projected);
+    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
+    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
+    float n_7 = (sign_n * acos(cos_n));
+    s_1 = BitmaskSlice(n_7, sin(n_7), cos_n, 0.0, 0.0, 0.0);
+    BitmaskSlice _e42 = s_1;
+    float _e43 = bitmask_arc((n_7 - BITMASK_HALF_PI), _e42);
+    s_1.a_low = _e43;
+    float _e46 = s_1.a_low;
+    BitmaskSlice _e49 = s_1;
+    float _e50 = bitmask_arc((n_7 + BITMASK_HALF_PI), _e49);
+    s_1.total = (_e46 + _e50);
+    float _e57 = s_1.total;
+    s_1.weight = (mix(len, 1.0, 0.05) * _e57);
+    BitmaskSlice _e59 = s_1;
+    return _e59;
+}
+
+float step_distance(SliceSetup g_1, uint slice_1, uint step_) {
+    float step_noise = fract((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e18 = _group_0_binding_0_fs.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 2.0), _e18) + g_1.min_s);
+}
+
+bool sample_is_finite(vec2 pixel) {
+    return all(lessThan(abs(pixel), vec2(1e30)));
+}
+
+Slab no_slab() {
+    return Slab(0.0, 0.0, 0.0, vec3(0.0));
+}
+
+ivec2 sample_texel(vec2 pixel_1, ivec2 size) {
+    return ivec2(clamp(floor(pixel_1), vec2(0.0), vec2((size - ivec2(1)))));
+}
+
+float load_depth(ivec2 px) {
+    vec4 _e3 = texelFetch(_group_0_binding_1_fs, px, 0);
+    return _e3.x;
+}
+
+bool is_sky(float depth) {
+    return !((depth > 0.0));
+}
+
+vec3 unproject(vec2 pixel_2, float ndc_z, vec2 size_1) {
+    vec2 ndc = vec2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
+    mat4x4 _e22 = _group_0_binding_0_fs.inv_proj;
+    vec4 h_1 = (_e22 * vec4(ndc, ndc_z, 1.0));
+    return (h_1.xyz / vec3(h_1.w));
+}
+
+vec3 view_position(vec2 pixel_3, float depth_1, vec2 size_2) {
+    vec3 _e3 = unproject(pixel_3, depth_1, size_2);
+    return _e3;
+}
+
+vec3 unit_normal(vec3 n) {
+    float len2_ = dot(n, n);
+    if (!((len2_ > 1e-12))) {
+        return vec3(0.0, 0.0, 1.0);
+    }
+    if ((abs((len2_ - 1.0)) <= 1e-6)) {
+        return n;
+    }
+    return (n * inversesqrt(len2_));
+}
+
+vec3 to_view(vec3 n_1) {
+    return n_1;
+}
+
+vec3 decode_texel(vec4 texel) {
+    return texel.xyz;
+}
+
+vec3 decode_normal(vec4 texel_1) {
+    vec3 _e1 = decode_texel(texel_1);
+    vec3 _e2 = to_view(_e1);
+    vec3 _e3 = unit_normal(_e2);
+    return _e3;
+}
+
+vec3 load_normal(ivec2 px_1) {
+    vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_1, 0);
+    vec3 _e4 = decode_normal(_e3);
+    return _e4;
+}
+
+vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p, vec3 n_2) {
+    vec3 dir_1 = (b - a);
+    float denom = dot(dir_1, n_2);
+    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
+        return vec3((a.xy * (p.z / a.z)), p.z);
+    }
+    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+}
+
+vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
+    vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
+    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
+        return vec4(texel_centre, 0.0);
+    }
+    return vec4(_e4, 1.0);
+}
+
+vec4 slice_surface(ivec2 t, vec2 pixel_4, ViewRay ray, ivec2 size_3) {
+    float _e4 = load_depth(t);
+    bool _e5 = is_sky(_e4);
+    if (_e5) {
+        return vec4(0.0);
+    }
+    vec3 _e13 = view_position((vec2(t) + vec2(0.5)), _e4, vec2(size_3));
+    vec3 _e14 = load_normal(t);
+    vec4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
+    return _e17;
+}
+
+float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, BitmaskSlice s_2) {
+    float x_1 = dot(d, view_vec_1);
+    float along = max((side * dot(d, ortho_unit)), 0.0);
+    float t_2 = (side * atan(along, x_1));
+    float r2_ = max(((x_1 * x_1) + (along * along)), 1e-30);
+    float cos_2t_n = (((((x_1 * x_1) - (along * along)) * s_2.cos_n) + (((2.0 * x_1) * (side * along)) * s_2.sin_n)) / r2_);
+    float arc = (((s_2.cos_n + ((2.0 * t_2) * s_2.sin_n)) - cos_2t_n) * 0.25);
+    float u = clamp(((s_2.a_low + (side * arc)) / s_2.total), 0.0, 1.0);
+    return ((t_2 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
+}
+
+vec3 bleed_term(vec3 p_1, vec3 n_3, vec3 s_3, ivec2 t_1) {
+    return vec3(0.0);
+}
+
+Slab bitmask_slab(vec2 pixel_5, ViewRay ray_1, ivec2 size_4, vec3 p_2, vec3 n_4, vec3 view_vec_2, vec3 ortho_unit_1, float side_1, BitmaskSlice slice_2, float falloff_mul, float falloff_add) {
+    bool _e11 = sample_is_finite(pixel_5);
+    if (!(_e11)) {
+        Slab _e13 = no_slab();
+        return _e13;
+    }
+    ivec2 _e14 = sample_texel(pixel_5, size_4);
+    vec4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
+    if ((_e15.w == 0.0)) {
+        Slab _e19 = no_slab();
+        return _e19;
+    }
+    vec3 s_6 = _e15.xyz;
+    vec3 delta = (s_6 - p_2);
+    float dist = length(delta);
+    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
+        Slab _e31 = no_slab();
+        return _e31;
+    }
+    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float _e37 = bitmask_position(delta, view_vec_2, ortho_unit_1, side_1, slice_2);
+    float _e40 = _group_0_binding_0_fs.thickness;
+    float _e43 = bitmask_position((delta - (view_vec_2 * _e40)), view_vec_2, ortho_unit_1, side_1, slice_2);
+    vec3 _e46 = bleed_term(p_2, n_4, s_6, _e14);
+    return Slab(min(_e37, _e43), max(_e37, _e43), weight, (_e46 * weight));
+}
+
+ViewRay sample_ray(SliceSetup g_2, SliceDirection d_1, float s_4) {
+    return ViewRay((g_2.ray0_.a + (d_1.ray_step.a * s_4)), (g_2.ray0_.b + (d_1.ray_step.b * s_4)));
+}
+
+vec4 cover4_(vec4 c, float first, float a_2, float b_2, float w) {
+    bool local = false;
+    if ((a_2 < (first + 4.0))) {
+        local = (b_2 > first);
+    } else {
+        local = false;
+    }
+    bool _e12 = local;
+    if (!(_e12)) {
+        return c;
+    }
+    vec4 k = vec4(first, (first + 1.0), (first + 2.0), (first + 3.0));
+    vec4 share = clamp((min(vec4(b_2), (k + vec4(1.0))) - max(vec4(a_2), k)), vec4(0.0), vec4(1.0));
+    return max(c, vec4((share * w)));
+}
+
+Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1) {
+    bool local_1 = false;
+    if ((hi > lo)) {
+        local_1 = (w_1 > 0.0);
+    } else {
+        local_1 = false;
+    }
+    bool _e10 = local_1;
+    if (!(_e10)) {
+        return c_1;
+    }
+    float a_5 = (lo * 32.0);
+    float b_4 = (hi * 32.0);
+    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_5, b_4, w_1);
+    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_5, b_4, w_1);
+    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_5, b_4, w_1);
+    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_5, b_4, w_1);
+    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_5, b_4, w_1);
+    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_5, b_4, w_1);
+    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_5, b_4, w_1);
+    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_5, b_4, w_1);
+    return Sectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
+}
+
+StepSums step_sums(SliceSetup g_3, uint slice_3, SliceAt at, uint step_1, StepSums acc) {
+    float _e5 = step_distance(g_3, slice_3, step_1);
+    ViewRay _e12 = sample_ray(g_3, at.d, _e5);
+    Slab _e22 = bitmask_slab((g_3.centre + (at.d.omega * _e5)), _e12, g_3.size, g_3.p, g_3.n, g_3.view_vec, at.ortho_unit, 1.0, at.slice, g_3.falloff_mul, g_3.falloff_add);
+    ViewRay _e31 = sample_ray(g_3, at.d, -(_e5));
+    Slab _e41 = bitmask_slab((g_3.centre + (at.d.omega * -(_e5))), _e31, g_3.size, g_3.p, g_3.n, g_3.view_vec, at.ortho_unit, -1.0, at.slice, g_3.falloff_mul, g_3.falloff_add);
+    Sectors _e46 = cover_slab(acc.cover, _e22.lo, _e22.hi, _e22.weight);
+    Sectors _e50 = cover_slab(_e46, _e41.lo, _e41.hi, _e41.weight);
+    return StepSums(_e50, ((acc.bleed + _e22.bleed) + _e41.bleed));
+}
+
+StepSums each_step(SliceSetup g_4, uint slice_4, SliceAt at_1, StepSums sums) {
+    StepSums acc_1 = StepSums(Sectors(vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0)), vec3(0.0));
+    uint i = 0u;
+    acc_1 = sums;
+    bool loop_init = true;
+    while(true) {
+        if (!loop_init) {
+            uint _e14 = i;
+            i = (_e14 + 1u);
+        }
+        loop_init = false;
+        uint _e7 = i;
+        if ((_e7 < STEPS)) {
+        } else {
+            break;
+        }
+        {
+            uint _e10 = i;
+            StepSums _e11 = acc_1;
+            StepSums _e12 = step_sums(g_4, slice_4, at_1, _e10, _e11);
+            acc_1 = _e12;
+        }
+    }
+    StepSums _e16 = acc_1;
+    return _e16;
+}
+
+Sectors no_cover() {
+    vec4 z = vec4(0.0);
+    return Sectors(z, z, z, z, z, z, z, z);
+}
+
+float sector_count4_(vec4 c_2) {
+    vec4 counted = clamp(((2.0 * c_2) - vec4(0.5)), vec4(0.0), vec4(1.0));
+    return dot(counted, vec4(1.0));
+}
+
+float covered_share(Sectors c_3) {
+    float _e2 = sector_count4_(c_3.s0_);
+    float _e4 = sector_count4_(c_3.s1_);
+    float _e7 = sector_count4_(c_3.s2_);
+    float _e10 = sector_count4_(c_3.s3_);
+    float _e13 = sector_count4_(c_3.s4_);
+    float _e16 = sector_count4_(c_3.s5_);
+    float _e19 = sector_count4_(c_3.s6_);
+    float _e22 = sector_count4_(c_3.s7_);
+    float counted_1 = (((((((_e2 + _e4) + _e7) + _e10) + _e13) + _e16) + _e19) + _e22);
+    return (counted_1 / 32.0);
+}
+
+SliceSums slice_sums(SliceSetup g_5, uint slice_5, SliceSums acc_2) {
+    SliceDirection _e3 = slice_direction(g_5, slice_5);
+    vec3 ortho_unit_2 = (_e3.ortho_dir / vec3(max(length(_e3.ortho_dir), 1e-20)));
+    BitmaskSlice _e14 = bitmask_slice(g_5.n, g_5.view_vec, _e3.ortho_dir);
+    Sectors _e16 = no_cover();
+    StepSums _e19 = each_step(g_5, slice_5, SliceAt(_e3, ortho_unit_2, _e14), StepSums(_e16, acc_2.bleed));
+    float _e23 = covered_share(_e19.cover);
+    return SliceSums((acc_2.occluded + (_e14.weight * _e23)), (acc_2.total + _e14.weight), _e19.bleed);
+}
+
+SliceSums each_slice(SliceSetup g_6, SliceSums sums_1) {
+    SliceSums acc_3 = SliceSums(0.0, 0.0, vec3(0.0));
+    uint i_1 = 0u;
+    acc_3 = sums_1;
+    bool loop_init_1 = true;
+    while(true) {
+        if (!loop_init_1) {
+            uint _e12 = i_1;
+            i_1 = (_e12 + 1u);
+        }
+        loop_init_1 = false;
+        uint _e5 = i_1;
+        if ((_e5 < SLICES)) {
+        } else {
+            break;
+        }
+        {
+            uint _e8 = i_1;
+            SliceSums _e9 = acc_3;
+            SliceSums _e10 = slice_sums(g_6, _e8, _e9);
+            acc_3 = _e10;
+        }
+    }
+    SliceSums _e14 = acc_3;
+    return _e14;
+}
+
+vec2 noise_rotation_at(uint i_2) {
+    switch(i_2) {
         case 0u: {
             return vec2(0.71604025, -0.698059);
         }
@@ -147,108 +506,30 @@ ivec2 gbuffer_size() {
     return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
 }
 
-bool in_image(ivec2 px, ivec2 size) {
-    bool local = false;
-    if (all(greaterThanEqual(px, ivec2(0)))) {
-        local = all(lessThan(px, size));
+bool in_image(ivec2 px_2, ivec2 size_5) {
+    bool local_2 = false;
+    if (all(greaterThanEqual(px_2, ivec2(0)))) {
+        local_2 = all(lessThan(px_2, size_5));
     } else {
-        local = false;
+        local_2 = false;
     }
-    bool _e11 = local;
+    bool _e11 = local_2;
     return _e11;
 }
 
-ivec2 sample_texel(vec2 pixel, ivec2 size_1) {
-    return ivec2(clamp(floor(pixel), vec2(0.0), vec2((size_1 - ivec2(1)))));
-}
-
-bool sample_is_finite(vec2 pixel_1) {
-    return all(lessThan(abs(pixel_1), vec2(1e30)));
-}
-
-float load_depth(ivec2 px_1) {
-    vec4 _e3 = texelFetch(_group_0_binding_1_fs, px_1, 0);
-    return _e3.x;
-}
-
-vec3 unproject(vec2 pixel_2, float ndc_z, vec2 size_2) {
-    vec2 ndc = vec2((((pixel_2.x / size_2.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_2.y) * 2.0))));
-    mat4x4 _e22 = _group_0_binding_0_fs.inv_proj;
-    vec4 h_1 = (_e22 * vec4(ndc, ndc_z, 1.0));
-    return (h_1.xyz / vec3(h_1.w));
-}
-
-vec3 unit_normal(vec3 n) {
-    float len2_ = dot(n, n);
-    if (!((len2_ > 1e-12))) {
-        return vec3(0.0, 0.0, 1.0);
-    }
-    if ((abs((len2_ - 1.0)) <= 1e-6)) {
-        return n;
-    }
-    return (n * inversesqrt(len2_));
-}
-
-float pixels_per_unit(vec3 p, vec2 size_3) {
+float pixels_per_unit(vec3 p_3, vec2 size_6) {
     mat4x4 _e4 = _group_0_binding_0_fs.proj;
-    float w_2 = (_e4 * vec4(p, 1.0)).w;
+    float w_2 = (_e4 * vec4(p_3, 1.0)).w;
     float _e16 = _group_0_binding_0_fs.proj[1][1];
-    return (((0.5 * size_3.y) * abs(_e16)) / max(w_2, 1e-30));
+    return (((0.5 * size_6.y) * abs(_e16)) / max(w_2, 1e-30));
 }
 
-vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n_1) {
-    vec3 dir = (b - a);
-    float denom = dot(dir, n_1);
-    if (!((abs(denom) > (GRAZING * length(dir))))) {
-        return vec3((a.xy * (p_1.z / a.z)), p_1.z);
-    }
-    return (a + (dir * (dot((p_1 - a), n_1) / denom)));
+Gathered add_gathered(Gathered a_3, Gathered b_3) {
+    return Gathered((a_3.occlusion + b_3.occlusion), (a_3.bleed + b_3.bleed), (a_3.bent + b_3.bent));
 }
 
-vec3 view_position(vec2 pixel_3, float depth, vec2 size_4) {
-    vec3 _e3 = unproject(pixel_3, depth, size_4);
-    return _e3;
-}
-
-vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
-    vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return vec4(texel_centre, 0.0);
-    }
-    return vec4(_e4, 1.0);
-}
-
-Gathered add_gathered(Gathered a_2, Gathered b_2) {
-    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
-}
-
-Gathered scale_gathered(Gathered a_3, float s) {
-    return Gathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
-}
-
-bool is_sky(float depth_1) {
-    return !((depth_1 > 0.0));
-}
-
-vec3 to_view(vec3 n_2) {
-    return n_2;
-}
-
-vec3 decode_texel(vec4 texel) {
-    return texel.xyz;
-}
-
-vec3 decode_normal(vec4 texel_1) {
-    vec3 _e1 = decode_texel(texel_1);
-    vec3 _e2 = to_view(_e1);
-    vec3 _e3 = unit_normal(_e2);
-    return _e3;
-}
-
-vec3 load_normal(ivec2 px_2) {
-    vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_2, 0);
-    vec3 _e4 = decode_normal(_e3);
-    return _e4;
+Gathered scale_gathered(Gathered a_4, float s_5) {
+    return Gathered((a_4.occlusion * s_5), (a_4.bleed * s_5), (a_4.bent * s_5));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
@@ -262,164 +543,7 @@ float noise_jitter(ivec2 px_4) {
     return fract((0.5 + (float(index_2) * 0.618034)));
 }
 
-float bitmask_arc(float h, BitmaskSlice s_1) {
-    return (((s_1.cos_n + ((2.0 * h) * s_1.sin_n)) - cos(((2.0 * h) - s_1.n))) * 0.25);
-}
-
-BitmaskSlice bitmask_slice(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
-    BitmaskSlice s_2 = BitmaskSlice(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-    vec3 axis_raw = cross(ortho_dir, view_vec);
-    float axis_len = length(axis_raw);
-    vec3 axis = ((axis_len > 1e-12) ? (axis_raw / vec3(axis_len)) : vec3(0.0));
-    vec3 projected = (normal - (axis * dot(normal, axis)));
-    float len = length(projected);
-    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
-    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_6 = (sign_n * acos(cos_n));
-    s_2 = BitmaskSlice(n_6, sin(n_6), cos_n, 0.0, 0.0, 0.0);
-    BitmaskSlice _e42 = s_2;
-    float _e43 = bitmask_arc((n_6 - BITMASK_HALF_PI), _e42);
-    s_2.a_low = _e43;
-    float _e46 = s_2.a_low;
-    BitmaskSlice _e49 = s_2;
-    float _e50 = bitmask_arc((n_6 + BITMASK_HALF_PI), _e49);
-    s_2.total = (_e46 + _e50);
-    float _e57 = s_2.total;
-    s_2.weight = (mix(len, 1.0, 0.05) * _e57);
-    BitmaskSlice _e59 = s_2;
-    return _e59;
-}
-
-float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, BitmaskSlice s_3) {
-    float x_1 = dot(d, view_vec_1);
-    float along = max((side * dot(d, ortho_unit)), 0.0);
-    float t_2 = (side * atan(along, x_1));
-    float r2_ = max(((x_1 * x_1) + (along * along)), 1e-30);
-    float cos_2t_n = (((((x_1 * x_1) - (along * along)) * s_3.cos_n) + (((2.0 * x_1) * (side * along)) * s_3.sin_n)) / r2_);
-    float arc = (((s_3.cos_n + ((2.0 * t_2) * s_3.sin_n)) - cos_2t_n) * 0.25);
-    float u = clamp(((s_3.a_low + (side * arc)) / s_3.total), 0.0, 1.0);
-    return ((t_2 >= (s_3.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_3.n - BITMASK_HALF_PI)) ? 0.0 : u));
-}
-
-Sectors no_cover() {
-    vec4 z = vec4(0.0);
-    return Sectors(z, z, z, z, z, z, z, z);
-}
-
-vec4 cover4_(vec4 c, float first, float a_4, float b_3, float w) {
-    bool local_1 = false;
-    if ((a_4 < (first + 4.0))) {
-        local_1 = (b_3 > first);
-    } else {
-        local_1 = false;
-    }
-    bool _e12 = local_1;
-    if (!(_e12)) {
-        return c;
-    }
-    vec4 k = vec4(first, (first + 1.0), (first + 2.0), (first + 3.0));
-    vec4 share = clamp((min(vec4(b_3), (k + vec4(1.0))) - max(vec4(a_4), k)), vec4(0.0), vec4(1.0));
-    return max(c, vec4((share * w)));
-}
-
-Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1) {
-    bool local_2 = false;
-    if ((hi > lo)) {
-        local_2 = (w_1 > 0.0);
-    } else {
-        local_2 = false;
-    }
-    bool _e10 = local_2;
-    if (!(_e10)) {
-        return c_1;
-    }
-    float a_5 = (lo * 32.0);
-    float b_4 = (hi * 32.0);
-    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_5, b_4, w_1);
-    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_5, b_4, w_1);
-    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_5, b_4, w_1);
-    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_5, b_4, w_1);
-    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_5, b_4, w_1);
-    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_5, b_4, w_1);
-    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_5, b_4, w_1);
-    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_5, b_4, w_1);
-    return Sectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
-}
-
-float sector_count4_(vec4 c_2) {
-    vec4 counted = clamp(((2.0 * c_2) - vec4(0.5)), vec4(0.0), vec4(1.0));
-    return dot(counted, vec4(1.0));
-}
-
-float covered_share(Sectors c_3) {
-    float _e2 = sector_count4_(c_3.s0_);
-    float _e4 = sector_count4_(c_3.s1_);
-    float _e7 = sector_count4_(c_3.s2_);
-    float _e10 = sector_count4_(c_3.s3_);
-    float _e13 = sector_count4_(c_3.s4_);
-    float _e16 = sector_count4_(c_3.s5_);
-    float _e19 = sector_count4_(c_3.s6_);
-    float _e22 = sector_count4_(c_3.s7_);
-    float counted_1 = (((((((_e2 + _e4) + _e7) + _e10) + _e13) + _e16) + _e19) + _e22);
-    return (counted_1 / 32.0);
-}
-
-vec4 slice_surface(ivec2 t, vec2 pixel_4, ViewRay ray, ivec2 size_5) {
-    float _e4 = load_depth(t);
-    bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return vec4(0.0);
-    }
-    vec3 _e13 = view_position((vec2(t) + vec2(0.5)), _e4, vec2(size_5));
-    vec3 _e14 = load_normal(t);
-    vec4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
-}
-
-Slab no_slab() {
-    return Slab(0.0, 0.0, 0.0, vec3(0.0));
-}
-
-vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s_4, ivec2 t_1) {
-    return vec3(0.0);
-}
-
-Slab bitmask_slab(vec2 pixel_5, ViewRay ray_1, ivec2 size_6, vec3 p_3, vec3 n_4, vec3 view_vec_2, vec3 ortho_unit_1, float side_1, BitmaskSlice slice, float falloff_mul, float falloff_add) {
-    bool _e11 = sample_is_finite(pixel_5);
-    if (!(_e11)) {
-        Slab _e13 = no_slab();
-        return _e13;
-    }
-    ivec2 _e14 = sample_texel(pixel_5, size_6);
-    vec4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_6);
-    if ((_e15.w == 0.0)) {
-        Slab _e19 = no_slab();
-        return _e19;
-    }
-    vec3 s_5 = _e15.xyz;
-    vec3 delta = (s_5 - p_3);
-    float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_3.z)))))) {
-        Slab _e31 = no_slab();
-        return _e31;
-    }
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float _e37 = bitmask_position(delta, view_vec_2, ortho_unit_1, side_1, slice);
-    float _e40 = _group_0_binding_0_fs.thickness;
-    float _e43 = bitmask_position((delta - (view_vec_2 * _e40)), view_vec_2, ortho_unit_1, side_1, slice);
-    vec3 _e46 = bleed_term(p_3, n_4, s_5, _e14);
-    return Slab(min(_e37, _e43), max(_e37, _e43), weight, (_e46 * weight));
-}
-
-Gathered gather(ivec2 px_5, ivec2 size_7, vec3 p_4, vec3 n_5) {
-    bool local_3 = false;
-    float occluded = 0.0;
-    float total = 0.0;
-    vec3 bleed = vec3(0.0);
-    uint slice_i = 0u;
-    Sectors cover = Sectors(vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
-    uint step_ = 0u;
-    uint j = 0u;
+SliceSetup slice_setup(ivec2 px_5, ivec2 size_7, vec3 p_4, vec3 n_5) {
     vec2 sizef = vec2(size_7);
     vec2 centre = (vec2(px_5) + vec2(0.5));
     vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
@@ -431,118 +555,43 @@ Gathered gather(ivec2 px_5, ivec2 size_7, vec3 p_4, vec3 n_5) {
     vec3 _e36 = view_position((centre + vec2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
     vec3 _e44 = view_position((centre + vec2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
-    vec3 view_vec_3 = normalize((ray0_.a - ray0_.b));
-    float _e54 = _group_0_binding_0_fs.radius;
-    float _e57 = _group_0_binding_0_fs.radius_multiplier;
-    float effect_radius = (_e54 * _e57);
+    float _e50 = _group_0_binding_0_fs.radius;
+    float _e53 = _group_0_binding_0_fs.radius_multiplier;
+    float effect_radius = (_e50 * _e53);
+    float _e57 = _group_0_binding_0_fs.falloff_range;
+    float falloff_range = (_e57 * effect_radius);
     float _e61 = _group_0_binding_0_fs.falloff_range;
-    float falloff_range = (_e61 * effect_radius);
-    float _e65 = _group_0_binding_0_fs.falloff_range;
-    float falloff_from = (effect_radius * (1.0 - _e65));
-    float falloff_mul_1 = (-1.0 / falloff_range);
-    float falloff_add_1 = ((falloff_from / falloff_range) + 1.0);
-    float _e74 = pixels_per_unit(p_4, sizef);
-    float radius_px = (effect_radius * _e74);
-    if ((radius_px >= BITMASK_PIXEL_TOO_CLOSE)) {
-        local_3 = (radius_px < 1e30);
+    float falloff_from = (effect_radius * (1.0 - _e61));
+    float _e65 = pixels_per_unit(p_4, sizef);
+    float radius_px = (effect_radius * _e65);
+    vec2 _e78 = noise_rotation(px_5);
+    float _e79 = noise_jitter(px_5);
+    return SliceSetup(centre, size_7, p_4, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+}
+
+bool slices_reach(SliceSetup g_7) {
+    bool local_3 = false;
+    if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
+        local_3 = (g_7.radius_px < 1e30);
     } else {
         local_3 = false;
     }
-    bool _e83 = local_3;
-    if (!(_e83)) {
-        return Gathered(0.0, vec3(0.0), vec3(0.0));
-    }
-    float min_s = (BITMASK_PIXEL_TOO_CLOSE / radius_px);
-    vec2 _e93 = noise_rotation(px_5);
-    float _e94 = noise_jitter(px_5);
-    bool loop_init = true;
-    while(true) {
-        if (!loop_init) {
-            uint _e242 = slice_i;
-            slice_i = (_e242 + 1u);
-        }
-        loop_init = false;
-        uint _e104 = slice_i;
-        if ((_e104 < BITMASK_SLICES)) {
-        } else {
-            break;
-        }
-        {
-            uint _e107 = slice_i;
-            float phi = (((float(_e107) + 0.5) / 1.0) * BITMASK_PI);
-            vec2 base = vec2(cos(phi), sin(phi));
-            vec2 dir_1 = vec2(((_e93.x * base.x) - (_e93.y * base.y)), ((_e93.y * base.x) + (_e93.x * base.y)));
-            vec2 omega = (vec2(dir_1.x, (-1.0 * dir_1.y)) * radius_px);
-            vec3 direction_vec = vec3(dir_1, 0.0);
-            vec3 ortho_dir_1 = (direction_vec - (dot(direction_vec, view_vec_3) * view_vec_3));
-            vec3 ortho_unit_2 = (ortho_dir_1 / vec3(max(length(ortho_dir_1), 1e-20)));
-            BitmaskSlice _e149 = bitmask_slice(n_5, view_vec_3, ortho_dir_1);
-            ViewRay ray_step = ViewRay(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
-            Sectors _e165 = no_cover();
-            cover = _e165;
-            step_ = 0u;
-            bool loop_init_1 = true;
-            while(true) {
-                if (!loop_init_1) {
-                    uint _e230 = step_;
-                    step_ = (_e230 + 1u);
-                }
-                loop_init_1 = false;
-                uint _e169 = step_;
-                if ((_e169 < BITMASK_STEPS)) {
-                } else {
-                    break;
-                }
-                {
-                    uint _e172 = slice_i;
-                    uint _e173 = step_;
-                    float step_noise = fract((_e94 + (float((_e172 + (_e173 * BITMASK_STEPS))) * 0.618034)));
-                    uint _e182 = step_;
-                    float _e189 = _group_0_binding_0_fs.sample_distribution_power;
-                    float s_6 = (pow(((float(_e182) + step_noise) / 2.0), _e189) + min_s);
-                    j = 0u;
-                    bool loop_init_2 = true;
-                    while(true) {
-                        if (!loop_init_2) {
-                            uint _e227 = j;
-                            j = (_e227 + 1u);
-                        }
-                        loop_init_2 = false;
-                        uint _e194 = j;
-                        if ((_e194 < 2u)) {
-                        } else {
-                            break;
-                        }
-                        {
-                            uint _e197 = j;
-                            float side_2 = ((_e197 == 0u) ? 1.0 : -1.0);
-                            ViewRay ray_2 = ViewRay((ray0_.a + (ray_step.a * (s_6 * side_2))), (ray0_.b + (ray_step.b * (s_6 * side_2))));
-                            Slab _e217 = bitmask_slab((centre + (omega * (s_6 * side_2))), ray_2, size_7, p_4, n_5, view_vec_3, ortho_unit_2, side_2, _e149, falloff_mul_1, falloff_add_1);
-                            vec3 _e218 = bleed;
-                            bleed = (_e218 + _e217.bleed);
-                            Sectors _e221 = cover;
-                            Sectors _e225 = cover_slab(_e221, _e217.lo, _e217.hi, _e217.weight);
-                            cover = _e225;
-                        }
-                    }
-                }
-            }
-            float _e232 = occluded;
-            Sectors _e234 = cover;
-            float _e235 = covered_share(_e234);
-            occluded = (_e232 + (_e149.weight * _e235));
-            float _e238 = total;
-            total = (_e238 + _e149.weight);
-        }
-    }
-    float _e245 = occluded;
-    float _e246 = total;
-    vec3 _e248 = bleed;
-    return Gathered((_e245 / _e246), (_e248 / vec3(4.0)), vec3(0.0));
+    bool _e10 = local_3;
+    return _e10;
 }
 
-vec2 pack_ao(Gathered g) {
-    return vec2(g.occlusion, 1.0);
+Gathered gather(ivec2 px_6, ivec2 size_8, vec3 p_5, vec3 n_6) {
+    SliceSetup _e4 = slice_setup(px_6, size_8, p_5, n_6);
+    bool _e5 = slices_reach(_e4);
+    if (!(_e5)) {
+        return Gathered(0.0, vec3(0.0), vec3(0.0));
+    }
+    SliceSums _e18 = each_slice(_e4, SliceSums(0.0, 0.0, vec3(0.0)));
+    return Gathered((_e18.occluded / _e18.total), (_e18.bleed / vec3(4.0)), vec3(0.0));
+}
+
+vec2 pack_ao(Gathered g_8) {
+    return vec2(g_8.occlusion, 1.0);
 }
 
 vec2 sky_texel() {
@@ -553,7 +602,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_8) {
+vec3 bounced(float visibility_1, ivec2 px_9) {
     return vec3(visibility_1);
 }
 

@@ -25,15 +25,34 @@ struct ViewRay {
     b: vec3<f32>,
 }
 
-struct Gathered {
-    occlusion: f32,
-    bleed: vec3<f32>,
-    bent: vec3<f32>,
+struct SliceSetup {
+    centre: vec2<f32>,
+    size: vec2<i32>,
+    p: vec3<f32>,
+    n: vec3<f32>,
+    view_vec: vec3<f32>,
+    ray0_: ViewRay,
+    ray_dx: ViewRay,
+    ray_dy: ViewRay,
+    falloff_mul: f32,
+    falloff_add: f32,
+    radius_px: f32,
+    min_s: f32,
+    rot: vec2<f32>,
+    jitter: f32,
 }
 
-struct AoTap {
-    ao: Gathered,
-    weight: f32,
+struct SliceSums {
+    occluded: f32,
+    total: f32,
+    bleed: vec3<f32>,
+}
+
+struct SliceDirection {
+    dir: vec2<f32>,
+    omega: vec2<f32>,
+    ortho_dir: vec3<f32>,
+    ray_step: ViewRay,
 }
 
 struct BitmaskSlice {
@@ -43,6 +62,12 @@ struct BitmaskSlice {
     a_low: f32,
     total: f32,
     weight: f32,
+}
+
+struct SliceAt {
+    d: SliceDirection,
+    ortho_unit: vec3<f32>,
+    slice: BitmaskSlice,
 }
 
 struct Sectors {
@@ -56,6 +81,11 @@ struct Sectors {
     s7_: vec4<f32>,
 }
 
+struct StepSums {
+    cover: Sectors,
+    bleed: vec3<f32>,
+}
+
 struct Slab {
     lo: f32,
     hi: f32,
@@ -63,18 +93,29 @@ struct Slab {
     bleed: vec3<f32>,
 }
 
+struct Gathered {
+    occlusion: f32,
+    bleed: vec3<f32>,
+    bent: vec3<f32>,
+}
+
+struct AoTap {
+    ao: Gathered,
+    weight: f32,
+}
+
 const NDC_Y_SIGN: f32 = 1f;
 const ROWS_DOWN: f32 = 1f;
-const BITMASK_SLICES: u32 = 2u;
-const BITMASK_STEPS: u32 = 2u;
+const SLICES: u32 = 2u;
+const STEPS: u32 = 2u;
+const PI: f32 = 3.1415927f;
+const BITMASK_HALF_PI: f32 = 1.5707964f;
 const GRAZING: f32 = 0.000001f;
+const BITMASK_SECTORS: u32 = 32u;
 const RAY_NEAR_DEPTH: f32 = 1f;
 const RAY_FAR_DEPTH: f32 = 0.5f;
 const SKY_DEPTH: f32 = 0f;
-const BITMASK_SECTORS: u32 = 32u;
-const BITMASK_HALF_PI: f32 = 1.5707964f;
-const BITMASK_PIXEL_TOO_CLOSE: f32 = 1.3f;
-const BITMASK_PI: f32 = 3.1415927f;
+const PIXEL_TOO_CLOSE: f32 = 1.3f;
 
 @group(0) @binding(0) 
 var<uniform> params: Params;
@@ -87,8 +128,332 @@ var color_tex: texture_2d<f32>;
 @group(0) @binding(4) 
 var ao_tex: texture_2d<f32>;
 
-fn noise_rotation_at(i: u32) -> vec2<f32> {
-    switch i {
+fn slice_direction(g: SliceSetup, slice: u32) -> SliceDirection {
+    let phi = (((f32(slice) + 0.5f) / 2f) * PI);
+    let base = vec2<f32>(cos(phi), sin(phi));
+    let dir = vec2<f32>(((g.rot.x * base.x) - (g.rot.y * base.y)), ((g.rot.y * base.x) + (g.rot.x * base.y)));
+    let omega = (vec2<f32>(dir.x, (-1f * dir.y)) * g.radius_px);
+    let direction_vec = vec3<f32>(dir, 0f);
+    let ortho_dir_1 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
+    let ray_step = ViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
+    return SliceDirection(dir, omega, ortho_dir_1, ray_step);
+}
+
+fn bitmask_arc(h: f32, s: BitmaskSlice) -> f32 {
+    return (((s.cos_n + ((2f * h) * s.sin_n)) - cos(((2f * h) - s.n))) * 0.25f);
+}
+
+fn bitmask_slice(normal: vec3<f32>, view_vec: vec3<f32>, ortho_dir: vec3<f32>) -> BitmaskSlice {
+    var s_1: BitmaskSlice;
+
+    let axis_raw = cross(ortho_dir, view_vec);
+    let axis_len = length(axis_raw);
+    let axis = select(vec3(0f), (axis_raw / vec3(axis_len)), (axis_len > 0.000000000001f));
+    let projected = (normal - (axis * dot(normal, axis)));
+    let len = length(projected);
+    let cos_n = select(1f, clamp((dot(projected, view_vec) / len), 0f, 1f), (len > 0.000001f));
+    let sign_n = select(-1f, 1f, (dot(ortho_dir, projected) >= 0f));
+    let n_7 = (sign_n * acos(cos_n));
+    s_1 = BitmaskSlice(n_7, sin(n_7), cos_n, 0f, 0f, 0f);
+    let _e42 = s_1;
+    let _e43 = bitmask_arc((n_7 - BITMASK_HALF_PI), _e42);
+    s_1.a_low = _e43;
+    let _e46 = s_1.a_low;
+    let _e49 = s_1;
+    let _e50 = bitmask_arc((n_7 + BITMASK_HALF_PI), _e49);
+    s_1.total = (_e46 + _e50);
+    let _e57 = s_1.total;
+    s_1.weight = (mix(len, 1f, 0.05f) * _e57);
+    let _e59 = s_1;
+    return _e59;
+}
+
+fn step_distance(g_1: SliceSetup, slice_1: u32, step_: u32) -> f32 {
+    let step_noise = fract((g_1.jitter + (f32((slice_1 + (step_ * STEPS))) * 0.618034f)));
+    let _e18 = params.sample_distribution_power;
+    return (pow(((f32(step_) + step_noise) / 2f), _e18) + g_1.min_s);
+}
+
+fn sample_is_finite(pixel: vec2<f32>) -> bool {
+    return all((abs(pixel) < vec2(1000000000000000000000000000000f)));
+}
+
+fn no_slab() -> Slab {
+    return Slab(0f, 0f, 0f, vec3(0f));
+}
+
+fn sample_texel(pixel_1: vec2<f32>, size: vec2<i32>) -> vec2<i32> {
+    return vec2<i32>(clamp(floor(pixel_1), vec2(0f), vec2<f32>((size - vec2(1i)))));
+}
+
+fn load_depth(px: vec2<i32>) -> f32 {
+    let _e3 = textureLoad(depth_tex, px, 0i);
+    return _e3.x;
+}
+
+fn is_sky(depth: f32) -> bool {
+    return !((depth > 0f));
+}
+
+fn unproject(pixel_2: vec2<f32>, ndc_z: f32, size_1: vec2<f32>) -> vec3<f32> {
+    let ndc = vec2<f32>((((pixel_2.x / size_1.x) * 2f) - 1f), (NDC_Y_SIGN * (1f - ((pixel_2.y / size_1.y) * 2f))));
+    let _e22 = params.inv_proj;
+    let h_1 = (_e22 * vec4<f32>(ndc, ndc_z, 1f));
+    return (h_1.xyz / vec3(h_1.w));
+}
+
+fn view_position(pixel_3: vec2<f32>, depth_1: f32, size_2: vec2<f32>) -> vec3<f32> {
+    let _e3 = unproject(pixel_3, depth_1, size_2);
+    return _e3;
+}
+
+fn unit_normal(n: vec3<f32>) -> vec3<f32> {
+    let len2_ = dot(n, n);
+    if !((len2_ > 0.000000000001f)) {
+        return vec3<f32>(0f, 0f, 1f);
+    }
+    if (abs((len2_ - 1f)) <= 0.000001f) {
+        return n;
+    }
+    return (n * inverseSqrt(len2_));
+}
+
+fn to_view(n_1: vec3<f32>) -> vec3<f32> {
+    return n_1;
+}
+
+fn decode_texel(texel: vec4<f32>) -> vec3<f32> {
+    return texel.xyz;
+}
+
+fn decode_normal(texel_1: vec4<f32>) -> vec3<f32> {
+    let _e1 = decode_texel(texel_1);
+    let _e2 = to_view(_e1);
+    let _e3 = unit_normal(_e2);
+    return _e3;
+}
+
+fn load_normal(px_1: vec2<i32>) -> vec3<f32> {
+    let _e3 = textureLoad(normal_tex, px_1, 0i);
+    let _e4 = decode_normal(_e3);
+    return _e4;
+}
+
+fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p: vec3<f32>, n_2: vec3<f32>) -> vec3<f32> {
+    let dir_1 = (b - a);
+    let denom = dot(dir_1, n_2);
+    if !((abs(denom) > (GRAZING * length(dir_1)))) {
+        return vec3<f32>((a.xy * (p.z / a.z)), p.z);
+    }
+    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+}
+
+fn surface_on_ray(a_1: vec3<f32>, b_1: vec3<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec4<f32> {
+    let _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
+    if !((distance(_e4, texel_centre) <= abs(texel_centre.z))) {
+        return vec4<f32>(texel_centre, 0f);
+    }
+    return vec4<f32>(_e4, 1f);
+}
+
+fn slice_surface(t: vec2<i32>, pixel_4: vec2<f32>, ray: ViewRay, size_3: vec2<i32>) -> vec4<f32> {
+    let _e4 = load_depth(t);
+    let _e5 = is_sky(_e4);
+    if _e5 {
+        return vec4(0f);
+    }
+    let _e13 = view_position((vec2<f32>(t) + vec2(0.5f)), _e4, vec2<f32>(size_3));
+    let _e14 = load_normal(t);
+    let _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
+    return _e17;
+}
+
+fn bitmask_position(d: vec3<f32>, view_vec_1: vec3<f32>, ortho_unit: vec3<f32>, side: f32, s_2: BitmaskSlice) -> f32 {
+    let x_1 = dot(d, view_vec_1);
+    let along = max((side * dot(d, ortho_unit)), 0f);
+    let t_2 = (side * atan2(along, x_1));
+    let r2_ = max(((x_1 * x_1) + (along * along)), 0.000000000000000000000000000001f);
+    let cos_2t_n = (((((x_1 * x_1) - (along * along)) * s_2.cos_n) + (((2f * x_1) * (side * along)) * s_2.sin_n)) / r2_);
+    let arc = (((s_2.cos_n + ((2f * t_2) * s_2.sin_n)) - cos_2t_n) * 0.25f);
+    let u = clamp(((s_2.a_low + (side * arc)) / s_2.total), 0f, 1f);
+    return select(select(u, 0f, (t_2 <= (s_2.n - BITMASK_HALF_PI))), 1f, (t_2 >= (s_2.n + BITMASK_HALF_PI)));
+}
+
+fn bleed_term(p_1: vec3<f32>, n_3: vec3<f32>, s_3: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
+    return vec3(0f);
+}
+
+fn bitmask_slab(pixel_5: vec2<f32>, ray_1: ViewRay, size_4: vec2<i32>, p_2: vec3<f32>, n_4: vec3<f32>, view_vec_2: vec3<f32>, ortho_unit_1: vec3<f32>, side_1: f32, slice_2: BitmaskSlice, falloff_mul: f32, falloff_add: f32) -> Slab {
+    let _e11 = sample_is_finite(pixel_5);
+    if !(_e11) {
+        let _e13 = no_slab();
+        return _e13;
+    }
+    let _e14 = sample_texel(pixel_5, size_4);
+    let _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
+    if (_e15.w == 0f) {
+        let _e19 = no_slab();
+        return _e19;
+    }
+    let s_6 = _e15.xyz;
+    let delta = (s_6 - p_2);
+    let dist = length(delta);
+    if !((dist > (0.000000000000000000000000000001f * max(1f, abs(p_2.z))))) {
+        let _e31 = no_slab();
+        return _e31;
+    }
+    let weight = clamp(((dist * falloff_mul) + falloff_add), 0f, 1f);
+    let _e37 = bitmask_position(delta, view_vec_2, ortho_unit_1, side_1, slice_2);
+    let _e40 = params.thickness;
+    let _e43 = bitmask_position((delta - (view_vec_2 * _e40)), view_vec_2, ortho_unit_1, side_1, slice_2);
+    let _e46 = bleed_term(p_2, n_4, s_6, _e14);
+    return Slab(min(_e37, _e43), max(_e37, _e43), weight, (_e46 * weight));
+}
+
+fn sample_ray(g_2: SliceSetup, d_1: SliceDirection, s_4: f32) -> ViewRay {
+    return ViewRay((g_2.ray0_.a + (d_1.ray_step.a * s_4)), (g_2.ray0_.b + (d_1.ray_step.b * s_4)));
+}
+
+fn cover4_(c: vec4<f32>, first: f32, a_2: f32, b_2: f32, w: f32) -> vec4<f32> {
+    var local: bool;
+
+    if (a_2 < (first + 4f)) {
+        local = (b_2 > first);
+    } else {
+        local = false;
+    }
+    let _e12 = local;
+    if !(_e12) {
+        return c;
+    }
+    let k = vec4<f32>(first, (first + 1f), (first + 2f), (first + 3f));
+    let share = clamp((min(vec4(b_2), (k + vec4(1f))) - max(vec4(a_2), k)), vec4(0f), vec4(1f));
+    return max(c, vec4<f32>((share * w)));
+}
+
+fn cover_slab(c_1: Sectors, lo: f32, hi: f32, w_1: f32) -> Sectors {
+    var local_1: bool;
+
+    if (hi > lo) {
+        local_1 = (w_1 > 0f);
+    } else {
+        local_1 = false;
+    }
+    let _e10 = local_1;
+    if !(_e10) {
+        return c_1;
+    }
+    let a_5 = (lo * 32f);
+    let b_4 = (hi * 32f);
+    let _e18 = cover4_(c_1.s0_, 0f, a_5, b_4, w_1);
+    let _e21 = cover4_(c_1.s1_, 4f, a_5, b_4, w_1);
+    let _e24 = cover4_(c_1.s2_, 8f, a_5, b_4, w_1);
+    let _e27 = cover4_(c_1.s3_, 12f, a_5, b_4, w_1);
+    let _e30 = cover4_(c_1.s4_, 16f, a_5, b_4, w_1);
+    let _e33 = cover4_(c_1.s5_, 20f, a_5, b_4, w_1);
+    let _e36 = cover4_(c_1.s6_, 24f, a_5, b_4, w_1);
+    let _e39 = cover4_(c_1.s7_, 28f, a_5, b_4, w_1);
+    return Sectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
+}
+
+fn step_sums(g_3: SliceSetup, slice_3: u32, at: SliceAt, step_1: u32, acc: StepSums) -> StepSums {
+    let _e5 = step_distance(g_3, slice_3, step_1);
+    let _e12 = sample_ray(g_3, at.d, _e5);
+    let _e22 = bitmask_slab((g_3.centre + (at.d.omega * _e5)), _e12, g_3.size, g_3.p, g_3.n, g_3.view_vec, at.ortho_unit, 1f, at.slice, g_3.falloff_mul, g_3.falloff_add);
+    let _e31 = sample_ray(g_3, at.d, -(_e5));
+    let _e41 = bitmask_slab((g_3.centre + (at.d.omega * -(_e5))), _e31, g_3.size, g_3.p, g_3.n, g_3.view_vec, at.ortho_unit, -1f, at.slice, g_3.falloff_mul, g_3.falloff_add);
+    let _e46 = cover_slab(acc.cover, _e22.lo, _e22.hi, _e22.weight);
+    let _e50 = cover_slab(_e46, _e41.lo, _e41.hi, _e41.weight);
+    return StepSums(_e50, ((acc.bleed + _e22.bleed) + _e41.bleed));
+}
+
+fn each_step(g_4: SliceSetup, slice_4: u32, at_1: SliceAt, sums: StepSums) -> StepSums {
+    var acc_1: StepSums;
+    var i: u32 = 0u;
+
+    acc_1 = sums;
+    loop {
+        let _e7 = i;
+        if (_e7 < STEPS) {
+        } else {
+            break;
+        }
+        {
+            let _e10 = i;
+            let _e11 = acc_1;
+            let _e12 = step_sums(g_4, slice_4, at_1, _e10, _e11);
+            acc_1 = _e12;
+        }
+        continuing {
+            let _e14 = i;
+            i = (_e14 + 1u);
+        }
+    }
+    let _e16 = acc_1;
+    return _e16;
+}
+
+fn no_cover() -> Sectors {
+    let z = vec4(0f);
+    return Sectors(z, z, z, z, z, z, z, z);
+}
+
+fn sector_count4_(c_2: vec4<f32>) -> f32 {
+    let counted = clamp(((2f * c_2) - vec4(0.5f)), vec4(0f), vec4(1f));
+    return dot(counted, vec4(1f));
+}
+
+fn covered_share(c_3: Sectors) -> f32 {
+    let _e2 = sector_count4_(c_3.s0_);
+    let _e4 = sector_count4_(c_3.s1_);
+    let _e7 = sector_count4_(c_3.s2_);
+    let _e10 = sector_count4_(c_3.s3_);
+    let _e13 = sector_count4_(c_3.s4_);
+    let _e16 = sector_count4_(c_3.s5_);
+    let _e19 = sector_count4_(c_3.s6_);
+    let _e22 = sector_count4_(c_3.s7_);
+    let counted_1 = (((((((_e2 + _e4) + _e7) + _e10) + _e13) + _e16) + _e19) + _e22);
+    return (counted_1 / 32f);
+}
+
+fn slice_sums(g_5: SliceSetup, slice_5: u32, acc_2: SliceSums) -> SliceSums {
+    let _e3 = slice_direction(g_5, slice_5);
+    let ortho_unit_2 = (_e3.ortho_dir / vec3(max(length(_e3.ortho_dir), 0.00000000000000000001f)));
+    let _e14 = bitmask_slice(g_5.n, g_5.view_vec, _e3.ortho_dir);
+    let _e16 = no_cover();
+    let _e19 = each_step(g_5, slice_5, SliceAt(_e3, ortho_unit_2, _e14), StepSums(_e16, acc_2.bleed));
+    let _e23 = covered_share(_e19.cover);
+    return SliceSums((acc_2.occluded + (_e14.weight * _e23)), (acc_2.total + _e14.weight), _e19.bleed);
+}
+
+fn each_slice(g_6: SliceSetup, sums_1: SliceSums) -> SliceSums {
+    var acc_3: SliceSums;
+    var i_1: u32 = 0u;
+
+    acc_3 = sums_1;
+    loop {
+        let _e5 = i_1;
+        if (_e5 < SLICES) {
+        } else {
+            break;
+        }
+        {
+            let _e8 = i_1;
+            let _e9 = acc_3;
+            let _e10 = slice_sums(g_6, _e8, _e9);
+            acc_3 = _e10;
+        }
+        continuing {
+            let _e12 = i_1;
+            i_1 = (_e12 + 1u);
+        }
+    }
+    let _e14 = acc_3;
+    return _e14;
+}
+
+fn noise_rotation_at(i_2: u32) -> vec2<f32> {
+    switch i_2 {
         case 0u: {
             return vec2<f32>(0.71604025f, -0.698059f);
         }
@@ -153,109 +518,31 @@ fn gbuffer_size() -> vec2<i32> {
     return vec2<i32>(_e1);
 }
 
-fn in_image(px: vec2<i32>, size: vec2<i32>) -> bool {
-    var local: bool;
+fn in_image(px_2: vec2<i32>, size_5: vec2<i32>) -> bool {
+    var local_2: bool;
 
-    if all((px >= vec2(0i))) {
-        local = all((px < size));
+    if all((px_2 >= vec2(0i))) {
+        local_2 = all((px_2 < size_5));
     } else {
-        local = false;
+        local_2 = false;
     }
-    let _e11 = local;
+    let _e11 = local_2;
     return _e11;
 }
 
-fn sample_texel(pixel: vec2<f32>, size_1: vec2<i32>) -> vec2<i32> {
-    return vec2<i32>(clamp(floor(pixel), vec2(0f), vec2<f32>((size_1 - vec2(1i)))));
-}
-
-fn sample_is_finite(pixel_1: vec2<f32>) -> bool {
-    return all((abs(pixel_1) < vec2(1000000000000000000000000000000f)));
-}
-
-fn load_depth(px_1: vec2<i32>) -> f32 {
-    let _e3 = textureLoad(depth_tex, px_1, 0i);
-    return _e3.x;
-}
-
-fn unproject(pixel_2: vec2<f32>, ndc_z: f32, size_2: vec2<f32>) -> vec3<f32> {
-    let ndc = vec2<f32>((((pixel_2.x / size_2.x) * 2f) - 1f), (NDC_Y_SIGN * (1f - ((pixel_2.y / size_2.y) * 2f))));
-    let _e22 = params.inv_proj;
-    let h_1 = (_e22 * vec4<f32>(ndc, ndc_z, 1f));
-    return (h_1.xyz / vec3(h_1.w));
-}
-
-fn unit_normal(n: vec3<f32>) -> vec3<f32> {
-    let len2_ = dot(n, n);
-    if !((len2_ > 0.000000000001f)) {
-        return vec3<f32>(0f, 0f, 1f);
-    }
-    if (abs((len2_ - 1f)) <= 0.000001f) {
-        return n;
-    }
-    return (n * inverseSqrt(len2_));
-}
-
-fn pixels_per_unit(p: vec3<f32>, size_3: vec2<f32>) -> f32 {
+fn pixels_per_unit(p_3: vec3<f32>, size_6: vec2<f32>) -> f32 {
     let _e4 = params.proj;
-    let w_2 = (_e4 * vec4<f32>(p, 1f)).w;
+    let w_2 = (_e4 * vec4<f32>(p_3, 1f)).w;
     let _e16 = params.proj[1][1];
-    return (((0.5f * size_3.y) * abs(_e16)) / max(w_2, 0.000000000000000000000000000001f));
+    return (((0.5f * size_6.y) * abs(_e16)) / max(w_2, 0.000000000000000000000000000001f));
 }
 
-fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p_1: vec3<f32>, n_1: vec3<f32>) -> vec3<f32> {
-    let dir = (b - a);
-    let denom = dot(dir, n_1);
-    if !((abs(denom) > (GRAZING * length(dir)))) {
-        return vec3<f32>((a.xy * (p_1.z / a.z)), p_1.z);
-    }
-    return (a + (dir * (dot((p_1 - a), n_1) / denom)));
+fn add_gathered(a_3: Gathered, b_3: Gathered) -> Gathered {
+    return Gathered((a_3.occlusion + b_3.occlusion), (a_3.bleed + b_3.bleed), (a_3.bent + b_3.bent));
 }
 
-fn view_position(pixel_3: vec2<f32>, depth: f32, size_4: vec2<f32>) -> vec3<f32> {
-    let _e3 = unproject(pixel_3, depth, size_4);
-    return _e3;
-}
-
-fn surface_on_ray(a_1: vec3<f32>, b_1: vec3<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec4<f32> {
-    let _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if !((distance(_e4, texel_centre) <= abs(texel_centre.z))) {
-        return vec4<f32>(texel_centre, 0f);
-    }
-    return vec4<f32>(_e4, 1f);
-}
-
-fn add_gathered(a_2: Gathered, b_2: Gathered) -> Gathered {
-    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
-}
-
-fn scale_gathered(a_3: Gathered, s: f32) -> Gathered {
-    return Gathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
-}
-
-fn is_sky(depth_1: f32) -> bool {
-    return !((depth_1 > 0f));
-}
-
-fn to_view(n_2: vec3<f32>) -> vec3<f32> {
-    return n_2;
-}
-
-fn decode_texel(texel: vec4<f32>) -> vec3<f32> {
-    return texel.xyz;
-}
-
-fn decode_normal(texel_1: vec4<f32>) -> vec3<f32> {
-    let _e1 = decode_texel(texel_1);
-    let _e2 = to_view(_e1);
-    let _e3 = unit_normal(_e2);
-    return _e3;
-}
-
-fn load_normal(px_2: vec2<i32>) -> vec3<f32> {
-    let _e3 = textureLoad(normal_tex, px_2, 0i);
-    let _e4 = decode_normal(_e3);
-    return _e4;
+fn scale_gathered(a_4: Gathered, s_5: f32) -> Gathered {
+    return Gathered((a_4.occlusion * s_5), (a_4.bleed * s_5), (a_4.bent * s_5));
 }
 
 fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
@@ -269,168 +556,7 @@ fn noise_jitter(px_4: vec2<i32>) -> f32 {
     return fract((0.5f + (f32(index_2) * 0.618034f)));
 }
 
-fn bitmask_arc(h: f32, s_1: BitmaskSlice) -> f32 {
-    return (((s_1.cos_n + ((2f * h) * s_1.sin_n)) - cos(((2f * h) - s_1.n))) * 0.25f);
-}
-
-fn bitmask_slice(normal: vec3<f32>, view_vec: vec3<f32>, ortho_dir: vec3<f32>) -> BitmaskSlice {
-    var s_2: BitmaskSlice;
-
-    let axis_raw = cross(ortho_dir, view_vec);
-    let axis_len = length(axis_raw);
-    let axis = select(vec3(0f), (axis_raw / vec3(axis_len)), (axis_len > 0.000000000001f));
-    let projected = (normal - (axis * dot(normal, axis)));
-    let len = length(projected);
-    let cos_n = select(1f, clamp((dot(projected, view_vec) / len), 0f, 1f), (len > 0.000001f));
-    let sign_n = select(-1f, 1f, (dot(ortho_dir, projected) >= 0f));
-    let n_6 = (sign_n * acos(cos_n));
-    s_2 = BitmaskSlice(n_6, sin(n_6), cos_n, 0f, 0f, 0f);
-    let _e42 = s_2;
-    let _e43 = bitmask_arc((n_6 - BITMASK_HALF_PI), _e42);
-    s_2.a_low = _e43;
-    let _e46 = s_2.a_low;
-    let _e49 = s_2;
-    let _e50 = bitmask_arc((n_6 + BITMASK_HALF_PI), _e49);
-    s_2.total = (_e46 + _e50);
-    let _e57 = s_2.total;
-    s_2.weight = (mix(len, 1f, 0.05f) * _e57);
-    let _e59 = s_2;
-    return _e59;
-}
-
-fn bitmask_position(d: vec3<f32>, view_vec_1: vec3<f32>, ortho_unit: vec3<f32>, side: f32, s_3: BitmaskSlice) -> f32 {
-    let x_1 = dot(d, view_vec_1);
-    let along = max((side * dot(d, ortho_unit)), 0f);
-    let t_2 = (side * atan2(along, x_1));
-    let r2_ = max(((x_1 * x_1) + (along * along)), 0.000000000000000000000000000001f);
-    let cos_2t_n = (((((x_1 * x_1) - (along * along)) * s_3.cos_n) + (((2f * x_1) * (side * along)) * s_3.sin_n)) / r2_);
-    let arc = (((s_3.cos_n + ((2f * t_2) * s_3.sin_n)) - cos_2t_n) * 0.25f);
-    let u = clamp(((s_3.a_low + (side * arc)) / s_3.total), 0f, 1f);
-    return select(select(u, 0f, (t_2 <= (s_3.n - BITMASK_HALF_PI))), 1f, (t_2 >= (s_3.n + BITMASK_HALF_PI)));
-}
-
-fn no_cover() -> Sectors {
-    let z = vec4(0f);
-    return Sectors(z, z, z, z, z, z, z, z);
-}
-
-fn cover4_(c: vec4<f32>, first: f32, a_4: f32, b_3: f32, w: f32) -> vec4<f32> {
-    var local_1: bool;
-
-    if (a_4 < (first + 4f)) {
-        local_1 = (b_3 > first);
-    } else {
-        local_1 = false;
-    }
-    let _e12 = local_1;
-    if !(_e12) {
-        return c;
-    }
-    let k = vec4<f32>(first, (first + 1f), (first + 2f), (first + 3f));
-    let share = clamp((min(vec4(b_3), (k + vec4(1f))) - max(vec4(a_4), k)), vec4(0f), vec4(1f));
-    return max(c, vec4<f32>((share * w)));
-}
-
-fn cover_slab(c_1: Sectors, lo: f32, hi: f32, w_1: f32) -> Sectors {
-    var local_2: bool;
-
-    if (hi > lo) {
-        local_2 = (w_1 > 0f);
-    } else {
-        local_2 = false;
-    }
-    let _e10 = local_2;
-    if !(_e10) {
-        return c_1;
-    }
-    let a_5 = (lo * 32f);
-    let b_4 = (hi * 32f);
-    let _e18 = cover4_(c_1.s0_, 0f, a_5, b_4, w_1);
-    let _e21 = cover4_(c_1.s1_, 4f, a_5, b_4, w_1);
-    let _e24 = cover4_(c_1.s2_, 8f, a_5, b_4, w_1);
-    let _e27 = cover4_(c_1.s3_, 12f, a_5, b_4, w_1);
-    let _e30 = cover4_(c_1.s4_, 16f, a_5, b_4, w_1);
-    let _e33 = cover4_(c_1.s5_, 20f, a_5, b_4, w_1);
-    let _e36 = cover4_(c_1.s6_, 24f, a_5, b_4, w_1);
-    let _e39 = cover4_(c_1.s7_, 28f, a_5, b_4, w_1);
-    return Sectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
-}
-
-fn sector_count4_(c_2: vec4<f32>) -> f32 {
-    let counted = clamp(((2f * c_2) - vec4(0.5f)), vec4(0f), vec4(1f));
-    return dot(counted, vec4(1f));
-}
-
-fn covered_share(c_3: Sectors) -> f32 {
-    let _e2 = sector_count4_(c_3.s0_);
-    let _e4 = sector_count4_(c_3.s1_);
-    let _e7 = sector_count4_(c_3.s2_);
-    let _e10 = sector_count4_(c_3.s3_);
-    let _e13 = sector_count4_(c_3.s4_);
-    let _e16 = sector_count4_(c_3.s5_);
-    let _e19 = sector_count4_(c_3.s6_);
-    let _e22 = sector_count4_(c_3.s7_);
-    let counted_1 = (((((((_e2 + _e4) + _e7) + _e10) + _e13) + _e16) + _e19) + _e22);
-    return (counted_1 / 32f);
-}
-
-fn slice_surface(t: vec2<i32>, pixel_4: vec2<f32>, ray: ViewRay, size_5: vec2<i32>) -> vec4<f32> {
-    let _e4 = load_depth(t);
-    let _e5 = is_sky(_e4);
-    if _e5 {
-        return vec4(0f);
-    }
-    let _e13 = view_position((vec2<f32>(t) + vec2(0.5f)), _e4, vec2<f32>(size_5));
-    let _e14 = load_normal(t);
-    let _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
-}
-
-fn no_slab() -> Slab {
-    return Slab(0f, 0f, 0f, vec3(0f));
-}
-
-fn bleed_term(p_2: vec3<f32>, n_3: vec3<f32>, s_4: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
-    return vec3(0f);
-}
-
-fn bitmask_slab(pixel_5: vec2<f32>, ray_1: ViewRay, size_6: vec2<i32>, p_3: vec3<f32>, n_4: vec3<f32>, view_vec_2: vec3<f32>, ortho_unit_1: vec3<f32>, side_1: f32, slice: BitmaskSlice, falloff_mul: f32, falloff_add: f32) -> Slab {
-    let _e11 = sample_is_finite(pixel_5);
-    if !(_e11) {
-        let _e13 = no_slab();
-        return _e13;
-    }
-    let _e14 = sample_texel(pixel_5, size_6);
-    let _e15 = slice_surface(_e14, pixel_5, ray_1, size_6);
-    if (_e15.w == 0f) {
-        let _e19 = no_slab();
-        return _e19;
-    }
-    let s_5 = _e15.xyz;
-    let delta = (s_5 - p_3);
-    let dist = length(delta);
-    if !((dist > (0.000000000000000000000000000001f * max(1f, abs(p_3.z))))) {
-        let _e31 = no_slab();
-        return _e31;
-    }
-    let weight = clamp(((dist * falloff_mul) + falloff_add), 0f, 1f);
-    let _e37 = bitmask_position(delta, view_vec_2, ortho_unit_1, side_1, slice);
-    let _e40 = params.thickness;
-    let _e43 = bitmask_position((delta - (view_vec_2 * _e40)), view_vec_2, ortho_unit_1, side_1, slice);
-    let _e46 = bleed_term(p_3, n_4, s_5, _e14);
-    return Slab(min(_e37, _e43), max(_e37, _e43), weight, (_e46 * weight));
-}
-
-fn gather(px_5: vec2<i32>, size_7: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) -> Gathered {
-    var local_3: bool;
-    var occluded: f32 = 0f;
-    var total: f32 = 0f;
-    var bleed: vec3<f32> = vec3(0f);
-    var slice_i: u32 = 0u;
-    var cover: Sectors;
-    var step_: u32;
-    var j: u32;
-
+fn slice_setup(px_5: vec2<i32>, size_7: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) -> SliceSetup {
     let sizef = vec2<f32>(size_7);
     let centre = (vec2<f32>(px_5) + vec2(0.5f));
     let _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
@@ -442,125 +568,57 @@ fn gather(px_5: vec2<i32>, size_7: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) ->
     let _e36 = view_position((centre + vec2<f32>(0f, 1f)), RAY_NEAR_DEPTH, sizef);
     let _e44 = view_position((centre + vec2<f32>(0f, 1f)), RAY_FAR_DEPTH, sizef);
     let ray_dy = ViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
-    let view_vec_3 = normalize((ray0_.a - ray0_.b));
-    let _e54 = params.radius;
-    let _e57 = params.radius_multiplier;
-    let effect_radius = (_e54 * _e57);
+    let _e50 = params.radius;
+    let _e53 = params.radius_multiplier;
+    let effect_radius = (_e50 * _e53);
+    let _e57 = params.falloff_range;
+    let falloff_range = (_e57 * effect_radius);
     let _e61 = params.falloff_range;
-    let falloff_range = (_e61 * effect_radius);
-    let _e65 = params.falloff_range;
-    let falloff_from = (effect_radius * (1f - _e65));
-    let falloff_mul_1 = (-1f / falloff_range);
-    let falloff_add_1 = ((falloff_from / falloff_range) + 1f);
-    let _e74 = pixels_per_unit(p_4, sizef);
-    let radius_px = (effect_radius * _e74);
-    if (radius_px >= BITMASK_PIXEL_TOO_CLOSE) {
-        local_3 = (radius_px < 1000000000000000000000000000000f);
+    let falloff_from = (effect_radius * (1f - _e61));
+    let _e65 = pixels_per_unit(p_4, sizef);
+    let radius_px = (effect_radius * _e65);
+    let _e78 = noise_rotation(px_5);
+    let _e79 = noise_jitter(px_5);
+    return SliceSetup(centre, size_7, p_4, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+}
+
+fn slices_reach(g_7: SliceSetup) -> bool {
+    var local_3: bool;
+
+    if (g_7.radius_px >= PIXEL_TOO_CLOSE) {
+        local_3 = (g_7.radius_px < 1000000000000000000000000000000f);
     } else {
         local_3 = false;
     }
-    let _e83 = local_3;
-    if !(_e83) {
-        return Gathered(0f, vec3(0f), vec3(0f));
-    }
-    let min_s = (BITMASK_PIXEL_TOO_CLOSE / radius_px);
-    let _e93 = noise_rotation(px_5);
-    let _e94 = noise_jitter(px_5);
-    loop {
-        let _e104 = slice_i;
-        if (_e104 < BITMASK_SLICES) {
-        } else {
-            break;
-        }
-        {
-            let _e107 = slice_i;
-            let phi = (((f32(_e107) + 0.5f) / 2f) * BITMASK_PI);
-            let base = vec2<f32>(cos(phi), sin(phi));
-            let dir_1 = vec2<f32>(((_e93.x * base.x) - (_e93.y * base.y)), ((_e93.y * base.x) + (_e93.x * base.y)));
-            let omega = (vec2<f32>(dir_1.x, (-1f * dir_1.y)) * radius_px);
-            let direction_vec = vec3<f32>(dir_1, 0f);
-            let ortho_dir_1 = (direction_vec - (dot(direction_vec, view_vec_3) * view_vec_3));
-            let ortho_unit_2 = (ortho_dir_1 / vec3(max(length(ortho_dir_1), 0.00000000000000000001f)));
-            let _e149 = bitmask_slice(n_5, view_vec_3, ortho_dir_1);
-            let ray_step = ViewRay(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
-            let _e165 = no_cover();
-            cover = _e165;
-            step_ = 0u;
-            loop {
-                let _e169 = step_;
-                if (_e169 < BITMASK_STEPS) {
-                } else {
-                    break;
-                }
-                {
-                    let _e172 = slice_i;
-                    let _e173 = step_;
-                    let step_noise = fract((_e94 + (f32((_e172 + (_e173 * BITMASK_STEPS))) * 0.618034f)));
-                    let _e182 = step_;
-                    let _e189 = params.sample_distribution_power;
-                    let s_6 = (pow(((f32(_e182) + step_noise) / 2f), _e189) + min_s);
-                    j = 0u;
-                    loop {
-                        let _e194 = j;
-                        if (_e194 < 2u) {
-                        } else {
-                            break;
-                        }
-                        {
-                            let _e197 = j;
-                            let side_2 = select(-1f, 1f, (_e197 == 0u));
-                            let ray_2 = ViewRay((ray0_.a + (ray_step.a * (s_6 * side_2))), (ray0_.b + (ray_step.b * (s_6 * side_2))));
-                            let _e217 = bitmask_slab((centre + (omega * (s_6 * side_2))), ray_2, size_7, p_4, n_5, view_vec_3, ortho_unit_2, side_2, _e149, falloff_mul_1, falloff_add_1);
-                            let _e218 = bleed;
-                            bleed = (_e218 + _e217.bleed);
-                            let _e221 = cover;
-                            let _e225 = cover_slab(_e221, _e217.lo, _e217.hi, _e217.weight);
-                            cover = _e225;
-                        }
-                        continuing {
-                            let _e227 = j;
-                            j = (_e227 + 1u);
-                        }
-                    }
-                }
-                continuing {
-                    let _e230 = step_;
-                    step_ = (_e230 + 1u);
-                }
-            }
-            let _e232 = occluded;
-            let _e234 = cover;
-            let _e235 = covered_share(_e234);
-            occluded = (_e232 + (_e149.weight * _e235));
-            let _e238 = total;
-            total = (_e238 + _e149.weight);
-        }
-        continuing {
-            let _e242 = slice_i;
-            slice_i = (_e242 + 1u);
-        }
-    }
-    let _e245 = occluded;
-    let _e246 = total;
-    let _e248 = bleed;
-    return Gathered((_e245 / _e246), (_e248 / vec3(8f)), vec3(0f));
+    let _e10 = local_3;
+    return _e10;
 }
 
-fn pack_ao(g: Gathered) -> vec2<f32> {
-    return vec2<f32>(g.occlusion, 1f);
+fn gather(px_6: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_6: vec3<f32>) -> Gathered {
+    let _e4 = slice_setup(px_6, size_8, p_5, n_6);
+    let _e5 = slices_reach(_e4);
+    if !(_e5) {
+        return Gathered(0f, vec3(0f), vec3(0f));
+    }
+    let _e18 = each_slice(_e4, SliceSums(0f, 0f, vec3(0f)));
+    return Gathered((_e18.occluded / _e18.total), (_e18.bleed / vec3(8f)), vec3(0f));
+}
+
+fn pack_ao(g_8: Gathered) -> vec2<f32> {
+    return vec2<f32>(g_8.occlusion, 1f);
 }
 
 fn sky_texel() -> vec2<f32> {
     return vec2(0f);
 }
 
-fn load_ao(px_6: vec2<i32>) -> Gathered {
-    let _e3 = textureLoad(ao_tex, px_6, 0i);
+fn load_ao(px_7: vec2<i32>) -> Gathered {
+    let _e3 = textureLoad(ao_tex, px_7, 0i);
     return Gathered(_e3.x, vec3(0f), vec3(0f));
 }
 
-fn load_ao_tap(px_7: vec2<i32>) -> AoTap {
-    let texel_2 = textureLoad(ao_tex, px_7, 0i);
+fn load_ao_tap(px_8: vec2<i32>) -> AoTap {
+    let texel_2 = textureLoad(ao_tex, px_8, 0i);
     return AoTap(Gathered(texel_2.x, vec3(0f), vec3(0f)), texel_2.y);
 }
 
@@ -568,7 +626,7 @@ fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     return visibility;
 }
 
-fn bounced(visibility_1: f32, px_8: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_9: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
@@ -604,58 +662,57 @@ fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec2<f32> {
 
     let _e1 = pixel_of(frag_coord_1);
     let _e2 = gbuffer_size();
-    let _e3 = load_depth(_e1);
-    let _e4 = is_sky(_e3);
-    if _e4 {
-        let _e5 = sky_texel();
-        return _e5;
+    let _e3 = load_ao_tap(_e1);
+    if (_e3.weight == 0f) {
+        let _e7 = sky_texel();
+        return _e7;
     }
-    let _e6 = nothing_gathered();
-    sum = _e6;
+    let _e8 = nothing_gathered();
+    sum = _e8;
     loop {
-        let _e12 = y;
-        if (_e12 < 2i) {
+        let _e14 = y;
+        if (_e14 < 2i) {
         } else {
             break;
         }
         {
             x = -2i;
             loop {
-                let _e17 = x;
-                if (_e17 < 2i) {
+                let _e19 = x;
+                if (_e19 < 2i) {
                 } else {
                     break;
                 }
                 {
-                    let _e20 = x;
-                    let _e21 = y;
-                    let t_3 = (_e1 + vec2<i32>(_e20, _e21));
-                    let _e24 = in_image(t_3, _e2);
-                    if _e24 {
-                        let _e25 = load_ao_tap(t_3);
-                        let _e26 = sum;
-                        let _e28 = add_gathered(_e26, _e25.ao);
-                        sum = _e28;
-                        let _e29 = count;
-                        count = (_e29 + _e25.weight);
-                    }
+                    let _e22 = x;
+                    let _e23 = y;
+                    let t_3 = (_e1 + vec2<i32>(_e22, _e23));
+                    let _e26 = in_image(t_3, _e2);
+                    let inside = select(0f, 1f, _e26);
+                    let _e36 = load_ao_tap(clamp(t_3, vec2(0i), (_e2 - vec2(1i))));
+                    let _e37 = sum;
+                    let _e39 = scale_gathered(_e36.ao, inside);
+                    let _e40 = add_gathered(_e37, _e39);
+                    sum = _e40;
+                    let _e41 = count;
+                    count = (_e41 + (_e36.weight * inside));
                 }
                 continuing {
-                    let _e33 = x;
-                    x = (_e33 + 1i);
+                    let _e46 = x;
+                    x = (_e46 + 1i);
                 }
             }
         }
         continuing {
-            let _e36 = y;
-            y = (_e36 + 1i);
+            let _e49 = y;
+            y = (_e49 + 1i);
         }
     }
-    let _e38 = sum;
-    let _e39 = count;
-    let _e42 = scale_gathered(_e38, (1f / _e39));
-    let _e43 = pack_ao(_e42);
-    return _e43;
+    let _e51 = sum;
+    let _e52 = count;
+    let _e55 = scale_gathered(_e51, (1f / _e52));
+    let _e56 = pack_ao(_e55);
+    return _e56;
 }
 
 @fragment 

@@ -24,14 +24,33 @@ struct ViewRay {
     vec3 a;
     vec3 b;
 };
-struct Gathered {
-    float occlusion;
+struct SliceSetup {
+    vec2 centre;
+    ivec2 size;
+    vec3 p;
+    vec3 n;
+    vec3 view_vec;
+    ViewRay ray0_;
+    ViewRay ray_dx;
+    ViewRay ray_dy;
+    float falloff_mul;
+    float falloff_add;
+    float radius_px;
+    float min_s;
+    vec2 rot;
+    float jitter;
+};
+struct SliceSums {
+    float visibility;
+    float unoccluded;
     vec3 bleed;
     vec3 bent;
 };
-struct AoTap {
-    Gathered ao;
-    float weight;
+struct SliceDirection {
+    vec2 dir;
+    vec2 omega;
+    vec3 ortho_dir;
+    ViewRay ray_step;
 };
 struct SliceFrame {
     float n;
@@ -40,9 +59,28 @@ struct SliceFrame {
     float low_cos0_;
     float low_cos1_;
 };
+struct SliceAt {
+    SliceDirection d;
+    float low_cos0_;
+    float low_cos1_;
+};
+struct StepSums {
+    float cos0_;
+    float cos1_;
+    vec3 bleed;
+};
 struct HorizonSample {
     float cos_h;
     vec3 bleed;
+};
+struct Gathered {
+    float occlusion;
+    vec3 bleed;
+    vec3 bent;
+};
+struct AoTap {
+    Gathered ao;
+    float weight;
 };
 struct UpsampleTap {
     float dz;
@@ -53,14 +91,14 @@ struct UpsampleTap {
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const int DOWNSAMPLE = 2;
-const uint HORIZON_SLICES = 3u;
-const uint HORIZON_STEPS = 3u;
+const uint SLICES = 3u;
+const uint STEPS = 3u;
+const float PI = 3.1415927;
+const float HALF_PI = 1.5707964;
 const float GRAZING = 1e-6;
 const float RAY_NEAR_DEPTH = 1.0;
 const float RAY_FAR_DEPTH = 0.5;
 const float SKY_DEPTH = 0.0;
-const float HALF_PI = 1.5707964;
-const float PI = 3.1415927;
 const float PIXEL_TOO_CLOSE = 1.3;
 const float UPSAMPLE_DEPTH_TOLERANCE = 0.05;
 const float UPSAMPLE_FALLBACK_WEIGHT = 0.0001;
@@ -72,6 +110,223 @@ layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
 layout(binding = 1) uniform sampler2D _group_0_binding_2_fs;
 
 layout(location = 0) out vec2 _fs2p_location0;
+
+SliceDirection slice_direction(SliceSetup g, uint slice) {
+    float phi = (((float(slice) + 0.5) / 3.0) * PI);
+    vec2 base_1 = vec2(cos(phi), sin(phi));
+    vec2 dir = vec2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
+    vec3 direction_vec = vec3(dir, 0.0);
+    vec3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
+    ViewRay ray_step = ViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
+    return SliceDirection(dir, omega, ortho_dir_2, ray_step);
+}
+
+SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
+    vec3 axis_raw = cross(ortho_dir, view_vec);
+    float axis_len = length(axis_raw);
+    vec3 axis = ((axis_len > 1e-12) ? (axis_raw / vec3(axis_len)) : vec3(0.0));
+    vec3 projected = (normal - (axis * dot(normal, axis)));
+    float len = length(projected);
+    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
+    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
+    float n_9 = (sign_n * acos(cos_n));
+    return SliceFrame(n_9, cos_n, mix(len, 1.0, 0.05), cos((n_9 + HALF_PI)), cos((n_9 - HALF_PI)));
+}
+
+float step_distance(SliceSetup g_1, uint slice_1, uint step_) {
+    float step_noise = fract((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e18 = _group_0_binding_0_fs.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 3.0), _e18) + g_1.min_s);
+}
+
+bool sample_is_finite(vec2 pixel) {
+    return all(lessThan(abs(pixel), vec2(1e30)));
+}
+
+ivec2 sample_texel(vec2 pixel_1, ivec2 size) {
+    return ivec2(clamp(floor(pixel_1), vec2(0.0), vec2((size - ivec2(1)))));
+}
+
+float load_depth(ivec2 px) {
+    vec4 _e3 = texelFetch(_group_0_binding_1_fs, px, 0);
+    return _e3.x;
+}
+
+bool is_sky(float depth) {
+    return !((depth > 0.0));
+}
+
+vec3 unproject(vec2 pixel_2, float ndc_z, vec2 size_1) {
+    vec2 ndc = vec2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
+    mat4x4 _e22 = _group_0_binding_0_fs.inv_proj;
+    vec4 h_4 = (_e22 * vec4(ndc, ndc_z, 1.0));
+    return (h_4.xyz / vec3(h_4.w));
+}
+
+vec3 view_position(vec2 pixel_3, float depth_1, vec2 size_2) {
+    vec3 _e3 = unproject(pixel_3, depth_1, size_2);
+    return _e3;
+}
+
+vec3 unit_normal(vec3 n) {
+    float len2_ = dot(n, n);
+    if (!((len2_ > 1e-12))) {
+        return vec3(0.0, 0.0, 1.0);
+    }
+    if ((abs((len2_ - 1.0)) <= 1e-6)) {
+        return n;
+    }
+    return (n * inversesqrt(len2_));
+}
+
+vec3 to_view(vec3 n_1) {
+    return n_1;
+}
+
+vec3 decode_texel(vec4 texel_1) {
+    return texel_1.xyz;
+}
+
+vec3 decode_normal(vec4 texel_2) {
+    vec3 _e1 = decode_texel(texel_2);
+    vec3 _e2 = to_view(_e1);
+    vec3 _e3 = unit_normal(_e2);
+    return _e3;
+}
+
+vec3 load_normal(ivec2 px_1) {
+    vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_1, 0);
+    vec3 _e4 = decode_normal(_e3);
+    return _e4;
+}
+
+vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p, vec3 n_2) {
+    vec3 dir_1 = (b - a);
+    float denom = dot(dir_1, n_2);
+    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
+        return vec3((a.xy * (p.z / a.z)), p.z);
+    }
+    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+}
+
+vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
+    vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
+    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
+        return vec4(texel_centre, 0.0);
+    }
+    return vec4(_e4, 1.0);
+}
+
+vec4 slice_surface(ivec2 t, vec2 pixel_4, ViewRay ray, ivec2 size_3) {
+    float _e4 = load_depth(t);
+    bool _e5 = is_sky(_e4);
+    if (_e5) {
+        return vec4(0.0);
+    }
+    vec3 _e13 = view_position((vec2(t) + vec2(0.5)), _e4, vec2(size_3));
+    vec3 _e14 = load_normal(t);
+    vec4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
+    return _e17;
+}
+
+vec3 bleed_term(vec3 p_1, vec3 n_3, vec3 s, ivec2 t_1) {
+    return vec3(0.0);
+}
+
+HorizonSample horizon_sample(vec2 pixel_5, ViewRay ray_1, ivec2 size_4, vec3 p_2, vec3 n_4, vec3 view_vec_1, float low, float falloff_mul, float falloff_add) {
+    bool _e9 = sample_is_finite(pixel_5);
+    if (!(_e9)) {
+        return HorizonSample(low, vec3(0.0));
+    }
+    ivec2 _e14 = sample_texel(pixel_5, size_4);
+    vec4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
+    if ((_e15.w == 0.0)) {
+        return HorizonSample(low, vec3(0.0));
+    }
+    vec3 s_3 = _e15.xyz;
+    vec3 delta = (s_3 - p_2);
+    float dist = length(delta);
+    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
+        return HorizonSample(low, vec3(0.0));
+    }
+    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1.0, 1.0), weight);
+    vec3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
+    return HorizonSample(cos_h, (_e48 * weight));
+}
+
+ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1) {
+    return ViewRay((g_2.ray0_.a + (d.ray_step.a * s_1)), (g_2.ray0_.b + (d.ray_step.b * s_1)));
+}
+
+StepSums step_sums(SliceSetup g_3, uint slice_2, SliceAt at, uint step_1, StepSums acc) {
+    float _e5 = step_distance(g_3, slice_2, step_1);
+    vec2 offset = (at.d.omega * _e5);
+    ViewRay _e12 = sample_ray(g_3, at.d, _e5);
+    HorizonSample _e20 = horizon_sample((g_3.centre + offset), _e12, g_3.size, g_3.p, g_3.n, g_3.view_vec, at.low_cos0_, g_3.falloff_mul, g_3.falloff_add);
+    ViewRay _e25 = sample_ray(g_3, at.d, -(_e5));
+    HorizonSample _e33 = horizon_sample((g_3.centre - offset), _e25, g_3.size, g_3.p, g_3.n, g_3.view_vec, at.low_cos1_, g_3.falloff_mul, g_3.falloff_add);
+    return StepSums(max(acc.cos0_, _e20.cos_h), max(acc.cos1_, _e33.cos_h), (acc.bleed + (_e20.bleed + _e33.bleed)));
+}
+
+StepSums each_step(SliceSetup g_4, uint slice_3, SliceAt at_1, StepSums sums) {
+    StepSums acc_1 = StepSums(0.0, 0.0, vec3(0.0));
+    acc_1 = sums;
+    StepSums _e6 = acc_1;
+    StepSums _e7 = step_sums(g_4, slice_3, at_1, 0u, _e6);
+    acc_1 = _e7;
+    StepSums _e9 = acc_1;
+    StepSums _e10 = step_sums(g_4, slice_3, at_1, 1u, _e9);
+    acc_1 = _e10;
+    StepSums _e12 = acc_1;
+    StepSums _e13 = step_sums(g_4, slice_3, at_1, 2u, _e12);
+    acc_1 = _e13;
+    StepSums _e14 = acc_1;
+    return _e14;
+}
+
+float arc_integral(float h, SliceFrame f) {
+    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+}
+
+float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_) {
+    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
+    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
+    float _e13 = arc_integral(h0_, f_1);
+    float _e14 = arc_integral(h1_, f_1);
+    return (f_1.projected_length * (_e13 + _e14));
+}
+
+vec3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_2) {
+    return vec3(0.0);
+}
+
+SliceSums slice_sums(SliceSetup g_5, uint slice_4, SliceSums acc_2) {
+    SliceDirection _e3 = slice_direction(g_5, slice_4);
+    SliceFrame _e7 = slice_frame(g_5.n, g_5.view_vec, _e3.ortho_dir);
+    StepSums _e15 = each_step(g_5, slice_4, SliceAt(_e3, _e7.low_cos0_, _e7.low_cos1_), StepSums(_e7.low_cos0_, _e7.low_cos1_, acc_2.bleed));
+    float _e19 = slice_visibility(_e7, _e15.cos0_, _e15.cos1_);
+    float _e24 = slice_visibility(_e7, _e7.low_cos0_, _e7.low_cos1_);
+    vec3 _e32 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
+    return SliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e24), _e15.bleed, (acc_2.bent + _e32));
+}
+
+SliceSums each_slice(SliceSetup g_6, SliceSums sums_1) {
+    SliceSums acc_3 = SliceSums(0.0, 0.0, vec3(0.0), vec3(0.0));
+    acc_3 = sums_1;
+    SliceSums _e4 = acc_3;
+    SliceSums _e5 = slice_sums(g_6, 0u, _e4);
+    acc_3 = _e5;
+    SliceSums _e7 = acc_3;
+    SliceSums _e8 = slice_sums(g_6, 1u, _e7);
+    acc_3 = _e8;
+    SliceSums _e10 = acc_3;
+    SliceSums _e11 = slice_sums(g_6, 2u, _e10);
+    acc_3 = _e11;
+    SliceSums _e12 = acc_3;
+    return _e12;
+}
 
 vec2 noise_rotation_at(uint i) {
     switch(i) {
@@ -138,28 +393,15 @@ ivec2 gbuffer_size() {
     return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
 }
 
-bool in_image(ivec2 px, ivec2 size) {
+bool in_image(ivec2 px_2, ivec2 size_5) {
     bool local_1 = false;
-    if (all(greaterThanEqual(px, ivec2(0)))) {
-        local_1 = all(lessThan(px, size));
+    if (all(greaterThanEqual(px_2, ivec2(0)))) {
+        local_1 = all(lessThan(px_2, size_5));
     } else {
         local_1 = false;
     }
     bool _e11 = local_1;
     return _e11;
-}
-
-ivec2 sample_texel(vec2 pixel, ivec2 size_1) {
-    return ivec2(clamp(floor(pixel), vec2(0.0), vec2((size_1 - ivec2(1)))));
-}
-
-bool sample_is_finite(vec2 pixel_1) {
-    return all(lessThan(abs(pixel_1), vec2(1e30)));
-}
-
-float load_depth(ivec2 px_1) {
-    vec4 _e3 = texelFetch(_group_0_binding_1_fs, px_1, 0);
-    return _e3.x;
 }
 
 float ndc_z_of_point(vec3 q) {
@@ -168,70 +410,26 @@ float ndc_z_of_point(vec3 q) {
     return (clip.z / clip.w);
 }
 
-vec3 unproject(vec2 pixel_2, float ndc_z, vec2 size_2) {
-    vec2 ndc = vec2((((pixel_2.x / size_2.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_2.y) * 2.0))));
-    mat4x4 _e22 = _group_0_binding_0_fs.inv_proj;
-    vec4 h_4 = (_e22 * vec4(ndc, ndc_z, 1.0));
-    return (h_4.xyz / vec3(h_4.w));
-}
-
-vec3 unit_normal(vec3 n) {
-    float len2_ = dot(n, n);
-    if (!((len2_ > 1e-12))) {
-        return vec3(0.0, 0.0, 1.0);
-    }
-    if ((abs((len2_ - 1.0)) <= 1e-6)) {
-        return n;
-    }
-    return (n * inversesqrt(len2_));
-}
-
-float pixels_per_unit(vec3 p, vec2 size_3) {
+float pixels_per_unit(vec3 p_3, vec2 size_6) {
     mat4x4 _e4 = _group_0_binding_0_fs.proj;
-    float w = (_e4 * vec4(p, 1.0)).w;
+    float w = (_e4 * vec4(p_3, 1.0)).w;
     float _e16 = _group_0_binding_0_fs.proj[1][1];
-    return (((0.5 * size_3.y) * abs(_e16)) / max(w, 1e-30));
+    return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n_1) {
-    vec3 dir = (b - a);
-    float denom = dot(dir, n_1);
-    if (!((abs(denom) > (GRAZING * length(dir))))) {
-        return vec3((a.xy * (p_1.z / a.z)), p_1.z);
-    }
-    return (a + (dir * (dot((p_1 - a), n_1) / denom)));
-}
-
-vec3 view_position(vec2 pixel_3, float depth, vec2 size_4) {
-    vec3 _e3 = unproject(pixel_3, depth, size_4);
-    return _e3;
-}
-
-vec3 tangent_plane_point(vec2 pixel_4, vec2 size_5, vec3 p_2, vec3 n_2) {
-    vec3 _e5 = view_position(pixel_4, RAY_NEAR_DEPTH, size_5);
-    vec3 _e7 = view_position(pixel_4, RAY_FAR_DEPTH, size_5);
-    vec3 _e8 = ray_meets_plane(_e5, _e7, p_2, n_2);
+vec3 tangent_plane_point(vec2 pixel_6, vec2 size_7, vec3 p_4, vec3 n_5) {
+    vec3 _e5 = view_position(pixel_6, RAY_NEAR_DEPTH, size_7);
+    vec3 _e7 = view_position(pixel_6, RAY_FAR_DEPTH, size_7);
+    vec3 _e8 = ray_meets_plane(_e5, _e7, p_4, n_5);
     return _e8;
-}
-
-vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
-    vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return vec4(texel_centre, 0.0);
-    }
-    return vec4(_e4, 1.0);
 }
 
 Gathered add_gathered(Gathered a_2, Gathered b_2) {
     return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
 }
 
-Gathered scale_gathered(Gathered a_3, float s) {
-    return Gathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
-}
-
-bool is_sky(float depth_1) {
-    return !((depth_1 > 0.0));
+Gathered scale_gathered(Gathered a_3, float s_2) {
+    return Gathered((a_3.occlusion * s_2), (a_3.bleed * s_2), (a_3.bent * s_2));
 }
 
 float depth_of_point(vec3 q_1) {
@@ -254,27 +452,6 @@ bool nearer(float a_4, float b_3) {
     return (a_4 > b_3);
 }
 
-vec3 to_view(vec3 n_3) {
-    return n_3;
-}
-
-vec3 decode_texel(vec4 texel_1) {
-    return texel_1.xyz;
-}
-
-vec3 decode_normal(vec4 texel_2) {
-    vec3 _e1 = decode_texel(texel_2);
-    vec3 _e2 = to_view(_e1);
-    vec3 _e3 = unit_normal(_e2);
-    return _e3;
-}
-
-vec3 load_normal(ivec2 px_2) {
-    vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_2, 0);
-    vec3 _e4 = decode_normal(_e3);
-    return _e4;
-}
-
 vec4 normal_texel(ivec2 px_3) {
     vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_3, 0);
     return _e3;
@@ -291,88 +468,13 @@ float noise_jitter(ivec2 px_5) {
     return fract((0.5 + (float(index_2) * 0.618034)));
 }
 
-SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
-    vec3 axis_raw = cross(ortho_dir, view_vec);
-    float axis_len = length(axis_raw);
-    vec3 axis = ((axis_len > 1e-12) ? (axis_raw / vec3(axis_len)) : vec3(0.0));
-    vec3 projected = (normal - (axis * dot(normal, axis)));
-    float len = length(projected);
-    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
-    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_8 = (sign_n * acos(cos_n));
-    return SliceFrame(n_8, cos_n, mix(len, 1.0, 0.05), cos((n_8 + HALF_PI)), cos((n_8 - HALF_PI)));
-}
-
-float arc_integral(float h, SliceFrame f) {
-    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
-}
-
-float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_) {
-    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
-    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
-    float _e13 = arc_integral(h0_, f_1);
-    float _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
-}
-
 float final_visibility(float v) {
     float _e6 = _group_0_binding_0_fs.final_value_power;
     float shaped = pow(clamp(v, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
-vec3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_1) {
-    return vec3(0.0);
-}
-
-vec4 slice_surface(ivec2 t, vec2 pixel_5, ViewRay ray, ivec2 size_6) {
-    float _e4 = load_depth(t);
-    bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return vec4(0.0);
-    }
-    vec3 _e13 = view_position((vec2(t) + vec2(0.5)), _e4, vec2(size_6));
-    vec3 _e14 = load_normal(t);
-    vec4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
-}
-
-vec3 bleed_term(vec3 p_3, vec3 n_4, vec3 s_1, ivec2 t_1) {
-    return vec3(0.0);
-}
-
-HorizonSample horizon_sample(vec2 pixel_6, ViewRay ray_1, ivec2 size_7, vec3 p_4, vec3 n_5, vec3 view_vec_2, float low, float falloff_mul, float falloff_add) {
-    bool _e9 = sample_is_finite(pixel_6);
-    if (!(_e9)) {
-        return HorizonSample(low, vec3(0.0));
-    }
-    ivec2 _e14 = sample_texel(pixel_6, size_7);
-    vec4 _e15 = slice_surface(_e14, pixel_6, ray_1, size_7);
-    if ((_e15.w == 0.0)) {
-        return HorizonSample(low, vec3(0.0));
-    }
-    vec3 s_2 = _e15.xyz;
-    vec3 delta = (s_2 - p_4);
-    float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_4.z)))))) {
-        return HorizonSample(low, vec3(0.0));
-    }
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_2), -1.0, 1.0), weight);
-    vec3 _e48 = bleed_term(p_4, n_5, s_2, _e14);
-    return HorizonSample(cos_h, (_e48 * weight));
-}
-
-Gathered gather(ivec2 px_6, ivec2 size_8, vec3 p_5, vec3 n_6) {
-    bool local_3 = false;
-    float visibility = 0.0;
-    float unoccluded = 0.0;
-    vec3 bleed = vec3(0.0);
-    vec3 bent = vec3(0.0);
-    uint slice = 0u;
-    float horizon_cos0_2 = 0.0;
-    float horizon_cos1_2 = 0.0;
-    uint step_ = 0u;
+SliceSetup slice_setup(ivec2 px_6, ivec2 size_8, vec3 p_5, vec3 n_6) {
     vec2 sizef = vec2(size_8);
     vec2 centre = (vec2(px_6) + vec2(0.5));
     vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
@@ -384,126 +486,56 @@ Gathered gather(ivec2 px_6, ivec2 size_8, vec3 p_5, vec3 n_6) {
     vec3 _e36 = view_position((centre + vec2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
     vec3 _e44 = view_position((centre + vec2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
-    vec3 view_vec_3 = normalize((ray0_.a - ray0_.b));
-    float _e54 = _group_0_binding_0_fs.radius;
-    float _e57 = _group_0_binding_0_fs.radius_multiplier;
-    float effect_radius = (_e54 * _e57);
+    float _e50 = _group_0_binding_0_fs.radius;
+    float _e53 = _group_0_binding_0_fs.radius_multiplier;
+    float effect_radius = (_e50 * _e53);
+    float _e57 = _group_0_binding_0_fs.falloff_range;
+    float falloff_range = (_e57 * effect_radius);
     float _e61 = _group_0_binding_0_fs.falloff_range;
-    float falloff_range = (_e61 * effect_radius);
-    float _e65 = _group_0_binding_0_fs.falloff_range;
-    float falloff_from = (effect_radius * (1.0 - _e65));
-    float falloff_mul_1 = (-1.0 / falloff_range);
-    float falloff_add_1 = ((falloff_from / falloff_range) + 1.0);
-    float _e74 = pixels_per_unit(p_5, sizef);
-    float radius_px = (effect_radius * _e74);
-    if ((radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (radius_px < 1e30);
+    float falloff_from = (effect_radius * (1.0 - _e61));
+    float _e65 = pixels_per_unit(p_5, sizef);
+    float radius_px = (effect_radius * _e65);
+    vec2 _e78 = noise_rotation(px_6);
+    float _e79 = noise_jitter(px_6);
+    return SliceSetup(centre, size_8, p_5, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+}
+
+bool slices_reach(SliceSetup g_7) {
+    bool local_3 = false;
+    if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
+        local_3 = (g_7.radius_px < 1e30);
     } else {
         local_3 = false;
     }
-    bool _e83 = local_3;
-    if (!(_e83)) {
-        return Gathered(0.0, vec3(0.0), n_6);
-    }
-    float min_s = (PIXEL_TOO_CLOSE / radius_px);
-    vec2 _e91 = noise_rotation(px_6);
-    float _e92 = noise_jitter(px_6);
-    bool loop_init = true;
-    while(true) {
-        if (!loop_init) {
-            uint _e245 = slice;
-            slice = (_e245 + 1u);
-        }
-        loop_init = false;
-        uint _e105 = slice;
-        if ((_e105 < HORIZON_SLICES)) {
-        } else {
-            break;
-        }
-        {
-            uint _e108 = slice;
-            float phi = (((float(_e108) + 0.5) / 3.0) * PI);
-            vec2 base_1 = vec2(cos(phi), sin(phi));
-            vec2 dir_1 = vec2(((_e91.x * base_1.x) - (_e91.y * base_1.y)), ((_e91.y * base_1.x) + (_e91.x * base_1.y)));
-            vec2 omega = (vec2(dir_1.x, (-1.0 * dir_1.y)) * radius_px);
-            vec3 direction_vec = vec3(dir_1, 0.0);
-            vec3 ortho_dir_2 = (direction_vec - (dot(direction_vec, view_vec_3) * view_vec_3));
-            SliceFrame _e145 = slice_frame(n_6, view_vec_3, ortho_dir_2);
-            ViewRay ray_step = ViewRay(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
-            horizon_cos0_2 = _e145.low_cos0_;
-            horizon_cos1_2 = _e145.low_cos1_;
-            step_ = 0u;
-            bool loop_init_1 = true;
-            while(true) {
-                if (!loop_init_1) {
-                    uint _e227 = step_;
-                    step_ = (_e227 + 1u);
-                }
-                loop_init_1 = false;
-                uint _e167 = step_;
-                if ((_e167 < HORIZON_STEPS)) {
-                } else {
-                    break;
-                }
-                {
-                    uint _e170 = slice;
-                    uint _e171 = step_;
-                    float step_noise = fract((_e92 + (float((_e170 + (_e171 * HORIZON_STEPS))) * 0.618034)));
-                    uint _e180 = step_;
-                    float _e187 = _group_0_binding_0_fs.sample_distribution_power;
-                    float s_3 = (pow(((float(_e180) + step_noise) / 3.0), _e187) + min_s);
-                    vec2 offset = (omega * s_3);
-                    ViewRay ray_a = ViewRay((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
-                    ViewRay ray_b = ViewRay((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
-                    HorizonSample _e211 = horizon_sample((centre + offset), ray_a, size_8, p_5, n_6, view_vec_3, _e145.low_cos0_, falloff_mul_1, falloff_add_1);
-                    HorizonSample _e214 = horizon_sample((centre - offset), ray_b, size_8, p_5, n_6, view_vec_3, _e145.low_cos1_, falloff_mul_1, falloff_add_1);
-                    float _e215 = horizon_cos0_2;
-                    horizon_cos0_2 = max(_e215, _e211.cos_h);
-                    float _e218 = horizon_cos1_2;
-                    horizon_cos1_2 = max(_e218, _e214.cos_h);
-                    vec3 _e221 = bleed;
-                    bleed = (_e221 + (_e211.bleed + _e214.bleed));
-                }
-            }
-            float _e229 = visibility;
-            float _e230 = horizon_cos0_2;
-            float _e231 = horizon_cos1_2;
-            float _e232 = slice_visibility(_e145, _e230, _e231);
-            visibility = (_e229 + _e232);
-            float _e234 = unoccluded;
-            float _e237 = slice_visibility(_e145, _e145.low_cos0_, _e145.low_cos1_);
-            unoccluded = (_e234 + _e237);
-            vec3 _e239 = bent;
-            float _e240 = horizon_cos0_2;
-            float _e241 = horizon_cos1_2;
-            vec3 _e242 = slice_bent_normal(_e145, _e240, _e241, ortho_dir_2, view_vec_3);
-            bent = (_e239 + _e242);
-        }
-    }
-    float _e247 = visibility;
-    float _e248 = unoccluded;
-    float _e250 = final_visibility((_e247 / _e248));
-    visibility = _e250;
-    float _e252 = visibility;
-    vec3 _e255 = bleed;
-    vec3 _e258 = bent;
-    return Gathered((1.0 - _e252), (_e255 / vec3(18.0)), _e258);
+    bool _e10 = local_3;
+    return _e10;
 }
 
-vec2 pack_ao(Gathered g) {
-    return vec2(g.occlusion, 1.0);
+Gathered gather(ivec2 px_7, ivec2 size_9, vec3 p_6, vec3 n_7) {
+    SliceSetup _e4 = slice_setup(px_7, size_9, p_6, n_7);
+    bool _e5 = slices_reach(_e4);
+    if (!(_e5)) {
+        return Gathered(0.0, vec3(0.0), n_7);
+    }
+    SliceSums _e18 = each_slice(_e4, SliceSums(0.0, 0.0, vec3(0.0), vec3(0.0)));
+    float _e22 = final_visibility((_e18.visibility / _e18.unoccluded));
+    return Gathered((1.0 - _e22), (_e18.bleed / vec3(18.0)), _e18.bent);
+}
+
+vec2 pack_ao(Gathered g_8) {
+    return vec2(g_8.occlusion, 1.0);
 }
 
 vec2 sky_texel() {
     return vec2(0.0);
 }
 
-vec3 light_factor(vec3 visibility_1, vec3 color) {
-    return visibility_1;
+vec3 light_factor(vec3 visibility, vec3 color) {
+    return visibility;
 }
 
-vec3 bounced(float visibility_2, ivec2 px_9) {
-    return vec3(visibility_2);
+vec3 bounced(float visibility_1, ivec2 px_10) {
+    return vec3(visibility_1);
 }
 
 ivec2 block_texel(ivec2 h_1, int i_1) {
@@ -522,13 +554,13 @@ int downsample_choice(ivec2 h_2) {
     ivec2 _e11 = block_texel(h_2, 0);
     float _e12 = load_depth(_e11);
     best_depth = _e12;
-    bool loop_init_2 = true;
+    bool loop_init = true;
     while(true) {
-        if (!loop_init_2) {
+        if (!loop_init) {
             int _e42 = i_2;
             i_2 = (_e42 + 1);
         }
-        loop_init_2 = false;
+        loop_init = false;
         int _e16 = i_2;
         if ((_e16 < 4)) {
         } else {

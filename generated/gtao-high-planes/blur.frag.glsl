@@ -24,6 +24,55 @@ struct ViewRay {
     vec3 a;
     vec3 b;
 };
+struct SliceSetup {
+    vec2 centre;
+    ivec2 size;
+    vec3 p;
+    vec3 n;
+    vec3 view_vec;
+    ViewRay ray0_;
+    ViewRay ray_dx;
+    ViewRay ray_dy;
+    float falloff_mul;
+    float falloff_add;
+    float radius_px;
+    float min_s;
+    vec2 rot;
+    float jitter;
+};
+struct SliceSums {
+    float visibility;
+    float unoccluded;
+    vec3 bleed;
+    vec3 bent;
+};
+struct SliceDirection {
+    vec2 dir;
+    vec2 omega;
+    vec3 ortho_dir;
+    ViewRay ray_step;
+};
+struct SliceFrame {
+    float n;
+    float cos_n;
+    float projected_length;
+    float low_cos0_;
+    float low_cos1_;
+};
+struct SliceAt {
+    SliceDirection d;
+    float low_cos0_;
+    float low_cos1_;
+};
+struct StepSums {
+    float cos0_;
+    float cos1_;
+    vec3 bleed;
+};
+struct HorizonSample {
+    float cos_h;
+    vec3 bleed;
+};
 struct Gathered {
     float occlusion;
     vec3 bleed;
@@ -33,27 +82,16 @@ struct AoTap {
     Gathered ao;
     float weight;
 };
-struct SliceFrame {
-    float n;
-    float cos_n;
-    float projected_length;
-    float low_cos0_;
-    float low_cos1_;
-};
-struct HorizonSample {
-    float cos_h;
-    vec3 bleed;
-};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
-const uint HORIZON_SLICES = 3u;
-const uint HORIZON_STEPS = 3u;
+const uint SLICES = 3u;
+const uint STEPS = 3u;
+const float PI = 3.1415927;
+const float HALF_PI = 1.5707964;
 const float GRAZING = 1e-6;
 const float RAY_NEAR_DEPTH = 1.0;
 const float RAY_FAR_DEPTH = 0.5;
 const float SKY_DEPTH = 0.0;
-const float HALF_PI = 1.5707964;
-const float PI = 3.1415927;
 const float PIXEL_TOO_CLOSE = 1.3;
 
 layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
@@ -61,6 +99,61 @@ layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
 layout(binding = 3) uniform sampler2D _group_0_binding_4_fs;
 
 layout(location = 0) out vec2 _fs2p_location0;
+
+SliceDirection slice_direction(SliceSetup g, uint slice) {
+    float phi = (((float(slice) + 0.5) / 3.0) * PI);
+    vec2 base = vec2(cos(phi), sin(phi));
+    vec2 dir = vec2(((g.rot.x * base.x) - (g.rot.y * base.y)), ((g.rot.y * base.x) + (g.rot.x * base.y)));
+    vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
+    vec3 direction_vec = vec3(dir, 0.0);
+    vec3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
+    ViewRay ray_step = ViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
+    return SliceDirection(dir, omega, ortho_dir_2, ray_step);
+}
+
+SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
+    vec3 axis_raw = cross(ortho_dir, view_vec);
+    float axis_len = length(axis_raw);
+    vec3 axis = ((axis_len > 1e-12) ? (axis_raw / vec3(axis_len)) : vec3(0.0));
+    vec3 projected = (normal - (axis * dot(normal, axis)));
+    float len = length(projected);
+    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
+    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
+    float n_6 = (sign_n * acos(cos_n));
+    return SliceFrame(n_6, cos_n, mix(len, 1.0, 0.05), cos((n_6 + HALF_PI)), cos((n_6 - HALF_PI)));
+}
+
+bool sample_is_finite(vec2 pixel) {
+    return all(lessThan(abs(pixel), vec2(1e30)));
+}
+
+ivec2 sample_texel(vec2 pixel_1, ivec2 size) {
+    return ivec2(clamp(floor(pixel_1), vec2(0.0), vec2((size - ivec2(1)))));
+}
+
+vec3 bleed_term(vec3 p, vec3 n, vec3 s, ivec2 t_1) {
+    return vec3(0.0);
+}
+
+ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1) {
+    return ViewRay((g_2.ray0_.a + (d.ray_step.a * s_1)), (g_2.ray0_.b + (d.ray_step.b * s_1)));
+}
+
+float arc_integral(float h, SliceFrame f) {
+    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+}
+
+float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_) {
+    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
+    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
+    float _e13 = arc_integral(h0_, f_1);
+    float _e14 = arc_integral(h1_, f_1);
+    return (f_1.projected_length * (_e13 + _e14));
+}
+
+vec3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_2) {
+    return vec3(0.0);
+}
 
 vec2 noise_rotation_at(uint i) {
     switch(i) {
@@ -127,55 +220,42 @@ ivec2 gbuffer_size() {
     return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
 }
 
-bool in_image(ivec2 px, ivec2 size) {
-    bool local_4 = false;
+bool in_image(ivec2 px, ivec2 size_3) {
+    bool local_6 = false;
     if (all(greaterThanEqual(px, ivec2(0)))) {
-        local_4 = all(lessThan(px, size));
+        local_6 = all(lessThan(px, size_3));
     } else {
-        local_4 = false;
+        local_6 = false;
     }
-    bool _e11 = local_4;
+    bool _e11 = local_6;
     return _e11;
 }
 
-ivec2 sample_texel(vec2 pixel, ivec2 size_1) {
-    return ivec2(clamp(floor(pixel), vec2(0.0), vec2((size_1 - ivec2(1)))));
-}
-
-bool sample_is_finite(vec2 pixel_1) {
-    return all(lessThan(abs(pixel_1), vec2(1e30)));
-}
-
-float load_depth(ivec2 px_1) {
-    vec4 _e3 = texelFetch(_group_0_binding_1_fs, px_1, 0);
-    return _e3.x;
-}
-
-vec3 unit_normal(vec3 n) {
-    float len2_ = dot(n, n);
+vec3 unit_normal(vec3 n_2) {
+    float len2_ = dot(n_2, n_2);
     if (!((len2_ > 1e-12))) {
         return vec3(0.0, 0.0, 1.0);
     }
     if ((abs((len2_ - 1.0)) <= 1e-6)) {
-        return n;
+        return n_2;
     }
-    return (n * inversesqrt(len2_));
+    return (n_2 * inversesqrt(len2_));
 }
 
 Gathered add_gathered(Gathered a, Gathered b) {
     return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed), (a.bent + b.bent));
 }
 
-Gathered scale_gathered(Gathered a_1, float s) {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s), (a_1.bent * s));
+Gathered scale_gathered(Gathered a_1, float s_2) {
+    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2), (a_1.bent * s_2));
 }
 
 bool is_sky(float depth_1) {
     return !((depth_1 > 0.0));
 }
 
-vec3 to_view(vec3 n_1) {
-    return n_1;
+vec3 to_view(vec3 n_3) {
+    return n_3;
 }
 
 vec3 decode_texel(vec4 texel) {
@@ -200,62 +280,41 @@ float noise_jitter(ivec2 px_4) {
     return fract((0.5 + (float(index_2) * 0.618034)));
 }
 
-SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
-    vec3 axis_raw = cross(ortho_dir, view_vec);
-    float axis_len = length(axis_raw);
-    vec3 axis = ((axis_len > 1e-12) ? (axis_raw / vec3(axis_len)) : vec3(0.0));
-    vec3 projected = (normal - (axis * dot(normal, axis)));
-    float len = length(projected);
-    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
-    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_5 = (sign_n * acos(cos_n));
-    return SliceFrame(n_5, cos_n, mix(len, 1.0, 0.05), cos((n_5 + HALF_PI)), cos((n_5 - HALF_PI)));
+bool slices_reach(SliceSetup g_7) {
+    bool local_7 = false;
+    if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
+        local_7 = (g_7.radius_px < 1e30);
+    } else {
+        local_7 = false;
+    }
+    bool _e10 = local_7;
+    return _e10;
 }
 
-float arc_integral(float h, SliceFrame f) {
-    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
-}
-
-float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_) {
-    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
-    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
-    float _e13 = arc_integral(h0_, f_1);
-    float _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
-}
-
-vec3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_1) {
-    return vec3(0.0);
-}
-
-vec3 bleed_term(vec3 p_1, vec3 n_2, vec3 s_1, ivec2 t_1) {
-    return vec3(0.0);
-}
-
-vec2 pack_ao(Gathered g) {
-    return vec2(g.occlusion, 1.0);
+vec2 pack_ao(Gathered g_8) {
+    return vec2(g_8.occlusion, 1.0);
 }
 
 vec2 sky_texel() {
     return vec2(0.0);
 }
 
-Gathered load_ao(ivec2 px_6) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_6, 0);
+Gathered load_ao(ivec2 px_7) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_7, 0);
     return Gathered(_e3.x, vec3(0.0), vec3(0.0));
 }
 
-AoTap load_ao_tap(ivec2 px_7) {
-    vec4 texel_2 = texelFetch(_group_0_binding_4_fs, px_7, 0);
+AoTap load_ao_tap(ivec2 px_8) {
+    vec4 texel_2 = texelFetch(_group_0_binding_4_fs, px_8, 0);
     return AoTap(Gathered(texel_2.x, vec3(0.0), vec3(0.0)), texel_2.y);
 }
 
-vec3 light_factor(vec3 visibility_1, vec3 color) {
-    return visibility_1;
+vec3 light_factor(vec3 visibility, vec3 color) {
+    return visibility;
 }
 
-vec3 bounced(float visibility_2, ivec2 px_8) {
-    return vec3(visibility_2);
+vec3 bounced(float visibility_1, ivec2 px_9) {
+    return vec3(visibility_1);
 }
 
 void main() {
@@ -266,24 +325,23 @@ void main() {
     int x = 0;
     ivec2 _e1 = pixel_of(frag_coord_2);
     ivec2 _e2 = gbuffer_size();
-    float _e3 = load_depth(_e1);
-    bool _e4 = is_sky(_e3);
-    if (_e4) {
-        vec2 _e5 = sky_texel();
-        _fs2p_location0 = _e5;
+    AoTap _e3 = load_ao_tap(_e1);
+    if ((_e3.weight == 0.0)) {
+        vec2 _e7 = sky_texel();
+        _fs2p_location0 = _e7;
         return;
     }
-    Gathered _e6 = nothing_gathered();
-    sum = _e6;
+    Gathered _e8 = nothing_gathered();
+    sum = _e8;
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            int _e36 = y;
-            y = (_e36 + 1);
+            int _e49 = y;
+            y = (_e49 + 1);
         }
         loop_init = false;
-        int _e12 = y;
-        if ((_e12 < 2)) {
+        int _e14 = y;
+        if ((_e14 < 2)) {
         } else {
             break;
         }
@@ -292,37 +350,37 @@ void main() {
             bool loop_init_1 = true;
             while(true) {
                 if (!loop_init_1) {
-                    int _e33 = x;
-                    x = (_e33 + 1);
+                    int _e46 = x;
+                    x = (_e46 + 1);
                 }
                 loop_init_1 = false;
-                int _e17 = x;
-                if ((_e17 < 2)) {
+                int _e19 = x;
+                if ((_e19 < 2)) {
                 } else {
                     break;
                 }
                 {
-                    int _e20 = x;
-                    int _e21 = y;
-                    ivec2 t_2 = (_e1 + ivec2(_e20, _e21));
-                    bool _e24 = in_image(t_2, _e2);
-                    if (_e24) {
-                        AoTap _e25 = load_ao_tap(t_2);
-                        Gathered _e26 = sum;
-                        Gathered _e28 = add_gathered(_e26, _e25.ao);
-                        sum = _e28;
-                        float _e29 = count;
-                        count = (_e29 + _e25.weight);
-                    }
+                    int _e22 = x;
+                    int _e23 = y;
+                    ivec2 t_2 = (_e1 + ivec2(_e22, _e23));
+                    bool _e26 = in_image(t_2, _e2);
+                    float inside = (_e26 ? 1.0 : 0.0);
+                    AoTap _e36 = load_ao_tap(min(max(t_2, ivec2(0)), (_e2 - ivec2(1))));
+                    Gathered _e37 = sum;
+                    Gathered _e39 = scale_gathered(_e36.ao, inside);
+                    Gathered _e40 = add_gathered(_e37, _e39);
+                    sum = _e40;
+                    float _e41 = count;
+                    count = (_e41 + (_e36.weight * inside));
                 }
             }
         }
     }
-    Gathered _e38 = sum;
-    float _e39 = count;
-    Gathered _e42 = scale_gathered(_e38, (1.0 / _e39));
-    vec2 _e43 = pack_ao(_e42);
-    _fs2p_location0 = _e43;
+    Gathered _e51 = sum;
+    float _e52 = count;
+    Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
+    vec2 _e56 = pack_ao(_e55);
+    _fs2p_location0 = _e56;
     return;
 }
 

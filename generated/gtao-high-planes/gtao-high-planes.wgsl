@@ -25,6 +25,62 @@ struct ViewRay {
     b: vec3<f32>,
 }
 
+struct SliceSetup {
+    centre: vec2<f32>,
+    size: vec2<i32>,
+    p: vec3<f32>,
+    n: vec3<f32>,
+    view_vec: vec3<f32>,
+    ray0_: ViewRay,
+    ray_dx: ViewRay,
+    ray_dy: ViewRay,
+    falloff_mul: f32,
+    falloff_add: f32,
+    radius_px: f32,
+    min_s: f32,
+    rot: vec2<f32>,
+    jitter: f32,
+}
+
+struct SliceSums {
+    visibility: f32,
+    unoccluded: f32,
+    bleed: vec3<f32>,
+    bent: vec3<f32>,
+}
+
+struct SliceDirection {
+    dir: vec2<f32>,
+    omega: vec2<f32>,
+    ortho_dir: vec3<f32>,
+    ray_step: ViewRay,
+}
+
+struct SliceFrame {
+    n: f32,
+    cos_n: f32,
+    projected_length: f32,
+    low_cos0_: f32,
+    low_cos1_: f32,
+}
+
+struct SliceAt {
+    d: SliceDirection,
+    low_cos0_: f32,
+    low_cos1_: f32,
+}
+
+struct StepSums {
+    cos0_: f32,
+    cos1_: f32,
+    bleed: vec3<f32>,
+}
+
+struct HorizonSample {
+    cos_h: f32,
+    bleed: vec3<f32>,
+}
+
 struct Gathered {
     occlusion: f32,
     bleed: vec3<f32>,
@@ -36,33 +92,22 @@ struct AoTap {
     weight: f32,
 }
 
-struct SliceFrame {
-    n: f32,
-    cos_n: f32,
-    projected_length: f32,
-    low_cos0_: f32,
-    low_cos1_: f32,
-}
-
-struct HorizonSample {
-    cos_h: f32,
-    bleed: vec3<f32>,
-}
-
 const NDC_Y_SIGN: f32 = 1f;
 const ROWS_DOWN: f32 = 1f;
-const HORIZON_SLICES: u32 = 3u;
-const HORIZON_STEPS: u32 = 3u;
+const SLICES: u32 = 3u;
+const STEPS: u32 = 3u;
+const PI: f32 = 3.1415927f;
+const HALF_PI: f32 = 1.5707964f;
 const GRAZING: f32 = 0.000001f;
 const RAY_NEAR_DEPTH: f32 = 1f;
 const RAY_FAR_DEPTH: f32 = 0.5f;
 const SKY_DEPTH: f32 = 0f;
-const HALF_PI: f32 = 1.5707964f;
-const PI: f32 = 3.1415927f;
 const PIXEL_TOO_CLOSE: f32 = 1.3f;
 
 @group(0) @binding(0) 
 var<uniform> params: Params;
+@group(0) @binding(5) 
+var planes_tex: texture_2d<f32>;
 @group(0) @binding(1) 
 var depth_tex: texture_2d<f32>;
 @group(0) @binding(2) 
@@ -71,8 +116,171 @@ var normal_tex: texture_2d<f32>;
 var color_tex: texture_2d<f32>;
 @group(0) @binding(4) 
 var ao_tex: texture_2d<f32>;
-@group(0) @binding(5) 
-var planes_tex: texture_2d<f32>;
+
+fn slice_direction(g: SliceSetup, slice: u32) -> SliceDirection {
+    let phi = (((f32(slice) + 0.5f) / 3f) * PI);
+    let base = vec2<f32>(cos(phi), sin(phi));
+    let dir = vec2<f32>(((g.rot.x * base.x) - (g.rot.y * base.y)), ((g.rot.y * base.x) + (g.rot.x * base.y)));
+    let omega = (vec2<f32>(dir.x, (-1f * dir.y)) * g.radius_px);
+    let direction_vec = vec3<f32>(dir, 0f);
+    let ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
+    let ray_step = ViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
+    return SliceDirection(dir, omega, ortho_dir_2, ray_step);
+}
+
+fn slice_frame(normal: vec3<f32>, view_vec: vec3<f32>, ortho_dir: vec3<f32>) -> SliceFrame {
+    let axis_raw = cross(ortho_dir, view_vec);
+    let axis_len = length(axis_raw);
+    let axis = select(vec3(0f), (axis_raw / vec3(axis_len)), (axis_len > 0.000000000001f));
+    let projected = (normal - (axis * dot(normal, axis)));
+    let len = length(projected);
+    let cos_n = select(1f, clamp((dot(projected, view_vec) / len), 0f, 1f), (len > 0.000001f));
+    let sign_n = select(-1f, 1f, (dot(ortho_dir, projected) >= 0f));
+    let n_6 = (sign_n * acos(cos_n));
+    return SliceFrame(n_6, cos_n, mix(len, 1f, 0.05f), cos((n_6 + HALF_PI)), cos((n_6 - HALF_PI)));
+}
+
+fn step_distance(g_1: SliceSetup, slice_1: u32, step_: u32) -> f32 {
+    let step_noise = fract((g_1.jitter + (f32((slice_1 + (step_ * STEPS))) * 0.618034f)));
+    let _e18 = params.sample_distribution_power;
+    return (pow(((f32(step_) + step_noise) / 3f), _e18) + g_1.min_s);
+}
+
+fn sample_is_finite(pixel: vec2<f32>) -> bool {
+    return all((abs(pixel) < vec2(1000000000000000000000000000000f)));
+}
+
+fn sample_texel(pixel_1: vec2<f32>, size: vec2<i32>) -> vec2<i32> {
+    return vec2<i32>(clamp(floor(pixel_1), vec2(0f), vec2<f32>((size - vec2(1i)))));
+}
+
+fn slice_surface(t: vec2<i32>, pixel_2: vec2<f32>, ray: ViewRay, size_1: vec2<i32>) -> vec4<f32> {
+    var local_4: bool;
+    var local_5: bool;
+
+    let plane = textureLoad(planes_tex, t, 0i);
+    let n_7 = plane.xyz;
+    if all((n_7 == vec3(0f))) {
+        return vec4(0f);
+    }
+    let dir_1 = (ray.b - ray.a);
+    let denom = dot(dir_1, n_7);
+    let on_plane = (ray.a + (dir_1 * ((plane.w - dot(ray.a, n_7)) / denom)));
+    let on_texel = all((floor(pixel_2) == vec2<f32>(t)));
+    if ((denom * denom) > (0.000000000001f * dot(dir_1, dir_1))) {
+        local_4 = (on_plane.z < 0f);
+    } else {
+        local_4 = false;
+    }
+    let in_front = local_4;
+    if !(on_texel) {
+        local_5 = in_front;
+    } else {
+        local_5 = true;
+    }
+    let _e50 = local_5;
+    return select(vec4(0f), vec4<f32>(on_plane, 1f), _e50);
+}
+
+fn bleed_term(p: vec3<f32>, n: vec3<f32>, s: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
+    return vec3(0f);
+}
+
+fn horizon_sample(pixel_3: vec2<f32>, ray_1: ViewRay, size_2: vec2<i32>, p_1: vec3<f32>, n_1: vec3<f32>, view_vec_1: vec3<f32>, low: f32, falloff_mul: f32, falloff_add: f32) -> HorizonSample {
+    let _e9 = sample_is_finite(pixel_3);
+    if !(_e9) {
+        return HorizonSample(low, vec3(0f));
+    }
+    let _e14 = sample_texel(pixel_3, size_2);
+    let _e15 = slice_surface(_e14, pixel_3, ray_1, size_2);
+    if (_e15.w == 0f) {
+        return HorizonSample(low, vec3(0f));
+    }
+    let s_3 = _e15.xyz;
+    let delta = (s_3 - p_1);
+    let dist = length(delta);
+    if !((dist > (0.000000000000000000000000000001f * max(1f, abs(p_1.z))))) {
+        return HorizonSample(low, vec3(0f));
+    }
+    let weight = clamp(((dist * falloff_mul) + falloff_add), 0f, 1f);
+    let cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1f, 1f), weight);
+    let _e48 = bleed_term(p_1, n_1, s_3, _e14);
+    return HorizonSample(cos_h, (_e48 * weight));
+}
+
+fn sample_ray(g_2: SliceSetup, d: SliceDirection, s_1: f32) -> ViewRay {
+    return ViewRay((g_2.ray0_.a + (d.ray_step.a * s_1)), (g_2.ray0_.b + (d.ray_step.b * s_1)));
+}
+
+fn step_sums(g_3: SliceSetup, slice_2: u32, at: SliceAt, step_1: u32, acc: StepSums) -> StepSums {
+    let _e5 = step_distance(g_3, slice_2, step_1);
+    let offset = (at.d.omega * _e5);
+    let _e12 = sample_ray(g_3, at.d, _e5);
+    let _e20 = horizon_sample((g_3.centre + offset), _e12, g_3.size, g_3.p, g_3.n, g_3.view_vec, at.low_cos0_, g_3.falloff_mul, g_3.falloff_add);
+    let _e25 = sample_ray(g_3, at.d, -(_e5));
+    let _e33 = horizon_sample((g_3.centre - offset), _e25, g_3.size, g_3.p, g_3.n, g_3.view_vec, at.low_cos1_, g_3.falloff_mul, g_3.falloff_add);
+    return StepSums(max(acc.cos0_, _e20.cos_h), max(acc.cos1_, _e33.cos_h), (acc.bleed + (_e20.bleed + _e33.bleed)));
+}
+
+fn each_step(g_4: SliceSetup, slice_3: u32, at_1: SliceAt, sums: StepSums) -> StepSums {
+    var acc_1: StepSums;
+
+    acc_1 = sums;
+    let _e6 = acc_1;
+    let _e7 = step_sums(g_4, slice_3, at_1, 0u, _e6);
+    acc_1 = _e7;
+    let _e9 = acc_1;
+    let _e10 = step_sums(g_4, slice_3, at_1, 1u, _e9);
+    acc_1 = _e10;
+    let _e12 = acc_1;
+    let _e13 = step_sums(g_4, slice_3, at_1, 2u, _e12);
+    acc_1 = _e13;
+    let _e14 = acc_1;
+    return _e14;
+}
+
+fn arc_integral(h: f32, f: SliceFrame) -> f32 {
+    return (((f.cos_n + ((2f * h) * sin(f.n))) - cos(((2f * h) - f.n))) * 0.25f);
+}
+
+fn slice_visibility(f_1: SliceFrame, horizon_cos0_: f32, horizon_cos1_: f32) -> f32 {
+    let h0_ = -(acos(clamp(horizon_cos1_, -1f, 1f)));
+    let h1_ = acos(clamp(horizon_cos0_, -1f, 1f));
+    let _e13 = arc_integral(h0_, f_1);
+    let _e14 = arc_integral(h1_, f_1);
+    return (f_1.projected_length * (_e13 + _e14));
+}
+
+fn slice_bent_normal(f_2: SliceFrame, horizon_cos0_1: f32, horizon_cos1_1: f32, ortho_dir_1: vec3<f32>, view_vec_2: vec3<f32>) -> vec3<f32> {
+    return vec3(0f);
+}
+
+fn slice_sums(g_5: SliceSetup, slice_4: u32, acc_2: SliceSums) -> SliceSums {
+    let _e3 = slice_direction(g_5, slice_4);
+    let _e7 = slice_frame(g_5.n, g_5.view_vec, _e3.ortho_dir);
+    let _e15 = each_step(g_5, slice_4, SliceAt(_e3, _e7.low_cos0_, _e7.low_cos1_), StepSums(_e7.low_cos0_, _e7.low_cos1_, acc_2.bleed));
+    let _e19 = slice_visibility(_e7, _e15.cos0_, _e15.cos1_);
+    let _e24 = slice_visibility(_e7, _e7.low_cos0_, _e7.low_cos1_);
+    let _e32 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
+    return SliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e24), _e15.bleed, (acc_2.bent + _e32));
+}
+
+fn each_slice(g_6: SliceSetup, sums_1: SliceSums) -> SliceSums {
+    var acc_3: SliceSums;
+
+    acc_3 = sums_1;
+    let _e4 = acc_3;
+    let _e5 = slice_sums(g_6, 0u, _e4);
+    acc_3 = _e5;
+    let _e7 = acc_3;
+    let _e8 = slice_sums(g_6, 1u, _e7);
+    acc_3 = _e8;
+    let _e10 = acc_3;
+    let _e11 = slice_sums(g_6, 2u, _e10);
+    acc_3 = _e11;
+    let _e12 = acc_3;
+    return _e12;
+}
 
 fn noise_rotation_at(i: u32) -> vec2<f32> {
     switch i {
@@ -140,24 +348,16 @@ fn gbuffer_size() -> vec2<i32> {
     return vec2<i32>(_e1);
 }
 
-fn in_image(px: vec2<i32>, size: vec2<i32>) -> bool {
-    var local_4: bool;
+fn in_image(px: vec2<i32>, size_3: vec2<i32>) -> bool {
+    var local_6: bool;
 
     if all((px >= vec2(0i))) {
-        local_4 = all((px < size));
+        local_6 = all((px < size_3));
     } else {
-        local_4 = false;
+        local_6 = false;
     }
-    let _e11 = local_4;
+    let _e11 = local_6;
     return _e11;
-}
-
-fn sample_texel(pixel: vec2<f32>, size_1: vec2<i32>) -> vec2<i32> {
-    return vec2<i32>(clamp(floor(pixel), vec2(0f), vec2<f32>((size_1 - vec2(1i)))));
-}
-
-fn sample_is_finite(pixel_1: vec2<f32>) -> bool {
-    return all((abs(pixel_1) < vec2(1000000000000000000000000000000f)));
 }
 
 fn load_depth(px_1: vec2<i32>) -> f32 {
@@ -165,33 +365,33 @@ fn load_depth(px_1: vec2<i32>) -> f32 {
     return _e3.x;
 }
 
-fn unproject(pixel_2: vec2<f32>, ndc_z: f32, size_2: vec2<f32>) -> vec3<f32> {
-    let ndc = vec2<f32>((((pixel_2.x / size_2.x) * 2f) - 1f), (NDC_Y_SIGN * (1f - ((pixel_2.y / size_2.y) * 2f))));
+fn unproject(pixel_4: vec2<f32>, ndc_z: f32, size_4: vec2<f32>) -> vec3<f32> {
+    let ndc = vec2<f32>((((pixel_4.x / size_4.x) * 2f) - 1f), (NDC_Y_SIGN * (1f - ((pixel_4.y / size_4.y) * 2f))));
     let _e22 = params.inv_proj;
     let h_1 = (_e22 * vec4<f32>(ndc, ndc_z, 1f));
     return (h_1.xyz / vec3(h_1.w));
 }
 
-fn unit_normal(n: vec3<f32>) -> vec3<f32> {
-    let len2_ = dot(n, n);
+fn unit_normal(n_2: vec3<f32>) -> vec3<f32> {
+    let len2_ = dot(n_2, n_2);
     if !((len2_ > 0.000000000001f)) {
         return vec3<f32>(0f, 0f, 1f);
     }
     if (abs((len2_ - 1f)) <= 0.000001f) {
-        return n;
+        return n_2;
     }
-    return (n * inverseSqrt(len2_));
+    return (n_2 * inverseSqrt(len2_));
 }
 
-fn pixels_per_unit(p: vec3<f32>, size_3: vec2<f32>) -> f32 {
+fn pixels_per_unit(p_2: vec3<f32>, size_5: vec2<f32>) -> f32 {
     let _e4 = params.proj;
-    let w = (_e4 * vec4<f32>(p, 1f)).w;
+    let w = (_e4 * vec4<f32>(p_2, 1f)).w;
     let _e16 = params.proj[1][1];
-    return (((0.5f * size_3.y) * abs(_e16)) / max(w, 0.000000000000000000000000000001f));
+    return (((0.5f * size_5.y) * abs(_e16)) / max(w, 0.000000000000000000000000000001f));
 }
 
-fn view_position(pixel_3: vec2<f32>, depth: f32, size_4: vec2<f32>) -> vec3<f32> {
-    let _e3 = unproject(pixel_3, depth, size_4);
+fn view_position(pixel_5: vec2<f32>, depth: f32, size_6: vec2<f32>) -> vec3<f32> {
+    let _e3 = unproject(pixel_5, depth, size_6);
     return _e3;
 }
 
@@ -199,16 +399,16 @@ fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
     return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed), (a.bent + b.bent));
 }
 
-fn scale_gathered(a_1: Gathered, s: f32) -> Gathered {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s), (a_1.bent * s));
+fn scale_gathered(a_1: Gathered, s_2: f32) -> Gathered {
+    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2), (a_1.bent * s_2));
 }
 
 fn is_sky(depth_1: f32) -> bool {
     return !((depth_1 > 0f));
 }
 
-fn to_view(n_1: vec3<f32>) -> vec3<f32> {
-    return n_1;
+fn to_view(n_3: vec3<f32>) -> vec3<f32> {
+    return n_3;
 }
 
 fn decode_texel(texel: vec4<f32>) -> vec3<f32> {
@@ -239,105 +439,13 @@ fn noise_jitter(px_4: vec2<i32>) -> f32 {
     return fract((0.5f + (f32(index_2) * 0.618034f)));
 }
 
-fn slice_frame(normal: vec3<f32>, view_vec: vec3<f32>, ortho_dir: vec3<f32>) -> SliceFrame {
-    let axis_raw = cross(ortho_dir, view_vec);
-    let axis_len = length(axis_raw);
-    let axis = select(vec3(0f), (axis_raw / vec3(axis_len)), (axis_len > 0.000000000001f));
-    let projected = (normal - (axis * dot(normal, axis)));
-    let len = length(projected);
-    let cos_n = select(1f, clamp((dot(projected, view_vec) / len), 0f, 1f), (len > 0.000001f));
-    let sign_n = select(-1f, 1f, (dot(ortho_dir, projected) >= 0f));
-    let n_5 = (sign_n * acos(cos_n));
-    return SliceFrame(n_5, cos_n, mix(len, 1f, 0.05f), cos((n_5 + HALF_PI)), cos((n_5 - HALF_PI)));
-}
-
-fn arc_integral(h: f32, f: SliceFrame) -> f32 {
-    return (((f.cos_n + ((2f * h) * sin(f.n))) - cos(((2f * h) - f.n))) * 0.25f);
-}
-
-fn slice_visibility(f_1: SliceFrame, horizon_cos0_: f32, horizon_cos1_: f32) -> f32 {
-    let h0_ = -(acos(clamp(horizon_cos1_, -1f, 1f)));
-    let h1_ = acos(clamp(horizon_cos0_, -1f, 1f));
-    let _e13 = arc_integral(h0_, f_1);
-    let _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
-}
-
 fn final_visibility(v: f32) -> f32 {
     let _e6 = params.final_value_power;
     let shaped = pow(clamp(v, 0f, 1f), _e6);
     return max(0.03f, shaped);
 }
 
-fn slice_bent_normal(f_2: SliceFrame, horizon_cos0_1: f32, horizon_cos1_1: f32, ortho_dir_1: vec3<f32>, view_vec_1: vec3<f32>) -> vec3<f32> {
-    return vec3(0f);
-}
-
-fn slice_surface(t: vec2<i32>, pixel_4: vec2<f32>, ray: ViewRay, size_5: vec2<i32>) -> vec4<f32> {
-    var local_5: bool;
-    var local_6: bool;
-
-    let plane = textureLoad(planes_tex, t, 0i);
-    let n_6 = plane.xyz;
-    if all((n_6 == vec3(0f))) {
-        return vec4(0f);
-    }
-    let dir = (ray.b - ray.a);
-    let denom = dot(dir, n_6);
-    let on_plane = (ray.a + (dir * ((plane.w - dot(ray.a, n_6)) / denom)));
-    let on_texel = all((floor(pixel_4) == vec2<f32>(t)));
-    if ((denom * denom) > (0.000000000001f * dot(dir, dir))) {
-        local_5 = (on_plane.z < 0f);
-    } else {
-        local_5 = false;
-    }
-    let in_front = local_5;
-    if !(on_texel) {
-        local_6 = in_front;
-    } else {
-        local_6 = true;
-    }
-    let _e50 = local_6;
-    return select(vec4(0f), vec4<f32>(on_plane, 1f), _e50);
-}
-
-fn bleed_term(p_1: vec3<f32>, n_2: vec3<f32>, s_1: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
-    return vec3(0f);
-}
-
-fn horizon_sample(pixel_5: vec2<f32>, ray_1: ViewRay, size_6: vec2<i32>, p_2: vec3<f32>, n_3: vec3<f32>, view_vec_2: vec3<f32>, low: f32, falloff_mul: f32, falloff_add: f32) -> HorizonSample {
-    let _e9 = sample_is_finite(pixel_5);
-    if !(_e9) {
-        return HorizonSample(low, vec3(0f));
-    }
-    let _e14 = sample_texel(pixel_5, size_6);
-    let _e15 = slice_surface(_e14, pixel_5, ray_1, size_6);
-    if (_e15.w == 0f) {
-        return HorizonSample(low, vec3(0f));
-    }
-    let s_2 = _e15.xyz;
-    let delta = (s_2 - p_2);
-    let dist = length(delta);
-    if !((dist > (0.000000000000000000000000000001f * max(1f, abs(p_2.z))))) {
-        return HorizonSample(low, vec3(0f));
-    }
-    let weight = clamp(((dist * falloff_mul) + falloff_add), 0f, 1f);
-    let cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_2), -1f, 1f), weight);
-    let _e48 = bleed_term(p_2, n_3, s_2, _e14);
-    return HorizonSample(cos_h, (_e48 * weight));
-}
-
-fn gather(px_5: vec2<i32>, size_7: vec2<i32>, p_3: vec3<f32>, n_4: vec3<f32>) -> Gathered {
-    var local_7: bool;
-    var visibility: f32 = 0f;
-    var unoccluded: f32 = 0f;
-    var bleed: vec3<f32> = vec3(0f);
-    var bent: vec3<f32> = vec3(0f);
-    var slice: u32 = 0u;
-    var horizon_cos0_2: f32;
-    var horizon_cos1_2: f32;
-    var step_: u32;
-
+fn slice_setup(px_5: vec2<i32>, size_7: vec2<i32>, p_3: vec3<f32>, n_4: vec3<f32>) -> SliceSetup {
     let sizef = vec2<f32>(size_7);
     let centre = (vec2<f32>(px_5) + vec2(0.5f));
     let _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
@@ -349,132 +457,67 @@ fn gather(px_5: vec2<i32>, size_7: vec2<i32>, p_3: vec3<f32>, n_4: vec3<f32>) ->
     let _e36 = view_position((centre + vec2<f32>(0f, 1f)), RAY_NEAR_DEPTH, sizef);
     let _e44 = view_position((centre + vec2<f32>(0f, 1f)), RAY_FAR_DEPTH, sizef);
     let ray_dy = ViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
-    let view_vec_3 = normalize((ray0_.a - ray0_.b));
-    let _e54 = params.radius;
-    let _e57 = params.radius_multiplier;
-    let effect_radius = (_e54 * _e57);
+    let _e50 = params.radius;
+    let _e53 = params.radius_multiplier;
+    let effect_radius = (_e50 * _e53);
+    let _e57 = params.falloff_range;
+    let falloff_range = (_e57 * effect_radius);
     let _e61 = params.falloff_range;
-    let falloff_range = (_e61 * effect_radius);
-    let _e65 = params.falloff_range;
-    let falloff_from = (effect_radius * (1f - _e65));
-    let falloff_mul_1 = (-1f / falloff_range);
-    let falloff_add_1 = ((falloff_from / falloff_range) + 1f);
-    let _e74 = pixels_per_unit(p_3, sizef);
-    let radius_px = (effect_radius * _e74);
-    if (radius_px >= PIXEL_TOO_CLOSE) {
-        local_7 = (radius_px < 1000000000000000000000000000000f);
+    let falloff_from = (effect_radius * (1f - _e61));
+    let _e65 = pixels_per_unit(p_3, sizef);
+    let radius_px = (effect_radius * _e65);
+    let _e78 = noise_rotation(px_5);
+    let _e79 = noise_jitter(px_5);
+    return SliceSetup(centre, size_7, p_3, n_4, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+}
+
+fn slices_reach(g_7: SliceSetup) -> bool {
+    var local_7: bool;
+
+    if (g_7.radius_px >= PIXEL_TOO_CLOSE) {
+        local_7 = (g_7.radius_px < 1000000000000000000000000000000f);
     } else {
         local_7 = false;
     }
-    let _e83 = local_7;
-    if !(_e83) {
-        return Gathered(0f, vec3(0f), n_4);
-    }
-    let min_s = (PIXEL_TOO_CLOSE / radius_px);
-    let _e91 = noise_rotation(px_5);
-    let _e92 = noise_jitter(px_5);
-    loop {
-        let _e105 = slice;
-        if (_e105 < HORIZON_SLICES) {
-        } else {
-            break;
-        }
-        {
-            let _e108 = slice;
-            let phi = (((f32(_e108) + 0.5f) / 3f) * PI);
-            let base = vec2<f32>(cos(phi), sin(phi));
-            let dir_1 = vec2<f32>(((_e91.x * base.x) - (_e91.y * base.y)), ((_e91.y * base.x) + (_e91.x * base.y)));
-            let omega = (vec2<f32>(dir_1.x, (-1f * dir_1.y)) * radius_px);
-            let direction_vec = vec3<f32>(dir_1, 0f);
-            let ortho_dir_2 = (direction_vec - (dot(direction_vec, view_vec_3) * view_vec_3));
-            let _e145 = slice_frame(n_4, view_vec_3, ortho_dir_2);
-            let ray_step = ViewRay(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
-            horizon_cos0_2 = _e145.low_cos0_;
-            horizon_cos1_2 = _e145.low_cos1_;
-            step_ = 0u;
-            loop {
-                let _e167 = step_;
-                if (_e167 < HORIZON_STEPS) {
-                } else {
-                    break;
-                }
-                {
-                    let _e170 = slice;
-                    let _e171 = step_;
-                    let step_noise = fract((_e92 + (f32((_e170 + (_e171 * HORIZON_STEPS))) * 0.618034f)));
-                    let _e180 = step_;
-                    let _e187 = params.sample_distribution_power;
-                    let s_3 = (pow(((f32(_e180) + step_noise) / 3f), _e187) + min_s);
-                    let offset = (omega * s_3);
-                    let ray_a = ViewRay((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
-                    let ray_b = ViewRay((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
-                    let _e211 = horizon_sample((centre + offset), ray_a, size_7, p_3, n_4, view_vec_3, _e145.low_cos0_, falloff_mul_1, falloff_add_1);
-                    let _e214 = horizon_sample((centre - offset), ray_b, size_7, p_3, n_4, view_vec_3, _e145.low_cos1_, falloff_mul_1, falloff_add_1);
-                    let _e215 = horizon_cos0_2;
-                    horizon_cos0_2 = max(_e215, _e211.cos_h);
-                    let _e218 = horizon_cos1_2;
-                    horizon_cos1_2 = max(_e218, _e214.cos_h);
-                    let _e221 = bleed;
-                    bleed = (_e221 + (_e211.bleed + _e214.bleed));
-                }
-                continuing {
-                    let _e227 = step_;
-                    step_ = (_e227 + 1u);
-                }
-            }
-            let _e229 = visibility;
-            let _e230 = horizon_cos0_2;
-            let _e231 = horizon_cos1_2;
-            let _e232 = slice_visibility(_e145, _e230, _e231);
-            visibility = (_e229 + _e232);
-            let _e234 = unoccluded;
-            let _e237 = slice_visibility(_e145, _e145.low_cos0_, _e145.low_cos1_);
-            unoccluded = (_e234 + _e237);
-            let _e239 = bent;
-            let _e240 = horizon_cos0_2;
-            let _e241 = horizon_cos1_2;
-            let _e242 = slice_bent_normal(_e145, _e240, _e241, ortho_dir_2, view_vec_3);
-            bent = (_e239 + _e242);
-        }
-        continuing {
-            let _e245 = slice;
-            slice = (_e245 + 1u);
-        }
-    }
-    let _e247 = visibility;
-    let _e248 = unoccluded;
-    let _e250 = final_visibility((_e247 / _e248));
-    visibility = _e250;
-    let _e252 = visibility;
-    let _e255 = bleed;
-    let _e258 = bent;
-    return Gathered((1f - _e252), (_e255 / vec3(18f)), _e258);
+    let _e10 = local_7;
+    return _e10;
 }
 
-fn pack_ao(g: Gathered) -> vec2<f32> {
-    return vec2<f32>(g.occlusion, 1f);
+fn gather(px_6: vec2<i32>, size_8: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) -> Gathered {
+    let _e4 = slice_setup(px_6, size_8, p_4, n_5);
+    let _e5 = slices_reach(_e4);
+    if !(_e5) {
+        return Gathered(0f, vec3(0f), n_5);
+    }
+    let _e18 = each_slice(_e4, SliceSums(0f, 0f, vec3(0f), vec3(0f)));
+    let _e22 = final_visibility((_e18.visibility / _e18.unoccluded));
+    return Gathered((1f - _e22), (_e18.bleed / vec3(18f)), _e18.bent);
+}
+
+fn pack_ao(g_8: Gathered) -> vec2<f32> {
+    return vec2<f32>(g_8.occlusion, 1f);
 }
 
 fn sky_texel() -> vec2<f32> {
     return vec2(0f);
 }
 
-fn load_ao(px_6: vec2<i32>) -> Gathered {
-    let _e3 = textureLoad(ao_tex, px_6, 0i);
+fn load_ao(px_7: vec2<i32>) -> Gathered {
+    let _e3 = textureLoad(ao_tex, px_7, 0i);
     return Gathered(_e3.x, vec3(0f), vec3(0f));
 }
 
-fn load_ao_tap(px_7: vec2<i32>) -> AoTap {
-    let texel_2 = textureLoad(ao_tex, px_7, 0i);
+fn load_ao_tap(px_8: vec2<i32>) -> AoTap {
+    let texel_2 = textureLoad(ao_tex, px_8, 0i);
     return AoTap(Gathered(texel_2.x, vec3(0f), vec3(0f)), texel_2.y);
 }
 
-fn light_factor(visibility_1: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
-    return visibility_1;
+fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
+    return visibility;
 }
 
-fn bounced(visibility_2: f32, px_8: vec2<i32>) -> vec3<f32> {
-    return vec3(visibility_2);
+fn bounced(visibility_1: f32, px_9: vec2<i32>) -> vec3<f32> {
+    return vec3(visibility_1);
 }
 
 @vertex 
@@ -599,58 +642,57 @@ fn blur(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec2<f32> {
 
     let _e1 = pixel_of(frag_coord_2);
     let _e2 = gbuffer_size();
-    let _e3 = load_depth(_e1);
-    let _e4 = is_sky(_e3);
-    if _e4 {
-        let _e5 = sky_texel();
-        return _e5;
+    let _e3 = load_ao_tap(_e1);
+    if (_e3.weight == 0f) {
+        let _e7 = sky_texel();
+        return _e7;
     }
-    let _e6 = nothing_gathered();
-    sum = _e6;
+    let _e8 = nothing_gathered();
+    sum = _e8;
     loop {
-        let _e12 = y;
-        if (_e12 < 2i) {
+        let _e14 = y;
+        if (_e14 < 2i) {
         } else {
             break;
         }
         {
             x = -2i;
             loop {
-                let _e17 = x;
-                if (_e17 < 2i) {
+                let _e19 = x;
+                if (_e19 < 2i) {
                 } else {
                     break;
                 }
                 {
-                    let _e20 = x;
-                    let _e21 = y;
-                    let t_2 = (_e1 + vec2<i32>(_e20, _e21));
-                    let _e24 = in_image(t_2, _e2);
-                    if _e24 {
-                        let _e25 = load_ao_tap(t_2);
-                        let _e26 = sum;
-                        let _e28 = add_gathered(_e26, _e25.ao);
-                        sum = _e28;
-                        let _e29 = count;
-                        count = (_e29 + _e25.weight);
-                    }
+                    let _e22 = x;
+                    let _e23 = y;
+                    let t_2 = (_e1 + vec2<i32>(_e22, _e23));
+                    let _e26 = in_image(t_2, _e2);
+                    let inside = select(0f, 1f, _e26);
+                    let _e36 = load_ao_tap(clamp(t_2, vec2(0i), (_e2 - vec2(1i))));
+                    let _e37 = sum;
+                    let _e39 = scale_gathered(_e36.ao, inside);
+                    let _e40 = add_gathered(_e37, _e39);
+                    sum = _e40;
+                    let _e41 = count;
+                    count = (_e41 + (_e36.weight * inside));
                 }
                 continuing {
-                    let _e33 = x;
-                    x = (_e33 + 1i);
+                    let _e46 = x;
+                    x = (_e46 + 1i);
                 }
             }
         }
         continuing {
-            let _e36 = y;
-            y = (_e36 + 1i);
+            let _e49 = y;
+            y = (_e49 + 1i);
         }
     }
-    let _e38 = sum;
-    let _e39 = count;
-    let _e42 = scale_gathered(_e38, (1f / _e39));
-    let _e43 = pack_ao(_e42);
-    return _e43;
+    let _e51 = sum;
+    let _e52 = count;
+    let _e55 = scale_gathered(_e51, (1f / _e52));
+    let _e56 = pack_ao(_e55);
+    return _e56;
 }
 
 @fragment 

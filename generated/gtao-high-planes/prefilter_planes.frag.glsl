@@ -24,6 +24,55 @@ struct ViewRay {
     vec3 a;
     vec3 b;
 };
+struct SliceSetup {
+    vec2 centre;
+    ivec2 size;
+    vec3 p;
+    vec3 n;
+    vec3 view_vec;
+    ViewRay ray0_;
+    ViewRay ray_dx;
+    ViewRay ray_dy;
+    float falloff_mul;
+    float falloff_add;
+    float radius_px;
+    float min_s;
+    vec2 rot;
+    float jitter;
+};
+struct SliceSums {
+    float visibility;
+    float unoccluded;
+    vec3 bleed;
+    vec3 bent;
+};
+struct SliceDirection {
+    vec2 dir;
+    vec2 omega;
+    vec3 ortho_dir;
+    ViewRay ray_step;
+};
+struct SliceFrame {
+    float n;
+    float cos_n;
+    float projected_length;
+    float low_cos0_;
+    float low_cos1_;
+};
+struct SliceAt {
+    SliceDirection d;
+    float low_cos0_;
+    float low_cos1_;
+};
+struct StepSums {
+    float cos0_;
+    float cos1_;
+    vec3 bleed;
+};
+struct HorizonSample {
+    float cos_h;
+    vec3 bleed;
+};
 struct Gathered {
     float occlusion;
     vec3 bleed;
@@ -33,27 +82,16 @@ struct AoTap {
     Gathered ao;
     float weight;
 };
-struct SliceFrame {
-    float n;
-    float cos_n;
-    float projected_length;
-    float low_cos0_;
-    float low_cos1_;
-};
-struct HorizonSample {
-    float cos_h;
-    vec3 bleed;
-};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
-const uint HORIZON_SLICES = 3u;
-const uint HORIZON_STEPS = 3u;
+const uint SLICES = 3u;
+const uint STEPS = 3u;
+const float PI = 3.1415927;
+const float HALF_PI = 1.5707964;
 const float GRAZING = 1e-6;
 const float RAY_NEAR_DEPTH = 1.0;
 const float RAY_FAR_DEPTH = 0.5;
 const float SKY_DEPTH = 0.0;
-const float HALF_PI = 1.5707964;
-const float PI = 3.1415927;
 const float PIXEL_TOO_CLOSE = 1.3;
 
 layout(std140, binding = 0) uniform Params_block_0Fragment { Params _group_0_binding_0_fs; };
@@ -63,6 +101,67 @@ layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
 layout(binding = 1) uniform sampler2D _group_0_binding_2_fs;
 
 layout(location = 0) out vec4 _fs2p_location0;
+
+SliceDirection slice_direction(SliceSetup g, uint slice) {
+    float phi = (((float(slice) + 0.5) / 3.0) * PI);
+    vec2 base = vec2(cos(phi), sin(phi));
+    vec2 dir = vec2(((g.rot.x * base.x) - (g.rot.y * base.y)), ((g.rot.y * base.x) + (g.rot.x * base.y)));
+    vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
+    vec3 direction_vec = vec3(dir, 0.0);
+    vec3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
+    ViewRay ray_step = ViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
+    return SliceDirection(dir, omega, ortho_dir_2, ray_step);
+}
+
+SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
+    vec3 axis_raw = cross(ortho_dir, view_vec);
+    float axis_len = length(axis_raw);
+    vec3 axis = ((axis_len > 1e-12) ? (axis_raw / vec3(axis_len)) : vec3(0.0));
+    vec3 projected = (normal - (axis * dot(normal, axis)));
+    float len = length(projected);
+    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
+    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
+    float n_6 = (sign_n * acos(cos_n));
+    return SliceFrame(n_6, cos_n, mix(len, 1.0, 0.05), cos((n_6 + HALF_PI)), cos((n_6 - HALF_PI)));
+}
+
+float step_distance(SliceSetup g_1, uint slice_1, uint step_) {
+    float step_noise = fract((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e18 = _group_0_binding_0_fs.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 3.0), _e18) + g_1.min_s);
+}
+
+bool sample_is_finite(vec2 pixel) {
+    return all(lessThan(abs(pixel), vec2(1e30)));
+}
+
+ivec2 sample_texel(vec2 pixel_1, ivec2 size) {
+    return ivec2(clamp(floor(pixel_1), vec2(0.0), vec2((size - ivec2(1)))));
+}
+
+vec3 bleed_term(vec3 p, vec3 n, vec3 s, ivec2 t_1) {
+    return vec3(0.0);
+}
+
+ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1) {
+    return ViewRay((g_2.ray0_.a + (d.ray_step.a * s_1)), (g_2.ray0_.b + (d.ray_step.b * s_1)));
+}
+
+float arc_integral(float h, SliceFrame f) {
+    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+}
+
+float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_) {
+    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
+    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
+    float _e13 = arc_integral(h0_, f_1);
+    float _e14 = arc_integral(h1_, f_1);
+    return (f_1.projected_length * (_e13 + _e14));
+}
+
+vec3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_2) {
+    return vec3(0.0);
+}
 
 vec2 noise_rotation_at(uint i) {
     switch(i) {
@@ -129,23 +228,15 @@ ivec2 gbuffer_size() {
     return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
 }
 
-bool in_image(ivec2 px, ivec2 size) {
-    bool local_4 = false;
+bool in_image(ivec2 px, ivec2 size_3) {
+    bool local_6 = false;
     if (all(greaterThanEqual(px, ivec2(0)))) {
-        local_4 = all(lessThan(px, size));
+        local_6 = all(lessThan(px, size_3));
     } else {
-        local_4 = false;
+        local_6 = false;
     }
-    bool _e11 = local_4;
+    bool _e11 = local_6;
     return _e11;
-}
-
-ivec2 sample_texel(vec2 pixel, ivec2 size_1) {
-    return ivec2(clamp(floor(pixel), vec2(0.0), vec2((size_1 - ivec2(1)))));
-}
-
-bool sample_is_finite(vec2 pixel_1) {
-    return all(lessThan(abs(pixel_1), vec2(1e30)));
 }
 
 float load_depth(ivec2 px_1) {
@@ -153,33 +244,33 @@ float load_depth(ivec2 px_1) {
     return _e3.x;
 }
 
-vec3 unproject(vec2 pixel_2, float ndc_z, vec2 size_2) {
-    vec2 ndc = vec2((((pixel_2.x / size_2.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_2.y) * 2.0))));
+vec3 unproject(vec2 pixel_4, float ndc_z, vec2 size_4) {
+    vec2 ndc = vec2((((pixel_4.x / size_4.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_4.y / size_4.y) * 2.0))));
     mat4x4 _e22 = _group_0_binding_0_fs.inv_proj;
     vec4 h_1 = (_e22 * vec4(ndc, ndc_z, 1.0));
     return (h_1.xyz / vec3(h_1.w));
 }
 
-vec3 unit_normal(vec3 n) {
-    float len2_ = dot(n, n);
+vec3 unit_normal(vec3 n_2) {
+    float len2_ = dot(n_2, n_2);
     if (!((len2_ > 1e-12))) {
         return vec3(0.0, 0.0, 1.0);
     }
     if ((abs((len2_ - 1.0)) <= 1e-6)) {
-        return n;
+        return n_2;
     }
-    return (n * inversesqrt(len2_));
+    return (n_2 * inversesqrt(len2_));
 }
 
-float pixels_per_unit(vec3 p, vec2 size_3) {
+float pixels_per_unit(vec3 p_2, vec2 size_5) {
     mat4x4 _e4 = _group_0_binding_0_fs.proj;
-    float w = (_e4 * vec4(p, 1.0)).w;
+    float w = (_e4 * vec4(p_2, 1.0)).w;
     float _e16 = _group_0_binding_0_fs.proj[1][1];
-    return (((0.5 * size_3.y) * abs(_e16)) / max(w, 1e-30));
+    return (((0.5 * size_5.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-vec3 view_position(vec2 pixel_3, float depth, vec2 size_4) {
-    vec3 _e3 = unproject(pixel_3, depth, size_4);
+vec3 view_position(vec2 pixel_5, float depth, vec2 size_6) {
+    vec3 _e3 = unproject(pixel_5, depth, size_6);
     return _e3;
 }
 
@@ -187,16 +278,16 @@ Gathered add_gathered(Gathered a, Gathered b) {
     return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed), (a.bent + b.bent));
 }
 
-Gathered scale_gathered(Gathered a_1, float s) {
-    return Gathered((a_1.occlusion * s), (a_1.bleed * s), (a_1.bent * s));
+Gathered scale_gathered(Gathered a_1, float s_2) {
+    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2), (a_1.bent * s_2));
 }
 
 bool is_sky(float depth_1) {
     return !((depth_1 > 0.0));
 }
 
-vec3 to_view(vec3 n_1) {
-    return n_1;
+vec3 to_view(vec3 n_3) {
+    return n_3;
 }
 
 vec3 decode_texel(vec4 texel) {
@@ -227,58 +318,63 @@ float noise_jitter(ivec2 px_4) {
     return fract((0.5 + (float(index_2) * 0.618034)));
 }
 
-SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
-    vec3 axis_raw = cross(ortho_dir, view_vec);
-    float axis_len = length(axis_raw);
-    vec3 axis = ((axis_len > 1e-12) ? (axis_raw / vec3(axis_len)) : vec3(0.0));
-    vec3 projected = (normal - (axis * dot(normal, axis)));
-    float len = length(projected);
-    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
-    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_5 = (sign_n * acos(cos_n));
-    return SliceFrame(n_5, cos_n, mix(len, 1.0, 0.05), cos((n_5 + HALF_PI)), cos((n_5 - HALF_PI)));
-}
-
-float arc_integral(float h, SliceFrame f) {
-    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
-}
-
-float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_) {
-    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
-    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
-    float _e13 = arc_integral(h0_, f_1);
-    float _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
-}
-
 float final_visibility(float v) {
     float _e6 = _group_0_binding_0_fs.final_value_power;
     float shaped = pow(clamp(v, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
-vec3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_1) {
-    return vec3(0.0);
+SliceSetup slice_setup(ivec2 px_5, ivec2 size_7, vec3 p_3, vec3 n_4) {
+    vec2 sizef = vec2(size_7);
+    vec2 centre = (vec2(px_5) + vec2(0.5));
+    vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
+    vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
+    ViewRay ray0_ = ViewRay(_e10, _e12);
+    vec3 _e19 = view_position((centre + vec2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    vec3 _e27 = view_position((centre + vec2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    ViewRay ray_dx = ViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
+    vec3 _e36 = view_position((centre + vec2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    vec3 _e44 = view_position((centre + vec2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    ViewRay ray_dy = ViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
+    float _e50 = _group_0_binding_0_fs.radius;
+    float _e53 = _group_0_binding_0_fs.radius_multiplier;
+    float effect_radius = (_e50 * _e53);
+    float _e57 = _group_0_binding_0_fs.falloff_range;
+    float falloff_range = (_e57 * effect_radius);
+    float _e61 = _group_0_binding_0_fs.falloff_range;
+    float falloff_from = (effect_radius * (1.0 - _e61));
+    float _e65 = pixels_per_unit(p_3, sizef);
+    float radius_px = (effect_radius * _e65);
+    vec2 _e78 = noise_rotation(px_5);
+    float _e79 = noise_jitter(px_5);
+    return SliceSetup(centre, size_7, p_3, n_4, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
 }
 
-vec3 bleed_term(vec3 p_1, vec3 n_2, vec3 s_1, ivec2 t_1) {
-    return vec3(0.0);
+bool slices_reach(SliceSetup g_7) {
+    bool local_7 = false;
+    if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
+        local_7 = (g_7.radius_px < 1e30);
+    } else {
+        local_7 = false;
+    }
+    bool _e10 = local_7;
+    return _e10;
 }
 
-vec2 pack_ao(Gathered g) {
-    return vec2(g.occlusion, 1.0);
+vec2 pack_ao(Gathered g_8) {
+    return vec2(g_8.occlusion, 1.0);
 }
 
 vec2 sky_texel() {
     return vec2(0.0);
 }
 
-vec3 light_factor(vec3 visibility_1, vec3 color) {
-    return visibility_1;
+vec3 light_factor(vec3 visibility, vec3 color) {
+    return visibility;
 }
 
-vec3 bounced(float visibility_2, ivec2 px_8) {
-    return vec3(visibility_2);
+vec3 bounced(float visibility_1, ivec2 px_9) {
+    return vec3(visibility_1);
 }
 
 void main() {
@@ -300,8 +396,8 @@ void main() {
         return;
     }
     ivec2 _e6 = gbuffer_size();
-    vec2 sizef = vec2(_e6);
-    vec3 _e12 = view_position((vec2(_e1) + vec2(0.5)), _e2, sizef);
+    vec2 sizef_1 = vec2(_e6);
+    vec3 _e12 = view_position((vec2(_e1) + vec2(0.5)), _e2, sizef_1);
     vec3 _e13 = load_normal(_e1);
     float reach = abs(_e12.z);
     bool loop_init = true;
@@ -320,17 +416,17 @@ void main() {
             uint _e30 = corner;
             uint _e34 = corner;
             vec2 q = (vec2(_e1) + vec2(float((_e30 & 1u)), float((_e34 >> 1u))));
-            vec3 _e41 = view_position(q, RAY_NEAR_DEPTH, sizef);
-            vec3 _e43 = view_position(q, RAY_FAR_DEPTH, sizef);
-            vec3 dir = (_e43 - _e41);
-            float denom = dot(dir, _e13);
+            vec3 _e41 = view_position(q, RAY_NEAR_DEPTH, sizef_1);
+            vec3 _e43 = view_position(q, RAY_FAR_DEPTH, sizef_1);
+            vec3 dir_1 = (_e43 - _e41);
+            float denom = dot(dir_1, _e13);
             float _e46 = denom_lo;
             denom_lo = min(_e46, denom);
             float _e48 = denom_hi;
             denom_hi = max(_e48, denom);
             float _e50 = dir_len_hi;
-            dir_len_hi = max(_e50, length(dir));
-            vec3 on_ray = (_e41 + (dir * (dot((_e12 - _e41), _e13) / denom)));
+            dir_len_hi = max(_e50, length(dir_1));
+            vec3 on_ray = (_e41 + (dir_1 * (dot((_e12 - _e41), _e13) / denom)));
             bool _e58 = near;
             if (_e58) {
                 local = (distance(on_ray, _e12) <= reach);

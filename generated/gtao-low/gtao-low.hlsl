@@ -30,6 +30,80 @@ struct ViewRay {
     int _end_pad_0;
 };
 
+struct SliceSetup {
+    float2 centre;
+    int2 size;
+    float3 p;
+    int _pad3_0;
+    float3 n;
+    int _pad4_0;
+    float3 view_vec;
+    int _pad5_0;
+    ViewRay ray0_;
+    ViewRay ray_dx;
+    ViewRay ray_dy;
+    float falloff_mul;
+    float falloff_add;
+    float radius_px;
+    float min_s;
+    float2 rot;
+    float jitter;
+    int _end_pad_0;
+};
+
+struct SliceSums {
+    float visibility;
+    float unoccluded;
+    int _pad2_0;
+    int _pad2_1;
+    float3 bleed;
+    int _pad3_0;
+    float3 bent;
+    int _end_pad_0;
+};
+
+struct SliceDirection {
+    float2 dir;
+    float2 omega;
+    float3 ortho_dir;
+    int _pad3_0;
+    ViewRay ray_step;
+};
+
+struct SliceFrame {
+    float n;
+    float cos_n;
+    float projected_length;
+    float low_cos0_;
+    float low_cos1_;
+};
+
+struct SliceAt {
+    SliceDirection d;
+    float low_cos0_;
+    float low_cos1_;
+    int _end_pad_0;
+    int _end_pad_1;
+};
+
+struct StepSums {
+    float cos0_;
+    float cos1_;
+    int _pad2_0;
+    int _pad2_1;
+    float3 bleed;
+    int _end_pad_0;
+};
+
+struct HorizonSample {
+    float cos_h;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 bleed;
+    int _end_pad_0;
+};
+
 struct Gathered {
     float occlusion;
     int _pad1_0;
@@ -49,33 +123,16 @@ struct AoTap {
     int _end_pad_2;
 };
 
-struct SliceFrame {
-    float n;
-    float cos_n;
-    float projected_length;
-    float low_cos0_;
-    float low_cos1_;
-};
-
-struct HorizonSample {
-    float cos_h;
-    int _pad1_0;
-    int _pad1_1;
-    int _pad1_2;
-    float3 bleed;
-    int _end_pad_0;
-};
-
 static const float NDC_Y_SIGN = 1.0;
 static const float ROWS_DOWN = 1.0;
-static const uint HORIZON_SLICES = 1u;
-static const uint HORIZON_STEPS = 2u;
+static const uint SLICES = 1u;
+static const uint STEPS = 2u;
+static const float PI = 3.1415927;
+static const float HALF_PI = 1.5707964;
 static const float GRAZING = 1e-6;
 static const float RAY_NEAR_DEPTH = 1.0;
 static const float RAY_FAR_DEPTH = 0.5;
 static const float SKY_DEPTH = 0.0;
-static const float HALF_PI = 1.5707964;
-static const float PI = 3.1415927;
 static const float PIXEL_TOO_CLOSE = 1.3;
 
 cbuffer params : register(b0) { Params params; }
@@ -95,6 +152,316 @@ struct FragmentInput_blur {
 struct FragmentInput_composite {
     float4 frag_coord_6 : SV_Position;
 };
+
+ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
+    ViewRay ret = (ViewRay)0;
+    ret.a = arg0;
+    ret.b = arg1;
+    return ret;
+}
+
+SliceDirection ConstructSliceDirection(float2 arg0, float2 arg1, float3 arg2, ViewRay arg3) {
+    SliceDirection ret = (SliceDirection)0;
+    ret.dir = arg0;
+    ret.omega = arg1;
+    ret.ortho_dir = arg2;
+    ret.ray_step = arg3;
+    return ret;
+}
+
+SliceDirection slice_direction(SliceSetup g, uint slice)
+{
+    float phi = (((float(slice) + 0.5) / 1.0) * PI);
+    float2 base = float2(cos(phi), sin(phi));
+    float2 dir = float2(((g.rot.x * base.x) - (g.rot.y * base.y)), ((g.rot.y * base.x) + (g.rot.x * base.y)));
+    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
+    float3 direction_vec = float3(dir, 0.0);
+    float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
+    ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
+    const SliceDirection slicedirection = ConstructSliceDirection(dir, omega, ortho_dir_2, ray_step);
+    return slicedirection;
+}
+
+SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4) {
+    SliceFrame ret = (SliceFrame)0;
+    ret.n = arg0;
+    ret.cos_n = arg1;
+    ret.projected_length = arg2;
+    ret.low_cos0_ = arg3;
+    ret.low_cos1_ = arg4;
+    return ret;
+}
+
+SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
+{
+    float3 axis_raw = cross(ortho_dir, view_vec);
+    float axis_len = length(axis_raw);
+    float3 axis = ((axis_len > 1e-12) ? (axis_raw / (axis_len).xxx) : (0.0).xxx);
+    float3 projected = (normal - (axis * dot(normal, axis)));
+    float len = length(projected);
+    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
+    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
+    float n_7 = (sign_n * acos(cos_n));
+    const SliceFrame sliceframe = ConstructSliceFrame(n_7, cos_n, lerp(len, 1.0, 0.05), cos((n_7 + HALF_PI)), cos((n_7 - HALF_PI)));
+    return sliceframe;
+}
+
+float step_distance(SliceSetup g_1, uint slice_1, uint step_)
+{
+    float step_noise = frac((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e18 = params.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 2.0), _e18) + g_1.min_s);
+}
+
+bool sample_is_finite(float2 pixel)
+{
+    return all((abs(pixel) < (1e30).xx));
+}
+
+int2 naga_f2i32(float2 value) {
+    return int2(clamp(value, -2147483600.0, 2147483500.0));
+}
+
+int2 sample_texel(float2 pixel_1, int2 size)
+{
+    return naga_f2i32(clamp(floor(pixel_1), (0.0).xx, float2(asint(asuint(size) - asuint((int(1)).xx)))));
+}
+
+float load_depth(int2 px)
+{
+    float4 _e3 = depth_tex.Load(int3(px, int(0)));
+    return _e3.x;
+}
+
+bool is_sky(float depth)
+{
+    return !((depth > 0.0));
+}
+
+float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
+{
+    float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
+    float4x4 _e22 = params.inv_proj;
+    float4 h_1 = mul(float4(ndc, ndc_z, 1.0), _e22);
+    return (h_1.xyz / (h_1.w).xxx);
+}
+
+float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+{
+    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    return _e3;
+}
+
+float3 unit_normal(float3 n)
+{
+    float len2_ = dot(n, n);
+    if (!((len2_ > 1e-12))) {
+        return float3(0.0, 0.0, 1.0);
+    }
+    if ((abs((len2_ - 1.0)) <= 1e-6)) {
+        return n;
+    }
+    return (n * rsqrt(len2_));
+}
+
+float3 to_view(float3 n_1)
+{
+    return n_1;
+}
+
+float3 decode_texel(float4 texel)
+{
+    return texel.xyz;
+}
+
+float3 decode_normal(float4 texel_1)
+{
+    const float3 _e1 = decode_texel(texel_1);
+    const float3 _e2 = to_view(_e1);
+    const float3 _e3 = unit_normal(_e2);
+    return _e3;
+}
+
+float3 load_normal(int2 px_1)
+{
+    float4 _e3 = normal_tex.Load(int3(px_1, int(0)));
+    const float3 _e4 = decode_normal(_e3);
+    return _e4;
+}
+
+float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
+{
+    float3 dir_1 = (b - a);
+    float denom = dot(dir_1, n_2);
+    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
+        return float3((a.xy * (p.z / a.z)), p.z);
+    }
+    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+}
+
+float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
+{
+    const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
+    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
+        return float4(texel_centre, 0.0);
+    }
+    return float4(_e4, 1.0);
+}
+
+float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
+{
+    const float _e4 = load_depth(t);
+    const bool _e5 = is_sky(_e4);
+    if (_e5) {
+        return (0.0).xxxx;
+    }
+    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e14 = load_normal(t);
+    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
+    return _e17;
+}
+
+float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
+{
+    return (0.0).xxx;
+}
+
+HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
+    HorizonSample ret = (HorizonSample)0;
+    ret.cos_h = arg0;
+    ret.bleed = arg1;
+    return ret;
+}
+
+HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+{
+    const bool _e9 = sample_is_finite(pixel_5);
+    if (!(_e9)) {
+        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
+        return horizonsample;
+    }
+    const int2 _e14 = sample_texel(pixel_5, size_4);
+    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
+    if ((_e15.w == 0.0)) {
+        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
+        return horizonsample_1;
+    }
+    float3 s_3 = _e15.xyz;
+    float3 delta = (s_3 - p_2);
+    float dist = length(delta);
+    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
+        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
+        return horizonsample_2;
+    }
+    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
+    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
+    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
+    return horizonsample_3;
+}
+
+ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
+{
+    const ViewRay viewray = ConstructViewRay((g_2.ray0_.a + (d.ray_step.a * s_1)), (g_2.ray0_.b + (d.ray_step.b * s_1)));
+    return viewray;
+}
+
+StepSums ConstructStepSums(float arg0, float arg1, float3 arg2) {
+    StepSums ret = (StepSums)0;
+    ret.cos0_ = arg0;
+    ret.cos1_ = arg1;
+    ret.bleed = arg2;
+    return ret;
+}
+
+StepSums step_sums(SliceSetup g_3, uint slice_2, SliceAt at, uint step_1, StepSums acc)
+{
+    const float _e5 = step_distance(g_3, slice_2, step_1);
+    float2 offset = (at.d.omega * _e5);
+    const ViewRay _e12 = sample_ray(g_3, at.d, _e5);
+    const HorizonSample _e20 = horizon_sample((g_3.centre + offset), _e12, g_3.size, g_3.p, g_3.n, g_3.view_vec, at.low_cos0_, g_3.falloff_mul, g_3.falloff_add);
+    const ViewRay _e25 = sample_ray(g_3, at.d, -(_e5));
+    const HorizonSample _e33 = horizon_sample((g_3.centre - offset), _e25, g_3.size, g_3.p, g_3.n, g_3.view_vec, at.low_cos1_, g_3.falloff_mul, g_3.falloff_add);
+    const StepSums stepsums = ConstructStepSums(max(acc.cos0_, _e20.cos_h), max(acc.cos1_, _e33.cos_h), (acc.bleed + (_e20.bleed + _e33.bleed)));
+    return stepsums;
+}
+
+StepSums each_step(SliceSetup g_4, uint slice_3, SliceAt at_1, StepSums sums)
+{
+    StepSums acc_1 = (StepSums)0;
+
+    acc_1 = sums;
+    StepSums _e6 = acc_1;
+    const StepSums _e7 = step_sums(g_4, slice_3, at_1, 0u, _e6);
+    acc_1 = _e7;
+    StepSums _e9 = acc_1;
+    const StepSums _e10 = step_sums(g_4, slice_3, at_1, 1u, _e9);
+    acc_1 = _e10;
+    StepSums _e11 = acc_1;
+    const StepSums stepsums_1 = _e11;
+    return stepsums_1;
+}
+
+float arc_integral(float h, SliceFrame f)
+{
+    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+}
+
+float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_)
+{
+    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
+    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
+    const float _e13 = arc_integral(h0_, f_1);
+    const float _e14 = arc_integral(h1_, f_1);
+    return (f_1.projected_length * (_e13 + _e14));
+}
+
+float3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_2)
+{
+    return (0.0).xxx;
+}
+
+SliceAt ConstructSliceAt(SliceDirection arg0, float arg1, float arg2) {
+    SliceAt ret = (SliceAt)0;
+    ret.d = arg0;
+    ret.low_cos0_ = arg1;
+    ret.low_cos1_ = arg2;
+    return ret;
+}
+
+SliceSums ConstructSliceSums(float arg0, float arg1, float3 arg2, float3 arg3) {
+    SliceSums ret = (SliceSums)0;
+    ret.visibility = arg0;
+    ret.unoccluded = arg1;
+    ret.bleed = arg2;
+    ret.bent = arg3;
+    return ret;
+}
+
+SliceSums slice_sums(SliceSetup g_5, uint slice_4, SliceSums acc_2)
+{
+    const SliceDirection _e3 = slice_direction(g_5, slice_4);
+    const SliceFrame _e7 = slice_frame(g_5.n, g_5.view_vec, _e3.ortho_dir);
+    const StepSums _e15 = each_step(g_5, slice_4, ConstructSliceAt(_e3, _e7.low_cos0_, _e7.low_cos1_), ConstructStepSums(_e7.low_cos0_, _e7.low_cos1_, acc_2.bleed));
+    const float _e19 = slice_visibility(_e7, _e15.cos0_, _e15.cos1_);
+    const float _e24 = slice_visibility(_e7, _e7.low_cos0_, _e7.low_cos1_);
+    const float3 _e32 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
+    const SliceSums slicesums = ConstructSliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e24), _e15.bleed, (acc_2.bent + _e32));
+    return slicesums;
+}
+
+SliceSums each_slice(SliceSetup g_6, SliceSums sums_1)
+{
+    SliceSums acc_3 = (SliceSums)0;
+
+    acc_3 = sums_1;
+    SliceSums _e4 = acc_3;
+    const SliceSums _e5 = slice_sums(g_6, 0u, _e4);
+    acc_3 = _e5;
+    SliceSums _e6 = acc_3;
+    const SliceSums slicesums_1 = _e6;
+    return slicesums_1;
+}
 
 float2 noise_rotation_at(uint i)
 {
@@ -164,10 +531,6 @@ Gathered nothing_gathered()
     return gathered;
 }
 
-int2 naga_f2i32(float2 value) {
-    return int2(clamp(value, -2147483600.0, 2147483500.0));
-}
-
 int2 pixel_of(float4 frag_coord_3)
 {
     return naga_f2i32(floor(frag_coord_3.xy));
@@ -185,12 +548,12 @@ int2 gbuffer_size()
     return int2(NagaDimensions2D(depth_tex));
 }
 
-bool in_image(int2 px, int2 size)
+bool in_image(int2 px_2, int2 size_5)
 {
     bool local = (bool)0;
 
-    if (all((px >= (int(0)).xx))) {
-        local = all((px < size));
+    if (all((px_2 >= (int(0)).xx))) {
+        local = all((px_2 < size_5));
     } else {
         local = false;
     }
@@ -198,73 +561,12 @@ bool in_image(int2 px, int2 size)
     return _e11;
 }
 
-int2 sample_texel(float2 pixel, int2 size_1)
-{
-    return naga_f2i32(clamp(floor(pixel), (0.0).xx, float2(asint(asuint(size_1) - asuint((int(1)).xx)))));
-}
-
-bool sample_is_finite(float2 pixel_1)
-{
-    return all((abs(pixel_1) < (1e30).xx));
-}
-
-float load_depth(int2 px_1)
-{
-    float4 _e3 = depth_tex.Load(int3(px_1, int(0)));
-    return _e3.x;
-}
-
-float3 unproject(float2 pixel_2, float ndc_z, float2 size_2)
-{
-    float2 ndc = float2((((pixel_2.x / size_2.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_2.y) * 2.0))));
-    float4x4 _e22 = params.inv_proj;
-    float4 h_1 = mul(float4(ndc, ndc_z, 1.0), _e22);
-    return (h_1.xyz / (h_1.w).xxx);
-}
-
-float3 unit_normal(float3 n)
-{
-    float len2_ = dot(n, n);
-    if (!((len2_ > 1e-12))) {
-        return float3(0.0, 0.0, 1.0);
-    }
-    if ((abs((len2_ - 1.0)) <= 1e-6)) {
-        return n;
-    }
-    return (n * rsqrt(len2_));
-}
-
-float pixels_per_unit(float3 p, float2 size_3)
+float pixels_per_unit(float3 p_3, float2 size_6)
 {
     float4x4 _e4 = params.proj;
-    float w = mul(float4(p, 1.0), _e4).w;
+    float w = mul(float4(p_3, 1.0), _e4).w;
     float _e16 = params.proj[1].y;
-    return (((0.5 * size_3.y) * abs(_e16)) / max(w, 1e-30));
-}
-
-float3 ray_meets_plane(float3 a, float3 b, float3 p_1, float3 n_1)
-{
-    float3 dir = (b - a);
-    float denom = dot(dir, n_1);
-    if (!((abs(denom) > (GRAZING * length(dir))))) {
-        return float3((a.xy * (p_1.z / a.z)), p_1.z);
-    }
-    return (a + (dir * (dot((p_1 - a), n_1) / denom)));
-}
-
-float3 view_position(float2 pixel_3, float depth, float2 size_4)
-{
-    const float3 _e3 = unproject(pixel_3, depth, size_4);
-    return _e3;
-}
-
-float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
-{
-    const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
 }
 
 Gathered add_gathered(Gathered a_2, Gathered b_2)
@@ -273,40 +575,10 @@ Gathered add_gathered(Gathered a_2, Gathered b_2)
     return gathered_1;
 }
 
-Gathered scale_gathered(Gathered a_3, float s)
+Gathered scale_gathered(Gathered a_3, float s_2)
 {
-    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
+    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s_2), (a_3.bleed * s_2), (a_3.bent * s_2));
     return gathered_2;
-}
-
-bool is_sky(float depth_1)
-{
-    return !((depth_1 > 0.0));
-}
-
-float3 to_view(float3 n_2)
-{
-    return n_2;
-}
-
-float3 decode_texel(float4 texel)
-{
-    return texel.xyz;
-}
-
-float3 decode_normal(float4 texel_1)
-{
-    const float3 _e1 = decode_texel(texel_1);
-    const float3 _e2 = to_view(_e1);
-    const float3 _e3 = unit_normal(_e2);
-    return _e3;
-}
-
-float3 load_normal(int2 px_2)
-{
-    float4 _e3 = normal_tex.Load(int3(px_2, int(0)));
-    const float3 _e4 = decode_normal(_e3);
-    return _e4;
 }
 
 float2 noise_rotation(int2 px_3)
@@ -322,44 +594,6 @@ float noise_jitter(int2 px_4)
     return frac((0.5 + (float(index_2) * 0.618034)));
 }
 
-SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4) {
-    SliceFrame ret = (SliceFrame)0;
-    ret.n = arg0;
-    ret.cos_n = arg1;
-    ret.projected_length = arg2;
-    ret.low_cos0_ = arg3;
-    ret.low_cos1_ = arg4;
-    return ret;
-}
-
-SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
-{
-    float3 axis_raw = cross(ortho_dir, view_vec);
-    float axis_len = length(axis_raw);
-    float3 axis = ((axis_len > 1e-12) ? (axis_raw / (axis_len).xxx) : (0.0).xxx);
-    float3 projected = (normal - (axis * dot(normal, axis)));
-    float len = length(projected);
-    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
-    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_6 = (sign_n * acos(cos_n));
-    const SliceFrame sliceframe = ConstructSliceFrame(n_6, cos_n, lerp(len, 1.0, 0.05), cos((n_6 + HALF_PI)), cos((n_6 - HALF_PI)));
-    return sliceframe;
-}
-
-float arc_integral(float h, SliceFrame f)
-{
-    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
-}
-
-float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_)
-{
-    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
-    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
-    const float _e13 = arc_integral(h0_, f_1);
-    const float _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
-}
-
 float final_visibility(float v)
 {
     float _e6 = params.final_value_power;
@@ -367,82 +601,27 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
-float3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_1)
-{
-    return (0.0).xxx;
-}
-
-float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_5)
-{
-    const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_5));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
-}
-
-float3 bleed_term(float3 p_2, float3 n_3, float3 s_1, int2 t_1)
-{
-    return (0.0).xxx;
-}
-
-HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
-    HorizonSample ret = (HorizonSample)0;
-    ret.cos_h = arg0;
-    ret.bleed = arg1;
+SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, float2 arg12, float arg13) {
+    SliceSetup ret = (SliceSetup)0;
+    ret.centre = arg0;
+    ret.size = arg1;
+    ret.p = arg2;
+    ret.n = arg3;
+    ret.view_vec = arg4;
+    ret.ray0_ = arg5;
+    ret.ray_dx = arg6;
+    ret.ray_dy = arg7;
+    ret.falloff_mul = arg8;
+    ret.falloff_add = arg9;
+    ret.radius_px = arg10;
+    ret.min_s = arg11;
+    ret.rot = arg12;
+    ret.jitter = arg13;
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_6, float3 p_3, float3 n_4, float3 view_vec_2, float low, float falloff_mul, float falloff_add)
+SliceSetup slice_setup(int2 px_5, int2 size_7, float3 p_4, float3 n_5)
 {
-    const bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_6);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_6);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_2 = _e15.xyz;
-    float3 delta = (s_2 - p_3);
-    float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_3.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
-    }
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_2), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_3, n_4, s_2, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
-}
-
-ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
-    ViewRay ret = (ViewRay)0;
-    ret.a = arg0;
-    ret.b = arg1;
-    return ret;
-}
-
-Gathered gather(int2 px_5, int2 size_7, float3 p_4, float3 n_5)
-{
-    bool local_1 = (bool)0;
-    float visibility = 0.0;
-    float unoccluded = 0.0;
-    float3 bleed = (0.0).xxx;
-    float3 bent = (0.0).xxx;
-    uint slice = 0u;
-    float horizon_cos0_2 = (float)0;
-    float horizon_cos1_2 = (float)0;
-    uint step_ = (uint)0;
-
     float2 sizef = float2(size_7);
     float2 centre = (float2(px_5) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
@@ -454,123 +633,51 @@ Gathered gather(int2 px_5, int2 size_7, float3 p_4, float3 n_5)
     const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
     const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ConstructViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
-    float3 view_vec_3 = normalize((ray0_.a - ray0_.b));
-    float _e54 = params.radius;
-    float _e57 = params.radius_multiplier;
-    float effect_radius = (_e54 * _e57);
+    float _e50 = params.radius;
+    float _e53 = params.radius_multiplier;
+    float effect_radius = (_e50 * _e53);
+    float _e57 = params.falloff_range;
+    float falloff_range = (_e57 * effect_radius);
     float _e61 = params.falloff_range;
-    float falloff_range = (_e61 * effect_radius);
-    float _e65 = params.falloff_range;
-    float falloff_from = (effect_radius * (1.0 - _e65));
-    float falloff_mul_1 = (-1.0 / falloff_range);
-    float falloff_add_1 = ((falloff_from / falloff_range) + 1.0);
-    const float _e74 = pixels_per_unit(p_4, sizef);
-    float radius_px = (effect_radius * _e74);
-    if ((radius_px >= PIXEL_TOO_CLOSE)) {
-        local_1 = (radius_px < 1e30);
+    float falloff_from = (effect_radius * (1.0 - _e61));
+    const float _e65 = pixels_per_unit(p_4, sizef);
+    float radius_px = (effect_radius * _e65);
+    const float2 _e78 = noise_rotation(px_5);
+    const float _e79 = noise_jitter(px_5);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_7, p_4, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return slicesetup;
+}
+
+bool slices_reach(SliceSetup g_7)
+{
+    bool local_1 = (bool)0;
+
+    if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
+        local_1 = (g_7.radius_px < 1e30);
     } else {
         local_1 = false;
     }
-    bool _e83 = local_1;
-    if (!(_e83)) {
-        const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_5);
+    bool _e10 = local_1;
+    return _e10;
+}
+
+Gathered gather(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
+{
+    const SliceSetup _e4 = slice_setup(px_6, size_8, p_5, n_6);
+    const bool _e5 = slices_reach(_e4);
+    if (!(_e5)) {
+        const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_6);
         return gathered_3;
     }
-    float min_s = (PIXEL_TOO_CLOSE / radius_px);
-    const float2 _e91 = noise_rotation(px_5);
-    const float _e92 = noise_jitter(px_5);
-    uint2 loop_bound = uint2(4294967295u, 4294967295u);
-    bool loop_init = true;
-    while(true) {
-        if (all(loop_bound == uint2(0u, 0u))) { break; }
-        loop_bound -= uint2(loop_bound.y == 0u, 1u);
-        if (!loop_init) {
-            uint _e245 = slice;
-            slice = (_e245 + 1u);
-        }
-        loop_init = false;
-        uint _e105 = slice;
-        if ((_e105 < HORIZON_SLICES)) {
-        } else {
-            break;
-        }
-        {
-            uint _e108 = slice;
-            float phi = (((float(_e108) + 0.5) / 1.0) * PI);
-            float2 base = float2(cos(phi), sin(phi));
-            float2 dir_1 = float2(((_e91.x * base.x) - (_e91.y * base.y)), ((_e91.y * base.x) + (_e91.x * base.y)));
-            float2 omega = (float2(dir_1.x, (-1.0 * dir_1.y)) * radius_px);
-            float3 direction_vec = float3(dir_1, 0.0);
-            float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, view_vec_3) * view_vec_3));
-            const SliceFrame _e145 = slice_frame(n_5, view_vec_3, ortho_dir_2);
-            ViewRay ray_step = ConstructViewRay(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
-            horizon_cos0_2 = _e145.low_cos0_;
-            horizon_cos1_2 = _e145.low_cos1_;
-            step_ = 0u;
-            uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
-            bool loop_init_1 = true;
-            while(true) {
-                if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
-                loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
-                if (!loop_init_1) {
-                    uint _e227 = step_;
-                    step_ = (_e227 + 1u);
-                }
-                loop_init_1 = false;
-                uint _e167 = step_;
-                if ((_e167 < HORIZON_STEPS)) {
-                } else {
-                    break;
-                }
-                {
-                    uint _e170 = slice;
-                    uint _e171 = step_;
-                    float step_noise = frac((_e92 + (float((_e170 + (_e171 * HORIZON_STEPS))) * 0.618034)));
-                    uint _e180 = step_;
-                    float _e187 = params.sample_distribution_power;
-                    float s_3 = (pow(((float(_e180) + step_noise) / 2.0), _e187) + min_s);
-                    float2 offset = (omega * s_3);
-                    ViewRay ray_a = ConstructViewRay((ray0_.a + (ray_step.a * s_3)), (ray0_.b + (ray_step.b * s_3)));
-                    ViewRay ray_b = ConstructViewRay((ray0_.a - (ray_step.a * s_3)), (ray0_.b - (ray_step.b * s_3)));
-                    const HorizonSample _e211 = horizon_sample((centre + offset), ray_a, size_7, p_4, n_5, view_vec_3, _e145.low_cos0_, falloff_mul_1, falloff_add_1);
-                    const HorizonSample _e214 = horizon_sample((centre - offset), ray_b, size_7, p_4, n_5, view_vec_3, _e145.low_cos1_, falloff_mul_1, falloff_add_1);
-                    float _e215 = horizon_cos0_2;
-                    horizon_cos0_2 = max(_e215, _e211.cos_h);
-                    float _e218 = horizon_cos1_2;
-                    horizon_cos1_2 = max(_e218, _e214.cos_h);
-                    float3 _e221 = bleed;
-                    bleed = (_e221 + (_e211.bleed + _e214.bleed));
-                }
-            }
-            float _e229 = visibility;
-            float _e230 = horizon_cos0_2;
-            float _e231 = horizon_cos1_2;
-            const float _e232 = slice_visibility(_e145, _e230, _e231);
-            visibility = (_e229 + _e232);
-            float _e234 = unoccluded;
-            const float _e237 = slice_visibility(_e145, _e145.low_cos0_, _e145.low_cos1_);
-            unoccluded = (_e234 + _e237);
-            float3 _e239 = bent;
-            float _e240 = horizon_cos0_2;
-            float _e241 = horizon_cos1_2;
-            const float3 _e242 = slice_bent_normal(_e145, _e240, _e241, ortho_dir_2, view_vec_3);
-            bent = (_e239 + _e242);
-        }
-    }
-    float _e247 = visibility;
-    float _e248 = unoccluded;
-    const float _e250 = final_visibility((_e247 / _e248));
-    visibility = _e250;
-    float _e252 = visibility;
-    float3 _e255 = bleed;
-    float3 _e258 = bent;
-    const Gathered gathered_4 = ConstructGathered((1.0 - _e252), (_e255 / (4.0).xxx), _e258);
+    const SliceSums _e18 = each_slice(_e4, ConstructSliceSums(0.0, 0.0, (0.0).xxx, (0.0).xxx));
+    const float _e22 = final_visibility((_e18.visibility / _e18.unoccluded));
+    const Gathered gathered_4 = ConstructGathered((1.0 - _e22), (_e18.bleed / (4.0).xxx), _e18.bent);
     return gathered_4;
 }
 
-float2 pack_ao(Gathered g)
+float2 pack_ao(Gathered g_8)
 {
-    return float2(g.occlusion, 1.0);
+    return float2(g_8.occlusion, 1.0);
 }
 
 float2 sky_texel()
@@ -578,9 +685,9 @@ float2 sky_texel()
     return (0.0).xx;
 }
 
-Gathered load_ao(int2 px_6)
+Gathered load_ao(int2 px_7)
 {
-    float4 _e3 = ao_tex.Load(int3(px_6, int(0)));
+    float4 _e3 = ao_tex.Load(int3(px_7, int(0)));
     const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
     return gathered_5;
 }
@@ -592,21 +699,21 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_7)
+AoTap load_ao_tap(int2 px_8)
 {
-    float4 texel_2 = ao_tex.Load(int3(px_7, int(0)));
+    float4 texel_2 = ao_tex.Load(int3(px_8, int(0)));
     const AoTap aotap = ConstructAoTap(ConstructGathered(texel_2.x, (0.0).xxx, (0.0).xxx), texel_2.y);
     return aotap;
 }
 
-float3 light_factor(float3 visibility_1, float3 color)
+float3 light_factor(float3 visibility, float3 color)
 {
-    return visibility_1;
+    return visibility;
 }
 
-float3 bounced(float visibility_2, int2 px_8)
+float3 bounced(float visibility_1, int2 px_9)
 {
-    return (visibility_2).xxx;
+    return (visibility_1).xxx;
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -643,68 +750,67 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 
     const int2 _e1 = pixel_of(frag_coord_1);
     const int2 _e2 = gbuffer_size();
-    const float _e3 = load_depth(_e1);
-    const bool _e4 = is_sky(_e3);
-    if (_e4) {
-        const float2 _e5 = sky_texel();
-        return _e5;
+    const AoTap _e3 = load_ao_tap(_e1);
+    if ((_e3.weight == 0.0)) {
+        const float2 _e7 = sky_texel();
+        return _e7;
     }
-    const Gathered _e6 = nothing_gathered();
-    sum = _e6;
-    uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
-    bool loop_init_2 = true;
+    const Gathered _e8 = nothing_gathered();
+    sum = _e8;
+    uint2 loop_bound = uint2(4294967295u, 4294967295u);
+    bool loop_init = true;
     while(true) {
-        if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
-        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-        if (!loop_init_2) {
-            int _e36 = y;
-            y = asint(asuint(_e36) + asuint(int(1)));
+        if (all(loop_bound == uint2(0u, 0u))) { break; }
+        loop_bound -= uint2(loop_bound.y == 0u, 1u);
+        if (!loop_init) {
+            int _e49 = y;
+            y = asint(asuint(_e49) + asuint(int(1)));
         }
-        loop_init_2 = false;
-        int _e12 = y;
-        if ((_e12 < int(2))) {
+        loop_init = false;
+        int _e14 = y;
+        if ((_e14 < int(2))) {
         } else {
             break;
         }
         {
             x = int(-2);
-            uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
-            bool loop_init_3 = true;
+            uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
+            bool loop_init_1 = true;
             while(true) {
-                if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
-                loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-                if (!loop_init_3) {
-                    int _e33 = x;
-                    x = asint(asuint(_e33) + asuint(int(1)));
+                if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
+                loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+                if (!loop_init_1) {
+                    int _e46 = x;
+                    x = asint(asuint(_e46) + asuint(int(1)));
                 }
-                loop_init_3 = false;
-                int _e17 = x;
-                if ((_e17 < int(2))) {
+                loop_init_1 = false;
+                int _e19 = x;
+                if ((_e19 < int(2))) {
                 } else {
                     break;
                 }
                 {
-                    int _e20 = x;
-                    int _e21 = y;
-                    int2 t_2 = asint(asuint(_e1) + asuint(int2(_e20, _e21)));
-                    const bool _e24 = in_image(t_2, _e2);
-                    if (_e24) {
-                        const AoTap _e25 = load_ao_tap(t_2);
-                        Gathered _e26 = sum;
-                        const Gathered _e28 = add_gathered(_e26, _e25.ao);
-                        sum = _e28;
-                        float _e29 = count;
-                        count = (_e29 + _e25.weight);
-                    }
+                    int _e22 = x;
+                    int _e23 = y;
+                    int2 t_2 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
+                    const bool _e26 = in_image(t_2, _e2);
+                    float inside = (_e26 ? 1.0 : 0.0);
+                    const AoTap _e36 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+                    Gathered _e37 = sum;
+                    const Gathered _e39 = scale_gathered(_e36.ao, inside);
+                    const Gathered _e40 = add_gathered(_e37, _e39);
+                    sum = _e40;
+                    float _e41 = count;
+                    count = (_e41 + (_e36.weight * inside));
                 }
             }
         }
     }
-    Gathered _e38 = sum;
-    float _e39 = count;
-    const Gathered _e42 = scale_gathered(_e38, (1.0 / _e39));
-    const float2 _e43 = pack_ao(_e42);
-    return _e43;
+    Gathered _e51 = sum;
+    float _e52 = count;
+    const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
+    const float2 _e56 = pack_ao(_e55);
+    return _e56;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0

@@ -24,14 +24,33 @@ struct ViewRay {
     vec3 a;
     vec3 b;
 };
-struct Gathered {
-    float occlusion;
+struct SliceSetup {
+    vec2 centre;
+    ivec2 size;
+    vec3 p;
+    vec3 n;
+    vec3 view_vec;
+    ViewRay ray0_;
+    ViewRay ray_dx;
+    ViewRay ray_dy;
+    float falloff_mul;
+    float falloff_add;
+    float radius_px;
+    float min_s;
+    vec2 rot;
+    float jitter;
+};
+struct SliceSums {
+    float visibility;
+    float unoccluded;
     vec3 bleed;
     vec3 bent;
 };
-struct AoTap {
-    Gathered ao;
-    float weight;
+struct SliceDirection {
+    vec2 dir;
+    vec2 omega;
+    vec3 ortho_dir;
+    ViewRay ray_step;
 };
 struct SliceFrame {
     float n;
@@ -40,9 +59,28 @@ struct SliceFrame {
     float low_cos0_;
     float low_cos1_;
 };
+struct SliceAt {
+    SliceDirection d;
+    float low_cos0_;
+    float low_cos1_;
+};
+struct StepSums {
+    float cos0_;
+    float cos1_;
+    vec3 bleed;
+};
 struct HorizonSample {
     float cos_h;
     vec3 bleed;
+};
+struct Gathered {
+    float occlusion;
+    vec3 bleed;
+    vec3 bent;
+};
+struct AoTap {
+    Gathered ao;
+    float weight;
 };
 struct UpsampleTap {
     float dz;
@@ -53,18 +91,120 @@ struct UpsampleTap {
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const int DOWNSAMPLE = 2;
-const uint HORIZON_SLICES = 2u;
-const uint HORIZON_STEPS = 2u;
+const uint SLICES = 2u;
+const uint STEPS = 2u;
+const float PI = 3.1415927;
+const float HALF_PI = 1.5707964;
 const float GRAZING = 1e-6;
 const float RAY_NEAR_DEPTH = 1.0;
 const float RAY_FAR_DEPTH = 0.5;
 const float SKY_DEPTH = 0.0;
-const float HALF_PI = 1.5707964;
-const float PI = 3.1415927;
 const float PIXEL_TOO_CLOSE = 1.3;
 const float UPSAMPLE_DEPTH_TOLERANCE = 0.05;
 const float UPSAMPLE_FALLBACK_WEIGHT = 0.0001;
 
+
+SliceDirection slice_direction(SliceSetup g, uint slice) {
+    float phi = (((float(slice) + 0.5) / 2.0) * PI);
+    vec2 base_1 = vec2(cos(phi), sin(phi));
+    vec2 dir = vec2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
+    vec3 direction_vec = vec3(dir, 0.0);
+    vec3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
+    ViewRay ray_step = ViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
+    return SliceDirection(dir, omega, ortho_dir_2, ray_step);
+}
+
+SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
+    vec3 axis_raw = cross(ortho_dir, view_vec);
+    float axis_len = length(axis_raw);
+    vec3 axis = ((axis_len > 1e-12) ? (axis_raw / vec3(axis_len)) : vec3(0.0));
+    vec3 projected = (normal - (axis * dot(normal, axis)));
+    float len = length(projected);
+    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
+    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
+    float n_9 = (sign_n * acos(cos_n));
+    return SliceFrame(n_9, cos_n, mix(len, 1.0, 0.05), cos((n_9 + HALF_PI)), cos((n_9 - HALF_PI)));
+}
+
+bool sample_is_finite(vec2 pixel) {
+    return all(lessThan(abs(pixel), vec2(1e30)));
+}
+
+ivec2 sample_texel(vec2 pixel_1, ivec2 size) {
+    return ivec2(clamp(floor(pixel_1), vec2(0.0), vec2((size - ivec2(1)))));
+}
+
+bool is_sky(float depth) {
+    return !((depth > 0.0));
+}
+
+vec3 unit_normal(vec3 n) {
+    float len2_ = dot(n, n);
+    if (!((len2_ > 1e-12))) {
+        return vec3(0.0, 0.0, 1.0);
+    }
+    if ((abs((len2_ - 1.0)) <= 1e-6)) {
+        return n;
+    }
+    return (n * inversesqrt(len2_));
+}
+
+vec3 to_view(vec3 n_1) {
+    return n_1;
+}
+
+vec3 decode_texel(vec4 texel_1) {
+    return texel_1.xyz;
+}
+
+vec3 decode_normal(vec4 texel_2) {
+    vec3 _e1 = decode_texel(texel_2);
+    vec3 _e2 = to_view(_e1);
+    vec3 _e3 = unit_normal(_e2);
+    return _e3;
+}
+
+vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p, vec3 n_2) {
+    vec3 dir_1 = (b - a);
+    float denom = dot(dir_1, n_2);
+    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
+        return vec3((a.xy * (p.z / a.z)), p.z);
+    }
+    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+}
+
+vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
+    vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
+    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
+        return vec4(texel_centre, 0.0);
+    }
+    return vec4(_e4, 1.0);
+}
+
+vec3 bleed_term(vec3 p_1, vec3 n_3, vec3 s, ivec2 t_1) {
+    return vec3(0.0);
+}
+
+ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1) {
+    return ViewRay((g_2.ray0_.a + (d.ray_step.a * s_1)), (g_2.ray0_.b + (d.ray_step.b * s_1)));
+}
+
+float arc_integral(float h, SliceFrame f) {
+    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+}
+
+float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_) {
+    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
+    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
+    float _e13 = arc_integral(h0_, f_1);
+    float _e14 = arc_integral(h1_, f_1);
+    return (f_1.projected_length * (_e13 + _e14));
+}
+
+vec3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_2) {
+    return vec3(0.0);
+}
 
 vec2 noise_rotation_at(uint i) {
     switch(i) {
@@ -127,10 +267,10 @@ ivec2 pixel_of(vec4 frag_coord_6) {
     return ivec2(floor(frag_coord_6.xy));
 }
 
-bool in_image(ivec2 px, ivec2 size) {
+bool in_image(ivec2 px_2, ivec2 size_5) {
     bool local_1 = false;
-    if (all(greaterThanEqual(px, ivec2(0)))) {
-        local_1 = all(lessThan(px, size));
+    if (all(greaterThanEqual(px_2, ivec2(0)))) {
+        local_1 = all(lessThan(px_2, size_5));
     } else {
         local_1 = false;
     }
@@ -138,52 +278,12 @@ bool in_image(ivec2 px, ivec2 size) {
     return _e11;
 }
 
-ivec2 sample_texel(vec2 pixel, ivec2 size_1) {
-    return ivec2(clamp(floor(pixel), vec2(0.0), vec2((size_1 - ivec2(1)))));
-}
-
-bool sample_is_finite(vec2 pixel_1) {
-    return all(lessThan(abs(pixel_1), vec2(1e30)));
-}
-
-vec3 unit_normal(vec3 n) {
-    float len2_ = dot(n, n);
-    if (!((len2_ > 1e-12))) {
-        return vec3(0.0, 0.0, 1.0);
-    }
-    if ((abs((len2_ - 1.0)) <= 1e-6)) {
-        return n;
-    }
-    return (n * inversesqrt(len2_));
-}
-
-vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n_1) {
-    vec3 dir = (b - a);
-    float denom = dot(dir, n_1);
-    if (!((abs(denom) > (GRAZING * length(dir))))) {
-        return vec3((a.xy * (p_1.z / a.z)), p_1.z);
-    }
-    return (a + (dir * (dot((p_1 - a), n_1) / denom)));
-}
-
-vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
-    vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return vec4(texel_centre, 0.0);
-    }
-    return vec4(_e4, 1.0);
-}
-
 Gathered add_gathered(Gathered a_2, Gathered b_2) {
     return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
 }
 
-Gathered scale_gathered(Gathered a_3, float s) {
-    return Gathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
-}
-
-bool is_sky(float depth_1) {
-    return !((depth_1 > 0.0));
+Gathered scale_gathered(Gathered a_3, float s_2) {
+    return Gathered((a_3.occlusion * s_2), (a_3.bleed * s_2), (a_3.bent * s_2));
 }
 
 bool depth_in_view(float depth_2) {
@@ -201,21 +301,6 @@ bool nearer(float a_4, float b_3) {
     return (a_4 > b_3);
 }
 
-vec3 to_view(vec3 n_3) {
-    return n_3;
-}
-
-vec3 decode_texel(vec4 texel_1) {
-    return texel_1.xyz;
-}
-
-vec3 decode_normal(vec4 texel_2) {
-    vec3 _e1 = decode_texel(texel_2);
-    vec3 _e2 = to_view(_e1);
-    vec3 _e3 = unit_normal(_e2);
-    return _e3;
-}
-
 vec2 noise_rotation(ivec2 px_4) {
     uint index_1 = ((uint((px_4.y & 3)) * 4u) + uint((px_4.x & 3)));
     vec2 _e12 = noise_rotation_at(index_1);
@@ -227,52 +312,31 @@ float noise_jitter(ivec2 px_5) {
     return fract((0.5 + (float(index_2) * 0.618034)));
 }
 
-SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
-    vec3 axis_raw = cross(ortho_dir, view_vec);
-    float axis_len = length(axis_raw);
-    vec3 axis = ((axis_len > 1e-12) ? (axis_raw / vec3(axis_len)) : vec3(0.0));
-    vec3 projected = (normal - (axis * dot(normal, axis)));
-    float len = length(projected);
-    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
-    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_8 = (sign_n * acos(cos_n));
-    return SliceFrame(n_8, cos_n, mix(len, 1.0, 0.05), cos((n_8 + HALF_PI)), cos((n_8 - HALF_PI)));
+bool slices_reach(SliceSetup g_7) {
+    bool local_3 = false;
+    if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
+        local_3 = (g_7.radius_px < 1e30);
+    } else {
+        local_3 = false;
+    }
+    bool _e10 = local_3;
+    return _e10;
 }
 
-float arc_integral(float h, SliceFrame f) {
-    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
-}
-
-float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_) {
-    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
-    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
-    float _e13 = arc_integral(h0_, f_1);
-    float _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
-}
-
-vec3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_1) {
-    return vec3(0.0);
-}
-
-vec3 bleed_term(vec3 p_3, vec3 n_4, vec3 s_1, ivec2 t_1) {
-    return vec3(0.0);
-}
-
-vec2 pack_ao(Gathered g) {
-    return vec2(g.occlusion, 1.0);
+vec2 pack_ao(Gathered g_8) {
+    return vec2(g_8.occlusion, 1.0);
 }
 
 vec2 sky_texel() {
     return vec2(0.0);
 }
 
-vec3 light_factor(vec3 visibility_1, vec3 color) {
-    return visibility_1;
+vec3 light_factor(vec3 visibility, vec3 color) {
+    return visibility;
 }
 
-vec3 bounced(float visibility_2, ivec2 px_9) {
-    return vec3(visibility_2);
+vec3 bounced(float visibility_1, ivec2 px_10) {
+    return vec3(visibility_1);
 }
 
 float fallback_weight(UpsampleTap t_2, float dz_min) {

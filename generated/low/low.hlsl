@@ -499,26 +499,25 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 
     const int2 _e1 = pixel_of(frag_coord_1);
     const int2 _e2 = gbuffer_size();
-    const float _e3 = load_depth(_e1);
-    const bool _e4 = is_sky(_e3);
-    if (_e4) {
-        const float2 _e5 = sky_texel();
-        return _e5;
+    const AoTap _e3 = load_ao_tap(_e1);
+    if ((_e3.weight == 0.0)) {
+        const float2 _e7 = sky_texel();
+        return _e7;
     }
-    const Gathered _e6 = nothing_gathered();
-    sum = _e6;
+    const Gathered _e8 = nothing_gathered();
+    sum = _e8;
     uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
     bool loop_init_1 = true;
     while(true) {
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e36 = y;
-            y = asint(asuint(_e36) + asuint(int(1)));
+            int _e49 = y;
+            y = asint(asuint(_e49) + asuint(int(1)));
         }
         loop_init_1 = false;
-        int _e12 = y;
-        if ((_e12 < int(2))) {
+        int _e14 = y;
+        if ((_e14 < int(2))) {
         } else {
             break;
         }
@@ -530,37 +529,37 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
                 if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
                 loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
                 if (!loop_init_2) {
-                    int _e33 = x;
-                    x = asint(asuint(_e33) + asuint(int(1)));
+                    int _e46 = x;
+                    x = asint(asuint(_e46) + asuint(int(1)));
                 }
                 loop_init_2 = false;
-                int _e17 = x;
-                if ((_e17 < int(2))) {
+                int _e19 = x;
+                if ((_e19 < int(2))) {
                 } else {
                     break;
                 }
                 {
-                    int _e20 = x;
-                    int _e21 = y;
-                    int2 t_3 = asint(asuint(_e1) + asuint(int2(_e20, _e21)));
-                    const bool _e24 = in_image(t_3, _e2);
-                    if (_e24) {
-                        const AoTap _e25 = load_ao_tap(t_3);
-                        Gathered _e26 = sum;
-                        const Gathered _e28 = add_gathered(_e26, _e25.ao);
-                        sum = _e28;
-                        float _e29 = count;
-                        count = (_e29 + _e25.weight);
-                    }
+                    int _e22 = x;
+                    int _e23 = y;
+                    int2 t_3 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
+                    const bool _e26 = in_image(t_3, _e2);
+                    float inside = (_e26 ? 1.0 : 0.0);
+                    const AoTap _e36 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+                    Gathered _e37 = sum;
+                    const Gathered _e39 = scale_gathered(_e36.ao, inside);
+                    const Gathered _e40 = add_gathered(_e37, _e39);
+                    sum = _e40;
+                    float _e41 = count;
+                    count = (_e41 + (_e36.weight * inside));
                 }
             }
         }
     }
-    Gathered _e38 = sum;
-    float _e39 = count;
-    const Gathered _e42 = scale_gathered(_e38, (1.0 / _e39));
-    const float2 _e43 = pack_ao(_e42);
-    return _e43;
+    Gathered _e51 = sum;
+    float _e52 = count;
+    const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
+    const float2 _e56 = pack_ao(_e55);
+    return _e56;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0

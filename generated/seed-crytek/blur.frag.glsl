@@ -152,11 +152,6 @@ bool sample_is_finite(vec2 pixel_1) {
     return all(lessThan(abs(pixel_1), vec2(1e30)));
 }
 
-float load_depth(ivec2 px_1) {
-    vec4 _e3 = texelFetch(_group_0_binding_1_fs, px_1, 0);
-    return _e3.x;
-}
-
 vec3 unit_normal(vec3 n) {
     float len2_ = dot(n, n);
     if (!((len2_ > 1e-12))) {
@@ -252,24 +247,23 @@ void main() {
     int x = 0;
     ivec2 _e1 = pixel_of(frag_coord_1);
     ivec2 _e2 = gbuffer_size();
-    float _e3 = load_depth(_e1);
-    bool _e4 = is_sky(_e3);
-    if (_e4) {
-        vec2 _e5 = sky_texel();
-        _fs2p_location0 = _e5;
+    AoTap _e3 = load_ao_tap(_e1);
+    if ((_e3.weight == 0.0)) {
+        vec2 _e7 = sky_texel();
+        _fs2p_location0 = _e7;
         return;
     }
-    Gathered _e6 = nothing_gathered();
-    sum = _e6;
+    Gathered _e8 = nothing_gathered();
+    sum = _e8;
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            int _e36 = y;
-            y = (_e36 + 1);
+            int _e49 = y;
+            y = (_e49 + 1);
         }
         loop_init = false;
-        int _e12 = y;
-        if ((_e12 < 2)) {
+        int _e14 = y;
+        if ((_e14 < 2)) {
         } else {
             break;
         }
@@ -278,37 +272,37 @@ void main() {
             bool loop_init_1 = true;
             while(true) {
                 if (!loop_init_1) {
-                    int _e33 = x;
-                    x = (_e33 + 1);
+                    int _e46 = x;
+                    x = (_e46 + 1);
                 }
                 loop_init_1 = false;
-                int _e17 = x;
-                if ((_e17 < 2)) {
+                int _e19 = x;
+                if ((_e19 < 2)) {
                 } else {
                     break;
                 }
                 {
-                    int _e20 = x;
-                    int _e21 = y;
-                    ivec2 t_2 = (_e1 + ivec2(_e20, _e21));
-                    bool _e24 = in_image(t_2, _e2);
-                    if (_e24) {
-                        AoTap _e25 = load_ao_tap(t_2);
-                        Gathered _e26 = sum;
-                        Gathered _e28 = add_gathered(_e26, _e25.ao);
-                        sum = _e28;
-                        float _e29 = count;
-                        count = (_e29 + _e25.weight);
-                    }
+                    int _e22 = x;
+                    int _e23 = y;
+                    ivec2 t_2 = (_e1 + ivec2(_e22, _e23));
+                    bool _e26 = in_image(t_2, _e2);
+                    float inside = (_e26 ? 1.0 : 0.0);
+                    AoTap _e36 = load_ao_tap(min(max(t_2, ivec2(0)), (_e2 - ivec2(1))));
+                    Gathered _e37 = sum;
+                    Gathered _e39 = scale_gathered(_e36.ao, inside);
+                    Gathered _e40 = add_gathered(_e37, _e39);
+                    sum = _e40;
+                    float _e41 = count;
+                    count = (_e41 + (_e36.weight * inside));
                 }
             }
         }
     }
-    Gathered _e38 = sum;
-    float _e39 = count;
-    Gathered _e42 = scale_gathered(_e38, (1.0 / _e39));
-    vec2 _e43 = pack_ao(_e42);
-    _fs2p_location0 = _e43;
+    Gathered _e51 = sum;
+    float _e52 = count;
+    Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
+    vec2 _e56 = pack_ao(_e55);
+    _fs2p_location0 = _e56;
     return;
 }
 

@@ -406,58 +406,57 @@ fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec2<f32> {
 
     let _e1 = pixel_of(frag_coord_1);
     let _e2 = gbuffer_size();
-    let _e3 = load_depth(_e1);
-    let _e4 = is_sky(_e3);
-    if _e4 {
-        let _e5 = sky_texel();
-        return _e5;
+    let _e3 = load_ao_tap(_e1);
+    if (_e3.weight == 0f) {
+        let _e7 = sky_texel();
+        return _e7;
     }
-    let _e6 = nothing_gathered();
-    sum = _e6;
+    let _e8 = nothing_gathered();
+    sum = _e8;
     loop {
-        let _e12 = y;
-        if (_e12 < 2i) {
+        let _e14 = y;
+        if (_e14 < 2i) {
         } else {
             break;
         }
         {
             x = -2i;
             loop {
-                let _e17 = x;
-                if (_e17 < 2i) {
+                let _e19 = x;
+                if (_e19 < 2i) {
                 } else {
                     break;
                 }
                 {
-                    let _e20 = x;
-                    let _e21 = y;
-                    let t_3 = (_e1 + vec2<i32>(_e20, _e21));
-                    let _e24 = in_image(t_3, _e2);
-                    if _e24 {
-                        let _e25 = load_ao_tap(t_3);
-                        let _e26 = sum;
-                        let _e28 = add_gathered(_e26, _e25.ao);
-                        sum = _e28;
-                        let _e29 = count;
-                        count = (_e29 + _e25.weight);
-                    }
+                    let _e22 = x;
+                    let _e23 = y;
+                    let t_3 = (_e1 + vec2<i32>(_e22, _e23));
+                    let _e26 = in_image(t_3, _e2);
+                    let inside = select(0f, 1f, _e26);
+                    let _e36 = load_ao_tap(clamp(t_3, vec2(0i), (_e2 - vec2(1i))));
+                    let _e37 = sum;
+                    let _e39 = scale_gathered(_e36.ao, inside);
+                    let _e40 = add_gathered(_e37, _e39);
+                    sum = _e40;
+                    let _e41 = count;
+                    count = (_e41 + (_e36.weight * inside));
                 }
                 continuing {
-                    let _e33 = x;
-                    x = (_e33 + 1i);
+                    let _e46 = x;
+                    x = (_e46 + 1i);
                 }
             }
         }
         continuing {
-            let _e36 = y;
-            y = (_e36 + 1i);
+            let _e49 = y;
+            y = (_e49 + 1i);
         }
     }
-    let _e38 = sum;
-    let _e39 = count;
-    let _e42 = scale_gathered(_e38, (1f / _e39));
-    let _e43 = pack_ao(_e42);
-    return _e43;
+    let _e51 = sum;
+    let _e52 = count;
+    let _e55 = scale_gathered(_e51, (1f / _e52));
+    let _e56 = pack_ao(_e55);
+    return _e56;
 }
 
 @fragment 

@@ -70,11 +70,13 @@ pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
                 true => t("bent_normal/horizon.wgsl", "ao: Horizon(bent_normals: true)"),
             });
             files.push(slice_surface(v.prefilter));
+            files.push(t("kernel/slices.wgsl", "ao: Horizon or Bitmask"));
             files.push(t("kernel/horizon.wgsl", "ao: Horizon"));
         }
         Method::Bitmask { .. } => {
             files.push(t("formula/bitmask.wgsl", "ao: Bitmask"));
             files.push(slice_surface(v.prefilter));
+            files.push(t("kernel/slices.wgsl", "ao: Horizon or Bitmask"));
             files.push(t("kernel/bitmask.wgsl", "ao: Bitmask"));
         }
     }

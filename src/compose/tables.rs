@@ -56,13 +56,12 @@ pub fn generated_wgsl(variant: &Variant) -> String {
             write_vec3_table(&mut out, "axis_at", &axis_pattern());
         }
         Method::Horizon { slices, steps, .. } => {
-            writeln!(out, "const HORIZON_SLICES: u32 = {}u;", slices.0).unwrap();
-            writeln!(out, "const HORIZON_STEPS: u32 = {}u;", steps.0).unwrap();
+            write_slice_walk(&mut out, slices.0, steps.0, slices.0 * steps.0 <= UNROLL_BUDGET)
         }
-        Method::Bitmask { slices, steps } => {
-            writeln!(out, "const BITMASK_SLICES: u32 = {}u;", slices.0).unwrap();
-            writeln!(out, "const BITMASK_STEPS: u32 = {}u;", steps.0).unwrap();
-        }
+        // A bitmask step (two slabs over 32 sectors) compiles 2 to 4 times as long unrolled
+        // (bitmask-medium 0.5 -> 1.2 s per language, bitmask-ultra 0.5 -> 8.9 s), and the test
+        // suite compiles hundreds of them; its AO pass would be 1.4 to 2 times faster.
+        Method::Bitmask { slices, steps } => write_slice_walk(&mut out, slices.0, steps.0, false),
     }
     if ao.noise == Noise::Rotation4x4 {
         let items: Vec<String> =
@@ -71,6 +70,40 @@ pub fn generated_wgsl(variant: &Variant) -> String {
     }
     out
 }
+
+/// The slices and steps of kernel/slices.wgsl. each_slice calls the kernel's slice_sums per
+/// slice and each_step its step_sums per step: `unrolled`, with constant indices, so that the
+/// driver folds every angle and step position (horizon walks within UNROLL_BUDGET); NIR (Mesa's
+/// drivers, lavapipe among them) unrolls only small loops, and a slice of samples is not one.
+/// Otherwise they stay loops, which compile in a fraction of the time.
+fn write_slice_walk(out: &mut String, slices: u32, steps: u32, unrolled: bool) {
+    writeln!(out, "const SLICES: u32 = {slices}u;").unwrap();
+    writeln!(out, "const STEPS: u32 = {steps}u;").unwrap();
+    let walk = |out: &mut String, (bound, count): (&str, u32), call: &dyn Fn(&str) -> String| {
+        if unrolled {
+            for i in 0..count {
+                writeln!(out, "    acc = {};", call(&format!("{i}u"))).unwrap();
+            }
+        } else {
+            writeln!(out, "    for (var i = 0u; i < {bound}; i++) {{\n        acc = {};\n    }}", call("i")).unwrap();
+        }
+    };
+    out.push_str("fn each_slice(g: SliceSetup, sums: SliceSums) -> SliceSums {\n    var acc = sums;\n");
+    walk(out, ("SLICES", slices), &|i| format!("slice_sums(g, {i}, acc)"));
+    out.push_str("    return acc;\n}\n");
+    out.push_str(
+        "fn each_step(g: SliceSetup, slice: u32, at: SliceAt, sums: StepSums) -> StepSums {\n    var acc = sums;\n",
+    );
+    walk(out, ("STEPS", steps), &|i| format!("step_sums(g, slice, at, {i}, acc)"));
+    out.push_str("    return acc;\n}\n");
+}
+
+/// The most horizon steps an unrolled walk may hold (slices x steps). On lavapipe, unrolled:
+/// gtao-medium (2 x 2) AO pass 10.2 -> 6.4 ms at 256x256, gtao-high (3 x 3) 17.1 -> 11.0. Past
+/// it compiling costs more than the walk saves: gtao-ultra (9 x 3) would run in 30.8 ms instead
+/// of 44.2 but compile in 2.0 s per language instead of 0.4, 12.9 s in HLSL with reconstructed
+/// normals.
+const UNROLL_BUDGET: u32 = 18;
 
 /// Tables are lookup functions (`kernel_point(i)`, `axis_at(i)`, `noise_rotation_at(i)`): a
 /// switch over constants. A module-scope array constant becomes an HLSL static initializer that

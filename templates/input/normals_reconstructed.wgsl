@@ -4,28 +4,37 @@
 // the near side's normal (as Unity URP's SSAO and XeGTAO reconstruct them). At a border or next
 // to the sky the other neighbour is used; with neither, the normal faces the camera.
 
-fn neighbour_delta(px: vec2<i32>, step: vec2<i32>, p: vec3<f32>, size: vec2<i32>) -> vec3<f32> {
-    let sizef = vec2<f32>(size);
-    var best = vec3<f32>(0.0);
-    var best_dz = 3.4e38;
-    for (var side = -1; side <= 1; side += 2) {
-        let t = px + side * step;
-        if !in_image(t, size) {
-            continue;
-        }
-        let d = load_depth(t);
-        if is_sky(d) {
-            continue;
-        }
-        let q = view_position(vec2<f32>(t) + 0.5, d, sizef);
-        let dz = abs(q.z - p.z);
-        if dz < best_dz {
-            best_dz = dz;
-            // Always the difference in the +step direction.
-            best = (q - p) * f32(side);
-        }
+// The neighbour chosen so far on one axis: its position difference and view-depth distance.
+struct Neighbour {
+    delta: vec3<f32>,
+    dz: f32,
+}
+
+// The neighbour at px + side * step when it is in the image, not sky and closer in view depth
+// than `best`. Called once per side, not looped: a loop here sits in every horizon sample, and
+// with the samples unrolled the GLSL and HLSL forms of it sent LLVM's loop analysis on lavapipe
+// and llvmpipe into minutes of compiling.
+fn closer_neighbour(px: vec2<i32>, step: vec2<i32>, side: i32, p: vec3<f32>, size: vec2<i32>, best: Neighbour) -> Neighbour {
+    let t = px + side * step;
+    if !in_image(t, size) {
+        return best;
+    }
+    let d = load_depth(t);
+    if is_sky(d) {
+        return best;
+    }
+    let q = view_position(vec2<f32>(t) + 0.5, d, vec2<f32>(size));
+    let dz = abs(q.z - p.z);
+    if dz < best.dz {
+        // Always the difference in the +step direction.
+        return Neighbour((q - p) * f32(side), dz);
     }
     return best;
+}
+
+fn neighbour_delta(px: vec2<i32>, step: vec2<i32>, p: vec3<f32>, size: vec2<i32>) -> vec3<f32> {
+    let before = closer_neighbour(px, step, -1, p, size, Neighbour(vec3<f32>(0.0), 3.4e38));
+    return closer_neighbour(px, step, 1, p, size, before).delta;
 }
 
 fn reconstruct_normal(px: vec2<i32>) -> vec3<f32> {

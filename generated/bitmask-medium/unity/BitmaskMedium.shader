@@ -56,6 +56,88 @@ struct ViewRay {
     int _end_pad_0;
 };
 
+struct SliceSetup {
+    float2 centre;
+    int2 size;
+    float3 p;
+    int _pad3_0;
+    float3 n;
+    int _pad4_0;
+    float3 view_vec;
+    int _pad5_0;
+    ViewRay ray0_;
+    ViewRay ray_dx;
+    ViewRay ray_dy;
+    float falloff_mul;
+    float falloff_add;
+    float radius_px;
+    float min_s;
+    float2 rot;
+    float jitter;
+    int _end_pad_0;
+};
+
+struct SliceSums {
+    float occluded;
+    float total;
+    int _pad2_0;
+    int _pad2_1;
+    float3 bleed;
+    int _end_pad_0;
+};
+
+struct SliceDirection {
+    float2 dir;
+    float2 omega;
+    float3 ortho_dir;
+    int _pad3_0;
+    ViewRay ray_step;
+};
+
+struct BitmaskSlice {
+    float n;
+    float sin_n;
+    float cos_n;
+    float a_low;
+    float total;
+    float weight;
+};
+
+struct SliceAt {
+    SliceDirection d;
+    float3 ortho_unit;
+    BitmaskSlice slice;
+    int _end_pad_0;
+    int _end_pad_1;
+    int _end_pad_2;
+};
+
+struct Sectors {
+    float4 s0_;
+    float4 s1_;
+    float4 s2_;
+    float4 s3_;
+    float4 s4_;
+    float4 s5_;
+    float4 s6_;
+    float4 s7_;
+};
+
+struct StepSums {
+    Sectors cover;
+    float3 bleed;
+    int _end_pad_0;
+};
+
+struct Slab {
+    float lo;
+    float hi;
+    float weight;
+    int _pad3_0;
+    float3 bleed;
+    int _end_pad_0;
+};
+
 struct Gathered {
     float occlusion;
     int _pad1_0;
@@ -75,47 +157,18 @@ struct AoTap {
     int _end_pad_2;
 };
 
-struct BitmaskSlice {
-    float n;
-    float sin_n;
-    float cos_n;
-    float a_low;
-    float total;
-    float weight;
-};
-
-struct Sectors {
-    float4 s0_;
-    float4 s1_;
-    float4 s2_;
-    float4 s3_;
-    float4 s4_;
-    float4 s5_;
-    float4 s6_;
-    float4 s7_;
-};
-
-struct Slab {
-    float lo;
-    float hi;
-    float weight;
-    int _pad3_0;
-    float3 bleed;
-    int _end_pad_0;
-};
-
 static const float NDC_Y_SIGN = 1.0;
 static const float ROWS_DOWN = 1.0;
-static const uint BITMASK_SLICES = 2u;
-static const uint BITMASK_STEPS = 2u;
+static const uint SLICES = 2u;
+static const uint STEPS = 2u;
+static const float PI = 3.1415927;
+static const float BITMASK_HALF_PI = 1.5707964;
 static const float GRAZING = 1e-6;
+static const uint BITMASK_SECTORS = 32u;
 static const float RAY_NEAR_DEPTH = 1.0;
 static const float RAY_FAR_DEPTH = 0.5;
 static const float SKY_DEPTH = 0.0;
-static const uint BITMASK_SECTORS = 32u;
-static const float BITMASK_HALF_PI = 1.5707964;
-static const float BITMASK_PIXEL_TOO_CLOSE = 1.3;
-static const float BITMASK_PI = 3.1415927;
+static const float PIXEL_TOO_CLOSE = 1.3;
 
 // Resources under Unity's names; registers as in reflection.json.
 cbuffer UnityPerMaterial : register(b0)
@@ -180,9 +233,466 @@ struct FragmentInput_composite {
     float4 frag_coord_6 : SV_Position;
 };
 
-float2 noise_rotation_at(uint i)
+ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
+    ViewRay ret = (ViewRay)0;
+    ret.a = arg0;
+    ret.b = arg1;
+    return ret;
+}
+
+SliceDirection ConstructSliceDirection(float2 arg0, float2 arg1, float3 arg2, ViewRay arg3) {
+    SliceDirection ret = (SliceDirection)0;
+    ret.dir = arg0;
+    ret.omega = arg1;
+    ret.ortho_dir = arg2;
+    ret.ray_step = arg3;
+    return ret;
+}
+
+SliceDirection slice_direction(SliceSetup g, uint slice)
 {
-    switch(i) {
+    float phi = (((float(slice) + 0.5) / 2.0) * PI);
+    float2 base = float2(cos(phi), sin(phi));
+    float2 dir = float2(((g.rot.x * base.x) - (g.rot.y * base.y)), ((g.rot.y * base.x) + (g.rot.x * base.y)));
+    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
+    float3 direction_vec = float3(dir, 0.0);
+    float3 ortho_dir_1 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
+    ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
+    const SliceDirection slicedirection = ConstructSliceDirection(dir, omega, ortho_dir_1, ray_step);
+    return slicedirection;
+}
+
+float bitmask_arc(float h, BitmaskSlice s)
+{
+    return (((s.cos_n + ((2.0 * h) * s.sin_n)) - cos(((2.0 * h) - s.n))) * 0.25);
+}
+
+BitmaskSlice ConstructBitmaskSlice(float arg0, float arg1, float arg2, float arg3, float arg4, float arg5) {
+    BitmaskSlice ret = (BitmaskSlice)0;
+    ret.n = arg0;
+    ret.sin_n = arg1;
+    ret.cos_n = arg2;
+    ret.a_low = arg3;
+    ret.total = arg4;
+    ret.weight = arg5;
+    return ret;
+}
+
+BitmaskSlice bitmask_slice(float3 normal, float3 view_vec, float3 ortho_dir)
+{
+    BitmaskSlice s_1 = (BitmaskSlice)0;
+
+    float3 axis_raw = cross(ortho_dir, view_vec);
+    float axis_len = length(axis_raw);
+    float3 axis = ((axis_len > 1e-12) ? (axis_raw / (axis_len).xxx) : (0.0).xxx);
+    float3 projected = (normal - (axis * dot(normal, axis)));
+    float len = length(projected);
+    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
+    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
+    float n_7 = (sign_n * acos(cos_n));
+    s_1 = ConstructBitmaskSlice(n_7, sin(n_7), cos_n, 0.0, 0.0, 0.0);
+    BitmaskSlice _e42 = s_1;
+    const float _e43 = bitmask_arc((n_7 - BITMASK_HALF_PI), _e42);
+    s_1.a_low = _e43;
+    float _e46 = s_1.a_low;
+    BitmaskSlice _e49 = s_1;
+    const float _e50 = bitmask_arc((n_7 + BITMASK_HALF_PI), _e49);
+    s_1.total = (_e46 + _e50);
+    float _e57 = s_1.total;
+    s_1.weight = (lerp(len, 1.0, 0.05) * _e57);
+    BitmaskSlice _e59 = s_1;
+    const BitmaskSlice bitmaskslice = _e59;
+    return bitmaskslice;
+}
+
+float step_distance(SliceSetup g_1, uint slice_1, uint step_)
+{
+    float step_noise = frac((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e18 = params.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 2.0), _e18) + g_1.min_s);
+}
+
+bool sample_is_finite(float2 pixel)
+{
+    return all((abs(pixel) < (1e30).xx));
+}
+
+Slab ConstructSlab(float arg0, float arg1, float arg2, float3 arg3) {
+    Slab ret = (Slab)0;
+    ret.lo = arg0;
+    ret.hi = arg1;
+    ret.weight = arg2;
+    ret.bleed = arg3;
+    return ret;
+}
+
+Slab no_slab()
+{
+    const Slab slab = ConstructSlab(0.0, 0.0, 0.0, (0.0).xxx);
+    return slab;
+}
+
+int2 naga_f2i32(float2 value) {
+    return int2(clamp(value, -2147483600.0, 2147483500.0));
+}
+
+int2 sample_texel(float2 pixel_1, int2 size)
+{
+    return naga_f2i32(clamp(floor(pixel_1), (0.0).xx, float2(asint(asuint(size) - asuint((int(1)).xx)))));
+}
+
+float load_depth(int2 px)
+{
+    float4 _e3 = ssaogen_load_depth_tex(int3(px, int(0)));
+    return _e3.x;
+}
+
+bool is_sky(float depth)
+{
+    return !((depth > 0.0));
+}
+
+float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
+{
+    float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
+    float4x4 _e22 = params.inv_proj;
+    float4 h_1 = mul(float4(ndc, ndc_z, 1.0), _e22);
+    return (h_1.xyz / (h_1.w).xxx);
+}
+
+float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+{
+    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    return _e3;
+}
+
+float3 unit_normal(float3 n)
+{
+    float len2_ = dot(n, n);
+    if (!((len2_ > 1e-12))) {
+        return float3(0.0, 0.0, 1.0);
+    }
+    if ((abs((len2_ - 1.0)) <= 1e-6)) {
+        return n;
+    }
+    return (n * rsqrt(len2_));
+}
+
+float3 to_view(float3 n_1)
+{
+    return n_1;
+}
+
+float3 decode_texel(float4 texel)
+{
+    return texel.xyz;
+}
+
+float3 decode_normal(float4 texel_1)
+{
+    const float3 _e1 = decode_texel(texel_1);
+    const float3 _e2 = to_view(_e1);
+    const float3 _e3 = unit_normal(_e2);
+    return _e3;
+}
+
+float3 load_normal(int2 px_1)
+{
+    float4 _e3 = ssaogen_load_normal_tex(int3(px_1, int(0)));
+    const float3 _e4 = decode_normal(_e3);
+    return _e4;
+}
+
+float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
+{
+    float3 dir_1 = (b - a);
+    float denom = dot(dir_1, n_2);
+    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
+        return float3((a.xy * (p.z / a.z)), p.z);
+    }
+    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+}
+
+float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
+{
+    const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
+    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
+        return float4(texel_centre, 0.0);
+    }
+    return float4(_e4, 1.0);
+}
+
+float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
+{
+    const float _e4 = load_depth(t);
+    const bool _e5 = is_sky(_e4);
+    if (_e5) {
+        return (0.0).xxxx;
+    }
+    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e14 = load_normal(t);
+    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
+    return _e17;
+}
+
+float bitmask_position(float3 d, float3 view_vec_1, float3 ortho_unit, float side, BitmaskSlice s_2)
+{
+    float x_1 = dot(d, view_vec_1);
+    float along = max((side * dot(d, ortho_unit)), 0.0);
+    float t_2 = (side * atan2(along, x_1));
+    float r2_ = max(((x_1 * x_1) + (along * along)), 1e-30);
+    float cos_2t_n = (((((x_1 * x_1) - (along * along)) * s_2.cos_n) + (((2.0 * x_1) * (side * along)) * s_2.sin_n)) / r2_);
+    float arc = (((s_2.cos_n + ((2.0 * t_2) * s_2.sin_n)) - cos_2t_n) * 0.25);
+    float u = clamp(((s_2.a_low + (side * arc)) / s_2.total), 0.0, 1.0);
+    return ((t_2 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
+}
+
+float3 bleed_term(float3 p_1, float3 n_3, float3 s_3, int2 t_1)
+{
+    return (0.0).xxx;
+}
+
+Slab bitmask_slab(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_2, float3 ortho_unit_1, float side_1, BitmaskSlice slice_2, float falloff_mul, float falloff_add)
+{
+    const bool _e11 = sample_is_finite(pixel_5);
+    if (!(_e11)) {
+        const Slab _e13 = no_slab();
+        const Slab slab_1 = _e13;
+        return slab_1;
+    }
+    const int2 _e14 = sample_texel(pixel_5, size_4);
+    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
+    if ((_e15.w == 0.0)) {
+        const Slab _e19 = no_slab();
+        const Slab slab_2 = _e19;
+        return slab_2;
+    }
+    float3 s_6 = _e15.xyz;
+    float3 delta = (s_6 - p_2);
+    float dist = length(delta);
+    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
+        const Slab _e31 = no_slab();
+        const Slab slab_3 = _e31;
+        return slab_3;
+    }
+    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    const float _e37 = bitmask_position(delta, view_vec_2, ortho_unit_1, side_1, slice_2);
+    float _e40 = params.thickness;
+    const float _e43 = bitmask_position((delta - (view_vec_2 * _e40)), view_vec_2, ortho_unit_1, side_1, slice_2);
+    const float3 _e46 = bleed_term(p_2, n_4, s_6, _e14);
+    const Slab slab_4 = ConstructSlab(min(_e37, _e43), max(_e37, _e43), weight, (_e46 * weight));
+    return slab_4;
+}
+
+ViewRay sample_ray(SliceSetup g_2, SliceDirection d_1, float s_4)
+{
+    const ViewRay viewray = ConstructViewRay((g_2.ray0_.a + (d_1.ray_step.a * s_4)), (g_2.ray0_.b + (d_1.ray_step.b * s_4)));
+    return viewray;
+}
+
+float4 cover4_(float4 c, float first, float a_2, float b_2, float w)
+{
+    bool local = (bool)0;
+
+    if ((a_2 < (first + 4.0))) {
+        local = (b_2 > first);
+    } else {
+        local = false;
+    }
+    bool _e12 = local;
+    if (!(_e12)) {
+        return c;
+    }
+    float4 k = float4(first, (first + 1.0), (first + 2.0), (first + 3.0));
+    float4 share = clamp((min((b_2).xxxx, (k + (1.0).xxxx)) - max((a_2).xxxx, k)), (0.0).xxxx, (1.0).xxxx);
+    return max(c, float4((share * w)));
+}
+
+Sectors ConstructSectors(float4 arg0, float4 arg1, float4 arg2, float4 arg3, float4 arg4, float4 arg5, float4 arg6, float4 arg7) {
+    Sectors ret = (Sectors)0;
+    ret.s0_ = arg0;
+    ret.s1_ = arg1;
+    ret.s2_ = arg2;
+    ret.s3_ = arg3;
+    ret.s4_ = arg4;
+    ret.s5_ = arg5;
+    ret.s6_ = arg6;
+    ret.s7_ = arg7;
+    return ret;
+}
+
+Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1)
+{
+    bool local_1 = (bool)0;
+
+    if ((hi > lo)) {
+        local_1 = (w_1 > 0.0);
+    } else {
+        local_1 = false;
+    }
+    bool _e10 = local_1;
+    if (!(_e10)) {
+        const Sectors sectors = c_1;
+        return sectors;
+    }
+    float a_5 = (lo * 32.0);
+    float b_4 = (hi * 32.0);
+    const float4 _e18 = cover4_(c_1.s0_, 0.0, a_5, b_4, w_1);
+    const float4 _e21 = cover4_(c_1.s1_, 4.0, a_5, b_4, w_1);
+    const float4 _e24 = cover4_(c_1.s2_, 8.0, a_5, b_4, w_1);
+    const float4 _e27 = cover4_(c_1.s3_, 12.0, a_5, b_4, w_1);
+    const float4 _e30 = cover4_(c_1.s4_, 16.0, a_5, b_4, w_1);
+    const float4 _e33 = cover4_(c_1.s5_, 20.0, a_5, b_4, w_1);
+    const float4 _e36 = cover4_(c_1.s6_, 24.0, a_5, b_4, w_1);
+    const float4 _e39 = cover4_(c_1.s7_, 28.0, a_5, b_4, w_1);
+    const Sectors sectors_1 = ConstructSectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
+    return sectors_1;
+}
+
+StepSums ConstructStepSums(Sectors arg0, float3 arg1) {
+    StepSums ret = (StepSums)0;
+    ret.cover = arg0;
+    ret.bleed = arg1;
+    return ret;
+}
+
+StepSums step_sums(SliceSetup g_3, uint slice_3, SliceAt at, uint step_1, StepSums acc)
+{
+    const float _e5 = step_distance(g_3, slice_3, step_1);
+    const ViewRay _e12 = sample_ray(g_3, at.d, _e5);
+    const Slab _e22 = bitmask_slab((g_3.centre + (at.d.omega * _e5)), _e12, g_3.size, g_3.p, g_3.n, g_3.view_vec, at.ortho_unit, 1.0, at.slice, g_3.falloff_mul, g_3.falloff_add);
+    const ViewRay _e31 = sample_ray(g_3, at.d, -(_e5));
+    const Slab _e41 = bitmask_slab((g_3.centre + (at.d.omega * -(_e5))), _e31, g_3.size, g_3.p, g_3.n, g_3.view_vec, at.ortho_unit, -1.0, at.slice, g_3.falloff_mul, g_3.falloff_add);
+    const Sectors _e46 = cover_slab(acc.cover, _e22.lo, _e22.hi, _e22.weight);
+    const Sectors _e50 = cover_slab(_e46, _e41.lo, _e41.hi, _e41.weight);
+    const StepSums stepsums = ConstructStepSums(_e50, ((acc.bleed + _e22.bleed) + _e41.bleed));
+    return stepsums;
+}
+
+StepSums each_step(SliceSetup g_4, uint slice_4, SliceAt at_1, StepSums sums)
+{
+    StepSums acc_1 = (StepSums)0;
+    uint i = 0u;
+
+    acc_1 = sums;
+    uint2 loop_bound = uint2(4294967295u, 4294967295u);
+    bool loop_init = true;
+    while(true) {
+        if (all(loop_bound == uint2(0u, 0u))) { break; }
+        loop_bound -= uint2(loop_bound.y == 0u, 1u);
+        if (!loop_init) {
+            uint _e14 = i;
+            i = (_e14 + 1u);
+        }
+        loop_init = false;
+        uint _e7 = i;
+        if ((_e7 < STEPS)) {
+        } else {
+            break;
+        }
+        {
+            uint _e10 = i;
+            StepSums _e11 = acc_1;
+            const StepSums _e12 = step_sums(g_4, slice_4, at_1, _e10, _e11);
+            acc_1 = _e12;
+        }
+    }
+    StepSums _e16 = acc_1;
+    const StepSums stepsums_1 = _e16;
+    return stepsums_1;
+}
+
+Sectors no_cover()
+{
+    float4 z = (0.0).xxxx;
+    const Sectors sectors_2 = ConstructSectors(z, z, z, z, z, z, z, z);
+    return sectors_2;
+}
+
+float sector_count4_(float4 c_2)
+{
+    float4 counted = clamp(((2.0 * c_2) - (0.5).xxxx), (0.0).xxxx, (1.0).xxxx);
+    return dot(counted, (1.0).xxxx);
+}
+
+float covered_share(Sectors c_3)
+{
+    const float _e2 = sector_count4_(c_3.s0_);
+    const float _e4 = sector_count4_(c_3.s1_);
+    const float _e7 = sector_count4_(c_3.s2_);
+    const float _e10 = sector_count4_(c_3.s3_);
+    const float _e13 = sector_count4_(c_3.s4_);
+    const float _e16 = sector_count4_(c_3.s5_);
+    const float _e19 = sector_count4_(c_3.s6_);
+    const float _e22 = sector_count4_(c_3.s7_);
+    float counted_1 = (((((((_e2 + _e4) + _e7) + _e10) + _e13) + _e16) + _e19) + _e22);
+    return (counted_1 / 32.0);
+}
+
+SliceAt ConstructSliceAt(SliceDirection arg0, float3 arg1, BitmaskSlice arg2) {
+    SliceAt ret = (SliceAt)0;
+    ret.d = arg0;
+    ret.ortho_unit = arg1;
+    ret.slice = arg2;
+    return ret;
+}
+
+SliceSums ConstructSliceSums(float arg0, float arg1, float3 arg2) {
+    SliceSums ret = (SliceSums)0;
+    ret.occluded = arg0;
+    ret.total = arg1;
+    ret.bleed = arg2;
+    return ret;
+}
+
+SliceSums slice_sums(SliceSetup g_5, uint slice_5, SliceSums acc_2)
+{
+    const SliceDirection _e3 = slice_direction(g_5, slice_5);
+    float3 ortho_unit_2 = (_e3.ortho_dir / (max(length(_e3.ortho_dir), 1e-20)).xxx);
+    const BitmaskSlice _e14 = bitmask_slice(g_5.n, g_5.view_vec, _e3.ortho_dir);
+    const Sectors _e16 = no_cover();
+    const StepSums _e19 = each_step(g_5, slice_5, ConstructSliceAt(_e3, ortho_unit_2, _e14), ConstructStepSums(_e16, acc_2.bleed));
+    const float _e23 = covered_share(_e19.cover);
+    const SliceSums slicesums = ConstructSliceSums((acc_2.occluded + (_e14.weight * _e23)), (acc_2.total + _e14.weight), _e19.bleed);
+    return slicesums;
+}
+
+SliceSums each_slice(SliceSetup g_6, SliceSums sums_1)
+{
+    SliceSums acc_3 = (SliceSums)0;
+    uint i_1 = 0u;
+
+    acc_3 = sums_1;
+    uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
+    bool loop_init_1 = true;
+    while(true) {
+        if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
+        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+        if (!loop_init_1) {
+            uint _e12 = i_1;
+            i_1 = (_e12 + 1u);
+        }
+        loop_init_1 = false;
+        uint _e5 = i_1;
+        if ((_e5 < SLICES)) {
+        } else {
+            break;
+        }
+        {
+            uint _e8 = i_1;
+            SliceSums _e9 = acc_3;
+            const SliceSums _e10 = slice_sums(g_6, _e8, _e9);
+            acc_3 = _e10;
+        }
+    }
+    SliceSums _e14 = acc_3;
+    const SliceSums slicesums_1 = _e14;
+    return slicesums_1;
+}
+
+float2 noise_rotation_at(uint i_2)
+{
+    switch(i_2) {
         case 0u: {
             return float2(0.71604025, -0.698059);
         }
@@ -248,10 +758,6 @@ Gathered nothing_gathered()
     return gathered;
 }
 
-int2 naga_f2i32(float2 value) {
-    return int2(clamp(value, -2147483600.0, 2147483500.0));
-}
-
 int2 pixel_of(float4 frag_coord_3)
 {
     return naga_f2i32(floor(frag_coord_3.xy));
@@ -269,128 +775,37 @@ int2 gbuffer_size()
     return int2(NagaDimensions2D(_CameraDepthTexture));
 }
 
-bool in_image(int2 px, int2 size)
+bool in_image(int2 px_2, int2 size_5)
 {
-    bool local = (bool)0;
+    bool local_2 = (bool)0;
 
-    if (all((px >= (int(0)).xx))) {
-        local = all((px < size));
+    if (all((px_2 >= (int(0)).xx))) {
+        local_2 = all((px_2 < size_5));
     } else {
-        local = false;
+        local_2 = false;
     }
-    bool _e11 = local;
+    bool _e11 = local_2;
     return _e11;
 }
 
-int2 sample_texel(float2 pixel, int2 size_1)
-{
-    return naga_f2i32(clamp(floor(pixel), (0.0).xx, float2(asint(asuint(size_1) - asuint((int(1)).xx)))));
-}
-
-bool sample_is_finite(float2 pixel_1)
-{
-    return all((abs(pixel_1) < (1e30).xx));
-}
-
-float load_depth(int2 px_1)
-{
-    float4 _e3 = ssaogen_load_depth_tex(int3(px_1, int(0)));
-    return _e3.x;
-}
-
-float3 unproject(float2 pixel_2, float ndc_z, float2 size_2)
-{
-    float2 ndc = float2((((pixel_2.x / size_2.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_2.y) * 2.0))));
-    float4x4 _e22 = params.inv_proj;
-    float4 h_1 = mul(float4(ndc, ndc_z, 1.0), _e22);
-    return (h_1.xyz / (h_1.w).xxx);
-}
-
-float3 unit_normal(float3 n)
-{
-    float len2_ = dot(n, n);
-    if (!((len2_ > 1e-12))) {
-        return float3(0.0, 0.0, 1.0);
-    }
-    if ((abs((len2_ - 1.0)) <= 1e-6)) {
-        return n;
-    }
-    return (n * rsqrt(len2_));
-}
-
-float pixels_per_unit(float3 p, float2 size_3)
+float pixels_per_unit(float3 p_3, float2 size_6)
 {
     float4x4 _e4 = params.proj;
-    float w_2 = mul(float4(p, 1.0), _e4).w;
+    float w_2 = mul(float4(p_3, 1.0), _e4).w;
     float _e16 = params.proj[1].y;
-    return (((0.5 * size_3.y) * abs(_e16)) / max(w_2, 1e-30));
+    return (((0.5 * size_6.y) * abs(_e16)) / max(w_2, 1e-30));
 }
 
-float3 ray_meets_plane(float3 a, float3 b, float3 p_1, float3 n_1)
+Gathered add_gathered(Gathered a_3, Gathered b_3)
 {
-    float3 dir = (b - a);
-    float denom = dot(dir, n_1);
-    if (!((abs(denom) > (GRAZING * length(dir))))) {
-        return float3((a.xy * (p_1.z / a.z)), p_1.z);
-    }
-    return (a + (dir * (dot((p_1 - a), n_1) / denom)));
-}
-
-float3 view_position(float2 pixel_3, float depth, float2 size_4)
-{
-    const float3 _e3 = unproject(pixel_3, depth, size_4);
-    return _e3;
-}
-
-float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
-{
-    const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
-}
-
-Gathered add_gathered(Gathered a_2, Gathered b_2)
-{
-    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
+    const Gathered gathered_1 = ConstructGathered((a_3.occlusion + b_3.occlusion), (a_3.bleed + b_3.bleed), (a_3.bent + b_3.bent));
     return gathered_1;
 }
 
-Gathered scale_gathered(Gathered a_3, float s)
+Gathered scale_gathered(Gathered a_4, float s_5)
 {
-    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s), (a_3.bleed * s), (a_3.bent * s));
+    const Gathered gathered_2 = ConstructGathered((a_4.occlusion * s_5), (a_4.bleed * s_5), (a_4.bent * s_5));
     return gathered_2;
-}
-
-bool is_sky(float depth_1)
-{
-    return !((depth_1 > 0.0));
-}
-
-float3 to_view(float3 n_2)
-{
-    return n_2;
-}
-
-float3 decode_texel(float4 texel)
-{
-    return texel.xyz;
-}
-
-float3 decode_normal(float4 texel_1)
-{
-    const float3 _e1 = decode_texel(texel_1);
-    const float3 _e2 = to_view(_e1);
-    const float3 _e3 = unit_normal(_e2);
-    return _e3;
-}
-
-float3 load_normal(int2 px_2)
-{
-    float4 _e3 = ssaogen_load_normal_tex(int3(px_2, int(0)));
-    const float3 _e4 = decode_normal(_e3);
-    return _e4;
 }
 
 float2 noise_rotation(int2 px_3)
@@ -406,230 +821,27 @@ float noise_jitter(int2 px_4)
     return frac((0.5 + (float(index_2) * 0.618034)));
 }
 
-float bitmask_arc(float h, BitmaskSlice s_1)
-{
-    return (((s_1.cos_n + ((2.0 * h) * s_1.sin_n)) - cos(((2.0 * h) - s_1.n))) * 0.25);
-}
-
-BitmaskSlice ConstructBitmaskSlice(float arg0, float arg1, float arg2, float arg3, float arg4, float arg5) {
-    BitmaskSlice ret = (BitmaskSlice)0;
-    ret.n = arg0;
-    ret.sin_n = arg1;
-    ret.cos_n = arg2;
-    ret.a_low = arg3;
-    ret.total = arg4;
-    ret.weight = arg5;
+SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, float2 arg12, float arg13) {
+    SliceSetup ret = (SliceSetup)0;
+    ret.centre = arg0;
+    ret.size = arg1;
+    ret.p = arg2;
+    ret.n = arg3;
+    ret.view_vec = arg4;
+    ret.ray0_ = arg5;
+    ret.ray_dx = arg6;
+    ret.ray_dy = arg7;
+    ret.falloff_mul = arg8;
+    ret.falloff_add = arg9;
+    ret.radius_px = arg10;
+    ret.min_s = arg11;
+    ret.rot = arg12;
+    ret.jitter = arg13;
     return ret;
 }
 
-BitmaskSlice bitmask_slice(float3 normal, float3 view_vec, float3 ortho_dir)
+SliceSetup slice_setup(int2 px_5, int2 size_7, float3 p_4, float3 n_5)
 {
-    BitmaskSlice s_2 = (BitmaskSlice)0;
-
-    float3 axis_raw = cross(ortho_dir, view_vec);
-    float axis_len = length(axis_raw);
-    float3 axis = ((axis_len > 1e-12) ? (axis_raw / (axis_len).xxx) : (0.0).xxx);
-    float3 projected = (normal - (axis * dot(normal, axis)));
-    float len = length(projected);
-    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
-    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_6 = (sign_n * acos(cos_n));
-    s_2 = ConstructBitmaskSlice(n_6, sin(n_6), cos_n, 0.0, 0.0, 0.0);
-    BitmaskSlice _e42 = s_2;
-    const float _e43 = bitmask_arc((n_6 - BITMASK_HALF_PI), _e42);
-    s_2.a_low = _e43;
-    float _e46 = s_2.a_low;
-    BitmaskSlice _e49 = s_2;
-    const float _e50 = bitmask_arc((n_6 + BITMASK_HALF_PI), _e49);
-    s_2.total = (_e46 + _e50);
-    float _e57 = s_2.total;
-    s_2.weight = (lerp(len, 1.0, 0.05) * _e57);
-    BitmaskSlice _e59 = s_2;
-    const BitmaskSlice bitmaskslice = _e59;
-    return bitmaskslice;
-}
-
-float bitmask_position(float3 d, float3 view_vec_1, float3 ortho_unit, float side, BitmaskSlice s_3)
-{
-    float x_1 = dot(d, view_vec_1);
-    float along = max((side * dot(d, ortho_unit)), 0.0);
-    float t_2 = (side * atan2(along, x_1));
-    float r2_ = max(((x_1 * x_1) + (along * along)), 1e-30);
-    float cos_2t_n = (((((x_1 * x_1) - (along * along)) * s_3.cos_n) + (((2.0 * x_1) * (side * along)) * s_3.sin_n)) / r2_);
-    float arc = (((s_3.cos_n + ((2.0 * t_2) * s_3.sin_n)) - cos_2t_n) * 0.25);
-    float u = clamp(((s_3.a_low + (side * arc)) / s_3.total), 0.0, 1.0);
-    return ((t_2 >= (s_3.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_3.n - BITMASK_HALF_PI)) ? 0.0 : u));
-}
-
-Sectors ConstructSectors(float4 arg0, float4 arg1, float4 arg2, float4 arg3, float4 arg4, float4 arg5, float4 arg6, float4 arg7) {
-    Sectors ret = (Sectors)0;
-    ret.s0_ = arg0;
-    ret.s1_ = arg1;
-    ret.s2_ = arg2;
-    ret.s3_ = arg3;
-    ret.s4_ = arg4;
-    ret.s5_ = arg5;
-    ret.s6_ = arg6;
-    ret.s7_ = arg7;
-    return ret;
-}
-
-Sectors no_cover()
-{
-    float4 z = (0.0).xxxx;
-    const Sectors sectors = ConstructSectors(z, z, z, z, z, z, z, z);
-    return sectors;
-}
-
-float4 cover4_(float4 c, float first, float a_4, float b_3, float w)
-{
-    bool local_1 = (bool)0;
-
-    if ((a_4 < (first + 4.0))) {
-        local_1 = (b_3 > first);
-    } else {
-        local_1 = false;
-    }
-    bool _e12 = local_1;
-    if (!(_e12)) {
-        return c;
-    }
-    float4 k = float4(first, (first + 1.0), (first + 2.0), (first + 3.0));
-    float4 share = clamp((min((b_3).xxxx, (k + (1.0).xxxx)) - max((a_4).xxxx, k)), (0.0).xxxx, (1.0).xxxx);
-    return max(c, float4((share * w)));
-}
-
-Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1)
-{
-    bool local_2 = (bool)0;
-
-    if ((hi > lo)) {
-        local_2 = (w_1 > 0.0);
-    } else {
-        local_2 = false;
-    }
-    bool _e10 = local_2;
-    if (!(_e10)) {
-        const Sectors sectors_1 = c_1;
-        return sectors_1;
-    }
-    float a_5 = (lo * 32.0);
-    float b_4 = (hi * 32.0);
-    const float4 _e18 = cover4_(c_1.s0_, 0.0, a_5, b_4, w_1);
-    const float4 _e21 = cover4_(c_1.s1_, 4.0, a_5, b_4, w_1);
-    const float4 _e24 = cover4_(c_1.s2_, 8.0, a_5, b_4, w_1);
-    const float4 _e27 = cover4_(c_1.s3_, 12.0, a_5, b_4, w_1);
-    const float4 _e30 = cover4_(c_1.s4_, 16.0, a_5, b_4, w_1);
-    const float4 _e33 = cover4_(c_1.s5_, 20.0, a_5, b_4, w_1);
-    const float4 _e36 = cover4_(c_1.s6_, 24.0, a_5, b_4, w_1);
-    const float4 _e39 = cover4_(c_1.s7_, 28.0, a_5, b_4, w_1);
-    const Sectors sectors_2 = ConstructSectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
-    return sectors_2;
-}
-
-float sector_count4_(float4 c_2)
-{
-    float4 counted = clamp(((2.0 * c_2) - (0.5).xxxx), (0.0).xxxx, (1.0).xxxx);
-    return dot(counted, (1.0).xxxx);
-}
-
-float covered_share(Sectors c_3)
-{
-    const float _e2 = sector_count4_(c_3.s0_);
-    const float _e4 = sector_count4_(c_3.s1_);
-    const float _e7 = sector_count4_(c_3.s2_);
-    const float _e10 = sector_count4_(c_3.s3_);
-    const float _e13 = sector_count4_(c_3.s4_);
-    const float _e16 = sector_count4_(c_3.s5_);
-    const float _e19 = sector_count4_(c_3.s6_);
-    const float _e22 = sector_count4_(c_3.s7_);
-    float counted_1 = (((((((_e2 + _e4) + _e7) + _e10) + _e13) + _e16) + _e19) + _e22);
-    return (counted_1 / 32.0);
-}
-
-float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_5)
-{
-    const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_5));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
-}
-
-Slab ConstructSlab(float arg0, float arg1, float arg2, float3 arg3) {
-    Slab ret = (Slab)0;
-    ret.lo = arg0;
-    ret.hi = arg1;
-    ret.weight = arg2;
-    ret.bleed = arg3;
-    return ret;
-}
-
-Slab no_slab()
-{
-    const Slab slab = ConstructSlab(0.0, 0.0, 0.0, (0.0).xxx);
-    return slab;
-}
-
-float3 bleed_term(float3 p_2, float3 n_3, float3 s_4, int2 t_1)
-{
-    return (0.0).xxx;
-}
-
-Slab bitmask_slab(float2 pixel_5, ViewRay ray_1, int2 size_6, float3 p_3, float3 n_4, float3 view_vec_2, float3 ortho_unit_1, float side_1, BitmaskSlice slice, float falloff_mul, float falloff_add)
-{
-    const bool _e11 = sample_is_finite(pixel_5);
-    if (!(_e11)) {
-        const Slab _e13 = no_slab();
-        const Slab slab_1 = _e13;
-        return slab_1;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_6);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_6);
-    if ((_e15.w == 0.0)) {
-        const Slab _e19 = no_slab();
-        const Slab slab_2 = _e19;
-        return slab_2;
-    }
-    float3 s_5 = _e15.xyz;
-    float3 delta = (s_5 - p_3);
-    float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_3.z)))))) {
-        const Slab _e31 = no_slab();
-        const Slab slab_3 = _e31;
-        return slab_3;
-    }
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    const float _e37 = bitmask_position(delta, view_vec_2, ortho_unit_1, side_1, slice);
-    float _e40 = params.thickness;
-    const float _e43 = bitmask_position((delta - (view_vec_2 * _e40)), view_vec_2, ortho_unit_1, side_1, slice);
-    const float3 _e46 = bleed_term(p_3, n_4, s_5, _e14);
-    const Slab slab_4 = ConstructSlab(min(_e37, _e43), max(_e37, _e43), weight, (_e46 * weight));
-    return slab_4;
-}
-
-ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
-    ViewRay ret = (ViewRay)0;
-    ret.a = arg0;
-    ret.b = arg1;
-    return ret;
-}
-
-Gathered gather(int2 px_5, int2 size_7, float3 p_4, float3 n_5)
-{
-    bool local_3 = (bool)0;
-    float occluded = 0.0;
-    float total = 0.0;
-    float3 bleed = (0.0).xxx;
-    uint slice_i = 0u;
-    Sectors cover = (Sectors)0;
-    uint step_ = (uint)0;
-    uint j = (uint)0;
-
     float2 sizef = float2(size_7);
     float2 centre = (float2(px_5) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
@@ -641,130 +853,50 @@ Gathered gather(int2 px_5, int2 size_7, float3 p_4, float3 n_5)
     const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
     const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ConstructViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
-    float3 view_vec_3 = normalize((ray0_.a - ray0_.b));
-    float _e54 = params.radius;
-    float _e57 = params.radius_multiplier;
-    float effect_radius = (_e54 * _e57);
+    float _e50 = params.radius;
+    float _e53 = params.radius_multiplier;
+    float effect_radius = (_e50 * _e53);
+    float _e57 = params.falloff_range;
+    float falloff_range = (_e57 * effect_radius);
     float _e61 = params.falloff_range;
-    float falloff_range = (_e61 * effect_radius);
-    float _e65 = params.falloff_range;
-    float falloff_from = (effect_radius * (1.0 - _e65));
-    float falloff_mul_1 = (-1.0 / falloff_range);
-    float falloff_add_1 = ((falloff_from / falloff_range) + 1.0);
-    const float _e74 = pixels_per_unit(p_4, sizef);
-    float radius_px = (effect_radius * _e74);
-    if ((radius_px >= BITMASK_PIXEL_TOO_CLOSE)) {
-        local_3 = (radius_px < 1e30);
+    float falloff_from = (effect_radius * (1.0 - _e61));
+    const float _e65 = pixels_per_unit(p_4, sizef);
+    float radius_px = (effect_radius * _e65);
+    const float2 _e78 = noise_rotation(px_5);
+    const float _e79 = noise_jitter(px_5);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_7, p_4, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return slicesetup;
+}
+
+bool slices_reach(SliceSetup g_7)
+{
+    bool local_3 = (bool)0;
+
+    if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
+        local_3 = (g_7.radius_px < 1e30);
     } else {
         local_3 = false;
     }
-    bool _e83 = local_3;
-    if (!(_e83)) {
+    bool _e10 = local_3;
+    return _e10;
+}
+
+Gathered gather(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
+{
+    const SliceSetup _e4 = slice_setup(px_6, size_8, p_5, n_6);
+    const bool _e5 = slices_reach(_e4);
+    if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
         return gathered_3;
     }
-    float min_s = (BITMASK_PIXEL_TOO_CLOSE / radius_px);
-    const float2 _e93 = noise_rotation(px_5);
-    const float _e94 = noise_jitter(px_5);
-    uint2 loop_bound = uint2(4294967295u, 4294967295u);
-    bool loop_init = true;
-    while(true) {
-        if (all(loop_bound == uint2(0u, 0u))) { break; }
-        loop_bound -= uint2(loop_bound.y == 0u, 1u);
-        if (!loop_init) {
-            uint _e242 = slice_i;
-            slice_i = (_e242 + 1u);
-        }
-        loop_init = false;
-        uint _e104 = slice_i;
-        if ((_e104 < BITMASK_SLICES)) {
-        } else {
-            break;
-        }
-        {
-            uint _e107 = slice_i;
-            float phi = (((float(_e107) + 0.5) / 2.0) * BITMASK_PI);
-            float2 base = float2(cos(phi), sin(phi));
-            float2 dir_1 = float2(((_e93.x * base.x) - (_e93.y * base.y)), ((_e93.y * base.x) + (_e93.x * base.y)));
-            float2 omega = (float2(dir_1.x, (-1.0 * dir_1.y)) * radius_px);
-            float3 direction_vec = float3(dir_1, 0.0);
-            float3 ortho_dir_1 = (direction_vec - (dot(direction_vec, view_vec_3) * view_vec_3));
-            float3 ortho_unit_2 = (ortho_dir_1 / (max(length(ortho_dir_1), 1e-20)).xxx);
-            const BitmaskSlice _e149 = bitmask_slice(n_5, view_vec_3, ortho_dir_1);
-            ViewRay ray_step = ConstructViewRay(((ray_dx.a * omega.x) + (ray_dy.a * omega.y)), ((ray_dx.b * omega.x) + (ray_dy.b * omega.y)));
-            const Sectors _e165 = no_cover();
-            cover = _e165;
-            step_ = 0u;
-            uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
-            bool loop_init_1 = true;
-            while(true) {
-                if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
-                loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
-                if (!loop_init_1) {
-                    uint _e230 = step_;
-                    step_ = (_e230 + 1u);
-                }
-                loop_init_1 = false;
-                uint _e169 = step_;
-                if ((_e169 < BITMASK_STEPS)) {
-                } else {
-                    break;
-                }
-                {
-                    uint _e172 = slice_i;
-                    uint _e173 = step_;
-                    float step_noise = frac((_e94 + (float((_e172 + (_e173 * BITMASK_STEPS))) * 0.618034)));
-                    uint _e182 = step_;
-                    float _e189 = params.sample_distribution_power;
-                    float s_6 = (pow(((float(_e182) + step_noise) / 2.0), _e189) + min_s);
-                    j = 0u;
-                    uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
-                    bool loop_init_2 = true;
-                    while(true) {
-                        if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
-                        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-                        if (!loop_init_2) {
-                            uint _e227 = j;
-                            j = (_e227 + 1u);
-                        }
-                        loop_init_2 = false;
-                        uint _e194 = j;
-                        if ((_e194 < 2u)) {
-                        } else {
-                            break;
-                        }
-                        {
-                            uint _e197 = j;
-                            float side_2 = ((_e197 == 0u) ? 1.0 : -1.0);
-                            ViewRay ray_2 = ConstructViewRay((ray0_.a + (ray_step.a * (s_6 * side_2))), (ray0_.b + (ray_step.b * (s_6 * side_2))));
-                            const Slab _e217 = bitmask_slab((centre + (omega * (s_6 * side_2))), ray_2, size_7, p_4, n_5, view_vec_3, ortho_unit_2, side_2, _e149, falloff_mul_1, falloff_add_1);
-                            float3 _e218 = bleed;
-                            bleed = (_e218 + _e217.bleed);
-                            Sectors _e221 = cover;
-                            const Sectors _e225 = cover_slab(_e221, _e217.lo, _e217.hi, _e217.weight);
-                            cover = _e225;
-                        }
-                    }
-                }
-            }
-            float _e232 = occluded;
-            Sectors _e234 = cover;
-            const float _e235 = covered_share(_e234);
-            occluded = (_e232 + (_e149.weight * _e235));
-            float _e238 = total;
-            total = (_e238 + _e149.weight);
-        }
-    }
-    float _e245 = occluded;
-    float _e246 = total;
-    float3 _e248 = bleed;
-    const Gathered gathered_4 = ConstructGathered((_e245 / _e246), (_e248 / (8.0).xxx), (0.0).xxx);
+    const SliceSums _e18 = each_slice(_e4, ConstructSliceSums(0.0, 0.0, (0.0).xxx));
+    const Gathered gathered_4 = ConstructGathered((_e18.occluded / _e18.total), (_e18.bleed / (8.0).xxx), (0.0).xxx);
     return gathered_4;
 }
 
-float2 pack_ao(Gathered g)
+float2 pack_ao(Gathered g_8)
 {
-    return float2(g.occlusion, 1.0);
+    return float2(g_8.occlusion, 1.0);
 }
 
 float2 sky_texel()
@@ -772,9 +904,9 @@ float2 sky_texel()
     return (0.0).xx;
 }
 
-Gathered load_ao(int2 px_6)
+Gathered load_ao(int2 px_7)
 {
-    float4 _e3 = _AOTex.Load(int3(px_6, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
     const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
     return gathered_5;
 }
@@ -786,9 +918,9 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_7)
+AoTap load_ao_tap(int2 px_8)
 {
-    float4 texel_2 = _AOTex.Load(int3(px_7, int(0)));
+    float4 texel_2 = _AOTex.Load(int3(px_8, int(0)));
     const AoTap aotap = ConstructAoTap(ConstructGathered(texel_2.x, (0.0).xxx, (0.0).xxx), texel_2.y);
     return aotap;
 }
@@ -798,7 +930,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_8)
+float3 bounced(float visibility_1, int2 px_9)
 {
     return (visibility_1).xxx;
 }
@@ -837,68 +969,67 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 
     const int2 _e1 = pixel_of(frag_coord_1);
     const int2 _e2 = gbuffer_size();
-    const float _e3 = load_depth(_e1);
-    const bool _e4 = is_sky(_e3);
-    if (_e4) {
-        const float2 _e5 = sky_texel();
-        return _e5;
+    const AoTap _e3 = load_ao_tap(_e1);
+    if ((_e3.weight == 0.0)) {
+        const float2 _e7 = sky_texel();
+        return _e7;
     }
-    const Gathered _e6 = nothing_gathered();
-    sum = _e6;
-    uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
-    bool loop_init_3 = true;
+    const Gathered _e8 = nothing_gathered();
+    sum = _e8;
+    uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
+    bool loop_init_2 = true;
     while(true) {
-        if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
-        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-        if (!loop_init_3) {
-            int _e36 = y;
-            y = asint(asuint(_e36) + asuint(int(1)));
+        if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
+            int _e49 = y;
+            y = asint(asuint(_e49) + asuint(int(1)));
         }
-        loop_init_3 = false;
-        int _e12 = y;
-        if ((_e12 < int(2))) {
+        loop_init_2 = false;
+        int _e14 = y;
+        if ((_e14 < int(2))) {
         } else {
             break;
         }
         {
             x = int(-2);
-            uint2 loop_bound_4 = uint2(4294967295u, 4294967295u);
-            bool loop_init_4 = true;
+            uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
+            bool loop_init_3 = true;
             while(true) {
-                if (all(loop_bound_4 == uint2(0u, 0u))) { break; }
-                loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
-                if (!loop_init_4) {
-                    int _e33 = x;
-                    x = asint(asuint(_e33) + asuint(int(1)));
+                if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
+                loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
+                if (!loop_init_3) {
+                    int _e46 = x;
+                    x = asint(asuint(_e46) + asuint(int(1)));
                 }
-                loop_init_4 = false;
-                int _e17 = x;
-                if ((_e17 < int(2))) {
+                loop_init_3 = false;
+                int _e19 = x;
+                if ((_e19 < int(2))) {
                 } else {
                     break;
                 }
                 {
-                    int _e20 = x;
-                    int _e21 = y;
-                    int2 t_3 = asint(asuint(_e1) + asuint(int2(_e20, _e21)));
-                    const bool _e24 = in_image(t_3, _e2);
-                    if (_e24) {
-                        const AoTap _e25 = load_ao_tap(t_3);
-                        Gathered _e26 = sum;
-                        const Gathered _e28 = add_gathered(_e26, _e25.ao);
-                        sum = _e28;
-                        float _e29 = count;
-                        count = (_e29 + _e25.weight);
-                    }
+                    int _e22 = x;
+                    int _e23 = y;
+                    int2 t_3 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
+                    const bool _e26 = in_image(t_3, _e2);
+                    float inside = (_e26 ? 1.0 : 0.0);
+                    const AoTap _e36 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+                    Gathered _e37 = sum;
+                    const Gathered _e39 = scale_gathered(_e36.ao, inside);
+                    const Gathered _e40 = add_gathered(_e37, _e39);
+                    sum = _e40;
+                    float _e41 = count;
+                    count = (_e41 + (_e36.weight * inside));
                 }
             }
         }
     }
-    Gathered _e38 = sum;
-    float _e39 = count;
-    const Gathered _e42 = scale_gathered(_e38, (1.0 / _e39));
-    const float2 _e43 = pack_ao(_e42);
-    return _e43;
+    Gathered _e51 = sum;
+    float _e52 = count;
+    const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
+    const float2 _e56 = pack_ao(_e55);
+    return _e56;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
