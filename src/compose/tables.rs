@@ -98,10 +98,10 @@ fn write_slice_walk(out: &mut String, slices: u32, steps: u32, unrolled: bool) {
     out.push_str("    return acc;\n}\n");
 }
 
-/// The most horizon steps an unrolled walk may hold (slices x steps). On lavapipe, unrolled:
-/// gtao-medium (2 x 2) AO pass 10.2 -> 6.4 ms at 256x256, gtao-high (3 x 3) 17.1 -> 11.0. Past
-/// it compiling costs more than the walk saves: gtao-ultra (9 x 3) would run in 30.8 ms instead
-/// of 44.2 but compile in 2.0 s per language instead of 0.4, 12.9 s in HLSL with reconstructed
+/// The most horizon steps an unrolled walk may hold (slices x steps). On lavapipe, Cornell box
+/// at 256x256, the AO pass unrolled against rolled: gtao-medium (2 x 2) 6.52 against 9.64 ms,
+/// gtao-high (3 x 3) 11.9 against 18.6. Past the budget compiling costs too much: gtao-ultra
+/// (9 x 3) would compile in 2.0 s per language instead of 0.4, 12.9 s in HLSL with reconstructed
 /// normals.
 const UNROLL_BUDGET: u32 = 18;
 
