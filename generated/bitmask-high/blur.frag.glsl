@@ -46,7 +46,6 @@ struct SliceSums {
     vec3 bleed;
 };
 struct SliceDirection {
-    vec2 dir;
     vec2 omega;
     vec3 ortho_dir;
     ViewRay ray_step;
@@ -120,7 +119,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice) {
     vec3 direction_vec = vec3(dir, 0.0);
     vec3 ortho_dir_1 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
-    return SliceDirection(dir, omega, ortho_dir_1, ray_step);
+    return SliceDirection(omega, ortho_dir_1, ray_step);
 }
 
 float bitmask_arc(float h, BitmaskSlice s) {

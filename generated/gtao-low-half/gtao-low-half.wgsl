@@ -50,7 +50,6 @@ struct SliceSums {
 }
 
 struct SliceDirection {
-    dir: vec2<f32>,
     omega: vec2<f32>,
     ortho_dir: vec3<f32>,
     ray_step: ViewRay,
@@ -137,7 +136,7 @@ fn slice_direction(g: SliceSetup, slice: u32) -> SliceDirection {
     let direction_vec = vec3<f32>(dir, 0f);
     let ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     let ray_step = ViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
-    return SliceDirection(dir, omega, ortho_dir_2, ray_step);
+    return SliceDirection(omega, ortho_dir_2, ray_step);
 }
 
 fn slice_frame(normal: vec3<f32>, view_vec: vec3<f32>, ortho_dir: vec3<f32>) -> SliceFrame {

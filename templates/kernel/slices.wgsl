@@ -60,8 +60,6 @@ fn slices_reach(g: SliceSetup) -> bool {
 
 // One slice's direction.
 struct SliceDirection {
-    // View space, y up.
-    dir: vec2<f32>,
     // Pixel space, radius_px long.
     omega: vec2<f32>,
     // The direction made orthogonal to the view vector.
@@ -80,7 +78,7 @@ fn slice_direction(g: SliceSetup, slice: u32) -> SliceDirection {
     let direction_vec = vec3<f32>(dir, 0.0);
     let ortho_dir = direction_vec - dot(direction_vec, g.view_vec) * g.view_vec;
     let ray_step = ViewRay(g.ray_dx.a * omega.x + g.ray_dy.a * omega.y, g.ray_dx.b * omega.x + g.ray_dy.b * omega.y);
-    return SliceDirection(dir, omega, ortho_dir, ray_step);
+    return SliceDirection(omega, ortho_dir, ray_step);
 }
 
 // How far along omega a step's samples lie (a fraction of the radius): XeGTAO's distribution

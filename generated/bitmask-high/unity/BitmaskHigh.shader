@@ -87,10 +87,11 @@ struct SliceSums {
 };
 
 struct SliceDirection {
-    float2 dir;
     float2 omega;
+    int _pad1_0;
+    int _pad1_1;
     float3 ortho_dir;
-    int _pad3_0;
+    int _pad2_0;
     ViewRay ray_step;
 };
 
@@ -240,12 +241,11 @@ ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     return ret;
 }
 
-SliceDirection ConstructSliceDirection(float2 arg0, float2 arg1, float3 arg2, ViewRay arg3) {
+SliceDirection ConstructSliceDirection(float2 arg0, float3 arg1, ViewRay arg2) {
     SliceDirection ret = (SliceDirection)0;
-    ret.dir = arg0;
-    ret.omega = arg1;
-    ret.ortho_dir = arg2;
-    ret.ray_step = arg3;
+    ret.omega = arg0;
+    ret.ortho_dir = arg1;
+    ret.ray_step = arg2;
     return ret;
 }
 
@@ -258,7 +258,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_1 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
-    const SliceDirection slicedirection = ConstructSliceDirection(dir, omega, ortho_dir_1, ray_step);
+    const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_1, ray_step);
     return slicedirection;
 }
 

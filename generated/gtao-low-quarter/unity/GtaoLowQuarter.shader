@@ -96,10 +96,11 @@ struct SliceSums {
 };
 
 struct SliceDirection {
-    float2 dir;
     float2 omega;
+    int _pad1_0;
+    int _pad1_1;
     float3 ortho_dir;
-    int _pad3_0;
+    int _pad2_0;
     ViewRay ray_step;
 };
 
@@ -302,12 +303,11 @@ ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     return ret;
 }
 
-SliceDirection ConstructSliceDirection(float2 arg0, float2 arg1, float3 arg2, ViewRay arg3) {
+SliceDirection ConstructSliceDirection(float2 arg0, float3 arg1, ViewRay arg2) {
     SliceDirection ret = (SliceDirection)0;
-    ret.dir = arg0;
-    ret.omega = arg1;
-    ret.ortho_dir = arg2;
-    ret.ray_step = arg3;
+    ret.omega = arg0;
+    ret.ortho_dir = arg1;
+    ret.ray_step = arg2;
     return ret;
 }
 
@@ -320,7 +320,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
-    const SliceDirection slicedirection = ConstructSliceDirection(dir, omega, ortho_dir_2, ray_step);
+    const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
     return slicedirection;
 }
 
@@ -1298,10 +1298,11 @@ struct SliceSums {
 };
 
 struct SliceDirection {
-    float2 dir;
     float2 omega;
+    int _pad1_0;
+    int _pad1_1;
     float3 ortho_dir;
-    int _pad3_0;
+    int _pad2_0;
     ViewRay ray_step;
 };
 
@@ -1504,12 +1505,11 @@ ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     return ret;
 }
 
-SliceDirection ConstructSliceDirection(float2 arg0, float2 arg1, float3 arg2, ViewRay arg3) {
+SliceDirection ConstructSliceDirection(float2 arg0, float3 arg1, ViewRay arg2) {
     SliceDirection ret = (SliceDirection)0;
-    ret.dir = arg0;
-    ret.omega = arg1;
-    ret.ortho_dir = arg2;
-    ret.ray_step = arg3;
+    ret.omega = arg0;
+    ret.ortho_dir = arg1;
+    ret.ray_step = arg2;
     return ret;
 }
 
@@ -1522,7 +1522,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
-    const SliceDirection slicedirection = ConstructSliceDirection(dir, omega, ortho_dir_2, ray_step);
+    const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
     return slicedirection;
 }
 
@@ -2501,10 +2501,11 @@ struct SliceSums {
 };
 
 struct SliceDirection {
-    float2 dir;
     float2 omega;
+    int _pad1_0;
+    int _pad1_1;
     float3 ortho_dir;
-    int _pad3_0;
+    int _pad2_0;
     ViewRay ray_step;
 };
 
@@ -2707,12 +2708,11 @@ ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     return ret;
 }
 
-SliceDirection ConstructSliceDirection(float2 arg0, float2 arg1, float3 arg2, ViewRay arg3) {
+SliceDirection ConstructSliceDirection(float2 arg0, float3 arg1, ViewRay arg2) {
     SliceDirection ret = (SliceDirection)0;
-    ret.dir = arg0;
-    ret.omega = arg1;
-    ret.ortho_dir = arg2;
-    ret.ray_step = arg3;
+    ret.omega = arg0;
+    ret.ortho_dir = arg1;
+    ret.ray_step = arg2;
     return ret;
 }
 
@@ -2725,7 +2725,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
-    const SliceDirection slicedirection = ConstructSliceDirection(dir, omega, ortho_dir_2, ray_step);
+    const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
     return slicedirection;
 }
 
@@ -3704,10 +3704,11 @@ struct SliceSums {
 };
 
 struct SliceDirection {
-    float2 dir;
     float2 omega;
+    int _pad1_0;
+    int _pad1_1;
     float3 ortho_dir;
-    int _pad3_0;
+    int _pad2_0;
     ViewRay ray_step;
 };
 
@@ -3910,12 +3911,11 @@ ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     return ret;
 }
 
-SliceDirection ConstructSliceDirection(float2 arg0, float2 arg1, float3 arg2, ViewRay arg3) {
+SliceDirection ConstructSliceDirection(float2 arg0, float3 arg1, ViewRay arg2) {
     SliceDirection ret = (SliceDirection)0;
-    ret.dir = arg0;
-    ret.omega = arg1;
-    ret.ortho_dir = arg2;
-    ret.ray_step = arg3;
+    ret.omega = arg0;
+    ret.ortho_dir = arg1;
+    ret.ray_step = arg2;
     return ret;
 }
 
@@ -3928,7 +3928,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
-    const SliceDirection slicedirection = ConstructSliceDirection(dir, omega, ortho_dir_2, ray_step);
+    const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
     return slicedirection;
 }
 
@@ -4906,10 +4906,11 @@ struct SliceSums {
 };
 
 struct SliceDirection {
-    float2 dir;
     float2 omega;
+    int _pad1_0;
+    int _pad1_1;
     float3 ortho_dir;
-    int _pad3_0;
+    int _pad2_0;
     ViewRay ray_step;
 };
 
@@ -5112,12 +5113,11 @@ ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     return ret;
 }
 
-SliceDirection ConstructSliceDirection(float2 arg0, float2 arg1, float3 arg2, ViewRay arg3) {
+SliceDirection ConstructSliceDirection(float2 arg0, float3 arg1, ViewRay arg2) {
     SliceDirection ret = (SliceDirection)0;
-    ret.dir = arg0;
-    ret.omega = arg1;
-    ret.ortho_dir = arg2;
-    ret.ray_step = arg3;
+    ret.omega = arg0;
+    ret.ortho_dir = arg1;
+    ret.ray_step = arg2;
     return ret;
 }
 
@@ -5130,7 +5130,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
-    const SliceDirection slicedirection = ConstructSliceDirection(dir, omega, ortho_dir_2, ray_step);
+    const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
     return slicedirection;
 }
 
@@ -6108,10 +6108,11 @@ struct SliceSums {
 };
 
 struct SliceDirection {
-    float2 dir;
     float2 omega;
+    int _pad1_0;
+    int _pad1_1;
     float3 ortho_dir;
-    int _pad3_0;
+    int _pad2_0;
     ViewRay ray_step;
 };
 
@@ -6314,12 +6315,11 @@ ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     return ret;
 }
 
-SliceDirection ConstructSliceDirection(float2 arg0, float2 arg1, float3 arg2, ViewRay arg3) {
+SliceDirection ConstructSliceDirection(float2 arg0, float3 arg1, ViewRay arg2) {
     SliceDirection ret = (SliceDirection)0;
-    ret.dir = arg0;
-    ret.omega = arg1;
-    ret.ortho_dir = arg2;
-    ret.ray_step = arg3;
+    ret.omega = arg0;
+    ret.ortho_dir = arg1;
+    ret.ray_step = arg2;
     return ret;
 }
 
@@ -6332,7 +6332,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
-    const SliceDirection slicedirection = ConstructSliceDirection(dir, omega, ortho_dir_2, ray_step);
+    const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
     return slicedirection;
 }
 

@@ -96,10 +96,11 @@ struct SliceSums {
 };
 
 struct SliceDirection {
-    float2 dir;
     float2 omega;
+    int _pad1_0;
+    int _pad1_1;
     float3 ortho_dir;
-    int _pad3_0;
+    int _pad2_0;
     ViewRay ray_step;
 };
 
@@ -302,12 +303,11 @@ ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     return ret;
 }
 
-SliceDirection ConstructSliceDirection(float2 arg0, float2 arg1, float3 arg2, ViewRay arg3) {
+SliceDirection ConstructSliceDirection(float2 arg0, float3 arg1, ViewRay arg2) {
     SliceDirection ret = (SliceDirection)0;
-    ret.dir = arg0;
-    ret.omega = arg1;
-    ret.ortho_dir = arg2;
-    ret.ray_step = arg3;
+    ret.omega = arg0;
+    ret.ortho_dir = arg1;
+    ret.ray_step = arg2;
     return ret;
 }
 
@@ -320,7 +320,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
-    const SliceDirection slicedirection = ConstructSliceDirection(dir, omega, ortho_dir_2, ray_step);
+    const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
     return slicedirection;
 }
 
@@ -1301,10 +1301,11 @@ struct SliceSums {
 };
 
 struct SliceDirection {
-    float2 dir;
     float2 omega;
+    int _pad1_0;
+    int _pad1_1;
     float3 ortho_dir;
-    int _pad3_0;
+    int _pad2_0;
     ViewRay ray_step;
 };
 
@@ -1507,12 +1508,11 @@ ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     return ret;
 }
 
-SliceDirection ConstructSliceDirection(float2 arg0, float2 arg1, float3 arg2, ViewRay arg3) {
+SliceDirection ConstructSliceDirection(float2 arg0, float3 arg1, ViewRay arg2) {
     SliceDirection ret = (SliceDirection)0;
-    ret.dir = arg0;
-    ret.omega = arg1;
-    ret.ortho_dir = arg2;
-    ret.ray_step = arg3;
+    ret.omega = arg0;
+    ret.ortho_dir = arg1;
+    ret.ray_step = arg2;
     return ret;
 }
 
@@ -1525,7 +1525,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
-    const SliceDirection slicedirection = ConstructSliceDirection(dir, omega, ortho_dir_2, ray_step);
+    const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
     return slicedirection;
 }
 
@@ -2507,10 +2507,11 @@ struct SliceSums {
 };
 
 struct SliceDirection {
-    float2 dir;
     float2 omega;
+    int _pad1_0;
+    int _pad1_1;
     float3 ortho_dir;
-    int _pad3_0;
+    int _pad2_0;
     ViewRay ray_step;
 };
 
@@ -2713,12 +2714,11 @@ ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     return ret;
 }
 
-SliceDirection ConstructSliceDirection(float2 arg0, float2 arg1, float3 arg2, ViewRay arg3) {
+SliceDirection ConstructSliceDirection(float2 arg0, float3 arg1, ViewRay arg2) {
     SliceDirection ret = (SliceDirection)0;
-    ret.dir = arg0;
-    ret.omega = arg1;
-    ret.ortho_dir = arg2;
-    ret.ray_step = arg3;
+    ret.omega = arg0;
+    ret.ortho_dir = arg1;
+    ret.ray_step = arg2;
     return ret;
 }
 
@@ -2731,7 +2731,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
-    const SliceDirection slicedirection = ConstructSliceDirection(dir, omega, ortho_dir_2, ray_step);
+    const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
     return slicedirection;
 }
 
@@ -3713,10 +3713,11 @@ struct SliceSums {
 };
 
 struct SliceDirection {
-    float2 dir;
     float2 omega;
+    int _pad1_0;
+    int _pad1_1;
     float3 ortho_dir;
-    int _pad3_0;
+    int _pad2_0;
     ViewRay ray_step;
 };
 
@@ -3919,12 +3920,11 @@ ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     return ret;
 }
 
-SliceDirection ConstructSliceDirection(float2 arg0, float2 arg1, float3 arg2, ViewRay arg3) {
+SliceDirection ConstructSliceDirection(float2 arg0, float3 arg1, ViewRay arg2) {
     SliceDirection ret = (SliceDirection)0;
-    ret.dir = arg0;
-    ret.omega = arg1;
-    ret.ortho_dir = arg2;
-    ret.ray_step = arg3;
+    ret.omega = arg0;
+    ret.ortho_dir = arg1;
+    ret.ray_step = arg2;
     return ret;
 }
 
@@ -3937,7 +3937,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
-    const SliceDirection slicedirection = ConstructSliceDirection(dir, omega, ortho_dir_2, ray_step);
+    const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
     return slicedirection;
 }
 
@@ -4918,10 +4918,11 @@ struct SliceSums {
 };
 
 struct SliceDirection {
-    float2 dir;
     float2 omega;
+    int _pad1_0;
+    int _pad1_1;
     float3 ortho_dir;
-    int _pad3_0;
+    int _pad2_0;
     ViewRay ray_step;
 };
 
@@ -5124,12 +5125,11 @@ ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     return ret;
 }
 
-SliceDirection ConstructSliceDirection(float2 arg0, float2 arg1, float3 arg2, ViewRay arg3) {
+SliceDirection ConstructSliceDirection(float2 arg0, float3 arg1, ViewRay arg2) {
     SliceDirection ret = (SliceDirection)0;
-    ret.dir = arg0;
-    ret.omega = arg1;
-    ret.ortho_dir = arg2;
-    ret.ray_step = arg3;
+    ret.omega = arg0;
+    ret.ortho_dir = arg1;
+    ret.ray_step = arg2;
     return ret;
 }
 
@@ -5142,7 +5142,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
-    const SliceDirection slicedirection = ConstructSliceDirection(dir, omega, ortho_dir_2, ray_step);
+    const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
     return slicedirection;
 }
 
@@ -6123,10 +6123,11 @@ struct SliceSums {
 };
 
 struct SliceDirection {
-    float2 dir;
     float2 omega;
+    int _pad1_0;
+    int _pad1_1;
     float3 ortho_dir;
-    int _pad3_0;
+    int _pad2_0;
     ViewRay ray_step;
 };
 
@@ -6329,12 +6330,11 @@ ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     return ret;
 }
 
-SliceDirection ConstructSliceDirection(float2 arg0, float2 arg1, float3 arg2, ViewRay arg3) {
+SliceDirection ConstructSliceDirection(float2 arg0, float3 arg1, ViewRay arg2) {
     SliceDirection ret = (SliceDirection)0;
-    ret.dir = arg0;
-    ret.omega = arg1;
-    ret.ortho_dir = arg2;
-    ret.ray_step = arg3;
+    ret.omega = arg0;
+    ret.ortho_dir = arg1;
+    ret.ray_step = arg2;
     return ret;
 }
 
@@ -6347,7 +6347,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
-    const SliceDirection slicedirection = ConstructSliceDirection(dir, omega, ortho_dir_2, ray_step);
+    const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
     return slicedirection;
 }
 
