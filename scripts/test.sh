@@ -11,6 +11,8 @@ command -v cc >/dev/null || need+=(gcc libc6-dev)
 # nv-flip (the FLIP metric of `ssaogen snapshot`) builds NVIDIA's C++ library
 command -v c++ >/dev/null || need+=(g++)
 command -v glslangValidator >/dev/null || need+=(glslang-tools)
+# shaderc's glslc: the same glslang HLSL front end, many files per process (tests/validators.rs)
+command -v glslc >/dev/null || need+=(glslc)
 command -v spirv-val >/dev/null || need+=(spirv-tools)
 # Mono's C# compiler: the Unity renderer features compile against tests/engine_ports/unity_api
 command -v mcs >/dev/null || need+=(mono-mcs)

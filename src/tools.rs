@@ -1,6 +1,7 @@
 //! The real validators that gate emitted code: tint (WGSL), glslangValidator (GLSL, and HLSL
-//! through its HLSL front end) and spirv-val (SPIR-V). A missing tool is an error that says
-//! how to install it, never a silent pass.
+//! through its HLSL front end; glslc, shaderc's driver of the same front end, for many HLSL files
+//! in one process) and spirv-val (SPIR-V). A missing tool is an error that says how to install
+//! it, never a silent pass.
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -13,6 +14,7 @@ use crate::error::{Error, Result};
 pub enum Tool {
     Tint,
     Glslang,
+    Glslc,
     SpirvVal,
 }
 
@@ -21,6 +23,7 @@ impl Tool {
         match self {
             Tool::Tint => "tint",
             Tool::Glslang => "glslangValidator",
+            Tool::Glslc => "glslc",
             Tool::SpirvVal => "spirv-val",
         }
     }
@@ -32,6 +35,7 @@ impl Tool {
                            put a prebuilt `tint` on PATH"
             }
             Tool::Glslang => "apt-get install glslang-tools",
+            Tool::Glslc => "apt-get install glslc",
             Tool::SpirvVal => "apt-get install spirv-tools",
         }
     }
@@ -45,7 +49,16 @@ impl Tool {
     }
 
     fn run(self, args: &[&str], file: &Path) -> Result<()> {
-        let output = Command::new(self.binary())
+        self.run_in(None, args, file)
+    }
+
+    /// `file` is the one an error names; `dir` the working directory, if not this process's.
+    fn run_in(self, dir: Option<&Path>, args: &[&str], file: &Path) -> Result<()> {
+        let mut command = Command::new(self.binary());
+        if let Some(dir) = dir {
+            command.current_dir(dir);
+        }
+        let output = command
             .args(args)
             .output()
             .map_err(|_| Error::MissingTool { tool: self.binary(), install: self.install_hint() })?;
@@ -129,6 +142,32 @@ impl CompiledHlsl {
     fn put(text: Vec<u8>, entry: &str, stage: &str, spv: Vec<u8>) {
         Self::table().entry(text).or_default().insert((entry.to_owned(), stage.to_owned()), spv);
     }
+}
+
+/// [`compile_hlsl`]'s check for one entry point and stage of many HLSL files in one process:
+/// glslc compiles each file on its command line as a module of its own (glslangValidator links
+/// same-stage files into one module, which refuses a second entry point), and glslang's start-up
+/// (its built-in tables, about 55 ms of CPU against about 80 for an emitted entry point) is paid
+/// once. `-Werror`: glslc only warns of a missing entry point, which glslangValidator rejects.
+/// Writes `<out_dir>/<file stem>.spv` per file, so the stems must differ. The error names the
+/// first file and carries glslc's output for all of them: call [`compile_hlsl`] per file to find
+/// which one failed.
+pub fn compile_hlsl_files(files: &[&Path], entry: &str, stage: &str, out_dir: &Path) -> Result<()> {
+    let Some(first) = files.first() else { return Ok(()) };
+    let mut stems = std::collections::HashSet::new();
+    if let Some(twin) = files.iter().find(|f| !stems.insert(f.file_stem())) {
+        return Err(Error::Rejected {
+            tool: Tool::Glslc.binary(),
+            path: twin.to_path_buf(),
+            output: "two files of one batch have the same name; their SPIR-V would collide".to_owned(),
+        });
+    }
+    let absolute: Vec<std::path::PathBuf> =
+        files.iter().map(|f| std::path::absolute(f).map_err(|e| Error::io(*f, e))).collect::<Result<_>>()?;
+    let (stage_arg, entry_arg) = (format!("-fshader-stage={stage}"), format!("-fentry-point={entry}"));
+    let mut args = vec!["-x", "hlsl", "-Werror", "--target-env=vulkan1.0", &stage_arg, &entry_arg, "-c"];
+    args.extend(absolute.iter().map(|f| f.to_str().unwrap_or_default()));
+    Tool::Glslc.run_in(Some(out_dir), &args, first)
 }
 
 fn run_glslang_hlsl(file: &Path, entry: &str, stage: &str, out_spv: &Path) -> Result<()> {

@@ -1,7 +1,8 @@
 //! Every emitted file goes through the real validators: tint (.wgsl), spirv-val (.spv),
 //! glslangValidator (every .glsl, GLSL 450 and ES 3.00) and glslang's HLSL front end (every entry
-//! point of the .hlsl). First for every preset, then for every variant of matrix::sampled (the
-//! full 1584 are composed, naga-validated and schema-checked in tests/reflection_schema.rs).
+//! point of the .hlsl: glslc in batches, glslangValidator for each file of a batch that fails).
+//! First for every preset, then for every variant of matrix::sampled (the full 1584 are
+//! composed, naga-validated and schema-checked in tests/reflection_schema.rs).
 //!
 //! The work is data-driven: the files to check are whatever the emitter wrote, the GLSL stage
 //! comes from the file name (`<entry>.<stage>.glsl` / `<entry>.<stage>.es.glsl`) and the HLSL entry
@@ -23,7 +24,7 @@ use ssaogen::variant::{matrix, Named};
 /// x blurs x bleeds x luminances x resolutions x precisions = 11 * 2 * 3 * 2 * 2 * 2 * 2.
 const MATRIX_SIZE: usize = 1584;
 
-const TOOLS: [Tool; 3] = [Tool::Tint, Tool::Glslang, Tool::SpirvVal];
+const TOOLS: [Tool; 4] = [Tool::Tint, Tool::Glslang, Tool::Glslc, Tool::SpirvVal];
 
 fn require_tools() {
     for tool in TOOLS {
@@ -71,27 +72,42 @@ impl Check {
 /// version are checked in batches; any batch that fails is rerun file by file.
 const GLSL_BATCH: usize = 24;
 
-/// What one worker runs: one check, or a batch of GLSL files of one stage and version.
+/// HLSL files per glslc process, all for one entry point and stage (see tools::compile_hlsl_files).
+const HLSL_BATCH: usize = 24;
+
+/// What one worker runs: one check, or a batch of GLSL files of one stage and version, or of HLSL
+/// files for one entry point and stage (compiled into `dir`, then moved to each check's `out`).
 enum Job {
     One(Check),
     GlslBatch { stage: String, files: Vec<PathBuf> },
+    HlslBatch { entry: String, stage: String, dir: PathBuf, checks: Vec<(PathBuf, PathBuf)> },
 }
 
-fn jobs(checks: Vec<Check>) -> Vec<Job> {
+/// Batches where the tools allow them; `root` holds the HLSL batches' folders.
+fn jobs(checks: Vec<Check>, root: &Path) -> Vec<Job> {
     let mut jobs = Vec::new();
     let mut glsl: BTreeMap<(String, bool), Vec<PathBuf>> = BTreeMap::new();
+    let mut hlsl: BTreeMap<(String, String), Vec<(PathBuf, PathBuf)>> = BTreeMap::new();
     for check in checks {
         match check {
             Check::Glsl { file, stage } => {
                 let es = file.to_string_lossy().ends_with(".es.glsl");
                 glsl.entry((stage, es)).or_default().push(file);
             }
+            Check::Hlsl { file, entry, stage, out } => hlsl.entry((entry, stage)).or_default().push((file, out)),
             other => jobs.push(Job::One(other)),
         }
     }
     for ((stage, _), files) in glsl {
         for chunk in files.chunks(GLSL_BATCH) {
             jobs.push(Job::GlslBatch { stage: stage.clone(), files: chunk.to_vec() });
+        }
+    }
+    for ((entry, stage), checks) in hlsl {
+        for (k, chunk) in checks.chunks(HLSL_BATCH).enumerate() {
+            let dir = root.join(format!("hlsl-batch-{entry}.{stage}.{k}"));
+            std::fs::create_dir_all(&dir).expect("create an HLSL batch folder");
+            jobs.push(Job::HlslBatch { entry: entry.clone(), stage: stage.clone(), dir, checks: chunk.to_vec() });
         }
     }
     jobs
@@ -107,23 +123,41 @@ impl Job {
                 let Err(batch_error) = tools::check_glsl_files(&refs, stage) else {
                     return Vec::new();
                 };
-                // Find the culprits with one process per file, exactly as check_glsl runs it.
-                let single: Vec<String> = files
-                    .iter()
-                    .map(|file| Check::Glsl { file: file.clone(), stage: stage.clone() })
-                    .filter_map(|c| c.run().err())
-                    .collect();
-                if single.is_empty() {
-                    vec![format!(
-                        "glslangValidator -S {stage} failed on a batch of {} files although each \
-                         passes alone:\n{batch_error}",
-                        files.len()
-                    )]
-                } else {
-                    single
+                let single = files.iter().map(|file| Check::Glsl { file: file.clone(), stage: stage.clone() });
+                culprits(single, &format!("glslangValidator -S {stage}"), files.len(), &batch_error)
+            }
+            Job::HlslBatch { entry, stage, dir, checks } => {
+                let refs: Vec<&Path> = checks.iter().map(|(file, _)| file.as_path()).collect();
+                if let Err(batch_error) = tools::compile_hlsl_files(&refs, entry, stage, dir) {
+                    let single = checks.iter().map(|(file, out)| Check::Hlsl {
+                        file: file.clone(),
+                        entry: entry.clone(),
+                        stage: stage.clone(),
+                        out: out.clone(),
+                    });
+                    return culprits(single, &format!("glslc -fentry-point={entry}"), checks.len(), &batch_error);
                 }
+                checks
+                    .iter()
+                    .filter_map(|(file, out)| {
+                        let stem = file.file_stem().expect("an HLSL file name").to_string_lossy();
+                        let spv = dir.join(format!("{stem}.spv"));
+                        std::fs::rename(&spv, out).err().map(|e| format!("{}: {e}", spv.display()))
+                    })
+                    .collect()
             }
         }
+    }
+}
+
+/// After a batch failed: each file's own check (glslangValidator, one process per file) names
+/// the culprits. A batch that fails while every file passes alone is a failure too.
+fn culprits(single: impl Iterator<Item = Check>, batch: &str, files: usize, error: &ssaogen::Error) -> Vec<String> {
+    let failures: Vec<String> = single.filter_map(|c| c.run().err()).collect();
+    if failures.is_empty() {
+        vec![format!("{batch} failed on a batch of {files} files although each passes alone:\n{error}")]
+    } else {
+        failures
     }
 }
 
@@ -296,7 +330,7 @@ fn validate_all(what: &str, variants: &[Named]) -> usize {
         eprintln!("{what}: emitted files no validator here covers: {uncovered:?}");
     }
     let runs = checks.len();
-    let rejected: Vec<String> = jobs(checks).par_iter().flat_map(Job::run).collect();
+    let rejected: Vec<String> = jobs(checks, root.path()).par_iter().flat_map(Job::run).collect();
     failures.extend(rejected);
 
     if failures.is_empty() {
@@ -498,6 +532,18 @@ fn validators_reject_broken_files() {
     expect_rejected("spirv-val", tools::check_spirv(&spv));
     expect_rejected("glslang hlsl", tools::compile_hlsl(&hlsl, "main", "frag", &out));
     expect_rejected("hlsl wrong entry", tools::compile_hlsl(&hlsl, "no_such_entry", "frag", &out));
+    let good_hlsl = write("good.hlsl", b"float4 main() : SV_Target { return 1.0; }\n");
+    let other_hlsl = write("other.hlsl", b"float4 main() : SV_Target { return 0.5; }\n");
+    let batch = dir.path().join("hlsl-batch");
+    std::fs::create_dir_all(&batch).unwrap();
+    assert!(
+        tools::compile_hlsl_files(&[&good_hlsl, &other_hlsl], "main", "frag", &batch).is_ok(),
+        "a valid HLSL batch is rejected"
+    );
+    assert!(batch.join("good.spv").is_file() && batch.join("other.spv").is_file(), "an HLSL batch wrote no SPIR-V");
+    expect_rejected("glslc batch", tools::compile_hlsl_files(&[&good_hlsl, &hlsl], "main", "frag", &batch));
+    // glslc only warns of a missing entry point: -Werror must make it a rejection.
+    expect_rejected("glslc wrong entry", tools::compile_hlsl_files(&[&good_hlsl], "no_such_entry", "frag", &batch));
     assert!(accepted.is_empty(), "{}", accepted.join("\n"));
 }
 
