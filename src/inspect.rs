@@ -100,10 +100,13 @@ pub fn bindings(language: Language, dir: &Path, layout: &Reflection) -> Result<B
         Language::Hlsl => {
             let path = dir.join(&layout.files.hlsl);
             let scratch = crate::render::scratch_dir("inspect-hlsl")?;
-            for ep in &layout.entry_points {
-                let stage = if ep.stage == "vertex" { "vert" } else { "frag" };
-                let spv = scratch.path().join(format!("{}-{}.spv", layout.variant, ep.name));
-                crate::tools::compile_hlsl(&path, &ep.name, stage, &spv)?;
+            let entries: Vec<(&str, &str)> = layout
+                .entry_points
+                .iter()
+                .map(|ep| (ep.name.as_str(), crate::gpu::hlsl::glslang_stage(&ep.stage)))
+                .collect();
+            let spirv = crate::tools::compile_hlsl_entry_points(&path, &entries, scratch.path())?;
+            for (ep, spv) in layout.entry_points.iter().zip(spirv) {
                 let bytes = std::fs::read(&spv).map_err(|e| Error::io(&spv, e))?;
                 let module = from_spirv(&spv, &bytes)?;
                 let info = validate(&module, &spv)?;

@@ -1,16 +1,17 @@
-//! The real validators that gate emitted code: tint (WGSL), glslangValidator (GLSL, and HLSL
-//! through its HLSL front end; glslc, shaderc's driver of the same front end, for many HLSL files
-//! in one process) and spirv-val (SPIR-V). A missing tool is an error that says how to install
+//! The real validators that gate emitted code: tint (WGSL), glslangValidator (GLSL), glslc
+//! (shaderc's driver of glslang's HLSL front end: the emitted HLSL, many entry points or files per
+//! process; glslangValidator's own HLSL path for the engine ports and XeGTAO) and spirv-val
+//! (SPIR-V). A missing tool is an error that says how to install
 //! it, never a silent pass.
 
 use std::collections::HashMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::{Mutex, OnceLock};
 
 use crate::error::{Error, Result};
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Tool {
     Tint,
     Glslang,
@@ -105,16 +106,16 @@ pub fn check_spirv(file: &Path) -> Result<()> {
 pub fn compile_hlsl(file: &Path, entry: &str, stage: &str, out_spv: &Path) -> Result<()> {
     let text = std::fs::read(file).map_err(|e| Error::io(file, e))?;
     // An #include reads other files, which the text does not show: those always compile.
-    let memo = !text.windows(8).any(|w| w == b"#include");
+    let memo = !has_include(&text);
     if memo {
-        if let Some(spv) = CompiledHlsl::get(&text, entry, stage) {
+        if let Some(spv) = CompiledHlsl::get(Tool::Glslang, &text, entry, stage) {
             return std::fs::write(out_spv, spv).map_err(|e| Error::io(out_spv, e));
         }
     }
     run_glslang_hlsl(file, entry, stage, out_spv)?;
     if memo {
         let spv = std::fs::read(out_spv).map_err(|e| Error::io(out_spv, e))?;
-        CompiledHlsl::put(text, entry, stage, spv);
+        CompiledHlsl::put(Tool::Glslang, text, entry, stage, spv);
     }
     Ok(())
 }
@@ -126,7 +127,8 @@ pub fn compile_hlsl(file: &Path, entry: &str, stage: &str, out_spv: &Path) -> Re
 /// entry point's compile.
 struct CompiledHlsl;
 
-type HlslByText = HashMap<Vec<u8>, HashMap<(String, String), Vec<u8>>>;
+/// By text, then by (compiler, entry point, stage): glslangValidator's and glslc's SPIR-V differ.
+type HlslByText = HashMap<Vec<u8>, HashMap<(Tool, String, String), Vec<u8>>>;
 
 impl CompiledHlsl {
     fn table() -> std::sync::MutexGuard<'static, HlslByText> {
@@ -135,12 +137,12 @@ impl CompiledHlsl {
         TABLE.get_or_init(Default::default).lock().unwrap_or_else(|poisoned| poisoned.into_inner())
     }
 
-    fn get(text: &[u8], entry: &str, stage: &str) -> Option<Vec<u8>> {
-        Self::table().get(text)?.get(&(entry.to_owned(), stage.to_owned())).cloned()
+    fn get(tool: Tool, text: &[u8], entry: &str, stage: &str) -> Option<Vec<u8>> {
+        Self::table().get(text)?.get(&(tool, entry.to_owned(), stage.to_owned())).cloned()
     }
 
-    fn put(text: Vec<u8>, entry: &str, stage: &str, spv: Vec<u8>) {
-        Self::table().entry(text).or_default().insert((entry.to_owned(), stage.to_owned()), spv);
+    fn put(tool: Tool, text: Vec<u8>, entry: &str, stage: &str, spv: Vec<u8>) {
+        Self::table().entry(text).or_default().insert((tool, entry.to_owned(), stage.to_owned()), spv);
     }
 }
 
@@ -148,8 +150,7 @@ impl CompiledHlsl {
 /// glslc compiles each file on its command line as a module of its own (glslangValidator links
 /// same-stage files into one module, which refuses a second entry point), and glslang's start-up
 /// (its built-in tables, about 55 ms of CPU against about 80 for an emitted entry point) is paid
-/// once. `-Werror`: glslc only warns of a missing entry point, which glslangValidator rejects.
-/// Writes `<out_dir>/<file stem>.spv` per file, so the stems must differ. The error names the
+/// once. Writes `<out_dir>/<file stem>.spv` per file, so the stems must differ. The error names the
 /// first file and carries glslc's output for all of them: call [`compile_hlsl`] per file to find
 /// which one failed.
 pub fn compile_hlsl_files(files: &[&Path], entry: &str, stage: &str, out_dir: &Path) -> Result<()> {
@@ -165,9 +166,81 @@ pub fn compile_hlsl_files(files: &[&Path], entry: &str, stage: &str, out_dir: &P
     let absolute: Vec<std::path::PathBuf> =
         files.iter().map(|f| std::path::absolute(f).map_err(|e| Error::io(*f, e))).collect::<Result<_>>()?;
     let (stage_arg, entry_arg) = (format!("-fshader-stage={stage}"), format!("-fentry-point={entry}"));
-    let mut args = vec!["-x", "hlsl", "-Werror", "--target-env=vulkan1.0", &stage_arg, &entry_arg, "-c"];
+    let mut args = vec![stage_arg.as_str(), entry_arg.as_str()];
     args.extend(absolute.iter().map(|f| f.to_str().unwrap_or_default()));
-    Tool::Glslc.run_in(Some(out_dir), &args, first)
+    run_glslc(out_dir, &args, first)?;
+    for file in files {
+        let text = std::fs::read(file).map_err(|e| Error::io(file, e))?;
+        let stem = file.file_stem().unwrap_or_default().to_string_lossy();
+        remember_glslc(text, entry, stage, &out_dir.join(format!("{stem}.spv")))?;
+    }
+    Ok(())
+}
+
+/// Every entry point of one HLSL file, `(entry, stage)` with glslang's stage names, compiled by
+/// one glslc process: its `-fshader-stage` and `-fentry-point` apply to the files after them, so
+/// the text is named once per entry point, as a copy `<out_dir>/<entry>.<stage>.hlsl`. Writes
+/// and returns `<out_dir>/<entry>.<stage>.spv` in the order of `entries`; one glslc start-up per
+/// module instead of one per entry point. What this process already compiled from the same text
+/// (here or in [`compile_hlsl_files`], whose SPIR-V is the same bytes) is written from memory.
+pub fn compile_hlsl_entry_points(file: &Path, entries: &[(&str, &str)], out_dir: &Path) -> Result<Vec<PathBuf>> {
+    let text = std::fs::read(file).map_err(|e| Error::io(file, e))?;
+    let spv_of = |entry: &str, stage: &str| out_dir.join(format!("{entry}.{stage}.spv"));
+    let mut args: Vec<String> = Vec::new();
+    let mut compiled = Vec::new();
+    for &(entry, stage) in entries {
+        let spv = spv_of(entry, stage);
+        if let Some(bytes) = CompiledHlsl::get(Tool::Glslc, &text, entry, stage) {
+            std::fs::write(&spv, bytes).map_err(|e| Error::io(&spv, e))?;
+        } else if has_include(&text) {
+            // A copy elsewhere would not find the files it includes: compile the file itself.
+            let absolute = std::path::absolute(file).map_err(|e| Error::io(file, e))?;
+            let one = [
+                &format!("-fshader-stage={stage}"),
+                &format!("-fentry-point={entry}"),
+                "-o",
+                spv.to_str().unwrap_or_default(),
+                absolute.to_str().unwrap_or_default(),
+            ];
+            run_glslc(out_dir, &one, file)?;
+        } else if !compiled.contains(&(entry, stage)) {
+            let copy = out_dir.join(format!("{entry}.{stage}.hlsl"));
+            std::fs::write(&copy, &text).map_err(|e| Error::io(&copy, e))?;
+            args.extend([format!("-fshader-stage={stage}"), format!("-fentry-point={entry}")]);
+            args.push(copy.to_string_lossy().into_owned());
+            compiled.push((entry, stage));
+        }
+    }
+    if !compiled.is_empty() {
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        run_glslc(out_dir, &args, file)?;
+        for &(entry, stage) in &compiled {
+            remember_glslc(text.clone(), entry, stage, &spv_of(entry, stage))?;
+        }
+    }
+    Ok(entries.iter().map(|&(entry, stage)| spv_of(entry, stage)).collect())
+}
+
+/// glslc on HLSL for Vulkan 1.0 in `dir` (where `-c` writes), with `args` after the common ones.
+/// `-Werror`: glslc only warns of a missing entry point, which glslangValidator rejects.
+fn run_glslc(dir: &Path, args: &[&str], file: &Path) -> Result<()> {
+    let mut all = vec!["-x", "hlsl", "-Werror", "--target-env=vulkan1.0", "-c"];
+    all.extend(args);
+    Tool::Glslc.run_in(Some(dir), &all, file)
+}
+
+/// Keeps glslc's SPIR-V of `text` for [`compile_hlsl_entry_points`] (not for a text with an
+/// #include, whose result depends on other files).
+fn remember_glslc(text: Vec<u8>, entry: &str, stage: &str, spv: &Path) -> Result<()> {
+    if !has_include(&text) {
+        let bytes = std::fs::read(spv).map_err(|e| Error::io(spv, e))?;
+        CompiledHlsl::put(Tool::Glslc, text, entry, stage, bytes);
+    }
+    Ok(())
+}
+
+fn has_include(text: &[u8]) -> bool {
+    text.windows(8).any(|w| w == b"#include")
 }
 
 fn run_glslang_hlsl(file: &Path, entry: &str, stage: &str, out_spv: &Path) -> Result<()> {

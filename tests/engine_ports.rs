@@ -705,13 +705,15 @@ fn stage(reflection_stage: &str) -> &'static str {
     }
 }
 
-/// glslang -> spirv-val -> a passthrough module.
+/// glslang (through glslc, as the HLSL target compiles) -> spirv-val -> a passthrough module.
 fn compile(gpu: &Gpu, file: &Path, entry: &str, stage: &str) -> wgpu::ShaderModule {
-    let out = file.with_extension(format!("{entry}.spv"));
-    tools::compile_hlsl(file, entry, stage, &out).unwrap_or_else(|e| panic!("{e}"));
-    tools::check_spirv(&out).unwrap_or_else(|e| panic!("{e}"));
-    let bytes = std::fs::read(&out).unwrap();
-    gpu::spirv::passthrough(gpu, &out, &bytes, std::iter::once(entry)).unwrap_or_else(|e| panic!("{e}"))
+    let dir = file.with_extension("spirv");
+    std::fs::create_dir_all(&dir).unwrap();
+    let spirv = tools::compile_hlsl_entry_points(file, &[(entry, stage)], &dir).unwrap_or_else(|e| panic!("{e}"));
+    let out = &spirv[0];
+    tools::check_spirv(out).unwrap_or_else(|e| panic!("{e}"));
+    let bytes = std::fs::read(out).unwrap();
+    gpu::spirv::passthrough(gpu, out, &bytes, std::iter::once(entry)).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// Each Unity Pass as Unity compiles it: `#define SHADER_API_<api>`, the HLSLINCLUDE, then the

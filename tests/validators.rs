@@ -544,6 +544,21 @@ fn validators_reject_broken_files() {
     expect_rejected("glslc batch", tools::compile_hlsl_files(&[&good_hlsl, &hlsl], "main", "frag", &batch));
     // glslc only warns of a missing entry point: -Werror must make it a rejection.
     expect_rejected("glslc wrong entry", tools::compile_hlsl_files(&[&good_hlsl], "no_such_entry", "frag", &batch));
+    let module = write(
+        "module.hlsl",
+        b"float4 ao() : SV_Target { return 1.0; }\nfloat4 lit(uint i : SV_VertexID) : SV_Position { return 0.5; }\n",
+    );
+    let entries = dir.path().join("entries");
+    std::fs::create_dir_all(&entries).unwrap();
+    let spirv = tools::compile_hlsl_entry_points(&module, &[("ao", "frag"), ("lit", "vert")], &entries)
+        .unwrap_or_else(|e| panic!("a module's two entry points are rejected: {e}"));
+    for spv in &spirv {
+        assert!(tools::check_spirv(spv).is_ok(), "{} is no valid SPIR-V", spv.display());
+    }
+    expect_rejected(
+        "glslc module, wrong entry",
+        tools::compile_hlsl_entry_points(&module, &[("ao", "frag"), ("no_such_entry", "frag")], &entries).map(|_| ()),
+    );
     assert!(accepted.is_empty(), "{}", accepted.join("\n"));
 }
 
