@@ -100,11 +100,7 @@ pub fn bindings(language: Language, dir: &Path, layout: &Reflection) -> Result<B
         Language::Hlsl => {
             let path = dir.join(&layout.files.hlsl);
             let scratch = crate::render::scratch_dir("inspect-hlsl")?;
-            let entries: Vec<(&str, &str)> = layout
-                .entry_points
-                .iter()
-                .map(|ep| (ep.name.as_str(), crate::gpu::hlsl::glslang_stage(&ep.stage)))
-                .collect();
+            let entries = crate::gpu::hlsl::glslang_entry_points(&path, layout)?;
             let spirv = crate::tools::compile_hlsl_entry_points(&path, &entries, scratch.path())?;
             for (ep, spv) in layout.entry_points.iter().zip(spirv) {
                 let bytes = std::fs::read(&spv).map_err(|e| Error::io(&spv, e))?;

@@ -1,8 +1,8 @@
 //! The real validators that gate emitted code: tint (WGSL), glslangValidator (GLSL), glslc
-//! (shaderc's driver of glslang's HLSL front end: the emitted HLSL, many entry points or files per
-//! process; glslangValidator's own HLSL path for the engine ports and XeGTAO) and spirv-val
-//! (SPIR-V). A missing tool is an error that says how to install
-//! it, never a silent pass.
+//! (shaderc's driver of glslang's HLSL front end: the emitted HLSL and its engine ports, many
+//! entry points or files per process; glslangValidator's own HLSL path for XeGTAO and for naming
+//! the culprit of a failed batch) and spirv-val (SPIR-V). A missing tool is an error that says how
+//! to install it, never a silent pass.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -241,6 +241,16 @@ fn remember_glslc(text: Vec<u8>, entry: &str, stage: &str, spv: &Path) -> Result
 
 fn has_include(text: &[u8]) -> bool {
     text.windows(8).any(|w| w == b"#include")
+}
+
+/// glslang's name (`-S`, `-fshader-stage`) for a reflection.json stage.
+pub fn glslang_stage(stage: &str) -> Option<&'static str> {
+    match stage {
+        "vertex" => Some("vert"),
+        "fragment" => Some("frag"),
+        "compute" => Some("comp"),
+        _ => None,
+    }
 }
 
 fn run_glslang_hlsl(file: &Path, entry: &str, stage: &str, out_spv: &Path) -> Result<()> {

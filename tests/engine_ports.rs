@@ -697,14 +697,6 @@ fn unreal_parameter_structs_match_reflection() {
 // ---------------------------------------------------------------------------------------------
 // Running the ports on lavapipe
 
-fn stage(reflection_stage: &str) -> &'static str {
-    if reflection_stage == "vertex" {
-        "vert"
-    } else {
-        "frag"
-    }
-}
-
 /// glslang (through glslc, as the HLSL target compiles) -> spirv-val -> a passthrough module.
 fn compile(gpu: &Gpu, file: &Path, entry: &str, stage: &str) -> wgpu::ShaderModule {
     let dir = file.with_extension("spirv");
@@ -748,7 +740,7 @@ fn unreal_shaders(gpu: &Gpu, p: &Preset, layout: &Reflection, dir: &Path) -> Sha
         modules.insert(pass.fragment.clone(), (compile(gpu, &file, ps, "frag"), ps.clone()));
     }
     for ep in layout.entry_points.iter().filter(|e| e.stage == "vertex") {
-        modules.insert(ep.name.clone(), (compile(gpu, &file, &vs_entry, stage(&ep.stage)), vs_entry.clone()));
+        modules.insert(ep.name.clone(), (compile(gpu, &file, &vs_entry, "vert"), vs_entry.clone()));
     }
     Shaders { modules }
 }

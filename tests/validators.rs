@@ -161,16 +161,6 @@ fn culprits(single: impl Iterator<Item = Check>, batch: &str, files: usize, erro
     }
 }
 
-/// glslang's stage name for a reflection.json stage.
-fn glslang_stage(stage: &str) -> Option<&'static str> {
-    match stage {
-        "vertex" => Some("vert"),
-        "fragment" => Some("frag"),
-        "compute" => Some("comp"),
-        _ => None,
-    }
-}
-
 /// (entry point, stage, is ES) from `<entry>.<stage>.glsl` or `<entry>.<stage>.es.glsl`.
 fn parse_glsl_name(name: &str) -> Option<(String, String, bool)> {
     let (stem, es) = match name.strip_suffix(".es.glsl") {
@@ -229,7 +219,7 @@ fn checks_for(dir: &Path) -> Result<Vec<Check>, Vec<String>> {
     match reflection["entry_points"].as_array() {
         Some(list) if !list.is_empty() => {
             for ep in list {
-                match (ep["name"].as_str(), ep["stage"].as_str().and_then(glslang_stage)) {
+                match (ep["name"].as_str(), ep["stage"].as_str().and_then(tools::glslang_stage)) {
                     (Some(name), Some(stage)) => entry_points.push((name.to_owned(), stage.to_owned())),
                     _ => problems.push(format!("{}: bad entry point {ep}", reflection_path.display())),
                 }

@@ -1,5 +1,6 @@
 //! HLSL: the emitted .hlsl compiled by glslang's HLSL front end (through glslc, every entry point
-//! in one process) to SPIR-V, one module per entry point, then passthrough on Vulkan. There is no DXC on Debian 12.
+//! in one process) to SPIR-V, one module per entry point, then passthrough on Vulkan. There is no
+//! DXC on Debian 12.
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -10,9 +11,7 @@ use crate::error::{Error, Result};
 pub fn load(gpu: &Gpu, dir: &Path, layout: &Reflection) -> Result<Shaders> {
     let path = dir.join(&layout.files.hlsl);
     let scratch = super::scratch_dir("hlsl")?;
-    let entries: Vec<(&str, &str)> =
-        layout.entry_points.iter().map(|ep| (ep.name.as_str(), glslang_stage(&ep.stage))).collect();
-    let spirv = crate::tools::compile_hlsl_entry_points(&path, &entries, scratch.path())?;
+    let spirv = crate::tools::compile_hlsl_entry_points(&path, &glslang_entry_points(&path, layout)?, scratch.path())?;
     let mut modules = HashMap::new();
     for (ep, out) in layout.entry_points.iter().zip(spirv) {
         let bytes = std::fs::read(&out).map_err(|e| Error::io(&out, e))?;
@@ -22,11 +21,14 @@ pub fn load(gpu: &Gpu, dir: &Path, layout: &Reflection) -> Result<Shaders> {
     Ok(Shaders { modules })
 }
 
-/// glslang's name for a reflection.json stage (the emitted modules have vertex and fragment ones).
-pub fn glslang_stage(stage: &str) -> &'static str {
-    if stage == "vertex" {
-        "vert"
-    } else {
-        "frag"
-    }
+/// Each entry point of `layout` with glslang's name for its stage, for the HLSL file at `path`.
+pub fn glslang_entry_points<'a>(path: &Path, layout: &'a Reflection) -> Result<Vec<(&'a str, &'static str)>> {
+    let stage = |name: &str, stage: &str| {
+        crate::tools::glslang_stage(stage).ok_or_else(|| Error::Rejected {
+            tool: crate::tools::Tool::Glslc.binary(),
+            path: path.to_owned(),
+            output: format!("entry point `{name}` has stage `{stage}`, which glslang has no name for"),
+        })
+    };
+    layout.entry_points.iter().map(|ep| Ok((ep.name.as_str(), stage(&ep.name, &ep.stage)?))).collect()
 }
