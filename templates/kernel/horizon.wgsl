@@ -84,7 +84,7 @@ fn slice_sums(g: SliceSetup, slice: u32, acc: SliceSums) -> SliceSums {
                       StepSums(frame.low_cos0, frame.low_cos1, acc.bleed));
     return SliceSums(
         acc.visibility + slice_visibility(frame, h.cos0, h.cos1),
-        acc.unoccluded + slice_visibility(frame, frame.low_cos0, frame.low_cos1),
+        acc.unoccluded + slice_unoccluded(frame),
         h.bleed,
         acc.bent + slice_bent_normal(frame, h.cos0, h.cos1, d.ortho_dir, g.view_vec),
     );
