@@ -205,6 +205,11 @@ impl PassGraph {
                 Format::Rg32float,
                 "r = occlusion, g = 1 where the pixel has geometry and 0 for sky (the box blur's weight, so it reads no depth)",
             ),
+            AoTexel::OcclusionWithSurface => (
+                Format::Rgba32float,
+                "r = the texel's view-space z (0 for sky), gb = its unit view-space normal, octahedral in [-1, 1] \
+                 (Cigolle et al. 2014), a = occlusion: the upsample reads one texel per tap",
+            ),
             AoTexel::Occlusion => (Format::R32float, "r = occlusion"),
         };
         let ao_size = reduced.map_or(SizeClass::Full, |r| r.size);
@@ -301,7 +306,10 @@ impl PassGraph {
         }
         if let Some(r) = reduced {
             textures.push(tex("ao_full", ao_format, SizeClass::Full, ao_meaning));
-            let binds = [full_gbuffer.clone(), vec![(BIND_REDUCED_NORMAL, r.normal), (BIND_AO, ao)]].concat();
+            // A texel with its surface says what the reduced normal texture would.
+            let reduced_normal =
+                (v.ao_texel() != AoTexel::OcclusionWithSurface).then_some((BIND_REDUCED_NORMAL, r.normal));
+            let binds = [full_gbuffer.clone(), reduced_normal.into_iter().collect(), vec![(BIND_AO, ao)]].concat();
             passes.push(pass("upsample", "ao_full", binds));
             ao = "ao_full";
         }

@@ -37,6 +37,14 @@ struct AoTap {
     weight: f32,
 }
 
+// The surface a pass's texel shows, for the AO texels that store it beside occlusion
+// (texel/occlusion_surface.wgsl; the others ignore it): view-space z, 0 for sky, and the unit
+// view-space normal.
+struct TexelSurface {
+    z: f32,
+    n: vec3<f32>,
+}
+
 fn nothing_gathered() -> Gathered {
     return Gathered(aofloat(0.0), vec3<f32>(0.0), vec3<f32>(0.0));
 }

@@ -103,6 +103,11 @@ struct AoTap {
     weight: f32,
 }
 
+struct TexelSurface {
+    z: f32,
+    n: vec3<f32>,
+}
+
 const NDC_Y_SIGN: f32 = 1f;
 const ROWS_DOWN: f32 = 1f;
 const SLICES: u32 = 3u;
@@ -603,7 +608,7 @@ fn gather(px_6: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_6: vec3<f32>) ->
     return Gathered((_e18.occluded / _e18.total), (_e18.bleed / vec3(18f)), vec3(0f));
 }
 
-fn pack_ao(g_8: Gathered) -> vec2<f32> {
+fn pack_ao(g_8: Gathered, surface: TexelSurface) -> vec2<f32> {
     return vec2<f32>(g_8.occlusion, 1f);
 }
 
@@ -621,11 +626,15 @@ fn load_ao_tap(px_8: vec2<i32>) -> AoTap {
     return AoTap(Gathered(texel_2.x, vec3(0f), vec3(0f)), texel_2.y);
 }
 
+fn texel_surface(px_9: vec2<i32>) -> TexelSurface {
+    return TexelSurface(0f, vec3(0f));
+}
+
 fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     return visibility;
 }
 
-fn bounced(visibility_1: f32, px_9: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_10: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
@@ -648,8 +657,8 @@ fn ao(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec2<f32> {
     let _e11 = view_position((vec2<f32>(_e1) + vec2(0.5f)), _e3, vec2<f32>(_e2));
     let _e12 = load_normal(_e1);
     let _e13 = gather(_e1, _e2, _e11, _e12);
-    let _e24 = pack_ao(Gathered(clamp(_e13.occlusion, 0f, 1f), max(_e13.bleed, vec3(0f)), _e13.bent));
-    return _e24;
+    let _e26 = pack_ao(Gathered(clamp(_e13.occlusion, 0f, 1f), max(_e13.bleed, vec3(0f)), _e13.bent), TexelSurface(_e11.z, _e12));
+    return _e26;
 }
 
 @fragment 
@@ -710,8 +719,9 @@ fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec2<f32> {
     let _e51 = sum;
     let _e52 = count;
     let _e55 = scale_gathered(_e51, (1f / _e52));
-    let _e56 = pack_ao(_e55);
-    return _e56;
+    let _e56 = texel_surface(_e1);
+    let _e57 = pack_ao(_e55, _e56);
+    return _e57;
 }
 
 @fragment 

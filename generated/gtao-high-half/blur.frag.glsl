@@ -8,7 +8,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rg32float): r = occlusion, g = 1 where the pixel has geometry and 0 for sky (the box blur's weight, so it reads no depth); occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rgba32float): r = the texel's view-space z (0 for sky), gb = its unit view-space normal, octahedral in [-1, 1] (Cigolle et al. 2014), a = occlusion: the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 struct Params {
@@ -54,9 +54,12 @@ struct SliceDirection {
 struct SliceFrame {
     float n;
     float cos_n;
+    float sin_n;
     float projected_length;
     float low_cos0_;
     float low_cos1_;
+    float low_arc0_;
+    float low_arc1_;
 };
 struct SliceAt {
     SliceDirection d;
@@ -81,6 +84,15 @@ struct AoTap {
     Gathered ao;
     float weight;
 };
+struct TexelSurface {
+    float z;
+    vec3 n;
+};
+struct UpsampleSource {
+    float z;
+    vec3 n;
+    Gathered ao;
+};
 struct UpsampleTap {
     float dz;
     float bilinear;
@@ -93,7 +105,6 @@ const int DOWNSAMPLE = 2;
 const uint SLICES = 3u;
 const uint STEPS = 3u;
 const float PI = 3.1415927;
-const float HALF_PI = 1.5707964;
 const float GRAZING = 1e-6;
 const float RAY_NEAR_DEPTH = 1.0;
 const float RAY_FAR_DEPTH = 0.5;
@@ -106,7 +117,7 @@ layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
 
 layout(binding = 3) uniform sampler2D _group_0_binding_4_fs;
 
-layout(location = 0) out vec2 _fs2p_location0;
+layout(location = 0) out vec4 _fs2p_location0;
 
 SliceDirection slice_direction(SliceSetup g, uint slice) {
     float phi = (((float(slice) + 0.5) / 3.0) * PI);
@@ -127,8 +138,10 @@ SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_9 = (sign_n * acos(cos_n));
-    return SliceFrame(n_9, cos_n, mix(len, 1.0, 0.05), cos((n_9 + HALF_PI)), cos((n_9 - HALF_PI)));
+    float n_10 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_10);
+    float cos_of_n = cos(n_10);
+    return SliceFrame(n_10, cos_n, sin_n, mix(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_10) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_10) - PI) * sin_n)) + cos_of_n) * 0.25));
 }
 
 bool sample_is_finite(vec2 pixel) {
@@ -195,18 +208,26 @@ ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1) {
 }
 
 float arc_integral(float h, SliceFrame f) {
-    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+    return (((f.cos_n + ((2.0 * h) * f.sin_n)) - cos(((2.0 * h) - f.n))) * 0.25);
 }
 
-float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_) {
-    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
-    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
-    float _e13 = arc_integral(h0_, f_1);
-    float _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
+float side_visibility(float horizon_cos, float low_cos, float low_arc, float side, SliceFrame f_1) {
+    float h_5 = (side * acos(clamp(horizon_cos, -1.0, 1.0)));
+    float _e10 = arc_integral(h_5, f_1);
+    return ((horizon_cos <= low_cos) ? low_arc : _e10);
 }
 
-vec3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_2) {
+float slice_visibility(SliceFrame f_2, float horizon_cos0_, float horizon_cos1_) {
+    float _e7 = side_visibility(horizon_cos0_, f_2.low_cos0_, f_2.low_arc0_, 1.0, f_2);
+    float _e11 = side_visibility(horizon_cos1_, f_2.low_cos1_, f_2.low_arc1_, -1.0, f_2);
+    return (f_2.projected_length * (_e7 + _e11));
+}
+
+float slice_unoccluded(SliceFrame f_3) {
+    return (f_3.projected_length * (f_3.low_arc0_ + f_3.low_arc1_));
+}
+
+vec3 slice_bent_normal(SliceFrame f_4, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_2) {
     return vec3(0.0);
 }
 
@@ -331,36 +352,78 @@ bool slices_reach(SliceSetup g_7) {
     return _e10;
 }
 
-vec2 pack_ao(Gathered g_8) {
-    return vec2(g_8.occlusion, 1.0);
+vec2 octahedral_fold(vec3 n_8) {
+    vec2 p_7 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
+    vec2 sign_p = mix(vec2(-1.0), vec2(1.0), greaterThanEqual(p_7, vec2(0.0)));
+    return ((n_8.z >= 0.0) ? p_7 : ((vec2(1.0) - abs(p_7.yx)) * sign_p));
 }
 
-vec2 sky_texel() {
-    return vec2(0.0);
+vec3 octahedral_unfold(vec2 e) {
+    vec3 n_11 = vec3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_11.z), 0.0);
+    return normalize(vec3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z));
+}
+
+vec4 pack_ao(Gathered g_8, TexelSurface surface) {
+    vec2 _e4 = octahedral_fold(surface.n);
+    return vec4(surface.z, _e4, g_8.occlusion);
+}
+
+vec4 sky_texel() {
+    return vec4(0.0);
 }
 
 Gathered load_ao(ivec2 px_8) {
     vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_8, 0);
-    return Gathered(_e3.x, vec3(0.0), vec3(0.0));
+    return Gathered(_e3.w, vec3(0.0), vec3(0.0));
 }
 
 AoTap load_ao_tap(ivec2 px_9) {
     vec4 texel_3 = texelFetch(_group_0_binding_4_fs, px_9, 0);
-    return AoTap(Gathered(texel_3.x, vec3(0.0), vec3(0.0)), texel_3.y);
+    return AoTap(Gathered(texel_3.w, vec3(0.0), vec3(0.0)), ((texel_3.x != 0.0) ? 1.0 : 0.0));
+}
+
+TexelSurface texel_surface(ivec2 px_10) {
+    vec4 texel_4 = texelFetch(_group_0_binding_4_fs, px_10, 0);
+    vec3 _e6 = octahedral_unfold(texel_4.yz);
+    return TexelSurface(texel_4.x, _e6);
+}
+
+UpsampleSource upsample_source(ivec2 h_1) {
+    vec4 texel_5 = texelFetch(_group_0_binding_4_fs, h_1, 0);
+    vec3 _e6 = octahedral_unfold(texel_5.yz);
+    return UpsampleSource(texel_5.x, _e6, Gathered(texel_5.w, vec3(0.0), vec3(0.0)));
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_10) {
+vec3 bounced(float visibility_1, ivec2 px_11) {
     return vec3(visibility_1);
 }
 
-ivec2 block_texel(ivec2 h_1, int i_1) {
-    ivec2 middle = (((DOWNSAMPLE * h_1) + ivec2(1)) - ivec2(1));
+ivec2 block_texel(ivec2 h_2, int i_1) {
+    ivec2 middle = (((DOWNSAMPLE * h_2) + ivec2(1)) - ivec2(1));
     ivec2 _e16 = gbuffer_size();
     return min((middle + ivec2((i_1 & 1), (i_1 >> 1u))), (_e16 - ivec2(1)));
+}
+
+UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, float z, vec3 n_9) {
+    ivec2 h_6 = min(max((base + o), ivec2(0)), (reduced_size - ivec2(1)));
+    UpsampleSource _e13 = upsample_source(h_6);
+    float bilinear = (mix((1.0 - f_5.x), f_5.x, float(o.x)) * mix((1.0 - f_5.y), f_5.y, float(o.y)));
+    if ((_e13.z == 0.0)) {
+        Gathered _e32 = nothing_gathered();
+        return UpsampleTap(3.4e38, bilinear, _e32, 0.0);
+    }
+    float dz = (abs((_e13.z - z)) / max(abs(z), 1e-30));
+    float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
+    float c = clamp(dot(_e13.n, n_9), 0.0, 1.0);
+    float c2_ = (c * c);
+    float c4_ = (c2_ * c2_);
+    float w_normal = (c4_ * c4_);
+    return UpsampleTap(dz, bilinear, _e13.ao, ((bilinear * w_depth) * w_normal));
 }
 
 float fallback_weight(UpsampleTap t_2, float dz_min) {
@@ -378,7 +441,7 @@ void main() {
     ivec2 _e2 = gbuffer_size();
     AoTap _e3 = load_ao_tap(_e1);
     if ((_e3.weight == 0.0)) {
-        vec2 _e7 = sky_texel();
+        vec4 _e7 = sky_texel();
         _fs2p_location0 = _e7;
         return;
     }
@@ -413,10 +476,10 @@ void main() {
                 {
                     int _e22 = x;
                     int _e23 = y;
-                    ivec2 t_3 = (_e1 + ivec2(_e22, _e23));
-                    bool _e26 = in_image(t_3, _e2);
+                    ivec2 t_4 = (_e1 + ivec2(_e22, _e23));
+                    bool _e26 = in_image(t_4, _e2);
                     float inside = (_e26 ? 1.0 : 0.0);
-                    AoTap _e36 = load_ao_tap(min(max(t_3, ivec2(0)), (_e2 - ivec2(1))));
+                    AoTap _e36 = load_ao_tap(min(max(t_4, ivec2(0)), (_e2 - ivec2(1))));
                     Gathered _e37 = sum;
                     Gathered _e39 = scale_gathered(_e36.ao, inside);
                     Gathered _e40 = add_gathered(_e37, _e39);
@@ -430,8 +493,9 @@ void main() {
     Gathered _e51 = sum;
     float _e52 = count;
     Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    vec2 _e56 = pack_ao(_e55);
-    _fs2p_location0 = _e56;
+    TexelSurface _e56 = texel_surface(_e1);
+    vec4 _e57 = pack_ao(_e55, _e56);
+    _fs2p_location0 = _e57;
     return;
 }
 

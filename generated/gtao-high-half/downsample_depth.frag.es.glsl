@@ -8,7 +8,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rg32float): r = occlusion, g = 1 where the pixel has geometry and 0 for sky (the box blur's weight, so it reads no depth); occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rgba32float): r = the texel's view-space z (0 for sky), gb = its unit view-space normal, octahedral in [-1, 1] (Cigolle et al. 2014), a = occlusion: the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 
@@ -58,9 +58,12 @@ struct SliceDirection {
 struct SliceFrame {
     float n;
     float cos_n;
+    float sin_n;
     float projected_length;
     float low_cos0_;
     float low_cos1_;
+    float low_arc0_;
+    float low_arc1_;
 };
 struct SliceAt {
     SliceDirection d;
@@ -85,6 +88,15 @@ struct AoTap {
     Gathered ao;
     float weight;
 };
+struct TexelSurface {
+    float z;
+    vec3 n;
+};
+struct UpsampleSource {
+    float z;
+    vec3 n;
+    Gathered ao;
+};
 struct UpsampleTap {
     float dz;
     float bilinear;
@@ -97,7 +109,6 @@ const int DOWNSAMPLE = 2;
 const uint SLICES = 3u;
 const uint STEPS = 3u;
 const float PI = 3.1415927;
-const float HALF_PI = 1.5707964;
 const float GRAZING = 1e-6;
 const float RAY_NEAR_DEPTH = 1.0;
 const float RAY_FAR_DEPTH = 0.5;
@@ -133,8 +144,10 @@ SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_9 = (sign_n * acos(cos_n));
-    return SliceFrame(n_9, cos_n, mix(len, 1.0, 0.05), cos((n_9 + HALF_PI)), cos((n_9 - HALF_PI)));
+    float n_10 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_10);
+    float cos_of_n = cos(n_10);
+    return SliceFrame(n_10, cos_n, sin_n, mix(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_10) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_10) - PI) * sin_n)) + cos_of_n) * 0.25));
 }
 
 float step_distance(SliceSetup g_1, uint slice_1, uint step_) {
@@ -163,8 +176,8 @@ bool is_sky(float depth) {
 vec3 unproject(vec2 pixel_2, float ndc_z, vec2 size_1) {
     vec2 ndc = vec2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
     mat4x4 _e22 = _group_0_binding_0_fs.inv_proj;
-    vec4 h_4 = (_e22 * vec4(ndc, ndc_z, 1.0));
-    return (h_4.xyz / vec3(h_4.w));
+    vec4 h_5 = (_e22 * vec4(ndc, ndc_z, 1.0));
+    return (h_5.xyz / vec3(h_5.w));
 }
 
 vec3 view_position(vec2 pixel_3, float depth_1, vec2 size_2) {
@@ -290,18 +303,26 @@ StepSums each_step(SliceSetup g_4, uint slice_3, SliceAt at_1, StepSums sums) {
 }
 
 float arc_integral(float h, SliceFrame f) {
-    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+    return (((f.cos_n + ((2.0 * h) * f.sin_n)) - cos(((2.0 * h) - f.n))) * 0.25);
 }
 
-float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_) {
-    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
-    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
-    float _e13 = arc_integral(h0_, f_1);
-    float _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
+float side_visibility(float horizon_cos, float low_cos, float low_arc, float side, SliceFrame f_1) {
+    float h_6 = (side * acos(clamp(horizon_cos, -1.0, 1.0)));
+    float _e10 = arc_integral(h_6, f_1);
+    return ((horizon_cos <= low_cos) ? low_arc : _e10);
 }
 
-vec3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_2) {
+float slice_visibility(SliceFrame f_2, float horizon_cos0_, float horizon_cos1_) {
+    float _e7 = side_visibility(horizon_cos0_, f_2.low_cos0_, f_2.low_arc0_, 1.0, f_2);
+    float _e11 = side_visibility(horizon_cos1_, f_2.low_cos1_, f_2.low_arc1_, -1.0, f_2);
+    return (f_2.projected_length * (_e7 + _e11));
+}
+
+float slice_unoccluded(SliceFrame f_3) {
+    return (f_3.projected_length * (f_3.low_arc0_ + f_3.low_arc1_));
+}
+
+vec3 slice_bent_normal(SliceFrame f_4, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_2) {
     return vec3(0.0);
 }
 
@@ -310,9 +331,9 @@ SliceSums slice_sums(SliceSetup g_5, uint slice_4, SliceSums acc_2) {
     SliceFrame _e7 = slice_frame(g_5.n, g_5.view_vec, _e3.ortho_dir);
     StepSums _e15 = each_step(g_5, slice_4, SliceAt(_e3, _e7.low_cos0_, _e7.low_cos1_), StepSums(_e7.low_cos0_, _e7.low_cos1_, acc_2.bleed));
     float _e19 = slice_visibility(_e7, _e15.cos0_, _e15.cos1_);
-    float _e24 = slice_visibility(_e7, _e7.low_cos0_, _e7.low_cos1_);
-    vec3 _e32 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
-    return SliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e24), _e15.bleed, (acc_2.bent + _e32));
+    float _e22 = slice_unoccluded(_e7);
+    vec3 _e30 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
+    return SliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e22), _e15.bleed, (acc_2.bent + _e30));
 }
 
 SliceSums each_slice(SliceSetup g_6, SliceSums sums_1) {
@@ -525,36 +546,49 @@ Gathered gather(ivec2 px_7, ivec2 size_9, vec3 p_6, vec3 n_7) {
     return Gathered((1.0 - _e22), (_e18.bleed / vec3(18.0)), _e18.bent);
 }
 
-vec2 pack_ao(Gathered g_8) {
-    return vec2(g_8.occlusion, 1.0);
+vec2 octahedral_fold(vec3 n_8) {
+    vec2 p_7 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
+    vec2 sign_p = mix(vec2(-1.0), vec2(1.0), greaterThanEqual(p_7, vec2(0.0)));
+    return ((n_8.z >= 0.0) ? p_7 : ((vec2(1.0) - abs(p_7.yx)) * sign_p));
 }
 
-vec2 sky_texel() {
-    return vec2(0.0);
+vec3 octahedral_unfold(vec2 e) {
+    vec3 n_11 = vec3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_11.z), 0.0);
+    return normalize(vec3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z));
+}
+
+vec4 pack_ao(Gathered g_8, TexelSurface surface) {
+    vec2 _e4 = octahedral_fold(surface.n);
+    return vec4(surface.z, _e4, g_8.occlusion);
+}
+
+vec4 sky_texel() {
+    return vec4(0.0);
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_10) {
+vec3 bounced(float visibility_1, ivec2 px_11) {
     return vec3(visibility_1);
 }
 
-ivec2 block_texel(ivec2 h_1, int i_1) {
-    ivec2 middle = (((DOWNSAMPLE * h_1) + ivec2(1)) - ivec2(1));
+ivec2 block_texel(ivec2 h_2, int i_1) {
+    ivec2 middle = (((DOWNSAMPLE * h_2) + ivec2(1)) - ivec2(1));
     ivec2 _e16 = gbuffer_size();
     return min((middle + ivec2((i_1 & 1), (i_1 >> 1u))), (_e16 - ivec2(1)));
 }
 
-int downsample_choice(ivec2 h_2) {
+int downsample_choice(ivec2 h_3) {
     int best = 0;
     float best_depth = 0.0;
     int i_2 = 1;
     bool local_4 = false;
     bool local_5 = false;
-    bool nearest = (((h_2.x + h_2.y) & 1) == 0);
-    ivec2 _e11 = block_texel(h_2, 0);
+    bool nearest = (((h_3.x + h_3.y) & 1) == 0);
+    ivec2 _e11 = block_texel(h_3, 0);
     float _e12 = load_depth(_e11);
     best_depth = _e12;
     bool loop_init = true;
@@ -571,7 +605,7 @@ int downsample_choice(ivec2 h_2) {
         }
         {
             int _e19 = i_2;
-            ivec2 _e20 = block_texel(h_2, _e19);
+            ivec2 _e20 = block_texel(h_3, _e19);
             float _e21 = load_depth(_e20);
             float _e22 = best_depth;
             bool _e23 = nearer(_e22, _e21);

@@ -7,7 +7,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rg32float): r = occlusion, g = 1 where the pixel has geometry and 0 for sky (the box blur's weight, so it reads no depth); occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rgba32float): r = the texel's view-space z (0 for sky), gb = its unit view-space normal, octahedral in [-1, 1] (Cigolle et al. 2014), a = occlusion: the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 struct Params {
@@ -58,9 +58,12 @@ struct SliceDirection {
 struct SliceFrame {
     n: f32,
     cos_n: f32,
+    sin_n: f32,
     projected_length: f32,
     low_cos0_: f32,
     low_cos1_: f32,
+    low_arc0_: f32,
+    low_arc1_: f32,
 }
 
 struct SliceAt {
@@ -91,6 +94,17 @@ struct AoTap {
     weight: f32,
 }
 
+struct TexelSurface {
+    z: f32,
+    n: vec3<f32>,
+}
+
+struct UpsampleSource {
+    z: f32,
+    n: vec3<f32>,
+    ao: Gathered,
+}
+
 struct UpsampleTap {
     dz: f32,
     bilinear: f32,
@@ -104,7 +118,6 @@ const DOWNSAMPLE: i32 = 2i;
 const SLICES: u32 = 3u;
 const STEPS: u32 = 3u;
 const PI: f32 = 3.1415927f;
-const HALF_PI: f32 = 1.5707964f;
 const GRAZING: f32 = 0.000001f;
 const RAY_NEAR_DEPTH: f32 = 1f;
 const RAY_FAR_DEPTH: f32 = 0.5f;
@@ -125,8 +138,6 @@ var color_tex: texture_2d<f32>;
 var ao_tex: texture_2d<f32>;
 @group(0) @binding(5) 
 var reduced_depth_tex: texture_2d<f32>;
-@group(0) @binding(6) 
-var reduced_normal_tex: texture_2d<f32>;
 
 fn slice_direction(g: SliceSetup, slice: u32) -> SliceDirection {
     let phi = (((f32(slice) + 0.5f) / 3f) * PI);
@@ -147,8 +158,10 @@ fn slice_frame(normal: vec3<f32>, view_vec: vec3<f32>, ortho_dir: vec3<f32>) -> 
     let len = length(projected);
     let cos_n = select(1f, clamp((dot(projected, view_vec) / len), 0f, 1f), (len > 0.000001f));
     let sign_n = select(-1f, 1f, (dot(ortho_dir, projected) >= 0f));
-    let n_9 = (sign_n * acos(cos_n));
-    return SliceFrame(n_9, cos_n, mix(len, 1f, 0.05f), cos((n_9 + HALF_PI)), cos((n_9 - HALF_PI)));
+    let n_10 = (sign_n * acos(cos_n));
+    let sin_n = sin(n_10);
+    let cos_of_n = cos(n_10);
+    return SliceFrame(n_10, cos_n, sin_n, mix(len, 1f, 0.05f), -(sin_n), sin_n, (((cos_n + (((2f * n_10) + PI) * sin_n)) + cos_of_n) * 0.25f), (((cos_n + (((2f * n_10) - PI) * sin_n)) + cos_of_n) * 0.25f));
 }
 
 fn step_distance(g_1: SliceSetup, slice_1: u32, step_: u32) -> f32 {
@@ -177,8 +190,8 @@ fn is_sky(depth: f32) -> bool {
 fn unproject(pixel_2: vec2<f32>, ndc_z: f32, size_1: vec2<f32>) -> vec3<f32> {
     let ndc = vec2<f32>((((pixel_2.x / size_1.x) * 2f) - 1f), (NDC_Y_SIGN * (1f - ((pixel_2.y / size_1.y) * 2f))));
     let _e22 = params.inv_proj;
-    let h_4 = (_e22 * vec4<f32>(ndc, ndc_z, 1f));
-    return (h_4.xyz / vec3(h_4.w));
+    let h_5 = (_e22 * vec4<f32>(ndc, ndc_z, 1f));
+    return (h_5.xyz / vec3(h_5.w));
 }
 
 fn view_position(pixel_3: vec2<f32>, depth_1: f32, size_2: vec2<f32>) -> vec3<f32> {
@@ -305,18 +318,26 @@ fn each_step(g_4: SliceSetup, slice_3: u32, at_1: SliceAt, sums: StepSums) -> St
 }
 
 fn arc_integral(h: f32, f: SliceFrame) -> f32 {
-    return (((f.cos_n + ((2f * h) * sin(f.n))) - cos(((2f * h) - f.n))) * 0.25f);
+    return (((f.cos_n + ((2f * h) * f.sin_n)) - cos(((2f * h) - f.n))) * 0.25f);
 }
 
-fn slice_visibility(f_1: SliceFrame, horizon_cos0_: f32, horizon_cos1_: f32) -> f32 {
-    let h0_ = -(acos(clamp(horizon_cos1_, -1f, 1f)));
-    let h1_ = acos(clamp(horizon_cos0_, -1f, 1f));
-    let _e13 = arc_integral(h0_, f_1);
-    let _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
+fn side_visibility(horizon_cos: f32, low_cos: f32, low_arc: f32, side: f32, f_1: SliceFrame) -> f32 {
+    let h_6 = (side * acos(clamp(horizon_cos, -1f, 1f)));
+    let _e10 = arc_integral(h_6, f_1);
+    return select(_e10, low_arc, (horizon_cos <= low_cos));
 }
 
-fn slice_bent_normal(f_2: SliceFrame, horizon_cos0_1: f32, horizon_cos1_1: f32, ortho_dir_1: vec3<f32>, view_vec_2: vec3<f32>) -> vec3<f32> {
+fn slice_visibility(f_2: SliceFrame, horizon_cos0_: f32, horizon_cos1_: f32) -> f32 {
+    let _e7 = side_visibility(horizon_cos0_, f_2.low_cos0_, f_2.low_arc0_, 1f, f_2);
+    let _e11 = side_visibility(horizon_cos1_, f_2.low_cos1_, f_2.low_arc1_, -1f, f_2);
+    return (f_2.projected_length * (_e7 + _e11));
+}
+
+fn slice_unoccluded(f_3: SliceFrame) -> f32 {
+    return (f_3.projected_length * (f_3.low_arc0_ + f_3.low_arc1_));
+}
+
+fn slice_bent_normal(f_4: SliceFrame, horizon_cos0_1: f32, horizon_cos1_1: f32, ortho_dir_1: vec3<f32>, view_vec_2: vec3<f32>) -> vec3<f32> {
     return vec3(0f);
 }
 
@@ -325,9 +346,9 @@ fn slice_sums(g_5: SliceSetup, slice_4: u32, acc_2: SliceSums) -> SliceSums {
     let _e7 = slice_frame(g_5.n, g_5.view_vec, _e3.ortho_dir);
     let _e15 = each_step(g_5, slice_4, SliceAt(_e3, _e7.low_cos0_, _e7.low_cos1_), StepSums(_e7.low_cos0_, _e7.low_cos1_, acc_2.bleed));
     let _e19 = slice_visibility(_e7, _e15.cos0_, _e15.cos1_);
-    let _e24 = slice_visibility(_e7, _e7.low_cos0_, _e7.low_cos1_);
-    let _e32 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
-    return SliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e24), _e15.bleed, (acc_2.bent + _e32));
+    let _e22 = slice_unoccluded(_e7);
+    let _e30 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
+    return SliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e22), _e15.bleed, (acc_2.bent + _e30));
 }
 
 fn each_slice(g_6: SliceSetup, sums_1: SliceSums) -> SliceSums {
@@ -545,47 +566,72 @@ fn gather(px_7: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_7: vec3<f32>) ->
     return Gathered((1f - _e22), (_e18.bleed / vec3(18f)), _e18.bent);
 }
 
-fn pack_ao(g_8: Gathered) -> vec2<f32> {
-    return vec2<f32>(g_8.occlusion, 1f);
+fn octahedral_fold(n_8: vec3<f32>) -> vec2<f32> {
+    let p_7 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
+    let sign_p = select(vec2(-1f), vec2(1f), (p_7 >= vec2(0f)));
+    return select(((vec2(1f) - abs(p_7.yx)) * sign_p), p_7, (n_8.z >= 0f));
 }
 
-fn sky_texel() -> vec2<f32> {
-    return vec2(0f);
+fn octahedral_unfold(e: vec2<f32>) -> vec3<f32> {
+    let n_11 = vec3<f32>(e, ((1f - abs(e.x)) - abs(e.y)));
+    let t_3 = max(-(n_11.z), 0f);
+    return normalize(vec3<f32>((n_11.x + select(t_3, -(t_3), (n_11.x >= 0f))), (n_11.y + select(t_3, -(t_3), (n_11.y >= 0f))), n_11.z));
+}
+
+fn pack_ao(g_8: Gathered, surface: TexelSurface) -> vec4<f32> {
+    let _e4 = octahedral_fold(surface.n);
+    return vec4<f32>(surface.z, _e4, g_8.occlusion);
+}
+
+fn sky_texel() -> vec4<f32> {
+    return vec4(0f);
 }
 
 fn load_ao(px_8: vec2<i32>) -> Gathered {
     let _e3 = textureLoad(ao_tex, px_8, 0i);
-    return Gathered(_e3.x, vec3(0f), vec3(0f));
+    return Gathered(_e3.w, vec3(0f), vec3(0f));
 }
 
 fn load_ao_tap(px_9: vec2<i32>) -> AoTap {
     let texel_3 = textureLoad(ao_tex, px_9, 0i);
-    return AoTap(Gathered(texel_3.x, vec3(0f), vec3(0f)), texel_3.y);
+    return AoTap(Gathered(texel_3.w, vec3(0f), vec3(0f)), select(0f, 1f, (texel_3.x != 0f)));
+}
+
+fn texel_surface(px_10: vec2<i32>) -> TexelSurface {
+    let texel_4 = textureLoad(ao_tex, px_10, 0i);
+    let _e6 = octahedral_unfold(texel_4.yz);
+    return TexelSurface(texel_4.x, _e6);
+}
+
+fn upsample_source(h_1: vec2<i32>) -> UpsampleSource {
+    let texel_5 = textureLoad(ao_tex, h_1, 0i);
+    let _e6 = octahedral_unfold(texel_5.yz);
+    return UpsampleSource(texel_5.x, _e6, Gathered(texel_5.w, vec3(0f), vec3(0f)));
 }
 
 fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     return visibility;
 }
 
-fn bounced(visibility_1: f32, px_10: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_11: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
-fn block_texel(h_1: vec2<i32>, i_1: i32) -> vec2<i32> {
-    let middle = (((DOWNSAMPLE * h_1) + vec2(1i)) - vec2(1i));
+fn block_texel(h_2: vec2<i32>, i_1: i32) -> vec2<i32> {
+    let middle = (((DOWNSAMPLE * h_2) + vec2(1i)) - vec2(1i));
     let _e16 = gbuffer_size();
     return min((middle + vec2<i32>((i_1 & 1i), (i_1 >> 1u))), (_e16 - vec2(1i)));
 }
 
-fn downsample_choice(h_2: vec2<i32>) -> i32 {
+fn downsample_choice(h_3: vec2<i32>) -> i32 {
     var best: i32 = 0i;
     var best_depth: f32;
     var i_2: i32 = 1i;
     var local_4: bool;
     var local_5: bool;
 
-    let nearest = (((h_2.x + h_2.y) & 1i) == 0i);
-    let _e11 = block_texel(h_2, 0i);
+    let nearest = (((h_3.x + h_3.y) & 1i) == 0i);
+    let _e11 = block_texel(h_3, 0i);
     let _e12 = load_depth(_e11);
     best_depth = _e12;
     loop {
@@ -596,7 +642,7 @@ fn downsample_choice(h_2: vec2<i32>) -> i32 {
         }
         {
             let _e19 = i_2;
-            let _e20 = block_texel(h_2, _e19);
+            let _e20 = block_texel(h_3, _e19);
             let _e21 = load_depth(_e20);
             let _e22 = best_depth;
             let _e23 = nearer(_e22, _e21);
@@ -633,30 +679,27 @@ fn downsample_choice(h_2: vec2<i32>) -> i32 {
     return _e44;
 }
 
-fn downsample_source(h_3: vec2<i32>) -> vec2<i32> {
-    let _e3 = textureLoad(reduced_depth_tex, h_3, 0i);
-    let _e6 = block_texel(h_3, i32(_e3.y));
+fn downsample_source(h_4: vec2<i32>) -> vec2<i32> {
+    let _e3 = textureLoad(reduced_depth_tex, h_4, 0i);
+    let _e6 = block_texel(h_4, i32(_e3.y));
     return _e6;
 }
 
-fn upsample_tap(base: vec2<i32>, o: vec2<i32>, reduced_size: vec2<i32>, f_3: vec2<f32>, z: f32, n_8: vec3<f32>) -> UpsampleTap {
-    let h_5 = clamp((base + o), vec2(0i), (reduced_size - vec2(1i)));
-    let reduced_texel = textureLoad(reduced_normal_tex, h_5, 0i);
-    let bilinear = (mix((1f - f_3.x), f_3.x, f32(o.x)) * mix((1f - f_3.y), f_3.y, f32(o.y)));
-    let hz = reduced_texel.w;
-    if (hz == 0f) {
-        let _e34 = nothing_gathered();
-        return UpsampleTap(340000000000000000000000000000000000000f, bilinear, _e34, 0f);
+fn upsample_tap(base: vec2<i32>, o: vec2<i32>, reduced_size: vec2<i32>, f_5: vec2<f32>, z: f32, n_9: vec3<f32>) -> UpsampleTap {
+    let h_7 = clamp((base + o), vec2(0i), (reduced_size - vec2(1i)));
+    let _e13 = upsample_source(h_7);
+    let bilinear = (mix((1f - f_5.x), f_5.x, f32(o.x)) * mix((1f - f_5.y), f_5.y, f32(o.y)));
+    if (_e13.z == 0f) {
+        let _e32 = nothing_gathered();
+        return UpsampleTap(340000000000000000000000000000000000000f, bilinear, _e32, 0f);
     }
-    let dz = (abs((hz - z)) / max(abs(z), 0.000000000000000000000000000001f));
-    let _e44 = decode_normal(reduced_texel);
+    let dz = (abs((_e13.z - z)) / max(abs(z), 0.000000000000000000000000000001f));
     let w_depth = max(0f, (1f - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
-    let c = clamp(dot(_e44, n_8), 0f, 1f);
+    let c = clamp(dot(_e13.n, n_9), 0f, 1f);
     let c2_ = (c * c);
     let c4_ = (c2_ * c2_);
     let w_normal = (c4_ * c4_);
-    let _e58 = load_ao(h_5);
-    return UpsampleTap(dz, bilinear, _e58, ((bilinear * w_depth) * w_normal));
+    return UpsampleTap(dz, bilinear, _e13.ao, ((bilinear * w_depth) * w_normal));
 }
 
 fn fallback_weight(t_2: UpsampleTap, dz_min: f32) -> f32 {
@@ -718,7 +761,7 @@ fn downsample_normal(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0)
 }
 
 @fragment 
-fn ao(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec2<f32> {
+fn ao(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec4<f32> {
     let _e1 = pixel_of(frag_coord_2);
     let _e2 = gbuffer_size();
     let _e3 = load_depth(_e1);
@@ -730,12 +773,12 @@ fn ao(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec2<f32> {
     let _e11 = view_position((vec2<f32>(_e1) + vec2(0.5f)), _e3, vec2<f32>(_e2));
     let _e12 = load_normal(_e1);
     let _e13 = gather(_e1, _e2, _e11, _e12);
-    let _e24 = pack_ao(Gathered(clamp(_e13.occlusion, 0f, 1f), max(_e13.bleed, vec3(0f)), _e13.bent));
-    return _e24;
+    let _e26 = pack_ao(Gathered(clamp(_e13.occlusion, 0f, 1f), max(_e13.bleed, vec3(0f)), _e13.bent), TexelSurface(_e11.z, _e12));
+    return _e26;
 }
 
 @fragment 
-fn blur(@builtin(position) frag_coord_3: vec4<f32>) -> @location(0) vec2<f32> {
+fn blur(@builtin(position) frag_coord_3: vec4<f32>) -> @location(0) vec4<f32> {
     var sum: Gathered;
     var count: f32 = 0f;
     var y: i32 = -2i;
@@ -767,10 +810,10 @@ fn blur(@builtin(position) frag_coord_3: vec4<f32>) -> @location(0) vec2<f32> {
                 {
                     let _e22 = x;
                     let _e23 = y;
-                    let t_3 = (_e1 + vec2<i32>(_e22, _e23));
-                    let _e26 = in_image(t_3, _e2);
+                    let t_4 = (_e1 + vec2<i32>(_e22, _e23));
+                    let _e26 = in_image(t_4, _e2);
                     let inside = select(0f, 1f, _e26);
-                    let _e36 = load_ao_tap(clamp(t_3, vec2(0i), (_e2 - vec2(1i))));
+                    let _e36 = load_ao_tap(clamp(t_4, vec2(0i), (_e2 - vec2(1i))));
                     let _e37 = sum;
                     let _e39 = scale_gathered(_e36.ao, inside);
                     let _e40 = add_gathered(_e37, _e39);
@@ -792,12 +835,13 @@ fn blur(@builtin(position) frag_coord_3: vec4<f32>) -> @location(0) vec2<f32> {
     let _e51 = sum;
     let _e52 = count;
     let _e55 = scale_gathered(_e51, (1f / _e52));
-    let _e56 = pack_ao(_e55);
-    return _e56;
+    let _e56 = texel_surface(_e1);
+    let _e57 = pack_ao(_e55, _e56);
+    return _e57;
 }
 
 @fragment 
-fn upsample(@builtin(position) frag_coord_4: vec4<f32>) -> @location(0) vec2<f32> {
+fn upsample(@builtin(position) frag_coord_4: vec4<f32>) -> @location(0) vec4<f32> {
     let _e1 = pixel_of(frag_coord_4);
     let _e2 = gbuffer_size();
     let _e3 = load_depth(_e1);
@@ -811,44 +855,44 @@ fn upsample(@builtin(position) frag_coord_4: vec4<f32>) -> @location(0) vec2<f32
     let _e13 = load_normal(_e1);
     let at_2 = (((vec2<f32>(_e1) + vec2(0.5f)) / vec2(2f)) - vec2(0.5f));
     let base_2 = vec2<i32>(floor(at_2));
-    let f_4 = (at_2 - floor(at_2));
-    let _e29 = textureDimensions(reduced_normal_tex);
+    let f_6 = (at_2 - floor(at_2));
+    let _e29 = textureDimensions(ao_tex);
     let reduced_size_2 = vec2<i32>(_e29);
-    let _e34 = upsample_tap(base_2, vec2<i32>(0i, 0i), reduced_size_2, f_4, z_1, _e13);
-    let _e38 = upsample_tap(base_2, vec2<i32>(1i, 0i), reduced_size_2, f_4, z_1, _e13);
-    let _e42 = upsample_tap(base_2, vec2<i32>(0i, 1i), reduced_size_2, f_4, z_1, _e13);
-    let _e46 = upsample_tap(base_2, vec2<i32>(1i, 1i), reduced_size_2, f_4, z_1, _e13);
+    let _e34 = upsample_tap(base_2, vec2<i32>(0i, 0i), reduced_size_2, f_6, z_1, _e13);
+    let _e38 = upsample_tap(base_2, vec2<i32>(1i, 0i), reduced_size_2, f_6, z_1, _e13);
+    let _e42 = upsample_tap(base_2, vec2<i32>(0i, 1i), reduced_size_2, f_6, z_1, _e13);
+    let _e46 = upsample_tap(base_2, vec2<i32>(1i, 1i), reduced_size_2, f_6, z_1, _e13);
     let dz_min_1 = min(min(_e34.dz, _e38.dz), min(_e42.dz, _e46.dz));
     if !((dz_min_1 < 340000000000000000000000000000000000000f)) {
         let _e57 = nothing_gathered();
-        let _e58 = pack_ao(_e57);
-        return _e58;
+        let _e59 = pack_ao(_e57, TexelSurface(z_1, _e13));
+        return _e59;
     }
     let weight_1 = (((_e34.w + _e38.w) + _e42.w) + _e46.w);
-    let _e68 = scale_gathered(_e34.ao, _e34.w);
-    let _e71 = scale_gathered(_e38.ao, _e38.w);
-    let _e72 = add_gathered(_e68, _e71);
-    let _e75 = scale_gathered(_e42.ao, _e42.w);
-    let _e78 = scale_gathered(_e46.ao, _e46.w);
-    let _e79 = add_gathered(_e75, _e78);
-    let _e80 = add_gathered(_e72, _e79);
-    let _e81 = fallback_weight(_e34, dz_min_1);
-    let _e82 = fallback_weight(_e38, dz_min_1);
-    let _e83 = fallback_weight(_e42, dz_min_1);
-    let _e84 = fallback_weight(_e46, dz_min_1);
-    let _e86 = scale_gathered(_e34.ao, _e81);
-    let _e88 = scale_gathered(_e38.ao, _e82);
-    let _e89 = add_gathered(_e86, _e88);
-    let _e91 = scale_gathered(_e42.ao, _e83);
-    let _e93 = scale_gathered(_e46.ao, _e84);
-    let _e94 = add_gathered(_e91, _e93);
-    let _e95 = add_gathered(_e89, _e94);
-    let share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e81 + _e82) + _e83) + _e84));
-    let _e101 = scale_gathered(_e95, share);
-    let _e102 = add_gathered(_e80, _e101);
-    let _e107 = scale_gathered(_e102, (1f / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
-    let _e108 = pack_ao(_e107);
-    return _e108;
+    let _e69 = scale_gathered(_e34.ao, _e34.w);
+    let _e72 = scale_gathered(_e38.ao, _e38.w);
+    let _e73 = add_gathered(_e69, _e72);
+    let _e76 = scale_gathered(_e42.ao, _e42.w);
+    let _e79 = scale_gathered(_e46.ao, _e46.w);
+    let _e80 = add_gathered(_e76, _e79);
+    let _e81 = add_gathered(_e73, _e80);
+    let _e82 = fallback_weight(_e34, dz_min_1);
+    let _e83 = fallback_weight(_e38, dz_min_1);
+    let _e84 = fallback_weight(_e42, dz_min_1);
+    let _e85 = fallback_weight(_e46, dz_min_1);
+    let _e87 = scale_gathered(_e34.ao, _e82);
+    let _e89 = scale_gathered(_e38.ao, _e83);
+    let _e90 = add_gathered(_e87, _e89);
+    let _e92 = scale_gathered(_e42.ao, _e84);
+    let _e94 = scale_gathered(_e46.ao, _e85);
+    let _e95 = add_gathered(_e92, _e94);
+    let _e96 = add_gathered(_e90, _e95);
+    let share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e82 + _e83) + _e84) + _e85));
+    let _e102 = scale_gathered(_e96, share);
+    let _e103 = add_gathered(_e81, _e102);
+    let _e108 = scale_gathered(_e103, (1f / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
+    let _e110 = pack_ao(_e108, TexelSurface(z_1, _e13));
+    return _e110;
 }
 
 @fragment 

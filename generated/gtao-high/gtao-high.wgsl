@@ -58,9 +58,12 @@ struct SliceDirection {
 struct SliceFrame {
     n: f32,
     cos_n: f32,
+    sin_n: f32,
     projected_length: f32,
     low_cos0_: f32,
     low_cos1_: f32,
+    low_arc0_: f32,
+    low_arc1_: f32,
 }
 
 struct SliceAt {
@@ -91,12 +94,16 @@ struct AoTap {
     weight: f32,
 }
 
+struct TexelSurface {
+    z: f32,
+    n: vec3<f32>,
+}
+
 const NDC_Y_SIGN: f32 = 1f;
 const ROWS_DOWN: f32 = 1f;
 const SLICES: u32 = 3u;
 const STEPS: u32 = 3u;
 const PI: f32 = 3.1415927f;
-const HALF_PI: f32 = 1.5707964f;
 const GRAZING: f32 = 0.000001f;
 const RAY_NEAR_DEPTH: f32 = 1f;
 const RAY_FAR_DEPTH: f32 = 0.5f;
@@ -134,7 +141,9 @@ fn slice_frame(normal: vec3<f32>, view_vec: vec3<f32>, ortho_dir: vec3<f32>) -> 
     let cos_n = select(1f, clamp((dot(projected, view_vec) / len), 0f, 1f), (len > 0.000001f));
     let sign_n = select(-1f, 1f, (dot(ortho_dir, projected) >= 0f));
     let n_7 = (sign_n * acos(cos_n));
-    return SliceFrame(n_7, cos_n, mix(len, 1f, 0.05f), cos((n_7 + HALF_PI)), cos((n_7 - HALF_PI)));
+    let sin_n = sin(n_7);
+    let cos_of_n = cos(n_7);
+    return SliceFrame(n_7, cos_n, sin_n, mix(len, 1f, 0.05f), -(sin_n), sin_n, (((cos_n + (((2f * n_7) + PI) * sin_n)) + cos_of_n) * 0.25f), (((cos_n + (((2f * n_7) - PI) * sin_n)) + cos_of_n) * 0.25f));
 }
 
 fn step_distance(g_1: SliceSetup, slice_1: u32, step_: u32) -> f32 {
@@ -291,18 +300,26 @@ fn each_step(g_4: SliceSetup, slice_3: u32, at_1: SliceAt, sums: StepSums) -> St
 }
 
 fn arc_integral(h: f32, f: SliceFrame) -> f32 {
-    return (((f.cos_n + ((2f * h) * sin(f.n))) - cos(((2f * h) - f.n))) * 0.25f);
+    return (((f.cos_n + ((2f * h) * f.sin_n)) - cos(((2f * h) - f.n))) * 0.25f);
 }
 
-fn slice_visibility(f_1: SliceFrame, horizon_cos0_: f32, horizon_cos1_: f32) -> f32 {
-    let h0_ = -(acos(clamp(horizon_cos1_, -1f, 1f)));
-    let h1_ = acos(clamp(horizon_cos0_, -1f, 1f));
-    let _e13 = arc_integral(h0_, f_1);
-    let _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
+fn side_visibility(horizon_cos: f32, low_cos: f32, low_arc: f32, side: f32, f_1: SliceFrame) -> f32 {
+    let h_2 = (side * acos(clamp(horizon_cos, -1f, 1f)));
+    let _e10 = arc_integral(h_2, f_1);
+    return select(_e10, low_arc, (horizon_cos <= low_cos));
 }
 
-fn slice_bent_normal(f_2: SliceFrame, horizon_cos0_1: f32, horizon_cos1_1: f32, ortho_dir_1: vec3<f32>, view_vec_2: vec3<f32>) -> vec3<f32> {
+fn slice_visibility(f_2: SliceFrame, horizon_cos0_: f32, horizon_cos1_: f32) -> f32 {
+    let _e7 = side_visibility(horizon_cos0_, f_2.low_cos0_, f_2.low_arc0_, 1f, f_2);
+    let _e11 = side_visibility(horizon_cos1_, f_2.low_cos1_, f_2.low_arc1_, -1f, f_2);
+    return (f_2.projected_length * (_e7 + _e11));
+}
+
+fn slice_unoccluded(f_3: SliceFrame) -> f32 {
+    return (f_3.projected_length * (f_3.low_arc0_ + f_3.low_arc1_));
+}
+
+fn slice_bent_normal(f_4: SliceFrame, horizon_cos0_1: f32, horizon_cos1_1: f32, ortho_dir_1: vec3<f32>, view_vec_2: vec3<f32>) -> vec3<f32> {
     return vec3(0f);
 }
 
@@ -311,9 +328,9 @@ fn slice_sums(g_5: SliceSetup, slice_4: u32, acc_2: SliceSums) -> SliceSums {
     let _e7 = slice_frame(g_5.n, g_5.view_vec, _e3.ortho_dir);
     let _e15 = each_step(g_5, slice_4, SliceAt(_e3, _e7.low_cos0_, _e7.low_cos1_), StepSums(_e7.low_cos0_, _e7.low_cos1_, acc_2.bleed));
     let _e19 = slice_visibility(_e7, _e15.cos0_, _e15.cos1_);
-    let _e24 = slice_visibility(_e7, _e7.low_cos0_, _e7.low_cos1_);
-    let _e32 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
-    return SliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e24), _e15.bleed, (acc_2.bent + _e32));
+    let _e22 = slice_unoccluded(_e7);
+    let _e30 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
+    return SliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e22), _e15.bleed, (acc_2.bent + _e30));
 }
 
 fn each_slice(g_6: SliceSetup, sums_1: SliceSums) -> SliceSums {
@@ -492,7 +509,7 @@ fn gather(px_6: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_6: vec3<f32>) ->
     return Gathered((1f - _e22), (_e18.bleed / vec3(18f)), _e18.bent);
 }
 
-fn pack_ao(g_8: Gathered) -> vec2<f32> {
+fn pack_ao(g_8: Gathered, surface: TexelSurface) -> vec2<f32> {
     return vec2<f32>(g_8.occlusion, 1f);
 }
 
@@ -510,11 +527,15 @@ fn load_ao_tap(px_8: vec2<i32>) -> AoTap {
     return AoTap(Gathered(texel_2.x, vec3(0f), vec3(0f)), texel_2.y);
 }
 
+fn texel_surface(px_9: vec2<i32>) -> TexelSurface {
+    return TexelSurface(0f, vec3(0f));
+}
+
 fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     return visibility;
 }
 
-fn bounced(visibility_1: f32, px_9: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_10: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
@@ -537,8 +558,8 @@ fn ao(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec2<f32> {
     let _e11 = view_position((vec2<f32>(_e1) + vec2(0.5f)), _e3, vec2<f32>(_e2));
     let _e12 = load_normal(_e1);
     let _e13 = gather(_e1, _e2, _e11, _e12);
-    let _e24 = pack_ao(Gathered(clamp(_e13.occlusion, 0f, 1f), max(_e13.bleed, vec3(0f)), _e13.bent));
-    return _e24;
+    let _e26 = pack_ao(Gathered(clamp(_e13.occlusion, 0f, 1f), max(_e13.bleed, vec3(0f)), _e13.bent), TexelSurface(_e11.z, _e12));
+    return _e26;
 }
 
 @fragment 
@@ -599,8 +620,9 @@ fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec2<f32> {
     let _e51 = sum;
     let _e52 = count;
     let _e55 = scale_gathered(_e51, (1f / _e52));
-    let _e56 = pack_ao(_e55);
-    return _e56;
+    let _e56 = texel_surface(_e1);
+    let _e57 = pack_ao(_e55, _e56);
+    return _e57;
 }
 
 @fragment 

@@ -58,9 +58,12 @@ struct SliceDirection {
 struct SliceFrame {
     float n;
     float cos_n;
+    float sin_n;
     float projected_length;
     float low_cos0_;
     float low_cos1_;
+    float low_arc0_;
+    float low_arc1_;
 };
 struct SliceAt {
     SliceDirection d;
@@ -85,12 +88,15 @@ struct AoTap {
     Gathered ao;
     float weight;
 };
+struct TexelSurface {
+    float z;
+    vec3 n;
+};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint SLICES = 1u;
 const uint STEPS = 2u;
 const float PI = 3.1415927;
-const float HALF_PI = 1.5707964;
 const float GRAZING = 1e-6;
 const float RAY_NEAR_DEPTH = 1.0;
 const float RAY_FAR_DEPTH = 0.5;
@@ -123,7 +129,9 @@ SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
     float n_7 = (sign_n * acos(cos_n));
-    return SliceFrame(n_7, cos_n, mix(len, 1.0, 0.05), cos((n_7 + HALF_PI)), cos((n_7 - HALF_PI)));
+    float sin_n = sin(n_7);
+    float cos_of_n = cos(n_7);
+    return SliceFrame(n_7, cos_n, sin_n, mix(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_7) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_7) - PI) * sin_n)) + cos_of_n) * 0.25));
 }
 
 bool sample_is_finite(vec2 pixel) {
@@ -190,18 +198,26 @@ ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1) {
 }
 
 float arc_integral(float h, SliceFrame f) {
-    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+    return (((f.cos_n + ((2.0 * h) * f.sin_n)) - cos(((2.0 * h) - f.n))) * 0.25);
 }
 
-float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_) {
-    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
-    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
-    float _e13 = arc_integral(h0_, f_1);
-    float _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
+float side_visibility(float horizon_cos, float low_cos, float low_arc, float side, SliceFrame f_1) {
+    float h_1 = (side * acos(clamp(horizon_cos, -1.0, 1.0)));
+    float _e10 = arc_integral(h_1, f_1);
+    return ((horizon_cos <= low_cos) ? low_arc : _e10);
 }
 
-vec3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_2) {
+float slice_visibility(SliceFrame f_2, float horizon_cos0_, float horizon_cos1_) {
+    float _e7 = side_visibility(horizon_cos0_, f_2.low_cos0_, f_2.low_arc0_, 1.0, f_2);
+    float _e11 = side_visibility(horizon_cos1_, f_2.low_cos1_, f_2.low_arc1_, -1.0, f_2);
+    return (f_2.projected_length * (_e7 + _e11));
+}
+
+float slice_unoccluded(SliceFrame f_3) {
+    return (f_3.projected_length * (f_3.low_arc0_ + f_3.low_arc1_));
+}
+
+vec3 slice_bent_normal(SliceFrame f_4, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_2) {
     return vec3(0.0);
 }
 
@@ -307,7 +323,7 @@ bool slices_reach(SliceSetup g_7) {
     return _e10;
 }
 
-vec2 pack_ao(Gathered g_8) {
+vec2 pack_ao(Gathered g_8, TexelSurface surface) {
     return vec2(g_8.occlusion, 1.0);
 }
 
@@ -325,11 +341,15 @@ AoTap load_ao_tap(ivec2 px_8) {
     return AoTap(Gathered(texel_2.x, vec3(0.0), vec3(0.0)), texel_2.y);
 }
 
+TexelSurface texel_surface(ivec2 px_9) {
+    return TexelSurface(0.0, vec3(0.0));
+}
+
 vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_9) {
+vec3 bounced(float visibility_1, ivec2 px_10) {
     return vec3(visibility_1);
 }
 

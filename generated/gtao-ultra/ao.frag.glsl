@@ -54,9 +54,12 @@ struct SliceDirection {
 struct SliceFrame {
     float n;
     float cos_n;
+    float sin_n;
     float projected_length;
     float low_cos0_;
     float low_cos1_;
+    float low_arc0_;
+    float low_arc1_;
 };
 struct SliceAt {
     SliceDirection d;
@@ -81,12 +84,15 @@ struct AoTap {
     Gathered ao;
     float weight;
 };
+struct TexelSurface {
+    float z;
+    vec3 n;
+};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint SLICES = 9u;
 const uint STEPS = 3u;
 const float PI = 3.1415927;
-const float HALF_PI = 1.5707964;
 const float GRAZING = 1e-6;
 const float RAY_NEAR_DEPTH = 1.0;
 const float RAY_FAR_DEPTH = 0.5;
@@ -121,7 +127,9 @@ SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
     float n_7 = (sign_n * acos(cos_n));
-    return SliceFrame(n_7, cos_n, mix(len, 1.0, 0.05), cos((n_7 + HALF_PI)), cos((n_7 - HALF_PI)));
+    float sin_n = sin(n_7);
+    float cos_of_n = cos(n_7);
+    return SliceFrame(n_7, cos_n, sin_n, mix(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_7) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_7) - PI) * sin_n)) + cos_of_n) * 0.25));
 }
 
 float step_distance(SliceSetup g_1, uint slice_1, uint step_) {
@@ -288,18 +296,26 @@ StepSums each_step(SliceSetup g_4, uint slice_3, SliceAt at_1, StepSums sums) {
 }
 
 float arc_integral(float h, SliceFrame f) {
-    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+    return (((f.cos_n + ((2.0 * h) * f.sin_n)) - cos(((2.0 * h) - f.n))) * 0.25);
 }
 
-float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_) {
-    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
-    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
-    float _e13 = arc_integral(h0_, f_1);
-    float _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
+float side_visibility(float horizon_cos, float low_cos, float low_arc, float side, SliceFrame f_1) {
+    float h_2 = (side * acos(clamp(horizon_cos, -1.0, 1.0)));
+    float _e10 = arc_integral(h_2, f_1);
+    return ((horizon_cos <= low_cos) ? low_arc : _e10);
 }
 
-vec3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_2) {
+float slice_visibility(SliceFrame f_2, float horizon_cos0_, float horizon_cos1_) {
+    float _e7 = side_visibility(horizon_cos0_, f_2.low_cos0_, f_2.low_arc0_, 1.0, f_2);
+    float _e11 = side_visibility(horizon_cos1_, f_2.low_cos1_, f_2.low_arc1_, -1.0, f_2);
+    return (f_2.projected_length * (_e7 + _e11));
+}
+
+float slice_unoccluded(SliceFrame f_3) {
+    return (f_3.projected_length * (f_3.low_arc0_ + f_3.low_arc1_));
+}
+
+vec3 slice_bent_normal(SliceFrame f_4, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_2) {
     return vec3(0.0);
 }
 
@@ -308,9 +324,9 @@ SliceSums slice_sums(SliceSetup g_5, uint slice_4, SliceSums acc_2) {
     SliceFrame _e7 = slice_frame(g_5.n, g_5.view_vec, _e3.ortho_dir);
     StepSums _e15 = each_step(g_5, slice_4, SliceAt(_e3, _e7.low_cos0_, _e7.low_cos1_), StepSums(_e7.low_cos0_, _e7.low_cos1_, acc_2.bleed));
     float _e19 = slice_visibility(_e7, _e15.cos0_, _e15.cos1_);
-    float _e24 = slice_visibility(_e7, _e7.low_cos0_, _e7.low_cos1_);
-    vec3 _e32 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
-    return SliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e24), _e15.bleed, (acc_2.bent + _e32));
+    float _e22 = slice_unoccluded(_e7);
+    vec3 _e30 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
+    return SliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e22), _e15.bleed, (acc_2.bent + _e30));
 }
 
 SliceSums each_slice(SliceSetup g_6, SliceSums sums_1) {
@@ -496,7 +512,7 @@ Gathered gather(ivec2 px_6, ivec2 size_8, vec3 p_5, vec3 n_6) {
     return Gathered((1.0 - _e22), (_e18.bleed / vec3(54.0)), _e18.bent);
 }
 
-vec2 pack_ao(Gathered g_8) {
+vec2 pack_ao(Gathered g_8, TexelSurface surface) {
     return vec2(g_8.occlusion, 1.0);
 }
 
@@ -504,11 +520,15 @@ vec2 sky_texel() {
     return vec2(0.0);
 }
 
+TexelSurface texel_surface(ivec2 px_9) {
+    return TexelSurface(0.0, vec3(0.0));
+}
+
 vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_9) {
+vec3 bounced(float visibility_1, ivec2 px_10) {
     return vec3(visibility_1);
 }
 
@@ -526,8 +546,8 @@ void main() {
     vec3 _e11 = view_position((vec2(_e1) + vec2(0.5)), _e3, vec2(_e2));
     vec3 _e12 = load_normal(_e1);
     Gathered _e13 = gather(_e1, _e2, _e11, _e12);
-    vec2 _e24 = pack_ao(Gathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, vec3(0.0)), _e13.bent));
-    _fs2p_location0 = _e24;
+    vec2 _e26 = pack_ao(Gathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, vec3(0.0)), _e13.bent), TexelSurface(_e11.z, _e12));
+    _fs2p_location0 = _e26;
     return;
 }
 

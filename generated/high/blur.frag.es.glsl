@@ -32,6 +32,10 @@ struct Gathered {
     vec3 bleed;
     vec3 bent;
 };
+struct TexelSurface {
+    float z;
+    vec3 n;
+};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint KERNEL_TAPS = 64u;
@@ -444,7 +448,7 @@ vec4 scene_point(vec2 pixel_5, ivec2 size_6, vec3 k_2, vec3 texel_centre_1, ivec
     return _e7;
 }
 
-vec4 pack_ao(Gathered g) {
+vec4 pack_ao(Gathered g, TexelSurface surface) {
     return vec4(g.bleed, g.occlusion);
 }
 
@@ -455,8 +459,12 @@ Gathered load_ao(ivec2 px_5) {
 
 vec4 sky_texel() {
     Gathered _e0 = nothing_gathered();
-    vec4 _e1 = pack_ao(_e0);
-    return _e1;
+    vec4 _e5 = pack_ao(_e0, TexelSurface(0.0, vec3(0.0)));
+    return _e5;
+}
+
+TexelSurface texel_surface(ivec2 px_6) {
+    return TexelSurface(0.0, vec3(0.0));
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {
@@ -465,7 +473,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return mix(visibility, vec3(1.0), clamp((luminance * _e11), 0.0, 1.0));
 }
 
-vec3 bounced(float visibility_1, ivec2 px_6) {
+vec3 bounced(float visibility_1, ivec2 px_7) {
     return vec3(visibility_1);
 }
 
@@ -569,8 +577,9 @@ void main() {
     Gathered _e94 = sum;
     float _e95 = weight;
     Gathered _e98 = scale_gathered(_e94, (1.0 / _e95));
-    vec4 _e99 = pack_ao(_e98);
-    _fs2p_location0 = _e99;
+    TexelSurface _e99 = texel_surface(_e1);
+    vec4 _e100 = pack_ao(_e98, _e99);
+    _fs2p_location0 = _e100;
     return;
 }
 

@@ -28,6 +28,10 @@ struct Gathered {
     vec3 bleed;
     vec3 bent;
 };
+struct TexelSurface {
+    float z;
+    vec3 n;
+};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint KERNEL_TAPS = 64u;
@@ -358,17 +362,21 @@ vec2 noise_rotation(ivec2 px_3) {
     return _e12;
 }
 
-vec4 pack_ao(Gathered g) {
+vec4 pack_ao(Gathered g, TexelSurface surface) {
     return vec4(g.bleed, g.occlusion);
 }
 
 vec4 sky_texel() {
     Gathered _e0 = nothing_gathered();
-    vec4 _e1 = pack_ao(_e0);
-    return _e1;
+    vec4 _e5 = pack_ao(_e0, TexelSurface(0.0, vec3(0.0)));
+    return _e5;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_6) {
+TexelSurface texel_surface(ivec2 px_6) {
+    return TexelSurface(0.0, vec3(0.0));
+}
+
+vec3 bounced(float visibility_1, ivec2 px_7) {
     return vec3(visibility_1);
 }
 

@@ -28,6 +28,10 @@ struct Gathered {
     vec3 bleed;
     vec3 bent;
 };
+struct TexelSurface {
+    float z;
+    vec3 n;
+};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint KERNEL_TAPS = 16u;
@@ -218,21 +222,25 @@ vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s_2, ivec2 t_1) {
     return vec3(0.0);
 }
 
-float pack_ao(Gathered g) {
+float pack_ao(Gathered g, TexelSurface surface) {
     return g.occlusion;
 }
 
 float sky_texel() {
     Gathered _e0 = nothing_gathered();
-    float _e1 = pack_ao(_e0);
-    return _e1;
+    float _e5 = pack_ao(_e0, TexelSurface(0.0, vec3(0.0)));
+    return _e5;
+}
+
+TexelSurface texel_surface(ivec2 px_6) {
+    return TexelSurface(0.0, vec3(0.0));
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_6) {
+vec3 bounced(float visibility_1, ivec2 px_7) {
     return vec3(visibility_1);
 }
 

@@ -29,6 +29,10 @@ struct AoTap {
     Gathered ao;
     float weight;
 };
+struct TexelSurface {
+    float z;
+    vec3 n;
+};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint KERNEL_TAPS = 8u;
@@ -217,7 +221,7 @@ vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s_2, ivec2 t_1) {
     return vec3(0.0);
 }
 
-vec2 pack_ao(Gathered g) {
+vec2 pack_ao(Gathered g, TexelSurface surface) {
     return vec2(g.occlusion, 1.0);
 }
 
@@ -235,11 +239,15 @@ AoTap load_ao_tap(ivec2 px_6) {
     return AoTap(Gathered(texel_2.x, vec3(0.0), vec3(0.0)), texel_2.y);
 }
 
+TexelSurface texel_surface(ivec2 px_7) {
+    return TexelSurface(0.0, vec3(0.0));
+}
+
 vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_7) {
+vec3 bounced(float visibility_1, ivec2 px_8) {
     return vec3(visibility_1);
 }
 
@@ -305,8 +313,9 @@ void main() {
     Gathered _e51 = sum;
     float _e52 = count;
     Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    vec2 _e56 = pack_ao(_e55);
-    _fs2p_location0 = _e56;
+    TexelSurface _e56 = texel_surface(_e1);
+    vec2 _e57 = pack_ao(_e55, _e56);
+    _fs2p_location0 = _e57;
     return;
 }
 

@@ -30,6 +30,10 @@ struct Gathered {
     vec3 bleed;
     vec3 bent;
 };
+struct TexelSurface {
+    float z;
+    vec3 n;
+};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint AXIS_STEPS = 4u;
@@ -254,7 +258,7 @@ vec4 scene_point(vec2 pixel_5, ivec2 size_6, vec3 k_1, vec3 texel_centre, ivec2 
     return vec4(texel_centre, 1.0);
 }
 
-vec4 pack_ao(Gathered g) {
+vec4 pack_ao(Gathered g, TexelSurface surface) {
     return vec4(g.bleed, g.occlusion);
 }
 
@@ -265,8 +269,12 @@ Gathered load_ao(ivec2 px_5) {
 
 vec4 sky_texel() {
     Gathered _e0 = nothing_gathered();
-    vec4 _e1 = pack_ao(_e0);
-    return _e1;
+    vec4 _e5 = pack_ao(_e0, TexelSurface(0.0, vec3(0.0)));
+    return _e5;
+}
+
+TexelSurface texel_surface(ivec2 px_6) {
+    return TexelSurface(0.0, vec3(0.0));
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {
@@ -275,7 +283,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return mix(visibility, vec3(1.0), clamp((luminance * _e11), 0.0, 1.0));
 }
 
-vec3 bounced(float visibility_1, ivec2 px_6) {
+vec3 bounced(float visibility_1, ivec2 px_7) {
     return vec3(visibility_1);
 }
 

@@ -31,6 +31,11 @@ struct Gathered {
     bent: vec3<f32>,
 }
 
+struct TexelSurface {
+    z: f32,
+    n: vec3<f32>,
+}
+
 const NDC_Y_SIGN: f32 = 1f;
 const ROWS_DOWN: f32 = 1f;
 const AXIS_STEPS: u32 = 4u;
@@ -379,7 +384,7 @@ fn gather(px_4: vec2<i32>, size_8: vec2<i32>, p_6: vec3<f32>, n_7: vec3<f32>) ->
     return _e86;
 }
 
-fn pack_ao(g: Gathered) -> vec4<f32> {
+fn pack_ao(g: Gathered, surface: TexelSurface) -> vec4<f32> {
     return vec4<f32>(g.bleed, g.occlusion);
 }
 
@@ -390,8 +395,12 @@ fn load_ao(px_5: vec2<i32>) -> Gathered {
 
 fn sky_texel() -> vec4<f32> {
     let _e0 = nothing_gathered();
-    let _e1 = pack_ao(_e0);
-    return _e1;
+    let _e5 = pack_ao(_e0, TexelSurface(0f, vec3(0f)));
+    return _e5;
+}
+
+fn texel_surface(px_6: vec2<i32>) -> TexelSurface {
+    return TexelSurface(0f, vec3(0f));
 }
 
 fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
@@ -400,7 +409,7 @@ fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     return mix(visibility, vec3(1f), clamp((luminance * _e11), 0f, 1f));
 }
 
-fn bounced(visibility_1: f32, px_6: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_7: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
@@ -423,8 +432,8 @@ fn ao(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec4<f32> {
     let _e11 = view_position((vec2<f32>(_e1) + vec2(0.5f)), _e3, vec2<f32>(_e2));
     let _e12 = load_normal(_e1);
     let _e13 = gather(_e1, _e2, _e11, _e12);
-    let _e24 = pack_ao(Gathered(clamp(_e13.occlusion, 0f, 1f), max(_e13.bleed, vec3(0f)), _e13.bent));
-    return _e24;
+    let _e26 = pack_ao(Gathered(clamp(_e13.occlusion, 0f, 1f), max(_e13.bleed, vec3(0f)), _e13.bent), TexelSurface(_e11.z, _e12));
+    return _e26;
 }
 
 @fragment 
@@ -523,8 +532,9 @@ fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec4<f32> {
     let _e94 = sum;
     let _e95 = weight;
     let _e98 = scale_gathered(_e94, (1f / _e95));
-    let _e99 = pack_ao(_e98);
-    return _e99;
+    let _e99 = texel_surface(_e1);
+    let _e100 = pack_ao(_e98, _e99);
+    return _e100;
 }
 
 @fragment 

@@ -322,6 +322,9 @@ pub enum AoTexel {
     Occlusion,
     /// Occlusion and a geometry flag for the box blur, which then reads no depth (RG32Float).
     OcclusionWithSkyFlag,
+    /// At half and quarter resolution: occlusion and the texel's surface (view-space z, 0 for
+    /// sky, and normal), so that an upsample tap reads one texel, not two (RGBA32Float).
+    OcclusionWithSurface,
     /// One-bounce light and occlusion (RGBA32Float).
     Bleed,
     /// The bent normal and occlusion (RGBA32Float).
@@ -330,11 +333,14 @@ pub enum AoTexel {
 
 impl Ao {
     /// The AO textures' layout (Ao::conflict keeps bleed and bent normals apart). The sky flag
-    /// costs 4 bytes a texel, so only the blur that reads it (Box4x4) gets it.
+    /// costs 4 bytes a texel, so only the blur that reads it (Box4x4) gets it. At half and
+    /// quarter resolution occlusion alone travels with its surface: the upsample's four taps
+    /// then load 4 texels instead of 8 (its z doubles as the sky flag).
     pub fn ao_texel(&self) -> AoTexel {
         match (self.bleed, self.method.bent_normals(), self.blur) {
             (Bleed::OneBounce, _, _) => AoTexel::Bleed,
             (Bleed::Off, true, _) => AoTexel::BentNormal,
+            (Bleed::Off, false, _) if !self.resolution.is_full() => AoTexel::OcclusionWithSurface,
             (Bleed::Off, false, Blur::Box4x4) => AoTexel::OcclusionWithSkyFlag,
             (Bleed::Off, false, _) => AoTexel::Occlusion,
         }

@@ -1,8 +1,14 @@
 // Half or quarter resolution, last step: the reduced AO back at full resolution. Each pixel
 // blends its 4 nearest reduced texels with bilinear weights times depth and normal similarity, so
 // AO does not leak across silhouettes; with no similar neighbour it takes those nearest in depth.
-// The reduced normals: the chosen texels' normals, and their view-space z in w (downsample_normal).
-@group(0) @binding(6) var reduced_normal_tex: texture_2d<f32>;
+
+// What a reduced texel says (texel/occlusion_surface.wgsl, or texel/upsample_reduced_normal.wgsl
+// from the reduced normal texture): its view-space z (0 for sky), unit view-space normal and AO.
+struct UpsampleSource {
+    z: f32,
+    n: vec3<f32>,
+    ao: Gathered,
+}
 
 // Relative view-depth difference at which a reduced texel stops counting.
 const UPSAMPLE_DEPTH_TOLERANCE: f32 = 0.05;
@@ -27,23 +33,20 @@ fn upsample_tap(
     base: vec2<i32>, o: vec2<i32>, reduced_size: vec2<i32>, f: vec2<f32>, z: f32, n: vec3<f32>,
 ) -> UpsampleTap {
     let h = clamp(base + o, vec2<i32>(0), reduced_size - 1);
-    let reduced_texel = textureLoad(reduced_normal_tex, h, 0);
+    let source = upsample_source(h);
     let bilinear = mix(1.0 - f.x, f.x, f32(o.x)) * mix(1.0 - f.y, f.y, f32(o.y));
-    // The reduced texel's view-space z (downsample_normal): 0 is sky.
-    let hz = reduced_texel.w;
-    if hz == 0.0 {
+    if source.z == 0.0 {
         return UpsampleTap(3.4e38, bilinear, nothing_gathered(), 0.0);
     }
-    let dz = abs(hz - z) / max(abs(z), 1e-30);
-    let hn = decode_normal(reduced_texel);
+    let dz = abs(source.z - z) / max(abs(z), 1e-30);
     let w_depth = max(0.0, 1.0 - dz / UPSAMPLE_DEPTH_TOLERANCE);
     // dot(n_reduced, n)^8 (half the weight at 23 degrees) by three squarings: pow() is an exp2
     // and a log2 per tap, a tenth of this pass on lavapipe.
-    let c = clamp(dot(hn, n), 0.0, 1.0);
+    let c = clamp(dot(source.n, n), 0.0, 1.0);
     let c2 = c * c;
     let c4 = c2 * c2;
     let w_normal = c4 * c4;
-    return UpsampleTap(dz, bilinear, load_ao(h), bilinear * w_depth * w_normal);
+    return UpsampleTap(dz, bilinear, source.ao, bilinear * w_depth * w_normal);
 }
 
 // A tap's weight in the fallback: by its bilinear weight, fading out over the depth tolerance
@@ -67,7 +70,7 @@ fn upsample(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {
     let at = (vec2<f32>(px) + 0.5) / f32(DOWNSAMPLE) - 0.5;
     let base = vec2<i32>(floor(at));
     let f = at - floor(at);
-    let reduced_size = vec2<i32>(textureDimensions(reduced_normal_tex));
+    let reduced_size = vec2<i32>(textureDimensions(ao_tex));
     let t0 = upsample_tap(base, vec2<i32>(0, 0), reduced_size, f, z, n);
     let t1 = upsample_tap(base, vec2<i32>(1, 0), reduced_size, f, z, n);
     let t2 = upsample_tap(base, vec2<i32>(0, 1), reduced_size, f, z, n);
@@ -75,7 +78,7 @@ fn upsample(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {
     let dz_min = min(min(t0.dz, t1.dz), min(t2.dz, t3.dz));
     // All four reduced texels are sky: this pixel has no neighbour to borrow from.
     if !(dz_min < 3.4e38) {
-        return pack_ao(nothing_gathered());
+        return pack_ao(nothing_gathered(), TexelSurface(z, n));
     }
     let weight = t0.w + t1.w + t2.w + t3.w;
     let sum = add_gathered(add_gathered(scale_gathered(t0.ao, t0.w), scale_gathered(t1.ao, t1.w)),
@@ -88,5 +91,5 @@ fn upsample(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {
                                 add_gathered(scale_gathered(t2.ao, k2), scale_gathered(t3.ao, k3)));
     let share = UPSAMPLE_FALLBACK_WEIGHT / (k0 + k1 + k2 + k3);
     return pack_ao(scale_gathered(add_gathered(sum, scale_gathered(fallback, share)),
-                                  1.0 / (weight + UPSAMPLE_FALLBACK_WEIGHT)));
+                                  1.0 / (weight + UPSAMPLE_FALLBACK_WEIGHT)), TexelSurface(z, n));
 }

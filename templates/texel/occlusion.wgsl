@@ -2,7 +2,7 @@
 // (texel/occlusion_sky_flag.wgsl) follows.
 alias AoTexel = f32;
 
-fn pack_ao(g: Gathered) -> AoTexel {
+fn pack_ao(g: Gathered, surface: TexelSurface) -> AoTexel {
     return ao_f32(g.occlusion);
 }
 

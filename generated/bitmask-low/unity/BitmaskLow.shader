@@ -158,6 +158,15 @@ struct AoTap {
     int _end_pad_2;
 };
 
+struct TexelSurface {
+    float z;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 n;
+    int _end_pad_0;
+};
+
 static const float NDC_Y_SIGN = 1.0;
 static const float ROWS_DOWN = 1.0;
 static const uint SLICES = 1u;
@@ -894,7 +903,7 @@ Gathered gather(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
     return gathered_4;
 }
 
-float2 pack_ao(Gathered g_8)
+float2 pack_ao(Gathered g_8, TexelSurface surface)
 {
     return float2(g_8.occlusion, 1.0);
 }
@@ -925,12 +934,25 @@ AoTap load_ao_tap(int2 px_8)
     return aotap;
 }
 
+TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
+    TexelSurface ret = (TexelSurface)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    return ret;
+}
+
+TexelSurface texel_surface(int2 px_9)
+{
+    const TexelSurface texelsurface = ConstructTexelSurface(0.0, (0.0).xxx);
+    return texelsurface;
+}
+
 float3 light_factor(float3 visibility, float3 color)
 {
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_9)
+float3 bounced(float visibility_1, int2 px_10)
 {
     return (visibility_1).xxx;
 }
@@ -955,8 +977,8 @@ float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e12 = load_normal(_e1);
     const Gathered _e13 = gather(_e1, _e2, _e11, _e12);
-    const float2 _e24 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent));
-    return _e24;
+    const float2 _e26 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent), ConstructTexelSurface(_e11.z, _e12));
+    return _e26;
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -1028,8 +1050,9 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     Gathered _e51 = sum;
     float _e52 = count;
     const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const float2 _e56 = pack_ao(_e55);
-    return _e56;
+    const TexelSurface _e56 = texel_surface(_e1);
+    const float2 _e57 = pack_ao(_e55, _e56);
+    return _e57;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0

@@ -10,7 +10,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rg32float): r = occlusion, g = 1 where the pixel has geometry and 0 for sky (the box blur's weight, so it reads no depth); occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rgba32float): r = the texel's view-space z (0 for sky), gb = its unit view-space normal, octahedral in [-1, 1] (Cigolle et al. 2014), a = occlusion: the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 Shader "Hidden/ssaogen/GtaoLowHalf"
@@ -107,9 +107,12 @@ struct SliceDirection {
 struct SliceFrame {
     float n;
     float cos_n;
+    float sin_n;
     float projected_length;
     float low_cos0_;
     float low_cos1_;
+    float low_arc0_;
+    float low_arc1_;
 };
 
 struct SliceAt {
@@ -157,6 +160,25 @@ struct AoTap {
     int _end_pad_2;
 };
 
+struct TexelSurface {
+    float z;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 n;
+    int _end_pad_0;
+};
+
+struct UpsampleSource {
+    float z;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 n;
+    int _pad2_0;
+    Gathered ao;
+};
+
 struct UpsampleTap {
     float dz;
     float bilinear;
@@ -175,7 +197,6 @@ static const int DOWNSAMPLE = int(2);
 static const uint SLICES = 1u;
 static const uint STEPS = 2u;
 static const float PI = 3.1415927;
-static const float HALF_PI = 1.5707964;
 static const float GRAZING = 1e-6;
 static const float RAY_NEAR_DEPTH = 1.0;
 static const float RAY_FAR_DEPTH = 0.5;
@@ -231,7 +252,6 @@ Texture2D<float4> _MainTex : register(t3);
 #endif
 Texture2D<float4> _AOTex : register(t4);
 Texture2D<float4> _ReducedDepthTex : register(t5);
-Texture2D<float4> _ReducedNormalTex : register(t6);
 
 float4 ssaogen_load_depth_tex(int3 p)
 {
@@ -324,13 +344,16 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     return slicedirection;
 }
 
-SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4) {
+SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4, float arg5, float arg6, float arg7) {
     SliceFrame ret = (SliceFrame)0;
     ret.n = arg0;
     ret.cos_n = arg1;
-    ret.projected_length = arg2;
-    ret.low_cos0_ = arg3;
-    ret.low_cos1_ = arg4;
+    ret.sin_n = arg2;
+    ret.projected_length = arg3;
+    ret.low_cos0_ = arg4;
+    ret.low_cos1_ = arg5;
+    ret.low_arc0_ = arg6;
+    ret.low_arc1_ = arg7;
     return ret;
 }
 
@@ -343,8 +366,10 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_9 = (sign_n * acos(cos_n));
-    const SliceFrame sliceframe = ConstructSliceFrame(n_9, cos_n, lerp(len, 1.0, 0.05), cos((n_9 + HALF_PI)), cos((n_9 - HALF_PI)));
+    float n_10 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_10);
+    float cos_of_n = cos(n_10);
+    const SliceFrame sliceframe = ConstructSliceFrame(n_10, cos_n, sin_n, lerp(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_10) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_10) - PI) * sin_n)) + cos_of_n) * 0.25));
     return sliceframe;
 }
 
@@ -384,8 +409,8 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
     float4x4 _e22 = params.inv_proj;
-    float4 h_4 = mul(float4(ndc, ndc_z, 1.0), _e22);
-    return (h_4.xyz / (h_4.w).xxx);
+    float4 h_5 = mul(float4(ndc, ndc_z, 1.0), _e22);
+    return (h_5.xyz / (h_5.w).xxx);
 }
 
 float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
@@ -546,19 +571,29 @@ StepSums each_step(SliceSetup g_4, uint slice_3, SliceAt at_1, StepSums sums)
 
 float arc_integral(float h, SliceFrame f)
 {
-    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+    return (((f.cos_n + ((2.0 * h) * f.sin_n)) - cos(((2.0 * h) - f.n))) * 0.25);
 }
 
-float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_)
+float side_visibility(float horizon_cos, float low_cos, float low_arc, float side, SliceFrame f_1)
 {
-    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
-    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
-    const float _e13 = arc_integral(h0_, f_1);
-    const float _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
+    float h_6 = (side * acos(clamp(horizon_cos, -1.0, 1.0)));
+    const float _e10 = arc_integral(h_6, f_1);
+    return ((horizon_cos <= low_cos) ? low_arc : _e10);
 }
 
-float3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_2)
+float slice_visibility(SliceFrame f_2, float horizon_cos0_, float horizon_cos1_)
+{
+    const float _e7 = side_visibility(horizon_cos0_, f_2.low_cos0_, f_2.low_arc0_, 1.0, f_2);
+    const float _e11 = side_visibility(horizon_cos1_, f_2.low_cos1_, f_2.low_arc1_, -1.0, f_2);
+    return (f_2.projected_length * (_e7 + _e11));
+}
+
+float slice_unoccluded(SliceFrame f_3)
+{
+    return (f_3.projected_length * (f_3.low_arc0_ + f_3.low_arc1_));
+}
+
+float3 slice_bent_normal(SliceFrame f_4, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_2)
 {
     return (0.0).xxx;
 }
@@ -586,9 +621,9 @@ SliceSums slice_sums(SliceSetup g_5, uint slice_4, SliceSums acc_2)
     const SliceFrame _e7 = slice_frame(g_5.n, g_5.view_vec, _e3.ortho_dir);
     const StepSums _e15 = each_step(g_5, slice_4, ConstructSliceAt(_e3, _e7.low_cos0_, _e7.low_cos1_), ConstructStepSums(_e7.low_cos0_, _e7.low_cos1_, acc_2.bleed));
     const float _e19 = slice_visibility(_e7, _e15.cos0_, _e15.cos1_);
-    const float _e24 = slice_visibility(_e7, _e7.low_cos0_, _e7.low_cos1_);
-    const float3 _e32 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
-    const SliceSums slicesums = ConstructSliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e24), _e15.bleed, (acc_2.bent + _e32));
+    const float _e22 = slice_unoccluded(_e7);
+    const float3 _e30 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
+    const SliceSums slicesums = ConstructSliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e22), _e15.bleed, (acc_2.bent + _e30));
     return slicesums;
 }
 
@@ -862,20 +897,35 @@ Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
     return gathered_4;
 }
 
-float2 pack_ao(Gathered g_8)
+float2 octahedral_fold(float3 n_8)
 {
-    return float2(g_8.occlusion, 1.0);
+    float2 p_7 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
+    float2 sign_p = ((p_7 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
+    return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float2 sky_texel()
+float3 octahedral_unfold(float2 e)
 {
-    return (0.0).xx;
+    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_11.z), 0.0);
+    return normalize(float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z));
+}
+
+float4 pack_ao(Gathered g_8, TexelSurface surface)
+{
+    const float2 _e4 = octahedral_fold(surface.n);
+    return float4(surface.z, _e4, g_8.occlusion);
+}
+
+float4 sky_texel()
+{
+    return (0.0).xxxx;
 }
 
 Gathered load_ao(int2 px_8)
 {
     float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
-    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
+    const Gathered gathered_5 = ConstructGathered(_e3.w, (0.0).xxx, (0.0).xxx);
     return gathered_5;
 }
 
@@ -889,8 +939,39 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
 AoTap load_ao_tap(int2 px_9)
 {
     float4 texel_3 = _AOTex.Load(int3(px_9, int(0)));
-    const AoTap aotap = ConstructAoTap(ConstructGathered(texel_3.x, (0.0).xxx, (0.0).xxx), texel_3.y);
+    const AoTap aotap = ConstructAoTap(ConstructGathered(texel_3.w, (0.0).xxx, (0.0).xxx), ((texel_3.x != 0.0) ? 1.0 : 0.0));
     return aotap;
+}
+
+TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
+    TexelSurface ret = (TexelSurface)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    return ret;
+}
+
+TexelSurface texel_surface(int2 px_10)
+{
+    float4 texel_4 = _AOTex.Load(int3(px_10, int(0)));
+    const float3 _e6 = octahedral_unfold(texel_4.yz);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e6);
+    return texelsurface;
+}
+
+UpsampleSource ConstructUpsampleSource(float arg0, float3 arg1, Gathered arg2) {
+    UpsampleSource ret = (UpsampleSource)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    ret.ao = arg2;
+    return ret;
+}
+
+UpsampleSource upsample_source(int2 h_1)
+{
+    float4 texel_5 = _AOTex.Load(int3(h_1, int(0)));
+    const float3 _e6 = octahedral_unfold(texel_5.yz);
+    const UpsampleSource upsamplesource = ConstructUpsampleSource(texel_5.x, _e6, ConstructGathered(texel_5.w, (0.0).xxx, (0.0).xxx));
+    return upsamplesource;
 }
 
 float3 light_factor(float3 visibility, float3 color)
@@ -898,19 +979,19 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_10)
+float3 bounced(float visibility_1, int2 px_11)
 {
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_1, int i_1)
+int2 block_texel(int2 h_2, int i_1)
 {
-    int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_1))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
+    int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
     return min(asint(asuint(middle) + asuint(int2((i_1 & int(1)), (i_1 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
-int downsample_choice(int2 h_2)
+int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
@@ -918,8 +999,8 @@ int downsample_choice(int2 h_2)
     bool local_4 = (bool)0;
     bool local_5 = (bool)0;
 
-    bool nearest = ((asint(asuint(h_2.x) + asuint(h_2.y)) & int(1)) == int(0));
-    const int2 _e11 = block_texel(h_2, int(0));
+    bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
+    const int2 _e11 = block_texel(h_3, int(0));
     const float _e12 = load_depth(_e11);
     best_depth = _e12;
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
@@ -939,7 +1020,7 @@ int downsample_choice(int2 h_2)
         }
         {
             int _e19 = i_2;
-            const int2 _e20 = block_texel(h_2, _e19);
+            const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
             const bool _e23 = nearer(_e22, _e21);
@@ -976,10 +1057,10 @@ int naga_f2i32(float value) {
     return int(clamp(value, -2147483600.0, 2147483500.0));
 }
 
-int2 downsample_source(int2 h_3)
+int2 downsample_source(int2 h_4)
 {
-    float4 _e3 = _ReducedDepthTex.Load(int3(h_3, int(0)));
-    const int2 _e6 = block_texel(h_3, naga_f2i32(_e3.y));
+    float4 _e3 = _ReducedDepthTex.Load(int3(h_4, int(0)));
+    const int2 _e6 = block_texel(h_4, naga_f2i32(_e3.y));
     return _e6;
 }
 
@@ -992,26 +1073,23 @@ UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float ar
     return ret;
 }
 
-UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_3, float z, float3 n_8)
+UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float z, float3 n_9)
 {
-    int2 h_5 = clamp(asint(asuint(base) + asuint(o)), (int(0)).xx, asint(asuint(reduced_size) - asuint((int(1)).xx)));
-    float4 reduced_texel = _ReducedNormalTex.Load(int3(h_5, int(0)));
-    float bilinear = (lerp((1.0 - f_3.x), f_3.x, float(o.x)) * lerp((1.0 - f_3.y), f_3.y, float(o.y)));
-    float hz = reduced_texel.w;
-    if ((hz == 0.0)) {
-        const Gathered _e34 = nothing_gathered();
-        const UpsampleTap upsampletap = ConstructUpsampleTap(3.4e38, bilinear, _e34, 0.0);
+    int2 h_7 = clamp(asint(asuint(base) + asuint(o)), (int(0)).xx, asint(asuint(reduced_size) - asuint((int(1)).xx)));
+    const UpsampleSource _e13 = upsample_source(h_7);
+    float bilinear = (lerp((1.0 - f_5.x), f_5.x, float(o.x)) * lerp((1.0 - f_5.y), f_5.y, float(o.y)));
+    if ((_e13.z == 0.0)) {
+        const Gathered _e32 = nothing_gathered();
+        const UpsampleTap upsampletap = ConstructUpsampleTap(3.4e38, bilinear, _e32, 0.0);
         return upsampletap;
     }
-    float dz = (abs((hz - z)) / max(abs(z), 1e-30));
-    const float3 _e44 = decode_normal(reduced_texel);
+    float dz = (abs((_e13.z - z)) / max(abs(z), 1e-30));
     float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
-    float c = clamp(dot(_e44, n_8), 0.0, 1.0);
+    float c = clamp(dot(_e13.n, n_9), 0.0, 1.0);
     float c2_ = (c * c);
     float c4_ = (c2_ * c2_);
     float w_normal = (c4_ * c4_);
-    const Gathered _e58 = load_ao(h_5);
-    const UpsampleTap upsampletap_1 = ConstructUpsampleTap(dz, bilinear, _e58, ((bilinear * w_depth) * w_normal));
+    const UpsampleTap upsampletap_1 = ConstructUpsampleTap(dz, bilinear, _e13.ao, ((bilinear * w_depth) * w_normal));
     return upsampletap_1;
 }
 
@@ -1075,7 +1153,7 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     return _e22;
 }
 
-float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
+float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
 {
     float4 frag_coord_2 = fragmentinput_ao.frag_coord_9;
     const int2 _e1 = pixel_of(frag_coord_2);
@@ -1083,17 +1161,17 @@ float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
     if (_e4) {
-        const float2 _e5 = sky_texel();
+        const float4 _e5 = sky_texel();
         return _e5;
     }
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e12 = load_normal(_e1);
     const Gathered _e13 = gather(_e1, _e2, _e11, _e12);
-    const float2 _e24 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent));
-    return _e24;
+    const float4 _e26 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent), ConstructTexelSurface(_e11.z, _e12));
+    return _e26;
 }
 
-float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_3 = fragmentinput_blur.frag_coord_10;
     Gathered sum = (Gathered)0;
@@ -1105,7 +1183,7 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const int2 _e2 = gbuffer_size();
     const AoTap _e3 = load_ao_tap(_e1);
     if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
+        const float4 _e7 = sky_texel();
         return _e7;
     }
     const Gathered _e8 = nothing_gathered();
@@ -1145,10 +1223,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
                 {
                     int _e22 = x;
                     int _e23 = y;
-                    int2 t_3 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
-                    const bool _e26 = in_image(t_3, _e2);
+                    int2 t_4 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
+                    const bool _e26 = in_image(t_4, _e2);
                     float inside = (_e26 ? 1.0 : 0.0);
-                    const AoTap _e36 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+                    const AoTap _e36 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
                     Gathered _e37 = sum;
                     const Gathered _e39 = scale_gathered(_e36.ao, inside);
                     const Gathered _e40 = add_gathered(_e37, _e39);
@@ -1162,11 +1240,12 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     Gathered _e51 = sum;
     float _e52 = count;
     const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const float2 _e56 = pack_ao(_e55);
-    return _e56;
+    const TexelSurface _e56 = texel_surface(_e1);
+    const float4 _e57 = pack_ao(_e55, _e56);
+    return _e57;
 }
 
-float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
+float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 {
     float4 frag_coord_4 = fragmentinput_upsample.frag_coord_11;
     const int2 _e1 = pixel_of(frag_coord_4);
@@ -1174,7 +1253,7 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
     if (_e4) {
-        const float2 _e5 = sky_texel();
+        const float4 _e5 = sky_texel();
         return _e5;
     }
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
@@ -1182,43 +1261,43 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     const float3 _e13 = load_normal(_e1);
     float2 at_2 = (((float2(_e1) + (0.5).xx) / (2.0).xx) - (0.5).xx);
     int2 base_2 = naga_f2i32(floor(at_2));
-    float2 f_4 = (at_2 - floor(at_2));
-    int2 reduced_size_2 = int2(NagaDimensions2D(_ReducedNormalTex));
-    const UpsampleTap _e34 = upsample_tap(base_2, int2(int(0), int(0)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e38 = upsample_tap(base_2, int2(int(1), int(0)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e42 = upsample_tap(base_2, int2(int(0), int(1)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e46 = upsample_tap(base_2, int2(int(1), int(1)), reduced_size_2, f_4, z_1, _e13);
+    float2 f_6 = (at_2 - floor(at_2));
+    int2 reduced_size_2 = int2(NagaDimensions2D(_AOTex));
+    const UpsampleTap _e34 = upsample_tap(base_2, int2(int(0), int(0)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e38 = upsample_tap(base_2, int2(int(1), int(0)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e42 = upsample_tap(base_2, int2(int(0), int(1)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e46 = upsample_tap(base_2, int2(int(1), int(1)), reduced_size_2, f_6, z_1, _e13);
     float dz_min_1 = min(min(_e34.dz, _e38.dz), min(_e42.dz, _e46.dz));
     if (!((dz_min_1 < 3.4e38))) {
         const Gathered _e57 = nothing_gathered();
-        const float2 _e58 = pack_ao(_e57);
-        return _e58;
+        const float4 _e59 = pack_ao(_e57, ConstructTexelSurface(z_1, _e13));
+        return _e59;
     }
     float weight_1 = (((_e34.w + _e38.w) + _e42.w) + _e46.w);
-    const Gathered _e68 = scale_gathered(_e34.ao, _e34.w);
-    const Gathered _e71 = scale_gathered(_e38.ao, _e38.w);
-    const Gathered _e72 = add_gathered(_e68, _e71);
-    const Gathered _e75 = scale_gathered(_e42.ao, _e42.w);
-    const Gathered _e78 = scale_gathered(_e46.ao, _e46.w);
-    const Gathered _e79 = add_gathered(_e75, _e78);
-    const Gathered _e80 = add_gathered(_e72, _e79);
-    const float _e81 = fallback_weight(_e34, dz_min_1);
-    const float _e82 = fallback_weight(_e38, dz_min_1);
-    const float _e83 = fallback_weight(_e42, dz_min_1);
-    const float _e84 = fallback_weight(_e46, dz_min_1);
-    const Gathered _e86 = scale_gathered(_e34.ao, _e81);
-    const Gathered _e88 = scale_gathered(_e38.ao, _e82);
-    const Gathered _e89 = add_gathered(_e86, _e88);
-    const Gathered _e91 = scale_gathered(_e42.ao, _e83);
-    const Gathered _e93 = scale_gathered(_e46.ao, _e84);
-    const Gathered _e94 = add_gathered(_e91, _e93);
-    const Gathered _e95 = add_gathered(_e89, _e94);
-    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e81 + _e82) + _e83) + _e84));
-    const Gathered _e101 = scale_gathered(_e95, share);
-    const Gathered _e102 = add_gathered(_e80, _e101);
-    const Gathered _e107 = scale_gathered(_e102, (1.0 / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
-    const float2 _e108 = pack_ao(_e107);
-    return _e108;
+    const Gathered _e69 = scale_gathered(_e34.ao, _e34.w);
+    const Gathered _e72 = scale_gathered(_e38.ao, _e38.w);
+    const Gathered _e73 = add_gathered(_e69, _e72);
+    const Gathered _e76 = scale_gathered(_e42.ao, _e42.w);
+    const Gathered _e79 = scale_gathered(_e46.ao, _e46.w);
+    const Gathered _e80 = add_gathered(_e76, _e79);
+    const Gathered _e81 = add_gathered(_e73, _e80);
+    const float _e82 = fallback_weight(_e34, dz_min_1);
+    const float _e83 = fallback_weight(_e38, dz_min_1);
+    const float _e84 = fallback_weight(_e42, dz_min_1);
+    const float _e85 = fallback_weight(_e46, dz_min_1);
+    const Gathered _e87 = scale_gathered(_e34.ao, _e82);
+    const Gathered _e89 = scale_gathered(_e38.ao, _e83);
+    const Gathered _e90 = add_gathered(_e87, _e89);
+    const Gathered _e92 = scale_gathered(_e42.ao, _e84);
+    const Gathered _e94 = scale_gathered(_e46.ao, _e85);
+    const Gathered _e95 = add_gathered(_e92, _e94);
+    const Gathered _e96 = add_gathered(_e90, _e95);
+    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e82 + _e83) + _e84) + _e85));
+    const Gathered _e102 = scale_gathered(_e96, share);
+    const Gathered _e103 = add_gathered(_e81, _e102);
+    const Gathered _e108 = scale_gathered(_e103, (1.0 / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
+    const float4 _e110 = pack_ao(_e108, ConstructTexelSurface(z_1, _e13));
+    return _e110;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
@@ -1309,9 +1388,12 @@ struct SliceDirection {
 struct SliceFrame {
     float n;
     float cos_n;
+    float sin_n;
     float projected_length;
     float low_cos0_;
     float low_cos1_;
+    float low_arc0_;
+    float low_arc1_;
 };
 
 struct SliceAt {
@@ -1359,6 +1441,25 @@ struct AoTap {
     int _end_pad_2;
 };
 
+struct TexelSurface {
+    float z;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 n;
+    int _end_pad_0;
+};
+
+struct UpsampleSource {
+    float z;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 n;
+    int _pad2_0;
+    Gathered ao;
+};
+
 struct UpsampleTap {
     float dz;
     float bilinear;
@@ -1377,7 +1478,6 @@ static const int DOWNSAMPLE = int(2);
 static const uint SLICES = 1u;
 static const uint STEPS = 2u;
 static const float PI = 3.1415927;
-static const float HALF_PI = 1.5707964;
 static const float GRAZING = 1e-6;
 static const float RAY_NEAR_DEPTH = 1.0;
 static const float RAY_FAR_DEPTH = 0.5;
@@ -1433,7 +1533,6 @@ Texture2D<float4> _MainTex : register(t3);
 #endif
 Texture2D<float4> _AOTex : register(t4);
 Texture2D<float4> _ReducedDepthTex : register(t5);
-Texture2D<float4> _ReducedNormalTex : register(t6);
 
 float4 ssaogen_load_depth_tex(int3 p)
 {
@@ -1526,13 +1625,16 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     return slicedirection;
 }
 
-SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4) {
+SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4, float arg5, float arg6, float arg7) {
     SliceFrame ret = (SliceFrame)0;
     ret.n = arg0;
     ret.cos_n = arg1;
-    ret.projected_length = arg2;
-    ret.low_cos0_ = arg3;
-    ret.low_cos1_ = arg4;
+    ret.sin_n = arg2;
+    ret.projected_length = arg3;
+    ret.low_cos0_ = arg4;
+    ret.low_cos1_ = arg5;
+    ret.low_arc0_ = arg6;
+    ret.low_arc1_ = arg7;
     return ret;
 }
 
@@ -1545,8 +1647,10 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_9 = (sign_n * acos(cos_n));
-    const SliceFrame sliceframe = ConstructSliceFrame(n_9, cos_n, lerp(len, 1.0, 0.05), cos((n_9 + HALF_PI)), cos((n_9 - HALF_PI)));
+    float n_10 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_10);
+    float cos_of_n = cos(n_10);
+    const SliceFrame sliceframe = ConstructSliceFrame(n_10, cos_n, sin_n, lerp(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_10) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_10) - PI) * sin_n)) + cos_of_n) * 0.25));
     return sliceframe;
 }
 
@@ -1586,8 +1690,8 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
     float4x4 _e22 = params.inv_proj;
-    float4 h_4 = mul(float4(ndc, ndc_z, 1.0), _e22);
-    return (h_4.xyz / (h_4.w).xxx);
+    float4 h_5 = mul(float4(ndc, ndc_z, 1.0), _e22);
+    return (h_5.xyz / (h_5.w).xxx);
 }
 
 float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
@@ -1748,19 +1852,29 @@ StepSums each_step(SliceSetup g_4, uint slice_3, SliceAt at_1, StepSums sums)
 
 float arc_integral(float h, SliceFrame f)
 {
-    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+    return (((f.cos_n + ((2.0 * h) * f.sin_n)) - cos(((2.0 * h) - f.n))) * 0.25);
 }
 
-float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_)
+float side_visibility(float horizon_cos, float low_cos, float low_arc, float side, SliceFrame f_1)
 {
-    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
-    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
-    const float _e13 = arc_integral(h0_, f_1);
-    const float _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
+    float h_6 = (side * acos(clamp(horizon_cos, -1.0, 1.0)));
+    const float _e10 = arc_integral(h_6, f_1);
+    return ((horizon_cos <= low_cos) ? low_arc : _e10);
 }
 
-float3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_2)
+float slice_visibility(SliceFrame f_2, float horizon_cos0_, float horizon_cos1_)
+{
+    const float _e7 = side_visibility(horizon_cos0_, f_2.low_cos0_, f_2.low_arc0_, 1.0, f_2);
+    const float _e11 = side_visibility(horizon_cos1_, f_2.low_cos1_, f_2.low_arc1_, -1.0, f_2);
+    return (f_2.projected_length * (_e7 + _e11));
+}
+
+float slice_unoccluded(SliceFrame f_3)
+{
+    return (f_3.projected_length * (f_3.low_arc0_ + f_3.low_arc1_));
+}
+
+float3 slice_bent_normal(SliceFrame f_4, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_2)
 {
     return (0.0).xxx;
 }
@@ -1788,9 +1902,9 @@ SliceSums slice_sums(SliceSetup g_5, uint slice_4, SliceSums acc_2)
     const SliceFrame _e7 = slice_frame(g_5.n, g_5.view_vec, _e3.ortho_dir);
     const StepSums _e15 = each_step(g_5, slice_4, ConstructSliceAt(_e3, _e7.low_cos0_, _e7.low_cos1_), ConstructStepSums(_e7.low_cos0_, _e7.low_cos1_, acc_2.bleed));
     const float _e19 = slice_visibility(_e7, _e15.cos0_, _e15.cos1_);
-    const float _e24 = slice_visibility(_e7, _e7.low_cos0_, _e7.low_cos1_);
-    const float3 _e32 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
-    const SliceSums slicesums = ConstructSliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e24), _e15.bleed, (acc_2.bent + _e32));
+    const float _e22 = slice_unoccluded(_e7);
+    const float3 _e30 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
+    const SliceSums slicesums = ConstructSliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e22), _e15.bleed, (acc_2.bent + _e30));
     return slicesums;
 }
 
@@ -2064,20 +2178,35 @@ Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
     return gathered_4;
 }
 
-float2 pack_ao(Gathered g_8)
+float2 octahedral_fold(float3 n_8)
 {
-    return float2(g_8.occlusion, 1.0);
+    float2 p_7 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
+    float2 sign_p = ((p_7 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
+    return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float2 sky_texel()
+float3 octahedral_unfold(float2 e)
 {
-    return (0.0).xx;
+    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_11.z), 0.0);
+    return normalize(float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z));
+}
+
+float4 pack_ao(Gathered g_8, TexelSurface surface)
+{
+    const float2 _e4 = octahedral_fold(surface.n);
+    return float4(surface.z, _e4, g_8.occlusion);
+}
+
+float4 sky_texel()
+{
+    return (0.0).xxxx;
 }
 
 Gathered load_ao(int2 px_8)
 {
     float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
-    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
+    const Gathered gathered_5 = ConstructGathered(_e3.w, (0.0).xxx, (0.0).xxx);
     return gathered_5;
 }
 
@@ -2091,8 +2220,39 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
 AoTap load_ao_tap(int2 px_9)
 {
     float4 texel_3 = _AOTex.Load(int3(px_9, int(0)));
-    const AoTap aotap = ConstructAoTap(ConstructGathered(texel_3.x, (0.0).xxx, (0.0).xxx), texel_3.y);
+    const AoTap aotap = ConstructAoTap(ConstructGathered(texel_3.w, (0.0).xxx, (0.0).xxx), ((texel_3.x != 0.0) ? 1.0 : 0.0));
     return aotap;
+}
+
+TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
+    TexelSurface ret = (TexelSurface)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    return ret;
+}
+
+TexelSurface texel_surface(int2 px_10)
+{
+    float4 texel_4 = _AOTex.Load(int3(px_10, int(0)));
+    const float3 _e6 = octahedral_unfold(texel_4.yz);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e6);
+    return texelsurface;
+}
+
+UpsampleSource ConstructUpsampleSource(float arg0, float3 arg1, Gathered arg2) {
+    UpsampleSource ret = (UpsampleSource)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    ret.ao = arg2;
+    return ret;
+}
+
+UpsampleSource upsample_source(int2 h_1)
+{
+    float4 texel_5 = _AOTex.Load(int3(h_1, int(0)));
+    const float3 _e6 = octahedral_unfold(texel_5.yz);
+    const UpsampleSource upsamplesource = ConstructUpsampleSource(texel_5.x, _e6, ConstructGathered(texel_5.w, (0.0).xxx, (0.0).xxx));
+    return upsamplesource;
 }
 
 float3 light_factor(float3 visibility, float3 color)
@@ -2100,19 +2260,19 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_10)
+float3 bounced(float visibility_1, int2 px_11)
 {
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_1, int i_1)
+int2 block_texel(int2 h_2, int i_1)
 {
-    int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_1))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
+    int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
     return min(asint(asuint(middle) + asuint(int2((i_1 & int(1)), (i_1 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
-int downsample_choice(int2 h_2)
+int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
@@ -2120,8 +2280,8 @@ int downsample_choice(int2 h_2)
     bool local_4 = (bool)0;
     bool local_5 = (bool)0;
 
-    bool nearest = ((asint(asuint(h_2.x) + asuint(h_2.y)) & int(1)) == int(0));
-    const int2 _e11 = block_texel(h_2, int(0));
+    bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
+    const int2 _e11 = block_texel(h_3, int(0));
     const float _e12 = load_depth(_e11);
     best_depth = _e12;
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
@@ -2141,7 +2301,7 @@ int downsample_choice(int2 h_2)
         }
         {
             int _e19 = i_2;
-            const int2 _e20 = block_texel(h_2, _e19);
+            const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
             const bool _e23 = nearer(_e22, _e21);
@@ -2178,10 +2338,10 @@ int naga_f2i32(float value) {
     return int(clamp(value, -2147483600.0, 2147483500.0));
 }
 
-int2 downsample_source(int2 h_3)
+int2 downsample_source(int2 h_4)
 {
-    float4 _e3 = _ReducedDepthTex.Load(int3(h_3, int(0)));
-    const int2 _e6 = block_texel(h_3, naga_f2i32(_e3.y));
+    float4 _e3 = _ReducedDepthTex.Load(int3(h_4, int(0)));
+    const int2 _e6 = block_texel(h_4, naga_f2i32(_e3.y));
     return _e6;
 }
 
@@ -2194,26 +2354,23 @@ UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float ar
     return ret;
 }
 
-UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_3, float z, float3 n_8)
+UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float z, float3 n_9)
 {
-    int2 h_5 = clamp(asint(asuint(base) + asuint(o)), (int(0)).xx, asint(asuint(reduced_size) - asuint((int(1)).xx)));
-    float4 reduced_texel = _ReducedNormalTex.Load(int3(h_5, int(0)));
-    float bilinear = (lerp((1.0 - f_3.x), f_3.x, float(o.x)) * lerp((1.0 - f_3.y), f_3.y, float(o.y)));
-    float hz = reduced_texel.w;
-    if ((hz == 0.0)) {
-        const Gathered _e34 = nothing_gathered();
-        const UpsampleTap upsampletap = ConstructUpsampleTap(3.4e38, bilinear, _e34, 0.0);
+    int2 h_7 = clamp(asint(asuint(base) + asuint(o)), (int(0)).xx, asint(asuint(reduced_size) - asuint((int(1)).xx)));
+    const UpsampleSource _e13 = upsample_source(h_7);
+    float bilinear = (lerp((1.0 - f_5.x), f_5.x, float(o.x)) * lerp((1.0 - f_5.y), f_5.y, float(o.y)));
+    if ((_e13.z == 0.0)) {
+        const Gathered _e32 = nothing_gathered();
+        const UpsampleTap upsampletap = ConstructUpsampleTap(3.4e38, bilinear, _e32, 0.0);
         return upsampletap;
     }
-    float dz = (abs((hz - z)) / max(abs(z), 1e-30));
-    const float3 _e44 = decode_normal(reduced_texel);
+    float dz = (abs((_e13.z - z)) / max(abs(z), 1e-30));
     float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
-    float c = clamp(dot(_e44, n_8), 0.0, 1.0);
+    float c = clamp(dot(_e13.n, n_9), 0.0, 1.0);
     float c2_ = (c * c);
     float c4_ = (c2_ * c2_);
     float w_normal = (c4_ * c4_);
-    const Gathered _e58 = load_ao(h_5);
-    const UpsampleTap upsampletap_1 = ConstructUpsampleTap(dz, bilinear, _e58, ((bilinear * w_depth) * w_normal));
+    const UpsampleTap upsampletap_1 = ConstructUpsampleTap(dz, bilinear, _e13.ao, ((bilinear * w_depth) * w_normal));
     return upsampletap_1;
 }
 
@@ -2277,7 +2434,7 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     return _e22;
 }
 
-float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
+float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
 {
     float4 frag_coord_2 = fragmentinput_ao.frag_coord_9;
     const int2 _e1 = pixel_of(frag_coord_2);
@@ -2285,17 +2442,17 @@ float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
     if (_e4) {
-        const float2 _e5 = sky_texel();
+        const float4 _e5 = sky_texel();
         return _e5;
     }
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e12 = load_normal(_e1);
     const Gathered _e13 = gather(_e1, _e2, _e11, _e12);
-    const float2 _e24 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent));
-    return _e24;
+    const float4 _e26 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent), ConstructTexelSurface(_e11.z, _e12));
+    return _e26;
 }
 
-float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_3 = fragmentinput_blur.frag_coord_10;
     Gathered sum = (Gathered)0;
@@ -2307,7 +2464,7 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const int2 _e2 = gbuffer_size();
     const AoTap _e3 = load_ao_tap(_e1);
     if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
+        const float4 _e7 = sky_texel();
         return _e7;
     }
     const Gathered _e8 = nothing_gathered();
@@ -2347,10 +2504,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
                 {
                     int _e22 = x;
                     int _e23 = y;
-                    int2 t_3 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
-                    const bool _e26 = in_image(t_3, _e2);
+                    int2 t_4 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
+                    const bool _e26 = in_image(t_4, _e2);
                     float inside = (_e26 ? 1.0 : 0.0);
-                    const AoTap _e36 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+                    const AoTap _e36 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
                     Gathered _e37 = sum;
                     const Gathered _e39 = scale_gathered(_e36.ao, inside);
                     const Gathered _e40 = add_gathered(_e37, _e39);
@@ -2364,11 +2521,12 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     Gathered _e51 = sum;
     float _e52 = count;
     const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const float2 _e56 = pack_ao(_e55);
-    return _e56;
+    const TexelSurface _e56 = texel_surface(_e1);
+    const float4 _e57 = pack_ao(_e55, _e56);
+    return _e57;
 }
 
-float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
+float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 {
     float4 frag_coord_4 = fragmentinput_upsample.frag_coord_11;
     const int2 _e1 = pixel_of(frag_coord_4);
@@ -2376,7 +2534,7 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
     if (_e4) {
-        const float2 _e5 = sky_texel();
+        const float4 _e5 = sky_texel();
         return _e5;
     }
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
@@ -2384,43 +2542,43 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     const float3 _e13 = load_normal(_e1);
     float2 at_2 = (((float2(_e1) + (0.5).xx) / (2.0).xx) - (0.5).xx);
     int2 base_2 = naga_f2i32(floor(at_2));
-    float2 f_4 = (at_2 - floor(at_2));
-    int2 reduced_size_2 = int2(NagaDimensions2D(_ReducedNormalTex));
-    const UpsampleTap _e34 = upsample_tap(base_2, int2(int(0), int(0)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e38 = upsample_tap(base_2, int2(int(1), int(0)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e42 = upsample_tap(base_2, int2(int(0), int(1)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e46 = upsample_tap(base_2, int2(int(1), int(1)), reduced_size_2, f_4, z_1, _e13);
+    float2 f_6 = (at_2 - floor(at_2));
+    int2 reduced_size_2 = int2(NagaDimensions2D(_AOTex));
+    const UpsampleTap _e34 = upsample_tap(base_2, int2(int(0), int(0)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e38 = upsample_tap(base_2, int2(int(1), int(0)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e42 = upsample_tap(base_2, int2(int(0), int(1)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e46 = upsample_tap(base_2, int2(int(1), int(1)), reduced_size_2, f_6, z_1, _e13);
     float dz_min_1 = min(min(_e34.dz, _e38.dz), min(_e42.dz, _e46.dz));
     if (!((dz_min_1 < 3.4e38))) {
         const Gathered _e57 = nothing_gathered();
-        const float2 _e58 = pack_ao(_e57);
-        return _e58;
+        const float4 _e59 = pack_ao(_e57, ConstructTexelSurface(z_1, _e13));
+        return _e59;
     }
     float weight_1 = (((_e34.w + _e38.w) + _e42.w) + _e46.w);
-    const Gathered _e68 = scale_gathered(_e34.ao, _e34.w);
-    const Gathered _e71 = scale_gathered(_e38.ao, _e38.w);
-    const Gathered _e72 = add_gathered(_e68, _e71);
-    const Gathered _e75 = scale_gathered(_e42.ao, _e42.w);
-    const Gathered _e78 = scale_gathered(_e46.ao, _e46.w);
-    const Gathered _e79 = add_gathered(_e75, _e78);
-    const Gathered _e80 = add_gathered(_e72, _e79);
-    const float _e81 = fallback_weight(_e34, dz_min_1);
-    const float _e82 = fallback_weight(_e38, dz_min_1);
-    const float _e83 = fallback_weight(_e42, dz_min_1);
-    const float _e84 = fallback_weight(_e46, dz_min_1);
-    const Gathered _e86 = scale_gathered(_e34.ao, _e81);
-    const Gathered _e88 = scale_gathered(_e38.ao, _e82);
-    const Gathered _e89 = add_gathered(_e86, _e88);
-    const Gathered _e91 = scale_gathered(_e42.ao, _e83);
-    const Gathered _e93 = scale_gathered(_e46.ao, _e84);
-    const Gathered _e94 = add_gathered(_e91, _e93);
-    const Gathered _e95 = add_gathered(_e89, _e94);
-    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e81 + _e82) + _e83) + _e84));
-    const Gathered _e101 = scale_gathered(_e95, share);
-    const Gathered _e102 = add_gathered(_e80, _e101);
-    const Gathered _e107 = scale_gathered(_e102, (1.0 / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
-    const float2 _e108 = pack_ao(_e107);
-    return _e108;
+    const Gathered _e69 = scale_gathered(_e34.ao, _e34.w);
+    const Gathered _e72 = scale_gathered(_e38.ao, _e38.w);
+    const Gathered _e73 = add_gathered(_e69, _e72);
+    const Gathered _e76 = scale_gathered(_e42.ao, _e42.w);
+    const Gathered _e79 = scale_gathered(_e46.ao, _e46.w);
+    const Gathered _e80 = add_gathered(_e76, _e79);
+    const Gathered _e81 = add_gathered(_e73, _e80);
+    const float _e82 = fallback_weight(_e34, dz_min_1);
+    const float _e83 = fallback_weight(_e38, dz_min_1);
+    const float _e84 = fallback_weight(_e42, dz_min_1);
+    const float _e85 = fallback_weight(_e46, dz_min_1);
+    const Gathered _e87 = scale_gathered(_e34.ao, _e82);
+    const Gathered _e89 = scale_gathered(_e38.ao, _e83);
+    const Gathered _e90 = add_gathered(_e87, _e89);
+    const Gathered _e92 = scale_gathered(_e42.ao, _e84);
+    const Gathered _e94 = scale_gathered(_e46.ao, _e85);
+    const Gathered _e95 = add_gathered(_e92, _e94);
+    const Gathered _e96 = add_gathered(_e90, _e95);
+    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e82 + _e83) + _e84) + _e85));
+    const Gathered _e102 = scale_gathered(_e96, share);
+    const Gathered _e103 = add_gathered(_e81, _e102);
+    const Gathered _e108 = scale_gathered(_e103, (1.0 / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
+    const float4 _e110 = pack_ao(_e108, ConstructTexelSurface(z_1, _e13));
+    return _e110;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
@@ -2512,9 +2670,12 @@ struct SliceDirection {
 struct SliceFrame {
     float n;
     float cos_n;
+    float sin_n;
     float projected_length;
     float low_cos0_;
     float low_cos1_;
+    float low_arc0_;
+    float low_arc1_;
 };
 
 struct SliceAt {
@@ -2562,6 +2723,25 @@ struct AoTap {
     int _end_pad_2;
 };
 
+struct TexelSurface {
+    float z;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 n;
+    int _end_pad_0;
+};
+
+struct UpsampleSource {
+    float z;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 n;
+    int _pad2_0;
+    Gathered ao;
+};
+
 struct UpsampleTap {
     float dz;
     float bilinear;
@@ -2580,7 +2760,6 @@ static const int DOWNSAMPLE = int(2);
 static const uint SLICES = 1u;
 static const uint STEPS = 2u;
 static const float PI = 3.1415927;
-static const float HALF_PI = 1.5707964;
 static const float GRAZING = 1e-6;
 static const float RAY_NEAR_DEPTH = 1.0;
 static const float RAY_FAR_DEPTH = 0.5;
@@ -2636,7 +2815,6 @@ Texture2D<float4> _MainTex : register(t3);
 #endif
 Texture2D<float4> _AOTex : register(t4);
 Texture2D<float4> _ReducedDepthTex : register(t5);
-Texture2D<float4> _ReducedNormalTex : register(t6);
 
 float4 ssaogen_load_depth_tex(int3 p)
 {
@@ -2729,13 +2907,16 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     return slicedirection;
 }
 
-SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4) {
+SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4, float arg5, float arg6, float arg7) {
     SliceFrame ret = (SliceFrame)0;
     ret.n = arg0;
     ret.cos_n = arg1;
-    ret.projected_length = arg2;
-    ret.low_cos0_ = arg3;
-    ret.low_cos1_ = arg4;
+    ret.sin_n = arg2;
+    ret.projected_length = arg3;
+    ret.low_cos0_ = arg4;
+    ret.low_cos1_ = arg5;
+    ret.low_arc0_ = arg6;
+    ret.low_arc1_ = arg7;
     return ret;
 }
 
@@ -2748,8 +2929,10 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_9 = (sign_n * acos(cos_n));
-    const SliceFrame sliceframe = ConstructSliceFrame(n_9, cos_n, lerp(len, 1.0, 0.05), cos((n_9 + HALF_PI)), cos((n_9 - HALF_PI)));
+    float n_10 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_10);
+    float cos_of_n = cos(n_10);
+    const SliceFrame sliceframe = ConstructSliceFrame(n_10, cos_n, sin_n, lerp(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_10) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_10) - PI) * sin_n)) + cos_of_n) * 0.25));
     return sliceframe;
 }
 
@@ -2789,8 +2972,8 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
     float4x4 _e22 = params.inv_proj;
-    float4 h_4 = mul(float4(ndc, ndc_z, 1.0), _e22);
-    return (h_4.xyz / (h_4.w).xxx);
+    float4 h_5 = mul(float4(ndc, ndc_z, 1.0), _e22);
+    return (h_5.xyz / (h_5.w).xxx);
 }
 
 float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
@@ -2951,19 +3134,29 @@ StepSums each_step(SliceSetup g_4, uint slice_3, SliceAt at_1, StepSums sums)
 
 float arc_integral(float h, SliceFrame f)
 {
-    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+    return (((f.cos_n + ((2.0 * h) * f.sin_n)) - cos(((2.0 * h) - f.n))) * 0.25);
 }
 
-float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_)
+float side_visibility(float horizon_cos, float low_cos, float low_arc, float side, SliceFrame f_1)
 {
-    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
-    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
-    const float _e13 = arc_integral(h0_, f_1);
-    const float _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
+    float h_6 = (side * acos(clamp(horizon_cos, -1.0, 1.0)));
+    const float _e10 = arc_integral(h_6, f_1);
+    return ((horizon_cos <= low_cos) ? low_arc : _e10);
 }
 
-float3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_2)
+float slice_visibility(SliceFrame f_2, float horizon_cos0_, float horizon_cos1_)
+{
+    const float _e7 = side_visibility(horizon_cos0_, f_2.low_cos0_, f_2.low_arc0_, 1.0, f_2);
+    const float _e11 = side_visibility(horizon_cos1_, f_2.low_cos1_, f_2.low_arc1_, -1.0, f_2);
+    return (f_2.projected_length * (_e7 + _e11));
+}
+
+float slice_unoccluded(SliceFrame f_3)
+{
+    return (f_3.projected_length * (f_3.low_arc0_ + f_3.low_arc1_));
+}
+
+float3 slice_bent_normal(SliceFrame f_4, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_2)
 {
     return (0.0).xxx;
 }
@@ -2991,9 +3184,9 @@ SliceSums slice_sums(SliceSetup g_5, uint slice_4, SliceSums acc_2)
     const SliceFrame _e7 = slice_frame(g_5.n, g_5.view_vec, _e3.ortho_dir);
     const StepSums _e15 = each_step(g_5, slice_4, ConstructSliceAt(_e3, _e7.low_cos0_, _e7.low_cos1_), ConstructStepSums(_e7.low_cos0_, _e7.low_cos1_, acc_2.bleed));
     const float _e19 = slice_visibility(_e7, _e15.cos0_, _e15.cos1_);
-    const float _e24 = slice_visibility(_e7, _e7.low_cos0_, _e7.low_cos1_);
-    const float3 _e32 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
-    const SliceSums slicesums = ConstructSliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e24), _e15.bleed, (acc_2.bent + _e32));
+    const float _e22 = slice_unoccluded(_e7);
+    const float3 _e30 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
+    const SliceSums slicesums = ConstructSliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e22), _e15.bleed, (acc_2.bent + _e30));
     return slicesums;
 }
 
@@ -3267,20 +3460,35 @@ Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
     return gathered_4;
 }
 
-float2 pack_ao(Gathered g_8)
+float2 octahedral_fold(float3 n_8)
 {
-    return float2(g_8.occlusion, 1.0);
+    float2 p_7 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
+    float2 sign_p = ((p_7 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
+    return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float2 sky_texel()
+float3 octahedral_unfold(float2 e)
 {
-    return (0.0).xx;
+    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_11.z), 0.0);
+    return normalize(float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z));
+}
+
+float4 pack_ao(Gathered g_8, TexelSurface surface)
+{
+    const float2 _e4 = octahedral_fold(surface.n);
+    return float4(surface.z, _e4, g_8.occlusion);
+}
+
+float4 sky_texel()
+{
+    return (0.0).xxxx;
 }
 
 Gathered load_ao(int2 px_8)
 {
     float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
-    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
+    const Gathered gathered_5 = ConstructGathered(_e3.w, (0.0).xxx, (0.0).xxx);
     return gathered_5;
 }
 
@@ -3294,8 +3502,39 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
 AoTap load_ao_tap(int2 px_9)
 {
     float4 texel_3 = _AOTex.Load(int3(px_9, int(0)));
-    const AoTap aotap = ConstructAoTap(ConstructGathered(texel_3.x, (0.0).xxx, (0.0).xxx), texel_3.y);
+    const AoTap aotap = ConstructAoTap(ConstructGathered(texel_3.w, (0.0).xxx, (0.0).xxx), ((texel_3.x != 0.0) ? 1.0 : 0.0));
     return aotap;
+}
+
+TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
+    TexelSurface ret = (TexelSurface)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    return ret;
+}
+
+TexelSurface texel_surface(int2 px_10)
+{
+    float4 texel_4 = _AOTex.Load(int3(px_10, int(0)));
+    const float3 _e6 = octahedral_unfold(texel_4.yz);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e6);
+    return texelsurface;
+}
+
+UpsampleSource ConstructUpsampleSource(float arg0, float3 arg1, Gathered arg2) {
+    UpsampleSource ret = (UpsampleSource)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    ret.ao = arg2;
+    return ret;
+}
+
+UpsampleSource upsample_source(int2 h_1)
+{
+    float4 texel_5 = _AOTex.Load(int3(h_1, int(0)));
+    const float3 _e6 = octahedral_unfold(texel_5.yz);
+    const UpsampleSource upsamplesource = ConstructUpsampleSource(texel_5.x, _e6, ConstructGathered(texel_5.w, (0.0).xxx, (0.0).xxx));
+    return upsamplesource;
 }
 
 float3 light_factor(float3 visibility, float3 color)
@@ -3303,19 +3542,19 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_10)
+float3 bounced(float visibility_1, int2 px_11)
 {
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_1, int i_1)
+int2 block_texel(int2 h_2, int i_1)
 {
-    int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_1))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
+    int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
     return min(asint(asuint(middle) + asuint(int2((i_1 & int(1)), (i_1 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
-int downsample_choice(int2 h_2)
+int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
@@ -3323,8 +3562,8 @@ int downsample_choice(int2 h_2)
     bool local_4 = (bool)0;
     bool local_5 = (bool)0;
 
-    bool nearest = ((asint(asuint(h_2.x) + asuint(h_2.y)) & int(1)) == int(0));
-    const int2 _e11 = block_texel(h_2, int(0));
+    bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
+    const int2 _e11 = block_texel(h_3, int(0));
     const float _e12 = load_depth(_e11);
     best_depth = _e12;
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
@@ -3344,7 +3583,7 @@ int downsample_choice(int2 h_2)
         }
         {
             int _e19 = i_2;
-            const int2 _e20 = block_texel(h_2, _e19);
+            const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
             const bool _e23 = nearer(_e22, _e21);
@@ -3381,10 +3620,10 @@ int naga_f2i32(float value) {
     return int(clamp(value, -2147483600.0, 2147483500.0));
 }
 
-int2 downsample_source(int2 h_3)
+int2 downsample_source(int2 h_4)
 {
-    float4 _e3 = _ReducedDepthTex.Load(int3(h_3, int(0)));
-    const int2 _e6 = block_texel(h_3, naga_f2i32(_e3.y));
+    float4 _e3 = _ReducedDepthTex.Load(int3(h_4, int(0)));
+    const int2 _e6 = block_texel(h_4, naga_f2i32(_e3.y));
     return _e6;
 }
 
@@ -3397,26 +3636,23 @@ UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float ar
     return ret;
 }
 
-UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_3, float z, float3 n_8)
+UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float z, float3 n_9)
 {
-    int2 h_5 = clamp(asint(asuint(base) + asuint(o)), (int(0)).xx, asint(asuint(reduced_size) - asuint((int(1)).xx)));
-    float4 reduced_texel = _ReducedNormalTex.Load(int3(h_5, int(0)));
-    float bilinear = (lerp((1.0 - f_3.x), f_3.x, float(o.x)) * lerp((1.0 - f_3.y), f_3.y, float(o.y)));
-    float hz = reduced_texel.w;
-    if ((hz == 0.0)) {
-        const Gathered _e34 = nothing_gathered();
-        const UpsampleTap upsampletap = ConstructUpsampleTap(3.4e38, bilinear, _e34, 0.0);
+    int2 h_7 = clamp(asint(asuint(base) + asuint(o)), (int(0)).xx, asint(asuint(reduced_size) - asuint((int(1)).xx)));
+    const UpsampleSource _e13 = upsample_source(h_7);
+    float bilinear = (lerp((1.0 - f_5.x), f_5.x, float(o.x)) * lerp((1.0 - f_5.y), f_5.y, float(o.y)));
+    if ((_e13.z == 0.0)) {
+        const Gathered _e32 = nothing_gathered();
+        const UpsampleTap upsampletap = ConstructUpsampleTap(3.4e38, bilinear, _e32, 0.0);
         return upsampletap;
     }
-    float dz = (abs((hz - z)) / max(abs(z), 1e-30));
-    const float3 _e44 = decode_normal(reduced_texel);
+    float dz = (abs((_e13.z - z)) / max(abs(z), 1e-30));
     float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
-    float c = clamp(dot(_e44, n_8), 0.0, 1.0);
+    float c = clamp(dot(_e13.n, n_9), 0.0, 1.0);
     float c2_ = (c * c);
     float c4_ = (c2_ * c2_);
     float w_normal = (c4_ * c4_);
-    const Gathered _e58 = load_ao(h_5);
-    const UpsampleTap upsampletap_1 = ConstructUpsampleTap(dz, bilinear, _e58, ((bilinear * w_depth) * w_normal));
+    const UpsampleTap upsampletap_1 = ConstructUpsampleTap(dz, bilinear, _e13.ao, ((bilinear * w_depth) * w_normal));
     return upsampletap_1;
 }
 
@@ -3480,7 +3716,7 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     return _e22;
 }
 
-float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
+float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
 {
     float4 frag_coord_2 = fragmentinput_ao.frag_coord_9;
     const int2 _e1 = pixel_of(frag_coord_2);
@@ -3488,17 +3724,17 @@ float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
     if (_e4) {
-        const float2 _e5 = sky_texel();
+        const float4 _e5 = sky_texel();
         return _e5;
     }
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e12 = load_normal(_e1);
     const Gathered _e13 = gather(_e1, _e2, _e11, _e12);
-    const float2 _e24 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent));
-    return _e24;
+    const float4 _e26 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent), ConstructTexelSurface(_e11.z, _e12));
+    return _e26;
 }
 
-float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_3 = fragmentinput_blur.frag_coord_10;
     Gathered sum = (Gathered)0;
@@ -3510,7 +3746,7 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const int2 _e2 = gbuffer_size();
     const AoTap _e3 = load_ao_tap(_e1);
     if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
+        const float4 _e7 = sky_texel();
         return _e7;
     }
     const Gathered _e8 = nothing_gathered();
@@ -3550,10 +3786,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
                 {
                     int _e22 = x;
                     int _e23 = y;
-                    int2 t_3 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
-                    const bool _e26 = in_image(t_3, _e2);
+                    int2 t_4 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
+                    const bool _e26 = in_image(t_4, _e2);
                     float inside = (_e26 ? 1.0 : 0.0);
-                    const AoTap _e36 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+                    const AoTap _e36 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
                     Gathered _e37 = sum;
                     const Gathered _e39 = scale_gathered(_e36.ao, inside);
                     const Gathered _e40 = add_gathered(_e37, _e39);
@@ -3567,11 +3803,12 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     Gathered _e51 = sum;
     float _e52 = count;
     const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const float2 _e56 = pack_ao(_e55);
-    return _e56;
+    const TexelSurface _e56 = texel_surface(_e1);
+    const float4 _e57 = pack_ao(_e55, _e56);
+    return _e57;
 }
 
-float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
+float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 {
     float4 frag_coord_4 = fragmentinput_upsample.frag_coord_11;
     const int2 _e1 = pixel_of(frag_coord_4);
@@ -3579,7 +3816,7 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
     if (_e4) {
-        const float2 _e5 = sky_texel();
+        const float4 _e5 = sky_texel();
         return _e5;
     }
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
@@ -3587,43 +3824,43 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     const float3 _e13 = load_normal(_e1);
     float2 at_2 = (((float2(_e1) + (0.5).xx) / (2.0).xx) - (0.5).xx);
     int2 base_2 = naga_f2i32(floor(at_2));
-    float2 f_4 = (at_2 - floor(at_2));
-    int2 reduced_size_2 = int2(NagaDimensions2D(_ReducedNormalTex));
-    const UpsampleTap _e34 = upsample_tap(base_2, int2(int(0), int(0)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e38 = upsample_tap(base_2, int2(int(1), int(0)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e42 = upsample_tap(base_2, int2(int(0), int(1)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e46 = upsample_tap(base_2, int2(int(1), int(1)), reduced_size_2, f_4, z_1, _e13);
+    float2 f_6 = (at_2 - floor(at_2));
+    int2 reduced_size_2 = int2(NagaDimensions2D(_AOTex));
+    const UpsampleTap _e34 = upsample_tap(base_2, int2(int(0), int(0)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e38 = upsample_tap(base_2, int2(int(1), int(0)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e42 = upsample_tap(base_2, int2(int(0), int(1)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e46 = upsample_tap(base_2, int2(int(1), int(1)), reduced_size_2, f_6, z_1, _e13);
     float dz_min_1 = min(min(_e34.dz, _e38.dz), min(_e42.dz, _e46.dz));
     if (!((dz_min_1 < 3.4e38))) {
         const Gathered _e57 = nothing_gathered();
-        const float2 _e58 = pack_ao(_e57);
-        return _e58;
+        const float4 _e59 = pack_ao(_e57, ConstructTexelSurface(z_1, _e13));
+        return _e59;
     }
     float weight_1 = (((_e34.w + _e38.w) + _e42.w) + _e46.w);
-    const Gathered _e68 = scale_gathered(_e34.ao, _e34.w);
-    const Gathered _e71 = scale_gathered(_e38.ao, _e38.w);
-    const Gathered _e72 = add_gathered(_e68, _e71);
-    const Gathered _e75 = scale_gathered(_e42.ao, _e42.w);
-    const Gathered _e78 = scale_gathered(_e46.ao, _e46.w);
-    const Gathered _e79 = add_gathered(_e75, _e78);
-    const Gathered _e80 = add_gathered(_e72, _e79);
-    const float _e81 = fallback_weight(_e34, dz_min_1);
-    const float _e82 = fallback_weight(_e38, dz_min_1);
-    const float _e83 = fallback_weight(_e42, dz_min_1);
-    const float _e84 = fallback_weight(_e46, dz_min_1);
-    const Gathered _e86 = scale_gathered(_e34.ao, _e81);
-    const Gathered _e88 = scale_gathered(_e38.ao, _e82);
-    const Gathered _e89 = add_gathered(_e86, _e88);
-    const Gathered _e91 = scale_gathered(_e42.ao, _e83);
-    const Gathered _e93 = scale_gathered(_e46.ao, _e84);
-    const Gathered _e94 = add_gathered(_e91, _e93);
-    const Gathered _e95 = add_gathered(_e89, _e94);
-    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e81 + _e82) + _e83) + _e84));
-    const Gathered _e101 = scale_gathered(_e95, share);
-    const Gathered _e102 = add_gathered(_e80, _e101);
-    const Gathered _e107 = scale_gathered(_e102, (1.0 / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
-    const float2 _e108 = pack_ao(_e107);
-    return _e108;
+    const Gathered _e69 = scale_gathered(_e34.ao, _e34.w);
+    const Gathered _e72 = scale_gathered(_e38.ao, _e38.w);
+    const Gathered _e73 = add_gathered(_e69, _e72);
+    const Gathered _e76 = scale_gathered(_e42.ao, _e42.w);
+    const Gathered _e79 = scale_gathered(_e46.ao, _e46.w);
+    const Gathered _e80 = add_gathered(_e76, _e79);
+    const Gathered _e81 = add_gathered(_e73, _e80);
+    const float _e82 = fallback_weight(_e34, dz_min_1);
+    const float _e83 = fallback_weight(_e38, dz_min_1);
+    const float _e84 = fallback_weight(_e42, dz_min_1);
+    const float _e85 = fallback_weight(_e46, dz_min_1);
+    const Gathered _e87 = scale_gathered(_e34.ao, _e82);
+    const Gathered _e89 = scale_gathered(_e38.ao, _e83);
+    const Gathered _e90 = add_gathered(_e87, _e89);
+    const Gathered _e92 = scale_gathered(_e42.ao, _e84);
+    const Gathered _e94 = scale_gathered(_e46.ao, _e85);
+    const Gathered _e95 = add_gathered(_e92, _e94);
+    const Gathered _e96 = add_gathered(_e90, _e95);
+    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e82 + _e83) + _e84) + _e85));
+    const Gathered _e102 = scale_gathered(_e96, share);
+    const Gathered _e103 = add_gathered(_e81, _e102);
+    const Gathered _e108 = scale_gathered(_e103, (1.0 / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
+    const float4 _e110 = pack_ao(_e108, ConstructTexelSurface(z_1, _e13));
+    return _e110;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
@@ -3715,9 +3952,12 @@ struct SliceDirection {
 struct SliceFrame {
     float n;
     float cos_n;
+    float sin_n;
     float projected_length;
     float low_cos0_;
     float low_cos1_;
+    float low_arc0_;
+    float low_arc1_;
 };
 
 struct SliceAt {
@@ -3765,6 +4005,25 @@ struct AoTap {
     int _end_pad_2;
 };
 
+struct TexelSurface {
+    float z;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 n;
+    int _end_pad_0;
+};
+
+struct UpsampleSource {
+    float z;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 n;
+    int _pad2_0;
+    Gathered ao;
+};
+
 struct UpsampleTap {
     float dz;
     float bilinear;
@@ -3783,7 +4042,6 @@ static const int DOWNSAMPLE = int(2);
 static const uint SLICES = 1u;
 static const uint STEPS = 2u;
 static const float PI = 3.1415927;
-static const float HALF_PI = 1.5707964;
 static const float GRAZING = 1e-6;
 static const float RAY_NEAR_DEPTH = 1.0;
 static const float RAY_FAR_DEPTH = 0.5;
@@ -3839,7 +4097,6 @@ Texture2D<float4> _MainTex : register(t3);
 #endif
 Texture2D<float4> _AOTex : register(t4);
 Texture2D<float4> _ReducedDepthTex : register(t5);
-Texture2D<float4> _ReducedNormalTex : register(t6);
 
 float4 ssaogen_load_depth_tex(int3 p)
 {
@@ -3932,13 +4189,16 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     return slicedirection;
 }
 
-SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4) {
+SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4, float arg5, float arg6, float arg7) {
     SliceFrame ret = (SliceFrame)0;
     ret.n = arg0;
     ret.cos_n = arg1;
-    ret.projected_length = arg2;
-    ret.low_cos0_ = arg3;
-    ret.low_cos1_ = arg4;
+    ret.sin_n = arg2;
+    ret.projected_length = arg3;
+    ret.low_cos0_ = arg4;
+    ret.low_cos1_ = arg5;
+    ret.low_arc0_ = arg6;
+    ret.low_arc1_ = arg7;
     return ret;
 }
 
@@ -3951,8 +4211,10 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_9 = (sign_n * acos(cos_n));
-    const SliceFrame sliceframe = ConstructSliceFrame(n_9, cos_n, lerp(len, 1.0, 0.05), cos((n_9 + HALF_PI)), cos((n_9 - HALF_PI)));
+    float n_10 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_10);
+    float cos_of_n = cos(n_10);
+    const SliceFrame sliceframe = ConstructSliceFrame(n_10, cos_n, sin_n, lerp(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_10) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_10) - PI) * sin_n)) + cos_of_n) * 0.25));
     return sliceframe;
 }
 
@@ -3992,8 +4254,8 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
     float4x4 _e22 = params.inv_proj;
-    float4 h_4 = mul(float4(ndc, ndc_z, 1.0), _e22);
-    return (h_4.xyz / (h_4.w).xxx);
+    float4 h_5 = mul(float4(ndc, ndc_z, 1.0), _e22);
+    return (h_5.xyz / (h_5.w).xxx);
 }
 
 float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
@@ -4154,19 +4416,29 @@ StepSums each_step(SliceSetup g_4, uint slice_3, SliceAt at_1, StepSums sums)
 
 float arc_integral(float h, SliceFrame f)
 {
-    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+    return (((f.cos_n + ((2.0 * h) * f.sin_n)) - cos(((2.0 * h) - f.n))) * 0.25);
 }
 
-float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_)
+float side_visibility(float horizon_cos, float low_cos, float low_arc, float side, SliceFrame f_1)
 {
-    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
-    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
-    const float _e13 = arc_integral(h0_, f_1);
-    const float _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
+    float h_6 = (side * acos(clamp(horizon_cos, -1.0, 1.0)));
+    const float _e10 = arc_integral(h_6, f_1);
+    return ((horizon_cos <= low_cos) ? low_arc : _e10);
 }
 
-float3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_2)
+float slice_visibility(SliceFrame f_2, float horizon_cos0_, float horizon_cos1_)
+{
+    const float _e7 = side_visibility(horizon_cos0_, f_2.low_cos0_, f_2.low_arc0_, 1.0, f_2);
+    const float _e11 = side_visibility(horizon_cos1_, f_2.low_cos1_, f_2.low_arc1_, -1.0, f_2);
+    return (f_2.projected_length * (_e7 + _e11));
+}
+
+float slice_unoccluded(SliceFrame f_3)
+{
+    return (f_3.projected_length * (f_3.low_arc0_ + f_3.low_arc1_));
+}
+
+float3 slice_bent_normal(SliceFrame f_4, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_2)
 {
     return (0.0).xxx;
 }
@@ -4194,9 +4466,9 @@ SliceSums slice_sums(SliceSetup g_5, uint slice_4, SliceSums acc_2)
     const SliceFrame _e7 = slice_frame(g_5.n, g_5.view_vec, _e3.ortho_dir);
     const StepSums _e15 = each_step(g_5, slice_4, ConstructSliceAt(_e3, _e7.low_cos0_, _e7.low_cos1_), ConstructStepSums(_e7.low_cos0_, _e7.low_cos1_, acc_2.bleed));
     const float _e19 = slice_visibility(_e7, _e15.cos0_, _e15.cos1_);
-    const float _e24 = slice_visibility(_e7, _e7.low_cos0_, _e7.low_cos1_);
-    const float3 _e32 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
-    const SliceSums slicesums = ConstructSliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e24), _e15.bleed, (acc_2.bent + _e32));
+    const float _e22 = slice_unoccluded(_e7);
+    const float3 _e30 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
+    const SliceSums slicesums = ConstructSliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e22), _e15.bleed, (acc_2.bent + _e30));
     return slicesums;
 }
 
@@ -4470,20 +4742,35 @@ Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
     return gathered_4;
 }
 
-float2 pack_ao(Gathered g_8)
+float2 octahedral_fold(float3 n_8)
 {
-    return float2(g_8.occlusion, 1.0);
+    float2 p_7 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
+    float2 sign_p = ((p_7 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
+    return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float2 sky_texel()
+float3 octahedral_unfold(float2 e)
 {
-    return (0.0).xx;
+    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_11.z), 0.0);
+    return normalize(float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z));
+}
+
+float4 pack_ao(Gathered g_8, TexelSurface surface)
+{
+    const float2 _e4 = octahedral_fold(surface.n);
+    return float4(surface.z, _e4, g_8.occlusion);
+}
+
+float4 sky_texel()
+{
+    return (0.0).xxxx;
 }
 
 Gathered load_ao(int2 px_8)
 {
     float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
-    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
+    const Gathered gathered_5 = ConstructGathered(_e3.w, (0.0).xxx, (0.0).xxx);
     return gathered_5;
 }
 
@@ -4497,8 +4784,39 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
 AoTap load_ao_tap(int2 px_9)
 {
     float4 texel_3 = _AOTex.Load(int3(px_9, int(0)));
-    const AoTap aotap = ConstructAoTap(ConstructGathered(texel_3.x, (0.0).xxx, (0.0).xxx), texel_3.y);
+    const AoTap aotap = ConstructAoTap(ConstructGathered(texel_3.w, (0.0).xxx, (0.0).xxx), ((texel_3.x != 0.0) ? 1.0 : 0.0));
     return aotap;
+}
+
+TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
+    TexelSurface ret = (TexelSurface)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    return ret;
+}
+
+TexelSurface texel_surface(int2 px_10)
+{
+    float4 texel_4 = _AOTex.Load(int3(px_10, int(0)));
+    const float3 _e6 = octahedral_unfold(texel_4.yz);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e6);
+    return texelsurface;
+}
+
+UpsampleSource ConstructUpsampleSource(float arg0, float3 arg1, Gathered arg2) {
+    UpsampleSource ret = (UpsampleSource)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    ret.ao = arg2;
+    return ret;
+}
+
+UpsampleSource upsample_source(int2 h_1)
+{
+    float4 texel_5 = _AOTex.Load(int3(h_1, int(0)));
+    const float3 _e6 = octahedral_unfold(texel_5.yz);
+    const UpsampleSource upsamplesource = ConstructUpsampleSource(texel_5.x, _e6, ConstructGathered(texel_5.w, (0.0).xxx, (0.0).xxx));
+    return upsamplesource;
 }
 
 float3 light_factor(float3 visibility, float3 color)
@@ -4506,19 +4824,19 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_10)
+float3 bounced(float visibility_1, int2 px_11)
 {
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_1, int i_1)
+int2 block_texel(int2 h_2, int i_1)
 {
-    int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_1))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
+    int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
     return min(asint(asuint(middle) + asuint(int2((i_1 & int(1)), (i_1 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
-int downsample_choice(int2 h_2)
+int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
@@ -4526,8 +4844,8 @@ int downsample_choice(int2 h_2)
     bool local_4 = (bool)0;
     bool local_5 = (bool)0;
 
-    bool nearest = ((asint(asuint(h_2.x) + asuint(h_2.y)) & int(1)) == int(0));
-    const int2 _e11 = block_texel(h_2, int(0));
+    bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
+    const int2 _e11 = block_texel(h_3, int(0));
     const float _e12 = load_depth(_e11);
     best_depth = _e12;
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
@@ -4547,7 +4865,7 @@ int downsample_choice(int2 h_2)
         }
         {
             int _e19 = i_2;
-            const int2 _e20 = block_texel(h_2, _e19);
+            const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
             const bool _e23 = nearer(_e22, _e21);
@@ -4584,10 +4902,10 @@ int naga_f2i32(float value) {
     return int(clamp(value, -2147483600.0, 2147483500.0));
 }
 
-int2 downsample_source(int2 h_3)
+int2 downsample_source(int2 h_4)
 {
-    float4 _e3 = _ReducedDepthTex.Load(int3(h_3, int(0)));
-    const int2 _e6 = block_texel(h_3, naga_f2i32(_e3.y));
+    float4 _e3 = _ReducedDepthTex.Load(int3(h_4, int(0)));
+    const int2 _e6 = block_texel(h_4, naga_f2i32(_e3.y));
     return _e6;
 }
 
@@ -4600,26 +4918,23 @@ UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float ar
     return ret;
 }
 
-UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_3, float z, float3 n_8)
+UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float z, float3 n_9)
 {
-    int2 h_5 = clamp(asint(asuint(base) + asuint(o)), (int(0)).xx, asint(asuint(reduced_size) - asuint((int(1)).xx)));
-    float4 reduced_texel = _ReducedNormalTex.Load(int3(h_5, int(0)));
-    float bilinear = (lerp((1.0 - f_3.x), f_3.x, float(o.x)) * lerp((1.0 - f_3.y), f_3.y, float(o.y)));
-    float hz = reduced_texel.w;
-    if ((hz == 0.0)) {
-        const Gathered _e34 = nothing_gathered();
-        const UpsampleTap upsampletap = ConstructUpsampleTap(3.4e38, bilinear, _e34, 0.0);
+    int2 h_7 = clamp(asint(asuint(base) + asuint(o)), (int(0)).xx, asint(asuint(reduced_size) - asuint((int(1)).xx)));
+    const UpsampleSource _e13 = upsample_source(h_7);
+    float bilinear = (lerp((1.0 - f_5.x), f_5.x, float(o.x)) * lerp((1.0 - f_5.y), f_5.y, float(o.y)));
+    if ((_e13.z == 0.0)) {
+        const Gathered _e32 = nothing_gathered();
+        const UpsampleTap upsampletap = ConstructUpsampleTap(3.4e38, bilinear, _e32, 0.0);
         return upsampletap;
     }
-    float dz = (abs((hz - z)) / max(abs(z), 1e-30));
-    const float3 _e44 = decode_normal(reduced_texel);
+    float dz = (abs((_e13.z - z)) / max(abs(z), 1e-30));
     float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
-    float c = clamp(dot(_e44, n_8), 0.0, 1.0);
+    float c = clamp(dot(_e13.n, n_9), 0.0, 1.0);
     float c2_ = (c * c);
     float c4_ = (c2_ * c2_);
     float w_normal = (c4_ * c4_);
-    const Gathered _e58 = load_ao(h_5);
-    const UpsampleTap upsampletap_1 = ConstructUpsampleTap(dz, bilinear, _e58, ((bilinear * w_depth) * w_normal));
+    const UpsampleTap upsampletap_1 = ConstructUpsampleTap(dz, bilinear, _e13.ao, ((bilinear * w_depth) * w_normal));
     return upsampletap_1;
 }
 
@@ -4683,7 +4998,7 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     return _e22;
 }
 
-float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
+float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
 {
     float4 frag_coord_2 = fragmentinput_ao.frag_coord_9;
     const int2 _e1 = pixel_of(frag_coord_2);
@@ -4691,17 +5006,17 @@ float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
     if (_e4) {
-        const float2 _e5 = sky_texel();
+        const float4 _e5 = sky_texel();
         return _e5;
     }
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e12 = load_normal(_e1);
     const Gathered _e13 = gather(_e1, _e2, _e11, _e12);
-    const float2 _e24 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent));
-    return _e24;
+    const float4 _e26 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent), ConstructTexelSurface(_e11.z, _e12));
+    return _e26;
 }
 
-float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_3 = fragmentinput_blur.frag_coord_10;
     Gathered sum = (Gathered)0;
@@ -4713,7 +5028,7 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const int2 _e2 = gbuffer_size();
     const AoTap _e3 = load_ao_tap(_e1);
     if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
+        const float4 _e7 = sky_texel();
         return _e7;
     }
     const Gathered _e8 = nothing_gathered();
@@ -4753,10 +5068,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
                 {
                     int _e22 = x;
                     int _e23 = y;
-                    int2 t_3 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
-                    const bool _e26 = in_image(t_3, _e2);
+                    int2 t_4 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
+                    const bool _e26 = in_image(t_4, _e2);
                     float inside = (_e26 ? 1.0 : 0.0);
-                    const AoTap _e36 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+                    const AoTap _e36 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
                     Gathered _e37 = sum;
                     const Gathered _e39 = scale_gathered(_e36.ao, inside);
                     const Gathered _e40 = add_gathered(_e37, _e39);
@@ -4770,11 +5085,12 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     Gathered _e51 = sum;
     float _e52 = count;
     const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const float2 _e56 = pack_ao(_e55);
-    return _e56;
+    const TexelSurface _e56 = texel_surface(_e1);
+    const float4 _e57 = pack_ao(_e55, _e56);
+    return _e57;
 }
 
-float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
+float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 {
     float4 frag_coord_4 = fragmentinput_upsample.frag_coord_11;
     const int2 _e1 = pixel_of(frag_coord_4);
@@ -4782,7 +5098,7 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
     if (_e4) {
-        const float2 _e5 = sky_texel();
+        const float4 _e5 = sky_texel();
         return _e5;
     }
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
@@ -4790,43 +5106,43 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     const float3 _e13 = load_normal(_e1);
     float2 at_2 = (((float2(_e1) + (0.5).xx) / (2.0).xx) - (0.5).xx);
     int2 base_2 = naga_f2i32(floor(at_2));
-    float2 f_4 = (at_2 - floor(at_2));
-    int2 reduced_size_2 = int2(NagaDimensions2D(_ReducedNormalTex));
-    const UpsampleTap _e34 = upsample_tap(base_2, int2(int(0), int(0)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e38 = upsample_tap(base_2, int2(int(1), int(0)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e42 = upsample_tap(base_2, int2(int(0), int(1)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e46 = upsample_tap(base_2, int2(int(1), int(1)), reduced_size_2, f_4, z_1, _e13);
+    float2 f_6 = (at_2 - floor(at_2));
+    int2 reduced_size_2 = int2(NagaDimensions2D(_AOTex));
+    const UpsampleTap _e34 = upsample_tap(base_2, int2(int(0), int(0)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e38 = upsample_tap(base_2, int2(int(1), int(0)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e42 = upsample_tap(base_2, int2(int(0), int(1)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e46 = upsample_tap(base_2, int2(int(1), int(1)), reduced_size_2, f_6, z_1, _e13);
     float dz_min_1 = min(min(_e34.dz, _e38.dz), min(_e42.dz, _e46.dz));
     if (!((dz_min_1 < 3.4e38))) {
         const Gathered _e57 = nothing_gathered();
-        const float2 _e58 = pack_ao(_e57);
-        return _e58;
+        const float4 _e59 = pack_ao(_e57, ConstructTexelSurface(z_1, _e13));
+        return _e59;
     }
     float weight_1 = (((_e34.w + _e38.w) + _e42.w) + _e46.w);
-    const Gathered _e68 = scale_gathered(_e34.ao, _e34.w);
-    const Gathered _e71 = scale_gathered(_e38.ao, _e38.w);
-    const Gathered _e72 = add_gathered(_e68, _e71);
-    const Gathered _e75 = scale_gathered(_e42.ao, _e42.w);
-    const Gathered _e78 = scale_gathered(_e46.ao, _e46.w);
-    const Gathered _e79 = add_gathered(_e75, _e78);
-    const Gathered _e80 = add_gathered(_e72, _e79);
-    const float _e81 = fallback_weight(_e34, dz_min_1);
-    const float _e82 = fallback_weight(_e38, dz_min_1);
-    const float _e83 = fallback_weight(_e42, dz_min_1);
-    const float _e84 = fallback_weight(_e46, dz_min_1);
-    const Gathered _e86 = scale_gathered(_e34.ao, _e81);
-    const Gathered _e88 = scale_gathered(_e38.ao, _e82);
-    const Gathered _e89 = add_gathered(_e86, _e88);
-    const Gathered _e91 = scale_gathered(_e42.ao, _e83);
-    const Gathered _e93 = scale_gathered(_e46.ao, _e84);
-    const Gathered _e94 = add_gathered(_e91, _e93);
-    const Gathered _e95 = add_gathered(_e89, _e94);
-    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e81 + _e82) + _e83) + _e84));
-    const Gathered _e101 = scale_gathered(_e95, share);
-    const Gathered _e102 = add_gathered(_e80, _e101);
-    const Gathered _e107 = scale_gathered(_e102, (1.0 / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
-    const float2 _e108 = pack_ao(_e107);
-    return _e108;
+    const Gathered _e69 = scale_gathered(_e34.ao, _e34.w);
+    const Gathered _e72 = scale_gathered(_e38.ao, _e38.w);
+    const Gathered _e73 = add_gathered(_e69, _e72);
+    const Gathered _e76 = scale_gathered(_e42.ao, _e42.w);
+    const Gathered _e79 = scale_gathered(_e46.ao, _e46.w);
+    const Gathered _e80 = add_gathered(_e76, _e79);
+    const Gathered _e81 = add_gathered(_e73, _e80);
+    const float _e82 = fallback_weight(_e34, dz_min_1);
+    const float _e83 = fallback_weight(_e38, dz_min_1);
+    const float _e84 = fallback_weight(_e42, dz_min_1);
+    const float _e85 = fallback_weight(_e46, dz_min_1);
+    const Gathered _e87 = scale_gathered(_e34.ao, _e82);
+    const Gathered _e89 = scale_gathered(_e38.ao, _e83);
+    const Gathered _e90 = add_gathered(_e87, _e89);
+    const Gathered _e92 = scale_gathered(_e42.ao, _e84);
+    const Gathered _e94 = scale_gathered(_e46.ao, _e85);
+    const Gathered _e95 = add_gathered(_e92, _e94);
+    const Gathered _e96 = add_gathered(_e90, _e95);
+    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e82 + _e83) + _e84) + _e85));
+    const Gathered _e102 = scale_gathered(_e96, share);
+    const Gathered _e103 = add_gathered(_e81, _e102);
+    const Gathered _e108 = scale_gathered(_e103, (1.0 / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
+    const float4 _e110 = pack_ao(_e108, ConstructTexelSurface(z_1, _e13));
+    return _e110;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
@@ -4917,9 +5233,12 @@ struct SliceDirection {
 struct SliceFrame {
     float n;
     float cos_n;
+    float sin_n;
     float projected_length;
     float low_cos0_;
     float low_cos1_;
+    float low_arc0_;
+    float low_arc1_;
 };
 
 struct SliceAt {
@@ -4967,6 +5286,25 @@ struct AoTap {
     int _end_pad_2;
 };
 
+struct TexelSurface {
+    float z;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 n;
+    int _end_pad_0;
+};
+
+struct UpsampleSource {
+    float z;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 n;
+    int _pad2_0;
+    Gathered ao;
+};
+
 struct UpsampleTap {
     float dz;
     float bilinear;
@@ -4985,7 +5323,6 @@ static const int DOWNSAMPLE = int(2);
 static const uint SLICES = 1u;
 static const uint STEPS = 2u;
 static const float PI = 3.1415927;
-static const float HALF_PI = 1.5707964;
 static const float GRAZING = 1e-6;
 static const float RAY_NEAR_DEPTH = 1.0;
 static const float RAY_FAR_DEPTH = 0.5;
@@ -5041,7 +5378,6 @@ Texture2D<float4> _MainTex : register(t3);
 #endif
 Texture2D<float4> _AOTex : register(t4);
 Texture2D<float4> _ReducedDepthTex : register(t5);
-Texture2D<float4> _ReducedNormalTex : register(t6);
 
 float4 ssaogen_load_depth_tex(int3 p)
 {
@@ -5134,13 +5470,16 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     return slicedirection;
 }
 
-SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4) {
+SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4, float arg5, float arg6, float arg7) {
     SliceFrame ret = (SliceFrame)0;
     ret.n = arg0;
     ret.cos_n = arg1;
-    ret.projected_length = arg2;
-    ret.low_cos0_ = arg3;
-    ret.low_cos1_ = arg4;
+    ret.sin_n = arg2;
+    ret.projected_length = arg3;
+    ret.low_cos0_ = arg4;
+    ret.low_cos1_ = arg5;
+    ret.low_arc0_ = arg6;
+    ret.low_arc1_ = arg7;
     return ret;
 }
 
@@ -5153,8 +5492,10 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_9 = (sign_n * acos(cos_n));
-    const SliceFrame sliceframe = ConstructSliceFrame(n_9, cos_n, lerp(len, 1.0, 0.05), cos((n_9 + HALF_PI)), cos((n_9 - HALF_PI)));
+    float n_10 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_10);
+    float cos_of_n = cos(n_10);
+    const SliceFrame sliceframe = ConstructSliceFrame(n_10, cos_n, sin_n, lerp(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_10) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_10) - PI) * sin_n)) + cos_of_n) * 0.25));
     return sliceframe;
 }
 
@@ -5194,8 +5535,8 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
     float4x4 _e22 = params.inv_proj;
-    float4 h_4 = mul(float4(ndc, ndc_z, 1.0), _e22);
-    return (h_4.xyz / (h_4.w).xxx);
+    float4 h_5 = mul(float4(ndc, ndc_z, 1.0), _e22);
+    return (h_5.xyz / (h_5.w).xxx);
 }
 
 float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
@@ -5356,19 +5697,29 @@ StepSums each_step(SliceSetup g_4, uint slice_3, SliceAt at_1, StepSums sums)
 
 float arc_integral(float h, SliceFrame f)
 {
-    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+    return (((f.cos_n + ((2.0 * h) * f.sin_n)) - cos(((2.0 * h) - f.n))) * 0.25);
 }
 
-float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_)
+float side_visibility(float horizon_cos, float low_cos, float low_arc, float side, SliceFrame f_1)
 {
-    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
-    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
-    const float _e13 = arc_integral(h0_, f_1);
-    const float _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
+    float h_6 = (side * acos(clamp(horizon_cos, -1.0, 1.0)));
+    const float _e10 = arc_integral(h_6, f_1);
+    return ((horizon_cos <= low_cos) ? low_arc : _e10);
 }
 
-float3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_2)
+float slice_visibility(SliceFrame f_2, float horizon_cos0_, float horizon_cos1_)
+{
+    const float _e7 = side_visibility(horizon_cos0_, f_2.low_cos0_, f_2.low_arc0_, 1.0, f_2);
+    const float _e11 = side_visibility(horizon_cos1_, f_2.low_cos1_, f_2.low_arc1_, -1.0, f_2);
+    return (f_2.projected_length * (_e7 + _e11));
+}
+
+float slice_unoccluded(SliceFrame f_3)
+{
+    return (f_3.projected_length * (f_3.low_arc0_ + f_3.low_arc1_));
+}
+
+float3 slice_bent_normal(SliceFrame f_4, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_2)
 {
     return (0.0).xxx;
 }
@@ -5396,9 +5747,9 @@ SliceSums slice_sums(SliceSetup g_5, uint slice_4, SliceSums acc_2)
     const SliceFrame _e7 = slice_frame(g_5.n, g_5.view_vec, _e3.ortho_dir);
     const StepSums _e15 = each_step(g_5, slice_4, ConstructSliceAt(_e3, _e7.low_cos0_, _e7.low_cos1_), ConstructStepSums(_e7.low_cos0_, _e7.low_cos1_, acc_2.bleed));
     const float _e19 = slice_visibility(_e7, _e15.cos0_, _e15.cos1_);
-    const float _e24 = slice_visibility(_e7, _e7.low_cos0_, _e7.low_cos1_);
-    const float3 _e32 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
-    const SliceSums slicesums = ConstructSliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e24), _e15.bleed, (acc_2.bent + _e32));
+    const float _e22 = slice_unoccluded(_e7);
+    const float3 _e30 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
+    const SliceSums slicesums = ConstructSliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e22), _e15.bleed, (acc_2.bent + _e30));
     return slicesums;
 }
 
@@ -5672,20 +6023,35 @@ Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
     return gathered_4;
 }
 
-float2 pack_ao(Gathered g_8)
+float2 octahedral_fold(float3 n_8)
 {
-    return float2(g_8.occlusion, 1.0);
+    float2 p_7 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
+    float2 sign_p = ((p_7 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
+    return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float2 sky_texel()
+float3 octahedral_unfold(float2 e)
 {
-    return (0.0).xx;
+    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_11.z), 0.0);
+    return normalize(float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z));
+}
+
+float4 pack_ao(Gathered g_8, TexelSurface surface)
+{
+    const float2 _e4 = octahedral_fold(surface.n);
+    return float4(surface.z, _e4, g_8.occlusion);
+}
+
+float4 sky_texel()
+{
+    return (0.0).xxxx;
 }
 
 Gathered load_ao(int2 px_8)
 {
     float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
-    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
+    const Gathered gathered_5 = ConstructGathered(_e3.w, (0.0).xxx, (0.0).xxx);
     return gathered_5;
 }
 
@@ -5699,8 +6065,39 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
 AoTap load_ao_tap(int2 px_9)
 {
     float4 texel_3 = _AOTex.Load(int3(px_9, int(0)));
-    const AoTap aotap = ConstructAoTap(ConstructGathered(texel_3.x, (0.0).xxx, (0.0).xxx), texel_3.y);
+    const AoTap aotap = ConstructAoTap(ConstructGathered(texel_3.w, (0.0).xxx, (0.0).xxx), ((texel_3.x != 0.0) ? 1.0 : 0.0));
     return aotap;
+}
+
+TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
+    TexelSurface ret = (TexelSurface)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    return ret;
+}
+
+TexelSurface texel_surface(int2 px_10)
+{
+    float4 texel_4 = _AOTex.Load(int3(px_10, int(0)));
+    const float3 _e6 = octahedral_unfold(texel_4.yz);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e6);
+    return texelsurface;
+}
+
+UpsampleSource ConstructUpsampleSource(float arg0, float3 arg1, Gathered arg2) {
+    UpsampleSource ret = (UpsampleSource)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    ret.ao = arg2;
+    return ret;
+}
+
+UpsampleSource upsample_source(int2 h_1)
+{
+    float4 texel_5 = _AOTex.Load(int3(h_1, int(0)));
+    const float3 _e6 = octahedral_unfold(texel_5.yz);
+    const UpsampleSource upsamplesource = ConstructUpsampleSource(texel_5.x, _e6, ConstructGathered(texel_5.w, (0.0).xxx, (0.0).xxx));
+    return upsamplesource;
 }
 
 float3 light_factor(float3 visibility, float3 color)
@@ -5708,19 +6105,19 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_10)
+float3 bounced(float visibility_1, int2 px_11)
 {
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_1, int i_1)
+int2 block_texel(int2 h_2, int i_1)
 {
-    int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_1))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
+    int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
     return min(asint(asuint(middle) + asuint(int2((i_1 & int(1)), (i_1 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
-int downsample_choice(int2 h_2)
+int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
@@ -5728,8 +6125,8 @@ int downsample_choice(int2 h_2)
     bool local_4 = (bool)0;
     bool local_5 = (bool)0;
 
-    bool nearest = ((asint(asuint(h_2.x) + asuint(h_2.y)) & int(1)) == int(0));
-    const int2 _e11 = block_texel(h_2, int(0));
+    bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
+    const int2 _e11 = block_texel(h_3, int(0));
     const float _e12 = load_depth(_e11);
     best_depth = _e12;
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
@@ -5749,7 +6146,7 @@ int downsample_choice(int2 h_2)
         }
         {
             int _e19 = i_2;
-            const int2 _e20 = block_texel(h_2, _e19);
+            const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
             const bool _e23 = nearer(_e22, _e21);
@@ -5786,10 +6183,10 @@ int naga_f2i32(float value) {
     return int(clamp(value, -2147483600.0, 2147483500.0));
 }
 
-int2 downsample_source(int2 h_3)
+int2 downsample_source(int2 h_4)
 {
-    float4 _e3 = _ReducedDepthTex.Load(int3(h_3, int(0)));
-    const int2 _e6 = block_texel(h_3, naga_f2i32(_e3.y));
+    float4 _e3 = _ReducedDepthTex.Load(int3(h_4, int(0)));
+    const int2 _e6 = block_texel(h_4, naga_f2i32(_e3.y));
     return _e6;
 }
 
@@ -5802,26 +6199,23 @@ UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float ar
     return ret;
 }
 
-UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_3, float z, float3 n_8)
+UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float z, float3 n_9)
 {
-    int2 h_5 = clamp(asint(asuint(base) + asuint(o)), (int(0)).xx, asint(asuint(reduced_size) - asuint((int(1)).xx)));
-    float4 reduced_texel = _ReducedNormalTex.Load(int3(h_5, int(0)));
-    float bilinear = (lerp((1.0 - f_3.x), f_3.x, float(o.x)) * lerp((1.0 - f_3.y), f_3.y, float(o.y)));
-    float hz = reduced_texel.w;
-    if ((hz == 0.0)) {
-        const Gathered _e34 = nothing_gathered();
-        const UpsampleTap upsampletap = ConstructUpsampleTap(3.4e38, bilinear, _e34, 0.0);
+    int2 h_7 = clamp(asint(asuint(base) + asuint(o)), (int(0)).xx, asint(asuint(reduced_size) - asuint((int(1)).xx)));
+    const UpsampleSource _e13 = upsample_source(h_7);
+    float bilinear = (lerp((1.0 - f_5.x), f_5.x, float(o.x)) * lerp((1.0 - f_5.y), f_5.y, float(o.y)));
+    if ((_e13.z == 0.0)) {
+        const Gathered _e32 = nothing_gathered();
+        const UpsampleTap upsampletap = ConstructUpsampleTap(3.4e38, bilinear, _e32, 0.0);
         return upsampletap;
     }
-    float dz = (abs((hz - z)) / max(abs(z), 1e-30));
-    const float3 _e44 = decode_normal(reduced_texel);
+    float dz = (abs((_e13.z - z)) / max(abs(z), 1e-30));
     float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
-    float c = clamp(dot(_e44, n_8), 0.0, 1.0);
+    float c = clamp(dot(_e13.n, n_9), 0.0, 1.0);
     float c2_ = (c * c);
     float c4_ = (c2_ * c2_);
     float w_normal = (c4_ * c4_);
-    const Gathered _e58 = load_ao(h_5);
-    const UpsampleTap upsampletap_1 = ConstructUpsampleTap(dz, bilinear, _e58, ((bilinear * w_depth) * w_normal));
+    const UpsampleTap upsampletap_1 = ConstructUpsampleTap(dz, bilinear, _e13.ao, ((bilinear * w_depth) * w_normal));
     return upsampletap_1;
 }
 
@@ -5885,7 +6279,7 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     return _e22;
 }
 
-float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
+float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
 {
     float4 frag_coord_2 = fragmentinput_ao.frag_coord_9;
     const int2 _e1 = pixel_of(frag_coord_2);
@@ -5893,17 +6287,17 @@ float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
     if (_e4) {
-        const float2 _e5 = sky_texel();
+        const float4 _e5 = sky_texel();
         return _e5;
     }
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e12 = load_normal(_e1);
     const Gathered _e13 = gather(_e1, _e2, _e11, _e12);
-    const float2 _e24 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent));
-    return _e24;
+    const float4 _e26 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent), ConstructTexelSurface(_e11.z, _e12));
+    return _e26;
 }
 
-float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_3 = fragmentinput_blur.frag_coord_10;
     Gathered sum = (Gathered)0;
@@ -5915,7 +6309,7 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const int2 _e2 = gbuffer_size();
     const AoTap _e3 = load_ao_tap(_e1);
     if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
+        const float4 _e7 = sky_texel();
         return _e7;
     }
     const Gathered _e8 = nothing_gathered();
@@ -5955,10 +6349,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
                 {
                     int _e22 = x;
                     int _e23 = y;
-                    int2 t_3 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
-                    const bool _e26 = in_image(t_3, _e2);
+                    int2 t_4 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
+                    const bool _e26 = in_image(t_4, _e2);
                     float inside = (_e26 ? 1.0 : 0.0);
-                    const AoTap _e36 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+                    const AoTap _e36 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
                     Gathered _e37 = sum;
                     const Gathered _e39 = scale_gathered(_e36.ao, inside);
                     const Gathered _e40 = add_gathered(_e37, _e39);
@@ -5972,11 +6366,12 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     Gathered _e51 = sum;
     float _e52 = count;
     const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const float2 _e56 = pack_ao(_e55);
-    return _e56;
+    const TexelSurface _e56 = texel_surface(_e1);
+    const float4 _e57 = pack_ao(_e55, _e56);
+    return _e57;
 }
 
-float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
+float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 {
     float4 frag_coord_4 = fragmentinput_upsample.frag_coord_11;
     const int2 _e1 = pixel_of(frag_coord_4);
@@ -5984,7 +6379,7 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
     if (_e4) {
-        const float2 _e5 = sky_texel();
+        const float4 _e5 = sky_texel();
         return _e5;
     }
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
@@ -5992,43 +6387,43 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     const float3 _e13 = load_normal(_e1);
     float2 at_2 = (((float2(_e1) + (0.5).xx) / (2.0).xx) - (0.5).xx);
     int2 base_2 = naga_f2i32(floor(at_2));
-    float2 f_4 = (at_2 - floor(at_2));
-    int2 reduced_size_2 = int2(NagaDimensions2D(_ReducedNormalTex));
-    const UpsampleTap _e34 = upsample_tap(base_2, int2(int(0), int(0)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e38 = upsample_tap(base_2, int2(int(1), int(0)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e42 = upsample_tap(base_2, int2(int(0), int(1)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e46 = upsample_tap(base_2, int2(int(1), int(1)), reduced_size_2, f_4, z_1, _e13);
+    float2 f_6 = (at_2 - floor(at_2));
+    int2 reduced_size_2 = int2(NagaDimensions2D(_AOTex));
+    const UpsampleTap _e34 = upsample_tap(base_2, int2(int(0), int(0)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e38 = upsample_tap(base_2, int2(int(1), int(0)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e42 = upsample_tap(base_2, int2(int(0), int(1)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e46 = upsample_tap(base_2, int2(int(1), int(1)), reduced_size_2, f_6, z_1, _e13);
     float dz_min_1 = min(min(_e34.dz, _e38.dz), min(_e42.dz, _e46.dz));
     if (!((dz_min_1 < 3.4e38))) {
         const Gathered _e57 = nothing_gathered();
-        const float2 _e58 = pack_ao(_e57);
-        return _e58;
+        const float4 _e59 = pack_ao(_e57, ConstructTexelSurface(z_1, _e13));
+        return _e59;
     }
     float weight_1 = (((_e34.w + _e38.w) + _e42.w) + _e46.w);
-    const Gathered _e68 = scale_gathered(_e34.ao, _e34.w);
-    const Gathered _e71 = scale_gathered(_e38.ao, _e38.w);
-    const Gathered _e72 = add_gathered(_e68, _e71);
-    const Gathered _e75 = scale_gathered(_e42.ao, _e42.w);
-    const Gathered _e78 = scale_gathered(_e46.ao, _e46.w);
-    const Gathered _e79 = add_gathered(_e75, _e78);
-    const Gathered _e80 = add_gathered(_e72, _e79);
-    const float _e81 = fallback_weight(_e34, dz_min_1);
-    const float _e82 = fallback_weight(_e38, dz_min_1);
-    const float _e83 = fallback_weight(_e42, dz_min_1);
-    const float _e84 = fallback_weight(_e46, dz_min_1);
-    const Gathered _e86 = scale_gathered(_e34.ao, _e81);
-    const Gathered _e88 = scale_gathered(_e38.ao, _e82);
-    const Gathered _e89 = add_gathered(_e86, _e88);
-    const Gathered _e91 = scale_gathered(_e42.ao, _e83);
-    const Gathered _e93 = scale_gathered(_e46.ao, _e84);
-    const Gathered _e94 = add_gathered(_e91, _e93);
-    const Gathered _e95 = add_gathered(_e89, _e94);
-    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e81 + _e82) + _e83) + _e84));
-    const Gathered _e101 = scale_gathered(_e95, share);
-    const Gathered _e102 = add_gathered(_e80, _e101);
-    const Gathered _e107 = scale_gathered(_e102, (1.0 / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
-    const float2 _e108 = pack_ao(_e107);
-    return _e108;
+    const Gathered _e69 = scale_gathered(_e34.ao, _e34.w);
+    const Gathered _e72 = scale_gathered(_e38.ao, _e38.w);
+    const Gathered _e73 = add_gathered(_e69, _e72);
+    const Gathered _e76 = scale_gathered(_e42.ao, _e42.w);
+    const Gathered _e79 = scale_gathered(_e46.ao, _e46.w);
+    const Gathered _e80 = add_gathered(_e76, _e79);
+    const Gathered _e81 = add_gathered(_e73, _e80);
+    const float _e82 = fallback_weight(_e34, dz_min_1);
+    const float _e83 = fallback_weight(_e38, dz_min_1);
+    const float _e84 = fallback_weight(_e42, dz_min_1);
+    const float _e85 = fallback_weight(_e46, dz_min_1);
+    const Gathered _e87 = scale_gathered(_e34.ao, _e82);
+    const Gathered _e89 = scale_gathered(_e38.ao, _e83);
+    const Gathered _e90 = add_gathered(_e87, _e89);
+    const Gathered _e92 = scale_gathered(_e42.ao, _e84);
+    const Gathered _e94 = scale_gathered(_e46.ao, _e85);
+    const Gathered _e95 = add_gathered(_e92, _e94);
+    const Gathered _e96 = add_gathered(_e90, _e95);
+    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e82 + _e83) + _e84) + _e85));
+    const Gathered _e102 = scale_gathered(_e96, share);
+    const Gathered _e103 = add_gathered(_e81, _e102);
+    const Gathered _e108 = scale_gathered(_e103, (1.0 / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
+    const float4 _e110 = pack_ao(_e108, ConstructTexelSurface(z_1, _e13));
+    return _e110;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
@@ -6119,9 +6514,12 @@ struct SliceDirection {
 struct SliceFrame {
     float n;
     float cos_n;
+    float sin_n;
     float projected_length;
     float low_cos0_;
     float low_cos1_;
+    float low_arc0_;
+    float low_arc1_;
 };
 
 struct SliceAt {
@@ -6169,6 +6567,25 @@ struct AoTap {
     int _end_pad_2;
 };
 
+struct TexelSurface {
+    float z;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 n;
+    int _end_pad_0;
+};
+
+struct UpsampleSource {
+    float z;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 n;
+    int _pad2_0;
+    Gathered ao;
+};
+
 struct UpsampleTap {
     float dz;
     float bilinear;
@@ -6187,7 +6604,6 @@ static const int DOWNSAMPLE = int(2);
 static const uint SLICES = 1u;
 static const uint STEPS = 2u;
 static const float PI = 3.1415927;
-static const float HALF_PI = 1.5707964;
 static const float GRAZING = 1e-6;
 static const float RAY_NEAR_DEPTH = 1.0;
 static const float RAY_FAR_DEPTH = 0.5;
@@ -6243,7 +6659,6 @@ Texture2D<float4> _MainTex : register(t3);
 #endif
 Texture2D<float4> _AOTex : register(t4);
 Texture2D<float4> _ReducedDepthTex : register(t5);
-Texture2D<float4> _ReducedNormalTex : register(t6);
 
 float4 ssaogen_load_depth_tex(int3 p)
 {
@@ -6336,13 +6751,16 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     return slicedirection;
 }
 
-SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4) {
+SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4, float arg5, float arg6, float arg7) {
     SliceFrame ret = (SliceFrame)0;
     ret.n = arg0;
     ret.cos_n = arg1;
-    ret.projected_length = arg2;
-    ret.low_cos0_ = arg3;
-    ret.low_cos1_ = arg4;
+    ret.sin_n = arg2;
+    ret.projected_length = arg3;
+    ret.low_cos0_ = arg4;
+    ret.low_cos1_ = arg5;
+    ret.low_arc0_ = arg6;
+    ret.low_arc1_ = arg7;
     return ret;
 }
 
@@ -6355,8 +6773,10 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_9 = (sign_n * acos(cos_n));
-    const SliceFrame sliceframe = ConstructSliceFrame(n_9, cos_n, lerp(len, 1.0, 0.05), cos((n_9 + HALF_PI)), cos((n_9 - HALF_PI)));
+    float n_10 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_10);
+    float cos_of_n = cos(n_10);
+    const SliceFrame sliceframe = ConstructSliceFrame(n_10, cos_n, sin_n, lerp(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_10) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_10) - PI) * sin_n)) + cos_of_n) * 0.25));
     return sliceframe;
 }
 
@@ -6396,8 +6816,8 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
     float4x4 _e22 = params.inv_proj;
-    float4 h_4 = mul(float4(ndc, ndc_z, 1.0), _e22);
-    return (h_4.xyz / (h_4.w).xxx);
+    float4 h_5 = mul(float4(ndc, ndc_z, 1.0), _e22);
+    return (h_5.xyz / (h_5.w).xxx);
 }
 
 float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
@@ -6558,19 +6978,29 @@ StepSums each_step(SliceSetup g_4, uint slice_3, SliceAt at_1, StepSums sums)
 
 float arc_integral(float h, SliceFrame f)
 {
-    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+    return (((f.cos_n + ((2.0 * h) * f.sin_n)) - cos(((2.0 * h) - f.n))) * 0.25);
 }
 
-float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_)
+float side_visibility(float horizon_cos, float low_cos, float low_arc, float side, SliceFrame f_1)
 {
-    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
-    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
-    const float _e13 = arc_integral(h0_, f_1);
-    const float _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
+    float h_6 = (side * acos(clamp(horizon_cos, -1.0, 1.0)));
+    const float _e10 = arc_integral(h_6, f_1);
+    return ((horizon_cos <= low_cos) ? low_arc : _e10);
 }
 
-float3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_2)
+float slice_visibility(SliceFrame f_2, float horizon_cos0_, float horizon_cos1_)
+{
+    const float _e7 = side_visibility(horizon_cos0_, f_2.low_cos0_, f_2.low_arc0_, 1.0, f_2);
+    const float _e11 = side_visibility(horizon_cos1_, f_2.low_cos1_, f_2.low_arc1_, -1.0, f_2);
+    return (f_2.projected_length * (_e7 + _e11));
+}
+
+float slice_unoccluded(SliceFrame f_3)
+{
+    return (f_3.projected_length * (f_3.low_arc0_ + f_3.low_arc1_));
+}
+
+float3 slice_bent_normal(SliceFrame f_4, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_2)
 {
     return (0.0).xxx;
 }
@@ -6598,9 +7028,9 @@ SliceSums slice_sums(SliceSetup g_5, uint slice_4, SliceSums acc_2)
     const SliceFrame _e7 = slice_frame(g_5.n, g_5.view_vec, _e3.ortho_dir);
     const StepSums _e15 = each_step(g_5, slice_4, ConstructSliceAt(_e3, _e7.low_cos0_, _e7.low_cos1_), ConstructStepSums(_e7.low_cos0_, _e7.low_cos1_, acc_2.bleed));
     const float _e19 = slice_visibility(_e7, _e15.cos0_, _e15.cos1_);
-    const float _e24 = slice_visibility(_e7, _e7.low_cos0_, _e7.low_cos1_);
-    const float3 _e32 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
-    const SliceSums slicesums = ConstructSliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e24), _e15.bleed, (acc_2.bent + _e32));
+    const float _e22 = slice_unoccluded(_e7);
+    const float3 _e30 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
+    const SliceSums slicesums = ConstructSliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e22), _e15.bleed, (acc_2.bent + _e30));
     return slicesums;
 }
 
@@ -6874,20 +7304,35 @@ Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
     return gathered_4;
 }
 
-float2 pack_ao(Gathered g_8)
+float2 octahedral_fold(float3 n_8)
 {
-    return float2(g_8.occlusion, 1.0);
+    float2 p_7 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
+    float2 sign_p = ((p_7 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
+    return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float2 sky_texel()
+float3 octahedral_unfold(float2 e)
 {
-    return (0.0).xx;
+    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_11.z), 0.0);
+    return normalize(float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z));
+}
+
+float4 pack_ao(Gathered g_8, TexelSurface surface)
+{
+    const float2 _e4 = octahedral_fold(surface.n);
+    return float4(surface.z, _e4, g_8.occlusion);
+}
+
+float4 sky_texel()
+{
+    return (0.0).xxxx;
 }
 
 Gathered load_ao(int2 px_8)
 {
     float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
-    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
+    const Gathered gathered_5 = ConstructGathered(_e3.w, (0.0).xxx, (0.0).xxx);
     return gathered_5;
 }
 
@@ -6901,8 +7346,39 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
 AoTap load_ao_tap(int2 px_9)
 {
     float4 texel_3 = _AOTex.Load(int3(px_9, int(0)));
-    const AoTap aotap = ConstructAoTap(ConstructGathered(texel_3.x, (0.0).xxx, (0.0).xxx), texel_3.y);
+    const AoTap aotap = ConstructAoTap(ConstructGathered(texel_3.w, (0.0).xxx, (0.0).xxx), ((texel_3.x != 0.0) ? 1.0 : 0.0));
     return aotap;
+}
+
+TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
+    TexelSurface ret = (TexelSurface)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    return ret;
+}
+
+TexelSurface texel_surface(int2 px_10)
+{
+    float4 texel_4 = _AOTex.Load(int3(px_10, int(0)));
+    const float3 _e6 = octahedral_unfold(texel_4.yz);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e6);
+    return texelsurface;
+}
+
+UpsampleSource ConstructUpsampleSource(float arg0, float3 arg1, Gathered arg2) {
+    UpsampleSource ret = (UpsampleSource)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    ret.ao = arg2;
+    return ret;
+}
+
+UpsampleSource upsample_source(int2 h_1)
+{
+    float4 texel_5 = _AOTex.Load(int3(h_1, int(0)));
+    const float3 _e6 = octahedral_unfold(texel_5.yz);
+    const UpsampleSource upsamplesource = ConstructUpsampleSource(texel_5.x, _e6, ConstructGathered(texel_5.w, (0.0).xxx, (0.0).xxx));
+    return upsamplesource;
 }
 
 float3 light_factor(float3 visibility, float3 color)
@@ -6910,19 +7386,19 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_10)
+float3 bounced(float visibility_1, int2 px_11)
 {
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_1, int i_1)
+int2 block_texel(int2 h_2, int i_1)
 {
-    int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_1))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
+    int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
     return min(asint(asuint(middle) + asuint(int2((i_1 & int(1)), (i_1 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
-int downsample_choice(int2 h_2)
+int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
@@ -6930,8 +7406,8 @@ int downsample_choice(int2 h_2)
     bool local_4 = (bool)0;
     bool local_5 = (bool)0;
 
-    bool nearest = ((asint(asuint(h_2.x) + asuint(h_2.y)) & int(1)) == int(0));
-    const int2 _e11 = block_texel(h_2, int(0));
+    bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
+    const int2 _e11 = block_texel(h_3, int(0));
     const float _e12 = load_depth(_e11);
     best_depth = _e12;
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
@@ -6951,7 +7427,7 @@ int downsample_choice(int2 h_2)
         }
         {
             int _e19 = i_2;
-            const int2 _e20 = block_texel(h_2, _e19);
+            const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
             const bool _e23 = nearer(_e22, _e21);
@@ -6988,10 +7464,10 @@ int naga_f2i32(float value) {
     return int(clamp(value, -2147483600.0, 2147483500.0));
 }
 
-int2 downsample_source(int2 h_3)
+int2 downsample_source(int2 h_4)
 {
-    float4 _e3 = _ReducedDepthTex.Load(int3(h_3, int(0)));
-    const int2 _e6 = block_texel(h_3, naga_f2i32(_e3.y));
+    float4 _e3 = _ReducedDepthTex.Load(int3(h_4, int(0)));
+    const int2 _e6 = block_texel(h_4, naga_f2i32(_e3.y));
     return _e6;
 }
 
@@ -7004,26 +7480,23 @@ UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float ar
     return ret;
 }
 
-UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_3, float z, float3 n_8)
+UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float z, float3 n_9)
 {
-    int2 h_5 = clamp(asint(asuint(base) + asuint(o)), (int(0)).xx, asint(asuint(reduced_size) - asuint((int(1)).xx)));
-    float4 reduced_texel = _ReducedNormalTex.Load(int3(h_5, int(0)));
-    float bilinear = (lerp((1.0 - f_3.x), f_3.x, float(o.x)) * lerp((1.0 - f_3.y), f_3.y, float(o.y)));
-    float hz = reduced_texel.w;
-    if ((hz == 0.0)) {
-        const Gathered _e34 = nothing_gathered();
-        const UpsampleTap upsampletap = ConstructUpsampleTap(3.4e38, bilinear, _e34, 0.0);
+    int2 h_7 = clamp(asint(asuint(base) + asuint(o)), (int(0)).xx, asint(asuint(reduced_size) - asuint((int(1)).xx)));
+    const UpsampleSource _e13 = upsample_source(h_7);
+    float bilinear = (lerp((1.0 - f_5.x), f_5.x, float(o.x)) * lerp((1.0 - f_5.y), f_5.y, float(o.y)));
+    if ((_e13.z == 0.0)) {
+        const Gathered _e32 = nothing_gathered();
+        const UpsampleTap upsampletap = ConstructUpsampleTap(3.4e38, bilinear, _e32, 0.0);
         return upsampletap;
     }
-    float dz = (abs((hz - z)) / max(abs(z), 1e-30));
-    const float3 _e44 = decode_normal(reduced_texel);
+    float dz = (abs((_e13.z - z)) / max(abs(z), 1e-30));
     float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
-    float c = clamp(dot(_e44, n_8), 0.0, 1.0);
+    float c = clamp(dot(_e13.n, n_9), 0.0, 1.0);
     float c2_ = (c * c);
     float c4_ = (c2_ * c2_);
     float w_normal = (c4_ * c4_);
-    const Gathered _e58 = load_ao(h_5);
-    const UpsampleTap upsampletap_1 = ConstructUpsampleTap(dz, bilinear, _e58, ((bilinear * w_depth) * w_normal));
+    const UpsampleTap upsampletap_1 = ConstructUpsampleTap(dz, bilinear, _e13.ao, ((bilinear * w_depth) * w_normal));
     return upsampletap_1;
 }
 
@@ -7087,7 +7560,7 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     return _e22;
 }
 
-float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
+float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
 {
     float4 frag_coord_2 = fragmentinput_ao.frag_coord_9;
     const int2 _e1 = pixel_of(frag_coord_2);
@@ -7095,17 +7568,17 @@ float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
     if (_e4) {
-        const float2 _e5 = sky_texel();
+        const float4 _e5 = sky_texel();
         return _e5;
     }
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e12 = load_normal(_e1);
     const Gathered _e13 = gather(_e1, _e2, _e11, _e12);
-    const float2 _e24 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent));
-    return _e24;
+    const float4 _e26 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent), ConstructTexelSurface(_e11.z, _e12));
+    return _e26;
 }
 
-float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_3 = fragmentinput_blur.frag_coord_10;
     Gathered sum = (Gathered)0;
@@ -7117,7 +7590,7 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const int2 _e2 = gbuffer_size();
     const AoTap _e3 = load_ao_tap(_e1);
     if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
+        const float4 _e7 = sky_texel();
         return _e7;
     }
     const Gathered _e8 = nothing_gathered();
@@ -7157,10 +7630,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
                 {
                     int _e22 = x;
                     int _e23 = y;
-                    int2 t_3 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
-                    const bool _e26 = in_image(t_3, _e2);
+                    int2 t_4 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
+                    const bool _e26 = in_image(t_4, _e2);
                     float inside = (_e26 ? 1.0 : 0.0);
-                    const AoTap _e36 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+                    const AoTap _e36 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
                     Gathered _e37 = sum;
                     const Gathered _e39 = scale_gathered(_e36.ao, inside);
                     const Gathered _e40 = add_gathered(_e37, _e39);
@@ -7174,11 +7647,12 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     Gathered _e51 = sum;
     float _e52 = count;
     const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const float2 _e56 = pack_ao(_e55);
-    return _e56;
+    const TexelSurface _e56 = texel_surface(_e1);
+    const float4 _e57 = pack_ao(_e55, _e56);
+    return _e57;
 }
 
-float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
+float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 {
     float4 frag_coord_4 = fragmentinput_upsample.frag_coord_11;
     const int2 _e1 = pixel_of(frag_coord_4);
@@ -7186,7 +7660,7 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
     if (_e4) {
-        const float2 _e5 = sky_texel();
+        const float4 _e5 = sky_texel();
         return _e5;
     }
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
@@ -7194,43 +7668,43 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     const float3 _e13 = load_normal(_e1);
     float2 at_2 = (((float2(_e1) + (0.5).xx) / (2.0).xx) - (0.5).xx);
     int2 base_2 = naga_f2i32(floor(at_2));
-    float2 f_4 = (at_2 - floor(at_2));
-    int2 reduced_size_2 = int2(NagaDimensions2D(_ReducedNormalTex));
-    const UpsampleTap _e34 = upsample_tap(base_2, int2(int(0), int(0)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e38 = upsample_tap(base_2, int2(int(1), int(0)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e42 = upsample_tap(base_2, int2(int(0), int(1)), reduced_size_2, f_4, z_1, _e13);
-    const UpsampleTap _e46 = upsample_tap(base_2, int2(int(1), int(1)), reduced_size_2, f_4, z_1, _e13);
+    float2 f_6 = (at_2 - floor(at_2));
+    int2 reduced_size_2 = int2(NagaDimensions2D(_AOTex));
+    const UpsampleTap _e34 = upsample_tap(base_2, int2(int(0), int(0)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e38 = upsample_tap(base_2, int2(int(1), int(0)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e42 = upsample_tap(base_2, int2(int(0), int(1)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e46 = upsample_tap(base_2, int2(int(1), int(1)), reduced_size_2, f_6, z_1, _e13);
     float dz_min_1 = min(min(_e34.dz, _e38.dz), min(_e42.dz, _e46.dz));
     if (!((dz_min_1 < 3.4e38))) {
         const Gathered _e57 = nothing_gathered();
-        const float2 _e58 = pack_ao(_e57);
-        return _e58;
+        const float4 _e59 = pack_ao(_e57, ConstructTexelSurface(z_1, _e13));
+        return _e59;
     }
     float weight_1 = (((_e34.w + _e38.w) + _e42.w) + _e46.w);
-    const Gathered _e68 = scale_gathered(_e34.ao, _e34.w);
-    const Gathered _e71 = scale_gathered(_e38.ao, _e38.w);
-    const Gathered _e72 = add_gathered(_e68, _e71);
-    const Gathered _e75 = scale_gathered(_e42.ao, _e42.w);
-    const Gathered _e78 = scale_gathered(_e46.ao, _e46.w);
-    const Gathered _e79 = add_gathered(_e75, _e78);
-    const Gathered _e80 = add_gathered(_e72, _e79);
-    const float _e81 = fallback_weight(_e34, dz_min_1);
-    const float _e82 = fallback_weight(_e38, dz_min_1);
-    const float _e83 = fallback_weight(_e42, dz_min_1);
-    const float _e84 = fallback_weight(_e46, dz_min_1);
-    const Gathered _e86 = scale_gathered(_e34.ao, _e81);
-    const Gathered _e88 = scale_gathered(_e38.ao, _e82);
-    const Gathered _e89 = add_gathered(_e86, _e88);
-    const Gathered _e91 = scale_gathered(_e42.ao, _e83);
-    const Gathered _e93 = scale_gathered(_e46.ao, _e84);
-    const Gathered _e94 = add_gathered(_e91, _e93);
-    const Gathered _e95 = add_gathered(_e89, _e94);
-    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e81 + _e82) + _e83) + _e84));
-    const Gathered _e101 = scale_gathered(_e95, share);
-    const Gathered _e102 = add_gathered(_e80, _e101);
-    const Gathered _e107 = scale_gathered(_e102, (1.0 / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
-    const float2 _e108 = pack_ao(_e107);
-    return _e108;
+    const Gathered _e69 = scale_gathered(_e34.ao, _e34.w);
+    const Gathered _e72 = scale_gathered(_e38.ao, _e38.w);
+    const Gathered _e73 = add_gathered(_e69, _e72);
+    const Gathered _e76 = scale_gathered(_e42.ao, _e42.w);
+    const Gathered _e79 = scale_gathered(_e46.ao, _e46.w);
+    const Gathered _e80 = add_gathered(_e76, _e79);
+    const Gathered _e81 = add_gathered(_e73, _e80);
+    const float _e82 = fallback_weight(_e34, dz_min_1);
+    const float _e83 = fallback_weight(_e38, dz_min_1);
+    const float _e84 = fallback_weight(_e42, dz_min_1);
+    const float _e85 = fallback_weight(_e46, dz_min_1);
+    const Gathered _e87 = scale_gathered(_e34.ao, _e82);
+    const Gathered _e89 = scale_gathered(_e38.ao, _e83);
+    const Gathered _e90 = add_gathered(_e87, _e89);
+    const Gathered _e92 = scale_gathered(_e42.ao, _e84);
+    const Gathered _e94 = scale_gathered(_e46.ao, _e85);
+    const Gathered _e95 = add_gathered(_e92, _e94);
+    const Gathered _e96 = add_gathered(_e90, _e95);
+    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e82 + _e83) + _e84) + _e85));
+    const Gathered _e102 = scale_gathered(_e96, share);
+    const Gathered _e103 = add_gathered(_e81, _e102);
+    const Gathered _e108 = scale_gathered(_e103, (1.0 / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
+    const float4 _e110 = pack_ao(_e108, ConstructTexelSurface(z_1, _e13));
+    return _e110;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0

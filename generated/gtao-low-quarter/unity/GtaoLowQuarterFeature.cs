@@ -88,7 +88,6 @@ namespace Ssaogen
                 public static readonly int _SsaoDepthQuarter = Shader.PropertyToID("_SsaoDepthQuarter");
                 public static readonly int _SsaoNormalQuarter = Shader.PropertyToID("_SsaoNormalQuarter");
                 public static readonly int _AOTex = Shader.PropertyToID("_AOTex");
-                public static readonly int _ReducedNormalTex = Shader.PropertyToID("_ReducedNormalTex");
                 public static readonly int _MainTex = Shader.PropertyToID("_MainTex");
                 public static readonly int proj = Shader.PropertyToID("proj");
                 public static readonly int inv_proj = Shader.PropertyToID("inv_proj");
@@ -189,9 +188,9 @@ namespace Ssaogen
                 // Every pass's target at its size (w x h, or half or a quarter of it rounded up) and format.
                 TextureHandle depth_quarter = CreateTarget(renderGraph, "depth_quarter", (w + 3) / 4, (h + 3) / 4, GraphicsFormat.R32G32_SFloat);
                 TextureHandle normal_quarter = CreateTarget(renderGraph, "normal_quarter", (w + 3) / 4, (h + 3) / 4, GraphicsFormat.R32G32B32A32_SFloat);
-                TextureHandle ao_raw = CreateTarget(renderGraph, "ao_raw", (w + 3) / 4, (h + 3) / 4, GraphicsFormat.R32G32_SFloat);
-                TextureHandle ao_blurred = CreateTarget(renderGraph, "ao_blurred", (w + 3) / 4, (h + 3) / 4, GraphicsFormat.R32G32_SFloat);
-                TextureHandle ao_full = CreateTarget(renderGraph, "ao_full", w, h, GraphicsFormat.R32G32_SFloat);
+                TextureHandle ao_raw = CreateTarget(renderGraph, "ao_raw", (w + 3) / 4, (h + 3) / 4, GraphicsFormat.R32G32B32A32_SFloat);
+                TextureHandle ao_blurred = CreateTarget(renderGraph, "ao_blurred", (w + 3) / 4, (h + 3) / 4, GraphicsFormat.R32G32B32A32_SFloat);
+                TextureHandle ao_full = CreateTarget(renderGraph, "ao_full", w, h, GraphicsFormat.R32G32B32A32_SFloat);
                 TextureHandle final = CreateTarget(renderGraph, "final", w, h, GraphicsFormat.R32G32B32A32_SFloat);
 
                 // The passes in order: Pass index in the .shader, its target, what it reads.
@@ -199,7 +198,7 @@ namespace Ssaogen
                 AddPass(renderGraph, 1, "downsample_normal", normal_quarter, new int[] { Ids._CameraDepthTexture, Ids._CameraNormalsTexture, Ids._ReducedDepthTex }, new TextureHandle[] { depth, normal, depth_quarter }, frame, false);
                 AddPass(renderGraph, 2, "ao", ao_raw, new int[] { Ids._SsaoDepthQuarter, Ids._SsaoNormalQuarter }, new TextureHandle[] { depth_quarter, normal_quarter }, frame, false);
                 AddPass(renderGraph, 3, "blur", ao_blurred, new int[] { Ids._SsaoDepthQuarter, Ids._AOTex }, new TextureHandle[] { depth_quarter, ao_raw }, frame, false);
-                AddPass(renderGraph, 4, "upsample", ao_full, new int[] { Ids._CameraDepthTexture, Ids._CameraNormalsTexture, Ids._AOTex, Ids._ReducedNormalTex }, new TextureHandle[] { depth, normal, ao_blurred, normal_quarter }, frame, false);
+                AddPass(renderGraph, 4, "upsample", ao_full, new int[] { Ids._CameraDepthTexture, Ids._CameraNormalsTexture, Ids._AOTex }, new TextureHandle[] { depth, normal, ao_blurred }, frame, false);
                 AddPass(renderGraph, 5, "composite", final, new int[] { Ids._MainTex, Ids._AOTex }, new TextureHandle[] { color, ao_full }, frame, false);
 
                 // The composited color replaces the camera color for the rest of the frame.

@@ -100,9 +100,12 @@ struct SliceDirection {
 struct SliceFrame {
     float n;
     float cos_n;
+    float sin_n;
     float projected_length;
     float low_cos0_;
     float low_cos1_;
+    float low_arc0_;
+    float low_arc1_;
 };
 
 struct SliceAt {
@@ -150,12 +153,20 @@ struct AoTap {
     int _end_pad_2;
 };
 
+struct TexelSurface {
+    float z;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 n;
+    int _end_pad_0;
+};
+
 static const float NDC_Y_SIGN = 1.0;
 static const float ROWS_DOWN = 1.0;
 static const uint SLICES = 2u;
 static const uint STEPS = 2u;
 static const float PI = 3.1415927;
-static const float HALF_PI = 1.5707964;
 static const float GRAZING = 1e-6;
 static const float RAY_NEAR_DEPTH = 1.0;
 static const float RAY_FAR_DEPTH = 0.5;
@@ -253,13 +264,16 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
     return slicedirection;
 }
 
-SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4) {
+SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4, float arg5, float arg6, float arg7) {
     SliceFrame ret = (SliceFrame)0;
     ret.n = arg0;
     ret.cos_n = arg1;
-    ret.projected_length = arg2;
-    ret.low_cos0_ = arg3;
-    ret.low_cos1_ = arg4;
+    ret.sin_n = arg2;
+    ret.projected_length = arg3;
+    ret.low_cos0_ = arg4;
+    ret.low_cos1_ = arg5;
+    ret.low_arc0_ = arg6;
+    ret.low_arc1_ = arg7;
     return ret;
 }
 
@@ -273,7 +287,9 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
     float n_7 = (sign_n * acos(cos_n));
-    const SliceFrame sliceframe = ConstructSliceFrame(n_7, cos_n, lerp(len, 1.0, 0.05), cos((n_7 + HALF_PI)), cos((n_7 - HALF_PI)));
+    float sin_n = sin(n_7);
+    float cos_of_n = cos(n_7);
+    const SliceFrame sliceframe = ConstructSliceFrame(n_7, cos_n, sin_n, lerp(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_7) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_7) - PI) * sin_n)) + cos_of_n) * 0.25));
     return sliceframe;
 }
 
@@ -475,19 +491,29 @@ StepSums each_step(SliceSetup g_4, uint slice_3, SliceAt at_1, StepSums sums)
 
 float arc_integral(float h, SliceFrame f)
 {
-    return (((f.cos_n + ((2.0 * h) * sin(f.n))) - cos(((2.0 * h) - f.n))) * 0.25);
+    return (((f.cos_n + ((2.0 * h) * f.sin_n)) - cos(((2.0 * h) - f.n))) * 0.25);
 }
 
-float slice_visibility(SliceFrame f_1, float horizon_cos0_, float horizon_cos1_)
+float side_visibility(float horizon_cos, float low_cos, float low_arc, float side, SliceFrame f_1)
 {
-    float h0_ = -(acos(clamp(horizon_cos1_, -1.0, 1.0)));
-    float h1_ = acos(clamp(horizon_cos0_, -1.0, 1.0));
-    const float _e13 = arc_integral(h0_, f_1);
-    const float _e14 = arc_integral(h1_, f_1);
-    return (f_1.projected_length * (_e13 + _e14));
+    float h_2 = (side * acos(clamp(horizon_cos, -1.0, 1.0)));
+    const float _e10 = arc_integral(h_2, f_1);
+    return ((horizon_cos <= low_cos) ? low_arc : _e10);
 }
 
-float3 slice_bent_normal(SliceFrame f_2, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_2)
+float slice_visibility(SliceFrame f_2, float horizon_cos0_, float horizon_cos1_)
+{
+    const float _e7 = side_visibility(horizon_cos0_, f_2.low_cos0_, f_2.low_arc0_, 1.0, f_2);
+    const float _e11 = side_visibility(horizon_cos1_, f_2.low_cos1_, f_2.low_arc1_, -1.0, f_2);
+    return (f_2.projected_length * (_e7 + _e11));
+}
+
+float slice_unoccluded(SliceFrame f_3)
+{
+    return (f_3.projected_length * (f_3.low_arc0_ + f_3.low_arc1_));
+}
+
+float3 slice_bent_normal(SliceFrame f_4, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_2)
 {
     return (0.0).xxx;
 }
@@ -515,9 +541,9 @@ SliceSums slice_sums(SliceSetup g_5, uint slice_4, SliceSums acc_2)
     const SliceFrame _e7 = slice_frame(g_5.n, g_5.view_vec, _e3.ortho_dir);
     const StepSums _e15 = each_step(g_5, slice_4, ConstructSliceAt(_e3, _e7.low_cos0_, _e7.low_cos1_), ConstructStepSums(_e7.low_cos0_, _e7.low_cos1_, acc_2.bleed));
     const float _e19 = slice_visibility(_e7, _e15.cos0_, _e15.cos1_);
-    const float _e24 = slice_visibility(_e7, _e7.low_cos0_, _e7.low_cos1_);
-    const float3 _e32 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
-    const SliceSums slicesums = ConstructSliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e24), _e15.bleed, (acc_2.bent + _e32));
+    const float _e22 = slice_unoccluded(_e7);
+    const float3 _e30 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
+    const SliceSums slicesums = ConstructSliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e22), _e15.bleed, (acc_2.bent + _e30));
     return slicesums;
 }
 
@@ -749,7 +775,7 @@ Gathered gather(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
     return gathered_4;
 }
 
-float2 pack_ao(Gathered g_8)
+float2 pack_ao(Gathered g_8, TexelSurface surface)
 {
     return float2(g_8.occlusion, 1.0);
 }
@@ -780,12 +806,25 @@ AoTap load_ao_tap(int2 px_8)
     return aotap;
 }
 
+TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
+    TexelSurface ret = (TexelSurface)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    return ret;
+}
+
+TexelSurface texel_surface(int2 px_9)
+{
+    const TexelSurface texelsurface = ConstructTexelSurface(0.0, (0.0).xxx);
+    return texelsurface;
+}
+
 float3 light_factor(float3 visibility, float3 color)
 {
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_9)
+float3 bounced(float visibility_1, int2 px_10)
 {
     return (visibility_1).xxx;
 }
@@ -810,8 +849,8 @@ float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e12 = load_normal(_e1);
     const Gathered _e13 = gather(_e1, _e2, _e11, _e12);
-    const float2 _e24 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent));
-    return _e24;
+    const float2 _e26 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent), ConstructTexelSurface(_e11.z, _e12));
+    return _e26;
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -883,8 +922,9 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     Gathered _e51 = sum;
     float _e52 = count;
     const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const float2 _e56 = pack_ao(_e55);
-    return _e56;
+    const TexelSurface _e56 = texel_surface(_e1);
+    const float2 _e57 = pack_ao(_e55, _e56);
+    return _e57;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
