@@ -1,0 +1,226 @@
+//! What one texel fetch costs on the adapter, by how a shader reads it: `textureLoad` from a
+//! sampled texture (what ssaogen's passes use: no sampler, so naga's HLSL needs no sampler heap
+//! in the Unity and Unreal ports), `textureSampleLevel` through a nearest sampler (XeGTAO's and
+//! Bevy's depth reads), and `textureLoad` from a read-only storage texture (an RWTexture2D in
+//! naga's HLSL, and no storage images in GLSL ES 3.0). One full-screen fragment pass per entry,
+//! 16 or 1 fetches per pixel at scattered offsets, all entries in rotating order round after
+//! round, so that a change of load falls on every entry alike:
+//!
+//!     cargo bench --bench texture_fetch [-- --size 256 --rounds 60]
+//!
+//! Printed per entry: the host wall clock per submit (median and 95% bootstrap interval), and
+//! per read path the cost of one fetch per pixel, (16 fetches - 1 fetch) / 15. No timing is
+//! asserted: a loaded machine only prints higher figures.
+
+use ssaogen::bench;
+use ssaogen::gpu::{self, Api, Gpu};
+
+const SHADER: &str = "
+DECLARATIONS
+@vertex
+fn vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
+    let uv = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));
+    return vec4<f32>(uv * 2.0 - 1.0, 0.0, 1.0);
+}
+@fragment
+fn fs(@builtin(position) c: vec4<f32>) -> @location(0) f32 {
+    let px = vec2<i32>(c.xy);
+    let size = vec2<i32>(textureDimensions(src));
+    var sum = 0.0;
+    for (var y = -2; y < END; y++) {
+        for (var x = -2; x < END; x++) {
+            let t = clamp(px + vec2<i32>(x * 3, y * 3), vec2<i32>(0), size - 1);
+            sum += dot(FETCH, vec4<f32>(1.0));
+        }
+    }
+    return sum;
+}
+";
+
+struct Path {
+    name: &'static str,
+    declarations: &'static str,
+    fetch: &'static str,
+    storage: bool,
+    sampler: bool,
+}
+
+const PATHS: [Path; 3] = [
+    Path {
+        name: "textureLoad, sampled texture",
+        declarations: "@group(0) @binding(0) var src: texture_2d<f32>;",
+        fetch: "textureLoad(src, t, 0)",
+        storage: false,
+        sampler: false,
+    },
+    Path {
+        name: "textureSampleLevel, nearest sampler",
+        declarations: "@group(0) @binding(0) var src: texture_2d<f32>;\n@group(0) @binding(1) var nearest: sampler;",
+        fetch: "textureSampleLevel(src, nearest, (vec2<f32>(t) + 0.5) / vec2<f32>(size), 0.0)",
+        storage: false,
+        sampler: true,
+    },
+    Path {
+        name: "textureLoad, read-only storage texture",
+        declarations: "@group(0) @binding(0) var src: texture_storage_2d<rgba32float, read>;",
+        fetch: "textureLoad(src, t)",
+        storage: true,
+        sampler: false,
+    },
+];
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let flag = |name: &str| args.iter().position(|a| a == name).and_then(|i| args.get(i + 1)).cloned();
+    let size: u32 = flag("--size").map_or(256, |v| v.parse().expect("--size N"));
+    let rounds: usize = flag("--rounds").map_or(60, |v| v.parse().expect("--rounds N")).max(2);
+    let gpu = Gpu::new(Api::Vulkan, Some(gpu::SOFTWARE_ADAPTER)).expect("lavapipe (mesa-vulkan-drivers)");
+    let device = &gpu.device;
+    let extent = wgpu::Extent3d { width: size, height: size, depth_or_array_layers: 1 };
+    let texture = |format, usage| {
+        device.create_texture(&wgpu::TextureDescriptor {
+            label: None,
+            size: extent,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage,
+            view_formats: &[],
+        })
+    };
+    let usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::STORAGE_BINDING;
+    let source = texture(wgpu::TextureFormat::Rgba32Float, usage).create_view(&Default::default());
+    let target =
+        texture(wgpu::TextureFormat::R32Float, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default());
+    let nearest = device.create_sampler(&Default::default());
+    let fragment = wgpu::ShaderStages::FRAGMENT;
+    let mut entries = Vec::new();
+    for (fetches, end) in [(16, "2"), (1, "-1")] {
+        for path in &PATHS {
+            let texture_entry = wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: fragment,
+                ty: if path.storage {
+                    wgpu::BindingType::StorageTexture {
+                        access: wgpu::StorageTextureAccess::ReadOnly,
+                        format: wgpu::TextureFormat::Rgba32Float,
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                    }
+                } else {
+                    wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    }
+                },
+                count: None,
+            };
+            let sampler_entry = wgpu::BindGroupLayoutEntry {
+                binding: 1,
+                visibility: fragment,
+                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::NonFiltering),
+                count: None,
+            };
+            let layout_entries: Vec<_> =
+                [Some(texture_entry), path.sampler.then_some(sampler_entry)].into_iter().flatten().collect();
+            let group_layout = device
+                .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: None, entries: &layout_entries });
+            let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: None,
+                bind_group_layouts: &[Some(&group_layout)],
+                immediate_size: 0,
+            });
+            let text =
+                SHADER.replace("DECLARATIONS", path.declarations).replace("FETCH", path.fetch).replace("END", end);
+            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: None,
+                source: wgpu::ShaderSource::Wgsl(text.into()),
+            });
+            let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: None,
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: Default::default(),
+                depth_stencil: None,
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some("fs"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::TextureFormat::R32Float.into())],
+                }),
+                multiview_mask: None,
+                cache: None,
+            });
+            let mut bindings =
+                vec![wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&source) }];
+            if path.sampler {
+                bindings.push(wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&nearest) });
+            }
+            let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: None,
+                layout: &group_layout,
+                entries: &bindings,
+            });
+            entries.push((path.name, fetches, pipeline, group));
+        }
+    }
+    let mut walls: Vec<Vec<u64>> = vec![Vec::new(); entries.len()];
+    // Round 0 warms up.
+    for round in 0..=rounds {
+        for k in 0..entries.len() {
+            let i = (k + round) % entries.len();
+            let (_, _, pipeline, group) = &entries[i];
+            let mut encoder = device.create_command_encoder(&Default::default());
+            {
+                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: None,
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: &target,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
+                    })],
+                    depth_stencil_attachment: None,
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                });
+                pass.set_pipeline(pipeline);
+                pass.set_bind_group(0, group, &[]);
+                pass.draw(0..3, 0..1);
+            }
+            let start = std::time::Instant::now();
+            gpu.queue.submit([encoder.finish()]);
+            device.poll(wgpu::PollType::wait_indefinitely()).expect("the queue finishes");
+            if round > 0 {
+                walls[i].push(start.elapsed().as_nanos() as u64);
+            }
+        }
+    }
+    let ms = |ns: u64| ns as f64 / 1e6;
+    let medians: Vec<f64> = walls
+        .iter()
+        .zip(&entries)
+        .map(|(w, (name, fetches, _, _))| {
+            let t = bench::bootstrap_median(w, bench::BOOTSTRAP_RESAMPLES, bench::BOOTSTRAP_SEED);
+            println!(
+                "{name:<40} {fetches:>2} fetches  {:.3} ms [{:.3}, {:.3}]",
+                ms(t.median_ns),
+                ms(t.lo_ns),
+                ms(t.hi_ns)
+            );
+            ms(t.median_ns)
+        })
+        .collect();
+    println!("{size}x{size} rgba32float, {rounds} rounds, host wall clock per submit; one fetch per pixel:");
+    for (k, path) in PATHS.iter().enumerate() {
+        println!("  {:<40} {:.3} ms", path.name, (medians[k] - medians[k + PATHS.len()]) / 15.0);
+    }
+}
