@@ -211,7 +211,7 @@ fn main() {
         .map(|(w, (name, fetches, _, _))| {
             let t = bench::bootstrap_median(w, bench::BOOTSTRAP_RESAMPLES, bench::BOOTSTRAP_SEED);
             println!(
-                "{name:<40} {fetches:>2} fetches  {:.3} ms [{:.3}, {:.3}]",
+                "{name:<40} {fetches:>2} per pixel  {:.3} ms [{:.3}, {:.3}]",
                 ms(t.median_ns),
                 ms(t.lo_ns),
                 ms(t.hi_ns)
