@@ -1,7 +1,8 @@
 //! The outputs an engine consumes, on the real drivers, each against what it must equal: the AO
 //! alone (`output: Visibility`) against the factor the composite multiplies the color by,
-//! multi-bounce against the GTAO paper's fit computed here, and bent normals against the
-//! ray-traced reference's bent normal.
+//! multi-bounce against the GTAO paper's fit computed here, bent normals against the
+//! ray-traced reference's bent normal, and the reduced AO texels that carry their surface against
+//! the reduced normal texture they stand in for.
 
 use crate::common;
 
@@ -12,7 +13,8 @@ use ssaogen::reference;
 use ssaogen::render::{self, Emitted, Gpus};
 use ssaogen::scene::{GBuffer, Scene};
 use ssaogen::variant::{
-    matrix, Ao, Blur, Count, KnobId, Luminance, Method, MultiBounce, Named, Noise, Output, Params, Variant,
+    matrix, Ao, AoTexel, Bleed, Blur, Count, KnobId, Luminance, Method, MultiBounce, Named, Noise, Output, Params,
+    Resolution, Variant,
 };
 
 /// Scenes with creases, a box and sky.
@@ -68,6 +70,42 @@ impl Bench {
             })
             .collect()
     }
+}
+
+/// At half and quarter resolution a variant without bleed stores each AO texel's surface (view z
+/// and normal) for the upsample; with bleed the upsample reads the reduced normal texture, which
+/// downsample_normal fills from the same reduced G-buffer. The occlusion is the same, so both
+/// must upsample it alike: a z 2% off moves the upsampled AO by up to 0.11 here. The stored
+/// normal is not guarded: flipped, it moved these scenes' upsampled AO by 6e-8 (the normal weight
+/// decides little where the depth weight and the fallback agree).
+#[test]
+fn reduced_texels_with_their_surface_upsample_as_the_reduced_normals_do() {
+    let bench = Bench::new(&SCENES);
+    let mut failures = Vec::new();
+    let taps = matrix::methods()[0];
+    let cases = [taps, matrix::HORIZON, matrix::BITMASK]
+        .into_iter()
+        .flat_map(|m| [(m, Blur::Box4x4, Resolution::Half), (m, Blur::Box4x4, Resolution::Quarter)])
+        .chain([(matrix::HORIZON, Blur::Bilateral13, Resolution::Half)]);
+    for (method, blur, resolution) in cases {
+        let surface = named(Ao { blur, resolution, ..Ao::plain(method) });
+        let reduced_normals = named(Ao { bleed: Bleed::OneBounce, ..surface.variant.ao.unwrap() });
+        assert_eq!(surface.variant.ao.unwrap().ao_texel(), AoTexel::OcclusionWithSurface, "{}", surface.name);
+        let with_surface = bench.run(&surface, &mut failures);
+        let with_reduced_normals = bench.run(&reduced_normals, &mut failures);
+        for (((scene, _), a), b) in bench.scenes.iter().zip(&with_surface).zip(&with_reduced_normals) {
+            let label = format!("{}/{}", surface.name, common::stem(&scene.path));
+            if a.ao_raw != b.ao_raw {
+                failures.push(format!("{label}: the reduced occlusion differs from the bleed variant's"));
+            }
+            let worst = a.ao.iter().zip(&b.ao).map(|(x, y)| (x - y).abs()).fold(0.0f32, f32::max);
+            // The normal's octahedral round trip moves the weights in their last bits.
+            if !(worst <= 1e-6) {
+                failures.push(format!("{label}: upsampled AO {worst:e} from the reduced normal texture's"));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
 }
 
 /// The GTAO paper's multi-bounce fit, clamped to 1 as the shader does.

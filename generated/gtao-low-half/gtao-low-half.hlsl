@@ -809,11 +809,32 @@ float4 sky_texel()
     return (0.0).xxxx;
 }
 
+Gathered occlusion_of(float4 texel_3)
+{
+    const Gathered gathered_5 = ConstructGathered(texel_3.w, (0.0).xxx, (0.0).xxx);
+    return gathered_5;
+}
+
+TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
+    TexelSurface ret = (TexelSurface)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    return ret;
+}
+
+TexelSurface surface_of(float4 texel_4)
+{
+    const float3 _e3 = octahedral_unfold(texel_4.yz);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e3);
+    return texelsurface;
+}
+
 Gathered load_ao(int2 px_8)
 {
     float4 _e3 = ao_tex.Load(int3(px_8, int(0)));
-    const Gathered gathered_5 = ConstructGathered(_e3.w, (0.0).xxx, (0.0).xxx);
-    return gathered_5;
+    const Gathered _e4 = occlusion_of(_e3);
+    const Gathered gathered_6 = _e4;
+    return gathered_6;
 }
 
 AoTap ConstructAoTap(Gathered arg0, float arg1) {
@@ -825,24 +846,18 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
 
 AoTap load_ao_tap(int2 px_9)
 {
-    float4 texel_3 = ao_tex.Load(int3(px_9, int(0)));
-    const AoTap aotap = ConstructAoTap(ConstructGathered(texel_3.w, (0.0).xxx, (0.0).xxx), ((texel_3.x != 0.0) ? 1.0 : 0.0));
+    float4 texel_5 = ao_tex.Load(int3(px_9, int(0)));
+    const Gathered _e4 = occlusion_of(texel_5);
+    const AoTap aotap = ConstructAoTap(_e4, ((texel_5.x != 0.0) ? 1.0 : 0.0));
     return aotap;
-}
-
-TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
-    TexelSurface ret = (TexelSurface)0;
-    ret.z = arg0;
-    ret.n = arg1;
-    return ret;
 }
 
 TexelSurface texel_surface(int2 px_10)
 {
-    float4 texel_4 = ao_tex.Load(int3(px_10, int(0)));
-    const float3 _e6 = octahedral_unfold(texel_4.yz);
-    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e6);
-    return texelsurface;
+    float4 _e3 = ao_tex.Load(int3(px_10, int(0)));
+    const TexelSurface _e4 = surface_of(_e3);
+    const TexelSurface texelsurface_1 = _e4;
+    return texelsurface_1;
 }
 
 UpsampleSource ConstructUpsampleSource(float arg0, float3 arg1, Gathered arg2) {
@@ -855,9 +870,10 @@ UpsampleSource ConstructUpsampleSource(float arg0, float3 arg1, Gathered arg2) {
 
 UpsampleSource upsample_source(int2 h_1)
 {
-    float4 texel_5 = ao_tex.Load(int3(h_1, int(0)));
-    const float3 _e6 = octahedral_unfold(texel_5.yz);
-    const UpsampleSource upsamplesource = ConstructUpsampleSource(texel_5.x, _e6, ConstructGathered(texel_5.w, (0.0).xxx, (0.0).xxx));
+    float4 texel_6 = ao_tex.Load(int3(h_1, int(0)));
+    const TexelSurface _e4 = surface_of(texel_6);
+    const Gathered _e7 = occlusion_of(texel_6);
+    const UpsampleSource upsamplesource = ConstructUpsampleSource(_e4.z, _e4.n, _e7);
     return upsamplesource;
 }
 

@@ -560,26 +560,38 @@ vec4 sky_texel() {
     return vec4(0.0);
 }
 
+Gathered occlusion_of(vec4 texel_3) {
+    return Gathered(texel_3.w, vec3(0.0), vec3(0.0));
+}
+
+TexelSurface surface_of(vec4 texel_4) {
+    vec3 _e3 = octahedral_unfold(texel_4.yz);
+    return TexelSurface(texel_4.x, _e3);
+}
+
 Gathered load_ao(ivec2 px_8) {
     vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_8, 0);
-    return Gathered(_e3.w, vec3(0.0), vec3(0.0));
+    Gathered _e4 = occlusion_of(_e3);
+    return _e4;
 }
 
 AoTap load_ao_tap(ivec2 px_9) {
-    vec4 texel_3 = texelFetch(_group_0_binding_4_fs, px_9, 0);
-    return AoTap(Gathered(texel_3.w, vec3(0.0), vec3(0.0)), ((texel_3.x != 0.0) ? 1.0 : 0.0));
+    vec4 texel_5 = texelFetch(_group_0_binding_4_fs, px_9, 0);
+    Gathered _e4 = occlusion_of(texel_5);
+    return AoTap(_e4, ((texel_5.x != 0.0) ? 1.0 : 0.0));
 }
 
 TexelSurface texel_surface(ivec2 px_10) {
-    vec4 texel_4 = texelFetch(_group_0_binding_4_fs, px_10, 0);
-    vec3 _e6 = octahedral_unfold(texel_4.yz);
-    return TexelSurface(texel_4.x, _e6);
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_10, 0);
+    TexelSurface _e4 = surface_of(_e3);
+    return _e4;
 }
 
 UpsampleSource upsample_source(ivec2 h_1) {
-    vec4 texel_5 = texelFetch(_group_0_binding_4_fs, h_1, 0);
-    vec3 _e6 = octahedral_unfold(texel_5.yz);
-    return UpsampleSource(texel_5.x, _e6, Gathered(texel_5.w, vec3(0.0), vec3(0.0)));
+    vec4 texel_6 = texelFetch(_group_0_binding_4_fs, h_1, 0);
+    TexelSurface _e4 = surface_of(texel_6);
+    Gathered _e7 = occlusion_of(texel_6);
+    return UpsampleSource(_e4.z, _e4.n, _e7);
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {

@@ -557,6 +557,15 @@ vec4 sky_texel() {
     return vec4(0.0);
 }
 
+Gathered occlusion_of(vec4 texel_3) {
+    return Gathered(texel_3.w, vec3(0.0), vec3(0.0));
+}
+
+TexelSurface surface_of(vec4 texel_4) {
+    vec3 _e3 = octahedral_unfold(texel_4.yz);
+    return TexelSurface(texel_4.x, _e3);
+}
+
 vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }

@@ -581,26 +581,38 @@ fn sky_texel() -> vec4<f32> {
     return vec4(0f);
 }
 
+fn occlusion_of(texel_3: vec4<f32>) -> Gathered {
+    return Gathered(texel_3.w, vec3(0f), vec3(0f));
+}
+
+fn surface_of(texel_4: vec4<f32>) -> TexelSurface {
+    let _e3 = octahedral_unfold(texel_4.yz);
+    return TexelSurface(texel_4.x, _e3);
+}
+
 fn load_ao(px_8: vec2<i32>) -> Gathered {
     let _e3 = textureLoad(ao_tex, px_8, 0i);
-    return Gathered(_e3.w, vec3(0f), vec3(0f));
+    let _e4 = occlusion_of(_e3);
+    return _e4;
 }
 
 fn load_ao_tap(px_9: vec2<i32>) -> AoTap {
-    let texel_3 = textureLoad(ao_tex, px_9, 0i);
-    return AoTap(Gathered(texel_3.w, vec3(0f), vec3(0f)), select(0f, 1f, (texel_3.x != 0f)));
+    let texel_5 = textureLoad(ao_tex, px_9, 0i);
+    let _e4 = occlusion_of(texel_5);
+    return AoTap(_e4, select(0f, 1f, (texel_5.x != 0f)));
 }
 
 fn texel_surface(px_10: vec2<i32>) -> TexelSurface {
-    let texel_4 = textureLoad(ao_tex, px_10, 0i);
-    let _e6 = octahedral_unfold(texel_4.yz);
-    return TexelSurface(texel_4.x, _e6);
+    let _e3 = textureLoad(ao_tex, px_10, 0i);
+    let _e4 = surface_of(_e3);
+    return _e4;
 }
 
 fn upsample_source(h_1: vec2<i32>) -> UpsampleSource {
-    let texel_5 = textureLoad(ao_tex, h_1, 0i);
-    let _e6 = octahedral_unfold(texel_5.yz);
-    return UpsampleSource(texel_5.x, _e6, Gathered(texel_5.w, vec3(0f), vec3(0f)));
+    let texel_6 = textureLoad(ao_tex, h_1, 0i);
+    let _e4 = surface_of(texel_6);
+    let _e7 = occlusion_of(texel_6);
+    return UpsampleSource(_e4.z, _e4.n, _e7);
 }
 
 fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {

@@ -27,23 +27,32 @@ fn sky_texel() -> AoTexel {
     return vec4<f32>(0.0);
 }
 
+// A stored texel's occlusion, and its surface.
+fn occlusion_of(texel: vec4<f32>) -> Gathered {
+    return Gathered(aofloat(texel.a), vec3<f32>(0.0), vec3<f32>(0.0));
+}
+
+fn surface_of(texel: vec4<f32>) -> TexelSurface {
+    return TexelSurface(texel.r, octahedral_unfold(texel.gb));
+}
+
 fn load_ao(px: vec2<i32>) -> Gathered {
-    return Gathered(aofloat(textureLoad(ao_tex, px, 0).a), vec3<f32>(0.0), vec3<f32>(0.0));
+    return occlusion_of(textureLoad(ao_tex, px, 0));
 }
 
 // A blur tap: its AO (zero for sky) and its weight, 1 for geometry and 0 for sky.
 fn load_ao_tap(px: vec2<i32>) -> AoTap {
     let texel = textureLoad(ao_tex, px, 0);
-    return AoTap(Gathered(aofloat(texel.a), vec3<f32>(0.0), vec3<f32>(0.0)), select(0.0, 1.0, texel.r != 0.0));
+    return AoTap(occlusion_of(texel), select(0.0, 1.0, texel.r != 0.0));
 }
 
 // What a blur keeps of its centre.
 fn texel_surface(px: vec2<i32>) -> TexelSurface {
-    let texel = textureLoad(ao_tex, px, 0);
-    return TexelSurface(texel.r, octahedral_unfold(texel.gb));
+    return surface_of(textureLoad(ao_tex, px, 0));
 }
 
 fn upsample_source(h: vec2<i32>) -> UpsampleSource {
     let texel = textureLoad(ao_tex, h, 0);
-    return UpsampleSource(texel.r, octahedral_unfold(texel.gb), Gathered(aofloat(texel.a), vec3<f32>(0.0), vec3<f32>(0.0)));
+    let surface = surface_of(texel);
+    return UpsampleSource(surface.z, surface.n, occlusion_of(texel));
 }
