@@ -152,9 +152,9 @@ pub(super) fn results(
     pass_ns: Vec<(String, u64)>,
 ) -> Result<Rendered> {
     let n = (w * h) as usize;
-    // A variant without AO (`ao: Off`) has no AO texture: its occlusion reads back as 0. With
-    // bleed or bent normals the AO texture is rgba (rgb = bounce light or bent normal, a =
-    // occlusion).
+    // A variant without AO (`ao: Off`) has no AO texture: its occlusion reads back as 0. An rgba
+    // AO texture holds occlusion in a (rgb = bounce light, bent normal, or at reduced resolution
+    // the texel's surface).
     let results = &layout.results;
     let rgba = match &results.ao {
         Some(ao) => layout.texture(ao)?.format == Format::Rgba32float,

@@ -32,7 +32,7 @@ fn slice_frame(normal: vec3<f32>, view_vec: vec3<f32>, ortho_dir: vec3<f32>) -> 
     // The tangent plane's horizons cos(n +- pi/2) are -+sin(n), and each side's arc up to them
     // is arc_integral(n +- pi/2) = (cos_n + (2n +- pi) sin(n) + cos(n)) / 4: one sine and one
     // cosine per slice instead of two cosines, two arc cosines and two more cosines for the
-    // unoccluded normalisation (3% to 9% of the AO pass on lavapipe, Low to Ultra). cos(n) is not cos_n: acos is approximate on some drivers (Mesa 22.3's by up to
+    // unoccluded normalisation (3% to 9% of the AO pass on lavapipe, by preset). cos(n) is not cos_n: acos is approximate on some drivers (Mesa 22.3's by up to
     // 1.6e-4, its sin and cos by 7e-8), so every term is a function of the same n, as in
     // arc_integral: an arc ending a rounding step above the tangent plane then matches the
     // closed form (the arc is stationary there) and open planes stay open. With cos_n or a

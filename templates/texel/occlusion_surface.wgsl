@@ -2,8 +2,9 @@
 // r = the texel's view-space z (0 for sky, which every visible point's z < 0 leaves free), gb =
 // its unit view-space normal folded onto the octahedron (Cigolle et al., "A Survey of Efficient
 // Representations for Independent Unit Vectors", JCGT 2014), a = occlusion. An upsample tap then
-// reads one texel where it read the reduced normal texture and the AO texture: on lavapipe the
-// loads were a fifth of the upsample (1.6 ms at 256x256). z doubles as the box blur's sky flag.
+// reads one texel where it read the reduced normal texture and the AO texture: on lavapipe that
+// took the upsample from 1.66 to 1.36 ms (quarter resolution, 256x256; 1.56 to 1.30 at half).
+// z doubles as the box blur's sky flag.
 alias AoTexel = vec4<f32>;
 
 fn octahedral_fold(n: vec3<f32>) -> vec2<f32> {
