@@ -530,6 +530,13 @@ float2 noise_rotation_at(uint i)
     }
 }
 
+float3 octahedral_unfold(float2 e)
+{
+    float3 n_12 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_12.z), 0.0);
+    return float3((n_12.x + ((n_12.x >= 0.0) ? -(t_3) : t_3)), (n_12.y + ((n_12.y >= 0.0) ? -(t_3) : t_3)), n_12.z);
+}
+
 Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
@@ -812,13 +819,6 @@ float2 octahedral_fold(float3 n_8)
     return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float3 octahedral_unfold(float2 e)
-{
-    float3 n_12 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_12.z), 0.0);
-    return normalize(float3((n_12.x + ((n_12.x >= 0.0) ? -(t_3) : t_3)), (n_12.y + ((n_12.y >= 0.0) ? -(t_3) : t_3)), n_12.z));
-}
-
 float4 pack_ao(Gathered g_8, TexelSurface surface)
 {
     const float2 _e4 = octahedral_fold(surface.n);
@@ -846,7 +846,7 @@ TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
 TexelSurface surface_of(float4 texel_4)
 {
     const float3 _e3 = octahedral_unfold(texel_4.yz);
-    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e3);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, normalize(_e3));
     return texelsurface;
 }
 

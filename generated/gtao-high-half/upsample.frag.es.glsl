@@ -251,6 +251,12 @@ vec2 noise_rotation_at(uint i) {
     }
 }
 
+vec3 octahedral_unfold(vec2 e) {
+    vec3 n_11 = vec3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_11.z), 0.0);
+    return vec3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z);
+}
+
 Gathered nothing_gathered() {
     return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
@@ -449,12 +455,6 @@ vec2 octahedral_fold(vec3 n_8) {
     return ((n_8.z >= 0.0) ? p_7 : ((vec2(1.0) - abs(p_7.yx)) * sign_p));
 }
 
-vec3 octahedral_unfold(vec2 e) {
-    vec3 n_11 = vec3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_11.z), 0.0);
-    return normalize(vec3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z));
-}
-
 vec4 pack_ao(Gathered g_8, TexelSurface surface) {
     vec2 _e4 = octahedral_fold(surface.n);
     return vec4(surface.z, _e4, g_8.occlusion);
@@ -470,7 +470,7 @@ Gathered occlusion_of(vec4 texel_3) {
 
 TexelSurface surface_of(vec4 texel_4) {
     vec3 _e3 = octahedral_unfold(texel_4.yz);
-    return TexelSurface(texel_4.x, _e3);
+    return TexelSurface(texel_4.x, normalize(_e3));
 }
 
 Gathered load_ao(ivec2 px_8) {

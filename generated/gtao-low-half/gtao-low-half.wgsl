@@ -412,6 +412,12 @@ fn noise_rotation_at(i: u32) -> vec2<f32> {
     }
 }
 
+fn octahedral_unfold(e: vec2<f32>) -> vec3<f32> {
+    let n_11 = vec3<f32>(e, ((1f - abs(e.x)) - abs(e.y)));
+    let t_3 = max(-(n_11.z), 0f);
+    return vec3<f32>((n_11.x + select(t_3, -(t_3), (n_11.x >= 0f))), (n_11.y + select(t_3, -(t_3), (n_11.y >= 0f))), n_11.z);
+}
+
 fn nothing_gathered() -> Gathered {
     return Gathered(0f, vec3(0f), vec3(0f));
 }
@@ -563,12 +569,6 @@ fn octahedral_fold(n_8: vec3<f32>) -> vec2<f32> {
     return select(((vec2(1f) - abs(p_7.yx)) * sign_p), p_7, (n_8.z >= 0f));
 }
 
-fn octahedral_unfold(e: vec2<f32>) -> vec3<f32> {
-    let n_11 = vec3<f32>(e, ((1f - abs(e.x)) - abs(e.y)));
-    let t_3 = max(-(n_11.z), 0f);
-    return normalize(vec3<f32>((n_11.x + select(t_3, -(t_3), (n_11.x >= 0f))), (n_11.y + select(t_3, -(t_3), (n_11.y >= 0f))), n_11.z));
-}
-
 fn pack_ao(g_8: Gathered, surface: TexelSurface) -> vec4<f32> {
     let _e4 = octahedral_fold(surface.n);
     return vec4<f32>(surface.z, _e4, g_8.occlusion);
@@ -584,7 +584,7 @@ fn occlusion_of(texel_3: vec4<f32>) -> Gathered {
 
 fn surface_of(texel_4: vec4<f32>) -> TexelSurface {
     let _e3 = octahedral_unfold(texel_4.yz);
-    return TexelSurface(texel_4.x, _e3);
+    return TexelSurface(texel_4.x, normalize(_e3));
 }
 
 fn load_ao(px_8: vec2<i32>) -> Gathered {

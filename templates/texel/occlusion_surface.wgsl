@@ -13,12 +13,6 @@ fn octahedral_fold(n: vec3<f32>) -> vec2<f32> {
     return select((1.0 - abs(p.yx)) * sign_p, p, n.z >= 0.0);
 }
 
-fn octahedral_unfold(e: vec2<f32>) -> vec3<f32> {
-    let n = vec3<f32>(e, 1.0 - abs(e.x) - abs(e.y));
-    let t = max(-n.z, 0.0);
-    return normalize(vec3<f32>(n.x + select(t, -t, n.x >= 0.0), n.y + select(t, -t, n.y >= 0.0), n.z));
-}
-
 fn pack_ao(g: Gathered, surface: TexelSurface) -> AoTexel {
     return vec4<f32>(surface.z, octahedral_fold(surface.n), ao_f32(g.occlusion));
 }
@@ -34,7 +28,7 @@ fn occlusion_of(texel: vec4<f32>) -> Gathered {
 }
 
 fn surface_of(texel: vec4<f32>) -> TexelSurface {
-    return TexelSurface(texel.r, octahedral_unfold(texel.gb));
+    return TexelSurface(texel.r, normalize(octahedral_unfold(texel.gb)));
 }
 
 fn load_ao(px: vec2<i32>) -> Gathered {

@@ -643,6 +643,13 @@ float2 noise_rotation_at(uint i)
     }
 }
 
+float3 octahedral_unfold(float2 e)
+{
+    float3 n_12 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_12.z), 0.0);
+    return float3((n_12.x + ((n_12.x >= 0.0) ? -(t_3) : t_3)), (n_12.y + ((n_12.y >= 0.0) ? -(t_3) : t_3)), n_12.z);
+}
+
 Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
@@ -925,13 +932,6 @@ float2 octahedral_fold(float3 n_8)
     return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float3 octahedral_unfold(float2 e)
-{
-    float3 n_12 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_12.z), 0.0);
-    return normalize(float3((n_12.x + ((n_12.x >= 0.0) ? -(t_3) : t_3)), (n_12.y + ((n_12.y >= 0.0) ? -(t_3) : t_3)), n_12.z));
-}
-
 float4 pack_ao(Gathered g_8, TexelSurface surface)
 {
     const float2 _e4 = octahedral_fold(surface.n);
@@ -959,7 +959,7 @@ TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
 TexelSurface surface_of(float4 texel_4)
 {
     const float3 _e3 = octahedral_unfold(texel_4.yz);
-    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e3);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, normalize(_e3));
     return texelsurface;
 }
 
@@ -2057,6 +2057,13 @@ float2 noise_rotation_at(uint i)
     }
 }
 
+float3 octahedral_unfold(float2 e)
+{
+    float3 n_12 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_12.z), 0.0);
+    return float3((n_12.x + ((n_12.x >= 0.0) ? -(t_3) : t_3)), (n_12.y + ((n_12.y >= 0.0) ? -(t_3) : t_3)), n_12.z);
+}
+
 Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
@@ -2339,13 +2346,6 @@ float2 octahedral_fold(float3 n_8)
     return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float3 octahedral_unfold(float2 e)
-{
-    float3 n_12 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_12.z), 0.0);
-    return normalize(float3((n_12.x + ((n_12.x >= 0.0) ? -(t_3) : t_3)), (n_12.y + ((n_12.y >= 0.0) ? -(t_3) : t_3)), n_12.z));
-}
-
 float4 pack_ao(Gathered g_8, TexelSurface surface)
 {
     const float2 _e4 = octahedral_fold(surface.n);
@@ -2373,7 +2373,7 @@ TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
 TexelSurface surface_of(float4 texel_4)
 {
     const float3 _e3 = octahedral_unfold(texel_4.yz);
-    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e3);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, normalize(_e3));
     return texelsurface;
 }
 
@@ -3472,6 +3472,13 @@ float2 noise_rotation_at(uint i)
     }
 }
 
+float3 octahedral_unfold(float2 e)
+{
+    float3 n_12 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_12.z), 0.0);
+    return float3((n_12.x + ((n_12.x >= 0.0) ? -(t_3) : t_3)), (n_12.y + ((n_12.y >= 0.0) ? -(t_3) : t_3)), n_12.z);
+}
+
 Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
@@ -3754,13 +3761,6 @@ float2 octahedral_fold(float3 n_8)
     return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float3 octahedral_unfold(float2 e)
-{
-    float3 n_12 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_12.z), 0.0);
-    return normalize(float3((n_12.x + ((n_12.x >= 0.0) ? -(t_3) : t_3)), (n_12.y + ((n_12.y >= 0.0) ? -(t_3) : t_3)), n_12.z));
-}
-
 float4 pack_ao(Gathered g_8, TexelSurface surface)
 {
     const float2 _e4 = octahedral_fold(surface.n);
@@ -3788,7 +3788,7 @@ TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
 TexelSurface surface_of(float4 texel_4)
 {
     const float3 _e3 = octahedral_unfold(texel_4.yz);
-    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e3);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, normalize(_e3));
     return texelsurface;
 }
 
@@ -4887,6 +4887,13 @@ float2 noise_rotation_at(uint i)
     }
 }
 
+float3 octahedral_unfold(float2 e)
+{
+    float3 n_12 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_12.z), 0.0);
+    return float3((n_12.x + ((n_12.x >= 0.0) ? -(t_3) : t_3)), (n_12.y + ((n_12.y >= 0.0) ? -(t_3) : t_3)), n_12.z);
+}
+
 Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
@@ -5169,13 +5176,6 @@ float2 octahedral_fold(float3 n_8)
     return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float3 octahedral_unfold(float2 e)
-{
-    float3 n_12 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_12.z), 0.0);
-    return normalize(float3((n_12.x + ((n_12.x >= 0.0) ? -(t_3) : t_3)), (n_12.y + ((n_12.y >= 0.0) ? -(t_3) : t_3)), n_12.z));
-}
-
 float4 pack_ao(Gathered g_8, TexelSurface surface)
 {
     const float2 _e4 = octahedral_fold(surface.n);
@@ -5203,7 +5203,7 @@ TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
 TexelSurface surface_of(float4 texel_4)
 {
     const float3 _e3 = octahedral_unfold(texel_4.yz);
-    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e3);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, normalize(_e3));
     return texelsurface;
 }
 
@@ -6302,6 +6302,13 @@ float2 noise_rotation_at(uint i)
     }
 }
 
+float3 octahedral_unfold(float2 e)
+{
+    float3 n_12 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_12.z), 0.0);
+    return float3((n_12.x + ((n_12.x >= 0.0) ? -(t_3) : t_3)), (n_12.y + ((n_12.y >= 0.0) ? -(t_3) : t_3)), n_12.z);
+}
+
 Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
@@ -6584,13 +6591,6 @@ float2 octahedral_fold(float3 n_8)
     return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float3 octahedral_unfold(float2 e)
-{
-    float3 n_12 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_12.z), 0.0);
-    return normalize(float3((n_12.x + ((n_12.x >= 0.0) ? -(t_3) : t_3)), (n_12.y + ((n_12.y >= 0.0) ? -(t_3) : t_3)), n_12.z));
-}
-
 float4 pack_ao(Gathered g_8, TexelSurface surface)
 {
     const float2 _e4 = octahedral_fold(surface.n);
@@ -6618,7 +6618,7 @@ TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
 TexelSurface surface_of(float4 texel_4)
 {
     const float3 _e3 = octahedral_unfold(texel_4.yz);
-    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e3);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, normalize(_e3));
     return texelsurface;
 }
 
@@ -7716,6 +7716,13 @@ float2 noise_rotation_at(uint i)
     }
 }
 
+float3 octahedral_unfold(float2 e)
+{
+    float3 n_12 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_12.z), 0.0);
+    return float3((n_12.x + ((n_12.x >= 0.0) ? -(t_3) : t_3)), (n_12.y + ((n_12.y >= 0.0) ? -(t_3) : t_3)), n_12.z);
+}
+
 Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
@@ -7998,13 +8005,6 @@ float2 octahedral_fold(float3 n_8)
     return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float3 octahedral_unfold(float2 e)
-{
-    float3 n_12 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_12.z), 0.0);
-    return normalize(float3((n_12.x + ((n_12.x >= 0.0) ? -(t_3) : t_3)), (n_12.y + ((n_12.y >= 0.0) ? -(t_3) : t_3)), n_12.z));
-}
-
 float4 pack_ao(Gathered g_8, TexelSurface surface)
 {
     const float2 _e4 = octahedral_fold(surface.n);
@@ -8032,7 +8032,7 @@ TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
 TexelSurface surface_of(float4 texel_4)
 {
     const float3 _e3 = octahedral_unfold(texel_4.yz);
-    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e3);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, normalize(_e3));
     return texelsurface;
 }
 
@@ -9130,6 +9130,13 @@ float2 noise_rotation_at(uint i)
     }
 }
 
+float3 octahedral_unfold(float2 e)
+{
+    float3 n_12 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_12.z), 0.0);
+    return float3((n_12.x + ((n_12.x >= 0.0) ? -(t_3) : t_3)), (n_12.y + ((n_12.y >= 0.0) ? -(t_3) : t_3)), n_12.z);
+}
+
 Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
@@ -9412,13 +9419,6 @@ float2 octahedral_fold(float3 n_8)
     return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float3 octahedral_unfold(float2 e)
-{
-    float3 n_12 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_12.z), 0.0);
-    return normalize(float3((n_12.x + ((n_12.x >= 0.0) ? -(t_3) : t_3)), (n_12.y + ((n_12.y >= 0.0) ? -(t_3) : t_3)), n_12.z));
-}
-
 float4 pack_ao(Gathered g_8, TexelSurface surface)
 {
     const float2 _e4 = octahedral_fold(surface.n);
@@ -9446,7 +9446,7 @@ TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
 TexelSurface surface_of(float4 texel_4)
 {
     const float3 _e3 = octahedral_unfold(texel_4.yz);
-    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e3);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, normalize(_e3));
     return texelsurface;
 }
 

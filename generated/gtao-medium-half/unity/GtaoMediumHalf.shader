@@ -697,6 +697,13 @@ float2 noise_rotation_at(uint i)
     }
 }
 
+float3 octahedral_unfold(float2 e)
+{
+    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_11.z), 0.0);
+    return float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z);
+}
+
 Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
@@ -907,13 +914,6 @@ float2 octahedral_fold(float3 n_8)
     return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float3 octahedral_unfold(float2 e)
-{
-    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_11.z), 0.0);
-    return normalize(float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z));
-}
-
 float4 pack_ao(Gathered g_8, TexelSurface surface)
 {
     const float2 _e4 = octahedral_fold(surface.n);
@@ -941,7 +941,7 @@ TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
 TexelSurface surface_of(float4 texel_4)
 {
     const float3 _e3 = octahedral_unfold(texel_4.yz);
-    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e3);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, normalize(_e3));
     return texelsurface;
 }
 
@@ -1997,6 +1997,13 @@ float2 noise_rotation_at(uint i)
     }
 }
 
+float3 octahedral_unfold(float2 e)
+{
+    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_11.z), 0.0);
+    return float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z);
+}
+
 Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
@@ -2207,13 +2214,6 @@ float2 octahedral_fold(float3 n_8)
     return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float3 octahedral_unfold(float2 e)
-{
-    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_11.z), 0.0);
-    return normalize(float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z));
-}
-
 float4 pack_ao(Gathered g_8, TexelSurface surface)
 {
     const float2 _e4 = octahedral_fold(surface.n);
@@ -2241,7 +2241,7 @@ TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
 TexelSurface surface_of(float4 texel_4)
 {
     const float3 _e3 = octahedral_unfold(texel_4.yz);
-    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e3);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, normalize(_e3));
     return texelsurface;
 }
 
@@ -3298,6 +3298,13 @@ float2 noise_rotation_at(uint i)
     }
 }
 
+float3 octahedral_unfold(float2 e)
+{
+    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_11.z), 0.0);
+    return float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z);
+}
+
 Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
@@ -3508,13 +3515,6 @@ float2 octahedral_fold(float3 n_8)
     return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float3 octahedral_unfold(float2 e)
-{
-    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_11.z), 0.0);
-    return normalize(float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z));
-}
-
 float4 pack_ao(Gathered g_8, TexelSurface surface)
 {
     const float2 _e4 = octahedral_fold(surface.n);
@@ -3542,7 +3542,7 @@ TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
 TexelSurface surface_of(float4 texel_4)
 {
     const float3 _e3 = octahedral_unfold(texel_4.yz);
-    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e3);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, normalize(_e3));
     return texelsurface;
 }
 
@@ -4599,6 +4599,13 @@ float2 noise_rotation_at(uint i)
     }
 }
 
+float3 octahedral_unfold(float2 e)
+{
+    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_11.z), 0.0);
+    return float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z);
+}
+
 Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
@@ -4809,13 +4816,6 @@ float2 octahedral_fold(float3 n_8)
     return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float3 octahedral_unfold(float2 e)
-{
-    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_11.z), 0.0);
-    return normalize(float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z));
-}
-
 float4 pack_ao(Gathered g_8, TexelSurface surface)
 {
     const float2 _e4 = octahedral_fold(surface.n);
@@ -4843,7 +4843,7 @@ TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
 TexelSurface surface_of(float4 texel_4)
 {
     const float3 _e3 = octahedral_unfold(texel_4.yz);
-    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e3);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, normalize(_e3));
     return texelsurface;
 }
 
@@ -5899,6 +5899,13 @@ float2 noise_rotation_at(uint i)
     }
 }
 
+float3 octahedral_unfold(float2 e)
+{
+    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_11.z), 0.0);
+    return float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z);
+}
+
 Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
@@ -6109,13 +6116,6 @@ float2 octahedral_fold(float3 n_8)
     return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float3 octahedral_unfold(float2 e)
-{
-    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_11.z), 0.0);
-    return normalize(float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z));
-}
-
 float4 pack_ao(Gathered g_8, TexelSurface surface)
 {
     const float2 _e4 = octahedral_fold(surface.n);
@@ -6143,7 +6143,7 @@ TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
 TexelSurface surface_of(float4 texel_4)
 {
     const float3 _e3 = octahedral_unfold(texel_4.yz);
-    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e3);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, normalize(_e3));
     return texelsurface;
 }
 
@@ -7199,6 +7199,13 @@ float2 noise_rotation_at(uint i)
     }
 }
 
+float3 octahedral_unfold(float2 e)
+{
+    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_11.z), 0.0);
+    return float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z);
+}
+
 Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
@@ -7409,13 +7416,6 @@ float2 octahedral_fold(float3 n_8)
     return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
 }
 
-float3 octahedral_unfold(float2 e)
-{
-    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_11.z), 0.0);
-    return normalize(float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z));
-}
-
 float4 pack_ao(Gathered g_8, TexelSurface surface)
 {
     const float2 _e4 = octahedral_fold(surface.n);
@@ -7443,7 +7443,7 @@ TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
 TexelSurface surface_of(float4 texel_4)
 {
     const float3 _e3 = octahedral_unfold(texel_4.yz);
-    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, _e3);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, normalize(_e3));
     return texelsurface;
 }
 
