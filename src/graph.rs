@@ -115,6 +115,8 @@ pub const BIND_REDUCED_DEPTH: &str = "reduced_depth_tex";
 pub const BIND_REDUCED_NORMAL: &str = "reduced_normal_tex";
 pub const BIND_AO: &str = "ao_tex";
 pub const BIND_ALBEDO: &str = "albedo_tex";
+/// The row sums of the box blur's first pass (`Ao::blur_by_rows`).
+pub const BIND_AO_ROWS: &str = "ao_rows_tex";
 /// The texel planes `prefilter: Planes` stores for the AO pass's samples.
 pub const BIND_PLANES: &str = "planes_tex";
 
@@ -300,8 +302,20 @@ impl PassGraph {
         passes.push(pass(AO_PASS, "ao_raw", ao_binds));
         let mut ao = "ao_raw";
         if v.blur != Blur::Off {
+            let mut binds = [gbuffer(), vec![(BIND_AO, ao)]].concat();
+            if v.blur_by_rows() {
+                textures.push(tex(
+                    "ao_rows",
+                    Format::Rg32float,
+                    ao_size,
+                    "the box blur's first half: r = occlusion summed over the row's 4 texels at offsets -2..1 that \
+                     have geometry and lie in the image, g = how many they are",
+                ));
+                passes.push(pass("blur_rows", "ao_rows", binds.clone()));
+                binds.push((BIND_AO_ROWS, "ao_rows"));
+            }
             textures.push(tex("ao_blurred", ao_format, ao_size, ao_meaning));
-            passes.push(pass("blur", "ao_blurred", [gbuffer(), vec![(BIND_AO, ao)]].concat()));
+            passes.push(pass("blur", "ao_blurred", binds));
             ao = "ao_blurred";
         }
         if let Some(r) = reduced {

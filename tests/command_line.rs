@@ -225,7 +225,14 @@ fn generate_targets_writes_only_the_outputs_named() {
         ("unity", &["unity/Low.shader", "unity/LowFeature.cs", "unity/README.md"]),
         (
             "glsl-es,wgsl",
-            &["low.wgsl", "ao.frag.es.glsl", "blur.frag.es.glsl", "composite.frag.es.glsl", "fullscreen.vert.es.glsl"],
+            &[
+                "low.wgsl",
+                "ao.frag.es.glsl",
+                "blur_rows.frag.es.glsl",
+                "blur.frag.es.glsl",
+                "composite.frag.es.glsl",
+                "fullscreen.vert.es.glsl",
+            ],
         ),
         (
             "spirv,hlsl,glsl,unreal",
@@ -233,6 +240,7 @@ fn generate_targets_writes_only_the_outputs_named() {
                 "low.spv",
                 "low.hlsl",
                 "ao.frag.glsl",
+                "blur_rows.frag.glsl",
                 "blur.frag.glsl",
                 "composite.frag.glsl",
                 "fullscreen.vert.glsl",

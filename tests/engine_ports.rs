@@ -339,6 +339,7 @@ fn unity_properties_cbuffer_and_passes_match_reflection() {
                 "reduced_depth_tex" => "_ReducedDepthTex",
                 "reduced_normal_tex" => "_ReducedNormalTex",
                 "planes_tex" => "_PlanesTex",
+                "ao_rows_tex" => "_AoRowsTex",
                 other => panic!("{case}: no Unity name for binding {other}"),
             };
             let decl = format!("Texture2D<float4> {unity} : register({});", str_of(&b["hlsl"], "register"));

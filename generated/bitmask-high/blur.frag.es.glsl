@@ -117,6 +117,8 @@ uniform highp sampler2D _group_0_binding_1_fs;
 
 uniform highp sampler2D _group_0_binding_4_fs;
 
+uniform highp sampler2D _group_0_binding_5_fs;
+
 layout(location = 0) out vec2 _fs2p_location0;
 
 SliceDirection slice_direction(SliceSetup g, uint slice) {
@@ -263,16 +265,16 @@ Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1) {
     if (!(_e10)) {
         return c_1;
     }
-    float a_5 = (lo * 32.0);
-    float b_4 = (hi * 32.0);
-    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_5, b_4, w_1);
-    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_5, b_4, w_1);
-    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_5, b_4, w_1);
-    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_5, b_4, w_1);
-    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_5, b_4, w_1);
-    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_5, b_4, w_1);
-    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_5, b_4, w_1);
-    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_5, b_4, w_1);
+    float a_3 = (lo * 32.0);
+    float b_3 = (hi * 32.0);
+    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_3, b_3, w_1);
+    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_3, b_3, w_1);
+    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_3, b_3, w_1);
+    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_3, b_3, w_1);
+    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_3, b_3, w_1);
+    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_3, b_3, w_1);
+    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_3, b_3, w_1);
+    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_3, b_3, w_1);
     return Sectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
 }
 
@@ -352,12 +354,8 @@ vec2 noise_rotation_at(uint i_2) {
     }
 }
 
-Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0), vec3(0.0));
-}
-
-ivec2 pixel_of(vec4 frag_coord_3) {
-    return ivec2(floor(frag_coord_3.xy));
+ivec2 pixel_of(vec4 frag_coord_4) {
+    return ivec2(floor(frag_coord_4.xy));
 }
 
 ivec2 gbuffer_size() {
@@ -373,14 +371,6 @@ bool in_image(ivec2 px_2, ivec2 size_5) {
     }
     bool _e11 = local_2;
     return _e11;
-}
-
-Gathered add_gathered(Gathered a_3, Gathered b_3) {
-    return Gathered((a_3.occlusion + b_3.occlusion), (a_3.bleed + b_3.bleed), (a_3.bent + b_3.bent));
-}
-
-Gathered scale_gathered(Gathered a_4, float s_5) {
-    return Gathered((a_4.occlusion * s_5), (a_4.bleed * s_5), (a_4.bent * s_5));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
@@ -436,12 +426,11 @@ vec3 bounced(float visibility_1, ivec2 px_10) {
 }
 
 void main() {
-    vec4 frag_coord_1 = gl_FragCoord;
-    Gathered sum = Gathered(0.0, vec3(0.0), vec3(0.0));
-    float count = 0.0;
+    vec4 frag_coord_2 = gl_FragCoord;
+    float occlusion_1 = 0.0;
+    float count_1 = 0.0;
     int y = -2;
-    int x = 0;
-    ivec2 _e1 = pixel_of(frag_coord_1);
+    ivec2 _e1 = pixel_of(frag_coord_2);
     ivec2 _e2 = gbuffer_size();
     AoTap _e3 = load_ao_tap(_e1);
     if ((_e3.weight == 0.0)) {
@@ -449,13 +438,11 @@ void main() {
         _fs2p_location0 = _e7;
         return;
     }
-    Gathered _e8 = nothing_gathered();
-    sum = _e8;
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            int _e49 = y;
-            y = (_e49 + 1);
+            int _e43 = y;
+            y = (_e43 + 1);
         }
         loop_init = false;
         int _e14 = y;
@@ -464,42 +451,23 @@ void main() {
             break;
         }
         {
-            x = -2;
-            bool loop_init_1 = true;
-            while(true) {
-                if (!loop_init_1) {
-                    int _e46 = x;
-                    x = (_e46 + 1);
-                }
-                loop_init_1 = false;
-                int _e19 = x;
-                if ((_e19 < 2)) {
-                } else {
-                    break;
-                }
-                {
-                    int _e22 = x;
-                    int _e23 = y;
-                    ivec2 t_3 = (_e1 + ivec2(_e22, _e23));
-                    bool _e26 = in_image(t_3, _e2);
-                    float inside = (_e26 ? 1.0 : 0.0);
-                    AoTap _e36 = load_ao_tap(min(max(t_3, ivec2(0)), (_e2 - ivec2(1))));
-                    Gathered _e37 = sum;
-                    Gathered _e39 = scale_gathered(_e36.ao, inside);
-                    Gathered _e40 = add_gathered(_e37, _e39);
-                    sum = _e40;
-                    float _e41 = count;
-                    count = (_e41 + (_e36.weight * inside));
-                }
-            }
+            int _e17 = y;
+            ivec2 t_3 = (_e1 + ivec2(0, _e17));
+            bool _e21 = in_image(t_3, _e2);
+            float inside = (_e21 ? 1.0 : 0.0);
+            vec4 row = texelFetch(_group_0_binding_5_fs, min(max(t_3, ivec2(0)), (_e2 - ivec2(1))), 0);
+            float _e34 = occlusion_1;
+            occlusion_1 = (_e34 + (row.x * inside));
+            float _e38 = count_1;
+            count_1 = (_e38 + (row.y * inside));
         }
     }
-    Gathered _e51 = sum;
-    float _e52 = count;
-    Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    TexelSurface _e56 = texel_surface(_e1);
-    vec2 _e57 = pack_ao(_e55, _e56);
-    _fs2p_location0 = _e57;
+    float _e45 = occlusion_1;
+    float _e46 = count_1;
+    Gathered mean = Gathered((_e45 * (1.0 / _e46)), vec3(0.0), vec3(0.0));
+    TexelSurface _e55 = texel_surface(_e1);
+    vec2 _e56 = pack_ao(mean, _e55);
+    _fs2p_location0 = _e56;
     return;
 }
 

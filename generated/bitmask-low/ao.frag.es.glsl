@@ -287,8 +287,8 @@ Slab bitmask_slab(vec2 pixel_5, ViewRay ray_1, ivec2 size_4, vec3 p_2, vec3 n_4,
         Slab _e19 = no_slab();
         return _e19;
     }
-    vec3 s_6 = _e15.xyz;
-    vec3 delta = (s_6 - p_2);
+    vec3 s_5 = _e15.xyz;
+    vec3 delta = (s_5 - p_2);
     float dist = length(delta);
     if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
         Slab _e31 = no_slab();
@@ -298,7 +298,7 @@ Slab bitmask_slab(vec2 pixel_5, ViewRay ray_1, ivec2 size_4, vec3 p_2, vec3 n_4,
     float _e37 = bitmask_position(delta, view_vec_2, ortho_unit_1, side_1, slice_2);
     float _e40 = _group_0_binding_0_fs.thickness;
     float _e43 = bitmask_position((delta - (view_vec_2 * _e40)), view_vec_2, ortho_unit_1, side_1, slice_2);
-    vec3 _e46 = bleed_term(p_2, n_4, s_6, _e14);
+    vec3 _e46 = bleed_term(p_2, n_4, s_5, _e14);
     return Slab(min(_e37, _e43), max(_e37, _e43), weight, (_e46 * weight));
 }
 
@@ -333,16 +333,16 @@ Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1) {
     if (!(_e10)) {
         return c_1;
     }
-    float a_5 = (lo * 32.0);
-    float b_4 = (hi * 32.0);
-    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_5, b_4, w_1);
-    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_5, b_4, w_1);
-    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_5, b_4, w_1);
-    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_5, b_4, w_1);
-    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_5, b_4, w_1);
-    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_5, b_4, w_1);
-    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_5, b_4, w_1);
-    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_5, b_4, w_1);
+    float a_3 = (lo * 32.0);
+    float b_3 = (hi * 32.0);
+    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_3, b_3, w_1);
+    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_3, b_3, w_1);
+    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_3, b_3, w_1);
+    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_3, b_3, w_1);
+    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_3, b_3, w_1);
+    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_3, b_3, w_1);
+    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_3, b_3, w_1);
+    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_3, b_3, w_1);
     return Sectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
 }
 
@@ -497,12 +497,8 @@ vec2 noise_rotation_at(uint i_2) {
     }
 }
 
-Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0), vec3(0.0));
-}
-
-ivec2 pixel_of(vec4 frag_coord_3) {
-    return ivec2(floor(frag_coord_3.xy));
+ivec2 pixel_of(vec4 frag_coord_4) {
+    return ivec2(floor(frag_coord_4.xy));
 }
 
 ivec2 gbuffer_size() {
@@ -525,14 +521,6 @@ float pixels_per_unit(vec3 p_3, vec2 size_6) {
     float w_2 = (_e4 * vec4(p_3, 1.0)).w;
     float _e16 = _group_0_binding_0_fs.proj[1][1];
     return (((0.5 * size_6.y) * abs(_e16)) / max(w_2, 1e-30));
-}
-
-Gathered add_gathered(Gathered a_3, Gathered b_3) {
-    return Gathered((a_3.occlusion + b_3.occlusion), (a_3.bleed + b_3.bleed), (a_3.bent + b_3.bent));
-}
-
-Gathered scale_gathered(Gathered a_4, float s_5) {
-    return Gathered((a_4.occlusion * s_5), (a_4.bleed * s_5), (a_4.bent * s_5));
 }
 
 vec2 noise_rotation(ivec2 px_3) {

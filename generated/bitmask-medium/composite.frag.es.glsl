@@ -263,16 +263,16 @@ Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1) {
     if (!(_e10)) {
         return c_1;
     }
-    float a_5 = (lo * 32.0);
-    float b_4 = (hi * 32.0);
-    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_5, b_4, w_1);
-    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_5, b_4, w_1);
-    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_5, b_4, w_1);
-    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_5, b_4, w_1);
-    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_5, b_4, w_1);
-    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_5, b_4, w_1);
-    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_5, b_4, w_1);
-    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_5, b_4, w_1);
+    float a_3 = (lo * 32.0);
+    float b_3 = (hi * 32.0);
+    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_3, b_3, w_1);
+    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_3, b_3, w_1);
+    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_3, b_3, w_1);
+    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_3, b_3, w_1);
+    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_3, b_3, w_1);
+    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_3, b_3, w_1);
+    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_3, b_3, w_1);
+    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_3, b_3, w_1);
     return Sectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
 }
 
@@ -352,12 +352,8 @@ vec2 noise_rotation_at(uint i_2) {
     }
 }
 
-Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0), vec3(0.0));
-}
-
-ivec2 pixel_of(vec4 frag_coord_3) {
-    return ivec2(floor(frag_coord_3.xy));
+ivec2 pixel_of(vec4 frag_coord_4) {
+    return ivec2(floor(frag_coord_4.xy));
 }
 
 bool in_image(ivec2 px_2, ivec2 size_5) {
@@ -369,14 +365,6 @@ bool in_image(ivec2 px_2, ivec2 size_5) {
     }
     bool _e11 = local_2;
     return _e11;
-}
-
-Gathered add_gathered(Gathered a_3, Gathered b_3) {
-    return Gathered((a_3.occlusion + b_3.occlusion), (a_3.bleed + b_3.bleed), (a_3.bent + b_3.bent));
-}
-
-Gathered scale_gathered(Gathered a_4, float s_5) {
-    return Gathered((a_4.occlusion * s_5), (a_4.bleed * s_5), (a_4.bent * s_5));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
@@ -432,12 +420,12 @@ vec3 bounced(float visibility_1, ivec2 px_10) {
 }
 
 void main() {
-    vec4 frag_coord_2 = gl_FragCoord;
-    ivec2 _e1 = pixel_of(frag_coord_2);
+    vec4 frag_coord_3 = gl_FragCoord;
+    ivec2 _e1 = pixel_of(frag_coord_3);
     vec4 color_1 = texelFetch(_group_0_binding_3_fs, _e1, 0);
     Gathered _e5 = load_ao(_e1);
-    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
-    vec3 _e12 = bounced((1.0 - occlusion), _e1);
+    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
+    vec3 _e12 = bounced((1.0 - occlusion_2), _e1);
     vec3 _e14 = light_factor(_e12, color_1.xyz);
     _fs2p_location0 = vec4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
     return;

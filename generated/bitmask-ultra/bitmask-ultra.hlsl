@@ -159,17 +159,22 @@ Texture2D<float4> depth_tex : register(t1);
 Texture2D<float4> normal_tex : register(t2);
 Texture2D<float4> color_tex : register(t3);
 Texture2D<float4> ao_tex : register(t4);
+Texture2D<float4> ao_rows_tex : register(t5);
 
 struct FragmentInput_ao {
-    float4 frag_coord_4 : SV_Position;
-};
-
-struct FragmentInput_blur {
     float4 frag_coord_5 : SV_Position;
 };
 
-struct FragmentInput_composite {
+struct FragmentInput_blur_rows {
     float4 frag_coord_6 : SV_Position;
+};
+
+struct FragmentInput_blur {
+    float4 frag_coord_7 : SV_Position;
+};
+
+struct FragmentInput_composite {
+    float4 frag_coord_8 : SV_Position;
 };
 
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
@@ -405,8 +410,8 @@ Slab bitmask_slab(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3
         const Slab slab_2 = _e19;
         return slab_2;
     }
-    float3 s_6 = _e15.xyz;
-    float3 delta = (s_6 - p_2);
+    float3 s_5 = _e15.xyz;
+    float3 delta = (s_5 - p_2);
     float dist = length(delta);
     if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
         const Slab _e31 = no_slab();
@@ -417,7 +422,7 @@ Slab bitmask_slab(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3
     const float _e37 = bitmask_position(delta, view_vec_2, ortho_unit_1, side_1, slice_2);
     float _e40 = params.thickness;
     const float _e43 = bitmask_position((delta - (view_vec_2 * _e40)), view_vec_2, ortho_unit_1, side_1, slice_2);
-    const float3 _e46 = bleed_term(p_2, n_4, s_6, _e14);
+    const float3 _e46 = bleed_term(p_2, n_4, s_5, _e14);
     const Slab slab_4 = ConstructSlab(min(_e37, _e43), max(_e37, _e43), weight, (_e46 * weight));
     return slab_4;
 }
@@ -473,16 +478,16 @@ Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1)
         const Sectors sectors = c_1;
         return sectors;
     }
-    float a_5 = (lo * 32.0);
-    float b_4 = (hi * 32.0);
-    const float4 _e18 = cover4_(c_1.s0_, 0.0, a_5, b_4, w_1);
-    const float4 _e21 = cover4_(c_1.s1_, 4.0, a_5, b_4, w_1);
-    const float4 _e24 = cover4_(c_1.s2_, 8.0, a_5, b_4, w_1);
-    const float4 _e27 = cover4_(c_1.s3_, 12.0, a_5, b_4, w_1);
-    const float4 _e30 = cover4_(c_1.s4_, 16.0, a_5, b_4, w_1);
-    const float4 _e33 = cover4_(c_1.s5_, 20.0, a_5, b_4, w_1);
-    const float4 _e36 = cover4_(c_1.s6_, 24.0, a_5, b_4, w_1);
-    const float4 _e39 = cover4_(c_1.s7_, 28.0, a_5, b_4, w_1);
+    float a_3 = (lo * 32.0);
+    float b_3 = (hi * 32.0);
+    const float4 _e18 = cover4_(c_1.s0_, 0.0, a_3, b_3, w_1);
+    const float4 _e21 = cover4_(c_1.s1_, 4.0, a_3, b_3, w_1);
+    const float4 _e24 = cover4_(c_1.s2_, 8.0, a_3, b_3, w_1);
+    const float4 _e27 = cover4_(c_1.s3_, 12.0, a_3, b_3, w_1);
+    const float4 _e30 = cover4_(c_1.s4_, 16.0, a_3, b_3, w_1);
+    const float4 _e33 = cover4_(c_1.s5_, 20.0, a_3, b_3, w_1);
+    const float4 _e36 = cover4_(c_1.s6_, 24.0, a_3, b_3, w_1);
+    const float4 _e39 = cover4_(c_1.s7_, 28.0, a_3, b_3, w_1);
     const Sectors sectors_1 = ConstructSectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
     return sectors_1;
 }
@@ -682,23 +687,9 @@ float2 noise_rotation_at(uint i_2)
     }
 }
 
-Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
-    Gathered ret = (Gathered)0;
-    ret.occlusion = arg0;
-    ret.bleed = arg1;
-    ret.bent = arg2;
-    return ret;
-}
-
-Gathered nothing_gathered()
+int2 pixel_of(float4 frag_coord_4)
 {
-    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
-    return gathered;
-}
-
-int2 pixel_of(float4 frag_coord_3)
-{
-    return naga_f2i32(floor(frag_coord_3.xy));
+    return naga_f2i32(floor(frag_coord_4.xy));
 }
 
 uint2 NagaDimensions2D(Texture2D<float4> tex)
@@ -732,18 +723,6 @@ float pixels_per_unit(float3 p_3, float2 size_6)
     float w_2 = mul(float4(p_3, 1.0), _e4).w;
     float _e16 = params.proj[1].y;
     return (((0.5 * size_6.y) * abs(_e16)) / max(w_2, 1e-30));
-}
-
-Gathered add_gathered(Gathered a_3, Gathered b_3)
-{
-    const Gathered gathered_1 = ConstructGathered((a_3.occlusion + b_3.occlusion), (a_3.bleed + b_3.bleed), (a_3.bent + b_3.bent));
-    return gathered_1;
-}
-
-Gathered scale_gathered(Gathered a_4, float s_5)
-{
-    const Gathered gathered_2 = ConstructGathered((a_4.occlusion * s_5), (a_4.bleed * s_5), (a_4.bent * s_5));
-    return gathered_2;
 }
 
 float2 noise_rotation(int2 px_3)
@@ -819,17 +798,25 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
+Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
+    Gathered ret = (Gathered)0;
+    ret.occlusion = arg0;
+    ret.bleed = arg1;
+    ret.bent = arg2;
+    return ret;
+}
+
 Gathered gather(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 {
     const SliceSetup _e4 = slice_setup(px_6, size_8, p_5, n_6);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
-        const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
-        return gathered_3;
+        const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
+        return gathered;
     }
     const SliceSums _e18 = each_slice(_e4, ConstructSliceSums(0.0, 0.0, (0.0).xxx));
-    const Gathered gathered_4 = ConstructGathered((_e18.occluded / _e18.total), (_e18.bleed / (54.0).xxx), (0.0).xxx);
-    return gathered_4;
+    const Gathered gathered_1 = ConstructGathered((_e18.occluded / _e18.total), (_e18.bleed / (54.0).xxx), (0.0).xxx);
+    return gathered_1;
 }
 
 float2 pack_ao(Gathered g_8, TexelSurface surface)
@@ -845,8 +832,8 @@ float2 sky_texel()
 Gathered load_ao(int2 px_7)
 {
     float4 _e3 = ao_tex.Load(int3(px_7, int(0)));
-    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
-    return gathered_5;
+    const Gathered gathered_2 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
+    return gathered_2;
 }
 
 AoTap ConstructAoTap(Gathered arg0, float arg1) {
@@ -894,7 +881,7 @@ float4 fullscreen(uint index : SV_VertexID) : SV_Position
 
 float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
 {
-    float4 frag_coord = fragmentinput_ao.frag_coord_4;
+    float4 frag_coord = fragmentinput_ao.frag_coord_5;
     const int2 _e1 = pixel_of(frag_coord);
     const int2 _e2 = gbuffer_size();
     const float _e3 = load_depth(_e1);
@@ -910,88 +897,104 @@ float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     return _e26;
 }
 
-float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
 {
-    float4 frag_coord_1 = fragmentinput_blur.frag_coord_5;
-    Gathered sum = (Gathered)0;
+    float4 frag_coord_1 = fragmentinput_blur_rows.frag_coord_6;
+    float occlusion = 0.0;
     float count = 0.0;
-    int y = int(-2);
-    int x = (int)0;
+    int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_1);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
-        return _e7;
-    }
-    const Gathered _e8 = nothing_gathered();
-    sum = _e8;
     uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
     bool loop_init_2 = true;
     while(true) {
         if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            int _e49 = y;
-            y = asint(asuint(_e49) + asuint(int(1)));
+            int _e37 = x;
+            x = asint(asuint(_e37) + asuint(int(1)));
         }
         loop_init_2 = false;
+        int _e9 = x;
+        if ((_e9 < int(2))) {
+        } else {
+            break;
+        }
+        {
+            int _e12 = x;
+            int2 t_3 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
+            const bool _e16 = in_image(t_3, _e2);
+            float inside = (_e16 ? 1.0 : 0.0);
+            const AoTap _e26 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e27 = occlusion;
+            occlusion = (_e27 + (_e26.ao.occlusion * inside));
+            float _e32 = count;
+            count = (_e32 + (_e26.weight * inside));
+        }
+    }
+    float _e39 = occlusion;
+    float _e40 = count;
+    return float2(_e39, _e40);
+}
+
+float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+{
+    float4 frag_coord_2 = fragmentinput_blur.frag_coord_7;
+    float occlusion_1 = 0.0;
+    float count_1 = 0.0;
+    int y = int(-2);
+
+    const int2 _e1 = pixel_of(frag_coord_2);
+    const int2 _e2 = gbuffer_size();
+    const AoTap _e3 = load_ao_tap(_e1);
+    if ((_e3.weight == 0.0)) {
+        const float2 _e7 = sky_texel();
+        return _e7;
+    }
+    uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
+    bool loop_init_3 = true;
+    while(true) {
+        if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
+        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
+        if (!loop_init_3) {
+            int _e43 = y;
+            y = asint(asuint(_e43) + asuint(int(1)));
+        }
+        loop_init_3 = false;
         int _e14 = y;
         if ((_e14 < int(2))) {
         } else {
             break;
         }
         {
-            x = int(-2);
-            uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
-            bool loop_init_3 = true;
-            while(true) {
-                if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
-                loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-                if (!loop_init_3) {
-                    int _e46 = x;
-                    x = asint(asuint(_e46) + asuint(int(1)));
-                }
-                loop_init_3 = false;
-                int _e19 = x;
-                if ((_e19 < int(2))) {
-                } else {
-                    break;
-                }
-                {
-                    int _e22 = x;
-                    int _e23 = y;
-                    int2 t_3 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
-                    const bool _e26 = in_image(t_3, _e2);
-                    float inside = (_e26 ? 1.0 : 0.0);
-                    const AoTap _e36 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-                    Gathered _e37 = sum;
-                    const Gathered _e39 = scale_gathered(_e36.ao, inside);
-                    const Gathered _e40 = add_gathered(_e37, _e39);
-                    sum = _e40;
-                    float _e41 = count;
-                    count = (_e41 + (_e36.weight * inside));
-                }
-            }
+            int _e17 = y;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
+            const bool _e21 = in_image(t_4, _e2);
+            float inside_1 = (_e21 ? 1.0 : 0.0);
+            float4 row = ao_rows_tex.Load(int3(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
+            float _e34 = occlusion_1;
+            occlusion_1 = (_e34 + (row.x * inside_1));
+            float _e38 = count_1;
+            count_1 = (_e38 + (row.y * inside_1));
         }
     }
-    Gathered _e51 = sum;
-    float _e52 = count;
-    const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const TexelSurface _e56 = texel_surface(_e1);
-    const float2 _e57 = pack_ao(_e55, _e56);
-    return _e57;
+    float _e45 = occlusion_1;
+    float _e46 = count_1;
+    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
+    const TexelSurface _e55 = texel_surface(_e1);
+    const float2 _e56 = pack_ao(mean, _e55);
+    return _e56;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
 {
-    float4 frag_coord_2 = fragmentinput_composite.frag_coord_6;
-    const int2 _e1 = pixel_of(frag_coord_2);
+    float4 frag_coord_3 = fragmentinput_composite.frag_coord_8;
+    const int2 _e1 = pixel_of(frag_coord_3);
     float4 color_1 = color_tex.Load(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
-    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion_2), _e1);
     const float3 _e14 = light_factor(_e12, color_1.xyz);
     return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }

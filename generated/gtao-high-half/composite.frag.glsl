@@ -247,8 +247,8 @@ Gathered nothing_gathered() {
     return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
-ivec2 pixel_of(vec4 frag_coord_7) {
-    return ivec2(floor(frag_coord_7.xy));
+ivec2 pixel_of(vec4 frag_coord_8) {
+    return ivec2(floor(frag_coord_8.xy));
 }
 
 bool in_image(ivec2 px, ivec2 size_3) {
@@ -426,12 +426,12 @@ float fallback_weight(UpsampleTap t_2, float dz_min) {
 }
 
 void main() {
-    vec4 frag_coord_6 = gl_FragCoord;
-    ivec2 _e1 = pixel_of(frag_coord_6);
+    vec4 frag_coord_7 = gl_FragCoord;
+    ivec2 _e1 = pixel_of(frag_coord_7);
     vec4 color_1 = texelFetch(_group_0_binding_3_fs, _e1, 0);
     Gathered _e5 = load_ao(_e1);
-    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
-    vec3 _e12 = bounced((1.0 - occlusion), _e1);
+    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
+    vec3 _e12 = bounced((1.0 - occlusion_2), _e1);
     vec3 _e14 = light_factor(_e12, color_1.xyz);
     _fs2p_location0 = vec4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
     return;

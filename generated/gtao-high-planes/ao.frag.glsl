@@ -189,15 +189,15 @@ HorizonSample horizon_sample(vec2 pixel_3, ViewRay ray_1, ivec2 size_2, vec3 p_1
     if ((_e15.w == 0.0)) {
         return HorizonSample(low, vec3(0.0));
     }
-    vec3 s_3 = _e15.xyz;
-    vec3 delta = (s_3 - p_1);
+    vec3 s_2 = _e15.xyz;
+    vec3 delta = (s_2 - p_1);
     float dist = length(delta);
     if (!((dist > (1e-30 * max(1.0, abs(p_1.z)))))) {
         return HorizonSample(low, vec3(0.0));
     }
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1.0, 1.0), weight);
-    vec3 _e48 = bleed_term(p_1, n_1, s_3, _e14);
+    vec3 _e48 = bleed_term(p_1, n_1, s_2, _e14);
     return HorizonSample(cos_h, (_e48 * weight));
 }
 
@@ -334,12 +334,8 @@ vec2 noise_rotation_at(uint i) {
     }
 }
 
-Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0), vec3(0.0));
-}
-
-ivec2 pixel_of(vec4 frag_coord_4) {
-    return ivec2(floor(frag_coord_4.xy));
+ivec2 pixel_of(vec4 frag_coord_5) {
+    return ivec2(floor(frag_coord_5.xy));
 }
 
 ivec2 gbuffer_size() {
@@ -390,14 +386,6 @@ float pixels_per_unit(vec3 p_2, vec2 size_5) {
 vec3 view_position(vec2 pixel_5, float depth, vec2 size_6) {
     vec3 _e3 = unproject(pixel_5, depth, size_6);
     return _e3;
-}
-
-Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed), (a.bent + b.bent));
-}
-
-Gathered scale_gathered(Gathered a_1, float s_2) {
-    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2), (a_1.bent * s_2));
 }
 
 bool is_sky(float depth_1) {

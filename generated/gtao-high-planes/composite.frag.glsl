@@ -223,12 +223,8 @@ vec2 noise_rotation_at(uint i) {
     }
 }
 
-Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0), vec3(0.0));
-}
-
-ivec2 pixel_of(vec4 frag_coord_4) {
-    return ivec2(floor(frag_coord_4.xy));
+ivec2 pixel_of(vec4 frag_coord_5) {
+    return ivec2(floor(frag_coord_5.xy));
 }
 
 bool in_image(ivec2 px, ivec2 size_3) {
@@ -251,14 +247,6 @@ vec3 unit_normal(vec3 n_2) {
         return n_2;
     }
     return (n_2 * inversesqrt(len2_));
-}
-
-Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed), (a.bent + b.bent));
-}
-
-Gathered scale_gathered(Gathered a_1, float s_2) {
-    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2), (a_1.bent * s_2));
 }
 
 bool is_sky(float depth_1) {
@@ -333,12 +321,12 @@ vec3 bounced(float visibility_1, ivec2 px_10) {
 }
 
 void main() {
-    vec4 frag_coord_3 = gl_FragCoord;
-    ivec2 _e1 = pixel_of(frag_coord_3);
+    vec4 frag_coord_4 = gl_FragCoord;
+    ivec2 _e1 = pixel_of(frag_coord_4);
     vec4 color_1 = texelFetch(_group_0_binding_3_fs, _e1, 0);
     Gathered _e5 = load_ao(_e1);
-    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
-    vec3 _e12 = bounced((1.0 - occlusion), _e1);
+    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
+    vec3 _e12 = bounced((1.0 - occlusion_2), _e1);
     vec3 _e14 = light_factor(_e12, color_1.xyz);
     _fs2p_location0 = vec4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
     return;

@@ -218,12 +218,8 @@ vec2 noise_rotation_at(uint i) {
     }
 }
 
-Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0), vec3(0.0));
-}
-
-ivec2 pixel_of(vec4 frag_coord_4) {
-    return ivec2(floor(frag_coord_4.xy));
+ivec2 pixel_of(vec4 frag_coord_5) {
+    return ivec2(floor(frag_coord_5.xy));
 }
 
 bool in_image(ivec2 px, ivec2 size_3) {
@@ -246,14 +242,6 @@ vec3 unit_normal(vec3 n_2) {
         return n_2;
     }
     return (n_2 * inversesqrt(len2_));
-}
-
-Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed), (a.bent + b.bent));
-}
-
-Gathered scale_gathered(Gathered a_1, float s_2) {
-    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2), (a_1.bent * s_2));
 }
 
 bool is_sky(float depth_1) {

@@ -231,12 +231,8 @@ vec2 noise_rotation_at(uint i) {
     }
 }
 
-Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0), vec3(0.0));
-}
-
-ivec2 pixel_of(vec4 frag_coord_4) {
-    return ivec2(floor(frag_coord_4.xy));
+ivec2 pixel_of(vec4 frag_coord_5) {
+    return ivec2(floor(frag_coord_5.xy));
 }
 
 ivec2 gbuffer_size() {
@@ -287,14 +283,6 @@ float pixels_per_unit(vec3 p_2, vec2 size_5) {
 vec3 view_position(vec2 pixel_5, float depth, vec2 size_6) {
     vec3 _e3 = unproject(pixel_5, depth, size_6);
     return _e3;
-}
-
-Gathered add_gathered(Gathered a, Gathered b) {
-    return Gathered((a.occlusion + b.occlusion), (a.bleed + b.bleed), (a.bent + b.bent));
-}
-
-Gathered scale_gathered(Gathered a_1, float s_2) {
-    return Gathered((a_1.occlusion * s_2), (a_1.bleed * s_2), (a_1.bent * s_2));
 }
 
 bool is_sky(float depth_1) {

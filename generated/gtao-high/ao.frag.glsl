@@ -242,15 +242,15 @@ HorizonSample horizon_sample(vec2 pixel_5, ViewRay ray_1, ivec2 size_4, vec3 p_2
     if ((_e15.w == 0.0)) {
         return HorizonSample(low, vec3(0.0));
     }
-    vec3 s_3 = _e15.xyz;
-    vec3 delta = (s_3 - p_2);
+    vec3 s_2 = _e15.xyz;
+    vec3 delta = (s_2 - p_2);
     float dist = length(delta);
     if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
         return HorizonSample(low, vec3(0.0));
     }
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1.0, 1.0), weight);
-    vec3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
+    vec3 _e48 = bleed_term(p_2, n_4, s_2, _e14);
     return HorizonSample(cos_h, (_e48 * weight));
 }
 
@@ -387,12 +387,8 @@ vec2 noise_rotation_at(uint i) {
     }
 }
 
-Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0), vec3(0.0));
-}
-
-ivec2 pixel_of(vec4 frag_coord_3) {
-    return ivec2(floor(frag_coord_3.xy));
+ivec2 pixel_of(vec4 frag_coord_4) {
+    return ivec2(floor(frag_coord_4.xy));
 }
 
 ivec2 gbuffer_size() {
@@ -415,14 +411,6 @@ float pixels_per_unit(vec3 p_3, vec2 size_6) {
     float w = (_e4 * vec4(p_3, 1.0)).w;
     float _e16 = _group_0_binding_0_fs.proj[1][1];
     return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
-}
-
-Gathered add_gathered(Gathered a_2, Gathered b_2) {
-    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
-}
-
-Gathered scale_gathered(Gathered a_3, float s_2) {
-    return Gathered((a_3.occlusion * s_2), (a_3.bleed * s_2), (a_3.bent * s_2));
 }
 
 vec2 noise_rotation(ivec2 px_3) {

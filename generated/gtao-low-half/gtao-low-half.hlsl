@@ -178,29 +178,34 @@ Texture2D<float4> normal_tex : register(t2);
 Texture2D<float4> color_tex : register(t3);
 Texture2D<float4> ao_tex : register(t4);
 Texture2D<float4> reduced_depth_tex : register(t5);
+Texture2D<float4> ao_rows_tex : register(t6);
 
 struct FragmentInput_downsample_depth {
-    float4 frag_coord_7 : SV_Position;
-};
-
-struct FragmentInput_downsample_normal {
     float4 frag_coord_8 : SV_Position;
 };
 
-struct FragmentInput_ao {
+struct FragmentInput_downsample_normal {
     float4 frag_coord_9 : SV_Position;
 };
 
-struct FragmentInput_blur {
+struct FragmentInput_ao {
     float4 frag_coord_10 : SV_Position;
 };
 
-struct FragmentInput_upsample {
+struct FragmentInput_blur_rows {
     float4 frag_coord_11 : SV_Position;
 };
 
-struct FragmentInput_composite {
+struct FragmentInput_blur {
     float4 frag_coord_12 : SV_Position;
+};
+
+struct FragmentInput_upsample {
+    float4 frag_coord_13 : SV_Position;
+};
+
+struct FragmentInput_composite {
+    float4 frag_coord_14 : SV_Position;
 };
 
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
@@ -602,9 +607,9 @@ Gathered nothing_gathered()
     return gathered;
 }
 
-int2 pixel_of(float4 frag_coord_6)
+int2 pixel_of(float4 frag_coord_7)
 {
-    return naga_f2i32(floor(frag_coord_6.xy));
+    return naga_f2i32(floor(frag_coord_7.xy));
 }
 
 uint2 NagaDimensions2D(Texture2D<float4> tex)
@@ -1010,7 +1015,7 @@ float4 fullscreen(uint index : SV_VertexID) : SV_Position
 
 float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_depth) : SV_Target0
 {
-    float4 frag_coord = fragmentinput_downsample_depth.frag_coord_7;
+    float4 frag_coord = fragmentinput_downsample_depth.frag_coord_8;
     bool local = (bool)0;
 
     const int2 _e1 = pixel_of(frag_coord);
@@ -1039,7 +1044,7 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
 
 float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsample_normal) : SV_Target0
 {
-    float4 frag_coord_1 = fragmentinput_downsample_normal.frag_coord_8;
+    float4 frag_coord_1 = fragmentinput_downsample_normal.frag_coord_9;
     float4 texel = (float4)0;
 
     const int2 _e1 = pixel_of(frag_coord_1);
@@ -1058,7 +1063,7 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
 
 float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
 {
-    float4 frag_coord_2 = fragmentinput_ao.frag_coord_9;
+    float4 frag_coord_2 = fragmentinput_ao.frag_coord_10;
     const int2 _e1 = pixel_of(frag_coord_2);
     const int2 _e2 = gbuffer_size();
     const float _e3 = load_depth(_e1);
@@ -1074,84 +1079,100 @@ float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     return _e26;
 }
 
-float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
 {
-    float4 frag_coord_3 = fragmentinput_blur.frag_coord_10;
-    Gathered sum = (Gathered)0;
+    float4 frag_coord_3 = fragmentinput_blur_rows.frag_coord_11;
+    float occlusion = 0.0;
     float count = 0.0;
-    int y = int(-2);
-    int x = (int)0;
+    int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_3);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float4 _e7 = sky_texel();
-        return _e7;
-    }
-    const Gathered _e8 = nothing_gathered();
-    sum = _e8;
     uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
     bool loop_init_1 = true;
     while(true) {
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e49 = y;
-            y = asint(asuint(_e49) + asuint(int(1)));
+            int _e37 = x;
+            x = asint(asuint(_e37) + asuint(int(1)));
         }
         loop_init_1 = false;
+        int _e9 = x;
+        if ((_e9 < int(2))) {
+        } else {
+            break;
+        }
+        {
+            int _e12 = x;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
+            const bool _e16 = in_image(t_4, _e2);
+            float inside = (_e16 ? 1.0 : 0.0);
+            const AoTap _e26 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e27 = occlusion;
+            occlusion = (_e27 + (_e26.ao.occlusion * inside));
+            float _e32 = count;
+            count = (_e32 + (_e26.weight * inside));
+        }
+    }
+    float _e39 = occlusion;
+    float _e40 = count;
+    return float2(_e39, _e40);
+}
+
+float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+{
+    float4 frag_coord_4 = fragmentinput_blur.frag_coord_12;
+    float occlusion_1 = 0.0;
+    float count_1 = 0.0;
+    int y = int(-2);
+
+    const int2 _e1 = pixel_of(frag_coord_4);
+    const int2 _e2 = gbuffer_size();
+    const AoTap _e3 = load_ao_tap(_e1);
+    if ((_e3.weight == 0.0)) {
+        const float4 _e7 = sky_texel();
+        return _e7;
+    }
+    uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
+    bool loop_init_2 = true;
+    while(true) {
+        if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
+            int _e43 = y;
+            y = asint(asuint(_e43) + asuint(int(1)));
+        }
+        loop_init_2 = false;
         int _e14 = y;
         if ((_e14 < int(2))) {
         } else {
             break;
         }
         {
-            x = int(-2);
-            uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
-            bool loop_init_2 = true;
-            while(true) {
-                if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
-                loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-                if (!loop_init_2) {
-                    int _e46 = x;
-                    x = asint(asuint(_e46) + asuint(int(1)));
-                }
-                loop_init_2 = false;
-                int _e19 = x;
-                if ((_e19 < int(2))) {
-                } else {
-                    break;
-                }
-                {
-                    int _e22 = x;
-                    int _e23 = y;
-                    int2 t_4 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
-                    const bool _e26 = in_image(t_4, _e2);
-                    float inside = (_e26 ? 1.0 : 0.0);
-                    const AoTap _e36 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-                    Gathered _e37 = sum;
-                    const Gathered _e39 = scale_gathered(_e36.ao, inside);
-                    const Gathered _e40 = add_gathered(_e37, _e39);
-                    sum = _e40;
-                    float _e41 = count;
-                    count = (_e41 + (_e36.weight * inside));
-                }
-            }
+            int _e17 = y;
+            int2 t_5 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
+            const bool _e21 = in_image(t_5, _e2);
+            float inside_1 = (_e21 ? 1.0 : 0.0);
+            float4 row = ao_rows_tex.Load(int3(clamp(t_5, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
+            float _e34 = occlusion_1;
+            occlusion_1 = (_e34 + (row.x * inside_1));
+            float _e38 = count_1;
+            count_1 = (_e38 + (row.y * inside_1));
         }
     }
-    Gathered _e51 = sum;
-    float _e52 = count;
-    const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const TexelSurface _e56 = texel_surface(_e1);
-    const float4 _e57 = pack_ao(_e55, _e56);
-    return _e57;
+    float _e45 = occlusion_1;
+    float _e46 = count_1;
+    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
+    const TexelSurface _e55 = texel_surface(_e1);
+    const float4 _e56 = pack_ao(mean, _e55);
+    return _e56;
 }
 
 float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 {
-    float4 frag_coord_4 = fragmentinput_upsample.frag_coord_11;
-    const int2 _e1 = pixel_of(frag_coord_4);
+    float4 frag_coord_5 = fragmentinput_upsample.frag_coord_13;
+    const int2 _e1 = pixel_of(frag_coord_5);
     const int2 _e2 = gbuffer_size();
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
@@ -1205,12 +1226,12 @@ float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
 {
-    float4 frag_coord_5 = fragmentinput_composite.frag_coord_12;
-    const int2 _e1 = pixel_of(frag_coord_5);
+    float4 frag_coord_6 = fragmentinput_composite.frag_coord_14;
+    const int2 _e1 = pixel_of(frag_coord_6);
     float4 color_1 = color_tex.Load(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
-    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion_2), _e1);
     const float3 _e14 = light_factor(_e12, color_1.xyz);
     return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }

@@ -138,6 +138,8 @@ var color_tex: texture_2d<f32>;
 var ao_tex: texture_2d<f32>;
 @group(0) @binding(5) 
 var reduced_depth_tex: texture_2d<f32>;
+@group(0) @binding(6) 
+var ao_rows_tex: texture_2d<f32>;
 
 fn slice_direction(g: SliceSetup, slice: u32) -> SliceDirection {
     let phi = (((f32(slice) + 0.5f) / 1f) * PI);
@@ -422,8 +424,8 @@ fn nothing_gathered() -> Gathered {
     return Gathered(0f, vec3(0f), vec3(0f));
 }
 
-fn pixel_of(frag_coord_6: vec4<f32>) -> vec2<i32> {
-    return vec2<i32>(floor(frag_coord_6.xy));
+fn pixel_of(frag_coord_7: vec4<f32>) -> vec2<i32> {
+    return vec2<i32>(floor(frag_coord_7.xy));
 }
 
 fn gbuffer_size() -> vec2<i32> {
@@ -781,21 +783,53 @@ fn ao(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec4<f32> {
 }
 
 @fragment 
-fn blur(@builtin(position) frag_coord_3: vec4<f32>) -> @location(0) vec4<f32> {
-    var sum: Gathered;
+fn blur_rows(@builtin(position) frag_coord_3: vec4<f32>) -> @location(0) vec2<f32> {
+    var occlusion: f32 = 0f;
     var count: f32 = 0f;
-    var y: i32 = -2i;
-    var x: i32;
+    var x: i32 = -2i;
 
     let _e1 = pixel_of(frag_coord_3);
+    let _e2 = gbuffer_size();
+    loop {
+        let _e9 = x;
+        if (_e9 < 2i) {
+        } else {
+            break;
+        }
+        {
+            let _e12 = x;
+            let t_4 = (_e1 + vec2<i32>(_e12, 0i));
+            let _e16 = in_image(t_4, _e2);
+            let inside = select(0f, 1f, _e16);
+            let _e26 = load_ao_tap(clamp(t_4, vec2(0i), (_e2 - vec2(1i))));
+            let _e27 = occlusion;
+            occlusion = (_e27 + (_e26.ao.occlusion * inside));
+            let _e32 = count;
+            count = (_e32 + (_e26.weight * inside));
+        }
+        continuing {
+            let _e37 = x;
+            x = (_e37 + 1i);
+        }
+    }
+    let _e39 = occlusion;
+    let _e40 = count;
+    return vec2<f32>(_e39, _e40);
+}
+
+@fragment 
+fn blur(@builtin(position) frag_coord_4: vec4<f32>) -> @location(0) vec4<f32> {
+    var occlusion_1: f32 = 0f;
+    var count_1: f32 = 0f;
+    var y: i32 = -2i;
+
+    let _e1 = pixel_of(frag_coord_4);
     let _e2 = gbuffer_size();
     let _e3 = load_ao_tap(_e1);
     if (_e3.weight == 0f) {
         let _e7 = sky_texel();
         return _e7;
     }
-    let _e8 = nothing_gathered();
-    sum = _e8;
     loop {
         let _e14 = y;
         if (_e14 < 2i) {
@@ -803,49 +837,32 @@ fn blur(@builtin(position) frag_coord_3: vec4<f32>) -> @location(0) vec4<f32> {
             break;
         }
         {
-            x = -2i;
-            loop {
-                let _e19 = x;
-                if (_e19 < 2i) {
-                } else {
-                    break;
-                }
-                {
-                    let _e22 = x;
-                    let _e23 = y;
-                    let t_4 = (_e1 + vec2<i32>(_e22, _e23));
-                    let _e26 = in_image(t_4, _e2);
-                    let inside = select(0f, 1f, _e26);
-                    let _e36 = load_ao_tap(clamp(t_4, vec2(0i), (_e2 - vec2(1i))));
-                    let _e37 = sum;
-                    let _e39 = scale_gathered(_e36.ao, inside);
-                    let _e40 = add_gathered(_e37, _e39);
-                    sum = _e40;
-                    let _e41 = count;
-                    count = (_e41 + (_e36.weight * inside));
-                }
-                continuing {
-                    let _e46 = x;
-                    x = (_e46 + 1i);
-                }
-            }
+            let _e17 = y;
+            let t_5 = (_e1 + vec2<i32>(0i, _e17));
+            let _e21 = in_image(t_5, _e2);
+            let inside_1 = select(0f, 1f, _e21);
+            let row = textureLoad(ao_rows_tex, clamp(t_5, vec2(0i), (_e2 - vec2(1i))), 0i);
+            let _e34 = occlusion_1;
+            occlusion_1 = (_e34 + (row.x * inside_1));
+            let _e38 = count_1;
+            count_1 = (_e38 + (row.y * inside_1));
         }
         continuing {
-            let _e49 = y;
-            y = (_e49 + 1i);
+            let _e43 = y;
+            y = (_e43 + 1i);
         }
     }
-    let _e51 = sum;
-    let _e52 = count;
-    let _e55 = scale_gathered(_e51, (1f / _e52));
-    let _e56 = texel_surface(_e1);
-    let _e57 = pack_ao(_e55, _e56);
-    return _e57;
+    let _e45 = occlusion_1;
+    let _e46 = count_1;
+    let mean = Gathered((_e45 * (1f / _e46)), vec3(0f), vec3(0f));
+    let _e55 = texel_surface(_e1);
+    let _e56 = pack_ao(mean, _e55);
+    return _e56;
 }
 
 @fragment 
-fn upsample(@builtin(position) frag_coord_4: vec4<f32>) -> @location(0) vec4<f32> {
-    let _e1 = pixel_of(frag_coord_4);
+fn upsample(@builtin(position) frag_coord_5: vec4<f32>) -> @location(0) vec4<f32> {
+    let _e1 = pixel_of(frag_coord_5);
     let _e2 = gbuffer_size();
     let _e3 = load_depth(_e1);
     let _e4 = is_sky(_e3);
@@ -899,12 +916,12 @@ fn upsample(@builtin(position) frag_coord_4: vec4<f32>) -> @location(0) vec4<f32
 }
 
 @fragment 
-fn composite(@builtin(position) frag_coord_5: vec4<f32>) -> @location(0) vec4<f32> {
-    let _e1 = pixel_of(frag_coord_5);
+fn composite(@builtin(position) frag_coord_6: vec4<f32>) -> @location(0) vec4<f32> {
+    let _e1 = pixel_of(frag_coord_6);
     let color_1 = textureLoad(color_tex, _e1, 0i);
     let _e5 = load_ao(_e1);
-    let occlusion = clamp(_e5.occlusion, 0f, 1f);
-    let _e12 = bounced((1f - occlusion), _e1);
+    let occlusion_2 = clamp(_e5.occlusion, 0f, 1f);
+    let _e12 = bounced((1f - occlusion_2), _e1);
     let _e14 = light_factor(_e12, color_1.xyz);
     return vec4<f32>(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }

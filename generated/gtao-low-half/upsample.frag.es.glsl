@@ -408,8 +408,8 @@ Gathered nothing_gathered() {
     return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
-ivec2 pixel_of(vec4 frag_coord_6) {
-    return ivec2(floor(frag_coord_6.xy));
+ivec2 pixel_of(vec4 frag_coord_7) {
+    return ivec2(floor(frag_coord_7.xy));
 }
 
 ivec2 gbuffer_size() {
@@ -688,8 +688,8 @@ float fallback_weight(UpsampleTap t_2, float dz_min) {
 }
 
 void main() {
-    vec4 frag_coord_4 = gl_FragCoord;
-    ivec2 _e1 = pixel_of(frag_coord_4);
+    vec4 frag_coord_5 = gl_FragCoord;
+    ivec2 _e1 = pixel_of(frag_coord_5);
     ivec2 _e2 = gbuffer_size();
     float _e3 = load_depth(_e1);
     bool _e4 = is_sky(_e3);

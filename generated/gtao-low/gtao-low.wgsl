@@ -120,6 +120,8 @@ var normal_tex: texture_2d<f32>;
 var color_tex: texture_2d<f32>;
 @group(0) @binding(4) 
 var ao_tex: texture_2d<f32>;
+@group(0) @binding(5) 
+var ao_rows_tex: texture_2d<f32>;
 
 fn slice_direction(g: SliceSetup, slice: u32) -> SliceDirection {
     let phi = (((f32(slice) + 0.5f) / 1f) * PI);
@@ -256,15 +258,15 @@ fn horizon_sample(pixel_5: vec2<f32>, ray_1: ViewRay, size_4: vec2<i32>, p_2: ve
     if (_e15.w == 0f) {
         return HorizonSample(low, vec3(0f));
     }
-    let s_3 = _e15.xyz;
-    let delta = (s_3 - p_2);
+    let s_2 = _e15.xyz;
+    let delta = (s_2 - p_2);
     let dist = length(delta);
     if !((dist > (0.000000000000000000000000000001f * max(1f, abs(p_2.z))))) {
         return HorizonSample(low, vec3(0f));
     }
     let weight = clamp(((dist * falloff_mul) + falloff_add), 0f, 1f);
     let cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1f, 1f), weight);
-    let _e48 = bleed_term(p_2, n_4, s_3, _e14);
+    let _e48 = bleed_term(p_2, n_4, s_2, _e14);
     return HorizonSample(cos_h, (_e48 * weight));
 }
 
@@ -394,12 +396,8 @@ fn noise_rotation_at(i: u32) -> vec2<f32> {
     }
 }
 
-fn nothing_gathered() -> Gathered {
-    return Gathered(0f, vec3(0f), vec3(0f));
-}
-
-fn pixel_of(frag_coord_3: vec4<f32>) -> vec2<i32> {
-    return vec2<i32>(floor(frag_coord_3.xy));
+fn pixel_of(frag_coord_4: vec4<f32>) -> vec2<i32> {
+    return vec2<i32>(floor(frag_coord_4.xy));
 }
 
 fn gbuffer_size() -> vec2<i32> {
@@ -424,14 +422,6 @@ fn pixels_per_unit(p_3: vec3<f32>, size_6: vec2<f32>) -> f32 {
     let w = (_e4 * vec4<f32>(p_3, 1f)).w;
     let _e16 = params.proj[1][1];
     return (((0.5f * size_6.y) * abs(_e16)) / max(w, 0.000000000000000000000000000001f));
-}
-
-fn add_gathered(a_2: Gathered, b_2: Gathered) -> Gathered {
-    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
-}
-
-fn scale_gathered(a_3: Gathered, s_2: f32) -> Gathered {
-    return Gathered((a_3.occlusion * s_2), (a_3.bleed * s_2), (a_3.bent * s_2));
 }
 
 fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
@@ -554,21 +544,53 @@ fn ao(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec2<f32> {
 }
 
 @fragment 
-fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec2<f32> {
-    var sum: Gathered;
+fn blur_rows(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec2<f32> {
+    var occlusion: f32 = 0f;
     var count: f32 = 0f;
-    var y: i32 = -2i;
-    var x: i32;
+    var x: i32 = -2i;
 
     let _e1 = pixel_of(frag_coord_1);
+    let _e2 = gbuffer_size();
+    loop {
+        let _e9 = x;
+        if (_e9 < 2i) {
+        } else {
+            break;
+        }
+        {
+            let _e12 = x;
+            let t_2 = (_e1 + vec2<i32>(_e12, 0i));
+            let _e16 = in_image(t_2, _e2);
+            let inside = select(0f, 1f, _e16);
+            let _e26 = load_ao_tap(clamp(t_2, vec2(0i), (_e2 - vec2(1i))));
+            let _e27 = occlusion;
+            occlusion = (_e27 + (_e26.ao.occlusion * inside));
+            let _e32 = count;
+            count = (_e32 + (_e26.weight * inside));
+        }
+        continuing {
+            let _e37 = x;
+            x = (_e37 + 1i);
+        }
+    }
+    let _e39 = occlusion;
+    let _e40 = count;
+    return vec2<f32>(_e39, _e40);
+}
+
+@fragment 
+fn blur(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec2<f32> {
+    var occlusion_1: f32 = 0f;
+    var count_1: f32 = 0f;
+    var y: i32 = -2i;
+
+    let _e1 = pixel_of(frag_coord_2);
     let _e2 = gbuffer_size();
     let _e3 = load_ao_tap(_e1);
     if (_e3.weight == 0f) {
         let _e7 = sky_texel();
         return _e7;
     }
-    let _e8 = nothing_gathered();
-    sum = _e8;
     loop {
         let _e14 = y;
         if (_e14 < 2i) {
@@ -576,53 +598,36 @@ fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec2<f32> {
             break;
         }
         {
-            x = -2i;
-            loop {
-                let _e19 = x;
-                if (_e19 < 2i) {
-                } else {
-                    break;
-                }
-                {
-                    let _e22 = x;
-                    let _e23 = y;
-                    let t_2 = (_e1 + vec2<i32>(_e22, _e23));
-                    let _e26 = in_image(t_2, _e2);
-                    let inside = select(0f, 1f, _e26);
-                    let _e36 = load_ao_tap(clamp(t_2, vec2(0i), (_e2 - vec2(1i))));
-                    let _e37 = sum;
-                    let _e39 = scale_gathered(_e36.ao, inside);
-                    let _e40 = add_gathered(_e37, _e39);
-                    sum = _e40;
-                    let _e41 = count;
-                    count = (_e41 + (_e36.weight * inside));
-                }
-                continuing {
-                    let _e46 = x;
-                    x = (_e46 + 1i);
-                }
-            }
+            let _e17 = y;
+            let t_3 = (_e1 + vec2<i32>(0i, _e17));
+            let _e21 = in_image(t_3, _e2);
+            let inside_1 = select(0f, 1f, _e21);
+            let row = textureLoad(ao_rows_tex, clamp(t_3, vec2(0i), (_e2 - vec2(1i))), 0i);
+            let _e34 = occlusion_1;
+            occlusion_1 = (_e34 + (row.x * inside_1));
+            let _e38 = count_1;
+            count_1 = (_e38 + (row.y * inside_1));
         }
         continuing {
-            let _e49 = y;
-            y = (_e49 + 1i);
+            let _e43 = y;
+            y = (_e43 + 1i);
         }
     }
-    let _e51 = sum;
-    let _e52 = count;
-    let _e55 = scale_gathered(_e51, (1f / _e52));
-    let _e56 = texel_surface(_e1);
-    let _e57 = pack_ao(_e55, _e56);
-    return _e57;
+    let _e45 = occlusion_1;
+    let _e46 = count_1;
+    let mean = Gathered((_e45 * (1f / _e46)), vec3(0f), vec3(0f));
+    let _e55 = texel_surface(_e1);
+    let _e56 = pack_ao(mean, _e55);
+    return _e56;
 }
 
 @fragment 
-fn composite(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec4<f32> {
-    let _e1 = pixel_of(frag_coord_2);
+fn composite(@builtin(position) frag_coord_3: vec4<f32>) -> @location(0) vec4<f32> {
+    let _e1 = pixel_of(frag_coord_3);
     let color_1 = textureLoad(color_tex, _e1, 0i);
     let _e5 = load_ao(_e1);
-    let occlusion = clamp(_e5.occlusion, 0f, 1f);
-    let _e12 = bounced((1f - occlusion), _e1);
+    let occlusion_2 = clamp(_e5.occlusion, 0f, 1f);
+    let _e12 = bounced((1f - occlusion_2), _e1);
     let _e14 = light_factor(_e12, color_1.xyz);
     return vec4<f32>(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }

@@ -409,8 +409,8 @@ Gathered nothing_gathered() {
     return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
-ivec2 pixel_of(vec4 frag_coord_6) {
-    return ivec2(floor(frag_coord_6.xy));
+ivec2 pixel_of(vec4 frag_coord_7) {
+    return ivec2(floor(frag_coord_7.xy));
 }
 
 ivec2 gbuffer_size() {

@@ -117,6 +117,8 @@ layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
 
 layout(binding = 3) uniform sampler2D _group_0_binding_4_fs;
 
+layout(binding = 5) uniform sampler2D _group_0_binding_6_fs;
+
 layout(location = 0) out vec4 _fs2p_location0;
 
 SliceDirection slice_direction(SliceSetup g, uint slice) {
@@ -294,8 +296,8 @@ Gathered nothing_gathered() {
     return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
-ivec2 pixel_of(vec4 frag_coord_6) {
-    return ivec2(floor(frag_coord_6.xy));
+ivec2 pixel_of(vec4 frag_coord_7) {
+    return ivec2(floor(frag_coord_7.xy));
 }
 
 ivec2 gbuffer_size() {
@@ -444,12 +446,11 @@ float fallback_weight(UpsampleTap t_2, float dz_min) {
 }
 
 void main() {
-    vec4 frag_coord_3 = gl_FragCoord;
-    Gathered sum = Gathered(0.0, vec3(0.0), vec3(0.0));
-    float count = 0.0;
+    vec4 frag_coord_4 = gl_FragCoord;
+    float occlusion_1 = 0.0;
+    float count_1 = 0.0;
     int y = -2;
-    int x = 0;
-    ivec2 _e1 = pixel_of(frag_coord_3);
+    ivec2 _e1 = pixel_of(frag_coord_4);
     ivec2 _e2 = gbuffer_size();
     AoTap _e3 = load_ao_tap(_e1);
     if ((_e3.weight == 0.0)) {
@@ -457,13 +458,11 @@ void main() {
         _fs2p_location0 = _e7;
         return;
     }
-    Gathered _e8 = nothing_gathered();
-    sum = _e8;
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            int _e49 = y;
-            y = (_e49 + 1);
+            int _e43 = y;
+            y = (_e43 + 1);
         }
         loop_init = false;
         int _e14 = y;
@@ -472,42 +471,23 @@ void main() {
             break;
         }
         {
-            x = -2;
-            bool loop_init_1 = true;
-            while(true) {
-                if (!loop_init_1) {
-                    int _e46 = x;
-                    x = (_e46 + 1);
-                }
-                loop_init_1 = false;
-                int _e19 = x;
-                if ((_e19 < 2)) {
-                } else {
-                    break;
-                }
-                {
-                    int _e22 = x;
-                    int _e23 = y;
-                    ivec2 t_4 = (_e1 + ivec2(_e22, _e23));
-                    bool _e26 = in_image(t_4, _e2);
-                    float inside = (_e26 ? 1.0 : 0.0);
-                    AoTap _e36 = load_ao_tap(min(max(t_4, ivec2(0)), (_e2 - ivec2(1))));
-                    Gathered _e37 = sum;
-                    Gathered _e39 = scale_gathered(_e36.ao, inside);
-                    Gathered _e40 = add_gathered(_e37, _e39);
-                    sum = _e40;
-                    float _e41 = count;
-                    count = (_e41 + (_e36.weight * inside));
-                }
-            }
+            int _e17 = y;
+            ivec2 t_4 = (_e1 + ivec2(0, _e17));
+            bool _e21 = in_image(t_4, _e2);
+            float inside = (_e21 ? 1.0 : 0.0);
+            vec4 row = texelFetch(_group_0_binding_6_fs, min(max(t_4, ivec2(0)), (_e2 - ivec2(1))), 0);
+            float _e34 = occlusion_1;
+            occlusion_1 = (_e34 + (row.x * inside));
+            float _e38 = count_1;
+            count_1 = (_e38 + (row.y * inside));
         }
     }
-    Gathered _e51 = sum;
-    float _e52 = count;
-    Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    TexelSurface _e56 = texel_surface(_e1);
-    vec4 _e57 = pack_ao(_e55, _e56);
-    _fs2p_location0 = _e57;
+    float _e45 = occlusion_1;
+    float _e46 = count_1;
+    Gathered mean = Gathered((_e45 * (1.0 / _e46)), vec3(0.0), vec3(0.0));
+    TexelSurface _e55 = texel_surface(_e1);
+    vec4 _e56 = pack_ao(mean, _e55);
+    _fs2p_location0 = _e56;
     return;
 }
 

@@ -293,8 +293,8 @@ Gathered nothing_gathered() {
     return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
-ivec2 pixel_of(vec4 frag_coord_6) {
-    return ivec2(floor(frag_coord_6.xy));
+ivec2 pixel_of(vec4 frag_coord_7) {
+    return ivec2(floor(frag_coord_7.xy));
 }
 
 bool in_image(ivec2 px_2, ivec2 size_5) {

@@ -274,12 +274,8 @@ vec2 noise_rotation_at(uint i) {
     }
 }
 
-Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0), vec3(0.0));
-}
-
-ivec2 pixel_of(vec4 frag_coord_3) {
-    return ivec2(floor(frag_coord_3.xy));
+ivec2 pixel_of(vec4 frag_coord_4) {
+    return ivec2(floor(frag_coord_4.xy));
 }
 
 bool in_image(ivec2 px_2, ivec2 size_5) {
@@ -291,14 +287,6 @@ bool in_image(ivec2 px_2, ivec2 size_5) {
     }
     bool _e11 = local;
     return _e11;
-}
-
-Gathered add_gathered(Gathered a_2, Gathered b_2) {
-    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
-}
-
-Gathered scale_gathered(Gathered a_3, float s_2) {
-    return Gathered((a_3.occlusion * s_2), (a_3.bleed * s_2), (a_3.bent * s_2));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
@@ -354,12 +342,12 @@ vec3 bounced(float visibility_1, ivec2 px_10) {
 }
 
 void main() {
-    vec4 frag_coord_2 = gl_FragCoord;
-    ivec2 _e1 = pixel_of(frag_coord_2);
+    vec4 frag_coord_3 = gl_FragCoord;
+    ivec2 _e1 = pixel_of(frag_coord_3);
     vec4 color_1 = texelFetch(_group_0_binding_3_fs, _e1, 0);
     Gathered _e5 = load_ao(_e1);
-    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
-    vec3 _e12 = bounced((1.0 - occlusion), _e1);
+    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
+    vec3 _e12 = bounced((1.0 - occlusion_2), _e1);
     vec3 _e14 = light_factor(_e12, color_1.xyz);
     _fs2p_location0 = vec4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
     return;

@@ -265,12 +265,8 @@ vec2 noise_rotation_at(uint i_2) {
     }
 }
 
-Gathered nothing_gathered() {
-    return Gathered(0.0, vec3(0.0), vec3(0.0));
-}
-
-ivec2 pixel_of(vec4 frag_coord_3) {
-    return ivec2(floor(frag_coord_3.xy));
+ivec2 pixel_of(vec4 frag_coord_4) {
+    return ivec2(floor(frag_coord_4.xy));
 }
 
 bool in_image(ivec2 px_2, ivec2 size_5) {
@@ -282,14 +278,6 @@ bool in_image(ivec2 px_2, ivec2 size_5) {
     }
     bool _e11 = local;
     return _e11;
-}
-
-Gathered add_gathered(Gathered a_2, Gathered b_2) {
-    return Gathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
-}
-
-Gathered scale_gathered(Gathered a_3, float s_2) {
-    return Gathered((a_3.occlusion * s_2), (a_3.bleed * s_2), (a_3.bent * s_2));
 }
 
 vec2 noise_rotation(ivec2 px_3) {

@@ -136,8 +136,8 @@ Gathered nothing_gathered() {
     return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
-ivec2 pixel_of(vec4 frag_coord_3) {
-    return ivec2(floor(frag_coord_3.xy));
+ivec2 pixel_of(vec4 frag_coord_4) {
+    return ivec2(floor(frag_coord_4.xy));
 }
 
 ivec2 gbuffer_size() {
@@ -305,7 +305,7 @@ Gathered tap(vec2 pixel_6, ivec2 size_7, vec3 p_3, vec3 n_4, vec3 k_3) {
 }
 
 Gathered gather(ivec2 px_4, ivec2 size_8, vec3 p_4, vec3 n_5) {
-    Gathered sum_1 = Gathered(0.0, vec3(0.0), vec3(0.0));
+    Gathered sum = Gathered(0.0, vec3(0.0), vec3(0.0));
     uint i_2 = 0u;
     float sign_ = ((n_5.z >= 0.0) ? 1.0 : -1.0);
     float a_2 = (-1.0 / (sign_ + n_5.z));
@@ -317,7 +317,7 @@ Gathered gather(ivec2 px_4, ivec2 size_8, vec3 p_4, vec3 n_5) {
     vec3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
     vec2 sizef = vec2(size_8);
     Gathered _e50 = nothing_gathered();
-    sum_1 = _e50;
+    sum = _e50;
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
@@ -338,14 +338,14 @@ Gathered gather(ivec2 px_4, ivec2 size_8, vec3 p_4, vec3 n_5) {
             vec3 k_4 = (((p_4 + (t_2 * v.x)) + (bt * v.y)) + (n_5 * v.z));
             vec3 _e72 = project_to_pixel(k_4, sizef);
             if ((_e72.z > 0.0)) {
-                Gathered _e76 = sum_1;
+                Gathered _e76 = sum;
                 Gathered _e78 = tap(_e72.xy, size_8, p_4, n_5, k_4);
                 Gathered _e79 = add_gathered(_e76, _e78);
-                sum_1 = _e79;
+                sum = _e79;
             }
         }
     }
-    Gathered _e83 = sum_1;
+    Gathered _e83 = sum;
     Gathered _e85 = scale_gathered(_e83, 0.125);
     return _e85;
 }

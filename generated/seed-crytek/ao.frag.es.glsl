@@ -135,8 +135,8 @@ Gathered nothing_gathered() {
     return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
-ivec2 pixel_of(vec4 frag_coord_3) {
-    return ivec2(floor(frag_coord_3.xy));
+ivec2 pixel_of(vec4 frag_coord_4) {
+    return ivec2(floor(frag_coord_4.xy));
 }
 
 ivec2 gbuffer_size() {
@@ -281,12 +281,12 @@ Gathered tap(vec2 pixel_5, ivec2 size_6, vec3 p_3, vec3 n_4, vec3 k_2) {
 }
 
 Gathered gather(ivec2 px_4, ivec2 size_7, vec3 p_4, vec3 n_5) {
-    Gathered sum_1 = Gathered(0.0, vec3(0.0), vec3(0.0));
+    Gathered sum = Gathered(0.0, vec3(0.0), vec3(0.0));
     uint i_2 = 0u;
     vec2 _e4 = noise_rotation(px_4);
     vec2 sizef = vec2(size_7);
     Gathered _e6 = nothing_gathered();
-    sum_1 = _e6;
+    sum = _e6;
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
@@ -307,14 +307,14 @@ Gathered gather(ivec2 px_4, ivec2 size_7, vec3 p_4, vec3 n_5) {
             vec3 k_3 = (p_4 + vec3(((_e4.x * v.x) - (_e4.y * v.y)), ((_e4.y * v.x) + (_e4.x * v.y)), v.z));
             vec3 _e36 = project_to_pixel(k_3, sizef);
             if ((_e36.z > 0.0)) {
-                Gathered _e40 = sum_1;
+                Gathered _e40 = sum;
                 Gathered _e42 = tap(_e36.xy, size_7, p_4, n_5, k_3);
                 Gathered _e43 = add_gathered(_e40, _e42);
-                sum_1 = _e43;
+                sum = _e43;
             }
         }
     }
-    Gathered _e47 = sum_1;
+    Gathered _e47 = sum;
     Gathered _e49 = scale_gathered(_e47, 0.125);
     return _e49;
 }

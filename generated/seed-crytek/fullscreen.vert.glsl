@@ -124,8 +124,8 @@ Gathered nothing_gathered() {
     return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
-ivec2 pixel_of(vec4 frag_coord_3) {
-    return ivec2(floor(frag_coord_3.xy));
+ivec2 pixel_of(vec4 frag_coord_4) {
+    return ivec2(floor(frag_coord_4.xy));
 }
 
 bool in_image(ivec2 px, ivec2 size) {

@@ -346,6 +346,15 @@ impl Ao {
         }
     }
 
+    /// Whether the box blur runs in two passes, rows and then columns (4 + 5 texel loads a
+    /// pixel instead of 17): where its texel's blurred value is occlusion alone, so that a row
+    /// sums into two channels (occlusion and the geometry count). Bleed and bent normals keep
+    /// the one-pass blur.
+    pub fn blur_by_rows(&self) -> bool {
+        self.blur == Blur::Box4x4
+            && matches!(self.ao_texel(), AoTexel::OcclusionWithSkyFlag | AoTexel::OcclusionWithSurface)
+    }
+
     /// A method with every other stage off, at full resolution in f32.
     pub fn plain(method: Method) -> Ao {
         Ao {

@@ -201,6 +201,7 @@ Texture2D<float4> _CameraDepthTexture : register(t1);
 Texture2D<float4> _CameraNormalsTexture : register(t2);
 Texture2D<float4> _MainTex : register(t3);
 Texture2D<float4> _AOTex : register(t4);
+Texture2D<float4> _AoRowsTex : register(t5);
 
 float4 ssaogen_load_depth_tex(int3 p)
 {
@@ -225,15 +226,19 @@ float4 ssaogen_load_normal_tex(int3 p)
 
 
 struct FragmentInput_ao {
-    float4 frag_coord_4 : SV_Position;
-};
-
-struct FragmentInput_blur {
     float4 frag_coord_5 : SV_Position;
 };
 
-struct FragmentInput_composite {
+struct FragmentInput_blur_rows {
     float4 frag_coord_6 : SV_Position;
+};
+
+struct FragmentInput_blur {
+    float4 frag_coord_7 : SV_Position;
+};
+
+struct FragmentInput_composite {
+    float4 frag_coord_8 : SV_Position;
 };
 
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
@@ -433,8 +438,8 @@ HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 
         const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
         return horizonsample_1;
     }
-    float3 s_3 = _e15.xyz;
-    float3 delta = (s_3 - p_2);
+    float3 s_2 = _e15.xyz;
+    float3 delta = (s_2 - p_2);
     float dist = length(delta);
     if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
         const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
@@ -442,7 +447,7 @@ HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 
     }
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
+    const float3 _e48 = bleed_term(p_2, n_4, s_2, _e14);
     const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
     return horizonsample_3;
 }
@@ -614,23 +619,9 @@ float2 noise_rotation_at(uint i)
     }
 }
 
-Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
-    Gathered ret = (Gathered)0;
-    ret.occlusion = arg0;
-    ret.bleed = arg1;
-    ret.bent = arg2;
-    return ret;
-}
-
-Gathered nothing_gathered()
+int2 pixel_of(float4 frag_coord_4)
 {
-    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
-    return gathered;
-}
-
-int2 pixel_of(float4 frag_coord_3)
-{
-    return naga_f2i32(floor(frag_coord_3.xy));
+    return naga_f2i32(floor(frag_coord_4.xy));
 }
 
 uint2 NagaDimensions2D(Texture2D<float4> tex)
@@ -664,18 +655,6 @@ float pixels_per_unit(float3 p_3, float2 size_6)
     float w = mul(float4(p_3, 1.0), _e4).w;
     float _e16 = params.proj[1].y;
     return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
-}
-
-Gathered add_gathered(Gathered a_2, Gathered b_2)
-{
-    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
-    return gathered_1;
-}
-
-Gathered scale_gathered(Gathered a_3, float s_2)
-{
-    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s_2), (a_3.bleed * s_2), (a_3.bent * s_2));
-    return gathered_2;
 }
 
 float2 noise_rotation(int2 px_3)
@@ -758,18 +737,26 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
+Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
+    Gathered ret = (Gathered)0;
+    ret.occlusion = arg0;
+    ret.bleed = arg1;
+    ret.bent = arg2;
+    return ret;
+}
+
 Gathered gather(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 {
     const SliceSetup _e4 = slice_setup(px_6, size_8, p_5, n_6);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
-        const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_6);
-        return gathered_3;
+        const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, n_6);
+        return gathered;
     }
     const SliceSums _e18 = each_slice(_e4, ConstructSliceSums(0.0, 0.0, (0.0).xxx, (0.0).xxx));
     const float _e22 = final_visibility((_e18.visibility / _e18.unoccluded));
-    const Gathered gathered_4 = ConstructGathered((1.0 - _e22), (_e18.bleed / (4.0).xxx), _e18.bent);
-    return gathered_4;
+    const Gathered gathered_1 = ConstructGathered((1.0 - _e22), (_e18.bleed / (4.0).xxx), _e18.bent);
+    return gathered_1;
 }
 
 float2 pack_ao(Gathered g_8, TexelSurface surface)
@@ -785,8 +772,8 @@ float2 sky_texel()
 Gathered load_ao(int2 px_7)
 {
     float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
-    const Gathered gathered_5 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
-    return gathered_5;
+    const Gathered gathered_2 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
+    return gathered_2;
 }
 
 AoTap ConstructAoTap(Gathered arg0, float arg1) {
@@ -834,7 +821,7 @@ float4 fullscreen(uint index : SV_VertexID) : SV_Position
 
 float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
 {
-    float4 frag_coord = fragmentinput_ao.frag_coord_4;
+    float4 frag_coord = fragmentinput_ao.frag_coord_5;
     const int2 _e1 = pixel_of(frag_coord);
     const int2 _e2 = gbuffer_size();
     const float _e3 = load_depth(_e1);
@@ -850,88 +837,104 @@ float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     return _e26;
 }
 
-float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
 {
-    float4 frag_coord_1 = fragmentinput_blur.frag_coord_5;
-    Gathered sum = (Gathered)0;
+    float4 frag_coord_1 = fragmentinput_blur_rows.frag_coord_6;
+    float occlusion = 0.0;
     float count = 0.0;
-    int y = int(-2);
-    int x = (int)0;
+    int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_1);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
-        return _e7;
-    }
-    const Gathered _e8 = nothing_gathered();
-    sum = _e8;
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            int _e49 = y;
-            y = asint(asuint(_e49) + asuint(int(1)));
+            int _e37 = x;
+            x = asint(asuint(_e37) + asuint(int(1)));
         }
         loop_init = false;
+        int _e9 = x;
+        if ((_e9 < int(2))) {
+        } else {
+            break;
+        }
+        {
+            int _e12 = x;
+            int2 t_2 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
+            const bool _e16 = in_image(t_2, _e2);
+            float inside = (_e16 ? 1.0 : 0.0);
+            const AoTap _e26 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e27 = occlusion;
+            occlusion = (_e27 + (_e26.ao.occlusion * inside));
+            float _e32 = count;
+            count = (_e32 + (_e26.weight * inside));
+        }
+    }
+    float _e39 = occlusion;
+    float _e40 = count;
+    return float2(_e39, _e40);
+}
+
+float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+{
+    float4 frag_coord_2 = fragmentinput_blur.frag_coord_7;
+    float occlusion_1 = 0.0;
+    float count_1 = 0.0;
+    int y = int(-2);
+
+    const int2 _e1 = pixel_of(frag_coord_2);
+    const int2 _e2 = gbuffer_size();
+    const AoTap _e3 = load_ao_tap(_e1);
+    if ((_e3.weight == 0.0)) {
+        const float2 _e7 = sky_texel();
+        return _e7;
+    }
+    uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
+    bool loop_init_1 = true;
+    while(true) {
+        if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
+        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+        if (!loop_init_1) {
+            int _e43 = y;
+            y = asint(asuint(_e43) + asuint(int(1)));
+        }
+        loop_init_1 = false;
         int _e14 = y;
         if ((_e14 < int(2))) {
         } else {
             break;
         }
         {
-            x = int(-2);
-            uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
-            bool loop_init_1 = true;
-            while(true) {
-                if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
-                loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
-                if (!loop_init_1) {
-                    int _e46 = x;
-                    x = asint(asuint(_e46) + asuint(int(1)));
-                }
-                loop_init_1 = false;
-                int _e19 = x;
-                if ((_e19 < int(2))) {
-                } else {
-                    break;
-                }
-                {
-                    int _e22 = x;
-                    int _e23 = y;
-                    int2 t_2 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
-                    const bool _e26 = in_image(t_2, _e2);
-                    float inside = (_e26 ? 1.0 : 0.0);
-                    const AoTap _e36 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-                    Gathered _e37 = sum;
-                    const Gathered _e39 = scale_gathered(_e36.ao, inside);
-                    const Gathered _e40 = add_gathered(_e37, _e39);
-                    sum = _e40;
-                    float _e41 = count;
-                    count = (_e41 + (_e36.weight * inside));
-                }
-            }
+            int _e17 = y;
+            int2 t_3 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
+            const bool _e21 = in_image(t_3, _e2);
+            float inside_1 = (_e21 ? 1.0 : 0.0);
+            float4 row = _AoRowsTex.Load(int3(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
+            float _e34 = occlusion_1;
+            occlusion_1 = (_e34 + (row.x * inside_1));
+            float _e38 = count_1;
+            count_1 = (_e38 + (row.y * inside_1));
         }
     }
-    Gathered _e51 = sum;
-    float _e52 = count;
-    const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const TexelSurface _e56 = texel_surface(_e1);
-    const float2 _e57 = pack_ao(_e55, _e56);
-    return _e57;
+    float _e45 = occlusion_1;
+    float _e46 = count_1;
+    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
+    const TexelSurface _e55 = texel_surface(_e1);
+    const float2 _e56 = pack_ao(mean, _e55);
+    return _e56;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
 {
-    float4 frag_coord_2 = fragmentinput_composite.frag_coord_6;
-    const int2 _e1 = pixel_of(frag_coord_2);
+    float4 frag_coord_3 = fragmentinput_composite.frag_coord_8;
+    const int2 _e1 = pixel_of(frag_coord_3);
     float4 color_1 = _MainTex.Load(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
-    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion_2), _e1);
     const float3 _e14 = light_factor(_e12, color_1.xyz);
     return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }
@@ -944,6 +947,16 @@ float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
             #pragma target 3.5
             #pragma vertex fullscreen
             #pragma fragment ao
+            ENDHLSL
+        }
+
+        Pass
+        {
+            Name "blur_rows"
+            HLSLPROGRAM
+            #pragma target 3.5
+            #pragma vertex fullscreen
+            #pragma fragment blur_rows
             ENDHLSL
         }
 

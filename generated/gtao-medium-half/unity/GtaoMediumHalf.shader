@@ -252,6 +252,7 @@ Texture2D<float4> _MainTex : register(t3);
 #endif
 Texture2D<float4> _AOTex : register(t4);
 Texture2D<float4> _ReducedDepthTex : register(t5);
+Texture2D<float4> _AoRowsTex : register(t6);
 
 float4 ssaogen_load_depth_tex(int3 p)
 {
@@ -293,27 +294,31 @@ float4 ssaogen_load_color_tex(int3 p)
 
 
 struct FragmentInput_downsample_depth {
-    float4 frag_coord_7 : SV_Position;
-};
-
-struct FragmentInput_downsample_normal {
     float4 frag_coord_8 : SV_Position;
 };
 
-struct FragmentInput_ao {
+struct FragmentInput_downsample_normal {
     float4 frag_coord_9 : SV_Position;
 };
 
-struct FragmentInput_blur {
+struct FragmentInput_ao {
     float4 frag_coord_10 : SV_Position;
 };
 
-struct FragmentInput_upsample {
+struct FragmentInput_blur_rows {
     float4 frag_coord_11 : SV_Position;
 };
 
-struct FragmentInput_composite {
+struct FragmentInput_blur {
     float4 frag_coord_12 : SV_Position;
+};
+
+struct FragmentInput_upsample {
+    float4 frag_coord_13 : SV_Position;
+};
+
+struct FragmentInput_composite {
+    float4 frag_coord_14 : SV_Position;
 };
 
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
@@ -718,9 +723,9 @@ Gathered nothing_gathered()
     return gathered;
 }
 
-int2 pixel_of(float4 frag_coord_6)
+int2 pixel_of(float4 frag_coord_7)
 {
-    return naga_f2i32(floor(frag_coord_6.xy));
+    return naga_f2i32(floor(frag_coord_7.xy));
 }
 
 uint2 NagaDimensions2D(Texture2D<float4> tex)
@@ -1126,7 +1131,7 @@ float4 fullscreen(uint index : SV_VertexID) : SV_Position
 
 float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_depth) : SV_Target0
 {
-    float4 frag_coord = fragmentinput_downsample_depth.frag_coord_7;
+    float4 frag_coord = fragmentinput_downsample_depth.frag_coord_8;
     bool local = (bool)0;
 
     const int2 _e1 = pixel_of(frag_coord);
@@ -1155,7 +1160,7 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
 
 float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsample_normal) : SV_Target0
 {
-    float4 frag_coord_1 = fragmentinput_downsample_normal.frag_coord_8;
+    float4 frag_coord_1 = fragmentinput_downsample_normal.frag_coord_9;
     float4 texel = (float4)0;
 
     const int2 _e1 = pixel_of(frag_coord_1);
@@ -1174,7 +1179,7 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
 
 float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
 {
-    float4 frag_coord_2 = fragmentinput_ao.frag_coord_9;
+    float4 frag_coord_2 = fragmentinput_ao.frag_coord_10;
     const int2 _e1 = pixel_of(frag_coord_2);
     const int2 _e2 = gbuffer_size();
     const float _e3 = load_depth(_e1);
@@ -1190,84 +1195,100 @@ float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     return _e26;
 }
 
-float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
 {
-    float4 frag_coord_3 = fragmentinput_blur.frag_coord_10;
-    Gathered sum = (Gathered)0;
+    float4 frag_coord_3 = fragmentinput_blur_rows.frag_coord_11;
+    float occlusion = 0.0;
     float count = 0.0;
-    int y = int(-2);
-    int x = (int)0;
+    int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_3);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float4 _e7 = sky_texel();
-        return _e7;
-    }
-    const Gathered _e8 = nothing_gathered();
-    sum = _e8;
     uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
     bool loop_init_1 = true;
     while(true) {
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e49 = y;
-            y = asint(asuint(_e49) + asuint(int(1)));
+            int _e37 = x;
+            x = asint(asuint(_e37) + asuint(int(1)));
         }
         loop_init_1 = false;
+        int _e9 = x;
+        if ((_e9 < int(2))) {
+        } else {
+            break;
+        }
+        {
+            int _e12 = x;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
+            const bool _e16 = in_image(t_4, _e2);
+            float inside = (_e16 ? 1.0 : 0.0);
+            const AoTap _e26 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e27 = occlusion;
+            occlusion = (_e27 + (_e26.ao.occlusion * inside));
+            float _e32 = count;
+            count = (_e32 + (_e26.weight * inside));
+        }
+    }
+    float _e39 = occlusion;
+    float _e40 = count;
+    return float2(_e39, _e40);
+}
+
+float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+{
+    float4 frag_coord_4 = fragmentinput_blur.frag_coord_12;
+    float occlusion_1 = 0.0;
+    float count_1 = 0.0;
+    int y = int(-2);
+
+    const int2 _e1 = pixel_of(frag_coord_4);
+    const int2 _e2 = gbuffer_size();
+    const AoTap _e3 = load_ao_tap(_e1);
+    if ((_e3.weight == 0.0)) {
+        const float4 _e7 = sky_texel();
+        return _e7;
+    }
+    uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
+    bool loop_init_2 = true;
+    while(true) {
+        if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
+            int _e43 = y;
+            y = asint(asuint(_e43) + asuint(int(1)));
+        }
+        loop_init_2 = false;
         int _e14 = y;
         if ((_e14 < int(2))) {
         } else {
             break;
         }
         {
-            x = int(-2);
-            uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
-            bool loop_init_2 = true;
-            while(true) {
-                if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
-                loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-                if (!loop_init_2) {
-                    int _e46 = x;
-                    x = asint(asuint(_e46) + asuint(int(1)));
-                }
-                loop_init_2 = false;
-                int _e19 = x;
-                if ((_e19 < int(2))) {
-                } else {
-                    break;
-                }
-                {
-                    int _e22 = x;
-                    int _e23 = y;
-                    int2 t_4 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
-                    const bool _e26 = in_image(t_4, _e2);
-                    float inside = (_e26 ? 1.0 : 0.0);
-                    const AoTap _e36 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-                    Gathered _e37 = sum;
-                    const Gathered _e39 = scale_gathered(_e36.ao, inside);
-                    const Gathered _e40 = add_gathered(_e37, _e39);
-                    sum = _e40;
-                    float _e41 = count;
-                    count = (_e41 + (_e36.weight * inside));
-                }
-            }
+            int _e17 = y;
+            int2 t_5 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
+            const bool _e21 = in_image(t_5, _e2);
+            float inside_1 = (_e21 ? 1.0 : 0.0);
+            float4 row = _AoRowsTex.Load(int3(clamp(t_5, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
+            float _e34 = occlusion_1;
+            occlusion_1 = (_e34 + (row.x * inside_1));
+            float _e38 = count_1;
+            count_1 = (_e38 + (row.y * inside_1));
         }
     }
-    Gathered _e51 = sum;
-    float _e52 = count;
-    const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const TexelSurface _e56 = texel_surface(_e1);
-    const float4 _e57 = pack_ao(_e55, _e56);
-    return _e57;
+    float _e45 = occlusion_1;
+    float _e46 = count_1;
+    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
+    const TexelSurface _e55 = texel_surface(_e1);
+    const float4 _e56 = pack_ao(mean, _e55);
+    return _e56;
 }
 
 float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 {
-    float4 frag_coord_4 = fragmentinput_upsample.frag_coord_11;
-    const int2 _e1 = pixel_of(frag_coord_4);
+    float4 frag_coord_5 = fragmentinput_upsample.frag_coord_13;
+    const int2 _e1 = pixel_of(frag_coord_5);
     const int2 _e2 = gbuffer_size();
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
@@ -1321,12 +1342,12 @@ float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
 {
-    float4 frag_coord_5 = fragmentinput_composite.frag_coord_12;
-    const int2 _e1 = pixel_of(frag_coord_5);
+    float4 frag_coord_6 = fragmentinput_composite.frag_coord_14;
+    const int2 _e1 = pixel_of(frag_coord_6);
     float4 color_1 = ssaogen_load_color_tex(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
-    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion_2), _e1);
     const float3 _e14 = light_factor(_e12, color_1.xyz);
     return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }
@@ -1552,6 +1573,7 @@ Texture2D<float4> _MainTex : register(t3);
 #endif
 Texture2D<float4> _AOTex : register(t4);
 Texture2D<float4> _ReducedDepthTex : register(t5);
+Texture2D<float4> _AoRowsTex : register(t6);
 
 float4 ssaogen_load_depth_tex(int3 p)
 {
@@ -1593,27 +1615,31 @@ float4 ssaogen_load_color_tex(int3 p)
 
 
 struct FragmentInput_downsample_depth {
-    float4 frag_coord_7 : SV_Position;
-};
-
-struct FragmentInput_downsample_normal {
     float4 frag_coord_8 : SV_Position;
 };
 
-struct FragmentInput_ao {
+struct FragmentInput_downsample_normal {
     float4 frag_coord_9 : SV_Position;
 };
 
-struct FragmentInput_blur {
+struct FragmentInput_ao {
     float4 frag_coord_10 : SV_Position;
 };
 
-struct FragmentInput_upsample {
+struct FragmentInput_blur_rows {
     float4 frag_coord_11 : SV_Position;
 };
 
-struct FragmentInput_composite {
+struct FragmentInput_blur {
     float4 frag_coord_12 : SV_Position;
+};
+
+struct FragmentInput_upsample {
+    float4 frag_coord_13 : SV_Position;
+};
+
+struct FragmentInput_composite {
+    float4 frag_coord_14 : SV_Position;
 };
 
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
@@ -2018,9 +2044,9 @@ Gathered nothing_gathered()
     return gathered;
 }
 
-int2 pixel_of(float4 frag_coord_6)
+int2 pixel_of(float4 frag_coord_7)
 {
-    return naga_f2i32(floor(frag_coord_6.xy));
+    return naga_f2i32(floor(frag_coord_7.xy));
 }
 
 uint2 NagaDimensions2D(Texture2D<float4> tex)
@@ -2426,7 +2452,7 @@ float4 fullscreen(uint index : SV_VertexID) : SV_Position
 
 float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_depth) : SV_Target0
 {
-    float4 frag_coord = fragmentinput_downsample_depth.frag_coord_7;
+    float4 frag_coord = fragmentinput_downsample_depth.frag_coord_8;
     bool local = (bool)0;
 
     const int2 _e1 = pixel_of(frag_coord);
@@ -2455,7 +2481,7 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
 
 float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsample_normal) : SV_Target0
 {
-    float4 frag_coord_1 = fragmentinput_downsample_normal.frag_coord_8;
+    float4 frag_coord_1 = fragmentinput_downsample_normal.frag_coord_9;
     float4 texel = (float4)0;
 
     const int2 _e1 = pixel_of(frag_coord_1);
@@ -2474,7 +2500,7 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
 
 float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
 {
-    float4 frag_coord_2 = fragmentinput_ao.frag_coord_9;
+    float4 frag_coord_2 = fragmentinput_ao.frag_coord_10;
     const int2 _e1 = pixel_of(frag_coord_2);
     const int2 _e2 = gbuffer_size();
     const float _e3 = load_depth(_e1);
@@ -2490,84 +2516,100 @@ float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     return _e26;
 }
 
-float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
 {
-    float4 frag_coord_3 = fragmentinput_blur.frag_coord_10;
-    Gathered sum = (Gathered)0;
+    float4 frag_coord_3 = fragmentinput_blur_rows.frag_coord_11;
+    float occlusion = 0.0;
     float count = 0.0;
-    int y = int(-2);
-    int x = (int)0;
+    int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_3);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float4 _e7 = sky_texel();
-        return _e7;
-    }
-    const Gathered _e8 = nothing_gathered();
-    sum = _e8;
     uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
     bool loop_init_1 = true;
     while(true) {
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e49 = y;
-            y = asint(asuint(_e49) + asuint(int(1)));
+            int _e37 = x;
+            x = asint(asuint(_e37) + asuint(int(1)));
         }
         loop_init_1 = false;
+        int _e9 = x;
+        if ((_e9 < int(2))) {
+        } else {
+            break;
+        }
+        {
+            int _e12 = x;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
+            const bool _e16 = in_image(t_4, _e2);
+            float inside = (_e16 ? 1.0 : 0.0);
+            const AoTap _e26 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e27 = occlusion;
+            occlusion = (_e27 + (_e26.ao.occlusion * inside));
+            float _e32 = count;
+            count = (_e32 + (_e26.weight * inside));
+        }
+    }
+    float _e39 = occlusion;
+    float _e40 = count;
+    return float2(_e39, _e40);
+}
+
+float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+{
+    float4 frag_coord_4 = fragmentinput_blur.frag_coord_12;
+    float occlusion_1 = 0.0;
+    float count_1 = 0.0;
+    int y = int(-2);
+
+    const int2 _e1 = pixel_of(frag_coord_4);
+    const int2 _e2 = gbuffer_size();
+    const AoTap _e3 = load_ao_tap(_e1);
+    if ((_e3.weight == 0.0)) {
+        const float4 _e7 = sky_texel();
+        return _e7;
+    }
+    uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
+    bool loop_init_2 = true;
+    while(true) {
+        if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
+            int _e43 = y;
+            y = asint(asuint(_e43) + asuint(int(1)));
+        }
+        loop_init_2 = false;
         int _e14 = y;
         if ((_e14 < int(2))) {
         } else {
             break;
         }
         {
-            x = int(-2);
-            uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
-            bool loop_init_2 = true;
-            while(true) {
-                if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
-                loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-                if (!loop_init_2) {
-                    int _e46 = x;
-                    x = asint(asuint(_e46) + asuint(int(1)));
-                }
-                loop_init_2 = false;
-                int _e19 = x;
-                if ((_e19 < int(2))) {
-                } else {
-                    break;
-                }
-                {
-                    int _e22 = x;
-                    int _e23 = y;
-                    int2 t_4 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
-                    const bool _e26 = in_image(t_4, _e2);
-                    float inside = (_e26 ? 1.0 : 0.0);
-                    const AoTap _e36 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-                    Gathered _e37 = sum;
-                    const Gathered _e39 = scale_gathered(_e36.ao, inside);
-                    const Gathered _e40 = add_gathered(_e37, _e39);
-                    sum = _e40;
-                    float _e41 = count;
-                    count = (_e41 + (_e36.weight * inside));
-                }
-            }
+            int _e17 = y;
+            int2 t_5 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
+            const bool _e21 = in_image(t_5, _e2);
+            float inside_1 = (_e21 ? 1.0 : 0.0);
+            float4 row = _AoRowsTex.Load(int3(clamp(t_5, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
+            float _e34 = occlusion_1;
+            occlusion_1 = (_e34 + (row.x * inside_1));
+            float _e38 = count_1;
+            count_1 = (_e38 + (row.y * inside_1));
         }
     }
-    Gathered _e51 = sum;
-    float _e52 = count;
-    const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const TexelSurface _e56 = texel_surface(_e1);
-    const float4 _e57 = pack_ao(_e55, _e56);
-    return _e57;
+    float _e45 = occlusion_1;
+    float _e46 = count_1;
+    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
+    const TexelSurface _e55 = texel_surface(_e1);
+    const float4 _e56 = pack_ao(mean, _e55);
+    return _e56;
 }
 
 float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 {
-    float4 frag_coord_4 = fragmentinput_upsample.frag_coord_11;
-    const int2 _e1 = pixel_of(frag_coord_4);
+    float4 frag_coord_5 = fragmentinput_upsample.frag_coord_13;
+    const int2 _e1 = pixel_of(frag_coord_5);
     const int2 _e2 = gbuffer_size();
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
@@ -2621,12 +2663,12 @@ float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
 {
-    float4 frag_coord_5 = fragmentinput_composite.frag_coord_12;
-    const int2 _e1 = pixel_of(frag_coord_5);
+    float4 frag_coord_6 = fragmentinput_composite.frag_coord_14;
+    const int2 _e1 = pixel_of(frag_coord_6);
     float4 color_1 = ssaogen_load_color_tex(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
-    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion_2), _e1);
     const float3 _e14 = light_factor(_e12, color_1.xyz);
     return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }
@@ -2853,6 +2895,7 @@ Texture2D<float4> _MainTex : register(t3);
 #endif
 Texture2D<float4> _AOTex : register(t4);
 Texture2D<float4> _ReducedDepthTex : register(t5);
+Texture2D<float4> _AoRowsTex : register(t6);
 
 float4 ssaogen_load_depth_tex(int3 p)
 {
@@ -2894,27 +2937,31 @@ float4 ssaogen_load_color_tex(int3 p)
 
 
 struct FragmentInput_downsample_depth {
-    float4 frag_coord_7 : SV_Position;
-};
-
-struct FragmentInput_downsample_normal {
     float4 frag_coord_8 : SV_Position;
 };
 
-struct FragmentInput_ao {
+struct FragmentInput_downsample_normal {
     float4 frag_coord_9 : SV_Position;
 };
 
-struct FragmentInput_blur {
+struct FragmentInput_ao {
     float4 frag_coord_10 : SV_Position;
 };
 
-struct FragmentInput_upsample {
+struct FragmentInput_blur_rows {
     float4 frag_coord_11 : SV_Position;
 };
 
-struct FragmentInput_composite {
+struct FragmentInput_blur {
     float4 frag_coord_12 : SV_Position;
+};
+
+struct FragmentInput_upsample {
+    float4 frag_coord_13 : SV_Position;
+};
+
+struct FragmentInput_composite {
+    float4 frag_coord_14 : SV_Position;
 };
 
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
@@ -3319,9 +3366,9 @@ Gathered nothing_gathered()
     return gathered;
 }
 
-int2 pixel_of(float4 frag_coord_6)
+int2 pixel_of(float4 frag_coord_7)
 {
-    return naga_f2i32(floor(frag_coord_6.xy));
+    return naga_f2i32(floor(frag_coord_7.xy));
 }
 
 uint2 NagaDimensions2D(Texture2D<float4> tex)
@@ -3727,7 +3774,7 @@ float4 fullscreen(uint index : SV_VertexID) : SV_Position
 
 float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_depth) : SV_Target0
 {
-    float4 frag_coord = fragmentinput_downsample_depth.frag_coord_7;
+    float4 frag_coord = fragmentinput_downsample_depth.frag_coord_8;
     bool local = (bool)0;
 
     const int2 _e1 = pixel_of(frag_coord);
@@ -3756,7 +3803,7 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
 
 float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsample_normal) : SV_Target0
 {
-    float4 frag_coord_1 = fragmentinput_downsample_normal.frag_coord_8;
+    float4 frag_coord_1 = fragmentinput_downsample_normal.frag_coord_9;
     float4 texel = (float4)0;
 
     const int2 _e1 = pixel_of(frag_coord_1);
@@ -3775,7 +3822,7 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
 
 float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
 {
-    float4 frag_coord_2 = fragmentinput_ao.frag_coord_9;
+    float4 frag_coord_2 = fragmentinput_ao.frag_coord_10;
     const int2 _e1 = pixel_of(frag_coord_2);
     const int2 _e2 = gbuffer_size();
     const float _e3 = load_depth(_e1);
@@ -3791,84 +3838,100 @@ float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     return _e26;
 }
 
-float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
 {
-    float4 frag_coord_3 = fragmentinput_blur.frag_coord_10;
-    Gathered sum = (Gathered)0;
+    float4 frag_coord_3 = fragmentinput_blur_rows.frag_coord_11;
+    float occlusion = 0.0;
     float count = 0.0;
-    int y = int(-2);
-    int x = (int)0;
+    int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_3);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float4 _e7 = sky_texel();
-        return _e7;
-    }
-    const Gathered _e8 = nothing_gathered();
-    sum = _e8;
     uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
     bool loop_init_1 = true;
     while(true) {
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e49 = y;
-            y = asint(asuint(_e49) + asuint(int(1)));
+            int _e37 = x;
+            x = asint(asuint(_e37) + asuint(int(1)));
         }
         loop_init_1 = false;
+        int _e9 = x;
+        if ((_e9 < int(2))) {
+        } else {
+            break;
+        }
+        {
+            int _e12 = x;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
+            const bool _e16 = in_image(t_4, _e2);
+            float inside = (_e16 ? 1.0 : 0.0);
+            const AoTap _e26 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e27 = occlusion;
+            occlusion = (_e27 + (_e26.ao.occlusion * inside));
+            float _e32 = count;
+            count = (_e32 + (_e26.weight * inside));
+        }
+    }
+    float _e39 = occlusion;
+    float _e40 = count;
+    return float2(_e39, _e40);
+}
+
+float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+{
+    float4 frag_coord_4 = fragmentinput_blur.frag_coord_12;
+    float occlusion_1 = 0.0;
+    float count_1 = 0.0;
+    int y = int(-2);
+
+    const int2 _e1 = pixel_of(frag_coord_4);
+    const int2 _e2 = gbuffer_size();
+    const AoTap _e3 = load_ao_tap(_e1);
+    if ((_e3.weight == 0.0)) {
+        const float4 _e7 = sky_texel();
+        return _e7;
+    }
+    uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
+    bool loop_init_2 = true;
+    while(true) {
+        if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
+            int _e43 = y;
+            y = asint(asuint(_e43) + asuint(int(1)));
+        }
+        loop_init_2 = false;
         int _e14 = y;
         if ((_e14 < int(2))) {
         } else {
             break;
         }
         {
-            x = int(-2);
-            uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
-            bool loop_init_2 = true;
-            while(true) {
-                if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
-                loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-                if (!loop_init_2) {
-                    int _e46 = x;
-                    x = asint(asuint(_e46) + asuint(int(1)));
-                }
-                loop_init_2 = false;
-                int _e19 = x;
-                if ((_e19 < int(2))) {
-                } else {
-                    break;
-                }
-                {
-                    int _e22 = x;
-                    int _e23 = y;
-                    int2 t_4 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
-                    const bool _e26 = in_image(t_4, _e2);
-                    float inside = (_e26 ? 1.0 : 0.0);
-                    const AoTap _e36 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-                    Gathered _e37 = sum;
-                    const Gathered _e39 = scale_gathered(_e36.ao, inside);
-                    const Gathered _e40 = add_gathered(_e37, _e39);
-                    sum = _e40;
-                    float _e41 = count;
-                    count = (_e41 + (_e36.weight * inside));
-                }
-            }
+            int _e17 = y;
+            int2 t_5 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
+            const bool _e21 = in_image(t_5, _e2);
+            float inside_1 = (_e21 ? 1.0 : 0.0);
+            float4 row = _AoRowsTex.Load(int3(clamp(t_5, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
+            float _e34 = occlusion_1;
+            occlusion_1 = (_e34 + (row.x * inside_1));
+            float _e38 = count_1;
+            count_1 = (_e38 + (row.y * inside_1));
         }
     }
-    Gathered _e51 = sum;
-    float _e52 = count;
-    const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const TexelSurface _e56 = texel_surface(_e1);
-    const float4 _e57 = pack_ao(_e55, _e56);
-    return _e57;
+    float _e45 = occlusion_1;
+    float _e46 = count_1;
+    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
+    const TexelSurface _e55 = texel_surface(_e1);
+    const float4 _e56 = pack_ao(mean, _e55);
+    return _e56;
 }
 
 float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 {
-    float4 frag_coord_4 = fragmentinput_upsample.frag_coord_11;
-    const int2 _e1 = pixel_of(frag_coord_4);
+    float4 frag_coord_5 = fragmentinput_upsample.frag_coord_13;
+    const int2 _e1 = pixel_of(frag_coord_5);
     const int2 _e2 = gbuffer_size();
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
@@ -3922,12 +3985,1334 @@ float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
 {
-    float4 frag_coord_5 = fragmentinput_composite.frag_coord_12;
-    const int2 _e1 = pixel_of(frag_coord_5);
+    float4 frag_coord_6 = fragmentinput_composite.frag_coord_14;
+    const int2 _e1 = pixel_of(frag_coord_6);
     float4 color_1 = ssaogen_load_color_tex(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
-    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion_2), _e1);
+    const float3 _e14 = light_factor(_e12, color_1.xyz);
+    return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
+}
+            ENDHLSL
+        }
+
+        Pass
+        {
+            Name "blur_rows"
+            HLSLPROGRAM
+            #pragma target 3.5
+            #pragma vertex fullscreen
+            #pragma fragment blur_rows
+            #define SSAOGEN_REDUCED_INPUTS 1
+#include "HLSLSupport.cginc"
+#include "UnityShaderVariables.cginc"
+
+struct Params {
+    row_major float4x4 proj;
+    row_major float4x4 inv_proj;
+    float radius;
+    float radius_multiplier;
+    float falloff_range;
+    float sample_distribution_power;
+    float final_value_power;
+    int _end_pad_0;
+    int _end_pad_1;
+    int _end_pad_2;
+};
+
+struct ViewRay {
+    float3 a;
+    int _pad1_0;
+    float3 b;
+    int _end_pad_0;
+};
+
+struct SliceSetup {
+    float2 centre;
+    int2 size;
+    float3 p;
+    int _pad3_0;
+    float3 n;
+    int _pad4_0;
+    float3 view_vec;
+    int _pad5_0;
+    ViewRay ray0_;
+    ViewRay ray_dx;
+    ViewRay ray_dy;
+    float falloff_mul;
+    float falloff_add;
+    float radius_px;
+    float min_s;
+    float2 rot;
+    float jitter;
+    int _end_pad_0;
+};
+
+struct SliceSums {
+    float visibility;
+    float unoccluded;
+    int _pad2_0;
+    int _pad2_1;
+    float3 bleed;
+    int _pad3_0;
+    float3 bent;
+    int _end_pad_0;
+};
+
+struct SliceDirection {
+    float2 omega;
+    int _pad1_0;
+    int _pad1_1;
+    float3 ortho_dir;
+    int _pad2_0;
+    ViewRay ray_step;
+};
+
+struct SliceFrame {
+    float n;
+    float cos_n;
+    float sin_n;
+    float projected_length;
+    float low_cos0_;
+    float low_cos1_;
+    float low_arc0_;
+    float low_arc1_;
+};
+
+struct SliceAt {
+    SliceDirection d;
+    float low_cos0_;
+    float low_cos1_;
+    int _end_pad_0;
+    int _end_pad_1;
+};
+
+struct StepSums {
+    float cos0_;
+    float cos1_;
+    int _pad2_0;
+    int _pad2_1;
+    float3 bleed;
+    int _end_pad_0;
+};
+
+struct HorizonSample {
+    float cos_h;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 bleed;
+    int _end_pad_0;
+};
+
+struct Gathered {
+    float occlusion;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 bleed;
+    int _pad2_0;
+    float3 bent;
+    int _end_pad_0;
+};
+
+struct AoTap {
+    Gathered ao;
+    float weight;
+    int _end_pad_0;
+    int _end_pad_1;
+    int _end_pad_2;
+};
+
+struct TexelSurface {
+    float z;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 n;
+    int _end_pad_0;
+};
+
+struct UpsampleSource {
+    float z;
+    int _pad1_0;
+    int _pad1_1;
+    int _pad1_2;
+    float3 n;
+    int _pad2_0;
+    Gathered ao;
+};
+
+struct UpsampleTap {
+    float dz;
+    float bilinear;
+    int _pad2_0;
+    int _pad2_1;
+    Gathered ao;
+    float w;
+    int _end_pad_0;
+    int _end_pad_1;
+    int _end_pad_2;
+};
+
+static const float NDC_Y_SIGN = 1.0;
+static const float ROWS_DOWN = 1.0;
+static const int DOWNSAMPLE = int(2);
+static const uint SLICES = 2u;
+static const uint STEPS = 2u;
+static const float PI = 3.1415927;
+static const float GRAZING = 1e-6;
+static const float RAY_NEAR_DEPTH = 1.0;
+static const float RAY_FAR_DEPTH = 0.5;
+static const float SKY_DEPTH = 0.0;
+static const float PIXEL_TOO_CLOSE = 1.3;
+static const float UPSAMPLE_DEPTH_TOLERANCE = 0.05;
+static const float UPSAMPLE_FALLBACK_WEIGHT = 0.0001;
+
+// Resources under Unity's names; registers as in reflection.json.
+cbuffer UnityPerMaterial : register(b0)
+{
+    row_major float4x4 proj;
+    row_major float4x4 inv_proj;
+    float radius;
+    float radius_multiplier;
+    float falloff_range;
+    float sample_distribution_power;
+    float final_value_power;
+};
+Params ssaogen_params()
+{
+    Params p = (Params)0;
+    p.proj = proj;
+    p.inv_proj = inv_proj;
+    p.radius = radius;
+    p.radius_multiplier = radius_multiplier;
+    p.falloff_range = falloff_range;
+    p.sample_distribution_power = sample_distribution_power;
+    p.final_value_power = final_value_power;
+    return p;
+}
+#define params ssaogen_params()
+#ifdef SSAOGEN_REDUCED_INPUTS
+Texture2D<float4> _SsaoDepthHalf : register(t1);
+#define ssaogen_depth_tex _SsaoDepthHalf
+#else
+Texture2D<float4> _CameraDepthTexture : register(t1);
+#define ssaogen_depth_tex _CameraDepthTexture
+#endif
+#ifdef SSAOGEN_REDUCED_INPUTS
+Texture2D<float4> _SsaoNormalHalf : register(t2);
+#define ssaogen_normal_tex _SsaoNormalHalf
+#else
+Texture2D<float4> _CameraNormalsTexture : register(t2);
+#define ssaogen_normal_tex _CameraNormalsTexture
+#endif
+#ifdef SSAOGEN_REDUCED_INPUTS
+Texture2D<float4> _SsaoColorHalf : register(t3);
+#define ssaogen_color_tex _SsaoColorHalf
+#else
+Texture2D<float4> _MainTex : register(t3);
+#define ssaogen_color_tex _MainTex
+#endif
+Texture2D<float4> _AOTex : register(t4);
+Texture2D<float4> _ReducedDepthTex : register(t5);
+Texture2D<float4> _AoRowsTex : register(t6);
+
+float4 ssaogen_load_depth_tex(int3 p)
+{
+#ifdef SSAOGEN_REDUCED_INPUTS
+    return _SsaoDepthHalf.Load(p);
+#else
+    float d = _CameraDepthTexture.Load(p).r;
+    // The variant reads reversed-Z: as is where UNITY_REVERSED_Z, 1 - d on OpenGL (exact for
+    // the projection the feature sets; far and the clear value, sky, become 0).
+#if !defined(UNITY_REVERSED_Z)
+    d = 1.0 - d;
+#endif
+    return float4(d, 0.0, 0.0, 0.0);
+#endif
+}
+
+float4 ssaogen_load_normal_tex(int3 p)
+{
+#ifdef SSAOGEN_REDUCED_INPUTS
+    return _SsaoNormalHalf.Load(p);
+#else
+    // URP's _CameraNormalsTexture: world-space xyz (0 where nothing was drawn, left at 0: ours
+    // treats a zero normal as unknown). unity_WorldToCamera is the camera's transform (+Z
+    // forward); ssaogen's view space looks down -Z.
+    float3 n = _CameraNormalsTexture.Load(p).xyz;
+    n = mul((float3x3)unity_WorldToCamera, n) * float3(1.0, 1.0, -1.0);
+    return float4(n, 0.0);
+#endif
+}
+
+float4 ssaogen_load_color_tex(int3 p)
+{
+#ifdef SSAOGEN_REDUCED_INPUTS
+    return _SsaoColorHalf.Load(p);
+#else
+    return _MainTex.Load(p);
+#endif
+}
+
+
+struct FragmentInput_downsample_depth {
+    float4 frag_coord_8 : SV_Position;
+};
+
+struct FragmentInput_downsample_normal {
+    float4 frag_coord_9 : SV_Position;
+};
+
+struct FragmentInput_ao {
+    float4 frag_coord_10 : SV_Position;
+};
+
+struct FragmentInput_blur_rows {
+    float4 frag_coord_11 : SV_Position;
+};
+
+struct FragmentInput_blur {
+    float4 frag_coord_12 : SV_Position;
+};
+
+struct FragmentInput_upsample {
+    float4 frag_coord_13 : SV_Position;
+};
+
+struct FragmentInput_composite {
+    float4 frag_coord_14 : SV_Position;
+};
+
+ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
+    ViewRay ret = (ViewRay)0;
+    ret.a = arg0;
+    ret.b = arg1;
+    return ret;
+}
+
+SliceDirection ConstructSliceDirection(float2 arg0, float3 arg1, ViewRay arg2) {
+    SliceDirection ret = (SliceDirection)0;
+    ret.omega = arg0;
+    ret.ortho_dir = arg1;
+    ret.ray_step = arg2;
+    return ret;
+}
+
+SliceDirection slice_direction(SliceSetup g, uint slice)
+{
+    float phi = (((float(slice) + 0.5) / 2.0) * PI);
+    float2 base_1 = float2(cos(phi), sin(phi));
+    float2 dir = float2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
+    float3 direction_vec = float3(dir, 0.0);
+    float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
+    ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
+    const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
+    return slicedirection;
+}
+
+SliceFrame ConstructSliceFrame(float arg0, float arg1, float arg2, float arg3, float arg4, float arg5, float arg6, float arg7) {
+    SliceFrame ret = (SliceFrame)0;
+    ret.n = arg0;
+    ret.cos_n = arg1;
+    ret.sin_n = arg2;
+    ret.projected_length = arg3;
+    ret.low_cos0_ = arg4;
+    ret.low_cos1_ = arg5;
+    ret.low_arc0_ = arg6;
+    ret.low_arc1_ = arg7;
+    return ret;
+}
+
+SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
+{
+    float3 axis_raw = cross(ortho_dir, view_vec);
+    float axis_len = length(axis_raw);
+    float3 axis = ((axis_len > 1e-12) ? (axis_raw / (axis_len).xxx) : (0.0).xxx);
+    float3 projected = (normal - (axis * dot(normal, axis)));
+    float len = length(projected);
+    float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
+    float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
+    float n_10 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_10);
+    float cos_of_n = cos(n_10);
+    const SliceFrame sliceframe = ConstructSliceFrame(n_10, cos_n, sin_n, lerp(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_10) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_10) - PI) * sin_n)) + cos_of_n) * 0.25));
+    return sliceframe;
+}
+
+float step_distance(SliceSetup g_1, uint slice_1, uint step_)
+{
+    float step_noise = frac((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e18 = params.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 2.0), _e18) + g_1.min_s);
+}
+
+bool sample_is_finite(float2 pixel)
+{
+    return all((abs(pixel) < (1e30).xx));
+}
+
+int2 naga_f2i32(float2 value) {
+    return int2(clamp(value, -2147483600.0, 2147483500.0));
+}
+
+int2 sample_texel(float2 pixel_1, int2 size)
+{
+    return naga_f2i32(clamp(floor(pixel_1), (0.0).xx, float2(asint(asuint(size) - asuint((int(1)).xx)))));
+}
+
+float load_depth(int2 px)
+{
+    float4 _e3 = ssaogen_load_depth_tex(int3(px, int(0)));
+    return _e3.x;
+}
+
+bool is_sky(float depth)
+{
+    return !((depth > 0.0));
+}
+
+float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
+{
+    float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
+    float4x4 _e22 = params.inv_proj;
+    float4 h_5 = mul(float4(ndc, ndc_z, 1.0), _e22);
+    return (h_5.xyz / (h_5.w).xxx);
+}
+
+float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+{
+    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    return _e3;
+}
+
+float3 unit_normal(float3 n)
+{
+    float len2_ = dot(n, n);
+    if (!((len2_ > 1e-12))) {
+        return float3(0.0, 0.0, 1.0);
+    }
+    if ((abs((len2_ - 1.0)) <= 1e-6)) {
+        return n;
+    }
+    return (n * rsqrt(len2_));
+}
+
+float3 to_view(float3 n_1)
+{
+    return n_1;
+}
+
+float3 decode_texel(float4 texel_1)
+{
+    return texel_1.xyz;
+}
+
+float3 decode_normal(float4 texel_2)
+{
+    const float3 _e1 = decode_texel(texel_2);
+    const float3 _e2 = to_view(_e1);
+    const float3 _e3 = unit_normal(_e2);
+    return _e3;
+}
+
+float3 load_normal(int2 px_1)
+{
+    float4 _e3 = ssaogen_load_normal_tex(int3(px_1, int(0)));
+    const float3 _e4 = decode_normal(_e3);
+    return _e4;
+}
+
+float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
+{
+    float3 dir_1 = (b - a);
+    float denom = dot(dir_1, n_2);
+    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
+        return float3((a.xy * (p.z / a.z)), p.z);
+    }
+    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+}
+
+float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
+{
+    const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
+    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
+        return float4(texel_centre, 0.0);
+    }
+    return float4(_e4, 1.0);
+}
+
+float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
+{
+    const float _e4 = load_depth(t);
+    const bool _e5 = is_sky(_e4);
+    if (_e5) {
+        return (0.0).xxxx;
+    }
+    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e14 = load_normal(t);
+    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
+    return _e17;
+}
+
+float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
+{
+    return (0.0).xxx;
+}
+
+HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
+    HorizonSample ret = (HorizonSample)0;
+    ret.cos_h = arg0;
+    ret.bleed = arg1;
+    return ret;
+}
+
+HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+{
+    const bool _e9 = sample_is_finite(pixel_5);
+    if (!(_e9)) {
+        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
+        return horizonsample;
+    }
+    const int2 _e14 = sample_texel(pixel_5, size_4);
+    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
+    if ((_e15.w == 0.0)) {
+        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
+        return horizonsample_1;
+    }
+    float3 s_3 = _e15.xyz;
+    float3 delta = (s_3 - p_2);
+    float dist = length(delta);
+    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
+        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
+        return horizonsample_2;
+    }
+    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
+    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
+    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
+    return horizonsample_3;
+}
+
+ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
+{
+    const ViewRay viewray = ConstructViewRay((g_2.ray0_.a + (d.ray_step.a * s_1)), (g_2.ray0_.b + (d.ray_step.b * s_1)));
+    return viewray;
+}
+
+StepSums ConstructStepSums(float arg0, float arg1, float3 arg2) {
+    StepSums ret = (StepSums)0;
+    ret.cos0_ = arg0;
+    ret.cos1_ = arg1;
+    ret.bleed = arg2;
+    return ret;
+}
+
+StepSums step_sums(SliceSetup g_3, uint slice_2, SliceAt at, uint step_1, StepSums acc)
+{
+    const float _e5 = step_distance(g_3, slice_2, step_1);
+    float2 offset = (at.d.omega * _e5);
+    const ViewRay _e12 = sample_ray(g_3, at.d, _e5);
+    const HorizonSample _e20 = horizon_sample((g_3.centre + offset), _e12, g_3.size, g_3.p, g_3.n, g_3.view_vec, at.low_cos0_, g_3.falloff_mul, g_3.falloff_add);
+    const ViewRay _e25 = sample_ray(g_3, at.d, -(_e5));
+    const HorizonSample _e33 = horizon_sample((g_3.centre - offset), _e25, g_3.size, g_3.p, g_3.n, g_3.view_vec, at.low_cos1_, g_3.falloff_mul, g_3.falloff_add);
+    const StepSums stepsums = ConstructStepSums(max(acc.cos0_, _e20.cos_h), max(acc.cos1_, _e33.cos_h), (acc.bleed + (_e20.bleed + _e33.bleed)));
+    return stepsums;
+}
+
+StepSums each_step(SliceSetup g_4, uint slice_3, SliceAt at_1, StepSums sums)
+{
+    StepSums acc_1 = (StepSums)0;
+
+    acc_1 = sums;
+    StepSums _e6 = acc_1;
+    const StepSums _e7 = step_sums(g_4, slice_3, at_1, 0u, _e6);
+    acc_1 = _e7;
+    StepSums _e9 = acc_1;
+    const StepSums _e10 = step_sums(g_4, slice_3, at_1, 1u, _e9);
+    acc_1 = _e10;
+    StepSums _e11 = acc_1;
+    const StepSums stepsums_1 = _e11;
+    return stepsums_1;
+}
+
+float arc_integral(float h, SliceFrame f)
+{
+    return (((f.cos_n + ((2.0 * h) * f.sin_n)) - cos(((2.0 * h) - f.n))) * 0.25);
+}
+
+float side_visibility(float horizon_cos, float low_cos, float low_arc, float side, SliceFrame f_1)
+{
+    float h_6 = (side * acos(clamp(horizon_cos, -1.0, 1.0)));
+    const float _e10 = arc_integral(h_6, f_1);
+    return ((horizon_cos <= low_cos) ? low_arc : _e10);
+}
+
+float slice_visibility(SliceFrame f_2, float horizon_cos0_, float horizon_cos1_)
+{
+    const float _e7 = side_visibility(horizon_cos0_, f_2.low_cos0_, f_2.low_arc0_, 1.0, f_2);
+    const float _e11 = side_visibility(horizon_cos1_, f_2.low_cos1_, f_2.low_arc1_, -1.0, f_2);
+    return (f_2.projected_length * (_e7 + _e11));
+}
+
+float slice_unoccluded(SliceFrame f_3)
+{
+    return (f_3.projected_length * (f_3.low_arc0_ + f_3.low_arc1_));
+}
+
+float3 slice_bent_normal(SliceFrame f_4, float horizon_cos0_1, float horizon_cos1_1, float3 ortho_dir_1, float3 view_vec_2)
+{
+    return (0.0).xxx;
+}
+
+SliceAt ConstructSliceAt(SliceDirection arg0, float arg1, float arg2) {
+    SliceAt ret = (SliceAt)0;
+    ret.d = arg0;
+    ret.low_cos0_ = arg1;
+    ret.low_cos1_ = arg2;
+    return ret;
+}
+
+SliceSums ConstructSliceSums(float arg0, float arg1, float3 arg2, float3 arg3) {
+    SliceSums ret = (SliceSums)0;
+    ret.visibility = arg0;
+    ret.unoccluded = arg1;
+    ret.bleed = arg2;
+    ret.bent = arg3;
+    return ret;
+}
+
+SliceSums slice_sums(SliceSetup g_5, uint slice_4, SliceSums acc_2)
+{
+    const SliceDirection _e3 = slice_direction(g_5, slice_4);
+    const SliceFrame _e7 = slice_frame(g_5.n, g_5.view_vec, _e3.ortho_dir);
+    const StepSums _e15 = each_step(g_5, slice_4, ConstructSliceAt(_e3, _e7.low_cos0_, _e7.low_cos1_), ConstructStepSums(_e7.low_cos0_, _e7.low_cos1_, acc_2.bleed));
+    const float _e19 = slice_visibility(_e7, _e15.cos0_, _e15.cos1_);
+    const float _e22 = slice_unoccluded(_e7);
+    const float3 _e30 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
+    const SliceSums slicesums = ConstructSliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e22), _e15.bleed, (acc_2.bent + _e30));
+    return slicesums;
+}
+
+SliceSums each_slice(SliceSetup g_6, SliceSums sums_1)
+{
+    SliceSums acc_3 = (SliceSums)0;
+
+    acc_3 = sums_1;
+    SliceSums _e4 = acc_3;
+    const SliceSums _e5 = slice_sums(g_6, 0u, _e4);
+    acc_3 = _e5;
+    SliceSums _e7 = acc_3;
+    const SliceSums _e8 = slice_sums(g_6, 1u, _e7);
+    acc_3 = _e8;
+    SliceSums _e9 = acc_3;
+    const SliceSums slicesums_1 = _e9;
+    return slicesums_1;
+}
+
+float2 noise_rotation_at(uint i)
+{
+    switch(i) {
+        case 0u: {
+            return float2(0.71604025, -0.698059);
+        }
+        case 1u: {
+            return float2(-0.67010957, -0.7422622);
+        }
+        case 2u: {
+            return float2(0.46316275, 0.88627326);
+        }
+        case 3u: {
+            return float2(-0.78873545, 0.6147328);
+        }
+        case 4u: {
+            return float2(-0.7934561, -0.6086275);
+        }
+        case 5u: {
+            return float2(0.35780653, 0.93379575);
+        }
+        case 6u: {
+            return float2(0.05837704, -0.9982946);
+        }
+        case 7u: {
+            return float2(-0.98265994, 0.18541712);
+        }
+        case 8u: {
+            return float2(0.9526259, -0.3041446);
+        }
+        case 9u: {
+            return float2(-0.58796656, 0.8088852);
+        }
+        case 10u: {
+            return float2(-0.29016915, 0.95697534);
+        }
+        case 11u: {
+            return float2(0.98572975, 0.1683354);
+        }
+        case 12u: {
+            return float2(-0.9264056, -0.3765271);
+        }
+        case 13u: {
+            return float2(0.73850965, 0.67424285);
+        }
+        case 14u: {
+            return float2(0.47377726, -0.8806447);
+        }
+        default: {
+            return float2(-0.100012995, -0.9949861);
+        }
+    }
+}
+
+float3 octahedral_unfold(float2 e)
+{
+    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
+    float t_3 = max(-(n_11.z), 0.0);
+    return float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z);
+}
+
+Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
+    Gathered ret = (Gathered)0;
+    ret.occlusion = arg0;
+    ret.bleed = arg1;
+    ret.bent = arg2;
+    return ret;
+}
+
+Gathered nothing_gathered()
+{
+    const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
+    return gathered;
+}
+
+int2 pixel_of(float4 frag_coord_7)
+{
+    return naga_f2i32(floor(frag_coord_7.xy));
+}
+
+uint2 NagaDimensions2D(Texture2D<float4> tex)
+{
+    uint4 ret;
+    tex.GetDimensions(0, ret.x, ret.y, ret.z);
+    return ret.xy;
+}
+
+int2 gbuffer_size()
+{
+    return int2(NagaDimensions2D(ssaogen_depth_tex));
+}
+
+bool in_image(int2 px_2, int2 size_5)
+{
+    bool local_1 = (bool)0;
+
+    if (all((px_2 >= (int(0)).xx))) {
+        local_1 = all((px_2 < size_5));
+    } else {
+        local_1 = false;
+    }
+    bool _e11 = local_1;
+    return _e11;
+}
+
+float ndc_z_of_point(float3 q)
+{
+    float4x4 _e3 = params.proj;
+    float4 clip_ = mul(float4(q, 1.0), _e3);
+    return (clip_.z / clip_.w);
+}
+
+float pixels_per_unit(float3 p_3, float2 size_6)
+{
+    float4x4 _e4 = params.proj;
+    float w = mul(float4(p_3, 1.0), _e4).w;
+    float _e16 = params.proj[1].y;
+    return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
+}
+
+float3 tangent_plane_point(float2 pixel_6, float2 size_7, float3 p_4, float3 n_5)
+{
+    const float3 _e5 = view_position(pixel_6, RAY_NEAR_DEPTH, size_7);
+    const float3 _e7 = view_position(pixel_6, RAY_FAR_DEPTH, size_7);
+    const float3 _e8 = ray_meets_plane(_e5, _e7, p_4, n_5);
+    return _e8;
+}
+
+Gathered add_gathered(Gathered a_2, Gathered b_2)
+{
+    const Gathered gathered_1 = ConstructGathered((a_2.occlusion + b_2.occlusion), (a_2.bleed + b_2.bleed), (a_2.bent + b_2.bent));
+    return gathered_1;
+}
+
+Gathered scale_gathered(Gathered a_3, float s_2)
+{
+    const Gathered gathered_2 = ConstructGathered((a_3.occlusion * s_2), (a_3.bleed * s_2), (a_3.bent * s_2));
+    return gathered_2;
+}
+
+float depth_of_point(float3 q_1)
+{
+    const float _e1 = ndc_z_of_point(q_1);
+    return _e1;
+}
+
+bool depth_in_view(float depth_2)
+{
+    bool local_2 = (bool)0;
+
+    if ((depth_2 > 0.0)) {
+        local_2 = (depth_2 <= 1.0);
+    } else {
+        local_2 = false;
+    }
+    bool _e8 = local_2;
+    return _e8;
+}
+
+bool nearer(float a_4, float b_3)
+{
+    return (a_4 > b_3);
+}
+
+float4 normal_texel(int2 px_3)
+{
+    float4 _e3 = ssaogen_load_normal_tex(int3(px_3, int(0)));
+    return _e3;
+}
+
+float2 noise_rotation(int2 px_4)
+{
+    uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
+    const float2 _e12 = noise_rotation_at(index_1);
+    return _e12;
+}
+
+float noise_jitter(int2 px_5)
+{
+    uint index_2 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
+    return frac((0.5 + (float(index_2) * 0.618034)));
+}
+
+float final_visibility(float v)
+{
+    float _e6 = params.final_value_power;
+    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    return max(0.03, shaped);
+}
+
+SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, float2 arg12, float arg13) {
+    SliceSetup ret = (SliceSetup)0;
+    ret.centre = arg0;
+    ret.size = arg1;
+    ret.p = arg2;
+    ret.n = arg3;
+    ret.view_vec = arg4;
+    ret.ray0_ = arg5;
+    ret.ray_dx = arg6;
+    ret.ray_dy = arg7;
+    ret.falloff_mul = arg8;
+    ret.falloff_add = arg9;
+    ret.radius_px = arg10;
+    ret.min_s = arg11;
+    ret.rot = arg12;
+    ret.jitter = arg13;
+    return ret;
+}
+
+SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
+{
+    float2 sizef = float2(size_8);
+    float2 centre = (float2(px_6) + (0.5).xx);
+    const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
+    const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
+    ViewRay ray0_ = ConstructViewRay(_e10, _e12);
+    const float3 _e19 = view_position((centre + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e27 = view_position((centre + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    ViewRay ray_dx = ConstructViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
+    const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    ViewRay ray_dy = ConstructViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
+    float _e50 = params.radius;
+    float _e53 = params.radius_multiplier;
+    float effect_radius = (_e50 * _e53);
+    float _e57 = params.falloff_range;
+    float falloff_range = (_e57 * effect_radius);
+    float _e61 = params.falloff_range;
+    float falloff_from = (effect_radius * (1.0 - _e61));
+    const float _e65 = pixels_per_unit(p_5, sizef);
+    float radius_px = (effect_radius * _e65);
+    const float2 _e78 = noise_rotation(px_6);
+    const float _e79 = noise_jitter(px_6);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return slicesetup;
+}
+
+bool slices_reach(SliceSetup g_7)
+{
+    bool local_3 = (bool)0;
+
+    if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
+        local_3 = (g_7.radius_px < 1e30);
+    } else {
+        local_3 = false;
+    }
+    bool _e10 = local_3;
+    return _e10;
+}
+
+Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
+{
+    const SliceSetup _e4 = slice_setup(px_7, size_9, p_6, n_7);
+    const bool _e5 = slices_reach(_e4);
+    if (!(_e5)) {
+        const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
+        return gathered_3;
+    }
+    const SliceSums _e18 = each_slice(_e4, ConstructSliceSums(0.0, 0.0, (0.0).xxx, (0.0).xxx));
+    const float _e22 = final_visibility((_e18.visibility / _e18.unoccluded));
+    const Gathered gathered_4 = ConstructGathered((1.0 - _e22), (_e18.bleed / (8.0).xxx), _e18.bent);
+    return gathered_4;
+}
+
+float2 octahedral_fold(float3 n_8)
+{
+    float2 p_7 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
+    float2 sign_p = ((p_7 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
+    return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
+}
+
+float4 pack_ao(Gathered g_8, TexelSurface surface)
+{
+    const float2 _e4 = octahedral_fold(surface.n);
+    return float4(surface.z, _e4, g_8.occlusion);
+}
+
+float4 sky_texel()
+{
+    return (0.0).xxxx;
+}
+
+Gathered occlusion_of(float4 texel_3)
+{
+    const Gathered gathered_5 = ConstructGathered(texel_3.w, (0.0).xxx, (0.0).xxx);
+    return gathered_5;
+}
+
+TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
+    TexelSurface ret = (TexelSurface)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    return ret;
+}
+
+TexelSurface surface_of(float4 texel_4)
+{
+    const float3 _e3 = octahedral_unfold(texel_4.yz);
+    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, normalize(_e3));
+    return texelsurface;
+}
+
+Gathered load_ao(int2 px_8)
+{
+    float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
+    const Gathered _e4 = occlusion_of(_e3);
+    const Gathered gathered_6 = _e4;
+    return gathered_6;
+}
+
+AoTap ConstructAoTap(Gathered arg0, float arg1) {
+    AoTap ret = (AoTap)0;
+    ret.ao = arg0;
+    ret.weight = arg1;
+    return ret;
+}
+
+AoTap load_ao_tap(int2 px_9)
+{
+    float4 texel_5 = _AOTex.Load(int3(px_9, int(0)));
+    const Gathered _e4 = occlusion_of(texel_5);
+    const AoTap aotap = ConstructAoTap(_e4, ((texel_5.x != 0.0) ? 1.0 : 0.0));
+    return aotap;
+}
+
+TexelSurface texel_surface(int2 px_10)
+{
+    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
+    const TexelSurface _e4 = surface_of(_e3);
+    const TexelSurface texelsurface_1 = _e4;
+    return texelsurface_1;
+}
+
+UpsampleSource ConstructUpsampleSource(float arg0, float3 arg1, Gathered arg2) {
+    UpsampleSource ret = (UpsampleSource)0;
+    ret.z = arg0;
+    ret.n = arg1;
+    ret.ao = arg2;
+    return ret;
+}
+
+UpsampleSource upsample_source(int2 h_1)
+{
+    float4 texel_6 = _AOTex.Load(int3(h_1, int(0)));
+    const TexelSurface _e4 = surface_of(texel_6);
+    const Gathered _e7 = occlusion_of(texel_6);
+    const UpsampleSource upsamplesource = ConstructUpsampleSource(_e4.z, _e4.n, _e7);
+    return upsamplesource;
+}
+
+float3 light_factor(float3 visibility, float3 color)
+{
+    return visibility;
+}
+
+float3 bounced(float visibility_1, int2 px_11)
+{
+    return (visibility_1).xxx;
+}
+
+int2 block_texel(int2 h_2, int i_1)
+{
+    int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
+    const int2 _e16 = gbuffer_size();
+    return min(asint(asuint(middle) + asuint(int2((i_1 & int(1)), (i_1 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
+}
+
+int downsample_choice(int2 h_3)
+{
+    int best = int(0);
+    float best_depth = (float)0;
+    int i_2 = int(1);
+    bool local_4 = (bool)0;
+    bool local_5 = (bool)0;
+
+    bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
+    const int2 _e11 = block_texel(h_3, int(0));
+    const float _e12 = load_depth(_e11);
+    best_depth = _e12;
+    uint2 loop_bound = uint2(4294967295u, 4294967295u);
+    bool loop_init = true;
+    while(true) {
+        if (all(loop_bound == uint2(0u, 0u))) { break; }
+        loop_bound -= uint2(loop_bound.y == 0u, 1u);
+        if (!loop_init) {
+            int _e42 = i_2;
+            i_2 = asint(asuint(_e42) + asuint(int(1)));
+        }
+        loop_init = false;
+        int _e16 = i_2;
+        if ((_e16 < int(4))) {
+        } else {
+            break;
+        }
+        {
+            int _e19 = i_2;
+            const int2 _e20 = block_texel(h_3, _e19);
+            const float _e21 = load_depth(_e20);
+            float _e22 = best_depth;
+            const bool _e23 = nearer(_e22, _e21);
+            float _e24 = best_depth;
+            const bool _e25 = nearer(_e21, _e24);
+            bool closer = (nearest ? _e25 : _e23);
+            const bool _e27 = is_sky(_e21);
+            if (!(_e27)) {
+                float _e31 = best_depth;
+                const bool _e32 = is_sky(_e31);
+                if (!(_e32)) {
+                    local_5 = closer;
+                } else {
+                    local_5 = true;
+                }
+                bool _e37 = local_5;
+                local_4 = _e37;
+            } else {
+                local_4 = false;
+            }
+            bool _e39 = local_4;
+            if (_e39) {
+                int _e40 = i_2;
+                best = _e40;
+                best_depth = _e21;
+            }
+        }
+    }
+    int _e44 = best;
+    return _e44;
+}
+
+int naga_f2i32(float value) {
+    return int(clamp(value, -2147483600.0, 2147483500.0));
+}
+
+int2 downsample_source(int2 h_4)
+{
+    float4 _e3 = _ReducedDepthTex.Load(int3(h_4, int(0)));
+    const int2 _e6 = block_texel(h_4, naga_f2i32(_e3.y));
+    return _e6;
+}
+
+UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float arg3) {
+    UpsampleTap ret = (UpsampleTap)0;
+    ret.dz = arg0;
+    ret.bilinear = arg1;
+    ret.ao = arg2;
+    ret.w = arg3;
+    return ret;
+}
+
+UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float z, float3 n_9)
+{
+    int2 h_7 = clamp(asint(asuint(base) + asuint(o)), (int(0)).xx, asint(asuint(reduced_size) - asuint((int(1)).xx)));
+    const UpsampleSource _e13 = upsample_source(h_7);
+    float bilinear = (lerp((1.0 - f_5.x), f_5.x, float(o.x)) * lerp((1.0 - f_5.y), f_5.y, float(o.y)));
+    if ((_e13.z == 0.0)) {
+        const Gathered _e32 = nothing_gathered();
+        const UpsampleTap upsampletap = ConstructUpsampleTap(3.4e38, bilinear, _e32, 0.0);
+        return upsampletap;
+    }
+    float dz = (abs((_e13.z - z)) / max(abs(z), 1e-30));
+    float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
+    float c = clamp(dot(_e13.n, n_9), 0.0, 1.0);
+    float c2_ = (c * c);
+    float c4_ = (c2_ * c2_);
+    float w_normal = (c4_ * c4_);
+    const UpsampleTap upsampletap_1 = ConstructUpsampleTap(dz, bilinear, _e13.ao, ((bilinear * w_depth) * w_normal));
+    return upsampletap_1;
+}
+
+float fallback_weight(UpsampleTap t_2, float dz_min)
+{
+    float near = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near) : 0.0);
+}
+
+float4 fullscreen(uint index : SV_VertexID) : SV_Position
+{
+    float2 corner = float2(float(((index << 1u) & 2u)), float((index & 2u)));
+    return float4(((corner * 2.0) - (1.0).xx), 0.0, 1.0);
+}
+
+float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_depth) : SV_Target0
+{
+    float4 frag_coord = fragmentinput_downsample_depth.frag_coord_8;
+    bool local = (bool)0;
+
+    const int2 _e1 = pixel_of(frag_coord);
+    const int _e2 = downsample_choice(_e1);
+    const int2 _e3 = block_texel(_e1, _e2);
+    const float _e4 = load_depth(_e3);
+    const bool _e5 = is_sky(_e4);
+    if (_e5) {
+        return float2(SKY_DEPTH, float(_e2));
+    }
+    const int2 _e9 = gbuffer_size();
+    float2 size_10 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_10);
+    const float3 _e22 = load_normal(_e3);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_10, _e15, _e22);
+    const float _e24 = depth_of_point(_e23);
+    const bool _e25 = depth_in_view(_e24);
+    if (_e25) {
+        local = (distance(_e23, _e15) <= (0.5 * abs(_e15.z)));
+    } else {
+        local = false;
+    }
+    bool sane = local;
+    return float2((sane ? _e24 : _e4), float(_e2));
+}
+
+float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsample_normal) : SV_Target0
+{
+    float4 frag_coord_1 = fragmentinput_downsample_normal.frag_coord_9;
+    float4 texel = (float4)0;
+
+    const int2 _e1 = pixel_of(frag_coord_1);
+    const int2 _e2 = downsample_source(_e1);
+    const float4 _e3 = normal_texel(_e2);
+    texel = _e3;
+    float4 _e7 = _ReducedDepthTex.Load(int3(_e1, int(0)));
+    float hd = _e7.x;
+    float2 reduced_size_1 = float2(NagaDimensions2D(_ReducedDepthTex));
+    const float3 _e17 = view_position((float2(_e1) + (0.5).xx), hd, reduced_size_1);
+    const bool _e19 = is_sky(hd);
+    texel.w = (_e19 ? 0.0 : _e17.z);
+    float4 _e22 = texel;
+    return _e22;
+}
+
+float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
+{
+    float4 frag_coord_2 = fragmentinput_ao.frag_coord_10;
+    const int2 _e1 = pixel_of(frag_coord_2);
+    const int2 _e2 = gbuffer_size();
+    const float _e3 = load_depth(_e1);
+    const bool _e4 = is_sky(_e3);
+    if (_e4) {
+        const float4 _e5 = sky_texel();
+        return _e5;
+    }
+    const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
+    const float3 _e12 = load_normal(_e1);
+    const Gathered _e13 = gather(_e1, _e2, _e11, _e12);
+    const float4 _e26 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent), ConstructTexelSurface(_e11.z, _e12));
+    return _e26;
+}
+
+float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
+{
+    float4 frag_coord_3 = fragmentinput_blur_rows.frag_coord_11;
+    float occlusion = 0.0;
+    float count = 0.0;
+    int x = int(-2);
+
+    const int2 _e1 = pixel_of(frag_coord_3);
+    const int2 _e2 = gbuffer_size();
+    uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
+    bool loop_init_1 = true;
+    while(true) {
+        if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
+        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+        if (!loop_init_1) {
+            int _e37 = x;
+            x = asint(asuint(_e37) + asuint(int(1)));
+        }
+        loop_init_1 = false;
+        int _e9 = x;
+        if ((_e9 < int(2))) {
+        } else {
+            break;
+        }
+        {
+            int _e12 = x;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
+            const bool _e16 = in_image(t_4, _e2);
+            float inside = (_e16 ? 1.0 : 0.0);
+            const AoTap _e26 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e27 = occlusion;
+            occlusion = (_e27 + (_e26.ao.occlusion * inside));
+            float _e32 = count;
+            count = (_e32 + (_e26.weight * inside));
+        }
+    }
+    float _e39 = occlusion;
+    float _e40 = count;
+    return float2(_e39, _e40);
+}
+
+float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+{
+    float4 frag_coord_4 = fragmentinput_blur.frag_coord_12;
+    float occlusion_1 = 0.0;
+    float count_1 = 0.0;
+    int y = int(-2);
+
+    const int2 _e1 = pixel_of(frag_coord_4);
+    const int2 _e2 = gbuffer_size();
+    const AoTap _e3 = load_ao_tap(_e1);
+    if ((_e3.weight == 0.0)) {
+        const float4 _e7 = sky_texel();
+        return _e7;
+    }
+    uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
+    bool loop_init_2 = true;
+    while(true) {
+        if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
+            int _e43 = y;
+            y = asint(asuint(_e43) + asuint(int(1)));
+        }
+        loop_init_2 = false;
+        int _e14 = y;
+        if ((_e14 < int(2))) {
+        } else {
+            break;
+        }
+        {
+            int _e17 = y;
+            int2 t_5 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
+            const bool _e21 = in_image(t_5, _e2);
+            float inside_1 = (_e21 ? 1.0 : 0.0);
+            float4 row = _AoRowsTex.Load(int3(clamp(t_5, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
+            float _e34 = occlusion_1;
+            occlusion_1 = (_e34 + (row.x * inside_1));
+            float _e38 = count_1;
+            count_1 = (_e38 + (row.y * inside_1));
+        }
+    }
+    float _e45 = occlusion_1;
+    float _e46 = count_1;
+    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
+    const TexelSurface _e55 = texel_surface(_e1);
+    const float4 _e56 = pack_ao(mean, _e55);
+    return _e56;
+}
+
+float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
+{
+    float4 frag_coord_5 = fragmentinput_upsample.frag_coord_13;
+    const int2 _e1 = pixel_of(frag_coord_5);
+    const int2 _e2 = gbuffer_size();
+    const float _e3 = load_depth(_e1);
+    const bool _e4 = is_sky(_e3);
+    if (_e4) {
+        const float4 _e5 = sky_texel();
+        return _e5;
+    }
+    const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
+    float z_1 = _e11.z;
+    const float3 _e13 = load_normal(_e1);
+    float2 at_2 = (((float2(_e1) + (0.5).xx) / (2.0).xx) - (0.5).xx);
+    int2 base_2 = naga_f2i32(floor(at_2));
+    float2 f_6 = (at_2 - floor(at_2));
+    int2 reduced_size_2 = int2(NagaDimensions2D(_AOTex));
+    const UpsampleTap _e34 = upsample_tap(base_2, int2(int(0), int(0)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e38 = upsample_tap(base_2, int2(int(1), int(0)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e42 = upsample_tap(base_2, int2(int(0), int(1)), reduced_size_2, f_6, z_1, _e13);
+    const UpsampleTap _e46 = upsample_tap(base_2, int2(int(1), int(1)), reduced_size_2, f_6, z_1, _e13);
+    float dz_min_1 = min(min(_e34.dz, _e38.dz), min(_e42.dz, _e46.dz));
+    if (!((dz_min_1 < 3.4e38))) {
+        const Gathered _e57 = nothing_gathered();
+        const float4 _e59 = pack_ao(_e57, ConstructTexelSurface(z_1, _e13));
+        return _e59;
+    }
+    float weight_1 = (((_e34.w + _e38.w) + _e42.w) + _e46.w);
+    const Gathered _e69 = scale_gathered(_e34.ao, _e34.w);
+    const Gathered _e72 = scale_gathered(_e38.ao, _e38.w);
+    const Gathered _e73 = add_gathered(_e69, _e72);
+    const Gathered _e76 = scale_gathered(_e42.ao, _e42.w);
+    const Gathered _e79 = scale_gathered(_e46.ao, _e46.w);
+    const Gathered _e80 = add_gathered(_e76, _e79);
+    const Gathered _e81 = add_gathered(_e73, _e80);
+    const float _e82 = fallback_weight(_e34, dz_min_1);
+    const float _e83 = fallback_weight(_e38, dz_min_1);
+    const float _e84 = fallback_weight(_e42, dz_min_1);
+    const float _e85 = fallback_weight(_e46, dz_min_1);
+    const Gathered _e87 = scale_gathered(_e34.ao, _e82);
+    const Gathered _e89 = scale_gathered(_e38.ao, _e83);
+    const Gathered _e90 = add_gathered(_e87, _e89);
+    const Gathered _e92 = scale_gathered(_e42.ao, _e84);
+    const Gathered _e94 = scale_gathered(_e46.ao, _e85);
+    const Gathered _e95 = add_gathered(_e92, _e94);
+    const Gathered _e96 = add_gathered(_e90, _e95);
+    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e82 + _e83) + _e84) + _e85));
+    const Gathered _e102 = scale_gathered(_e96, share);
+    const Gathered _e103 = add_gathered(_e81, _e102);
+    const Gathered _e108 = scale_gathered(_e103, (1.0 / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
+    const float4 _e110 = pack_ao(_e108, ConstructTexelSurface(z_1, _e13));
+    return _e110;
+}
+
+float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
+{
+    float4 frag_coord_6 = fragmentinput_composite.frag_coord_14;
+    const int2 _e1 = pixel_of(frag_coord_6);
+    float4 color_1 = ssaogen_load_color_tex(int3(_e1, int(0)));
+    const Gathered _e5 = load_ao(_e1);
+    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion_2), _e1);
     const float3 _e14 = light_factor(_e12, color_1.xyz);
     return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }
@@ -4154,6 +5539,7 @@ Texture2D<float4> _MainTex : register(t3);
 #endif
 Texture2D<float4> _AOTex : register(t4);
 Texture2D<float4> _ReducedDepthTex : register(t5);
+Texture2D<float4> _AoRowsTex : register(t6);
 
 float4 ssaogen_load_depth_tex(int3 p)
 {
@@ -4195,27 +5581,31 @@ float4 ssaogen_load_color_tex(int3 p)
 
 
 struct FragmentInput_downsample_depth {
-    float4 frag_coord_7 : SV_Position;
-};
-
-struct FragmentInput_downsample_normal {
     float4 frag_coord_8 : SV_Position;
 };
 
-struct FragmentInput_ao {
+struct FragmentInput_downsample_normal {
     float4 frag_coord_9 : SV_Position;
 };
 
-struct FragmentInput_blur {
+struct FragmentInput_ao {
     float4 frag_coord_10 : SV_Position;
 };
 
-struct FragmentInput_upsample {
+struct FragmentInput_blur_rows {
     float4 frag_coord_11 : SV_Position;
 };
 
-struct FragmentInput_composite {
+struct FragmentInput_blur {
     float4 frag_coord_12 : SV_Position;
+};
+
+struct FragmentInput_upsample {
+    float4 frag_coord_13 : SV_Position;
+};
+
+struct FragmentInput_composite {
+    float4 frag_coord_14 : SV_Position;
 };
 
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
@@ -4620,9 +6010,9 @@ Gathered nothing_gathered()
     return gathered;
 }
 
-int2 pixel_of(float4 frag_coord_6)
+int2 pixel_of(float4 frag_coord_7)
 {
-    return naga_f2i32(floor(frag_coord_6.xy));
+    return naga_f2i32(floor(frag_coord_7.xy));
 }
 
 uint2 NagaDimensions2D(Texture2D<float4> tex)
@@ -5028,7 +6418,7 @@ float4 fullscreen(uint index : SV_VertexID) : SV_Position
 
 float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_depth) : SV_Target0
 {
-    float4 frag_coord = fragmentinput_downsample_depth.frag_coord_7;
+    float4 frag_coord = fragmentinput_downsample_depth.frag_coord_8;
     bool local = (bool)0;
 
     const int2 _e1 = pixel_of(frag_coord);
@@ -5057,7 +6447,7 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
 
 float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsample_normal) : SV_Target0
 {
-    float4 frag_coord_1 = fragmentinput_downsample_normal.frag_coord_8;
+    float4 frag_coord_1 = fragmentinput_downsample_normal.frag_coord_9;
     float4 texel = (float4)0;
 
     const int2 _e1 = pixel_of(frag_coord_1);
@@ -5076,7 +6466,7 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
 
 float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
 {
-    float4 frag_coord_2 = fragmentinput_ao.frag_coord_9;
+    float4 frag_coord_2 = fragmentinput_ao.frag_coord_10;
     const int2 _e1 = pixel_of(frag_coord_2);
     const int2 _e2 = gbuffer_size();
     const float _e3 = load_depth(_e1);
@@ -5092,84 +6482,100 @@ float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     return _e26;
 }
 
-float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
 {
-    float4 frag_coord_3 = fragmentinput_blur.frag_coord_10;
-    Gathered sum = (Gathered)0;
+    float4 frag_coord_3 = fragmentinput_blur_rows.frag_coord_11;
+    float occlusion = 0.0;
     float count = 0.0;
-    int y = int(-2);
-    int x = (int)0;
+    int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_3);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float4 _e7 = sky_texel();
-        return _e7;
-    }
-    const Gathered _e8 = nothing_gathered();
-    sum = _e8;
     uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
     bool loop_init_1 = true;
     while(true) {
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e49 = y;
-            y = asint(asuint(_e49) + asuint(int(1)));
+            int _e37 = x;
+            x = asint(asuint(_e37) + asuint(int(1)));
         }
         loop_init_1 = false;
+        int _e9 = x;
+        if ((_e9 < int(2))) {
+        } else {
+            break;
+        }
+        {
+            int _e12 = x;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
+            const bool _e16 = in_image(t_4, _e2);
+            float inside = (_e16 ? 1.0 : 0.0);
+            const AoTap _e26 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e27 = occlusion;
+            occlusion = (_e27 + (_e26.ao.occlusion * inside));
+            float _e32 = count;
+            count = (_e32 + (_e26.weight * inside));
+        }
+    }
+    float _e39 = occlusion;
+    float _e40 = count;
+    return float2(_e39, _e40);
+}
+
+float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+{
+    float4 frag_coord_4 = fragmentinput_blur.frag_coord_12;
+    float occlusion_1 = 0.0;
+    float count_1 = 0.0;
+    int y = int(-2);
+
+    const int2 _e1 = pixel_of(frag_coord_4);
+    const int2 _e2 = gbuffer_size();
+    const AoTap _e3 = load_ao_tap(_e1);
+    if ((_e3.weight == 0.0)) {
+        const float4 _e7 = sky_texel();
+        return _e7;
+    }
+    uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
+    bool loop_init_2 = true;
+    while(true) {
+        if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
+            int _e43 = y;
+            y = asint(asuint(_e43) + asuint(int(1)));
+        }
+        loop_init_2 = false;
         int _e14 = y;
         if ((_e14 < int(2))) {
         } else {
             break;
         }
         {
-            x = int(-2);
-            uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
-            bool loop_init_2 = true;
-            while(true) {
-                if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
-                loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-                if (!loop_init_2) {
-                    int _e46 = x;
-                    x = asint(asuint(_e46) + asuint(int(1)));
-                }
-                loop_init_2 = false;
-                int _e19 = x;
-                if ((_e19 < int(2))) {
-                } else {
-                    break;
-                }
-                {
-                    int _e22 = x;
-                    int _e23 = y;
-                    int2 t_4 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
-                    const bool _e26 = in_image(t_4, _e2);
-                    float inside = (_e26 ? 1.0 : 0.0);
-                    const AoTap _e36 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-                    Gathered _e37 = sum;
-                    const Gathered _e39 = scale_gathered(_e36.ao, inside);
-                    const Gathered _e40 = add_gathered(_e37, _e39);
-                    sum = _e40;
-                    float _e41 = count;
-                    count = (_e41 + (_e36.weight * inside));
-                }
-            }
+            int _e17 = y;
+            int2 t_5 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
+            const bool _e21 = in_image(t_5, _e2);
+            float inside_1 = (_e21 ? 1.0 : 0.0);
+            float4 row = _AoRowsTex.Load(int3(clamp(t_5, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
+            float _e34 = occlusion_1;
+            occlusion_1 = (_e34 + (row.x * inside_1));
+            float _e38 = count_1;
+            count_1 = (_e38 + (row.y * inside_1));
         }
     }
-    Gathered _e51 = sum;
-    float _e52 = count;
-    const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const TexelSurface _e56 = texel_surface(_e1);
-    const float4 _e57 = pack_ao(_e55, _e56);
-    return _e57;
+    float _e45 = occlusion_1;
+    float _e46 = count_1;
+    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
+    const TexelSurface _e55 = texel_surface(_e1);
+    const float4 _e56 = pack_ao(mean, _e55);
+    return _e56;
 }
 
 float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 {
-    float4 frag_coord_4 = fragmentinput_upsample.frag_coord_11;
-    const int2 _e1 = pixel_of(frag_coord_4);
+    float4 frag_coord_5 = fragmentinput_upsample.frag_coord_13;
+    const int2 _e1 = pixel_of(frag_coord_5);
     const int2 _e2 = gbuffer_size();
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
@@ -5223,12 +6629,12 @@ float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
 {
-    float4 frag_coord_5 = fragmentinput_composite.frag_coord_12;
-    const int2 _e1 = pixel_of(frag_coord_5);
+    float4 frag_coord_6 = fragmentinput_composite.frag_coord_14;
+    const int2 _e1 = pixel_of(frag_coord_6);
     float4 color_1 = ssaogen_load_color_tex(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
-    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion_2), _e1);
     const float3 _e14 = light_factor(_e12, color_1.xyz);
     return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }
@@ -5454,6 +6860,7 @@ Texture2D<float4> _MainTex : register(t3);
 #endif
 Texture2D<float4> _AOTex : register(t4);
 Texture2D<float4> _ReducedDepthTex : register(t5);
+Texture2D<float4> _AoRowsTex : register(t6);
 
 float4 ssaogen_load_depth_tex(int3 p)
 {
@@ -5495,27 +6902,31 @@ float4 ssaogen_load_color_tex(int3 p)
 
 
 struct FragmentInput_downsample_depth {
-    float4 frag_coord_7 : SV_Position;
-};
-
-struct FragmentInput_downsample_normal {
     float4 frag_coord_8 : SV_Position;
 };
 
-struct FragmentInput_ao {
+struct FragmentInput_downsample_normal {
     float4 frag_coord_9 : SV_Position;
 };
 
-struct FragmentInput_blur {
+struct FragmentInput_ao {
     float4 frag_coord_10 : SV_Position;
 };
 
-struct FragmentInput_upsample {
+struct FragmentInput_blur_rows {
     float4 frag_coord_11 : SV_Position;
 };
 
-struct FragmentInput_composite {
+struct FragmentInput_blur {
     float4 frag_coord_12 : SV_Position;
+};
+
+struct FragmentInput_upsample {
+    float4 frag_coord_13 : SV_Position;
+};
+
+struct FragmentInput_composite {
+    float4 frag_coord_14 : SV_Position;
 };
 
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
@@ -5920,9 +7331,9 @@ Gathered nothing_gathered()
     return gathered;
 }
 
-int2 pixel_of(float4 frag_coord_6)
+int2 pixel_of(float4 frag_coord_7)
 {
-    return naga_f2i32(floor(frag_coord_6.xy));
+    return naga_f2i32(floor(frag_coord_7.xy));
 }
 
 uint2 NagaDimensions2D(Texture2D<float4> tex)
@@ -6328,7 +7739,7 @@ float4 fullscreen(uint index : SV_VertexID) : SV_Position
 
 float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_depth) : SV_Target0
 {
-    float4 frag_coord = fragmentinput_downsample_depth.frag_coord_7;
+    float4 frag_coord = fragmentinput_downsample_depth.frag_coord_8;
     bool local = (bool)0;
 
     const int2 _e1 = pixel_of(frag_coord);
@@ -6357,7 +7768,7 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
 
 float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsample_normal) : SV_Target0
 {
-    float4 frag_coord_1 = fragmentinput_downsample_normal.frag_coord_8;
+    float4 frag_coord_1 = fragmentinput_downsample_normal.frag_coord_9;
     float4 texel = (float4)0;
 
     const int2 _e1 = pixel_of(frag_coord_1);
@@ -6376,7 +7787,7 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
 
 float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
 {
-    float4 frag_coord_2 = fragmentinput_ao.frag_coord_9;
+    float4 frag_coord_2 = fragmentinput_ao.frag_coord_10;
     const int2 _e1 = pixel_of(frag_coord_2);
     const int2 _e2 = gbuffer_size();
     const float _e3 = load_depth(_e1);
@@ -6392,84 +7803,100 @@ float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     return _e26;
 }
 
-float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
 {
-    float4 frag_coord_3 = fragmentinput_blur.frag_coord_10;
-    Gathered sum = (Gathered)0;
+    float4 frag_coord_3 = fragmentinput_blur_rows.frag_coord_11;
+    float occlusion = 0.0;
     float count = 0.0;
-    int y = int(-2);
-    int x = (int)0;
+    int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_3);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float4 _e7 = sky_texel();
-        return _e7;
-    }
-    const Gathered _e8 = nothing_gathered();
-    sum = _e8;
     uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
     bool loop_init_1 = true;
     while(true) {
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e49 = y;
-            y = asint(asuint(_e49) + asuint(int(1)));
+            int _e37 = x;
+            x = asint(asuint(_e37) + asuint(int(1)));
         }
         loop_init_1 = false;
+        int _e9 = x;
+        if ((_e9 < int(2))) {
+        } else {
+            break;
+        }
+        {
+            int _e12 = x;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
+            const bool _e16 = in_image(t_4, _e2);
+            float inside = (_e16 ? 1.0 : 0.0);
+            const AoTap _e26 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e27 = occlusion;
+            occlusion = (_e27 + (_e26.ao.occlusion * inside));
+            float _e32 = count;
+            count = (_e32 + (_e26.weight * inside));
+        }
+    }
+    float _e39 = occlusion;
+    float _e40 = count;
+    return float2(_e39, _e40);
+}
+
+float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+{
+    float4 frag_coord_4 = fragmentinput_blur.frag_coord_12;
+    float occlusion_1 = 0.0;
+    float count_1 = 0.0;
+    int y = int(-2);
+
+    const int2 _e1 = pixel_of(frag_coord_4);
+    const int2 _e2 = gbuffer_size();
+    const AoTap _e3 = load_ao_tap(_e1);
+    if ((_e3.weight == 0.0)) {
+        const float4 _e7 = sky_texel();
+        return _e7;
+    }
+    uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
+    bool loop_init_2 = true;
+    while(true) {
+        if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
+            int _e43 = y;
+            y = asint(asuint(_e43) + asuint(int(1)));
+        }
+        loop_init_2 = false;
         int _e14 = y;
         if ((_e14 < int(2))) {
         } else {
             break;
         }
         {
-            x = int(-2);
-            uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
-            bool loop_init_2 = true;
-            while(true) {
-                if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
-                loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-                if (!loop_init_2) {
-                    int _e46 = x;
-                    x = asint(asuint(_e46) + asuint(int(1)));
-                }
-                loop_init_2 = false;
-                int _e19 = x;
-                if ((_e19 < int(2))) {
-                } else {
-                    break;
-                }
-                {
-                    int _e22 = x;
-                    int _e23 = y;
-                    int2 t_4 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
-                    const bool _e26 = in_image(t_4, _e2);
-                    float inside = (_e26 ? 1.0 : 0.0);
-                    const AoTap _e36 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-                    Gathered _e37 = sum;
-                    const Gathered _e39 = scale_gathered(_e36.ao, inside);
-                    const Gathered _e40 = add_gathered(_e37, _e39);
-                    sum = _e40;
-                    float _e41 = count;
-                    count = (_e41 + (_e36.weight * inside));
-                }
-            }
+            int _e17 = y;
+            int2 t_5 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
+            const bool _e21 = in_image(t_5, _e2);
+            float inside_1 = (_e21 ? 1.0 : 0.0);
+            float4 row = _AoRowsTex.Load(int3(clamp(t_5, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
+            float _e34 = occlusion_1;
+            occlusion_1 = (_e34 + (row.x * inside_1));
+            float _e38 = count_1;
+            count_1 = (_e38 + (row.y * inside_1));
         }
     }
-    Gathered _e51 = sum;
-    float _e52 = count;
-    const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const TexelSurface _e56 = texel_surface(_e1);
-    const float4 _e57 = pack_ao(_e55, _e56);
-    return _e57;
+    float _e45 = occlusion_1;
+    float _e46 = count_1;
+    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
+    const TexelSurface _e55 = texel_surface(_e1);
+    const float4 _e56 = pack_ao(mean, _e55);
+    return _e56;
 }
 
 float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 {
-    float4 frag_coord_4 = fragmentinput_upsample.frag_coord_11;
-    const int2 _e1 = pixel_of(frag_coord_4);
+    float4 frag_coord_5 = fragmentinput_upsample.frag_coord_13;
+    const int2 _e1 = pixel_of(frag_coord_5);
     const int2 _e2 = gbuffer_size();
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
@@ -6523,12 +7950,12 @@ float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
 {
-    float4 frag_coord_5 = fragmentinput_composite.frag_coord_12;
-    const int2 _e1 = pixel_of(frag_coord_5);
+    float4 frag_coord_6 = fragmentinput_composite.frag_coord_14;
+    const int2 _e1 = pixel_of(frag_coord_6);
     float4 color_1 = ssaogen_load_color_tex(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
-    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion_2), _e1);
     const float3 _e14 = light_factor(_e12, color_1.xyz);
     return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }
@@ -6754,6 +8181,7 @@ Texture2D<float4> _MainTex : register(t3);
 #endif
 Texture2D<float4> _AOTex : register(t4);
 Texture2D<float4> _ReducedDepthTex : register(t5);
+Texture2D<float4> _AoRowsTex : register(t6);
 
 float4 ssaogen_load_depth_tex(int3 p)
 {
@@ -6795,27 +8223,31 @@ float4 ssaogen_load_color_tex(int3 p)
 
 
 struct FragmentInput_downsample_depth {
-    float4 frag_coord_7 : SV_Position;
-};
-
-struct FragmentInput_downsample_normal {
     float4 frag_coord_8 : SV_Position;
 };
 
-struct FragmentInput_ao {
+struct FragmentInput_downsample_normal {
     float4 frag_coord_9 : SV_Position;
 };
 
-struct FragmentInput_blur {
+struct FragmentInput_ao {
     float4 frag_coord_10 : SV_Position;
 };
 
-struct FragmentInput_upsample {
+struct FragmentInput_blur_rows {
     float4 frag_coord_11 : SV_Position;
 };
 
-struct FragmentInput_composite {
+struct FragmentInput_blur {
     float4 frag_coord_12 : SV_Position;
+};
+
+struct FragmentInput_upsample {
+    float4 frag_coord_13 : SV_Position;
+};
+
+struct FragmentInput_composite {
+    float4 frag_coord_14 : SV_Position;
 };
 
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
@@ -7220,9 +8652,9 @@ Gathered nothing_gathered()
     return gathered;
 }
 
-int2 pixel_of(float4 frag_coord_6)
+int2 pixel_of(float4 frag_coord_7)
 {
-    return naga_f2i32(floor(frag_coord_6.xy));
+    return naga_f2i32(floor(frag_coord_7.xy));
 }
 
 uint2 NagaDimensions2D(Texture2D<float4> tex)
@@ -7628,7 +9060,7 @@ float4 fullscreen(uint index : SV_VertexID) : SV_Position
 
 float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_depth) : SV_Target0
 {
-    float4 frag_coord = fragmentinput_downsample_depth.frag_coord_7;
+    float4 frag_coord = fragmentinput_downsample_depth.frag_coord_8;
     bool local = (bool)0;
 
     const int2 _e1 = pixel_of(frag_coord);
@@ -7657,7 +9089,7 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
 
 float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsample_normal) : SV_Target0
 {
-    float4 frag_coord_1 = fragmentinput_downsample_normal.frag_coord_8;
+    float4 frag_coord_1 = fragmentinput_downsample_normal.frag_coord_9;
     float4 texel = (float4)0;
 
     const int2 _e1 = pixel_of(frag_coord_1);
@@ -7676,7 +9108,7 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
 
 float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
 {
-    float4 frag_coord_2 = fragmentinput_ao.frag_coord_9;
+    float4 frag_coord_2 = fragmentinput_ao.frag_coord_10;
     const int2 _e1 = pixel_of(frag_coord_2);
     const int2 _e2 = gbuffer_size();
     const float _e3 = load_depth(_e1);
@@ -7692,84 +9124,100 @@ float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     return _e26;
 }
 
-float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
 {
-    float4 frag_coord_3 = fragmentinput_blur.frag_coord_10;
-    Gathered sum = (Gathered)0;
+    float4 frag_coord_3 = fragmentinput_blur_rows.frag_coord_11;
+    float occlusion = 0.0;
     float count = 0.0;
-    int y = int(-2);
-    int x = (int)0;
+    int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_3);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float4 _e7 = sky_texel();
-        return _e7;
-    }
-    const Gathered _e8 = nothing_gathered();
-    sum = _e8;
     uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
     bool loop_init_1 = true;
     while(true) {
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e49 = y;
-            y = asint(asuint(_e49) + asuint(int(1)));
+            int _e37 = x;
+            x = asint(asuint(_e37) + asuint(int(1)));
         }
         loop_init_1 = false;
+        int _e9 = x;
+        if ((_e9 < int(2))) {
+        } else {
+            break;
+        }
+        {
+            int _e12 = x;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
+            const bool _e16 = in_image(t_4, _e2);
+            float inside = (_e16 ? 1.0 : 0.0);
+            const AoTap _e26 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e27 = occlusion;
+            occlusion = (_e27 + (_e26.ao.occlusion * inside));
+            float _e32 = count;
+            count = (_e32 + (_e26.weight * inside));
+        }
+    }
+    float _e39 = occlusion;
+    float _e40 = count;
+    return float2(_e39, _e40);
+}
+
+float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+{
+    float4 frag_coord_4 = fragmentinput_blur.frag_coord_12;
+    float occlusion_1 = 0.0;
+    float count_1 = 0.0;
+    int y = int(-2);
+
+    const int2 _e1 = pixel_of(frag_coord_4);
+    const int2 _e2 = gbuffer_size();
+    const AoTap _e3 = load_ao_tap(_e1);
+    if ((_e3.weight == 0.0)) {
+        const float4 _e7 = sky_texel();
+        return _e7;
+    }
+    uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
+    bool loop_init_2 = true;
+    while(true) {
+        if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
+            int _e43 = y;
+            y = asint(asuint(_e43) + asuint(int(1)));
+        }
+        loop_init_2 = false;
         int _e14 = y;
         if ((_e14 < int(2))) {
         } else {
             break;
         }
         {
-            x = int(-2);
-            uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
-            bool loop_init_2 = true;
-            while(true) {
-                if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
-                loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-                if (!loop_init_2) {
-                    int _e46 = x;
-                    x = asint(asuint(_e46) + asuint(int(1)));
-                }
-                loop_init_2 = false;
-                int _e19 = x;
-                if ((_e19 < int(2))) {
-                } else {
-                    break;
-                }
-                {
-                    int _e22 = x;
-                    int _e23 = y;
-                    int2 t_4 = asint(asuint(_e1) + asuint(int2(_e22, _e23)));
-                    const bool _e26 = in_image(t_4, _e2);
-                    float inside = (_e26 ? 1.0 : 0.0);
-                    const AoTap _e36 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-                    Gathered _e37 = sum;
-                    const Gathered _e39 = scale_gathered(_e36.ao, inside);
-                    const Gathered _e40 = add_gathered(_e37, _e39);
-                    sum = _e40;
-                    float _e41 = count;
-                    count = (_e41 + (_e36.weight * inside));
-                }
-            }
+            int _e17 = y;
+            int2 t_5 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
+            const bool _e21 = in_image(t_5, _e2);
+            float inside_1 = (_e21 ? 1.0 : 0.0);
+            float4 row = _AoRowsTex.Load(int3(clamp(t_5, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
+            float _e34 = occlusion_1;
+            occlusion_1 = (_e34 + (row.x * inside_1));
+            float _e38 = count_1;
+            count_1 = (_e38 + (row.y * inside_1));
         }
     }
-    Gathered _e51 = sum;
-    float _e52 = count;
-    const Gathered _e55 = scale_gathered(_e51, (1.0 / _e52));
-    const TexelSurface _e56 = texel_surface(_e1);
-    const float4 _e57 = pack_ao(_e55, _e56);
-    return _e57;
+    float _e45 = occlusion_1;
+    float _e46 = count_1;
+    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
+    const TexelSurface _e55 = texel_surface(_e1);
+    const float4 _e56 = pack_ao(mean, _e55);
+    return _e56;
 }
 
 float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 {
-    float4 frag_coord_4 = fragmentinput_upsample.frag_coord_11;
-    const int2 _e1 = pixel_of(frag_coord_4);
+    float4 frag_coord_5 = fragmentinput_upsample.frag_coord_13;
+    const int2 _e1 = pixel_of(frag_coord_5);
     const int2 _e2 = gbuffer_size();
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
@@ -7823,12 +9271,12 @@ float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
 {
-    float4 frag_coord_5 = fragmentinput_composite.frag_coord_12;
-    const int2 _e1 = pixel_of(frag_coord_5);
+    float4 frag_coord_6 = fragmentinput_composite.frag_coord_14;
+    const int2 _e1 = pixel_of(frag_coord_6);
     float4 color_1 = ssaogen_load_color_tex(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
-    const float3 _e12 = bounced((1.0 - occlusion), _e1);
+    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion_2), _e1);
     const float3 _e14 = light_factor(_e12, color_1.xyz);
     return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }

@@ -76,6 +76,7 @@ namespace Ssaogen
                 public static readonly int _CameraDepthTexture = Shader.PropertyToID("_CameraDepthTexture");
                 public static readonly int _CameraNormalsTexture = Shader.PropertyToID("_CameraNormalsTexture");
                 public static readonly int _AOTex = Shader.PropertyToID("_AOTex");
+                public static readonly int _AoRowsTex = Shader.PropertyToID("_AoRowsTex");
                 public static readonly int _MainTex = Shader.PropertyToID("_MainTex");
                 public static readonly int proj = Shader.PropertyToID("proj");
                 public static readonly int inv_proj = Shader.PropertyToID("inv_proj");
@@ -169,13 +170,15 @@ namespace Ssaogen
 
                 // Every pass's target at its size (w x h, or half or a quarter of it rounded up) and format.
                 TextureHandle ao_raw = CreateTarget(renderGraph, "ao_raw", w, h, GraphicsFormat.R32G32_SFloat);
+                TextureHandle ao_rows = CreateTarget(renderGraph, "ao_rows", w, h, GraphicsFormat.R32G32_SFloat);
                 TextureHandle ao_blurred = CreateTarget(renderGraph, "ao_blurred", w, h, GraphicsFormat.R32G32_SFloat);
                 TextureHandle final = CreateTarget(renderGraph, "final", w, h, GraphicsFormat.R32G32B32A32_SFloat);
 
                 // The passes in order: Pass index in the .shader, its target, what it reads.
                 AddPass(renderGraph, 0, "ao", ao_raw, new int[] { Ids._CameraDepthTexture, Ids._CameraNormalsTexture }, new TextureHandle[] { depth, normal }, frame, false);
-                AddPass(renderGraph, 1, "blur", ao_blurred, new int[] { Ids._CameraDepthTexture, Ids._AOTex }, new TextureHandle[] { depth, ao_raw }, frame, false);
-                AddPass(renderGraph, 2, "composite", final, new int[] { Ids._MainTex, Ids._AOTex }, new TextureHandle[] { color, ao_blurred }, frame, false);
+                AddPass(renderGraph, 1, "blur_rows", ao_rows, new int[] { Ids._CameraDepthTexture, Ids._AOTex }, new TextureHandle[] { depth, ao_raw }, frame, false);
+                AddPass(renderGraph, 2, "blur", ao_blurred, new int[] { Ids._CameraDepthTexture, Ids._AOTex, Ids._AoRowsTex }, new TextureHandle[] { depth, ao_raw, ao_rows }, frame, false);
+                AddPass(renderGraph, 3, "composite", final, new int[] { Ids._MainTex, Ids._AOTex }, new TextureHandle[] { color, ao_blurred }, frame, false);
 
                 // The composited color replaces the camera color for the rest of the frame.
                 resources.cameraColor = final;

@@ -16,6 +16,7 @@
 // the same fullscreen triangle (the pixel shaders read only SV_Position).
 IMPLEMENT_GLOBAL_SHADER(FBitmaskHighFullscreenVS, "/Plugin/SsaogenBitmaskHigh/BitmaskHigh.usf", "MainVS", SF_Vertex);
 IMPLEMENT_GLOBAL_SHADER(FBitmaskHighAOPS, "/Plugin/SsaogenBitmaskHigh/BitmaskHigh.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FBitmaskHighBlurRowsPS, "/Plugin/SsaogenBitmaskHigh/BitmaskHigh.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FBitmaskHighBlurPS, "/Plugin/SsaogenBitmaskHigh/BitmaskHigh.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FBitmaskHighCompositePS, "/Plugin/SsaogenBitmaskHigh/BitmaskHigh.usf", "MainPS_Composite", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FBitmaskHighDecodeNormalPS, "/Plugin/SsaogenBitmaskHigh/BitmaskHighEngine.usf", "MainPS_DecodeNormal", SF_Pixel);

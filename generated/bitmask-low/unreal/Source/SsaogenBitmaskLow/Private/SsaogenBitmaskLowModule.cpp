@@ -16,6 +16,7 @@
 // the same fullscreen triangle (the pixel shaders read only SV_Position).
 IMPLEMENT_GLOBAL_SHADER(FBitmaskLowFullscreenVS, "/Plugin/SsaogenBitmaskLow/BitmaskLow.usf", "MainVS", SF_Vertex);
 IMPLEMENT_GLOBAL_SHADER(FBitmaskLowAOPS, "/Plugin/SsaogenBitmaskLow/BitmaskLow.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FBitmaskLowBlurRowsPS, "/Plugin/SsaogenBitmaskLow/BitmaskLow.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FBitmaskLowBlurPS, "/Plugin/SsaogenBitmaskLow/BitmaskLow.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FBitmaskLowCompositePS, "/Plugin/SsaogenBitmaskLow/BitmaskLow.usf", "MainPS_Composite", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FBitmaskLowDecodeNormalPS, "/Plugin/SsaogenBitmaskLow/BitmaskLowEngine.usf", "MainPS_DecodeNormal", SF_Pixel);

@@ -16,6 +16,7 @@
 // the same fullscreen triangle (the pixel shaders read only SV_Position).
 IMPLEMENT_GLOBAL_SHADER(FBitmaskMediumFullscreenVS, "/Plugin/SsaogenBitmaskMedium/BitmaskMedium.usf", "MainVS", SF_Vertex);
 IMPLEMENT_GLOBAL_SHADER(FBitmaskMediumAOPS, "/Plugin/SsaogenBitmaskMedium/BitmaskMedium.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FBitmaskMediumBlurRowsPS, "/Plugin/SsaogenBitmaskMedium/BitmaskMedium.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FBitmaskMediumBlurPS, "/Plugin/SsaogenBitmaskMedium/BitmaskMedium.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FBitmaskMediumCompositePS, "/Plugin/SsaogenBitmaskMedium/BitmaskMedium.usf", "MainPS_Composite", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FBitmaskMediumDecodeNormalPS, "/Plugin/SsaogenBitmaskMedium/BitmaskMediumEngine.usf", "MainPS_DecodeNormal", SF_Pixel);

@@ -84,6 +84,7 @@ void FBitmaskUltraViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Gr
 
     // Every pass's target at its size (W x H, or half or a quarter of it rounded up) and format.
     FRDGTextureRef ao_raw = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_raw"), FIntPoint(W, H), PF_G32R32F);
+    FRDGTextureRef ao_rows = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_rows"), FIntPoint(W, H), PF_G32R32F);
     FRDGTextureRef ao_blurred = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_blurred"), FIntPoint(W, H), PF_G32R32F);
     FRDGTextureRef final = CreateTarget(GraphBuilder, TEXT("ssaogen.final"), FIntPoint(W, H), PF_A32B32G32R32F);
 
@@ -95,14 +96,22 @@ void FBitmaskUltraViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Gr
         P->normal_tex = normal;
         AddSsaoPass<FBitmaskUltraAOPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.ao"), P, ao_raw);
     }
-    // Pass 1: blur
+    // Pass 1: blur_rows
+    {
+        auto* P = NewParameters<FBitmaskUltraBlurRowsPS>(GraphBuilder, Frame, ao_rows);
+        P->depth_tex = depth;
+        P->ao_tex = ao_raw;
+        AddSsaoPass<FBitmaskUltraBlurRowsPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur_rows"), P, ao_rows);
+    }
+    // Pass 2: blur
     {
         auto* P = NewParameters<FBitmaskUltraBlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth;
         P->ao_tex = ao_raw;
+        P->ao_rows_tex = ao_rows;
         AddSsaoPass<FBitmaskUltraBlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }
-    // Pass 2: composite
+    // Pass 3: composite
     {
         auto* P = NewParameters<FBitmaskUltraCompositePS>(GraphBuilder, Frame, final);
         P->color_tex = color;

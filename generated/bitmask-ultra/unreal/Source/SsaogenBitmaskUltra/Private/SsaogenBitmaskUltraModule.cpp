@@ -16,6 +16,7 @@
 // the same fullscreen triangle (the pixel shaders read only SV_Position).
 IMPLEMENT_GLOBAL_SHADER(FBitmaskUltraFullscreenVS, "/Plugin/SsaogenBitmaskUltra/BitmaskUltra.usf", "MainVS", SF_Vertex);
 IMPLEMENT_GLOBAL_SHADER(FBitmaskUltraAOPS, "/Plugin/SsaogenBitmaskUltra/BitmaskUltra.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FBitmaskUltraBlurRowsPS, "/Plugin/SsaogenBitmaskUltra/BitmaskUltra.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FBitmaskUltraBlurPS, "/Plugin/SsaogenBitmaskUltra/BitmaskUltra.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FBitmaskUltraCompositePS, "/Plugin/SsaogenBitmaskUltra/BitmaskUltra.usf", "MainPS_Composite", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FBitmaskUltraDecodeNormalPS, "/Plugin/SsaogenBitmaskUltra/BitmaskUltraEngine.usf", "MainPS_DecodeNormal", SF_Pixel);

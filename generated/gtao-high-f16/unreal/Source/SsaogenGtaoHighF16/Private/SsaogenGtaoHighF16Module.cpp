@@ -16,6 +16,7 @@
 // the same fullscreen triangle (the pixel shaders read only SV_Position).
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighF16FullscreenVS, "/Plugin/SsaogenGtaoHighF16/GtaoHighF16.usf", "MainVS", SF_Vertex);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighF16AOPS, "/Plugin/SsaogenGtaoHighF16/GtaoHighF16.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FGtaoHighF16BlurRowsPS, "/Plugin/SsaogenGtaoHighF16/GtaoHighF16.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighF16BlurPS, "/Plugin/SsaogenGtaoHighF16/GtaoHighF16.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighF16CompositePS, "/Plugin/SsaogenGtaoHighF16/GtaoHighF16.usf", "MainPS_Composite", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighF16DecodeNormalPS, "/Plugin/SsaogenGtaoHighF16/GtaoHighF16Engine.usf", "MainPS_DecodeNormal", SF_Pixel);

@@ -87,6 +87,7 @@ void FGtaoHighHalfViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Gr
     FRDGTextureRef normal_half = CreateTarget(GraphBuilder, TEXT("ssaogen.normal_half"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_A32B32G32R32F);
     FRDGTextureRef planes = CreateTarget(GraphBuilder, TEXT("ssaogen.planes"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_A32B32G32R32F);
     FRDGTextureRef ao_raw = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_raw"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_A32B32G32R32F);
+    FRDGTextureRef ao_rows = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_rows"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_G32R32F);
     FRDGTextureRef ao_blurred = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_blurred"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_A32B32G32R32F);
     FRDGTextureRef ao_full = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_full"), FIntPoint(W, H), PF_A32B32G32R32F);
     FRDGTextureRef final = CreateTarget(GraphBuilder, TEXT("ssaogen.final"), FIntPoint(W, H), PF_A32B32G32R32F);
@@ -122,14 +123,22 @@ void FGtaoHighHalfViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Gr
         P->planes_tex = planes;
         AddSsaoPass<FGtaoHighHalfAOPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.ao"), P, ao_raw);
     }
-    // Pass 4: blur
+    // Pass 4: blur_rows
+    {
+        auto* P = NewParameters<FGtaoHighHalfBlurRowsPS>(GraphBuilder, Frame, ao_rows);
+        P->depth_tex = depth_half;
+        P->ao_tex = ao_raw;
+        AddSsaoPass<FGtaoHighHalfBlurRowsPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur_rows"), P, ao_rows);
+    }
+    // Pass 5: blur
     {
         auto* P = NewParameters<FGtaoHighHalfBlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth_half;
         P->ao_tex = ao_raw;
+        P->ao_rows_tex = ao_rows;
         AddSsaoPass<FGtaoHighHalfBlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }
-    // Pass 5: upsample
+    // Pass 6: upsample
     {
         auto* P = NewParameters<FGtaoHighHalfUpsamplePS>(GraphBuilder, Frame, ao_full);
         P->depth_tex = depth;
@@ -137,7 +146,7 @@ void FGtaoHighHalfViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Gr
         P->ao_tex = ao_blurred;
         AddSsaoPass<FGtaoHighHalfUpsamplePS>(GraphBuilder, ShaderMap, TEXT("ssaogen.upsample"), P, ao_full);
     }
-    // Pass 6: composite
+    // Pass 7: composite
     {
         auto* P = NewParameters<FGtaoHighHalfCompositePS>(GraphBuilder, Frame, final);
         P->color_tex = color;

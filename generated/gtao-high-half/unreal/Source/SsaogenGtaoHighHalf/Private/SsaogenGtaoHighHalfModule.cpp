@@ -19,6 +19,7 @@ IMPLEMENT_GLOBAL_SHADER(FGtaoHighHalfDownsampleDepthPS, "/Plugin/SsaogenGtaoHigh
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighHalfDownsampleNormalPS, "/Plugin/SsaogenGtaoHighHalf/GtaoHighHalf.usf", "MainPS_DownsampleNormal", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighHalfPrefilterPlanesPS, "/Plugin/SsaogenGtaoHighHalf/GtaoHighHalf.usf", "MainPS_PrefilterPlanes", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighHalfAOPS, "/Plugin/SsaogenGtaoHighHalf/GtaoHighHalf.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FGtaoHighHalfBlurRowsPS, "/Plugin/SsaogenGtaoHighHalf/GtaoHighHalf.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighHalfBlurPS, "/Plugin/SsaogenGtaoHighHalf/GtaoHighHalf.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighHalfUpsamplePS, "/Plugin/SsaogenGtaoHighHalf/GtaoHighHalf.usf", "MainPS_Upsample", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighHalfCompositePS, "/Plugin/SsaogenGtaoHighHalf/GtaoHighHalf.usf", "MainPS_Composite", SF_Pixel);

@@ -85,6 +85,7 @@ void FGtaoHighPlanesViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& 
     // Every pass's target at its size (W x H, or half or a quarter of it rounded up) and format.
     FRDGTextureRef planes = CreateTarget(GraphBuilder, TEXT("ssaogen.planes"), FIntPoint(W, H), PF_A32B32G32R32F);
     FRDGTextureRef ao_raw = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_raw"), FIntPoint(W, H), PF_G32R32F);
+    FRDGTextureRef ao_rows = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_rows"), FIntPoint(W, H), PF_G32R32F);
     FRDGTextureRef ao_blurred = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_blurred"), FIntPoint(W, H), PF_G32R32F);
     FRDGTextureRef final = CreateTarget(GraphBuilder, TEXT("ssaogen.final"), FIntPoint(W, H), PF_A32B32G32R32F);
 
@@ -104,14 +105,22 @@ void FGtaoHighPlanesViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& 
         P->planes_tex = planes;
         AddSsaoPass<FGtaoHighPlanesAOPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.ao"), P, ao_raw);
     }
-    // Pass 2: blur
+    // Pass 2: blur_rows
+    {
+        auto* P = NewParameters<FGtaoHighPlanesBlurRowsPS>(GraphBuilder, Frame, ao_rows);
+        P->depth_tex = depth;
+        P->ao_tex = ao_raw;
+        AddSsaoPass<FGtaoHighPlanesBlurRowsPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur_rows"), P, ao_rows);
+    }
+    // Pass 3: blur
     {
         auto* P = NewParameters<FGtaoHighPlanesBlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth;
         P->ao_tex = ao_raw;
+        P->ao_rows_tex = ao_rows;
         AddSsaoPass<FGtaoHighPlanesBlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }
-    // Pass 3: composite
+    // Pass 4: composite
     {
         auto* P = NewParameters<FGtaoHighPlanesCompositePS>(GraphBuilder, Frame, final);
         P->color_tex = color;

@@ -17,6 +17,7 @@
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighPlanesFullscreenVS, "/Plugin/SsaogenGtaoHighPlanes/GtaoHighPlanes.usf", "MainVS", SF_Vertex);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighPlanesPrefilterPlanesPS, "/Plugin/SsaogenGtaoHighPlanes/GtaoHighPlanes.usf", "MainPS_PrefilterPlanes", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighPlanesAOPS, "/Plugin/SsaogenGtaoHighPlanes/GtaoHighPlanes.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FGtaoHighPlanesBlurRowsPS, "/Plugin/SsaogenGtaoHighPlanes/GtaoHighPlanes.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighPlanesBlurPS, "/Plugin/SsaogenGtaoHighPlanes/GtaoHighPlanes.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighPlanesCompositePS, "/Plugin/SsaogenGtaoHighPlanes/GtaoHighPlanes.usf", "MainPS_Composite", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighPlanesDecodeNormalPS, "/Plugin/SsaogenGtaoHighPlanes/GtaoHighPlanesEngine.usf", "MainPS_DecodeNormal", SF_Pixel);

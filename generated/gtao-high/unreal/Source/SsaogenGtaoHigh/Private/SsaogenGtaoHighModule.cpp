@@ -16,6 +16,7 @@
 // the same fullscreen triangle (the pixel shaders read only SV_Position).
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighFullscreenVS, "/Plugin/SsaogenGtaoHigh/GtaoHigh.usf", "MainVS", SF_Vertex);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighAOPS, "/Plugin/SsaogenGtaoHigh/GtaoHigh.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FGtaoHighBlurRowsPS, "/Plugin/SsaogenGtaoHigh/GtaoHigh.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighBlurPS, "/Plugin/SsaogenGtaoHigh/GtaoHigh.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighCompositePS, "/Plugin/SsaogenGtaoHigh/GtaoHigh.usf", "MainPS_Composite", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoHighDecodeNormalPS, "/Plugin/SsaogenGtaoHigh/GtaoHighEngine.usf", "MainPS_DecodeNormal", SF_Pixel);

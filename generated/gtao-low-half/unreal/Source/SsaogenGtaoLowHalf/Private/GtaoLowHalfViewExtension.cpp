@@ -86,6 +86,7 @@ void FGtaoLowHalfViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Gra
     FRDGTextureRef depth_half = CreateTarget(GraphBuilder, TEXT("ssaogen.depth_half"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_G32R32F);
     FRDGTextureRef normal_half = CreateTarget(GraphBuilder, TEXT("ssaogen.normal_half"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_A32B32G32R32F);
     FRDGTextureRef ao_raw = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_raw"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_A32B32G32R32F);
+    FRDGTextureRef ao_rows = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_rows"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_G32R32F);
     FRDGTextureRef ao_blurred = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_blurred"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_A32B32G32R32F);
     FRDGTextureRef ao_full = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_full"), FIntPoint(W, H), PF_A32B32G32R32F);
     FRDGTextureRef final = CreateTarget(GraphBuilder, TEXT("ssaogen.final"), FIntPoint(W, H), PF_A32B32G32R32F);
@@ -113,14 +114,22 @@ void FGtaoLowHalfViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Gra
         P->normal_tex = normal_half;
         AddSsaoPass<FGtaoLowHalfAOPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.ao"), P, ao_raw);
     }
-    // Pass 3: blur
+    // Pass 3: blur_rows
+    {
+        auto* P = NewParameters<FGtaoLowHalfBlurRowsPS>(GraphBuilder, Frame, ao_rows);
+        P->depth_tex = depth_half;
+        P->ao_tex = ao_raw;
+        AddSsaoPass<FGtaoLowHalfBlurRowsPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur_rows"), P, ao_rows);
+    }
+    // Pass 4: blur
     {
         auto* P = NewParameters<FGtaoLowHalfBlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth_half;
         P->ao_tex = ao_raw;
+        P->ao_rows_tex = ao_rows;
         AddSsaoPass<FGtaoLowHalfBlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }
-    // Pass 4: upsample
+    // Pass 5: upsample
     {
         auto* P = NewParameters<FGtaoLowHalfUpsamplePS>(GraphBuilder, Frame, ao_full);
         P->depth_tex = depth;
@@ -128,7 +137,7 @@ void FGtaoLowHalfViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Gra
         P->ao_tex = ao_blurred;
         AddSsaoPass<FGtaoLowHalfUpsamplePS>(GraphBuilder, ShaderMap, TEXT("ssaogen.upsample"), P, ao_full);
     }
-    // Pass 5: composite
+    // Pass 6: composite
     {
         auto* P = NewParameters<FGtaoLowHalfCompositePS>(GraphBuilder, Frame, final);
         P->color_tex = color;

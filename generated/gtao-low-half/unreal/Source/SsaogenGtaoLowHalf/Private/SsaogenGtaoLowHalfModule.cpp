@@ -18,6 +18,7 @@ IMPLEMENT_GLOBAL_SHADER(FGtaoLowHalfFullscreenVS, "/Plugin/SsaogenGtaoLowHalf/Gt
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowHalfDownsampleDepthPS, "/Plugin/SsaogenGtaoLowHalf/GtaoLowHalf.usf", "MainPS_DownsampleDepth", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowHalfDownsampleNormalPS, "/Plugin/SsaogenGtaoLowHalf/GtaoLowHalf.usf", "MainPS_DownsampleNormal", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowHalfAOPS, "/Plugin/SsaogenGtaoLowHalf/GtaoLowHalf.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FGtaoLowHalfBlurRowsPS, "/Plugin/SsaogenGtaoLowHalf/GtaoLowHalf.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowHalfBlurPS, "/Plugin/SsaogenGtaoLowHalf/GtaoLowHalf.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowHalfUpsamplePS, "/Plugin/SsaogenGtaoLowHalf/GtaoLowHalf.usf", "MainPS_Upsample", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowHalfCompositePS, "/Plugin/SsaogenGtaoLowHalf/GtaoLowHalf.usf", "MainPS_Composite", SF_Pixel);

@@ -18,6 +18,7 @@ IMPLEMENT_GLOBAL_SHADER(FGtaoLowQuarterFullscreenVS, "/Plugin/SsaogenGtaoLowQuar
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowQuarterDownsampleDepthPS, "/Plugin/SsaogenGtaoLowQuarter/GtaoLowQuarter.usf", "MainPS_DownsampleDepth", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowQuarterDownsampleNormalPS, "/Plugin/SsaogenGtaoLowQuarter/GtaoLowQuarter.usf", "MainPS_DownsampleNormal", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowQuarterAOPS, "/Plugin/SsaogenGtaoLowQuarter/GtaoLowQuarter.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FGtaoLowQuarterBlurRowsPS, "/Plugin/SsaogenGtaoLowQuarter/GtaoLowQuarter.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowQuarterBlurPS, "/Plugin/SsaogenGtaoLowQuarter/GtaoLowQuarter.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowQuarterUpsamplePS, "/Plugin/SsaogenGtaoLowQuarter/GtaoLowQuarter.usf", "MainPS_Upsample", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowQuarterCompositePS, "/Plugin/SsaogenGtaoLowQuarter/GtaoLowQuarter.usf", "MainPS_Composite", SF_Pixel);

@@ -16,6 +16,7 @@
 // the same fullscreen triangle (the pixel shaders read only SV_Position).
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowFullscreenVS, "/Plugin/SsaogenGtaoLow/GtaoLow.usf", "MainVS", SF_Vertex);
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowAOPS, "/Plugin/SsaogenGtaoLow/GtaoLow.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FGtaoLowBlurRowsPS, "/Plugin/SsaogenGtaoLow/GtaoLow.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowBlurPS, "/Plugin/SsaogenGtaoLow/GtaoLow.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowCompositePS, "/Plugin/SsaogenGtaoLow/GtaoLow.usf", "MainPS_Composite", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoLowDecodeNormalPS, "/Plugin/SsaogenGtaoLow/GtaoLowEngine.usf", "MainPS_DecodeNormal", SF_Pixel);

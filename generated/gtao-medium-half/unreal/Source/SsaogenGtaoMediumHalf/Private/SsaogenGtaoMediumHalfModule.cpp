@@ -18,6 +18,7 @@ IMPLEMENT_GLOBAL_SHADER(FGtaoMediumHalfFullscreenVS, "/Plugin/SsaogenGtaoMediumH
 IMPLEMENT_GLOBAL_SHADER(FGtaoMediumHalfDownsampleDepthPS, "/Plugin/SsaogenGtaoMediumHalf/GtaoMediumHalf.usf", "MainPS_DownsampleDepth", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoMediumHalfDownsampleNormalPS, "/Plugin/SsaogenGtaoMediumHalf/GtaoMediumHalf.usf", "MainPS_DownsampleNormal", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoMediumHalfAOPS, "/Plugin/SsaogenGtaoMediumHalf/GtaoMediumHalf.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FGtaoMediumHalfBlurRowsPS, "/Plugin/SsaogenGtaoMediumHalf/GtaoMediumHalf.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoMediumHalfBlurPS, "/Plugin/SsaogenGtaoMediumHalf/GtaoMediumHalf.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoMediumHalfUpsamplePS, "/Plugin/SsaogenGtaoMediumHalf/GtaoMediumHalf.usf", "MainPS_Upsample", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoMediumHalfCompositePS, "/Plugin/SsaogenGtaoMediumHalf/GtaoMediumHalf.usf", "MainPS_Composite", SF_Pixel);

@@ -16,6 +16,7 @@
 // the same fullscreen triangle (the pixel shaders read only SV_Position).
 IMPLEMENT_GLOBAL_SHADER(FGtaoMediumFullscreenVS, "/Plugin/SsaogenGtaoMedium/GtaoMedium.usf", "MainVS", SF_Vertex);
 IMPLEMENT_GLOBAL_SHADER(FGtaoMediumAOPS, "/Plugin/SsaogenGtaoMedium/GtaoMedium.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FGtaoMediumBlurRowsPS, "/Plugin/SsaogenGtaoMedium/GtaoMedium.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoMediumBlurPS, "/Plugin/SsaogenGtaoMedium/GtaoMedium.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoMediumCompositePS, "/Plugin/SsaogenGtaoMedium/GtaoMedium.usf", "MainPS_Composite", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoMediumDecodeNormalPS, "/Plugin/SsaogenGtaoMedium/GtaoMediumEngine.usf", "MainPS_DecodeNormal", SF_Pixel);

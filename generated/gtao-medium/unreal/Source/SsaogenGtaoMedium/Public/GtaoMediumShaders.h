@@ -59,6 +59,32 @@ public:
     }
 };
 
+// Pass `blur_rows`: writes ao_rows (PF_G32R32F, w x h).
+class FGtaoMediumBlurRowsPS : public FGlobalShader
+{
+public:
+    DECLARE_GLOBAL_SHADER(FGtaoMediumBlurRowsPS);
+    SHADER_USE_PARAMETER_STRUCT(FGtaoMediumBlurRowsPS, FGlobalShader);
+
+    BEGIN_SHADER_PARAMETER_STRUCT(FParameters, )
+        SHADER_PARAMETER(FMatrix44f, proj)
+        SHADER_PARAMETER(FMatrix44f, inv_proj)
+        SHADER_PARAMETER(float, radius)
+        SHADER_PARAMETER(float, radius_multiplier)
+        SHADER_PARAMETER(float, falloff_range)
+        SHADER_PARAMETER(float, sample_distribution_power)
+        SHADER_PARAMETER(float, final_value_power)
+        SHADER_PARAMETER_RDG_TEXTURE(Texture2D, depth_tex) // depth
+        SHADER_PARAMETER_RDG_TEXTURE(Texture2D, ao_tex) // ao_raw
+        RENDER_TARGET_BINDING_SLOTS()
+    END_SHADER_PARAMETER_STRUCT()
+
+    static bool ShouldCompilePermutation(const FGlobalShaderPermutationParameters& Parameters)
+    {
+        return IsFeatureLevelSupported(Parameters.Platform, ERHIFeatureLevel::SM5);
+    }
+};
+
 // Pass `blur`: writes ao_blurred (PF_G32R32F, w x h).
 class FGtaoMediumBlurPS : public FGlobalShader
 {
@@ -76,6 +102,7 @@ public:
         SHADER_PARAMETER(float, final_value_power)
         SHADER_PARAMETER_RDG_TEXTURE(Texture2D, depth_tex) // depth
         SHADER_PARAMETER_RDG_TEXTURE(Texture2D, ao_tex) // ao_raw
+        SHADER_PARAMETER_RDG_TEXTURE(Texture2D, ao_rows_tex) // ao_rows
         RENDER_TARGET_BINDING_SLOTS()
     END_SHADER_PARAMETER_STRUCT()
 

@@ -16,6 +16,7 @@
 // the same fullscreen triangle (the pixel shaders read only SV_Position).
 IMPLEMENT_GLOBAL_SHADER(FGtaoUltraFullscreenVS, "/Plugin/SsaogenGtaoUltra/GtaoUltra.usf", "MainVS", SF_Vertex);
 IMPLEMENT_GLOBAL_SHADER(FGtaoUltraAOPS, "/Plugin/SsaogenGtaoUltra/GtaoUltra.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FGtaoUltraBlurRowsPS, "/Plugin/SsaogenGtaoUltra/GtaoUltra.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoUltraBlurPS, "/Plugin/SsaogenGtaoUltra/GtaoUltra.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoUltraCompositePS, "/Plugin/SsaogenGtaoUltra/GtaoUltra.usf", "MainPS_Composite", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FGtaoUltraDecodeNormalPS, "/Plugin/SsaogenGtaoUltra/GtaoUltraEngine.usf", "MainPS_DecodeNormal", SF_Pixel);

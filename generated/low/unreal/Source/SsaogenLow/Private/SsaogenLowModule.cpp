@@ -16,6 +16,7 @@
 // the same fullscreen triangle (the pixel shaders read only SV_Position).
 IMPLEMENT_GLOBAL_SHADER(FLowFullscreenVS, "/Plugin/SsaogenLow/Low.usf", "MainVS", SF_Vertex);
 IMPLEMENT_GLOBAL_SHADER(FLowAOPS, "/Plugin/SsaogenLow/Low.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FLowBlurRowsPS, "/Plugin/SsaogenLow/Low.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FLowBlurPS, "/Plugin/SsaogenLow/Low.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FLowCompositePS, "/Plugin/SsaogenLow/Low.usf", "MainPS_Composite", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FLowDecodeNormalPS, "/Plugin/SsaogenLow/LowEngine.usf", "MainPS_DecodeNormal", SF_Pixel);

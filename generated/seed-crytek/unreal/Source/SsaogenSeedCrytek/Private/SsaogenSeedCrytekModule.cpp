@@ -16,6 +16,7 @@
 // the same fullscreen triangle (the pixel shaders read only SV_Position).
 IMPLEMENT_GLOBAL_SHADER(FSeedCrytekFullscreenVS, "/Plugin/SsaogenSeedCrytek/SeedCrytek.usf", "MainVS", SF_Vertex);
 IMPLEMENT_GLOBAL_SHADER(FSeedCrytekAOPS, "/Plugin/SsaogenSeedCrytek/SeedCrytek.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FSeedCrytekBlurRowsPS, "/Plugin/SsaogenSeedCrytek/SeedCrytek.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FSeedCrytekBlurPS, "/Plugin/SsaogenSeedCrytek/SeedCrytek.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FSeedCrytekCompositePS, "/Plugin/SsaogenSeedCrytek/SeedCrytek.usf", "MainPS_Composite", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FSeedCrytekDecodeNormalPS, "/Plugin/SsaogenSeedCrytek/SeedCrytekEngine.usf", "MainPS_DecodeNormal", SF_Pixel);

@@ -16,6 +16,7 @@
 // the same fullscreen triangle (the pixel shaders read only SV_Position).
 IMPLEMENT_GLOBAL_SHADER(FSeedHemisphereFullscreenVS, "/Plugin/SsaogenSeedHemisphere/SeedHemisphere.usf", "MainVS", SF_Vertex);
 IMPLEMENT_GLOBAL_SHADER(FSeedHemisphereAOPS, "/Plugin/SsaogenSeedHemisphere/SeedHemisphere.usf", "MainPS_AO", SF_Pixel);
+IMPLEMENT_GLOBAL_SHADER(FSeedHemisphereBlurRowsPS, "/Plugin/SsaogenSeedHemisphere/SeedHemisphere.usf", "MainPS_BlurRows", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FSeedHemisphereBlurPS, "/Plugin/SsaogenSeedHemisphere/SeedHemisphere.usf", "MainPS_Blur", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FSeedHemisphereCompositePS, "/Plugin/SsaogenSeedHemisphere/SeedHemisphere.usf", "MainPS_Composite", SF_Pixel);
 IMPLEMENT_GLOBAL_SHADER(FSeedHemisphereDecodeNormalPS, "/Plugin/SsaogenSeedHemisphere/SeedHemisphereEngine.usf", "MainPS_DecodeNormal", SF_Pixel);

@@ -55,6 +55,28 @@ public:
     }
 };
 
+// Pass `blur_rows`: writes ao_rows (PF_G32R32F, w x h).
+class FSeedHemisphereBlurRowsPS : public FGlobalShader
+{
+public:
+    DECLARE_GLOBAL_SHADER(FSeedHemisphereBlurRowsPS);
+    SHADER_USE_PARAMETER_STRUCT(FSeedHemisphereBlurRowsPS, FGlobalShader);
+
+    BEGIN_SHADER_PARAMETER_STRUCT(FParameters, )
+        SHADER_PARAMETER(FMatrix44f, proj)
+        SHADER_PARAMETER(FMatrix44f, inv_proj)
+        SHADER_PARAMETER(float, radius)
+        SHADER_PARAMETER_RDG_TEXTURE(Texture2D, depth_tex) // depth
+        SHADER_PARAMETER_RDG_TEXTURE(Texture2D, ao_tex) // ao_raw
+        RENDER_TARGET_BINDING_SLOTS()
+    END_SHADER_PARAMETER_STRUCT()
+
+    static bool ShouldCompilePermutation(const FGlobalShaderPermutationParameters& Parameters)
+    {
+        return IsFeatureLevelSupported(Parameters.Platform, ERHIFeatureLevel::SM5);
+    }
+};
+
 // Pass `blur`: writes ao_blurred (PF_G32R32F, w x h).
 class FSeedHemisphereBlurPS : public FGlobalShader
 {
@@ -68,6 +90,7 @@ public:
         SHADER_PARAMETER(float, radius)
         SHADER_PARAMETER_RDG_TEXTURE(Texture2D, depth_tex) // depth
         SHADER_PARAMETER_RDG_TEXTURE(Texture2D, ao_tex) // ao_raw
+        SHADER_PARAMETER_RDG_TEXTURE(Texture2D, ao_rows_tex) // ao_rows
         RENDER_TARGET_BINDING_SLOTS()
     END_SHADER_PARAMETER_STRUCT()
 
