@@ -155,11 +155,10 @@ const GRAZING: f32 = 1e-6;
 fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p: vec3<f32>, n: vec3<f32>) -> vec3<f32> {
     let dir = b - a;
     let denom = dot(dir, n);
-    // Grazing rays (nearly parallel to the plane): keep the tap at the centre's depth.
-    if !(abs(denom) > GRAZING * length(dir)) {
-        return vec3<f32>(a.xy * (p.z / a.z), p.z);
-    }
-    return a + dir * (dot(p - a, n) / denom);
+    // Grazing rays (nearly parallel to the plane): keep the tap at the centre's depth. Selects,
+    // not branches (see horizon_sample).
+    let grazing = !(abs(denom) > GRAZING * length(dir));
+    return select(a + dir * (dot(p - a, n) / denom), vec3<f32>(a.xy * (p.z / a.z), p.z), grazing);
 }
 
 // The scene point a tap sees: where its view ray (through the pixel-space point `pixel`, which
@@ -189,10 +188,8 @@ fn surface_at(pixel: vec2<f32>, size: vec2<f32>, k: vec3<f32>, texel_centre: vec
 // texel: the texel says nothing about that ray (see surface_at).
 fn surface_on_ray(a: vec3<f32>, b: vec3<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec4<f32> {
     let on_ray = ray_meets_plane(a, b, texel_centre, texel_normal);
-    if !(distance(on_ray, texel_centre) <= abs(texel_centre.z)) {
-        return vec4<f32>(texel_centre, 0.0);
-    }
-    return vec4<f32>(on_ray, 1.0);
+    let near = distance(on_ray, texel_centre) <= abs(texel_centre.z);
+    return select(vec4<f32>(texel_centre, 0.0), vec4<f32>(on_ray, 1.0), near);
 }
 
 fn add_gathered(a: Gathered, b: Gathered) -> Gathered {

@@ -290,11 +290,6 @@ float load_depth(int2 px)
     return _e3.x;
 }
 
-bool is_sky(float depth)
-{
-    return !((depth > 0.0));
-}
-
 float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
@@ -303,9 +298,9 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
     return (h_1.xyz / (h_1.w).xxx);
 }
 
-float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+float3 view_position(float2 pixel_3, float depth, float2 size_2)
 {
-    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    const float3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -350,32 +345,30 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
     float3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return float3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? float4(_e4, 1.0) : float4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1)
+{
+    return !((depth_1 > 0.0));
 }
 
 float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
 {
     const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    const float3 _e10 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e11 = load_normal(t);
+    const float4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    const bool _e17 = is_sky(_e4);
+    return (_e17 ? (0.0).xxxx : _e14);
 }
 
 float bitmask_position(float3 d, float3 view_vec_1, float3 ortho_unit, float side, BitmaskSlice s_2)

@@ -197,10 +197,6 @@ fn load_depth(px: vec2<i32>) -> f32 {
     return _e3.x;
 }
 
-fn is_sky(depth: f32) -> bool {
-    return !((depth > 0f));
-}
-
 fn unproject(pixel_2: vec2<f32>, ndc_z: f32, size_1: vec2<f32>) -> vec3<f32> {
     let ndc = vec2<f32>((((pixel_2.x / size_1.x) * 2f) - 1f), (NDC_Y_SIGN * (1f - ((pixel_2.y / size_1.y) * 2f))));
     let _e22 = params.inv_proj;
@@ -208,8 +204,8 @@ fn unproject(pixel_2: vec2<f32>, ndc_z: f32, size_1: vec2<f32>) -> vec3<f32> {
     return (h_1.xyz / vec3(h_1.w));
 }
 
-fn view_position(pixel_3: vec2<f32>, depth_1: f32, size_2: vec2<f32>) -> vec3<f32> {
-    let _e3 = unproject(pixel_3, depth_1, size_2);
+fn view_position(pixel_3: vec2<f32>, depth: f32, size_2: vec2<f32>) -> vec3<f32> {
+    let _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -248,30 +244,27 @@ fn load_normal(px_1: vec2<i32>) -> vec3<f32> {
 fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p: vec3<f32>, n_2: vec3<f32>) -> vec3<f32> {
     let dir_1 = (b - a);
     let denom = dot(dir_1, n_2);
-    if !((abs(denom) > (GRAZING * length(dir_1)))) {
-        return vec3<f32>((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    let grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return select((a + (dir_1 * (dot((p - a), n_2) / denom))), vec3<f32>((a.xy * (p.z / a.z)), p.z), grazing);
 }
 
 fn surface_on_ray(a_1: vec3<f32>, b_1: vec3<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec4<f32> {
     let _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if !((distance(_e4, texel_centre) <= abs(texel_centre.z))) {
-        return vec4<f32>(texel_centre, 0f);
-    }
-    return vec4<f32>(_e4, 1f);
+    let near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return select(vec4<f32>(texel_centre, 0f), vec4<f32>(_e4, 1f), near);
+}
+
+fn is_sky(depth_1: f32) -> bool {
+    return !((depth_1 > 0f));
 }
 
 fn slice_surface(t: vec2<i32>, pixel_4: vec2<f32>, ray: ViewRay, size_3: vec2<i32>) -> vec4<f32> {
     let _e4 = load_depth(t);
-    let _e5 = is_sky(_e4);
-    if _e5 {
-        return vec4(0f);
-    }
-    let _e13 = view_position((vec2<f32>(t) + vec2(0.5f)), _e4, vec2<f32>(size_3));
-    let _e14 = load_normal(t);
-    let _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    let _e10 = view_position((vec2<f32>(t) + vec2(0.5f)), _e4, vec2<f32>(size_3));
+    let _e11 = load_normal(t);
+    let _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    let _e17 = is_sky(_e4);
+    return select(_e14, vec4(0f), _e17);
 }
 
 fn bitmask_position(d: vec3<f32>, view_vec_1: vec3<f32>, ortho_unit: vec3<f32>, side: f32, s_2: BitmaskSlice) -> f32 {

@@ -183,10 +183,6 @@ float load_depth(ivec2 px) {
     return _e3.x;
 }
 
-bool is_sky(float depth) {
-    return !((depth > 0.0));
-}
-
 vec3 unproject(vec2 pixel_2, float ndc_z, vec2 size_1) {
     vec2 ndc = vec2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
     mat4x4 _e22 = _group_0_binding_0_fs.inv_proj;
@@ -194,8 +190,8 @@ vec3 unproject(vec2 pixel_2, float ndc_z, vec2 size_1) {
     return (h_1.xyz / vec3(h_1.w));
 }
 
-vec3 view_position(vec2 pixel_3, float depth_1, vec2 size_2) {
-    vec3 _e3 = unproject(pixel_3, depth_1, size_2);
+vec3 view_position(vec2 pixel_3, float depth, vec2 size_2) {
+    vec3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -234,30 +230,27 @@ vec3 load_normal(ivec2 px_1) {
 vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p, vec3 n_2) {
     vec3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return vec3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? vec3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
     vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return vec4(texel_centre, 0.0);
-    }
-    return vec4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? vec4(_e4, 1.0) : vec4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1) {
+    return !((depth_1 > 0.0));
 }
 
 vec4 slice_surface(ivec2 t, vec2 pixel_4, ViewRay ray, ivec2 size_3) {
     float _e4 = load_depth(t);
-    bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return vec4(0.0);
-    }
-    vec3 _e13 = view_position((vec2(t) + vec2(0.5)), _e4, vec2(size_3));
-    vec3 _e14 = load_normal(t);
-    vec4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    vec3 _e10 = view_position((vec2(t) + vec2(0.5)), _e4, vec2(size_3));
+    vec3 _e11 = load_normal(t);
+    vec4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    bool _e17 = is_sky(_e4);
+    return (_e17 ? vec4(0.0) : _e14);
 }
 
 float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, BitmaskSlice s_2) {

@@ -194,25 +194,30 @@ vec3 bleed_term(vec3 p, vec3 n, vec3 s, ivec2 t_1) {
 }
 
 HorizonSample horizon_sample(vec2 pixel_3, ViewRay ray_1, ivec2 size_2, vec3 p_1, vec3 n_1, vec3 view_vec_1, float low, float falloff_mul, float falloff_add) {
+    bool local_7 = false;
+    bool local_8 = false;
     bool _e9 = sample_is_finite(pixel_3);
-    if (!(_e9)) {
-        return HorizonSample(low, vec3(0.0));
-    }
-    ivec2 _e14 = sample_texel(pixel_3, size_2);
-    vec4 _e15 = slice_surface(_e14, pixel_3, ray_1, size_2);
-    if ((_e15.w == 0.0)) {
-        return HorizonSample(low, vec3(0.0));
-    }
-    vec3 s_3 = _e15.xyz;
+    ivec2 _e13 = sample_texel((_e9 ? pixel_3 : vec2(0.0)), size_2);
+    vec4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
+    vec3 s_3 = _e14.xyz;
     vec3 delta = (s_3 - p_1);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_1.z)))))) {
-        return HorizonSample(low, vec3(0.0));
+    if (_e9) {
+        local_7 = (_e14.w != 0.0);
+    } else {
+        local_7 = false;
     }
+    bool _e24 = local_7;
+    if (_e24) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1.0, 1.0), weight);
-    vec3 _e48 = bleed_term(p_1, n_1, s_3, _e14);
-    return HorizonSample(cos_h, (_e48 * weight));
+    vec3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
+    return HorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : vec3(0.0)));
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1) {
@@ -367,13 +372,13 @@ ivec2 gbuffer_size() {
 }
 
 bool in_image(ivec2 px, ivec2 size_3) {
-    bool local_7 = false;
+    bool local_9 = false;
     if (all(greaterThanEqual(px, ivec2(0)))) {
-        local_7 = all(lessThan(px, size_3));
+        local_9 = all(lessThan(px, size_3));
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e11 = local_7;
+    bool _e11 = local_9;
     return _e11;
 }
 
@@ -416,10 +421,8 @@ float pixels_per_unit(vec3 p_2, vec2 size_5) {
 vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_3, vec3 n_3) {
     vec3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
-    if (!((abs(denom_1) > (GRAZING * length(dir_2))))) {
-        return vec3((a.xy * (p_3.z / a.z)), p_3.z);
-    }
-    return (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1)));
+    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
+    return (grazing ? vec3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
 }
 
 vec3 view_position(vec2 pixel_5, float depth, vec2 size_6) {
@@ -452,13 +455,13 @@ float depth_of_point(vec3 q_1) {
 }
 
 bool depth_in_view(float depth_2) {
-    bool local_8 = false;
+    bool local_10 = false;
     if ((depth_2 > 0.0)) {
-        local_8 = (depth_2 <= 1.0);
+        local_10 = (depth_2 <= 1.0);
     } else {
-        local_8 = false;
+        local_10 = false;
     }
-    bool _e8 = local_8;
+    bool _e8 = local_10;
     return _e8;
 }
 
@@ -536,13 +539,13 @@ SliceSetup slice_setup(ivec2 px_6, ivec2 size_8, vec3 p_5, vec3 n_6) {
 }
 
 bool slices_reach(SliceSetup g_7) {
-    bool local_9 = false;
+    bool local_11 = false;
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_9 = (g_7.radius_px < 1e30);
+        local_11 = (g_7.radius_px < 1e30);
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    bool _e10 = local_9;
+    bool _e10 = local_11;
     return _e10;
 }
 
@@ -599,8 +602,8 @@ int downsample_choice(ivec2 h_3) {
     int best = 0;
     float best_depth = 0.0;
     int i_2 = 1;
-    bool local_10 = false;
-    bool local_11 = false;
+    bool local_12 = false;
+    bool local_13 = false;
     bool nearest = (((h_3.x + h_3.y) & 1) == 0);
     ivec2 _e11 = block_texel(h_3, 0);
     float _e12 = load_depth(_e11);
@@ -631,16 +634,16 @@ int downsample_choice(ivec2 h_3) {
                 float _e31 = best_depth;
                 bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_11 = closer;
+                    local_13 = closer;
                 } else {
-                    local_11 = true;
+                    local_13 = true;
                 }
-                bool _e37 = local_11;
-                local_10 = _e37;
+                bool _e37 = local_13;
+                local_12 = _e37;
             } else {
-                local_10 = false;
+                local_12 = false;
             }
-            bool _e39 = local_10;
+            bool _e39 = local_12;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;

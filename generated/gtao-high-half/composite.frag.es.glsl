@@ -256,13 +256,13 @@ ivec2 pixel_of(vec4 frag_coord_8) {
 }
 
 bool in_image(ivec2 px, ivec2 size_3) {
-    bool local_7 = false;
+    bool local_9 = false;
     if (all(greaterThanEqual(px, ivec2(0)))) {
-        local_7 = all(lessThan(px, size_3));
+        local_9 = all(lessThan(px, size_3));
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e11 = local_7;
+    bool _e11 = local_9;
     return _e11;
 }
 
@@ -280,10 +280,8 @@ vec3 unit_normal(vec3 n_2) {
 vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_3, vec3 n_3) {
     vec3 dir_1 = (b - a);
     float denom = dot(dir_1, n_3);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return vec3((a.xy * (p_3.z / a.z)), p_3.z);
-    }
-    return (a + (dir_1 * (dot((p_3 - a), n_3) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? vec3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_1 * (dot((p_3 - a), n_3) / denom))));
 }
 
 Gathered add_gathered(Gathered a_1, Gathered b_1) {
@@ -299,13 +297,13 @@ bool is_sky(float depth_1) {
 }
 
 bool depth_in_view(float depth_2) {
-    bool local_8 = false;
+    bool local_10 = false;
     if ((depth_2 > 0.0)) {
-        local_8 = (depth_2 <= 1.0);
+        local_10 = (depth_2 <= 1.0);
     } else {
-        local_8 = false;
+        local_10 = false;
     }
-    bool _e8 = local_8;
+    bool _e8 = local_10;
     return _e8;
 }
 
@@ -340,13 +338,13 @@ float noise_jitter(ivec2 px_5) {
 }
 
 bool slices_reach(SliceSetup g_7) {
-    bool local_9 = false;
+    bool local_11 = false;
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_9 = (g_7.radius_px < 1e30);
+        local_11 = (g_7.radius_px < 1e30);
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    bool _e10 = local_9;
+    bool _e10 = local_11;
     return _e10;
 }
 

@@ -266,13 +266,13 @@ ivec2 gbuffer_size() {
 }
 
 bool in_image(ivec2 px, ivec2 size_3) {
-    bool local_7 = false;
+    bool local_9 = false;
     if (all(greaterThanEqual(px, ivec2(0)))) {
-        local_7 = all(lessThan(px, size_3));
+        local_9 = all(lessThan(px, size_3));
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e11 = local_7;
+    bool _e11 = local_9;
     return _e11;
 }
 
@@ -310,10 +310,8 @@ float pixels_per_unit(vec3 p_2, vec2 size_5) {
 vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_3, vec3 n_3) {
     vec3 dir_1 = (b - a);
     float denom = dot(dir_1, n_3);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return vec3((a.xy * (p_3.z / a.z)), p_3.z);
-    }
-    return (a + (dir_1 * (dot((p_3 - a), n_3) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? vec3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_1 * (dot((p_3 - a), n_3) / denom))));
 }
 
 vec3 view_position(vec2 pixel_5, float depth, vec2 size_6) {
@@ -346,13 +344,13 @@ float depth_of_point(vec3 q_1) {
 }
 
 bool depth_in_view(float depth_2) {
-    bool local_8 = false;
+    bool local_10 = false;
     if ((depth_2 > 0.0)) {
-        local_8 = (depth_2 <= 1.0);
+        local_10 = (depth_2 <= 1.0);
     } else {
-        local_8 = false;
+        local_10 = false;
     }
-    bool _e8 = local_8;
+    bool _e8 = local_10;
     return _e8;
 }
 
@@ -430,13 +428,13 @@ SliceSetup slice_setup(ivec2 px_6, ivec2 size_8, vec3 p_5, vec3 n_6) {
 }
 
 bool slices_reach(SliceSetup g_7) {
-    bool local_9 = false;
+    bool local_11 = false;
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_9 = (g_7.radius_px < 1e30);
+        local_11 = (g_7.radius_px < 1e30);
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    bool _e10 = local_9;
+    bool _e10 = local_11;
     return _e10;
 }
 

@@ -215,25 +215,31 @@ fn bleed_term(p: vec3<f32>, n: vec3<f32>, s: vec3<f32>, t_1: vec2<i32>) -> vec3<
 }
 
 fn horizon_sample(pixel_3: vec2<f32>, ray_1: ViewRay, size_2: vec2<i32>, p_1: vec3<f32>, n_1: vec3<f32>, view_vec_1: vec3<f32>, low: f32, falloff_mul: f32, falloff_add: f32) -> HorizonSample {
+    var local_7: bool;
+    var local_8: bool;
+
     let _e9 = sample_is_finite(pixel_3);
-    if !(_e9) {
-        return HorizonSample(low, vec3(0f));
-    }
-    let _e14 = sample_texel(pixel_3, size_2);
-    let _e15 = slice_surface(_e14, pixel_3, ray_1, size_2);
-    if (_e15.w == 0f) {
-        return HorizonSample(low, vec3(0f));
-    }
-    let s_3 = _e15.xyz;
+    let _e13 = sample_texel(select(vec2(0f), pixel_3, _e9), size_2);
+    let _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
+    let s_3 = _e14.xyz;
     let delta = (s_3 - p_1);
     let dist = length(delta);
-    if !((dist > (0.000000000000000000000000000001f * max(1f, abs(p_1.z))))) {
-        return HorizonSample(low, vec3(0f));
+    if _e9 {
+        local_7 = (_e14.w != 0f);
+    } else {
+        local_7 = false;
     }
+    let _e24 = local_7;
+    if _e24 {
+        local_8 = (dist > (0.000000000000000000000000000001f * max(1f, abs(p_1.z))));
+    } else {
+        local_8 = false;
+    }
+    let seen = local_8;
     let weight = clamp(((dist * falloff_mul) + falloff_add), 0f, 1f);
     let cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1f, 1f), weight);
-    let _e48 = bleed_term(p_1, n_1, s_3, _e14);
-    return HorizonSample(cos_h, (_e48 * weight));
+    let _e51 = bleed_term(p_1, n_1, s_3, _e13);
+    return HorizonSample(select(low, cos_h, seen), select(vec3(0f), (_e51 * weight), seen));
 }
 
 fn sample_ray(g_2: SliceSetup, d: SliceDirection, s_1: f32) -> ViewRay {
@@ -391,14 +397,14 @@ fn gbuffer_size() -> vec2<i32> {
 }
 
 fn in_image(px: vec2<i32>, size_3: vec2<i32>) -> bool {
-    var local_7: bool;
+    var local_9: bool;
 
     if all((px >= vec2(0i))) {
-        local_7 = all((px < size_3));
+        local_9 = all((px < size_3));
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    let _e11 = local_7;
+    let _e11 = local_9;
     return _e11;
 }
 
@@ -441,10 +447,8 @@ fn pixels_per_unit(p_2: vec3<f32>, size_5: vec2<f32>) -> f32 {
 fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p_3: vec3<f32>, n_3: vec3<f32>) -> vec3<f32> {
     let dir_2 = (b - a);
     let denom_1 = dot(dir_2, n_3);
-    if !((abs(denom_1) > (GRAZING * length(dir_2)))) {
-        return vec3<f32>((a.xy * (p_3.z / a.z)), p_3.z);
-    }
-    return (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1)));
+    let grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
+    return select((a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))), vec3<f32>((a.xy * (p_3.z / a.z)), p_3.z), grazing);
 }
 
 fn view_position(pixel_5: vec2<f32>, depth: f32, size_6: vec2<f32>) -> vec3<f32> {
@@ -477,14 +481,14 @@ fn depth_of_point(q_1: vec3<f32>) -> f32 {
 }
 
 fn depth_in_view(depth_2: f32) -> bool {
-    var local_8: bool;
+    var local_10: bool;
 
     if (depth_2 > 0f) {
-        local_8 = (depth_2 <= 1f);
+        local_10 = (depth_2 <= 1f);
     } else {
-        local_8 = false;
+        local_10 = false;
     }
-    let _e8 = local_8;
+    let _e8 = local_10;
     return _e8;
 }
 
@@ -562,14 +566,14 @@ fn slice_setup(px_6: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_6: vec3<f32
 }
 
 fn slices_reach(g_7: SliceSetup) -> bool {
-    var local_9: bool;
+    var local_11: bool;
 
     if (g_7.radius_px >= PIXEL_TOO_CLOSE) {
-        local_9 = (g_7.radius_px < 1000000000000000000000000000000f);
+        local_11 = (g_7.radius_px < 1000000000000000000000000000000f);
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    let _e10 = local_9;
+    let _e10 = local_11;
     return _e10;
 }
 
@@ -651,8 +655,8 @@ fn downsample_choice(h_3: vec2<i32>) -> i32 {
     var best: i32 = 0i;
     var best_depth: f32;
     var i_2: i32 = 1i;
-    var local_10: bool;
-    var local_11: bool;
+    var local_12: bool;
+    var local_13: bool;
 
     let nearest = (((h_3.x + h_3.y) & 1i) == 0i);
     let _e11 = block_texel(h_3, 0i);
@@ -678,16 +682,16 @@ fn downsample_choice(h_3: vec2<i32>) -> i32 {
                 let _e31 = best_depth;
                 let _e32 = is_sky(_e31);
                 if !(_e32) {
-                    local_11 = closer;
+                    local_13 = closer;
                 } else {
-                    local_11 = true;
+                    local_13 = true;
                 }
-                let _e37 = local_11;
-                local_10 = _e37;
+                let _e37 = local_13;
+                local_12 = _e37;
             } else {
-                local_10 = false;
+                local_12 = false;
             }
-            let _e39 = local_10;
+            let _e39 = local_12;
             if _e39 {
                 let _e40 = i_2;
                 best = _e40;

@@ -268,13 +268,13 @@ ivec2 gbuffer_size() {
 }
 
 bool in_image(ivec2 px, ivec2 size_3) {
-    bool local_7 = false;
+    bool local_9 = false;
     if (all(greaterThanEqual(px, ivec2(0)))) {
-        local_7 = all(lessThan(px, size_3));
+        local_9 = all(lessThan(px, size_3));
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e11 = local_7;
+    bool _e11 = local_9;
     return _e11;
 }
 
@@ -317,10 +317,8 @@ float pixels_per_unit(vec3 p_2, vec2 size_5) {
 vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_3, vec3 n_3) {
     vec3 dir_1 = (b - a);
     float denom = dot(dir_1, n_3);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return vec3((a.xy * (p_3.z / a.z)), p_3.z);
-    }
-    return (a + (dir_1 * (dot((p_3 - a), n_3) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? vec3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_1 * (dot((p_3 - a), n_3) / denom))));
 }
 
 vec3 view_position(vec2 pixel_5, float depth, vec2 size_6) {
@@ -353,13 +351,13 @@ float depth_of_point(vec3 q_1) {
 }
 
 bool depth_in_view(float depth_2) {
-    bool local_8 = false;
+    bool local_10 = false;
     if ((depth_2 > 0.0)) {
-        local_8 = (depth_2 <= 1.0);
+        local_10 = (depth_2 <= 1.0);
     } else {
-        local_8 = false;
+        local_10 = false;
     }
-    bool _e8 = local_8;
+    bool _e8 = local_10;
     return _e8;
 }
 
@@ -437,13 +435,13 @@ SliceSetup slice_setup(ivec2 px_6, ivec2 size_8, vec3 p_5, vec3 n_6) {
 }
 
 bool slices_reach(SliceSetup g_7) {
-    bool local_9 = false;
+    bool local_11 = false;
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_9 = (g_7.radius_px < 1e30);
+        local_11 = (g_7.radius_px < 1e30);
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    bool _e10 = local_9;
+    bool _e10 = local_11;
     return _e10;
 }
 
@@ -489,8 +487,8 @@ int downsample_choice(ivec2 h_3) {
     int best = 0;
     float best_depth = 0.0;
     int i_2 = 1;
-    bool local_10 = false;
-    bool local_11 = false;
+    bool local_12 = false;
+    bool local_13 = false;
     bool nearest = (((h_3.x + h_3.y) & 1) == 0);
     ivec2 _e11 = block_texel(h_3, 0);
     float _e12 = load_depth(_e11);
@@ -521,16 +519,16 @@ int downsample_choice(ivec2 h_3) {
                 float _e31 = best_depth;
                 bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_11 = closer;
+                    local_13 = closer;
                 } else {
-                    local_11 = true;
+                    local_13 = true;
                 }
-                bool _e37 = local_11;
-                local_10 = _e37;
+                bool _e37 = local_13;
+                local_12 = _e37;
             } else {
-                local_10 = false;
+                local_12 = false;
             }
-            bool _e39 = local_10;
+            bool _e39 = local_12;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;

@@ -184,25 +184,30 @@ vec3 bleed_term(vec3 p, vec3 n, vec3 s, ivec2 t_1) {
 }
 
 HorizonSample horizon_sample(vec2 pixel_3, ViewRay ray_1, ivec2 size_2, vec3 p_1, vec3 n_1, vec3 view_vec_1, float low, float falloff_mul, float falloff_add) {
+    bool local_6 = false;
+    bool local_7 = false;
     bool _e9 = sample_is_finite(pixel_3);
-    if (!(_e9)) {
-        return HorizonSample(low, vec3(0.0));
-    }
-    ivec2 _e14 = sample_texel(pixel_3, size_2);
-    vec4 _e15 = slice_surface(_e14, pixel_3, ray_1, size_2);
-    if ((_e15.w == 0.0)) {
-        return HorizonSample(low, vec3(0.0));
-    }
-    vec3 s_2 = _e15.xyz;
+    ivec2 _e13 = sample_texel((_e9 ? pixel_3 : vec2(0.0)), size_2);
+    vec4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
+    vec3 s_2 = _e14.xyz;
     vec3 delta = (s_2 - p_1);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_1.z)))))) {
-        return HorizonSample(low, vec3(0.0));
+    if (_e9) {
+        local_6 = (_e14.w != 0.0);
+    } else {
+        local_6 = false;
     }
+    bool _e24 = local_6;
+    if (_e24) {
+        local_7 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
+    } else {
+        local_7 = false;
+    }
+    bool seen = local_7;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1.0, 1.0), weight);
-    vec3 _e48 = bleed_term(p_1, n_1, s_2, _e14);
-    return HorizonSample(cos_h, (_e48 * weight));
+    vec3 _e51 = bleed_term(p_1, n_1, s_2, _e13);
+    return HorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : vec3(0.0)));
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1) {
@@ -347,13 +352,13 @@ ivec2 gbuffer_size() {
 }
 
 bool in_image(ivec2 px, ivec2 size_3) {
-    bool local_6 = false;
+    bool local_8 = false;
     if (all(greaterThanEqual(px, ivec2(0)))) {
-        local_6 = all(lessThan(px, size_3));
+        local_8 = all(lessThan(px, size_3));
     } else {
-        local_6 = false;
+        local_8 = false;
     }
-    bool _e11 = local_6;
+    bool _e11 = local_8;
     return _e11;
 }
 
@@ -461,13 +466,13 @@ SliceSetup slice_setup(ivec2 px_5, ivec2 size_7, vec3 p_3, vec3 n_4) {
 }
 
 bool slices_reach(SliceSetup g_7) {
-    bool local_7 = false;
+    bool local_9 = false;
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_7 = (g_7.radius_px < 1e30);
+        local_9 = (g_7.radius_px < 1e30);
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e10 = local_7;
+    bool _e10 = local_9;
     return _e10;
 }
 

@@ -296,29 +296,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_6 = (bool)0;
+    bool local_7 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_3);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_3, size_2);
-    const float4 _e15 = slice_surface(_e14, pixel_3, ray_1, size_2);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_2 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
+    float3 s_2 = _e14.xyz;
     float3 delta = (s_2 - p_1);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_1.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_6 = (_e14.w != 0.0);
+    } else {
+        local_6 = false;
     }
+    bool _e24 = local_6;
+    if (_e24) {
+        local_7 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
+    } else {
+        local_7 = false;
+    }
+    bool seen = local_7;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_1, n_1, s_2, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_1, n_1, s_2, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -516,14 +519,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px, int2 size_3)
 {
-    bool local_6 = (bool)0;
+    bool local_8 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_6 = all((px < size_3));
+        local_8 = all((px < size_3));
     } else {
-        local_6 = false;
+        local_8 = false;
     }
-    bool _e11 = local_6;
+    bool _e11 = local_8;
     return _e11;
 }
 
@@ -666,14 +669,14 @@ SliceSetup slice_setup(int2 px_5, int2 size_7, float3 p_3, float3 n_4)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_7 = (bool)0;
+    bool local_9 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_7 = (g_7.radius_px < 1e30);
+        local_9 = (g_7.radius_px < 1e30);
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e10 = local_7;
+    bool _e10 = local_9;
     return _e10;
 }
 

@@ -197,25 +197,31 @@ fn bleed_term(p: vec3<f32>, n: vec3<f32>, s: vec3<f32>, t_1: vec2<i32>) -> vec3<
 }
 
 fn horizon_sample(pixel_3: vec2<f32>, ray_1: ViewRay, size_2: vec2<i32>, p_1: vec3<f32>, n_1: vec3<f32>, view_vec_1: vec3<f32>, low: f32, falloff_mul: f32, falloff_add: f32) -> HorizonSample {
+    var local_6: bool;
+    var local_7: bool;
+
     let _e9 = sample_is_finite(pixel_3);
-    if !(_e9) {
-        return HorizonSample(low, vec3(0f));
-    }
-    let _e14 = sample_texel(pixel_3, size_2);
-    let _e15 = slice_surface(_e14, pixel_3, ray_1, size_2);
-    if (_e15.w == 0f) {
-        return HorizonSample(low, vec3(0f));
-    }
-    let s_2 = _e15.xyz;
+    let _e13 = sample_texel(select(vec2(0f), pixel_3, _e9), size_2);
+    let _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
+    let s_2 = _e14.xyz;
     let delta = (s_2 - p_1);
     let dist = length(delta);
-    if !((dist > (0.000000000000000000000000000001f * max(1f, abs(p_1.z))))) {
-        return HorizonSample(low, vec3(0f));
+    if _e9 {
+        local_6 = (_e14.w != 0f);
+    } else {
+        local_6 = false;
     }
+    let _e24 = local_6;
+    if _e24 {
+        local_7 = (dist > (0.000000000000000000000000000001f * max(1f, abs(p_1.z))));
+    } else {
+        local_7 = false;
+    }
+    let seen = local_7;
     let weight = clamp(((dist * falloff_mul) + falloff_add), 0f, 1f);
     let cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1f, 1f), weight);
-    let _e48 = bleed_term(p_1, n_1, s_2, _e14);
-    return HorizonSample(cos_h, (_e48 * weight));
+    let _e51 = bleed_term(p_1, n_1, s_2, _e13);
+    return HorizonSample(select(low, cos_h, seen), select(vec3(0f), (_e51 * weight), seen));
 }
 
 fn sample_ray(g_2: SliceSetup, d: SliceDirection, s_1: f32) -> ViewRay {
@@ -363,14 +369,14 @@ fn gbuffer_size() -> vec2<i32> {
 }
 
 fn in_image(px: vec2<i32>, size_3: vec2<i32>) -> bool {
-    var local_6: bool;
+    var local_8: bool;
 
     if all((px >= vec2(0i))) {
-        local_6 = all((px < size_3));
+        local_8 = all((px < size_3));
     } else {
-        local_6 = false;
+        local_8 = false;
     }
-    let _e11 = local_6;
+    let _e11 = local_8;
     return _e11;
 }
 
@@ -478,14 +484,14 @@ fn slice_setup(px_5: vec2<i32>, size_7: vec2<i32>, p_3: vec3<f32>, n_4: vec3<f32
 }
 
 fn slices_reach(g_7: SliceSetup) -> bool {
-    var local_7: bool;
+    var local_9: bool;
 
     if (g_7.radius_px >= PIXEL_TOO_CLOSE) {
-        local_7 = (g_7.radius_px < 1000000000000000000000000000000f);
+        local_9 = (g_7.radius_px < 1000000000000000000000000000000f);
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    let _e10 = local_7;
+    let _e10 = local_9;
     return _e10;
 }
 

@@ -240,13 +240,13 @@ ivec2 gbuffer_size() {
 }
 
 bool in_image(ivec2 px, ivec2 size_3) {
-    bool local_6 = false;
+    bool local_8 = false;
     if (all(greaterThanEqual(px, ivec2(0)))) {
-        local_6 = all(lessThan(px, size_3));
+        local_8 = all(lessThan(px, size_3));
     } else {
-        local_6 = false;
+        local_8 = false;
     }
-    bool _e11 = local_6;
+    bool _e11 = local_8;
     return _e11;
 }
 
@@ -354,13 +354,13 @@ SliceSetup slice_setup(ivec2 px_5, ivec2 size_7, vec3 p_3, vec3 n_4) {
 }
 
 bool slices_reach(SliceSetup g_7) {
-    bool local_7 = false;
+    bool local_9 = false;
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_7 = (g_7.radius_px < 1e30);
+        local_9 = (g_7.radius_px < 1e30);
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e10 = local_7;
+    bool _e10 = local_9;
     return _e10;
 }
 

@@ -151,10 +151,6 @@ ivec2 sample_texel(vec2 pixel_1, ivec2 size) {
     return ivec2(clamp(floor(pixel_1), vec2(0.0), vec2((size - ivec2(1)))));
 }
 
-bool is_sky(float depth) {
-    return !((depth > 0.0));
-}
-
 vec3 unit_normal(vec3 n) {
     float len2_ = dot(n, n);
     if (!((len2_ > 1e-12))) {
@@ -184,18 +180,18 @@ vec3 decode_normal(vec4 texel_2) {
 vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p, vec3 n_2) {
     vec3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return vec3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? vec3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
     vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return vec4(texel_centre, 0.0);
-    }
-    return vec4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? vec4(_e4, 1.0) : vec4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1) {
+    return !((depth_1 > 0.0));
 }
 
 vec3 bleed_term(vec3 p_1, vec3 n_3, vec3 s, ivec2 t_1) {
@@ -298,13 +294,13 @@ ivec2 pixel_of(vec4 frag_coord_7) {
 }
 
 bool in_image(ivec2 px_2, ivec2 size_5) {
-    bool local_1 = false;
+    bool local_3 = false;
     if (all(greaterThanEqual(px_2, ivec2(0)))) {
-        local_1 = all(lessThan(px_2, size_5));
+        local_3 = all(lessThan(px_2, size_5));
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e11 = local_1;
+    bool _e11 = local_3;
     return _e11;
 }
 
@@ -317,13 +313,13 @@ Gathered scale_gathered(Gathered a_3, float s_2) {
 }
 
 bool depth_in_view(float depth_2) {
-    bool local_2 = false;
+    bool local_4 = false;
     if ((depth_2 > 0.0)) {
-        local_2 = (depth_2 <= 1.0);
+        local_4 = (depth_2 <= 1.0);
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e8 = local_2;
+    bool _e8 = local_4;
     return _e8;
 }
 
@@ -343,13 +339,13 @@ float noise_jitter(ivec2 px_5) {
 }
 
 bool slices_reach(SliceSetup g_7) {
-    bool local_3 = false;
+    bool local_5 = false;
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
@@ -386,8 +382,8 @@ vec3 bounced(float visibility_1, ivec2 px_11) {
 }
 
 float fallback_weight(UpsampleTap t_2, float dz_min) {
-    float near = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
 }
 
 void main() {

@@ -144,10 +144,6 @@ ivec2 sample_texel(vec2 pixel_1, ivec2 size) {
     return ivec2(clamp(floor(pixel_1), vec2(0.0), vec2((size - ivec2(1)))));
 }
 
-bool is_sky(float depth) {
-    return !((depth > 0.0));
-}
-
 vec3 unit_normal(vec3 n) {
     float len2_ = dot(n, n);
     if (!((len2_ > 1e-12))) {
@@ -177,18 +173,18 @@ vec3 decode_normal(vec4 texel_1) {
 vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p, vec3 n_2) {
     vec3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return vec3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? vec3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
     vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return vec4(texel_centre, 0.0);
-    }
-    return vec4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? vec4(_e4, 1.0) : vec4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1) {
+    return !((depth_1 > 0.0));
 }
 
 vec3 bleed_term(vec3 p_1, vec3 n_3, vec3 s, ivec2 t_1) {
@@ -285,13 +281,13 @@ ivec2 gbuffer_size() {
 }
 
 bool in_image(ivec2 px_2, ivec2 size_5) {
-    bool local = false;
+    bool local_2 = false;
     if (all(greaterThanEqual(px_2, ivec2(0)))) {
-        local = all(lessThan(px_2, size_5));
+        local_2 = all(lessThan(px_2, size_5));
     } else {
-        local = false;
+        local_2 = false;
     }
-    bool _e11 = local;
+    bool _e11 = local_2;
     return _e11;
 }
 
@@ -307,13 +303,13 @@ float noise_jitter(ivec2 px_4) {
 }
 
 bool slices_reach(SliceSetup g_7) {
-    bool local_1 = false;
+    bool local_3 = false;
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_1 = (g_7.radius_px < 1e30);
+        local_3 = (g_7.radius_px < 1e30);
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e10 = local_1;
+    bool _e10 = local_3;
     return _e10;
 }
 

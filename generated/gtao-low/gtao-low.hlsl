@@ -254,11 +254,6 @@ float load_depth(int2 px)
     return _e3.x;
 }
 
-bool is_sky(float depth)
-{
-    return !((depth > 0.0));
-}
-
 float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
@@ -267,9 +262,9 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
     return (h_1.xyz / (h_1.w).xxx);
 }
 
-float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+float3 view_position(float2 pixel_3, float depth, float2 size_2)
 {
-    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    const float3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -314,32 +309,30 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
     float3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return float3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? float4(_e4, 1.0) : float4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1)
+{
+    return !((depth_1 > 0.0));
 }
 
 float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
 {
     const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    const float3 _e10 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e11 = load_normal(t);
+    const float4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    const bool _e17 = is_sky(_e4);
+    return (_e17 ? (0.0).xxxx : _e14);
 }
 
 float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
@@ -356,29 +349,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local = (bool)0;
+    bool local_1 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_4);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_2 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    float3 s_2 = _e14.xyz;
     float3 delta = (s_2 - p_2);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local = (_e14.w != 0.0);
+    } else {
+        local = false;
     }
+    bool _e24 = local;
+    if (_e24) {
+        local_1 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    } else {
+        local_1 = false;
+    }
+    bool seen = local_1;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_2, n_4, s_2, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_2, n_4, s_2, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -567,14 +563,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px_2, int2 size_5)
 {
-    bool local = (bool)0;
+    bool local_2 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local = all((px_2 < size_5));
+        local_2 = all((px_2 < size_5));
     } else {
-        local = false;
+        local_2 = false;
     }
-    bool _e11 = local;
+    bool _e11 = local_2;
     return _e11;
 }
 
@@ -655,14 +651,14 @@ SliceSetup slice_setup(int2 px_5, int2 size_7, float3 p_4, float3 n_5)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_1 = (bool)0;
+    bool local_3 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_1 = (g_7.radius_px < 1e30);
+        local_3 = (g_7.radius_px < 1e30);
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e10 = local_1;
+    bool _e10 = local_3;
     return _e10;
 }
 

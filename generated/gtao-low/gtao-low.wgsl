@@ -167,10 +167,6 @@ fn load_depth(px: vec2<i32>) -> f32 {
     return _e3.x;
 }
 
-fn is_sky(depth: f32) -> bool {
-    return !((depth > 0f));
-}
-
 fn unproject(pixel_2: vec2<f32>, ndc_z: f32, size_1: vec2<f32>) -> vec3<f32> {
     let ndc = vec2<f32>((((pixel_2.x / size_1.x) * 2f) - 1f), (NDC_Y_SIGN * (1f - ((pixel_2.y / size_1.y) * 2f))));
     let _e22 = params.inv_proj;
@@ -178,8 +174,8 @@ fn unproject(pixel_2: vec2<f32>, ndc_z: f32, size_1: vec2<f32>) -> vec3<f32> {
     return (h_1.xyz / vec3(h_1.w));
 }
 
-fn view_position(pixel_3: vec2<f32>, depth_1: f32, size_2: vec2<f32>) -> vec3<f32> {
-    let _e3 = unproject(pixel_3, depth_1, size_2);
+fn view_position(pixel_3: vec2<f32>, depth: f32, size_2: vec2<f32>) -> vec3<f32> {
+    let _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -218,30 +214,27 @@ fn load_normal(px_1: vec2<i32>) -> vec3<f32> {
 fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p: vec3<f32>, n_2: vec3<f32>) -> vec3<f32> {
     let dir_1 = (b - a);
     let denom = dot(dir_1, n_2);
-    if !((abs(denom) > (GRAZING * length(dir_1)))) {
-        return vec3<f32>((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    let grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return select((a + (dir_1 * (dot((p - a), n_2) / denom))), vec3<f32>((a.xy * (p.z / a.z)), p.z), grazing);
 }
 
 fn surface_on_ray(a_1: vec3<f32>, b_1: vec3<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec4<f32> {
     let _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if !((distance(_e4, texel_centre) <= abs(texel_centre.z))) {
-        return vec4<f32>(texel_centre, 0f);
-    }
-    return vec4<f32>(_e4, 1f);
+    let near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return select(vec4<f32>(texel_centre, 0f), vec4<f32>(_e4, 1f), near);
+}
+
+fn is_sky(depth_1: f32) -> bool {
+    return !((depth_1 > 0f));
 }
 
 fn slice_surface(t: vec2<i32>, pixel_4: vec2<f32>, ray: ViewRay, size_3: vec2<i32>) -> vec4<f32> {
     let _e4 = load_depth(t);
-    let _e5 = is_sky(_e4);
-    if _e5 {
-        return vec4(0f);
-    }
-    let _e13 = view_position((vec2<f32>(t) + vec2(0.5f)), _e4, vec2<f32>(size_3));
-    let _e14 = load_normal(t);
-    let _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    let _e10 = view_position((vec2<f32>(t) + vec2(0.5f)), _e4, vec2<f32>(size_3));
+    let _e11 = load_normal(t);
+    let _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    let _e17 = is_sky(_e4);
+    return select(_e14, vec4(0f), _e17);
 }
 
 fn bleed_term(p_1: vec3<f32>, n_3: vec3<f32>, s: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
@@ -249,25 +242,31 @@ fn bleed_term(p_1: vec3<f32>, n_3: vec3<f32>, s: vec3<f32>, t_1: vec2<i32>) -> v
 }
 
 fn horizon_sample(pixel_5: vec2<f32>, ray_1: ViewRay, size_4: vec2<i32>, p_2: vec3<f32>, n_4: vec3<f32>, view_vec_1: vec3<f32>, low: f32, falloff_mul: f32, falloff_add: f32) -> HorizonSample {
+    var local: bool;
+    var local_1: bool;
+
     let _e9 = sample_is_finite(pixel_5);
-    if !(_e9) {
-        return HorizonSample(low, vec3(0f));
-    }
-    let _e14 = sample_texel(pixel_5, size_4);
-    let _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if (_e15.w == 0f) {
-        return HorizonSample(low, vec3(0f));
-    }
-    let s_2 = _e15.xyz;
+    let _e13 = sample_texel(select(vec2(0f), pixel_5, _e9), size_4);
+    let _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    let s_2 = _e14.xyz;
     let delta = (s_2 - p_2);
     let dist = length(delta);
-    if !((dist > (0.000000000000000000000000000001f * max(1f, abs(p_2.z))))) {
-        return HorizonSample(low, vec3(0f));
+    if _e9 {
+        local = (_e14.w != 0f);
+    } else {
+        local = false;
     }
+    let _e24 = local;
+    if _e24 {
+        local_1 = (dist > (0.000000000000000000000000000001f * max(1f, abs(p_2.z))));
+    } else {
+        local_1 = false;
+    }
+    let seen = local_1;
     let weight = clamp(((dist * falloff_mul) + falloff_add), 0f, 1f);
     let cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1f, 1f), weight);
-    let _e48 = bleed_term(p_2, n_4, s_2, _e14);
-    return HorizonSample(cos_h, (_e48 * weight));
+    let _e51 = bleed_term(p_2, n_4, s_2, _e13);
+    return HorizonSample(select(low, cos_h, seen), select(vec3(0f), (_e51 * weight), seen));
 }
 
 fn sample_ray(g_2: SliceSetup, d: SliceDirection, s_1: f32) -> ViewRay {
@@ -406,14 +405,14 @@ fn gbuffer_size() -> vec2<i32> {
 }
 
 fn in_image(px_2: vec2<i32>, size_5: vec2<i32>) -> bool {
-    var local: bool;
+    var local_2: bool;
 
     if all((px_2 >= vec2(0i))) {
-        local = all((px_2 < size_5));
+        local_2 = all((px_2 < size_5));
     } else {
-        local = false;
+        local_2 = false;
     }
-    let _e11 = local;
+    let _e11 = local_2;
     return _e11;
 }
 
@@ -468,14 +467,14 @@ fn slice_setup(px_5: vec2<i32>, size_7: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32
 }
 
 fn slices_reach(g_7: SliceSetup) -> bool {
-    var local_1: bool;
+    var local_3: bool;
 
     if (g_7.radius_px >= PIXEL_TOO_CLOSE) {
-        local_1 = (g_7.radius_px < 1000000000000000000000000000000f);
+        local_3 = (g_7.radius_px < 1000000000000000000000000000000f);
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    let _e10 = local_1;
+    let _e10 = local_3;
     return _e10;
 }
 

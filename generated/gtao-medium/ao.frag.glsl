@@ -151,10 +151,6 @@ float load_depth(ivec2 px) {
     return _e3.x;
 }
 
-bool is_sky(float depth) {
-    return !((depth > 0.0));
-}
-
 vec3 unproject(vec2 pixel_2, float ndc_z, vec2 size_1) {
     vec2 ndc = vec2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
     mat4x4 _e22 = _group_0_binding_0_fs.inv_proj;
@@ -162,8 +158,8 @@ vec3 unproject(vec2 pixel_2, float ndc_z, vec2 size_1) {
     return (h_1.xyz / vec3(h_1.w));
 }
 
-vec3 view_position(vec2 pixel_3, float depth_1, vec2 size_2) {
-    vec3 _e3 = unproject(pixel_3, depth_1, size_2);
+vec3 view_position(vec2 pixel_3, float depth, vec2 size_2) {
+    vec3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -202,30 +198,27 @@ vec3 load_normal(ivec2 px_1) {
 vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p, vec3 n_2) {
     vec3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return vec3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? vec3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
     vec3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return vec4(texel_centre, 0.0);
-    }
-    return vec4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? vec4(_e4, 1.0) : vec4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1) {
+    return !((depth_1 > 0.0));
 }
 
 vec4 slice_surface(ivec2 t, vec2 pixel_4, ViewRay ray, ivec2 size_3) {
     float _e4 = load_depth(t);
-    bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return vec4(0.0);
-    }
-    vec3 _e13 = view_position((vec2(t) + vec2(0.5)), _e4, vec2(size_3));
-    vec3 _e14 = load_normal(t);
-    vec4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    vec3 _e10 = view_position((vec2(t) + vec2(0.5)), _e4, vec2(size_3));
+    vec3 _e11 = load_normal(t);
+    vec4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    bool _e17 = is_sky(_e4);
+    return (_e17 ? vec4(0.0) : _e14);
 }
 
 vec3 bleed_term(vec3 p_1, vec3 n_3, vec3 s, ivec2 t_1) {
@@ -233,25 +226,30 @@ vec3 bleed_term(vec3 p_1, vec3 n_3, vec3 s, ivec2 t_1) {
 }
 
 HorizonSample horizon_sample(vec2 pixel_5, ViewRay ray_1, ivec2 size_4, vec3 p_2, vec3 n_4, vec3 view_vec_1, float low, float falloff_mul, float falloff_add) {
+    bool local = false;
+    bool local_1 = false;
     bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        return HorizonSample(low, vec3(0.0));
-    }
-    ivec2 _e14 = sample_texel(pixel_5, size_4);
-    vec4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        return HorizonSample(low, vec3(0.0));
-    }
-    vec3 s_2 = _e15.xyz;
+    ivec2 _e13 = sample_texel((_e9 ? pixel_5 : vec2(0.0)), size_4);
+    vec4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    vec3 s_2 = _e14.xyz;
     vec3 delta = (s_2 - p_2);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        return HorizonSample(low, vec3(0.0));
+    if (_e9) {
+        local = (_e14.w != 0.0);
+    } else {
+        local = false;
     }
+    bool _e24 = local;
+    if (_e24) {
+        local_1 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    } else {
+        local_1 = false;
+    }
+    bool seen = local_1;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1.0, 1.0), weight);
-    vec3 _e48 = bleed_term(p_2, n_4, s_2, _e14);
-    return HorizonSample(cos_h, (_e48 * weight));
+    vec3 _e51 = bleed_term(p_2, n_4, s_2, _e13);
+    return HorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : vec3(0.0)));
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1) {
@@ -390,13 +388,13 @@ ivec2 gbuffer_size() {
 }
 
 bool in_image(ivec2 px_2, ivec2 size_5) {
-    bool local = false;
+    bool local_2 = false;
     if (all(greaterThanEqual(px_2, ivec2(0)))) {
-        local = all(lessThan(px_2, size_5));
+        local_2 = all(lessThan(px_2, size_5));
     } else {
-        local = false;
+        local_2 = false;
     }
-    bool _e11 = local;
+    bool _e11 = local_2;
     return _e11;
 }
 
@@ -451,13 +449,13 @@ SliceSetup slice_setup(ivec2 px_5, ivec2 size_7, vec3 p_4, vec3 n_5) {
 }
 
 bool slices_reach(SliceSetup g_7) {
-    bool local_1 = false;
+    bool local_3 = false;
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_1 = (g_7.radius_px < 1e30);
+        local_3 = (g_7.radius_px < 1e30);
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e10 = local_1;
+    bool _e10 = local_3;
     return _e10;
 }
 

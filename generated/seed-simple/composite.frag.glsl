@@ -190,10 +190,8 @@ float pixels_per_unit(vec3 p, vec2 size_3) {
 vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n_1) {
     vec3 dir_2 = (b - a);
     float denom = dot(dir_2, n_1);
-    if (!((abs(denom) > (GRAZING * length(dir_2))))) {
-        return vec3((a.xy * (p_1.z / a.z)), p_1.z);
-    }
-    return (a + (dir_2 * (dot((p_1 - a), n_1) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_2))));
+    return (grazing ? vec3((a.xy * (p_1.z / a.z)), p_1.z) : (a + (dir_2 * (dot((p_1 - a), n_1) / denom))));
 }
 
 vec3 view_position(vec2 pixel_3, float depth, vec2 size_4) {

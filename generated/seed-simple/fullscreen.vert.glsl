@@ -169,10 +169,8 @@ vec3 unit_normal(vec3 n) {
 vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_1, vec3 n_1) {
     vec3 dir_2 = (b - a);
     float denom = dot(dir_2, n_1);
-    if (!((abs(denom) > (GRAZING * length(dir_2))))) {
-        return vec3((a.xy * (p_1.z / a.z)), p_1.z);
-    }
-    return (a + (dir_2 * (dot((p_1 - a), n_1) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_2))));
+    return (grazing ? vec3((a.xy * (p_1.z / a.z)), p_1.z) : (a + (dir_2 * (dot((p_1 - a), n_1) / denom))));
 }
 
 Gathered add_gathered(Gathered a_1, Gathered b_1) {

@@ -206,10 +206,8 @@ fn pixels_per_unit(p: vec3<f32>, size_3: vec2<f32>) -> f32 {
 fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p_1: vec3<f32>, n_1: vec3<f32>) -> vec3<f32> {
     let dir_2 = (b - a);
     let denom = dot(dir_2, n_1);
-    if !((abs(denom) > (GRAZING * length(dir_2)))) {
-        return vec3<f32>((a.xy * (p_1.z / a.z)), p_1.z);
-    }
-    return (a + (dir_2 * (dot((p_1 - a), n_1) / denom)));
+    let grazing = !((abs(denom) > (GRAZING * length(dir_2))));
+    return select((a + (dir_2 * (dot((p_1 - a), n_1) / denom))), vec3<f32>((a.xy * (p_1.z / a.z)), p_1.z), grazing);
 }
 
 fn view_position(pixel_3: vec2<f32>, depth: f32, size_4: vec2<f32>) -> vec3<f32> {

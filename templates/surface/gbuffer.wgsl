@@ -5,10 +5,8 @@
 // texel t or, off screen, past the edge beside it (sample_texel).
 fn slice_surface(t: vec2<i32>, pixel: vec2<f32>, ray: ViewRay, size: vec2<i32>) -> vec4<f32> {
     let d = load_depth(t);
-    if is_sky(d) {
-        return vec4<f32>(0.0);
-    }
     let texel_centre = view_position(vec2<f32>(t) + 0.5, d, vec2<f32>(size));
     let n = load_normal(t);
-    return surface_on_ray(ray.a, ray.b, texel_centre, n);
+    // Sky: w = 0 (a select, as in horizon_sample; the sky's centre may be infinite).
+    return select(surface_on_ray(ray.a, ray.b, texel_centre, n), vec4<f32>(0.0), is_sky(d));
 }

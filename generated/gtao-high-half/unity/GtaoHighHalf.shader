@@ -447,29 +447,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_7 = (bool)0;
+    bool local_8 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_3);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_3, size_2);
-    const float4 _e15 = slice_surface(_e14, pixel_3, ray_1, size_2);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_1);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_1.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_7 = (_e14.w != 0.0);
+    } else {
+        local_7 = false;
     }
+    bool _e24 = local_7;
+    if (_e24) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_1, n_1, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -688,14 +691,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px, int2 size_3)
 {
-    bool local_7 = (bool)0;
+    bool local_9 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_7 = all((px < size_3));
+        local_9 = all((px < size_3));
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e11 = local_7;
+    bool _e11 = local_9;
     return _e11;
 }
 
@@ -744,10 +747,8 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p_3, float3 n_3)
 {
     float3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
-    if (!((abs(denom_1) > (GRAZING * length(dir_2))))) {
-        return float3((a.xy * (p_3.z / a.z)), p_3.z);
-    }
-    return (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1)));
+    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
+    return (grazing ? float3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
 }
 
 float3 view_position(float2 pixel_5, float depth, float2 size_6)
@@ -789,14 +790,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_8 = (bool)0;
+    bool local_10 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_8 = (depth_2 <= 1.0);
+        local_10 = (depth_2 <= 1.0);
     } else {
-        local_8 = false;
+        local_10 = false;
     }
-    bool _e8 = local_8;
+    bool _e8 = local_10;
     return _e8;
 }
 
@@ -905,14 +906,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_9 = (bool)0;
+    bool local_11 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_9 = (g_7.radius_px < 1e30);
+        local_11 = (g_7.radius_px < 1e30);
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    bool _e10 = local_9;
+    bool _e10 = local_11;
     return _e10;
 }
 
@@ -1038,8 +1039,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_10 = (bool)0;
-    bool local_11 = (bool)0;
+    bool local_12 = (bool)0;
+    bool local_13 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -1074,16 +1075,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_11 = closer;
+                    local_13 = closer;
                 } else {
-                    local_11 = true;
+                    local_13 = true;
                 }
-                bool _e37 = local_11;
-                local_10 = _e37;
+                bool _e37 = local_13;
+                local_12 = _e37;
             } else {
-                local_10 = false;
+                local_12 = false;
             }
-            bool _e39 = local_10;
+            bool _e39 = local_12;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -1882,29 +1883,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_7 = (bool)0;
+    bool local_8 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_3);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_3, size_2);
-    const float4 _e15 = slice_surface(_e14, pixel_3, ray_1, size_2);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_1);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_1.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_7 = (_e14.w != 0.0);
+    } else {
+        local_7 = false;
     }
+    bool _e24 = local_7;
+    if (_e24) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_1, n_1, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -2123,14 +2127,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px, int2 size_3)
 {
-    bool local_7 = (bool)0;
+    bool local_9 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_7 = all((px < size_3));
+        local_9 = all((px < size_3));
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e11 = local_7;
+    bool _e11 = local_9;
     return _e11;
 }
 
@@ -2179,10 +2183,8 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p_3, float3 n_3)
 {
     float3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
-    if (!((abs(denom_1) > (GRAZING * length(dir_2))))) {
-        return float3((a.xy * (p_3.z / a.z)), p_3.z);
-    }
-    return (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1)));
+    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
+    return (grazing ? float3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
 }
 
 float3 view_position(float2 pixel_5, float depth, float2 size_6)
@@ -2224,14 +2226,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_8 = (bool)0;
+    bool local_10 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_8 = (depth_2 <= 1.0);
+        local_10 = (depth_2 <= 1.0);
     } else {
-        local_8 = false;
+        local_10 = false;
     }
-    bool _e8 = local_8;
+    bool _e8 = local_10;
     return _e8;
 }
 
@@ -2340,14 +2342,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_9 = (bool)0;
+    bool local_11 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_9 = (g_7.radius_px < 1e30);
+        local_11 = (g_7.radius_px < 1e30);
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    bool _e10 = local_9;
+    bool _e10 = local_11;
     return _e10;
 }
 
@@ -2473,8 +2475,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_10 = (bool)0;
-    bool local_11 = (bool)0;
+    bool local_12 = (bool)0;
+    bool local_13 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -2509,16 +2511,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_11 = closer;
+                    local_13 = closer;
                 } else {
-                    local_11 = true;
+                    local_13 = true;
                 }
-                bool _e37 = local_11;
-                local_10 = _e37;
+                bool _e37 = local_13;
+                local_12 = _e37;
             } else {
-                local_10 = false;
+                local_12 = false;
             }
-            bool _e39 = local_10;
+            bool _e39 = local_12;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -3318,29 +3320,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_7 = (bool)0;
+    bool local_8 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_3);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_3, size_2);
-    const float4 _e15 = slice_surface(_e14, pixel_3, ray_1, size_2);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_1);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_1.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_7 = (_e14.w != 0.0);
+    } else {
+        local_7 = false;
     }
+    bool _e24 = local_7;
+    if (_e24) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_1, n_1, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -3559,14 +3564,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px, int2 size_3)
 {
-    bool local_7 = (bool)0;
+    bool local_9 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_7 = all((px < size_3));
+        local_9 = all((px < size_3));
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e11 = local_7;
+    bool _e11 = local_9;
     return _e11;
 }
 
@@ -3615,10 +3620,8 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p_3, float3 n_3)
 {
     float3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
-    if (!((abs(denom_1) > (GRAZING * length(dir_2))))) {
-        return float3((a.xy * (p_3.z / a.z)), p_3.z);
-    }
-    return (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1)));
+    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
+    return (grazing ? float3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
 }
 
 float3 view_position(float2 pixel_5, float depth, float2 size_6)
@@ -3660,14 +3663,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_8 = (bool)0;
+    bool local_10 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_8 = (depth_2 <= 1.0);
+        local_10 = (depth_2 <= 1.0);
     } else {
-        local_8 = false;
+        local_10 = false;
     }
-    bool _e8 = local_8;
+    bool _e8 = local_10;
     return _e8;
 }
 
@@ -3776,14 +3779,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_9 = (bool)0;
+    bool local_11 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_9 = (g_7.radius_px < 1e30);
+        local_11 = (g_7.radius_px < 1e30);
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    bool _e10 = local_9;
+    bool _e10 = local_11;
     return _e10;
 }
 
@@ -3909,8 +3912,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_10 = (bool)0;
-    bool local_11 = (bool)0;
+    bool local_12 = (bool)0;
+    bool local_13 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -3945,16 +3948,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_11 = closer;
+                    local_13 = closer;
                 } else {
-                    local_11 = true;
+                    local_13 = true;
                 }
-                bool _e37 = local_11;
-                local_10 = _e37;
+                bool _e37 = local_13;
+                local_12 = _e37;
             } else {
-                local_10 = false;
+                local_12 = false;
             }
-            bool _e39 = local_10;
+            bool _e39 = local_12;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -4754,29 +4757,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_7 = (bool)0;
+    bool local_8 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_3);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_3, size_2);
-    const float4 _e15 = slice_surface(_e14, pixel_3, ray_1, size_2);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_1);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_1.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_7 = (_e14.w != 0.0);
+    } else {
+        local_7 = false;
     }
+    bool _e24 = local_7;
+    if (_e24) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_1, n_1, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -4995,14 +5001,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px, int2 size_3)
 {
-    bool local_7 = (bool)0;
+    bool local_9 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_7 = all((px < size_3));
+        local_9 = all((px < size_3));
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e11 = local_7;
+    bool _e11 = local_9;
     return _e11;
 }
 
@@ -5051,10 +5057,8 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p_3, float3 n_3)
 {
     float3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
-    if (!((abs(denom_1) > (GRAZING * length(dir_2))))) {
-        return float3((a.xy * (p_3.z / a.z)), p_3.z);
-    }
-    return (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1)));
+    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
+    return (grazing ? float3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
 }
 
 float3 view_position(float2 pixel_5, float depth, float2 size_6)
@@ -5096,14 +5100,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_8 = (bool)0;
+    bool local_10 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_8 = (depth_2 <= 1.0);
+        local_10 = (depth_2 <= 1.0);
     } else {
-        local_8 = false;
+        local_10 = false;
     }
-    bool _e8 = local_8;
+    bool _e8 = local_10;
     return _e8;
 }
 
@@ -5212,14 +5216,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_9 = (bool)0;
+    bool local_11 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_9 = (g_7.radius_px < 1e30);
+        local_11 = (g_7.radius_px < 1e30);
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    bool _e10 = local_9;
+    bool _e10 = local_11;
     return _e10;
 }
 
@@ -5345,8 +5349,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_10 = (bool)0;
-    bool local_11 = (bool)0;
+    bool local_12 = (bool)0;
+    bool local_13 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -5381,16 +5385,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_11 = closer;
+                    local_13 = closer;
                 } else {
-                    local_11 = true;
+                    local_13 = true;
                 }
-                bool _e37 = local_11;
-                local_10 = _e37;
+                bool _e37 = local_13;
+                local_12 = _e37;
             } else {
-                local_10 = false;
+                local_12 = false;
             }
-            bool _e39 = local_10;
+            bool _e39 = local_12;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -6190,29 +6194,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_7 = (bool)0;
+    bool local_8 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_3);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_3, size_2);
-    const float4 _e15 = slice_surface(_e14, pixel_3, ray_1, size_2);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_1);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_1.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_7 = (_e14.w != 0.0);
+    } else {
+        local_7 = false;
     }
+    bool _e24 = local_7;
+    if (_e24) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_1, n_1, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -6431,14 +6438,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px, int2 size_3)
 {
-    bool local_7 = (bool)0;
+    bool local_9 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_7 = all((px < size_3));
+        local_9 = all((px < size_3));
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e11 = local_7;
+    bool _e11 = local_9;
     return _e11;
 }
 
@@ -6487,10 +6494,8 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p_3, float3 n_3)
 {
     float3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
-    if (!((abs(denom_1) > (GRAZING * length(dir_2))))) {
-        return float3((a.xy * (p_3.z / a.z)), p_3.z);
-    }
-    return (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1)));
+    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
+    return (grazing ? float3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
 }
 
 float3 view_position(float2 pixel_5, float depth, float2 size_6)
@@ -6532,14 +6537,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_8 = (bool)0;
+    bool local_10 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_8 = (depth_2 <= 1.0);
+        local_10 = (depth_2 <= 1.0);
     } else {
-        local_8 = false;
+        local_10 = false;
     }
-    bool _e8 = local_8;
+    bool _e8 = local_10;
     return _e8;
 }
 
@@ -6648,14 +6653,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_9 = (bool)0;
+    bool local_11 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_9 = (g_7.radius_px < 1e30);
+        local_11 = (g_7.radius_px < 1e30);
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    bool _e10 = local_9;
+    bool _e10 = local_11;
     return _e10;
 }
 
@@ -6781,8 +6786,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_10 = (bool)0;
-    bool local_11 = (bool)0;
+    bool local_12 = (bool)0;
+    bool local_13 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -6817,16 +6822,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_11 = closer;
+                    local_13 = closer;
                 } else {
-                    local_11 = true;
+                    local_13 = true;
                 }
-                bool _e37 = local_11;
-                local_10 = _e37;
+                bool _e37 = local_13;
+                local_12 = _e37;
             } else {
-                local_10 = false;
+                local_12 = false;
             }
-            bool _e39 = local_10;
+            bool _e39 = local_12;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -7626,29 +7631,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_7 = (bool)0;
+    bool local_8 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_3);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_3, size_2);
-    const float4 _e15 = slice_surface(_e14, pixel_3, ray_1, size_2);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_1);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_1.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_7 = (_e14.w != 0.0);
+    } else {
+        local_7 = false;
     }
+    bool _e24 = local_7;
+    if (_e24) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_1, n_1, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -7867,14 +7875,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px, int2 size_3)
 {
-    bool local_7 = (bool)0;
+    bool local_9 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_7 = all((px < size_3));
+        local_9 = all((px < size_3));
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e11 = local_7;
+    bool _e11 = local_9;
     return _e11;
 }
 
@@ -7923,10 +7931,8 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p_3, float3 n_3)
 {
     float3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
-    if (!((abs(denom_1) > (GRAZING * length(dir_2))))) {
-        return float3((a.xy * (p_3.z / a.z)), p_3.z);
-    }
-    return (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1)));
+    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
+    return (grazing ? float3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
 }
 
 float3 view_position(float2 pixel_5, float depth, float2 size_6)
@@ -7968,14 +7974,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_8 = (bool)0;
+    bool local_10 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_8 = (depth_2 <= 1.0);
+        local_10 = (depth_2 <= 1.0);
     } else {
-        local_8 = false;
+        local_10 = false;
     }
-    bool _e8 = local_8;
+    bool _e8 = local_10;
     return _e8;
 }
 
@@ -8084,14 +8090,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_9 = (bool)0;
+    bool local_11 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_9 = (g_7.radius_px < 1e30);
+        local_11 = (g_7.radius_px < 1e30);
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    bool _e10 = local_9;
+    bool _e10 = local_11;
     return _e10;
 }
 
@@ -8217,8 +8223,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_10 = (bool)0;
-    bool local_11 = (bool)0;
+    bool local_12 = (bool)0;
+    bool local_13 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -8253,16 +8259,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_11 = closer;
+                    local_13 = closer;
                 } else {
-                    local_11 = true;
+                    local_13 = true;
                 }
-                bool _e37 = local_11;
-                local_10 = _e37;
+                bool _e37 = local_13;
+                local_12 = _e37;
             } else {
-                local_10 = false;
+                local_12 = false;
             }
-            bool _e39 = local_10;
+            bool _e39 = local_12;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -9061,29 +9067,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_7 = (bool)0;
+    bool local_8 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_3);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_3, size_2);
-    const float4 _e15 = slice_surface(_e14, pixel_3, ray_1, size_2);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_1);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_1.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_7 = (_e14.w != 0.0);
+    } else {
+        local_7 = false;
     }
+    bool _e24 = local_7;
+    if (_e24) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_1, n_1, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -9302,14 +9311,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px, int2 size_3)
 {
-    bool local_7 = (bool)0;
+    bool local_9 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_7 = all((px < size_3));
+        local_9 = all((px < size_3));
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e11 = local_7;
+    bool _e11 = local_9;
     return _e11;
 }
 
@@ -9358,10 +9367,8 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p_3, float3 n_3)
 {
     float3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
-    if (!((abs(denom_1) > (GRAZING * length(dir_2))))) {
-        return float3((a.xy * (p_3.z / a.z)), p_3.z);
-    }
-    return (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1)));
+    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
+    return (grazing ? float3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
 }
 
 float3 view_position(float2 pixel_5, float depth, float2 size_6)
@@ -9403,14 +9410,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_8 = (bool)0;
+    bool local_10 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_8 = (depth_2 <= 1.0);
+        local_10 = (depth_2 <= 1.0);
     } else {
-        local_8 = false;
+        local_10 = false;
     }
-    bool _e8 = local_8;
+    bool _e8 = local_10;
     return _e8;
 }
 
@@ -9519,14 +9526,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_9 = (bool)0;
+    bool local_11 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_9 = (g_7.radius_px < 1e30);
+        local_11 = (g_7.radius_px < 1e30);
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    bool _e10 = local_9;
+    bool _e10 = local_11;
     return _e10;
 }
 
@@ -9652,8 +9659,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_10 = (bool)0;
-    bool local_11 = (bool)0;
+    bool local_12 = (bool)0;
+    bool local_13 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -9688,16 +9695,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_11 = closer;
+                    local_13 = closer;
                 } else {
-                    local_11 = true;
+                    local_13 = true;
                 }
-                bool _e37 = local_11;
-                local_10 = _e37;
+                bool _e37 = local_13;
+                local_12 = _e37;
             } else {
-                local_10 = false;
+                local_12 = false;
             }
-            bool _e39 = local_10;
+            bool _e39 = local_12;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -10496,29 +10503,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_7 = (bool)0;
+    bool local_8 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_3);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_3, size_2);
-    const float4 _e15 = slice_surface(_e14, pixel_3, ray_1, size_2);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_1);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_1.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_7 = (_e14.w != 0.0);
+    } else {
+        local_7 = false;
     }
+    bool _e24 = local_7;
+    if (_e24) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_1, n_1, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -10737,14 +10747,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px, int2 size_3)
 {
-    bool local_7 = (bool)0;
+    bool local_9 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_7 = all((px < size_3));
+        local_9 = all((px < size_3));
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e11 = local_7;
+    bool _e11 = local_9;
     return _e11;
 }
 
@@ -10793,10 +10803,8 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p_3, float3 n_3)
 {
     float3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
-    if (!((abs(denom_1) > (GRAZING * length(dir_2))))) {
-        return float3((a.xy * (p_3.z / a.z)), p_3.z);
-    }
-    return (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1)));
+    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
+    return (grazing ? float3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
 }
 
 float3 view_position(float2 pixel_5, float depth, float2 size_6)
@@ -10838,14 +10846,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_8 = (bool)0;
+    bool local_10 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_8 = (depth_2 <= 1.0);
+        local_10 = (depth_2 <= 1.0);
     } else {
-        local_8 = false;
+        local_10 = false;
     }
-    bool _e8 = local_8;
+    bool _e8 = local_10;
     return _e8;
 }
 
@@ -10954,14 +10962,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_9 = (bool)0;
+    bool local_11 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_9 = (g_7.radius_px < 1e30);
+        local_11 = (g_7.radius_px < 1e30);
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    bool _e10 = local_9;
+    bool _e10 = local_11;
     return _e10;
 }
 
@@ -11087,8 +11095,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_10 = (bool)0;
-    bool local_11 = (bool)0;
+    bool local_12 = (bool)0;
+    bool local_13 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -11123,16 +11131,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_11 = closer;
+                    local_13 = closer;
                 } else {
-                    local_11 = true;
+                    local_13 = true;
                 }
-                bool _e37 = local_11;
-                local_10 = _e37;
+                bool _e37 = local_13;
+                local_12 = _e37;
             } else {
-                local_10 = false;
+                local_12 = false;
             }
-            bool _e39 = local_10;
+            bool _e39 = local_12;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;

@@ -405,11 +405,6 @@ float load_depth(int2 px)
     return _e3.x;
 }
 
-bool is_sky(float depth)
-{
-    return !((depth > 0.0));
-}
-
 float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
@@ -418,9 +413,9 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
     return (h_5.xyz / (h_5.w).xxx);
 }
 
-float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+float3 view_position(float2 pixel_3, float depth, float2 size_2)
 {
-    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    const float3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -465,32 +460,30 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
     float3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return float3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? float4(_e4, 1.0) : float4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1)
+{
+    return !((depth_1 > 0.0));
 }
 
 float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
 {
     const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    const float3 _e10 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e11 = load_normal(t);
+    const float4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    const bool _e17 = is_sky(_e4);
+    return (_e17 ? (0.0).xxxx : _e14);
 }
 
 float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
@@ -507,29 +500,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_1 = (bool)0;
+    bool local_2 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_4);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_2);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_1 = (_e14.w != 0.0);
+    } else {
+        local_1 = false;
     }
+    bool _e24 = local_1;
+    if (_e24) {
+        local_2 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    } else {
+        local_2 = false;
+    }
+    bool seen = local_2;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_2, n_4, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -739,14 +735,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px_2, int2 size_5)
 {
-    bool local_1 = (bool)0;
+    bool local_3 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local_1 = all((px_2 < size_5));
+        local_3 = all((px_2 < size_5));
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e11 = local_1;
+    bool _e11 = local_3;
     return _e11;
 }
 
@@ -793,14 +789,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_2 = (bool)0;
+    bool local_4 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_2 = (depth_2 <= 1.0);
+        local_4 = (depth_2 <= 1.0);
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e8 = local_2;
+    bool _e8 = local_4;
     return _e8;
 }
 
@@ -884,14 +880,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_3 = (bool)0;
+    bool local_5 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
@@ -1017,8 +1013,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_4 = (bool)0;
-    bool local_5 = (bool)0;
+    bool local_6 = (bool)0;
+    bool local_7 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -1053,16 +1049,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_5 = closer;
+                    local_7 = closer;
                 } else {
-                    local_5 = true;
+                    local_7 = true;
                 }
-                bool _e37 = local_5;
-                local_4 = _e37;
+                bool _e37 = local_7;
+                local_6 = _e37;
             } else {
-                local_4 = false;
+                local_6 = false;
             }
-            bool _e39 = local_4;
+            bool _e39 = local_6;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -1116,8 +1112,8 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
 
 float fallback_weight(UpsampleTap t_2, float dz_min)
 {
-    float near = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -1723,11 +1719,6 @@ float load_depth(int2 px)
     return _e3.x;
 }
 
-bool is_sky(float depth)
-{
-    return !((depth > 0.0));
-}
-
 float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
@@ -1736,9 +1727,9 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
     return (h_5.xyz / (h_5.w).xxx);
 }
 
-float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+float3 view_position(float2 pixel_3, float depth, float2 size_2)
 {
-    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    const float3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -1783,32 +1774,30 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
     float3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return float3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? float4(_e4, 1.0) : float4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1)
+{
+    return !((depth_1 > 0.0));
 }
 
 float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
 {
     const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    const float3 _e10 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e11 = load_normal(t);
+    const float4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    const bool _e17 = is_sky(_e4);
+    return (_e17 ? (0.0).xxxx : _e14);
 }
 
 float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
@@ -1825,29 +1814,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_1 = (bool)0;
+    bool local_2 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_4);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_2);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_1 = (_e14.w != 0.0);
+    } else {
+        local_1 = false;
     }
+    bool _e24 = local_1;
+    if (_e24) {
+        local_2 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    } else {
+        local_2 = false;
+    }
+    bool seen = local_2;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_2, n_4, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -2057,14 +2049,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px_2, int2 size_5)
 {
-    bool local_1 = (bool)0;
+    bool local_3 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local_1 = all((px_2 < size_5));
+        local_3 = all((px_2 < size_5));
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e11 = local_1;
+    bool _e11 = local_3;
     return _e11;
 }
 
@@ -2111,14 +2103,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_2 = (bool)0;
+    bool local_4 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_2 = (depth_2 <= 1.0);
+        local_4 = (depth_2 <= 1.0);
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e8 = local_2;
+    bool _e8 = local_4;
     return _e8;
 }
 
@@ -2202,14 +2194,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_3 = (bool)0;
+    bool local_5 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
@@ -2335,8 +2327,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_4 = (bool)0;
-    bool local_5 = (bool)0;
+    bool local_6 = (bool)0;
+    bool local_7 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -2371,16 +2363,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_5 = closer;
+                    local_7 = closer;
                 } else {
-                    local_5 = true;
+                    local_7 = true;
                 }
-                bool _e37 = local_5;
-                local_4 = _e37;
+                bool _e37 = local_7;
+                local_6 = _e37;
             } else {
-                local_4 = false;
+                local_6 = false;
             }
-            bool _e39 = local_4;
+            bool _e39 = local_6;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -2434,8 +2426,8 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
 
 float fallback_weight(UpsampleTap t_2, float dz_min)
 {
-    float near = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -3042,11 +3034,6 @@ float load_depth(int2 px)
     return _e3.x;
 }
 
-bool is_sky(float depth)
-{
-    return !((depth > 0.0));
-}
-
 float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
@@ -3055,9 +3042,9 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
     return (h_5.xyz / (h_5.w).xxx);
 }
 
-float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+float3 view_position(float2 pixel_3, float depth, float2 size_2)
 {
-    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    const float3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -3102,32 +3089,30 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
     float3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return float3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? float4(_e4, 1.0) : float4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1)
+{
+    return !((depth_1 > 0.0));
 }
 
 float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
 {
     const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    const float3 _e10 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e11 = load_normal(t);
+    const float4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    const bool _e17 = is_sky(_e4);
+    return (_e17 ? (0.0).xxxx : _e14);
 }
 
 float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
@@ -3144,29 +3129,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_1 = (bool)0;
+    bool local_2 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_4);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_2);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_1 = (_e14.w != 0.0);
+    } else {
+        local_1 = false;
     }
+    bool _e24 = local_1;
+    if (_e24) {
+        local_2 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    } else {
+        local_2 = false;
+    }
+    bool seen = local_2;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_2, n_4, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -3376,14 +3364,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px_2, int2 size_5)
 {
-    bool local_1 = (bool)0;
+    bool local_3 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local_1 = all((px_2 < size_5));
+        local_3 = all((px_2 < size_5));
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e11 = local_1;
+    bool _e11 = local_3;
     return _e11;
 }
 
@@ -3430,14 +3418,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_2 = (bool)0;
+    bool local_4 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_2 = (depth_2 <= 1.0);
+        local_4 = (depth_2 <= 1.0);
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e8 = local_2;
+    bool _e8 = local_4;
     return _e8;
 }
 
@@ -3521,14 +3509,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_3 = (bool)0;
+    bool local_5 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
@@ -3654,8 +3642,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_4 = (bool)0;
-    bool local_5 = (bool)0;
+    bool local_6 = (bool)0;
+    bool local_7 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -3690,16 +3678,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_5 = closer;
+                    local_7 = closer;
                 } else {
-                    local_5 = true;
+                    local_7 = true;
                 }
-                bool _e37 = local_5;
-                local_4 = _e37;
+                bool _e37 = local_7;
+                local_6 = _e37;
             } else {
-                local_4 = false;
+                local_6 = false;
             }
-            bool _e39 = local_4;
+            bool _e39 = local_6;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -3753,8 +3741,8 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
 
 float fallback_weight(UpsampleTap t_2, float dz_min)
 {
-    float near = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -4361,11 +4349,6 @@ float load_depth(int2 px)
     return _e3.x;
 }
 
-bool is_sky(float depth)
-{
-    return !((depth > 0.0));
-}
-
 float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
@@ -4374,9 +4357,9 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
     return (h_5.xyz / (h_5.w).xxx);
 }
 
-float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+float3 view_position(float2 pixel_3, float depth, float2 size_2)
 {
-    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    const float3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -4421,32 +4404,30 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
     float3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return float3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? float4(_e4, 1.0) : float4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1)
+{
+    return !((depth_1 > 0.0));
 }
 
 float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
 {
     const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    const float3 _e10 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e11 = load_normal(t);
+    const float4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    const bool _e17 = is_sky(_e4);
+    return (_e17 ? (0.0).xxxx : _e14);
 }
 
 float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
@@ -4463,29 +4444,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_1 = (bool)0;
+    bool local_2 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_4);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_2);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_1 = (_e14.w != 0.0);
+    } else {
+        local_1 = false;
     }
+    bool _e24 = local_1;
+    if (_e24) {
+        local_2 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    } else {
+        local_2 = false;
+    }
+    bool seen = local_2;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_2, n_4, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -4695,14 +4679,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px_2, int2 size_5)
 {
-    bool local_1 = (bool)0;
+    bool local_3 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local_1 = all((px_2 < size_5));
+        local_3 = all((px_2 < size_5));
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e11 = local_1;
+    bool _e11 = local_3;
     return _e11;
 }
 
@@ -4749,14 +4733,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_2 = (bool)0;
+    bool local_4 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_2 = (depth_2 <= 1.0);
+        local_4 = (depth_2 <= 1.0);
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e8 = local_2;
+    bool _e8 = local_4;
     return _e8;
 }
 
@@ -4840,14 +4824,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_3 = (bool)0;
+    bool local_5 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
@@ -4973,8 +4957,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_4 = (bool)0;
-    bool local_5 = (bool)0;
+    bool local_6 = (bool)0;
+    bool local_7 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -5009,16 +4993,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_5 = closer;
+                    local_7 = closer;
                 } else {
-                    local_5 = true;
+                    local_7 = true;
                 }
-                bool _e37 = local_5;
-                local_4 = _e37;
+                bool _e37 = local_7;
+                local_6 = _e37;
             } else {
-                local_4 = false;
+                local_6 = false;
             }
-            bool _e39 = local_4;
+            bool _e39 = local_6;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -5072,8 +5056,8 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
 
 float fallback_weight(UpsampleTap t_2, float dz_min)
 {
-    float near = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -5680,11 +5664,6 @@ float load_depth(int2 px)
     return _e3.x;
 }
 
-bool is_sky(float depth)
-{
-    return !((depth > 0.0));
-}
-
 float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
@@ -5693,9 +5672,9 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
     return (h_5.xyz / (h_5.w).xxx);
 }
 
-float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+float3 view_position(float2 pixel_3, float depth, float2 size_2)
 {
-    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    const float3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -5740,32 +5719,30 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
     float3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return float3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? float4(_e4, 1.0) : float4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1)
+{
+    return !((depth_1 > 0.0));
 }
 
 float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
 {
     const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    const float3 _e10 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e11 = load_normal(t);
+    const float4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    const bool _e17 = is_sky(_e4);
+    return (_e17 ? (0.0).xxxx : _e14);
 }
 
 float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
@@ -5782,29 +5759,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_1 = (bool)0;
+    bool local_2 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_4);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_2);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_1 = (_e14.w != 0.0);
+    } else {
+        local_1 = false;
     }
+    bool _e24 = local_1;
+    if (_e24) {
+        local_2 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    } else {
+        local_2 = false;
+    }
+    bool seen = local_2;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_2, n_4, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -6014,14 +5994,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px_2, int2 size_5)
 {
-    bool local_1 = (bool)0;
+    bool local_3 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local_1 = all((px_2 < size_5));
+        local_3 = all((px_2 < size_5));
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e11 = local_1;
+    bool _e11 = local_3;
     return _e11;
 }
 
@@ -6068,14 +6048,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_2 = (bool)0;
+    bool local_4 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_2 = (depth_2 <= 1.0);
+        local_4 = (depth_2 <= 1.0);
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e8 = local_2;
+    bool _e8 = local_4;
     return _e8;
 }
 
@@ -6159,14 +6139,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_3 = (bool)0;
+    bool local_5 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
@@ -6292,8 +6272,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_4 = (bool)0;
-    bool local_5 = (bool)0;
+    bool local_6 = (bool)0;
+    bool local_7 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -6328,16 +6308,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_5 = closer;
+                    local_7 = closer;
                 } else {
-                    local_5 = true;
+                    local_7 = true;
                 }
-                bool _e37 = local_5;
-                local_4 = _e37;
+                bool _e37 = local_7;
+                local_6 = _e37;
             } else {
-                local_4 = false;
+                local_6 = false;
             }
-            bool _e39 = local_4;
+            bool _e39 = local_6;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -6391,8 +6371,8 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
 
 float fallback_weight(UpsampleTap t_2, float dz_min)
 {
-    float near = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -6998,11 +6978,6 @@ float load_depth(int2 px)
     return _e3.x;
 }
 
-bool is_sky(float depth)
-{
-    return !((depth > 0.0));
-}
-
 float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
@@ -7011,9 +6986,9 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
     return (h_5.xyz / (h_5.w).xxx);
 }
 
-float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+float3 view_position(float2 pixel_3, float depth, float2 size_2)
 {
-    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    const float3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -7058,32 +7033,30 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
     float3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return float3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? float4(_e4, 1.0) : float4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1)
+{
+    return !((depth_1 > 0.0));
 }
 
 float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
 {
     const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    const float3 _e10 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e11 = load_normal(t);
+    const float4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    const bool _e17 = is_sky(_e4);
+    return (_e17 ? (0.0).xxxx : _e14);
 }
 
 float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
@@ -7100,29 +7073,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_1 = (bool)0;
+    bool local_2 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_4);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_2);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_1 = (_e14.w != 0.0);
+    } else {
+        local_1 = false;
     }
+    bool _e24 = local_1;
+    if (_e24) {
+        local_2 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    } else {
+        local_2 = false;
+    }
+    bool seen = local_2;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_2, n_4, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -7332,14 +7308,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px_2, int2 size_5)
 {
-    bool local_1 = (bool)0;
+    bool local_3 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local_1 = all((px_2 < size_5));
+        local_3 = all((px_2 < size_5));
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e11 = local_1;
+    bool _e11 = local_3;
     return _e11;
 }
 
@@ -7386,14 +7362,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_2 = (bool)0;
+    bool local_4 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_2 = (depth_2 <= 1.0);
+        local_4 = (depth_2 <= 1.0);
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e8 = local_2;
+    bool _e8 = local_4;
     return _e8;
 }
 
@@ -7477,14 +7453,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_3 = (bool)0;
+    bool local_5 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
@@ -7610,8 +7586,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_4 = (bool)0;
-    bool local_5 = (bool)0;
+    bool local_6 = (bool)0;
+    bool local_7 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -7646,16 +7622,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_5 = closer;
+                    local_7 = closer;
                 } else {
-                    local_5 = true;
+                    local_7 = true;
                 }
-                bool _e37 = local_5;
-                local_4 = _e37;
+                bool _e37 = local_7;
+                local_6 = _e37;
             } else {
-                local_4 = false;
+                local_6 = false;
             }
-            bool _e39 = local_4;
+            bool _e39 = local_6;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -7709,8 +7685,8 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
 
 float fallback_weight(UpsampleTap t_2, float dz_min)
 {
-    float near = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -8316,11 +8292,6 @@ float load_depth(int2 px)
     return _e3.x;
 }
 
-bool is_sky(float depth)
-{
-    return !((depth > 0.0));
-}
-
 float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
@@ -8329,9 +8300,9 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
     return (h_5.xyz / (h_5.w).xxx);
 }
 
-float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+float3 view_position(float2 pixel_3, float depth, float2 size_2)
 {
-    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    const float3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -8376,32 +8347,30 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
     float3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return float3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? float4(_e4, 1.0) : float4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1)
+{
+    return !((depth_1 > 0.0));
 }
 
 float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
 {
     const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    const float3 _e10 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e11 = load_normal(t);
+    const float4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    const bool _e17 = is_sky(_e4);
+    return (_e17 ? (0.0).xxxx : _e14);
 }
 
 float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
@@ -8418,29 +8387,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_1 = (bool)0;
+    bool local_2 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_4);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_2);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_1 = (_e14.w != 0.0);
+    } else {
+        local_1 = false;
     }
+    bool _e24 = local_1;
+    if (_e24) {
+        local_2 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    } else {
+        local_2 = false;
+    }
+    bool seen = local_2;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_2, n_4, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -8650,14 +8622,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px_2, int2 size_5)
 {
-    bool local_1 = (bool)0;
+    bool local_3 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local_1 = all((px_2 < size_5));
+        local_3 = all((px_2 < size_5));
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e11 = local_1;
+    bool _e11 = local_3;
     return _e11;
 }
 
@@ -8704,14 +8676,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_2 = (bool)0;
+    bool local_4 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_2 = (depth_2 <= 1.0);
+        local_4 = (depth_2 <= 1.0);
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e8 = local_2;
+    bool _e8 = local_4;
     return _e8;
 }
 
@@ -8795,14 +8767,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_3 = (bool)0;
+    bool local_5 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
@@ -8928,8 +8900,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_4 = (bool)0;
-    bool local_5 = (bool)0;
+    bool local_6 = (bool)0;
+    bool local_7 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -8964,16 +8936,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_5 = closer;
+                    local_7 = closer;
                 } else {
-                    local_5 = true;
+                    local_7 = true;
                 }
-                bool _e37 = local_5;
-                local_4 = _e37;
+                bool _e37 = local_7;
+                local_6 = _e37;
             } else {
-                local_4 = false;
+                local_6 = false;
             }
-            bool _e39 = local_4;
+            bool _e39 = local_6;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -9027,8 +8999,8 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
 
 float fallback_weight(UpsampleTap t_2, float dz_min)
 {
-    float near = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position

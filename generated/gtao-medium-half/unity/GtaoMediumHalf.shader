@@ -405,11 +405,6 @@ float load_depth(int2 px)
     return _e3.x;
 }
 
-bool is_sky(float depth)
-{
-    return !((depth > 0.0));
-}
-
 float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
@@ -418,9 +413,9 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
     return (h_5.xyz / (h_5.w).xxx);
 }
 
-float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+float3 view_position(float2 pixel_3, float depth, float2 size_2)
 {
-    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    const float3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -465,32 +460,30 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
     float3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return float3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? float4(_e4, 1.0) : float4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1)
+{
+    return !((depth_1 > 0.0));
 }
 
 float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
 {
     const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    const float3 _e10 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e11 = load_normal(t);
+    const float4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    const bool _e17 = is_sky(_e4);
+    return (_e17 ? (0.0).xxxx : _e14);
 }
 
 float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
@@ -507,29 +500,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_1 = (bool)0;
+    bool local_2 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_4);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_2);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_1 = (_e14.w != 0.0);
+    } else {
+        local_1 = false;
     }
+    bool _e24 = local_1;
+    if (_e24) {
+        local_2 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    } else {
+        local_2 = false;
+    }
+    bool seen = local_2;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_2, n_4, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -742,14 +738,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px_2, int2 size_5)
 {
-    bool local_1 = (bool)0;
+    bool local_3 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local_1 = all((px_2 < size_5));
+        local_3 = all((px_2 < size_5));
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e11 = local_1;
+    bool _e11 = local_3;
     return _e11;
 }
 
@@ -796,14 +792,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_2 = (bool)0;
+    bool local_4 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_2 = (depth_2 <= 1.0);
+        local_4 = (depth_2 <= 1.0);
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e8 = local_2;
+    bool _e8 = local_4;
     return _e8;
 }
 
@@ -887,14 +883,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_3 = (bool)0;
+    bool local_5 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
@@ -1020,8 +1016,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_4 = (bool)0;
-    bool local_5 = (bool)0;
+    bool local_6 = (bool)0;
+    bool local_7 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -1056,16 +1052,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_5 = closer;
+                    local_7 = closer;
                 } else {
-                    local_5 = true;
+                    local_7 = true;
                 }
-                bool _e37 = local_5;
-                local_4 = _e37;
+                bool _e37 = local_7;
+                local_6 = _e37;
             } else {
-                local_4 = false;
+                local_6 = false;
             }
-            bool _e39 = local_4;
+            bool _e39 = local_6;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -1119,8 +1115,8 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
 
 float fallback_weight(UpsampleTap t_2, float dz_min)
 {
-    float near = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -1726,11 +1722,6 @@ float load_depth(int2 px)
     return _e3.x;
 }
 
-bool is_sky(float depth)
-{
-    return !((depth > 0.0));
-}
-
 float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
@@ -1739,9 +1730,9 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
     return (h_5.xyz / (h_5.w).xxx);
 }
 
-float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+float3 view_position(float2 pixel_3, float depth, float2 size_2)
 {
-    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    const float3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -1786,32 +1777,30 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
     float3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return float3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? float4(_e4, 1.0) : float4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1)
+{
+    return !((depth_1 > 0.0));
 }
 
 float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
 {
     const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    const float3 _e10 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e11 = load_normal(t);
+    const float4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    const bool _e17 = is_sky(_e4);
+    return (_e17 ? (0.0).xxxx : _e14);
 }
 
 float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
@@ -1828,29 +1817,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_1 = (bool)0;
+    bool local_2 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_4);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_2);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_1 = (_e14.w != 0.0);
+    } else {
+        local_1 = false;
     }
+    bool _e24 = local_1;
+    if (_e24) {
+        local_2 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    } else {
+        local_2 = false;
+    }
+    bool seen = local_2;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_2, n_4, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -2063,14 +2055,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px_2, int2 size_5)
 {
-    bool local_1 = (bool)0;
+    bool local_3 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local_1 = all((px_2 < size_5));
+        local_3 = all((px_2 < size_5));
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e11 = local_1;
+    bool _e11 = local_3;
     return _e11;
 }
 
@@ -2117,14 +2109,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_2 = (bool)0;
+    bool local_4 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_2 = (depth_2 <= 1.0);
+        local_4 = (depth_2 <= 1.0);
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e8 = local_2;
+    bool _e8 = local_4;
     return _e8;
 }
 
@@ -2208,14 +2200,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_3 = (bool)0;
+    bool local_5 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
@@ -2341,8 +2333,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_4 = (bool)0;
-    bool local_5 = (bool)0;
+    bool local_6 = (bool)0;
+    bool local_7 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -2377,16 +2369,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_5 = closer;
+                    local_7 = closer;
                 } else {
-                    local_5 = true;
+                    local_7 = true;
                 }
-                bool _e37 = local_5;
-                local_4 = _e37;
+                bool _e37 = local_7;
+                local_6 = _e37;
             } else {
-                local_4 = false;
+                local_6 = false;
             }
-            bool _e39 = local_4;
+            bool _e39 = local_6;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -2440,8 +2432,8 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
 
 float fallback_weight(UpsampleTap t_2, float dz_min)
 {
-    float near = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -3048,11 +3040,6 @@ float load_depth(int2 px)
     return _e3.x;
 }
 
-bool is_sky(float depth)
-{
-    return !((depth > 0.0));
-}
-
 float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
@@ -3061,9 +3048,9 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
     return (h_5.xyz / (h_5.w).xxx);
 }
 
-float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+float3 view_position(float2 pixel_3, float depth, float2 size_2)
 {
-    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    const float3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -3108,32 +3095,30 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
     float3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return float3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? float4(_e4, 1.0) : float4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1)
+{
+    return !((depth_1 > 0.0));
 }
 
 float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
 {
     const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    const float3 _e10 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e11 = load_normal(t);
+    const float4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    const bool _e17 = is_sky(_e4);
+    return (_e17 ? (0.0).xxxx : _e14);
 }
 
 float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
@@ -3150,29 +3135,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_1 = (bool)0;
+    bool local_2 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_4);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_2);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_1 = (_e14.w != 0.0);
+    } else {
+        local_1 = false;
     }
+    bool _e24 = local_1;
+    if (_e24) {
+        local_2 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    } else {
+        local_2 = false;
+    }
+    bool seen = local_2;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_2, n_4, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -3385,14 +3373,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px_2, int2 size_5)
 {
-    bool local_1 = (bool)0;
+    bool local_3 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local_1 = all((px_2 < size_5));
+        local_3 = all((px_2 < size_5));
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e11 = local_1;
+    bool _e11 = local_3;
     return _e11;
 }
 
@@ -3439,14 +3427,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_2 = (bool)0;
+    bool local_4 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_2 = (depth_2 <= 1.0);
+        local_4 = (depth_2 <= 1.0);
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e8 = local_2;
+    bool _e8 = local_4;
     return _e8;
 }
 
@@ -3530,14 +3518,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_3 = (bool)0;
+    bool local_5 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
@@ -3663,8 +3651,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_4 = (bool)0;
-    bool local_5 = (bool)0;
+    bool local_6 = (bool)0;
+    bool local_7 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -3699,16 +3687,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_5 = closer;
+                    local_7 = closer;
                 } else {
-                    local_5 = true;
+                    local_7 = true;
                 }
-                bool _e37 = local_5;
-                local_4 = _e37;
+                bool _e37 = local_7;
+                local_6 = _e37;
             } else {
-                local_4 = false;
+                local_6 = false;
             }
-            bool _e39 = local_4;
+            bool _e39 = local_6;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -3762,8 +3750,8 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
 
 float fallback_weight(UpsampleTap t_2, float dz_min)
 {
-    float near = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -4370,11 +4358,6 @@ float load_depth(int2 px)
     return _e3.x;
 }
 
-bool is_sky(float depth)
-{
-    return !((depth > 0.0));
-}
-
 float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
@@ -4383,9 +4366,9 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
     return (h_5.xyz / (h_5.w).xxx);
 }
 
-float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+float3 view_position(float2 pixel_3, float depth, float2 size_2)
 {
-    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    const float3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -4430,32 +4413,30 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
     float3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return float3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? float4(_e4, 1.0) : float4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1)
+{
+    return !((depth_1 > 0.0));
 }
 
 float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
 {
     const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    const float3 _e10 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e11 = load_normal(t);
+    const float4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    const bool _e17 = is_sky(_e4);
+    return (_e17 ? (0.0).xxxx : _e14);
 }
 
 float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
@@ -4472,29 +4453,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_1 = (bool)0;
+    bool local_2 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_4);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_2);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_1 = (_e14.w != 0.0);
+    } else {
+        local_1 = false;
     }
+    bool _e24 = local_1;
+    if (_e24) {
+        local_2 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    } else {
+        local_2 = false;
+    }
+    bool seen = local_2;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_2, n_4, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -4707,14 +4691,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px_2, int2 size_5)
 {
-    bool local_1 = (bool)0;
+    bool local_3 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local_1 = all((px_2 < size_5));
+        local_3 = all((px_2 < size_5));
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e11 = local_1;
+    bool _e11 = local_3;
     return _e11;
 }
 
@@ -4761,14 +4745,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_2 = (bool)0;
+    bool local_4 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_2 = (depth_2 <= 1.0);
+        local_4 = (depth_2 <= 1.0);
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e8 = local_2;
+    bool _e8 = local_4;
     return _e8;
 }
 
@@ -4852,14 +4836,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_3 = (bool)0;
+    bool local_5 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
@@ -4985,8 +4969,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_4 = (bool)0;
-    bool local_5 = (bool)0;
+    bool local_6 = (bool)0;
+    bool local_7 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -5021,16 +5005,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_5 = closer;
+                    local_7 = closer;
                 } else {
-                    local_5 = true;
+                    local_7 = true;
                 }
-                bool _e37 = local_5;
-                local_4 = _e37;
+                bool _e37 = local_7;
+                local_6 = _e37;
             } else {
-                local_4 = false;
+                local_6 = false;
             }
-            bool _e39 = local_4;
+            bool _e39 = local_6;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -5084,8 +5068,8 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
 
 float fallback_weight(UpsampleTap t_2, float dz_min)
 {
-    float near = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -5692,11 +5676,6 @@ float load_depth(int2 px)
     return _e3.x;
 }
 
-bool is_sky(float depth)
-{
-    return !((depth > 0.0));
-}
-
 float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
@@ -5705,9 +5684,9 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
     return (h_5.xyz / (h_5.w).xxx);
 }
 
-float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+float3 view_position(float2 pixel_3, float depth, float2 size_2)
 {
-    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    const float3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -5752,32 +5731,30 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
     float3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return float3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? float4(_e4, 1.0) : float4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1)
+{
+    return !((depth_1 > 0.0));
 }
 
 float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
 {
     const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    const float3 _e10 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e11 = load_normal(t);
+    const float4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    const bool _e17 = is_sky(_e4);
+    return (_e17 ? (0.0).xxxx : _e14);
 }
 
 float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
@@ -5794,29 +5771,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_1 = (bool)0;
+    bool local_2 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_4);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_2);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_1 = (_e14.w != 0.0);
+    } else {
+        local_1 = false;
     }
+    bool _e24 = local_1;
+    if (_e24) {
+        local_2 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    } else {
+        local_2 = false;
+    }
+    bool seen = local_2;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_2, n_4, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -6029,14 +6009,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px_2, int2 size_5)
 {
-    bool local_1 = (bool)0;
+    bool local_3 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local_1 = all((px_2 < size_5));
+        local_3 = all((px_2 < size_5));
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e11 = local_1;
+    bool _e11 = local_3;
     return _e11;
 }
 
@@ -6083,14 +6063,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_2 = (bool)0;
+    bool local_4 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_2 = (depth_2 <= 1.0);
+        local_4 = (depth_2 <= 1.0);
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e8 = local_2;
+    bool _e8 = local_4;
     return _e8;
 }
 
@@ -6174,14 +6154,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_3 = (bool)0;
+    bool local_5 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
@@ -6307,8 +6287,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_4 = (bool)0;
-    bool local_5 = (bool)0;
+    bool local_6 = (bool)0;
+    bool local_7 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -6343,16 +6323,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_5 = closer;
+                    local_7 = closer;
                 } else {
-                    local_5 = true;
+                    local_7 = true;
                 }
-                bool _e37 = local_5;
-                local_4 = _e37;
+                bool _e37 = local_7;
+                local_6 = _e37;
             } else {
-                local_4 = false;
+                local_6 = false;
             }
-            bool _e39 = local_4;
+            bool _e39 = local_6;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -6406,8 +6386,8 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
 
 float fallback_weight(UpsampleTap t_2, float dz_min)
 {
-    float near = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -7013,11 +6993,6 @@ float load_depth(int2 px)
     return _e3.x;
 }
 
-bool is_sky(float depth)
-{
-    return !((depth > 0.0));
-}
-
 float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
@@ -7026,9 +7001,9 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
     return (h_5.xyz / (h_5.w).xxx);
 }
 
-float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+float3 view_position(float2 pixel_3, float depth, float2 size_2)
 {
-    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    const float3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -7073,32 +7048,30 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
     float3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return float3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? float4(_e4, 1.0) : float4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1)
+{
+    return !((depth_1 > 0.0));
 }
 
 float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
 {
     const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    const float3 _e10 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e11 = load_normal(t);
+    const float4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    const bool _e17 = is_sky(_e4);
+    return (_e17 ? (0.0).xxxx : _e14);
 }
 
 float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
@@ -7115,29 +7088,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_1 = (bool)0;
+    bool local_2 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_4);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_2);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_1 = (_e14.w != 0.0);
+    } else {
+        local_1 = false;
     }
+    bool _e24 = local_1;
+    if (_e24) {
+        local_2 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    } else {
+        local_2 = false;
+    }
+    bool seen = local_2;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_2, n_4, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -7350,14 +7326,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px_2, int2 size_5)
 {
-    bool local_1 = (bool)0;
+    bool local_3 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local_1 = all((px_2 < size_5));
+        local_3 = all((px_2 < size_5));
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e11 = local_1;
+    bool _e11 = local_3;
     return _e11;
 }
 
@@ -7404,14 +7380,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_2 = (bool)0;
+    bool local_4 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_2 = (depth_2 <= 1.0);
+        local_4 = (depth_2 <= 1.0);
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e8 = local_2;
+    bool _e8 = local_4;
     return _e8;
 }
 
@@ -7495,14 +7471,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_3 = (bool)0;
+    bool local_5 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
@@ -7628,8 +7604,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_4 = (bool)0;
-    bool local_5 = (bool)0;
+    bool local_6 = (bool)0;
+    bool local_7 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -7664,16 +7640,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_5 = closer;
+                    local_7 = closer;
                 } else {
-                    local_5 = true;
+                    local_7 = true;
                 }
-                bool _e37 = local_5;
-                local_4 = _e37;
+                bool _e37 = local_7;
+                local_6 = _e37;
             } else {
-                local_4 = false;
+                local_6 = false;
             }
-            bool _e39 = local_4;
+            bool _e39 = local_6;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -7727,8 +7703,8 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
 
 float fallback_weight(UpsampleTap t_2, float dz_min)
 {
-    float near = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -8334,11 +8310,6 @@ float load_depth(int2 px)
     return _e3.x;
 }
 
-bool is_sky(float depth)
-{
-    return !((depth > 0.0));
-}
-
 float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
 {
     float2 ndc = float2((((pixel_2.x / size_1.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_2.y / size_1.y) * 2.0))));
@@ -8347,9 +8318,9 @@ float3 unproject(float2 pixel_2, float ndc_z, float2 size_1)
     return (h_5.xyz / (h_5.w).xxx);
 }
 
-float3 view_position(float2 pixel_3, float depth_1, float2 size_2)
+float3 view_position(float2 pixel_3, float depth, float2 size_2)
 {
-    const float3 _e3 = unproject(pixel_3, depth_1, size_2);
+    const float3 _e3 = unproject(pixel_3, depth, size_2);
     return _e3;
 }
 
@@ -8394,32 +8365,30 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
     float3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
-    if (!((abs(denom) > (GRAZING * length(dir_1))))) {
-        return float3((a.xy * (p.z / a.z)), p.z);
-    }
-    return (a + (dir_1 * (dot((p - a), n_2) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
 {
     const float3 _e4 = ray_meets_plane(a_1, b_1, texel_centre, texel_normal);
-    if (!((distance(_e4, texel_centre) <= abs(texel_centre.z)))) {
-        return float4(texel_centre, 0.0);
-    }
-    return float4(_e4, 1.0);
+    bool near = (distance(_e4, texel_centre) <= abs(texel_centre.z));
+    return (near ? float4(_e4, 1.0) : float4(texel_centre, 0.0));
+}
+
+bool is_sky(float depth_1)
+{
+    return !((depth_1 > 0.0));
 }
 
 float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
 {
     const float _e4 = load_depth(t);
-    const bool _e5 = is_sky(_e4);
-    if (_e5) {
-        return (0.0).xxxx;
-    }
-    const float3 _e13 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
-    const float3 _e14 = load_normal(t);
-    const float4 _e17 = surface_on_ray(ray.a, ray.b, _e13, _e14);
-    return _e17;
+    const float3 _e10 = view_position((float2(t) + (0.5).xx), _e4, float2(size_3));
+    const float3 _e11 = load_normal(t);
+    const float4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
+    const bool _e17 = is_sky(_e4);
+    return (_e17 ? (0.0).xxxx : _e14);
 }
 
 float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
@@ -8436,29 +8405,32 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
 
 HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
+    bool local_1 = (bool)0;
+    bool local_2 = (bool)0;
+
     const bool _e9 = sample_is_finite(pixel_5);
-    if (!(_e9)) {
-        const HorizonSample horizonsample = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample;
-    }
-    const int2 _e14 = sample_texel(pixel_5, size_4);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        const HorizonSample horizonsample_1 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_1;
-    }
-    float3 s_3 = _e15.xyz;
+    const int2 _e13 = sample_texel((_e9 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
+    float3 s_3 = _e14.xyz;
     float3 delta = (s_3 - p_2);
     float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        const HorizonSample horizonsample_2 = ConstructHorizonSample(low, (0.0).xxx);
-        return horizonsample_2;
+    if (_e9) {
+        local_1 = (_e14.w != 0.0);
+    } else {
+        local_1 = false;
     }
+    bool _e24 = local_1;
+    if (_e24) {
+        local_2 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    } else {
+        local_2 = false;
+    }
+    bool seen = local_2;
     float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e48 = bleed_term(p_2, n_4, s_3, _e14);
-    const HorizonSample horizonsample_3 = ConstructHorizonSample(cos_h, (_e48 * weight));
-    return horizonsample_3;
+    const float3 _e51 = bleed_term(p_2, n_4, s_3, _e13);
+    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    return horizonsample;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1)
@@ -8671,14 +8643,14 @@ int2 gbuffer_size()
 
 bool in_image(int2 px_2, int2 size_5)
 {
-    bool local_1 = (bool)0;
+    bool local_3 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local_1 = all((px_2 < size_5));
+        local_3 = all((px_2 < size_5));
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e11 = local_1;
+    bool _e11 = local_3;
     return _e11;
 }
 
@@ -8725,14 +8697,14 @@ float depth_of_point(float3 q_1)
 
 bool depth_in_view(float depth_2)
 {
-    bool local_2 = (bool)0;
+    bool local_4 = (bool)0;
 
     if ((depth_2 > 0.0)) {
-        local_2 = (depth_2 <= 1.0);
+        local_4 = (depth_2 <= 1.0);
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e8 = local_2;
+    bool _e8 = local_4;
     return _e8;
 }
 
@@ -8816,14 +8788,14 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_3 = (bool)0;
+    bool local_5 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
@@ -8949,8 +8921,8 @@ int downsample_choice(int2 h_3)
     int best = int(0);
     float best_depth = (float)0;
     int i_2 = int(1);
-    bool local_4 = (bool)0;
-    bool local_5 = (bool)0;
+    bool local_6 = (bool)0;
+    bool local_7 = (bool)0;
 
     bool nearest = ((asint(asuint(h_3.x) + asuint(h_3.y)) & int(1)) == int(0));
     const int2 _e11 = block_texel(h_3, int(0));
@@ -8985,16 +8957,16 @@ int downsample_choice(int2 h_3)
                 float _e31 = best_depth;
                 const bool _e32 = is_sky(_e31);
                 if (!(_e32)) {
-                    local_5 = closer;
+                    local_7 = closer;
                 } else {
-                    local_5 = true;
+                    local_7 = true;
                 }
-                bool _e37 = local_5;
-                local_4 = _e37;
+                bool _e37 = local_7;
+                local_6 = _e37;
             } else {
-                local_4 = false;
+                local_6 = false;
             }
-            bool _e39 = local_4;
+            bool _e39 = local_6;
             if (_e39) {
                 int _e40 = i_2;
                 best = _e40;
@@ -9048,8 +9020,8 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
 
 float fallback_weight(UpsampleTap t_2, float dz_min)
 {
-    float near = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position

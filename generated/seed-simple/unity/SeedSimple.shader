@@ -347,10 +347,8 @@ float3 ray_meets_plane(float3 a, float3 b, float3 p_1, float3 n_1)
 {
     float3 dir_2 = (b - a);
     float denom = dot(dir_2, n_1);
-    if (!((abs(denom) > (GRAZING * length(dir_2))))) {
-        return float3((a.xy * (p_1.z / a.z)), p_1.z);
-    }
-    return (a + (dir_2 * (dot((p_1 - a), n_1) / denom)));
+    bool grazing = !((abs(denom) > (GRAZING * length(dir_2))));
+    return (grazing ? float3((a.xy * (p_1.z / a.z)), p_1.z) : (a + (dir_2 * (dot((p_1 - a), n_1) / denom))));
 }
 
 float3 view_position(float2 pixel_3, float depth, float2 size_4)
