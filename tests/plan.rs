@@ -78,8 +78,8 @@ fn planner_cases() {
         if !Effect::Bleed.present(v2) && !Effect::Luminance.present(v2) && reads("color_tex", "ao") {
             failures.push(format!("{name}: ao pass still binds the color texture"));
         }
-        if !Effect::Blur.present(v2) && has_entry("blur") {
-            failures.push(format!("{name}: blur entry point left in"));
+        if !Effect::Blur.present(v2) && (has_entry("blur") || has_entry("blur_rows")) {
+            failures.push(format!("{name}: a blur entry point left in"));
         }
         if !Effect::Ao.present(v2) && (has_entry("ao") || layout.bindings.len() != 1) {
             failures.push(format!(

@@ -238,6 +238,9 @@ fn check_references(case: &str, r: &Value, dir: Option<&Path>) {
         .map(|b| (b["wgsl"]["group"].as_u64().unwrap(), b["wgsl"]["binding"].as_u64().unwrap()))
         .collect();
     assert_eq!(slots.len(), bindings.len(), "{case}: two bindings share a slot");
+    // A pass's target is read only after the pass that writes it (the G-buffer is never written).
+    let targets: BTreeSet<&str> =
+        r["passes"].as_array().unwrap().iter().map(|p| p["writes"].as_str().unwrap()).collect();
     let mut written = BTreeSet::new();
     for p in r["passes"].as_array().unwrap() {
         assert_eq!(stage_of(p["vertex"].as_str().unwrap()), Some("vertex"), "{case}: pass {} vertex", p["name"]);
@@ -252,7 +255,7 @@ fn check_references(case: &str, r: &Value, dir: Option<&Path>) {
                 read["binding"]
             );
             assert!(
-                !["ao_raw", "ao_blurred", "final"].contains(&t) || written.contains(t),
+                !targets.contains(t) || written.contains(t),
                 "{case}: pass {} reads {t} before a pass writes it",
                 p["name"]
             );

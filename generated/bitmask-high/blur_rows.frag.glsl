@@ -83,6 +83,13 @@ struct Slab {
     float weight;
     vec3 bleed;
 };
+struct SliceHit {
+    ivec2 t;
+    vec3 s;
+    vec3 delta;
+    float dist;
+    bool seen;
+};
 struct Gathered {
     float occlusion;
     vec3 bleed;
@@ -158,10 +165,6 @@ bool sample_is_finite(vec2 pixel) {
     return all(lessThan(abs(pixel), vec2(1e30)));
 }
 
-Slab no_slab() {
-    return Slab(0.0, 0.0, 0.0, vec3(0.0));
-}
-
 ivec2 sample_texel(vec2 pixel_1, ivec2 size) {
     return ivec2(clamp(floor(pixel_1), vec2(0.0), vec2((size - ivec2(1)))));
 }
@@ -209,6 +212,10 @@ bool is_sky(float depth_1) {
     return !((depth_1 > 0.0));
 }
 
+Slab no_slab() {
+    return Slab(0.0, 0.0, 0.0, vec3(0.0));
+}
+
 float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, BitmaskSlice s_2) {
     float x_1 = dot(d, view_vec_1);
     float along = max((side * dot(d, ortho_unit)), 0.0);
@@ -220,7 +227,7 @@ float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, Bit
     return ((t_2 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
 }
 
-vec3 bleed_term(vec3 p_1, vec3 n_3, vec3 s_3, ivec2 t_1) {
+vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s_3, ivec2 t_1) {
     return vec3(0.0);
 }
 
@@ -229,13 +236,13 @@ ViewRay sample_ray(SliceSetup g_2, SliceDirection d_1, float s_4) {
 }
 
 vec4 cover4_(vec4 c, float first, float a_2, float b_2, float w) {
-    bool local = false;
+    bool local_2 = false;
     if ((a_2 < (first + 4.0))) {
-        local = (b_2 > first);
+        local_2 = (b_2 > first);
     } else {
-        local = false;
+        local_2 = false;
     }
-    bool _e12 = local;
+    bool _e12 = local_2;
     if (!(_e12)) {
         return c;
     }
@@ -245,13 +252,13 @@ vec4 cover4_(vec4 c, float first, float a_2, float b_2, float w) {
 }
 
 Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1) {
-    bool local_1 = false;
+    bool local_3 = false;
     if ((hi > lo)) {
-        local_1 = (w_1 > 0.0);
+        local_3 = (w_1 > 0.0);
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e10 = local_1;
+    bool _e10 = local_3;
     if (!(_e10)) {
         return c_1;
     }
@@ -352,14 +359,14 @@ ivec2 gbuffer_size() {
     return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
 }
 
-bool in_image(ivec2 px_2, ivec2 size_5) {
-    bool local_2 = false;
+bool in_image(ivec2 px_2, ivec2 size_6) {
+    bool local_4 = false;
     if (all(greaterThanEqual(px_2, ivec2(0)))) {
-        local_2 = all(lessThan(px_2, size_5));
+        local_4 = all(lessThan(px_2, size_6));
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e11 = local_2;
+    bool _e11 = local_4;
     return _e11;
 }
 
@@ -375,13 +382,13 @@ float noise_jitter(ivec2 px_4) {
 }
 
 bool slices_reach(SliceSetup g_7) {
-    bool local_3 = false;
+    bool local_5 = false;
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 

@@ -92,6 +92,14 @@ struct Slab {
     bleed: vec3<f32>,
 }
 
+struct SliceHit {
+    t: vec2<i32>,
+    s: vec3<f32>,
+    delta: vec3<f32>,
+    dist: f32,
+    seen: bool,
+}
+
 struct Gathered {
     occlusion: f32,
     bleed: vec3<f32>,
@@ -184,10 +192,6 @@ fn sample_is_finite(pixel: vec2<f32>) -> bool {
     return all((abs(pixel) < vec2(1000000000000000000000000000000f)));
 }
 
-fn no_slab() -> Slab {
-    return Slab(0f, 0f, 0f, vec3(0f));
-}
-
 fn sample_texel(pixel_1: vec2<f32>, size: vec2<i32>) -> vec2<i32> {
     return vec2<i32>(clamp(floor(pixel_1), vec2(0f), vec2<f32>((size - vec2(1i)))));
 }
@@ -267,6 +271,35 @@ fn slice_surface(t: vec2<i32>, pixel_4: vec2<f32>, ray: ViewRay, size_3: vec2<i3
     return select(_e14, vec4(0f), _e17);
 }
 
+fn slice_hit(pixel_5: vec2<f32>, ray_1: ViewRay, size_4: vec2<i32>, p_1: vec3<f32>) -> SliceHit {
+    var local: bool;
+    var local_1: bool;
+
+    let _e4 = sample_is_finite(pixel_5);
+    let _e8 = sample_texel(select(vec2(0f), pixel_5, _e4), size_4);
+    let _e9 = slice_surface(_e8, pixel_5, ray_1, size_4);
+    let s_5 = _e9.xyz;
+    let delta = (s_5 - p_1);
+    let dist = length(delta);
+    if _e4 {
+        local = (_e9.w != 0f);
+    } else {
+        local = false;
+    }
+    let _e19 = local;
+    if _e19 {
+        local_1 = (dist > (0.000000000000000000000000000001f * max(1f, abs(p_1.z))));
+    } else {
+        local_1 = false;
+    }
+    let seen = local_1;
+    return SliceHit(_e8, s_5, delta, dist, seen);
+}
+
+fn no_slab() -> Slab {
+    return Slab(0f, 0f, 0f, vec3(0f));
+}
+
 fn bitmask_position(d: vec3<f32>, view_vec_1: vec3<f32>, ortho_unit: vec3<f32>, side: f32, s_2: BitmaskSlice) -> f32 {
     let x_1 = dot(d, view_vec_1);
     let along = max((side * dot(d, ortho_unit)), 0f);
@@ -278,35 +311,25 @@ fn bitmask_position(d: vec3<f32>, view_vec_1: vec3<f32>, ortho_unit: vec3<f32>, 
     return select(select(u, 0f, (t_2 <= (s_2.n - BITMASK_HALF_PI))), 1f, (t_2 >= (s_2.n + BITMASK_HALF_PI)));
 }
 
-fn bleed_term(p_1: vec3<f32>, n_3: vec3<f32>, s_3: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
+fn bleed_term(p_2: vec3<f32>, n_3: vec3<f32>, s_3: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
     return vec3(0f);
 }
 
-fn bitmask_slab(pixel_5: vec2<f32>, ray_1: ViewRay, size_4: vec2<i32>, p_2: vec3<f32>, n_4: vec3<f32>, view_vec_2: vec3<f32>, ortho_unit_1: vec3<f32>, side_1: f32, slice_2: BitmaskSlice, falloff_mul: f32, falloff_add: f32) -> Slab {
-    let _e11 = sample_is_finite(pixel_5);
-    if !(_e11) {
-        let _e13 = no_slab();
-        return _e13;
+fn bitmask_slab(pixel_6: vec2<f32>, ray_2: ViewRay, size_5: vec2<i32>, p_3: vec3<f32>, n_4: vec3<f32>, view_vec_2: vec3<f32>, ortho_unit_1: vec3<f32>, side_1: f32, slice_2: BitmaskSlice, falloff_mul: f32, falloff_add: f32) -> Slab {
+    let _e11 = slice_hit(pixel_6, ray_2, size_5, p_3);
+    if !(_e11.seen) {
+        let _e14 = no_slab();
+        return _e14;
     }
-    let _e14 = sample_texel(pixel_5, size_4);
-    let _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if (_e15.w == 0f) {
-        let _e19 = no_slab();
-        return _e19;
-    }
-    let s_5 = _e15.xyz;
-    let delta = (s_5 - p_2);
-    let dist = length(delta);
-    if !((dist > (0.000000000000000000000000000001f * max(1f, abs(p_2.z))))) {
-        let _e31 = no_slab();
-        return _e31;
-    }
-    let weight = clamp(((dist * falloff_mul) + falloff_add), 0f, 1f);
-    let _e37 = bitmask_position(delta, view_vec_2, ortho_unit_1, side_1, slice_2);
-    let _e40 = params.thickness;
-    let _e43 = bitmask_position((delta - (view_vec_2 * _e40)), view_vec_2, ortho_unit_1, side_1, slice_2);
-    let _e46 = bleed_term(p_2, n_4, s_5, _e14);
-    return Slab(min(_e37, _e43), max(_e37, _e43), weight, (_e46 * weight));
+    let s_6 = _e11.s;
+    let t_3 = _e11.t;
+    let delta_1 = _e11.delta;
+    let weight = clamp(((_e11.dist * falloff_mul) + falloff_add), 0f, 1f);
+    let _e24 = bitmask_position(delta_1, view_vec_2, ortho_unit_1, side_1, slice_2);
+    let _e27 = params.thickness;
+    let _e30 = bitmask_position((delta_1 - (view_vec_2 * _e27)), view_vec_2, ortho_unit_1, side_1, slice_2);
+    let _e33 = bleed_term(p_3, n_4, s_6, t_3);
+    return Slab(min(_e24, _e30), max(_e24, _e30), weight, (_e33 * weight));
 }
 
 fn sample_ray(g_2: SliceSetup, d_1: SliceDirection, s_4: f32) -> ViewRay {
@@ -314,14 +337,14 @@ fn sample_ray(g_2: SliceSetup, d_1: SliceDirection, s_4: f32) -> ViewRay {
 }
 
 fn cover4_(c: vec4<f32>, first: f32, a_2: f32, b_2: f32, w: f32) -> vec4<f32> {
-    var local: bool;
+    var local_2: bool;
 
     if (a_2 < (first + 4f)) {
-        local = (b_2 > first);
+        local_2 = (b_2 > first);
     } else {
-        local = false;
+        local_2 = false;
     }
-    let _e12 = local;
+    let _e12 = local_2;
     if !(_e12) {
         return c;
     }
@@ -331,14 +354,14 @@ fn cover4_(c: vec4<f32>, first: f32, a_2: f32, b_2: f32, w: f32) -> vec4<f32> {
 }
 
 fn cover_slab(c_1: Sectors, lo: f32, hi: f32, w_1: f32) -> Sectors {
-    var local_1: bool;
+    var local_3: bool;
 
     if (hi > lo) {
-        local_1 = (w_1 > 0f);
+        local_3 = (w_1 > 0f);
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    let _e10 = local_1;
+    let _e10 = local_3;
     if !(_e10) {
         return c_1;
     }
@@ -513,23 +536,23 @@ fn gbuffer_size() -> vec2<i32> {
     return vec2<i32>(_e1);
 }
 
-fn in_image(px_2: vec2<i32>, size_5: vec2<i32>) -> bool {
-    var local_2: bool;
+fn in_image(px_2: vec2<i32>, size_6: vec2<i32>) -> bool {
+    var local_4: bool;
 
     if all((px_2 >= vec2(0i))) {
-        local_2 = all((px_2 < size_5));
+        local_4 = all((px_2 < size_6));
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    let _e11 = local_2;
+    let _e11 = local_4;
     return _e11;
 }
 
-fn pixels_per_unit(p_3: vec3<f32>, size_6: vec2<f32>) -> f32 {
+fn pixels_per_unit(p_4: vec3<f32>, size_7: vec2<f32>) -> f32 {
     let _e4 = params.proj;
-    let w_2 = (_e4 * vec4<f32>(p_3, 1f)).w;
+    let w_2 = (_e4 * vec4<f32>(p_4, 1f)).w;
     let _e16 = params.proj[1][1];
-    return (((0.5f * size_6.y) * abs(_e16)) / max(w_2, 0.000000000000000000000000000001f));
+    return (((0.5f * size_7.y) * abs(_e16)) / max(w_2, 0.000000000000000000000000000001f));
 }
 
 fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
@@ -543,8 +566,8 @@ fn noise_jitter(px_4: vec2<i32>) -> f32 {
     return fract((0.5f + (f32(index_2) * 0.618034f)));
 }
 
-fn slice_setup(px_5: vec2<i32>, size_7: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) -> SliceSetup {
-    let sizef = vec2<f32>(size_7);
+fn slice_setup(px_5: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_5: vec3<f32>) -> SliceSetup {
+    let sizef = vec2<f32>(size_8);
     let centre = (vec2<f32>(px_5) + vec2(0.5f));
     let _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     let _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -562,27 +585,27 @@ fn slice_setup(px_5: vec2<i32>, size_7: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32
     let falloff_range = (_e57 * effect_radius);
     let _e61 = params.falloff_range;
     let falloff_from = (effect_radius * (1f - _e61));
-    let _e65 = pixels_per_unit(p_4, sizef);
+    let _e65 = pixels_per_unit(p_5, sizef);
     let radius_px = (effect_radius * _e65);
     let _e78 = noise_rotation(px_5);
     let _e79 = noise_jitter(px_5);
-    return SliceSetup(centre, size_7, p_4, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return SliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
 }
 
 fn slices_reach(g_7: SliceSetup) -> bool {
-    var local_3: bool;
+    var local_5: bool;
 
     if (g_7.radius_px >= PIXEL_TOO_CLOSE) {
-        local_3 = (g_7.radius_px < 1000000000000000000000000000000f);
+        local_5 = (g_7.radius_px < 1000000000000000000000000000000f);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    let _e10 = local_3;
+    let _e10 = local_5;
     return _e10;
 }
 
-fn gather(px_6: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_6: vec3<f32>) -> Gathered {
-    let _e4 = slice_setup(px_6, size_8, p_5, n_6);
+fn gather(px_6: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> Gathered {
+    let _e4 = slice_setup(px_6, size_9, p_6, n_6);
     let _e5 = slices_reach(_e4);
     if !(_e5) {
         return Gathered(0f, vec3(0f), vec3(0f));
@@ -660,10 +683,10 @@ fn blur_rows(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec2<f3
         }
         {
             let _e12 = x;
-            let t_3 = (_e1 + vec2<i32>(_e12, 0i));
-            let _e16 = in_image(t_3, _e2);
+            let t_4 = (_e1 + vec2<i32>(_e12, 0i));
+            let _e16 = in_image(t_4, _e2);
             let inside = select(0f, 1f, _e16);
-            let _e26 = load_ao_tap(clamp(t_3, vec2(0i), (_e2 - vec2(1i))));
+            let _e26 = load_ao_tap(clamp(t_4, vec2(0i), (_e2 - vec2(1i))));
             let _e27 = occlusion;
             occlusion = (_e27 + (_e26.ao.occlusion * inside));
             let _e32 = count;
@@ -700,10 +723,10 @@ fn blur(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec2<f32> {
         }
         {
             let _e17 = y;
-            let t_4 = (_e1 + vec2<i32>(0i, _e17));
-            let _e21 = in_image(t_4, _e2);
+            let t_5 = (_e1 + vec2<i32>(0i, _e17));
+            let _e21 = in_image(t_5, _e2);
             let inside_1 = select(0f, 1f, _e21);
-            let row = textureLoad(ao_rows_tex, clamp(t_4, vec2(0i), (_e2 - vec2(1i))), 0i);
+            let row = textureLoad(ao_rows_tex, clamp(t_5, vec2(0i), (_e2 - vec2(1i))), 0i);
             let _e34 = occlusion_1;
             occlusion_1 = (_e34 + (row.x * inside_1));
             let _e38 = count_1;

@@ -83,6 +83,13 @@ struct Slab {
     float weight;
     vec3 bleed;
 };
+struct SliceHit {
+    ivec2 t;
+    vec3 s;
+    vec3 delta;
+    float dist;
+    bool seen;
+};
 struct Gathered {
     float occlusion;
     vec3 bleed;
@@ -166,10 +173,6 @@ bool sample_is_finite(vec2 pixel) {
     return all(lessThan(abs(pixel), vec2(1e30)));
 }
 
-Slab no_slab() {
-    return Slab(0.0, 0.0, 0.0, vec3(0.0));
-}
-
 ivec2 sample_texel(vec2 pixel_1, ivec2 size) {
     return ivec2(clamp(floor(pixel_1), vec2(0.0), vec2((size - ivec2(1)))));
 }
@@ -249,6 +252,34 @@ vec4 slice_surface(ivec2 t, vec2 pixel_4, ViewRay ray, ivec2 size_3) {
     return (_e17 ? vec4(0.0) : _e14);
 }
 
+SliceHit slice_hit(vec2 pixel_5, ViewRay ray_1, ivec2 size_4, vec3 p_1) {
+    bool local = false;
+    bool local_1 = false;
+    bool _e4 = sample_is_finite(pixel_5);
+    ivec2 _e8 = sample_texel((_e4 ? pixel_5 : vec2(0.0)), size_4);
+    vec4 _e9 = slice_surface(_e8, pixel_5, ray_1, size_4);
+    vec3 s_5 = _e9.xyz;
+    vec3 delta = (s_5 - p_1);
+    float dist = length(delta);
+    if (_e4) {
+        local = (_e9.w != 0.0);
+    } else {
+        local = false;
+    }
+    bool _e19 = local;
+    if (_e19) {
+        local_1 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
+    } else {
+        local_1 = false;
+    }
+    bool seen = local_1;
+    return SliceHit(_e8, s_5, delta, dist, seen);
+}
+
+Slab no_slab() {
+    return Slab(0.0, 0.0, 0.0, vec3(0.0));
+}
+
 float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, BitmaskSlice s_2) {
     float x_1 = dot(d, view_vec_1);
     float along = max((side * dot(d, ortho_unit)), 0.0);
@@ -260,35 +291,25 @@ float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, Bit
     return ((t_2 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
 }
 
-vec3 bleed_term(vec3 p_1, vec3 n_3, vec3 s_3, ivec2 t_1) {
+vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s_3, ivec2 t_1) {
     return vec3(0.0);
 }
 
-Slab bitmask_slab(vec2 pixel_5, ViewRay ray_1, ivec2 size_4, vec3 p_2, vec3 n_4, vec3 view_vec_2, vec3 ortho_unit_1, float side_1, BitmaskSlice slice_2, float falloff_mul, float falloff_add) {
-    bool _e11 = sample_is_finite(pixel_5);
-    if (!(_e11)) {
-        Slab _e13 = no_slab();
-        return _e13;
+Slab bitmask_slab(vec2 pixel_6, ViewRay ray_2, ivec2 size_5, vec3 p_3, vec3 n_4, vec3 view_vec_2, vec3 ortho_unit_1, float side_1, BitmaskSlice slice_2, float falloff_mul, float falloff_add) {
+    SliceHit _e11 = slice_hit(pixel_6, ray_2, size_5, p_3);
+    if (!(_e11.seen)) {
+        Slab _e14 = no_slab();
+        return _e14;
     }
-    ivec2 _e14 = sample_texel(pixel_5, size_4);
-    vec4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        Slab _e19 = no_slab();
-        return _e19;
-    }
-    vec3 s_5 = _e15.xyz;
-    vec3 delta = (s_5 - p_2);
-    float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        Slab _e31 = no_slab();
-        return _e31;
-    }
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float _e37 = bitmask_position(delta, view_vec_2, ortho_unit_1, side_1, slice_2);
-    float _e40 = _group_0_binding_0_fs.thickness;
-    float _e43 = bitmask_position((delta - (view_vec_2 * _e40)), view_vec_2, ortho_unit_1, side_1, slice_2);
-    vec3 _e46 = bleed_term(p_2, n_4, s_5, _e14);
-    return Slab(min(_e37, _e43), max(_e37, _e43), weight, (_e46 * weight));
+    vec3 s_6 = _e11.s;
+    ivec2 t_3 = _e11.t;
+    vec3 delta_1 = _e11.delta;
+    float weight = clamp(((_e11.dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float _e24 = bitmask_position(delta_1, view_vec_2, ortho_unit_1, side_1, slice_2);
+    float _e27 = _group_0_binding_0_fs.thickness;
+    float _e30 = bitmask_position((delta_1 - (view_vec_2 * _e27)), view_vec_2, ortho_unit_1, side_1, slice_2);
+    vec3 _e33 = bleed_term(p_3, n_4, s_6, t_3);
+    return Slab(min(_e24, _e30), max(_e24, _e30), weight, (_e33 * weight));
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d_1, float s_4) {
@@ -296,13 +317,13 @@ ViewRay sample_ray(SliceSetup g_2, SliceDirection d_1, float s_4) {
 }
 
 vec4 cover4_(vec4 c, float first, float a_2, float b_2, float w) {
-    bool local = false;
+    bool local_2 = false;
     if ((a_2 < (first + 4.0))) {
-        local = (b_2 > first);
+        local_2 = (b_2 > first);
     } else {
-        local = false;
+        local_2 = false;
     }
-    bool _e12 = local;
+    bool _e12 = local_2;
     if (!(_e12)) {
         return c;
     }
@@ -312,13 +333,13 @@ vec4 cover4_(vec4 c, float first, float a_2, float b_2, float w) {
 }
 
 Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1) {
-    bool local_1 = false;
+    bool local_3 = false;
     if ((hi > lo)) {
-        local_1 = (w_1 > 0.0);
+        local_3 = (w_1 > 0.0);
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e10 = local_1;
+    bool _e10 = local_3;
     if (!(_e10)) {
         return c_1;
     }
@@ -494,22 +515,22 @@ ivec2 gbuffer_size() {
     return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
 }
 
-bool in_image(ivec2 px_2, ivec2 size_5) {
-    bool local_2 = false;
+bool in_image(ivec2 px_2, ivec2 size_6) {
+    bool local_4 = false;
     if (all(greaterThanEqual(px_2, ivec2(0)))) {
-        local_2 = all(lessThan(px_2, size_5));
+        local_4 = all(lessThan(px_2, size_6));
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e11 = local_2;
+    bool _e11 = local_4;
     return _e11;
 }
 
-float pixels_per_unit(vec3 p_3, vec2 size_6) {
+float pixels_per_unit(vec3 p_4, vec2 size_7) {
     mat4x4 _e4 = _group_0_binding_0_fs.proj;
-    float w_2 = (_e4 * vec4(p_3, 1.0)).w;
+    float w_2 = (_e4 * vec4(p_4, 1.0)).w;
     float _e16 = _group_0_binding_0_fs.proj[1][1];
-    return (((0.5 * size_6.y) * abs(_e16)) / max(w_2, 1e-30));
+    return (((0.5 * size_7.y) * abs(_e16)) / max(w_2, 1e-30));
 }
 
 vec2 noise_rotation(ivec2 px_3) {
@@ -523,8 +544,8 @@ float noise_jitter(ivec2 px_4) {
     return fract((0.5 + (float(index_2) * 0.618034)));
 }
 
-SliceSetup slice_setup(ivec2 px_5, ivec2 size_7, vec3 p_4, vec3 n_5) {
-    vec2 sizef = vec2(size_7);
+SliceSetup slice_setup(ivec2 px_5, ivec2 size_8, vec3 p_5, vec3 n_5) {
+    vec2 sizef = vec2(size_8);
     vec2 centre = (vec2(px_5) + vec2(0.5));
     vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -542,26 +563,26 @@ SliceSetup slice_setup(ivec2 px_5, ivec2 size_7, vec3 p_4, vec3 n_5) {
     float falloff_range = (_e57 * effect_radius);
     float _e61 = _group_0_binding_0_fs.falloff_range;
     float falloff_from = (effect_radius * (1.0 - _e61));
-    float _e65 = pixels_per_unit(p_4, sizef);
+    float _e65 = pixels_per_unit(p_5, sizef);
     float radius_px = (effect_radius * _e65);
     vec2 _e78 = noise_rotation(px_5);
     float _e79 = noise_jitter(px_5);
-    return SliceSetup(centre, size_7, p_4, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return SliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
 }
 
 bool slices_reach(SliceSetup g_7) {
-    bool local_3 = false;
+    bool local_5 = false;
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
-Gathered gather(ivec2 px_6, ivec2 size_8, vec3 p_5, vec3 n_6) {
-    SliceSetup _e4 = slice_setup(px_6, size_8, p_5, n_6);
+Gathered gather(ivec2 px_6, ivec2 size_9, vec3 p_6, vec3 n_6) {
+    SliceSetup _e4 = slice_setup(px_6, size_9, p_6, n_6);
     bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         return Gathered(0.0, vec3(0.0), vec3(0.0));

@@ -86,6 +86,14 @@ struct HorizonSample {
     bleed: vec3<f32>,
 }
 
+struct SliceHit {
+    t: vec2<i32>,
+    s: vec3<f32>,
+    delta: vec3<f32>,
+    dist: f32,
+    seen: bool,
+}
+
 struct Gathered {
     occlusion: f16,
     bleed: vec3<f32>,
@@ -240,36 +248,42 @@ fn slice_surface(t: vec2<i32>, pixel_4: vec2<f32>, ray: ViewRay, size_3: vec2<i3
     return select(_e14, vec4(0f), _e17);
 }
 
-fn bleed_term(p_1: vec3<f32>, n_3: vec3<f32>, s: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
-    return vec3(0f);
-}
-
-fn horizon_sample(pixel_5: vec2<f32>, ray_1: ViewRay, size_4: vec2<i32>, p_2: vec3<f32>, n_4: vec3<f32>, view_vec_1: vec3<f32>, low: f16, falloff_mul: f32, falloff_add: f32) -> HorizonSample {
+fn slice_hit(pixel_5: vec2<f32>, ray_1: ViewRay, size_4: vec2<i32>, p_1: vec3<f32>) -> SliceHit {
     var local: bool;
     var local_1: bool;
 
-    let _e9 = sample_is_finite(pixel_5);
-    let _e13 = sample_texel(select(vec2(0f), pixel_5, _e9), size_4);
-    let _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
-    let s_2 = _e14.xyz;
-    let delta = (s_2 - p_2);
+    let _e4 = sample_is_finite(pixel_5);
+    let _e8 = sample_texel(select(vec2(0f), pixel_5, _e4), size_4);
+    let _e9 = slice_surface(_e8, pixel_5, ray_1, size_4);
+    let s_2 = _e9.xyz;
+    let delta = (s_2 - p_1);
     let dist = length(delta);
-    if _e9 {
-        local = (_e14.w != 0f);
+    if _e4 {
+        local = (_e9.w != 0f);
     } else {
         local = false;
     }
-    let _e24 = local;
-    if _e24 {
-        local_1 = (dist > (0.000000000000000000000000000001f * max(1f, abs(p_2.z))));
+    let _e19 = local;
+    if _e19 {
+        local_1 = (dist > (0.000000000000000000000000000001f * max(1f, abs(p_1.z))));
     } else {
         local_1 = false;
     }
     let seen = local_1;
-    let weight = clamp(((dist * falloff_mul) + falloff_add), 0f, 1f);
-    let cos_h = mix(low, f16(clamp(dot((delta / vec3(dist)), view_vec_1), -1f, 1f)), f16(weight));
-    let _e53 = bleed_term(p_2, n_4, s_2, _e13);
-    return HorizonSample(select(low, cos_h, seen), select(vec3(0f), (_e53 * weight), seen));
+    return SliceHit(_e8, s_2, delta, dist, seen);
+}
+
+fn bleed_term(p_2: vec3<f32>, n_3: vec3<f32>, s: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
+    return vec3(0f);
+}
+
+fn horizon_sample(pixel_6: vec2<f32>, ray_2: ViewRay, size_5: vec2<i32>, p_3: vec3<f32>, n_4: vec3<f32>, view_vec_1: vec3<f32>, low: f16, falloff_mul: f32, falloff_add: f32) -> HorizonSample {
+    let _e9 = slice_hit(pixel_6, ray_2, size_5, p_3);
+    let weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0f, 1f);
+    let cos_h = mix(low, f16(clamp(dot((_e9.delta / vec3(_e9.dist)), view_vec_1), -1f, 1f)), f16(weight));
+    let _e29 = bleed_term(p_3, n_4, _e9.s, _e9.t);
+    let bleed = (_e29 * weight);
+    return HorizonSample(select(low, cos_h, _e9.seen), select(vec3(0f), bleed, _e9.seen));
 }
 
 fn sample_ray(g_2: SliceSetup, d: SliceDirection, s_1: f32) -> ViewRay {
@@ -416,11 +430,11 @@ fn gbuffer_size() -> vec2<i32> {
     return vec2<i32>(_e1);
 }
 
-fn in_image(px_2: vec2<i32>, size_5: vec2<i32>) -> bool {
+fn in_image(px_2: vec2<i32>, size_6: vec2<i32>) -> bool {
     var local_2: bool;
 
     if all((px_2 >= vec2(0i))) {
-        local_2 = all((px_2 < size_5));
+        local_2 = all((px_2 < size_6));
     } else {
         local_2 = false;
     }
@@ -428,11 +442,11 @@ fn in_image(px_2: vec2<i32>, size_5: vec2<i32>) -> bool {
     return _e11;
 }
 
-fn pixels_per_unit(p_3: vec3<f32>, size_6: vec2<f32>) -> f32 {
+fn pixels_per_unit(p_4: vec3<f32>, size_7: vec2<f32>) -> f32 {
     let _e4 = params.proj;
-    let w = (_e4 * vec4<f32>(p_3, 1f)).w;
+    let w = (_e4 * vec4<f32>(p_4, 1f)).w;
     let _e16 = params.proj[1][1];
-    return (((0.5f * size_6.y) * abs(_e16)) / max(w, 0.000000000000000000000000000001f));
+    return (((0.5f * size_7.y) * abs(_e16)) / max(w, 0.000000000000000000000000000001f));
 }
 
 fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
@@ -452,8 +466,8 @@ fn final_visibility(v: f16) -> f16 {
     return max(0.02999878h, shaped);
 }
 
-fn slice_setup(px_5: vec2<i32>, size_7: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) -> SliceSetup {
-    let sizef = vec2<f32>(size_7);
+fn slice_setup(px_5: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_5: vec3<f32>) -> SliceSetup {
+    let sizef = vec2<f32>(size_8);
     let centre = (vec2<f32>(px_5) + vec2(0.5f));
     let _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     let _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -471,11 +485,11 @@ fn slice_setup(px_5: vec2<i32>, size_7: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32
     let falloff_range = (_e57 * effect_radius);
     let _e61 = params.falloff_range;
     let falloff_from = (effect_radius * (1f - _e61));
-    let _e65 = pixels_per_unit(p_4, sizef);
+    let _e65 = pixels_per_unit(p_5, sizef);
     let radius_px = (effect_radius * _e65);
     let _e78 = noise_rotation(px_5);
     let _e79 = noise_jitter(px_5);
-    return SliceSetup(centre, size_7, p_4, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return SliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
 }
 
 fn slices_reach(g_7: SliceSetup) -> bool {
@@ -490,8 +504,8 @@ fn slices_reach(g_7: SliceSetup) -> bool {
     return _e10;
 }
 
-fn gather(px_6: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_6: vec3<f32>) -> Gathered {
-    let _e4 = slice_setup(px_6, size_8, p_5, n_6);
+fn gather(px_6: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> Gathered {
+    let _e4 = slice_setup(px_6, size_9, p_6, n_6);
     let _e5 = slices_reach(_e4);
     if !(_e5) {
         return Gathered(0h, vec3(0f), n_6);

@@ -75,6 +75,13 @@ struct HorizonSample {
     float cos_h;
     vec3 bleed;
 };
+struct SliceHit {
+    ivec2 t;
+    vec3 s;
+    vec3 delta;
+    float dist;
+    bool seen;
+};
 struct Gathered {
     float occlusion;
     vec3 bleed;
@@ -154,7 +161,7 @@ ivec2 sample_texel(vec2 pixel_1, ivec2 size) {
     return ivec2(clamp(floor(pixel_1), vec2(0.0), vec2((size - ivec2(1)))));
 }
 
-vec3 bleed_term(vec3 p, vec3 n, vec3 s, ivec2 t_1) {
+vec3 bleed_term(vec3 p_1, vec3 n, vec3 s, ivec2 t_1) {
     return vec3(0.0);
 }
 
@@ -257,10 +264,10 @@ ivec2 gbuffer_size() {
     return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
 }
 
-bool in_image(ivec2 px, ivec2 size_3) {
+bool in_image(ivec2 px, ivec2 size_4) {
     bool local_9 = false;
     if (all(greaterThanEqual(px, ivec2(0)))) {
-        local_9 = all(lessThan(px, size_3));
+        local_9 = all(lessThan(px, size_4));
     } else {
         local_9 = false;
     }
@@ -279,11 +286,11 @@ vec3 unit_normal(vec3 n_2) {
     return (n_2 * inversesqrt(len2_));
 }
 
-vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_3, vec3 n_3) {
+vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_4, vec3 n_3) {
     vec3 dir_1 = (b - a);
     float denom = dot(dir_1, n_3);
     bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
-    return (grazing ? vec3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_1 * (dot((p_3 - a), n_3) / denom))));
+    return (grazing ? vec3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_1 * (dot((p_4 - a), n_3) / denom))));
 }
 
 Gathered add_gathered(Gathered a_1, Gathered b_1) {
@@ -351,9 +358,9 @@ bool slices_reach(SliceSetup g_7) {
 }
 
 vec2 octahedral_fold(vec3 n_8) {
-    vec2 p_7 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
-    vec2 sign_p = mix(vec2(-1.0), vec2(1.0), greaterThanEqual(p_7, vec2(0.0)));
-    return ((n_8.z >= 0.0) ? p_7 : ((vec2(1.0) - abs(p_7.yx)) * sign_p));
+    vec2 p_8 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
+    vec2 sign_p = mix(vec2(-1.0), vec2(1.0), greaterThanEqual(p_8, vec2(0.0)));
+    return ((n_8.z >= 0.0) ? p_8 : ((vec2(1.0) - abs(p_8.yx)) * sign_p));
 }
 
 vec4 pack_ao(Gathered g_8, TexelSurface surface) {

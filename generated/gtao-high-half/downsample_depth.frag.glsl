@@ -75,6 +75,13 @@ struct HorizonSample {
     float cos_h;
     vec3 bleed;
 };
+struct SliceHit {
+    ivec2 t;
+    vec3 s;
+    vec3 delta;
+    float dist;
+    bool seen;
+};
 struct Gathered {
     float occlusion;
     vec3 bleed;
@@ -160,7 +167,7 @@ ivec2 sample_texel(vec2 pixel_1, ivec2 size) {
     return ivec2(clamp(floor(pixel_1), vec2(0.0), vec2((size - ivec2(1)))));
 }
 
-vec3 bleed_term(vec3 p, vec3 n, vec3 s, ivec2 t_1) {
+vec3 bleed_term(vec3 p_1, vec3 n, vec3 s, ivec2 t_1) {
     return vec3(0.0);
 }
 
@@ -263,10 +270,10 @@ ivec2 gbuffer_size() {
     return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
 }
 
-bool in_image(ivec2 px, ivec2 size_3) {
+bool in_image(ivec2 px, ivec2 size_4) {
     bool local_9 = false;
     if (all(greaterThanEqual(px, ivec2(0)))) {
-        local_9 = all(lessThan(px, size_3));
+        local_9 = all(lessThan(px, size_4));
     } else {
         local_9 = false;
     }
@@ -285,8 +292,8 @@ float ndc_z_of_point(vec3 q) {
     return (clip.z / clip.w);
 }
 
-vec3 unproject(vec2 pixel_4, float ndc_z, vec2 size_4) {
-    vec2 ndc = vec2((((pixel_4.x / size_4.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_4.y / size_4.y) * 2.0))));
+vec3 unproject(vec2 pixel_5, float ndc_z, vec2 size_5) {
+    vec2 ndc = vec2((((pixel_5.x / size_5.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_5.y / size_5.y) * 2.0))));
     mat4x4 _e22 = _group_0_binding_0_fs.inv_proj;
     vec4 h_6 = (_e22 * vec4(ndc, ndc_z, 1.0));
     return (h_6.xyz / vec3(h_6.w));
@@ -303,29 +310,29 @@ vec3 unit_normal(vec3 n_2) {
     return (n_2 * inversesqrt(len2_));
 }
 
-float pixels_per_unit(vec3 p_2, vec2 size_5) {
+float pixels_per_unit(vec3 p_3, vec2 size_6) {
     mat4x4 _e4 = _group_0_binding_0_fs.proj;
-    float w = (_e4 * vec4(p_2, 1.0)).w;
+    float w = (_e4 * vec4(p_3, 1.0)).w;
     float _e16 = _group_0_binding_0_fs.proj[1][1];
-    return (((0.5 * size_5.y) * abs(_e16)) / max(w, 1e-30));
+    return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_3, vec3 n_3) {
+vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p_4, vec3 n_3) {
     vec3 dir_1 = (b - a);
     float denom = dot(dir_1, n_3);
     bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
-    return (grazing ? vec3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_1 * (dot((p_3 - a), n_3) / denom))));
+    return (grazing ? vec3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_1 * (dot((p_4 - a), n_3) / denom))));
 }
 
-vec3 view_position(vec2 pixel_5, float depth, vec2 size_6) {
-    vec3 _e3 = unproject(pixel_5, depth, size_6);
+vec3 view_position(vec2 pixel_6, float depth, vec2 size_7) {
+    vec3 _e3 = unproject(pixel_6, depth, size_7);
     return _e3;
 }
 
-vec3 tangent_plane_point(vec2 pixel_6, vec2 size_7, vec3 p_4, vec3 n_4) {
-    vec3 _e5 = view_position(pixel_6, RAY_NEAR_DEPTH, size_7);
-    vec3 _e7 = view_position(pixel_6, RAY_FAR_DEPTH, size_7);
-    vec3 _e8 = ray_meets_plane(_e5, _e7, p_4, n_4);
+vec3 tangent_plane_point(vec2 pixel_7, vec2 size_8, vec3 p_5, vec3 n_4) {
+    vec3 _e5 = view_position(pixel_7, RAY_NEAR_DEPTH, size_8);
+    vec3 _e7 = view_position(pixel_7, RAY_FAR_DEPTH, size_8);
+    vec3 _e8 = ray_meets_plane(_e5, _e7, p_5, n_4);
     return _e8;
 }
 
@@ -404,8 +411,8 @@ float final_visibility(float v) {
     return max(0.03, shaped);
 }
 
-SliceSetup slice_setup(ivec2 px_6, ivec2 size_8, vec3 p_5, vec3 n_6) {
-    vec2 sizef = vec2(size_8);
+SliceSetup slice_setup(ivec2 px_6, ivec2 size_9, vec3 p_6, vec3 n_6) {
+    vec2 sizef = vec2(size_9);
     vec2 centre = (vec2(px_6) + vec2(0.5));
     vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -423,11 +430,11 @@ SliceSetup slice_setup(ivec2 px_6, ivec2 size_8, vec3 p_5, vec3 n_6) {
     float falloff_range = (_e57 * effect_radius);
     float _e61 = _group_0_binding_0_fs.falloff_range;
     float falloff_from = (effect_radius * (1.0 - _e61));
-    float _e65 = pixels_per_unit(p_5, sizef);
+    float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
     vec2 _e78 = noise_rotation(px_6);
     float _e79 = noise_jitter(px_6);
-    return SliceSetup(centre, size_8, p_5, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return SliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -442,9 +449,9 @@ bool slices_reach(SliceSetup g_7) {
 }
 
 vec2 octahedral_fold(vec3 n_8) {
-    vec2 p_7 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
-    vec2 sign_p = mix(vec2(-1.0), vec2(1.0), greaterThanEqual(p_7, vec2(0.0)));
-    return ((n_8.z >= 0.0) ? p_7 : ((vec2(1.0) - abs(p_7.yx)) * sign_p));
+    vec2 p_8 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
+    vec2 sign_p = mix(vec2(-1.0), vec2(1.0), greaterThanEqual(p_8, vec2(0.0)));
+    return ((n_8.z >= 0.0) ? p_8 : ((vec2(1.0) - abs(p_8.yx)) * sign_p));
 }
 
 vec4 pack_ao(Gathered g_8, TexelSurface surface) {
@@ -554,10 +561,10 @@ void main() {
         return;
     }
     ivec2 _e9 = gbuffer_size();
-    vec2 size_10 = vec2(_e9);
-    vec3 _e15 = view_position((vec2(_e3) + vec2(0.5)), _e4, size_10);
+    vec2 size_11 = vec2(_e9);
+    vec3 _e15 = view_position((vec2(_e3) + vec2(0.5)), _e4, size_11);
     vec3 _e22 = load_normal(_e3);
-    vec3 _e23 = tangent_plane_point(vec2(((DOWNSAMPLE * _e1) + ivec2(1))), size_10, _e15, _e22);
+    vec3 _e23 = tangent_plane_point(vec2(((DOWNSAMPLE * _e1) + ivec2(1))), size_11, _e15, _e22);
     float _e24 = depth_of_point(_e23);
     bool _e25 = depth_in_view(_e24);
     if (_e25) {

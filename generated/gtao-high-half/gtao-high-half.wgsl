@@ -83,6 +83,14 @@ struct HorizonSample {
     bleed: vec3<f32>,
 }
 
+struct SliceHit {
+    t: vec2<i32>,
+    s: vec3<f32>,
+    delta: vec3<f32>,
+    dist: f32,
+    seen: bool,
+}
+
 struct Gathered {
     occlusion: f32,
     bleed: vec3<f32>,
@@ -210,36 +218,42 @@ fn slice_surface(t: vec2<i32>, pixel_2: vec2<f32>, ray: ViewRay, size_1: vec2<i3
     return select(vec4(0f), vec4<f32>(on_plane, 1f), _e50);
 }
 
-fn bleed_term(p: vec3<f32>, n: vec3<f32>, s: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
-    return vec3(0f);
-}
-
-fn horizon_sample(pixel_3: vec2<f32>, ray_1: ViewRay, size_2: vec2<i32>, p_1: vec3<f32>, n_1: vec3<f32>, view_vec_1: vec3<f32>, low: f32, falloff_mul: f32, falloff_add: f32) -> HorizonSample {
+fn slice_hit(pixel_3: vec2<f32>, ray_1: ViewRay, size_2: vec2<i32>, p: vec3<f32>) -> SliceHit {
     var local_7: bool;
     var local_8: bool;
 
-    let _e9 = sample_is_finite(pixel_3);
-    let _e13 = sample_texel(select(vec2(0f), pixel_3, _e9), size_2);
-    let _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
-    let s_3 = _e14.xyz;
-    let delta = (s_3 - p_1);
+    let _e4 = sample_is_finite(pixel_3);
+    let _e8 = sample_texel(select(vec2(0f), pixel_3, _e4), size_2);
+    let _e9 = slice_surface(_e8, pixel_3, ray_1, size_2);
+    let s_3 = _e9.xyz;
+    let delta = (s_3 - p);
     let dist = length(delta);
-    if _e9 {
-        local_7 = (_e14.w != 0f);
+    if _e4 {
+        local_7 = (_e9.w != 0f);
     } else {
         local_7 = false;
     }
-    let _e24 = local_7;
-    if _e24 {
-        local_8 = (dist > (0.000000000000000000000000000001f * max(1f, abs(p_1.z))));
+    let _e19 = local_7;
+    if _e19 {
+        local_8 = (dist > (0.000000000000000000000000000001f * max(1f, abs(p.z))));
     } else {
         local_8 = false;
     }
     let seen = local_8;
-    let weight = clamp(((dist * falloff_mul) + falloff_add), 0f, 1f);
-    let cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1f, 1f), weight);
-    let _e51 = bleed_term(p_1, n_1, s_3, _e13);
-    return HorizonSample(select(low, cos_h, seen), select(vec3(0f), (_e51 * weight), seen));
+    return SliceHit(_e8, s_3, delta, dist, seen);
+}
+
+fn bleed_term(p_1: vec3<f32>, n: vec3<f32>, s: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
+    return vec3(0f);
+}
+
+fn horizon_sample(pixel_4: vec2<f32>, ray_2: ViewRay, size_3: vec2<i32>, p_2: vec3<f32>, n_1: vec3<f32>, view_vec_1: vec3<f32>, low: f32, falloff_mul: f32, falloff_add: f32) -> HorizonSample {
+    let _e9 = slice_hit(pixel_4, ray_2, size_3, p_2);
+    let weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0f, 1f);
+    let cos_h = mix(low, clamp(dot((_e9.delta / vec3(_e9.dist)), view_vec_1), -1f, 1f), weight);
+    let _e27 = bleed_term(p_2, n_1, _e9.s, _e9.t);
+    let bleed = (_e27 * weight);
+    return HorizonSample(select(low, cos_h, _e9.seen), select(vec3(0f), bleed, _e9.seen));
 }
 
 fn sample_ray(g_2: SliceSetup, d: SliceDirection, s_1: f32) -> ViewRay {
@@ -396,11 +410,11 @@ fn gbuffer_size() -> vec2<i32> {
     return vec2<i32>(_e1);
 }
 
-fn in_image(px: vec2<i32>, size_3: vec2<i32>) -> bool {
+fn in_image(px: vec2<i32>, size_4: vec2<i32>) -> bool {
     var local_9: bool;
 
     if all((px >= vec2(0i))) {
-        local_9 = all((px < size_3));
+        local_9 = all((px < size_4));
     } else {
         local_9 = false;
     }
@@ -419,8 +433,8 @@ fn ndc_z_of_point(q: vec3<f32>) -> f32 {
     return (clip.z / clip.w);
 }
 
-fn unproject(pixel_4: vec2<f32>, ndc_z: f32, size_4: vec2<f32>) -> vec3<f32> {
-    let ndc = vec2<f32>((((pixel_4.x / size_4.x) * 2f) - 1f), (NDC_Y_SIGN * (1f - ((pixel_4.y / size_4.y) * 2f))));
+fn unproject(pixel_5: vec2<f32>, ndc_z: f32, size_5: vec2<f32>) -> vec3<f32> {
+    let ndc = vec2<f32>((((pixel_5.x / size_5.x) * 2f) - 1f), (NDC_Y_SIGN * (1f - ((pixel_5.y / size_5.y) * 2f))));
     let _e22 = params.inv_proj;
     let h_6 = (_e22 * vec4<f32>(ndc, ndc_z, 1f));
     return (h_6.xyz / vec3(h_6.w));
@@ -437,29 +451,29 @@ fn unit_normal(n_2: vec3<f32>) -> vec3<f32> {
     return (n_2 * inverseSqrt(len2_));
 }
 
-fn pixels_per_unit(p_2: vec3<f32>, size_5: vec2<f32>) -> f32 {
+fn pixels_per_unit(p_3: vec3<f32>, size_6: vec2<f32>) -> f32 {
     let _e4 = params.proj;
-    let w = (_e4 * vec4<f32>(p_2, 1f)).w;
+    let w = (_e4 * vec4<f32>(p_3, 1f)).w;
     let _e16 = params.proj[1][1];
-    return (((0.5f * size_5.y) * abs(_e16)) / max(w, 0.000000000000000000000000000001f));
+    return (((0.5f * size_6.y) * abs(_e16)) / max(w, 0.000000000000000000000000000001f));
 }
 
-fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p_3: vec3<f32>, n_3: vec3<f32>) -> vec3<f32> {
+fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p_4: vec3<f32>, n_3: vec3<f32>) -> vec3<f32> {
     let dir_2 = (b - a);
     let denom_1 = dot(dir_2, n_3);
     let grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return select((a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))), vec3<f32>((a.xy * (p_3.z / a.z)), p_3.z), grazing);
+    return select((a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))), vec3<f32>((a.xy * (p_4.z / a.z)), p_4.z), grazing);
 }
 
-fn view_position(pixel_5: vec2<f32>, depth: f32, size_6: vec2<f32>) -> vec3<f32> {
-    let _e3 = unproject(pixel_5, depth, size_6);
+fn view_position(pixel_6: vec2<f32>, depth: f32, size_7: vec2<f32>) -> vec3<f32> {
+    let _e3 = unproject(pixel_6, depth, size_7);
     return _e3;
 }
 
-fn tangent_plane_point(pixel_6: vec2<f32>, size_7: vec2<f32>, p_4: vec3<f32>, n_4: vec3<f32>) -> vec3<f32> {
-    let _e5 = view_position(pixel_6, RAY_NEAR_DEPTH, size_7);
-    let _e7 = view_position(pixel_6, RAY_FAR_DEPTH, size_7);
-    let _e8 = ray_meets_plane(_e5, _e7, p_4, n_4);
+fn tangent_plane_point(pixel_7: vec2<f32>, size_8: vec2<f32>, p_5: vec3<f32>, n_4: vec3<f32>) -> vec3<f32> {
+    let _e5 = view_position(pixel_7, RAY_NEAR_DEPTH, size_8);
+    let _e7 = view_position(pixel_7, RAY_FAR_DEPTH, size_8);
+    let _e8 = ray_meets_plane(_e5, _e7, p_5, n_4);
     return _e8;
 }
 
@@ -539,8 +553,8 @@ fn final_visibility(v: f32) -> f32 {
     return max(0.03f, shaped);
 }
 
-fn slice_setup(px_6: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_6: vec3<f32>) -> SliceSetup {
-    let sizef = vec2<f32>(size_8);
+fn slice_setup(px_6: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> SliceSetup {
+    let sizef = vec2<f32>(size_9);
     let centre = (vec2<f32>(px_6) + vec2(0.5f));
     let _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     let _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -558,11 +572,11 @@ fn slice_setup(px_6: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_6: vec3<f32
     let falloff_range = (_e57 * effect_radius);
     let _e61 = params.falloff_range;
     let falloff_from = (effect_radius * (1f - _e61));
-    let _e65 = pixels_per_unit(p_5, sizef);
+    let _e65 = pixels_per_unit(p_6, sizef);
     let radius_px = (effect_radius * _e65);
     let _e78 = noise_rotation(px_6);
     let _e79 = noise_jitter(px_6);
-    return SliceSetup(centre, size_8, p_5, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return SliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
 }
 
 fn slices_reach(g_7: SliceSetup) -> bool {
@@ -577,8 +591,8 @@ fn slices_reach(g_7: SliceSetup) -> bool {
     return _e10;
 }
 
-fn gather(px_7: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_7: vec3<f32>) -> Gathered {
-    let _e4 = slice_setup(px_7, size_9, p_6, n_7);
+fn gather(px_7: vec2<i32>, size_10: vec2<i32>, p_7: vec3<f32>, n_7: vec3<f32>) -> Gathered {
+    let _e4 = slice_setup(px_7, size_10, p_7, n_7);
     let _e5 = slices_reach(_e4);
     if !(_e5) {
         return Gathered(0f, vec3(0f), n_7);
@@ -589,9 +603,9 @@ fn gather(px_7: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_7: vec3<f32>) ->
 }
 
 fn octahedral_fold(n_8: vec3<f32>) -> vec2<f32> {
-    let p_7 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
-    let sign_p = select(vec2(-1f), vec2(1f), (p_7 >= vec2(0f)));
-    return select(((vec2(1f) - abs(p_7.yx)) * sign_p), p_7, (n_8.z >= 0f));
+    let p_8 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
+    let sign_p = select(vec2(-1f), vec2(1f), (p_8 >= vec2(0f)));
+    return select(((vec2(1f) - abs(p_8.yx)) * sign_p), p_8, (n_8.z >= 0f));
 }
 
 fn pack_ao(g_8: Gathered, surface: TexelSurface) -> vec4<f32> {
@@ -754,10 +768,10 @@ fn downsample_depth(@builtin(position) frag_coord: vec4<f32>) -> @location(0) ve
         return vec2<f32>(SKY_DEPTH, f32(_e2));
     }
     let _e9 = gbuffer_size();
-    let size_10 = vec2<f32>(_e9);
-    let _e15 = view_position((vec2<f32>(_e3) + vec2(0.5f)), _e4, size_10);
+    let size_11 = vec2<f32>(_e9);
+    let _e15 = view_position((vec2<f32>(_e3) + vec2(0.5f)), _e4, size_11);
     let _e22 = load_normal(_e3);
-    let _e23 = tangent_plane_point(vec2<f32>(((DOWNSAMPLE * _e1) + vec2(1i))), size_10, _e15, _e22);
+    let _e23 = tangent_plane_point(vec2<f32>(((DOWNSAMPLE * _e1) + vec2(1i))), size_11, _e15, _e22);
     let _e24 = depth_of_point(_e23);
     let _e25 = depth_in_view(_e24);
     if _e25 {

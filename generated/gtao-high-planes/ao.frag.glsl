@@ -75,6 +75,13 @@ struct HorizonSample {
     float cos_h;
     vec3 bleed;
 };
+struct SliceHit {
+    ivec2 t;
+    vec3 s;
+    vec3 delta;
+    float dist;
+    bool seen;
+};
 struct Gathered {
     float occlusion;
     vec3 bleed;
@@ -175,35 +182,41 @@ vec4 slice_surface(ivec2 t, vec2 pixel_2, ViewRay ray, ivec2 size_1) {
     return (_e50 ? vec4(on_plane, 1.0) : vec4(0.0));
 }
 
-vec3 bleed_term(vec3 p, vec3 n, vec3 s, ivec2 t_1) {
-    return vec3(0.0);
-}
-
-HorizonSample horizon_sample(vec2 pixel_3, ViewRay ray_1, ivec2 size_2, vec3 p_1, vec3 n_1, vec3 view_vec_1, float low, float falloff_mul, float falloff_add) {
+SliceHit slice_hit(vec2 pixel_3, ViewRay ray_1, ivec2 size_2, vec3 p) {
     bool local_6 = false;
     bool local_7 = false;
-    bool _e9 = sample_is_finite(pixel_3);
-    ivec2 _e13 = sample_texel((_e9 ? pixel_3 : vec2(0.0)), size_2);
-    vec4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
-    vec3 s_2 = _e14.xyz;
-    vec3 delta = (s_2 - p_1);
+    bool _e4 = sample_is_finite(pixel_3);
+    ivec2 _e8 = sample_texel((_e4 ? pixel_3 : vec2(0.0)), size_2);
+    vec4 _e9 = slice_surface(_e8, pixel_3, ray_1, size_2);
+    vec3 s_2 = _e9.xyz;
+    vec3 delta = (s_2 - p);
     float dist = length(delta);
-    if (_e9) {
-        local_6 = (_e14.w != 0.0);
+    if (_e4) {
+        local_6 = (_e9.w != 0.0);
     } else {
         local_6 = false;
     }
-    bool _e24 = local_6;
-    if (_e24) {
-        local_7 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
+    bool _e19 = local_6;
+    if (_e19) {
+        local_7 = (dist > (1e-30 * max(1.0, abs(p.z))));
     } else {
         local_7 = false;
     }
     bool seen = local_7;
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1.0, 1.0), weight);
-    vec3 _e51 = bleed_term(p_1, n_1, s_2, _e13);
-    return HorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : vec3(0.0)));
+    return SliceHit(_e8, s_2, delta, dist, seen);
+}
+
+vec3 bleed_term(vec3 p_1, vec3 n, vec3 s, ivec2 t_1) {
+    return vec3(0.0);
+}
+
+HorizonSample horizon_sample(vec2 pixel_4, ViewRay ray_2, ivec2 size_3, vec3 p_2, vec3 n_1, vec3 view_vec_1, float low, float falloff_mul, float falloff_add) {
+    SliceHit _e9 = slice_hit(pixel_4, ray_2, size_3, p_2);
+    float weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float cos_h = mix(low, clamp(dot((_e9.delta / vec3(_e9.dist)), view_vec_1), -1.0, 1.0), weight);
+    vec3 _e27 = bleed_term(p_2, n_1, _e9.s, _e9.t);
+    vec3 bleed = (_e27 * weight);
+    return HorizonSample((_e9.seen ? cos_h : low), (_e9.seen ? bleed : vec3(0.0)));
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1) {
@@ -347,10 +360,10 @@ ivec2 gbuffer_size() {
     return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
 }
 
-bool in_image(ivec2 px, ivec2 size_3) {
+bool in_image(ivec2 px, ivec2 size_4) {
     bool local_8 = false;
     if (all(greaterThanEqual(px, ivec2(0)))) {
-        local_8 = all(lessThan(px, size_3));
+        local_8 = all(lessThan(px, size_4));
     } else {
         local_8 = false;
     }
@@ -363,8 +376,8 @@ float load_depth(ivec2 px_1) {
     return _e3.x;
 }
 
-vec3 unproject(vec2 pixel_4, float ndc_z, vec2 size_4) {
-    vec2 ndc = vec2((((pixel_4.x / size_4.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_4.y / size_4.y) * 2.0))));
+vec3 unproject(vec2 pixel_5, float ndc_z, vec2 size_5) {
+    vec2 ndc = vec2((((pixel_5.x / size_5.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_5.y / size_5.y) * 2.0))));
     mat4x4 _e22 = _group_0_binding_0_fs.inv_proj;
     vec4 h_2 = (_e22 * vec4(ndc, ndc_z, 1.0));
     return (h_2.xyz / vec3(h_2.w));
@@ -381,15 +394,15 @@ vec3 unit_normal(vec3 n_2) {
     return (n_2 * inversesqrt(len2_));
 }
 
-float pixels_per_unit(vec3 p_2, vec2 size_5) {
+float pixels_per_unit(vec3 p_3, vec2 size_6) {
     mat4x4 _e4 = _group_0_binding_0_fs.proj;
-    float w = (_e4 * vec4(p_2, 1.0)).w;
+    float w = (_e4 * vec4(p_3, 1.0)).w;
     float _e16 = _group_0_binding_0_fs.proj[1][1];
-    return (((0.5 * size_5.y) * abs(_e16)) / max(w, 1e-30));
+    return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-vec3 view_position(vec2 pixel_5, float depth, vec2 size_6) {
-    vec3 _e3 = unproject(pixel_5, depth, size_6);
+vec3 view_position(vec2 pixel_6, float depth, vec2 size_7) {
+    vec3 _e3 = unproject(pixel_6, depth, size_7);
     return _e3;
 }
 
@@ -435,8 +448,8 @@ float final_visibility(float v) {
     return max(0.03, shaped);
 }
 
-SliceSetup slice_setup(ivec2 px_5, ivec2 size_7, vec3 p_3, vec3 n_4) {
-    vec2 sizef = vec2(size_7);
+SliceSetup slice_setup(ivec2 px_5, ivec2 size_8, vec3 p_4, vec3 n_4) {
+    vec2 sizef = vec2(size_8);
     vec2 centre = (vec2(px_5) + vec2(0.5));
     vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -454,11 +467,11 @@ SliceSetup slice_setup(ivec2 px_5, ivec2 size_7, vec3 p_3, vec3 n_4) {
     float falloff_range = (_e57 * effect_radius);
     float _e61 = _group_0_binding_0_fs.falloff_range;
     float falloff_from = (effect_radius * (1.0 - _e61));
-    float _e65 = pixels_per_unit(p_3, sizef);
+    float _e65 = pixels_per_unit(p_4, sizef);
     float radius_px = (effect_radius * _e65);
     vec2 _e78 = noise_rotation(px_5);
     float _e79 = noise_jitter(px_5);
-    return SliceSetup(centre, size_7, p_3, n_4, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return SliceSetup(centre, size_8, p_4, n_4, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -472,8 +485,8 @@ bool slices_reach(SliceSetup g_7) {
     return _e10;
 }
 
-Gathered gather(ivec2 px_6, ivec2 size_8, vec3 p_4, vec3 n_5) {
-    SliceSetup _e4 = slice_setup(px_6, size_8, p_4, n_5);
+Gathered gather(ivec2 px_6, ivec2 size_9, vec3 p_5, vec3 n_5) {
+    SliceSetup _e4 = slice_setup(px_6, size_9, p_5, n_5);
     bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         return Gathered(0.0, vec3(0.0), n_5);

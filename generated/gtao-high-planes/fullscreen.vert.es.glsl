@@ -79,6 +79,13 @@ struct HorizonSample {
     float cos_h;
     vec3 bleed;
 };
+struct SliceHit {
+    ivec2 t;
+    vec3 s;
+    vec3 delta;
+    float dist;
+    bool seen;
+};
 struct Gathered {
     float occlusion;
     vec3 bleed;
@@ -137,7 +144,7 @@ ivec2 sample_texel(vec2 pixel_1, ivec2 size) {
     return ivec2(clamp(floor(pixel_1), vec2(0.0), vec2((size - ivec2(1)))));
 }
 
-vec3 bleed_term(vec3 p, vec3 n, vec3 s, ivec2 t_1) {
+vec3 bleed_term(vec3 p_1, vec3 n, vec3 s, ivec2 t_1) {
     return vec3(0.0);
 }
 
@@ -226,10 +233,10 @@ ivec2 pixel_of(vec4 frag_coord_5) {
     return ivec2(floor(frag_coord_5.xy));
 }
 
-bool in_image(ivec2 px, ivec2 size_3) {
+bool in_image(ivec2 px, ivec2 size_4) {
     bool local_8 = false;
     if (all(greaterThanEqual(px, ivec2(0)))) {
-        local_8 = all(lessThan(px, size_3));
+        local_8 = all(lessThan(px, size_4));
     } else {
         local_8 = false;
     }

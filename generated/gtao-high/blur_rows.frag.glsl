@@ -75,6 +75,13 @@ struct HorizonSample {
     float cos_h;
     vec3 bleed;
 };
+struct SliceHit {
+    ivec2 t;
+    vec3 s;
+    vec3 delta;
+    float dist;
+    bool seen;
+};
 struct Gathered {
     float occlusion;
     vec3 bleed;
@@ -181,7 +188,7 @@ bool is_sky(float depth_1) {
     return !((depth_1 > 0.0));
 }
 
-vec3 bleed_term(vec3 p_1, vec3 n_3, vec3 s, ivec2 t_1) {
+vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s, ivec2 t_1) {
     return vec3(0.0);
 }
 
@@ -274,10 +281,10 @@ ivec2 gbuffer_size() {
     return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
 }
 
-bool in_image(ivec2 px_2, ivec2 size_5) {
+bool in_image(ivec2 px_2, ivec2 size_6) {
     bool local_2 = false;
     if (all(greaterThanEqual(px_2, ivec2(0)))) {
-        local_2 = all(lessThan(px_2, size_5));
+        local_2 = all(lessThan(px_2, size_6));
     } else {
         local_2 = false;
     }

@@ -75,6 +75,13 @@ struct HorizonSample {
     float cos_h;
     vec3 bleed;
 };
+struct SliceHit {
+    ivec2 t;
+    vec3 s;
+    vec3 delta;
+    float dist;
+    bool seen;
+};
 struct Gathered {
     float occlusion;
     vec3 bleed;
@@ -190,7 +197,7 @@ bool is_sky(float depth_1) {
     return !((depth_1 > 0.0));
 }
 
-vec3 bleed_term(vec3 p_1, vec3 n_3, vec3 s, ivec2 t_1) {
+vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s, ivec2 t_1) {
     return vec3(0.0);
 }
 
@@ -289,10 +296,10 @@ ivec2 pixel_of(vec4 frag_coord_7) {
     return ivec2(floor(frag_coord_7.xy));
 }
 
-bool in_image(ivec2 px_2, ivec2 size_5) {
+bool in_image(ivec2 px_2, ivec2 size_6) {
     bool local_3 = false;
     if (all(greaterThanEqual(px_2, ivec2(0)))) {
-        local_3 = all(lessThan(px_2, size_5));
+        local_3 = all(lessThan(px_2, size_6));
     } else {
         local_3 = false;
     }
@@ -346,9 +353,9 @@ bool slices_reach(SliceSetup g_7) {
 }
 
 vec2 octahedral_fold(vec3 n_8) {
-    vec2 p_7 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
-    vec2 sign_p = mix(vec2(-1.0), vec2(1.0), greaterThanEqual(p_7, vec2(0.0)));
-    return ((n_8.z >= 0.0) ? p_7 : ((vec2(1.0) - abs(p_7.yx)) * sign_p));
+    vec2 p_8 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
+    vec2 sign_p = mix(vec2(-1.0), vec2(1.0), greaterThanEqual(p_8, vec2(0.0)));
+    return ((n_8.z >= 0.0) ? p_8 : ((vec2(1.0) - abs(p_8.yx)) * sign_p));
 }
 
 vec4 pack_ao(Gathered g_8, TexelSurface surface) {

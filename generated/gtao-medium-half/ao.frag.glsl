@@ -75,6 +75,13 @@ struct HorizonSample {
     float cos_h;
     vec3 bleed;
 };
+struct SliceHit {
+    ivec2 t;
+    vec3 s;
+    vec3 delta;
+    float dist;
+    bool seen;
+};
 struct Gathered {
     float occlusion;
     vec3 bleed;
@@ -235,35 +242,41 @@ vec4 slice_surface(ivec2 t, vec2 pixel_4, ViewRay ray, ivec2 size_3) {
     return (_e17 ? vec4(0.0) : _e14);
 }
 
-vec3 bleed_term(vec3 p_1, vec3 n_3, vec3 s, ivec2 t_1) {
-    return vec3(0.0);
-}
-
-HorizonSample horizon_sample(vec2 pixel_5, ViewRay ray_1, ivec2 size_4, vec3 p_2, vec3 n_4, vec3 view_vec_1, float low, float falloff_mul, float falloff_add) {
+SliceHit slice_hit(vec2 pixel_5, ViewRay ray_1, ivec2 size_4, vec3 p_1) {
     bool local_1 = false;
     bool local_2 = false;
-    bool _e9 = sample_is_finite(pixel_5);
-    ivec2 _e13 = sample_texel((_e9 ? pixel_5 : vec2(0.0)), size_4);
-    vec4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
-    vec3 s_3 = _e14.xyz;
-    vec3 delta = (s_3 - p_2);
+    bool _e4 = sample_is_finite(pixel_5);
+    ivec2 _e8 = sample_texel((_e4 ? pixel_5 : vec2(0.0)), size_4);
+    vec4 _e9 = slice_surface(_e8, pixel_5, ray_1, size_4);
+    vec3 s_3 = _e9.xyz;
+    vec3 delta = (s_3 - p_1);
     float dist = length(delta);
-    if (_e9) {
-        local_1 = (_e14.w != 0.0);
+    if (_e4) {
+        local_1 = (_e9.w != 0.0);
     } else {
         local_1 = false;
     }
-    bool _e24 = local_1;
-    if (_e24) {
-        local_2 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
+    bool _e19 = local_1;
+    if (_e19) {
+        local_2 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
     } else {
         local_2 = false;
     }
     bool seen = local_2;
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1.0, 1.0), weight);
-    vec3 _e51 = bleed_term(p_2, n_4, s_3, _e13);
-    return HorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : vec3(0.0)));
+    return SliceHit(_e8, s_3, delta, dist, seen);
+}
+
+vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s, ivec2 t_1) {
+    return vec3(0.0);
+}
+
+HorizonSample horizon_sample(vec2 pixel_6, ViewRay ray_2, ivec2 size_5, vec3 p_3, vec3 n_4, vec3 view_vec_1, float low, float falloff_mul, float falloff_add) {
+    SliceHit _e9 = slice_hit(pixel_6, ray_2, size_5, p_3);
+    float weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float cos_h = mix(low, clamp(dot((_e9.delta / vec3(_e9.dist)), view_vec_1), -1.0, 1.0), weight);
+    vec3 _e27 = bleed_term(p_3, n_4, _e9.s, _e9.t);
+    vec3 bleed = (_e27 * weight);
+    return HorizonSample((_e9.seen ? cos_h : low), (_e9.seen ? bleed : vec3(0.0)));
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1) {
@@ -411,10 +424,10 @@ ivec2 gbuffer_size() {
     return ivec2(uvec2(textureSize(_group_0_binding_1_fs, 0).xy));
 }
 
-bool in_image(ivec2 px_2, ivec2 size_5) {
+bool in_image(ivec2 px_2, ivec2 size_6) {
     bool local_3 = false;
     if (all(greaterThanEqual(px_2, ivec2(0)))) {
-        local_3 = all(lessThan(px_2, size_5));
+        local_3 = all(lessThan(px_2, size_6));
     } else {
         local_3 = false;
     }
@@ -428,17 +441,17 @@ float ndc_z_of_point(vec3 q) {
     return (clip.z / clip.w);
 }
 
-float pixels_per_unit(vec3 p_3, vec2 size_6) {
+float pixels_per_unit(vec3 p_4, vec2 size_7) {
     mat4x4 _e4 = _group_0_binding_0_fs.proj;
-    float w = (_e4 * vec4(p_3, 1.0)).w;
+    float w = (_e4 * vec4(p_4, 1.0)).w;
     float _e16 = _group_0_binding_0_fs.proj[1][1];
-    return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
+    return (((0.5 * size_7.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-vec3 tangent_plane_point(vec2 pixel_6, vec2 size_7, vec3 p_4, vec3 n_5) {
-    vec3 _e5 = view_position(pixel_6, RAY_NEAR_DEPTH, size_7);
-    vec3 _e7 = view_position(pixel_6, RAY_FAR_DEPTH, size_7);
-    vec3 _e8 = ray_meets_plane(_e5, _e7, p_4, n_5);
+vec3 tangent_plane_point(vec2 pixel_7, vec2 size_8, vec3 p_5, vec3 n_5) {
+    vec3 _e5 = view_position(pixel_7, RAY_NEAR_DEPTH, size_8);
+    vec3 _e7 = view_position(pixel_7, RAY_FAR_DEPTH, size_8);
+    vec3 _e8 = ray_meets_plane(_e5, _e7, p_5, n_5);
     return _e8;
 }
 
@@ -492,8 +505,8 @@ float final_visibility(float v) {
     return max(0.03, shaped);
 }
 
-SliceSetup slice_setup(ivec2 px_6, ivec2 size_8, vec3 p_5, vec3 n_6) {
-    vec2 sizef = vec2(size_8);
+SliceSetup slice_setup(ivec2 px_6, ivec2 size_9, vec3 p_6, vec3 n_6) {
+    vec2 sizef = vec2(size_9);
     vec2 centre = (vec2(px_6) + vec2(0.5));
     vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -511,11 +524,11 @@ SliceSetup slice_setup(ivec2 px_6, ivec2 size_8, vec3 p_5, vec3 n_6) {
     float falloff_range = (_e57 * effect_radius);
     float _e61 = _group_0_binding_0_fs.falloff_range;
     float falloff_from = (effect_radius * (1.0 - _e61));
-    float _e65 = pixels_per_unit(p_5, sizef);
+    float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
     vec2 _e78 = noise_rotation(px_6);
     float _e79 = noise_jitter(px_6);
-    return SliceSetup(centre, size_8, p_5, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return SliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -529,8 +542,8 @@ bool slices_reach(SliceSetup g_7) {
     return _e10;
 }
 
-Gathered gather(ivec2 px_7, ivec2 size_9, vec3 p_6, vec3 n_7) {
-    SliceSetup _e4 = slice_setup(px_7, size_9, p_6, n_7);
+Gathered gather(ivec2 px_7, ivec2 size_10, vec3 p_7, vec3 n_7) {
+    SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
     bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         return Gathered(0.0, vec3(0.0), n_7);
@@ -541,9 +554,9 @@ Gathered gather(ivec2 px_7, ivec2 size_9, vec3 p_6, vec3 n_7) {
 }
 
 vec2 octahedral_fold(vec3 n_8) {
-    vec2 p_7 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
-    vec2 sign_p = mix(vec2(-1.0), vec2(1.0), greaterThanEqual(p_7, vec2(0.0)));
-    return ((n_8.z >= 0.0) ? p_7 : ((vec2(1.0) - abs(p_7.yx)) * sign_p));
+    vec2 p_8 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
+    vec2 sign_p = mix(vec2(-1.0), vec2(1.0), greaterThanEqual(p_8, vec2(0.0)));
+    return ((n_8.z >= 0.0) ? p_8 : ((vec2(1.0) - abs(p_8.yx)) * sign_p));
 }
 
 vec4 pack_ao(Gathered g_8, TexelSurface surface) {

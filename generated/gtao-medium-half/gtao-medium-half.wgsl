@@ -83,6 +83,14 @@ struct HorizonSample {
     bleed: vec3<f32>,
 }
 
+struct SliceHit {
+    t: vec2<i32>,
+    s: vec3<f32>,
+    delta: vec3<f32>,
+    dist: f32,
+    seen: bool,
+}
+
 struct Gathered {
     occlusion: f32,
     bleed: vec3<f32>,
@@ -255,36 +263,42 @@ fn slice_surface(t: vec2<i32>, pixel_4: vec2<f32>, ray: ViewRay, size_3: vec2<i3
     return select(_e14, vec4(0f), _e17);
 }
 
-fn bleed_term(p_1: vec3<f32>, n_3: vec3<f32>, s: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
-    return vec3(0f);
-}
-
-fn horizon_sample(pixel_5: vec2<f32>, ray_1: ViewRay, size_4: vec2<i32>, p_2: vec3<f32>, n_4: vec3<f32>, view_vec_1: vec3<f32>, low: f32, falloff_mul: f32, falloff_add: f32) -> HorizonSample {
+fn slice_hit(pixel_5: vec2<f32>, ray_1: ViewRay, size_4: vec2<i32>, p_1: vec3<f32>) -> SliceHit {
     var local_1: bool;
     var local_2: bool;
 
-    let _e9 = sample_is_finite(pixel_5);
-    let _e13 = sample_texel(select(vec2(0f), pixel_5, _e9), size_4);
-    let _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
-    let s_3 = _e14.xyz;
-    let delta = (s_3 - p_2);
+    let _e4 = sample_is_finite(pixel_5);
+    let _e8 = sample_texel(select(vec2(0f), pixel_5, _e4), size_4);
+    let _e9 = slice_surface(_e8, pixel_5, ray_1, size_4);
+    let s_3 = _e9.xyz;
+    let delta = (s_3 - p_1);
     let dist = length(delta);
-    if _e9 {
-        local_1 = (_e14.w != 0f);
+    if _e4 {
+        local_1 = (_e9.w != 0f);
     } else {
         local_1 = false;
     }
-    let _e24 = local_1;
-    if _e24 {
-        local_2 = (dist > (0.000000000000000000000000000001f * max(1f, abs(p_2.z))));
+    let _e19 = local_1;
+    if _e19 {
+        local_2 = (dist > (0.000000000000000000000000000001f * max(1f, abs(p_1.z))));
     } else {
         local_2 = false;
     }
     let seen = local_2;
-    let weight = clamp(((dist * falloff_mul) + falloff_add), 0f, 1f);
-    let cos_h = mix(low, clamp(dot((delta / vec3(dist)), view_vec_1), -1f, 1f), weight);
-    let _e51 = bleed_term(p_2, n_4, s_3, _e13);
-    return HorizonSample(select(low, cos_h, seen), select(vec3(0f), (_e51 * weight), seen));
+    return SliceHit(_e8, s_3, delta, dist, seen);
+}
+
+fn bleed_term(p_2: vec3<f32>, n_3: vec3<f32>, s: vec3<f32>, t_1: vec2<i32>) -> vec3<f32> {
+    return vec3(0f);
+}
+
+fn horizon_sample(pixel_6: vec2<f32>, ray_2: ViewRay, size_5: vec2<i32>, p_3: vec3<f32>, n_4: vec3<f32>, view_vec_1: vec3<f32>, low: f32, falloff_mul: f32, falloff_add: f32) -> HorizonSample {
+    let _e9 = slice_hit(pixel_6, ray_2, size_5, p_3);
+    let weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0f, 1f);
+    let cos_h = mix(low, clamp(dot((_e9.delta / vec3(_e9.dist)), view_vec_1), -1f, 1f), weight);
+    let _e27 = bleed_term(p_3, n_4, _e9.s, _e9.t);
+    let bleed = (_e27 * weight);
+    return HorizonSample(select(low, cos_h, _e9.seen), select(vec3(0f), bleed, _e9.seen));
 }
 
 fn sample_ray(g_2: SliceSetup, d: SliceDirection, s_1: f32) -> ViewRay {
@@ -435,11 +449,11 @@ fn gbuffer_size() -> vec2<i32> {
     return vec2<i32>(_e1);
 }
 
-fn in_image(px_2: vec2<i32>, size_5: vec2<i32>) -> bool {
+fn in_image(px_2: vec2<i32>, size_6: vec2<i32>) -> bool {
     var local_3: bool;
 
     if all((px_2 >= vec2(0i))) {
-        local_3 = all((px_2 < size_5));
+        local_3 = all((px_2 < size_6));
     } else {
         local_3 = false;
     }
@@ -453,17 +467,17 @@ fn ndc_z_of_point(q: vec3<f32>) -> f32 {
     return (clip.z / clip.w);
 }
 
-fn pixels_per_unit(p_3: vec3<f32>, size_6: vec2<f32>) -> f32 {
+fn pixels_per_unit(p_4: vec3<f32>, size_7: vec2<f32>) -> f32 {
     let _e4 = params.proj;
-    let w = (_e4 * vec4<f32>(p_3, 1f)).w;
+    let w = (_e4 * vec4<f32>(p_4, 1f)).w;
     let _e16 = params.proj[1][1];
-    return (((0.5f * size_6.y) * abs(_e16)) / max(w, 0.000000000000000000000000000001f));
+    return (((0.5f * size_7.y) * abs(_e16)) / max(w, 0.000000000000000000000000000001f));
 }
 
-fn tangent_plane_point(pixel_6: vec2<f32>, size_7: vec2<f32>, p_4: vec3<f32>, n_5: vec3<f32>) -> vec3<f32> {
-    let _e5 = view_position(pixel_6, RAY_NEAR_DEPTH, size_7);
-    let _e7 = view_position(pixel_6, RAY_FAR_DEPTH, size_7);
-    let _e8 = ray_meets_plane(_e5, _e7, p_4, n_5);
+fn tangent_plane_point(pixel_7: vec2<f32>, size_8: vec2<f32>, p_5: vec3<f32>, n_5: vec3<f32>) -> vec3<f32> {
+    let _e5 = view_position(pixel_7, RAY_NEAR_DEPTH, size_8);
+    let _e7 = view_position(pixel_7, RAY_FAR_DEPTH, size_8);
+    let _e8 = ray_meets_plane(_e5, _e7, p_5, n_5);
     return _e8;
 }
 
@@ -518,8 +532,8 @@ fn final_visibility(v: f32) -> f32 {
     return max(0.03f, shaped);
 }
 
-fn slice_setup(px_6: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_6: vec3<f32>) -> SliceSetup {
-    let sizef = vec2<f32>(size_8);
+fn slice_setup(px_6: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> SliceSetup {
+    let sizef = vec2<f32>(size_9);
     let centre = (vec2<f32>(px_6) + vec2(0.5f));
     let _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     let _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -537,11 +551,11 @@ fn slice_setup(px_6: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_6: vec3<f32
     let falloff_range = (_e57 * effect_radius);
     let _e61 = params.falloff_range;
     let falloff_from = (effect_radius * (1f - _e61));
-    let _e65 = pixels_per_unit(p_5, sizef);
+    let _e65 = pixels_per_unit(p_6, sizef);
     let radius_px = (effect_radius * _e65);
     let _e78 = noise_rotation(px_6);
     let _e79 = noise_jitter(px_6);
-    return SliceSetup(centre, size_8, p_5, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return SliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
 }
 
 fn slices_reach(g_7: SliceSetup) -> bool {
@@ -556,8 +570,8 @@ fn slices_reach(g_7: SliceSetup) -> bool {
     return _e10;
 }
 
-fn gather(px_7: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_7: vec3<f32>) -> Gathered {
-    let _e4 = slice_setup(px_7, size_9, p_6, n_7);
+fn gather(px_7: vec2<i32>, size_10: vec2<i32>, p_7: vec3<f32>, n_7: vec3<f32>) -> Gathered {
+    let _e4 = slice_setup(px_7, size_10, p_7, n_7);
     let _e5 = slices_reach(_e4);
     if !(_e5) {
         return Gathered(0f, vec3(0f), n_7);
@@ -568,9 +582,9 @@ fn gather(px_7: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_7: vec3<f32>) ->
 }
 
 fn octahedral_fold(n_8: vec3<f32>) -> vec2<f32> {
-    let p_7 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
-    let sign_p = select(vec2(-1f), vec2(1f), (p_7 >= vec2(0f)));
-    return select(((vec2(1f) - abs(p_7.yx)) * sign_p), p_7, (n_8.z >= 0f));
+    let p_8 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
+    let sign_p = select(vec2(-1f), vec2(1f), (p_8 >= vec2(0f)));
+    return select(((vec2(1f) - abs(p_8.yx)) * sign_p), p_8, (n_8.z >= 0f));
 }
 
 fn pack_ao(g_8: Gathered, surface: TexelSurface) -> vec4<f32> {
@@ -733,10 +747,10 @@ fn downsample_depth(@builtin(position) frag_coord: vec4<f32>) -> @location(0) ve
         return vec2<f32>(SKY_DEPTH, f32(_e2));
     }
     let _e9 = gbuffer_size();
-    let size_10 = vec2<f32>(_e9);
-    let _e15 = view_position((vec2<f32>(_e3) + vec2(0.5f)), _e4, size_10);
+    let size_11 = vec2<f32>(_e9);
+    let _e15 = view_position((vec2<f32>(_e3) + vec2(0.5f)), _e4, size_11);
     let _e22 = load_normal(_e3);
-    let _e23 = tangent_plane_point(vec2<f32>(((DOWNSAMPLE * _e1) + vec2(1i))), size_10, _e15, _e22);
+    let _e23 = tangent_plane_point(vec2<f32>(((DOWNSAMPLE * _e1) + vec2(1i))), size_11, _e15, _e22);
     let _e24 = depth_of_point(_e23);
     let _e25 = depth_in_view(_e24);
     if _e25 {

@@ -79,6 +79,13 @@ struct HorizonSample {
     float cos_h;
     vec3 bleed;
 };
+struct SliceHit {
+    ivec2 t;
+    vec3 s;
+    vec3 delta;
+    float dist;
+    bool seen;
+};
 struct Gathered {
     float occlusion;
     vec3 bleed;
@@ -180,7 +187,7 @@ bool is_sky(float depth_1) {
     return !((depth_1 > 0.0));
 }
 
-vec3 bleed_term(vec3 p_1, vec3 n_3, vec3 s, ivec2 t_1) {
+vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s, ivec2 t_1) {
     return vec3(0.0);
 }
 
@@ -269,10 +276,10 @@ ivec2 pixel_of(vec4 frag_coord_4) {
     return ivec2(floor(frag_coord_4.xy));
 }
 
-bool in_image(ivec2 px_2, ivec2 size_5) {
+bool in_image(ivec2 px_2, ivec2 size_6) {
     bool local_2 = false;
     if (all(greaterThanEqual(px_2, ivec2(0)))) {
-        local_2 = all(lessThan(px_2, size_5));
+        local_2 = all(lessThan(px_2, size_6));
     } else {
         local_2 = false;
     }

@@ -3,7 +3,8 @@
 //! Per entry point, counting from its body through every function it calls:
 //! - `image_loads`: `ImageLoad` expressions evaluated per invocation (= per pixel for the
 //!   fullscreen passes) when every branch is taken and each loop runs its static trip count.
-//!   An upper bound: sky pixels and NaN taps return early on the GPU.
+//!   An upper bound: sky pixels and the tap kernels' NaN taps return early on the GPU (the
+//!   horizon and bitmask samples select instead, and load every texel).
 //! - `expressions`: emitted (run-time) expressions evaluated under the same rules.
 //! - `*_static`: the same expressions counted once each, ignoring loops.
 //! - `spirv_words`: the SPIR-V naga writes for that entry point alone.

@@ -1,9 +1,8 @@
 // The blur of the 2017 SSAO talk: each pixel becomes the mean of the 4x4 block around it (offsets -2..1), the size
 // of the noise tile. Sky pixels stay unoccluded and sky taps are left out of the mean: a tap's
-// weight comes from its AO texel (load_ao_tap), which spares a depth load per tap (gtao-low's
-// blur, when it ran in this one pass: 3.3-5.2 ms with it, 1.9-2.6 without, at 256x256 on
-// lavapipe), and the centre's too. Variants whose blurred texel is occlusion alone run the same
-// mean in two passes (blur/box4x4_rows.wgsl); this one keeps bleed and bent normals.
+// weight comes from load_ao_tap (for the bleed and bent-normal texels, which use this one-pass
+// blur, from the depth: texel/sky_by_depth.wgsl). Variants whose blurred texel is occlusion alone
+// run the same mean in two passes (blur/box4x4_rows.wgsl), weighted by their texels' sky flag.
 @fragment
 fn blur(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {
     let px = pixel_of(frag_coord);

@@ -1,8 +1,8 @@
 // blur/box4x4.wgsl's 4x4 mean in two passes, for the AO texels whose blurred value is occlusion
-// alone (Variant::blur_by_rows): blur_rows sums each texel's row of 4 (offsets -2..1), blur sums
-// 4 of those sums down the column and divides by the geometry count. 4 + 5 loads a pixel instead
-// of 17: on lavapipe (gtao-low, terrain at 256x256, both blurs in one run) 0.57 + 0.71 ms against
-// 1.82. The sums are those of the 2D loop, added in another order.
+// alone (Ao::blur_by_rows): blur_rows sums each texel's row of 4 (offsets -2..1), blur sums 4 of
+// those sums down the column and divides by the geometry count. 8 loads a pixel and the centre's
+// instead of 16 and the centre's: on lavapipe (gtao-low, terrain at 256x256, both blurs in one
+// run) 0.57 + 0.71 ms against 1.82. The sums are those of the 2D loop, added in another order.
 
 @group(0) @binding(9) var ao_rows_tex: texture_2d<f32>;
 

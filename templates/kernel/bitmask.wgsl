@@ -28,26 +28,15 @@ fn bitmask_slab(
     pixel: vec2<f32>, ray: ViewRay, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>, view_vec: vec3<f32>,
     ortho_unit: vec3<f32>, side: f32, slice: BitmaskSlice, falloff_mul: f32, falloff_add: f32,
 ) -> Slab {
-    // NaN positions: no sample; off screen: the edge texel's surface (sample_texel).
-    if !sample_is_finite(pixel) {
+    let hit = slice_hit(pixel, ray, size, p);
+    // A struct has no select: one branch, once the sample is read.
+    if !hit.seen {
         return no_slab();
     }
-    let t = sample_texel(pixel, size);
-    // The surface point on the slice itself, as in kernel/horizon.wgsl: a texel centre off the
-    // slice line sees a plane from a little aside, above its own tangent plane.
-    let on_ray = slice_surface(t, pixel, ray, size);
-    // Sky, or the texel cannot tell what the slice ray meets: no sample there.
-    if on_ray.w == 0.0 {
-        return no_slab();
-    }
-    let s = on_ray.xyz;
-    let delta = s - p;
-    let dist = length(delta);
-    // A sample on the centre texel has no direction (tiny radii).
-    if !(dist > 1e-30 * max(1.0, abs(p.z))) {
-        return no_slab();
-    }
-    let weight = clamp(dist * falloff_mul + falloff_add, 0.0, 1.0);
+    let s = hit.s;
+    let t = hit.t;
+    let delta = hit.delta;
+    let weight = clamp(hit.dist * falloff_mul + falloff_add, 0.0, 1.0);
     // The slab's back: `thickness` farther from the camera along the centre's view vector, as
     // the paper and Bevy place it.
     let front = bitmask_position(delta, view_vec, ortho_unit, side, slice);

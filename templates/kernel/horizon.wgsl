@@ -16,25 +16,12 @@ fn horizon_sample(
     pixel: vec2<f32>, ray: ViewRay, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>, view_vec: vec3<f32>,
     low: aofloat, falloff_mul: f32, falloff_add: f32,
 ) -> HorizonSample {
-    // Every case below is a select, not an early return: llvmpipe runs both sides of a branch
-    // anyway, and the branches cost the gtao-low AO pass 3% to 4% (lavapipe, one run each way).
-    // The values a rejected sample computes (infinite or NaN) are never selected.
-    // NaN positions: unoccluded; off screen: the edge texel's surface (sample_texel).
-    let finite = sample_is_finite(pixel);
-    let t = sample_texel(select(vec2<f32>(0.0), pixel, finite), size);
-    // The surface point on the slice itself, not at the texel centre: a centre off the slice
-    // line sees the plane from a little aside, which reads as a horizon above the tangent.
-    let on_ray = slice_surface(t, pixel, ray, size);
-    let s = on_ray.xyz;
-    let delta = s - p;
-    let dist = length(delta);
-    // Sky, or the texel cannot tell what the slice ray meets (a pixel spanning tens of degrees,
-    // a ray far past the screen edge): no horizon there. A sample on the centre texel has no
-    // direction (tiny radii).
-    let seen = finite && on_ray.w != 0.0 && dist > 1e-30 * max(1.0, abs(p.z));
-    let weight = clamp(dist * falloff_mul + falloff_add, 0.0, 1.0);
-    let cos_h = mix(low, aofloat(clamp(dot(delta / dist, view_vec), -1.0, 1.0)), aofloat(weight));
-    return HorizonSample(select(low, cos_h, seen), select(vec3<f32>(0.0), bleed_term(p, n, s, t) * weight, seen));
+    // A sample that says nothing leaves the horizon at `low` (selects: see slice_hit).
+    let hit = slice_hit(pixel, ray, size, p);
+    let weight = clamp(hit.dist * falloff_mul + falloff_add, 0.0, 1.0);
+    let cos_h = mix(low, aofloat(clamp(dot(hit.delta / hit.dist, view_vec), -1.0, 1.0)), aofloat(weight));
+    let bleed = bleed_term(p, n, hit.s, hit.t) * weight;
+    return HorizonSample(select(low, cos_h, hit.seen), select(vec3<f32>(0.0), bleed, hit.seen));
 }
 
 // The sums over the slices.

@@ -94,3 +94,34 @@ fn step_distance(g: SliceSetup, slice: u32, step: u32) -> f32 {
 fn sample_ray(g: SliceSetup, d: SliceDirection, s: f32) -> ViewRay {
     return ViewRay(g.ray0.a + d.ray_step.a * s, g.ray0.b + d.ray_step.b * s);
 }
+
+// What a slice sample at the pixel-space point `pixel` meets (`ray` passes through it), seen
+// from the centre p: its texel, the surface point s, s - p and its length, and whether the
+// sample says anything (`seen`). Every case is a select, not an early return: llvmpipe runs both
+// sides of a branch anyway, and the branches cost the gtao-low AO pass 3% to 4% (lavapipe, one
+// run each way; on a GPU a warp whose samples all miss no longer skips the normal load). What a
+// missed sample computes (infinite or NaN) must not be used unless `seen`.
+struct SliceHit {
+    t: vec2<i32>,
+    s: vec3<f32>,
+    delta: vec3<f32>,
+    dist: f32,
+    seen: bool,
+}
+
+fn slice_hit(pixel: vec2<f32>, ray: ViewRay, size: vec2<i32>, p: vec3<f32>) -> SliceHit {
+    // NaN positions: nothing; off screen: the edge texel's surface (sample_texel).
+    let finite = sample_is_finite(pixel);
+    let t = sample_texel(select(vec2<f32>(0.0), pixel, finite), size);
+    // The surface point on the slice itself, not at the texel centre: a centre off the slice
+    // line sees the plane from a little aside, which reads as a horizon above the tangent.
+    let on_ray = slice_surface(t, pixel, ray, size);
+    let s = on_ray.xyz;
+    let delta = s - p;
+    let dist = length(delta);
+    // Sky, or the texel cannot tell what the slice ray meets (a pixel spanning tens of degrees,
+    // a ray far past the screen edge): nothing there. A sample on the centre texel has no
+    // direction (tiny radii).
+    let seen = finite && on_ray.w != 0.0 && dist > 1e-30 * max(1.0, abs(p.z));
+    return SliceHit(t, s, delta, dist, seen);
+}

@@ -139,6 +139,20 @@ struct Slab {
     int _end_pad_0;
 };
 
+struct SliceHit {
+    int2 t;
+    int _pad1_0;
+    int _pad1_1;
+    float3 s;
+    int _pad2_0;
+    float3 delta;
+    float dist;
+    bool seen;
+    int _end_pad_0;
+    int _end_pad_1;
+    int _end_pad_2;
+};
+
 struct Gathered {
     float occlusion;
     int _pad1_0;
@@ -331,21 +345,6 @@ bool sample_is_finite(float2 pixel)
     return all((abs(pixel) < (1e30).xx));
 }
 
-Slab ConstructSlab(float arg0, float arg1, float arg2, float3 arg3) {
-    Slab ret = (Slab)0;
-    ret.lo = arg0;
-    ret.hi = arg1;
-    ret.weight = arg2;
-    ret.bleed = arg3;
-    return ret;
-}
-
-Slab no_slab()
-{
-    const Slab slab = ConstructSlab(0.0, 0.0, 0.0, (0.0).xxx);
-    return slab;
-}
-
 int2 naga_f2i32(float2 value) {
     return int2(clamp(value, -2147483600.0, 2147483500.0));
 }
@@ -442,6 +441,58 @@ float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
     return (_e17 ? (0.0).xxxx : _e14);
 }
 
+SliceHit ConstructSliceHit(int2 arg0, float3 arg1, float3 arg2, float arg3, bool arg4) {
+    SliceHit ret = (SliceHit)0;
+    ret.t = arg0;
+    ret.s = arg1;
+    ret.delta = arg2;
+    ret.dist = arg3;
+    ret.seen = arg4;
+    return ret;
+}
+
+SliceHit slice_hit(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_1)
+{
+    bool local = (bool)0;
+    bool local_1 = (bool)0;
+
+    const bool _e4 = sample_is_finite(pixel_5);
+    const int2 _e8 = sample_texel((_e4 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e9 = slice_surface(_e8, pixel_5, ray_1, size_4);
+    float3 s_5 = _e9.xyz;
+    float3 delta = (s_5 - p_1);
+    float dist = length(delta);
+    if (_e4) {
+        local = (_e9.w != 0.0);
+    } else {
+        local = false;
+    }
+    bool _e19 = local;
+    if (_e19) {
+        local_1 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
+    } else {
+        local_1 = false;
+    }
+    bool seen = local_1;
+    const SliceHit slicehit = ConstructSliceHit(_e8, s_5, delta, dist, seen);
+    return slicehit;
+}
+
+Slab ConstructSlab(float arg0, float arg1, float arg2, float3 arg3) {
+    Slab ret = (Slab)0;
+    ret.lo = arg0;
+    ret.hi = arg1;
+    ret.weight = arg2;
+    ret.bleed = arg3;
+    return ret;
+}
+
+Slab no_slab()
+{
+    const Slab slab = ConstructSlab(0.0, 0.0, 0.0, (0.0).xxx);
+    return slab;
+}
+
 float bitmask_position(float3 d, float3 view_vec_1, float3 ortho_unit, float side, BitmaskSlice s_2)
 {
     float x_1 = dot(d, view_vec_1);
@@ -454,41 +505,29 @@ float bitmask_position(float3 d, float3 view_vec_1, float3 ortho_unit, float sid
     return ((t_2 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
 }
 
-float3 bleed_term(float3 p_1, float3 n_3, float3 s_3, int2 t_1)
+float3 bleed_term(float3 p_2, float3 n_3, float3 s_3, int2 t_1)
 {
     return (0.0).xxx;
 }
 
-Slab bitmask_slab(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_2, float3 ortho_unit_1, float side_1, BitmaskSlice slice_2, float falloff_mul, float falloff_add)
+Slab bitmask_slab(float2 pixel_6, ViewRay ray_2, int2 size_5, float3 p_3, float3 n_4, float3 view_vec_2, float3 ortho_unit_1, float side_1, BitmaskSlice slice_2, float falloff_mul, float falloff_add)
 {
-    const bool _e11 = sample_is_finite(pixel_5);
-    if (!(_e11)) {
-        const Slab _e13 = no_slab();
-        const Slab slab_1 = _e13;
+    const SliceHit _e11 = slice_hit(pixel_6, ray_2, size_5, p_3);
+    if (!(_e11.seen)) {
+        const Slab _e14 = no_slab();
+        const Slab slab_1 = _e14;
         return slab_1;
     }
-    const int2 _e14 = sample_texel(pixel_5, size_4);
-    const float4 _e15 = slice_surface(_e14, pixel_5, ray_1, size_4);
-    if ((_e15.w == 0.0)) {
-        const Slab _e19 = no_slab();
-        const Slab slab_2 = _e19;
-        return slab_2;
-    }
-    float3 s_5 = _e15.xyz;
-    float3 delta = (s_5 - p_2);
-    float dist = length(delta);
-    if (!((dist > (1e-30 * max(1.0, abs(p_2.z)))))) {
-        const Slab _e31 = no_slab();
-        const Slab slab_3 = _e31;
-        return slab_3;
-    }
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    const float _e37 = bitmask_position(delta, view_vec_2, ortho_unit_1, side_1, slice_2);
-    float _e40 = params.thickness;
-    const float _e43 = bitmask_position((delta - (view_vec_2 * _e40)), view_vec_2, ortho_unit_1, side_1, slice_2);
-    const float3 _e46 = bleed_term(p_2, n_4, s_5, _e14);
-    const Slab slab_4 = ConstructSlab(min(_e37, _e43), max(_e37, _e43), weight, (_e46 * weight));
-    return slab_4;
+    float3 s_6 = _e11.s;
+    int2 t_3 = _e11.t;
+    float3 delta_1 = _e11.delta;
+    float weight = clamp(((_e11.dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    const float _e24 = bitmask_position(delta_1, view_vec_2, ortho_unit_1, side_1, slice_2);
+    float _e27 = params.thickness;
+    const float _e30 = bitmask_position((delta_1 - (view_vec_2 * _e27)), view_vec_2, ortho_unit_1, side_1, slice_2);
+    const float3 _e33 = bleed_term(p_3, n_4, s_6, t_3);
+    const Slab slab_2 = ConstructSlab(min(_e24, _e30), max(_e24, _e30), weight, (_e33 * weight));
+    return slab_2;
 }
 
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d_1, float s_4)
@@ -499,14 +538,14 @@ ViewRay sample_ray(SliceSetup g_2, SliceDirection d_1, float s_4)
 
 float4 cover4_(float4 c, float first, float a_2, float b_2, float w)
 {
-    bool local = (bool)0;
+    bool local_2 = (bool)0;
 
     if ((a_2 < (first + 4.0))) {
-        local = (b_2 > first);
+        local_2 = (b_2 > first);
     } else {
-        local = false;
+        local_2 = false;
     }
-    bool _e12 = local;
+    bool _e12 = local_2;
     if (!(_e12)) {
         return c;
     }
@@ -530,14 +569,14 @@ Sectors ConstructSectors(float4 arg0, float4 arg1, float4 arg2, float4 arg3, flo
 
 Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1)
 {
-    bool local_1 = (bool)0;
+    bool local_3 = (bool)0;
 
     if ((hi > lo)) {
-        local_1 = (w_1 > 0.0);
+        local_3 = (w_1 > 0.0);
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e10 = local_1;
+    bool _e10 = local_3;
     if (!(_e10)) {
         const Sectors sectors = c_1;
         return sectors;
@@ -768,25 +807,25 @@ int2 gbuffer_size()
     return int2(NagaDimensions2D(_CameraDepthTexture));
 }
 
-bool in_image(int2 px_2, int2 size_5)
+bool in_image(int2 px_2, int2 size_6)
 {
-    bool local_2 = (bool)0;
+    bool local_4 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local_2 = all((px_2 < size_5));
+        local_4 = all((px_2 < size_6));
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e11 = local_2;
+    bool _e11 = local_4;
     return _e11;
 }
 
-float pixels_per_unit(float3 p_3, float2 size_6)
+float pixels_per_unit(float3 p_4, float2 size_7)
 {
     float4x4 _e4 = params.proj;
-    float w_2 = mul(float4(p_3, 1.0), _e4).w;
+    float w_2 = mul(float4(p_4, 1.0), _e4).w;
     float _e16 = params.proj[1].y;
-    return (((0.5 * size_6.y) * abs(_e16)) / max(w_2, 1e-30));
+    return (((0.5 * size_7.y) * abs(_e16)) / max(w_2, 1e-30));
 }
 
 float2 noise_rotation(int2 px_3)
@@ -821,9 +860,9 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_5, int2 size_7, float3 p_4, float3 n_5)
+SliceSetup slice_setup(int2 px_5, int2 size_8, float3 p_5, float3 n_5)
 {
-    float2 sizef = float2(size_7);
+    float2 sizef = float2(size_8);
     float2 centre = (float2(px_5) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -841,24 +880,24 @@ SliceSetup slice_setup(int2 px_5, int2 size_7, float3 p_4, float3 n_5)
     float falloff_range = (_e57 * effect_radius);
     float _e61 = params.falloff_range;
     float falloff_from = (effect_radius * (1.0 - _e61));
-    const float _e65 = pixels_per_unit(p_4, sizef);
+    const float _e65 = pixels_per_unit(p_5, sizef);
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_5);
     const float _e79 = noise_jitter(px_5);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_7, p_4, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
 bool slices_reach(SliceSetup g_7)
 {
-    bool local_3 = (bool)0;
+    bool local_5 = (bool)0;
 
     if ((g_7.radius_px >= PIXEL_TOO_CLOSE)) {
-        local_3 = (g_7.radius_px < 1e30);
+        local_5 = (g_7.radius_px < 1e30);
     } else {
-        local_3 = false;
+        local_5 = false;
     }
-    bool _e10 = local_3;
+    bool _e10 = local_5;
     return _e10;
 }
 
@@ -870,9 +909,9 @@ Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     return ret;
 }
 
-Gathered gather(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
+Gathered gather(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
-    const SliceSetup _e4 = slice_setup(px_6, size_8, p_5, n_6);
+    const SliceSetup _e4 = slice_setup(px_6, size_9, p_6, n_6);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
@@ -987,10 +1026,10 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
         }
         {
             int _e12 = x;
-            int2 t_3 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
-            const bool _e16 = in_image(t_3, _e2);
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
+            const bool _e16 = in_image(t_4, _e2);
             float inside = (_e16 ? 1.0 : 0.0);
-            const AoTap _e26 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            const AoTap _e26 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
             float _e27 = occlusion;
             occlusion = (_e27 + (_e26.ao.occlusion * inside));
             float _e32 = count;
@@ -1033,10 +1072,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
         }
         {
             int _e17 = y;
-            int2 t_4 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
-            const bool _e21 = in_image(t_4, _e2);
+            int2 t_5 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
+            const bool _e21 = in_image(t_5, _e2);
             float inside_1 = (_e21 ? 1.0 : 0.0);
-            float4 row = _AoRowsTex.Load(int3(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
+            float4 row = _AoRowsTex.Load(int3(clamp(t_5, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
             float _e34 = occlusion_1;
             occlusion_1 = (_e34 + (row.x * inside_1));
             float _e38 = count_1;

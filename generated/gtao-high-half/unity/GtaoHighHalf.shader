@@ -141,6 +141,20 @@ struct HorizonSample {
     int _end_pad_0;
 };
 
+struct SliceHit {
+    int2 t;
+    int _pad1_0;
+    int _pad1_1;
+    float3 s;
+    int _pad2_0;
+    float3 delta;
+    float dist;
+    bool seen;
+    int _end_pad_0;
+    int _end_pad_1;
+    int _end_pad_2;
+};
+
 struct Gathered {
     float occlusion;
     int _pad1_0;
@@ -433,7 +447,44 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     return (_e50 ? float4(on_plane, 1.0) : (0.0).xxxx);
 }
 
-float3 bleed_term(float3 p, float3 n, float3 s, int2 t_1)
+SliceHit ConstructSliceHit(int2 arg0, float3 arg1, float3 arg2, float arg3, bool arg4) {
+    SliceHit ret = (SliceHit)0;
+    ret.t = arg0;
+    ret.s = arg1;
+    ret.delta = arg2;
+    ret.dist = arg3;
+    ret.seen = arg4;
+    return ret;
+}
+
+SliceHit slice_hit(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p)
+{
+    bool local_7 = (bool)0;
+    bool local_8 = (bool)0;
+
+    const bool _e4 = sample_is_finite(pixel_3);
+    const int2 _e8 = sample_texel((_e4 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e9 = slice_surface(_e8, pixel_3, ray_1, size_2);
+    float3 s_3 = _e9.xyz;
+    float3 delta = (s_3 - p);
+    float dist = length(delta);
+    if (_e4) {
+        local_7 = (_e9.w != 0.0);
+    } else {
+        local_7 = false;
+    }
+    bool _e19 = local_7;
+    if (_e19) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
+    const SliceHit slicehit = ConstructSliceHit(_e8, s_3, delta, dist, seen);
+    return slicehit;
+}
+
+float3 bleed_term(float3 p_1, float3 n, float3 s, int2 t_1)
 {
     return (0.0).xxx;
 }
@@ -445,33 +496,14 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_4, ViewRay ray_2, int2 size_3, float3 p_2, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
-    bool local_7 = (bool)0;
-    bool local_8 = (bool)0;
-
-    const bool _e9 = sample_is_finite(pixel_3);
-    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
-    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
-    float3 s_3 = _e14.xyz;
-    float3 delta = (s_3 - p_1);
-    float dist = length(delta);
-    if (_e9) {
-        local_7 = (_e14.w != 0.0);
-    } else {
-        local_7 = false;
-    }
-    bool _e24 = local_7;
-    if (_e24) {
-        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
-    } else {
-        local_8 = false;
-    }
-    bool seen = local_8;
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
-    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    const SliceHit _e9 = slice_hit(pixel_4, ray_2, size_3, p_2);
+    float weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float cos_h = lerp(low, clamp(dot((_e9.delta / (_e9.dist).xxx), view_vec_1), -1.0, 1.0), weight);
+    const float3 _e27 = bleed_term(p_2, n_1, _e9.s, _e9.t);
+    float3 bleed = (_e27 * weight);
+    const HorizonSample horizonsample = ConstructHorizonSample((_e9.seen ? cos_h : low), (_e9.seen ? bleed : (0.0).xxx));
     return horizonsample;
 }
 
@@ -689,12 +721,12 @@ int2 gbuffer_size()
     return int2(NagaDimensions2D(ssaogen_depth_tex));
 }
 
-bool in_image(int2 px, int2 size_3)
+bool in_image(int2 px, int2 size_4)
 {
     bool local_9 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_9 = all((px < size_3));
+        local_9 = all((px < size_4));
     } else {
         local_9 = false;
     }
@@ -715,9 +747,9 @@ float ndc_z_of_point(float3 q)
     return (clip_.z / clip_.w);
 }
 
-float3 unproject(float2 pixel_4, float ndc_z, float2 size_4)
+float3 unproject(float2 pixel_5, float ndc_z, float2 size_5)
 {
-    float2 ndc = float2((((pixel_4.x / size_4.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_4.y / size_4.y) * 2.0))));
+    float2 ndc = float2((((pixel_5.x / size_5.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_5.y / size_5.y) * 2.0))));
     float4x4 _e22 = params.inv_proj;
     float4 h_6 = mul(float4(ndc, ndc_z, 1.0), _e22);
     return (h_6.xyz / (h_6.w).xxx);
@@ -735,33 +767,33 @@ float3 unit_normal(float3 n_2)
     return (n_2 * rsqrt(len2_));
 }
 
-float pixels_per_unit(float3 p_2, float2 size_5)
+float pixels_per_unit(float3 p_3, float2 size_6)
 {
     float4x4 _e4 = params.proj;
-    float w = mul(float4(p_2, 1.0), _e4).w;
+    float w = mul(float4(p_3, 1.0), _e4).w;
     float _e16 = params.proj[1].y;
-    return (((0.5 * size_5.y) * abs(_e16)) / max(w, 1e-30));
+    return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-float3 ray_meets_plane(float3 a, float3 b, float3 p_3, float3 n_3)
+float3 ray_meets_plane(float3 a, float3 b, float3 p_4, float3 n_3)
 {
     float3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
     bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return (grazing ? float3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
+    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))));
 }
 
-float3 view_position(float2 pixel_5, float depth, float2 size_6)
+float3 view_position(float2 pixel_6, float depth, float2 size_7)
 {
-    const float3 _e3 = unproject(pixel_5, depth, size_6);
+    const float3 _e3 = unproject(pixel_6, depth, size_7);
     return _e3;
 }
 
-float3 tangent_plane_point(float2 pixel_6, float2 size_7, float3 p_4, float3 n_4)
+float3 tangent_plane_point(float2 pixel_7, float2 size_8, float3 p_5, float3 n_4)
 {
-    const float3 _e5 = view_position(pixel_6, RAY_NEAR_DEPTH, size_7);
-    const float3 _e7 = view_position(pixel_6, RAY_FAR_DEPTH, size_7);
-    const float3 _e8 = ray_meets_plane(_e5, _e7, p_4, n_4);
+    const float3 _e5 = view_position(pixel_7, RAY_NEAR_DEPTH, size_8);
+    const float3 _e7 = view_position(pixel_7, RAY_FAR_DEPTH, size_8);
+    const float3 _e8 = ray_meets_plane(_e5, _e7, p_5, n_4);
     return _e8;
 }
 
@@ -876,9 +908,9 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
+SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_8);
+    float2 sizef = float2(size_9);
     float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -896,11 +928,11 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
     float falloff_range = (_e57 * effect_radius);
     float _e61 = params.falloff_range;
     float falloff_from = (effect_radius * (1.0 - _e61));
-    const float _e65 = pixels_per_unit(p_5, sizef);
+    const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -917,9 +949,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
+Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_9, p_6, n_7);
+    const SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -933,9 +965,9 @@ Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
 
 float2 octahedral_fold(float3 n_8)
 {
-    float2 p_7 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
-    float2 sign_p = ((p_7 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
-    return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
+    float2 p_8 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
+    float2 sign_p = ((p_8 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
+    return ((n_8.z >= 0.0) ? p_8 : (((1.0).xx - abs(p_8.yx)) * sign_p));
 }
 
 float4 pack_ao(Gathered g_8, TexelSurface surface)
@@ -1162,10 +1194,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_10 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_10);
+    float2 size_11 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_11);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_10, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_11, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -1577,6 +1609,20 @@ struct HorizonSample {
     int _end_pad_0;
 };
 
+struct SliceHit {
+    int2 t;
+    int _pad1_0;
+    int _pad1_1;
+    float3 s;
+    int _pad2_0;
+    float3 delta;
+    float dist;
+    bool seen;
+    int _end_pad_0;
+    int _end_pad_1;
+    int _end_pad_2;
+};
+
 struct Gathered {
     float occlusion;
     int _pad1_0;
@@ -1869,7 +1915,44 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     return (_e50 ? float4(on_plane, 1.0) : (0.0).xxxx);
 }
 
-float3 bleed_term(float3 p, float3 n, float3 s, int2 t_1)
+SliceHit ConstructSliceHit(int2 arg0, float3 arg1, float3 arg2, float arg3, bool arg4) {
+    SliceHit ret = (SliceHit)0;
+    ret.t = arg0;
+    ret.s = arg1;
+    ret.delta = arg2;
+    ret.dist = arg3;
+    ret.seen = arg4;
+    return ret;
+}
+
+SliceHit slice_hit(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p)
+{
+    bool local_7 = (bool)0;
+    bool local_8 = (bool)0;
+
+    const bool _e4 = sample_is_finite(pixel_3);
+    const int2 _e8 = sample_texel((_e4 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e9 = slice_surface(_e8, pixel_3, ray_1, size_2);
+    float3 s_3 = _e9.xyz;
+    float3 delta = (s_3 - p);
+    float dist = length(delta);
+    if (_e4) {
+        local_7 = (_e9.w != 0.0);
+    } else {
+        local_7 = false;
+    }
+    bool _e19 = local_7;
+    if (_e19) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
+    const SliceHit slicehit = ConstructSliceHit(_e8, s_3, delta, dist, seen);
+    return slicehit;
+}
+
+float3 bleed_term(float3 p_1, float3 n, float3 s, int2 t_1)
 {
     return (0.0).xxx;
 }
@@ -1881,33 +1964,14 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_4, ViewRay ray_2, int2 size_3, float3 p_2, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
-    bool local_7 = (bool)0;
-    bool local_8 = (bool)0;
-
-    const bool _e9 = sample_is_finite(pixel_3);
-    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
-    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
-    float3 s_3 = _e14.xyz;
-    float3 delta = (s_3 - p_1);
-    float dist = length(delta);
-    if (_e9) {
-        local_7 = (_e14.w != 0.0);
-    } else {
-        local_7 = false;
-    }
-    bool _e24 = local_7;
-    if (_e24) {
-        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
-    } else {
-        local_8 = false;
-    }
-    bool seen = local_8;
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
-    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    const SliceHit _e9 = slice_hit(pixel_4, ray_2, size_3, p_2);
+    float weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float cos_h = lerp(low, clamp(dot((_e9.delta / (_e9.dist).xxx), view_vec_1), -1.0, 1.0), weight);
+    const float3 _e27 = bleed_term(p_2, n_1, _e9.s, _e9.t);
+    float3 bleed = (_e27 * weight);
+    const HorizonSample horizonsample = ConstructHorizonSample((_e9.seen ? cos_h : low), (_e9.seen ? bleed : (0.0).xxx));
     return horizonsample;
 }
 
@@ -2125,12 +2189,12 @@ int2 gbuffer_size()
     return int2(NagaDimensions2D(ssaogen_depth_tex));
 }
 
-bool in_image(int2 px, int2 size_3)
+bool in_image(int2 px, int2 size_4)
 {
     bool local_9 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_9 = all((px < size_3));
+        local_9 = all((px < size_4));
     } else {
         local_9 = false;
     }
@@ -2151,9 +2215,9 @@ float ndc_z_of_point(float3 q)
     return (clip_.z / clip_.w);
 }
 
-float3 unproject(float2 pixel_4, float ndc_z, float2 size_4)
+float3 unproject(float2 pixel_5, float ndc_z, float2 size_5)
 {
-    float2 ndc = float2((((pixel_4.x / size_4.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_4.y / size_4.y) * 2.0))));
+    float2 ndc = float2((((pixel_5.x / size_5.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_5.y / size_5.y) * 2.0))));
     float4x4 _e22 = params.inv_proj;
     float4 h_6 = mul(float4(ndc, ndc_z, 1.0), _e22);
     return (h_6.xyz / (h_6.w).xxx);
@@ -2171,33 +2235,33 @@ float3 unit_normal(float3 n_2)
     return (n_2 * rsqrt(len2_));
 }
 
-float pixels_per_unit(float3 p_2, float2 size_5)
+float pixels_per_unit(float3 p_3, float2 size_6)
 {
     float4x4 _e4 = params.proj;
-    float w = mul(float4(p_2, 1.0), _e4).w;
+    float w = mul(float4(p_3, 1.0), _e4).w;
     float _e16 = params.proj[1].y;
-    return (((0.5 * size_5.y) * abs(_e16)) / max(w, 1e-30));
+    return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-float3 ray_meets_plane(float3 a, float3 b, float3 p_3, float3 n_3)
+float3 ray_meets_plane(float3 a, float3 b, float3 p_4, float3 n_3)
 {
     float3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
     bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return (grazing ? float3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
+    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))));
 }
 
-float3 view_position(float2 pixel_5, float depth, float2 size_6)
+float3 view_position(float2 pixel_6, float depth, float2 size_7)
 {
-    const float3 _e3 = unproject(pixel_5, depth, size_6);
+    const float3 _e3 = unproject(pixel_6, depth, size_7);
     return _e3;
 }
 
-float3 tangent_plane_point(float2 pixel_6, float2 size_7, float3 p_4, float3 n_4)
+float3 tangent_plane_point(float2 pixel_7, float2 size_8, float3 p_5, float3 n_4)
 {
-    const float3 _e5 = view_position(pixel_6, RAY_NEAR_DEPTH, size_7);
-    const float3 _e7 = view_position(pixel_6, RAY_FAR_DEPTH, size_7);
-    const float3 _e8 = ray_meets_plane(_e5, _e7, p_4, n_4);
+    const float3 _e5 = view_position(pixel_7, RAY_NEAR_DEPTH, size_8);
+    const float3 _e7 = view_position(pixel_7, RAY_FAR_DEPTH, size_8);
+    const float3 _e8 = ray_meets_plane(_e5, _e7, p_5, n_4);
     return _e8;
 }
 
@@ -2312,9 +2376,9 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
+SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_8);
+    float2 sizef = float2(size_9);
     float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -2332,11 +2396,11 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
     float falloff_range = (_e57 * effect_radius);
     float _e61 = params.falloff_range;
     float falloff_from = (effect_radius * (1.0 - _e61));
-    const float _e65 = pixels_per_unit(p_5, sizef);
+    const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -2353,9 +2417,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
+Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_9, p_6, n_7);
+    const SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -2369,9 +2433,9 @@ Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
 
 float2 octahedral_fold(float3 n_8)
 {
-    float2 p_7 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
-    float2 sign_p = ((p_7 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
-    return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
+    float2 p_8 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
+    float2 sign_p = ((p_8 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
+    return ((n_8.z >= 0.0) ? p_8 : (((1.0).xx - abs(p_8.yx)) * sign_p));
 }
 
 float4 pack_ao(Gathered g_8, TexelSurface surface)
@@ -2598,10 +2662,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_10 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_10);
+    float2 size_11 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_11);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_10, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_11, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -3014,6 +3078,20 @@ struct HorizonSample {
     int _end_pad_0;
 };
 
+struct SliceHit {
+    int2 t;
+    int _pad1_0;
+    int _pad1_1;
+    float3 s;
+    int _pad2_0;
+    float3 delta;
+    float dist;
+    bool seen;
+    int _end_pad_0;
+    int _end_pad_1;
+    int _end_pad_2;
+};
+
 struct Gathered {
     float occlusion;
     int _pad1_0;
@@ -3306,7 +3384,44 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     return (_e50 ? float4(on_plane, 1.0) : (0.0).xxxx);
 }
 
-float3 bleed_term(float3 p, float3 n, float3 s, int2 t_1)
+SliceHit ConstructSliceHit(int2 arg0, float3 arg1, float3 arg2, float arg3, bool arg4) {
+    SliceHit ret = (SliceHit)0;
+    ret.t = arg0;
+    ret.s = arg1;
+    ret.delta = arg2;
+    ret.dist = arg3;
+    ret.seen = arg4;
+    return ret;
+}
+
+SliceHit slice_hit(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p)
+{
+    bool local_7 = (bool)0;
+    bool local_8 = (bool)0;
+
+    const bool _e4 = sample_is_finite(pixel_3);
+    const int2 _e8 = sample_texel((_e4 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e9 = slice_surface(_e8, pixel_3, ray_1, size_2);
+    float3 s_3 = _e9.xyz;
+    float3 delta = (s_3 - p);
+    float dist = length(delta);
+    if (_e4) {
+        local_7 = (_e9.w != 0.0);
+    } else {
+        local_7 = false;
+    }
+    bool _e19 = local_7;
+    if (_e19) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
+    const SliceHit slicehit = ConstructSliceHit(_e8, s_3, delta, dist, seen);
+    return slicehit;
+}
+
+float3 bleed_term(float3 p_1, float3 n, float3 s, int2 t_1)
 {
     return (0.0).xxx;
 }
@@ -3318,33 +3433,14 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_4, ViewRay ray_2, int2 size_3, float3 p_2, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
-    bool local_7 = (bool)0;
-    bool local_8 = (bool)0;
-
-    const bool _e9 = sample_is_finite(pixel_3);
-    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
-    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
-    float3 s_3 = _e14.xyz;
-    float3 delta = (s_3 - p_1);
-    float dist = length(delta);
-    if (_e9) {
-        local_7 = (_e14.w != 0.0);
-    } else {
-        local_7 = false;
-    }
-    bool _e24 = local_7;
-    if (_e24) {
-        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
-    } else {
-        local_8 = false;
-    }
-    bool seen = local_8;
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
-    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    const SliceHit _e9 = slice_hit(pixel_4, ray_2, size_3, p_2);
+    float weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float cos_h = lerp(low, clamp(dot((_e9.delta / (_e9.dist).xxx), view_vec_1), -1.0, 1.0), weight);
+    const float3 _e27 = bleed_term(p_2, n_1, _e9.s, _e9.t);
+    float3 bleed = (_e27 * weight);
+    const HorizonSample horizonsample = ConstructHorizonSample((_e9.seen ? cos_h : low), (_e9.seen ? bleed : (0.0).xxx));
     return horizonsample;
 }
 
@@ -3562,12 +3658,12 @@ int2 gbuffer_size()
     return int2(NagaDimensions2D(ssaogen_depth_tex));
 }
 
-bool in_image(int2 px, int2 size_3)
+bool in_image(int2 px, int2 size_4)
 {
     bool local_9 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_9 = all((px < size_3));
+        local_9 = all((px < size_4));
     } else {
         local_9 = false;
     }
@@ -3588,9 +3684,9 @@ float ndc_z_of_point(float3 q)
     return (clip_.z / clip_.w);
 }
 
-float3 unproject(float2 pixel_4, float ndc_z, float2 size_4)
+float3 unproject(float2 pixel_5, float ndc_z, float2 size_5)
 {
-    float2 ndc = float2((((pixel_4.x / size_4.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_4.y / size_4.y) * 2.0))));
+    float2 ndc = float2((((pixel_5.x / size_5.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_5.y / size_5.y) * 2.0))));
     float4x4 _e22 = params.inv_proj;
     float4 h_6 = mul(float4(ndc, ndc_z, 1.0), _e22);
     return (h_6.xyz / (h_6.w).xxx);
@@ -3608,33 +3704,33 @@ float3 unit_normal(float3 n_2)
     return (n_2 * rsqrt(len2_));
 }
 
-float pixels_per_unit(float3 p_2, float2 size_5)
+float pixels_per_unit(float3 p_3, float2 size_6)
 {
     float4x4 _e4 = params.proj;
-    float w = mul(float4(p_2, 1.0), _e4).w;
+    float w = mul(float4(p_3, 1.0), _e4).w;
     float _e16 = params.proj[1].y;
-    return (((0.5 * size_5.y) * abs(_e16)) / max(w, 1e-30));
+    return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-float3 ray_meets_plane(float3 a, float3 b, float3 p_3, float3 n_3)
+float3 ray_meets_plane(float3 a, float3 b, float3 p_4, float3 n_3)
 {
     float3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
     bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return (grazing ? float3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
+    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))));
 }
 
-float3 view_position(float2 pixel_5, float depth, float2 size_6)
+float3 view_position(float2 pixel_6, float depth, float2 size_7)
 {
-    const float3 _e3 = unproject(pixel_5, depth, size_6);
+    const float3 _e3 = unproject(pixel_6, depth, size_7);
     return _e3;
 }
 
-float3 tangent_plane_point(float2 pixel_6, float2 size_7, float3 p_4, float3 n_4)
+float3 tangent_plane_point(float2 pixel_7, float2 size_8, float3 p_5, float3 n_4)
 {
-    const float3 _e5 = view_position(pixel_6, RAY_NEAR_DEPTH, size_7);
-    const float3 _e7 = view_position(pixel_6, RAY_FAR_DEPTH, size_7);
-    const float3 _e8 = ray_meets_plane(_e5, _e7, p_4, n_4);
+    const float3 _e5 = view_position(pixel_7, RAY_NEAR_DEPTH, size_8);
+    const float3 _e7 = view_position(pixel_7, RAY_FAR_DEPTH, size_8);
+    const float3 _e8 = ray_meets_plane(_e5, _e7, p_5, n_4);
     return _e8;
 }
 
@@ -3749,9 +3845,9 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
+SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_8);
+    float2 sizef = float2(size_9);
     float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -3769,11 +3865,11 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
     float falloff_range = (_e57 * effect_radius);
     float _e61 = params.falloff_range;
     float falloff_from = (effect_radius * (1.0 - _e61));
-    const float _e65 = pixels_per_unit(p_5, sizef);
+    const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -3790,9 +3886,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
+Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_9, p_6, n_7);
+    const SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -3806,9 +3902,9 @@ Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
 
 float2 octahedral_fold(float3 n_8)
 {
-    float2 p_7 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
-    float2 sign_p = ((p_7 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
-    return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
+    float2 p_8 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
+    float2 sign_p = ((p_8 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
+    return ((n_8.z >= 0.0) ? p_8 : (((1.0).xx - abs(p_8.yx)) * sign_p));
 }
 
 float4 pack_ao(Gathered g_8, TexelSurface surface)
@@ -4035,10 +4131,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_10 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_10);
+    float2 size_11 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_11);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_10, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_11, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -4451,6 +4547,20 @@ struct HorizonSample {
     int _end_pad_0;
 };
 
+struct SliceHit {
+    int2 t;
+    int _pad1_0;
+    int _pad1_1;
+    float3 s;
+    int _pad2_0;
+    float3 delta;
+    float dist;
+    bool seen;
+    int _end_pad_0;
+    int _end_pad_1;
+    int _end_pad_2;
+};
+
 struct Gathered {
     float occlusion;
     int _pad1_0;
@@ -4743,7 +4853,44 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     return (_e50 ? float4(on_plane, 1.0) : (0.0).xxxx);
 }
 
-float3 bleed_term(float3 p, float3 n, float3 s, int2 t_1)
+SliceHit ConstructSliceHit(int2 arg0, float3 arg1, float3 arg2, float arg3, bool arg4) {
+    SliceHit ret = (SliceHit)0;
+    ret.t = arg0;
+    ret.s = arg1;
+    ret.delta = arg2;
+    ret.dist = arg3;
+    ret.seen = arg4;
+    return ret;
+}
+
+SliceHit slice_hit(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p)
+{
+    bool local_7 = (bool)0;
+    bool local_8 = (bool)0;
+
+    const bool _e4 = sample_is_finite(pixel_3);
+    const int2 _e8 = sample_texel((_e4 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e9 = slice_surface(_e8, pixel_3, ray_1, size_2);
+    float3 s_3 = _e9.xyz;
+    float3 delta = (s_3 - p);
+    float dist = length(delta);
+    if (_e4) {
+        local_7 = (_e9.w != 0.0);
+    } else {
+        local_7 = false;
+    }
+    bool _e19 = local_7;
+    if (_e19) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
+    const SliceHit slicehit = ConstructSliceHit(_e8, s_3, delta, dist, seen);
+    return slicehit;
+}
+
+float3 bleed_term(float3 p_1, float3 n, float3 s, int2 t_1)
 {
     return (0.0).xxx;
 }
@@ -4755,33 +4902,14 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_4, ViewRay ray_2, int2 size_3, float3 p_2, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
-    bool local_7 = (bool)0;
-    bool local_8 = (bool)0;
-
-    const bool _e9 = sample_is_finite(pixel_3);
-    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
-    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
-    float3 s_3 = _e14.xyz;
-    float3 delta = (s_3 - p_1);
-    float dist = length(delta);
-    if (_e9) {
-        local_7 = (_e14.w != 0.0);
-    } else {
-        local_7 = false;
-    }
-    bool _e24 = local_7;
-    if (_e24) {
-        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
-    } else {
-        local_8 = false;
-    }
-    bool seen = local_8;
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
-    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    const SliceHit _e9 = slice_hit(pixel_4, ray_2, size_3, p_2);
+    float weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float cos_h = lerp(low, clamp(dot((_e9.delta / (_e9.dist).xxx), view_vec_1), -1.0, 1.0), weight);
+    const float3 _e27 = bleed_term(p_2, n_1, _e9.s, _e9.t);
+    float3 bleed = (_e27 * weight);
+    const HorizonSample horizonsample = ConstructHorizonSample((_e9.seen ? cos_h : low), (_e9.seen ? bleed : (0.0).xxx));
     return horizonsample;
 }
 
@@ -4999,12 +5127,12 @@ int2 gbuffer_size()
     return int2(NagaDimensions2D(ssaogen_depth_tex));
 }
 
-bool in_image(int2 px, int2 size_3)
+bool in_image(int2 px, int2 size_4)
 {
     bool local_9 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_9 = all((px < size_3));
+        local_9 = all((px < size_4));
     } else {
         local_9 = false;
     }
@@ -5025,9 +5153,9 @@ float ndc_z_of_point(float3 q)
     return (clip_.z / clip_.w);
 }
 
-float3 unproject(float2 pixel_4, float ndc_z, float2 size_4)
+float3 unproject(float2 pixel_5, float ndc_z, float2 size_5)
 {
-    float2 ndc = float2((((pixel_4.x / size_4.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_4.y / size_4.y) * 2.0))));
+    float2 ndc = float2((((pixel_5.x / size_5.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_5.y / size_5.y) * 2.0))));
     float4x4 _e22 = params.inv_proj;
     float4 h_6 = mul(float4(ndc, ndc_z, 1.0), _e22);
     return (h_6.xyz / (h_6.w).xxx);
@@ -5045,33 +5173,33 @@ float3 unit_normal(float3 n_2)
     return (n_2 * rsqrt(len2_));
 }
 
-float pixels_per_unit(float3 p_2, float2 size_5)
+float pixels_per_unit(float3 p_3, float2 size_6)
 {
     float4x4 _e4 = params.proj;
-    float w = mul(float4(p_2, 1.0), _e4).w;
+    float w = mul(float4(p_3, 1.0), _e4).w;
     float _e16 = params.proj[1].y;
-    return (((0.5 * size_5.y) * abs(_e16)) / max(w, 1e-30));
+    return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-float3 ray_meets_plane(float3 a, float3 b, float3 p_3, float3 n_3)
+float3 ray_meets_plane(float3 a, float3 b, float3 p_4, float3 n_3)
 {
     float3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
     bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return (grazing ? float3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
+    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))));
 }
 
-float3 view_position(float2 pixel_5, float depth, float2 size_6)
+float3 view_position(float2 pixel_6, float depth, float2 size_7)
 {
-    const float3 _e3 = unproject(pixel_5, depth, size_6);
+    const float3 _e3 = unproject(pixel_6, depth, size_7);
     return _e3;
 }
 
-float3 tangent_plane_point(float2 pixel_6, float2 size_7, float3 p_4, float3 n_4)
+float3 tangent_plane_point(float2 pixel_7, float2 size_8, float3 p_5, float3 n_4)
 {
-    const float3 _e5 = view_position(pixel_6, RAY_NEAR_DEPTH, size_7);
-    const float3 _e7 = view_position(pixel_6, RAY_FAR_DEPTH, size_7);
-    const float3 _e8 = ray_meets_plane(_e5, _e7, p_4, n_4);
+    const float3 _e5 = view_position(pixel_7, RAY_NEAR_DEPTH, size_8);
+    const float3 _e7 = view_position(pixel_7, RAY_FAR_DEPTH, size_8);
+    const float3 _e8 = ray_meets_plane(_e5, _e7, p_5, n_4);
     return _e8;
 }
 
@@ -5186,9 +5314,9 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
+SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_8);
+    float2 sizef = float2(size_9);
     float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -5206,11 +5334,11 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
     float falloff_range = (_e57 * effect_radius);
     float _e61 = params.falloff_range;
     float falloff_from = (effect_radius * (1.0 - _e61));
-    const float _e65 = pixels_per_unit(p_5, sizef);
+    const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -5227,9 +5355,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
+Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_9, p_6, n_7);
+    const SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -5243,9 +5371,9 @@ Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
 
 float2 octahedral_fold(float3 n_8)
 {
-    float2 p_7 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
-    float2 sign_p = ((p_7 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
-    return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
+    float2 p_8 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
+    float2 sign_p = ((p_8 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
+    return ((n_8.z >= 0.0) ? p_8 : (((1.0).xx - abs(p_8.yx)) * sign_p));
 }
 
 float4 pack_ao(Gathered g_8, TexelSurface surface)
@@ -5472,10 +5600,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_10 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_10);
+    float2 size_11 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_11);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_10, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_11, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -5888,6 +6016,20 @@ struct HorizonSample {
     int _end_pad_0;
 };
 
+struct SliceHit {
+    int2 t;
+    int _pad1_0;
+    int _pad1_1;
+    float3 s;
+    int _pad2_0;
+    float3 delta;
+    float dist;
+    bool seen;
+    int _end_pad_0;
+    int _end_pad_1;
+    int _end_pad_2;
+};
+
 struct Gathered {
     float occlusion;
     int _pad1_0;
@@ -6180,7 +6322,44 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     return (_e50 ? float4(on_plane, 1.0) : (0.0).xxxx);
 }
 
-float3 bleed_term(float3 p, float3 n, float3 s, int2 t_1)
+SliceHit ConstructSliceHit(int2 arg0, float3 arg1, float3 arg2, float arg3, bool arg4) {
+    SliceHit ret = (SliceHit)0;
+    ret.t = arg0;
+    ret.s = arg1;
+    ret.delta = arg2;
+    ret.dist = arg3;
+    ret.seen = arg4;
+    return ret;
+}
+
+SliceHit slice_hit(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p)
+{
+    bool local_7 = (bool)0;
+    bool local_8 = (bool)0;
+
+    const bool _e4 = sample_is_finite(pixel_3);
+    const int2 _e8 = sample_texel((_e4 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e9 = slice_surface(_e8, pixel_3, ray_1, size_2);
+    float3 s_3 = _e9.xyz;
+    float3 delta = (s_3 - p);
+    float dist = length(delta);
+    if (_e4) {
+        local_7 = (_e9.w != 0.0);
+    } else {
+        local_7 = false;
+    }
+    bool _e19 = local_7;
+    if (_e19) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
+    const SliceHit slicehit = ConstructSliceHit(_e8, s_3, delta, dist, seen);
+    return slicehit;
+}
+
+float3 bleed_term(float3 p_1, float3 n, float3 s, int2 t_1)
 {
     return (0.0).xxx;
 }
@@ -6192,33 +6371,14 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_4, ViewRay ray_2, int2 size_3, float3 p_2, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
-    bool local_7 = (bool)0;
-    bool local_8 = (bool)0;
-
-    const bool _e9 = sample_is_finite(pixel_3);
-    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
-    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
-    float3 s_3 = _e14.xyz;
-    float3 delta = (s_3 - p_1);
-    float dist = length(delta);
-    if (_e9) {
-        local_7 = (_e14.w != 0.0);
-    } else {
-        local_7 = false;
-    }
-    bool _e24 = local_7;
-    if (_e24) {
-        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
-    } else {
-        local_8 = false;
-    }
-    bool seen = local_8;
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
-    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    const SliceHit _e9 = slice_hit(pixel_4, ray_2, size_3, p_2);
+    float weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float cos_h = lerp(low, clamp(dot((_e9.delta / (_e9.dist).xxx), view_vec_1), -1.0, 1.0), weight);
+    const float3 _e27 = bleed_term(p_2, n_1, _e9.s, _e9.t);
+    float3 bleed = (_e27 * weight);
+    const HorizonSample horizonsample = ConstructHorizonSample((_e9.seen ? cos_h : low), (_e9.seen ? bleed : (0.0).xxx));
     return horizonsample;
 }
 
@@ -6436,12 +6596,12 @@ int2 gbuffer_size()
     return int2(NagaDimensions2D(ssaogen_depth_tex));
 }
 
-bool in_image(int2 px, int2 size_3)
+bool in_image(int2 px, int2 size_4)
 {
     bool local_9 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_9 = all((px < size_3));
+        local_9 = all((px < size_4));
     } else {
         local_9 = false;
     }
@@ -6462,9 +6622,9 @@ float ndc_z_of_point(float3 q)
     return (clip_.z / clip_.w);
 }
 
-float3 unproject(float2 pixel_4, float ndc_z, float2 size_4)
+float3 unproject(float2 pixel_5, float ndc_z, float2 size_5)
 {
-    float2 ndc = float2((((pixel_4.x / size_4.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_4.y / size_4.y) * 2.0))));
+    float2 ndc = float2((((pixel_5.x / size_5.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_5.y / size_5.y) * 2.0))));
     float4x4 _e22 = params.inv_proj;
     float4 h_6 = mul(float4(ndc, ndc_z, 1.0), _e22);
     return (h_6.xyz / (h_6.w).xxx);
@@ -6482,33 +6642,33 @@ float3 unit_normal(float3 n_2)
     return (n_2 * rsqrt(len2_));
 }
 
-float pixels_per_unit(float3 p_2, float2 size_5)
+float pixels_per_unit(float3 p_3, float2 size_6)
 {
     float4x4 _e4 = params.proj;
-    float w = mul(float4(p_2, 1.0), _e4).w;
+    float w = mul(float4(p_3, 1.0), _e4).w;
     float _e16 = params.proj[1].y;
-    return (((0.5 * size_5.y) * abs(_e16)) / max(w, 1e-30));
+    return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-float3 ray_meets_plane(float3 a, float3 b, float3 p_3, float3 n_3)
+float3 ray_meets_plane(float3 a, float3 b, float3 p_4, float3 n_3)
 {
     float3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
     bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return (grazing ? float3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
+    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))));
 }
 
-float3 view_position(float2 pixel_5, float depth, float2 size_6)
+float3 view_position(float2 pixel_6, float depth, float2 size_7)
 {
-    const float3 _e3 = unproject(pixel_5, depth, size_6);
+    const float3 _e3 = unproject(pixel_6, depth, size_7);
     return _e3;
 }
 
-float3 tangent_plane_point(float2 pixel_6, float2 size_7, float3 p_4, float3 n_4)
+float3 tangent_plane_point(float2 pixel_7, float2 size_8, float3 p_5, float3 n_4)
 {
-    const float3 _e5 = view_position(pixel_6, RAY_NEAR_DEPTH, size_7);
-    const float3 _e7 = view_position(pixel_6, RAY_FAR_DEPTH, size_7);
-    const float3 _e8 = ray_meets_plane(_e5, _e7, p_4, n_4);
+    const float3 _e5 = view_position(pixel_7, RAY_NEAR_DEPTH, size_8);
+    const float3 _e7 = view_position(pixel_7, RAY_FAR_DEPTH, size_8);
+    const float3 _e8 = ray_meets_plane(_e5, _e7, p_5, n_4);
     return _e8;
 }
 
@@ -6623,9 +6783,9 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
+SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_8);
+    float2 sizef = float2(size_9);
     float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -6643,11 +6803,11 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
     float falloff_range = (_e57 * effect_radius);
     float _e61 = params.falloff_range;
     float falloff_from = (effect_radius * (1.0 - _e61));
-    const float _e65 = pixels_per_unit(p_5, sizef);
+    const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -6664,9 +6824,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
+Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_9, p_6, n_7);
+    const SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -6680,9 +6840,9 @@ Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
 
 float2 octahedral_fold(float3 n_8)
 {
-    float2 p_7 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
-    float2 sign_p = ((p_7 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
-    return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
+    float2 p_8 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
+    float2 sign_p = ((p_8 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
+    return ((n_8.z >= 0.0) ? p_8 : (((1.0).xx - abs(p_8.yx)) * sign_p));
 }
 
 float4 pack_ao(Gathered g_8, TexelSurface surface)
@@ -6909,10 +7069,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_10 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_10);
+    float2 size_11 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_11);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_10, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_11, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -7325,6 +7485,20 @@ struct HorizonSample {
     int _end_pad_0;
 };
 
+struct SliceHit {
+    int2 t;
+    int _pad1_0;
+    int _pad1_1;
+    float3 s;
+    int _pad2_0;
+    float3 delta;
+    float dist;
+    bool seen;
+    int _end_pad_0;
+    int _end_pad_1;
+    int _end_pad_2;
+};
+
 struct Gathered {
     float occlusion;
     int _pad1_0;
@@ -7617,7 +7791,44 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     return (_e50 ? float4(on_plane, 1.0) : (0.0).xxxx);
 }
 
-float3 bleed_term(float3 p, float3 n, float3 s, int2 t_1)
+SliceHit ConstructSliceHit(int2 arg0, float3 arg1, float3 arg2, float arg3, bool arg4) {
+    SliceHit ret = (SliceHit)0;
+    ret.t = arg0;
+    ret.s = arg1;
+    ret.delta = arg2;
+    ret.dist = arg3;
+    ret.seen = arg4;
+    return ret;
+}
+
+SliceHit slice_hit(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p)
+{
+    bool local_7 = (bool)0;
+    bool local_8 = (bool)0;
+
+    const bool _e4 = sample_is_finite(pixel_3);
+    const int2 _e8 = sample_texel((_e4 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e9 = slice_surface(_e8, pixel_3, ray_1, size_2);
+    float3 s_3 = _e9.xyz;
+    float3 delta = (s_3 - p);
+    float dist = length(delta);
+    if (_e4) {
+        local_7 = (_e9.w != 0.0);
+    } else {
+        local_7 = false;
+    }
+    bool _e19 = local_7;
+    if (_e19) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
+    const SliceHit slicehit = ConstructSliceHit(_e8, s_3, delta, dist, seen);
+    return slicehit;
+}
+
+float3 bleed_term(float3 p_1, float3 n, float3 s, int2 t_1)
 {
     return (0.0).xxx;
 }
@@ -7629,33 +7840,14 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_4, ViewRay ray_2, int2 size_3, float3 p_2, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
-    bool local_7 = (bool)0;
-    bool local_8 = (bool)0;
-
-    const bool _e9 = sample_is_finite(pixel_3);
-    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
-    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
-    float3 s_3 = _e14.xyz;
-    float3 delta = (s_3 - p_1);
-    float dist = length(delta);
-    if (_e9) {
-        local_7 = (_e14.w != 0.0);
-    } else {
-        local_7 = false;
-    }
-    bool _e24 = local_7;
-    if (_e24) {
-        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
-    } else {
-        local_8 = false;
-    }
-    bool seen = local_8;
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
-    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    const SliceHit _e9 = slice_hit(pixel_4, ray_2, size_3, p_2);
+    float weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float cos_h = lerp(low, clamp(dot((_e9.delta / (_e9.dist).xxx), view_vec_1), -1.0, 1.0), weight);
+    const float3 _e27 = bleed_term(p_2, n_1, _e9.s, _e9.t);
+    float3 bleed = (_e27 * weight);
+    const HorizonSample horizonsample = ConstructHorizonSample((_e9.seen ? cos_h : low), (_e9.seen ? bleed : (0.0).xxx));
     return horizonsample;
 }
 
@@ -7873,12 +8065,12 @@ int2 gbuffer_size()
     return int2(NagaDimensions2D(ssaogen_depth_tex));
 }
 
-bool in_image(int2 px, int2 size_3)
+bool in_image(int2 px, int2 size_4)
 {
     bool local_9 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_9 = all((px < size_3));
+        local_9 = all((px < size_4));
     } else {
         local_9 = false;
     }
@@ -7899,9 +8091,9 @@ float ndc_z_of_point(float3 q)
     return (clip_.z / clip_.w);
 }
 
-float3 unproject(float2 pixel_4, float ndc_z, float2 size_4)
+float3 unproject(float2 pixel_5, float ndc_z, float2 size_5)
 {
-    float2 ndc = float2((((pixel_4.x / size_4.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_4.y / size_4.y) * 2.0))));
+    float2 ndc = float2((((pixel_5.x / size_5.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_5.y / size_5.y) * 2.0))));
     float4x4 _e22 = params.inv_proj;
     float4 h_6 = mul(float4(ndc, ndc_z, 1.0), _e22);
     return (h_6.xyz / (h_6.w).xxx);
@@ -7919,33 +8111,33 @@ float3 unit_normal(float3 n_2)
     return (n_2 * rsqrt(len2_));
 }
 
-float pixels_per_unit(float3 p_2, float2 size_5)
+float pixels_per_unit(float3 p_3, float2 size_6)
 {
     float4x4 _e4 = params.proj;
-    float w = mul(float4(p_2, 1.0), _e4).w;
+    float w = mul(float4(p_3, 1.0), _e4).w;
     float _e16 = params.proj[1].y;
-    return (((0.5 * size_5.y) * abs(_e16)) / max(w, 1e-30));
+    return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-float3 ray_meets_plane(float3 a, float3 b, float3 p_3, float3 n_3)
+float3 ray_meets_plane(float3 a, float3 b, float3 p_4, float3 n_3)
 {
     float3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
     bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return (grazing ? float3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
+    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))));
 }
 
-float3 view_position(float2 pixel_5, float depth, float2 size_6)
+float3 view_position(float2 pixel_6, float depth, float2 size_7)
 {
-    const float3 _e3 = unproject(pixel_5, depth, size_6);
+    const float3 _e3 = unproject(pixel_6, depth, size_7);
     return _e3;
 }
 
-float3 tangent_plane_point(float2 pixel_6, float2 size_7, float3 p_4, float3 n_4)
+float3 tangent_plane_point(float2 pixel_7, float2 size_8, float3 p_5, float3 n_4)
 {
-    const float3 _e5 = view_position(pixel_6, RAY_NEAR_DEPTH, size_7);
-    const float3 _e7 = view_position(pixel_6, RAY_FAR_DEPTH, size_7);
-    const float3 _e8 = ray_meets_plane(_e5, _e7, p_4, n_4);
+    const float3 _e5 = view_position(pixel_7, RAY_NEAR_DEPTH, size_8);
+    const float3 _e7 = view_position(pixel_7, RAY_FAR_DEPTH, size_8);
+    const float3 _e8 = ray_meets_plane(_e5, _e7, p_5, n_4);
     return _e8;
 }
 
@@ -8060,9 +8252,9 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
+SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_8);
+    float2 sizef = float2(size_9);
     float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -8080,11 +8272,11 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
     float falloff_range = (_e57 * effect_radius);
     float _e61 = params.falloff_range;
     float falloff_from = (effect_radius * (1.0 - _e61));
-    const float _e65 = pixels_per_unit(p_5, sizef);
+    const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -8101,9 +8293,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
+Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_9, p_6, n_7);
+    const SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -8117,9 +8309,9 @@ Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
 
 float2 octahedral_fold(float3 n_8)
 {
-    float2 p_7 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
-    float2 sign_p = ((p_7 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
-    return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
+    float2 p_8 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
+    float2 sign_p = ((p_8 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
+    return ((n_8.z >= 0.0) ? p_8 : (((1.0).xx - abs(p_8.yx)) * sign_p));
 }
 
 float4 pack_ao(Gathered g_8, TexelSurface surface)
@@ -8346,10 +8538,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_10 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_10);
+    float2 size_11 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_11);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_10, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_11, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -8761,6 +8953,20 @@ struct HorizonSample {
     int _end_pad_0;
 };
 
+struct SliceHit {
+    int2 t;
+    int _pad1_0;
+    int _pad1_1;
+    float3 s;
+    int _pad2_0;
+    float3 delta;
+    float dist;
+    bool seen;
+    int _end_pad_0;
+    int _end_pad_1;
+    int _end_pad_2;
+};
+
 struct Gathered {
     float occlusion;
     int _pad1_0;
@@ -9053,7 +9259,44 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     return (_e50 ? float4(on_plane, 1.0) : (0.0).xxxx);
 }
 
-float3 bleed_term(float3 p, float3 n, float3 s, int2 t_1)
+SliceHit ConstructSliceHit(int2 arg0, float3 arg1, float3 arg2, float arg3, bool arg4) {
+    SliceHit ret = (SliceHit)0;
+    ret.t = arg0;
+    ret.s = arg1;
+    ret.delta = arg2;
+    ret.dist = arg3;
+    ret.seen = arg4;
+    return ret;
+}
+
+SliceHit slice_hit(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p)
+{
+    bool local_7 = (bool)0;
+    bool local_8 = (bool)0;
+
+    const bool _e4 = sample_is_finite(pixel_3);
+    const int2 _e8 = sample_texel((_e4 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e9 = slice_surface(_e8, pixel_3, ray_1, size_2);
+    float3 s_3 = _e9.xyz;
+    float3 delta = (s_3 - p);
+    float dist = length(delta);
+    if (_e4) {
+        local_7 = (_e9.w != 0.0);
+    } else {
+        local_7 = false;
+    }
+    bool _e19 = local_7;
+    if (_e19) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
+    const SliceHit slicehit = ConstructSliceHit(_e8, s_3, delta, dist, seen);
+    return slicehit;
+}
+
+float3 bleed_term(float3 p_1, float3 n, float3 s, int2 t_1)
 {
     return (0.0).xxx;
 }
@@ -9065,33 +9308,14 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_4, ViewRay ray_2, int2 size_3, float3 p_2, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
-    bool local_7 = (bool)0;
-    bool local_8 = (bool)0;
-
-    const bool _e9 = sample_is_finite(pixel_3);
-    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
-    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
-    float3 s_3 = _e14.xyz;
-    float3 delta = (s_3 - p_1);
-    float dist = length(delta);
-    if (_e9) {
-        local_7 = (_e14.w != 0.0);
-    } else {
-        local_7 = false;
-    }
-    bool _e24 = local_7;
-    if (_e24) {
-        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
-    } else {
-        local_8 = false;
-    }
-    bool seen = local_8;
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
-    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    const SliceHit _e9 = slice_hit(pixel_4, ray_2, size_3, p_2);
+    float weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float cos_h = lerp(low, clamp(dot((_e9.delta / (_e9.dist).xxx), view_vec_1), -1.0, 1.0), weight);
+    const float3 _e27 = bleed_term(p_2, n_1, _e9.s, _e9.t);
+    float3 bleed = (_e27 * weight);
+    const HorizonSample horizonsample = ConstructHorizonSample((_e9.seen ? cos_h : low), (_e9.seen ? bleed : (0.0).xxx));
     return horizonsample;
 }
 
@@ -9309,12 +9533,12 @@ int2 gbuffer_size()
     return int2(NagaDimensions2D(ssaogen_depth_tex));
 }
 
-bool in_image(int2 px, int2 size_3)
+bool in_image(int2 px, int2 size_4)
 {
     bool local_9 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_9 = all((px < size_3));
+        local_9 = all((px < size_4));
     } else {
         local_9 = false;
     }
@@ -9335,9 +9559,9 @@ float ndc_z_of_point(float3 q)
     return (clip_.z / clip_.w);
 }
 
-float3 unproject(float2 pixel_4, float ndc_z, float2 size_4)
+float3 unproject(float2 pixel_5, float ndc_z, float2 size_5)
 {
-    float2 ndc = float2((((pixel_4.x / size_4.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_4.y / size_4.y) * 2.0))));
+    float2 ndc = float2((((pixel_5.x / size_5.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_5.y / size_5.y) * 2.0))));
     float4x4 _e22 = params.inv_proj;
     float4 h_6 = mul(float4(ndc, ndc_z, 1.0), _e22);
     return (h_6.xyz / (h_6.w).xxx);
@@ -9355,33 +9579,33 @@ float3 unit_normal(float3 n_2)
     return (n_2 * rsqrt(len2_));
 }
 
-float pixels_per_unit(float3 p_2, float2 size_5)
+float pixels_per_unit(float3 p_3, float2 size_6)
 {
     float4x4 _e4 = params.proj;
-    float w = mul(float4(p_2, 1.0), _e4).w;
+    float w = mul(float4(p_3, 1.0), _e4).w;
     float _e16 = params.proj[1].y;
-    return (((0.5 * size_5.y) * abs(_e16)) / max(w, 1e-30));
+    return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-float3 ray_meets_plane(float3 a, float3 b, float3 p_3, float3 n_3)
+float3 ray_meets_plane(float3 a, float3 b, float3 p_4, float3 n_3)
 {
     float3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
     bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return (grazing ? float3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
+    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))));
 }
 
-float3 view_position(float2 pixel_5, float depth, float2 size_6)
+float3 view_position(float2 pixel_6, float depth, float2 size_7)
 {
-    const float3 _e3 = unproject(pixel_5, depth, size_6);
+    const float3 _e3 = unproject(pixel_6, depth, size_7);
     return _e3;
 }
 
-float3 tangent_plane_point(float2 pixel_6, float2 size_7, float3 p_4, float3 n_4)
+float3 tangent_plane_point(float2 pixel_7, float2 size_8, float3 p_5, float3 n_4)
 {
-    const float3 _e5 = view_position(pixel_6, RAY_NEAR_DEPTH, size_7);
-    const float3 _e7 = view_position(pixel_6, RAY_FAR_DEPTH, size_7);
-    const float3 _e8 = ray_meets_plane(_e5, _e7, p_4, n_4);
+    const float3 _e5 = view_position(pixel_7, RAY_NEAR_DEPTH, size_8);
+    const float3 _e7 = view_position(pixel_7, RAY_FAR_DEPTH, size_8);
+    const float3 _e8 = ray_meets_plane(_e5, _e7, p_5, n_4);
     return _e8;
 }
 
@@ -9496,9 +9720,9 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
+SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_8);
+    float2 sizef = float2(size_9);
     float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -9516,11 +9740,11 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
     float falloff_range = (_e57 * effect_radius);
     float _e61 = params.falloff_range;
     float falloff_from = (effect_radius * (1.0 - _e61));
-    const float _e65 = pixels_per_unit(p_5, sizef);
+    const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -9537,9 +9761,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
+Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_9, p_6, n_7);
+    const SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -9553,9 +9777,9 @@ Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
 
 float2 octahedral_fold(float3 n_8)
 {
-    float2 p_7 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
-    float2 sign_p = ((p_7 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
-    return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
+    float2 p_8 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
+    float2 sign_p = ((p_8 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
+    return ((n_8.z >= 0.0) ? p_8 : (((1.0).xx - abs(p_8.yx)) * sign_p));
 }
 
 float4 pack_ao(Gathered g_8, TexelSurface surface)
@@ -9782,10 +10006,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_10 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_10);
+    float2 size_11 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_11);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_10, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_11, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -10197,6 +10421,20 @@ struct HorizonSample {
     int _end_pad_0;
 };
 
+struct SliceHit {
+    int2 t;
+    int _pad1_0;
+    int _pad1_1;
+    float3 s;
+    int _pad2_0;
+    float3 delta;
+    float dist;
+    bool seen;
+    int _end_pad_0;
+    int _end_pad_1;
+    int _end_pad_2;
+};
+
 struct Gathered {
     float occlusion;
     int _pad1_0;
@@ -10489,7 +10727,44 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     return (_e50 ? float4(on_plane, 1.0) : (0.0).xxxx);
 }
 
-float3 bleed_term(float3 p, float3 n, float3 s, int2 t_1)
+SliceHit ConstructSliceHit(int2 arg0, float3 arg1, float3 arg2, float arg3, bool arg4) {
+    SliceHit ret = (SliceHit)0;
+    ret.t = arg0;
+    ret.s = arg1;
+    ret.delta = arg2;
+    ret.dist = arg3;
+    ret.seen = arg4;
+    return ret;
+}
+
+SliceHit slice_hit(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p)
+{
+    bool local_7 = (bool)0;
+    bool local_8 = (bool)0;
+
+    const bool _e4 = sample_is_finite(pixel_3);
+    const int2 _e8 = sample_texel((_e4 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e9 = slice_surface(_e8, pixel_3, ray_1, size_2);
+    float3 s_3 = _e9.xyz;
+    float3 delta = (s_3 - p);
+    float dist = length(delta);
+    if (_e4) {
+        local_7 = (_e9.w != 0.0);
+    } else {
+        local_7 = false;
+    }
+    bool _e19 = local_7;
+    if (_e19) {
+        local_8 = (dist > (1e-30 * max(1.0, abs(p.z))));
+    } else {
+        local_8 = false;
+    }
+    bool seen = local_8;
+    const SliceHit slicehit = ConstructSliceHit(_e8, s_3, delta, dist, seen);
+    return slicehit;
+}
+
+float3 bleed_term(float3 p_1, float3 n, float3 s, int2 t_1)
 {
     return (0.0).xxx;
 }
@@ -10501,33 +10776,14 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_4, ViewRay ray_2, int2 size_3, float3 p_2, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
-    bool local_7 = (bool)0;
-    bool local_8 = (bool)0;
-
-    const bool _e9 = sample_is_finite(pixel_3);
-    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
-    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
-    float3 s_3 = _e14.xyz;
-    float3 delta = (s_3 - p_1);
-    float dist = length(delta);
-    if (_e9) {
-        local_7 = (_e14.w != 0.0);
-    } else {
-        local_7 = false;
-    }
-    bool _e24 = local_7;
-    if (_e24) {
-        local_8 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
-    } else {
-        local_8 = false;
-    }
-    bool seen = local_8;
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e51 = bleed_term(p_1, n_1, s_3, _e13);
-    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    const SliceHit _e9 = slice_hit(pixel_4, ray_2, size_3, p_2);
+    float weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float cos_h = lerp(low, clamp(dot((_e9.delta / (_e9.dist).xxx), view_vec_1), -1.0, 1.0), weight);
+    const float3 _e27 = bleed_term(p_2, n_1, _e9.s, _e9.t);
+    float3 bleed = (_e27 * weight);
+    const HorizonSample horizonsample = ConstructHorizonSample((_e9.seen ? cos_h : low), (_e9.seen ? bleed : (0.0).xxx));
     return horizonsample;
 }
 
@@ -10745,12 +11001,12 @@ int2 gbuffer_size()
     return int2(NagaDimensions2D(ssaogen_depth_tex));
 }
 
-bool in_image(int2 px, int2 size_3)
+bool in_image(int2 px, int2 size_4)
 {
     bool local_9 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_9 = all((px < size_3));
+        local_9 = all((px < size_4));
     } else {
         local_9 = false;
     }
@@ -10771,9 +11027,9 @@ float ndc_z_of_point(float3 q)
     return (clip_.z / clip_.w);
 }
 
-float3 unproject(float2 pixel_4, float ndc_z, float2 size_4)
+float3 unproject(float2 pixel_5, float ndc_z, float2 size_5)
 {
-    float2 ndc = float2((((pixel_4.x / size_4.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_4.y / size_4.y) * 2.0))));
+    float2 ndc = float2((((pixel_5.x / size_5.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_5.y / size_5.y) * 2.0))));
     float4x4 _e22 = params.inv_proj;
     float4 h_6 = mul(float4(ndc, ndc_z, 1.0), _e22);
     return (h_6.xyz / (h_6.w).xxx);
@@ -10791,33 +11047,33 @@ float3 unit_normal(float3 n_2)
     return (n_2 * rsqrt(len2_));
 }
 
-float pixels_per_unit(float3 p_2, float2 size_5)
+float pixels_per_unit(float3 p_3, float2 size_6)
 {
     float4x4 _e4 = params.proj;
-    float w = mul(float4(p_2, 1.0), _e4).w;
+    float w = mul(float4(p_3, 1.0), _e4).w;
     float _e16 = params.proj[1].y;
-    return (((0.5 * size_5.y) * abs(_e16)) / max(w, 1e-30));
+    return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-float3 ray_meets_plane(float3 a, float3 b, float3 p_3, float3 n_3)
+float3 ray_meets_plane(float3 a, float3 b, float3 p_4, float3 n_3)
 {
     float3 dir_2 = (b - a);
     float denom_1 = dot(dir_2, n_3);
     bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return (grazing ? float3((a.xy * (p_3.z / a.z)), p_3.z) : (a + (dir_2 * (dot((p_3 - a), n_3) / denom_1))));
+    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))));
 }
 
-float3 view_position(float2 pixel_5, float depth, float2 size_6)
+float3 view_position(float2 pixel_6, float depth, float2 size_7)
 {
-    const float3 _e3 = unproject(pixel_5, depth, size_6);
+    const float3 _e3 = unproject(pixel_6, depth, size_7);
     return _e3;
 }
 
-float3 tangent_plane_point(float2 pixel_6, float2 size_7, float3 p_4, float3 n_4)
+float3 tangent_plane_point(float2 pixel_7, float2 size_8, float3 p_5, float3 n_4)
 {
-    const float3 _e5 = view_position(pixel_6, RAY_NEAR_DEPTH, size_7);
-    const float3 _e7 = view_position(pixel_6, RAY_FAR_DEPTH, size_7);
-    const float3 _e8 = ray_meets_plane(_e5, _e7, p_4, n_4);
+    const float3 _e5 = view_position(pixel_7, RAY_NEAR_DEPTH, size_8);
+    const float3 _e7 = view_position(pixel_7, RAY_FAR_DEPTH, size_8);
+    const float3 _e8 = ray_meets_plane(_e5, _e7, p_5, n_4);
     return _e8;
 }
 
@@ -10932,9 +11188,9 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
+SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_8);
+    float2 sizef = float2(size_9);
     float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -10952,11 +11208,11 @@ SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
     float falloff_range = (_e57 * effect_radius);
     float _e61 = params.falloff_range;
     float falloff_from = (effect_radius * (1.0 - _e61));
-    const float _e65 = pixels_per_unit(p_5, sizef);
+    const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -10973,9 +11229,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
+Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_9, p_6, n_7);
+    const SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -10989,9 +11245,9 @@ Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_7)
 
 float2 octahedral_fold(float3 n_8)
 {
-    float2 p_7 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
-    float2 sign_p = ((p_7 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
-    return ((n_8.z >= 0.0) ? p_7 : (((1.0).xx - abs(p_7.yx)) * sign_p));
+    float2 p_8 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
+    float2 sign_p = ((p_8 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
+    return ((n_8.z >= 0.0) ? p_8 : (((1.0).xx - abs(p_8.yx)) * sign_p));
 }
 
 float4 pack_ao(Gathered g_8, TexelSurface surface)
@@ -11218,10 +11474,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_10 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_10);
+    float2 size_11 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_11);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_10, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_11, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {

@@ -134,6 +134,20 @@ struct HorizonSample {
     int _end_pad_0;
 };
 
+struct SliceHit {
+    int2 t;
+    int _pad1_0;
+    int _pad1_1;
+    float3 s;
+    int _pad2_0;
+    float3 delta;
+    float dist;
+    bool seen;
+    int _end_pad_0;
+    int _end_pad_1;
+    int _end_pad_2;
+};
+
 struct Gathered {
     float occlusion;
     int _pad1_0;
@@ -353,7 +367,44 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     return (_e50 ? float4(on_plane, 1.0) : (0.0).xxxx);
 }
 
-float3 bleed_term(float3 p, float3 n, float3 s, int2 t_1)
+SliceHit ConstructSliceHit(int2 arg0, float3 arg1, float3 arg2, float arg3, bool arg4) {
+    SliceHit ret = (SliceHit)0;
+    ret.t = arg0;
+    ret.s = arg1;
+    ret.delta = arg2;
+    ret.dist = arg3;
+    ret.seen = arg4;
+    return ret;
+}
+
+SliceHit slice_hit(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p)
+{
+    bool local_6 = (bool)0;
+    bool local_7 = (bool)0;
+
+    const bool _e4 = sample_is_finite(pixel_3);
+    const int2 _e8 = sample_texel((_e4 ? pixel_3 : (0.0).xx), size_2);
+    const float4 _e9 = slice_surface(_e8, pixel_3, ray_1, size_2);
+    float3 s_2 = _e9.xyz;
+    float3 delta = (s_2 - p);
+    float dist = length(delta);
+    if (_e4) {
+        local_6 = (_e9.w != 0.0);
+    } else {
+        local_6 = false;
+    }
+    bool _e19 = local_6;
+    if (_e19) {
+        local_7 = (dist > (1e-30 * max(1.0, abs(p.z))));
+    } else {
+        local_7 = false;
+    }
+    bool seen = local_7;
+    const SliceHit slicehit = ConstructSliceHit(_e8, s_2, delta, dist, seen);
+    return slicehit;
+}
+
+float3 bleed_term(float3 p_1, float3 n, float3 s, int2 t_1)
 {
     return (0.0).xxx;
 }
@@ -365,33 +416,14 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_3, ViewRay ray_1, int2 size_2, float3 p_1, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_4, ViewRay ray_2, int2 size_3, float3 p_2, float3 n_1, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
-    bool local_6 = (bool)0;
-    bool local_7 = (bool)0;
-
-    const bool _e9 = sample_is_finite(pixel_3);
-    const int2 _e13 = sample_texel((_e9 ? pixel_3 : (0.0).xx), size_2);
-    const float4 _e14 = slice_surface(_e13, pixel_3, ray_1, size_2);
-    float3 s_2 = _e14.xyz;
-    float3 delta = (s_2 - p_1);
-    float dist = length(delta);
-    if (_e9) {
-        local_6 = (_e14.w != 0.0);
-    } else {
-        local_6 = false;
-    }
-    bool _e24 = local_6;
-    if (_e24) {
-        local_7 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
-    } else {
-        local_7 = false;
-    }
-    bool seen = local_7;
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e51 = bleed_term(p_1, n_1, s_2, _e13);
-    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    const SliceHit _e9 = slice_hit(pixel_4, ray_2, size_3, p_2);
+    float weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float cos_h = lerp(low, clamp(dot((_e9.delta / (_e9.dist).xxx), view_vec_1), -1.0, 1.0), weight);
+    const float3 _e27 = bleed_term(p_2, n_1, _e9.s, _e9.t);
+    float3 bleed = (_e27 * weight);
+    const HorizonSample horizonsample = ConstructHorizonSample((_e9.seen ? cos_h : low), (_e9.seen ? bleed : (0.0).xxx));
     return horizonsample;
 }
 
@@ -588,12 +620,12 @@ int2 gbuffer_size()
     return int2(NagaDimensions2D(_CameraDepthTexture));
 }
 
-bool in_image(int2 px, int2 size_3)
+bool in_image(int2 px, int2 size_4)
 {
     bool local_8 = (bool)0;
 
     if (all((px >= (int(0)).xx))) {
-        local_8 = all((px < size_3));
+        local_8 = all((px < size_4));
     } else {
         local_8 = false;
     }
@@ -607,9 +639,9 @@ float load_depth(int2 px_1)
     return _e3.x;
 }
 
-float3 unproject(float2 pixel_4, float ndc_z, float2 size_4)
+float3 unproject(float2 pixel_5, float ndc_z, float2 size_5)
 {
-    float2 ndc = float2((((pixel_4.x / size_4.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_4.y / size_4.y) * 2.0))));
+    float2 ndc = float2((((pixel_5.x / size_5.x) * 2.0) - 1.0), (NDC_Y_SIGN * (1.0 - ((pixel_5.y / size_5.y) * 2.0))));
     float4x4 _e22 = params.inv_proj;
     float4 h_2 = mul(float4(ndc, ndc_z, 1.0), _e22);
     return (h_2.xyz / (h_2.w).xxx);
@@ -627,17 +659,17 @@ float3 unit_normal(float3 n_2)
     return (n_2 * rsqrt(len2_));
 }
 
-float pixels_per_unit(float3 p_2, float2 size_5)
+float pixels_per_unit(float3 p_3, float2 size_6)
 {
     float4x4 _e4 = params.proj;
-    float w = mul(float4(p_2, 1.0), _e4).w;
+    float w = mul(float4(p_3, 1.0), _e4).w;
     float _e16 = params.proj[1].y;
-    return (((0.5 * size_5.y) * abs(_e16)) / max(w, 1e-30));
+    return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
 }
 
-float3 view_position(float2 pixel_5, float depth, float2 size_6)
+float3 view_position(float2 pixel_6, float depth, float2 size_7)
 {
-    const float3 _e3 = unproject(pixel_5, depth, size_6);
+    const float3 _e3 = unproject(pixel_6, depth, size_7);
     return _e3;
 }
 
@@ -710,9 +742,9 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_5, int2 size_7, float3 p_3, float3 n_4)
+SliceSetup slice_setup(int2 px_5, int2 size_8, float3 p_4, float3 n_4)
 {
-    float2 sizef = float2(size_7);
+    float2 sizef = float2(size_8);
     float2 centre = (float2(px_5) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -730,11 +762,11 @@ SliceSetup slice_setup(int2 px_5, int2 size_7, float3 p_3, float3 n_4)
     float falloff_range = (_e57 * effect_radius);
     float _e61 = params.falloff_range;
     float falloff_from = (effect_radius * (1.0 - _e61));
-    const float _e65 = pixels_per_unit(p_3, sizef);
+    const float _e65 = pixels_per_unit(p_4, sizef);
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_5);
     const float _e79 = noise_jitter(px_5);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_7, p_3, n_4, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_4, n_4, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -759,9 +791,9 @@ Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     return ret;
 }
 
-Gathered gather(int2 px_6, int2 size_8, float3 p_4, float3 n_5)
+Gathered gather(int2 px_6, int2 size_9, float3 p_5, float3 n_5)
 {
-    const SliceSetup _e4 = slice_setup(px_6, size_8, p_4, n_5);
+    const SliceSetup _e4 = slice_setup(px_6, size_9, p_5, n_5);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, n_5);

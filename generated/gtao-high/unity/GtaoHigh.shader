@@ -134,6 +134,20 @@ struct HorizonSample {
     int _end_pad_0;
 };
 
+struct SliceHit {
+    int2 t;
+    int _pad1_0;
+    int _pad1_1;
+    float3 s;
+    int _pad2_0;
+    float3 delta;
+    float dist;
+    bool seen;
+    int _end_pad_0;
+    int _end_pad_1;
+    int _end_pad_2;
+};
+
 struct Gathered {
     float occlusion;
     int _pad1_0;
@@ -406,7 +420,44 @@ float4 slice_surface(int2 t, float2 pixel_4, ViewRay ray, int2 size_3)
     return (_e17 ? (0.0).xxxx : _e14);
 }
 
-float3 bleed_term(float3 p_1, float3 n_3, float3 s, int2 t_1)
+SliceHit ConstructSliceHit(int2 arg0, float3 arg1, float3 arg2, float arg3, bool arg4) {
+    SliceHit ret = (SliceHit)0;
+    ret.t = arg0;
+    ret.s = arg1;
+    ret.delta = arg2;
+    ret.dist = arg3;
+    ret.seen = arg4;
+    return ret;
+}
+
+SliceHit slice_hit(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_1)
+{
+    bool local = (bool)0;
+    bool local_1 = (bool)0;
+
+    const bool _e4 = sample_is_finite(pixel_5);
+    const int2 _e8 = sample_texel((_e4 ? pixel_5 : (0.0).xx), size_4);
+    const float4 _e9 = slice_surface(_e8, pixel_5, ray_1, size_4);
+    float3 s_2 = _e9.xyz;
+    float3 delta = (s_2 - p_1);
+    float dist = length(delta);
+    if (_e4) {
+        local = (_e9.w != 0.0);
+    } else {
+        local = false;
+    }
+    bool _e19 = local;
+    if (_e19) {
+        local_1 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
+    } else {
+        local_1 = false;
+    }
+    bool seen = local_1;
+    const SliceHit slicehit = ConstructSliceHit(_e8, s_2, delta, dist, seen);
+    return slicehit;
+}
+
+float3 bleed_term(float3 p_2, float3 n_3, float3 s, int2 t_1)
 {
     return (0.0).xxx;
 }
@@ -418,33 +469,14 @@ HorizonSample ConstructHorizonSample(float arg0, float3 arg1) {
     return ret;
 }
 
-HorizonSample horizon_sample(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_2, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
+HorizonSample horizon_sample(float2 pixel_6, ViewRay ray_2, int2 size_5, float3 p_3, float3 n_4, float3 view_vec_1, float low, float falloff_mul, float falloff_add)
 {
-    bool local = (bool)0;
-    bool local_1 = (bool)0;
-
-    const bool _e9 = sample_is_finite(pixel_5);
-    const int2 _e13 = sample_texel((_e9 ? pixel_5 : (0.0).xx), size_4);
-    const float4 _e14 = slice_surface(_e13, pixel_5, ray_1, size_4);
-    float3 s_2 = _e14.xyz;
-    float3 delta = (s_2 - p_2);
-    float dist = length(delta);
-    if (_e9) {
-        local = (_e14.w != 0.0);
-    } else {
-        local = false;
-    }
-    bool _e24 = local;
-    if (_e24) {
-        local_1 = (dist > (1e-30 * max(1.0, abs(p_2.z))));
-    } else {
-        local_1 = false;
-    }
-    bool seen = local_1;
-    float weight = clamp(((dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = lerp(low, clamp(dot((delta / (dist).xxx), view_vec_1), -1.0, 1.0), weight);
-    const float3 _e51 = bleed_term(p_2, n_4, s_2, _e13);
-    const HorizonSample horizonsample = ConstructHorizonSample((seen ? cos_h : low), (seen ? (_e51 * weight) : (0.0).xxx));
+    const SliceHit _e9 = slice_hit(pixel_6, ray_2, size_5, p_3);
+    float weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float cos_h = lerp(low, clamp(dot((_e9.delta / (_e9.dist).xxx), view_vec_1), -1.0, 1.0), weight);
+    const float3 _e27 = bleed_term(p_3, n_4, _e9.s, _e9.t);
+    float3 bleed = (_e27 * weight);
+    const HorizonSample horizonsample = ConstructHorizonSample((_e9.seen ? cos_h : low), (_e9.seen ? bleed : (0.0).xxx));
     return horizonsample;
 }
 
@@ -641,12 +673,12 @@ int2 gbuffer_size()
     return int2(NagaDimensions2D(_CameraDepthTexture));
 }
 
-bool in_image(int2 px_2, int2 size_5)
+bool in_image(int2 px_2, int2 size_6)
 {
     bool local_2 = (bool)0;
 
     if (all((px_2 >= (int(0)).xx))) {
-        local_2 = all((px_2 < size_5));
+        local_2 = all((px_2 < size_6));
     } else {
         local_2 = false;
     }
@@ -654,12 +686,12 @@ bool in_image(int2 px_2, int2 size_5)
     return _e11;
 }
 
-float pixels_per_unit(float3 p_3, float2 size_6)
+float pixels_per_unit(float3 p_4, float2 size_7)
 {
     float4x4 _e4 = params.proj;
-    float w = mul(float4(p_3, 1.0), _e4).w;
+    float w = mul(float4(p_4, 1.0), _e4).w;
     float _e16 = params.proj[1].y;
-    return (((0.5 * size_6.y) * abs(_e16)) / max(w, 1e-30));
+    return (((0.5 * size_7.y) * abs(_e16)) / max(w, 1e-30));
 }
 
 float2 noise_rotation(int2 px_3)
@@ -701,9 +733,9 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_5, int2 size_7, float3 p_4, float3 n_5)
+SliceSetup slice_setup(int2 px_5, int2 size_8, float3 p_5, float3 n_5)
 {
-    float2 sizef = float2(size_7);
+    float2 sizef = float2(size_8);
     float2 centre = (float2(px_5) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
@@ -721,11 +753,11 @@ SliceSetup slice_setup(int2 px_5, int2 size_7, float3 p_4, float3 n_5)
     float falloff_range = (_e57 * effect_radius);
     float _e61 = params.falloff_range;
     float falloff_from = (effect_radius * (1.0 - _e61));
-    const float _e65 = pixels_per_unit(p_4, sizef);
+    const float _e65 = pixels_per_unit(p_5, sizef);
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_5);
     const float _e79 = noise_jitter(px_5);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_7, p_4, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -750,9 +782,9 @@ Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     return ret;
 }
 
-Gathered gather(int2 px_6, int2 size_8, float3 p_5, float3 n_6)
+Gathered gather(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
-    const SliceSetup _e4 = slice_setup(px_6, size_8, p_5, n_6);
+    const SliceSetup _e4 = slice_setup(px_6, size_9, p_6, n_6);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, n_6);
