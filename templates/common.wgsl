@@ -156,7 +156,7 @@ fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p: vec3<f32>, n: vec3<f32>) -> ve
     let dir = b - a;
     let denom = dot(dir, n);
     // Grazing rays (nearly parallel to the plane): keep the tap at the centre's depth. Selects,
-    // not branches (see horizon_sample).
+    // not branches (see slice_hit, kernel/slices.wgsl).
     let grazing = !(abs(denom) > GRAZING * length(dir));
     return select(a + dir * (dot(p - a, n) / denom), vec3<f32>(a.xy * (p.z / a.z), p.z), grazing);
 }

@@ -91,21 +91,44 @@ fn reduced_texels_with_their_surface_upsample_as_the_reduced_normals_do() {
         let surface = named(Ao { blur, resolution, ..Ao::plain(method) });
         let reduced_normals = named(Ao { bleed: Bleed::OneBounce, ..surface.variant.ao.unwrap() });
         assert_eq!(surface.variant.ao.unwrap().ao_texel(), AoTexel::OcclusionWithSurface, "{}", surface.name);
-        let with_surface = bench.run(&surface, &mut failures);
-        let with_reduced_normals = bench.run(&reduced_normals, &mut failures);
-        for (((scene, _), a), b) in bench.scenes.iter().zip(&with_surface).zip(&with_reduced_normals) {
-            let label = format!("{}/{}", surface.name, common::stem(&scene.path));
-            if a.ao_raw != b.ao_raw {
-                failures.push(format!("{label}: the reduced occlusion differs from the bleed variant's"));
-            }
-            let worst = a.ao.iter().zip(&b.ao).map(|(x, y)| (x - y).abs()).fold(0.0f32, f32::max);
-            // The normal's octahedral round trip moves the weights in their last bits.
-            if !(worst <= 1e-6) {
-                failures.push(format!("{label}: upsampled AO {worst:e} from the reduced normal texture's"));
-            }
-        }
+        // The normal's octahedral round trip moves the upsample's weights in their last bits.
+        same_occlusion_as_the_bleed_twin(&bench, &surface, &reduced_normals, 1e-6, &mut failures);
     }
     assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+}
+
+/// Without bleed the box blur runs in two passes (row sums, then column sums); the bleed twin
+/// keeps the one-pass 4x4 loop. The same taps and weights added in another order: the blurred
+/// occlusion must agree to rounding, at full resolution (the sky-flag texel) as at half
+/// (reduced_texels_with_their_surface_upsample_as_the_reduced_normals_do).
+#[test]
+fn two_pass_box_blur_is_the_one_pass_mean() {
+    let bench = Bench::new(&SCENES);
+    let mut failures = Vec::new();
+    for method in [matrix::methods()[0], matrix::HORIZON, matrix::BITMASK] {
+        let two_pass = named(Ao { blur: Blur::Box4x4, ..Ao::plain(method) });
+        let one_pass = named(Ao { bleed: Bleed::OneBounce, ..two_pass.variant.ao.unwrap() });
+        assert!(two_pass.variant.ao.unwrap().blur_by_rows(), "{}", two_pass.name);
+        assert!(!one_pass.variant.ao.unwrap().blur_by_rows(), "{}", one_pass.name);
+        same_occlusion_as_the_bleed_twin(&bench, &two_pass, &one_pass, 1e-6, &mut failures);
+    }
+    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+}
+
+/// `a` and its bleed twin `b`: the AO pass's occlusion identical, the final AO within `budget`.
+fn same_occlusion_as_the_bleed_twin(bench: &Bench, a: &Named, b: &Named, budget: f32, failures: &mut Vec<String>) {
+    let runs_a = bench.run(a, failures);
+    let runs_b = bench.run(b, failures);
+    for (((scene, _), ra), rb) in bench.scenes.iter().zip(&runs_a).zip(&runs_b) {
+        let label = format!("{}/{}", a.name, common::stem(&scene.path));
+        if ra.ao_raw != rb.ao_raw {
+            failures.push(format!("{label}: the AO pass's occlusion differs from the bleed variant's"));
+        }
+        let worst = ra.ao.iter().zip(&rb.ao).map(|(x, y)| (x - y).abs()).fold(0.0f32, f32::max);
+        if !(worst <= budget) {
+            failures.push(format!("{label}: final AO {worst:e} from the bleed variant's"));
+        }
+    }
 }
 
 /// The GTAO paper's multi-bounce fit, clamped to 1 as the shader does.

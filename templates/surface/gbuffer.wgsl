@@ -7,6 +7,6 @@ fn slice_surface(t: vec2<i32>, pixel: vec2<f32>, ray: ViewRay, size: vec2<i32>) 
     let d = load_depth(t);
     let texel_centre = view_position(vec2<f32>(t) + 0.5, d, vec2<f32>(size));
     let n = load_normal(t);
-    // Sky: w = 0 (a select, as in horizon_sample; the sky's centre may be infinite).
+    // Sky: w = 0 (a select, as in slice_hit; the sky's centre may be infinite).
     return select(surface_on_ray(ray.a, ray.b, texel_centre, n), vec4<f32>(0.0), is_sky(d));
 }
