@@ -207,10 +207,9 @@ impl PassGraph {
                 Format::Rg32float,
                 "r = occlusion, g = 1 where the pixel has geometry and 0 for sky (the box blur's weight, so it reads no depth)",
             ),
-            AoTexel::OcclusionWithSurface => (
-                Format::Rgba32float,
-                "r = the texel's view-space z (0 for sky), gb = its unit view-space normal, octahedral in [-1, 1] \
-                 (Cigolle et al. 2014), a = occlusion: the upsample reads one texel per tap",
+            AoTexel::OcclusionWithViewZ => (
+                Format::Rg32float,
+                "r = occlusion, g = the texel's view-space z (0 for sky): the upsample reads one texel per tap",
             ),
             AoTexel::Occlusion => (Format::R32float, "r = occlusion"),
         };
@@ -322,7 +321,7 @@ impl PassGraph {
             textures.push(tex("ao_full", ao_format, SizeClass::Full, ao_meaning));
             // A texel with its surface says what the reduced normal texture would.
             let reduced_normal =
-                (v.ao_texel() != AoTexel::OcclusionWithSurface).then_some((BIND_REDUCED_NORMAL, r.normal));
+                (v.ao_texel() != AoTexel::OcclusionWithViewZ).then_some((BIND_REDUCED_NORMAL, r.normal));
             let binds = [full_gbuffer.clone(), reduced_normal.into_iter().collect(), vec![(BIND_AO, ao)]].concat();
             passes.push(pass("upsample", "ao_full", binds));
             ao = "ao_full";

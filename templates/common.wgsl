@@ -37,23 +37,6 @@ struct AoTap {
     weight: f32,
 }
 
-// The surface a pass's texel shows, for the AO texels that store it beside occlusion
-// (texel/occlusion_surface.wgsl; the others ignore it): view-space z, 0 for sky, and the unit
-// view-space normal.
-struct TexelSurface {
-    z: f32,
-    n: vec3<f32>,
-}
-
-// The octahedral encoding's unfold (Cigolle et al., "A Survey of Efficient Representations for
-// Independent Unit Vectors", JCGT 2014): xy in [-1, 1] back to a direction, not normalised. The
-// octahedral normal input and the reduced AO texels with their surface decode through it.
-fn octahedral_unfold(e: vec2<f32>) -> vec3<f32> {
-    let n = vec3<f32>(e, 1.0 - abs(e.x) - abs(e.y));
-    let t = max(-n.z, 0.0);
-    return vec3<f32>(n.x + select(t, -t, n.x >= 0.0), n.y + select(t, -t, n.y >= 0.0), n.z);
-}
-
 fn nothing_gathered() -> Gathered {
     return Gathered(aofloat(0.0), vec3<f32>(0.0), vec3<f32>(0.0));
 }

@@ -1,7 +1,7 @@
 //! The outputs an engine consumes, on the real drivers, each against what it must equal: the AO
 //! alone (`output: Visibility`) against the factor the composite multiplies the color by,
 //! multi-bounce against the GTAO paper's fit computed here, bent normals against the
-//! ray-traced reference's bent normal, and the reduced AO texels that carry their surface against
+//! ray-traced reference's bent normal, and the reduced AO texels that carry their view z against
 //! the reduced normal texture they stand in for.
 
 use crate::common;
@@ -72,14 +72,12 @@ impl Bench {
     }
 }
 
-/// At half and quarter resolution a variant without bleed stores each AO texel's surface (view z
-/// and normal) for the upsample; with bleed the upsample reads the reduced normal texture, which
+/// At half and quarter resolution a variant without bleed stores each AO texel's view z for the
+/// upsample; with bleed the upsample reads the z in the reduced normal texture's w, which
 /// downsample_normal fills from the same reduced G-buffer. The occlusion is the same, so both
-/// must upsample it alike: a z 2% off moves the upsampled AO by up to 0.11 here. The stored
-/// normal is not guarded: flipped, it moved these scenes' upsampled AO by 6e-8 (the normal weight
-/// decides little where the depth weight and the fallback agree).
+/// must upsample it alike: a z 2% off moves the upsampled AO by up to 0.11 here.
 #[test]
-fn reduced_texels_with_their_surface_upsample_as_the_reduced_normals_do() {
+fn reduced_texels_with_their_view_z_upsample_as_the_reduced_normals_do() {
     let bench = Bench::new(&SCENES);
     let mut failures = Vec::new();
     let taps = matrix::methods()[0];
@@ -88,11 +86,11 @@ fn reduced_texels_with_their_surface_upsample_as_the_reduced_normals_do() {
         .flat_map(|m| [(m, Blur::Box4x4, Resolution::Half), (m, Blur::Box4x4, Resolution::Quarter)])
         .chain([(matrix::HORIZON, Blur::Bilateral13, Resolution::Half)]);
     for (method, blur, resolution) in cases {
-        let surface = named(Ao { blur, resolution, ..Ao::plain(method) });
-        let reduced_normals = named(Ao { bleed: Bleed::OneBounce, ..surface.variant.ao.unwrap() });
-        assert_eq!(surface.variant.ao.unwrap().ao_texel(), AoTexel::OcclusionWithSurface, "{}", surface.name);
-        // The normal's octahedral round trip moves the upsample's weights in their last bits.
-        same_occlusion_as_the_bleed_twin(&bench, &surface, &reduced_normals, 1e-6, &mut failures);
+        let view_z = named(Ao { blur, resolution, ..Ao::plain(method) });
+        let reduced_normals = named(Ao { bleed: Bleed::OneBounce, ..view_z.variant.ao.unwrap() });
+        assert_eq!(view_z.variant.ao.unwrap().ao_texel(), AoTexel::OcclusionWithViewZ, "{}", view_z.name);
+        // The box blur adds the same taps in two passes here and in one in the bleed twin.
+        same_occlusion_as_the_bleed_twin(&bench, &view_z, &reduced_normals, 1e-6, &mut failures);
     }
     assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
 }
@@ -100,7 +98,7 @@ fn reduced_texels_with_their_surface_upsample_as_the_reduced_normals_do() {
 /// Without bleed the box blur runs in two passes (row sums, then column sums); the bleed twin
 /// keeps the one-pass 4x4 loop. The same taps and weights added in another order: the blurred
 /// occlusion must agree to rounding, at full resolution (the sky-flag texel) as at half
-/// (reduced_texels_with_their_surface_upsample_as_the_reduced_normals_do).
+/// (reduced_texels_with_their_view_z_upsample_as_the_reduced_normals_do).
 #[test]
 fn two_pass_box_blur_is_the_one_pass_mean() {
     let bench = Bench::new(&SCENES);

@@ -8,7 +8,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rgba32float): r = the texel's view-space z (0 for sky), gb = its unit view-space normal, octahedral in [-1, 1] (Cigolle et al. 2014), a = occlusion: the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 struct Params {
@@ -91,13 +91,8 @@ struct AoTap {
     Gathered ao;
     float weight;
 };
-struct TexelSurface {
-    float z;
-    vec3 n;
-};
 struct UpsampleSource {
     float z;
-    vec3 n;
     Gathered ao;
 };
 struct UpsampleTap {
@@ -140,10 +135,10 @@ SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_10 = (sign_n * acos(cos_n));
-    float sin_n = sin(n_10);
-    float cos_of_n = cos(n_10);
-    return SliceFrame(n_10, cos_n, sin_n, mix(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_10) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_10) - PI) * sin_n)) + cos_of_n) * 0.25));
+    float n_8 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_8);
+    float cos_of_n = cos(n_8);
+    return SliceFrame(n_8, cos_n, sin_n, mix(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_8) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_8) - PI) * sin_n)) + cos_of_n) * 0.25));
 }
 
 bool sample_is_finite(vec2 pixel) {
@@ -237,12 +232,6 @@ vec2 noise_rotation_at(uint i) {
             return vec2(-0.100012995, -0.9949861);
         }
     }
-}
-
-vec3 octahedral_unfold(vec2 e) {
-    vec3 n_11 = vec3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_11.z), 0.0);
-    return vec3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z);
 }
 
 Gathered nothing_gathered() {
@@ -346,28 +335,16 @@ bool slices_reach(SliceSetup g_7) {
     return _e10;
 }
 
-vec2 octahedral_fold(vec3 n_8) {
-    vec2 p_8 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
-    vec2 sign_p = mix(vec2(-1.0), vec2(1.0), greaterThanEqual(p_8, vec2(0.0)));
-    return ((n_8.z >= 0.0) ? p_8 : ((vec2(1.0) - abs(p_8.yx)) * sign_p));
+vec2 pack_ao(Gathered g_8, float view_z) {
+    return vec2(g_8.occlusion, view_z);
 }
 
-vec4 pack_ao(Gathered g_8, TexelSurface surface) {
-    vec2 _e4 = octahedral_fold(surface.n);
-    return vec4(surface.z, _e4, g_8.occlusion);
-}
-
-vec4 sky_texel() {
-    return vec4(0.0);
+vec2 sky_texel() {
+    return vec2(0.0);
 }
 
 Gathered occlusion_of(vec4 texel_3) {
-    return Gathered(texel_3.w, vec3(0.0), vec3(0.0));
-}
-
-TexelSurface surface_of(vec4 texel_4) {
-    vec3 _e3 = octahedral_unfold(texel_4.yz);
-    return TexelSurface(texel_4.x, normalize(_e3));
+    return Gathered(texel_3.x, vec3(0.0), vec3(0.0));
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {

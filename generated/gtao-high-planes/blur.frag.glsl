@@ -91,10 +91,6 @@ struct AoTap {
     Gathered ao;
     float weight;
 };
-struct TexelSurface {
-    float z;
-    vec3 n;
-};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint SLICES = 3u;
@@ -303,7 +299,7 @@ bool slices_reach(SliceSetup g_7) {
     return _e10;
 }
 
-vec2 pack_ao(Gathered g_8, TexelSurface surface) {
+vec2 pack_ao(Gathered g_8, float view_z) {
     return vec2(g_8.occlusion, 1.0);
 }
 
@@ -321,8 +317,8 @@ AoTap load_ao_tap(ivec2 px_8) {
     return AoTap(Gathered(texel_2.x, vec3(0.0), vec3(0.0)), texel_2.y);
 }
 
-TexelSurface texel_surface(ivec2 px_9) {
-    return TexelSurface(0.0, vec3(0.0));
+float texel_view_z(ivec2 px_9) {
+    return 0.0;
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {
@@ -373,7 +369,7 @@ void main() {
     float _e45 = occlusion_1;
     float _e46 = count_1;
     Gathered mean = Gathered((_e45 * (1.0 / _e46)), vec3(0.0), vec3(0.0));
-    TexelSurface _e55 = texel_surface(_e1);
+    float _e55 = texel_view_z(_e1);
     vec2 _e56 = pack_ao(mean, _e55);
     _fs2p_location0 = _e56;
     return;

@@ -95,10 +95,6 @@ struct AoTap {
     Gathered ao;
     float weight;
 };
-struct TexelSurface {
-    float z;
-    vec3 n;
-};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint SLICES = 3u;
@@ -296,7 +292,7 @@ bool slices_reach(SliceSetup g_7) {
     return _e10;
 }
 
-vec2 pack_ao(Gathered g_8, TexelSurface surface) {
+vec2 pack_ao(Gathered g_8, float view_z) {
     return vec2(g_8.occlusion, 1.0);
 }
 
@@ -304,8 +300,8 @@ vec2 sky_texel() {
     return vec2(0.0);
 }
 
-TexelSurface texel_surface(ivec2 px_9) {
-    return TexelSurface(0.0, vec3(0.0));
+float texel_view_z(ivec2 px_9) {
+    return 0.0;
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {

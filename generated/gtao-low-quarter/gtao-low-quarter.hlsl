@@ -7,7 +7,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rgba32float): r = the texel's view-space z (0 for sky), gb = its unit view-space normal, octahedral in [-1, 1] (Cigolle et al. 2014), a = occlusion: the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 struct Params {
@@ -141,22 +141,11 @@ struct AoTap {
     int _end_pad_2;
 };
 
-struct TexelSurface {
-    float z;
-    int _pad1_0;
-    int _pad1_1;
-    int _pad1_2;
-    float3 n;
-    int _end_pad_0;
-};
-
 struct UpsampleSource {
     float z;
     int _pad1_0;
     int _pad1_1;
     int _pad1_2;
-    float3 n;
-    int _pad2_0;
     Gathered ao;
 };
 
@@ -272,10 +261,10 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_10 = (sign_n * acos(cos_n));
-    float sin_n = sin(n_10);
-    float cos_of_n = cos(n_10);
-    const SliceFrame sliceframe = ConstructSliceFrame(n_10, cos_n, sin_n, lerp(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_10) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_10) - PI) * sin_n)) + cos_of_n) * 0.25));
+    float n_8 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_8);
+    float cos_of_n = cos(n_8);
+    const SliceFrame sliceframe = ConstructSliceFrame(n_8, cos_n, sin_n, lerp(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_8) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_8) - PI) * sin_n)) + cos_of_n) * 0.25));
     return sliceframe;
 }
 
@@ -614,13 +603,6 @@ float2 noise_rotation_at(uint i)
     }
 }
 
-float3 octahedral_unfold(float2 e)
-{
-    float3 n_11 = float3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_11.z), 0.0);
-    return float3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z);
-}
-
 Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
     Gathered ret = (Gathered)0;
     ret.occlusion = arg0;
@@ -824,42 +806,20 @@ Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
     return gathered_4;
 }
 
-float2 octahedral_fold(float3 n_8)
+float2 pack_ao(Gathered g_8, float view_z)
 {
-    float2 p_8 = (n_8.xy / (((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))).xx);
-    float2 sign_p = ((p_8 >= (0.0).xx) ? (1.0).xx : (-1.0).xx);
-    return ((n_8.z >= 0.0) ? p_8 : (((1.0).xx - abs(p_8.yx)) * sign_p));
+    return float2(g_8.occlusion, view_z);
 }
 
-float4 pack_ao(Gathered g_8, TexelSurface surface)
+float2 sky_texel()
 {
-    const float2 _e4 = octahedral_fold(surface.n);
-    return float4(surface.z, _e4, g_8.occlusion);
-}
-
-float4 sky_texel()
-{
-    return (0.0).xxxx;
+    return (0.0).xx;
 }
 
 Gathered occlusion_of(float4 texel_3)
 {
-    const Gathered gathered_5 = ConstructGathered(texel_3.w, (0.0).xxx, (0.0).xxx);
+    const Gathered gathered_5 = ConstructGathered(texel_3.x, (0.0).xxx, (0.0).xxx);
     return gathered_5;
-}
-
-TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
-    TexelSurface ret = (TexelSurface)0;
-    ret.z = arg0;
-    ret.n = arg1;
-    return ret;
-}
-
-TexelSurface surface_of(float4 texel_4)
-{
-    const float3 _e3 = octahedral_unfold(texel_4.yz);
-    const TexelSurface texelsurface = ConstructTexelSurface(texel_4.x, normalize(_e3));
-    return texelsurface;
 }
 
 Gathered load_ao(int2 px_8)
@@ -879,34 +839,30 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
 
 AoTap load_ao_tap(int2 px_9)
 {
-    float4 texel_5 = ao_tex.Load(int3(px_9, int(0)));
-    const Gathered _e4 = occlusion_of(texel_5);
-    const AoTap aotap = ConstructAoTap(_e4, ((texel_5.x != 0.0) ? 1.0 : 0.0));
+    float4 texel_4 = ao_tex.Load(int3(px_9, int(0)));
+    const Gathered _e4 = occlusion_of(texel_4);
+    const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-TexelSurface texel_surface(int2 px_10)
+float texel_view_z(int2 px_10)
 {
     float4 _e3 = ao_tex.Load(int3(px_10, int(0)));
-    const TexelSurface _e4 = surface_of(_e3);
-    const TexelSurface texelsurface_1 = _e4;
-    return texelsurface_1;
+    return _e3.y;
 }
 
-UpsampleSource ConstructUpsampleSource(float arg0, float3 arg1, Gathered arg2) {
+UpsampleSource ConstructUpsampleSource(float arg0, Gathered arg1) {
     UpsampleSource ret = (UpsampleSource)0;
     ret.z = arg0;
-    ret.n = arg1;
-    ret.ao = arg2;
+    ret.ao = arg1;
     return ret;
 }
 
 UpsampleSource upsample_source(int2 h_1)
 {
-    float4 texel_6 = ao_tex.Load(int3(h_1, int(0)));
-    const TexelSurface _e4 = surface_of(texel_6);
-    const Gathered _e7 = occlusion_of(texel_6);
-    const UpsampleSource upsamplesource = ConstructUpsampleSource(_e4.z, _e4.n, _e7);
+    float4 texel_5 = ao_tex.Load(int3(h_1, int(0)));
+    const Gathered _e5 = occlusion_of(texel_5);
+    const UpsampleSource upsamplesource = ConstructUpsampleSource(texel_5.y, _e5);
     return upsamplesource;
 }
 
@@ -1009,23 +965,19 @@ UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float ar
     return ret;
 }
 
-UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float z, float3 n_9)
+UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float z)
 {
     int2 h_7 = clamp(asint(asuint(base) + asuint(o)), (int(0)).xx, asint(asuint(reduced_size) - asuint((int(1)).xx)));
-    const UpsampleSource _e13 = upsample_source(h_7);
+    const UpsampleSource _e12 = upsample_source(h_7);
     float bilinear = (lerp((1.0 - f_5.x), f_5.x, float(o.x)) * lerp((1.0 - f_5.y), f_5.y, float(o.y)));
-    if ((_e13.z == 0.0)) {
-        const Gathered _e32 = nothing_gathered();
-        const UpsampleTap upsampletap = ConstructUpsampleTap(3.4e38, bilinear, _e32, 0.0);
+    if ((_e12.z == 0.0)) {
+        const Gathered _e31 = nothing_gathered();
+        const UpsampleTap upsampletap = ConstructUpsampleTap(3.4e38, bilinear, _e31, 0.0);
         return upsampletap;
     }
-    float dz = (abs((_e13.z - z)) / max(abs(z), 1e-30));
+    float dz = (abs((_e12.z - z)) / max(abs(z), 1e-30));
     float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
-    float c = clamp(dot(_e13.n, n_9), 0.0, 1.0);
-    float c2_ = (c * c);
-    float c4_ = (c2_ * c2_);
-    float w_normal = (c4_ * c4_);
-    const UpsampleTap upsampletap_1 = ConstructUpsampleTap(dz, bilinear, _e13.ao, ((bilinear * w_depth) * w_normal));
+    const UpsampleTap upsampletap_1 = ConstructUpsampleTap(dz, bilinear, _e12.ao, (bilinear * w_depth));
     return upsampletap_1;
 }
 
@@ -1089,7 +1041,7 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     return _e22;
 }
 
-float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
+float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
 {
     float4 frag_coord_2 = fragmentinput_ao.frag_coord_10;
     const int2 _e1 = pixel_of(frag_coord_2);
@@ -1097,14 +1049,14 @@ float4 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
     if (_e4) {
-        const float4 _e5 = sky_texel();
+        const float2 _e5 = sky_texel();
         return _e5;
     }
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e12 = load_normal(_e1);
     const Gathered _e13 = gather(_e1, _e2, _e11, _e12);
-    const float4 _e26 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent), ConstructTexelSurface(_e11.z, _e12));
-    return _e26;
+    const float2 _e25 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent), _e11.z);
+    return _e25;
 }
 
 float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
@@ -1133,10 +1085,10 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
         }
         {
             int _e12 = x;
-            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
-            const bool _e16 = in_image(t_4, _e2);
+            int2 t_3 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
+            const bool _e16 = in_image(t_3, _e2);
             float inside = (_e16 ? 1.0 : 0.0);
-            const AoTap _e26 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            const AoTap _e26 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
             float _e27 = occlusion;
             occlusion = (_e27 + (_e26.ao.occlusion * inside));
             float _e32 = count;
@@ -1148,7 +1100,7 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     return float2(_e39, _e40);
 }
 
-float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
+float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_4 = fragmentinput_blur.frag_coord_12;
     float occlusion_1 = 0.0;
@@ -1159,7 +1111,7 @@ float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const int2 _e2 = gbuffer_size();
     const AoTap _e3 = load_ao_tap(_e1);
     if ((_e3.weight == 0.0)) {
-        const float4 _e7 = sky_texel();
+        const float2 _e7 = sky_texel();
         return _e7;
     }
     uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
@@ -1179,10 +1131,10 @@ float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
         }
         {
             int _e17 = y;
-            int2 t_5 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
-            const bool _e21 = in_image(t_5, _e2);
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
+            const bool _e21 = in_image(t_4, _e2);
             float inside_1 = (_e21 ? 1.0 : 0.0);
-            float4 row = ao_rows_tex.Load(int3(clamp(t_5, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
+            float4 row = ao_rows_tex.Load(int3(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
             float _e34 = occlusion_1;
             occlusion_1 = (_e34 + (row.x * inside_1));
             float _e38 = count_1;
@@ -1192,12 +1144,12 @@ float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     float _e45 = occlusion_1;
     float _e46 = count_1;
     Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
-    const TexelSurface _e55 = texel_surface(_e1);
-    const float4 _e56 = pack_ao(mean, _e55);
+    const float _e55 = texel_view_z(_e1);
+    const float2 _e56 = pack_ao(mean, _e55);
     return _e56;
 }
 
-float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
+float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
 {
     float4 frag_coord_5 = fragmentinput_upsample.frag_coord_13;
     const int2 _e1 = pixel_of(frag_coord_5);
@@ -1205,51 +1157,44 @@ float4 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     const float _e3 = load_depth(_e1);
     const bool _e4 = is_sky(_e3);
     if (_e4) {
-        const float4 _e5 = sky_texel();
+        const float2 _e5 = sky_texel();
         return _e5;
     }
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     float z_1 = _e11.z;
-    const float3 _e13 = load_normal(_e1);
     float2 at_2 = (((float2(_e1) + (0.5).xx) / (4.0).xx) - (0.5).xx);
     int2 base_2 = naga_f2i32(floor(at_2));
     float2 f_6 = (at_2 - floor(at_2));
     int2 reduced_size_2 = int2(NagaDimensions2D(ao_tex));
-    const UpsampleTap _e34 = upsample_tap(base_2, int2(int(0), int(0)), reduced_size_2, f_6, z_1, _e13);
-    const UpsampleTap _e38 = upsample_tap(base_2, int2(int(1), int(0)), reduced_size_2, f_6, z_1, _e13);
-    const UpsampleTap _e42 = upsample_tap(base_2, int2(int(0), int(1)), reduced_size_2, f_6, z_1, _e13);
-    const UpsampleTap _e46 = upsample_tap(base_2, int2(int(1), int(1)), reduced_size_2, f_6, z_1, _e13);
-    float dz_min_1 = min(min(_e34.dz, _e38.dz), min(_e42.dz, _e46.dz));
+    const UpsampleTap _e33 = upsample_tap(base_2, int2(int(0), int(0)), reduced_size_2, f_6, z_1);
+    const UpsampleTap _e37 = upsample_tap(base_2, int2(int(1), int(0)), reduced_size_2, f_6, z_1);
+    const UpsampleTap _e41 = upsample_tap(base_2, int2(int(0), int(1)), reduced_size_2, f_6, z_1);
+    const UpsampleTap _e45 = upsample_tap(base_2, int2(int(1), int(1)), reduced_size_2, f_6, z_1);
+    float dz_min_1 = min(min(_e33.dz, _e37.dz), min(_e41.dz, _e45.dz));
     if (!((dz_min_1 < 3.4e38))) {
-        const Gathered _e57 = nothing_gathered();
-        const float4 _e59 = pack_ao(_e57, ConstructTexelSurface(z_1, _e13));
-        return _e59;
+        const Gathered _e56 = nothing_gathered();
+        const float2 _e57 = pack_ao(_e56, z_1);
+        return _e57;
     }
-    float weight_1 = (((_e34.w + _e38.w) + _e42.w) + _e46.w);
-    const Gathered _e69 = scale_gathered(_e34.ao, _e34.w);
-    const Gathered _e72 = scale_gathered(_e38.ao, _e38.w);
-    const Gathered _e73 = add_gathered(_e69, _e72);
-    const Gathered _e76 = scale_gathered(_e42.ao, _e42.w);
-    const Gathered _e79 = scale_gathered(_e46.ao, _e46.w);
-    const Gathered _e80 = add_gathered(_e76, _e79);
-    const Gathered _e81 = add_gathered(_e73, _e80);
-    const float _e82 = fallback_weight(_e34, dz_min_1);
-    const float _e83 = fallback_weight(_e38, dz_min_1);
-    const float _e84 = fallback_weight(_e42, dz_min_1);
-    const float _e85 = fallback_weight(_e46, dz_min_1);
-    const Gathered _e87 = scale_gathered(_e34.ao, _e82);
-    const Gathered _e89 = scale_gathered(_e38.ao, _e83);
-    const Gathered _e90 = add_gathered(_e87, _e89);
-    const Gathered _e92 = scale_gathered(_e42.ao, _e84);
-    const Gathered _e94 = scale_gathered(_e46.ao, _e85);
-    const Gathered _e95 = add_gathered(_e92, _e94);
-    const Gathered _e96 = add_gathered(_e90, _e95);
-    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e82 + _e83) + _e84) + _e85));
-    const Gathered _e102 = scale_gathered(_e96, share);
-    const Gathered _e103 = add_gathered(_e81, _e102);
-    const Gathered _e108 = scale_gathered(_e103, (1.0 / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
-    const float4 _e110 = pack_ao(_e108, ConstructTexelSurface(z_1, _e13));
-    return _e110;
+    const float _e58 = fallback_weight(_e33, dz_min_1);
+    const float _e59 = fallback_weight(_e37, dz_min_1);
+    const float _e60 = fallback_weight(_e41, dz_min_1);
+    const float _e61 = fallback_weight(_e45, dz_min_1);
+    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e58 + _e59) + _e60) + _e61));
+    float w0_ = (_e33.w + (share * _e58));
+    float w1_ = (_e37.w + (share * _e59));
+    float w2_ = (_e41.w + (share * _e60));
+    float w3_ = (_e45.w + (share * _e61));
+    const Gathered _e80 = scale_gathered(_e33.ao, w0_);
+    const Gathered _e82 = scale_gathered(_e37.ao, w1_);
+    const Gathered _e83 = add_gathered(_e80, _e82);
+    const Gathered _e85 = scale_gathered(_e41.ao, w2_);
+    const Gathered _e87 = scale_gathered(_e45.ao, w3_);
+    const Gathered _e88 = add_gathered(_e85, _e87);
+    const Gathered _e89 = add_gathered(_e83, _e88);
+    const Gathered _e95 = scale_gathered(_e89, (1.0 / ((w0_ + w1_) + (w2_ + w3_))));
+    const float2 _e103 = pack_ao(ConstructGathered(clamp(_e95.occlusion, 0.0, 1.0), _e95.bleed, _e95.bent), z_1);
+    return _e103;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0

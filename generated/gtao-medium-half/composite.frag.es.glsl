@@ -8,7 +8,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rgba32float): r = the texel's view-space z (0 for sky), gb = its unit view-space normal, octahedral in [-1, 1] (Cigolle et al. 2014), a = occlusion: the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 
@@ -95,13 +95,8 @@ struct AoTap {
     Gathered ao;
     float weight;
 };
-struct TexelSurface {
-    float z;
-    vec3 n;
-};
 struct UpsampleSource {
     float z;
-    vec3 n;
     Gathered ao;
 };
 struct UpsampleTap {
@@ -149,10 +144,10 @@ SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_10 = (sign_n * acos(cos_n));
-    float sin_n = sin(n_10);
-    float cos_of_n = cos(n_10);
-    return SliceFrame(n_10, cos_n, sin_n, mix(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_10) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_10) - PI) * sin_n)) + cos_of_n) * 0.25));
+    float n_8 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_8);
+    float cos_of_n = cos(n_8);
+    return SliceFrame(n_8, cos_n, sin_n, mix(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_8) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_8) - PI) * sin_n)) + cos_of_n) * 0.25));
 }
 
 bool sample_is_finite(vec2 pixel) {
@@ -291,12 +286,6 @@ vec2 noise_rotation_at(uint i) {
     }
 }
 
-vec3 octahedral_unfold(vec2 e) {
-    vec3 n_11 = vec3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_11.z), 0.0);
-    return vec3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z);
-}
-
 Gathered nothing_gathered() {
     return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
@@ -361,28 +350,16 @@ bool slices_reach(SliceSetup g_7) {
     return _e10;
 }
 
-vec2 octahedral_fold(vec3 n_8) {
-    vec2 p_8 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
-    vec2 sign_p = mix(vec2(-1.0), vec2(1.0), greaterThanEqual(p_8, vec2(0.0)));
-    return ((n_8.z >= 0.0) ? p_8 : ((vec2(1.0) - abs(p_8.yx)) * sign_p));
+vec2 pack_ao(Gathered g_8, float view_z) {
+    return vec2(g_8.occlusion, view_z);
 }
 
-vec4 pack_ao(Gathered g_8, TexelSurface surface) {
-    vec2 _e4 = octahedral_fold(surface.n);
-    return vec4(surface.z, _e4, g_8.occlusion);
-}
-
-vec4 sky_texel() {
-    return vec4(0.0);
+vec2 sky_texel() {
+    return vec2(0.0);
 }
 
 Gathered occlusion_of(vec4 texel_3) {
-    return Gathered(texel_3.w, vec3(0.0), vec3(0.0));
-}
-
-TexelSurface surface_of(vec4 texel_4) {
-    vec3 _e3 = octahedral_unfold(texel_4.yz);
-    return TexelSurface(texel_4.x, normalize(_e3));
+    return Gathered(texel_3.x, vec3(0.0), vec3(0.0));
 }
 
 Gathered load_ao(ivec2 px_8) {
@@ -392,22 +369,20 @@ Gathered load_ao(ivec2 px_8) {
 }
 
 AoTap load_ao_tap(ivec2 px_9) {
-    vec4 texel_5 = texelFetch(_group_0_binding_4_fs, px_9, 0);
-    Gathered _e4 = occlusion_of(texel_5);
-    return AoTap(_e4, ((texel_5.x != 0.0) ? 1.0 : 0.0));
+    vec4 texel_4 = texelFetch(_group_0_binding_4_fs, px_9, 0);
+    Gathered _e4 = occlusion_of(texel_4);
+    return AoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
 }
 
-TexelSurface texel_surface(ivec2 px_10) {
+float texel_view_z(ivec2 px_10) {
     vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_10, 0);
-    TexelSurface _e4 = surface_of(_e3);
-    return _e4;
+    return _e3.y;
 }
 
 UpsampleSource upsample_source(ivec2 h_1) {
-    vec4 texel_6 = texelFetch(_group_0_binding_4_fs, h_1, 0);
-    TexelSurface _e4 = surface_of(texel_6);
-    Gathered _e7 = occlusion_of(texel_6);
-    return UpsampleSource(_e4.z, _e4.n, _e7);
+    vec4 texel_5 = texelFetch(_group_0_binding_4_fs, h_1, 0);
+    Gathered _e5 = occlusion_of(texel_5);
+    return UpsampleSource(texel_5.y, _e5);
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {
@@ -418,21 +393,17 @@ vec3 bounced(float visibility_1, ivec2 px_11) {
     return vec3(visibility_1);
 }
 
-UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, float z, vec3 n_9) {
+UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, float z) {
     ivec2 h_6 = min(max((base + o), ivec2(0)), (reduced_size - ivec2(1)));
-    UpsampleSource _e13 = upsample_source(h_6);
+    UpsampleSource _e12 = upsample_source(h_6);
     float bilinear = (mix((1.0 - f_5.x), f_5.x, float(o.x)) * mix((1.0 - f_5.y), f_5.y, float(o.y)));
-    if ((_e13.z == 0.0)) {
-        Gathered _e32 = nothing_gathered();
-        return UpsampleTap(3.4e38, bilinear, _e32, 0.0);
+    if ((_e12.z == 0.0)) {
+        Gathered _e31 = nothing_gathered();
+        return UpsampleTap(3.4e38, bilinear, _e31, 0.0);
     }
-    float dz = (abs((_e13.z - z)) / max(abs(z), 1e-30));
+    float dz = (abs((_e12.z - z)) / max(abs(z), 1e-30));
     float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
-    float c = clamp(dot(_e13.n, n_9), 0.0, 1.0);
-    float c2_ = (c * c);
-    float c4_ = (c2_ * c2_);
-    float w_normal = (c4_ * c4_);
-    return UpsampleTap(dz, bilinear, _e13.ao, ((bilinear * w_depth) * w_normal));
+    return UpsampleTap(dz, bilinear, _e12.ao, (bilinear * w_depth));
 }
 
 float fallback_weight(UpsampleTap t_2, float dz_min) {

@@ -7,7 +7,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rgba32float): r = the texel's view-space z (0 for sky), gb = its unit view-space normal, octahedral in [-1, 1] (Cigolle et al. 2014), a = occlusion: the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 struct Params {
@@ -102,14 +102,8 @@ struct AoTap {
     weight: f32,
 }
 
-struct TexelSurface {
-    z: f32,
-    n: vec3<f32>,
-}
-
 struct UpsampleSource {
     z: f32,
-    n: vec3<f32>,
     ao: Gathered,
 }
 
@@ -168,10 +162,10 @@ fn slice_frame(normal: vec3<f32>, view_vec: vec3<f32>, ortho_dir: vec3<f32>) -> 
     let len = length(projected);
     let cos_n = select(1f, clamp((dot(projected, view_vec) / len), 0f, 1f), (len > 0.000001f));
     let sign_n = select(-1f, 1f, (dot(ortho_dir, projected) >= 0f));
-    let n_10 = (sign_n * acos(cos_n));
-    let sin_n = sin(n_10);
-    let cos_of_n = cos(n_10);
-    return SliceFrame(n_10, cos_n, sin_n, mix(len, 1f, 0.05f), -(sin_n), sin_n, (((cos_n + (((2f * n_10) + PI) * sin_n)) + cos_of_n) * 0.25f), (((cos_n + (((2f * n_10) - PI) * sin_n)) + cos_of_n) * 0.25f));
+    let n_8 = (sign_n * acos(cos_n));
+    let sin_n = sin(n_8);
+    let cos_of_n = cos(n_8);
+    return SliceFrame(n_8, cos_n, sin_n, mix(len, 1f, 0.05f), -(sin_n), sin_n, (((cos_n + (((2f * n_8) + PI) * sin_n)) + cos_of_n) * 0.25f), (((cos_n + (((2f * n_8) - PI) * sin_n)) + cos_of_n) * 0.25f));
 }
 
 fn step_distance(g_1: SliceSetup, slice_1: u32, step_: u32) -> f32 {
@@ -430,12 +424,6 @@ fn noise_rotation_at(i: u32) -> vec2<f32> {
     }
 }
 
-fn octahedral_unfold(e: vec2<f32>) -> vec3<f32> {
-    let n_11 = vec3<f32>(e, ((1f - abs(e.x)) - abs(e.y)));
-    let t_3 = max(-(n_11.z), 0f);
-    return vec3<f32>((n_11.x + select(t_3, -(t_3), (n_11.x >= 0f))), (n_11.y + select(t_3, -(t_3), (n_11.y >= 0f))), n_11.z);
-}
-
 fn nothing_gathered() -> Gathered {
     return Gathered(0f, vec3(0f), vec3(0f));
 }
@@ -581,28 +569,16 @@ fn gather(px_7: vec2<i32>, size_10: vec2<i32>, p_7: vec3<f32>, n_7: vec3<f32>) -
     return Gathered((1f - _e22), (_e18.bleed / vec3(8f)), _e18.bent);
 }
 
-fn octahedral_fold(n_8: vec3<f32>) -> vec2<f32> {
-    let p_8 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
-    let sign_p = select(vec2(-1f), vec2(1f), (p_8 >= vec2(0f)));
-    return select(((vec2(1f) - abs(p_8.yx)) * sign_p), p_8, (n_8.z >= 0f));
+fn pack_ao(g_8: Gathered, view_z: f32) -> vec2<f32> {
+    return vec2<f32>(g_8.occlusion, view_z);
 }
 
-fn pack_ao(g_8: Gathered, surface: TexelSurface) -> vec4<f32> {
-    let _e4 = octahedral_fold(surface.n);
-    return vec4<f32>(surface.z, _e4, g_8.occlusion);
-}
-
-fn sky_texel() -> vec4<f32> {
-    return vec4(0f);
+fn sky_texel() -> vec2<f32> {
+    return vec2(0f);
 }
 
 fn occlusion_of(texel_3: vec4<f32>) -> Gathered {
-    return Gathered(texel_3.w, vec3(0f), vec3(0f));
-}
-
-fn surface_of(texel_4: vec4<f32>) -> TexelSurface {
-    let _e3 = octahedral_unfold(texel_4.yz);
-    return TexelSurface(texel_4.x, normalize(_e3));
+    return Gathered(texel_3.x, vec3(0f), vec3(0f));
 }
 
 fn load_ao(px_8: vec2<i32>) -> Gathered {
@@ -612,22 +588,20 @@ fn load_ao(px_8: vec2<i32>) -> Gathered {
 }
 
 fn load_ao_tap(px_9: vec2<i32>) -> AoTap {
-    let texel_5 = textureLoad(ao_tex, px_9, 0i);
-    let _e4 = occlusion_of(texel_5);
-    return AoTap(_e4, select(0f, 1f, (texel_5.x != 0f)));
+    let texel_4 = textureLoad(ao_tex, px_9, 0i);
+    let _e4 = occlusion_of(texel_4);
+    return AoTap(_e4, select(0f, 1f, (texel_4.y != 0f)));
 }
 
-fn texel_surface(px_10: vec2<i32>) -> TexelSurface {
+fn texel_view_z(px_10: vec2<i32>) -> f32 {
     let _e3 = textureLoad(ao_tex, px_10, 0i);
-    let _e4 = surface_of(_e3);
-    return _e4;
+    return _e3.y;
 }
 
 fn upsample_source(h_1: vec2<i32>) -> UpsampleSource {
-    let texel_6 = textureLoad(ao_tex, h_1, 0i);
-    let _e4 = surface_of(texel_6);
-    let _e7 = occlusion_of(texel_6);
-    return UpsampleSource(_e4.z, _e4.n, _e7);
+    let texel_5 = textureLoad(ao_tex, h_1, 0i);
+    let _e5 = occlusion_of(texel_5);
+    return UpsampleSource(texel_5.y, _e5);
 }
 
 fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
@@ -706,21 +680,17 @@ fn downsample_source(h_4: vec2<i32>) -> vec2<i32> {
     return _e6;
 }
 
-fn upsample_tap(base: vec2<i32>, o: vec2<i32>, reduced_size: vec2<i32>, f_5: vec2<f32>, z: f32, n_9: vec3<f32>) -> UpsampleTap {
+fn upsample_tap(base: vec2<i32>, o: vec2<i32>, reduced_size: vec2<i32>, f_5: vec2<f32>, z: f32) -> UpsampleTap {
     let h_7 = clamp((base + o), vec2(0i), (reduced_size - vec2(1i)));
-    let _e13 = upsample_source(h_7);
+    let _e12 = upsample_source(h_7);
     let bilinear = (mix((1f - f_5.x), f_5.x, f32(o.x)) * mix((1f - f_5.y), f_5.y, f32(o.y)));
-    if (_e13.z == 0f) {
-        let _e32 = nothing_gathered();
-        return UpsampleTap(340000000000000000000000000000000000000f, bilinear, _e32, 0f);
+    if (_e12.z == 0f) {
+        let _e31 = nothing_gathered();
+        return UpsampleTap(340000000000000000000000000000000000000f, bilinear, _e31, 0f);
     }
-    let dz = (abs((_e13.z - z)) / max(abs(z), 0.000000000000000000000000000001f));
+    let dz = (abs((_e12.z - z)) / max(abs(z), 0.000000000000000000000000000001f));
     let w_depth = max(0f, (1f - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
-    let c = clamp(dot(_e13.n, n_9), 0f, 1f);
-    let c2_ = (c * c);
-    let c4_ = (c2_ * c2_);
-    let w_normal = (c4_ * c4_);
-    return UpsampleTap(dz, bilinear, _e13.ao, ((bilinear * w_depth) * w_normal));
+    return UpsampleTap(dz, bilinear, _e12.ao, (bilinear * w_depth));
 }
 
 fn fallback_weight(t_2: UpsampleTap, dz_min: f32) -> f32 {
@@ -782,7 +752,7 @@ fn downsample_normal(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0)
 }
 
 @fragment 
-fn ao(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec4<f32> {
+fn ao(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec2<f32> {
     let _e1 = pixel_of(frag_coord_2);
     let _e2 = gbuffer_size();
     let _e3 = load_depth(_e1);
@@ -794,8 +764,8 @@ fn ao(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec4<f32> {
     let _e11 = view_position((vec2<f32>(_e1) + vec2(0.5f)), _e3, vec2<f32>(_e2));
     let _e12 = load_normal(_e1);
     let _e13 = gather(_e1, _e2, _e11, _e12);
-    let _e26 = pack_ao(Gathered(clamp(_e13.occlusion, 0f, 1f), max(_e13.bleed, vec3(0f)), _e13.bent), TexelSurface(_e11.z, _e12));
-    return _e26;
+    let _e25 = pack_ao(Gathered(clamp(_e13.occlusion, 0f, 1f), max(_e13.bleed, vec3(0f)), _e13.bent), _e11.z);
+    return _e25;
 }
 
 @fragment 
@@ -814,10 +784,10 @@ fn blur_rows(@builtin(position) frag_coord_3: vec4<f32>) -> @location(0) vec2<f3
         }
         {
             let _e12 = x;
-            let t_4 = (_e1 + vec2<i32>(_e12, 0i));
-            let _e16 = in_image(t_4, _e2);
+            let t_3 = (_e1 + vec2<i32>(_e12, 0i));
+            let _e16 = in_image(t_3, _e2);
             let inside = select(0f, 1f, _e16);
-            let _e26 = load_ao_tap(clamp(t_4, vec2(0i), (_e2 - vec2(1i))));
+            let _e26 = load_ao_tap(clamp(t_3, vec2(0i), (_e2 - vec2(1i))));
             let _e27 = occlusion;
             occlusion = (_e27 + (_e26.ao.occlusion * inside));
             let _e32 = count;
@@ -834,7 +804,7 @@ fn blur_rows(@builtin(position) frag_coord_3: vec4<f32>) -> @location(0) vec2<f3
 }
 
 @fragment 
-fn blur(@builtin(position) frag_coord_4: vec4<f32>) -> @location(0) vec4<f32> {
+fn blur(@builtin(position) frag_coord_4: vec4<f32>) -> @location(0) vec2<f32> {
     var occlusion_1: f32 = 0f;
     var count_1: f32 = 0f;
     var y: i32 = -2i;
@@ -854,10 +824,10 @@ fn blur(@builtin(position) frag_coord_4: vec4<f32>) -> @location(0) vec4<f32> {
         }
         {
             let _e17 = y;
-            let t_5 = (_e1 + vec2<i32>(0i, _e17));
-            let _e21 = in_image(t_5, _e2);
+            let t_4 = (_e1 + vec2<i32>(0i, _e17));
+            let _e21 = in_image(t_4, _e2);
             let inside_1 = select(0f, 1f, _e21);
-            let row = textureLoad(ao_rows_tex, clamp(t_5, vec2(0i), (_e2 - vec2(1i))), 0i);
+            let row = textureLoad(ao_rows_tex, clamp(t_4, vec2(0i), (_e2 - vec2(1i))), 0i);
             let _e34 = occlusion_1;
             occlusion_1 = (_e34 + (row.x * inside_1));
             let _e38 = count_1;
@@ -871,13 +841,13 @@ fn blur(@builtin(position) frag_coord_4: vec4<f32>) -> @location(0) vec4<f32> {
     let _e45 = occlusion_1;
     let _e46 = count_1;
     let mean = Gathered((_e45 * (1f / _e46)), vec3(0f), vec3(0f));
-    let _e55 = texel_surface(_e1);
+    let _e55 = texel_view_z(_e1);
     let _e56 = pack_ao(mean, _e55);
     return _e56;
 }
 
 @fragment 
-fn upsample(@builtin(position) frag_coord_5: vec4<f32>) -> @location(0) vec4<f32> {
+fn upsample(@builtin(position) frag_coord_5: vec4<f32>) -> @location(0) vec2<f32> {
     let _e1 = pixel_of(frag_coord_5);
     let _e2 = gbuffer_size();
     let _e3 = load_depth(_e1);
@@ -888,47 +858,40 @@ fn upsample(@builtin(position) frag_coord_5: vec4<f32>) -> @location(0) vec4<f32
     }
     let _e11 = view_position((vec2<f32>(_e1) + vec2(0.5f)), _e3, vec2<f32>(_e2));
     let z_1 = _e11.z;
-    let _e13 = load_normal(_e1);
     let at_2 = (((vec2<f32>(_e1) + vec2(0.5f)) / vec2(2f)) - vec2(0.5f));
     let base_2 = vec2<i32>(floor(at_2));
     let f_6 = (at_2 - floor(at_2));
-    let _e29 = textureDimensions(ao_tex);
-    let reduced_size_2 = vec2<i32>(_e29);
-    let _e34 = upsample_tap(base_2, vec2<i32>(0i, 0i), reduced_size_2, f_6, z_1, _e13);
-    let _e38 = upsample_tap(base_2, vec2<i32>(1i, 0i), reduced_size_2, f_6, z_1, _e13);
-    let _e42 = upsample_tap(base_2, vec2<i32>(0i, 1i), reduced_size_2, f_6, z_1, _e13);
-    let _e46 = upsample_tap(base_2, vec2<i32>(1i, 1i), reduced_size_2, f_6, z_1, _e13);
-    let dz_min_1 = min(min(_e34.dz, _e38.dz), min(_e42.dz, _e46.dz));
+    let _e28 = textureDimensions(ao_tex);
+    let reduced_size_2 = vec2<i32>(_e28);
+    let _e33 = upsample_tap(base_2, vec2<i32>(0i, 0i), reduced_size_2, f_6, z_1);
+    let _e37 = upsample_tap(base_2, vec2<i32>(1i, 0i), reduced_size_2, f_6, z_1);
+    let _e41 = upsample_tap(base_2, vec2<i32>(0i, 1i), reduced_size_2, f_6, z_1);
+    let _e45 = upsample_tap(base_2, vec2<i32>(1i, 1i), reduced_size_2, f_6, z_1);
+    let dz_min_1 = min(min(_e33.dz, _e37.dz), min(_e41.dz, _e45.dz));
     if !((dz_min_1 < 340000000000000000000000000000000000000f)) {
-        let _e57 = nothing_gathered();
-        let _e59 = pack_ao(_e57, TexelSurface(z_1, _e13));
-        return _e59;
+        let _e56 = nothing_gathered();
+        let _e57 = pack_ao(_e56, z_1);
+        return _e57;
     }
-    let weight_1 = (((_e34.w + _e38.w) + _e42.w) + _e46.w);
-    let _e69 = scale_gathered(_e34.ao, _e34.w);
-    let _e72 = scale_gathered(_e38.ao, _e38.w);
-    let _e73 = add_gathered(_e69, _e72);
-    let _e76 = scale_gathered(_e42.ao, _e42.w);
-    let _e79 = scale_gathered(_e46.ao, _e46.w);
-    let _e80 = add_gathered(_e76, _e79);
-    let _e81 = add_gathered(_e73, _e80);
-    let _e82 = fallback_weight(_e34, dz_min_1);
-    let _e83 = fallback_weight(_e38, dz_min_1);
-    let _e84 = fallback_weight(_e42, dz_min_1);
-    let _e85 = fallback_weight(_e46, dz_min_1);
-    let _e87 = scale_gathered(_e34.ao, _e82);
-    let _e89 = scale_gathered(_e38.ao, _e83);
-    let _e90 = add_gathered(_e87, _e89);
-    let _e92 = scale_gathered(_e42.ao, _e84);
-    let _e94 = scale_gathered(_e46.ao, _e85);
-    let _e95 = add_gathered(_e92, _e94);
-    let _e96 = add_gathered(_e90, _e95);
-    let share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e82 + _e83) + _e84) + _e85));
-    let _e102 = scale_gathered(_e96, share);
-    let _e103 = add_gathered(_e81, _e102);
-    let _e108 = scale_gathered(_e103, (1f / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
-    let _e110 = pack_ao(_e108, TexelSurface(z_1, _e13));
-    return _e110;
+    let _e58 = fallback_weight(_e33, dz_min_1);
+    let _e59 = fallback_weight(_e37, dz_min_1);
+    let _e60 = fallback_weight(_e41, dz_min_1);
+    let _e61 = fallback_weight(_e45, dz_min_1);
+    let share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e58 + _e59) + _e60) + _e61));
+    let w0_ = (_e33.w + (share * _e58));
+    let w1_ = (_e37.w + (share * _e59));
+    let w2_ = (_e41.w + (share * _e60));
+    let w3_ = (_e45.w + (share * _e61));
+    let _e80 = scale_gathered(_e33.ao, w0_);
+    let _e82 = scale_gathered(_e37.ao, w1_);
+    let _e83 = add_gathered(_e80, _e82);
+    let _e85 = scale_gathered(_e41.ao, w2_);
+    let _e87 = scale_gathered(_e45.ao, w3_);
+    let _e88 = add_gathered(_e85, _e87);
+    let _e89 = add_gathered(_e83, _e88);
+    let _e95 = scale_gathered(_e89, (1f / ((w0_ + w1_) + (w2_ + w3_))));
+    let _e103 = pack_ao(Gathered(clamp(_e95.occlusion, 0f, 1f), _e95.bleed, _e95.bent), z_1);
+    return _e103;
 }
 
 @fragment 

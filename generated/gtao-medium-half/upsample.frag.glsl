@@ -8,7 +8,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rgba32float): r = the texel's view-space z (0 for sky), gb = its unit view-space normal, octahedral in [-1, 1] (Cigolle et al. 2014), a = occlusion: the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 struct Params {
@@ -91,13 +91,8 @@ struct AoTap {
     Gathered ao;
     float weight;
 };
-struct TexelSurface {
-    float z;
-    vec3 n;
-};
 struct UpsampleSource {
     float z;
-    vec3 n;
     Gathered ao;
 };
 struct UpsampleTap {
@@ -124,11 +119,9 @@ layout(std140, binding = 0) uniform Params_block_0Fragment { Params _group_0_bin
 
 layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
 
-layout(binding = 1) uniform sampler2D _group_0_binding_2_fs;
-
 layout(binding = 3) uniform sampler2D _group_0_binding_4_fs;
 
-layout(location = 0) out vec4 _fs2p_location0;
+layout(location = 0) out vec2 _fs2p_location0;
 
 SliceDirection slice_direction(SliceSetup g, uint slice) {
     float phi = (((float(slice) + 0.5) / 2.0) * PI);
@@ -149,10 +142,10 @@ SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_10 = (sign_n * acos(cos_n));
-    float sin_n = sin(n_10);
-    float cos_of_n = cos(n_10);
-    return SliceFrame(n_10, cos_n, sin_n, mix(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_10) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_10) - PI) * sin_n)) + cos_of_n) * 0.25));
+    float n_8 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_8);
+    float cos_of_n = cos(n_8);
+    return SliceFrame(n_8, cos_n, sin_n, mix(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_8) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_8) - PI) * sin_n)) + cos_of_n) * 0.25));
 }
 
 float step_distance(SliceSetup g_1, uint slice_1, uint step_) {
@@ -212,12 +205,6 @@ vec3 decode_normal(vec4 texel_2) {
     return _e3;
 }
 
-vec3 load_normal(ivec2 px_1) {
-    vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_1, 0);
-    vec3 _e4 = decode_normal(_e3);
-    return _e4;
-}
-
 vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p, vec3 n_2) {
     vec3 dir_1 = (b - a);
     float denom = dot(dir_1, n_2);
@@ -235,77 +222,12 @@ bool is_sky(float depth_1) {
     return !((depth_1 > 0.0));
 }
 
-vec4 slice_surface(ivec2 t, vec2 pixel_4, ViewRay ray, ivec2 size_3) {
-    float _e4 = load_depth(t);
-    vec3 _e10 = view_position((vec2(t) + vec2(0.5)), _e4, vec2(size_3));
-    vec3 _e11 = load_normal(t);
-    vec4 _e14 = surface_on_ray(ray.a, ray.b, _e10, _e11);
-    bool _e17 = is_sky(_e4);
-    return (_e17 ? vec4(0.0) : _e14);
-}
-
-SliceHit slice_hit(vec2 pixel_5, ViewRay ray_1, ivec2 size_4, vec3 p_1) {
-    bool local_1 = false;
-    bool local_2 = false;
-    bool _e4 = sample_is_finite(pixel_5);
-    ivec2 _e8 = sample_texel((_e4 ? pixel_5 : vec2(0.0)), size_4);
-    vec4 _e9 = slice_surface(_e8, pixel_5, ray_1, size_4);
-    vec3 s_3 = _e9.xyz;
-    vec3 delta = (s_3 - p_1);
-    float dist = length(delta);
-    if (_e4) {
-        local_1 = (_e9.w != 0.0);
-    } else {
-        local_1 = false;
-    }
-    bool _e19 = local_1;
-    if (_e19) {
-        local_2 = (dist > (1e-30 * max(1.0, abs(p_1.z))));
-    } else {
-        local_2 = false;
-    }
-    bool seen = local_2;
-    return SliceHit(_e8, s_3, delta, dist, seen);
-}
-
 vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s, ivec2 t_1) {
     return vec3(0.0);
 }
 
-HorizonSample horizon_sample(vec2 pixel_6, ViewRay ray_2, ivec2 size_5, vec3 p_3, vec3 n_4, vec3 view_vec_1, float low, float falloff_mul, float falloff_add) {
-    SliceHit _e9 = slice_hit(pixel_6, ray_2, size_5, p_3);
-    float weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = mix(low, clamp(dot((_e9.delta / vec3(_e9.dist)), view_vec_1), -1.0, 1.0), weight);
-    vec3 _e27 = bleed_term(p_3, n_4, _e9.s, _e9.t);
-    vec3 bleed = (_e27 * weight);
-    return HorizonSample((_e9.seen ? cos_h : low), (_e9.seen ? bleed : vec3(0.0)));
-}
-
 ViewRay sample_ray(SliceSetup g_2, SliceDirection d, float s_1) {
     return ViewRay((g_2.ray0_.a + (d.ray_step.a * s_1)), (g_2.ray0_.b + (d.ray_step.b * s_1)));
-}
-
-StepSums step_sums(SliceSetup g_3, uint slice_2, SliceAt at, uint step_1, StepSums acc) {
-    float _e5 = step_distance(g_3, slice_2, step_1);
-    vec2 offset = (at.d.omega * _e5);
-    ViewRay _e12 = sample_ray(g_3, at.d, _e5);
-    HorizonSample _e20 = horizon_sample((g_3.centre + offset), _e12, g_3.size, g_3.p, g_3.n, g_3.view_vec, at.low_cos0_, g_3.falloff_mul, g_3.falloff_add);
-    ViewRay _e25 = sample_ray(g_3, at.d, -(_e5));
-    HorizonSample _e33 = horizon_sample((g_3.centre - offset), _e25, g_3.size, g_3.p, g_3.n, g_3.view_vec, at.low_cos1_, g_3.falloff_mul, g_3.falloff_add);
-    return StepSums(max(acc.cos0_, _e20.cos_h), max(acc.cos1_, _e33.cos_h), (acc.bleed + (_e20.bleed + _e33.bleed)));
-}
-
-StepSums each_step(SliceSetup g_4, uint slice_3, SliceAt at_1, StepSums sums) {
-    StepSums acc_1 = StepSums(0.0, 0.0, vec3(0.0));
-    acc_1 = sums;
-    StepSums _e6 = acc_1;
-    StepSums _e7 = step_sums(g_4, slice_3, at_1, 0u, _e6);
-    acc_1 = _e7;
-    StepSums _e9 = acc_1;
-    StepSums _e10 = step_sums(g_4, slice_3, at_1, 1u, _e9);
-    acc_1 = _e10;
-    StepSums _e11 = acc_1;
-    return _e11;
 }
 
 float arc_integral(float h, SliceFrame f) {
@@ -330,29 +252,6 @@ float slice_unoccluded(SliceFrame f_3) {
 
 vec3 slice_bent_normal(SliceFrame f_4, float horizon_cos0_1, float horizon_cos1_1, vec3 ortho_dir_1, vec3 view_vec_2) {
     return vec3(0.0);
-}
-
-SliceSums slice_sums(SliceSetup g_5, uint slice_4, SliceSums acc_2) {
-    SliceDirection _e3 = slice_direction(g_5, slice_4);
-    SliceFrame _e7 = slice_frame(g_5.n, g_5.view_vec, _e3.ortho_dir);
-    StepSums _e15 = each_step(g_5, slice_4, SliceAt(_e3, _e7.low_cos0_, _e7.low_cos1_), StepSums(_e7.low_cos0_, _e7.low_cos1_, acc_2.bleed));
-    float _e19 = slice_visibility(_e7, _e15.cos0_, _e15.cos1_);
-    float _e22 = slice_unoccluded(_e7);
-    vec3 _e30 = slice_bent_normal(_e7, _e15.cos0_, _e15.cos1_, _e3.ortho_dir, g_5.view_vec);
-    return SliceSums((acc_2.visibility + _e19), (acc_2.unoccluded + _e22), _e15.bleed, (acc_2.bent + _e30));
-}
-
-SliceSums each_slice(SliceSetup g_6, SliceSums sums_1) {
-    SliceSums acc_3 = SliceSums(0.0, 0.0, vec3(0.0), vec3(0.0));
-    acc_3 = sums_1;
-    SliceSums _e4 = acc_3;
-    SliceSums _e5 = slice_sums(g_6, 0u, _e4);
-    acc_3 = _e5;
-    SliceSums _e7 = acc_3;
-    SliceSums _e8 = slice_sums(g_6, 1u, _e7);
-    acc_3 = _e8;
-    SliceSums _e9 = acc_3;
-    return _e9;
 }
 
 vec2 noise_rotation_at(uint i) {
@@ -406,12 +305,6 @@ vec2 noise_rotation_at(uint i) {
             return vec2(-0.100012995, -0.9949861);
         }
     }
-}
-
-vec3 octahedral_unfold(vec2 e) {
-    vec3 n_11 = vec3(e, ((1.0 - abs(e.x)) - abs(e.y)));
-    float t_3 = max(-(n_11.z), 0.0);
-    return vec3((n_11.x + ((n_11.x >= 0.0) ? -(t_3) : t_3)), (n_11.y + ((n_11.y >= 0.0) ? -(t_3) : t_3)), n_11.z);
 }
 
 Gathered nothing_gathered() {
@@ -485,11 +378,6 @@ bool nearer(float a_4, float b_3) {
     return (a_4 > b_3);
 }
 
-vec4 normal_texel(ivec2 px_3) {
-    vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_3, 0);
-    return _e3;
-}
-
 vec2 noise_rotation(ivec2 px_4) {
     uint index_1 = ((uint((px_4.y & 3)) * 4u) + uint((px_4.x & 3)));
     vec2 _e12 = noise_rotation_at(index_1);
@@ -544,39 +432,16 @@ bool slices_reach(SliceSetup g_7) {
     return _e10;
 }
 
-Gathered gather(ivec2 px_7, ivec2 size_10, vec3 p_7, vec3 n_7) {
-    SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
-    bool _e5 = slices_reach(_e4);
-    if (!(_e5)) {
-        return Gathered(0.0, vec3(0.0), n_7);
-    }
-    SliceSums _e18 = each_slice(_e4, SliceSums(0.0, 0.0, vec3(0.0), vec3(0.0)));
-    float _e22 = final_visibility((_e18.visibility / _e18.unoccluded));
-    return Gathered((1.0 - _e22), (_e18.bleed / vec3(8.0)), _e18.bent);
+vec2 pack_ao(Gathered g_8, float view_z) {
+    return vec2(g_8.occlusion, view_z);
 }
 
-vec2 octahedral_fold(vec3 n_8) {
-    vec2 p_8 = (n_8.xy / vec2(((abs(n_8.x) + abs(n_8.y)) + abs(n_8.z))));
-    vec2 sign_p = mix(vec2(-1.0), vec2(1.0), greaterThanEqual(p_8, vec2(0.0)));
-    return ((n_8.z >= 0.0) ? p_8 : ((vec2(1.0) - abs(p_8.yx)) * sign_p));
-}
-
-vec4 pack_ao(Gathered g_8, TexelSurface surface) {
-    vec2 _e4 = octahedral_fold(surface.n);
-    return vec4(surface.z, _e4, g_8.occlusion);
-}
-
-vec4 sky_texel() {
-    return vec4(0.0);
+vec2 sky_texel() {
+    return vec2(0.0);
 }
 
 Gathered occlusion_of(vec4 texel_3) {
-    return Gathered(texel_3.w, vec3(0.0), vec3(0.0));
-}
-
-TexelSurface surface_of(vec4 texel_4) {
-    vec3 _e3 = octahedral_unfold(texel_4.yz);
-    return TexelSurface(texel_4.x, normalize(_e3));
+    return Gathered(texel_3.x, vec3(0.0), vec3(0.0));
 }
 
 Gathered load_ao(ivec2 px_8) {
@@ -586,22 +451,20 @@ Gathered load_ao(ivec2 px_8) {
 }
 
 AoTap load_ao_tap(ivec2 px_9) {
-    vec4 texel_5 = texelFetch(_group_0_binding_4_fs, px_9, 0);
-    Gathered _e4 = occlusion_of(texel_5);
-    return AoTap(_e4, ((texel_5.x != 0.0) ? 1.0 : 0.0));
+    vec4 texel_4 = texelFetch(_group_0_binding_4_fs, px_9, 0);
+    Gathered _e4 = occlusion_of(texel_4);
+    return AoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
 }
 
-TexelSurface texel_surface(ivec2 px_10) {
+float texel_view_z(ivec2 px_10) {
     vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_10, 0);
-    TexelSurface _e4 = surface_of(_e3);
-    return _e4;
+    return _e3.y;
 }
 
 UpsampleSource upsample_source(ivec2 h_1) {
-    vec4 texel_6 = texelFetch(_group_0_binding_4_fs, h_1, 0);
-    TexelSurface _e4 = surface_of(texel_6);
-    Gathered _e7 = occlusion_of(texel_6);
-    return UpsampleSource(_e4.z, _e4.n, _e7);
+    vec4 texel_5 = texelFetch(_group_0_binding_4_fs, h_1, 0);
+    Gathered _e5 = occlusion_of(texel_5);
+    return UpsampleSource(texel_5.y, _e5);
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {
@@ -675,21 +538,17 @@ int downsample_choice(ivec2 h_3) {
     return _e44;
 }
 
-UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, float z, vec3 n_9) {
+UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, float z) {
     ivec2 h_7 = min(max((base + o), ivec2(0)), (reduced_size - ivec2(1)));
-    UpsampleSource _e13 = upsample_source(h_7);
+    UpsampleSource _e12 = upsample_source(h_7);
     float bilinear = (mix((1.0 - f_5.x), f_5.x, float(o.x)) * mix((1.0 - f_5.y), f_5.y, float(o.y)));
-    if ((_e13.z == 0.0)) {
-        Gathered _e32 = nothing_gathered();
-        return UpsampleTap(3.4e38, bilinear, _e32, 0.0);
+    if ((_e12.z == 0.0)) {
+        Gathered _e31 = nothing_gathered();
+        return UpsampleTap(3.4e38, bilinear, _e31, 0.0);
     }
-    float dz = (abs((_e13.z - z)) / max(abs(z), 1e-30));
+    float dz = (abs((_e12.z - z)) / max(abs(z), 1e-30));
     float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
-    float c = clamp(dot(_e13.n, n_9), 0.0, 1.0);
-    float c2_ = (c * c);
-    float c4_ = (c2_ * c2_);
-    float w_normal = (c4_ * c4_);
-    return UpsampleTap(dz, bilinear, _e13.ao, ((bilinear * w_depth) * w_normal));
+    return UpsampleTap(dz, bilinear, _e12.ao, (bilinear * w_depth));
 }
 
 float fallback_weight(UpsampleTap t_2, float dz_min) {
@@ -704,53 +563,46 @@ void main() {
     float _e3 = load_depth(_e1);
     bool _e4 = is_sky(_e3);
     if (_e4) {
-        vec4 _e5 = sky_texel();
+        vec2 _e5 = sky_texel();
         _fs2p_location0 = _e5;
         return;
     }
     vec3 _e11 = view_position((vec2(_e1) + vec2(0.5)), _e3, vec2(_e2));
     float z_1 = _e11.z;
-    vec3 _e13 = load_normal(_e1);
     vec2 at_2 = (((vec2(_e1) + vec2(0.5)) / vec2(2.0)) - vec2(0.5));
     ivec2 base_2 = ivec2(floor(at_2));
     vec2 f_6 = (at_2 - floor(at_2));
     ivec2 reduced_size_1 = ivec2(uvec2(textureSize(_group_0_binding_4_fs, 0).xy));
-    UpsampleTap _e34 = upsample_tap(base_2, ivec2(0, 0), reduced_size_1, f_6, z_1, _e13);
-    UpsampleTap _e38 = upsample_tap(base_2, ivec2(1, 0), reduced_size_1, f_6, z_1, _e13);
-    UpsampleTap _e42 = upsample_tap(base_2, ivec2(0, 1), reduced_size_1, f_6, z_1, _e13);
-    UpsampleTap _e46 = upsample_tap(base_2, ivec2(1, 1), reduced_size_1, f_6, z_1, _e13);
-    float dz_min_1 = min(min(_e34.dz, _e38.dz), min(_e42.dz, _e46.dz));
+    UpsampleTap _e33 = upsample_tap(base_2, ivec2(0, 0), reduced_size_1, f_6, z_1);
+    UpsampleTap _e37 = upsample_tap(base_2, ivec2(1, 0), reduced_size_1, f_6, z_1);
+    UpsampleTap _e41 = upsample_tap(base_2, ivec2(0, 1), reduced_size_1, f_6, z_1);
+    UpsampleTap _e45 = upsample_tap(base_2, ivec2(1, 1), reduced_size_1, f_6, z_1);
+    float dz_min_1 = min(min(_e33.dz, _e37.dz), min(_e41.dz, _e45.dz));
     if (!((dz_min_1 < 3.4e38))) {
-        Gathered _e57 = nothing_gathered();
-        vec4 _e59 = pack_ao(_e57, TexelSurface(z_1, _e13));
-        _fs2p_location0 = _e59;
+        Gathered _e56 = nothing_gathered();
+        vec2 _e57 = pack_ao(_e56, z_1);
+        _fs2p_location0 = _e57;
         return;
     }
-    float weight_1 = (((_e34.w + _e38.w) + _e42.w) + _e46.w);
-    Gathered _e69 = scale_gathered(_e34.ao, _e34.w);
-    Gathered _e72 = scale_gathered(_e38.ao, _e38.w);
-    Gathered _e73 = add_gathered(_e69, _e72);
-    Gathered _e76 = scale_gathered(_e42.ao, _e42.w);
-    Gathered _e79 = scale_gathered(_e46.ao, _e46.w);
-    Gathered _e80 = add_gathered(_e76, _e79);
-    Gathered _e81 = add_gathered(_e73, _e80);
-    float _e82 = fallback_weight(_e34, dz_min_1);
-    float _e83 = fallback_weight(_e38, dz_min_1);
-    float _e84 = fallback_weight(_e42, dz_min_1);
-    float _e85 = fallback_weight(_e46, dz_min_1);
-    Gathered _e87 = scale_gathered(_e34.ao, _e82);
-    Gathered _e89 = scale_gathered(_e38.ao, _e83);
-    Gathered _e90 = add_gathered(_e87, _e89);
-    Gathered _e92 = scale_gathered(_e42.ao, _e84);
-    Gathered _e94 = scale_gathered(_e46.ao, _e85);
-    Gathered _e95 = add_gathered(_e92, _e94);
-    Gathered _e96 = add_gathered(_e90, _e95);
-    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e82 + _e83) + _e84) + _e85));
-    Gathered _e102 = scale_gathered(_e96, share);
-    Gathered _e103 = add_gathered(_e81, _e102);
-    Gathered _e108 = scale_gathered(_e103, (1.0 / (weight_1 + UPSAMPLE_FALLBACK_WEIGHT)));
-    vec4 _e110 = pack_ao(_e108, TexelSurface(z_1, _e13));
-    _fs2p_location0 = _e110;
+    float _e58 = fallback_weight(_e33, dz_min_1);
+    float _e59 = fallback_weight(_e37, dz_min_1);
+    float _e60 = fallback_weight(_e41, dz_min_1);
+    float _e61 = fallback_weight(_e45, dz_min_1);
+    float share = (UPSAMPLE_FALLBACK_WEIGHT / (((_e58 + _e59) + _e60) + _e61));
+    float w0_ = (_e33.w + (share * _e58));
+    float w1_ = (_e37.w + (share * _e59));
+    float w2_ = (_e41.w + (share * _e60));
+    float w3_ = (_e45.w + (share * _e61));
+    Gathered _e80 = scale_gathered(_e33.ao, w0_);
+    Gathered _e82 = scale_gathered(_e37.ao, w1_);
+    Gathered _e83 = add_gathered(_e80, _e82);
+    Gathered _e85 = scale_gathered(_e41.ao, w2_);
+    Gathered _e87 = scale_gathered(_e45.ao, w3_);
+    Gathered _e88 = add_gathered(_e85, _e87);
+    Gathered _e89 = add_gathered(_e83, _e88);
+    Gathered _e95 = scale_gathered(_e89, (1.0 / ((w0_ + w1_) + (w2_ + w3_))));
+    vec2 _e103 = pack_ao(Gathered(clamp(_e95.occlusion, 0.0, 1.0), _e95.bleed, _e95.bent), z_1);
+    _fs2p_location0 = _e103;
     return;
 }
 

@@ -102,11 +102,6 @@ struct AoTap {
     weight: f32,
 }
 
-struct TexelSurface {
-    z: f32,
-    n: vec3<f32>,
-}
-
 const NDC_Y_SIGN: f32 = 1f;
 const ROWS_DOWN: f32 = 1f;
 const SLICES: u32 = 2u;
@@ -506,7 +501,7 @@ fn gather(px_6: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) ->
     return Gathered((1f - _e22), (_e18.bleed / vec3(8f)), _e18.bent);
 }
 
-fn pack_ao(g_8: Gathered, surface: TexelSurface) -> vec2<f32> {
+fn pack_ao(g_8: Gathered, view_z: f32) -> vec2<f32> {
     return vec2<f32>(g_8.occlusion, 1f);
 }
 
@@ -524,8 +519,8 @@ fn load_ao_tap(px_8: vec2<i32>) -> AoTap {
     return AoTap(Gathered(texel_2.x, vec3(0f), vec3(0f)), texel_2.y);
 }
 
-fn texel_surface(px_9: vec2<i32>) -> TexelSurface {
-    return TexelSurface(0f, vec3(0f));
+fn texel_view_z(px_9: vec2<i32>) -> f32 {
+    return 0f;
 }
 
 fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
@@ -555,8 +550,8 @@ fn ao(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec2<f32> {
     let _e11 = view_position((vec2<f32>(_e1) + vec2(0.5f)), _e3, vec2<f32>(_e2));
     let _e12 = load_normal(_e1);
     let _e13 = gather(_e1, _e2, _e11, _e12);
-    let _e26 = pack_ao(Gathered(clamp(_e13.occlusion, 0f, 1f), max(_e13.bleed, vec3(0f)), _e13.bent), TexelSurface(_e11.z, _e12));
-    return _e26;
+    let _e25 = pack_ao(Gathered(clamp(_e13.occlusion, 0f, 1f), max(_e13.bleed, vec3(0f)), _e13.bent), _e11.z);
+    return _e25;
 }
 
 @fragment 
@@ -632,7 +627,7 @@ fn blur(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec2<f32> {
     let _e45 = occlusion_1;
     let _e46 = count_1;
     let mean = Gathered((_e45 * (1f / _e46)), vec3(0f), vec3(0f));
-    let _e55 = texel_surface(_e1);
+    let _e55 = texel_view_z(_e1);
     let _e56 = pack_ao(mean, _e55);
     return _e56;
 }

@@ -28,10 +28,6 @@ struct Gathered {
     vec3 bleed;
     vec3 bent;
 };
-struct TexelSurface {
-    float z;
-    vec3 n;
-};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint KERNEL_TAPS = 64u;
@@ -362,18 +358,18 @@ vec2 noise_rotation(ivec2 px_3) {
     return _e12;
 }
 
-vec4 pack_ao(Gathered g, TexelSurface surface) {
+vec4 pack_ao(Gathered g, float view_z) {
     return vec4(g.bleed, g.occlusion);
 }
 
 vec4 sky_texel() {
     Gathered _e0 = nothing_gathered();
-    vec4 _e5 = pack_ao(_e0, TexelSurface(0.0, vec3(0.0)));
-    return _e5;
+    vec4 _e2 = pack_ao(_e0, 0.0);
+    return _e2;
 }
 
-TexelSurface texel_surface(ivec2 px_6) {
-    return TexelSurface(0.0, vec3(0.0));
+float texel_view_z(ivec2 px_6) {
+    return 0.0;
 }
 
 vec3 bounced(float visibility_1, ivec2 px_7) {

@@ -26,10 +26,6 @@ struct AoTap {
     Gathered ao;
     float weight;
 };
-struct TexelSurface {
-    float z;
-    vec3 n;
-};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint KERNEL_TAPS = 8u;
@@ -201,7 +197,7 @@ vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s_2, ivec2 t_1) {
     return vec3(0.0);
 }
 
-vec2 pack_ao(Gathered g, TexelSurface surface) {
+vec2 pack_ao(Gathered g, float view_z) {
     return vec2(g.occlusion, 1.0);
 }
 
@@ -219,8 +215,8 @@ AoTap load_ao_tap(ivec2 px_6) {
     return AoTap(Gathered(texel_2.x, vec3(0.0), vec3(0.0)), texel_2.y);
 }
 
-TexelSurface texel_surface(ivec2 px_7) {
-    return TexelSurface(0.0, vec3(0.0));
+float texel_view_z(ivec2 px_7) {
+    return 0.0;
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {

@@ -38,15 +38,6 @@ struct AoTap {
     int _end_pad_2;
 };
 
-struct TexelSurface {
-    float z;
-    int _pad1_0;
-    int _pad1_1;
-    int _pad1_2;
-    float3 n;
-    int _end_pad_0;
-};
-
 static const float NDC_Y_SIGN = 1.0;
 static const float ROWS_DOWN = 1.0;
 static const uint KERNEL_TAPS = 8u;
@@ -438,7 +429,7 @@ Gathered gather(int2 px_4, int2 size_8, float3 p_4, float3 n_5)
     return gathered_7;
 }
 
-float2 pack_ao(Gathered g, TexelSurface surface)
+float2 pack_ao(Gathered g, float view_z)
 {
     return float2(g.occlusion, 1.0);
 }
@@ -469,17 +460,9 @@ AoTap load_ao_tap(int2 px_6)
     return aotap;
 }
 
-TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
-    TexelSurface ret = (TexelSurface)0;
-    ret.z = arg0;
-    ret.n = arg1;
-    return ret;
-}
-
-TexelSurface texel_surface(int2 px_7)
+float texel_view_z(int2 px_7)
 {
-    const TexelSurface texelsurface = ConstructTexelSurface(0.0, (0.0).xxx);
-    return texelsurface;
+    return 0.0;
 }
 
 float3 light_factor(float3 visibility, float3 color)
@@ -512,8 +495,8 @@ float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e12 = load_normal(_e1);
     const Gathered _e13 = gather(_e1, _e2, _e11, _e12);
-    const float2 _e26 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent), ConstructTexelSurface(_e11.z, _e12));
-    return _e26;
+    const float2 _e25 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent), _e11.z);
+    return _e25;
 }
 
 float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
@@ -601,7 +584,7 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     float _e45 = occlusion_1;
     float _e46 = count_1;
     Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
-    const TexelSurface _e55 = texel_surface(_e1);
+    const float _e55 = texel_view_z(_e1);
     const float2 _e56 = pack_ao(mean, _e55);
     return _e56;
 }

@@ -24,10 +24,6 @@ struct Gathered {
     vec3 bleed;
     vec3 bent;
 };
-struct TexelSurface {
-    float z;
-    vec3 n;
-};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint KERNEL_TAPS = 16u;
@@ -368,18 +364,18 @@ Gathered gather(ivec2 px_4, ivec2 size_8, vec3 p_4, vec3 n_5) {
     return _e85;
 }
 
-float pack_ao(Gathered g, TexelSurface surface) {
+float pack_ao(Gathered g, float view_z) {
     return g.occlusion;
 }
 
 float sky_texel() {
     Gathered _e0 = nothing_gathered();
-    float _e5 = pack_ao(_e0, TexelSurface(0.0, vec3(0.0)));
-    return _e5;
+    float _e2 = pack_ao(_e0, 0.0);
+    return _e2;
 }
 
-TexelSurface texel_surface(ivec2 px_6) {
-    return TexelSurface(0.0, vec3(0.0));
+float texel_view_z(ivec2 px_6) {
+    return 0.0;
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {
@@ -404,8 +400,8 @@ void main() {
     vec3 _e11 = view_position((vec2(_e1) + vec2(0.5)), _e3, vec2(_e2));
     vec3 _e12 = load_normal(_e1);
     Gathered _e13 = gather(_e1, _e2, _e11, _e12);
-    float _e26 = pack_ao(Gathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, vec3(0.0)), _e13.bent), TexelSurface(_e11.z, _e12));
-    _fs2p_location0 = _e26;
+    float _e25 = pack_ao(Gathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, vec3(0.0)), _e13.bent), _e11.z);
+    _fs2p_location0 = _e25;
     return;
 }
 

@@ -24,10 +24,6 @@ struct Gathered {
     vec3 bleed;
     vec3 bent;
 };
-struct TexelSurface {
-    float z;
-    vec3 n;
-};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint KERNEL_TAPS = 16u;
@@ -370,7 +366,7 @@ Gathered gather(ivec2 px_4, ivec2 size_8, vec3 p_4, vec3 n_5) {
     return _e85;
 }
 
-float pack_ao(Gathered g, TexelSurface surface) {
+float pack_ao(Gathered g, float view_z) {
     return g.occlusion;
 }
 
@@ -381,12 +377,12 @@ Gathered load_ao(ivec2 px_5) {
 
 float sky_texel() {
     Gathered _e0 = nothing_gathered();
-    float _e5 = pack_ao(_e0, TexelSurface(0.0, vec3(0.0)));
-    return _e5;
+    float _e2 = pack_ao(_e0, 0.0);
+    return _e2;
 }
 
-TexelSurface texel_surface(ivec2 px_6) {
-    return TexelSurface(0.0, vec3(0.0));
+float texel_view_z(ivec2 px_6) {
+    return 0.0;
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {
@@ -497,7 +493,7 @@ void main() {
     Gathered _e94 = sum;
     float _e95 = weight;
     Gathered _e98 = scale_gathered(_e94, (1.0 / _e95));
-    TexelSurface _e99 = texel_surface(_e1);
+    float _e99 = texel_view_z(_e1);
     float _e100 = pack_ao(_e98, _e99);
     _fs2p_location0 = _e100;
     return;

@@ -28,10 +28,6 @@ struct Gathered {
     vec3 bleed;
     vec3 bent;
 };
-struct TexelSurface {
-    float z;
-    vec3 n;
-};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint KERNEL_TAPS = 16u;
@@ -222,18 +218,18 @@ vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s_2, ivec2 t_1) {
     return vec3(0.0);
 }
 
-float pack_ao(Gathered g, TexelSurface surface) {
+float pack_ao(Gathered g, float view_z) {
     return g.occlusion;
 }
 
 float sky_texel() {
     Gathered _e0 = nothing_gathered();
-    float _e5 = pack_ao(_e0, TexelSurface(0.0, vec3(0.0)));
-    return _e5;
+    float _e2 = pack_ao(_e0, 0.0);
+    return _e2;
 }
 
-TexelSurface texel_surface(ivec2 px_6) {
-    return TexelSurface(0.0, vec3(0.0));
+float texel_view_z(ivec2 px_6) {
+    return 0.0;
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {

@@ -30,15 +30,6 @@ struct Gathered {
     int _end_pad_0;
 };
 
-struct TexelSurface {
-    float z;
-    int _pad1_0;
-    int _pad1_1;
-    int _pad1_2;
-    float3 n;
-    int _end_pad_0;
-};
-
 static const float NDC_Y_SIGN = 1.0;
 static const float ROWS_DOWN = 1.0;
 static const uint KERNEL_TAPS = 16u;
@@ -449,7 +440,7 @@ Gathered gather(int2 px_4, int2 size_8, float3 p_4, float3 n_5)
     return gathered_7;
 }
 
-float pack_ao(Gathered g, TexelSurface surface)
+float pack_ao(Gathered g, float view_z)
 {
     return g.occlusion;
 }
@@ -461,24 +452,16 @@ Gathered load_ao(int2 px_5)
     return gathered_8;
 }
 
-TexelSurface ConstructTexelSurface(float arg0, float3 arg1) {
-    TexelSurface ret = (TexelSurface)0;
-    ret.z = arg0;
-    ret.n = arg1;
-    return ret;
-}
-
 float sky_texel()
 {
     const Gathered _e0 = nothing_gathered();
-    const float _e5 = pack_ao(_e0, ConstructTexelSurface(0.0, (0.0).xxx));
-    return _e5;
+    const float _e2 = pack_ao(_e0, 0.0);
+    return _e2;
 }
 
-TexelSurface texel_surface(int2 px_6)
+float texel_view_z(int2 px_6)
 {
-    const TexelSurface texelsurface = ConstructTexelSurface(0.0, (0.0).xxx);
-    return texelsurface;
+    return 0.0;
 }
 
 float3 light_factor(float3 visibility, float3 color)
@@ -511,8 +494,8 @@ float ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     const float3 _e11 = view_position((float2(_e1) + (0.5).xx), _e3, float2(_e2));
     const float3 _e12 = load_normal(_e1);
     const Gathered _e13 = gather(_e1, _e2, _e11, _e12);
-    const float _e26 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent), ConstructTexelSurface(_e11.z, _e12));
-    return _e26;
+    const float _e25 = pack_ao(ConstructGathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, (0.0).xxx), _e13.bent), _e11.z);
+    return _e25;
 }
 
 int naga_neg(int val) {
@@ -626,7 +609,7 @@ float blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     Gathered _e94 = sum;
     float _e95 = weight;
     const Gathered _e98 = scale_gathered(_e94, (1.0 / _e95));
-    const TexelSurface _e99 = texel_surface(_e1);
+    const float _e99 = texel_view_z(_e1);
     const float _e100 = pack_ao(_e98, _e99);
     return _e100;
 }

@@ -25,11 +25,6 @@ struct Gathered {
     bent: vec3<f32>,
 }
 
-struct TexelSurface {
-    z: f32,
-    n: vec3<f32>,
-}
-
 const NDC_Y_SIGN: f32 = 1f;
 const ROWS_DOWN: f32 = 1f;
 const KERNEL_TAPS: u32 = 16u;
@@ -375,7 +370,7 @@ fn gather(px_4: vec2<i32>, size_8: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) ->
     return _e85;
 }
 
-fn pack_ao(g: Gathered, surface: TexelSurface) -> f32 {
+fn pack_ao(g: Gathered, view_z: f32) -> f32 {
     return g.occlusion;
 }
 
@@ -386,12 +381,12 @@ fn load_ao(px_5: vec2<i32>) -> Gathered {
 
 fn sky_texel() -> f32 {
     let _e0 = nothing_gathered();
-    let _e5 = pack_ao(_e0, TexelSurface(0f, vec3(0f)));
-    return _e5;
+    let _e2 = pack_ao(_e0, 0f);
+    return _e2;
 }
 
-fn texel_surface(px_6: vec2<i32>) -> TexelSurface {
-    return TexelSurface(0f, vec3(0f));
+fn texel_view_z(px_6: vec2<i32>) -> f32 {
+    return 0f;
 }
 
 fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
@@ -421,8 +416,8 @@ fn ao(@builtin(position) frag_coord: vec4<f32>) -> @location(0) f32 {
     let _e11 = view_position((vec2<f32>(_e1) + vec2(0.5f)), _e3, vec2<f32>(_e2));
     let _e12 = load_normal(_e1);
     let _e13 = gather(_e1, _e2, _e11, _e12);
-    let _e26 = pack_ao(Gathered(clamp(_e13.occlusion, 0f, 1f), max(_e13.bleed, vec3(0f)), _e13.bent), TexelSurface(_e11.z, _e12));
-    return _e26;
+    let _e25 = pack_ao(Gathered(clamp(_e13.occlusion, 0f, 1f), max(_e13.bleed, vec3(0f)), _e13.bent), _e11.z);
+    return _e25;
 }
 
 @fragment 
@@ -521,7 +516,7 @@ fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) f32 {
     let _e94 = sum;
     let _e95 = weight;
     let _e98 = scale_gathered(_e94, (1f / _e95));
-    let _e99 = texel_surface(_e1);
+    let _e99 = texel_view_z(_e1);
     let _e100 = pack_ao(_e98, _e99);
     return _e100;
 }

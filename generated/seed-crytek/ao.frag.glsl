@@ -25,10 +25,6 @@ struct AoTap {
     Gathered ao;
     float weight;
 };
-struct TexelSurface {
-    float z;
-    vec3 n;
-};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint KERNEL_TAPS = 8u;
@@ -315,7 +311,7 @@ Gathered gather(ivec2 px_4, ivec2 size_7, vec3 p_4, vec3 n_5) {
     return _e49;
 }
 
-vec2 pack_ao(Gathered g, TexelSurface surface) {
+vec2 pack_ao(Gathered g, float view_z) {
     return vec2(g.occlusion, 1.0);
 }
 
@@ -323,8 +319,8 @@ vec2 sky_texel() {
     return vec2(0.0);
 }
 
-TexelSurface texel_surface(ivec2 px_7) {
-    return TexelSurface(0.0, vec3(0.0));
+float texel_view_z(ivec2 px_7) {
+    return 0.0;
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {
@@ -349,8 +345,8 @@ void main() {
     vec3 _e11 = view_position((vec2(_e1) + vec2(0.5)), _e3, vec2(_e2));
     vec3 _e12 = load_normal(_e1);
     Gathered _e13 = gather(_e1, _e2, _e11, _e12);
-    vec2 _e26 = pack_ao(Gathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, vec3(0.0)), _e13.bent), TexelSurface(_e11.z, _e12));
-    _fs2p_location0 = _e26;
+    vec2 _e25 = pack_ao(Gathered(clamp(_e13.occlusion, 0.0, 1.0), max(_e13.bleed, vec3(0.0)), _e13.bent), _e11.z);
+    _fs2p_location0 = _e25;
     return;
 }
 

@@ -34,10 +34,6 @@ struct Gathered {
     vec3 bleed;
     vec3 bent;
 };
-struct TexelSurface {
-    float z;
-    vec3 n;
-};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint AXIS_STEPS = 4u;
@@ -260,7 +256,7 @@ vec4 scene_point(vec2 pixel_5, ivec2 size_6, vec3 k_1, vec3 texel_centre, ivec2 
     return vec4(texel_centre, 1.0);
 }
 
-vec4 pack_ao(Gathered g, TexelSurface surface) {
+vec4 pack_ao(Gathered g, float view_z) {
     return vec4(g.bleed, g.occlusion);
 }
 
@@ -271,12 +267,12 @@ Gathered load_ao(ivec2 px_5) {
 
 vec4 sky_texel() {
     Gathered _e0 = nothing_gathered();
-    vec4 _e5 = pack_ao(_e0, TexelSurface(0.0, vec3(0.0)));
-    return _e5;
+    vec4 _e2 = pack_ao(_e0, 0.0);
+    return _e2;
 }
 
-TexelSurface texel_surface(ivec2 px_6) {
-    return TexelSurface(0.0, vec3(0.0));
+float texel_view_z(ivec2 px_6) {
+    return 0.0;
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {

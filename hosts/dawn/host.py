@@ -415,8 +415,7 @@ def write_outputs(out, r, images):
     textures = {t["name"]: t for t in r["textures"]}
 
     def occlusion(name):
-        # AO textures hold occlusion in r, or in a when they are rgba (bleed, bent normal, or a
-        # reduced texel's surface).
+        # AO textures hold occlusion in r, or in a when they are rgba (bleed or the bent normal).
         img = images[name]
         return img[..., 3] if textures[name]["format"] == "rgba32float" else img[..., 0]
 

@@ -90,16 +90,16 @@ pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
         AoTexel::Bleed => t("texel/bleed.wgsl", "bleed: OneBounce"),
         AoTexel::BentNormal => t("texel/bent_normal.wgsl", "ao: Horizon(bent_normals: true)"),
         AoTexel::OcclusionWithSkyFlag => t("texel/occlusion_sky_flag.wgsl", "bleed: Off with blur: Box4x4"),
-        AoTexel::OcclusionWithSurface => t("texel/occlusion_surface.wgsl", "bleed: Off at resolution: Half or Quarter"),
+        AoTexel::OcclusionWithViewZ => t("texel/occlusion_view_z.wgsl", "bleed: Off at resolution: Half or Quarter"),
         AoTexel::Occlusion => t("texel/occlusion.wgsl", "bleed: Off"),
     });
-    let with_surface = texel == AoTexel::OcclusionWithSurface;
+    let with_view_z = texel == AoTexel::OcclusionWithViewZ;
     // Texels without a sky flag tell a blur tap's sky by the depth.
-    if texel != AoTexel::OcclusionWithSkyFlag && !with_surface {
+    if texel != AoTexel::OcclusionWithSkyFlag && !with_view_z {
         files.push(t("texel/sky_by_depth.wgsl", "AO texels without a sky flag"));
     }
-    if !with_surface {
-        files.push(t("texel/no_surface.wgsl", "AO texels without their surface"));
+    if !with_view_z {
+        files.push(t("texel/no_view_z.wgsl", "AO texels without their view-space z"));
         if !v.resolution.is_full() {
             files.push(t(
                 "texel/upsample_reduced_normal.wgsl",

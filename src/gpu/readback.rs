@@ -153,8 +153,7 @@ pub(super) fn results(
 ) -> Result<Rendered> {
     let n = (w * h) as usize;
     // A variant without AO (`ao: Off`) has no AO texture: its occlusion reads back as 0. An rgba
-    // AO texture holds occlusion in a (rgb = bounce light, bent normal, or at reduced resolution
-    // the texel's surface).
+    // AO texture holds occlusion in a (rgb = bounce light or the bent normal), the others in r.
     let results = &layout.results;
     let rgba = match &results.ao {
         Some(ao) => layout.texture(ao)?.format == Format::Rgba32float,

@@ -44,8 +44,8 @@ pub struct Ao {
     pub bleed: Bleed,
     pub luminance: Luminance,
     /// Full: AO at the G-buffer's resolution. Half (Quarter): AO at half (a quarter of the)
-    /// width and height from a depth-aware downsample, brought back by a depth- and
-    /// normal-aware upsample pass.
+    /// width and height from a depth-aware downsample, brought back by a depth-aware upsample
+    /// pass.
     pub resolution: Resolution,
     /// Precision of the AO math (positions and sample deltas always stay f32).
     pub precision: Precision,
@@ -322,9 +322,9 @@ pub enum AoTexel {
     Occlusion,
     /// Occlusion and a geometry flag for the box blur, which then reads no depth (RG32Float).
     OcclusionWithSkyFlag,
-    /// At half and quarter resolution: occlusion and the texel's surface (view-space z, 0 for
-    /// sky, and normal), so that an upsample tap reads one texel, not two (RGBA32Float).
-    OcclusionWithSurface,
+    /// At half and quarter resolution: occlusion and the texel's view-space z (0 for sky), so
+    /// that an upsample tap reads one texel, not two (RG32Float).
+    OcclusionWithViewZ,
     /// One-bounce light and occlusion (RGBA32Float).
     Bleed,
     /// The bent normal and occlusion (RGBA32Float).
@@ -334,13 +334,13 @@ pub enum AoTexel {
 impl Ao {
     /// The AO textures' layout (Ao::conflict keeps bleed and bent normals apart). The sky flag
     /// costs 4 bytes a texel, so only the blur that reads it (Box4x4) gets it. At half and
-    /// quarter resolution occlusion alone travels with its surface: the upsample's four taps
-    /// then load 4 texels instead of 8 (its z doubles as the sky flag).
+    /// quarter resolution occlusion alone travels with its view-space z: the upsample's four
+    /// taps then load 4 texels instead of 8 (the z doubles as the sky flag).
     pub fn ao_texel(&self) -> AoTexel {
         match (self.bleed, self.method.bent_normals(), self.blur) {
             (Bleed::OneBounce, _, _) => AoTexel::Bleed,
             (Bleed::Off, true, _) => AoTexel::BentNormal,
-            (Bleed::Off, false, _) if !self.resolution.is_full() => AoTexel::OcclusionWithSurface,
+            (Bleed::Off, false, _) if !self.resolution.is_full() => AoTexel::OcclusionWithViewZ,
             (Bleed::Off, false, Blur::Box4x4) => AoTexel::OcclusionWithSkyFlag,
             (Bleed::Off, false, _) => AoTexel::Occlusion,
         }
@@ -352,7 +352,7 @@ impl Ao {
     /// count). Bleed and bent normals keep the one-pass blur.
     pub fn blur_by_rows(&self) -> bool {
         self.blur == Blur::Box4x4
-            && matches!(self.ao_texel(), AoTexel::OcclusionWithSkyFlag | AoTexel::OcclusionWithSurface)
+            && matches!(self.ao_texel(), AoTexel::OcclusionWithSkyFlag | AoTexel::OcclusionWithViewZ)
     }
 
     /// A method with every other stage off, at full resolution in f32.

@@ -26,5 +26,5 @@ fn blur(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {
         }
     }
     // count >= 1: the centre itself is in the image and not sky.
-    return pack_ao(scale_gathered(sum, 1.0 / count), texel_surface(px));
+    return pack_ao(scale_gathered(sum, 1.0 / count), texel_view_z(px));
 }

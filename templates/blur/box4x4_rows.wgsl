@@ -28,7 +28,7 @@ fn blur_rows(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec2<f32>
 fn blur(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {
     let px = pixel_of(frag_coord);
     let size = gbuffer_size();
-    // The centre's own AO texel says whether it is sky, and holds the surface it keeps.
+    // The centre's own AO texel says whether it is sky, and holds the view z it keeps.
     if load_ao_tap(px).weight == 0.0 {
         return sky_texel();
     }
@@ -43,5 +43,5 @@ fn blur(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {
     }
     // count >= 1: the centre itself is in the image and not sky.
     let mean = Gathered(occlusion * aofloat(1.0 / count), vec3<f32>(0.0), vec3<f32>(0.0));
-    return pack_ao(mean, texel_surface(px));
+    return pack_ao(mean, texel_view_z(px));
 }

@@ -13,5 +13,5 @@ fn ao(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {
     let g = gather(px, size, p, n);
     // Formulas with intensity > 1 can exceed 1; the clamp keeps AO a fraction.
     return pack_ao(Gathered(clamp(g.occlusion, aofloat(0.0), aofloat(1.0)), max(g.bleed, vec3<f32>(0.0)), g.bent),
-                   TexelSurface(p.z, n));
+                   p.z);
 }

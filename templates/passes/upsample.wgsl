@@ -1,12 +1,15 @@
 // Half or quarter resolution, last step: the reduced AO back at full resolution. Each pixel
-// blends its 4 nearest reduced texels with bilinear weights times depth and normal similarity, so
-// AO does not leak across silhouettes; with no similar neighbour it takes those nearest in depth.
+// blends its 4 nearest reduced texels with bilinear weights times depth similarity, so AO does
+// not leak across silhouettes; with no similar neighbour it takes those nearest in depth. No
+// normal weight: a dot(n, n_reduced)^8 factor moved RMSE by 0.7% or less on the bench's nine
+// scene-radius conditions (better on some, worse on others) and cost a fifth of this pass on
+// lavapipe (the pixel's normal load and an octahedral decode per tap); where normals part and
+// depths agree (a crease), the AO on both sides is continuous anyway.
 
-// What a reduced texel says (texel/occlusion_surface.wgsl, or texel/upsample_reduced_normal.wgsl
-// from the reduced normal texture): its view-space z (0 for sky), unit view-space normal and AO.
+// What a reduced texel says (texel/occlusion_view_z.wgsl, or texel/upsample_reduced_normal.wgsl
+// from the reduced normal texture): its view-space z (0 for sky) and AO.
 struct UpsampleSource {
     z: f32,
-    n: vec3<f32>,
     ao: Gathered,
 }
 
@@ -27,11 +30,9 @@ struct UpsampleTap {
     w: f32,
 }
 
-// The reduced texel at base + o (clamped to the reduced size) for a pixel at view-space z with
-// normal n; f is the pixel's position between the texel centres.
-fn upsample_tap(
-    base: vec2<i32>, o: vec2<i32>, reduced_size: vec2<i32>, f: vec2<f32>, z: f32, n: vec3<f32>,
-) -> UpsampleTap {
+// The reduced texel at base + o (clamped to the reduced size) for a pixel at view-space z; f is
+// the pixel's position between the texel centres.
+fn upsample_tap(base: vec2<i32>, o: vec2<i32>, reduced_size: vec2<i32>, f: vec2<f32>, z: f32) -> UpsampleTap {
     let h = clamp(base + o, vec2<i32>(0), reduced_size - 1);
     let source = upsample_source(h);
     let bilinear = mix(1.0 - f.x, f.x, f32(o.x)) * mix(1.0 - f.y, f.y, f32(o.y));
@@ -40,13 +41,7 @@ fn upsample_tap(
     }
     let dz = abs(source.z - z) / max(abs(z), 1e-30);
     let w_depth = max(0.0, 1.0 - dz / UPSAMPLE_DEPTH_TOLERANCE);
-    // dot(n_reduced, n)^8 (half the weight at 23 degrees) by three squarings: pow() is an exp2
-    // and a log2 per tap, a tenth of this pass on lavapipe.
-    let c = clamp(dot(source.n, n), 0.0, 1.0);
-    let c2 = c * c;
-    let c4 = c2 * c2;
-    let w_normal = c4 * c4;
-    return UpsampleTap(dz, bilinear, source.ao, bilinear * w_depth * w_normal);
+    return UpsampleTap(dz, bilinear, source.ao, bilinear * w_depth);
 }
 
 // A tap's weight in the fallback: by its bilinear weight, fading out over the depth tolerance
@@ -65,31 +60,35 @@ fn upsample(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {
         return sky_texel();
     }
     let z = view_position(vec2<f32>(px) + 0.5, depth, vec2<f32>(size)).z;
-    let n = load_normal(px);
     // Reduced texel h has its centre at full-resolution pixel coordinate DOWNSAMPLE * (h + 0.5).
     let at = (vec2<f32>(px) + 0.5) / f32(DOWNSAMPLE) - 0.5;
     let base = vec2<i32>(floor(at));
     let f = at - floor(at);
     let reduced_size = vec2<i32>(textureDimensions(ao_tex));
-    let t0 = upsample_tap(base, vec2<i32>(0, 0), reduced_size, f, z, n);
-    let t1 = upsample_tap(base, vec2<i32>(1, 0), reduced_size, f, z, n);
-    let t2 = upsample_tap(base, vec2<i32>(0, 1), reduced_size, f, z, n);
-    let t3 = upsample_tap(base, vec2<i32>(1, 1), reduced_size, f, z, n);
+    let t0 = upsample_tap(base, vec2<i32>(0, 0), reduced_size, f, z);
+    let t1 = upsample_tap(base, vec2<i32>(1, 0), reduced_size, f, z);
+    let t2 = upsample_tap(base, vec2<i32>(0, 1), reduced_size, f, z);
+    let t3 = upsample_tap(base, vec2<i32>(1, 1), reduced_size, f, z);
     let dz_min = min(min(t0.dz, t1.dz), min(t2.dz, t3.dz));
     // All four reduced texels are sky: this pixel has no neighbour to borrow from.
     if !(dz_min < 3.4e38) {
-        return pack_ao(nothing_gathered(), TexelSurface(z, n));
+        return pack_ao(nothing_gathered(), z);
     }
-    let weight = t0.w + t1.w + t2.w + t3.w;
-    let sum = add_gathered(add_gathered(scale_gathered(t0.ao, t0.w), scale_gathered(t1.ao, t1.w)),
-                           add_gathered(scale_gathered(t2.ao, t2.w), scale_gathered(t3.ao, t3.w)));
     let k0 = fallback_weight(t0, dz_min);
     let k1 = fallback_weight(t1, dz_min);
     let k2 = fallback_weight(t2, dz_min);
     let k3 = fallback_weight(t3, dz_min);
-    let fallback = add_gathered(add_gathered(scale_gathered(t0.ao, k0), scale_gathered(t1.ao, k1)),
-                                add_gathered(scale_gathered(t2.ao, k2), scale_gathered(t3.ao, k3)));
+    // The fallback's UPSAMPLE_FALLBACK_WEIGHT shared out over the taps' own weights: one weighted
+    // mean, its numerator and denominator summed alike.
     let share = UPSAMPLE_FALLBACK_WEIGHT / (k0 + k1 + k2 + k3);
-    return pack_ao(scale_gathered(add_gathered(sum, scale_gathered(fallback, share)),
-                                  1.0 / (weight + UPSAMPLE_FALLBACK_WEIGHT)), TexelSurface(z, n));
+    let w0 = t0.w + share * k0;
+    let w1 = t1.w + share * k1;
+    let w2 = t2.w + share * k2;
+    let w3 = t3.w + share * k3;
+    let sum = add_gathered(add_gathered(scale_gathered(t0.ao, w0), scale_gathered(t1.ao, w1)),
+                           add_gathered(scale_gathered(t2.ao, w2), scale_gathered(t3.ao, w3)));
+    let mean = scale_gathered(sum, 1.0 / ((w0 + w1) + (w2 + w3)));
+    // A mean of fractions is a fraction: the clamp only takes off the rounding of the reciprocal
+    // (1.0000001 where all four taps are 1).
+    return pack_ao(Gathered(clamp(mean.occlusion, aofloat(0.0), aofloat(1.0)), mean.bleed, mean.bent), z);
 }

@@ -3,7 +3,7 @@
 // normalises the mean again.
 alias AoTexel = vec4<f32>;
 
-fn pack_ao(g: Gathered, surface: TexelSurface) -> AoTexel {
+fn pack_ao(g: Gathered, view_z: f32) -> AoTexel {
     let len = length(g.bent);
     let bent = select(vec3<f32>(0.0), g.bent / len, len > 1e-20);
     return vec4<f32>(bent, ao_f32(g.occlusion));

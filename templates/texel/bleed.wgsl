@@ -1,7 +1,7 @@
 // With bleed the AO textures are RGBA32Float: rgb = one-bounce light, a = occlusion.
 alias AoTexel = vec4<f32>;
 
-fn pack_ao(g: Gathered, surface: TexelSurface) -> AoTexel {
+fn pack_ao(g: Gathered, view_z: f32) -> AoTexel {
     return vec4<f32>(g.bleed, ao_f32(g.occlusion));
 }
 

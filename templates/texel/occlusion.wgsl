@@ -2,7 +2,7 @@
 // (texel/occlusion_sky_flag.wgsl) follows.
 alias AoTexel = f32;
 
-fn pack_ao(g: Gathered, surface: TexelSurface) -> AoTexel {
+fn pack_ao(g: Gathered, view_z: f32) -> AoTexel {
     return ao_f32(g.occlusion);
 }
 

@@ -3,7 +3,7 @@
 // without loading the depth.
 alias AoTexel = vec2<f32>;
 
-fn pack_ao(g: Gathered, surface: TexelSurface) -> AoTexel {
+fn pack_ao(g: Gathered, view_z: f32) -> AoTexel {
     return vec2<f32>(ao_f32(g.occlusion), 1.0);
 }
 

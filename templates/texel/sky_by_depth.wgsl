@@ -1,7 +1,7 @@
 // For AO texels without a sky flag (texel/occlusion.wgsl, bleed.wgsl, bent_normal.wgsl): sky is
 // written as nothing gathered, and a blur tap tells sky by the depth.
 fn sky_texel() -> AoTexel {
-    return pack_ao(nothing_gathered(), TexelSurface(0.0, vec3<f32>(0.0)));
+    return pack_ao(nothing_gathered(), 0.0);
 }
 
 // A blur tap: its AO (zero for sky) and its weight, 1 for geometry and 0 for sky.

@@ -189,10 +189,10 @@ namespace Ssaogen
                 // Every pass's target at its size (w x h, or half or a quarter of it rounded up) and format.
                 TextureHandle depth_half = CreateTarget(renderGraph, "depth_half", (w + 1) / 2, (h + 1) / 2, GraphicsFormat.R32G32_SFloat);
                 TextureHandle normal_half = CreateTarget(renderGraph, "normal_half", (w + 1) / 2, (h + 1) / 2, GraphicsFormat.R32G32B32A32_SFloat);
-                TextureHandle ao_raw = CreateTarget(renderGraph, "ao_raw", (w + 1) / 2, (h + 1) / 2, GraphicsFormat.R32G32B32A32_SFloat);
+                TextureHandle ao_raw = CreateTarget(renderGraph, "ao_raw", (w + 1) / 2, (h + 1) / 2, GraphicsFormat.R32G32_SFloat);
                 TextureHandle ao_rows = CreateTarget(renderGraph, "ao_rows", (w + 1) / 2, (h + 1) / 2, GraphicsFormat.R32G32_SFloat);
-                TextureHandle ao_blurred = CreateTarget(renderGraph, "ao_blurred", (w + 1) / 2, (h + 1) / 2, GraphicsFormat.R32G32B32A32_SFloat);
-                TextureHandle ao_full = CreateTarget(renderGraph, "ao_full", w, h, GraphicsFormat.R32G32B32A32_SFloat);
+                TextureHandle ao_blurred = CreateTarget(renderGraph, "ao_blurred", (w + 1) / 2, (h + 1) / 2, GraphicsFormat.R32G32_SFloat);
+                TextureHandle ao_full = CreateTarget(renderGraph, "ao_full", w, h, GraphicsFormat.R32G32_SFloat);
                 TextureHandle final = CreateTarget(renderGraph, "final", w, h, GraphicsFormat.R32G32B32A32_SFloat);
 
                 // The passes in order: Pass index in the .shader, its target, what it reads.
@@ -201,7 +201,7 @@ namespace Ssaogen
                 AddPass(renderGraph, 2, "ao", ao_raw, new int[] { Ids._SsaoDepthHalf, Ids._SsaoNormalHalf }, new TextureHandle[] { depth_half, normal_half }, frame, false);
                 AddPass(renderGraph, 3, "blur_rows", ao_rows, new int[] { Ids._SsaoDepthHalf, Ids._AOTex }, new TextureHandle[] { depth_half, ao_raw }, frame, false);
                 AddPass(renderGraph, 4, "blur", ao_blurred, new int[] { Ids._SsaoDepthHalf, Ids._AOTex, Ids._AoRowsTex }, new TextureHandle[] { depth_half, ao_raw, ao_rows }, frame, false);
-                AddPass(renderGraph, 5, "upsample", ao_full, new int[] { Ids._CameraDepthTexture, Ids._CameraNormalsTexture, Ids._AOTex }, new TextureHandle[] { depth, normal, ao_blurred }, frame, false);
+                AddPass(renderGraph, 5, "upsample", ao_full, new int[] { Ids._CameraDepthTexture, Ids._AOTex }, new TextureHandle[] { depth, ao_blurred }, frame, false);
                 AddPass(renderGraph, 6, "composite", final, new int[] { Ids._MainTex, Ids._AOTex }, new TextureHandle[] { color, ao_full }, frame, false);
 
                 // The composited color replaces the camera color for the rest of the frame.

@@ -86,10 +86,10 @@ void FGtaoHighHalfViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Gr
     FRDGTextureRef depth_half = CreateTarget(GraphBuilder, TEXT("ssaogen.depth_half"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_G32R32F);
     FRDGTextureRef normal_half = CreateTarget(GraphBuilder, TEXT("ssaogen.normal_half"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_A32B32G32R32F);
     FRDGTextureRef planes = CreateTarget(GraphBuilder, TEXT("ssaogen.planes"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_A32B32G32R32F);
-    FRDGTextureRef ao_raw = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_raw"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_A32B32G32R32F);
+    FRDGTextureRef ao_raw = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_raw"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_G32R32F);
     FRDGTextureRef ao_rows = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_rows"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_G32R32F);
-    FRDGTextureRef ao_blurred = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_blurred"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_A32B32G32R32F);
-    FRDGTextureRef ao_full = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_full"), FIntPoint(W, H), PF_A32B32G32R32F);
+    FRDGTextureRef ao_blurred = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_blurred"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_G32R32F);
+    FRDGTextureRef ao_full = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_full"), FIntPoint(W, H), PF_G32R32F);
     FRDGTextureRef final = CreateTarget(GraphBuilder, TEXT("ssaogen.final"), FIntPoint(W, H), PF_A32B32G32R32F);
 
     // The passes in order, each binding what reflection.json says it reads.
@@ -142,7 +142,6 @@ void FGtaoHighHalfViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Gr
     {
         auto* P = NewParameters<FGtaoHighHalfUpsamplePS>(GraphBuilder, Frame, ao_full);
         P->depth_tex = depth;
-        P->normal_tex = normal;
         P->ao_tex = ao_blurred;
         AddSsaoPass<FGtaoHighHalfUpsamplePS>(GraphBuilder, ShaderMap, TEXT("ssaogen.upsample"), P, ao_full);
     }

@@ -112,7 +112,7 @@ public:
     }
 };
 
-// Pass `ao`: writes ao_raw (PF_A32B32G32R32F, ceil(w / 2) x ceil(h / 2)).
+// Pass `ao`: writes ao_raw (PF_G32R32F, ceil(w / 2) x ceil(h / 2)).
 class FGtaoHighHalfAOPS : public FGlobalShader
 {
 public:
@@ -165,7 +165,7 @@ public:
     }
 };
 
-// Pass `blur`: writes ao_blurred (PF_A32B32G32R32F, ceil(w / 2) x ceil(h / 2)).
+// Pass `blur`: writes ao_blurred (PF_G32R32F, ceil(w / 2) x ceil(h / 2)).
 class FGtaoHighHalfBlurPS : public FGlobalShader
 {
 public:
@@ -192,7 +192,7 @@ public:
     }
 };
 
-// Pass `upsample`: writes ao_full (PF_A32B32G32R32F, w x h).
+// Pass `upsample`: writes ao_full (PF_G32R32F, w x h).
 class FGtaoHighHalfUpsamplePS : public FGlobalShader
 {
 public:
@@ -208,7 +208,6 @@ public:
         SHADER_PARAMETER(float, sample_distribution_power)
         SHADER_PARAMETER(float, final_value_power)
         SHADER_PARAMETER_RDG_TEXTURE(Texture2D, depth_tex) // depth
-        SHADER_PARAMETER_RDG_TEXTURE(Texture2D, normal_tex) // normal
         SHADER_PARAMETER_RDG_TEXTURE(Texture2D, ao_tex) // ao_blurred
         RENDER_TARGET_BINDING_SLOTS()
     END_SHADER_PARAMETER_STRUCT()

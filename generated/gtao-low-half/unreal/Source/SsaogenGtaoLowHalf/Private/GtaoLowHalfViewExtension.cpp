@@ -85,10 +85,10 @@ void FGtaoLowHalfViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Gra
     // Every pass's target at its size (W x H, or half or a quarter of it rounded up) and format.
     FRDGTextureRef depth_half = CreateTarget(GraphBuilder, TEXT("ssaogen.depth_half"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_G32R32F);
     FRDGTextureRef normal_half = CreateTarget(GraphBuilder, TEXT("ssaogen.normal_half"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_A32B32G32R32F);
-    FRDGTextureRef ao_raw = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_raw"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_A32B32G32R32F);
+    FRDGTextureRef ao_raw = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_raw"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_G32R32F);
     FRDGTextureRef ao_rows = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_rows"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_G32R32F);
-    FRDGTextureRef ao_blurred = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_blurred"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_A32B32G32R32F);
-    FRDGTextureRef ao_full = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_full"), FIntPoint(W, H), PF_A32B32G32R32F);
+    FRDGTextureRef ao_blurred = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_blurred"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_G32R32F);
+    FRDGTextureRef ao_full = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_full"), FIntPoint(W, H), PF_G32R32F);
     FRDGTextureRef final = CreateTarget(GraphBuilder, TEXT("ssaogen.final"), FIntPoint(W, H), PF_A32B32G32R32F);
 
     // The passes in order, each binding what reflection.json says it reads.
@@ -133,7 +133,6 @@ void FGtaoLowHalfViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Gra
     {
         auto* P = NewParameters<FGtaoLowHalfUpsamplePS>(GraphBuilder, Frame, ao_full);
         P->depth_tex = depth;
-        P->normal_tex = normal;
         P->ao_tex = ao_blurred;
         AddSsaoPass<FGtaoLowHalfUpsamplePS>(GraphBuilder, ShaderMap, TEXT("ssaogen.upsample"), P, ao_full);
     }
