@@ -308,7 +308,8 @@ impl PassGraph {
                     Format::Rg32float,
                     ao_size,
                     "the box blur's first half: r = occlusion summed over the row's 4 texels at offsets -2..1 that \
-                     have geometry and lie in the image, g = how many they are",
+                     have geometry and lie in the image, g = how many they are, negative when the row's own texel (offset 0) \
+                     is sky (the column pass reads its centre's sky flag there)",
                 ));
                 passes.push(pass("blur_rows", "ao_rows", binds.clone()));
                 binds.push((BIND_AO_ROWS, "ao_rows"));

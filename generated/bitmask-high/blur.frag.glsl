@@ -114,8 +114,6 @@ const float PIXEL_TOO_CLOSE = 1.3;
 
 layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
 
-layout(binding = 3) uniform sampler2D _group_0_binding_4_fs;
-
 layout(binding = 4) uniform sampler2D _group_0_binding_5_fs;
 
 layout(location = 0) out vec2 _fs2p_location0;
@@ -398,16 +396,6 @@ vec2 sky_texel() {
     return vec2(0.0);
 }
 
-Gathered load_ao(ivec2 px_7) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_7, 0);
-    return Gathered(_e3.x, vec3(0.0), vec3(0.0));
-}
-
-AoTap load_ao_tap(ivec2 px_8) {
-    vec4 texel_2 = texelFetch(_group_0_binding_4_fs, px_8, 0);
-    return AoTap(Gathered(texel_2.x, vec3(0.0), vec3(0.0)), texel_2.y);
-}
-
 float texel_view_z(ivec2 px_9) {
     return 0.0;
 }
@@ -420,49 +408,32 @@ vec3 bounced(float visibility_1, ivec2 px_10) {
     return vec3(visibility_1);
 }
 
+vec2 column_tap(ivec2 px_11, int dy, ivec2 size_10) {
+    ivec2 t_3 = (px_11 + ivec2(0, dy));
+    vec4 row = texelFetch(_group_0_binding_5_fs, min(max(t_3, ivec2(0)), (size_10 - ivec2(1))), 0);
+    bool _e19 = in_image(t_3, size_10);
+    return (vec2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+}
+
 void main() {
     vec4 frag_coord_2 = gl_FragCoord;
-    float occlusion_1 = 0.0;
-    float count_1 = 0.0;
-    int y = -2;
     ivec2 _e1 = pixel_of(frag_coord_2);
     ivec2 _e2 = gbuffer_size();
-    AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        vec2 _e7 = sky_texel();
-        _fs2p_location0 = _e7;
+    vec4 centre_1 = texelFetch(_group_0_binding_5_fs, _e1, 0);
+    if (!((centre_1.y > 0.0))) {
+        vec2 _e10 = sky_texel();
+        _fs2p_location0 = _e10;
         return;
     }
-    bool loop_init = true;
-    while(true) {
-        if (!loop_init) {
-            int _e43 = y;
-            y = (_e43 + 1);
-        }
-        loop_init = false;
-        int _e14 = y;
-        if ((_e14 < 2)) {
-        } else {
-            break;
-        }
-        {
-            int _e17 = y;
-            ivec2 t_3 = (_e1 + ivec2(0, _e17));
-            bool _e21 = in_image(t_3, _e2);
-            float inside = (_e21 ? 1.0 : 0.0);
-            vec4 row = texelFetch(_group_0_binding_5_fs, min(max(t_3, ivec2(0)), (_e2 - ivec2(1))), 0);
-            float _e34 = occlusion_1;
-            occlusion_1 = (_e34 + (row.x * inside));
-            float _e38 = count_1;
-            count_1 = (_e38 + (row.y * inside));
-        }
-    }
-    float _e45 = occlusion_1;
-    float _e46 = count_1;
-    Gathered mean = Gathered((_e45 * (1.0 / _e46)), vec3(0.0), vec3(0.0));
-    float _e55 = texel_view_z(_e1);
-    vec2 _e56 = pack_ao(mean, _e55);
-    _fs2p_location0 = _e56;
+    vec2 _e12 = column_tap(_e1, -2, _e2);
+    vec2 _e14 = column_tap(_e1, -1, _e2);
+    vec2 _e16 = column_tap(_e1, 1, _e2);
+    float occlusion_1 = (((_e12.x + _e14.x) + centre_1.x) + _e16.x);
+    float count_1 = (((_e12.y + _e14.y) + centre_1.y) + _e16.y);
+    Gathered mean = Gathered((occlusion_1 * (1.0 / count_1)), vec3(0.0), vec3(0.0));
+    float _e39 = texel_view_z(_e1);
+    vec2 _e40 = pack_ao(mean, _e39);
+    _fs2p_location0 = _e40;
     return;
 }
 

@@ -345,36 +345,42 @@ void main() {
     vec4 frag_coord_1 = gl_FragCoord;
     float occlusion = 0.0;
     float count = 0.0;
+    float centre = 0.0;
     int x = -2;
     ivec2 _e1 = pixel_of(frag_coord_1);
     ivec2 _e2 = gbuffer_size();
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            int _e37 = x;
-            x = (_e37 + 1);
+            int _e45 = x;
+            x = (_e45 + 1);
         }
         loop_init = false;
-        int _e9 = x;
-        if ((_e9 < 2)) {
+        int _e11 = x;
+        if ((_e11 < 2)) {
         } else {
             break;
         }
         {
-            int _e12 = x;
-            ivec2 t_2 = (_e1 + ivec2(_e12, 0));
-            bool _e16 = in_image(t_2, _e2);
-            float inside = (_e16 ? 1.0 : 0.0);
-            AoTap _e26 = load_ao_tap(min(max(t_2, ivec2(0)), (_e2 - ivec2(1))));
-            float _e27 = occlusion;
-            occlusion = (_e27 + (_e26.ao.occlusion * inside));
-            float _e32 = count;
-            count = (_e32 + (_e26.weight * inside));
+            int _e14 = x;
+            ivec2 t_2 = (_e1 + ivec2(_e14, 0));
+            bool _e18 = in_image(t_2, _e2);
+            float inside = (_e18 ? 1.0 : 0.0);
+            AoTap _e28 = load_ao_tap(min(max(t_2, ivec2(0)), (_e2 - ivec2(1))));
+            float _e29 = occlusion;
+            occlusion = (_e29 + (_e28.ao.occlusion * inside));
+            float _e34 = count;
+            count = (_e34 + (_e28.weight * inside));
+            float _e38 = centre;
+            int _e40 = x;
+            centre = ((_e40 == 0) ? _e28.weight : _e38);
         }
     }
-    float _e39 = occlusion;
-    float _e40 = count;
-    _fs2p_location0 = vec2(_e39, _e40);
+    float _e47 = occlusion;
+    float _e48 = count;
+    float _e50 = count;
+    float _e51 = centre;
+    _fs2p_location0 = vec2(_e47, ((_e51 > 0.0) ? _e50 : -(_e48)));
     return;
 }
 

@@ -346,8 +346,8 @@ void main() {
     ivec2 _e1 = pixel_of(frag_coord_3);
     vec4 color_1 = texelFetch(_group_0_binding_3_fs, _e1, 0);
     Gathered _e5 = load_ao(_e1);
-    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
-    vec3 _e12 = bounced((1.0 - occlusion_2), _e1);
+    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
+    vec3 _e12 = bounced((1.0 - occlusion_1), _e1);
     vec3 _e14 = light_factor(_e12, color_1.xyz);
     _fs2p_location0 = vec4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
     return;

@@ -380,6 +380,13 @@ fn bounced(visibility_1: f32, px_8: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
+fn column_tap(px_9: vec2<i32>, dy: i32, size_8: vec2<i32>) -> vec2<f32> {
+    let t_3 = (px_9 + vec2<i32>(0i, dy));
+    let row = textureLoad(ao_rows_tex, clamp(t_3, vec2(0i), (size_8 - vec2(1i))), 0i);
+    let _e19 = in_image(t_3, size_8);
+    return (vec2<f32>(row.x, abs(row.y)) * select(0f, 1f, _e19));
+}
+
 @vertex 
 fn fullscreen(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
     let corner = vec2<f32>(f32(((index << 1u) & 2u)), f32((index & 2u)));
@@ -407,78 +414,61 @@ fn ao(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec2<f32> {
 fn blur_rows(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec2<f32> {
     var occlusion: f32 = 0f;
     var count: f32 = 0f;
+    var centre: f32 = 0f;
     var x: i32 = -2i;
 
     let _e1 = pixel_of(frag_coord_1);
     let _e2 = gbuffer_size();
     loop {
-        let _e9 = x;
-        if (_e9 < 2i) {
+        let _e11 = x;
+        if (_e11 < 2i) {
         } else {
             break;
         }
         {
-            let _e12 = x;
-            let t_3 = (_e1 + vec2<i32>(_e12, 0i));
-            let _e16 = in_image(t_3, _e2);
-            let inside = select(0f, 1f, _e16);
-            let _e26 = load_ao_tap(clamp(t_3, vec2(0i), (_e2 - vec2(1i))));
-            let _e27 = occlusion;
-            occlusion = (_e27 + (_e26.ao.occlusion * inside));
-            let _e32 = count;
-            count = (_e32 + (_e26.weight * inside));
+            let _e14 = x;
+            let t_4 = (_e1 + vec2<i32>(_e14, 0i));
+            let _e18 = in_image(t_4, _e2);
+            let inside = select(0f, 1f, _e18);
+            let _e28 = load_ao_tap(clamp(t_4, vec2(0i), (_e2 - vec2(1i))));
+            let _e29 = occlusion;
+            occlusion = (_e29 + (_e28.ao.occlusion * inside));
+            let _e34 = count;
+            count = (_e34 + (_e28.weight * inside));
+            let _e38 = centre;
+            let _e40 = x;
+            centre = select(_e38, _e28.weight, (_e40 == 0i));
         }
         continuing {
-            let _e37 = x;
-            x = (_e37 + 1i);
+            let _e45 = x;
+            x = (_e45 + 1i);
         }
     }
-    let _e39 = occlusion;
-    let _e40 = count;
-    return vec2<f32>(_e39, _e40);
+    let _e47 = occlusion;
+    let _e48 = count;
+    let _e50 = count;
+    let _e51 = centre;
+    return vec2<f32>(_e47, select(-(_e48), _e50, (_e51 > 0f)));
 }
 
 @fragment 
 fn blur(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec2<f32> {
-    var occlusion_1: f32 = 0f;
-    var count_1: f32 = 0f;
-    var y: i32 = -2i;
-
     let _e1 = pixel_of(frag_coord_2);
     let _e2 = gbuffer_size();
-    let _e3 = load_ao_tap(_e1);
-    if (_e3.weight == 0f) {
-        let _e7 = sky_texel();
-        return _e7;
+    let centre_1 = textureLoad(ao_rows_tex, _e1, 0i);
+    if !((centre_1.y > 0f)) {
+        let _e10 = sky_texel();
+        return _e10;
     }
-    loop {
-        let _e14 = y;
-        if (_e14 < 2i) {
-        } else {
-            break;
-        }
-        {
-            let _e17 = y;
-            let t_4 = (_e1 + vec2<i32>(0i, _e17));
-            let _e21 = in_image(t_4, _e2);
-            let inside_1 = select(0f, 1f, _e21);
-            let row = textureLoad(ao_rows_tex, clamp(t_4, vec2(0i), (_e2 - vec2(1i))), 0i);
-            let _e34 = occlusion_1;
-            occlusion_1 = (_e34 + (row.x * inside_1));
-            let _e38 = count_1;
-            count_1 = (_e38 + (row.y * inside_1));
-        }
-        continuing {
-            let _e43 = y;
-            y = (_e43 + 1i);
-        }
-    }
-    let _e45 = occlusion_1;
-    let _e46 = count_1;
-    let mean = Gathered((_e45 * (1f / _e46)), vec3(0f), vec3(0f));
-    let _e55 = texel_view_z(_e1);
-    let _e56 = pack_ao(mean, _e55);
-    return _e56;
+    let _e12 = column_tap(_e1, -2i, _e2);
+    let _e14 = column_tap(_e1, -1i, _e2);
+    let _e16 = column_tap(_e1, 1i, _e2);
+    let occlusion_1 = (((_e12.x + _e14.x) + centre_1.x) + _e16.x);
+    let count_1 = (((_e12.y + _e14.y) + centre_1.y) + _e16.y);
+    let mean = Gathered((occlusion_1 * (1f / count_1)), vec3(0f), vec3(0f));
+    let _e39 = texel_view_z(_e1);
+    let _e40 = pack_ao(mean, _e39);
+    return _e40;
 }
 
 @fragment 

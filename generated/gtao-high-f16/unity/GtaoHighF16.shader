@@ -731,15 +731,15 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
 SliceSetup slice_setup(int2 px_5, int2 size_8, float3 p_5, float3 n_5)
 {
     float2 sizef = float2(size_8);
-    float2 centre = (float2(px_5) + (0.5).xx);
-    const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
-    const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
+    float2 centre_1 = (float2(px_5) + (0.5).xx);
+    const float3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
+    const float3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
-    const float3 _e19 = view_position((centre + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e27 = view_position((centre + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e19 = view_position((centre_1 + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e27 = view_position((centre_1 + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ConstructViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e36 = view_position((centre_1 + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e44 = view_position((centre_1 + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ConstructViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = params.radius;
     float _e53 = params.radius_multiplier;
@@ -752,7 +752,7 @@ SliceSetup slice_setup(int2 px_5, int2 size_8, float3 p_5, float3 n_5)
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_5);
     const float _e79 = noise_jitter(px_5);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre_1, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -837,6 +837,14 @@ float3 bounced(float visibility_1, int2 px_10)
     return (visibility_1).xxx;
 }
 
+float2 column_tap(int2 px_11, int dy, int2 size_10)
+{
+    int2 t_2 = asint(asuint(px_11) + asuint(int2(int(0), dy)));
+    float4 row = _AoRowsTex.Load(int3(clamp(t_2, (int(0)).xx, asint(asuint(size_10) - asuint((int(1)).xx))), int(0)));
+    const bool _e19 = in_image(t_2, size_10);
+    return (float2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+}
+
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
 {
     float2 corner = float2(float(((index << 1u) & 2u)), float((index & 2u)));
@@ -866,6 +874,7 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     float4 frag_coord_1 = fragmentinput_blur_rows.frag_coord_6;
     half occlusion = 0.0h;
     float count = 0.0;
+    float centre = 0.0;
     int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_1);
@@ -876,79 +885,56 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            int _e38 = x;
-            x = asint(asuint(_e38) + asuint(int(1)));
+            int _e46 = x;
+            x = asint(asuint(_e46) + asuint(int(1)));
         }
         loop_init = false;
-        int _e9 = x;
-        if ((_e9 < int(2))) {
+        int _e11 = x;
+        if ((_e11 < int(2))) {
         } else {
             break;
         }
         {
-            int _e12 = x;
-            int2 t_2 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
-            const bool _e16 = in_image(t_2, _e2);
-            float inside = (_e16 ? 1.0 : 0.0);
-            const AoTap _e26 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-            half _e27 = occlusion;
-            occlusion = (_e27 + (_e26.ao.occlusion * half(inside)));
-            float _e33 = count;
-            count = (_e33 + (_e26.weight * inside));
+            int _e14 = x;
+            int2 t_3 = asint(asuint(_e1) + asuint(int2(_e14, int(0))));
+            const bool _e18 = in_image(t_3, _e2);
+            float inside = (_e18 ? 1.0 : 0.0);
+            const AoTap _e28 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            half _e29 = occlusion;
+            occlusion = (_e29 + (_e28.ao.occlusion * half(inside)));
+            float _e35 = count;
+            count = (_e35 + (_e28.weight * inside));
+            float _e39 = centre;
+            int _e41 = x;
+            centre = ((_e41 == int(0)) ? _e28.weight : _e39);
         }
     }
-    half _e40 = occlusion;
-    float _e42 = count;
-    return float2(float(_e40), _e42);
+    half _e48 = occlusion;
+    float _e50 = count;
+    float _e52 = count;
+    float _e53 = centre;
+    return float2(float(_e48), ((_e53 > 0.0) ? _e52 : -(_e50)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_2 = fragmentinput_blur.frag_coord_7;
-    half occlusion_1 = 0.0h;
-    float count_1 = 0.0;
-    int y = int(-2);
-
     const int2 _e1 = pixel_of(frag_coord_2);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
-        return _e7;
+    float4 centre_2 = _AoRowsTex.Load(int3(_e1, int(0)));
+    if (!((centre_2.y > 0.0))) {
+        const float2 _e10 = sky_texel();
+        return _e10;
     }
-    uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
-    bool loop_init_1 = true;
-    while(true) {
-        if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
-        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
-        if (!loop_init_1) {
-            int _e44 = y;
-            y = asint(asuint(_e44) + asuint(int(1)));
-        }
-        loop_init_1 = false;
-        int _e14 = y;
-        if ((_e14 < int(2))) {
-        } else {
-            break;
-        }
-        {
-            int _e17 = y;
-            int2 t_3 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
-            const bool _e21 = in_image(t_3, _e2);
-            float inside_1 = (_e21 ? 1.0 : 0.0);
-            float4 row = _AoRowsTex.Load(int3(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
-            half _e34 = occlusion_1;
-            occlusion_1 = (_e34 + half((row.x * inside_1)));
-            float _e39 = count_1;
-            count_1 = (_e39 + (row.y * inside_1));
-        }
-    }
-    half _e46 = occlusion_1;
-    float _e47 = count_1;
-    Gathered mean = ConstructGathered((_e46 * half((1.0 / _e47))), (0.0).xxx, (0.0).xxx);
-    const float _e57 = texel_view_z(_e1);
-    const float2 _e58 = pack_ao(mean, _e57);
-    return _e58;
+    const float2 _e12 = column_tap(_e1, int(-2), _e2);
+    const float2 _e14 = column_tap(_e1, int(-1), _e2);
+    const float2 _e16 = column_tap(_e1, int(1), _e2);
+    half occlusion_1 = (((half(_e12.x) + half(_e14.x)) + half(centre_2.x)) + half(_e16.x));
+    float count_1 = (((_e12.y + _e14.y) + centre_2.y) + _e16.y);
+    Gathered mean = ConstructGathered((occlusion_1 * half((1.0 / count_1))), (0.0).xxx, (0.0).xxx);
+    const float _e44 = texel_view_z(_e1);
+    const float2 _e45 = pack_ao(mean, _e44);
+    return _e45;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0

@@ -893,15 +893,15 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
 SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre = (float2(px_6) + (0.5).xx);
-    const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
-    const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
+    float2 centre_1 = (float2(px_6) + (0.5).xx);
+    const float3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
+    const float3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
-    const float3 _e19 = view_position((centre + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e27 = view_position((centre + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e19 = view_position((centre_1 + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e27 = view_position((centre_1 + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ConstructViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e36 = view_position((centre_1 + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e44 = view_position((centre_1 + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ConstructViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = params.radius;
     float _e53 = params.radius_multiplier;
@@ -914,7 +914,7 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre_1, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -1095,6 +1095,14 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
+float2 column_tap(int2 px_12, int dy, int2 size_11)
+{
+    int2 t_3 = asint(asuint(px_12) + asuint(int2(int(0), dy)));
+    float4 row = _AoRowsTex.Load(int3(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))), int(0)));
+    const bool _e19 = in_image(t_3, size_11);
+    return (float2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+}
+
 UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float arg3) {
     UpsampleTap ret = (UpsampleTap)0;
     ret.dz = arg0;
@@ -1146,10 +1154,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_11 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_11);
+    float2 size_12 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_12);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_11, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_12, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -1299,6 +1307,7 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     float4 frag_coord_4 = fragmentinput_blur_rows.frag_coord_13;
     float occlusion = 0.0;
     float count = 0.0;
+    float centre = 0.0;
     int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_4);
@@ -1309,79 +1318,56 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
         if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            int _e37 = x;
-            x = asint(asuint(_e37) + asuint(int(1)));
+            int _e45 = x;
+            x = asint(asuint(_e45) + asuint(int(1)));
         }
         loop_init_2 = false;
-        int _e9 = x;
-        if ((_e9 < int(2))) {
+        int _e11 = x;
+        if ((_e11 < int(2))) {
         } else {
             break;
         }
         {
-            int _e12 = x;
-            int2 t_3 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
-            const bool _e16 = in_image(t_3, _e2);
-            float inside = (_e16 ? 1.0 : 0.0);
-            const AoTap _e26 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-            float _e27 = occlusion;
-            occlusion = (_e27 + (_e26.ao.occlusion * inside));
-            float _e32 = count;
-            count = (_e32 + (_e26.weight * inside));
+            int _e14 = x;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e14, int(0))));
+            const bool _e18 = in_image(t_4, _e2);
+            float inside = (_e18 ? 1.0 : 0.0);
+            const AoTap _e28 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e29 = occlusion;
+            occlusion = (_e29 + (_e28.ao.occlusion * inside));
+            float _e34 = count;
+            count = (_e34 + (_e28.weight * inside));
+            float _e38 = centre;
+            int _e40 = x;
+            centre = ((_e40 == int(0)) ? _e28.weight : _e38);
         }
     }
-    float _e39 = occlusion;
-    float _e40 = count;
-    return float2(_e39, _e40);
+    float _e47 = occlusion;
+    float _e48 = count;
+    float _e50 = count;
+    float _e51 = centre;
+    return float2(_e47, ((_e51 > 0.0) ? _e50 : -(_e48)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_5 = fragmentinput_blur.frag_coord_14;
-    float occlusion_1 = 0.0;
-    float count_1 = 0.0;
-    int y = int(-2);
-
     const int2 _e1 = pixel_of(frag_coord_5);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
-        return _e7;
+    float4 centre_2 = _AoRowsTex.Load(int3(_e1, int(0)));
+    if (!((centre_2.y > 0.0))) {
+        const float2 _e10 = sky_texel();
+        return _e10;
     }
-    uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
-    bool loop_init_3 = true;
-    while(true) {
-        if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
-        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-        if (!loop_init_3) {
-            int _e43 = y;
-            y = asint(asuint(_e43) + asuint(int(1)));
-        }
-        loop_init_3 = false;
-        int _e14 = y;
-        if ((_e14 < int(2))) {
-        } else {
-            break;
-        }
-        {
-            int _e17 = y;
-            int2 t_4 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
-            const bool _e21 = in_image(t_4, _e2);
-            float inside_1 = (_e21 ? 1.0 : 0.0);
-            float4 row = _AoRowsTex.Load(int3(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
-            float _e34 = occlusion_1;
-            occlusion_1 = (_e34 + (row.x * inside_1));
-            float _e38 = count_1;
-            count_1 = (_e38 + (row.y * inside_1));
-        }
-    }
-    float _e45 = occlusion_1;
-    float _e46 = count_1;
-    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
-    const float _e55 = texel_view_z(_e1);
-    const float2 _e56 = pack_ao(mean, _e55);
-    return _e56;
+    const float2 _e12 = column_tap(_e1, int(-2), _e2);
+    const float2 _e14 = column_tap(_e1, int(-1), _e2);
+    const float2 _e16 = column_tap(_e1, int(1), _e2);
+    float occlusion_1 = (((_e12.x + _e14.x) + centre_2.x) + _e16.x);
+    float count_1 = (((_e12.y + _e14.y) + centre_2.y) + _e16.y);
+    Gathered mean = ConstructGathered((occlusion_1 * (1.0 / count_1)), (0.0).xxx, (0.0).xxx);
+    const float _e39 = texel_view_z(_e1);
+    const float2 _e40 = pack_ao(mean, _e39);
+    return _e40;
 }
 
 float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
@@ -2306,15 +2292,15 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
 SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre = (float2(px_6) + (0.5).xx);
-    const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
-    const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
+    float2 centre_1 = (float2(px_6) + (0.5).xx);
+    const float3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
+    const float3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
-    const float3 _e19 = view_position((centre + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e27 = view_position((centre + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e19 = view_position((centre_1 + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e27 = view_position((centre_1 + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ConstructViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e36 = view_position((centre_1 + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e44 = view_position((centre_1 + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ConstructViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = params.radius;
     float _e53 = params.radius_multiplier;
@@ -2327,7 +2313,7 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre_1, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -2508,6 +2494,14 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
+float2 column_tap(int2 px_12, int dy, int2 size_11)
+{
+    int2 t_3 = asint(asuint(px_12) + asuint(int2(int(0), dy)));
+    float4 row = _AoRowsTex.Load(int3(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))), int(0)));
+    const bool _e19 = in_image(t_3, size_11);
+    return (float2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+}
+
 UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float arg3) {
     UpsampleTap ret = (UpsampleTap)0;
     ret.dz = arg0;
@@ -2559,10 +2553,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_11 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_11);
+    float2 size_12 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_12);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_11, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_12, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -2712,6 +2706,7 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     float4 frag_coord_4 = fragmentinput_blur_rows.frag_coord_13;
     float occlusion = 0.0;
     float count = 0.0;
+    float centre = 0.0;
     int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_4);
@@ -2722,79 +2717,56 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
         if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            int _e37 = x;
-            x = asint(asuint(_e37) + asuint(int(1)));
+            int _e45 = x;
+            x = asint(asuint(_e45) + asuint(int(1)));
         }
         loop_init_2 = false;
-        int _e9 = x;
-        if ((_e9 < int(2))) {
+        int _e11 = x;
+        if ((_e11 < int(2))) {
         } else {
             break;
         }
         {
-            int _e12 = x;
-            int2 t_3 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
-            const bool _e16 = in_image(t_3, _e2);
-            float inside = (_e16 ? 1.0 : 0.0);
-            const AoTap _e26 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-            float _e27 = occlusion;
-            occlusion = (_e27 + (_e26.ao.occlusion * inside));
-            float _e32 = count;
-            count = (_e32 + (_e26.weight * inside));
+            int _e14 = x;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e14, int(0))));
+            const bool _e18 = in_image(t_4, _e2);
+            float inside = (_e18 ? 1.0 : 0.0);
+            const AoTap _e28 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e29 = occlusion;
+            occlusion = (_e29 + (_e28.ao.occlusion * inside));
+            float _e34 = count;
+            count = (_e34 + (_e28.weight * inside));
+            float _e38 = centre;
+            int _e40 = x;
+            centre = ((_e40 == int(0)) ? _e28.weight : _e38);
         }
     }
-    float _e39 = occlusion;
-    float _e40 = count;
-    return float2(_e39, _e40);
+    float _e47 = occlusion;
+    float _e48 = count;
+    float _e50 = count;
+    float _e51 = centre;
+    return float2(_e47, ((_e51 > 0.0) ? _e50 : -(_e48)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_5 = fragmentinput_blur.frag_coord_14;
-    float occlusion_1 = 0.0;
-    float count_1 = 0.0;
-    int y = int(-2);
-
     const int2 _e1 = pixel_of(frag_coord_5);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
-        return _e7;
+    float4 centre_2 = _AoRowsTex.Load(int3(_e1, int(0)));
+    if (!((centre_2.y > 0.0))) {
+        const float2 _e10 = sky_texel();
+        return _e10;
     }
-    uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
-    bool loop_init_3 = true;
-    while(true) {
-        if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
-        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-        if (!loop_init_3) {
-            int _e43 = y;
-            y = asint(asuint(_e43) + asuint(int(1)));
-        }
-        loop_init_3 = false;
-        int _e14 = y;
-        if ((_e14 < int(2))) {
-        } else {
-            break;
-        }
-        {
-            int _e17 = y;
-            int2 t_4 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
-            const bool _e21 = in_image(t_4, _e2);
-            float inside_1 = (_e21 ? 1.0 : 0.0);
-            float4 row = _AoRowsTex.Load(int3(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
-            float _e34 = occlusion_1;
-            occlusion_1 = (_e34 + (row.x * inside_1));
-            float _e38 = count_1;
-            count_1 = (_e38 + (row.y * inside_1));
-        }
-    }
-    float _e45 = occlusion_1;
-    float _e46 = count_1;
-    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
-    const float _e55 = texel_view_z(_e1);
-    const float2 _e56 = pack_ao(mean, _e55);
-    return _e56;
+    const float2 _e12 = column_tap(_e1, int(-2), _e2);
+    const float2 _e14 = column_tap(_e1, int(-1), _e2);
+    const float2 _e16 = column_tap(_e1, int(1), _e2);
+    float occlusion_1 = (((_e12.x + _e14.x) + centre_2.x) + _e16.x);
+    float count_1 = (((_e12.y + _e14.y) + centre_2.y) + _e16.y);
+    Gathered mean = ConstructGathered((occlusion_1 * (1.0 / count_1)), (0.0).xxx, (0.0).xxx);
+    const float _e39 = texel_view_z(_e1);
+    const float2 _e40 = pack_ao(mean, _e39);
+    return _e40;
 }
 
 float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
@@ -3720,15 +3692,15 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
 SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre = (float2(px_6) + (0.5).xx);
-    const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
-    const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
+    float2 centre_1 = (float2(px_6) + (0.5).xx);
+    const float3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
+    const float3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
-    const float3 _e19 = view_position((centre + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e27 = view_position((centre + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e19 = view_position((centre_1 + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e27 = view_position((centre_1 + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ConstructViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e36 = view_position((centre_1 + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e44 = view_position((centre_1 + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ConstructViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = params.radius;
     float _e53 = params.radius_multiplier;
@@ -3741,7 +3713,7 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre_1, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -3922,6 +3894,14 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
+float2 column_tap(int2 px_12, int dy, int2 size_11)
+{
+    int2 t_3 = asint(asuint(px_12) + asuint(int2(int(0), dy)));
+    float4 row = _AoRowsTex.Load(int3(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))), int(0)));
+    const bool _e19 = in_image(t_3, size_11);
+    return (float2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+}
+
 UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float arg3) {
     UpsampleTap ret = (UpsampleTap)0;
     ret.dz = arg0;
@@ -3973,10 +3953,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_11 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_11);
+    float2 size_12 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_12);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_11, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_12, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -4126,6 +4106,7 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     float4 frag_coord_4 = fragmentinput_blur_rows.frag_coord_13;
     float occlusion = 0.0;
     float count = 0.0;
+    float centre = 0.0;
     int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_4);
@@ -4136,79 +4117,56 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
         if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            int _e37 = x;
-            x = asint(asuint(_e37) + asuint(int(1)));
+            int _e45 = x;
+            x = asint(asuint(_e45) + asuint(int(1)));
         }
         loop_init_2 = false;
-        int _e9 = x;
-        if ((_e9 < int(2))) {
+        int _e11 = x;
+        if ((_e11 < int(2))) {
         } else {
             break;
         }
         {
-            int _e12 = x;
-            int2 t_3 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
-            const bool _e16 = in_image(t_3, _e2);
-            float inside = (_e16 ? 1.0 : 0.0);
-            const AoTap _e26 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-            float _e27 = occlusion;
-            occlusion = (_e27 + (_e26.ao.occlusion * inside));
-            float _e32 = count;
-            count = (_e32 + (_e26.weight * inside));
+            int _e14 = x;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e14, int(0))));
+            const bool _e18 = in_image(t_4, _e2);
+            float inside = (_e18 ? 1.0 : 0.0);
+            const AoTap _e28 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e29 = occlusion;
+            occlusion = (_e29 + (_e28.ao.occlusion * inside));
+            float _e34 = count;
+            count = (_e34 + (_e28.weight * inside));
+            float _e38 = centre;
+            int _e40 = x;
+            centre = ((_e40 == int(0)) ? _e28.weight : _e38);
         }
     }
-    float _e39 = occlusion;
-    float _e40 = count;
-    return float2(_e39, _e40);
+    float _e47 = occlusion;
+    float _e48 = count;
+    float _e50 = count;
+    float _e51 = centre;
+    return float2(_e47, ((_e51 > 0.0) ? _e50 : -(_e48)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_5 = fragmentinput_blur.frag_coord_14;
-    float occlusion_1 = 0.0;
-    float count_1 = 0.0;
-    int y = int(-2);
-
     const int2 _e1 = pixel_of(frag_coord_5);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
-        return _e7;
+    float4 centre_2 = _AoRowsTex.Load(int3(_e1, int(0)));
+    if (!((centre_2.y > 0.0))) {
+        const float2 _e10 = sky_texel();
+        return _e10;
     }
-    uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
-    bool loop_init_3 = true;
-    while(true) {
-        if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
-        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-        if (!loop_init_3) {
-            int _e43 = y;
-            y = asint(asuint(_e43) + asuint(int(1)));
-        }
-        loop_init_3 = false;
-        int _e14 = y;
-        if ((_e14 < int(2))) {
-        } else {
-            break;
-        }
-        {
-            int _e17 = y;
-            int2 t_4 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
-            const bool _e21 = in_image(t_4, _e2);
-            float inside_1 = (_e21 ? 1.0 : 0.0);
-            float4 row = _AoRowsTex.Load(int3(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
-            float _e34 = occlusion_1;
-            occlusion_1 = (_e34 + (row.x * inside_1));
-            float _e38 = count_1;
-            count_1 = (_e38 + (row.y * inside_1));
-        }
-    }
-    float _e45 = occlusion_1;
-    float _e46 = count_1;
-    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
-    const float _e55 = texel_view_z(_e1);
-    const float2 _e56 = pack_ao(mean, _e55);
-    return _e56;
+    const float2 _e12 = column_tap(_e1, int(-2), _e2);
+    const float2 _e14 = column_tap(_e1, int(-1), _e2);
+    const float2 _e16 = column_tap(_e1, int(1), _e2);
+    float occlusion_1 = (((_e12.x + _e14.x) + centre_2.x) + _e16.x);
+    float count_1 = (((_e12.y + _e14.y) + centre_2.y) + _e16.y);
+    Gathered mean = ConstructGathered((occlusion_1 * (1.0 / count_1)), (0.0).xxx, (0.0).xxx);
+    const float _e39 = texel_view_z(_e1);
+    const float2 _e40 = pack_ao(mean, _e39);
+    return _e40;
 }
 
 float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
@@ -5134,15 +5092,15 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
 SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre = (float2(px_6) + (0.5).xx);
-    const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
-    const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
+    float2 centre_1 = (float2(px_6) + (0.5).xx);
+    const float3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
+    const float3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
-    const float3 _e19 = view_position((centre + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e27 = view_position((centre + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e19 = view_position((centre_1 + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e27 = view_position((centre_1 + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ConstructViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e36 = view_position((centre_1 + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e44 = view_position((centre_1 + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ConstructViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = params.radius;
     float _e53 = params.radius_multiplier;
@@ -5155,7 +5113,7 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre_1, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -5336,6 +5294,14 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
+float2 column_tap(int2 px_12, int dy, int2 size_11)
+{
+    int2 t_3 = asint(asuint(px_12) + asuint(int2(int(0), dy)));
+    float4 row = _AoRowsTex.Load(int3(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))), int(0)));
+    const bool _e19 = in_image(t_3, size_11);
+    return (float2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+}
+
 UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float arg3) {
     UpsampleTap ret = (UpsampleTap)0;
     ret.dz = arg0;
@@ -5387,10 +5353,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_11 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_11);
+    float2 size_12 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_12);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_11, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_12, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -5540,6 +5506,7 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     float4 frag_coord_4 = fragmentinput_blur_rows.frag_coord_13;
     float occlusion = 0.0;
     float count = 0.0;
+    float centre = 0.0;
     int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_4);
@@ -5550,79 +5517,56 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
         if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            int _e37 = x;
-            x = asint(asuint(_e37) + asuint(int(1)));
+            int _e45 = x;
+            x = asint(asuint(_e45) + asuint(int(1)));
         }
         loop_init_2 = false;
-        int _e9 = x;
-        if ((_e9 < int(2))) {
+        int _e11 = x;
+        if ((_e11 < int(2))) {
         } else {
             break;
         }
         {
-            int _e12 = x;
-            int2 t_3 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
-            const bool _e16 = in_image(t_3, _e2);
-            float inside = (_e16 ? 1.0 : 0.0);
-            const AoTap _e26 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-            float _e27 = occlusion;
-            occlusion = (_e27 + (_e26.ao.occlusion * inside));
-            float _e32 = count;
-            count = (_e32 + (_e26.weight * inside));
+            int _e14 = x;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e14, int(0))));
+            const bool _e18 = in_image(t_4, _e2);
+            float inside = (_e18 ? 1.0 : 0.0);
+            const AoTap _e28 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e29 = occlusion;
+            occlusion = (_e29 + (_e28.ao.occlusion * inside));
+            float _e34 = count;
+            count = (_e34 + (_e28.weight * inside));
+            float _e38 = centre;
+            int _e40 = x;
+            centre = ((_e40 == int(0)) ? _e28.weight : _e38);
         }
     }
-    float _e39 = occlusion;
-    float _e40 = count;
-    return float2(_e39, _e40);
+    float _e47 = occlusion;
+    float _e48 = count;
+    float _e50 = count;
+    float _e51 = centre;
+    return float2(_e47, ((_e51 > 0.0) ? _e50 : -(_e48)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_5 = fragmentinput_blur.frag_coord_14;
-    float occlusion_1 = 0.0;
-    float count_1 = 0.0;
-    int y = int(-2);
-
     const int2 _e1 = pixel_of(frag_coord_5);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
-        return _e7;
+    float4 centre_2 = _AoRowsTex.Load(int3(_e1, int(0)));
+    if (!((centre_2.y > 0.0))) {
+        const float2 _e10 = sky_texel();
+        return _e10;
     }
-    uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
-    bool loop_init_3 = true;
-    while(true) {
-        if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
-        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-        if (!loop_init_3) {
-            int _e43 = y;
-            y = asint(asuint(_e43) + asuint(int(1)));
-        }
-        loop_init_3 = false;
-        int _e14 = y;
-        if ((_e14 < int(2))) {
-        } else {
-            break;
-        }
-        {
-            int _e17 = y;
-            int2 t_4 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
-            const bool _e21 = in_image(t_4, _e2);
-            float inside_1 = (_e21 ? 1.0 : 0.0);
-            float4 row = _AoRowsTex.Load(int3(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
-            float _e34 = occlusion_1;
-            occlusion_1 = (_e34 + (row.x * inside_1));
-            float _e38 = count_1;
-            count_1 = (_e38 + (row.y * inside_1));
-        }
-    }
-    float _e45 = occlusion_1;
-    float _e46 = count_1;
-    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
-    const float _e55 = texel_view_z(_e1);
-    const float2 _e56 = pack_ao(mean, _e55);
-    return _e56;
+    const float2 _e12 = column_tap(_e1, int(-2), _e2);
+    const float2 _e14 = column_tap(_e1, int(-1), _e2);
+    const float2 _e16 = column_tap(_e1, int(1), _e2);
+    float occlusion_1 = (((_e12.x + _e14.x) + centre_2.x) + _e16.x);
+    float count_1 = (((_e12.y + _e14.y) + centre_2.y) + _e16.y);
+    Gathered mean = ConstructGathered((occlusion_1 * (1.0 / count_1)), (0.0).xxx, (0.0).xxx);
+    const float _e39 = texel_view_z(_e1);
+    const float2 _e40 = pack_ao(mean, _e39);
+    return _e40;
 }
 
 float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
@@ -6548,15 +6492,15 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
 SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre = (float2(px_6) + (0.5).xx);
-    const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
-    const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
+    float2 centre_1 = (float2(px_6) + (0.5).xx);
+    const float3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
+    const float3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
-    const float3 _e19 = view_position((centre + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e27 = view_position((centre + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e19 = view_position((centre_1 + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e27 = view_position((centre_1 + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ConstructViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e36 = view_position((centre_1 + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e44 = view_position((centre_1 + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ConstructViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = params.radius;
     float _e53 = params.radius_multiplier;
@@ -6569,7 +6513,7 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre_1, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -6750,6 +6694,14 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
+float2 column_tap(int2 px_12, int dy, int2 size_11)
+{
+    int2 t_3 = asint(asuint(px_12) + asuint(int2(int(0), dy)));
+    float4 row = _AoRowsTex.Load(int3(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))), int(0)));
+    const bool _e19 = in_image(t_3, size_11);
+    return (float2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+}
+
 UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float arg3) {
     UpsampleTap ret = (UpsampleTap)0;
     ret.dz = arg0;
@@ -6801,10 +6753,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_11 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_11);
+    float2 size_12 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_12);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_11, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_12, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -6954,6 +6906,7 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     float4 frag_coord_4 = fragmentinput_blur_rows.frag_coord_13;
     float occlusion = 0.0;
     float count = 0.0;
+    float centre = 0.0;
     int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_4);
@@ -6964,79 +6917,56 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
         if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            int _e37 = x;
-            x = asint(asuint(_e37) + asuint(int(1)));
+            int _e45 = x;
+            x = asint(asuint(_e45) + asuint(int(1)));
         }
         loop_init_2 = false;
-        int _e9 = x;
-        if ((_e9 < int(2))) {
+        int _e11 = x;
+        if ((_e11 < int(2))) {
         } else {
             break;
         }
         {
-            int _e12 = x;
-            int2 t_3 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
-            const bool _e16 = in_image(t_3, _e2);
-            float inside = (_e16 ? 1.0 : 0.0);
-            const AoTap _e26 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-            float _e27 = occlusion;
-            occlusion = (_e27 + (_e26.ao.occlusion * inside));
-            float _e32 = count;
-            count = (_e32 + (_e26.weight * inside));
+            int _e14 = x;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e14, int(0))));
+            const bool _e18 = in_image(t_4, _e2);
+            float inside = (_e18 ? 1.0 : 0.0);
+            const AoTap _e28 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e29 = occlusion;
+            occlusion = (_e29 + (_e28.ao.occlusion * inside));
+            float _e34 = count;
+            count = (_e34 + (_e28.weight * inside));
+            float _e38 = centre;
+            int _e40 = x;
+            centre = ((_e40 == int(0)) ? _e28.weight : _e38);
         }
     }
-    float _e39 = occlusion;
-    float _e40 = count;
-    return float2(_e39, _e40);
+    float _e47 = occlusion;
+    float _e48 = count;
+    float _e50 = count;
+    float _e51 = centre;
+    return float2(_e47, ((_e51 > 0.0) ? _e50 : -(_e48)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_5 = fragmentinput_blur.frag_coord_14;
-    float occlusion_1 = 0.0;
-    float count_1 = 0.0;
-    int y = int(-2);
-
     const int2 _e1 = pixel_of(frag_coord_5);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
-        return _e7;
+    float4 centre_2 = _AoRowsTex.Load(int3(_e1, int(0)));
+    if (!((centre_2.y > 0.0))) {
+        const float2 _e10 = sky_texel();
+        return _e10;
     }
-    uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
-    bool loop_init_3 = true;
-    while(true) {
-        if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
-        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-        if (!loop_init_3) {
-            int _e43 = y;
-            y = asint(asuint(_e43) + asuint(int(1)));
-        }
-        loop_init_3 = false;
-        int _e14 = y;
-        if ((_e14 < int(2))) {
-        } else {
-            break;
-        }
-        {
-            int _e17 = y;
-            int2 t_4 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
-            const bool _e21 = in_image(t_4, _e2);
-            float inside_1 = (_e21 ? 1.0 : 0.0);
-            float4 row = _AoRowsTex.Load(int3(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
-            float _e34 = occlusion_1;
-            occlusion_1 = (_e34 + (row.x * inside_1));
-            float _e38 = count_1;
-            count_1 = (_e38 + (row.y * inside_1));
-        }
-    }
-    float _e45 = occlusion_1;
-    float _e46 = count_1;
-    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
-    const float _e55 = texel_view_z(_e1);
-    const float2 _e56 = pack_ao(mean, _e55);
-    return _e56;
+    const float2 _e12 = column_tap(_e1, int(-2), _e2);
+    const float2 _e14 = column_tap(_e1, int(-1), _e2);
+    const float2 _e16 = column_tap(_e1, int(1), _e2);
+    float occlusion_1 = (((_e12.x + _e14.x) + centre_2.x) + _e16.x);
+    float count_1 = (((_e12.y + _e14.y) + centre_2.y) + _e16.y);
+    Gathered mean = ConstructGathered((occlusion_1 * (1.0 / count_1)), (0.0).xxx, (0.0).xxx);
+    const float _e39 = texel_view_z(_e1);
+    const float2 _e40 = pack_ao(mean, _e39);
+    return _e40;
 }
 
 float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
@@ -7962,15 +7892,15 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
 SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre = (float2(px_6) + (0.5).xx);
-    const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
-    const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
+    float2 centre_1 = (float2(px_6) + (0.5).xx);
+    const float3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
+    const float3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
-    const float3 _e19 = view_position((centre + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e27 = view_position((centre + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e19 = view_position((centre_1 + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e27 = view_position((centre_1 + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ConstructViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e36 = view_position((centre_1 + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e44 = view_position((centre_1 + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ConstructViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = params.radius;
     float _e53 = params.radius_multiplier;
@@ -7983,7 +7913,7 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre_1, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -8164,6 +8094,14 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
+float2 column_tap(int2 px_12, int dy, int2 size_11)
+{
+    int2 t_3 = asint(asuint(px_12) + asuint(int2(int(0), dy)));
+    float4 row = _AoRowsTex.Load(int3(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))), int(0)));
+    const bool _e19 = in_image(t_3, size_11);
+    return (float2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+}
+
 UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float arg3) {
     UpsampleTap ret = (UpsampleTap)0;
     ret.dz = arg0;
@@ -8215,10 +8153,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_11 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_11);
+    float2 size_12 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_12);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_11, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_12, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -8368,6 +8306,7 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     float4 frag_coord_4 = fragmentinput_blur_rows.frag_coord_13;
     float occlusion = 0.0;
     float count = 0.0;
+    float centre = 0.0;
     int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_4);
@@ -8378,79 +8317,56 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
         if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            int _e37 = x;
-            x = asint(asuint(_e37) + asuint(int(1)));
+            int _e45 = x;
+            x = asint(asuint(_e45) + asuint(int(1)));
         }
         loop_init_2 = false;
-        int _e9 = x;
-        if ((_e9 < int(2))) {
+        int _e11 = x;
+        if ((_e11 < int(2))) {
         } else {
             break;
         }
         {
-            int _e12 = x;
-            int2 t_3 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
-            const bool _e16 = in_image(t_3, _e2);
-            float inside = (_e16 ? 1.0 : 0.0);
-            const AoTap _e26 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-            float _e27 = occlusion;
-            occlusion = (_e27 + (_e26.ao.occlusion * inside));
-            float _e32 = count;
-            count = (_e32 + (_e26.weight * inside));
+            int _e14 = x;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e14, int(0))));
+            const bool _e18 = in_image(t_4, _e2);
+            float inside = (_e18 ? 1.0 : 0.0);
+            const AoTap _e28 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e29 = occlusion;
+            occlusion = (_e29 + (_e28.ao.occlusion * inside));
+            float _e34 = count;
+            count = (_e34 + (_e28.weight * inside));
+            float _e38 = centre;
+            int _e40 = x;
+            centre = ((_e40 == int(0)) ? _e28.weight : _e38);
         }
     }
-    float _e39 = occlusion;
-    float _e40 = count;
-    return float2(_e39, _e40);
+    float _e47 = occlusion;
+    float _e48 = count;
+    float _e50 = count;
+    float _e51 = centre;
+    return float2(_e47, ((_e51 > 0.0) ? _e50 : -(_e48)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_5 = fragmentinput_blur.frag_coord_14;
-    float occlusion_1 = 0.0;
-    float count_1 = 0.0;
-    int y = int(-2);
-
     const int2 _e1 = pixel_of(frag_coord_5);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
-        return _e7;
+    float4 centre_2 = _AoRowsTex.Load(int3(_e1, int(0)));
+    if (!((centre_2.y > 0.0))) {
+        const float2 _e10 = sky_texel();
+        return _e10;
     }
-    uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
-    bool loop_init_3 = true;
-    while(true) {
-        if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
-        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-        if (!loop_init_3) {
-            int _e43 = y;
-            y = asint(asuint(_e43) + asuint(int(1)));
-        }
-        loop_init_3 = false;
-        int _e14 = y;
-        if ((_e14 < int(2))) {
-        } else {
-            break;
-        }
-        {
-            int _e17 = y;
-            int2 t_4 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
-            const bool _e21 = in_image(t_4, _e2);
-            float inside_1 = (_e21 ? 1.0 : 0.0);
-            float4 row = _AoRowsTex.Load(int3(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
-            float _e34 = occlusion_1;
-            occlusion_1 = (_e34 + (row.x * inside_1));
-            float _e38 = count_1;
-            count_1 = (_e38 + (row.y * inside_1));
-        }
-    }
-    float _e45 = occlusion_1;
-    float _e46 = count_1;
-    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
-    const float _e55 = texel_view_z(_e1);
-    const float2 _e56 = pack_ao(mean, _e55);
-    return _e56;
+    const float2 _e12 = column_tap(_e1, int(-2), _e2);
+    const float2 _e14 = column_tap(_e1, int(-1), _e2);
+    const float2 _e16 = column_tap(_e1, int(1), _e2);
+    float occlusion_1 = (((_e12.x + _e14.x) + centre_2.x) + _e16.x);
+    float count_1 = (((_e12.y + _e14.y) + centre_2.y) + _e16.y);
+    Gathered mean = ConstructGathered((occlusion_1 * (1.0 / count_1)), (0.0).xxx, (0.0).xxx);
+    const float _e39 = texel_view_z(_e1);
+    const float2 _e40 = pack_ao(mean, _e39);
+    return _e40;
 }
 
 float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
@@ -9375,15 +9291,15 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
 SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre = (float2(px_6) + (0.5).xx);
-    const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
-    const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
+    float2 centre_1 = (float2(px_6) + (0.5).xx);
+    const float3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
+    const float3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
-    const float3 _e19 = view_position((centre + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e27 = view_position((centre + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e19 = view_position((centre_1 + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e27 = view_position((centre_1 + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ConstructViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e36 = view_position((centre_1 + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e44 = view_position((centre_1 + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ConstructViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = params.radius;
     float _e53 = params.radius_multiplier;
@@ -9396,7 +9312,7 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre_1, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -9577,6 +9493,14 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
+float2 column_tap(int2 px_12, int dy, int2 size_11)
+{
+    int2 t_3 = asint(asuint(px_12) + asuint(int2(int(0), dy)));
+    float4 row = _AoRowsTex.Load(int3(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))), int(0)));
+    const bool _e19 = in_image(t_3, size_11);
+    return (float2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+}
+
 UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float arg3) {
     UpsampleTap ret = (UpsampleTap)0;
     ret.dz = arg0;
@@ -9628,10 +9552,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_11 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_11);
+    float2 size_12 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_12);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_11, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_12, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -9781,6 +9705,7 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     float4 frag_coord_4 = fragmentinput_blur_rows.frag_coord_13;
     float occlusion = 0.0;
     float count = 0.0;
+    float centre = 0.0;
     int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_4);
@@ -9791,79 +9716,56 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
         if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            int _e37 = x;
-            x = asint(asuint(_e37) + asuint(int(1)));
+            int _e45 = x;
+            x = asint(asuint(_e45) + asuint(int(1)));
         }
         loop_init_2 = false;
-        int _e9 = x;
-        if ((_e9 < int(2))) {
+        int _e11 = x;
+        if ((_e11 < int(2))) {
         } else {
             break;
         }
         {
-            int _e12 = x;
-            int2 t_3 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
-            const bool _e16 = in_image(t_3, _e2);
-            float inside = (_e16 ? 1.0 : 0.0);
-            const AoTap _e26 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-            float _e27 = occlusion;
-            occlusion = (_e27 + (_e26.ao.occlusion * inside));
-            float _e32 = count;
-            count = (_e32 + (_e26.weight * inside));
+            int _e14 = x;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e14, int(0))));
+            const bool _e18 = in_image(t_4, _e2);
+            float inside = (_e18 ? 1.0 : 0.0);
+            const AoTap _e28 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e29 = occlusion;
+            occlusion = (_e29 + (_e28.ao.occlusion * inside));
+            float _e34 = count;
+            count = (_e34 + (_e28.weight * inside));
+            float _e38 = centre;
+            int _e40 = x;
+            centre = ((_e40 == int(0)) ? _e28.weight : _e38);
         }
     }
-    float _e39 = occlusion;
-    float _e40 = count;
-    return float2(_e39, _e40);
+    float _e47 = occlusion;
+    float _e48 = count;
+    float _e50 = count;
+    float _e51 = centre;
+    return float2(_e47, ((_e51 > 0.0) ? _e50 : -(_e48)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_5 = fragmentinput_blur.frag_coord_14;
-    float occlusion_1 = 0.0;
-    float count_1 = 0.0;
-    int y = int(-2);
-
     const int2 _e1 = pixel_of(frag_coord_5);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
-        return _e7;
+    float4 centre_2 = _AoRowsTex.Load(int3(_e1, int(0)));
+    if (!((centre_2.y > 0.0))) {
+        const float2 _e10 = sky_texel();
+        return _e10;
     }
-    uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
-    bool loop_init_3 = true;
-    while(true) {
-        if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
-        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-        if (!loop_init_3) {
-            int _e43 = y;
-            y = asint(asuint(_e43) + asuint(int(1)));
-        }
-        loop_init_3 = false;
-        int _e14 = y;
-        if ((_e14 < int(2))) {
-        } else {
-            break;
-        }
-        {
-            int _e17 = y;
-            int2 t_4 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
-            const bool _e21 = in_image(t_4, _e2);
-            float inside_1 = (_e21 ? 1.0 : 0.0);
-            float4 row = _AoRowsTex.Load(int3(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
-            float _e34 = occlusion_1;
-            occlusion_1 = (_e34 + (row.x * inside_1));
-            float _e38 = count_1;
-            count_1 = (_e38 + (row.y * inside_1));
-        }
-    }
-    float _e45 = occlusion_1;
-    float _e46 = count_1;
-    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
-    const float _e55 = texel_view_z(_e1);
-    const float2 _e56 = pack_ao(mean, _e55);
-    return _e56;
+    const float2 _e12 = column_tap(_e1, int(-2), _e2);
+    const float2 _e14 = column_tap(_e1, int(-1), _e2);
+    const float2 _e16 = column_tap(_e1, int(1), _e2);
+    float occlusion_1 = (((_e12.x + _e14.x) + centre_2.x) + _e16.x);
+    float count_1 = (((_e12.y + _e14.y) + centre_2.y) + _e16.y);
+    Gathered mean = ConstructGathered((occlusion_1 * (1.0 / count_1)), (0.0).xxx, (0.0).xxx);
+    const float _e39 = texel_view_z(_e1);
+    const float2 _e40 = pack_ao(mean, _e39);
+    return _e40;
 }
 
 float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
@@ -10788,15 +10690,15 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
 SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre = (float2(px_6) + (0.5).xx);
-    const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
-    const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
+    float2 centre_1 = (float2(px_6) + (0.5).xx);
+    const float3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
+    const float3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
-    const float3 _e19 = view_position((centre + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e27 = view_position((centre + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e19 = view_position((centre_1 + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e27 = view_position((centre_1 + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ConstructViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e36 = view_position((centre_1 + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e44 = view_position((centre_1 + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ConstructViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = params.radius;
     float _e53 = params.radius_multiplier;
@@ -10809,7 +10711,7 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre_1, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -10990,6 +10892,14 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
+float2 column_tap(int2 px_12, int dy, int2 size_11)
+{
+    int2 t_3 = asint(asuint(px_12) + asuint(int2(int(0), dy)));
+    float4 row = _AoRowsTex.Load(int3(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))), int(0)));
+    const bool _e19 = in_image(t_3, size_11);
+    return (float2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+}
+
 UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float arg3) {
     UpsampleTap ret = (UpsampleTap)0;
     ret.dz = arg0;
@@ -11041,10 +10951,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_11 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_11);
+    float2 size_12 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_12);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_11, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_12, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -11194,6 +11104,7 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     float4 frag_coord_4 = fragmentinput_blur_rows.frag_coord_13;
     float occlusion = 0.0;
     float count = 0.0;
+    float centre = 0.0;
     int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_4);
@@ -11204,79 +11115,56 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
         if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            int _e37 = x;
-            x = asint(asuint(_e37) + asuint(int(1)));
+            int _e45 = x;
+            x = asint(asuint(_e45) + asuint(int(1)));
         }
         loop_init_2 = false;
-        int _e9 = x;
-        if ((_e9 < int(2))) {
+        int _e11 = x;
+        if ((_e11 < int(2))) {
         } else {
             break;
         }
         {
-            int _e12 = x;
-            int2 t_3 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
-            const bool _e16 = in_image(t_3, _e2);
-            float inside = (_e16 ? 1.0 : 0.0);
-            const AoTap _e26 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-            float _e27 = occlusion;
-            occlusion = (_e27 + (_e26.ao.occlusion * inside));
-            float _e32 = count;
-            count = (_e32 + (_e26.weight * inside));
+            int _e14 = x;
+            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e14, int(0))));
+            const bool _e18 = in_image(t_4, _e2);
+            float inside = (_e18 ? 1.0 : 0.0);
+            const AoTap _e28 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e29 = occlusion;
+            occlusion = (_e29 + (_e28.ao.occlusion * inside));
+            float _e34 = count;
+            count = (_e34 + (_e28.weight * inside));
+            float _e38 = centre;
+            int _e40 = x;
+            centre = ((_e40 == int(0)) ? _e28.weight : _e38);
         }
     }
-    float _e39 = occlusion;
-    float _e40 = count;
-    return float2(_e39, _e40);
+    float _e47 = occlusion;
+    float _e48 = count;
+    float _e50 = count;
+    float _e51 = centre;
+    return float2(_e47, ((_e51 > 0.0) ? _e50 : -(_e48)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_5 = fragmentinput_blur.frag_coord_14;
-    float occlusion_1 = 0.0;
-    float count_1 = 0.0;
-    int y = int(-2);
-
     const int2 _e1 = pixel_of(frag_coord_5);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
-        return _e7;
+    float4 centre_2 = _AoRowsTex.Load(int3(_e1, int(0)));
+    if (!((centre_2.y > 0.0))) {
+        const float2 _e10 = sky_texel();
+        return _e10;
     }
-    uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
-    bool loop_init_3 = true;
-    while(true) {
-        if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
-        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-        if (!loop_init_3) {
-            int _e43 = y;
-            y = asint(asuint(_e43) + asuint(int(1)));
-        }
-        loop_init_3 = false;
-        int _e14 = y;
-        if ((_e14 < int(2))) {
-        } else {
-            break;
-        }
-        {
-            int _e17 = y;
-            int2 t_4 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
-            const bool _e21 = in_image(t_4, _e2);
-            float inside_1 = (_e21 ? 1.0 : 0.0);
-            float4 row = _AoRowsTex.Load(int3(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
-            float _e34 = occlusion_1;
-            occlusion_1 = (_e34 + (row.x * inside_1));
-            float _e38 = count_1;
-            count_1 = (_e38 + (row.y * inside_1));
-        }
-    }
-    float _e45 = occlusion_1;
-    float _e46 = count_1;
-    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
-    const float _e55 = texel_view_z(_e1);
-    const float2 _e56 = pack_ao(mean, _e55);
-    return _e56;
+    const float2 _e12 = column_tap(_e1, int(-2), _e2);
+    const float2 _e14 = column_tap(_e1, int(-1), _e2);
+    const float2 _e16 = column_tap(_e1, int(1), _e2);
+    float occlusion_1 = (((_e12.x + _e14.x) + centre_2.x) + _e16.x);
+    float count_1 = (((_e12.y + _e14.y) + centre_2.y) + _e16.y);
+    Gathered mean = ConstructGathered((occlusion_1 * (1.0 / count_1)), (0.0).xxx, (0.0).xxx);
+    const float _e39 = texel_view_z(_e1);
+    const float2 _e40 = pack_ao(mean, _e39);
+    return _e40;
 }
 
 float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0

@@ -195,7 +195,7 @@ namespace Ssaogen
                 AddPass(renderGraph, 0, "prefilter_planes", planes, new int[] { Ids._CameraDepthTexture, Ids._CameraNormalsTexture }, new TextureHandle[] { depth, normal }, frame, false);
                 AddPass(renderGraph, 1, "ao", ao_raw, new int[] { Ids._CameraDepthTexture, Ids._CameraNormalsTexture, Ids._PlanesTex }, new TextureHandle[] { depth, normal, planes }, frame, false);
                 AddPass(renderGraph, 2, "blur_rows", ao_rows, new int[] { Ids._CameraDepthTexture, Ids._AOTex }, new TextureHandle[] { depth, ao_raw }, frame, false);
-                AddPass(renderGraph, 3, "blur", ao_blurred, new int[] { Ids._CameraDepthTexture, Ids._AOTex, Ids._AoRowsTex }, new TextureHandle[] { depth, ao_raw, ao_rows }, frame, false);
+                AddPass(renderGraph, 3, "blur", ao_blurred, new int[] { Ids._CameraDepthTexture, Ids._AoRowsTex }, new TextureHandle[] { depth, ao_rows }, frame, false);
                 AddPass(renderGraph, 4, "composite", final, new int[] { Ids._MainTex, Ids._AOTex }, new TextureHandle[] { color, ao_blurred }, frame, false);
 
                 // The composited color replaces the camera color for the rest of the frame.

@@ -192,7 +192,7 @@ namespace Ssaogen
                 // The passes in order: Pass index in the .shader, its target, what it reads.
                 AddPass(renderGraph, 0, "ao", ao_raw, new int[] { Ids._CameraDepthTexture, Ids._CameraNormalsTexture }, new TextureHandle[] { depth, normal }, frame, false);
                 AddPass(renderGraph, 1, "blur_rows", ao_rows, new int[] { Ids._CameraDepthTexture, Ids._AOTex }, new TextureHandle[] { depth, ao_raw }, frame, false);
-                AddPass(renderGraph, 2, "blur", ao_blurred, new int[] { Ids._CameraDepthTexture, Ids._AOTex, Ids._AoRowsTex }, new TextureHandle[] { depth, ao_raw, ao_rows }, frame, false);
+                AddPass(renderGraph, 2, "blur", ao_blurred, new int[] { Ids._CameraDepthTexture, Ids._AoRowsTex }, new TextureHandle[] { depth, ao_rows }, frame, false);
                 AddPass(renderGraph, 3, "composite", final, new int[] { Ids._MainTex, Ids._AOTex }, new TextureHandle[] { color, ao_blurred }, frame, false);
 
                 // The composited color replaces the camera color for the rest of the frame.

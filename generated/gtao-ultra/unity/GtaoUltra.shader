@@ -755,15 +755,15 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
 SliceSetup slice_setup(int2 px_5, int2 size_8, float3 p_5, float3 n_5)
 {
     float2 sizef = float2(size_8);
-    float2 centre = (float2(px_5) + (0.5).xx);
-    const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
-    const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
+    float2 centre_1 = (float2(px_5) + (0.5).xx);
+    const float3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
+    const float3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
-    const float3 _e19 = view_position((centre + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e27 = view_position((centre + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e19 = view_position((centre_1 + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e27 = view_position((centre_1 + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ConstructViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e36 = view_position((centre_1 + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e44 = view_position((centre_1 + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ConstructViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = params.radius;
     float _e53 = params.radius_multiplier;
@@ -776,7 +776,7 @@ SliceSetup slice_setup(int2 px_5, int2 size_8, float3 p_5, float3 n_5)
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_5);
     const float _e79 = noise_jitter(px_5);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre_1, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -861,6 +861,14 @@ float3 bounced(float visibility_1, int2 px_10)
     return (visibility_1).xxx;
 }
 
+float2 column_tap(int2 px_11, int dy, int2 size_10)
+{
+    int2 t_2 = asint(asuint(px_11) + asuint(int2(int(0), dy)));
+    float4 row = _AoRowsTex.Load(int3(clamp(t_2, (int(0)).xx, asint(asuint(size_10) - asuint((int(1)).xx))), int(0)));
+    const bool _e19 = in_image(t_2, size_10);
+    return (float2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+}
+
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
 {
     float2 corner = float2(float(((index << 1u) & 2u)), float((index & 2u)));
@@ -890,6 +898,7 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     float4 frag_coord_1 = fragmentinput_blur_rows.frag_coord_6;
     float occlusion = 0.0;
     float count = 0.0;
+    float centre = 0.0;
     int x = int(-2);
 
     const int2 _e1 = pixel_of(frag_coord_1);
@@ -900,79 +909,56 @@ float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
         if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            int _e37 = x;
-            x = asint(asuint(_e37) + asuint(int(1)));
+            int _e45 = x;
+            x = asint(asuint(_e45) + asuint(int(1)));
         }
         loop_init_2 = false;
-        int _e9 = x;
-        if ((_e9 < int(2))) {
+        int _e11 = x;
+        if ((_e11 < int(2))) {
         } else {
             break;
         }
         {
-            int _e12 = x;
-            int2 t_2 = asint(asuint(_e1) + asuint(int2(_e12, int(0))));
-            const bool _e16 = in_image(t_2, _e2);
-            float inside = (_e16 ? 1.0 : 0.0);
-            const AoTap _e26 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-            float _e27 = occlusion;
-            occlusion = (_e27 + (_e26.ao.occlusion * inside));
-            float _e32 = count;
-            count = (_e32 + (_e26.weight * inside));
+            int _e14 = x;
+            int2 t_3 = asint(asuint(_e1) + asuint(int2(_e14, int(0))));
+            const bool _e18 = in_image(t_3, _e2);
+            float inside = (_e18 ? 1.0 : 0.0);
+            const AoTap _e28 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
+            float _e29 = occlusion;
+            occlusion = (_e29 + (_e28.ao.occlusion * inside));
+            float _e34 = count;
+            count = (_e34 + (_e28.weight * inside));
+            float _e38 = centre;
+            int _e40 = x;
+            centre = ((_e40 == int(0)) ? _e28.weight : _e38);
         }
     }
-    float _e39 = occlusion;
-    float _e40 = count;
-    return float2(_e39, _e40);
+    float _e47 = occlusion;
+    float _e48 = count;
+    float _e50 = count;
+    float _e51 = centre;
+    return float2(_e47, ((_e51 > 0.0) ? _e50 : -(_e48)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_2 = fragmentinput_blur.frag_coord_7;
-    float occlusion_1 = 0.0;
-    float count_1 = 0.0;
-    int y = int(-2);
-
     const int2 _e1 = pixel_of(frag_coord_2);
     const int2 _e2 = gbuffer_size();
-    const AoTap _e3 = load_ao_tap(_e1);
-    if ((_e3.weight == 0.0)) {
-        const float2 _e7 = sky_texel();
-        return _e7;
+    float4 centre_2 = _AoRowsTex.Load(int3(_e1, int(0)));
+    if (!((centre_2.y > 0.0))) {
+        const float2 _e10 = sky_texel();
+        return _e10;
     }
-    uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
-    bool loop_init_3 = true;
-    while(true) {
-        if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
-        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-        if (!loop_init_3) {
-            int _e43 = y;
-            y = asint(asuint(_e43) + asuint(int(1)));
-        }
-        loop_init_3 = false;
-        int _e14 = y;
-        if ((_e14 < int(2))) {
-        } else {
-            break;
-        }
-        {
-            int _e17 = y;
-            int2 t_3 = asint(asuint(_e1) + asuint(int2(int(0), _e17)));
-            const bool _e21 = in_image(t_3, _e2);
-            float inside_1 = (_e21 ? 1.0 : 0.0);
-            float4 row = _AoRowsTex.Load(int3(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))), int(0)));
-            float _e34 = occlusion_1;
-            occlusion_1 = (_e34 + (row.x * inside_1));
-            float _e38 = count_1;
-            count_1 = (_e38 + (row.y * inside_1));
-        }
-    }
-    float _e45 = occlusion_1;
-    float _e46 = count_1;
-    Gathered mean = ConstructGathered((_e45 * (1.0 / _e46)), (0.0).xxx, (0.0).xxx);
-    const float _e55 = texel_view_z(_e1);
-    const float2 _e56 = pack_ao(mean, _e55);
-    return _e56;
+    const float2 _e12 = column_tap(_e1, int(-2), _e2);
+    const float2 _e14 = column_tap(_e1, int(-1), _e2);
+    const float2 _e16 = column_tap(_e1, int(1), _e2);
+    float occlusion_1 = (((_e12.x + _e14.x) + centre_2.x) + _e16.x);
+    float count_1 = (((_e12.y + _e14.y) + centre_2.y) + _e16.y);
+    Gathered mean = ConstructGathered((occlusion_1 * (1.0 / count_1)), (0.0).xxx, (0.0).xxx);
+    const float _e39 = texel_view_z(_e1);
+    const float2 _e40 = pack_ao(mean, _e39);
+    return _e40;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0

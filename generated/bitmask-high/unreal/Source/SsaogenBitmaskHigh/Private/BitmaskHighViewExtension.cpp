@@ -107,7 +107,6 @@ void FBitmaskHighViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Gra
     {
         auto* P = NewParameters<FBitmaskHighBlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth;
-        P->ao_tex = ao_raw;
         P->ao_rows_tex = ao_rows;
         AddSsaoPass<FBitmaskHighBlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }

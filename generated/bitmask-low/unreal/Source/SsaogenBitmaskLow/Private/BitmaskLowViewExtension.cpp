@@ -107,7 +107,6 @@ void FBitmaskLowViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Grap
     {
         auto* P = NewParameters<FBitmaskLowBlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth;
-        P->ao_tex = ao_raw;
         P->ao_rows_tex = ao_rows;
         AddSsaoPass<FBitmaskLowBlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }

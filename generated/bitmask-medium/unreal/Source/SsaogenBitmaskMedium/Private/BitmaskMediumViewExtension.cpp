@@ -107,7 +107,6 @@ void FBitmaskMediumViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& G
     {
         auto* P = NewParameters<FBitmaskMediumBlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth;
-        P->ao_tex = ao_raw;
         P->ao_rows_tex = ao_rows;
         AddSsaoPass<FBitmaskMediumBlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }

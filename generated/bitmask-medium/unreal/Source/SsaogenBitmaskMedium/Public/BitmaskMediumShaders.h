@@ -101,7 +101,6 @@ public:
         SHADER_PARAMETER(float, sample_distribution_power)
         SHADER_PARAMETER(float, thickness)
         SHADER_PARAMETER_RDG_TEXTURE(Texture2D, depth_tex) // depth
-        SHADER_PARAMETER_RDG_TEXTURE(Texture2D, ao_tex) // ao_raw
         SHADER_PARAMETER_RDG_TEXTURE(Texture2D, ao_rows_tex) // ao_rows
         RENDER_TARGET_BINDING_SLOTS()
     END_SHADER_PARAMETER_STRUCT()

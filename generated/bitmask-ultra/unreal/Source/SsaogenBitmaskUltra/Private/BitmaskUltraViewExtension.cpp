@@ -107,7 +107,6 @@ void FBitmaskUltraViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Gr
     {
         auto* P = NewParameters<FBitmaskUltraBlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth;
-        P->ao_tex = ao_raw;
         P->ao_rows_tex = ao_rows;
         AddSsaoPass<FBitmaskUltraBlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }

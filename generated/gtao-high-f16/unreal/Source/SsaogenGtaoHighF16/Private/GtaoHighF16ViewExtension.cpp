@@ -107,7 +107,6 @@ void FGtaoHighF16ViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Gra
     {
         auto* P = NewParameters<FGtaoHighF16BlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth;
-        P->ao_tex = ao_raw;
         P->ao_rows_tex = ao_rows;
         AddSsaoPass<FGtaoHighF16BlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }

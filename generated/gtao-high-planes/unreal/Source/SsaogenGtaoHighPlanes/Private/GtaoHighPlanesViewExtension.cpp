@@ -116,7 +116,6 @@ void FGtaoHighPlanesViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& 
     {
         auto* P = NewParameters<FGtaoHighPlanesBlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth;
-        P->ao_tex = ao_raw;
         P->ao_rows_tex = ao_rows;
         AddSsaoPass<FGtaoHighPlanesBlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }

@@ -107,7 +107,6 @@ void FGtaoHighViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& GraphB
     {
         auto* P = NewParameters<FGtaoHighBlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth;
-        P->ao_tex = ao_raw;
         P->ao_rows_tex = ao_rows;
         AddSsaoPass<FGtaoHighBlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }

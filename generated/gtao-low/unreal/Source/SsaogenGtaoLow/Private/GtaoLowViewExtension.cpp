@@ -107,7 +107,6 @@ void FGtaoLowViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& GraphBu
     {
         auto* P = NewParameters<FGtaoLowBlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth;
-        P->ao_tex = ao_raw;
         P->ao_rows_tex = ao_rows;
         AddSsaoPass<FGtaoLowBlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }

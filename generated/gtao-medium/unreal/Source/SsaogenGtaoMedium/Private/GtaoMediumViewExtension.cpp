@@ -107,7 +107,6 @@ void FGtaoMediumViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Grap
     {
         auto* P = NewParameters<FGtaoMediumBlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth;
-        P->ao_tex = ao_raw;
         P->ao_rows_tex = ao_rows;
         AddSsaoPass<FGtaoMediumBlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }

@@ -107,7 +107,6 @@ void FGtaoUltraViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Graph
     {
         auto* P = NewParameters<FGtaoUltraBlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth;
-        P->ao_tex = ao_raw;
         P->ao_rows_tex = ao_rows;
         AddSsaoPass<FGtaoUltraBlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }

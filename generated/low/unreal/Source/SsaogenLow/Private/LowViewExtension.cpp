@@ -104,7 +104,6 @@ void FLowViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& GraphBuilde
     {
         auto* P = NewParameters<FLowBlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth;
-        P->ao_tex = ao_raw;
         P->ao_rows_tex = ao_rows;
         AddSsaoPass<FLowBlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }

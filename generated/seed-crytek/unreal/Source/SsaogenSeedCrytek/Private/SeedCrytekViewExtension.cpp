@@ -103,7 +103,6 @@ void FSeedCrytekViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Grap
     {
         auto* P = NewParameters<FSeedCrytekBlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth;
-        P->ao_tex = ao_raw;
         P->ao_rows_tex = ao_rows;
         AddSsaoPass<FSeedCrytekBlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }

@@ -103,7 +103,6 @@ void FSeedHemisphereViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& 
     {
         auto* P = NewParameters<FSeedHemisphereBlurPS>(GraphBuilder, Frame, ao_blurred);
         P->depth_tex = depth;
-        P->ao_tex = ao_raw;
         P->ao_rows_tex = ao_rows;
         AddSsaoPass<FSeedHemisphereBlurPS>(GraphBuilder, ShaderMap, TEXT("ssaogen.blur"), P, ao_blurred);
     }
