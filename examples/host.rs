@@ -86,8 +86,8 @@ struct Host {
 }
 #[derive(Deserialize)]
 struct Resolutions {
-    /// G-buffer texels per texel along each axis, by textures[].resolution; sizes round up.
-    divisors: BTreeMap<String, u32>,
+    /// G-buffer texels per texel along x and along y, by textures[].resolution; sizes round up.
+    divisors: BTreeMap<String, [u32; 2]>,
 }
 #[derive(Deserialize)]
 struct HostInputs {
@@ -175,16 +175,16 @@ fn main() {
     };
     let (variant, frame_dir, out) = (Path::new(variant), Path::new(frame_dir), Path::new(out));
     let r: Reflection = read_json(&variant.join("reflection.json"));
-    if r.schema_version != 9 {
-        fail(format!("reflection.json schema {} (this host reads 9)", r.schema_version));
+    if r.schema_version != 10 {
+        fail(format!("reflection.json schema {} (this host reads 10)", r.schema_version));
     }
     let frame: Frame = read_json(&frame_dir.join("gbuffer.json"));
     let (w, h) = (frame.width, frame.height);
     let size_of = |t: &Texture| {
-        let Some(&d) = r.host.resolutions.divisors.get(&t.resolution) else {
+        let Some(&[dx, dy]) = r.host.resolutions.divisors.get(&t.resolution) else {
             fail(format!("texture {}: resolution {:?} is not in host.resolutions.divisors", t.name, t.resolution))
         };
-        (w.div_ceil(d), h.div_ceil(d))
+        (w.div_ceil(dx), h.div_ceil(dy))
     };
 
     let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());

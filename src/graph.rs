@@ -23,20 +23,50 @@ pub enum SizeClass {
     Half,
     /// ceil(width / 4) x ceil(height / 4).
     Quarter,
+    /// ceil(width / 2) x height: Full with a texel for every two along a row (the box blur's
+    /// row sums, two pixels to a texel).
+    FullHalfWidth,
+    /// ceil(width / 4) x ceil(height / 2): Half's row pairs.
+    HalfHalfWidth,
+    /// ceil(width / 8) x ceil(height / 4): Quarter's row pairs.
+    QuarterHalfWidth,
 }
 
 impl SizeClass {
-    /// G-buffer texels per texel along each axis; sizes round up.
-    pub fn divisor(self) -> u32 {
+    pub const ALL: [SizeClass; 6] = [
+        SizeClass::Full,
+        SizeClass::Half,
+        SizeClass::Quarter,
+        SizeClass::FullHalfWidth,
+        SizeClass::HalfHalfWidth,
+        SizeClass::QuarterHalfWidth,
+    ];
+
+    /// G-buffer texels per texel along x and along y; sizes round up.
+    pub fn divisors(self) -> (u32, u32) {
         match self {
-            SizeClass::Full => 1,
-            SizeClass::Half => 2,
-            SizeClass::Quarter => 4,
+            SizeClass::Full => (1, 1),
+            SizeClass::Half => (2, 2),
+            SizeClass::Quarter => (4, 4),
+            SizeClass::FullHalfWidth => (2, 1),
+            SizeClass::HalfHalfWidth => (4, 2),
+            SizeClass::QuarterHalfWidth => (8, 4),
+        }
+    }
+
+    /// The class with one texel for every two of this one's along a row.
+    pub fn half_width(self) -> SizeClass {
+        match self {
+            SizeClass::Full => SizeClass::FullHalfWidth,
+            SizeClass::Half => SizeClass::HalfHalfWidth,
+            SizeClass::Quarter => SizeClass::QuarterHalfWidth,
+            halved => unreachable!("{halved:?} is halved already"),
         }
     }
 
     pub fn of(self, width: u32, height: u32) -> (u32, u32) {
-        (width.div_ceil(self.divisor()), height.div_ceil(self.divisor()))
+        let (dx, dy) = self.divisors();
+        (width.div_ceil(dx), height.div_ceil(dy))
     }
 }
 
@@ -45,18 +75,16 @@ pub use crate::format::Format;
 impl SizeClass {
     /// How an engine sizes a target of this class from the G-buffer's `w` and `h` (C-like).
     pub fn expression(self, w: &str, h: &str) -> String {
-        match self.divisor() {
-            1 => format!("{w}, {h}"),
-            d => format!("({w} + {}) / {d}, ({h} + {}) / {d}", d - 1, d - 1),
-        }
+        let axis = |v: &str, d: u32| if d == 1 { v.to_owned() } else { format!("({v} + {}) / {d}", d - 1) };
+        let (dx, dy) = self.divisors();
+        format!("{}, {}", axis(w, dx), axis(h, dy))
     }
 
     /// The size in words, for the engine files (w x h is the G-buffer's size).
     pub fn describe(self) -> String {
-        match self.divisor() {
-            1 => "w x h".to_owned(),
-            d => format!("ceil(w / {d}) x ceil(h / {d})"),
-        }
+        let axis = |v: &str, d: u32| if d == 1 { v.to_owned() } else { format!("ceil({v} / {d})") };
+        let (dx, dy) = self.divisors();
+        format!("{} x {}", axis("w", dx), axis("h", dy))
     }
 }
 
@@ -305,11 +333,12 @@ impl PassGraph {
             if v.blur_by_rows() {
                 textures.push(tex(
                     "ao_rows",
-                    Format::Rg32float,
-                    ao_size,
-                    "the box blur's first half: r = occlusion summed over the row's 4 texels at offsets -2..1 that \
-                     have geometry and lie in the image, g = how many they are, negative when the row's own texel (offset 0) \
-                     is sky (the column pass reads its centre's sky flag there)",
+                    Format::Rgba32float,
+                    ao_size.half_width(),
+                    "the box blur's first half, two AO texels to a texel (x = 2i and 2i + 1 at texel i): for each, the \
+                     occlusion summed over its row's 4 texels at offsets -2..1 that have geometry and lie in the image \
+                     (r, b) and how many they are (g, a), negative when the AO texel itself is sky (the column pass \
+                     reads its centre's sky flag there)",
                 ));
                 passes.push(pass("blur_rows", "ao_rows", binds.clone()));
                 binds.push((BIND_AO_ROWS, "ao_rows"));

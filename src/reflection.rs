@@ -12,7 +12,7 @@ use crate::error::{Error, Result};
 use crate::graph::{Format, SizeClass};
 use crate::variant::{Depth, NdcY, Normals, Origin, Variant};
 
-pub const SCHEMA_VERSION: u32 = 9;
+pub const SCHEMA_VERSION: u32 = 10;
 
 /// The file name inside every variant folder.
 pub const FILE: &str = "reflection.json";
@@ -328,8 +328,8 @@ pub struct HostResolutions {
     pub full: String,
     pub half: String,
     pub quarter: String,
-    /// G-buffer texels per texel along each axis, by size class (textures[].resolution).
-    pub divisors: std::collections::BTreeMap<String, u32>,
+    /// G-buffer texels per texel along x and along y, by size class (textures[].resolution).
+    pub divisors: std::collections::BTreeMap<String, [u32; 2]>,
     pub doc: String,
 }
 

@@ -368,12 +368,12 @@ fn ssaogen_word(text: &str, word: &str) -> bool {
 /// reflection.json's size class of a texture as the C# (w, h) and the C++ (W, H) spell it.
 fn size_of(r: &serde_json::Value, texture: &str, w: &str, h: &str) -> String {
     let t = arr(r, "textures").iter().find(|t| str_of(t, "name") == texture).expect("a texture of reflection.json");
-    match str_of(t, "resolution") {
-        "full" => format!("{w}, {h}"),
-        "half" => format!("({w} + 1) / 2, ({h} + 1) / 2"),
-        "quarter" => format!("({w} + 3) / 4, ({h} + 3) / 4"),
-        other => panic!("resolution {other}"),
-    }
+    let class = str_of(t, "resolution");
+    let divisors = &r["host"]["resolutions"]["divisors"][class];
+    let d = |axis: usize| divisors[axis].as_u64().unwrap_or_else(|| panic!("resolution {class}: no divisors"));
+    // Integer ceil(v / d), as an engine writes it.
+    let axis = |v: &str, d: u64| if d == 1 { v.to_owned() } else { format!("({v} + {}) / {d}", d - 1) };
+    format!("{}, {}", axis(w, d(0)), axis(h, d(1)))
 }
 
 /// One pass as an integration file runs it: (index, name, target, [(binding or property, texture)]).

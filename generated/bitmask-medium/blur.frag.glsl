@@ -213,11 +213,11 @@ Slab no_slab() {
 }
 
 float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, BitmaskSlice s_2) {
-    float x_1 = dot(d, view_vec_1);
+    float x = dot(d, view_vec_1);
     float along = max((side * dot(d, ortho_unit)), 0.0);
-    float t_2 = (side * atan(along, x_1));
-    float r2_ = max(((x_1 * x_1) + (along * along)), 1e-30);
-    float cos_2t_n = (((((x_1 * x_1) - (along * along)) * s_2.cos_n) + (((2.0 * x_1) * (side * along)) * s_2.sin_n)) / r2_);
+    float t_2 = (side * atan(along, x));
+    float r2_ = max(((x * x) + (along * along)), 1e-30);
+    float cos_2t_n = (((((x * x) - (along * along)) * s_2.cos_n) + (((2.0 * x) * (side * along)) * s_2.sin_n)) / r2_);
     float arc = (((s_2.cos_n + ((2.0 * t_2) * s_2.sin_n)) - cos_2t_n) * 0.25);
     float u = clamp(((s_2.a_low + (side * arc)) / s_2.total), 0.0, 1.0);
     return ((t_2 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
@@ -258,16 +258,16 @@ Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1) {
     if (!(_e10)) {
         return c_1;
     }
-    float a_3 = (lo * 32.0);
+    float a_4 = (lo * 32.0);
     float b_3 = (hi * 32.0);
-    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_3, b_3, w_1);
-    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_3, b_3, w_1);
-    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_3, b_3, w_1);
-    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_3, b_3, w_1);
-    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_3, b_3, w_1);
-    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_3, b_3, w_1);
-    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_3, b_3, w_1);
-    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_3, b_3, w_1);
+    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_4, b_3, w_1);
+    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_4, b_3, w_1);
+    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_4, b_3, w_1);
+    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_4, b_3, w_1);
+    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_4, b_3, w_1);
+    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_4, b_3, w_1);
+    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_4, b_3, w_1);
+    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_4, b_3, w_1);
     return Sectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
 }
 
@@ -366,6 +366,10 @@ bool in_image(ivec2 px_2, ivec2 size_6) {
     return _e11;
 }
 
+Gathered scale_gathered(Gathered a_3, float s_5) {
+    return Gathered((a_3.occlusion * s_5), (a_3.bleed * s_5), (a_3.bent * s_5));
+}
+
 vec2 noise_rotation(ivec2 px_3) {
     uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
     vec2 _e12 = noise_rotation_at(index_1);
@@ -408,32 +412,37 @@ vec3 bounced(float visibility_1, ivec2 px_10) {
     return vec3(visibility_1);
 }
 
-vec2 column_tap(ivec2 px_11, int dy, ivec2 size_10) {
-    ivec2 t_3 = (px_11 + ivec2(0, dy));
-    vec4 row = texelFetch(_group_0_binding_5_fs, min(max(t_3, ivec2(0)), (size_10 - ivec2(1))), 0);
-    bool _e19 = in_image(t_3, size_10);
-    return (vec2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+vec2 row_sum(ivec2 px_12) {
+    vec4 pair = texelFetch(_group_0_binding_5_fs, ivec2((px_12.x >> 1u), px_12.y), 0);
+    return (((px_12.x & 1) == 1) ? pair.zw : pair.xy);
+}
+
+vec2 column_tap(ivec2 px_13, int dy, ivec2 size_11) {
+    ivec2 t_3 = (px_13 + ivec2(0, dy));
+    vec2 _e12 = row_sum(min(max(t_3, ivec2(0)), (size_11 - ivec2(1))));
+    bool _e17 = in_image(t_3, size_11);
+    return (vec2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 
 void main() {
     vec4 frag_coord_2 = gl_FragCoord;
     ivec2 _e1 = pixel_of(frag_coord_2);
     ivec2 _e2 = gbuffer_size();
-    vec4 centre_1 = texelFetch(_group_0_binding_5_fs, _e1, 0);
-    if (!((centre_1.y > 0.0))) {
-        vec2 _e10 = sky_texel();
-        _fs2p_location0 = _e10;
+    vec2 _e3 = row_sum(_e1);
+    if (!((_e3.y > 0.0))) {
+        vec2 _e8 = sky_texel();
+        _fs2p_location0 = _e8;
         return;
     }
-    vec2 _e12 = column_tap(_e1, -2, _e2);
-    vec2 _e14 = column_tap(_e1, -1, _e2);
-    vec2 _e16 = column_tap(_e1, 1, _e2);
-    float occlusion_1 = (((_e12.x + _e14.x) + centre_1.x) + _e16.x);
-    float count_1 = (((_e12.y + _e14.y) + centre_1.y) + _e16.y);
-    Gathered mean = Gathered((occlusion_1 * (1.0 / count_1)), vec3(0.0), vec3(0.0));
-    float _e39 = texel_view_z(_e1);
-    vec2 _e40 = pack_ao(mean, _e39);
-    _fs2p_location0 = _e40;
+    vec2 _e10 = column_tap(_e1, -2, _e2);
+    vec2 _e12 = column_tap(_e1, -1, _e2);
+    vec2 _e14 = column_tap(_e1, 1, _e2);
+    float occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
+    float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
+    Gathered mean = Gathered((occlusion * (1.0 / count)), vec3(0.0), vec3(0.0));
+    float _e37 = texel_view_z(_e1);
+    vec2 _e38 = pack_ao(mean, _e37);
+    _fs2p_location0 = _e38;
     return;
 }
 

@@ -116,7 +116,7 @@ layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
 
 layout(binding = 3) uniform sampler2D _group_0_binding_4_fs;
 
-layout(location = 0) out vec2 _fs2p_location0;
+layout(location = 0) out vec4 _fs2p_location0;
 
 SliceDirection slice_direction(SliceSetup g, uint slice) {
     float phi = (((float(slice) + 0.5) / 2.0) * PI);
@@ -213,11 +213,11 @@ Slab no_slab() {
 }
 
 float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, BitmaskSlice s_2) {
-    float x_1 = dot(d, view_vec_1);
+    float x = dot(d, view_vec_1);
     float along = max((side * dot(d, ortho_unit)), 0.0);
-    float t_2 = (side * atan(along, x_1));
-    float r2_ = max(((x_1 * x_1) + (along * along)), 1e-30);
-    float cos_2t_n = (((((x_1 * x_1) - (along * along)) * s_2.cos_n) + (((2.0 * x_1) * (side * along)) * s_2.sin_n)) / r2_);
+    float t_2 = (side * atan(along, x));
+    float r2_ = max(((x * x) + (along * along)), 1e-30);
+    float cos_2t_n = (((((x * x) - (along * along)) * s_2.cos_n) + (((2.0 * x) * (side * along)) * s_2.sin_n)) / r2_);
     float arc = (((s_2.cos_n + ((2.0 * t_2) * s_2.sin_n)) - cos_2t_n) * 0.25);
     float u = clamp(((s_2.a_low + (side * arc)) / s_2.total), 0.0, 1.0);
     return ((t_2 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
@@ -258,16 +258,16 @@ Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1) {
     if (!(_e10)) {
         return c_1;
     }
-    float a_3 = (lo * 32.0);
+    float a_4 = (lo * 32.0);
     float b_3 = (hi * 32.0);
-    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_3, b_3, w_1);
-    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_3, b_3, w_1);
-    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_3, b_3, w_1);
-    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_3, b_3, w_1);
-    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_3, b_3, w_1);
-    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_3, b_3, w_1);
-    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_3, b_3, w_1);
-    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_3, b_3, w_1);
+    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_4, b_3, w_1);
+    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_4, b_3, w_1);
+    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_4, b_3, w_1);
+    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_4, b_3, w_1);
+    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_4, b_3, w_1);
+    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_4, b_3, w_1);
+    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_4, b_3, w_1);
+    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_4, b_3, w_1);
     return Sectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
 }
 
@@ -366,6 +366,10 @@ bool in_image(ivec2 px_2, ivec2 size_6) {
     return _e11;
 }
 
+Gathered scale_gathered(Gathered a_3, float s_5) {
+    return Gathered((a_3.occlusion * s_5), (a_3.bleed * s_5), (a_3.bent * s_5));
+}
+
 vec2 noise_rotation(ivec2 px_3) {
     uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
     vec2 _e12 = noise_rotation_at(index_1);
@@ -418,46 +422,28 @@ vec3 bounced(float visibility_1, ivec2 px_10) {
     return vec3(visibility_1);
 }
 
+AoTap row_tap(ivec2 px_11, int dx, ivec2 size_10) {
+    ivec2 t_3 = (px_11 + ivec2(dx, 0));
+    bool _e6 = in_image(t_3, size_10);
+    float inside = (_e6 ? 1.0 : 0.0);
+    AoTap _e16 = load_ao_tap(min(max(t_3, ivec2(0)), (size_10 - ivec2(1))));
+    Gathered _e18 = scale_gathered(_e16.ao, inside);
+    return AoTap(_e18, (_e16.weight * inside));
+}
+
 void main() {
     vec4 frag_coord_1 = gl_FragCoord;
-    float occlusion = 0.0;
-    float count = 0.0;
-    float centre = 0.0;
-    int x = -2;
     ivec2 _e1 = pixel_of(frag_coord_1);
     ivec2 _e2 = gbuffer_size();
-    bool loop_init = true;
-    while(true) {
-        if (!loop_init) {
-            int _e45 = x;
-            x = (_e45 + 1);
-        }
-        loop_init = false;
-        int _e11 = x;
-        if ((_e11 < 2)) {
-        } else {
-            break;
-        }
-        {
-            int _e14 = x;
-            ivec2 t_3 = (_e1 + ivec2(_e14, 0));
-            bool _e18 = in_image(t_3, _e2);
-            float inside = (_e18 ? 1.0 : 0.0);
-            AoTap _e28 = load_ao_tap(min(max(t_3, ivec2(0)), (_e2 - ivec2(1))));
-            float _e29 = occlusion;
-            occlusion = (_e29 + (_e28.ao.occlusion * inside));
-            float _e34 = count;
-            count = (_e34 + (_e28.weight * inside));
-            float _e38 = centre;
-            int _e40 = x;
-            centre = ((_e40 == 0) ? _e28.weight : _e38);
-        }
-    }
-    float _e47 = occlusion;
-    float _e48 = count;
-    float _e50 = count;
-    float _e51 = centre;
-    _fs2p_location0 = vec2(_e47, ((_e51 > 0.0) ? _e50 : -(_e48)));
+    ivec2 even_px = ivec2((2 * _e1.x), _e1.y);
+    AoTap _e9 = row_tap(even_px, -2, _e2);
+    AoTap _e11 = row_tap(even_px, -1, _e2);
+    AoTap _e13 = row_tap(even_px, 0, _e2);
+    AoTap _e15 = row_tap(even_px, 1, _e2);
+    AoTap _e17 = row_tap(even_px, 2, _e2);
+    vec2 even = vec2((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
+    vec2 odd = vec2((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
+    _fs2p_location0 = vec4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
     return;
 }
 

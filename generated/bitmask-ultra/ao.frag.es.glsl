@@ -258,8 +258,8 @@ SliceHit slice_hit(vec2 pixel_5, ViewRay ray_1, ivec2 size_4, vec3 p_1) {
     bool _e4 = sample_is_finite(pixel_5);
     ivec2 _e8 = sample_texel((_e4 ? pixel_5 : vec2(0.0)), size_4);
     vec4 _e9 = slice_surface(_e8, pixel_5, ray_1, size_4);
-    vec3 s_5 = _e9.xyz;
-    vec3 delta = (s_5 - p_1);
+    vec3 s_6 = _e9.xyz;
+    vec3 delta = (s_6 - p_1);
     float dist = length(delta);
     if (_e4) {
         local = (_e9.w != 0.0);
@@ -273,7 +273,7 @@ SliceHit slice_hit(vec2 pixel_5, ViewRay ray_1, ivec2 size_4, vec3 p_1) {
         local_1 = false;
     }
     bool seen = local_1;
-    return SliceHit(_e8, s_5, delta, dist, seen);
+    return SliceHit(_e8, s_6, delta, dist, seen);
 }
 
 Slab no_slab() {
@@ -281,11 +281,11 @@ Slab no_slab() {
 }
 
 float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, BitmaskSlice s_2) {
-    float x_1 = dot(d, view_vec_1);
+    float x = dot(d, view_vec_1);
     float along = max((side * dot(d, ortho_unit)), 0.0);
-    float t_2 = (side * atan(along, x_1));
-    float r2_ = max(((x_1 * x_1) + (along * along)), 1e-30);
-    float cos_2t_n = (((((x_1 * x_1) - (along * along)) * s_2.cos_n) + (((2.0 * x_1) * (side * along)) * s_2.sin_n)) / r2_);
+    float t_2 = (side * atan(along, x));
+    float r2_ = max(((x * x) + (along * along)), 1e-30);
+    float cos_2t_n = (((((x * x) - (along * along)) * s_2.cos_n) + (((2.0 * x) * (side * along)) * s_2.sin_n)) / r2_);
     float arc = (((s_2.cos_n + ((2.0 * t_2) * s_2.sin_n)) - cos_2t_n) * 0.25);
     float u = clamp(((s_2.a_low + (side * arc)) / s_2.total), 0.0, 1.0);
     return ((t_2 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
@@ -301,14 +301,14 @@ Slab bitmask_slab(vec2 pixel_6, ViewRay ray_2, ivec2 size_5, vec3 p_3, vec3 n_4,
         Slab _e14 = no_slab();
         return _e14;
     }
-    vec3 s_6 = _e11.s;
+    vec3 s_7 = _e11.s;
     ivec2 t_3 = _e11.t;
     vec3 delta_1 = _e11.delta;
     float weight = clamp(((_e11.dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float _e24 = bitmask_position(delta_1, view_vec_2, ortho_unit_1, side_1, slice_2);
     float _e27 = _group_0_binding_0_fs.thickness;
     float _e30 = bitmask_position((delta_1 - (view_vec_2 * _e27)), view_vec_2, ortho_unit_1, side_1, slice_2);
-    vec3 _e33 = bleed_term(p_3, n_4, s_6, t_3);
+    vec3 _e33 = bleed_term(p_3, n_4, s_7, t_3);
     return Slab(min(_e24, _e30), max(_e24, _e30), weight, (_e33 * weight));
 }
 
@@ -343,16 +343,16 @@ Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1) {
     if (!(_e10)) {
         return c_1;
     }
-    float a_3 = (lo * 32.0);
+    float a_4 = (lo * 32.0);
     float b_3 = (hi * 32.0);
-    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_3, b_3, w_1);
-    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_3, b_3, w_1);
-    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_3, b_3, w_1);
-    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_3, b_3, w_1);
-    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_3, b_3, w_1);
-    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_3, b_3, w_1);
-    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_3, b_3, w_1);
-    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_3, b_3, w_1);
+    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_4, b_3, w_1);
+    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_4, b_3, w_1);
+    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_4, b_3, w_1);
+    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_4, b_3, w_1);
+    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_4, b_3, w_1);
+    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_4, b_3, w_1);
+    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_4, b_3, w_1);
+    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_4, b_3, w_1);
     return Sectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
 }
 
@@ -533,6 +533,10 @@ float pixels_per_unit(vec3 p_4, vec2 size_7) {
     return (((0.5 * size_7.y) * abs(_e16)) / max(w_2, 1e-30));
 }
 
+Gathered scale_gathered(Gathered a_3, float s_5) {
+    return Gathered((a_3.occlusion * s_5), (a_3.bleed * s_5), (a_3.bent * s_5));
+}
+
 vec2 noise_rotation(ivec2 px_3) {
     uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
     vec2 _e12 = noise_rotation_at(index_1);
@@ -546,15 +550,15 @@ float noise_jitter(ivec2 px_4) {
 
 SliceSetup slice_setup(ivec2 px_5, ivec2 size_8, vec3 p_5, vec3 n_5) {
     vec2 sizef = vec2(size_8);
-    vec2 centre_1 = (vec2(px_5) + vec2(0.5));
-    vec3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
-    vec3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
+    vec2 centre = (vec2(px_5) + vec2(0.5));
+    vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
+    vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ViewRay(_e10, _e12);
-    vec3 _e19 = view_position((centre_1 + vec2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    vec3 _e27 = view_position((centre_1 + vec2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    vec3 _e19 = view_position((centre + vec2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    vec3 _e27 = view_position((centre + vec2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    vec3 _e36 = view_position((centre_1 + vec2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    vec3 _e44 = view_position((centre_1 + vec2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    vec3 _e36 = view_position((centre + vec2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    vec3 _e44 = view_position((centre + vec2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = _group_0_binding_0_fs.radius;
     float _e53 = _group_0_binding_0_fs.radius_multiplier;
@@ -567,7 +571,7 @@ SliceSetup slice_setup(ivec2 px_5, ivec2 size_8, vec3 p_5, vec3 n_5) {
     float radius_px = (effect_radius * _e65);
     vec2 _e78 = noise_rotation(px_5);
     float _e79 = noise_jitter(px_5);
-    return SliceSetup(centre_1, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return SliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
 }
 
 bool slices_reach(SliceSetup g_7) {

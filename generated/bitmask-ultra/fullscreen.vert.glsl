@@ -208,11 +208,11 @@ Slab no_slab() {
 }
 
 float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, BitmaskSlice s_2) {
-    float x_1 = dot(d, view_vec_1);
+    float x = dot(d, view_vec_1);
     float along = max((side * dot(d, ortho_unit)), 0.0);
-    float t_2 = (side * atan(along, x_1));
-    float r2_ = max(((x_1 * x_1) + (along * along)), 1e-30);
-    float cos_2t_n = (((((x_1 * x_1) - (along * along)) * s_2.cos_n) + (((2.0 * x_1) * (side * along)) * s_2.sin_n)) / r2_);
+    float t_2 = (side * atan(along, x));
+    float r2_ = max(((x * x) + (along * along)), 1e-30);
+    float cos_2t_n = (((((x * x) - (along * along)) * s_2.cos_n) + (((2.0 * x) * (side * along)) * s_2.sin_n)) / r2_);
     float arc = (((s_2.cos_n + ((2.0 * t_2) * s_2.sin_n)) - cos_2t_n) * 0.25);
     float u = clamp(((s_2.a_low + (side * arc)) / s_2.total), 0.0, 1.0);
     return ((t_2 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
@@ -253,16 +253,16 @@ Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1) {
     if (!(_e10)) {
         return c_1;
     }
-    float a_3 = (lo * 32.0);
+    float a_4 = (lo * 32.0);
     float b_3 = (hi * 32.0);
-    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_3, b_3, w_1);
-    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_3, b_3, w_1);
-    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_3, b_3, w_1);
-    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_3, b_3, w_1);
-    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_3, b_3, w_1);
-    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_3, b_3, w_1);
-    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_3, b_3, w_1);
-    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_3, b_3, w_1);
+    vec4 _e18 = cover4_(c_1.s0_, 0.0, a_4, b_3, w_1);
+    vec4 _e21 = cover4_(c_1.s1_, 4.0, a_4, b_3, w_1);
+    vec4 _e24 = cover4_(c_1.s2_, 8.0, a_4, b_3, w_1);
+    vec4 _e27 = cover4_(c_1.s3_, 12.0, a_4, b_3, w_1);
+    vec4 _e30 = cover4_(c_1.s4_, 16.0, a_4, b_3, w_1);
+    vec4 _e33 = cover4_(c_1.s5_, 20.0, a_4, b_3, w_1);
+    vec4 _e36 = cover4_(c_1.s6_, 24.0, a_4, b_3, w_1);
+    vec4 _e39 = cover4_(c_1.s7_, 28.0, a_4, b_3, w_1);
     return Sectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
 }
 
@@ -355,6 +355,10 @@ bool in_image(ivec2 px_2, ivec2 size_6) {
     }
     bool _e11 = local_4;
     return _e11;
+}
+
+Gathered scale_gathered(Gathered a_3, float s_5) {
+    return Gathered((a_3.occlusion * s_5), (a_3.bleed * s_5), (a_3.bent * s_5));
 }
 
 vec2 noise_rotation(ivec2 px_3) {

@@ -362,8 +362,8 @@ SliceHit slice_hit(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_1)
     const bool _e4 = sample_is_finite(pixel_5);
     const int2 _e8 = sample_texel((_e4 ? pixel_5 : (0.0).xx), size_4);
     const float4 _e9 = slice_surface(_e8, pixel_5, ray_1, size_4);
-    float3 s_2 = _e9.xyz;
-    float3 delta = (s_2 - p_1);
+    float3 s_3 = _e9.xyz;
+    float3 delta = (s_3 - p_1);
     float dist = length(delta);
     if (_e4) {
         local = (_e9.w != 0.0);
@@ -377,7 +377,7 @@ SliceHit slice_hit(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_1)
         local_1 = false;
     }
     bool seen = local_1;
-    const SliceHit slicehit = ConstructSliceHit(_e8, s_2, delta, dist, seen);
+    const SliceHit slicehit = ConstructSliceHit(_e8, s_3, delta, dist, seen);
     return slicehit;
 }
 
@@ -618,6 +618,20 @@ float pixels_per_unit(float3 p_4, float2 size_7)
     return (((0.5 * size_7.y) * abs(_e16)) / max(w, 1e-30));
 }
 
+Gathered ConstructGathered(half arg0, float3 arg1, float3 arg2) {
+    Gathered ret = (Gathered)0;
+    ret.occlusion = arg0;
+    ret.bleed = arg1;
+    ret.bent = arg2;
+    return ret;
+}
+
+Gathered scale_gathered(Gathered a_2, float s_2)
+{
+    const Gathered gathered = ConstructGathered((a_2.occlusion * half(s_2)), (a_2.bleed * s_2), (a_2.bent * s_2));
+    return gathered;
+}
+
 float2 noise_rotation(int2 px_3)
 {
     uint index_1 = ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
@@ -660,15 +674,15 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
 SliceSetup slice_setup(int2 px_5, int2 size_8, float3 p_5, float3 n_5)
 {
     float2 sizef = float2(size_8);
-    float2 centre_1 = (float2(px_5) + (0.5).xx);
-    const float3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
-    const float3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
+    float2 centre = (float2(px_5) + (0.5).xx);
+    const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
+    const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
-    const float3 _e19 = view_position((centre_1 + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e27 = view_position((centre_1 + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e19 = view_position((centre + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e27 = view_position((centre + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ConstructViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    const float3 _e36 = view_position((centre_1 + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e44 = view_position((centre_1 + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ConstructViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = params.radius;
     float _e53 = params.radius_multiplier;
@@ -681,7 +695,7 @@ SliceSetup slice_setup(int2 px_5, int2 size_8, float3 p_5, float3 n_5)
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_5);
     const float _e79 = noise_jitter(px_5);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre_1, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -698,26 +712,18 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered ConstructGathered(half arg0, float3 arg1, float3 arg2) {
-    Gathered ret = (Gathered)0;
-    ret.occlusion = arg0;
-    ret.bleed = arg1;
-    ret.bent = arg2;
-    return ret;
-}
-
 Gathered gather(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
     const SliceSetup _e4 = slice_setup(px_6, size_9, p_6, n_6);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
-        const Gathered gathered = ConstructGathered(0.0h, (0.0).xxx, n_6);
-        return gathered;
+        const Gathered gathered_1 = ConstructGathered(0.0h, (0.0).xxx, n_6);
+        return gathered_1;
     }
     const SliceSums _e18 = each_slice(_e4, ConstructSliceSums(0.0h, 0.0h, (0.0).xxx, (0.0).xxx));
     const half _e22 = final_visibility((_e18.visibility / _e18.unoccluded));
-    const Gathered gathered_1 = ConstructGathered((1.0h - _e22), (_e18.bleed / (18.0).xxx), _e18.bent);
-    return gathered_1;
+    const Gathered gathered_2 = ConstructGathered((1.0h - _e22), (_e18.bleed / (18.0).xxx), _e18.bent);
+    return gathered_2;
 }
 
 float2 pack_ao(Gathered g_8, float view_z)
@@ -733,8 +739,8 @@ float2 sky_texel()
 Gathered load_ao(int2 px_7)
 {
     float4 _e3 = ao_tex.Load(int3(px_7, int(0)));
-    const Gathered gathered_2 = ConstructGathered(half(_e3.x), (0.0).xxx, (0.0).xxx);
-    return gathered_2;
+    const Gathered gathered_3 = ConstructGathered(half(_e3.x), (0.0).xxx, (0.0).xxx);
+    return gathered_3;
 }
 
 AoTap ConstructAoTap(Gathered arg0, float arg1) {
@@ -766,12 +772,29 @@ float3 bounced(float visibility_1, int2 px_10)
     return (visibility_1).xxx;
 }
 
-float2 column_tap(int2 px_11, int dy, int2 size_10)
+AoTap row_tap(int2 px_11, int dx, int2 size_10)
 {
-    int2 t_2 = asint(asuint(px_11) + asuint(int2(int(0), dy)));
-    float4 row = ao_rows_tex.Load(int3(clamp(t_2, (int(0)).xx, asint(asuint(size_10) - asuint((int(1)).xx))), int(0)));
-    const bool _e19 = in_image(t_2, size_10);
-    return (float2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+    int2 t_2 = asint(asuint(px_11) + asuint(int2(dx, int(0))));
+    const bool _e6 = in_image(t_2, size_10);
+    float inside = (_e6 ? 1.0 : 0.0);
+    const AoTap _e16 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_10) - asuint((int(1)).xx))));
+    const Gathered _e18 = scale_gathered(_e16.ao, inside);
+    const AoTap aotap_1 = ConstructAoTap(_e18, (_e16.weight * inside));
+    return aotap_1;
+}
+
+float2 row_sum(int2 px_12)
+{
+    float4 pair = ao_rows_tex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+}
+
+float2 column_tap(int2 px_13, int dy, int2 size_11)
+{
+    int2 t_3 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
+    const float2 _e12 = row_sum(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const bool _e17 = in_image(t_3, size_11);
+    return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -798,51 +821,20 @@ float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     return _e25;
 }
 
-float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
+float4 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
 {
     float4 frag_coord_1 = fragmentinput_blur_rows.frag_coord_6;
-    half occlusion = 0.0h;
-    float count = 0.0;
-    float centre = 0.0;
-    int x = int(-2);
-
     const int2 _e1 = pixel_of(frag_coord_1);
     const int2 _e2 = gbuffer_size();
-    uint2 loop_bound = uint2(4294967295u, 4294967295u);
-    bool loop_init = true;
-    while(true) {
-        if (all(loop_bound == uint2(0u, 0u))) { break; }
-        loop_bound -= uint2(loop_bound.y == 0u, 1u);
-        if (!loop_init) {
-            int _e46 = x;
-            x = asint(asuint(_e46) + asuint(int(1)));
-        }
-        loop_init = false;
-        int _e11 = x;
-        if ((_e11 < int(2))) {
-        } else {
-            break;
-        }
-        {
-            int _e14 = x;
-            int2 t_3 = asint(asuint(_e1) + asuint(int2(_e14, int(0))));
-            const bool _e18 = in_image(t_3, _e2);
-            float inside = (_e18 ? 1.0 : 0.0);
-            const AoTap _e28 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-            half _e29 = occlusion;
-            occlusion = (_e29 + (_e28.ao.occlusion * half(inside)));
-            float _e35 = count;
-            count = (_e35 + (_e28.weight * inside));
-            float _e39 = centre;
-            int _e41 = x;
-            centre = ((_e41 == int(0)) ? _e28.weight : _e39);
-        }
-    }
-    half _e48 = occlusion;
-    float _e50 = count;
-    float _e52 = count;
-    float _e53 = centre;
-    return float2(float(_e48), ((_e53 > 0.0) ? _e52 : -(_e50)));
+    int2 even_px = int2(asint(asuint(int(2)) * asuint(_e1.x)), _e1.y);
+    const AoTap _e9 = row_tap(even_px, int(-2), _e2);
+    const AoTap _e11 = row_tap(even_px, int(-1), _e2);
+    const AoTap _e13 = row_tap(even_px, int(0), _e2);
+    const AoTap _e15 = row_tap(even_px, int(1), _e2);
+    const AoTap _e17 = row_tap(even_px, int(2), _e2);
+    float2 even = float2(float((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion)), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
+    float2 odd = float2(float((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion)), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
+    return float4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -850,20 +842,20 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     float4 frag_coord_2 = fragmentinput_blur.frag_coord_7;
     const int2 _e1 = pixel_of(frag_coord_2);
     const int2 _e2 = gbuffer_size();
-    float4 centre_2 = ao_rows_tex.Load(int3(_e1, int(0)));
-    if (!((centre_2.y > 0.0))) {
-        const float2 _e10 = sky_texel();
-        return _e10;
+    const float2 _e3 = row_sum(_e1);
+    if (!((_e3.y > 0.0))) {
+        const float2 _e8 = sky_texel();
+        return _e8;
     }
-    const float2 _e12 = column_tap(_e1, int(-2), _e2);
-    const float2 _e14 = column_tap(_e1, int(-1), _e2);
-    const float2 _e16 = column_tap(_e1, int(1), _e2);
-    half occlusion_1 = (((half(_e12.x) + half(_e14.x)) + half(centre_2.x)) + half(_e16.x));
-    float count_1 = (((_e12.y + _e14.y) + centre_2.y) + _e16.y);
-    Gathered mean = ConstructGathered((occlusion_1 * half((1.0 / count_1))), (0.0).xxx, (0.0).xxx);
-    const float _e44 = texel_view_z(_e1);
-    const float2 _e45 = pack_ao(mean, _e44);
-    return _e45;
+    const float2 _e10 = column_tap(_e1, int(-2), _e2);
+    const float2 _e12 = column_tap(_e1, int(-1), _e2);
+    const float2 _e14 = column_tap(_e1, int(1), _e2);
+    half occlusion = (((half(_e10.x) + half(_e12.x)) + half(_e3.x)) + half(_e14.x));
+    float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
+    Gathered mean = ConstructGathered((occlusion * half((1.0 / count))), (0.0).xxx, (0.0).xxx);
+    const float _e42 = texel_view_z(_e1);
+    const float2 _e43 = pack_ao(mean, _e42);
+    return _e43;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
@@ -872,8 +864,8 @@ float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_3);
     float4 color_1 = color_tex.Load(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion_2 = clamp(float(_e5.occlusion), 0.0, 1.0);
-    const float3 _e13 = bounced((1.0 - occlusion_2), _e1);
+    float occlusion_1 = clamp(float(_e5.occlusion), 0.0, 1.0);
+    const float3 _e13 = bounced((1.0 - occlusion_1), _e1);
     const float3 _e15 = light_factor(_e13, color_1.xyz);
     return float4(((color_1.xyz * _e15) + _e5.bleed), color_1.w);
 }

@@ -543,15 +543,15 @@ fn final_visibility(v: f32) -> f32 {
 
 fn slice_setup(px_6: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> SliceSetup {
     let sizef = vec2<f32>(size_9);
-    let centre_1 = (vec2<f32>(px_6) + vec2(0.5f));
-    let _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
-    let _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
+    let centre = (vec2<f32>(px_6) + vec2(0.5f));
+    let _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
+    let _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     let ray0_ = ViewRay(_e10, _e12);
-    let _e19 = view_position((centre_1 + vec2<f32>(1f, 0f)), RAY_NEAR_DEPTH, sizef);
-    let _e27 = view_position((centre_1 + vec2<f32>(1f, 0f)), RAY_FAR_DEPTH, sizef);
+    let _e19 = view_position((centre + vec2<f32>(1f, 0f)), RAY_NEAR_DEPTH, sizef);
+    let _e27 = view_position((centre + vec2<f32>(1f, 0f)), RAY_FAR_DEPTH, sizef);
     let ray_dx = ViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    let _e36 = view_position((centre_1 + vec2<f32>(0f, 1f)), RAY_NEAR_DEPTH, sizef);
-    let _e44 = view_position((centre_1 + vec2<f32>(0f, 1f)), RAY_FAR_DEPTH, sizef);
+    let _e36 = view_position((centre + vec2<f32>(0f, 1f)), RAY_NEAR_DEPTH, sizef);
+    let _e44 = view_position((centre + vec2<f32>(0f, 1f)), RAY_FAR_DEPTH, sizef);
     let ray_dy = ViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     let _e50 = params.radius;
     let _e53 = params.radius_multiplier;
@@ -564,7 +564,7 @@ fn slice_setup(px_6: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32
     let radius_px = (effect_radius * _e65);
     let _e78 = noise_rotation(px_6);
     let _e79 = noise_jitter(px_6);
-    return SliceSetup(centre_1, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return SliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
 }
 
 fn slices_reach(g_7: SliceSetup) -> bool {
@@ -701,11 +701,25 @@ fn downsample_source(h_4: vec2<i32>) -> vec2<i32> {
     return _e6;
 }
 
-fn column_tap(px_12: vec2<i32>, dy: i32, size_11: vec2<i32>) -> vec2<f32> {
-    let t_3 = (px_12 + vec2<i32>(0i, dy));
-    let row = textureLoad(ao_rows_tex, clamp(t_3, vec2(0i), (size_11 - vec2(1i))), 0i);
-    let _e19 = in_image(t_3, size_11);
-    return (vec2<f32>(row.x, abs(row.y)) * select(0f, 1f, _e19));
+fn row_tap(px_12: vec2<i32>, dx: i32, size_11: vec2<i32>) -> AoTap {
+    let t_3 = (px_12 + vec2<i32>(dx, 0i));
+    let _e6 = in_image(t_3, size_11);
+    let inside = select(0f, 1f, _e6);
+    let _e16 = load_ao_tap(clamp(t_3, vec2(0i), (size_11 - vec2(1i))));
+    let _e18 = scale_gathered(_e16.ao, inside);
+    return AoTap(_e18, (_e16.weight * inside));
+}
+
+fn row_sum(px_13: vec2<i32>) -> vec2<f32> {
+    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_13.x >> 1u), px_13.y), 0i);
+    return select(pair.xy, pair.zw, ((px_13.x & 1i) == 1i));
+}
+
+fn column_tap(px_14: vec2<i32>, dy: i32, size_12: vec2<i32>) -> vec2<f32> {
+    let t_4 = (px_14 + vec2<i32>(0i, dy));
+    let _e12 = row_sum(clamp(t_4, vec2(0i), (size_12 - vec2(1i))));
+    let _e17 = in_image(t_4, size_12);
+    return (vec2<f32>(_e12.x, abs(_e12.y)) * select(0f, 1f, _e17));
 }
 
 fn upsample_tap(base: vec2<i32>, o: vec2<i32>, reduced_size: vec2<i32>, f_5: vec2<f32>, z: f32) -> UpsampleTap {
@@ -745,10 +759,10 @@ fn downsample_depth(@builtin(position) frag_coord: vec4<f32>) -> @location(0) ve
         return vec2<f32>(SKY_DEPTH, f32(_e2));
     }
     let _e9 = gbuffer_size();
-    let size_12 = vec2<f32>(_e9);
-    let _e15 = view_position((vec2<f32>(_e3) + vec2(0.5f)), _e4, size_12);
+    let size_13 = vec2<f32>(_e9);
+    let _e15 = view_position((vec2<f32>(_e3) + vec2(0.5f)), _e4, size_13);
     let _e22 = load_normal(_e3);
-    let _e23 = tangent_plane_point(vec2<f32>(((DOWNSAMPLE * _e1) + vec2(1i))), size_12, _e15, _e22);
+    let _e23 = tangent_plane_point(vec2<f32>(((DOWNSAMPLE * _e1) + vec2(1i))), size_13, _e15, _e22);
     let _e24 = depth_of_point(_e23);
     let _e25 = depth_in_view(_e24);
     if _e25 {
@@ -887,64 +901,38 @@ fn ao(@builtin(position) frag_coord_3: vec4<f32>) -> @location(0) vec2<f32> {
 }
 
 @fragment 
-fn blur_rows(@builtin(position) frag_coord_4: vec4<f32>) -> @location(0) vec2<f32> {
-    var occlusion: f32 = 0f;
-    var count: f32 = 0f;
-    var centre: f32 = 0f;
-    var x: i32 = -2i;
-
+fn blur_rows(@builtin(position) frag_coord_4: vec4<f32>) -> @location(0) vec4<f32> {
     let _e1 = pixel_of(frag_coord_4);
     let _e2 = gbuffer_size();
-    loop {
-        let _e11 = x;
-        if (_e11 < 2i) {
-        } else {
-            break;
-        }
-        {
-            let _e14 = x;
-            let t_4 = (_e1 + vec2<i32>(_e14, 0i));
-            let _e18 = in_image(t_4, _e2);
-            let inside = select(0f, 1f, _e18);
-            let _e28 = load_ao_tap(clamp(t_4, vec2(0i), (_e2 - vec2(1i))));
-            let _e29 = occlusion;
-            occlusion = (_e29 + (_e28.ao.occlusion * inside));
-            let _e34 = count;
-            count = (_e34 + (_e28.weight * inside));
-            let _e38 = centre;
-            let _e40 = x;
-            centre = select(_e38, _e28.weight, (_e40 == 0i));
-        }
-        continuing {
-            let _e45 = x;
-            x = (_e45 + 1i);
-        }
-    }
-    let _e47 = occlusion;
-    let _e48 = count;
-    let _e50 = count;
-    let _e51 = centre;
-    return vec2<f32>(_e47, select(-(_e48), _e50, (_e51 > 0f)));
+    let even_px = vec2<i32>((2i * _e1.x), _e1.y);
+    let _e9 = row_tap(even_px, -2i, _e2);
+    let _e11 = row_tap(even_px, -1i, _e2);
+    let _e13 = row_tap(even_px, 0i, _e2);
+    let _e15 = row_tap(even_px, 1i, _e2);
+    let _e17 = row_tap(even_px, 2i, _e2);
+    let even = vec2<f32>((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
+    let odd = vec2<f32>((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
+    return vec4<f32>(even.x, select(-(even.y), even.y, (_e13.weight > 0f)), odd.x, select(-(odd.y), odd.y, (_e15.weight > 0f)));
 }
 
 @fragment 
 fn blur(@builtin(position) frag_coord_5: vec4<f32>) -> @location(0) vec2<f32> {
     let _e1 = pixel_of(frag_coord_5);
     let _e2 = gbuffer_size();
-    let centre_2 = textureLoad(ao_rows_tex, _e1, 0i);
-    if !((centre_2.y > 0f)) {
-        let _e10 = sky_texel();
-        return _e10;
+    let _e3 = row_sum(_e1);
+    if !((_e3.y > 0f)) {
+        let _e8 = sky_texel();
+        return _e8;
     }
-    let _e12 = column_tap(_e1, -2i, _e2);
-    let _e14 = column_tap(_e1, -1i, _e2);
-    let _e16 = column_tap(_e1, 1i, _e2);
-    let occlusion_1 = (((_e12.x + _e14.x) + centre_2.x) + _e16.x);
-    let count_1 = (((_e12.y + _e14.y) + centre_2.y) + _e16.y);
-    let mean = Gathered((occlusion_1 * (1f / count_1)), vec3(0f), vec3(0f));
-    let _e39 = texel_view_z(_e1);
-    let _e40 = pack_ao(mean, _e39);
-    return _e40;
+    let _e10 = column_tap(_e1, -2i, _e2);
+    let _e12 = column_tap(_e1, -1i, _e2);
+    let _e14 = column_tap(_e1, 1i, _e2);
+    let occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
+    let count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
+    let mean = Gathered((occlusion * (1f / count)), vec3(0f), vec3(0f));
+    let _e37 = texel_view_z(_e1);
+    let _e38 = pack_ao(mean, _e37);
+    return _e38;
 }
 
 @fragment 
@@ -1000,8 +988,8 @@ fn composite(@builtin(position) frag_coord_7: vec4<f32>) -> @location(0) vec4<f3
     let _e1 = pixel_of(frag_coord_7);
     let color_1 = textureLoad(color_tex, _e1, 0i);
     let _e5 = load_ao(_e1);
-    let occlusion_2 = clamp(_e5.occlusion, 0f, 1f);
-    let _e12 = bounced((1f - occlusion_2), _e1);
+    let occlusion_1 = clamp(_e5.occlusion, 0f, 1f);
+    let _e12 = bounced((1f - occlusion_1), _e1);
     let _e14 = light_factor(_e12, color_1.xyz);
     return vec4<f32>(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }

@@ -247,6 +247,10 @@ vec3 unit_normal(vec3 n_2) {
     return (n_2 * inversesqrt(len2_));
 }
 
+Gathered scale_gathered(Gathered a, float s_2) {
+    return Gathered((a.occlusion * s_2), (a.bleed * s_2), (a.bent * s_2));
+}
+
 bool is_sky(float depth_1) {
     return !((depth_1 > 0.0));
 }

@@ -292,6 +292,10 @@ vec3 view_position(vec2 pixel_6, float depth, vec2 size_7) {
     return _e3;
 }
 
+Gathered scale_gathered(Gathered a, float s_2) {
+    return Gathered((a.occlusion * s_2), (a.bleed * s_2), (a.bent * s_2));
+}
+
 bool is_sky(float depth_1) {
     return !((depth_1 > 0.0));
 }
@@ -336,15 +340,15 @@ float final_visibility(float v) {
 
 SliceSetup slice_setup(ivec2 px_5, ivec2 size_8, vec3 p_4, vec3 n_4) {
     vec2 sizef = vec2(size_8);
-    vec2 centre_1 = (vec2(px_5) + vec2(0.5));
-    vec3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
-    vec3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
+    vec2 centre = (vec2(px_5) + vec2(0.5));
+    vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
+    vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ViewRay(_e10, _e12);
-    vec3 _e19 = view_position((centre_1 + vec2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    vec3 _e27 = view_position((centre_1 + vec2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    vec3 _e19 = view_position((centre + vec2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    vec3 _e27 = view_position((centre + vec2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    vec3 _e36 = view_position((centre_1 + vec2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    vec3 _e44 = view_position((centre_1 + vec2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    vec3 _e36 = view_position((centre + vec2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    vec3 _e44 = view_position((centre + vec2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = _group_0_binding_0_fs.radius;
     float _e53 = _group_0_binding_0_fs.radius_multiplier;
@@ -357,7 +361,7 @@ SliceSetup slice_setup(ivec2 px_5, ivec2 size_8, vec3 p_4, vec3 n_4) {
     float radius_px = (effect_radius * _e65);
     vec2 _e78 = noise_rotation(px_5);
     float _e79 = noise_jitter(px_5);
-    return SliceSetup(centre_1, size_8, p_4, n_4, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return SliceSetup(centre, size_8, p_4, n_4, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
 }
 
 bool slices_reach(SliceSetup g_7) {

@@ -401,11 +401,25 @@ ivec2 block_texel(ivec2 h_2, int i_1) {
     return min((middle + ivec2((i_1 & 1), (i_1 >> 1u))), (_e16 - ivec2(1)));
 }
 
-vec2 column_tap(ivec2 px_12, int dy, ivec2 size_11) {
-    ivec2 t_3 = (px_12 + ivec2(0, dy));
-    vec4 row = texelFetch(_group_0_binding_6_fs, min(max(t_3, ivec2(0)), (size_11 - ivec2(1))), 0);
-    bool _e19 = in_image(t_3, size_11);
-    return (vec2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+AoTap row_tap(ivec2 px_12, int dx, ivec2 size_11) {
+    ivec2 t_3 = (px_12 + ivec2(dx, 0));
+    bool _e6 = in_image(t_3, size_11);
+    float inside = (_e6 ? 1.0 : 0.0);
+    AoTap _e16 = load_ao_tap(min(max(t_3, ivec2(0)), (size_11 - ivec2(1))));
+    Gathered _e18 = scale_gathered(_e16.ao, inside);
+    return AoTap(_e18, (_e16.weight * inside));
+}
+
+vec2 row_sum(ivec2 px_13) {
+    vec4 pair = texelFetch(_group_0_binding_6_fs, ivec2((px_13.x >> 1u), px_13.y), 0);
+    return (((px_13.x & 1) == 1) ? pair.zw : pair.xy);
+}
+
+vec2 column_tap(ivec2 px_14, int dy, ivec2 size_12) {
+    ivec2 t_4 = (px_14 + ivec2(0, dy));
+    vec2 _e12 = row_sum(min(max(t_4, ivec2(0)), (size_12 - ivec2(1))));
+    bool _e17 = in_image(t_4, size_12);
+    return (vec2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 
 UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, float z) {
@@ -430,21 +444,21 @@ void main() {
     vec4 frag_coord_4 = gl_FragCoord;
     ivec2 _e1 = pixel_of(frag_coord_4);
     ivec2 _e2 = gbuffer_size();
-    vec4 centre_1 = texelFetch(_group_0_binding_6_fs, _e1, 0);
-    if (!((centre_1.y > 0.0))) {
-        vec2 _e10 = sky_texel();
-        _fs2p_location0 = _e10;
+    vec2 _e3 = row_sum(_e1);
+    if (!((_e3.y > 0.0))) {
+        vec2 _e8 = sky_texel();
+        _fs2p_location0 = _e8;
         return;
     }
-    vec2 _e12 = column_tap(_e1, -2, _e2);
-    vec2 _e14 = column_tap(_e1, -1, _e2);
-    vec2 _e16 = column_tap(_e1, 1, _e2);
-    float occlusion_1 = (((_e12.x + _e14.x) + centre_1.x) + _e16.x);
-    float count_1 = (((_e12.y + _e14.y) + centre_1.y) + _e16.y);
-    Gathered mean = Gathered((occlusion_1 * (1.0 / count_1)), vec3(0.0), vec3(0.0));
-    float _e39 = texel_view_z(_e1);
-    vec2 _e40 = pack_ao(mean, _e39);
-    _fs2p_location0 = _e40;
+    vec2 _e10 = column_tap(_e1, -2, _e2);
+    vec2 _e12 = column_tap(_e1, -1, _e2);
+    vec2 _e14 = column_tap(_e1, 1, _e2);
+    float occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
+    float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
+    Gathered mean = Gathered((occlusion * (1.0 / count)), vec3(0.0), vec3(0.0));
+    float _e37 = texel_view_z(_e1);
+    vec2 _e38 = pack_ao(mean, _e37);
+    _fs2p_location0 = _e38;
     return;
 }
 

@@ -401,15 +401,15 @@ float final_visibility(float v) {
 
 SliceSetup slice_setup(ivec2 px_6, ivec2 size_9, vec3 p_6, vec3 n_6) {
     vec2 sizef = vec2(size_9);
-    vec2 centre_1 = (vec2(px_6) + vec2(0.5));
-    vec3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
-    vec3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
+    vec2 centre = (vec2(px_6) + vec2(0.5));
+    vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
+    vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ViewRay(_e10, _e12);
-    vec3 _e19 = view_position((centre_1 + vec2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    vec3 _e27 = view_position((centre_1 + vec2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    vec3 _e19 = view_position((centre + vec2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    vec3 _e27 = view_position((centre + vec2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    vec3 _e36 = view_position((centre_1 + vec2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    vec3 _e44 = view_position((centre_1 + vec2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    vec3 _e36 = view_position((centre + vec2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    vec3 _e44 = view_position((centre + vec2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = _group_0_binding_0_fs.radius;
     float _e53 = _group_0_binding_0_fs.radius_multiplier;
@@ -422,7 +422,7 @@ SliceSetup slice_setup(ivec2 px_6, ivec2 size_9, vec3 p_6, vec3 n_6) {
     float radius_px = (effect_radius * _e65);
     vec2 _e78 = noise_rotation(px_6);
     float _e79 = noise_jitter(px_6);
-    return SliceSetup(centre_1, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return SliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -540,6 +540,15 @@ int downsample_choice(ivec2 h_3) {
     }
     int _e44 = best;
     return _e44;
+}
+
+AoTap row_tap(ivec2 px_12, int dx, ivec2 size_11) {
+    ivec2 t_3 = (px_12 + ivec2(dx, 0));
+    bool _e6 = in_image(t_3, size_11);
+    float inside = (_e6 ? 1.0 : 0.0);
+    AoTap _e16 = load_ao_tap(min(max(t_3, ivec2(0)), (size_11 - ivec2(1))));
+    Gathered _e18 = scale_gathered(_e16.ao, inside);
+    return AoTap(_e18, (_e16.weight * inside));
 }
 
 UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, float z) {

@@ -497,15 +497,15 @@ float final_visibility(float v) {
 
 SliceSetup slice_setup(ivec2 px_6, ivec2 size_9, vec3 p_6, vec3 n_6) {
     vec2 sizef = vec2(size_9);
-    vec2 centre_1 = (vec2(px_6) + vec2(0.5));
-    vec3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
-    vec3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
+    vec2 centre = (vec2(px_6) + vec2(0.5));
+    vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
+    vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ViewRay(_e10, _e12);
-    vec3 _e19 = view_position((centre_1 + vec2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    vec3 _e27 = view_position((centre_1 + vec2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    vec3 _e19 = view_position((centre + vec2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    vec3 _e27 = view_position((centre + vec2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    vec3 _e36 = view_position((centre_1 + vec2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    vec3 _e44 = view_position((centre_1 + vec2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    vec3 _e36 = view_position((centre + vec2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    vec3 _e44 = view_position((centre + vec2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = _group_0_binding_0_fs.radius;
     float _e53 = _group_0_binding_0_fs.radius_multiplier;
@@ -518,7 +518,7 @@ SliceSetup slice_setup(ivec2 px_6, ivec2 size_9, vec3 p_6, vec3 n_6) {
     float radius_px = (effect_radius * _e65);
     vec2 _e78 = noise_rotation(px_6);
     float _e79 = noise_jitter(px_6);
-    return SliceSetup(centre_1, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return SliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -644,10 +644,10 @@ void main() {
         return;
     }
     ivec2 _e9 = gbuffer_size();
-    vec2 size_12 = vec2(_e9);
-    vec3 _e15 = view_position((vec2(_e3) + vec2(0.5)), _e4, size_12);
+    vec2 size_13 = vec2(_e9);
+    vec3 _e15 = view_position((vec2(_e3) + vec2(0.5)), _e4, size_13);
     vec3 _e22 = load_normal(_e3);
-    vec3 _e23 = tangent_plane_point(vec2(((DOWNSAMPLE * _e1) + ivec2(2))), size_12, _e15, _e22);
+    vec3 _e23 = tangent_plane_point(vec2(((DOWNSAMPLE * _e1) + ivec2(2))), size_13, _e15, _e22);
     float _e24 = depth_of_point(_e23);
     bool _e25 = depth_in_view(_e24);
     if (_e25) {

@@ -123,7 +123,7 @@ uniform highp sampler2D _group_0_binding_1_fs;
 
 uniform highp sampler2D _group_0_binding_4_fs;
 
-layout(location = 0) out vec2 _fs2p_location0;
+layout(location = 0) out vec4 _fs2p_location0;
 
 SliceDirection slice_direction(SliceSetup g, uint slice) {
     float phi = (((float(slice) + 0.5) / 2.0) * PI);
@@ -403,6 +403,15 @@ ivec2 block_texel(ivec2 h_2, int i_1) {
     return min((middle + ivec2((i_1 & 1), (i_1 >> 1u))), (_e16 - ivec2(1)));
 }
 
+AoTap row_tap(ivec2 px_12, int dx, ivec2 size_11) {
+    ivec2 t_3 = (px_12 + ivec2(dx, 0));
+    bool _e6 = in_image(t_3, size_11);
+    float inside = (_e6 ? 1.0 : 0.0);
+    AoTap _e16 = load_ao_tap(min(max(t_3, ivec2(0)), (size_11 - ivec2(1))));
+    Gathered _e18 = scale_gathered(_e16.ao, inside);
+    return AoTap(_e18, (_e16.weight * inside));
+}
+
 UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, float z) {
     ivec2 h_6 = min(max((base + o), ivec2(0)), (reduced_size - ivec2(1)));
     UpsampleSource _e12 = upsample_source(h_6);
@@ -423,44 +432,17 @@ float fallback_weight(UpsampleTap t_2, float dz_min) {
 
 void main() {
     vec4 frag_coord_3 = gl_FragCoord;
-    float occlusion = 0.0;
-    float count = 0.0;
-    float centre = 0.0;
-    int x = -2;
     ivec2 _e1 = pixel_of(frag_coord_3);
     ivec2 _e2 = gbuffer_size();
-    bool loop_init = true;
-    while(true) {
-        if (!loop_init) {
-            int _e45 = x;
-            x = (_e45 + 1);
-        }
-        loop_init = false;
-        int _e11 = x;
-        if ((_e11 < 2)) {
-        } else {
-            break;
-        }
-        {
-            int _e14 = x;
-            ivec2 t_3 = (_e1 + ivec2(_e14, 0));
-            bool _e18 = in_image(t_3, _e2);
-            float inside = (_e18 ? 1.0 : 0.0);
-            AoTap _e28 = load_ao_tap(min(max(t_3, ivec2(0)), (_e2 - ivec2(1))));
-            float _e29 = occlusion;
-            occlusion = (_e29 + (_e28.ao.occlusion * inside));
-            float _e34 = count;
-            count = (_e34 + (_e28.weight * inside));
-            float _e38 = centre;
-            int _e40 = x;
-            centre = ((_e40 == 0) ? _e28.weight : _e38);
-        }
-    }
-    float _e47 = occlusion;
-    float _e48 = count;
-    float _e50 = count;
-    float _e51 = centre;
-    _fs2p_location0 = vec2(_e47, ((_e51 > 0.0) ? _e50 : -(_e48)));
+    ivec2 even_px = ivec2((2 * _e1.x), _e1.y);
+    AoTap _e9 = row_tap(even_px, -2, _e2);
+    AoTap _e11 = row_tap(even_px, -1, _e2);
+    AoTap _e13 = row_tap(even_px, 0, _e2);
+    AoTap _e15 = row_tap(even_px, 1, _e2);
+    AoTap _e17 = row_tap(even_px, 2, _e2);
+    vec2 even = vec2((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
+    vec2 odd = vec2((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
+    _fs2p_location0 = vec4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
     return;
 }
 

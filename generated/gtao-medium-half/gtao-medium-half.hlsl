@@ -757,15 +757,15 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
 SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre_1 = (float2(px_6) + (0.5).xx);
-    const float3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
-    const float3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
+    float2 centre = (float2(px_6) + (0.5).xx);
+    const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
+    const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
-    const float3 _e19 = view_position((centre_1 + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e27 = view_position((centre_1 + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e19 = view_position((centre + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e27 = view_position((centre + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ConstructViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    const float3 _e36 = view_position((centre_1 + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e44 = view_position((centre_1 + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ConstructViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = params.radius;
     float _e53 = params.radius_multiplier;
@@ -778,7 +778,7 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_6);
     const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre_1, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -959,12 +959,29 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
-float2 column_tap(int2 px_12, int dy, int2 size_11)
+AoTap row_tap(int2 px_12, int dx, int2 size_11)
 {
-    int2 t_3 = asint(asuint(px_12) + asuint(int2(int(0), dy)));
-    float4 row = ao_rows_tex.Load(int3(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))), int(0)));
-    const bool _e19 = in_image(t_3, size_11);
-    return (float2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+    int2 t_3 = asint(asuint(px_12) + asuint(int2(dx, int(0))));
+    const bool _e6 = in_image(t_3, size_11);
+    float inside = (_e6 ? 1.0 : 0.0);
+    const AoTap _e16 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const Gathered _e18 = scale_gathered(_e16.ao, inside);
+    const AoTap aotap_1 = ConstructAoTap(_e18, (_e16.weight * inside));
+    return aotap_1;
+}
+
+float2 row_sum(int2 px_13)
+{
+    float4 pair = ao_rows_tex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
+    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+}
+
+float2 column_tap(int2 px_14, int dy, int2 size_12)
+{
+    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
+    const bool _e17 = in_image(t_4, size_12);
+    return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 
 UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float arg3) {
@@ -1018,10 +1035,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_12 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_12);
+    float2 size_13 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_13);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_12, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_13, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -1070,51 +1087,20 @@ float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     return _e25;
 }
 
-float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
+float4 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
 {
     float4 frag_coord_3 = fragmentinput_blur_rows.frag_coord_11;
-    float occlusion = 0.0;
-    float count = 0.0;
-    float centre = 0.0;
-    int x = int(-2);
-
     const int2 _e1 = pixel_of(frag_coord_3);
     const int2 _e2 = gbuffer_size();
-    uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
-    bool loop_init_1 = true;
-    while(true) {
-        if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
-        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
-        if (!loop_init_1) {
-            int _e45 = x;
-            x = asint(asuint(_e45) + asuint(int(1)));
-        }
-        loop_init_1 = false;
-        int _e11 = x;
-        if ((_e11 < int(2))) {
-        } else {
-            break;
-        }
-        {
-            int _e14 = x;
-            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e14, int(0))));
-            const bool _e18 = in_image(t_4, _e2);
-            float inside = (_e18 ? 1.0 : 0.0);
-            const AoTap _e28 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-            float _e29 = occlusion;
-            occlusion = (_e29 + (_e28.ao.occlusion * inside));
-            float _e34 = count;
-            count = (_e34 + (_e28.weight * inside));
-            float _e38 = centre;
-            int _e40 = x;
-            centre = ((_e40 == int(0)) ? _e28.weight : _e38);
-        }
-    }
-    float _e47 = occlusion;
-    float _e48 = count;
-    float _e50 = count;
-    float _e51 = centre;
-    return float2(_e47, ((_e51 > 0.0) ? _e50 : -(_e48)));
+    int2 even_px = int2(asint(asuint(int(2)) * asuint(_e1.x)), _e1.y);
+    const AoTap _e9 = row_tap(even_px, int(-2), _e2);
+    const AoTap _e11 = row_tap(even_px, int(-1), _e2);
+    const AoTap _e13 = row_tap(even_px, int(0), _e2);
+    const AoTap _e15 = row_tap(even_px, int(1), _e2);
+    const AoTap _e17 = row_tap(even_px, int(2), _e2);
+    float2 even = float2((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
+    float2 odd = float2((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
+    return float4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -1122,20 +1108,20 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     float4 frag_coord_4 = fragmentinput_blur.frag_coord_12;
     const int2 _e1 = pixel_of(frag_coord_4);
     const int2 _e2 = gbuffer_size();
-    float4 centre_2 = ao_rows_tex.Load(int3(_e1, int(0)));
-    if (!((centre_2.y > 0.0))) {
-        const float2 _e10 = sky_texel();
-        return _e10;
+    const float2 _e3 = row_sum(_e1);
+    if (!((_e3.y > 0.0))) {
+        const float2 _e8 = sky_texel();
+        return _e8;
     }
-    const float2 _e12 = column_tap(_e1, int(-2), _e2);
-    const float2 _e14 = column_tap(_e1, int(-1), _e2);
-    const float2 _e16 = column_tap(_e1, int(1), _e2);
-    float occlusion_1 = (((_e12.x + _e14.x) + centre_2.x) + _e16.x);
-    float count_1 = (((_e12.y + _e14.y) + centre_2.y) + _e16.y);
-    Gathered mean = ConstructGathered((occlusion_1 * (1.0 / count_1)), (0.0).xxx, (0.0).xxx);
-    const float _e39 = texel_view_z(_e1);
-    const float2 _e40 = pack_ao(mean, _e39);
-    return _e40;
+    const float2 _e10 = column_tap(_e1, int(-2), _e2);
+    const float2 _e12 = column_tap(_e1, int(-1), _e2);
+    const float2 _e14 = column_tap(_e1, int(1), _e2);
+    float occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
+    float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
+    Gathered mean = ConstructGathered((occlusion * (1.0 / count)), (0.0).xxx, (0.0).xxx);
+    const float _e37 = texel_view_z(_e1);
+    const float2 _e38 = pack_ao(mean, _e37);
+    return _e38;
 }
 
 float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
@@ -1192,8 +1178,8 @@ float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_6);
     float4 color_1 = color_tex.Load(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
-    const float3 _e12 = bounced((1.0 - occlusion_2), _e1);
+    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion_1), _e1);
     const float3 _e14 = light_factor(_e12, color_1.xyz);
     return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }

@@ -292,6 +292,10 @@ bool in_image(ivec2 px_2, ivec2 size_6) {
     return _e11;
 }
 
+Gathered scale_gathered(Gathered a_2, float s_2) {
+    return Gathered((a_2.occlusion * s_2), (a_2.bleed * s_2), (a_2.bent * s_2));
+}
+
 vec2 noise_rotation(ivec2 px_3) {
     uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
     vec2 _e12 = noise_rotation_at(index_1);
@@ -334,32 +338,37 @@ vec3 bounced(float visibility_1, ivec2 px_10) {
     return vec3(visibility_1);
 }
 
-vec2 column_tap(ivec2 px_11, int dy, ivec2 size_10) {
-    ivec2 t_2 = (px_11 + ivec2(0, dy));
-    vec4 row = texelFetch(_group_0_binding_5_fs, min(max(t_2, ivec2(0)), (size_10 - ivec2(1))), 0);
-    bool _e19 = in_image(t_2, size_10);
-    return (vec2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+vec2 row_sum(ivec2 px_12) {
+    vec4 pair = texelFetch(_group_0_binding_5_fs, ivec2((px_12.x >> 1u), px_12.y), 0);
+    return (((px_12.x & 1) == 1) ? pair.zw : pair.xy);
+}
+
+vec2 column_tap(ivec2 px_13, int dy, ivec2 size_11) {
+    ivec2 t_2 = (px_13 + ivec2(0, dy));
+    vec2 _e12 = row_sum(min(max(t_2, ivec2(0)), (size_11 - ivec2(1))));
+    bool _e17 = in_image(t_2, size_11);
+    return (vec2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 
 void main() {
     vec4 frag_coord_2 = gl_FragCoord;
     ivec2 _e1 = pixel_of(frag_coord_2);
     ivec2 _e2 = gbuffer_size();
-    vec4 centre_1 = texelFetch(_group_0_binding_5_fs, _e1, 0);
-    if (!((centre_1.y > 0.0))) {
-        vec2 _e10 = sky_texel();
-        _fs2p_location0 = _e10;
+    vec2 _e3 = row_sum(_e1);
+    if (!((_e3.y > 0.0))) {
+        vec2 _e8 = sky_texel();
+        _fs2p_location0 = _e8;
         return;
     }
-    vec2 _e12 = column_tap(_e1, -2, _e2);
-    vec2 _e14 = column_tap(_e1, -1, _e2);
-    vec2 _e16 = column_tap(_e1, 1, _e2);
-    float occlusion_1 = (((_e12.x + _e14.x) + centre_1.x) + _e16.x);
-    float count_1 = (((_e12.y + _e14.y) + centre_1.y) + _e16.y);
-    Gathered mean = Gathered((occlusion_1 * (1.0 / count_1)), vec3(0.0), vec3(0.0));
-    float _e39 = texel_view_z(_e1);
-    vec2 _e40 = pack_ao(mean, _e39);
-    _fs2p_location0 = _e40;
+    vec2 _e10 = column_tap(_e1, -2, _e2);
+    vec2 _e12 = column_tap(_e1, -1, _e2);
+    vec2 _e14 = column_tap(_e1, 1, _e2);
+    float occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
+    float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
+    Gathered mean = Gathered((occlusion * (1.0 / count)), vec3(0.0), vec3(0.0));
+    float _e37 = texel_view_z(_e1);
+    vec2 _e38 = pack_ao(mean, _e37);
+    _fs2p_location0 = _e38;
     return;
 }
 

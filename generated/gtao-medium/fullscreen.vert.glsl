@@ -279,6 +279,10 @@ bool in_image(ivec2 px_2, ivec2 size_6) {
     return _e11;
 }
 
+Gathered scale_gathered(Gathered a_2, float s_2) {
+    return Gathered((a_2.occlusion * s_2), (a_2.bleed * s_2), (a_2.bent * s_2));
+}
+
 vec2 noise_rotation(ivec2 px_3) {
     uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
     vec2 _e12 = noise_rotation_at(index_1);

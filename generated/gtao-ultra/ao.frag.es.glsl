@@ -234,8 +234,8 @@ SliceHit slice_hit(vec2 pixel_5, ViewRay ray_1, ivec2 size_4, vec3 p_1) {
     bool _e4 = sample_is_finite(pixel_5);
     ivec2 _e8 = sample_texel((_e4 ? pixel_5 : vec2(0.0)), size_4);
     vec4 _e9 = slice_surface(_e8, pixel_5, ray_1, size_4);
-    vec3 s_2 = _e9.xyz;
-    vec3 delta = (s_2 - p_1);
+    vec3 s_3 = _e9.xyz;
+    vec3 delta = (s_3 - p_1);
     float dist = length(delta);
     if (_e4) {
         local = (_e9.w != 0.0);
@@ -249,7 +249,7 @@ SliceHit slice_hit(vec2 pixel_5, ViewRay ray_1, ivec2 size_4, vec3 p_1) {
         local_1 = false;
     }
     bool seen = local_1;
-    return SliceHit(_e8, s_2, delta, dist, seen);
+    return SliceHit(_e8, s_3, delta, dist, seen);
 }
 
 vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s, ivec2 t_1) {
@@ -446,6 +446,10 @@ float pixels_per_unit(vec3 p_4, vec2 size_7) {
     return (((0.5 * size_7.y) * abs(_e16)) / max(w, 1e-30));
 }
 
+Gathered scale_gathered(Gathered a_2, float s_2) {
+    return Gathered((a_2.occlusion * s_2), (a_2.bleed * s_2), (a_2.bent * s_2));
+}
+
 vec2 noise_rotation(ivec2 px_3) {
     uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
     vec2 _e12 = noise_rotation_at(index_1);
@@ -465,15 +469,15 @@ float final_visibility(float v) {
 
 SliceSetup slice_setup(ivec2 px_5, ivec2 size_8, vec3 p_5, vec3 n_5) {
     vec2 sizef = vec2(size_8);
-    vec2 centre_1 = (vec2(px_5) + vec2(0.5));
-    vec3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
-    vec3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
+    vec2 centre = (vec2(px_5) + vec2(0.5));
+    vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
+    vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ViewRay(_e10, _e12);
-    vec3 _e19 = view_position((centre_1 + vec2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    vec3 _e27 = view_position((centre_1 + vec2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    vec3 _e19 = view_position((centre + vec2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    vec3 _e27 = view_position((centre + vec2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    vec3 _e36 = view_position((centre_1 + vec2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    vec3 _e44 = view_position((centre_1 + vec2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    vec3 _e36 = view_position((centre + vec2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    vec3 _e44 = view_position((centre + vec2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = _group_0_binding_0_fs.radius;
     float _e53 = _group_0_binding_0_fs.radius_multiplier;
@@ -486,7 +490,7 @@ SliceSetup slice_setup(ivec2 px_5, ivec2 size_8, vec3 p_5, vec3 n_5) {
     float radius_px = (effect_radius * _e65);
     vec2 _e78 = noise_rotation(px_5);
     float _e79 = noise_jitter(px_5);
-    return SliceSetup(centre_1, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    return SliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
 }
 
 bool slices_reach(SliceSetup g_7) {

@@ -475,12 +475,29 @@ float3 bounced(float visibility_1, int2 px_8)
     return (visibility_1).xxx;
 }
 
-float2 column_tap(int2 px_9, int dy, int2 size_9)
+AoTap row_tap(int2 px_9, int dx, int2 size_9)
 {
-    int2 t_3 = asint(asuint(px_9) + asuint(int2(int(0), dy)));
-    float4 row = ao_rows_tex.Load(int3(clamp(t_3, (int(0)).xx, asint(asuint(size_9) - asuint((int(1)).xx))), int(0)));
-    const bool _e19 = in_image(t_3, size_9);
-    return (float2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+    int2 t_3 = asint(asuint(px_9) + asuint(int2(dx, int(0))));
+    const bool _e6 = in_image(t_3, size_9);
+    float inside = (_e6 ? 1.0 : 0.0);
+    const AoTap _e16 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(size_9) - asuint((int(1)).xx))));
+    const Gathered _e18 = scale_gathered(_e16.ao, inside);
+    const AoTap aotap_1 = ConstructAoTap(_e18, (_e16.weight * inside));
+    return aotap_1;
+}
+
+float2 row_sum(int2 px_10)
+{
+    float4 pair = ao_rows_tex.Load(int3(int2((px_10.x >> 1u), px_10.y), int(0)));
+    return (((px_10.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+}
+
+float2 column_tap(int2 px_11, int dy, int2 size_10)
+{
+    int2 t_4 = asint(asuint(px_11) + asuint(int2(int(0), dy)));
+    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_10) - asuint((int(1)).xx))));
+    const bool _e17 = in_image(t_4, size_10);
+    return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -507,51 +524,20 @@ float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     return _e25;
 }
 
-float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
+float4 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
 {
     float4 frag_coord_1 = fragmentinput_blur_rows.frag_coord_6;
-    float occlusion = 0.0;
-    float count = 0.0;
-    float centre = 0.0;
-    int x = int(-2);
-
     const int2 _e1 = pixel_of(frag_coord_1);
     const int2 _e2 = gbuffer_size();
-    uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
-    bool loop_init_1 = true;
-    while(true) {
-        if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
-        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
-        if (!loop_init_1) {
-            int _e45 = x;
-            x = asint(asuint(_e45) + asuint(int(1)));
-        }
-        loop_init_1 = false;
-        int _e11 = x;
-        if ((_e11 < int(2))) {
-        } else {
-            break;
-        }
-        {
-            int _e14 = x;
-            int2 t_4 = asint(asuint(_e1) + asuint(int2(_e14, int(0))));
-            const bool _e18 = in_image(t_4, _e2);
-            float inside = (_e18 ? 1.0 : 0.0);
-            const AoTap _e28 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-            float _e29 = occlusion;
-            occlusion = (_e29 + (_e28.ao.occlusion * inside));
-            float _e34 = count;
-            count = (_e34 + (_e28.weight * inside));
-            float _e38 = centre;
-            int _e40 = x;
-            centre = ((_e40 == int(0)) ? _e28.weight : _e38);
-        }
-    }
-    float _e47 = occlusion;
-    float _e48 = count;
-    float _e50 = count;
-    float _e51 = centre;
-    return float2(_e47, ((_e51 > 0.0) ? _e50 : -(_e48)));
+    int2 even_px = int2(asint(asuint(int(2)) * asuint(_e1.x)), _e1.y);
+    const AoTap _e9 = row_tap(even_px, int(-2), _e2);
+    const AoTap _e11 = row_tap(even_px, int(-1), _e2);
+    const AoTap _e13 = row_tap(even_px, int(0), _e2);
+    const AoTap _e15 = row_tap(even_px, int(1), _e2);
+    const AoTap _e17 = row_tap(even_px, int(2), _e2);
+    float2 even = float2((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
+    float2 odd = float2((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
+    return float4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -559,20 +545,20 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     float4 frag_coord_2 = fragmentinput_blur.frag_coord_7;
     const int2 _e1 = pixel_of(frag_coord_2);
     const int2 _e2 = gbuffer_size();
-    float4 centre_1 = ao_rows_tex.Load(int3(_e1, int(0)));
-    if (!((centre_1.y > 0.0))) {
-        const float2 _e10 = sky_texel();
-        return _e10;
+    const float2 _e3 = row_sum(_e1);
+    if (!((_e3.y > 0.0))) {
+        const float2 _e8 = sky_texel();
+        return _e8;
     }
-    const float2 _e12 = column_tap(_e1, int(-2), _e2);
-    const float2 _e14 = column_tap(_e1, int(-1), _e2);
-    const float2 _e16 = column_tap(_e1, int(1), _e2);
-    float occlusion_1 = (((_e12.x + _e14.x) + centre_1.x) + _e16.x);
-    float count_1 = (((_e12.y + _e14.y) + centre_1.y) + _e16.y);
-    Gathered mean = ConstructGathered((occlusion_1 * (1.0 / count_1)), (0.0).xxx, (0.0).xxx);
-    const float _e39 = texel_view_z(_e1);
-    const float2 _e40 = pack_ao(mean, _e39);
-    return _e40;
+    const float2 _e10 = column_tap(_e1, int(-2), _e2);
+    const float2 _e12 = column_tap(_e1, int(-1), _e2);
+    const float2 _e14 = column_tap(_e1, int(1), _e2);
+    float occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
+    float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
+    Gathered mean = ConstructGathered((occlusion * (1.0 / count)), (0.0).xxx, (0.0).xxx);
+    const float _e37 = texel_view_z(_e1);
+    const float2 _e38 = pack_ao(mean, _e37);
+    return _e38;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
@@ -581,8 +567,8 @@ float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_3);
     float4 color_1 = color_tex.Load(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
-    const float3 _e12 = bounced((1.0 - occlusion_2), _e1);
+    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion_1), _e1);
     const float3 _e14 = light_factor(_e12, color_1.xyz);
     return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }

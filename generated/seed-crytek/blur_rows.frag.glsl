@@ -37,7 +37,7 @@ layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
 
 layout(binding = 3) uniform sampler2D _group_0_binding_4_fs;
 
-layout(location = 0) out vec2 _fs2p_location0;
+layout(location = 0) out vec4 _fs2p_location0;
 
 vec3 kernel_point(uint i) {
     switch(i) {
@@ -243,46 +243,28 @@ vec3 bounced(float visibility_1, ivec2 px_8) {
     return vec3(visibility_1);
 }
 
+AoTap row_tap(ivec2 px_9, int dx, ivec2 size_8) {
+    ivec2 t_2 = (px_9 + ivec2(dx, 0));
+    bool _e6 = in_image(t_2, size_8);
+    float inside = (_e6 ? 1.0 : 0.0);
+    AoTap _e16 = load_ao_tap(min(max(t_2, ivec2(0)), (size_8 - ivec2(1))));
+    Gathered _e18 = scale_gathered(_e16.ao, inside);
+    return AoTap(_e18, (_e16.weight * inside));
+}
+
 void main() {
     vec4 frag_coord_1 = gl_FragCoord;
-    float occlusion = 0.0;
-    float count = 0.0;
-    float centre = 0.0;
-    int x = -2;
     ivec2 _e1 = pixel_of(frag_coord_1);
     ivec2 _e2 = gbuffer_size();
-    bool loop_init = true;
-    while(true) {
-        if (!loop_init) {
-            int _e45 = x;
-            x = (_e45 + 1);
-        }
-        loop_init = false;
-        int _e11 = x;
-        if ((_e11 < 2)) {
-        } else {
-            break;
-        }
-        {
-            int _e14 = x;
-            ivec2 t_2 = (_e1 + ivec2(_e14, 0));
-            bool _e18 = in_image(t_2, _e2);
-            float inside = (_e18 ? 1.0 : 0.0);
-            AoTap _e28 = load_ao_tap(min(max(t_2, ivec2(0)), (_e2 - ivec2(1))));
-            float _e29 = occlusion;
-            occlusion = (_e29 + (_e28.ao.occlusion * inside));
-            float _e34 = count;
-            count = (_e34 + (_e28.weight * inside));
-            float _e38 = centre;
-            int _e40 = x;
-            centre = ((_e40 == 0) ? _e28.weight : _e38);
-        }
-    }
-    float _e47 = occlusion;
-    float _e48 = count;
-    float _e50 = count;
-    float _e51 = centre;
-    _fs2p_location0 = vec2(_e47, ((_e51 > 0.0) ? _e50 : -(_e48)));
+    ivec2 even_px = ivec2((2 * _e1.x), _e1.y);
+    AoTap _e9 = row_tap(even_px, -2, _e2);
+    AoTap _e11 = row_tap(even_px, -1, _e2);
+    AoTap _e13 = row_tap(even_px, 0, _e2);
+    AoTap _e15 = row_tap(even_px, 1, _e2);
+    AoTap _e17 = row_tap(even_px, 2, _e2);
+    vec2 even = vec2((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
+    vec2 odd = vec2((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
+    _fs2p_location0 = vec4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
     return;
 }
 

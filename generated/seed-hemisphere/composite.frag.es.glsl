@@ -267,13 +267,22 @@ vec3 bounced(float visibility_1, ivec2 px_8) {
     return vec3(visibility_1);
 }
 
+AoTap row_tap(ivec2 px_9, int dx, ivec2 size_8) {
+    ivec2 t_2 = (px_9 + ivec2(dx, 0));
+    bool _e6 = in_image(t_2, size_8);
+    float inside = (_e6 ? 1.0 : 0.0);
+    AoTap _e16 = load_ao_tap(min(max(t_2, ivec2(0)), (size_8 - ivec2(1))));
+    Gathered _e18 = scale_gathered(_e16.ao, inside);
+    return AoTap(_e18, (_e16.weight * inside));
+}
+
 void main() {
     vec4 frag_coord_3 = gl_FragCoord;
     ivec2 _e1 = pixel_of(frag_coord_3);
     vec4 color_1 = texelFetch(_group_0_binding_3_fs, _e1, 0);
     Gathered _e5 = load_ao(_e1);
-    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
-    vec3 _e12 = bounced((1.0 - occlusion_1), _e1);
+    float occlusion = clamp(_e5.occlusion, 0.0, 1.0);
+    vec3 _e12 = bounced((1.0 - occlusion), _e1);
     vec3 _e14 = light_factor(_e12, color_1.xyz);
     _fs2p_location0 = vec4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
     return;

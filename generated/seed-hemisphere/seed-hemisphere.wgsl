@@ -380,11 +380,25 @@ fn bounced(visibility_1: f32, px_8: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
-fn column_tap(px_9: vec2<i32>, dy: i32, size_8: vec2<i32>) -> vec2<f32> {
-    let t_3 = (px_9 + vec2<i32>(0i, dy));
-    let row = textureLoad(ao_rows_tex, clamp(t_3, vec2(0i), (size_8 - vec2(1i))), 0i);
-    let _e19 = in_image(t_3, size_8);
-    return (vec2<f32>(row.x, abs(row.y)) * select(0f, 1f, _e19));
+fn row_tap(px_9: vec2<i32>, dx: i32, size_8: vec2<i32>) -> AoTap {
+    let t_3 = (px_9 + vec2<i32>(dx, 0i));
+    let _e6 = in_image(t_3, size_8);
+    let inside = select(0f, 1f, _e6);
+    let _e16 = load_ao_tap(clamp(t_3, vec2(0i), (size_8 - vec2(1i))));
+    let _e18 = scale_gathered(_e16.ao, inside);
+    return AoTap(_e18, (_e16.weight * inside));
+}
+
+fn row_sum(px_10: vec2<i32>) -> vec2<f32> {
+    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_10.x >> 1u), px_10.y), 0i);
+    return select(pair.xy, pair.zw, ((px_10.x & 1i) == 1i));
+}
+
+fn column_tap(px_11: vec2<i32>, dy: i32, size_9: vec2<i32>) -> vec2<f32> {
+    let t_4 = (px_11 + vec2<i32>(0i, dy));
+    let _e12 = row_sum(clamp(t_4, vec2(0i), (size_9 - vec2(1i))));
+    let _e17 = in_image(t_4, size_9);
+    return (vec2<f32>(_e12.x, abs(_e12.y)) * select(0f, 1f, _e17));
 }
 
 @vertex 
@@ -411,64 +425,38 @@ fn ao(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec2<f32> {
 }
 
 @fragment 
-fn blur_rows(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec2<f32> {
-    var occlusion: f32 = 0f;
-    var count: f32 = 0f;
-    var centre: f32 = 0f;
-    var x: i32 = -2i;
-
+fn blur_rows(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec4<f32> {
     let _e1 = pixel_of(frag_coord_1);
     let _e2 = gbuffer_size();
-    loop {
-        let _e11 = x;
-        if (_e11 < 2i) {
-        } else {
-            break;
-        }
-        {
-            let _e14 = x;
-            let t_4 = (_e1 + vec2<i32>(_e14, 0i));
-            let _e18 = in_image(t_4, _e2);
-            let inside = select(0f, 1f, _e18);
-            let _e28 = load_ao_tap(clamp(t_4, vec2(0i), (_e2 - vec2(1i))));
-            let _e29 = occlusion;
-            occlusion = (_e29 + (_e28.ao.occlusion * inside));
-            let _e34 = count;
-            count = (_e34 + (_e28.weight * inside));
-            let _e38 = centre;
-            let _e40 = x;
-            centre = select(_e38, _e28.weight, (_e40 == 0i));
-        }
-        continuing {
-            let _e45 = x;
-            x = (_e45 + 1i);
-        }
-    }
-    let _e47 = occlusion;
-    let _e48 = count;
-    let _e50 = count;
-    let _e51 = centre;
-    return vec2<f32>(_e47, select(-(_e48), _e50, (_e51 > 0f)));
+    let even_px = vec2<i32>((2i * _e1.x), _e1.y);
+    let _e9 = row_tap(even_px, -2i, _e2);
+    let _e11 = row_tap(even_px, -1i, _e2);
+    let _e13 = row_tap(even_px, 0i, _e2);
+    let _e15 = row_tap(even_px, 1i, _e2);
+    let _e17 = row_tap(even_px, 2i, _e2);
+    let even = vec2<f32>((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
+    let odd = vec2<f32>((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
+    return vec4<f32>(even.x, select(-(even.y), even.y, (_e13.weight > 0f)), odd.x, select(-(odd.y), odd.y, (_e15.weight > 0f)));
 }
 
 @fragment 
 fn blur(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec2<f32> {
     let _e1 = pixel_of(frag_coord_2);
     let _e2 = gbuffer_size();
-    let centre_1 = textureLoad(ao_rows_tex, _e1, 0i);
-    if !((centre_1.y > 0f)) {
-        let _e10 = sky_texel();
-        return _e10;
+    let _e3 = row_sum(_e1);
+    if !((_e3.y > 0f)) {
+        let _e8 = sky_texel();
+        return _e8;
     }
-    let _e12 = column_tap(_e1, -2i, _e2);
-    let _e14 = column_tap(_e1, -1i, _e2);
-    let _e16 = column_tap(_e1, 1i, _e2);
-    let occlusion_1 = (((_e12.x + _e14.x) + centre_1.x) + _e16.x);
-    let count_1 = (((_e12.y + _e14.y) + centre_1.y) + _e16.y);
-    let mean = Gathered((occlusion_1 * (1f / count_1)), vec3(0f), vec3(0f));
-    let _e39 = texel_view_z(_e1);
-    let _e40 = pack_ao(mean, _e39);
-    return _e40;
+    let _e10 = column_tap(_e1, -2i, _e2);
+    let _e12 = column_tap(_e1, -1i, _e2);
+    let _e14 = column_tap(_e1, 1i, _e2);
+    let occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
+    let count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
+    let mean = Gathered((occlusion * (1f / count)), vec3(0f), vec3(0f));
+    let _e37 = texel_view_z(_e1);
+    let _e38 = pack_ao(mean, _e37);
+    return _e38;
 }
 
 @fragment 
@@ -476,8 +464,8 @@ fn composite(@builtin(position) frag_coord_3: vec4<f32>) -> @location(0) vec4<f3
     let _e1 = pixel_of(frag_coord_3);
     let color_1 = textureLoad(color_tex, _e1, 0i);
     let _e5 = load_ao(_e1);
-    let occlusion_2 = clamp(_e5.occlusion, 0f, 1f);
-    let _e12 = bounced((1f - occlusion_2), _e1);
+    let occlusion_1 = clamp(_e5.occlusion, 0f, 1f);
+    let _e12 = bounced((1f - occlusion_1), _e1);
     let _e14 = light_factor(_e12, color_1.xyz);
     return vec4<f32>(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }

@@ -24,7 +24,7 @@ import OpenEXR
 from pydawn import utils
 from pydawn import webgpu as w
 
-SCHEMA_VERSION = 9
+SCHEMA_VERSION = 10
 
 
 class BadInput(Exception):
@@ -149,11 +149,12 @@ def load_json(path, what):
 
 
 def size_of(divisors, resolution, width, height):
-    # reflection.json host.resolutions.divisors: G-buffer texels per texel; sizes round up.
+    # reflection.json host.resolutions.divisors: G-buffer texels per texel along x and along y;
+    # sizes round up.
     if resolution not in divisors:
         raise BadInput(f"resolution {resolution!r} is not in host.resolutions.divisors")
-    d = divisors[resolution]
-    return (-(-width // d), -(-height // d))
+    dx, dy = divisors[resolution]
+    return (-(-width // dx), -(-height // dy))
 
 
 def input_texels(folder, gb, name, width, height):

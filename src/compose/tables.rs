@@ -42,7 +42,7 @@ pub fn generated_wgsl(variant: &Variant) -> String {
         return out; // the colour-only composite reads no tables (compaction drops Params too)
     };
     if let Some(reduced) = ReducedGbuffer::of(ao.resolution) {
-        writeln!(out, "const DOWNSAMPLE: i32 = {};", reduced.size.divisor()).unwrap();
+        writeln!(out, "const DOWNSAMPLE: i32 = {};", reduced.size.divisors().0).unwrap();
     }
     match ao.method {
         Method::Taps { kernel: Kernel::CrytekSphere, .. } => {

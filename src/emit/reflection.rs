@@ -172,21 +172,20 @@ fn host(inputs: &Inputs, layout: &Layout) -> Host {
             full: SizeClass::Full.describe(),
             half: SizeClass::Half.describe(),
             quarter: SizeClass::Quarter.describe(),
-            divisors: [SizeClass::Full, SizeClass::Half, SizeClass::Quarter]
+            divisors: SizeClass::ALL
                 .into_iter()
                 // The name textures[].resolution gives the class (its serde name).
                 .map(|c| {
-                    (
-                        serde_json::to_value(c).expect("a unit variant").as_str().unwrap_or_default().to_owned(),
-                        c.divisor(),
-                    )
+                    let (dx, dy) = c.divisors();
+                    (serde_json::to_value(c).expect("a unit variant").as_str().unwrap_or_default().to_owned(), [dx, dy])
                 })
                 .collect(),
             doc: "The size of a texture (textures[].resolution) and of a pass's target (passes[].target_size) \
                   for a G-buffer of w x h texels: full is w x h; half and quarter round up ((w + 1) / 2 and \
                   (w + 3) / 4 in integers), so a half texel covers a 2x2 block of the G-buffer and a quarter \
-                  texel a 4x4 one, the last one partly when w or h is not a multiple: ceil(w / d) x ceil(h / d) \
-                  with d from divisors."
+                  texel a 4x4 one, the last one partly when w or h is not a multiple; the *_half_width classes \
+                  halve full, half and quarter along x again (the box blur's row sums, two texels of a row to a \
+                  texel): ceil(w / dx) x ceil(h / dy) with [dx, dy] from divisors."
                 .to_owned(),
         },
     }

@@ -450,8 +450,8 @@ SliceHit slice_hit(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_1)
     const bool _e4 = sample_is_finite(pixel_5);
     const int2 _e8 = sample_texel((_e4 ? pixel_5 : (0.0).xx), size_4);
     const float4 _e9 = slice_surface(_e8, pixel_5, ray_1, size_4);
-    float3 s_5 = _e9.xyz;
-    float3 delta = (s_5 - p_1);
+    float3 s_6 = _e9.xyz;
+    float3 delta = (s_6 - p_1);
     float dist = length(delta);
     if (_e4) {
         local = (_e9.w != 0.0);
@@ -465,7 +465,7 @@ SliceHit slice_hit(float2 pixel_5, ViewRay ray_1, int2 size_4, float3 p_1)
         local_1 = false;
     }
     bool seen = local_1;
-    const SliceHit slicehit = ConstructSliceHit(_e8, s_5, delta, dist, seen);
+    const SliceHit slicehit = ConstructSliceHit(_e8, s_6, delta, dist, seen);
     return slicehit;
 }
 
@@ -486,11 +486,11 @@ Slab no_slab()
 
 float bitmask_position(float3 d, float3 view_vec_1, float3 ortho_unit, float side, BitmaskSlice s_2)
 {
-    float x_1 = dot(d, view_vec_1);
+    float x = dot(d, view_vec_1);
     float along = max((side * dot(d, ortho_unit)), 0.0);
-    float t_2 = (side * atan2(along, x_1));
-    float r2_ = max(((x_1 * x_1) + (along * along)), 1e-30);
-    float cos_2t_n = (((((x_1 * x_1) - (along * along)) * s_2.cos_n) + (((2.0 * x_1) * (side * along)) * s_2.sin_n)) / r2_);
+    float t_2 = (side * atan2(along, x));
+    float r2_ = max(((x * x) + (along * along)), 1e-30);
+    float cos_2t_n = (((((x * x) - (along * along)) * s_2.cos_n) + (((2.0 * x) * (side * along)) * s_2.sin_n)) / r2_);
     float arc = (((s_2.cos_n + ((2.0 * t_2) * s_2.sin_n)) - cos_2t_n) * 0.25);
     float u = clamp(((s_2.a_low + (side * arc)) / s_2.total), 0.0, 1.0);
     return ((t_2 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
@@ -509,14 +509,14 @@ Slab bitmask_slab(float2 pixel_6, ViewRay ray_2, int2 size_5, float3 p_3, float3
         const Slab slab_1 = _e14;
         return slab_1;
     }
-    float3 s_6 = _e11.s;
+    float3 s_7 = _e11.s;
     int2 t_3 = _e11.t;
     float3 delta_1 = _e11.delta;
     float weight = clamp(((_e11.dist * falloff_mul) + falloff_add), 0.0, 1.0);
     const float _e24 = bitmask_position(delta_1, view_vec_2, ortho_unit_1, side_1, slice_2);
     float _e27 = params.thickness;
     const float _e30 = bitmask_position((delta_1 - (view_vec_2 * _e27)), view_vec_2, ortho_unit_1, side_1, slice_2);
-    const float3 _e33 = bleed_term(p_3, n_4, s_6, t_3);
+    const float3 _e33 = bleed_term(p_3, n_4, s_7, t_3);
     const Slab slab_2 = ConstructSlab(min(_e24, _e30), max(_e24, _e30), weight, (_e33 * weight));
     return slab_2;
 }
@@ -572,16 +572,16 @@ Sectors cover_slab(Sectors c_1, float lo, float hi, float w_1)
         const Sectors sectors = c_1;
         return sectors;
     }
-    float a_3 = (lo * 32.0);
+    float a_4 = (lo * 32.0);
     float b_3 = (hi * 32.0);
-    const float4 _e18 = cover4_(c_1.s0_, 0.0, a_3, b_3, w_1);
-    const float4 _e21 = cover4_(c_1.s1_, 4.0, a_3, b_3, w_1);
-    const float4 _e24 = cover4_(c_1.s2_, 8.0, a_3, b_3, w_1);
-    const float4 _e27 = cover4_(c_1.s3_, 12.0, a_3, b_3, w_1);
-    const float4 _e30 = cover4_(c_1.s4_, 16.0, a_3, b_3, w_1);
-    const float4 _e33 = cover4_(c_1.s5_, 20.0, a_3, b_3, w_1);
-    const float4 _e36 = cover4_(c_1.s6_, 24.0, a_3, b_3, w_1);
-    const float4 _e39 = cover4_(c_1.s7_, 28.0, a_3, b_3, w_1);
+    const float4 _e18 = cover4_(c_1.s0_, 0.0, a_4, b_3, w_1);
+    const float4 _e21 = cover4_(c_1.s1_, 4.0, a_4, b_3, w_1);
+    const float4 _e24 = cover4_(c_1.s2_, 8.0, a_4, b_3, w_1);
+    const float4 _e27 = cover4_(c_1.s3_, 12.0, a_4, b_3, w_1);
+    const float4 _e30 = cover4_(c_1.s4_, 16.0, a_4, b_3, w_1);
+    const float4 _e33 = cover4_(c_1.s5_, 20.0, a_4, b_3, w_1);
+    const float4 _e36 = cover4_(c_1.s6_, 24.0, a_4, b_3, w_1);
+    const float4 _e39 = cover4_(c_1.s7_, 28.0, a_4, b_3, w_1);
     const Sectors sectors_1 = ConstructSectors(_e18, _e21, _e24, _e27, _e30, _e33, _e36, _e39);
     return sectors_1;
 }
@@ -819,6 +819,20 @@ float pixels_per_unit(float3 p_4, float2 size_7)
     return (((0.5 * size_7.y) * abs(_e16)) / max(w_2, 1e-30));
 }
 
+Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
+    Gathered ret = (Gathered)0;
+    ret.occlusion = arg0;
+    ret.bleed = arg1;
+    ret.bent = arg2;
+    return ret;
+}
+
+Gathered scale_gathered(Gathered a_3, float s_5)
+{
+    const Gathered gathered = ConstructGathered((a_3.occlusion * s_5), (a_3.bleed * s_5), (a_3.bent * s_5));
+    return gathered;
+}
+
 float2 noise_rotation(int2 px_3)
 {
     uint index_1 = ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
@@ -854,15 +868,15 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
 SliceSetup slice_setup(int2 px_5, int2 size_8, float3 p_5, float3 n_5)
 {
     float2 sizef = float2(size_8);
-    float2 centre_1 = (float2(px_5) + (0.5).xx);
-    const float3 _e10 = view_position(centre_1, RAY_NEAR_DEPTH, sizef);
-    const float3 _e12 = view_position(centre_1, RAY_FAR_DEPTH, sizef);
+    float2 centre = (float2(px_5) + (0.5).xx);
+    const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
+    const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
-    const float3 _e19 = view_position((centre_1 + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e27 = view_position((centre_1 + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e19 = view_position((centre + float2(1.0, 0.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e27 = view_position((centre + float2(1.0, 0.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dx = ConstructViewRay((_e19 - ray0_.a), (_e27 - ray0_.b));
-    const float3 _e36 = view_position((centre_1 + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
-    const float3 _e44 = view_position((centre_1 + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
+    const float3 _e36 = view_position((centre + float2(0.0, 1.0)), RAY_NEAR_DEPTH, sizef);
+    const float3 _e44 = view_position((centre + float2(0.0, 1.0)), RAY_FAR_DEPTH, sizef);
     ViewRay ray_dy = ConstructViewRay((_e36 - ray0_.a), (_e44 - ray0_.b));
     float _e50 = params.radius;
     float _e53 = params.radius_multiplier;
@@ -875,7 +889,7 @@ SliceSetup slice_setup(int2 px_5, int2 size_8, float3 p_5, float3 n_5)
     float radius_px = (effect_radius * _e65);
     const float2 _e78 = noise_rotation(px_5);
     const float _e79 = noise_jitter(px_5);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre_1, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
     return slicesetup;
 }
 
@@ -892,25 +906,17 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered ConstructGathered(float arg0, float3 arg1, float3 arg2) {
-    Gathered ret = (Gathered)0;
-    ret.occlusion = arg0;
-    ret.bleed = arg1;
-    ret.bent = arg2;
-    return ret;
-}
-
 Gathered gather(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
     const SliceSetup _e4 = slice_setup(px_6, size_9, p_6, n_6);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
-        const Gathered gathered = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
-        return gathered;
+        const Gathered gathered_1 = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
+        return gathered_1;
     }
     const SliceSums _e18 = each_slice(_e4, ConstructSliceSums(0.0, 0.0, (0.0).xxx));
-    const Gathered gathered_1 = ConstructGathered((_e18.occluded / _e18.total), (_e18.bleed / (8.0).xxx), (0.0).xxx);
-    return gathered_1;
+    const Gathered gathered_2 = ConstructGathered((_e18.occluded / _e18.total), (_e18.bleed / (8.0).xxx), (0.0).xxx);
+    return gathered_2;
 }
 
 float2 pack_ao(Gathered g_8, float view_z)
@@ -926,8 +932,8 @@ float2 sky_texel()
 Gathered load_ao(int2 px_7)
 {
     float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
-    const Gathered gathered_2 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
-    return gathered_2;
+    const Gathered gathered_3 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
+    return gathered_3;
 }
 
 AoTap ConstructAoTap(Gathered arg0, float arg1) {
@@ -959,12 +965,29 @@ float3 bounced(float visibility_1, int2 px_10)
     return (visibility_1).xxx;
 }
 
-float2 column_tap(int2 px_11, int dy, int2 size_10)
+AoTap row_tap(int2 px_11, int dx, int2 size_10)
 {
-    int2 t_4 = asint(asuint(px_11) + asuint(int2(int(0), dy)));
-    float4 row = _AoRowsTex.Load(int3(clamp(t_4, (int(0)).xx, asint(asuint(size_10) - asuint((int(1)).xx))), int(0)));
-    const bool _e19 = in_image(t_4, size_10);
-    return (float2(row.x, abs(row.y)) * (_e19 ? 1.0 : 0.0));
+    int2 t_4 = asint(asuint(px_11) + asuint(int2(dx, int(0))));
+    const bool _e6 = in_image(t_4, size_10);
+    float inside = (_e6 ? 1.0 : 0.0);
+    const AoTap _e16 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(size_10) - asuint((int(1)).xx))));
+    const Gathered _e18 = scale_gathered(_e16.ao, inside);
+    const AoTap aotap_1 = ConstructAoTap(_e18, (_e16.weight * inside));
+    return aotap_1;
+}
+
+float2 row_sum(int2 px_12)
+{
+    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+}
+
+float2 column_tap(int2 px_13, int dy, int2 size_11)
+{
+    int2 t_5 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
+    const float2 _e12 = row_sum(clamp(t_5, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const bool _e17 = in_image(t_5, size_11);
+    return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -991,51 +1014,20 @@ float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     return _e25;
 }
 
-float2 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
+float4 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
 {
     float4 frag_coord_1 = fragmentinput_blur_rows.frag_coord_6;
-    float occlusion = 0.0;
-    float count = 0.0;
-    float centre = 0.0;
-    int x = int(-2);
-
     const int2 _e1 = pixel_of(frag_coord_1);
     const int2 _e2 = gbuffer_size();
-    uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
-    bool loop_init_2 = true;
-    while(true) {
-        if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
-        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-        if (!loop_init_2) {
-            int _e45 = x;
-            x = asint(asuint(_e45) + asuint(int(1)));
-        }
-        loop_init_2 = false;
-        int _e11 = x;
-        if ((_e11 < int(2))) {
-        } else {
-            break;
-        }
-        {
-            int _e14 = x;
-            int2 t_5 = asint(asuint(_e1) + asuint(int2(_e14, int(0))));
-            const bool _e18 = in_image(t_5, _e2);
-            float inside = (_e18 ? 1.0 : 0.0);
-            const AoTap _e28 = load_ao_tap(clamp(t_5, (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx))));
-            float _e29 = occlusion;
-            occlusion = (_e29 + (_e28.ao.occlusion * inside));
-            float _e34 = count;
-            count = (_e34 + (_e28.weight * inside));
-            float _e38 = centre;
-            int _e40 = x;
-            centre = ((_e40 == int(0)) ? _e28.weight : _e38);
-        }
-    }
-    float _e47 = occlusion;
-    float _e48 = count;
-    float _e50 = count;
-    float _e51 = centre;
-    return float2(_e47, ((_e51 > 0.0) ? _e50 : -(_e48)));
+    int2 even_px = int2(asint(asuint(int(2)) * asuint(_e1.x)), _e1.y);
+    const AoTap _e9 = row_tap(even_px, int(-2), _e2);
+    const AoTap _e11 = row_tap(even_px, int(-1), _e2);
+    const AoTap _e13 = row_tap(even_px, int(0), _e2);
+    const AoTap _e15 = row_tap(even_px, int(1), _e2);
+    const AoTap _e17 = row_tap(even_px, int(2), _e2);
+    float2 even = float2((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
+    float2 odd = float2((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
+    return float4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -1043,20 +1035,20 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     float4 frag_coord_2 = fragmentinput_blur.frag_coord_7;
     const int2 _e1 = pixel_of(frag_coord_2);
     const int2 _e2 = gbuffer_size();
-    float4 centre_2 = _AoRowsTex.Load(int3(_e1, int(0)));
-    if (!((centre_2.y > 0.0))) {
-        const float2 _e10 = sky_texel();
-        return _e10;
+    const float2 _e3 = row_sum(_e1);
+    if (!((_e3.y > 0.0))) {
+        const float2 _e8 = sky_texel();
+        return _e8;
     }
-    const float2 _e12 = column_tap(_e1, int(-2), _e2);
-    const float2 _e14 = column_tap(_e1, int(-1), _e2);
-    const float2 _e16 = column_tap(_e1, int(1), _e2);
-    float occlusion_1 = (((_e12.x + _e14.x) + centre_2.x) + _e16.x);
-    float count_1 = (((_e12.y + _e14.y) + centre_2.y) + _e16.y);
-    Gathered mean = ConstructGathered((occlusion_1 * (1.0 / count_1)), (0.0).xxx, (0.0).xxx);
-    const float _e39 = texel_view_z(_e1);
-    const float2 _e40 = pack_ao(mean, _e39);
-    return _e40;
+    const float2 _e10 = column_tap(_e1, int(-2), _e2);
+    const float2 _e12 = column_tap(_e1, int(-1), _e2);
+    const float2 _e14 = column_tap(_e1, int(1), _e2);
+    float occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
+    float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
+    Gathered mean = ConstructGathered((occlusion * (1.0 / count)), (0.0).xxx, (0.0).xxx);
+    const float _e37 = texel_view_z(_e1);
+    const float2 _e38 = pack_ao(mean, _e37);
+    return _e38;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
@@ -1065,8 +1057,8 @@ float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_3);
     float4 color_1 = _MainTex.Load(int3(_e1, int(0)));
     const Gathered _e5 = load_ao(_e1);
-    float occlusion_2 = clamp(_e5.occlusion, 0.0, 1.0);
-    const float3 _e12 = bounced((1.0 - occlusion_2), _e1);
+    float occlusion_1 = clamp(_e5.occlusion, 0.0, 1.0);
+    const float3 _e12 = bounced((1.0 - occlusion_1), _e1);
     const float3 _e14 = light_factor(_e12, color_1.xyz);
     return float4(((color_1.xyz * _e14) + _e5.bleed), color_1.w);
 }

@@ -185,7 +185,7 @@ namespace Ssaogen
 
                 // Every pass's target at its size (w x h, or half or a quarter of it rounded up) and format.
                 TextureHandle ao_raw = CreateTarget(renderGraph, "ao_raw", w, h, GraphicsFormat.R32G32_SFloat);
-                TextureHandle ao_rows = CreateTarget(renderGraph, "ao_rows", w, h, GraphicsFormat.R32G32_SFloat);
+                TextureHandle ao_rows = CreateTarget(renderGraph, "ao_rows", (w + 1) / 2, h, GraphicsFormat.R32G32B32A32_SFloat);
                 TextureHandle ao_blurred = CreateTarget(renderGraph, "ao_blurred", w, h, GraphicsFormat.R32G32_SFloat);
                 TextureHandle final = CreateTarget(renderGraph, "final", w, h, GraphicsFormat.R32G32B32A32_SFloat);
 

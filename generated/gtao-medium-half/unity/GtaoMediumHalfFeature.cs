@@ -190,7 +190,7 @@ namespace Ssaogen
                 TextureHandle depth_half = CreateTarget(renderGraph, "depth_half", (w + 1) / 2, (h + 1) / 2, GraphicsFormat.R32G32_SFloat);
                 TextureHandle normal_half = CreateTarget(renderGraph, "normal_half", (w + 1) / 2, (h + 1) / 2, GraphicsFormat.R32G32B32A32_SFloat);
                 TextureHandle ao_raw = CreateTarget(renderGraph, "ao_raw", (w + 1) / 2, (h + 1) / 2, GraphicsFormat.R32G32_SFloat);
-                TextureHandle ao_rows = CreateTarget(renderGraph, "ao_rows", (w + 1) / 2, (h + 1) / 2, GraphicsFormat.R32G32_SFloat);
+                TextureHandle ao_rows = CreateTarget(renderGraph, "ao_rows", (w + 3) / 4, (h + 1) / 2, GraphicsFormat.R32G32B32A32_SFloat);
                 TextureHandle ao_blurred = CreateTarget(renderGraph, "ao_blurred", (w + 1) / 2, (h + 1) / 2, GraphicsFormat.R32G32_SFloat);
                 TextureHandle ao_full = CreateTarget(renderGraph, "ao_full", w, h, GraphicsFormat.R32G32_SFloat);
                 TextureHandle final = CreateTarget(renderGraph, "final", w, h, GraphicsFormat.R32G32B32A32_SFloat);

@@ -87,7 +87,7 @@ void FGtaoHighHalfViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& Gr
     FRDGTextureRef normal_half = CreateTarget(GraphBuilder, TEXT("ssaogen.normal_half"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_A32B32G32R32F);
     FRDGTextureRef planes = CreateTarget(GraphBuilder, TEXT("ssaogen.planes"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_A32B32G32R32F);
     FRDGTextureRef ao_raw = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_raw"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_G32R32F);
-    FRDGTextureRef ao_rows = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_rows"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_G32R32F);
+    FRDGTextureRef ao_rows = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_rows"), FIntPoint((W + 3) / 4, (H + 1) / 2), PF_A32B32G32R32F);
     FRDGTextureRef ao_blurred = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_blurred"), FIntPoint((W + 1) / 2, (H + 1) / 2), PF_G32R32F);
     FRDGTextureRef ao_full = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_full"), FIntPoint(W, H), PF_G32R32F);
     FRDGTextureRef final = CreateTarget(GraphBuilder, TEXT("ssaogen.final"), FIntPoint(W, H), PF_A32B32G32R32F);

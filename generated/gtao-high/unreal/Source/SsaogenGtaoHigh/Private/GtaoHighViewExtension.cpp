@@ -84,7 +84,7 @@ void FGtaoHighViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& GraphB
 
     // Every pass's target at its size (W x H, or half or a quarter of it rounded up) and format.
     FRDGTextureRef ao_raw = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_raw"), FIntPoint(W, H), PF_G32R32F);
-    FRDGTextureRef ao_rows = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_rows"), FIntPoint(W, H), PF_G32R32F);
+    FRDGTextureRef ao_rows = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_rows"), FIntPoint((W + 1) / 2, H), PF_A32B32G32R32F);
     FRDGTextureRef ao_blurred = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_blurred"), FIntPoint(W, H), PF_G32R32F);
     FRDGTextureRef final = CreateTarget(GraphBuilder, TEXT("ssaogen.final"), FIntPoint(W, H), PF_A32B32G32R32F);
 

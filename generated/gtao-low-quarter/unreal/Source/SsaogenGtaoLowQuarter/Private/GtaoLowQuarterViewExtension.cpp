@@ -86,7 +86,7 @@ void FGtaoLowQuarterViewExtension::PrePostProcessPass_RenderThread(FRDGBuilder& 
     FRDGTextureRef depth_quarter = CreateTarget(GraphBuilder, TEXT("ssaogen.depth_quarter"), FIntPoint((W + 3) / 4, (H + 3) / 4), PF_G32R32F);
     FRDGTextureRef normal_quarter = CreateTarget(GraphBuilder, TEXT("ssaogen.normal_quarter"), FIntPoint((W + 3) / 4, (H + 3) / 4), PF_A32B32G32R32F);
     FRDGTextureRef ao_raw = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_raw"), FIntPoint((W + 3) / 4, (H + 3) / 4), PF_G32R32F);
-    FRDGTextureRef ao_rows = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_rows"), FIntPoint((W + 3) / 4, (H + 3) / 4), PF_G32R32F);
+    FRDGTextureRef ao_rows = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_rows"), FIntPoint((W + 7) / 8, (H + 3) / 4), PF_A32B32G32R32F);
     FRDGTextureRef ao_blurred = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_blurred"), FIntPoint((W + 3) / 4, (H + 3) / 4), PF_G32R32F);
     FRDGTextureRef ao_full = CreateTarget(GraphBuilder, TEXT("ssaogen.ao_full"), FIntPoint(W, H), PF_G32R32F);
     FRDGTextureRef final = CreateTarget(GraphBuilder, TEXT("ssaogen.final"), FIntPoint(W, H), PF_A32B32G32R32F);

@@ -112,7 +112,7 @@ public:
     }
 };
 
-// Pass `blur_rows`: writes ao_rows (PF_G32R32F, ceil(w / 2) x ceil(h / 2)).
+// Pass `blur_rows`: writes ao_rows (PF_A32B32G32R32F, ceil(w / 4) x ceil(h / 2)).
 class FGtaoMediumHalfBlurRowsPS : public FGlobalShader
 {
 public:

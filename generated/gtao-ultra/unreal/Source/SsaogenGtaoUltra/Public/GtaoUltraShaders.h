@@ -59,7 +59,7 @@ public:
     }
 };
 
-// Pass `blur_rows`: writes ao_rows (PF_G32R32F, w x h).
+// Pass `blur_rows`: writes ao_rows (PF_A32B32G32R32F, ceil(w / 2) x h).
 class FGtaoUltraBlurRowsPS : public FGlobalShader
 {
 public:
