@@ -349,7 +349,7 @@ impl PassGraph {
         }
         if let Some(r) = reduced {
             textures.push(tex("ao_full", ao_format, SizeClass::Full, ao_meaning));
-            // A texel with its surface says what the reduced normal texture would.
+            // A texel with its view z says what the reduced normal texture's w would.
             let reduced_normal =
                 (v.ao_texel() != AoTexel::OcclusionWithViewZ).then_some((BIND_REDUCED_NORMAL, r.normal));
             let binds = [full_gbuffer.clone(), reduced_normal.into_iter().collect(), vec![(BIND_AO, ao)]].concat();

@@ -19,8 +19,9 @@ use ssaogen::variant::{
 
 /// Scenes with creases, a box and sky.
 const SCENES: [&str; 3] = ["scenes/crease_corner.ron", "scenes/cornell.ron", "scenes/hard/sky.ron"];
-/// Small enough for every method on every scene; large enough for the radii to span pixels.
-const SIZE: u32 = 96;
+/// Small enough for every method on every scene; large enough for the radii to span pixels; odd, so
+/// that the reduced textures (49, 25) and the box blur's half-width row sums end in a half pair.
+const SIZE: u32 = 97;
 
 fn named(ao: Ao) -> Named {
     let variant = Variant { ao: Some(ao), params: Params::default() };

@@ -215,12 +215,12 @@ Slab no_slab() {
 float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, BitmaskSlice s_2) {
     float x = dot(d, view_vec_1);
     float along = max((side * dot(d, ortho_unit)), 0.0);
-    float t_2 = (side * atan(along, x));
+    float t_3 = (side * atan(along, x));
     float r2_ = max(((x * x) + (along * along)), 1e-30);
     float cos_2t_n = (((((x * x) - (along * along)) * s_2.cos_n) + (((2.0 * x) * (side * along)) * s_2.sin_n)) / r2_);
-    float arc = (((s_2.cos_n + ((2.0 * t_2) * s_2.sin_n)) - cos_2t_n) * 0.25);
+    float arc = (((s_2.cos_n + ((2.0 * t_3) * s_2.sin_n)) - cos_2t_n) * 0.25);
     float u = clamp(((s_2.a_low + (side * arc)) / s_2.total), 0.0, 1.0);
-    return ((t_2 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
+    return ((t_3 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_3 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
 }
 
 vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s_3, ivec2 t_1) {
@@ -418,13 +418,12 @@ vec3 bounced(float visibility_1, ivec2 px_10) {
     return vec3(visibility_1);
 }
 
-AoTap row_tap(ivec2 px_11, int dx, ivec2 size_10) {
-    ivec2 t_3 = (px_11 + ivec2(dx, 0));
-    bool _e6 = in_image(t_3, size_10);
-    float inside = (_e6 ? 1.0 : 0.0);
-    AoTap _e16 = load_ao_tap(min(max(t_3, ivec2(0)), (size_10 - ivec2(1))));
-    Gathered _e18 = scale_gathered(_e16.ao, inside);
-    return AoTap(_e18, (_e16.weight * inside));
+AoTap image_tap(ivec2 t_2, ivec2 size_10) {
+    bool _e2 = in_image(t_2, size_10);
+    float inside = (_e2 ? 1.0 : 0.0);
+    AoTap _e12 = load_ao_tap(min(max(t_2, ivec2(0)), (size_10 - ivec2(1))));
+    Gathered _e14 = scale_gathered(_e12.ao, inside);
+    return AoTap(_e14, (_e12.weight * inside));
 }
 
 void main() {

@@ -417,12 +417,12 @@ float bitmask_position(float3 d, float3 view_vec_1, float3 ortho_unit, float sid
 {
     float x = dot(d, view_vec_1);
     float along = max((side * dot(d, ortho_unit)), 0.0);
-    float t_2 = (side * atan2(along, x));
+    float t_3 = (side * atan2(along, x));
     float r2_ = max(((x * x) + (along * along)), 1e-30);
     float cos_2t_n = (((((x * x) - (along * along)) * s_2.cos_n) + (((2.0 * x) * (side * along)) * s_2.sin_n)) / r2_);
-    float arc = (((s_2.cos_n + ((2.0 * t_2) * s_2.sin_n)) - cos_2t_n) * 0.25);
+    float arc = (((s_2.cos_n + ((2.0 * t_3) * s_2.sin_n)) - cos_2t_n) * 0.25);
     float u = clamp(((s_2.a_low + (side * arc)) / s_2.total), 0.0, 1.0);
-    return ((t_2 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
+    return ((t_3 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_3 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
 }
 
 float3 bleed_term(float3 p_2, float3 n_3, float3 s_3, int2 t_1)
@@ -439,13 +439,13 @@ Slab bitmask_slab(float2 pixel_6, ViewRay ray_2, int2 size_5, float3 p_3, float3
         return slab_1;
     }
     float3 s_7 = _e11.s;
-    int2 t_3 = _e11.t;
+    int2 t_4 = _e11.t;
     float3 delta_1 = _e11.delta;
     float weight = clamp(((_e11.dist * falloff_mul) + falloff_add), 0.0, 1.0);
     const float _e24 = bitmask_position(delta_1, view_vec_2, ortho_unit_1, side_1, slice_2);
     float _e27 = params.thickness;
     const float _e30 = bitmask_position((delta_1 - (view_vec_2 * _e27)), view_vec_2, ortho_unit_1, side_1, slice_2);
-    const float3 _e33 = bleed_term(p_3, n_4, s_7, t_3);
+    const float3 _e33 = bleed_term(p_3, n_4, s_7, t_4);
     const Slab slab_2 = ConstructSlab(min(_e24, _e30), max(_e24, _e30), weight, (_e33 * weight));
     return slab_2;
 }
@@ -894,26 +894,25 @@ float3 bounced(float visibility_1, int2 px_10)
     return (visibility_1).xxx;
 }
 
-AoTap row_tap(int2 px_11, int dx, int2 size_10)
+AoTap image_tap(int2 t_2, int2 size_10)
 {
-    int2 t_4 = asint(asuint(px_11) + asuint(int2(dx, int(0))));
-    const bool _e6 = in_image(t_4, size_10);
-    float inside = (_e6 ? 1.0 : 0.0);
-    const AoTap _e16 = load_ao_tap(clamp(t_4, (int(0)).xx, asint(asuint(size_10) - asuint((int(1)).xx))));
-    const Gathered _e18 = scale_gathered(_e16.ao, inside);
-    const AoTap aotap_1 = ConstructAoTap(_e18, (_e16.weight * inside));
+    const bool _e2 = in_image(t_2, size_10);
+    float inside = (_e2 ? 1.0 : 0.0);
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_10) - asuint((int(1)).xx))));
+    const Gathered _e14 = scale_gathered(_e12.ao, inside);
+    const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_12)
+float2 row_sum(int2 px_11)
 {
-    float4 pair = ao_rows_tex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
-    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = ao_rows_tex.Load(int3(int2((px_11.x >> 1u), px_11.y), int(0)));
+    return (((px_11.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_13, int dy, int2 size_11)
+float2 column_tap(int2 px_12, int dy, int2 size_11)
 {
-    int2 t_5 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
+    int2 t_5 = asint(asuint(px_12) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_5, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_5, size_11);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -949,14 +948,14 @@ float4 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_1);
     const int2 _e2 = gbuffer_size();
     int2 even_px = int2(asint(asuint(int(2)) * asuint(_e1.x)), _e1.y);
-    const AoTap _e9 = row_tap(even_px, int(-2), _e2);
-    const AoTap _e11 = row_tap(even_px, int(-1), _e2);
-    const AoTap _e13 = row_tap(even_px, int(0), _e2);
-    const AoTap _e15 = row_tap(even_px, int(1), _e2);
-    const AoTap _e17 = row_tap(even_px, int(2), _e2);
-    float2 even = float2((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
-    float2 odd = float2((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
-    return float4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
+    const AoTap _e12 = image_tap(asint(asuint(even_px) + asuint(int2(int(-2), int(0)))), _e2);
+    const AoTap _e17 = image_tap(asint(asuint(even_px) + asuint(int2(int(-1), int(0)))), _e2);
+    const AoTap _e18 = image_tap(even_px, _e2);
+    const AoTap _e23 = image_tap(asint(asuint(even_px) + asuint(int2(int(1), int(0)))), _e2);
+    const AoTap _e28 = image_tap(asint(asuint(even_px) + asuint(int2(int(2), int(0)))), _e2);
+    float2 even = float2((((_e12.ao.occlusion + _e17.ao.occlusion) + _e18.ao.occlusion) + _e23.ao.occlusion), (((_e12.weight + _e17.weight) + _e18.weight) + _e23.weight));
+    float2 odd = float2((((_e17.ao.occlusion + _e18.ao.occlusion) + _e23.ao.occlusion) + _e28.ao.occlusion), (((_e17.weight + _e18.weight) + _e23.weight) + _e28.weight));
+    return float4(even.x, ((_e18.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e23.weight > 0.0) ? odd.y : -(odd.y)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0

@@ -219,12 +219,12 @@ Slab no_slab() {
 float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, BitmaskSlice s_2) {
     float x = dot(d, view_vec_1);
     float along = max((side * dot(d, ortho_unit)), 0.0);
-    float t_2 = (side * atan(along, x));
+    float t_3 = (side * atan(along, x));
     float r2_ = max(((x * x) + (along * along)), 1e-30);
     float cos_2t_n = (((((x * x) - (along * along)) * s_2.cos_n) + (((2.0 * x) * (side * along)) * s_2.sin_n)) / r2_);
-    float arc = (((s_2.cos_n + ((2.0 * t_2) * s_2.sin_n)) - cos_2t_n) * 0.25);
+    float arc = (((s_2.cos_n + ((2.0 * t_3) * s_2.sin_n)) - cos_2t_n) * 0.25);
     float u = clamp(((s_2.a_low + (side * arc)) / s_2.total), 0.0, 1.0);
-    return ((t_2 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
+    return ((t_3 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_3 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
 }
 
 vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s_3, ivec2 t_1) {
@@ -416,15 +416,15 @@ vec3 bounced(float visibility_1, ivec2 px_10) {
     return vec3(visibility_1);
 }
 
-vec2 row_sum(ivec2 px_12) {
-    vec4 pair = texelFetch(_group_0_binding_5_fs, ivec2((px_12.x >> 1u), px_12.y), 0);
-    return (((px_12.x & 1) == 1) ? pair.zw : pair.xy);
+vec2 row_sum(ivec2 px_11) {
+    vec4 pair = texelFetch(_group_0_binding_5_fs, ivec2((px_11.x >> 1u), px_11.y), 0);
+    return (((px_11.x & 1) == 1) ? pair.zw : pair.xy);
 }
 
-vec2 column_tap(ivec2 px_13, int dy, ivec2 size_11) {
-    ivec2 t_3 = (px_13 + ivec2(0, dy));
-    vec2 _e12 = row_sum(min(max(t_3, ivec2(0)), (size_11 - ivec2(1))));
-    bool _e17 = in_image(t_3, size_11);
+vec2 column_tap(ivec2 px_12, int dy, ivec2 size_11) {
+    ivec2 t_4 = (px_12 + ivec2(0, dy));
+    vec2 _e12 = row_sum(min(max(t_4, ivec2(0)), (size_11 - ivec2(1))));
+    bool _e17 = in_image(t_4, size_11);
     return (vec2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 

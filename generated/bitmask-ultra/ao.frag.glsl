@@ -279,12 +279,12 @@ Slab no_slab() {
 float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, BitmaskSlice s_2) {
     float x = dot(d, view_vec_1);
     float along = max((side * dot(d, ortho_unit)), 0.0);
-    float t_2 = (side * atan(along, x));
+    float t_3 = (side * atan(along, x));
     float r2_ = max(((x * x) + (along * along)), 1e-30);
     float cos_2t_n = (((((x * x) - (along * along)) * s_2.cos_n) + (((2.0 * x) * (side * along)) * s_2.sin_n)) / r2_);
-    float arc = (((s_2.cos_n + ((2.0 * t_2) * s_2.sin_n)) - cos_2t_n) * 0.25);
+    float arc = (((s_2.cos_n + ((2.0 * t_3) * s_2.sin_n)) - cos_2t_n) * 0.25);
     float u = clamp(((s_2.a_low + (side * arc)) / s_2.total), 0.0, 1.0);
-    return ((t_2 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
+    return ((t_3 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_3 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
 }
 
 vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s_3, ivec2 t_1) {
@@ -298,13 +298,13 @@ Slab bitmask_slab(vec2 pixel_6, ViewRay ray_2, ivec2 size_5, vec3 p_3, vec3 n_4,
         return _e14;
     }
     vec3 s_7 = _e11.s;
-    ivec2 t_3 = _e11.t;
+    ivec2 t_4 = _e11.t;
     vec3 delta_1 = _e11.delta;
     float weight = clamp(((_e11.dist * falloff_mul) + falloff_add), 0.0, 1.0);
     float _e24 = bitmask_position(delta_1, view_vec_2, ortho_unit_1, side_1, slice_2);
     float _e27 = _group_0_binding_0_fs.thickness;
     float _e30 = bitmask_position((delta_1 - (view_vec_2 * _e27)), view_vec_2, ortho_unit_1, side_1, slice_2);
-    vec3 _e33 = bleed_term(p_3, n_4, s_7, t_3);
+    vec3 _e33 = bleed_term(p_3, n_4, s_7, t_4);
     return Slab(min(_e24, _e30), max(_e24, _e30), weight, (_e33 * weight));
 }
 

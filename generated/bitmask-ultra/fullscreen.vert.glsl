@@ -210,12 +210,12 @@ Slab no_slab() {
 float bitmask_position(vec3 d, vec3 view_vec_1, vec3 ortho_unit, float side, BitmaskSlice s_2) {
     float x = dot(d, view_vec_1);
     float along = max((side * dot(d, ortho_unit)), 0.0);
-    float t_2 = (side * atan(along, x));
+    float t_3 = (side * atan(along, x));
     float r2_ = max(((x * x) + (along * along)), 1e-30);
     float cos_2t_n = (((((x * x) - (along * along)) * s_2.cos_n) + (((2.0 * x) * (side * along)) * s_2.sin_n)) / r2_);
-    float arc = (((s_2.cos_n + ((2.0 * t_2) * s_2.sin_n)) - cos_2t_n) * 0.25);
+    float arc = (((s_2.cos_n + ((2.0 * t_3) * s_2.sin_n)) - cos_2t_n) * 0.25);
     float u = clamp(((s_2.a_low + (side * arc)) / s_2.total), 0.0, 1.0);
-    return ((t_2 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_2 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
+    return ((t_3 >= (s_2.n + BITMASK_HALF_PI)) ? 1.0 : ((t_3 <= (s_2.n - BITMASK_HALF_PI)) ? 0.0 : u));
 }
 
 vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s_3, ivec2 t_1) {

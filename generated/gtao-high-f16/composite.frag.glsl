@@ -341,13 +341,12 @@ vec3 bounced(float visibility_1, ivec2 px_10) {
     return vec3(visibility_1);
 }
 
-AoTap row_tap(ivec2 px_11, int dx, ivec2 size_10) {
-    ivec2 t_2 = (px_11 + ivec2(dx, 0));
-    bool _e6 = in_image(t_2, size_10);
-    float inside = (_e6 ? 1.0 : 0.0);
-    AoTap _e16 = load_ao_tap(min(max(t_2, ivec2(0)), (size_10 - ivec2(1))));
-    Gathered _e18 = scale_gathered(_e16.ao, inside);
-    return AoTap(_e18, (_e16.weight * inside));
+AoTap image_tap(ivec2 t_2, ivec2 size_10) {
+    bool _e2 = in_image(t_2, size_10);
+    float inside = (_e2 ? 1.0 : 0.0);
+    AoTap _e12 = load_ao_tap(min(max(t_2, ivec2(0)), (size_10 - ivec2(1))));
+    Gathered _e14 = scale_gathered(_e12.ao, inside);
+    return AoTap(_e14, (_e12.weight * inside));
 }
 
 void main() {

@@ -338,15 +338,15 @@ vec3 bounced(float visibility_1, ivec2 px_10) {
     return vec3(visibility_1);
 }
 
-vec2 row_sum(ivec2 px_12) {
-    vec4 pair = texelFetch(_group_0_binding_5_fs, ivec2((px_12.x >> 1u), px_12.y), 0);
-    return (((px_12.x & 1) == 1) ? pair.zw : pair.xy);
+vec2 row_sum(ivec2 px_11) {
+    vec4 pair = texelFetch(_group_0_binding_5_fs, ivec2((px_11.x >> 1u), px_11.y), 0);
+    return (((px_11.x & 1) == 1) ? pair.zw : pair.xy);
 }
 
-vec2 column_tap(ivec2 px_13, int dy, ivec2 size_11) {
-    ivec2 t_2 = (px_13 + ivec2(0, dy));
-    vec2 _e12 = row_sum(min(max(t_2, ivec2(0)), (size_11 - ivec2(1))));
-    bool _e17 = in_image(t_2, size_11);
+vec2 column_tap(ivec2 px_12, int dy, ivec2 size_11) {
+    ivec2 t_3 = (px_12 + ivec2(0, dy));
+    vec2 _e12 = row_sum(min(max(t_3, ivec2(0)), (size_11 - ivec2(1))));
+    bool _e17 = in_image(t_3, size_11);
     return (vec2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 

@@ -344,13 +344,12 @@ vec3 bounced(float visibility_1, ivec2 px_10) {
     return vec3(visibility_1);
 }
 
-AoTap row_tap(ivec2 px_11, int dx, ivec2 size_10) {
-    ivec2 t_2 = (px_11 + ivec2(dx, 0));
-    bool _e6 = in_image(t_2, size_10);
-    float inside = (_e6 ? 1.0 : 0.0);
-    AoTap _e16 = load_ao_tap(min(max(t_2, ivec2(0)), (size_10 - ivec2(1))));
-    Gathered _e18 = scale_gathered(_e16.ao, inside);
-    return AoTap(_e18, (_e16.weight * inside));
+AoTap image_tap(ivec2 t_2, ivec2 size_10) {
+    bool _e2 = in_image(t_2, size_10);
+    float inside = (_e2 ? 1.0 : 0.0);
+    AoTap _e12 = load_ao_tap(min(max(t_2, ivec2(0)), (size_10 - ivec2(1))));
+    Gathered _e14 = scale_gathered(_e12.ao, inside);
+    return AoTap(_e14, (_e12.weight * inside));
 }
 
 void main() {
@@ -358,14 +357,14 @@ void main() {
     ivec2 _e1 = pixel_of(frag_coord_1);
     ivec2 _e2 = gbuffer_size();
     ivec2 even_px = ivec2((2 * _e1.x), _e1.y);
-    AoTap _e9 = row_tap(even_px, -2, _e2);
-    AoTap _e11 = row_tap(even_px, -1, _e2);
-    AoTap _e13 = row_tap(even_px, 0, _e2);
-    AoTap _e15 = row_tap(even_px, 1, _e2);
-    AoTap _e17 = row_tap(even_px, 2, _e2);
-    vec2 even = vec2((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
-    vec2 odd = vec2((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
-    _fs2p_location0 = vec4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
+    AoTap _e12 = image_tap((even_px + ivec2(-2, 0)), _e2);
+    AoTap _e17 = image_tap((even_px + ivec2(-1, 0)), _e2);
+    AoTap _e18 = image_tap(even_px, _e2);
+    AoTap _e23 = image_tap((even_px + ivec2(1, 0)), _e2);
+    AoTap _e28 = image_tap((even_px + ivec2(2, 0)), _e2);
+    vec2 even = vec2((((_e12.ao.occlusion + _e17.ao.occlusion) + _e18.ao.occlusion) + _e23.ao.occlusion), (((_e12.weight + _e17.weight) + _e18.weight) + _e23.weight));
+    vec2 odd = vec2((((_e17.ao.occlusion + _e18.ao.occlusion) + _e23.ao.occlusion) + _e28.ao.occlusion), (((_e17.weight + _e18.weight) + _e23.weight) + _e28.weight));
+    _fs2p_location0 = vec4(even.x, ((_e18.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e23.weight > 0.0) ? odd.y : -(odd.y)));
     return;
 }
 

@@ -541,22 +541,21 @@ fn bounced(visibility_1: f32, px_10: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
-fn row_tap(px_11: vec2<i32>, dx: i32, size_10: vec2<i32>) -> AoTap {
-    let t_2 = (px_11 + vec2<i32>(dx, 0i));
-    let _e6 = in_image(t_2, size_10);
-    let inside = select(0f, 1f, _e6);
-    let _e16 = load_ao_tap(clamp(t_2, vec2(0i), (size_10 - vec2(1i))));
-    let _e18 = scale_gathered(_e16.ao, inside);
-    return AoTap(_e18, (_e16.weight * inside));
+fn image_tap(t_2: vec2<i32>, size_10: vec2<i32>) -> AoTap {
+    let _e2 = in_image(t_2, size_10);
+    let inside = select(0f, 1f, _e2);
+    let _e12 = load_ao_tap(clamp(t_2, vec2(0i), (size_10 - vec2(1i))));
+    let _e14 = scale_gathered(_e12.ao, inside);
+    return AoTap(_e14, (_e12.weight * inside));
 }
 
-fn row_sum(px_12: vec2<i32>) -> vec2<f32> {
-    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_12.x >> 1u), px_12.y), 0i);
-    return select(pair.xy, pair.zw, ((px_12.x & 1i) == 1i));
+fn row_sum(px_11: vec2<i32>) -> vec2<f32> {
+    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_11.x >> 1u), px_11.y), 0i);
+    return select(pair.xy, pair.zw, ((px_11.x & 1i) == 1i));
 }
 
-fn column_tap(px_13: vec2<i32>, dy: i32, size_11: vec2<i32>) -> vec2<f32> {
-    let t_3 = (px_13 + vec2<i32>(0i, dy));
+fn column_tap(px_12: vec2<i32>, dy: i32, size_11: vec2<i32>) -> vec2<f32> {
+    let t_3 = (px_12 + vec2<i32>(0i, dy));
     let _e12 = row_sum(clamp(t_3, vec2(0i), (size_11 - vec2(1i))));
     let _e17 = in_image(t_3, size_11);
     return (vec2<f32>(_e12.x, abs(_e12.y)) * select(0f, 1f, _e17));
@@ -590,14 +589,14 @@ fn blur_rows(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec4<f3
     let _e1 = pixel_of(frag_coord_1);
     let _e2 = gbuffer_size();
     let even_px = vec2<i32>((2i * _e1.x), _e1.y);
-    let _e9 = row_tap(even_px, -2i, _e2);
-    let _e11 = row_tap(even_px, -1i, _e2);
-    let _e13 = row_tap(even_px, 0i, _e2);
-    let _e15 = row_tap(even_px, 1i, _e2);
-    let _e17 = row_tap(even_px, 2i, _e2);
-    let even = vec2<f32>((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
-    let odd = vec2<f32>((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
-    return vec4<f32>(even.x, select(-(even.y), even.y, (_e13.weight > 0f)), odd.x, select(-(odd.y), odd.y, (_e15.weight > 0f)));
+    let _e12 = image_tap((even_px + vec2<i32>(-2i, 0i)), _e2);
+    let _e17 = image_tap((even_px + vec2<i32>(-1i, 0i)), _e2);
+    let _e18 = image_tap(even_px, _e2);
+    let _e23 = image_tap((even_px + vec2<i32>(1i, 0i)), _e2);
+    let _e28 = image_tap((even_px + vec2<i32>(2i, 0i)), _e2);
+    let even = vec2<f32>((((_e12.ao.occlusion + _e17.ao.occlusion) + _e18.ao.occlusion) + _e23.ao.occlusion), (((_e12.weight + _e17.weight) + _e18.weight) + _e23.weight));
+    let odd = vec2<f32>((((_e17.ao.occlusion + _e18.ao.occlusion) + _e23.ao.occlusion) + _e28.ao.occlusion), (((_e17.weight + _e18.weight) + _e23.weight) + _e28.weight));
+    return vec4<f32>(even.x, select(-(even.y), even.y, (_e18.weight > 0f)), odd.x, select(-(odd.y), odd.y, (_e23.weight > 0f)));
 }
 
 @fragment 

@@ -365,9 +365,9 @@ vec3 bounced(float visibility_1, ivec2 px_11) {
     return vec3(visibility_1);
 }
 
-float fallback_weight(UpsampleTap t_2, float dz_min) {
-    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
+float fallback_weight(UpsampleTap t_3, float dz_min) {
+    float near_1 = max(0.0, (1.0 - ((t_3.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_3.dz < 3.4e38) ? (t_3.bilinear * near_1) : 0.0);
 }
 
 void main() {

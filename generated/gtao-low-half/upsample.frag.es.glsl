@@ -542,13 +542,12 @@ int downsample_choice(ivec2 h_3) {
     return _e44;
 }
 
-AoTap row_tap(ivec2 px_12, int dx, ivec2 size_11) {
-    ivec2 t_3 = (px_12 + ivec2(dx, 0));
-    bool _e6 = in_image(t_3, size_11);
-    float inside = (_e6 ? 1.0 : 0.0);
-    AoTap _e16 = load_ao_tap(min(max(t_3, ivec2(0)), (size_11 - ivec2(1))));
-    Gathered _e18 = scale_gathered(_e16.ao, inside);
-    return AoTap(_e18, (_e16.weight * inside));
+AoTap image_tap(ivec2 t_2, ivec2 size_11) {
+    bool _e2 = in_image(t_2, size_11);
+    float inside = (_e2 ? 1.0 : 0.0);
+    AoTap _e12 = load_ao_tap(min(max(t_2, ivec2(0)), (size_11 - ivec2(1))));
+    Gathered _e14 = scale_gathered(_e12.ao, inside);
+    return AoTap(_e14, (_e12.weight * inside));
 }
 
 UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, float z) {
@@ -564,9 +563,9 @@ UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, floa
     return UpsampleTap(dz, bilinear, _e12.ao, (bilinear * w_depth));
 }
 
-float fallback_weight(UpsampleTap t_2, float dz_min) {
-    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
+float fallback_weight(UpsampleTap t_3, float dz_min) {
+    float near_1 = max(0.0, (1.0 - ((t_3.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_3.dz < 3.4e38) ? (t_3.bilinear * near_1) : 0.0);
 }
 
 void main() {
@@ -606,16 +605,16 @@ void main() {
     float w1_ = (_e37.w + (share * _e59));
     float w2_ = (_e41.w + (share * _e60));
     float w3_ = (_e45.w + (share * _e61));
-    Gathered _e80 = scale_gathered(_e33.ao, w0_);
-    Gathered _e82 = scale_gathered(_e37.ao, w1_);
-    Gathered _e83 = add_gathered(_e80, _e82);
-    Gathered _e85 = scale_gathered(_e41.ao, w2_);
-    Gathered _e87 = scale_gathered(_e45.ao, w3_);
-    Gathered _e88 = add_gathered(_e85, _e87);
-    Gathered _e89 = add_gathered(_e83, _e88);
-    Gathered _e95 = scale_gathered(_e89, (1.0 / ((w0_ + w1_) + (w2_ + w3_))));
-    vec2 _e103 = pack_ao(Gathered(clamp(_e95.occlusion, 0.0, 1.0), _e95.bleed, _e95.bent), z_1);
-    _fs2p_location0 = _e103;
+    float inv = (1.0 / ((w0_ + w1_) + (w2_ + w3_)));
+    Gathered _e86 = scale_gathered(_e33.ao, (w0_ * inv));
+    Gathered _e89 = scale_gathered(_e37.ao, (w1_ * inv));
+    Gathered _e90 = add_gathered(_e86, _e89);
+    Gathered _e93 = scale_gathered(_e41.ao, (w2_ * inv));
+    Gathered _e96 = scale_gathered(_e45.ao, (w3_ * inv));
+    Gathered _e97 = add_gathered(_e93, _e96);
+    Gathered _e98 = add_gathered(_e90, _e97);
+    vec2 _e106 = pack_ao(Gathered(clamp(_e98.occlusion, 0.0, 1.0), _e98.bleed, _e98.bent), z_1);
+    _fs2p_location0 = _e106;
     return;
 }
 

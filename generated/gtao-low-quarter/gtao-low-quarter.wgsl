@@ -677,22 +677,21 @@ fn downsample_source(h_4: vec2<i32>) -> vec2<i32> {
     return _e6;
 }
 
-fn row_tap(px_12: vec2<i32>, dx: i32, size_11: vec2<i32>) -> AoTap {
-    let t_3 = (px_12 + vec2<i32>(dx, 0i));
-    let _e6 = in_image(t_3, size_11);
-    let inside = select(0f, 1f, _e6);
-    let _e16 = load_ao_tap(clamp(t_3, vec2(0i), (size_11 - vec2(1i))));
-    let _e18 = scale_gathered(_e16.ao, inside);
-    return AoTap(_e18, (_e16.weight * inside));
+fn image_tap(t_2: vec2<i32>, size_11: vec2<i32>) -> AoTap {
+    let _e2 = in_image(t_2, size_11);
+    let inside = select(0f, 1f, _e2);
+    let _e12 = load_ao_tap(clamp(t_2, vec2(0i), (size_11 - vec2(1i))));
+    let _e14 = scale_gathered(_e12.ao, inside);
+    return AoTap(_e14, (_e12.weight * inside));
 }
 
-fn row_sum(px_13: vec2<i32>) -> vec2<f32> {
-    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_13.x >> 1u), px_13.y), 0i);
-    return select(pair.xy, pair.zw, ((px_13.x & 1i) == 1i));
+fn row_sum(px_12: vec2<i32>) -> vec2<f32> {
+    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_12.x >> 1u), px_12.y), 0i);
+    return select(pair.xy, pair.zw, ((px_12.x & 1i) == 1i));
 }
 
-fn column_tap(px_14: vec2<i32>, dy: i32, size_12: vec2<i32>) -> vec2<f32> {
-    let t_4 = (px_14 + vec2<i32>(0i, dy));
+fn column_tap(px_13: vec2<i32>, dy: i32, size_12: vec2<i32>) -> vec2<f32> {
+    let t_4 = (px_13 + vec2<i32>(0i, dy));
     let _e12 = row_sum(clamp(t_4, vec2(0i), (size_12 - vec2(1i))));
     let _e17 = in_image(t_4, size_12);
     return (vec2<f32>(_e12.x, abs(_e12.y)) * select(0f, 1f, _e17));
@@ -711,9 +710,9 @@ fn upsample_tap(base: vec2<i32>, o: vec2<i32>, reduced_size: vec2<i32>, f_5: vec
     return UpsampleTap(dz, bilinear, _e12.ao, (bilinear * w_depth));
 }
 
-fn fallback_weight(t_2: UpsampleTap, dz_min: f32) -> f32 {
-    let near_1 = max(0f, (1f - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return select(0f, (t_2.bilinear * near_1), (t_2.dz < 340000000000000000000000000000000000000f));
+fn fallback_weight(t_3: UpsampleTap, dz_min: f32) -> f32 {
+    let near_1 = max(0f, (1f - ((t_3.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return select(0f, (t_3.bilinear * near_1), (t_3.dz < 340000000000000000000000000000000000000f));
 }
 
 @vertex 
@@ -791,14 +790,14 @@ fn blur_rows(@builtin(position) frag_coord_3: vec4<f32>) -> @location(0) vec4<f3
     let _e1 = pixel_of(frag_coord_3);
     let _e2 = gbuffer_size();
     let even_px = vec2<i32>((2i * _e1.x), _e1.y);
-    let _e9 = row_tap(even_px, -2i, _e2);
-    let _e11 = row_tap(even_px, -1i, _e2);
-    let _e13 = row_tap(even_px, 0i, _e2);
-    let _e15 = row_tap(even_px, 1i, _e2);
-    let _e17 = row_tap(even_px, 2i, _e2);
-    let even = vec2<f32>((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
-    let odd = vec2<f32>((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
-    return vec4<f32>(even.x, select(-(even.y), even.y, (_e13.weight > 0f)), odd.x, select(-(odd.y), odd.y, (_e15.weight > 0f)));
+    let _e12 = image_tap((even_px + vec2<i32>(-2i, 0i)), _e2);
+    let _e17 = image_tap((even_px + vec2<i32>(-1i, 0i)), _e2);
+    let _e18 = image_tap(even_px, _e2);
+    let _e23 = image_tap((even_px + vec2<i32>(1i, 0i)), _e2);
+    let _e28 = image_tap((even_px + vec2<i32>(2i, 0i)), _e2);
+    let even = vec2<f32>((((_e12.ao.occlusion + _e17.ao.occlusion) + _e18.ao.occlusion) + _e23.ao.occlusion), (((_e12.weight + _e17.weight) + _e18.weight) + _e23.weight));
+    let odd = vec2<f32>((((_e17.ao.occlusion + _e18.ao.occlusion) + _e23.ao.occlusion) + _e28.ao.occlusion), (((_e17.weight + _e18.weight) + _e23.weight) + _e28.weight));
+    return vec4<f32>(even.x, select(-(even.y), even.y, (_e18.weight > 0f)), odd.x, select(-(odd.y), odd.y, (_e23.weight > 0f)));
 }
 
 @fragment 
@@ -857,16 +856,16 @@ fn upsample(@builtin(position) frag_coord_5: vec4<f32>) -> @location(0) vec2<f32
     let w1_ = (_e37.w + (share * _e59));
     let w2_ = (_e41.w + (share * _e60));
     let w3_ = (_e45.w + (share * _e61));
-    let _e80 = scale_gathered(_e33.ao, w0_);
-    let _e82 = scale_gathered(_e37.ao, w1_);
-    let _e83 = add_gathered(_e80, _e82);
-    let _e85 = scale_gathered(_e41.ao, w2_);
-    let _e87 = scale_gathered(_e45.ao, w3_);
-    let _e88 = add_gathered(_e85, _e87);
-    let _e89 = add_gathered(_e83, _e88);
-    let _e95 = scale_gathered(_e89, (1f / ((w0_ + w1_) + (w2_ + w3_))));
-    let _e103 = pack_ao(Gathered(clamp(_e95.occlusion, 0f, 1f), _e95.bleed, _e95.bent), z_1);
-    return _e103;
+    let inv = (1f / ((w0_ + w1_) + (w2_ + w3_)));
+    let _e86 = scale_gathered(_e33.ao, (w0_ * inv));
+    let _e89 = scale_gathered(_e37.ao, (w1_ * inv));
+    let _e90 = add_gathered(_e86, _e89);
+    let _e93 = scale_gathered(_e41.ao, (w2_ * inv));
+    let _e96 = scale_gathered(_e45.ao, (w3_ * inv));
+    let _e97 = add_gathered(_e93, _e96);
+    let _e98 = add_gathered(_e90, _e97);
+    let _e106 = pack_ao(Gathered(clamp(_e98.occlusion, 0f, 1f), _e98.bleed, _e98.bent), z_1);
+    return _e106;
 }
 
 @fragment 

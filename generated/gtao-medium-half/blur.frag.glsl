@@ -401,22 +401,21 @@ ivec2 block_texel(ivec2 h_2, int i_1) {
     return min((middle + ivec2((i_1 & 1), (i_1 >> 1u))), (_e16 - ivec2(1)));
 }
 
-AoTap row_tap(ivec2 px_12, int dx, ivec2 size_11) {
-    ivec2 t_3 = (px_12 + ivec2(dx, 0));
-    bool _e6 = in_image(t_3, size_11);
-    float inside = (_e6 ? 1.0 : 0.0);
-    AoTap _e16 = load_ao_tap(min(max(t_3, ivec2(0)), (size_11 - ivec2(1))));
-    Gathered _e18 = scale_gathered(_e16.ao, inside);
-    return AoTap(_e18, (_e16.weight * inside));
+AoTap image_tap(ivec2 t_2, ivec2 size_11) {
+    bool _e2 = in_image(t_2, size_11);
+    float inside = (_e2 ? 1.0 : 0.0);
+    AoTap _e12 = load_ao_tap(min(max(t_2, ivec2(0)), (size_11 - ivec2(1))));
+    Gathered _e14 = scale_gathered(_e12.ao, inside);
+    return AoTap(_e14, (_e12.weight * inside));
 }
 
-vec2 row_sum(ivec2 px_13) {
-    vec4 pair = texelFetch(_group_0_binding_6_fs, ivec2((px_13.x >> 1u), px_13.y), 0);
-    return (((px_13.x & 1) == 1) ? pair.zw : pair.xy);
+vec2 row_sum(ivec2 px_12) {
+    vec4 pair = texelFetch(_group_0_binding_6_fs, ivec2((px_12.x >> 1u), px_12.y), 0);
+    return (((px_12.x & 1) == 1) ? pair.zw : pair.xy);
 }
 
-vec2 column_tap(ivec2 px_14, int dy, ivec2 size_12) {
-    ivec2 t_4 = (px_14 + ivec2(0, dy));
+vec2 column_tap(ivec2 px_13, int dy, ivec2 size_12) {
+    ivec2 t_4 = (px_13 + ivec2(0, dy));
     vec2 _e12 = row_sum(min(max(t_4, ivec2(0)), (size_12 - ivec2(1))));
     bool _e17 = in_image(t_4, size_12);
     return (vec2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -435,9 +434,9 @@ UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, floa
     return UpsampleTap(dz, bilinear, _e12.ao, (bilinear * w_depth));
 }
 
-float fallback_weight(UpsampleTap t_2, float dz_min) {
-    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
+float fallback_weight(UpsampleTap t_3, float dz_min) {
+    float near_1 = max(0.0, (1.0 - ((t_3.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_3.dz < 3.4e38) ? (t_3.bilinear * near_1) : 0.0);
 }
 
 void main() {

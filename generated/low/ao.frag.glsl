@@ -305,7 +305,7 @@ Gathered gather(ivec2 px_4, ivec2 size_8, vec3 p_4, vec3 n_5) {
     vec3 t0_ = vec3((1.0 + (((sign_ * n_5.x) * n_5.x) * a_2)), (sign_ * b_1), (-(sign_) * n_5.x));
     vec3 b0_ = vec3(b_1, (sign_ + ((n_5.y * n_5.y) * a_2)), -(n_5.y));
     vec2 _e38 = noise_rotation(px_4);
-    vec3 t_2 = ((t0_ * _e38.x) + (b0_ * _e38.y));
+    vec3 t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     vec3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
     vec2 sizef = vec2(size_8);
     Gathered _e50 = nothing_gathered();
@@ -327,7 +327,7 @@ Gathered gather(ivec2 px_4, ivec2 size_8, vec3 p_4, vec3 n_5) {
             vec3 _e58 = kernel_point(_e57);
             float _e61 = _group_0_binding_0_fs.radius;
             vec3 v = (_e58 * _e61);
-            vec3 k_4 = (((p_4 + (t_2 * v.x)) + (bt * v.y)) + (n_5 * v.z));
+            vec3 k_4 = (((p_4 + (t_3 * v.x)) + (bt * v.y)) + (n_5 * v.z));
             vec3 _e72 = project_to_pixel(k_4, sizef);
             if ((_e72.z > 0.0)) {
                 Gathered _e76 = sum;

@@ -388,7 +388,7 @@ Gathered gather(int2 px_4, int2 size_8, float3 p_4, float3 n_5)
     float3 t0_ = float3((1.0 + (((sign_ * n_5.x) * n_5.x) * a_2)), (sign_ * b_1), (-(sign_) * n_5.x));
     float3 b0_ = float3(b_1, (sign_ + ((n_5.y * n_5.y) * a_2)), -(n_5.y));
     const float2 _e38 = noise_rotation(px_4);
-    float3 t_2 = ((t0_ * _e38.x) + (b0_ * _e38.y));
+    float3 t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     float3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
     float2 sizef = float2(size_8);
     const Gathered _e50 = nothing_gathered();
@@ -413,7 +413,7 @@ Gathered gather(int2 px_4, int2 size_8, float3 p_4, float3 n_5)
             const float3 _e58 = kernel_point(_e57);
             float _e61 = params.radius;
             float3 v = (_e58 * _e61);
-            float3 k_4 = (((p_4 + (t_2 * v.x)) + (bt * v.y)) + (n_5 * v.z));
+            float3 k_4 = (((p_4 + (t_3 * v.x)) + (bt * v.y)) + (n_5 * v.z));
             const float3 _e72 = project_to_pixel(k_4, sizef);
             if ((_e72.z > 0.0)) {
                 Gathered _e76 = sum;
@@ -475,26 +475,25 @@ float3 bounced(float visibility_1, int2 px_8)
     return (visibility_1).xxx;
 }
 
-AoTap row_tap(int2 px_9, int dx, int2 size_9)
+AoTap image_tap(int2 t_2, int2 size_9)
 {
-    int2 t_3 = asint(asuint(px_9) + asuint(int2(dx, int(0))));
-    const bool _e6 = in_image(t_3, size_9);
-    float inside = (_e6 ? 1.0 : 0.0);
-    const AoTap _e16 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(size_9) - asuint((int(1)).xx))));
-    const Gathered _e18 = scale_gathered(_e16.ao, inside);
-    const AoTap aotap_1 = ConstructAoTap(_e18, (_e16.weight * inside));
+    const bool _e2 = in_image(t_2, size_9);
+    float inside = (_e2 ? 1.0 : 0.0);
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_9) - asuint((int(1)).xx))));
+    const Gathered _e14 = scale_gathered(_e12.ao, inside);
+    const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_10)
+float2 row_sum(int2 px_9)
 {
-    float4 pair = ao_rows_tex.Load(int3(int2((px_10.x >> 1u), px_10.y), int(0)));
-    return (((px_10.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = ao_rows_tex.Load(int3(int2((px_9.x >> 1u), px_9.y), int(0)));
+    return (((px_9.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_11, int dy, int2 size_10)
+float2 column_tap(int2 px_10, int dy, int2 size_10)
 {
-    int2 t_4 = asint(asuint(px_11) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_10) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_10) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_10);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -530,14 +529,14 @@ float4 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_1);
     const int2 _e2 = gbuffer_size();
     int2 even_px = int2(asint(asuint(int(2)) * asuint(_e1.x)), _e1.y);
-    const AoTap _e9 = row_tap(even_px, int(-2), _e2);
-    const AoTap _e11 = row_tap(even_px, int(-1), _e2);
-    const AoTap _e13 = row_tap(even_px, int(0), _e2);
-    const AoTap _e15 = row_tap(even_px, int(1), _e2);
-    const AoTap _e17 = row_tap(even_px, int(2), _e2);
-    float2 even = float2((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
-    float2 odd = float2((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
-    return float4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
+    const AoTap _e12 = image_tap(asint(asuint(even_px) + asuint(int2(int(-2), int(0)))), _e2);
+    const AoTap _e17 = image_tap(asint(asuint(even_px) + asuint(int2(int(-1), int(0)))), _e2);
+    const AoTap _e18 = image_tap(even_px, _e2);
+    const AoTap _e23 = image_tap(asint(asuint(even_px) + asuint(int2(int(1), int(0)))), _e2);
+    const AoTap _e28 = image_tap(asint(asuint(even_px) + asuint(int2(int(2), int(0)))), _e2);
+    float2 even = float2((((_e12.ao.occlusion + _e17.ao.occlusion) + _e18.ao.occlusion) + _e23.ao.occlusion), (((_e12.weight + _e17.weight) + _e18.weight) + _e23.weight));
+    float2 odd = float2((((_e17.ao.occlusion + _e18.ao.occlusion) + _e23.ao.occlusion) + _e28.ao.occlusion), (((_e17.weight + _e18.weight) + _e23.weight) + _e28.weight));
+    return float4(even.x, ((_e18.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e23.weight > 0.0) ? odd.y : -(odd.y)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0

@@ -233,15 +233,15 @@ vec3 bounced(float visibility_1, ivec2 px_8) {
     return vec3(visibility_1);
 }
 
-vec2 row_sum(ivec2 px_10) {
-    vec4 pair = texelFetch(_group_0_binding_5_fs, ivec2((px_10.x >> 1u), px_10.y), 0);
-    return (((px_10.x & 1) == 1) ? pair.zw : pair.xy);
+vec2 row_sum(ivec2 px_9) {
+    vec4 pair = texelFetch(_group_0_binding_5_fs, ivec2((px_9.x >> 1u), px_9.y), 0);
+    return (((px_9.x & 1) == 1) ? pair.zw : pair.xy);
 }
 
-vec2 column_tap(ivec2 px_11, int dy, ivec2 size_9) {
-    ivec2 t_2 = (px_11 + ivec2(0, dy));
-    vec2 _e12 = row_sum(min(max(t_2, ivec2(0)), (size_9 - ivec2(1))));
-    bool _e17 = in_image(t_2, size_9);
+vec2 column_tap(ivec2 px_10, int dy, ivec2 size_9) {
+    ivec2 t_3 = (px_10 + ivec2(0, dy));
+    vec2 _e12 = row_sum(min(max(t_3, ivec2(0)), (size_9 - ivec2(1))));
+    bool _e17 = in_image(t_3, size_9);
     return (vec2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 

@@ -267,13 +267,12 @@ vec3 bounced(float visibility_1, ivec2 px_8) {
     return vec3(visibility_1);
 }
 
-AoTap row_tap(ivec2 px_9, int dx, ivec2 size_8) {
-    ivec2 t_2 = (px_9 + ivec2(dx, 0));
-    bool _e6 = in_image(t_2, size_8);
-    float inside = (_e6 ? 1.0 : 0.0);
-    AoTap _e16 = load_ao_tap(min(max(t_2, ivec2(0)), (size_8 - ivec2(1))));
-    Gathered _e18 = scale_gathered(_e16.ao, inside);
-    return AoTap(_e18, (_e16.weight * inside));
+AoTap image_tap(ivec2 t_2, ivec2 size_8) {
+    bool _e2 = in_image(t_2, size_8);
+    float inside = (_e2 ? 1.0 : 0.0);
+    AoTap _e12 = load_ao_tap(min(max(t_2, ivec2(0)), (size_8 - ivec2(1))));
+    Gathered _e14 = scale_gathered(_e12.ao, inside);
+    return AoTap(_e14, (_e12.weight * inside));
 }
 
 void main() {

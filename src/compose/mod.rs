@@ -128,10 +128,14 @@ pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
     files.push(t("passes/ao.wgsl", "every variant"));
     match v.blur {
         Blur::Off => {}
-        Blur::Box4x4 if v.blur_by_rows() => {
-            files.push(t("blur/box4x4_rows.wgsl", "blur: Box4x4 without bleed or bent normals"))
+        Blur::Box4x4 => {
+            files.push(t("blur/image_tap.wgsl", "blur: Box4x4"));
+            files.push(if v.blur_by_rows() {
+                t("blur/box4x4_rows.wgsl", "blur: Box4x4 without bleed or bent normals")
+            } else {
+                t("blur/box4x4.wgsl", "blur: Box4x4 with bleed or bent normals")
+            });
         }
-        Blur::Box4x4 => files.push(t("blur/box4x4.wgsl", "blur: Box4x4 with bleed or bent normals")),
         Blur::Bilateral13 => files.push(t("blur/bilateral13.wgsl", "blur: Bilateral13")),
     }
     if !v.resolution.is_full() {

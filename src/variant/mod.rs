@@ -346,10 +346,11 @@ impl Ao {
         }
     }
 
-    /// Whether the box blur runs in two passes, rows and then columns (8 texel loads a pixel and
-    /// the centre's, instead of 16 and the centre's): where its texel's blurred value is
-    /// occlusion alone, so that a row sums into two channels (occlusion and the geometry
-    /// count). Bleed and bent normals keep the one-pass blur.
+    /// Whether the box blur runs in two passes, rows and then columns (2.5 + 4 texel loads a
+    /// pixel, and the centre's at reduced resolution, instead of 16 and the centre's): where its
+    /// texel's blurred value is occlusion alone, so that a row sums into two channels
+    /// (occlusion and the geometry count, two rows to an rgba texel). Bleed and bent normals
+    /// keep the one-pass blur.
     pub fn blur_by_rows(&self) -> bool {
         self.blur == Blur::Box4x4
             && matches!(self.ao_texel(), AoTexel::OcclusionWithSkyFlag | AoTexel::OcclusionWithViewZ)

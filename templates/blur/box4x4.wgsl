@@ -15,14 +15,9 @@ fn blur(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {
     var count = 0.0;
     for (var y = -2; y < 2; y++) {
         for (var x = -2; x < 2; x++) {
-            // Taps off the image load the edge and count zero: a weight, not a branch, which
-            // llvmpipe would run both sides of (the blur 5% to 10% cheaper there). Sky taps add
-            // zeros too, so the sum is the one over geometry taps in the image, bit for bit.
-            let t = px + vec2<i32>(x, y);
-            let inside = select(0.0, 1.0, in_image(t, size));
-            let tap = load_ao_tap(clamp(t, vec2<i32>(0), size - 1));
-            sum = add_gathered(sum, scale_gathered(tap.ao, inside));
-            count += tap.weight * inside;
+            let tap = image_tap(px + vec2<i32>(x, y), size);
+            sum = add_gathered(sum, tap.ao);
+            count += tap.weight;
         }
     }
     // count >= 1: the centre itself is in the image and not sky.

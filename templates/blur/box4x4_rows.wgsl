@@ -8,16 +8,6 @@
 
 @group(0) @binding(9) var ao_rows_tex: texture_2d<f32>;
 
-// The AO texel dx along the row from px: its occlusion and geometry weight, both zero off the
-// image (there the edge texel is loaded and weighted zero: a weight, not a branch, see
-// box4x4.wgsl).
-fn row_tap(px: vec2<i32>, dx: i32, size: vec2<i32>) -> AoTap {
-    let t = px + vec2<i32>(dx, 0);
-    let inside = select(0.0, 1.0, in_image(t, size));
-    let tap = load_ao_tap(clamp(t, vec2<i32>(0), size - 1));
-    return AoTap(scale_gathered(tap.ao, inside), tap.weight * inside);
-}
-
 // Two AO texels to a texel (ao_rows is half as wide): texel i holds the row sums of x = 2i in rg
 // and of x = 2i + 1 in ba, from the 5 texels 2i - 2 ..= 2i + 2 (5 loads for two sums, not 8, and
 // half the fragments). r (b) = the occlusion summed over the row's geometry taps in the image, g
@@ -29,11 +19,11 @@ fn blur_rows(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec4<f32>
     let texel = pixel_of(frag_coord);
     let size = gbuffer_size();
     let even_px = vec2<i32>(2 * texel.x, texel.y);
-    let t0 = row_tap(even_px, -2, size);
-    let t1 = row_tap(even_px, -1, size);
-    let t2 = row_tap(even_px, 0, size);
-    let t3 = row_tap(even_px, 1, size);
-    let t4 = row_tap(even_px, 2, size);
+    let t0 = image_tap(even_px + vec2<i32>(-2, 0), size);
+    let t1 = image_tap(even_px + vec2<i32>(-1, 0), size);
+    let t2 = image_tap(even_px, size);
+    let t3 = image_tap(even_px + vec2<i32>(1, 0), size);
+    let t4 = image_tap(even_px + vec2<i32>(2, 0), size);
     // Each sum from offset -2 up, as a loop over one row of 4 adds them.
     let even = vec2<f32>(ao_f32(((t0.ao.occlusion + t1.ao.occlusion) + t2.ao.occlusion) + t3.ao.occlusion),
                          ((t0.weight + t1.weight) + t2.weight) + t3.weight);
@@ -48,7 +38,8 @@ fn row_sum(px: vec2<i32>) -> vec2<f32> {
     return select(pair.xy, pair.zw, (px.x & 1) == 1);
 }
 
-// A row sum above or below the centre: occlusion and geometry count, zero off the image.
+// A row sum above or below the centre: occlusion and geometry count, zero off the image (as
+// image_tap weighs an AO texel).
 fn column_tap(px: vec2<i32>, dy: i32, size: vec2<i32>) -> vec2<f32> {
     let t = px + vec2<i32>(0, dy);
     let row = row_sum(clamp(t, vec2<i32>(0), size - 1));

@@ -2,9 +2,9 @@
 // blends its 4 nearest reduced texels with bilinear weights times depth similarity, so AO does
 // not leak across silhouettes; with no similar neighbour it takes those nearest in depth. No
 // normal weight: a dot(n, n_reduced)^8 factor moved RMSE by 0.7% or less on the bench's nine
-// scene-radius conditions (better on some, worse on others) and cost a fifth of this pass on
-// lavapipe (the pixel's normal load and an octahedral decode per tap); where normals part and
-// depths agree (a crease), the AO on both sides is continuous anyway.
+// scene-radius conditions and on four more scenes (better on some, worse on others) and cost a
+// fifth of this pass on lavapipe (the pixel's normal load and an octahedral decode per tap);
+// where normals part and depths agree (a crease), the AO on both sides is continuous anyway.
 
 // What a reduced texel says (texel/occlusion_view_z.wgsl, or texel/upsample_reduced_normal.wgsl
 // from the reduced normal texture): its view-space z (0 for sky) and AO.
@@ -85,10 +85,12 @@ fn upsample(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {
     let w1 = t1.w + share * k1;
     let w2 = t2.w + share * k2;
     let w3 = t3.w + share * k3;
-    let sum = add_gathered(add_gathered(scale_gathered(t0.ao, w0), scale_gathered(t1.ao, w1)),
-                           add_gathered(scale_gathered(t2.ao, w2), scale_gathered(t3.ao, w3)));
-    let mean = scale_gathered(sum, 1.0 / ((w0 + w1) + (w2 + w3)));
-    // A mean of fractions is a fraction: the clamp only takes off the rounding of the reciprocal
-    // (1.0000001 where all four taps are 1).
+    // Normalised in f32 before they scale the taps: with precision F16 a fallback weight
+    // (UPSAMPLE_FALLBACK_WEIGHT / 4 and less) would be an f16 subnormal, which a driver may flush.
+    let inv = 1.0 / ((w0 + w1) + (w2 + w3));
+    let mean = add_gathered(add_gathered(scale_gathered(t0.ao, w0 * inv), scale_gathered(t1.ao, w1 * inv)),
+                            add_gathered(scale_gathered(t2.ao, w2 * inv), scale_gathered(t3.ao, w3 * inv)));
+    // A mean of fractions is a fraction: the clamp only takes off the rounding (1.0000001 where
+    // all four taps are 1).
     return pack_ao(Gathered(clamp(mean.occlusion, aofloat(0.0), aofloat(1.0)), mean.bleed, mean.bent), z);
 }

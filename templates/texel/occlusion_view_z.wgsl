@@ -1,8 +1,10 @@
 // At half and quarter resolution without bleed or bent normals the AO textures are RG32Float:
 // r = occlusion (as in every one-channel and two-channel AO texel), g = the texel's view-space z
-// (0 for sky, which every visible point's z < 0 leaves free). An upsample tap then reads one texel where it would read the reduced normal texture
-// and the AO texture: on lavapipe that took the upsample from 1.66 to 1.36 ms (quarter
-// resolution, 256x256; 1.56 to 1.30 at half). z doubles as the box blur's sky flag.
+// (0 for sky, which every visible point's z < 0 leaves free). An upsample tap then reads one
+// texel where it would read the reduced normal texture and the AO texture: on lavapipe that took
+// the upsample from 1.66 to 1.36 ms (quarter resolution, 256x256; 1.56 to 1.30 at half; measured
+// when the texel also held the normal, for a normal weight since dropped). z doubles as the box
+// blur's sky flag.
 alias AoTexel = vec2<f32>;
 
 fn pack_ao(g: Gathered, view_z: f32) -> AoTexel {

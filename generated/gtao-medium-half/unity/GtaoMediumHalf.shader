@@ -1072,26 +1072,25 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
-AoTap row_tap(int2 px_12, int dx, int2 size_11)
+AoTap image_tap(int2 t_2, int2 size_11)
 {
-    int2 t_3 = asint(asuint(px_12) + asuint(int2(dx, int(0))));
-    const bool _e6 = in_image(t_3, size_11);
-    float inside = (_e6 ? 1.0 : 0.0);
-    const AoTap _e16 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
-    const Gathered _e18 = scale_gathered(_e16.ao, inside);
-    const AoTap aotap_1 = ConstructAoTap(_e18, (_e16.weight * inside));
+    const bool _e2 = in_image(t_2, size_11);
+    float inside = (_e2 ? 1.0 : 0.0);
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const Gathered _e14 = scale_gathered(_e12.ao, inside);
+    const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_13)
+float2 row_sum(int2 px_12)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
-    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_14, int dy, int2 size_12)
+float2 column_tap(int2 px_13, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -1122,10 +1121,10 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
     return upsampletap_1;
 }
 
-float fallback_weight(UpsampleTap t_2, float dz_min)
+float fallback_weight(UpsampleTap t_3, float dz_min)
 {
-    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_3.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_3.dz < 3.4e38) ? (t_3.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -1206,14 +1205,14 @@ float4 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_3);
     const int2 _e2 = gbuffer_size();
     int2 even_px = int2(asint(asuint(int(2)) * asuint(_e1.x)), _e1.y);
-    const AoTap _e9 = row_tap(even_px, int(-2), _e2);
-    const AoTap _e11 = row_tap(even_px, int(-1), _e2);
-    const AoTap _e13 = row_tap(even_px, int(0), _e2);
-    const AoTap _e15 = row_tap(even_px, int(1), _e2);
-    const AoTap _e17 = row_tap(even_px, int(2), _e2);
-    float2 even = float2((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
-    float2 odd = float2((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
-    return float4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
+    const AoTap _e12 = image_tap(asint(asuint(even_px) + asuint(int2(int(-2), int(0)))), _e2);
+    const AoTap _e17 = image_tap(asint(asuint(even_px) + asuint(int2(int(-1), int(0)))), _e2);
+    const AoTap _e18 = image_tap(even_px, _e2);
+    const AoTap _e23 = image_tap(asint(asuint(even_px) + asuint(int2(int(1), int(0)))), _e2);
+    const AoTap _e28 = image_tap(asint(asuint(even_px) + asuint(int2(int(2), int(0)))), _e2);
+    float2 even = float2((((_e12.ao.occlusion + _e17.ao.occlusion) + _e18.ao.occlusion) + _e23.ao.occlusion), (((_e12.weight + _e17.weight) + _e18.weight) + _e23.weight));
+    float2 odd = float2((((_e17.ao.occlusion + _e18.ao.occlusion) + _e23.ao.occlusion) + _e28.ao.occlusion), (((_e17.weight + _e18.weight) + _e23.weight) + _e28.weight));
+    return float4(even.x, ((_e18.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e23.weight > 0.0) ? odd.y : -(odd.y)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -1273,16 +1272,16 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     float w1_ = (_e37.w + (share * _e59));
     float w2_ = (_e41.w + (share * _e60));
     float w3_ = (_e45.w + (share * _e61));
-    const Gathered _e80 = scale_gathered(_e33.ao, w0_);
-    const Gathered _e82 = scale_gathered(_e37.ao, w1_);
-    const Gathered _e83 = add_gathered(_e80, _e82);
-    const Gathered _e85 = scale_gathered(_e41.ao, w2_);
-    const Gathered _e87 = scale_gathered(_e45.ao, w3_);
-    const Gathered _e88 = add_gathered(_e85, _e87);
-    const Gathered _e89 = add_gathered(_e83, _e88);
-    const Gathered _e95 = scale_gathered(_e89, (1.0 / ((w0_ + w1_) + (w2_ + w3_))));
-    const float2 _e103 = pack_ao(ConstructGathered(clamp(_e95.occlusion, 0.0, 1.0), _e95.bleed, _e95.bent), z_1);
-    return _e103;
+    float inv = (1.0 / ((w0_ + w1_) + (w2_ + w3_)));
+    const Gathered _e86 = scale_gathered(_e33.ao, (w0_ * inv));
+    const Gathered _e89 = scale_gathered(_e37.ao, (w1_ * inv));
+    const Gathered _e90 = add_gathered(_e86, _e89);
+    const Gathered _e93 = scale_gathered(_e41.ao, (w2_ * inv));
+    const Gathered _e96 = scale_gathered(_e45.ao, (w3_ * inv));
+    const Gathered _e97 = add_gathered(_e93, _e96);
+    const Gathered _e98 = add_gathered(_e90, _e97);
+    const float2 _e106 = pack_ao(ConstructGathered(clamp(_e98.occlusion, 0.0, 1.0), _e98.bleed, _e98.bent), z_1);
+    return _e106;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
@@ -2338,26 +2337,25 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
-AoTap row_tap(int2 px_12, int dx, int2 size_11)
+AoTap image_tap(int2 t_2, int2 size_11)
 {
-    int2 t_3 = asint(asuint(px_12) + asuint(int2(dx, int(0))));
-    const bool _e6 = in_image(t_3, size_11);
-    float inside = (_e6 ? 1.0 : 0.0);
-    const AoTap _e16 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
-    const Gathered _e18 = scale_gathered(_e16.ao, inside);
-    const AoTap aotap_1 = ConstructAoTap(_e18, (_e16.weight * inside));
+    const bool _e2 = in_image(t_2, size_11);
+    float inside = (_e2 ? 1.0 : 0.0);
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const Gathered _e14 = scale_gathered(_e12.ao, inside);
+    const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_13)
+float2 row_sum(int2 px_12)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
-    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_14, int dy, int2 size_12)
+float2 column_tap(int2 px_13, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -2388,10 +2386,10 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
     return upsampletap_1;
 }
 
-float fallback_weight(UpsampleTap t_2, float dz_min)
+float fallback_weight(UpsampleTap t_3, float dz_min)
 {
-    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_3.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_3.dz < 3.4e38) ? (t_3.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -2472,14 +2470,14 @@ float4 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_3);
     const int2 _e2 = gbuffer_size();
     int2 even_px = int2(asint(asuint(int(2)) * asuint(_e1.x)), _e1.y);
-    const AoTap _e9 = row_tap(even_px, int(-2), _e2);
-    const AoTap _e11 = row_tap(even_px, int(-1), _e2);
-    const AoTap _e13 = row_tap(even_px, int(0), _e2);
-    const AoTap _e15 = row_tap(even_px, int(1), _e2);
-    const AoTap _e17 = row_tap(even_px, int(2), _e2);
-    float2 even = float2((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
-    float2 odd = float2((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
-    return float4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
+    const AoTap _e12 = image_tap(asint(asuint(even_px) + asuint(int2(int(-2), int(0)))), _e2);
+    const AoTap _e17 = image_tap(asint(asuint(even_px) + asuint(int2(int(-1), int(0)))), _e2);
+    const AoTap _e18 = image_tap(even_px, _e2);
+    const AoTap _e23 = image_tap(asint(asuint(even_px) + asuint(int2(int(1), int(0)))), _e2);
+    const AoTap _e28 = image_tap(asint(asuint(even_px) + asuint(int2(int(2), int(0)))), _e2);
+    float2 even = float2((((_e12.ao.occlusion + _e17.ao.occlusion) + _e18.ao.occlusion) + _e23.ao.occlusion), (((_e12.weight + _e17.weight) + _e18.weight) + _e23.weight));
+    float2 odd = float2((((_e17.ao.occlusion + _e18.ao.occlusion) + _e23.ao.occlusion) + _e28.ao.occlusion), (((_e17.weight + _e18.weight) + _e23.weight) + _e28.weight));
+    return float4(even.x, ((_e18.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e23.weight > 0.0) ? odd.y : -(odd.y)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -2539,16 +2537,16 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     float w1_ = (_e37.w + (share * _e59));
     float w2_ = (_e41.w + (share * _e60));
     float w3_ = (_e45.w + (share * _e61));
-    const Gathered _e80 = scale_gathered(_e33.ao, w0_);
-    const Gathered _e82 = scale_gathered(_e37.ao, w1_);
-    const Gathered _e83 = add_gathered(_e80, _e82);
-    const Gathered _e85 = scale_gathered(_e41.ao, w2_);
-    const Gathered _e87 = scale_gathered(_e45.ao, w3_);
-    const Gathered _e88 = add_gathered(_e85, _e87);
-    const Gathered _e89 = add_gathered(_e83, _e88);
-    const Gathered _e95 = scale_gathered(_e89, (1.0 / ((w0_ + w1_) + (w2_ + w3_))));
-    const float2 _e103 = pack_ao(ConstructGathered(clamp(_e95.occlusion, 0.0, 1.0), _e95.bleed, _e95.bent), z_1);
-    return _e103;
+    float inv = (1.0 / ((w0_ + w1_) + (w2_ + w3_)));
+    const Gathered _e86 = scale_gathered(_e33.ao, (w0_ * inv));
+    const Gathered _e89 = scale_gathered(_e37.ao, (w1_ * inv));
+    const Gathered _e90 = add_gathered(_e86, _e89);
+    const Gathered _e93 = scale_gathered(_e41.ao, (w2_ * inv));
+    const Gathered _e96 = scale_gathered(_e45.ao, (w3_ * inv));
+    const Gathered _e97 = add_gathered(_e93, _e96);
+    const Gathered _e98 = add_gathered(_e90, _e97);
+    const float2 _e106 = pack_ao(ConstructGathered(clamp(_e98.occlusion, 0.0, 1.0), _e98.bleed, _e98.bent), z_1);
+    return _e106;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
@@ -3605,26 +3603,25 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
-AoTap row_tap(int2 px_12, int dx, int2 size_11)
+AoTap image_tap(int2 t_2, int2 size_11)
 {
-    int2 t_3 = asint(asuint(px_12) + asuint(int2(dx, int(0))));
-    const bool _e6 = in_image(t_3, size_11);
-    float inside = (_e6 ? 1.0 : 0.0);
-    const AoTap _e16 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
-    const Gathered _e18 = scale_gathered(_e16.ao, inside);
-    const AoTap aotap_1 = ConstructAoTap(_e18, (_e16.weight * inside));
+    const bool _e2 = in_image(t_2, size_11);
+    float inside = (_e2 ? 1.0 : 0.0);
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const Gathered _e14 = scale_gathered(_e12.ao, inside);
+    const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_13)
+float2 row_sum(int2 px_12)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
-    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_14, int dy, int2 size_12)
+float2 column_tap(int2 px_13, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -3655,10 +3652,10 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
     return upsampletap_1;
 }
 
-float fallback_weight(UpsampleTap t_2, float dz_min)
+float fallback_weight(UpsampleTap t_3, float dz_min)
 {
-    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_3.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_3.dz < 3.4e38) ? (t_3.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -3739,14 +3736,14 @@ float4 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_3);
     const int2 _e2 = gbuffer_size();
     int2 even_px = int2(asint(asuint(int(2)) * asuint(_e1.x)), _e1.y);
-    const AoTap _e9 = row_tap(even_px, int(-2), _e2);
-    const AoTap _e11 = row_tap(even_px, int(-1), _e2);
-    const AoTap _e13 = row_tap(even_px, int(0), _e2);
-    const AoTap _e15 = row_tap(even_px, int(1), _e2);
-    const AoTap _e17 = row_tap(even_px, int(2), _e2);
-    float2 even = float2((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
-    float2 odd = float2((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
-    return float4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
+    const AoTap _e12 = image_tap(asint(asuint(even_px) + asuint(int2(int(-2), int(0)))), _e2);
+    const AoTap _e17 = image_tap(asint(asuint(even_px) + asuint(int2(int(-1), int(0)))), _e2);
+    const AoTap _e18 = image_tap(even_px, _e2);
+    const AoTap _e23 = image_tap(asint(asuint(even_px) + asuint(int2(int(1), int(0)))), _e2);
+    const AoTap _e28 = image_tap(asint(asuint(even_px) + asuint(int2(int(2), int(0)))), _e2);
+    float2 even = float2((((_e12.ao.occlusion + _e17.ao.occlusion) + _e18.ao.occlusion) + _e23.ao.occlusion), (((_e12.weight + _e17.weight) + _e18.weight) + _e23.weight));
+    float2 odd = float2((((_e17.ao.occlusion + _e18.ao.occlusion) + _e23.ao.occlusion) + _e28.ao.occlusion), (((_e17.weight + _e18.weight) + _e23.weight) + _e28.weight));
+    return float4(even.x, ((_e18.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e23.weight > 0.0) ? odd.y : -(odd.y)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -3806,16 +3803,16 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     float w1_ = (_e37.w + (share * _e59));
     float w2_ = (_e41.w + (share * _e60));
     float w3_ = (_e45.w + (share * _e61));
-    const Gathered _e80 = scale_gathered(_e33.ao, w0_);
-    const Gathered _e82 = scale_gathered(_e37.ao, w1_);
-    const Gathered _e83 = add_gathered(_e80, _e82);
-    const Gathered _e85 = scale_gathered(_e41.ao, w2_);
-    const Gathered _e87 = scale_gathered(_e45.ao, w3_);
-    const Gathered _e88 = add_gathered(_e85, _e87);
-    const Gathered _e89 = add_gathered(_e83, _e88);
-    const Gathered _e95 = scale_gathered(_e89, (1.0 / ((w0_ + w1_) + (w2_ + w3_))));
-    const float2 _e103 = pack_ao(ConstructGathered(clamp(_e95.occlusion, 0.0, 1.0), _e95.bleed, _e95.bent), z_1);
-    return _e103;
+    float inv = (1.0 / ((w0_ + w1_) + (w2_ + w3_)));
+    const Gathered _e86 = scale_gathered(_e33.ao, (w0_ * inv));
+    const Gathered _e89 = scale_gathered(_e37.ao, (w1_ * inv));
+    const Gathered _e90 = add_gathered(_e86, _e89);
+    const Gathered _e93 = scale_gathered(_e41.ao, (w2_ * inv));
+    const Gathered _e96 = scale_gathered(_e45.ao, (w3_ * inv));
+    const Gathered _e97 = add_gathered(_e93, _e96);
+    const Gathered _e98 = add_gathered(_e90, _e97);
+    const float2 _e106 = pack_ao(ConstructGathered(clamp(_e98.occlusion, 0.0, 1.0), _e98.bleed, _e98.bent), z_1);
+    return _e106;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
@@ -4872,26 +4869,25 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
-AoTap row_tap(int2 px_12, int dx, int2 size_11)
+AoTap image_tap(int2 t_2, int2 size_11)
 {
-    int2 t_3 = asint(asuint(px_12) + asuint(int2(dx, int(0))));
-    const bool _e6 = in_image(t_3, size_11);
-    float inside = (_e6 ? 1.0 : 0.0);
-    const AoTap _e16 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
-    const Gathered _e18 = scale_gathered(_e16.ao, inside);
-    const AoTap aotap_1 = ConstructAoTap(_e18, (_e16.weight * inside));
+    const bool _e2 = in_image(t_2, size_11);
+    float inside = (_e2 ? 1.0 : 0.0);
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const Gathered _e14 = scale_gathered(_e12.ao, inside);
+    const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_13)
+float2 row_sum(int2 px_12)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
-    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_14, int dy, int2 size_12)
+float2 column_tap(int2 px_13, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -4922,10 +4918,10 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
     return upsampletap_1;
 }
 
-float fallback_weight(UpsampleTap t_2, float dz_min)
+float fallback_weight(UpsampleTap t_3, float dz_min)
 {
-    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_3.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_3.dz < 3.4e38) ? (t_3.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -5006,14 +5002,14 @@ float4 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_3);
     const int2 _e2 = gbuffer_size();
     int2 even_px = int2(asint(asuint(int(2)) * asuint(_e1.x)), _e1.y);
-    const AoTap _e9 = row_tap(even_px, int(-2), _e2);
-    const AoTap _e11 = row_tap(even_px, int(-1), _e2);
-    const AoTap _e13 = row_tap(even_px, int(0), _e2);
-    const AoTap _e15 = row_tap(even_px, int(1), _e2);
-    const AoTap _e17 = row_tap(even_px, int(2), _e2);
-    float2 even = float2((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
-    float2 odd = float2((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
-    return float4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
+    const AoTap _e12 = image_tap(asint(asuint(even_px) + asuint(int2(int(-2), int(0)))), _e2);
+    const AoTap _e17 = image_tap(asint(asuint(even_px) + asuint(int2(int(-1), int(0)))), _e2);
+    const AoTap _e18 = image_tap(even_px, _e2);
+    const AoTap _e23 = image_tap(asint(asuint(even_px) + asuint(int2(int(1), int(0)))), _e2);
+    const AoTap _e28 = image_tap(asint(asuint(even_px) + asuint(int2(int(2), int(0)))), _e2);
+    float2 even = float2((((_e12.ao.occlusion + _e17.ao.occlusion) + _e18.ao.occlusion) + _e23.ao.occlusion), (((_e12.weight + _e17.weight) + _e18.weight) + _e23.weight));
+    float2 odd = float2((((_e17.ao.occlusion + _e18.ao.occlusion) + _e23.ao.occlusion) + _e28.ao.occlusion), (((_e17.weight + _e18.weight) + _e23.weight) + _e28.weight));
+    return float4(even.x, ((_e18.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e23.weight > 0.0) ? odd.y : -(odd.y)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -5073,16 +5069,16 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     float w1_ = (_e37.w + (share * _e59));
     float w2_ = (_e41.w + (share * _e60));
     float w3_ = (_e45.w + (share * _e61));
-    const Gathered _e80 = scale_gathered(_e33.ao, w0_);
-    const Gathered _e82 = scale_gathered(_e37.ao, w1_);
-    const Gathered _e83 = add_gathered(_e80, _e82);
-    const Gathered _e85 = scale_gathered(_e41.ao, w2_);
-    const Gathered _e87 = scale_gathered(_e45.ao, w3_);
-    const Gathered _e88 = add_gathered(_e85, _e87);
-    const Gathered _e89 = add_gathered(_e83, _e88);
-    const Gathered _e95 = scale_gathered(_e89, (1.0 / ((w0_ + w1_) + (w2_ + w3_))));
-    const float2 _e103 = pack_ao(ConstructGathered(clamp(_e95.occlusion, 0.0, 1.0), _e95.bleed, _e95.bent), z_1);
-    return _e103;
+    float inv = (1.0 / ((w0_ + w1_) + (w2_ + w3_)));
+    const Gathered _e86 = scale_gathered(_e33.ao, (w0_ * inv));
+    const Gathered _e89 = scale_gathered(_e37.ao, (w1_ * inv));
+    const Gathered _e90 = add_gathered(_e86, _e89);
+    const Gathered _e93 = scale_gathered(_e41.ao, (w2_ * inv));
+    const Gathered _e96 = scale_gathered(_e45.ao, (w3_ * inv));
+    const Gathered _e97 = add_gathered(_e93, _e96);
+    const Gathered _e98 = add_gathered(_e90, _e97);
+    const float2 _e106 = pack_ao(ConstructGathered(clamp(_e98.occlusion, 0.0, 1.0), _e98.bleed, _e98.bent), z_1);
+    return _e106;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
@@ -6139,26 +6135,25 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
-AoTap row_tap(int2 px_12, int dx, int2 size_11)
+AoTap image_tap(int2 t_2, int2 size_11)
 {
-    int2 t_3 = asint(asuint(px_12) + asuint(int2(dx, int(0))));
-    const bool _e6 = in_image(t_3, size_11);
-    float inside = (_e6 ? 1.0 : 0.0);
-    const AoTap _e16 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
-    const Gathered _e18 = scale_gathered(_e16.ao, inside);
-    const AoTap aotap_1 = ConstructAoTap(_e18, (_e16.weight * inside));
+    const bool _e2 = in_image(t_2, size_11);
+    float inside = (_e2 ? 1.0 : 0.0);
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const Gathered _e14 = scale_gathered(_e12.ao, inside);
+    const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_13)
+float2 row_sum(int2 px_12)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
-    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_14, int dy, int2 size_12)
+float2 column_tap(int2 px_13, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -6189,10 +6184,10 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
     return upsampletap_1;
 }
 
-float fallback_weight(UpsampleTap t_2, float dz_min)
+float fallback_weight(UpsampleTap t_3, float dz_min)
 {
-    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_3.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_3.dz < 3.4e38) ? (t_3.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -6273,14 +6268,14 @@ float4 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_3);
     const int2 _e2 = gbuffer_size();
     int2 even_px = int2(asint(asuint(int(2)) * asuint(_e1.x)), _e1.y);
-    const AoTap _e9 = row_tap(even_px, int(-2), _e2);
-    const AoTap _e11 = row_tap(even_px, int(-1), _e2);
-    const AoTap _e13 = row_tap(even_px, int(0), _e2);
-    const AoTap _e15 = row_tap(even_px, int(1), _e2);
-    const AoTap _e17 = row_tap(even_px, int(2), _e2);
-    float2 even = float2((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
-    float2 odd = float2((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
-    return float4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
+    const AoTap _e12 = image_tap(asint(asuint(even_px) + asuint(int2(int(-2), int(0)))), _e2);
+    const AoTap _e17 = image_tap(asint(asuint(even_px) + asuint(int2(int(-1), int(0)))), _e2);
+    const AoTap _e18 = image_tap(even_px, _e2);
+    const AoTap _e23 = image_tap(asint(asuint(even_px) + asuint(int2(int(1), int(0)))), _e2);
+    const AoTap _e28 = image_tap(asint(asuint(even_px) + asuint(int2(int(2), int(0)))), _e2);
+    float2 even = float2((((_e12.ao.occlusion + _e17.ao.occlusion) + _e18.ao.occlusion) + _e23.ao.occlusion), (((_e12.weight + _e17.weight) + _e18.weight) + _e23.weight));
+    float2 odd = float2((((_e17.ao.occlusion + _e18.ao.occlusion) + _e23.ao.occlusion) + _e28.ao.occlusion), (((_e17.weight + _e18.weight) + _e23.weight) + _e28.weight));
+    return float4(even.x, ((_e18.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e23.weight > 0.0) ? odd.y : -(odd.y)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -6340,16 +6335,16 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     float w1_ = (_e37.w + (share * _e59));
     float w2_ = (_e41.w + (share * _e60));
     float w3_ = (_e45.w + (share * _e61));
-    const Gathered _e80 = scale_gathered(_e33.ao, w0_);
-    const Gathered _e82 = scale_gathered(_e37.ao, w1_);
-    const Gathered _e83 = add_gathered(_e80, _e82);
-    const Gathered _e85 = scale_gathered(_e41.ao, w2_);
-    const Gathered _e87 = scale_gathered(_e45.ao, w3_);
-    const Gathered _e88 = add_gathered(_e85, _e87);
-    const Gathered _e89 = add_gathered(_e83, _e88);
-    const Gathered _e95 = scale_gathered(_e89, (1.0 / ((w0_ + w1_) + (w2_ + w3_))));
-    const float2 _e103 = pack_ao(ConstructGathered(clamp(_e95.occlusion, 0.0, 1.0), _e95.bleed, _e95.bent), z_1);
-    return _e103;
+    float inv = (1.0 / ((w0_ + w1_) + (w2_ + w3_)));
+    const Gathered _e86 = scale_gathered(_e33.ao, (w0_ * inv));
+    const Gathered _e89 = scale_gathered(_e37.ao, (w1_ * inv));
+    const Gathered _e90 = add_gathered(_e86, _e89);
+    const Gathered _e93 = scale_gathered(_e41.ao, (w2_ * inv));
+    const Gathered _e96 = scale_gathered(_e45.ao, (w3_ * inv));
+    const Gathered _e97 = add_gathered(_e93, _e96);
+    const Gathered _e98 = add_gathered(_e90, _e97);
+    const float2 _e106 = pack_ao(ConstructGathered(clamp(_e98.occlusion, 0.0, 1.0), _e98.bleed, _e98.bent), z_1);
+    return _e106;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
@@ -7405,26 +7400,25 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
-AoTap row_tap(int2 px_12, int dx, int2 size_11)
+AoTap image_tap(int2 t_2, int2 size_11)
 {
-    int2 t_3 = asint(asuint(px_12) + asuint(int2(dx, int(0))));
-    const bool _e6 = in_image(t_3, size_11);
-    float inside = (_e6 ? 1.0 : 0.0);
-    const AoTap _e16 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
-    const Gathered _e18 = scale_gathered(_e16.ao, inside);
-    const AoTap aotap_1 = ConstructAoTap(_e18, (_e16.weight * inside));
+    const bool _e2 = in_image(t_2, size_11);
+    float inside = (_e2 ? 1.0 : 0.0);
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const Gathered _e14 = scale_gathered(_e12.ao, inside);
+    const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_13)
+float2 row_sum(int2 px_12)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
-    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_14, int dy, int2 size_12)
+float2 column_tap(int2 px_13, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -7455,10 +7449,10 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
     return upsampletap_1;
 }
 
-float fallback_weight(UpsampleTap t_2, float dz_min)
+float fallback_weight(UpsampleTap t_3, float dz_min)
 {
-    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_3.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_3.dz < 3.4e38) ? (t_3.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -7539,14 +7533,14 @@ float4 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_3);
     const int2 _e2 = gbuffer_size();
     int2 even_px = int2(asint(asuint(int(2)) * asuint(_e1.x)), _e1.y);
-    const AoTap _e9 = row_tap(even_px, int(-2), _e2);
-    const AoTap _e11 = row_tap(even_px, int(-1), _e2);
-    const AoTap _e13 = row_tap(even_px, int(0), _e2);
-    const AoTap _e15 = row_tap(even_px, int(1), _e2);
-    const AoTap _e17 = row_tap(even_px, int(2), _e2);
-    float2 even = float2((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
-    float2 odd = float2((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
-    return float4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
+    const AoTap _e12 = image_tap(asint(asuint(even_px) + asuint(int2(int(-2), int(0)))), _e2);
+    const AoTap _e17 = image_tap(asint(asuint(even_px) + asuint(int2(int(-1), int(0)))), _e2);
+    const AoTap _e18 = image_tap(even_px, _e2);
+    const AoTap _e23 = image_tap(asint(asuint(even_px) + asuint(int2(int(1), int(0)))), _e2);
+    const AoTap _e28 = image_tap(asint(asuint(even_px) + asuint(int2(int(2), int(0)))), _e2);
+    float2 even = float2((((_e12.ao.occlusion + _e17.ao.occlusion) + _e18.ao.occlusion) + _e23.ao.occlusion), (((_e12.weight + _e17.weight) + _e18.weight) + _e23.weight));
+    float2 odd = float2((((_e17.ao.occlusion + _e18.ao.occlusion) + _e23.ao.occlusion) + _e28.ao.occlusion), (((_e17.weight + _e18.weight) + _e23.weight) + _e28.weight));
+    return float4(even.x, ((_e18.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e23.weight > 0.0) ? odd.y : -(odd.y)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -7606,16 +7600,16 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     float w1_ = (_e37.w + (share * _e59));
     float w2_ = (_e41.w + (share * _e60));
     float w3_ = (_e45.w + (share * _e61));
-    const Gathered _e80 = scale_gathered(_e33.ao, w0_);
-    const Gathered _e82 = scale_gathered(_e37.ao, w1_);
-    const Gathered _e83 = add_gathered(_e80, _e82);
-    const Gathered _e85 = scale_gathered(_e41.ao, w2_);
-    const Gathered _e87 = scale_gathered(_e45.ao, w3_);
-    const Gathered _e88 = add_gathered(_e85, _e87);
-    const Gathered _e89 = add_gathered(_e83, _e88);
-    const Gathered _e95 = scale_gathered(_e89, (1.0 / ((w0_ + w1_) + (w2_ + w3_))));
-    const float2 _e103 = pack_ao(ConstructGathered(clamp(_e95.occlusion, 0.0, 1.0), _e95.bleed, _e95.bent), z_1);
-    return _e103;
+    float inv = (1.0 / ((w0_ + w1_) + (w2_ + w3_)));
+    const Gathered _e86 = scale_gathered(_e33.ao, (w0_ * inv));
+    const Gathered _e89 = scale_gathered(_e37.ao, (w1_ * inv));
+    const Gathered _e90 = add_gathered(_e86, _e89);
+    const Gathered _e93 = scale_gathered(_e41.ao, (w2_ * inv));
+    const Gathered _e96 = scale_gathered(_e45.ao, (w3_ * inv));
+    const Gathered _e97 = add_gathered(_e93, _e96);
+    const Gathered _e98 = add_gathered(_e90, _e97);
+    const float2 _e106 = pack_ao(ConstructGathered(clamp(_e98.occlusion, 0.0, 1.0), _e98.bleed, _e98.bent), z_1);
+    return _e106;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
@@ -8671,26 +8665,25 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
-AoTap row_tap(int2 px_12, int dx, int2 size_11)
+AoTap image_tap(int2 t_2, int2 size_11)
 {
-    int2 t_3 = asint(asuint(px_12) + asuint(int2(dx, int(0))));
-    const bool _e6 = in_image(t_3, size_11);
-    float inside = (_e6 ? 1.0 : 0.0);
-    const AoTap _e16 = load_ao_tap(clamp(t_3, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
-    const Gathered _e18 = scale_gathered(_e16.ao, inside);
-    const AoTap aotap_1 = ConstructAoTap(_e18, (_e16.weight * inside));
+    const bool _e2 = in_image(t_2, size_11);
+    float inside = (_e2 ? 1.0 : 0.0);
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const Gathered _e14 = scale_gathered(_e12.ao, inside);
+    const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_13)
+float2 row_sum(int2 px_12)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
-    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_14, int dy, int2 size_12)
+float2 column_tap(int2 px_13, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -8721,10 +8714,10 @@ UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float
     return upsampletap_1;
 }
 
-float fallback_weight(UpsampleTap t_2, float dz_min)
+float fallback_weight(UpsampleTap t_3, float dz_min)
 {
-    float near_1 = max(0.0, (1.0 - ((t_2.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_2.dz < 3.4e38) ? (t_2.bilinear * near_1) : 0.0);
+    float near_1 = max(0.0, (1.0 - ((t_3.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_3.dz < 3.4e38) ? (t_3.bilinear * near_1) : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -8805,14 +8798,14 @@ float4 blur_rows(FragmentInput_blur_rows fragmentinput_blur_rows) : SV_Target0
     const int2 _e1 = pixel_of(frag_coord_3);
     const int2 _e2 = gbuffer_size();
     int2 even_px = int2(asint(asuint(int(2)) * asuint(_e1.x)), _e1.y);
-    const AoTap _e9 = row_tap(even_px, int(-2), _e2);
-    const AoTap _e11 = row_tap(even_px, int(-1), _e2);
-    const AoTap _e13 = row_tap(even_px, int(0), _e2);
-    const AoTap _e15 = row_tap(even_px, int(1), _e2);
-    const AoTap _e17 = row_tap(even_px, int(2), _e2);
-    float2 even = float2((((_e9.ao.occlusion + _e11.ao.occlusion) + _e13.ao.occlusion) + _e15.ao.occlusion), (((_e9.weight + _e11.weight) + _e13.weight) + _e15.weight));
-    float2 odd = float2((((_e11.ao.occlusion + _e13.ao.occlusion) + _e15.ao.occlusion) + _e17.ao.occlusion), (((_e11.weight + _e13.weight) + _e15.weight) + _e17.weight));
-    return float4(even.x, ((_e13.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e15.weight > 0.0) ? odd.y : -(odd.y)));
+    const AoTap _e12 = image_tap(asint(asuint(even_px) + asuint(int2(int(-2), int(0)))), _e2);
+    const AoTap _e17 = image_tap(asint(asuint(even_px) + asuint(int2(int(-1), int(0)))), _e2);
+    const AoTap _e18 = image_tap(even_px, _e2);
+    const AoTap _e23 = image_tap(asint(asuint(even_px) + asuint(int2(int(1), int(0)))), _e2);
+    const AoTap _e28 = image_tap(asint(asuint(even_px) + asuint(int2(int(2), int(0)))), _e2);
+    float2 even = float2((((_e12.ao.occlusion + _e17.ao.occlusion) + _e18.ao.occlusion) + _e23.ao.occlusion), (((_e12.weight + _e17.weight) + _e18.weight) + _e23.weight));
+    float2 odd = float2((((_e17.ao.occlusion + _e18.ao.occlusion) + _e23.ao.occlusion) + _e28.ao.occlusion), (((_e17.weight + _e18.weight) + _e23.weight) + _e28.weight));
+    return float4(even.x, ((_e18.weight > 0.0) ? even.y : -(even.y)), odd.x, ((_e23.weight > 0.0) ? odd.y : -(odd.y)));
 }
 
 float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
@@ -8872,16 +8865,16 @@ float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0
     float w1_ = (_e37.w + (share * _e59));
     float w2_ = (_e41.w + (share * _e60));
     float w3_ = (_e45.w + (share * _e61));
-    const Gathered _e80 = scale_gathered(_e33.ao, w0_);
-    const Gathered _e82 = scale_gathered(_e37.ao, w1_);
-    const Gathered _e83 = add_gathered(_e80, _e82);
-    const Gathered _e85 = scale_gathered(_e41.ao, w2_);
-    const Gathered _e87 = scale_gathered(_e45.ao, w3_);
-    const Gathered _e88 = add_gathered(_e85, _e87);
-    const Gathered _e89 = add_gathered(_e83, _e88);
-    const Gathered _e95 = scale_gathered(_e89, (1.0 / ((w0_ + w1_) + (w2_ + w3_))));
-    const float2 _e103 = pack_ao(ConstructGathered(clamp(_e95.occlusion, 0.0, 1.0), _e95.bleed, _e95.bent), z_1);
-    return _e103;
+    float inv = (1.0 / ((w0_ + w1_) + (w2_ + w3_)));
+    const Gathered _e86 = scale_gathered(_e33.ao, (w0_ * inv));
+    const Gathered _e89 = scale_gathered(_e37.ao, (w1_ * inv));
+    const Gathered _e90 = add_gathered(_e86, _e89);
+    const Gathered _e93 = scale_gathered(_e41.ao, (w2_ * inv));
+    const Gathered _e96 = scale_gathered(_e45.ao, (w3_ * inv));
+    const Gathered _e97 = add_gathered(_e93, _e96);
+    const Gathered _e98 = add_gathered(_e90, _e97);
+    const float2 _e106 = pack_ao(ConstructGathered(clamp(_e98.occlusion, 0.0, 1.0), _e98.bleed, _e98.bent), z_1);
+    return _e106;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
