@@ -851,10 +851,11 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const float2 _e14 = column_tap(_e1, int(1), _e2);
     half occlusion = (((half(_e10.x) + half(_e12.x)) + half(_e3.x)) + half(_e14.x));
     float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
-    Gathered mean = ConstructGathered((occlusion * half((1.0 / count))), (0.0).xxx, (0.0).xxx);
-    const float _e42 = texel_view_z(_e1);
-    const float2 _e43 = pack_ao(mean, _e42);
-    return _e43;
+    Gathered sum = ConstructGathered(occlusion, (0.0).xxx, (0.0).xxx);
+    const Gathered _e40 = scale_gathered(sum, (1.0 / count));
+    const float _e41 = texel_view_z(_e1);
+    const float2 _e42 = pack_ao(_e40, _e41);
+    return _e42;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0

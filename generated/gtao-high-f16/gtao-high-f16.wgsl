@@ -616,10 +616,11 @@ fn blur(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec2<f32> {
     let _e14 = column_tap(_e1, 1i, _e2);
     let occlusion = (((f16(_e10.x) + f16(_e12.x)) + f16(_e3.x)) + f16(_e14.x));
     let count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
-    let mean = Gathered((occlusion * f16((1f / count))), vec3(0f), vec3(0f));
-    let _e42 = texel_view_z(_e1);
-    let _e43 = pack_ao(mean, _e42);
-    return _e43;
+    let sum = Gathered(occlusion, vec3(0f), vec3(0f));
+    let _e40 = scale_gathered(sum, (1f / count));
+    let _e41 = texel_view_z(_e1);
+    let _e42 = pack_ao(_e40, _e41);
+    return _e42;
 }
 
 @fragment 

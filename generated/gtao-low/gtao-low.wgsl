@@ -604,9 +604,10 @@ fn blur(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) vec2<f32> {
     let _e14 = column_tap(_e1, 1i, _e2);
     let occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
     let count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
-    let mean = Gathered((occlusion * (1f / count)), vec3(0f), vec3(0f));
+    let sum = Gathered(occlusion, vec3(0f), vec3(0f));
+    let _e36 = scale_gathered(sum, (1f / count));
     let _e37 = texel_view_z(_e1);
-    let _e38 = pack_ao(mean, _e37);
+    let _e38 = pack_ao(_e36, _e37);
     return _e38;
 }
 

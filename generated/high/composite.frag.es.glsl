@@ -436,17 +436,13 @@ vec4 sky_texel() {
     return _e2;
 }
 
-float texel_view_z(ivec2 px_6) {
-    return 0.0;
-}
-
 vec3 light_factor(vec3 visibility, vec3 color) {
     float luminance = dot(color, vec3(0.299, 0.587, 0.114));
     float _e11 = _group_0_binding_0_fs.luminance_amount;
     return mix(visibility, vec3(1.0), clamp((luminance * _e11), 0.0, 1.0));
 }
 
-vec3 bounced(float visibility_1, ivec2 px_7) {
+vec3 bounced(float visibility_1, ivec2 px_6) {
     return vec3(visibility_1);
 }
 

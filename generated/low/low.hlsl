@@ -554,9 +554,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const float2 _e14 = column_tap(_e1, int(1), _e2);
     float occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
     float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
-    Gathered mean = ConstructGathered((occlusion * (1.0 / count)), (0.0).xxx, (0.0).xxx);
+    Gathered sum_1 = ConstructGathered(occlusion, (0.0).xxx, (0.0).xxx);
+    const Gathered _e36 = scale_gathered(sum_1, (1.0 / count));
     const float _e37 = texel_view_z(_e1);
-    const float2 _e38 = pack_ao(mean, _e37);
+    const float2 _e38 = pack_ao(_e36, _e37);
     return _e38;
 }
 

@@ -378,15 +378,11 @@ float sky_texel() {
     return _e2;
 }
 
-float texel_view_z(ivec2 px_6) {
-    return 0.0;
-}
-
 vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_7) {
+vec3 bounced(float visibility_1, ivec2 px_6) {
     return vec3(visibility_1);
 }
 

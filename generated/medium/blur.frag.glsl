@@ -381,15 +381,11 @@ float sky_texel() {
     return _e2;
 }
 
-float texel_view_z(ivec2 px_6) {
-    return 0.0;
-}
-
 vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_7) {
+vec3 bounced(float visibility_1, ivec2 px_6) {
     return vec3(visibility_1);
 }
 
@@ -493,9 +489,8 @@ void main() {
     Gathered _e94 = sum;
     float _e95 = weight;
     Gathered _e98 = scale_gathered(_e94, (1.0 / _e95));
-    float _e99 = texel_view_z(_e1);
-    float _e100 = pack_ao(_e98, _e99);
-    _fs2p_location0 = _e100;
+    float _e99 = pack_ao(_e98, z);
+    _fs2p_location0 = _e99;
     return;
 }
 

@@ -385,15 +385,11 @@ fn sky_texel() -> f32 {
     return _e2;
 }
 
-fn texel_view_z(px_6: vec2<i32>) -> f32 {
-    return 0f;
-}
-
 fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     return visibility;
 }
 
-fn bounced(visibility_1: f32, px_7: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_6: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
@@ -516,9 +512,8 @@ fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) f32 {
     let _e94 = sum;
     let _e95 = weight;
     let _e98 = scale_gathered(_e94, (1f / _e95));
-    let _e99 = texel_view_z(_e1);
-    let _e100 = pack_ao(_e98, _e99);
-    return _e100;
+    let _e99 = pack_ao(_e98, z);
+    return _e99;
 }
 
 @fragment 

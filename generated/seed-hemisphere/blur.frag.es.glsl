@@ -288,9 +288,10 @@ void main() {
     vec2 _e14 = column_tap(_e1, 1, _e2);
     float occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
     float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
-    Gathered mean = Gathered((occlusion * (1.0 / count)), vec3(0.0), vec3(0.0));
+    Gathered sum_1 = Gathered(occlusion, vec3(0.0), vec3(0.0));
+    Gathered _e36 = scale_gathered(sum_1, (1.0 / count));
     float _e37 = texel_view_z(_e1);
-    vec2 _e38 = pack_ao(mean, _e37);
+    vec2 _e38 = pack_ao(_e36, _e37);
     _fs2p_location0 = _e38;
     return;
 }

@@ -392,17 +392,13 @@ fn sky_texel() -> vec4<f32> {
     return _e2;
 }
 
-fn texel_view_z(px_6: vec2<i32>) -> f32 {
-    return 0f;
-}
-
 fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     let luminance = dot(color, vec3<f32>(0.299f, 0.587f, 0.114f));
     let _e11 = params.luminance_amount;
     return mix(visibility, vec3(1f), clamp((luminance * _e11), 0f, 1f));
 }
 
-fn bounced(visibility_1: f32, px_7: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_6: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
@@ -525,9 +521,8 @@ fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec4<f32> {
     let _e94 = sum;
     let _e95 = weight;
     let _e98 = scale_gathered(_e94, (1f / _e95));
-    let _e99 = texel_view_z(_e1);
-    let _e100 = pack_ao(_e98, _e99);
-    return _e100;
+    let _e99 = pack_ao(_e98, z);
+    return _e99;
 }
 
 @fragment 

@@ -32,5 +32,6 @@ fn blur(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {
         }
         dir = vec2<i32>(-dir.y, dir.x);
     }
-    return pack_ao(scale_gathered(sum, 1.0 / weight), texel_view_z(px));
+    // z is the view z the AO pass stored for this texel (the same expression): no reload.
+    return pack_ao(scale_gathered(sum, 1.0 / weight), z);
 }

@@ -60,6 +60,6 @@ fn blur(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {
     // Rows -2..1 in order; count >= 1: the centre itself is in the image and not sky.
     let occlusion = aofloat(r0.x) + aofloat(r1.x) + aofloat(centre.x) + aofloat(r3.x);
     let count = r0.y + r1.y + centre.y + r3.y;
-    let mean = Gathered(occlusion * aofloat(1.0 / count), vec3<f32>(0.0), vec3<f32>(0.0));
-    return pack_ao(mean, texel_view_z(px));
+    let sum = Gathered(occlusion, vec3<f32>(0.0), vec3<f32>(0.0));
+    return pack_ao(scale_gathered(sum, 1.0 / count), texel_view_z(px));
 }

@@ -1349,9 +1349,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const float2 _e14 = column_tap(_e1, int(1), _e2);
     float occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
     float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
-    Gathered mean = ConstructGathered((occlusion * (1.0 / count)), (0.0).xxx, (0.0).xxx);
+    Gathered sum = ConstructGathered(occlusion, (0.0).xxx, (0.0).xxx);
+    const Gathered _e36 = scale_gathered(sum, (1.0 / count));
     const float _e37 = texel_view_z(_e1);
-    const float2 _e38 = pack_ao(mean, _e37);
+    const float2 _e38 = pack_ao(_e36, _e37);
     return _e38;
 }
 
@@ -2733,9 +2734,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const float2 _e14 = column_tap(_e1, int(1), _e2);
     float occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
     float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
-    Gathered mean = ConstructGathered((occlusion * (1.0 / count)), (0.0).xxx, (0.0).xxx);
+    Gathered sum = ConstructGathered(occlusion, (0.0).xxx, (0.0).xxx);
+    const Gathered _e36 = scale_gathered(sum, (1.0 / count));
     const float _e37 = texel_view_z(_e1);
-    const float2 _e38 = pack_ao(mean, _e37);
+    const float2 _e38 = pack_ao(_e36, _e37);
     return _e38;
 }
 
@@ -4118,9 +4120,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const float2 _e14 = column_tap(_e1, int(1), _e2);
     float occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
     float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
-    Gathered mean = ConstructGathered((occlusion * (1.0 / count)), (0.0).xxx, (0.0).xxx);
+    Gathered sum = ConstructGathered(occlusion, (0.0).xxx, (0.0).xxx);
+    const Gathered _e36 = scale_gathered(sum, (1.0 / count));
     const float _e37 = texel_view_z(_e1);
-    const float2 _e38 = pack_ao(mean, _e37);
+    const float2 _e38 = pack_ao(_e36, _e37);
     return _e38;
 }
 
@@ -5503,9 +5506,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const float2 _e14 = column_tap(_e1, int(1), _e2);
     float occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
     float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
-    Gathered mean = ConstructGathered((occlusion * (1.0 / count)), (0.0).xxx, (0.0).xxx);
+    Gathered sum = ConstructGathered(occlusion, (0.0).xxx, (0.0).xxx);
+    const Gathered _e36 = scale_gathered(sum, (1.0 / count));
     const float _e37 = texel_view_z(_e1);
-    const float2 _e38 = pack_ao(mean, _e37);
+    const float2 _e38 = pack_ao(_e36, _e37);
     return _e38;
 }
 
@@ -6888,9 +6892,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const float2 _e14 = column_tap(_e1, int(1), _e2);
     float occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
     float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
-    Gathered mean = ConstructGathered((occlusion * (1.0 / count)), (0.0).xxx, (0.0).xxx);
+    Gathered sum = ConstructGathered(occlusion, (0.0).xxx, (0.0).xxx);
+    const Gathered _e36 = scale_gathered(sum, (1.0 / count));
     const float _e37 = texel_view_z(_e1);
-    const float2 _e38 = pack_ao(mean, _e37);
+    const float2 _e38 = pack_ao(_e36, _e37);
     return _e38;
 }
 
@@ -8273,9 +8278,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const float2 _e14 = column_tap(_e1, int(1), _e2);
     float occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
     float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
-    Gathered mean = ConstructGathered((occlusion * (1.0 / count)), (0.0).xxx, (0.0).xxx);
+    Gathered sum = ConstructGathered(occlusion, (0.0).xxx, (0.0).xxx);
+    const Gathered _e36 = scale_gathered(sum, (1.0 / count));
     const float _e37 = texel_view_z(_e1);
-    const float2 _e38 = pack_ao(mean, _e37);
+    const float2 _e38 = pack_ao(_e36, _e37);
     return _e38;
 }
 
@@ -9657,9 +9663,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const float2 _e14 = column_tap(_e1, int(1), _e2);
     float occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
     float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
-    Gathered mean = ConstructGathered((occlusion * (1.0 / count)), (0.0).xxx, (0.0).xxx);
+    Gathered sum = ConstructGathered(occlusion, (0.0).xxx, (0.0).xxx);
+    const Gathered _e36 = scale_gathered(sum, (1.0 / count));
     const float _e37 = texel_view_z(_e1);
-    const float2 _e38 = pack_ao(mean, _e37);
+    const float2 _e38 = pack_ao(_e36, _e37);
     return _e38;
 }
 
@@ -11041,9 +11048,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const float2 _e14 = column_tap(_e1, int(1), _e2);
     float occlusion = (((_e10.x + _e12.x) + _e3.x) + _e14.x);
     float count = (((_e10.y + _e12.y) + _e3.y) + _e14.y);
-    Gathered mean = ConstructGathered((occlusion * (1.0 / count)), (0.0).xxx, (0.0).xxx);
+    Gathered sum = ConstructGathered(occlusion, (0.0).xxx, (0.0).xxx);
+    const Gathered _e36 = scale_gathered(sum, (1.0 / count));
     const float _e37 = texel_view_z(_e1);
-    const float2 _e38 = pack_ao(mean, _e37);
+    const float2 _e38 = pack_ao(_e36, _e37);
     return _e38;
 }
 

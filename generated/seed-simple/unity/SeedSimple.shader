@@ -570,11 +570,6 @@ float4 sky_texel()
     return _e2;
 }
 
-float texel_view_z(int2 px_6)
-{
-    return 0.0;
-}
-
 float3 light_factor(float3 visibility, float3 color)
 {
     float luminance = dot(color, float3(0.299, 0.587, 0.114));
@@ -582,7 +577,7 @@ float3 light_factor(float3 visibility, float3 color)
     return lerp(visibility, (1.0).xxx, clamp((luminance * _e11), 0.0, 1.0));
 }
 
-float3 bounced(float visibility_1, int2 px_7)
+float3 bounced(float visibility_1, int2 px_6)
 {
     return (visibility_1).xxx;
 }
@@ -722,9 +717,8 @@ float4 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     Gathered _e94 = sum;
     float _e95 = weight;
     const Gathered _e98 = scale_gathered(_e94, (1.0 / _e95));
-    const float _e99 = texel_view_z(_e1);
-    const float4 _e100 = pack_ao(_e98, _e99);
-    return _e100;
+    const float4 _e99 = pack_ao(_e98, z);
+    return _e99;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0
