@@ -237,7 +237,7 @@ impl PassGraph {
             ),
             AoTexel::OcclusionWithViewZ => (
                 Format::Rg32float,
-                "r = occlusion, g = the texel's view-space z (0 for sky): the upsample reads one texel per tap",
+                "r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap",
             ),
             AoTexel::Occlusion => (Format::R32float, "r = occlusion"),
         };

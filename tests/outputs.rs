@@ -2,7 +2,8 @@
 //! alone (`output: Visibility`) against the factor the composite multiplies the color by,
 //! multi-bounce against the GTAO paper's fit computed here, bent normals against the
 //! ray-traced reference's bent normal, and the reduced AO texels that carry their view z against
-//! the reduced normal texture they stand in for.
+//! the reduced normal texture they stand in for (and, for the edge-aware denoiser, the z the depth
+//! gives).
 
 use crate::common;
 
@@ -110,6 +111,25 @@ fn two_pass_box_blur_is_the_one_pass_mean() {
         assert!(two_pass.variant.ao.unwrap().blur_by_rows(), "{}", two_pass.name);
         assert!(!one_pass.variant.ao.unwrap().blur_by_rows(), "{}", one_pass.name);
         same_occlusion_as_the_bleed_twin(&bench, &two_pass, &one_pass, 1e-6, &mut failures);
+    }
+    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+}
+
+/// The edge-aware denoiser weighs its taps by their view z: stored in the AO texel without bleed
+/// (at full resolution too), computed from the depth with it (texel/no_view_z.wgsl's view_z_at,
+/// the AO pass's own expression). Both must weigh alike, at full and reduced resolution.
+#[test]
+fn edge_aware_denoiser_weighs_stored_and_computed_view_z_alike() {
+    let bench = Bench::new(&SCENES);
+    let mut failures = Vec::new();
+    for method in [matrix::methods()[0], matrix::HORIZON, matrix::BITMASK] {
+        for resolution in [Resolution::Full, Resolution::Half] {
+            let ao = Ao { noise: Noise::HilbertR2, blur: Blur::EdgeAware3x3, resolution, ..Ao::plain(method) };
+            let stored = named(ao);
+            let computed = named(Ao { bleed: Bleed::OneBounce, ..ao });
+            assert_eq!(ao.ao_texel(), AoTexel::OcclusionWithViewZ, "{}", stored.name);
+            same_occlusion_as_the_bleed_twin(&bench, &stored, &computed, 1e-6, &mut failures);
+        }
     }
     assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
 }

@@ -60,8 +60,8 @@ fn variant() -> impl Strategy<Value = Variant> {
     ];
     (
         method,
-        pick(&["Off", "Rotation4x4"]),
-        pick(&["Off", "Box4x4", "Bilateral13"]),
+        pick(&["Off", "Rotation4x4", "HilbertR2"]),
+        pick(&["Off", "Box4x4", "Bilateral13", "EdgeAware3x3"]),
         pick(&["Off", "OneBounce"]),
         pick(&["Off", "Modulate"]),
         pick(&["Full", "Half"]),

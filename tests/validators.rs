@@ -1,7 +1,7 @@
 //! Every emitted file goes through the real validators: tint (.wgsl), spirv-val (.spv),
 //! glslangValidator (every .glsl, GLSL 450 and ES 3.00) and glslang's HLSL front end (every entry
 //! point of the .hlsl: glslc in batches, glslangValidator for each file of a batch that fails).
-//! First for every preset, then for every variant of matrix::sampled (the full 1584 are
+//! First for every preset, then for every variant of matrix::sampled (the full 3168 are
 //! composed, naga-validated and schema-checked in tests/reflection_schema.rs).
 //!
 //! The work is data-driven: the files to check are whatever the emitter wrote, the GLSL stage
@@ -21,8 +21,8 @@ use ssaogen::tools::{self, Tool};
 use ssaogen::variant::{matrix, Named};
 
 /// Methods (3 per-tap kernels x 3 per-tap formulas, the horizon and the bitmask methods) x noises
-/// x blurs x bleeds x luminances x resolutions x precisions = 11 * 2 * 3 * 2 * 2 * 2 * 2.
-const MATRIX_SIZE: usize = 1584;
+/// x blurs x bleeds x luminances x resolutions x precisions = 11 * 3 * 4 * 2 * 2 * 3 * 2.
+const MATRIX_SIZE: usize = 3168;
 
 const TOOLS: [Tool; 4] = [Tool::Tint, Tool::Glslang, Tool::Glslc, Tool::SpirvVal];
 
@@ -394,7 +394,8 @@ fn matrix_has_every_combination_once_and_each_reads_back_from_ron() {
 }
 
 /// matrix::sampled stands in for the full matrix where a variant costs a driver compile: it
-/// must hold every stage combination at full resolution in f32, and give every value of every
+/// must hold every stage combination at full resolution in f32 but the noise, which it cycles
+/// (matrix::cycled_noise) so that every method meets every noise with every blur, and give every value of every
 /// other choice at least once at each other resolution x precision pair. The plane prefilter,
 /// which the full matrix leaves out, must run with the horizon and the bitmask method at every
 /// resolution x precision pair, each such variant a cell of the full matrix but for it.
@@ -407,9 +408,26 @@ fn sampled_matrix_covers_every_choice_at_every_resolution_and_precision() {
     assert_eq!(names.len(), sampled.len(), "sampled() repeats a variant");
     let base = |v: &ssaogen::variant::Variant| v.resolution() == Resolution::Full && v.precision() == Precision::F32;
     let mut problems = Vec::new();
-    for a in accepted.iter().filter(|a| base(&a.variant)) {
+    let ao = |v: &ssaogen::variant::Variant| v.ao.expect("every matrix variant has AO");
+    for a in
+        accepted.iter().filter(|a| base(&a.variant) && ao(&a.variant).noise == matrix::cycled_noise(&ao(&a.variant)))
+    {
         if !names.contains(a.name.as_str()) {
             problems.push(format!("{} (full resolution, f32) is missing", a.name));
+        }
+    }
+    for method in matrix::methods() {
+        for blur in matrix::BLURS {
+            for noise in matrix::NOISES {
+                let met = sampled
+                    .iter()
+                    .filter(|s| base(&s.variant))
+                    .map(|s| ao(&s.variant))
+                    .any(|a| a.method == method && a.blur == blur && a.noise == noise);
+                if !met {
+                    problems.push(format!("{method:?} with {blur:?} never meets {noise:?} at full resolution in f32"));
+                }
+            }
         }
     }
     for s in &sampled {

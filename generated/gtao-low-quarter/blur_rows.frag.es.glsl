@@ -8,7 +8,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 
@@ -378,9 +378,14 @@ AoTap load_ao_tap(ivec2 px_9) {
     return AoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
 }
 
-float texel_view_z(ivec2 px_10) {
+float view_z_at(ivec2 px_10) {
     vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_10, 0);
     return _e3.y;
+}
+
+float texel_view_z(ivec2 px_11) {
+    float _e1 = view_z_at(px_11);
+    return _e1;
 }
 
 UpsampleSource upsample_source(ivec2 h_1) {
@@ -393,7 +398,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_11) {
+vec3 bounced(float visibility_1, ivec2 px_12) {
     return vec3(visibility_1);
 }
 

@@ -7,7 +7,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 struct Params {
@@ -590,9 +590,14 @@ fn load_ao_tap(px_9: vec2<i32>) -> AoTap {
     return AoTap(_e4, select(0f, 1f, (texel_4.y != 0f)));
 }
 
-fn texel_view_z(px_10: vec2<i32>) -> f32 {
+fn view_z_at(px_10: vec2<i32>) -> f32 {
     let _e3 = textureLoad(ao_tex, px_10, 0i);
     return _e3.y;
+}
+
+fn texel_view_z(px_11: vec2<i32>) -> f32 {
+    let _e1 = view_z_at(px_11);
+    return _e1;
 }
 
 fn upsample_source(h_1: vec2<i32>) -> UpsampleSource {
@@ -605,7 +610,7 @@ fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     return visibility;
 }
 
-fn bounced(visibility_1: f32, px_11: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_12: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
@@ -685,13 +690,13 @@ fn image_tap(t_2: vec2<i32>, size_11: vec2<i32>) -> AoTap {
     return AoTap(_e14, (_e12.weight * inside));
 }
 
-fn row_sum(px_12: vec2<i32>) -> vec2<f32> {
-    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_12.x >> 1u), px_12.y), 0i);
-    return select(pair.xy, pair.zw, ((px_12.x & 1i) == 1i));
+fn row_sum(px_13: vec2<i32>) -> vec2<f32> {
+    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_13.x >> 1u), px_13.y), 0i);
+    return select(pair.xy, pair.zw, ((px_13.x & 1i) == 1i));
 }
 
-fn column_tap(px_13: vec2<i32>, dy: i32, size_12: vec2<i32>) -> vec2<f32> {
-    let t_4 = (px_13 + vec2<i32>(0i, dy));
+fn column_tap(px_14: vec2<i32>, dy: i32, size_12: vec2<i32>) -> vec2<f32> {
+    let t_4 = (px_14 + vec2<i32>(0i, dy));
     let _e12 = row_sum(clamp(t_4, vec2(0i), (size_12 - vec2(1i))));
     let _e17 = in_image(t_4, size_12);
     return (vec2<f32>(_e12.x, abs(_e12.y)) * select(0f, 1f, _e17));

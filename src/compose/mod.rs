@@ -48,6 +48,7 @@ pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
     files.push(match v.noise {
         Noise::Off => t("noise/off.wgsl", "noise: Off"),
         Noise::Rotation4x4 => t("noise/rotation4x4.wgsl", "noise: Rotation4x4"),
+        Noise::HilbertR2 => t("noise/hilbert_r2.wgsl", "noise: HilbertR2"),
     });
     match v.method {
         Method::Taps { kernel, formula } => {
@@ -90,7 +91,9 @@ pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
         AoTexel::Bleed => t("texel/bleed.wgsl", "bleed: OneBounce"),
         AoTexel::BentNormal => t("texel/bent_normal.wgsl", "ao: Horizon(bent_normals: true)"),
         AoTexel::OcclusionWithSkyFlag => t("texel/occlusion_sky_flag.wgsl", "bleed: Off with blur: Box4x4"),
-        AoTexel::OcclusionWithViewZ => t("texel/occlusion_view_z.wgsl", "bleed: Off at resolution: Half or Quarter"),
+        AoTexel::OcclusionWithViewZ => {
+            t("texel/occlusion_view_z.wgsl", "bleed: Off at resolution: Half or Quarter, or with blur: EdgeAware3x3")
+        }
         AoTexel::Occlusion => t("texel/occlusion.wgsl", "bleed: Off"),
     });
     let with_view_z = texel == AoTexel::OcclusionWithViewZ;
@@ -100,12 +103,12 @@ pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
     }
     if !with_view_z {
         files.push(t("texel/no_view_z.wgsl", "AO texels without their view-space z"));
-        if !v.resolution.is_full() {
-            files.push(t(
-                "texel/upsample_reduced_normal.wgsl",
-                "resolution: Half or Quarter with bleed or bent normals",
-            ));
-        }
+    }
+    if !v.resolution.is_full() {
+        files.push(match with_view_z {
+            true => t("texel/upsample_view_z.wgsl", "resolution: Half or Quarter without bleed or bent normals"),
+            false => t("texel/upsample_reduced_normal.wgsl", "resolution: Half or Quarter with bleed or bent normals"),
+        });
     }
     files.push(match v.luminance {
         Luminance::Off => t("luminance/off.wgsl", "luminance: Off"),
@@ -137,6 +140,10 @@ pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
             });
         }
         Blur::Bilateral13 => files.push(t("blur/bilateral13.wgsl", "blur: Bilateral13")),
+        Blur::EdgeAware3x3 => {
+            files.push(t("blur/image_tap.wgsl", "blur: EdgeAware3x3"));
+            files.push(t("blur/edge_aware3x3.wgsl", "blur: EdgeAware3x3"));
+        }
     }
     if !v.resolution.is_full() {
         files.push(t("passes/upsample.wgsl", "resolution: Half or Quarter"));

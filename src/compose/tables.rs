@@ -63,6 +63,15 @@ pub fn generated_wgsl(variant: &Variant) -> String {
         // suite compiles hundreds of them; its AO pass would be 1.4 to 2 times faster.
         Method::Bitmask { slices, steps } => write_slice_walk(&mut out, slices.0, steps.0, false),
     }
+    if ao.noise == Noise::HilbertR2 {
+        // The turn after which the kernel repeats, which the noise turns it within: XeGTAO's
+        // slices, PI / SLICES; the tap kernels, a whole turn.
+        let period = match ao.method {
+            Method::Horizon { slices, .. } | Method::Bitmask { slices, .. } => std::f64::consts::PI / slices.0 as f64,
+            Method::Taps { .. } => std::f64::consts::TAU,
+        };
+        writeln!(out, "const NOISE_PERIOD: f32 = {};", lit(period as f32)).unwrap();
+    }
     if ao.noise == Noise::Rotation4x4 {
         let items: Vec<String> =
             noise_rotations().iter().map(|[c, s]| format!("vec2<f32>({}, {})", lit(*c), lit(*s))).collect();

@@ -10,8 +10,8 @@ pub const KERNELS: [Kernel; 3] =
 pub const FORMULAS: [Formula; 3] = [Formula::Seed, Formula::Mendez, Formula::DepthCompare];
 pub const HORIZON: Method = Method::Horizon { slices: Count(2), steps: Count(2), bent_normals: false };
 pub const BITMASK: Method = Method::Bitmask { slices: Count(2), steps: Count(2) };
-pub const NOISES: [Noise; 2] = [Noise::Off, Noise::Rotation4x4];
-pub const BLURS: [Blur; 3] = [Blur::Off, Blur::Box4x4, Blur::Bilateral13];
+pub const NOISES: [Noise; 3] = [Noise::Off, Noise::Rotation4x4, Noise::HilbertR2];
+pub const BLURS: [Blur; 4] = [Blur::Off, Blur::Box4x4, Blur::Bilateral13, Blur::EdgeAware3x3];
 pub const BLEEDS: [Bleed; 2] = [Bleed::Off, Bleed::OneBounce];
 pub const LUMINANCES: [Luminance; 2] = [Luminance::Off, Luminance::Modulate];
 pub const RESOLUTIONS: [Resolution; 3] = [Resolution::Full, Resolution::Half, Resolution::Quarter];
@@ -77,18 +77,33 @@ pub fn full() -> Vec<Named> {
     out
 }
 
+/// The noise [`sampled`] gives a full-resolution f32 cell: cycled over the bleed and luminance
+/// choices, so that every method meets every noise with every blur. The noise only turns and
+/// jitters the AO pass's samples; the full product over it would double the suite's driver
+/// compiles.
+pub fn cycled_noise(ao: &Ao) -> Noise {
+    let index = |found: Option<usize>| found.expect("a matrix choice");
+    let k = index(methods().iter().position(|m| *m == ao.method))
+        + index(BLURS.iter().position(|b| *b == ao.blur))
+        + 2 * index(BLEEDS.iter().position(|b| *b == ao.bleed))
+        + index(LUMINANCES.iter().position(|l| *l == ao.luminance));
+    NOISES[k % NOISES.len()]
+}
+
 /// The part of the matrix that runs where each variant costs a driver compile (the render,
-/// hard-case and validator tests): every combination of the stage choices at full resolution
-/// in f32, plus each of the three other resolution x precision pairs (Half and Quarter sharing
+/// hard-case and validator tests): every combination of the stage choices but the noise at full
+/// resolution in f32 (the noise cycled: [`cycled_noise`]), plus each of the three other resolution x precision pairs (Half and Quarter sharing
 /// the reduced rows) with every method and every blur, with noise, bleed and luminance cycled
 /// over those so that each of their values meets each resolution x precision pair too. The
-/// full product (1584 variants) is composed and
+/// full product (3168 variants) is composed and
 /// emitted by `ssaogen matrix`; driving lavapipe's compiler through all of it would take the
 /// test suite past its time budget.
 pub fn sampled() -> Vec<Named> {
     let on = |n: &Named| n.variant.ao.expect("the matrix has AO");
-    let mut out: Vec<Named> =
-        full().into_iter().filter(|n| on(n).resolution.is_full() && on(n).precision.is_f32()).collect();
+    let mut out: Vec<Named> = full()
+        .into_iter()
+        .filter(|n| on(n).resolution.is_full() && on(n).precision.is_f32() && on(n).noise == cycled_noise(&on(n)))
+        .collect();
     let others =
         [(Resolution::Half, Precision::F32), (Resolution::Full, Precision::F16), (Resolution::Half, Precision::F16)];
     for (r, &(resolution, precision)) in others.iter().enumerate() {
@@ -105,7 +120,7 @@ pub fn sampled() -> Vec<Named> {
                     inputs: Inputs::default(),
                     profile: None,
                     method,
-                    noise: NOISES[(j + b + r) % NOISES.len()],
+                    noise: NOISES[(j + 2 * b + r) % NOISES.len()],
                     blur,
                     bleed: BLEEDS[(j + b) % BLEEDS.len()],
                     luminance: LUMINANCES[(j + r) % LUMINANCES.len()],
@@ -248,6 +263,7 @@ pub fn matrix_name(v: &Variant) -> String {
     let noise = match v.noise {
         Noise::Off => "nonoise",
         Noise::Rotation4x4 => "rot4",
+        Noise::HilbertR2 => "r2",
     };
     let formula = match v.method {
         Method::Taps { formula: Formula::Seed, .. } => "seed",
@@ -260,6 +276,7 @@ pub fn matrix_name(v: &Variant) -> String {
         Blur::Off => "noblur",
         Blur::Box4x4 => "box4",
         Blur::Bilateral13 => "bilat13",
+        Blur::EdgeAware3x3 => "edge3",
     };
     let bleed = match v.bleed {
         Bleed::Off => "nobleed",

@@ -154,6 +154,9 @@ pub enum Noise {
     Off,
     /// A 4x4 tiled pattern of 16 rotation angles about the view axis / normal.
     Rotation4x4,
+    /// XeGTAO's spatial noise: a 64x64 Hilbert curve driving the R2 sequence, spread over any
+    /// 3x3 neighbourhood (for blur: EdgeAware3x3).
+    HilbertR2,
 }
 
 /// How one tap's occlusion is decided (the 2017 SSAO talk; Mendez, gamedev.net r2753; LearnOpenGL, "SSAO").
@@ -175,6 +178,8 @@ pub enum Blur {
     Box4x4,
     /// 13-tap cross, weights 4, 3, 2, 1, with normal and depth thresholds (Simple SSAO, as the 2017 SSAO talk shows it).
     Bilateral13,
+    /// XeGTAO's denoiser: the 3x3 neighbourhood weighted by depth edges (Intel 2021).
+    EdgeAware3x3,
 }
 
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -341,6 +346,7 @@ impl Ao {
             (Bleed::OneBounce, _, _) => AoTexel::Bleed,
             (Bleed::Off, true, _) => AoTexel::BentNormal,
             (Bleed::Off, false, _) if !self.resolution.is_full() => AoTexel::OcclusionWithViewZ,
+            (Bleed::Off, false, Blur::EdgeAware3x3) => AoTexel::OcclusionWithViewZ,
             (Bleed::Off, false, Blur::Box4x4) => AoTexel::OcclusionWithSkyFlag,
             (Bleed::Off, false, _) => AoTexel::Occlusion,
         }

@@ -1,4 +1,5 @@
-// At half and quarter resolution without bleed or bent normals the AO textures are RG32Float:
+// At half and quarter resolution without bleed or bent normals, and at full resolution with the
+// edge-aware denoiser (blur: EdgeAware3x3), the AO textures are RG32Float:
 // r = occlusion (as in every one-channel and two-channel AO texel), g = the texel's view-space z
 // (0 for sky, which every visible point's z < 0 leaves free). An upsample tap then reads one
 // texel where it would read the reduced normal texture and the AO texture: on lavapipe that took
@@ -30,12 +31,12 @@ fn load_ao_tap(px: vec2<i32>) -> AoTap {
     return AoTap(occlusion_of(texel), select(0.0, 1.0, texel.g != 0.0));
 }
 
-// What a blur keeps of its centre.
-fn texel_view_z(px: vec2<i32>) -> f32 {
+// A texel's view z (0 for sky), for a blur that weighs its taps by depth.
+fn view_z_at(px: vec2<i32>) -> f32 {
     return textureLoad(ao_tex, px, 0).g;
 }
 
-fn upsample_source(h: vec2<i32>) -> UpsampleSource {
-    let texel = textureLoad(ao_tex, h, 0);
-    return UpsampleSource(texel.g, occlusion_of(texel));
+// What a blur keeps of its centre.
+fn texel_view_z(px: vec2<i32>) -> f32 {
+    return view_z_at(px);
 }

@@ -10,7 +10,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample reads one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 Shader "Hidden/ssaogen/GtaoLowQuarter"
@@ -958,10 +958,16 @@ AoTap load_ao_tap(int2 px_9)
     return aotap;
 }
 
-float texel_view_z(int2 px_10)
+float view_z_at(int2 px_10)
 {
     float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     return _e3.y;
+}
+
+float texel_view_z(int2 px_11)
+{
+    const float _e1 = view_z_at(px_11);
+    return _e1;
 }
 
 UpsampleSource ConstructUpsampleSource(float arg0, Gathered arg1) {
@@ -984,7 +990,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -1079,15 +1085,15 @@ AoTap image_tap(int2 t_2, int2 size_11)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_12)
+float2 row_sum(int2 px_13)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
-    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
+    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_13, int dy, int2 size_12)
+float2 column_tap(int2 px_14, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -2221,10 +2227,16 @@ AoTap load_ao_tap(int2 px_9)
     return aotap;
 }
 
-float texel_view_z(int2 px_10)
+float view_z_at(int2 px_10)
 {
     float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     return _e3.y;
+}
+
+float texel_view_z(int2 px_11)
+{
+    const float _e1 = view_z_at(px_11);
+    return _e1;
 }
 
 UpsampleSource ConstructUpsampleSource(float arg0, Gathered arg1) {
@@ -2247,7 +2259,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -2342,15 +2354,15 @@ AoTap image_tap(int2 t_2, int2 size_11)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_12)
+float2 row_sum(int2 px_13)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
-    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
+    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_13, int dy, int2 size_12)
+float2 column_tap(int2 px_14, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -3485,10 +3497,16 @@ AoTap load_ao_tap(int2 px_9)
     return aotap;
 }
 
-float texel_view_z(int2 px_10)
+float view_z_at(int2 px_10)
 {
     float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     return _e3.y;
+}
+
+float texel_view_z(int2 px_11)
+{
+    const float _e1 = view_z_at(px_11);
+    return _e1;
 }
 
 UpsampleSource ConstructUpsampleSource(float arg0, Gathered arg1) {
@@ -3511,7 +3529,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -3606,15 +3624,15 @@ AoTap image_tap(int2 t_2, int2 size_11)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_12)
+float2 row_sum(int2 px_13)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
-    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
+    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_13, int dy, int2 size_12)
+float2 column_tap(int2 px_14, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -4749,10 +4767,16 @@ AoTap load_ao_tap(int2 px_9)
     return aotap;
 }
 
-float texel_view_z(int2 px_10)
+float view_z_at(int2 px_10)
 {
     float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     return _e3.y;
+}
+
+float texel_view_z(int2 px_11)
+{
+    const float _e1 = view_z_at(px_11);
+    return _e1;
 }
 
 UpsampleSource ConstructUpsampleSource(float arg0, Gathered arg1) {
@@ -4775,7 +4799,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -4870,15 +4894,15 @@ AoTap image_tap(int2 t_2, int2 size_11)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_12)
+float2 row_sum(int2 px_13)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
-    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
+    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_13, int dy, int2 size_12)
+float2 column_tap(int2 px_14, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -6013,10 +6037,16 @@ AoTap load_ao_tap(int2 px_9)
     return aotap;
 }
 
-float texel_view_z(int2 px_10)
+float view_z_at(int2 px_10)
 {
     float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     return _e3.y;
+}
+
+float texel_view_z(int2 px_11)
+{
+    const float _e1 = view_z_at(px_11);
+    return _e1;
 }
 
 UpsampleSource ConstructUpsampleSource(float arg0, Gathered arg1) {
@@ -6039,7 +6069,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -6134,15 +6164,15 @@ AoTap image_tap(int2 t_2, int2 size_11)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_12)
+float2 row_sum(int2 px_13)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
-    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
+    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_13, int dy, int2 size_12)
+float2 column_tap(int2 px_14, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -7276,10 +7306,16 @@ AoTap load_ao_tap(int2 px_9)
     return aotap;
 }
 
-float texel_view_z(int2 px_10)
+float view_z_at(int2 px_10)
 {
     float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     return _e3.y;
+}
+
+float texel_view_z(int2 px_11)
+{
+    const float _e1 = view_z_at(px_11);
+    return _e1;
 }
 
 UpsampleSource ConstructUpsampleSource(float arg0, Gathered arg1) {
@@ -7302,7 +7338,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -7397,15 +7433,15 @@ AoTap image_tap(int2 t_2, int2 size_11)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_12)
+float2 row_sum(int2 px_13)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
-    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
+    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_13, int dy, int2 size_12)
+float2 column_tap(int2 px_14, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -8539,10 +8575,16 @@ AoTap load_ao_tap(int2 px_9)
     return aotap;
 }
 
-float texel_view_z(int2 px_10)
+float view_z_at(int2 px_10)
 {
     float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     return _e3.y;
+}
+
+float texel_view_z(int2 px_11)
+{
+    const float _e1 = view_z_at(px_11);
+    return _e1;
 }
 
 UpsampleSource ConstructUpsampleSource(float arg0, Gathered arg1) {
@@ -8565,7 +8607,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -8660,15 +8702,15 @@ AoTap image_tap(int2 t_2, int2 size_11)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_12)
+float2 row_sum(int2 px_13)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
-    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
+    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_13, int dy, int2 size_12)
+float2 column_tap(int2 px_14, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
