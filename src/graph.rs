@@ -237,7 +237,7 @@ impl PassGraph {
             ),
             AoTexel::OcclusionWithViewZ => (
                 Format::Rg32float,
-                "r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap",
+                "r = occlusion, g = the texel's view-space z (0 for sky), for the passes after it that weigh by depth",
             ),
             AoTexel::Occlusion => (Format::R32float, "r = occlusion"),
         };

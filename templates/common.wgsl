@@ -31,6 +31,13 @@ struct Gathered {
     bent: vec3<f32>,
 }
 
+// A pixel's noise for the slice kernels (noise/*.wgsl): the turn of its slices (cos, sin) and the
+// jitter of its steps in [0, 1).
+struct SliceNoise {
+    rotation: vec2<f32>,
+    jitter: f32,
+}
+
 // A blur tap read from an AO texture (texel/*.wgsl load_ao_tap): weight 0 for sky.
 struct AoTap {
     ao: Gathered,

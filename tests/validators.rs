@@ -395,7 +395,8 @@ fn matrix_has_every_combination_once_and_each_reads_back_from_ron() {
 
 /// matrix::sampled stands in for the full matrix where a variant costs a driver compile: it
 /// must hold every stage combination at full resolution in f32 but the noise, which it cycles
-/// (matrix::cycled_noise) so that every method meets every noise with every blur, and give every value of every
+/// (matrix::cycled_noise) so that every method meets every noise with every blur, run the
+/// presets' path (HilbertR2 with EdgeAware3x3, no bleed) at every resolution x precision pair, and give every value of every
 /// other choice at least once at each other resolution x precision pair. The plane prefilter,
 /// which the full matrix leaves out, must run with the horizon and the bitmask method at every
 /// resolution x precision pair, each such variant a cell of the full matrix but for it.
@@ -414,6 +415,39 @@ fn sampled_matrix_covers_every_choice_at_every_resolution_and_precision() {
     {
         if !names.contains(a.name.as_str()) {
             problems.push(format!("{} (full resolution, f32) is missing", a.name));
+        }
+    }
+    // Every method x blur x bleed x luminance at full resolution in f32, counted independently of
+    // cycled_noise.
+    let full_cells: HashSet<String> = sampled
+        .iter()
+        .filter(|s| base(&s.variant) && ao(&s.variant).prefilter == Prefilter::Off)
+        .map(|s| {
+            let a = ao(&s.variant);
+            format!("{:?} {:?} {:?} {:?}", a.method, a.blur, a.bleed, a.luminance)
+        })
+        .collect();
+    let expected = matrix::methods().len() * matrix::BLURS.len() * matrix::BLEEDS.len() * matrix::LUMINANCES.len();
+    if full_cells.len() != expected {
+        problems.push(format!("{} of the {expected} full-resolution f32 stage combinations", full_cells.len()));
+    }
+    // The presets' own path (XeGTAO's noise and denoiser, z in the AO texel: no bleed) with both
+    // slice methods at every resolution x precision pair.
+    for resolution in matrix::RESOLUTIONS {
+        for precision in matrix::PRECISIONS {
+            for method in [matrix::HORIZON, matrix::BITMASK] {
+                let met = sampled.iter().map(|s| ao(&s.variant)).any(|a| {
+                    a.method == method
+                        && a.noise == ssaogen::variant::Noise::HilbertR2
+                        && a.blur == ssaogen::variant::Blur::EdgeAware3x3
+                        && a.bleed == ssaogen::variant::Bleed::Off
+                        && a.resolution == resolution
+                        && a.precision == precision
+                });
+                if !met {
+                    problems.push(format!("{method:?} never runs HilbertR2 with EdgeAware3x3 without bleed at {resolution:?} {precision:?}"));
+                }
+            }
         }
     }
     for method in matrix::methods() {

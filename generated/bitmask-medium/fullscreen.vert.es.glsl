@@ -28,6 +28,10 @@ struct ViewRay {
     vec3 a;
     vec3 b;
 };
+struct SliceNoise {
+    vec2 rotation;
+    float jitter;
+};
 struct SliceSetup {
     vec2 centre;
     ivec2 size;
@@ -41,8 +45,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    vec2 rot;
-    float jitter;
+    SliceNoise noise;
 };
 struct SliceSums {
     float occluded;
@@ -120,7 +123,7 @@ const float PIXEL_TOO_CLOSE = 1.3;
 SliceDirection slice_direction(SliceSetup g, uint slice) {
     float phi = (((float(slice) + 0.5) / 2.0) * PI);
     vec2 base = vec2(cos(phi), sin(phi));
-    vec2 dir = vec2(((g.rot.x * base.x) - (g.rot.y * base.y)), ((g.rot.y * base.x) + (g.rot.x * base.y)));
+    vec2 dir = vec2(((g.noise.rotation.x * base.x) - (g.noise.rotation.y * base.y)), ((g.noise.rotation.y * base.x) + (g.noise.rotation.x * base.y)));
     vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     vec3 direction_vec = vec3(dir, 0.0);
     vec3 ortho_dir_1 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -365,15 +368,10 @@ Gathered scale_gathered(Gathered a_3, float s_5) {
     return Gathered((a_3.occlusion * s_5), (a_3.bleed * s_5), (a_3.bent * s_5));
 }
 
-vec2 noise_rotation(ivec2 px_3) {
+SliceNoise slice_noise(ivec2 px_3) {
     uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
     vec2 _e12 = noise_rotation_at(index_1);
-    return _e12;
-}
-
-float noise_jitter(ivec2 px_4) {
-    uint index_2 = ((uint((px_4.y & 3)) * 4u) + uint((px_4.x & 3)));
-    return fract((0.5 + (float(index_2) * 0.618034)));
+    return SliceNoise(_e12, fract((0.5 + (float(index_1) * 0.618034))));
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -395,7 +393,7 @@ vec2 sky_texel() {
     return vec2(0.0);
 }
 
-float texel_view_z(ivec2 px_9) {
+float texel_view_z(ivec2 px_8) {
     return 0.0;
 }
 
@@ -403,7 +401,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_10) {
+vec3 bounced(float visibility_1, ivec2 px_9) {
     return vec3(visibility_1);
 }
 

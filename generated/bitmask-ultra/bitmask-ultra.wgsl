@@ -25,6 +25,11 @@ struct ViewRay {
     b: vec3<f32>,
 }
 
+struct SliceNoise {
+    rotation: vec2<f32>,
+    jitter: f32,
+}
+
 struct SliceSetup {
     centre: vec2<f32>,
     size: vec2<i32>,
@@ -38,8 +43,7 @@ struct SliceSetup {
     falloff_add: f32,
     radius_px: f32,
     min_s: f32,
-    rot: vec2<f32>,
-    jitter: f32,
+    noise: SliceNoise,
 }
 
 struct SliceSums {
@@ -140,7 +144,7 @@ var ao_rows_tex: texture_2d<f32>;
 fn slice_direction(g: SliceSetup, slice: u32) -> SliceDirection {
     let phi = (((f32(slice) + 0.5f) / 9f) * PI);
     let base = vec2<f32>(cos(phi), sin(phi));
-    let dir = vec2<f32>(((g.rot.x * base.x) - (g.rot.y * base.y)), ((g.rot.y * base.x) + (g.rot.x * base.y)));
+    let dir = vec2<f32>(((g.noise.rotation.x * base.x) - (g.noise.rotation.y * base.y)), ((g.noise.rotation.y * base.x) + (g.noise.rotation.x * base.y)));
     let omega = (vec2<f32>(dir.x, (-1f * dir.y)) * g.radius_px);
     let direction_vec = vec3<f32>(dir, 0f);
     let ortho_dir_1 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -178,9 +182,9 @@ fn bitmask_slice(normal: vec3<f32>, view_vec: vec3<f32>, ortho_dir: vec3<f32>) -
 }
 
 fn step_distance(g_1: SliceSetup, slice_1: u32, step_: u32) -> f32 {
-    let step_noise = fract((g_1.jitter + (f32((slice_1 + (step_ * STEPS))) * 0.618034f)));
-    let _e18 = params.sample_distribution_power;
-    return (pow(((f32(step_) + step_noise) / 3f), _e18) + g_1.min_s);
+    let step_noise = fract((g_1.noise.jitter + (f32((slice_1 + (step_ * STEPS))) * 0.618034f)));
+    let _e19 = params.sample_distribution_power;
+    return (pow(((f32(step_) + step_noise) / 3f), _e19) + g_1.min_s);
 }
 
 fn sample_is_finite(pixel: vec2<f32>) -> bool {
@@ -554,20 +558,15 @@ fn scale_gathered(a_3: Gathered, s_5: f32) -> Gathered {
     return Gathered((a_3.occlusion * s_5), (a_3.bleed * s_5), (a_3.bent * s_5));
 }
 
-fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
+fn slice_noise(px_3: vec2<i32>) -> SliceNoise {
     let index_1 = ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
     let _e12 = noise_rotation_at(index_1);
-    return _e12;
+    return SliceNoise(_e12, fract((0.5f + (f32(index_1) * 0.618034f))));
 }
 
-fn noise_jitter(px_4: vec2<i32>) -> f32 {
-    let index_2 = ((u32((px_4.y & 3i)) * 4u) + u32((px_4.x & 3i)));
-    return fract((0.5f + (f32(index_2) * 0.618034f)));
-}
-
-fn slice_setup(px_5: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_5: vec3<f32>) -> SliceSetup {
+fn slice_setup(px_4: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_5: vec3<f32>) -> SliceSetup {
     let sizef = vec2<f32>(size_8);
-    let centre = (vec2<f32>(px_5) + vec2(0.5f));
+    let centre = (vec2<f32>(px_4) + vec2(0.5f));
     let _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     let _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     let ray0_ = ViewRay(_e10, _e12);
@@ -586,9 +585,8 @@ fn slice_setup(px_5: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_5: vec3<f32
     let falloff_from = (effect_radius * (1f - _e61));
     let _e65 = pixels_per_unit(p_5, sizef);
     let radius_px = (effect_radius * _e65);
-    let _e78 = noise_rotation(px_5);
-    let _e79 = noise_jitter(px_5);
-    return SliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    let _e78 = slice_noise(px_4);
+    return SliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
 }
 
 fn slices_reach(g_7: SliceSetup) -> bool {
@@ -603,8 +601,8 @@ fn slices_reach(g_7: SliceSetup) -> bool {
     return _e10;
 }
 
-fn gather(px_6: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> Gathered {
-    let _e4 = slice_setup(px_6, size_9, p_6, n_6);
+fn gather(px_5: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> Gathered {
+    let _e4 = slice_setup(px_5, size_9, p_6, n_6);
     let _e5 = slices_reach(_e4);
     if !(_e5) {
         return Gathered(0f, vec3(0f), vec3(0f));
@@ -621,17 +619,17 @@ fn sky_texel() -> vec2<f32> {
     return vec2(0f);
 }
 
-fn load_ao(px_7: vec2<i32>) -> Gathered {
-    let _e3 = textureLoad(ao_tex, px_7, 0i);
+fn load_ao(px_6: vec2<i32>) -> Gathered {
+    let _e3 = textureLoad(ao_tex, px_6, 0i);
     return Gathered(_e3.x, vec3(0f), vec3(0f));
 }
 
-fn load_ao_tap(px_8: vec2<i32>) -> AoTap {
-    let texel_2 = textureLoad(ao_tex, px_8, 0i);
+fn load_ao_tap(px_7: vec2<i32>) -> AoTap {
+    let texel_2 = textureLoad(ao_tex, px_7, 0i);
     return AoTap(Gathered(texel_2.x, vec3(0f), vec3(0f)), texel_2.y);
 }
 
-fn texel_view_z(px_9: vec2<i32>) -> f32 {
+fn texel_view_z(px_8: vec2<i32>) -> f32 {
     return 0f;
 }
 
@@ -639,7 +637,7 @@ fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     return visibility;
 }
 
-fn bounced(visibility_1: f32, px_10: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_9: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
@@ -651,13 +649,13 @@ fn image_tap(t_2: vec2<i32>, size_10: vec2<i32>) -> AoTap {
     return AoTap(_e14, (_e12.weight * inside));
 }
 
-fn row_sum(px_11: vec2<i32>) -> vec2<f32> {
-    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_11.x >> 1u), px_11.y), 0i);
-    return select(pair.xy, pair.zw, ((px_11.x & 1i) == 1i));
+fn row_sum(px_10: vec2<i32>) -> vec2<f32> {
+    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_10.x >> 1u), px_10.y), 0i);
+    return select(pair.xy, pair.zw, ((px_10.x & 1i) == 1i));
 }
 
-fn column_tap(px_12: vec2<i32>, dy: i32, size_11: vec2<i32>) -> vec2<f32> {
-    let t_5 = (px_12 + vec2<i32>(0i, dy));
+fn column_tap(px_11: vec2<i32>, dy: i32, size_11: vec2<i32>) -> vec2<f32> {
+    let t_5 = (px_11 + vec2<i32>(0i, dy));
     let _e12 = row_sum(clamp(t_5, vec2(0i), (size_11 - vec2(1i))));
     let _e17 = in_image(t_5, size_11);
     return (vec2<f32>(_e12.x, abs(_e12.y)) * select(0f, 1f, _e17));

@@ -8,7 +8,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky), for the passes after it that weigh by depth; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 
@@ -28,6 +28,10 @@ struct ViewRay {
     vec3 a;
     vec3 b;
 };
+struct SliceNoise {
+    vec2 rotation;
+    float jitter;
+};
 struct SliceSetup {
     vec2 centre;
     ivec2 size;
@@ -41,8 +45,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    vec2 rot;
-    float jitter;
+    SliceNoise noise;
 };
 struct SliceSums {
     float visibility;
@@ -91,10 +94,6 @@ struct Gathered {
     vec3 bleed;
     vec3 bent;
 };
-struct AoTap {
-    Gathered ao;
-    float weight;
-};
 struct UpsampleSource {
     float z;
     Gathered ao;
@@ -133,7 +132,7 @@ layout(location = 0) out vec2 _fs2p_location0;
 SliceDirection slice_direction(SliceSetup g, uint slice) {
     float phi = (((float(slice) + 0.5) / 3.0) * PI);
     vec2 base_1 = vec2(cos(phi), sin(phi));
-    vec2 dir = vec2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    vec2 dir = vec2(((g.noise.rotation.x * base_1.x) - (g.noise.rotation.y * base_1.y)), ((g.noise.rotation.y * base_1.x) + (g.noise.rotation.x * base_1.y)));
     vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     vec3 direction_vec = vec3(dir, 0.0);
     vec3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -335,15 +334,15 @@ vec2 hilbert_r2_(ivec2 px_5) {
     return fract((vec2(0.5) + (float(_e3) * vec2(0.7548777, 0.5698403))));
 }
 
-vec2 noise_rotation(ivec2 px_6) {
-    vec2 _e1 = hilbert_r2_(px_6);
-    float angle = ((_e1.x - 0.5) * NOISE_PERIOD);
+vec2 rotation_by(float fraction) {
+    float angle = ((fraction - 0.5) * NOISE_PERIOD);
     return vec2(cos(angle), sin(angle));
 }
 
-float noise_jitter(ivec2 px_7) {
-    vec2 _e1 = hilbert_r2_(px_7);
-    return _e1.y;
+SliceNoise slice_noise(ivec2 px_6) {
+    vec2 _e1 = hilbert_r2_(px_6);
+    vec2 _e3 = rotation_by(_e1.x);
+    return SliceNoise(_e3, _e1.y);
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -369,74 +368,80 @@ Gathered occlusion_of(vec4 texel_3) {
     return Gathered(texel_3.x, vec3(0.0), vec3(0.0));
 }
 
-Gathered load_ao(ivec2 px_10) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_10, 0);
+Gathered load_ao(ivec2 px_9) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_9, 0);
     Gathered _e4 = occlusion_of(_e3);
     return _e4;
 }
 
-AoTap load_ao_tap(ivec2 px_11) {
-    vec4 texel_4 = texelFetch(_group_0_binding_4_fs, px_11, 0);
-    Gathered _e4 = occlusion_of(texel_4);
-    return AoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
-}
-
-float view_z_at(ivec2 px_12) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_12, 0);
+float view_z_at(ivec2 px_10) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_10, 0);
     return _e3.y;
 }
 
 UpsampleSource upsample_source(ivec2 h_1) {
-    vec4 texel_5 = texelFetch(_group_0_binding_4_fs, h_1, 0);
-    Gathered _e5 = occlusion_of(texel_5);
-    return UpsampleSource(texel_5.y, _e5);
+    vec4 texel_4 = texelFetch(_group_0_binding_4_fs, h_1, 0);
+    Gathered _e5 = occlusion_of(texel_4);
+    return UpsampleSource(texel_4.y, _e5);
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_13) {
+vec3 bounced(float visibility_1, ivec2 px_11) {
     return vec3(visibility_1);
 }
 
-ivec2 block_texel(ivec2 h_2, int i_1) {
+ivec2 block_texel(ivec2 h_2, int i_2) {
     ivec2 middle = (((DOWNSAMPLE * h_2) + ivec2(1)) - ivec2(1));
     ivec2 _e16 = gbuffer_size();
-    return min((middle + ivec2((i_1 & 1), (i_1 >> 1u))), (_e16 - ivec2(1)));
+    return min((middle + ivec2((i_2 & 1), (i_2 >> 1u))), (_e16 - ivec2(1)));
 }
 
-AoTap image_tap(ivec2 t_2, ivec2 size_11) {
-    bool _e2 = in_image(t_2, size_11);
-    float inside = (_e2 ? 1.0 : 0.0);
-    AoTap _e12 = load_ao_tap(min(max(t_2, ivec2(0)), (size_11 - ivec2(1))));
-    Gathered _e14 = scale_gathered(_e12.ao, inside);
-    return AoTap(_e14, (_e12.weight * inside));
-}
-
-vec4 depth_edges(float c, float l, float r, float t_3, float b_3) {
-    vec4 around = vec4(l, r, t_3, b_3);
+vec4 depth_edges(float c, float l, float r, float t_2, float b_3) {
+    bool local_15 = false;
+    bool local_16 = false;
+    vec4 around = vec4(l, r, t_2, b_3);
+    bvec4 sky = equal(around, vec4(0.0));
     vec4 d_1 = (around - vec4(c));
-    float slope_lr = ((d_1.y - d_1.x) * 0.5);
-    float slope_tb = ((d_1.w - d_1.z) * 0.5);
+    if (!(sky.x)) {
+        local_15 = sky.y;
+    } else {
+        local_15 = true;
+    }
+    bool _e22 = local_15;
+    float slope_lr = (_e22 ? 0.0 : ((d_1.y - d_1.x) * 0.5));
+    if (!(sky.z)) {
+        local_16 = sky.w;
+    } else {
+        local_16 = true;
+    }
+    bool _e36 = local_16;
+    float slope_tb = (_e36 ? 0.0 : ((d_1.w - d_1.z) * 0.5));
     vec4 along = min(abs(d_1), abs((d_1 + vec4(slope_lr, -(slope_lr), slope_tb, -(slope_tb)))));
     vec4 edges_1 = clamp((vec4(1.25) - (along / vec4((abs(c) * 0.011)))), vec4(0.0), vec4(1.0));
-    return ((c == 0.0) ? vec4(0.0) : mix(edges_1, vec4(0.0), equal(around, vec4(0.0))));
+    return ((c == 0.0) ? vec4(0.0) : mix(edges_1, vec4(0.0), sky));
 }
 
-float z_at(ivec2 px_14, ivec2 offset, ivec2 size_12) {
-    float _e10 = view_z_at(min(max((px_14 + offset), ivec2(0)), (size_12 - ivec2(1))));
+float z_at(ivec2 px_12, ivec2 offset, ivec2 size_11) {
+    float _e10 = view_z_at(min(max((px_12 + offset), ivec2(0)), (size_11 - ivec2(1))));
     return _e10;
 }
 
-AoTap denoise_tap(ivec2 px_15, ivec2 offset_1, ivec2 size_13, float w) {
-    AoTap _e5 = image_tap((px_15 + offset_1), size_13);
-    float weight_1 = (w * _e5.weight);
-    Gathered _e9 = scale_gathered(_e5.ao, weight_1);
-    return AoTap(_e9, weight_1);
+float tap_weight(ivec2 px_13, ivec2 offset_1, ivec2 size_12, float z, float w) {
+    bool local_17 = false;
+    bool _e6 = in_image((px_13 + offset_1), size_12);
+    if (_e6) {
+        local_17 = (z != 0.0);
+    } else {
+        local_17 = false;
+    }
+    bool _e12 = local_17;
+    return (_e12 ? w : 0.0);
 }
 
-UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, float z) {
+UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, float z_1) {
     ivec2 h_6 = min(max((base + o), ivec2(0)), (reduced_size - ivec2(1)));
     UpsampleSource _e12 = upsample_source(h_6);
     float bilinear = (mix((1.0 - f_5.x), f_5.x, float(o.x)) * mix((1.0 - f_5.y), f_5.y, float(o.y)));
@@ -444,22 +449,23 @@ UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, floa
         Gathered _e31 = nothing_gathered();
         return UpsampleTap(3.4e38, bilinear, _e31, 0.0);
     }
-    float dz = (abs((_e12.z - z)) / max(abs(z), 1e-30));
+    float dz = (abs((_e12.z - z_1)) / max(abs(z_1), 1e-30));
     float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
     return UpsampleTap(dz, bilinear, _e12.ao, (bilinear * w_depth));
 }
 
-float fallback_weight(UpsampleTap t_4, float dz_min) {
-    float near_1 = max(0.0, (1.0 - ((t_4.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_4.dz < 3.4e38) ? (t_4.bilinear * near_1) : 0.0);
+float fallback_weight(UpsampleTap t_3, float dz_min) {
+    float near_1 = max(0.0, (1.0 - ((t_3.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_3.dz < 3.4e38) ? (t_3.bilinear * near_1) : 0.0);
 }
 
 void main() {
     vec4 frag_coord_4 = gl_FragCoord;
     vec4 edges = vec4(0.0);
-    Gathered sum = Gathered(0.0, vec3(0.0), vec3(0.0));
-    float weight = DENOISE_BLUR_BETA;
+    float total = DENOISE_BLUR_BETA;
     int i = 0;
+    Gathered sum = Gathered(0.0, vec3(0.0), vec3(0.0));
+    int i_1 = 0;
     ivec2 _e1 = pixel_of(frag_coord_4);
     ivec2 _e2 = gbuffer_size();
     float _e3 = view_z_at(_e1);
@@ -490,57 +496,77 @@ void main() {
     float edginess = ((clamp((1.5 - dot(_e68, vec4(1.0))), 0.0, 1.0) / 1.5) * DENOISE_LEAK_STRENGTH);
     vec4 _e78 = edges;
     edges = clamp((_e78 + vec4(edginess)), vec4(0.0), vec4(1.0));
-    float _e86 = edges.x;
-    AoTap _e87 = denoise_tap(_e1, ivec2(-1, 0), _e2, _e86);
-    float _e92 = edges.y;
-    AoTap _e93 = denoise_tap(_e1, ivec2(1, 0), _e2, _e92);
-    float _e98 = edges.z;
-    AoTap _e99 = denoise_tap(_e1, ivec2(0, -1), _e2, _e98);
-    float _e104 = edges.w;
-    AoTap _e105 = denoise_tap(_e1, ivec2(0, 1), _e2, _e104);
-    float _e111 = edges.x;
-    float _e115 = edges.z;
-    AoTap _e120 = denoise_tap(_e1, ivec2(-1, -1), _e2, (DENOISE_DIAGONAL_WEIGHT * ((_e111 * _e43.z) + (_e115 * _e53.x))));
-    float _e126 = edges.z;
-    float _e130 = edges.y;
-    AoTap _e135 = denoise_tap(_e1, ivec2(1, -1), _e2, (DENOISE_DIAGONAL_WEIGHT * ((_e126 * _e53.y) + (_e130 * _e48.z))));
-    float _e141 = edges.w;
-    float _e145 = edges.x;
-    AoTap _e150 = denoise_tap(_e1, ivec2(-1, 1), _e2, (DENOISE_DIAGONAL_WEIGHT * ((_e141 * _e58.x) + (_e145 * _e43.w))));
-    float _e156 = edges.y;
-    float _e160 = edges.w;
-    AoTap _e165 = denoise_tap(_e1, ivec2(1, 1), _e2, (DENOISE_DIAGONAL_WEIGHT * ((_e156 * _e48.w) + (_e160 * _e58.y))));
-    AoTap taps[8] = AoTap[8](_e87, _e93, _e99, _e105, _e120, _e135, _e150, _e165);
-    Gathered _e167 = load_ao(_e1);
-    Gathered _e169 = scale_gathered(_e167, DENOISE_BLUR_BETA);
-    sum = _e169;
+    ivec2 offsets[8] = ivec2[8](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1), ivec2(-1, -1), ivec2(1, -1), ivec2(-1, 1), ivec2(1, 1));
+    float _e109 = edges.x;
+    float _e110 = tap_weight(_e1, offsets[0], _e2, _e10, _e109);
+    float _e113 = edges.y;
+    float _e114 = tap_weight(_e1, offsets[1], _e2, _e14, _e113);
+    float _e117 = edges.z;
+    float _e118 = tap_weight(_e1, offsets[2], _e2, _e18, _e117);
+    float _e121 = edges.w;
+    float _e122 = tap_weight(_e1, offsets[3], _e2, _e22, _e121);
+    float _e126 = edges.x;
+    float _e130 = edges.z;
+    float _e135 = tap_weight(_e1, offsets[4], _e2, _e26, (DENOISE_DIAGONAL_WEIGHT * ((_e126 * _e43.z) + (_e130 * _e53.x))));
+    float _e139 = edges.z;
+    float _e143 = edges.y;
+    float _e148 = tap_weight(_e1, offsets[5], _e2, _e30, (DENOISE_DIAGONAL_WEIGHT * ((_e139 * _e53.y) + (_e143 * _e48.z))));
+    float _e152 = edges.w;
+    float _e156 = edges.x;
+    float _e161 = tap_weight(_e1, offsets[6], _e2, _e34, (DENOISE_DIAGONAL_WEIGHT * ((_e152 * _e58.x) + (_e156 * _e43.w))));
+    float _e165 = edges.y;
+    float _e169 = edges.w;
+    float _e174 = tap_weight(_e1, offsets[7], _e2, _e38, (DENOISE_DIAGONAL_WEIGHT * ((_e165 * _e48.w) + (_e169 * _e58.y))));
+    float weights[8] = float[8](_e110, _e114, _e118, _e122, _e135, _e148, _e161, _e174);
     bool loop_init_1 = true;
     while(true) {
         if (!loop_init_1) {
-            int _e189 = i;
-            i = (_e189 + 1);
+            int _e188 = i;
+            i = (_e188 + 1);
         }
         loop_init_1 = false;
-        int _e175 = i;
-        if ((_e175 < 8)) {
+        int _e180 = i;
+        if ((_e180 < 8)) {
         } else {
             break;
         }
         {
-            Gathered _e178 = sum;
-            int _e179 = i;
-            Gathered _e182 = add_gathered(_e178, taps[_e179].ao);
-            sum = _e182;
-            float _e183 = weight;
+            float _e183 = total;
             int _e184 = i;
-            weight = (_e183 + taps[_e184].weight);
+            total = (_e183 + weights[_e184]);
         }
     }
-    Gathered _e191 = sum;
-    float _e192 = weight;
-    Gathered _e195 = scale_gathered(_e191, (1.0 / _e192));
-    vec2 _e196 = pack_ao(_e195, _e3);
-    _fs2p_location0 = _e196;
+    float _e190 = total;
+    float inv = (1.0 / _e190);
+    Gathered _e193 = load_ao(_e1);
+    Gathered _e196 = scale_gathered(_e193, (DENOISE_BLUR_BETA * inv));
+    sum = _e196;
+    bool loop_init_2 = true;
+    while(true) {
+        if (!loop_init_2) {
+            int _e220 = i_1;
+            i_1 = (_e220 + 1);
+        }
+        loop_init_2 = false;
+        int _e200 = i_1;
+        if ((_e200 < 8)) {
+        } else {
+            break;
+        }
+        {
+            int _e203 = i_1;
+            ivec2 tap = min(max((_e1 + offsets[_e203]), ivec2(0)), (_e2 - ivec2(1)));
+            Gathered _e212 = sum;
+            Gathered _e213 = load_ao(tap);
+            int _e214 = i_1;
+            Gathered _e217 = scale_gathered(_e213, (weights[_e214] * inv));
+            Gathered _e218 = add_gathered(_e212, _e217);
+            sum = _e218;
+        }
+    }
+    Gathered _e222 = sum;
+    vec2 _e223 = pack_ao(_e222, _e3);
+    _fs2p_location0 = _e223;
     return;
 }
 

@@ -8,7 +8,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky), for the passes after it that weigh by depth; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 
@@ -28,6 +28,10 @@ struct ViewRay {
     vec3 a;
     vec3 b;
 };
+struct SliceNoise {
+    vec2 rotation;
+    float jitter;
+};
 struct SliceSetup {
     vec2 centre;
     ivec2 size;
@@ -41,8 +45,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    vec2 rot;
-    float jitter;
+    SliceNoise noise;
 };
 struct SliceSums {
     float visibility;
@@ -91,10 +94,6 @@ struct Gathered {
     vec3 bleed;
     vec3 bent;
 };
-struct AoTap {
-    Gathered ao;
-    float weight;
-};
 struct UpsampleSource {
     float z;
     Gathered ao;
@@ -128,7 +127,7 @@ const float UPSAMPLE_FALLBACK_WEIGHT = 0.0001;
 SliceDirection slice_direction(SliceSetup g, uint slice) {
     float phi = (((float(slice) + 0.5) / 3.0) * PI);
     vec2 base_1 = vec2(cos(phi), sin(phi));
-    vec2 dir = vec2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    vec2 dir = vec2(((g.noise.rotation.x * base_1.x) - (g.noise.rotation.y * base_1.y)), ((g.noise.rotation.y * base_1.x) + (g.noise.rotation.x * base_1.y)));
     vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     vec3 direction_vec = vec3(dir, 0.0);
     vec3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -326,15 +325,15 @@ vec2 hilbert_r2_(ivec2 px_5) {
     return fract((vec2(0.5) + (float(_e3) * vec2(0.7548777, 0.5698403))));
 }
 
-vec2 noise_rotation(ivec2 px_6) {
-    vec2 _e1 = hilbert_r2_(px_6);
-    float angle = ((_e1.x - 0.5) * NOISE_PERIOD);
+vec2 rotation_by(float fraction) {
+    float angle = ((fraction - 0.5) * NOISE_PERIOD);
     return vec2(cos(angle), sin(angle));
 }
 
-float noise_jitter(ivec2 px_7) {
-    vec2 _e1 = hilbert_r2_(px_7);
-    return _e1.y;
+SliceNoise slice_noise(ivec2 px_6) {
+    vec2 _e1 = hilbert_r2_(px_6);
+    vec2 _e3 = rotation_by(_e1.x);
+    return SliceNoise(_e3, _e1.y);
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -364,23 +363,50 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_13) {
+vec3 bounced(float visibility_1, ivec2 px_11) {
     return vec3(visibility_1);
 }
 
-vec4 depth_edges(float c, float l, float r, float t_3, float b_3) {
-    vec4 around = vec4(l, r, t_3, b_3);
+vec4 depth_edges(float c, float l, float r, float t_2, float b_3) {
+    bool local_15 = false;
+    bool local_16 = false;
+    vec4 around = vec4(l, r, t_2, b_3);
+    bvec4 sky = equal(around, vec4(0.0));
     vec4 d_1 = (around - vec4(c));
-    float slope_lr = ((d_1.y - d_1.x) * 0.5);
-    float slope_tb = ((d_1.w - d_1.z) * 0.5);
+    if (!(sky.x)) {
+        local_15 = sky.y;
+    } else {
+        local_15 = true;
+    }
+    bool _e22 = local_15;
+    float slope_lr = (_e22 ? 0.0 : ((d_1.y - d_1.x) * 0.5));
+    if (!(sky.z)) {
+        local_16 = sky.w;
+    } else {
+        local_16 = true;
+    }
+    bool _e36 = local_16;
+    float slope_tb = (_e36 ? 0.0 : ((d_1.w - d_1.z) * 0.5));
     vec4 along = min(abs(d_1), abs((d_1 + vec4(slope_lr, -(slope_lr), slope_tb, -(slope_tb)))));
     vec4 edges_1 = clamp((vec4(1.25) - (along / vec4((abs(c) * 0.011)))), vec4(0.0), vec4(1.0));
-    return ((c == 0.0) ? vec4(0.0) : mix(edges_1, vec4(0.0), equal(around, vec4(0.0))));
+    return ((c == 0.0) ? vec4(0.0) : mix(edges_1, vec4(0.0), sky));
 }
 
-float fallback_weight(UpsampleTap t_4, float dz_min) {
-    float near_1 = max(0.0, (1.0 - ((t_4.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_4.dz < 3.4e38) ? (t_4.bilinear * near_1) : 0.0);
+float tap_weight(ivec2 px_13, ivec2 offset_1, ivec2 size_12, float z, float w) {
+    bool local_17 = false;
+    bool _e6 = in_image((px_13 + offset_1), size_12);
+    if (_e6) {
+        local_17 = (z != 0.0);
+    } else {
+        local_17 = false;
+    }
+    bool _e12 = local_17;
+    return (_e12 ? w : 0.0);
+}
+
+float fallback_weight(UpsampleTap t_3, float dz_min) {
+    float near_1 = max(0.0, (1.0 - ((t_3.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_3.dz < 3.4e38) ? (t_3.bilinear * near_1) : 0.0);
 }
 
 void main() {

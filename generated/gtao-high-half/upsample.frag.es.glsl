@@ -8,7 +8,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky), for the passes after it that weigh by depth; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 
@@ -28,6 +28,10 @@ struct ViewRay {
     vec3 a;
     vec3 b;
 };
+struct SliceNoise {
+    vec2 rotation;
+    float jitter;
+};
 struct SliceSetup {
     vec2 centre;
     ivec2 size;
@@ -41,8 +45,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    vec2 rot;
-    float jitter;
+    SliceNoise noise;
 };
 struct SliceSums {
     float visibility;
@@ -91,10 +94,6 @@ struct Gathered {
     vec3 bleed;
     vec3 bent;
 };
-struct AoTap {
-    Gathered ao;
-    float weight;
-};
 struct UpsampleSource {
     float z;
     Gathered ao;
@@ -135,7 +134,7 @@ layout(location = 0) out vec2 _fs2p_location0;
 SliceDirection slice_direction(SliceSetup g, uint slice) {
     float phi = (((float(slice) + 0.5) / 3.0) * PI);
     vec2 base_1 = vec2(cos(phi), sin(phi));
-    vec2 dir = vec2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    vec2 dir = vec2(((g.noise.rotation.x * base_1.x) - (g.noise.rotation.y * base_1.y)), ((g.noise.rotation.y * base_1.x) + (g.noise.rotation.x * base_1.y)));
     vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     vec3 direction_vec = vec3(dir, 0.0);
     vec3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -158,9 +157,9 @@ SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
 }
 
 float step_distance(SliceSetup g_1, uint slice_1, uint step_) {
-    float step_noise = fract((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
-    float _e18 = _group_0_binding_0_fs.sample_distribution_power;
-    return (pow(((float(step_) + step_noise) / 3.0), _e18) + g_1.min_s);
+    float step_noise = fract((g_1.noise.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e19 = _group_0_binding_0_fs.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 3.0), _e19) + g_1.min_s);
 }
 
 bool sample_is_finite(vec2 pixel) {
@@ -385,15 +384,15 @@ vec2 hilbert_r2_(ivec2 px_5) {
     return fract((vec2(0.5) + (float(_e3) * vec2(0.7548777, 0.5698403))));
 }
 
-vec2 noise_rotation(ivec2 px_6) {
-    vec2 _e1 = hilbert_r2_(px_6);
-    float angle = ((_e1.x - 0.5) * NOISE_PERIOD);
+vec2 rotation_by(float fraction) {
+    float angle = ((fraction - 0.5) * NOISE_PERIOD);
     return vec2(cos(angle), sin(angle));
 }
 
-float noise_jitter(ivec2 px_7) {
-    vec2 _e1 = hilbert_r2_(px_7);
-    return _e1.y;
+SliceNoise slice_noise(ivec2 px_6) {
+    vec2 _e1 = hilbert_r2_(px_6);
+    vec2 _e3 = rotation_by(_e1.x);
+    return SliceNoise(_e3, _e1.y);
 }
 
 float final_visibility(float v) {
@@ -402,9 +401,9 @@ float final_visibility(float v) {
     return max(0.03, shaped);
 }
 
-SliceSetup slice_setup(ivec2 px_8, ivec2 size_9, vec3 p_6, vec3 n_6) {
+SliceSetup slice_setup(ivec2 px_7, ivec2 size_9, vec3 p_6, vec3 n_6) {
     vec2 sizef = vec2(size_9);
-    vec2 centre = (vec2(px_8) + vec2(0.5));
+    vec2 centre = (vec2(px_7) + vec2(0.5));
     vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ViewRay(_e10, _e12);
@@ -423,9 +422,8 @@ SliceSetup slice_setup(ivec2 px_8, ivec2 size_9, vec3 p_6, vec3 n_6) {
     float falloff_from = (effect_radius * (1.0 - _e61));
     float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    vec2 _e78 = noise_rotation(px_8);
-    float _e79 = noise_jitter(px_8);
-    return SliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    SliceNoise _e78 = slice_noise(px_7);
+    return SliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -451,47 +449,41 @@ Gathered occlusion_of(vec4 texel_3) {
     return Gathered(texel_3.x, vec3(0.0), vec3(0.0));
 }
 
-Gathered load_ao(ivec2 px_10) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_10, 0);
+Gathered load_ao(ivec2 px_9) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_9, 0);
     Gathered _e4 = occlusion_of(_e3);
     return _e4;
 }
 
-AoTap load_ao_tap(ivec2 px_11) {
-    vec4 texel_4 = texelFetch(_group_0_binding_4_fs, px_11, 0);
-    Gathered _e4 = occlusion_of(texel_4);
-    return AoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
-}
-
-float view_z_at(ivec2 px_12) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_12, 0);
+float view_z_at(ivec2 px_10) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_10, 0);
     return _e3.y;
 }
 
 UpsampleSource upsample_source(ivec2 h_1) {
-    vec4 texel_5 = texelFetch(_group_0_binding_4_fs, h_1, 0);
-    Gathered _e5 = occlusion_of(texel_5);
-    return UpsampleSource(texel_5.y, _e5);
+    vec4 texel_4 = texelFetch(_group_0_binding_4_fs, h_1, 0);
+    Gathered _e5 = occlusion_of(texel_4);
+    return UpsampleSource(texel_4.y, _e5);
 }
 
 vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_13) {
+vec3 bounced(float visibility_1, ivec2 px_11) {
     return vec3(visibility_1);
 }
 
-ivec2 block_texel(ivec2 h_2, int i_1) {
+ivec2 block_texel(ivec2 h_2, int i_2) {
     ivec2 middle = (((DOWNSAMPLE * h_2) + ivec2(1)) - ivec2(1));
     ivec2 _e16 = gbuffer_size();
-    return min((middle + ivec2((i_1 & 1), (i_1 >> 1u))), (_e16 - ivec2(1)));
+    return min((middle + ivec2((i_2 & 1), (i_2 >> 1u))), (_e16 - ivec2(1)));
 }
 
 int downsample_choice(ivec2 h_3) {
     int best = 0;
     float best_depth = 0.0;
-    int i_2 = 1;
+    int i_3 = 1;
     bool local_13 = false;
     bool local_14 = false;
     bool nearest = (((h_3.x + h_3.y) & 1) == 0);
@@ -501,17 +493,17 @@ int downsample_choice(ivec2 h_3) {
     bool loop_init_1 = true;
     while(true) {
         if (!loop_init_1) {
-            int _e42 = i_2;
-            i_2 = (_e42 + 1);
+            int _e42 = i_3;
+            i_3 = (_e42 + 1);
         }
         loop_init_1 = false;
-        int _e16 = i_2;
+        int _e16 = i_3;
         if ((_e16 < 4)) {
         } else {
             break;
         }
         {
-            int _e19 = i_2;
+            int _e19 = i_3;
             ivec2 _e20 = block_texel(h_3, _e19);
             float _e21 = load_depth(_e20);
             float _e22 = best_depth;
@@ -535,7 +527,7 @@ int downsample_choice(ivec2 h_3) {
             }
             bool _e39 = local_13;
             if (_e39) {
-                int _e40 = i_2;
+                int _e40 = i_3;
                 best = _e40;
                 best_depth = _e21;
             }
@@ -545,37 +537,49 @@ int downsample_choice(ivec2 h_3) {
     return _e44;
 }
 
-AoTap image_tap(ivec2 t_2, ivec2 size_11) {
-    bool _e2 = in_image(t_2, size_11);
-    float inside = (_e2 ? 1.0 : 0.0);
-    AoTap _e12 = load_ao_tap(min(max(t_2, ivec2(0)), (size_11 - ivec2(1))));
-    Gathered _e14 = scale_gathered(_e12.ao, inside);
-    return AoTap(_e14, (_e12.weight * inside));
-}
-
-vec4 depth_edges(float c, float l, float r, float t_3, float b_3) {
-    vec4 around = vec4(l, r, t_3, b_3);
+vec4 depth_edges(float c, float l, float r, float t_2, float b_3) {
+    bool local_15 = false;
+    bool local_16 = false;
+    vec4 around = vec4(l, r, t_2, b_3);
+    bvec4 sky = equal(around, vec4(0.0));
     vec4 d_1 = (around - vec4(c));
-    float slope_lr = ((d_1.y - d_1.x) * 0.5);
-    float slope_tb = ((d_1.w - d_1.z) * 0.5);
+    if (!(sky.x)) {
+        local_15 = sky.y;
+    } else {
+        local_15 = true;
+    }
+    bool _e22 = local_15;
+    float slope_lr = (_e22 ? 0.0 : ((d_1.y - d_1.x) * 0.5));
+    if (!(sky.z)) {
+        local_16 = sky.w;
+    } else {
+        local_16 = true;
+    }
+    bool _e36 = local_16;
+    float slope_tb = (_e36 ? 0.0 : ((d_1.w - d_1.z) * 0.5));
     vec4 along = min(abs(d_1), abs((d_1 + vec4(slope_lr, -(slope_lr), slope_tb, -(slope_tb)))));
     vec4 edges_1 = clamp((vec4(1.25) - (along / vec4((abs(c) * 0.011)))), vec4(0.0), vec4(1.0));
-    return ((c == 0.0) ? vec4(0.0) : mix(edges_1, vec4(0.0), equal(around, vec4(0.0))));
+    return ((c == 0.0) ? vec4(0.0) : mix(edges_1, vec4(0.0), sky));
 }
 
-float z_at(ivec2 px_14, ivec2 offset, ivec2 size_12) {
-    float _e10 = view_z_at(min(max((px_14 + offset), ivec2(0)), (size_12 - ivec2(1))));
+float z_at(ivec2 px_12, ivec2 offset, ivec2 size_11) {
+    float _e10 = view_z_at(min(max((px_12 + offset), ivec2(0)), (size_11 - ivec2(1))));
     return _e10;
 }
 
-AoTap denoise_tap(ivec2 px_15, ivec2 offset_1, ivec2 size_13, float w) {
-    AoTap _e5 = image_tap((px_15 + offset_1), size_13);
-    float weight_1 = (w * _e5.weight);
-    Gathered _e9 = scale_gathered(_e5.ao, weight_1);
-    return AoTap(_e9, weight_1);
+float tap_weight(ivec2 px_13, ivec2 offset_1, ivec2 size_12, float z, float w) {
+    bool local_17 = false;
+    bool _e6 = in_image((px_13 + offset_1), size_12);
+    if (_e6) {
+        local_17 = (z != 0.0);
+    } else {
+        local_17 = false;
+    }
+    bool _e12 = local_17;
+    return (_e12 ? w : 0.0);
 }
 
-UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, float z) {
+UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, float z_1) {
     ivec2 h_7 = min(max((base + o), ivec2(0)), (reduced_size - ivec2(1)));
     UpsampleSource _e12 = upsample_source(h_7);
     float bilinear = (mix((1.0 - f_5.x), f_5.x, float(o.x)) * mix((1.0 - f_5.y), f_5.y, float(o.y)));
@@ -583,14 +587,14 @@ UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, floa
         Gathered _e31 = nothing_gathered();
         return UpsampleTap(3.4e38, bilinear, _e31, 0.0);
     }
-    float dz = (abs((_e12.z - z)) / max(abs(z), 1e-30));
+    float dz = (abs((_e12.z - z_1)) / max(abs(z_1), 1e-30));
     float w_depth = max(0.0, (1.0 - (dz / UPSAMPLE_DEPTH_TOLERANCE)));
     return UpsampleTap(dz, bilinear, _e12.ao, (bilinear * w_depth));
 }
 
-float fallback_weight(UpsampleTap t_4, float dz_min) {
-    float near_1 = max(0.0, (1.0 - ((t_4.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
-    return ((t_4.dz < 3.4e38) ? (t_4.bilinear * near_1) : 0.0);
+float fallback_weight(UpsampleTap t_3, float dz_min) {
+    float near_1 = max(0.0, (1.0 - ((t_3.dz - dz_min) / UPSAMPLE_DEPTH_TOLERANCE)));
+    return ((t_3.dz < 3.4e38) ? (t_3.bilinear * near_1) : 0.0);
 }
 
 void main() {
@@ -605,19 +609,19 @@ void main() {
         return;
     }
     vec3 _e11 = view_position((vec2(_e1) + vec2(0.5)), _e3, vec2(_e2));
-    float z_1 = _e11.z;
+    float z_2 = _e11.z;
     vec2 at_2 = (((vec2(_e1) + vec2(0.5)) / vec2(2.0)) - vec2(0.5));
     ivec2 base_2 = ivec2(floor(at_2));
     vec2 f_6 = (at_2 - floor(at_2));
     ivec2 reduced_size_1 = ivec2(uvec2(textureSize(_group_0_binding_4_fs, 0).xy));
-    UpsampleTap _e33 = upsample_tap(base_2, ivec2(0, 0), reduced_size_1, f_6, z_1);
-    UpsampleTap _e37 = upsample_tap(base_2, ivec2(1, 0), reduced_size_1, f_6, z_1);
-    UpsampleTap _e41 = upsample_tap(base_2, ivec2(0, 1), reduced_size_1, f_6, z_1);
-    UpsampleTap _e45 = upsample_tap(base_2, ivec2(1, 1), reduced_size_1, f_6, z_1);
+    UpsampleTap _e33 = upsample_tap(base_2, ivec2(0, 0), reduced_size_1, f_6, z_2);
+    UpsampleTap _e37 = upsample_tap(base_2, ivec2(1, 0), reduced_size_1, f_6, z_2);
+    UpsampleTap _e41 = upsample_tap(base_2, ivec2(0, 1), reduced_size_1, f_6, z_2);
+    UpsampleTap _e45 = upsample_tap(base_2, ivec2(1, 1), reduced_size_1, f_6, z_2);
     float dz_min_1 = min(min(_e33.dz, _e37.dz), min(_e41.dz, _e45.dz));
     if (!((dz_min_1 < 3.4e38))) {
         Gathered _e56 = nothing_gathered();
-        vec2 _e57 = pack_ao(_e56, z_1);
+        vec2 _e57 = pack_ao(_e56, z_2);
         _fs2p_location0 = _e57;
         return;
     }
@@ -638,7 +642,7 @@ void main() {
     Gathered _e96 = scale_gathered(_e45.ao, (w3_ * inv));
     Gathered _e97 = add_gathered(_e93, _e96);
     Gathered _e98 = add_gathered(_e90, _e97);
-    vec2 _e106 = pack_ao(Gathered(clamp(_e98.occlusion, 0.0, 1.0), _e98.bleed, _e98.bent), z_1);
+    vec2 _e106 = pack_ao(Gathered(clamp(_e98.occlusion, 0.0, 1.0), _e98.bleed, _e98.bent), z_2);
     _fs2p_location0 = _e106;
     return;
 }

@@ -8,7 +8,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_blurred (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_blurred (rg32float): r = occlusion, g = the texel's view-space z (0 for sky), for the passes after it that weigh by depth; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 
@@ -28,6 +28,10 @@ struct ViewRay {
     vec3 a;
     vec3 b;
 };
+struct SliceNoise {
+    vec2 rotation;
+    float jitter;
+};
 struct SliceSetup {
     vec2 centre;
     ivec2 size;
@@ -41,8 +45,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    vec2 rot;
-    float jitter;
+    SliceNoise noise;
 };
 struct SliceSums {
     float visibility;
@@ -91,10 +94,6 @@ struct Gathered {
     vec3 bleed;
     vec3 bent;
 };
-struct AoTap {
-    Gathered ao;
-    float weight;
-};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint SLICES = 3u;
@@ -115,7 +114,7 @@ const float DENOISE_LEAK_STRENGTH = 0.5;
 SliceDirection slice_direction(SliceSetup g, uint slice) {
     float phi = (((float(slice) + 0.5) / 3.0) * PI);
     vec2 base = vec2(cos(phi), sin(phi));
-    vec2 dir = vec2(((g.rot.x * base.x) - (g.rot.y * base.y)), ((g.rot.y * base.x) + (g.rot.x * base.y)));
+    vec2 dir = vec2(((g.noise.rotation.x * base.x) - (g.noise.rotation.y * base.y)), ((g.noise.rotation.y * base.x) + (g.noise.rotation.x * base.y)));
     vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     vec3 direction_vec = vec3(dir, 0.0);
     vec3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -287,15 +286,15 @@ vec2 hilbert_r2_(ivec2 px_4) {
     return fract((vec2(0.5) + (float(_e3) * vec2(0.7548777, 0.5698403))));
 }
 
-vec2 noise_rotation(ivec2 px_5) {
-    vec2 _e1 = hilbert_r2_(px_5);
-    float angle = ((_e1.x - 0.5) * NOISE_PERIOD);
+vec2 rotation_by(float fraction) {
+    float angle = ((fraction - 0.5) * NOISE_PERIOD);
     return vec2(cos(angle), sin(angle));
 }
 
-float noise_jitter(ivec2 px_6) {
-    vec2 _e1 = hilbert_r2_(px_6);
-    return _e1.y;
+SliceNoise slice_noise(ivec2 px_5) {
+    vec2 _e1 = hilbert_r2_(px_5);
+    vec2 _e3 = rotation_by(_e1.x);
+    return SliceNoise(_e3, _e1.y);
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -325,18 +324,45 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_12) {
+vec3 bounced(float visibility_1, ivec2 px_10) {
     return vec3(visibility_1);
 }
 
-vec4 depth_edges(float c, float l, float r, float t_3, float b_1) {
-    vec4 around = vec4(l, r, t_3, b_1);
+vec4 depth_edges(float c, float l, float r, float t_2, float b_1) {
+    bool local_11 = false;
+    bool local_12 = false;
+    vec4 around = vec4(l, r, t_2, b_1);
+    bvec4 sky = equal(around, vec4(0.0));
     vec4 d_1 = (around - vec4(c));
-    float slope_lr = ((d_1.y - d_1.x) * 0.5);
-    float slope_tb = ((d_1.w - d_1.z) * 0.5);
+    if (!(sky.x)) {
+        local_11 = sky.y;
+    } else {
+        local_11 = true;
+    }
+    bool _e22 = local_11;
+    float slope_lr = (_e22 ? 0.0 : ((d_1.y - d_1.x) * 0.5));
+    if (!(sky.z)) {
+        local_12 = sky.w;
+    } else {
+        local_12 = true;
+    }
+    bool _e36 = local_12;
+    float slope_tb = (_e36 ? 0.0 : ((d_1.w - d_1.z) * 0.5));
     vec4 along = min(abs(d_1), abs((d_1 + vec4(slope_lr, -(slope_lr), slope_tb, -(slope_tb)))));
     vec4 edges_1 = clamp((vec4(1.25) - (along / vec4((abs(c) * 0.011)))), vec4(0.0), vec4(1.0));
-    return ((c == 0.0) ? vec4(0.0) : mix(edges_1, vec4(0.0), equal(around, vec4(0.0))));
+    return ((c == 0.0) ? vec4(0.0) : mix(edges_1, vec4(0.0), sky));
+}
+
+float tap_weight(ivec2 px_12, ivec2 offset_1, ivec2 size_11, float z, float w) {
+    bool local_13 = false;
+    bool _e6 = in_image((px_12 + offset_1), size_11);
+    if (_e6) {
+        local_13 = (z != 0.0);
+    } else {
+        local_13 = false;
+    }
+    bool _e12 = local_13;
+    return (_e12 ? w : 0.0);
 }
 
 void main() {

@@ -8,7 +8,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky), for the passes after it that weigh by depth; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 
@@ -28,6 +28,10 @@ struct ViewRay {
     vec3 a;
     vec3 b;
 };
+struct SliceNoise {
+    vec2 rotation;
+    float jitter;
+};
 struct SliceSetup {
     vec2 centre;
     ivec2 size;
@@ -41,8 +45,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    vec2 rot;
-    float jitter;
+    SliceNoise noise;
 };
 struct SliceSums {
     float visibility;
@@ -130,7 +133,7 @@ layout(location = 0) out vec2 _fs2p_location0;
 SliceDirection slice_direction(SliceSetup g, uint slice) {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     vec2 base_1 = vec2(cos(phi), sin(phi));
-    vec2 dir = vec2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    vec2 dir = vec2(((g.noise.rotation.x * base_1.x) - (g.noise.rotation.y * base_1.y)), ((g.noise.rotation.y * base_1.x) + (g.noise.rotation.x * base_1.y)));
     vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     vec3 direction_vec = vec3(dir, 0.0);
     vec3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -153,9 +156,9 @@ SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
 }
 
 float step_distance(SliceSetup g_1, uint slice_1, uint step_) {
-    float step_noise = fract((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
-    float _e18 = _group_0_binding_0_fs.sample_distribution_power;
-    return (pow(((float(step_) + step_noise) / 2.0), _e18) + g_1.min_s);
+    float step_noise = fract((g_1.noise.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e19 = _group_0_binding_0_fs.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 2.0), _e19) + g_1.min_s);
 }
 
 bool sample_is_finite(vec2 pixel) {
@@ -478,15 +481,10 @@ vec4 normal_texel(ivec2 px_3) {
     return _e3;
 }
 
-vec2 noise_rotation(ivec2 px_4) {
+SliceNoise slice_noise(ivec2 px_4) {
     uint index_1 = ((uint((px_4.y & 3)) * 4u) + uint((px_4.x & 3)));
     vec2 _e12 = noise_rotation_at(index_1);
-    return _e12;
-}
-
-float noise_jitter(ivec2 px_5) {
-    uint index_2 = ((uint((px_5.y & 3)) * 4u) + uint((px_5.x & 3)));
-    return fract((0.5 + (float(index_2) * 0.618034)));
+    return SliceNoise(_e12, fract((0.5 + (float(index_1) * 0.618034))));
 }
 
 float final_visibility(float v) {
@@ -495,9 +493,9 @@ float final_visibility(float v) {
     return max(0.03, shaped);
 }
 
-SliceSetup slice_setup(ivec2 px_6, ivec2 size_9, vec3 p_6, vec3 n_6) {
+SliceSetup slice_setup(ivec2 px_5, ivec2 size_9, vec3 p_6, vec3 n_6) {
     vec2 sizef = vec2(size_9);
-    vec2 centre = (vec2(px_6) + vec2(0.5));
+    vec2 centre = (vec2(px_5) + vec2(0.5));
     vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ViewRay(_e10, _e12);
@@ -516,9 +514,8 @@ SliceSetup slice_setup(ivec2 px_6, ivec2 size_9, vec3 p_6, vec3 n_6) {
     float falloff_from = (effect_radius * (1.0 - _e61));
     float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    vec2 _e78 = noise_rotation(px_6);
-    float _e79 = noise_jitter(px_6);
-    return SliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    SliceNoise _e78 = slice_noise(px_5);
+    return SliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -532,8 +529,8 @@ bool slices_reach(SliceSetup g_7) {
     return _e10;
 }
 
-Gathered gather(ivec2 px_7, ivec2 size_10, vec3 p_7, vec3 n_7) {
-    SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
+Gathered gather(ivec2 px_6, ivec2 size_10, vec3 p_7, vec3 n_7) {
+    SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
     bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         return Gathered(0.0, vec3(0.0), n_7);
@@ -559,7 +556,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_12) {
+vec3 bounced(float visibility_1, ivec2 px_11) {
     return vec3(visibility_1);
 }
 

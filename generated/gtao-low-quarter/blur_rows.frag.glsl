@@ -8,7 +8,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky), for the passes after it that weigh by depth; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 struct Params {
@@ -24,6 +24,10 @@ struct ViewRay {
     vec3 a;
     vec3 b;
 };
+struct SliceNoise {
+    vec2 rotation;
+    float jitter;
+};
 struct SliceSetup {
     vec2 centre;
     ivec2 size;
@@ -37,8 +41,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    vec2 rot;
-    float jitter;
+    SliceNoise noise;
 };
 struct SliceSums {
     float visibility;
@@ -124,7 +127,7 @@ layout(location = 0) out vec4 _fs2p_location0;
 SliceDirection slice_direction(SliceSetup g, uint slice) {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     vec2 base_1 = vec2(cos(phi), sin(phi));
-    vec2 dir = vec2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    vec2 dir = vec2(((g.noise.rotation.x * base_1.x) - (g.noise.rotation.y * base_1.y)), ((g.noise.rotation.y * base_1.x) + (g.noise.rotation.x * base_1.y)));
     vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     vec3 direction_vec = vec3(dir, 0.0);
     vec3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -328,15 +331,10 @@ bool nearer(float a_4, float b_3) {
     return (a_4 > b_3);
 }
 
-vec2 noise_rotation(ivec2 px_4) {
+SliceNoise slice_noise(ivec2 px_4) {
     uint index_1 = ((uint((px_4.y & 3)) * 4u) + uint((px_4.x & 3)));
     vec2 _e12 = noise_rotation_at(index_1);
-    return _e12;
-}
-
-float noise_jitter(ivec2 px_5) {
-    uint index_2 = ((uint((px_5.y & 3)) * 4u) + uint((px_5.x & 3)));
-    return fract((0.5 + (float(index_2) * 0.618034)));
+    return SliceNoise(_e12, fract((0.5 + (float(index_1) * 0.618034))));
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -362,25 +360,25 @@ Gathered occlusion_of(vec4 texel_3) {
     return Gathered(texel_3.x, vec3(0.0), vec3(0.0));
 }
 
-Gathered load_ao(ivec2 px_8) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_8, 0);
+Gathered load_ao(ivec2 px_7) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_7, 0);
     Gathered _e4 = occlusion_of(_e3);
     return _e4;
 }
 
-AoTap load_ao_tap(ivec2 px_9) {
-    vec4 texel_4 = texelFetch(_group_0_binding_4_fs, px_9, 0);
+AoTap load_ao_tap(ivec2 px_8) {
+    vec4 texel_4 = texelFetch(_group_0_binding_4_fs, px_8, 0);
     Gathered _e4 = occlusion_of(texel_4);
     return AoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
 }
 
-float view_z_at(ivec2 px_10) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_10, 0);
+float view_z_at(ivec2 px_9) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_9, 0);
     return _e3.y;
 }
 
-float texel_view_z(ivec2 px_11) {
-    float _e1 = view_z_at(px_11);
+float texel_view_z(ivec2 px_10) {
+    float _e1 = view_z_at(px_10);
     return _e1;
 }
 
@@ -394,7 +392,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_12) {
+vec3 bounced(float visibility_1, ivec2 px_11) {
     return vec3(visibility_1);
 }
 

@@ -8,7 +8,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky), for the passes after it that weigh by depth; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 struct Params {
@@ -24,6 +24,10 @@ struct ViewRay {
     vec3 a;
     vec3 b;
 };
+struct SliceNoise {
+    vec2 rotation;
+    float jitter;
+};
 struct SliceSetup {
     vec2 centre;
     ivec2 size;
@@ -37,8 +41,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    vec2 rot;
-    float jitter;
+    SliceNoise noise;
 };
 struct SliceSums {
     float visibility;
@@ -119,7 +122,7 @@ const float UPSAMPLE_FALLBACK_WEIGHT = 0.0001;
 SliceDirection slice_direction(SliceSetup g, uint slice) {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     vec2 base_1 = vec2(cos(phi), sin(phi));
-    vec2 dir = vec2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    vec2 dir = vec2(((g.noise.rotation.x * base_1.x) - (g.noise.rotation.y * base_1.y)), ((g.noise.rotation.y * base_1.x) + (g.noise.rotation.x * base_1.y)));
     vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     vec3 direction_vec = vec3(dir, 0.0);
     vec3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -319,15 +322,10 @@ bool nearer(float a_4, float b_3) {
     return (a_4 > b_3);
 }
 
-vec2 noise_rotation(ivec2 px_4) {
+SliceNoise slice_noise(ivec2 px_4) {
     uint index_1 = ((uint((px_4.y & 3)) * 4u) + uint((px_4.x & 3)));
     vec2 _e12 = noise_rotation_at(index_1);
-    return _e12;
-}
-
-float noise_jitter(ivec2 px_5) {
-    uint index_2 = ((uint((px_5.y & 3)) * 4u) + uint((px_5.x & 3)));
-    return fract((0.5 + (float(index_2) * 0.618034)));
+    return SliceNoise(_e12, fract((0.5 + (float(index_1) * 0.618034))));
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -357,7 +355,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_12) {
+vec3 bounced(float visibility_1, ivec2 px_11) {
     return vec3(visibility_1);
 }
 

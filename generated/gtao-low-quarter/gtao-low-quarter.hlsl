@@ -7,7 +7,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky), for the passes after it that weigh by depth; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 struct Params {
@@ -30,6 +30,12 @@ struct ViewRay {
     int _end_pad_0;
 };
 
+struct SliceNoise {
+    float2 rotation;
+    float jitter;
+    int _end_pad_0;
+};
+
 struct SliceSetup {
     float2 centre;
     int2 size;
@@ -46,9 +52,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    float2 rot;
-    float jitter;
-    int _end_pad_0;
+    SliceNoise noise_;
 };
 
 struct SliceSums {
@@ -230,7 +234,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
     float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -270,9 +274,9 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
 
 float step_distance(SliceSetup g_1, uint slice_1, uint step_)
 {
-    float step_noise = frac((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
-    float _e18 = params.sample_distribution_power;
-    return (pow(((float(step_) + step_noise) / 2.0), _e18) + g_1.min_s);
+    float step_noise = frac((g_1.noise_.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e19 = params.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 2.0), _e19) + g_1.min_s);
 }
 
 bool sample_is_finite(float2 pixel)
@@ -712,17 +716,19 @@ float4 normal_texel(int2 px_3)
     return _e3;
 }
 
-float2 noise_rotation(int2 px_4)
+SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
+    SliceNoise ret = (SliceNoise)0;
+    ret.rotation = arg0;
+    ret.jitter = arg1;
+    return ret;
+}
+
+SliceNoise slice_noise(int2 px_4)
 {
     uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
     const float2 _e12 = noise_rotation_at(index_1);
-    return _e12;
-}
-
-float noise_jitter(int2 px_5)
-{
-    uint index_2 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
-    return frac((0.5 + (float(index_2) * 0.618034)));
+    const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
+    return slicenoise;
 }
 
 float final_visibility(float v)
@@ -732,7 +738,7 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
-SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, float2 arg12, float arg13) {
+SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, SliceNoise arg12) {
     SliceSetup ret = (SliceSetup)0;
     ret.centre = arg0;
     ret.size = arg1;
@@ -746,15 +752,14 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     ret.falloff_add = arg9;
     ret.radius_px = arg10;
     ret.min_s = arg11;
-    ret.rot = arg12;
-    ret.jitter = arg13;
+    ret.noise_ = arg12;
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre = (float2(px_6) + (0.5).xx);
+    float2 centre = (float2(px_5) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -773,9 +778,8 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const float2 _e78 = noise_rotation(px_6);
-    const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceNoise _e78 = slice_noise(px_5);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -792,9 +796,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_6, int2 size_10, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -822,9 +826,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_8)
+Gathered load_ao(int2 px_7)
 {
-    float4 _e3 = ao_tex.Load(int3(px_8, int(0)));
+    float4 _e3 = ao_tex.Load(int3(px_7, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -837,23 +841,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_9)
+AoTap load_ao_tap(int2 px_8)
 {
-    float4 texel_4 = ao_tex.Load(int3(px_9, int(0)));
+    float4 texel_4 = ao_tex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_10)
+float view_z_at(int2 px_9)
 {
-    float4 _e3 = ao_tex.Load(int3(px_10, int(0)));
+    float4 _e3 = ao_tex.Load(int3(px_9, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_11)
+float texel_view_z(int2 px_10)
 {
-    const float _e1 = view_z_at(px_11);
+    const float _e1 = view_z_at(px_10);
     return _e1;
 }
 
@@ -877,7 +881,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_12)
+float3 bounced(float visibility_1, int2 px_11)
 {
     return (visibility_1).xxx;
 }
@@ -972,15 +976,15 @@ AoTap image_tap(int2 t_2, int2 size_11)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_13)
+float2 row_sum(int2 px_12)
 {
-    float4 pair = ao_rows_tex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
-    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = ao_rows_tex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_14, int dy, int2 size_12)
+float2 column_tap(int2 px_13, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));

@@ -7,7 +7,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky), for the passes after it that weigh by depth; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 struct Params {
@@ -25,6 +25,11 @@ struct ViewRay {
     b: vec3<f32>,
 }
 
+struct SliceNoise {
+    rotation: vec2<f32>,
+    jitter: f32,
+}
+
 struct SliceSetup {
     centre: vec2<f32>,
     size: vec2<i32>,
@@ -38,8 +43,7 @@ struct SliceSetup {
     falloff_add: f32,
     radius_px: f32,
     min_s: f32,
-    rot: vec2<f32>,
-    jitter: f32,
+    noise: SliceNoise,
 }
 
 struct SliceSums {
@@ -146,7 +150,7 @@ var ao_rows_tex: texture_2d<f32>;
 fn slice_direction(g: SliceSetup, slice: u32) -> SliceDirection {
     let phi = (((f32(slice) + 0.5f) / 1f) * PI);
     let base_1 = vec2<f32>(cos(phi), sin(phi));
-    let dir = vec2<f32>(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    let dir = vec2<f32>(((g.noise.rotation.x * base_1.x) - (g.noise.rotation.y * base_1.y)), ((g.noise.rotation.y * base_1.x) + (g.noise.rotation.x * base_1.y)));
     let omega = (vec2<f32>(dir.x, (-1f * dir.y)) * g.radius_px);
     let direction_vec = vec3<f32>(dir, 0f);
     let ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -169,9 +173,9 @@ fn slice_frame(normal: vec3<f32>, view_vec: vec3<f32>, ortho_dir: vec3<f32>) -> 
 }
 
 fn step_distance(g_1: SliceSetup, slice_1: u32, step_: u32) -> f32 {
-    let step_noise = fract((g_1.jitter + (f32((slice_1 + (step_ * STEPS))) * 0.618034f)));
-    let _e18 = params.sample_distribution_power;
-    return (pow(((f32(step_) + step_noise) / 2f), _e18) + g_1.min_s);
+    let step_noise = fract((g_1.noise.jitter + (f32((slice_1 + (step_ * STEPS))) * 0.618034f)));
+    let _e19 = params.sample_distribution_power;
+    return (pow(((f32(step_) + step_noise) / 2f), _e19) + g_1.min_s);
 }
 
 fn sample_is_finite(pixel: vec2<f32>) -> bool {
@@ -500,15 +504,10 @@ fn normal_texel(px_3: vec2<i32>) -> vec4<f32> {
     return _e3;
 }
 
-fn noise_rotation(px_4: vec2<i32>) -> vec2<f32> {
+fn slice_noise(px_4: vec2<i32>) -> SliceNoise {
     let index_1 = ((u32((px_4.y & 3i)) * 4u) + u32((px_4.x & 3i)));
     let _e12 = noise_rotation_at(index_1);
-    return _e12;
-}
-
-fn noise_jitter(px_5: vec2<i32>) -> f32 {
-    let index_2 = ((u32((px_5.y & 3i)) * 4u) + u32((px_5.x & 3i)));
-    return fract((0.5f + (f32(index_2) * 0.618034f)));
+    return SliceNoise(_e12, fract((0.5f + (f32(index_1) * 0.618034f))));
 }
 
 fn final_visibility(v: f32) -> f32 {
@@ -517,9 +516,9 @@ fn final_visibility(v: f32) -> f32 {
     return max(0.03f, shaped);
 }
 
-fn slice_setup(px_6: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> SliceSetup {
+fn slice_setup(px_5: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> SliceSetup {
     let sizef = vec2<f32>(size_9);
-    let centre = (vec2<f32>(px_6) + vec2(0.5f));
+    let centre = (vec2<f32>(px_5) + vec2(0.5f));
     let _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     let _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     let ray0_ = ViewRay(_e10, _e12);
@@ -538,9 +537,8 @@ fn slice_setup(px_6: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32
     let falloff_from = (effect_radius * (1f - _e61));
     let _e65 = pixels_per_unit(p_6, sizef);
     let radius_px = (effect_radius * _e65);
-    let _e78 = noise_rotation(px_6);
-    let _e79 = noise_jitter(px_6);
-    return SliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    let _e78 = slice_noise(px_5);
+    return SliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
 }
 
 fn slices_reach(g_7: SliceSetup) -> bool {
@@ -555,8 +553,8 @@ fn slices_reach(g_7: SliceSetup) -> bool {
     return _e10;
 }
 
-fn gather(px_7: vec2<i32>, size_10: vec2<i32>, p_7: vec3<f32>, n_7: vec3<f32>) -> Gathered {
-    let _e4 = slice_setup(px_7, size_10, p_7, n_7);
+fn gather(px_6: vec2<i32>, size_10: vec2<i32>, p_7: vec3<f32>, n_7: vec3<f32>) -> Gathered {
+    let _e4 = slice_setup(px_6, size_10, p_7, n_7);
     let _e5 = slices_reach(_e4);
     if !(_e5) {
         return Gathered(0f, vec3(0f), n_7);
@@ -578,25 +576,25 @@ fn occlusion_of(texel_3: vec4<f32>) -> Gathered {
     return Gathered(texel_3.x, vec3(0f), vec3(0f));
 }
 
-fn load_ao(px_8: vec2<i32>) -> Gathered {
-    let _e3 = textureLoad(ao_tex, px_8, 0i);
+fn load_ao(px_7: vec2<i32>) -> Gathered {
+    let _e3 = textureLoad(ao_tex, px_7, 0i);
     let _e4 = occlusion_of(_e3);
     return _e4;
 }
 
-fn load_ao_tap(px_9: vec2<i32>) -> AoTap {
-    let texel_4 = textureLoad(ao_tex, px_9, 0i);
+fn load_ao_tap(px_8: vec2<i32>) -> AoTap {
+    let texel_4 = textureLoad(ao_tex, px_8, 0i);
     let _e4 = occlusion_of(texel_4);
     return AoTap(_e4, select(0f, 1f, (texel_4.y != 0f)));
 }
 
-fn view_z_at(px_10: vec2<i32>) -> f32 {
-    let _e3 = textureLoad(ao_tex, px_10, 0i);
+fn view_z_at(px_9: vec2<i32>) -> f32 {
+    let _e3 = textureLoad(ao_tex, px_9, 0i);
     return _e3.y;
 }
 
-fn texel_view_z(px_11: vec2<i32>) -> f32 {
-    let _e1 = view_z_at(px_11);
+fn texel_view_z(px_10: vec2<i32>) -> f32 {
+    let _e1 = view_z_at(px_10);
     return _e1;
 }
 
@@ -610,7 +608,7 @@ fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     return visibility;
 }
 
-fn bounced(visibility_1: f32, px_12: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_11: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
@@ -690,13 +688,13 @@ fn image_tap(t_2: vec2<i32>, size_11: vec2<i32>) -> AoTap {
     return AoTap(_e14, (_e12.weight * inside));
 }
 
-fn row_sum(px_13: vec2<i32>) -> vec2<f32> {
-    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_13.x >> 1u), px_13.y), 0i);
-    return select(pair.xy, pair.zw, ((px_13.x & 1i) == 1i));
+fn row_sum(px_12: vec2<i32>) -> vec2<f32> {
+    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_12.x >> 1u), px_12.y), 0i);
+    return select(pair.xy, pair.zw, ((px_12.x & 1i) == 1i));
 }
 
-fn column_tap(px_14: vec2<i32>, dy: i32, size_12: vec2<i32>) -> vec2<f32> {
-    let t_4 = (px_14 + vec2<i32>(0i, dy));
+fn column_tap(px_13: vec2<i32>, dy: i32, size_12: vec2<i32>) -> vec2<f32> {
+    let t_4 = (px_13 + vec2<i32>(0i, dy));
     let _e12 = row_sum(clamp(t_4, vec2(0i), (size_12 - vec2(1i))));
     let _e17 = in_image(t_4, size_12);
     return (vec2<f32>(_e12.x, abs(_e12.y)) * select(0f, 1f, _e17));

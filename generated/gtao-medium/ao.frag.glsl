@@ -8,7 +8,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_blurred (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_blurred (rg32float): r = occlusion, g = the texel's view-space z (0 for sky), for the passes after it that weigh by depth; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 struct Params {
@@ -24,6 +24,10 @@ struct ViewRay {
     vec3 a;
     vec3 b;
 };
+struct SliceNoise {
+    vec2 rotation;
+    float jitter;
+};
 struct SliceSetup {
     vec2 centre;
     ivec2 size;
@@ -37,8 +41,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    vec2 rot;
-    float jitter;
+    SliceNoise noise;
 };
 struct SliceSums {
     float visibility;
@@ -87,10 +90,6 @@ struct Gathered {
     vec3 bleed;
     vec3 bent;
 };
-struct AoTap {
-    Gathered ao;
-    float weight;
-};
 const float NDC_Y_SIGN = 1.0;
 const float ROWS_DOWN = 1.0;
 const uint SLICES = 2u;
@@ -118,7 +117,7 @@ layout(location = 0) out vec2 _fs2p_location0;
 SliceDirection slice_direction(SliceSetup g, uint slice) {
     float phi = (((float(slice) + 0.5) / 2.0) * PI);
     vec2 base = vec2(cos(phi), sin(phi));
-    vec2 dir = vec2(((g.rot.x * base.x) - (g.rot.y * base.y)), ((g.rot.y * base.x) + (g.rot.x * base.y)));
+    vec2 dir = vec2(((g.noise.rotation.x * base.x) - (g.noise.rotation.y * base.y)), ((g.noise.rotation.y * base.x) + (g.noise.rotation.x * base.y)));
     vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     vec3 direction_vec = vec3(dir, 0.0);
     vec3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -141,9 +140,9 @@ SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
 }
 
 float step_distance(SliceSetup g_1, uint slice_1, uint step_) {
-    float step_noise = fract((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
-    float _e18 = _group_0_binding_0_fs.sample_distribution_power;
-    return (pow(((float(step_) + step_noise) / 2.0), _e18) + g_1.min_s);
+    float step_noise = fract((g_1.noise.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e19 = _group_0_binding_0_fs.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 2.0), _e19) + g_1.min_s);
 }
 
 bool sample_is_finite(vec2 pixel) {
@@ -259,10 +258,10 @@ vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s, ivec2 t_1) {
 
 HorizonSample horizon_sample(vec2 pixel_6, ViewRay ray_2, ivec2 size_5, vec3 p_3, vec3 n_4, vec3 view_vec_1, float low, float falloff_mul, float falloff_add) {
     SliceHit _e9 = slice_hit(pixel_6, ray_2, size_5, p_3);
-    float weight_1 = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    float cos_h = mix(low, clamp(dot((_e9.delta / vec3(_e9.dist)), view_vec_1), -1.0, 1.0), weight_1);
+    float weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    float cos_h = mix(low, clamp(dot((_e9.delta / vec3(_e9.dist)), view_vec_1), -1.0, 1.0), weight);
     vec3 _e27 = bleed_term(p_3, n_4, _e9.s, _e9.t);
-    vec3 bleed = (_e27 * weight_1);
+    vec3 bleed = (_e27 * weight);
     return HorizonSample((_e9.seen ? cos_h : low), (_e9.seen ? bleed : vec3(0.0)));
 }
 
@@ -431,15 +430,15 @@ vec2 hilbert_r2_(ivec2 px_4) {
     return fract((vec2(0.5) + (float(_e3) * vec2(0.7548777, 0.5698403))));
 }
 
-vec2 noise_rotation(ivec2 px_5) {
-    vec2 _e1 = hilbert_r2_(px_5);
-    float angle = ((_e1.x - 0.5) * NOISE_PERIOD);
+vec2 rotation_by(float fraction) {
+    float angle = ((fraction - 0.5) * NOISE_PERIOD);
     return vec2(cos(angle), sin(angle));
 }
 
-float noise_jitter(ivec2 px_6) {
-    vec2 _e1 = hilbert_r2_(px_6);
-    return _e1.y;
+SliceNoise slice_noise(ivec2 px_5) {
+    vec2 _e1 = hilbert_r2_(px_5);
+    vec2 _e3 = rotation_by(_e1.x);
+    return SliceNoise(_e3, _e1.y);
 }
 
 float final_visibility(float v) {
@@ -448,9 +447,9 @@ float final_visibility(float v) {
     return max(0.03, shaped);
 }
 
-SliceSetup slice_setup(ivec2 px_7, ivec2 size_8, vec3 p_5, vec3 n_5) {
+SliceSetup slice_setup(ivec2 px_6, ivec2 size_8, vec3 p_5, vec3 n_5) {
     vec2 sizef = vec2(size_8);
-    vec2 centre = (vec2(px_7) + vec2(0.5));
+    vec2 centre = (vec2(px_6) + vec2(0.5));
     vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ViewRay(_e10, _e12);
@@ -469,9 +468,8 @@ SliceSetup slice_setup(ivec2 px_7, ivec2 size_8, vec3 p_5, vec3 n_5) {
     float falloff_from = (effect_radius * (1.0 - _e61));
     float _e65 = pixels_per_unit(p_5, sizef);
     float radius_px = (effect_radius * _e65);
-    vec2 _e78 = noise_rotation(px_7);
-    float _e79 = noise_jitter(px_7);
-    return SliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    SliceNoise _e78 = slice_noise(px_6);
+    return SliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -485,8 +483,8 @@ bool slices_reach(SliceSetup g_7) {
     return _e10;
 }
 
-Gathered gather(ivec2 px_8, ivec2 size_9, vec3 p_6, vec3 n_6) {
-    SliceSetup _e4 = slice_setup(px_8, size_9, p_6, n_6);
+Gathered gather(ivec2 px_7, ivec2 size_9, vec3 p_6, vec3 n_6) {
+    SliceSetup _e4 = slice_setup(px_7, size_9, p_6, n_6);
     bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         return Gathered(0.0, vec3(0.0), n_6);
@@ -512,18 +510,45 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_12) {
+vec3 bounced(float visibility_1, ivec2 px_10) {
     return vec3(visibility_1);
 }
 
-vec4 depth_edges(float c, float l, float r, float t_3, float b_3) {
-    vec4 around = vec4(l, r, t_3, b_3);
+vec4 depth_edges(float c, float l, float r, float t_2, float b_3) {
+    bool local_5 = false;
+    bool local_6 = false;
+    vec4 around = vec4(l, r, t_2, b_3);
+    bvec4 sky = equal(around, vec4(0.0));
     vec4 d_1 = (around - vec4(c));
-    float slope_lr = ((d_1.y - d_1.x) * 0.5);
-    float slope_tb = ((d_1.w - d_1.z) * 0.5);
+    if (!(sky.x)) {
+        local_5 = sky.y;
+    } else {
+        local_5 = true;
+    }
+    bool _e22 = local_5;
+    float slope_lr = (_e22 ? 0.0 : ((d_1.y - d_1.x) * 0.5));
+    if (!(sky.z)) {
+        local_6 = sky.w;
+    } else {
+        local_6 = true;
+    }
+    bool _e36 = local_6;
+    float slope_tb = (_e36 ? 0.0 : ((d_1.w - d_1.z) * 0.5));
     vec4 along = min(abs(d_1), abs((d_1 + vec4(slope_lr, -(slope_lr), slope_tb, -(slope_tb)))));
     vec4 edges_1 = clamp((vec4(1.25) - (along / vec4((abs(c) * 0.011)))), vec4(0.0), vec4(1.0));
-    return ((c == 0.0) ? vec4(0.0) : mix(edges_1, vec4(0.0), equal(around, vec4(0.0))));
+    return ((c == 0.0) ? vec4(0.0) : mix(edges_1, vec4(0.0), sky));
+}
+
+float tap_weight(ivec2 px_12, ivec2 offset_1, ivec2 size_11, float z, float w) {
+    bool local_7 = false;
+    bool _e6 = in_image((px_12 + offset_1), size_11);
+    if (_e6) {
+        local_7 = (z != 0.0);
+    } else {
+        local_7 = false;
+    }
+    bool _e12 = local_7;
+    return (_e12 ? w : 0.0);
 }
 
 void main() {

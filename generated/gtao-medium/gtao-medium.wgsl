@@ -7,7 +7,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_blurred (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_blurred (rg32float): r = occlusion, g = the texel's view-space z (0 for sky), for the passes after it that weigh by depth; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 struct Params {
@@ -25,6 +25,11 @@ struct ViewRay {
     b: vec3<f32>,
 }
 
+struct SliceNoise {
+    rotation: vec2<f32>,
+    jitter: f32,
+}
+
 struct SliceSetup {
     centre: vec2<f32>,
     size: vec2<i32>,
@@ -38,8 +43,7 @@ struct SliceSetup {
     falloff_add: f32,
     radius_px: f32,
     min_s: f32,
-    rot: vec2<f32>,
-    jitter: f32,
+    noise: SliceNoise,
 }
 
 struct SliceSums {
@@ -97,11 +101,6 @@ struct Gathered {
     bent: vec3<f32>,
 }
 
-struct AoTap {
-    ao: Gathered,
-    weight: f32,
-}
-
 const NDC_Y_SIGN: f32 = 1f;
 const ROWS_DOWN: f32 = 1f;
 const SLICES: u32 = 2u;
@@ -132,7 +131,7 @@ var ao_tex: texture_2d<f32>;
 fn slice_direction(g: SliceSetup, slice: u32) -> SliceDirection {
     let phi = (((f32(slice) + 0.5f) / 2f) * PI);
     let base = vec2<f32>(cos(phi), sin(phi));
-    let dir = vec2<f32>(((g.rot.x * base.x) - (g.rot.y * base.y)), ((g.rot.y * base.x) + (g.rot.x * base.y)));
+    let dir = vec2<f32>(((g.noise.rotation.x * base.x) - (g.noise.rotation.y * base.y)), ((g.noise.rotation.y * base.x) + (g.noise.rotation.x * base.y)));
     let omega = (vec2<f32>(dir.x, (-1f * dir.y)) * g.radius_px);
     let direction_vec = vec3<f32>(dir, 0f);
     let ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -155,9 +154,9 @@ fn slice_frame(normal: vec3<f32>, view_vec: vec3<f32>, ortho_dir: vec3<f32>) -> 
 }
 
 fn step_distance(g_1: SliceSetup, slice_1: u32, step_: u32) -> f32 {
-    let step_noise = fract((g_1.jitter + (f32((slice_1 + (step_ * STEPS))) * 0.618034f)));
-    let _e18 = params.sample_distribution_power;
-    return (pow(((f32(step_) + step_noise) / 2f), _e18) + g_1.min_s);
+    let step_noise = fract((g_1.noise.jitter + (f32((slice_1 + (step_ * STEPS))) * 0.618034f)));
+    let _e19 = params.sample_distribution_power;
+    return (pow(((f32(step_) + step_noise) / 2f), _e19) + g_1.min_s);
 }
 
 fn sample_is_finite(pixel: vec2<f32>) -> bool {
@@ -274,10 +273,10 @@ fn bleed_term(p_2: vec3<f32>, n_3: vec3<f32>, s: vec3<f32>, t_1: vec2<i32>) -> v
 
 fn horizon_sample(pixel_6: vec2<f32>, ray_2: ViewRay, size_5: vec2<i32>, p_3: vec3<f32>, n_4: vec3<f32>, view_vec_1: vec3<f32>, low: f32, falloff_mul: f32, falloff_add: f32) -> HorizonSample {
     let _e9 = slice_hit(pixel_6, ray_2, size_5, p_3);
-    let weight_1 = clamp(((_e9.dist * falloff_mul) + falloff_add), 0f, 1f);
-    let cos_h = mix(low, clamp(dot((_e9.delta / vec3(_e9.dist)), view_vec_1), -1f, 1f), weight_1);
+    let weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0f, 1f);
+    let cos_h = mix(low, clamp(dot((_e9.delta / vec3(_e9.dist)), view_vec_1), -1f, 1f), weight);
     let _e27 = bleed_term(p_3, n_4, _e9.s, _e9.t);
-    let bleed = (_e27 * weight_1);
+    let bleed = (_e27 * weight);
     return HorizonSample(select(low, cos_h, _e9.seen), select(vec3(0f), bleed, _e9.seen));
 }
 
@@ -449,15 +448,15 @@ fn hilbert_r2_(px_4: vec2<i32>) -> vec2<f32> {
     return fract((vec2(0.5f) + (f32(_e3) * vec2<f32>(0.7548777f, 0.5698403f))));
 }
 
-fn noise_rotation(px_5: vec2<i32>) -> vec2<f32> {
-    let _e1 = hilbert_r2_(px_5);
-    let angle = ((_e1.x - 0.5f) * NOISE_PERIOD);
+fn rotation_by(fraction: f32) -> vec2<f32> {
+    let angle = ((fraction - 0.5f) * NOISE_PERIOD);
     return vec2<f32>(cos(angle), sin(angle));
 }
 
-fn noise_jitter(px_6: vec2<i32>) -> f32 {
-    let _e1 = hilbert_r2_(px_6);
-    return _e1.y;
+fn slice_noise(px_5: vec2<i32>) -> SliceNoise {
+    let _e1 = hilbert_r2_(px_5);
+    let _e3 = rotation_by(_e1.x);
+    return SliceNoise(_e3, _e1.y);
 }
 
 fn final_visibility(v: f32) -> f32 {
@@ -466,9 +465,9 @@ fn final_visibility(v: f32) -> f32 {
     return max(0.03f, shaped);
 }
 
-fn slice_setup(px_7: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_5: vec3<f32>) -> SliceSetup {
+fn slice_setup(px_6: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_5: vec3<f32>) -> SliceSetup {
     let sizef = vec2<f32>(size_8);
-    let centre = (vec2<f32>(px_7) + vec2(0.5f));
+    let centre = (vec2<f32>(px_6) + vec2(0.5f));
     let _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     let _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     let ray0_ = ViewRay(_e10, _e12);
@@ -487,9 +486,8 @@ fn slice_setup(px_7: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_5: vec3<f32
     let falloff_from = (effect_radius * (1f - _e61));
     let _e65 = pixels_per_unit(p_5, sizef);
     let radius_px = (effect_radius * _e65);
-    let _e78 = noise_rotation(px_7);
-    let _e79 = noise_jitter(px_7);
-    return SliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    let _e78 = slice_noise(px_6);
+    return SliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
 }
 
 fn slices_reach(g_7: SliceSetup) -> bool {
@@ -504,8 +502,8 @@ fn slices_reach(g_7: SliceSetup) -> bool {
     return _e10;
 }
 
-fn gather(px_8: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> Gathered {
-    let _e4 = slice_setup(px_8, size_9, p_6, n_6);
+fn gather(px_7: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> Gathered {
+    let _e4 = slice_setup(px_7, size_9, p_6, n_6);
     let _e5 = slices_reach(_e4);
     if !(_e5) {
         return Gathered(0f, vec3(0f), n_6);
@@ -527,20 +525,14 @@ fn occlusion_of(texel_2: vec4<f32>) -> Gathered {
     return Gathered(texel_2.x, vec3(0f), vec3(0f));
 }
 
-fn load_ao(px_9: vec2<i32>) -> Gathered {
-    let _e3 = textureLoad(ao_tex, px_9, 0i);
+fn load_ao(px_8: vec2<i32>) -> Gathered {
+    let _e3 = textureLoad(ao_tex, px_8, 0i);
     let _e4 = occlusion_of(_e3);
     return _e4;
 }
 
-fn load_ao_tap(px_10: vec2<i32>) -> AoTap {
-    let texel_3 = textureLoad(ao_tex, px_10, 0i);
-    let _e4 = occlusion_of(texel_3);
-    return AoTap(_e4, select(0f, 1f, (texel_3.y != 0f)));
-}
-
-fn view_z_at(px_11: vec2<i32>) -> f32 {
-    let _e3 = textureLoad(ao_tex, px_11, 0i);
+fn view_z_at(px_9: vec2<i32>) -> f32 {
+    let _e3 = textureLoad(ao_tex, px_9, 0i);
     return _e3.y;
 }
 
@@ -548,38 +540,52 @@ fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     return visibility;
 }
 
-fn bounced(visibility_1: f32, px_12: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_10: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
-fn image_tap(t_2: vec2<i32>, size_10: vec2<i32>) -> AoTap {
-    let _e2 = in_image(t_2, size_10);
-    let inside = select(0f, 1f, _e2);
-    let _e12 = load_ao_tap(clamp(t_2, vec2(0i), (size_10 - vec2(1i))));
-    let _e14 = scale_gathered(_e12.ao, inside);
-    return AoTap(_e14, (_e12.weight * inside));
-}
+fn depth_edges(c: f32, l: f32, r: f32, t_2: f32, b_3: f32) -> vec4<f32> {
+    var local_5: bool;
+    var local_6: bool;
 
-fn depth_edges(c: f32, l: f32, r: f32, t_3: f32, b_3: f32) -> vec4<f32> {
-    let around = vec4<f32>(l, r, t_3, b_3);
+    let around = vec4<f32>(l, r, t_2, b_3);
+    let sky = (around == vec4(0f));
     let d_1 = (around - vec4(c));
-    let slope_lr = ((d_1.y - d_1.x) * 0.5f);
-    let slope_tb = ((d_1.w - d_1.z) * 0.5f);
+    if !(sky.x) {
+        local_5 = sky.y;
+    } else {
+        local_5 = true;
+    }
+    let _e22 = local_5;
+    let slope_lr = select(((d_1.y - d_1.x) * 0.5f), 0f, _e22);
+    if !(sky.z) {
+        local_6 = sky.w;
+    } else {
+        local_6 = true;
+    }
+    let _e36 = local_6;
+    let slope_tb = select(((d_1.w - d_1.z) * 0.5f), 0f, _e36);
     let along = min(abs(d_1), abs((d_1 + vec4<f32>(slope_lr, -(slope_lr), slope_tb, -(slope_tb)))));
     let edges_1 = saturate((vec4(1.25f) - (along / vec4((abs(c) * 0.011f)))));
-    return select(select(edges_1, vec4(0f), (around == vec4(0f))), vec4(0f), (c == 0f));
+    return select(select(edges_1, vec4(0f), sky), vec4(0f), (c == 0f));
 }
 
-fn z_at(px_13: vec2<i32>, offset: vec2<i32>, size_11: vec2<i32>) -> f32 {
-    let _e10 = view_z_at(clamp((px_13 + offset), vec2(0i), (size_11 - vec2(1i))));
+fn z_at(px_11: vec2<i32>, offset: vec2<i32>, size_10: vec2<i32>) -> f32 {
+    let _e10 = view_z_at(clamp((px_11 + offset), vec2(0i), (size_10 - vec2(1i))));
     return _e10;
 }
 
-fn denoise_tap(px_14: vec2<i32>, offset_1: vec2<i32>, size_12: vec2<i32>, w: f32) -> AoTap {
-    let _e5 = image_tap((px_14 + offset_1), size_12);
-    let weight_2 = (w * _e5.weight);
-    let _e9 = scale_gathered(_e5.ao, weight_2);
-    return AoTap(_e9, weight_2);
+fn tap_weight(px_12: vec2<i32>, offset_1: vec2<i32>, size_11: vec2<i32>, z: f32, w: f32) -> f32 {
+    var local_7: bool;
+
+    let _e6 = in_image((px_12 + offset_1), size_11);
+    if _e6 {
+        local_7 = (z != 0f);
+    } else {
+        local_7 = false;
+    }
+    let _e12 = local_7;
+    return select(0f, w, _e12);
 }
 
 @vertex 
@@ -608,9 +614,10 @@ fn ao(@builtin(position) frag_coord: vec4<f32>) -> @location(0) vec2<f32> {
 @fragment 
 fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec2<f32> {
     var edges: vec4<f32>;
-    var sum: Gathered;
-    var weight: f32 = DENOISE_BLUR_BETA;
+    var total: f32 = DENOISE_BLUR_BETA;
     var i: i32 = 0i;
+    var sum: Gathered;
+    var i_1: i32 = 0i;
 
     let _e1 = pixel_of(frag_coord_1);
     let _e2 = gbuffer_size();
@@ -641,55 +648,73 @@ fn blur(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0) vec2<f32> {
     let edginess = ((saturate((1.5f - dot(_e68, vec4(1f)))) / 1.5f) * DENOISE_LEAK_STRENGTH);
     let _e78 = edges;
     edges = saturate((_e78 + vec4(edginess)));
-    let _e86 = edges.x;
-    let _e87 = denoise_tap(_e1, vec2<i32>(-1i, 0i), _e2, _e86);
-    let _e92 = edges.y;
-    let _e93 = denoise_tap(_e1, vec2<i32>(1i, 0i), _e2, _e92);
-    let _e98 = edges.z;
-    let _e99 = denoise_tap(_e1, vec2<i32>(0i, -1i), _e2, _e98);
-    let _e104 = edges.w;
-    let _e105 = denoise_tap(_e1, vec2<i32>(0i, 1i), _e2, _e104);
-    let _e111 = edges.x;
-    let _e115 = edges.z;
-    let _e120 = denoise_tap(_e1, vec2<i32>(-1i, -1i), _e2, (DENOISE_DIAGONAL_WEIGHT * ((_e111 * _e43.z) + (_e115 * _e53.x))));
-    let _e126 = edges.z;
-    let _e130 = edges.y;
-    let _e135 = denoise_tap(_e1, vec2<i32>(1i, -1i), _e2, (DENOISE_DIAGONAL_WEIGHT * ((_e126 * _e53.y) + (_e130 * _e48.z))));
-    let _e141 = edges.w;
-    let _e145 = edges.x;
-    let _e150 = denoise_tap(_e1, vec2<i32>(-1i, 1i), _e2, (DENOISE_DIAGONAL_WEIGHT * ((_e141 * _e58.x) + (_e145 * _e43.w))));
-    let _e156 = edges.y;
-    let _e160 = edges.w;
-    let _e165 = denoise_tap(_e1, vec2<i32>(1i, 1i), _e2, (DENOISE_DIAGONAL_WEIGHT * ((_e156 * _e48.w) + (_e160 * _e58.y))));
-    let taps = array<AoTap, 8>(_e87, _e93, _e99, _e105, _e120, _e135, _e150, _e165);
-    let _e167 = load_ao(_e1);
-    let _e169 = scale_gathered(_e167, DENOISE_BLUR_BETA);
-    sum = _e169;
+    let offsets = array<vec2<i32>, 8>(vec2<i32>(-1i, 0i), vec2<i32>(1i, 0i), vec2<i32>(0i, -1i), vec2<i32>(0i, 1i), vec2<i32>(-1i, -1i), vec2<i32>(1i, -1i), vec2<i32>(-1i, 1i), vec2<i32>(1i, 1i));
+    let _e109 = edges.x;
+    let _e110 = tap_weight(_e1, offsets[0], _e2, _e10, _e109);
+    let _e113 = edges.y;
+    let _e114 = tap_weight(_e1, offsets[1], _e2, _e14, _e113);
+    let _e117 = edges.z;
+    let _e118 = tap_weight(_e1, offsets[2], _e2, _e18, _e117);
+    let _e121 = edges.w;
+    let _e122 = tap_weight(_e1, offsets[3], _e2, _e22, _e121);
+    let _e126 = edges.x;
+    let _e130 = edges.z;
+    let _e135 = tap_weight(_e1, offsets[4], _e2, _e26, (DENOISE_DIAGONAL_WEIGHT * ((_e126 * _e43.z) + (_e130 * _e53.x))));
+    let _e139 = edges.z;
+    let _e143 = edges.y;
+    let _e148 = tap_weight(_e1, offsets[5], _e2, _e30, (DENOISE_DIAGONAL_WEIGHT * ((_e139 * _e53.y) + (_e143 * _e48.z))));
+    let _e152 = edges.w;
+    let _e156 = edges.x;
+    let _e161 = tap_weight(_e1, offsets[6], _e2, _e34, (DENOISE_DIAGONAL_WEIGHT * ((_e152 * _e58.x) + (_e156 * _e43.w))));
+    let _e165 = edges.y;
+    let _e169 = edges.w;
+    let _e174 = tap_weight(_e1, offsets[7], _e2, _e38, (DENOISE_DIAGONAL_WEIGHT * ((_e165 * _e48.w) + (_e169 * _e58.y))));
+    let weights = array<f32, 8>(_e110, _e114, _e118, _e122, _e135, _e148, _e161, _e174);
     loop {
-        let _e175 = i;
-        if (_e175 < 8i) {
+        let _e180 = i;
+        if (_e180 < 8i) {
         } else {
             break;
         }
         {
-            let _e178 = sum;
-            let _e179 = i;
-            let _e182 = add_gathered(_e178, taps[_e179].ao);
-            sum = _e182;
-            let _e183 = weight;
+            let _e183 = total;
             let _e184 = i;
-            weight = (_e183 + taps[_e184].weight);
+            total = (_e183 + weights[_e184]);
         }
         continuing {
-            let _e189 = i;
-            i = (_e189 + 1i);
+            let _e188 = i;
+            i = (_e188 + 1i);
         }
     }
-    let _e191 = sum;
-    let _e192 = weight;
-    let _e195 = scale_gathered(_e191, (1f / _e192));
-    let _e196 = pack_ao(_e195, _e3);
-    return _e196;
+    let _e190 = total;
+    let inv = (1f / _e190);
+    let _e193 = load_ao(_e1);
+    let _e196 = scale_gathered(_e193, (DENOISE_BLUR_BETA * inv));
+    sum = _e196;
+    loop {
+        let _e200 = i_1;
+        if (_e200 < 8i) {
+        } else {
+            break;
+        }
+        {
+            let _e203 = i_1;
+            let tap = clamp((_e1 + offsets[_e203]), vec2(0i), (_e2 - vec2(1i)));
+            let _e212 = sum;
+            let _e213 = load_ao(tap);
+            let _e214 = i_1;
+            let _e217 = scale_gathered(_e213, (weights[_e214] * inv));
+            let _e218 = add_gathered(_e212, _e217);
+            sum = _e218;
+        }
+        continuing {
+            let _e220 = i_1;
+            i_1 = (_e220 + 1i);
+        }
+    }
+    let _e222 = sum;
+    let _e223 = pack_ao(_e222, _e3);
+    return _e223;
 }
 
 @fragment 

@@ -140,10 +140,7 @@ pub fn template_files(v: &Variant) -> Vec<TemplateRef> {
             });
         }
         Blur::Bilateral13 => files.push(t("blur/bilateral13.wgsl", "blur: Bilateral13")),
-        Blur::EdgeAware3x3 => {
-            files.push(t("blur/image_tap.wgsl", "blur: EdgeAware3x3"));
-            files.push(t("blur/edge_aware3x3.wgsl", "blur: EdgeAware3x3"));
-        }
+        Blur::EdgeAware3x3 => files.push(t("blur/edge_aware3x3.wgsl", "blur: EdgeAware3x3")),
     }
     if !v.resolution.is_full() {
         files.push(t("passes/upsample.wgsl", "resolution: Half or Quarter"));

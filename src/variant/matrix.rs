@@ -133,12 +133,35 @@ pub fn sampled() -> Vec<Named> {
             }
         }
     }
+    // The presets' own path, XeGTAO's noise and denoiser without bleed (z in the AO texel), with
+    // both slice methods at each resolution x precision pair: the cycled cells above give
+    // HilbertR2 with EdgeAware3x3 one bleed value each.
+    let all_pairs = || {
+        [(Resolution::Full, Precision::F32)]
+            .into_iter()
+            .chain(others)
+            .chain([(Resolution::Quarter, Precision::F32), (Resolution::Quarter, Precision::F16)])
+    };
+    for (r, (resolution, precision)) in all_pairs().enumerate() {
+        for (j, method) in [HORIZON, BITMASK].into_iter().enumerate() {
+            let ao = Ao {
+                noise: Noise::HilbertR2,
+                blur: Blur::EdgeAware3x3,
+                luminance: LUMINANCES[(j + r) % LUMINANCES.len()],
+                resolution,
+                precision,
+                ..Ao::plain(method)
+            };
+            let cell = variant(ao);
+            if !out.iter().any(|n| n.name == cell.name) {
+                out.push(cell);
+            }
+        }
+    }
     // The plane prefilter with both methods that read per-sample planes, at each resolution x
     // precision pair, the other stages cycled; `full` leaves it out (it changes the sample
     // lookup, not what the rest of the matrix covers).
-    let quarter = [(Resolution::Quarter, Precision::F32), (Resolution::Quarter, Precision::F16)];
-    let pairs = [(Resolution::Full, Precision::F32)].into_iter().chain(others).chain(quarter);
-    for (r, (resolution, precision)) in pairs.enumerate() {
+    for (r, (resolution, precision)) in all_pairs().enumerate() {
         for (j, method) in [HORIZON, BITMASK].into_iter().enumerate() {
             out.push(variant(Ao {
                 noise: NOISES[(j + r) % NOISES.len()],

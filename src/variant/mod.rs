@@ -327,8 +327,9 @@ pub enum AoTexel {
     Occlusion,
     /// Occlusion and a geometry flag for the box blur, which then reads no depth (RG32Float).
     OcclusionWithSkyFlag,
-    /// At half and quarter resolution: occlusion and the texel's view-space z (0 for sky), so
-    /// that an upsample tap reads one texel, not two (RG32Float).
+    /// At half and quarter resolution, and with the edge-aware denoiser: occlusion and the
+    /// texel's view-space z (0 for sky), so that an upsample or denoiser tap reads one texel,
+    /// not the depth too (RG32Float).
     OcclusionWithViewZ,
     /// One-bounce light and occlusion (RGBA32Float).
     Bleed,
@@ -339,8 +340,9 @@ pub enum AoTexel {
 impl Ao {
     /// The AO textures' layout (Ao::conflict keeps bleed and bent normals apart). The sky flag
     /// costs 4 bytes a texel, so only the blur that reads it (Box4x4) gets it. At half and
-    /// quarter resolution occlusion alone travels with its view-space z: the upsample's four
-    /// taps then load 4 texels instead of 8 (the z doubles as the sky flag).
+    /// quarter resolution, and with EdgeAware3x3 at any, occlusion alone travels with its
+    /// view-space z: the upsample's four taps then load 4 texels instead of 8, the denoiser's 13
+    /// no depth (the z doubles as the sky flag).
     pub fn ao_texel(&self) -> AoTexel {
         match (self.bleed, self.method.bent_normals(), self.blur) {
             (Bleed::OneBounce, _, _) => AoTexel::Bleed,

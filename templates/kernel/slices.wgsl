@@ -27,8 +27,7 @@ struct SliceSetup {
     // The radius in pixels, and the nearest step (PIXEL_TOO_CLOSE) as a fraction of it.
     radius_px: f32,
     min_s: f32,
-    rot: vec2<f32>,
-    jitter: f32,
+    noise: SliceNoise,
 }
 
 fn slice_setup(px: vec2<i32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>) -> SliceSetup {
@@ -49,7 +48,7 @@ fn slice_setup(px: vec2<i32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>) -> Sl
     return SliceSetup(
         centre, size, p, n, normalize(ray0.a - ray0.b), ray0, ray_dx, ray_dy,
         -1.0 / falloff_range, falloff_from / falloff_range + 1.0,
-        radius_px, PIXEL_TOO_CLOSE / radius_px, noise_rotation(px), noise_jitter(px),
+        radius_px, PIXEL_TOO_CLOSE / radius_px, slice_noise(px),
     );
 }
 
@@ -73,7 +72,7 @@ fn slice_direction(g: SliceSetup, slice: u32) -> SliceDirection {
     let base = vec2<f32>(cos(phi), sin(phi));
     // Turned by the noise; pixel rows run down the image (ROWS_DOWN = 1) or, with bottom-left
     // origin, up it (-1).
-    let dir = vec2<f32>(g.rot.x * base.x - g.rot.y * base.y, g.rot.y * base.x + g.rot.x * base.y);
+    let dir = vec2<f32>(g.noise.rotation.x * base.x - g.noise.rotation.y * base.y, g.noise.rotation.y * base.x + g.noise.rotation.x * base.y);
     let omega = vec2<f32>(dir.x, -ROWS_DOWN * dir.y) * g.radius_px;
     let direction_vec = vec3<f32>(dir, 0.0);
     let ortho_dir = direction_vec - dot(direction_vec, g.view_vec) * g.view_vec;
@@ -86,7 +85,7 @@ fn slice_direction(g: SliceSetup, slice: u32) -> SliceDirection {
 // texel centres (XeGTAO snaps): the kernels rebuild the surface point on the slice line from
 // the texel's tangent plane (slice_surface).
 fn step_distance(g: SliceSetup, slice: u32, step: u32) -> f32 {
-    let step_noise = fract(g.jitter + f32(slice + step * STEPS) * 0.6180339887498949);
+    let step_noise = fract(g.noise.jitter + f32(slice + step * STEPS) * 0.6180339887498949);
     return pow((f32(step) + step_noise) / f32(STEPS), params.sample_distribution_power) + g.min_s;
 }
 

@@ -32,12 +32,17 @@ fn hilbert_r2(px: vec2<i32>) -> vec2<f32> {
 
 // The first number turns the kernel within the turn after which it repeats (NOISE_PERIOD, from
 // src/compose/tables.rs): slice k's angle becomes (k + noise) / SLICES * PI, as in XeGTAO.
-fn noise_rotation(px: vec2<i32>) -> vec2<f32> {
-    let angle = (hilbert_r2(px).x - 0.5) * NOISE_PERIOD;
+fn rotation_by(fraction: f32) -> vec2<f32> {
+    let angle = (fraction - 0.5) * NOISE_PERIOD;
     return vec2<f32>(cos(angle), sin(angle));
 }
 
-// The second jitters the steps (XeGTAO's noiseSample).
-fn noise_jitter(px: vec2<i32>) -> f32 {
-    return hilbert_r2(px).y;
+fn noise_rotation(px: vec2<i32>) -> vec2<f32> {
+    return rotation_by(hilbert_r2(px).x);
+}
+
+// The second jitters the steps (XeGTAO's noiseSample): one Hilbert index for both.
+fn slice_noise(px: vec2<i32>) -> SliceNoise {
+    let r2 = hilbert_r2(px);
+    return SliceNoise(rotation_by(r2.x), r2.y);
 }

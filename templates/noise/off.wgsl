@@ -4,6 +4,6 @@ fn noise_rotation(px: vec2<i32>) -> vec2<f32> {
 }
 
 // No noise: every pixel starts its steps at the same offset.
-fn noise_jitter(px: vec2<i32>) -> f32 {
-    return 0.5;
+fn slice_noise(px: vec2<i32>) -> SliceNoise {
+    return SliceNoise(noise_rotation(px), 0.5);
 }

@@ -5,9 +5,9 @@ fn noise_rotation(px: vec2<i32>) -> vec2<f32> {
     return noise_rotation_at(index);
 }
 
-// A second number per 4x4 cell, for kernels that also jitter their steps (Horizon): the golden
-// ratio sequence over the cell index, decorrelated from the shuffled rotation angles.
-fn noise_jitter(px: vec2<i32>) -> f32 {
+// With a second number per 4x4 cell, for kernels that also jitter their steps (Horizon): the
+// golden ratio sequence over the cell index, decorrelated from the shuffled rotation angles.
+fn slice_noise(px: vec2<i32>) -> SliceNoise {
     let index = u32(px.y & 3) * 4u + u32(px.x & 3);
-    return fract(0.5 + f32(index) * 0.6180339887498949);
+    return SliceNoise(noise_rotation_at(index), fract(0.5 + f32(index) * 0.6180339887498949));
 }

@@ -10,7 +10,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_blurred (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_blurred (rg32float): r = occlusion, g = the texel's view-space z (0 for sky), for the passes after it that weigh by depth; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // AO math in this file: half (HLSL `half`: 16-bit only under DXC -enable-16bit-types (SM 6.2+); FXC, DXC without it and glslang (which ssaogen's tests use) compile it as 32-bit float. glslang's --hlsl-enable-16bit-types rejects naga's output: its intrinsics return float for half arguments).
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
@@ -57,6 +57,12 @@ struct ViewRay {
     int _end_pad_0;
 };
 
+struct SliceNoise {
+    float2 rotation;
+    float jitter;
+    int _end_pad_0;
+};
+
 struct SliceSetup {
     float2 centre;
     int2 size;
@@ -73,9 +79,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    float2 rot;
-    float jitter;
-    int _end_pad_0;
+    SliceNoise noise_;
 };
 
 struct SliceSums {
@@ -161,14 +165,6 @@ struct Gathered {
     int _pad2_0;
     float3 bent;
     int _end_pad_0;
-};
-
-struct AoTap {
-    Gathered ao;
-    float weight;
-    int _end_pad_0;
-    int _end_pad_1;
-    int _end_pad_2;
 };
 
 static const float NDC_Y_SIGN = 1.0;
@@ -269,7 +265,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 3.0) * PI);
     float2 base = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.rot.x * base.x) - (g.rot.y * base.y)), ((g.rot.y * base.x) + (g.rot.x * base.y)));
+    float2 dir = float2(((g.noise_.rotation.x * base.x) - (g.noise_.rotation.y * base.y)), ((g.noise_.rotation.y * base.x) + (g.noise_.rotation.x * base.y)));
     float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -309,9 +305,9 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
 
 float step_distance(SliceSetup g_1, uint slice_1, uint step_)
 {
-    float step_noise = frac((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
-    float _e18 = params.sample_distribution_power;
-    return (pow(((float(step_) + step_noise) / 3.0), _e18) + g_1.min_s);
+    float step_noise = frac((g_1.noise_.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e19 = params.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 3.0), _e19) + g_1.min_s);
 }
 
 bool sample_is_finite(float2 pixel)
@@ -467,10 +463,10 @@ HorizonSample ConstructHorizonSample(half arg0, float3 arg1) {
 HorizonSample horizon_sample(float2 pixel_6, ViewRay ray_2, int2 size_5, float3 p_3, float3 n_4, float3 view_vec_1, half low, float falloff_mul, float falloff_add)
 {
     const SliceHit _e9 = slice_hit(pixel_6, ray_2, size_5, p_3);
-    float weight_1 = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
-    half cos_h = lerp(low, half(clamp(dot((_e9.delta / (_e9.dist).xxx), view_vec_1), -1.0, 1.0)), half(weight_1));
+    float weight = clamp(((_e9.dist * falloff_mul) + falloff_add), 0.0, 1.0);
+    half cos_h = lerp(low, half(clamp(dot((_e9.delta / (_e9.dist).xxx), view_vec_1), -1.0, 1.0)), half(weight));
     const float3 _e29 = bleed_term(p_3, n_4, _e9.s, _e9.t);
-    float3 bleed = (_e29 * weight_1);
+    float3 bleed = (_e29 * weight);
     const HorizonSample horizonsample = ConstructHorizonSample((_e9.seen ? cos_h : low), (_e9.seen ? bleed : (0.0).xxx));
     return horizonsample;
 }
@@ -718,17 +714,25 @@ float2 hilbert_r2_(int2 px_4)
     return frac(((0.5).xx + (float(_e3) * float2(0.7548777, 0.5698403))));
 }
 
-float2 noise_rotation(int2 px_5)
+float2 rotation_by(float fraction)
 {
-    const float2 _e1 = hilbert_r2_(px_5);
-    float angle = ((_e1.x - 0.5) * NOISE_PERIOD);
+    float angle = ((fraction - 0.5) * NOISE_PERIOD);
     return float2(cos(angle), sin(angle));
 }
 
-float noise_jitter(int2 px_6)
+SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
+    SliceNoise ret = (SliceNoise)0;
+    ret.rotation = arg0;
+    ret.jitter = arg1;
+    return ret;
+}
+
+SliceNoise slice_noise(int2 px_5)
 {
-    const float2 _e1 = hilbert_r2_(px_6);
-    return _e1.y;
+    const float2 _e1 = hilbert_r2_(px_5);
+    const float2 _e3 = rotation_by(_e1.x);
+    const SliceNoise slicenoise = ConstructSliceNoise(_e3, _e1.y);
+    return slicenoise;
 }
 
 half final_visibility(half v)
@@ -738,7 +742,7 @@ half final_visibility(half v)
     return max(0.02999878h, shaped);
 }
 
-SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, float2 arg12, float arg13) {
+SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, SliceNoise arg12) {
     SliceSetup ret = (SliceSetup)0;
     ret.centre = arg0;
     ret.size = arg1;
@@ -752,15 +756,14 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     ret.falloff_add = arg9;
     ret.radius_px = arg10;
     ret.min_s = arg11;
-    ret.rot = arg12;
-    ret.jitter = arg13;
+    ret.noise_ = arg12;
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_7, int2 size_8, float3 p_5, float3 n_5)
+SliceSetup slice_setup(int2 px_6, int2 size_8, float3 p_5, float3 n_5)
 {
     float2 sizef = float2(size_8);
-    float2 centre = (float2(px_7) + (0.5).xx);
+    float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -779,9 +782,8 @@ SliceSetup slice_setup(int2 px_7, int2 size_8, float3 p_5, float3 n_5)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_5, sizef);
     float radius_px = (effect_radius * _e65);
-    const float2 _e78 = noise_rotation(px_7);
-    const float _e79 = noise_jitter(px_7);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceNoise _e78 = slice_noise(px_6);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -798,9 +800,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_8, int2 size_9, float3 p_6, float3 n_6)
+Gathered gather(int2 px_7, int2 size_9, float3 p_6, float3 n_6)
 {
-    const SliceSetup _e4 = slice_setup(px_8, size_9, p_6, n_6);
+    const SliceSetup _e4 = slice_setup(px_7, size_9, p_6, n_6);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_2 = ConstructGathered(0.0h, (0.0).xxx, n_6);
@@ -828,32 +830,17 @@ Gathered occlusion_of(float4 texel_2)
     return gathered_4;
 }
 
-Gathered load_ao(int2 px_9)
+Gathered load_ao(int2 px_8)
 {
-    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_5 = _e4;
     return gathered_5;
 }
 
-AoTap ConstructAoTap(Gathered arg0, float arg1) {
-    AoTap ret = (AoTap)0;
-    ret.ao = arg0;
-    ret.weight = arg1;
-    return ret;
-}
-
-AoTap load_ao_tap(int2 px_10)
+float view_z_at(int2 px_9)
 {
-    float4 texel_3 = _AOTex.Load(int3(px_10, int(0)));
-    const Gathered _e4 = occlusion_of(texel_3);
-    const AoTap aotap = ConstructAoTap(_e4, ((texel_3.y != 0.0) ? 1.0 : 0.0));
-    return aotap;
-}
-
-float view_z_at(int2 px_11)
-{
-    float4 _e3 = _AOTex.Load(int3(px_11, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
     return _e3.y;
 }
 
@@ -862,45 +849,56 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_12)
+float3 bounced(float visibility_1, int2 px_10)
 {
     return (visibility_1).xxx;
 }
 
-AoTap image_tap(int2 t_2, int2 size_10)
+float4 depth_edges(float c, float l, float r, float t_2, float b_3)
 {
-    const bool _e2 = in_image(t_2, size_10);
-    float inside = (_e2 ? 1.0 : 0.0);
-    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_10) - asuint((int(1)).xx))));
-    const Gathered _e14 = scale_gathered(_e12.ao, inside);
-    const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
-    return aotap_1;
-}
+    bool local_5 = (bool)0;
+    bool local_6 = (bool)0;
 
-float4 depth_edges(float c, float l, float r, float t_3, float b_3)
-{
-    float4 around = float4(l, r, t_3, b_3);
+    float4 around = float4(l, r, t_2, b_3);
+    bool4 sky = (around == (0.0).xxxx);
     float4 d_1 = (around - (c).xxxx);
-    float slope_lr = ((d_1.y - d_1.x) * 0.5);
-    float slope_tb = ((d_1.w - d_1.z) * 0.5);
+    if (!(sky.x)) {
+        local_5 = sky.y;
+    } else {
+        local_5 = true;
+    }
+    bool _e22 = local_5;
+    float slope_lr = (_e22 ? 0.0 : ((d_1.y - d_1.x) * 0.5));
+    if (!(sky.z)) {
+        local_6 = sky.w;
+    } else {
+        local_6 = true;
+    }
+    bool _e36 = local_6;
+    float slope_tb = (_e36 ? 0.0 : ((d_1.w - d_1.z) * 0.5));
     float4 along = min(abs(d_1), abs((d_1 + float4(slope_lr, -(slope_lr), slope_tb, -(slope_tb)))));
     float4 edges_1 = saturate(((1.25).xxxx - (along / ((abs(c) * 0.011)).xxxx)));
-    return ((c == 0.0) ? (0.0).xxxx : ((around == (0.0).xxxx) ? (0.0).xxxx : edges_1));
+    return ((c == 0.0) ? (0.0).xxxx : (sky ? (0.0).xxxx : edges_1));
 }
 
-float z_at(int2 px_13, int2 offset, int2 size_11)
+float z_at(int2 px_11, int2 offset, int2 size_10)
 {
-    const float _e10 = view_z_at(clamp(asint(asuint(px_13) + asuint(offset)), (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const float _e10 = view_z_at(clamp(asint(asuint(px_11) + asuint(offset)), (int(0)).xx, asint(asuint(size_10) - asuint((int(1)).xx))));
     return _e10;
 }
 
-AoTap denoise_tap(int2 px_14, int2 offset_1, int2 size_12, float w)
+float tap_weight(int2 px_12, int2 offset_1, int2 size_11, float z, float w)
 {
-    const AoTap _e5 = image_tap(asint(asuint(px_14) + asuint(offset_1)), size_12);
-    float weight_2 = (w * _e5.weight);
-    const Gathered _e9 = scale_gathered(_e5.ao, weight_2);
-    const AoTap aotap_2 = ConstructAoTap(_e9, weight_2);
-    return aotap_2;
+    bool local_7 = (bool)0;
+
+    const bool _e6 = in_image(asint(asuint(px_12) + asuint(offset_1)), size_11);
+    if (_e6) {
+        local_7 = (z != 0.0);
+    } else {
+        local_7 = false;
+    }
+    bool _e12 = local_7;
+    return (_e12 ? w : 0.0);
 }
 
 float4 fullscreen(uint index : SV_VertexID) : SV_Position
@@ -927,9 +925,15 @@ float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
     return _e25;
 }
 
-typedef AoTap ret_Constructarray8_AoTap_[8];
-ret_Constructarray8_AoTap_ Constructarray8_AoTap_(AoTap arg0, AoTap arg1, AoTap arg2, AoTap arg3, AoTap arg4, AoTap arg5, AoTap arg6, AoTap arg7) {
-    AoTap ret[8] = { arg0, arg1, arg2, arg3, arg4, arg5, arg6, arg7 };
+typedef int2 ret_Constructarray8_int2_[8];
+ret_Constructarray8_int2_ Constructarray8_int2_(int2 arg0, int2 arg1, int2 arg2, int2 arg3, int2 arg4, int2 arg5, int2 arg6, int2 arg7) {
+    int2 ret[8] = { arg0, arg1, arg2, arg3, arg4, arg5, arg6, arg7 };
+    return ret;
+}
+
+typedef float ret_Constructarray8_float_[8];
+ret_Constructarray8_float_ Constructarray8_float_(float arg0, float arg1, float arg2, float arg3, float arg4, float arg5, float arg6, float arg7) {
+    float ret[8] = { arg0, arg1, arg2, arg3, arg4, arg5, arg6, arg7 };
     return ret;
 }
 
@@ -937,9 +941,10 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
 {
     float4 frag_coord_1 = fragmentinput_blur.frag_coord_5;
     float4 edges = (float4)0;
-    Gathered sum = (Gathered)0;
-    float weight = DENOISE_BLUR_BETA;
+    float total = DENOISE_BLUR_BETA;
     int i = int(0);
+    Gathered sum = (Gathered)0;
+    int i_1 = int(0);
 
     const int2 _e1 = pixel_of(frag_coord_1);
     const int2 _e2 = gbuffer_size();
@@ -970,60 +975,83 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     float edginess = ((saturate((1.5 - dot(_e68, (1.0).xxxx))) / 1.5) * DENOISE_LEAK_STRENGTH);
     float4 _e78 = edges;
     edges = saturate((_e78 + (edginess).xxxx));
-    float _e86 = edges.x;
-    const AoTap _e87 = denoise_tap(_e1, int2(int(-1), int(0)), _e2, _e86);
-    float _e92 = edges.y;
-    const AoTap _e93 = denoise_tap(_e1, int2(int(1), int(0)), _e2, _e92);
-    float _e98 = edges.z;
-    const AoTap _e99 = denoise_tap(_e1, int2(int(0), int(-1)), _e2, _e98);
-    float _e104 = edges.w;
-    const AoTap _e105 = denoise_tap(_e1, int2(int(0), int(1)), _e2, _e104);
-    float _e111 = edges.x;
-    float _e115 = edges.z;
-    const AoTap _e120 = denoise_tap(_e1, int2(int(-1), int(-1)), _e2, (DENOISE_DIAGONAL_WEIGHT * ((_e111 * _e43.z) + (_e115 * _e53.x))));
-    float _e126 = edges.z;
-    float _e130 = edges.y;
-    const AoTap _e135 = denoise_tap(_e1, int2(int(1), int(-1)), _e2, (DENOISE_DIAGONAL_WEIGHT * ((_e126 * _e53.y) + (_e130 * _e48.z))));
-    float _e141 = edges.w;
-    float _e145 = edges.x;
-    const AoTap _e150 = denoise_tap(_e1, int2(int(-1), int(1)), _e2, (DENOISE_DIAGONAL_WEIGHT * ((_e141 * _e58.x) + (_e145 * _e43.w))));
-    float _e156 = edges.y;
-    float _e160 = edges.w;
-    const AoTap _e165 = denoise_tap(_e1, int2(int(1), int(1)), _e2, (DENOISE_DIAGONAL_WEIGHT * ((_e156 * _e48.w) + (_e160 * _e58.y))));
-    AoTap taps[8] = Constructarray8_AoTap_(_e87, _e93, _e99, _e105, _e120, _e135, _e150, _e165);
-    const Gathered _e167 = load_ao(_e1);
-    const Gathered _e169 = scale_gathered(_e167, DENOISE_BLUR_BETA);
-    sum = _e169;
+    int2 offsets[8] = Constructarray8_int2_(int2(int(-1), int(0)), int2(int(1), int(0)), int2(int(0), int(-1)), int2(int(0), int(1)), int2(int(-1), int(-1)), int2(int(1), int(-1)), int2(int(-1), int(1)), int2(int(1), int(1)));
+    float _e109 = edges.x;
+    const float _e110 = tap_weight(_e1, offsets[0], _e2, _e10, _e109);
+    float _e113 = edges.y;
+    const float _e114 = tap_weight(_e1, offsets[1], _e2, _e14, _e113);
+    float _e117 = edges.z;
+    const float _e118 = tap_weight(_e1, offsets[2], _e2, _e18, _e117);
+    float _e121 = edges.w;
+    const float _e122 = tap_weight(_e1, offsets[3], _e2, _e22, _e121);
+    float _e126 = edges.x;
+    float _e130 = edges.z;
+    const float _e135 = tap_weight(_e1, offsets[4], _e2, _e26, (DENOISE_DIAGONAL_WEIGHT * ((_e126 * _e43.z) + (_e130 * _e53.x))));
+    float _e139 = edges.z;
+    float _e143 = edges.y;
+    const float _e148 = tap_weight(_e1, offsets[5], _e2, _e30, (DENOISE_DIAGONAL_WEIGHT * ((_e139 * _e53.y) + (_e143 * _e48.z))));
+    float _e152 = edges.w;
+    float _e156 = edges.x;
+    const float _e161 = tap_weight(_e1, offsets[6], _e2, _e34, (DENOISE_DIAGONAL_WEIGHT * ((_e152 * _e58.x) + (_e156 * _e43.w))));
+    float _e165 = edges.y;
+    float _e169 = edges.w;
+    const float _e174 = tap_weight(_e1, offsets[7], _e2, _e38, (DENOISE_DIAGONAL_WEIGHT * ((_e165 * _e48.w) + (_e169 * _e58.y))));
+    float weights[8] = Constructarray8_float_(_e110, _e114, _e118, _e122, _e135, _e148, _e161, _e174);
     uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
     bool loop_init_1 = true;
     while(true) {
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e189 = i;
-            i = asint(asuint(_e189) + asuint(int(1)));
+            int _e188 = i;
+            i = asint(asuint(_e188) + asuint(int(1)));
         }
         loop_init_1 = false;
-        int _e175 = i;
-        if ((_e175 < int(8))) {
+        int _e180 = i;
+        if ((_e180 < int(8))) {
         } else {
             break;
         }
         {
-            Gathered _e178 = sum;
-            int _e179 = i;
-            const Gathered _e182 = add_gathered(_e178, taps[min(uint(_e179), 7u)].ao);
-            sum = _e182;
-            float _e183 = weight;
+            float _e183 = total;
             int _e184 = i;
-            weight = (_e183 + taps[min(uint(_e184), 7u)].weight);
+            total = (_e183 + weights[min(uint(_e184), 7u)]);
         }
     }
-    Gathered _e191 = sum;
-    float _e192 = weight;
-    const Gathered _e195 = scale_gathered(_e191, (1.0 / _e192));
-    const float2 _e196 = pack_ao(_e195, _e3);
-    return _e196;
+    float _e190 = total;
+    float inv = (1.0 / _e190);
+    const Gathered _e193 = load_ao(_e1);
+    const Gathered _e196 = scale_gathered(_e193, (DENOISE_BLUR_BETA * inv));
+    sum = _e196;
+    uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
+    bool loop_init_2 = true;
+    while(true) {
+        if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
+            int _e220 = i_1;
+            i_1 = asint(asuint(_e220) + asuint(int(1)));
+        }
+        loop_init_2 = false;
+        int _e200 = i_1;
+        if ((_e200 < int(8))) {
+        } else {
+            break;
+        }
+        {
+            int _e203 = i_1;
+            int2 tap = clamp(asint(asuint(_e1) + asuint(offsets[min(uint(_e203), 7u)])), (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx)));
+            Gathered _e212 = sum;
+            const Gathered _e213 = load_ao(tap);
+            int _e214 = i_1;
+            const Gathered _e217 = scale_gathered(_e213, (weights[min(uint(_e214), 7u)] * inv));
+            const Gathered _e218 = add_gathered(_e212, _e217);
+            sum = _e218;
+        }
+    }
+    Gathered _e222 = sum;
+    const float2 _e223 = pack_ao(_e222, _e3);
+    return _e223;
 }
 
 float4 composite(FragmentInput_composite fragmentinput_composite) : SV_Target0

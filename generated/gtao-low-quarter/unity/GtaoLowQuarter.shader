@@ -10,7 +10,7 @@
 // Depth convention: reversed-Z: depth = clip.z / clip.w of a projection built with near and far swapped, 1 at the near plane, 0 at the far plane (or at infinity with an infinite far plane).
 // Depth 0 (the clear value) marks sky: unoccluded, bleeds nothing.
 // View space: right-handed, camera looks down -Z; position from inv_proj; texel row 0 is the top of the image; NDC y points up the screen.
-// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky): the upsample and the edge-aware denoiser read one texel per tap; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
+// AO: ao_full (rg32float): r = occlusion, g = the texel's view-space z (0 for sky), for the passes after it that weigh by depth; occlusion 0 = open, 1 = occluded (visibility = 1 - occlusion).
 // Final color: final (rgba32float): color * light + bleed.
 // Passes, bindings and the uniform block (knob defaults and ranges): reflection.json.
 Shader "Hidden/ssaogen/GtaoLowQuarter"
@@ -63,6 +63,12 @@ struct ViewRay {
     int _end_pad_0;
 };
 
+struct SliceNoise {
+    float2 rotation;
+    float jitter;
+    int _end_pad_0;
+};
+
 struct SliceSetup {
     float2 centre;
     int2 size;
@@ -79,9 +85,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    float2 rot;
-    float jitter;
-    int _end_pad_0;
+    SliceNoise noise_;
 };
 
 struct SliceSums {
@@ -343,7 +347,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
     float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -383,9 +387,9 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
 
 float step_distance(SliceSetup g_1, uint slice_1, uint step_)
 {
-    float step_noise = frac((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
-    float _e18 = params.sample_distribution_power;
-    return (pow(((float(step_) + step_noise) / 2.0), _e18) + g_1.min_s);
+    float step_noise = frac((g_1.noise_.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e19 = params.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 2.0), _e19) + g_1.min_s);
 }
 
 bool sample_is_finite(float2 pixel)
@@ -825,17 +829,19 @@ float4 normal_texel(int2 px_3)
     return _e3;
 }
 
-float2 noise_rotation(int2 px_4)
+SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
+    SliceNoise ret = (SliceNoise)0;
+    ret.rotation = arg0;
+    ret.jitter = arg1;
+    return ret;
+}
+
+SliceNoise slice_noise(int2 px_4)
 {
     uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
     const float2 _e12 = noise_rotation_at(index_1);
-    return _e12;
-}
-
-float noise_jitter(int2 px_5)
-{
-    uint index_2 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
-    return frac((0.5 + (float(index_2) * 0.618034)));
+    const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
+    return slicenoise;
 }
 
 float final_visibility(float v)
@@ -845,7 +851,7 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
-SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, float2 arg12, float arg13) {
+SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, SliceNoise arg12) {
     SliceSetup ret = (SliceSetup)0;
     ret.centre = arg0;
     ret.size = arg1;
@@ -859,15 +865,14 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     ret.falloff_add = arg9;
     ret.radius_px = arg10;
     ret.min_s = arg11;
-    ret.rot = arg12;
-    ret.jitter = arg13;
+    ret.noise_ = arg12;
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre = (float2(px_6) + (0.5).xx);
+    float2 centre = (float2(px_5) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -886,9 +891,8 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const float2 _e78 = noise_rotation(px_6);
-    const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceNoise _e78 = slice_noise(px_5);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -905,9 +909,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_6, int2 size_10, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -935,9 +939,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_8)
+Gathered load_ao(int2 px_7)
 {
-    float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -950,23 +954,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_9)
+AoTap load_ao_tap(int2 px_8)
 {
-    float4 texel_4 = _AOTex.Load(int3(px_9, int(0)));
+    float4 texel_4 = _AOTex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_10)
+float view_z_at(int2 px_9)
 {
-    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_11)
+float texel_view_z(int2 px_10)
 {
-    const float _e1 = view_z_at(px_11);
+    const float _e1 = view_z_at(px_10);
     return _e1;
 }
 
@@ -990,7 +994,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_12)
+float3 bounced(float visibility_1, int2 px_11)
 {
     return (visibility_1).xxx;
 }
@@ -1085,15 +1089,15 @@ AoTap image_tap(int2 t_2, int2 size_11)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_13)
+float2 row_sum(int2 px_12)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
-    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_14, int dy, int2 size_12)
+float2 column_tap(int2 px_13, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -1332,6 +1336,12 @@ struct ViewRay {
     int _end_pad_0;
 };
 
+struct SliceNoise {
+    float2 rotation;
+    float jitter;
+    int _end_pad_0;
+};
+
 struct SliceSetup {
     float2 centre;
     int2 size;
@@ -1348,9 +1358,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    float2 rot;
-    float jitter;
-    int _end_pad_0;
+    SliceNoise noise_;
 };
 
 struct SliceSums {
@@ -1612,7 +1620,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
     float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -1652,9 +1660,9 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
 
 float step_distance(SliceSetup g_1, uint slice_1, uint step_)
 {
-    float step_noise = frac((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
-    float _e18 = params.sample_distribution_power;
-    return (pow(((float(step_) + step_noise) / 2.0), _e18) + g_1.min_s);
+    float step_noise = frac((g_1.noise_.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e19 = params.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 2.0), _e19) + g_1.min_s);
 }
 
 bool sample_is_finite(float2 pixel)
@@ -2094,17 +2102,19 @@ float4 normal_texel(int2 px_3)
     return _e3;
 }
 
-float2 noise_rotation(int2 px_4)
+SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
+    SliceNoise ret = (SliceNoise)0;
+    ret.rotation = arg0;
+    ret.jitter = arg1;
+    return ret;
+}
+
+SliceNoise slice_noise(int2 px_4)
 {
     uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
     const float2 _e12 = noise_rotation_at(index_1);
-    return _e12;
-}
-
-float noise_jitter(int2 px_5)
-{
-    uint index_2 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
-    return frac((0.5 + (float(index_2) * 0.618034)));
+    const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
+    return slicenoise;
 }
 
 float final_visibility(float v)
@@ -2114,7 +2124,7 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
-SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, float2 arg12, float arg13) {
+SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, SliceNoise arg12) {
     SliceSetup ret = (SliceSetup)0;
     ret.centre = arg0;
     ret.size = arg1;
@@ -2128,15 +2138,14 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     ret.falloff_add = arg9;
     ret.radius_px = arg10;
     ret.min_s = arg11;
-    ret.rot = arg12;
-    ret.jitter = arg13;
+    ret.noise_ = arg12;
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre = (float2(px_6) + (0.5).xx);
+    float2 centre = (float2(px_5) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -2155,9 +2164,8 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const float2 _e78 = noise_rotation(px_6);
-    const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceNoise _e78 = slice_noise(px_5);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -2174,9 +2182,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_6, int2 size_10, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -2204,9 +2212,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_8)
+Gathered load_ao(int2 px_7)
 {
-    float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -2219,23 +2227,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_9)
+AoTap load_ao_tap(int2 px_8)
 {
-    float4 texel_4 = _AOTex.Load(int3(px_9, int(0)));
+    float4 texel_4 = _AOTex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_10)
+float view_z_at(int2 px_9)
 {
-    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_11)
+float texel_view_z(int2 px_10)
 {
-    const float _e1 = view_z_at(px_11);
+    const float _e1 = view_z_at(px_10);
     return _e1;
 }
 
@@ -2259,7 +2267,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_12)
+float3 bounced(float visibility_1, int2 px_11)
 {
     return (visibility_1).xxx;
 }
@@ -2354,15 +2362,15 @@ AoTap image_tap(int2 t_2, int2 size_11)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_13)
+float2 row_sum(int2 px_12)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
-    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_14, int dy, int2 size_12)
+float2 column_tap(int2 px_13, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -2602,6 +2610,12 @@ struct ViewRay {
     int _end_pad_0;
 };
 
+struct SliceNoise {
+    float2 rotation;
+    float jitter;
+    int _end_pad_0;
+};
+
 struct SliceSetup {
     float2 centre;
     int2 size;
@@ -2618,9 +2632,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    float2 rot;
-    float jitter;
-    int _end_pad_0;
+    SliceNoise noise_;
 };
 
 struct SliceSums {
@@ -2882,7 +2894,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
     float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -2922,9 +2934,9 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
 
 float step_distance(SliceSetup g_1, uint slice_1, uint step_)
 {
-    float step_noise = frac((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
-    float _e18 = params.sample_distribution_power;
-    return (pow(((float(step_) + step_noise) / 2.0), _e18) + g_1.min_s);
+    float step_noise = frac((g_1.noise_.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e19 = params.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 2.0), _e19) + g_1.min_s);
 }
 
 bool sample_is_finite(float2 pixel)
@@ -3364,17 +3376,19 @@ float4 normal_texel(int2 px_3)
     return _e3;
 }
 
-float2 noise_rotation(int2 px_4)
+SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
+    SliceNoise ret = (SliceNoise)0;
+    ret.rotation = arg0;
+    ret.jitter = arg1;
+    return ret;
+}
+
+SliceNoise slice_noise(int2 px_4)
 {
     uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
     const float2 _e12 = noise_rotation_at(index_1);
-    return _e12;
-}
-
-float noise_jitter(int2 px_5)
-{
-    uint index_2 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
-    return frac((0.5 + (float(index_2) * 0.618034)));
+    const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
+    return slicenoise;
 }
 
 float final_visibility(float v)
@@ -3384,7 +3398,7 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
-SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, float2 arg12, float arg13) {
+SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, SliceNoise arg12) {
     SliceSetup ret = (SliceSetup)0;
     ret.centre = arg0;
     ret.size = arg1;
@@ -3398,15 +3412,14 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     ret.falloff_add = arg9;
     ret.radius_px = arg10;
     ret.min_s = arg11;
-    ret.rot = arg12;
-    ret.jitter = arg13;
+    ret.noise_ = arg12;
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre = (float2(px_6) + (0.5).xx);
+    float2 centre = (float2(px_5) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -3425,9 +3438,8 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const float2 _e78 = noise_rotation(px_6);
-    const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceNoise _e78 = slice_noise(px_5);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -3444,9 +3456,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_6, int2 size_10, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -3474,9 +3486,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_8)
+Gathered load_ao(int2 px_7)
 {
-    float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -3489,23 +3501,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_9)
+AoTap load_ao_tap(int2 px_8)
 {
-    float4 texel_4 = _AOTex.Load(int3(px_9, int(0)));
+    float4 texel_4 = _AOTex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_10)
+float view_z_at(int2 px_9)
 {
-    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_11)
+float texel_view_z(int2 px_10)
 {
-    const float _e1 = view_z_at(px_11);
+    const float _e1 = view_z_at(px_10);
     return _e1;
 }
 
@@ -3529,7 +3541,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_12)
+float3 bounced(float visibility_1, int2 px_11)
 {
     return (visibility_1).xxx;
 }
@@ -3624,15 +3636,15 @@ AoTap image_tap(int2 t_2, int2 size_11)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_13)
+float2 row_sum(int2 px_12)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
-    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_14, int dy, int2 size_12)
+float2 column_tap(int2 px_13, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -3872,6 +3884,12 @@ struct ViewRay {
     int _end_pad_0;
 };
 
+struct SliceNoise {
+    float2 rotation;
+    float jitter;
+    int _end_pad_0;
+};
+
 struct SliceSetup {
     float2 centre;
     int2 size;
@@ -3888,9 +3906,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    float2 rot;
-    float jitter;
-    int _end_pad_0;
+    SliceNoise noise_;
 };
 
 struct SliceSums {
@@ -4152,7 +4168,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
     float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -4192,9 +4208,9 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
 
 float step_distance(SliceSetup g_1, uint slice_1, uint step_)
 {
-    float step_noise = frac((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
-    float _e18 = params.sample_distribution_power;
-    return (pow(((float(step_) + step_noise) / 2.0), _e18) + g_1.min_s);
+    float step_noise = frac((g_1.noise_.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e19 = params.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 2.0), _e19) + g_1.min_s);
 }
 
 bool sample_is_finite(float2 pixel)
@@ -4634,17 +4650,19 @@ float4 normal_texel(int2 px_3)
     return _e3;
 }
 
-float2 noise_rotation(int2 px_4)
+SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
+    SliceNoise ret = (SliceNoise)0;
+    ret.rotation = arg0;
+    ret.jitter = arg1;
+    return ret;
+}
+
+SliceNoise slice_noise(int2 px_4)
 {
     uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
     const float2 _e12 = noise_rotation_at(index_1);
-    return _e12;
-}
-
-float noise_jitter(int2 px_5)
-{
-    uint index_2 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
-    return frac((0.5 + (float(index_2) * 0.618034)));
+    const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
+    return slicenoise;
 }
 
 float final_visibility(float v)
@@ -4654,7 +4672,7 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
-SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, float2 arg12, float arg13) {
+SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, SliceNoise arg12) {
     SliceSetup ret = (SliceSetup)0;
     ret.centre = arg0;
     ret.size = arg1;
@@ -4668,15 +4686,14 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     ret.falloff_add = arg9;
     ret.radius_px = arg10;
     ret.min_s = arg11;
-    ret.rot = arg12;
-    ret.jitter = arg13;
+    ret.noise_ = arg12;
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre = (float2(px_6) + (0.5).xx);
+    float2 centre = (float2(px_5) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -4695,9 +4712,8 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const float2 _e78 = noise_rotation(px_6);
-    const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceNoise _e78 = slice_noise(px_5);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -4714,9 +4730,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_6, int2 size_10, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -4744,9 +4760,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_8)
+Gathered load_ao(int2 px_7)
 {
-    float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -4759,23 +4775,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_9)
+AoTap load_ao_tap(int2 px_8)
 {
-    float4 texel_4 = _AOTex.Load(int3(px_9, int(0)));
+    float4 texel_4 = _AOTex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_10)
+float view_z_at(int2 px_9)
 {
-    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_11)
+float texel_view_z(int2 px_10)
 {
-    const float _e1 = view_z_at(px_11);
+    const float _e1 = view_z_at(px_10);
     return _e1;
 }
 
@@ -4799,7 +4815,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_12)
+float3 bounced(float visibility_1, int2 px_11)
 {
     return (visibility_1).xxx;
 }
@@ -4894,15 +4910,15 @@ AoTap image_tap(int2 t_2, int2 size_11)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_13)
+float2 row_sum(int2 px_12)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
-    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_14, int dy, int2 size_12)
+float2 column_tap(int2 px_13, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -5142,6 +5158,12 @@ struct ViewRay {
     int _end_pad_0;
 };
 
+struct SliceNoise {
+    float2 rotation;
+    float jitter;
+    int _end_pad_0;
+};
+
 struct SliceSetup {
     float2 centre;
     int2 size;
@@ -5158,9 +5180,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    float2 rot;
-    float jitter;
-    int _end_pad_0;
+    SliceNoise noise_;
 };
 
 struct SliceSums {
@@ -5422,7 +5442,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
     float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -5462,9 +5482,9 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
 
 float step_distance(SliceSetup g_1, uint slice_1, uint step_)
 {
-    float step_noise = frac((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
-    float _e18 = params.sample_distribution_power;
-    return (pow(((float(step_) + step_noise) / 2.0), _e18) + g_1.min_s);
+    float step_noise = frac((g_1.noise_.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e19 = params.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 2.0), _e19) + g_1.min_s);
 }
 
 bool sample_is_finite(float2 pixel)
@@ -5904,17 +5924,19 @@ float4 normal_texel(int2 px_3)
     return _e3;
 }
 
-float2 noise_rotation(int2 px_4)
+SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
+    SliceNoise ret = (SliceNoise)0;
+    ret.rotation = arg0;
+    ret.jitter = arg1;
+    return ret;
+}
+
+SliceNoise slice_noise(int2 px_4)
 {
     uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
     const float2 _e12 = noise_rotation_at(index_1);
-    return _e12;
-}
-
-float noise_jitter(int2 px_5)
-{
-    uint index_2 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
-    return frac((0.5 + (float(index_2) * 0.618034)));
+    const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
+    return slicenoise;
 }
 
 float final_visibility(float v)
@@ -5924,7 +5946,7 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
-SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, float2 arg12, float arg13) {
+SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, SliceNoise arg12) {
     SliceSetup ret = (SliceSetup)0;
     ret.centre = arg0;
     ret.size = arg1;
@@ -5938,15 +5960,14 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     ret.falloff_add = arg9;
     ret.radius_px = arg10;
     ret.min_s = arg11;
-    ret.rot = arg12;
-    ret.jitter = arg13;
+    ret.noise_ = arg12;
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre = (float2(px_6) + (0.5).xx);
+    float2 centre = (float2(px_5) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -5965,9 +5986,8 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const float2 _e78 = noise_rotation(px_6);
-    const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceNoise _e78 = slice_noise(px_5);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -5984,9 +6004,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_6, int2 size_10, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -6014,9 +6034,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_8)
+Gathered load_ao(int2 px_7)
 {
-    float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -6029,23 +6049,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_9)
+AoTap load_ao_tap(int2 px_8)
 {
-    float4 texel_4 = _AOTex.Load(int3(px_9, int(0)));
+    float4 texel_4 = _AOTex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_10)
+float view_z_at(int2 px_9)
 {
-    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_11)
+float texel_view_z(int2 px_10)
 {
-    const float _e1 = view_z_at(px_11);
+    const float _e1 = view_z_at(px_10);
     return _e1;
 }
 
@@ -6069,7 +6089,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_12)
+float3 bounced(float visibility_1, int2 px_11)
 {
     return (visibility_1).xxx;
 }
@@ -6164,15 +6184,15 @@ AoTap image_tap(int2 t_2, int2 size_11)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_13)
+float2 row_sum(int2 px_12)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
-    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_14, int dy, int2 size_12)
+float2 column_tap(int2 px_13, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -6411,6 +6431,12 @@ struct ViewRay {
     int _end_pad_0;
 };
 
+struct SliceNoise {
+    float2 rotation;
+    float jitter;
+    int _end_pad_0;
+};
+
 struct SliceSetup {
     float2 centre;
     int2 size;
@@ -6427,9 +6453,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    float2 rot;
-    float jitter;
-    int _end_pad_0;
+    SliceNoise noise_;
 };
 
 struct SliceSums {
@@ -6691,7 +6715,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
     float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -6731,9 +6755,9 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
 
 float step_distance(SliceSetup g_1, uint slice_1, uint step_)
 {
-    float step_noise = frac((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
-    float _e18 = params.sample_distribution_power;
-    return (pow(((float(step_) + step_noise) / 2.0), _e18) + g_1.min_s);
+    float step_noise = frac((g_1.noise_.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e19 = params.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 2.0), _e19) + g_1.min_s);
 }
 
 bool sample_is_finite(float2 pixel)
@@ -7173,17 +7197,19 @@ float4 normal_texel(int2 px_3)
     return _e3;
 }
 
-float2 noise_rotation(int2 px_4)
+SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
+    SliceNoise ret = (SliceNoise)0;
+    ret.rotation = arg0;
+    ret.jitter = arg1;
+    return ret;
+}
+
+SliceNoise slice_noise(int2 px_4)
 {
     uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
     const float2 _e12 = noise_rotation_at(index_1);
-    return _e12;
-}
-
-float noise_jitter(int2 px_5)
-{
-    uint index_2 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
-    return frac((0.5 + (float(index_2) * 0.618034)));
+    const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
+    return slicenoise;
 }
 
 float final_visibility(float v)
@@ -7193,7 +7219,7 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
-SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, float2 arg12, float arg13) {
+SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, SliceNoise arg12) {
     SliceSetup ret = (SliceSetup)0;
     ret.centre = arg0;
     ret.size = arg1;
@@ -7207,15 +7233,14 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     ret.falloff_add = arg9;
     ret.radius_px = arg10;
     ret.min_s = arg11;
-    ret.rot = arg12;
-    ret.jitter = arg13;
+    ret.noise_ = arg12;
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre = (float2(px_6) + (0.5).xx);
+    float2 centre = (float2(px_5) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -7234,9 +7259,8 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const float2 _e78 = noise_rotation(px_6);
-    const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceNoise _e78 = slice_noise(px_5);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -7253,9 +7277,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_6, int2 size_10, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -7283,9 +7307,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_8)
+Gathered load_ao(int2 px_7)
 {
-    float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -7298,23 +7322,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_9)
+AoTap load_ao_tap(int2 px_8)
 {
-    float4 texel_4 = _AOTex.Load(int3(px_9, int(0)));
+    float4 texel_4 = _AOTex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_10)
+float view_z_at(int2 px_9)
 {
-    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_11)
+float texel_view_z(int2 px_10)
 {
-    const float _e1 = view_z_at(px_11);
+    const float _e1 = view_z_at(px_10);
     return _e1;
 }
 
@@ -7338,7 +7362,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_12)
+float3 bounced(float visibility_1, int2 px_11)
 {
     return (visibility_1).xxx;
 }
@@ -7433,15 +7457,15 @@ AoTap image_tap(int2 t_2, int2 size_11)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_13)
+float2 row_sum(int2 px_12)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
-    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_14, int dy, int2 size_12)
+float2 column_tap(int2 px_13, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
@@ -7680,6 +7704,12 @@ struct ViewRay {
     int _end_pad_0;
 };
 
+struct SliceNoise {
+    float2 rotation;
+    float jitter;
+    int _end_pad_0;
+};
+
 struct SliceSetup {
     float2 centre;
     int2 size;
@@ -7696,9 +7726,7 @@ struct SliceSetup {
     float falloff_add;
     float radius_px;
     float min_s;
-    float2 rot;
-    float jitter;
-    int _end_pad_0;
+    SliceNoise noise_;
 };
 
 struct SliceSums {
@@ -7960,7 +7988,7 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.rot.x * base_1.x) - (g.rot.y * base_1.y)), ((g.rot.y * base_1.x) + (g.rot.x * base_1.y)));
+    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
     float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
     float3 direction_vec = float3(dir, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
@@ -8000,9 +8028,9 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
 
 float step_distance(SliceSetup g_1, uint slice_1, uint step_)
 {
-    float step_noise = frac((g_1.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
-    float _e18 = params.sample_distribution_power;
-    return (pow(((float(step_) + step_noise) / 2.0), _e18) + g_1.min_s);
+    float step_noise = frac((g_1.noise_.jitter + (float((slice_1 + (step_ * STEPS))) * 0.618034)));
+    float _e19 = params.sample_distribution_power;
+    return (pow(((float(step_) + step_noise) / 2.0), _e19) + g_1.min_s);
 }
 
 bool sample_is_finite(float2 pixel)
@@ -8442,17 +8470,19 @@ float4 normal_texel(int2 px_3)
     return _e3;
 }
 
-float2 noise_rotation(int2 px_4)
+SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
+    SliceNoise ret = (SliceNoise)0;
+    ret.rotation = arg0;
+    ret.jitter = arg1;
+    return ret;
+}
+
+SliceNoise slice_noise(int2 px_4)
 {
     uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
     const float2 _e12 = noise_rotation_at(index_1);
-    return _e12;
-}
-
-float noise_jitter(int2 px_5)
-{
-    uint index_2 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
-    return frac((0.5 + (float(index_2) * 0.618034)));
+    const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
+    return slicenoise;
 }
 
 float final_visibility(float v)
@@ -8462,7 +8492,7 @@ float final_visibility(float v)
     return max(0.03, shaped);
 }
 
-SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, float2 arg12, float arg13) {
+SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3, float3 arg4, ViewRay arg5, ViewRay arg6, ViewRay arg7, float arg8, float arg9, float arg10, float arg11, SliceNoise arg12) {
     SliceSetup ret = (SliceSetup)0;
     ret.centre = arg0;
     ret.size = arg1;
@@ -8476,15 +8506,14 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     ret.falloff_add = arg9;
     ret.radius_px = arg10;
     ret.min_s = arg11;
-    ret.rot = arg12;
-    ret.jitter = arg13;
+    ret.noise_ = arg12;
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_9);
-    float2 centre = (float2(px_6) + (0.5).xx);
+    float2 centre = (float2(px_5) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -8503,9 +8532,8 @@ SliceSetup slice_setup(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const float2 _e78 = noise_rotation(px_6);
-    const float _e79 = noise_jitter(px_6);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78, _e79);
+    const SliceNoise _e78 = slice_noise(px_5);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -8522,9 +8550,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_6, int2 size_10, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -8552,9 +8580,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_8)
+Gathered load_ao(int2 px_7)
 {
-    float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -8567,23 +8595,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_9)
+AoTap load_ao_tap(int2 px_8)
 {
-    float4 texel_4 = _AOTex.Load(int3(px_9, int(0)));
+    float4 texel_4 = _AOTex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_10)
+float view_z_at(int2 px_9)
 {
-    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_11)
+float texel_view_z(int2 px_10)
 {
-    const float _e1 = view_z_at(px_11);
+    const float _e1 = view_z_at(px_10);
     return _e1;
 }
 
@@ -8607,7 +8635,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_12)
+float3 bounced(float visibility_1, int2 px_11)
 {
     return (visibility_1).xxx;
 }
@@ -8702,15 +8730,15 @@ AoTap image_tap(int2 t_2, int2 size_11)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_13)
+float2 row_sum(int2 px_12)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
-    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
+    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_14, int dy, int2 size_12)
+float2 column_tap(int2 px_13, int dy, int2 size_12)
 {
-    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_12);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
