@@ -21,7 +21,7 @@ fn run(args: &[&str]) {
     assert!(out.status.success(), "{}", common::describe(args, &out));
 }
 
-/// The matrix sample the WGSL tests run (matrix::sampled(), 320 variants, and outputs()) is
+/// The matrix sample the WGSL tests run (matrix::sampled(), 330 variants, and outputs()) is
 /// too slow through a second host within the suite's budget on 2 cores; this takes, in order,
 /// for each method and each of full and reduced (half or quarter, as sampled() alternates them)
 /// resolution x precision one variant of sampled(), its blur cycling with both (so each blur

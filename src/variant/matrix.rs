@@ -92,9 +92,11 @@ pub fn cycled_noise(ao: &Ao) -> Noise {
 
 /// The part of the matrix that runs where each variant costs a driver compile (the render,
 /// hard-case and validator tests): every combination of the stage choices but the noise at full
-/// resolution in f32 (the noise cycled: [`cycled_noise`]), plus each of the three other resolution x precision pairs (Half and Quarter sharing
-/// the reduced rows) with every method and every blur, with noise, bleed and luminance cycled
-/// over those so that each of their values meets each resolution x precision pair too. The
+/// resolution in f32 (the noise cycled: [`cycled_noise`]), plus each of the three other
+/// resolution x precision pairs (Half and Quarter sharing the reduced rows) with every method
+/// and every blur, with noise, bleed and luminance cycled over those so that each of their
+/// values meets each resolution x precision pair too, plus the presets' path (HilbertR2 with
+/// EdgeAware3x3, no bleed) and the plane prefilter with both slice methods at every pair. The
 /// full product (3168 variants) is composed and
 /// emitted by `ssaogen matrix`; driving lavapipe's compiler through all of it would take the
 /// test suite past its time budget.
