@@ -189,3 +189,9 @@ fn add_gathered(a: Gathered, b: Gathered) -> Gathered {
 fn scale_gathered(a: Gathered, s: f32) -> Gathered {
     return Gathered(a.occlusion * aofloat(s), a.bleed * s, a.bent * s);
 }
+
+// The view-space z of texel px at depth `depth` in an image of `size` texels, 0 for sky (every
+// visible point has z < 0): how the AO texels and the reduced normal texture's w store it.
+fn view_z_or_sky(px: vec2<i32>, depth: f32, size: vec2<f32>) -> f32 {
+    return select(view_position(vec2<f32>(px) + 0.5, depth, size).z, 0.0, is_sky(depth));
+}

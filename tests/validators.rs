@@ -396,8 +396,8 @@ fn matrix_has_every_combination_once_and_each_reads_back_from_ron() {
 /// matrix::sampled stands in for the full matrix where a variant costs a driver compile: it
 /// must hold every stage combination at full resolution in f32 but the noise, which it cycles
 /// (matrix::cycled_noise) so that every method meets every noise with every blur, run the
-/// presets' path (HilbertR2 with EdgeAware3x3, no bleed) at every resolution x precision pair, and give every value of every
-/// other choice at least once at each other resolution x precision pair. The plane prefilter,
+/// presets' path (HilbertR2 with EdgeAware3x3, no bleed) at every resolution x precision pair,
+/// and give every value of every other choice at least once at each other resolution x precision pair. The plane prefilter,
 /// which the full matrix leaves out, must run with the horizon and the bitmask method at every
 /// resolution x precision pair, each such variant a cell of the full matrix but for it.
 #[test]
@@ -410,13 +410,6 @@ fn sampled_matrix_covers_every_choice_at_every_resolution_and_precision() {
     let base = |v: &ssaogen::variant::Variant| v.resolution() == Resolution::Full && v.precision() == Precision::F32;
     let mut problems = Vec::new();
     let ao = |v: &ssaogen::variant::Variant| v.ao.expect("every matrix variant has AO");
-    for a in
-        accepted.iter().filter(|a| base(&a.variant) && ao(&a.variant).noise == matrix::cycled_noise(&ao(&a.variant)))
-    {
-        if !names.contains(a.name.as_str()) {
-            problems.push(format!("{} (full resolution, f32) is missing", a.name));
-        }
-    }
     // Every method x blur x bleed x luminance at full resolution in f32, counted independently of
     // cycled_noise.
     let full_cells: HashSet<String> = sampled

@@ -625,18 +625,25 @@ bool is_sky(float depth_1)
     return !((depth_1 > 0.0));
 }
 
+float view_z_or_sky(int2 px_2, float depth_2, float2 size_9)
+{
+    const float3 _e7 = view_position((float2(px_2) + (0.5).xx), depth_2, size_9);
+    const bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(float3 q_1)
 {
     const float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2)
+bool depth_in_view(float depth_3)
 {
     bool local_10 = (bool)0;
 
-    if ((depth_2 > 0.0)) {
-        local_10 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_10 = (depth_3 <= 1.0);
     } else {
         local_10 = false;
     }
@@ -667,20 +674,20 @@ float3 decode_normal(float4 texel_2)
     return _e3;
 }
 
-float3 load_normal(int2 px_2)
+float3 load_normal(int2 px_3)
 {
-    float4 _e3 = normal_tex.Load(int3(px_2, int(0)));
+    float4 _e3 = normal_tex.Load(int3(px_3, int(0)));
     const float3 _e4 = decode_normal(_e3);
     return _e4;
 }
 
-float4 normal_texel(int2 px_3)
+float4 normal_texel(int2 px_4)
 {
-    float4 _e3 = normal_tex.Load(int3(px_3, int(0)));
+    float4 _e3 = normal_tex.Load(int3(px_4, int(0)));
     return _e3;
 }
 
-uint hilbert_index(int2 px_4)
+uint hilbert_index(int2 px_5)
 {
     uint x = (uint)0;
     uint y = (uint)0;
@@ -688,8 +695,8 @@ uint hilbert_index(int2 px_4)
     uint level = 32u;
     bool local_11 = (bool)0;
 
-    x = uint((px_4.x & int(63)));
-    y = uint((px_4.y & int(63)));
+    x = uint((px_5.x & int(63)));
+    y = uint((px_5.y & int(63)));
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
@@ -737,9 +744,9 @@ uint hilbert_index(int2 px_4)
     return _e66;
 }
 
-float2 hilbert_r2_(int2 px_5)
+float2 hilbert_r2_(int2 px_6)
 {
-    const uint _e3 = hilbert_index(px_5);
+    const uint _e3 = hilbert_index(px_6);
     return frac(((0.5).xx + (float(_e3) * float2(0.7548777, 0.5698403))));
 }
 
@@ -756,9 +763,9 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_6)
+SliceNoise slice_noise(int2 px_7)
 {
-    const float2 _e1 = hilbert_r2_(px_6);
+    const float2 _e1 = hilbert_r2_(px_7);
     const float2 _e3 = rotation_by(_e1.x);
     const SliceNoise slicenoise = ConstructSliceNoise(_e3, _e1.y);
     return slicenoise;
@@ -789,10 +796,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_7, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_8, int2 size_10, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_9);
-    float2 centre = (float2(px_7) + (0.5).xx);
+    float2 sizef = float2(size_10);
+    float2 centre = (float2(px_8) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -811,8 +818,8 @@ SliceSetup slice_setup(int2 px_7, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_7);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    const SliceNoise _e78 = slice_noise(px_8);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -829,9 +836,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_8, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_9, int2 size_11, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_8, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_9, size_11, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -859,17 +866,17 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_9)
+Gathered load_ao(int2 px_10)
 {
-    float4 _e3 = ao_tex.Load(int3(px_9, int(0)));
+    float4 _e3 = ao_tex.Load(int3(px_10, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
 }
 
-float view_z_at(int2 px_10)
+float view_z_at(int2 px_11)
 {
-    float4 _e3 = ao_tex.Load(int3(px_10, int(0)));
+    float4 _e3 = ao_tex.Load(int3(px_11, int(0)));
     return _e3.y;
 }
 
@@ -893,7 +900,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -1005,17 +1012,17 @@ float4 depth_edges(float c, float l, float r, float t_2, float b_3)
     return ((c == 0.0) ? (0.0).xxxx : (sky ? (0.0).xxxx : edges_1));
 }
 
-float z_at(int2 px_12, int2 offset, int2 size_11)
+float z_at(int2 px_13, int2 offset, int2 size_12)
 {
-    const float _e10 = view_z_at(clamp(asint(asuint(px_12) + asuint(offset)), (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const float _e10 = view_z_at(clamp(asint(asuint(px_13) + asuint(offset)), (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     return _e10;
 }
 
-float tap_weight(int2 px_13, int2 offset_1, int2 size_12, float z, float w)
+float tap_weight(int2 px_14, int2 offset_1, int2 size_13, float z, float w)
 {
     bool local_17 = (bool)0;
 
-    const bool _e6 = in_image(asint(asuint(px_13) + asuint(offset_1)), size_12);
+    const bool _e6 = in_image(asint(asuint(px_14) + asuint(offset_1)), size_13);
     if (_e6) {
         local_17 = (z != 0.0);
     } else {
@@ -1076,10 +1083,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_13 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_13);
+    float2 size_14 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_14);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_13, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_14, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -1103,11 +1110,10 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     float4 _e7 = reduced_depth_tex.Load(int3(_e1, int(0)));
     float hd = _e7.x;
     float2 reduced_size_1 = float2(NagaDimensions2D(reduced_depth_tex));
-    const float3 _e17 = view_position((float2(_e1) + (0.5).xx), hd, reduced_size_1);
-    const bool _e19 = is_sky(hd);
-    texel.w = (_e19 ? 0.0 : _e17.z);
-    float4 _e22 = texel;
-    return _e22;
+    const float _e13 = view_z_or_sky(_e1, hd, reduced_size_1);
+    texel.w = _e13;
+    float4 _e14 = texel;
+    return _e14;
 }
 
 float4 prefilter_planes(FragmentInput_prefilter_planes fragmentinput_prefilter_planes) : SV_Target0

@@ -400,15 +400,21 @@ Gathered scale_gathered(Gathered a_3, float s_2) {
     return Gathered((a_3.occlusion * s_2), (a_3.bleed * s_2), (a_3.bent * s_2));
 }
 
+float view_z_or_sky(ivec2 px_3, float depth_2, vec2 size_9) {
+    vec3 _e7 = view_position((vec2(px_3) + vec2(0.5)), depth_2, size_9);
+    bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(vec3 q_1) {
     float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2) {
+bool depth_in_view(float depth_3) {
     bool local_4 = false;
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -420,19 +426,19 @@ bool nearer(float a_4, float b_3) {
     return (a_4 > b_3);
 }
 
-vec4 normal_texel(ivec2 px_3) {
-    vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_3, 0);
+vec4 normal_texel(ivec2 px_4) {
+    vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_4, 0);
     return _e3;
 }
 
-uint hilbert_index(ivec2 px_4) {
+uint hilbert_index(ivec2 px_5) {
     uint x = 0u;
     uint y = 0u;
     uint index_1 = 0u;
     uint level = 32u;
     bool local_5 = false;
-    x = uint((px_4.x & 63));
-    y = uint((px_4.y & 63));
+    x = uint((px_5.x & 63));
+    y = uint((px_5.y & 63));
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
@@ -477,8 +483,8 @@ uint hilbert_index(ivec2 px_4) {
     return _e66;
 }
 
-vec2 hilbert_r2_(ivec2 px_5) {
-    uint _e3 = hilbert_index(px_5);
+vec2 hilbert_r2_(ivec2 px_6) {
+    uint _e3 = hilbert_index(px_6);
     return fract((vec2(0.5) + (float(_e3) * vec2(0.7548777, 0.5698403))));
 }
 
@@ -487,8 +493,8 @@ vec2 rotation_by(float fraction) {
     return vec2(cos(angle), sin(angle));
 }
 
-SliceNoise slice_noise(ivec2 px_6) {
-    vec2 _e1 = hilbert_r2_(px_6);
+SliceNoise slice_noise(ivec2 px_7) {
+    vec2 _e1 = hilbert_r2_(px_7);
     vec2 _e3 = rotation_by(_e1.x);
     return SliceNoise(_e3, _e1.y);
 }
@@ -499,9 +505,9 @@ float final_visibility(float v) {
     return max(0.03, shaped);
 }
 
-SliceSetup slice_setup(ivec2 px_7, ivec2 size_9, vec3 p_6, vec3 n_6) {
-    vec2 sizef = vec2(size_9);
-    vec2 centre = (vec2(px_7) + vec2(0.5));
+SliceSetup slice_setup(ivec2 px_8, ivec2 size_10, vec3 p_6, vec3 n_6) {
+    vec2 sizef = vec2(size_10);
+    vec2 centre = (vec2(px_8) + vec2(0.5));
     vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ViewRay(_e10, _e12);
@@ -520,8 +526,8 @@ SliceSetup slice_setup(ivec2 px_7, ivec2 size_9, vec3 p_6, vec3 n_6) {
     float falloff_from = (effect_radius * (1.0 - _e61));
     float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    SliceNoise _e78 = slice_noise(px_7);
-    return SliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    SliceNoise _e78 = slice_noise(px_8);
+    return SliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -535,8 +541,8 @@ bool slices_reach(SliceSetup g_7) {
     return _e10;
 }
 
-Gathered gather(ivec2 px_8, ivec2 size_10, vec3 p_7, vec3 n_7) {
-    SliceSetup _e4 = slice_setup(px_8, size_10, p_7, n_7);
+Gathered gather(ivec2 px_9, ivec2 size_11, vec3 p_7, vec3 n_7) {
+    SliceSetup _e4 = slice_setup(px_9, size_11, p_7, n_7);
     bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         return Gathered(0.0, vec3(0.0), n_7);
@@ -562,7 +568,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_11) {
+vec3 bounced(float visibility_1, ivec2 px_12) {
     return vec3(visibility_1);
 }
 
@@ -654,9 +660,9 @@ vec4 depth_edges(float c, float l, float r, float t_2, float b_4) {
     return ((c == 0.0) ? vec4(0.0) : mix(edges_1, vec4(0.0), sky));
 }
 
-float tap_weight(ivec2 px_13, ivec2 offset_1, ivec2 size_12, float z, float w) {
+float tap_weight(ivec2 px_14, ivec2 offset_1, ivec2 size_13, float z, float w) {
     bool local_11 = false;
-    bool _e6 = in_image((px_13 + offset_1), size_12);
+    bool _e6 = in_image((px_14 + offset_1), size_13);
     if (_e6) {
         local_11 = (z != 0.0);
     } else {

@@ -264,10 +264,10 @@ Gathered scale_gathered(Gathered a_3, float s_2) {
     return Gathered((a_3.occlusion * s_2), (a_3.bleed * s_2), (a_3.bent * s_2));
 }
 
-bool depth_in_view(float depth_2) {
+bool depth_in_view(float depth_3) {
     bool local_4 = false;
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -279,14 +279,14 @@ bool nearer(float a_4, float b_3) {
     return (a_4 > b_3);
 }
 
-uint hilbert_index(ivec2 px_4) {
+uint hilbert_index(ivec2 px_5) {
     uint x = 0u;
     uint y = 0u;
     uint index_1 = 0u;
     uint level = 32u;
     bool local_5 = false;
-    x = uint((px_4.x & 63));
-    y = uint((px_4.y & 63));
+    x = uint((px_5.x & 63));
+    y = uint((px_5.y & 63));
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
@@ -331,8 +331,8 @@ uint hilbert_index(ivec2 px_4) {
     return _e66;
 }
 
-vec2 hilbert_r2_(ivec2 px_5) {
-    uint _e3 = hilbert_index(px_5);
+vec2 hilbert_r2_(ivec2 px_6) {
+    uint _e3 = hilbert_index(px_6);
     return fract((vec2(0.5) + (float(_e3) * vec2(0.7548777, 0.5698403))));
 }
 
@@ -341,8 +341,8 @@ vec2 rotation_by(float fraction) {
     return vec2(cos(angle), sin(angle));
 }
 
-SliceNoise slice_noise(ivec2 px_6) {
-    vec2 _e1 = hilbert_r2_(px_6);
+SliceNoise slice_noise(ivec2 px_7) {
+    vec2 _e1 = hilbert_r2_(px_7);
     vec2 _e3 = rotation_by(_e1.x);
     return SliceNoise(_e3, _e1.y);
 }
@@ -370,14 +370,14 @@ Gathered occlusion_of(vec4 texel_3) {
     return Gathered(texel_3.x, vec3(0.0), vec3(0.0));
 }
 
-Gathered load_ao(ivec2 px_9) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_9, 0);
+Gathered load_ao(ivec2 px_10) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_10, 0);
     Gathered _e4 = occlusion_of(_e3);
     return _e4;
 }
 
-float view_z_at(ivec2 px_10) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_10, 0);
+float view_z_at(ivec2 px_11) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_11, 0);
     return _e3.y;
 }
 
@@ -391,7 +391,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_11) {
+vec3 bounced(float visibility_1, ivec2 px_12) {
     return vec3(visibility_1);
 }
 
@@ -426,14 +426,14 @@ vec4 depth_edges(float c, float l, float r, float t_2, float b_4) {
     return ((c == 0.0) ? vec4(0.0) : mix(edges_1, vec4(0.0), sky));
 }
 
-float z_at(ivec2 px_12, ivec2 offset, ivec2 size_11) {
-    float _e10 = view_z_at(min(max((px_12 + offset), ivec2(0)), (size_11 - ivec2(1))));
+float z_at(ivec2 px_13, ivec2 offset, ivec2 size_12) {
+    float _e10 = view_z_at(min(max((px_13 + offset), ivec2(0)), (size_12 - ivec2(1))));
     return _e10;
 }
 
-float tap_weight(ivec2 px_13, ivec2 offset_1, ivec2 size_12, float z, float w) {
+float tap_weight(ivec2 px_14, ivec2 offset_1, ivec2 size_13, float z, float w) {
     bool local_11 = false;
-    bool _e6 = in_image((px_13 + offset_1), size_12);
+    bool _e6 = in_image((px_14 + offset_1), size_13);
     if (_e6) {
         local_11 = (z != 0.0);
     } else {

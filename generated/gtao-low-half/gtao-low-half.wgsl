@@ -423,16 +423,22 @@ fn scale_gathered(a_3: Gathered, s_2: f32) -> Gathered {
     return Gathered((a_3.occlusion * s_2), (a_3.bleed * s_2), (a_3.bent * s_2));
 }
 
+fn view_z_or_sky(px_3: vec2<i32>, depth_2: f32, size_9: vec2<f32>) -> f32 {
+    let _e7 = view_position((vec2<f32>(px_3) + vec2(0.5f)), depth_2, size_9);
+    let _e9 = is_sky(depth_2);
+    return select(_e7.z, 0f, _e9);
+}
+
 fn depth_of_point(q_1: vec3<f32>) -> f32 {
     let _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-fn depth_in_view(depth_2: f32) -> bool {
+fn depth_in_view(depth_3: f32) -> bool {
     var local_4: bool;
 
-    if (depth_2 > 0f) {
-        local_4 = (depth_2 <= 1f);
+    if (depth_3 > 0f) {
+        local_4 = (depth_3 <= 1f);
     } else {
         local_4 = false;
     }
@@ -444,20 +450,20 @@ fn nearer(a_4: f32, b_3: f32) -> bool {
     return (a_4 > b_3);
 }
 
-fn normal_texel(px_3: vec2<i32>) -> vec4<f32> {
-    let _e3 = textureLoad(normal_tex, px_3, 0i);
+fn normal_texel(px_4: vec2<i32>) -> vec4<f32> {
+    let _e3 = textureLoad(normal_tex, px_4, 0i);
     return _e3;
 }
 
-fn hilbert_index(px_4: vec2<i32>) -> u32 {
+fn hilbert_index(px_5: vec2<i32>) -> u32 {
     var x: u32;
     var y: u32;
     var index_1: u32 = 0u;
     var level: u32 = 32u;
     var local_5: bool;
 
-    x = u32((px_4.x & 63i));
-    y = u32((px_4.y & 63i));
+    x = u32((px_5.x & 63i));
+    y = u32((px_5.y & 63i));
     loop {
         let _e15 = level;
         if (_e15 > 0u) {
@@ -500,8 +506,8 @@ fn hilbert_index(px_4: vec2<i32>) -> u32 {
     return _e66;
 }
 
-fn hilbert_r2_(px_5: vec2<i32>) -> vec2<f32> {
-    let _e3 = hilbert_index(px_5);
+fn hilbert_r2_(px_6: vec2<i32>) -> vec2<f32> {
+    let _e3 = hilbert_index(px_6);
     return fract((vec2(0.5f) + (f32(_e3) * vec2<f32>(0.7548777f, 0.5698403f))));
 }
 
@@ -510,8 +516,8 @@ fn rotation_by(fraction: f32) -> vec2<f32> {
     return vec2<f32>(cos(angle), sin(angle));
 }
 
-fn slice_noise(px_6: vec2<i32>) -> SliceNoise {
-    let _e1 = hilbert_r2_(px_6);
+fn slice_noise(px_7: vec2<i32>) -> SliceNoise {
+    let _e1 = hilbert_r2_(px_7);
     let _e3 = rotation_by(_e1.x);
     return SliceNoise(_e3, _e1.y);
 }
@@ -522,9 +528,9 @@ fn final_visibility(v: f32) -> f32 {
     return max(0.03f, shaped);
 }
 
-fn slice_setup(px_7: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> SliceSetup {
-    let sizef = vec2<f32>(size_9);
-    let centre = (vec2<f32>(px_7) + vec2(0.5f));
+fn slice_setup(px_8: vec2<i32>, size_10: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> SliceSetup {
+    let sizef = vec2<f32>(size_10);
+    let centre = (vec2<f32>(px_8) + vec2(0.5f));
     let _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     let _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     let ray0_ = ViewRay(_e10, _e12);
@@ -543,8 +549,8 @@ fn slice_setup(px_7: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32
     let falloff_from = (effect_radius * (1f - _e61));
     let _e65 = pixels_per_unit(p_6, sizef);
     let radius_px = (effect_radius * _e65);
-    let _e78 = slice_noise(px_7);
-    return SliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    let _e78 = slice_noise(px_8);
+    return SliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
 }
 
 fn slices_reach(g_7: SliceSetup) -> bool {
@@ -559,8 +565,8 @@ fn slices_reach(g_7: SliceSetup) -> bool {
     return _e10;
 }
 
-fn gather(px_8: vec2<i32>, size_10: vec2<i32>, p_7: vec3<f32>, n_7: vec3<f32>) -> Gathered {
-    let _e4 = slice_setup(px_8, size_10, p_7, n_7);
+fn gather(px_9: vec2<i32>, size_11: vec2<i32>, p_7: vec3<f32>, n_7: vec3<f32>) -> Gathered {
+    let _e4 = slice_setup(px_9, size_11, p_7, n_7);
     let _e5 = slices_reach(_e4);
     if !(_e5) {
         return Gathered(0f, vec3(0f), n_7);
@@ -582,14 +588,14 @@ fn occlusion_of(texel_3: vec4<f32>) -> Gathered {
     return Gathered(texel_3.x, vec3(0f), vec3(0f));
 }
 
-fn load_ao(px_9: vec2<i32>) -> Gathered {
-    let _e3 = textureLoad(ao_tex, px_9, 0i);
+fn load_ao(px_10: vec2<i32>) -> Gathered {
+    let _e3 = textureLoad(ao_tex, px_10, 0i);
     let _e4 = occlusion_of(_e3);
     return _e4;
 }
 
-fn view_z_at(px_10: vec2<i32>) -> f32 {
-    let _e3 = textureLoad(ao_tex, px_10, 0i);
+fn view_z_at(px_11: vec2<i32>) -> f32 {
+    let _e3 = textureLoad(ao_tex, px_11, 0i);
     return _e3.y;
 }
 
@@ -603,7 +609,7 @@ fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     return visibility;
 }
 
-fn bounced(visibility_1: f32, px_11: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_12: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
@@ -701,15 +707,15 @@ fn depth_edges(c: f32, l: f32, r: f32, t_2: f32, b_4: f32) -> vec4<f32> {
     return select(select(edges_1, vec4(0f), sky), vec4(0f), (c == 0f));
 }
 
-fn z_at(px_12: vec2<i32>, offset: vec2<i32>, size_11: vec2<i32>) -> f32 {
-    let _e10 = view_z_at(clamp((px_12 + offset), vec2(0i), (size_11 - vec2(1i))));
+fn z_at(px_13: vec2<i32>, offset: vec2<i32>, size_12: vec2<i32>) -> f32 {
+    let _e10 = view_z_at(clamp((px_13 + offset), vec2(0i), (size_12 - vec2(1i))));
     return _e10;
 }
 
-fn tap_weight(px_13: vec2<i32>, offset_1: vec2<i32>, size_12: vec2<i32>, z: f32, w: f32) -> f32 {
+fn tap_weight(px_14: vec2<i32>, offset_1: vec2<i32>, size_13: vec2<i32>, z: f32, w: f32) -> f32 {
     var local_11: bool;
 
-    let _e6 = in_image((px_13 + offset_1), size_12);
+    let _e6 = in_image((px_14 + offset_1), size_13);
     if _e6 {
         local_11 = (z != 0f);
     } else {
@@ -756,10 +762,10 @@ fn downsample_depth(@builtin(position) frag_coord: vec4<f32>) -> @location(0) ve
         return vec2<f32>(SKY_DEPTH, f32(_e2));
     }
     let _e9 = gbuffer_size();
-    let size_13 = vec2<f32>(_e9);
-    let _e15 = view_position((vec2<f32>(_e3) + vec2(0.5f)), _e4, size_13);
+    let size_14 = vec2<f32>(_e9);
+    let _e15 = view_position((vec2<f32>(_e3) + vec2(0.5f)), _e4, size_14);
     let _e22 = load_normal(_e3);
-    let _e23 = tangent_plane_point(vec2<f32>(((DOWNSAMPLE * _e1) + vec2(1i))), size_13, _e15, _e22);
+    let _e23 = tangent_plane_point(vec2<f32>(((DOWNSAMPLE * _e1) + vec2(1i))), size_14, _e15, _e22);
     let _e24 = depth_of_point(_e23);
     let _e25 = depth_in_view(_e24);
     if _e25 {
@@ -783,11 +789,10 @@ fn downsample_normal(@builtin(position) frag_coord_1: vec4<f32>) -> @location(0)
     let hd = _e7.x;
     let _e10 = textureDimensions(reduced_depth_tex);
     let reduced_size_1 = vec2<f32>(_e10);
-    let _e17 = view_position((vec2<f32>(_e1) + vec2(0.5f)), hd, reduced_size_1);
-    let _e19 = is_sky(hd);
-    texel.w = select(_e17.z, 0f, _e19);
-    let _e22 = texel;
-    return _e22;
+    let _e13 = view_z_or_sky(_e1, hd, reduced_size_1);
+    texel.w = _e13;
+    let _e14 = texel;
+    return _e14;
 }
 
 @fragment 

@@ -452,15 +452,21 @@ Gathered scale_gathered(Gathered a_3, float s_2) {
     return Gathered((a_3.occlusion * s_2), (a_3.bleed * s_2), (a_3.bent * s_2));
 }
 
+float view_z_or_sky(ivec2 px_3, float depth_2, vec2 size_9) {
+    vec3 _e7 = view_position((vec2(px_3) + vec2(0.5)), depth_2, size_9);
+    bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(vec3 q_1) {
     float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2) {
+bool depth_in_view(float depth_3) {
     bool local_4 = false;
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -472,13 +478,13 @@ bool nearer(float a_4, float b_3) {
     return (a_4 > b_3);
 }
 
-vec4 normal_texel(ivec2 px_3) {
-    vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_3, 0);
+vec4 normal_texel(ivec2 px_4) {
+    vec4 _e3 = texelFetch(_group_0_binding_2_fs, px_4, 0);
     return _e3;
 }
 
-SliceNoise slice_noise(ivec2 px_4) {
-    uint index_1 = ((uint((px_4.y & 3)) * 4u) + uint((px_4.x & 3)));
+SliceNoise slice_noise(ivec2 px_5) {
+    uint index_1 = ((uint((px_5.y & 3)) * 4u) + uint((px_5.x & 3)));
     vec2 _e12 = noise_rotation_at(index_1);
     return SliceNoise(_e12, fract((0.5 + (float(index_1) * 0.618034))));
 }
@@ -489,9 +495,9 @@ float final_visibility(float v) {
     return max(0.03, shaped);
 }
 
-SliceSetup slice_setup(ivec2 px_5, ivec2 size_9, vec3 p_6, vec3 n_6) {
-    vec2 sizef = vec2(size_9);
-    vec2 centre = (vec2(px_5) + vec2(0.5));
+SliceSetup slice_setup(ivec2 px_6, ivec2 size_10, vec3 p_6, vec3 n_6) {
+    vec2 sizef = vec2(size_10);
+    vec2 centre = (vec2(px_6) + vec2(0.5));
     vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ViewRay(_e10, _e12);
@@ -510,8 +516,8 @@ SliceSetup slice_setup(ivec2 px_5, ivec2 size_9, vec3 p_6, vec3 n_6) {
     float falloff_from = (effect_radius * (1.0 - _e61));
     float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    SliceNoise _e78 = slice_noise(px_5);
-    return SliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    SliceNoise _e78 = slice_noise(px_6);
+    return SliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -525,8 +531,8 @@ bool slices_reach(SliceSetup g_7) {
     return _e10;
 }
 
-Gathered gather(ivec2 px_6, ivec2 size_10, vec3 p_7, vec3 n_7) {
-    SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
+Gathered gather(ivec2 px_7, ivec2 size_11, vec3 p_7, vec3 n_7) {
+    SliceSetup _e4 = slice_setup(px_7, size_11, p_7, n_7);
     bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         return Gathered(0.0, vec3(0.0), n_7);
@@ -552,7 +558,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_11) {
+vec3 bounced(float visibility_1, ivec2 px_12) {
     return vec3(visibility_1);
 }
 

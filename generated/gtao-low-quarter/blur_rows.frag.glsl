@@ -316,10 +316,10 @@ Gathered scale_gathered(Gathered a_3, float s_2) {
     return Gathered((a_3.occlusion * s_2), (a_3.bleed * s_2), (a_3.bent * s_2));
 }
 
-bool depth_in_view(float depth_2) {
+bool depth_in_view(float depth_3) {
     bool local_4 = false;
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -331,8 +331,8 @@ bool nearer(float a_4, float b_3) {
     return (a_4 > b_3);
 }
 
-SliceNoise slice_noise(ivec2 px_4) {
-    uint index_1 = ((uint((px_4.y & 3)) * 4u) + uint((px_4.x & 3)));
+SliceNoise slice_noise(ivec2 px_5) {
+    uint index_1 = ((uint((px_5.y & 3)) * 4u) + uint((px_5.x & 3)));
     vec2 _e12 = noise_rotation_at(index_1);
     return SliceNoise(_e12, fract((0.5 + (float(index_1) * 0.618034))));
 }
@@ -360,25 +360,25 @@ Gathered occlusion_of(vec4 texel_3) {
     return Gathered(texel_3.x, vec3(0.0), vec3(0.0));
 }
 
-Gathered load_ao(ivec2 px_7) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_7, 0);
+Gathered load_ao(ivec2 px_8) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_8, 0);
     Gathered _e4 = occlusion_of(_e3);
     return _e4;
 }
 
-AoTap load_ao_tap(ivec2 px_8) {
-    vec4 texel_4 = texelFetch(_group_0_binding_4_fs, px_8, 0);
+AoTap load_ao_tap(ivec2 px_9) {
+    vec4 texel_4 = texelFetch(_group_0_binding_4_fs, px_9, 0);
     Gathered _e4 = occlusion_of(texel_4);
     return AoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
 }
 
-float view_z_at(ivec2 px_9) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_9, 0);
+float view_z_at(ivec2 px_10) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_10, 0);
     return _e3.y;
 }
 
-float texel_view_z(ivec2 px_10) {
-    float _e1 = view_z_at(px_10);
+float texel_view_z(ivec2 px_11) {
+    float _e1 = view_z_at(px_11);
     return _e1;
 }
 
@@ -392,7 +392,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_11) {
+vec3 bounced(float visibility_1, ivec2 px_12) {
     return vec3(visibility_1);
 }
 
@@ -402,10 +402,10 @@ ivec2 block_texel(ivec2 h_2, int i_1) {
     return min((middle + ivec2((i_1 & 1), (i_1 >> 1u))), (_e16 - ivec2(1)));
 }
 
-AoTap image_tap(ivec2 t_2, ivec2 size_11) {
-    bool _e2 = in_image(t_2, size_11);
+AoTap image_tap(ivec2 t_2, ivec2 size_12) {
+    bool _e2 = in_image(t_2, size_12);
     float inside = (_e2 ? 1.0 : 0.0);
-    AoTap _e12 = load_ao_tap(min(max(t_2, ivec2(0)), (size_11 - ivec2(1))));
+    AoTap _e12 = load_ao_tap(min(max(t_2, ivec2(0)), (size_12 - ivec2(1))));
     Gathered _e14 = scale_gathered(_e12.ao, inside);
     return AoTap(_e14, (_e12.weight * inside));
 }

@@ -307,10 +307,10 @@ Gathered scale_gathered(Gathered a_3, float s_2) {
     return Gathered((a_3.occlusion * s_2), (a_3.bleed * s_2), (a_3.bent * s_2));
 }
 
-bool depth_in_view(float depth_2) {
+bool depth_in_view(float depth_3) {
     bool local_4 = false;
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -322,8 +322,8 @@ bool nearer(float a_4, float b_3) {
     return (a_4 > b_3);
 }
 
-SliceNoise slice_noise(ivec2 px_4) {
-    uint index_1 = ((uint((px_4.y & 3)) * 4u) + uint((px_4.x & 3)));
+SliceNoise slice_noise(ivec2 px_5) {
+    uint index_1 = ((uint((px_5.y & 3)) * 4u) + uint((px_5.x & 3)));
     vec2 _e12 = noise_rotation_at(index_1);
     return SliceNoise(_e12, fract((0.5 + (float(index_1) * 0.618034))));
 }
@@ -355,7 +355,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_11) {
+vec3 bounced(float visibility_1, ivec2 px_12) {
     return vec3(visibility_1);
 }
 

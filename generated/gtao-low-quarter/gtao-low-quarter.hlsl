@@ -686,18 +686,25 @@ Gathered scale_gathered(Gathered a_3, float s_2)
     return gathered_2;
 }
 
+float view_z_or_sky(int2 px_3, float depth_2, float2 size_9)
+{
+    const float3 _e7 = view_position((float2(px_3) + (0.5).xx), depth_2, size_9);
+    const bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(float3 q_1)
 {
     const float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2)
+bool depth_in_view(float depth_3)
 {
     bool local_4 = (bool)0;
 
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -710,9 +717,9 @@ bool nearer(float a_4, float b_3)
     return (a_4 > b_3);
 }
 
-float4 normal_texel(int2 px_3)
+float4 normal_texel(int2 px_4)
 {
-    float4 _e3 = normal_tex.Load(int3(px_3, int(0)));
+    float4 _e3 = normal_tex.Load(int3(px_4, int(0)));
     return _e3;
 }
 
@@ -723,9 +730,9 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_4)
+SliceNoise slice_noise(int2 px_5)
 {
-    uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
+    uint index_1 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
     const float2 _e12 = noise_rotation_at(index_1);
     const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
     return slicenoise;
@@ -756,10 +763,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_6, int2 size_10, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_9);
-    float2 centre = (float2(px_5) + (0.5).xx);
+    float2 sizef = float2(size_10);
+    float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -778,8 +785,8 @@ SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_5);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    const SliceNoise _e78 = slice_noise(px_6);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -796,9 +803,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_6, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_7, int2 size_11, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_7, size_11, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -826,9 +833,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_7)
+Gathered load_ao(int2 px_8)
 {
-    float4 _e3 = ao_tex.Load(int3(px_7, int(0)));
+    float4 _e3 = ao_tex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -841,23 +848,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_8)
+AoTap load_ao_tap(int2 px_9)
 {
-    float4 texel_4 = ao_tex.Load(int3(px_8, int(0)));
+    float4 texel_4 = ao_tex.Load(int3(px_9, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_9)
+float view_z_at(int2 px_10)
 {
-    float4 _e3 = ao_tex.Load(int3(px_9, int(0)));
+    float4 _e3 = ao_tex.Load(int3(px_10, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_10)
+float texel_view_z(int2 px_11)
 {
-    const float _e1 = view_z_at(px_10);
+    const float _e1 = view_z_at(px_11);
     return _e1;
 }
 
@@ -881,7 +888,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -966,27 +973,27 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
-AoTap image_tap(int2 t_2, int2 size_11)
+AoTap image_tap(int2 t_2, int2 size_12)
 {
-    const bool _e2 = in_image(t_2, size_11);
+    const bool _e2 = in_image(t_2, size_12);
     float inside = (_e2 ? 1.0 : 0.0);
-    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const Gathered _e14 = scale_gathered(_e12.ao, inside);
     const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_12)
+float2 row_sum(int2 px_13)
 {
-    float4 pair = ao_rows_tex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
-    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = ao_rows_tex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
+    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_13, int dy, int2 size_12)
+float2 column_tap(int2 px_14, int dy, int2 size_13)
 {
-    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
-    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
-    const bool _e17 = in_image(t_4, size_12);
+    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_13) - asuint((int(1)).xx))));
+    const bool _e17 = in_image(t_4, size_13);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 
@@ -1041,10 +1048,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_13 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_13);
+    float2 size_14 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_14);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(2)).xx))), size_13, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(2)).xx))), size_14, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -1068,11 +1075,10 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     float4 _e7 = reduced_depth_tex.Load(int3(_e1, int(0)));
     float hd = _e7.x;
     float2 reduced_size_1 = float2(NagaDimensions2D(reduced_depth_tex));
-    const float3 _e17 = view_position((float2(_e1) + (0.5).xx), hd, reduced_size_1);
-    const bool _e19 = is_sky(hd);
-    texel.w = (_e19 ? 0.0 : _e17.z);
-    float4 _e22 = texel;
-    return _e22;
+    const float _e13 = view_z_or_sky(_e1, hd, reduced_size_1);
+    texel.w = _e13;
+    float4 _e14 = texel;
+    return _e14;
 }
 
 float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0

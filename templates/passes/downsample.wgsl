@@ -71,6 +71,6 @@ fn downsample_normal(@builtin(position) frag_coord: vec4<f32>) -> @location(0) v
     var texel = normal_texel(downsample_source(h));
     let hd = textureLoad(reduced_depth_tex, h, 0).r;
     let reduced_size = vec2<f32>(textureDimensions(reduced_depth_tex));
-    texel.w = select(view_position(vec2<f32>(h) + 0.5, hd, reduced_size).z, 0.0, is_sky(hd));
+    texel.w = view_z_or_sky(h, hd, reduced_size);
     return texel;
 }

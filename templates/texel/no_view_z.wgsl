@@ -8,7 +8,5 @@ fn texel_view_z(px: vec2<i32>) -> f32 {
 // A blur that weighs its taps by depth (blur/edge_aware3x3.wgsl) computes each one's z from the
 // depth, 0 for sky as in the texels that store it.
 fn view_z_at(px: vec2<i32>) -> f32 {
-    let depth = load_depth(px);
-    let z = view_position(vec2<f32>(px) + 0.5, depth, vec2<f32>(gbuffer_size())).z;
-    return select(z, 0.0, is_sky(depth));
+    return view_z_or_sky(px, load_depth(px), vec2<f32>(gbuffer_size()));
 }

@@ -737,18 +737,25 @@ Gathered scale_gathered(Gathered a_3, float s_2)
     return gathered_2;
 }
 
+float view_z_or_sky(int2 px_3, float depth_2, float2 size_9)
+{
+    const float3 _e7 = view_position((float2(px_3) + (0.5).xx), depth_2, size_9);
+    const bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(float3 q_1)
 {
     const float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2)
+bool depth_in_view(float depth_3)
 {
     bool local_4 = (bool)0;
 
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -761,13 +768,13 @@ bool nearer(float a_4, float b_3)
     return (a_4 > b_3);
 }
 
-float4 normal_texel(int2 px_3)
+float4 normal_texel(int2 px_4)
 {
-    float4 _e3 = ssaogen_load_normal_tex(int3(px_3, int(0)));
+    float4 _e3 = ssaogen_load_normal_tex(int3(px_4, int(0)));
     return _e3;
 }
 
-uint hilbert_index(int2 px_4)
+uint hilbert_index(int2 px_5)
 {
     uint x = (uint)0;
     uint y = (uint)0;
@@ -775,8 +782,8 @@ uint hilbert_index(int2 px_4)
     uint level = 32u;
     bool local_5 = (bool)0;
 
-    x = uint((px_4.x & int(63)));
-    y = uint((px_4.y & int(63)));
+    x = uint((px_5.x & int(63)));
+    y = uint((px_5.y & int(63)));
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
@@ -824,9 +831,9 @@ uint hilbert_index(int2 px_4)
     return _e66;
 }
 
-float2 hilbert_r2_(int2 px_5)
+float2 hilbert_r2_(int2 px_6)
 {
-    const uint _e3 = hilbert_index(px_5);
+    const uint _e3 = hilbert_index(px_6);
     return frac(((0.5).xx + (float(_e3) * float2(0.7548777, 0.5698403))));
 }
 
@@ -843,9 +850,9 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_6)
+SliceNoise slice_noise(int2 px_7)
 {
-    const float2 _e1 = hilbert_r2_(px_6);
+    const float2 _e1 = hilbert_r2_(px_7);
     const float2 _e3 = rotation_by(_e1.x);
     const SliceNoise slicenoise = ConstructSliceNoise(_e3, _e1.y);
     return slicenoise;
@@ -876,10 +883,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_7, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_8, int2 size_10, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_9);
-    float2 centre = (float2(px_7) + (0.5).xx);
+    float2 sizef = float2(size_10);
+    float2 centre = (float2(px_8) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -898,8 +905,8 @@ SliceSetup slice_setup(int2 px_7, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_7);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    const SliceNoise _e78 = slice_noise(px_8);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -916,9 +923,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_8, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_9, int2 size_11, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_8, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_9, size_11, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -946,17 +953,17 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_9)
+Gathered load_ao(int2 px_10)
 {
-    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
 }
 
-float view_z_at(int2 px_10)
+float view_z_at(int2 px_11)
 {
-    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_11, int(0)));
     return _e3.y;
 }
 
@@ -980,7 +987,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -1092,17 +1099,17 @@ float4 depth_edges(float c, float l, float r, float t_2, float b_4)
     return ((c == 0.0) ? (0.0).xxxx : (sky ? (0.0).xxxx : edges_1));
 }
 
-float z_at(int2 px_12, int2 offset, int2 size_11)
+float z_at(int2 px_13, int2 offset, int2 size_12)
 {
-    const float _e10 = view_z_at(clamp(asint(asuint(px_12) + asuint(offset)), (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const float _e10 = view_z_at(clamp(asint(asuint(px_13) + asuint(offset)), (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     return _e10;
 }
 
-float tap_weight(int2 px_13, int2 offset_1, int2 size_12, float z, float w)
+float tap_weight(int2 px_14, int2 offset_1, int2 size_13, float z, float w)
 {
     bool local_11 = (bool)0;
 
-    const bool _e6 = in_image(asint(asuint(px_13) + asuint(offset_1)), size_12);
+    const bool _e6 = in_image(asint(asuint(px_14) + asuint(offset_1)), size_13);
     if (_e6) {
         local_11 = (z != 0.0);
     } else {
@@ -1163,10 +1170,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_13 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_13);
+    float2 size_14 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_14);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_13, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_14, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -1190,11 +1197,10 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     float4 _e7 = _ReducedDepthTex.Load(int3(_e1, int(0)));
     float hd = _e7.x;
     float2 reduced_size_1 = float2(NagaDimensions2D(_ReducedDepthTex));
-    const float3 _e17 = view_position((float2(_e1) + (0.5).xx), hd, reduced_size_1);
-    const bool _e19 = is_sky(hd);
-    texel.w = (_e19 ? 0.0 : _e17.z);
-    float4 _e22 = texel;
-    return _e22;
+    const float _e13 = view_z_or_sky(_e1, hd, reduced_size_1);
+    texel.w = _e13;
+    float4 _e14 = texel;
+    return _e14;
 }
 
 float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
@@ -2110,18 +2116,25 @@ Gathered scale_gathered(Gathered a_3, float s_2)
     return gathered_2;
 }
 
+float view_z_or_sky(int2 px_3, float depth_2, float2 size_9)
+{
+    const float3 _e7 = view_position((float2(px_3) + (0.5).xx), depth_2, size_9);
+    const bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(float3 q_1)
 {
     const float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2)
+bool depth_in_view(float depth_3)
 {
     bool local_4 = (bool)0;
 
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -2134,13 +2147,13 @@ bool nearer(float a_4, float b_3)
     return (a_4 > b_3);
 }
 
-float4 normal_texel(int2 px_3)
+float4 normal_texel(int2 px_4)
 {
-    float4 _e3 = ssaogen_load_normal_tex(int3(px_3, int(0)));
+    float4 _e3 = ssaogen_load_normal_tex(int3(px_4, int(0)));
     return _e3;
 }
 
-uint hilbert_index(int2 px_4)
+uint hilbert_index(int2 px_5)
 {
     uint x = (uint)0;
     uint y = (uint)0;
@@ -2148,8 +2161,8 @@ uint hilbert_index(int2 px_4)
     uint level = 32u;
     bool local_5 = (bool)0;
 
-    x = uint((px_4.x & int(63)));
-    y = uint((px_4.y & int(63)));
+    x = uint((px_5.x & int(63)));
+    y = uint((px_5.y & int(63)));
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
@@ -2197,9 +2210,9 @@ uint hilbert_index(int2 px_4)
     return _e66;
 }
 
-float2 hilbert_r2_(int2 px_5)
+float2 hilbert_r2_(int2 px_6)
 {
-    const uint _e3 = hilbert_index(px_5);
+    const uint _e3 = hilbert_index(px_6);
     return frac(((0.5).xx + (float(_e3) * float2(0.7548777, 0.5698403))));
 }
 
@@ -2216,9 +2229,9 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_6)
+SliceNoise slice_noise(int2 px_7)
 {
-    const float2 _e1 = hilbert_r2_(px_6);
+    const float2 _e1 = hilbert_r2_(px_7);
     const float2 _e3 = rotation_by(_e1.x);
     const SliceNoise slicenoise = ConstructSliceNoise(_e3, _e1.y);
     return slicenoise;
@@ -2249,10 +2262,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_7, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_8, int2 size_10, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_9);
-    float2 centre = (float2(px_7) + (0.5).xx);
+    float2 sizef = float2(size_10);
+    float2 centre = (float2(px_8) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -2271,8 +2284,8 @@ SliceSetup slice_setup(int2 px_7, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_7);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    const SliceNoise _e78 = slice_noise(px_8);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -2289,9 +2302,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_8, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_9, int2 size_11, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_8, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_9, size_11, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -2319,17 +2332,17 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_9)
+Gathered load_ao(int2 px_10)
 {
-    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
 }
 
-float view_z_at(int2 px_10)
+float view_z_at(int2 px_11)
 {
-    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_11, int(0)));
     return _e3.y;
 }
 
@@ -2353,7 +2366,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -2465,17 +2478,17 @@ float4 depth_edges(float c, float l, float r, float t_2, float b_4)
     return ((c == 0.0) ? (0.0).xxxx : (sky ? (0.0).xxxx : edges_1));
 }
 
-float z_at(int2 px_12, int2 offset, int2 size_11)
+float z_at(int2 px_13, int2 offset, int2 size_12)
 {
-    const float _e10 = view_z_at(clamp(asint(asuint(px_12) + asuint(offset)), (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const float _e10 = view_z_at(clamp(asint(asuint(px_13) + asuint(offset)), (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     return _e10;
 }
 
-float tap_weight(int2 px_13, int2 offset_1, int2 size_12, float z, float w)
+float tap_weight(int2 px_14, int2 offset_1, int2 size_13, float z, float w)
 {
     bool local_11 = (bool)0;
 
-    const bool _e6 = in_image(asint(asuint(px_13) + asuint(offset_1)), size_12);
+    const bool _e6 = in_image(asint(asuint(px_14) + asuint(offset_1)), size_13);
     if (_e6) {
         local_11 = (z != 0.0);
     } else {
@@ -2536,10 +2549,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_13 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_13);
+    float2 size_14 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_14);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_13, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_14, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -2563,11 +2576,10 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     float4 _e7 = _ReducedDepthTex.Load(int3(_e1, int(0)));
     float hd = _e7.x;
     float2 reduced_size_1 = float2(NagaDimensions2D(_ReducedDepthTex));
-    const float3 _e17 = view_position((float2(_e1) + (0.5).xx), hd, reduced_size_1);
-    const bool _e19 = is_sky(hd);
-    texel.w = (_e19 ? 0.0 : _e17.z);
-    float4 _e22 = texel;
-    return _e22;
+    const float _e13 = view_z_or_sky(_e1, hd, reduced_size_1);
+    texel.w = _e13;
+    float4 _e14 = texel;
+    return _e14;
 }
 
 float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
@@ -3484,18 +3496,25 @@ Gathered scale_gathered(Gathered a_3, float s_2)
     return gathered_2;
 }
 
+float view_z_or_sky(int2 px_3, float depth_2, float2 size_9)
+{
+    const float3 _e7 = view_position((float2(px_3) + (0.5).xx), depth_2, size_9);
+    const bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(float3 q_1)
 {
     const float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2)
+bool depth_in_view(float depth_3)
 {
     bool local_4 = (bool)0;
 
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -3508,13 +3527,13 @@ bool nearer(float a_4, float b_3)
     return (a_4 > b_3);
 }
 
-float4 normal_texel(int2 px_3)
+float4 normal_texel(int2 px_4)
 {
-    float4 _e3 = ssaogen_load_normal_tex(int3(px_3, int(0)));
+    float4 _e3 = ssaogen_load_normal_tex(int3(px_4, int(0)));
     return _e3;
 }
 
-uint hilbert_index(int2 px_4)
+uint hilbert_index(int2 px_5)
 {
     uint x = (uint)0;
     uint y = (uint)0;
@@ -3522,8 +3541,8 @@ uint hilbert_index(int2 px_4)
     uint level = 32u;
     bool local_5 = (bool)0;
 
-    x = uint((px_4.x & int(63)));
-    y = uint((px_4.y & int(63)));
+    x = uint((px_5.x & int(63)));
+    y = uint((px_5.y & int(63)));
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
@@ -3571,9 +3590,9 @@ uint hilbert_index(int2 px_4)
     return _e66;
 }
 
-float2 hilbert_r2_(int2 px_5)
+float2 hilbert_r2_(int2 px_6)
 {
-    const uint _e3 = hilbert_index(px_5);
+    const uint _e3 = hilbert_index(px_6);
     return frac(((0.5).xx + (float(_e3) * float2(0.7548777, 0.5698403))));
 }
 
@@ -3590,9 +3609,9 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_6)
+SliceNoise slice_noise(int2 px_7)
 {
-    const float2 _e1 = hilbert_r2_(px_6);
+    const float2 _e1 = hilbert_r2_(px_7);
     const float2 _e3 = rotation_by(_e1.x);
     const SliceNoise slicenoise = ConstructSliceNoise(_e3, _e1.y);
     return slicenoise;
@@ -3623,10 +3642,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_7, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_8, int2 size_10, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_9);
-    float2 centre = (float2(px_7) + (0.5).xx);
+    float2 sizef = float2(size_10);
+    float2 centre = (float2(px_8) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -3645,8 +3664,8 @@ SliceSetup slice_setup(int2 px_7, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_7);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    const SliceNoise _e78 = slice_noise(px_8);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -3663,9 +3682,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_8, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_9, int2 size_11, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_8, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_9, size_11, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -3693,17 +3712,17 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_9)
+Gathered load_ao(int2 px_10)
 {
-    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
 }
 
-float view_z_at(int2 px_10)
+float view_z_at(int2 px_11)
 {
-    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_11, int(0)));
     return _e3.y;
 }
 
@@ -3727,7 +3746,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -3839,17 +3858,17 @@ float4 depth_edges(float c, float l, float r, float t_2, float b_4)
     return ((c == 0.0) ? (0.0).xxxx : (sky ? (0.0).xxxx : edges_1));
 }
 
-float z_at(int2 px_12, int2 offset, int2 size_11)
+float z_at(int2 px_13, int2 offset, int2 size_12)
 {
-    const float _e10 = view_z_at(clamp(asint(asuint(px_12) + asuint(offset)), (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const float _e10 = view_z_at(clamp(asint(asuint(px_13) + asuint(offset)), (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     return _e10;
 }
 
-float tap_weight(int2 px_13, int2 offset_1, int2 size_12, float z, float w)
+float tap_weight(int2 px_14, int2 offset_1, int2 size_13, float z, float w)
 {
     bool local_11 = (bool)0;
 
-    const bool _e6 = in_image(asint(asuint(px_13) + asuint(offset_1)), size_12);
+    const bool _e6 = in_image(asint(asuint(px_14) + asuint(offset_1)), size_13);
     if (_e6) {
         local_11 = (z != 0.0);
     } else {
@@ -3910,10 +3929,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_13 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_13);
+    float2 size_14 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_14);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_13, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_14, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -3937,11 +3956,10 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     float4 _e7 = _ReducedDepthTex.Load(int3(_e1, int(0)));
     float hd = _e7.x;
     float2 reduced_size_1 = float2(NagaDimensions2D(_ReducedDepthTex));
-    const float3 _e17 = view_position((float2(_e1) + (0.5).xx), hd, reduced_size_1);
-    const bool _e19 = is_sky(hd);
-    texel.w = (_e19 ? 0.0 : _e17.z);
-    float4 _e22 = texel;
-    return _e22;
+    const float _e13 = view_z_or_sky(_e1, hd, reduced_size_1);
+    texel.w = _e13;
+    float4 _e14 = texel;
+    return _e14;
 }
 
 float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
@@ -4858,18 +4876,25 @@ Gathered scale_gathered(Gathered a_3, float s_2)
     return gathered_2;
 }
 
+float view_z_or_sky(int2 px_3, float depth_2, float2 size_9)
+{
+    const float3 _e7 = view_position((float2(px_3) + (0.5).xx), depth_2, size_9);
+    const bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(float3 q_1)
 {
     const float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2)
+bool depth_in_view(float depth_3)
 {
     bool local_4 = (bool)0;
 
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -4882,13 +4907,13 @@ bool nearer(float a_4, float b_3)
     return (a_4 > b_3);
 }
 
-float4 normal_texel(int2 px_3)
+float4 normal_texel(int2 px_4)
 {
-    float4 _e3 = ssaogen_load_normal_tex(int3(px_3, int(0)));
+    float4 _e3 = ssaogen_load_normal_tex(int3(px_4, int(0)));
     return _e3;
 }
 
-uint hilbert_index(int2 px_4)
+uint hilbert_index(int2 px_5)
 {
     uint x = (uint)0;
     uint y = (uint)0;
@@ -4896,8 +4921,8 @@ uint hilbert_index(int2 px_4)
     uint level = 32u;
     bool local_5 = (bool)0;
 
-    x = uint((px_4.x & int(63)));
-    y = uint((px_4.y & int(63)));
+    x = uint((px_5.x & int(63)));
+    y = uint((px_5.y & int(63)));
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
@@ -4945,9 +4970,9 @@ uint hilbert_index(int2 px_4)
     return _e66;
 }
 
-float2 hilbert_r2_(int2 px_5)
+float2 hilbert_r2_(int2 px_6)
 {
-    const uint _e3 = hilbert_index(px_5);
+    const uint _e3 = hilbert_index(px_6);
     return frac(((0.5).xx + (float(_e3) * float2(0.7548777, 0.5698403))));
 }
 
@@ -4964,9 +4989,9 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_6)
+SliceNoise slice_noise(int2 px_7)
 {
-    const float2 _e1 = hilbert_r2_(px_6);
+    const float2 _e1 = hilbert_r2_(px_7);
     const float2 _e3 = rotation_by(_e1.x);
     const SliceNoise slicenoise = ConstructSliceNoise(_e3, _e1.y);
     return slicenoise;
@@ -4997,10 +5022,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_7, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_8, int2 size_10, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_9);
-    float2 centre = (float2(px_7) + (0.5).xx);
+    float2 sizef = float2(size_10);
+    float2 centre = (float2(px_8) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -5019,8 +5044,8 @@ SliceSetup slice_setup(int2 px_7, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_7);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    const SliceNoise _e78 = slice_noise(px_8);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -5037,9 +5062,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_8, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_9, int2 size_11, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_8, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_9, size_11, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -5067,17 +5092,17 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_9)
+Gathered load_ao(int2 px_10)
 {
-    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
 }
 
-float view_z_at(int2 px_10)
+float view_z_at(int2 px_11)
 {
-    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_11, int(0)));
     return _e3.y;
 }
 
@@ -5101,7 +5126,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -5213,17 +5238,17 @@ float4 depth_edges(float c, float l, float r, float t_2, float b_4)
     return ((c == 0.0) ? (0.0).xxxx : (sky ? (0.0).xxxx : edges_1));
 }
 
-float z_at(int2 px_12, int2 offset, int2 size_11)
+float z_at(int2 px_13, int2 offset, int2 size_12)
 {
-    const float _e10 = view_z_at(clamp(asint(asuint(px_12) + asuint(offset)), (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const float _e10 = view_z_at(clamp(asint(asuint(px_13) + asuint(offset)), (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     return _e10;
 }
 
-float tap_weight(int2 px_13, int2 offset_1, int2 size_12, float z, float w)
+float tap_weight(int2 px_14, int2 offset_1, int2 size_13, float z, float w)
 {
     bool local_11 = (bool)0;
 
-    const bool _e6 = in_image(asint(asuint(px_13) + asuint(offset_1)), size_12);
+    const bool _e6 = in_image(asint(asuint(px_14) + asuint(offset_1)), size_13);
     if (_e6) {
         local_11 = (z != 0.0);
     } else {
@@ -5284,10 +5309,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_13 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_13);
+    float2 size_14 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_14);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_13, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_14, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -5311,11 +5336,10 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     float4 _e7 = _ReducedDepthTex.Load(int3(_e1, int(0)));
     float hd = _e7.x;
     float2 reduced_size_1 = float2(NagaDimensions2D(_ReducedDepthTex));
-    const float3 _e17 = view_position((float2(_e1) + (0.5).xx), hd, reduced_size_1);
-    const bool _e19 = is_sky(hd);
-    texel.w = (_e19 ? 0.0 : _e17.z);
-    float4 _e22 = texel;
-    return _e22;
+    const float _e13 = view_z_or_sky(_e1, hd, reduced_size_1);
+    texel.w = _e13;
+    float4 _e14 = texel;
+    return _e14;
 }
 
 float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
@@ -6231,18 +6255,25 @@ Gathered scale_gathered(Gathered a_3, float s_2)
     return gathered_2;
 }
 
+float view_z_or_sky(int2 px_3, float depth_2, float2 size_9)
+{
+    const float3 _e7 = view_position((float2(px_3) + (0.5).xx), depth_2, size_9);
+    const bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(float3 q_1)
 {
     const float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2)
+bool depth_in_view(float depth_3)
 {
     bool local_4 = (bool)0;
 
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -6255,13 +6286,13 @@ bool nearer(float a_4, float b_3)
     return (a_4 > b_3);
 }
 
-float4 normal_texel(int2 px_3)
+float4 normal_texel(int2 px_4)
 {
-    float4 _e3 = ssaogen_load_normal_tex(int3(px_3, int(0)));
+    float4 _e3 = ssaogen_load_normal_tex(int3(px_4, int(0)));
     return _e3;
 }
 
-uint hilbert_index(int2 px_4)
+uint hilbert_index(int2 px_5)
 {
     uint x = (uint)0;
     uint y = (uint)0;
@@ -6269,8 +6300,8 @@ uint hilbert_index(int2 px_4)
     uint level = 32u;
     bool local_5 = (bool)0;
 
-    x = uint((px_4.x & int(63)));
-    y = uint((px_4.y & int(63)));
+    x = uint((px_5.x & int(63)));
+    y = uint((px_5.y & int(63)));
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
@@ -6318,9 +6349,9 @@ uint hilbert_index(int2 px_4)
     return _e66;
 }
 
-float2 hilbert_r2_(int2 px_5)
+float2 hilbert_r2_(int2 px_6)
 {
-    const uint _e3 = hilbert_index(px_5);
+    const uint _e3 = hilbert_index(px_6);
     return frac(((0.5).xx + (float(_e3) * float2(0.7548777, 0.5698403))));
 }
 
@@ -6337,9 +6368,9 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_6)
+SliceNoise slice_noise(int2 px_7)
 {
-    const float2 _e1 = hilbert_r2_(px_6);
+    const float2 _e1 = hilbert_r2_(px_7);
     const float2 _e3 = rotation_by(_e1.x);
     const SliceNoise slicenoise = ConstructSliceNoise(_e3, _e1.y);
     return slicenoise;
@@ -6370,10 +6401,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_7, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_8, int2 size_10, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_9);
-    float2 centre = (float2(px_7) + (0.5).xx);
+    float2 sizef = float2(size_10);
+    float2 centre = (float2(px_8) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -6392,8 +6423,8 @@ SliceSetup slice_setup(int2 px_7, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_7);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    const SliceNoise _e78 = slice_noise(px_8);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -6410,9 +6441,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_8, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_9, int2 size_11, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_8, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_9, size_11, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -6440,17 +6471,17 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_9)
+Gathered load_ao(int2 px_10)
 {
-    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
 }
 
-float view_z_at(int2 px_10)
+float view_z_at(int2 px_11)
 {
-    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_11, int(0)));
     return _e3.y;
 }
 
@@ -6474,7 +6505,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -6586,17 +6617,17 @@ float4 depth_edges(float c, float l, float r, float t_2, float b_4)
     return ((c == 0.0) ? (0.0).xxxx : (sky ? (0.0).xxxx : edges_1));
 }
 
-float z_at(int2 px_12, int2 offset, int2 size_11)
+float z_at(int2 px_13, int2 offset, int2 size_12)
 {
-    const float _e10 = view_z_at(clamp(asint(asuint(px_12) + asuint(offset)), (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const float _e10 = view_z_at(clamp(asint(asuint(px_13) + asuint(offset)), (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     return _e10;
 }
 
-float tap_weight(int2 px_13, int2 offset_1, int2 size_12, float z, float w)
+float tap_weight(int2 px_14, int2 offset_1, int2 size_13, float z, float w)
 {
     bool local_11 = (bool)0;
 
-    const bool _e6 = in_image(asint(asuint(px_13) + asuint(offset_1)), size_12);
+    const bool _e6 = in_image(asint(asuint(px_14) + asuint(offset_1)), size_13);
     if (_e6) {
         local_11 = (z != 0.0);
     } else {
@@ -6657,10 +6688,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_13 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_13);
+    float2 size_14 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_14);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_13, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_14, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -6684,11 +6715,10 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     float4 _e7 = _ReducedDepthTex.Load(int3(_e1, int(0)));
     float hd = _e7.x;
     float2 reduced_size_1 = float2(NagaDimensions2D(_ReducedDepthTex));
-    const float3 _e17 = view_position((float2(_e1) + (0.5).xx), hd, reduced_size_1);
-    const bool _e19 = is_sky(hd);
-    texel.w = (_e19 ? 0.0 : _e17.z);
-    float4 _e22 = texel;
-    return _e22;
+    const float _e13 = view_z_or_sky(_e1, hd, reduced_size_1);
+    texel.w = _e13;
+    float4 _e14 = texel;
+    return _e14;
 }
 
 float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
@@ -7604,18 +7634,25 @@ Gathered scale_gathered(Gathered a_3, float s_2)
     return gathered_2;
 }
 
+float view_z_or_sky(int2 px_3, float depth_2, float2 size_9)
+{
+    const float3 _e7 = view_position((float2(px_3) + (0.5).xx), depth_2, size_9);
+    const bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(float3 q_1)
 {
     const float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2)
+bool depth_in_view(float depth_3)
 {
     bool local_4 = (bool)0;
 
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -7628,13 +7665,13 @@ bool nearer(float a_4, float b_3)
     return (a_4 > b_3);
 }
 
-float4 normal_texel(int2 px_3)
+float4 normal_texel(int2 px_4)
 {
-    float4 _e3 = ssaogen_load_normal_tex(int3(px_3, int(0)));
+    float4 _e3 = ssaogen_load_normal_tex(int3(px_4, int(0)));
     return _e3;
 }
 
-uint hilbert_index(int2 px_4)
+uint hilbert_index(int2 px_5)
 {
     uint x = (uint)0;
     uint y = (uint)0;
@@ -7642,8 +7679,8 @@ uint hilbert_index(int2 px_4)
     uint level = 32u;
     bool local_5 = (bool)0;
 
-    x = uint((px_4.x & int(63)));
-    y = uint((px_4.y & int(63)));
+    x = uint((px_5.x & int(63)));
+    y = uint((px_5.y & int(63)));
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
@@ -7691,9 +7728,9 @@ uint hilbert_index(int2 px_4)
     return _e66;
 }
 
-float2 hilbert_r2_(int2 px_5)
+float2 hilbert_r2_(int2 px_6)
 {
-    const uint _e3 = hilbert_index(px_5);
+    const uint _e3 = hilbert_index(px_6);
     return frac(((0.5).xx + (float(_e3) * float2(0.7548777, 0.5698403))));
 }
 
@@ -7710,9 +7747,9 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_6)
+SliceNoise slice_noise(int2 px_7)
 {
-    const float2 _e1 = hilbert_r2_(px_6);
+    const float2 _e1 = hilbert_r2_(px_7);
     const float2 _e3 = rotation_by(_e1.x);
     const SliceNoise slicenoise = ConstructSliceNoise(_e3, _e1.y);
     return slicenoise;
@@ -7743,10 +7780,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_7, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_8, int2 size_10, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_9);
-    float2 centre = (float2(px_7) + (0.5).xx);
+    float2 sizef = float2(size_10);
+    float2 centre = (float2(px_8) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -7765,8 +7802,8 @@ SliceSetup slice_setup(int2 px_7, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_7);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    const SliceNoise _e78 = slice_noise(px_8);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -7783,9 +7820,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_8, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_9, int2 size_11, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_8, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_9, size_11, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -7813,17 +7850,17 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_9)
+Gathered load_ao(int2 px_10)
 {
-    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
 }
 
-float view_z_at(int2 px_10)
+float view_z_at(int2 px_11)
 {
-    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_11, int(0)));
     return _e3.y;
 }
 
@@ -7847,7 +7884,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -7959,17 +7996,17 @@ float4 depth_edges(float c, float l, float r, float t_2, float b_4)
     return ((c == 0.0) ? (0.0).xxxx : (sky ? (0.0).xxxx : edges_1));
 }
 
-float z_at(int2 px_12, int2 offset, int2 size_11)
+float z_at(int2 px_13, int2 offset, int2 size_12)
 {
-    const float _e10 = view_z_at(clamp(asint(asuint(px_12) + asuint(offset)), (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const float _e10 = view_z_at(clamp(asint(asuint(px_13) + asuint(offset)), (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     return _e10;
 }
 
-float tap_weight(int2 px_13, int2 offset_1, int2 size_12, float z, float w)
+float tap_weight(int2 px_14, int2 offset_1, int2 size_13, float z, float w)
 {
     bool local_11 = (bool)0;
 
-    const bool _e6 = in_image(asint(asuint(px_13) + asuint(offset_1)), size_12);
+    const bool _e6 = in_image(asint(asuint(px_14) + asuint(offset_1)), size_13);
     if (_e6) {
         local_11 = (z != 0.0);
     } else {
@@ -8030,10 +8067,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_13 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_13);
+    float2 size_14 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_14);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_13, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(1)).xx))), size_14, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -8057,11 +8094,10 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     float4 _e7 = _ReducedDepthTex.Load(int3(_e1, int(0)));
     float hd = _e7.x;
     float2 reduced_size_1 = float2(NagaDimensions2D(_ReducedDepthTex));
-    const float3 _e17 = view_position((float2(_e1) + (0.5).xx), hd, reduced_size_1);
-    const bool _e19 = is_sky(hd);
-    texel.w = (_e19 ? 0.0 : _e17.z);
-    float4 _e22 = texel;
-    return _e22;
+    const float _e13 = view_z_or_sky(_e1, hd, reduced_size_1);
+    texel.w = _e13;
+    float4 _e14 = texel;
+    return _e14;
 }
 
 float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0

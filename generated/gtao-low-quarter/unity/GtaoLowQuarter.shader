@@ -799,18 +799,25 @@ Gathered scale_gathered(Gathered a_3, float s_2)
     return gathered_2;
 }
 
+float view_z_or_sky(int2 px_3, float depth_2, float2 size_9)
+{
+    const float3 _e7 = view_position((float2(px_3) + (0.5).xx), depth_2, size_9);
+    const bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(float3 q_1)
 {
     const float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2)
+bool depth_in_view(float depth_3)
 {
     bool local_4 = (bool)0;
 
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -823,9 +830,9 @@ bool nearer(float a_4, float b_3)
     return (a_4 > b_3);
 }
 
-float4 normal_texel(int2 px_3)
+float4 normal_texel(int2 px_4)
 {
-    float4 _e3 = ssaogen_load_normal_tex(int3(px_3, int(0)));
+    float4 _e3 = ssaogen_load_normal_tex(int3(px_4, int(0)));
     return _e3;
 }
 
@@ -836,9 +843,9 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_4)
+SliceNoise slice_noise(int2 px_5)
 {
-    uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
+    uint index_1 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
     const float2 _e12 = noise_rotation_at(index_1);
     const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
     return slicenoise;
@@ -869,10 +876,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_6, int2 size_10, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_9);
-    float2 centre = (float2(px_5) + (0.5).xx);
+    float2 sizef = float2(size_10);
+    float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -891,8 +898,8 @@ SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_5);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    const SliceNoise _e78 = slice_noise(px_6);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -909,9 +916,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_6, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_7, int2 size_11, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_7, size_11, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -939,9 +946,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_7)
+Gathered load_ao(int2 px_8)
 {
-    float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -954,23 +961,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_8)
+AoTap load_ao_tap(int2 px_9)
 {
-    float4 texel_4 = _AOTex.Load(int3(px_8, int(0)));
+    float4 texel_4 = _AOTex.Load(int3(px_9, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_9)
+float view_z_at(int2 px_10)
 {
-    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_10)
+float texel_view_z(int2 px_11)
 {
-    const float _e1 = view_z_at(px_10);
+    const float _e1 = view_z_at(px_11);
     return _e1;
 }
 
@@ -994,7 +1001,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -1079,27 +1086,27 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
-AoTap image_tap(int2 t_2, int2 size_11)
+AoTap image_tap(int2 t_2, int2 size_12)
 {
-    const bool _e2 = in_image(t_2, size_11);
+    const bool _e2 = in_image(t_2, size_12);
     float inside = (_e2 ? 1.0 : 0.0);
-    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const Gathered _e14 = scale_gathered(_e12.ao, inside);
     const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_12)
+float2 row_sum(int2 px_13)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
-    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
+    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_13, int dy, int2 size_12)
+float2 column_tap(int2 px_14, int dy, int2 size_13)
 {
-    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
-    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
-    const bool _e17 = in_image(t_4, size_12);
+    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_13) - asuint((int(1)).xx))));
+    const bool _e17 = in_image(t_4, size_13);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 
@@ -1154,10 +1161,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_13 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_13);
+    float2 size_14 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_14);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(2)).xx))), size_13, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(2)).xx))), size_14, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -1181,11 +1188,10 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     float4 _e7 = _ReducedDepthTex.Load(int3(_e1, int(0)));
     float hd = _e7.x;
     float2 reduced_size_1 = float2(NagaDimensions2D(_ReducedDepthTex));
-    const float3 _e17 = view_position((float2(_e1) + (0.5).xx), hd, reduced_size_1);
-    const bool _e19 = is_sky(hd);
-    texel.w = (_e19 ? 0.0 : _e17.z);
-    float4 _e22 = texel;
-    return _e22;
+    const float _e13 = view_z_or_sky(_e1, hd, reduced_size_1);
+    texel.w = _e13;
+    float4 _e14 = texel;
+    return _e14;
 }
 
 float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
@@ -2072,18 +2078,25 @@ Gathered scale_gathered(Gathered a_3, float s_2)
     return gathered_2;
 }
 
+float view_z_or_sky(int2 px_3, float depth_2, float2 size_9)
+{
+    const float3 _e7 = view_position((float2(px_3) + (0.5).xx), depth_2, size_9);
+    const bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(float3 q_1)
 {
     const float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2)
+bool depth_in_view(float depth_3)
 {
     bool local_4 = (bool)0;
 
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -2096,9 +2109,9 @@ bool nearer(float a_4, float b_3)
     return (a_4 > b_3);
 }
 
-float4 normal_texel(int2 px_3)
+float4 normal_texel(int2 px_4)
 {
-    float4 _e3 = ssaogen_load_normal_tex(int3(px_3, int(0)));
+    float4 _e3 = ssaogen_load_normal_tex(int3(px_4, int(0)));
     return _e3;
 }
 
@@ -2109,9 +2122,9 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_4)
+SliceNoise slice_noise(int2 px_5)
 {
-    uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
+    uint index_1 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
     const float2 _e12 = noise_rotation_at(index_1);
     const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
     return slicenoise;
@@ -2142,10 +2155,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_6, int2 size_10, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_9);
-    float2 centre = (float2(px_5) + (0.5).xx);
+    float2 sizef = float2(size_10);
+    float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -2164,8 +2177,8 @@ SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_5);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    const SliceNoise _e78 = slice_noise(px_6);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -2182,9 +2195,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_6, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_7, int2 size_11, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_7, size_11, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -2212,9 +2225,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_7)
+Gathered load_ao(int2 px_8)
 {
-    float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -2227,23 +2240,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_8)
+AoTap load_ao_tap(int2 px_9)
 {
-    float4 texel_4 = _AOTex.Load(int3(px_8, int(0)));
+    float4 texel_4 = _AOTex.Load(int3(px_9, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_9)
+float view_z_at(int2 px_10)
 {
-    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_10)
+float texel_view_z(int2 px_11)
 {
-    const float _e1 = view_z_at(px_10);
+    const float _e1 = view_z_at(px_11);
     return _e1;
 }
 
@@ -2267,7 +2280,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -2352,27 +2365,27 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
-AoTap image_tap(int2 t_2, int2 size_11)
+AoTap image_tap(int2 t_2, int2 size_12)
 {
-    const bool _e2 = in_image(t_2, size_11);
+    const bool _e2 = in_image(t_2, size_12);
     float inside = (_e2 ? 1.0 : 0.0);
-    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const Gathered _e14 = scale_gathered(_e12.ao, inside);
     const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_12)
+float2 row_sum(int2 px_13)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
-    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
+    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_13, int dy, int2 size_12)
+float2 column_tap(int2 px_14, int dy, int2 size_13)
 {
-    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
-    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
-    const bool _e17 = in_image(t_4, size_12);
+    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_13) - asuint((int(1)).xx))));
+    const bool _e17 = in_image(t_4, size_13);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 
@@ -2427,10 +2440,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_13 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_13);
+    float2 size_14 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_14);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(2)).xx))), size_13, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(2)).xx))), size_14, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -2454,11 +2467,10 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     float4 _e7 = _ReducedDepthTex.Load(int3(_e1, int(0)));
     float hd = _e7.x;
     float2 reduced_size_1 = float2(NagaDimensions2D(_ReducedDepthTex));
-    const float3 _e17 = view_position((float2(_e1) + (0.5).xx), hd, reduced_size_1);
-    const bool _e19 = is_sky(hd);
-    texel.w = (_e19 ? 0.0 : _e17.z);
-    float4 _e22 = texel;
-    return _e22;
+    const float _e13 = view_z_or_sky(_e1, hd, reduced_size_1);
+    texel.w = _e13;
+    float4 _e14 = texel;
+    return _e14;
 }
 
 float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
@@ -3346,18 +3358,25 @@ Gathered scale_gathered(Gathered a_3, float s_2)
     return gathered_2;
 }
 
+float view_z_or_sky(int2 px_3, float depth_2, float2 size_9)
+{
+    const float3 _e7 = view_position((float2(px_3) + (0.5).xx), depth_2, size_9);
+    const bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(float3 q_1)
 {
     const float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2)
+bool depth_in_view(float depth_3)
 {
     bool local_4 = (bool)0;
 
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -3370,9 +3389,9 @@ bool nearer(float a_4, float b_3)
     return (a_4 > b_3);
 }
 
-float4 normal_texel(int2 px_3)
+float4 normal_texel(int2 px_4)
 {
-    float4 _e3 = ssaogen_load_normal_tex(int3(px_3, int(0)));
+    float4 _e3 = ssaogen_load_normal_tex(int3(px_4, int(0)));
     return _e3;
 }
 
@@ -3383,9 +3402,9 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_4)
+SliceNoise slice_noise(int2 px_5)
 {
-    uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
+    uint index_1 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
     const float2 _e12 = noise_rotation_at(index_1);
     const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
     return slicenoise;
@@ -3416,10 +3435,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_6, int2 size_10, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_9);
-    float2 centre = (float2(px_5) + (0.5).xx);
+    float2 sizef = float2(size_10);
+    float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -3438,8 +3457,8 @@ SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_5);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    const SliceNoise _e78 = slice_noise(px_6);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -3456,9 +3475,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_6, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_7, int2 size_11, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_7, size_11, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -3486,9 +3505,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_7)
+Gathered load_ao(int2 px_8)
 {
-    float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -3501,23 +3520,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_8)
+AoTap load_ao_tap(int2 px_9)
 {
-    float4 texel_4 = _AOTex.Load(int3(px_8, int(0)));
+    float4 texel_4 = _AOTex.Load(int3(px_9, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_9)
+float view_z_at(int2 px_10)
 {
-    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_10)
+float texel_view_z(int2 px_11)
 {
-    const float _e1 = view_z_at(px_10);
+    const float _e1 = view_z_at(px_11);
     return _e1;
 }
 
@@ -3541,7 +3560,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -3626,27 +3645,27 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
-AoTap image_tap(int2 t_2, int2 size_11)
+AoTap image_tap(int2 t_2, int2 size_12)
 {
-    const bool _e2 = in_image(t_2, size_11);
+    const bool _e2 = in_image(t_2, size_12);
     float inside = (_e2 ? 1.0 : 0.0);
-    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const Gathered _e14 = scale_gathered(_e12.ao, inside);
     const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_12)
+float2 row_sum(int2 px_13)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
-    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
+    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_13, int dy, int2 size_12)
+float2 column_tap(int2 px_14, int dy, int2 size_13)
 {
-    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
-    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
-    const bool _e17 = in_image(t_4, size_12);
+    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_13) - asuint((int(1)).xx))));
+    const bool _e17 = in_image(t_4, size_13);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 
@@ -3701,10 +3720,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_13 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_13);
+    float2 size_14 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_14);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(2)).xx))), size_13, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(2)).xx))), size_14, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -3728,11 +3747,10 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     float4 _e7 = _ReducedDepthTex.Load(int3(_e1, int(0)));
     float hd = _e7.x;
     float2 reduced_size_1 = float2(NagaDimensions2D(_ReducedDepthTex));
-    const float3 _e17 = view_position((float2(_e1) + (0.5).xx), hd, reduced_size_1);
-    const bool _e19 = is_sky(hd);
-    texel.w = (_e19 ? 0.0 : _e17.z);
-    float4 _e22 = texel;
-    return _e22;
+    const float _e13 = view_z_or_sky(_e1, hd, reduced_size_1);
+    texel.w = _e13;
+    float4 _e14 = texel;
+    return _e14;
 }
 
 float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
@@ -4620,18 +4638,25 @@ Gathered scale_gathered(Gathered a_3, float s_2)
     return gathered_2;
 }
 
+float view_z_or_sky(int2 px_3, float depth_2, float2 size_9)
+{
+    const float3 _e7 = view_position((float2(px_3) + (0.5).xx), depth_2, size_9);
+    const bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(float3 q_1)
 {
     const float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2)
+bool depth_in_view(float depth_3)
 {
     bool local_4 = (bool)0;
 
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -4644,9 +4669,9 @@ bool nearer(float a_4, float b_3)
     return (a_4 > b_3);
 }
 
-float4 normal_texel(int2 px_3)
+float4 normal_texel(int2 px_4)
 {
-    float4 _e3 = ssaogen_load_normal_tex(int3(px_3, int(0)));
+    float4 _e3 = ssaogen_load_normal_tex(int3(px_4, int(0)));
     return _e3;
 }
 
@@ -4657,9 +4682,9 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_4)
+SliceNoise slice_noise(int2 px_5)
 {
-    uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
+    uint index_1 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
     const float2 _e12 = noise_rotation_at(index_1);
     const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
     return slicenoise;
@@ -4690,10 +4715,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_6, int2 size_10, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_9);
-    float2 centre = (float2(px_5) + (0.5).xx);
+    float2 sizef = float2(size_10);
+    float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -4712,8 +4737,8 @@ SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_5);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    const SliceNoise _e78 = slice_noise(px_6);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -4730,9 +4755,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_6, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_7, int2 size_11, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_7, size_11, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -4760,9 +4785,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_7)
+Gathered load_ao(int2 px_8)
 {
-    float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -4775,23 +4800,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_8)
+AoTap load_ao_tap(int2 px_9)
 {
-    float4 texel_4 = _AOTex.Load(int3(px_8, int(0)));
+    float4 texel_4 = _AOTex.Load(int3(px_9, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_9)
+float view_z_at(int2 px_10)
 {
-    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_10)
+float texel_view_z(int2 px_11)
 {
-    const float _e1 = view_z_at(px_10);
+    const float _e1 = view_z_at(px_11);
     return _e1;
 }
 
@@ -4815,7 +4840,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -4900,27 +4925,27 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
-AoTap image_tap(int2 t_2, int2 size_11)
+AoTap image_tap(int2 t_2, int2 size_12)
 {
-    const bool _e2 = in_image(t_2, size_11);
+    const bool _e2 = in_image(t_2, size_12);
     float inside = (_e2 ? 1.0 : 0.0);
-    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const Gathered _e14 = scale_gathered(_e12.ao, inside);
     const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_12)
+float2 row_sum(int2 px_13)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
-    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
+    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_13, int dy, int2 size_12)
+float2 column_tap(int2 px_14, int dy, int2 size_13)
 {
-    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
-    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
-    const bool _e17 = in_image(t_4, size_12);
+    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_13) - asuint((int(1)).xx))));
+    const bool _e17 = in_image(t_4, size_13);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 
@@ -4975,10 +5000,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_13 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_13);
+    float2 size_14 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_14);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(2)).xx))), size_13, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(2)).xx))), size_14, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -5002,11 +5027,10 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     float4 _e7 = _ReducedDepthTex.Load(int3(_e1, int(0)));
     float hd = _e7.x;
     float2 reduced_size_1 = float2(NagaDimensions2D(_ReducedDepthTex));
-    const float3 _e17 = view_position((float2(_e1) + (0.5).xx), hd, reduced_size_1);
-    const bool _e19 = is_sky(hd);
-    texel.w = (_e19 ? 0.0 : _e17.z);
-    float4 _e22 = texel;
-    return _e22;
+    const float _e13 = view_z_or_sky(_e1, hd, reduced_size_1);
+    texel.w = _e13;
+    float4 _e14 = texel;
+    return _e14;
 }
 
 float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
@@ -5894,18 +5918,25 @@ Gathered scale_gathered(Gathered a_3, float s_2)
     return gathered_2;
 }
 
+float view_z_or_sky(int2 px_3, float depth_2, float2 size_9)
+{
+    const float3 _e7 = view_position((float2(px_3) + (0.5).xx), depth_2, size_9);
+    const bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(float3 q_1)
 {
     const float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2)
+bool depth_in_view(float depth_3)
 {
     bool local_4 = (bool)0;
 
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -5918,9 +5949,9 @@ bool nearer(float a_4, float b_3)
     return (a_4 > b_3);
 }
 
-float4 normal_texel(int2 px_3)
+float4 normal_texel(int2 px_4)
 {
-    float4 _e3 = ssaogen_load_normal_tex(int3(px_3, int(0)));
+    float4 _e3 = ssaogen_load_normal_tex(int3(px_4, int(0)));
     return _e3;
 }
 
@@ -5931,9 +5962,9 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_4)
+SliceNoise slice_noise(int2 px_5)
 {
-    uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
+    uint index_1 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
     const float2 _e12 = noise_rotation_at(index_1);
     const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
     return slicenoise;
@@ -5964,10 +5995,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_6, int2 size_10, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_9);
-    float2 centre = (float2(px_5) + (0.5).xx);
+    float2 sizef = float2(size_10);
+    float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -5986,8 +6017,8 @@ SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_5);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    const SliceNoise _e78 = slice_noise(px_6);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -6004,9 +6035,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_6, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_7, int2 size_11, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_7, size_11, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -6034,9 +6065,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_7)
+Gathered load_ao(int2 px_8)
 {
-    float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -6049,23 +6080,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_8)
+AoTap load_ao_tap(int2 px_9)
 {
-    float4 texel_4 = _AOTex.Load(int3(px_8, int(0)));
+    float4 texel_4 = _AOTex.Load(int3(px_9, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_9)
+float view_z_at(int2 px_10)
 {
-    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_10)
+float texel_view_z(int2 px_11)
 {
-    const float _e1 = view_z_at(px_10);
+    const float _e1 = view_z_at(px_11);
     return _e1;
 }
 
@@ -6089,7 +6120,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -6174,27 +6205,27 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
-AoTap image_tap(int2 t_2, int2 size_11)
+AoTap image_tap(int2 t_2, int2 size_12)
 {
-    const bool _e2 = in_image(t_2, size_11);
+    const bool _e2 = in_image(t_2, size_12);
     float inside = (_e2 ? 1.0 : 0.0);
-    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const Gathered _e14 = scale_gathered(_e12.ao, inside);
     const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_12)
+float2 row_sum(int2 px_13)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
-    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
+    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_13, int dy, int2 size_12)
+float2 column_tap(int2 px_14, int dy, int2 size_13)
 {
-    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
-    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
-    const bool _e17 = in_image(t_4, size_12);
+    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_13) - asuint((int(1)).xx))));
+    const bool _e17 = in_image(t_4, size_13);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 
@@ -6249,10 +6280,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_13 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_13);
+    float2 size_14 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_14);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(2)).xx))), size_13, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(2)).xx))), size_14, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -6276,11 +6307,10 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     float4 _e7 = _ReducedDepthTex.Load(int3(_e1, int(0)));
     float hd = _e7.x;
     float2 reduced_size_1 = float2(NagaDimensions2D(_ReducedDepthTex));
-    const float3 _e17 = view_position((float2(_e1) + (0.5).xx), hd, reduced_size_1);
-    const bool _e19 = is_sky(hd);
-    texel.w = (_e19 ? 0.0 : _e17.z);
-    float4 _e22 = texel;
-    return _e22;
+    const float _e13 = view_z_or_sky(_e1, hd, reduced_size_1);
+    texel.w = _e13;
+    float4 _e14 = texel;
+    return _e14;
 }
 
 float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
@@ -7167,18 +7197,25 @@ Gathered scale_gathered(Gathered a_3, float s_2)
     return gathered_2;
 }
 
+float view_z_or_sky(int2 px_3, float depth_2, float2 size_9)
+{
+    const float3 _e7 = view_position((float2(px_3) + (0.5).xx), depth_2, size_9);
+    const bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(float3 q_1)
 {
     const float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2)
+bool depth_in_view(float depth_3)
 {
     bool local_4 = (bool)0;
 
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -7191,9 +7228,9 @@ bool nearer(float a_4, float b_3)
     return (a_4 > b_3);
 }
 
-float4 normal_texel(int2 px_3)
+float4 normal_texel(int2 px_4)
 {
-    float4 _e3 = ssaogen_load_normal_tex(int3(px_3, int(0)));
+    float4 _e3 = ssaogen_load_normal_tex(int3(px_4, int(0)));
     return _e3;
 }
 
@@ -7204,9 +7241,9 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_4)
+SliceNoise slice_noise(int2 px_5)
 {
-    uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
+    uint index_1 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
     const float2 _e12 = noise_rotation_at(index_1);
     const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
     return slicenoise;
@@ -7237,10 +7274,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_6, int2 size_10, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_9);
-    float2 centre = (float2(px_5) + (0.5).xx);
+    float2 sizef = float2(size_10);
+    float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -7259,8 +7296,8 @@ SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_5);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    const SliceNoise _e78 = slice_noise(px_6);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -7277,9 +7314,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_6, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_7, int2 size_11, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_7, size_11, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -7307,9 +7344,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_7)
+Gathered load_ao(int2 px_8)
 {
-    float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -7322,23 +7359,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_8)
+AoTap load_ao_tap(int2 px_9)
 {
-    float4 texel_4 = _AOTex.Load(int3(px_8, int(0)));
+    float4 texel_4 = _AOTex.Load(int3(px_9, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_9)
+float view_z_at(int2 px_10)
 {
-    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_10)
+float texel_view_z(int2 px_11)
 {
-    const float _e1 = view_z_at(px_10);
+    const float _e1 = view_z_at(px_11);
     return _e1;
 }
 
@@ -7362,7 +7399,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -7447,27 +7484,27 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
-AoTap image_tap(int2 t_2, int2 size_11)
+AoTap image_tap(int2 t_2, int2 size_12)
 {
-    const bool _e2 = in_image(t_2, size_11);
+    const bool _e2 = in_image(t_2, size_12);
     float inside = (_e2 ? 1.0 : 0.0);
-    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const Gathered _e14 = scale_gathered(_e12.ao, inside);
     const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_12)
+float2 row_sum(int2 px_13)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
-    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
+    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_13, int dy, int2 size_12)
+float2 column_tap(int2 px_14, int dy, int2 size_13)
 {
-    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
-    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
-    const bool _e17 = in_image(t_4, size_12);
+    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_13) - asuint((int(1)).xx))));
+    const bool _e17 = in_image(t_4, size_13);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 
@@ -7522,10 +7559,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_13 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_13);
+    float2 size_14 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_14);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(2)).xx))), size_13, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(2)).xx))), size_14, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -7549,11 +7586,10 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     float4 _e7 = _ReducedDepthTex.Load(int3(_e1, int(0)));
     float hd = _e7.x;
     float2 reduced_size_1 = float2(NagaDimensions2D(_ReducedDepthTex));
-    const float3 _e17 = view_position((float2(_e1) + (0.5).xx), hd, reduced_size_1);
-    const bool _e19 = is_sky(hd);
-    texel.w = (_e19 ? 0.0 : _e17.z);
-    float4 _e22 = texel;
-    return _e22;
+    const float _e13 = view_z_or_sky(_e1, hd, reduced_size_1);
+    texel.w = _e13;
+    float4 _e14 = texel;
+    return _e14;
 }
 
 float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
@@ -8440,18 +8476,25 @@ Gathered scale_gathered(Gathered a_3, float s_2)
     return gathered_2;
 }
 
+float view_z_or_sky(int2 px_3, float depth_2, float2 size_9)
+{
+    const float3 _e7 = view_position((float2(px_3) + (0.5).xx), depth_2, size_9);
+    const bool _e9 = is_sky(depth_2);
+    return (_e9 ? 0.0 : _e7.z);
+}
+
 float depth_of_point(float3 q_1)
 {
     const float _e1 = ndc_z_of_point(q_1);
     return _e1;
 }
 
-bool depth_in_view(float depth_2)
+bool depth_in_view(float depth_3)
 {
     bool local_4 = (bool)0;
 
-    if ((depth_2 > 0.0)) {
-        local_4 = (depth_2 <= 1.0);
+    if ((depth_3 > 0.0)) {
+        local_4 = (depth_3 <= 1.0);
     } else {
         local_4 = false;
     }
@@ -8464,9 +8507,9 @@ bool nearer(float a_4, float b_3)
     return (a_4 > b_3);
 }
 
-float4 normal_texel(int2 px_3)
+float4 normal_texel(int2 px_4)
 {
-    float4 _e3 = ssaogen_load_normal_tex(int3(px_3, int(0)));
+    float4 _e3 = ssaogen_load_normal_tex(int3(px_4, int(0)));
     return _e3;
 }
 
@@ -8477,9 +8520,9 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_4)
+SliceNoise slice_noise(int2 px_5)
 {
-    uint index_1 = ((uint((px_4.y & int(3))) * 4u) + uint((px_4.x & int(3))));
+    uint index_1 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
     const float2 _e12 = noise_rotation_at(index_1);
     const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
     return slicenoise;
@@ -8510,10 +8553,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_6, int2 size_10, float3 p_6, float3 n_6)
 {
-    float2 sizef = float2(size_9);
-    float2 centre = (float2(px_5) + (0.5).xx);
+    float2 sizef = float2(size_10);
+    float2 centre = (float2(px_6) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -8532,8 +8575,8 @@ SliceSetup slice_setup(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_5);
-    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_9, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
+    const SliceNoise _e78 = slice_noise(px_6);
+    const SliceSetup slicesetup = ConstructSliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
 
@@ -8550,9 +8593,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_6, int2 size_10, float3 p_7, float3 n_7)
+Gathered gather(int2 px_7, int2 size_11, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_6, size_10, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_7, size_11, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -8580,9 +8623,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_7)
+Gathered load_ao(int2 px_8)
 {
-    float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_8, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -8595,23 +8638,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_8)
+AoTap load_ao_tap(int2 px_9)
 {
-    float4 texel_4 = _AOTex.Load(int3(px_8, int(0)));
+    float4 texel_4 = _AOTex.Load(int3(px_9, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_9)
+float view_z_at(int2 px_10)
 {
-    float4 _e3 = _AOTex.Load(int3(px_9, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_10, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_10)
+float texel_view_z(int2 px_11)
 {
-    const float _e1 = view_z_at(px_10);
+    const float _e1 = view_z_at(px_11);
     return _e1;
 }
 
@@ -8635,7 +8678,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_11)
+float3 bounced(float visibility_1, int2 px_12)
 {
     return (visibility_1).xxx;
 }
@@ -8720,27 +8763,27 @@ int2 downsample_source(int2 h_4)
     return _e6;
 }
 
-AoTap image_tap(int2 t_2, int2 size_11)
+AoTap image_tap(int2 t_2, int2 size_12)
 {
-    const bool _e2 = in_image(t_2, size_11);
+    const bool _e2 = in_image(t_2, size_12);
     float inside = (_e2 ? 1.0 : 0.0);
-    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
+    const AoTap _e12 = load_ao_tap(clamp(t_2, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
     const Gathered _e14 = scale_gathered(_e12.ao, inside);
     const AoTap aotap_1 = ConstructAoTap(_e14, (_e12.weight * inside));
     return aotap_1;
 }
 
-float2 row_sum(int2 px_12)
+float2 row_sum(int2 px_13)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_12.x >> 1u), px_12.y), int(0)));
-    return (((px_12.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
+    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_13, int dy, int2 size_12)
+float2 column_tap(int2 px_14, int dy, int2 size_13)
 {
-    int2 t_4 = asint(asuint(px_13) + asuint(int2(int(0), dy)));
-    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
-    const bool _e17 = in_image(t_4, size_12);
+    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_13) - asuint((int(1)).xx))));
+    const bool _e17 = in_image(t_4, size_13);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
 }
 
@@ -8795,10 +8838,10 @@ float2 downsample_depth(FragmentInput_downsample_depth fragmentinput_downsample_
         return float2(SKY_DEPTH, float(_e2));
     }
     const int2 _e9 = gbuffer_size();
-    float2 size_13 = float2(_e9);
-    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_13);
+    float2 size_14 = float2(_e9);
+    const float3 _e15 = view_position((float2(_e3) + (0.5).xx), _e4, size_14);
     const float3 _e22 = load_normal(_e3);
-    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(2)).xx))), size_13, _e15, _e22);
+    const float3 _e23 = tangent_plane_point(float2(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(_e1))) + asuint((int(2)).xx))), size_14, _e15, _e22);
     const float _e24 = depth_of_point(_e23);
     const bool _e25 = depth_in_view(_e24);
     if (_e25) {
@@ -8822,11 +8865,10 @@ float4 downsample_normal(FragmentInput_downsample_normal fragmentinput_downsampl
     float4 _e7 = _ReducedDepthTex.Load(int3(_e1, int(0)));
     float hd = _e7.x;
     float2 reduced_size_1 = float2(NagaDimensions2D(_ReducedDepthTex));
-    const float3 _e17 = view_position((float2(_e1) + (0.5).xx), hd, reduced_size_1);
-    const bool _e19 = is_sky(hd);
-    texel.w = (_e19 ? 0.0 : _e17.z);
-    float4 _e22 = texel;
-    return _e22;
+    const float _e13 = view_z_or_sky(_e1, hd, reduced_size_1);
+    texel.w = _e13;
+    float4 _e14 = texel;
+    return _e14;
 }
 
 float2 ao(FragmentInput_ao fragmentinput_ao) : SV_Target0
