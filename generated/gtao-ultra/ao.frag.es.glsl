@@ -285,29 +285,18 @@ StepSums step_sums(SliceSetup g_3, uint slice_2, SliceAt at, uint step_1, StepSu
 
 StepSums each_step(SliceSetup g_4, uint slice_3, SliceAt at_1, StepSums sums) {
     StepSums acc_1 = StepSums(0.0, 0.0, vec3(0.0));
-    uint i_2 = 0u;
     acc_1 = sums;
-    bool loop_init = true;
-    while(true) {
-        if (!loop_init) {
-            uint _e14 = i_2;
-            i_2 = (_e14 + 1u);
-        }
-        loop_init = false;
-        uint _e7 = i_2;
-        if ((_e7 < STEPS)) {
-        } else {
-            break;
-        }
-        {
-            uint _e10 = i_2;
-            StepSums _e11 = acc_1;
-            StepSums _e12 = step_sums(g_4, slice_3, at_1, _e10, _e11);
-            acc_1 = _e12;
-        }
-    }
-    StepSums _e16 = acc_1;
-    return _e16;
+    StepSums _e6 = acc_1;
+    StepSums _e7 = step_sums(g_4, slice_3, at_1, 0u, _e6);
+    acc_1 = _e7;
+    StepSums _e9 = acc_1;
+    StepSums _e10 = step_sums(g_4, slice_3, at_1, 1u, _e9);
+    acc_1 = _e10;
+    StepSums _e12 = acc_1;
+    StepSums _e13 = step_sums(g_4, slice_3, at_1, 2u, _e12);
+    acc_1 = _e13;
+    StepSums _e14 = acc_1;
+    return _e14;
 }
 
 float arc_integral(float h, SliceFrame f) {
@@ -346,22 +335,22 @@ SliceSums slice_sums(SliceSetup g_5, uint slice_4, SliceSums acc_2) {
 
 SliceSums each_slice(SliceSetup g_6, SliceSums sums_1) {
     SliceSums acc_3 = SliceSums(0.0, 0.0, vec3(0.0), vec3(0.0));
-    uint i_3 = 0u;
+    uint i_2 = 0u;
     acc_3 = sums_1;
-    bool loop_init_1 = true;
+    bool loop_init = true;
     while(true) {
-        if (!loop_init_1) {
-            uint _e12 = i_3;
-            i_3 = (_e12 + 1u);
+        if (!loop_init) {
+            uint _e12 = i_2;
+            i_2 = (_e12 + 1u);
         }
-        loop_init_1 = false;
-        uint _e5 = i_3;
+        loop_init = false;
+        uint _e5 = i_2;
         if ((_e5 < SLICES)) {
         } else {
             break;
         }
         {
-            uint _e8 = i_3;
+            uint _e8 = i_2;
             SliceSums _e9 = acc_3;
             SliceSums _e10 = slice_sums(g_6, _e8, _e9);
             acc_3 = _e10;
@@ -413,13 +402,13 @@ uint hilbert_index(ivec2 px_3) {
     bool local_3 = false;
     x = uint((px_3.x & 63));
     y = uint((px_3.y & 63));
-    bool loop_init_2 = true;
+    bool loop_init_1 = true;
     while(true) {
-        if (!loop_init_2) {
+        if (!loop_init_1) {
             uint _e63 = level;
             level = (_e63 >> 1u);
         }
-        loop_init_2 = false;
+        loop_init_1 = false;
         uint _e15 = level;
         if ((_e15 > 0u)) {
         } else {

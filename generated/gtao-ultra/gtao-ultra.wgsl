@@ -296,28 +296,19 @@ fn step_sums(g_3: SliceSetup, slice_2: u32, at: SliceAt, step_1: u32, acc: StepS
 
 fn each_step(g_4: SliceSetup, slice_3: u32, at_1: SliceAt, sums: StepSums) -> StepSums {
     var acc_1: StepSums;
-    var i_2: u32 = 0u;
 
     acc_1 = sums;
-    loop {
-        let _e7 = i_2;
-        if (_e7 < STEPS) {
-        } else {
-            break;
-        }
-        {
-            let _e10 = i_2;
-            let _e11 = acc_1;
-            let _e12 = step_sums(g_4, slice_3, at_1, _e10, _e11);
-            acc_1 = _e12;
-        }
-        continuing {
-            let _e14 = i_2;
-            i_2 = (_e14 + 1u);
-        }
-    }
-    let _e16 = acc_1;
-    return _e16;
+    let _e6 = acc_1;
+    let _e7 = step_sums(g_4, slice_3, at_1, 0u, _e6);
+    acc_1 = _e7;
+    let _e9 = acc_1;
+    let _e10 = step_sums(g_4, slice_3, at_1, 1u, _e9);
+    acc_1 = _e10;
+    let _e12 = acc_1;
+    let _e13 = step_sums(g_4, slice_3, at_1, 2u, _e12);
+    acc_1 = _e13;
+    let _e14 = acc_1;
+    return _e14;
 }
 
 fn arc_integral(h: f32, f: SliceFrame) -> f32 {
@@ -356,24 +347,24 @@ fn slice_sums(g_5: SliceSetup, slice_4: u32, acc_2: SliceSums) -> SliceSums {
 
 fn each_slice(g_6: SliceSetup, sums_1: SliceSums) -> SliceSums {
     var acc_3: SliceSums;
-    var i_3: u32 = 0u;
+    var i_2: u32 = 0u;
 
     acc_3 = sums_1;
     loop {
-        let _e5 = i_3;
+        let _e5 = i_2;
         if (_e5 < SLICES) {
         } else {
             break;
         }
         {
-            let _e8 = i_3;
+            let _e8 = i_2;
             let _e9 = acc_3;
             let _e10 = slice_sums(g_6, _e8, _e9);
             acc_3 = _e10;
         }
         continuing {
-            let _e12 = i_3;
-            i_3 = (_e12 + 1u);
+            let _e12 = i_2;
+            i_2 = (_e12 + 1u);
         }
     }
     let _e14 = acc_3;

@@ -56,12 +56,12 @@ pub fn generated_wgsl(variant: &Variant) -> String {
             write_vec3_table(&mut out, "axis_at", &axis_pattern());
         }
         Method::Horizon { slices, steps, .. } => {
-            write_slice_walk(&mut out, slices.0, steps.0, slices.0 * steps.0 <= UNROLL_BUDGET)
+            write_slice_walk(&mut out, slices.0, steps.0, Unroll::horizon(slices.0, steps.0))
         }
         // A bitmask step (two slabs over 32 sectors) compiles 2 to 4 times as long unrolled
         // (bitmask-medium 0.5 -> 1.2 s per language, bitmask-ultra 0.5 -> 8.9 s), and the test
         // suite compiles hundreds of them; its AO pass would be 1.4 to 2 times faster.
-        Method::Bitmask { slices, steps } => write_slice_walk(&mut out, slices.0, steps.0, false),
+        Method::Bitmask { slices, steps } => write_slice_walk(&mut out, slices.0, steps.0, Unroll::NONE),
     }
     if ao.noise == Noise::HilbertR2 {
         // The turn after which the kernel repeats, which the noise turns it within: XeGTAO's
@@ -81,14 +81,14 @@ pub fn generated_wgsl(variant: &Variant) -> String {
 }
 
 /// The slices and steps of kernel/slices.wgsl. each_slice calls the kernel's slice_sums per
-/// slice and each_step its step_sums per step: `unrolled`, with constant indices, so that the
-/// driver folds every angle and step position (horizon walks within UNROLL_BUDGET); NIR (Mesa's
-/// drivers, lavapipe among them) unrolls only small loops, and a slice of samples is not one.
-/// Otherwise they stay loops, which compile in a fraction of the time.
-fn write_slice_walk(out: &mut String, slices: u32, steps: u32, unrolled: bool) {
+/// slice and each_step its step_sums per step, each walk either unrolled, with constant indices,
+/// so that the driver folds every angle and step position, or a loop, which compiles in a
+/// fraction of the time (`Unroll`). NIR (Mesa's drivers, lavapipe among them) unrolls only small
+/// loops, and a slice of samples is not one.
+fn write_slice_walk(out: &mut String, slices: u32, steps: u32, unroll: Unroll) {
     writeln!(out, "const SLICES: u32 = {slices}u;").unwrap();
     writeln!(out, "const STEPS: u32 = {steps}u;").unwrap();
-    let walk = |out: &mut String, (bound, count): (&str, u32), call: &dyn Fn(&str) -> String| {
+    let walk = |out: &mut String, unrolled: bool, (bound, count): (&str, u32), call: &dyn Fn(&str) -> String| {
         if unrolled {
             for i in 0..count {
                 writeln!(out, "    acc = {};", call(&format!("{i}u"))).unwrap();
@@ -98,12 +98,12 @@ fn write_slice_walk(out: &mut String, slices: u32, steps: u32, unrolled: bool) {
         }
     };
     out.push_str("fn each_slice(g: SliceSetup, sums: SliceSums) -> SliceSums {\n    var acc = sums;\n");
-    walk(out, ("SLICES", slices), &|i| format!("slice_sums(g, {i}, acc)"));
+    walk(out, unroll.slices, ("SLICES", slices), &|i| format!("slice_sums(g, {i}, acc)"));
     out.push_str("    return acc;\n}\n");
     out.push_str(
         "fn each_step(g: SliceSetup, slice: u32, at: SliceAt, sums: StepSums) -> StepSums {\n    var acc = sums;\n",
     );
-    walk(out, ("STEPS", steps), &|i| format!("step_sums(g, slice, at, {i}, acc)"));
+    walk(out, unroll.steps, ("STEPS", steps), &|i| format!("step_sums(g, slice, at, {i}, acc)"));
     out.push_str("    return acc;\n}\n");
 }
 
@@ -113,6 +113,29 @@ fn write_slice_walk(out: &mut String, slices: u32, steps: u32, unrolled: bool) {
 /// (9 x 3) would compile in 2.0 s per language instead of 0.4, 12.9 s in HLSL with reconstructed
 /// normals.
 const UNROLL_BUDGET: u32 = 18;
+
+/// Which of the slice walk's two loops are unrolled.
+#[derive(Clone, Copy)]
+struct Unroll {
+    slices: bool,
+    steps: bool,
+}
+
+impl Unroll {
+    /// The bitmask's walk: a step over 32 sectors compiles 2 to 4 times as long unrolled.
+    const NONE: Unroll = Unroll { slices: false, steps: false };
+
+    /// A horizon walk: whole within UNROLL_BUDGET; past it the slices stay a loop over one slice's
+    /// unrolled steps. Measured on lavapipe (Cornell box, r 0.5, 256x256, two runs each way):
+    /// gtao-ultra's AO pass 36.1 and 36.6 ms against 46.6 and 47.6 with both loops rolled (10.2 ns
+    /// a sample, gtao-high's 9.8), the same RMSE to 8 digits, and it compiles in 3.1 s for all four
+    /// languages against 2.8 (HLSL with reconstructed normals 1.2 s against 0.8). Within the
+    /// budget the slices are unrolled too: as a loop they cost gtao-low's AO pass 6.9 ms against
+    /// 4.3 and gtao-high's 15.8 against 11.9.
+    fn horizon(slices: u32, steps: u32) -> Unroll {
+        Unroll { slices: slices * steps <= UNROLL_BUDGET, steps: steps <= UNROLL_BUDGET }
+    }
+}
 
 /// Tables are lookup functions (`kernel_point(i)`, `axis_at(i)`, `noise_rotation_at(i)`): a
 /// switch over constants. A module-scope array constant becomes an HLSL static initializer that

@@ -496,33 +496,19 @@ StepSums step_sums(SliceSetup g_3, uint slice_2, SliceAt at, uint step_1, StepSu
 StepSums each_step(SliceSetup g_4, uint slice_3, SliceAt at_1, StepSums sums)
 {
     StepSums acc_1 = (StepSums)0;
-    uint i_2 = 0u;
 
     acc_1 = sums;
-    uint2 loop_bound = uint2(4294967295u, 4294967295u);
-    bool loop_init = true;
-    while(true) {
-        if (all(loop_bound == uint2(0u, 0u))) { break; }
-        loop_bound -= uint2(loop_bound.y == 0u, 1u);
-        if (!loop_init) {
-            uint _e14 = i_2;
-            i_2 = (_e14 + 1u);
-        }
-        loop_init = false;
-        uint _e7 = i_2;
-        if ((_e7 < STEPS)) {
-        } else {
-            break;
-        }
-        {
-            uint _e10 = i_2;
-            StepSums _e11 = acc_1;
-            const StepSums _e12 = step_sums(g_4, slice_3, at_1, _e10, _e11);
-            acc_1 = _e12;
-        }
-    }
-    StepSums _e16 = acc_1;
-    const StepSums stepsums_1 = _e16;
+    StepSums _e6 = acc_1;
+    const StepSums _e7 = step_sums(g_4, slice_3, at_1, 0u, _e6);
+    acc_1 = _e7;
+    StepSums _e9 = acc_1;
+    const StepSums _e10 = step_sums(g_4, slice_3, at_1, 1u, _e9);
+    acc_1 = _e10;
+    StepSums _e12 = acc_1;
+    const StepSums _e13 = step_sums(g_4, slice_3, at_1, 2u, _e12);
+    acc_1 = _e13;
+    StepSums _e14 = acc_1;
+    const StepSums stepsums_1 = _e14;
     return stepsums_1;
 }
 
@@ -587,26 +573,26 @@ SliceSums slice_sums(SliceSetup g_5, uint slice_4, SliceSums acc_2)
 SliceSums each_slice(SliceSetup g_6, SliceSums sums_1)
 {
     SliceSums acc_3 = (SliceSums)0;
-    uint i_3 = 0u;
+    uint i_2 = 0u;
 
     acc_3 = sums_1;
-    uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
-    bool loop_init_1 = true;
+    uint2 loop_bound = uint2(4294967295u, 4294967295u);
+    bool loop_init = true;
     while(true) {
-        if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
-        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
-        if (!loop_init_1) {
-            uint _e12 = i_3;
-            i_3 = (_e12 + 1u);
+        if (all(loop_bound == uint2(0u, 0u))) { break; }
+        loop_bound -= uint2(loop_bound.y == 0u, 1u);
+        if (!loop_init) {
+            uint _e12 = i_2;
+            i_2 = (_e12 + 1u);
         }
-        loop_init_1 = false;
-        uint _e5 = i_3;
+        loop_init = false;
+        uint _e5 = i_2;
         if ((_e5 < SLICES)) {
         } else {
             break;
         }
         {
-            uint _e8 = i_3;
+            uint _e8 = i_2;
             SliceSums _e9 = acc_3;
             const SliceSums _e10 = slice_sums(g_6, _e8, _e9);
             acc_3 = _e10;
@@ -685,16 +671,16 @@ uint hilbert_index(int2 px_3)
 
     x = uint((px_3.x & int(63)));
     y = uint((px_3.y & int(63)));
-    uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
-    bool loop_init_2 = true;
+    uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
+    bool loop_init_1 = true;
     while(true) {
-        if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
-        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-        if (!loop_init_2) {
+        if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
+        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+        if (!loop_init_1) {
             uint _e63 = level;
             level = (_e63 >> 1u);
         }
-        loop_init_2 = false;
+        loop_init_1 = false;
         uint _e15 = level;
         if ((_e15 > 0u)) {
         } else {
@@ -1021,16 +1007,16 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     float _e169 = edges.w;
     const float _e174 = tap_weight(_e1, offsets[7], _e2, _e38, (DENOISE_DIAGONAL_WEIGHT * ((_e165 * _e48.w) + (_e169 * _e58.y))));
     float weights[8] = Constructarray8_float_(_e110, _e114, _e118, _e122, _e135, _e148, _e161, _e174);
-    uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
-    bool loop_init_3 = true;
+    uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
+    bool loop_init_2 = true;
     while(true) {
-        if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
-        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-        if (!loop_init_3) {
+        if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
             int _e188 = i;
             i = asint(asuint(_e188) + asuint(int(1)));
         }
-        loop_init_3 = false;
+        loop_init_2 = false;
         int _e180 = i;
         if ((_e180 < int(8))) {
         } else {
@@ -1047,16 +1033,16 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const Gathered _e193 = load_ao(_e1);
     const Gathered _e196 = scale_gathered(_e193, (DENOISE_BLUR_BETA * inv));
     sum = _e196;
-    uint2 loop_bound_4 = uint2(4294967295u, 4294967295u);
-    bool loop_init_4 = true;
+    uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
+    bool loop_init_3 = true;
     while(true) {
-        if (all(loop_bound_4 == uint2(0u, 0u))) { break; }
-        loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
-        if (!loop_init_4) {
+        if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
+        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
+        if (!loop_init_3) {
             int _e220 = i_1;
             i_1 = asint(asuint(_e220) + asuint(int(1)));
         }
-        loop_init_4 = false;
+        loop_init_3 = false;
         int _e200 = i_1;
         if ((_e200 < int(8))) {
         } else {
