@@ -287,33 +287,31 @@ uint hilbert_index(ivec2 px_5) {
     uint x = 0u;
     uint y = 0u;
     uint index_1 = 0u;
-    uint level = 32u;
+    uint i_2 = 0u;
     bool local_5 = false;
     x = uint((px_5.x & 63));
     y = uint((px_5.y & 63));
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            uint _e63 = level;
-            level = (_e63 >> 1u);
+            uint _e63 = i_2;
+            i_2 = (_e63 + 1u);
         }
         loop_init = false;
-        uint _e15 = level;
-        if ((_e15 > 0u)) {
+        uint _e15 = i_2;
+        if ((_e15 < 6u)) {
         } else {
             break;
         }
         {
-            uint _e20 = x;
-            uint _e21 = level;
-            uint rx = (((_e20 & _e21) != 0u) ? 1u : 0u);
-            uint _e28 = y;
-            uint _e29 = level;
-            uint ry = (((_e28 & _e29) != 0u) ? 1u : 0u);
-            uint _e34 = index_1;
-            uint _e35 = level;
-            uint _e36 = level;
-            index_1 = (_e34 + ((_e35 * _e36) * ((3u * rx) ^ ry)));
+            uint _e19 = i_2;
+            uint level = (32u >> _e19);
+            uint _e23 = x;
+            uint rx = (((_e23 & level) != 0u) ? 1u : 0u);
+            uint _e30 = y;
+            uint ry = (((_e30 & level) != 0u) ? 1u : 0u);
+            uint _e35 = index_1;
+            index_1 = (_e35 + ((level * level) * ((3u * rx) ^ ry)));
             bool turn = (ry == 0u);
             if (turn) {
                 local_5 = (rx == 1u);
@@ -321,18 +319,18 @@ uint hilbert_index(ivec2 px_5) {
                 local_5 = false;
             }
             bool mirror = local_5;
-            uint _e51 = x;
-            uint _e53 = x;
-            uint mx = (mirror ? (63u - _e53) : _e51);
-            uint _e56 = y;
-            uint _e58 = y;
-            uint my = (mirror ? (63u - _e58) : _e56);
+            uint _e50 = x;
+            uint _e52 = x;
+            uint mx = (mirror ? (63u - _e52) : _e50);
+            uint _e55 = y;
+            uint _e57 = y;
+            uint my = (mirror ? (63u - _e57) : _e55);
             x = (turn ? my : mx);
             y = (turn ? mx : my);
         }
     }
-    uint _e66 = index_1;
-    return _e66;
+    uint _e65 = index_1;
+    return _e65;
 }
 
 vec2 hilbert_r2_(ivec2 px_6) {
@@ -399,10 +397,10 @@ vec3 bounced(float visibility_1, ivec2 px_12) {
     return vec3(visibility_1);
 }
 
-ivec2 block_texel(ivec2 h_2, int i_2) {
+ivec2 block_texel(ivec2 h_2, int i_3) {
     ivec2 middle = (((DOWNSAMPLE * h_2) + ivec2(1)) - ivec2(1));
     ivec2 _e16 = gbuffer_size();
-    return min((middle + ivec2((i_2 & 1), (i_2 >> 1u))), (_e16 - ivec2(1)));
+    return min((middle + ivec2((i_3 & 1), (i_3 >> 1u))), (_e16 - ivec2(1)));
 }
 
 vec4 depth_edges(float c, float l, float r, float t_2, float b_4) {

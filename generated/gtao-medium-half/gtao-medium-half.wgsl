@@ -462,28 +462,26 @@ fn hilbert_index(px_5: vec2<i32>) -> u32 {
     var x: u32;
     var y: u32;
     var index_1: u32 = 0u;
-    var level: u32 = 32u;
+    var i_2: u32 = 0u;
     var local_5: bool;
 
     x = u32((px_5.x & 63i));
     y = u32((px_5.y & 63i));
     loop {
-        let _e15 = level;
-        if (_e15 > 0u) {
+        let _e15 = i_2;
+        if (_e15 < 6u) {
         } else {
             break;
         }
         {
-            let _e20 = x;
-            let _e21 = level;
-            let rx = select(0u, 1u, ((_e20 & _e21) != 0u));
-            let _e28 = y;
-            let _e29 = level;
-            let ry = select(0u, 1u, ((_e28 & _e29) != 0u));
-            let _e34 = index_1;
-            let _e35 = level;
-            let _e36 = level;
-            index_1 = (_e34 + ((_e35 * _e36) * ((3u * rx) ^ ry)));
+            let _e19 = i_2;
+            let level = (32u >> _e19);
+            let _e23 = x;
+            let rx = select(0u, 1u, ((_e23 & level) != 0u));
+            let _e30 = y;
+            let ry = select(0u, 1u, ((_e30 & level) != 0u));
+            let _e35 = index_1;
+            index_1 = (_e35 + ((level * level) * ((3u * rx) ^ ry)));
             let turn = (ry == 0u);
             if turn {
                 local_5 = (rx == 1u);
@@ -491,22 +489,22 @@ fn hilbert_index(px_5: vec2<i32>) -> u32 {
                 local_5 = false;
             }
             let mirror = local_5;
-            let _e51 = x;
-            let _e53 = x;
-            let mx = select(_e51, (63u - _e53), mirror);
-            let _e56 = y;
-            let _e58 = y;
-            let my = select(_e56, (63u - _e58), mirror);
+            let _e50 = x;
+            let _e52 = x;
+            let mx = select(_e50, (63u - _e52), mirror);
+            let _e55 = y;
+            let _e57 = y;
+            let my = select(_e55, (63u - _e57), mirror);
             x = select(mx, my, turn);
             y = select(my, mx, turn);
         }
         continuing {
-            let _e63 = level;
-            level = (_e63 >> 1u);
+            let _e63 = i_2;
+            i_2 = (_e63 + 1u);
         }
     }
-    let _e66 = index_1;
-    return _e66;
+    let _e65 = index_1;
+    return _e65;
 }
 
 fn hilbert_r2_(px_6: vec2<i32>) -> vec2<f32> {
@@ -616,16 +614,16 @@ fn bounced(visibility_1: f32, px_12: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
-fn block_texel(h_2: vec2<i32>, i_2: i32) -> vec2<i32> {
+fn block_texel(h_2: vec2<i32>, i_3: i32) -> vec2<i32> {
     let middle = (((DOWNSAMPLE * h_2) + vec2(1i)) - vec2(1i));
     let _e16 = gbuffer_size();
-    return min((middle + vec2<i32>((i_2 & 1i), (i_2 >> 1u))), (_e16 - vec2(1i)));
+    return min((middle + vec2<i32>((i_3 & 1i), (i_3 >> 1u))), (_e16 - vec2(1i)));
 }
 
 fn downsample_choice(h_3: vec2<i32>) -> i32 {
     var best: i32 = 0i;
     var best_depth: f32;
-    var i_3: i32 = 1i;
+    var i_4: i32 = 1i;
     var local_7: bool;
     var local_8: bool;
 
@@ -634,13 +632,13 @@ fn downsample_choice(h_3: vec2<i32>) -> i32 {
     let _e12 = load_depth(_e11);
     best_depth = _e12;
     loop {
-        let _e16 = i_3;
+        let _e16 = i_4;
         if (_e16 < 4i) {
         } else {
             break;
         }
         {
-            let _e19 = i_3;
+            let _e19 = i_4;
             let _e20 = block_texel(h_3, _e19);
             let _e21 = load_depth(_e20);
             let _e22 = best_depth;
@@ -664,14 +662,14 @@ fn downsample_choice(h_3: vec2<i32>) -> i32 {
             }
             let _e39 = local_7;
             if _e39 {
-                let _e40 = i_3;
+                let _e40 = i_4;
                 best = _e40;
                 best_depth = _e21;
             }
         }
         continuing {
-            let _e42 = i_3;
-            i_3 = (_e42 + 1i);
+            let _e42 = i_4;
+            i_4 = (_e42 + 1i);
         }
     }
     let _e44 = best;

@@ -396,28 +396,26 @@ fn hilbert_index(px_3: vec2<i32>) -> u32 {
     var x: u32;
     var y: u32;
     var index_1: u32 = 0u;
-    var level: u32 = 32u;
+    var i_2: u32 = 0u;
     var local_3: bool;
 
     x = u32((px_3.x & 63i));
     y = u32((px_3.y & 63i));
     loop {
-        let _e15 = level;
-        if (_e15 > 0u) {
+        let _e15 = i_2;
+        if (_e15 < 6u) {
         } else {
             break;
         }
         {
-            let _e20 = x;
-            let _e21 = level;
-            let rx = select(0u, 1u, ((_e20 & _e21) != 0u));
-            let _e28 = y;
-            let _e29 = level;
-            let ry = select(0u, 1u, ((_e28 & _e29) != 0u));
-            let _e34 = index_1;
-            let _e35 = level;
-            let _e36 = level;
-            index_1 = (_e34 + ((_e35 * _e36) * ((3u * rx) ^ ry)));
+            let _e19 = i_2;
+            let level = (32u >> _e19);
+            let _e23 = x;
+            let rx = select(0u, 1u, ((_e23 & level) != 0u));
+            let _e30 = y;
+            let ry = select(0u, 1u, ((_e30 & level) != 0u));
+            let _e35 = index_1;
+            index_1 = (_e35 + ((level * level) * ((3u * rx) ^ ry)));
             let turn = (ry == 0u);
             if turn {
                 local_3 = (rx == 1u);
@@ -425,22 +423,22 @@ fn hilbert_index(px_3: vec2<i32>) -> u32 {
                 local_3 = false;
             }
             let mirror = local_3;
-            let _e51 = x;
-            let _e53 = x;
-            let mx = select(_e51, (63u - _e53), mirror);
-            let _e56 = y;
-            let _e58 = y;
-            let my = select(_e56, (63u - _e58), mirror);
+            let _e50 = x;
+            let _e52 = x;
+            let mx = select(_e50, (63u - _e52), mirror);
+            let _e55 = y;
+            let _e57 = y;
+            let my = select(_e55, (63u - _e57), mirror);
             x = select(mx, my, turn);
             y = select(my, mx, turn);
         }
         continuing {
-            let _e63 = level;
-            level = (_e63 >> 1u);
+            let _e63 = i_2;
+            i_2 = (_e63 + 1u);
         }
     }
-    let _e66 = index_1;
-    return _e66;
+    let _e65 = index_1;
+    return _e65;
 }
 
 fn hilbert_r2_(px_4: vec2<i32>) -> vec2<f32> {

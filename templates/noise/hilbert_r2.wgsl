@@ -4,12 +4,16 @@
 // neighbouring pixels hold well spread values: a 3x3 denoiser (blur/edge_aware3x3.wgsl) averages
 // them out where the 4x4 rotation tile needs a 4x4 box. No temporal index (no TAA here).
 
-// XeGTAO's HilbertIndex, its branches as selects (one path for every pixel).
+// XeGTAO's HilbertIndex, its branches as selects (one path for every pixel). The loop counts
+// levels instead of halving `level` (the same values): on lavapipe the AO pass of gtao-low took
+// 3.95 and 3.94 ms against 4.03 and 4.05 (256x256, two runs each way), likely because Mesa's
+// loop analysis finds this trip count and unrolls it.
 fn hilbert_index(px: vec2<i32>) -> u32 {
     var x = u32(px.x & 63);
     var y = u32(px.y & 63);
     var index = 0u;
-    for (var level = 32u; level > 0u; level >>= 1u) {
+    for (var i = 0u; i < 6u; i++) {
+        let level = 32u >> i;
         let rx = select(0u, 1u, (x & level) != 0u);
         let ry = select(0u, 1u, (y & level) != 0u);
         index += level * level * ((3u * rx) ^ ry);

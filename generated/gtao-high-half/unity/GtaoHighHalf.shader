@@ -805,7 +805,7 @@ uint hilbert_index(int2 px_5)
     uint x = (uint)0;
     uint y = (uint)0;
     uint index_1 = 0u;
-    uint level = 32u;
+    uint i_2 = 0u;
     bool local_11 = (bool)0;
 
     x = uint((px_5.x & int(63)));
@@ -816,26 +816,24 @@ uint hilbert_index(int2 px_5)
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e63 = level;
-            level = (_e63 >> 1u);
+            uint _e63 = i_2;
+            i_2 = (_e63 + 1u);
         }
         loop_init = false;
-        uint _e15 = level;
-        if ((_e15 > 0u)) {
+        uint _e15 = i_2;
+        if ((_e15 < 6u)) {
         } else {
             break;
         }
         {
-            uint _e20 = x;
-            uint _e21 = level;
-            uint rx = (((_e20 & _e21) != 0u) ? 1u : 0u);
-            uint _e28 = y;
-            uint _e29 = level;
-            uint ry = (((_e28 & _e29) != 0u) ? 1u : 0u);
-            uint _e34 = index_1;
-            uint _e35 = level;
-            uint _e36 = level;
-            index_1 = (_e34 + ((_e35 * _e36) * ((3u * rx) ^ ry)));
+            uint _e19 = i_2;
+            uint level = (32u >> _e19);
+            uint _e23 = x;
+            uint rx = (((_e23 & level) != 0u) ? 1u : 0u);
+            uint _e30 = y;
+            uint ry = (((_e30 & level) != 0u) ? 1u : 0u);
+            uint _e35 = index_1;
+            index_1 = (_e35 + ((level * level) * ((3u * rx) ^ ry)));
             bool turn = (ry == 0u);
             if (turn) {
                 local_11 = (rx == 1u);
@@ -843,18 +841,18 @@ uint hilbert_index(int2 px_5)
                 local_11 = false;
             }
             bool mirror = local_11;
-            uint _e51 = x;
-            uint _e53 = x;
-            uint mx = (mirror ? (63u - _e53) : _e51);
-            uint _e56 = y;
-            uint _e58 = y;
-            uint my = (mirror ? (63u - _e58) : _e56);
+            uint _e50 = x;
+            uint _e52 = x;
+            uint mx = (mirror ? (63u - _e52) : _e50);
+            uint _e55 = y;
+            uint _e57 = y;
+            uint my = (mirror ? (63u - _e57) : _e55);
             x = (turn ? my : mx);
             y = (turn ? mx : my);
         }
     }
-    uint _e66 = index_1;
-    return _e66;
+    uint _e65 = index_1;
+    return _e65;
 }
 
 float2 hilbert_r2_(int2 px_6)
@@ -1018,18 +1016,18 @@ float3 bounced(float visibility_1, int2 px_12)
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_2, int i_2)
+int2 block_texel(int2 h_2, int i_3)
 {
     int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
-    return min(asint(asuint(middle) + asuint(int2((i_2 & int(1)), (i_2 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
+    return min(asint(asuint(middle) + asuint(int2((i_3 & int(1)), (i_3 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
 int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
-    int i_3 = int(1);
+    int i_4 = int(1);
     bool local_13 = (bool)0;
     bool local_14 = (bool)0;
 
@@ -1043,17 +1041,17 @@ int downsample_choice(int2 h_3)
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e42 = i_3;
-            i_3 = asint(asuint(_e42) + asuint(int(1)));
+            int _e42 = i_4;
+            i_4 = asint(asuint(_e42) + asuint(int(1)));
         }
         loop_init_1 = false;
-        int _e16 = i_3;
+        int _e16 = i_4;
         if ((_e16 < int(4))) {
         } else {
             break;
         }
         {
-            int _e19 = i_3;
+            int _e19 = i_4;
             const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
@@ -1077,7 +1075,7 @@ int downsample_choice(int2 h_3)
             }
             bool _e39 = local_13;
             if (_e39) {
-                int _e40 = i_3;
+                int _e40 = i_4;
                 best = _e40;
                 best_depth = _e21;
             }
@@ -2306,7 +2304,7 @@ uint hilbert_index(int2 px_5)
     uint x = (uint)0;
     uint y = (uint)0;
     uint index_1 = 0u;
-    uint level = 32u;
+    uint i_2 = 0u;
     bool local_11 = (bool)0;
 
     x = uint((px_5.x & int(63)));
@@ -2317,26 +2315,24 @@ uint hilbert_index(int2 px_5)
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e63 = level;
-            level = (_e63 >> 1u);
+            uint _e63 = i_2;
+            i_2 = (_e63 + 1u);
         }
         loop_init = false;
-        uint _e15 = level;
-        if ((_e15 > 0u)) {
+        uint _e15 = i_2;
+        if ((_e15 < 6u)) {
         } else {
             break;
         }
         {
-            uint _e20 = x;
-            uint _e21 = level;
-            uint rx = (((_e20 & _e21) != 0u) ? 1u : 0u);
-            uint _e28 = y;
-            uint _e29 = level;
-            uint ry = (((_e28 & _e29) != 0u) ? 1u : 0u);
-            uint _e34 = index_1;
-            uint _e35 = level;
-            uint _e36 = level;
-            index_1 = (_e34 + ((_e35 * _e36) * ((3u * rx) ^ ry)));
+            uint _e19 = i_2;
+            uint level = (32u >> _e19);
+            uint _e23 = x;
+            uint rx = (((_e23 & level) != 0u) ? 1u : 0u);
+            uint _e30 = y;
+            uint ry = (((_e30 & level) != 0u) ? 1u : 0u);
+            uint _e35 = index_1;
+            index_1 = (_e35 + ((level * level) * ((3u * rx) ^ ry)));
             bool turn = (ry == 0u);
             if (turn) {
                 local_11 = (rx == 1u);
@@ -2344,18 +2340,18 @@ uint hilbert_index(int2 px_5)
                 local_11 = false;
             }
             bool mirror = local_11;
-            uint _e51 = x;
-            uint _e53 = x;
-            uint mx = (mirror ? (63u - _e53) : _e51);
-            uint _e56 = y;
-            uint _e58 = y;
-            uint my = (mirror ? (63u - _e58) : _e56);
+            uint _e50 = x;
+            uint _e52 = x;
+            uint mx = (mirror ? (63u - _e52) : _e50);
+            uint _e55 = y;
+            uint _e57 = y;
+            uint my = (mirror ? (63u - _e57) : _e55);
             x = (turn ? my : mx);
             y = (turn ? mx : my);
         }
     }
-    uint _e66 = index_1;
-    return _e66;
+    uint _e65 = index_1;
+    return _e65;
 }
 
 float2 hilbert_r2_(int2 px_6)
@@ -2519,18 +2515,18 @@ float3 bounced(float visibility_1, int2 px_12)
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_2, int i_2)
+int2 block_texel(int2 h_2, int i_3)
 {
     int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
-    return min(asint(asuint(middle) + asuint(int2((i_2 & int(1)), (i_2 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
+    return min(asint(asuint(middle) + asuint(int2((i_3 & int(1)), (i_3 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
 int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
-    int i_3 = int(1);
+    int i_4 = int(1);
     bool local_13 = (bool)0;
     bool local_14 = (bool)0;
 
@@ -2544,17 +2540,17 @@ int downsample_choice(int2 h_3)
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e42 = i_3;
-            i_3 = asint(asuint(_e42) + asuint(int(1)));
+            int _e42 = i_4;
+            i_4 = asint(asuint(_e42) + asuint(int(1)));
         }
         loop_init_1 = false;
-        int _e16 = i_3;
+        int _e16 = i_4;
         if ((_e16 < int(4))) {
         } else {
             break;
         }
         {
-            int _e19 = i_3;
+            int _e19 = i_4;
             const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
@@ -2578,7 +2574,7 @@ int downsample_choice(int2 h_3)
             }
             bool _e39 = local_13;
             if (_e39) {
-                int _e40 = i_3;
+                int _e40 = i_4;
                 best = _e40;
                 best_depth = _e21;
             }
@@ -3808,7 +3804,7 @@ uint hilbert_index(int2 px_5)
     uint x = (uint)0;
     uint y = (uint)0;
     uint index_1 = 0u;
-    uint level = 32u;
+    uint i_2 = 0u;
     bool local_11 = (bool)0;
 
     x = uint((px_5.x & int(63)));
@@ -3819,26 +3815,24 @@ uint hilbert_index(int2 px_5)
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e63 = level;
-            level = (_e63 >> 1u);
+            uint _e63 = i_2;
+            i_2 = (_e63 + 1u);
         }
         loop_init = false;
-        uint _e15 = level;
-        if ((_e15 > 0u)) {
+        uint _e15 = i_2;
+        if ((_e15 < 6u)) {
         } else {
             break;
         }
         {
-            uint _e20 = x;
-            uint _e21 = level;
-            uint rx = (((_e20 & _e21) != 0u) ? 1u : 0u);
-            uint _e28 = y;
-            uint _e29 = level;
-            uint ry = (((_e28 & _e29) != 0u) ? 1u : 0u);
-            uint _e34 = index_1;
-            uint _e35 = level;
-            uint _e36 = level;
-            index_1 = (_e34 + ((_e35 * _e36) * ((3u * rx) ^ ry)));
+            uint _e19 = i_2;
+            uint level = (32u >> _e19);
+            uint _e23 = x;
+            uint rx = (((_e23 & level) != 0u) ? 1u : 0u);
+            uint _e30 = y;
+            uint ry = (((_e30 & level) != 0u) ? 1u : 0u);
+            uint _e35 = index_1;
+            index_1 = (_e35 + ((level * level) * ((3u * rx) ^ ry)));
             bool turn = (ry == 0u);
             if (turn) {
                 local_11 = (rx == 1u);
@@ -3846,18 +3840,18 @@ uint hilbert_index(int2 px_5)
                 local_11 = false;
             }
             bool mirror = local_11;
-            uint _e51 = x;
-            uint _e53 = x;
-            uint mx = (mirror ? (63u - _e53) : _e51);
-            uint _e56 = y;
-            uint _e58 = y;
-            uint my = (mirror ? (63u - _e58) : _e56);
+            uint _e50 = x;
+            uint _e52 = x;
+            uint mx = (mirror ? (63u - _e52) : _e50);
+            uint _e55 = y;
+            uint _e57 = y;
+            uint my = (mirror ? (63u - _e57) : _e55);
             x = (turn ? my : mx);
             y = (turn ? mx : my);
         }
     }
-    uint _e66 = index_1;
-    return _e66;
+    uint _e65 = index_1;
+    return _e65;
 }
 
 float2 hilbert_r2_(int2 px_6)
@@ -4021,18 +4015,18 @@ float3 bounced(float visibility_1, int2 px_12)
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_2, int i_2)
+int2 block_texel(int2 h_2, int i_3)
 {
     int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
-    return min(asint(asuint(middle) + asuint(int2((i_2 & int(1)), (i_2 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
+    return min(asint(asuint(middle) + asuint(int2((i_3 & int(1)), (i_3 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
 int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
-    int i_3 = int(1);
+    int i_4 = int(1);
     bool local_13 = (bool)0;
     bool local_14 = (bool)0;
 
@@ -4046,17 +4040,17 @@ int downsample_choice(int2 h_3)
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e42 = i_3;
-            i_3 = asint(asuint(_e42) + asuint(int(1)));
+            int _e42 = i_4;
+            i_4 = asint(asuint(_e42) + asuint(int(1)));
         }
         loop_init_1 = false;
-        int _e16 = i_3;
+        int _e16 = i_4;
         if ((_e16 < int(4))) {
         } else {
             break;
         }
         {
-            int _e19 = i_3;
+            int _e19 = i_4;
             const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
@@ -4080,7 +4074,7 @@ int downsample_choice(int2 h_3)
             }
             bool _e39 = local_13;
             if (_e39) {
-                int _e40 = i_3;
+                int _e40 = i_4;
                 best = _e40;
                 best_depth = _e21;
             }
@@ -5310,7 +5304,7 @@ uint hilbert_index(int2 px_5)
     uint x = (uint)0;
     uint y = (uint)0;
     uint index_1 = 0u;
-    uint level = 32u;
+    uint i_2 = 0u;
     bool local_11 = (bool)0;
 
     x = uint((px_5.x & int(63)));
@@ -5321,26 +5315,24 @@ uint hilbert_index(int2 px_5)
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e63 = level;
-            level = (_e63 >> 1u);
+            uint _e63 = i_2;
+            i_2 = (_e63 + 1u);
         }
         loop_init = false;
-        uint _e15 = level;
-        if ((_e15 > 0u)) {
+        uint _e15 = i_2;
+        if ((_e15 < 6u)) {
         } else {
             break;
         }
         {
-            uint _e20 = x;
-            uint _e21 = level;
-            uint rx = (((_e20 & _e21) != 0u) ? 1u : 0u);
-            uint _e28 = y;
-            uint _e29 = level;
-            uint ry = (((_e28 & _e29) != 0u) ? 1u : 0u);
-            uint _e34 = index_1;
-            uint _e35 = level;
-            uint _e36 = level;
-            index_1 = (_e34 + ((_e35 * _e36) * ((3u * rx) ^ ry)));
+            uint _e19 = i_2;
+            uint level = (32u >> _e19);
+            uint _e23 = x;
+            uint rx = (((_e23 & level) != 0u) ? 1u : 0u);
+            uint _e30 = y;
+            uint ry = (((_e30 & level) != 0u) ? 1u : 0u);
+            uint _e35 = index_1;
+            index_1 = (_e35 + ((level * level) * ((3u * rx) ^ ry)));
             bool turn = (ry == 0u);
             if (turn) {
                 local_11 = (rx == 1u);
@@ -5348,18 +5340,18 @@ uint hilbert_index(int2 px_5)
                 local_11 = false;
             }
             bool mirror = local_11;
-            uint _e51 = x;
-            uint _e53 = x;
-            uint mx = (mirror ? (63u - _e53) : _e51);
-            uint _e56 = y;
-            uint _e58 = y;
-            uint my = (mirror ? (63u - _e58) : _e56);
+            uint _e50 = x;
+            uint _e52 = x;
+            uint mx = (mirror ? (63u - _e52) : _e50);
+            uint _e55 = y;
+            uint _e57 = y;
+            uint my = (mirror ? (63u - _e57) : _e55);
             x = (turn ? my : mx);
             y = (turn ? mx : my);
         }
     }
-    uint _e66 = index_1;
-    return _e66;
+    uint _e65 = index_1;
+    return _e65;
 }
 
 float2 hilbert_r2_(int2 px_6)
@@ -5523,18 +5515,18 @@ float3 bounced(float visibility_1, int2 px_12)
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_2, int i_2)
+int2 block_texel(int2 h_2, int i_3)
 {
     int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
-    return min(asint(asuint(middle) + asuint(int2((i_2 & int(1)), (i_2 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
+    return min(asint(asuint(middle) + asuint(int2((i_3 & int(1)), (i_3 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
 int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
-    int i_3 = int(1);
+    int i_4 = int(1);
     bool local_13 = (bool)0;
     bool local_14 = (bool)0;
 
@@ -5548,17 +5540,17 @@ int downsample_choice(int2 h_3)
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e42 = i_3;
-            i_3 = asint(asuint(_e42) + asuint(int(1)));
+            int _e42 = i_4;
+            i_4 = asint(asuint(_e42) + asuint(int(1)));
         }
         loop_init_1 = false;
-        int _e16 = i_3;
+        int _e16 = i_4;
         if ((_e16 < int(4))) {
         } else {
             break;
         }
         {
-            int _e19 = i_3;
+            int _e19 = i_4;
             const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
@@ -5582,7 +5574,7 @@ int downsample_choice(int2 h_3)
             }
             bool _e39 = local_13;
             if (_e39) {
-                int _e40 = i_3;
+                int _e40 = i_4;
                 best = _e40;
                 best_depth = _e21;
             }
@@ -6812,7 +6804,7 @@ uint hilbert_index(int2 px_5)
     uint x = (uint)0;
     uint y = (uint)0;
     uint index_1 = 0u;
-    uint level = 32u;
+    uint i_2 = 0u;
     bool local_11 = (bool)0;
 
     x = uint((px_5.x & int(63)));
@@ -6823,26 +6815,24 @@ uint hilbert_index(int2 px_5)
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e63 = level;
-            level = (_e63 >> 1u);
+            uint _e63 = i_2;
+            i_2 = (_e63 + 1u);
         }
         loop_init = false;
-        uint _e15 = level;
-        if ((_e15 > 0u)) {
+        uint _e15 = i_2;
+        if ((_e15 < 6u)) {
         } else {
             break;
         }
         {
-            uint _e20 = x;
-            uint _e21 = level;
-            uint rx = (((_e20 & _e21) != 0u) ? 1u : 0u);
-            uint _e28 = y;
-            uint _e29 = level;
-            uint ry = (((_e28 & _e29) != 0u) ? 1u : 0u);
-            uint _e34 = index_1;
-            uint _e35 = level;
-            uint _e36 = level;
-            index_1 = (_e34 + ((_e35 * _e36) * ((3u * rx) ^ ry)));
+            uint _e19 = i_2;
+            uint level = (32u >> _e19);
+            uint _e23 = x;
+            uint rx = (((_e23 & level) != 0u) ? 1u : 0u);
+            uint _e30 = y;
+            uint ry = (((_e30 & level) != 0u) ? 1u : 0u);
+            uint _e35 = index_1;
+            index_1 = (_e35 + ((level * level) * ((3u * rx) ^ ry)));
             bool turn = (ry == 0u);
             if (turn) {
                 local_11 = (rx == 1u);
@@ -6850,18 +6840,18 @@ uint hilbert_index(int2 px_5)
                 local_11 = false;
             }
             bool mirror = local_11;
-            uint _e51 = x;
-            uint _e53 = x;
-            uint mx = (mirror ? (63u - _e53) : _e51);
-            uint _e56 = y;
-            uint _e58 = y;
-            uint my = (mirror ? (63u - _e58) : _e56);
+            uint _e50 = x;
+            uint _e52 = x;
+            uint mx = (mirror ? (63u - _e52) : _e50);
+            uint _e55 = y;
+            uint _e57 = y;
+            uint my = (mirror ? (63u - _e57) : _e55);
             x = (turn ? my : mx);
             y = (turn ? mx : my);
         }
     }
-    uint _e66 = index_1;
-    return _e66;
+    uint _e65 = index_1;
+    return _e65;
 }
 
 float2 hilbert_r2_(int2 px_6)
@@ -7025,18 +7015,18 @@ float3 bounced(float visibility_1, int2 px_12)
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_2, int i_2)
+int2 block_texel(int2 h_2, int i_3)
 {
     int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
-    return min(asint(asuint(middle) + asuint(int2((i_2 & int(1)), (i_2 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
+    return min(asint(asuint(middle) + asuint(int2((i_3 & int(1)), (i_3 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
 int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
-    int i_3 = int(1);
+    int i_4 = int(1);
     bool local_13 = (bool)0;
     bool local_14 = (bool)0;
 
@@ -7050,17 +7040,17 @@ int downsample_choice(int2 h_3)
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e42 = i_3;
-            i_3 = asint(asuint(_e42) + asuint(int(1)));
+            int _e42 = i_4;
+            i_4 = asint(asuint(_e42) + asuint(int(1)));
         }
         loop_init_1 = false;
-        int _e16 = i_3;
+        int _e16 = i_4;
         if ((_e16 < int(4))) {
         } else {
             break;
         }
         {
-            int _e19 = i_3;
+            int _e19 = i_4;
             const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
@@ -7084,7 +7074,7 @@ int downsample_choice(int2 h_3)
             }
             bool _e39 = local_13;
             if (_e39) {
-                int _e40 = i_3;
+                int _e40 = i_4;
                 best = _e40;
                 best_depth = _e21;
             }
@@ -8313,7 +8303,7 @@ uint hilbert_index(int2 px_5)
     uint x = (uint)0;
     uint y = (uint)0;
     uint index_1 = 0u;
-    uint level = 32u;
+    uint i_2 = 0u;
     bool local_11 = (bool)0;
 
     x = uint((px_5.x & int(63)));
@@ -8324,26 +8314,24 @@ uint hilbert_index(int2 px_5)
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e63 = level;
-            level = (_e63 >> 1u);
+            uint _e63 = i_2;
+            i_2 = (_e63 + 1u);
         }
         loop_init = false;
-        uint _e15 = level;
-        if ((_e15 > 0u)) {
+        uint _e15 = i_2;
+        if ((_e15 < 6u)) {
         } else {
             break;
         }
         {
-            uint _e20 = x;
-            uint _e21 = level;
-            uint rx = (((_e20 & _e21) != 0u) ? 1u : 0u);
-            uint _e28 = y;
-            uint _e29 = level;
-            uint ry = (((_e28 & _e29) != 0u) ? 1u : 0u);
-            uint _e34 = index_1;
-            uint _e35 = level;
-            uint _e36 = level;
-            index_1 = (_e34 + ((_e35 * _e36) * ((3u * rx) ^ ry)));
+            uint _e19 = i_2;
+            uint level = (32u >> _e19);
+            uint _e23 = x;
+            uint rx = (((_e23 & level) != 0u) ? 1u : 0u);
+            uint _e30 = y;
+            uint ry = (((_e30 & level) != 0u) ? 1u : 0u);
+            uint _e35 = index_1;
+            index_1 = (_e35 + ((level * level) * ((3u * rx) ^ ry)));
             bool turn = (ry == 0u);
             if (turn) {
                 local_11 = (rx == 1u);
@@ -8351,18 +8339,18 @@ uint hilbert_index(int2 px_5)
                 local_11 = false;
             }
             bool mirror = local_11;
-            uint _e51 = x;
-            uint _e53 = x;
-            uint mx = (mirror ? (63u - _e53) : _e51);
-            uint _e56 = y;
-            uint _e58 = y;
-            uint my = (mirror ? (63u - _e58) : _e56);
+            uint _e50 = x;
+            uint _e52 = x;
+            uint mx = (mirror ? (63u - _e52) : _e50);
+            uint _e55 = y;
+            uint _e57 = y;
+            uint my = (mirror ? (63u - _e57) : _e55);
             x = (turn ? my : mx);
             y = (turn ? mx : my);
         }
     }
-    uint _e66 = index_1;
-    return _e66;
+    uint _e65 = index_1;
+    return _e65;
 }
 
 float2 hilbert_r2_(int2 px_6)
@@ -8526,18 +8514,18 @@ float3 bounced(float visibility_1, int2 px_12)
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_2, int i_2)
+int2 block_texel(int2 h_2, int i_3)
 {
     int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
-    return min(asint(asuint(middle) + asuint(int2((i_2 & int(1)), (i_2 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
+    return min(asint(asuint(middle) + asuint(int2((i_3 & int(1)), (i_3 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
 int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
-    int i_3 = int(1);
+    int i_4 = int(1);
     bool local_13 = (bool)0;
     bool local_14 = (bool)0;
 
@@ -8551,17 +8539,17 @@ int downsample_choice(int2 h_3)
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e42 = i_3;
-            i_3 = asint(asuint(_e42) + asuint(int(1)));
+            int _e42 = i_4;
+            i_4 = asint(asuint(_e42) + asuint(int(1)));
         }
         loop_init_1 = false;
-        int _e16 = i_3;
+        int _e16 = i_4;
         if ((_e16 < int(4))) {
         } else {
             break;
         }
         {
-            int _e19 = i_3;
+            int _e19 = i_4;
             const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
@@ -8585,7 +8573,7 @@ int downsample_choice(int2 h_3)
             }
             bool _e39 = local_13;
             if (_e39) {
-                int _e40 = i_3;
+                int _e40 = i_4;
                 best = _e40;
                 best_depth = _e21;
             }
@@ -9814,7 +9802,7 @@ uint hilbert_index(int2 px_5)
     uint x = (uint)0;
     uint y = (uint)0;
     uint index_1 = 0u;
-    uint level = 32u;
+    uint i_2 = 0u;
     bool local_11 = (bool)0;
 
     x = uint((px_5.x & int(63)));
@@ -9825,26 +9813,24 @@ uint hilbert_index(int2 px_5)
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e63 = level;
-            level = (_e63 >> 1u);
+            uint _e63 = i_2;
+            i_2 = (_e63 + 1u);
         }
         loop_init = false;
-        uint _e15 = level;
-        if ((_e15 > 0u)) {
+        uint _e15 = i_2;
+        if ((_e15 < 6u)) {
         } else {
             break;
         }
         {
-            uint _e20 = x;
-            uint _e21 = level;
-            uint rx = (((_e20 & _e21) != 0u) ? 1u : 0u);
-            uint _e28 = y;
-            uint _e29 = level;
-            uint ry = (((_e28 & _e29) != 0u) ? 1u : 0u);
-            uint _e34 = index_1;
-            uint _e35 = level;
-            uint _e36 = level;
-            index_1 = (_e34 + ((_e35 * _e36) * ((3u * rx) ^ ry)));
+            uint _e19 = i_2;
+            uint level = (32u >> _e19);
+            uint _e23 = x;
+            uint rx = (((_e23 & level) != 0u) ? 1u : 0u);
+            uint _e30 = y;
+            uint ry = (((_e30 & level) != 0u) ? 1u : 0u);
+            uint _e35 = index_1;
+            index_1 = (_e35 + ((level * level) * ((3u * rx) ^ ry)));
             bool turn = (ry == 0u);
             if (turn) {
                 local_11 = (rx == 1u);
@@ -9852,18 +9838,18 @@ uint hilbert_index(int2 px_5)
                 local_11 = false;
             }
             bool mirror = local_11;
-            uint _e51 = x;
-            uint _e53 = x;
-            uint mx = (mirror ? (63u - _e53) : _e51);
-            uint _e56 = y;
-            uint _e58 = y;
-            uint my = (mirror ? (63u - _e58) : _e56);
+            uint _e50 = x;
+            uint _e52 = x;
+            uint mx = (mirror ? (63u - _e52) : _e50);
+            uint _e55 = y;
+            uint _e57 = y;
+            uint my = (mirror ? (63u - _e57) : _e55);
             x = (turn ? my : mx);
             y = (turn ? mx : my);
         }
     }
-    uint _e66 = index_1;
-    return _e66;
+    uint _e65 = index_1;
+    return _e65;
 }
 
 float2 hilbert_r2_(int2 px_6)
@@ -10027,18 +10013,18 @@ float3 bounced(float visibility_1, int2 px_12)
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_2, int i_2)
+int2 block_texel(int2 h_2, int i_3)
 {
     int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
-    return min(asint(asuint(middle) + asuint(int2((i_2 & int(1)), (i_2 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
+    return min(asint(asuint(middle) + asuint(int2((i_3 & int(1)), (i_3 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
 int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
-    int i_3 = int(1);
+    int i_4 = int(1);
     bool local_13 = (bool)0;
     bool local_14 = (bool)0;
 
@@ -10052,17 +10038,17 @@ int downsample_choice(int2 h_3)
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e42 = i_3;
-            i_3 = asint(asuint(_e42) + asuint(int(1)));
+            int _e42 = i_4;
+            i_4 = asint(asuint(_e42) + asuint(int(1)));
         }
         loop_init_1 = false;
-        int _e16 = i_3;
+        int _e16 = i_4;
         if ((_e16 < int(4))) {
         } else {
             break;
         }
         {
-            int _e19 = i_3;
+            int _e19 = i_4;
             const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
@@ -10086,7 +10072,7 @@ int downsample_choice(int2 h_3)
             }
             bool _e39 = local_13;
             if (_e39) {
-                int _e40 = i_3;
+                int _e40 = i_4;
                 best = _e40;
                 best_depth = _e21;
             }

@@ -779,7 +779,7 @@ uint hilbert_index(int2 px_5)
     uint x = (uint)0;
     uint y = (uint)0;
     uint index_1 = 0u;
-    uint level = 32u;
+    uint i_2 = 0u;
     bool local_5 = (bool)0;
 
     x = uint((px_5.x & int(63)));
@@ -790,26 +790,24 @@ uint hilbert_index(int2 px_5)
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e63 = level;
-            level = (_e63 >> 1u);
+            uint _e63 = i_2;
+            i_2 = (_e63 + 1u);
         }
         loop_init = false;
-        uint _e15 = level;
-        if ((_e15 > 0u)) {
+        uint _e15 = i_2;
+        if ((_e15 < 6u)) {
         } else {
             break;
         }
         {
-            uint _e20 = x;
-            uint _e21 = level;
-            uint rx = (((_e20 & _e21) != 0u) ? 1u : 0u);
-            uint _e28 = y;
-            uint _e29 = level;
-            uint ry = (((_e28 & _e29) != 0u) ? 1u : 0u);
-            uint _e34 = index_1;
-            uint _e35 = level;
-            uint _e36 = level;
-            index_1 = (_e34 + ((_e35 * _e36) * ((3u * rx) ^ ry)));
+            uint _e19 = i_2;
+            uint level = (32u >> _e19);
+            uint _e23 = x;
+            uint rx = (((_e23 & level) != 0u) ? 1u : 0u);
+            uint _e30 = y;
+            uint ry = (((_e30 & level) != 0u) ? 1u : 0u);
+            uint _e35 = index_1;
+            index_1 = (_e35 + ((level * level) * ((3u * rx) ^ ry)));
             bool turn = (ry == 0u);
             if (turn) {
                 local_5 = (rx == 1u);
@@ -817,18 +815,18 @@ uint hilbert_index(int2 px_5)
                 local_5 = false;
             }
             bool mirror = local_5;
-            uint _e51 = x;
-            uint _e53 = x;
-            uint mx = (mirror ? (63u - _e53) : _e51);
-            uint _e56 = y;
-            uint _e58 = y;
-            uint my = (mirror ? (63u - _e58) : _e56);
+            uint _e50 = x;
+            uint _e52 = x;
+            uint mx = (mirror ? (63u - _e52) : _e50);
+            uint _e55 = y;
+            uint _e57 = y;
+            uint my = (mirror ? (63u - _e57) : _e55);
             x = (turn ? my : mx);
             y = (turn ? mx : my);
         }
     }
-    uint _e66 = index_1;
-    return _e66;
+    uint _e65 = index_1;
+    return _e65;
 }
 
 float2 hilbert_r2_(int2 px_6)
@@ -992,18 +990,18 @@ float3 bounced(float visibility_1, int2 px_12)
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_2, int i_2)
+int2 block_texel(int2 h_2, int i_3)
 {
     int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
-    return min(asint(asuint(middle) + asuint(int2((i_2 & int(1)), (i_2 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
+    return min(asint(asuint(middle) + asuint(int2((i_3 & int(1)), (i_3 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
 int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
-    int i_3 = int(1);
+    int i_4 = int(1);
     bool local_7 = (bool)0;
     bool local_8 = (bool)0;
 
@@ -1017,17 +1015,17 @@ int downsample_choice(int2 h_3)
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e42 = i_3;
-            i_3 = asint(asuint(_e42) + asuint(int(1)));
+            int _e42 = i_4;
+            i_4 = asint(asuint(_e42) + asuint(int(1)));
         }
         loop_init_1 = false;
-        int _e16 = i_3;
+        int _e16 = i_4;
         if ((_e16 < int(4))) {
         } else {
             break;
         }
         {
-            int _e19 = i_3;
+            int _e19 = i_4;
             const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
@@ -1051,7 +1049,7 @@ int downsample_choice(int2 h_3)
             }
             bool _e39 = local_7;
             if (_e39) {
-                int _e40 = i_3;
+                int _e40 = i_4;
                 best = _e40;
                 best_depth = _e21;
             }
@@ -2158,7 +2156,7 @@ uint hilbert_index(int2 px_5)
     uint x = (uint)0;
     uint y = (uint)0;
     uint index_1 = 0u;
-    uint level = 32u;
+    uint i_2 = 0u;
     bool local_5 = (bool)0;
 
     x = uint((px_5.x & int(63)));
@@ -2169,26 +2167,24 @@ uint hilbert_index(int2 px_5)
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e63 = level;
-            level = (_e63 >> 1u);
+            uint _e63 = i_2;
+            i_2 = (_e63 + 1u);
         }
         loop_init = false;
-        uint _e15 = level;
-        if ((_e15 > 0u)) {
+        uint _e15 = i_2;
+        if ((_e15 < 6u)) {
         } else {
             break;
         }
         {
-            uint _e20 = x;
-            uint _e21 = level;
-            uint rx = (((_e20 & _e21) != 0u) ? 1u : 0u);
-            uint _e28 = y;
-            uint _e29 = level;
-            uint ry = (((_e28 & _e29) != 0u) ? 1u : 0u);
-            uint _e34 = index_1;
-            uint _e35 = level;
-            uint _e36 = level;
-            index_1 = (_e34 + ((_e35 * _e36) * ((3u * rx) ^ ry)));
+            uint _e19 = i_2;
+            uint level = (32u >> _e19);
+            uint _e23 = x;
+            uint rx = (((_e23 & level) != 0u) ? 1u : 0u);
+            uint _e30 = y;
+            uint ry = (((_e30 & level) != 0u) ? 1u : 0u);
+            uint _e35 = index_1;
+            index_1 = (_e35 + ((level * level) * ((3u * rx) ^ ry)));
             bool turn = (ry == 0u);
             if (turn) {
                 local_5 = (rx == 1u);
@@ -2196,18 +2192,18 @@ uint hilbert_index(int2 px_5)
                 local_5 = false;
             }
             bool mirror = local_5;
-            uint _e51 = x;
-            uint _e53 = x;
-            uint mx = (mirror ? (63u - _e53) : _e51);
-            uint _e56 = y;
-            uint _e58 = y;
-            uint my = (mirror ? (63u - _e58) : _e56);
+            uint _e50 = x;
+            uint _e52 = x;
+            uint mx = (mirror ? (63u - _e52) : _e50);
+            uint _e55 = y;
+            uint _e57 = y;
+            uint my = (mirror ? (63u - _e57) : _e55);
             x = (turn ? my : mx);
             y = (turn ? mx : my);
         }
     }
-    uint _e66 = index_1;
-    return _e66;
+    uint _e65 = index_1;
+    return _e65;
 }
 
 float2 hilbert_r2_(int2 px_6)
@@ -2371,18 +2367,18 @@ float3 bounced(float visibility_1, int2 px_12)
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_2, int i_2)
+int2 block_texel(int2 h_2, int i_3)
 {
     int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
-    return min(asint(asuint(middle) + asuint(int2((i_2 & int(1)), (i_2 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
+    return min(asint(asuint(middle) + asuint(int2((i_3 & int(1)), (i_3 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
 int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
-    int i_3 = int(1);
+    int i_4 = int(1);
     bool local_7 = (bool)0;
     bool local_8 = (bool)0;
 
@@ -2396,17 +2392,17 @@ int downsample_choice(int2 h_3)
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e42 = i_3;
-            i_3 = asint(asuint(_e42) + asuint(int(1)));
+            int _e42 = i_4;
+            i_4 = asint(asuint(_e42) + asuint(int(1)));
         }
         loop_init_1 = false;
-        int _e16 = i_3;
+        int _e16 = i_4;
         if ((_e16 < int(4))) {
         } else {
             break;
         }
         {
-            int _e19 = i_3;
+            int _e19 = i_4;
             const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
@@ -2430,7 +2426,7 @@ int downsample_choice(int2 h_3)
             }
             bool _e39 = local_7;
             if (_e39) {
-                int _e40 = i_3;
+                int _e40 = i_4;
                 best = _e40;
                 best_depth = _e21;
             }
@@ -3538,7 +3534,7 @@ uint hilbert_index(int2 px_5)
     uint x = (uint)0;
     uint y = (uint)0;
     uint index_1 = 0u;
-    uint level = 32u;
+    uint i_2 = 0u;
     bool local_5 = (bool)0;
 
     x = uint((px_5.x & int(63)));
@@ -3549,26 +3545,24 @@ uint hilbert_index(int2 px_5)
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e63 = level;
-            level = (_e63 >> 1u);
+            uint _e63 = i_2;
+            i_2 = (_e63 + 1u);
         }
         loop_init = false;
-        uint _e15 = level;
-        if ((_e15 > 0u)) {
+        uint _e15 = i_2;
+        if ((_e15 < 6u)) {
         } else {
             break;
         }
         {
-            uint _e20 = x;
-            uint _e21 = level;
-            uint rx = (((_e20 & _e21) != 0u) ? 1u : 0u);
-            uint _e28 = y;
-            uint _e29 = level;
-            uint ry = (((_e28 & _e29) != 0u) ? 1u : 0u);
-            uint _e34 = index_1;
-            uint _e35 = level;
-            uint _e36 = level;
-            index_1 = (_e34 + ((_e35 * _e36) * ((3u * rx) ^ ry)));
+            uint _e19 = i_2;
+            uint level = (32u >> _e19);
+            uint _e23 = x;
+            uint rx = (((_e23 & level) != 0u) ? 1u : 0u);
+            uint _e30 = y;
+            uint ry = (((_e30 & level) != 0u) ? 1u : 0u);
+            uint _e35 = index_1;
+            index_1 = (_e35 + ((level * level) * ((3u * rx) ^ ry)));
             bool turn = (ry == 0u);
             if (turn) {
                 local_5 = (rx == 1u);
@@ -3576,18 +3570,18 @@ uint hilbert_index(int2 px_5)
                 local_5 = false;
             }
             bool mirror = local_5;
-            uint _e51 = x;
-            uint _e53 = x;
-            uint mx = (mirror ? (63u - _e53) : _e51);
-            uint _e56 = y;
-            uint _e58 = y;
-            uint my = (mirror ? (63u - _e58) : _e56);
+            uint _e50 = x;
+            uint _e52 = x;
+            uint mx = (mirror ? (63u - _e52) : _e50);
+            uint _e55 = y;
+            uint _e57 = y;
+            uint my = (mirror ? (63u - _e57) : _e55);
             x = (turn ? my : mx);
             y = (turn ? mx : my);
         }
     }
-    uint _e66 = index_1;
-    return _e66;
+    uint _e65 = index_1;
+    return _e65;
 }
 
 float2 hilbert_r2_(int2 px_6)
@@ -3751,18 +3745,18 @@ float3 bounced(float visibility_1, int2 px_12)
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_2, int i_2)
+int2 block_texel(int2 h_2, int i_3)
 {
     int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
-    return min(asint(asuint(middle) + asuint(int2((i_2 & int(1)), (i_2 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
+    return min(asint(asuint(middle) + asuint(int2((i_3 & int(1)), (i_3 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
 int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
-    int i_3 = int(1);
+    int i_4 = int(1);
     bool local_7 = (bool)0;
     bool local_8 = (bool)0;
 
@@ -3776,17 +3770,17 @@ int downsample_choice(int2 h_3)
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e42 = i_3;
-            i_3 = asint(asuint(_e42) + asuint(int(1)));
+            int _e42 = i_4;
+            i_4 = asint(asuint(_e42) + asuint(int(1)));
         }
         loop_init_1 = false;
-        int _e16 = i_3;
+        int _e16 = i_4;
         if ((_e16 < int(4))) {
         } else {
             break;
         }
         {
-            int _e19 = i_3;
+            int _e19 = i_4;
             const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
@@ -3810,7 +3804,7 @@ int downsample_choice(int2 h_3)
             }
             bool _e39 = local_7;
             if (_e39) {
-                int _e40 = i_3;
+                int _e40 = i_4;
                 best = _e40;
                 best_depth = _e21;
             }
@@ -4918,7 +4912,7 @@ uint hilbert_index(int2 px_5)
     uint x = (uint)0;
     uint y = (uint)0;
     uint index_1 = 0u;
-    uint level = 32u;
+    uint i_2 = 0u;
     bool local_5 = (bool)0;
 
     x = uint((px_5.x & int(63)));
@@ -4929,26 +4923,24 @@ uint hilbert_index(int2 px_5)
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e63 = level;
-            level = (_e63 >> 1u);
+            uint _e63 = i_2;
+            i_2 = (_e63 + 1u);
         }
         loop_init = false;
-        uint _e15 = level;
-        if ((_e15 > 0u)) {
+        uint _e15 = i_2;
+        if ((_e15 < 6u)) {
         } else {
             break;
         }
         {
-            uint _e20 = x;
-            uint _e21 = level;
-            uint rx = (((_e20 & _e21) != 0u) ? 1u : 0u);
-            uint _e28 = y;
-            uint _e29 = level;
-            uint ry = (((_e28 & _e29) != 0u) ? 1u : 0u);
-            uint _e34 = index_1;
-            uint _e35 = level;
-            uint _e36 = level;
-            index_1 = (_e34 + ((_e35 * _e36) * ((3u * rx) ^ ry)));
+            uint _e19 = i_2;
+            uint level = (32u >> _e19);
+            uint _e23 = x;
+            uint rx = (((_e23 & level) != 0u) ? 1u : 0u);
+            uint _e30 = y;
+            uint ry = (((_e30 & level) != 0u) ? 1u : 0u);
+            uint _e35 = index_1;
+            index_1 = (_e35 + ((level * level) * ((3u * rx) ^ ry)));
             bool turn = (ry == 0u);
             if (turn) {
                 local_5 = (rx == 1u);
@@ -4956,18 +4948,18 @@ uint hilbert_index(int2 px_5)
                 local_5 = false;
             }
             bool mirror = local_5;
-            uint _e51 = x;
-            uint _e53 = x;
-            uint mx = (mirror ? (63u - _e53) : _e51);
-            uint _e56 = y;
-            uint _e58 = y;
-            uint my = (mirror ? (63u - _e58) : _e56);
+            uint _e50 = x;
+            uint _e52 = x;
+            uint mx = (mirror ? (63u - _e52) : _e50);
+            uint _e55 = y;
+            uint _e57 = y;
+            uint my = (mirror ? (63u - _e57) : _e55);
             x = (turn ? my : mx);
             y = (turn ? mx : my);
         }
     }
-    uint _e66 = index_1;
-    return _e66;
+    uint _e65 = index_1;
+    return _e65;
 }
 
 float2 hilbert_r2_(int2 px_6)
@@ -5131,18 +5123,18 @@ float3 bounced(float visibility_1, int2 px_12)
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_2, int i_2)
+int2 block_texel(int2 h_2, int i_3)
 {
     int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
-    return min(asint(asuint(middle) + asuint(int2((i_2 & int(1)), (i_2 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
+    return min(asint(asuint(middle) + asuint(int2((i_3 & int(1)), (i_3 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
 int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
-    int i_3 = int(1);
+    int i_4 = int(1);
     bool local_7 = (bool)0;
     bool local_8 = (bool)0;
 
@@ -5156,17 +5148,17 @@ int downsample_choice(int2 h_3)
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e42 = i_3;
-            i_3 = asint(asuint(_e42) + asuint(int(1)));
+            int _e42 = i_4;
+            i_4 = asint(asuint(_e42) + asuint(int(1)));
         }
         loop_init_1 = false;
-        int _e16 = i_3;
+        int _e16 = i_4;
         if ((_e16 < int(4))) {
         } else {
             break;
         }
         {
-            int _e19 = i_3;
+            int _e19 = i_4;
             const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
@@ -5190,7 +5182,7 @@ int downsample_choice(int2 h_3)
             }
             bool _e39 = local_7;
             if (_e39) {
-                int _e40 = i_3;
+                int _e40 = i_4;
                 best = _e40;
                 best_depth = _e21;
             }
@@ -6297,7 +6289,7 @@ uint hilbert_index(int2 px_5)
     uint x = (uint)0;
     uint y = (uint)0;
     uint index_1 = 0u;
-    uint level = 32u;
+    uint i_2 = 0u;
     bool local_5 = (bool)0;
 
     x = uint((px_5.x & int(63)));
@@ -6308,26 +6300,24 @@ uint hilbert_index(int2 px_5)
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e63 = level;
-            level = (_e63 >> 1u);
+            uint _e63 = i_2;
+            i_2 = (_e63 + 1u);
         }
         loop_init = false;
-        uint _e15 = level;
-        if ((_e15 > 0u)) {
+        uint _e15 = i_2;
+        if ((_e15 < 6u)) {
         } else {
             break;
         }
         {
-            uint _e20 = x;
-            uint _e21 = level;
-            uint rx = (((_e20 & _e21) != 0u) ? 1u : 0u);
-            uint _e28 = y;
-            uint _e29 = level;
-            uint ry = (((_e28 & _e29) != 0u) ? 1u : 0u);
-            uint _e34 = index_1;
-            uint _e35 = level;
-            uint _e36 = level;
-            index_1 = (_e34 + ((_e35 * _e36) * ((3u * rx) ^ ry)));
+            uint _e19 = i_2;
+            uint level = (32u >> _e19);
+            uint _e23 = x;
+            uint rx = (((_e23 & level) != 0u) ? 1u : 0u);
+            uint _e30 = y;
+            uint ry = (((_e30 & level) != 0u) ? 1u : 0u);
+            uint _e35 = index_1;
+            index_1 = (_e35 + ((level * level) * ((3u * rx) ^ ry)));
             bool turn = (ry == 0u);
             if (turn) {
                 local_5 = (rx == 1u);
@@ -6335,18 +6325,18 @@ uint hilbert_index(int2 px_5)
                 local_5 = false;
             }
             bool mirror = local_5;
-            uint _e51 = x;
-            uint _e53 = x;
-            uint mx = (mirror ? (63u - _e53) : _e51);
-            uint _e56 = y;
-            uint _e58 = y;
-            uint my = (mirror ? (63u - _e58) : _e56);
+            uint _e50 = x;
+            uint _e52 = x;
+            uint mx = (mirror ? (63u - _e52) : _e50);
+            uint _e55 = y;
+            uint _e57 = y;
+            uint my = (mirror ? (63u - _e57) : _e55);
             x = (turn ? my : mx);
             y = (turn ? mx : my);
         }
     }
-    uint _e66 = index_1;
-    return _e66;
+    uint _e65 = index_1;
+    return _e65;
 }
 
 float2 hilbert_r2_(int2 px_6)
@@ -6510,18 +6500,18 @@ float3 bounced(float visibility_1, int2 px_12)
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_2, int i_2)
+int2 block_texel(int2 h_2, int i_3)
 {
     int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
-    return min(asint(asuint(middle) + asuint(int2((i_2 & int(1)), (i_2 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
+    return min(asint(asuint(middle) + asuint(int2((i_3 & int(1)), (i_3 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
 int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
-    int i_3 = int(1);
+    int i_4 = int(1);
     bool local_7 = (bool)0;
     bool local_8 = (bool)0;
 
@@ -6535,17 +6525,17 @@ int downsample_choice(int2 h_3)
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e42 = i_3;
-            i_3 = asint(asuint(_e42) + asuint(int(1)));
+            int _e42 = i_4;
+            i_4 = asint(asuint(_e42) + asuint(int(1)));
         }
         loop_init_1 = false;
-        int _e16 = i_3;
+        int _e16 = i_4;
         if ((_e16 < int(4))) {
         } else {
             break;
         }
         {
-            int _e19 = i_3;
+            int _e19 = i_4;
             const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
@@ -6569,7 +6559,7 @@ int downsample_choice(int2 h_3)
             }
             bool _e39 = local_7;
             if (_e39) {
-                int _e40 = i_3;
+                int _e40 = i_4;
                 best = _e40;
                 best_depth = _e21;
             }
@@ -7676,7 +7666,7 @@ uint hilbert_index(int2 px_5)
     uint x = (uint)0;
     uint y = (uint)0;
     uint index_1 = 0u;
-    uint level = 32u;
+    uint i_2 = 0u;
     bool local_5 = (bool)0;
 
     x = uint((px_5.x & int(63)));
@@ -7687,26 +7677,24 @@ uint hilbert_index(int2 px_5)
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e63 = level;
-            level = (_e63 >> 1u);
+            uint _e63 = i_2;
+            i_2 = (_e63 + 1u);
         }
         loop_init = false;
-        uint _e15 = level;
-        if ((_e15 > 0u)) {
+        uint _e15 = i_2;
+        if ((_e15 < 6u)) {
         } else {
             break;
         }
         {
-            uint _e20 = x;
-            uint _e21 = level;
-            uint rx = (((_e20 & _e21) != 0u) ? 1u : 0u);
-            uint _e28 = y;
-            uint _e29 = level;
-            uint ry = (((_e28 & _e29) != 0u) ? 1u : 0u);
-            uint _e34 = index_1;
-            uint _e35 = level;
-            uint _e36 = level;
-            index_1 = (_e34 + ((_e35 * _e36) * ((3u * rx) ^ ry)));
+            uint _e19 = i_2;
+            uint level = (32u >> _e19);
+            uint _e23 = x;
+            uint rx = (((_e23 & level) != 0u) ? 1u : 0u);
+            uint _e30 = y;
+            uint ry = (((_e30 & level) != 0u) ? 1u : 0u);
+            uint _e35 = index_1;
+            index_1 = (_e35 + ((level * level) * ((3u * rx) ^ ry)));
             bool turn = (ry == 0u);
             if (turn) {
                 local_5 = (rx == 1u);
@@ -7714,18 +7702,18 @@ uint hilbert_index(int2 px_5)
                 local_5 = false;
             }
             bool mirror = local_5;
-            uint _e51 = x;
-            uint _e53 = x;
-            uint mx = (mirror ? (63u - _e53) : _e51);
-            uint _e56 = y;
-            uint _e58 = y;
-            uint my = (mirror ? (63u - _e58) : _e56);
+            uint _e50 = x;
+            uint _e52 = x;
+            uint mx = (mirror ? (63u - _e52) : _e50);
+            uint _e55 = y;
+            uint _e57 = y;
+            uint my = (mirror ? (63u - _e57) : _e55);
             x = (turn ? my : mx);
             y = (turn ? mx : my);
         }
     }
-    uint _e66 = index_1;
-    return _e66;
+    uint _e65 = index_1;
+    return _e65;
 }
 
 float2 hilbert_r2_(int2 px_6)
@@ -7889,18 +7877,18 @@ float3 bounced(float visibility_1, int2 px_12)
     return (visibility_1).xxx;
 }
 
-int2 block_texel(int2 h_2, int i_2)
+int2 block_texel(int2 h_2, int i_3)
 {
     int2 middle = asint(asuint(asint(asuint(asint(asuint(DOWNSAMPLE) * asuint(h_2))) + asuint((int(1)).xx))) - asuint((int(1)).xx));
     const int2 _e16 = gbuffer_size();
-    return min(asint(asuint(middle) + asuint(int2((i_2 & int(1)), (i_2 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
+    return min(asint(asuint(middle) + asuint(int2((i_3 & int(1)), (i_3 >> 1u)))), asint(asuint(_e16) - asuint((int(1)).xx)));
 }
 
 int downsample_choice(int2 h_3)
 {
     int best = int(0);
     float best_depth = (float)0;
-    int i_3 = int(1);
+    int i_4 = int(1);
     bool local_7 = (bool)0;
     bool local_8 = (bool)0;
 
@@ -7914,17 +7902,17 @@ int downsample_choice(int2 h_3)
         if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            int _e42 = i_3;
-            i_3 = asint(asuint(_e42) + asuint(int(1)));
+            int _e42 = i_4;
+            i_4 = asint(asuint(_e42) + asuint(int(1)));
         }
         loop_init_1 = false;
-        int _e16 = i_3;
+        int _e16 = i_4;
         if ((_e16 < int(4))) {
         } else {
             break;
         }
         {
-            int _e19 = i_3;
+            int _e19 = i_4;
             const int2 _e20 = block_texel(h_3, _e19);
             const float _e21 = load_depth(_e20);
             float _e22 = best_depth;
@@ -7948,7 +7936,7 @@ int downsample_choice(int2 h_3)
             }
             bool _e39 = local_7;
             if (_e39) {
-                int _e40 = i_3;
+                int _e40 = i_4;
                 best = _e40;
                 best_depth = _e21;
             }
