@@ -107,12 +107,21 @@ fn write_slice_walk(out: &mut String, slices: u32, steps: u32, unroll: Unroll) {
     out.push_str("    return acc;\n}\n");
 }
 
-/// The most horizon steps an unrolled walk may hold (slices x steps). On lavapipe, Cornell box
-/// at 256x256, the AO pass unrolled against rolled: gtao-medium (2 x 2) 6.52 against 9.64 ms,
+/// The most horizon steps a whole unrolled walk may hold (slices x steps). On lavapipe, Cornell
+/// box at 256x256, the AO pass unrolled against rolled: gtao-medium (2 x 2) 6.52 against 9.64 ms,
 /// gtao-high (3 x 3) 11.9 against 18.6. Past the budget compiling costs too much: gtao-ultra
 /// (9 x 3) would compile in 2.0 s per language instead of 0.4, 12.9 s in HLSL with reconstructed
 /// normals.
 const UNROLL_BUDGET: u32 = 18;
+
+/// Past UNROLL_BUDGET, the most steps one slice unrolls inside the slices' loop. The unrolled
+/// steps pay where they are few: on lavapipe (Cornell box, r 0.5, 256x256, alternating runs,
+/// the same RMSE to 8 digits) the AO pass of gtao-ultra (9 x 3) took 36.1 and 36.6 ms against
+/// 46.6 and 47.6 with both loops rolled, Horizon(6 x 4) 36.9 and 38.6 against 43.9 and 43.7,
+/// Horizon(6 x 8) 68.2 and 71.3 against 72.4 and 72.1. Compiling grows with the steps: HLSL with
+/// reconstructed normals (`ssaogen render --target hlsl`, Mesa's shader cache off) 1.2 s against
+/// 0.8 rolled at 3 steps, 1.7 at 4, 3.3 at 8 and 12.6 at 16.
+const SLICE_LOOP_STEP_BUDGET: u32 = 4;
 
 /// Which of the slice walk's two loops are unrolled.
 #[derive(Clone, Copy)]
@@ -122,18 +131,16 @@ struct Unroll {
 }
 
 impl Unroll {
-    /// The bitmask's walk: a step over 32 sectors compiles 2 to 4 times as long unrolled.
+    /// The bitmask's walk (see generated_wgsl).
     const NONE: Unroll = Unroll { slices: false, steps: false };
 
-    /// A horizon walk: whole within UNROLL_BUDGET; past it the slices stay a loop over one slice's
-    /// unrolled steps. Measured on lavapipe (Cornell box, r 0.5, 256x256, two runs each way):
-    /// gtao-ultra's AO pass 36.1 and 36.6 ms against 46.6 and 47.6 with both loops rolled (10.2 ns
-    /// a sample, gtao-high's 9.8), the same RMSE to 8 digits, and it compiles in 3.1 s for all four
-    /// languages against 2.8 (HLSL with reconstructed normals 1.2 s against 0.8). Within the
-    /// budget the slices are unrolled too: as a loop they cost gtao-low's AO pass 6.9 ms against
-    /// 4.3 and gtao-high's 15.8 against 11.9.
+    /// A horizon walk: whole within UNROLL_BUDGET, else a loop over the slices whose steps are
+    /// unrolled up to SLICE_LOOP_STEP_BUDGET. Within the budget a loop over the slices would cost
+    /// more than the loop over steps saves (lavapipe, alternating runs: gtao-low's AO pass 6.9 ms
+    /// against 4.3 whole, gtao-high's 15.8 against 11.9).
     fn horizon(slices: u32, steps: u32) -> Unroll {
-        Unroll { slices: slices * steps <= UNROLL_BUDGET, steps: steps <= UNROLL_BUDGET }
+        let whole = slices * steps <= UNROLL_BUDGET;
+        Unroll { slices: whole, steps: whole || steps <= SLICE_LOOP_STEP_BUDGET }
     }
 }
 

@@ -4,7 +4,7 @@
 // the kernel's slice_sums once per slice and step_sums once per step with constant indices
 // (each_slice, each_step), so every slice's angle and every step's position fold to constants.
 // On lavapipe a loop left rolled cost 25% to 40% of the AO pass (NIR unrolls a loop only when its
-// body is small, and a slice of samples is not). Past 18 slices x steps the slices stay a loop
+// body is small, and a slice of samples is not). Past UNROLL_BUDGET the slices stay a loop
 // (compile time), and the bitmask's walk is one (tables.rs, `Unroll`).
 
 const PI: f32 = 3.141592653589793;

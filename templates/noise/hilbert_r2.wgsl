@@ -6,8 +6,8 @@
 
 // XeGTAO's HilbertIndex, its branches as selects (one path for every pixel). The loop counts
 // levels instead of halving `level` (the same values): on lavapipe the AO pass of gtao-low took
-// 3.95 and 3.94 ms against 4.03 and 4.05 (256x256, two runs each way), likely because Mesa's
-// loop analysis finds this trip count and unrolls it.
+// 3.95 and 3.94 ms against 4.03 and 4.05 (Cornell box, r 0.5, 256x256, GPU timestamps, two runs
+// each way), likely because Mesa's loop analysis finds this trip count and unrolls it.
 fn hilbert_index(px: vec2<i32>) -> u32 {
     var x = u32(px.x & 63);
     var y = u32(px.y & 63);
