@@ -60,7 +60,8 @@ pub fn generated_wgsl(variant: &Variant) -> String {
         }
         // A bitmask step (two slabs over 32 sectors) compiles 2 to 4 times as long unrolled
         // (bitmask-medium 0.5 -> 1.2 s per language, bitmask-ultra 0.5 -> 8.9 s), and the test
-        // suite compiles hundreds of them; its AO pass would be 1.4 to 2 times faster.
+        // suite compiles hundreds of them; its AO pass would be 1.4 to 2 times faster (with only
+        // the steps unrolled, 15% to 17% at Medium and Ultra, for 1.4 to 1.9 times the compile).
         Method::Bitmask { slices, steps } => write_slice_walk(&mut out, slices.0, steps.0, Unroll::NONE),
     }
     if ao.noise == Noise::HilbertR2 {
@@ -114,13 +115,15 @@ fn write_slice_walk(out: &mut String, slices: u32, steps: u32, unroll: Unroll) {
 /// normals.
 const UNROLL_BUDGET: u32 = 18;
 
-/// Past UNROLL_BUDGET, the most steps one slice unrolls inside the slices' loop. The unrolled
-/// steps pay where they are few: on lavapipe (Cornell box, r 0.5, 256x256, alternating runs,
-/// the same RMSE to 8 digits) the AO pass of gtao-ultra (9 x 3) took 36.1 and 36.6 ms against
-/// 46.6 and 47.6 with both loops rolled, Horizon(6 x 4) 36.9 and 38.6 against 43.9 and 43.7,
-/// Horizon(6 x 8) 68.2 and 71.3 against 72.4 and 72.1. Compiling grows with the steps: HLSL with
-/// reconstructed normals (`ssaogen render --target hlsl`, Mesa's shader cache off) 1.2 s against
-/// 0.8 rolled at 3 steps, 1.7 at 4, 3.3 at 8 and 12.6 at 16.
+/// Past UNROLL_BUDGET, a slice's steps are unrolled inside the slices' loop when there are at
+/// most this many; more stay a loop. On lavapipe (Cornell box, r 0.5, 256x256, alternating runs,
+/// the same RMSE to 8 digits), the AO pass with the steps unrolled against both loops rolled:
+/// gtao-ultra (9 x 3) 36.1 and 36.6 ms against 46.6 and 47.6, Horizon(6 x 4) 36.9 and 38.6
+/// against 43.9 and 43.7, Horizon(6 x 8) 68.2 and 71.3 against 72.4 and 72.1. Compiling grows with
+/// the steps (`ssaogen render`, Mesa's shader cache off): gtao-ultra in all four languages 3.1 s
+/// against 2.8 rolled; HLSL with reconstructed normals gtao-ultra 1.2 s against 0.8, and against
+/// 1.0 rolled Horizon(6 x 4) 1.7, Horizon(6 x 8) 3.3, Horizon(16 x 16) 12.6. At 8 steps the pass
+/// gains 1% to 6% for 3.5 times the compile.
 const SLICE_LOOP_STEP_BUDGET: u32 = 4;
 
 /// Which of the slice walk's two loops are unrolled.
@@ -135,9 +138,9 @@ impl Unroll {
     const NONE: Unroll = Unroll { slices: false, steps: false };
 
     /// A horizon walk: whole within UNROLL_BUDGET, else a loop over the slices whose steps are
-    /// unrolled up to SLICE_LOOP_STEP_BUDGET. Within the budget a loop over the slices would cost
-    /// more than the loop over steps saves (lavapipe, alternating runs: gtao-low's AO pass 6.9 ms
-    /// against 4.3 whole, gtao-high's 15.8 against 11.9).
+    /// unrolled when they are at most SLICE_LOOP_STEP_BUDGET. Within the budget the slices are
+    /// unrolled too: as a loop over unrolled steps they cost gtao-low's AO pass 6.9 ms against 4.3
+    /// and gtao-high's 15.8 against 11.9 (lavapipe, alternating runs).
     fn horizon(slices: u32, steps: u32) -> Unroll {
         let whole = slices * steps <= UNROLL_BUDGET;
         Unroll { slices: whole, steps: whole || steps <= SLICE_LOOP_STEP_BUDGET }

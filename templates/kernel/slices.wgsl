@@ -4,8 +4,9 @@
 // the kernel's slice_sums once per slice and step_sums once per step with constant indices
 // (each_slice, each_step), so every slice's angle and every step's position fold to constants.
 // On lavapipe a loop left rolled cost 25% to 40% of the AO pass (NIR unrolls a loop only when its
-// body is small, and a slice of samples is not). Past UNROLL_BUDGET the slices stay a loop
-// (compile time), and the bitmask's walk is one (tables.rs, `Unroll`).
+// body is small, and a slice of samples is not). Past UNROLL_BUDGET the slices stay a loop, and
+// so do their steps past SLICE_LOOP_STEP_BUDGET (compile time); the bitmask's walk is a loop
+// (tables.rs, `Unroll`).
 
 const PI: f32 = 3.141592653589793;
 // XeGTAO: a sample nearer than 1.3 px would only see the centre texel.
