@@ -2,14 +2,17 @@
 //! sampled texture (what ssaogen's passes use: no sampler, so naga's HLSL needs no sampler heap
 //! in the Unity and Unreal ports), `textureSampleLevel` through a nearest sampler (XeGTAO's and
 //! Bevy's depth reads), and `textureLoad` from a read-only storage texture (an RWTexture2D in
-//! naga's HLSL, and no storage images in GLSL ES 3.0). One full-screen fragment pass per entry,
-//! 16 or 1 fetches per pixel at scattered offsets, all entries in rotating order round after
-//! round, so that a change of load falls on every entry alike:
+//! naga's HLSL, and no storage images in GLSL ES 3.0). Each entry is one pass over the image, 16, 1
+//! or 0 fetches per pixel at scattered offsets, either a full-screen fragment pass (ssaogen's
+//! passes) or a compute pass of 8x8 workgroups writing a storage texture (XeGTAO's and Bevy's),
+//! all entries in rotating order round after round, so that a change of load falls on every
+//! entry alike:
 //!
 //!     cargo bench --bench texture_fetch [-- --size 256 --rounds 60]
 //!
-//! Printed per entry: the host wall clock per submit (median and 95% bootstrap interval), and
-//! per read path the cost of one fetch per pixel, (16 fetches - 1 fetch) / 15. No timing is
+//! Printed per entry: the host wall clock per submit (median and 95% bootstrap interval); per
+//! pass kind and read path the cost of one fetch per pixel, (16 fetches - 1 fetch) / 15; and per
+//! pass kind the pass with no fetch (what it costs to run a pixel and write it). No timing is
 //! asserted: a loaded machine only prints higher figures.
 
 use ssaogen::bench;
@@ -22,10 +25,7 @@ fn vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
     let uv = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));
     return vec4<f32>(uv * 2.0 - 1.0, 0.0, 1.0);
 }
-@fragment
-fn fs(@builtin(position) c: vec4<f32>) -> @location(0) f32 {
-    let px = vec2<i32>(c.xy);
-    let size = vec2<i32>(textureDimensions(src));
+fn work(px: vec2<i32>, size: vec2<i32>) -> f32 {
     var sum = 0.0;
     for (var y = -2; y < END; y++) {
         for (var x = -2; x < END; x++) {
@@ -35,7 +35,39 @@ fn fs(@builtin(position) c: vec4<f32>) -> @location(0) f32 {
     }
     return sum;
 }
+ENTRY
 ";
+
+/// The entry point that calls `work`, by pass kind.
+const FRAGMENT_ENTRY: &str = "
+@fragment
+fn main(@builtin(position) c: vec4<f32>) -> @location(0) f32 {
+    return work(vec2<i32>(c.xy), vec2<i32>(textureDimensions(src)));
+}
+";
+const COMPUTE_ENTRY: &str = "
+@group(0) @binding(2) var dst: texture_storage_2d<r32float, write>;
+@compute @workgroup_size(8, 8)
+fn main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let px = vec2<i32>(id.xy);
+    let size = vec2<i32>(textureDimensions(src));
+    if any(px >= size) {
+        return;
+    }
+    textureStore(dst, px, vec4<f32>(work(px, size)));
+}
+";
+
+/// 8x8 workgroups, as XeGTAO's and Bevy's passes have.
+const WORKGROUP: u32 = 8;
+
+#[derive(Clone, Copy, PartialEq)]
+enum Kind {
+    Fragment,
+    Compute,
+}
+
+const KINDS: [(Kind, &str); 2] = [(Kind::Fragment, "fragment"), (Kind::Compute, "compute")];
 
 struct Path {
     name: &'static str,
@@ -91,84 +123,36 @@ fn main() {
     };
     let usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::STORAGE_BINDING;
     let source = texture(wgpu::TextureFormat::Rgba32Float, usage).create_view(&Default::default());
-    let target =
-        texture(wgpu::TextureFormat::R32Float, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default());
+    let target = texture(
+        wgpu::TextureFormat::R32Float,
+        wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::STORAGE_BINDING,
+    )
+    .create_view(&Default::default());
     let nearest = device.create_sampler(&Default::default());
-    let fragment = wgpu::ShaderStages::FRAGMENT;
     let mut entries = Vec::new();
-    for (fetches, end) in [(16, "2"), (1, "-1")] {
-        for path in &PATHS {
-            let texture_entry = wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: fragment,
-                ty: if path.storage {
-                    wgpu::BindingType::StorageTexture {
-                        access: wgpu::StorageTextureAccess::ReadOnly,
-                        format: wgpu::TextureFormat::Rgba32Float,
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                    }
-                } else {
-                    wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    }
-                },
-                count: None,
-            };
-            let sampler_entry = wgpu::BindGroupLayoutEntry {
-                binding: 1,
-                visibility: fragment,
-                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::NonFiltering),
-                count: None,
-            };
-            let layout_entries: Vec<_> =
-                [Some(texture_entry), path.sampler.then_some(sampler_entry)].into_iter().flatten().collect();
-            let group_layout = device
-                .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: None, entries: &layout_entries });
-            let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: None,
-                bind_group_layouts: &[Some(&group_layout)],
-                immediate_size: 0,
-            });
-            let text =
-                SHADER.replace("DECLARATIONS", path.declarations).replace("FETCH", path.fetch).replace("END", end);
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: None,
-                source: wgpu::ShaderSource::Wgsl(text.into()),
-            });
-            let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: None,
-                layout: Some(&layout),
-                vertex: wgpu::VertexState {
-                    module: &module,
-                    entry_point: Some("vs"),
-                    compilation_options: Default::default(),
-                    buffers: &[],
-                },
-                primitive: Default::default(),
-                depth_stencil: None,
-                multisample: Default::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some("fs"),
-                    compilation_options: Default::default(),
-                    targets: &[Some(wgpu::TextureFormat::R32Float.into())],
-                }),
-                multiview_mask: None,
-                cache: None,
-            });
-            let mut bindings =
-                vec![wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&source) }];
-            if path.sampler {
-                bindings.push(wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&nearest) });
+    for (fetches, end) in [(16, "2"), (1, "-1"), (0, "-2")] {
+        for &(kind, kind_name) in &KINDS {
+            for path in &PATHS {
+                let pipeline = Pipeline::new(device, path, kind, end);
+                let mut bindings =
+                    vec![wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&source) }];
+                if path.sampler {
+                    bindings
+                        .push(wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&nearest) });
+                }
+                if kind == Kind::Compute {
+                    bindings.push(wgpu::BindGroupEntry {
+                        binding: 2,
+                        resource: wgpu::BindingResource::TextureView(&target),
+                    });
+                }
+                let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: None,
+                    layout: &pipeline.group_layout,
+                    entries: &bindings,
+                });
+                entries.push((kind_name, path.name, fetches, pipeline, group));
             }
-            let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: None,
-                layout: &group_layout,
-                entries: &bindings,
-            });
-            entries.push((path.name, fetches, pipeline, group));
         }
     }
     let mut walls: Vec<Vec<u64>> = vec![Vec::new(); entries.len()];
@@ -176,25 +160,34 @@ fn main() {
     for round in 0..=rounds {
         for k in 0..entries.len() {
             let i = (k + round) % entries.len();
-            let (_, _, pipeline, group) = &entries[i];
+            let (_, _, _, pipeline, group) = &entries[i];
             let mut encoder = device.create_command_encoder(&Default::default());
-            {
-                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: None,
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &target,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
-                    })],
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
-                pass.set_pipeline(pipeline);
-                pass.set_bind_group(0, group, &[]);
-                pass.draw(0..3, 0..1);
+            match &pipeline.kind {
+                PipelineKind::Render(render) => {
+                    let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                        label: None,
+                        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                            view: &target,
+                            depth_slice: None,
+                            resolve_target: None,
+                            ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
+                        })],
+                        depth_stencil_attachment: None,
+                        timestamp_writes: None,
+                        occlusion_query_set: None,
+                        multiview_mask: None,
+                    });
+                    pass.set_pipeline(render);
+                    pass.set_bind_group(0, group, &[]);
+                    pass.draw(0..3, 0..1);
+                }
+                PipelineKind::Compute(compute) => {
+                    let mut pass = encoder.begin_compute_pass(&Default::default());
+                    pass.set_pipeline(compute);
+                    pass.set_bind_group(0, group, &[]);
+                    let groups = size.div_ceil(WORKGROUP);
+                    pass.dispatch_workgroups(groups, groups, 1);
+                }
             }
             let start = std::time::Instant::now();
             gpu.queue.submit([encoder.finish()]);
@@ -208,10 +201,10 @@ fn main() {
     let medians: Vec<f64> = walls
         .iter()
         .zip(&entries)
-        .map(|(w, (name, fetches, _, _))| {
+        .map(|(w, (kind, name, fetches, _, _))| {
             let t = bench::bootstrap_median(w, bench::BOOTSTRAP_RESAMPLES, bench::BOOTSTRAP_SEED);
             println!(
-                "{name:<40} {fetches:>2} per pixel  {:.3} ms [{:.3}, {:.3}]",
+                "{kind:<9} {name:<40} {fetches:>2} per pixel  {:.3} ms [{:.3}, {:.3}]",
                 ms(t.median_ns),
                 ms(t.lo_ns),
                 ms(t.hi_ns)
@@ -220,7 +213,127 @@ fn main() {
         })
         .collect();
     println!("{size}x{size} rgba32float, {rounds} rounds, host wall clock per submit; one fetch per pixel:");
-    for (k, path) in PATHS.iter().enumerate() {
-        println!("  {:<40} {:.3} ms", path.name, (medians[k] - medians[k + PATHS.len()]) / 15.0);
+    // Entries run fetch count by fetch count, each over every kind and path.
+    let per_count = KINDS.len() * PATHS.len();
+    for (k, (kind, name, _, _, _)) in entries.iter().take(per_count).enumerate() {
+        println!("  {kind:<9} {name:<40} {:.3} ms", (medians[k] - medians[k + per_count]) / 15.0);
+    }
+    println!("the pass with no fetch:");
+    for (k, &(_, kind_name)) in KINDS.iter().enumerate() {
+        println!("  {kind_name:<9} {:.3} ms", medians[2 * per_count + k * PATHS.len()]);
+    }
+}
+
+enum PipelineKind {
+    Render(wgpu::RenderPipeline),
+    Compute(wgpu::ComputePipeline),
+}
+
+/// One entry's pipeline: `path`'s fetches in a pass of `kind`, the loops running to `end`.
+struct Pipeline {
+    group_layout: wgpu::BindGroupLayout,
+    kind: PipelineKind,
+}
+
+impl Pipeline {
+    fn new(device: &wgpu::Device, path: &Path, kind: Kind, end: &str) -> Pipeline {
+        let visibility = match kind {
+            Kind::Fragment => wgpu::ShaderStages::FRAGMENT,
+            Kind::Compute => wgpu::ShaderStages::COMPUTE,
+        };
+        let texture_entry = wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility,
+            ty: if path.storage {
+                wgpu::BindingType::StorageTexture {
+                    access: wgpu::StorageTextureAccess::ReadOnly,
+                    format: wgpu::TextureFormat::Rgba32Float,
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                }
+            } else {
+                wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                }
+            },
+            count: None,
+        };
+        let sampler_entry = wgpu::BindGroupLayoutEntry {
+            binding: 1,
+            visibility,
+            ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::NonFiltering),
+            count: None,
+        };
+        let output_entry = wgpu::BindGroupLayoutEntry {
+            binding: 2,
+            visibility,
+            ty: wgpu::BindingType::StorageTexture {
+                access: wgpu::StorageTextureAccess::WriteOnly,
+                format: wgpu::TextureFormat::R32Float,
+                view_dimension: wgpu::TextureViewDimension::D2,
+            },
+            count: None,
+        };
+        let layout_entries: Vec<_> = [
+            Some(texture_entry),
+            path.sampler.then_some(sampler_entry),
+            (kind == Kind::Compute).then_some(output_entry),
+        ]
+        .into_iter()
+        .flatten()
+        .collect();
+        let group_layout =
+            device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: None, entries: &layout_entries });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: None,
+            bind_group_layouts: &[Some(&group_layout)],
+            immediate_size: 0,
+        });
+        let entry = match kind {
+            Kind::Fragment => FRAGMENT_ENTRY,
+            Kind::Compute => COMPUTE_ENTRY,
+        };
+        let text = SHADER
+            .replace("DECLARATIONS", path.declarations)
+            .replace("FETCH", path.fetch)
+            .replace("END", end)
+            .replace("ENTRY", entry);
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: None,
+            source: wgpu::ShaderSource::Wgsl(text.into()),
+        });
+        let kind = match kind {
+            Kind::Fragment => PipelineKind::Render(device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: None,
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: Default::default(),
+                depth_stencil: None,
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some("main"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::TextureFormat::R32Float.into())],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })),
+            Kind::Compute => PipelineKind::Compute(device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: None,
+                layout: Some(&layout),
+                module: &module,
+                entry_point: Some("main"),
+                compilation_options: Default::default(),
+                cache: None,
+            })),
+        };
+        Pipeline { group_layout, kind }
     }
 }
