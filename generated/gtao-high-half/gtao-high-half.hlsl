@@ -262,10 +262,10 @@ SliceFrame slice_frame(float3 normal, float3 view_vec, float3 ortho_dir)
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_9 = (sign_n * acos(cos_n));
-    float sin_n = sin(n_9);
-    float cos_of_n = cos(n_9);
-    const SliceFrame sliceframe = ConstructSliceFrame(n_9, cos_n, sin_n, lerp(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_9) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_9) - PI) * sin_n)) + cos_of_n) * 0.25));
+    float n_8 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_8);
+    float cos_of_n = cos(n_8);
+    const SliceFrame sliceframe = ConstructSliceFrame(n_8, cos_n, sin_n, lerp(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_8) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_8) - PI) * sin_n)) + cos_of_n) * 0.25));
     return sliceframe;
 }
 
@@ -296,13 +296,13 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     bool local_6 = (bool)0;
 
     float4 plane = planes_tex.Load(int3(t, int(0)));
-    float3 n_10 = plane.xyz;
-    if (all((n_10 == (0.0).xxx))) {
+    float3 n_9 = plane.xyz;
+    if (all((n_9 == (0.0).xxx))) {
         return (0.0).xxxx;
     }
     float3 dir_1 = (ray.b - ray.a);
-    float denom = dot(dir_1, n_10);
-    float3 on_plane = (ray.a + (dir_1 * ((plane.w - dot(ray.a, n_10)) / denom)));
+    float denom = dot(dir_1, n_9);
+    float3 on_plane = (ray.a + (dir_1 * ((plane.w - dot(ray.a, n_9)) / denom)));
     bool on_texel = all((floor(pixel_2) == float2(t)));
     if (((denom * denom) > (1e-12 * dot(dir_1, dir_1)))) {
         local_5 = (on_plane.z < 0.0);
@@ -1010,11 +1010,6 @@ float4 depth_edges(float c, float l, float r, float t_2, float b_3)
     return ((c == 0.0) ? (0.0).xxxx : (sky ? (0.0).xxxx : edges_1));
 }
 
-float beyond(float n_8, float c_1, float o)
-{
-    return ((o == 0.0) ? 0.0 : (n_8 + (c_1 - o)));
-}
-
 float z_at(int2 px_13, int2 offset, int2 size_12)
 {
     const float _e10 = view_z_at(clamp(asint(asuint(px_13) + asuint(offset)), (int(0)).xx, asint(asuint(size_12) - asuint((int(1)).xx))));
@@ -1044,11 +1039,11 @@ UpsampleTap ConstructUpsampleTap(float arg0, float arg1, Gathered arg2, float ar
     return ret;
 }
 
-UpsampleTap upsample_tap(int2 base, int2 o_1, int2 reduced_size, float2 f_5, float z_1)
+UpsampleTap upsample_tap(int2 base, int2 o, int2 reduced_size, float2 f_5, float z_1)
 {
-    int2 h_7 = clamp(asint(asuint(base) + asuint(o_1)), (int(0)).xx, asint(asuint(reduced_size) - asuint((int(1)).xx)));
+    int2 h_7 = clamp(asint(asuint(base) + asuint(o)), (int(0)).xx, asint(asuint(reduced_size) - asuint((int(1)).xx)));
     const UpsampleSource _e12 = upsample_source(h_7);
-    float bilinear = (lerp((1.0 - f_5.x), f_5.x, float(o_1.x)) * lerp((1.0 - f_5.y), f_5.y, float(o_1.y)));
+    float bilinear = (lerp((1.0 - f_5.x), f_5.x, float(o.x)) * lerp((1.0 - f_5.y), f_5.y, float(o.y)));
     if ((_e12.z == 0.0)) {
         const Gathered _e31 = nothing_gathered();
         const UpsampleTap upsampletap = ConstructUpsampleTap(3.4e38, bilinear, _e31, 0.0);
@@ -1269,97 +1264,97 @@ float2 blur(FragmentInput_blur fragmentinput_blur) : SV_Target0
     const float _e30 = z_at(_e1, int2(int(1), int(-1)), _e2);
     const float _e34 = z_at(_e1, int2(int(-1), int(1)), _e2);
     const float _e38 = z_at(_e1, int2(int(1), int(1)), _e2);
-    const float _e39 = beyond(_e10, _e3, _e14);
-    const float4 _e40 = depth_edges(_e10, _e39, _e3, _e26, _e34);
-    const float _e41 = beyond(_e14, _e3, _e10);
-    const float4 _e42 = depth_edges(_e14, _e3, _e41, _e30, _e38);
-    const float _e43 = beyond(_e18, _e3, _e22);
-    const float4 _e44 = depth_edges(_e18, _e26, _e30, _e43, _e3);
-    const float _e45 = beyond(_e22, _e3, _e18);
-    const float4 _e46 = depth_edges(_e22, _e34, _e38, _e3, _e45);
-    const float4 _e47 = depth_edges(_e3, _e10, _e14, _e18, _e22);
-    edges = (_e47 * float4(_e40.y, _e42.x, _e44.w, _e46.z));
-    float4 _e56 = edges;
-    float edginess = ((saturate((1.5 - dot(_e56, (1.0).xxxx))) / 1.5) * DENOISE_LEAK_STRENGTH);
-    float4 _e66 = edges;
-    edges = saturate((_e66 + (edginess).xxxx));
+    const float _e42 = z_at(_e1, int2(int(-2), int(0)), _e2);
+    const float4 _e43 = depth_edges(_e10, _e42, _e3, _e26, _e34);
+    const float _e47 = z_at(_e1, int2(int(2), int(0)), _e2);
+    const float4 _e48 = depth_edges(_e14, _e3, _e47, _e30, _e38);
+    const float _e52 = z_at(_e1, int2(int(0), int(-2)), _e2);
+    const float4 _e53 = depth_edges(_e18, _e26, _e30, _e52, _e3);
+    const float _e57 = z_at(_e1, int2(int(0), int(2)), _e2);
+    const float4 _e58 = depth_edges(_e22, _e34, _e38, _e3, _e57);
+    const float4 _e59 = depth_edges(_e3, _e10, _e14, _e18, _e22);
+    edges = (_e59 * float4(_e43.y, _e48.x, _e53.w, _e58.z));
+    float4 _e68 = edges;
+    float edginess = ((saturate((1.5 - dot(_e68, (1.0).xxxx))) / 1.5) * DENOISE_LEAK_STRENGTH);
+    float4 _e78 = edges;
+    edges = saturate((_e78 + (edginess).xxxx));
     int2 offsets[8] = Constructarray8_int2_(int2(int(-1), int(0)), int2(int(1), int(0)), int2(int(0), int(-1)), int2(int(0), int(1)), int2(int(-1), int(-1)), int2(int(1), int(-1)), int2(int(-1), int(1)), int2(int(1), int(1)));
-    float _e97 = edges.x;
-    const float _e98 = tap_weight(_e1, offsets[0], _e2, _e10, _e97);
-    float _e101 = edges.y;
-    const float _e102 = tap_weight(_e1, offsets[1], _e2, _e14, _e101);
-    float _e105 = edges.z;
-    const float _e106 = tap_weight(_e1, offsets[2], _e2, _e18, _e105);
-    float _e109 = edges.w;
-    const float _e110 = tap_weight(_e1, offsets[3], _e2, _e22, _e109);
-    float _e114 = edges.x;
-    float _e118 = edges.z;
-    const float _e123 = tap_weight(_e1, offsets[4], _e2, _e26, (DENOISE_DIAGONAL_WEIGHT * ((_e114 * _e40.z) + (_e118 * _e44.x))));
-    float _e127 = edges.z;
-    float _e131 = edges.y;
-    const float _e136 = tap_weight(_e1, offsets[5], _e2, _e30, (DENOISE_DIAGONAL_WEIGHT * ((_e127 * _e44.y) + (_e131 * _e42.z))));
-    float _e140 = edges.w;
-    float _e144 = edges.x;
-    const float _e149 = tap_weight(_e1, offsets[6], _e2, _e34, (DENOISE_DIAGONAL_WEIGHT * ((_e140 * _e46.x) + (_e144 * _e40.w))));
-    float _e153 = edges.y;
-    float _e157 = edges.w;
-    const float _e162 = tap_weight(_e1, offsets[7], _e2, _e38, (DENOISE_DIAGONAL_WEIGHT * ((_e153 * _e42.w) + (_e157 * _e46.y))));
-    float weights[8] = Constructarray8_float_(_e98, _e102, _e106, _e110, _e123, _e136, _e149, _e162);
+    float _e109 = edges.x;
+    const float _e110 = tap_weight(_e1, offsets[0], _e2, _e10, _e109);
+    float _e113 = edges.y;
+    const float _e114 = tap_weight(_e1, offsets[1], _e2, _e14, _e113);
+    float _e117 = edges.z;
+    const float _e118 = tap_weight(_e1, offsets[2], _e2, _e18, _e117);
+    float _e121 = edges.w;
+    const float _e122 = tap_weight(_e1, offsets[3], _e2, _e22, _e121);
+    float _e126 = edges.x;
+    float _e130 = edges.z;
+    const float _e135 = tap_weight(_e1, offsets[4], _e2, _e26, (DENOISE_DIAGONAL_WEIGHT * ((_e126 * _e43.z) + (_e130 * _e53.x))));
+    float _e139 = edges.z;
+    float _e143 = edges.y;
+    const float _e148 = tap_weight(_e1, offsets[5], _e2, _e30, (DENOISE_DIAGONAL_WEIGHT * ((_e139 * _e53.y) + (_e143 * _e48.z))));
+    float _e152 = edges.w;
+    float _e156 = edges.x;
+    const float _e161 = tap_weight(_e1, offsets[6], _e2, _e34, (DENOISE_DIAGONAL_WEIGHT * ((_e152 * _e58.x) + (_e156 * _e43.w))));
+    float _e165 = edges.y;
+    float _e169 = edges.w;
+    const float _e174 = tap_weight(_e1, offsets[7], _e2, _e38, (DENOISE_DIAGONAL_WEIGHT * ((_e165 * _e48.w) + (_e169 * _e58.y))));
+    float weights[8] = Constructarray8_float_(_e110, _e114, _e118, _e122, _e135, _e148, _e161, _e174);
     uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
     bool loop_init_3 = true;
     while(true) {
         if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
         loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
         if (!loop_init_3) {
-            int _e176 = i;
-            i = asint(asuint(_e176) + asuint(int(1)));
+            int _e188 = i;
+            i = asint(asuint(_e188) + asuint(int(1)));
         }
         loop_init_3 = false;
-        int _e168 = i;
-        if ((_e168 < int(8))) {
+        int _e180 = i;
+        if ((_e180 < int(8))) {
         } else {
             break;
         }
         {
-            float _e171 = total;
-            int _e172 = i;
-            total = (_e171 + weights[min(uint(_e172), 7u)]);
+            float _e183 = total;
+            int _e184 = i;
+            total = (_e183 + weights[min(uint(_e184), 7u)]);
         }
     }
-    float _e178 = total;
-    float inv = (1.0 / _e178);
-    const Gathered _e181 = load_ao(_e1);
-    const Gathered _e184 = scale_gathered(_e181, (DENOISE_BLUR_BETA * inv));
-    sum = _e184;
+    float _e190 = total;
+    float inv = (1.0 / _e190);
+    const Gathered _e193 = load_ao(_e1);
+    const Gathered _e196 = scale_gathered(_e193, (DENOISE_BLUR_BETA * inv));
+    sum = _e196;
     uint2 loop_bound_4 = uint2(4294967295u, 4294967295u);
     bool loop_init_4 = true;
     while(true) {
         if (all(loop_bound_4 == uint2(0u, 0u))) { break; }
         loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
         if (!loop_init_4) {
-            int _e208 = i_1;
-            i_1 = asint(asuint(_e208) + asuint(int(1)));
+            int _e220 = i_1;
+            i_1 = asint(asuint(_e220) + asuint(int(1)));
         }
         loop_init_4 = false;
-        int _e188 = i_1;
-        if ((_e188 < int(8))) {
+        int _e200 = i_1;
+        if ((_e200 < int(8))) {
         } else {
             break;
         }
         {
-            int _e191 = i_1;
-            int2 tap = clamp(asint(asuint(_e1) + asuint(offsets[min(uint(_e191), 7u)])), (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx)));
-            Gathered _e200 = sum;
-            const Gathered _e201 = load_ao(tap);
-            int _e202 = i_1;
-            const Gathered _e205 = scale_gathered(_e201, (weights[min(uint(_e202), 7u)] * inv));
-            const Gathered _e206 = add_gathered(_e200, _e205);
-            sum = _e206;
+            int _e203 = i_1;
+            int2 tap = clamp(asint(asuint(_e1) + asuint(offsets[min(uint(_e203), 7u)])), (int(0)).xx, asint(asuint(_e2) - asuint((int(1)).xx)));
+            Gathered _e212 = sum;
+            const Gathered _e213 = load_ao(tap);
+            int _e214 = i_1;
+            const Gathered _e217 = scale_gathered(_e213, (weights[min(uint(_e214), 7u)] * inv));
+            const Gathered _e218 = add_gathered(_e212, _e217);
+            sum = _e218;
         }
     }
-    Gathered _e210 = sum;
-    const float2 _e211 = pack_ao(_e210, _e3);
-    return _e211;
+    Gathered _e222 = sum;
+    const float2 _e223 = pack_ao(_e222, _e3);
+    return _e223;
 }
 
 float2 upsample(FragmentInput_upsample fragmentinput_upsample) : SV_Target0

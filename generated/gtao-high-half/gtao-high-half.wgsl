@@ -166,10 +166,10 @@ fn slice_frame(normal: vec3<f32>, view_vec: vec3<f32>, ortho_dir: vec3<f32>) -> 
     let len = length(projected);
     let cos_n = select(1f, clamp((dot(projected, view_vec) / len), 0f, 1f), (len > 0.000001f));
     let sign_n = select(-1f, 1f, (dot(ortho_dir, projected) >= 0f));
-    let n_9 = (sign_n * acos(cos_n));
-    let sin_n = sin(n_9);
-    let cos_of_n = cos(n_9);
-    return SliceFrame(n_9, cos_n, sin_n, mix(len, 1f, 0.05f), -(sin_n), sin_n, (((cos_n + (((2f * n_9) + PI) * sin_n)) + cos_of_n) * 0.25f), (((cos_n + (((2f * n_9) - PI) * sin_n)) + cos_of_n) * 0.25f));
+    let n_8 = (sign_n * acos(cos_n));
+    let sin_n = sin(n_8);
+    let cos_of_n = cos(n_8);
+    return SliceFrame(n_8, cos_n, sin_n, mix(len, 1f, 0.05f), -(sin_n), sin_n, (((cos_n + (((2f * n_8) + PI) * sin_n)) + cos_of_n) * 0.25f), (((cos_n + (((2f * n_8) - PI) * sin_n)) + cos_of_n) * 0.25f));
 }
 
 fn step_distance(g_1: SliceSetup, slice_1: u32, step_: u32) -> f32 {
@@ -191,13 +191,13 @@ fn slice_surface(t: vec2<i32>, pixel_2: vec2<f32>, ray: ViewRay, size_1: vec2<i3
     var local_6: bool;
 
     let plane = textureLoad(planes_tex, t, 0i);
-    let n_10 = plane.xyz;
-    if all((n_10 == vec3(0f))) {
+    let n_9 = plane.xyz;
+    if all((n_9 == vec3(0f))) {
         return vec4(0f);
     }
     let dir_1 = (ray.b - ray.a);
-    let denom = dot(dir_1, n_10);
-    let on_plane = (ray.a + (dir_1 * ((plane.w - dot(ray.a, n_10)) / denom)));
+    let denom = dot(dir_1, n_9);
+    let on_plane = (ray.a + (dir_1 * ((plane.w - dot(ray.a, n_9)) / denom)));
     let on_texel = all((floor(pixel_2) == vec2<f32>(t)));
     if ((denom * denom) > (0.000000000001f * dot(dir_1, dir_1))) {
         local_5 = (on_plane.z < 0f);
@@ -729,10 +729,6 @@ fn depth_edges(c: f32, l: f32, r: f32, t_2: f32, b_3: f32) -> vec4<f32> {
     return select(select(edges_1, vec4(0f), sky), vec4(0f), (c == 0f));
 }
 
-fn beyond(n_8: f32, c_1: f32, o: f32) -> f32 {
-    return select((n_8 + (c_1 - o)), 0f, (o == 0f));
-}
-
 fn z_at(px_13: vec2<i32>, offset: vec2<i32>, size_12: vec2<i32>) -> f32 {
     let _e10 = view_z_at(clamp((px_13 + offset), vec2(0i), (size_12 - vec2(1i))));
     return _e10;
@@ -751,10 +747,10 @@ fn tap_weight(px_14: vec2<i32>, offset_1: vec2<i32>, size_13: vec2<i32>, z: f32,
     return select(0f, w, _e12);
 }
 
-fn upsample_tap(base: vec2<i32>, o_1: vec2<i32>, reduced_size: vec2<i32>, f_5: vec2<f32>, z_1: f32) -> UpsampleTap {
-    let h_7 = clamp((base + o_1), vec2(0i), (reduced_size - vec2(1i)));
+fn upsample_tap(base: vec2<i32>, o: vec2<i32>, reduced_size: vec2<i32>, f_5: vec2<f32>, z_1: f32) -> UpsampleTap {
+    let h_7 = clamp((base + o), vec2(0i), (reduced_size - vec2(1i)));
     let _e12 = upsample_source(h_7);
-    let bilinear = (mix((1f - f_5.x), f_5.x, f32(o_1.x)) * mix((1f - f_5.y), f_5.y, f32(o_1.y)));
+    let bilinear = (mix((1f - f_5.x), f_5.x, f32(o.x)) * mix((1f - f_5.y), f_5.y, f32(o.y)));
     if (_e12.z == 0f) {
         let _e31 = nothing_gathered();
         return UpsampleTap(340000000000000000000000000000000000000f, bilinear, _e31, 0f);
@@ -951,87 +947,87 @@ fn blur(@builtin(position) frag_coord_4: vec4<f32>) -> @location(0) vec2<f32> {
     let _e30 = z_at(_e1, vec2<i32>(1i, -1i), _e2);
     let _e34 = z_at(_e1, vec2<i32>(-1i, 1i), _e2);
     let _e38 = z_at(_e1, vec2<i32>(1i, 1i), _e2);
-    let _e39 = beyond(_e10, _e3, _e14);
-    let _e40 = depth_edges(_e10, _e39, _e3, _e26, _e34);
-    let _e41 = beyond(_e14, _e3, _e10);
-    let _e42 = depth_edges(_e14, _e3, _e41, _e30, _e38);
-    let _e43 = beyond(_e18, _e3, _e22);
-    let _e44 = depth_edges(_e18, _e26, _e30, _e43, _e3);
-    let _e45 = beyond(_e22, _e3, _e18);
-    let _e46 = depth_edges(_e22, _e34, _e38, _e3, _e45);
-    let _e47 = depth_edges(_e3, _e10, _e14, _e18, _e22);
-    edges = (_e47 * vec4<f32>(_e40.y, _e42.x, _e44.w, _e46.z));
-    let _e56 = edges;
-    let edginess = ((saturate((1.5f - dot(_e56, vec4(1f)))) / 1.5f) * DENOISE_LEAK_STRENGTH);
-    let _e66 = edges;
-    edges = saturate((_e66 + vec4(edginess)));
+    let _e42 = z_at(_e1, vec2<i32>(-2i, 0i), _e2);
+    let _e43 = depth_edges(_e10, _e42, _e3, _e26, _e34);
+    let _e47 = z_at(_e1, vec2<i32>(2i, 0i), _e2);
+    let _e48 = depth_edges(_e14, _e3, _e47, _e30, _e38);
+    let _e52 = z_at(_e1, vec2<i32>(0i, -2i), _e2);
+    let _e53 = depth_edges(_e18, _e26, _e30, _e52, _e3);
+    let _e57 = z_at(_e1, vec2<i32>(0i, 2i), _e2);
+    let _e58 = depth_edges(_e22, _e34, _e38, _e3, _e57);
+    let _e59 = depth_edges(_e3, _e10, _e14, _e18, _e22);
+    edges = (_e59 * vec4<f32>(_e43.y, _e48.x, _e53.w, _e58.z));
+    let _e68 = edges;
+    let edginess = ((saturate((1.5f - dot(_e68, vec4(1f)))) / 1.5f) * DENOISE_LEAK_STRENGTH);
+    let _e78 = edges;
+    edges = saturate((_e78 + vec4(edginess)));
     let offsets = array<vec2<i32>, 8>(vec2<i32>(-1i, 0i), vec2<i32>(1i, 0i), vec2<i32>(0i, -1i), vec2<i32>(0i, 1i), vec2<i32>(-1i, -1i), vec2<i32>(1i, -1i), vec2<i32>(-1i, 1i), vec2<i32>(1i, 1i));
-    let _e97 = edges.x;
-    let _e98 = tap_weight(_e1, offsets[0], _e2, _e10, _e97);
-    let _e101 = edges.y;
-    let _e102 = tap_weight(_e1, offsets[1], _e2, _e14, _e101);
-    let _e105 = edges.z;
-    let _e106 = tap_weight(_e1, offsets[2], _e2, _e18, _e105);
-    let _e109 = edges.w;
-    let _e110 = tap_weight(_e1, offsets[3], _e2, _e22, _e109);
-    let _e114 = edges.x;
-    let _e118 = edges.z;
-    let _e123 = tap_weight(_e1, offsets[4], _e2, _e26, (DENOISE_DIAGONAL_WEIGHT * ((_e114 * _e40.z) + (_e118 * _e44.x))));
-    let _e127 = edges.z;
-    let _e131 = edges.y;
-    let _e136 = tap_weight(_e1, offsets[5], _e2, _e30, (DENOISE_DIAGONAL_WEIGHT * ((_e127 * _e44.y) + (_e131 * _e42.z))));
-    let _e140 = edges.w;
-    let _e144 = edges.x;
-    let _e149 = tap_weight(_e1, offsets[6], _e2, _e34, (DENOISE_DIAGONAL_WEIGHT * ((_e140 * _e46.x) + (_e144 * _e40.w))));
-    let _e153 = edges.y;
-    let _e157 = edges.w;
-    let _e162 = tap_weight(_e1, offsets[7], _e2, _e38, (DENOISE_DIAGONAL_WEIGHT * ((_e153 * _e42.w) + (_e157 * _e46.y))));
-    let weights = array<f32, 8>(_e98, _e102, _e106, _e110, _e123, _e136, _e149, _e162);
+    let _e109 = edges.x;
+    let _e110 = tap_weight(_e1, offsets[0], _e2, _e10, _e109);
+    let _e113 = edges.y;
+    let _e114 = tap_weight(_e1, offsets[1], _e2, _e14, _e113);
+    let _e117 = edges.z;
+    let _e118 = tap_weight(_e1, offsets[2], _e2, _e18, _e117);
+    let _e121 = edges.w;
+    let _e122 = tap_weight(_e1, offsets[3], _e2, _e22, _e121);
+    let _e126 = edges.x;
+    let _e130 = edges.z;
+    let _e135 = tap_weight(_e1, offsets[4], _e2, _e26, (DENOISE_DIAGONAL_WEIGHT * ((_e126 * _e43.z) + (_e130 * _e53.x))));
+    let _e139 = edges.z;
+    let _e143 = edges.y;
+    let _e148 = tap_weight(_e1, offsets[5], _e2, _e30, (DENOISE_DIAGONAL_WEIGHT * ((_e139 * _e53.y) + (_e143 * _e48.z))));
+    let _e152 = edges.w;
+    let _e156 = edges.x;
+    let _e161 = tap_weight(_e1, offsets[6], _e2, _e34, (DENOISE_DIAGONAL_WEIGHT * ((_e152 * _e58.x) + (_e156 * _e43.w))));
+    let _e165 = edges.y;
+    let _e169 = edges.w;
+    let _e174 = tap_weight(_e1, offsets[7], _e2, _e38, (DENOISE_DIAGONAL_WEIGHT * ((_e165 * _e48.w) + (_e169 * _e58.y))));
+    let weights = array<f32, 8>(_e110, _e114, _e118, _e122, _e135, _e148, _e161, _e174);
     loop {
-        let _e168 = i;
-        if (_e168 < 8i) {
+        let _e180 = i;
+        if (_e180 < 8i) {
         } else {
             break;
         }
         {
-            let _e171 = total;
-            let _e172 = i;
-            total = (_e171 + weights[_e172]);
+            let _e183 = total;
+            let _e184 = i;
+            total = (_e183 + weights[_e184]);
         }
         continuing {
-            let _e176 = i;
-            i = (_e176 + 1i);
+            let _e188 = i;
+            i = (_e188 + 1i);
         }
     }
-    let _e178 = total;
-    let inv = (1f / _e178);
-    let _e181 = load_ao(_e1);
-    let _e184 = scale_gathered(_e181, (DENOISE_BLUR_BETA * inv));
-    sum = _e184;
+    let _e190 = total;
+    let inv = (1f / _e190);
+    let _e193 = load_ao(_e1);
+    let _e196 = scale_gathered(_e193, (DENOISE_BLUR_BETA * inv));
+    sum = _e196;
     loop {
-        let _e188 = i_1;
-        if (_e188 < 8i) {
+        let _e200 = i_1;
+        if (_e200 < 8i) {
         } else {
             break;
         }
         {
-            let _e191 = i_1;
-            let tap = clamp((_e1 + offsets[_e191]), vec2(0i), (_e2 - vec2(1i)));
-            let _e200 = sum;
-            let _e201 = load_ao(tap);
-            let _e202 = i_1;
-            let _e205 = scale_gathered(_e201, (weights[_e202] * inv));
-            let _e206 = add_gathered(_e200, _e205);
-            sum = _e206;
+            let _e203 = i_1;
+            let tap = clamp((_e1 + offsets[_e203]), vec2(0i), (_e2 - vec2(1i)));
+            let _e212 = sum;
+            let _e213 = load_ao(tap);
+            let _e214 = i_1;
+            let _e217 = scale_gathered(_e213, (weights[_e214] * inv));
+            let _e218 = add_gathered(_e212, _e217);
+            sum = _e218;
         }
         continuing {
-            let _e208 = i_1;
-            i_1 = (_e208 + 1i);
+            let _e220 = i_1;
+            i_1 = (_e220 + 1i);
         }
     }
-    let _e210 = sum;
-    let _e211 = pack_ao(_e210, _e3);
-    return _e211;
+    let _e222 = sum;
+    let _e223 = pack_ao(_e222, _e3);
+    return _e223;
 }
 
 @fragment 

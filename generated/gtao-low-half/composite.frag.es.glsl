@@ -148,10 +148,10 @@ SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_9 = (sign_n * acos(cos_n));
-    float sin_n = sin(n_9);
-    float cos_of_n = cos(n_9);
-    return SliceFrame(n_9, cos_n, sin_n, mix(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_9) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_9) - PI) * sin_n)) + cos_of_n) * 0.25));
+    float n_8 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_8);
+    float cos_of_n = cos(n_8);
+    return SliceFrame(n_8, cos_n, sin_n, mix(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_8) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_8) - PI) * sin_n)) + cos_of_n) * 0.25));
 }
 
 bool sample_is_finite(vec2 pixel) {
@@ -418,10 +418,6 @@ vec4 depth_edges(float c, float l, float r, float t_2, float b_4) {
     return ((c == 0.0) ? vec4(0.0) : mix(edges_1, vec4(0.0), sky));
 }
 
-float beyond(float n_8, float c_1, float o) {
-    return ((o == 0.0) ? 0.0 : (n_8 + (c_1 - o)));
-}
-
 float z_at(ivec2 px_13, ivec2 offset, ivec2 size_12) {
     float _e10 = view_z_at(min(max((px_13 + offset), ivec2(0)), (size_12 - ivec2(1))));
     return _e10;
@@ -439,10 +435,10 @@ float tap_weight(ivec2 px_14, ivec2 offset_1, ivec2 size_13, float z, float w) {
     return (_e12 ? w : 0.0);
 }
 
-UpsampleTap upsample_tap(ivec2 base, ivec2 o_1, ivec2 reduced_size, vec2 f_5, float z_1) {
-    ivec2 h_6 = min(max((base + o_1), ivec2(0)), (reduced_size - ivec2(1)));
+UpsampleTap upsample_tap(ivec2 base, ivec2 o, ivec2 reduced_size, vec2 f_5, float z_1) {
+    ivec2 h_6 = min(max((base + o), ivec2(0)), (reduced_size - ivec2(1)));
     UpsampleSource _e12 = upsample_source(h_6);
-    float bilinear = (mix((1.0 - f_5.x), f_5.x, float(o_1.x)) * mix((1.0 - f_5.y), f_5.y, float(o_1.y)));
+    float bilinear = (mix((1.0 - f_5.x), f_5.x, float(o.x)) * mix((1.0 - f_5.y), f_5.y, float(o.y)));
     if ((_e12.z == 0.0)) {
         Gathered _e31 = nothing_gathered();
         return UpsampleTap(3.4e38, bilinear, _e31, 0.0);

@@ -146,10 +146,10 @@ SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_9 = (sign_n * acos(cos_n));
-    float sin_n = sin(n_9);
-    float cos_of_n = cos(n_9);
-    return SliceFrame(n_9, cos_n, sin_n, mix(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_9) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_9) - PI) * sin_n)) + cos_of_n) * 0.25));
+    float n_8 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_8);
+    float cos_of_n = cos(n_8);
+    return SliceFrame(n_8, cos_n, sin_n, mix(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_8) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_8) - PI) * sin_n)) + cos_of_n) * 0.25));
 }
 
 float step_distance(SliceSetup g_1, uint slice_1, uint step_) {
@@ -659,10 +659,6 @@ vec4 depth_edges(float c, float l, float r, float t_2, float b_4) {
     vec4 along = min(abs(d_1), abs((d_1 + vec4(slope_lr, -(slope_lr), slope_tb, -(slope_tb)))));
     vec4 edges_1 = clamp((vec4(1.25) - (along / vec4((abs(c) * 0.011)))), vec4(0.0), vec4(1.0));
     return ((c == 0.0) ? vec4(0.0) : mix(edges_1, vec4(0.0), sky));
-}
-
-float beyond(float n_8, float c_1, float o) {
-    return ((o == 0.0) ? 0.0 : (n_8 + (c_1 - o)));
 }
 
 float tap_weight(ivec2 px_14, ivec2 offset_1, ivec2 size_13, float z, float w) {

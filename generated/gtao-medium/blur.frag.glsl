@@ -131,10 +131,10 @@ SliceFrame slice_frame(vec3 normal, vec3 view_vec, vec3 ortho_dir) {
     float len = length(projected);
     float cos_n = ((len > 1e-6) ? clamp((dot(projected, view_vec) / len), 0.0, 1.0) : 1.0);
     float sign_n = ((dot(ortho_dir, projected) >= 0.0) ? 1.0 : -1.0);
-    float n_8 = (sign_n * acos(cos_n));
-    float sin_n = sin(n_8);
-    float cos_of_n = cos(n_8);
-    return SliceFrame(n_8, cos_n, sin_n, mix(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_8) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_8) - PI) * sin_n)) + cos_of_n) * 0.25));
+    float n_7 = (sign_n * acos(cos_n));
+    float sin_n = sin(n_7);
+    float cos_of_n = cos(n_7);
+    return SliceFrame(n_7, cos_n, sin_n, mix(len, 1.0, 0.05), -(sin_n), sin_n, (((cos_n + (((2.0 * n_7) + PI) * sin_n)) + cos_of_n) * 0.25), (((cos_n + (((2.0 * n_7) - PI) * sin_n)) + cos_of_n) * 0.25));
 }
 
 bool sample_is_finite(vec2 pixel) {
@@ -380,10 +380,6 @@ vec4 depth_edges(float c, float l, float r, float t_2, float b_3) {
     return ((c == 0.0) ? vec4(0.0) : mix(edges_1, vec4(0.0), sky));
 }
 
-float beyond(float n_7, float c_1, float o) {
-    return ((o == 0.0) ? 0.0 : (n_7 + (c_1 - o)));
-}
-
 float z_at(ivec2 px_11, ivec2 offset, ivec2 size_10) {
     float _e10 = view_z_at(min(max((px_11 + offset), ivec2(0)), (size_10 - ivec2(1))));
     return _e10;
@@ -424,91 +420,91 @@ void main() {
     float _e30 = z_at(_e1, ivec2(1, -1), _e2);
     float _e34 = z_at(_e1, ivec2(-1, 1), _e2);
     float _e38 = z_at(_e1, ivec2(1, 1), _e2);
-    float _e39 = beyond(_e10, _e3, _e14);
-    vec4 _e40 = depth_edges(_e10, _e39, _e3, _e26, _e34);
-    float _e41 = beyond(_e14, _e3, _e10);
-    vec4 _e42 = depth_edges(_e14, _e3, _e41, _e30, _e38);
-    float _e43 = beyond(_e18, _e3, _e22);
-    vec4 _e44 = depth_edges(_e18, _e26, _e30, _e43, _e3);
-    float _e45 = beyond(_e22, _e3, _e18);
-    vec4 _e46 = depth_edges(_e22, _e34, _e38, _e3, _e45);
-    vec4 _e47 = depth_edges(_e3, _e10, _e14, _e18, _e22);
-    edges = (_e47 * vec4(_e40.y, _e42.x, _e44.w, _e46.z));
-    vec4 _e56 = edges;
-    float edginess = ((clamp((1.5 - dot(_e56, vec4(1.0))), 0.0, 1.0) / 1.5) * DENOISE_LEAK_STRENGTH);
-    vec4 _e66 = edges;
-    edges = clamp((_e66 + vec4(edginess)), vec4(0.0), vec4(1.0));
+    float _e42 = z_at(_e1, ivec2(-2, 0), _e2);
+    vec4 _e43 = depth_edges(_e10, _e42, _e3, _e26, _e34);
+    float _e47 = z_at(_e1, ivec2(2, 0), _e2);
+    vec4 _e48 = depth_edges(_e14, _e3, _e47, _e30, _e38);
+    float _e52 = z_at(_e1, ivec2(0, -2), _e2);
+    vec4 _e53 = depth_edges(_e18, _e26, _e30, _e52, _e3);
+    float _e57 = z_at(_e1, ivec2(0, 2), _e2);
+    vec4 _e58 = depth_edges(_e22, _e34, _e38, _e3, _e57);
+    vec4 _e59 = depth_edges(_e3, _e10, _e14, _e18, _e22);
+    edges = (_e59 * vec4(_e43.y, _e48.x, _e53.w, _e58.z));
+    vec4 _e68 = edges;
+    float edginess = ((clamp((1.5 - dot(_e68, vec4(1.0))), 0.0, 1.0) / 1.5) * DENOISE_LEAK_STRENGTH);
+    vec4 _e78 = edges;
+    edges = clamp((_e78 + vec4(edginess)), vec4(0.0), vec4(1.0));
     ivec2 offsets[8] = ivec2[8](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1), ivec2(-1, -1), ivec2(1, -1), ivec2(-1, 1), ivec2(1, 1));
-    float _e97 = edges.x;
-    float _e98 = tap_weight(_e1, offsets[0], _e2, _e10, _e97);
-    float _e101 = edges.y;
-    float _e102 = tap_weight(_e1, offsets[1], _e2, _e14, _e101);
-    float _e105 = edges.z;
-    float _e106 = tap_weight(_e1, offsets[2], _e2, _e18, _e105);
-    float _e109 = edges.w;
-    float _e110 = tap_weight(_e1, offsets[3], _e2, _e22, _e109);
-    float _e114 = edges.x;
-    float _e118 = edges.z;
-    float _e123 = tap_weight(_e1, offsets[4], _e2, _e26, (DENOISE_DIAGONAL_WEIGHT * ((_e114 * _e40.z) + (_e118 * _e44.x))));
-    float _e127 = edges.z;
-    float _e131 = edges.y;
-    float _e136 = tap_weight(_e1, offsets[5], _e2, _e30, (DENOISE_DIAGONAL_WEIGHT * ((_e127 * _e44.y) + (_e131 * _e42.z))));
-    float _e140 = edges.w;
-    float _e144 = edges.x;
-    float _e149 = tap_weight(_e1, offsets[6], _e2, _e34, (DENOISE_DIAGONAL_WEIGHT * ((_e140 * _e46.x) + (_e144 * _e40.w))));
-    float _e153 = edges.y;
-    float _e157 = edges.w;
-    float _e162 = tap_weight(_e1, offsets[7], _e2, _e38, (DENOISE_DIAGONAL_WEIGHT * ((_e153 * _e42.w) + (_e157 * _e46.y))));
-    float weights[8] = float[8](_e98, _e102, _e106, _e110, _e123, _e136, _e149, _e162);
+    float _e109 = edges.x;
+    float _e110 = tap_weight(_e1, offsets[0], _e2, _e10, _e109);
+    float _e113 = edges.y;
+    float _e114 = tap_weight(_e1, offsets[1], _e2, _e14, _e113);
+    float _e117 = edges.z;
+    float _e118 = tap_weight(_e1, offsets[2], _e2, _e18, _e117);
+    float _e121 = edges.w;
+    float _e122 = tap_weight(_e1, offsets[3], _e2, _e22, _e121);
+    float _e126 = edges.x;
+    float _e130 = edges.z;
+    float _e135 = tap_weight(_e1, offsets[4], _e2, _e26, (DENOISE_DIAGONAL_WEIGHT * ((_e126 * _e43.z) + (_e130 * _e53.x))));
+    float _e139 = edges.z;
+    float _e143 = edges.y;
+    float _e148 = tap_weight(_e1, offsets[5], _e2, _e30, (DENOISE_DIAGONAL_WEIGHT * ((_e139 * _e53.y) + (_e143 * _e48.z))));
+    float _e152 = edges.w;
+    float _e156 = edges.x;
+    float _e161 = tap_weight(_e1, offsets[6], _e2, _e34, (DENOISE_DIAGONAL_WEIGHT * ((_e152 * _e58.x) + (_e156 * _e43.w))));
+    float _e165 = edges.y;
+    float _e169 = edges.w;
+    float _e174 = tap_weight(_e1, offsets[7], _e2, _e38, (DENOISE_DIAGONAL_WEIGHT * ((_e165 * _e48.w) + (_e169 * _e58.y))));
+    float weights[8] = float[8](_e110, _e114, _e118, _e122, _e135, _e148, _e161, _e174);
     bool loop_init_1 = true;
     while(true) {
         if (!loop_init_1) {
-            int _e176 = i;
-            i = (_e176 + 1);
+            int _e188 = i;
+            i = (_e188 + 1);
         }
         loop_init_1 = false;
-        int _e168 = i;
-        if ((_e168 < 8)) {
+        int _e180 = i;
+        if ((_e180 < 8)) {
         } else {
             break;
         }
         {
-            float _e171 = total;
-            int _e172 = i;
-            total = (_e171 + weights[_e172]);
+            float _e183 = total;
+            int _e184 = i;
+            total = (_e183 + weights[_e184]);
         }
     }
-    float _e178 = total;
-    float inv = (1.0 / _e178);
-    Gathered _e181 = load_ao(_e1);
-    Gathered _e184 = scale_gathered(_e181, (DENOISE_BLUR_BETA * inv));
-    sum = _e184;
+    float _e190 = total;
+    float inv = (1.0 / _e190);
+    Gathered _e193 = load_ao(_e1);
+    Gathered _e196 = scale_gathered(_e193, (DENOISE_BLUR_BETA * inv));
+    sum = _e196;
     bool loop_init_2 = true;
     while(true) {
         if (!loop_init_2) {
-            int _e208 = i_1;
-            i_1 = (_e208 + 1);
+            int _e220 = i_1;
+            i_1 = (_e220 + 1);
         }
         loop_init_2 = false;
-        int _e188 = i_1;
-        if ((_e188 < 8)) {
+        int _e200 = i_1;
+        if ((_e200 < 8)) {
         } else {
             break;
         }
         {
-            int _e191 = i_1;
-            ivec2 tap = min(max((_e1 + offsets[_e191]), ivec2(0)), (_e2 - ivec2(1)));
-            Gathered _e200 = sum;
-            Gathered _e201 = load_ao(tap);
-            int _e202 = i_1;
-            Gathered _e205 = scale_gathered(_e201, (weights[_e202] * inv));
-            Gathered _e206 = add_gathered(_e200, _e205);
-            sum = _e206;
+            int _e203 = i_1;
+            ivec2 tap = min(max((_e1 + offsets[_e203]), ivec2(0)), (_e2 - ivec2(1)));
+            Gathered _e212 = sum;
+            Gathered _e213 = load_ao(tap);
+            int _e214 = i_1;
+            Gathered _e217 = scale_gathered(_e213, (weights[_e214] * inv));
+            Gathered _e218 = add_gathered(_e212, _e217);
+            sum = _e218;
         }
     }
-    Gathered _e210 = sum;
-    vec2 _e211 = pack_ao(_e210, _e3);
-    _fs2p_location0 = _e211;
+    Gathered _e222 = sum;
+    vec2 _e223 = pack_ao(_e222, _e3);
+    _fs2p_location0 = _e223;
     return;
 }
 

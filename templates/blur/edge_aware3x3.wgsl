@@ -3,13 +3,10 @@
 // DenoiseBlurBeta, its 4 neighbours weighted by how far AO may flow across the depth between them
 // (1 on one surface, 0 across an edge, made symmetric), and the 4 diagonals through those edges.
 // It pairs with XeGTAO's Hilbert-R2 noise (noise/hilbert_r2.wgsl), whose 3x3 neighbourhoods are
-// well spread. Three departures, all for this pipeline: the edges come from the AO texels' view z
-// in this pass (XeGTAO's AO pass stores them, 2 bits each: these are unquantised); a neighbour's
-// slope is the centre's (`beyond`), so the pass loads the 3x3 alone where XeGTAO's neighbours'
-// edges need 4 texels two out (-0.3 to -0.6 ms of 1.7 to 2.0 on lavapipe at 256x256; RMSE
-// within 1.3% either way on the bench's nine scene-radius conditions, most within 0.3%); and sky
-// taps and taps off the image weigh nothing, as in the box blur (XeGTAO's clamp sampler repeats
-// the edge texel). Each tap's sky comes from its z: one load a tap where the texel holds z.
+// well spread. Two departures, both for this pipeline: the edges come from the AO texels' view z
+// in this pass (XeGTAO's AO pass stores them, 2 bits each: these are unquantised), and sky taps
+// and taps off the image weigh nothing, as in the box blur (XeGTAO's clamp sampler repeats the
+// edge texel). Each tap's sky comes from its z: one load a tap where the texel holds z.
 
 const DENOISE_BLUR_BETA: f32 = 1.2;
 const DENOISE_DIAGONAL_WEIGHT: f32 = 0.425;
@@ -33,14 +30,6 @@ fn depth_edges(c: f32, l: f32, r: f32, t: f32, b: f32) -> vec4<f32> {
     return select(select(edges, vec4<f32>(0.0), sky), vec4<f32>(0.0), c == 0.0);
 }
 
-// What XeGTAO_CalculateEdges needs two texels out from the centre c, past its neighbour n (o is
-// the neighbour opposite): a view z that gives n the centre's slope, (n - o) / 2, so that n's
-// edge toward c needs no load beyond the 3x3; on a plane it is that texel's own z. Sky when o is
-// sky: no slope then, as beside sky in XeGTAO.
-fn beyond(n: f32, c: f32, o: f32) -> f32 {
-    return select(n + (c - o), 0.0, o == 0.0);
-}
-
 // The view z at px + offset, the edge texel's off the image (XeGTAO's clamp sampler).
 fn z_at(px: vec2<i32>, offset: vec2<i32>, size: vec2<i32>) -> f32 {
     return view_z_at(clamp(px + offset, vec2<i32>(0), size - 1));
@@ -59,8 +48,7 @@ fn blur(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {
     if c == 0.0 {
         return sky_texel();
     }
-    // The 9 view z of the 3x3: each neighbour's own edges need its neighbours, past it on the
-    // centre's slope.
+    // The 13 view z of the diamond of radius 2: each neighbour's own edges need its neighbours.
     let l = z_at(px, vec2<i32>(-1, 0), size);
     let r = z_at(px, vec2<i32>(1, 0), size);
     let t = z_at(px, vec2<i32>(0, -1), size);
@@ -69,10 +57,10 @@ fn blur(@builtin(position) frag_coord: vec4<f32>) -> @location(0) AoTexel {
     let tr = z_at(px, vec2<i32>(1, -1), size);
     let bl = z_at(px, vec2<i32>(-1, 1), size);
     let br = z_at(px, vec2<i32>(1, 1), size);
-    let edges_l = depth_edges(l, beyond(l, c, r), c, tl, bl);
-    let edges_r = depth_edges(r, c, beyond(r, c, l), tr, br);
-    let edges_t = depth_edges(t, tl, tr, beyond(t, c, b), c);
-    let edges_b = depth_edges(b, bl, br, c, beyond(b, c, t));
+    let edges_l = depth_edges(l, z_at(px, vec2<i32>(-2, 0), size), c, tl, bl);
+    let edges_r = depth_edges(r, c, z_at(px, vec2<i32>(2, 0), size), tr, br);
+    let edges_t = depth_edges(t, tl, tr, z_at(px, vec2<i32>(0, -2), size), c);
+    let edges_b = depth_edges(b, bl, br, c, z_at(px, vec2<i32>(0, 2), size));
     // Symmetric: the centre's edge toward a neighbour times the neighbour's toward the centre.
     var edges = depth_edges(c, l, r, t, b) * vec4<f32>(edges_l.y, edges_r.x, edges_t.w, edges_b.z);
     let edginess = saturate(4.0 - DENOISE_LEAK_THRESHOLD - dot(edges, vec4<f32>(1.0)))
