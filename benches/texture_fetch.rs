@@ -4,16 +4,22 @@
 //! Bevy's depth reads), and `textureLoad` from a read-only storage texture (an RWTexture2D in
 //! naga's HLSL, and no storage images in GLSL ES 3.0). Each entry is one pass over the image, 16, 1
 //! or 0 fetches per pixel at scattered offsets, either a full-screen fragment pass (ssaogen's
-//! passes) or a compute pass of 8x8 workgroups writing a storage texture (XeGTAO's and Bevy's),
-//! all entries in rotating order round after round, so that a change of load falls on every
+//! passes) or a compute pass of 8x8 workgroups writing a storage texture (XeGTAO's and Bevy's).
+//! All entries run in rotating order round after round, so that a change of load falls on every
 //! entry alike:
 //!
-//!     cargo bench --bench texture_fetch [-- --size 256 --rounds 60]
+//!     cargo bench --bench texture_fetch [-- [--size 256] [--rounds 60] [--tile]]
+//!
+//! `--tile` runs, instead, `textureLoad` from a sampled texture in a compute pass as above and in
+//! one whose workgroup first loads every texel its pixels read into workgroup memory (its 8x8
+//! pixels and 6 around: 400 loads for 64 pixels, as XeGTAO's prefilter and denoiser share loads)
+//! and then reads them from there. A run of its own: on lavapipe, with the tile's passes in the
+//! rotation the fragment passes' times scatter (1.9 to 3.3 ms for 16 loads against 1.73 without).
 //!
 //! Printed per entry: the host wall clock per submit (median and 95% bootstrap interval); per
 //! pass kind and read path the cost of one fetch per pixel, (16 fetches - 1 fetch) / 15; and per
-//! pass kind the pass with no fetch (what it costs to run a pixel and write it). No timing is
-//! asserted: a loaded machine only prints higher figures.
+//! pass kind the pass with no fetch (what it costs to run a pixel and write it; with the tile, its
+//! loads too). No timing is asserted: a loaded machine only prints higher figures.
 
 use ssaogen::bench;
 use ssaogen::gpu::{self, Api, Gpu};
@@ -58,6 +64,37 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
 }
 ";
 
+/// The compute entry with the workgroup's texels in workgroup memory: `work`'s fetches reach 6
+/// texels out (offsets -6 to 6), so the tile is 8 + 2 x 6 = 20 texels wide.
+const COMPUTE_TILE_ENTRY: &str = "
+@group(0) @binding(2) var dst: texture_storage_2d<r32float, write>;
+var<workgroup> tile: array<vec4<f32>, 400>;
+var<private> tile_origin: vec2<i32>;
+fn from_tile(t: vec2<i32>) -> vec4<f32> {
+    let i = t - tile_origin;
+    return tile[i.y * 20 + i.x];
+}
+@compute @workgroup_size(8, 8)
+fn main(
+    @builtin(global_invocation_id) id: vec3<u32>,
+    @builtin(local_invocation_index) index: u32,
+    @builtin(workgroup_id) group: vec3<u32>,
+) {
+    let size = vec2<i32>(textureDimensions(src));
+    tile_origin = vec2<i32>(group.xy) * 8 - 6;
+    for (var i = i32(index); i < 400; i += 64) {
+        let t = clamp(tile_origin + vec2<i32>(i % 20, i / 20), vec2<i32>(0), size - 1);
+        tile[i] = textureLoad(src, t, 0);
+    }
+    workgroupBarrier();
+    let px = vec2<i32>(id.xy);
+    if any(px >= size) {
+        return;
+    }
+    textureStore(dst, px, vec4<f32>(work(px, size)));
+}
+";
+
 /// 8x8 workgroups, as XeGTAO's and Bevy's passes have.
 const WORKGROUP: u32 = 8;
 
@@ -65,9 +102,12 @@ const WORKGROUP: u32 = 8;
 enum Kind {
     Fragment,
     Compute,
+    /// Compute, reading a workgroup tile (`--tile`): only with `textureLoad` from a sampled texture.
+    ComputeTile,
 }
 
 const KINDS: [(Kind, &str); 2] = [(Kind::Fragment, "fragment"), (Kind::Compute, "compute")];
+const TILE_KINDS: [(Kind, &str); 2] = [(Kind::Compute, "compute"), (Kind::ComputeTile, "compute, tile")];
 
 struct Path {
     name: &'static str,
@@ -106,6 +146,8 @@ fn main() {
     let flag = |name: &str| args.iter().position(|a| a == name).and_then(|i| args.get(i + 1)).cloned();
     let size: u32 = flag("--size").map_or(256, |v| v.parse().expect("--size N"));
     let rounds: usize = flag("--rounds").map_or(60, |v| v.parse().expect("--rounds N")).max(2);
+    let tile = args.iter().any(|a| a == "--tile");
+    let kinds = if tile { TILE_KINDS } else { KINDS };
     let gpu = Gpu::new(Api::Vulkan, Some(gpu::SOFTWARE_ADAPTER)).expect("lavapipe (mesa-vulkan-drivers)");
     let device = &gpu.device;
     let extent = wgpu::Extent3d { width: size, height: size, depth_or_array_layers: 1 };
@@ -131,8 +173,8 @@ fn main() {
     let nearest = device.create_sampler(&Default::default());
     let mut entries = Vec::new();
     for (fetches, end) in [(16, "2"), (1, "-1"), (0, "-2")] {
-        for &(kind, kind_name) in &KINDS {
-            for path in &PATHS {
+        for &(kind, kind_name) in &kinds {
+            for path in PATHS.iter().filter(|p| !tile || !(p.sampler || p.storage)) {
                 let pipeline = Pipeline::new(device, path, kind, end);
                 let mut bindings =
                     vec![wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&source) }];
@@ -140,7 +182,7 @@ fn main() {
                     bindings
                         .push(wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&nearest) });
                 }
-                if kind == Kind::Compute {
+                if kind != Kind::Fragment {
                     bindings.push(wgpu::BindGroupEntry {
                         binding: 2,
                         resource: wgpu::BindingResource::TextureView(&target),
@@ -204,7 +246,7 @@ fn main() {
         .map(|(w, (kind, name, fetches, _, _))| {
             let t = bench::bootstrap_median(w, bench::BOOTSTRAP_RESAMPLES, bench::BOOTSTRAP_SEED);
             println!(
-                "{kind:<9} {name:<40} {fetches:>2} per pixel  {:.3} ms [{:.3}, {:.3}]",
+                "{kind:<14} {name:<40} {fetches:>2} per pixel  {:.3} ms [{:.3}, {:.3}]",
                 ms(t.median_ns),
                 ms(t.lo_ns),
                 ms(t.hi_ns)
@@ -212,15 +254,17 @@ fn main() {
             ms(t.median_ns)
         })
         .collect();
+    let median = |kind: &str, name: &str, fetches: u32| {
+        let i = entries.iter().position(|e| (e.0, e.1, e.2) == (kind, name, fetches)).expect("an entry");
+        medians[i]
+    };
     println!("{size}x{size} rgba32float, {rounds} rounds, host wall clock per submit; one fetch per pixel:");
-    // Entries run fetch count by fetch count, each over every kind and path.
-    let per_count = KINDS.len() * PATHS.len();
-    for (k, (kind, name, _, _, _)) in entries.iter().take(per_count).enumerate() {
-        println!("  {kind:<9} {name:<40} {:.3} ms", (medians[k] - medians[k + per_count]) / 15.0);
+    for (kind, name, _, _, _) in entries.iter().filter(|e| e.2 == 16) {
+        println!("  {kind:<14} {name:<40} {:.3} ms", (median(kind, name, 16) - median(kind, name, 1)) / 15.0);
     }
     println!("the pass with no fetch:");
-    for (k, &(_, kind_name)) in KINDS.iter().enumerate() {
-        println!("  {kind_name:<9} {:.3} ms", medians[2 * per_count + k * PATHS.len()]);
+    for &(_, kind_name) in &kinds {
+        println!("  {kind_name:<14} {:.3} ms", median(kind_name, PATHS[0].name, 0));
     }
 }
 
@@ -239,7 +283,7 @@ impl Pipeline {
     fn new(device: &wgpu::Device, path: &Path, kind: Kind, end: &str) -> Pipeline {
         let visibility = match kind {
             Kind::Fragment => wgpu::ShaderStages::FRAGMENT,
-            Kind::Compute => wgpu::ShaderStages::COMPUTE,
+            Kind::Compute | Kind::ComputeTile => wgpu::ShaderStages::COMPUTE,
         };
         let texture_entry = wgpu::BindGroupLayoutEntry {
             binding: 0,
@@ -278,7 +322,7 @@ impl Pipeline {
         let layout_entries: Vec<_> = [
             Some(texture_entry),
             path.sampler.then_some(sampler_entry),
-            (kind == Kind::Compute).then_some(output_entry),
+            (kind != Kind::Fragment).then_some(output_entry),
         ]
         .into_iter()
         .flatten()
@@ -290,13 +334,14 @@ impl Pipeline {
             bind_group_layouts: &[Some(&group_layout)],
             immediate_size: 0,
         });
-        let entry = match kind {
-            Kind::Fragment => FRAGMENT_ENTRY,
-            Kind::Compute => COMPUTE_ENTRY,
+        let (entry, fetch) = match kind {
+            Kind::Fragment => (FRAGMENT_ENTRY, path.fetch),
+            Kind::Compute => (COMPUTE_ENTRY, path.fetch),
+            Kind::ComputeTile => (COMPUTE_TILE_ENTRY, "from_tile(t)"),
         };
         let text = SHADER
             .replace("DECLARATIONS", path.declarations)
-            .replace("FETCH", path.fetch)
+            .replace("FETCH", fetch)
             .replace("END", end)
             .replace("ENTRY", entry);
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
@@ -325,14 +370,16 @@ impl Pipeline {
                 multiview_mask: None,
                 cache: None,
             })),
-            Kind::Compute => PipelineKind::Compute(device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                label: None,
-                layout: Some(&layout),
-                module: &module,
-                entry_point: Some("main"),
-                compilation_options: Default::default(),
-                cache: None,
-            })),
+            Kind::Compute | Kind::ComputeTile => {
+                PipelineKind::Compute(device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                    label: None,
+                    layout: Some(&layout),
+                    module: &module,
+                    entry_point: Some("main"),
+                    compilation_options: Default::default(),
+                    cache: None,
+                }))
+            }
         };
         Pipeline { group_layout, kind }
     }
