@@ -12,7 +12,7 @@
 //!
 //! `--tile` runs, instead, `textureLoad` from a sampled texture in a compute pass as above and in
 //! one whose workgroup first loads every texel its pixels read into workgroup memory (its 8x8
-//! pixels and 6 around: 400 loads for 64 pixels, as XeGTAO's prefilter and denoiser share loads)
+//! pixels and 6 around: 400 loads for 64 pixels, as XeGTAO's prefilter shares its depths)
 //! and then reads them from there. A run of its own: on lavapipe, with the tile's passes in the
 //! rotation the fragment passes' times scatter (1.9 to 3.3 ms for 16 loads against 1.73 without).
 //!
