@@ -12,9 +12,10 @@
 //!
 //! `--tile` runs, instead, `textureLoad` from a sampled texture in a compute pass as above and in
 //! one whose workgroup first loads every texel its pixels read into workgroup memory (its 8x8
-//! pixels and 6 around: 400 loads for 64 pixels, as XeGTAO's prefilter shares its depths)
-//! and then reads them from there. A run of its own: on lavapipe, with the tile's passes in the
-//! rotation the fragment passes' times scatter (1.9 to 3.3 ms for 16 loads against 1.73 without).
+//! pixels, 6 texels to the left and above and 3 to the right and below: 17 x 17 = 289 loads for
+//! 64 pixels, as XeGTAO's prefilter shares its depths) and then reads them from there. A run of
+//! its own: on lavapipe, with the tile's passes in the rotation the fragment passes' times
+//! scatter (1.9 to 3.3 ms for 16 loads against 1.73 without).
 //!
 //! Printed per entry: the host wall clock per submit (median and 95% bootstrap interval); per
 //! pass kind and read path the cost of one fetch per pixel, (16 fetches - 1 fetch) / 15; and per
@@ -65,14 +66,14 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
 ";
 
 /// The compute entry with the workgroup's texels in workgroup memory: `work`'s fetches reach 6
-/// texels out (offsets -6 to 6), so the tile is 8 + 2 x 6 = 20 texels wide.
+/// texels back and 3 forward (offsets -6, -3, 0, 3), so the tile is 6 + 8 + 3 = 17 texels wide.
 const COMPUTE_TILE_ENTRY: &str = "
 @group(0) @binding(2) var dst: texture_storage_2d<r32float, write>;
-var<workgroup> tile: array<vec4<f32>, 400>;
+var<workgroup> tile: array<vec4<f32>, 289>;
 var<private> tile_origin: vec2<i32>;
 fn from_tile(t: vec2<i32>) -> vec4<f32> {
     let i = t - tile_origin;
-    return tile[i.y * 20 + i.x];
+    return tile[i.y * 17 + i.x];
 }
 @compute @workgroup_size(8, 8)
 fn main(
@@ -82,8 +83,8 @@ fn main(
 ) {
     let size = vec2<i32>(textureDimensions(src));
     tile_origin = vec2<i32>(group.xy) * 8 - 6;
-    for (var i = i32(index); i < 400; i += 64) {
-        let t = clamp(tile_origin + vec2<i32>(i % 20, i / 20), vec2<i32>(0), size - 1);
+    for (var i = i32(index); i < 289; i += 64) {
+        let t = clamp(tile_origin + vec2<i32>(i % 17, i / 17), vec2<i32>(0), size - 1);
         tile[i] = textureLoad(src, t, 0);
     }
     workgroupBarrier();
