@@ -131,12 +131,16 @@ var color_tex: texture_2d<f32>;
 @group(0) @binding(4) 
 var ao_tex: texture_2d<f32>;
 
+fn rotate2_(v: vec2<f32>, rot: vec2<f32>) -> vec2<f32> {
+    return vec2<f32>(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 fn slice_direction(g: SliceSetup, slice: u32) -> SliceDirection {
     let phi = (((f32(slice) + 0.5f) / 3f) * PI);
     let base = vec2<f32>(cos(phi), sin(phi));
-    let dir = vec2<f32>(((g.noise.rotation.x * base.x) - (g.noise.rotation.y * base.y)), ((g.noise.rotation.y * base.x) + (g.noise.rotation.x * base.y)));
-    let omega = (vec2<f32>(dir.x, (-1f * dir.y)) * g.radius_px);
-    let direction_vec = vec3<f32>(dir, 0f);
+    let _e14 = rotate2_(base, g.noise.rotation);
+    let omega = (vec2<f32>(_e14.x, (-1f * _e14.y)) * g.radius_px);
+    let direction_vec = vec3<f32>(_e14, 0f);
     let ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     let ray_step = ViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     return SliceDirection(omega, ortho_dir_2, ray_step);
@@ -220,10 +224,10 @@ fn load_normal(px_1: vec2<i32>) -> vec3<f32> {
 }
 
 fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p: vec3<f32>, n_2: vec3<f32>) -> vec3<f32> {
-    let dir_1 = (b - a);
-    let denom = dot(dir_1, n_2);
-    let grazing = !((abs(denom) > (GRAZING * length(dir_1))));
-    return select((a + (dir_1 * (dot((p - a), n_2) / denom))), vec3<f32>((a.xy * (p.z / a.z)), p.z), grazing);
+    let dir = (b - a);
+    let denom = dot(dir, n_2);
+    let grazing = !((abs(denom) > (GRAZING * length(dir))));
+    return select((a + (dir * (dot((p - a), n_2) / denom))), vec3<f32>((a.xy * (p.z / a.z)), p.z), grazing);
 }
 
 fn surface_on_ray(a_1: vec3<f32>, b_1: vec3<f32>, texel_centre: vec3<f32>, texel_normal: vec3<f32>) -> vec4<f32> {
@@ -466,9 +470,9 @@ fn slice_noise(px_5: vec2<i32>) -> SliceNoise {
     return SliceNoise(_e3, _e1.y);
 }
 
-fn final_visibility(v: f16) -> f16 {
+fn final_visibility(v_1: f16) -> f16 {
     let _e6 = params.final_value_power;
-    let shaped = pow(clamp(v, 0h, 1h), f16(_e6));
+    let shaped = pow(clamp(v_1, 0h, 1h), f16(_e6));
     return max(0.02999878h, shaped);
 }
 

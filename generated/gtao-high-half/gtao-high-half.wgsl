@@ -147,12 +147,16 @@ var ao_tex: texture_2d<f32>;
 @group(0) @binding(5) 
 var reduced_depth_tex: texture_2d<f32>;
 
+fn rotate2_(v: vec2<f32>, rot: vec2<f32>) -> vec2<f32> {
+    return vec2<f32>(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 fn slice_direction(g: SliceSetup, slice: u32) -> SliceDirection {
     let phi = (((f32(slice) + 0.5f) / 3f) * PI);
     let base_1 = vec2<f32>(cos(phi), sin(phi));
-    let dir = vec2<f32>(((g.noise.rotation.x * base_1.x) - (g.noise.rotation.y * base_1.y)), ((g.noise.rotation.y * base_1.x) + (g.noise.rotation.x * base_1.y)));
-    let omega = (vec2<f32>(dir.x, (-1f * dir.y)) * g.radius_px);
-    let direction_vec = vec3<f32>(dir, 0f);
+    let _e14 = rotate2_(base_1, g.noise.rotation);
+    let omega = (vec2<f32>(_e14.x, (-1f * _e14.y)) * g.radius_px);
+    let direction_vec = vec3<f32>(_e14, 0f);
     let ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     let ray_step = ViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     return SliceDirection(omega, ortho_dir_2, ray_step);
@@ -195,11 +199,11 @@ fn slice_surface(t: vec2<i32>, pixel_2: vec2<f32>, ray: ViewRay, size_1: vec2<i3
     if all((n_9 == vec3(0f))) {
         return vec4(0f);
     }
-    let dir_1 = (ray.b - ray.a);
-    let denom = dot(dir_1, n_9);
-    let on_plane = (ray.a + (dir_1 * ((plane.w - dot(ray.a, n_9)) / denom)));
+    let dir = (ray.b - ray.a);
+    let denom = dot(dir, n_9);
+    let on_plane = (ray.a + (dir * ((plane.w - dot(ray.a, n_9)) / denom)));
     let on_texel = all((floor(pixel_2) == vec2<f32>(t)));
-    if ((denom * denom) > (0.000000000001f * dot(dir_1, dir_1))) {
+    if ((denom * denom) > (0.000000000001f * dot(dir, dir))) {
         local_5 = (on_plane.z < 0f);
     } else {
         local_5 = false;
@@ -396,10 +400,10 @@ fn pixels_per_unit(p_3: vec3<f32>, size_6: vec2<f32>) -> f32 {
 }
 
 fn ray_meets_plane(a: vec3<f32>, b: vec3<f32>, p_4: vec3<f32>, n_3: vec3<f32>) -> vec3<f32> {
-    let dir_2 = (b - a);
-    let denom_1 = dot(dir_2, n_3);
-    let grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return select((a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))), vec3<f32>((a.xy * (p_4.z / a.z)), p_4.z), grazing);
+    let dir_1 = (b - a);
+    let denom_1 = dot(dir_1, n_3);
+    let grazing = !((abs(denom_1) > (GRAZING * length(dir_1))));
+    return select((a + (dir_1 * (dot((p_4 - a), n_3) / denom_1))), vec3<f32>((a.xy * (p_4.z / a.z)), p_4.z), grazing);
 }
 
 fn view_position(pixel_6: vec2<f32>, depth: f32, size_7: vec2<f32>) -> vec3<f32> {
@@ -544,9 +548,9 @@ fn slice_noise(px_7: vec2<i32>) -> SliceNoise {
     return SliceNoise(_e3, _e1.y);
 }
 
-fn final_visibility(v: f32) -> f32 {
+fn final_visibility(v_1: f32) -> f32 {
     let _e6 = params.final_value_power;
-    let shaped = pow(clamp(v, 0f, 1f), _e6);
+    let shaped = pow(clamp(v_1, 0f, 1f), _e6);
     return max(0.03f, shaped);
 }
 
@@ -852,15 +856,15 @@ fn prefilter_planes(@builtin(position) frag_coord_2: vec4<f32>) -> @location(0) 
             let q_2 = (vec2<f32>(_e1) + vec2<f32>(f32((_e30 & 1u)), f32((_e34 >> 1u))));
             let _e41 = view_position(q_2, RAY_NEAR_DEPTH, sizef_1);
             let _e43 = view_position(q_2, RAY_FAR_DEPTH, sizef_1);
-            let dir_3 = (_e43 - _e41);
-            let denom_2 = dot(dir_3, _e13);
+            let dir_2 = (_e43 - _e41);
+            let denom_2 = dot(dir_2, _e13);
             let _e46 = denom_lo;
             denom_lo = min(_e46, denom_2);
             let _e48 = denom_hi;
             denom_hi = max(_e48, denom_2);
             let _e50 = dir_len_hi;
-            dir_len_hi = max(_e50, length(dir_3));
-            let on_ray = (_e41 + (dir_3 * (dot((_e12 - _e41), _e13) / denom_2)));
+            dir_len_hi = max(_e50, length(dir_2));
+            let on_ray = (_e41 + (dir_2 * (dot((_e12 - _e41), _e13) / denom_2)));
             let _e58 = near;
             if _e58 {
                 local_1 = (distance(on_ray, _e12) <= reach);

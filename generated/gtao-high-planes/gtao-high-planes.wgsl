@@ -130,12 +130,16 @@ var color_tex: texture_2d<f32>;
 @group(0) @binding(4) 
 var ao_tex: texture_2d<f32>;
 
+fn rotate2_(v: vec2<f32>, rot: vec2<f32>) -> vec2<f32> {
+    return vec2<f32>(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 fn slice_direction(g: SliceSetup, slice: u32) -> SliceDirection {
     let phi = (((f32(slice) + 0.5f) / 3f) * PI);
     let base = vec2<f32>(cos(phi), sin(phi));
-    let dir = vec2<f32>(((g.noise.rotation.x * base.x) - (g.noise.rotation.y * base.y)), ((g.noise.rotation.y * base.x) + (g.noise.rotation.x * base.y)));
-    let omega = (vec2<f32>(dir.x, (-1f * dir.y)) * g.radius_px);
-    let direction_vec = vec3<f32>(dir, 0f);
+    let _e14 = rotate2_(base, g.noise.rotation);
+    let omega = (vec2<f32>(_e14.x, (-1f * _e14.y)) * g.radius_px);
+    let direction_vec = vec3<f32>(_e14, 0f);
     let ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     let ray_step = ViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     return SliceDirection(omega, ortho_dir_2, ray_step);
@@ -178,11 +182,11 @@ fn slice_surface(t: vec2<i32>, pixel_2: vec2<f32>, ray: ViewRay, size_1: vec2<i3
     if all((n_7 == vec3(0f))) {
         return vec4(0f);
     }
-    let dir_1 = (ray.b - ray.a);
-    let denom = dot(dir_1, n_7);
-    let on_plane = (ray.a + (dir_1 * ((plane.w - dot(ray.a, n_7)) / denom)));
+    let dir = (ray.b - ray.a);
+    let denom = dot(dir, n_7);
+    let on_plane = (ray.a + (dir * ((plane.w - dot(ray.a, n_7)) / denom)));
     let on_texel = all((floor(pixel_2) == vec2<f32>(t)));
-    if ((denom * denom) > (0.000000000001f * dot(dir_1, dir_1))) {
+    if ((denom * denom) > (0.000000000001f * dot(dir, dir))) {
         local_4 = (on_plane.z < 0f);
     } else {
         local_4 = false;
@@ -471,9 +475,9 @@ fn slice_noise(px_5: vec2<i32>) -> SliceNoise {
     return SliceNoise(_e3, _e1.y);
 }
 
-fn final_visibility(v: f32) -> f32 {
+fn final_visibility(v_1: f32) -> f32 {
     let _e6 = params.final_value_power;
-    let shaped = pow(clamp(v, 0f, 1f), _e6);
+    let shaped = pow(clamp(v_1, 0f, 1f), _e6);
     return max(0.03f, shaped);
 }
 
@@ -641,15 +645,15 @@ fn prefilter_planes(@builtin(position) frag_coord: vec4<f32>) -> @location(0) ve
             let q = (vec2<f32>(_e1) + vec2<f32>(f32((_e30 & 1u)), f32((_e34 >> 1u))));
             let _e41 = view_position(q, RAY_NEAR_DEPTH, sizef_1);
             let _e43 = view_position(q, RAY_FAR_DEPTH, sizef_1);
-            let dir_2 = (_e43 - _e41);
-            let denom_1 = dot(dir_2, _e13);
+            let dir_1 = (_e43 - _e41);
+            let denom_1 = dot(dir_1, _e13);
             let _e46 = denom_lo;
             denom_lo = min(_e46, denom_1);
             let _e48 = denom_hi;
             denom_hi = max(_e48, denom_1);
             let _e50 = dir_len_hi;
-            dir_len_hi = max(_e50, length(dir_2));
-            let on_ray = (_e41 + (dir_2 * (dot((_e12 - _e41), _e13) / denom_1)));
+            dir_len_hi = max(_e50, length(dir_1));
+            let on_ray = (_e41 + (dir_1 * (dot((_e12 - _e41), _e13) / denom_1)));
             let _e58 = near;
             if _e58 {
                 local = (distance(on_ray, _e12) <= reach);

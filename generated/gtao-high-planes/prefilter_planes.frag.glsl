@@ -114,12 +114,16 @@ layout(binding = 1) uniform sampler2D _group_0_binding_2_fs;
 
 layout(location = 0) out vec4 _fs2p_location0;
 
+vec2 rotate2_(vec2 v, vec2 rot) {
+    return vec2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 SliceDirection slice_direction(SliceSetup g, uint slice) {
     float phi = (((float(slice) + 0.5) / 3.0) * PI);
     vec2 base = vec2(cos(phi), sin(phi));
-    vec2 dir = vec2(((g.noise.rotation.x * base.x) - (g.noise.rotation.y * base.y)), ((g.noise.rotation.y * base.x) + (g.noise.rotation.x * base.y)));
-    vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    vec3 direction_vec = vec3(dir, 0.0);
+    vec2 _e14 = rotate2_(base, g.noise.rotation);
+    vec2 omega = (vec2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    vec3 direction_vec = vec3(_e14, 0.0);
     vec3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     return SliceDirection(omega, ortho_dir_2, ray_step);
@@ -338,9 +342,9 @@ SliceNoise slice_noise(ivec2 px_5) {
     return SliceNoise(_e3, _e1.y);
 }
 
-float final_visibility(float v) {
+float final_visibility(float v_1) {
     float _e6 = _group_0_binding_0_fs.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
@@ -478,15 +482,15 @@ void main() {
             vec2 q = (vec2(_e1) + vec2(float((_e30 & 1u)), float((_e34 >> 1u))));
             vec3 _e41 = view_position(q, RAY_NEAR_DEPTH, sizef_1);
             vec3 _e43 = view_position(q, RAY_FAR_DEPTH, sizef_1);
-            vec3 dir_1 = (_e43 - _e41);
-            float denom = dot(dir_1, _e13);
+            vec3 dir = (_e43 - _e41);
+            float denom = dot(dir, _e13);
             float _e46 = denom_lo;
             denom_lo = min(_e46, denom);
             float _e48 = denom_hi;
             denom_hi = max(_e48, denom);
             float _e50 = dir_len_hi;
-            dir_len_hi = max(_e50, length(dir_1));
-            vec3 on_ray = (_e41 + (dir_1 * (dot((_e12 - _e41), _e13) / denom)));
+            dir_len_hi = max(_e50, length(dir));
+            vec3 on_ray = (_e41 + (dir * (dot((_e12 - _e41), _e13) / denom)));
             bool _e58 = near;
             if (_e58) {
                 local = (distance(on_ray, _e12) <= reach);

@@ -118,12 +118,16 @@ uniform highp sampler2D _group_0_binding_2_fs;
 
 layout(location = 0) out vec2 _fs2p_location0;
 
+vec2 rotate2_(vec2 v, vec2 rot) {
+    return vec2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 SliceDirection slice_direction(SliceSetup g, uint slice) {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     vec2 base = vec2(cos(phi), sin(phi));
-    vec2 dir = vec2(((g.noise.rotation.x * base.x) - (g.noise.rotation.y * base.y)), ((g.noise.rotation.y * base.x) + (g.noise.rotation.x * base.y)));
-    vec2 omega = (vec2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    vec3 direction_vec = vec3(dir, 0.0);
+    vec2 _e14 = rotate2_(base, g.noise.rotation);
+    vec2 omega = (vec2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    vec3 direction_vec = vec3(_e14, 0.0);
     vec3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     return SliceDirection(omega, ortho_dir_2, ray_step);
@@ -207,10 +211,10 @@ vec3 load_normal(ivec2 px_1) {
 }
 
 vec3 ray_meets_plane(vec3 a, vec3 b, vec3 p, vec3 n_2) {
-    vec3 dir_1 = (b - a);
-    float denom = dot(dir_1, n_2);
-    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
-    return (grazing ? vec3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
+    vec3 dir = (b - a);
+    float denom = dot(dir, n_2);
+    bool grazing = !((abs(denom) > (GRAZING * length(dir))));
+    return (grazing ? vec3((a.xy * (p.z / a.z)), p.z) : (a + (dir * (dot((p - a), n_2) / denom))));
 }
 
 vec4 surface_on_ray(vec3 a_1, vec3 b_1, vec3 texel_centre, vec3 texel_normal) {
@@ -440,9 +444,9 @@ SliceNoise slice_noise(ivec2 px_5) {
     return SliceNoise(_e3, _e1.y);
 }
 
-float final_visibility(float v) {
+float final_visibility(float v_1) {
     float _e6 = _group_0_binding_0_fs.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 

@@ -127,6 +127,10 @@ Gathered nothing_gathered() {
     return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
+vec2 rotate2_(vec2 v, vec2 rot) {
+    return vec2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ivec2 pixel_of(vec4 frag_coord_4) {
     return ivec2(floor(frag_coord_4.xy));
 }
@@ -282,8 +286,8 @@ Gathered gather(ivec2 px_4, ivec2 size_7, vec3 p_4, vec3 n_5) {
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            uint _e45 = i_2;
-            i_2 = (_e45 + 1u);
+            uint _e33 = i_2;
+            i_2 = (_e33 + 1u);
         }
         loop_init = false;
         uint _e10 = i_2;
@@ -295,20 +299,21 @@ Gathered gather(ivec2 px_4, ivec2 size_7, vec3 p_4, vec3 n_5) {
             uint _e13 = i_2;
             vec3 _e14 = kernel_point(_e13);
             float _e17 = _group_0_binding_0_fs.radius;
-            vec3 v = (_e14 * _e17);
-            vec3 k_3 = (p_4 + vec3(((_e4.x * v.x) - (_e4.y * v.y)), ((_e4.y * v.x) + (_e4.x * v.y)), v.z));
-            vec3 _e36 = project_to_pixel(k_3, sizef);
-            if ((_e36.z > 0.0)) {
-                Gathered _e40 = sum;
-                Gathered _e42 = tap(_e36.xy, size_7, p_4, n_5, k_3);
-                Gathered _e43 = add_gathered(_e40, _e42);
-                sum = _e43;
+            vec3 v_1 = (_e14 * _e17);
+            vec2 _e20 = rotate2_(v_1.xy, _e4);
+            vec3 k_3 = (p_4 + vec3(_e20, v_1.z));
+            vec3 _e24 = project_to_pixel(k_3, sizef);
+            if ((_e24.z > 0.0)) {
+                Gathered _e28 = sum;
+                Gathered _e30 = tap(_e24.xy, size_7, p_4, n_5, k_3);
+                Gathered _e31 = add_gathered(_e28, _e30);
+                sum = _e31;
             }
         }
     }
-    Gathered _e47 = sum;
-    Gathered _e49 = scale_gathered(_e47, 0.125);
-    return _e49;
+    Gathered _e35 = sum;
+    Gathered _e37 = scale_gathered(_e35, 0.125);
+    return _e37;
 }
 
 vec2 pack_ao(Gathered g, float view_z) {

@@ -125,6 +125,10 @@ Gathered nothing_gathered() {
     return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
+vec2 rotate2_(vec2 v, vec2 rot) {
+    return vec2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ivec2 pixel_of(vec4 frag_coord_4) {
     return ivec2(floor(frag_coord_4.xy));
 }

@@ -167,6 +167,11 @@ Gathered nothing_gathered()
     return gathered;
 }
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 int2 naga_f2i32(float2 value) {
     return int2(clamp(value, -2147483600.0, 2147483500.0));
 }
@@ -367,8 +372,8 @@ Gathered gather(int2 px_4, int2 size_7, float3 p_4, float3 n_5)
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e45 = i_2;
-            i_2 = (_e45 + 1u);
+            uint _e33 = i_2;
+            i_2 = (_e33 + 1u);
         }
         loop_init = false;
         uint _e10 = i_2;
@@ -380,20 +385,21 @@ Gathered gather(int2 px_4, int2 size_7, float3 p_4, float3 n_5)
             uint _e13 = i_2;
             const float3 _e14 = kernel_point(_e13);
             float _e17 = params.radius;
-            float3 v = (_e14 * _e17);
-            float3 k_3 = (p_4 + float3(((_e4.x * v.x) - (_e4.y * v.y)), ((_e4.y * v.x) + (_e4.x * v.y)), v.z));
-            const float3 _e36 = project_to_pixel(k_3, sizef);
-            if ((_e36.z > 0.0)) {
-                Gathered _e40 = sum;
-                const Gathered _e42 = tap(_e36.xy, size_7, p_4, n_5, k_3);
-                const Gathered _e43 = add_gathered(_e40, _e42);
-                sum = _e43;
+            float3 v_1 = (_e14 * _e17);
+            const float2 _e20 = rotate2_(v_1.xy, _e4);
+            float3 k_3 = (p_4 + float3(_e20, v_1.z));
+            const float3 _e24 = project_to_pixel(k_3, sizef);
+            if ((_e24.z > 0.0)) {
+                Gathered _e28 = sum;
+                const Gathered _e30 = tap(_e24.xy, size_7, p_4, n_5, k_3);
+                const Gathered _e31 = add_gathered(_e28, _e30);
+                sum = _e31;
             }
         }
     }
-    Gathered _e47 = sum;
-    const Gathered _e49 = scale_gathered(_e47, 0.125);
-    const Gathered gathered_7 = _e49;
+    Gathered _e35 = sum;
+    const Gathered _e37 = scale_gathered(_e35, 0.125);
+    const Gathered gathered_7 = _e37;
     return gathered_7;
 }
 

@@ -134,6 +134,10 @@ fn nothing_gathered() -> Gathered {
     return Gathered(0f, vec3(0f), vec3(0f));
 }
 
+fn rotate2_(v: vec2<f32>, rot: vec2<f32>) -> vec2<f32> {
+    return vec2<f32>(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 fn pixel_of(frag_coord_4: vec4<f32>) -> vec2<i32> {
     return vec2<i32>(floor(frag_coord_4.xy));
 }
@@ -299,24 +303,25 @@ fn gather(px_4: vec2<i32>, size_7: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) ->
             let _e13 = i_2;
             let _e14 = kernel_point(_e13);
             let _e17 = params.radius;
-            let v = (_e14 * _e17);
-            let k_3 = (p_4 + vec3<f32>(((_e4.x * v.x) - (_e4.y * v.y)), ((_e4.y * v.x) + (_e4.x * v.y)), v.z));
-            let _e36 = project_to_pixel(k_3, sizef);
-            if (_e36.z > 0f) {
-                let _e40 = sum;
-                let _e42 = tap(_e36.xy, size_7, p_4, n_5, k_3);
-                let _e43 = add_gathered(_e40, _e42);
-                sum = _e43;
+            let v_1 = (_e14 * _e17);
+            let _e20 = rotate2_(v_1.xy, _e4);
+            let k_3 = (p_4 + vec3<f32>(_e20, v_1.z));
+            let _e24 = project_to_pixel(k_3, sizef);
+            if (_e24.z > 0f) {
+                let _e28 = sum;
+                let _e30 = tap(_e24.xy, size_7, p_4, n_5, k_3);
+                let _e31 = add_gathered(_e28, _e30);
+                sum = _e31;
             }
         }
         continuing {
-            let _e45 = i_2;
-            i_2 = (_e45 + 1u);
+            let _e33 = i_2;
+            i_2 = (_e33 + 1u);
         }
     }
-    let _e47 = sum;
-    let _e49 = scale_gathered(_e47, 0.125f);
-    return _e49;
+    let _e35 = sum;
+    let _e37 = scale_gathered(_e35, 0.125f);
+    return _e37;
 }
 
 fn pack_ao(g: Gathered, view_z: f32) -> vec2<f32> {

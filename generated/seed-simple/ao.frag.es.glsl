@@ -141,6 +141,10 @@ Gathered nothing_gathered() {
     return Gathered(0.0, vec3(0.0), vec3(0.0));
 }
 
+vec2 rotate2_(vec2 v, vec2 rot) {
+    return vec2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ivec2 pixel_of(vec4 frag_coord_3) {
     return ivec2(floor(frag_coord_3.xy));
 }
@@ -279,10 +283,10 @@ vec3 bleed_term(vec3 p_4, vec3 n_5, vec3 s_2, ivec2 t_1) {
     if (!((d_1 > 1e-30))) {
         return vec3(0.0);
     }
-    vec3 v = (diff_1 / vec3(d_1));
-    float fv = max(0.0, dot(n_5, v));
+    vec3 v_1 = (diff_1 / vec3(d_1));
+    float fv = max(0.0, dot(n_5, v_1));
     vec3 _e16 = load_normal(t_1);
-    float nv = max(0.0, dot(_e16, -(v)));
+    float nv = max(0.0, dot(_e16, -(v_1)));
     float _e23 = _group_0_binding_0_fs.bleed_distance_scale;
     float _e27 = _group_0_binding_0_fs.bleed_falloff;
     float falloff = (1.0 + pow((d_1 * _e23), _e27));
@@ -329,18 +333,19 @@ Gathered gather(ivec2 px_4, ivec2 size_8, vec3 p_6, vec3 n_7) {
     float _e21 = pixels_per_unit(p_6, sizef);
     float radius_px = (_e20 * _e21);
     vec2 centre = (vec2(px_4) + vec2(0.5));
-    dir_1 = vec2(((_e16.x * _e15.x) - (_e16.y * _e15.y)), ((_e16.y * _e15.x) + (_e16.x * _e15.y)));
-    Gathered _e43 = nothing_gathered();
-    sum_1 = _e43;
+    vec2 _e28 = rotate2_(_e15.xy, _e16);
+    dir_1 = _e28;
+    Gathered _e30 = nothing_gathered();
+    sum_1 = _e30;
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            uint _e82 = side_1;
-            side_1 = (_e82 + 1u);
+            uint _e69 = side_1;
+            side_1 = (_e69 + 1u);
         }
         loop_init = false;
-        uint _e47 = side_1;
-        if ((_e47 < 4u)) {
+        uint _e34 = side_1;
+        if ((_e34 < 4u)) {
         } else {
             break;
         }
@@ -349,35 +354,35 @@ Gathered gather(ivec2 px_4, ivec2 size_8, vec3 p_6, vec3 n_7) {
             bool loop_init_1 = true;
             while(true) {
                 if (!loop_init_1) {
-                    uint _e73 = step_;
-                    step_ = (_e73 + 1u);
+                    uint _e60 = step_;
+                    step_ = (_e60 + 1u);
                 }
                 loop_init_1 = false;
-                uint _e52 = step_;
-                if ((_e52 < AXIS_STEPS)) {
+                uint _e39 = step_;
+                if ((_e39 < AXIS_STEPS)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e56 = step_;
-                    float along = mix(_e15.z, 1.0, (float((_e56 + 1u)) / 4.0));
-                    vec2 _e64 = dir_1;
-                    vec2 at = (centre + (_e64 * (along * radius_px)));
-                    vec3 _e68 = tangent_plane_point(at, sizef, p_6, n_7);
-                    Gathered _e69 = sum_1;
-                    Gathered _e70 = tap(at, size_8, p_6, n_7, _e68);
-                    Gathered _e71 = add_gathered(_e69, _e70);
-                    sum_1 = _e71;
+                    uint _e43 = step_;
+                    float along = mix(_e15.z, 1.0, (float((_e43 + 1u)) / 4.0));
+                    vec2 _e51 = dir_1;
+                    vec2 at = (centre + (_e51 * (along * radius_px)));
+                    vec3 _e55 = tangent_plane_point(at, sizef, p_6, n_7);
+                    Gathered _e56 = sum_1;
+                    Gathered _e57 = tap(at, size_8, p_6, n_7, _e55);
+                    Gathered _e58 = add_gathered(_e56, _e57);
+                    sum_1 = _e58;
                 }
             }
-            float _e76 = dir_1.y;
-            float _e79 = dir_1.x;
-            dir_1 = vec2(-(_e76), _e79);
+            float _e63 = dir_1.y;
+            float _e66 = dir_1.x;
+            dir_1 = vec2(-(_e63), _e66);
         }
     }
-    Gathered _e84 = sum_1;
-    Gathered _e86 = scale_gathered(_e84, 0.0625);
-    return _e86;
+    Gathered _e71 = sum_1;
+    Gathered _e73 = scale_gathered(_e71, 0.0625);
+    return _e73;
 }
 
 vec4 pack_ao(Gathered g, float view_z) {

@@ -139,6 +139,10 @@ fn nothing_gathered() -> Gathered {
     return Gathered(0f, vec3(0f), vec3(0f));
 }
 
+fn rotate2_(v: vec2<f32>, rot: vec2<f32>) -> vec2<f32> {
+    return vec2<f32>(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 fn pixel_of(frag_coord_3: vec4<f32>) -> vec2<i32> {
     return vec2<i32>(floor(frag_coord_3.xy));
 }
@@ -279,10 +283,10 @@ fn bleed_term(p_4: vec3<f32>, n_5: vec3<f32>, s_2: vec3<f32>, t_1: vec2<i32>) ->
     if !((d_1 > 0.000000000000000000000000000001f)) {
         return vec3(0f);
     }
-    let v = (diff_1 / vec3(d_1));
-    let fv = max(0f, dot(n_5, v));
+    let v_1 = (diff_1 / vec3(d_1));
+    let fv = max(0f, dot(n_5, v_1));
     let _e16 = load_normal(t_1);
-    let nv = max(0f, dot(_e16, -(v)));
+    let nv = max(0f, dot(_e16, -(v_1)));
     let _e23 = params.bleed_distance_scale;
     let _e27 = params.bleed_falloff;
     let falloff = (1f + pow((d_1 * _e23), _e27));
@@ -330,51 +334,52 @@ fn gather(px_4: vec2<i32>, size_8: vec2<i32>, p_6: vec3<f32>, n_7: vec3<f32>) ->
     let _e21 = pixels_per_unit(p_6, sizef);
     let radius_px = (_e20 * _e21);
     let centre = (vec2<f32>(px_4) + vec2(0.5f));
-    dir_1 = vec2<f32>(((_e16.x * _e15.x) - (_e16.y * _e15.y)), ((_e16.y * _e15.x) + (_e16.x * _e15.y)));
-    let _e43 = nothing_gathered();
-    sum_1 = _e43;
+    let _e28 = rotate2_(_e15.xy, _e16);
+    dir_1 = _e28;
+    let _e30 = nothing_gathered();
+    sum_1 = _e30;
     loop {
-        let _e47 = side_1;
-        if (_e47 < 4u) {
+        let _e34 = side_1;
+        if (_e34 < 4u) {
         } else {
             break;
         }
         {
             step_ = 0u;
             loop {
-                let _e52 = step_;
-                if (_e52 < AXIS_STEPS) {
+                let _e39 = step_;
+                if (_e39 < AXIS_STEPS) {
                 } else {
                     break;
                 }
                 {
-                    let _e56 = step_;
-                    let along = mix(_e15.z, 1f, (f32((_e56 + 1u)) / 4f));
-                    let _e64 = dir_1;
-                    let at = (centre + (_e64 * (along * radius_px)));
-                    let _e68 = tangent_plane_point(at, sizef, p_6, n_7);
-                    let _e69 = sum_1;
-                    let _e70 = tap(at, size_8, p_6, n_7, _e68);
-                    let _e71 = add_gathered(_e69, _e70);
-                    sum_1 = _e71;
+                    let _e43 = step_;
+                    let along = mix(_e15.z, 1f, (f32((_e43 + 1u)) / 4f));
+                    let _e51 = dir_1;
+                    let at = (centre + (_e51 * (along * radius_px)));
+                    let _e55 = tangent_plane_point(at, sizef, p_6, n_7);
+                    let _e56 = sum_1;
+                    let _e57 = tap(at, size_8, p_6, n_7, _e55);
+                    let _e58 = add_gathered(_e56, _e57);
+                    sum_1 = _e58;
                 }
                 continuing {
-                    let _e73 = step_;
-                    step_ = (_e73 + 1u);
+                    let _e60 = step_;
+                    step_ = (_e60 + 1u);
                 }
             }
-            let _e76 = dir_1.y;
-            let _e79 = dir_1.x;
-            dir_1 = vec2<f32>(-(_e76), _e79);
+            let _e63 = dir_1.y;
+            let _e66 = dir_1.x;
+            dir_1 = vec2<f32>(-(_e63), _e66);
         }
         continuing {
-            let _e82 = side_1;
-            side_1 = (_e82 + 1u);
+            let _e69 = side_1;
+            side_1 = (_e69 + 1u);
         }
     }
-    let _e84 = sum_1;
-    let _e86 = scale_gathered(_e84, 0.0625f);
-    return _e86;
+    let _e71 = sum_1;
+    let _e73 = scale_gathered(_e71, 0.0625f);
+    return _e73;
 }
 
 fn pack_ao(g: Gathered, view_z: f32) -> vec4<f32> {

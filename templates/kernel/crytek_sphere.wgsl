@@ -6,7 +6,7 @@ fn gather(px: vec2<i32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>) -> Gathere
     var sum = nothing_gathered();
     for (var i = 0u; i < KERNEL_TAPS; i++) {
         let v = kernel_point(i) * params.radius;
-        let k = p + vec3<f32>(rot.x * v.x - rot.y * v.y, rot.y * v.x + rot.x * v.y, v.z);
+        let k = p + vec3<f32>(rotate2(v.xy, rot), v.z);
         let at = project_to_pixel(k, sizef);
         if at.z > 0.0 {
             sum = add_gathered(sum, tap(at.xy, size, p, n, k));

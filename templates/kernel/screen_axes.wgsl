@@ -8,7 +8,7 @@ fn gather(px: vec2<i32>, size: vec2<i32>, p: vec3<f32>, n: vec3<f32>) -> Gathere
     let sizef = vec2<f32>(size);
     let radius_px = params.radius * pixels_per_unit(p, sizef);
     let centre = vec2<f32>(px) + 0.5;
-    var dir = vec2<f32>(rot.x * axis.x - rot.y * axis.y, rot.y * axis.x + rot.x * axis.y);
+    var dir = rotate2(axis.xy, rot);
     var sum = nothing_gathered();
     for (var side = 0u; side < 4u; side++) {
         for (var step = 0u; step < AXIS_STEPS; step++) {

@@ -74,7 +74,7 @@ fn slice_direction(g: SliceSetup, slice: u32) -> SliceDirection {
     let base = vec2<f32>(cos(phi), sin(phi));
     // Turned by the noise; pixel rows run down the image (ROWS_DOWN = 1) or, with bottom-left
     // origin, up it (-1).
-    let dir = vec2<f32>(g.noise.rotation.x * base.x - g.noise.rotation.y * base.y, g.noise.rotation.y * base.x + g.noise.rotation.x * base.y);
+    let dir = rotate2(base, g.noise.rotation);
     let omega = vec2<f32>(dir.x, -ROWS_DOWN * dir.y) * g.radius_px;
     let direction_vec = vec3<f32>(dir, 0.0);
     let ortho_dir = direction_vec - dot(direction_vec, g.view_vec) * g.view_vec;

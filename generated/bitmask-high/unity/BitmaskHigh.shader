@@ -257,6 +257,11 @@ struct FragmentInput_composite {
     float4 frag_coord_8 : SV_Position;
 };
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     ViewRay ret = (ViewRay)0;
     ret.a = arg0;
@@ -276,9 +281,9 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 3.0) * PI);
     float2 base = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.noise_.rotation.x * base.x) - (g.noise_.rotation.y * base.y)), ((g.noise_.rotation.y * base.x) + (g.noise_.rotation.x * base.y)));
-    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    float3 direction_vec = float3(dir, 0.0);
+    const float2 _e14 = rotate2_(base, g.noise_.rotation);
+    float2 omega = (float2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    float3 direction_vec = float3(_e14, 0.0);
     float3 ortho_dir_1 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_1, ray_step);
@@ -408,10 +413,10 @@ float3 load_normal(int2 px_1)
 
 float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
-    float3 dir_1 = (b - a);
-    float denom = dot(dir_1, n_2);
-    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
-    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
+    float3 dir = (b - a);
+    float denom = dot(dir, n_2);
+    bool grazing = !((abs(denom) > (GRAZING * length(dir))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)

@@ -325,6 +325,11 @@ struct FragmentInput_composite {
     float4 frag_coord_14 : SV_Position;
 };
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     ViewRay ret = (ViewRay)0;
     ret.a = arg0;
@@ -344,9 +349,9 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 3.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
-    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    float3 direction_vec = float3(dir, 0.0);
+    const float2 _e14 = rotate2_(base_1, g.noise_.rotation);
+    float2 omega = (float2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    float3 direction_vec = float3(_e14, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
@@ -413,11 +418,11 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     if (all((n_9 == (0.0).xxx))) {
         return (0.0).xxxx;
     }
-    float3 dir_1 = (ray.b - ray.a);
-    float denom = dot(dir_1, n_9);
-    float3 on_plane = (ray.a + (dir_1 * ((plane.w - dot(ray.a, n_9)) / denom)));
+    float3 dir = (ray.b - ray.a);
+    float denom = dot(dir, n_9);
+    float3 on_plane = (ray.a + (dir * ((plane.w - dot(ray.a, n_9)) / denom)));
     bool on_texel = all((floor(pixel_2) == float2(t)));
-    if (((denom * denom) > (1e-12 * dot(dir_1, dir_1)))) {
+    if (((denom * denom) > (1e-12 * dot(dir, dir)))) {
         local_5 = (on_plane.z < 0.0);
     } else {
         local_5 = false;
@@ -701,10 +706,10 @@ float pixels_per_unit(float3 p_3, float2 size_6)
 
 float3 ray_meets_plane(float3 a, float3 b, float3 p_4, float3 n_3)
 {
-    float3 dir_2 = (b - a);
-    float denom_1 = dot(dir_2, n_3);
-    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))));
+    float3 dir_1 = (b - a);
+    float denom_1 = dot(dir_1, n_3);
+    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_1 * (dot((p_4 - a), n_3) / denom_1))));
 }
 
 float3 view_position(float2 pixel_6, float depth, float2 size_7)
@@ -882,10 +887,10 @@ SliceNoise slice_noise(int2 px_7)
     return slicenoise;
 }
 
-float final_visibility(float v)
+float final_visibility(float v_1)
 {
     float _e6 = params.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
@@ -1272,15 +1277,15 @@ float4 prefilter_planes(FragmentInput_prefilter_planes fragmentinput_prefilter_p
             float2 q_2 = (float2(_e1) + float2(float((_e30 & 1u)), float((_e34 >> 1u))));
             const float3 _e41 = view_position(q_2, RAY_NEAR_DEPTH, sizef_1);
             const float3 _e43 = view_position(q_2, RAY_FAR_DEPTH, sizef_1);
-            float3 dir_3 = (_e43 - _e41);
-            float denom_2 = dot(dir_3, _e13);
+            float3 dir_2 = (_e43 - _e41);
+            float denom_2 = dot(dir_2, _e13);
             float _e46 = denom_lo;
             denom_lo = min(_e46, denom_2);
             float _e48 = denom_hi;
             denom_hi = max(_e48, denom_2);
             float _e50 = dir_len_hi;
-            dir_len_hi = max(_e50, length(dir_3));
-            float3 on_ray = (_e41 + (dir_3 * (dot((_e12 - _e41), _e13) / denom_2)));
+            dir_len_hi = max(_e50, length(dir_2));
+            float3 on_ray = (_e41 + (dir_2 * (dot((_e12 - _e41), _e13) / denom_2)));
             bool _e58 = near;
             if (_e58) {
                 local_1 = (distance(on_ray, _e12) <= reach);
@@ -1824,6 +1829,11 @@ struct FragmentInput_composite {
     float4 frag_coord_14 : SV_Position;
 };
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     ViewRay ret = (ViewRay)0;
     ret.a = arg0;
@@ -1843,9 +1853,9 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 3.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
-    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    float3 direction_vec = float3(dir, 0.0);
+    const float2 _e14 = rotate2_(base_1, g.noise_.rotation);
+    float2 omega = (float2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    float3 direction_vec = float3(_e14, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
@@ -1912,11 +1922,11 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     if (all((n_9 == (0.0).xxx))) {
         return (0.0).xxxx;
     }
-    float3 dir_1 = (ray.b - ray.a);
-    float denom = dot(dir_1, n_9);
-    float3 on_plane = (ray.a + (dir_1 * ((plane.w - dot(ray.a, n_9)) / denom)));
+    float3 dir = (ray.b - ray.a);
+    float denom = dot(dir, n_9);
+    float3 on_plane = (ray.a + (dir * ((plane.w - dot(ray.a, n_9)) / denom)));
     bool on_texel = all((floor(pixel_2) == float2(t)));
-    if (((denom * denom) > (1e-12 * dot(dir_1, dir_1)))) {
+    if (((denom * denom) > (1e-12 * dot(dir, dir)))) {
         local_5 = (on_plane.z < 0.0);
     } else {
         local_5 = false;
@@ -2200,10 +2210,10 @@ float pixels_per_unit(float3 p_3, float2 size_6)
 
 float3 ray_meets_plane(float3 a, float3 b, float3 p_4, float3 n_3)
 {
-    float3 dir_2 = (b - a);
-    float denom_1 = dot(dir_2, n_3);
-    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))));
+    float3 dir_1 = (b - a);
+    float denom_1 = dot(dir_1, n_3);
+    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_1 * (dot((p_4 - a), n_3) / denom_1))));
 }
 
 float3 view_position(float2 pixel_6, float depth, float2 size_7)
@@ -2381,10 +2391,10 @@ SliceNoise slice_noise(int2 px_7)
     return slicenoise;
 }
 
-float final_visibility(float v)
+float final_visibility(float v_1)
 {
     float _e6 = params.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
@@ -2771,15 +2781,15 @@ float4 prefilter_planes(FragmentInput_prefilter_planes fragmentinput_prefilter_p
             float2 q_2 = (float2(_e1) + float2(float((_e30 & 1u)), float((_e34 >> 1u))));
             const float3 _e41 = view_position(q_2, RAY_NEAR_DEPTH, sizef_1);
             const float3 _e43 = view_position(q_2, RAY_FAR_DEPTH, sizef_1);
-            float3 dir_3 = (_e43 - _e41);
-            float denom_2 = dot(dir_3, _e13);
+            float3 dir_2 = (_e43 - _e41);
+            float denom_2 = dot(dir_2, _e13);
             float _e46 = denom_lo;
             denom_lo = min(_e46, denom_2);
             float _e48 = denom_hi;
             denom_hi = max(_e48, denom_2);
             float _e50 = dir_len_hi;
-            dir_len_hi = max(_e50, length(dir_3));
-            float3 on_ray = (_e41 + (dir_3 * (dot((_e12 - _e41), _e13) / denom_2)));
+            dir_len_hi = max(_e50, length(dir_2));
+            float3 on_ray = (_e41 + (dir_2 * (dot((_e12 - _e41), _e13) / denom_2)));
             bool _e58 = near;
             if (_e58) {
                 local_1 = (distance(on_ray, _e12) <= reach);
@@ -3324,6 +3334,11 @@ struct FragmentInput_composite {
     float4 frag_coord_14 : SV_Position;
 };
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     ViewRay ret = (ViewRay)0;
     ret.a = arg0;
@@ -3343,9 +3358,9 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 3.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
-    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    float3 direction_vec = float3(dir, 0.0);
+    const float2 _e14 = rotate2_(base_1, g.noise_.rotation);
+    float2 omega = (float2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    float3 direction_vec = float3(_e14, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
@@ -3412,11 +3427,11 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     if (all((n_9 == (0.0).xxx))) {
         return (0.0).xxxx;
     }
-    float3 dir_1 = (ray.b - ray.a);
-    float denom = dot(dir_1, n_9);
-    float3 on_plane = (ray.a + (dir_1 * ((plane.w - dot(ray.a, n_9)) / denom)));
+    float3 dir = (ray.b - ray.a);
+    float denom = dot(dir, n_9);
+    float3 on_plane = (ray.a + (dir * ((plane.w - dot(ray.a, n_9)) / denom)));
     bool on_texel = all((floor(pixel_2) == float2(t)));
-    if (((denom * denom) > (1e-12 * dot(dir_1, dir_1)))) {
+    if (((denom * denom) > (1e-12 * dot(dir, dir)))) {
         local_5 = (on_plane.z < 0.0);
     } else {
         local_5 = false;
@@ -3700,10 +3715,10 @@ float pixels_per_unit(float3 p_3, float2 size_6)
 
 float3 ray_meets_plane(float3 a, float3 b, float3 p_4, float3 n_3)
 {
-    float3 dir_2 = (b - a);
-    float denom_1 = dot(dir_2, n_3);
-    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))));
+    float3 dir_1 = (b - a);
+    float denom_1 = dot(dir_1, n_3);
+    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_1 * (dot((p_4 - a), n_3) / denom_1))));
 }
 
 float3 view_position(float2 pixel_6, float depth, float2 size_7)
@@ -3881,10 +3896,10 @@ SliceNoise slice_noise(int2 px_7)
     return slicenoise;
 }
 
-float final_visibility(float v)
+float final_visibility(float v_1)
 {
     float _e6 = params.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
@@ -4271,15 +4286,15 @@ float4 prefilter_planes(FragmentInput_prefilter_planes fragmentinput_prefilter_p
             float2 q_2 = (float2(_e1) + float2(float((_e30 & 1u)), float((_e34 >> 1u))));
             const float3 _e41 = view_position(q_2, RAY_NEAR_DEPTH, sizef_1);
             const float3 _e43 = view_position(q_2, RAY_FAR_DEPTH, sizef_1);
-            float3 dir_3 = (_e43 - _e41);
-            float denom_2 = dot(dir_3, _e13);
+            float3 dir_2 = (_e43 - _e41);
+            float denom_2 = dot(dir_2, _e13);
             float _e46 = denom_lo;
             denom_lo = min(_e46, denom_2);
             float _e48 = denom_hi;
             denom_hi = max(_e48, denom_2);
             float _e50 = dir_len_hi;
-            dir_len_hi = max(_e50, length(dir_3));
-            float3 on_ray = (_e41 + (dir_3 * (dot((_e12 - _e41), _e13) / denom_2)));
+            dir_len_hi = max(_e50, length(dir_2));
+            float3 on_ray = (_e41 + (dir_2 * (dot((_e12 - _e41), _e13) / denom_2)));
             bool _e58 = near;
             if (_e58) {
                 local_1 = (distance(on_ray, _e12) <= reach);
@@ -4824,6 +4839,11 @@ struct FragmentInput_composite {
     float4 frag_coord_14 : SV_Position;
 };
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     ViewRay ret = (ViewRay)0;
     ret.a = arg0;
@@ -4843,9 +4863,9 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 3.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
-    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    float3 direction_vec = float3(dir, 0.0);
+    const float2 _e14 = rotate2_(base_1, g.noise_.rotation);
+    float2 omega = (float2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    float3 direction_vec = float3(_e14, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
@@ -4912,11 +4932,11 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     if (all((n_9 == (0.0).xxx))) {
         return (0.0).xxxx;
     }
-    float3 dir_1 = (ray.b - ray.a);
-    float denom = dot(dir_1, n_9);
-    float3 on_plane = (ray.a + (dir_1 * ((plane.w - dot(ray.a, n_9)) / denom)));
+    float3 dir = (ray.b - ray.a);
+    float denom = dot(dir, n_9);
+    float3 on_plane = (ray.a + (dir * ((plane.w - dot(ray.a, n_9)) / denom)));
     bool on_texel = all((floor(pixel_2) == float2(t)));
-    if (((denom * denom) > (1e-12 * dot(dir_1, dir_1)))) {
+    if (((denom * denom) > (1e-12 * dot(dir, dir)))) {
         local_5 = (on_plane.z < 0.0);
     } else {
         local_5 = false;
@@ -5200,10 +5220,10 @@ float pixels_per_unit(float3 p_3, float2 size_6)
 
 float3 ray_meets_plane(float3 a, float3 b, float3 p_4, float3 n_3)
 {
-    float3 dir_2 = (b - a);
-    float denom_1 = dot(dir_2, n_3);
-    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))));
+    float3 dir_1 = (b - a);
+    float denom_1 = dot(dir_1, n_3);
+    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_1 * (dot((p_4 - a), n_3) / denom_1))));
 }
 
 float3 view_position(float2 pixel_6, float depth, float2 size_7)
@@ -5381,10 +5401,10 @@ SliceNoise slice_noise(int2 px_7)
     return slicenoise;
 }
 
-float final_visibility(float v)
+float final_visibility(float v_1)
 {
     float _e6 = params.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
@@ -5771,15 +5791,15 @@ float4 prefilter_planes(FragmentInput_prefilter_planes fragmentinput_prefilter_p
             float2 q_2 = (float2(_e1) + float2(float((_e30 & 1u)), float((_e34 >> 1u))));
             const float3 _e41 = view_position(q_2, RAY_NEAR_DEPTH, sizef_1);
             const float3 _e43 = view_position(q_2, RAY_FAR_DEPTH, sizef_1);
-            float3 dir_3 = (_e43 - _e41);
-            float denom_2 = dot(dir_3, _e13);
+            float3 dir_2 = (_e43 - _e41);
+            float denom_2 = dot(dir_2, _e13);
             float _e46 = denom_lo;
             denom_lo = min(_e46, denom_2);
             float _e48 = denom_hi;
             denom_hi = max(_e48, denom_2);
             float _e50 = dir_len_hi;
-            dir_len_hi = max(_e50, length(dir_3));
-            float3 on_ray = (_e41 + (dir_3 * (dot((_e12 - _e41), _e13) / denom_2)));
+            dir_len_hi = max(_e50, length(dir_2));
+            float3 on_ray = (_e41 + (dir_2 * (dot((_e12 - _e41), _e13) / denom_2)));
             bool _e58 = near;
             if (_e58) {
                 local_1 = (distance(on_ray, _e12) <= reach);
@@ -6324,6 +6344,11 @@ struct FragmentInput_composite {
     float4 frag_coord_14 : SV_Position;
 };
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     ViewRay ret = (ViewRay)0;
     ret.a = arg0;
@@ -6343,9 +6368,9 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 3.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
-    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    float3 direction_vec = float3(dir, 0.0);
+    const float2 _e14 = rotate2_(base_1, g.noise_.rotation);
+    float2 omega = (float2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    float3 direction_vec = float3(_e14, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
@@ -6412,11 +6437,11 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     if (all((n_9 == (0.0).xxx))) {
         return (0.0).xxxx;
     }
-    float3 dir_1 = (ray.b - ray.a);
-    float denom = dot(dir_1, n_9);
-    float3 on_plane = (ray.a + (dir_1 * ((plane.w - dot(ray.a, n_9)) / denom)));
+    float3 dir = (ray.b - ray.a);
+    float denom = dot(dir, n_9);
+    float3 on_plane = (ray.a + (dir * ((plane.w - dot(ray.a, n_9)) / denom)));
     bool on_texel = all((floor(pixel_2) == float2(t)));
-    if (((denom * denom) > (1e-12 * dot(dir_1, dir_1)))) {
+    if (((denom * denom) > (1e-12 * dot(dir, dir)))) {
         local_5 = (on_plane.z < 0.0);
     } else {
         local_5 = false;
@@ -6700,10 +6725,10 @@ float pixels_per_unit(float3 p_3, float2 size_6)
 
 float3 ray_meets_plane(float3 a, float3 b, float3 p_4, float3 n_3)
 {
-    float3 dir_2 = (b - a);
-    float denom_1 = dot(dir_2, n_3);
-    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))));
+    float3 dir_1 = (b - a);
+    float denom_1 = dot(dir_1, n_3);
+    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_1 * (dot((p_4 - a), n_3) / denom_1))));
 }
 
 float3 view_position(float2 pixel_6, float depth, float2 size_7)
@@ -6881,10 +6906,10 @@ SliceNoise slice_noise(int2 px_7)
     return slicenoise;
 }
 
-float final_visibility(float v)
+float final_visibility(float v_1)
 {
     float _e6 = params.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
@@ -7271,15 +7296,15 @@ float4 prefilter_planes(FragmentInput_prefilter_planes fragmentinput_prefilter_p
             float2 q_2 = (float2(_e1) + float2(float((_e30 & 1u)), float((_e34 >> 1u))));
             const float3 _e41 = view_position(q_2, RAY_NEAR_DEPTH, sizef_1);
             const float3 _e43 = view_position(q_2, RAY_FAR_DEPTH, sizef_1);
-            float3 dir_3 = (_e43 - _e41);
-            float denom_2 = dot(dir_3, _e13);
+            float3 dir_2 = (_e43 - _e41);
+            float denom_2 = dot(dir_2, _e13);
             float _e46 = denom_lo;
             denom_lo = min(_e46, denom_2);
             float _e48 = denom_hi;
             denom_hi = max(_e48, denom_2);
             float _e50 = dir_len_hi;
-            dir_len_hi = max(_e50, length(dir_3));
-            float3 on_ray = (_e41 + (dir_3 * (dot((_e12 - _e41), _e13) / denom_2)));
+            dir_len_hi = max(_e50, length(dir_2));
+            float3 on_ray = (_e41 + (dir_2 * (dot((_e12 - _e41), _e13) / denom_2)));
             bool _e58 = near;
             if (_e58) {
                 local_1 = (distance(on_ray, _e12) <= reach);
@@ -7823,6 +7848,11 @@ struct FragmentInput_composite {
     float4 frag_coord_14 : SV_Position;
 };
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     ViewRay ret = (ViewRay)0;
     ret.a = arg0;
@@ -7842,9 +7872,9 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 3.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
-    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    float3 direction_vec = float3(dir, 0.0);
+    const float2 _e14 = rotate2_(base_1, g.noise_.rotation);
+    float2 omega = (float2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    float3 direction_vec = float3(_e14, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
@@ -7911,11 +7941,11 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     if (all((n_9 == (0.0).xxx))) {
         return (0.0).xxxx;
     }
-    float3 dir_1 = (ray.b - ray.a);
-    float denom = dot(dir_1, n_9);
-    float3 on_plane = (ray.a + (dir_1 * ((plane.w - dot(ray.a, n_9)) / denom)));
+    float3 dir = (ray.b - ray.a);
+    float denom = dot(dir, n_9);
+    float3 on_plane = (ray.a + (dir * ((plane.w - dot(ray.a, n_9)) / denom)));
     bool on_texel = all((floor(pixel_2) == float2(t)));
-    if (((denom * denom) > (1e-12 * dot(dir_1, dir_1)))) {
+    if (((denom * denom) > (1e-12 * dot(dir, dir)))) {
         local_5 = (on_plane.z < 0.0);
     } else {
         local_5 = false;
@@ -8199,10 +8229,10 @@ float pixels_per_unit(float3 p_3, float2 size_6)
 
 float3 ray_meets_plane(float3 a, float3 b, float3 p_4, float3 n_3)
 {
-    float3 dir_2 = (b - a);
-    float denom_1 = dot(dir_2, n_3);
-    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))));
+    float3 dir_1 = (b - a);
+    float denom_1 = dot(dir_1, n_3);
+    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_1 * (dot((p_4 - a), n_3) / denom_1))));
 }
 
 float3 view_position(float2 pixel_6, float depth, float2 size_7)
@@ -8380,10 +8410,10 @@ SliceNoise slice_noise(int2 px_7)
     return slicenoise;
 }
 
-float final_visibility(float v)
+float final_visibility(float v_1)
 {
     float _e6 = params.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
@@ -8770,15 +8800,15 @@ float4 prefilter_planes(FragmentInput_prefilter_planes fragmentinput_prefilter_p
             float2 q_2 = (float2(_e1) + float2(float((_e30 & 1u)), float((_e34 >> 1u))));
             const float3 _e41 = view_position(q_2, RAY_NEAR_DEPTH, sizef_1);
             const float3 _e43 = view_position(q_2, RAY_FAR_DEPTH, sizef_1);
-            float3 dir_3 = (_e43 - _e41);
-            float denom_2 = dot(dir_3, _e13);
+            float3 dir_2 = (_e43 - _e41);
+            float denom_2 = dot(dir_2, _e13);
             float _e46 = denom_lo;
             denom_lo = min(_e46, denom_2);
             float _e48 = denom_hi;
             denom_hi = max(_e48, denom_2);
             float _e50 = dir_len_hi;
-            dir_len_hi = max(_e50, length(dir_3));
-            float3 on_ray = (_e41 + (dir_3 * (dot((_e12 - _e41), _e13) / denom_2)));
+            dir_len_hi = max(_e50, length(dir_2));
+            float3 on_ray = (_e41 + (dir_2 * (dot((_e12 - _e41), _e13) / denom_2)));
             bool _e58 = near;
             if (_e58) {
                 local_1 = (distance(on_ray, _e12) <= reach);
@@ -9322,6 +9352,11 @@ struct FragmentInput_composite {
     float4 frag_coord_14 : SV_Position;
 };
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     ViewRay ret = (ViewRay)0;
     ret.a = arg0;
@@ -9341,9 +9376,9 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 3.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
-    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    float3 direction_vec = float3(dir, 0.0);
+    const float2 _e14 = rotate2_(base_1, g.noise_.rotation);
+    float2 omega = (float2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    float3 direction_vec = float3(_e14, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
@@ -9410,11 +9445,11 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     if (all((n_9 == (0.0).xxx))) {
         return (0.0).xxxx;
     }
-    float3 dir_1 = (ray.b - ray.a);
-    float denom = dot(dir_1, n_9);
-    float3 on_plane = (ray.a + (dir_1 * ((plane.w - dot(ray.a, n_9)) / denom)));
+    float3 dir = (ray.b - ray.a);
+    float denom = dot(dir, n_9);
+    float3 on_plane = (ray.a + (dir * ((plane.w - dot(ray.a, n_9)) / denom)));
     bool on_texel = all((floor(pixel_2) == float2(t)));
-    if (((denom * denom) > (1e-12 * dot(dir_1, dir_1)))) {
+    if (((denom * denom) > (1e-12 * dot(dir, dir)))) {
         local_5 = (on_plane.z < 0.0);
     } else {
         local_5 = false;
@@ -9698,10 +9733,10 @@ float pixels_per_unit(float3 p_3, float2 size_6)
 
 float3 ray_meets_plane(float3 a, float3 b, float3 p_4, float3 n_3)
 {
-    float3 dir_2 = (b - a);
-    float denom_1 = dot(dir_2, n_3);
-    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_2))));
-    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_2 * (dot((p_4 - a), n_3) / denom_1))));
+    float3 dir_1 = (b - a);
+    float denom_1 = dot(dir_1, n_3);
+    bool grazing = !((abs(denom_1) > (GRAZING * length(dir_1))));
+    return (grazing ? float3((a.xy * (p_4.z / a.z)), p_4.z) : (a + (dir_1 * (dot((p_4 - a), n_3) / denom_1))));
 }
 
 float3 view_position(float2 pixel_6, float depth, float2 size_7)
@@ -9879,10 +9914,10 @@ SliceNoise slice_noise(int2 px_7)
     return slicenoise;
 }
 
-float final_visibility(float v)
+float final_visibility(float v_1)
 {
     float _e6 = params.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
@@ -10269,15 +10304,15 @@ float4 prefilter_planes(FragmentInput_prefilter_planes fragmentinput_prefilter_p
             float2 q_2 = (float2(_e1) + float2(float((_e30 & 1u)), float((_e34 >> 1u))));
             const float3 _e41 = view_position(q_2, RAY_NEAR_DEPTH, sizef_1);
             const float3 _e43 = view_position(q_2, RAY_FAR_DEPTH, sizef_1);
-            float3 dir_3 = (_e43 - _e41);
-            float denom_2 = dot(dir_3, _e13);
+            float3 dir_2 = (_e43 - _e41);
+            float denom_2 = dot(dir_2, _e13);
             float _e46 = denom_lo;
             denom_lo = min(_e46, denom_2);
             float _e48 = denom_hi;
             denom_hi = max(_e48, denom_2);
             float _e50 = dir_len_hi;
-            dir_len_hi = max(_e50, length(dir_3));
-            float3 on_ray = (_e41 + (dir_3 * (dot((_e12 - _e41), _e13) / denom_2)));
+            dir_len_hi = max(_e50, length(dir_2));
+            float3 on_ray = (_e41 + (dir_2 * (dot((_e12 - _e41), _e13) / denom_2)));
             bool _e58 = near;
             if (_e58) {
                 local_1 = (distance(on_ray, _e12) <= reach);

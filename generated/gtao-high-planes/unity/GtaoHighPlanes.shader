@@ -247,6 +247,11 @@ struct FragmentInput_composite {
     float4 frag_coord_8 : SV_Position;
 };
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     ViewRay ret = (ViewRay)0;
     ret.a = arg0;
@@ -266,9 +271,9 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 3.0) * PI);
     float2 base = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.noise_.rotation.x * base.x) - (g.noise_.rotation.y * base.y)), ((g.noise_.rotation.y * base.x) + (g.noise_.rotation.x * base.y)));
-    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    float3 direction_vec = float3(dir, 0.0);
+    const float2 _e14 = rotate2_(base, g.noise_.rotation);
+    float2 omega = (float2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    float3 direction_vec = float3(_e14, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
@@ -335,11 +340,11 @@ float4 slice_surface(int2 t, float2 pixel_2, ViewRay ray, int2 size_1)
     if (all((n_7 == (0.0).xxx))) {
         return (0.0).xxxx;
     }
-    float3 dir_1 = (ray.b - ray.a);
-    float denom = dot(dir_1, n_7);
-    float3 on_plane = (ray.a + (dir_1 * ((plane.w - dot(ray.a, n_7)) / denom)));
+    float3 dir = (ray.b - ray.a);
+    float denom = dot(dir, n_7);
+    float3 on_plane = (ray.a + (dir * ((plane.w - dot(ray.a, n_7)) / denom)));
     bool on_texel = all((floor(pixel_2) == float2(t)));
-    if (((denom * denom) > (1e-12 * dot(dir_1, dir_1)))) {
+    if (((denom * denom) > (1e-12 * dot(dir, dir)))) {
         local_4 = (on_plane.z < 0.0);
     } else {
         local_4 = false;
@@ -738,10 +743,10 @@ SliceNoise slice_noise(int2 px_5)
     return slicenoise;
 }
 
-float final_visibility(float v)
+float final_visibility(float v_1)
 {
     float _e6 = params.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
@@ -955,15 +960,15 @@ float4 prefilter_planes(FragmentInput_prefilter_planes fragmentinput_prefilter_p
             float2 q = (float2(_e1) + float2(float((_e30 & 1u)), float((_e34 >> 1u))));
             const float3 _e41 = view_position(q, RAY_NEAR_DEPTH, sizef_1);
             const float3 _e43 = view_position(q, RAY_FAR_DEPTH, sizef_1);
-            float3 dir_2 = (_e43 - _e41);
-            float denom_1 = dot(dir_2, _e13);
+            float3 dir_1 = (_e43 - _e41);
+            float denom_1 = dot(dir_1, _e13);
             float _e46 = denom_lo;
             denom_lo = min(_e46, denom_1);
             float _e48 = denom_hi;
             denom_hi = max(_e48, denom_1);
             float _e50 = dir_len_hi;
-            dir_len_hi = max(_e50, length(dir_2));
-            float3 on_ray = (_e41 + (dir_2 * (dot((_e12 - _e41), _e13) / denom_1)));
+            dir_len_hi = max(_e50, length(dir_1));
+            float3 on_ray = (_e41 + (dir_1 * (dot((_e12 - _e41), _e13) / denom_1)));
             bool _e58 = near;
             if (_e58) {
                 local = (distance(on_ray, _e12) <= reach);

@@ -328,6 +328,11 @@ struct FragmentInput_composite {
     float4 frag_coord_14 : SV_Position;
 };
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     ViewRay ret = (ViewRay)0;
     ret.a = arg0;
@@ -347,9 +352,9 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
-    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    float3 direction_vec = float3(dir, 0.0);
+    const float2 _e14 = rotate2_(base_1, g.noise_.rotation);
+    float2 omega = (float2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    float3 direction_vec = float3(_e14, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
@@ -465,10 +470,10 @@ float3 load_normal(int2 px_1)
 
 float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
-    float3 dir_1 = (b - a);
-    float denom = dot(dir_1, n_2);
-    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
-    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
+    float3 dir = (b - a);
+    float denom = dot(dir, n_2);
+    bool grazing = !((abs(denom) > (GRAZING * length(dir))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
@@ -851,10 +856,10 @@ SliceNoise slice_noise(int2 px_5)
     return slicenoise;
 }
 
-float final_visibility(float v)
+float final_visibility(float v_1)
 {
     float _e6 = params.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
@@ -1607,6 +1612,11 @@ struct FragmentInput_composite {
     float4 frag_coord_14 : SV_Position;
 };
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     ViewRay ret = (ViewRay)0;
     ret.a = arg0;
@@ -1626,9 +1636,9 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
-    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    float3 direction_vec = float3(dir, 0.0);
+    const float2 _e14 = rotate2_(base_1, g.noise_.rotation);
+    float2 omega = (float2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    float3 direction_vec = float3(_e14, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
@@ -1744,10 +1754,10 @@ float3 load_normal(int2 px_1)
 
 float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
-    float3 dir_1 = (b - a);
-    float denom = dot(dir_1, n_2);
-    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
-    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
+    float3 dir = (b - a);
+    float denom = dot(dir, n_2);
+    bool grazing = !((abs(denom) > (GRAZING * length(dir))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
@@ -2130,10 +2140,10 @@ SliceNoise slice_noise(int2 px_5)
     return slicenoise;
 }
 
-float final_visibility(float v)
+float final_visibility(float v_1)
 {
     float _e6 = params.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
@@ -2887,6 +2897,11 @@ struct FragmentInput_composite {
     float4 frag_coord_14 : SV_Position;
 };
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     ViewRay ret = (ViewRay)0;
     ret.a = arg0;
@@ -2906,9 +2921,9 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
-    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    float3 direction_vec = float3(dir, 0.0);
+    const float2 _e14 = rotate2_(base_1, g.noise_.rotation);
+    float2 omega = (float2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    float3 direction_vec = float3(_e14, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
@@ -3024,10 +3039,10 @@ float3 load_normal(int2 px_1)
 
 float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
-    float3 dir_1 = (b - a);
-    float denom = dot(dir_1, n_2);
-    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
-    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
+    float3 dir = (b - a);
+    float denom = dot(dir, n_2);
+    bool grazing = !((abs(denom) > (GRAZING * length(dir))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
@@ -3410,10 +3425,10 @@ SliceNoise slice_noise(int2 px_5)
     return slicenoise;
 }
 
-float final_visibility(float v)
+float final_visibility(float v_1)
 {
     float _e6 = params.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
@@ -4167,6 +4182,11 @@ struct FragmentInput_composite {
     float4 frag_coord_14 : SV_Position;
 };
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     ViewRay ret = (ViewRay)0;
     ret.a = arg0;
@@ -4186,9 +4206,9 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
-    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    float3 direction_vec = float3(dir, 0.0);
+    const float2 _e14 = rotate2_(base_1, g.noise_.rotation);
+    float2 omega = (float2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    float3 direction_vec = float3(_e14, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
@@ -4304,10 +4324,10 @@ float3 load_normal(int2 px_1)
 
 float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
-    float3 dir_1 = (b - a);
-    float denom = dot(dir_1, n_2);
-    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
-    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
+    float3 dir = (b - a);
+    float denom = dot(dir, n_2);
+    bool grazing = !((abs(denom) > (GRAZING * length(dir))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
@@ -4690,10 +4710,10 @@ SliceNoise slice_noise(int2 px_5)
     return slicenoise;
 }
 
-float final_visibility(float v)
+float final_visibility(float v_1)
 {
     float _e6 = params.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
@@ -5447,6 +5467,11 @@ struct FragmentInput_composite {
     float4 frag_coord_14 : SV_Position;
 };
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     ViewRay ret = (ViewRay)0;
     ret.a = arg0;
@@ -5466,9 +5491,9 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
-    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    float3 direction_vec = float3(dir, 0.0);
+    const float2 _e14 = rotate2_(base_1, g.noise_.rotation);
+    float2 omega = (float2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    float3 direction_vec = float3(_e14, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
@@ -5584,10 +5609,10 @@ float3 load_normal(int2 px_1)
 
 float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
-    float3 dir_1 = (b - a);
-    float denom = dot(dir_1, n_2);
-    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
-    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
+    float3 dir = (b - a);
+    float denom = dot(dir, n_2);
+    bool grazing = !((abs(denom) > (GRAZING * length(dir))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
@@ -5970,10 +5995,10 @@ SliceNoise slice_noise(int2 px_5)
     return slicenoise;
 }
 
-float final_visibility(float v)
+float final_visibility(float v_1)
 {
     float _e6 = params.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
@@ -6726,6 +6751,11 @@ struct FragmentInput_composite {
     float4 frag_coord_14 : SV_Position;
 };
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     ViewRay ret = (ViewRay)0;
     ret.a = arg0;
@@ -6745,9 +6775,9 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
-    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    float3 direction_vec = float3(dir, 0.0);
+    const float2 _e14 = rotate2_(base_1, g.noise_.rotation);
+    float2 omega = (float2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    float3 direction_vec = float3(_e14, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
@@ -6863,10 +6893,10 @@ float3 load_normal(int2 px_1)
 
 float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
-    float3 dir_1 = (b - a);
-    float denom = dot(dir_1, n_2);
-    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
-    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
+    float3 dir = (b - a);
+    float denom = dot(dir, n_2);
+    bool grazing = !((abs(denom) > (GRAZING * length(dir))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
@@ -7249,10 +7279,10 @@ SliceNoise slice_noise(int2 px_5)
     return slicenoise;
 }
 
-float final_visibility(float v)
+float final_visibility(float v_1)
 {
     float _e6 = params.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 
@@ -8005,6 +8035,11 @@ struct FragmentInput_composite {
     float4 frag_coord_14 : SV_Position;
 };
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 ViewRay ConstructViewRay(float3 arg0, float3 arg1) {
     ViewRay ret = (ViewRay)0;
     ret.a = arg0;
@@ -8024,9 +8059,9 @@ SliceDirection slice_direction(SliceSetup g, uint slice)
 {
     float phi = (((float(slice) + 0.5) / 1.0) * PI);
     float2 base_1 = float2(cos(phi), sin(phi));
-    float2 dir = float2(((g.noise_.rotation.x * base_1.x) - (g.noise_.rotation.y * base_1.y)), ((g.noise_.rotation.y * base_1.x) + (g.noise_.rotation.x * base_1.y)));
-    float2 omega = (float2(dir.x, (-1.0 * dir.y)) * g.radius_px);
-    float3 direction_vec = float3(dir, 0.0);
+    const float2 _e14 = rotate2_(base_1, g.noise_.rotation);
+    float2 omega = (float2(_e14.x, (-1.0 * _e14.y)) * g.radius_px);
+    float3 direction_vec = float3(_e14, 0.0);
     float3 ortho_dir_2 = (direction_vec - (dot(direction_vec, g.view_vec) * g.view_vec));
     ViewRay ray_step = ConstructViewRay(((g.ray_dx.a * omega.x) + (g.ray_dy.a * omega.y)), ((g.ray_dx.b * omega.x) + (g.ray_dy.b * omega.y)));
     const SliceDirection slicedirection = ConstructSliceDirection(omega, ortho_dir_2, ray_step);
@@ -8142,10 +8177,10 @@ float3 load_normal(int2 px_1)
 
 float3 ray_meets_plane(float3 a, float3 b, float3 p, float3 n_2)
 {
-    float3 dir_1 = (b - a);
-    float denom = dot(dir_1, n_2);
-    bool grazing = !((abs(denom) > (GRAZING * length(dir_1))));
-    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir_1 * (dot((p - a), n_2) / denom))));
+    float3 dir = (b - a);
+    float denom = dot(dir, n_2);
+    bool grazing = !((abs(denom) > (GRAZING * length(dir))));
+    return (grazing ? float3((a.xy * (p.z / a.z)), p.z) : (a + (dir * (dot((p - a), n_2) / denom))));
 }
 
 float4 surface_on_ray(float3 a_1, float3 b_1, float3 texel_centre, float3 texel_normal)
@@ -8528,10 +8563,10 @@ SliceNoise slice_noise(int2 px_5)
     return slicenoise;
 }
 
-float final_visibility(float v)
+float final_visibility(float v_1)
 {
     float _e6 = params.final_value_power;
-    float shaped = pow(clamp(v, 0.0, 1.0), _e6);
+    float shaped = pow(clamp(v_1, 0.0, 1.0), _e6);
     return max(0.03, shaped);
 }
 

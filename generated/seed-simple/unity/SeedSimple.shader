@@ -256,6 +256,11 @@ Gathered nothing_gathered()
     return gathered;
 }
 
+float2 rotate2_(float2 v, float2 rot)
+{
+    return float2(((rot.x * v.x) - (rot.y * v.y)), ((rot.y * v.x) + (rot.x * v.y)));
+}
+
 int2 naga_f2i32(float2 value) {
     return int2(clamp(value, -2147483600.0, 2147483500.0));
 }
@@ -431,10 +436,10 @@ float3 bleed_term(float3 p_4, float3 n_5, float3 s_2, int2 t_1)
     if (!((d_1 > 1e-30))) {
         return (0.0).xxx;
     }
-    float3 v = (diff_1 / (d_1).xxx);
-    float fv = max(0.0, dot(n_5, v));
+    float3 v_1 = (diff_1 / (d_1).xxx);
+    float fv = max(0.0, dot(n_5, v_1));
     const float3 _e16 = load_normal(t_1);
-    float nv = max(0.0, dot(_e16, -(v)));
+    float nv = max(0.0, dot(_e16, -(v_1)));
     float _e23 = params.bleed_distance_scale;
     float _e27 = params.bleed_falloff;
     float falloff = (1.0 + pow((d_1 * _e23), _e27));
@@ -493,21 +498,22 @@ Gathered gather(int2 px_4, int2 size_8, float3 p_6, float3 n_7)
     const float _e21 = pixels_per_unit(p_6, sizef);
     float radius_px = (_e20 * _e21);
     float2 centre = (float2(px_4) + (0.5).xx);
-    dir_1 = float2(((_e16.x * _e15.x) - (_e16.y * _e15.y)), ((_e16.y * _e15.x) + (_e16.x * _e15.y)));
-    const Gathered _e43 = nothing_gathered();
-    sum_1 = _e43;
+    const float2 _e28 = rotate2_(_e15.xy, _e16);
+    dir_1 = _e28;
+    const Gathered _e30 = nothing_gathered();
+    sum_1 = _e30;
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
     bool loop_init = true;
     while(true) {
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e82 = side_1;
-            side_1 = (_e82 + 1u);
+            uint _e69 = side_1;
+            side_1 = (_e69 + 1u);
         }
         loop_init = false;
-        uint _e47 = side_1;
-        if ((_e47 < 4u)) {
+        uint _e34 = side_1;
+        if ((_e34 < 4u)) {
         } else {
             break;
         }
@@ -519,35 +525,35 @@ Gathered gather(int2 px_4, int2 size_8, float3 p_6, float3 n_7)
                 if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
                 loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
                 if (!loop_init_1) {
-                    uint _e73 = step_;
-                    step_ = (_e73 + 1u);
+                    uint _e60 = step_;
+                    step_ = (_e60 + 1u);
                 }
                 loop_init_1 = false;
-                uint _e52 = step_;
-                if ((_e52 < AXIS_STEPS)) {
+                uint _e39 = step_;
+                if ((_e39 < AXIS_STEPS)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e56 = step_;
-                    float along = lerp(_e15.z, 1.0, (float((_e56 + 1u)) / 4.0));
-                    float2 _e64 = dir_1;
-                    float2 at = (centre + (_e64 * (along * radius_px)));
-                    const float3 _e68 = tangent_plane_point(at, sizef, p_6, n_7);
-                    Gathered _e69 = sum_1;
-                    const Gathered _e70 = tap(at, size_8, p_6, n_7, _e68);
-                    const Gathered _e71 = add_gathered(_e69, _e70);
-                    sum_1 = _e71;
+                    uint _e43 = step_;
+                    float along = lerp(_e15.z, 1.0, (float((_e43 + 1u)) / 4.0));
+                    float2 _e51 = dir_1;
+                    float2 at = (centre + (_e51 * (along * radius_px)));
+                    const float3 _e55 = tangent_plane_point(at, sizef, p_6, n_7);
+                    Gathered _e56 = sum_1;
+                    const Gathered _e57 = tap(at, size_8, p_6, n_7, _e55);
+                    const Gathered _e58 = add_gathered(_e56, _e57);
+                    sum_1 = _e58;
                 }
             }
-            float _e76 = dir_1.y;
-            float _e79 = dir_1.x;
-            dir_1 = float2(-(_e76), _e79);
+            float _e63 = dir_1.y;
+            float _e66 = dir_1.x;
+            dir_1 = float2(-(_e63), _e66);
         }
     }
-    Gathered _e84 = sum_1;
-    const Gathered _e86 = scale_gathered(_e84, 0.0625);
-    const Gathered gathered_7 = _e86;
+    Gathered _e71 = sum_1;
+    const Gathered _e73 = scale_gathered(_e71, 0.0625);
+    const Gathered gathered_7 = _e73;
     return gathered_7;
 }
 
