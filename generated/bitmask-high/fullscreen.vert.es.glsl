@@ -372,10 +372,14 @@ Gathered scale_gathered(Gathered a_3, float s_5) {
     return Gathered((a_3.occlusion * s_5), (a_3.bleed * s_5), (a_3.bent * s_5));
 }
 
-SliceNoise slice_noise(ivec2 px_3) {
-    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12 = noise_rotation_at(index_1);
-    return SliceNoise(_e12, fract((0.5 + (float(index_1) * 0.618034))));
+uint noise_cell(ivec2 px_3) {
+    return ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+}
+
+SliceNoise slice_noise(ivec2 px_4) {
+    uint _e1 = noise_cell(px_4);
+    vec2 _e2 = noise_rotation_at(_e1);
+    return SliceNoise(_e2, fract((0.5 + (float(_e1) * 0.618034))));
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -397,7 +401,7 @@ vec2 sky_texel() {
     return vec2(0.0);
 }
 
-float texel_view_z(ivec2 px_8) {
+float texel_view_z(ivec2 px_9) {
     return 0.0;
 }
 
@@ -405,7 +409,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_9) {
+vec3 bounced(float visibility_1, ivec2 px_10) {
     return vec3(visibility_1);
 }
 

@@ -540,15 +540,19 @@ Gathered scale_gathered(Gathered a_3, float s_5) {
     return Gathered((a_3.occlusion * s_5), (a_3.bleed * s_5), (a_3.bent * s_5));
 }
 
-SliceNoise slice_noise(ivec2 px_3) {
-    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12 = noise_rotation_at(index_1);
-    return SliceNoise(_e12, fract((0.5 + (float(index_1) * 0.618034))));
+uint noise_cell(ivec2 px_3) {
+    return ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
 }
 
-SliceSetup slice_setup(ivec2 px_4, ivec2 size_8, vec3 p_5, vec3 n_5) {
+SliceNoise slice_noise(ivec2 px_4) {
+    uint _e1 = noise_cell(px_4);
+    vec2 _e2 = noise_rotation_at(_e1);
+    return SliceNoise(_e2, fract((0.5 + (float(_e1) * 0.618034))));
+}
+
+SliceSetup slice_setup(ivec2 px_5, ivec2 size_8, vec3 p_5, vec3 n_5) {
     vec2 sizef = vec2(size_8);
-    vec2 centre = (vec2(px_4) + vec2(0.5));
+    vec2 centre = (vec2(px_5) + vec2(0.5));
     vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ViewRay(_e10, _e12);
@@ -567,7 +571,7 @@ SliceSetup slice_setup(ivec2 px_4, ivec2 size_8, vec3 p_5, vec3 n_5) {
     float falloff_from = (effect_radius * (1.0 - _e61));
     float _e65 = pixels_per_unit(p_5, sizef);
     float radius_px = (effect_radius * _e65);
-    SliceNoise _e78 = slice_noise(px_4);
+    SliceNoise _e78 = slice_noise(px_5);
     return SliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
 }
 
@@ -582,8 +586,8 @@ bool slices_reach(SliceSetup g_7) {
     return _e10;
 }
 
-Gathered gather(ivec2 px_5, ivec2 size_9, vec3 p_6, vec3 n_6) {
-    SliceSetup _e4 = slice_setup(px_5, size_9, p_6, n_6);
+Gathered gather(ivec2 px_6, ivec2 size_9, vec3 p_6, vec3 n_6) {
+    SliceSetup _e4 = slice_setup(px_6, size_9, p_6, n_6);
     bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         return Gathered(0.0, vec3(0.0), vec3(0.0));
@@ -600,7 +604,7 @@ vec2 sky_texel() {
     return vec2(0.0);
 }
 
-float texel_view_z(ivec2 px_8) {
+float texel_view_z(ivec2 px_9) {
     return 0.0;
 }
 
@@ -608,7 +612,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_9) {
+vec3 bounced(float visibility_1, ivec2 px_10) {
     return vec3(visibility_1);
 }
 

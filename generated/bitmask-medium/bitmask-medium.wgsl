@@ -562,15 +562,19 @@ fn scale_gathered(a_3: Gathered, s_5: f32) -> Gathered {
     return Gathered((a_3.occlusion * s_5), (a_3.bleed * s_5), (a_3.bent * s_5));
 }
 
-fn slice_noise(px_3: vec2<i32>) -> SliceNoise {
-    let index_1 = ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
-    let _e12 = noise_rotation_at(index_1);
-    return SliceNoise(_e12, fract((0.5f + (f32(index_1) * 0.618034f))));
+fn noise_cell(px_3: vec2<i32>) -> u32 {
+    return ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
 }
 
-fn slice_setup(px_4: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_5: vec3<f32>) -> SliceSetup {
+fn slice_noise(px_4: vec2<i32>) -> SliceNoise {
+    let _e1 = noise_cell(px_4);
+    let _e2 = noise_rotation_at(_e1);
+    return SliceNoise(_e2, fract((0.5f + (f32(_e1) * 0.618034f))));
+}
+
+fn slice_setup(px_5: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_5: vec3<f32>) -> SliceSetup {
     let sizef = vec2<f32>(size_8);
-    let centre = (vec2<f32>(px_4) + vec2(0.5f));
+    let centre = (vec2<f32>(px_5) + vec2(0.5f));
     let _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     let _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     let ray0_ = ViewRay(_e10, _e12);
@@ -589,7 +593,7 @@ fn slice_setup(px_4: vec2<i32>, size_8: vec2<i32>, p_5: vec3<f32>, n_5: vec3<f32
     let falloff_from = (effect_radius * (1f - _e61));
     let _e65 = pixels_per_unit(p_5, sizef);
     let radius_px = (effect_radius * _e65);
-    let _e78 = slice_noise(px_4);
+    let _e78 = slice_noise(px_5);
     return SliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
 }
 
@@ -605,8 +609,8 @@ fn slices_reach(g_7: SliceSetup) -> bool {
     return _e10;
 }
 
-fn gather(px_5: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> Gathered {
-    let _e4 = slice_setup(px_5, size_9, p_6, n_6);
+fn gather(px_6: vec2<i32>, size_9: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> Gathered {
+    let _e4 = slice_setup(px_6, size_9, p_6, n_6);
     let _e5 = slices_reach(_e4);
     if !(_e5) {
         return Gathered(0f, vec3(0f), vec3(0f));
@@ -623,17 +627,17 @@ fn sky_texel() -> vec2<f32> {
     return vec2(0f);
 }
 
-fn load_ao(px_6: vec2<i32>) -> Gathered {
-    let _e3 = textureLoad(ao_tex, px_6, 0i);
+fn load_ao(px_7: vec2<i32>) -> Gathered {
+    let _e3 = textureLoad(ao_tex, px_7, 0i);
     return Gathered(_e3.x, vec3(0f), vec3(0f));
 }
 
-fn load_ao_tap(px_7: vec2<i32>) -> AoTap {
-    let texel_2 = textureLoad(ao_tex, px_7, 0i);
+fn load_ao_tap(px_8: vec2<i32>) -> AoTap {
+    let texel_2 = textureLoad(ao_tex, px_8, 0i);
     return AoTap(Gathered(texel_2.x, vec3(0f), vec3(0f)), texel_2.y);
 }
 
-fn texel_view_z(px_8: vec2<i32>) -> f32 {
+fn texel_view_z(px_9: vec2<i32>) -> f32 {
     return 0f;
 }
 
@@ -641,7 +645,7 @@ fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     return visibility;
 }
 
-fn bounced(visibility_1: f32, px_9: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_10: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
@@ -653,13 +657,13 @@ fn image_tap(t_2: vec2<i32>, size_10: vec2<i32>) -> AoTap {
     return AoTap(_e14, (_e12.weight * inside));
 }
 
-fn row_sum(px_10: vec2<i32>) -> vec2<f32> {
-    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_10.x >> 1u), px_10.y), 0i);
-    return select(pair.xy, pair.zw, ((px_10.x & 1i) == 1i));
+fn row_sum(px_11: vec2<i32>) -> vec2<f32> {
+    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_11.x >> 1u), px_11.y), 0i);
+    return select(pair.xy, pair.zw, ((px_11.x & 1i) == 1i));
 }
 
-fn column_tap(px_11: vec2<i32>, dy: i32, size_11: vec2<i32>) -> vec2<f32> {
-    let t_5 = (px_11 + vec2<i32>(0i, dy));
+fn column_tap(px_12: vec2<i32>, dy: i32, size_11: vec2<i32>) -> vec2<f32> {
+    let t_5 = (px_12 + vec2<i32>(0i, dy));
     let _e12 = row_sum(clamp(t_5, vec2(0i), (size_11 - vec2(1i))));
     let _e17 = in_image(t_5, size_11);
     return (vec2<f32>(_e12.x, abs(_e12.y)) * select(0f, 1f, _e17));

@@ -377,10 +377,14 @@ Gathered scale_gathered(Gathered a_3, float s_5) {
     return Gathered((a_3.occlusion * s_5), (a_3.bleed * s_5), (a_3.bent * s_5));
 }
 
-SliceNoise slice_noise(ivec2 px_3) {
-    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12 = noise_rotation_at(index_1);
-    return SliceNoise(_e12, fract((0.5 + (float(index_1) * 0.618034))));
+uint noise_cell(ivec2 px_3) {
+    return ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+}
+
+SliceNoise slice_noise(ivec2 px_4) {
+    uint _e1 = noise_cell(px_4);
+    vec2 _e2 = noise_rotation_at(_e1);
+    return SliceNoise(_e2, fract((0.5 + (float(_e1) * 0.618034))));
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -402,7 +406,7 @@ vec2 sky_texel() {
     return vec2(0.0);
 }
 
-float texel_view_z(ivec2 px_8) {
+float texel_view_z(ivec2 px_9) {
     return 0.0;
 }
 
@@ -410,17 +414,17 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_9) {
+vec3 bounced(float visibility_1, ivec2 px_10) {
     return vec3(visibility_1);
 }
 
-vec2 row_sum(ivec2 px_10) {
-    vec4 pair = texelFetch(_group_0_binding_5_fs, ivec2((px_10.x >> 1u), px_10.y), 0);
-    return (((px_10.x & 1) == 1) ? pair.zw : pair.xy);
+vec2 row_sum(ivec2 px_11) {
+    vec4 pair = texelFetch(_group_0_binding_5_fs, ivec2((px_11.x >> 1u), px_11.y), 0);
+    return (((px_11.x & 1) == 1) ? pair.zw : pair.xy);
 }
 
-vec2 column_tap(ivec2 px_11, int dy, ivec2 size_11) {
-    ivec2 t_4 = (px_11 + ivec2(0, dy));
+vec2 column_tap(ivec2 px_12, int dy, ivec2 size_11) {
+    ivec2 t_4 = (px_12 + ivec2(0, dy));
     vec2 _e12 = row_sum(min(max(t_4, ivec2(0)), (size_11 - ivec2(1))));
     bool _e17 = in_image(t_4, size_11);
     return (vec2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));

@@ -331,10 +331,14 @@ bool nearer(float a_4, float b_3) {
     return (a_4 > b_3);
 }
 
-SliceNoise slice_noise(ivec2 px_5) {
-    uint index_1 = ((uint((px_5.y & 3)) * 4u) + uint((px_5.x & 3)));
-    vec2 _e12 = noise_rotation_at(index_1);
-    return SliceNoise(_e12, fract((0.5 + (float(index_1) * 0.618034))));
+uint noise_cell(ivec2 px_5) {
+    return ((uint((px_5.y & 3)) * 4u) + uint((px_5.x & 3)));
+}
+
+SliceNoise slice_noise(ivec2 px_6) {
+    uint _e1 = noise_cell(px_6);
+    vec2 _e2 = noise_rotation_at(_e1);
+    return SliceNoise(_e2, fract((0.5 + (float(_e1) * 0.618034))));
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -360,25 +364,25 @@ Gathered occlusion_of(vec4 texel_3) {
     return Gathered(texel_3.x, vec3(0.0), vec3(0.0));
 }
 
-Gathered load_ao(ivec2 px_8) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_8, 0);
+Gathered load_ao(ivec2 px_9) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_9, 0);
     Gathered _e4 = occlusion_of(_e3);
     return _e4;
 }
 
-AoTap load_ao_tap(ivec2 px_9) {
-    vec4 texel_4 = texelFetch(_group_0_binding_4_fs, px_9, 0);
+AoTap load_ao_tap(ivec2 px_10) {
+    vec4 texel_4 = texelFetch(_group_0_binding_4_fs, px_10, 0);
     Gathered _e4 = occlusion_of(texel_4);
     return AoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
 }
 
-float view_z_at(ivec2 px_10) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_10, 0);
+float view_z_at(ivec2 px_11) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_11, 0);
     return _e3.y;
 }
 
-float texel_view_z(ivec2 px_11) {
-    float _e1 = view_z_at(px_11);
+float texel_view_z(ivec2 px_12) {
+    float _e1 = view_z_at(px_12);
     return _e1;
 }
 
@@ -392,7 +396,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_12) {
+vec3 bounced(float visibility_1, ivec2 px_13) {
     return vec3(visibility_1);
 }
 

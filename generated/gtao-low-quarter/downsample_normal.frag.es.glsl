@@ -403,10 +403,14 @@ vec4 normal_texel(ivec2 px_4) {
     return _e3;
 }
 
-SliceNoise slice_noise(ivec2 px_5) {
-    uint index_1 = ((uint((px_5.y & 3)) * 4u) + uint((px_5.x & 3)));
-    vec2 _e12 = noise_rotation_at(index_1);
-    return SliceNoise(_e12, fract((0.5 + (float(index_1) * 0.618034))));
+uint noise_cell(ivec2 px_5) {
+    return ((uint((px_5.y & 3)) * 4u) + uint((px_5.x & 3)));
+}
+
+SliceNoise slice_noise(ivec2 px_6) {
+    uint _e1 = noise_cell(px_6);
+    vec2 _e2 = noise_rotation_at(_e1);
+    return SliceNoise(_e2, fract((0.5 + (float(_e1) * 0.618034))));
 }
 
 float final_visibility(float v_1) {
@@ -415,9 +419,9 @@ float final_visibility(float v_1) {
     return max(0.03, shaped);
 }
 
-SliceSetup slice_setup(ivec2 px_6, ivec2 size_10, vec3 p_6, vec3 n_6) {
+SliceSetup slice_setup(ivec2 px_7, ivec2 size_10, vec3 p_6, vec3 n_6) {
     vec2 sizef = vec2(size_10);
-    vec2 centre = (vec2(px_6) + vec2(0.5));
+    vec2 centre = (vec2(px_7) + vec2(0.5));
     vec3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     vec3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ViewRay(_e10, _e12);
@@ -436,7 +440,7 @@ SliceSetup slice_setup(ivec2 px_6, ivec2 size_10, vec3 p_6, vec3 n_6) {
     float falloff_from = (effect_radius * (1.0 - _e61));
     float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    SliceNoise _e78 = slice_noise(px_6);
+    SliceNoise _e78 = slice_noise(px_7);
     return SliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
 }
 
@@ -467,7 +471,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_12) {
+vec3 bounced(float visibility_1, ivec2 px_13) {
     return vec3(visibility_1);
 }
 

@@ -326,10 +326,14 @@ bool nearer(float a_4, float b_3) {
     return (a_4 > b_3);
 }
 
-SliceNoise slice_noise(ivec2 px_5) {
-    uint index_1 = ((uint((px_5.y & 3)) * 4u) + uint((px_5.x & 3)));
-    vec2 _e12 = noise_rotation_at(index_1);
-    return SliceNoise(_e12, fract((0.5 + (float(index_1) * 0.618034))));
+uint noise_cell(ivec2 px_5) {
+    return ((uint((px_5.y & 3)) * 4u) + uint((px_5.x & 3)));
+}
+
+SliceNoise slice_noise(ivec2 px_6) {
+    uint _e1 = noise_cell(px_6);
+    vec2 _e2 = noise_rotation_at(_e1);
+    return SliceNoise(_e2, fract((0.5 + (float(_e1) * 0.618034))));
 }
 
 bool slices_reach(SliceSetup g_7) {
@@ -359,7 +363,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_12) {
+vec3 bounced(float visibility_1, ivec2 px_13) {
     return vec3(visibility_1);
 }
 

@@ -728,6 +728,11 @@ float4 normal_texel(int2 px_4)
     return _e3;
 }
 
+uint noise_cell(int2 px_5)
+{
+    return ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
+}
+
 SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     SliceNoise ret = (SliceNoise)0;
     ret.rotation = arg0;
@@ -735,11 +740,11 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_5)
+SliceNoise slice_noise(int2 px_6)
 {
-    uint index_1 = ((uint((px_5.y & int(3))) * 4u) + uint((px_5.x & int(3))));
-    const float2 _e12 = noise_rotation_at(index_1);
-    const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
+    const uint _e1 = noise_cell(px_6);
+    const float2 _e2 = noise_rotation_at(_e1);
+    const SliceNoise slicenoise = ConstructSliceNoise(_e2, frac((0.5 + (float(_e1) * 0.618034))));
     return slicenoise;
 }
 
@@ -768,10 +773,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_6, int2 size_10, float3 p_6, float3 n_6)
+SliceSetup slice_setup(int2 px_7, int2 size_10, float3 p_6, float3 n_6)
 {
     float2 sizef = float2(size_10);
-    float2 centre = (float2(px_6) + (0.5).xx);
+    float2 centre = (float2(px_7) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -790,7 +795,7 @@ SliceSetup slice_setup(int2 px_6, int2 size_10, float3 p_6, float3 n_6)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_6, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_6);
+    const SliceNoise _e78 = slice_noise(px_7);
     const SliceSetup slicesetup = ConstructSliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
@@ -808,9 +813,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_7, int2 size_11, float3 p_7, float3 n_7)
+Gathered gather(int2 px_8, int2 size_11, float3 p_7, float3 n_7)
 {
-    const SliceSetup _e4 = slice_setup(px_7, size_11, p_7, n_7);
+    const SliceSetup _e4 = slice_setup(px_8, size_11, p_7, n_7);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_3 = ConstructGathered(0.0, (0.0).xxx, n_7);
@@ -838,9 +843,9 @@ Gathered occlusion_of(float4 texel_3)
     return gathered_5;
 }
 
-Gathered load_ao(int2 px_8)
+Gathered load_ao(int2 px_9)
 {
-    float4 _e3 = ao_tex.Load(int3(px_8, int(0)));
+    float4 _e3 = ao_tex.Load(int3(px_9, int(0)));
     const Gathered _e4 = occlusion_of(_e3);
     const Gathered gathered_6 = _e4;
     return gathered_6;
@@ -853,23 +858,23 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_9)
+AoTap load_ao_tap(int2 px_10)
 {
-    float4 texel_4 = ao_tex.Load(int3(px_9, int(0)));
+    float4 texel_4 = ao_tex.Load(int3(px_10, int(0)));
     const Gathered _e4 = occlusion_of(texel_4);
     const AoTap aotap = ConstructAoTap(_e4, ((texel_4.y != 0.0) ? 1.0 : 0.0));
     return aotap;
 }
 
-float view_z_at(int2 px_10)
+float view_z_at(int2 px_11)
 {
-    float4 _e3 = ao_tex.Load(int3(px_10, int(0)));
+    float4 _e3 = ao_tex.Load(int3(px_11, int(0)));
     return _e3.y;
 }
 
-float texel_view_z(int2 px_11)
+float texel_view_z(int2 px_12)
 {
-    const float _e1 = view_z_at(px_11);
+    const float _e1 = view_z_at(px_12);
     return _e1;
 }
 
@@ -893,7 +898,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_12)
+float3 bounced(float visibility_1, int2 px_13)
 {
     return (visibility_1).xxx;
 }
@@ -988,15 +993,15 @@ AoTap image_tap(int2 t_2, int2 size_12)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_13)
+float2 row_sum(int2 px_14)
 {
-    float4 pair = ao_rows_tex.Load(int3(int2((px_13.x >> 1u), px_13.y), int(0)));
-    return (((px_13.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = ao_rows_tex.Load(int3(int2((px_14.x >> 1u), px_14.y), int(0)));
+    return (((px_14.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_14, int dy, int2 size_13)
+float2 column_tap(int2 px_15, int dy, int2 size_13)
 {
-    int2 t_4 = asint(asuint(px_14) + asuint(int2(int(0), dy)));
+    int2 t_4 = asint(asuint(px_15) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_4, (int(0)).xx, asint(asuint(size_13) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_4, size_13);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));

@@ -514,10 +514,14 @@ fn normal_texel(px_4: vec2<i32>) -> vec4<f32> {
     return _e3;
 }
 
-fn slice_noise(px_5: vec2<i32>) -> SliceNoise {
-    let index_1 = ((u32((px_5.y & 3i)) * 4u) + u32((px_5.x & 3i)));
-    let _e12 = noise_rotation_at(index_1);
-    return SliceNoise(_e12, fract((0.5f + (f32(index_1) * 0.618034f))));
+fn noise_cell(px_5: vec2<i32>) -> u32 {
+    return ((u32((px_5.y & 3i)) * 4u) + u32((px_5.x & 3i)));
+}
+
+fn slice_noise(px_6: vec2<i32>) -> SliceNoise {
+    let _e1 = noise_cell(px_6);
+    let _e2 = noise_rotation_at(_e1);
+    return SliceNoise(_e2, fract((0.5f + (f32(_e1) * 0.618034f))));
 }
 
 fn final_visibility(v_1: f32) -> f32 {
@@ -526,9 +530,9 @@ fn final_visibility(v_1: f32) -> f32 {
     return max(0.03f, shaped);
 }
 
-fn slice_setup(px_6: vec2<i32>, size_10: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> SliceSetup {
+fn slice_setup(px_7: vec2<i32>, size_10: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f32>) -> SliceSetup {
     let sizef = vec2<f32>(size_10);
-    let centre = (vec2<f32>(px_6) + vec2(0.5f));
+    let centre = (vec2<f32>(px_7) + vec2(0.5f));
     let _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     let _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     let ray0_ = ViewRay(_e10, _e12);
@@ -547,7 +551,7 @@ fn slice_setup(px_6: vec2<i32>, size_10: vec2<i32>, p_6: vec3<f32>, n_6: vec3<f3
     let falloff_from = (effect_radius * (1f - _e61));
     let _e65 = pixels_per_unit(p_6, sizef);
     let radius_px = (effect_radius * _e65);
-    let _e78 = slice_noise(px_6);
+    let _e78 = slice_noise(px_7);
     return SliceSetup(centre, size_10, p_6, n_6, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1f / falloff_range), ((falloff_from / falloff_range) + 1f), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
 }
 
@@ -563,8 +567,8 @@ fn slices_reach(g_7: SliceSetup) -> bool {
     return _e10;
 }
 
-fn gather(px_7: vec2<i32>, size_11: vec2<i32>, p_7: vec3<f32>, n_7: vec3<f32>) -> Gathered {
-    let _e4 = slice_setup(px_7, size_11, p_7, n_7);
+fn gather(px_8: vec2<i32>, size_11: vec2<i32>, p_7: vec3<f32>, n_7: vec3<f32>) -> Gathered {
+    let _e4 = slice_setup(px_8, size_11, p_7, n_7);
     let _e5 = slices_reach(_e4);
     if !(_e5) {
         return Gathered(0f, vec3(0f), n_7);
@@ -586,25 +590,25 @@ fn occlusion_of(texel_3: vec4<f32>) -> Gathered {
     return Gathered(texel_3.x, vec3(0f), vec3(0f));
 }
 
-fn load_ao(px_8: vec2<i32>) -> Gathered {
-    let _e3 = textureLoad(ao_tex, px_8, 0i);
+fn load_ao(px_9: vec2<i32>) -> Gathered {
+    let _e3 = textureLoad(ao_tex, px_9, 0i);
     let _e4 = occlusion_of(_e3);
     return _e4;
 }
 
-fn load_ao_tap(px_9: vec2<i32>) -> AoTap {
-    let texel_4 = textureLoad(ao_tex, px_9, 0i);
+fn load_ao_tap(px_10: vec2<i32>) -> AoTap {
+    let texel_4 = textureLoad(ao_tex, px_10, 0i);
     let _e4 = occlusion_of(texel_4);
     return AoTap(_e4, select(0f, 1f, (texel_4.y != 0f)));
 }
 
-fn view_z_at(px_10: vec2<i32>) -> f32 {
-    let _e3 = textureLoad(ao_tex, px_10, 0i);
+fn view_z_at(px_11: vec2<i32>) -> f32 {
+    let _e3 = textureLoad(ao_tex, px_11, 0i);
     return _e3.y;
 }
 
-fn texel_view_z(px_11: vec2<i32>) -> f32 {
-    let _e1 = view_z_at(px_11);
+fn texel_view_z(px_12: vec2<i32>) -> f32 {
+    let _e1 = view_z_at(px_12);
     return _e1;
 }
 
@@ -618,7 +622,7 @@ fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     return visibility;
 }
 
-fn bounced(visibility_1: f32, px_12: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_13: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
@@ -698,13 +702,13 @@ fn image_tap(t_2: vec2<i32>, size_12: vec2<i32>) -> AoTap {
     return AoTap(_e14, (_e12.weight * inside));
 }
 
-fn row_sum(px_13: vec2<i32>) -> vec2<f32> {
-    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_13.x >> 1u), px_13.y), 0i);
-    return select(pair.xy, pair.zw, ((px_13.x & 1i) == 1i));
+fn row_sum(px_14: vec2<i32>) -> vec2<f32> {
+    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_14.x >> 1u), px_14.y), 0i);
+    return select(pair.xy, pair.zw, ((px_14.x & 1i) == 1i));
 }
 
-fn column_tap(px_14: vec2<i32>, dy: i32, size_13: vec2<i32>) -> vec2<f32> {
-    let t_4 = (px_14 + vec2<i32>(0i, dy));
+fn column_tap(px_15: vec2<i32>, dy: i32, size_13: vec2<i32>) -> vec2<f32> {
+    let t_4 = (px_15 + vec2<i32>(0i, dy));
     let _e12 = row_sum(clamp(t_4, vec2(0i), (size_13 - vec2(1i))));
     let _e17 = in_image(t_4, size_13);
     return (vec2<f32>(_e12.x, abs(_e12.y)) * select(0f, 1f, _e17));

@@ -352,10 +352,14 @@ vec3 decode_normal(vec4 texel_1) {
     return _e3;
 }
 
-vec2 noise_rotation(ivec2 px_3) {
-    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12 = noise_rotation_at(index_1);
-    return _e12;
+uint noise_cell(ivec2 px_3) {
+    return ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+}
+
+vec2 noise_rotation(ivec2 px_4) {
+    uint _e1 = noise_cell(px_4);
+    vec2 _e2 = noise_rotation_at(_e1);
+    return _e2;
 }
 
 vec4 pack_ao(Gathered g, float view_z) {
@@ -368,7 +372,7 @@ vec4 sky_texel() {
     return _e2;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_6) {
+vec3 bounced(float visibility_1, ivec2 px_7) {
     return vec3(visibility_1);
 }
 

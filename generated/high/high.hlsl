@@ -476,11 +476,16 @@ float3 load_normal(int2 px_2)
     return _e4;
 }
 
-float2 noise_rotation(int2 px_3)
+uint noise_cell(int2 px_3)
 {
-    uint index_1 = ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
-    const float2 _e12 = noise_rotation_at(index_1);
-    return _e12;
+    return ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
+}
+
+float2 noise_rotation(int2 px_4)
+{
+    const uint _e1 = noise_cell(px_4);
+    const float2 _e2 = noise_rotation_at(_e1);
+    return _e2;
 }
 
 float formula_term(float3 p_1, float3 n_2, float3 k_1, float3 s_1)
@@ -552,7 +557,7 @@ Gathered tap(float2 pixel_6, int2 size_7, float3 p_3, float3 n_4, float3 k_3)
     return gathered_6;
 }
 
-Gathered gather(int2 px_4, int2 size_8, float3 p_4, float3 n_5)
+Gathered gather(int2 px_5, int2 size_8, float3 p_4, float3 n_5)
 {
     Gathered sum_1 = (Gathered)0;
     uint i_2 = 0u;
@@ -562,7 +567,7 @@ Gathered gather(int2 px_4, int2 size_8, float3 p_4, float3 n_5)
     float b_1 = ((n_5.x * n_5.y) * a_2);
     float3 t0_ = float3((1.0 + (((sign_ * n_5.x) * n_5.x) * a_2)), (sign_ * b_1), (-(sign_) * n_5.x));
     float3 b0_ = float3(b_1, (sign_ + ((n_5.y * n_5.y) * a_2)), -(n_5.y));
-    const float2 _e38 = noise_rotation(px_4);
+    const float2 _e38 = noise_rotation(px_5);
     float3 t_2 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     float3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
     float2 sizef = float2(size_8);
@@ -609,9 +614,9 @@ float4 pack_ao(Gathered g, float view_z)
     return float4(g.bleed, g.occlusion);
 }
 
-Gathered load_ao(int2 px_5)
+Gathered load_ao(int2 px_6)
 {
-    float4 texel_2 = ao_tex.Load(int3(px_5, int(0)));
+    float4 texel_2 = ao_tex.Load(int3(px_6, int(0)));
     const Gathered gathered_8 = ConstructGathered(texel_2.w, texel_2.xyz, (0.0).xxx);
     return gathered_8;
 }
@@ -630,7 +635,7 @@ float3 light_factor(float3 visibility, float3 color)
     return lerp(visibility, (1.0).xxx, clamp((luminance * _e11), 0.0, 1.0));
 }
 
-float3 bounced(float visibility_1, int2 px_6)
+float3 bounced(float visibility_1, int2 px_7)
 {
     return (visibility_1).xxx;
 }

@@ -422,10 +422,14 @@ fn load_normal(px_2: vec2<i32>) -> vec3<f32> {
     return _e4;
 }
 
-fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
-    let index_1 = ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
-    let _e12 = noise_rotation_at(index_1);
-    return _e12;
+fn noise_cell(px_3: vec2<i32>) -> u32 {
+    return ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
+}
+
+fn noise_rotation(px_4: vec2<i32>) -> vec2<f32> {
+    let _e1 = noise_cell(px_4);
+    let _e2 = noise_rotation_at(_e1);
+    return _e2;
 }
 
 fn formula_term(p_1: vec3<f32>, n_2: vec3<f32>, k_1: vec3<f32>, s_1: vec3<f32>) -> f32 {
@@ -489,7 +493,7 @@ fn tap(pixel_6: vec2<f32>, size_7: vec2<i32>, p_3: vec3<f32>, n_4: vec3<f32>, k_
     return Gathered(_e24, _e26, vec3(0f));
 }
 
-fn gather(px_4: vec2<i32>, size_8: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) -> Gathered {
+fn gather(px_5: vec2<i32>, size_8: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) -> Gathered {
     var sum_1: Gathered;
     var i_2: u32 = 0u;
 
@@ -498,7 +502,7 @@ fn gather(px_4: vec2<i32>, size_8: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) ->
     let b_1 = ((n_5.x * n_5.y) * a_2);
     let t0_ = vec3<f32>((1f + (((sign_ * n_5.x) * n_5.x) * a_2)), (sign_ * b_1), (-(sign_) * n_5.x));
     let b0_ = vec3<f32>(b_1, (sign_ + ((n_5.y * n_5.y) * a_2)), -(n_5.y));
-    let _e38 = noise_rotation(px_4);
+    let _e38 = noise_rotation(px_5);
     let t_2 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     let bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
     let sizef = vec2<f32>(size_8);
@@ -538,8 +542,8 @@ fn pack_ao(g: Gathered, view_z: f32) -> vec4<f32> {
     return vec4<f32>(g.bleed, g.occlusion);
 }
 
-fn load_ao(px_5: vec2<i32>) -> Gathered {
-    let texel_2 = textureLoad(ao_tex, px_5, 0i);
+fn load_ao(px_6: vec2<i32>) -> Gathered {
+    let texel_2 = textureLoad(ao_tex, px_6, 0i);
     return Gathered(texel_2.w, texel_2.xyz, vec3(0f));
 }
 
@@ -555,7 +559,7 @@ fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     return mix(visibility, vec3(1f), clamp((luminance * _e11), 0f, 1f));
 }
 
-fn bounced(visibility_1: f32, px_6: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_7: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 

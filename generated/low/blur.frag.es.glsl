@@ -195,10 +195,14 @@ vec3 decode_normal(vec4 texel_1) {
     return _e3;
 }
 
-vec2 noise_rotation(ivec2 px_3) {
-    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12 = noise_rotation_at(index_1);
-    return _e12;
+uint noise_cell(ivec2 px_3) {
+    return ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+}
+
+vec2 noise_rotation(ivec2 px_4) {
+    uint _e1 = noise_cell(px_4);
+    vec2 _e2 = noise_rotation_at(_e1);
+    return _e2;
 }
 
 vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s_2, ivec2 t_1) {
@@ -213,7 +217,7 @@ vec2 sky_texel() {
     return vec2(0.0);
 }
 
-float texel_view_z(ivec2 px_7) {
+float texel_view_z(ivec2 px_8) {
     return 0.0;
 }
 
@@ -221,17 +225,17 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_8) {
+vec3 bounced(float visibility_1, ivec2 px_9) {
     return vec3(visibility_1);
 }
 
-vec2 row_sum(ivec2 px_9) {
-    vec4 pair = texelFetch(_group_0_binding_5_fs, ivec2((px_9.x >> 1u), px_9.y), 0);
-    return (((px_9.x & 1) == 1) ? pair.zw : pair.xy);
+vec2 row_sum(ivec2 px_10) {
+    vec4 pair = texelFetch(_group_0_binding_5_fs, ivec2((px_10.x >> 1u), px_10.y), 0);
+    return (((px_10.x & 1) == 1) ? pair.zw : pair.xy);
 }
 
-vec2 column_tap(ivec2 px_10, int dy, ivec2 size_10) {
-    ivec2 t_3 = (px_10 + ivec2(0, dy));
+vec2 column_tap(ivec2 px_11, int dy, ivec2 size_10) {
+    ivec2 t_3 = (px_11 + ivec2(0, dy));
     vec2 _e12 = row_sum(min(max(t_3, ivec2(0)), (size_10 - ivec2(1))));
     bool _e17 = in_image(t_3, size_10);
     return (vec2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));

@@ -255,10 +255,14 @@ fn load_normal(px_2: vec2<i32>) -> vec3<f32> {
     return _e4;
 }
 
-fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
-    let index_1 = ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
-    let _e12 = noise_rotation_at(index_1);
-    return _e12;
+fn noise_cell(px_3: vec2<i32>) -> u32 {
+    return ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
+}
+
+fn noise_rotation(px_4: vec2<i32>) -> vec2<f32> {
+    let _e1 = noise_cell(px_4);
+    let _e2 = noise_rotation_at(_e1);
+    return _e2;
 }
 
 fn formula_term(p_1: vec3<f32>, n_2: vec3<f32>, k_1: vec3<f32>, s_1: vec3<f32>) -> f32 {
@@ -306,7 +310,7 @@ fn tap(pixel_6: vec2<f32>, size_7: vec2<i32>, p_3: vec3<f32>, n_4: vec3<f32>, k_
     return Gathered(_e24, _e26, vec3(0f));
 }
 
-fn gather(px_4: vec2<i32>, size_8: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) -> Gathered {
+fn gather(px_5: vec2<i32>, size_8: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) -> Gathered {
     var sum: Gathered;
     var i_2: u32 = 0u;
 
@@ -315,7 +319,7 @@ fn gather(px_4: vec2<i32>, size_8: vec2<i32>, p_4: vec3<f32>, n_5: vec3<f32>) ->
     let b_1 = ((n_5.x * n_5.y) * a_2);
     let t0_ = vec3<f32>((1f + (((sign_ * n_5.x) * n_5.x) * a_2)), (sign_ * b_1), (-(sign_) * n_5.x));
     let b0_ = vec3<f32>(b_1, (sign_ + ((n_5.y * n_5.y) * a_2)), -(n_5.y));
-    let _e38 = noise_rotation(px_4);
+    let _e38 = noise_rotation(px_5);
     let t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     let bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
     let sizef = vec2<f32>(size_8);
@@ -359,17 +363,17 @@ fn sky_texel() -> vec2<f32> {
     return vec2(0f);
 }
 
-fn load_ao(px_5: vec2<i32>) -> Gathered {
-    let _e3 = textureLoad(ao_tex, px_5, 0i);
+fn load_ao(px_6: vec2<i32>) -> Gathered {
+    let _e3 = textureLoad(ao_tex, px_6, 0i);
     return Gathered(_e3.x, vec3(0f), vec3(0f));
 }
 
-fn load_ao_tap(px_6: vec2<i32>) -> AoTap {
-    let texel_2 = textureLoad(ao_tex, px_6, 0i);
+fn load_ao_tap(px_7: vec2<i32>) -> AoTap {
+    let texel_2 = textureLoad(ao_tex, px_7, 0i);
     return AoTap(Gathered(texel_2.x, vec3(0f), vec3(0f)), texel_2.y);
 }
 
-fn texel_view_z(px_7: vec2<i32>) -> f32 {
+fn texel_view_z(px_8: vec2<i32>) -> f32 {
     return 0f;
 }
 
@@ -377,7 +381,7 @@ fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     return visibility;
 }
 
-fn bounced(visibility_1: f32, px_8: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_9: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 
@@ -389,13 +393,13 @@ fn image_tap(t_2: vec2<i32>, size_9: vec2<i32>) -> AoTap {
     return AoTap(_e14, (_e12.weight * inside));
 }
 
-fn row_sum(px_9: vec2<i32>) -> vec2<f32> {
-    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_9.x >> 1u), px_9.y), 0i);
-    return select(pair.xy, pair.zw, ((px_9.x & 1i) == 1i));
+fn row_sum(px_10: vec2<i32>) -> vec2<f32> {
+    let pair = textureLoad(ao_rows_tex, vec2<i32>((px_10.x >> 1u), px_10.y), 0i);
+    return select(pair.xy, pair.zw, ((px_10.x & 1i) == 1i));
 }
 
-fn column_tap(px_10: vec2<i32>, dy: i32, size_10: vec2<i32>) -> vec2<f32> {
-    let t_4 = (px_10 + vec2<i32>(0i, dy));
+fn column_tap(px_11: vec2<i32>, dy: i32, size_10: vec2<i32>) -> vec2<f32> {
+    let t_4 = (px_11 + vec2<i32>(0i, dy));
     let _e12 = row_sum(clamp(t_4, vec2(0i), (size_10 - vec2(1i))));
     let _e17 = in_image(t_4, size_10);
     return (vec2<f32>(_e12.x, abs(_e12.y)) * select(0f, 1f, _e17));

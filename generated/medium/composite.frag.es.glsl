@@ -213,10 +213,14 @@ vec3 decode_normal(vec4 texel_1) {
     return _e3;
 }
 
-vec2 noise_rotation(ivec2 px_3) {
-    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12 = noise_rotation_at(index_1);
-    return _e12;
+uint noise_cell(ivec2 px_3) {
+    return ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+}
+
+vec2 noise_rotation(ivec2 px_4) {
+    uint _e1 = noise_cell(px_4);
+    vec2 _e2 = noise_rotation_at(_e1);
+    return _e2;
 }
 
 vec3 bleed_term(vec3 p_2, vec3 n_3, vec3 s_2, ivec2 t_1) {
@@ -227,8 +231,8 @@ float pack_ao(Gathered g, float view_z) {
     return g.occlusion;
 }
 
-Gathered load_ao(ivec2 px_5) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_5, 0);
+Gathered load_ao(ivec2 px_6) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_6, 0);
     return Gathered(_e3.x, vec3(0.0), vec3(0.0));
 }
 
@@ -242,7 +246,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_6) {
+vec3 bounced(float visibility_1, ivec2 px_7) {
     return vec3(visibility_1);
 }
 

@@ -233,10 +233,14 @@ vec3 load_normal(ivec2 px_2) {
     return _e4;
 }
 
-vec2 noise_rotation(ivec2 px_3) {
-    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12 = noise_rotation_at(index_1);
-    return _e12;
+uint noise_cell(ivec2 px_3) {
+    return ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+}
+
+vec2 noise_rotation(ivec2 px_4) {
+    uint _e1 = noise_cell(px_4);
+    vec2 _e2 = noise_rotation_at(_e1);
+    return _e2;
 }
 
 float formula_term(vec3 p_1, vec3 n_2, vec3 k, vec3 s_1) {
@@ -280,10 +284,10 @@ Gathered tap(vec2 pixel_5, ivec2 size_6, vec3 p_3, vec3 n_4, vec3 k_2) {
     return Gathered(_e24, _e26, vec3(0.0));
 }
 
-Gathered gather(ivec2 px_4, ivec2 size_7, vec3 p_4, vec3 n_5) {
+Gathered gather(ivec2 px_5, ivec2 size_7, vec3 p_4, vec3 n_5) {
     Gathered sum = Gathered(0.0, vec3(0.0), vec3(0.0));
     uint i_2 = 0u;
-    vec2 _e4 = noise_rotation(px_4);
+    vec2 _e4 = noise_rotation(px_5);
     vec2 sizef = vec2(size_7);
     Gathered _e6 = nothing_gathered();
     sum = _e6;
@@ -328,7 +332,7 @@ vec2 sky_texel() {
     return vec2(0.0);
 }
 
-float texel_view_z(ivec2 px_7) {
+float texel_view_z(ivec2 px_8) {
     return 0.0;
 }
 
@@ -336,7 +340,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_8) {
+vec3 bounced(float visibility_1, ivec2 px_9) {
     return vec3(visibility_1);
 }
 

@@ -198,10 +198,14 @@ vec3 decode_normal(vec4 texel_1) {
     return _e3;
 }
 
-vec2 noise_rotation(ivec2 px_3) {
-    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12 = noise_rotation_at(index_1);
-    return _e12;
+uint noise_cell(ivec2 px_3) {
+    return ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+}
+
+vec2 noise_rotation(ivec2 px_4) {
+    uint _e1 = noise_cell(px_4);
+    vec2 _e2 = noise_rotation_at(_e1);
+    return _e2;
 }
 
 float formula_term(vec3 p_1, vec3 n_2, vec3 k, vec3 s_1) {
@@ -229,17 +233,17 @@ vec2 sky_texel() {
     return vec2(0.0);
 }
 
-Gathered load_ao(ivec2 px_5) {
-    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_5, 0);
+Gathered load_ao(ivec2 px_6) {
+    vec4 _e3 = texelFetch(_group_0_binding_4_fs, px_6, 0);
     return Gathered(_e3.x, vec3(0.0), vec3(0.0));
 }
 
-AoTap load_ao_tap(ivec2 px_6) {
-    vec4 texel_2 = texelFetch(_group_0_binding_4_fs, px_6, 0);
+AoTap load_ao_tap(ivec2 px_7) {
+    vec4 texel_2 = texelFetch(_group_0_binding_4_fs, px_7, 0);
     return AoTap(Gathered(texel_2.x, vec3(0.0), vec3(0.0)), texel_2.y);
 }
 
-float texel_view_z(ivec2 px_7) {
+float texel_view_z(ivec2 px_8) {
     return 0.0;
 }
 
@@ -247,7 +251,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_8) {
+vec3 bounced(float visibility_1, ivec2 px_9) {
     return vec3(visibility_1);
 }
 

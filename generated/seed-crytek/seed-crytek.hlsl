@@ -301,11 +301,16 @@ float3 load_normal(int2 px_2)
     return _e4;
 }
 
-float2 noise_rotation(int2 px_3)
+uint noise_cell(int2 px_3)
 {
-    uint index_1 = ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
-    const float2 _e12 = noise_rotation_at(index_1);
-    return _e12;
+    return ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
+}
+
+float2 noise_rotation(int2 px_4)
+{
+    const uint _e1 = noise_cell(px_4);
+    const float2 _e2 = noise_rotation_at(_e1);
+    return _e2;
 }
 
 float formula_term(float3 p_1, float3 n_2, float3 k, float3 s_1)
@@ -357,12 +362,12 @@ Gathered tap(float2 pixel_5, int2 size_6, float3 p_3, float3 n_4, float3 k_2)
     return gathered_6;
 }
 
-Gathered gather(int2 px_4, int2 size_7, float3 p_4, float3 n_5)
+Gathered gather(int2 px_5, int2 size_7, float3 p_4, float3 n_5)
 {
     Gathered sum = (Gathered)0;
     uint i_2 = 0u;
 
-    const float2 _e4 = noise_rotation(px_4);
+    const float2 _e4 = noise_rotation(px_5);
     float2 sizef = float2(size_7);
     const Gathered _e6 = nothing_gathered();
     sum = _e6;
@@ -413,9 +418,9 @@ float2 sky_texel()
     return (0.0).xx;
 }
 
-Gathered load_ao(int2 px_5)
+Gathered load_ao(int2 px_6)
 {
-    float4 _e3 = ao_tex.Load(int3(px_5, int(0)));
+    float4 _e3 = ao_tex.Load(int3(px_6, int(0)));
     const Gathered gathered_8 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
     return gathered_8;
 }
@@ -427,14 +432,14 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_6)
+AoTap load_ao_tap(int2 px_7)
 {
-    float4 texel_2 = ao_tex.Load(int3(px_6, int(0)));
+    float4 texel_2 = ao_tex.Load(int3(px_7, int(0)));
     const AoTap aotap = ConstructAoTap(ConstructGathered(texel_2.x, (0.0).xxx, (0.0).xxx), texel_2.y);
     return aotap;
 }
 
-float texel_view_z(int2 px_7)
+float texel_view_z(int2 px_8)
 {
     return 0.0;
 }
@@ -444,7 +449,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_8)
+float3 bounced(float visibility_1, int2 px_9)
 {
     return (visibility_1).xxx;
 }
@@ -459,15 +464,15 @@ AoTap image_tap(int2 t_2, int2 size_8)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_9)
+float2 row_sum(int2 px_10)
 {
-    float4 pair = ao_rows_tex.Load(int3(int2((px_9.x >> 1u), px_9.y), int(0)));
-    return (((px_9.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = ao_rows_tex.Load(int3(int2((px_10.x >> 1u), px_10.y), int(0)));
+    return (((px_10.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_10, int dy, int2 size_9)
+float2 column_tap(int2 px_11, int dy, int2 size_9)
 {
-    int2 t_3 = asint(asuint(px_10) + asuint(int2(int(0), dy)));
+    int2 t_3 = asint(asuint(px_11) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_3, (int(0)).xx, asint(asuint(size_9) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_3, size_9);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));

@@ -249,10 +249,14 @@ vec3 load_normal(ivec2 px_2) {
     return _e4;
 }
 
-vec2 noise_rotation(ivec2 px_3) {
-    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12 = noise_rotation_at(index_1);
-    return _e12;
+uint noise_cell(ivec2 px_3) {
+    return ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+}
+
+vec2 noise_rotation(ivec2 px_4) {
+    uint _e1 = noise_cell(px_4);
+    vec2 _e2 = noise_rotation_at(_e1);
+    return _e2;
 }
 
 float formula_term(vec3 p_1, vec3 n_2, vec3 k, vec3 s_1) {
@@ -296,7 +300,7 @@ Gathered tap(vec2 pixel_5, ivec2 size_6, vec3 p_3, vec3 n_4, vec3 k_2) {
     return Gathered(_e24, _e26, vec3(0.0));
 }
 
-Gathered gather(ivec2 px_4, ivec2 size_7, vec3 p_4, vec3 n_5) {
+Gathered gather(ivec2 px_5, ivec2 size_7, vec3 p_4, vec3 n_5) {
     Gathered sum = Gathered(0.0, vec3(0.0), vec3(0.0));
     uint i_2 = 0u;
     float sign_ = ((n_5.z >= 0.0) ? 1.0 : -1.0);
@@ -304,7 +308,7 @@ Gathered gather(ivec2 px_4, ivec2 size_7, vec3 p_4, vec3 n_5) {
     float b_1 = ((n_5.x * n_5.y) * a_2);
     vec3 t0_ = vec3((1.0 + (((sign_ * n_5.x) * n_5.x) * a_2)), (sign_ * b_1), (-(sign_) * n_5.x));
     vec3 b0_ = vec3(b_1, (sign_ + ((n_5.y * n_5.y) * a_2)), -(n_5.y));
-    vec2 _e38 = noise_rotation(px_4);
+    vec2 _e38 = noise_rotation(px_5);
     vec3 t_3 = ((t0_ * _e38.x) + (b0_ * _e38.y));
     vec3 bt = ((b0_ * _e38.x) - (t0_ * _e38.y));
     vec2 sizef = vec2(size_7);
@@ -350,7 +354,7 @@ vec2 sky_texel() {
     return vec2(0.0);
 }
 
-float texel_view_z(ivec2 px_7) {
+float texel_view_z(ivec2 px_8) {
     return 0.0;
 }
 
@@ -358,7 +362,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_8) {
+vec3 bounced(float visibility_1, ivec2 px_9) {
     return vec3(visibility_1);
 }
 

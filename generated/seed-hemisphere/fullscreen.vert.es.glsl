@@ -209,10 +209,14 @@ vec3 decode_normal(vec4 texel_1) {
     return _e3;
 }
 
-vec2 noise_rotation(ivec2 px_3) {
-    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12 = noise_rotation_at(index_1);
-    return _e12;
+uint noise_cell(ivec2 px_3) {
+    return ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+}
+
+vec2 noise_rotation(ivec2 px_4) {
+    uint _e1 = noise_cell(px_4);
+    vec2 _e2 = noise_rotation_at(_e1);
+    return _e2;
 }
 
 float formula_term(vec3 p_1, vec3 n_2, vec3 k, vec3 s_1) {
@@ -240,7 +244,7 @@ vec2 sky_texel() {
     return vec2(0.0);
 }
 
-float texel_view_z(ivec2 px_7) {
+float texel_view_z(ivec2 px_8) {
     return 0.0;
 }
 
@@ -248,7 +252,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return visibility;
 }
 
-vec3 bounced(float visibility_1, ivec2 px_8) {
+vec3 bounced(float visibility_1, ivec2 px_9) {
     return vec3(visibility_1);
 }
 

@@ -254,10 +254,14 @@ vec3 load_normal(ivec2 px_2) {
     return _e4;
 }
 
-vec2 noise_rotation(ivec2 px_3) {
-    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12 = noise_rotation_at(index_1);
-    return _e12;
+uint noise_cell(ivec2 px_3) {
+    return ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+}
+
+vec2 noise_rotation(ivec2 px_4) {
+    uint _e1 = noise_cell(px_4);
+    vec2 _e2 = noise_rotation_at(_e1);
+    return _e2;
 }
 
 float formula_term(vec3 p_3, vec3 n_4, vec3 k, vec3 s_1) {
@@ -321,18 +325,18 @@ Gathered tap(vec2 pixel_6, ivec2 size_7, vec3 p_5, vec3 n_6, vec3 k_2) {
     return Gathered(_e24, _e26, vec3(0.0));
 }
 
-Gathered gather(ivec2 px_4, ivec2 size_8, vec3 p_6, vec3 n_7) {
+Gathered gather(ivec2 px_5, ivec2 size_8, vec3 p_6, vec3 n_7) {
     vec2 dir_1 = vec2(0.0);
     Gathered sum_1 = Gathered(0.0, vec3(0.0), vec3(0.0));
     uint side_1 = 0u;
     uint step_ = 0u;
-    vec3 _e15 = axis_at(((uint((px_4.y % 3)) * 3u) + uint((px_4.x % 3))));
-    vec2 _e16 = noise_rotation(px_4);
+    vec3 _e15 = axis_at(((uint((px_5.y % 3)) * 3u) + uint((px_5.x % 3))));
+    vec2 _e16 = noise_rotation(px_5);
     vec2 sizef = vec2(size_8);
     float _e20 = _group_0_binding_0_fs.radius;
     float _e21 = pixels_per_unit(p_6, sizef);
     float radius_px = (_e20 * _e21);
-    vec2 centre = (vec2(px_4) + vec2(0.5));
+    vec2 centre = (vec2(px_5) + vec2(0.5));
     vec2 _e28 = rotate2_(_e15.xy, _e16);
     dir_1 = _e28;
     Gathered _e30 = nothing_gathered();
@@ -401,7 +405,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return mix(visibility, vec3(1.0), clamp((luminance * _e11), 0.0, 1.0));
 }
 
-vec3 bounced(float visibility_1, ivec2 px_6) {
+vec3 bounced(float visibility_1, ivec2 px_7) {
     return vec3(visibility_1);
 }
 

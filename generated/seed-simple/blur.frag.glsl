@@ -250,10 +250,14 @@ vec3 load_normal(ivec2 px_2) {
     return _e4;
 }
 
-vec2 noise_rotation(ivec2 px_3) {
-    uint index_1 = ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
-    vec2 _e12 = noise_rotation_at(index_1);
-    return _e12;
+uint noise_cell(ivec2 px_3) {
+    return ((uint((px_3.y & 3)) * 4u) + uint((px_3.x & 3)));
+}
+
+vec2 noise_rotation(ivec2 px_4) {
+    uint _e1 = noise_cell(px_4);
+    vec2 _e2 = noise_rotation_at(_e1);
+    return _e2;
 }
 
 float formula_term(vec3 p_3, vec3 n_4, vec3 k, vec3 s_1) {
@@ -277,8 +281,8 @@ vec4 pack_ao(Gathered g, float view_z) {
     return vec4(g.bleed, g.occlusion);
 }
 
-Gathered load_ao(ivec2 px_5) {
-    vec4 texel_2 = texelFetch(_group_0_binding_4_fs, px_5, 0);
+Gathered load_ao(ivec2 px_6) {
+    vec4 texel_2 = texelFetch(_group_0_binding_4_fs, px_6, 0);
     return Gathered(texel_2.w, texel_2.xyz, vec3(0.0));
 }
 
@@ -294,7 +298,7 @@ vec3 light_factor(vec3 visibility, vec3 color) {
     return mix(visibility, vec3(1.0), clamp((luminance * _e11), 0.0, 1.0));
 }
 
-vec3 bounced(float visibility_1, ivec2 px_6) {
+vec3 bounced(float visibility_1, ivec2 px_7) {
     return vec3(visibility_1);
 }
 

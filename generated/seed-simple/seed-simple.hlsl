@@ -312,11 +312,16 @@ float3 load_normal(int2 px_2)
     return _e4;
 }
 
-float2 noise_rotation(int2 px_3)
+uint noise_cell(int2 px_3)
 {
-    uint index_1 = ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
-    const float2 _e12 = noise_rotation_at(index_1);
-    return _e12;
+    return ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
+}
+
+float2 noise_rotation(int2 px_4)
+{
+    const uint _e1 = noise_cell(px_4);
+    const float2 _e2 = noise_rotation_at(_e1);
+    return _e2;
 }
 
 float formula_term(float3 p_3, float3 n_4, float3 k, float3 s_1)
@@ -393,20 +398,20 @@ int naga_mod(int lhs, int rhs) {
     return lhs - (lhs / divisor) * divisor;
 }
 
-Gathered gather(int2 px_4, int2 size_8, float3 p_6, float3 n_7)
+Gathered gather(int2 px_5, int2 size_8, float3 p_6, float3 n_7)
 {
     float2 dir_1 = (float2)0;
     Gathered sum_1 = (Gathered)0;
     uint side_1 = 0u;
     uint step_ = (uint)0;
 
-    const float3 _e15 = axis_at(((uint(naga_mod(px_4.y, int(3))) * 3u) + uint(naga_mod(px_4.x, int(3)))));
-    const float2 _e16 = noise_rotation(px_4);
+    const float3 _e15 = axis_at(((uint(naga_mod(px_5.y, int(3))) * 3u) + uint(naga_mod(px_5.x, int(3)))));
+    const float2 _e16 = noise_rotation(px_5);
     float2 sizef = float2(size_8);
     float _e20 = params.radius;
     const float _e21 = pixels_per_unit(p_6, sizef);
     float radius_px = (_e20 * _e21);
-    float2 centre = (float2(px_4) + (0.5).xx);
+    float2 centre = (float2(px_5) + (0.5).xx);
     const float2 _e28 = rotate2_(_e15.xy, _e16);
     dir_1 = _e28;
     const Gathered _e30 = nothing_gathered();
@@ -471,9 +476,9 @@ float4 pack_ao(Gathered g, float view_z)
     return float4(g.bleed, g.occlusion);
 }
 
-Gathered load_ao(int2 px_5)
+Gathered load_ao(int2 px_6)
 {
-    float4 texel_2 = ao_tex.Load(int3(px_5, int(0)));
+    float4 texel_2 = ao_tex.Load(int3(px_6, int(0)));
     const Gathered gathered_8 = ConstructGathered(texel_2.w, texel_2.xyz, (0.0).xxx);
     return gathered_8;
 }
@@ -492,7 +497,7 @@ float3 light_factor(float3 visibility, float3 color)
     return lerp(visibility, (1.0).xxx, clamp((luminance * _e11), 0.0, 1.0));
 }
 
-float3 bounced(float visibility_1, int2 px_6)
+float3 bounced(float visibility_1, int2 px_7)
 {
     return (visibility_1).xxx;
 }

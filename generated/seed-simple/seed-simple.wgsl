@@ -254,10 +254,14 @@ fn load_normal(px_2: vec2<i32>) -> vec3<f32> {
     return _e4;
 }
 
-fn noise_rotation(px_3: vec2<i32>) -> vec2<f32> {
-    let index_1 = ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
-    let _e12 = noise_rotation_at(index_1);
-    return _e12;
+fn noise_cell(px_3: vec2<i32>) -> u32 {
+    return ((u32((px_3.y & 3i)) * 4u) + u32((px_3.x & 3i)));
+}
+
+fn noise_rotation(px_4: vec2<i32>) -> vec2<f32> {
+    let _e1 = noise_cell(px_4);
+    let _e2 = noise_rotation_at(_e1);
+    return _e2;
 }
 
 fn formula_term(p_3: vec3<f32>, n_4: vec3<f32>, k: vec3<f32>, s_1: vec3<f32>) -> f32 {
@@ -321,19 +325,19 @@ fn tap(pixel_6: vec2<f32>, size_7: vec2<i32>, p_5: vec3<f32>, n_6: vec3<f32>, k_
     return Gathered(_e24, _e26, vec3(0f));
 }
 
-fn gather(px_4: vec2<i32>, size_8: vec2<i32>, p_6: vec3<f32>, n_7: vec3<f32>) -> Gathered {
+fn gather(px_5: vec2<i32>, size_8: vec2<i32>, p_6: vec3<f32>, n_7: vec3<f32>) -> Gathered {
     var dir_1: vec2<f32>;
     var sum_1: Gathered;
     var side_1: u32 = 0u;
     var step_: u32;
 
-    let _e15 = axis_at(((u32((px_4.y % 3i)) * 3u) + u32((px_4.x % 3i))));
-    let _e16 = noise_rotation(px_4);
+    let _e15 = axis_at(((u32((px_5.y % 3i)) * 3u) + u32((px_5.x % 3i))));
+    let _e16 = noise_rotation(px_5);
     let sizef = vec2<f32>(size_8);
     let _e20 = params.radius;
     let _e21 = pixels_per_unit(p_6, sizef);
     let radius_px = (_e20 * _e21);
-    let centre = (vec2<f32>(px_4) + vec2(0.5f));
+    let centre = (vec2<f32>(px_5) + vec2(0.5f));
     let _e28 = rotate2_(_e15.xy, _e16);
     dir_1 = _e28;
     let _e30 = nothing_gathered();
@@ -386,8 +390,8 @@ fn pack_ao(g: Gathered, view_z: f32) -> vec4<f32> {
     return vec4<f32>(g.bleed, g.occlusion);
 }
 
-fn load_ao(px_5: vec2<i32>) -> Gathered {
-    let texel_2 = textureLoad(ao_tex, px_5, 0i);
+fn load_ao(px_6: vec2<i32>) -> Gathered {
+    let texel_2 = textureLoad(ao_tex, px_6, 0i);
     return Gathered(texel_2.w, texel_2.xyz, vec3(0f));
 }
 
@@ -403,7 +407,7 @@ fn light_factor(visibility: vec3<f32>, color: vec3<f32>) -> vec3<f32> {
     return mix(visibility, vec3(1f), clamp((luminance * _e11), 0f, 1f));
 }
 
-fn bounced(visibility_1: f32, px_6: vec2<i32>) -> vec3<f32> {
+fn bounced(visibility_1: f32, px_7: vec2<i32>) -> vec3<f32> {
     return vec3(visibility_1);
 }
 

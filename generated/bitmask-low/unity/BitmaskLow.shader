@@ -842,6 +842,11 @@ Gathered scale_gathered(Gathered a_3, float s_5)
     return gathered;
 }
 
+uint noise_cell(int2 px_3)
+{
+    return ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
+}
+
 SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     SliceNoise ret = (SliceNoise)0;
     ret.rotation = arg0;
@@ -849,11 +854,11 @@ SliceNoise ConstructSliceNoise(float2 arg0, float arg1) {
     return ret;
 }
 
-SliceNoise slice_noise(int2 px_3)
+SliceNoise slice_noise(int2 px_4)
 {
-    uint index_1 = ((uint((px_3.y & int(3))) * 4u) + uint((px_3.x & int(3))));
-    const float2 _e12 = noise_rotation_at(index_1);
-    const SliceNoise slicenoise = ConstructSliceNoise(_e12, frac((0.5 + (float(index_1) * 0.618034))));
+    const uint _e1 = noise_cell(px_4);
+    const float2 _e2 = noise_rotation_at(_e1);
+    const SliceNoise slicenoise = ConstructSliceNoise(_e2, frac((0.5 + (float(_e1) * 0.618034))));
     return slicenoise;
 }
 
@@ -875,10 +880,10 @@ SliceSetup ConstructSliceSetup(float2 arg0, int2 arg1, float3 arg2, float3 arg3,
     return ret;
 }
 
-SliceSetup slice_setup(int2 px_4, int2 size_8, float3 p_5, float3 n_5)
+SliceSetup slice_setup(int2 px_5, int2 size_8, float3 p_5, float3 n_5)
 {
     float2 sizef = float2(size_8);
-    float2 centre = (float2(px_4) + (0.5).xx);
+    float2 centre = (float2(px_5) + (0.5).xx);
     const float3 _e10 = view_position(centre, RAY_NEAR_DEPTH, sizef);
     const float3 _e12 = view_position(centre, RAY_FAR_DEPTH, sizef);
     ViewRay ray0_ = ConstructViewRay(_e10, _e12);
@@ -897,7 +902,7 @@ SliceSetup slice_setup(int2 px_4, int2 size_8, float3 p_5, float3 n_5)
     float falloff_from = (effect_radius * (1.0 - _e61));
     const float _e65 = pixels_per_unit(p_5, sizef);
     float radius_px = (effect_radius * _e65);
-    const SliceNoise _e78 = slice_noise(px_4);
+    const SliceNoise _e78 = slice_noise(px_5);
     const SliceSetup slicesetup = ConstructSliceSetup(centre, size_8, p_5, n_5, normalize((ray0_.a - ray0_.b)), ray0_, ray_dx, ray_dy, (-1.0 / falloff_range), ((falloff_from / falloff_range) + 1.0), radius_px, (PIXEL_TOO_CLOSE / radius_px), _e78);
     return slicesetup;
 }
@@ -915,9 +920,9 @@ bool slices_reach(SliceSetup g_7)
     return _e10;
 }
 
-Gathered gather(int2 px_5, int2 size_9, float3 p_6, float3 n_6)
+Gathered gather(int2 px_6, int2 size_9, float3 p_6, float3 n_6)
 {
-    const SliceSetup _e4 = slice_setup(px_5, size_9, p_6, n_6);
+    const SliceSetup _e4 = slice_setup(px_6, size_9, p_6, n_6);
     const bool _e5 = slices_reach(_e4);
     if (!(_e5)) {
         const Gathered gathered_1 = ConstructGathered(0.0, (0.0).xxx, (0.0).xxx);
@@ -938,9 +943,9 @@ float2 sky_texel()
     return (0.0).xx;
 }
 
-Gathered load_ao(int2 px_6)
+Gathered load_ao(int2 px_7)
 {
-    float4 _e3 = _AOTex.Load(int3(px_6, int(0)));
+    float4 _e3 = _AOTex.Load(int3(px_7, int(0)));
     const Gathered gathered_3 = ConstructGathered(_e3.x, (0.0).xxx, (0.0).xxx);
     return gathered_3;
 }
@@ -952,14 +957,14 @@ AoTap ConstructAoTap(Gathered arg0, float arg1) {
     return ret;
 }
 
-AoTap load_ao_tap(int2 px_7)
+AoTap load_ao_tap(int2 px_8)
 {
-    float4 texel_2 = _AOTex.Load(int3(px_7, int(0)));
+    float4 texel_2 = _AOTex.Load(int3(px_8, int(0)));
     const AoTap aotap = ConstructAoTap(ConstructGathered(texel_2.x, (0.0).xxx, (0.0).xxx), texel_2.y);
     return aotap;
 }
 
-float texel_view_z(int2 px_8)
+float texel_view_z(int2 px_9)
 {
     return 0.0;
 }
@@ -969,7 +974,7 @@ float3 light_factor(float3 visibility, float3 color)
     return visibility;
 }
 
-float3 bounced(float visibility_1, int2 px_9)
+float3 bounced(float visibility_1, int2 px_10)
 {
     return (visibility_1).xxx;
 }
@@ -984,15 +989,15 @@ AoTap image_tap(int2 t_2, int2 size_10)
     return aotap_1;
 }
 
-float2 row_sum(int2 px_10)
+float2 row_sum(int2 px_11)
 {
-    float4 pair = _AoRowsTex.Load(int3(int2((px_10.x >> 1u), px_10.y), int(0)));
-    return (((px_10.x & int(1)) == int(1)) ? pair.zw : pair.xy);
+    float4 pair = _AoRowsTex.Load(int3(int2((px_11.x >> 1u), px_11.y), int(0)));
+    return (((px_11.x & int(1)) == int(1)) ? pair.zw : pair.xy);
 }
 
-float2 column_tap(int2 px_11, int dy, int2 size_11)
+float2 column_tap(int2 px_12, int dy, int2 size_11)
 {
-    int2 t_5 = asint(asuint(px_11) + asuint(int2(int(0), dy)));
+    int2 t_5 = asint(asuint(px_12) + asuint(int2(int(0), dy)));
     const float2 _e12 = row_sum(clamp(t_5, (int(0)).xx, asint(asuint(size_11) - asuint((int(1)).xx))));
     const bool _e17 = in_image(t_5, size_11);
     return (float2(_e12.x, abs(_e12.y)) * (_e17 ? 1.0 : 0.0));
