@@ -48,7 +48,7 @@ fn nothing_gathered() -> Gathered {
     return Gathered(aofloat(0.0), vec3<f32>(0.0), vec3<f32>(0.0));
 }
 
-// v turned about the view axis by the angle whose (cos, sin) is rot: the noise's turn of a kernel.
+// v turned by the angle whose (cos, sin) is rot: how the noise turns a kernel's directions.
 fn rotate2(v: vec2<f32>, rot: vec2<f32>) -> vec2<f32> {
     return vec2<f32>(rot.x * v.x - rot.y * v.y, rot.y * v.x + rot.x * v.y);
 }
