@@ -54,27 +54,7 @@ fn main(@builtin(position) c: vec4<f32>) -> @location(0) f32 {
 ";
 const COMPUTE_ENTRY: &str = "
 @group(0) @binding(2) var dst: texture_storage_2d<r32float, write>;
-@compute @workgroup_size(8, 8)
-fn main(@builtin(global_invocation_id) id: vec3<u32>) {
-    let px = vec2<i32>(id.xy);
-    let size = vec2<i32>(textureDimensions(src));
-    if any(px >= size) {
-        return;
-    }
-    textureStore(dst, px, vec4<f32>(work(px, size)));
-}
-";
-
-/// The compute entry with the workgroup's texels in workgroup memory: `work`'s fetches reach 6
-/// texels back and 3 forward (offsets -6, -3, 0, 3), so the tile is 6 + 8 + 3 = 17 texels wide.
-const COMPUTE_TILE_ENTRY: &str = "
-@group(0) @binding(2) var dst: texture_storage_2d<r32float, write>;
-var<workgroup> tile: array<vec4<f32>, 289>;
-var<private> tile_origin: vec2<i32>;
-fn from_tile(t: vec2<i32>) -> vec4<f32> {
-    let i = t - tile_origin;
-    return tile[i.y * 17 + i.x];
-}
+TILE_DECLARATIONS
 @compute @workgroup_size(8, 8)
 fn main(
     @builtin(global_invocation_id) id: vec3<u32>,
@@ -82,18 +62,33 @@ fn main(
     @builtin(workgroup_id) group: vec3<u32>,
 ) {
     let size = vec2<i32>(textureDimensions(src));
-    tile_origin = vec2<i32>(group.xy) * 8 - 6;
-    for (var i = i32(index); i < 289; i += 64) {
-        let t = clamp(tile_origin + vec2<i32>(i % 17, i / 17), vec2<i32>(0), size - 1);
-        tile[i] = textureLoad(src, t, 0);
-    }
-    workgroupBarrier();
+    TILE_LOADS
     let px = vec2<i32>(id.xy);
     if any(px >= size) {
         return;
     }
     textureStore(dst, px, vec4<f32>(work(px, size)));
 }
+";
+
+/// What the compute entry adds to hold its workgroup's texels in workgroup memory (`--tile`):
+/// `work`'s fetches reach 6 texels back and 3 forward (offsets -6, -3, 0, 3), so the tile is
+/// 6 + 8 + 3 = 17 texels wide, loaded by the workgroup's 64 invocations before the barrier.
+const TILE_DECLARATIONS: &str = "
+var<workgroup> tile: array<vec4<f32>, 289>;
+var<private> tile_origin: vec2<i32>;
+fn from_tile(t: vec2<i32>) -> vec4<f32> {
+    let i = t - tile_origin;
+    return tile[i.y * 17 + i.x];
+}
+";
+const TILE_LOADS: &str = "
+    tile_origin = vec2<i32>(group.xy) * 8 - 6;
+    for (var i = i32(index); i < 289; i += 64) {
+        let t = clamp(tile_origin + vec2<i32>(i % 17, i / 17), vec2<i32>(0), size - 1);
+        tile[i] = textureLoad(src, t, 0);
+    }
+    workgroupBarrier();
 ";
 
 /// 8x8 workgroups, as XeGTAO's and Bevy's passes have.
@@ -335,16 +330,19 @@ impl Pipeline {
             bind_group_layouts: &[Some(&group_layout)],
             immediate_size: 0,
         });
-        let (entry, fetch) = match kind {
-            Kind::Fragment => (FRAGMENT_ENTRY, path.fetch),
-            Kind::Compute => (COMPUTE_ENTRY, path.fetch),
-            Kind::ComputeTile => (COMPUTE_TILE_ENTRY, "from_tile(t)"),
+        let entry = match kind {
+            Kind::Fragment => FRAGMENT_ENTRY.to_string(),
+            Kind::Compute => COMPUTE_ENTRY.replace("TILE_DECLARATIONS", "").replace("TILE_LOADS", ""),
+            Kind::ComputeTile => {
+                COMPUTE_ENTRY.replace("TILE_DECLARATIONS", TILE_DECLARATIONS).replace("TILE_LOADS", TILE_LOADS)
+            }
         };
+        let fetch = if kind == Kind::ComputeTile { "from_tile(t)" } else { path.fetch };
         let text = SHADER
             .replace("DECLARATIONS", path.declarations)
             .replace("FETCH", fetch)
             .replace("END", end)
-            .replace("ENTRY", entry);
+            .replace("ENTRY", &entry);
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: None,
             source: wgpu::ShaderSource::Wgsl(text.into()),
